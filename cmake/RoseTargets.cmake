@@ -1,0 +1,34 @@
+# Helpers that give every target of the project the same warnings, include layout and naming.
+
+set(ROSE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion
+    -Wno-sign-conversion)
+
+# rose_add_library(data SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
+# Creates target rose_<name> with alias rose::<name>; public headers live in include/.
+function(rose_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(rose_${name} STATIC ${ARG_SOURCES})
+  add_library(rose::${name} ALIAS rose_${name})
+  target_include_directories(rose_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
+  target_link_libraries(rose_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+# rose_add_executable(rose-synth SOURCES ... DEPS ...)
+function(rose_add_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${ROSE_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+endfunction()
+
+# rose_add_test(data_disparity_io SOURCES ... DEPS ...)
+# One GoogleTest binary per subject; each test case is registered with ctest separately.
+function(rose_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name}_test ${ARG_SOURCES})
+  target_compile_options(${name}_test PRIVATE ${ROSE_WARNINGS})
+  target_link_libraries(${name}_test PRIVATE ${ARG_DEPS} rose_test_support GTest::gtest_main)
+  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()

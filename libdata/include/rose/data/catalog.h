@@ -1,0 +1,110 @@
+#pragma once
+
+// The catalog: one SQLite file per dataset project that records what exists (datasets, samples),
+// what was done (runs, with tool version and resolved options) and what went wrong (problems).
+// Later modules add their tables (renditions, benchmark results, training runs) through the same
+// migration mechanism.
+//
+// Concurrency: a Catalog object is one connection and is not thread-safe; a job has one writer
+// thread that owns it and batches its writes in transactions (write_transaction). The file is in
+// WAL mode, so readers in other processes are not blocked.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "rose/data/stereo_sample.h"
+
+namespace SQLite {
+class Database;
+}
+
+namespace rose::data {
+
+struct DatasetRecord {
+  std::int64_t id = 0;
+  std::string adapter;              // registry name
+  std::filesystem::path root;       // absolute
+};
+
+struct CatalogSample {
+  StereoSample sample;              // paths relative to `root`
+  std::filesystem::path root;
+  std::int64_t revision = 1;        // increases each time a file of the sample changed
+};
+
+struct SampleFilter {
+  std::optional<std::string> dataset;  // adapter name
+  std::optional<std::string> split;
+  std::optional<std::string> weather;
+};
+
+struct StoredFingerprint {
+  std::int64_t sample_id = 0;
+  std::uint64_t fingerprint = 0;
+  std::string split;
+};
+
+struct RunProblem {
+  std::string path;
+  std::string problem;
+};
+
+class Catalog {
+ public:
+  // The schema version this build writes; older files are migrated on open.
+  static constexpr int kSchemaVersion = 2;
+
+  // Opens or creates the file and migrates it to kSchemaVersion. Throws FileError when the file
+  // is not a SQLite database or was written by a newer toolkit.
+  explicit Catalog(const std::filesystem::path& path);
+  ~Catalog();
+  Catalog(const Catalog&) = delete;
+  Catalog& operator=(const Catalog&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  int schema_version() const;
+
+  // The id of the dataset (adapter, root), created if new. `root` is made absolute.
+  std::int64_t ensure_dataset(const std::string& adapter, const std::filesystem::path& root);
+  std::vector<DatasetRecord> datasets() const;
+
+  // What the catalog holds of a dataset's samples, keyed by left-image path.
+  std::unordered_map<std::string, StoredFingerprint> sample_fingerprints(
+      std::int64_t dataset_id) const;
+
+  // Inserts a sample or updates the one with the same (dataset, left path), which keeps its id;
+  // an update increases its revision. Returns the sample id.
+  std::int64_t upsert_sample(std::int64_t dataset_id, const StereoSample& sample,
+                             std::uint64_t fingerprint);
+  void delete_sample(std::int64_t sample_id);
+
+  std::vector<CatalogSample> samples(const SampleFilter& filter = {}) const;
+  std::int64_t sample_count() const;
+
+  // Runs: one row per tool invocation, for reproducibility.
+  std::int64_t begin_run(const std::string& tool, const std::string& command_line,
+                         const std::string& options_json);
+  void finish_run(std::int64_t run_id, const std::string& status, const std::string& summary_json);
+  void record_problem(std::int64_t run_id, const std::string& path, const std::string& problem);
+  std::vector<RunProblem> run_problems(std::int64_t run_id) const;
+
+  // Runs `work` inside one transaction: committed when it returns, rolled back if it throws.
+  void write_transaction(const std::function<void()>& work);
+
+  // The connection, for modules that keep their own tables in the catalog.
+  SQLite::Database& database();
+
+ private:
+  struct Statements;
+  std::filesystem::path path_;
+  std::unique_ptr<SQLite::Database> database_;
+  std::unique_ptr<Statements> statements_;
+};
+
+}  // namespace rose::data

@@ -1,0 +1,28 @@
+#pragma once
+
+// Dataset manifests (manifests/datasets/<name>.yaml): a dataset's layout described for people,
+// and its defaults for the tools (maximum disparity, PNG disparity scale, splits).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rose::data {
+
+struct DatasetManifest {
+  std::string name;            // the adapter name
+  std::string description;
+  std::string layout;          // free text
+  double max_disparity = 192;  // pixels; ground truth at or above is not scored by default
+  double disparity_scale = 256;
+  std::vector<std::string> splits;
+  std::vector<std::string> weather;  // weather labels the data itself carries
+};
+
+// Throws FileError naming the file for a YAML error or a missing required key ("name").
+DatasetManifest load_dataset_manifest(const std::filesystem::path& path);
+
+// The manifests/ folder: $ROSE_MANIFESTS when set, else the source tree's manifests/.
+std::filesystem::path default_manifest_folder();
+
+}  // namespace rose::data

@@ -1,0 +1,31 @@
+#pragma once
+
+// Errors of the data layer. Every error that concerns a file names it, so that a message printed
+// at a tool's boundary tells the user exactly which file to look at and what is wrong with it.
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace rose::data {
+
+// A problem with one input file (missing, unreadable, malformed, inconsistent).
+class FileError : public std::runtime_error {
+ public:
+  FileError(std::filesystem::path path, const std::string& problem);
+
+  const std::filesystem::path& path() const { return path_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::filesystem::path path_;
+  std::string problem_;
+};
+
+// A problem that is not about a single file: an unknown dataset name, an invalid option value.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace rose::data

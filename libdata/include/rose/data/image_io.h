@@ -1,0 +1,34 @@
+#pragma once
+
+// Image files through OpenImageIO.
+//
+// Channel order: images in memory are cv::Mat in **RGB** order (not OpenCV's usual BGR), 8-bit
+// (CV_8UC3) or 16-bit (CV_16UC3); single-channel images are CV_8UC1 / CV_16UC1. Every reader and
+// writer of the toolkit keeps to this, so a Mat can go to a network or a file unchanged.
+
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+
+namespace rose::data {
+
+struct ImageInfo {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  int bits_per_channel = 0;  // 8 or 16 for the formats the toolkit writes
+};
+
+// Reads only the header (no pixel decoding). PNG and JPEG headers are parsed directly, which is
+// what makes indexing hundreds of thousands of files fast; other formats go through OpenImageIO.
+// Throws FileError for a missing file or an unreadable or truncated header.
+ImageInfo read_image_info(const std::filesystem::path& path);
+
+// Reads the whole image in its own bit depth (8 or 16 bit), RGB order, alpha dropped.
+cv::Mat read_image(const std::filesystem::path& path);
+
+// Writes an 8- or 16-bit image with 1 or 3 channels (RGB order) atomically. The format follows the
+// extension (.png, .jpg/.jpeg, .tif, ...). `jpeg_quality` is used for JPEG only.
+void write_image(const std::filesystem::path& path, const cv::Mat& image, int jpeg_quality = 95);
+
+}  // namespace rose::data

@@ -1,0 +1,22 @@
+#pragma once
+
+// Checks of a scanned sample before it enters the catalog.
+
+#include <cstdint>
+#include <filesystem>
+
+#include "rose/data/stereo_sample.h"
+
+namespace rose::data {
+
+// A fingerprint of the sample's files (paths, sizes, modification times): equal fingerprints mean
+// no file changed since the last index. Throws FileError naming a missing file and its role, e.g.
+// "missing right image (file does not exist)".
+std::uint64_t sample_files_fingerprint(const std::filesystem::path& root, const SampleFiles& files);
+
+// Reads the header of every image and ground-truth file and sets the sample's width and height.
+// Throws FileError when a header is unreadable or truncated, or when a file's size differs from
+// the left image's.
+void inspect_sample(const std::filesystem::path& root, StereoSample& sample);
+
+}  // namespace rose::data

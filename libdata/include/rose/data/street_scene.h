@@ -1,0 +1,46 @@
+#pragma once
+
+// The built-in sample: a procedural street scene rendered by ray casting from a calibrated,
+// rectified stereo rig, with exact dense ground truth. The scene has a road with lane markings,
+// sidewalks, building facades with windows, lamp posts, car-sized boxes and a sky; every surface
+// carries a texture defined in 3-D (so both cameras see the same texture and stereo matching has
+// something to match). Same options -> identical pixels.
+
+#include <cstdint>
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+
+#include "rose/data/calibration.h"
+
+namespace rose::data {
+
+struct StreetSceneOptions {
+  int frames = 4;
+  int width = 1242;
+  int height = 375;
+  std::uint64_t seed = 1;
+};
+
+// The rig: KITTI's field of view (fx = 721.5377 px at 1242 px width, scaled with the width), the
+// principal point at the image centre, a 0.54 m baseline, cameras 1.65 m above the road.
+Calibration street_scene_rig(int width, int height);
+
+struct StreetSceneFrame {
+  cv::Mat left;                // CV_8UC3, RGB
+  cv::Mat right;               // CV_8UC3, RGB
+  cv::Mat1f disparity;         // left view; NaN on the sky
+  cv::Mat1f disparity_noc;     // as disparity, and NaN where the right camera cannot see the point
+  cv::Mat1f disparity_right;   // right view; NaN on the sky
+  cv::Mat1b object_map;        // left view; 0 background, k > 0 the k-th car
+  Calibration calibration;
+};
+
+StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index);
+
+// Renders options.frames frames into `folder` in the KITTI 2015 training layout: training/
+// image_2, image_3, disp_occ_0, disp_noc_0, obj_map (%06d_10.png) and calib_cam_to_cam (%06d.txt).
+void write_street_scene_dataset(const std::filesystem::path& folder,
+                                const StreetSceneOptions& options);
+
+}  // namespace rose::data

@@ -1,0 +1,52 @@
+#include "adapters/adapter_support.h"
+
+#include <algorithm>
+
+#include "rose/data/error.h"
+
+namespace rose::data::adapters {
+namespace fs = std::filesystem;
+
+FolderListing::FolderListing(const fs::path& folder) {
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    if (it->is_regular_file(ec)) names_.insert(it->path().filename().string());
+  }
+}
+
+std::vector<std::string> FolderListing::sorted(const std::vector<std::string>& extensions) const {
+  std::vector<std::string> names;
+  for (const std::string& name : names_) {
+    const std::string extension = fs::path(name).extension().string();
+    if (extensions.empty() ||
+        std::find(extensions.begin(), extensions.end(), extension) != extensions.end())
+      names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string relative_path(const fs::path& path, const fs::path& root) {
+  return path.lexically_relative(root).generic_string();
+}
+
+std::optional<std::string> if_listed(const FolderListing& listing, const std::string& folder,
+                                     const std::string& name) {
+  if (!listing.contains(name)) return std::nullopt;
+  return folder.empty() ? name : folder + "/" + name;
+}
+
+void throw_not_layout(const fs::path& root, const std::string& dataset,
+                      const std::string& expected) {
+  throw FileError(root, "not a " + dataset + " layout: " + expected);
+}
+
+bool folder_exists(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec);
+}
+
+std::string stem_of(const std::string& name) { return fs::path(name).stem().string(); }
+
+}  // namespace rose::data::adapters

@@ -1,0 +1,202 @@
+#include "rose/data/calibration_io.h"
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "rose/data/error.h"
+#include "rose/data/pickled_arrays.h"
+
+namespace rose::data {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::ifstream open_text(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    std::error_code ec;
+    throw FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
+  }
+  return in;
+}
+
+std::string trim(const std::string& text) {
+  const auto begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return "";
+  const auto end = text.find_last_not_of(" \t\r\n");
+  return text.substr(begin, end - begin + 1);
+}
+
+// Parses all numbers of `text`; returns false if any token is not a number.
+bool parse_numbers(const std::string& text, std::vector<double>& numbers) {
+  std::istringstream in(text);
+  std::string token;
+  while (in >> token) {
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0') return false;
+    numbers.push_back(value);
+  }
+  return true;
+}
+
+const std::vector<double>& require(const fs::path& path, const KeyValueCalibration& values,
+                                   const std::string& key, std::size_t count) {
+  const auto it = values.find(key);
+  if (it == values.end()) throw FileError(path, "malformed calibration: no '" + key + "' entry");
+  if (it->second.size() != count)
+    throw FileError(path, "malformed calibration: '" + key + "' has " +
+                              std::to_string(it->second.size()) + " numbers, expected " +
+                              std::to_string(count));
+  return it->second;
+}
+
+void require_valid(const fs::path& path, const Calibration& calibration) {
+  if (!calibration.is_valid())
+    throw FileError(path, "malformed calibration: focal length and baseline must be positive");
+}
+
+}  // namespace
+
+KeyValueCalibration read_key_value_calibration(const fs::path& path) {
+  std::ifstream in = open_text(path);
+  KeyValueCalibration values;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (trim(line).empty()) continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos)
+      throw FileError(path, "malformed calibration: line " + std::to_string(line_number) +
+                                " has no 'key:'");
+    std::vector<double> numbers;
+    if (!parse_numbers(line.substr(colon + 1), numbers)) numbers.clear();  // dates, names
+    values[trim(line.substr(0, colon))] = std::move(numbers);
+  }
+  if (values.empty()) throw FileError(path, "malformed calibration: the file is empty");
+  return values;
+}
+
+Calibration calibration_from_projections(const fs::path& path, const KeyValueCalibration& values,
+                                         const std::string& left_key,
+                                         const std::string& right_key) {
+  const auto& left = require(path, values, left_key, 12);
+  const auto& right = require(path, values, right_key, 12);
+  Calibration calibration;
+  calibration.fx = left[0];
+  calibration.cx = left[2];
+  calibration.fy = left[5];
+  calibration.cy = left[6];
+  calibration.doffs = right[2] - left[2];
+  if (calibration.fx > 0.0) calibration.baseline_m = (left[3] - right[3]) / calibration.fx;
+  return calibration;
+}
+
+Calibration read_kitti2012_calibration(const fs::path& path) {
+  const KeyValueCalibration values = read_key_value_calibration(path);
+  const bool colour = values.count("P2") && values.count("P3");
+  Calibration calibration =
+      calibration_from_projections(path, values, colour ? "P2" : "P0", colour ? "P3" : "P1");
+  require_valid(path, calibration);
+  return calibration;
+}
+
+Calibration read_kitti2015_calibration(const fs::path& path) {
+  Calibration calibration =
+      calibration_from_projections(path, read_key_value_calibration(path), "P_rect_02", "P_rect_03");
+  require_valid(path, calibration);
+  return calibration;
+}
+
+Calibration read_drivingstereo_calibration(const fs::path& path) {
+  const KeyValueCalibration values = read_key_value_calibration(path);
+  Calibration calibration = calibration_from_projections(path, values, "P_rect_101", "P_rect_103");
+  if (calibration.baseline_m <= 0.0) {
+    const auto it = values.find("T_103");
+    if (it != values.end() && it->second.size() == 3)
+      calibration.baseline_m = std::hypot(it->second[0], it->second[1], it->second[2]);
+  }
+  require_valid(path, calibration);
+  return calibration;
+}
+
+Calibration read_middlebury_calibration(const fs::path& path) {
+  std::ifstream in = open_text(path);
+  std::map<std::string, std::string> entries;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto equals = line.find('=');
+    if (equals != std::string::npos) entries[trim(line.substr(0, equals))] = trim(line.substr(equals + 1));
+  }
+  auto matrix = [&](const std::string& key) {
+    const auto it = entries.find(key);
+    if (it == entries.end()) throw FileError(path, "malformed calibration: no '" + key + "' entry");
+    std::string text = it->second;
+    for (char& c : text)
+      if (c == '[' || c == ']' || c == ';') c = ' ';
+    std::vector<double> numbers;
+    if (!parse_numbers(text, numbers) || numbers.size() != 9)
+      throw FileError(path, "malformed calibration: '" + key + "' is not a 3x3 matrix");
+    return numbers;
+  };
+  auto number = [&](const std::string& key) {
+    const auto it = entries.find(key);
+    std::vector<double> numbers;
+    if (it == entries.end() || !parse_numbers(it->second, numbers) || numbers.size() != 1)
+      throw FileError(path, "malformed calibration: '" + key + "' is missing or not a number");
+    return numbers[0];
+  };
+  const auto cam0 = matrix("cam0");
+  const auto cam1 = matrix("cam1");
+  Calibration calibration;
+  calibration.fx = cam0[0];
+  calibration.cx = cam0[2];
+  calibration.fy = cam0[4];
+  calibration.cy = cam0[5];
+  calibration.doffs = entries.count("doffs") ? number("doffs") : cam1[2] - cam0[2];
+  calibration.baseline_m = number("baseline") / 1000.0;
+  require_valid(path, calibration);
+  return calibration;
+}
+
+Calibration read_ms2_calibration(const fs::path& path) {
+  const NumericArrayDict arrays = read_pickled_array_dict(path);
+  const auto intrinsics = arrays.find("K_rgbL");
+  const auto translation = arrays.find("T_rgbR");
+  if (intrinsics == arrays.end() || intrinsics->second.values.size() != 9)
+    throw FileError(path, "malformed calibration: no 3x3 'K_rgbL' entry");
+  if (translation == arrays.end() || translation->second.values.size() < 3)
+    throw FileError(path, "malformed calibration: no 'T_rgbR' translation");
+  const auto& k = intrinsics->second.values;
+  Calibration calibration;
+  calibration.fx = k[0];
+  calibration.cx = k[2];
+  calibration.fy = k[4];
+  calibration.cy = k[5];
+  const double tx = std::abs(translation->second.values[0]);
+  // MS2 stores the translation in millimetres (~299); a value under 10 can only be metres.
+  calibration.baseline_m = tx >= 10.0 ? tx / 1000.0 : tx;
+  require_valid(path, calibration);
+  return calibration;
+}
+
+std::string format_kitti2015_calibration(const Calibration& c) {
+  auto projection = [&](double tx) {
+    std::ostringstream out;
+    out.precision(9);
+    out << std::scientific << c.fx << ' ' << 0.0 << ' ' << c.cx << ' ' << tx << ' ' << 0.0 << ' '
+        << c.fy << ' ' << c.cy << ' ' << 0.0 << ' ' << 0.0 << ' ' << 0.0 << ' ' << 1.0 << ' '
+        << 0.0;
+    return out.str();
+  };
+  std::ostringstream out;
+  out << "calib_time: procedural\n"
+      << "P_rect_02: " << projection(0.0) << '\n'
+      << "P_rect_03: " << projection(-c.fx * c.baseline_m) << '\n';
+  return out.str();
+}
+
+}  // namespace rose::data

@@ -1,0 +1,311 @@
+#include "rose/data/catalog.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+#include <cstring>
+
+#include "catalog_schema.h"
+#include "rose/data/error.h"
+#include "rose/data/version.h"
+
+namespace rose::data {
+namespace fs = std::filesystem;
+
+namespace {
+
+// SQLite integers are signed; fingerprints are unsigned 64-bit hashes stored bit for bit.
+std::int64_t to_stored(std::uint64_t value) {
+  std::int64_t stored;
+  std::memcpy(&stored, &value, sizeof stored);
+  return stored;
+}
+std::uint64_t from_stored(std::int64_t stored) {
+  std::uint64_t value;
+  std::memcpy(&value, &stored, sizeof value);
+  return value;
+}
+
+void bind_optional(SQLite::Statement& statement, const char* name,
+                   const std::optional<std::string>& value) {
+  if (value) statement.bind(name, *value);
+  else statement.bind(name);  // NULL
+}
+
+std::optional<std::string> optional_text(const SQLite::Column& column) {
+  if (column.isNull()) return std::nullopt;
+  return column.getString();
+}
+
+constexpr const char* kSampleColumns =
+    "s.id, d.adapter, d.root, s.split, s.sequence, s.frame, s.weather, s.left_path, "
+    "s.right_path, s.disparity_path, s.disparity_noc_path, s.disparity_right_path, "
+    "s.noc_mask_path, s.object_map_path, s.depth_path, s.calibration_path, s.width, s.height, "
+    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision";
+
+}  // namespace
+
+// Statements prepared once per connection and reused (reset after each use).
+struct Catalog::Statements {
+  explicit Statements(SQLite::Database& db)
+      : insert_dataset(db, "INSERT INTO datasets (adapter, root) VALUES (?, ?) "
+                           "ON CONFLICT (adapter, root) DO NOTHING"),
+        find_dataset(db, "SELECT id FROM datasets WHERE adapter = ? AND root = ?"),
+        fingerprints(db, "SELECT left_path, id, fingerprint, split FROM samples "
+                         "WHERE dataset_id = ?"),
+        upsert_sample(db, R"sql(
+          INSERT INTO samples (dataset_id, split, sequence, frame, weather, left_path, right_path,
+            disparity_path, disparity_noc_path, disparity_right_path, noc_mask_path,
+            object_map_path, depth_path, calibration_path, width, height, fx, fy, cx, cy,
+            baseline_m, doffs, disparity_scale, fingerprint)
+          VALUES (:dataset, :split, :sequence, :frame, :weather, :left, :right, :disparity,
+            :disparity_noc, :disparity_right, :noc_mask, :object_map, :depth, :calibration,
+            :width, :height, :fx, :fy, :cx, :cy, :baseline, :doffs, :scale, :fingerprint)
+          ON CONFLICT (dataset_id, left_path) DO UPDATE SET
+            split = excluded.split, sequence = excluded.sequence, frame = excluded.frame,
+            weather = excluded.weather, right_path = excluded.right_path,
+            disparity_path = excluded.disparity_path,
+            disparity_noc_path = excluded.disparity_noc_path,
+            disparity_right_path = excluded.disparity_right_path,
+            noc_mask_path = excluded.noc_mask_path, object_map_path = excluded.object_map_path,
+            depth_path = excluded.depth_path, calibration_path = excluded.calibration_path,
+            width = excluded.width, height = excluded.height, fx = excluded.fx,
+            fy = excluded.fy, cx = excluded.cx, cy = excluded.cy,
+            baseline_m = excluded.baseline_m, doffs = excluded.doffs,
+            disparity_scale = excluded.disparity_scale, fingerprint = excluded.fingerprint,
+            revision = revision + 1
+          RETURNING id)sql"),
+        delete_sample(db, "DELETE FROM samples WHERE id = ?"),
+        begin_run(db, "INSERT INTO runs (tool, tool_version, command_line, options_json) "
+                      "VALUES (?, ?, ?, ?)"),
+        finish_run(db, "UPDATE runs SET status = ?, summary_json = ?, "
+                       "finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?"),
+        record_problem(db, "INSERT INTO run_problems (run_id, path, problem) VALUES (?, ?, ?)") {}
+
+  SQLite::Statement insert_dataset;
+  SQLite::Statement find_dataset;
+  SQLite::Statement fingerprints;
+  SQLite::Statement upsert_sample;
+  SQLite::Statement delete_sample;
+  SQLite::Statement begin_run;
+  SQLite::Statement finish_run;
+  SQLite::Statement record_problem;
+};
+
+namespace {
+
+// Resets a kept statement whatever happens to the step that uses it.
+class StatementUse {
+ public:
+  explicit StatementUse(SQLite::Statement& statement) : statement_(statement) {}
+  ~StatementUse() {
+    statement_.reset();
+    statement_.clearBindings();
+  }
+  SQLite::Statement* operator->() { return &statement_; }
+  SQLite::Statement& operator*() { return statement_; }
+
+ private:
+  SQLite::Statement& statement_;
+};
+
+}  // namespace
+
+Catalog::Catalog(const fs::path& path) : path_(path) {
+  try {
+    if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    database_ = std::make_unique<SQLite::Database>(
+        path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    database_->setBusyTimeout(10000);
+    database_->exec("PRAGMA journal_mode = WAL");
+    database_->exec("PRAGMA synchronous = NORMAL");
+    database_->exec("PRAGMA foreign_keys = ON");
+    migrate_catalog(*database_, kSchemaVersion);
+    statements_ = std::make_unique<Statements>(*database_);
+  } catch (const SQLite::Exception& error) {
+    throw FileError(path, std::string("cannot open as a catalog: ") + error.what());
+  }
+}
+
+Catalog::~Catalog() = default;
+
+int Catalog::schema_version() const {
+  return database_->execAndGet("PRAGMA user_version").getInt();
+}
+
+std::int64_t Catalog::ensure_dataset(const std::string& adapter, const fs::path& root) {
+  const std::string absolute_root = fs::absolute(root).lexically_normal().generic_string();
+  {
+    StatementUse insert(statements_->insert_dataset);
+    insert->bind(1, adapter);
+    insert->bind(2, absolute_root);
+    insert->exec();
+  }
+  StatementUse find(statements_->find_dataset);
+  find->bind(1, adapter);
+  find->bind(2, absolute_root);
+  find->executeStep();
+  return find->getColumn(0).getInt64();
+}
+
+std::vector<DatasetRecord> Catalog::datasets() const {
+  SQLite::Statement query(*database_, "SELECT id, adapter, root FROM datasets ORDER BY id");
+  std::vector<DatasetRecord> records;
+  while (query.executeStep())
+    records.push_back({query.getColumn(0).getInt64(), query.getColumn(1).getString(),
+                       query.getColumn(2).getString()});
+  return records;
+}
+
+std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
+    std::int64_t dataset_id) const {
+  StatementUse query(statements_->fingerprints);
+  query->bind(1, dataset_id);
+  std::unordered_map<std::string, StoredFingerprint> stored;
+  while (query->executeStep()) {
+    stored.emplace(query->getColumn(0).getString(),
+                   StoredFingerprint{query->getColumn(1).getInt64(),
+                                     from_stored(query->getColumn(2).getInt64()),
+                                     query->getColumn(3).getString()});
+  }
+  return stored;
+}
+
+std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const StereoSample& sample,
+                                    std::uint64_t fingerprint) {
+  StatementUse upsert(statements_->upsert_sample);
+  const SampleFiles& files = sample.files;
+  const Calibration& calibration = sample.calibration;
+  upsert->bind(":dataset", dataset_id);
+  upsert->bind(":split", sample.split);
+  upsert->bind(":sequence", sample.sequence);
+  upsert->bind(":frame", sample.frame);
+  upsert->bind(":weather", sample.weather);
+  upsert->bind(":left", files.left);
+  upsert->bind(":right", files.right);
+  bind_optional(*upsert, ":disparity", files.disparity);
+  bind_optional(*upsert, ":disparity_noc", files.disparity_noc);
+  bind_optional(*upsert, ":disparity_right", files.disparity_right);
+  bind_optional(*upsert, ":noc_mask", files.noc_mask);
+  bind_optional(*upsert, ":object_map", files.object_map);
+  bind_optional(*upsert, ":depth", files.depth);
+  bind_optional(*upsert, ":calibration", files.calibration);
+  upsert->bind(":width", sample.width);
+  upsert->bind(":height", sample.height);
+  upsert->bind(":fx", calibration.fx);
+  upsert->bind(":fy", calibration.fy);
+  upsert->bind(":cx", calibration.cx);
+  upsert->bind(":cy", calibration.cy);
+  upsert->bind(":baseline", calibration.baseline_m);
+  upsert->bind(":doffs", calibration.doffs);
+  upsert->bind(":scale", sample.disparity_scale);
+  upsert->bind(":fingerprint", to_stored(fingerprint));
+  upsert->executeStep();
+  return upsert->getColumn(0).getInt64();
+}
+
+void Catalog::delete_sample(std::int64_t sample_id) {
+  StatementUse remove(statements_->delete_sample);
+  remove->bind(1, sample_id);
+  remove->exec();
+}
+
+std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const {
+  std::string sql = std::string("SELECT ") + kSampleColumns +
+                    " FROM samples s JOIN datasets d ON d.id = s.dataset_id WHERE 1";
+  if (filter.dataset) sql += " AND d.adapter = :dataset";
+  if (filter.split) sql += " AND s.split = :split";
+  if (filter.weather) sql += " AND s.weather = :weather";
+  sql += " ORDER BY s.id";
+  SQLite::Statement query(*database_, sql);
+  if (filter.dataset) query.bind(":dataset", *filter.dataset);
+  if (filter.split) query.bind(":split", *filter.split);
+  if (filter.weather) query.bind(":weather", *filter.weather);
+
+  std::vector<CatalogSample> rows;
+  while (query.executeStep()) {
+    CatalogSample row;
+    StereoSample& s = row.sample;
+    int c = 0;
+    s.id = query.getColumn(c++).getInt64();
+    s.dataset = query.getColumn(c++).getString();
+    row.root = query.getColumn(c++).getString();
+    s.split = query.getColumn(c++).getString();
+    s.sequence = query.getColumn(c++).getString();
+    s.frame = query.getColumn(c++).getString();
+    s.weather = query.getColumn(c++).getString();
+    s.files.left = query.getColumn(c++).getString();
+    s.files.right = query.getColumn(c++).getString();
+    s.files.disparity = optional_text(query.getColumn(c++));
+    s.files.disparity_noc = optional_text(query.getColumn(c++));
+    s.files.disparity_right = optional_text(query.getColumn(c++));
+    s.files.noc_mask = optional_text(query.getColumn(c++));
+    s.files.object_map = optional_text(query.getColumn(c++));
+    s.files.depth = optional_text(query.getColumn(c++));
+    s.files.calibration = optional_text(query.getColumn(c++));
+    s.width = query.getColumn(c++).getInt();
+    s.height = query.getColumn(c++).getInt();
+    s.calibration.fx = query.getColumn(c++).getDouble();
+    s.calibration.fy = query.getColumn(c++).getDouble();
+    s.calibration.cx = query.getColumn(c++).getDouble();
+    s.calibration.cy = query.getColumn(c++).getDouble();
+    s.calibration.baseline_m = query.getColumn(c++).getDouble();
+    s.calibration.doffs = query.getColumn(c++).getDouble();
+    s.disparity_scale = query.getColumn(c++).getDouble();
+    row.revision = query.getColumn(c++).getInt64();
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::int64_t Catalog::sample_count() const {
+  return database_->execAndGet("SELECT count(*) FROM samples").getInt64();
+}
+
+std::int64_t Catalog::begin_run(const std::string& tool, const std::string& command_line,
+                                const std::string& options_json) {
+  StatementUse insert(statements_->begin_run);
+  insert->bind(1, tool);
+  insert->bind(2, std::string(version()) + "+" + git_revision());
+  insert->bind(3, command_line);
+  insert->bind(4, options_json);
+  insert->exec();
+  return database_->getLastInsertRowid();
+}
+
+void Catalog::finish_run(std::int64_t run_id, const std::string& status,
+                         const std::string& summary_json) {
+  StatementUse update(statements_->finish_run);
+  update->bind(1, status);
+  update->bind(2, summary_json);
+  update->bind(3, run_id);
+  update->exec();
+}
+
+void Catalog::record_problem(std::int64_t run_id, const std::string& path,
+                             const std::string& problem) {
+  StatementUse insert(statements_->record_problem);
+  insert->bind(1, run_id);
+  insert->bind(2, path);
+  insert->bind(3, problem);
+  insert->exec();
+}
+
+std::vector<RunProblem> Catalog::run_problems(std::int64_t run_id) const {
+  SQLite::Statement query(*database_,
+                          "SELECT path, problem FROM run_problems WHERE run_id = ? ORDER BY id");
+  query.bind(1, run_id);
+  std::vector<RunProblem> problems;
+  while (query.executeStep())
+    problems.push_back({query.getColumn(0).getString(), query.getColumn(1).getString()});
+  return problems;
+}
+
+void Catalog::write_transaction(const std::function<void()>& work) {
+  SQLite::Transaction transaction(*database_);
+  work();
+  transaction.commit();
+}
+
+SQLite::Database& Catalog::database() { return *database_; }
+
+}  // namespace rose::data

@@ -1,0 +1,90 @@
+#include "catalog_schema.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+#include <string>
+#include <vector>
+
+#include "rose/data/error.h"
+
+namespace rose::data {
+
+namespace {
+
+// Migration i (0-based) takes the schema from version i to version i + 1. Never edit a step that
+// has shipped: add a new one.
+const std::vector<const char*> kMigrations = {
+    // 1: datasets and their samples.
+    R"sql(
+      CREATE TABLE datasets (
+        id INTEGER PRIMARY KEY,
+        adapter TEXT NOT NULL,
+        root TEXT NOT NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+        UNIQUE (adapter, root));
+      CREATE TABLE samples (
+        id INTEGER PRIMARY KEY,
+        dataset_id INTEGER NOT NULL REFERENCES datasets(id) ON DELETE CASCADE,
+        split TEXT NOT NULL,
+        sequence TEXT NOT NULL,
+        frame TEXT NOT NULL,
+        weather TEXT NOT NULL,
+        left_path TEXT NOT NULL,
+        right_path TEXT NOT NULL,
+        disparity_path TEXT,
+        width INTEGER NOT NULL,
+        height INTEGER NOT NULL,
+        fx REAL, fy REAL, cx REAL, cy REAL, baseline_m REAL, doffs REAL,
+        UNIQUE (dataset_id, left_path));
+    )sql",
+    // 2: every ground-truth and mask file, change detection, runs and their problems.
+    R"sql(
+      ALTER TABLE samples ADD COLUMN disparity_noc_path TEXT;
+      ALTER TABLE samples ADD COLUMN disparity_right_path TEXT;
+      ALTER TABLE samples ADD COLUMN noc_mask_path TEXT;
+      ALTER TABLE samples ADD COLUMN object_map_path TEXT;
+      ALTER TABLE samples ADD COLUMN depth_path TEXT;
+      ALTER TABLE samples ADD COLUMN calibration_path TEXT;
+      ALTER TABLE samples ADD COLUMN disparity_scale REAL NOT NULL DEFAULT 256;
+      -- 0 = unknown: the next index re-inspects the sample.
+      ALTER TABLE samples ADD COLUMN fingerprint INTEGER NOT NULL DEFAULT 0;
+      ALTER TABLE samples ADD COLUMN revision INTEGER NOT NULL DEFAULT 1;
+      CREATE INDEX samples_by_split ON samples (dataset_id, split, weather);
+      CREATE TABLE runs (
+        id INTEGER PRIMARY KEY,
+        tool TEXT NOT NULL,
+        tool_version TEXT NOT NULL,
+        command_line TEXT NOT NULL,
+        options_json TEXT NOT NULL,
+        started_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+        finished_at TEXT,
+        status TEXT NOT NULL DEFAULT 'running',
+        summary_json TEXT);
+      CREATE TABLE run_problems (
+        id INTEGER PRIMARY KEY,
+        run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+        path TEXT NOT NULL,
+        problem TEXT NOT NULL);
+    )sql",
+};
+
+}  // namespace
+
+int migrate_catalog(SQLite::Database& database, int newest_version) {
+  int version = database.execAndGet("PRAGMA user_version").getInt();
+  if (version > static_cast<int>(kMigrations.size()) || version > newest_version)
+    throw FileError(database.getFilename(),
+                    "catalog schema version " + std::to_string(version) +
+                        " is newer than this toolkit understands (" +
+                        std::to_string(newest_version) + "); update the toolkit");
+  while (version < newest_version) {
+    SQLite::Transaction transaction(database);
+    database.exec(kMigrations.at(static_cast<std::size_t>(version)));
+    ++version;
+    database.exec("PRAGMA user_version = " + std::to_string(version));
+    transaction.commit();
+  }
+  return version;
+}
+
+}  // namespace rose::data

@@ -1,0 +1,130 @@
+#include "rose/data/dataset_indexer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <iostream>
+#include <unordered_set>
+
+#include "rose/data/error.h"
+#include "rose/data/progress.h"
+#include "rose/data/sample_inspection.h"
+
+namespace rose::data {
+namespace fs = std::filesystem;
+
+namespace {
+
+enum class Outcome { kUnchanged, kNew, kChanged, kSkipped };
+
+struct SampleResult {
+  Outcome outcome = Outcome::kSkipped;
+  std::uint64_t fingerprint = 0;
+  ScanProblem problem;
+};
+
+SampleResult examine(const DatasetAdapter& adapter, const fs::path& root, StereoSample& sample,
+                     const std::unordered_map<std::string, StoredFingerprint>& stored) {
+  SampleResult result;
+  try {
+    result.fingerprint = sample_files_fingerprint(root, sample.files);
+    const auto known = stored.find(sample.files.left);
+    if (known != stored.end() && known->second.fingerprint == result.fingerprint) {
+      result.outcome = Outcome::kUnchanged;
+      return result;
+    }
+    inspect_sample(root, sample);
+    sample.calibration = adapter.read_calibration(root, sample);
+    result.outcome = known == stored.end() ? Outcome::kNew : Outcome::kChanged;
+  } catch (const FileError& error) {
+    result.outcome = Outcome::kSkipped;
+    result.problem = {error.path().string(), error.problem()};
+  }
+  return result;
+}
+
+}  // namespace
+
+IndexReport index_dataset(Catalog& catalog, const DatasetAdapter& adapter,
+                          const fs::path& root_argument, const IndexOptions& options) {
+  std::error_code ec;
+  if (!fs::is_directory(root_argument, ec))
+    throw FileError(root_argument, "dataset root does not exist or is not a folder");
+  const fs::path root = fs::absolute(root_argument).lexically_normal();
+
+  ScanResult scan = adapter.scan(root);
+  if (options.split) {
+    auto& samples = scan.samples;
+    samples.erase(std::remove_if(samples.begin(), samples.end(),
+                                 [&](const StereoSample& s) { return s.split != *options.split; }),
+                  samples.end());
+  }
+  if (scan.samples.empty())
+    throw FileError(root, "no " + adapter.name() + " samples found" +
+                              (options.split ? " in split '" + *options.split + "'" : ""));
+
+  IndexReport report;
+  report.scanned = scan.samples.size();
+  report.skipped = scan.problems;
+  report.dataset_id = catalog.ensure_dataset(adapter.name(), root);
+  const auto stored = catalog.sample_fingerprints(report.dataset_id);
+
+  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
+  Progress progress("index " + adapter.name(), scan.samples.size(),
+                    options.progress ? *options.progress : std::cerr, options.progress == nullptr);
+  std::unordered_set<std::string> seen;
+  const std::size_t batch = std::max<std::size_t>(1, options.batch_size);
+  for (std::size_t begin = 0; begin < scan.samples.size(); begin += batch) {
+    const std::size_t end = std::min(scan.samples.size(), begin + batch);
+    std::vector<SampleResult> results(end - begin);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+          results[i - begin] = examine(adapter, root, scan.samples[i], stored);
+        progress.advance(range.size());
+      });
+    });
+    // The single writer: this thread, one transaction per batch, so a killed index keeps every
+    // finished batch and the next run skips those samples as unchanged.
+    catalog.write_transaction([&] {
+      for (std::size_t i = begin; i < end; ++i) {
+        const StereoSample& sample = scan.samples[i];
+        const SampleResult& result = results[i - begin];
+        seen.insert(sample.files.left);
+        switch (result.outcome) {
+          case Outcome::kUnchanged: ++report.unchanged; break;
+          case Outcome::kNew:
+          case Outcome::kChanged:
+            catalog.upsert_sample(report.dataset_id, sample, result.fingerprint);
+            ++(result.outcome == Outcome::kNew ? report.added : report.updated);
+            break;
+          case Outcome::kSkipped: {
+            // A sample that went bad since the last index no longer belongs in the catalog.
+            const auto known = stored.find(sample.files.left);
+            if (known != stored.end()) catalog.delete_sample(known->second.sample_id);
+            report.skipped.push_back(result.problem);
+            if (options.run_id)
+              catalog.record_problem(options.run_id, result.problem.path, result.problem.problem);
+            break;
+          }
+        }
+      }
+    });
+  }
+  progress.finish();
+
+  catalog.write_transaction([&] {
+    for (const auto& [left, entry] : stored) {
+      if (seen.count(left) || (options.split && entry.split != *options.split)) continue;
+      catalog.delete_sample(entry.sample_id);
+      ++report.removed;
+    }
+    if (options.run_id)
+      for (const ScanProblem& problem : scan.problems)
+        catalog.record_problem(options.run_id, problem.path, problem.problem);
+  });
+  return report;
+}
+
+}  // namespace rose::data

@@ -1,0 +1,41 @@
+#include "rose/data/dataset_manifest.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+
+#include "rose/data/error.h"
+
+namespace rose::data {
+
+DatasetManifest load_dataset_manifest(const std::filesystem::path& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path.string());
+  } catch (const YAML::BadFile&) {
+    throw FileError(path, "cannot open");
+  } catch (const YAML::Exception& error) {
+    throw FileError(path, std::string("malformed YAML: ") + error.what());
+  }
+  if (!root["name"]) throw FileError(path, "manifest has no 'name'");
+  try {
+    DatasetManifest manifest;
+    manifest.name = root["name"].as<std::string>();
+    manifest.description = root["description"].as<std::string>("");
+    manifest.layout = root["layout"].as<std::string>("");
+    manifest.max_disparity = root["max_disparity"].as<double>(manifest.max_disparity);
+    manifest.disparity_scale = root["disparity_scale"].as<double>(manifest.disparity_scale);
+    manifest.splits = root["splits"].as<std::vector<std::string>>(std::vector<std::string>{});
+    manifest.weather = root["weather"].as<std::vector<std::string>>(std::vector<std::string>{});
+    return manifest;
+  } catch (const YAML::Exception& error) {
+    throw FileError(path, std::string("malformed manifest: ") + error.what());
+  }
+}
+
+std::filesystem::path default_manifest_folder() {
+  if (const char* folder = std::getenv("ROSE_MANIFESTS")) return folder;
+  return ROSE_SOURCE_MANIFESTS;
+}
+
+}  // namespace rose::data

@@ -1,0 +1,167 @@
+#include "rose/data/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <vector>
+
+#include "rose/data/atomic_file.h"
+#include "rose/data/error.h"
+
+namespace rose::data {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint32_t big_endian_u32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+std::uint16_t big_endian_u16(const unsigned char* p) {
+  return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
+}
+
+// PNG: the 8-byte signature is followed by the IHDR chunk (length, "IHDR", width, height, depth,
+// colour type).
+ImageInfo parse_png_header(const fs::path& path, std::ifstream& in) {
+  std::array<unsigned char, 18> header{};  // after the signature
+  in.read(reinterpret_cast<char*>(header.data()), header.size());
+  if (in.gcount() < static_cast<std::streamsize>(header.size()))
+    throw FileError(path, "truncated PNG header");
+  if (std::string_view(reinterpret_cast<const char*>(&header[4]), 4) != "IHDR")
+    throw FileError(path, "corrupt PNG header (no IHDR chunk)");
+  ImageInfo info;
+  info.width = static_cast<int>(big_endian_u32(&header[8]));
+  info.height = static_cast<int>(big_endian_u32(&header[12]));
+  info.bits_per_channel = header[16];
+  switch (header[17]) {
+    case 0: info.channels = 1; break;
+    case 2: info.channels = 3; break;
+    case 3: info.channels = 3; info.bits_per_channel = 8; break;  // palette expands to RGB
+    case 4: info.channels = 2; break;
+    case 6: info.channels = 4; break;
+    default: throw FileError(path, "corrupt PNG header (unknown colour type)");
+  }
+  if (info.width <= 0 || info.height <= 0) throw FileError(path, "corrupt PNG header (size 0)");
+  return info;
+}
+
+// JPEG: walk the marker segments up to the first start-of-frame (SOF0..SOF15 except DHT, JPG,
+// DAC), whose payload holds precision, height, width and component count.
+ImageInfo parse_jpeg_header(const fs::path& path, std::ifstream& in) {
+  in.seekg(2);
+  while (true) {
+    unsigned char marker[4];
+    in.read(reinterpret_cast<char*>(marker), 4);
+    if (in.gcount() < 4) throw FileError(path, "truncated JPEG header (no frame header found)");
+    if (marker[0] != 0xFF) throw FileError(path, "corrupt JPEG header (bad marker)");
+    const int code = marker[1];
+    const int length = big_endian_u16(&marker[2]);
+    if (length < 2) throw FileError(path, "corrupt JPEG header (bad segment length)");
+    const bool is_frame = code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 &&
+                          code != 0xCC;
+    if (is_frame) {
+      unsigned char frame[6];
+      in.read(reinterpret_cast<char*>(frame), 6);
+      if (in.gcount() < 6) throw FileError(path, "truncated JPEG frame header");
+      ImageInfo info;
+      info.bits_per_channel = frame[0];
+      info.height = big_endian_u16(&frame[1]);
+      info.width = big_endian_u16(&frame[3]);
+      info.channels = frame[5];
+      if (info.width <= 0 || info.height <= 0)
+        throw FileError(path, "corrupt JPEG header (size 0)");
+      return info;
+    }
+    in.seekg(length - 2, std::ios::cur);
+  }
+}
+
+ImageInfo read_info_with_oiio(const fs::path& path) {
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) throw FileError(path, "unreadable image header: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  ImageInfo info;
+  info.width = spec.width;
+  info.height = spec.height;
+  info.channels = spec.nchannels;
+  info.bits_per_channel = static_cast<int>(spec.format.size() * 8);
+  return info;
+}
+
+}  // namespace
+
+ImageInfo read_image_info(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    throw FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
+  }
+  unsigned char magic[8] = {};
+  in.read(reinterpret_cast<char*>(magic), 8);
+  const auto got = in.gcount();
+  static constexpr unsigned char kPngMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (got == 8 && std::equal(magic, magic + 8, kPngMagic)) return parse_png_header(path, in);
+  if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
+    in.clear();
+    return parse_jpeg_header(path, in);
+  }
+  if (got < 8) throw FileError(path, "truncated image header (file too short)");
+  return read_info_with_oiio(path);
+}
+
+cv::Mat read_image(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw FileError(path, "file does not exist");
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) throw FileError(path, "unreadable image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  const bool sixteen_bit = spec.format.size() > 1;
+  const OIIO::TypeDesc type = sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  const int depth = sixteen_bit ? CV_16U : CV_8U;
+  cv::Mat all(spec.height, spec.width, CV_MAKETYPE(depth, spec.nchannels));
+  if (!input->read_image(0, 0, 0, spec.nchannels, type, all.data))
+    throw FileError(path, "cannot decode image: " + input->geterror());
+  // Drop alpha (RGBA -> RGB, grey+alpha -> grey).
+  if (spec.nchannels == 4 || spec.nchannels == 2) {
+    cv::Mat colour;
+    const int keep = spec.nchannels - 1;
+    colour.create(all.size(), CV_MAKETYPE(depth, keep));
+    std::vector<int> pairs;
+    for (int c = 0; c < keep; ++c) {
+      pairs.push_back(c);
+      pairs.push_back(c);
+    }
+    cv::mixChannels(&all, 1, &colour, 1, pairs.data(), keep);
+    return colour;
+  }
+  if (spec.nchannels != 1 && spec.nchannels != 3)
+    throw FileError(path, "unsupported channel count " + std::to_string(spec.nchannels));
+  return all;
+}
+
+void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
+  if (image.empty()) throw FileError(path, "refusing to write an empty image");
+  const int depth = image.depth();
+  if ((depth != CV_8U && depth != CV_16U) || (image.channels() != 1 && image.channels() != 3))
+    throw FileError(path, "write_image takes 8/16-bit images with 1 or 3 channels");
+  const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+  write_atomically(path, [&](const fs::path& temporary) {
+    auto output = OIIO::ImageOutput::create(temporary.string());
+    if (!output) throw FileError(path, "no image writer for this extension: " + OIIO::geterror());
+    OIIO::ImageSpec spec(image.cols, image.rows, image.channels(),
+                         depth == CV_8U ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+    if (extension == ".jpg" || extension == ".jpeg")
+      spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
+    if (!output->open(temporary.string(), spec) ||
+        !output->write_image(spec.format, contiguous.data) || !output->close())
+      throw FileError(path, "cannot write image: " + output->geterror());
+  });
+}
+
+}  // namespace rose::data

@@ -1,0 +1,12 @@
+add_library(rose_tool_support STATIC common/tool_support.cpp)
+target_include_directories(rose_tool_support PUBLIC common)
+target_compile_options(rose_tool_support PRIVATE ${ROSE_WARNINGS})
+target_link_libraries(rose_tool_support PUBLIC rose::data CLI11::CLI11)
+
+rose_add_executable(rose-synth
+  SOURCES
+    rose-synth/main.cpp
+    rose-synth/index_command.cpp
+    rose-synth/list_command.cpp
+    rose-synth/sample_command.cpp
+  DEPS rose_tool_support)

@@ -1,0 +1,39 @@
+#pragma once
+
+// What every rose-* tool shares: exit codes, the version banner, and the error boundary that turns
+// exceptions into one clear message and the documented exit code.
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace rose::tools {
+
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFatal = 1,           // nothing useful could be done (bad root, unreadable catalog, ...)
+  kExitUsage = 2,           // the command line is wrong
+  kExitPartialFailure = 3,  // the job finished, but some items failed and were recorded
+};
+
+struct ToolContext {
+  std::string tool;          // "rose-synth"
+  std::string command_line;  // as typed, for the catalog's run records
+  int exit_code = kExitOk;   // set by the subcommand that ran
+};
+
+ToolContext make_context(const std::string& tool, int argc, char** argv);
+
+// "rose-synth 0.1.0 (git 1a2b3c4d5e6f)".
+std::string version_banner(const std::string& tool);
+
+// Adds --version, parses, runs the chosen subcommand, and maps exceptions to exit codes:
+// usage errors print the message and a hint to --help (2); file and other errors print
+// "<tool>: error: <message>" (1).
+int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv);
+
+// "1242x375" -> {1242, 375}; throws rose::data::UsageError otherwise.
+std::pair<int, int> parse_size(const std::string& text);
+
+}  // namespace rose::tools

@@ -1,0 +1,43 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/data/street_scene.h"
+
+namespace rose::tools::synth {
+
+void add_sample_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string out;
+    int frames = 4;
+    std::string size = "1242x375";
+    std::uint64_t seed = 1;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "sample",
+      "Render the built-in procedural street scene: a small clear stereo dataset with exact dense "
+      "ground truth, written in the KITTI 2015 training layout (index it with --dataset "
+      "kitti2015). The same seed always gives identical files.");
+  command->add_option("--out", options->out, "Output folder")->required();
+  command->add_option("--frames", options->frames, "Number of stereo pairs")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  command->add_option("--seed", options->seed, "Scene seed")->capture_default_str();
+  command->callback([options, &context] {
+    data::StreetSceneOptions scene;
+    std::tie(scene.width, scene.height) = parse_size(options->size);
+    scene.frames = options->frames;
+    scene.seed = options->seed;
+    data::write_street_scene_dataset(options->out, scene);
+    std::cout << "wrote " << scene.frames << " stereo pairs (" << scene.width << "x"
+              << scene.height << ") to " << options->out
+              << " in the KITTI 2015 layout; index them with:\n  rose-synth index --db CAT.db "
+                 "--dataset kitti2015 --root "
+              << options->out << '\n';
+    context.exit_code = kExitOk;
+  });
+}
+
+}  // namespace rose::tools::synth
