@@ -186,7 +186,7 @@ Calibration read_ms2_calibration(const fs::path& path) {
 std::string format_kitti2015_calibration(const Calibration& c) {
   auto projection = [&](double tx) {
     std::ostringstream out;
-    out.precision(9);
+    out.precision(16);  // round-trips every double
     out << std::scientific << c.fx << ' ' << 0.0 << ' ' << c.cx << ' ' << tx << ' ' << 0.0 << ' '
         << c.fy << ' ' << c.cy << ' ' << 0.0 << ' ' << 0.0 << ' ' << 0.0 << ' ' << 1.0 << ' '
         << 0.0;

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "adapters/adapter_support.h"
 #include "rose/data/calibration_io.h"
@@ -11,9 +12,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// By the words of the split name: "test_night" -> night, "test_rainy" -> rainy ("train" is not
+// rain).
 std::string weather_of_split(const std::string& split) {
-  if (split.find("night") != std::string::npos) return "night";
-  if (split.find("rain") != std::string::npos) return "rainy";
+  std::istringstream words(split);
+  std::string word;
+  while (std::getline(words, word, '_')) {
+    if (word == "night") return "night";
+    if (word == "rain" || word == "rainy") return "rainy";
+  }
   return "clear";
 }
 

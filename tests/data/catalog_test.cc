@@ -1,0 +1,174 @@
+#include "rose/data/catalog.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+
+#include "rose/data/error.h"
+#include "test_support.h"
+
+namespace rose::data {
+namespace {
+
+using testing::TemporaryFolder;
+
+StereoSample make_sample(const std::string& frame) {
+  StereoSample sample;
+  sample.dataset = "kitti2015";
+  sample.split = "training";
+  sample.frame = frame;
+  sample.files.left = "training/image_2/" + frame + ".png";
+  sample.files.right = "training/image_3/" + frame + ".png";
+  sample.files.disparity = "training/disp_occ_0/" + frame + ".png";
+  sample.width = 1242;
+  sample.height = 375;
+  sample.calibration = {721.5, 721.5, 609.5, 172.8, 0.54, 0.0};
+  return sample;
+}
+
+TEST(Catalog, CreatesTheNewestSchemaInWalMode) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
+  EXPECT_EQ(catalog.database().execAndGet("PRAGMA journal_mode").getString(), "wal");
+  EXPECT_EQ(catalog.database().execAndGet("PRAGMA foreign_keys").getInt(), 1);
+  EXPECT_EQ(catalog.database().execAndGet("PRAGMA synchronous").getInt(), 1);  // NORMAL
+}
+
+TEST(Catalog, UpsertIsIdempotentAndKeepsIds) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder / "root");
+  EXPECT_EQ(catalog.ensure_dataset("kitti2015", folder / "root/../root"), dataset);
+  const auto id = catalog.upsert_sample(dataset, make_sample("000000_10"), 42);
+  StereoSample changed = make_sample("000000_10");
+  changed.width = 1241;
+  EXPECT_EQ(catalog.upsert_sample(dataset, changed, 43), id);
+  EXPECT_EQ(catalog.sample_count(), 1);
+  const auto rows = catalog.samples();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].sample.width, 1241);
+  EXPECT_EQ(rows[0].revision, 2);
+  EXPECT_EQ(catalog.sample_fingerprints(dataset).at("training/image_2/000000_10.png").fingerprint,
+            43u);
+}
+
+TEST(Catalog, FingerprintsKeepAllSixtyFourBits) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  catalog.upsert_sample(dataset, make_sample("a"), 0xFEDCBA9876543210ULL);
+  EXPECT_EQ(catalog.sample_fingerprints(dataset).begin()->second.fingerprint,
+            0xFEDCBA9876543210ULL);
+}
+
+TEST(Catalog, FiltersAndRoundTripsEveryField) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  StereoSample sample = make_sample("000001_10");
+  sample.weather = "night";
+  sample.files.object_map = "training/obj_map/000001_10.png";
+  sample.files.calibration = "training/calib_cam_to_cam/000001.txt";
+  sample.disparity_scale = 128.0;
+  catalog.upsert_sample(dataset, make_sample("000000_10"), 1);
+  catalog.upsert_sample(dataset, sample, 2);
+  const auto night = catalog.samples({std::nullopt, std::nullopt, std::string("night")});
+  ASSERT_EQ(night.size(), 1u);
+  const StereoSample& read = night[0].sample;
+  EXPECT_EQ(read.files.object_map, sample.files.object_map);
+  EXPECT_EQ(read.files.calibration, sample.files.calibration);
+  EXPECT_FALSE(read.files.disparity_right);
+  EXPECT_EQ(read.calibration, sample.calibration);
+  EXPECT_EQ(read.disparity_scale, 128.0);
+  EXPECT_EQ(night[0].root, std::filesystem::absolute(folder.path()).lexically_normal());
+  EXPECT_EQ(catalog.samples({std::string("ms2"), std::nullopt, std::nullopt}).size(), 0u);
+  EXPECT_EQ(catalog.samples({std::nullopt, std::string("training"), std::nullopt}).size(), 2u);
+}
+
+TEST(Catalog, ReopeningMigratesNothing) {
+  TemporaryFolder folder;
+  {
+    Catalog catalog(folder / "c.db");
+    catalog.upsert_sample(catalog.ensure_dataset("kitti2015", folder.path()),
+                          make_sample("000000_10"), 1);
+  }
+  Catalog again(folder / "c.db");
+  EXPECT_EQ(again.schema_version(), Catalog::kSchemaVersion);
+  EXPECT_EQ(again.sample_count(), 1);
+}
+
+// The schema as version 1 of the toolkit wrote it, with one sample in it.
+void write_version1_catalog(const std::filesystem::path& path) {
+  SQLite::Database db(path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+  db.exec(R"sql(
+    CREATE TABLE datasets (id INTEGER PRIMARY KEY, adapter TEXT NOT NULL, root TEXT NOT NULL,
+      created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+      UNIQUE (adapter, root));
+    CREATE TABLE samples (id INTEGER PRIMARY KEY,
+      dataset_id INTEGER NOT NULL REFERENCES datasets(id) ON DELETE CASCADE,
+      split TEXT NOT NULL, sequence TEXT NOT NULL, frame TEXT NOT NULL, weather TEXT NOT NULL,
+      left_path TEXT NOT NULL, right_path TEXT NOT NULL, disparity_path TEXT,
+      width INTEGER NOT NULL, height INTEGER NOT NULL,
+      fx REAL, fy REAL, cx REAL, cy REAL, baseline_m REAL, doffs REAL,
+      UNIQUE (dataset_id, left_path));
+    INSERT INTO datasets (adapter, root) VALUES ('kitti2015', '/data/kitti');
+    INSERT INTO samples VALUES (7, 1, 'training', '', '000000_10', 'clear',
+      'training/image_2/000000_10.png', 'training/image_3/000000_10.png',
+      'training/disp_occ_0/000000_10.png', 1242, 375, 721.5, 721.5, 609.5, 172.8, 0.54, 0);
+    PRAGMA user_version = 1;
+  )sql");
+}
+
+TEST(Catalog, MigratesAVersion1File) {
+  TemporaryFolder folder;
+  write_version1_catalog(folder / "old.db");
+  Catalog catalog(folder / "old.db");
+  EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
+  const auto rows = catalog.samples();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].sample.id, 7);
+  EXPECT_EQ(rows[0].sample.files.disparity, "training/disp_occ_0/000000_10.png");
+  EXPECT_EQ(rows[0].sample.disparity_scale, 256.0);
+  EXPECT_EQ(rows[0].revision, 1);
+  // Fingerprint 0 (unknown) makes the next index re-inspect the sample instead of trusting it.
+  EXPECT_EQ(catalog.sample_fingerprints(1).at("training/image_2/000000_10.png").fingerprint, 0u);
+  // The new tables work.
+  const auto run = catalog.begin_run("test", "test", "{}");
+  catalog.record_problem(run, "a.png", "bad");
+  EXPECT_EQ(catalog.run_problems(run).size(), 1u);
+}
+
+TEST(Catalog, RefusesFilesFromANewerToolkit) {
+  TemporaryFolder folder;
+  {
+    SQLite::Database db((folder / "new.db").string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    db.exec("PRAGMA user_version = 99");
+  }
+  try {
+    Catalog catalog(folder / "new.db");
+    FAIL();
+  } catch (const FileError& error) {
+    EXPECT_NE(error.problem().find("newer"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Catalog, RefusesFilesThatAreNotDatabases) {
+  TemporaryFolder folder;
+  testing::write_text(folder / "text.db", std::string(4096, 'x'));
+  EXPECT_THROW(Catalog catalog(folder / "text.db"), FileError);
+}
+
+TEST(Catalog, TransactionsRollBackOnError) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  EXPECT_THROW(catalog.write_transaction([&] {
+    catalog.upsert_sample(dataset, make_sample("a"), 1);
+    throw std::runtime_error("interrupted");
+  }),
+               std::runtime_error);
+  EXPECT_EQ(catalog.sample_count(), 0);
+}
+
+}  // namespace
+}  // namespace rose::data

@@ -1,0 +1,123 @@
+#include "test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "rose/data/disparity_io.h"
+#include "rose/data/image_io.h"
+
+namespace rose::testing {
+namespace fs = std::filesystem;
+
+TemporaryFolder::TemporaryFolder() {
+  std::string pattern = (fs::temp_directory_path() / "rose-test-XXXXXX").string();
+  if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+  path_ = pattern;
+}
+
+TemporaryFolder::~TemporaryFolder() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+void write_text(const fs::path& path, const std::string& text) { write_bytes(path, text); }
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+cv::Mat make_rgb_image(int width, int height, unsigned seed) {
+  cv::Mat image(height, width, CV_8UC3);
+  std::mt19937 random(seed);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      image.at<cv::Vec3b>(y, x) = {static_cast<std::uint8_t>(random() & 0xFF),
+                                   static_cast<std::uint8_t>((x * 7 + y * 3) & 0xFF),
+                                   static_cast<std::uint8_t>((x * y + seed) & 0xFF)};
+  return image;
+}
+
+void write_rgb_png(const fs::path& path, int width, int height, unsigned seed) {
+  data::write_image(path, make_rgb_image(width, height, seed));
+}
+
+cv::Mat1f make_disparity(int width, int height, unsigned seed) {
+  cv::Mat1f disparity(height, width);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> value(0.01f, 64.0f);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      disparity(y, x) = (random() % 7 == 0) ? std::nanf("") : value(random);
+  return disparity;
+}
+
+void write_pair(const fs::path& root, const std::string& left, const std::string& right,
+                int width, int height) {
+  write_rgb_png(root / left, width, height, 1);
+  write_rgb_png(root / right, width, height, 2);
+}
+
+void write_disparity_file(const fs::path& path, int width, int height, double png_scale) {
+  data::write_disparity(path, make_disparity(width, height), {png_scale});
+}
+
+void write_kitti2015_frame(const fs::path& root, const std::string& split, int index,
+                           bool ground_truth, int width, int height) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%06d", index);
+  const std::string prefix = split + "/";
+  const std::string image = std::string(name) + "_10.png";
+  write_pair(root, prefix + "image_2/" + image, prefix + "image_3/" + image, width, height);
+  write_rgb_png(root / (prefix + "image_2/" + name + "_11.png"), width, height);
+  if (ground_truth) {
+    write_disparity_file(root / (prefix + "disp_occ_0/" + image), width, height);
+    write_disparity_file(root / (prefix + "disp_noc_0/" + image), width, height);
+    write_rgb_png(root / (prefix + "obj_map/" + image), width, height);
+  }
+  write_text(root / (prefix + "calib_cam_to_cam/" + name + ".txt"), kitti2015_calibration_text());
+}
+
+CommandResult run_command(const std::string& command_line) {
+  TemporaryFolder folder;
+  const fs::path out = folder / "out";
+  const fs::path err = folder / "err";
+  const std::string shell = command_line + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(shell.c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = read_bytes(out);
+  result.err = read_bytes(err);
+  return result;
+}
+
+std::string kitti2015_calibration_text() {
+  return "calib_time: 09-Jan-2012 13:57:47\n"
+         "corner_dist: 9.950000e-02\n"
+         "S_02: 1.392000e+03 5.120000e+02\n"
+         "P_rect_02: 7.215377e+02 0.000000e+00 6.095593e+02 4.485728e+01 0.000000e+00 "
+         "7.215377e+02 1.728540e+02 2.163791e-01 0.000000e+00 0.000000e+00 1.000000e+00 "
+         "2.745884e-03\n"
+         "P_rect_03: 7.215377e+02 0.000000e+00 6.095593e+02 -3.395242e+02 0.000000e+00 "
+         "7.215377e+02 1.728540e+02 2.199936e+00 0.000000e+00 0.000000e+00 1.000000e+00 "
+         "2.729905e-03\n";
+}
+
+}  // namespace rose::testing

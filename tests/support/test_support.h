@@ -1,0 +1,60 @@
+#pragma once
+
+// Small fixtures for the test suite: a temporary folder per test and writers for tiny files.
+
+#include <filesystem>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace rose::testing {
+
+// A fresh folder under the system temp folder, removed with everything in it on destruction.
+class TemporaryFolder {
+ public:
+  TemporaryFolder();
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& relative) const { return path_ / relative; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+void write_text(const std::filesystem::path& path, const std::string& text);
+std::string read_bytes(const std::filesystem::path& path);
+void write_bytes(const std::filesystem::path& path, const std::string& bytes);
+
+// A textured RGB image (deterministic for a seed).
+cv::Mat make_rgb_image(int width, int height, unsigned seed = 1);
+void write_rgb_png(const std::filesystem::path& path, int width, int height, unsigned seed = 1);
+// A disparity map with values in (0, 64) and some NaN holes.
+cv::Mat1f make_disparity(int width, int height, unsigned seed = 1);
+
+// Writes a textured left/right PNG pair of the same size (root-relative paths).
+void write_pair(const std::filesystem::path& root, const std::string& left,
+                const std::string& right, int width = 8, int height = 6);
+// Writes make_disparity() in the format of the extension (.png uses `png_scale`).
+void write_disparity_file(const std::filesystem::path& path, int width = 8, int height = 6,
+                          double png_scale = 256.0);
+
+// Writes frame `index` of a KITTI 2015 tree: image_2, image_3 (and an *_11 next frame),
+// disp_occ_0, disp_noc_0 and obj_map when `ground_truth`, and calib_cam_to_cam.
+void write_kitti2015_frame(const std::filesystem::path& root, const std::string& split, int index,
+                           bool ground_truth = true, int width = 8, int height = 6);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // standard output
+  std::string err;  // standard error
+};
+// Runs a shell command line and captures both streams.
+CommandResult run_command(const std::string& command_line);
+
+// KITTI 2015 calib_cam_to_cam text with the real rig of KITTI's first training frames.
+std::string kitti2015_calibration_text();
+
+}  // namespace rose::testing

@@ -1,0 +1,4 @@
+rose_add_test(tools_rose_synth SOURCES rose_synth_test.cc DEPS rose::data)
+target_compile_definitions(tools_rose_synth_test PRIVATE
+  ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+add_dependencies(tools_rose_synth_test rose-synth)
