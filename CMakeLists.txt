@@ -22,7 +22,7 @@ include(RoseTargets)
 include(RoseVersion)
 
 find_package(Threads REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc)
 find_package(OpenImageIO REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(TBB REQUIRED)
@@ -33,6 +33,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_subdirectory(libdata)
+add_subdirectory(libtranslate)
 add_subdirectory(tools)
 
 if(ROSE_BUILD_TESTS)

@@ -17,6 +17,7 @@ rose_add_library(data
     src/dataset_indexer.cpp
     src/dataset_manifest.cpp
     src/dataset_registry.cpp
+    src/disparity_interpolation.cpp
     src/disparity_io.cpp
     src/disparity_png.cpp
     src/error.cpp
@@ -25,6 +26,7 @@ rose_add_library(data
     src/npy.cpp
     src/pfm.cpp
     src/pickled_arrays.cpp
+    src/procedural_noise.cpp
     src/progress.cpp
     src/sample_inspection.cpp
     src/sample_json.cpp

@@ -8,5 +8,6 @@ rose_add_executable(rose-synth
     rose-synth/main.cpp
     rose-synth/index_command.cpp
     rose-synth/list_command.cpp
+    rose-synth/run_command.cpp
     rose-synth/sample_command.cpp
-  DEPS rose_tool_support)
+  DEPS rose_tool_support rose::translate)

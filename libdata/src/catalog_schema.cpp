@@ -66,6 +66,32 @@ const std::vector<const char*> kMigrations = {
         path TEXT NOT NULL,
         problem TEXT NOT NULL);
     )sql",
+    // 3: renditions, the synthesised adverse versions of samples, with their provenance.
+    R"sql(
+      CREATE TABLE renditions (
+        id INTEGER PRIMARY KEY,
+        sample_id INTEGER NOT NULL REFERENCES samples(id) ON DELETE CASCADE,
+        weather TEXT NOT NULL,
+        severity INTEGER NOT NULL,
+        status TEXT NOT NULL CHECK (status IN ('done', 'failed', 'rejected')),
+        sample_revision INTEGER NOT NULL,
+        translator TEXT NOT NULL,
+        translator_version TEXT NOT NULL,
+        parameters_json TEXT NOT NULL,
+        seed INTEGER NOT NULL,
+        output_root TEXT,
+        left_path TEXT,
+        right_path TEXT,
+        left_hash TEXT,
+        right_hash TEXT,
+        consistency REAL,
+        left_change REAL,
+        problem TEXT,
+        run_id INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+        UNIQUE (sample_id, weather, severity));
+      CREATE INDEX renditions_by_weather ON renditions (weather, status);
+    )sql",
 };
 
 }  // namespace

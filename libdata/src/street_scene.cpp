@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "rose/data/procedural_noise.h"
+
 namespace rose::data {
 
 namespace {
@@ -25,63 +27,10 @@ Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Vec3 operator*(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-// Deterministic, platform-independent randomness (SplitMix64): the sample must be bit-identical
-// across compilers and standard libraries, which <random>'s distributions do not promise.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double low, double high) {
-    return low + (high - low) * static_cast<double>(next() >> 11) * 0x1.0p-53;
-  }
+using Random = SplitMix64;
 
- private:
-  std::uint64_t state_;
-};
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b) { return Random(a * 0x632BE59BD9B4E019ULL ^ b).next(); }
-
-// Smooth 3-D value noise in [0, 1] on an integer lattice.
-double lattice(std::int64_t x, std::int64_t y, std::int64_t z, std::uint64_t seed) {
-  std::uint64_t h = mix(mix(mix(seed, static_cast<std::uint64_t>(x)), static_cast<std::uint64_t>(y)),
-                        static_cast<std::uint64_t>(z));
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
-}
-
-double value_noise(Vec3 p, std::uint64_t seed) {
-  const double fx = std::floor(p.x), fy = std::floor(p.y), fz = std::floor(p.z);
-  const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy),
-             iz = static_cast<std::int64_t>(fz);
-  auto smooth = [](double t) { return t * t * (3.0 - 2.0 * t); };
-  const double tx = smooth(p.x - fx), ty = smooth(p.y - fy), tz = smooth(p.z - fz);
-  double corners[2][2][2];
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c) corners[a][b][c] = lattice(ix + a, iy + b, iz + c, seed);
-  auto lerp = [](double u, double v, double t) { return u + (v - u) * t; };
-  const double x00 = lerp(corners[0][0][0], corners[1][0][0], tx);
-  const double x10 = lerp(corners[0][1][0], corners[1][1][0], tx);
-  const double x01 = lerp(corners[0][0][1], corners[1][0][1], tx);
-  const double x11 = lerp(corners[0][1][1], corners[1][1][1], tx);
-  return lerp(lerp(x00, x10, ty), lerp(x01, x11, ty), tz);
-}
-
-// Multi-octave noise; `scale` is the coarsest feature size in metres.
 double fractal_noise(Vec3 p, double scale, std::uint64_t seed) {
-  double sum = 0.0, weight = 0.5, total = 0.0;
-  double frequency = 1.0 / scale;
-  for (int octave = 0; octave < 5; ++octave) {
-    sum += weight * value_noise(p * frequency, seed + octave);
-    total += weight;
-    weight *= 0.5;
-    frequency *= 2.3;
-  }
-  return sum / total;
+  return data::fractal_noise(p.x, p.y, p.z, scale, seed);
 }
 
 enum class Material { kBuilding, kCar, kPole };
@@ -102,7 +51,7 @@ struct Scene {
 };
 
 Scene make_scene(std::uint64_t seed, int frame_index) {
-  Random random(mix(seed, static_cast<std::uint64_t>(frame_index) + 1));
+  Random random(mix_seed(seed, static_cast<std::uint64_t>(frame_index) + 1));
   Scene scene;
   scene.seed = random.next();
   scene.dash_offset = random.uniform(0.0, 9.0);

@@ -11,5 +11,6 @@ namespace rose::tools::synth {
 void add_sample_command(CLI::App& app, ToolContext& context);
 void add_index_command(CLI::App& app, ToolContext& context);
 void add_list_command(CLI::App& app, ToolContext& context);
+void add_run_command(CLI::App& app, ToolContext& context);
 
 }  // namespace rose::tools::synth

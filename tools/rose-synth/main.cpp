@@ -9,5 +9,6 @@ int main(int argc, char** argv) {
   rose::tools::synth::add_sample_command(app, context);
   rose::tools::synth::add_index_command(app, context);
   rose::tools::synth::add_list_command(app, context);
+  rose::tools::synth::add_run_command(app, context);
   return rose::tools::run_tool(app, context, argc, argv);
 }

@@ -1,0 +1,31 @@
+#pragma once
+
+// Light-linear image arithmetic shared by the physics translators: sRGB decoding and encoding,
+// per-pixel ray distances, atmospheric light, and Koschmieder's scattering law.
+
+#include <opencv2/core.hpp>
+
+#include "rose/data/calibration.h"
+#include "rose/translate/scene_geometry.h"
+
+namespace rose::translate {
+
+// 8-bit sRGB -> CV_32FC3 linear light in [0, 1] (a lookup table) and back (rounded, clamped).
+cv::Mat3f srgb_to_linear(const cv::Mat& srgb8);
+cv::Mat linear_to_srgb(const cv::Mat3f& linear);
+
+// Distance (m) from the camera centre to the surface seen at each pixel, along the ray:
+// l = Z sqrt(fx^2 + (u - cx)^2 + (v - cy)^2) / fx, with Z from the view's own disparity;
+// +inf where the disparity is 0 (sky).
+cv::Mat1f ray_distance(const cv::Mat1f& disparity, const CameraView& view,
+                       const data::Calibration& calibration);
+
+// The atmospheric light of a linear image by the dark-channel prior: the darkest channel, a
+// 15-px minimum filter, the 0.1% brightest pixels of that, and of those the one of median
+// brightness gives the colour.
+cv::Vec3f estimate_atmospheric_light(const cv::Mat3f& linear);
+
+// I = R t + L (1 - t), in place, with t a CV_32FC1 transmission map.
+void apply_scattering(cv::Mat3f& linear, const cv::Mat1f& transmission, const cv::Vec3f& light);
+
+}  // namespace rose::translate

@@ -1,0 +1,35 @@
+#pragma once
+
+// Rain drops placed in 3-D and their motion-blurred streaks as each camera of the rig sees them
+// (the geometry of the rain translator, public so that it can be checked on its own).
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "rose/translate/scene_geometry.h"
+#include "rose/translate/weather_spec.h"
+
+namespace rose::translate {
+
+struct RainDrop {
+  double x, y, z;     // position at the start of the exposure, rig (left camera) frame, metres
+  double dx, dy;      // motion during the exposure, metres
+  double diameter_m;
+};
+
+// Drops in the frustum between near_m and far_m: density_coefficient * R^0.67 per m^3 for a rain
+// rate R (rain_rate_mm_h), Marshall-Palmer diameters, Atlas fall speeds, wind_m_s and exposure_s.
+std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size image_size,
+                                       const WeatherSpec& weather, std::uint64_t seed);
+
+// The streaks' coverage (0..1) in one view. A streak is the drop's 3-D segment projected with the
+// view's camera, as wide as the drop's projected diameter (at least 1 px), with an opacity that
+// falls as the same light spreads over a longer streak; pixels where the scene (the view's dense
+// disparity) is nearer than the drop are not covered.
+cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1f& disparity,
+                              const CameraView& view, const data::Calibration& rig,
+                              double streak_opacity);
+
+}  // namespace rose::translate

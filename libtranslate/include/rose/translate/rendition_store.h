@@ -1,0 +1,62 @@
+#pragma once
+
+// The catalog's renditions table: one row per (sample, weather, severity), with what made it
+// (translator, version, parameters, seed), where it is (output root and relative paths), its
+// checksums and its stereo-consistency score, or the reason it failed.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "rose/data/catalog.h"
+
+namespace SQLite {
+class Statement;
+}
+
+namespace rose::translate {
+
+struct RenditionRecord {
+  std::int64_t sample_id = 0;
+  std::string weather;
+  int severity = 0;
+  std::string status;             // "done", "failed", "rejected"
+  std::int64_t sample_revision = 1;
+  std::string translator;
+  std::string translator_version;
+  std::string parameters_json = "{}";
+  std::uint64_t seed = 0;
+  std::string output_root;        // absolute
+  std::string left_path;          // relative to output_root; empty when failed
+  std::string right_path;
+  std::string left_hash;          // XXH3-64 hex of the file
+  std::string right_hash;
+  std::optional<double> consistency;
+  std::optional<double> left_change;
+  std::string problem;            // why it failed
+  std::int64_t run_id = 0;
+};
+
+using RenditionKey = std::tuple<std::int64_t, std::string, int>;  // sample, weather, severity
+
+class RenditionStore {
+ public:
+  explicit RenditionStore(data::Catalog& catalog);
+  ~RenditionStore();
+
+  // Inserts or replaces the row of (sample, weather, severity).
+  void record(const RenditionRecord& record);
+  // Status and sample revision of every recorded rendition.
+  std::map<RenditionKey, std::pair<std::string, std::int64_t>> recorded() const;
+  std::vector<RenditionRecord> all(const std::optional<std::string>& weather = std::nullopt) const;
+
+ private:
+  data::Catalog& catalog_;
+  std::unique_ptr<SQLite::Statement> upsert_;  // prepared once, reused
+};
+
+}  // namespace rose::translate

@@ -1,0 +1,76 @@
+#pragma once
+
+// rose-synth run: every clear sample of a catalog x every requested weather -> a rendition.
+//
+// A oneTBB parallel_pipeline: pick pending work (serial) -> load, translate, score, write the two
+// images atomically and hash them (parallel) -> record in the catalog (serial: the single
+// writer, transactions of `commit_every` records). Memory is bounded by the items in flight
+// (2 x jobs). Each item's seed derives from (seed, sample id, weather, severity), never from
+// scheduling, so any --jobs gives identical bytes, and a killed run restarted with the same
+// command redoes only what was not recorded (recomputing an item gives the same bytes).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/data/dataset_adapter.h"
+#include "rose/translate/translator.h"
+#include "rose/translate/weather_spec.h"
+
+namespace rose::translate {
+
+struct SynthesisOptions {
+  std::filesystem::path output_root;
+  std::vector<std::string> weathers;                 // e.g. {"night", "fog", "rain"}
+  int severity = 0;                                  // 0 = each preset's default
+  std::map<std::string, double> overrides;           // applied to every weather
+  std::filesystem::path preset_folder;               // manifests/weather
+  std::uint64_t seed = 0;
+  int jobs = 0;                                      // 0 = all cores
+  bool force = false;                                // redo finished items
+  int shard_index = 0;                               // --shard i/N
+  int shard_count = 1;
+  std::optional<std::string> format;                 // "png" or "jpg"; default: the input's
+  std::optional<double> max_inconsistency;           // reject renditions scoring above
+  data::SampleFilter filter{std::nullopt, std::nullopt, std::string("clear")};
+  std::size_t commit_every = 16;
+  std::ostream* progress = nullptr;
+  std::int64_t run_id = 0;
+  // Makes the translator of a weather; default: the physics translators.
+  std::function<std::unique_ptr<Translator>(const std::string& weather)> make_translator;
+};
+
+struct SynthesisFailure {
+  std::int64_t sample_id = 0;
+  std::string weather;
+  std::string path;     // the clear left image, absolute
+  std::string problem;
+};
+
+struct SynthesisReport {
+  std::size_t items = 0;        // pending items this run worked on
+  std::size_t already_done = 0; // skipped because recorded (and --force not given)
+  std::size_t done = 0;
+  std::size_t rejected = 0;
+  std::size_t failed = 0;
+  std::vector<SynthesisFailure> failures;
+};
+
+// The item seed: a hash of (global seed, sample id, weather, severity).
+std::uint64_t rendition_seed(std::uint64_t seed, std::int64_t sample_id, const std::string& weather,
+                             int severity);
+
+// The folder below the output root for a weather: the weather's name at its preset's default
+// severity, "<weather>_s<k>" at another severity.
+std::string rendition_folder(const std::string& weather, int severity, int default_severity);
+
+SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& options);
+
+}  // namespace rose::translate

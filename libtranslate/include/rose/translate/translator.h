@@ -1,0 +1,56 @@
+#pragma once
+
+// A Translator turns a clear stereo pair into an adverse-weather pair of the same scene. Physics
+// translators are stereo-consistent by construction: global parameters are shared by the pair,
+// geometry (fog density, rain drops, lamps) is placed in 3-D and projected into both cameras, and
+// only sensor noise is drawn independently per camera.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "rose/data/calibration.h"
+#include "rose/translate/weather_spec.h"
+
+namespace rose::translate {
+
+// The clear pair with the dense geometry of both views.
+struct StereoScene {
+  cv::Mat left;                // CV_8UC3, RGB
+  cv::Mat right;               // CV_8UC3, RGB
+  cv::Mat1f left_disparity;    // dense: finite everywhere, 0 = infinitely far (sky); empty if the
+  cv::Mat1f right_disparity;   // sample has no ground truth
+  data::Calibration calibration;
+
+  bool has_depth() const { return !left_disparity.empty(); }
+};
+
+struct TranslatedPair {
+  cv::Mat left;   // CV_8UC3, RGB, the size of the input
+  cv::Mat right;
+};
+
+class Translator {
+ public:
+  virtual ~Translator() = default;
+
+  // Stable identifier and version, recorded with every output ("fog", "1").
+  virtual std::string id() const = 0;
+  virtual std::string version() const = 0;
+  // Whether translate() needs scene.left_disparity / right_disparity.
+  virtual bool needs_depth() const = 0;
+
+  // Deterministic for (scene, weather, seed). Throws on failure; the pipeline records the item as
+  // failed and goes on.
+  virtual TranslatedPair translate(const StereoScene& scene, const WeatherSpec& weather,
+                                   std::uint64_t seed) const = 0;
+};
+
+// The physics translator for a weather: "fog", "rain", "night", "identity".
+// Throws rose::data::UsageError for an unknown weather.
+std::unique_ptr<Translator> make_physics_translator(const std::string& weather);
+std::vector<std::string> physics_weathers();
+
+}  // namespace rose::translate

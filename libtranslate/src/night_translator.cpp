@@ -1,0 +1,126 @@
+#include "night_translator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "rose/data/procedural_noise.h"
+#include "rose/translate/photometry.h"
+
+namespace rose::translate {
+
+namespace {
+
+struct Light {
+  cv::Vec3d position;  // rig frame, metres
+  double intensity;
+};
+
+std::vector<Light> place_lamps(const WeatherSpec& w, std::uint64_t seed) {
+  const double spacing = w.get("lamp_spacing_m", 25.0);
+  const double offset = w.get("lamp_offset_m", 7.5);
+  const double height = w.get("lamp_height_m", 6.0) - w.get("camera_height_m", 1.65);
+  const double intensity = w.get("lamp_intensity", 40.0);
+  data::SplitMix64 random(seed);
+  std::vector<Light> lamps;
+  if (spacing <= 0.0 || intensity <= 0.0) return lamps;
+  for (const double side : {-1.0, 1.0}) {
+    for (double z = random.uniform(2.0, spacing); z < 120.0; z += spacing * random.uniform(0.8, 1.2))
+      lamps.push_back({{side * offset, -height, z}, intensity * random.uniform(0.7, 1.0)});
+  }
+  return lamps;
+}
+
+}  // namespace
+
+TranslatedPair NightTranslator::translate(const StereoScene& scene, const WeatherSpec& weather,
+                                          std::uint64_t seed) const {
+  const data::Calibration& rig = scene.calibration;
+  const double darkness = weather.get("darkness");
+  const double sky_darkness = weather.get("sky_darkness", 0.3);
+  const double sodium = std::clamp(weather.get("sodium_fraction", 0.6), 0.0, 1.0);
+  const double headlight = weather.get("headlight_intensity", 6.0);
+  const double glow_intensity = weather.get("glow_intensity", 0.8);
+  const double glow_radius = weather.get("glow_radius_m", 0.6);
+  const double shot = weather.get("shot_noise", 0.003);
+  const double read = std::exp(2.18 * std::log(std::max(shot, 1e-8)) + 1.2);
+  const double camera_height = weather.get("camera_height_m", 1.65);
+
+  const cv::Vec3d sodium_colour(1.0, 0.62, 0.28), led_colour(1.0, 0.97, 0.92);
+  const cv::Vec3d lamp_colour = sodium_colour * sodium + led_colour * (1.0 - sodium);
+  const cv::Vec3d ambient_colour = cv::Vec3d(0.75, 0.8, 1.0) * (1.0 - 0.5 * sodium) +
+                                   lamp_colour * (0.5 * sodium);
+  const cv::Vec3d headlight_colour(1.0, 0.95, 0.85);
+  const std::vector<Light> lamps = place_lamps(weather, seed);
+  // Headlights: two sources 0.7 m above the road, 0.75 m either side of the camera.
+  const std::vector<Light> headlights = {{{-0.75, camera_height - 0.7, 0.0}, headlight},
+                                         {{0.75 + rig.baseline_m, camera_height - 0.7, 0.0}, headlight}};
+
+  auto render = [&](const cv::Mat& image, const cv::Mat1f& disparity, const CameraView& view,
+                    std::uint64_t noise_seed) {
+    cv::Mat3f linear = srgb_to_linear(image);
+    for (int v = 0; v < linear.rows; ++v) {
+      for (int u = 0; u < linear.cols; ++u) {
+        const double z = depth_of(disparity(v, u), rig);
+        cv::Vec3f& pixel = linear(v, u);
+        if (!std::isfinite(z)) {
+          pixel *= static_cast<float>(darkness * sky_darkness);
+          continue;
+        }
+        const cv::Vec3d point((u - view.cx) * z / view.fx + view.camera_x,
+                              (v - view.cy) * z / view.fy, z);
+        cv::Vec3d light = ambient_colour * darkness;
+        for (const Light& lamp : lamps) {
+          const cv::Vec3d offset = point - lamp.position;
+          light += lamp_colour * (lamp.intensity / (offset.dot(offset) + 4.0));
+        }
+        for (const Light& lamp : headlights) {
+          const cv::Vec3d offset = point - lamp.position;
+          const double distance2 = offset.dot(offset) + 1.0;
+          const double forward = offset[2] / std::sqrt(distance2);
+          const double cone = std::exp(-std::pow((1.0 - std::max(forward, 0.0)) / 0.06, 2.0));
+          light += headlight_colour * (lamp.intensity * cone / distance2);
+        }
+        for (int c = 0; c < 3; ++c) pixel[c] = static_cast<float>(pixel[c] * light[c]);
+      }
+    }
+    // Halos around the lamps this view can see.
+    for (const Light& lamp : lamps) {
+      const double z = lamp.position[2];
+      const double u = view.fx * (lamp.position[0] - view.camera_x) / z + view.cx;
+      const double v = view.fy * lamp.position[1] / z + view.cy;
+      const int ui = static_cast<int>(std::lround(u)), vi = static_cast<int>(std::lround(v));
+      if (ui < 0 || vi < 0 || ui >= linear.cols || vi >= linear.rows) continue;
+      if (depth_of(disparity(vi, ui), rig) < z - 0.5) continue;  // behind a nearer surface
+      const double sigma = std::max(1.0, view.fx * glow_radius / z);
+      const int reach = static_cast<int>(std::ceil(3.0 * sigma));
+      for (int y = std::max(0, vi - reach); y <= std::min(linear.rows - 1, vi + reach); ++y)
+        for (int x = std::max(0, ui - reach); x <= std::min(linear.cols - 1, ui + reach); ++x) {
+          const double r2 = (x - u) * (x - u) + (y - v) * (y - v);
+          const double g = glow_intensity * std::exp(-r2 / (2.0 * sigma * sigma));
+          for (int c = 0; c < 3; ++c) linear(y, x)[c] += static_cast<float>(g * lamp_colour[c]);
+        }
+    }
+    // Sensor noise, independent per camera.
+    data::SplitMix64 random(noise_seed);
+    float* values = reinterpret_cast<float*>(linear.data);
+    const std::size_t count = linear.total() * 3;
+    for (std::size_t i = 0; i < count; i += 2) {
+      const double u1 = random.uniform(1e-12, 1.0), u2 = random.uniform();
+      const double radius = std::sqrt(-2.0 * std::log(u1));
+      const double normals[2] = {radius * std::cos(2.0 * M_PI * u2), radius * std::sin(2.0 * M_PI * u2)};
+      for (std::size_t k = 0; k < 2 && i + k < count; ++k) {
+        const double x = std::max(0.0f, values[i + k]);
+        values[i + k] = static_cast<float>(x + std::sqrt(shot * x + read) * normals[k]);
+      }
+    }
+    return linear_to_srgb(linear);
+  };
+
+  TranslatedPair pair;
+  pair.left = render(scene.left, scene.left_disparity, CameraView::left(rig), data::mix_seed(seed, 1));
+  pair.right = render(scene.right, scene.right_disparity, CameraView::right(rig), data::mix_seed(seed, 2));
+  return pair;
+}
+
+}  // namespace rose::translate

@@ -1,0 +1,80 @@
+#include "rose/translate/rain_streaks.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rose/data/error.h"
+#include "rose/data/procedural_noise.h"
+
+namespace rose::translate {
+
+std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size size,
+                                       const WeatherSpec& w, std::uint64_t seed) {
+  const double rate = w.get("rain_rate_mm_h");
+  if (rate <= 0.0) throw data::UsageError("rain: rain_rate_mm_h must be positive");
+  const double density = w.get("density_coefficient", 0.3) * std::pow(rate, 0.67);
+  const double exposure = w.get("exposure_s", 0.008);
+  const double wind = w.get("wind_m_s", 1.0);
+  const double near = w.get("near_m", 1.0), far = w.get("far_m", 20.0);
+  const double lambda = 4.1 * std::pow(rate, -0.21);  // per mm
+
+  // The frustum of both views, padded so that streaks can enter from the edges.
+  const double half_width = (std::max(rig.cx, size.width - rig.cx) + 0.5 * size.width) / rig.fx;
+  const double top = (rig.cy + 0.3 * size.height) / rig.fy;
+  const double bottom = (size.height - rig.cy) / rig.fy;
+  const double cube = far * far * far - near * near * near;
+  const double volume = 2.0 * half_width * (top + bottom) * cube / 3.0;
+  const auto count = static_cast<std::size_t>(std::min(density * volume, 200000.0));
+
+  data::SplitMix64 random(seed);
+  std::vector<RainDrop> drops(count);
+  for (RainDrop& drop : drops) {
+    // Uniform in volume: Z has a density proportional to Z^2.
+    drop.z = std::cbrt(near * near * near + random.uniform() * cube);
+    drop.x = random.uniform(-half_width, half_width) * drop.z + 0.5 * rig.baseline_m;
+    drop.y = random.uniform(-top, bottom) * drop.z;
+    const double diameter_mm = std::min(4.0, 0.5 - std::log(1.0 - random.uniform()) / lambda);
+    const double speed = 9.65 - 10.3 * std::exp(-0.6 * diameter_mm);
+    drop.dx = wind * exposure;
+    drop.dy = speed * exposure;
+    drop.diameter_m = diameter_mm / 1000.0;
+  }
+  return drops;
+}
+
+cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1f& disparity,
+                              const CameraView& view, const data::Calibration& rig,
+                              double streak_opacity) {
+  cv::Mat1f coverage(disparity.size(), 0.0f);
+  const int width = disparity.cols, height = disparity.rows;
+  auto project = [&](double x, double y, double z, double& u, double& v) {
+    u = view.fx * (x - view.camera_x) / z + view.cx;
+    v = view.fy * y / z + view.cy;
+  };
+  for (const RainDrop& drop : drops) {
+    double u0, v0, u1, v1;
+    project(drop.x, drop.y, drop.z, u0, v0);
+    project(drop.x + drop.dx, drop.y + drop.dy, drop.z, u1, v1);
+    const double length = std::hypot(u1 - u0, v1 - v0);
+    const double thickness = std::max(1.0, view.fx * drop.diameter_m / drop.z);
+    const double alpha = std::min(0.9, streak_opacity * thickness / (0.15 * length + 1.0));
+    // Two samples per pixel of length; each sample carries half of the pixel's opacity.
+    const int samples = std::max(2, static_cast<int>(2.0 * length));
+    const auto per_sample = static_cast<float>(1.0 - std::sqrt(1.0 - alpha));
+    const int half = static_cast<int>(std::ceil(thickness / 2.0)) - 1;
+    for (int s = 0; s < samples; ++s) {
+      const double t = s / static_cast<double>(samples - 1);
+      const int u = static_cast<int>(std::lround(u0 + t * (u1 - u0)));
+      const int v = static_cast<int>(std::lround(v0 + t * (v1 - v0)));
+      if (v < 0 || v >= height) continue;
+      for (int x = std::max(0, u - half); x <= std::min(width - 1, u + half); ++x) {
+        if (depth_of(disparity(v, x), rig) <= drop.z) continue;  // behind a nearer surface
+        float& a = coverage(v, x);
+        a += per_sample * (1.0f - a);
+      }
+    }
+  }
+  return coverage;
+}
+
+}  // namespace rose::translate

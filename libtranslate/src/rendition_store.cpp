@@ -1,0 +1,118 @@
+#include "rose/translate/rendition_store.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+#include <cstring>
+
+namespace rose::translate {
+
+namespace {
+
+std::int64_t to_stored(std::uint64_t value) {
+  std::int64_t stored;
+  std::memcpy(&stored, &value, sizeof stored);
+  return stored;
+}
+
+std::uint64_t from_stored(std::int64_t stored) {
+  std::uint64_t value;
+  std::memcpy(&value, &stored, sizeof value);
+  return value;
+}
+
+}  // namespace
+
+RenditionStore::RenditionStore(data::Catalog& catalog)
+    : catalog_(catalog),
+      upsert_(std::make_unique<SQLite::Statement>(catalog.database(), R"sql(
+      INSERT INTO renditions (sample_id, weather, severity, status, sample_revision, translator,
+        translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash,
+        right_hash, consistency, left_change, problem, run_id)
+      VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)
+      ON CONFLICT (sample_id, weather, severity) DO UPDATE SET
+        status = excluded.status, sample_revision = excluded.sample_revision,
+        translator = excluded.translator, translator_version = excluded.translator_version,
+        parameters_json = excluded.parameters_json, seed = excluded.seed,
+        output_root = excluded.output_root, left_path = excluded.left_path,
+        right_path = excluded.right_path, left_hash = excluded.left_hash,
+        right_hash = excluded.right_hash, consistency = excluded.consistency,
+        left_change = excluded.left_change, problem = excluded.problem, run_id = excluded.run_id,
+        created_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))sql")) {}
+
+RenditionStore::~RenditionStore() = default;
+
+void RenditionStore::record(const RenditionRecord& r) {
+  SQLite::Statement& s = *upsert_;
+  s.reset();
+  s.clearBindings();
+  s.bind(1, r.sample_id);
+  s.bind(2, r.weather);
+  s.bind(3, r.severity);
+  s.bind(4, r.status);
+  s.bind(5, r.sample_revision);
+  s.bind(6, r.translator);
+  s.bind(7, r.translator_version);
+  s.bind(8, r.parameters_json);
+  s.bind(9, to_stored(r.seed));
+  s.bind(10, r.output_root);
+  s.bind(11, r.left_path);
+  s.bind(12, r.right_path);
+  s.bind(13, r.left_hash);
+  s.bind(14, r.right_hash);
+  if (r.consistency) s.bind(15, *r.consistency);
+  if (r.left_change) s.bind(16, *r.left_change);
+  s.bind(17, r.problem);
+  if (r.run_id) s.bind(18, r.run_id);
+  s.exec();
+}
+
+std::map<RenditionKey, std::pair<std::string, std::int64_t>> RenditionStore::recorded() const {
+  SQLite::Statement query(catalog_.database(),
+                          "SELECT sample_id, weather, severity, status, sample_revision "
+                          "FROM renditions");
+  std::map<RenditionKey, std::pair<std::string, std::int64_t>> rows;
+  while (query.executeStep())
+    rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString(),
+          query.getColumn(2).getInt()}] = {query.getColumn(3).getString(),
+                                           query.getColumn(4).getInt64()};
+  return rows;
+}
+
+std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string>& weather) const {
+  SQLite::Statement query(
+      catalog_.database(),
+      "SELECT sample_id, weather, severity, status, sample_revision, translator, "
+      "translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash, "
+      "right_hash, consistency, left_change, problem, run_id FROM renditions " +
+          std::string(weather ? "WHERE weather = ?1 " : "") + "ORDER BY weather, sample_id, severity");
+  if (weather) query.bind(1, *weather);
+  std::vector<RenditionRecord> rows;
+  while (query.executeStep()) {
+    RenditionRecord r;
+    int c = 0;
+    r.sample_id = query.getColumn(c++).getInt64();
+    r.weather = query.getColumn(c++).getString();
+    r.severity = query.getColumn(c++).getInt();
+    r.status = query.getColumn(c++).getString();
+    r.sample_revision = query.getColumn(c++).getInt64();
+    r.translator = query.getColumn(c++).getString();
+    r.translator_version = query.getColumn(c++).getString();
+    r.parameters_json = query.getColumn(c++).getString();
+    r.seed = from_stored(query.getColumn(c++).getInt64());
+    r.output_root = query.getColumn(c++).getString();
+    r.left_path = query.getColumn(c++).getString();
+    r.right_path = query.getColumn(c++).getString();
+    r.left_hash = query.getColumn(c++).getString();
+    r.right_hash = query.getColumn(c++).getString();
+    if (!query.getColumn(c).isNull()) r.consistency = query.getColumn(c).getDouble();
+    ++c;
+    if (!query.getColumn(c).isNull()) r.left_change = query.getColumn(c).getDouble();
+    ++c;
+    r.problem = query.getColumn(c++).getString();
+    r.run_id = query.getColumn(c++).getInt64();
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace rose::translate

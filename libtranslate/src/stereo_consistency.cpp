@@ -1,0 +1,79 @@
+#include "rose/translate/stereo_consistency.h"
+
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+namespace rose::translate {
+
+cv::Mat1b consistency_mask(const cv::Mat1f& ground_truth, const cv::Mat1f& right_dense) {
+  cv::Mat1b mask(ground_truth.size(), 0);
+  for (int v = 0; v < ground_truth.rows; ++v)
+    for (int u = 0; u < ground_truth.cols; ++u) {
+      const float d = ground_truth(v, u);
+      if (!std::isfinite(d) || d <= 0.0f) continue;
+      const double x = u - static_cast<double>(d);
+      if (x < 0.0 || x > ground_truth.cols - 1) continue;
+      const int xr = static_cast<int>(std::lround(x));
+      if (right_dense.empty() || std::abs(right_dense(v, xr) - d) <= 1.0f) mask(v, u) = 255;
+    }
+  return mask;
+}
+
+double warp_error(const cv::Mat& left, const cv::Mat& right, const cv::Mat1f& ground_truth,
+                  const cv::Mat1b& mask) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (int v = 0; v < left.rows; ++v) {
+    const auto* l = left.ptr<cv::Vec3b>(v);
+    const auto* r = right.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < left.cols; ++u) {
+      if (!mask(v, u)) continue;
+      const double x = u - static_cast<double>(ground_truth(v, u));
+      const int x0 = static_cast<int>(std::floor(x));
+      const int x1 = std::min(x0 + 1, left.cols - 1);
+      const double w = x - x0;
+      for (int c = 0; c < 3; ++c) {
+        const double sampled = (1.0 - w) * r[x0][c] + w * r[x1][c];
+        sum += std::abs(l[u][c] - sampled);
+      }
+      ++count;
+    }
+  }
+  return count ? sum / (3.0 * static_cast<double>(count)) : std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
+// Pixel-independent sensor noise is part of a weather (night), not a geometric inconsistency:
+// a light blur averages it out while a content shift between the views survives.
+cv::Mat smoothed(const cv::Mat& image) {
+  cv::Mat out;
+  cv::GaussianBlur(image, out, cv::Size(7, 7), 1.5);
+  return out;
+}
+
+}  // namespace
+
+ConsistencyScore score_consistency(const StereoScene& clear, const cv::Mat1f& ground_truth,
+                                   const TranslatedPair& adverse) {
+  ConsistencyScore score;
+  cv::Mat difference;
+  cv::absdiff(adverse.left, clear.left, difference);
+  const cv::Scalar mean = cv::mean(difference);
+  score.left_change = (mean[0] + mean[1] + mean[2]) / 3.0;
+  if (ground_truth.empty()) {
+    score.score = std::numeric_limits<double>::quiet_NaN();
+    return score;
+  }
+  const cv::Mat1b mask = consistency_mask(ground_truth, clear.right_disparity);
+  score.pixels = static_cast<std::size_t>(cv::countNonZero(mask));
+  score.clear_error = warp_error(smoothed(clear.left), smoothed(clear.right), ground_truth, mask);
+  score.adverse_error =
+      warp_error(smoothed(adverse.left), smoothed(adverse.right), ground_truth, mask);
+  score.score = score.adverse_error / std::max(score.clear_error, 1.0);
+  return score;
+}
+
+}  // namespace rose::translate

@@ -1,0 +1,133 @@
+#include <iostream>
+#include <memory>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "rose/data/catalog.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/error.h"
+#include "rose/translate/synthesis_pipeline.h"
+#include "rose/translate/translator.h"
+
+namespace rose::tools::synth {
+
+namespace {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  std::smatch match;
+  if (!std::regex_match(text, match, std::regex(R"((\d+)/(\d+))")))
+    throw data::UsageError("--shard '" + text + "' is not i/N (e.g. 0/8)");
+  return {std::stoi(match[1]), std::stoi(match[2])};
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string db, out, weather = "night,fog,rain", translator = "physics", params, shard, format;
+    std::string split, dataset;
+    std::vector<std::string> set;
+    int severity = 0, jobs = 0;
+    std::uint64_t seed = 0;
+    bool force = false, quiet = false;
+    double max_inconsistency = 0.0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "Synthesise adverse-weather versions of every clear sample in the catalog: "
+      "DIR/<weather>/<relative path of the clear file>, recorded with provenance, checksums and a "
+      "stereo-consistency score. Resumable: rerun the same command after an interruption. Failed "
+      "items are recorded and listed; the exit code is then 3.");
+  command->add_option("--db", options->db, "Catalog file")->required();
+  command->add_option("--out", options->out, "Output folder")->required();
+  command->add_option("--weather", options->weather,
+                      "Comma-separated weathers: night, fog, rain, identity")
+      ->capture_default_str();
+  command->add_option("--translator", options->translator, "physics (the default)")
+      ->capture_default_str();
+  command->add_option("--severity", options->severity,
+                      "1-5 (0: each weather's default, 3); selects manifests/weather presets")
+      ->check(CLI::Range(0, 5));
+  command->add_option("--set", options->set, "Override a parameter: key=value (repeatable)");
+  command->add_option("--params", options->params, "YAML file of key: value overrides");
+  command->add_option("--seed", options->seed, "Global seed")->capture_default_str();
+  command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)");
+  command->add_flag("--force", options->force, "Redo finished items");
+  command->add_option("--shard", options->shard, "Do the deterministic share i/N of the work");
+  command->add_option("--format", options->format, "png or jpg (default: the input's format)");
+  command->add_option("--max-inconsistency", options->max_inconsistency,
+                      "Mark renditions whose consistency score exceeds this as rejected");
+  command->add_option("--split", options->split, "Only samples of this split");
+  command->add_option("--dataset", options->dataset, "Only samples of this dataset");
+  command->add_flag("--quiet", options->quiet, "No progress output");
+  command->callback([options, &context] {
+    if (options->translator != "physics")
+      throw data::UsageError("--translator '" + options->translator +
+                             "' is not available (physics is; torchscript:FILE is planned)");
+    translate::SynthesisOptions synthesis;
+    synthesis.output_root = options->out;
+    synthesis.weathers = split_list(options->weather);
+    for (const std::string& weather : synthesis.weathers)
+      translate::make_physics_translator(weather);  // unknown weather: a usage error, up front
+    synthesis.severity = options->severity;
+    if (!options->params.empty()) synthesis.overrides = translate::load_overrides(options->params);
+    for (const std::string& text : options->set) synthesis.overrides.insert_or_assign(
+        translate::parse_override(text).first, translate::parse_override(text).second);
+    synthesis.preset_folder = data::default_manifest_folder() / "weather";
+    synthesis.seed = options->seed;
+    synthesis.jobs = options->jobs;
+    synthesis.force = options->force;
+    if (!options->shard.empty())
+      std::tie(synthesis.shard_index, synthesis.shard_count) = parse_shard(options->shard);
+    if (!options->format.empty()) synthesis.format = options->format;
+    if (options->max_inconsistency > 0.0) synthesis.max_inconsistency = options->max_inconsistency;
+    if (!options->split.empty()) synthesis.filter.split = options->split;
+    if (!options->dataset.empty()) synthesis.filter.dataset = options->dataset;
+    synthesis.progress = options->quiet ? nullptr : &std::cerr;
+
+    std::error_code ec;
+    if (!std::filesystem::exists(options->db, ec))
+      throw data::FileError(options->db, "no catalog here (create one with 'rose-synth index')");
+    data::Catalog catalog(options->db);
+    const nlohmann::json resolved = {
+        {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
+        {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", options->shard},
+        {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
+        {"split", options->split},   {"dataset", options->dataset}, {"translator", options->translator}};
+    synthesis.run_id = catalog.begin_run("rose-synth run", context.command_line, resolved.dump());
+    translate::SynthesisReport report;
+    try {
+      report = translate::run_synthesis(catalog, synthesis);
+    } catch (const std::exception& error) {
+      catalog.finish_run(synthesis.run_id, "failed", nlohmann::json{{"error", error.what()}}.dump());
+      throw;
+    }
+    for (const auto& failure : report.failures)
+      std::cerr << "failed " << failure.weather << " " << failure.path << ": " << failure.problem
+                << '\n';
+    const nlohmann::json summary = {{"items", report.items},     {"done", report.done},
+                                    {"rejected", report.rejected}, {"failed", report.failed},
+                                    {"already_done", report.already_done}};
+    catalog.finish_run(synthesis.run_id, report.failed ? "done_with_failures" : "done",
+                       summary.dump());
+    std::cout << "synthesised " << report.done << " renditions, " << report.rejected
+              << " rejected, " << report.failed << " failed, " << report.already_done
+              << " already done, in " << options->out << '\n';
+    context.exit_code = report.failed ? kExitPartialFailure : kExitOk;
+  });
+}
+
+}  // namespace rose::tools::synth
