@@ -1,11 +1,14 @@
 rose_add_library(translate
   SOURCES
+    src/contact_sheet.cpp
     src/fog_translator.cpp
     src/night_translator.cpp
     src/photometry.cpp
     src/physics_translators.cpp
     src/rain_streaks.cpp
     src/rain_translator.cpp
+    src/rendition_export.cpp
+    src/rendition_report.cpp
     src/rendition_store.cpp
     src/scene_geometry.cpp
     src/stereo_consistency.cpp

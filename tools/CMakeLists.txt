@@ -8,6 +8,11 @@ rose_add_executable(rose-synth
     rose-synth/main.cpp
     rose-synth/index_command.cpp
     rose-synth/list_command.cpp
+    rose-synth/export_command.cpp
+    rose-synth/merge_command.cpp
+    rose-synth/preview_command.cpp
     rose-synth/run_command.cpp
+    rose-synth/status_command.cpp
+    rose-synth/verify_command.cpp
     rose-synth/sample_command.cpp
   DEPS rose_tool_support rose::translate)

@@ -1,5 +1,6 @@
 #include "tool_support.h"
 
+#include <filesystem>
 #include <iostream>
 #include <regex>
 
@@ -37,6 +38,13 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
     return kExitFatal;
   }
+}
+
+std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw rose::data::FileError(path, "no catalog here (create one with 'rose-synth index')");
+  return std::make_unique<rose::data::Catalog>(path);
 }
 
 std::pair<int, int> parse_size(const std::string& text) {

@@ -4,9 +4,12 @@
 // exceptions into one clear message and the documented exit code.
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "rose/data/catalog.h"
 
 namespace rose::tools {
 
@@ -32,6 +35,9 @@ std::string version_banner(const std::string& tool);
 // usage errors print the message and a hint to --help (2); file and other errors print
 // "<tool>: error: <message>" (1).
 int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv);
+
+// Opens a catalog that must already exist (commands other than `index` never create one).
+std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path);
 
 // "1242x375" -> {1242, 375}; throws rose::data::UsageError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

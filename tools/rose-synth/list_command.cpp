@@ -29,15 +29,12 @@ void add_list_command(CLI::App& app, ToolContext& context) {
                     "One JSON array of objects with the keys id, dataset, split, sequence, frame, "
                     "weather, left, right, disparity, width, height, calib, root");
   command->callback([options, &context] {
-    std::error_code ec;
-    if (!std::filesystem::exists(options->db, ec))
-      throw data::FileError(options->db, "no catalog here (create one with 'rose-synth index')");
-    const data::Catalog catalog(options->db);
+    const auto catalog = open_existing_catalog(options->db);
     data::SampleFilter filter;
     if (!options->dataset.empty()) filter.dataset = options->dataset;
     if (!options->split.empty()) filter.split = options->split;
     if (!options->weather.empty()) filter.weather = options->weather;
-    const auto rows = catalog.samples(filter);
+    const auto rows = catalog->samples(filter);
     if (options->json) {
       nlohmann::json array = nlohmann::json::array();
       for (const auto& row : rows) array.push_back(data::to_json(row));

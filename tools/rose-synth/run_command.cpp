@@ -98,10 +98,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     if (!options->dataset.empty()) synthesis.filter.dataset = options->dataset;
     synthesis.progress = options->quiet ? nullptr : &std::cerr;
 
-    std::error_code ec;
-    if (!std::filesystem::exists(options->db, ec))
-      throw data::FileError(options->db, "no catalog here (create one with 'rose-synth index')");
-    data::Catalog catalog(options->db);
+    const auto opened = open_existing_catalog(options->db);
+    data::Catalog& catalog = *opened;
     const nlohmann::json resolved = {
         {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
         {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", options->shard},

@@ -1,0 +1,27 @@
+#pragma once
+
+// Hands the renditions of a catalog to training code, in three forms:
+//   jsonl    : one JSON object per done rendition with sample_id, weather, severity, left, right,
+//              disparity, clear_left, clear_right (absolute paths; disparity null without GT);
+//   filelist : "left right disparity" per line (absolute paths; "-" for no GT);
+//   rose     : the folder convention of the released RoSe code, where an adverse file's path is
+//              its clear file's path with "clear" replaced by the weather: PATH/clear/<relative
+//              path> and PATH/<weather>/<relative path>, as symbolic links (or copies).
+
+#include <filesystem>
+#include <string>
+
+#include "rose/data/catalog.h"
+
+namespace rose::translate {
+
+enum class ExportFormat { kJsonl, kFilelist, kRose };
+
+// Throws rose::data::UsageError for an unknown name.
+ExportFormat export_format_from(const std::string& name);
+
+// Returns the number of renditions exported.
+std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
+                              const std::filesystem::path& destination, bool copy_files = false);
+
+}  // namespace rose::translate

@@ -1,0 +1,83 @@
+#include "rose/translate/contact_sheet.h"
+
+#include <map>
+#include <set>
+
+#include <opencv2/imgproc.hpp>
+
+#include "rose/data/image_io.h"
+#include "rose/translate/rendition_store.h"
+
+namespace rose::translate {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kLabelHeight = 22;
+
+cv::Mat fit(const cv::Mat& image, cv::Size cell) {
+  cv::Mat rgb = image;
+  if (rgb.depth() == CV_16U) rgb.convertTo(rgb, CV_8U, 1.0 / 257.0);
+  if (rgb.channels() == 1) cv::cvtColor(rgb, rgb, cv::COLOR_GRAY2RGB);
+  cv::Mat resized;
+  cv::resize(rgb, resized, cell, 0, 0, cv::INTER_AREA);
+  return resized;
+}
+
+void label(cv::Mat& sheet, const std::string& text, cv::Point origin) {
+  cv::putText(sheet, text, origin + cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width) {
+  std::map<std::int64_t, std::map<std::string, RenditionRecord>> by_sample;
+  std::set<std::string> weathers;
+  for (RenditionRecord& r : RenditionStore(catalog).all()) {
+    weathers.insert(r.weather);
+    by_sample[r.sample_id][r.weather] = std::move(r);
+  }
+  std::vector<data::CatalogSample> rows;
+  for (auto& row : catalog.samples())
+    if (by_sample.count(row.sample.id) && static_cast<int>(rows.size()) < samples)
+      rows.push_back(std::move(row));
+  if (rows.empty()) return {};
+
+  const double aspect = static_cast<double>(rows[0].sample.height) / rows[0].sample.width;
+  const cv::Size cell(cell_width, std::max(1, static_cast<int>(cell_width * aspect)));
+  const int columns = 1 + static_cast<int>(weathers.size());
+  cv::Mat sheet(kLabelHeight + static_cast<int>(rows.size()) * (cell.height + kLabelHeight),
+                columns * cell.width, CV_8UC3, cv::Scalar(30, 30, 30));
+  int column = 0;
+  label(sheet, "clear", {0, 0});
+  for (const std::string& weather : weathers) label(sheet, weather, {++column * cell.width, 0});
+
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const data::CatalogSample& row = rows[i];
+    const int top = kLabelHeight + static_cast<int>(i) * (cell.height + kLabelHeight);
+    label(sheet, row.sample.dataset + " " + row.sample.split + " " + row.sample.frame, {0, top});
+    fit(data::read_image(row.root / row.sample.files.left), cell)
+        .copyTo(sheet(cv::Rect(0, top + kLabelHeight, cell.width, cell.height)));
+    column = 0;
+    for (const std::string& weather : weathers) {
+      const cv::Rect target(++column * cell.width, top + kLabelHeight, cell.width, cell.height);
+      const auto& renditions = by_sample[row.sample.id];
+      const auto found = renditions.find(weather);
+      if (found == renditions.end() || found->second.status == "failed") {
+        sheet(target).setTo(cv::Scalar(80, 80, 80));
+        continue;
+      }
+      const RenditionRecord& r = found->second;
+      fit(data::read_image(fs::path(r.output_root) / r.left_path), cell).copyTo(sheet(target));
+      if (r.consistency) {
+        char score[32];
+        std::snprintf(score, sizeof score, "consistency %.2f", *r.consistency);
+        label(sheet, score, {target.x, top});
+      }
+    }
+  }
+  return sheet;
+}
+
+}  // namespace rose::translate

@@ -1,0 +1,83 @@
+#include "rose/translate/rendition_export.h"
+
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/atomic_file.h"
+#include "rose/data/error.h"
+#include "rose/translate/rendition_store.h"
+
+namespace rose::translate {
+namespace fs = std::filesystem;
+
+ExportFormat export_format_from(const std::string& name) {
+  if (name == "jsonl") return ExportFormat::kJsonl;
+  if (name == "filelist") return ExportFormat::kFilelist;
+  if (name == "rose") return ExportFormat::kRose;
+  throw data::UsageError("unknown export format '" + name + "' (jsonl, filelist, rose)");
+}
+
+namespace {
+
+// Replaces `link` by a symbolic link to (or a copy of) `target`.
+void place(const fs::path& target, const fs::path& link, bool copy) {
+  fs::create_directories(link.parent_path());
+  std::error_code ec;
+  fs::remove(link, ec);
+  if (copy) fs::copy_file(target, link, fs::copy_options::overwrite_existing);
+  else fs::create_symlink(fs::absolute(target), link);
+}
+
+}  // namespace
+
+std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
+                              const fs::path& destination, bool copy_files) {
+  std::map<std::int64_t, data::CatalogSample> samples;
+  for (auto& row : catalog.samples()) samples.emplace(row.sample.id, std::move(row));
+  std::ostringstream text;
+  std::size_t exported = 0;
+  for (const RenditionRecord& r : RenditionStore(catalog).all()) {
+    if (r.status != "done") continue;
+    const auto found = samples.find(r.sample_id);
+    if (found == samples.end()) continue;
+    const data::CatalogSample& row = found->second;
+    const fs::path left = fs::path(r.output_root) / r.left_path;
+    const fs::path right = fs::path(r.output_root) / r.right_path;
+    const auto& disparity = row.sample.files.disparity;
+    const fs::path clear_left = row.root / row.sample.files.left;
+    const fs::path clear_right = row.root / row.sample.files.right;
+    switch (format) {
+      case ExportFormat::kJsonl:
+        text << nlohmann::json{{"sample_id", r.sample_id},
+                               {"weather", r.weather},
+                               {"severity", r.severity},
+                               {"left", left.string()},
+                               {"right", right.string()},
+                               {"disparity", disparity ? nlohmann::json((row.root / *disparity).string())
+                                                       : nlohmann::json()},
+                               {"clear_left", clear_left.string()},
+                               {"clear_right", clear_right.string()}}
+                    .dump()
+             << '\n';
+        break;
+      case ExportFormat::kFilelist:
+        text << left.string() << ' ' << right.string() << ' '
+             << (disparity ? (row.root / *disparity).string() : "-") << '\n';
+        break;
+      case ExportFormat::kRose:
+        place(clear_left, destination / "clear" / row.sample.files.left, copy_files);
+        place(clear_right, destination / "clear" / row.sample.files.right, copy_files);
+        if (disparity) place(row.root / *disparity, destination / "clear" / *disparity, copy_files);
+        place(left, destination / r.weather / row.sample.files.left, copy_files);
+        place(right, destination / r.weather / row.sample.files.right, copy_files);
+        break;
+    }
+    ++exported;
+  }
+  if (format != ExportFormat::kRose) data::write_file_atomically(destination, text.str());
+  return exported;
+}
+
+}  // namespace rose::translate

@@ -1,0 +1,31 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/translate/rendition_report.h"
+
+namespace rose::tools::synth {
+
+void add_merge_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string db;
+    std::vector<std::string> shards;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "merge", "Fold the renditions of shard catalogs (runs with --shard i/N, each on its own copy "
+               "of the catalog) into one catalog.");
+  command->add_option("--db", options->db, "The catalog to merge into")->required();
+  command->add_option("shards", options->shards, "Shard catalogs")->required();
+  command->callback([options, &context] {
+    const auto catalog = open_existing_catalog(options->db);
+    std::size_t merged = 0;
+    for (const std::string& shard : options->shards)
+      merged += translate::merge_shard_catalog(*catalog, shard);
+    std::cout << "merged " << merged << " renditions from " << options->shards.size()
+              << " shard catalogs\n";
+    context.exit_code = kExitOk;
+  });
+}
+
+}  // namespace rose::tools::synth

@@ -1,0 +1,37 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/data/error.h"
+#include "rose/data/image_io.h"
+#include "rose/translate/contact_sheet.h"
+
+namespace rose::tools::synth {
+
+void add_preview_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string db, out;
+    int samples = 4, width = 320;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "preview", "A labelled contact sheet (PNG): one row per sample, columns clear and each "
+                 "weather, with each rendition's consistency score.");
+  command->add_option("--db", options->db, "Catalog file")->required();
+  command->add_option("--out", options->out, "Output image, e.g. sheet.png")->required();
+  command->add_option("--samples", options->samples, "Rows")->check(CLI::Range(1, 1000))->capture_default_str();
+  command->add_option("--cell-width", options->width, "Width of one cell in pixels")
+      ->check(CLI::Range(32, 4096))
+      ->capture_default_str();
+  command->callback([options, &context] {
+    const auto catalog = open_existing_catalog(options->db);
+    const cv::Mat sheet = translate::make_contact_sheet(*catalog, options->samples, options->width);
+    if (sheet.empty())
+      throw data::FileError(options->db, "no renditions to preview (run 'rose-synth run' first)");
+    data::write_image(options->out, sheet);
+    std::cout << "wrote " << options->out << " (" << sheet.cols << "x" << sheet.rows << ")\n";
+    context.exit_code = kExitOk;
+  });
+}
+
+}  // namespace rose::tools::synth
