@@ -5,4 +5,5 @@ target_include_directories(rose_test_support PUBLIC support)
 target_link_libraries(rose_test_support PUBLIC rose::data GTest::gtest)
 
 add_subdirectory(data)
+add_subdirectory(translate)
 add_subdirectory(tools)

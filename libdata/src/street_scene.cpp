@@ -29,8 +29,11 @@ double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 using Random = SplitMix64;
 
+// Octave noise stretched to use most of [0, 1]: averaging octaves alone leaves too little
+// contrast at fine scales for stereo matching.
 double fractal_noise(Vec3 p, double scale, std::uint64_t seed) {
-  return data::fractal_noise(p.x, p.y, p.z, scale, seed);
+  const double n = data::fractal_noise(p.x, p.y, p.z, scale, seed);
+  return std::clamp(0.5 + 3.0 * (n - 0.5), 0.0, 1.0);
 }
 
 enum class Material { kBuilding, kCar, kPole };

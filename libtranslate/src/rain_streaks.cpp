@@ -12,7 +12,7 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
                                        const WeatherSpec& w, std::uint64_t seed) {
   const double rate = w.get("rain_rate_mm_h");
   if (rate <= 0.0) throw data::UsageError("rain: rain_rate_mm_h must be positive");
-  const double density = w.get("density_coefficient", 0.3) * std::pow(rate, 0.67);
+  const double density = w.get("density_coefficient", 0.5) * std::pow(rate, 0.67);
   const double exposure = w.get("exposure_s", 0.008);
   const double wind = w.get("wind_m_s", 1.0);
   const double near = w.get("near_m", 1.0), far = w.get("far_m", 20.0);
@@ -56,8 +56,10 @@ cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1
     project(drop.x, drop.y, drop.z, u0, v0);
     project(drop.x + drop.dx, drop.y + drop.dy, drop.z, u1, v1);
     const double length = std::hypot(u1 - u0, v1 - v0);
-    const double thickness = std::max(1.0, view.fx * drop.diameter_m / drop.z);
-    const double alpha = std::min(0.9, streak_opacity * thickness / (0.15 * length + 1.0));
+    // A drop narrower than a pixel covers only part of it.
+    const double drop_width = view.fx * drop.diameter_m / drop.z;
+    const double thickness = std::max(1.0, drop_width);
+    const double alpha = std::min(0.9, streak_opacity * std::min(1.0, drop_width) / (0.15 * length + 1.0));
     // Two samples per pixel of length; each sample carries half of the pixel's opacity.
     const int samples = std::max(2, static_cast<int>(2.0 * length));
     const auto per_sample = static_cast<float>(1.0 - std::sqrt(1.0 - alpha));

@@ -17,7 +17,7 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   const double beta = 0.312 * std::pow(rate, 0.67) / 1000.0;  // per metre
   const double wetness = weather.get("wetness", 0.25);
   const double camera_height = weather.get("camera_height_m", 1.65);
-  const double opacity = weather.get("streak_opacity", 0.35);
+  const double opacity = weather.get("streak_opacity", 2.0);
   const std::vector<RainDrop> drops = place_rain_drops(rig, scene.left.size(), weather, seed);
 
   const cv::Mat3f left_linear = srgb_to_linear(scene.left);

@@ -12,7 +12,10 @@ namespace rose::translate {
 cv::Mat1f densify_disparity(const cv::Mat1f& disparity) {
   cv::Mat1f dense = disparity.clone();
   for (int u = 0; u < dense.cols; ++u) {
-    for (int v = 0; v < dense.rows && std::isnan(dense(v, u)); ++v) dense(v, u) = 0.0f;
+    int top = 0;
+    while (top < dense.rows && std::isnan(dense(top, u))) ++top;
+    if (top == dense.rows) continue;  // no return in this column: left to the row pass
+    for (int v = 0; v < top; ++v) dense(v, u) = 0.0f;
   }
   data::interpolate_background(dense);
   dense.forEach([](float& d, const int*) {

@@ -3,12 +3,12 @@
 weather: rain
 default_severity: 3
 parameters:
-  density_coefficient: 0.3    # visible drops per m^3 = coefficient * R^0.67
+  density_coefficient: 0.5    # visible drops per m^3 = coefficient * R^0.67
   exposure_s: 0.008           # streak length = fall speed x exposure
   wind_m_s: 1.0
   near_m: 1.0                 # drops are placed between these depths
   far_m: 20.0
-  streak_opacity: 0.35
+  streak_opacity: 2.0          # per-pixel opacity of a 1-px-wide streak, before spreading
   camera_height_m: 1.65       # the road plane, for wet-road darkening
 severities:
   1: {rain_rate_mm_h: 5, wetness: 0.10}

@@ -25,8 +25,9 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size im
                                        const WeatherSpec& weather, std::uint64_t seed);
 
 // The streaks' coverage (0..1) in one view. A streak is the drop's 3-D segment projected with the
-// view's camera, as wide as the drop's projected diameter (at least 1 px), with an opacity that
-// falls as the same light spreads over a longer streak; pixels where the scene (the view's dense
+// view's camera, as wide as the drop's projected diameter (at least 1 px; a narrower drop covers
+// that fraction of the pixel), with an opacity that falls as the same light spreads over a longer
+// streak; pixels where the scene (the view's dense
 // disparity) is nearer than the drop are not covered.
 cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1f& disparity,
                               const CameraView& view, const data::Calibration& rig,

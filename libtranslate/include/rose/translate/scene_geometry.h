@@ -12,7 +12,8 @@ namespace rose::translate {
 
 // Densifies a ground-truth disparity map (NaN = unknown) for use as depth. Sparse lidar maps
 // (KITTI, DrivingStereo, MS2) have no returns from the sky and from far or high structure:
-//   1. in each column, pixels above the highest valid pixel count as infinitely far (d = 0);
+//   1. in each column that has a return, pixels above the highest one count as infinitely far
+//      (d = 0);
 //   2. remaining holes are filled by the KITTI devkit's background interpolation (a hole takes
 //      the farther of its row neighbours, so occlusion gaps get background depth);
 //   3. anything still unknown (a column with no return at all) counts as far.

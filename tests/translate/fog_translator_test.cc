@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rose/translate/photometry.h"
+#include "rose/translate/scene_geometry.h"
+#include "rose/translate/translator.h"
+
+namespace rose::translate {
+namespace {
+
+// A road-like scene: bright sky on top (no depth), below it bands whose depth falls towards the
+// bottom of the image; the same dark grey everywhere below the sky.
+StereoScene banded_scene() {
+  StereoScene scene;
+  scene.calibration.fx = scene.calibration.fy = 500.0;
+  scene.calibration.cx = 63.5;
+  scene.calibration.cy = 47.5;
+  scene.calibration.baseline_m = 0.5;
+  scene.left = cv::Mat(96, 128, CV_8UC3, cv::Scalar(60, 60, 60));
+  scene.left.rowRange(0, 16).setTo(cv::Scalar(230, 235, 240));
+  scene.left_disparity = cv::Mat1f(96, 128, 0.0f);
+  for (int v = 16; v < 96; ++v) scene.left_disparity.row(v).setTo(1.0 + (v - 16) / 4.0);
+  scene.right = scene.left.clone();
+  scene.right_disparity = scene.left_disparity.clone();
+  return scene;
+}
+
+WeatherSpec fog(double visibility) {
+  WeatherSpec spec;
+  spec.weather = "fog";
+  spec.parameters = {{"visibility_m", visibility}, {"heterogeneity", 0.0},
+                     {"guided_radius", 4}, {"guided_eps", 1e-3}};
+  return spec;
+}
+
+TEST(FogTranslator, AttenuationGrowsWithDepth) {
+  const StereoScene scene = banded_scene();
+  const TranslatedPair pair = make_physics_translator("fog")->translate(scene, fog(150), 1);
+  // Farther bands (higher up) are brighter: closer to the airlight.
+  double previous = 1e9;
+  for (int v = 24; v < 96; v += 8) {
+    const double brightness = cv::mean(pair.left.row(v))[0];
+    EXPECT_LT(brightness, previous) << "row " << v;
+    previous = brightness;
+  }
+  // The sky (infinitely far) is all airlight; the nearest band keeps most of the scene.
+  EXPECT_GT(cv::mean(pair.left.row(2))[0], 200.0);
+  EXPECT_LT(cv::mean(pair.left.row(90))[0], cv::mean(pair.left.row(2))[0] - 60.0);
+}
+
+TEST(FogTranslator, FollowsKoschmiederExactly) {
+  const StereoScene scene = banded_scene();
+  const double visibility = 300;
+  const TranslatedPair pair = make_physics_translator("fog")->translate(scene, fog(visibility), 1);
+  const cv::Vec3f light = estimate_atmospheric_light(srgb_to_linear(scene.left));
+  const cv::Mat1f distance = ray_distance(scene.left_disparity, CameraView::left(scene.calibration),
+                                          scene.calibration);
+  const cv::Vec3f clear = srgb_to_linear(scene.left)(70, 64);
+  // In the middle of a band the guided filter leaves the transmission as it is.
+  const double t = std::exp(-2.996 / visibility * distance(70, 64));
+  const cv::Mat expected = linear_to_srgb(cv::Mat3f(1, 1, clear * static_cast<float>(t) +
+                                                            light * static_cast<float>(1 - t)));
+  EXPECT_NEAR(pair.left.at<cv::Vec3b>(70, 64)[0], expected.at<cv::Vec3b>(0, 0)[0], 2);
+}
+
+TEST(FogTranslator, ThickerFogIsBrighterEverywhere) {
+  const StereoScene scene = banded_scene();
+  const auto translator = make_physics_translator("fog");
+  const double thin = cv::mean(translator->translate(scene, fog(1000), 1).left)[0];
+  const double thick = cv::mean(translator->translate(scene, fog(75), 1).left)[0];
+  EXPECT_GT(thick, thin + 20.0);
+}
+
+}  // namespace
+}  // namespace rose::translate

@@ -1,0 +1,72 @@
+#include "rose/translate/rain_streaks.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rose/translate/translator.h"
+
+namespace rose::translate {
+namespace {
+
+data::Calibration kitti_rig() {
+  data::Calibration rig;
+  rig.fx = rig.fy = 721.5377;
+  rig.cx = 620.0;
+  rig.cy = 187.0;
+  rig.baseline_m = 0.54;
+  return rig;
+}
+
+double coverage_centroid_u(const cv::Mat1f& coverage) {
+  double sum = 0, weight = 0;
+  for (int v = 0; v < coverage.rows; ++v)
+    for (int u = 0; u < coverage.cols; ++u) {
+      sum += u * static_cast<double>(coverage(v, u));
+      weight += coverage(v, u);
+    }
+  return weight > 0 ? sum / weight : std::nan("");
+}
+
+TEST(RainStreaks, RightViewIsShiftedByTheDropsDisparity) {
+  const data::Calibration rig = kitti_rig();
+  const cv::Mat1f far(375, 1242, 0.0f);  // nothing but sky behind the drop
+  for (const double z : {2.0, 5.0, 12.0}) {
+    const RainDrop drop{0.3, -0.2, z, 0.0, 0.05, 0.002};
+    const cv::Mat1f left = render_rain_streaks({drop}, far, CameraView::left(rig), rig, 0.5);
+    const cv::Mat1f right = render_rain_streaks({drop}, far, CameraView::right(rig), rig, 0.5);
+    ASSERT_GT(cv::sum(left)[0], 0.0);
+    const double shift = coverage_centroid_u(left) - coverage_centroid_u(right);
+    EXPECT_NEAR(shift, rig.fx * rig.baseline_m / z, 1.0) << "Z = " << z;  // 195 px at 2 m
+  }
+}
+
+TEST(RainStreaks, HiddenBehindNearerSurfaces) {
+  const data::Calibration rig = kitti_rig();
+  const RainDrop drop{0.0, 0.0, 10.0, 0.0, 0.05, 0.002};
+  const cv::Mat1f wall(375, 1242, static_cast<float>(rig.fx * rig.baseline_m / 5.0));  // at 5 m
+  EXPECT_EQ(cv::sum(render_rain_streaks({drop}, wall, CameraView::left(rig), rig, 0.5))[0], 0.0);
+  const cv::Mat1f behind(375, 1242, static_cast<float>(rig.fx * rig.baseline_m / 20.0));
+  EXPECT_GT(cv::sum(render_rain_streaks({drop}, behind, CameraView::left(rig), rig, 0.5))[0], 0.0);
+}
+
+TEST(RainStreaks, HeavierRainHasMoreDropsAndStreaksFallDownwards) {
+  const data::Calibration rig = kitti_rig();
+  WeatherSpec light, heavy;
+  light.weather = heavy.weather = "rain";
+  light.parameters = {{"rain_rate_mm_h", 5}};
+  heavy.parameters = {{"rain_rate_mm_h", 100}};
+  const auto few = place_rain_drops(rig, {1242, 375}, light, 3);
+  const auto many = place_rain_drops(rig, {1242, 375}, heavy, 3);
+  EXPECT_GT(many.size(), 5 * few.size());
+  for (const RainDrop& drop : many) {
+    ASSERT_GT(drop.dy, 0.0);  // y points down
+    ASSERT_GE(drop.z, 1.0);
+    ASSERT_LE(drop.z, 20.0);
+  }
+  // Deterministic for a seed.
+  EXPECT_EQ(place_rain_drops(rig, {1242, 375}, heavy, 3).front().x, many.front().x);
+}
+
+}  // namespace
+}  // namespace rose::translate

@@ -1,0 +1,88 @@
+#include "rose/translate/stereo_consistency.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/procedural_noise.h"
+#include "rose/data/street_scene.h"
+#include "rose/translate/scene_geometry.h"
+#include "rose/translate/weather_spec.h"
+
+namespace rose::translate {
+namespace {
+
+// What a per-view image translator without stereo awareness can do: move content by a different
+// amount in each view.
+class InconsistentTranslator : public Translator {
+ public:
+  std::string id() const override { return "inconsistent"; }
+  std::string version() const override { return "test"; }
+  bool needs_depth() const override { return false; }
+  TranslatedPair translate(const StereoScene& scene, const WeatherSpec&,
+                           std::uint64_t seed) const override {
+    data::SplitMix64 random(seed);
+    // Opposite directions, so the views disagree by 4 to 10 px.
+    auto shifted = [&](const cv::Mat& image, double direction) {
+      const double dx = direction * random.uniform(2.0, 5.0);
+      const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, 0);
+      cv::Mat out;
+      cv::warpAffine(image, out, shift, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      return out;
+    };
+    return {shifted(scene.left, 1.0), shifted(scene.right, -1.0)};
+  }
+};
+
+class StereoConsistencyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data::StreetSceneOptions options;
+    options.width = 480;
+    options.height = 144;
+    frame_ = data::render_street_scene(options, 0);
+    data::StereoFrame stereo;
+    stereo.left = frame_.left;
+    stereo.right = frame_.right;
+    stereo.disparity = frame_.disparity;
+    stereo.calibration = frame_.calibration;
+    scene_ = make_stereo_scene(stereo);
+  }
+
+  double score(const Translator& translator, const std::string& weather) {
+    const auto folder = data::default_manifest_folder() / "weather";
+    const WeatherSpec spec = resolve_weather(load_weather_preset(folder / (weather + ".yaml")), 0);
+    return score_consistency(scene_, frame_.disparity, translator.translate(scene_, spec, 17)).score;
+  }
+
+  data::StreetSceneFrame frame_;
+  StereoScene scene_;
+};
+
+TEST_F(StereoConsistencyTest, PhysicsTranslatorsStayConsistentAShiftingOneDoesNot) {
+  double worst_physics = 0.0;
+  for (const char* weather : {"fog", "rain", "night"}) {
+    const double s = score(*make_physics_translator(weather), weather);
+    EXPECT_LE(s, 2.0) << weather;
+    worst_physics = std::max(worst_physics, s);
+  }
+  const double inconsistent = score(InconsistentTranslator(), "identity");
+  EXPECT_GT(inconsistent, 3.0 * worst_physics);
+  // The identity keeps the clear pair's error: its score is the clear error over the 1-level floor.
+  const ConsistencyScore identity = score_consistency(
+      scene_, frame_.disparity, make_physics_translator("identity")->translate(scene_, {}, 0));
+  EXPECT_NEAR(identity.score, identity.clear_error / std::max(identity.clear_error, 1.0), 1e-12);
+  EXPECT_EQ(identity.left_change, 0.0);
+  EXPECT_GT(identity.pixels, frame_.left.total() / 3);
+}
+
+TEST_F(StereoConsistencyTest, NoGroundTruthMeansNoScore) {
+  const ConsistencyScore s = score_consistency(
+      scene_, cv::Mat1f(), make_physics_translator("identity")->translate(scene_, {}, 0));
+  EXPECT_TRUE(std::isnan(s.score));
+  EXPECT_EQ(s.pixels, 0u);
+}
+
+}  // namespace
+}  // namespace rose::translate

@@ -1,0 +1,148 @@
+#include "rose/translate/synthesis_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "rose/data/dataset_indexer.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/street_scene.h"
+#include "rose/translate/rendition_report.h"
+#include "rose/translate/rendition_store.h"
+#include "test_support.h"
+
+namespace rose::translate {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TemporaryFolder;
+
+class SynthesisPipelineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data::StreetSceneOptions options;
+    options.width = 160;
+    options.height = 64;
+    options.frames = 3;
+    data::write_street_scene_dataset(folder_ / "sample", options);
+  }
+
+  std::unique_ptr<data::Catalog> indexed(const std::string& name) {
+    auto catalog = std::make_unique<data::Catalog>(folder_ / name);
+    data::index_dataset(*catalog, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+    return catalog;
+  }
+
+  SynthesisOptions options(const std::string& out, int jobs = 2) {
+    SynthesisOptions o;
+    o.output_root = folder_ / out;
+    o.weathers = {"fog", "rain", "night"};
+    o.preset_folder = data::default_manifest_folder() / "weather";
+    o.jobs = jobs;
+    o.seed = 5;
+    return o;
+  }
+
+  // (sample, weather) -> left and right hashes.
+  static std::map<std::pair<std::int64_t, std::string>, std::string> hashes(data::Catalog& c) {
+    std::map<std::pair<std::int64_t, std::string>, std::string> result;
+    for (const auto& r : RenditionStore(c).all())
+      result[{r.sample_id, r.weather}] = r.status + ":" + r.left_hash + ":" + r.right_hash;
+    return result;
+  }
+
+  TemporaryFolder folder_;
+};
+
+TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
+  auto catalog = indexed("c.db");
+  const SynthesisReport report = run_synthesis(*catalog, options("out"));
+  EXPECT_EQ(report.items, 9u);
+  EXPECT_EQ(report.done, 9u);
+  EXPECT_EQ(report.failed, 0u);
+  const auto rows = RenditionStore(*catalog).all();
+  ASSERT_EQ(rows.size(), 9u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.translator, r.weather);
+    EXPECT_EQ(r.translator_version, "1");
+    EXPECT_EQ(r.severity, 3);
+    EXPECT_NE(r.parameters_json.find("\""), std::string::npos);
+    EXPECT_EQ(r.seed, rendition_seed(5, r.sample_id, r.weather, 3));
+    EXPECT_TRUE(fs::exists(fs::path(r.output_root) / r.left_path));
+    EXPECT_EQ(r.left_path.rfind(r.weather + "/training/image_2/", 0), 0u) << r.left_path;
+    ASSERT_TRUE(r.consistency);
+    EXPECT_LE(*r.consistency, 2.0) << r.weather;
+  }
+  std::size_t checked = 0;
+  EXPECT_TRUE(verify_renditions(*catalog, &checked).empty());
+  EXPECT_EQ(checked, 18u);
+  const auto status = synthesis_status(*catalog);
+  EXPECT_EQ(status["samples"], 3);
+  EXPECT_EQ(status["renditions"]["fog"]["done"], 3);
+  EXPECT_EQ(status["renditions"]["fog"]["pending"], 0);
+}
+
+TEST_F(SynthesisPipelineTest, IdenticalBytesWhateverTheNumberOfJobs) {
+  auto one = indexed("one.db");
+  auto two = indexed("two.db");
+  run_synthesis(*one, options("out1", 1));
+  run_synthesis(*two, options("out2", 2));
+  EXPECT_EQ(hashes(*one), hashes(*two));
+}
+
+TEST_F(SynthesisPipelineTest, ResumesForcesAndRetriesFailures) {
+  auto catalog = indexed("c.db");
+  EXPECT_EQ(run_synthesis(*catalog, options("out")).done, 9u);
+  const SynthesisReport again = run_synthesis(*catalog, options("out"));
+  EXPECT_EQ(again.items, 0u);
+  EXPECT_EQ(again.already_done, 9u);
+  SynthesisOptions force = options("out");
+  force.force = true;
+  force.weathers = {"fog"};
+  EXPECT_EQ(run_synthesis(*catalog, force).done, 3u);
+  EXPECT_EQ(RenditionStore(*catalog).all().size(), 9u);  // replaced, not duplicated
+}
+
+TEST_F(SynthesisPipelineTest, AFailingItemIsRecordedAndTheRunGoesOn) {
+  auto catalog = indexed("c.db");
+  fs::remove(folder_ / "sample/training/image_3/000001_10.png");
+  const SynthesisReport report = run_synthesis(*catalog, options("out"));
+  EXPECT_EQ(report.done, 6u);
+  EXPECT_EQ(report.failed, 3u);
+  ASSERT_EQ(report.failures.size(), 3u);
+  EXPECT_NE(report.failures[0].problem.find("000001_10.png"), std::string::npos)
+      << report.failures[0].problem;
+  EXPECT_EQ(synthesis_status(*catalog)["renditions"]["rain"]["failed"], 1);
+}
+
+TEST_F(SynthesisPipelineTest, RejectsAboveTheInconsistencyLimit) {
+  auto catalog = indexed("c.db");
+  SynthesisOptions strict = options("out");
+  strict.max_inconsistency = 1e-6;
+  const SynthesisReport report = run_synthesis(*catalog, strict);
+  EXPECT_EQ(report.rejected, 9u);
+  EXPECT_EQ(synthesis_status(*catalog)["renditions"]["night"]["rejected"], 3);
+}
+
+TEST_F(SynthesisPipelineTest, ShardsMergeIntoTheSameResultAsOneRun) {
+  auto whole = indexed("whole.db");
+  run_synthesis(*whole, options("out"));
+  auto main = indexed("main.db");
+  std::size_t items = 0;
+  for (int shard = 0; shard < 2; ++shard) {
+    const std::string name = "shard" + std::to_string(shard) + ".db";
+    auto part = indexed(name);
+    SynthesisOptions o = options("out_sharded");
+    o.shard_index = shard;
+    o.shard_count = 2;
+    items += run_synthesis(*part, o).items;
+    part.reset();
+    merge_shard_catalog(*main, (folder_ / name).string());
+  }
+  EXPECT_EQ(items, 9u);
+  EXPECT_EQ(hashes(*main), hashes(*whole));
+}
+
+}  // namespace
+}  // namespace rose::translate
