@@ -2,3 +2,8 @@ rose_add_test(tools_rose_synth SOURCES rose_synth_test.cc DEPS rose::data)
 target_compile_definitions(tools_rose_synth_test PRIVATE
   ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
 add_dependencies(tools_rose_synth_test rose-synth)
+
+rose_add_test(tools_rose_synth_run SOURCES rose_synth_run_test.cc DEPS rose::data SQLiteCpp)
+target_compile_definitions(tools_rose_synth_run_test PRIVATE
+  ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+add_dependencies(tools_rose_synth_run_test rose-synth)

@@ -1,0 +1,136 @@
+// End-to-end synthesis with the rose-synth executable: a run killed with SIGKILL and restarted
+// finishes the rest with no duplicate rows, no leftover temporary files and valid checksums.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "test_support.h"
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_command;
+using testing::TemporaryFolder;
+
+std::string synth(const std::string& arguments) {
+  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
+}
+
+long rendition_rows(const fs::path& db) {
+  try {
+    SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
+    return database.execAndGet("SELECT count(*) FROM renditions").getInt();
+  } catch (const std::exception&) {
+    return 0;  // not created yet
+  }
+}
+
+class RoseSynthRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 30 --size 320x128"))
+                  .exit_code, 0);
+    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() + " --dataset kitti2015 --root " +
+                                sample_.string()))
+                  .exit_code, 0);
+  }
+
+  TemporaryFolder folder_;
+  fs::path sample_ = folder_ / "sample";
+  fs::path db_ = folder_ / "catalog.db";
+  fs::path out_ = folder_ / "out";
+};
+
+TEST_F(RoseSynthRunTest, KilledRunResumesToACompleteConsistentResult) {
+  const std::string run = "run --quiet --jobs 2 --db " + db_.string() + " --out " + out_.string() +
+                          " --weather night,fog,rain";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + synth(run) + " >/dev/null 2>&1").c_str(), nullptr);
+    _exit(127);
+  }
+  // Kill as soon as the first batch is committed: mid-run, with items in flight.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (rendition_rows(db_) < 16 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  const long after_kill = rendition_rows(db_);
+  EXPECT_LT(after_kill, 90);
+
+  const auto resumed = run_command(synth(run));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(rendition_rows(db_), 90);  // 30 samples x 3 weathers, no duplicates
+  for (const auto& entry : fs::recursive_directory_iterator(out_))
+    EXPECT_EQ(entry.path().filename().string().find(".rose-tmp"), std::string::npos)
+        << entry.path();
+  const auto verify = run_command(synth("verify --db " + db_.string()));
+  EXPECT_EQ(verify.exit_code, 0) << verify.err;
+  EXPECT_NE(verify.out.find("180 files checked, 0 missing or changed"), std::string::npos)
+      << verify.out;
+  const auto status_json =
+      nlohmann::json::parse(run_command(synth("status --json --db " + db_.string())).out);
+  for (const char* weather : {"night", "fog", "rain"}) {
+    EXPECT_EQ(status_json["renditions"][weather]["done"], 30) << weather;
+    EXPECT_EQ(status_json["renditions"][weather]["pending"], 0) << weather;
+    EXPECT_LE(status_json["renditions"][weather]["consistency_median"].get<double>(), 2.0);
+  }
+}
+
+TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
+  ASSERT_EQ(run_command(synth("run --quiet --db " + db_.string() + " --out " + out_.string() +
+                              " --weather fog --split training"))
+                .exit_code, 0);
+  const auto exported = run_command(synth("export --db " + db_.string() + " --format jsonl --out " +
+                                          (folder_ / "r.jsonl").string()));
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const std::string lines = testing::read_bytes(folder_ / "r.jsonl");
+  const auto first = nlohmann::json::parse(lines.substr(0, lines.find('\n')));
+  for (const char* key : {"sample_id", "weather", "severity", "left", "right", "disparity",
+                          "clear_left", "clear_right"})
+    EXPECT_TRUE(first.contains(key)) << key;
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 30);
+  EXPECT_TRUE(fs::path(first["left"].get<std::string>()).is_absolute());
+
+  ASSERT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
+                              (folder_ / "rose").string()))
+                .exit_code, 0);
+  EXPECT_TRUE(fs::exists(folder_ / "rose/fog/training/image_2/000000_10.png"));
+  EXPECT_TRUE(fs::exists(folder_ / "rose/clear/training/image_2/000000_10.png"));
+
+  const auto preview = run_command(synth("preview --db " + db_.string() + " --out " +
+                                         (folder_ / "sheet.png").string() + " --samples 3"));
+  ASSERT_EQ(preview.exit_code, 0) << preview.err;
+  EXPECT_TRUE(fs::exists(folder_ / "sheet.png"));
+
+  // A changed output is caught.
+  testing::write_text(out_ / "fog/training/image_2/000003_10.png", "tampered");
+  const auto verify = run_command(synth("verify --db " + db_.string()));
+  EXPECT_EQ(verify.exit_code, 3);
+  EXPECT_NE(verify.err.find("000003_10.png: checksum differs"), std::string::npos) << verify.err;
+}
+
+TEST_F(RoseSynthRunTest, UsageErrors) {
+  EXPECT_EQ(run_command(synth("run --db " + db_.string() + " --out x --weather hail")).exit_code, 2);
+  EXPECT_EQ(run_command(synth("run --db " + db_.string() + " --out x --severity 9")).exit_code, 2);
+  EXPECT_EQ(run_command(synth("run --db " + db_.string() + " --out x --shard 3/2")).exit_code, 2);
+  EXPECT_EQ(run_command(synth("run --db " + db_.string() + " --out x --set visibility_m")).exit_code,
+            2);
+  EXPECT_EQ(run_command(synth("run --db " + (folder_ / "none.db").string() + " --out x")).exit_code,
+            1);
+}
+
+}  // namespace
+}  // namespace rose
