@@ -22,7 +22,7 @@ include(RoseTargets)
 include(RoseVersion)
 
 find_package(Threads REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc ximgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(OpenImageIO REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(TBB REQUIRED)

@@ -27,10 +27,17 @@ std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
 
 namespace {
 
+// One multiply per axis and a single finaliser (MurmurHash3's fmix64): value noise evaluates
+// eight of these per sample, on every pixel of the weather models.
 double lattice(std::int64_t x, std::int64_t y, std::int64_t z, std::uint64_t seed) {
-  const std::uint64_t h = mix_seed(mix_seed(mix_seed(seed, static_cast<std::uint64_t>(x)),
-                                            static_cast<std::uint64_t>(y)),
-                                   static_cast<std::uint64_t>(z));
+  std::uint64_t h = seed ^ (static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ULL) ^
+                    (static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4FULL) ^
+                    (static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ULL);
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDULL;
+  h ^= h >> 33;
+  h *= 0xC4CEB9FE1A85EC53ULL;
+  h ^= h >> 33;
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 

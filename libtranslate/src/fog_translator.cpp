@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc/edge_filter.hpp>
 
 #include "rose/data/error.h"
 #include "rose/data/procedural_noise.h"
@@ -35,35 +34,38 @@ TranslatedPair FogTranslator::translate(const StereoScene& scene, const WeatherS
   const data::Calibration& rig = scene.calibration;
 
   const cv::Mat3f left_linear = srgb_to_linear(scene.left);
-  const cv::Vec3f light = estimate_atmospheric_light(left_linear);
+  const cv::Vec3f light = estimate_atmospheric_light(scene.left);
 
   auto render = [&](const cv::Mat& image, cv::Mat3f linear, const cv::Mat1f& disparity,
                     const CameraView& view) {
     const cv::Mat1f distance = ray_distance(disparity, view, rig);
-    cv::Mat1f transmission(distance.size());
-    for (int v = 0; v < distance.rows; ++v) {
-      for (int u = 0; u < distance.cols; ++u) {
-        const float l = distance(v, u);
-        if (!std::isfinite(l)) {
-          transmission(v, u) = 0.0f;
-          continue;
-        }
-        double local_beta = beta;
-        if (heterogeneity > 0.0) {
-          // The surface point in the rig's (left camera) frame: the same point for both views.
+    // The density field varies over tens of metres: one sample per 2x2 pixels is plenty, and a
+    // point seen by both views lands within a few centimetres of the same field sample.
+    cv::Mat1f density(distance.size(), static_cast<float>(beta));
+    if (heterogeneity > 0.0) {
+      for (int v = 0; v < distance.rows; v += 2)
+        for (int u = 0; u < distance.cols; u += 2) {
           const double z = depth_of(disparity(v, u), rig);
+          if (!std::isfinite(z)) continue;
           const double x = (u - view.cx) * z / view.fx + view.camera_x;
           const double y = (v - view.cy) * z / view.fy;
           const double n = 0.65 * data::value_noise(x / scale, y / scale, z / scale, seed) +
                            0.35 * data::value_noise(2.7 * x / scale, 2.7 * y / scale,
                                                     2.7 * z / scale, seed + 1);
-          local_beta *= std::max(0.0, 1.0 + heterogeneity * (2.0 * n - 1.0));
+          const auto b = static_cast<float>(beta * std::max(0.0, 1.0 + heterogeneity * (2.0 * n - 1.0)));
+          for (int dv = 0; dv < 2 && v + dv < distance.rows; ++dv)
+            for (int du = 0; du < 2 && u + du < distance.cols; ++du) density(v + dv, u + du) = b;
         }
-        transmission(v, u) = static_cast<float>(std::exp(-local_beta * l));
-      }
     }
-    cv::Mat1f refined;
-    cv::ximgproc::guidedFilter(grey_guide(image), transmission, refined, radius, eps);
+    cv::Mat1f transmission(distance.size());
+    for (int v = 0; v < distance.rows; ++v) {
+      const float* l = distance[v];
+      const float* b = density[v];
+      float* t = transmission[v];
+      for (int u = 0; u < distance.cols; ++u)
+        t[u] = std::isfinite(l[u]) ? std::exp(-b[u] * l[u]) : 0.0f;
+    }
+    const cv::Mat1f refined = guided_filter(grey_guide(image), transmission, radius, eps);
     apply_scattering(linear, refined, light);
     return linear_to_srgb(linear);
   };

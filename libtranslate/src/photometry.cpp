@@ -87,29 +87,66 @@ cv::Mat1f ray_distance(const cv::Mat1f& disparity, const CameraView& view,
   return distance;
 }
 
-cv::Vec3f estimate_atmospheric_light(const cv::Mat3f& linear) {
-  std::vector<cv::Mat1f> channels;
-  cv::split(linear, channels);
-  cv::Mat dark_channel;
-  cv::min(cv::Mat(channels[0]), cv::Mat(channels[1]), dark_channel);
-  cv::min(dark_channel, cv::Mat(channels[2]), dark_channel);
-  cv::Mat1f dark = dark_channel;
+cv::Vec3f estimate_atmospheric_light(const cv::Mat& srgb8) {
+  CV_Assert(srgb8.type() == CV_8UC3);
+  std::vector<cv::Mat> channels;
+  cv::split(srgb8, channels);
+  cv::Mat dark;
+  cv::min(channels[0], channels[1], dark);
+  cv::min(dark, channels[2], dark);
   cv::erode(dark, dark, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
-  const std::size_t count = dark.total();
-  const std::size_t keep = std::max<std::size_t>(1, count / 1000);
-  std::vector<std::pair<float, int>> ranked(count);
-  for (std::size_t i = 0; i < count; ++i)
-    ranked[i] = {reinterpret_cast<const float*>(dark.data)[i], static_cast<int>(i)};
-  std::nth_element(ranked.begin(), ranked.begin() + static_cast<long>(keep), ranked.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<std::pair<float, int>> brightest;
-  for (std::size_t i = 0; i < keep; ++i) {
-    const cv::Vec3f colour = reinterpret_cast<const cv::Vec3f*>(linear.data)[ranked[i].second];
-    brightest.push_back({colour[0] + colour[1] + colour[2], ranked[i].second});
+  // The dark-channel level above which the brightest 0.1% lie.
+  std::array<std::size_t, 256> histogram{};
+  for (int y = 0; y < dark.rows; ++y)
+    for (int x = 0; x < dark.cols; ++x) ++histogram[dark.at<std::uint8_t>(y, x)];
+  const std::size_t keep = std::max<std::size_t>(1, dark.total() / 1000);
+  int threshold = 255;
+  for (std::size_t count = histogram[255]; threshold > 0 && count < keep;)
+    count += histogram[--threshold];
+  std::vector<std::pair<int, cv::Point>> brightest;
+  for (int y = 0; y < dark.rows; ++y)
+    for (int x = 0; x < dark.cols; ++x)
+      if (dark.at<std::uint8_t>(y, x) >= threshold) {
+        const cv::Vec3b c = srgb8.at<cv::Vec3b>(y, x);
+        brightest.push_back({c[0] + c[1] + c[2], {x, y}});
+      }
+  std::nth_element(brightest.begin(), brightest.begin() + static_cast<long>(brightest.size() / 2),
+                   brightest.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const cv::Vec3b colour = srgb8.at<cv::Vec3b>(brightest[brightest.size() / 2].second);
+  const auto& table = decoding_table();
+  return {table[colour[0]], table[colour[1]], table[colour[2]]};
+}
+
+cv::Mat1f guided_filter(const cv::Mat1f& guide, const cv::Mat1f& source, int radius, double eps) {
+  // The fast guided filter (He and Sun, 2015): the linear coefficients are computed on a
+  // subsampled image and upsampled; only q = a I + b is evaluated at full resolution.
+  const int step = std::clamp(radius / 4, 1, 8);
+  cv::Mat small_guide = guide, small_source = source;
+  if (step > 1) {
+    const cv::Size size((guide.cols + step - 1) / step, (guide.rows + step - 1) / step);
+    cv::resize(guide, small_guide, size, 0, 0, cv::INTER_AREA);
+    cv::resize(source, small_source, size, 0, 0, cv::INTER_AREA);
   }
-  std::nth_element(brightest.begin(), brightest.begin() + static_cast<long>(keep / 2),
-                   brightest.end());
-  return reinterpret_cast<const cv::Vec3f*>(linear.data)[brightest[keep / 2].second];
+  const int r = std::max(1, radius / step);
+  const cv::Size window(2 * r + 1, 2 * r + 1);
+  auto mean = [&](const cv::Mat& image) {
+    cv::Mat out;
+    cv::boxFilter(image, out, CV_32F, window, cv::Point(-1, -1), true, cv::BORDER_REFLECT);
+    return out;
+  };
+  const cv::Mat mean_i = mean(small_guide);
+  const cv::Mat mean_p = mean(small_source);
+  const cv::Mat var_i = mean(small_guide.mul(small_guide)) - mean_i.mul(mean_i);
+  const cv::Mat cov_ip = mean(small_guide.mul(small_source)) - mean_i.mul(mean_p);
+  const cv::Mat a = cov_ip / (var_i + eps);
+  const cv::Mat b = mean_p - a.mul(mean_i);
+  cv::Mat mean_a = mean(a), mean_b = mean(b);
+  if (step > 1) {
+    cv::resize(mean_a, mean_a, guide.size(), 0, 0, cv::INTER_LINEAR);
+    cv::resize(mean_b, mean_b, guide.size(), 0, 0, cv::INTER_LINEAR);
+  }
+  cv::Mat1f q = mean_a.mul(guide) + mean_b;
+  return q;
 }
 
 void apply_scattering(cv::Mat3f& linear, const cv::Mat1f& transmission, const cv::Vec3f& light) {

@@ -21,7 +21,7 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   const std::vector<RainDrop> drops = place_rain_drops(rig, scene.left.size(), weather, seed);
 
   const cv::Mat3f left_linear = srgb_to_linear(scene.left);
-  const cv::Vec3f light = estimate_atmospheric_light(left_linear);
+  const cv::Vec3f light = estimate_atmospheric_light(scene.left);
   const cv::Vec3f streak_colour = light * 1.15f;
 
   auto render = [&](cv::Mat3f linear, const cv::Mat1f& disparity, const CameraView& view) {

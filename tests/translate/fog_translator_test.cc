@@ -53,7 +53,7 @@ TEST(FogTranslator, FollowsKoschmiederExactly) {
   const StereoScene scene = banded_scene();
   const double visibility = 300;
   const TranslatedPair pair = make_physics_translator("fog")->translate(scene, fog(visibility), 1);
-  const cv::Vec3f light = estimate_atmospheric_light(srgb_to_linear(scene.left));
+  const cv::Vec3f light = estimate_atmospheric_light(scene.left);
   const cv::Mat1f distance = ray_distance(scene.left_disparity, CameraView::left(scene.calibration),
                                           scene.calibration);
   const cv::Vec3f clear = srgb_to_linear(scene.left)(70, 64);

@@ -1,0 +1,79 @@
+// Seconds per KITTI-size stereo pair for each physics weather, side by side with the identity
+// translator, which measures the pipeline's floor (load, decode, encode, hash, record).
+//
+//   synthesis_throughput [--pairs 20] [--jobs 1] [--rounds 2] [--work DIR]
+//
+// Renders the built-in street scene at 1242x375 with dense GT (once; reused on later runs),
+// indexes it, then synthesises every weather over all pairs, `rounds` times in interleaved order,
+// and prints the best time of each and its ratio to identity.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/data/dataset_indexer.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/street_scene.h"
+#include "rose/translate/synthesis_pipeline.h"
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  int pairs = 20, jobs = 1, rounds = 2;
+  fs::path work = fs::temp_directory_path() / "rose-bench-synthesis";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--pairs") pairs = std::stoi(argv[i + 1]);
+    else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
+    else if (flag == "--rounds") rounds = std::stoi(argv[i + 1]);
+    else if (flag == "--work") work = argv[i + 1];
+  }
+  const fs::path sample = work / ("sample-" + std::to_string(pairs));
+  if (!fs::exists(sample / "complete")) {
+    std::printf("rendering %d street-scene pairs at 1242x375 ...\n", pairs);
+    rose::data::StreetSceneOptions options;
+    options.frames = pairs;
+    rose::data::write_street_scene_dataset(sample, options);
+    std::FILE* marker = std::fopen((sample / "complete").c_str(), "w");
+    if (marker) std::fclose(marker);
+  }
+
+  const std::vector<std::string> weathers = {"identity", "fog", "rain", "night"};
+  std::map<std::string, double> best;
+  for (int round = 0; round < rounds; ++round) {
+    for (const std::string& weather : weathers) {
+      const fs::path db = work / "bench.db";
+      for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+      fs::remove_all(work / "out");
+      rose::data::Catalog catalog(db);
+      rose::data::index_dataset(catalog, *rose::data::make_dataset_adapter("kitti2015"), sample);
+      rose::translate::SynthesisOptions options;
+      options.output_root = work / "out";
+      options.weathers = {weather};
+      options.preset_folder = rose::data::default_manifest_folder() / "weather";
+      options.jobs = jobs;
+      const auto start = std::chrono::steady_clock::now();
+      const auto report = rose::translate::run_synthesis(catalog, options);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (report.done + report.rejected != static_cast<std::size_t>(pairs)) {
+        std::fprintf(stderr, "%s: %zu of %d pairs done\n", weather.c_str(), report.done, pairs);
+        return 1;
+      }
+      const double per_pair = seconds / pairs;
+      best[weather] = best.count(weather) ? std::min(best[weather], per_pair) : per_pair;
+    }
+  }
+  std::printf("pairs: %d at 1242x375, jobs: %d, best of %d rounds\n", pairs, jobs, rounds);
+  std::printf("%-10s %12s %12s\n", "weather", "s/pair", "x identity");
+  for (const std::string& weather : weathers)
+    std::printf("%-10s %12.4f %12.2f\n", weather.c_str(), best[weather],
+                best[weather] / best["identity"]);
+  return 0;
+}
