@@ -2,28 +2,15 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
-#include <cstring>
-
 #include "catalog_schema.h"
 #include "rose/data/error.h"
+#include "rose/data/stored_integer.h"
 #include "rose/data/version.h"
 
 namespace rose::data {
 namespace fs = std::filesystem;
 
 namespace {
-
-// SQLite integers are signed; fingerprints are unsigned 64-bit hashes stored bit for bit.
-std::int64_t to_stored(std::uint64_t value) {
-  std::int64_t stored;
-  std::memcpy(&stored, &value, sizeof stored);
-  return stored;
-}
-std::uint64_t from_stored(std::int64_t stored) {
-  std::uint64_t value;
-  std::memcpy(&value, &stored, sizeof value);
-  return value;
-}
 
 void bind_optional(SQLite::Statement& statement, const char* name,
                    const std::optional<std::string>& value) {
@@ -164,7 +151,7 @@ std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
   while (query->executeStep()) {
     stored.emplace(query->getColumn(0).getString(),
                    StoredFingerprint{query->getColumn(1).getInt64(),
-                                     from_stored(query->getColumn(2).getInt64()),
+                                     from_stored_integer(query->getColumn(2).getInt64()),
                                      query->getColumn(3).getString()});
   }
   return stored;
@@ -198,7 +185,7 @@ std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const StereoSample&
   upsert->bind(":baseline", calibration.baseline_m);
   upsert->bind(":doffs", calibration.doffs);
   upsert->bind(":scale", sample.disparity_scale);
-  upsert->bind(":fingerprint", to_stored(fingerprint));
+  upsert->bind(":fingerprint", to_stored_integer(fingerprint));
   upsert->executeStep();
   return upsert->getColumn(0).getInt64();
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "rendition_sql.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
 #include "rose/translate/rendition_store.h"
@@ -83,29 +84,18 @@ std::size_t merge_shard_catalog(data::Catalog& catalog, const std::string& shard
   std::size_t merged = 0;
   try {
     catalog.write_transaction([&] {
-      merged = static_cast<std::size_t>(db.exec(R"sql(
-        INSERT INTO renditions (sample_id, weather, severity, status, sample_revision, translator,
-          translator_version, parameters_json, seed, output_root, left_path, right_path,
-          left_hash, right_hash, consistency, left_change, problem, run_id, created_at)
-        SELECT m.id, r.weather, r.severity, r.status, r.sample_revision, r.translator,
-          r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path,
-          r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, NULL,
-          r.created_at
-        FROM shard.renditions r
-        JOIN shard.samples ss ON ss.id = r.sample_id
-        JOIN shard.datasets sd ON sd.id = ss.dataset_id
-        JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root
-        JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path
-        WHERE true
-        ON CONFLICT (sample_id, weather, severity) DO UPDATE SET
-          status = excluded.status, sample_revision = excluded.sample_revision,
-          translator = excluded.translator, translator_version = excluded.translator_version,
-          parameters_json = excluded.parameters_json, seed = excluded.seed,
-          output_root = excluded.output_root, left_path = excluded.left_path,
-          right_path = excluded.right_path, left_hash = excluded.left_hash,
-          right_hash = excluded.right_hash, consistency = excluded.consistency,
-          left_change = excluded.left_change, problem = excluded.problem,
-          created_at = excluded.created_at)sql"));
+      merged = static_cast<std::size_t>(db.exec(
+          "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) "
+          "SELECT m.id, r.weather, r.severity, r.status, r.sample_revision, r.translator, "
+          "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
+          "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
+          "NULL, r.created_at "
+          "FROM shard.renditions r "
+          "JOIN shard.samples ss ON ss.id = r.sample_id "
+          "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
+          "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
+          "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
+          "WHERE true" ROSE_RENDITION_UPSERT));
     });
   } catch (...) {
     db.exec("DETACH DATABASE shard");

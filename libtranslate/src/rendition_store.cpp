@@ -2,42 +2,18 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
-#include <cstring>
+#include "rendition_sql.h"
+#include "rose/data/stored_integer.h"
+
 
 namespace rose::translate {
 
-namespace {
-
-std::int64_t to_stored(std::uint64_t value) {
-  std::int64_t stored;
-  std::memcpy(&stored, &value, sizeof stored);
-  return stored;
-}
-
-std::uint64_t from_stored(std::int64_t stored) {
-  std::uint64_t value;
-  std::memcpy(&value, &stored, sizeof value);
-  return value;
-}
-
-}  // namespace
 
 RenditionStore::RenditionStore(data::Catalog& catalog)
     : catalog_(catalog),
-      upsert_(std::make_unique<SQLite::Statement>(catalog.database(), R"sql(
-      INSERT INTO renditions (sample_id, weather, severity, status, sample_revision, translator,
-        translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash,
-        right_hash, consistency, left_change, problem, run_id)
-      VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)
-      ON CONFLICT (sample_id, weather, severity) DO UPDATE SET
-        status = excluded.status, sample_revision = excluded.sample_revision,
-        translator = excluded.translator, translator_version = excluded.translator_version,
-        parameters_json = excluded.parameters_json, seed = excluded.seed,
-        output_root = excluded.output_root, left_path = excluded.left_path,
-        right_path = excluded.right_path, left_hash = excluded.left_hash,
-        right_hash = excluded.right_hash, consistency = excluded.consistency,
-        left_change = excluded.left_change, problem = excluded.problem, run_id = excluded.run_id,
-        created_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))sql")) {}
+      upsert_(std::make_unique<SQLite::Statement>(catalog.database(), "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) VALUES (?1, ?2, ?3, ?4, "
+          "?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
+          "strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" ROSE_RENDITION_UPSERT)) {}
 
 RenditionStore::~RenditionStore() = default;
 
@@ -53,7 +29,7 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(6, r.translator);
   s.bind(7, r.translator_version);
   s.bind(8, r.parameters_json);
-  s.bind(9, to_stored(r.seed));
+  s.bind(9, data::to_stored_integer(r.seed));
   s.bind(10, r.output_root);
   s.bind(11, r.left_path);
   s.bind(12, r.right_path);
@@ -98,7 +74,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.translator = query.getColumn(c++).getString();
     r.translator_version = query.getColumn(c++).getString();
     r.parameters_json = query.getColumn(c++).getString();
-    r.seed = from_stored(query.getColumn(c++).getInt64());
+    r.seed = data::from_stored_integer(query.getColumn(c++).getInt64());
     r.output_root = query.getColumn(c++).getString();
     r.left_path = query.getColumn(c++).getString();
     r.right_path = query.getColumn(c++).getString();
