@@ -84,8 +84,10 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       translate::make_physics_translator(weather);  // unknown weather: a usage error, up front
     synthesis.severity = options->severity;
     if (!options->params.empty()) synthesis.overrides = translate::load_overrides(options->params);
-    for (const std::string& text : options->set) synthesis.overrides.insert_or_assign(
-        translate::parse_override(text).first, translate::parse_override(text).second);
+    for (const std::string& text : options->set) {
+      const auto [key, value] = translate::parse_override(text);
+      synthesis.overrides[key] = value;
+    }
     synthesis.preset_folder = data::default_manifest_folder() / "weather";
     synthesis.seed = options->seed;
     synthesis.jobs = options->jobs;
