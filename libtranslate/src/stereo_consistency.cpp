@@ -56,24 +56,40 @@ cv::Mat smoothed(const cv::Mat& image) {
 
 }  // namespace
 
-ConsistencyScore score_consistency(const StereoScene& clear, const cv::Mat1f& ground_truth,
+ConsistencyReference make_consistency_reference(const StereoScene& clear,
+                                                const cv::Mat1f& ground_truth) {
+  ConsistencyReference reference;
+  reference.ground_truth = ground_truth;
+  if (ground_truth.empty()) return reference;
+  reference.mask = consistency_mask(ground_truth, clear.right_disparity);
+  reference.pixels = static_cast<std::size_t>(cv::countNonZero(reference.mask));
+  reference.clear_error =
+      warp_error(smoothed(clear.left), smoothed(clear.right), ground_truth, reference.mask);
+  return reference;
+}
+
+ConsistencyScore score_consistency(const ConsistencyReference& reference, const StereoScene& clear,
                                    const TranslatedPair& adverse) {
   ConsistencyScore score;
   cv::Mat difference;
   cv::absdiff(adverse.left, clear.left, difference);
   const cv::Scalar mean = cv::mean(difference);
   score.left_change = (mean[0] + mean[1] + mean[2]) / 3.0;
-  if (ground_truth.empty()) {
+  if (reference.mask.empty()) {
     score.score = std::numeric_limits<double>::quiet_NaN();
     return score;
   }
-  const cv::Mat1b mask = consistency_mask(ground_truth, clear.right_disparity);
-  score.pixels = static_cast<std::size_t>(cv::countNonZero(mask));
-  score.clear_error = warp_error(smoothed(clear.left), smoothed(clear.right), ground_truth, mask);
-  score.adverse_error =
-      warp_error(smoothed(adverse.left), smoothed(adverse.right), ground_truth, mask);
+  score.pixels = reference.pixels;
+  score.clear_error = reference.clear_error;
+  score.adverse_error = warp_error(smoothed(adverse.left), smoothed(adverse.right),
+                                   reference.ground_truth, reference.mask);
   score.score = score.adverse_error / std::max(score.clear_error, 1.0);
   return score;
+}
+
+ConsistencyScore score_consistency(const StereoScene& clear, const cv::Mat1f& ground_truth,
+                                   const TranslatedPair& adverse) {
+  return score_consistency(make_consistency_reference(clear, ground_truth), clear, adverse);
 }
 
 }  // namespace rose::translate

@@ -48,72 +48,106 @@ struct WorkItem {
 
 std::string output_name(const std::string& clear_path, const std::optional<std::string>& format) {
   if (!format) return clear_path;
-  return fs::path(clear_path).replace_extension(*format == "jpg" ? ".jpg" : ".png").generic_string();
+  return fs::path(clear_path)
+      .replace_extension(*format == "jpg" ? ".jpg" : ".png")
+      .generic_string();
 }
 
-RenditionRecord process(const WorkItem& item, const SynthesisOptions& options,
-                        const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters) {
-  const data::CatalogSample& row = *item.sample;
+RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options) {
   const WeatherJob& job = *item.job;
   RenditionRecord record;
-  record.sample_id = row.sample.id;
+  record.sample_id = item.sample->sample.id;
   record.weather = job.spec.weather;
   record.severity = job.spec.severity;
-  record.sample_revision = row.revision;
+  record.sample_revision = item.sample->revision;
   record.translator = job.translator->id();
   record.translator_version = job.translator->version();
   record.parameters_json = job.spec.parameters_json();
   record.seed = item.seed;
   record.output_root = fs::absolute(options.output_root).lexically_normal().generic_string();
   record.run_id = options.run_id;
+  return record;
+}
+
+void mark_failed(RenditionRecord& record, const std::string& problem) {
+  record.status = "failed";
+  record.left_path.clear();
+  record.right_path.clear();
+  record.problem = problem;
+}
+
+void render(const WorkItem& item, const StereoScene& scene, const ConsistencyReference& reference,
+            const SynthesisOptions& options, RenditionRecord& record) {
+  const data::CatalogSample& row = *item.sample;
+  const WeatherJob& job = *item.job;
+  if (job.translator->needs_depth() && !scene.has_depth())
+    throw data::FileError(row.root / row.sample.files.left,
+                          "the sample has no ground-truth disparity, which " +
+                              job.translator->id() + " needs as depth");
+  const TranslatedPair pair = job.translator->translate(scene, job.spec, item.seed);
+  if (pair.left.size() != scene.left.size() || pair.right.size() != scene.right.size() ||
+      pair.left.type() != CV_8UC3 || pair.right.type() != CV_8UC3)
+    throw std::runtime_error("translator '" + job.translator->id() +
+                             "' returned images of the wrong size or type");
+  const ConsistencyScore score = score_consistency(reference, scene, pair);
+  record.left_path = job.folder + "/" + output_name(row.sample.files.left, options.format);
+  record.right_path = job.folder + "/" + output_name(row.sample.files.right, options.format);
+  const fs::path left = options.output_root / record.left_path;
+  const fs::path right = options.output_root / record.right_path;
+  data::write_image(left, pair.left);
+  data::write_image(right, pair.right);
+  record.left_hash = data::hash_to_hex(data::hash_file(left));
+  record.right_hash = data::hash_to_hex(data::hash_file(right));
+  if (score.pixels > 0) record.consistency = score.score;
+  record.left_change = score.left_change;
+  record.status = options.max_inconsistency && record.consistency &&
+                          *record.consistency > *options.max_inconsistency
+                      ? "rejected"
+                      : "done";
+}
+
+// All pending renditions of one sample: the pair is loaded, densified and given its consistency
+// reference once, whatever the number of weathers.
+std::vector<RenditionRecord> process(
+    const std::vector<WorkItem>& items, const SynthesisOptions& options,
+    const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters) {
+  std::vector<RenditionRecord> records;
+  for (const WorkItem& item : items) records.push_back(new_record(item, options));
+  const data::CatalogSample& row = *items.front().sample;
+  StereoScene scene;
+  ConsistencyReference reference;
   try {
     const data::StereoFrame frame = adapters.at(row.sample.dataset)->load(row.root, row.sample);
-    const StereoScene scene = make_stereo_scene(frame);
-    if (job.translator->needs_depth() && !scene.has_depth())
-      throw data::FileError(row.root / row.sample.files.left,
-                            "the sample has no ground-truth disparity, which " +
-                                job.translator->id() + " needs as depth");
-    const TranslatedPair pair = job.translator->translate(scene, job.spec, item.seed);
-    if (pair.left.size() != scene.left.size() || pair.right.size() != scene.right.size() ||
-        pair.left.type() != CV_8UC3 || pair.right.type() != CV_8UC3)
-      throw std::runtime_error("translator '" + job.translator->id() +
-                               "' returned images of the wrong size or type");
-    const ConsistencyScore score = score_consistency(scene, frame.disparity, pair);
-    record.left_path = job.folder + "/" + output_name(row.sample.files.left, options.format);
-    record.right_path = job.folder + "/" + output_name(row.sample.files.right, options.format);
-    const fs::path left = options.output_root / record.left_path;
-    const fs::path right = options.output_root / record.right_path;
-    data::write_image(left, pair.left);
-    data::write_image(right, pair.right);
-    record.left_hash = data::hash_to_hex(data::hash_file(left));
-    record.right_hash = data::hash_to_hex(data::hash_file(right));
-    if (score.pixels > 0) record.consistency = score.score;
-    record.left_change = score.left_change;
-    record.status = options.max_inconsistency && record.consistency &&
-                            *record.consistency > *options.max_inconsistency
-                        ? "rejected"
-                        : "done";
+    scene = make_stereo_scene(frame);
+    reference = make_consistency_reference(scene, frame.disparity);
   } catch (const std::exception& error) {
-    record.status = "failed";
-    record.left_path.clear();
-    record.right_path.clear();
-    record.problem = error.what();
+    for (RenditionRecord& record : records) mark_failed(record, error.what());
+    return records;
   }
-  return record;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    try {
+      render(items[i], scene, reference, options, records[i]);
+    } catch (const std::exception& error) {
+      mark_failed(records[i], error.what());
+    }
+  }
+  return records;
 }
 
 bool in_shard(const WorkItem& item, const SynthesisOptions& options) {
   if (options.shard_count <= 1) return true;
-  const std::uint64_t h =
-      rendition_seed(0x5AD5, item.sample->sample.id, item.job->spec.weather, item.job->spec.severity);
-  return static_cast<int>(h % static_cast<std::uint64_t>(options.shard_count)) == options.shard_index;
+  const std::uint64_t h = rendition_seed(0x5AD5, item.sample->sample.id, item.job->spec.weather,
+                                         item.job->spec.severity);
+  return static_cast<int>(h % static_cast<std::uint64_t>(options.shard_count)) ==
+         options.shard_index;
 }
 
 }  // namespace
 
 SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& options) {
   if (options.weathers.empty()) throw data::UsageError("no weather to synthesise");
-  if (options.shard_count < 1 || options.shard_index < 0 || options.shard_index >= options.shard_count)
+  if (options.shard_count < 1 || options.shard_index < 0 ||
+      options.shard_index >= options.shard_count)
     throw data::UsageError("--shard must be i/N with 0 <= i < N");
   if (options.format && *options.format != "png" && *options.format != "jpg")
     throw data::UsageError("--format must be png or jpg");
@@ -138,11 +172,14 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   RenditionStore store(catalog);
   const auto recorded = store.recorded();
   SynthesisReport report;
-  std::vector<WorkItem> items;
+  std::vector<std::vector<WorkItem>> work;  // pending renditions, grouped by sample
+  std::size_t pending = 0;
   for (const auto& row : samples) {
+    std::vector<WorkItem> items;
     for (const WeatherJob& job : jobs) {
-      WorkItem item{&row, &job,
-                    rendition_seed(options.seed, row.sample.id, job.spec.weather, job.spec.severity)};
+      WorkItem item{
+          &row, &job,
+          rendition_seed(options.seed, row.sample.id, job.spec.weather, job.spec.severity)};
       if (!in_shard(item, options)) continue;
       const auto known = recorded.find({row.sample.id, job.spec.weather, job.spec.severity});
       const bool finished = known != recorded.end() && known->second.first != "failed" &&
@@ -153,14 +190,15 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       }
       items.push_back(item);
     }
+    pending += items.size();
+    if (!items.empty()) work.push_back(std::move(items));
   }
-  report.items = items.size();
+  report.items = pending;
   // Leftovers of a killed run: temporary files never renamed into place.
   data::remove_stale_temporaries(options.output_root);
-  if (items.empty()) return report;
+  if (work.empty()) return report;
 
-  data::Progress progress("synthesise", items.size(),
-                          options.progress ? *options.progress : std::cerr,
+  data::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,
                           options.progress == nullptr);
   tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
   const std::size_t tokens = 2 * static_cast<std::size_t>(arena.max_concurrency());
@@ -172,37 +210,38 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
     arena.execute([&] {
       tbb::parallel_pipeline(
           tokens,
-          tbb::make_filter<void, std::size_t>(
-              tbb::filter_mode::serial_in_order,
-              [&](tbb::flow_control& control) -> std::size_t {
-                if (next == items.size()) control.stop();
-                return next++;
-              }) &
-              tbb::make_filter<std::size_t, std::pair<const WorkItem*, RenditionRecord>>(
+          tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                              [&](tbb::flow_control& control) -> std::size_t {
+                                                if (next == work.size()) control.stop();
+                                                return next++;
+                                              }) &
+              tbb::make_filter<std::size_t, std::pair<std::size_t, std::vector<RenditionRecord>>>(
                   tbb::filter_mode::parallel,
                   [&](std::size_t index) {
-                    const WorkItem* item = &items[index];
-                    return std::make_pair(item, process(*item, options, adapters));
+                    return std::make_pair(index, process(work[index], options, adapters));
                   }) &
-              tbb::make_filter<std::pair<const WorkItem*, RenditionRecord>, void>(
+              tbb::make_filter<std::pair<std::size_t, std::vector<RenditionRecord>>, void>(
                   tbb::filter_mode::serial_out_of_order, [&](const auto& outcome) {
-                    const RenditionRecord& record = outcome.second;
-                    store.record(record);
-                    if (record.status == "done") ++report.done;
-                    if (record.status == "rejected") ++report.rejected;
-                    if (record.status == "failed") {
-                      ++report.failed;
-                      const data::CatalogSample& row = *outcome.first->sample;
-                      const std::string path = (row.root / row.sample.files.left).string();
-                      report.failures.push_back({record.sample_id, record.weather, path, record.problem});
-                      if (options.run_id) catalog.record_problem(options.run_id, path, record.problem);
+                    const data::CatalogSample& row = *work[outcome.first].front().sample;
+                    for (const RenditionRecord& record : outcome.second) {
+                      store.record(record);
+                      if (record.status == "done") ++report.done;
+                      if (record.status == "rejected") ++report.rejected;
+                      if (record.status == "failed") {
+                        ++report.failed;
+                        const std::string path = (row.root / row.sample.files.left).string();
+                        report.failures.push_back(
+                            {record.sample_id, record.weather, path, record.problem});
+                        if (options.run_id)
+                          catalog.record_problem(options.run_id, path, record.problem);
+                      }
+                      if (++uncommitted >= options.commit_every) {
+                        database.exec("COMMIT");
+                        database.exec("BEGIN");
+                        uncommitted = 0;
+                      }
+                      progress.advance();
                     }
-                    if (++uncommitted >= options.commit_every) {
-                      database.exec("COMMIT");
-                      database.exec("BEGIN");
-                      uncommitted = 0;
-                    }
-                    progress.advance();
                   }));
     });
     database.exec("COMMIT");

@@ -34,7 +34,21 @@ struct ConsistencyScore {
   std::size_t pixels = 0;     // pixels scored; 0 when the sample has no GT (score is then NaN)
 };
 
-// `ground_truth` is the sample's own left GT (NaN = unknown), not the densified one.
+// What every rendition of one clear pair is scored against: the pixels and the clear pair's own
+// warp error, computed once per sample however many weathers are made from it.
+struct ConsistencyReference {
+  cv::Mat1f ground_truth;   // the sample's own left GT (NaN = unknown), not the densified one
+  cv::Mat1b mask;           // empty when the sample has no GT
+  double clear_error = 0.0;
+  std::size_t pixels = 0;
+};
+
+ConsistencyReference make_consistency_reference(const StereoScene& clear,
+                                                const cv::Mat1f& ground_truth);
+ConsistencyScore score_consistency(const ConsistencyReference& reference, const StereoScene& clear,
+                                   const TranslatedPair& adverse);
+
+// Both steps at once, for a single rendition.
 ConsistencyScore score_consistency(const StereoScene& clear, const cv::Mat1f& ground_truth,
                                    const TranslatedPair& adverse);
 

@@ -2,10 +2,10 @@
 
 // rose-synth run: every clear sample of a catalog x every requested weather -> a rendition.
 //
-// A oneTBB parallel_pipeline: pick pending work (serial) -> load, translate, score, write the two
-// images atomically and hash them (parallel) -> record in the catalog (serial: the single
-// writer, transactions of `commit_every` records). Memory is bounded by the items in flight
-// (2 x jobs). Each item's seed derives from (seed, sample id, weather, severity), never from
+// A oneTBB parallel_pipeline: pick the next sample with pending work (serial) -> load it once,
+// then translate, score, write the two images atomically and hash them for each of its pending
+// weathers (parallel) -> record in the catalog (serial: the single writer, transactions of
+// `commit_every` records). Memory is bounded by the samples in flight (2 x jobs). Each item's seed derives from (seed, sample id, weather, severity), never from
 // scheduling, so any --jobs gives identical bytes, and a killed run restarted with the same
 // command redoes only what was not recorded (recomputing an item gives the same bytes).
 
