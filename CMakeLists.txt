@@ -11,6 +11,7 @@ endif()
 
 option(ROSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROSE_BUILD_BENCHMARKS "Build the benchmarks under bench/" ON)
+option(ROSE_WITH_TORCH "Build the LibTorch parts (TorchScript predictors and translators)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -22,7 +23,7 @@ include(RoseTargets)
 include(RoseVersion)
 
 find_package(Threads REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(OpenImageIO REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(TBB REQUIRED)
@@ -31,9 +32,14 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+if(ROSE_WITH_TORCH)
+  # Debian's libtorch-dev (1.13, CPU). -DROSE_WITH_TORCH=OFF builds everything else without it.
+  find_package(Torch REQUIRED)
+endif()
 
 add_subdirectory(libdata)
 add_subdirectory(libtranslate)
+add_subdirectory(libeval)
 add_subdirectory(tools)
 
 if(ROSE_BUILD_TESTS)

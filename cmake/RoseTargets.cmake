@@ -32,3 +32,15 @@ function(rose_add_test name)
   target_link_libraries(${name}_test PRIVATE ${ARG_DEPS} rose_test_support GTest::gtest_main)
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
+
+# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ...)
+# A static library of the files that include LibTorch, with <torch/script.h> precompiled once for
+# all of them (LibTorch's headers are the slowest part of the build).
+function(rose_add_torch_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;DEPS" ${ARGN})
+  add_library(rose_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(rose_${name} PRIVATE ${ARG_INCLUDES})
+  target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
+  target_link_libraries(rose_${name} PUBLIC ${TORCH_LIBRARIES} ${ARG_DEPS})
+  target_precompile_headers(rose_${name} PRIVATE <torch/script.h>)
+endfunction()

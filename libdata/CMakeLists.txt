@@ -28,6 +28,7 @@ rose_add_library(data
     src/pickled_arrays.cpp
     src/procedural_noise.cpp
     src/progress.cpp
+    src/recording_pipeline.cpp
     src/sample_inspection.cpp
     src/sample_json.cpp
     src/stereo_sample.cpp

@@ -17,5 +17,5 @@ rose_add_library(translate
   PUBLIC_DEPS
     rose::data
   PRIVATE_DEPS
-    SQLiteCpp TBB::tbb yaml-cpp nlohmann_json::nlohmann_json
+    SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
 )

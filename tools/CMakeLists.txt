@@ -16,3 +16,12 @@ rose_add_executable(rose-synth
     rose-synth/verify_command.cpp
     rose-synth/sample_command.cpp
   DEPS rose_tool_support rose::translate)
+
+rose_add_executable(rose-bench
+  SOURCES
+    rose-bench/main.cpp
+    rose-bench/list_command.cpp
+    rose-bench/metrics_command.cpp
+    rose-bench/report_command.cpp
+    rose-bench/run_command.cpp
+  DEPS rose_tool_support rose::eval)

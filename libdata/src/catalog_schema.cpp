@@ -92,6 +92,48 @@ const std::vector<const char*> kMigrations = {
         UNIQUE (sample_id, weather, severity));
       CREATE INDEX renditions_by_weather ON renditions (weather, status);
     )sql",
+    // 4: benchmarks: one row per named benchmark run of a predictor, one item per scored pair
+    // (a sample's own images, or one of its renditions), and the raw error counts of each item
+    // per region, from which every aggregation is made.
+    R"sql(
+      CREATE TABLE benchmarks (
+        id INTEGER PRIMARY KEY,
+        name TEXT NOT NULL UNIQUE,
+        predictor TEXT NOT NULL,
+        predictor_id TEXT NOT NULL,
+        predictor_version TEXT NOT NULL,
+        options_json TEXT NOT NULL,
+        peak_memory_bytes INTEGER,
+        run_id INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')));
+      CREATE TABLE benchmark_items (
+        id INTEGER PRIMARY KEY,
+        benchmark_id INTEGER NOT NULL REFERENCES benchmarks(id) ON DELETE CASCADE,
+        sample_id INTEGER NOT NULL REFERENCES samples(id) ON DELETE CASCADE,
+        rendition_id INTEGER NOT NULL DEFAULT 0,  -- 0: the sample's own images
+        split_label TEXT NOT NULL,                -- "clear", "rainy", "syn-fog", ...
+        status TEXT NOT NULL CHECK (status IN ('done', 'failed')),
+        sample_revision INTEGER NOT NULL,
+        input_hash TEXT NOT NULL DEFAULT '',      -- the rendition's left-image hash
+        ground_truth_pixels INTEGER,              -- GT pixels of region "all"
+        predicted_pixels INTEGER,                 -- of those, the ones the prediction covered
+        latency_ms REAL,
+        problem TEXT,
+        run_id INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+        UNIQUE (benchmark_id, sample_id, rendition_id));
+      CREATE INDEX benchmark_items_by_label ON benchmark_items (benchmark_id, split_label);
+      CREATE TABLE benchmark_counts (
+        item_id INTEGER NOT NULL REFERENCES benchmark_items(id) ON DELETE CASCADE,
+        region TEXT NOT NULL,                     -- all, noc, occ, fg, bg, noc-fg, noc-bg
+        scope TEXT NOT NULL CHECK (scope IN ('filled', 'est')),
+        valid INTEGER NOT NULL,
+        abs_error_sum REAL NOT NULL,
+        over_0_5 INTEGER NOT NULL, over_1 INTEGER NOT NULL, over_2 INTEGER NOT NULL,
+        over_3 INTEGER NOT NULL, over_4 INTEGER NOT NULL, over_5 INTEGER NOT NULL,
+        d1 INTEGER NOT NULL,
+        PRIMARY KEY (item_id, region, scope)) WITHOUT ROWID;
+    )sql",
 };
 
 }  // namespace

@@ -7,9 +7,15 @@ namespace rose::data {
 namespace fs = std::filesystem;
 
 StereoFrame DatasetAdapter::load(const fs::path& root, const StereoSample& sample) const {
-  StereoFrame frame;
+  StereoFrame frame = load_ground_truth(root, sample);
   frame.left = read_image(root / sample.files.left);
   frame.right = read_image(root / sample.files.right);
+  return frame;
+}
+
+StereoFrame DatasetAdapter::load_ground_truth(const fs::path& root,
+                                              const StereoSample& sample) const {
+  StereoFrame frame;
   frame.calibration = sample.calibration;
   const DisparityOptions options{sample.disparity_scale};
   const SampleFiles& files = sample.files;

@@ -39,3 +39,18 @@ std::filesystem::path default_manifest_folder() {
 }
 
 }  // namespace rose::data
+
+namespace rose::data {
+
+std::filesystem::path find_manifest(const std::string& kind, const std::string& name_or_path,
+                                    const std::string& what) {
+  namespace fs = std::filesystem;
+  const fs::path as_path(name_or_path);
+  if (fs::is_regular_file(as_path)) return as_path;
+  const fs::path in_manifests = default_manifest_folder() / kind / (name_or_path + ".yaml");
+  if (fs::is_regular_file(in_manifests)) return in_manifests;
+  throw FileError(in_manifests, "no such " + what + " (give a name from " +
+                                    in_manifests.parent_path().string() + " or a file)");
+}
+
+}  // namespace rose::data

@@ -145,8 +145,8 @@ cv::Mat1f guided_filter(const cv::Mat1f& guide, const cv::Mat1f& source, int rad
     cv::resize(mean_a, mean_a, guide.size(), 0, 0, cv::INTER_LINEAR);
     cv::resize(mean_b, mean_b, guide.size(), 0, 0, cv::INTER_LINEAR);
   }
-  cv::Mat1f q = mean_a.mul(guide) + mean_b;
-  return q;
+  cv::Mat q = mean_a.mul(guide) + mean_b;
+  return cv::Mat1f(q);
 }
 
 void apply_scattering(cv::Mat3f& linear, const cv::Mat1f& transmission, const cv::Vec3f& light) {

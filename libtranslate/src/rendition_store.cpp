@@ -44,7 +44,7 @@ void RenditionStore::record(const RenditionRecord& r) {
 
 std::map<RenditionKey, std::pair<std::string, std::int64_t>> RenditionStore::recorded() const {
   SQLite::Statement query(catalog_.database(),
-                          "SELECT sample_id, weather, severity, status, sample_revision "
+                          "SELECT id, sample_id, weather, severity, status, sample_revision "
                           "FROM renditions");
   std::map<RenditionKey, std::pair<std::string, std::int64_t>> rows;
   while (query.executeStep())
@@ -57,7 +57,7 @@ std::map<RenditionKey, std::pair<std::string, std::int64_t>> RenditionStore::rec
 std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string>& weather) const {
   SQLite::Statement query(
       catalog_.database(),
-      "SELECT sample_id, weather, severity, status, sample_revision, translator, "
+      "SELECT id, sample_id, weather, severity, status, sample_revision, translator, "
       "translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash, "
       "right_hash, consistency, left_change, problem, run_id FROM renditions " +
           std::string(weather ? "WHERE weather = ?1 " : "") + "ORDER BY weather, sample_id, severity");
@@ -66,6 +66,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
   while (query.executeStep()) {
     RenditionRecord r;
     int c = 0;
+    r.id = query.getColumn(c++).getInt64();
     r.sample_id = query.getColumn(c++).getInt64();
     r.weather = query.getColumn(c++).getString();
     r.severity = query.getColumn(c++).getInt();

@@ -1,9 +1,5 @@
 #include "rose/translate/synthesis_pipeline.h"
 
-#include <SQLiteCpp/SQLiteCpp.h>
-#include <tbb/parallel_pipeline.h>
-#include <tbb/task_arena.h>
-
 #include <cmath>
 #include <iostream>
 
@@ -14,6 +10,7 @@
 #include "rose/data/image_io.h"
 #include "rose/data/procedural_noise.h"
 #include "rose/data/progress.h"
+#include "rose/data/recording_pipeline.h"
 #include "rose/translate/rendition_store.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
@@ -200,55 +197,28 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
 
   data::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,
                           options.progress == nullptr);
-  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
-  const std::size_t tokens = 2 * static_cast<std::size_t>(arena.max_concurrency());
-  SQLite::Database& database = catalog.database();
-  std::size_t uncommitted = 0;
-  database.exec("BEGIN");
-  try {
-    std::size_t next = 0;
-    arena.execute([&] {
-      tbb::parallel_pipeline(
-          tokens,
-          tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                              [&](tbb::flow_control& control) -> std::size_t {
-                                                if (next == work.size()) control.stop();
-                                                return next++;
-                                              }) &
-              tbb::make_filter<std::size_t, std::pair<std::size_t, std::vector<RenditionRecord>>>(
-                  tbb::filter_mode::parallel,
-                  [&](std::size_t index) {
-                    return std::make_pair(index, process(work[index], options, adapters));
-                  }) &
-              tbb::make_filter<std::pair<std::size_t, std::vector<RenditionRecord>>, void>(
-                  tbb::filter_mode::serial_out_of_order, [&](const auto& outcome) {
-                    const data::CatalogSample& row = *work[outcome.first].front().sample;
-                    for (const RenditionRecord& record : outcome.second) {
-                      store.record(record);
-                      if (record.status == "done") ++report.done;
-                      if (record.status == "rejected") ++report.rejected;
-                      if (record.status == "failed") {
-                        ++report.failed;
-                        const std::string path = (row.root / row.sample.files.left).string();
-                        report.failures.push_back(
-                            {record.sample_id, record.weather, path, record.problem});
-                        if (options.run_id)
-                          catalog.record_problem(options.run_id, path, record.problem);
-                      }
-                      if (++uncommitted >= options.commit_every) {
-                        database.exec("COMMIT");
-                        database.exec("BEGIN");
-                        uncommitted = 0;
-                      }
-                      progress.advance();
-                    }
-                  }));
-    });
-    database.exec("COMMIT");
-  } catch (...) {
-    database.exec("ROLLBACK");
-    throw;
-  }
+  std::vector<std::vector<RenditionRecord>> outcomes(work.size());
+  data::run_recording_pipeline(
+      catalog, work.size(), data::PipelineOptions{options.jobs, options.commit_every},
+      [&](std::size_t index) { outcomes[index] = process(work[index], options, adapters); },
+      [&](std::size_t index) {
+        const data::CatalogSample& row = *work[index].front().sample;
+        for (const RenditionRecord& record : outcomes[index]) {
+          store.record(record);
+          if (record.status == "done") ++report.done;
+          if (record.status == "rejected") ++report.rejected;
+          if (record.status == "failed") {
+            ++report.failed;
+            const std::string path = (row.root / row.sample.files.left).string();
+            report.failures.push_back({record.sample_id, record.weather, path, record.problem});
+            if (options.run_id) catalog.record_problem(options.run_id, path, record.problem);
+          }
+          progress.advance();
+        }
+        const std::size_t written = outcomes[index].size();
+        outcomes[index] = {};
+        return written;
+      });
   progress.finish();
   return report;
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <regex>
+#include <sstream>
 
 #include "rose/data/error.h"
 #include "rose/data/version.h"
@@ -56,6 +57,31 @@ std::pair<int, int> parse_size(const std::string& text) {
   if (width < 16 || height < 16 || width > 16384 || height > 16384)
     throw rose::data::UsageError("size '" + text + "' is out of range (16..16384 per side)");
   return {width, height};
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command,
+                        const ToolContext& context, const nlohmann::json& options,
+                        const std::function<RunOutcome(std::int64_t run_id)>& work) {
+  const std::int64_t run = catalog.begin_run(command, context.command_line, options.dump());
+  RunOutcome outcome;
+  try {
+    outcome = work(run);
+  } catch (const std::exception& error) {
+    catalog.finish_run(run, "failed", nlohmann::json{{"error", error.what()}}.dump());
+    throw;
+  }
+  catalog.finish_run(run, outcome.had_failures ? "done_with_failures" : "done",
+                     outcome.summary.dump());
+  return outcome;
 }
 
 }  // namespace rose::tools

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "rose/data/catalog.h"
 
@@ -41,5 +42,20 @@ std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& pa
 
 // "1242x375" -> {1242, 375}; throws rose::data::UsageError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
+
+// "night,fog,,rain" -> {"night", "fog", "rain"}.
+std::vector<std::string> split_list(const std::string& text);
+
+// What a recorded job reports when it ends.
+struct RunOutcome {
+  bool had_failures = false;  // recorded as "done_with_failures"
+  nlohmann::json summary = nlohmann::json::object();
+};
+
+// Runs `work` as a run of `command` recorded in the catalog (tool version, command line, resolved
+// options): finished with work's outcome, or recorded as failed with the error and rethrown.
+RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command,
+                        const ToolContext& context, const nlohmann::json& options,
+                        const std::function<RunOutcome(std::int64_t run_id)>& work);
 
 }  // namespace rose::tools

@@ -53,26 +53,24 @@ void add_index_command(CLI::App& app, ToolContext& context) {
                                      {"root", options->root},
                                      {"split", options->split},
                                      {"jobs", options->jobs}};
-    const std::int64_t run = catalog.begin_run("rose-synth index", context.command_line,
-                                               resolved.dump());
-    data::IndexOptions index_options;
-    if (!options->split.empty()) index_options.split = options->split;
-    index_options.jobs = options->jobs;
-    index_options.progress = options->quiet ? nullptr : &std::cerr;
-    index_options.run_id = run;
     data::IndexReport report;
-    try {
+    run_recorded(catalog, "rose-synth index", context, resolved, [&](std::int64_t run) {
+      data::IndexOptions index_options;
+      if (!options->split.empty()) index_options.split = options->split;
+      index_options.jobs = options->jobs;
+      index_options.progress = options->quiet ? nullptr : &std::cerr;
+      index_options.run_id = run;
       report = data::index_dataset(catalog, *adapter, options->root, index_options);
-    } catch (const std::exception& error) {
-      catalog.finish_run(run, "failed", nlohmann::json{{"error", error.what()}}.dump());
-      throw;
-    }
-    for (const data::ScanProblem& problem : report.skipped)
-      std::cerr << "skipped " << problem.path << ": " << problem.problem << '\n';
-    const nlohmann::json summary = {{"scanned", report.scanned},   {"added", report.added},
-                                    {"updated", report.updated},   {"unchanged", report.unchanged},
-                                    {"removed", report.removed},   {"skipped", report.skipped.size()}};
-    catalog.finish_run(run, report.skipped.empty() ? "done" : "done_with_failures", summary.dump());
+      for (const data::ScanProblem& problem : report.skipped)
+        std::cerr << "skipped " << problem.path << ": " << problem.problem << '\n';
+      return RunOutcome{!report.skipped.empty(),
+                        {{"scanned", report.scanned},
+                         {"added", report.added},
+                         {"updated", report.updated},
+                         {"unchanged", report.unchanged},
+                         {"removed", report.removed},
+                         {"skipped", report.skipped.size()}}};
+    });
     std::cout << options->dataset << " at " << options->root << ": " << report.scanned
               << " samples scanned, " << report.added << " added, " << report.updated
               << " updated, " << report.unchanged << " unchanged, " << report.removed

@@ -16,15 +16,6 @@ namespace rose::tools::synth {
 
 namespace {
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
-
 std::pair<int, int> parse_shard(const std::string& text) {
   std::smatch match;
   if (!std::regex_match(text, match, std::regex(R"((\d+)/(\d+))")))
@@ -107,22 +98,20 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", options->shard},
         {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
         {"split", options->split},   {"dataset", options->dataset}, {"translator", options->translator}};
-    synthesis.run_id = catalog.begin_run("rose-synth run", context.command_line, resolved.dump());
     translate::SynthesisReport report;
-    try {
+    run_recorded(catalog, "rose-synth run", context, resolved, [&](std::int64_t run) {
+      synthesis.run_id = run;
       report = translate::run_synthesis(catalog, synthesis);
-    } catch (const std::exception& error) {
-      catalog.finish_run(synthesis.run_id, "failed", nlohmann::json{{"error", error.what()}}.dump());
-      throw;
-    }
-    for (const auto& failure : report.failures)
-      std::cerr << "failed " << failure.weather << " " << failure.path << ": " << failure.problem
-                << '\n';
-    const nlohmann::json summary = {{"items", report.items},     {"done", report.done},
-                                    {"rejected", report.rejected}, {"failed", report.failed},
-                                    {"already_done", report.already_done}};
-    catalog.finish_run(synthesis.run_id, report.failed ? "done_with_failures" : "done",
-                       summary.dump());
+      for (const auto& failure : report.failures)
+        std::cerr << "failed " << failure.weather << " " << failure.path << ": "
+                  << failure.problem << '\n';
+      return RunOutcome{report.failed > 0,
+                        {{"items", report.items},
+                         {"done", report.done},
+                         {"rejected", report.rejected},
+                         {"failed", report.failed},
+                         {"already_done", report.already_done}}};
+    });
     std::cout << "synthesised " << report.done << " renditions, " << report.rejected
               << " rejected, " << report.failed << " failed, " << report.already_done
               << " already done, in " << options->out << '\n';

@@ -74,8 +74,9 @@ Calibration SceneFlowAdapter::read_calibration(const fs::path&, const StereoSamp
   return calibration;
 }
 
-StereoFrame SceneFlowAdapter::load(const fs::path& root, const StereoSample& sample) const {
-  StereoFrame frame = DatasetAdapter::load(root, sample);
+StereoFrame SceneFlowAdapter::load_ground_truth(const fs::path& root,
+                                                const StereoSample& sample) const {
+  StereoFrame frame = DatasetAdapter::load_ground_truth(root, sample);
   if (!frame.disparity.empty()) frame.disparity = cv::abs(frame.disparity);
   if (!frame.disparity_right.empty()) frame.disparity_right = cv::abs(frame.disparity_right);
   return frame;

@@ -18,7 +18,8 @@ class SceneFlowAdapter : public DatasetAdapter {
   ScanResult scan(const std::filesystem::path& root) const override;
   Calibration read_calibration(const std::filesystem::path& root,
                                const StereoSample& sample) const override;
-  StereoFrame load(const std::filesystem::path& root, const StereoSample& sample) const override;
+  StereoFrame load_ground_truth(const std::filesystem::path& root,
+                                const StereoSample& sample) const override;
 };
 
 }  // namespace rose::data::adapters

@@ -40,7 +40,12 @@ class DatasetAdapter {
 
   // Loads the pixels of a sample: images as RGB, ground truth as disparity in pixels with NaN for
   // unknown (depth maps are converted with the sample's calibration).
-  virtual StereoFrame load(const std::filesystem::path& root, const StereoSample& sample) const;
+  StereoFrame load(const std::filesystem::path& root, const StereoSample& sample) const;
+
+  // Loads only the ground truth of a sample (disparities, masks, calibration), leaving the images
+  // empty: what scoring a precomputed prediction needs.
+  virtual StereoFrame load_ground_truth(const std::filesystem::path& root,
+                                        const StereoSample& sample) const;
 };
 
 }  // namespace rose::data

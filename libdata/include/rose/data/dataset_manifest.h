@@ -25,4 +25,9 @@ DatasetManifest load_dataset_manifest(const std::filesystem::path& path);
 // The manifests/ folder: $ROSE_MANIFESTS when set, else the source tree's manifests/.
 std::filesystem::path default_manifest_folder();
 
+// A manifest given by name (manifests/<kind>/<name>.yaml) or by path; throws FileError naming
+// where it looked, calling it `what` ("benchmark suite", ...).
+std::filesystem::path find_manifest(const std::string& kind, const std::string& name_or_path,
+                                    const std::string& what);
+
 }  // namespace rose::data

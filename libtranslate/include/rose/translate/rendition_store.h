@@ -21,6 +21,7 @@ class Statement;
 namespace rose::translate {
 
 struct RenditionRecord {
+  std::int64_t id = 0;            // row id; 0 before it is recorded
   std::int64_t sample_id = 0;
   std::string weather;
   int severity = 0;

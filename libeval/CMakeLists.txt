@@ -1,0 +1,44 @@
+rose_add_library(eval
+  SOURCES
+    src/base64.cpp
+    src/benchmark_inputs.cpp
+    src/benchmark_run.cpp
+    src/benchmark_store.cpp
+    src/benchmark_suite.cpp
+    src/directory_predictor.cpp
+    src/disparity_colors.cpp
+    src/disparity_scoring.cpp
+    src/metrics.cpp
+    src/predictor_parameters.cpp
+    src/predictor_registry.cpp
+    src/process_memory.cpp
+    src/published_results.cpp
+    src/report.cpp
+    src/report_html.cpp
+    src/report_panels.cpp
+    src/report_results.cpp
+    src/report_text.cpp
+    src/run_results.cpp
+    src/sgbm_predictor.cpp
+    src/summary_table.cpp
+    src/svg_charts.cpp
+  PUBLIC_DEPS
+    rose::data rose::translate
+  PRIVATE_DEPS
+    opencv_calib3d opencv_imgcodecs SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
+)
+
+# The neural predictors: the only files of the library that include LibTorch, kept in their own
+# target so that their slow headers are precompiled once and nothing else pays for them.
+if(ROSE_WITH_TORCH)
+  rose_add_torch_library(eval_torch
+    SOURCES
+      src/torch/torchscript_module.cpp
+      src/torch/torchscript_predictor.cpp
+    INCLUDES
+      ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+    DEPS
+      rose::data nlohmann_json::nlohmann_json)
+  target_link_libraries(rose_eval PRIVATE rose_eval_torch)
+  target_compile_definitions(rose_eval PRIVATE ROSE_WITH_TORCH)
+endif()

@@ -1,0 +1,57 @@
+#pragma once
+
+// The stereo pairs a benchmark scores: every selected sample with ground truth, as its own images
+// and as each of its finished renditions, each under its split label (benchmark_suite.h).
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/data/dataset_adapter.h"
+#include "rose/eval/disparity_scoring.h"
+#include "rose/eval/predictor.h"
+#include "rose/translate/rendition_store.h"
+
+namespace rose::eval {
+
+struct BenchmarkSelection {
+  std::optional<std::string> dataset;
+  std::optional<std::string> split;
+  std::vector<std::string> labels;  // empty: every label
+};
+
+struct BenchmarkInput {
+  const data::CatalogSample* sample = nullptr;
+  std::optional<translate::RenditionRecord> rendition;  // none: the sample's own images
+  std::string label;
+
+  std::int64_t rendition_id() const { return rendition ? rendition->id : 0; }
+  // The left image, absolute.
+  std::filesystem::path left_image() const;
+};
+
+struct BenchmarkInputs {
+  std::vector<data::CatalogSample> samples;  // owned here; inputs point into it
+  std::vector<BenchmarkInput> inputs;
+  std::size_t without_ground_truth = 0;      // selected samples that cannot be scored
+};
+
+// `preset_folder` (manifests/weather) gives each weather's default severity for the labels.
+BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const BenchmarkSelection& selection,
+                                         const std::filesystem::path& preset_folder);
+
+struct LoadedPair {
+  PredictionInput prediction_input;
+  GroundTruth truth;
+};
+
+// Reads what scoring one input needs: the ground truth from the sample, the images (from the
+// rendition when there is one) unless `with_images` is false. Throws FileError naming the file.
+LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
+                               bool with_images);
+
+}  // namespace rose::eval

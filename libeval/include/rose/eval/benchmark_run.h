@@ -1,0 +1,68 @@
+#pragma once
+
+// rose-bench run: score a predictor on every selected pair of a catalog, per split label, and
+// record per-pair raw error counts, latency and coverage under a benchmark name.
+//
+// Resumable like synthesis: a pair whose item is recorded as done for the same sample revision
+// and rendition hash is skipped, so a killed run restarted with the same command finishes the
+// rest. Reusing a name with another predictor or other scoring options is refused unless `force`
+// (which rescoring everything). A pair that fails (missing or malformed prediction, wrong size,
+// unreadable image) is recorded with its reason and the run goes on.
+//
+// Predictions run on `jobs` workers when the predictor is thread-safe and one at a time
+// otherwise; latency is the wall time of each predict() call.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/eval/benchmark_inputs.h"
+#include "rose/eval/benchmark_suite.h"
+#include "rose/eval/disparity_scoring.h"
+#include "rose/eval/predictor.h"
+
+namespace rose::eval {
+
+struct BenchmarkOptions {
+  std::string name;
+  std::string predictor_spec;                 // as given, recorded
+  std::string predictor_parameters_json = "{}";
+  ScoringOptions scoring;
+  BenchmarkSelection selection;
+  std::optional<BenchmarkSuite> suite;         // recorded, for the report's columns
+  std::filesystem::path preset_folder;         // manifests/weather
+  int jobs = 0;
+  bool force = false;
+  std::size_t commit_every = 16;
+  std::ostream* progress = nullptr;            // nullptr: quiet
+  std::int64_t run_id = 0;
+};
+
+struct BenchmarkFailure {
+  std::string label;
+  std::string path;     // the left image of the pair
+  std::string problem;
+};
+
+struct BenchmarkReport {
+  std::int64_t benchmark_id = 0;
+  std::size_t items = 0;          // pairs this run scored or tried to
+  std::size_t already_done = 0;
+  std::size_t done = 0;
+  std::size_t failed = 0;
+  std::size_t without_ground_truth = 0;
+  std::vector<BenchmarkFailure> failures;
+  std::int64_t peak_memory_bytes = 0;
+};
+
+BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
+                              const BenchmarkOptions& options);
+
+// The options a benchmark records, as JSON (what a rerun under the same name must match).
+std::string benchmark_options_json(const BenchmarkOptions& options);
+
+}  // namespace rose::eval

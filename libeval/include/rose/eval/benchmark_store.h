@@ -1,0 +1,80 @@
+#pragma once
+
+// The catalog's benchmark tables (schema in libdata's migrations, docs/catalog.md):
+//   benchmarks        one row per named run of a predictor: what predicted and with which options;
+//   benchmark_items   one row per scored pair (a sample's own images or one of its renditions),
+//                     with its split label, status, latency and coverage;
+//   benchmark_counts  the raw error counts of an item per (region, scope).
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/eval/disparity_scoring.h"
+
+namespace SQLite {
+class Statement;
+}
+
+namespace rose::eval {
+
+struct BenchmarkRecord {
+  std::int64_t id = 0;
+  std::string name;
+  std::string predictor;          // the spec as given: "sgbm", "dir:/path", ...
+  std::string predictor_id;
+  std::string predictor_version;
+  std::string options_json = "{}";
+  std::optional<std::int64_t> peak_memory_bytes;
+  std::int64_t run_id = 0;
+  std::string created_at;
+};
+
+struct BenchmarkItem {
+  std::int64_t id = 0;
+  std::int64_t benchmark_id = 0;
+  std::int64_t sample_id = 0;
+  std::int64_t rendition_id = 0;  // 0: the sample's own images
+  std::string split_label;        // "clear", "rainy", "syn-fog", ...
+  std::string status;             // "done" or "failed"
+  std::int64_t sample_revision = 1;
+  std::string input_hash;
+  std::optional<double> latency_ms;
+  std::string problem;
+  std::int64_t run_id = 0;
+  SampleScore score;              // done items only
+};
+
+using BenchmarkItemKey = std::pair<std::int64_t, std::int64_t>;  // sample, rendition
+
+class BenchmarkStore {
+ public:
+  explicit BenchmarkStore(data::Catalog& catalog);
+  ~BenchmarkStore();
+
+  std::optional<BenchmarkRecord> find(const std::string& name) const;
+  std::vector<BenchmarkRecord> all() const;
+  // Inserts a benchmark, or updates the predictor version, options and run of the one with the
+  // same name. Returns its id.
+  std::int64_t save(const BenchmarkRecord& record);
+  void set_peak_memory(std::int64_t benchmark_id, std::int64_t bytes);
+
+  // Inserts or replaces an item and its counts.
+  void record(const BenchmarkItem& item);
+  // What is recorded for a benchmark, by (sample, rendition).
+  std::map<BenchmarkItemKey, BenchmarkItem> items(std::int64_t benchmark_id,
+                                                  bool with_counts = false) const;
+
+ private:
+  data::Catalog& catalog_;
+  std::unique_ptr<SQLite::Statement> upsert_item_;
+  std::unique_ptr<SQLite::Statement> clear_counts_;
+  std::unique_ptr<SQLite::Statement> insert_counts_;
+};
+
+}  // namespace rose::eval

@@ -1,0 +1,50 @@
+#pragma once
+
+// What a benchmark scores: a dataset and split and, per column of its table, a split label.
+//
+// Split labels: a sample's own weather label for real data ("clear", "foggy", "rainy", "night",
+// DrivingStereo's "sunny" and "cloudy"), and "syn-<weather>" for a rendition at its preset's
+// default severity ("syn-<weather>-s<k>" at another severity).
+//
+// Suites live in manifests/bench/<name>.yaml:
+//   name: kitti2015
+//   description: KITTI 2015 training set, clear and synthetic adverse weather
+//   dataset: kitti2015          # optional
+//   split: training             # optional
+//   max_disp: 192               # optional
+//   columns:                    # table order; title is what the report prints
+//     - {label: clear, title: Clear}
+//     - {label: syn-night, title: Night (synthetic)}
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rose::eval {
+
+struct SuiteColumn {
+  std::string label;
+  std::string title;
+};
+
+struct BenchmarkSuite {
+  std::string name;
+  std::string description;
+  std::optional<std::string> dataset;
+  std::optional<std::string> split;
+  std::optional<double> max_disparity;
+  std::vector<SuiteColumn> columns;
+};
+
+// Throws FileError naming the file for anything malformed.
+BenchmarkSuite load_benchmark_suite(const std::filesystem::path& path);
+
+// A suite by name from manifests/bench/ (the folder beside the dataset manifests), or by path when
+// `name_or_path` names a file.
+std::filesystem::path find_benchmark_suite(const std::string& name_or_path);
+
+// "syn-fog", or "syn-fog-s5" away from the preset's default severity.
+std::string synthetic_split_label(const std::string& weather, int severity, int default_severity);
+
+}  // namespace rose::eval

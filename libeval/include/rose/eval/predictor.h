@@ -1,0 +1,73 @@
+#pragma once
+
+// A Predictor gives a disparity map for a stereo pair. Predictors are made from a spec string:
+//
+//   sgbm                      OpenCV StereoSGBM (sgbm_predictor.h lists its parameters)
+//   dir:PATH                  precomputed maps at PATH/<left image path> (.png, .pfm or .npy)
+//   torchscript:FILE.pt       an exported network, forward(left, right) -> [B,1,H,W]
+//
+// (The native RoSe checkpoint predictor, rose:CKPT, joins this table with the model library.)
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "rose/data/calibration.h"
+
+namespace rose::eval {
+
+struct PredictionInput {
+  cv::Mat left;             // RGB, 8-bit (image_io.h); empty when the predictor needs no images
+  cv::Mat right;
+  cv::Size size;            // the pair's size, always set
+  std::string image_path;   // the left image, relative to its root ('/' separators)
+  data::Calibration calibration;
+};
+
+struct Prediction {
+  cv::Mat1f disparity;      // pixels, NaN = no prediction
+  std::string source;       // the file it came from, when it came from a file
+};
+
+class Predictor {
+ public:
+  virtual ~Predictor() = default;
+
+  // What the catalog records: an id ("sgbm") and a version that changes with anything that
+  // changes the output (parameters, library version, the model file's hash).
+  virtual std::string id() const = 0;
+  virtual std::string version() const = 0;
+
+  // Whether predict() reads input.left / input.right (a dir: predictor does not, so a run skips
+  // decoding the images).
+  virtual bool needs_images() const { return true; }
+  // Whether predict() may run on several threads at once.
+  virtual bool thread_safe() const { return true; }
+
+  // Throws FileError (or another exception with a clear message) when it cannot predict.
+  virtual Prediction predict(const PredictionInput& input) = 0;
+
+  // Peak device memory in bytes when the predictor can measure it (a GPU allocator); otherwise
+  // the run records the process's peak resident memory.
+  virtual std::optional<std::int64_t> peak_device_memory() const { return std::nullopt; }
+};
+
+struct PredictorOptions {
+  std::map<std::string, std::string> parameters;  // --param key=value
+  std::optional<double> max_disparity;            // the run's --max-disp, a hint for the search range
+  std::string device = "auto";                    // cpu, cuda, auto (neural predictors)
+};
+
+// Throws rose::data::UsageError for an unknown spec or parameter, FileError for a bad file.
+std::unique_ptr<Predictor> make_predictor(const std::string& spec,
+                                          const PredictorOptions& options = {});
+
+// The specs make_predictor knows, for --help: {"sgbm", "dir:PATH", "torchscript:FILE.pt"}.
+std::string predictor_spec_help();
+
+}  // namespace rose::eval

@@ -1,0 +1,52 @@
+#pragma once
+
+// rose-bench report: tables, charts, pictures and machine-readable results for a set of benchmark
+// runs of one catalog.
+//
+//   report.md     the summary table (rows = runs, column groups = split labels with EPE and
+//                 Bad 3.0, then memory and time) and per-split details
+//   table.tex     the summary table for a paper (booktabs)
+//   report.html   self-contained: the table, inline SVG charts (grouped bars per split, error
+//                 curves bad-t over t) and embedded PNG panels of best and worst pairs
+//   results.csv   one row per run x split x metric x aggregation
+//   results.json  the same rows as objects {run, weather, metric, value, aggregation}
+//
+// Every table says which aggregation it shows; results.* hold both.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/eval/metrics.h"
+#include "rose/eval/published_results.h"
+#include "rose/eval/run_results.h"
+
+namespace rose::eval {
+
+struct ReportOptions {
+  std::vector<std::string> runs;                  // benchmark names, in row order
+  std::filesystem::path output_folder;
+  std::vector<std::string> formats = {"md", "html", "csv", "tex", "json"};
+  Aggregation aggregation = Aggregation::kImageMean;
+  Region region = Region::kAll;
+  std::vector<PublishedTable> published;          // comparison rows
+  bool panels = true;                             // pictures in report.html
+};
+
+struct ReportModel {
+  std::string catalog;                            // the catalog's path
+  std::vector<RunResults> runs;
+  std::vector<SuiteColumn> columns;
+  std::vector<PublishedTable> published;
+  Aggregation aggregation = Aggregation::kImageMean;
+  Region region = Region::kAll;
+};
+
+ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options);
+
+// Writes the requested formats atomically; returns the files written. Throws UsageError for an
+// unknown format.
+std::vector<std::filesystem::path> write_report(data::Catalog& catalog, const ReportOptions& options);
+
+}  // namespace rose::eval

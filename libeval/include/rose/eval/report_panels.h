@@ -1,0 +1,33 @@
+#pragma once
+
+// Qualitative panels for reports: for each run and split, its best and worst pair by EPE, shown as
+// left image, ground truth, prediction and KITTI-style error map. The catalog keeps counts, not
+// predictions, so the pictures are made by predicting those few pairs again with the predictor the
+// benchmark recorded (for dir: predictors, by reading their files again).
+
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/eval/run_results.h"
+
+namespace rose::eval {
+
+struct QualitativePanel {
+  std::string run;
+  std::string label;
+  std::string rank;              // "best" or "worst"
+  std::string caption;           // which pair, and its EPE and bad3
+  std::vector<std::string> pngs; // left, ground truth, prediction, error: PNG bytes
+};
+
+struct PanelSet {
+  std::vector<QualitativePanel> panels;
+  std::vector<std::string> notes;  // why some could not be drawn
+};
+
+// max_width: pictures wider than this are scaled down.
+PanelSet make_qualitative_panels(data::Catalog& catalog, const std::vector<RunResults>& runs,
+                                 int max_width = 480);
+
+}  // namespace rose::eval

@@ -1,0 +1,58 @@
+#pragma once
+
+// A recorded benchmark read back for reporting: per split label, each scored image's counts for one
+// region, its coverage and latency, so tables can aggregate either way (metrics.h).
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/eval/benchmark_store.h"
+#include "rose/eval/benchmark_suite.h"
+#include "rose/eval/metrics.h"
+
+namespace rose::eval {
+
+struct ScoredImage {
+  std::int64_t sample_id = 0;
+  std::int64_t rendition_id = 0;
+  ErrorCounts counts;         // the benchmark's primary scope ("filled", or "est" without
+                              // interpolation) in the chosen region
+  ErrorCounts est_counts;     // predicted pixels only
+  Coverage coverage;
+  double latency_ms = 0.0;
+};
+
+struct SplitResults {
+  std::string label;
+  std::vector<ScoredImage> images;
+  std::size_t failed = 0;
+
+  Metrics metrics(Aggregation aggregation) const;
+  Metrics est_metrics(Aggregation aggregation) const;
+  double density(Aggregation aggregation) const;
+  std::optional<double> median_latency_ms() const;
+};
+
+struct RunResults {
+  BenchmarkRecord benchmark;
+  bool interpolated = true;
+  std::optional<double> max_disparity;
+  std::vector<SuiteColumn> suite_columns;         // empty when run without a suite
+  std::map<std::string, SplitResults> splits;     // by label
+
+  std::optional<double> median_latency_ms() const;  // over every split
+};
+
+// Throws UsageError when no benchmark has that name.
+RunResults load_run_results(data::Catalog& catalog, const std::string& name,
+                            Region region = Region::kAll);
+
+// The columns of a report over several runs: the first run's suite columns that any run has,
+// then every other label (clear first, then alphabetical) with its label as title.
+std::vector<SuiteColumn> report_columns(const std::vector<RunResults>& runs);
+
+}  // namespace rose::eval

@@ -1,0 +1,106 @@
+#include "rose/eval/benchmark_inputs.h"
+
+#include <algorithm>
+
+#include "rose/data/image_io.h"
+#include "rose/eval/benchmark_suite.h"
+#include "rose/translate/weather_spec.h"
+
+namespace rose::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool has_ground_truth(const data::StereoSample& sample) {
+  return sample.files.disparity || sample.files.depth;
+}
+
+// The default severity of each weather's preset; a weather without a preset (a TorchScript
+// translator's own label) counts every severity as its default.
+class DefaultSeverities {
+ public:
+  explicit DefaultSeverities(fs::path folder) : folder_(std::move(folder)) {}
+
+  int of(const std::string& weather, int severity) {
+    auto found = cache_.find(weather);
+    if (found == cache_.end()) {
+      std::optional<int> value;
+      const fs::path preset = folder_ / (weather + ".yaml");
+      if (fs::is_regular_file(preset))
+        value = translate::load_weather_preset(preset).default_severity;
+      found = cache_.emplace(weather, value).first;
+    }
+    return found->second.value_or(severity);
+  }
+
+ private:
+  fs::path folder_;
+  std::map<std::string, std::optional<int>> cache_;
+};
+
+}  // namespace
+
+fs::path BenchmarkInput::left_image() const {
+  if (rendition) return fs::path(rendition->output_root) / rendition->left_path;
+  return sample->root / sample->sample.files.left;
+}
+
+BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const BenchmarkSelection& selection,
+                                         const fs::path& preset_folder) {
+  BenchmarkInputs result;
+  result.samples = catalog.samples(data::SampleFilter{selection.dataset, selection.split, {}});
+  const auto wanted = [&](const std::string& label) {
+    return selection.labels.empty() ||
+           std::find(selection.labels.begin(), selection.labels.end(), label) !=
+               selection.labels.end();
+  };
+
+  std::map<std::int64_t, std::vector<translate::RenditionRecord>> renditions;
+  for (translate::RenditionRecord& record : translate::RenditionStore(catalog).all())
+    if (record.status == "done") renditions[record.sample_id].push_back(std::move(record));
+
+  DefaultSeverities defaults(preset_folder);
+  for (const data::CatalogSample& row : result.samples) {
+    if (!has_ground_truth(row.sample)) {
+      ++result.without_ground_truth;
+      continue;
+    }
+    if (wanted(row.sample.weather)) result.inputs.push_back({&row, std::nullopt, row.sample.weather});
+    const auto found = renditions.find(row.sample.id);
+    if (found == renditions.end()) continue;
+    for (const translate::RenditionRecord& record : found->second) {
+      if (record.sample_revision != row.revision) continue;  // made from an older version
+      const std::string label = synthetic_split_label(
+          record.weather, record.severity, defaults.of(record.weather, record.severity));
+      if (wanted(label)) result.inputs.push_back({&row, record, label});
+    }
+  }
+  return result;
+}
+
+LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
+                               bool with_images) {
+  const data::CatalogSample& row = *input.sample;
+  data::StereoFrame frame = adapter.load_ground_truth(row.root, row.sample);
+  LoadedPair pair;
+  pair.truth.disparity = std::move(frame.disparity);
+  pair.truth.disparity_noc = std::move(frame.disparity_noc);
+  pair.truth.noc_mask = std::move(frame.noc_mask);
+  pair.truth.object_map = std::move(frame.object_map);
+  PredictionInput& prediction_input = pair.prediction_input;
+  prediction_input.calibration = row.sample.calibration;
+  prediction_input.size = cv::Size(row.sample.width, row.sample.height);
+  prediction_input.image_path = input.rendition ? input.rendition->left_path : row.sample.files.left;
+  if (with_images) {
+    const fs::path right = input.rendition
+                               ? fs::path(input.rendition->output_root) / input.rendition->right_path
+                               : row.root / row.sample.files.right;
+    prediction_input.left = data::read_image(input.left_image());
+    prediction_input.right = data::read_image(right);
+    prediction_input.size = prediction_input.left.size();
+  }
+  return pair;
+}
+
+}  // namespace rose::eval

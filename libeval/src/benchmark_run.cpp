@@ -1,0 +1,182 @@
+#include "rose/eval/benchmark_run.h"
+
+#include <chrono>
+#include <iostream>
+#include <mutex>
+
+#include <nlohmann/json.hpp>
+
+#include "process_memory.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/error.h"
+#include "rose/data/progress.h"
+#include "rose/data/recording_pipeline.h"
+#include "rose/eval/benchmark_store.h"
+
+namespace rose::eval {
+
+namespace {
+
+BenchmarkItem new_item(const BenchmarkInput& input, std::int64_t benchmark_id,
+                       std::int64_t run_id) {
+  BenchmarkItem item;
+  item.benchmark_id = benchmark_id;
+  item.sample_id = input.sample->sample.id;
+  item.rendition_id = input.rendition_id();
+  item.split_label = input.label;
+  item.sample_revision = input.sample->revision;
+  item.input_hash = input.rendition ? input.rendition->left_hash : "";
+  item.run_id = run_id;
+  return item;
+}
+
+bool is_finished(const std::map<BenchmarkItemKey, BenchmarkItem>& recorded,
+                 const BenchmarkItem& item) {
+  const auto found = recorded.find({item.sample_id, item.rendition_id});
+  return found != recorded.end() && found->second.status == "done" &&
+         found->second.sample_revision == item.sample_revision &&
+         found->second.input_hash == item.input_hash;
+}
+
+// What must match for a rerun under the same name to add to the same benchmark.
+void check_compatible(const BenchmarkRecord& existing, const BenchmarkRecord& wanted) {
+  const auto scoring = [](const std::string& options_json) {
+    const nlohmann::json options = nlohmann::json::parse(options_json);
+    return nlohmann::json{{"max_disp", options.value("max_disp", nlohmann::json())},
+                          {"interpolate", options.value("interpolate", true)}};
+  };
+  std::string difference;
+  if (existing.predictor != wanted.predictor || existing.predictor_version != wanted.predictor_version)
+    difference = "predictor " + existing.predictor + " (" + existing.predictor_version + ")";
+  else if (scoring(existing.options_json) != scoring(wanted.options_json))
+    difference = "scoring options " + scoring(existing.options_json).dump();
+  if (!difference.empty())
+    throw data::UsageError("benchmark '" + existing.name + "' was made with " + difference +
+                           "; use another --name, or --force to rescore it");
+}
+
+}  // namespace
+
+std::string benchmark_options_json(const BenchmarkOptions& options) {
+  nlohmann::json json;
+  json["max_disp"] = options.scoring.max_disparity ? nlohmann::json(*options.scoring.max_disparity)
+                                                   : nlohmann::json();
+  json["interpolate"] = options.scoring.interpolate;
+  json["predictor_parameters"] = nlohmann::json::parse(options.predictor_parameters_json);
+  json["dataset"] = options.selection.dataset ? nlohmann::json(*options.selection.dataset)
+                                              : nlohmann::json();
+  json["split"] = options.selection.split ? nlohmann::json(*options.selection.split)
+                                          : nlohmann::json();
+  json["labels"] = options.selection.labels;
+  json["jobs"] = options.jobs;
+  if (options.suite) {
+    nlohmann::json columns = nlohmann::json::array();
+    for (const SuiteColumn& column : options.suite->columns)
+      columns.push_back({{"label", column.label}, {"title", column.title}});
+    json["suite"] = {{"name", options.suite->name}, {"columns", columns}};
+  }
+  return json.dump();
+}
+
+BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
+                              const BenchmarkOptions& options) {
+  if (options.name.empty()) throw data::UsageError("a benchmark needs a --name");
+  reset_peak_resident_memory();
+
+  BenchmarkStore store(catalog);
+  BenchmarkRecord wanted;
+  wanted.name = options.name;
+  wanted.predictor = options.predictor_spec;
+  wanted.predictor_id = predictor.id();
+  wanted.predictor_version = predictor.version();
+  wanted.options_json = benchmark_options_json(options);
+  wanted.run_id = options.run_id;
+  if (const auto existing = store.find(options.name); existing && !options.force)
+    check_compatible(*existing, wanted);
+
+  BenchmarkReport report;
+  std::map<BenchmarkItemKey, BenchmarkItem> recorded;
+  catalog.write_transaction([&] {
+    report.benchmark_id = store.save(wanted);
+    if (!options.force) recorded = store.items(report.benchmark_id);
+  });
+
+  const BenchmarkInputs selected =
+      collect_benchmark_inputs(catalog, options.selection, options.preset_folder);
+  report.without_ground_truth = selected.without_ground_truth;
+  std::vector<const BenchmarkInput*> work;
+  for (const BenchmarkInput& input : selected.inputs) {
+    if (is_finished(recorded, new_item(input, report.benchmark_id, options.run_id))) {
+      ++report.already_done;
+      continue;
+    }
+    work.push_back(&input);
+  }
+  report.items = work.size();
+
+  std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
+  for (const BenchmarkInput* input : work)
+    if (!adapters.count(input->sample->sample.dataset))
+      adapters[input->sample->sample.dataset] =
+          data::make_dataset_adapter(input->sample->sample.dataset);
+
+  data::Progress progress("benchmark " + options.name, work.size(),
+                          options.progress ? *options.progress : std::cerr,
+                          options.progress == nullptr);
+  std::mutex predictor_mutex;
+  std::vector<BenchmarkItem> outcomes(work.size());
+  const auto score_one = [&](std::size_t index) {
+    const BenchmarkInput& input = *work[index];
+    BenchmarkItem& item = outcomes[index] = new_item(input, report.benchmark_id, options.run_id);
+    std::string source = input.left_image().string();
+    try {
+      const LoadedPair pair = load_benchmark_pair(
+          input, *adapters.at(input.sample->sample.dataset), predictor.needs_images());
+      Prediction prediction;
+      {
+        std::unique_lock<std::mutex> lock(predictor_mutex, std::defer_lock);
+        if (!predictor.thread_safe()) lock.lock();
+        const auto start = std::chrono::steady_clock::now();
+        prediction = predictor.predict(pair.prediction_input);
+        item.latency_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+      }
+      if (!prediction.source.empty()) source = prediction.source;
+      item.score = score_disparity(pair.truth, prediction.disparity, options.scoring);
+      item.status = "done";
+    } catch (const data::FileError& error) {
+      item.status = "failed";
+      item.problem = error.what();
+    } catch (const std::exception& error) {
+      item.status = "failed";
+      item.problem = source + ": " + error.what();
+    }
+  };
+  const auto record_one = [&](std::size_t index) -> std::size_t {
+    BenchmarkItem& item = outcomes[index];
+    store.record(item);
+    if (item.status == "done") {
+      ++report.done;
+    } else {
+      ++report.failed;
+      const std::string path = work[index]->left_image().string();
+      report.failures.push_back({item.split_label, path, item.problem});
+      if (options.run_id) catalog.record_problem(options.run_id, path, item.problem);
+    }
+    item = BenchmarkItem{};
+    progress.advance();
+    return 1;
+  };
+  data::run_recording_pipeline(catalog, work.size(),
+                               data::PipelineOptions{options.jobs, options.commit_every}, score_one,
+                               record_one);
+  progress.finish();
+
+  report.peak_memory_bytes =
+      predictor.peak_device_memory().value_or(peak_resident_memory_bytes());
+  if (!work.empty()) store.set_peak_memory(report.benchmark_id, report.peak_memory_bytes);
+  return report;
+}
+
+}  // namespace rose::eval

@@ -1,0 +1,196 @@
+#include "rose/eval/benchmark_store.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+namespace rose::eval {
+
+namespace {
+
+constexpr const char* kBenchmarkColumns =
+    "id, name, predictor, predictor_id, predictor_version, options_json, peak_memory_bytes, "
+    "run_id, created_at";
+
+BenchmarkRecord read_benchmark(SQLite::Statement& query) {
+  BenchmarkRecord record;
+  int c = 0;
+  record.id = query.getColumn(c++).getInt64();
+  record.name = query.getColumn(c++).getString();
+  record.predictor = query.getColumn(c++).getString();
+  record.predictor_id = query.getColumn(c++).getString();
+  record.predictor_version = query.getColumn(c++).getString();
+  record.options_json = query.getColumn(c++).getString();
+  if (!query.getColumn(c).isNull()) record.peak_memory_bytes = query.getColumn(c).getInt64();
+  ++c;
+  record.run_id = query.getColumn(c++).getInt64();
+  record.created_at = query.getColumn(c++).getString();
+  return record;
+}
+
+}  // namespace
+
+BenchmarkStore::BenchmarkStore(data::Catalog& catalog)
+    : catalog_(catalog),
+      upsert_item_(std::make_unique<SQLite::Statement>(
+          catalog.database(),
+          "INSERT INTO benchmark_items (benchmark_id, sample_id, rendition_id, split_label, "
+          "status, sample_revision, input_hash, ground_truth_pixels, predicted_pixels, "
+          "latency_ms, problem, run_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
+          "?12) ON CONFLICT (benchmark_id, sample_id, rendition_id) DO UPDATE SET "
+          "split_label = excluded.split_label, status = excluded.status, "
+          "sample_revision = excluded.sample_revision, input_hash = excluded.input_hash, "
+          "ground_truth_pixels = excluded.ground_truth_pixels, "
+          "predicted_pixels = excluded.predicted_pixels, latency_ms = excluded.latency_ms, "
+          "problem = excluded.problem, run_id = excluded.run_id, "
+          "created_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') RETURNING id")),
+      clear_counts_(std::make_unique<SQLite::Statement>(
+          catalog.database(), "DELETE FROM benchmark_counts WHERE item_id = ?1")),
+      insert_counts_(std::make_unique<SQLite::Statement>(
+          catalog.database(),
+          "INSERT INTO benchmark_counts (item_id, region, scope, valid, abs_error_sum, over_0_5, "
+          "over_1, over_2, over_3, over_4, over_5, d1) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
+          "?9, ?10, ?11, ?12)")) {}
+
+BenchmarkStore::~BenchmarkStore() = default;
+
+std::optional<BenchmarkRecord> BenchmarkStore::find(const std::string& name) const {
+  SQLite::Statement query(catalog_.database(), std::string("SELECT ") + kBenchmarkColumns +
+                                                   " FROM benchmarks WHERE name = ?1");
+  query.bind(1, name);
+  if (!query.executeStep()) return std::nullopt;
+  return read_benchmark(query);
+}
+
+std::vector<BenchmarkRecord> BenchmarkStore::all() const {
+  SQLite::Statement query(catalog_.database(),
+                          std::string("SELECT ") + kBenchmarkColumns + " FROM benchmarks ORDER BY id");
+  std::vector<BenchmarkRecord> records;
+  while (query.executeStep()) records.push_back(read_benchmark(query));
+  return records;
+}
+
+std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) {
+  SQLite::Statement upsert(
+      catalog_.database(),
+      "INSERT INTO benchmarks (name, predictor, predictor_id, predictor_version, options_json, "
+      "run_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6) ON CONFLICT (name) DO UPDATE SET "
+      "predictor = excluded.predictor, predictor_id = excluded.predictor_id, "
+      "predictor_version = excluded.predictor_version, options_json = excluded.options_json, "
+      "run_id = excluded.run_id RETURNING id");
+  upsert.bind(1, record.name);
+  upsert.bind(2, record.predictor);
+  upsert.bind(3, record.predictor_id);
+  upsert.bind(4, record.predictor_version);
+  upsert.bind(5, record.options_json);
+  if (record.run_id) upsert.bind(6, record.run_id);
+  upsert.executeStep();
+  return upsert.getColumn(0).getInt64();
+}
+
+void BenchmarkStore::set_peak_memory(std::int64_t benchmark_id, std::int64_t bytes) {
+  SQLite::Statement update(catalog_.database(),
+                           "UPDATE benchmarks SET peak_memory_bytes = ?2 WHERE id = ?1");
+  update.bind(1, benchmark_id);
+  update.bind(2, bytes);
+  update.exec();
+}
+
+void BenchmarkStore::record(const BenchmarkItem& item) {
+  SQLite::Statement& s = *upsert_item_;
+  s.reset();
+  s.clearBindings();
+  s.bind(1, item.benchmark_id);
+  s.bind(2, item.sample_id);
+  s.bind(3, item.rendition_id);
+  s.bind(4, item.split_label);
+  s.bind(5, item.status);
+  s.bind(6, item.sample_revision);
+  s.bind(7, item.input_hash);
+  if (item.status == "done") {
+    s.bind(8, item.score.ground_truth_pixels);
+    s.bind(9, item.score.predicted_pixels);
+  }
+  if (item.latency_ms) s.bind(10, *item.latency_ms);
+  s.bind(11, item.problem);
+  if (item.run_id) s.bind(12, item.run_id);
+  s.executeStep();
+  const std::int64_t item_id = s.getColumn(0).getInt64();
+  s.reset();
+
+  clear_counts_->reset();
+  clear_counts_->bind(1, item_id);
+  clear_counts_->exec();
+  if (item.status != "done") return;
+  for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
+    for (int r = 0; r < kRegionCount; ++r) {
+      const Region region = static_cast<Region>(r);
+      const std::optional<ErrorCounts>& counts = item.score.at(scope, region);
+      if (!counts) continue;
+      SQLite::Statement& insert = *insert_counts_;
+      insert.reset();
+      insert.bind(1, item_id);
+      insert.bind(2, region_name(region));
+      insert.bind(3, scope_name(scope));
+      insert.bind(4, counts->valid);
+      insert.bind(5, counts->abs_error_sum);
+      for (std::size_t i = 0; i < counts->over.size(); ++i)
+        insert.bind(static_cast<int>(6 + i), counts->over[i]);
+      insert.bind(12, counts->d1);
+      insert.exec();
+    }
+  }
+}
+
+std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t benchmark_id,
+                                                                bool with_counts) const {
+  SQLite::Statement query(
+      catalog_.database(),
+      "SELECT id, sample_id, rendition_id, split_label, status, sample_revision, input_hash, "
+      "ground_truth_pixels, predicted_pixels, latency_ms, problem, run_id "
+      "FROM benchmark_items WHERE benchmark_id = ?1");
+  query.bind(1, benchmark_id);
+  std::map<BenchmarkItemKey, BenchmarkItem> items;
+  std::map<std::int64_t, BenchmarkItem*> by_id;
+  while (query.executeStep()) {
+    BenchmarkItem item;
+    int c = 0;
+    item.id = query.getColumn(c++).getInt64();
+    item.benchmark_id = benchmark_id;
+    item.sample_id = query.getColumn(c++).getInt64();
+    item.rendition_id = query.getColumn(c++).getInt64();
+    item.split_label = query.getColumn(c++).getString();
+    item.status = query.getColumn(c++).getString();
+    item.sample_revision = query.getColumn(c++).getInt64();
+    item.input_hash = query.getColumn(c++).getString();
+    item.score.ground_truth_pixels = query.getColumn(c++).getInt64();
+    item.score.predicted_pixels = query.getColumn(c++).getInt64();
+    if (!query.getColumn(c).isNull()) item.latency_ms = query.getColumn(c).getDouble();
+    ++c;
+    item.problem = query.getColumn(c++).getString();
+    item.run_id = query.getColumn(c++).getInt64();
+    BenchmarkItem& stored = items[{item.sample_id, item.rendition_id}] = std::move(item);
+    by_id[stored.id] = &stored;
+  }
+  if (!with_counts) return items;
+  SQLite::Statement counts_query(
+      catalog_.database(),
+      "SELECT c.item_id, c.region, c.scope, c.valid, c.abs_error_sum, c.over_0_5, c.over_1, "
+      "c.over_2, c.over_3, c.over_4, c.over_5, c.d1 FROM benchmark_counts c "
+      "JOIN benchmark_items i ON i.id = c.item_id WHERE i.benchmark_id = ?1");
+  counts_query.bind(1, benchmark_id);
+  while (counts_query.executeStep()) {
+    const auto found = by_id.find(counts_query.getColumn(0).getInt64());
+    const std::optional<Region> region = region_from_name(counts_query.getColumn(1).getString());
+    if (found == by_id.end() || !region) continue;
+    const Scope scope = counts_query.getColumn(2).getString() == "est" ? Scope::kEst : Scope::kFilled;
+    ErrorCounts counts;
+    counts.valid = counts_query.getColumn(3).getInt64();
+    counts.abs_error_sum = counts_query.getColumn(4).getDouble();
+    for (std::size_t i = 0; i < counts.over.size(); ++i)
+      counts.over[i] = counts_query.getColumn(static_cast<int>(5 + i)).getInt64();
+    counts.d1 = counts_query.getColumn(11).getInt64();
+    found->second->score.at(scope, *region) = counts;
+  }
+  return items;
+}
+
+}  // namespace rose::eval

@@ -1,0 +1,38 @@
+#include <iostream>
+
+#include "directory_predictor.h"
+#include "rose/data/error.h"
+#include "rose/eval/predictor.h"
+#include "sgbm_predictor.h"
+#ifdef ROSE_WITH_TORCH
+#include "torch/torchscript_predictor.h"
+#endif
+
+namespace rose::eval {
+
+namespace {
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
+
+}  // namespace
+
+std::unique_ptr<Predictor> make_predictor(const std::string& spec, const PredictorOptions& options) {
+  if (spec == "sgbm") return make_sgbm_predictor(options);
+  if (starts_with(spec, "dir:") && spec.size() > 4)
+    return make_directory_predictor(spec.substr(4), options);
+  if (starts_with(spec, "torchscript:") && spec.size() > 12) {
+#ifdef ROSE_WITH_TORCH
+    return make_torchscript_predictor(spec.substr(12), options, &std::cerr);
+#else
+    throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
+                           "libtorch-dev and reconfigure)");
+#endif
+  }
+  throw data::UsageError("unknown predictor '" + spec + "' (" + predictor_spec_help() + ")");
+}
+
+std::string predictor_spec_help() { return "sgbm, dir:PATH or torchscript:FILE.pt"; }
+
+}  // namespace rose::eval

@@ -1,0 +1,55 @@
+#include "rose/eval/report.h"
+
+#include <algorithm>
+
+#include "rose/data/atomic_file.h"
+#include "rose/data/error.h"
+#include "rose/eval/report_writers.h"
+
+namespace rose::eval {
+
+namespace fs = std::filesystem;
+
+ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options) {
+  if (options.runs.empty()) throw data::UsageError("a report needs at least one run (--runs)");
+  ReportModel model;
+  model.catalog = catalog.path().string();
+  for (const std::string& name : options.runs)
+    model.runs.push_back(load_run_results(catalog, name, options.region));
+  model.columns = report_columns(model.runs);
+  model.published = options.published;
+  model.aggregation = options.aggregation;
+  model.region = options.region;
+  return model;
+}
+
+std::vector<fs::path> write_report(data::Catalog& catalog, const ReportOptions& options) {
+  static const std::vector<std::string> kFormats = {"md", "html", "csv", "tex", "json"};
+  for (const std::string& format : options.formats)
+    if (std::find(kFormats.begin(), kFormats.end(), format) == kFormats.end())
+      throw data::UsageError("unknown report format '" + format + "' (md, html, csv, tex, json)");
+  const auto wants = [&](const char* format) {
+    return std::find(options.formats.begin(), options.formats.end(), format) !=
+           options.formats.end();
+  };
+
+  const ReportModel model = build_report_model(catalog, options);
+  fs::create_directories(options.output_folder);
+  std::vector<fs::path> written;
+  const auto write = [&](const char* name, const std::string& text) {
+    const fs::path path = options.output_folder / name;
+    data::write_file_atomically(path, text);
+    written.push_back(path);
+  };
+  if (wants("md")) write("report.md", markdown_report(model));
+  if (wants("tex")) write("table.tex", latex_table(model));
+  if (wants("csv")) write("results.csv", results_csv(model));
+  if (wants("json")) write("results.json", results_json(model));
+  if (wants("html")) {
+    const PanelSet panels = options.panels ? make_qualitative_panels(catalog, model.runs) : PanelSet{};
+    write("report.html", html_report(model, panels));
+  }
+  return written;
+}
+
+}  // namespace rose::eval

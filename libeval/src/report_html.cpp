@@ -1,0 +1,141 @@
+// report.html: one self-contained page (inline CSS, SVG and PNG data URIs; no network).
+
+#include <sstream>
+
+#include "base64.h"
+#include "rose/data/version.h"
+#include "rose/eval/report_writers.h"
+#include "rose/eval/summary_table.h"
+#include "svg_charts.h"
+
+namespace rose::eval {
+
+namespace {
+
+constexpr const char* kStyle = R"css(
+body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1400px; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 14px; }
+th, td { padding: 4px 10px; text-align: right; border-bottom: 1px solid #ddd; }
+th:first-child, td:first-child { text-align: left; }
+thead tr:first-child th { border-bottom: 1px solid #888; }
+tr.published td { color: #666; font-style: italic; }
+.charts { display: flex; flex-wrap: wrap; gap: 12px; }
+.panel { margin: 1em 0; }
+.panel figure { display: inline-block; margin: 0 6px 6px 0; }
+.panel img { display: block; image-rendering: pixelated; }
+figcaption { font-size: 12px; color: #555; }
+.note { color: #a33; }
+)css";
+
+// After loading, the page says on <body> whether every picture decoded and every chart is present,
+// so a headless browser (and the test suite) can check that it rendered.
+constexpr const char* kRenderCheck = R"js(
+window.addEventListener('load', function () {
+  var images = Array.prototype.slice.call(document.images);
+  var decoded = images.every(function (image) { return image.complete && image.naturalWidth > 0; });
+  var charts = document.querySelectorAll('svg.chart').length;
+  document.body.setAttribute('data-images', String(images.length));
+  document.body.setAttribute('data-charts', String(charts));
+  document.body.setAttribute('data-rendered', decoded && charts > 0 ? 'ok' : 'broken');
+});
+)js";
+
+void summary_html(std::ostringstream& out, const SummaryTable& table) {
+  out << "<table id=\"summary\"><caption>" << xml_escape(table.caption)
+      << "</caption><thead><tr><th rowspan=\"2\">Run</th>";
+  for (const SuiteColumn& column : table.columns)
+    out << "<th colspan=\"2\">" << xml_escape(column.title) << "</th>";
+  out << "<th>Mem.</th><th>Time</th></tr><tr>";
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out << "<th>EPE</th><th>Bad 3.0</th>";
+  out << "<th>(GB)</th><th>(s)</th></tr></thead><tbody>";
+  for (const SummaryRow& row : table.rows) {
+    out << "<tr" << (row.published ? " class=\"published\"" : "") << "><td>"
+        << xml_escape(row.name) << "</td>";
+    for (const SummaryCell& cell : row.cells)
+      out << "<td>" << format_number(cell.epe, 2) << "</td><td>" << format_number(cell.bad3, 2)
+          << "</td>";
+    out << "<td>" << format_number(row.memory_gb, 2) << "</td><td>"
+        << format_number(row.time_s, 3) << "</td></tr>";
+  }
+  out << "</tbody></table>";
+}
+
+void charts_html(std::ostringstream& out, const ReportModel& model) {
+  std::vector<std::string> groups;
+  for (const SuiteColumn& column : model.columns) groups.push_back(column.title);
+  const auto per_split = [&](const std::string& metric) {
+    std::vector<ChartSeries> series;
+    for (const RunResults& run : model.runs) {
+      ChartSeries one{run.benchmark.name, {}};
+      for (const SuiteColumn& column : model.columns) {
+        const auto split = run.splits.find(column.label);
+        if (split == run.splits.end() || split->second.images.empty())
+          one.values.push_back(std::nullopt);
+        else
+          one.values.push_back(split->second.metrics(model.aggregation).value(metric));
+      }
+      series.push_back(std::move(one));
+    }
+    return series;
+  };
+  out << "<h2>Per split</h2><div class=\"charts\">"
+      << grouped_bar_chart("EPE per split", "EPE (px)", groups, per_split("epe"))
+      << grouped_bar_chart("Bad 3.0 per split", "pixels with error > 3 px (%)", groups,
+                           per_split("bad3"))
+      << "</div><h2>Error curves</h2><p>Percent of pixels whose error exceeds t, for each "
+         "threshold t of the benchmark.</p><div class=\"charts\">";
+  const std::vector<double> thresholds(kErrorThresholds.begin(), kErrorThresholds.end());
+  for (const SuiteColumn& column : model.columns) {
+    std::vector<ChartSeries> series;
+    for (const RunResults& run : model.runs) {
+      const auto split = run.splits.find(column.label);
+      if (split == run.splits.end() || split->second.images.empty()) continue;
+      const Metrics metrics = split->second.metrics(model.aggregation);
+      ChartSeries one{run.benchmark.name, {}};
+      for (const double bad : metrics.bad) one.values.push_back(bad);
+      series.push_back(std::move(one));
+    }
+    if (!series.empty())
+      out << line_chart(column.title, "threshold t (px)", "error > t (%)", thresholds, series);
+  }
+  out << "</div>";
+}
+
+void panels_html(std::ostringstream& out, const ReportModel& model, const PanelSet& panels) {
+  out << "<h2>Best and worst pairs</h2><p>Left image, ground truth, prediction and error map "
+         "(KITTI colours: blue well below the D1 outlier threshold, white at it, red beyond).</p>";
+  for (const std::string& note : panels.notes)
+    out << "<p class=\"note\">" << xml_escape(note) << "</p>";
+  static const char* const kRoles[] = {"left image", "ground truth", "prediction", "error"};
+  for (const SuiteColumn& column : model.columns) {
+    for (const QualitativePanel& panel : panels.panels) {
+      if (panel.label != column.label) continue;
+      out << "<div class=\"panel\"><h3>" << xml_escape(column.title) << ", "
+          << xml_escape(panel.run) << ": " << panel.rank << "</h3><p>" << xml_escape(panel.caption)
+          << "</p>";
+      for (std::size_t i = 0; i < panel.pngs.size(); ++i)
+        out << "<figure><img alt=\"" << kRoles[i % 4] << "\" src=\"data:image/png;base64,"
+            << base64_encode(panel.pngs[i]) << "\"><figcaption>" << kRoles[i % 4]
+            << "</figcaption></figure>";
+      out << "</div>";
+    }
+  }
+}
+
+}  // namespace
+
+std::string html_report(const ReportModel& model, const PanelSet& panels) {
+  std::ostringstream out;
+  out << "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>Benchmark "
+         "report</title><style>"
+      << kStyle << "</style></head><body><h1>Benchmark report</h1><p>Catalog <code>"
+      << xml_escape(model.catalog) << "</code>, written by rose-bench " << rose::version()
+      << " (git " << rose::git_revision() << ").</p>";
+  summary_html(out, summary_table(model));
+  charts_html(out, model);
+  panels_html(out, model, panels);
+  out << "<script>" << kRenderCheck << "</script></body></html>\n";
+  return out.str();
+}
+
+}  // namespace rose::eval

@@ -1,0 +1,139 @@
+// report.md and table.tex.
+
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/version.h"
+#include "rose/eval/report_writers.h"
+#include "rose/eval/summary_table.h"
+
+namespace rose::eval {
+
+namespace {
+
+std::string latex_escape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    switch (c) {
+      case '_': case '&': case '%': case '#': case '$': case '{': case '}':
+        escaped += '\\';
+        escaped += c;
+        break;
+      case '~': escaped += "\\textasciitilde{}"; break;
+      case '^': escaped += "\\textasciicircum{}"; break;
+      case '\\': escaped += "\\textbackslash{}"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+std::string markdown_escape(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (c == '|') escaped += '\\';
+    escaped += c;
+  }
+  return escaped;
+}
+
+}  // namespace
+
+std::string markdown_report(const ReportModel& model) {
+  const SummaryTable table = summary_table(model);
+  std::ostringstream out;
+  out << "# Benchmark report\n\n"
+      << "Catalog `" << model.catalog << "`, written by rose-bench " << rose::version() << " (git "
+      << rose::git_revision() << ").\n\n## Summary\n\n" << table.caption << "\n\n| Run |";
+  for (const SuiteColumn& column : table.columns)
+    out << " " << markdown_escape(column.title) << " EPE | " << markdown_escape(column.title)
+        << " Bad 3.0 |";
+  out << " Mem. (GB) | Time (s) |\n|---|";
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out << "---:|---:|";
+  out << "---:|---:|\n";
+  for (const SummaryRow& row : table.rows) {
+    out << "| " << markdown_escape(row.name) << " |";
+    for (const SummaryCell& cell : row.cells)
+      out << " " << format_number(cell.epe, 2) << " | " << format_number(cell.bad3, 2) << " |";
+    out << " " << format_number(row.memory_gb, 2) << " | " << format_number(row.time_s, 3)
+        << " |\n";
+  }
+
+  out << "\n## Runs\n\n";
+  for (const RunResults& run : model.runs) {
+    std::size_t scored = 0, failed = 0;
+    for (const auto& [label, split] : run.splits) {
+      scored += split.images.size();
+      failed += split.failed;
+    }
+    out << "- **" << markdown_escape(run.benchmark.name) << "**: predictor `"
+        << run.benchmark.predictor << "` (" << run.benchmark.predictor_id << " "
+        << markdown_escape(run.benchmark.predictor_version) << "), "
+        << (run.interpolated ? "holes filled by the KITTI background interpolation"
+                             : "only predicted pixels scored")
+        << ", max disparity " << format_number(run.max_disparity, 0) << "; " << scored
+        << " pairs scored, " << failed << " failed; recorded " << run.benchmark.created_at << ".\n";
+  }
+
+  out << "\n## Every metric per split (" << aggregation_name(model.aggregation) << ", region "
+      << region_name(model.region) << ")\n\n"
+      << "| Run | Split | Pairs | Failed | EPE | Bad 0.5 | Bad 1 | Bad 2 | Bad 3 | Bad 4 | Bad 5 "
+         "| D1 | Density | est. EPE | est. Bad 3 |\n"
+      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const RunResults& run : model.runs) {
+    for (const SuiteColumn& column : model.columns) {
+      const auto found = run.splits.find(column.label);
+      if (found == run.splits.end()) continue;
+      const SplitResults& split = found->second;
+      const Metrics metrics = split.metrics(model.aggregation);
+      const Metrics est = split.est_metrics(model.aggregation);
+      out << "| " << markdown_escape(run.benchmark.name) << " | " << markdown_escape(column.title)
+          << " | " << split.images.size() << " | " << split.failed << " | "
+          << format_number(metrics.epe, 3);
+      for (const double bad : metrics.bad) out << " | " << format_number(bad, 2);
+      out << " | " << format_number(metrics.d1, 2) << " | "
+          << format_number(split.density(model.aggregation), 1) << " | "
+          << format_number(est.epe, 3) << " | " << format_number(est.bad[3], 2) << " |\n";
+    }
+  }
+  out << "\nBad t: percent of pixels with error > t px; D1: error > 3 px and > 5% of the true "
+         "disparity; density: percent of ground-truth pixels the prediction covered; est.: only "
+         "those pixels.\n";
+  return out.str();
+}
+
+std::string latex_table(const ReportModel& model) {
+  const SummaryTable table = summary_table(model);
+  std::ostringstream out;
+  out << "% Written by rose-bench " << rose::version() << " (git " << rose::git_revision()
+      << "). Needs \\usepackage{booktabs}.\n"
+      << "\\begin{table*}[t]\n  \\centering\n  \\caption{" << latex_escape(table.caption)
+      << "}\n  \\begin{tabular}{l";
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out << "cc";
+  out << "cc}\n    \\toprule\n   ";
+  for (const SuiteColumn& column : table.columns)
+    out << " & \\multicolumn{2}{c}{" << latex_escape(column.title) << "}";
+  out << " & Mem. & Time \\\\\n   ";
+  for (std::size_t i = 0; i < table.columns.size(); ++i)
+    out << " \\cmidrule(lr){" << 2 + 2 * i << "-" << 3 + 2 * i << "}";
+  out << "\n    Method";
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out << " & EPE & Bad 3.0";
+  out << " & (GB) & (s) \\\\\n    \\midrule\n";
+  bool in_published = false;
+  for (const SummaryRow& row : table.rows) {
+    if (row.published && !in_published) {
+      out << "    \\midrule\n";
+      in_published = true;
+    }
+    out << "    " << latex_escape(row.name);
+    for (const SummaryCell& cell : row.cells)
+      out << " & " << format_number(cell.epe, 2) << " & " << format_number(cell.bad3, 2);
+    out << " & " << format_number(row.memory_gb, 2) << " & " << format_number(row.time_s, 3)
+        << " \\\\\n";
+  }
+  out << "    \\bottomrule\n  \\end{tabular}\n\\end{table*}\n";
+  return out.str();
+}
+
+}  // namespace rose::eval

@@ -1,0 +1,77 @@
+#include "rose/eval/summary_table.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace rose::eval {
+
+namespace {
+
+std::optional<double> finite(double value) {
+  return std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
+}
+
+}  // namespace
+
+std::string format_number(std::optional<double> value, int decimals) {
+  if (!value || !std::isfinite(*value)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, *value);
+  return text;
+}
+
+SummaryTable summary_table(const ReportModel& model) {
+  SummaryTable table;
+  table.columns = model.columns;
+  for (const RunResults& run : model.runs) {
+    SummaryRow row;
+    row.name = run.benchmark.name;
+    for (const SuiteColumn& column : model.columns) {
+      SummaryCell cell;
+      const auto split = run.splits.find(column.label);
+      if (split != run.splits.end() && !split->second.images.empty()) {
+        const Metrics metrics = split->second.metrics(model.aggregation);
+        cell.epe = finite(metrics.epe);
+        cell.bad3 = finite(metrics.bad[3]);
+      }
+      row.cells.push_back(cell);
+    }
+    if (run.benchmark.peak_memory_bytes)
+      row.memory_gb = static_cast<double>(*run.benchmark.peak_memory_bytes) / (1 << 30);
+    if (const auto latency = run.median_latency_ms()) row.time_s = *latency / 1000.0;
+    table.rows.push_back(std::move(row));
+  }
+  for (const PublishedTable& published : model.published) {
+    for (const PublishedRow& source : published.rows) {
+      SummaryRow row;
+      row.name = source.method + " (published)";
+      row.published = true;
+      for (const SuiteColumn& column : model.columns) {
+        SummaryCell cell;
+        const auto split = source.values.find(column.label);
+        if (split != source.values.end()) {
+          if (split->second.count("epe")) cell.epe = split->second.at("epe");
+          if (split->second.count("bad3")) cell.bad3 = split->second.at("bad3");
+        }
+        row.cells.push_back(cell);
+      }
+      row.memory_gb = source.memory_gb;
+      row.time_s = source.time_s;
+      table.rows.push_back(std::move(row));
+    }
+  }
+  table.caption = std::string("EPE in pixels and Bad 3.0 in percent, ") +
+                  (model.aggregation == Aggregation::kImageMean
+                       ? "mean of per-image values"
+                       : "pixel-weighted (counts summed over images)") +
+                  ", region '" + region_name(model.region) +
+                  "'. Mem.: peak memory of the run (GB); Time: median seconds per pair.";
+  for (const PublishedTable& published : model.published) {
+    table.caption += " Rows marked (published) are figures from " +
+                     (published.source.empty() ? published.name : published.source) + " (" +
+                     published.aggregation + "), not measured here.";
+  }
+  return table;
+}
+
+}  // namespace rose::eval

@@ -1,0 +1,16 @@
+#pragma once
+
+// The subcommands of rose-bench, one file each.
+
+#include <CLI/CLI.hpp>
+
+#include "tool_support.h"
+
+namespace rose::tools::bench {
+
+void add_metrics_command(CLI::App& app, ToolContext& context);
+void add_run_command(CLI::App& app, ToolContext& context);
+void add_list_command(CLI::App& app, ToolContext& context);
+void add_report_command(CLI::App& app, ToolContext& context);
+
+}  // namespace rose::tools::bench

@@ -1,0 +1,57 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/data/error.h"
+#include "rose/eval/report.h"
+
+namespace rose::tools::bench {
+
+void add_report_command(CLI::App& app, ToolContext&) {
+  struct Options {
+    std::string db, runs, out, format = "md,html,csv,tex,json", aggregation = "image-mean",
+                               region = "all";
+    std::vector<std::string> published;
+    bool no_panels = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "report",
+      "Write a report of benchmark runs: report.md and table.tex (a paper-style table: rows = "
+      "runs, column groups = splits with EPE and Bad 3.0, then memory and time), report.html "
+      "(self-contained: charts and best/worst pictures), results.csv and results.json (every "
+      "metric, both aggregations).");
+  command->add_option("--db", options->db, "Catalog file")->required();
+  command->add_option("--runs", options->runs, "Comma-separated benchmark names, in row order")
+      ->required();
+  command->add_option("--out", options->out, "Output folder")->required();
+  command->add_option("--format", options->format, "Comma-separated: md, html, csv, tex, json")
+      ->capture_default_str();
+  command->add_option("--aggregation", options->aggregation,
+                      "Tables show image-mean (mean of per-image values, the RoSe convention) or "
+                      "pixel-weighted (the KITTI 2015 devkit)")
+      ->check(CLI::IsMember({"image-mean", "pixel-weighted"}))
+      ->capture_default_str();
+  command->add_option("--region", options->region, "all, noc, occ, fg, bg, noc-fg or noc-bg")
+      ->capture_default_str();
+  command->add_option("--published", options->published,
+                      "Comparison rows from manifests/published (name or file; repeatable)");
+  command->add_flag("--no-panels", options->no_panels, "No pictures in report.html");
+  command->callback([options] {
+    eval::ReportOptions report;
+    report.runs = split_list(options->runs);
+    report.output_folder = options->out;
+    report.formats = split_list(options->format);
+    report.aggregation = *eval::aggregation_from_name(options->aggregation);
+    const auto region = eval::region_from_name(options->region);
+    if (!region) throw data::UsageError("--region '" + options->region + "' is not a region");
+    report.region = *region;
+    for (const std::string& name : options->published)
+      report.published.push_back(eval::load_published_table(eval::find_published_table(name)));
+    report.panels = !options->no_panels;
+    const auto catalog = open_existing_catalog(options->db);
+    for (const auto& path : eval::write_report(*catalog, report)) std::cout << path.string() << '\n';
+  });
+}
+
+}  // namespace rose::tools::bench

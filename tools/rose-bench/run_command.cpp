@@ -1,0 +1,126 @@
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/error.h"
+#include "rose/eval/benchmark_run.h"
+#include "rose/eval/benchmark_suite.h"
+#include "rose/eval/predictor.h"
+
+namespace rose::tools::bench {
+
+namespace {
+
+std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts) {
+  std::map<std::string, std::string> parameters;
+  for (const std::string& text : texts) {
+    const auto equals = text.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw data::UsageError("--param '" + text + "' is not key=value");
+    parameters[text.substr(0, equals)] = text.substr(equals + 1);
+  }
+  return parameters;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string db, predictor, name, suite, split, dataset, weather, device = "auto";
+    std::vector<std::string> params;
+    double max_disp = 0.0;
+    int jobs = 0;
+    bool no_interpolate = false, force = false, quiet = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "Score a predictor on the catalog's pairs with ground truth, per split label: each "
+      "sample's own weather ('clear', 'foggy', 'rainy', 'night', ...) and its renditions "
+      "('syn-night', 'syn-fog', ...). Counts per pair are recorded under --name; rerunning the "
+      "same command resumes. Pairs that fail are recorded and listed; the exit code is then 3.");
+  command->add_option("--db", options->db, "Catalog file")->required();
+  command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
+  command->add_option("--name", options->name, "Name of this benchmark run")->required();
+  command->add_option("--suite", options->suite,
+                      "A suite from manifests/bench (name or file): dataset, split, columns");
+  command->add_option("--split", options->split, "Only samples of this split");
+  command->add_option("--dataset", options->dataset, "Only samples of this dataset");
+  command->add_option("--weather", options->weather,
+                      "Comma-separated split labels, e.g. clear,syn-fog (default: all)");
+  command->add_option("--max-disp", options->max_disp,
+                      "Do not score GT >= this (default: the suite's, else none)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--no-interpolate", options->no_interpolate,
+                    "Score only predicted pixels (no devkit hole filling)");
+  command->add_option("--param", options->params,
+                      "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
+  command->add_option("--device", options->device, "cpu, cuda or auto (neural predictors)")
+      ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
+      ->capture_default_str();
+  command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--force", options->force, "Rescore everything, even under a used name");
+  command->add_flag("--quiet", options->quiet, "No progress output");
+  command->callback([options, &context] {
+    eval::BenchmarkOptions benchmark;
+    benchmark.name = options->name;
+    benchmark.predictor_spec = options->predictor;
+    if (!options->suite.empty()) {
+      benchmark.suite = eval::load_benchmark_suite(eval::find_benchmark_suite(options->suite));
+      benchmark.selection.dataset = benchmark.suite->dataset;
+      benchmark.selection.split = benchmark.suite->split;
+      for (const eval::SuiteColumn& column : benchmark.suite->columns)
+        benchmark.selection.labels.push_back(column.label);
+      benchmark.scoring.max_disparity = benchmark.suite->max_disparity;
+    }
+    if (!options->dataset.empty()) benchmark.selection.dataset = options->dataset;
+    if (!options->split.empty()) benchmark.selection.split = options->split;
+    if (!options->weather.empty()) benchmark.selection.labels = split_list(options->weather);
+    if (options->max_disp > 0) benchmark.scoring.max_disparity = options->max_disp;
+    benchmark.scoring.interpolate = !options->no_interpolate;
+    benchmark.preset_folder = data::default_manifest_folder() / "weather";
+    benchmark.jobs = options->jobs;
+    benchmark.force = options->force;
+    benchmark.progress = options->quiet ? nullptr : &std::cerr;
+
+    eval::PredictorOptions predictor_options;
+    predictor_options.parameters = parse_parameters(options->params);
+    predictor_options.max_disparity = benchmark.scoring.max_disparity;
+    predictor_options.device = options->device;
+    benchmark.predictor_parameters_json = nlohmann::json(predictor_options.parameters).dump();
+    const auto predictor = eval::make_predictor(options->predictor, predictor_options);
+
+    const auto catalog = open_existing_catalog(options->db);
+    eval::BenchmarkReport report;
+    const nlohmann::json resolved = nlohmann::json::parse(eval::benchmark_options_json(benchmark));
+    run_recorded(*catalog, "rose-bench run", context, resolved, [&](std::int64_t run) {
+      benchmark.run_id = run;
+      report = eval::run_benchmark(*catalog, *predictor, benchmark);
+      for (const eval::BenchmarkFailure& failure : report.failures)
+        std::cerr << "failed " << failure.label << " " << failure.path << ": " << failure.problem
+                  << '\n';
+      return RunOutcome{report.failed > 0,
+                        {{"benchmark", options->name},
+                         {"items", report.items},
+                         {"done", report.done},
+                         {"failed", report.failed},
+                         {"already_done", report.already_done},
+                         {"without_ground_truth", report.without_ground_truth},
+                         {"peak_memory_bytes", report.peak_memory_bytes}}};
+    });
+    std::cout << "benchmark " << options->name << ": scored " << report.done << " pairs, "
+              << report.failed << " failed, " << report.already_done << " already done";
+    if (report.without_ground_truth)
+      std::cout << ", " << report.without_ground_truth << " samples without ground truth skipped";
+    std::cout << '\n';
+    if (report.done + report.already_done + report.failed == 0)
+      std::cerr << "warning: nothing matched the selection (see rose-synth list / status)\n";
+    context.exit_code = report.failed ? kExitPartialFailure : kExitOk;
+  });
+}
+
+}  // namespace rose::tools::bench
