@@ -6,4 +6,5 @@ target_link_libraries(rose_test_support PUBLIC rose::data GTest::gtest)
 
 add_subdirectory(data)
 add_subdirectory(translate)
+add_subdirectory(eval)
 add_subdirectory(tools)

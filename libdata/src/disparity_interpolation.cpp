@@ -7,36 +7,41 @@ namespace rose::data {
 
 namespace {
 
-// Fills `count` values starting at `first` with a stride, from `value`.
-void fill(float* first, int count, int stride, float value) {
-  for (int i = 0; i < count; ++i) first[static_cast<long>(i) * stride] = value;
-}
-
-// The row rule on one line of `length` values `stride` apart: interior runs take the minimum of
-// their two neighbours, the ends copy the nearest valid value. Returns false if nothing is valid.
-bool fill_line(float* line, int length, int stride, bool interior_runs) {
-  auto at = [&](int i) -> float& { return line[static_cast<long>(i) * stride]; };
+// The row rule on one row: interior runs of invalid pixels take the smaller of their two
+// neighbours, the ends copy the nearest valid value. Returns false if the row has no valid pixel.
+bool fill_row(float* row, int width) {
   int first_valid = -1, last_valid = -1;
-  for (int i = 0; i < length; ++i) {
-    if (std::isnan(at(i))) continue;
-    if (interior_runs && last_valid >= 0 && i - last_valid > 1)
-      fill(&at(last_valid + 1), i - last_valid - 1, stride, std::min(at(last_valid), at(i)));
+  for (int i = 0; i < width; ++i) {
+    if (std::isnan(row[i])) continue;
+    if (last_valid >= 0 && i - last_valid > 1)
+      std::fill(row + last_valid + 1, row + i, std::min(row[last_valid], row[i]));
     if (first_valid < 0) first_valid = i;
     last_valid = i;
   }
   if (first_valid < 0) return false;
-  fill(line, first_valid, stride, at(first_valid));
-  if (last_valid + 1 < length) fill(&at(last_valid + 1), length - last_valid - 1, stride, at(last_valid));
+  std::fill(row, row + first_valid, row[first_valid]);
+  std::fill(row + last_valid + 1, row + width, row[last_valid]);
   return true;
 }
 
 }  // namespace
 
 void interpolate_background(cv::Mat1f& disparity) {
-  CV_Assert(disparity.isContinuous());
   const int width = disparity.cols, height = disparity.rows;
-  for (int v = 0; v < height; ++v) fill_line(disparity[v], width, 1, true);
-  for (int u = 0; u < width; ++u) fill_line(&disparity(0, u), height, width, false);
+  // After the row pass every row is either entirely valid or entirely invalid, so the devkit's
+  // column pass (copy the first valid value of each column upwards, the last one downwards)
+  // amounts to copying the first valid row up and the last valid row down.
+  int first_valid_row = -1, last_valid_row = -1;
+  for (int v = 0; v < height; ++v) {
+    if (!fill_row(disparity[v], width)) continue;
+    if (first_valid_row < 0) first_valid_row = v;
+    last_valid_row = v;
+  }
+  if (first_valid_row < 0) return;
+  for (int v = 0; v < first_valid_row; ++v)
+    std::copy(disparity[first_valid_row], disparity[first_valid_row] + width, disparity[v]);
+  for (int v = last_valid_row + 1; v < height; ++v)
+    std::copy(disparity[last_valid_row], disparity[last_valid_row] + width, disparity[v]);
 }
 
 }  // namespace rose::data

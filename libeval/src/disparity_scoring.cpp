@@ -12,29 +12,48 @@ namespace {
 constexpr const char* kRegionNames[kRegionCount] = {"all", "noc", "occ", "fg", "bg", "noc-fg",
                                                     "noc-bg"};
 
-// One pixel's error, classified once and then added to each region it belongs to.
+// One pixel's error, classified once: how many thresholds it exceeds (they are ascending, so
+// that number says which ones) and whether it is a D1 outlier.
 struct PixelError {
   double error = 0.0;
-  std::array<bool, kErrorThresholds.size()> over{};
+  int thresholds_exceeded = 0;
   bool d1 = false;
 };
 
-PixelError classify(float truth, float predicted) {
+PixelError classify(double error, double truth) {
   PixelError pixel;
-  pixel.error = std::abs(static_cast<double>(predicted) - static_cast<double>(truth));
-  for (std::size_t i = 0; i < kErrorThresholds.size(); ++i)
-    pixel.over[i] = pixel.error > kErrorThresholds[i];
-  pixel.d1 = pixel.error > kD1AbsoluteThreshold &&
-             pixel.error > kD1RelativeThreshold * std::abs(static_cast<double>(truth));
+  pixel.error = error;
+  for (const double threshold : kErrorThresholds) pixel.thresholds_exceeded += error > threshold;
+  pixel.d1 = error > kD1AbsoluteThreshold && error > kD1RelativeThreshold * std::abs(truth);
   return pixel;
 }
 
-void add(ErrorCounts& counts, const PixelError& pixel) {
-  ++counts.valid;
-  counts.abs_error_sum += pixel.error;
-  for (std::size_t i = 0; i < pixel.over.size(); ++i) counts.over[i] += pixel.over[i];
-  counts.d1 += pixel.d1;
-}
+// Counts of one (scope, region) while scanning, as a histogram over "thresholds exceeded": the
+// hot loop of every benchmark, so adding a pixel is four additions.
+struct Accumulator {
+  std::int64_t valid = 0;
+  double abs_error_sum = 0.0;
+  std::array<std::int64_t, kErrorThresholds.size() + 1> histogram{};
+  std::int64_t d1 = 0;
+
+  void add(const PixelError& pixel) {
+    ++valid;
+    abs_error_sum += pixel.error;
+    ++histogram[static_cast<std::size_t>(pixel.thresholds_exceeded)];
+    d1 += pixel.d1;
+  }
+
+  ErrorCounts counts() const {
+    ErrorCounts result;
+    result.valid = valid;
+    result.abs_error_sum = abs_error_sum;
+    // e > threshold i  <=>  more than i thresholds exceeded.
+    for (std::size_t i = 0; i < result.over.size(); ++i)
+      for (std::size_t bin = i + 1; bin < histogram.size(); ++bin) result.over[i] += histogram[bin];
+    result.d1 = d1;
+    return result;
+  }
+};
 
 void require_same_size(const cv::Mat& map, const cv::Mat& truth, const char* what) {
   if (map.empty() || map.size() == truth.size()) return;
@@ -73,41 +92,32 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
   require_same_size(truth.noc_mask, gt, "the non-occlusion mask");
   require_same_size(truth.object_map, gt, "the object map");
 
-  cv::Mat1f filled;
+  // One buffer per thread, reused: a fresh map per pair would cost page faults on every pair.
+  thread_local cv::Mat1f filled;
   if (options.interpolate) {
-    filled = prediction.clone();
+    prediction.copyTo(filled);
     data::interpolate_background(filled);
   }
+  SampleScore score;
 
   const bool has_noc = !truth.disparity_noc.empty() || !truth.noc_mask.empty();
   const bool has_objects = !truth.object_map.empty();
-  SampleScore score;
-  for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
-    if (scope == Scope::kFilled && !options.interpolate) continue;
-    score.at(scope, Region::kAll).emplace();
-    if (has_noc) {
-      score.at(scope, Region::kNoc).emplace();
-      score.at(scope, Region::kOcc).emplace();
-    }
-    if (has_objects) {
-      score.at(scope, Region::kForeground).emplace();
-      score.at(scope, Region::kBackground).emplace();
-    }
-    if (has_noc && has_objects) {
-      score.at(scope, Region::kNocForeground).emplace();
-      score.at(scope, Region::kNocBackground).emplace();
-    }
-  }
-
   const double max_disparity = options.max_disparity.value_or(INFINITY);
   const auto scored = [max_disparity](float value) {
     return std::isfinite(value) && value < max_disparity;
   };
-  // Adds one pixel's error to a region in both scopes.
-  const auto add_to = [&score](Region region, const std::optional<PixelError>& filled_error,
-                               const std::optional<PixelError>& est_error) {
-    if (filled_error) add(*score.at(Scope::kFilled, region), *filled_error);
-    if (est_error) add(*score.at(Scope::kEst, region), *est_error);
+
+  // [scope][region]; interpolation never changes a predicted pixel, so a predicted pixel's error
+  // is the same in both scopes and is computed once.
+  std::array<std::array<Accumulator, kRegionCount>, 2> sums{};
+  constexpr int kFilled = static_cast<int>(Scope::kFilled);
+  constexpr int kEst = static_cast<int>(Scope::kEst);
+  const bool interpolate = options.interpolate;
+  const auto add_to = [&sums, interpolate](Region region, const PixelError& pixel,
+                                           bool predicted) {
+    const int r = static_cast<int>(region);
+    if (interpolate) sums[kFilled][r].add(pixel);
+    if (predicted) sums[kEst][r].add(pixel);
   };
 
   for (int y = 0; y < gt.rows; ++y) {
@@ -116,38 +126,60 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
     const std::uint8_t* mask_row = truth.noc_mask.empty() ? nullptr : truth.noc_mask[y];
     const std::uint8_t* object_row = has_objects ? truth.object_map[y] : nullptr;
     const float* predicted_row = prediction[y];
-    const float* filled_row = options.interpolate ? filled[y] : nullptr;
+    const float* filled_row = interpolate ? filled[y] : nullptr;
     for (int x = 0; x < gt.cols; ++x) {
       const bool in_all = scored(gt_row[x]);
       const bool in_noc = noc_row ? scored(noc_row[x]) : (mask_row && in_all && mask_row[x] == 255);
       if (!in_all && !in_noc) continue;
       const bool predicted = std::isfinite(predicted_row[x]);
-      const float filled_value =
-          filled_row ? (std::isfinite(filled_row[x]) ? filled_row[x] : kUnfilledDisparity) : 0.0f;
-      const auto errors_against = [&](float truth_value) {
-        std::pair<std::optional<PixelError>, std::optional<PixelError>> errors;
-        if (filled_row) errors.first = classify(truth_value, filled_value);
-        if (predicted) errors.second = classify(truth_value, predicted_row[x]);
-        return errors;
-      };
+      if (!predicted && !interpolate) {
+        if (in_all) ++score.ground_truth_pixels;
+        continue;
+      }
+      const float value = predicted ? predicted_row[x]
+                                    : (std::isfinite(filled_row[x]) ? filled_row[x]
+                                                                    : kUnfilledDisparity);
       const bool foreground = object_row && object_row[x] > 0;
+      PixelError pixel;
       if (in_all) {
         ++score.ground_truth_pixels;
         score.predicted_pixels += predicted;
-        const auto [filled_error, est_error] = errors_against(gt_row[x]);
-        add_to(Region::kAll, filled_error, est_error);
-        if (has_noc && !in_noc) add_to(Region::kOcc, filled_error, est_error);
-        if (object_row)
-          add_to(foreground ? Region::kForeground : Region::kBackground, filled_error, est_error);
+        pixel = classify(std::abs(static_cast<double>(value) - gt_row[x]), gt_row[x]);
+        add_to(Region::kAll, pixel, predicted);
+        if (has_noc && !in_noc) add_to(Region::kOcc, pixel, predicted);
+        if (object_row) add_to(foreground ? Region::kForeground : Region::kBackground, pixel, predicted);
       }
       if (in_noc) {
-        // A separate noc map is scored against its own values, as the devkit scores its file.
-        const auto [filled_error, est_error] = errors_against(noc_row ? noc_row[x] : gt_row[x]);
-        add_to(Region::kNoc, filled_error, est_error);
+        // A separate noc map is scored against its own values, as the devkit scores its file
+        // (they are the same values wherever both maps have one).
+        const float truth_value = noc_row ? noc_row[x] : gt_row[x];
+        if (!in_all || truth_value != gt_row[x])
+          pixel = classify(std::abs(static_cast<double>(value) - truth_value), truth_value);
+        add_to(Region::kNoc, pixel, predicted);
         if (object_row)
-          add_to(foreground ? Region::kNocForeground : Region::kNocBackground, filled_error,
-                 est_error);
+          add_to(foreground ? Region::kNocForeground : Region::kNocBackground, pixel, predicted);
       }
+    }
+  }
+
+  for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
+    if (scope == Scope::kFilled && !interpolate) continue;
+    const auto& scope_sums = sums[static_cast<int>(scope)];
+    const auto keep = [&](Region region) {
+      score.at(scope, region) = scope_sums[static_cast<int>(region)].counts();
+    };
+    keep(Region::kAll);
+    if (has_noc) {
+      keep(Region::kNoc);
+      keep(Region::kOcc);
+    }
+    if (has_objects) {
+      keep(Region::kForeground);
+      keep(Region::kBackground);
+    }
+    if (has_noc && has_objects) {
+      keep(Region::kNocForeground);
+      keep(Region::kNocBackground);
     }
   }
   return score;

@@ -1,6 +1,8 @@
 #include "sgbm_predictor.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 
 #include <nlohmann/json.hpp>
@@ -55,9 +57,14 @@ class SgbmPredictor final : public Predictor {
   }
 
   Prediction predict(const PredictionInput& input) override {
+    // OpenCV needs the search range inside the image; narrow images get a narrower range.
+    const int fitting = 16 * ((input.left.cols - 1) / 16);
+    if (fitting < 16)
+      throw std::invalid_argument("sgbm needs images at least 17 pixels wide");
+    const int num_disparities = std::min(parameters_.num_disparities, fitting);
     // A matcher per call: creating one is cheap and makes predict() safe on many threads.
     const cv::Ptr<cv::StereoSGBM> matcher = cv::StereoSGBM::create(
-        0, parameters_.num_disparities, parameters_.block_size, parameters_.p1, parameters_.p2,
+        0, num_disparities, parameters_.block_size, parameters_.p1, parameters_.p2,
         parameters_.disp12_max_diff, parameters_.pre_filter_cap, parameters_.uniqueness_ratio,
         parameters_.speckle_window, parameters_.speckle_range, opencv_mode(parameters_.mode));
     cv::Mat fixed_point;

@@ -3,7 +3,8 @@
 // OpenCV's semi-global block matching, the paper's SGM baseline.
 //
 // Parameters (--param key=value), with their defaults:
-//   num_disparities  --max-disp rounded up to a multiple of 16, else 192
+//   num_disparities  --max-disp rounded up to a multiple of 16, else 192 (narrowed to fit an
+//                    image narrower than that)
 //   block_size       5
 //   p1, p2           8·3·block_size², 32·3·block_size² (OpenCV's recommended smoothness for RGB)
 //   disp12_max_diff  1        left-right check tolerance in pixels

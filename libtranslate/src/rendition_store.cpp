@@ -44,7 +44,7 @@ void RenditionStore::record(const RenditionRecord& r) {
 
 std::map<RenditionKey, std::pair<std::string, std::int64_t>> RenditionStore::recorded() const {
   SQLite::Statement query(catalog_.database(),
-                          "SELECT id, sample_id, weather, severity, status, sample_revision "
+                          "SELECT sample_id, weather, severity, status, sample_revision "
                           "FROM renditions");
   std::map<RenditionKey, std::pair<std::string, std::int64_t>> rows;
   while (query.executeStep())

@@ -28,7 +28,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
     std::string db, out, weather = "night,fog,rain", translator = "physics", params, shard, format;
-    std::string split, dataset;
+    std::string split, dataset, source_weather = "clear";
     std::vector<std::string> set;
     int severity = 0, jobs = 0;
     std::uint64_t seed = 0;
@@ -63,6 +63,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Mark renditions whose consistency score exceeds this as rejected");
   command->add_option("--split", options->split, "Only samples of this split");
   command->add_option("--dataset", options->dataset, "Only samples of this dataset");
+  command->add_option("--source-weather", options->source_weather,
+                      "Translate the samples with this weather label (e.g. DrivingStereo's sunny)")
+      ->capture_default_str();
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] {
     if (options->translator != "physics")
@@ -89,6 +92,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     if (options->max_inconsistency > 0.0) synthesis.max_inconsistency = options->max_inconsistency;
     if (!options->split.empty()) synthesis.filter.split = options->split;
     if (!options->dataset.empty()) synthesis.filter.dataset = options->dataset;
+    synthesis.filter.weather = options->source_weather;
     synthesis.progress = options->quiet ? nullptr : &std::cerr;
 
     const auto opened = open_existing_catalog(options->db);
@@ -97,7 +101,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
         {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", options->shard},
         {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
-        {"split", options->split},   {"dataset", options->dataset}, {"translator", options->translator}};
+        {"split", options->split},   {"dataset", options->dataset},
+        {"source_weather", options->source_weather}, {"translator", options->translator}};
     translate::SynthesisReport report;
     run_recorded(catalog, "rose-synth run", context, resolved, [&](std::int64_t run) {
       synthesis.run_id = run;

@@ -1,0 +1,144 @@
+// Scoring throughput of rose-bench with precomputed predictions (the dir: predictor), side by side
+// with only decoding the same PNG files (ground truth, noc ground truth, object map, prediction):
+// the codec is the floor, and the goal is a ratio of at most 1.3.
+//
+//   evaluation_throughput [--pairs 200] [--jobs 1] [--rounds 3] [--work DIR]
+//
+// Renders 10 street-scene frames at KITTI size (1242x375) once, repeats them to `pairs` KITTI 2015
+// frames, writes a dense prediction for each (the ground truth perturbed, with 5% holes), indexes
+// them, then times both paths `rounds` times in alternation and prints the best of each.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "rose/data/catalog.h"
+#include "rose/data/dataset_indexer.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/disparity_io.h"
+#include "rose/data/image_io.h"
+#include "rose/data/procedural_noise.h"
+#include "rose/data/street_scene.h"
+#include "rose/eval/benchmark_run.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kDistinctFrames = 10;
+
+std::string frame_name(int index) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%06d", index);
+  return name;
+}
+
+void prepare(const fs::path& dataset, const fs::path& predictions, int pairs) {
+  const fs::path source = dataset.parent_path() / "distinct";
+  rose::data::StreetSceneOptions options;
+  options.frames = kDistinctFrames;
+  rose::data::write_street_scene_dataset(source, options);
+  for (int i = 0; i < pairs; ++i) {
+    const std::string from = frame_name(i % kDistinctFrames), to = frame_name(i);
+    for (const char* folder : {"image_2", "image_3", "disp_occ_0", "disp_noc_0", "obj_map"}) {
+      fs::create_directories(dataset / "training" / folder);
+      fs::copy_file(source / "training" / folder / (from + "_10.png"),
+                    dataset / "training" / folder / (to + "_10.png"),
+                    fs::copy_options::overwrite_existing);
+    }
+    fs::create_directories(dataset / "training/calib_cam_to_cam");
+    fs::copy_file(source / "training/calib_cam_to_cam" / (from + ".txt"),
+                  dataset / "training/calib_cam_to_cam" / (to + ".txt"),
+                  fs::copy_options::overwrite_existing);
+    // A plausible network output: dense, off by a smooth error of up to ~2 px, with 5% holes.
+    cv::Mat1f prediction =
+        rose::data::read_disparity(dataset / "training/disp_occ_0" / (to + "_10.png"));
+    rose::data::SplitMix64 random(static_cast<std::uint64_t>(i) + 1);
+    for (int y = 0; y < prediction.rows; ++y)
+      for (int x = 0; x < prediction.cols; ++x) {
+        float& d = prediction(y, x);
+        if (!std::isfinite(d)) d = 1.0f;  // networks predict the sky too
+        d += static_cast<float>(2.0 * std::sin(0.05 * x + i) * std::cos(0.07 * y));
+        d = std::max(d, 0.5f);
+        if (random.uniform() < 0.05) d = NAN;
+      }
+    rose::data::write_disparity(predictions / "training/image_2" / (to + "_10.png"), prediction);
+  }
+  fs::remove_all(source);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int pairs = 200, jobs = 1, rounds = 3;
+  fs::path work = fs::temp_directory_path() / "rose-bench-evaluation";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--pairs") pairs = std::stoi(argv[i + 1]);
+    else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
+    else if (flag == "--rounds") rounds = std::stoi(argv[i + 1]);
+    else if (flag == "--work") work = argv[i + 1];
+  }
+  const fs::path base = work / ("pairs-" + std::to_string(pairs));
+  const fs::path dataset = base / "kitti", predictions = base / "predictions";
+  if (!fs::exists(base / "complete")) {
+    std::printf("writing %d KITTI-size pairs with predictions ...\n", pairs);
+    prepare(dataset, predictions, pairs);
+    std::FILE* marker = std::fopen((base / "complete").c_str(), "w");
+    if (marker) std::fclose(marker);
+  }
+  const fs::path db = base / "bench.db";
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+  rose::data::Catalog catalog(db);
+  rose::data::index_dataset(catalog, *rose::data::make_dataset_adapter("kitti2015"), dataset);
+  const auto samples = catalog.samples();
+
+  const std::string spec = "dir:" + predictions.string();
+  auto predictor = rose::eval::make_predictor(spec);
+  rose::eval::BenchmarkOptions options;
+  options.name = "throughput";
+  options.predictor_spec = spec;
+  options.preset_folder = rose::data::default_manifest_folder() / "weather";
+  options.jobs = jobs;
+  options.force = true;
+  options.scoring.max_disparity = 192;
+
+  double best_decode = INFINITY, best_score = INFINITY;
+  for (int round = 0; round < rounds; ++round) {
+    auto start = std::chrono::steady_clock::now();
+    double checksum = 0;
+    for (const auto& row : samples) {
+      const fs::path& root = row.root;
+      const auto& files = row.sample.files;
+      checksum += rose::data::read_disparity(root / *files.disparity)(0, 0);
+      checksum += rose::data::read_disparity(root / *files.disparity_noc)(0, 0);
+      checksum += rose::data::read_image(root / *files.object_map).at<std::uint8_t>(0, 0);
+      checksum += rose::data::read_disparity(predictions / files.left)(0, 0);
+    }
+    best_decode = std::min(best_decode, seconds_since(start));
+
+    start = std::chrono::steady_clock::now();
+    const auto report = rose::eval::run_benchmark(catalog, *predictor, options);
+    best_score = std::min(best_score, seconds_since(start));
+    if (report.done != samples.size()) {
+      std::fprintf(stderr, "scored %zu of %zu pairs\n", report.done, samples.size());
+      return 1;
+    }
+    if (std::isnan(checksum)) std::printf("(checksum NaN)\n");
+  }
+  std::printf("%zu pairs at 1242x375, %d job(s), best of %d rounds:\n", samples.size(), jobs,
+              rounds);
+  std::printf("  decode only (4 PNGs per pair): %.3f s  %.1f ms/pair\n", best_decode,
+              1000 * best_decode / static_cast<double>(samples.size()));
+  std::printf("  rose-bench scoring (dir:):     %.3f s  %.1f ms/pair\n", best_score,
+              1000 * best_score / static_cast<double>(samples.size()));
+  std::printf("  ratio scoring / decode: %.2f (goal <= 1.3)\n", best_score / best_decode);
+  return 0;
+}

@@ -1,0 +1,10 @@
+foreach(subject benchmark_run disparity_scoring metrics predictor report)
+  rose_add_test(eval_${subject} SOURCES ${subject}_test.cc
+                DEPS rose::eval rose::translate nlohmann_json::nlohmann_json)
+endforeach()
+
+if(ROSE_WITH_TORCH)
+  rose_add_test(eval_torchscript_predictor SOURCES torchscript_predictor_test.cc
+                DEPS rose::eval ${TORCH_LIBRARIES})
+  target_precompile_headers(eval_torchscript_predictor_test REUSE_FROM rose_eval_torch)
+endif()

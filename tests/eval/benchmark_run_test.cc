@@ -1,0 +1,150 @@
+// Benchmark runs over a catalog: per-label items for samples and renditions, failures recorded
+// with reasons, resuming, and the rules for reusing a name.
+
+#include "rose/eval/benchmark_run.h"
+
+#include <gtest/gtest.h>
+
+#include "rose/data/dataset_indexer.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/disparity_io.h"
+#include "rose/data/error.h"
+#include "rose/data/street_scene.h"
+#include "rose/eval/benchmark_store.h"
+#include "rose/eval/run_results.h"
+#include "rose/translate/synthesis_pipeline.h"
+#include "test_support.h"
+
+namespace rose::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TemporaryFolder;
+
+class BenchmarkRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data::StreetSceneOptions scene;
+    scene.width = 160;
+    scene.height = 64;
+    scene.frames = 3;
+    data::write_street_scene_dataset(folder_ / "sample", scene);
+    catalog_ = std::make_unique<data::Catalog>(folder_ / "c.db");
+    data::index_dataset(*catalog_, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+  }
+
+  // Predictions that equal the ground truth, at dir:/training/image_2/<frame>.png.
+  fs::path perfect_predictions() {
+    const fs::path folder = folder_ / "predictions";
+    for (const auto& row : catalog_->samples()) {
+      const cv::Mat1f truth =
+          data::read_disparity(row.root / *row.sample.files.disparity, data::DisparityOptions{});
+      data::write_disparity(folder / row.sample.files.left, truth);
+    }
+    return folder;
+  }
+
+  BenchmarkOptions options(const std::string& name, const std::string& spec) {
+    BenchmarkOptions o;
+    o.name = name;
+    o.predictor_spec = spec;
+    o.preset_folder = data::default_manifest_folder() / "weather";
+    o.jobs = 2;
+    return o;
+  }
+
+  BenchmarkReport run(const std::string& name, const std::string& spec) {
+    auto predictor = make_predictor(spec);
+    return run_benchmark(*catalog_, *predictor, options(name, spec));
+  }
+
+  TemporaryFolder folder_;
+  std::unique_ptr<data::Catalog> catalog_;
+};
+
+TEST_F(BenchmarkRunTest, PerfectPredictionsScoreZeroAndEverythingIsRecorded) {
+  const std::string spec = "dir:" + perfect_predictions().string();
+  const BenchmarkReport report = run("perfect", spec);
+  EXPECT_EQ(report.items, 3u);
+  EXPECT_EQ(report.done, 3u);
+  EXPECT_EQ(report.failed, 0u);
+  EXPECT_GT(report.peak_memory_bytes, 0);
+  const RunResults results = load_run_results(*catalog_, "perfect");
+  ASSERT_EQ(results.splits.count("clear"), 1u);
+  const SplitResults& clear = results.splits.at("clear");
+  EXPECT_EQ(clear.images.size(), 3u);
+  EXPECT_DOUBLE_EQ(clear.metrics(Aggregation::kImageMean).epe, 0.0);
+  EXPECT_DOUBLE_EQ(clear.density(Aggregation::kPixelWeighted), 100.0);
+  // The street scene has noc maps and object maps: every region is recorded.
+  BenchmarkStore store(*catalog_);
+  for (const auto& [key, item] : store.items(report.benchmark_id, true))
+    for (int r = 0; r < kRegionCount; ++r)
+      EXPECT_TRUE(item.score.at(Scope::kFilled, static_cast<Region>(r)).has_value())
+          << region_name(static_cast<Region>(r));
+}
+
+TEST_F(BenchmarkRunTest, FailuresAreRecordedWithTheFileAndTheRunGoesOn) {
+  const fs::path predictions = perfect_predictions();
+  const auto samples = catalog_->samples();
+  fs::remove(predictions / samples[0].sample.files.left);
+  data::write_disparity(predictions / samples[1].sample.files.left, cv::Mat1f(10, 10, 1.0f));
+  const BenchmarkReport report = run("broken", "dir:" + predictions.string());
+  EXPECT_EQ(report.done, 1u);
+  ASSERT_EQ(report.failed, 2u);
+  std::string problems;
+  for (const BenchmarkFailure& failure : report.failures) problems += failure.problem + "\n";
+  EXPECT_NE(problems.find("no prediction file"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("10x10 but the ground truth is 160x64"), std::string::npos) << problems;
+  EXPECT_NE(problems.find((predictions / samples[1].sample.files.left).string()), std::string::npos)
+      << problems;
+
+  // Fixing the files and rerunning scores only what failed.
+  data::write_disparity(predictions / samples[1].sample.files.left,
+                        data::read_disparity(samples[1].root / *samples[1].sample.files.disparity));
+  data::write_disparity(predictions / samples[0].sample.files.left,
+                        data::read_disparity(samples[0].root / *samples[0].sample.files.disparity));
+  const BenchmarkReport again = run("broken", "dir:" + predictions.string());
+  EXPECT_EQ(again.already_done, 1u);
+  EXPECT_EQ(again.done, 2u);
+  EXPECT_EQ(again.failed, 0u);
+}
+
+TEST_F(BenchmarkRunTest, RenditionsAreScoredUnderSyntheticLabels) {
+  translate::SynthesisOptions synthesis;
+  synthesis.output_root = folder_ / "adverse";
+  synthesis.weathers = {"fog", "night"};
+  synthesis.preset_folder = data::default_manifest_folder() / "weather";
+  translate::run_synthesis(*catalog_, synthesis);
+  synthesis.weathers = {"fog"};
+  synthesis.severity = 5;
+  translate::run_synthesis(*catalog_, synthesis);
+
+  const BenchmarkReport report = run("sgbm", "sgbm");
+  EXPECT_EQ(report.done, 12u);
+  const RunResults results = load_run_results(*catalog_, "sgbm");
+  std::vector<std::string> labels;
+  for (const auto& [label, split] : results.splits) labels.push_back(label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"clear", "syn-fog", "syn-fog-s5", "syn-night"}));
+
+  // A selection by label scores only those.
+  auto predictor = make_predictor("sgbm");
+  BenchmarkOptions only_night = options("night-only", "sgbm");
+  only_night.selection.labels = {"syn-night"};
+  EXPECT_EQ(run_benchmark(*catalog_, *predictor, only_night).done, 3u);
+}
+
+TEST_F(BenchmarkRunTest, ANameIsReusedOnlyWithTheSamePredictorAndScoring) {
+  run("bench", "sgbm");
+  EXPECT_EQ(run("bench", "sgbm").already_done, 3u);
+  EXPECT_THROW(run("bench", "dir:" + perfect_predictions().string()), data::UsageError);
+  auto predictor = make_predictor("sgbm");
+  BenchmarkOptions other = options("bench", "sgbm");
+  other.scoring.max_disparity = 32.0;
+  EXPECT_THROW(run_benchmark(*catalog_, *predictor, other), data::UsageError);
+  other.force = true;
+  EXPECT_EQ(run_benchmark(*catalog_, *predictor, other).done, 3u);
+}
+
+}  // namespace
+}  // namespace rose::eval

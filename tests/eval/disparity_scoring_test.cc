@@ -1,0 +1,155 @@
+// Scoring against hand-computed cases: strict thresholds, the D1 rule at its boundaries, the
+// devkit's hole filling (row and column rules), all-invalid predictions, regions and max disparity.
+
+#include "rose/eval/disparity_scoring.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace rose::eval {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+GroundTruth truth_of(const cv::Mat1f& disparity) {
+  GroundTruth truth;
+  truth.disparity = disparity;
+  return truth;
+}
+
+const ErrorCounts& all_of(const SampleScore& score, Scope scope = Scope::kFilled) {
+  return *score.at(scope, Region::kAll);
+}
+
+TEST(DisparityScoring, ThresholdsAreStrict) {
+  // Errors 0.5, 1, 2, 3, 4, 5 exactly: none exceeds its own threshold.
+  const cv::Mat1f truth = (cv::Mat1f(1, 6) << 10, 10, 10, 10, 10, 10);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 6) << 10.5f, 11, 12, 13, 14, 15);
+  const ErrorCounts counts = all_of(score_disparity(truth_of(truth), prediction));
+  EXPECT_EQ(counts.valid, 6);
+  EXPECT_DOUBLE_EQ(counts.abs_error_sum, 0.5 + 1 + 2 + 3 + 4 + 5);
+  // e > 0.5: the five larger errors; e > 1: four; ... e > 5: none.
+  EXPECT_EQ(counts.over[0], 5);
+  EXPECT_EQ(counts.over[1], 4);
+  EXPECT_EQ(counts.over[2], 3);
+  EXPECT_EQ(counts.over[3], 2);
+  EXPECT_EQ(counts.over[4], 1);
+  EXPECT_EQ(counts.over[5], 0);
+}
+
+TEST(DisparityScoring, D1NeedsBothStrictConditions) {
+  const cv::Mat1f truth = (cv::Mat1f(1, 5) << 100, 100, 10, 10, 40);
+  // Errors: 5 on 100 is not > 5% of it (equal); 5.5 on 100 is both; 3 on 10 is not > 3;
+  // 3.5 on 10 and 3.5 on 40 are both.
+  const cv::Mat1f prediction = (cv::Mat1f(1, 5) << 105, 105.5f, 13, 13.5f, 36.5f);
+  const ErrorCounts counts = all_of(score_disparity(truth_of(truth), prediction));
+  EXPECT_EQ(counts.d1, 3);
+  // bad3 counts e > 3 alone: 5, 5.5, 3.5, 3.5 (not the exact 3).
+  EXPECT_EQ(counts.over[3], 4);
+
+  // Large disparities: 4 px on 100 is > 3 px but not > 5 px (5%), so it is bad3 and not D1.
+  const cv::Mat1f far_truth = (cv::Mat1f(1, 1) << 100);
+  const cv::Mat1f far_prediction = (cv::Mat1f(1, 1) << 104);
+  const ErrorCounts far = all_of(score_disparity(truth_of(far_truth), far_prediction));
+  EXPECT_EQ(far.over[3], 1);
+  EXPECT_EQ(far.d1, 0);
+}
+
+TEST(DisparityScoring, HolesInsideARowTakeTheSmallerNeighbour) {
+  const cv::Mat1f truth(1, 6, 5.0f);
+  // Interior run between 7 and 9 -> 7; leading hole copies 8 (first valid); trailing copies 9.
+  const cv::Mat1f prediction = (cv::Mat1f(1, 6) << kNaN, 8, 7, kNaN, kNaN, 9);
+  const SampleScore score = score_disparity(truth_of(truth), prediction);
+  // Filled: 8, 8, 7, 7, 7, 9 -> errors 3, 3, 2, 2, 2, 4.
+  EXPECT_DOUBLE_EQ(all_of(score).abs_error_sum, 16.0);
+  // Est: only the three predicted pixels, errors 3, 2, 4.
+  EXPECT_EQ(all_of(score, Scope::kEst).valid, 3);
+  EXPECT_DOUBLE_EQ(all_of(score, Scope::kEst).abs_error_sum, 9.0);
+  EXPECT_EQ(score.ground_truth_pixels, 6);
+  EXPECT_EQ(score.predicted_pixels, 3);
+}
+
+TEST(DisparityScoring, EmptyRowsAreFilledOnlyAboveTheFirstAndBelowTheLastValidRow) {
+  // Rows 0, 2 and 4 have no prediction; rows 1 and 3 do.
+  const cv::Mat1f truth(5, 2, 10.0f);
+  cv::Mat1f prediction(5, 2, kNaN);
+  prediction(1, 0) = prediction(1, 1) = 12;
+  prediction(3, 0) = prediction(3, 1) = 11;
+  const SampleScore score = score_disparity(truth_of(truth), prediction);
+  // Row 0 copies row 1 (12: error 2), row 4 copies row 3 (11: error 1); row 2 between them stays
+  // unfilled and is scored as the devkit's -1 (error 11).
+  const double expected = 2 * (2 + 2 + 11 + 1 + 1);
+  EXPECT_DOUBLE_EQ(all_of(score).abs_error_sum, expected);
+}
+
+TEST(DisparityScoring, AnAllInvalidPredictionScoresAsMinusOneAndHasNoEstimate) {
+  const cv::Mat1f truth = (cv::Mat1f(2, 2) << 4, 8, kNaN, 2);
+  const cv::Mat1f prediction(2, 2, kNaN);
+  const SampleScore score = score_disparity(truth_of(truth), prediction);
+  EXPECT_EQ(all_of(score).valid, 3);
+  EXPECT_DOUBLE_EQ(all_of(score).abs_error_sum, 5 + 9 + 3);
+  EXPECT_EQ(all_of(score, Scope::kEst).valid, 0);
+  EXPECT_EQ(score.predicted_pixels, 0);
+}
+
+TEST(DisparityScoring, WithoutInterpolationOnlyPredictedPixelsCount) {
+  const cv::Mat1f truth(1, 4, 10.0f);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 4) << 10, kNaN, 14, kNaN);
+  const SampleScore score = score_disparity(truth_of(truth), prediction, {std::nullopt, false});
+  EXPECT_FALSE(score.at(Scope::kFilled, Region::kAll).has_value());
+  EXPECT_EQ(all_of(score, Scope::kEst).valid, 2);
+  EXPECT_EQ(all_of(score, Scope::kEst).over[3], 1);
+  EXPECT_EQ(score.ground_truth_pixels, 4);
+}
+
+TEST(DisparityScoring, MaxDisparityMasksLargeGroundTruth) {
+  const cv::Mat1f truth = (cv::Mat1f(1, 3) << 10, 191.9f, 192);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 3) << 10, 180, 0);
+  const ErrorCounts counts = all_of(score_disparity(truth_of(truth), prediction, {192.0, true}));
+  EXPECT_EQ(counts.valid, 2);
+  EXPECT_EQ(counts.over[5], 1);
+}
+
+TEST(DisparityScoring, RegionsFollowTheNocMapAndTheObjectMap) {
+  GroundTruth truth;
+  truth.disparity = (cv::Mat1f(1, 4) << 10, 10, 10, 10);
+  truth.disparity_noc = (cv::Mat1f(1, 4) << 10, 10, kNaN, kNaN);  // pixels 2, 3 occluded
+  truth.object_map = (cv::Mat1b(1, 4) << 0, 1, 0, 1);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 4) << 10, 20, 10, 20);  // errors 0, 10, 0, 10
+  const SampleScore score = score_disparity(truth, prediction);
+  const auto region = [&](Region r) { return *score.at(Scope::kFilled, r); };
+  EXPECT_EQ(region(Region::kAll).valid, 4);
+  EXPECT_EQ(region(Region::kNoc).valid, 2);
+  EXPECT_EQ(region(Region::kOcc).valid, 2);
+  EXPECT_EQ(region(Region::kForeground).valid, 2);
+  EXPECT_DOUBLE_EQ(region(Region::kForeground).abs_error_sum, 20.0);
+  EXPECT_DOUBLE_EQ(region(Region::kBackground).abs_error_sum, 0.0);
+  EXPECT_EQ(region(Region::kNocForeground).valid, 1);
+  EXPECT_EQ(region(Region::kNocBackground).valid, 1);
+}
+
+TEST(DisparityScoring, ANocMaskDefinesNocWhenThereIsNoNocMap) {
+  GroundTruth truth;
+  truth.disparity = (cv::Mat1f(1, 3) << 10, 10, 10);
+  truth.noc_mask = (cv::Mat1b(1, 3) << 255, 0, 255);
+  const SampleScore score = score_disparity(truth, cv::Mat1f(1, 3, 10.0f));
+  EXPECT_EQ(score.at(Scope::kFilled, Region::kNoc)->valid, 2);
+  EXPECT_EQ(score.at(Scope::kFilled, Region::kOcc)->valid, 1);
+  EXPECT_FALSE(score.at(Scope::kFilled, Region::kForeground).has_value());
+}
+
+TEST(DisparityScoring, APredictionOfAnotherSizeIsRejected) {
+  const cv::Mat1f truth(4, 6, 10.0f);
+  try {
+    score_disparity(truth_of(truth), cv::Mat1f(4, 5, 10.0f));
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("5x4"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("6x4"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace rose::eval

@@ -1,0 +1,128 @@
+// A report over two benchmark runs: every file, the results rows, and published comparison rows.
+
+#include "rose/eval/report.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/dataset_indexer.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/error.h"
+#include "rose/data/street_scene.h"
+#include "rose/eval/benchmark_run.h"
+#include "rose/eval/summary_table.h"
+#include "test_support.h"
+
+namespace rose::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_bytes;
+using testing::TemporaryFolder;
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data::StreetSceneOptions scene;
+    scene.width = 160;
+    scene.height = 64;
+    scene.frames = 2;
+    data::write_street_scene_dataset(folder_ / "sample", scene);
+    catalog_ = std::make_unique<data::Catalog>(folder_ / "c.db");
+    data::index_dataset(*catalog_, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+    for (const auto& [name, block_size] : {std::pair<std::string, int>{"sgbm5", 5}, {"sgbm9", 9}}) {
+      PredictorOptions predictor_options;
+      predictor_options.parameters["block_size"] = std::to_string(block_size);
+      auto predictor = make_predictor("sgbm", predictor_options);
+      BenchmarkOptions options;
+      options.name = name;
+      options.predictor_spec = "sgbm";
+      options.predictor_parameters_json = nlohmann::json(predictor_options.parameters).dump();
+      options.preset_folder = data::default_manifest_folder() / "weather";
+      run_benchmark(*catalog_, *predictor, options);
+    }
+    testing::write_text(folder_ / "paper.yaml", R"(
+source: A paper, Table 1
+aggregation: image-mean
+rows:
+  - method: SGM
+    time_s: 79
+    values: {clear: {epe: 1.08, bad3: 7.75}}
+)");
+  }
+
+  TemporaryFolder folder_;
+  std::unique_ptr<data::Catalog> catalog_;
+};
+
+TEST_F(ReportTest, WritesEveryFormat) {
+  ReportOptions options;
+  options.runs = {"sgbm5", "sgbm9"};
+  options.output_folder = folder_ / "report";
+  options.published = {load_published_table(folder_ / "paper.yaml")};
+  const auto written = write_report(*catalog_, options);
+  EXPECT_EQ(written.size(), 5u);
+
+  const std::string markdown = read_bytes(folder_ / "report/report.md");
+  EXPECT_NE(markdown.find("mean of per-image values"), std::string::npos);
+  EXPECT_NE(markdown.find("| sgbm9 |"), std::string::npos);
+  EXPECT_NE(markdown.find("SGM (published)"), std::string::npos);
+  EXPECT_NE(markdown.find("| 1.08 | 7.75 |"), std::string::npos);
+
+  const std::string tex = read_bytes(folder_ / "report/table.tex");
+  EXPECT_NE(tex.find("\\toprule"), std::string::npos);
+  EXPECT_NE(tex.find("\\bottomrule"), std::string::npos);
+  EXPECT_NE(tex.find("SGM (published)"), std::string::npos);
+
+  const std::string csv = read_bytes(folder_ / "report/results.csv");
+  EXPECT_EQ(csv.rfind("run,weather,metric,value,aggregation\n", 0), 0u);
+
+  const nlohmann::json rows = nlohmann::json::parse(read_bytes(folder_ / "report/results.json"));
+  ASSERT_TRUE(rows.is_array());
+  // 2 runs x 1 split x (8 metrics + density) x 2 aggregations.
+  EXPECT_EQ(rows.size(), 2u * 9u * 2u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.size(), 5u);
+    for (const char* key : {"run", "weather", "metric", "value", "aggregation"})
+      EXPECT_TRUE(row.contains(key)) << key;
+  }
+  const auto& first = rows.front();
+  EXPECT_EQ(first["run"], "sgbm5");
+  EXPECT_EQ(first["weather"], "clear");
+  EXPECT_EQ(first["metric"], "epe");
+  EXPECT_EQ(first["aggregation"], "image-mean");
+
+  const std::string html = read_bytes(folder_ / "report/report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no external link
+}
+
+TEST_F(ReportTest, TablesSayWhichAggregationTheyShow) {
+  ReportOptions options;
+  options.runs = {"sgbm5"};
+  options.aggregation = Aggregation::kPixelWeighted;
+  const ReportModel model = build_report_model(*catalog_, options);
+  const SummaryTable table = summary_table(model);
+  EXPECT_NE(table.caption.find("pixel-weighted"), std::string::npos);
+  ASSERT_EQ(table.rows.size(), 1u);
+  ASSERT_EQ(table.columns.size(), 1u);
+  EXPECT_TRUE(table.rows[0].cells[0].epe.has_value());
+  EXPECT_TRUE(table.rows[0].time_s.has_value());
+  EXPECT_TRUE(table.rows[0].memory_gb.has_value());
+}
+
+TEST_F(ReportTest, UnknownRunsAndFormatsAreUsageErrors) {
+  ReportOptions options;
+  options.output_folder = folder_ / "r";
+  options.runs = {"nope"};
+  EXPECT_THROW(write_report(*catalog_, options), data::UsageError);
+  options.runs = {"sgbm5"};
+  options.formats = {"pdf"};
+  EXPECT_THROW(write_report(*catalog_, options), data::UsageError);
+}
+
+}  // namespace
+}  // namespace rose::eval

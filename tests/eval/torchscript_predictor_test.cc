@@ -1,0 +1,101 @@
+// The TorchScript predictor on modules the test defines, scripts and saves itself: normalisation,
+// padding to a multiple and cropping back, the iterations argument, and broken modules.
+
+#include <gtest/gtest.h>
+#include <torch/script.h>
+
+#include "rose/data/error.h"
+#include "rose/eval/predictor.h"
+#include "test_support.h"
+
+namespace rose::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TemporaryFolder;
+
+fs::path save_module(const fs::path& path, const std::string& source, const std::string& metadata) {
+  torch::jit::Module module("Stereo");
+  module.define(source);
+  torch::jit::ExtraFilesMap extra;
+  if (!metadata.empty()) extra["rose.json"] = metadata;
+  module.save(path.string(), extra);
+  return path;
+}
+
+PredictionInput pair(int width, int height, std::uint8_t left_red) {
+  PredictionInput input;
+  input.left = cv::Mat(height, width, CV_8UC3, cv::Scalar(left_red, 0, 0));
+  input.right = cv::Mat(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
+  input.size = input.left.size();
+  return input;
+}
+
+TEST(TorchScriptPredictor, NormalisesPadsAndCropsBack) {
+  TemporaryFolder folder;
+  // Output: the left red channel (after normalisation) plus 10 * (padded height % 8 == 0) so the
+  // test sees both the normalised value and that the network got a padded input.
+  const fs::path file = save_module(folder / "net.pt", R"(
+def forward(self, left, right):
+    ok = 1.0 if left.size(2) % 8 == 0 and left.size(3) % 8 == 0 else 0.0
+    return left[:, 0:1] + 10.0 * ok
+)", R"({"name": "stub", "input_range": [0, 2], "mean": [1, 0, 0], "std": [0.5, 1, 1],
+       "multiple_of": 8})");
+  auto predictor = make_predictor("torchscript:" + file.string());
+  EXPECT_FALSE(predictor->thread_safe());
+  EXPECT_NE(predictor->version().find("stub xxh3:"), std::string::npos);
+  // Red 255 -> 2.0 in [0, 2] -> (2 - 1) / 0.5 = 2; plus 10 for the padded size.
+  const Prediction prediction = predictor->predict(pair(13, 7, 255));
+  ASSERT_EQ(prediction.disparity.size(), cv::Size(13, 7));
+  EXPECT_FLOAT_EQ(prediction.disparity(6, 12), 12.0f);
+  EXPECT_FLOAT_EQ(prediction.disparity(0, 0), 12.0f);
+}
+
+TEST(TorchScriptPredictor, PassesIterationsAndFlipsTheSign) {
+  TemporaryFolder folder;
+  const fs::path file = save_module(folder / "iterative.pt", R"(
+def forward(self, left, right, iterations: int):
+    out = left[:, 0:1] * 0.0 + float(iterations)
+    return [out * 0.5, out]
+)", R"({"multiple_of": 4, "iterations": 12, "disparity_sign": -1})");
+  const Prediction prediction = make_predictor("torchscript:" + file.string())->predict(pair(6, 5, 0));
+  EXPECT_FLOAT_EQ(prediction.disparity(4, 5), -12.0f);
+}
+
+TEST(TorchScriptPredictor, AFileWithoutMetadataGetsDefaults) {
+  TemporaryFolder folder;
+  const fs::path file = save_module(folder / "bare.pt", R"(
+def forward(self, left, right):
+    return left[:, 0:1]
+)", "");
+  // Default input range [0, 1]: red 255 -> 1.
+  EXPECT_FLOAT_EQ(make_predictor("torchscript:" + file.string())->predict(pair(5, 3, 255)).disparity(1, 1),
+                  1.0f);
+}
+
+TEST(TorchScriptPredictor, BrokenModulesGiveErrorsNamingTheFile) {
+  TemporaryFolder folder;
+  const fs::path wrong_shape = save_module(folder / "shape.pt", R"(
+def forward(self, left, right):
+    return left[:, :, 0:2, 0:2]
+)", "{}");
+  try {
+    make_predictor("torchscript:" + wrong_shape.string())->predict(pair(8, 8, 0));
+    FAIL() << "expected an error";
+  } catch (const data::FileError& error) {
+    EXPECT_EQ(error.path(), wrong_shape);
+    EXPECT_NE(std::string(error.what()).find("shape"), std::string::npos) << error.what();
+  }
+  const fs::path throws = save_module(folder / "throws.pt", R"(
+def forward(self, left, right):
+    return torch.matmul(left, right[:, :, 0:1, 0:1])
+)", "{}");
+  EXPECT_THROW(make_predictor("torchscript:" + throws.string())->predict(pair(8, 8, 0)),
+               data::FileError);
+  testing::write_text(folder / "junk.pt", "not a zip");
+  EXPECT_THROW(make_predictor("torchscript:" + (folder / "junk.pt").string()), data::FileError);
+  EXPECT_THROW(make_predictor("torchscript:" + (folder / "none.pt").string()), data::FileError);
+}
+
+}  // namespace
+}  // namespace rose::eval

@@ -1,0 +1,146 @@
+// rose-bench end to end: metrics on one pair, a run over the built-in sample and its renditions,
+// the report rendered in headless Chromium, and the exit codes and messages of bad inputs.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/disparity_io.h"
+#include "test_support.h"
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_command;
+using testing::TemporaryFolder;
+
+std::string bench(const std::string& arguments) {
+  return std::string(ROSE_BENCH_EXECUTABLE) + " " + arguments;
+}
+std::string synth(const std::string& arguments) {
+  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
+}
+
+std::string find_chromium() {
+  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (fs::exists(candidate)) return candidate;
+  return "";
+}
+
+TEST(RoseBench, MetricsOfOnePairAsJson) {
+  TemporaryFolder folder;
+  const cv::Mat1f truth = (cv::Mat1f(1, 4) << 10, 10, 10, 100);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 4) << 10, 14, NAN, 104);
+  data::write_disparity(folder / "gt.png", truth);
+  data::write_disparity(folder / "pred.pfm", prediction);
+  const auto result = run_command(bench("metrics --json --gt " + (folder / "gt.png").string() +
+                                        " --pred " + (folder / "pred.pfm").string()));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(result.out);
+  for (const char* key :
+       {"epe", "bad0.5", "bad1", "bad2", "bad3", "bad4", "bad5", "d1", "valid", "density", "est"})
+    EXPECT_TRUE(json.contains(key)) << key;
+  // The hole takes min(14, 104) = 14: errors 0, 4, 4, 4.
+  EXPECT_EQ(json["valid"], 4);
+  EXPECT_DOUBLE_EQ(json["epe"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(json["bad3"].get<double>(), 75.0);
+  EXPECT_DOUBLE_EQ(json["d1"].get<double>(), 50.0);  // 4 px on 100 is not > 5%
+  EXPECT_DOUBLE_EQ(json["density"].get<double>(), 75.0);
+  EXPECT_EQ(json["est"]["valid"], 3);
+  EXPECT_NEAR(json["est"]["epe"].get<double>(), 8.0 / 3, 1e-12);
+}
+
+TEST(RoseBench, MetricsBadInputsNameTheFile) {
+  TemporaryFolder folder;
+  data::write_disparity(folder / "gt.png", cv::Mat1f(4, 6, 5.0f));
+  data::write_disparity(folder / "small.png", cv::Mat1f(4, 5, 5.0f));
+  auto result = run_command(bench("metrics --gt " + (folder / "gt.png").string() + " --pred " +
+                                  (folder / "small.png").string()));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find((folder / "small.png").string()), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("5x4"), std::string::npos) << result.err;
+  result = run_command(bench("metrics --gt " + (folder / "gt.png").string() + " --pred " +
+                             (folder / "missing.png").string()));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find((folder / "missing.png").string()), std::string::npos) << result.err;
+  EXPECT_EQ(run_command(bench("metrics --gt x.png")).exit_code, 2);
+}
+
+class RoseBenchRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 3 --size 320x128"))
+                  .exit_code, 0);
+    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() +
+                                " --dataset kitti2015 --root " + sample_.string()))
+                  .exit_code, 0);
+  }
+
+  TemporaryFolder folder_;
+  fs::path sample_ = folder_ / "sample";
+  fs::path db_ = folder_ / "catalog.db";
+};
+
+TEST_F(RoseBenchRunTest, SampleToReportRendersInChromium) {
+  ASSERT_EQ(run_command(synth("run --quiet --db " + db_.string() + " --out " +
+                              (folder_ / "adverse").string() + " --weather night,fog,rain"))
+                .exit_code, 0);
+  auto result = run_command(bench("run --quiet --db " + db_.string() +
+                                  " --predictor sgbm --name sgbm --suite sample"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("scored 12 pairs"), std::string::npos) << result.out;
+  // Rerunning the same command finds everything done.
+  result = run_command(bench("run --quiet --db " + db_.string() +
+                             " --predictor sgbm --name sgbm --suite sample"));
+  EXPECT_NE(result.out.find("0 pairs, 0 failed, 12 already done"), std::string::npos) << result.out;
+
+  const fs::path report = folder_ / "report";
+  result = run_command(bench("report --db " + db_.string() + " --runs sgbm --out " +
+                             report.string() + " --published drivingstereo"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* file : {"report.md", "report.html", "results.csv", "results.json", "table.tex"})
+    EXPECT_TRUE(fs::exists(report / file)) << file;
+  const std::string markdown = testing::read_bytes(report / "report.md");
+  EXPECT_NE(markdown.find("Night (synthetic)"), std::string::npos);
+
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
+  result = run_command(chromium +
+                       " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 "
+                       "--dump-dom file://" + (report / "report.html").string() + " 2>/dev/null");
+  ASSERT_EQ(result.exit_code, 0);
+  EXPECT_NE(result.out.find("data-rendered=\"ok\""), std::string::npos)
+      << result.out.substr(0, 400);
+  EXPECT_NE(result.out.find("data-charts=\"6\""), std::string::npos);
+  EXPECT_EQ(result.out.find("data-images=\"0\""), std::string::npos);
+}
+
+TEST_F(RoseBenchRunTest, MissingPredictionsAreRecordedAndExitThree) {
+  const fs::path predictions = folder_ / "predictions";
+  fs::create_directories(predictions / "training/image_2");
+  data::write_disparity(predictions / "training/image_2/000000_10.png", cv::Mat1f(128, 320, 5.0f));
+  data::write_disparity(predictions / "training/image_2/000001_10.png", cv::Mat1f(10, 10, 5.0f));
+  const auto result = run_command(bench("run --quiet --db " + db_.string() + " --predictor dir:" +
+                                        predictions.string() + " --name external"));
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.out.find("scored 1 pairs, 2 failed"), std::string::npos) << result.out;
+  EXPECT_NE(result.err.find("000002_10.png: no prediction file"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("000001_10.png: the prediction is 10x10"), std::string::npos)
+      << result.err;
+}
+
+TEST_F(RoseBenchRunTest, UsageErrors) {
+  EXPECT_EQ(run_command(bench("run --db " + db_.string() + " --predictor raft --name x")).exit_code,
+            2);
+  EXPECT_EQ(run_command(bench("run --db " + db_.string() + " --predictor sgbm --name x --param "
+                                                           "speed=fast")).exit_code,
+            2);
+  EXPECT_EQ(run_command(bench("report --db " + db_.string() + " --runs nope --out " +
+                              (folder_ / "r").string())).exit_code,
+            2);
+  EXPECT_EQ(run_command(bench("--version")).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace rose
