@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_support.h"
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
@@ -70,30 +71,19 @@ void prepare(const fs::path& dataset, const fs::path& predictions, int pairs) {
   fs::remove_all(source);
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  int pairs = 200, jobs = 1, rounds = 3;
-  fs::path work = fs::temp_directory_path() / "rose-bench-evaluation";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--pairs") pairs = std::stoi(argv[i + 1]);
-    else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
-    else if (flag == "--rounds") rounds = std::stoi(argv[i + 1]);
-    else if (flag == "--work") work = argv[i + 1];
-  }
+  const rose::bench::Flags flags(argc, argv);
+  const int pairs = flags.integer("--pairs", 200), jobs = flags.integer("--jobs", 1);
+  const int rounds = flags.integer("--rounds", 3);
+  const fs::path work = flags.path("--work", fs::temp_directory_path() / "rose-bench-evaluation");
   const fs::path base = work / ("pairs-" + std::to_string(pairs));
   const fs::path dataset = base / "kitti", predictions = base / "predictions";
-  if (!fs::exists(base / "complete")) {
+  rose::bench::prepare_once(base / "complete", [&] {
     std::printf("writing %d KITTI-size pairs with predictions ...\n", pairs);
     prepare(dataset, predictions, pairs);
-    std::FILE* marker = std::fopen((base / "complete").c_str(), "w");
-    if (marker) std::fclose(marker);
-  }
+  });
   const fs::path db = base / "bench.db";
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
   rose::data::Catalog catalog(db);
@@ -122,11 +112,11 @@ int main(int argc, char** argv) {
       checksum += rose::data::read_image(root / *files.object_map).at<std::uint8_t>(0, 0);
       checksum += rose::data::read_disparity(predictions / files.left)(0, 0);
     }
-    best_decode = std::min(best_decode, seconds_since(start));
+    best_decode = std::min(best_decode, rose::bench::seconds_since(start));
 
     start = std::chrono::steady_clock::now();
     const auto report = rose::eval::run_benchmark(catalog, *predictor, options);
-    best_score = std::min(best_score, seconds_since(start));
+    best_score = std::min(best_score, rose::bench::seconds_since(start));
     if (report.done != samples.size()) {
       std::fprintf(stderr, "scored %zu of %zu pairs\n", report.done, samples.size());
       return 1;

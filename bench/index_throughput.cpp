@@ -18,6 +18,7 @@
 #include <iostream>
 #include <string>
 
+#include "bench_support.h"
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_indexer.h"
 #include "rose/data/dataset_registry.h"
@@ -27,10 +28,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string file_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -82,22 +79,16 @@ std::size_t walk_and_stat(const fs::path& root) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int samples = 100000;
-  int jobs = 0;
-  fs::path tree = fs::temp_directory_path() / "rose-bench-index-tree";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--samples") samples = std::stoi(argv[i + 1]);
-    else if (flag == "--tree") tree = argv[i + 1];
-    else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
-  }
+  const rose::bench::Flags flags(argc, argv);
+  const int samples = flags.integer("--samples", 100000), jobs = flags.integer("--jobs", 0);
+  const fs::path tree = flags.path("--tree", fs::temp_directory_path() / "rose-bench-index-tree");
   build_tree(tree, samples);
   const fs::path catalog_path = tree.parent_path() / (tree.filename().string() + ".db");
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(catalog_path.string() + suffix);
 
   auto start = std::chrono::steady_clock::now();
   const std::size_t files = walk_and_stat(tree / "training");
-  const double floor = seconds_since(start);
+  const double floor = rose::bench::seconds_since(start);
 
   const auto adapter = rose::data::make_dataset_adapter("kitti2015");
   rose::data::Catalog catalog(catalog_path);
@@ -105,10 +96,10 @@ int main(int argc, char** argv) {
   options.jobs = jobs;
   start = std::chrono::steady_clock::now();
   const auto first = rose::data::index_dataset(catalog, *adapter, tree, options);
-  const double index = seconds_since(start);
+  const double index = rose::bench::seconds_since(start);
   start = std::chrono::steady_clock::now();
   const auto second = rose::data::index_dataset(catalog, *adapter, tree, options);
-  const double reindex = seconds_since(start);
+  const double reindex = rose::bench::seconds_since(start);
 
   if (first.added != static_cast<std::size_t>(samples) ||
       second.unchanged != static_cast<std::size_t>(samples)) {

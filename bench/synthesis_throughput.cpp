@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
@@ -25,24 +26,17 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
-  int pairs = 20, jobs = 1, rounds = 2;
-  fs::path work = fs::temp_directory_path() / "rose-bench-synthesis";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--pairs") pairs = std::stoi(argv[i + 1]);
-    else if (flag == "--jobs") jobs = std::stoi(argv[i + 1]);
-    else if (flag == "--rounds") rounds = std::stoi(argv[i + 1]);
-    else if (flag == "--work") work = argv[i + 1];
-  }
+  const rose::bench::Flags flags(argc, argv);
+  const int pairs = flags.integer("--pairs", 20), jobs = flags.integer("--jobs", 1);
+  const int rounds = flags.integer("--rounds", 2);
+  const fs::path work = flags.path("--work", fs::temp_directory_path() / "rose-bench-synthesis");
   const fs::path sample = work / ("sample-" + std::to_string(pairs));
-  if (!fs::exists(sample / "complete")) {
+  rose::bench::prepare_once(sample / "complete", [&] {
     std::printf("rendering %d street-scene pairs at 1242x375 ...\n", pairs);
     rose::data::StreetSceneOptions options;
     options.frames = pairs;
     rose::data::write_street_scene_dataset(sample, options);
-    std::FILE* marker = std::fopen((sample / "complete").c_str(), "w");
-    if (marker) std::fclose(marker);
-  }
+  });
 
   const std::vector<std::string> weathers = {"identity", "fog", "rain", "night"};
   std::map<std::string, double> best;

@@ -34,11 +34,12 @@ rose_add_library(data
     src/stereo_sample.cpp
     src/street_scene.cpp
     src/street_scene_dataset.cpp
+    src/yaml_file.cpp
     ${ROSE_VERSION_CPP}
   PUBLIC_DEPS
-    opencv_core opencv_imgproc nlohmann_json::nlohmann_json Threads::Threads
+    opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp Threads::Threads
   PRIVATE_DEPS
-    OpenImageIO::OpenImageIO SQLiteCpp TBB::tbb yaml-cpp PkgConfig::XXHASH
+    OpenImageIO::OpenImageIO SQLiteCpp TBB::tbb PkgConfig::XXHASH
 )
 add_dependencies(rose_data rose_version_stamp)
 target_compile_definitions(rose_data PRIVATE

@@ -5,18 +5,12 @@
 #include <cstdlib>
 
 #include "rose/data/error.h"
+#include "rose/data/yaml_file.h"
 
 namespace rose::data {
 
 DatasetManifest load_dataset_manifest(const std::filesystem::path& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw FileError(path, "cannot open");
-  } catch (const YAML::Exception& error) {
-    throw FileError(path, std::string("malformed YAML: ") + error.what());
-  }
+  const YAML::Node root = load_yaml_file(path);
   if (!root["name"]) throw FileError(path, "manifest has no 'name'");
   try {
     DatasetManifest manifest;

@@ -1,23 +1,15 @@
 #include "rose/eval/benchmark_suite.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include "rose/data/yaml_file.h"
 
 namespace rose::eval {
 
 namespace fs = std::filesystem;
 
 BenchmarkSuite load_benchmark_suite(const fs::path& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw data::FileError(path, "cannot open the benchmark suite");
-  } catch (const YAML::Exception& error) {
-    throw data::FileError(path, std::string("is not valid YAML: ") + error.what());
-  }
+  const YAML::Node root = data::load_yaml_file(path);
   BenchmarkSuite suite;
   try {
     suite.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();

@@ -1,9 +1,8 @@
 #include "rose/eval/published_results.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include "rose/data/yaml_file.h"
 
 namespace rose::eval {
 
@@ -19,14 +18,7 @@ std::optional<double> optional_number(const YAML::Node& node) {
 }  // namespace
 
 PublishedTable load_published_table(const fs::path& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw data::FileError(path, "cannot open the published results");
-  } catch (const YAML::Exception& error) {
-    throw data::FileError(path, std::string("is not valid YAML: ") + error.what());
-  }
+  const YAML::Node root = data::load_yaml_file(path);
   PublishedTable table;
   table.name = path.stem().string();
   try {

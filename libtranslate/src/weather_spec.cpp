@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rose/data/error.h"
+#include "rose/data/yaml_file.h"
 
 namespace rose::translate {
 
@@ -47,20 +48,10 @@ std::map<std::string, double> read_numbers(const std::filesystem::path& path, co
   return numbers;
 }
 
-YAML::Node load_yaml(const std::filesystem::path& path) {
-  try {
-    return YAML::LoadFile(path.string());
-  } catch (const YAML::BadFile&) {
-    throw FileError(path, "cannot open");
-  } catch (const YAML::Exception& error) {
-    throw FileError(path, std::string("malformed YAML: ") + error.what());
-  }
-}
-
 }  // namespace
 
 WeatherPreset load_weather_preset(const std::filesystem::path& path) {
-  const YAML::Node root = load_yaml(path);
+  const YAML::Node root = data::load_yaml_file(path);
   WeatherPreset preset;
   if (!root["weather"]) throw FileError(path, "preset has no 'weather'");
   preset.weather = root["weather"].as<std::string>();
@@ -106,7 +97,7 @@ std::pair<std::string, double> parse_override(const std::string& text) {
 }
 
 std::map<std::string, double> load_overrides(const std::filesystem::path& path) {
-  return read_numbers(path, load_yaml(path), "overrides");
+  return read_numbers(path, data::load_yaml_file(path), "overrides");
 }
 
 }  // namespace rose::translate

@@ -25,13 +25,7 @@ using testing::TemporaryFolder;
 class BenchmarkRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    data::StreetSceneOptions scene;
-    scene.width = 160;
-    scene.height = 64;
-    scene.frames = 3;
-    data::write_street_scene_dataset(folder_ / "sample", scene);
-    catalog_ = std::make_unique<data::Catalog>(folder_ / "c.db");
-    data::index_dataset(*catalog_, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+    catalog_ = testing::index_street_scene(folder_.path(), 3);
   }
 
   // Predictions that equal the ground truth, at dir:/training/image_2/<frame>.png.

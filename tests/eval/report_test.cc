@@ -25,13 +25,7 @@ using testing::TemporaryFolder;
 class ReportTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    data::StreetSceneOptions scene;
-    scene.width = 160;
-    scene.height = 64;
-    scene.frames = 2;
-    data::write_street_scene_dataset(folder_ / "sample", scene);
-    catalog_ = std::make_unique<data::Catalog>(folder_ / "c.db");
-    data::index_dataset(*catalog_, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+    catalog_ = testing::index_street_scene(folder_.path(), 2);
     for (const auto& [name, block_size] : {std::pair<std::string, int>{"sgbm5", 5}, {"sgbm9", 9}}) {
       PredictorOptions predictor_options;
       predictor_options.parameters["block_size"] = std::to_string(block_size);

@@ -14,6 +14,10 @@
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 
+#include "rose/data/dataset_indexer.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/street_scene.h"
+
 namespace rose::testing {
 namespace fs = std::filesystem;
 
@@ -118,6 +122,19 @@ std::string kitti2015_calibration_text() {
          "P_rect_03: 7.215377e+02 0.000000e+00 6.095593e+02 -3.395242e+02 0.000000e+00 "
          "7.215377e+02 1.728540e+02 2.199936e+00 0.000000e+00 0.000000e+00 1.000000e+00 "
          "2.729905e-03\n";
+}
+
+std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
+                                                  int width, int height,
+                                                  const std::string& catalog_name) {
+  data::StreetSceneOptions scene;
+  scene.width = width;
+  scene.height = height;
+  scene.frames = frames;
+  data::write_street_scene_dataset(folder / "sample", scene);
+  auto catalog = std::make_unique<data::Catalog>(folder / catalog_name);
+  data::index_dataset(*catalog, *data::make_dataset_adapter("kitti2015"), folder / "sample");
+  return catalog;
 }
 
 }  // namespace rose::testing

@@ -3,9 +3,12 @@
 // Small fixtures for the test suite: a temporary folder per test and writers for tiny files.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <opencv2/core.hpp>
+
+#include "rose/data/catalog.h"
 
 namespace rose::testing {
 
@@ -53,6 +56,12 @@ struct CommandResult {
 };
 // Runs a shell command line and captures both streams.
 CommandResult run_command(const std::string& command_line);
+
+// Renders `frames` street-scene frames (width x height) into folder/sample and indexes them into a
+// new catalog folder/<catalog_name>.
+std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
+                                                  int width = 160, int height = 64,
+                                                  const std::string& catalog_name = "c.db");
 
 // KITTI 2015 calib_cam_to_cam text with the real rig of KITTI's first training frames.
 std::string kitti2015_calibration_text();
