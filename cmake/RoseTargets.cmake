@@ -34,13 +34,16 @@ function(rose_add_test name)
 endfunction()
 
 # rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ...)
-# A static library of the files that include LibTorch, with <torch/script.h> precompiled once for
-# all of them (LibTorch's headers are the slowest part of the build).
+# A static library of files that include LibTorch. They reuse rose_torchscript's precompiled
+# <torch/script.h> (LibTorch's headers are the slowest part of the build), except rose_torchscript
+# itself, which makes it.
 function(rose_add_torch_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;DEPS" ${ARGN})
   add_library(rose_${name} STATIC ${ARG_SOURCES})
   target_include_directories(rose_${name} PRIVATE ${ARG_INCLUDES})
   target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
   target_link_libraries(rose_${name} PUBLIC ${TORCH_LIBRARIES} ${ARG_DEPS})
-  target_precompile_headers(rose_${name} PRIVATE <torch/script.h>)
+  if(NOT name STREQUAL "torchscript")
+    target_precompile_headers(rose_${name} REUSE_FROM rose_torchscript)
+  endif()
 endfunction()

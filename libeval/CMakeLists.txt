@@ -29,16 +29,16 @@ rose_add_library(eval
 )
 
 # The neural predictors: the only files of the library that include LibTorch, kept in their own
-# target so that their slow headers are precompiled once and nothing else pays for them.
+# target so that nothing else pays for LibTorch's headers.
 if(ROSE_WITH_TORCH)
   rose_add_torch_library(eval_torch
     SOURCES
-      src/torch/torchscript_module.cpp
       src/torch/torchscript_predictor.cpp
     INCLUDES
       ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
     DEPS
-      rose::data nlohmann_json::nlohmann_json)
+      rose::data rose::torchscript nlohmann_json::nlohmann_json)
   target_link_libraries(rose_eval PRIVATE rose_eval_torch)
+  target_link_libraries(rose_eval_torch PUBLIC rose_eval)  # a cycle, as in libtranslate
   target_compile_definitions(rose_eval PRIVATE ROSE_WITH_TORCH)
 endif()

@@ -71,8 +71,12 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
     if (found == renditions.end()) continue;
     for (const translate::RenditionRecord& record : found->second) {
       if (record.sample_revision != row.revision) continue;  // made from an older version
-      const std::string label = synthetic_split_label(
-          record.weather, record.severity, defaults.of(record.weather, record.severity));
+      // Severity 0: a translator without presets (a network), named in the label.
+      const std::string label =
+          record.severity == 0
+              ? "syn-" + record.weather + "-" + record.translator
+              : synthetic_split_label(record.weather, record.severity,
+                                      defaults.of(record.weather, record.severity));
       if (wanted(label)) result.inputs.push_back({&row, record, label});
     }
   }

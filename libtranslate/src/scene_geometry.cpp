@@ -71,6 +71,7 @@ StereoScene make_stereo_scene(const data::StereoFrame& frame) {
   scene.right = to_rgb8(frame.right);
   scene.calibration = frame.calibration;
   if (frame.disparity.empty()) return scene;
+  scene.left_ground_truth = frame.disparity;
   scene.left_disparity = densify_disparity(frame.disparity);
   scene.right_disparity = frame.disparity_right.empty()
                               ? forward_warp_to_right(scene.left_disparity)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <set>
 
 #include "rose/data/atomic_file.h"
 #include "rose/data/dataset_registry.h"
@@ -73,15 +74,19 @@ void mark_failed(RenditionRecord& record, const std::string& problem) {
   record.problem = problem;
 }
 
-void render(const WorkItem& item, const StereoScene& scene, const ConsistencyReference& reference,
-            const SynthesisOptions& options, RenditionRecord& record) {
+void require_depth(const WorkItem& item, const StereoScene& scene) {
   const data::CatalogSample& row = *item.sample;
-  const WeatherJob& job = *item.job;
-  if (job.translator->needs_depth() && !scene.has_depth())
+  if (item.job->translator->needs_depth() && !scene.has_depth())
     throw data::FileError(row.root / row.sample.files.left,
                           "the sample has no ground-truth disparity, which " +
-                              job.translator->id() + " needs as depth");
-  const TranslatedPair pair = job.translator->translate(scene, job.spec, item.seed);
+                              item.job->translator->id() + " needs as depth");
+}
+
+// Scores a translated pair, writes it atomically and fills in its record.
+void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyReference& reference,
+            const TranslatedPair& pair, const SynthesisOptions& options, RenditionRecord& record) {
+  const data::CatalogSample& row = *item.sample;
+  const WeatherJob& job = *item.job;
   if (pair.left.size() != scene.left.size() || pair.right.size() != scene.right.size() ||
       pair.left.type() != CV_8UC3 || pair.right.type() != CV_8UC3)
     throw std::runtime_error("translator '" + job.translator->id() +
@@ -103,32 +108,78 @@ void render(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
                       : "done";
 }
 
-// All pending renditions of one sample: the pair is loaded, densified and given its consistency
-// reference once, whatever the number of weathers.
+struct LoadedSample {
+  StereoScene scene;
+  ConsistencyReference reference;
+  std::string problem;  // why it could not be loaded
+};
+
+// All pending renditions of a few samples (one, or --batch of them): each pair is loaded,
+// densified and given its consistency reference once, whatever the number of weathers; then each
+// weather translates its pairs in one translate_batch() call.
 std::vector<RenditionRecord> process(
     const std::vector<WorkItem>& items, const SynthesisOptions& options,
     const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters) {
   std::vector<RenditionRecord> records;
   for (const WorkItem& item : items) records.push_back(new_record(item, options));
-  const data::CatalogSample& row = *items.front().sample;
-  StereoScene scene;
-  ConsistencyReference reference;
-  try {
-    const data::StereoFrame frame = adapters.at(row.sample.dataset)->load(row.root, row.sample);
-    scene = make_stereo_scene(frame);
-    reference = make_consistency_reference(scene, frame.disparity);
-  } catch (const std::exception& error) {
-    for (RenditionRecord& record : records) mark_failed(record, error.what());
-    return records;
-  }
-  for (std::size_t i = 0; i < items.size(); ++i) {
+  std::map<const data::CatalogSample*, LoadedSample> loaded;
+  for (const WorkItem& item : items) {
+    if (loaded.count(item.sample)) continue;
+    LoadedSample& sample = loaded[item.sample];
+    const data::CatalogSample& row = *item.sample;
     try {
-      render(items[i], scene, reference, options, records[i]);
+      const data::StereoFrame frame = adapters.at(row.sample.dataset)->load(row.root, row.sample);
+      sample.scene = make_stereo_scene(frame);
+      sample.reference = make_consistency_reference(sample.scene, frame.disparity);
+    } catch (const std::exception& error) {
+      sample.problem = error.what();
+    }
+  }
+  std::map<const WeatherJob*, std::vector<std::size_t>> by_job;  // items that can be translated
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const LoadedSample& sample = loaded.at(items[i].sample);
+    try {
+      if (!sample.problem.empty()) throw std::runtime_error(sample.problem);
+      require_depth(items[i], sample.scene);
+      by_job[items[i].job].push_back(i);
     } catch (const std::exception& error) {
       mark_failed(records[i], error.what());
     }
   }
+  for (const auto& [job, indices] : by_job) {
+    std::vector<const StereoScene*> scenes;
+    std::vector<std::uint64_t> seeds;
+    for (const std::size_t i : indices) {
+      scenes.push_back(&loaded.at(items[i].sample).scene);
+      seeds.push_back(items[i].seed);
+    }
+    std::vector<TranslatedPair> pairs;
+    try {
+      pairs = job->translator->translate_batch(scenes, job->spec, seeds);
+      if (pairs.size() != indices.size())
+        throw std::runtime_error("translator '" + job->translator->id() +
+                                 "' returned the wrong number of pairs");
+    } catch (const std::exception& error) {
+      for (const std::size_t i : indices) mark_failed(records[i], error.what());
+      continue;
+    }
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const std::size_t i = indices[k];
+      const LoadedSample& sample = loaded.at(items[i].sample);
+      try {
+        finish(items[i], sample.scene, sample.reference, pairs[k], options, records[i]);
+      } catch (const std::exception& error) {
+        mark_failed(records[i], error.what());
+      }
+    }
+  }
   return records;
+}
+
+std::size_t batch_samples(const std::vector<WorkItem>& unit) {
+  std::set<const data::CatalogSample*> samples;
+  for (const WorkItem& item : unit) samples.insert(item.sample);
+  return samples.size();
 }
 
 bool in_shard(const WorkItem& item, const SynthesisOptions& options) {
@@ -149,12 +200,20 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   if (options.format && *options.format != "png" && *options.format != "jpg")
     throw data::UsageError("--format must be png or jpg");
 
+  if (options.batch < 1) throw data::UsageError("--batch must be at least 1");
   std::vector<WeatherJob> jobs;
   for (const std::string& weather : options.weathers) {
-    const WeatherPreset preset = load_weather_preset(options.preset_folder / (weather + ".yaml"));
     WeatherJob job;
-    job.spec = resolve_weather(preset, options.severity, options.overrides);
-    job.folder = rendition_folder(weather, job.spec.severity, preset.default_severity);
+    if (options.translator_name) {
+      job.spec.weather = weather;
+      job.spec.severity = 0;
+      job.spec.parameters = options.overrides;
+      job.folder = weather + "_" + *options.translator_name;
+    } else {
+      const WeatherPreset preset = load_weather_preset(options.preset_folder / (weather + ".yaml"));
+      job.spec = resolve_weather(preset, options.severity, options.overrides);
+      job.folder = rendition_folder(weather, job.spec.severity, preset.default_severity);
+    }
     job.translator = options.make_translator ? options.make_translator(weather)
                                              : make_physics_translator(weather);
     jobs.push_back(std::move(job));
@@ -188,7 +247,12 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       items.push_back(item);
     }
     pending += items.size();
-    if (!items.empty()) work.push_back(std::move(items));
+    if (items.empty()) continue;
+    // --batch K: K consecutive samples form one unit of work.
+    if (!work.empty() && batch_samples(work.back()) < options.batch)
+      work.back().insert(work.back().end(), items.begin(), items.end());
+    else
+      work.push_back(std::move(items));
   }
   report.items = pending;
   // Leftovers of a killed run: temporary files never renamed into place.
@@ -202,8 +266,9 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       catalog, work.size(), data::PipelineOptions{options.jobs, options.commit_every},
       [&](std::size_t index) { outcomes[index] = process(work[index], options, adapters); },
       [&](std::size_t index) {
-        const data::CatalogSample& row = *work[index].front().sample;
-        for (const RenditionRecord& record : outcomes[index]) {
+        for (std::size_t k = 0; k < outcomes[index].size(); ++k) {
+          const RenditionRecord& record = outcomes[index][k];
+          const data::CatalogSample& row = *work[index][k].sample;  // records follow the items
           store.record(record);
           if (record.status == "done") ++report.done;
           if (record.status == "rejected") ++report.rejected;

@@ -6,5 +6,5 @@ endforeach()
 if(ROSE_WITH_TORCH)
   rose_add_test(eval_torchscript_predictor SOURCES torchscript_predictor_test.cc
                 DEPS rose::eval ${TORCH_LIBRARIES})
-  target_precompile_headers(eval_torchscript_predictor_test REUSE_FROM rose_eval_torch)
+  target_precompile_headers(eval_torchscript_predictor_test REUSE_FROM rose_torchscript)
 endif()

@@ -6,6 +6,7 @@
 
 #include "rose/data/error.h"
 #include "rose/eval/predictor.h"
+#include "scripted_module.h"
 #include "test_support.h"
 
 namespace rose::eval {
@@ -14,14 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TemporaryFolder;
 
-fs::path save_module(const fs::path& path, const std::string& source, const std::string& metadata) {
-  torch::jit::Module module("Stereo");
-  module.define(source);
-  torch::jit::ExtraFilesMap extra;
-  if (!metadata.empty()) extra["rose.json"] = metadata;
-  module.save(path.string(), extra);
-  return path;
-}
+using testing::save_scripted_module;
 
 PredictionInput pair(int width, int height, std::uint8_t left_red) {
   PredictionInput input;
@@ -35,7 +29,7 @@ TEST(TorchScriptPredictor, NormalisesPadsAndCropsBack) {
   TemporaryFolder folder;
   // Output: the left red channel (after normalisation) plus 10 * (padded height % 8 == 0) so the
   // test sees both the normalised value and that the network got a padded input.
-  const fs::path file = save_module(folder / "net.pt", R"(
+  const fs::path file = save_scripted_module(folder / "net.pt", R"(
 def forward(self, left, right):
     ok = 1.0 if left.size(2) % 8 == 0 and left.size(3) % 8 == 0 else 0.0
     return left[:, 0:1] + 10.0 * ok
@@ -53,7 +47,7 @@ def forward(self, left, right):
 
 TEST(TorchScriptPredictor, PassesIterationsAndFlipsTheSign) {
   TemporaryFolder folder;
-  const fs::path file = save_module(folder / "iterative.pt", R"(
+  const fs::path file = save_scripted_module(folder / "iterative.pt", R"(
 def forward(self, left, right, iterations: int):
     out = left[:, 0:1] * 0.0 + float(iterations)
     return [out * 0.5, out]
@@ -64,7 +58,7 @@ def forward(self, left, right, iterations: int):
 
 TEST(TorchScriptPredictor, AFileWithoutMetadataGetsDefaults) {
   TemporaryFolder folder;
-  const fs::path file = save_module(folder / "bare.pt", R"(
+  const fs::path file = save_scripted_module(folder / "bare.pt", R"(
 def forward(self, left, right):
     return left[:, 0:1]
 )", "");
@@ -75,7 +69,7 @@ def forward(self, left, right):
 
 TEST(TorchScriptPredictor, BrokenModulesGiveErrorsNamingTheFile) {
   TemporaryFolder folder;
-  const fs::path wrong_shape = save_module(folder / "shape.pt", R"(
+  const fs::path wrong_shape = save_scripted_module(folder / "shape.pt", R"(
 def forward(self, left, right):
     return left[:, :, 0:2, 0:2]
 )", "{}");
@@ -86,7 +80,7 @@ def forward(self, left, right):
     EXPECT_EQ(error.path(), wrong_shape);
     EXPECT_NE(std::string(error.what()).find("shape"), std::string::npos) << error.what();
   }
-  const fs::path throws = save_module(folder / "throws.pt", R"(
+  const fs::path throws = save_scripted_module(folder / "throws.pt", R"(
 def forward(self, left, right):
     return torch.matmul(left, right[:, :, 0:1, 0:1])
 )", "{}");

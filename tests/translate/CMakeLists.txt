@@ -3,3 +3,12 @@ foreach(subject
     synthesis_pipeline weather_spec)
   rose_add_test(translate_${subject} SOURCES ${subject}_test.cc DEPS rose::translate SQLiteCpp)
 endforeach()
+
+if(ROSE_WITH_TORCH)
+  rose_add_test(translate_torchscript_translator SOURCES torchscript_translator_test.cc
+                DEPS rose::translate ${TORCH_LIBRARIES})
+  target_precompile_headers(translate_torchscript_translator_test REUSE_FROM rose_torchscript)
+  target_compile_definitions(translate_torchscript_translator_test PRIVATE
+    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+  add_dependencies(translate_torchscript_translator_test rose-synth)
+endif()

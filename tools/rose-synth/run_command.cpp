@@ -10,6 +10,7 @@
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
 #include "rose/translate/synthesis_pipeline.h"
+#include "rose/translate/torchscript_translator.h"
 #include "rose/translate/translator.h"
 
 namespace rose::tools::synth {
@@ -28,7 +29,9 @@ std::pair<int, int> parse_shard(const std::string& text) {
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
     std::string db, out, weather = "night,fog,rain", translator = "physics", params, shard, format;
-    std::string split, dataset, source_weather = "clear";
+    std::string split, dataset, source_weather = "clear", device = "auto";
+    bool stereo_fuse = false;
+    std::size_t batch = 1;
     std::vector<std::string> set;
     int severity = 0, jobs = 0;
     std::uint64_t seed = 0;
@@ -44,11 +47,22 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       "items are recorded and listed; the exit code is then 3.");
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_option("--out", options->out, "Output folder")->required();
-  command->add_option("--weather", options->weather,
-                      "Comma-separated weathers: night, fog, rain, identity")
+  CLI::Option* weather_option =
+      command->add_option("--weather", options->weather,
+                          "Comma-separated weathers: night, fog, rain, identity (physics); the "
+                          "label of a torchscript translator's output (default: its rose.json)")
+          ->capture_default_str();
+  command->add_option("--translator", options->translator,
+                      "physics, or torchscript:FILE.pt (an exported image-to-image network)")
       ->capture_default_str();
-  command->add_option("--translator", options->translator, "physics (the default)")
+  command->add_option("--batch", options->batch, "Pairs per network forward (torchscript)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--device", options->device, "cpu, cuda or auto (torchscript)")
+      ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->capture_default_str();
+  command->add_flag("--stereo-fuse", options->stereo_fuse,
+                    "torchscript: make the right view agree with the left one where the ground "
+                    "truth says both see the same surface");
   command->add_option("--severity", options->severity,
                       "1-5 (0: each weather's default, 3); selects manifests/weather presets")
       ->check(CLI::Range(0, 5));
@@ -67,15 +81,35 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Translate the samples with this weather label (e.g. DrivingStereo's sunny)")
       ->capture_default_str();
   command->add_flag("--quiet", options->quiet, "No progress output");
-  command->callback([options, &context] {
-    if (options->translator != "physics")
-      throw data::UsageError("--translator '" + options->translator +
-                             "' is not available (physics is; torchscript:FILE is planned)");
+  command->callback([options, weather_option, &context] {
     translate::SynthesisOptions synthesis;
     synthesis.output_root = options->out;
-    synthesis.weathers = split_list(options->weather);
-    for (const std::string& weather : synthesis.weathers)
-      translate::make_physics_translator(weather);  // unknown weather: a usage error, up front
+    synthesis.batch = options->batch;
+    const std::string torchscript_prefix = "torchscript:";
+    if (options->translator.rfind(torchscript_prefix, 0) == 0) {
+      translate::TorchScriptTranslatorOptions network;
+      network.device = options->device;
+      network.stereo_fuse = options->stereo_fuse;
+      auto loaded = std::make_shared<translate::LoadedTranslator>(translate::load_torchscript_translator(
+          options->translator.substr(torchscript_prefix.size()), network, &std::cerr));
+      synthesis.weathers = {weather_option->count() ? options->weather : loaded->weather};
+      if (synthesis.weathers.front().find(',') != std::string::npos)
+        throw data::UsageError("a torchscript translator makes one weather; give one --weather");
+      synthesis.translator_name = loaded->name;
+      synthesis.make_translator = [loaded](const std::string&) {
+        return std::move(loaded->translator);  // one weather: asked for once
+      };
+    } else if (options->translator == "physics") {
+      if (options->stereo_fuse)
+        throw data::UsageError("--stereo-fuse is for torchscript translators (physics ones are "
+                               "stereo-consistent by construction)");
+      synthesis.weathers = split_list(options->weather);
+      for (const std::string& weather : synthesis.weathers)
+        translate::make_physics_translator(weather);  // unknown weather: a usage error, up front
+    } else {
+      throw data::UsageError("--translator '" + options->translator +
+                             "' is not one of physics, torchscript:FILE.pt");
+    }
     synthesis.severity = options->severity;
     if (!options->params.empty()) synthesis.overrides = translate::load_overrides(options->params);
     for (const std::string& text : options->set) {
@@ -101,6 +135,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
         {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", options->shard},
         {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
+        {"batch", options->batch},   {"device", options->device}, {"stereo_fuse", options->stereo_fuse},
         {"split", options->split},   {"dataset", options->dataset},
         {"source_weather", options->source_weather}, {"translator", options->translator}};
     translate::SynthesisReport report;

@@ -6,11 +6,12 @@
 
 #include "predictor_parameters.h"
 #include "rose/data/error.h"
-#include "torch/torchscript_module.h"
+#include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
 
 namespace fs = std::filesystem;
+using torchscript::TorchScriptFile;
 
 namespace {
 
@@ -82,7 +83,7 @@ class TorchScriptPredictor final : public Predictor {
     if (disparity.dim() == 4 && disparity.size(1) == 1) disparity = disparity.squeeze(1);
     if (disparity.dim() != 3 || disparity.size(0) != 1 || disparity.size(1) < height ||
         disparity.size(2) < width)
-      throw data::FileError(path_, "forward returned shape " + shape_of(disparity) +
+      throw data::FileError(path_, "forward returned shape " + torchscript::shape_of(disparity) +
                                        ", expected [1,1," + std::to_string(left.size(2)) + "," +
                                        std::to_string(left.size(3)) + "]");
     disparity = disparity[0]
@@ -105,11 +106,7 @@ class TorchScriptPredictor final : public Predictor {
  private:
   // RGB 8-bit HxWx3 -> [1,3,H',W'] on the module's device and dtype, normalised and padded.
   torch::Tensor to_network(const cv::Mat& image) const {
-    cv::Mat contiguous = image.isContinuous() ? image : image.clone();
-    torch::Tensor tensor =
-        torch::from_blob(contiguous.data, {1, contiguous.rows, contiguous.cols, 3}, torch::kUInt8)
-            .permute({0, 3, 1, 2})
-            .to(torch::kFloat);
+    torch::Tensor tensor = torchscript::images_to_tensor({image});
     const double scale = (input_.input_range[1] - input_.input_range[0]) / 255.0;
     tensor = tensor.mul(scale).add(input_.input_range[0]);
     const torch::Tensor mean = torch::tensor({input_.mean[0], input_.mean[1], input_.mean[2]},
@@ -117,7 +114,7 @@ class TorchScriptPredictor final : public Predictor {
     const torch::Tensor std = torch::tensor({input_.std[0], input_.std[1], input_.std[2]},
                                             torch::kFloat).view({1, 3, 1, 1});
     tensor = tensor.sub(mean).div(std);
-    return pad_to_multiple(tensor, input_.multiple_of).to(file_.device, file_.dtype);
+    return torchscript::pad_to_multiple(tensor, input_.multiple_of).to(file_.device, file_.dtype);
   }
 
   torch::Tensor last_tensor(const torch::jit::IValue& output) const {
@@ -137,12 +134,6 @@ class TorchScriptPredictor final : public Predictor {
     throw data::FileError(path_, "forward returned " + output.tagKind() + ", not a tensor");
   }
 
-  static std::string shape_of(const torch::Tensor& tensor) {
-    std::string text = "[";
-    for (std::int64_t i = 0; i < tensor.dim(); ++i)
-      text += (i ? "," : "") + std::to_string(tensor.size(i));
-    return text + "]";
-  }
 
   fs::path path_;
   TorchScriptFile file_;
@@ -157,8 +148,8 @@ std::unique_ptr<Predictor> make_torchscript_predictor(const fs::path& path,
   ParameterReader read("torchscript", options.parameters);
   const int threads = read.integer("threads", 0, 0, 1024);
   read.reject_unused();
-  set_torch_threads(threads);
-  TorchScriptFile file = load_torchscript_file(path, options.device);
+  torchscript::set_torch_threads(threads);
+  TorchScriptFile file = torchscript::load_torchscript_file(path, options.device);
   if (!file.has_metadata && warnings)
     *warnings << "warning: " << path.string()
               << " has no rose.json; assuming input_range [0, 1] and multiple_of 32\n";

@@ -45,6 +45,10 @@ struct SynthesisOptions {
   std::int64_t run_id = 0;
   // Makes the translator of a weather; default: the physics translators.
   std::function<std::unique_ptr<Translator>(const std::string& weather)> make_translator;
+  // Set for a translator without severity presets (a TorchScript network): its renditions have
+  // severity 0, no preset parameters, and go to DIR/<weather>_<translator_name>/.
+  std::optional<std::string> translator_name;
+  std::size_t batch = 1;                             // pairs per translate_batch() call
 };
 
 struct SynthesisFailure {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -22,6 +23,7 @@ struct StereoScene {
   cv::Mat right;               // CV_8UC3, RGB
   cv::Mat1f left_disparity;    // dense: finite everywhere, 0 = infinitely far (sky); empty if the
   cv::Mat1f right_disparity;   // sample has no ground truth
+  cv::Mat1f left_ground_truth; // the sample's own left GT before densifying (NaN = unknown)
   data::Calibration calibration;
 
   bool has_depth() const { return !left_disparity.empty(); }
@@ -46,6 +48,12 @@ class Translator {
   // failed and goes on.
   virtual TranslatedPair translate(const StereoScene& scene, const WeatherSpec& weather,
                                    std::uint64_t seed) const = 0;
+
+  // Several pairs at once (rose-synth run --batch), for translators that gain from batching (a
+  // network's forward); the default translates them one by one. seeds[i] goes with scenes[i].
+  virtual std::vector<TranslatedPair> translate_batch(const std::vector<const StereoScene*>& scenes,
+                                                      const WeatherSpec& weather,
+                                                      const std::vector<std::uint64_t>& seeds) const;
 };
 
 // The physics translator for a weather: "fog", "rain", "night", "identity".

@@ -1,5 +1,6 @@
-#include "torch/torchscript_module.h"
+#include "rose/torchscript/torchscript_file.h"
 
+#include <cstring>
 #include <mutex>
 #include <thread>
 
@@ -9,7 +10,7 @@
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
 
-namespace rose::eval {
+namespace rose::torchscript {
 
 namespace fs = std::filesystem;
 
@@ -55,14 +56,43 @@ void set_torch_threads(int threads) {
   });
 }
 
-torch::Tensor pad_to_multiple(const torch::Tensor& batch, int multiple) {
+torch::Tensor pad_to_multiple(const torch::Tensor& batch, int multiple, PadMode mode) {
   if (multiple <= 1) return batch;
   const std::int64_t height = batch.size(2);
   const std::int64_t width = batch.size(3);
   const std::int64_t pad_bottom = (multiple - height % multiple) % multiple;
   const std::int64_t pad_right = (multiple - width % multiple) % multiple;
   if (pad_bottom == 0 && pad_right == 0) return batch;
+  if (mode == PadMode::kReflect) return at::reflection_pad2d(batch, {0, pad_right, 0, pad_bottom});
   return at::replication_pad2d(batch, {0, pad_right, 0, pad_bottom});
 }
 
-}  // namespace rose::eval
+torch::Tensor images_to_tensor(const std::vector<cv::Mat>& images) {
+  std::vector<torch::Tensor> tensors;
+  for (const cv::Mat& image : images) {
+    const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+    tensors.push_back(
+        torch::from_blob(contiguous.data, {contiguous.rows, contiguous.cols, 3}, torch::kUInt8)
+            .permute({2, 0, 1})
+            .to(torch::kFloat));  // copies, so `contiguous` may go
+  }
+  return torch::stack(tensors);
+}
+
+cv::Mat tensor_to_image(const torch::Tensor& image) {
+  const torch::Tensor bytes =
+      image.detach().to(torch::kCPU, torch::kFloat).round().clamp(0, 255).to(torch::kUInt8)
+          .permute({1, 2, 0}).contiguous();
+  cv::Mat result(static_cast<int>(bytes.size(0)), static_cast<int>(bytes.size(1)), CV_8UC3);
+  std::memcpy(result.data, bytes.data_ptr<std::uint8_t>(), result.total() * 3);
+  return result;
+}
+
+std::string shape_of(const torch::Tensor& tensor) {
+  std::string text = "[";
+  for (std::int64_t i = 0; i < tensor.dim(); ++i)
+    text += (i ? "," : "") + std::to_string(tensor.size(i));
+  return text + "]";
+}
+
+}  // namespace rose::torchscript

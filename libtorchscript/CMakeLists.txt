@@ -1,0 +1,9 @@
+# rose::torchscript: loading and feeding TorchScript files, the one place LibTorch's headers are
+# precompiled; the neural parts of libeval and libtranslate reuse that header.
+rose_add_torch_library(torchscript
+  SOURCES src/torchscript_file.cpp
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
+  DEPS rose::data nlohmann_json::nlohmann_json opencv_core)
+target_include_directories(rose_torchscript PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(rose::torchscript ALIAS rose_torchscript)
+target_precompile_headers(rose_torchscript PRIVATE <torch/script.h>)

@@ -1,0 +1,54 @@
+#pragma once
+
+// What every TorchScript file the toolkit runs shares (stereo networks in rose-bench, weather
+// translators in rose-synth): the module, its `rose.json` metadata (an extra file inside the .pt),
+// the device and precision it runs in, the file's content hash for the catalog, and moving RGB
+// images in and out of tensors.
+//
+// Threads: callers serialise forwards, and LibTorch's intra-op pool is sized once per process
+// (all cores by default), so the TBB workers that load, score and write pairs run between
+// forwards instead of competing with them.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <torch/script.h>
+
+namespace rose::torchscript {
+
+struct TorchScriptFile {
+  torch::jit::Module module;
+  nlohmann::json metadata = nlohmann::json::object();  // {} when the file has no rose.json
+  bool has_metadata = false;
+  std::string content_hash;                            // XXH3-64 hex of the file
+  torch::Device device = torch::kCPU;
+  torch::Dtype dtype = torch::kFloat;                  // the module's parameter type
+};
+
+// device: "cpu", "cuda" or "auto" (CUDA when this LibTorch build has it and a GPU is present).
+// Throws FileError naming the file when it cannot be loaded or its rose.json is not JSON;
+// UsageError when "cuda" is asked for and not available.
+TorchScriptFile load_torchscript_file(const std::filesystem::path& path, const std::string& device);
+
+// Sets LibTorch's intra-op threads (0 = all cores); called once per process.
+void set_torch_threads(int threads);
+
+enum class PadMode { kReplicate, kReflect };
+
+// Pads a [B,C,H,W] tensor at the bottom and right so that H and W become multiples of `multiple`
+// (no shift of pixel coordinates, so disparities stay valid and cropping back is exact).
+torch::Tensor pad_to_multiple(const torch::Tensor& batch, int multiple,
+                              PadMode mode = PadMode::kReplicate);
+
+// RGB 8-bit images of one size -> [N,3,H,W] float in 0..255, on the CPU.
+torch::Tensor images_to_tensor(const std::vector<cv::Mat>& images);
+
+// One [3,H,W] float tensor in 0..255 (any device) -> an RGB 8-bit image, rounded and clamped.
+cv::Mat tensor_to_image(const torch::Tensor& image);
+
+// "[1,3,64,80]", for error messages.
+std::string shape_of(const torch::Tensor& tensor);
+
+}  // namespace rose::torchscript

@@ -1,0 +1,195 @@
+#include "rose/translate/torchscript_translator.h"
+
+#include <algorithm>
+#include <mutex>
+
+#include <opencv2/imgproc.hpp>
+
+#include "rose/data/error.h"
+#include "rose/torchscript/torchscript_file.h"
+#include "rose/translate/stereo_fuse.h"
+
+namespace rose::translate {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct NetworkFeeding {
+  double low = -1.0, high = 1.0;  // input_range
+  int multiple_of = 8;
+  std::optional<int> max_side;
+};
+
+NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata) {
+  NetworkFeeding feeding;
+  try {
+    if (metadata.contains("input_range")) {
+      const auto& range = metadata["input_range"];
+      if (!range.is_array() || range.size() != 2 || !(range[0].get<double>() < range[1].get<double>()))
+        throw data::FileError(file, "rose.json: input_range must be [low, high] with low < high");
+      feeding.low = range[0].get<double>();
+      feeding.high = range[1].get<double>();
+    }
+    feeding.multiple_of = metadata.value("multiple_of", feeding.multiple_of);
+    if (metadata.contains("max_side") && !metadata["max_side"].is_null())
+      feeding.max_side = metadata["max_side"].get<int>();
+  } catch (const nlohmann::json::exception& error) {
+    throw data::FileError(file, std::string("rose.json: ") + error.what());
+  }
+  if (feeding.multiple_of < 1) throw data::FileError(file, "rose.json: multiple_of must be >= 1");
+  if (feeding.max_side && *feeding.max_side < feeding.multiple_of)
+    throw data::FileError(file, "rose.json: max_side must be at least multiple_of");
+  return feeding;
+}
+
+class TorchScriptTranslator final : public Translator {
+ public:
+  TorchScriptTranslator(fs::path path, torchscript::TorchScriptFile file, NetworkFeeding feeding,
+                        std::string name, TorchScriptTranslatorOptions options)
+      : path_(std::move(path)), file_(std::move(file)), feeding_(feeding), name_(std::move(name)),
+        options_(options) {}
+
+  std::string id() const override { return "torchscript"; }
+  std::string version() const override {
+    std::string version = name_ + " xxh3:" + file_.content_hash;
+    if (options_.stereo_fuse) version += " stereo-fuse:" + std::to_string(options_.fuse_blend_px);
+    return version;
+  }
+  bool needs_depth() const override { return options_.stereo_fuse; }
+
+  TranslatedPair translate(const StereoScene& scene, const WeatherSpec& weather,
+                           std::uint64_t seed) const override {
+    return translate_batch({&scene}, weather, {seed}).front();
+  }
+
+  std::vector<TranslatedPair> translate_batch(const std::vector<const StereoScene*>& scenes,
+                                              const WeatherSpec&,
+                                              const std::vector<std::uint64_t>& seeds) const override {
+    // Pairs of one size share a forward; others (rare within a dataset) get their own.
+    std::vector<TranslatedPair> pairs(scenes.size());
+    std::vector<bool> done(scenes.size(), false);
+    for (std::size_t first = 0; first < scenes.size(); ++first) {
+      if (done[first]) continue;
+      std::vector<std::size_t> group;
+      for (std::size_t i = first; i < scenes.size(); ++i)
+        if (!done[i] && scenes[i]->left.size() == scenes[first]->left.size()) {
+          group.push_back(i);
+          done[i] = true;
+        }
+      std::vector<cv::Mat> images;
+      for (const std::size_t i : group) {
+        images.push_back(to_network_size(scenes[i]->left));
+        images.push_back(to_network_size(scenes[i]->right));
+      }
+      const std::vector<cv::Mat> translated =
+          run_network(images, scenes[first]->left.size(), seeds.at(first));
+      for (std::size_t k = 0; k < group.size(); ++k) {
+        const StereoScene& scene = *scenes[group[k]];
+        TranslatedPair& pair = pairs[group[k]];
+        pair.left = translated[2 * k];
+        pair.right = translated[2 * k + 1];
+        if (options_.stereo_fuse)
+          pair.right = fuse_right_view(pair.left, pair.right, scene.right_disparity,
+                                       scene.left_ground_truth, options_.fuse_blend_px);
+      }
+    }
+    return pairs;
+  }
+
+ private:
+  // Downscaled so that the long side is at most max_side, the aspect ratio kept.
+  cv::Mat to_network_size(const cv::Mat& image) const {
+    const int long_side = std::max(image.cols, image.rows);
+    if (!feeding_.max_side || long_side <= *feeding_.max_side) return image;
+    const double scale = static_cast<double>(*feeding_.max_side) / long_side;
+    cv::Mat resized;
+    cv::resize(image, resized,
+               cv::Size(std::max(1, static_cast<int>(std::lround(image.cols * scale))),
+                        std::max(1, static_cast<int>(std::lround(image.rows * scale)))),
+               0, 0, cv::INTER_AREA);
+    return resized;
+  }
+
+  std::vector<cv::Mat> run_network(const std::vector<cv::Mat>& images, cv::Size original,
+                                   std::uint64_t seed) const {
+    const int height = images.front().rows, width = images.front().cols;
+    const double scale = (feeding_.high - feeding_.low) / 255.0;
+    torch::Tensor output;
+    {
+      std::lock_guard<std::mutex> lock(forward_mutex_);
+      torch::NoGradGuard no_grad;
+      torch::manual_seed(seed);
+      torch::Tensor input = torchscript::images_to_tensor(images).mul(scale).add(feeding_.low);
+      input = torchscript::pad_to_multiple(input, feeding_.multiple_of,
+                                           torchscript::PadMode::kReflect)
+                  .to(file_.device, file_.dtype);
+      torch::jit::IValue result;
+      try {
+        result = file_.module.forward({input});
+      } catch (const std::exception& error) {
+        const std::string message = error.what();
+        throw data::FileError(path_, "forward failed: " + message.substr(0, message.find('\n')));
+      }
+      if (!result.isTensor())
+        throw data::FileError(path_, "forward returned " + result.tagKind() + ", not a tensor");
+      output = result.toTensor();
+      if (output.sizes() != input.sizes())
+        throw data::FileError(path_, "forward returned shape " + torchscript::shape_of(output) +
+                                         " for an input of shape " +
+                                         torchscript::shape_of(input));
+      output = output.to(torch::kCPU, torch::kFloat);
+    }
+    check_range(output);
+    output = output.slice(2, 0, height).slice(3, 0, width).sub(feeding_.low).div(scale);
+    std::vector<cv::Mat> translated;
+    for (std::int64_t i = 0; i < output.size(0); ++i) {
+      cv::Mat image = torchscript::tensor_to_image(output[i]);
+      if (image.size() != original) cv::resize(image, image, original, 0, 0, cv::INTER_CUBIC);
+      translated.push_back(image);
+    }
+    return translated;
+  }
+
+  // Outputs must be finite and stay in the input range (a little overshoot is clamped later).
+  void check_range(const torch::Tensor& output) const {
+    if (!torch::isfinite(output).all().item<bool>())
+      throw data::FileError(path_, "forward returned non-finite values");
+    const double margin = 0.1 * (feeding_.high - feeding_.low);
+    const double low = output.min().item<double>(), high = output.max().item<double>();
+    if (low < feeding_.low - margin || high > feeding_.high + margin)
+      throw data::FileError(path_, "forward returned values in [" + std::to_string(low) + ", " +
+                                       std::to_string(high) + "], outside its input range [" +
+                                       std::to_string(feeding_.low) + ", " +
+                                       std::to_string(feeding_.high) + "]");
+  }
+
+  fs::path path_;
+  mutable torchscript::TorchScriptFile file_;  // forward() is not const; calls hold the mutex
+  NetworkFeeding feeding_;
+  std::string name_;
+  TorchScriptTranslatorOptions options_;
+  mutable std::mutex forward_mutex_;
+};
+
+}  // namespace
+
+LoadedTranslator load_torchscript_translator(const fs::path& path,
+                                             const TorchScriptTranslatorOptions& options,
+                                             std::ostream* warnings) {
+  torchscript::set_torch_threads(options.threads);
+  torchscript::TorchScriptFile file = torchscript::load_torchscript_file(path, options.device);
+  if (!file.has_metadata && warnings)
+    *warnings << "warning: " << path.string()
+              << " has no rose.json; assuming input_range [-1, 1], multiple_of 8, no max_side, "
+                 "weather 'translated'\n";
+  const NetworkFeeding feeding = read_feeding(path, file.metadata);
+  LoadedTranslator loaded;
+  loaded.name = file.metadata.value("name", path.stem().string());
+  loaded.weather = file.metadata.value("weather", std::string("translated"));
+  loaded.translator = std::make_unique<TorchScriptTranslator>(path, std::move(file), feeding,
+                                                              loaded.name, options);
+  return loaded;
+}
+
+}  // namespace rose::translate

@@ -1,0 +1,194 @@
+// The TorchScript translator on modules the test defines, scripts and saves itself: exact
+// normalisation, padding on odd sizes and cropping back (y = -x), downscaling to max_side, batches,
+// stereo fusion against a network with per-call randomness, and broken modules (also through
+// rose-synth run, which records them as failed and exits 3).
+
+#include "rose/translate/torchscript_translator.h"
+
+#include <gtest/gtest.h>
+#include <torch/script.h>
+
+#include <iostream>
+
+#include "rose/data/error.h"
+#include "rose/data/street_scene.h"
+#include "rose/translate/scene_geometry.h"
+#include "rose/translate/stereo_consistency.h"
+#include "scripted_module.h"
+#include "test_support.h"
+
+namespace rose::translate {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TemporaryFolder;
+
+using testing::save_scripted_module;
+
+// -x, after checking that the batch holds whole pairs and is padded to a multiple of 8.
+const char* const kNegation = R"(
+def forward(self, x):
+    assert x.size(0) % 2 == 0
+    assert x.size(2) % 8 == 0 and x.size(3) % 8 == 0
+    return -x
+)";
+
+StereoScene scene_of(const cv::Mat& left, const cv::Mat& right) {
+  StereoScene scene;
+  scene.left = left;
+  scene.right = right;
+  return scene;
+}
+
+TEST(TorchScriptTranslator, NormalisesPadsAndCropsBackExactly) {
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "negate.pt", kNegation,
+                                    R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  const LoadedTranslator loaded = load_torchscript_translator(file, {}, nullptr);
+  EXPECT_EQ(loaded.name, "negate");
+  EXPECT_EQ(loaded.weather, "inverted");
+  EXPECT_NE(loaded.translator->version().find("xxh3:"), std::string::npos);
+  const cv::Mat left = testing::make_rgb_image(37, 21, 1), right = testing::make_rgb_image(37, 21, 2);
+  const TranslatedPair pair = loaded.translator->translate(scene_of(left, right), {}, 7);
+  ASSERT_EQ(pair.left.size(), left.size());
+  ASSERT_EQ(pair.right.size(), right.size());
+  ASSERT_EQ(pair.left.type(), CV_8UC3);
+  cv::Mat expected_left, expected_right;
+  cv::subtract(cv::Scalar::all(255), left, expected_left);
+  cv::subtract(cv::Scalar::all(255), right, expected_right);
+  EXPECT_EQ(cv::norm(pair.left, expected_left, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(pair.right, expected_right, cv::NORM_INF), 0.0);
+}
+
+TEST(TorchScriptTranslator, DownscalesToMaxSideAndScalesBack) {
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "small.pt", R"(
+def forward(self, x):
+    assert x.size(3) <= 16
+    return -x
+)", R"({"multiple_of": 4, "max_side": 16})");
+  const cv::Mat grey(30, 50, CV_8UC3, cv::Scalar(40, 80, 120));
+  const TranslatedPair pair =
+      load_torchscript_translator(file, {}, nullptr).translator->translate(scene_of(grey, grey), {}, 1);
+  ASSERT_EQ(pair.left.size(), grey.size());
+  EXPECT_LE(cv::norm(pair.left, cv::Mat(30, 50, CV_8UC3, cv::Scalar(215, 175, 135)), cv::NORM_INF), 1.0);
+}
+
+TEST(TorchScriptTranslator, TranslatesABatchOfPairsInOneForward) {
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "batch.pt", R"(
+def forward(self, x):
+    assert x.size(0) == 6
+    return -x
+)", R"({"multiple_of": 8})");
+  const auto loaded = load_torchscript_translator(file, {}, nullptr);
+  std::vector<StereoScene> scenes;
+  for (unsigned i = 0; i < 3; ++i)
+    scenes.push_back(scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
+  const auto pairs = loaded.translator->translate_batch({&scenes[0], &scenes[1], &scenes[2]}, {},
+                                                        {1, 2, 3});
+  ASSERT_EQ(pairs.size(), 3u);
+  cv::Mat expected;
+  cv::subtract(cv::Scalar::all(255), scenes[2].right, expected);
+  EXPECT_EQ(cv::norm(pairs[2].right, expected, cv::NORM_INF), 0.0);
+}
+
+TEST(TorchScriptTranslator, StereoFuseRestoresConsistencyOfAPerViewNetwork) {
+  TemporaryFolder folder;
+  // Each view gets its own random brightness shift and noise, as a per-view GAN invents its own
+  // details: the pair no longer agrees.
+  const fs::path file = save_scripted_module(folder / "random.pt", R"(
+def forward(self, x):
+    shift = 0.25 * torch.randn([x.size(0), 1, 1, 1])
+    return torch.clamp(x * 0.8 + shift + 0.05 * torch.randn_like(x), -1.0, 1.0)
+)", R"({"name": "random", "weather": "night", "multiple_of": 8})");
+  data::StreetSceneOptions options;
+  options.width = 320;
+  options.height = 128;
+  const data::StreetSceneFrame frame = data::render_street_scene(options, 0);
+  data::StereoFrame loaded_frame;
+  loaded_frame.left = frame.left;
+  loaded_frame.right = frame.right;
+  loaded_frame.disparity = frame.disparity;
+  loaded_frame.disparity_right = frame.disparity_right;
+  loaded_frame.calibration = frame.calibration;
+  const StereoScene scene = make_stereo_scene(loaded_frame);
+
+  const auto plain = load_torchscript_translator(file, {}, nullptr);
+  TorchScriptTranslatorOptions fuse;
+  fuse.stereo_fuse = true;
+  const auto fused = load_torchscript_translator(file, fuse, nullptr);
+  EXPECT_TRUE(fused.translator->needs_depth());
+  EXPECT_NE(plain.translator->version(), fused.translator->version());
+  const double plain_score =
+      score_consistency(scene, frame.disparity, plain.translator->translate(scene, {}, 3)).score;
+  const double fused_score =
+      score_consistency(scene, frame.disparity, fused.translator->translate(scene, {}, 3)).score;
+  std::cout << "consistency score: per-view " << plain_score << ", stereo-fused " << fused_score
+            << '\n';
+  EXPECT_GT(plain_score, 3.0);
+  EXPECT_LT(fused_score, 0.5 * plain_score);
+  // The seed makes the randomness reproducible.
+  const TranslatedPair again = plain.translator->translate(scene, {}, 3);
+  EXPECT_EQ(cv::norm(again.left, plain.translator->translate(scene, {}, 3).left, cv::NORM_INF), 0.0);
+}
+
+TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {
+  TemporaryFolder folder;
+  const cv::Mat image = testing::make_rgb_image(16, 8, 1);
+  const auto expect_error = [&](const fs::path& file, const std::string& words) {
+    try {
+      load_torchscript_translator(file, {}, nullptr).translator->translate(scene_of(image, image), {}, 1);
+      FAIL() << "expected an error for " << file;
+    } catch (const data::FileError& error) {
+      EXPECT_EQ(error.path(), file);
+      EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
+    }
+  };
+  expect_error(save_scripted_module(folder / "throws.pt", R"(
+def forward(self, x):
+    return torch.matmul(x, x)
+)", "{}"), "forward failed");
+  expect_error(save_scripted_module(folder / "shape.pt", R"(
+def forward(self, x):
+    return x[:, 0:1]
+)", "{}"), "shape");
+  expect_error(save_scripted_module(folder / "range.pt", R"(
+def forward(self, x):
+    return x * 5.0 + 3.0
+)", "{}"), "outside its input range");
+  testing::write_text(folder / "junk.pt", "not a TorchScript file");
+  EXPECT_THROW(load_torchscript_translator(folder / "junk.pt", {}, nullptr), data::FileError);
+  EXPECT_THROW(load_torchscript_translator(folder / "missing.pt", {}, nullptr), data::FileError);
+}
+
+TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
+  TemporaryFolder folder;
+  const std::string synth = ROSE_SYNTH_EXECUTABLE;
+  ASSERT_EQ(testing::run_command(synth + " sample --out " + (folder / "sample").string() +
+                                 " --frames 2 --size 160x64").exit_code, 0);
+  ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + (folder / "c.db").string() +
+                                 " --dataset kitti2015 --root " + (folder / "sample").string())
+                .exit_code, 0);
+  const fs::path good = save_scripted_module(folder / "negate.pt", kNegation,
+                                    R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  auto result = testing::run_command(synth + " run --quiet --db " + (folder / "c.db").string() +
+                                     " --out " + (folder / "out").string() +
+                                     " --translator torchscript:" + good.string() + " --batch 2");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(folder / "out/inverted_negate/training/image_2/000000_10.png"));
+
+  const fs::path broken = save_scripted_module(folder / "broken.pt", R"(
+def forward(self, x):
+    return x[:, :, 0:1]
+)", R"({"name": "broken", "weather": "night"})");
+  result = testing::run_command(synth + " run --quiet --db " + (folder / "c.db").string() +
+                                " --out " + (folder / "out").string() +
+                                " --translator torchscript:" + broken.string());
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find(broken.string()), std::string::npos) << result.err;
+  EXPECT_NE(result.out.find("2 failed"), std::string::npos) << result.out;
+}
+
+}  // namespace
+}  // namespace rose::translate
