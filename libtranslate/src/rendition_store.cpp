@@ -42,15 +42,17 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.exec();
 }
 
-std::map<RenditionKey, std::pair<std::string, std::int64_t>> RenditionStore::recorded() const {
+std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
   SQLite::Statement query(catalog_.database(),
-                          "SELECT sample_id, weather, severity, status, sample_revision "
-                          "FROM renditions");
-  std::map<RenditionKey, std::pair<std::string, std::int64_t>> rows;
+                          "SELECT sample_id, weather, severity, status, sample_revision, "
+                          "translator, translator_version FROM renditions");
+  std::map<RenditionKey, RecordedRendition> rows;
   while (query.executeStep())
     rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString(),
           query.getColumn(2).getInt()}] = {query.getColumn(3).getString(),
-                                           query.getColumn(4).getInt64()};
+                                           query.getColumn(4).getInt64(),
+                                           query.getColumn(5).getString(),
+                                           query.getColumn(6).getString()};
   return rows;
 }
 

@@ -238,8 +238,12 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
           rendition_seed(options.seed, row.sample.id, job.spec.weather, job.spec.severity)};
       if (!in_shard(item, options)) continue;
       const auto known = recorded.find({row.sample.id, job.spec.weather, job.spec.severity});
-      const bool finished = known != recorded.end() && known->second.first != "failed" &&
-                            known->second.second == row.revision;
+      // Current: made from this revision of the sample by this version of this translator (a
+      // changed .pt file or translator code makes it stale).
+      const bool finished = known != recorded.end() && known->second.status != "failed" &&
+                            known->second.sample_revision == row.revision &&
+                            known->second.translator == job.translator->id() &&
+                            known->second.translator_version == job.translator->version();
       if (finished && !options.force) {
         ++report.already_done;
         continue;

@@ -177,6 +177,20 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
                                      " --translator torchscript:" + good.string() + " --batch 2");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(fs::exists(folder / "out/inverted_negate/training/image_2/000000_10.png"));
+  const std::string run_good = synth + " run --quiet --db " + (folder / "c.db").string() +
+                               " --out " + (folder / "out").string() +
+                               " --translator torchscript:" + good.string();
+  result = testing::run_command(run_good);
+  EXPECT_NE(result.out.find("synthesised 0 renditions, 0 rejected, 0 failed, 2 already done"),
+            std::string::npos) << result.out;
+  // Another network in the same file: its hash changes the translator's version, so it is redone.
+  save_scripted_module(good, R"(
+def forward(self, x):
+    assert x.size(0) % 2 == 0
+    return -0.5 * x
+)", R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  result = testing::run_command(run_good);
+  EXPECT_NE(result.out.find("synthesised 2 renditions"), std::string::npos) << result.out;
 
   const fs::path broken = save_scripted_module(folder / "broken.pt", R"(
 def forward(self, x):

@@ -44,6 +44,14 @@ struct RenditionRecord {
 
 using RenditionKey = std::tuple<std::int64_t, std::string, int>;  // sample, weather, severity
 
+// What decides whether a recorded rendition is still current.
+struct RecordedRendition {
+  std::string status;
+  std::int64_t sample_revision = 1;
+  std::string translator;
+  std::string translator_version;
+};
+
 class RenditionStore {
  public:
   explicit RenditionStore(data::Catalog& catalog);
@@ -51,8 +59,8 @@ class RenditionStore {
 
   // Inserts or replaces the row of (sample, weather, severity).
   void record(const RenditionRecord& record);
-  // Status and sample revision of every recorded rendition.
-  std::map<RenditionKey, std::pair<std::string, std::int64_t>> recorded() const;
+  // Status, sample revision and translator of every recorded rendition.
+  std::map<RenditionKey, RecordedRendition> recorded() const;
   std::vector<RenditionRecord> all(const std::optional<std::string>& weather = std::nullopt) const;
 
  private:
