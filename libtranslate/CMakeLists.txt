@@ -11,6 +11,7 @@ rose_add_library(translate
     src/rendition_report.cpp
     src/rendition_store.cpp
     src/scene_geometry.cpp
+    src/snow_translator.cpp
     src/stereo_consistency.cpp
     src/stereo_fuse.cpp
     src/synthesis_pipeline.cpp

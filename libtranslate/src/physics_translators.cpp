@@ -5,6 +5,7 @@
 #include "identity_translator.h"
 #include "night_translator.h"
 #include "rain_translator.h"
+#include "snow_translator.h"
 #include "rose/data/error.h"
 #include "rose/translate/translator.h"
 
@@ -18,6 +19,7 @@ const std::map<std::string, std::function<std::unique_ptr<Translator>()>>& physi
       {"identity", [] { return std::make_unique<IdentityTranslator>(); }},
       {"night", [] { return std::make_unique<NightTranslator>(); }},
       {"rain", [] { return std::make_unique<RainTranslator>(); }},
+      {"snow", [] { return std::make_unique<SnowTranslator>(); }},
   };
   return registry;
 }

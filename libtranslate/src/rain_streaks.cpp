@@ -12,11 +12,25 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
                                        const WeatherSpec& w, std::uint64_t seed) {
   const double rate = w.get("rain_rate_mm_h");
   if (rate <= 0.0) throw data::UsageError("rain: rain_rate_mm_h must be positive");
-  const double density = w.get("density_coefficient", 0.5) * std::pow(rate, 0.67);
-  const double exposure = w.get("exposure_s", 0.008);
-  const double wind = w.get("wind_m_s", 1.0);
-  const double near = w.get("near_m", 1.0), far = w.get("far_m", 20.0);
-  const double lambda = 4.1 * std::pow(rate, -0.21);  // per mm
+  ParticleField field;
+  field.per_m3 = w.get("density_coefficient", 0.5) * std::pow(rate, 0.67);
+  field.exposure_s = w.get("exposure_s", 0.008);
+  field.wind_m_s = w.get("wind_m_s", 1.0);
+  field.near_m = w.get("near_m", 1.0);
+  field.far_m = w.get("far_m", 20.0);
+  const double lambda = 4.1 * std::pow(rate, -0.21);  // Marshall-Palmer, per mm
+  field.diameter_mm = [lambda](data::SplitMix64& random) {
+    return std::min(4.0, 0.5 - std::log(1.0 - random.uniform()) / lambda);
+  };
+  field.fall_speed_m_s = [](double diameter_mm) {  // Atlas et al.
+    return 9.65 - 10.3 * std::exp(-0.6 * diameter_mm);
+  };
+  return place_particles(rig, size, field, seed);
+}
+
+std::vector<RainDrop> place_particles(const data::Calibration& rig, cv::Size size,
+                                      const ParticleField& field, std::uint64_t seed) {
+  const double near = field.near_m, far = field.far_m;
 
   // The frustum of both views, padded so that streaks can enter from the edges.
   const double half_width = (std::max(rig.cx, size.width - rig.cx) + 0.5 * size.width) / rig.fx;
@@ -24,7 +38,7 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
   const double bottom = (size.height - rig.cy) / rig.fy;
   const double cube = far * far * far - near * near * near;
   const double volume = 2.0 * half_width * (top + bottom) * cube / 3.0;
-  const auto count = static_cast<std::size_t>(std::min(density * volume, 200000.0));
+  const auto count = static_cast<std::size_t>(std::min(field.per_m3 * volume, 200000.0));
 
   data::SplitMix64 random(seed);
   std::vector<RainDrop> drops(count);
@@ -33,10 +47,9 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
     drop.z = std::cbrt(near * near * near + random.uniform() * cube);
     drop.x = random.uniform(-half_width, half_width) * drop.z + 0.5 * rig.baseline_m;
     drop.y = random.uniform(-top, bottom) * drop.z;
-    const double diameter_mm = std::min(4.0, 0.5 - std::log(1.0 - random.uniform()) / lambda);
-    const double speed = 9.65 - 10.3 * std::exp(-0.6 * diameter_mm);
-    drop.dx = wind * exposure;
-    drop.dy = speed * exposure;
+    const double diameter_mm = field.diameter_mm(random);
+    drop.dx = field.wind_m_s * field.exposure_s;
+    drop.dy = field.fall_speed_m_s(diameter_mm) * field.exposure_s;
     drop.diameter_m = diameter_mm / 1000.0;
   }
   return drops;
@@ -44,7 +57,7 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
 
 cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1f& disparity,
                               const CameraView& view, const data::Calibration& rig,
-                              double streak_opacity) {
+                              double streak_opacity, bool discs) {
   cv::Mat1f coverage(disparity.size(), 0.0f);
   const int width = disparity.cols, height = disparity.rows;
   auto project = [&](double x, double y, double z, double& u, double& v) {
@@ -64,15 +77,19 @@ cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1
     const int samples = std::max(2, static_cast<int>(2.0 * length));
     const auto per_sample = static_cast<float>(1.0 - std::sqrt(1.0 - alpha));
     const int half = static_cast<int>(std::ceil(thickness / 2.0)) - 1;
+    const int vertical_half = discs ? half : 0;
     for (int s = 0; s < samples; ++s) {
       const double t = s / static_cast<double>(samples - 1);
       const int u = static_cast<int>(std::lround(u0 + t * (u1 - u0)));
-      const int v = static_cast<int>(std::lround(v0 + t * (v1 - v0)));
-      if (v < 0 || v >= height) continue;
-      for (int x = std::max(0, u - half); x <= std::min(width - 1, u + half); ++x) {
-        if (depth_of(disparity(v, x), rig) <= drop.z) continue;  // behind a nearer surface
-        float& a = coverage(v, x);
-        a += per_sample * (1.0f - a);
+      const int v_centre = static_cast<int>(std::lround(v0 + t * (v1 - v0)));
+      for (int v = std::max(0, v_centre - vertical_half);
+           v <= std::min(height - 1, v_centre + vertical_half); ++v) {
+        for (int x = std::max(0, u - half); x <= std::min(width - 1, u + half); ++x) {
+          if (discs && (x - u) * (x - u) + (v - v_centre) * (v - v_centre) > half * half) continue;
+          if (depth_of(disparity(v, x), rig) <= drop.z) continue;  // behind a nearer surface
+          float& a = coverage(v, x);
+          a += per_sample * (1.0f - a);
+        }
       }
     }
   }

@@ -33,9 +33,7 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
         transmission(v, u) = std::isfinite(l) ? static_cast<float>(std::exp(-beta * l)) : 0.0f;
         if (!std::isfinite(l)) continue;
         // Wet surfaces: strongest on the road plane, found from the 3-D point's height.
-        const double z = depth_of(disparity(v, u), rig);
-        const double height_above_road = camera_height - (v - view.cy) * z / view.fy;
-        const double road = std::exp(-(height_above_road * height_above_road) / (2 * 0.25 * 0.25));
+        const double road = road_plane_weight(disparity(v, u), v, view, rig, camera_height);
         linear(v, u) *= static_cast<float>(1.0 - wetness * (road + (1.0 - road) / 3.0));
       }
     }

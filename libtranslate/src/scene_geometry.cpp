@@ -65,6 +65,14 @@ cv::Mat to_rgb8(const cv::Mat& image) {
 
 }  // namespace
 
+double road_plane_weight(double disparity, int v, const CameraView& view,
+                         const data::Calibration& calibration, double camera_height_m) {
+  const double z = depth_of(disparity, calibration);
+  if (!std::isfinite(z)) return 0.0;
+  const double height_above_road = camera_height_m - (v - view.cy) * z / view.fy;
+  return std::exp(-(height_above_road * height_above_road) / (2 * 0.25 * 0.25));
+}
+
 StereoScene make_stereo_scene(const data::StereoFrame& frame) {
   StereoScene scene;
   scene.left = to_rgb8(frame.left);

@@ -49,7 +49,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--out", options->out, "Output folder")->required();
   CLI::Option* weather_option =
       command->add_option("--weather", options->weather,
-                          "Comma-separated weathers: night, fog, rain, identity (physics); the "
+                          "Comma-separated weathers: night, fog, rain, snow, identity (physics); the "
                           "label of a torchscript translator's output (default: its rose.json)")
           ->capture_default_str();
   command->add_option("--translator", options->translator,

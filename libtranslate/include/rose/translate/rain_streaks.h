@@ -1,14 +1,17 @@
 #pragma once
 
-// Rain drops placed in 3-D and their motion-blurred streaks as each camera of the rig sees them
-// (the geometry of the rain translator, public so that it can be checked on its own).
+// Falling particles placed in 3-D (rain drops, snow flakes) and their motion-blurred images as each
+// camera of the rig sees them (the geometry of the rain and snow translators, public so that it
+// can be checked on its own).
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "rose/translate/scene_geometry.h"
+#include "rose/data/procedural_noise.h"
 #include "rose/translate/weather_spec.h"
 
 namespace rose::translate {
@@ -19,6 +22,21 @@ struct RainDrop {
   double diameter_m;
 };
 
+// What fills the air: particles per m^3 in the frustum between near_m and far_m, how a diameter is
+// drawn and how fast a particle of that diameter falls; wind and exposure move it sideways/down.
+struct ParticleField {
+  double per_m3 = 0.0;
+  double near_m = 1.0, far_m = 20.0;
+  double exposure_s = 0.008, wind_m_s = 1.0;
+  std::function<double(data::SplitMix64&)> diameter_mm;
+  std::function<double(double diameter_mm)> fall_speed_m_s;
+};
+
+// Particles uniform in the volume of both views' frustum (padded so that streaks can enter from
+// the edges), at most 200,000.
+std::vector<RainDrop> place_particles(const data::Calibration& rig, cv::Size image_size,
+                                      const ParticleField& field, std::uint64_t seed);
+
 // Drops in the frustum between near_m and far_m: density_coefficient * R^0.67 per m^3 for a rain
 // rate R (rain_rate_mm_h), Marshall-Palmer diameters, Atlas fall speeds, wind_m_s and exposure_s.
 std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size image_size,
@@ -28,9 +46,10 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size im
 // view's camera, as wide as the drop's projected diameter (at least 1 px; a narrower drop covers
 // that fraction of the pixel), with an opacity that falls as the same light spreads over a longer
 // streak; pixels where the scene (the view's dense
-// disparity) is nearer than the drop are not covered.
+// disparity) is nearer than the drop are not covered. With `discs`, each sample covers a disc
+// of the projected diameter instead of a horizontal run (snow flakes, wider than they fall).
 cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1f& disparity,
                               const CameraView& view, const data::Calibration& rig,
-                              double streak_opacity);
+                              double streak_opacity, bool discs = false);
 
 }  // namespace rose::translate

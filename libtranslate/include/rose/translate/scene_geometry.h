@@ -40,6 +40,11 @@ struct CameraView {
 // Depth (m) of a disparity value; +inf for d + doffs <= 0 (the sky).
 double depth_of(double disparity, const data::Calibration& calibration);
 
+// How much the 3-D point seen at row v with this disparity lies on the road plane, camera_height_m
+// below the camera: 1 on it, falling off with a 0.25 m Gaussian (what gets wet, or snow-covered).
+double road_plane_weight(double disparity, int v, const CameraView& view,
+                         const data::Calibration& calibration, double camera_height_m);
+
 // Scene and GT of a loaded frame: dense left disparity, right disparity (the right GT densified
 // where the dataset has it, else forward-warped). No depth when the frame has no GT.
 StereoScene make_stereo_scene(const data::StereoFrame& frame);

@@ -56,7 +56,7 @@ class Translator {
                                                       const std::vector<std::uint64_t>& seeds) const;
 };
 
-// The physics translator for a weather: "fog", "rain", "night", "identity".
+// The physics translator for a weather: "fog", "rain", "night", "snow", "identity".
 // Throws rose::data::UsageError for an unknown weather.
 std::unique_ptr<Translator> make_physics_translator(const std::string& weather);
 std::vector<std::string> physics_weathers();
