@@ -3,6 +3,7 @@ rose_add_library(translate
     src/contact_sheet.cpp
     src/fog_translator.cpp
     src/night_translator.cpp
+    src/particle_weather.cpp
     src/photometry.cpp
     src/physics_translators.cpp
     src/rain_streaks.cpp

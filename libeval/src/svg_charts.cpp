@@ -14,6 +14,8 @@ constexpr const char* kPalette[] = {"#4477aa", "#ee6677", "#228833", "#ccbb44",
 constexpr int kWidth = 640;
 constexpr int kHeight = 300;
 constexpr int kLeft = 56, kRight = 150, kTop = 30, kBottom = 48;
+constexpr int kPlotWidth = kWidth - kLeft - kRight;
+constexpr int kPlotHeight = kHeight - kTop - kBottom;
 
 const char* color(std::size_t index) { return kPalette[index % (sizeof kPalette / sizeof *kPalette)]; }
 
@@ -47,15 +49,14 @@ void frame(std::ostringstream& svg, const std::string& title, const std::string&
       << "\" role=\"img\"><title>" << xml_escape(title) << "</title>"
       << "<text x=\"" << kLeft << "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">"
       << xml_escape(title) << "</text>";
-  const int plot_height = kHeight - kTop - kBottom;
   for (int tick = 0; tick <= 4; ++tick) {
     const double value = y_max * tick / 4.0;
-    const double y = kTop + plot_height * (1.0 - tick / 4.0);
+    const double y = kTop + kPlotHeight * (1.0 - tick / 4.0);
     svg << "<line x1=\"" << kLeft << "\" x2=\"" << kWidth - kRight << "\" y1=\"" << y
         << "\" y2=\"" << y << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << y + 4
         << "\" font-size=\"11\" text-anchor=\"end\">" << number(value) << "</text>";
   }
-  svg << "<text transform=\"translate(14," << kTop + plot_height / 2
+  svg << "<text transform=\"translate(14," << kTop + kPlotHeight / 2
       << ") rotate(-90)\" font-size=\"11\" text-anchor=\"middle\">" << xml_escape(y_label)
       << "</text>";
 }
@@ -91,10 +92,8 @@ std::string grouped_bar_chart(const std::string& title, const std::string& y_lab
   std::ostringstream svg;
   const double y_max = axis_maximum(largest_value(series));
   frame(svg, title, y_label, y_max);
-  const int plot_width = kWidth - kLeft - kRight;
-  const int plot_height = kHeight - kTop - kBottom;
   const double group_width =
-      static_cast<double>(plot_width) / static_cast<double>(std::max<std::size_t>(1, groups.size()));
+      static_cast<double>(kPlotWidth) / static_cast<double>(std::max<std::size_t>(1, groups.size()));
   const double bar_width =
       0.8 * group_width / static_cast<double>(std::max<std::size_t>(1, series.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -103,8 +102,8 @@ std::string grouped_bar_chart(const std::string& title, const std::string& y_lab
     for (std::size_t s = 0; s < series.size(); ++s) {
       const auto& value = g < series[s].values.size() ? series[s].values[g] : std::nullopt;
       if (!value || !std::isfinite(*value)) continue;
-      const double height = plot_height * std::min(1.0, *value / y_max);
-      svg << "<rect x=\"" << group_left + static_cast<double>(s) * bar_width << "\" y=\"" << kTop + plot_height - height
+      const double height = kPlotHeight * std::min(1.0, *value / y_max);
+      svg << "<rect x=\"" << group_left + static_cast<double>(s) * bar_width << "\" y=\"" << kTop + kPlotHeight - height
           << "\" width=\"" << bar_width * 0.92 << "\" height=\"" << height << "\" fill=\""
           << color(s) << "\"><title>" << xml_escape(series[s].name + ", " + groups[g] + ": " +
                                                     number(*value))
@@ -124,21 +123,19 @@ std::string line_chart(const std::string& title, const std::string& x_label,
   std::ostringstream svg;
   const double y_max = axis_maximum(largest_value(series));
   frame(svg, title, y_label, y_max);
-  const int plot_width = kWidth - kLeft - kRight;
-  const int plot_height = kHeight - kTop - kBottom;
   const double x_max = xs.empty() ? 1.0 : *std::max_element(xs.begin(), xs.end());
-  const auto x_of = [&](double x) { return kLeft + plot_width * x / x_max; };
+  const auto x_of = [&](double x) { return kLeft + kPlotWidth * x / x_max; };
   for (const double x : xs)
     svg << "<text x=\"" << x_of(x) << "\" y=\"" << kHeight - kBottom + 16
         << "\" font-size=\"11\" text-anchor=\"middle\">" << x << "</text>";
-  svg << "<text x=\"" << kLeft + plot_width / 2 << "\" y=\"" << kHeight - 8
+  svg << "<text x=\"" << kLeft + kPlotWidth / 2 << "\" y=\"" << kHeight - 8
       << "\" font-size=\"11\" text-anchor=\"middle\">" << xml_escape(x_label) << "</text>";
   for (std::size_t s = 0; s < series.size(); ++s) {
     svg << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << color(s) << "\" points=\"";
     for (std::size_t i = 0; i < xs.size() && i < series[s].values.size(); ++i) {
       const auto& value = series[s].values[i];
       if (!value || !std::isfinite(*value)) continue;
-      svg << x_of(xs[i]) << "," << kTop + plot_height * (1.0 - std::min(1.0, *value / y_max)) << " ";
+      svg << x_of(xs[i]) << "," << kTop + kPlotHeight * (1.0 - std::min(1.0, *value / y_max)) << " ";
     }
     svg << "\"/>";
   }

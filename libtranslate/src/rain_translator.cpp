@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "particle_weather.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 
@@ -20,37 +21,17 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   const double opacity = weather.get("streak_opacity", 2.0);
   const std::vector<RainDrop> drops = place_rain_drops(rig, scene.left.size(), weather, seed);
 
-  const cv::Mat3f left_linear = srgb_to_linear(scene.left);
   const cv::Vec3f light = estimate_atmospheric_light(scene.left);
-  const cv::Vec3f streak_colour = light * 1.15f;
+  ParticleWeatherLook look;
+  look.extinction_per_m = beta;
+  look.airlight = light;
+  look.surface_amount = wetness;  // wet surfaces darken: a blend towards black
+  look.surface_colour = cv::Vec3f(0.0f, 0.0f, 0.0f);
+  look.camera_height_m = camera_height;
+  look.particle_colour = light * 1.15f;
+  look.particle_opacity = opacity;
 
-  auto render = [&](cv::Mat3f linear, const cv::Mat1f& disparity, const CameraView& view) {
-    const cv::Mat1f distance = ray_distance(disparity, view, rig);
-    cv::Mat1f transmission(distance.size());
-    for (int v = 0; v < linear.rows; ++v) {
-      for (int u = 0; u < linear.cols; ++u) {
-        const float l = distance(v, u);
-        transmission(v, u) = std::isfinite(l) ? static_cast<float>(std::exp(-beta * l)) : 0.0f;
-        if (!std::isfinite(l)) continue;
-        // Wet surfaces: strongest on the road plane, found from the 3-D point's height.
-        const double road = road_plane_weight(disparity(v, u), v, view, rig, camera_height);
-        linear(v, u) *= static_cast<float>(1.0 - wetness * (road + (1.0 - road) / 3.0));
-      }
-    }
-    apply_scattering(linear, transmission, light);
-    const cv::Mat1f coverage = render_rain_streaks(drops, disparity, view, rig, opacity);
-    for (int v = 0; v < linear.rows; ++v)
-      for (int u = 0; u < linear.cols; ++u) {
-        const float a = coverage(v, u);
-        if (a > 0.0f) linear(v, u) = linear(v, u) * (1.0f - a) + streak_colour * a;
-      }
-    return linear_to_srgb(linear);
-  };
-
-  TranslatedPair pair;
-  pair.left = render(left_linear, scene.left_disparity, CameraView::left(rig));
-  pair.right = render(srgb_to_linear(scene.right), scene.right_disparity, CameraView::right(rig));
-  return pair;
+  return render_particle_weather(scene, drops, look);
 }
 
 }  // namespace rose::translate

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "rose/data/error.h"
+#include "particle_weather.h"
 #include "rose/translate/photometry.h"
-#include "rose/translate/rain_streaks.h"
 
 namespace rose::translate {
 
@@ -44,33 +44,17 @@ TranslatedPair SnowTranslator::translate(const StereoScene& scene, const Weather
   const float brightness = std::max({light[0], light[1], light[2]});
   const cv::Vec3f snow_colour = cv::Vec3f::all(std::min(1.0f, 1.2f * brightness));
 
-  auto render = [&](cv::Mat3f linear, const cv::Mat1f& disparity, const CameraView& view) {
-    const cv::Mat1f distance = ray_distance(disparity, view, rig);
-    cv::Mat1f transmission(distance.size());
-    for (int v = 0; v < linear.rows; ++v) {
-      for (int u = 0; u < linear.cols; ++u) {
-        const float l = distance(v, u);
-        transmission(v, u) = std::isfinite(l) ? static_cast<float>(std::exp(-beta * l)) : 0.0f;
-        if (!std::isfinite(l)) continue;
-        const double road = road_plane_weight(disparity(v, u), v, view, rig, camera_height);
-        const auto cover = static_cast<float>(ground_cover * (road + (1.0 - road) / 3.0));
-        linear(v, u) = linear(v, u) * (1.0f - cover) + snow_colour * cover;
-      }
-    }
-    apply_scattering(linear, transmission, light);
-    const cv::Mat1f coverage = render_rain_streaks(flakes, disparity, view, rig, opacity, true);
-    for (int v = 0; v < linear.rows; ++v)
-      for (int u = 0; u < linear.cols; ++u) {
-        const float a = coverage(v, u);
-        if (a > 0.0f) linear(v, u) = linear(v, u) * (1.0f - a) + snow_colour * a;
-      }
-    return linear_to_srgb(linear);
-  };
+  ParticleWeatherLook look;
+  look.extinction_per_m = beta;
+  look.airlight = light;
+  look.surface_amount = ground_cover;
+  look.surface_colour = snow_colour;
+  look.camera_height_m = camera_height;
+  look.particle_colour = snow_colour;
+  look.particle_opacity = opacity;
+  look.discs = true;
 
-  TranslatedPair pair;
-  pair.left = render(srgb_to_linear(scene.left), scene.left_disparity, CameraView::left(rig));
-  pair.right = render(srgb_to_linear(scene.right), scene.right_disparity, CameraView::right(rig));
-  return pair;
+  return render_particle_weather(scene, flakes, look);
 }
 
 }  // namespace rose::translate

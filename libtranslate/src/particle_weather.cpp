@@ -1,0 +1,55 @@
+#include "particle_weather.h"
+
+#include <cmath>
+
+#include "rose/translate/photometry.h"
+
+namespace rose::translate {
+
+namespace {
+
+cv::Mat render_view(const cv::Mat& rgb, const cv::Mat1f& disparity,
+                                const CameraView& view, const data::Calibration& rig,
+                                const std::vector<RainDrop>& particles,
+                                const ParticleWeatherLook& look) {
+  cv::Mat3f linear = srgb_to_linear(rgb);
+  const cv::Mat1f distance = ray_distance(disparity, view, rig);
+  cv::Mat1f transmission(distance.size());
+  for (int v = 0; v < linear.rows; ++v) {
+    for (int u = 0; u < linear.cols; ++u) {
+      const float l = distance(v, u);
+      transmission(v, u) =
+          std::isfinite(l) ? static_cast<float>(std::exp(-look.extinction_per_m * l)) : 0.0f;
+      if (!std::isfinite(l)) continue;
+      // Strongest on the road plane, found from the 3-D point's height.
+      const double road = road_plane_weight(disparity(v, u), v, view, rig, look.camera_height_m);
+      const auto amount = static_cast<float>(look.surface_amount * (road + (1.0 - road) / 3.0));
+      linear(v, u) = linear(v, u) * (1.0f - amount) + look.surface_colour * amount;
+    }
+  }
+  apply_scattering(linear, transmission, look.airlight);
+  const cv::Mat1f coverage =
+      render_rain_streaks(particles, disparity, view, rig, look.particle_opacity, look.discs);
+  for (int v = 0; v < linear.rows; ++v)
+    for (int u = 0; u < linear.cols; ++u) {
+      const float a = coverage(v, u);
+      if (a > 0.0f) linear(v, u) = linear(v, u) * (1.0f - a) + look.particle_colour * a;
+    }
+  return linear_to_srgb(linear);
+}
+
+}  // namespace
+
+TranslatedPair render_particle_weather(const StereoScene& scene,
+                                       const std::vector<RainDrop>& particles,
+                                       const ParticleWeatherLook& look) {
+  const data::Calibration& rig = scene.calibration;
+  TranslatedPair pair;
+  pair.left = render_view(scene.left, scene.left_disparity, CameraView::left(rig), rig, particles,
+                          look);
+  pair.right = render_view(scene.right, scene.right_disparity, CameraView::right(rig), rig,
+                           particles, look);
+  return pair;
+}
+
+}  // namespace rose::translate
