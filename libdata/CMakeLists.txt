@@ -23,9 +23,11 @@ rose_add_library(data
     src/error.cpp
     src/hashing.cpp
     src/image_io.cpp
+    src/indexed_sample.cpp
     src/npy.cpp
     src/pfm.cpp
     src/pickled_arrays.cpp
+    src/path_safety.cpp
     src/procedural_noise.cpp
     src/progress.cpp
     src/recording_pipeline.cpp

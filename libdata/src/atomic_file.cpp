@@ -1,8 +1,13 @@
 #include "rose/data/atomic_file.h"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
+
 #include <atomic>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -24,6 +29,33 @@ fs::path temporary_path_for(const fs::path& destination) {
   return destination.parent_path() / name;
 }
 
+// fsync of a file or a folder, so that a rename is not made durable before the data it names.
+void sync_path(const fs::path& path, bool folder) {
+  const int fd = ::open(path.c_str(), folder ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
+  if (fd < 0) throw FileError(path, std::string("cannot open to flush: ") + std::strerror(errno));
+  const int result = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (result != 0 && error != EINVAL)  // EINVAL: the file system cannot sync (e.g. a pipe)
+    throw FileError(path, std::string("cannot flush to disk: ") + std::strerror(error));
+}
+
+// The writer's process id in a temporary file name ".<stem>.<pid>-<n>.rose-tmp<ext>", 0 if none.
+long writer_process(const std::string& name) {
+  const auto marker = name.find(kTemporaryMarker);
+  if (marker == std::string::npos) return 0;
+  const auto dash = name.rfind('-', marker);
+  const auto dot = dash == std::string::npos ? std::string::npos : name.rfind('.', dash);
+  if (dot == std::string::npos) return 0;
+  const std::string digits = name.substr(dot + 1, dash - dot - 1);
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return 0;
+  return std::stol(digits);
+}
+
+bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
 }  // namespace
 
 void write_atomically(const fs::path& destination,
@@ -36,6 +68,7 @@ void write_atomically(const fs::path& destination,
   const fs::path temporary = temporary_path_for(destination);
   try {
     write(temporary);
+    sync_path(temporary, false);
   } catch (...) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
@@ -48,6 +81,7 @@ void write_atomically(const fs::path& destination,
     fs::remove(temporary, ignored);
     throw FileError(destination, "cannot move the finished file into place: " + ec.message());
   }
+  sync_path(destination.has_parent_path() ? destination.parent_path() : fs::path("."), true);
 }
 
 void write_file_atomically(const fs::path& destination, std::string_view bytes) {
@@ -65,10 +99,11 @@ std::size_t remove_stale_temporaries(const fs::path& folder) {
   if (!fs::is_directory(folder, ec)) return 0;
   for (auto it = fs::recursive_directory_iterator(folder, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (it->is_regular_file(ec) &&
-        it->path().filename().string().find(kTemporaryMarker) != std::string::npos) {
-      if (fs::remove(it->path(), ec)) ++removed;
-    }
+    const std::string name = it->path().filename().string();
+    if (name.find(kTemporaryMarker) == std::string::npos || !it->is_regular_file(ec)) continue;
+    // Another run may be writing into the same folder right now: leave its files alone.
+    if (process_alive(writer_process(name))) continue;
+    if (fs::remove(it->path(), ec)) ++removed;
   }
   return removed;
 }

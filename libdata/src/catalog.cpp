@@ -1,6 +1,12 @@
 #include "rose/data/catalog.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
 
 #include "catalog_schema.h"
 #include "rose/data/error.h"
@@ -27,7 +33,24 @@ constexpr const char* kSampleColumns =
     "s.id, d.adapter, d.root, s.split, s.sequence, s.frame, s.weather, s.left_path, "
     "s.right_path, s.disparity_path, s.disparity_noc_path, s.disparity_right_path, "
     "s.noc_mask_path, s.object_map_path, s.depth_path, s.calibration_path, s.width, s.height, "
-    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision";
+    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision, s.fingerprint";
+
+// A calibration value stored as NULL (never written so by this toolkit) reads as NaN, not 0.
+double stored_real(const SQLite::Column& column) {
+  return column.isNull() ? std::nan("") : column.getDouble();
+}
+
+std::string host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "";
+  return name;
+}
+
+// Whether process `pid` exists on this host (a process we may not signal still exists).
+bool process_alive(std::int64_t pid) {
+  if (pid <= 0) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
 
 }  // namespace
 
@@ -62,8 +85,8 @@ struct Catalog::Statements {
             revision = revision + 1
           RETURNING id)sql"),
         delete_sample(db, "DELETE FROM samples WHERE id = ?"),
-        begin_run(db, "INSERT INTO runs (tool, tool_version, command_line, options_json) "
-                      "VALUES (?, ?, ?, ?)"),
+        begin_run(db, "INSERT INTO runs (tool, tool_version, command_line, options_json, pid, "
+                      "host) VALUES (?, ?, ?, ?, ?, ?)"),
         finish_run(db, "UPDATE runs SET status = ?, summary_json = ?, "
                        "finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?"),
         record_problem(db, "INSERT INTO run_problems (run_id, path, problem) VALUES (?, ?, ?)") {}
@@ -80,13 +103,20 @@ struct Catalog::Statements {
 
 namespace {
 
-// Resets a kept statement whatever happens to the step that uses it.
+// Resets a kept statement whatever happens to the step that uses it. The reset must not throw:
+// after a failed step SQLite's reset returns that step's error again, and a destructor that threw
+// while the first exception unwinds would terminate the process.
 class StatementUse {
  public:
-  explicit StatementUse(SQLite::Statement& statement) : statement_(statement) {}
+  explicit StatementUse(SQLite::Statement& statement) : statement_(statement) {
+    statement_.tryReset();
+  }
   ~StatementUse() {
-    statement_.reset();
-    statement_.clearBindings();
+    statement_.tryReset();
+    try {
+      statement_.clearBindings();
+    } catch (...) {
+    }
   }
   SQLite::Statement* operator->() { return &statement_; }
   SQLite::Statement& operator*() { return statement_; }
@@ -103,10 +133,14 @@ Catalog::Catalog(const fs::path& path) : path_(path) {
     database_ = std::make_unique<SQLite::Database>(
         path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
     database_->setBusyTimeout(10000);
-    database_->exec("PRAGMA journal_mode = WAL");
+    if (!read_only()) database_->exec("PRAGMA journal_mode = WAL");
     database_->exec("PRAGMA synchronous = NORMAL");
     database_->exec("PRAGMA foreign_keys = ON");
-    migrate_catalog(*database_, kSchemaVersion);
+    if (!read_only()) migrate_catalog(*database_, kSchemaVersion);
+    else if (schema_version() != kSchemaVersion)
+      throw FileError(path, "the catalog is read-only and needs a schema upgrade (version " +
+                                std::to_string(schema_version()) + " to " +
+                                std::to_string(kSchemaVersion) + "); make it writable once");
     statements_ = std::make_unique<Statements>(*database_);
   } catch (const SQLite::Exception& error) {
     throw FileError(path, std::string("cannot open as a catalog: ") + error.what());
@@ -159,9 +193,14 @@ std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
 
 std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const StereoSample& sample,
                                     std::uint64_t fingerprint) {
-  StatementUse upsert(statements_->upsert_sample);
   const SampleFiles& files = sample.files;
   const Calibration& calibration = sample.calibration;
+  for (const double value : {calibration.fx, calibration.fy, calibration.cx, calibration.cy,
+                             calibration.baseline_m, calibration.doffs})
+    if (!std::isfinite(value))
+      throw FileError(files.calibration.value_or(files.left),
+                      "the calibration has a value that is not a finite number");
+  StatementUse upsert(statements_->upsert_sample);
   upsert->bind(":dataset", dataset_id);
   upsert->bind(":split", sample.split);
   upsert->bind(":sequence", sample.sequence);
@@ -231,14 +270,15 @@ std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const {
     s.files.calibration = optional_text(query.getColumn(c++));
     s.width = query.getColumn(c++).getInt();
     s.height = query.getColumn(c++).getInt();
-    s.calibration.fx = query.getColumn(c++).getDouble();
-    s.calibration.fy = query.getColumn(c++).getDouble();
-    s.calibration.cx = query.getColumn(c++).getDouble();
-    s.calibration.cy = query.getColumn(c++).getDouble();
-    s.calibration.baseline_m = query.getColumn(c++).getDouble();
-    s.calibration.doffs = query.getColumn(c++).getDouble();
+    s.calibration.fx = stored_real(query.getColumn(c++));
+    s.calibration.fy = stored_real(query.getColumn(c++));
+    s.calibration.cx = stored_real(query.getColumn(c++));
+    s.calibration.cy = stored_real(query.getColumn(c++));
+    s.calibration.baseline_m = stored_real(query.getColumn(c++));
+    s.calibration.doffs = stored_real(query.getColumn(c++));
     s.disparity_scale = query.getColumn(c++).getDouble();
     row.revision = query.getColumn(c++).getInt64();
+    row.fingerprint = from_stored_integer(query.getColumn(c++).getInt64());
     rows.push_back(std::move(row));
   }
   return rows;
@@ -255,6 +295,9 @@ std::int64_t Catalog::begin_run(const std::string& tool, const std::string& comm
   insert->bind(2, std::string(version()) + "+" + git_revision());
   insert->bind(3, command_line);
   insert->bind(4, options_json);
+  insert->bind(5, static_cast<std::int64_t>(::getpid()));
+  insert->bind(6, host_name());
+  mark_interrupted_runs();
   insert->exec();
   return database_->getLastInsertRowid();
 }
@@ -287,10 +330,37 @@ std::vector<RunProblem> Catalog::run_problems(std::int64_t run_id) const {
   return problems;
 }
 
+std::size_t Catalog::mark_interrupted_runs() {
+  SQLite::Statement running(*database_,
+                            "SELECT id, pid, host FROM runs WHERE status = 'running'");
+  std::vector<std::int64_t> gone;
+  const std::string host = host_name();
+  while (running.executeStep()) {
+    // Runs of schema 4 have no process; runs of another host cannot be checked from here.
+    if (running.getColumn(1).isNull() || running.getColumn(2).getString() != host) continue;
+    const std::int64_t pid = running.getColumn(1).getInt64();
+    if (pid != ::getpid() && !process_alive(pid)) gone.push_back(running.getColumn(0).getInt64());
+  }
+  for (const std::int64_t id : gone)
+    finish_run(id, "interrupted",
+               R"json({"error": "the process ended without finishing the run (killed or crashed)"})json");
+  return gone.size();
+}
+
 void Catalog::write_transaction(const std::function<void()>& work) {
-  SQLite::Transaction transaction(*database_);
+  SQLite::Transaction transaction(*database_, SQLite::TransactionBehavior::IMMEDIATE);
   work();
   transaction.commit();
+}
+
+bool Catalog::read_only() const {
+  return sqlite3_db_readonly(database_->getHandle(), "main") == 1;
+}
+
+void Catalog::require_writable() const {
+  if (read_only())
+    throw FileError(path_, "the catalog is read-only (check the file's and its folder's "
+                           "permissions); this command writes to it");
 }
 
 SQLite::Database& Catalog::database() { return *database_; }

@@ -134,6 +134,24 @@ const std::vector<const char*> kMigrations = {
         d1 INTEGER NOT NULL,
         PRIMARY KEY (item_id, region, scope)) WITHOUT ROWID;
     )sql",
+    // 5: what makes a rendition current, independent of this catalog's row ids and revisions:
+    // the fingerprint of the source files it was made from and a hash of everything else that
+    // determines its bytes (translator, parameters, seed, output root, folder, format); the
+    // folder it was written to; and the process of each run, so that a killed run can be told
+    // from a live one.
+    R"sql(
+      ALTER TABLE renditions ADD COLUMN sample_fingerprint INTEGER NOT NULL DEFAULT 0;
+      ALTER TABLE renditions ADD COLUMN recipe_hash TEXT NOT NULL DEFAULT '';
+      ALTER TABLE renditions ADD COLUMN folder TEXT NOT NULL DEFAULT '';
+      UPDATE renditions SET
+        sample_fingerprint = coalesce((SELECT s.fingerprint FROM samples s
+                                       WHERE s.id = renditions.sample_id
+                                         AND s.revision = renditions.sample_revision), 0),
+        folder = CASE WHEN instr(left_path, '/') > 0
+                      THEN substr(left_path, 1, instr(left_path, '/') - 1) ELSE '' END;
+      ALTER TABLE runs ADD COLUMN pid INTEGER;
+      ALTER TABLE runs ADD COLUMN host TEXT;
+    )sql",
 };
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Outcome { kUnchanged, kNew, kChanged, kSkipped };
+enum class Outcome { kUnchanged, kNew, kChanged, kSkipped, kKept };
 
 struct SampleResult {
   Outcome outcome = Outcome::kSkipped;
@@ -38,7 +38,10 @@ SampleResult examine(const DatasetAdapter& adapter, const fs::path& root, Stereo
     sample.calibration = adapter.read_calibration(root, sample);
     result.outcome = known == stored.end() ? Outcome::kNew : Outcome::kChanged;
   } catch (const FileError& error) {
-    result.outcome = Outcome::kSkipped;
+    // A sample the catalog holds stays as it is: its renditions and scores must not vanish
+    // because a file could not be read today. Jobs that load it will fail it by name until it is
+    // readable again (its fingerprint no longer matches).
+    result.outcome = stored.count(sample.files.left) ? Outcome::kKept : Outcome::kSkipped;
     result.problem = {error.path().string(), error.problem()};
   }
   return result;
@@ -53,7 +56,18 @@ IndexReport index_dataset(Catalog& catalog, const DatasetAdapter& adapter,
     throw FileError(root_argument, "dataset root does not exist or is not a folder");
   const fs::path root = fs::absolute(root_argument).lexically_normal();
 
-  ScanResult scan = adapter.scan(root);
+  ScanResult scan;
+  try {
+    scan = adapter.scan(root);
+  } catch (const UnreadableError& error) {
+    // Part of the tree could not be listed: taking it for empty would drop or downgrade samples.
+    IndexReport report;
+    report.incomplete = true;
+    report.skipped.push_back({error.path().string(),
+                              error.problem() + "; the catalog was left unchanged"});
+    if (options.run_id) catalog.record_problem(options.run_id, error.path().string(), error.problem());
+    return report;
+  }
   if (options.split) {
     auto& samples = scan.samples;
     samples.erase(std::remove_if(samples.begin(), samples.end(),
@@ -99,15 +113,13 @@ IndexReport index_dataset(Catalog& catalog, const DatasetAdapter& adapter,
             catalog.upsert_sample(report.dataset_id, sample, result.fingerprint);
             ++(result.outcome == Outcome::kNew ? report.added : report.updated);
             break;
-          case Outcome::kSkipped: {
-            // A sample that went bad since the last index no longer belongs in the catalog.
-            const auto known = stored.find(sample.files.left);
-            if (known != stored.end()) catalog.delete_sample(known->second.sample_id);
+          case Outcome::kSkipped:
+          case Outcome::kKept:
+            if (result.outcome == Outcome::kKept) ++report.kept;
             report.skipped.push_back(result.problem);
             if (options.run_id)
               catalog.record_problem(options.run_id, result.problem.path, result.problem.problem);
             break;
-          }
         }
       }
     });

@@ -35,13 +35,17 @@ Progress::~Progress() { finish(); }
 void Progress::advance(std::size_t count) {
   const std::size_t done = done_ += count;
   if (quiet_ || done >= total_) return;  // finish() prints the final line
+  // Only the thread that holds the lock reads or writes the last print's time and count; the
+  // others go on without waiting.
+  std::unique_lock lock(print_mutex_, std::try_to_lock);
+  if (!lock.owns_lock() || finished_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
   const std::size_t step = terminal_ ? std::max<std::size_t>(1, total_ / 200)
                                      : std::max<std::size_t>(1, total_ / 20);
-  if (done - last_printed_ < step && since_print < (terminal_ ? 0.2 : 10.0)) return;
-  std::unique_lock lock(print_mutex_, std::try_to_lock);
-  if (lock.owns_lock()) print(done, false);
+  if (done - std::min(done, last_printed_) < step && since_print < (terminal_ ? 0.2 : 10.0))
+    return;
+  print(done, false);
 }
 
 void Progress::finish() {

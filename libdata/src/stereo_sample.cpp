@@ -1,6 +1,12 @@
 #include "rose/data/stereo_sample.h"
 
+#include "rose/data/hashing.h"
+
 namespace rose::data {
+
+std::uint64_t sample_identity(const StereoSample& sample) {
+  return hash_bytes(sample.dataset + '\0' + sample.files.left);
+}
 
 std::vector<SampleFileRef> list_files(const SampleFiles& files) {
   std::vector<SampleFileRef> refs{{"left", files.left}, {"right", files.right}};

@@ -1,4 +1,7 @@
 #include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "rose/data/atomic_file.h"
 #include "rose/data/calibration_io.h"
@@ -7,6 +10,47 @@
 #include "rose/data/street_scene.h"
 
 namespace rose::data {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kMarker = "rose-sample.json";
+
+std::string frame_name(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d", index);
+  return name;
+}
+
+nlohmann::json marker_of(const StreetSceneOptions& options) {
+  return {{"frames", options.frames},
+          {"width", options.width},
+          {"height", options.height},
+          {"seed", options.seed}};
+}
+
+}  // namespace
+
+SampleFolderState street_scene_folder_state(const fs::path& folder,
+                                            const StreetSceneOptions& options) {
+  std::error_code ec;
+  if (!fs::exists(folder, ec) || (fs::is_directory(folder, ec) && fs::is_empty(folder, ec)))
+    return SampleFolderState::kEmpty;
+  nlohmann::json marker;
+  try {
+    std::ifstream in(folder / kMarker);
+    if (!in) return SampleFolderState::kForeign;
+    marker = nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return SampleFolderState::kForeign;
+  }
+  if (marker != marker_of(options)) return SampleFolderState::kOtherSample;
+  for (int index = 0; index < options.frames; ++index)
+    for (const char* part : {"image_2", "image_3", "disp_occ_0", "disp_noc_0", "obj_map"})
+      if (!fs::exists(folder / "training" / part / (frame_name(index) + "_10.png"), ec))
+        return SampleFolderState::kOtherSample;
+  return SampleFolderState::kSameSample;
+}
 
 void write_street_scene_dataset(const std::filesystem::path& folder,
                                 const StreetSceneOptions& options) {
@@ -24,6 +68,7 @@ void write_street_scene_dataset(const std::filesystem::path& folder,
     write_file_atomically(training / "calib_cam_to_cam" / (std::string(name) + ".txt"),
                           format_kitti2015_calibration(frame.calibration));
   }
+  write_file_atomically(folder / kMarker, marker_of(options).dump(2) + "\n");
 }
 
 }  // namespace rose::data

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "rose/data/error.h"
 #include "rose/data/image_io.h"
+#include "rose/data/indexed_sample.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/translate/weather_spec.h"
 
@@ -66,17 +68,19 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
       ++result.without_ground_truth;
       continue;
     }
+    result.available_labels.insert(row.sample.weather);
     if (wanted(row.sample.weather)) result.inputs.push_back({&row, std::nullopt, row.sample.weather});
     const auto found = renditions.find(row.sample.id);
     if (found == renditions.end()) continue;
     for (const translate::RenditionRecord& record : found->second) {
-      if (record.sample_revision != row.revision) continue;  // made from an older version
+      if (!translate::made_from_current_files(record.sample_fingerprint, row)) continue;
       // Severity 0: a translator without presets (a network), named in the label.
       const std::string label =
           record.severity == 0
               ? "syn-" + record.weather + "-" + record.translator
               : synthetic_split_label(record.weather, record.severity,
                                       defaults.of(record.weather, record.severity));
+      result.available_labels.insert(label);
       if (wanted(label)) result.inputs.push_back({&row, record, label});
     }
   }
@@ -86,7 +90,9 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
 LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
                                bool with_images) {
   const data::CatalogSample& row = *input.sample;
-  data::StereoFrame frame = adapter.load_ground_truth(row.root, row.sample);
+  const bool own_images = with_images && !input.rendition;
+  data::StereoFrame frame = own_images ? data::load_indexed_sample(adapter, row)
+                                       : data::load_indexed_ground_truth(adapter, row);
   LoadedPair pair;
   pair.truth.disparity = std::move(frame.disparity);
   pair.truth.disparity_noc = std::move(frame.disparity_noc);
@@ -96,13 +102,21 @@ LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetA
   prediction_input.calibration = row.sample.calibration;
   prediction_input.size = cv::Size(row.sample.width, row.sample.height);
   prediction_input.image_path = input.rendition ? input.rendition->left_path : row.sample.files.left;
-  if (with_images) {
-    const fs::path right = input.rendition
-                               ? fs::path(input.rendition->output_root) / input.rendition->right_path
-                               : row.root / row.sample.files.right;
-    prediction_input.left = data::read_image(input.left_image());
+  if (own_images) {
+    prediction_input.left = std::move(frame.left);
+    prediction_input.right = std::move(frame.right);
+  } else if (with_images) {
+    const fs::path left = input.left_image();
+    const fs::path right = fs::path(input.rendition->output_root) / input.rendition->right_path;
+    prediction_input.left = data::read_image(left);
     prediction_input.right = data::read_image(right);
-    prediction_input.size = prediction_input.left.size();
+    for (const auto& [path, image] : {std::pair{left, &prediction_input.left},
+                                      std::pair{right, &prediction_input.right}})
+      if (image->size() != prediction_input.size)
+        throw data::FileError(path, "is " + std::to_string(image->cols) + "x" +
+                                        std::to_string(image->rows) + " but its sample was indexed at " +
+                                        std::to_string(row.sample.width) + "x" +
+                                        std::to_string(row.sample.height));
   }
   return pair;
 }

@@ -94,15 +94,31 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
   if (const auto existing = store.find(options.name); existing && !options.force)
     check_compatible(*existing, wanted);
 
+  const BenchmarkInputs selected =
+      collect_benchmark_inputs(catalog, options.selection, options.preset_folder);
+  std::string unknown;
+  for (const std::string& label : options.selection.labels)
+    if (!selected.available_labels.count(label)) unknown += (unknown.empty() ? "" : ", ") + label;
+  if (!unknown.empty() && (options.require_labels || selected.inputs.empty())) {
+    std::string available;
+    for (const std::string& label : selected.available_labels)
+      available += (available.empty() ? "" : ", ") + label;
+    throw data::UsageError("no pairs with split label " + unknown + " in this selection; the " +
+                           "labels there are: " + (available.empty() ? "(none)" : available));
+  }
+  if (selected.inputs.empty())
+    throw data::UsageError("nothing to score: the selection has no pair with ground truth (see "
+                           "rose-synth list / status)");
+
   BenchmarkReport report;
+  report.missing_labels = unknown;
   std::map<BenchmarkItemKey, BenchmarkItem> recorded;
   catalog.write_transaction([&] {
     report.benchmark_id = store.save(wanted);
-    if (!options.force) recorded = store.items(report.benchmark_id);
+    if (options.force) store.clear_items(report.benchmark_id);  // no old predictor's items remain
+    else recorded = store.items(report.benchmark_id);
   });
 
-  const BenchmarkInputs selected =
-      collect_benchmark_inputs(catalog, options.selection, options.preset_folder);
   report.without_ground_truth = selected.without_ground_truth;
   std::vector<const BenchmarkInput*> work;
   for (const BenchmarkInput& input : selected.inputs) {
@@ -153,7 +169,7 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
       item.problem = source + ": " + error.what();
     }
   };
-  const auto record_one = [&](std::size_t index) -> std::size_t {
+  const auto record_one = [&](std::size_t index) {
     BenchmarkItem& item = outcomes[index];
     store.record(item);
     if (item.status == "done") {
@@ -166,7 +182,6 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
     }
     item = BenchmarkItem{};
     progress.advance();
-    return 1;
   };
   data::run_recording_pipeline(catalog, work.size(),
                                data::PipelineOptions{options.jobs, options.commit_every}, score_one,

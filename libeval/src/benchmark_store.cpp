@@ -94,9 +94,16 @@ void BenchmarkStore::set_peak_memory(std::int64_t benchmark_id, std::int64_t byt
   update.exec();
 }
 
+void BenchmarkStore::clear_items(std::int64_t benchmark_id) {
+  SQLite::Statement remove(catalog_.database(),
+                           "DELETE FROM benchmark_items WHERE benchmark_id = ?1");
+  remove.bind(1, benchmark_id);
+  remove.exec();
+}
+
 void BenchmarkStore::record(const BenchmarkItem& item) {
   SQLite::Statement& s = *upsert_item_;
-  s.reset();
+  s.tryReset();
   s.clearBindings();
   s.bind(1, item.benchmark_id);
   s.bind(2, item.sample_id);
@@ -114,9 +121,9 @@ void BenchmarkStore::record(const BenchmarkItem& item) {
   if (item.run_id) s.bind(12, item.run_id);
   s.executeStep();
   const std::int64_t item_id = s.getColumn(0).getInt64();
-  s.reset();
+  s.tryReset();
 
-  clear_counts_->reset();
+  clear_counts_->tryReset();
   clear_counts_->bind(1, item_id);
   clear_counts_->exec();
   if (item.status != "done") return;
@@ -126,7 +133,7 @@ void BenchmarkStore::record(const BenchmarkItem& item) {
       const std::optional<ErrorCounts>& counts = item.score.at(scope, region);
       if (!counts) continue;
       SQLite::Statement& insert = *insert_counts_;
-      insert.reset();
+      insert.tryReset();
       insert.bind(1, item_id);
       insert.bind(2, region_name(region));
       insert.bind(3, scope_name(scope));

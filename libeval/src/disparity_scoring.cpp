@@ -103,8 +103,10 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
   const bool has_noc = !truth.disparity_noc.empty() || !truth.noc_mask.empty();
   const bool has_objects = !truth.object_map.empty();
   const double max_disparity = options.max_disparity.value_or(INFINITY);
+  // Ground truth counts where it is a positive finite disparity below the cap: the devkit takes
+  // d <= 0 as "no ground truth" (float maps can hold 0 or negative values for unknown).
   const auto scored = [max_disparity](float value) {
-    return std::isfinite(value) && value < max_disparity;
+    return std::isfinite(value) && value > 0.0f && value < max_disparity;
   };
 
   // [scope][region]; interpolation never changes a predicted pixel, so a predicted pixel's error

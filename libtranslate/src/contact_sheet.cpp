@@ -29,14 +29,31 @@ void label(cv::Mat& sheet, const std::string& text, cv::Point origin) {
               cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
 }
 
+// Draws `path` into the cell, or a dark cell saying why it could not (the sheet goes on).
+void draw(cv::Mat& sheet, const cv::Rect& target, const fs::path& path,
+          std::vector<std::string>& problems) {
+  try {
+    fit(data::read_image(path), target.size()).copyTo(sheet(target));
+  } catch (const std::exception& error) {
+    sheet(target).setTo(cv::Scalar(60, 20, 20));
+    label(sheet, "unreadable", {target.x, target.y});
+    problems.push_back(error.what());
+  }
+}
+
 }  // namespace
 
-cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width) {
+cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
+                           std::vector<std::string>* problems) {
+  std::vector<std::string> ignored;
+  std::vector<std::string>& unreadable = problems ? *problems : ignored;
+  // One column per output folder: a weather at one severity, or one network's weather.
   std::map<std::int64_t, std::map<std::string, RenditionRecord>> by_sample;
   std::set<std::string> weathers;
   for (RenditionRecord& r : RenditionStore(catalog).all()) {
-    weathers.insert(r.weather);
-    by_sample[r.sample_id][r.weather] = std::move(r);
+    const std::string column = r.folder.empty() ? r.weather : r.folder;
+    weathers.insert(column);
+    by_sample[r.sample_id][column] = std::move(r);
   }
   std::vector<data::CatalogSample> rows;
   for (auto& row : catalog.samples())
@@ -57,8 +74,8 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width) 
     const data::CatalogSample& row = rows[i];
     const int top = kLabelHeight + static_cast<int>(i) * (cell.height + kLabelHeight);
     label(sheet, row.sample.dataset + " " + row.sample.split + " " + row.sample.frame, {0, top});
-    fit(data::read_image(row.root / row.sample.files.left), cell)
-        .copyTo(sheet(cv::Rect(0, top + kLabelHeight, cell.width, cell.height)));
+    draw(sheet, cv::Rect(0, top + kLabelHeight, cell.width, cell.height),
+         row.root / row.sample.files.left, unreadable);
     column = 0;
     for (const std::string& weather : weathers) {
       const cv::Rect target(++column * cell.width, top + kLabelHeight, cell.width, cell.height);
@@ -69,7 +86,7 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width) 
         continue;
       }
       const RenditionRecord& r = found->second;
-      fit(data::read_image(fs::path(r.output_root) / r.left_path), cell).copyTo(sheet(target));
+      draw(sheet, target, fs::path(r.output_root) / r.left_path, unreadable);
       if (r.consistency) {
         char score[32];
         std::snprintf(score, sizeof score, "consistency %.2f", *r.consistency);

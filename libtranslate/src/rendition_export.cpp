@@ -7,6 +7,7 @@
 
 #include "rose/data/atomic_file.h"
 #include "rose/data/error.h"
+#include "rose/data/path_safety.h"
 #include "rose/translate/rendition_store.h"
 
 namespace rose::translate {
@@ -21,13 +22,28 @@ ExportFormat export_format_from(const std::string& name) {
 
 namespace {
 
-// Replaces `link` by a symbolic link to (or a copy of) `target`.
-void place(const fs::path& target, const fs::path& link, bool copy) {
+// Replaces `link` by a symbolic link to (or a copy of) `target`, unless `link` would resolve into
+// an indexed dataset.
+void place(const fs::path& target, const fs::path& link, bool copy,
+           const data::ProtectedRoots& inputs) {
+  inputs.check_writable(link);
   fs::create_directories(link.parent_path());
   std::error_code ec;
   fs::remove(link, ec);
   if (copy) fs::copy_file(target, link, fs::copy_options::overwrite_existing);
   else fs::create_symlink(fs::absolute(target), link);
+}
+
+// A path as one filelist field: as it is when it has no space, quote or backslash, else in double
+// quotes with '"' and '\\' escaped by a backslash.
+std::string filelist_field(const std::string& path) {
+  if (path.find_first_of(" \t\"\\") == std::string::npos) return path;
+  std::string quoted = "\"";
+  for (const char c : path) {
+    if (c == '"' || c == '\\') quoted.push_back('\\');
+    quoted.push_back(c);
+  }
+  return quoted + "\"";
 }
 
 }  // namespace
@@ -36,6 +52,9 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
                               const fs::path& destination, bool copy_files) {
   std::map<std::int64_t, data::CatalogSample> samples;
   for (auto& row : catalog.samples()) samples.emplace(row.sample.id, std::move(row));
+  const data::ProtectedRoots inputs = data::ProtectedRoots::of_catalog(catalog);
+  if (format == ExportFormat::kRose) inputs.check_disjoint(destination, "--out");
+  else inputs.check_writable(destination);
   std::ostringstream text;
   std::size_t exported = 0;
   for (const RenditionRecord& r : RenditionStore(catalog).all()) {
@@ -43,6 +62,7 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
     const auto found = samples.find(r.sample_id);
     if (found == samples.end()) continue;
     const data::CatalogSample& row = found->second;
+    if (!made_from_current_files(r.sample_fingerprint, row)) continue;  // the files changed since
     const fs::path left = fs::path(r.output_root) / r.left_path;
     const fs::path right = fs::path(r.output_root) / r.right_path;
     const auto& disparity = row.sample.files.disparity;
@@ -63,16 +83,20 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
              << '\n';
         break;
       case ExportFormat::kFilelist:
-        text << left.string() << ' ' << right.string() << ' '
-             << (disparity ? (row.root / *disparity).string() : "-") << '\n';
+        text << filelist_field(left.string()) << ' ' << filelist_field(right.string()) << ' '
+             << (disparity ? filelist_field((row.root / *disparity).string()) : "-") << '\n';
         break;
-      case ExportFormat::kRose:
-        place(clear_left, destination / "clear" / row.sample.files.left, copy_files);
-        place(clear_right, destination / "clear" / row.sample.files.right, copy_files);
-        if (disparity) place(row.root / *disparity, destination / "clear" / *disparity, copy_files);
-        place(left, destination / r.weather / row.sample.files.left, copy_files);
-        place(right, destination / r.weather / row.sample.files.right, copy_files);
+      case ExportFormat::kRose: {
+        // The clear tree mirrors the renditions' layout: <folder>/<dataset folder>/<path>.
+        const fs::path clear =
+            destination / "clear" / data::dataset_folder(row.sample.dataset, row.root);
+        place(clear_left, clear / row.sample.files.left, copy_files, inputs);
+        place(clear_right, clear / row.sample.files.right, copy_files, inputs);
+        if (disparity) place(row.root / *disparity, clear / *disparity, copy_files, inputs);
+        place(left, destination / r.left_path, copy_files, inputs);
+        place(right, destination / r.right_path, copy_files, inputs);
         break;
+      }
     }
     ++exported;
   }

@@ -15,39 +15,56 @@ namespace rose::translate {
 namespace fs = std::filesystem;
 
 nlohmann::json synthesis_status(data::Catalog& catalog) {
-  const auto samples = static_cast<std::int64_t>(
-      catalog.samples({std::nullopt, std::nullopt, std::string("clear")}).size());
+  std::map<std::int64_t, data::CatalogSample> samples;
+  for (data::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear")}))
+    samples.emplace(row.sample.id, std::move(row));
   struct Counts {
-    std::int64_t done = 0, failed = 0, rejected = 0;
+    std::string weather, translator;
+    int severity = 0;
+    std::int64_t done = 0, failed = 0, rejected = 0, stale = 0;
     std::vector<double> scores;
   };
-  std::map<std::string, Counts> weathers;
+  // One entry per output folder: a weather at one severity, or one network's weather.
+  std::map<std::string, Counts> folders;
   for (const RenditionRecord& r : RenditionStore(catalog).all()) {
-    Counts& counts = weathers[r.weather];
-    if (r.status == "done") {
+    const auto sample = samples.find(r.sample_id);
+    if (sample == samples.end()) continue;  // a rendition of a sample of another source weather
+    Counts& counts = folders[r.folder.empty() ? r.weather : r.folder];
+    counts.weather = r.weather;
+    counts.severity = r.severity;
+    if (r.status != "failed") counts.translator = r.translator;
+    if (r.status == "failed") {
+      ++counts.failed;
+    } else if (!made_from_current_files(r.sample_fingerprint, sample->second)) {
+      ++counts.stale;  // what rose-bench would not use: the sample's files changed since
+    } else if (r.status == "done") {
       ++counts.done;
       if (r.consistency) counts.scores.push_back(*r.consistency);
-    } else if (r.status == "failed") {
-      ++counts.failed;
     } else if (r.status == "rejected") {
       ++counts.rejected;
     }
   }
+  const auto total = static_cast<std::int64_t>(samples.size());
   nlohmann::json renditions = nlohmann::json::object();
-  for (auto& [weather, counts] : weathers) {
+  for (auto& [folder, counts] : folders) {
     nlohmann::json median;
     if (!counts.scores.empty()) {
       auto& s = counts.scores;
       std::sort(s.begin(), s.end());
       median = s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
     }
-    renditions[weather] = {{"done", counts.done},
-                           {"failed", counts.failed},
-                           {"rejected", counts.rejected},
-                           {"pending", std::max<std::int64_t>(0, samples - counts.done - counts.failed - counts.rejected)},
-                           {"consistency_median", median}};
+    renditions[folder] = {
+        {"weather", counts.weather},
+        {"severity", counts.severity},
+        {"translator", counts.translator},
+        {"done", counts.done},
+        {"failed", counts.failed},
+        {"rejected", counts.rejected},
+        {"stale", counts.stale},
+        {"pending", std::max<std::int64_t>(0, total - counts.done - counts.rejected)},
+        {"consistency_median", median}};
   }
-  return {{"samples", samples}, {"renditions", renditions}};
+  return {{"samples", total}, {"renditions", renditions}};
 }
 
 std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t* checked) {
@@ -86,16 +103,18 @@ std::size_t merge_shard_catalog(data::Catalog& catalog, const std::string& shard
     catalog.write_transaction([&] {
       merged = static_cast<std::size_t>(db.exec(
           "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) "
-          "SELECT m.id, r.weather, r.severity, r.status, r.sample_revision, r.translator, "
+          "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
           "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
           "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
-          "NULL, r.created_at "
+          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.created_at "
           "FROM shard.renditions r "
           "JOIN shard.samples ss ON ss.id = r.sample_id "
           "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
           "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
           "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
-          "WHERE true" ROSE_RENDITION_UPSERT));
+          "WHERE true" ROSE_RENDITION_UPSERT
+          // A shard's failure never replaces a rendition this catalog already has.
+          " WHERE NOT (excluded.status = 'failed' AND renditions.status != 'failed')"));
     });
   } catch (...) {
     db.exec("DETACH DATABASE shard");

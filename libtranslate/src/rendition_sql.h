@@ -6,7 +6,7 @@
 #define ROSE_RENDITION_COLUMNS                                                                  \
   "sample_id, weather, severity, status, sample_revision, translator, translator_version, "    \
   "parameters_json, seed, output_root, left_path, right_path, left_hash, right_hash, "         \
-  "consistency, left_change, problem, run_id"
+  "consistency, left_change, problem, run_id, folder, sample_fingerprint, recipe_hash"
 
 #define ROSE_RENDITION_UPSERT                                                                   \
   " ON CONFLICT (sample_id, weather, severity) DO UPDATE SET status = excluded.status, "       \
@@ -17,4 +17,5 @@
   "right_path = excluded.right_path, left_hash = excluded.left_hash, "                          \
   "right_hash = excluded.right_hash, consistency = excluded.consistency, "                      \
   "left_change = excluded.left_change, problem = excluded.problem, run_id = excluded.run_id, "  \
-  "created_at = excluded.created_at"
+  "folder = excluded.folder, sample_fingerprint = excluded.sample_fingerprint, "                \
+  "recipe_hash = excluded.recipe_hash, created_at = excluded.created_at"

@@ -4,11 +4,15 @@
 #include <iostream>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "rose/data/atomic_file.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
 #include "rose/data/image_io.h"
+#include "rose/data/indexed_sample.h"
+#include "rose/data/path_safety.h"
 #include "rose/data/procedural_noise.h"
 #include "rose/data/progress.h"
 #include "rose/data/recording_pipeline.h"
@@ -19,11 +23,27 @@
 namespace rose::translate {
 namespace fs = std::filesystem;
 
-std::uint64_t rendition_seed(std::uint64_t seed, std::int64_t sample_id, const std::string& weather,
-                             int severity) {
-  std::uint64_t h = data::mix_seed(seed, static_cast<std::uint64_t>(sample_id));
+std::uint64_t rendition_seed(std::uint64_t seed, const data::StereoSample& sample,
+                             const std::string& weather, int severity) {
+  std::uint64_t h = data::mix_seed(seed, data::sample_identity(sample));
   h = data::mix_seed(h, data::hash_bytes(weather));
   return data::mix_seed(h, static_cast<std::uint64_t>(severity));
+}
+
+std::string rendition_recipe_hash(const Translator& translator, const WeatherSpec& spec,
+                                  std::uint64_t seed, const fs::path& output_root,
+                                  const std::string& folder,
+                                  const std::optional<std::string>& format,
+                                  const std::optional<double>& max_inconsistency) {
+  const nlohmann::json recipe = {
+      {"translator", translator.id()},
+      {"version", translator.version()},
+      {"parameters", spec.parameters_json()},
+      {"seed", seed},
+      {"output", output_root.generic_string() + "/" + folder},
+      {"format", format.value_or("")},
+      {"max_inconsistency", max_inconsistency ? nlohmann::json(*max_inconsistency) : nlohmann::json()}};
+  return data::hash_to_hex(data::hash_bytes(recipe.dump()));
 }
 
 std::string rendition_folder(const std::string& weather, int severity, int default_severity) {
@@ -42,7 +62,16 @@ struct WorkItem {
   const data::CatalogSample* sample = nullptr;
   const WeatherJob* job = nullptr;
   std::uint64_t seed = 0;
+  std::string recipe;  // rendition_recipe_hash of this item
 };
+
+// The folder below the output root of one sample's renditions of one weather: the weather's
+// folder, then one folder per dataset root, so that two roots of the same layout never share a
+// file.
+std::string item_folder(const WorkItem& item) {
+  return item.job->folder + "/" +
+         data::dataset_folder(item.sample->sample.dataset, item.sample->root);
+}
 
 std::string output_name(const std::string& clear_path, const std::optional<std::string>& format) {
   if (!format) return clear_path;
@@ -63,6 +92,9 @@ RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options
   record.parameters_json = job.spec.parameters_json();
   record.seed = item.seed;
   record.output_root = fs::absolute(options.output_root).lexically_normal().generic_string();
+  record.folder = job.folder;
+  record.sample_fingerprint = item.sample->fingerprint;
+  record.recipe_hash = item.recipe;
   record.run_id = options.run_id;
   return record;
 }
@@ -84,7 +116,8 @@ void require_depth(const WorkItem& item, const StereoScene& scene) {
 
 // Scores a translated pair, writes it atomically and fills in its record.
 void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyReference& reference,
-            const TranslatedPair& pair, const SynthesisOptions& options, RenditionRecord& record) {
+            const TranslatedPair& pair, const SynthesisOptions& options,
+            const data::ProtectedRoots& inputs, RenditionRecord& record) {
   const data::CatalogSample& row = *item.sample;
   const WeatherJob& job = *item.job;
   if (pair.left.size() != scene.left.size() || pair.right.size() != scene.right.size() ||
@@ -92,10 +125,13 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
     throw std::runtime_error("translator '" + job.translator->id() +
                              "' returned images of the wrong size or type");
   const ConsistencyScore score = score_consistency(reference, scene, pair);
-  record.left_path = job.folder + "/" + output_name(row.sample.files.left, options.format);
-  record.right_path = job.folder + "/" + output_name(row.sample.files.right, options.format);
+  const std::string folder = item_folder(item);
+  record.left_path = folder + "/" + output_name(row.sample.files.left, options.format);
+  record.right_path = folder + "/" + output_name(row.sample.files.right, options.format);
   const fs::path left = options.output_root / record.left_path;
   const fs::path right = options.output_root / record.right_path;
+  inputs.check_writable(left);
+  inputs.check_writable(right);
   data::write_image(left, pair.left);
   data::write_image(right, pair.right);
   record.left_hash = data::hash_to_hex(data::hash_file(left));
@@ -119,7 +155,8 @@ struct LoadedSample {
 // weather translates its pairs in one translate_batch() call.
 std::vector<RenditionRecord> process(
     const std::vector<WorkItem>& items, const SynthesisOptions& options,
-    const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters) {
+    const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters,
+    const data::ProtectedRoots& inputs) {
   std::vector<RenditionRecord> records;
   for (const WorkItem& item : items) records.push_back(new_record(item, options));
   std::map<const data::CatalogSample*, LoadedSample> loaded;
@@ -128,7 +165,8 @@ std::vector<RenditionRecord> process(
     LoadedSample& sample = loaded[item.sample];
     const data::CatalogSample& row = *item.sample;
     try {
-      const data::StereoFrame frame = adapters.at(row.sample.dataset)->load(row.root, row.sample);
+      const data::StereoFrame frame =
+          data::load_indexed_sample(*adapters.at(row.sample.dataset), row);
       sample.scene = make_stereo_scene(frame);
       sample.reference = make_consistency_reference(sample.scene, frame.disparity);
     } catch (const std::exception& error) {
@@ -167,7 +205,7 @@ std::vector<RenditionRecord> process(
       const std::size_t i = indices[k];
       const LoadedSample& sample = loaded.at(items[i].sample);
       try {
-        finish(items[i], sample.scene, sample.reference, pairs[k], options, records[i]);
+        finish(items[i], sample.scene, sample.reference, pairs[k], options, inputs, records[i]);
       } catch (const std::exception& error) {
         mark_failed(records[i], error.what());
       }
@@ -182,9 +220,11 @@ std::size_t batch_samples(const std::vector<WorkItem>& unit) {
   return samples.size();
 }
 
+// Shard membership from the sample's identity, so that catalogs indexed separately split the
+// same work the same way.
 bool in_shard(const WorkItem& item, const SynthesisOptions& options) {
   if (options.shard_count <= 1) return true;
-  const std::uint64_t h = rendition_seed(0x5AD5, item.sample->sample.id, item.job->spec.weather,
+  const std::uint64_t h = rendition_seed(0x5AD5, item.sample->sample, item.job->spec.weather,
                                          item.job->spec.severity);
   return static_cast<int>(h % static_cast<std::uint64_t>(options.shard_count)) ==
          options.shard_index;
@@ -201,23 +241,46 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
     throw data::UsageError("--format must be png or jpg");
 
   if (options.batch < 1) throw data::UsageError("--batch must be at least 1");
+  if (options.jobs < 0) throw data::UsageError("--jobs must be 0 (all cores) or more");
+  const std::set<std::string> distinct(options.weathers.begin(), options.weathers.end());
+  if (distinct.size() != options.weathers.size())
+    throw data::UsageError("a weather is listed twice in --weather");
+  for (const std::string& weather : options.weathers)
+    data::require_path_component(weather, "--weather");
+  if (options.translator_name) {
+    data::require_path_component(*options.translator_name, "the translator's name");
+    if (!options.overrides.empty())
+      throw data::UsageError("--set and --params are for physics translators; a network "
+                             "translator has no parameters to override");
+  }
+
   std::vector<WeatherJob> jobs;
-  for (const std::string& weather : options.weathers) {
+  std::vector<WeatherPreset> presets;
+  if (!options.translator_name)
+    for (const std::string& weather : options.weathers)
+      presets.push_back(load_weather_preset(options.preset_folder / (weather + ".yaml")));
+  if (!presets.empty()) require_known_overrides(presets, options.overrides);
+  for (std::size_t w = 0; w < options.weathers.size(); ++w) {
+    const std::string& weather = options.weathers[w];
     WeatherJob job;
     if (options.translator_name) {
       job.spec.weather = weather;
       job.spec.severity = 0;
-      job.spec.parameters = options.overrides;
       job.folder = weather + "_" + *options.translator_name;
     } else {
-      const WeatherPreset preset = load_weather_preset(options.preset_folder / (weather + ".yaml"));
-      job.spec = resolve_weather(preset, options.severity, options.overrides);
-      job.folder = rendition_folder(weather, job.spec.severity, preset.default_severity);
+      job.spec = resolve_weather(presets[w], options.severity, options.overrides);
+      job.folder = rendition_folder(weather, job.spec.severity, presets[w].default_severity);
     }
     job.translator = options.make_translator ? options.make_translator(weather)
                                              : make_physics_translator(weather);
     jobs.push_back(std::move(job));
   }
+
+  // Outputs go beside the indexed datasets, never into one (nor through a link into one).
+  const data::ProtectedRoots inputs = data::ProtectedRoots::of_catalog(catalog);
+  inputs.check_outside(options.output_root, "--out");
+  for (const WeatherJob& job : jobs)
+    inputs.check_disjoint(options.output_root / job.folder, "the output folder");
 
   const std::vector<data::CatalogSample> samples = catalog.samples(options.filter);
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
@@ -227,23 +290,23 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
 
   RenditionStore store(catalog);
   const auto recorded = store.recorded();
+  const fs::path resolved_output = data::resolved_path(options.output_root);
   SynthesisReport report;
   std::vector<std::vector<WorkItem>> work;  // pending renditions, grouped by sample
   std::size_t pending = 0;
   for (const auto& row : samples) {
     std::vector<WorkItem> items;
     for (const WeatherJob& job : jobs) {
-      WorkItem item{
-          &row, &job,
-          rendition_seed(options.seed, row.sample.id, job.spec.weather, job.spec.severity)};
+      WorkItem item{&row, &job,
+                    rendition_seed(options.seed, row.sample, job.spec.weather, job.spec.severity),
+                    {}};
       if (!in_shard(item, options)) continue;
+      item.recipe = rendition_recipe_hash(*job.translator, job.spec, item.seed, resolved_output,
+                                          item_folder(item), options.format,
+                                          options.max_inconsistency);
       const auto known = recorded.find({row.sample.id, job.spec.weather, job.spec.severity});
-      // Current: made from this revision of the sample by this version of this translator (a
-      // changed .pt file or translator code makes it stale).
-      const bool finished = known != recorded.end() && known->second.status != "failed" &&
-                            known->second.sample_revision == row.revision &&
-                            known->second.translator == job.translator->id() &&
-                            known->second.translator_version == job.translator->version();
+      const bool finished = known != recorded.end() &&
+                            is_current(known->second, row, item.recipe);
       if (finished && !options.force) {
         ++report.already_done;
         continue;
@@ -268,7 +331,9 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   std::vector<std::vector<RenditionRecord>> outcomes(work.size());
   data::run_recording_pipeline(
       catalog, work.size(), data::PipelineOptions{options.jobs, options.commit_every},
-      [&](std::size_t index) { outcomes[index] = process(work[index], options, adapters); },
+      [&](std::size_t index) {
+        outcomes[index] = process(work[index], options, adapters, inputs);
+      },
       [&](std::size_t index) {
         for (std::size_t k = 0; k < outcomes[index].size(); ++k) {
           const RenditionRecord& record = outcomes[index][k];
@@ -284,9 +349,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
           }
           progress.advance();
         }
-        const std::size_t written = outcomes[index].size();
         outcomes[index] = {};
-        return written;
       });
   progress.finish();
   return report;

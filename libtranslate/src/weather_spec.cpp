@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "rose/data/error.h"
 #include "rose/data/yaml_file.h"
@@ -48,6 +51,73 @@ std::map<std::string, double> read_numbers(const std::filesystem::path& path, co
   return numbers;
 }
 
+std::string number_text(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+// Why `value` is not valid for `key`, or "" when it is.
+std::string range_problem(const WeatherPreset& preset, const std::string& key, double value) {
+  const auto range = preset.ranges.find(key);
+  if (range == preset.ranges.end())
+    return "'" + key + "' is not a parameter of " + preset.weather;
+  if (!std::isfinite(value)) return key + " must be a finite number, not " + number_text(value);
+  if (value < range->second.min || value > range->second.max)
+    return key + " = " + number_text(value) + " is outside " + preset.weather + "'s range [" +
+           number_text(range->second.min) + ", " + number_text(range->second.max) + "]";
+  return "";
+}
+
+std::string order_problem(const WeatherPreset& preset, const std::map<std::string, double>& values) {
+  for (const auto& group : preset.increasing)
+    for (std::size_t i = 1; i < group.size(); ++i) {
+      const auto low = values.find(group[i - 1]);
+      const auto high = values.find(group[i]);
+      if (low != values.end() && high != values.end() && !(low->second < high->second))
+        return group[i - 1] + " (" + number_text(low->second) + ") must be less than " + group[i] +
+               " (" + number_text(high->second) + ")";
+    }
+  return "";
+}
+
+void read_schema(const std::filesystem::path& path, const YAML::Node& root, WeatherPreset& preset) {
+  const YAML::Node ranges = root["ranges"];
+  if (ranges && !ranges.IsMap()) throw FileError(path, "'ranges' must be a map of key: [min, max]");
+  for (const auto& entry : ranges) {
+    const std::string key = entry.first.as<std::string>();
+    try {
+      if (!entry.second.IsSequence() || entry.second.size() != 2) throw YAML::Exception({}, "");
+      ParameterRange range{entry.second[0].as<double>(), entry.second[1].as<double>()};
+      if (!(range.min <= range.max)) throw YAML::Exception({}, "");
+      preset.ranges[key] = range;
+    } catch (const YAML::Exception&) {
+      throw FileError(path, "'ranges." + key + "' must be [min, max] with min <= max");
+    }
+  }
+  for (const auto& group : root["increasing"]) {
+    std::vector<std::string> keys;
+    for (const auto& key : group) keys.push_back(key.as<std::string>());
+    for (const std::string& key : keys)
+      if (!preset.has_parameter(key))
+        throw FileError(path, "'increasing' names '" + key + "', which has no range");
+    preset.increasing.push_back(keys);
+  }
+  const auto check = [&](const std::map<std::string, double>& values, const std::string& where) {
+    for (const auto& [key, value] : values)
+      if (const std::string problem = range_problem(preset, key, value); !problem.empty())
+        throw FileError(path, where + ": " + problem);
+  };
+  check(preset.shared, "parameters");
+  for (const auto& [level, values] : preset.severities) {
+    std::map<std::string, double> resolved = preset.shared;
+    for (const auto& [key, value] : values) resolved[key] = value;
+    check(values, "severities." + std::to_string(level));
+    if (const std::string problem = order_problem(preset, resolved); !problem.empty())
+      throw FileError(path, "severities." + std::to_string(level) + ": " + problem);
+  }
+}
+
 }  // namespace
 
 WeatherPreset load_weather_preset(const std::filesystem::path& path) {
@@ -64,6 +134,7 @@ WeatherPreset load_weather_preset(const std::filesystem::path& path) {
           read_numbers(path, entry.second, "severities." + std::to_string(level));
     }
   }
+  read_schema(path, root, preset);
   return preset;
 }
 
@@ -81,8 +152,32 @@ WeatherSpec resolve_weather(const WeatherPreset& preset, int severity,
                        std::to_string(preset.severities.rbegin()->first) + ")");
     for (const auto& [key, value] : level->second) spec.parameters[key] = value;
   }
-  for (const auto& [key, value] : overrides) spec.parameters[key] = value;
+  for (const auto& [key, value] : overrides) {
+    if (!preset.has_parameter(key)) continue;  // another weather's parameter
+    if (const std::string problem = range_problem(preset, key, value); !problem.empty())
+      throw UsageError("--set/--params: " + problem);
+    spec.parameters[key] = value;
+  }
+  if (const std::string problem = order_problem(preset, spec.parameters); !problem.empty())
+    throw UsageError("--set/--params for " + preset.weather + ": " + problem);
   return spec;
+}
+
+void require_known_overrides(const std::vector<WeatherPreset>& presets,
+                             const std::map<std::string, double>& overrides) {
+  for (const auto& [key, value] : overrides) {
+    bool known = false;
+    for (const WeatherPreset& preset : presets) known = known || preset.has_parameter(key);
+    if (known) continue;
+    std::string listing;
+    for (const WeatherPreset& preset : presets) {
+      std::string keys;
+      for (const auto& [name, range] : preset.ranges) keys += (keys.empty() ? "" : ", ") + name;
+      listing += "\n  " + preset.weather + ": " + (keys.empty() ? "(no parameters)" : keys);
+    }
+    throw UsageError("--set/--params: '" + key + "' is not a parameter of the weathers asked for;" +
+                     " they have:" + listing);
+  }
 }
 
 std::pair<std::string, double> parse_override(const std::string& text) {

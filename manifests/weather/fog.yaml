@@ -12,3 +12,9 @@ severities:
   3: {visibility_m: 300}
   4: {visibility_m: 150}
   5: {visibility_m: 75}
+ranges:                       # the parameters --set may change, and their valid values
+  visibility_m: [1, 1000000]
+  heterogeneity: [0, 1]
+  heterogeneity_scale_m: [0.1, 10000]
+  guided_radius: [0, 200]
+  guided_eps: [0.0000001, 1]

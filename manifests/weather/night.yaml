@@ -19,3 +19,16 @@ severities:
   3: {darkness: 0.06, shot_noise: 0.0008}
   4: {darkness: 0.03, shot_noise: 0.003}
   5: {darkness: 0.015, shot_noise: 0.012}
+ranges:                       # the parameters --set may change, and their valid values
+  darkness: [0.001, 1]
+  shot_noise: [0, 1]
+  sky_darkness: [0, 1]
+  sodium_fraction: [0, 1]
+  lamp_spacing_m: [1, 1000]
+  lamp_offset_m: [0, 100]
+  lamp_height_m: [0.5, 50]
+  lamp_intensity: [0, 1000]
+  headlight_intensity: [0, 1000]
+  glow_intensity: [0, 100]
+  glow_radius_m: [0, 10]
+  camera_height_m: [0.1, 10]

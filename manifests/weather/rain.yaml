@@ -16,3 +16,14 @@ severities:
   3: {rain_rate_mm_h: 30, wetness: 0.22}
   4: {rain_rate_mm_h: 60, wetness: 0.28}
   5: {rain_rate_mm_h: 100, wetness: 0.35}
+ranges:                       # the parameters --set may change, and their valid values
+  rain_rate_mm_h: [0, 500]
+  wetness: [0, 1]
+  density_coefficient: [0, 100]
+  exposure_s: [0.0001, 0.1]
+  wind_m_s: [-30, 30]
+  near_m: [0.1, 1000]
+  far_m: [0.2, 10000]
+  streak_opacity: [0, 100]
+  camera_height_m: [0.1, 10]
+increasing: [[near_m, far_m]]

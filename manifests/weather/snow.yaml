@@ -16,3 +16,15 @@ severities:
   3: {snowfall_mm_h: 2.5, flakes_per_m3: 80, visibility_m: 500, ground_cover: 0.30}
   4: {snowfall_mm_h: 5.0, flakes_per_m3: 160, visibility_m: 250, ground_cover: 0.45}
   5: {snowfall_mm_h: 10.0, flakes_per_m3: 300, visibility_m: 120, ground_cover: 0.60}
+ranges:                       # the parameters --set may change, and their valid values
+  snowfall_mm_h: [0, 100]
+  flakes_per_m3: [0, 5000]
+  visibility_m: [1, 1000000]
+  ground_cover: [0, 1]
+  exposure_s: [0.0001, 0.1]
+  wind_m_s: [-30, 30]
+  near_m: [0.1, 1000]
+  far_m: [0.2, 10000]
+  flake_opacity: [0, 10]
+  camera_height_m: [0.1, 10]
+increasing: [[near_m, far_m]]

@@ -121,14 +121,37 @@ TEST_F(DatasetIndexerTest, SkipsBadSamplesWithReasonsAndKeepsTheGoodOnes) {
   EXPECT_EQ(catalog.sample_count(), 1);
 }
 
-TEST_F(DatasetIndexerTest, ASampleThatWentBadLeavesTheCatalog) {
+TEST_F(DatasetIndexerTest, ASampleThatWentBadIsKeptAsItWasAndReported) {
   Catalog catalog(work_ / "c.db");
   index(catalog);
+  const auto before = catalog.samples();
   testing::write_disparity_file(root_ / "training/disp_noc_0/000002_10.png", 8, 7);
   touch(root_ / "training/disp_noc_0/000002_10.png");
   const IndexReport report = index(catalog);
   EXPECT_EQ(report.skipped.size(), 1u);
-  EXPECT_EQ(catalog.sample_count(), 3);
+  EXPECT_EQ(report.kept, 1u);
+  EXPECT_EQ(report.removed, 0u);
+  ASSERT_EQ(catalog.sample_count(), 4);
+  const auto after = catalog.samples();
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    EXPECT_EQ(after[i].fingerprint, before[i].fingerprint);  // nothing downgraded
+    EXPECT_EQ(after[i].revision, before[i].revision);
+  }
+}
+
+TEST_F(DatasetIndexerTest, AnUnreadableFolderChangesNothing) {
+  if (!testing::enforce_file_permissions()) GTEST_SKIP() << "file permissions are not enforced";
+  Catalog catalog(work_ / "c.db");
+  index(catalog);
+  const fs::path ground_truth = root_ / "training/disp_occ_0";
+  fs::permissions(ground_truth, fs::perms::none);
+  const IndexReport report = index(catalog);
+  fs::permissions(ground_truth, fs::perms::owner_all);
+  EXPECT_TRUE(report.incomplete);
+  ASSERT_EQ(report.skipped.size(), 1u);
+  EXPECT_NE(report.skipped[0].problem.find("cannot read this folder"), std::string::npos);
+  EXPECT_EQ(catalog.sample_count(), 4);
+  for (const auto& row : catalog.samples()) EXPECT_TRUE(row.sample.files.disparity);
 }
 
 TEST_F(DatasetIndexerTest, SplitFilterTouchesOnlyThatSplit) {

@@ -1,5 +1,8 @@
 #include "test_support.h"
 
+#include <linux/capability.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,6 +33,29 @@ TemporaryFolder::TemporaryFolder() {
 TemporaryFolder::~TemporaryFolder() {
   std::error_code ec;
   fs::remove_all(path_, ec);
+}
+
+bool enforce_file_permissions() {
+  if (::geteuid() == 0) {
+    for (const int capability : {CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH})
+      ::prctl(PR_CAPBSET_DROP, capability, 0, 0, 0);  // for the programs this process starts
+    __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+    __user_cap_data_struct data[2] = {};
+    if (::syscall(SYS_capget, &header, data) == 0) {
+      const unsigned mask = ~((1u << CAP_DAC_OVERRIDE) | (1u << CAP_DAC_READ_SEARCH));
+      data[0].effective &= mask;
+      data[0].permitted &= mask;
+      data[0].inheritable &= mask;
+      ::syscall(SYS_capset, &header, data);
+    }
+  }
+  TemporaryFolder probe;
+  const fs::path locked = probe / "locked";
+  write_text(locked, "x");
+  fs::permissions(locked, fs::perms::none);
+  const bool enforced = !std::ifstream(locked).is_open();
+  fs::permissions(locked, fs::perms::owner_all);
+  return enforced;
 }
 
 void write_text(const fs::path& path, const std::string& text) { write_bytes(path, text); }

@@ -49,6 +49,11 @@ void write_disparity_file(const std::filesystem::path& path, int width = 8, int 
 void write_kitti2015_frame(const std::filesystem::path& root, const std::string& split, int index,
                            bool ground_truth = true, int width = 8, int height = 6);
 
+// Makes this process, and every program it starts, obey file permissions even as root (drops
+// CAP_DAC_OVERRIDE and CAP_DAC_READ_SEARCH for good), so that tests of unreadable files also run
+// in CI, which runs as root. Returns false when permissions still are not enforced.
+bool enforce_file_permissions();
+
 struct CommandResult {
   int exit_code = -1;
   std::string out;  // standard output

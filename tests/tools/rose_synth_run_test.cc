@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "rose/data/path_safety.h"
 #include "test_support.h"
 
 namespace rose {
@@ -107,8 +108,9 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
   ASSERT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
                               (folder_ / "rose").string()))
                 .exit_code, 0);
-  EXPECT_TRUE(fs::exists(folder_ / "rose/fog/training/image_2/000000_10.png"));
-  EXPECT_TRUE(fs::exists(folder_ / "rose/clear/training/image_2/000000_10.png"));
+  const std::string dataset = data::dataset_folder("kitti2015", sample_);
+  EXPECT_TRUE(fs::exists(folder_ / "rose/fog" / dataset / "training/image_2/000000_10.png"));
+  EXPECT_TRUE(fs::exists(folder_ / "rose/clear" / dataset / "training/image_2/000000_10.png"));
 
   const auto preview = run_command(synth("preview --db " + db_.string() + " --out " +
                                          (folder_ / "sheet.png").string() + " --samples 3"));
@@ -116,7 +118,7 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
   EXPECT_TRUE(fs::exists(folder_ / "sheet.png"));
 
   // A changed output is caught.
-  testing::write_text(out_ / "fog/training/image_2/000003_10.png", "tampered");
+  testing::write_text(out_ / "fog" / dataset / "training/image_2/000003_10.png", "tampered");
   const auto verify = run_command(synth("verify --db " + db_.string()));
   EXPECT_EQ(verify.exit_code, 3);
   EXPECT_NE(verify.err.find("000003_10.png: checksum differs"), std::string::npos) << verify.err;

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <set>
 
 #include "rose/data/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
+#include "rose/data/path_safety.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/rendition_report.h"
 #include "rose/translate/rendition_store.h"
@@ -63,14 +66,18 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   EXPECT_EQ(report.failed, 0u);
   const auto rows = RenditionStore(*catalog).all();
   ASSERT_EQ(rows.size(), 9u);
+  std::map<std::int64_t, data::CatalogSample> samples;
+  for (auto& row : catalog->samples()) samples.emplace(row.sample.id, row);
   for (const auto& r : rows) {
+    const data::CatalogSample& sample = samples.at(r.sample_id);
     EXPECT_EQ(r.translator, r.weather);
     EXPECT_EQ(r.translator_version, "1");
     EXPECT_EQ(r.severity, 3);
     EXPECT_NE(r.parameters_json.find("\""), std::string::npos);
-    EXPECT_EQ(r.seed, rendition_seed(5, r.sample_id, r.weather, 3));
+    EXPECT_EQ(r.seed, rendition_seed(5, sample.sample, r.weather, 3));
     EXPECT_TRUE(fs::exists(fs::path(r.output_root) / r.left_path));
-    EXPECT_EQ(r.left_path.rfind(r.weather + "/training/image_2/", 0), 0u) << r.left_path;
+    EXPECT_EQ(r.left_path, r.weather + "/" + data::dataset_folder("kitti2015", sample.root) + "/" +
+                               sample.sample.files.left);
     ASSERT_TRUE(r.consistency);
     EXPECT_LE(*r.consistency, 2.0) << r.weather;
   }

@@ -15,6 +15,7 @@
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 #include "scripted_module.h"
+#include "rose/data/path_safety.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -176,7 +177,9 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
                                      " --out " + (folder / "out").string() +
                                      " --translator torchscript:" + good.string() + " --batch 2");
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_TRUE(fs::exists(folder / "out/inverted_negate/training/image_2/000000_10.png"));
+  EXPECT_TRUE(fs::exists(folder / "out/inverted_negate" /
+                         data::dataset_folder("kitti2015", folder / "sample") /
+                         "training/image_2/000000_10.png"));
   const std::string run_good = synth + " run --quiet --db " + (folder / "c.db").string() +
                                " --out " + (folder / "out").string() +
                                " --translator torchscript:" + good.string();

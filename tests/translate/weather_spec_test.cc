@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
 #include "rose/translate/translator.h"
@@ -29,6 +31,7 @@ TEST(WeatherSpec, OverridesWinAndUnknownSeveritiesAreRefused) {
   preset.weather = "fog";
   preset.shared = {{"heterogeneity", 0.3}};
   preset.severities = {{1, {{"visibility_m", 1000}}}, {2, {{"visibility_m", 600}}}};
+  preset.ranges = {{"heterogeneity", {0, 1}}, {"visibility_m", {1, 1e6}}};
   preset.default_severity = 2;
   const WeatherSpec spec = resolve_weather(preset, 0, {{"heterogeneity", 0.0}});
   EXPECT_EQ(spec.severity, 2);
@@ -37,6 +40,50 @@ TEST(WeatherSpec, OverridesWinAndUnknownSeveritiesAreRefused) {
   EXPECT_EQ(spec.parameters_json(), R"({"heterogeneity":0.0,"visibility_m":600.0})");
   EXPECT_THROW(resolve_weather(preset, 4), data::UsageError);
   EXPECT_THROW(spec.get("rain_rate_mm_h"), data::UsageError);
+}
+
+TEST(WeatherSpec, OverridesMustBeFiniteAndInTheSchema) {
+  WeatherPreset preset;
+  preset.weather = "rain";
+  preset.shared = {{"near_m", 1.0}, {"far_m", 20.0}};
+  preset.ranges = {{"near_m", {0.1, 1000}}, {"far_m", {0.2, 10000}}, {"rain_rate_mm_h", {0, 500}}};
+  preset.increasing = {{"near_m", "far_m"}};
+  preset.severities = {{3, {{"rain_rate_mm_h", 30}}}};
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL, -1.0, 501.0}) {
+    try {
+      resolve_weather(preset, 3, {{"rain_rate_mm_h", bad}});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const data::UsageError& error) {
+      EXPECT_NE(std::string(error.what()).find("rain_rate_mm_h"), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_THROW(resolve_weather(preset, 3, {{"near_m", 30.0}}), data::UsageError);  // near >= far
+  // Another weather's parameter is left to that weather; one of no weather is a typo.
+  EXPECT_EQ(resolve_weather(preset, 3, {{"visibility_m", 50.0}}).parameters.count("visibility_m"),
+            0u);
+  EXPECT_NO_THROW(require_known_overrides({preset}, {{"far_m", 30.0}}));
+  try {
+    require_known_overrides({preset}, {{"rain_rate", 30.0}});
+    ADD_FAILURE() << "a typo was accepted";
+  } catch (const data::UsageError& error) {
+    EXPECT_NE(std::string(error.what()).find("rain: far_m, near_m, rain_rate_mm_h"),
+              std::string::npos) << error.what();
+  }
+}
+
+TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
+  testing::TemporaryFolder folder;
+  testing::write_text(folder / "fog.yaml",
+                      "weather: fog\nseverities:\n  3: {visibility_m: 300}\n");
+  EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), data::FileError);  // no range
+  testing::write_text(folder / "fog.yaml",
+                      "weather: fog\nseverities:\n  3: {visibility_m: .nan}\n"
+                      "ranges: {visibility_m: [1, 1000]}\n");
+  EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), data::FileError);
+  testing::write_text(folder / "fog.yaml",
+                      "weather: fog\nseverities:\n  3: {visibility_m: 300}\n"
+                      "ranges: {visibility_m: [1, 1000]}\n");
+  EXPECT_EQ(load_weather_preset(folder / "fog.yaml").ranges.size(), 1u);
 }
 
 TEST(WeatherSpec, ParsesOverrides) {

@@ -1,7 +1,12 @@
 #include "tool_support.h"
 
+#include <SQLiteCpp/Exception.h>
+
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <regex>
 #include <sstream>
 
@@ -9,6 +14,30 @@
 #include "rose/data/version.h"
 
 namespace rose::tools {
+
+namespace {
+
+// The catalog this process opened, to name it when SQLite reports an error far from the opening.
+std::string& catalog_in_use() {
+  static std::string path;
+  return path;
+}
+
+// A first argument that is neither an option nor a subcommand is a mistyped command: say so,
+// rather than CLI11's "A subcommand is required".
+void reject_unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return;
+  const std::string first = argv[1];
+  if (first.empty() || first[0] == '-') return;
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() == first) return;
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  throw rose::data::UsageError("unknown command '" + first + "' (commands: " + names + ")");
+}
+
+}  // namespace
 
 ToolContext make_context(const std::string& tool, int argc, char** argv) {
   ToolContext context;
@@ -25,6 +54,7 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
   app.set_version_flag("--version", version_banner(context.tool));
   app.require_subcommand(1);
   try {
+    reject_unknown_command(app, argc, argv);
     app.parse(argc, argv);
     return context.exit_code;
   } catch (const CLI::Success& success) {
@@ -35,22 +65,57 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
   } catch (const rose::data::UsageError& error) {
     std::cerr << context.tool << ": " << error.what() << "\nRun with --help for more information.\n";
     return kExitUsage;
+  } catch (const SQLite::Exception& error) {
+    std::cerr << context.tool << ": error: catalog "
+              << (catalog_in_use().empty() ? std::string("(none opened)") : catalog_in_use())
+              << ": " << error.what() << '\n';
+    return kExitFatal;
   } catch (const std::exception& error) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
     return kExitFatal;
   }
 }
 
+std::unique_ptr<rose::data::Catalog> open_catalog(const std::string& path) {
+  catalog_in_use() = path;
+  return std::make_unique<rose::data::Catalog>(path);
+}
+
 std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw rose::data::FileError(path, "no catalog here (create one with 'rose-synth index')");
-  return std::make_unique<rose::data::Catalog>(path);
+  return open_catalog(path);
+}
+
+namespace {
+
+CLI::Validator number_check(const std::string& name, const std::string& requirement,
+                            bool (*accept)(double)) {
+  return CLI::Validator(
+      [requirement, accept](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(value) || !accept(value))
+          return "'" + text + "' must be " + requirement;
+        return "";
+      },
+      name);
+}
+
+}  // namespace
+
+CLI::Validator positive_number() {
+  return number_check("POSITIVE", "a number greater than 0", [](double v) { return v > 0; });
+}
+
+CLI::Validator non_negative_number() {
+  return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
 }
 
 std::pair<int, int> parse_size(const std::string& text) {
   std::smatch match;
-  if (!std::regex_match(text, match, std::regex(R"((\d+)x(\d+))")))
+  if (!std::regex_match(text, match, std::regex(R"((\d{1,6})x(\d{1,6}))")))
     throw rose::data::UsageError("size '" + text + "' is not WIDTHxHEIGHT (e.g. 1242x375)");
   const int width = std::stoi(match[1]);
   const int height = std::stoi(match[2]);
@@ -63,14 +128,20 @@ std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) items.push_back(item);
+  std::set<std::string> seen;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    if (!seen.insert(item).second)
+      throw rose::data::UsageError("'" + item + "' is listed twice in '" + text + "'");
+    items.push_back(item);
+  }
   return items;
 }
 
 RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command,
                         const ToolContext& context, const nlohmann::json& options,
                         const std::function<RunOutcome(std::int64_t run_id)>& work) {
+  catalog.require_writable();
   const std::int64_t run = catalog.begin_run(command, context.command_line, options.dump());
   RunOutcome outcome;
   try {

@@ -37,13 +37,20 @@ std::string version_banner(const std::string& tool);
 // "<tool>: error: <message>" (1).
 int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv);
 
+// Opens (or creates) a catalog; SQLite errors later in the process name this file.
+std::unique_ptr<rose::data::Catalog> open_catalog(const std::string& path);
 // Opens a catalog that must already exist (commands other than `index` never create one).
 std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path);
+
+// Option checks with short messages ("must be a number greater than 0"), unlike CLI11's ranges
+// that print the limits of double.
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
 
 // "1242x375" -> {1242, 375}; throws rose::data::UsageError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
 
-// "night,fog,,rain" -> {"night", "fog", "rain"}.
+// "night,fog,,rain" -> {"night", "fog", "rain"}; an item listed twice is a UsageError.
 std::vector<std::string> split_list(const std::string& text);
 
 // What a recorded job reports when it ends.

@@ -46,10 +46,12 @@ void add_metrics_command(CLI::App& app, ToolContext&) {
   command->add_option("--gt", options->gt, "Ground-truth disparity file")->required();
   command->add_option("--pred", options->pred, "Predicted disparity file")->required();
   command->add_option("--max-disp", options->max_disp, "Do not score GT disparities >= this")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   command->add_option("--gt-scale", options->gt_scale, "Value of 1 px in a GT PNG")
+      ->check(positive_number())
       ->capture_default_str();
   command->add_option("--pred-scale", options->pred_scale, "Value of 1 px in a predicted PNG")
+      ->check(positive_number())
       ->capture_default_str();
   command->add_flag("--no-interpolate", options->no_interpolate,
                     "Score only the predicted pixels");

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "rose/data/path_safety.h"
 #include "rose/data/error.h"
 #include "rose/eval/report.h"
 
@@ -50,6 +51,7 @@ void add_report_command(CLI::App& app, ToolContext&) {
       report.published.push_back(eval::load_published_table(eval::find_published_table(name)));
     report.panels = !options->no_panels;
     const auto catalog = open_existing_catalog(options->db);
+    data::ProtectedRoots::of_catalog(*catalog).check_disjoint(options->out, "--out");
     for (const auto& path : eval::write_report(*catalog, report)) std::cout << path.string() << '\n';
   });
 }

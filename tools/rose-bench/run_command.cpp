@@ -53,7 +53,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Comma-separated split labels, e.g. clear,syn-fog (default: all)");
   command->add_option("--max-disp", options->max_disp,
                       "Do not score GT >= this (default: the suite's, else none)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   command->add_flag("--no-interpolate", options->no_interpolate,
                     "Score only predicted pixels (no devkit hole filling)");
   command->add_option("--param", options->params,
@@ -62,7 +62,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->capture_default_str();
   command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   command->add_flag("--force", options->force, "Rescore everything, even under a used name");
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] {
@@ -79,7 +79,10 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     }
     if (!options->dataset.empty()) benchmark.selection.dataset = options->dataset;
     if (!options->split.empty()) benchmark.selection.split = options->split;
-    if (!options->weather.empty()) benchmark.selection.labels = split_list(options->weather);
+    if (!options->weather.empty()) {
+      benchmark.selection.labels = split_list(options->weather);
+      benchmark.require_labels = true;
+    }
     if (options->max_disp > 0) benchmark.scoring.max_disparity = options->max_disp;
     benchmark.scoring.interpolate = !options->no_interpolate;
     benchmark.preset_folder = data::default_manifest_folder() / "weather";
@@ -117,8 +120,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     if (report.without_ground_truth)
       std::cout << ", " << report.without_ground_truth << " samples without ground truth skipped";
     std::cout << '\n';
-    if (report.done + report.already_done + report.failed == 0)
-      std::cerr << "warning: nothing matched the selection (see rose-synth list / status)\n";
+    if (!report.missing_labels.empty())
+      std::cerr << "warning: no pairs yet for " << report.missing_labels
+                << " (see rose-synth status)\n";
     context.exit_code = report.failed ? kExitPartialFailure : kExitOk;
   });
 }

@@ -35,20 +35,22 @@ void add_index_command(CLI::App& app, ToolContext& context) {
       "index",
       "Scan a dataset in its native layout and record its stereo pairs in the catalog (created "
       "if missing). Re-indexing is idempotent: unchanged files are skipped, changed files are "
-      "re-read, vanished samples are removed. Bad samples are skipped with their reason; the exit "
-      "code is then 3.");
+      "re-read, vanished samples are removed. Bad samples are skipped with their reason, and "
+      "samples already indexed are kept as they were when a file of theirs cannot be read; the "
+      "exit code is then 3.");
   command->add_option("--db", options->db, "Catalog file (SQLite)")->required();
   command->add_option("--dataset", options->dataset, "Dataset layout: " + adapter_list())
       ->required();
   command->add_option("--root", options->root, "Dataset root folder")->required();
   command->add_option("--split", options->split, "Index only this split (e.g. training)");
   command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] {
     const auto adapter = data::make_dataset_adapter(options->dataset);  // unknown name: usage error
-    data::Catalog catalog(options->db);
+    const auto opened = open_catalog(options->db);
+    data::Catalog& catalog = *opened;
     const nlohmann::json resolved = {{"dataset", options->dataset},
                                      {"root", options->root},
                                      {"split", options->split},
@@ -69,12 +71,18 @@ void add_index_command(CLI::App& app, ToolContext& context) {
                          {"updated", report.updated},
                          {"unchanged", report.unchanged},
                          {"removed", report.removed},
+                         {"kept", report.kept},
+                         {"incomplete", report.incomplete},
                          {"skipped", report.skipped.size()}}};
     });
     std::cout << options->dataset << " at " << options->root << ": " << report.scanned
               << " samples scanned, " << report.added << " added, " << report.updated
               << " updated, " << report.unchanged << " unchanged, " << report.removed
-              << " removed, " << report.skipped.size() << " skipped\n";
+              << " removed, " << report.skipped.size() - report.kept << " skipped";
+    if (report.kept)
+      std::cout << ", " << report.kept << " kept as they were (a file could not be read)";
+    if (report.incomplete) std::cout << "; the catalog was left unchanged";
+    std::cout << '\n';
     context.exit_code = report.skipped.empty() ? kExitOk : kExitPartialFailure;
   });
 }

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "rose/data/error.h"
 #include "rose/data/image_io.h"
+#include "rose/data/path_safety.h"
 #include "rose/translate/contact_sheet.h"
 
 namespace rose::tools::synth {
@@ -25,12 +26,18 @@ void add_preview_command(CLI::App& app, ToolContext& context) {
       ->capture_default_str();
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);
-    const cv::Mat sheet = translate::make_contact_sheet(*catalog, options->samples, options->width);
+    std::vector<std::string> problems;
+    const cv::Mat sheet =
+        translate::make_contact_sheet(*catalog, options->samples, options->width, &problems);
     if (sheet.empty())
       throw data::FileError(options->db, "no renditions to preview (run 'rose-synth run' first)");
+    data::ProtectedRoots::of_catalog(*catalog).check_writable(options->out);
     data::write_image(options->out, sheet);
-    std::cout << "wrote " << options->out << " (" << sheet.cols << "x" << sheet.rows << ")\n";
-    context.exit_code = kExitOk;
+    for (const std::string& problem : problems) std::cerr << "unreadable " << problem << '\n';
+    std::cout << "wrote " << options->out << " (" << sheet.cols << "x" << sheet.rows << ")";
+    if (!problems.empty()) std::cout << ", " << problems.size() << " images could not be read";
+    std::cout << '\n';
+    context.exit_code = problems.empty() ? kExitOk : kExitPartialFailure;
   });
 }
 

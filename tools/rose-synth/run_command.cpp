@@ -19,8 +19,8 @@ namespace {
 
 std::pair<int, int> parse_shard(const std::string& text) {
   std::smatch match;
-  if (!std::regex_match(text, match, std::regex(R"((\d+)/(\d+))")))
-    throw data::UsageError("--shard '" + text + "' is not i/N (e.g. 0/8)");
+  if (!std::regex_match(text, match, std::regex(R"((\d{1,6})/(\d{1,6}))")))
+    throw data::UsageError("--shard '" + text + "' is not i/N with N up to 999999 (e.g. 0/8)");
   return {std::stoi(match[1]), std::stoi(match[2])};
 }
 
@@ -56,7 +56,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "physics, or torchscript:FILE.pt (an exported image-to-image network)")
       ->capture_default_str();
   command->add_option("--batch", options->batch, "Pairs per network forward (torchscript)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::size_t{1}, std::size_t{4096}))
+      ->capture_default_str();
   command->add_option("--device", options->device, "cpu, cuda or auto (torchscript)")
       ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->capture_default_str();
@@ -68,8 +69,12 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::Range(0, 5));
   command->add_option("--set", options->set, "Override a parameter: key=value (repeatable)");
   command->add_option("--params", options->params, "YAML file of key: value overrides");
-  command->add_option("--seed", options->seed, "Global seed")->capture_default_str();
-  command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)");
+  command->add_option("--seed", options->seed, "Global seed (0 to 2^64-1)")
+      ->check(non_negative_number())
+      ->capture_default_str();
+  command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   command->add_flag("--force", options->force, "Redo finished items");
   command->add_option("--shard", options->shard, "Do the deterministic share i/N of the work");
   command->add_option("--format", options->format, "png or jpg (default: the input's format)");

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "rose/data/error.h"
 #include "rose/data/street_scene.h"
 
 namespace rose::tools::synth {
@@ -18,18 +19,33 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
       "sample",
       "Render the built-in procedural street scene: a small clear stereo dataset with exact dense "
       "ground truth, written in the KITTI 2015 training layout (index it with --dataset "
-      "kitti2015). The same seed always gives identical files.");
+      "kitti2015). The same seed always gives identical files. A folder that already holds this "
+      "sample is left as it is; a folder that holds anything but a sample is never overwritten.");
   command->add_option("--out", options->out, "Output folder")->required();
   command->add_option("--frames", options->frames, "Number of stereo pairs")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   command->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  command->add_option("--seed", options->seed, "Scene seed")->capture_default_str();
+  command->add_option("--seed", options->seed, "Scene seed")
+      ->check(non_negative_number())
+      ->capture_default_str();
   command->callback([options, &context] {
     data::StreetSceneOptions scene;
     std::tie(scene.width, scene.height) = parse_size(options->size);
     scene.frames = options->frames;
     scene.seed = options->seed;
+    const data::SampleFolderState state = data::street_scene_folder_state(options->out, scene);
+    if (state == data::SampleFolderState::kForeign)
+      throw data::UsageError("--out " + options->out +
+                             " is not empty and is not a rose-synth sample; it is never "
+                             "overwritten (choose an empty or new folder)");
+    if (state == data::SampleFolderState::kSameSample) {
+      std::cout << options->out << " already holds this sample (" << scene.frames << " pairs, "
+                << scene.width << "x" << scene.height << ", seed " << scene.seed
+                << "); nothing written\n";
+      context.exit_code = kExitOk;
+      return;
+    }
     data::write_street_scene_dataset(options->out, scene);
     std::cout << "wrote " << scene.frames << " stereo pairs (" << scene.width << "x"
               << scene.height << ") to " << options->out

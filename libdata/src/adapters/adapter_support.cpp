@@ -7,12 +7,19 @@
 namespace rose::data::adapters {
 namespace fs = std::filesystem;
 
+void throw_unreadable(const fs::path& folder, const std::error_code& ec) {
+  throw UnreadableError(folder, "cannot read this folder (" + ec.message() + ")");
+}
+
 FolderListing::FolderListing(const fs::path& folder) {
   std::error_code ec;
-  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
-       it.increment(ec)) {
-    if (it->is_regular_file(ec)) names_.insert(it->path().filename().string());
+  if (!fs::exists(folder, ec)) return;  // an optional folder of the layout
+  auto it = fs::directory_iterator(folder, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    std::error_code type_error;
+    if (it->is_regular_file(type_error)) names_.insert(it->path().filename().string());
   }
+  if (ec) throw_unreadable(folder, ec);
 }
 
 std::vector<std::string> FolderListing::sorted(const std::vector<std::string>& extensions) const {

@@ -14,6 +14,8 @@
 namespace rose::data::adapters {
 
 // The names of the regular files directly in a folder; empty when the folder does not exist.
+// A folder that exists but cannot be read throws FileError: an index must never take a folder it
+// could not list for an empty one (that would drop or downgrade what the catalog holds).
 class FolderListing {
  public:
   FolderListing() = default;
@@ -44,17 +46,25 @@ bool folder_exists(const std::filesystem::path& path);
 // The file name without its extension ("000012_10.png" -> "000012_10").
 std::string stem_of(const std::string& name);
 
+// Throws FileError: `folder` exists but could not be listed.
+[[noreturn]] void throw_unreadable(const std::filesystem::path& folder, const std::error_code& ec);
+
 // Every folder below `root` (recursively, not following links) whose name satisfies `accept`,
-// in lexicographic path order.
+// in lexicographic path order. A folder that cannot be read throws FileError, as in FolderListing.
 template <typename Predicate>
 std::vector<std::filesystem::path> find_folders(const std::filesystem::path& root,
                                                 Predicate accept) {
   std::set<std::filesystem::path> found;
   std::error_code ec;
+  std::filesystem::path entered = root;  // the folder a failing step was about to list
   for (auto it = std::filesystem::recursive_directory_iterator(root, ec);
        !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-    if (it->is_directory(ec) && accept(it->path())) found.insert(it->path());
+    std::error_code type_error;
+    if (!it->is_directory(type_error)) continue;
+    entered = it->path();
+    if (accept(it->path())) found.insert(it->path());
   }
+  if (ec) throw_unreadable(entered, ec);
   return {found.begin(), found.end()};
 }
 

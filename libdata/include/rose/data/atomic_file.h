@@ -1,7 +1,7 @@
 #pragma once
 
-// Atomic file writes: the content goes to a temporary file in the destination folder, is flushed,
-// and is renamed over the destination. A reader never sees a half-written file and a killed
+// Atomic file writes: the content goes to a temporary file in the destination folder, is flushed
+// to disk (fsync), and is renamed over the destination, whose folder is then flushed too. A reader never sees a half-written file and a killed
 // process leaves at most a temporary file whose name marks it as such.
 
 #include <filesystem>
@@ -23,7 +23,8 @@ void write_atomically(const std::filesystem::path& destination,
 // Writes `bytes` to `destination` atomically.
 void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes);
 
-// Removes leftover temporary files of killed runs below `folder`; returns how many were removed.
+// Removes leftover temporary files of killed runs below `folder`: those whose writer process (its
+// id is in the name) no longer exists on this host. Returns how many were removed.
 std::size_t remove_stale_temporaries(const std::filesystem::path& folder);
 
 }  // namespace rose::data

@@ -36,6 +36,7 @@ struct CatalogSample {
   StereoSample sample;              // paths relative to `root`
   std::filesystem::path root;
   std::int64_t revision = 1;        // increases each time a file of the sample changed
+  std::uint64_t fingerprint = 0;    // of its files when indexed (sample_inspection.h)
 };
 
 struct SampleFilter {
@@ -58,7 +59,7 @@ struct RunProblem {
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
 
   // Opens or creates the file and migrates it to kSchemaVersion. Throws FileError when the file
   // is not a SQLite database or was written by a newer toolkit.
@@ -87,15 +88,27 @@ class Catalog {
   std::vector<CatalogSample> samples(const SampleFilter& filter = {}) const;
   std::int64_t sample_count() const;
 
-  // Runs: one row per tool invocation, for reproducibility.
+  // Runs: one row per tool invocation, for reproducibility. A run records its process; runs still
+  // marked running whose process on this host is gone (killed, crashed) are marked "interrupted"
+  // when the next run begins.
   std::int64_t begin_run(const std::string& tool, const std::string& command_line,
                          const std::string& options_json);
   void finish_run(std::int64_t run_id, const std::string& status, const std::string& summary_json);
   void record_problem(std::int64_t run_id, const std::string& path, const std::string& problem);
   std::vector<RunProblem> run_problems(std::int64_t run_id) const;
 
-  // Runs `work` inside one transaction: committed when it returns, rolled back if it throws.
+  // Marks runs whose process is gone as "interrupted"; returns how many.
+  std::size_t mark_interrupted_runs();
+
+  // Runs `work` inside one write transaction (BEGIN IMMEDIATE, so that it waits for another
+  // writer up front instead of failing half-way): committed when it returns, rolled back if it
+  // throws. Keep `work` short: compute first, then write.
   void write_transaction(const std::function<void()>& work);
+
+  // Whether the file could only be opened for reading (permissions, a read-only medium).
+  bool read_only() const;
+  // Throws FileError naming the catalog when it is read-only; called before a job writes.
+  void require_writable() const;
 
   // The connection, for modules that keep their own tables in the catalog.
   SQLite::Database& database();

@@ -22,6 +22,13 @@ class FileError : public std::runtime_error {
   std::string problem_;
 };
 
+// A file or folder that exists but could not be read (permissions, I/O error): a job reports it
+// and changes nothing that depends on it, rather than taking it for empty or missing.
+class UnreadableError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
 // A problem that is not about a single file: an unknown dataset name, an invalid option value.
 class UsageError : public std::runtime_error {
  public:

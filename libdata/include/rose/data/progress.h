@@ -34,9 +34,9 @@ class Progress {
   std::atomic<std::size_t> done_{0};
   std::mutex print_mutex_;
   std::chrono::steady_clock::time_point start_;
-  std::chrono::steady_clock::time_point last_print_;
-  std::size_t last_printed_ = 0;
-  bool finished_ = false;
+  std::chrono::steady_clock::time_point last_print_;  // guarded by print_mutex_
+  std::size_t last_printed_ = 0;                      // guarded by print_mutex_
+  bool finished_ = false;                             // guarded by print_mutex_
 };
 
 }  // namespace rose::data

@@ -60,4 +60,9 @@ struct SampleFileRef {
 };
 std::vector<SampleFileRef> list_files(const SampleFiles& files);
 
+// What identifies a sample in every catalog: a hash of its dataset (adapter name) and the relative
+// path of its left image. Seeds and shards derive from it, never from a catalog's row ids, so the
+// same image gets the same bytes and the same shard whichever catalog indexed it.
+std::uint64_t sample_identity(const StereoSample& sample);
+
 }  // namespace rose::data

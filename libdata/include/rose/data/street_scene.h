@@ -39,8 +39,17 @@ struct StreetSceneFrame {
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index);
 
 // Renders options.frames frames into `folder` in the KITTI 2015 training layout: training/
-// image_2, image_3, disp_occ_0, disp_noc_0, obj_map (%06d_10.png) and calib_cam_to_cam (%06d.txt).
+// image_2, image_3, disp_occ_0, disp_noc_0, obj_map (%06d_10.png) and calib_cam_to_cam (%06d.txt),
+// then the marker file rose-sample.json with the options.
 void write_street_scene_dataset(const std::filesystem::path& folder,
                                 const StreetSceneOptions& options);
+
+// What a folder holds, for `rose-synth sample`: nothing (absent or empty), the sample these options
+// make (marker and every frame present: nothing to write, so files and their times stay as they
+// are and catalogs that index them stay current), another rendering of the sample (its marker with
+// other options: it may be replaced), or anything else (never overwritten).
+enum class SampleFolderState { kEmpty, kSameSample, kOtherSample, kForeign };
+SampleFolderState street_scene_folder_state(const std::filesystem::path& folder,
+                                            const StreetSceneOptions& options);
 
 }  // namespace rose::data

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct BenchmarkInputs {
   std::vector<data::CatalogSample> samples;  // owned here; inputs point into it
   std::vector<BenchmarkInput> inputs;
   std::size_t without_ground_truth = 0;      // selected samples that cannot be scored
+  std::set<std::string> available_labels;    // every label the selection has, before `labels`
 };
 
 // `preset_folder` (manifests/weather) gives each weather's default severity for the labels.
@@ -50,7 +52,9 @@ struct LoadedPair {
 };
 
 // Reads what scoring one input needs: the ground truth from the sample, the images (from the
-// rendition when there is one) unless `with_images` is false. Throws FileError naming the file.
+// rendition when there is one) unless `with_images` is false. Everything is checked against the
+// catalog (data/indexed_sample.h): files changed since indexing, or an image or map of another
+// size, throw FileError naming the file.
 LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
                                bool with_images);
 

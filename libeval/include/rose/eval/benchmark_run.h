@@ -36,7 +36,8 @@ struct BenchmarkOptions {
   std::optional<BenchmarkSuite> suite;         // recorded, for the report's columns
   std::filesystem::path preset_folder;         // manifests/weather
   int jobs = 0;
-  bool force = false;
+  bool force = false;                          // rescore all: the old items are deleted first
+  bool require_labels = false;                 // every selection label must have pairs
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;            // nullptr: quiet
   std::int64_t run_id = 0;
@@ -55,10 +56,13 @@ struct BenchmarkReport {
   std::size_t done = 0;
   std::size_t failed = 0;
   std::size_t without_ground_truth = 0;
+  std::string missing_labels;     // selection labels without pairs (a suite's columns not made yet)
   std::vector<BenchmarkFailure> failures;
   std::int64_t peak_memory_bytes = 0;
 };
 
+// Throws UsageError, before anything is recorded, when the selection has nothing to score or (with
+// require_labels, or when nothing else matched) a label without pairs, listing the labels there are.
 BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
                               const BenchmarkOptions& options);
 

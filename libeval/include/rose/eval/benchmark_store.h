@@ -63,6 +63,8 @@ class BenchmarkStore {
   // same name. Returns its id.
   std::int64_t save(const BenchmarkRecord& record);
   void set_peak_memory(std::int64_t benchmark_id, std::int64_t bytes);
+  // Deletes every item of a benchmark (and their counts): a forced rerun starts from nothing.
+  void clear_items(std::int64_t benchmark_id);
 
   // Inserts or replaces an item and its counts.
   void record(const BenchmarkItem& item);

@@ -1,7 +1,11 @@
 #pragma once
 
 // A labelled contact sheet of a catalog's renditions: one row per sample, columns clear and each
-// weather (a grey cell where a rendition is missing or failed).
+// output folder (a weather at a severity; a grey cell where a rendition is missing or failed, a
+// dark red "unreadable" one where an image cannot be read).
+
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -10,6 +14,8 @@
 namespace rose::translate {
 
 // RGB, CV_8UC3. `samples` rows at most (the first ones with renditions), cells `cell_width` wide.
-cv::Mat make_contact_sheet(data::Catalog& catalog, int samples = 4, int cell_width = 320);
+// The messages of images that could not be read go to `problems`.
+cv::Mat make_contact_sheet(data::Catalog& catalog, int samples = 4, int cell_width = 320,
+                           std::vector<std::string>* problems = nullptr);
 
 }  // namespace rose::translate

@@ -11,10 +11,13 @@
 
 namespace rose::translate {
 
-// {"samples": N, "renditions": {"<weather>": {"done", "failed", "rejected", "pending",
-//  "consistency_median"}}} where N counts the clear samples and pending = N - done - rejected -
-// failed (failed items are retried by the next run). consistency_median is over done renditions,
-// null when none has a score.
+// {"samples": N, "renditions": {"<folder>": {"weather", "severity", "translator", "done",
+//  "failed", "rejected", "stale", "pending", "consistency_median"}}} with one entry per output
+// folder ("fog" at the default severity, "fog_s5", "night_<network>"). N counts the clear samples.
+// done and rejected count only renditions made from the samples' current files, the ones
+// rose-bench uses; stale counts those made from files that changed since; pending = N - done -
+// rejected (failed and stale items are redone by the next run). consistency_median is over done
+// renditions, null when none has a score.
 nlohmann::json synthesis_status(data::Catalog& catalog);
 
 struct VerifyProblem {

@@ -32,6 +32,9 @@ struct RenditionRecord {
   std::string parameters_json = "{}";
   std::uint64_t seed = 0;
   std::string output_root;        // absolute
+  std::string folder;             // of its weather below output_root ("fog", "fog_s5", ...)
+  std::uint64_t sample_fingerprint = 0;  // of the sample's files it was made from
+  std::string recipe_hash;        // of everything else that determines its bytes
   std::string left_path;          // relative to output_root; empty when failed
   std::string right_path;
   std::string left_hash;          // XXH3-64 hex of the file
@@ -47,10 +50,19 @@ using RenditionKey = std::tuple<std::int64_t, std::string, int>;  // sample, wea
 // What decides whether a recorded rendition is still current.
 struct RecordedRendition {
   std::string status;
-  std::int64_t sample_revision = 1;
-  std::string translator;
-  std::string translator_version;
+  std::uint64_t sample_fingerprint = 0;
+  std::string recipe_hash;
 };
+
+// Whether a rendition was made from the sample's files as the catalog now indexes them (the
+// fingerprint is the same in every catalog that indexed the same files, unlike revisions).
+bool made_from_current_files(std::uint64_t rendition_fingerprint, const data::CatalogSample& row);
+
+// Whether a recorded rendition is what a run would make now: not failed, made from the current
+// files, and with the same recipe (translator and version, parameters, seed, output root and
+// folder, format, rejection threshold).
+bool is_current(const RecordedRendition& recorded, const data::CatalogSample& row,
+                const std::string& recipe_hash);
 
 class RenditionStore {
  public:

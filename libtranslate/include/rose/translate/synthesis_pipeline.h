@@ -5,9 +5,17 @@
 // A oneTBB parallel_pipeline: pick the next sample with pending work (serial) -> load it once,
 // then translate, score, write the two images atomically and hash them for each of its pending
 // weathers (parallel) -> record in the catalog (serial: the single writer, transactions of
-// `commit_every` records). Memory is bounded by the samples in flight (2 x jobs). Each item's seed derives from (seed, sample id, weather, severity), never from
-// scheduling, so any --jobs gives identical bytes, and a killed run restarted with the same
-// command redoes only what was not recorded (recomputing an item gives the same bytes).
+// short transactions of `commit_every` records). Memory is bounded by the samples in flight
+// (2 x jobs). Each item's seed derives from (seed, sample identity, weather, severity), never from
+// scheduling or row ids, so any --jobs, shard layout or catalog gives identical bytes, and a
+// killed run restarted with the same command redoes only what was not recorded. A recorded
+// rendition counts as done only while its recipe (rendition_recipe_hash) and the sample's files
+// are unchanged; anything else is redone.
+//
+// Layout: DIR/<weather folder>/<dataset folder>/<relative path of the clear file>, where the
+// weather folder is rendition_folder() (or <weather>_<network name>) and the dataset folder is
+// data::dataset_folder(): two dataset roots never share an output file. Outputs never go into an
+// indexed dataset (data::ProtectedRoots).
 
 #include <cstdint>
 #include <filesystem>
@@ -67,9 +75,18 @@ struct SynthesisReport {
   std::vector<SynthesisFailure> failures;
 };
 
-// The item seed: a hash of (global seed, sample id, weather, severity).
-std::uint64_t rendition_seed(std::uint64_t seed, std::int64_t sample_id, const std::string& weather,
-                             int severity);
+// The item seed: a hash of (global seed, data::sample_identity, weather, severity).
+std::uint64_t rendition_seed(std::uint64_t seed, const data::StereoSample& sample,
+                             const std::string& weather, int severity);
+
+// A hash of everything besides the source files that determines a rendition's bytes and status:
+// the translator's id and version, the resolved parameters, the item seed, the output root (as
+// data::resolved_path gives it) and the item's folder below it, the output format and the rejection threshold.
+std::string rendition_recipe_hash(const Translator& translator, const WeatherSpec& spec,
+                                  std::uint64_t seed, const std::filesystem::path& output_root,
+                                  const std::string& folder,
+                                  const std::optional<std::string>& format,
+                                  const std::optional<double>& max_inconsistency);
 
 // The folder below the output root for a weather: the weather's name at its preset's default
 // severity, "<weather>_s<k>" at another severity.

@@ -9,8 +9,13 @@
 //   severities:
 //     1: {visibility_m: 1000}
 //     ...
+//   ranges:                                   # the schema: every parameter and its valid range
+//     visibility_m: [1, 1000000]
+//     ...
+//   increasing: [[near_m, far_m]]             # groups that must be strictly increasing
 //
-// A run may override any parameter (`--set key=value` or a YAML file of key: value pairs).
+// A run may override any parameter of the schema (`--set key=value` or a YAML file of key: value
+// pairs); every value, preset or override, must be finite and in its range.
 
 #include <filesystem>
 #include <map>
@@ -31,20 +36,36 @@ struct WeatherSpec {
   std::string parameters_json() const;
 };
 
+struct ParameterRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+
 struct WeatherPreset {
   std::string weather;
   int default_severity = 3;
   std::map<std::string, double> shared;
   std::map<int, std::map<std::string, double>> severities;
+  std::map<std::string, ParameterRange> ranges;   // the parameters this weather has
+  std::vector<std::vector<std::string>> increasing;
+
+  bool has_parameter(const std::string& key) const { return ranges.count(key) != 0; }
 };
 
-// Reads one preset file; throws rose::data::FileError naming the file.
+// Reads one preset file and checks its values against its own schema; throws
+// rose::data::FileError naming the file.
 WeatherPreset load_weather_preset(const std::filesystem::path& path);
 
-// Preset + severity (0 = the preset's default) + overrides -> a resolved spec. Throws UsageError for
-// a severity the preset does not define.
+// Preset + severity (0 = the preset's default) + the overrides of the parameters it has -> a
+// resolved spec. Throws UsageError for a severity the preset does not define, and for an override
+// that is not finite, is out of its range or breaks an increasing group.
 WeatherSpec resolve_weather(const WeatherPreset& preset, int severity,
                             const std::map<std::string, double>& overrides = {});
+
+// Throws UsageError naming the key and listing each weather's parameters when an override is a
+// parameter of none of `presets` (a typo must not be ignored silently).
+void require_known_overrides(const std::vector<WeatherPreset>& presets,
+                             const std::map<std::string, double>& overrides);
 
 // "key=value" -> (key, value); throws UsageError otherwise.
 std::pair<std::string, double> parse_override(const std::string& text);
