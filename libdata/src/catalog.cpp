@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "catalog_schema.h"
 #include "rose/data/error.h"
@@ -34,6 +35,14 @@ constexpr const char* kSampleColumns =
     "s.right_path, s.disparity_path, s.disparity_noc_path, s.disparity_right_path, "
     "s.noc_mask_path, s.object_map_path, s.depth_path, s.calibration_path, s.width, s.height, "
     "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision, s.fingerprint";
+
+// How long a writer waits for another one: short transactions make waits of milliseconds; the
+// variable exists so that tests can see the end of a wait without sitting through it.
+int busy_timeout_ms() {
+  const char* text = std::getenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
+  const int value = text ? std::atoi(text) : 0;
+  return value > 0 ? value : 10000;
+}
 
 // A calibration value stored as NULL (never written so by this toolkit) reads as NaN, not 0.
 double stored_real(const SQLite::Column& column) {
@@ -132,7 +141,7 @@ Catalog::Catalog(const fs::path& path) : path_(path) {
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
     database_ = std::make_unique<SQLite::Database>(
         path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
-    database_->setBusyTimeout(10000);
+    database_->setBusyTimeout(busy_timeout_ms());
     if (!read_only()) database_->exec("PRAGMA journal_mode = WAL");
     database_->exec("PRAGMA synchronous = NORMAL");
     database_->exec("PRAGMA foreign_keys = ON");
