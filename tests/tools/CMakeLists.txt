@@ -18,3 +18,9 @@ rose_add_test(tools_rose_synth_integrity SOURCES rose_synth_integrity_test.cc
 target_compile_definitions(tools_rose_synth_integrity_test PRIVATE
   ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
 add_dependencies(tools_rose_synth_integrity_test rose-synth)
+
+rose_add_test(tools_rose_bench_integrity SOURCES rose_bench_integrity_test.cc
+  DEPS rose::data SQLiteCpp nlohmann_json::nlohmann_json)
+target_compile_definitions(tools_rose_bench_integrity_test PRIVATE
+  ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+add_dependencies(tools_rose_bench_integrity_test rose-bench rose-synth)

@@ -1,0 +1,137 @@
+// rose-bench under bad input, change and concurrency, through the executables: forced reruns
+// start from nothing, unknown splits are usage errors that record nothing, ground truth follows
+// the devkit's validity rule, changed files fail by name, and a benchmark can run while a
+// synthesis writes to the same catalog.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/disparity_io.h"
+#include "test_support.h"
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_command;
+using testing::TemporaryFolder;
+
+std::string bench(const std::string& arguments) {
+  return std::string(ROSE_BENCH_EXECUTABLE) + " " + arguments;
+}
+std::string synth(const std::string& arguments) {
+  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
+}
+
+long query_number(const fs::path& db, const std::string& sql) {
+  SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
+  return database.execAndGet(sql).getInt();
+}
+
+class RoseBenchIntegrityTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 3 --size 128x64"))
+                  .exit_code, 0);
+    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() +
+                                " --dataset kitti2015 --root " + sample_.string()))
+                  .exit_code, 0);
+    ASSERT_EQ(run_command(synth("run --quiet --db " + db_.string() + " --out " + out_.string() +
+                                " --weather fog"))
+                  .exit_code, 0);
+  }
+  testing::CommandResult run(const std::string& extra) const {
+    return run_command(bench("run --quiet --db " + db_.string() + " --predictor sgbm " + extra));
+  }
+
+  TemporaryFolder folder_;
+  fs::path sample_ = folder_ / "sample";
+  fs::path db_ = folder_ / "c.db";
+  fs::path out_ = folder_ / "out";
+};
+
+TEST_F(RoseBenchIntegrityTest, ForceStartsTheBenchmarkFromNothing) {
+  ASSERT_EQ(run("--name a").exit_code, 0);
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM benchmark_items"), 6);
+  const auto forced = run("--name a --force --weather clear");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM benchmark_items"), 3);
+  EXPECT_EQ(query_number(db_, "SELECT count(DISTINCT split_label) FROM benchmark_items"), 1);
+}
+
+TEST_F(RoseBenchIntegrityTest, AnUnknownSplitIsAUsageErrorThatRecordsNothing) {
+  const auto result = run("--name x --weather fog");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("clear, syn-fog"), std::string::npos) << result.err;
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM benchmarks"), 0);
+  const auto listed = run_command(bench("list --db " + db_.string()));
+  EXPECT_EQ(listed.out.find(" x "), std::string::npos) << listed.out;
+}
+
+TEST_F(RoseBenchIntegrityTest, FilesChangedAfterIndexingFailByName) {
+  data::write_disparity(sample_ / "training/disp_occ_0/000001_10.png", cv::Mat1f(64, 128, 9.0f));
+  const auto result = run("--name a");
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("000001_10.png"), std::string::npos) << result.err;
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM benchmark_items WHERE status = 'done'"), 4);
+}
+
+TEST_F(RoseBenchIntegrityTest, GroundTruthAtOrBelowZeroIsNotScored) {
+  const cv::Mat1f truth = (cv::Mat1f(1, 4) << 10, -5, 0, 20);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 4) << 10, 30, 30, 20);
+  data::write_disparity(folder_ / "gt.pfm", truth);
+  data::write_disparity(folder_ / "pred.pfm", prediction);
+  const auto result = run_command(bench("metrics --json --gt " + (folder_ / "gt.pfm").string() +
+                                        " --pred " + (folder_ / "pred.pfm").string()));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["valid"], 2) << result.out;
+  EXPECT_EQ(json["epe"], 0.0) << result.out;
+  for (const char* scale : {"--gt-scale -1", "--pred-scale 0", "--gt-scale nan"}) {
+    const auto bad = run_command(bench("metrics --gt " + (folder_ / "gt.pfm").string() +
+                                       " --pred " + (folder_ / "pred.pfm").string() + " " + scale));
+    EXPECT_EQ(bad.exit_code, 2) << scale;
+    EXPECT_LT(bad.err.size(), 300u) << bad.err;
+  }
+}
+
+TEST_F(RoseBenchIntegrityTest, ABenchmarkRunsWhileASynthesisWrites) {
+  ASSERT_EQ(run_command(synth("sample --out " + (folder_ / "more").string() +
+                              " --frames 16 --size 128x64 --seed 4")).exit_code, 0);
+  ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() + " --dataset kitti2015 --root " +
+                              (folder_ / "more").string())).exit_code, 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    const std::string command =
+        "exec " + synth("run --quiet --jobs 1 --db " + db_.string() + " --out " + out_.string() +
+                        " --weather night,rain") + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), nullptr);
+    _exit(127);
+  }
+  const auto result = run("--name during --weather clear --jobs 1");
+  int status = 0;
+  waitpid(child, &status, 0);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err.find("locked"), std::string::npos) << result.err;
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM renditions WHERE status = 'done'"), 3 + 2 * 19);
+}
+
+TEST_F(RoseBenchIntegrityTest, AReadOnlyCatalogIsExitOneWithThePath) {
+  if (!testing::enforce_file_permissions()) GTEST_SKIP() << "file permissions are not enforced";
+  fs::permissions(db_, fs::perms::owner_read);
+  const auto result = run("--name a");
+  fs::permissions(db_, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find(db_.string()), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace rose
