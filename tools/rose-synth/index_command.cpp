@@ -80,7 +80,7 @@ void add_index_command(CLI::App& app, ToolContext& context) {
               << " updated, " << report.unchanged << " unchanged, " << report.removed
               << " removed, " << report.skipped.size() - report.kept << " skipped";
     if (report.kept)
-      std::cout << ", " << report.kept << " kept as they were (a file could not be read)";
+      std::cout << ", " << report.kept << " kept as they were (a file is unreadable or bad now)";
     if (report.incomplete) std::cout << "; the catalog was left unchanged";
     std::cout << '\n';
     context.exit_code = report.skipped.empty() ? kExitOk : kExitPartialFailure;
