@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
@@ -23,6 +24,11 @@ cv::Mat1b consistency_mask(const cv::Mat1f& ground_truth, const cv::Mat1f& right
 
 double warp_error(const cv::Mat& left, const cv::Mat& right, const cv::Mat1f& ground_truth,
                   const cv::Mat1b& mask) {
+  // The warp reads the right view at x - d for every masked left pixel: all four must agree.
+  if (left.size() != right.size() || left.size() != ground_truth.size() ||
+      left.size() != mask.size() || left.type() != CV_8UC3 || right.type() != CV_8UC3)
+    throw std::invalid_argument("warp_error: the views, the ground truth and the mask differ in "
+                                "size or type");
   double sum = 0.0;
   std::size_t count = 0;
   for (int v = 0; v < left.rows; ++v) {

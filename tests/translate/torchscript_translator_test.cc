@@ -177,6 +177,19 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
                                      " --out " + (folder / "out").string() +
                                      " --translator torchscript:" + good.string() + " --batch 2");
   ASSERT_EQ(result.exit_code, 0) << result.err;
+  // A weather name from the command line or from rose.json becomes a folder: no escaping --out.
+  const auto escaping = testing::run_command(synth + " run --quiet --db " +
+                                             (folder / "c.db").string() + " --out " +
+                                             (folder / "out").string() + " --weather ../../x" +
+                                             " --translator torchscript:" + good.string());
+  EXPECT_EQ(escaping.exit_code, 2) << escaping.err;
+  const fs::path bad_name = save_scripted_module(folder / "bad.pt", kNegation,
+                                                 R"({"name": "../up", "weather": "inverted"})");
+  EXPECT_EQ(testing::run_command(synth + " run --quiet --db " + (folder / "c.db").string() +
+                                 " --out " + (folder / "out").string() +
+                                 " --translator torchscript:" + bad_name.string())
+                .exit_code, 2);
+  EXPECT_FALSE(fs::exists(folder / "x"));
   EXPECT_TRUE(fs::exists(folder / "out/inverted_negate" /
                          data::dataset_folder("kitti2015", folder / "sample") /
                          "training/image_2/000000_10.png"));
