@@ -33,17 +33,20 @@ function(rose_add_test name)
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ...)
+# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ... [PRECOMPILE header])
 # A static library of files that include LibTorch. They reuse rose_torchscript's precompiled
 # <torch/script.h> (LibTorch's headers are the slowest part of the build), except rose_torchscript
-# itself, which makes it.
+# itself, which makes it, and libraries that precompile a header of their own (the networks use
+# <torch/torch.h>, which <torch/script.h> does not cover).
 function(rose_add_torch_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PRECOMPILE" "SOURCES;INCLUDES;DEPS" ${ARGN})
   add_library(rose_${name} STATIC ${ARG_SOURCES})
   target_include_directories(rose_${name} PRIVATE ${ARG_INCLUDES})
   target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
   target_link_libraries(rose_${name} PUBLIC ${TORCH_LIBRARIES} ${ARG_DEPS})
-  if(NOT name STREQUAL "torchscript")
+  if(ARG_PRECOMPILE)
+    target_precompile_headers(rose_${name} PRIVATE ${ARG_PRECOMPILE})
+  elseif(NOT name STREQUAL "torchscript")
     target_precompile_headers(rose_${name} REUSE_FROM rose_torchscript)
   endif()
 endfunction()

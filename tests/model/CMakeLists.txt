@@ -1,0 +1,9 @@
+rose_add_test(model_raft_stereo SOURCES raft_stereo_test.cc DEPS rose::model)
+target_precompile_headers(model_raft_stereo_test REUSE_FROM rose_model)
+
+rose_add_test(model_raft_stereo_reference
+  SOURCES raft_stereo_reference_test.cc deterministic_weights.cpp
+  DEPS rose::model rose::data)
+target_precompile_headers(model_raft_stereo_reference_test REUSE_FROM rose_model)
+target_compile_definitions(model_raft_stereo_reference_test PRIVATE
+  ROSE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
