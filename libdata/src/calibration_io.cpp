@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
+#include <utility>
 
 #include "rose/data/error.h"
 #include "rose/data/pickled_arrays.h"
@@ -42,6 +42,22 @@ bool parse_numbers(const std::string& text, std::vector<double>& numbers) {
   return true;
 }
 
+std::string format_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Every number a reader uses must be finite ("nan", "inf" and "1e999" parse as numbers).
+void require_finite(const fs::path& path, const std::string& key,
+                    const std::vector<double>& numbers) {
+  for (std::size_t i = 0; i < numbers.size(); ++i)
+    if (!std::isfinite(numbers[i]))
+      throw FileError(path, "malformed calibration: '" + key + "' has a non-finite value (" +
+                                format_number(numbers[i]) + " at position " +
+                                std::to_string(i + 1) + ")");
+}
+
 const std::vector<double>& require(const fs::path& path, const KeyValueCalibration& values,
                                    const std::string& key, std::size_t count) {
   const auto it = values.find(key);
@@ -50,12 +66,35 @@ const std::vector<double>& require(const fs::path& path, const KeyValueCalibrati
     throw FileError(path, "malformed calibration: '" + key + "' has " +
                               std::to_string(it->second.size()) + " numbers, expected " +
                               std::to_string(count));
+  require_finite(path, key, it->second);
   return it->second;
 }
 
-void require_valid(const fs::path& path, const Calibration& calibration) {
-  if (!calibration.is_valid())
-    throw FileError(path, "malformed calibration: focal length and baseline must be positive");
+// `quantity` ("focal length fx", "baseline") must be finite and positive; `source` names the
+// entries it came from.
+void require_positive(const fs::path& path, const std::string& quantity, double value,
+                      const std::string& source) {
+  if (!(std::isfinite(value) && value > 0.0))
+    throw FileError(path, "malformed calibration: " + quantity + " from " + source +
+                              " must be finite and positive (got " + format_number(value) + ")");
+}
+
+// The checks every reader ends with: focal lengths and the baseline finite and positive, the
+// principal point and doffs finite.
+void require_valid(const fs::path& path, const Calibration& c, const std::string& intrinsics,
+                   const std::string& baseline) {
+  require_positive(path, "focal length fx", c.fx, intrinsics);
+  require_positive(path, "focal length fy", c.fy, intrinsics);
+  require_positive(path, "baseline", c.baseline_m, baseline);
+  for (const auto& [quantity, value] : {std::pair<const char*, double>{"principal point cx", c.cx},
+                                        {"principal point cy", c.cy},
+                                        {"doffs (cx_right - cx_left)", c.doffs}})
+    if (!std::isfinite(value))
+      throw FileError(path, std::string("malformed calibration: ") + quantity + " is not finite");
+}
+
+std::string both(const std::string& left_key, const std::string& right_key) {
+  return "'" + left_key + "' and '" + right_key + "'";
 }
 
 }  // namespace
@@ -98,28 +137,33 @@ Calibration calibration_from_projections(const fs::path& path, const KeyValueCal
 Calibration read_kitti2012_calibration(const fs::path& path) {
   const KeyValueCalibration values = read_key_value_calibration(path);
   const bool colour = values.count("P2") && values.count("P3");
-  Calibration calibration =
-      calibration_from_projections(path, values, colour ? "P2" : "P0", colour ? "P3" : "P1");
-  require_valid(path, calibration);
+  const std::string left = colour ? "P2" : "P0";
+  const std::string right = colour ? "P3" : "P1";
+  Calibration calibration = calibration_from_projections(path, values, left, right);
+  require_valid(path, calibration, "'" + left + "'", both(left, right));
   return calibration;
 }
 
 Calibration read_kitti2015_calibration(const fs::path& path) {
   Calibration calibration =
       calibration_from_projections(path, read_key_value_calibration(path), "P_rect_02", "P_rect_03");
-  require_valid(path, calibration);
+  require_valid(path, calibration, "'P_rect_02'", both("P_rect_02", "P_rect_03"));
   return calibration;
 }
 
 Calibration read_drivingstereo_calibration(const fs::path& path) {
   const KeyValueCalibration values = read_key_value_calibration(path);
   Calibration calibration = calibration_from_projections(path, values, "P_rect_101", "P_rect_103");
+  std::string baseline_source = both("P_rect_101", "P_rect_103");
   if (calibration.baseline_m <= 0.0) {
     const auto it = values.find("T_103");
-    if (it != values.end() && it->second.size() == 3)
+    if (it != values.end() && it->second.size() == 3) {
+      require_finite(path, "T_103", it->second);
       calibration.baseline_m = std::hypot(it->second[0], it->second[1], it->second[2]);
+      baseline_source = "'T_103'";
+    }
   }
-  require_valid(path, calibration);
+  require_valid(path, calibration, "'P_rect_101'", baseline_source);
   return calibration;
 }
 
@@ -140,6 +184,7 @@ Calibration read_middlebury_calibration(const fs::path& path) {
     std::vector<double> numbers;
     if (!parse_numbers(text, numbers) || numbers.size() != 9)
       throw FileError(path, "malformed calibration: '" + key + "' is not a 3x3 matrix");
+    require_finite(path, key, numbers);
     return numbers;
   };
   auto number = [&](const std::string& key) {
@@ -147,6 +192,7 @@ Calibration read_middlebury_calibration(const fs::path& path) {
     std::vector<double> numbers;
     if (it == entries.end() || !parse_numbers(it->second, numbers) || numbers.size() != 1)
       throw FileError(path, "malformed calibration: '" + key + "' is missing or not a number");
+    require_finite(path, key, numbers);
     return numbers[0];
   };
   const auto cam0 = matrix("cam0");
@@ -158,7 +204,7 @@ Calibration read_middlebury_calibration(const fs::path& path) {
   calibration.cy = cam0[5];
   calibration.doffs = entries.count("doffs") ? number("doffs") : cam1[2] - cam0[2];
   calibration.baseline_m = number("baseline") / 1000.0;
-  require_valid(path, calibration);
+  require_valid(path, calibration, "'cam0'", "'baseline'");
   return calibration;
 }
 
@@ -171,6 +217,8 @@ Calibration read_ms2_calibration(const fs::path& path) {
   if (translation == arrays.end() || translation->second.values.size() < 3)
     throw FileError(path, "malformed calibration: no 'T_rgbR' translation");
   const auto& k = intrinsics->second.values;
+  require_finite(path, "K_rgbL", k);
+  require_finite(path, "T_rgbR", translation->second.values);
   Calibration calibration;
   calibration.fx = k[0];
   calibration.cx = k[2];
@@ -179,7 +227,7 @@ Calibration read_ms2_calibration(const fs::path& path) {
   const double tx = std::abs(translation->second.values[0]);
   // MS2 stores the translation in millimetres (~299); a value under 10 can only be metres.
   calibration.baseline_m = tx >= 10.0 ? tx / 1000.0 : tx;
-  require_valid(path, calibration);
+  require_valid(path, calibration, "'K_rgbL'", "'T_rgbR'");
   return calibration;
 }
 

@@ -6,6 +6,10 @@
 #include <array>
 #include <cstdint>
 #include <fstream>
+#include <istream>
+#include <sstream>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "rose/data/atomic_file.h"
@@ -24,42 +28,83 @@ std::uint16_t big_endian_u16(const unsigned char* p) {
   return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
 }
 
-// PNG: the 8-byte signature is followed by the IHDR chunk (length, "IHDR", width, height, depth,
-// colour type).
-ImageInfo parse_png_header(const fs::path& path, std::ifstream& in) {
+// PNG: the 8-byte signature is followed by the IHDR chunk (length 13, "IHDR", width, height,
+// depth, colour type, ...).
+ImageInfo parse_png_header(const fs::path& path, std::istream& in) {
   std::array<unsigned char, 18> header{};  // after the signature
   in.read(reinterpret_cast<char*>(header.data()), header.size());
   if (in.gcount() < static_cast<std::streamsize>(header.size()))
     throw FileError(path, "truncated PNG header");
   if (std::string_view(reinterpret_cast<const char*>(&header[4]), 4) != "IHDR")
     throw FileError(path, "corrupt PNG header (no IHDR chunk)");
+  if (big_endian_u32(&header[0]) != 13)
+    throw FileError(path, "corrupt PNG header (IHDR chunk length is not 13)");
+  const std::uint32_t width = big_endian_u32(&header[8]);
+  const std::uint32_t height = big_endian_u32(&header[12]);
+  // The PNG specification limits both to 2^31 - 1.
+  constexpr std::uint32_t kMaxExtent = 0x7FFFFFFFu;
+  if (width == 0 || height == 0) throw FileError(path, "corrupt PNG header (size 0)");
+  if (width > kMaxExtent || height > kMaxExtent)
+    throw FileError(path, "corrupt PNG header (width or height above 2^31 - 1)");
   ImageInfo info;
-  info.width = static_cast<int>(big_endian_u32(&header[8]));
-  info.height = static_cast<int>(big_endian_u32(&header[12]));
-  info.bits_per_channel = header[16];
+  info.width = static_cast<int>(width);
+  info.height = static_cast<int>(height);
+  const int depth = header[16];
+  info.bits_per_channel = depth;
+  bool depth_allowed = false;
   switch (header[17]) {
-    case 0: info.channels = 1; break;
-    case 2: info.channels = 3; break;
-    case 3: info.channels = 3; info.bits_per_channel = 8; break;  // palette expands to RGB
-    case 4: info.channels = 2; break;
-    case 6: info.channels = 4; break;
+    case 0:  // grey: 1, 2, 4, 8, 16
+      info.channels = 1;
+      depth_allowed = depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16;
+      break;
+    case 2:
+      info.channels = 3;
+      depth_allowed = depth == 8 || depth == 16;
+      break;
+    case 3:  // palette: 1, 2, 4, 8 bit indices, expanded to 8-bit RGB
+      info.channels = 3;
+      info.bits_per_channel = 8;
+      depth_allowed = depth == 1 || depth == 2 || depth == 4 || depth == 8;
+      break;
+    case 4:
+      info.channels = 2;
+      depth_allowed = depth == 8 || depth == 16;
+      break;
+    case 6:
+      info.channels = 4;
+      depth_allowed = depth == 8 || depth == 16;
+      break;
     default: throw FileError(path, "corrupt PNG header (unknown colour type)");
   }
-  if (info.width <= 0 || info.height <= 0) throw FileError(path, "corrupt PNG header (size 0)");
+  if (!depth_allowed)
+    throw FileError(path, "corrupt PNG header (bit depth " + std::to_string(depth) +
+                              " is not allowed for colour type " + std::to_string(header[17]) +
+                              ")");
   return info;
 }
 
 // JPEG: walk the marker segments up to the first start-of-frame (SOF0..SOF15 except DHT, JPG,
-// DAC), whose payload holds precision, height, width and component count.
-ImageInfo parse_jpeg_header(const fs::path& path, std::ifstream& in) {
-  in.seekg(2);
+// DAC), whose payload holds precision, height, width and component count. `in` is positioned
+// just after the SOI marker.
+ImageInfo parse_jpeg_header(const fs::path& path, std::istream& in) {
   while (true) {
-    unsigned char marker[4];
-    in.read(reinterpret_cast<char*>(marker), 4);
-    if (in.gcount() < 4) throw FileError(path, "truncated JPEG header (no frame header found)");
+    unsigned char marker[2];
+    in.read(reinterpret_cast<char*>(marker), 2);
+    if (in.gcount() < 2) throw FileError(path, "truncated JPEG header (no frame header found)");
     if (marker[0] != 0xFF) throw FileError(path, "corrupt JPEG header (bad marker)");
-    const int code = marker[1];
-    const int length = big_endian_u16(&marker[2]);
+    int code = marker[1];
+    while (code == 0xFF) {  // fill bytes before a marker
+      const int next = in.get();
+      if (next == EOF) throw FileError(path, "truncated JPEG header (no frame header found)");
+      code = next;
+    }
+    if (code == 0x01 || (code >= 0xD0 && code <= 0xD7)) continue;  // TEM, RSTn: no length
+    if (code == 0xD8 || code == 0xD9 || code == 0xDA)
+      throw FileError(path, "corrupt JPEG header (no frame header before the image data)");
+    unsigned char length_bytes[2];
+    in.read(reinterpret_cast<char*>(length_bytes), 2);
+    if (in.gcount() < 2) throw FileError(path, "truncated JPEG header (no frame header found)");
+    const int length = big_endian_u16(length_bytes);
     if (length < 2) throw FileError(path, "corrupt JPEG header (bad segment length)");
     const bool is_frame = code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 &&
                           code != 0xCC;
@@ -74,10 +119,38 @@ ImageInfo parse_jpeg_header(const fs::path& path, std::ifstream& in) {
       info.channels = frame[5];
       if (info.width <= 0 || info.height <= 0)
         throw FileError(path, "corrupt JPEG header (size 0)");
+      if (info.channels < 1 || info.channels > 4 || length != 8 + 3 * info.channels)
+        throw FileError(path, "corrupt JPEG header (frame header with " +
+                                  std::to_string(info.channels) + " components and length " +
+                                  std::to_string(length) + ")");
+      if (info.bits_per_channel != 8 && info.bits_per_channel != 12 && info.bits_per_channel != 16)
+        throw FileError(path, "corrupt JPEG header (precision " +
+                                  std::to_string(info.bits_per_channel) + " bits)");
       return info;
     }
     in.seekg(length - 2, std::ios::cur);
   }
+}
+
+// PNG or JPEG by their magic bytes; false when the stream is neither (the position is then
+// undefined). Throws FileError for a truncated or corrupt header.
+bool parse_known_header(const fs::path& path, std::istream& in, ImageInfo& info) {
+  unsigned char magic[8] = {};
+  in.read(reinterpret_cast<char*>(magic), 8);
+  const auto got = in.gcount();
+  static constexpr unsigned char kPngMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (got == 8 && std::equal(magic, magic + 8, kPngMagic)) {
+    info = parse_png_header(path, in);
+    return true;
+  }
+  if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
+    in.clear();
+    in.seekg(2);
+    info = parse_jpeg_header(path, in);
+    return true;
+  }
+  if (got < 8) throw FileError(path, "truncated image header (file too short)");
+  return false;
 }
 
 ImageInfo read_info_with_oiio(const fs::path& path) {
@@ -100,17 +173,16 @@ ImageInfo read_image_info(const fs::path& path) {
     std::error_code ec;
     throw FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
   }
-  unsigned char magic[8] = {};
-  in.read(reinterpret_cast<char*>(magic), 8);
-  const auto got = in.gcount();
-  static constexpr unsigned char kPngMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  if (got == 8 && std::equal(magic, magic + 8, kPngMagic)) return parse_png_header(path, in);
-  if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
-    in.clear();
-    return parse_jpeg_header(path, in);
-  }
-  if (got < 8) throw FileError(path, "truncated image header (file too short)");
+  ImageInfo info;
+  if (parse_known_header(path, in, info)) return info;
   return read_info_with_oiio(path);
+}
+
+ImageInfo parse_image_info(const fs::path& path, const std::string& bytes) {
+  std::istringstream in(bytes);
+  ImageInfo info;
+  if (!parse_known_header(path, in, info)) throw FileError(path, "not a PNG or JPEG header");
+  return info;
 }
 
 cv::Mat read_image(const fs::path& path) {

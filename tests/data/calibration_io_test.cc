@@ -130,6 +130,75 @@ TEST(CalibrationIo, MalformedFilesNameTheProblem) {
   expect_problem(folder / "calib.npy", read_ms2_calibration, "bad magic");
 }
 
+TEST(CalibrationIo, NonFiniteAndNonPositiveValuesNameTheKey) {
+  TemporaryFolder folder;
+  const std::string right = "P_rect_03: 700 0 600 -378 0 700 170 0 0 0 1 0\n";
+  const auto kitti = [&](const std::string& name, const std::string& left_line,
+                         const std::string& right_line, const std::string& fragment) {
+    testing::write_text(folder / name, left_line + right_line);
+    expect_problem(folder / name, read_kitti2015_calibration, fragment);
+  };
+  // NaN, infinities and an overflowing literal all parse as numbers; each is named with its key.
+  kitti("nan.txt", "P_rect_02: nan 0 600 0 0 700 170 0 0 0 1 0\n", right,
+        "'P_rect_02' has a non-finite");
+  kitti("inf.txt", "P_rect_02: 700 0 600 0 0 700 170 0 0 0 1 0\n",
+        "P_rect_03: 700 0 600 -inf 0 700 170 0 0 0 1 0\n",
+        "'P_rect_03' has a non-finite value (-inf at position 4)");
+  kitti("huge.txt", "P_rect_02: 700 0 1e999 0 0 700 170 0 0 0 1 0\n", right,
+        "'P_rect_02' has a non-finite");
+  kitti("fx.txt", "P_rect_02: -700 0 600 0 0 700 170 0 0 0 1 0\n", right,
+        "focal length fx from 'P_rect_02' must be finite and positive");
+  kitti("fy.txt", "P_rect_02: 700 0 600 0 0 0 170 0 0 0 1 0\n", right, "focal length fy");
+  kitti("baseline.txt", "P_rect_02: 700 0 600 0 0 700 170 0 0 0 1 0\n",
+        "P_rect_03: 700 0 600 378 0 700 170 0 0 0 1 0\n",
+        "baseline from 'P_rect_02' and 'P_rect_03' must be finite and positive (got -0.54)");
+  // Finite inputs whose baseline overflows: (1e308 - -1e308) / 1e-300.
+  kitti("overflow.txt", "P_rect_02: 1e-300 0 600 1e308 0 700 170 0 0 0 1 0\n",
+        "P_rect_03: 700 0 600 -1e308 0 700 170 0 0 0 1 0\n", "baseline");
+
+  testing::write_text(
+      folder / "kitti2012.txt",
+      "P2: 700 0 600 0 0 700 170 0 0 0 1 0\nP3: 700 0 600 -378 0 700 nan 0 0 0 1 0\n");
+  expect_problem(folder / "kitti2012.txt", read_kitti2012_calibration, "'P3' has a non-finite");
+  testing::write_text(folder / "driving.txt",
+                      "P_rect_101: 700 0 600 0 0 700 170 0 0 0 1 0\n"
+                      "P_rect_103: 700 0 600 0 0 700 170 0 0 0 1 0\nT_103: inf 0 0\n");
+  expect_problem(folder / "driving.txt", read_drivingstereo_calibration,
+                 "'T_103' has a non-finite");
+
+  const std::string cams =
+      "cam0=[4161.2 0 1445.5; 0 4161.2 984.6; 0 0 1]\n"
+      "cam1=[4161.2 0 1654.6; 0 4161.2 984.6; 0 0 1]\n";
+  testing::write_text(folder / "mb_nan.txt", cams + "doffs=209.059\nbaseline=nan\n");
+  expect_problem(folder / "mb_nan.txt", read_middlebury_calibration, "'baseline' has a non-finite");
+  testing::write_text(folder / "mb_doffs.txt", cams + "doffs=inf\nbaseline=176.2\n");
+  expect_problem(folder / "mb_doffs.txt", read_middlebury_calibration, "'doffs' has a non-finite");
+  testing::write_text(folder / "mb_cam.txt",
+                      "cam0=[4161.2 0 1445.5; 0 inf 984.6; 0 0 1]\n"
+                      "cam1=[4161.2 0 1654.6; 0 4161.2 984.6; 0 0 1]\nbaseline=176.2\n");
+  expect_problem(folder / "mb_cam.txt", read_middlebury_calibration, "'cam0' has a non-finite");
+  testing::write_text(folder / "mb_zero.txt", cams + "baseline=0\n");
+  expect_problem(folder / "mb_zero.txt", read_middlebury_calibration,
+                 "baseline from 'baseline' must be finite and positive");
+
+  const double nan = std::nan("");
+  const testing::TestArray t{{3, 1}, {-299.2, 0.4, 1.1}};
+  testing::write_bytes(
+      folder / "k.npy",
+      testing::numpy_saved_dict(
+          {{"K_rgbL", {{3, 3}, {764.5, 0, 612.3, 0, nan, 194.1, 0, 0, 1}}}, {"T_rgbR", t}}));
+  expect_problem(folder / "k.npy", read_ms2_calibration, "'K_rgbL' has a non-finite");
+  const testing::TestArray k{{3, 3}, {764.5, 0, 612.3, 0, 764.5, 194.1, 0, 0, 1}};
+  testing::write_bytes(folder / "t.npy",
+                       testing::numpy_saved_dict({{"K_rgbL", k}, {"T_rgbR", {{3}, {nan, 0, 0}}}}));
+  expect_problem(folder / "t.npy", read_ms2_calibration, "'T_rgbR' has a non-finite");
+  testing::write_bytes(
+      folder / "f.npy",
+      testing::numpy_saved_dict(
+          {{"K_rgbL", {{3, 3}, {-764.5, 0, 612.3, 0, 764.5, 194.1, 0, 0, 1}}}, {"T_rgbR", t}}));
+  expect_problem(folder / "f.npy", read_ms2_calibration, "focal length fx from 'K_rgbL'");
+}
+
 TEST(Calibration, DepthAndDisparityAreInverse) {
   Calibration c;
   c.fx = c.fy = 721.5377;

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <string>
 
 #include "rose/data/disparity_png.h"
 #include "rose/data/error.h"
@@ -27,6 +29,18 @@ void expect_same_disparity(const cv::Mat1f& a, const cv::Mat1f& b, float toleran
         ASSERT_NEAR(a(y, x), b(y, x), tolerance) << "at " << x << "," << y;
       }
     }
+}
+
+// The FileError of `read` names `path` and its problem contains `fragment`.
+template <typename Read>
+void expect_file_error(const std::filesystem::path& path, Read read, const std::string& fragment) {
+  try {
+    read(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const FileError& error) {
+    EXPECT_EQ(error.path(), path);
+    EXPECT_NE(error.problem().find(fragment), std::string::npos) << error.what();
+  }
 }
 
 TEST(DisparityPng, RoundTripIsExactToOneOverScale) {
@@ -60,6 +74,30 @@ TEST(DisparityPng, RejectsEightBitImages) {
   TemporaryFolder folder;
   testing::write_rgb_png(folder / "rgb.png", 4, 4);
   EXPECT_THROW(read_disparity(folder / "rgb.png"), FileError);
+}
+
+TEST(DisparityPng, ForgedHeaderSizeFailsBeforeDecoding) {
+  TemporaryFolder folder;
+  write_disparity(folder / "d.png", testing::make_disparity(8, 6), {256.0});
+  std::string bytes = testing::read_bytes(folder / "d.png");
+  // IHDR width and height (bytes 16..23) set to 60000 x 60000: 7.2 GB of pixels in a tiny file.
+  for (int i = 16; i < 24; i += 4) {
+    bytes[i] = 0;
+    bytes[i + 1] = 0;
+    bytes[i + 2] = static_cast<char>(0xEA);
+    bytes[i + 3] = 0x60;
+  }
+  testing::write_bytes(folder / "forged.png", bytes);
+  expect_file_error(
+      folder / "forged.png",
+      [](const std::filesystem::path& path) { return read_disparity_png(path, 256.0); },
+      "60000 x 60000");
+  // An 8-bit header is refused from the header, naming what it found.
+  testing::write_rgb_png(folder / "rgb.png", 4, 4);
+  expect_file_error(
+      folder / "rgb.png",
+      [](const std::filesystem::path& path) { return read_disparity_png(path, 256.0); },
+      "3 channels of 8 bits");
 }
 
 // Writes a PFM by hand, independent of write_pfm, to pin down the on-disk conventions.
@@ -143,6 +181,46 @@ TEST(Pfm, MalformedFilesAreReported) {
   EXPECT_THROW(read_disparity(folder / "colour.pfm"), FileError);
 }
 
+TEST(Pfm, HugeDeclaredSizeFailsBeforeAllocating) {
+  TemporaryFolder folder;
+  const auto read = [](const std::filesystem::path& path) { return read_pfm(path); };
+  // 2e9 x 2e9 floats would be 16 EB; the file has 16 bytes of data.
+  testing::write_bytes(folder / "huge.pfm",
+                       "Pf\n2000000000 2000000000\n-1.0\n" + std::string(16, '\0'));
+  expect_file_error(folder / "huge.pfm", read, "truncated PFM data");
+  // width * height * 3 * 4 overflows 64 bits.
+  testing::write_bytes(folder / "overflow.pfm",
+                       "PF\n2147483647 2147483647\n-1.0\n" + std::string(12, '\0'));
+  expect_file_error(folder / "overflow.pfm", read, "truncated PFM data");
+  // One row too few.
+  testing::write_bytes(folder / "row.pfm", "Pf\n2 3\n-1.0\n" + std::string(16, '\0'));
+  expect_file_error(folder / "row.pfm", read, "the file has 16 bytes");
+}
+
+TEST(Pfm, MalformedHeaderNumbersNameTheFile) {
+  TemporaryFolder folder;
+  const auto read = [](const std::filesystem::path& path) { return read_pfm(path); };
+  const std::string data(8, '\0');
+  int index = 0;
+  // Out of int range (std::stoi threw out_of_range), signs, suffixes, NaN and infinite scales.
+  for (const std::string& header : std::vector<std::string>{
+           "Pf\n99999999999 1\n-1.0\n", "Pf\n-2 1\n-1.0\n", "Pf\n2x 1\n-1.0\n", "Pf\n2 1\nnan\n",
+           "Pf\n2 1\ninf\n", "Pf\n2 1\n1e999\n", "Pf\n2 1\n0\n", "Pf\n2 1\n-1.0junk\n",
+           "Pf\n" + std::string(100000, '7') + " 1\n-1.0\n"}) {
+    const auto path = folder / ("bad" + std::to_string(index++) + ".pfm");
+    testing::write_bytes(path, header + data);
+    expect_file_error(path, read, "malformed PFM header");
+  }
+}
+
+TEST(Pfm, DecodesBytesInMemory) {
+  const std::vector<float> values = {1, 2, 3, 4, 5, 6};
+  const cv::Mat image = decode_pfm("memory.pfm", hand_made_pfm("Pf", 3, 2, 1, false, values));
+  ASSERT_EQ(image.size(), cv::Size(3, 2));
+  EXPECT_EQ(image.at<float>(1, 2), 6.0f);
+  EXPECT_THROW(decode_pfm("memory.pfm", "Pf\n3 2\n-1.0\n"), FileError);
+}
+
 TEST(Npy, DisparityRoundTripIsExact) {
   TemporaryFolder folder;
   const cv::Mat1f disparity = testing::make_disparity(11, 6);
@@ -176,6 +254,100 @@ TEST(Npy, ReadsFortranOrderAndBigEndian) {
   EXPECT_EQ(matrix(0, 1), 2.f);
   EXPECT_EQ(matrix(1, 0), 4.f);
   EXPECT_EQ(matrix(1, 2), 6.f);
+}
+
+// A version 1 .npy file with the header dictionary `dict` followed by `data`.
+std::string hand_made_npy(std::string dict, const std::string& data) {
+  dict.append(128 - 10 - dict.size() - 1, ' ');
+  dict += '\n';
+  std::string bytes = std::string("\x93NUMPY\x01\x00", 8);
+  bytes += static_cast<char>(dict.size());
+  bytes += '\0';
+  return bytes + dict + data;
+}
+
+TEST(Npy, UnsupportedDtypesAreNamedNotStoi) {
+  TemporaryFolder folder;
+  const auto read = [](const std::filesystem::path& path) { return read_npy_matrix(path); };
+  int index = 0;
+  for (const char* descr : {"<fX", "|b1", "<c8", "<f", "<f16", "", "<U1", "<f2", "<i99999999999"}) {
+    const auto path = folder / ("dtype" + std::to_string(index++) + ".npy");
+    testing::write_bytes(path, hand_made_npy(std::string("{'descr': '") + descr +
+                                                 "', 'fortran_order': False, 'shape': (1, 1), }",
+                                             std::string(16, '\0')));
+    expect_file_error(path, read, std::string("unsupported dtype '") + descr + "'");
+  }
+}
+
+TEST(Npy, HugeShapeFailsBeforeAllocating) {
+  TemporaryFolder folder;
+  const auto read = [](const std::filesystem::path& path) { return read_npy_matrix(path); };
+  const std::string data(16, '\0');
+  testing::write_bytes(
+      folder / "huge.npy",
+      hand_made_npy("{'descr': '<f4', 'fortran_order': False, 'shape': (100000, 100000), }", data));
+  expect_file_error(folder / "huge.npy", read, "truncated .npy data");
+  // Both extents fit an int; (2^31 - 1)^2 elements of 8 bytes overflow 64 bits.
+  testing::write_bytes(
+      folder / "big.npy",
+      hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2147483647, 2147483647), }",
+                    data));
+  expect_file_error(folder / "big.npy", read, "truncated .npy data");
+  testing::write_bytes(
+      folder / "wide.npy",
+      hand_made_npy("{'descr': '<f4', 'fortran_order': False, 'shape': (1, 4294967296), }", data));
+  expect_file_error(folder / "wide.npy", read, "too large");
+  // The element count overflows 64 bits: caught while parsing the header.
+  testing::write_bytes(
+      folder / "overflow.npy",
+      hand_made_npy(
+          "{'descr': '<f4', 'fortran_order': False, 'shape': (4294967296, 4294967296, 2), }",
+          data));
+  expect_file_error(folder / "overflow.npy", read, "64 bits");
+  EXPECT_THROW(read_npy_header(folder / "overflow.npy"), FileError);
+  // Extents beyond int64 (std::stoll threw out_of_range), negative or not numbers.
+  int index = 0;
+  for (const char* shape : {"(99999999999999999999999, 2)", "(-1, 2)", "(2, x)", "(2,, 2)"}) {
+    const auto path = folder / ("shape" + std::to_string(index++) + ".npy");
+    testing::write_bytes(
+        path, hand_made_npy(
+                  std::string("{'descr': '<f4', 'fortran_order': False, 'shape': ") + shape + ", }",
+                  data));
+    expect_file_error(path, read, "shape extent");
+  }
+}
+
+TEST(Npy, MalformedHeadersAndEmptyArrays) {
+  TemporaryFolder folder;
+  const auto read = [](const std::filesystem::path& path) { return read_npy_matrix(path); };
+  testing::write_bytes(
+      folder / "fortran.npy",
+      hand_made_npy("{'descr': '<f4', 'fortran_order': Maybe, 'shape': (1, 1), }", "abcd"));
+  expect_file_error(folder / "fortran.npy", read, "fortran_order");
+  testing::write_bytes(folder / "descr.npy",
+                       hand_made_npy("{'descr': <f4, 'shape': (1, 1), }", "abcd"));
+  expect_file_error(folder / "descr.npy", read, "descr");
+  testing::write_bytes(
+      folder / "empty.npy",
+      hand_made_npy("{'descr': '<f4', 'fortran_order': False, 'shape': (0, 3), }", ""));
+  expect_file_error(folder / "empty.npy", read, "empty");
+  // A version 2 header length beyond the file.
+  testing::write_bytes(folder / "v2.npy", std::string("\x93NUMPY\x02\x00\xff\xff\xff\xff{}", 14));
+  expect_file_error(folder / "v2.npy", read, "truncated .npy header");
+}
+
+TEST(Npy, IntegerDtypesAreConverted) {
+  std::string data;
+  for (const std::int64_t value : {-3, 5}) data.append(reinterpret_cast<const char*>(&value), 8);
+  const cv::Mat1f i8 = decode_npy_matrix(
+      "i8.npy", hand_made_npy("{'descr': '<i8', 'fortran_order': False, 'shape': (1, 2), }", data));
+  EXPECT_EQ(i8(0, 0), -3.0f);
+  EXPECT_EQ(i8(0, 1), 5.0f);
+  const cv::Mat1f i1 = decode_npy_matrix(
+      "i1.npy",
+      hand_made_npy("{'descr': '|i1', 'fortran_order': False, 'shape': (2,1,1), }", "\xfe\x07"));
+  EXPECT_EQ(i1(0, 0), -2.0f);
+  EXPECT_EQ(i1(1, 0), 7.0f);
 }
 
 TEST(DisparityIo, UnknownExtensionIsAUsageError) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <string>
+
 #include "rose/data/error.h"
 #include "test_support.h"
 
@@ -84,6 +87,72 @@ TEST(ImageIo, TruncatedHeadersAreReported) {
     } catch (const FileError& error) {
       EXPECT_NE(error.problem().find("truncated"), std::string::npos) << error.what();
     }
+  }
+}
+
+// The 8-byte PNG signature and an IHDR chunk (CRC not checked by the header reader).
+std::string png_header(std::uint32_t chunk_length, std::uint32_t width, std::uint32_t height,
+                       int depth, int colour_type) {
+  std::string bytes("\x89PNG\r\n\x1a\n", 8);
+  const auto u32 = [&](std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) bytes.push_back(static_cast<char>(v >> shift));
+  };
+  u32(chunk_length);
+  bytes += "IHDR";
+  u32(width);
+  u32(height);
+  bytes.push_back(static_cast<char>(depth));
+  bytes.push_back(static_cast<char>(colour_type));
+  bytes += std::string(7, '\0');
+  return bytes;
+}
+
+void expect_header_problem(const std::string& bytes, const std::string& fragment) {
+  try {
+    parse_image_info("bytes.png", bytes);
+    ADD_FAILURE() << "no error for " << fragment;
+  } catch (const FileError& error) {
+    EXPECT_EQ(error.path(), "bytes.png");
+    EXPECT_NE(error.problem().find(fragment), std::string::npos) << error.what();
+  }
+}
+
+TEST(ImageIo, CorruptHeaderFieldsAreReported) {
+  EXPECT_EQ(parse_image_info("ok.png", png_header(13, 7, 5, 16, 0)).width, 7);
+  expect_header_problem(png_header(14, 7, 5, 8, 2), "length is not 13");
+  expect_header_problem(png_header(13, 0x80000000u, 5, 8, 2), "2^31");  // was a negative width
+  expect_header_problem(png_header(13, 7, 0, 8, 2), "size 0");
+  expect_header_problem(png_header(13, 7, 5, 3, 2), "bit depth 3");
+  expect_header_problem(png_header(13, 7, 5, 16, 3), "bit depth 16");
+  expect_header_problem(png_header(13, 7, 5, 8, 5), "colour type");
+  using namespace std::string_literals;
+  // SOF0 with no components; SOF0 whose length disagrees with its 3 components; 7-bit precision.
+  expect_header_problem("\xFF\xD8\xFF\xC0\x00\x08\x08\x00\x05\x00\x07\x00"s, "0 components");
+  expect_header_problem("\xFF\xD8\xFF\xC0\x00\x08\x08\x00\x05\x00\x07\x03"s, "length 8");
+  expect_header_problem("\xFF\xD8\xFF\xC0\x00\x11\x07\x00\x05\x00\x07\x03"s, "precision 7");
+  // Image data (SOS) before any frame header.
+  expect_header_problem("\xFF\xD8\xFF\xDA\x00\x02\x00\x00"s, "no frame header");
+  // Fill bytes and an APP0 segment before a valid SOF2.
+  const ImageInfo info = parse_image_info(
+      "ok.jpg",
+      "\xFF\xD8\xFF\xFF\xE0\x00\x04\x00\x00\xFF\xC2\x00\x0B\x08\x00\x05\x00\x07\x01\x01\x11\x00"s);
+  EXPECT_EQ(info.width, 7);
+  EXPECT_EQ(info.height, 5);
+  EXPECT_EQ(info.channels, 1);
+  expect_header_problem("GIF89a...", "not a PNG or JPEG");
+}
+
+TEST(ImageIo, InMemoryHeaderAgreesWithTheFile) {
+  TemporaryFolder folder;
+  testing::write_rgb_png(folder / "a.png", 11, 3);
+  write_image(folder / "a.jpg", testing::make_rgb_image(9, 4), 90);
+  for (const char* name : {"a.png", "a.jpg"}) {
+    const ImageInfo from_file = read_image_info(folder / name);
+    const ImageInfo from_bytes = parse_image_info(name, testing::read_bytes(folder / name));
+    EXPECT_EQ(from_file.width, from_bytes.width) << name;
+    EXPECT_EQ(from_file.height, from_bytes.height) << name;
+    EXPECT_EQ(from_file.channels, from_bytes.channels) << name;
+    EXPECT_EQ(from_file.bits_per_channel, from_bytes.bits_per_channel) << name;
   }
 }
 

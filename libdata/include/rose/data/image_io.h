@@ -7,6 +7,7 @@
 // writer of the toolkit keeps to this, so a Mat can go to a network or a file unchanged.
 
 #include <filesystem>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -23,6 +24,9 @@ struct ImageInfo {
 // what makes indexing hundreds of thousands of files fast; other formats go through OpenImageIO.
 // Throws FileError for a missing file or an unreadable or truncated header.
 ImageInfo read_image_info(const std::filesystem::path& path);
+// The PNG/JPEG part of read_image_info for the leading bytes of a file (`path` names the source in
+// errors); anything that is neither is a FileError.
+ImageInfo parse_image_info(const std::filesystem::path& path, const std::string& bytes);
 
 // Reads the whole image in its own bit depth (8 or 16 bit), RGB order, alpha dropped.
 cv::Mat read_image(const std::filesystem::path& path);
