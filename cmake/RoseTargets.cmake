@@ -33,19 +33,22 @@ function(rose_add_test name)
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ... [PRECOMPILE header])
+# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ... [PRECOMPILE header]
+#                        [REUSE_PRECOMPILED target])
 # A static library of files that include LibTorch. They reuse rose_torchscript's precompiled
 # <torch/script.h> (LibTorch's headers are the slowest part of the build), except rose_torchscript
 # itself, which makes it, and libraries that precompile a header of their own (the networks use
-# <torch/torch.h>, which <torch/script.h> does not cover).
+# <torch/torch.h>, which <torch/script.h> does not cover) and those that reuse such a library's.
 function(rose_add_torch_library name)
-  cmake_parse_arguments(ARG "" "PRECOMPILE" "SOURCES;INCLUDES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PRECOMPILE;REUSE_PRECOMPILED" "SOURCES;INCLUDES;DEPS" ${ARGN})
   add_library(rose_${name} STATIC ${ARG_SOURCES})
   target_include_directories(rose_${name} PRIVATE ${ARG_INCLUDES})
   target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
   target_link_libraries(rose_${name} PUBLIC ${TORCH_LIBRARIES} ${ARG_DEPS})
   if(ARG_PRECOMPILE)
     target_precompile_headers(rose_${name} PRIVATE ${ARG_PRECOMPILE})
+  elseif(ARG_REUSE_PRECOMPILED)
+    target_precompile_headers(rose_${name} REUSE_FROM ${ARG_REUSE_PRECOMPILED})
   elseif(NOT name STREQUAL "torchscript")
     target_precompile_headers(rose_${name} REUSE_FROM rose_torchscript)
   endif()

@@ -27,6 +27,7 @@ rose_add_library(data
     src/npy.cpp
     src/pfm.cpp
     src/pickled_arrays.cpp
+    src/pickled_tensors.cpp
     src/path_safety.cpp
     src/procedural_noise.cpp
     src/progress.cpp

@@ -40,5 +40,16 @@ if(ROSE_WITH_TORCH)
       rose::data rose::torchscript nlohmann_json::nlohmann_json)
   target_link_libraries(rose_eval PRIVATE rose_eval_torch)
   target_link_libraries(rose_eval_torch PUBLIC rose_eval)  # a cycle, as in libtranslate
+  # The networks of libmodel, with libmodel's precompiled <torch/torch.h>.
+  rose_add_torch_library(eval_model
+    SOURCES
+      src/model/raft_stereo_predictor.cpp
+    INCLUDES
+      ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+    DEPS
+      rose::data rose::model
+    REUSE_PRECOMPILED rose_model)
+  target_link_libraries(rose_eval PRIVATE rose_eval_model)
+  target_link_libraries(rose_eval_model PUBLIC rose_eval)
   target_compile_definitions(rose_eval PRIVATE ROSE_WITH_TORCH)
 endif()

@@ -2,6 +2,7 @@
 # file here includes <torch/torch.h>, precompiled once for the library.
 rose_add_torch_library(model
   SOURCES
+    src/checkpoint.cpp
     src/context_encoder.cpp
     src/conv_gru.cpp
     src/correlation.cpp
@@ -13,8 +14,9 @@ rose_add_torch_library(model
     src/residual_block.cpp
     src/state_dict.cpp
     src/update_block.cpp
+    src/weights_file.cpp
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
-  DEPS rose::data
+  DEPS rose::data nlohmann_json::nlohmann_json
   PRECOMPILE <torch/torch.h>)
 target_include_directories(rose_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_library(rose::model ALIAS rose_model)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rose/data/disparity_png.h"
 #include "rose/data/error.h"
@@ -76,6 +77,9 @@ cv::Size read_disparity_size(const fs::path& path) {
     case DisparityFormat::kNpy: {
       const NpyHeader header = read_npy_header(path);
       if (header.shape.size() < 2) throw FileError(path, "expected a 2-D array");
+      for (const std::int64_t extent : {header.shape[0], header.shape[1]})
+        if (extent < 1 || extent > std::numeric_limits<int>::max())
+          throw FileError(path, "array extent " + std::to_string(extent) + " is out of range");
       return {static_cast<int>(header.shape[1]), static_cast<int>(header.shape[0])};
     }
   }

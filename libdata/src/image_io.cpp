@@ -194,6 +194,16 @@ cv::Mat read_image(const fs::path& path) {
   const bool sixteen_bit = spec.format.size() > 1;
   const OIIO::TypeDesc type = sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   const int depth = sixteen_bit ? CV_16U : CV_8U;
+  // A forged header must not make us allocate: the largest image a stereo dataset has is far
+  // below this (8K x 8K x 4 channels x 16 bit is 512 MiB).
+  constexpr std::int64_t kMaxSide = 1 << 15, kMaxBytes = std::int64_t{1} << 30;
+  const std::int64_t bytes = std::int64_t{spec.width} * spec.height * spec.nchannels *
+                             (sixteen_bit ? 2 : 1);
+  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxSide || spec.height > kMaxSide ||
+      spec.nchannels < 1 || spec.nchannels > 4 || bytes > kMaxBytes)
+    throw FileError(path, "image header declares " + std::to_string(spec.width) + "x" +
+                              std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) +
+                              ", beyond what the toolkit reads");
   cv::Mat all(spec.height, spec.width, CV_MAKETYPE(depth, spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, type, all.data))
     throw FileError(path, "cannot decode image: " + input->geterror());

@@ -5,6 +5,7 @@
 #include "rose/eval/predictor.h"
 #include "sgbm_predictor.h"
 #ifdef ROSE_WITH_TORCH
+#include "model/raft_stereo_predictor.h"
 #include "torch/torchscript_predictor.h"
 #endif
 
@@ -30,9 +31,19 @@ std::unique_ptr<Predictor> make_predictor(const std::string& spec, const Predict
                            "libtorch-dev and reconfigure)");
 #endif
   }
+  if (starts_with(spec, "raft-stereo:") && spec.size() > 12) {
+#ifdef ROSE_WITH_TORCH
+    return make_raft_stereo_predictor(spec.substr(12), options);
+#else
+    throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
+                           "libtorch-dev and reconfigure)");
+#endif
+  }
   throw data::UsageError("unknown predictor '" + spec + "' (" + predictor_spec_help() + ")");
 }
 
-std::string predictor_spec_help() { return "sgbm, dir:PATH or torchscript:FILE.pt"; }
+std::string predictor_spec_help() {
+  return "sgbm, dir:PATH, torchscript:FILE.pt or raft-stereo:FILE (.pth as released, or .ckpt)";
+}
 
 }  // namespace rose::eval

@@ -31,4 +31,96 @@ CorrelationKind correlation_kind_from_name(const std::string& name) {
                               "' (reg: all pairs, alt: on the fly; the CUDA kernels are not here)");
 }
 
+namespace {
+
+std::string norm_name(NormKind kind) {
+  switch (kind) {
+    case NormKind::kGroup: return "group";
+    case NormKind::kBatch: return "batch";
+    case NormKind::kInstance: return "instance";
+    case NormKind::kNone: return "none";
+  }
+  return "";
+}
+
+int integer_of(const std::string& key, const nlohmann::json& value) {
+  if (value.is_number_integer()) return value.get<int>();
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    std::size_t used = 0;
+    try {
+      const int number = std::stoi(text, &used);
+      if (used == text.size()) return number;
+    } catch (const std::exception&) {
+    }
+  }
+  throw std::invalid_argument("RAFT-Stereo config: " + key + " must be an integer, not " +
+                              value.dump());
+}
+
+bool boolean_of(const std::string& key, const nlohmann::json& value) {
+  if (value.is_boolean()) return value.get<bool>();
+  if (value == "true" || value == "1") return true;
+  if (value == "false" || value == "0") return false;
+  throw std::invalid_argument("RAFT-Stereo config: " + key + " must be true or false, not " +
+                              value.dump());
+}
+
+std::string name_of(const std::string& key, const nlohmann::json& value) {
+  if (!value.is_string())
+    throw std::invalid_argument("RAFT-Stereo config: " + key + " must be a name");
+  return value.get<std::string>();
+}
+
+}  // namespace
+
+nlohmann::json to_json(const RaftStereoConfig& config) {
+  return {{"hidden_dims", config.hidden_dims},
+          {"n_gru_layers", config.n_gru_layers},
+          {"corr_levels", config.corr_levels},
+          {"corr_radius", config.corr_radius},
+          {"n_downsample", config.n_downsample},
+          {"context_norm", norm_name(config.context_norm)},
+          {"corr_implementation",
+           config.correlation == CorrelationKind::kOnTheFly ? "alt" : "reg"},
+          {"shared_backbone", config.shared_backbone},
+          {"slow_fast_gru", config.slow_fast_gru}};
+}
+
+RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftStereoConfig config) {
+  if (!json.is_object()) throw std::invalid_argument("RAFT-Stereo config: not an object");
+  for (const auto& [key, value] : json.items()) {
+    if (key == "hidden_dims") {
+      if (value.is_array() && value.size() == 3) {
+        for (std::size_t i = 0; i < 3; ++i) config.hidden_dims[i] = integer_of(key, value[i]);
+      } else {
+        config.hidden_dims.fill(integer_of(key, value));
+      }
+    } else if (key == "n_gru_layers") {
+      config.n_gru_layers = integer_of(key, value);
+    } else if (key == "corr_levels") {
+      config.corr_levels = integer_of(key, value);
+    } else if (key == "corr_radius") {
+      config.corr_radius = integer_of(key, value);
+    } else if (key == "n_downsample") {
+      config.n_downsample = integer_of(key, value);
+    } else if (key == "context_norm") {
+      config.context_norm = norm_kind_from_name(name_of(key, value));
+    } else if (key == "corr_implementation") {
+      config.correlation = correlation_kind_from_name(name_of(key, value));
+    } else if (key == "shared_backbone") {
+      config.shared_backbone = boolean_of(key, value);
+    } else if (key == "slow_fast_gru") {
+      config.slow_fast_gru = boolean_of(key, value);
+    } else {
+      throw std::invalid_argument(
+          "RAFT-Stereo config: unknown key '" + key +
+          "' (hidden_dims, n_gru_layers, corr_levels, corr_radius, n_downsample, context_norm, "
+          "corr_implementation, shared_backbone, slow_fast_gru)");
+    }
+  }
+  config.validate();
+  return config;
+}
+
 }  // namespace rose::model

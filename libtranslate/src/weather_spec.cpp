@@ -118,10 +118,7 @@ void read_schema(const std::filesystem::path& path, const YAML::Node& root, Weat
   }
 }
 
-}  // namespace
-
-WeatherPreset load_weather_preset(const std::filesystem::path& path) {
-  const YAML::Node root = data::load_yaml_file(path);
+WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& root) {
   WeatherPreset preset;
   if (!root["weather"]) throw FileError(path, "preset has no 'weather'");
   preset.weather = root["weather"].as<std::string>();
@@ -136,6 +133,18 @@ WeatherPreset load_weather_preset(const std::filesystem::path& path) {
   }
   read_schema(path, root, preset);
   return preset;
+}
+
+}  // namespace
+
+WeatherPreset load_weather_preset(const std::filesystem::path& path) {
+  const YAML::Node root = data::load_yaml_file(path);
+  if (!root.IsMap()) throw FileError(path, "a weather preset must be a map of key: value");
+  try {
+    return read_preset(path, root);
+  } catch (const YAML::Exception& error) {
+    throw FileError(path, std::string("malformed weather preset: ") + error.what());
+  }
 }
 
 WeatherSpec resolve_weather(const WeatherPreset& preset, int severity,

@@ -7,3 +7,8 @@ rose_add_test(model_raft_stereo_reference
 target_precompile_headers(model_raft_stereo_reference_test REUSE_FROM rose_model)
 target_compile_definitions(model_raft_stereo_reference_test PRIVATE
   ROSE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+rose_add_test(model_weights_file SOURCES weights_file_test.cc DEPS rose::model rose::data)
+target_precompile_headers(model_weights_file_test REUSE_FROM rose_model)
+target_compile_definitions(model_weights_file_test PRIVATE
+  ROSE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

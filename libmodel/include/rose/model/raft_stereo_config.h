@@ -7,6 +7,8 @@
 #include <array>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace rose::model {
 
 enum class NormKind { kGroup, kBatch, kInstance, kNone };
@@ -32,5 +34,14 @@ struct RaftStereoConfig {
 
 NormKind norm_kind_from_name(const std::string& name);  // "group", "batch", "instance", "none"
 CorrelationKind correlation_kind_from_name(const std::string& name);  // "reg", "alt"
+
+// The official argument names: hidden_dims, n_gru_layers, corr_levels, corr_radius,
+// n_downsample, context_norm, corr_implementation, shared_backbone, slow_fast_gru.
+nlohmann::json to_json(const RaftStereoConfig& config);
+// Starts from `base` and applies the keys of `json` (numbers, booleans, names, or strings of
+// them as --param gives them; hidden_dims as one number or three). Throws std::invalid_argument
+// naming an unknown key or a bad value; the result is validated.
+RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json,
+                                              RaftStereoConfig base = {});
 
 }  // namespace rose::model

@@ -1,0 +1,56 @@
+#include "rose/data/pickled_tensors.h"
+
+#include "pickle_machine.h"
+#include "rose/data/error.h"
+
+namespace rose::data {
+
+namespace {
+
+using pickle::Object;
+using pickle::Value;
+
+// Nesting a checkpoint has: {"model": {name: tensor}} or {"optimizer": {"state": {0: {...}}}}.
+constexpr int kMaxDepth = 16;
+
+std::string key_text(const std::filesystem::path& path, const Value& key) {
+  if (key->kind == Object::Kind::kString) return key->text;
+  if (key->kind == Object::Kind::kInt) return std::to_string(key->integer);
+  throw FileError(path, "a dict key is neither a string nor an integer");
+}
+
+void collect(const std::filesystem::path& path, const Value& dict, const std::string& prefix,
+             int depth, PickledTensorIndex& tensors) {
+  if (depth > kMaxDepth)
+    throw FileError(path, "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
+  for (std::size_t i = 0; i + 1 < dict->items.size(); i += 2) {
+    const std::string name = prefix + key_text(path, dict->items[i]);
+    const Value& value = dict->items[i + 1];
+    if (value->kind == Object::Kind::kDict) {
+      collect(path, value, name + ".", depth + 1, tensors);
+    } else if (value->kind == Object::Kind::kTensor) {
+      PickledTensor& tensor = tensors[name];
+      tensor.storage_key = value->dtype->text;
+      tensor.storage_type = value->dtype->storage_type;
+      tensor.storage_elements = value->dtype->integer;
+      tensor.storage_offset = value->integer;
+      tensor.sizes.assign(value->shape.begin(), value->shape.end());
+      tensor.strides.assign(value->strides.begin(), value->strides.end());
+    }
+  }
+}
+
+}  // namespace
+
+PickledTensorIndex parse_pickled_tensors(const std::filesystem::path& path,
+                                         const std::string& pickle_bytes) {
+  pickle::Unpickler unpickler(path, pickle_bytes);
+  const Value root = unpickler.run();
+  if (root->kind != Object::Kind::kDict)
+    throw FileError(path, "the pickle is not a dict (a state dict or a checkpoint of dicts)");
+  PickledTensorIndex tensors;
+  collect(path, root, "", 0, tensors);
+  return tensors;
+}
+
+}  // namespace rose::data

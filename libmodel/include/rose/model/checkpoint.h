@@ -1,0 +1,34 @@
+#pragma once
+
+// The toolkit's own checkpoint (.ckpt): the weights, the network's name and configuration, the
+// training state, and a content hash of the weights that a load verifies. It is a LibTorch
+// archive (zip), written atomically; rose-train writes and rose-bench reads the same format.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/model/state_dict.h"
+
+namespace rose::model {
+
+struct Checkpoint {
+  std::string network;                                  // "raft-stereo", "rose"
+  nlohmann::json config = nlohmann::json::object();     // the network's configuration
+  StateDict weights;
+  nlohmann::json training = nlohmann::json::object();   // step, schedule state, ... (rose-train)
+};
+
+// XXH3 of every tensor's name, dtype, shape and bytes, in name order (16 hex digits).
+std::string weights_hash(const StateDict& weights);
+
+// Throws FileError naming `path` when it cannot be written; the old file stays until the new one
+// is complete.
+void save_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+
+// Throws FileError naming `path` when it is not a toolkit checkpoint or its weights do not match
+// their recorded hash.
+Checkpoint load_checkpoint(const std::filesystem::path& path);
+
+}  // namespace rose::model

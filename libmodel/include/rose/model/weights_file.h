@@ -1,0 +1,33 @@
+#pragma once
+
+// Weights from the files users have: a toolkit checkpoint (.ckpt, checkpoint.h) or a PyTorch file
+// as its authors released it (torch.save's zip archive: a state dict, possibly saved from
+// DataParallel with a "module." prefix, or a training checkpoint {"model": state_dict, ...}).
+// The kind is told by content, not by name. PyTorch's pre-1.6 (non-zip) format is refused with
+// the one-line command that re-saves it.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/model/state_dict.h"
+
+namespace rose::model {
+
+struct WeightsFile {
+  StateDict weights;
+  std::optional<std::string> network;     // a .ckpt says which network it holds
+  std::optional<nlohmann::json> config;   // ... and its configuration
+};
+
+// The state dict of a torch.save archive: the top-level dict's tensors, or those under "model",
+// "state_dict" or "net" when the file is a training checkpoint. Float16 and float64 tensors are
+// converted to float32. Throws FileError naming the file.
+StateDict read_torch_state_dict(const std::filesystem::path& path);
+
+// A .ckpt or a torch.save archive. Throws FileError naming the file.
+WeightsFile read_weights_file(const std::filesystem::path& path);
+
+}  // namespace rose::model
