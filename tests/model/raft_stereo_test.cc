@@ -70,6 +70,17 @@ TEST(RaftStereo, VariantsBuildAndRun) {
       EXPECT_EQ(output.disparity().sizes(), torch::IntArrayRef({2, 1, 64, 64}));
     }
   }
+  RaftStereoConfig realtime = small_config();  // the official realtime model's options
+  realtime.n_downsample = 3;
+  realtime.n_gru_layers = 2;
+  realtime.shared_backbone = true;
+  realtime.slow_fast_gru = true;
+  RaftStereo fast(realtime);
+  fast->eval();
+  const auto output = fast->forward(torch::rand({1, 3, 64, 96}) * 255,
+                                    torch::rand({1, 3, 64, 96}) * 255, 2, true);
+  EXPECT_EQ(output.disparity().sizes(), torch::IntArrayRef({1, 1, 64, 96}));
+  EXPECT_EQ(output.low_resolution_flow.sizes(), torch::IntArrayRef({1, 2, 8, 12}));
   RaftStereoConfig bad = small_config();
   bad.n_gru_layers = 4;
   EXPECT_THROW(RaftStereo{bad}, std::invalid_argument);

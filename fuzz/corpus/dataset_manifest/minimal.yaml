@@ -1,0 +1,2 @@
+name: x
+splits: [a, b]

@@ -1,0 +1,3 @@
+weather: fog
+severities:
+  x: {a: b}

@@ -1,0 +1,2 @@
+visibility_m: 200
+heterogeneity: 0.5
