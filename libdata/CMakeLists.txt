@@ -28,6 +28,7 @@ rose_add_library(data
     src/pfm.cpp
     src/pickled_arrays.cpp
     src/pickled_tensors.cpp
+    src/png_decoder.cpp
     src/path_safety.cpp
     src/procedural_noise.cpp
     src/progress.cpp
@@ -42,7 +43,7 @@ rose_add_library(data
   PUBLIC_DEPS
     opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp Threads::Threads
   PRIVATE_DEPS
-    OpenImageIO::OpenImageIO SQLiteCpp TBB::tbb PkgConfig::XXHASH
+    OpenImageIO::OpenImageIO PNG::PNG SQLiteCpp TBB::tbb PkgConfig::XXHASH
 )
 add_dependencies(rose_data rose_version_stamp)
 target_compile_definitions(rose_data PRIVATE

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rose/data/atomic_file.h"
+#include "png_decoder.h"
 #include "rose/data/error.h"
 
 namespace rose::data {
@@ -185,25 +186,43 @@ ImageInfo parse_image_info(const fs::path& path, const std::string& bytes) {
   return info;
 }
 
+namespace {
+
+// A forged header must not make us allocate: the largest image a stereo dataset has is far below
+// this (8K x 8K x 4 channels x 16 bit is 512 MiB).
+std::string image_size_problem(long width, long height, int channels, int bytes_per_sample) {
+  constexpr long kMaxSide = 1 << 15;
+  constexpr long long kMaxBytes = 1LL << 30;
+  if (width >= 1 && height >= 1 && width <= kMaxSide && height <= kMaxSide && channels >= 1 &&
+      channels <= 4 && 1LL * width * height * channels * bytes_per_sample <= kMaxBytes)
+    return "";
+  return "image header declares " + std::to_string(width) + "x" + std::to_string(height) + "x" +
+         std::to_string(channels) + ", beyond what the toolkit reads";
+}
+
+bool has_png_extension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  return extension == ".png";
+}
+
+}  // namespace
+
 cv::Mat read_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw FileError(path, "file does not exist");
+  // PNGs through libpng with quiet handlers (png_decoder.h); other formats through OpenImageIO.
+  if (has_png_extension(path)) return decode_png_file(path, image_size_problem);
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) throw FileError(path, "unreadable image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   const bool sixteen_bit = spec.format.size() > 1;
   const OIIO::TypeDesc type = sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   const int depth = sixteen_bit ? CV_16U : CV_8U;
-  // A forged header must not make us allocate: the largest image a stereo dataset has is far
-  // below this (8K x 8K x 4 channels x 16 bit is 512 MiB).
-  constexpr std::int64_t kMaxSide = 1 << 15, kMaxBytes = std::int64_t{1} << 30;
-  const std::int64_t bytes = std::int64_t{spec.width} * spec.height * spec.nchannels *
-                             (sixteen_bit ? 2 : 1);
-  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxSide || spec.height > kMaxSide ||
-      spec.nchannels < 1 || spec.nchannels > 4 || bytes > kMaxBytes)
-    throw FileError(path, "image header declares " + std::to_string(spec.width) + "x" +
-                              std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) +
-                              ", beyond what the toolkit reads");
+  if (const std::string problem =
+          image_size_problem(spec.width, spec.height, spec.nchannels, sixteen_bit ? 2 : 1);
+      !problem.empty())
+    throw FileError(path, problem);
   cv::Mat all(spec.height, spec.width, CV_MAKETYPE(depth, spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, type, all.data))
     throw FileError(path, "cannot decode image: " + input->geterror());

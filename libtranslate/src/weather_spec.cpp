@@ -122,7 +122,8 @@ WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& r
   WeatherPreset preset;
   if (!root["weather"]) throw FileError(path, "preset has no 'weather'");
   preset.weather = root["weather"].as<std::string>();
-  preset.default_severity = root["default_severity"].as<int>(3);
+  // as<int>(fallback) would take "high" for the fallback: a present value must be an integer.
+  if (root["default_severity"]) preset.default_severity = root["default_severity"].as<int>();
   preset.shared = read_numbers(path, root["parameters"], "parameters");
   if (root["severities"]) {
     for (const auto& entry : root["severities"]) {

@@ -29,7 +29,9 @@ TEST(DatasetManifest, ErrorsNameTheFile) {
   testing::TemporaryFolder folder;
   testing::write_text(folder / "bad.yaml", "name: [unclosed\n");
   testing::write_text(folder / "nameless.yaml", "description: x\n");
-  for (const char* file : {"bad.yaml", "nameless.yaml", "absent.yaml"}) {
+  // Found by fuzz_dataset_manifest: a document that is a scalar, not a map.
+  testing::write_text(folder / "scalar.yaml", "descr[training, ting\n");
+  for (const char* file : {"bad.yaml", "nameless.yaml", "scalar.yaml", "absent.yaml"}) {
     try {
       load_dataset_manifest(folder / file);
       ADD_FAILURE() << file;

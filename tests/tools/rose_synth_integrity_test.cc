@@ -410,6 +410,8 @@ TEST_F(RoseSynthIntegrityTest, ExportsQuoteAndPreviewsSurviveBadImages) {
   EXPECT_TRUE(fs::exists(folder_ / "sheet.png"));
   EXPECT_NE(preview.err.find(fs::path(broken).filename().string()), std::string::npos)
       << preview.err;
+  EXPECT_EQ(preview.err.find("libpng"), std::string::npos) << preview.err;  // our message only
+  EXPECT_EQ(preview.err.find("PNG read error"), std::string::npos) << preview.err;
 }
 
 }  // namespace

@@ -84,6 +84,12 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
                       "weather: fog\nseverities:\n  3: {visibility_m: 300}\n"
                       "ranges: {visibility_m: [1, 1000]}\n");
   EXPECT_EQ(load_weather_preset(folder / "fog.yaml").ranges.size(), 1u);
+  // Found by fuzz_weather_preset: a severity that is not a number, a document that is a scalar.
+  for (const char* text : {"weather: fog\nseverities:\n  x: {a: b}\n", "just text\n",
+                           "weather: [fog]\n", "weather: fog\ndefault_severity: high\n"}) {
+    testing::write_text(folder / "bad.yaml", text);
+    EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), data::FileError) << text;
+  }
 }
 
 TEST(WeatherSpec, ParsesOverrides) {
