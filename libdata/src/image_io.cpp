@@ -210,7 +210,8 @@ bool has_png_extension(const fs::path& path) {
 
 cv::Mat read_image(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw FileError(path, "file does not exist");
+  if (!fs::exists(path, ec))
+    throw FileError(path, ec ? "cannot reach the file (" + ec.message() + ")" : "file does not exist");
   // PNGs through libpng with quiet handlers (png_decoder.h); other formats through OpenImageIO.
   if (has_png_extension(path)) return decode_png_file(path, image_size_problem);
   auto input = OIIO::ImageInput::open(path.string());

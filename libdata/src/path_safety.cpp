@@ -68,7 +68,9 @@ void ProtectedRoots::check_disjoint(const fs::path& folder, const std::string& w
 }
 
 void ProtectedRoots::check_writable(const fs::path& file) const {
-  const fs::path resolved = resolved_path(file);
+  // Writes replace the name itself (rename over it, or remove and re-create a link), so a link at
+  // the name is not followed; links in its folders are.
+  const fs::path resolved = resolved_path(file.parent_path()) / file.filename();
   for (const fs::path& root : roots_)
     if (is_within(resolved, root))
       throw FileError(file, "refusing to write: the path resolves to " + resolved.string() +

@@ -404,7 +404,7 @@ class Unpickler {
     }
   }
 
-  void decode_numeric(Object& array, const std::string& raw) const {
+  void decode_numeric(Object& array, const std::string& raw) {
     if (!array.dtype || array.dtype->kind != Object::Kind::kDtype) fail("array without dtype");
     const std::string& descr = array.dtype->text;
     // "f8", "i4", "u1", ...: one kind letter and a one-digit size, checked before any copy.
@@ -421,6 +421,10 @@ class Unpickler {
     const bool swap = array.dtype->byte_order == '<';
 #endif
     const std::size_t count = raw.size() / static_cast<std::size_t>(size);
+    // One memoised buffer reused by many arrays must not decode to more numbers than the stream
+    // has bytes (each number of a genuine stream costs at least one of them).
+    if (count > decode_budget_) fail("corrupt pickle (its arrays decode to more numbers than it has bytes)");
+    decode_budget_ -= count;
     array.values.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
       char element[8];
@@ -453,6 +457,7 @@ class Unpickler {
   std::vector<std::size_t> marks_;
   std::unordered_map<std::size_t, Value> memo_;
   std::vector<Value> all_;  // every object made, see the destructor
+  std::size_t decode_budget_ = bytes_.size();
 };
 
 }  // namespace rose::data::pickle

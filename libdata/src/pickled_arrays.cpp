@@ -34,6 +34,9 @@ NumericArray to_numeric(const fs::path& path, const std::string& key, const Valu
                       "entry '" + key + "' expands to more numbers than the pickle has bytes");
     budget -= count;
   };
+  // Every visit costs one, even of an empty list: a list shared through the memo at every level
+  // would otherwise be walked 2^depth times.
+  spend(1);
   switch (value->kind) {
     case Object::Kind::kArray:
       if (!value->objects.empty()) throw FileError(path, "entry '" + key + "' is not numeric");

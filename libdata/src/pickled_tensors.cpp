@@ -19,15 +19,18 @@ std::string key_text(const std::filesystem::path& path, const Value& key) {
   throw FileError(path, "a dict key is neither a string nor an integer");
 }
 
+// `budget`: entries the walk may still visit. A dict shared through the memo under many keys
+// would otherwise expand exponentially; a genuine stream has at least one byte per entry.
 void collect(const std::filesystem::path& path, const Value& dict, const std::string& prefix,
-             int depth, PickledTensorIndex& tensors) {
+             int depth, std::size_t& budget, PickledTensorIndex& tensors) {
   if (depth > kMaxDepth)
     throw FileError(path, "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
   for (std::size_t i = 0; i + 1 < dict->items.size(); i += 2) {
+    if (budget-- == 0) throw FileError(path, "the dicts hold more entries than the pickle has bytes");
     const std::string name = prefix + key_text(path, dict->items[i]);
     const Value& value = dict->items[i + 1];
     if (value->kind == Object::Kind::kDict) {
-      collect(path, value, name + ".", depth + 1, tensors);
+      collect(path, value, name + ".", depth + 1, budget, tensors);
     } else if (value->kind == Object::Kind::kTensor) {
       PickledTensor& tensor = tensors[name];
       tensor.storage_key = value->dtype->text;
@@ -49,7 +52,8 @@ PickledTensorIndex parse_pickled_tensors(const std::filesystem::path& path,
   if (root->kind != Object::Kind::kDict)
     throw FileError(path, "the pickle is not a dict (a state dict or a checkpoint of dicts)");
   PickledTensorIndex tensors;
-  collect(path, root, "", 0, tensors);
+  std::size_t budget = pickle_bytes.size();
+  collect(path, root, "", 0, budget, tensors);
   return tensors;
 }
 

@@ -14,12 +14,17 @@ namespace rose::data {
 
 namespace {
 
-struct PngMessages {
-  std::string error;
+// Everything the decode changes after setjmp lives here, on the heap: automatic objects changed
+// between setjmp and longjmp would have indeterminate values afterwards.
+struct PngDecode {
+  std::string error;    // libpng's message
+  std::string refused;  // size_problem's verdict
+  cv::Mat image;
+  std::vector<png_bytep> rows;
 };
 
 [[noreturn]] void on_error(png_structp png, png_const_charp message) {
-  static_cast<PngMessages*>(png_get_error_ptr(png))->error = message;
+  static_cast<PngDecode*>(png_get_error_ptr(png))->error = message;
   png_longjmp(png, 1);
 }
 
@@ -31,18 +36,15 @@ void on_warning(png_structp, png_const_charp) {}
 cv::Mat decode_png_file(const std::filesystem::path& path, ImageSizeCheck size_problem) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw FileError(path, "cannot open");
-  PngMessages messages;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &messages, on_error, on_warning);
+  const auto state = std::make_unique<PngDecode>();
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, state.get(), on_error, on_warning);
   if (!png) throw FileError(path, "cannot decode PNG: out of memory");
   png_infop info = png_create_info_struct(png);
-  // Everything with a destructor lives before setjmp, so that a longjmp back here skips none.
-  cv::Mat image;
-  std::vector<png_bytep> rows;
-  std::string refused;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    if (!refused.empty()) throw FileError(path, refused);
-    throw FileError(path, "cannot decode image: " + messages.error);
+    if (!state->refused.empty()) throw FileError(path, state->refused);
+    throw FileError(path, "cannot decode image: " + state->error);
   }
   png_init_io(png, file.get());
   png_read_info(png, info);
@@ -60,20 +62,21 @@ cv::Mat decode_png_file(const std::filesystem::path& path, ImageSizeCheck size_p
 #if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
   if (bit_depth == 16) png_set_swap(png);
 #endif
+  png_set_interlace_handling(png);
   png_read_update_info(png, info);
   const int channels = png_get_channels(png, info);
   const int bytes_per_sample = png_get_bit_depth(png, info) == 16 ? 2 : 1;
-  refused = size_problem(static_cast<long>(width), static_cast<long>(height), channels,
-                         bytes_per_sample);
-  if (!refused.empty()) png_longjmp(png, 1);
-  image.create(static_cast<int>(height), static_cast<int>(width),
-               CV_MAKETYPE(bytes_per_sample == 2 ? CV_16U : CV_8U, channels));
-  rows.resize(height);
-  for (png_uint_32 y = 0; y < height; ++y) rows[y] = image.ptr(static_cast<int>(y));
-  png_read_image(png, rows.data());
+  state->refused = size_problem(static_cast<long>(width), static_cast<long>(height), channels,
+                                bytes_per_sample);
+  if (!state->refused.empty()) png_longjmp(png, 1);
+  state->image.create(static_cast<int>(height), static_cast<int>(width),
+                      CV_MAKETYPE(bytes_per_sample == 2 ? CV_16U : CV_8U, channels));
+  state->rows.resize(height);
+  for (png_uint_32 y = 0; y < height; ++y) state->rows[y] = state->image.ptr(static_cast<int>(y));
+  png_read_image(png, state->rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
-  return image;
+  return std::move(state->image);
 }
 
 }  // namespace rose::data

@@ -29,27 +29,36 @@ void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineO
     last_flush = Clock::now();
   };
   std::size_t next = 0;
-  arena.execute([&] {
-    tbb::parallel_pipeline(
-        tokens,
-        tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                            [&](tbb::flow_control& control) -> std::size_t {
-                                              if (next == count) control.stop();
-                                              return next++;
-                                            }) &
-            tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel,
-                                                       [&](std::size_t index) {
-                                                         process(index);
-                                                         return index;
-                                                       }) &
-            tbb::make_filter<std::size_t, void>(
-                tbb::filter_mode::serial_out_of_order, [&](std::size_t index) {
-                  ready.push_back(index);
-                  if (ready.size() >= options.commit_every ||
-                      Clock::now() - last_flush > options.commit_interval)
-                    flush();
-                }));
-  });
+  try {
+    arena.execute([&] {
+      tbb::parallel_pipeline(
+          tokens,
+          tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                              [&](tbb::flow_control& control) -> std::size_t {
+                                                if (next == count) control.stop();
+                                                return next++;
+                                              }) &
+              tbb::make_filter<std::size_t, std::size_t>(tbb::filter_mode::parallel,
+                                                         [&](std::size_t index) {
+                                                           process(index);
+                                                           return index;
+                                                         }) &
+              tbb::make_filter<std::size_t, void>(
+                  tbb::filter_mode::serial_out_of_order, [&](std::size_t index) {
+                    ready.push_back(index);
+                    if (ready.size() >= options.commit_every ||
+                        Clock::now() - last_flush > options.commit_interval)
+                      flush();
+                  }));
+    });
+  } catch (...) {
+    // Keep what finished before the failure: its files are written, its rows must be too.
+    try {
+      flush();
+    } catch (...) {
+    }
+    throw;
+  }
   flush();
 }
 

@@ -95,6 +95,8 @@ StateDict read_torch_state_dict(const fs::path& path) {
   } catch (const c10::Error& error) {
     throw data::FileError(path, std::string("not a readable PyTorch archive: ") +
                                     error.what_without_backtrace());
+  } catch (const std::bad_alloc&) {
+    throw data::FileError(path, "an archive record declares more data than can be held");
   }
   return weights_of(all);
 }

@@ -322,8 +322,9 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       work.push_back(std::move(items));
   }
   report.items = pending;
-  // Leftovers of a killed run: temporary files never renamed into place.
-  data::remove_stale_temporaries(options.output_root);
+  // Leftovers of a killed run: temporary files never renamed into place, in this run's folders
+  // only (--out may hold other things, even a dataset).
+  for (const WeatherJob& job : jobs) data::remove_stale_temporaries(options.output_root / job.folder);
   if (work.empty()) return report;
 
   data::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,

@@ -61,7 +61,7 @@ std::string number_text(double value) {
 std::string range_problem(const WeatherPreset& preset, const std::string& key, double value) {
   const auto range = preset.ranges.find(key);
   if (range == preset.ranges.end())
-    return "'" + key + "' is not a parameter of " + preset.weather;
+    return "'" + key + "' has no entry in " + preset.weather + "'s 'ranges'";
   if (!std::isfinite(value)) return key + " must be a finite number, not " + number_text(value);
   if (value < range->second.min || value > range->second.max)
     return key + " = " + number_text(value) + " is outside " + preset.weather + "'s range [" +

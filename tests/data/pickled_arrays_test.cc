@@ -116,8 +116,9 @@ TEST(PickledArrays, CorruptStacksAndMarksAreReported) {
 
 TEST(PickledArrays, CyclesAndBlowUpsAreBounded) {
   using namespace std::string_literals;
-  // {'k': L} with L = [L]: a list appended to itself through the memo.
-  expect_pickle_problem("\x80\x02}X\x01\x00\x00\x00k]q\x00h\x00" "as."s, "nested more than");
+  // {'k': L} with L = [L]: a list appended to itself through the memo. Refused by the first bound
+  // it reaches (nesting, or one visit per byte of the stream).
+  expect_pickle_problem("\x80\x02}X\x01\x00\x00\x00k]q\x00h\x00" "as."s, "entry 'k'");
   // T0 = [1], T(i+1) = (Ti, Ti, Ti) through the memo: 3^20 numbers from 170 bytes.
   std::string pickle = "\x80\x02}X\x01\x00\x00\x00k]K\x01" "aq\x00"s;
   for (int i = 0; i < 20; ++i) {

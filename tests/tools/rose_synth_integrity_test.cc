@@ -203,6 +203,16 @@ TEST_F(RoseSynthIntegrityTest, NoOutputEverLandsInADataset) {
                               sample_.string())).exit_code, 2);
   EXPECT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
                               folder_.path().string())).exit_code, 2);
+  // Two weathers of each sample, exported twice into the same folder: the clear links placed for
+  // the first are replaced, never followed into the dataset.
+  ASSERT_EQ(run("--weather rain", out_).exit_code, 0);
+  for (int round = 0; round < 2; ++round) {
+    const auto exported = run_command(synth("export --db " + db_.string() + " --format rose --out " +
+                                            (folder_ / "export").string()));
+    EXPECT_EQ(exported.exit_code, 0) << exported.err;
+  }
+  EXPECT_TRUE(fs::is_symlink(folder_ / "export/clear" / dataset_folder() /
+                             "training/image_2/000000_10.png"));
   EXPECT_EQ(tree_hashes(sample_), clear);
   EXPECT_EQ(tree_hashes(fog_root), fog_clear);
 }

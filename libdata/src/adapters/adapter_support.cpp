@@ -13,7 +13,10 @@ void throw_unreadable(const fs::path& folder, const std::error_code& ec) {
 
 FolderListing::FolderListing(const fs::path& folder) {
   std::error_code ec;
-  if (!fs::exists(folder, ec)) return;  // an optional folder of the layout
+  if (!fs::exists(folder, ec)) {
+    if (ec) throw_unreadable(folder, ec);  // e.g. a parent folder that cannot be searched
+    return;                                // an optional folder of the layout
+  }
   auto it = fs::directory_iterator(folder, ec);
   for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
     std::error_code type_error;
@@ -51,7 +54,10 @@ void throw_not_layout(const fs::path& root, const std::string& dataset,
 
 bool folder_exists(const fs::path& path) {
   std::error_code ec;
-  return fs::is_directory(path, ec);
+  const bool exists = fs::is_directory(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw_unreadable(path, ec);
+  return exists;
 }
 
 std::string stem_of(const std::string& name) { return fs::path(name).stem().string(); }

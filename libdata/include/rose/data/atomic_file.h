@@ -24,7 +24,8 @@ void write_atomically(const std::filesystem::path& destination,
 void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes);
 
 // Removes leftover temporary files of killed runs below `folder`: those whose writer process (its
-// id is in the name) no longer exists on this host. Returns how many were removed.
+// id is in the name) no longer exists on this host. Writers on other hosts sharing the folder
+// are not seen: run one host's jobs per output folder. Returns how many were removed.
 std::size_t remove_stale_temporaries(const std::filesystem::path& folder);
 
 }  // namespace rose::data

@@ -39,8 +39,9 @@ class ProtectedRoots {
   // As check_outside, and also when `folder` contains a dataset root: for a folder that a tool
   // fills wholesale (one weather's renditions, an export tree).
   void check_disjoint(const std::filesystem::path& folder, const std::string& what) const;
-  // Throws FileError naming `file` when it would resolve (through links in its existing folders)
-  // to a place inside a dataset root. Called before each write.
+  // Throws FileError naming `file` when it would resolve (through links in its existing folders;
+  // a link at the name itself is replaced by a write, not followed) to a place inside a dataset
+  // root. Called before each write.
   void check_writable(const std::filesystem::path& file) const;
 
  private:

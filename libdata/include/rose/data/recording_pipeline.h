@@ -23,7 +23,8 @@ struct PipelineOptions {
 // record(i) inside a write transaction, in completion order, never concurrently with another
 // record(). Whatever process(i) produces is the caller's to keep (in a slot per index) and to
 // release in record(i), so memory stays bounded by the items in flight and waiting to be
-// recorded. Rolls back the open transaction and rethrows if either function throws.
+// recorded. If process(i) throws, the items finished before it are still recorded, then the
+// exception propagates; if record(i) throws, its transaction is rolled back.
 void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineOptions& options,
                             const std::function<void(std::size_t)>& process,
                             const std::function<void(std::size_t)>& record);
