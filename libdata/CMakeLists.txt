@@ -30,6 +30,7 @@ rose_add_library(data
     src/pickled_tensors.cpp
     src/png_decoder.cpp
     src/path_safety.cpp
+    src/process_liveness.cpp
     src/procedural_noise.cpp
     src/progress.cpp
     src/recording_pipeline.cpp

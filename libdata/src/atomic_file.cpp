@@ -1,7 +1,6 @@
 #include "rose/data/atomic_file.h"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,6 +12,7 @@
 #include <system_error>
 
 #include "rose/data/error.h"
+#include "rose/data/process_liveness.h"
 
 namespace rose::data {
 namespace fs = std::filesystem;
@@ -53,8 +53,6 @@ long writer_process(const std::string& name) {
     return 0;
   return std::stol(digits);
 }
-
-bool process_alive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
 }  // namespace
 
@@ -102,7 +100,7 @@ std::size_t remove_stale_temporaries(const fs::path& folder) {
     const std::string name = it->path().filename().string();
     if (name.find(kTemporaryMarker) == std::string::npos || !it->is_regular_file(ec)) continue;
     // Another run may be writing into the same folder right now: leave its files alone.
-    if (process_alive(writer_process(name))) continue;
+    if (process_exists(writer_process(name))) continue;
     if (fs::remove(it->path(), ec)) ++removed;
   }
   return removed;

@@ -1,16 +1,15 @@
 #include "rose/data/catalog.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
-#include <signal.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
 #include "catalog_schema.h"
 #include "rose/data/error.h"
+#include "rose/data/process_liveness.h"
 #include "rose/data/stored_integer.h"
 #include "rose/data/version.h"
 
@@ -55,11 +54,6 @@ std::string host_name() {
   return name;
 }
 
-// Whether process `pid` exists on this host (a process we may not signal still exists).
-bool process_alive(std::int64_t pid) {
-  if (pid <= 0) return false;
-  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
-}
 
 }  // namespace
 
@@ -348,7 +342,7 @@ std::size_t Catalog::mark_interrupted_runs() {
     // Runs of schema 4 have no process; runs of another host cannot be checked from here.
     if (running.getColumn(1).isNull() || running.getColumn(2).getString() != host) continue;
     const std::int64_t pid = running.getColumn(1).getInt64();
-    if (pid != ::getpid() && !process_alive(pid)) gone.push_back(running.getColumn(0).getInt64());
+    if (pid != ::getpid() && !process_exists(pid)) gone.push_back(running.getColumn(0).getInt64());
   }
   for (const std::int64_t id : gone)
     finish_run(id, "interrupted",

@@ -9,6 +9,7 @@
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/model/weights_file.h"
+#include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
 
@@ -21,14 +22,6 @@ constexpr int kPadMultiple = 32;
 const char* const kConfigKeys[] = {"hidden_dims",   "n_gru_layers",        "corr_levels",
                                    "corr_radius",   "n_downsample",        "context_norm",
                                    "corr_implementation", "shared_backbone", "slow_fast_gru"};
-
-torch::Tensor to_tensor(const cv::Mat& rgb) {
-  cv::Mat floats;
-  rgb.convertTo(floats, CV_32FC3);
-  return torch::from_blob(floats.data, {1, rgb.rows, rgb.cols, 3}, torch::kFloat)
-      .permute({0, 3, 1, 2})
-      .clone();
-}
 
 class RaftStereoPredictor final : public Predictor {
  public:
@@ -54,7 +47,8 @@ class RaftStereoPredictor final : public Predictor {
     const std::vector<int64_t> padding{pad_width / 2, pad_width - pad_width / 2, pad_height / 2,
                                        pad_height - pad_height / 2};
     const auto pad = [&](const cv::Mat& image) {
-      return F::pad(to_tensor(image), F::PadFuncOptions(padding).mode(torch::kReplicate));
+      return F::pad(torchscript::images_to_tensor({image}),
+                    F::PadFuncOptions(padding).mode(torch::kReplicate));
     };
     torch::NoGradGuard no_grad;
     const model::RaftStereoOutput output =
