@@ -14,4 +14,10 @@ YAML::Node load_yaml_file(const std::filesystem::path& path) {
   }
 }
 
+std::string yaml_key_text(const std::filesystem::path& path, const YAML::Node& key,
+                          const std::string& where) {
+  if (!key.IsScalar()) throw FileError(path, "'" + where + "' has a key that is not a plain name");
+  return key.Scalar();
+}
+
 }  // namespace rose::data

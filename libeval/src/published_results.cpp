@@ -37,7 +37,8 @@ PublishedTable load_published_table(const fs::path& path) {
         for (const auto& split : node["values"])
           for (const auto& metric : split.second)
             if (!metric.second.IsNull())
-              row.values[split.first.as<std::string>()][metric.first.as<std::string>()] =
+              row.values[data::yaml_key_text(path, split.first, "values")]
+                        [data::yaml_key_text(path, metric.first, "values")] =
                   metric.second.as<double>();
       table.rows.push_back(std::move(row));
     }

@@ -41,7 +41,7 @@ std::map<std::string, double> read_numbers(const std::filesystem::path& path, co
   if (!node) return numbers;
   if (!node.IsMap()) throw FileError(path, "'" + where + "' must be a map of key: number");
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = data::yaml_key_text(path, entry.first, where);
     try {
       numbers[key] = entry.second.as<double>();
     } catch (const YAML::Exception&) {
@@ -85,7 +85,7 @@ void read_schema(const std::filesystem::path& path, const YAML::Node& root, Weat
   const YAML::Node ranges = root["ranges"];
   if (ranges && !ranges.IsMap()) throw FileError(path, "'ranges' must be a map of key: [min, max]");
   for (const auto& entry : ranges) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = data::yaml_key_text(path, entry.first, "ranges");
     try {
       if (!entry.second.IsSequence() || entry.second.size() != 2) throw YAML::Exception({}, "");
       ParameterRange range{entry.second[0].as<double>(), entry.second[1].as<double>()};
@@ -202,7 +202,12 @@ std::pair<std::string, double> parse_override(const std::string& text) {
 }
 
 std::map<std::string, double> load_overrides(const std::filesystem::path& path) {
-  return read_numbers(path, data::load_yaml_file(path), "overrides");
+  const YAML::Node root = data::load_yaml_file(path);
+  try {
+    return read_numbers(path, root, "overrides");
+  } catch (const YAML::Exception& error) {
+    throw FileError(path, std::string("malformed overrides: ") + error.what());
+  }
 }
 
 }  // namespace rose::translate

@@ -101,6 +101,14 @@ TEST(WeatherSpec, ParsesOverrides) {
   EXPECT_EQ(load_overrides(folder / "o.yaml").at("visibility_m"), 50.0);
   testing::write_text(folder / "bad.yaml", "visibility_m: very\n");
   EXPECT_THROW(load_overrides(folder / "bad.yaml"), data::FileError);
+  // Found by fuzz_weather_preset: a key that is itself a map or a list.
+  for (const char* text : {"? {a: b}\n: 1\n", "? [a, b]\n: 1\n", "? gmg$s: x\n"}) {
+    testing::write_text(folder / "bad.yaml", text);
+    EXPECT_THROW(load_overrides(folder / "bad.yaml"), data::FileError) << text;
+    EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), data::FileError) << text;
+  }
+  testing::write_text(folder / "bad.yaml", "weather: fog\nparameters:\n  ? [a]\n  : 1\n");
+  EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), data::FileError);
 }
 
 }  // namespace

@@ -4,11 +4,17 @@
 // parsed gives a FileError naming it.
 
 #include <filesystem>
+#include <string>
 
 #include <yaml-cpp/yaml.h>
 
 namespace rose::data {
 
 YAML::Node load_yaml_file(const std::filesystem::path& path);
+
+// The text of a map key; a key that is itself a map or a list (YAML's `? [a, b]: ...`) is a
+// FileError naming `where`.
+std::string yaml_key_text(const std::filesystem::path& path, const YAML::Node& key,
+                          const std::string& where);
 
 }  // namespace rose::data
