@@ -1,23 +1,26 @@
 #include "rose/model/raft_stereo.h"
 
-#include "rose/model/correlation.h"
+#include "rose/model/residual_block.h"
 
 namespace rose::model {
 
 namespace nn = torch::nn;
-namespace F = torch::nn::functional;
 
-RaftStereoImpl::RaftStereoImpl(const RaftStereoConfig& config) : config_(config) {
-  config_.validate();
-  const auto& hidden = config_.hidden_dims;
-  cnet_ = register_module("cnet", ContextEncoder(std::vector<std::array<int, 3>>{hidden, hidden},
-                                                 config_.context_norm, config_.n_downsample));
-  update_block_ = register_module("update_block", UpdateBlock(config_));
-  context_zqr_convs_ = nn::ModuleList();
-  for (int i = 0; i < config_.n_gru_layers; ++i)
-    context_zqr_convs_->push_back(
-        nn::Conv2d(nn::Conv2dOptions(hidden[i], hidden[i] * 3, 3).padding(1)));
-  register_module("context_zqr_convs", context_zqr_convs_);
+namespace {
+
+const RaftStereoConfig& validated(const RaftStereoConfig& config) {
+  config.validate();
+  return config;
+}
+
+}  // namespace
+
+RaftStereoImpl::RaftStereoImpl(const RaftStereoConfig& config)
+    : config_(validated(config)),
+      cnet_(register_module("cnet", ContextEncoder(std::vector<std::array<int, 3>>{
+                                                       config.hidden_dims, config.hidden_dims},
+                                                   config.context_norm, config.n_downsample))),
+      refinement_(*this, config) {
   if (config_.shared_backbone) {
     conv2_ = register_module(
         "conv2", nn::Sequential(ResidualBlock(128, 128, NormKind::kInstance, 1),
@@ -25,18 +28,6 @@ RaftStereoImpl::RaftStereoImpl(const RaftStereoConfig& config) : config_(config)
   } else {
     fnet_ = register_module("fnet", FeatureEncoder(256, NormKind::kInstance, config_.n_downsample));
   }
-}
-
-torch::Tensor RaftStereoImpl::upsample_flow(const torch::Tensor& flow,
-                                            const torch::Tensor& mask) const {
-  // Each fine pixel is a convex combination of its coarse pixel's 3x3 neighbourhood.
-  const int64_t n = flow.size(0), d = flow.size(1), h = flow.size(2), w = flow.size(3);
-  const int64_t factor = 1 << config_.n_downsample;
-  const torch::Tensor weights = torch::softmax(mask.view({n, 1, 9, factor, factor, h, w}), 2);
-  torch::Tensor neighbours =
-      F::unfold(factor * flow, F::UnfoldFuncOptions({3, 3}).padding(1)).view({n, d, 9, 1, 1, h, w});
-  torch::Tensor up = torch::sum(weights * neighbours, 2);
-  return up.permute({0, 1, 4, 2, 5, 3}).reshape({n, d, factor * h, factor * w});
 }
 
 RaftStereoOutput RaftStereoImpl::forward(const torch::Tensor& left_image,
@@ -59,47 +50,8 @@ RaftStereoOutput RaftStereoImpl::forward(const torch::Tensor& left_image,
     left_features = views[0];
     right_features = views[1];
   }
-  std::vector<torch::Tensor> net;
-  GateContext gates;
-  for (int i = 0; i < levels; ++i) {
-    net.push_back(torch::tanh(context.levels[i][0]));
-    // The context goes through the GRU's gate convolutions once, not at every iteration.
-    const torch::Tensor inp = torch::relu(context.levels[i][1]);
-    const auto conv = context_zqr_convs_[i]->as<nn::Conv2d>();
-    gates.push_back(conv->forward(inp).split(conv->options.out_channels() / 3, 1));
-  }
-
-  const auto correlation =
-      make_correlation(config_.correlation, left_features.to(torch::kFloat),
-                       right_features.to(torch::kFloat), config_.corr_levels, config_.corr_radius);
-
-  const int64_t batch = net[0].size(0), height = net[0].size(2), width = net[0].size(3);
-  const auto grid = torch::meshgrid(
-      {torch::arange(height, net[0].options()), torch::arange(width, net[0].options())}, "ij");
-  const torch::Tensor coords0 =
-      torch::stack({grid[1], grid[0]}, 0).unsqueeze(0).repeat({batch, 1, 1, 1});
-  torch::Tensor coords1 = coords0.clone();
-  if (initial_flow.defined()) coords1 = coords1 + initial_flow;
-
-  RaftStereoOutput output;
-  for (int iteration = 0; iteration < iterations; ++iteration) {
-    coords1 = coords1.detach();
-    const torch::Tensor lookup = correlation->lookup(coords1);
-    const torch::Tensor flow = coords1 - coords0;
-    if (levels == 3 && config_.slow_fast_gru)
-      update_block_->update_states(net, gates, lookup, flow, {false, false, true});
-    if (levels >= 2 && config_.slow_fast_gru)
-      update_block_->update_states(net, gates, lookup, flow, {false, true, levels == 3});
-    update_block_->update_states(net, gates, lookup, flow, {true, levels >= 2, levels == 3});
-    auto [delta, mask] = update_block_->heads(net[0]);
-    // Stereo: matches lie on the same row, so the vertical update is dropped.
-    delta = torch::cat({delta.slice(1, 0, 1), torch::zeros_like(delta.slice(1, 1, 2))}, 1);
-    coords1 = coords1 + delta;
-    if (test_mode && iteration < iterations - 1) continue;
-    output.flows.push_back(upsample_flow(coords1 - coords0, mask).slice(1, 0, 1));
-  }
-  output.low_resolution_flow = coords1 - coords0;
-  return output;
+  return refinement_.forward(context, left_features, right_features, iterations, test_mode,
+                             initial_flow);
 }
 
 }  // namespace rose::model

@@ -1,6 +1,9 @@
 #include "rose/model/raft_stereo_config.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "config_values.h"
 
 namespace rose::model {
 
@@ -43,33 +46,14 @@ std::string norm_name(NormKind kind) {
   return "";
 }
 
+const std::string kWhat = "RAFT-Stereo config";
+
 int integer_of(const std::string& key, const nlohmann::json& value) {
-  if (value.is_number_integer()) return value.get<int>();
-  if (value.is_string()) {
-    const std::string text = value.get<std::string>();
-    std::size_t used = 0;
-    try {
-      const int number = std::stoi(text, &used);
-      if (used == text.size()) return number;
-    } catch (const std::exception&) {
-    }
-  }
-  throw std::invalid_argument("RAFT-Stereo config: " + key + " must be an integer, not " +
-                              value.dump());
+  return config_values::integer_of(kWhat, key, value);
 }
 
 bool boolean_of(const std::string& key, const nlohmann::json& value) {
-  if (value.is_boolean()) return value.get<bool>();
-  if (value == "true" || value == "1") return true;
-  if (value == "false" || value == "0") return false;
-  throw std::invalid_argument("RAFT-Stereo config: " + key + " must be true or false, not " +
-                              value.dump());
-}
-
-std::string name_of(const std::string& key, const nlohmann::json& value) {
-  if (!value.is_string())
-    throw std::invalid_argument("RAFT-Stereo config: " + key + " must be a name");
-  return value.get<std::string>();
+  return config_values::boolean_of(kWhat, key, value);
 }
 
 }  // namespace
@@ -91,11 +75,8 @@ RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftSt
   if (!json.is_object()) throw std::invalid_argument("RAFT-Stereo config: not an object");
   for (const auto& [key, value] : json.items()) {
     if (key == "hidden_dims") {
-      if (value.is_array() && value.size() == 3) {
-        for (std::size_t i = 0; i < 3; ++i) config.hidden_dims[i] = integer_of(key, value[i]);
-      } else {
-        config.hidden_dims.fill(integer_of(key, value));
-      }
+      const std::vector<int> dims = config_values::integers_of(kWhat, key, value, 3);
+      std::copy(dims.begin(), dims.end(), config.hidden_dims.begin());
     } else if (key == "n_gru_layers") {
       config.n_gru_layers = integer_of(key, value);
     } else if (key == "corr_levels") {
@@ -105,9 +86,9 @@ RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftSt
     } else if (key == "n_downsample") {
       config.n_downsample = integer_of(key, value);
     } else if (key == "context_norm") {
-      config.context_norm = norm_kind_from_name(name_of(key, value));
+      config.context_norm = norm_kind_from_name(config_values::name_of(kWhat, key, value));
     } else if (key == "corr_implementation") {
-      config.correlation = correlation_kind_from_name(name_of(key, value));
+      config.correlation = correlation_kind_from_name(config_values::name_of(kWhat, key, value));
     } else if (key == "shared_backbone") {
       config.shared_backbone = boolean_of(key, value);
     } else if (key == "slow_fast_gru") {

@@ -8,23 +8,14 @@
 #include <iostream>
 
 #include "deterministic_weights.h"
-#include "rose/data/image_io.h"
-#include "rose/data/npy.h"
+#include "reference_fixture.h"
 #include "rose/model/raft_stereo.h"
 
 namespace rose::model {
 namespace {
 
-const std::filesystem::path kData = ROSE_MODEL_TEST_DATA;
-
-torch::Tensor image_tensor(const std::filesystem::path& path) {
-  const cv::Mat rgb = data::read_image(path);
-  cv::Mat floats;
-  rgb.convertTo(floats, CV_32FC3);
-  return torch::from_blob(floats.data, {1, rgb.rows, rgb.cols, 3}, torch::kFloat)
-      .permute({0, 3, 1, 2})
-      .clone();
-}
+using testing::image_tensor;
+using testing::kModelData;
 
 double max_difference_to_official(const RaftStereoConfig& config, int iterations,
                                   const std::string& expected) {
@@ -32,13 +23,10 @@ double max_difference_to_official(const RaftStereoConfig& config, int iterations
   testing::fill_deterministic_weights(*network);
   network->eval();
   torch::NoGradGuard no_grad;
-  const RaftStereoOutput output = network->forward(image_tensor(kData / "left.ppm"),
-                                                   image_tensor(kData / "right.ppm"), iterations,
+  const RaftStereoOutput output = network->forward(image_tensor(kModelData / "left.ppm"),
+                                                   image_tensor(kModelData / "right.ppm"), iterations,
                                                    true);
-  const cv::Mat1f official = data::read_npy_matrix(kData / expected);
-  const torch::Tensor reference =
-      torch::from_blob(const_cast<float*>(official.ptr<float>()), {official.rows, official.cols},
-                       torch::kFloat);
+  const torch::Tensor reference = testing::npy_tensor(kModelData / expected);
   const torch::Tensor flow = output.flows.back()[0][0];
   EXPECT_EQ(flow.sizes(), reference.sizes());
   EXPECT_GT(reference.abs().max().item<double>(), 1.0);  // a non-trivial flow

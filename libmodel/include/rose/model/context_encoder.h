@@ -19,6 +19,12 @@ struct ContextFeatures {
   torch::Tensor trunk;  // the trunk's features of the whole batch (for a shared backbone)
 };
 
+// The heads of one GRU level (0 finest), one per entry of `output_dims` (hidden state, context):
+// a residual block and a 3x3 convolution at levels 0 and 1, the convolution alone at level 2.
+torch::nn::ModuleList make_context_heads(const std::vector<std::array<int, 3>>& output_dims,
+                                         NormKind norm, int level);
+std::vector<torch::Tensor> apply_context_heads(torch::nn::ModuleList& heads, const torch::Tensor& x);
+
 class ContextEncoderImpl : public torch::nn::Module {
  public:
   // output_dims[k][l]: channels of output k at level l, in the official order (coarsest first).

@@ -4,24 +4,14 @@
 // (princeton-vl/RAFT-Stereo, core/) builds it, with its module and parameter names, so that its
 // state dicts load by name and its outputs can be compared number for number.
 
-#include <vector>
-
 #include <torch/torch.h>
 
 #include "rose/model/context_encoder.h"
 #include "rose/model/feature_encoder.h"
 #include "rose/model/raft_stereo_config.h"
-#include "rose/model/residual_block.h"
-#include "rose/model/update_block.h"
+#include "rose/model/recurrent_refinement.h"
 
 namespace rose::model {
-
-struct RaftStereoOutput {
-  torch::Tensor low_resolution_flow;      // [B, 2, H / f, W / f] of the last iteration
-  std::vector<torch::Tensor> flows;       // [B, 1, H, W] per iteration (only the last in test mode)
-  // Disparity (positive, left to right) of the last iteration: -flows.back().
-  torch::Tensor disparity() const { return -flows.back(); }
-};
 
 class RaftStereoImpl : public torch::nn::Module {
  public:
@@ -36,12 +26,9 @@ class RaftStereoImpl : public torch::nn::Module {
   const RaftStereoConfig& config() const { return config_; }
 
  private:
-  torch::Tensor upsample_flow(const torch::Tensor& flow, const torch::Tensor& mask) const;
-
   RaftStereoConfig config_;
   ContextEncoder cnet_{nullptr};
-  UpdateBlock update_block_{nullptr};
-  torch::nn::ModuleList context_zqr_convs_{nullptr};
+  RecurrentRefinement refinement_;
   FeatureEncoder fnet_{nullptr};            // separate matching encoder
   torch::nn::Sequential conv2_{nullptr};    // or the head on the shared backbone
 };

@@ -1,0 +1,106 @@
+#include "rose/model/foundation_model_config.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "config_values.h"
+
+namespace rose::model {
+
+namespace {
+
+const std::string kWhat = "foundation model config";
+
+}  // namespace
+
+void FoundationModelConfig::validate() const {
+  const auto fail = [](const std::string& message) {
+    throw std::invalid_argument(kWhat + ": " + message);
+  };
+  if (embed_dim < 1 || num_heads < 1 || embed_dim % num_heads != 0)
+    fail("embed_dim must be a positive multiple of num_heads");
+  if (depth < 1) fail("depth must be positive");
+  if (mlp_ratio < 1) fail("mlp_ratio must be positive");
+  if (patch_size != 14) fail("patch_size must be 14 (the 7/8 input resize relies on it)");
+  if (position_grid < 1) fail("position_grid must be positive");
+  for (std::size_t i = 0; i < taps.size(); ++i) {
+    if (taps[i] < 0 || taps[i] >= depth)
+      fail("taps must name blocks 0 to depth - 1 (" + std::to_string(depth - 1) + ")");
+    if (i > 0 && taps[i] <= taps[i - 1]) fail("taps must increase");
+  }
+  for (const int channels : dpt_channels)
+    if (channels < 1) fail("dpt_channels must be positive");
+  if (features < 1) fail("features must be positive");
+}
+
+FoundationModelConfig foundation_model_preset(const std::string& encoder) {
+  FoundationModelConfig config;
+  config.encoder = encoder;
+  if (encoder == "vits") {
+    config.embed_dim = 384;
+    config.num_heads = 6;
+    config.dpt_channels = {48, 96, 192, 384};
+    config.features = 64;
+  } else if (encoder == "vitb") {
+    // the defaults
+  } else if (encoder == "vitl") {
+    config.embed_dim = 1024;
+    config.depth = 24;
+    config.num_heads = 16;
+    config.taps = {4, 11, 17, 23};
+    config.dpt_channels = {256, 512, 1024, 1024};
+    config.features = 256;
+  } else {
+    throw std::invalid_argument(kWhat + ": unknown encoder '" + encoder + "' (vits, vitb, vitl)");
+  }
+  return config;
+}
+
+nlohmann::json to_json(const FoundationModelConfig& config) {
+  return {{"encoder", config.encoder},         {"embed_dim", config.embed_dim},
+          {"depth", config.depth},             {"num_heads", config.num_heads},
+          {"mlp_ratio", config.mlp_ratio},     {"position_grid", config.position_grid},
+          {"taps", config.taps},               {"dpt_channels", config.dpt_channels},
+          {"features", config.features}};
+}
+
+FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& json,
+                                                        FoundationModelConfig config) {
+  using namespace config_values;
+  if (!json.is_object()) throw std::invalid_argument(kWhat + ": not an object");
+  if (json.contains("encoder")) {
+    const std::string encoder = name_of(kWhat, "encoder", json["encoder"]);
+    if (encoder != "custom") config = foundation_model_preset(encoder);
+  }
+  const auto four = [&](const std::string& key, const nlohmann::json& value) {
+    std::array<int, 4> numbers;
+    const std::vector<int> values = integers_of(kWhat, key, value, 4);
+    std::copy(values.begin(), values.end(), numbers.begin());
+    return numbers;
+  };
+  bool customised = false;
+  for (const auto& [key, value] : json.items()) {
+    if (key == "encoder") continue;
+    customised = true;
+    if (key == "embed_dim") config.embed_dim = integer_of(kWhat, key, value);
+    else if (key == "depth") config.depth = integer_of(kWhat, key, value);
+    else if (key == "num_heads") config.num_heads = integer_of(kWhat, key, value);
+    else if (key == "mlp_ratio") config.mlp_ratio = integer_of(kWhat, key, value);
+    else if (key == "position_grid") config.position_grid = integer_of(kWhat, key, value);
+    else if (key == "taps") config.taps = four(key, value);
+    else if (key == "dpt_channels") config.dpt_channels = four(key, value);
+    else if (key == "features") config.features = integer_of(kWhat, key, value);
+    else
+      throw std::invalid_argument(kWhat + ": unknown key '" + key +
+                                  "' (encoder, embed_dim, depth, num_heads, mlp_ratio, "
+                                  "position_grid, taps, dpt_channels, features)");
+  }
+  if (customised && config.encoder != "custom") {
+    const FoundationModelConfig preset = foundation_model_preset(config.encoder);
+    if (to_json(preset) != to_json(config)) config.encoder = "custom";
+  }
+  config.validate();
+  return config;
+}
+
+}  // namespace rose::model

@@ -1,0 +1,105 @@
+#include "rose/model/rose_config.h"
+
+#include <stdexcept>
+
+#include "config_values.h"
+
+namespace rose::model {
+
+namespace {
+
+const std::string kWhat = "RoSe config";
+
+bool is_raft_key(const std::string& key) {
+  static const nlohmann::json keys = to_json(RaftStereoConfig{});
+  return keys.contains(key);
+}
+
+bool is_vfm_key(const std::string& key) {
+  static const nlohmann::json keys = to_json(FoundationModelConfig{});
+  return keys.contains(key);
+}
+
+}  // namespace
+
+RaftStereoConfig RoseConfig::default_raft() {
+  RaftStereoConfig raft;
+  raft.context_norm = NormKind::kInstance;
+  return raft;
+}
+
+void RoseConfig::validate() const {
+  raft.validate();
+  vfm.validate();
+  // The foundation features are fused at 1/4, 1/8 and 1/16: the GRU levels at n_downsample 2.
+  if (raft.n_downsample != 2) throw std::invalid_argument(kWhat + ": n_downsample must be 2");
+  if (raft.shared_backbone)
+    throw std::invalid_argument(kWhat + ": shared_backbone is not part of RoSe (the matching "
+                                        "features come from their own encoder)");
+}
+
+RoseVariant rose_variant_from_name(const std::string& name) {
+  if (name == "paper") return RoseVariant::kPaper;
+  if (name == "released") return RoseVariant::kReleased;
+  throw std::invalid_argument(kWhat + ": unknown variant '" + name + "' (paper, released)");
+}
+
+std::string rose_variant_name(RoseVariant variant) {
+  return variant == RoseVariant::kPaper ? "paper" : "released";
+}
+
+nlohmann::json to_json(const RoseConfig& config) {
+  return {{"raft", to_json(config.raft)},
+          {"vfm", to_json(config.vfm)},
+          {"enhancement", config.enhancement},
+          {"variant", rose_variant_name(config.variant)}};
+}
+
+RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) {
+  if (!json.is_object()) throw std::invalid_argument(kWhat + ": not an object");
+  nlohmann::json raft = nlohmann::json::object(), vfm = nlohmann::json::object();
+  for (const auto& [key, value] : json.items()) {
+    if (key == "raft" && value.is_object()) raft.update(value);
+    else if (key == "vfm" && value.is_object()) vfm.update(value);
+    else if (key == "enhancement") config.enhancement = config_values::boolean_of(kWhat, key, value);
+    else if (key == "variant")
+      config.variant = rose_variant_from_name(config_values::name_of(kWhat, key, value));
+    else if (is_raft_key(key)) raft[key] = value;
+    else if (is_vfm_key(key)) vfm[key] = value;
+    else
+      throw std::invalid_argument(kWhat + ": unknown key '" + key +
+                                  "' (RAFT-Stereo's options, the foundation model's (encoder, "
+                                  "embed_dim, depth, ...), enhancement, variant)");
+  }
+  config.raft = raft_stereo_config_from_json(raft, config.raft);
+  config.vfm = foundation_model_config_from_json(vfm, config.vfm);
+  config.validate();
+  return config;
+}
+
+RoseConfig rose_config_of_weights(const StateDict& weights, RoseConfig config) {
+  const auto has = [&](const std::string& name) { return weights.count(name) > 0; };
+  const auto patch = weights.find("backbone.model.pretrained.patch_embed.proj.weight");
+  if (patch != weights.end()) {
+    for (const std::string encoder : {"vits", "vitb", "vitl"}) {
+      const FoundationModelConfig preset = foundation_model_preset(encoder);
+      if (patch->second.size(0) == preset.embed_dim) config.vfm = preset;
+    }
+  }
+  if (has("cnet.norm1.weight"))
+    config.raft.context_norm = has("cnet.norm1.running_mean") ? NormKind::kBatch : NormKind::kGroup;
+  else
+    config.raft.context_norm = NormKind::kInstance;
+  int levels = 0;
+  for (; levels < 3; ++levels) {
+    const auto gates = weights.find("context_zqr_convs." + std::to_string(levels) + ".weight");
+    if (gates == weights.end()) break;
+    config.raft.hidden_dims[levels] = static_cast<int>(gates->second.size(1));
+  }
+  if (levels > 0) config.raft.n_gru_layers = levels;
+  config.enhancement = weights.lower_bound("enhance_block.") != weights.end() &&
+                       weights.lower_bound("enhance_block.")->first.rfind("enhance_block.", 0) == 0;
+  return config;
+}
+
+}  // namespace rose::model

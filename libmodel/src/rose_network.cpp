@@ -1,0 +1,67 @@
+#include "rose/model/rose_network.h"
+
+namespace rose::model {
+
+namespace {
+
+const RoseConfig& validated(const RoseConfig& config) {
+  config.validate();
+  return config;
+}
+
+}  // namespace
+
+RoseNetworkImpl::RoseNetworkImpl(const RoseConfig& config)
+    : config_(validated(config)),
+      backbone_(register_module("backbone", FoundationBackbone(config.vfm))),
+      enhance_block_(config.enhancement ? register_module("enhance_block",
+                                                          AntiAdverseEnhancement(
+                                                              256, config.filters_amplitude()))
+                                        : nullptr),
+      cnet_(register_module(
+          "cnet", FusedContextEncoder(
+                      std::vector<std::array<int, 3>>{config.raft.hidden_dims,
+                                                      config.raft.hidden_dims},
+                      config.raft.context_norm, config.vfm.features))),
+      refinement_(*this, config.raft),
+      fnet_(register_module("fnet", MatchingEncoder(config.vfm.features))) {
+  // The foundation model stays frozen, in every step.
+  for (auto& parameter : backbone_->parameters()) parameter.set_requires_grad(false);
+}
+
+RoseOutput RoseNetworkImpl::forward(const torch::Tensor& left, const torch::Tensor& right,
+                                    int iterations, bool test_mode, bool enhance,
+                                    const torch::Tensor& initial_flow) {
+  TORCH_CHECK(left.sizes() == right.sizes(), "left and right images differ in size: ",
+              left.sizes(), " vs ", right.sizes());
+  TORCH_CHECK(left.size(2) % 32 == 0 && left.size(3) % 32 == 0,
+              "RoSe needs image sizes that are multiples of 32, not ", left.sizes());
+  const int64_t batch = left.size(0);
+  // Both views through the foundation model at once; features finest first (1/4 ... 1/32).
+  const std::vector<torch::Tensor> vfm = backbone_->forward(torch::cat({left, right}, 0));
+  std::vector<torch::Tensor> left_vfm;
+  for (int level = 0; level < 3; ++level) left_vfm.push_back(vfm[level].slice(0, 0, batch));
+  const ContextFeatures context = cnet_->forward(left, left_vfm, config_.raft.n_gru_layers);
+
+  const auto views = fnet_->forward(torch::cat({left, right}, 0), vfm[0]).split(batch, 0);
+  RoseOutput output;
+  output.left_features = views[0];
+  output.right_features = views[1];
+  if (enhance_block_ && enhance) {
+    output.left_features = enhance_block_->forward(output.left_features);
+    output.right_features = enhance_block_->forward(output.right_features);
+  }
+  static_cast<RaftStereoOutput&>(output) =
+      refinement_.forward(context, output.left_features, output.right_features, iterations,
+                          test_mode, initial_flow);
+  return output;
+}
+
+torch::Tensor imagenet_normalized(const torch::Tensor& rgb_0_255) {
+  const auto options = rgb_0_255.options().dtype(torch::kFloat);
+  const torch::Tensor mean = torch::tensor({0.485, 0.456, 0.406}, options).view({1, 3, 1, 1});
+  const torch::Tensor std = torch::tensor({0.229, 0.224, 0.225}, options).view({1, 3, 1, 1});
+  return (rgb_0_255.to(torch::kFloat) / 255.0 - mean) / std;
+}
+
+}  // namespace rose::model
