@@ -10,6 +10,7 @@ rose_add_library(eval
     src/disparity_scoring.cpp
     src/metrics.cpp
     src/predictor_parameters.cpp
+    src/measured_prediction.cpp
     src/predictor_registry.cpp
     src/process_memory.cpp
     src/published_results.cpp
@@ -43,7 +44,9 @@ if(ROSE_WITH_TORCH)
   # The networks of libmodel, with libmodel's precompiled <torch/torch.h>.
   rose_add_torch_library(eval_model
     SOURCES
+      src/model/network_predictor_support.cpp
       src/model/raft_stereo_predictor.cpp
+      src/model/rose_predictor.cpp
     INCLUDES
       ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
     DEPS

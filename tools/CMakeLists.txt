@@ -22,6 +22,7 @@ rose_add_executable(rose-bench
     rose-bench/main.cpp
     rose-bench/list_command.cpp
     rose-bench/metrics_command.cpp
+    rose-bench/predict_command.cpp
     rose-bench/report_command.cpp
     rose-bench/run_command.cpp
   DEPS rose_tool_support rose::eval)

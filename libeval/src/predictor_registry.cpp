@@ -6,6 +6,7 @@
 #include "sgbm_predictor.h"
 #ifdef ROSE_WITH_TORCH
 #include "model/raft_stereo_predictor.h"
+#include "model/rose_predictor.h"
 #include "torch/torchscript_predictor.h"
 #endif
 
@@ -23,27 +24,25 @@ std::unique_ptr<Predictor> make_predictor(const std::string& spec, const Predict
   if (spec == "sgbm") return make_sgbm_predictor(options);
   if (starts_with(spec, "dir:") && spec.size() > 4)
     return make_directory_predictor(spec.substr(4), options);
-  if (starts_with(spec, "torchscript:") && spec.size() > 12) {
 #ifdef ROSE_WITH_TORCH
+  if (starts_with(spec, "torchscript:") && spec.size() > 12)
     return make_torchscript_predictor(spec.substr(12), options, &std::cerr);
-#else
-    throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
-                           "libtorch-dev and reconfigure)");
-#endif
-  }
-  if (starts_with(spec, "raft-stereo:") && spec.size() > 12) {
-#ifdef ROSE_WITH_TORCH
+  if (starts_with(spec, "raft-stereo:") && spec.size() > 12)
     return make_raft_stereo_predictor(spec.substr(12), options);
+  if (starts_with(spec, "rose:") && spec.size() > 5)
+    return make_rose_predictor(spec.substr(5), options, &std::cerr);
 #else
-    throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
-                           "libtorch-dev and reconfigure)");
+  for (const std::string network : {"torchscript:", "raft-stereo:", "rose:"})
+    if (starts_with(spec, network))
+      throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
+                             "libtorch-dev and reconfigure)");
 #endif
-  }
   throw data::UsageError("unknown predictor '" + spec + "' (" + predictor_spec_help() + ")");
 }
 
 std::string predictor_spec_help() {
-  return "sgbm, dir:PATH, torchscript:FILE.pt or raft-stereo:FILE (.pth as released, or .ckpt)";
+  return "sgbm, dir:PATH, torchscript:FILE.pt, raft-stereo:FILE or rose:FILE (.pth as released, "
+         "or a toolkit .ckpt)";
 }
 
 }  // namespace rose::eval

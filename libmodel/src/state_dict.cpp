@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "rose/data/error.h"
+
 namespace rose::model {
 
 namespace {
@@ -61,8 +63,7 @@ void load_state_dict(torch::nn::Module& module, const StateDict& weights,
                      const std::string& source) {
   const StateDictMismatch mismatch = compare_state_dict(module, weights);
   if (!mismatch.empty())
-    throw std::runtime_error(source + ": the weights do not fit the network:\n" +
-                             mismatch.describe());
+    throw data::MismatchError(source, "the weights do not fit the network:\n" + mismatch.describe());
   torch::NoGradGuard no_grad;
   for (auto& [name, target] : state_dict_of(module)) target.copy_(weights.at(name));
 }

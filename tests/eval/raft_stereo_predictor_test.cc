@@ -4,14 +4,13 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "rose/data/error.h"
 #include "rose/eval/predictor.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/model/weights_file.h"
 #include "test_support.h"
+#include "torch_save_with_python.h"
 
 namespace rose {
 namespace {
@@ -76,40 +75,10 @@ TEST(RaftStereoPredictor, RoseBenchScoresTheSampleWithACheckpointAndATorchFile) 
 
   // The same weights as torch.save writes them, with DataParallel's prefix, when python3-torch is
   // here to write them (scripts/setup installs it).
-  if (run_command("/usr/bin/python3 -c 'import torch'").exit_code != 0)
+  if (!testing::python_torch_available())
     GTEST_SKIP() << "python3-torch is not installed: the .pth half of this test did not run";
-  {
-    model::RaftStereo network(small_config());
-    model::load_state_dict(*network, model::read_weights_file(checkpoint).weights, "ckpt");
-    // Tensors to a raw file plus a manifest the script reads: names, shapes, offsets.
-    std::ofstream manifest(folder / "tensors.txt");
-    std::ofstream raw(folder / "tensors.bin", std::ios::binary);
-    for (const auto& [name, tensor] : model::state_dict_of(*network)) {
-      const torch::Tensor values = tensor.to(torch::kFloat).contiguous();
-      manifest << name << ' ' << (tensor.scalar_type() == torch::kLong ? "long" : "float");
-      for (const auto extent : tensor.sizes()) manifest << ' ' << extent;
-      manifest << '\n';
-      raw.write(static_cast<const char*>(values.data_ptr()),
-                static_cast<std::streamsize>(values.numel() * sizeof(float)));
-    }
-  }
-  const std::string script =
-      "import collections, numpy as np, torch, sys\n"
-      "folder = sys.argv[1]\n"
-      "raw = np.fromfile(folder + '/tensors.bin', dtype=np.float32)\n"
-      "state, at = collections.OrderedDict(), 0\n"
-      "for line in open(folder + '/tensors.txt'):\n"
-      "    name, kind, *shape = line.split()\n"
-      "    shape = [int(s) for s in shape]\n"
-      "    n = int(np.prod(shape)) if shape else 1\n"
-      "    t = torch.from_numpy(raw[at:at + n].copy()).view(shape)\n"
-      "    state['module.' + name] = t.long() if kind == 'long' else t\n"
-      "    at += n\n"
-      "torch.save(state, folder + '/small.pth')\n";
-  testing::write_text(folder / "save.py", script);
-  result = run_command("/usr/bin/python3 " + (folder / "save.py").string() + " " +
-                       folder.path().string());
-  ASSERT_EQ(result.exit_code, 0) << result.err;
+  testing::torch_save_with_python(model::read_weights_file(checkpoint).weights,
+                                  folder / "small.pth", "module.");
   result = run_command(bench + " run --quiet --db " + db + " --name pth --predictor raft-stereo:" +
                        (folder / "small.pth").string() +
                        " --param iters=2 --param hidden_dims=32 --param corr_levels=2"

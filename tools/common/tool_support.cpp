@@ -65,6 +65,9 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
   } catch (const rose::data::UsageError& error) {
     std::cerr << context.tool << ": " << error.what() << "\nRun with --help for more information.\n";
     return kExitUsage;
+  } catch (const rose::data::MismatchError& error) {
+    std::cerr << context.tool << ": error: " << error.what() << '\n';
+    return kExitMismatch;
   } catch (const SQLite::Exception& error) {
     std::cerr << context.tool << ": error: catalog "
               << (catalog_in_use().empty() ? std::string("(none opened)") : catalog_in_use())

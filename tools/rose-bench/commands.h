@@ -2,6 +2,10 @@
 
 // The subcommands of rose-bench, one file each.
 
+#include <map>
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 #include "tool_support.h"
@@ -12,5 +16,9 @@ void add_metrics_command(CLI::App& app, ToolContext& context);
 void add_run_command(CLI::App& app, ToolContext& context);
 void add_list_command(CLI::App& app, ToolContext& context);
 void add_report_command(CLI::App& app, ToolContext& context);
+void add_predict_command(CLI::App& app, ToolContext& context);
+
+// --param key=value texts as a map; a text without '=' is a UsageError.
+std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts);
 
 }  // namespace rose::tools::bench

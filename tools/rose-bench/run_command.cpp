@@ -12,8 +12,6 @@
 
 namespace rose::tools::bench {
 
-namespace {
-
 std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts) {
   std::map<std::string, std::string> parameters;
   for (const std::string& text : texts) {
@@ -24,8 +22,6 @@ std::map<std::string, std::string> parse_parameters(const std::vector<std::strin
   }
   return parameters;
 }
-
-}  // namespace
 
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {

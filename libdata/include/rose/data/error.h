@@ -29,6 +29,13 @@ class UnreadableError : public FileError {
   using FileError::FileError;
 };
 
+// A file that was read without problems but does not fit what it is used for (weights for another
+// network configuration). Tools exit with 3 after reporting it in full.
+class MismatchError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
 // A problem that is not about a single file: an unknown dataset name, an invalid option value.
 class UsageError : public std::runtime_error {
  public:

@@ -5,8 +5,8 @@
 //   sgbm                      OpenCV StereoSGBM (sgbm_predictor.h lists its parameters)
 //   dir:PATH                  precomputed maps at PATH/<left image path> (.png, .pfm or .npy)
 //   torchscript:FILE.pt       an exported network, forward(left, right) -> [B,1,H,W]
-//
-// (The native RoSe checkpoint predictor, rose:CKPT, joins this table with the model library.)
+//   raft-stereo:FILE          RAFT-Stereo (libmodel) with released weights or a .ckpt
+//   rose:FILE                 the RoSe network (libmodel) with released weights or a .ckpt
 
 #include <cstdint>
 #include <filesystem>
@@ -67,7 +67,16 @@ struct PredictorOptions {
 std::unique_ptr<Predictor> make_predictor(const std::string& spec,
                                           const PredictorOptions& options = {});
 
-// The specs make_predictor knows, for --help: {"sgbm", "dir:PATH", "torchscript:FILE.pt"}.
+// One predict() call with its wall time and the peak memory measured as a run measures it (the
+// predictor's device memory when it reports one, else the process's peak resident size).
+struct MeasuredPrediction {
+  Prediction prediction;
+  double seconds = 0.0;
+  std::int64_t peak_memory_bytes = 0;
+};
+MeasuredPrediction predict_measured(Predictor& predictor, const PredictionInput& input);
+
+// The specs make_predictor knows, for --help.
 std::string predictor_spec_help();
 
 }  // namespace rose::eval

@@ -35,8 +35,8 @@ StateDict strip_common_prefix(const StateDict& weights, const std::string& prefi
 StateDictMismatch compare_state_dict(torch::nn::Module& module, const StateDict& weights);
 
 // Copies every tensor of `weights` into `module` (converted to each target's dtype and device).
-// Throws std::runtime_error with StateDictMismatch::describe() naming `source` when anything does
-// not match, before anything is copied.
+// Throws data::MismatchError naming `source`, with StateDictMismatch::describe(), when anything
+// does not match, before anything is copied.
 void load_state_dict(torch::nn::Module& module, const StateDict& weights, const std::string& source);
 
 }  // namespace rose::model

@@ -1,0 +1,106 @@
+#include "model/rose_predictor.h"
+
+#include "model/network_predictor_support.h"
+#include "predictor_parameters.h"
+#include "rose/data/error.h"
+#include "rose/model/checkpoint.h"
+#include "rose/model/rose_network.h"
+
+namespace rose::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class RosePredictor final : public Predictor {
+ public:
+  RosePredictor(fs::path path, model::RoseNetwork network, int iterations, std::string weights_hash)
+      : path_(std::move(path)),
+        network_(std::move(network)),
+        iterations_(iterations),
+        weights_hash_(std::move(weights_hash)) {}
+
+  std::string id() const override { return "rose"; }
+  std::string version() const override {
+    return path_.filename().string() + " weights:" + weights_hash_ + " iters:" +
+           std::to_string(iterations_) + " " + model::to_json(network_->config()).dump();
+  }
+  bool thread_safe() const override { return false; }
+
+  Prediction predict(const PredictionInput& input) override {
+    const OfficialPadding padding(input.left.rows, input.left.cols);
+    torch::NoGradGuard no_grad;
+    const model::RoseOutput output =
+        network_->forward(model::imagenet_normalized(padding.pad(input.left)),
+                          model::imagenet_normalized(padding.pad(input.right)), iterations_, true);
+    Prediction prediction;
+    prediction.disparity = padding.crop(output.disparity()[0][0]);
+    return prediction;
+  }
+
+ private:
+  fs::path path_;
+  model::RoseNetwork network_;
+  int iterations_;
+  std::string weights_hash_;
+};
+
+std::string describe(const model::RoseConfig& config) {
+  const char* const norms[] = {"group", "batch", "instance", "none"};
+  return config.vfm.encoder + " foundation model, " +
+         norms[static_cast<int>(config.raft.context_norm)] + "-norm context, " +
+         std::to_string(config.raft.n_gru_layers) + " GRU levels, " +
+         (config.enhancement ? "AFEM" : "no AFEM") + ", variant " +
+         model::rose_variant_name(config.variant);
+}
+
+}  // namespace
+
+std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path, const PredictorOptions& options,
+                                               std::ostream* log) {
+  ParameterReader read("rose", options.parameters);
+  const int iterations = read.integer("iters", 32, 1, 1000);
+  const int threads = read.integer("threads", 0, 0, 1024);
+  const std::string variant = read.choice("variant", "", {"", "paper", "released"});
+  nlohmann::json overrides = nlohmann::json::object();
+  for (const auto& [key, value] : options.parameters)
+    if (key != "iters" && key != "threads" && key != "variant") overrides[key] = read.text(key, "");
+  read.reject_unused();
+  if (options.device == "cuda") throw data::UsageError("rose: this build runs on the CPU only");
+  if (threads > 0) torch::set_num_threads(threads);
+
+  const model::WeightsFile file = read_weights_for(path, "rose");
+  if (file.config && !overrides.empty())
+    throw data::UsageError("rose: " + path.string() +
+                           " carries its configuration; network options are for released files");
+  std::size_t left_out = 0;
+  const model::StateDict weights =
+      model::without_unused_dpt_weights(file.weights, "backbone.model.depth_head.", &left_out);
+  model::RoseConfig config;
+  try {
+    if (file.config) {
+      config = model::rose_config_from_json(*file.config);
+    } else {
+      config.variant = model::RoseVariant::kReleased;
+      config = model::rose_config_from_json(overrides, model::rose_config_of_weights(weights, config));
+    }
+    if (!variant.empty()) config.variant = model::rose_variant_from_name(variant);
+  } catch (const std::invalid_argument& error) {
+    throw data::UsageError(std::string("rose: ") + error.what());
+  }
+  model::RoseNetwork network(config);
+  model::load_state_dict(*network, weights, path.string());
+  network->eval();
+  if (log) {
+    *log << "rose: " << path.string() << ": "
+         << (file.config ? "toolkit checkpoint" : "released checkpoint") << ", "
+         << describe(config);
+    if (left_out > 0)
+      *log << "; " << left_out << " Depth Anything decoder weights RoSe does not use left out";
+    *log << "\n";
+  }
+  return std::make_unique<RosePredictor>(path, std::move(network), iterations,
+                                         model::weights_hash(weights));
+}
+
+}  // namespace rose::eval

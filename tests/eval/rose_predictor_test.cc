@@ -1,0 +1,167 @@
+// rose:FILE and `rose-bench predict` end to end: a toolkit checkpoint, and a checkpoint in the
+// released training scripts' layout as torch.save writes it (made here with python3-torch),
+// scored by rose-bench on the built-in sample.
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+
+#include "rose/data/disparity_io.h"
+#include "rose/data/error.h"
+#include "rose/data/image_io.h"
+#include "rose/eval/predictor.h"
+#include "rose/model/checkpoint.h"
+#include "rose/model/rose_network.h"
+#include "rose/model/weights_file.h"
+#include "test_support.h"
+#include "torch_save_with_python.h"
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_command;
+
+// A small RoSe: a 4-block ViT of width 16 with a 3x3 position grid, 2 GRU levels.
+const std::map<std::string, std::string> kSmallOptions{
+    {"encoder", "custom"}, {"embed_dim", "16"},      {"depth", "4"},
+    {"num_heads", "2"},    {"position_grid", "3"},   {"taps", "0,1,2,3"},
+    {"dpt_channels", "8"}, {"features", "8"},        {"n_gru_layers", "2"},
+    {"corr_levels", "2"},  {"corr_radius", "2"},     {"variant", "released"}};
+
+model::RoseConfig small_config() {
+  nlohmann::json json(kSmallOptions);
+  return model::rose_config_from_json(json);
+}
+
+std::string small_parameters() {
+  std::string text;
+  for (const auto& [key, value] : kSmallOptions) text += " --param " + key + "=" + value;
+  return text;
+}
+
+fs::path write_small_checkpoint(const fs::path& path) {
+  torch::manual_seed(5);
+  model::RoseNetwork network(small_config());
+  model::Checkpoint checkpoint;
+  checkpoint.network = "rose";
+  checkpoint.config = model::to_json(small_config());
+  checkpoint.weights = model::state_dict_of(*network);
+  model::save_checkpoint(path, checkpoint);
+  return path;
+}
+
+TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
+  testing::TemporaryFolder folder;
+  const fs::path file = write_small_checkpoint(folder / "small.ckpt");
+  const auto predictor =
+      eval::make_predictor("rose:" + file.string(), {{{"iters", "2"}}, std::nullopt, "cpu"});
+  EXPECT_EQ(predictor->id(), "rose");
+  eval::PredictionInput input;
+  input.left = testing::make_rgb_image(70, 45, 1);
+  input.right = testing::make_rgb_image(70, 45, 2);
+  input.size = input.left.size();
+  const eval::Prediction prediction = predictor->predict(input);
+  EXPECT_EQ(prediction.disparity.size(), cv::Size(70, 45));
+  EXPECT_EQ(cv::countNonZero(prediction.disparity == prediction.disparity), 70 * 45);  // no NaN
+  // A checkpoint carries its configuration; only the variant may be chosen.
+  EXPECT_THROW(eval::make_predictor("rose:" + file.string(),
+                                    {{{"n_gru_layers", "3"}}, std::nullopt, "cpu"}),
+               data::UsageError);
+  EXPECT_THROW(eval::make_predictor("rose:" + file.string(),
+                                    {{{"variant", "best"}}, std::nullopt, "cpu"}),
+               data::UsageError);
+  EXPECT_NO_THROW(eval::make_predictor("rose:" + file.string(),
+                                       {{{"variant", "paper"}}, std::nullopt, "cpu"}));
+}
+
+TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {
+  testing::TemporaryFolder folder;
+  const std::string bench = ROSE_BENCH_EXECUTABLE;
+  const fs::path file = write_small_checkpoint(folder / "small.ckpt");
+  data::write_image(folder / "l.png", testing::make_rgb_image(83, 50, 1));
+  data::write_image(folder / "r.png", testing::make_rgb_image(83, 50, 2));
+  const std::string pair =
+      " --left " + (folder / "l.png").string() + " --right " + (folder / "r.png").string();
+  auto result = run_command(bench + " predict --predictor rose:" + file.string() + pair +
+                            " --out " + (folder / "d.pfm").string() + " --color " +
+                            (folder / "d.png").string() + " --param iters=2 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["width"], 83);
+  EXPECT_EQ(json["density"], 1.0);
+  EXPECT_GT(json["peak_memory_bytes"].get<double>(), 0);
+  EXPECT_EQ(data::read_disparity(folder / "d.pfm").size(), cv::Size(83, 50));
+  EXPECT_EQ(data::read_image(folder / "d.png").size(), cv::Size(83, 50));
+  // The same from the SGBM baseline, as a 16-bit PNG.
+  result = run_command(bench + " predict --predictor sgbm" + pair + " --out " +
+                       (folder / "s.png").string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("83x50 disparity from sgbm"), std::string::npos) << result.out;
+  // Bad input: a pair of two sizes, an output format that is none.
+  data::write_image(folder / "small.png", testing::make_rgb_image(40, 50, 2));
+  result = run_command(bench + " predict --predictor sgbm --left " + (folder / "l.png").string() +
+                       " --right " + (folder / "small.png").string() + " --out " +
+                       (folder / "x.pfm").string());
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("small.png"), std::string::npos) << result.err;
+  result = run_command(bench + " predict --predictor sgbm" + pair + " --out " +
+                       (folder / "x.txt").string());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+}
+
+TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitThree) {
+  if (!testing::python_torch_available())
+    GTEST_SKIP() << "python3-torch is not installed: this test did not run";
+  testing::TemporaryFolder folder;
+  const std::string synth = ROSE_SYNTH_EXECUTABLE, bench = ROSE_BENCH_EXECUTABLE;
+  const std::string db = (folder / "c.db").string();
+  ASSERT_EQ(run_command(synth + " sample --out " + (folder / "s").string() +
+                        " --frames 2 --size 96x64").exit_code, 0);
+  ASSERT_EQ(run_command(synth + " index --quiet --db " + db + " --dataset kitti2015 --root " +
+                        (folder / "s").string()).exit_code, 0);
+  const fs::path checkpoint = write_small_checkpoint(folder / "small.ckpt");
+  auto result = run_command(bench + " run --quiet --db " + db + " --name ckpt --predictor rose:" +
+                            checkpoint.string() + " --param iters=2");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("scored 2 pairs"), std::string::npos) << result.out;
+
+  // The released scripts save {"model": state_dict, "optimizer", "step", "epoch"}; their
+  // backbone carries the Depth Anything decoder RoSe never runs.
+  model::StateDict released = model::read_weights_file(checkpoint).weights;
+  released["backbone.model.depth_head.scratch.refinenet1.out_conv.weight"] = torch::zeros({8, 8, 1, 1});
+  released["backbone.model.depth_head.scratch.output_conv1.bias"] = torch::zeros({4});
+  testing::torch_save_with_python(released, folder / "released.pth", "", true);
+  result = run_command(bench + " run --quiet --db " + db + " --name released --predictor rose:" +
+                       (folder / "released.pth").string() + " --param iters=2" +
+                       small_parameters());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("released checkpoint"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("2 Depth Anything decoder weights"), std::string::npos) << result.err;
+  SQLite::Database database(db, SQLite::OPEN_READONLY);
+  const auto error_sum = [&](const std::string& name) {
+    SQLite::Statement query(database,
+                            "SELECT sum(c.abs_error_sum), count(*) FROM benchmark_counts c "
+                            "JOIN benchmark_items i ON i.id = c.item_id "
+                            "JOIN benchmarks b ON b.id = i.benchmark_id WHERE b.name = ?");
+    query.bind(1, name);
+    query.executeStep();
+    EXPECT_GT(query.getColumn(1).getInt(), 0);
+    return query.getColumn(0).getDouble();
+  };
+  EXPECT_NEAR(error_sum("released"), error_sum("ckpt"), 1e-6 * error_sum("ckpt"));
+
+  // Read as the full-size network: every mismatch named, exit 3, nothing written.
+  result = run_command(bench + " predict --predictor rose:" + (folder / "released.pth").string() +
+                       " --left " + (folder / "s/training/image_2/000000_10.png").string() +
+                       " --right " + (folder / "s/training/image_3/000000_10.png").string() +
+                       " --out " + (folder / "d.pfm").string());
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("released.pth"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("backbone.model.pretrained.blocks.11.attn.qkv.weight"),
+            std::string::npos);  // missing: the small file has 4 blocks
+  EXPECT_NE(result.err.find("backbone.model.pretrained.pos_embed"), std::string::npos);
+  EXPECT_FALSE(fs::exists(folder / "d.pfm"));
+}
+
+}  // namespace
+}  // namespace rose

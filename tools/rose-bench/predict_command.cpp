@@ -1,0 +1,114 @@
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "commands.h"
+#include "rose/data/disparity_io.h"
+#include "rose/data/error.h"
+#include "rose/data/image_io.h"
+#include "rose/eval/disparity_colors.h"
+#include "rose/eval/predictor.h"
+
+namespace rose::tools::bench {
+
+namespace {
+
+// The largest finite value, the colour scale's top when --max-disp is not given.
+float largest_disparity(const cv::Mat1f& disparity) {
+  float largest = 0.0f;
+  for (const float value : disparity)
+    if (std::isfinite(value)) largest = std::max(largest, value);
+  return largest > 0.0f ? largest : 1.0f;
+}
+
+}  // namespace
+
+void add_predict_command(CLI::App& app, ToolContext&) {
+  struct Options {
+    std::string predictor, left, right, out, color, device = "auto";
+    std::vector<std::string> params;
+    double max_disp = 0.0;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "predict",
+      "Run a predictor on one stereo pair and write its disparity map (.pfm, .npy, or a 16-bit "
+      ".png at 256 per pixel, chosen by the extension of --out), optionally as a coloured "
+      "picture too. Prints the time and peak memory of the prediction.");
+  command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
+  command->add_option("--left", options->left, "Left image")->required();
+  command->add_option("--right", options->right, "Right image")->required();
+  command->add_option("--out", options->out, "Disparity map to write (.pfm, .npy or .png)")
+      ->required();
+  command->add_option("--color", options->color, "Also write the disparity coloured (.png)");
+  command->add_option("--max-disp", options->max_disp,
+                      "Top of the colour scale (default: the largest predicted disparity); also "
+                      "the predictor's search range hint")
+      ->check(positive_number());
+  command->add_option("--param", options->params,
+                      "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
+  command->add_option("--device", options->device, "cpu, cuda or auto (neural predictors)")
+      ->capture_default_str();
+  command->add_flag("--json", options->json, "One JSON object on stdout");
+  command->callback([options] {
+    // Refuse an unwritable output format before the (possibly long) prediction.
+    data::disparity_format_for(options->out);
+    eval::PredictorOptions predictor_options;
+    predictor_options.parameters = parse_parameters(options->params);
+    if (options->max_disp > 0) predictor_options.max_disparity = options->max_disp;
+    predictor_options.device = options->device;
+    const auto predictor = eval::make_predictor(options->predictor, predictor_options);
+
+    eval::PredictionInput input;
+    input.left = data::read_image(options->left);
+    input.right = data::read_image(options->right);
+    if (input.left.size() != input.right.size())
+      throw data::FileError(options->right, "is " + std::to_string(input.right.cols) + "x" +
+                                                std::to_string(input.right.rows) +
+                                                ", the left image " +
+                                                std::to_string(input.left.cols) + "x" +
+                                                std::to_string(input.left.rows));
+    input.size = input.left.size();
+    input.image_path = std::filesystem::path(options->left).filename().string();
+    const eval::MeasuredPrediction measured = eval::predict_measured(*predictor, input);
+    const cv::Mat1f& disparity = measured.prediction.disparity;
+    if (disparity.size() != input.size)
+      throw std::runtime_error(options->predictor + " gave a " + std::to_string(disparity.cols) +
+                               "x" + std::to_string(disparity.rows) + " map for a " +
+                               std::to_string(input.size.width) + "x" +
+                               std::to_string(input.size.height) + " pair");
+    data::write_disparity(options->out, disparity);
+    const float top = options->max_disp > 0 ? static_cast<float>(options->max_disp)
+                                            : largest_disparity(disparity);
+    if (!options->color.empty())
+      data::write_image(options->color, eval::colorize_disparity(disparity, top));
+
+    std::int64_t predicted = 0;
+    for (const float value : disparity) predicted += std::isfinite(value);
+    nlohmann::json json{{"predictor", predictor->id()},
+                        {"version", predictor->version()},
+                        {"out", options->out},
+                        {"width", input.size.width},
+                        {"height", input.size.height},
+                        {"density", static_cast<double>(predicted) /
+                                        static_cast<double>(input.size.area())},
+                        {"seconds", measured.seconds},
+                        {"peak_memory_bytes", measured.peak_memory_bytes}};
+    if (options->json) {
+      std::cout << json.dump() << '\n';
+      return;
+    }
+    std::printf("%s: %dx%d disparity from %s in %.3f s, peak memory %.1f MiB, density %.3f\n",
+                options->out.c_str(), input.size.width, input.size.height,
+                predictor->id().c_str(), measured.seconds,
+                static_cast<double>(measured.peak_memory_bytes) / (1024.0 * 1024.0),
+                json["density"].get<double>());
+  });
+}
+
+}  // namespace rose::tools::bench
