@@ -7,7 +7,8 @@ namespace nn = torch::nn;
 AntiAdverseEnhancementImpl::AntiAdverseEnhancementImpl(int channels, bool filter_amplitude) {
   // The released nesting, kept for its state-dict names: two modules that only hold others.
   const auto combined = register_module("dnc_block_combined", std::make_shared<nn::Module>());
-  const auto selective_holder = combined->register_module("SEMBlock", std::make_shared<nn::Module>());
+  const auto selective_holder =
+      combined->register_module("SEMBlock", std::make_shared<nn::Module>());
   selective_ = SelectiveKernelConv(channels, channels);
   selective_holder->register_module("maxpool_conv", nn::Sequential(selective_));
   channel_attention_ =

@@ -6,14 +6,16 @@ namespace rose::model {
 
 namespace nn = torch::nn;
 
-nn::ModuleList make_context_heads(const std::vector<std::array<int, 3>>& output_dims,
-                                  NormKind norm, int level) {
+nn::ModuleList make_context_heads(const std::vector<std::array<int, 3>>& output_dims, NormKind norm,
+                                  int level) {
   nn::ModuleList heads;
   for (const std::array<int, 3>& dims : output_dims) {
     // output_dims run coarsest first, as the official arguments do.
     const nn::Conv2d conv(nn::Conv2dOptions(128, dims[2 - level], 3).padding(1));
-    if (level < 2) heads->push_back(nn::Sequential(ResidualBlock(128, 128, norm, 1), conv));
-    else heads->push_back(conv);
+    if (level < 2)
+      heads->push_back(nn::Sequential(ResidualBlock(128, 128, norm, 1), conv));
+    else
+      heads->push_back(conv);
   }
   return heads;
 }
@@ -21,8 +23,10 @@ nn::ModuleList make_context_heads(const std::vector<std::array<int, 3>>& output_
 std::vector<torch::Tensor> apply_context_heads(nn::ModuleList& heads, const torch::Tensor& x) {
   std::vector<torch::Tensor> outputs;
   for (const auto& head : *heads) {
-    if (auto sequential = head->as<nn::Sequential>()) outputs.push_back(sequential->forward(x));
-    else outputs.push_back(head->as<nn::Conv2d>()->forward(x));
+    if (auto sequential = head->as<nn::Sequential>())
+      outputs.push_back(sequential->forward(x));
+    else
+      outputs.push_back(head->as<nn::Conv2d>()->forward(x));
   }
   return outputs;
 }

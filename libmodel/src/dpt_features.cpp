@@ -33,18 +33,21 @@ std::vector<torch::Tensor> DptFeaturesImpl::forward(const std::vector<torch::Ten
     const torch::Tensor& t = tokens[i];
     torch::Tensor x = t.permute({0, 2, 1}).reshape({t.size(0), t.size(2), rows, cols});
     x = projects_[i]->as<nn::Conv2d>()->forward(x);
-    if (i == 0) x = resize_layers_[0]->as<nn::ConvTranspose2d>()->forward(x);
-    else if (i == 1) x = resize_layers_[1]->as<nn::ConvTranspose2d>()->forward(x);
-    else if (i == 3) x = resize_layers_[3]->as<nn::Conv2d>()->forward(x);
+    if (i == 0)
+      x = resize_layers_[0]->as<nn::ConvTranspose2d>()->forward(x);
+    else if (i == 1)
+      x = resize_layers_[1]->as<nn::ConvTranspose2d>()->forward(x);
+    else if (i == 3)
+      x = resize_layers_[3]->as<nn::Conv2d>()->forward(x);
     features.push_back(layer_rn_[i]->forward(x));
   }
   return features;
 }
 
 const std::vector<std::string>& unused_dpt_head_prefixes() {
-  static const std::vector<std::string> prefixes{
-      "scratch.refinenet1.", "scratch.refinenet2.", "scratch.refinenet3.",
-      "scratch.refinenet4.", "scratch.output_conv1.", "scratch.output_conv2."};
+  static const std::vector<std::string> prefixes{"scratch.refinenet1.",   "scratch.refinenet2.",
+                                                 "scratch.refinenet3.",   "scratch.refinenet4.",
+                                                 "scratch.output_conv1.", "scratch.output_conv2."};
   return prefixes;
 }
 

@@ -45,8 +45,10 @@ StateDict without_unused_dpt_weights(const StateDict& weights, const std::string
     bool unused = false;
     for (const std::string& part : unused_dpt_head_prefixes())
       unused = unused || name.rfind(head_prefix + part, 0) == 0;
-    if (unused) ++dropped;
-    else kept[name] = tensor;
+    if (unused)
+      ++dropped;
+    else
+      kept[name] = tensor;
   }
   if (left_out) *left_out = dropped;
   return kept;

@@ -57,10 +57,10 @@ FoundationModelConfig foundation_model_preset(const std::string& encoder) {
 }
 
 nlohmann::json to_json(const FoundationModelConfig& config) {
-  return {{"encoder", config.encoder},         {"embed_dim", config.embed_dim},
-          {"depth", config.depth},             {"num_heads", config.num_heads},
-          {"mlp_ratio", config.mlp_ratio},     {"position_grid", config.position_grid},
-          {"taps", config.taps},               {"dpt_channels", config.dpt_channels},
+  return {{"encoder", config.encoder},     {"embed_dim", config.embed_dim},
+          {"depth", config.depth},         {"num_heads", config.num_heads},
+          {"mlp_ratio", config.mlp_ratio}, {"position_grid", config.position_grid},
+          {"taps", config.taps},           {"dpt_channels", config.dpt_channels},
           {"features", config.features}};
 }
 
@@ -73,7 +73,7 @@ FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& js
     if (encoder != "custom") config = foundation_model_preset(encoder);
   }
   const auto four = [&](const std::string& key, const nlohmann::json& value) {
-    std::array<int, 4> numbers;
+    std::array<int, 4> numbers{};
     const std::vector<int> values = integers_of(kWhat, key, value, 4);
     std::copy(values.begin(), values.end(), numbers.begin());
     return numbers;
@@ -82,14 +82,22 @@ FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& js
   for (const auto& [key, value] : json.items()) {
     if (key == "encoder") continue;
     customised = true;
-    if (key == "embed_dim") config.embed_dim = integer_of(kWhat, key, value);
-    else if (key == "depth") config.depth = integer_of(kWhat, key, value);
-    else if (key == "num_heads") config.num_heads = integer_of(kWhat, key, value);
-    else if (key == "mlp_ratio") config.mlp_ratio = integer_of(kWhat, key, value);
-    else if (key == "position_grid") config.position_grid = integer_of(kWhat, key, value);
-    else if (key == "taps") config.taps = four(key, value);
-    else if (key == "dpt_channels") config.dpt_channels = four(key, value);
-    else if (key == "features") config.features = integer_of(kWhat, key, value);
+    if (key == "embed_dim")
+      config.embed_dim = integer_of(kWhat, key, value);
+    else if (key == "depth")
+      config.depth = integer_of(kWhat, key, value);
+    else if (key == "num_heads")
+      config.num_heads = integer_of(kWhat, key, value);
+    else if (key == "mlp_ratio")
+      config.mlp_ratio = integer_of(kWhat, key, value);
+    else if (key == "position_grid")
+      config.position_grid = integer_of(kWhat, key, value);
+    else if (key == "taps")
+      config.taps = four(key, value);
+    else if (key == "dpt_channels")
+      config.dpt_channels = four(key, value);
+    else if (key == "features")
+      config.features = integer_of(kWhat, key, value);
     else
       throw std::invalid_argument(kWhat + ": unknown key '" + key +
                                   "' (encoder, embed_dim, depth, num_heads, mlp_ratio, "

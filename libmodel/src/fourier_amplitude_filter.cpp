@@ -6,8 +6,8 @@ namespace nn = torch::nn;
 
 FourierAmplitudeFilterImpl::FourierAmplitudeFilterImpl(int channels, bool filter_amplitude)
     : filter_amplitude_(filter_amplitude) {
-  conv_layer_ = register_module(
-      "conv_layer", nn::Conv2d(nn::Conv2dOptions(channels, channels, 1).bias(false)));
+  conv_layer_ = register_module("conv_layer",
+                                nn::Conv2d(nn::Conv2dOptions(channels, channels, 1).bias(false)));
 }
 
 torch::Tensor FourierAmplitudeFilterImpl::forward(const torch::Tensor& x) {

@@ -17,14 +17,15 @@ const RaftStereoConfig& validated(const RaftStereoConfig& config) {
 
 RaftStereoImpl::RaftStereoImpl(const RaftStereoConfig& config)
     : config_(validated(config)),
-      cnet_(register_module("cnet", ContextEncoder(std::vector<std::array<int, 3>>{
-                                                       config.hidden_dims, config.hidden_dims},
-                                                   config.context_norm, config.n_downsample))),
+      cnet_(register_module(
+          "cnet",
+          ContextEncoder(std::vector<std::array<int, 3>>{config.hidden_dims, config.hidden_dims},
+                         config.context_norm, config.n_downsample))),
       refinement_(*this, config) {
   if (config_.shared_backbone) {
-    conv2_ = register_module(
-        "conv2", nn::Sequential(ResidualBlock(128, 128, NormKind::kInstance, 1),
-                                nn::Conv2d(nn::Conv2dOptions(128, 256, 3).padding(1))));
+    conv2_ = register_module("conv2",
+                             nn::Sequential(ResidualBlock(128, 128, NormKind::kInstance, 1),
+                                            nn::Conv2d(nn::Conv2dOptions(128, 256, 3).padding(1))));
   } else {
     fnet_ = register_module("fnet", FeatureEncoder(256, NormKind::kInstance, config_.n_downsample));
   }

@@ -38,10 +38,14 @@ namespace {
 
 std::string norm_name(NormKind kind) {
   switch (kind) {
-    case NormKind::kGroup: return "group";
-    case NormKind::kBatch: return "batch";
-    case NormKind::kInstance: return "instance";
-    case NormKind::kNone: return "none";
+    case NormKind::kGroup:
+      return "group";
+    case NormKind::kBatch:
+      return "batch";
+    case NormKind::kInstance:
+      return "instance";
+    case NormKind::kNone:
+      return "none";
   }
   return "";
 }
@@ -65,8 +69,7 @@ nlohmann::json to_json(const RaftStereoConfig& config) {
           {"corr_radius", config.corr_radius},
           {"n_downsample", config.n_downsample},
           {"context_norm", norm_name(config.context_norm)},
-          {"corr_implementation",
-           config.correlation == CorrelationKind::kOnTheFly ? "alt" : "reg"},
+          {"corr_implementation", config.correlation == CorrelationKind::kOnTheFly ? "alt" : "reg"},
           {"shared_backbone", config.shared_backbone},
           {"slow_fast_gru", config.slow_fast_gru}};
 }

@@ -34,8 +34,9 @@ void RoseConfig::validate() const {
   // The foundation features are fused at 1/4, 1/8 and 1/16: the GRU levels at n_downsample 2.
   if (raft.n_downsample != 2) throw std::invalid_argument(kWhat + ": n_downsample must be 2");
   if (raft.shared_backbone)
-    throw std::invalid_argument(kWhat + ": shared_backbone is not part of RoSe (the matching "
-                                        "features come from their own encoder)");
+    throw std::invalid_argument(kWhat +
+                                ": shared_backbone is not part of RoSe (the matching "
+                                "features come from their own encoder)");
 }
 
 RoseVariant rose_variant_from_name(const std::string& name) {
@@ -59,13 +60,18 @@ RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) 
   if (!json.is_object()) throw std::invalid_argument(kWhat + ": not an object");
   nlohmann::json raft = nlohmann::json::object(), vfm = nlohmann::json::object();
   for (const auto& [key, value] : json.items()) {
-    if (key == "raft" && value.is_object()) raft.update(value);
-    else if (key == "vfm" && value.is_object()) vfm.update(value);
-    else if (key == "enhancement") config.enhancement = config_values::boolean_of(kWhat, key, value);
+    if (key == "raft" && value.is_object())
+      raft.update(value);
+    else if (key == "vfm" && value.is_object())
+      vfm.update(value);
+    else if (key == "enhancement")
+      config.enhancement = config_values::boolean_of(kWhat, key, value);
     else if (key == "variant")
       config.variant = rose_variant_from_name(config_values::name_of(kWhat, key, value));
-    else if (is_raft_key(key)) raft[key] = value;
-    else if (is_vfm_key(key)) vfm[key] = value;
+    else if (is_raft_key(key))
+      raft[key] = value;
+    else if (is_vfm_key(key))
+      vfm[key] = value;
     else
       throw std::invalid_argument(kWhat + ": unknown key '" + key +
                                   "' (RAFT-Stereo's options, the foundation model's (encoder, "

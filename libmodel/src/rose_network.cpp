@@ -14,15 +14,14 @@ const RoseConfig& validated(const RoseConfig& config) {
 RoseNetworkImpl::RoseNetworkImpl(const RoseConfig& config)
     : config_(validated(config)),
       backbone_(register_module("backbone", FoundationBackbone(config.vfm))),
-      enhance_block_(config.enhancement ? register_module("enhance_block",
-                                                          AntiAdverseEnhancement(
-                                                              256, config.filters_amplitude()))
-                                        : nullptr),
+      enhance_block_(config.enhancement
+                         ? register_module("enhance_block",
+                                           AntiAdverseEnhancement(256, config.filters_amplitude()))
+                         : nullptr),
       cnet_(register_module(
-          "cnet", FusedContextEncoder(
-                      std::vector<std::array<int, 3>>{config.raft.hidden_dims,
-                                                      config.raft.hidden_dims},
-                      config.raft.context_norm, config.vfm.features))),
+          "cnet", FusedContextEncoder(std::vector<std::array<int, 3>>{config.raft.hidden_dims,
+                                                                      config.raft.hidden_dims},
+                                      config.raft.context_norm, config.vfm.features))),
       refinement_(*this, config.raft),
       fnet_(register_module("fnet", MatchingEncoder(config.vfm.features))) {
   // The foundation model stays frozen, in every step.
@@ -32,8 +31,8 @@ RoseNetworkImpl::RoseNetworkImpl(const RoseConfig& config)
 RoseOutput RoseNetworkImpl::forward(const torch::Tensor& left, const torch::Tensor& right,
                                     int iterations, bool test_mode, bool enhance,
                                     const torch::Tensor& initial_flow) {
-  TORCH_CHECK(left.sizes() == right.sizes(), "left and right images differ in size: ",
-              left.sizes(), " vs ", right.sizes());
+  TORCH_CHECK(left.sizes() == right.sizes(), "left and right images differ in size: ", left.sizes(),
+              " vs ", right.sizes());
   TORCH_CHECK(left.size(2) % 32 == 0 && left.size(3) % 32 == 0,
               "RoSe needs image sizes that are multiples of 32, not ", left.sizes());
   const int64_t batch = left.size(0);
@@ -51,9 +50,8 @@ RoseOutput RoseNetworkImpl::forward(const torch::Tensor& left, const torch::Tens
     output.left_features = enhance_block_->forward(output.left_features);
     output.right_features = enhance_block_->forward(output.right_features);
   }
-  static_cast<RaftStereoOutput&>(output) =
-      refinement_.forward(context, output.left_features, output.right_features, iterations,
-                          test_mode, initial_flow);
+  static_cast<RaftStereoOutput&>(output) = refinement_.forward(
+      context, output.left_features, output.right_features, iterations, test_mode, initial_flow);
   return output;
 }
 

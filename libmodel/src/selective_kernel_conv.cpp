@@ -25,12 +25,12 @@ std::pair<torch::Tensor, torch::Tensor> BranchSelectorImpl::forward(const torch:
       0);
   // The released code spreads by scale factor, not by size; both give H x W when 4 divides them.
   const auto spread = [&](const torch::Tensor& cellwise) {
-    return F::interpolate(
-        cellwise, F::InterpolateFuncOptions()
-                      .scale_factor(std::vector<double>{static_cast<double>(height) / kGrid,
-                                                        static_cast<double>(width) / kGrid})
-                      .mode(torch::kNearest)
-                      .recompute_scale_factor(false));
+    return F::interpolate(cellwise,
+                          F::InterpolateFuncOptions()
+                              .scale_factor(std::vector<double>{static_cast<double>(height) / kGrid,
+                                                                static_cast<double>(width) / kGrid})
+                              .mode(torch::kNearest)
+                              .recompute_scale_factor(false));
   };
   return {spread(weights[0]), spread(weights[1])};
 }

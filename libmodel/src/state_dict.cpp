@@ -49,7 +49,8 @@ StateDictMismatch compare_state_dict(torch::nn::Module& module, const StateDict&
   StateDictMismatch mismatch;
   for (const auto& [name, tensor] : own) {
     const auto found = weights.find(name);
-    if (found == weights.end()) mismatch.missing.push_back(name);
+    if (found == weights.end())
+      mismatch.missing.push_back(name);
     else if (found->second.sizes() != tensor.sizes())
       mismatch.mis_shaped.push_back(name + ": file " + shape_text(found->second) + " vs network " +
                                     shape_text(tensor));
@@ -63,7 +64,8 @@ void load_state_dict(torch::nn::Module& module, const StateDict& weights,
                      const std::string& source) {
   const StateDictMismatch mismatch = compare_state_dict(module, weights);
   if (!mismatch.empty())
-    throw data::MismatchError(source, "the weights do not fit the network:\n" + mismatch.describe());
+    throw data::MismatchError(source,
+                              "the weights do not fit the network:\n" + mismatch.describe());
   torch::NoGradGuard no_grad;
   for (auto& [name, target] : state_dict_of(module)) target.copy_(weights.at(name));
 }

@@ -41,14 +41,14 @@ torch::Tensor VisionTransformerImpl::position_embedding(int64_t rows, int64_t co
                    .mode(torch::kBicubic)
                    .align_corners(false)
                    .recompute_scale_factor(false));
-  TORCH_CHECK(resized.size(2) == rows && resized.size(3) == cols,
-              "position embedding resized to ", resized.sizes(), ", not ", rows, "x", cols);
-  return torch::cat({pos_embed_.slice(1, 0, 1), resized.permute({0, 2, 3, 1}).reshape({1, -1, dim})},
-                    1);
+  TORCH_CHECK(resized.size(2) == rows && resized.size(3) == cols, "position embedding resized to ",
+              resized.sizes(), ", not ", rows, "x", cols);
+  return torch::cat(
+      {pos_embed_.slice(1, 0, 1), resized.permute({0, 2, 3, 1}).reshape({1, -1, dim})}, 1);
 }
 
-std::vector<torch::Tensor> VisionTransformerImpl::intermediate_layers(const torch::Tensor& images,
-                                                                      const std::vector<int>& taps) {
+std::vector<torch::Tensor> VisionTransformerImpl::intermediate_layers(
+    const torch::Tensor& images, const std::vector<int>& taps) {
   const int64_t rows = images.size(2) / config_.patch_size;
   const int64_t cols = images.size(3) / config_.patch_size;
   torch::Tensor x = patch_proj_->forward(images).flatten(2).transpose(1, 2);

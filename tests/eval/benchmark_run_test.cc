@@ -24,9 +24,7 @@ using testing::TemporaryFolder;
 
 class BenchmarkRunTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    catalog_ = testing::index_street_scene(folder_.path(), 3);
-  }
+  void SetUp() override { catalog_ = testing::index_street_scene(folder_.path(), 3); }
 
   // Predictions that equal the ground truth, at dir:/training/image_2/<frame>.png.
   fs::path perfect_predictions() {

@@ -50,7 +50,8 @@ TEST(SgbmPredictor, BeatsAConstantDisparityOnTheStreetScene) {
     std::vector<float> values;
     for (const float d : truth.disparity)
       if (std::isfinite(d)) values.push_back(d);
-    std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2), values.end());
+    std::nth_element(values.begin(), values.begin() + static_cast<long>(values.size() / 2),
+                     values.end());
     const cv::Mat1f constant(frame.left.size(), values[values.size() / 2]);
     constant_counts += *score_disparity(truth, constant).at(Scope::kFilled, Region::kAll);
   }
@@ -64,8 +65,7 @@ TEST(SgbmPredictor, BeatsAConstantDisparityOnTheStreetScene) {
 TEST(SgbmPredictor, RejectsUnknownAndInvalidParameters) {
   EXPECT_THROW(make_predictor("sgbm", with_parameter("blocksize", "5")), data::UsageError);
   EXPECT_THROW(make_predictor("sgbm", with_parameter("block_size", "4")), data::UsageError);
-  EXPECT_THROW(make_predictor("sgbm", with_parameter("num_disparities", "100")),
-               data::UsageError);
+  EXPECT_THROW(make_predictor("sgbm", with_parameter("num_disparities", "100")), data::UsageError);
   EXPECT_NE(make_predictor("sgbm", with_parameter("block_size", "7"))->version(),
             make_predictor("sgbm")->version());
 }

@@ -2,9 +2,9 @@
 // released training scripts' layout as torch.save writes it (made here with python3-torch),
 // scored by rose-bench on the built-in sample.
 
-#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
+#include "predictor_test_support.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/error.h"
 #include "rose/data/image_io.h"
@@ -23,10 +23,9 @@ using testing::run_command;
 
 // A small RoSe: a 4-block ViT of width 16 with a 3x3 position grid, 2 GRU levels.
 const std::map<std::string, std::string> kSmallOptions{
-    {"encoder", "custom"}, {"embed_dim", "16"},      {"depth", "4"},
-    {"num_heads", "2"},    {"position_grid", "3"},   {"taps", "0,1,2,3"},
-    {"dpt_channels", "8"}, {"features", "8"},        {"n_gru_layers", "2"},
-    {"corr_levels", "2"},  {"corr_radius", "2"},     {"variant", "released"}};
+    {"encoder", "custom"},  {"embed_dim", "16"},  {"depth", "4"},        {"num_heads", "2"},
+    {"position_grid", "3"}, {"taps", "0,1,2,3"},  {"dpt_channels", "8"}, {"features", "8"},
+    {"n_gru_layers", "2"},  {"corr_levels", "2"}, {"corr_radius", "2"},  {"variant", "released"}};
 
 model::RoseConfig small_config() {
   nlohmann::json json(kSmallOptions);
@@ -42,12 +41,7 @@ std::string small_parameters() {
 fs::path write_small_checkpoint(const fs::path& path) {
   torch::manual_seed(5);
   model::RoseNetwork network(small_config());
-  model::Checkpoint checkpoint;
-  checkpoint.network = "rose";
-  checkpoint.config = model::to_json(small_config());
-  checkpoint.weights = model::state_dict_of(*network);
-  model::save_checkpoint(path, checkpoint);
-  return path;
+  return testing::write_network_checkpoint(path, "rose", model::to_json(small_config()), *network);
 }
 
 TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
@@ -56,22 +50,16 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
   const auto predictor =
       eval::make_predictor("rose:" + file.string(), {{{"iters", "2"}}, std::nullopt, "cpu"});
   EXPECT_EQ(predictor->id(), "rose");
-  eval::PredictionInput input;
-  input.left = testing::make_rgb_image(70, 45, 1);
-  input.right = testing::make_rgb_image(70, 45, 2);
-  input.size = input.left.size();
-  const eval::Prediction prediction = predictor->predict(input);
-  EXPECT_EQ(prediction.disparity.size(), cv::Size(70, 45));
-  EXPECT_EQ(cv::countNonZero(prediction.disparity == prediction.disparity), 70 * 45);  // no NaN
+  testing::expect_every_pixel_predicted(*predictor, cv::Size(70, 45));
   // A checkpoint carries its configuration; only the variant may be chosen.
-  EXPECT_THROW(eval::make_predictor("rose:" + file.string(),
-                                    {{{"n_gru_layers", "3"}}, std::nullopt, "cpu"}),
-               data::UsageError);
-  EXPECT_THROW(eval::make_predictor("rose:" + file.string(),
-                                    {{{"variant", "best"}}, std::nullopt, "cpu"}),
-               data::UsageError);
-  EXPECT_NO_THROW(eval::make_predictor("rose:" + file.string(),
-                                       {{{"variant", "paper"}}, std::nullopt, "cpu"}));
+  EXPECT_THROW(
+      eval::make_predictor("rose:" + file.string(), {{{"n_gru_layers", "3"}}, std::nullopt, "cpu"}),
+      data::UsageError);
+  EXPECT_THROW(
+      eval::make_predictor("rose:" + file.string(), {{{"variant", "best"}}, std::nullopt, "cpu"}),
+      data::UsageError);
+  EXPECT_NO_THROW(
+      eval::make_predictor("rose:" + file.string(), {{{"variant", "paper"}}, std::nullopt, "cpu"}));
 }
 
 TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {
@@ -113,12 +101,8 @@ TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitThre
   if (!testing::python_torch_available())
     GTEST_SKIP() << "python3-torch is not installed: this test did not run";
   testing::TemporaryFolder folder;
-  const std::string synth = ROSE_SYNTH_EXECUTABLE, bench = ROSE_BENCH_EXECUTABLE;
-  const std::string db = (folder / "c.db").string();
-  ASSERT_EQ(run_command(synth + " sample --out " + (folder / "s").string() +
-                        " --frames 2 --size 96x64").exit_code, 0);
-  ASSERT_EQ(run_command(synth + " index --quiet --db " + db + " --dataset kitti2015 --root " +
-                        (folder / "s").string()).exit_code, 0);
+  const std::string bench = ROSE_BENCH_EXECUTABLE;
+  const std::string db = testing::index_sample_catalog(folder.path());
   const fs::path checkpoint = write_small_checkpoint(folder / "small.ckpt");
   auto result = run_command(bench + " run --quiet --db " + db + " --name ckpt --predictor rose:" +
                             checkpoint.string() + " --param iters=2");
@@ -128,27 +112,19 @@ TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitThre
   // The released scripts save {"model": state_dict, "optimizer", "step", "epoch"}; their
   // backbone carries the Depth Anything decoder RoSe never runs.
   model::StateDict released = model::read_weights_file(checkpoint).weights;
-  released["backbone.model.depth_head.scratch.refinenet1.out_conv.weight"] = torch::zeros({8, 8, 1, 1});
+  released["backbone.model.depth_head.scratch.refinenet1.out_conv.weight"] =
+      torch::zeros({8, 8, 1, 1});
   released["backbone.model.depth_head.scratch.output_conv1.bias"] = torch::zeros({4});
   testing::torch_save_with_python(released, folder / "released.pth", "", true);
-  result = run_command(bench + " run --quiet --db " + db + " --name released --predictor rose:" +
-                       (folder / "released.pth").string() + " --param iters=2" +
-                       small_parameters());
+  result = run_command(bench + " run --quiet --db " + db +
+                       " --name released --predictor rose:" + (folder / "released.pth").string() +
+                       " --param iters=2" + small_parameters());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("released checkpoint"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("2 Depth Anything decoder weights"), std::string::npos) << result.err;
-  SQLite::Database database(db, SQLite::OPEN_READONLY);
-  const auto error_sum = [&](const std::string& name) {
-    SQLite::Statement query(database,
-                            "SELECT sum(c.abs_error_sum), count(*) FROM benchmark_counts c "
-                            "JOIN benchmark_items i ON i.id = c.item_id "
-                            "JOIN benchmarks b ON b.id = i.benchmark_id WHERE b.name = ?");
-    query.bind(1, name);
-    query.executeStep();
-    EXPECT_GT(query.getColumn(1).getInt(), 0);
-    return query.getColumn(0).getDouble();
-  };
-  EXPECT_NEAR(error_sum("released"), error_sum("ckpt"), 1e-6 * error_sum("ckpt"));
+  EXPECT_NEAR(testing::total_absolute_error(db, "released"),
+              testing::total_absolute_error(db, "ckpt"),
+              1e-6 * testing::total_absolute_error(db, "ckpt"));
 
   // Read as the full-size network: every mismatch named, exit 3, nothing written.
   result = run_command(bench + " predict --predictor rose:" + (folder / "released.pth").string() +

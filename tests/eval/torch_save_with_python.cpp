@@ -22,7 +22,8 @@ void torch_save_with_python(const model::StateDict& weights, const std::filesyst
     std::ofstream raw(work / "tensors.bin", std::ios::binary);
     for (const auto& [name, tensor] : weights) {
       const torch::Tensor values = tensor.to(torch::kFloat).contiguous();
-      manifest << prefix << name << ' ' << (tensor.scalar_type() == torch::kLong ? "long" : "float");
+      manifest << prefix << name << ' '
+               << (tensor.scalar_type() == torch::kLong ? "long" : "float");
       for (const auto extent : tensor.sizes()) manifest << ' ' << extent;
       manifest << '\n';
       raw.write(static_cast<const char*>(values.data_ptr()),
@@ -41,11 +42,12 @@ void torch_save_with_python(const model::StateDict& weights, const std::filesyst
       "    t = torch.from_numpy(raw[at:at + n].copy()).view(shape)\n"
       "    state[name] = t.long() if kind == 'long' else t\n"
       "    at += n\n"
-      "torch.save({'model': state, 'optimizer': {}, 'step': 5, 'epoch': 1} if wrap else state, out)\n";
+      "torch.save({'model': state, 'optimizer': {}, 'step': 5, 'epoch': 1} if wrap else state, "
+      "out)\n";
   write_text(work / "save.py", script);
-  const auto result = run_command("/usr/bin/python3 " + (work / "save.py").string() + " " +
-                                  work.string() + " " + path.string() + " " +
-                                  (as_training_checkpoint ? "1" : "0"));
+  const auto result =
+      run_command("/usr/bin/python3 " + (work / "save.py").string() + " " + work.string() + " " +
+                  path.string() + " " + (as_training_checkpoint ? "1" : "0"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   std::filesystem::remove_all(work);
 }

@@ -29,11 +29,13 @@ TEST(TorchScriptPredictor, NormalisesPadsAndCropsBack) {
   TemporaryFolder folder;
   // Output: the left red channel (after normalisation) plus 10 * (padded height % 8 == 0) so the
   // test sees both the normalised value and that the network got a padded input.
-  const fs::path file = save_scripted_module(folder / "net.pt", R"(
+  const fs::path file = save_scripted_module(
+      folder / "net.pt", R"(
 def forward(self, left, right):
     ok = 1.0 if left.size(2) % 8 == 0 and left.size(3) % 8 == 0 else 0.0
     return left[:, 0:1] + 10.0 * ok
-)", R"({"name": "stub", "input_range": [0, 2], "mean": [1, 0, 0], "std": [0.5, 1, 1],
+)",
+      R"({"name": "stub", "input_range": [0, 2], "mean": [1, 0, 0], "std": [0.5, 1, 1],
        "multiple_of": 8})");
   auto predictor = make_predictor("torchscript:" + file.string());
   EXPECT_FALSE(predictor->thread_safe());
@@ -47,12 +49,15 @@ def forward(self, left, right):
 
 TEST(TorchScriptPredictor, PassesIterationsAndFlipsTheSign) {
   TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "iterative.pt", R"(
+  const fs::path file =
+      save_scripted_module(folder / "iterative.pt", R"(
 def forward(self, left, right, iterations: int):
     out = left[:, 0:1] * 0.0 + float(iterations)
     return [out * 0.5, out]
-)", R"({"multiple_of": 4, "iterations": 12, "disparity_sign": -1})");
-  const Prediction prediction = make_predictor("torchscript:" + file.string())->predict(pair(6, 5, 0));
+)",
+                           R"({"multiple_of": 4, "iterations": 12, "disparity_sign": -1})");
+  const Prediction prediction =
+      make_predictor("torchscript:" + file.string())->predict(pair(6, 5, 0));
   EXPECT_FLOAT_EQ(prediction.disparity(4, 5), -12.0f);
 }
 
@@ -61,10 +66,12 @@ TEST(TorchScriptPredictor, AFileWithoutMetadataGetsDefaults) {
   const fs::path file = save_scripted_module(folder / "bare.pt", R"(
 def forward(self, left, right):
     return left[:, 0:1]
-)", "");
+)",
+                                             "");
   // Default input range [0, 1]: red 255 -> 1.
-  EXPECT_FLOAT_EQ(make_predictor("torchscript:" + file.string())->predict(pair(5, 3, 255)).disparity(1, 1),
-                  1.0f);
+  EXPECT_FLOAT_EQ(
+      make_predictor("torchscript:" + file.string())->predict(pair(5, 3, 255)).disparity(1, 1),
+      1.0f);
 }
 
 TEST(TorchScriptPredictor, BrokenModulesGiveErrorsNamingTheFile) {
@@ -72,7 +79,8 @@ TEST(TorchScriptPredictor, BrokenModulesGiveErrorsNamingTheFile) {
   const fs::path wrong_shape = save_scripted_module(folder / "shape.pt", R"(
 def forward(self, left, right):
     return left[:, :, 0:2, 0:2]
-)", "{}");
+)",
+                                                    "{}");
   try {
     make_predictor("torchscript:" + wrong_shape.string())->predict(pair(8, 8, 0));
     FAIL() << "expected an error";
@@ -83,7 +91,8 @@ def forward(self, left, right):
   const fs::path throws = save_scripted_module(folder / "throws.pt", R"(
 def forward(self, left, right):
     return torch.matmul(left, right[:, :, 0:1, 0:1])
-)", "{}");
+)",
+                                               "{}");
   EXPECT_THROW(make_predictor("torchscript:" + throws.string())->predict(pair(8, 8, 0)),
                data::FileError);
   testing::write_text(folder / "junk.pt", "not a zip");

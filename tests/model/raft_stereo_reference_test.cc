@@ -23,9 +23,9 @@ double max_difference_to_official(const RaftStereoConfig& config, int iterations
   testing::fill_deterministic_weights(*network);
   network->eval();
   torch::NoGradGuard no_grad;
-  const RaftStereoOutput output = network->forward(image_tensor(kModelData / "left.ppm"),
-                                                   image_tensor(kModelData / "right.ppm"), iterations,
-                                                   true);
+  const RaftStereoOutput output =
+      network->forward(image_tensor(kModelData / "left.ppm"),
+                       image_tensor(kModelData / "right.ppm"), iterations, true);
   const torch::Tensor reference = testing::npy_tensor(kModelData / expected);
   const torch::Tensor flow = output.flows.back()[0][0];
   EXPECT_EQ(flow.sizes(), reference.sizes());

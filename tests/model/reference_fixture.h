@@ -3,9 +3,9 @@
 // The inputs and expected outputs of the reference tests, as tensors: the street-scene pair of
 // data/ and the .npy files made by scripts/reference/ from the official Python code.
 
-#include <filesystem>
-
 #include <torch/torch.h>
+
+#include <filesystem>
 
 namespace rose::testing {
 

@@ -25,10 +25,14 @@ using testing::kModelData;
 // channels 8/16/24/32 to 16 features, 2 GRU levels, 2 correlation levels of radius 2.
 RoseConfig tiny_config(RoseVariant variant, NormKind context_norm) {
   RoseConfig config;
-  config.vfm = foundation_model_config_from_json(
-      {{"encoder", "custom"}, {"embed_dim", 32}, {"depth", 4}, {"num_heads", 2},
-       {"position_grid", 4}, {"taps", {0, 1, 2, 3}}, {"dpt_channels", {8, 16, 24, 32}},
-       {"features", 16}});
+  config.vfm = foundation_model_config_from_json({{"encoder", "custom"},
+                                                  {"embed_dim", 32},
+                                                  {"depth", 4},
+                                                  {"num_heads", 2},
+                                                  {"position_grid", 4},
+                                                  {"taps", {0, 1, 2, 3}},
+                                                  {"dpt_channels", {8, 16, 24, 32}},
+                                                  {"features", 16}});
   config.raft.n_gru_layers = 2;
   config.raft.corr_levels = 2;
   config.raft.corr_radius = 2;
@@ -38,8 +42,8 @@ RoseConfig tiny_config(RoseVariant variant, NormKind context_norm) {
 }
 
 struct Prediction {
-  torch::Tensor disparity;      // [H, W]
-  torch::Tensor vfm_quarter;    // left view's 1/4 foundation features [C, H/4, W/4]
+  torch::Tensor disparity;    // [H, W]
+  torch::Tensor vfm_quarter;  // left view's 1/4 foundation features [C, H/4, W/4]
 };
 
 Prediction predict(const RoseConfig& config, int iterations) {
@@ -67,7 +71,8 @@ double max_difference(const torch::Tensor& mine, const std::string& expected) {
 }
 
 TEST(RoseNetworkReference, TinyReleasedVariantMatchesTheReleasedCode) {
-  const Prediction prediction = predict(tiny_config(RoseVariant::kReleased, NormKind::kInstance), 3);
+  const Prediction prediction =
+      predict(tiny_config(RoseVariant::kReleased, NormKind::kInstance), 3);
   EXPECT_LE(max_difference(prediction.disparity, "rose_tiny_released_3.npy"), 1e-3);
 }
 
@@ -100,7 +105,8 @@ TEST(RoseNetworkReference, ReleasedStateDictLayoutLoadsByName) {
   }
   ASSERT_EQ(released.size(), 602u);
   std::size_t left_out = 0;
-  const StateDict used = without_unused_dpt_weights(released, "backbone.model.depth_head.", &left_out);
+  const StateDict used =
+      without_unused_dpt_weights(released, "backbone.model.depth_head.", &left_out);
   EXPECT_EQ(left_out, 46u);
   const RoseConfig config = rose_config_of_weights(used, RoseConfig{});
   EXPECT_EQ(config.raft.context_norm, NormKind::kBatch);

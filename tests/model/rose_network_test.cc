@@ -16,9 +16,14 @@ namespace {
 
 RoseConfig tiny_config() {
   RoseConfig config;
-  config.vfm = foundation_model_config_from_json(
-      {{"encoder", "custom"}, {"embed_dim", 16}, {"depth", 4}, {"num_heads", 2},
-       {"position_grid", 3}, {"taps", {0, 1, 2, 3}}, {"dpt_channels", 8}, {"features", 8}});
+  config.vfm = foundation_model_config_from_json({{"encoder", "custom"},
+                                                  {"embed_dim", 16},
+                                                  {"depth", 4},
+                                                  {"num_heads", 2},
+                                                  {"position_grid", 3},
+                                                  {"taps", {0, 1, 2, 3}},
+                                                  {"dpt_channels", 8},
+                                                  {"features", 8}});
   config.raft.n_gru_layers = 2;
   config.raft.corr_levels = 2;
   config.raft.corr_radius = 2;
@@ -37,7 +42,9 @@ double cubic_weight(double distance) {
 
 double bicubic_at(const torch::Tensor& grid, double y, double x) {
   const int64_t size = grid.size(0);
-  const auto clamp = [&](int64_t i) { return std::min<int64_t>(std::max<int64_t>(i, 0), size - 1); };
+  const auto clamp = [&](int64_t i) {
+    return std::min<int64_t>(std::max<int64_t>(i, 0), size - 1);
+  };
   const int64_t y0 = static_cast<int64_t>(std::floor(y)), x0 = static_cast<int64_t>(std::floor(x));
   double value = 0;
   for (int64_t dy = -1; dy <= 2; ++dy)

@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
@@ -46,9 +45,10 @@ void add_predict_command(CLI::App& app, ToolContext&) {
   command->add_option("--out", options->out, "Disparity map to write (.pfm, .npy or .png)")
       ->required();
   command->add_option("--color", options->color, "Also write the disparity coloured (.png)");
-  command->add_option("--max-disp", options->max_disp,
-                      "Top of the colour scale (default: the largest predicted disparity); also "
-                      "the predictor's search range hint")
+  command
+      ->add_option("--max-disp", options->max_disp,
+                   "Top of the colour scale (default: the largest predicted disparity); also "
+                   "the predictor's search range hint")
       ->check(positive_number());
   command->add_option("--param", options->params,
                       "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
@@ -90,22 +90,22 @@ void add_predict_command(CLI::App& app, ToolContext&) {
 
     std::int64_t predicted = 0;
     for (const float value : disparity) predicted += std::isfinite(value);
-    nlohmann::json json{{"predictor", predictor->id()},
-                        {"version", predictor->version()},
-                        {"out", options->out},
-                        {"width", input.size.width},
-                        {"height", input.size.height},
-                        {"density", static_cast<double>(predicted) /
-                                        static_cast<double>(input.size.area())},
-                        {"seconds", measured.seconds},
-                        {"peak_memory_bytes", measured.peak_memory_bytes}};
+    nlohmann::json json{
+        {"predictor", predictor->id()},
+        {"version", predictor->version()},
+        {"out", options->out},
+        {"width", input.size.width},
+        {"height", input.size.height},
+        {"density", static_cast<double>(predicted) / static_cast<double>(input.size.area())},
+        {"seconds", measured.seconds},
+        {"peak_memory_bytes", measured.peak_memory_bytes}};
     if (options->json) {
       std::cout << json.dump() << '\n';
       return;
     }
     std::printf("%s: %dx%d disparity from %s in %.3f s, peak memory %.1f MiB, density %.3f\n",
-                options->out.c_str(), input.size.width, input.size.height,
-                predictor->id().c_str(), measured.seconds,
+                options->out.c_str(), input.size.width, input.size.height, predictor->id().c_str(),
+                measured.seconds,
                 static_cast<double>(measured.peak_memory_bytes) / (1024.0 * 1024.0),
                 json["density"].get<double>());
   });

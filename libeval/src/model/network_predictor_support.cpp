@@ -36,12 +36,25 @@ cv::Mat1f OfficialPadding::crop(const torch::Tensor& padded_disparity) const {
   return result;
 }
 
+Prediction NetworkPredictor::predict(const PredictionInput& input) {
+  const OfficialPadding padding(input.left.rows, input.left.cols);
+  torch::NoGradGuard no_grad;
+  Prediction prediction;
+  prediction.disparity = padding.crop(forward_(padding.pad(input.left), padding.pad(input.right)));
+  return prediction;
+}
+
+std::string network_version(const std::filesystem::path& path, const std::string& weights_hash,
+                            int iterations, const nlohmann::json& config) {
+  return path.filename().string() + " weights:" + weights_hash +
+         " iters:" + std::to_string(iterations) + " " + config.dump();
+}
+
 model::WeightsFile read_weights_for(const std::filesystem::path& path, const std::string& network) {
   model::WeightsFile weights = model::read_weights_file(path);
   if (weights.network && *weights.network != network)
     throw data::UsageError(path.string() + " holds a " + *weights.network +
-                           " network; use the predictor " + *weights.network + ":" +
-                           path.string());
+                           " network; use the predictor " + *weights.network + ":" + path.string());
   weights.weights = model::strip_common_prefix(weights.weights, "module.");
   return weights;
 }

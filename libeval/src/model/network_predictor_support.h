@@ -3,12 +3,14 @@
 // What the predictors of libmodel's networks share: the padding the official evaluations use,
 // the crop back, and reading a weights file meant for one network.
 
-#include <filesystem>
-#include <string>
-
-#include <opencv2/core.hpp>
 #include <torch/torch.h>
 
+#include <filesystem>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "rose/eval/predictor.h"
 #include "rose/model/weights_file.h"
 
 namespace rose::eval {
@@ -28,6 +30,31 @@ class OfficialPadding {
   int height_, width_;
   std::vector<int64_t> padding_;  // left, right, top, bottom
 };
+
+// A predictor around one of libmodel's networks: pads the pair, runs `forward` on the padded
+// [1, 3, H', W'] RGB 0..255 tensors (giving the [H', W'] disparity) without gradients, crops.
+class NetworkPredictor final : public Predictor {
+ public:
+  using Forward =
+      std::function<torch::Tensor(const torch::Tensor& left, const torch::Tensor& right)>;
+
+  // `version` from network_version().
+  NetworkPredictor(std::string id, std::string version, Forward forward)
+      : id_(std::move(id)), version_(std::move(version)), forward_(std::move(forward)) {}
+
+  std::string id() const override { return id_; }
+  std::string version() const override { return version_; }
+  bool thread_safe() const override { return false; }
+  Prediction predict(const PredictionInput& input) override;
+
+ private:
+  std::string id_, version_;
+  Forward forward_;
+};
+
+// What changes a network's output: the file's name and weights, the iterations, the config.
+std::string network_version(const std::filesystem::path& path, const std::string& weights_hash,
+                            int iterations, const nlohmann::json& config);
 
 // The weights of `path` for the network `network` ("raft-stereo", "rose"): a toolkit checkpoint
 // of another network is a UsageError naming the predictor to use.

@@ -12,42 +12,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kConfigKeys[] = {"hidden_dims",   "n_gru_layers",        "corr_levels",
-                                   "corr_radius",   "n_downsample",        "context_norm",
+const char* const kConfigKeys[] = {"hidden_dims",         "n_gru_layers",    "corr_levels",
+                                   "corr_radius",         "n_downsample",    "context_norm",
                                    "corr_implementation", "shared_backbone", "slow_fast_gru"};
-
-class RaftStereoPredictor final : public Predictor {
- public:
-  RaftStereoPredictor(fs::path path, model::RaftStereo network, int iterations,
-                      std::string weights_hash)
-      : path_(std::move(path)),
-        network_(std::move(network)),
-        iterations_(iterations),
-        weights_hash_(std::move(weights_hash)) {}
-
-  std::string id() const override { return "raft-stereo"; }
-  std::string version() const override {
-    return path_.filename().string() + " weights:" + weights_hash_ + " iters:" +
-           std::to_string(iterations_) + " " + model::to_json(network_->config()).dump();
-  }
-  bool thread_safe() const override { return false; }
-
-  Prediction predict(const PredictionInput& input) override {
-    const OfficialPadding padding(input.left.rows, input.left.cols);
-    torch::NoGradGuard no_grad;
-    const model::RaftStereoOutput output = network_->forward(
-        padding.pad(input.left), padding.pad(input.right), iterations_, true);
-    Prediction prediction;
-    prediction.disparity = padding.crop(output.disparity()[0][0]);
-    return prediction;
-  }
-
- private:
-  fs::path path_;
-  model::RaftStereo network_;
-  int iterations_;
-  std::string weights_hash_;
-};
 
 }  // namespace
 
@@ -79,8 +46,13 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   model::RaftStereo network(config);
   model::load_state_dict(*network, weights.weights, path.string());
   network->eval();
-  return std::make_unique<RaftStereoPredictor>(path, std::move(network), iterations,
-                                               model::weights_hash(weights.weights));
+  const std::string version = network_version(path, model::weights_hash(weights.weights),
+                                              iterations, model::to_json(config));
+  return std::make_unique<NetworkPredictor>(
+      "raft-stereo", version,
+      [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
+        return network->forward(left, right, iterations, true).disparity()[0][0];
+      });
 }
 
 }  // namespace rose::eval

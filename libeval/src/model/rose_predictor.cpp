@@ -12,39 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class RosePredictor final : public Predictor {
- public:
-  RosePredictor(fs::path path, model::RoseNetwork network, int iterations, std::string weights_hash)
-      : path_(std::move(path)),
-        network_(std::move(network)),
-        iterations_(iterations),
-        weights_hash_(std::move(weights_hash)) {}
-
-  std::string id() const override { return "rose"; }
-  std::string version() const override {
-    return path_.filename().string() + " weights:" + weights_hash_ + " iters:" +
-           std::to_string(iterations_) + " " + model::to_json(network_->config()).dump();
-  }
-  bool thread_safe() const override { return false; }
-
-  Prediction predict(const PredictionInput& input) override {
-    const OfficialPadding padding(input.left.rows, input.left.cols);
-    torch::NoGradGuard no_grad;
-    const model::RoseOutput output =
-        network_->forward(model::imagenet_normalized(padding.pad(input.left)),
-                          model::imagenet_normalized(padding.pad(input.right)), iterations_, true);
-    Prediction prediction;
-    prediction.disparity = padding.crop(output.disparity()[0][0]);
-    return prediction;
-  }
-
- private:
-  fs::path path_;
-  model::RoseNetwork network_;
-  int iterations_;
-  std::string weights_hash_;
-};
-
 std::string describe(const model::RoseConfig& config) {
   const char* const norms[] = {"group", "batch", "instance", "none"};
   return config.vfm.encoder + " foundation model, " +
@@ -56,8 +23,8 @@ std::string describe(const model::RoseConfig& config) {
 
 }  // namespace
 
-std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path, const PredictorOptions& options,
-                                               std::ostream* log) {
+std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
+                                               const PredictorOptions& options, std::ostream* log) {
   ParameterReader read("rose", options.parameters);
   const int iterations = read.integer("iters", 32, 1, 1000);
   const int threads = read.integer("threads", 0, 0, 1024);
@@ -82,7 +49,8 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path, const Predi
       config = model::rose_config_from_json(*file.config);
     } else {
       config.variant = model::RoseVariant::kReleased;
-      config = model::rose_config_from_json(overrides, model::rose_config_of_weights(weights, config));
+      config =
+          model::rose_config_from_json(overrides, model::rose_config_of_weights(weights, config));
     }
     if (!variant.empty()) config.variant = model::rose_variant_from_name(variant);
   } catch (const std::invalid_argument& error) {
@@ -99,8 +67,16 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path, const Predi
       *log << "; " << left_out << " Depth Anything decoder weights RoSe does not use left out";
     *log << "\n";
   }
-  return std::make_unique<RosePredictor>(path, std::move(network), iterations,
-                                         model::weights_hash(weights));
+  const std::string version =
+      network_version(path, model::weights_hash(weights), iterations, model::to_json(config));
+  return std::make_unique<NetworkPredictor>(
+      "rose", version,
+      [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
+        return network
+            ->forward(model::imagenet_normalized(left), model::imagenet_normalized(right),
+                      iterations, true)
+            .disparity()[0][0];
+      });
 }
 
 }  // namespace rose::eval

@@ -4,10 +4,10 @@
 // two more stride-2 residual layers, and per GRU level one head per output (hidden state and
 // context) at 1/2^downsample (outputs08), twice (outputs16) and four times coarser (outputs32).
 
+#include <torch/torch.h>
+
 #include <array>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "rose/model/feature_encoder.h"
 
@@ -23,7 +23,8 @@ struct ContextFeatures {
 // a residual block and a 3x3 convolution at levels 0 and 1, the convolution alone at level 2.
 torch::nn::ModuleList make_context_heads(const std::vector<std::array<int, 3>>& output_dims,
                                          NormKind norm, int level);
-std::vector<torch::Tensor> apply_context_heads(torch::nn::ModuleList& heads, const torch::Tensor& x);
+std::vector<torch::Tensor> apply_context_heads(torch::nn::ModuleList& heads,
+                                               const torch::Tensor& x);
 
 class ContextEncoderImpl : public torch::nn::Module {
  public:

@@ -6,11 +6,11 @@
 // `features` channels (scratch.layerN_rn). The fusion blocks and depth output of the head are
 // not built; their weights are left out by name when a Depth Anything file is loaded.
 
+#include <torch/torch.h>
+
 #include <array>
 #include <string>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "rose/model/foundation_model_config.h"
 

@@ -5,11 +5,11 @@
 // both views in one batch, resized to 7/8 so the 14-px patch grid lands at 1/16 of the image,
 // and no gradients.
 
+#include <torch/torch.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "rose/model/dpt_features.h"
 #include "rose/model/foundation_model_config.h"

@@ -6,9 +6,8 @@
 // vits, vitb (the paper's) and vitl are Depth Anything V2's; "custom" is for small test networks.
 
 #include <array>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace rose::model {
 
@@ -19,10 +18,10 @@ struct FoundationModelConfig {
   int num_heads = 12;
   int mlp_ratio = 4;
   int patch_size = 14;
-  int position_grid = 37;                       // pos_embed holds grid^2 + 1 entries (518 px)
-  std::array<int, 4> taps{2, 5, 8, 11};         // blocks whose outputs feed the DPT layers
+  int position_grid = 37;                // pos_embed holds grid^2 + 1 entries (518 px)
+  std::array<int, 4> taps{2, 5, 8, 11};  // blocks whose outputs feed the DPT layers
   std::array<int, 4> dpt_channels{96, 192, 384, 768};
-  int features = 128;                           // channels of each scale given to RoSe
+  int features = 128;  // channels of each scale given to RoSe
 
   // Throws std::invalid_argument naming the option.
   void validate() const;

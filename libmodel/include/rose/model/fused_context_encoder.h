@@ -5,10 +5,10 @@
 // (3x3 convolution to 128 channels, instance norm, ReLU) before the hidden-state and context
 // heads. Names follow the released code: vfm_04/08/16 and heads outputs04/08/16.
 
+#include <torch/torch.h>
+
 #include <array>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "rose/model/context_encoder.h"
 #include "rose/model/feature_encoder.h"

@@ -5,9 +5,9 @@
 // concatenated after the foundation model's 1/4 features and projected to 256 channels
 // (3x3 convolution, instance norm, ReLU, 1x1 convolution).
 
-#include <vector>
-
 #include <torch/torch.h>
+
+#include <vector>
 
 namespace rose::model {
 

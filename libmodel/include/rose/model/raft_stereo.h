@@ -19,8 +19,8 @@ class RaftStereoImpl : public torch::nn::Module {
 
   // Images [B, 3, H, W] in 0..255 (RGB), H and W multiples of 2^(n_downsample + 2) at least; the
   // official code pads to 32. `test_mode` upsamples only the last iteration.
-  RaftStereoOutput forward(const torch::Tensor& left, const torch::Tensor& right, int iterations = 12,
-                           bool test_mode = false,
+  RaftStereoOutput forward(const torch::Tensor& left, const torch::Tensor& right,
+                           int iterations = 12, bool test_mode = false,
                            const torch::Tensor& initial_flow = torch::Tensor());
 
   const RaftStereoConfig& config() const { return config_; }
@@ -29,8 +29,8 @@ class RaftStereoImpl : public torch::nn::Module {
   RaftStereoConfig config_;
   ContextEncoder cnet_{nullptr};
   RecurrentRefinement refinement_;
-  FeatureEncoder fnet_{nullptr};            // separate matching encoder
-  torch::nn::Sequential conv2_{nullptr};    // or the head on the shared backbone
+  FeatureEncoder fnet_{nullptr};          // separate matching encoder
+  torch::nn::Sequential conv2_{nullptr};  // or the head on the shared backbone
 };
 TORCH_MODULE(RaftStereo);
 

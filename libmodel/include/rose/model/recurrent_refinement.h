@@ -5,9 +5,9 @@
 // flow and the convex upsampling. It registers `update_block` and `context_zqr_convs` on its
 // owner, the official names.
 
-#include <vector>
-
 #include <torch/torch.h>
+
+#include <vector>
 
 #include "rose/model/context_encoder.h"
 #include "rose/model/raft_stereo_config.h"
@@ -16,8 +16,8 @@
 namespace rose::model {
 
 struct RaftStereoOutput {
-  torch::Tensor low_resolution_flow;      // [B, 2, H / f, W / f] of the last iteration
-  std::vector<torch::Tensor> flows;       // [B, 1, H, W] per iteration (only the last in test mode)
+  torch::Tensor low_resolution_flow;  // [B, 2, H / f, W / f] of the last iteration
+  std::vector<torch::Tensor> flows;   // [B, 1, H, W] per iteration (only the last in test mode)
   // Disparity (positive, left to right) of the last iteration: -flows.back().
   torch::Tensor disparity() const { return -flows.back(); }
 };

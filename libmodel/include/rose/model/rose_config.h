@@ -9,9 +9,8 @@
 //   Fourier step is an identity) and AFEM also runs on clear passes. Checkpoints saved by its
 //   training scripts load and predict as its test-mode forward does.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rose/model/foundation_model_config.h"
 #include "rose/model/raft_stereo_config.h"
@@ -24,7 +23,7 @@ enum class RoseVariant { kPaper, kReleased };
 struct RoseConfig {
   RaftStereoConfig raft = default_raft();
   FoundationModelConfig vfm;
-  bool enhancement = true;           // AFEM on the matching features
+  bool enhancement = true;  // AFEM on the matching features
   RoseVariant variant = RoseVariant::kPaper;
 
   bool filters_amplitude() const { return variant == RoseVariant::kPaper; }

@@ -5,9 +5,9 @@
 // of a 4x4 grid by softmax weights computed from the branches' sum. Names follow the released
 // code (conv1, conv2, BN, IN, selector.fc.0, selector.att_conv1/2).
 
-#include <utility>
-
 #include <torch/torch.h>
+
+#include <utility>
 
 namespace rose::model {
 

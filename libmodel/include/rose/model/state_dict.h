@@ -3,11 +3,11 @@
 // Weights by name, as PyTorch's state_dict() names them ("cnet.layer1.0.conv1.weight"), loaded
 // into a module with every mismatch reported: no partial, silent loads.
 
+#include <torch/torch.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <torch/torch.h>
 
 namespace rose::model {
 
@@ -37,6 +37,7 @@ StateDictMismatch compare_state_dict(torch::nn::Module& module, const StateDict&
 // Copies every tensor of `weights` into `module` (converted to each target's dtype and device).
 // Throws data::MismatchError naming `source`, with StateDictMismatch::describe(), when anything
 // does not match, before anything is copied.
-void load_state_dict(torch::nn::Module& module, const StateDict& weights, const std::string& source);
+void load_state_dict(torch::nn::Module& module, const StateDict& weights,
+                     const std::string& source);
 
 }  // namespace rose::model

@@ -5,9 +5,9 @@
 // pre-norm blocks. Names follow the official code (cls_token, pos_embed, mask_token,
 // patch_embed.proj, blocks.N, norm) so its weights load by name.
 
-#include <vector>
-
 #include <torch/torch.h>
+
+#include <vector>
 
 #include "rose/model/foundation_model_config.h"
 #include "rose/model/vit_block.h"
