@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reference_common import deterministic_fill, read_ppm  # noqa: E402
+from reference_common import deterministic_fill, read_ppm, report_timing  # noqa: E402
 
 
 def main():
@@ -33,6 +33,9 @@ def main():
     parser.add_argument("--radius", type=int, default=4)
     parser.add_argument("--gru-layers", type=int, default=3)
     parser.add_argument("--iters", type=int, default=32)
+    parser.add_argument("--time", type=int, default=0,
+                        help="only time the forward: best of N after a warm-up (bench/model_forward)")
+    parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--corr", default="reg", choices=["reg", "alt"])
     parser.add_argument("--slow-fast-gru", action="store_true")
     parser.add_argument("--shared-backbone", action="store_true")
@@ -53,12 +56,17 @@ def main():
         corr_radius=options.radius, n_downsample=2, context_norm=options.context_norm,
         slow_fast_gru=options.slow_fast_gru, n_gru_layers=options.gru_layers,
         mixed_precision=False)
-    torch.set_num_threads(2)
+    torch.set_num_threads(options.threads)
     network = RAFTStereo(args)
     deterministic_fill(network)
     network.eval()
     left = torch.from_numpy(read_ppm(options.left).copy()).permute(2, 0, 1)[None].float()
     right = torch.from_numpy(read_ppm(options.right).copy()).permute(2, 0, 1)[None].float()
+    if options.time:
+        with torch.no_grad():
+            report_timing(lambda: network(left, right, iters=options.iters, test_mode=True),
+                          options.time)
+        return
     with torch.no_grad():
         _, flow = network(left, right, iters=options.iters, test_mode=True)
     np.save(options.out, flow[0, 0].numpy().astype(np.float32))

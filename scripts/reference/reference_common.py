@@ -52,3 +52,18 @@ def read_ppm(path):
     width, height = int(fields[1]), int(fields[2])
     pixels = np.frombuffer(data, np.uint8, width * height * 3, position + 1)
     return pixels.reshape(height, width, 3)
+
+
+def report_timing(forward, rounds):
+    """For bench/model_forward: the best wall time of `rounds` calls of forward() after one
+    warm-up, and the process's peak resident memory, as one line it parses."""
+    import resource
+    import time
+    forward()
+    best = float("inf")
+    for _ in range(rounds):
+        start = time.perf_counter()
+        forward()
+        best = min(best, time.perf_counter() - start)
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    print(f"timing: seconds={best:.4f} peak_mb={peak_mb:.1f}")

@@ -37,7 +37,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reference_common import deterministic_fill, read_ppm  # noqa: E402
+from reference_common import deterministic_fill, read_ppm, report_timing  # noqa: E402
 
 # The Depth-Anything-V2 presets: ViT size, DPT projection channels, DPT features, tapped blocks.
 VFM_PRESETS = {
@@ -166,6 +166,8 @@ def main():
     parser.add_argument("--levels", type=int, default=4)
     parser.add_argument("--radius", type=int, default=4)
     parser.add_argument("--iters", type=int, default=32)
+    parser.add_argument("--time", type=int, default=0,
+                        help="only time the forward: best of N after a warm-up (bench/model_forward)")
     parser.add_argument("--context-norm", default="instance")
     parser.add_argument("--enhancement", type=int, default=1, choices=[0, 1])
     parser.add_argument("--variant", default="released", choices=["released", "paper"])
@@ -211,6 +213,13 @@ def main():
         with open(options.keys, "w") as keys:
             for name, tensor in sorted(network.state_dict().items()):
                 keys.write(f"{name}\t{','.join(str(size) for size in tensor.shape)}\n")
+
+    if options.time:
+        left, right = read_image(options.left), read_image(options.right)
+        with torch.no_grad():
+            report_timing(lambda: network(left, right, iters=options.iters, test_mode=True),
+                          options.time)
+        return
 
     captured = {}
     network.backbone.register_forward_hook(lambda module, inputs, output: captured.update(vfm=output))

@@ -8,17 +8,19 @@ if(ROSE_WITH_TORCH)
                 DEPS rose::eval ${TORCH_LIBRARIES})
   target_precompile_headers(eval_torchscript_predictor_test REUSE_FROM rose_torchscript)
   rose_add_test(eval_raft_stereo_predictor
-                SOURCES raft_stereo_predictor_test.cc torch_save_with_python.cpp predictor_test_support.cpp
+                SOURCES raft_stereo_predictor_test.cc ${PROJECT_SOURCE_DIR}/tests/model/torch_save_with_python.cpp predictor_test_support.cpp
                 DEPS rose::eval rose::model SQLiteCpp)
   target_precompile_headers(eval_raft_stereo_predictor_test REUSE_FROM rose_model)
+  target_include_directories(eval_raft_stereo_predictor_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
   target_compile_definitions(eval_raft_stereo_predictor_test PRIVATE
     ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
   add_dependencies(eval_raft_stereo_predictor_test rose-bench rose-synth)
 
   rose_add_test(eval_rose_predictor
-                SOURCES rose_predictor_test.cc torch_save_with_python.cpp predictor_test_support.cpp
+                SOURCES rose_predictor_test.cc ${PROJECT_SOURCE_DIR}/tests/model/torch_save_with_python.cpp predictor_test_support.cpp
                 DEPS rose::eval rose::model SQLiteCpp)
   target_precompile_headers(eval_rose_predictor_test REUSE_FROM rose_model)
+  target_include_directories(eval_rose_predictor_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
   target_compile_definitions(eval_rose_predictor_test PRIVATE
     ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
   add_dependencies(eval_rose_predictor_test rose-bench rose-synth)

@@ -13,7 +13,8 @@ target_precompile_headers(model_weights_file_test REUSE_FROM rose_model)
 target_compile_definitions(model_weights_file_test PRIVATE
   ROSE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-rose_add_test(model_rose_network SOURCES rose_network_test.cc DEPS rose::model)
+rose_add_test(model_rose_network SOURCES rose_network_test.cc torch_save_with_python.cpp
+              DEPS rose::model)
 target_precompile_headers(model_rose_network_test REUSE_FROM rose_model)
 
 rose_add_test(model_rose_network_reference

@@ -6,10 +6,13 @@
 
 #include <cmath>
 
+#include "rose/data/error.h"
 #include "rose/model/fourier_amplitude_filter.h"
 #include "rose/model/selective_kernel_conv.h"
 #include "rose/model/state_dict.h"
 #include "rose/model/vision_transformer.h"
+#include "test_support.h"
+#include "torch_save_with_python.h"
 
 namespace rose::model {
 namespace {
@@ -171,6 +174,31 @@ TEST(RoseNetwork, WeightsRoundTripAndMismatchesAreReportedInFull) {
     EXPECT_NE(message.find("cnet.vfm_16.0.bias"), std::string::npos) << message;
     EXPECT_NE(message.find("fnet.final_output.3.weight"), std::string::npos) << message;
   }
+}
+
+// A Depth Anything V2 file as its authors save it: the encoder, the whole DPT head (whose decoder
+// RoSe does not build), a "module." prefix here.
+TEST(FoundationModel, LoadsADepthAnythingFileWithItsUnusedDecoder) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  testing::TemporaryFolder folder;
+  torch::manual_seed(7);
+  DepthAnythingEncoder source(tiny_config().vfm);
+  StateDict weights = state_dict_of(*source);
+  weights["depth_head.scratch.refinenet4.resConfUnit1.conv1.weight"] = torch::zeros({8, 8, 3, 3});
+  weights["depth_head.scratch.output_conv2.0.bias"] = torch::zeros({4});
+  testing::torch_save_with_python(weights, folder / "depth_anything_v2_tiny.pth", "module.");
+  DepthAnythingEncoder loaded(tiny_config().vfm);
+  load_depth_anything_weights(loaded, folder / "depth_anything_v2_tiny.pth");
+  torch::NoGradGuard no_grad;
+  const torch::Tensor images = torch::randn({1, 3, 56, 84});
+  const auto expected = source->forward(images), actual = loaded->forward(images);
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_TRUE(torch::equal(expected[i], actual[i]));
+  // A file for another size of model names what does not fit.
+  FoundationModelConfig larger = tiny_config().vfm;
+  larger.embed_dim = 32;
+  DepthAnythingEncoder other(larger);
+  EXPECT_THROW(load_depth_anything_weights(other, folder / "depth_anything_v2_tiny.pth"),
+               data::MismatchError);
 }
 
 TEST(RoseConfig, ValidatesAndReadsFlatKeys) {

@@ -1,0 +1,211 @@
+// The networks of libmodel against their official PyTorch implementations in eager mode, and
+// LibTorch with Debian's reference BLAS against OpenBLAS: seconds per forward (best of --rounds
+// after a warm-up) and peak resident memory, side by side in one run, with the ratios.
+//
+//   model_forward [--rounds 2] [--threads 2] [--iters 8] [--kitti-iters 4]
+//                 [--raft-official DIR] [--rose-official DIR]
+//
+// DIR: the official code (princeton-vl/RAFT-Stereo holding core/; the released RoSe code holding
+// models/), run through scripts/reference/*.py --time with Debian's python3-torch at the same
+// thread count. Without a DIR that comparison is skipped. Every measurement runs in its own
+// process so that each peak memory is its own; the BLAS comparison runs the same process under
+// LD_LIBRARY_PATH pointing at each BLAS (the ViT-B foundation model, whose attention and MLPs are
+// matrix products; convolutions go through oneDNN either way).
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <torch/torch.h>
+
+#include "bench_support.h"
+#include "rose/model/raft_stereo.h"
+#include "rose/model/rose_network.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Timing {
+  double seconds = NAN;
+  double peak_mb = NAN;
+};
+
+double peak_resident_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return NAN;
+}
+
+template <typename Forward>
+Timing time_forward(Forward forward, int rounds) {
+  torch::NoGradGuard no_grad;
+  forward();  // warm-up
+  Timing timing;
+  timing.seconds = INFINITY;
+  for (int i = 0; i < rounds; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    forward();
+    timing.seconds = std::min(timing.seconds, rose::bench::seconds_since(start));
+  }
+  timing.peak_mb = peak_resident_mb();
+  return timing;
+}
+
+// One measurement in this process: "raft", "rose" or "vfm" (the foundation model alone).
+int run_child(const std::string& network, int height, int width, int iterations, int rounds) {
+  torch::manual_seed(0);
+  const torch::Tensor left = torch::rand({1, 3, height, width});
+  const torch::Tensor right = torch::rand({1, 3, height, width});
+  Timing timing;
+  if (network == "raft") {
+    rose::model::RaftStereo raft;
+    raft->eval();
+    timing = time_forward([&] { raft->forward(left * 255, right * 255, iterations, true); }, rounds);
+  } else {
+    rose::model::RoseConfig config;
+    config.variant = rose::model::RoseVariant::kReleased;  // as the official script runs it
+    rose::model::RoseNetwork rose(config);
+    rose->eval();
+    if (network == "vfm")
+      timing = time_forward([&] { rose->backbone()->forward(torch::cat({left, right})); }, rounds);
+    else
+      timing = time_forward([&] { rose->forward(left, right, iterations, true); }, rounds);
+  }
+  std::printf("timing: seconds=%.4f peak_mb=%.1f\n", timing.seconds, timing.peak_mb);
+  return 0;
+}
+
+// Runs `command` and reads the "timing:" line it prints.
+std::optional<Timing> measure(const std::string& command) {
+  std::FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return std::nullopt;
+  std::optional<Timing> timing;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe)) {
+    Timing parsed;
+    if (std::sscanf(line, "timing: seconds=%lf peak_mb=%lf", &parsed.seconds, &parsed.peak_mb) == 2)
+      timing = parsed;
+  }
+  const int status = pclose(pipe);
+  if (status != 0) return std::nullopt;
+  return timing;
+}
+
+// A smooth random RGB pair as binary PPMs (the one format the reference scripts read).
+void write_pair(const fs::path& folder, int height, int width) {
+  cv::Mat image(height, width, CV_8UC3);
+  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 3.0);
+  cv::imwrite((folder / "left.ppm").string(), image);
+  cv::Mat shifted;
+  cv::warpAffine(image, shifted, cv::Mat1d({2, 3}, {1, 0, -6, 0, 1, 0}), image.size(),
+                 cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::imwrite((folder / "right.ppm").string(), shifted);
+}
+
+std::string format(double value, const char* pattern) {
+  if (!std::isfinite(value)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const rose::bench::Flags flags(argc, argv);
+  const int rounds = flags.integer("--rounds", 2);
+  const int threads = flags.integer("--threads", 2);
+  torch::set_num_threads(threads);
+  const fs::path child = flags.path("--child", "");
+  if (!child.empty())
+    return run_child(child.string(), flags.integer("--height", 256), flags.integer("--width", 512),
+                     flags.integer("--iters", 8), rounds);
+
+  const std::string self = fs::canonical("/proc/self/exe").string();
+  const std::string common =
+      " --rounds " + std::to_string(rounds) + " --threads " + std::to_string(threads);
+  const fs::path scripts = fs::path(ROSE_SOURCE_DIR) / "scripts" / "reference";
+  const fs::path raft_official = flags.path("--raft-official", "");
+  const fs::path rose_official = flags.path("--rose-official", "");
+  const fs::path work = fs::temp_directory_path() / "rose-bench-model-forward";
+  fs::create_directories(work);
+
+  std::printf("LibTorch (C++) against the official PyTorch code in eager mode, %d thread(s), "
+              "best of %d after a warm-up\n",
+              threads, rounds);
+  std::printf("%-12s %-10s %5s %10s %10s %7s %9s %9s\n", "network", "size", "iters", "C++ s",
+              "PyTorch s", "ratio", "C++ MB", "Py MB");
+  struct Size {
+    int height, width, iterations;
+  };
+  const Size sizes[] = {{256, 512, flags.integer("--iters", 8)},
+                        {384, 1248, flags.integer("--kitti-iters", 4)}};  // KITTI, padded to 32
+  for (const Size& size : sizes) {
+    write_pair(work, size.height, size.width);
+    const std::string pair = " --left " + (work / "left.ppm").string() + " --right " +
+                             (work / "right.ppm").string() + " --iters " +
+                             std::to_string(size.iterations) + " --threads " +
+                             std::to_string(threads) + " --time " + std::to_string(rounds);
+    for (const std::string network : {"raft", "rose"}) {
+      const auto mine = measure(self + " --child " + network + " --height " +
+                                std::to_string(size.height) + " --width " +
+                                std::to_string(size.width) + " --iters " +
+                                std::to_string(size.iterations) + common);
+      std::optional<Timing> official;
+      const fs::path& folder = network == "raft" ? raft_official : rose_official;
+      if (!folder.empty()) {
+        const std::string script =
+            (scripts / (network == "raft" ? "raft_stereo_reference.py" : "rose_reference.py"))
+                .string();
+        official = measure("/usr/bin/python3 " + script + " --official " + folder.string() + pair +
+                           " --out " + (work / "unused").string());
+      }
+      const Timing a = mine.value_or(Timing{}), b = official.value_or(Timing{});
+      std::printf("%-12s %4dx%-5d %5d %10s %10s %7s %9s %9s\n",
+                  network == "raft" ? "RAFT-Stereo" : "RoSe", size.height, size.width,
+                  size.iterations, format(a.seconds, "%.3f").c_str(),
+                  format(b.seconds, "%.3f").c_str(), format(a.seconds / b.seconds, "%.2f").c_str(),
+                  format(a.peak_mb, "%.0f").c_str(), format(b.peak_mb, "%.0f").c_str());
+    }
+  }
+
+  std::printf("\nThe ViT-B foundation model (both views, 256x512) with each BLAS\n");
+  const fs::path libraries = "/usr/lib/x86_64-linux-gnu";
+  const auto with_blas = [&](const std::string& folders) -> std::optional<Timing> {
+    return measure("LD_LIBRARY_PATH=" + folders + " " + self + " --child vfm --height 256" +
+                   " --width 512" + common);
+  };
+  const bool reference_present = fs::exists(libraries / "blas" / "libblas.so.3");
+  const bool openblas_present = fs::exists(libraries / "openblas-pthread" / "libblas.so.3");
+  const auto reference = reference_present
+                             ? with_blas((libraries / "blas").string() + ":" +
+                                         (libraries / "lapack").string())
+                             : std::nullopt;
+  const auto openblas =
+      openblas_present ? with_blas((libraries / "openblas-pthread").string()) : std::nullopt;
+  const auto installed = measure(self + " --child vfm --height 256 --width 512" + common);
+  const auto row = [](const char* name, const std::optional<Timing>& timing, const char* note) {
+    std::printf("%-26s %10s s %9s MB  %s\n", name,
+                timing ? format(timing->seconds, "%.3f").c_str() : "-",
+                timing ? format(timing->peak_mb, "%.0f").c_str() : "-", note);
+  };
+  row("reference BLAS (libblas3)", reference, reference_present ? "" : "(not installed)");
+  row("OpenBLAS (pthread)", openblas, openblas_present ? "" : "(libopenblas0-pthread not installed)");
+  row("as installed", installed, "(the alternatives system's choice)");
+  if (reference && openblas)
+    std::printf("reference / OpenBLAS = %.2f (how much faster OpenBLAS is)\n",
+                reference->seconds / openblas->seconds);
+  return 0;
+}
