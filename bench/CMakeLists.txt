@@ -7,7 +7,11 @@ if(ROSE_WITH_TORCH)
   target_precompile_headers(translator_throughput REUSE_FROM rose_torchscript)
 endif()
 if(ROSE_WITH_TORCH)
-  rose_add_executable(model_forward SOURCES model_forward.cpp DEPS rose::model opencv_imgcodecs)
+  # The same weights as the official code is given: the tests' deterministic pattern.
+  rose_add_executable(model_forward
+    SOURCES model_forward.cpp ${PROJECT_SOURCE_DIR}/tests/model/deterministic_weights.cpp
+    DEPS rose::model opencv_imgcodecs)
+  target_include_directories(model_forward PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
   target_precompile_headers(model_forward REUSE_FROM rose_model)
   target_compile_definitions(model_forward PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

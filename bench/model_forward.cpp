@@ -7,7 +7,9 @@
 //
 // DIR: the official code (princeton-vl/RAFT-Stereo holding core/; the released RoSe code holding
 // models/), run through scripts/reference/*.py --time with Debian's python3-torch at the same
-// thread count. Without a DIR that comparison is skipped. Every measurement runs in its own
+// thread count, on the same pair and with the same weights (the deterministic pattern of
+// tests/model/deterministic_weights.cpp): the same arithmetic on the same numbers, so that
+// neither side is timed on values the other never sees (denormals cost). Without a DIR that comparison is skipped. Every measurement runs in its own
 // process so that each peak memory is its own; the BLAS comparison runs the same process under
 // LD_LIBRARY_PATH pointing at each BLAS (the ViT-B foundation model, whose attention and MLPs are
 // matrix products; convolutions go through oneDNN either way).
@@ -28,6 +30,8 @@
 #include <torch/torch.h>
 
 #include "bench_support.h"
+#include "deterministic_weights.h"
+#include "rose/data/image_io.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/model/rose_network.h"
 
@@ -62,25 +66,41 @@ Timing time_forward(Forward forward, int rounds) {
   return timing;
 }
 
-// One measurement in this process: "raft", "rose" or "vfm" (the foundation model alone).
-int run_child(const std::string& network, int height, int width, int iterations, int rounds) {
-  torch::manual_seed(0);
-  const torch::Tensor left = torch::rand({1, 3, height, width});
-  const torch::Tensor right = torch::rand({1, 3, height, width});
+// An 8-bit RGB image as [1, 3, H, W] float values 0..255.
+torch::Tensor image_tensor(const fs::path& path) {
+  const cv::Mat rgb = rose::data::read_image(path);
+  cv::Mat floats;
+  rgb.convertTo(floats, CV_32FC3);
+  return torch::from_blob(floats.data, {1, rgb.rows, rgb.cols, 3}, torch::kFloat)
+      .permute({0, 3, 1, 2})
+      .clone();
+}
+
+// One measurement in this process on the pair in `folder`: "raft", "rose" or "vfm" (the
+// foundation model alone).
+int run_child(const std::string& network, const fs::path& folder, int iterations, int rounds) {
+  const torch::Tensor left = image_tensor(folder / "left.ppm");
+  const torch::Tensor right = image_tensor(folder / "right.ppm");
   Timing timing;
   if (network == "raft") {
     rose::model::RaftStereo raft;
+    rose::testing::fill_deterministic_weights(*raft);
     raft->eval();
-    timing = time_forward([&] { raft->forward(left * 255, right * 255, iterations, true); }, rounds);
+    timing = time_forward([&] { raft->forward(left, right, iterations, true); }, rounds);
   } else {
     rose::model::RoseConfig config;
     config.variant = rose::model::RoseVariant::kReleased;  // as the official script runs it
     rose::model::RoseNetwork rose(config);
+    rose::testing::fill_deterministic_weights(*rose);
     rose->eval();
+    const torch::Tensor left_input = rose::model::imagenet_normalized(left);
+    const torch::Tensor right_input = rose::model::imagenet_normalized(right);
     if (network == "vfm")
-      timing = time_forward([&] { rose->backbone()->forward(torch::cat({left, right})); }, rounds);
+      timing = time_forward(
+          [&] { rose->backbone()->forward(torch::cat({left_input, right_input})); }, rounds);
     else
-      timing = time_forward([&] { rose->forward(left, right, iterations, true); }, rounds);
+      timing = time_forward(
+          [&] { rose->forward(left_input, right_input, iterations, true); }, rounds);
   }
   std::printf("timing: seconds=%.4f peak_mb=%.1f\n", timing.seconds, timing.peak_mb);
   return 0;
@@ -130,8 +150,7 @@ int main(int argc, char** argv) {
   torch::set_num_threads(threads);
   const fs::path child = flags.path("--child", "");
   if (!child.empty())
-    return run_child(child.string(), flags.integer("--height", 256), flags.integer("--width", 512),
-                     flags.integer("--iters", 8), rounds);
+    return run_child(child.string(), flags.path("--pair", ""), flags.integer("--iters", 8), rounds);
 
   const std::string self = fs::canonical("/proc/self/exe").string();
   const std::string common =
@@ -159,10 +178,8 @@ int main(int argc, char** argv) {
                              std::to_string(size.iterations) + " --threads " +
                              std::to_string(threads) + " --time " + std::to_string(rounds);
     for (const std::string network : {"raft", "rose"}) {
-      const auto mine = measure(self + " --child " + network + " --height " +
-                                std::to_string(size.height) + " --width " +
-                                std::to_string(size.width) + " --iters " +
-                                std::to_string(size.iterations) + common);
+      const auto mine = measure(self + " --child " + network + " --pair " + work.string() +
+                                " --iters " + std::to_string(size.iterations) + common);
       std::optional<Timing> official;
       const fs::path& folder = network == "raft" ? raft_official : rose_official;
       if (!folder.empty()) {
@@ -182,10 +199,11 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\nThe ViT-B foundation model (both views, 256x512) with each BLAS\n");
+  write_pair(work, 256, 512);
   const fs::path libraries = "/usr/lib/x86_64-linux-gnu";
   const auto with_blas = [&](const std::string& folders) -> std::optional<Timing> {
-    return measure("LD_LIBRARY_PATH=" + folders + " " + self + " --child vfm --height 256" +
-                   " --width 512" + common);
+    return measure("LD_LIBRARY_PATH=" + folders + " " + self + " --child vfm --pair " +
+                   work.string() + common);
   };
   const bool reference_present = fs::exists(libraries / "blas" / "libblas.so.3");
   const bool openblas_present = fs::exists(libraries / "openblas-pthread" / "libblas.so.3");
@@ -195,7 +213,7 @@ int main(int argc, char** argv) {
                              : std::nullopt;
   const auto openblas =
       openblas_present ? with_blas((libraries / "openblas-pthread").string()) : std::nullopt;
-  const auto installed = measure(self + " --child vfm --height 256 --width 512" + common);
+  const auto installed = measure(self + " --child vfm --pair " + work.string() + common);
   const auto row = [](const char* name, const std::optional<Timing>& timing, const char* note) {
     std::printf("%-26s %10s s %9s MB  %s\n", name,
                 timing ? format(timing->seconds, "%.3f").c_str() : "-",

@@ -51,7 +51,7 @@ TEST(RaftStereoReference, SharedBackboneSlowFastTwoLevelsMatchesTheOfficialCode)
   config.n_gru_layers = 2;
   config.slow_fast_gru = true;
   config.shared_backbone = true;
-  config.context_norm = NormKind::kGroup;
+  config.context_norm = NormKind::kBatch;
   config.corr_levels = 3;
   config.corr_radius = 3;
   EXPECT_LE(max_difference_to_official(config, 6, "raft_variant_6.npy"), 1e-3);
