@@ -92,6 +92,12 @@ TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {
                        (folder / "x.pfm").string());
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("small.png"), std::string::npos) << result.err;
+  // An output that is an input: refused before anything is written, the image untouched.
+  const auto before = testing::read_bytes(folder / "l.png");
+  result = run_command(bench + " predict --predictor sgbm" + pair + " --out " +
+                       (folder / "d.pfm").string() + " --color " + (folder / "l.png").string());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(testing::read_bytes(folder / "l.png"), before);
   result = run_command(bench + " predict --predictor sgbm" + pair + " --out " +
                        (folder / "x.txt").string());
   EXPECT_EQ(result.exit_code, 2) << result.err;

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -58,6 +59,13 @@ void add_predict_command(CLI::App& app, ToolContext&) {
   command->callback([options] {
     // Refuse an unwritable output format before the (possibly long) prediction.
     data::disparity_format_for(options->out);
+    // Never write over the pair itself (the same file under another name included).
+    for (const std::string* output : {&options->out, &options->color})
+      for (const std::string* input : {&options->left, &options->right})
+        if (!output->empty() && std::filesystem::weakly_canonical(*output) ==
+                                    std::filesystem::weakly_canonical(*input))
+          throw data::UsageError("'" + *output + "' is the input image " + *input +
+                                 "; choose another output");
     eval::PredictorOptions predictor_options;
     predictor_options.parameters = parse_parameters(options->params);
     if (options->max_disp > 0) predictor_options.max_disparity = options->max_disp;

@@ -13,9 +13,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string describe(const model::RoseConfig& config) {
-  const char* const norms[] = {"group", "batch", "instance", "none"};
   return config.vfm.encoder + " foundation model, " +
-         norms[static_cast<int>(config.raft.context_norm)] + "-norm context, " +
+         model::to_json(config.raft)["context_norm"].get<std::string>() + "-norm context, " +
          std::to_string(config.raft.n_gru_layers) + " GRU levels, " +
          (config.enhancement ? "AFEM" : "no AFEM") + ", variant " +
          model::rose_variant_name(config.variant);
