@@ -34,11 +34,13 @@ rose_add_library(data
     src/procedural_noise.cpp
     src/progress.cpp
     src/recording_pipeline.cpp
+    src/rendition_store.cpp
     src/sample_inspection.cpp
     src/sample_json.cpp
     src/stereo_sample.cpp
     src/street_scene.cpp
     src/street_scene_dataset.cpp
+    src/training_log.cpp
     src/yaml_file.cpp
     ${ROSE_VERSION_CPP}
   PUBLIC_DEPS

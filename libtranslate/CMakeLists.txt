@@ -10,7 +10,6 @@ rose_add_library(translate
     src/rain_translator.cpp
     src/rendition_export.cpp
     src/rendition_report.cpp
-    src/rendition_store.cpp
     src/scene_geometry.cpp
     src/snow_translator.cpp
     src/stereo_consistency.cpp

@@ -152,6 +152,35 @@ const std::vector<const char*> kMigrations = {
       ALTER TABLE runs ADD COLUMN pid INTEGER;
       ALTER TABLE runs ADD COLUMN host TEXT;
     )sql",
+    // 6: training runs (rose-train): one row per output folder, the loss of every logged step
+    // and the validation scores per weather split.
+    R"sql(
+      CREATE TABLE training_runs (
+        id INTEGER PRIMARY KEY,
+        out_dir TEXT NOT NULL UNIQUE,             -- absolute
+        name TEXT NOT NULL,
+        step_kind TEXT NOT NULL,                  -- pretrain, photometric, self, distill
+        recipe_json TEXT NOT NULL,
+        run_id INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')));
+      CREATE TABLE training_steps (
+        training_run_id INTEGER NOT NULL REFERENCES training_runs(id) ON DELETE CASCADE,
+        step INTEGER NOT NULL,                    -- 1-based: the number of updates done
+        loss REAL NOT NULL,
+        lr REAL NOT NULL,
+        terms_json TEXT NOT NULL,
+        samples_per_s REAL NOT NULL,
+        skipped INTEGER NOT NULL,
+        PRIMARY KEY (training_run_id, step)) WITHOUT ROWID;
+      CREATE TABLE training_validations (
+        training_run_id INTEGER NOT NULL REFERENCES training_runs(id) ON DELETE CASCADE,
+        step INTEGER NOT NULL,
+        split_label TEXT NOT NULL,
+        pairs INTEGER NOT NULL,
+        epe REAL,
+        bad_3 REAL,
+        PRIMARY KEY (training_run_id, step, split_label)) WITHOUT ROWID;
+    )sql",
 };
 
 }  // namespace

@@ -21,14 +21,24 @@ std::string format_duration(double seconds) {
 
 }  // namespace
 
-Progress::Progress(std::string label, std::size_t total, std::ostream& stream, bool quiet)
+Progress::Progress(std::string label, std::size_t total, std::ostream& stream, bool quiet,
+                   std::size_t already_done)
     : label_(std::move(label)),
       total_(total),
       stream_(stream),
       quiet_(quiet),
       terminal_(&stream == &std::cerr && ::isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()),
-      last_print_(start_) {}
+      last_print_(start_),
+      last_printed_(already_done),
+      already_done_(already_done) {
+  done_ = already_done;
+}
+
+void Progress::set_note(std::string note) {
+  std::lock_guard lock(print_mutex_);
+  note_ = std::move(note);
+}
 
 Progress::~Progress() { finish(); }
 
@@ -63,11 +73,13 @@ void Progress::print(std::size_t done, bool final) {
   last_print_ = now;
   last_printed_ = done;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+  const std::size_t done_here = done - std::min(done, already_done_);
+  const double rate = elapsed > 0 ? static_cast<double>(done_here) / elapsed : 0.0;
   const double eta = rate > 0 && total_ > done ? static_cast<double>(total_ - done) / rate : 0.0;
-  char tail[96];
-  std::snprintf(tail, sizeof tail, "%.1f/s, %s %s", rate, final ? "took" : "ETA",
+  char timing[96];
+  std::snprintf(timing, sizeof timing, "%.1f/s, %s %s", rate, final ? "took" : "ETA",
                 format_duration(final ? elapsed : eta).c_str());
+  const std::string tail = note_.empty() ? std::string(timing) : std::string(timing) + ", " + note_;
   if (terminal_) {
     const int width = 30;
     const int filled = total_ ? static_cast<int>(width * done / total_) : width;

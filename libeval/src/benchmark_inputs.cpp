@@ -58,8 +58,8 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
                selection.labels.end();
   };
 
-  std::map<std::int64_t, std::vector<translate::RenditionRecord>> renditions;
-  for (translate::RenditionRecord& record : translate::RenditionStore(catalog).all())
+  std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
+  for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
     if (record.status == "done") renditions[record.sample_id].push_back(std::move(record));
 
   DefaultSeverities defaults(preset_folder);
@@ -72,8 +72,8 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
     if (wanted(row.sample.weather)) result.inputs.push_back({&row, std::nullopt, row.sample.weather});
     const auto found = renditions.find(row.sample.id);
     if (found == renditions.end()) continue;
-    for (const translate::RenditionRecord& record : found->second) {
-      if (!translate::made_from_current_files(record.sample_fingerprint, row)) continue;
+    for (const data::RenditionRecord& record : found->second) {
+      if (!data::made_from_current_files(record.sample_fingerprint, row)) continue;
       // Severity 0: a translator without presets (a network), named in the label.
       const std::string label =
           record.severity == 0

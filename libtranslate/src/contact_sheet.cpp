@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/image_io.h"
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
@@ -48,9 +48,9 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
   std::vector<std::string> ignored;
   std::vector<std::string>& unreadable = problems ? *problems : ignored;
   // One column per output folder: a weather at one severity, or one network's weather.
-  std::map<std::int64_t, std::map<std::string, RenditionRecord>> by_sample;
+  std::map<std::int64_t, std::map<std::string, data::RenditionRecord>> by_sample;
   std::set<std::string> weathers;
-  for (RenditionRecord& r : RenditionStore(catalog).all()) {
+  for (data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
     const std::string column = r.folder.empty() ? r.weather : r.folder;
     weathers.insert(column);
     by_sample[r.sample_id][column] = std::move(r);
@@ -85,7 +85,7 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
         sheet(target).setTo(cv::Scalar(80, 80, 80));
         continue;
       }
-      const RenditionRecord& r = found->second;
+      const data::RenditionRecord& r = found->second;
       draw(sheet, target, fs::path(r.output_root) / r.left_path, unreadable);
       if (r.consistency) {
         char score[32];

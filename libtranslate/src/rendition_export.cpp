@@ -8,7 +8,7 @@
 #include "rose/data/atomic_file.h"
 #include "rose/data/error.h"
 #include "rose/data/path_safety.h"
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
@@ -57,12 +57,12 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
   else inputs.check_writable(destination);
   std::ostringstream text;
   std::size_t exported = 0;
-  for (const RenditionRecord& r : RenditionStore(catalog).all()) {
+  for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
     if (r.status != "done") continue;
     const auto found = samples.find(r.sample_id);
     if (found == samples.end()) continue;
     const data::CatalogSample& row = found->second;
-    if (!made_from_current_files(r.sample_fingerprint, row)) continue;  // the files changed since
+    if (!data::made_from_current_files(r.sample_fingerprint, row)) continue;  // the files changed since
     const fs::path left = fs::path(r.output_root) / r.left_path;
     const fs::path right = fs::path(r.output_root) / r.right_path;
     const auto& disparity = row.sample.files.disparity;

@@ -6,10 +6,9 @@
 #include <filesystem>
 #include <map>
 
-#include "rendition_sql.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
@@ -26,7 +25,7 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
   };
   // One entry per output folder: a weather at one severity, or one network's weather.
   std::map<std::string, Counts> folders;
-  for (const RenditionRecord& r : RenditionStore(catalog).all()) {
+  for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
     const auto sample = samples.find(r.sample_id);
     if (sample == samples.end()) continue;  // a rendition of a sample of another source weather
     Counts& counts = folders[r.folder.empty() ? r.weather : r.folder];
@@ -35,7 +34,7 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
     if (r.status != "failed") counts.translator = r.translator;
     if (r.status == "failed") {
       ++counts.failed;
-    } else if (!made_from_current_files(r.sample_fingerprint, sample->second)) {
+    } else if (!data::made_from_current_files(r.sample_fingerprint, sample->second)) {
       ++counts.stale;  // what rose-bench would not use: the sample's files changed since
     } else if (r.status == "done") {
       ++counts.done;
@@ -70,7 +69,7 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
 std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t* checked) {
   std::vector<VerifyProblem> problems;
   std::size_t files = 0;
-  for (const RenditionRecord& r : RenditionStore(catalog).all()) {
+  for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
     if (r.status == "failed") continue;
     for (const auto& [relative, recorded] :
          {std::pair{r.left_path, r.left_hash}, std::pair{r.right_path, r.right_hash}}) {
@@ -88,40 +87,6 @@ std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t
   }
   if (checked) *checked = files;
   return problems;
-}
-
-std::size_t merge_shard_catalog(data::Catalog& catalog, const std::string& shard_path) {
-  std::error_code ec;
-  if (!fs::exists(shard_path, ec)) throw data::FileError(shard_path, "file does not exist");
-  { data::Catalog shard(shard_path); }  // migrates it to the current schema
-  SQLite::Database& db = catalog.database();
-  SQLite::Statement attach(db, "ATTACH DATABASE ? AS shard");
-  attach.bind(1, shard_path);
-  attach.exec();
-  std::size_t merged = 0;
-  try {
-    catalog.write_transaction([&] {
-      merged = static_cast<std::size_t>(db.exec(
-          "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) "
-          "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
-          "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
-          "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
-          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.created_at "
-          "FROM shard.renditions r "
-          "JOIN shard.samples ss ON ss.id = r.sample_id "
-          "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
-          "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
-          "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
-          "WHERE true" ROSE_RENDITION_UPSERT
-          // A shard's failure never replaces a rendition this catalog already has.
-          " WHERE NOT (excluded.status = 'failed' AND renditions.status != 'failed')"));
-    });
-  } catch (...) {
-    db.exec("DETACH DATABASE shard");
-    throw;
-  }
-  db.exec("DETACH DATABASE shard");
-  return merged;
 }
 
 }  // namespace rose::translate

@@ -16,7 +16,7 @@
 #include "rose/data/procedural_noise.h"
 #include "rose/data/progress.h"
 #include "rose/data/recording_pipeline.h"
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 
@@ -80,9 +80,9 @@ std::string output_name(const std::string& clear_path, const std::optional<std::
       .generic_string();
 }
 
-RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options) {
+data::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options) {
   const WeatherJob& job = *item.job;
-  RenditionRecord record;
+  data::RenditionRecord record;
   record.sample_id = item.sample->sample.id;
   record.weather = job.spec.weather;
   record.severity = job.spec.severity;
@@ -99,7 +99,7 @@ RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options
   return record;
 }
 
-void mark_failed(RenditionRecord& record, const std::string& problem) {
+void mark_failed(data::RenditionRecord& record, const std::string& problem) {
   record.status = "failed";
   record.left_path.clear();
   record.right_path.clear();
@@ -117,7 +117,7 @@ void require_depth(const WorkItem& item, const StereoScene& scene) {
 // Scores a translated pair, writes it atomically and fills in its record.
 void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyReference& reference,
             const TranslatedPair& pair, const SynthesisOptions& options,
-            const data::ProtectedRoots& inputs, RenditionRecord& record) {
+            const data::ProtectedRoots& inputs, data::RenditionRecord& record) {
   const data::CatalogSample& row = *item.sample;
   const WeatherJob& job = *item.job;
   if (pair.left.size() != scene.left.size() || pair.right.size() != scene.right.size() ||
@@ -153,11 +153,11 @@ struct LoadedSample {
 // All pending renditions of a few samples (one, or --batch of them): each pair is loaded,
 // densified and given its consistency reference once, whatever the number of weathers; then each
 // weather translates its pairs in one translate_batch() call.
-std::vector<RenditionRecord> process(
+std::vector<data::RenditionRecord> process(
     const std::vector<WorkItem>& items, const SynthesisOptions& options,
     const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters,
     const data::ProtectedRoots& inputs) {
-  std::vector<RenditionRecord> records;
+  std::vector<data::RenditionRecord> records;
   for (const WorkItem& item : items) records.push_back(new_record(item, options));
   std::map<const data::CatalogSample*, LoadedSample> loaded;
   for (const WorkItem& item : items) {
@@ -288,7 +288,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
     if (!adapters.count(row.sample.dataset))
       adapters[row.sample.dataset] = data::make_dataset_adapter(row.sample.dataset);
 
-  RenditionStore store(catalog);
+  data::RenditionStore store(catalog);
   const auto recorded = store.recorded();
   const fs::path resolved_output = data::resolved_path(options.output_root);
   SynthesisReport report;
@@ -306,7 +306,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
                                           options.max_inconsistency);
       const auto known = recorded.find({row.sample.id, job.spec.weather, job.spec.severity});
       const bool finished = known != recorded.end() &&
-                            is_current(known->second, row, item.recipe);
+                            data::is_current(known->second, row, item.recipe);
       if (finished && !options.force) {
         ++report.already_done;
         continue;
@@ -329,7 +329,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
 
   data::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,
                           options.progress == nullptr);
-  std::vector<std::vector<RenditionRecord>> outcomes(work.size());
+  std::vector<std::vector<data::RenditionRecord>> outcomes(work.size());
   data::run_recording_pipeline(
       catalog, work.size(), data::PipelineOptions{options.jobs, options.commit_every},
       [&](std::size_t index) {
@@ -337,7 +337,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       },
       [&](std::size_t index) {
         for (std::size_t k = 0; k < outcomes[index].size(); ++k) {
-          const RenditionRecord& record = outcomes[index][k];
+          const data::RenditionRecord& record = outcomes[index][k];
           const data::CatalogSample& row = *work[index][k].sample;  // records follow the items
           store.record(record);
           if (record.status == "done") ++report.done;

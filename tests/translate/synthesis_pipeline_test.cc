@@ -12,7 +12,7 @@
 #include "rose/data/path_safety.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/rendition_report.h"
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -50,7 +50,7 @@ class SynthesisPipelineTest : public ::testing::Test {
   // (sample, weather) -> left and right hashes.
   static std::map<std::pair<std::int64_t, std::string>, std::string> hashes(data::Catalog& c) {
     std::map<std::pair<std::int64_t, std::string>, std::string> result;
-    for (const auto& r : RenditionStore(c).all())
+    for (const auto& r : data::RenditionStore(c).all())
       result[{r.sample_id, r.weather}] = r.status + ":" + r.left_hash + ":" + r.right_hash;
     return result;
   }
@@ -64,7 +64,7 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   EXPECT_EQ(report.items, 9u);
   EXPECT_EQ(report.done, 9u);
   EXPECT_EQ(report.failed, 0u);
-  const auto rows = RenditionStore(*catalog).all();
+  const auto rows = data::RenditionStore(*catalog).all();
   ASSERT_EQ(rows.size(), 9u);
   std::map<std::int64_t, data::CatalogSample> samples;
   for (auto& row : catalog->samples()) samples.emplace(row.sample.id, row);
@@ -108,7 +108,7 @@ TEST_F(SynthesisPipelineTest, ResumesForcesAndRetriesFailures) {
   force.force = true;
   force.weathers = {"fog"};
   EXPECT_EQ(run_synthesis(*catalog, force).done, 3u);
-  EXPECT_EQ(RenditionStore(*catalog).all().size(), 9u);  // replaced, not duplicated
+  EXPECT_EQ(data::RenditionStore(*catalog).all().size(), 9u);  // replaced, not duplicated
 }
 
 TEST_F(SynthesisPipelineTest, AFailingItemIsRecordedAndTheRunGoesOn) {
@@ -145,7 +145,7 @@ TEST_F(SynthesisPipelineTest, ShardsMergeIntoTheSameResultAsOneRun) {
     o.shard_count = 2;
     items += run_synthesis(*part, o).items;
     part.reset();
-    merge_shard_catalog(*main, (folder_ / name).string());
+    data::RenditionStore(*main).merge_shard((folder_ / name).string());
   }
   EXPECT_EQ(items, 9u);
   EXPECT_EQ(hashes(*main), hashes(*whole));

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/translate/rendition_report.h"
+#include "rose/data/rendition_store.h"
 
 namespace rose::tools::synth {
 
@@ -21,7 +21,7 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
     const auto catalog = open_existing_catalog(options->db);
     std::size_t merged = 0;
     for (const std::string& shard : options->shards)
-      merged += translate::merge_shard_catalog(*catalog, shard);
+      merged += data::RenditionStore(*catalog).merge_shard(shard);
     std::cout << "merged " << merged << " renditions from " << options->shards.size()
               << " shard catalogs\n";
     context.exit_code = kExitOk;

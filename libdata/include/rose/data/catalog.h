@@ -59,7 +59,7 @@ struct RunProblem {
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
-  static constexpr int kSchemaVersion = 5;
+  static constexpr int kSchemaVersion = 6;
 
   // Opens or creates the file and migrates it to kSchemaVersion. Throws FileError when the file
   // is not a SQLite database or was written by a newer toolkit.

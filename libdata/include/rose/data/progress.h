@@ -14,14 +14,18 @@ namespace rose::data {
 
 class Progress {
  public:
-  // `stream` is normally std::cerr; `quiet` prints nothing at all.
-  Progress(std::string label, std::size_t total, std::ostream& stream, bool quiet = false);
+  // `stream` is normally std::cerr; `quiet` prints nothing at all. A resumed job starts at
+  // `already_done`; its rate and ETA count only what this process does.
+  Progress(std::string label, std::size_t total, std::ostream& stream, bool quiet = false,
+           std::size_t already_done = 0);
   ~Progress();
 
   // Thread-safe.
   void advance(std::size_t count = 1);
   // Prints the final state once (also done by the destructor).
   void finish();
+  // A short text shown after the rate from now on ("loss 0.53"). Thread-safe.
+  void set_note(std::string note);
 
  private:
   void print(std::size_t done, bool final);
@@ -36,6 +40,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;  // guarded by print_mutex_
   std::size_t last_printed_ = 0;                      // guarded by print_mutex_
+  std::size_t already_done_ = 0;
+  std::string note_;                                  // guarded by print_mutex_
   bool finished_ = false;                             // guarded by print_mutex_
 };
 

@@ -15,7 +15,7 @@
 #include "rose/data/dataset_adapter.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/predictor.h"
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 
 namespace rose::eval {
 
@@ -27,7 +27,7 @@ struct BenchmarkSelection {
 
 struct BenchmarkInput {
   const data::CatalogSample* sample = nullptr;
-  std::optional<translate::RenditionRecord> rendition;  // none: the sample's own images
+  std::optional<data::RenditionRecord> rendition;  // none: the sample's own images
   std::string label;
 
   std::int64_t rendition_id() const { return rendition ? rendition->id : 0; }

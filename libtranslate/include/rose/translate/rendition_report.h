@@ -28,9 +28,4 @@ struct VerifyProblem {
 // Re-hashes every recorded output of done and rejected renditions.
 std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t* checked = nullptr);
 
-// Copies the renditions of every shard catalog into `catalog`, matching samples by (dataset,
-// root, left path); returns how many rows were merged. Shards are migrated to the current schema
-// first.
-std::size_t merge_shard_catalog(data::Catalog& catalog, const std::string& shard_path);
-
 }  // namespace rose::translate

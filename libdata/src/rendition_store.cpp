@@ -1,15 +1,16 @@
-#include "rose/translate/rendition_store.h"
+#include "rose/data/rendition_store.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
 #include "rendition_sql.h"
+#include "rose/data/error.h"
 #include "rose/data/stored_integer.h"
 
 
-namespace rose::translate {
+namespace rose::data {
 
 
-RenditionStore::RenditionStore(data::Catalog& catalog)
+RenditionStore::RenditionStore(Catalog& catalog)
     : catalog_(catalog),
       upsert_(std::make_unique<SQLite::Statement>(catalog.database(), "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) VALUES (?1, ?2, ?3, ?4, "
           "?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, "
@@ -29,7 +30,7 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(6, r.translator);
   s.bind(7, r.translator_version);
   s.bind(8, r.parameters_json);
-  s.bind(9, data::to_stored_integer(r.seed));
+  s.bind(9, to_stored_integer(r.seed));
   s.bind(10, r.output_root);
   s.bind(11, r.left_path);
   s.bind(12, r.right_path);
@@ -40,16 +41,16 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(17, r.problem);
   if (r.run_id) s.bind(18, r.run_id);
   s.bind(19, r.folder);
-  s.bind(20, data::to_stored_integer(r.sample_fingerprint));
+  s.bind(20, to_stored_integer(r.sample_fingerprint));
   s.bind(21, r.recipe_hash);
   s.exec();
 }
 
-bool made_from_current_files(std::uint64_t rendition_fingerprint, const data::CatalogSample& row) {
+bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogSample& row) {
   return rendition_fingerprint != 0 && rendition_fingerprint == row.fingerprint;
 }
 
-bool is_current(const RecordedRendition& recorded, const data::CatalogSample& row,
+bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
                 const std::string& recipe_hash) {
   return recorded.status != "failed" && made_from_current_files(recorded.sample_fingerprint, row) &&
          !recorded.recipe_hash.empty() && recorded.recipe_hash == recipe_hash;
@@ -64,7 +65,7 @@ std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
     rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString(),
           query.getColumn(2).getInt()}] = {
         query.getColumn(3).getString(),
-        data::from_stored_integer(query.getColumn(4).getInt64()), query.getColumn(5).getString()};
+        from_stored_integer(query.getColumn(4).getInt64()), query.getColumn(5).getString()};
   return rows;
 }
 
@@ -90,7 +91,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.translator = query.getColumn(c++).getString();
     r.translator_version = query.getColumn(c++).getString();
     r.parameters_json = query.getColumn(c++).getString();
-    r.seed = data::from_stored_integer(query.getColumn(c++).getInt64());
+    r.seed = from_stored_integer(query.getColumn(c++).getInt64());
     r.output_root = query.getColumn(c++).getString();
     r.left_path = query.getColumn(c++).getString();
     r.right_path = query.getColumn(c++).getString();
@@ -103,11 +104,46 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.problem = query.getColumn(c++).getString();
     r.run_id = query.getColumn(c++).getInt64();
     r.folder = query.getColumn(c++).getString();
-    r.sample_fingerprint = data::from_stored_integer(query.getColumn(c++).getInt64());
+    r.sample_fingerprint = from_stored_integer(query.getColumn(c++).getInt64());
     r.recipe_hash = query.getColumn(c++).getString();
     rows.push_back(std::move(r));
   }
   return rows;
 }
 
-}  // namespace rose::translate
+std::size_t RenditionStore::merge_shard(const std::string& shard_path) {
+  Catalog& catalog = catalog_;
+  std::error_code ec;
+  if (!std::filesystem::exists(shard_path, ec)) throw FileError(shard_path, "file does not exist");
+  { Catalog shard(shard_path); }  // migrates it to the current schema
+  SQLite::Database& db = catalog.database();
+  SQLite::Statement attach(db, "ATTACH DATABASE ? AS shard");
+  attach.bind(1, shard_path);
+  attach.exec();
+  std::size_t merged = 0;
+  try {
+    catalog.write_transaction([&] {
+      merged = static_cast<std::size_t>(db.exec(
+          "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) "
+          "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
+          "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
+          "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
+          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.created_at "
+          "FROM shard.renditions r "
+          "JOIN shard.samples ss ON ss.id = r.sample_id "
+          "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
+          "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
+          "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
+          "WHERE true" ROSE_RENDITION_UPSERT
+          // A shard's failure never replaces a rendition this catalog already has.
+          " WHERE NOT (excluded.status = 'failed' AND renditions.status != 'failed')"));
+    });
+  } catch (...) {
+    db.exec("DETACH DATABASE shard");
+    throw;
+  }
+  db.exec("DETACH DATABASE shard");
+  return merged;
+}
+
+}  // namespace rose::data

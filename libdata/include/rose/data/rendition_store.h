@@ -18,7 +18,7 @@ namespace SQLite {
 class Statement;
 }
 
-namespace rose::translate {
+namespace rose::data {
 
 struct RenditionRecord {
   std::int64_t id = 0;            // row id; 0 before it is recorded
@@ -56,17 +56,17 @@ struct RecordedRendition {
 
 // Whether a rendition was made from the sample's files as the catalog now indexes them (the
 // fingerprint is the same in every catalog that indexed the same files, unlike revisions).
-bool made_from_current_files(std::uint64_t rendition_fingerprint, const data::CatalogSample& row);
+bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogSample& row);
 
 // Whether a recorded rendition is what a run would make now: not failed, made from the current
 // files, and with the same recipe (translator and version, parameters, seed, output root and
 // folder, format, rejection threshold).
-bool is_current(const RecordedRendition& recorded, const data::CatalogSample& row,
+bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
                 const std::string& recipe_hash);
 
 class RenditionStore {
  public:
-  explicit RenditionStore(data::Catalog& catalog);
+  explicit RenditionStore(Catalog& catalog);
   ~RenditionStore();
 
   // Inserts or replaces the row of (sample, weather, severity).
@@ -75,9 +75,14 @@ class RenditionStore {
   std::map<RenditionKey, RecordedRendition> recorded() const;
   std::vector<RenditionRecord> all(const std::optional<std::string>& weather = std::nullopt) const;
 
+  // Copies the renditions of the shard catalog at `shard_path` into this catalog, matching
+  // samples by (dataset, root, left path); returns how many rows were merged. A shard's failure
+  // never replaces a rendition this catalog has. The shard is migrated to the current schema first.
+  std::size_t merge_shard(const std::string& shard_path);
+
  private:
-  data::Catalog& catalog_;
+  Catalog& catalog_;
   std::unique_ptr<SQLite::Statement> upsert_;  // prepared once, reused
 };
 
-}  // namespace rose::translate
+}  // namespace rose::data

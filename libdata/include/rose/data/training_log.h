@@ -1,0 +1,60 @@
+#pragma once
+
+// The catalog's record of training runs (schema 6): a run per output folder, the loss of each
+// logged step, the validation scores per weather split. A resumed run keeps its row; steps
+// logged again after a resume replace the rows they had.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/catalog.h"
+
+namespace rose::data {
+
+struct LoggedStep {
+  int step = 0;  // updates done
+  double loss = 0, lr = 0, samples_per_s = 0;
+  bool skipped = false;
+  std::map<std::string, double> terms;
+};
+
+struct ValidationScore {
+  std::string label;  // rose-bench split label: clear, syn-fog, ...
+  std::size_t pairs = 0;
+  std::optional<double> epe, bad_3;
+};
+
+struct TrainingRunRecord {
+  std::int64_t id = 0;
+  std::string out_dir, name, step_kind;
+  nlohmann::json recipe;
+};
+
+class TrainingLog {
+ public:
+  explicit TrainingLog(Catalog& catalog);
+
+  // The run of `out_dir` (absolute), created on first use; a resumed run gets its old id.
+  std::int64_t open_run(const std::filesystem::path& out_dir, const std::string& name,
+                        const std::string& step_kind, const nlohmann::json& recipe,
+                        std::int64_t run_id);
+  void record_steps(std::int64_t training_run, const std::vector<LoggedStep>& steps);
+  void record_validation(std::int64_t training_run, int step,
+                         const std::vector<ValidationScore>& scores);
+
+  std::vector<TrainingRunRecord> runs() const;
+  std::vector<LoggedStep> steps(std::int64_t training_run) const;
+  // step -> scores of that validation.
+  std::map<int, std::vector<ValidationScore>> validations(std::int64_t training_run) const;
+
+ private:
+  Catalog& catalog_;
+};
+
+}  // namespace rose::data
