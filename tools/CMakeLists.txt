@@ -26,3 +26,12 @@ rose_add_executable(rose-bench
     rose-bench/report_command.cpp
     rose-bench/run_command.cpp
   DEPS rose_tool_support rose::eval)
+
+if(ROSE_WITH_TORCH)
+  rose_add_executable(rose-train
+    SOURCES
+      rose-train/main.cpp
+      rose-train/run_command.cpp
+      rose-train/status_command.cpp
+    DEPS rose_tool_support rose::train)
+endif()

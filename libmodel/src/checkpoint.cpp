@@ -35,13 +35,19 @@ void save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
                            {"config", checkpoint.config},
                            {"training", checkpoint.training},
                            {"weights_hash", weights_hash(checkpoint.weights)},
-                           {"tensors", nlohmann::json::array()}};
+                           {"tensors", nlohmann::json::array()},
+                           {"optimizer_tensors", nlohmann::json::array()}};
   torch::serialize::OutputArchive archive;
   std::size_t index = 0;
   for (const auto& [name, tensor] : checkpoint.weights) {
     // Archive keys may not hold dots: tensors are numbered, their names are in the header.
     header["tensors"].push_back(name);
     archive.write("t" + std::to_string(index++), tensor.detach().to(torch::kCPU), true);
+  }
+  index = 0;
+  for (const auto& [name, tensor] : checkpoint.optimizer) {
+    header["optimizer_tensors"].push_back(name);
+    archive.write("o" + std::to_string(index++), tensor.detach().to(torch::kCPU), true);
   }
   archive.write("header", c10::IValue(header.dump()));
   data::write_atomically(path, [&](const fs::path& temporary) {
@@ -83,6 +89,14 @@ Checkpoint load_checkpoint(const fs::path& path) {
     if (!archive.try_read("t" + std::to_string(index++), tensor, true))
       throw data::FileError(path, "the checkpoint lacks the tensor of " + name.get<std::string>());
     checkpoint.weights[name.get<std::string>()] = tensor;
+  }
+  index = 0;
+  for (const auto& name : header.value("optimizer_tensors", nlohmann::json::array())) {
+    torch::Tensor tensor;
+    if (!archive.try_read("o" + std::to_string(index++), tensor, true))
+      throw data::FileError(path, "the checkpoint lacks the optimiser state " +
+                                      name.get<std::string>());
+    checkpoint.optimizer[name.get<std::string>()] = tensor;
   }
   const std::string recorded = header.value("weights_hash", "");
   if (weights_hash(checkpoint.weights) != recorded)

@@ -4,6 +4,7 @@
 #include "predictor_parameters.h"
 #include "rose/data/error.h"
 #include "rose/model/checkpoint.h"
+#include "rose/eval/rose_network_predictor.h"
 #include "rose/model/rose_network.h"
 
 namespace rose::eval {
@@ -20,7 +21,24 @@ std::string describe(const model::RoseConfig& config) {
          model::rose_variant_name(config.variant);
 }
 
+// The released code's test-mode forward: ImageNet-normalised inputs, the last disparity.
+NetworkPredictor::Forward test_forward(std::shared_ptr<model::RoseNetworkImpl> network,
+                                       int iterations) {
+  return [network, iterations](const torch::Tensor& left, const torch::Tensor& right) {
+    return network
+        ->forward(model::imagenet_normalized(left), model::imagenet_normalized(right), iterations,
+                  true)
+        .disparity()[0][0];
+  };
+}
+
 }  // namespace
+
+std::unique_ptr<Predictor> make_rose_network_predictor(
+    std::shared_ptr<model::RoseNetworkImpl> network, int iterations) {
+  const std::string version = "in-training " + model::to_json(network->config()).dump();
+  return std::make_unique<NetworkPredictor>("rose", version, test_forward(std::move(network), iterations));
+}
 
 std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
                                                const PredictorOptions& options, std::ostream* log) {
@@ -68,14 +86,8 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   }
   const std::string version =
       network_version(path, model::weights_hash(weights), iterations, model::to_json(config));
-  return std::make_unique<NetworkPredictor>(
-      "rose", version,
-      [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
-        return network
-            ->forward(model::imagenet_normalized(left), model::imagenet_normalized(right),
-                      iterations, true)
-            .disparity()[0][0];
-      });
+  return std::make_unique<NetworkPredictor>("rose", version,
+                                            test_forward(network.ptr(), iterations));
 }
 
 }  // namespace rose::eval

@@ -18,6 +18,7 @@ struct Checkpoint {
   nlohmann::json config = nlohmann::json::object();     // the network's configuration
   StateDict weights;
   nlohmann::json training = nlohmann::json::object();   // step, schedule state, ... (rose-train)
+  StateDict optimizer;  // the optimiser's state by parameter name (rose-train; empty otherwise)
 };
 
 // XXH3 of every tensor's name, dtype, shape and bytes, in name order (16 hex digits).

@@ -1,0 +1,24 @@
+# rose::train: RoSe's training steps in LibTorch (losses, data, schedule, checkpoints, the loop).
+# Every file includes LibTorch; they reuse libmodel's precompiled <torch/torch.h>.
+rose_add_torch_library(train
+  SOURCES
+    src/augmentation.cpp
+    src/distributed.cpp
+    src/epoch_sampler.cpp
+    src/learning_rate.cpp
+    src/losses.cpp
+    src/optimizer_state.cpp
+    src/trainer.cpp
+    src/training_objective.cpp
+    src/training_recipe.cpp
+    src/training_set.cpp
+    src/validation.cpp
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
+  DEPS rose::model rose::eval rose::data nlohmann_json::nlohmann_json
+  REUSE_PRECOMPILED rose_model)
+target_include_directories(rose_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rose_train PRIVATE SQLiteCpp TBB::tbb yaml-cpp opencv_imgproc)
+add_library(rose::train ALIAS rose_train)
+# LibTorch's c10d declares ProcessGroupGloo only with this definition; Debian's libtorch is built
+# with it, and libgloo-dev has the headers.
+set_source_files_properties(src/distributed.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)

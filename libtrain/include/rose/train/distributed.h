@@ -1,0 +1,23 @@
+#pragma once
+
+// Data-parallel training across processes started by PyTorch's launcher
+// (python3 -m torch.distributed.run --no_python ...): RANK, WORLD_SIZE, MASTER_ADDR and
+// MASTER_PORT from the environment, a c10d TCPStore to meet, and ProcessGroupGloo to all-reduce
+// the gradients (flattened into buckets) on the CPU.
+
+#include <memory>
+#include <ostream>
+
+namespace rose::train {
+
+class GradientAverager;
+
+// This process's rank: RANK when WORLD_SIZE is above 1, otherwise 0.
+int rank_from_environment();
+
+// One process when WORLD_SIZE is unset or 1; otherwise joins the group (waiting at most
+// `timeout_s` for the others) and throws data::UsageError naming what is missing or wrong.
+std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
+                                                            int timeout_s = 300);
+
+}  // namespace rose::train

@@ -1,0 +1,64 @@
+#pragma once
+
+// One training run: a recipe, an output folder, and the loop that takes the recipe's step from
+// wherever the folder's last checkpoint left it to recipe.schedule.steps. Checkpoints are the
+// toolkit's .ckpt (weights, config, optimiser state, step), written atomically as
+// OUT/checkpoints/step-NNNNNN.ckpt with OUT/last.ckpt the newest; rerunning resumes from it and,
+// on the CPU with one thread, gives the same parameters as a run that was never interrupted.
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/training_log.h"
+#include "rose/train/training_recipe.h"
+
+namespace rose::model {
+class RoseNetworkImpl;
+}
+
+namespace rose::train {
+
+class GradientAverager;
+
+struct TrainerOptions {
+  std::ostream* log = nullptr;  // progress and messages; none when null
+  bool quiet = false;
+  // Scores the network on the validation split (in eval mode) every recipe.validate_every steps;
+  // rose-train wires rose-bench's scoring in here.
+  std::function<std::vector<data::ValidationScore>(std::shared_ptr<model::RoseNetworkImpl> network)>
+      validate;
+  // The catalog's run that this training belongs to (0: none).
+  std::int64_t run_id = 0;
+  // Gradient all-reduce across processes; one process when null.
+  std::shared_ptr<GradientAverager> averager;
+  // Stop after this many updates in this process (tests of resuming); 0: run to the end.
+  int stop_after = 0;
+};
+
+// OUT/status.json: what `rose-train status` shows.
+nlohmann::json read_training_status(const std::filesystem::path& out_dir);
+
+class Trainer {
+ public:
+  // Checks everything that can be checked before compute: the catalogs and their renditions, the
+  // starting and teacher checkpoints against the network's configuration, and that `out_dir`
+  // holds no run of another recipe. Throws FileError / MismatchError naming the file.
+  Trainer(TrainingRecipe recipe, std::filesystem::path out_dir, TrainerOptions options = {});
+  ~Trainer();
+
+  // Trains to the end (or options.stop_after); returns the final status (as status.json).
+  nlohmann::json run();
+
+  int start_step() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace rose::train

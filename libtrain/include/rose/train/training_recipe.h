@@ -1,0 +1,99 @@
+#pragma once
+
+// A training recipe: what manifests/train/*.yaml say, after `--set key=value` overrides. One
+// struct per concern; every key of a manifest is known here, and an unknown key, a bad value or a
+// missing catalog is a FileError naming the manifest before anything is computed.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/train/augmentation.h"
+#include "rose/train/loss_options.h"
+
+namespace rose::train {
+
+// The paper's steps, and the naive baseline the ablation compares them with.
+enum class TrainingStep {
+  kPretrain,     // supervised, sequence L1 on ground truth
+  kPhotometric,  // self-supervised on the adverse views with photometric + smoothness only
+  kSelf,         // step 1: scene correspondence learning (clear and adverse branches)
+  kDistill,      // step 2: a frozen step-1 teacher on clear pairs, the student on mixed pairs
+};
+TrainingStep training_step_from_name(const std::string& name);  // "pretrain", "photometric", ...
+std::string training_step_name(TrainingStep step);
+
+struct DataRecipe {
+  std::vector<std::filesystem::path> catalogs;  // "catalog": one path or a list
+  std::optional<std::string> dataset, split;
+  std::vector<std::string> weathers;             // adverse weathers to draw from
+  int crop_width = 832, crop_height = 384;
+  double clear_as_adverse_probability = 0.0;
+  AugmentationOptions augmentation;
+  // Validation: rose-bench scoring of this split (all its weather labels) every validate_every.
+  std::optional<std::string> validation_split;
+  int validation_pairs = 0;  // at most this many samples per label; 0: all
+};
+
+struct ScheduleRecipe {
+  int steps = 20000;
+  int batch_size = 16;
+  double lr = 2e-4;
+  double weight_decay = 1e-5;
+  double warmup_fraction = 0.05;  // cosine warm-up, then cosine decay (PyTorch's OneCycleLR)
+  double clip = 1.0;              // gradient norm; 0: no clipping
+  int train_iterations = 16;      // GRU iterations in training
+  int validation_iterations = 32;
+  bool freeze_batch_norm = true;  // as RAFT-Stereo's training does
+};
+
+struct LossRecipe {
+  double gamma = 0.9;              // sequence weights gamma^(N - 1 - i)
+  bool adjust_gamma = false;       // RAFT-Stereo: gamma^(15 / (N - 1))
+  double max_disparity = 192;      // supervised: ground truth at or above is ignored
+  PhotometricOptions photometric;
+  double smoothness_scale = 1.0;   // released: 1/20
+  double photometric_weight = 1.0, smoothness_weight = 10.0;  // lambda_1, lambda_2
+  double feature_weight = 1.0, disparity_weight = 1.0;        // lambda_3, lambda_4
+  FeatureDistance feature_distance = FeatureDistance::kCosine;
+  Penalty consistency_penalty = Penalty::kAbsolute;  // L_dc and L_kd
+  double tau = 1.0;                // left-right consistency threshold (px)
+  bool photometric_on_adverse = false;  // released: warp the adverse images
+  double min_valid_fraction = 0.0; // skip a batch whose mask keeps less (released 0.15 / 0.10)
+  bool student_sees_both = false;  // distill: the student gets the clear and the adverse pair
+};
+
+struct TrainingRecipe {
+  std::filesystem::path manifest;
+  std::string name;
+  TrainingStep step = TrainingStep::kPretrain;
+  DataRecipe data;
+  nlohmann::json network = nlohmann::json::object();  // RoSe config keys (rose_config.h)
+  ScheduleRecipe schedule;
+  LossRecipe loss;
+  int checkpoint_every = 1000;
+  int validate_every = 0;  // 0: no validation
+  int log_every = 1;
+  int threads = 1;         // LibTorch intra-op threads
+  int loader_threads = 2;  // threads that load and augment the next batch
+  std::uint64_t seed = 1;
+  std::optional<std::filesystem::path> init;     // starting weights (.ckpt)
+  std::optional<std::filesystem::path> teacher;  // distill
+
+  // The resolved recipe, for the run record and the checkpoint.
+  nlohmann::json to_json() const;
+};
+
+// Reads a manifest and applies `overrides` ("key=value": a top-level key, or a dotted path such
+// as loss.tau or augment.occlusion_probability). Throws FileError naming the manifest and the key
+// for an unknown key or a bad value, and for a step without what it needs (a catalog; a teacher
+// for distill).
+TrainingRecipe load_training_recipe(const std::filesystem::path& manifest,
+                                    const std::vector<std::string>& overrides = {});
+
+}  // namespace rose::train

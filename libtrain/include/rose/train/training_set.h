@@ -1,0 +1,88 @@
+#pragma once
+
+// The training examples of a catalog: each clear sample with ground truth where it has some, and
+// one adverse rendition of the same sample drawn per epoch from the weathers asked for. An example
+// is cropped, flipped and augmented with draws seeded by (seed, epoch, sample identity), so it is
+// the same whatever the threads, the ranks or the order of loading.
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rose/data/catalog.h"
+#include "rose/data/dataset_adapter.h"
+#include "rose/data/rendition_store.h"
+#include "rose/train/augmentation.h"
+
+namespace rose::train {
+
+struct TrainingSelection {
+  std::optional<std::string> dataset;  // adapter name; any when unset
+  std::optional<std::string> split;    // any when unset
+  std::vector<std::string> weathers;   // adverse weathers to draw from; none: clear pairs only
+  bool needs_ground_truth = false;     // keep only samples with a disparity map
+};
+
+struct ExampleOptions {
+  int crop_width = 320, crop_height = 96;
+  AugmentationOptions augmentation;
+  // Probability that an example's adverse copy is its clear pair (the released step 1 draws clear
+  // among the weathers; the paper's distillation trains the student on mixed pairs).
+  double clear_as_adverse_probability = 0.0;
+};
+
+// One example; images [3, H, W] RGB in [0, 1], maps [1, H, W].
+struct TrainingExample {
+  torch::Tensor clear_left, clear_right;
+  torch::Tensor adverse_left, adverse_right;  // undefined when no weather was asked for
+  torch::Tensor disparity;                    // 0 where unknown; undefined without ground truth
+  torch::Tensor disparity_valid;              // 1 where the disparity is known
+  std::string weather;                        // of the adverse copy ("clear" when it is the clear pair)
+};
+
+struct TrainingBatch {
+  torch::Tensor clear_left, clear_right, adverse_left, adverse_right, disparity, disparity_valid;
+  std::vector<std::string> weathers;
+  std::size_t size() const { return weathers.size(); }
+};
+TrainingBatch collate(const std::vector<TrainingExample>& examples);
+
+class TrainingSet {
+ public:
+  // Reads the samples and their current, finished renditions. Throws FileError naming the catalog
+  // when the selection is empty, when a requested weather has no renditions, or (with
+  // needs_ground_truth) when no selected sample has ground truth.
+  TrainingSet(data::Catalog& catalog, const TrainingSelection& selection);
+  ~TrainingSet();
+
+  std::size_t size() const { return entries_.size(); }
+  // How many samples have a rendition of each requested weather.
+  const std::map<std::string, std::size_t>& renditions_per_weather() const { return per_weather_; }
+
+  // Loads and augments example `index` for `epoch`. Throws FileError naming the file that cannot
+  // be read, has changed since indexing or is smaller than the crop.
+  TrainingExample load(std::size_t index, std::size_t epoch, std::uint64_t seed,
+                       const ExampleOptions& options) const;
+
+ private:
+  struct Entry {
+    data::CatalogSample row;
+    std::vector<data::RenditionRecord> renditions;
+  };
+  const data::DatasetAdapter& adapter_for(const std::string& name) const;
+
+  std::filesystem::path catalog_path_;
+  std::vector<Entry> entries_;
+  std::map<std::string, std::size_t> per_weather_;
+  bool needs_ground_truth_ = false;
+  bool has_weathers_ = false;
+  std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters_;
+};
+
+}  // namespace rose::train

@@ -1,0 +1,46 @@
+#pragma once
+
+// Validation while training: the network scored as rose-bench scores a predictor (the same pairs
+// and split labels, the same metrics), per weather split of one catalog split. The pairs are
+// collected once; each call predicts them all with the current weights.
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rose/data/training_log.h"
+
+namespace rose::model {
+class RoseNetworkImpl;
+}
+
+namespace rose::train {
+
+struct ValidationOptions {
+  std::filesystem::path catalog;
+  std::optional<std::string> dataset;
+  std::string split;
+  std::size_t max_pairs_per_label = 0;  // 0: every pair
+  int iterations = 32;
+  double max_disparity = 192;           // ground truth at or above is not scored
+};
+
+class Validation {
+ public:
+  // Throws FileError naming the catalog when the split has no pair with ground truth.
+  explicit Validation(const ValidationOptions& options);
+  ~Validation();
+
+  std::size_t pairs() const;
+  // EPE and Bad 3.0 (image mean, every ground-truth pixel) per split label.
+  std::vector<data::ValidationScore> score(std::shared_ptr<model::RoseNetworkImpl> network) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace rose::train

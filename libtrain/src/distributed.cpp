@@ -1,0 +1,140 @@
+#include "rose/train/distributed.h"
+
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include "rose/data/error.h"
+#include "rose/train/gradient_averager.h"
+
+namespace rose::train {
+
+namespace {
+
+std::string environment(const char* name, const std::string& fallback = "") {
+  const char* value = std::getenv(name);
+  return value && *value ? std::string(value) : fallback;
+}
+
+int environment_integer(const char* name, int fallback) {
+  const std::string text = environment(name);
+  if (text.empty()) return fallback;
+  try {
+    std::size_t used = 0;
+    const int value = std::stoi(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw data::UsageError(std::string(name) + "='" + text + "' is not an integer");
+}
+
+// Gradients are all-reduced in buckets of about this many bytes: one call per bucket instead of
+// one per parameter, without a second copy of the whole model.
+constexpr std::int64_t kBucketBytes = 32 << 20;
+
+class GlooAverager final : public GradientAverager {
+ public:
+  GlooAverager(int rank, int world_size, const std::string& address, int port, int timeout_s)
+      : rank_(rank), world_size_(world_size), timeout_(std::chrono::seconds(timeout_s)) {
+    c10d::TCPStoreOptions store_options;
+    store_options.port = static_cast<std::uint16_t>(port);
+    store_options.isServer = rank == 0;
+    store_options.numWorkers = static_cast<std::size_t>(world_size);
+    store_options.waitWorkers = true;
+    store_options.timeout = timeout_;
+    try {
+      store_ = c10::make_intrusive<c10d::TCPStore>(address, store_options);
+      auto options = c10d::ProcessGroupGloo::Options::create();
+      options->timeout = timeout_;
+      const bool loopback = address == "127.0.0.1" || address == "localhost";
+      options->devices.push_back(loopback
+                                     ? c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1")
+                                     : c10d::ProcessGroupGloo::createDefaultDevice());
+      group_ = c10::make_intrusive<c10d::ProcessGroupGloo>(store_, rank, world_size, options);
+    } catch (const std::exception& error) {
+      throw data::UsageError("rank " + std::to_string(rank) + " of " + std::to_string(world_size) +
+                             ": cannot join the process group at " + address + ":" +
+                             std::to_string(port) + ": " + short_message(error));
+    }
+  }
+
+  int rank() const override { return rank_; }
+  int world_size() const override { return world_size_; }
+
+  void average(std::vector<torch::Tensor>& gradients) override {
+    std::size_t first = 0;
+    while (first < gradients.size()) {
+      std::size_t last = first;
+      std::int64_t bytes = 0;
+      std::vector<torch::Tensor> flat;
+      while (last < gradients.size() && (last == first || bytes < kBucketBytes)) {
+        flat.push_back(gradients[last].reshape({-1}));
+        bytes += gradients[last].numel() * gradients[last].element_size();
+        ++last;
+      }
+      std::vector<torch::Tensor> bucket{torch::cat(flat)};
+      wait(group_->allreduce(bucket), "all-reduce the gradients");
+      bucket[0].div_(world_size_);
+      std::int64_t offset = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        const std::int64_t count = gradients[i].numel();
+        gradients[i].copy_(bucket[0].slice(0, offset, offset + count).view_as(gradients[i]));
+        offset += count;
+      }
+      first = last;
+    }
+  }
+
+  void barrier() override { wait(group_->barrier(), "meet the other processes"); }
+
+ private:
+  static std::string short_message(const std::exception& error) {
+    const auto* c10_error = dynamic_cast<const c10::Error*>(&error);
+    return c10_error ? c10_error->what_without_backtrace() : error.what();
+  }
+
+  void wait(const c10::intrusive_ptr<c10d::Work>& work, const std::string& what) {
+    try {
+      work->wait(timeout_);
+    } catch (const std::exception& error) {
+      throw std::runtime_error("rank " + std::to_string(rank_) + " of " +
+                               std::to_string(world_size_) + ": could not " + what +
+                               " (another process stopped or is unreachable): " +
+                               short_message(error));
+    }
+  }
+
+  int rank_, world_size_;
+  std::chrono::milliseconds timeout_;
+  c10::intrusive_ptr<c10d::Store> store_;
+  c10::intrusive_ptr<c10d::ProcessGroupGloo> group_;
+};
+
+}  // namespace
+
+int rank_from_environment() {
+  return environment_integer("WORLD_SIZE", 1) > 1 ? environment_integer("RANK", 0) : 0;
+}
+
+std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log, int timeout_s) {
+  const int world_size = environment_integer("WORLD_SIZE", 1);
+  if (world_size <= 1) return std::make_shared<LocalAverager>();
+  const int rank = environment_integer("RANK", -1);
+  if (rank < 0 || rank >= world_size)
+    throw data::UsageError("RANK must be set to 0.." + std::to_string(world_size - 1) +
+                           " when WORLD_SIZE is " + std::to_string(world_size));
+  const std::string address = environment("MASTER_ADDR");
+  const int port = environment_integer("MASTER_PORT", 0);
+  if (address.empty() || port <= 0 || port > 65535)
+    throw data::UsageError("MASTER_ADDR and MASTER_PORT must be set for distributed training "
+                           "(python3 -m torch.distributed.run sets them)");
+  if (rank == 0)
+    log << "distributed: " << world_size << " processes, rendezvous at " << address << ":" << port
+        << '\n';
+  return std::make_shared<GlooAverager>(rank, world_size, address, port, timeout_s);
+}
+
+}  // namespace rose::train

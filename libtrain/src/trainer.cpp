@@ -1,0 +1,403 @@
+#include "rose/train/trainer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <future>
+#include <set>
+
+#include "rose/data/atomic_file.h"
+#include "rose/data/catalog.h"
+#include "rose/data/error.h"
+#include "rose/data/progress.h"
+#include "rose/model/checkpoint.h"
+#include "rose/model/rose_network.h"
+#include "rose/train/epoch_sampler.h"
+#include "rose/train/gradient_averager.h"
+#include "rose/train/learning_rate.h"
+#include "rose/train/optimizer_state.h"
+#include "rose/train/training_objective.h"
+#include "rose/train/training_set.h"
+
+namespace rose::train {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// Keys that may change between a run and its resumption: how long and how often, not what.
+const std::set<std::string> kResumableKeys{"steps",    "checkpoint_every", "validate_every",
+                                           "log_every", "threads",         "loader_threads",
+                                           "catalog",  "init",            "teacher",
+                                           "manifest", "validation_pairs"};
+
+json training_identity(const json& recipe) {
+  json identity = recipe;
+  for (const std::string& key : kResumableKeys) identity.erase(key);
+  return identity;
+}
+
+std::string differing_key(const json& a, const json& b) {
+  for (const auto& [key, value] : a.items())
+    if (!b.contains(key) || b[key] != value) return key;
+  for (const auto& [key, value] : b.items())
+    if (!a.contains(key)) return key;
+  return "";
+}
+
+fs::path step_checkpoint(const fs::path& out_dir, int step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "step-%06d.ckpt", step);
+  return out_dir / "checkpoints" / name;
+}
+
+model::Checkpoint read_rose_checkpoint(const fs::path& path, const std::string& role) {
+  model::Checkpoint checkpoint = model::load_checkpoint(path);
+  if (checkpoint.network != "rose")
+    throw data::MismatchError(path, "the " + role + " checkpoint holds a " + checkpoint.network +
+                                        " network, not rose");
+  return checkpoint;
+}
+
+// The network's configuration: the recipe's, or the starting checkpoint's when the recipe names
+// none; both given must agree.
+model::RoseConfig resolve_config(const json& network, const model::Checkpoint* start,
+                                 const fs::path& start_path, const fs::path& manifest) {
+  model::RoseConfig config;
+  try {
+    if (!network.empty()) config = model::rose_config_from_json(network);
+    else if (start) config = model::rose_config_from_json(start->config);
+  } catch (const std::invalid_argument& error) {
+    throw data::FileError(network.empty() ? start_path : manifest,
+                          std::string("network: ") + error.what());
+  }
+  if (start && !network.empty() && model::to_json(config) != start->config) {
+    const std::string key = differing_key(model::to_json(config), start->config);
+    throw data::MismatchError(start_path, "the checkpoint's network differs from the recipe's (" +
+                                              key + "); leave network out of the manifest to "
+                                              "take the checkpoint's");
+  }
+  return config;
+}
+
+void freeze_batch_norm(torch::nn::Module& module) {
+  for (const auto& child : module.modules(/*include_self=*/false))
+    if (dynamic_cast<torch::nn::BatchNorm2dImpl*>(child.get())) child->eval();
+}
+
+std::string format_terms(const BatchLoss& loss) {
+  char text[48];
+  std::snprintf(text, sizeof text, "loss %.4f", loss.total.item<double>());
+  return text;
+}
+
+}  // namespace
+
+json read_training_status(const fs::path& out_dir) {
+  const fs::path path = out_dir / "status.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw data::FileError(out_dir, "no training run here (no status.json)");
+  std::ifstream stream(path);
+  try {
+    return json::parse(stream);
+  } catch (const json::exception& error) {
+    throw data::FileError(path, std::string("unreadable status: ") + error.what());
+  }
+}
+
+struct Trainer::State {
+  TrainingRecipe recipe;
+  fs::path out_dir;
+  TrainerOptions options;
+  model::RoseNetwork network{nullptr};
+  model::RoseNetwork teacher{nullptr};
+  std::vector<std::unique_ptr<TrainingSet>> sets;
+  std::vector<std::size_t> offsets;  // first global index of each set
+  std::unique_ptr<EpochSampler> sampler;
+  NamedParameters parameters;
+  std::unique_ptr<torch::optim::AdamW> optimizer;
+  std::unique_ptr<TrainingObjective> objective;
+  std::unique_ptr<data::Catalog> catalog;  // rank 0: the training log's catalog
+  std::unique_ptr<data::TrainingLog> log;
+  std::int64_t training_run = 0;
+  int step = 0;  // updates done
+  json validation = json::object();
+  double last_loss = 0, samples_per_s = 0;
+
+  bool writes() const { return options.averager->rank() == 0; }
+  std::size_t size() const { return offsets.empty() ? 0 : offsets.back() + sets.back()->size(); }
+
+  TrainingExample load_example(std::size_t index, std::size_t epoch) const {
+    std::size_t set = offsets.size() - 1;
+    while (offsets[set] > index) --set;
+    ExampleOptions example;
+    example.crop_width = recipe.data.crop_width;
+    example.crop_height = recipe.data.crop_height;
+    example.augmentation = recipe.data.augmentation;
+    example.clear_as_adverse_probability = recipe.data.clear_as_adverse_probability;
+    return sets[set]->load(index - offsets[set], epoch, recipe.seed, example);
+  }
+
+  TrainingBatch load_batch(int batch_step) const {
+    const std::vector<std::size_t> indices =
+        sampler->batch(static_cast<std::size_t>(batch_step),
+                       static_cast<std::size_t>(options.averager->rank()));
+    const std::size_t epoch = sampler->epoch_of(static_cast<std::size_t>(batch_step));
+    std::vector<TrainingExample> examples(indices.size());
+    tbb::task_arena arena(recipe.loader_threads);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, indices.size(),
+                        [&](std::size_t i) { examples[i] = load_example(indices[i], epoch); });
+    });
+    return collate(examples);
+  }
+
+  json status(const std::string& state, double eta_s) const {
+    return {{"name", recipe.name},
+            {"step_kind", training_step_name(recipe.step)},
+            {"state", state},
+            {"step", step},
+            {"steps", recipe.schedule.steps},
+            {"loss", last_loss},
+            {"lr", one_cycle_learning_rate(recipe.schedule.lr, recipe.schedule.warmup_fraction,
+                                           std::max(0, step - 1), recipe.schedule.steps)},
+            {"samples_per_s", samples_per_s},
+            {"eta_s", eta_s},
+            {"validation", validation},
+            {"last_checkpoint", fs::exists(out_dir / "last.ckpt") ? (out_dir / "last.ckpt").string() : ""}};
+  }
+
+  void write_status(const json& value) const {
+    if (writes()) data::write_file_atomically(out_dir / "status.json", value.dump(2) + "\n");
+  }
+
+  void save(const json& current_status) {
+    if (!writes()) return;
+    model::Checkpoint checkpoint;
+    checkpoint.network = "rose";
+    checkpoint.config = model::to_json(network->config());
+    checkpoint.weights = model::state_dict_of(*network);
+    checkpoint.optimizer = adamw_state(*optimizer, parameters);
+    checkpoint.training = {{"step", step},
+                           {"recipe", recipe.to_json()},
+                           {"validation", validation},
+                           {"status", current_status}};
+    const fs::path file = step_checkpoint(out_dir, step);
+    fs::create_directories(file.parent_path());
+    model::save_checkpoint(file, checkpoint);
+    // last.ckpt: a hard link to the newest, swapped in by rename so that it is never half there.
+    const fs::path last = out_dir / "last.ckpt";
+    const fs::path temporary = out_dir / ".last.ckpt.tmp";
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    fs::create_hard_link(file, temporary, ec);
+    if (ec) fs::copy_file(file, temporary, fs::copy_options::overwrite_existing);
+    fs::rename(temporary, last);
+  }
+};
+
+Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.recipe = std::move(recipe);
+  s.out_dir = fs::weakly_canonical(fs::absolute(out_dir));
+  s.options = std::move(options);
+  if (!s.options.averager) s.options.averager = std::make_shared<LocalAverager>();
+  const TrainingRecipe& r = s.recipe;
+  torch::set_num_threads(r.threads);
+
+  // Data first: a catalog without what the step needs fails before any network is built.
+  TrainingSelection selection;
+  selection.dataset = r.data.dataset;
+  selection.split = r.data.split;
+  selection.weathers = r.data.weathers;
+  selection.needs_ground_truth = r.step == TrainingStep::kPretrain;
+  for (const fs::path& path : r.data.catalogs) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw data::FileError(path, "no such catalog");
+    data::Catalog catalog(path);
+    s.offsets.push_back(s.size());
+    s.sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
+  }
+  try {
+    s.sampler = std::make_unique<EpochSampler>(
+        s.size(), mix_seed(r.seed, 0x5A3D1E),
+        static_cast<std::size_t>(r.schedule.batch_size),
+        static_cast<std::size_t>(s.options.averager->world_size()));
+  } catch (const std::invalid_argument& error) {
+    throw data::FileError(r.data.catalogs.front(), error.what());
+  }
+
+  // The run to resume, if the folder has one of this recipe.
+  const fs::path last = s.out_dir / "last.ckpt";
+  std::optional<model::Checkpoint> resumed;
+  std::error_code ec;
+  if (fs::exists(last, ec)) {
+    resumed = read_rose_checkpoint(last, "last");
+    const json before = training_identity(resumed->training.value("recipe", json::object()));
+    const json now = training_identity(r.to_json());
+    if (before != now)
+      throw data::UsageError(s.out_dir.string() + " holds a run of another recipe (" +
+                             differing_key(before, now) +
+                             " differs); give another --out or remove the folder");
+  }
+  std::optional<model::Checkpoint> start, teacher;
+  fs::path start_path;
+  if (r.teacher) teacher = read_rose_checkpoint(*r.teacher, "teacher");
+  if (r.init) {
+    start = read_rose_checkpoint(*r.init, "init");
+    start_path = *r.init;
+  } else if (teacher) {
+    start = teacher;  // the student starts from the teacher
+    start_path = *r.teacher;
+  }
+  const model::RoseConfig config =
+      resolve_config(r.network, start ? &*start : nullptr, start_path, r.manifest);
+  if (teacher && teacher->config != model::to_json(config))
+    throw data::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
+                                              differing_key(teacher->config, model::to_json(config)) +
+                                              ")");
+
+  torch::manual_seed(r.seed);
+  s.network = model::RoseNetwork(config);
+  if (resumed) model::load_state_dict(*s.network, resumed->weights, last.string());
+  else if (start) model::load_state_dict(*s.network, start->weights, start_path.string());
+  if (teacher) {
+    s.teacher = model::RoseNetwork(config);
+    model::load_state_dict(*s.teacher, teacher->weights, r.teacher->string());
+    s.teacher->eval();
+    for (auto& parameter : s.teacher->parameters()) parameter.set_requires_grad(false);
+  }
+
+  s.parameters = trainable_parameters(*s.network);
+  std::vector<torch::Tensor> tensors;
+  for (const auto& [name, parameter] : s.parameters) tensors.push_back(parameter);
+  s.optimizer = std::make_unique<torch::optim::AdamW>(
+      tensors, torch::optim::AdamWOptions(r.schedule.lr)
+                   .betas({0.9, 0.999})
+                   .eps(1e-8)
+                   .weight_decay(r.schedule.weight_decay));
+  if (resumed) {
+    restore_adamw_state(*s.optimizer, s.parameters, resumed->optimizer, last);
+    s.step = resumed->training.value("step", 0);
+    s.validation = resumed->training.value("validation", json::object());
+  }
+  s.objective = std::make_unique<TrainingObjective>(r, s.network, s.teacher);
+
+  if (s.writes()) {
+    fs::create_directories(s.out_dir);
+    s.catalog = std::make_unique<data::Catalog>(r.data.catalogs.front());
+    s.catalog->require_writable();
+    s.log = std::make_unique<data::TrainingLog>(*s.catalog);
+    s.training_run = s.log->open_run(s.out_dir, r.name, training_step_name(r.step), r.to_json(),
+                                     s.options.run_id);
+  }
+}
+
+Trainer::~Trainer() = default;
+
+int Trainer::start_step() const { return state_->step; }
+
+json Trainer::run() {
+  State& s = *state_;
+  const TrainingRecipe& r = s.recipe;
+  const int total = r.schedule.steps;
+  std::unique_ptr<data::Progress> progress;
+  if (s.options.log && s.writes())
+    progress = std::make_unique<data::Progress>(r.name + " (" + training_step_name(r.step) + ")",
+                                                static_cast<std::size_t>(total), *s.options.log,
+                                                s.options.quiet,
+                                                static_cast<std::size_t>(std::min(s.step, total)));
+  std::vector<data::LoggedStep> pending;
+  const auto flush_log = [&] {
+    if (s.log) s.log->record_steps(s.training_run, pending);
+    pending.clear();
+  };
+  const auto started = std::chrono::steady_clock::now();
+  int done_here = 0;
+  const auto eta = [&] {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return done_here > 0 ? elapsed / done_here * (total - s.step) : 0.0;
+  };
+
+  std::future<TrainingBatch> next;
+  if (s.step < total) next = std::async(std::launch::async, [&s, step = s.step] { return s.load_batch(step); });
+  while (s.step < total && (s.options.stop_after == 0 || done_here < s.options.stop_after)) {
+    const auto step_start = std::chrono::steady_clock::now();
+    TrainingBatch batch = next.get();
+    if (s.step + 1 < total)
+      next = std::async(std::launch::async, [&s, step = s.step + 1] { return s.load_batch(step); });
+
+    const double lr = one_cycle_learning_rate(r.schedule.lr, r.schedule.warmup_fraction, s.step, total);
+    for (auto& group : s.optimizer->param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+    s.network->train();
+    if (r.schedule.freeze_batch_norm) freeze_batch_norm(*s.network);
+    s.optimizer->zero_grad();
+    BatchLoss loss = (*s.objective)(batch);
+    if (!loss.skipped) {
+      loss.total.backward();
+      std::vector<torch::Tensor> gradients;
+      for (auto& [name, parameter] : s.parameters) {
+        // A parameter the loss does not reach still takes part in the all-reduce.
+        if (!parameter.grad().defined()) parameter.mutable_grad() = torch::zeros_like(parameter);
+        gradients.push_back(parameter.grad());
+      }
+      s.options.averager->average(gradients);
+      if (r.schedule.clip > 0) {
+        std::vector<torch::Tensor> tensors;
+        for (const auto& [name, parameter] : s.parameters) tensors.push_back(parameter);
+        torch::nn::utils::clip_grad_norm_(tensors, r.schedule.clip);
+      }
+      s.optimizer->step();
+    }
+    ++s.step;
+    ++done_here;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    s.last_loss = loss.total.item<double>();
+    s.samples_per_s =
+        seconds > 0 ? static_cast<double>(batch.size() * s.options.averager->world_size()) / seconds : 0;
+    data::LoggedStep logged{s.step, s.last_loss, lr, s.samples_per_s, loss.skipped, loss.terms};
+    pending.push_back(logged);
+    if (progress) {
+      progress->set_note(format_terms(loss) + (loss.skipped ? " (skipped)" : ""));
+      progress->advance();
+    }
+
+    const bool last_step = s.step == total;
+    if (r.validate_every > 0 && (s.step % r.validate_every == 0 || last_step) &&
+        s.options.validate && s.writes()) {
+      s.network->eval();
+      const std::vector<data::ValidationScore> scores = s.options.validate(s.network.ptr());
+      json entry = json::object();
+      for (const data::ValidationScore& score : scores)
+        entry[score.label] = {{"pairs", score.pairs},
+                              {"epe", score.epe ? json(*score.epe) : json(nullptr)},
+                              {"bad_3", score.bad_3 ? json(*score.bad_3) : json(nullptr)}};
+      s.validation = {{"step", s.step}, {"splits", entry}};
+      if (s.log) s.log->record_validation(s.training_run, s.step, scores);
+    }
+    if (s.step % r.log_every == 0 || last_step) {
+      flush_log();
+      s.write_status(s.status("running", eta()));
+    }
+    if (s.step % r.checkpoint_every == 0 || last_step) {
+      flush_log();
+      s.save(s.status("running", eta()));
+    }
+  }
+  if (next.valid()) next.wait();
+  flush_log();
+  if (progress) progress->finish();
+  const json final_status = s.status(s.step >= total ? "finished" : "stopped", eta());
+  s.write_status(final_status);
+  return final_status;
+}
+
+}  // namespace rose::train

@@ -1,0 +1,225 @@
+#include "rose/train/training_set.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "rose/data/dataset_registry.h"
+#include "rose/data/error.h"
+#include "rose/data/image_io.h"
+#include "rose/data/indexed_sample.h"
+#include "rose/train/epoch_sampler.h"
+
+namespace rose::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+cv::Mat to_unit_float(const cv::Mat& rgb8) {
+  cv::Mat result;
+  rgb8.convertTo(result, CV_32FC3, 1.0 / 255.0);
+  return result;
+}
+
+torch::Tensor image_tensor(const cv::Mat& image) {
+  const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+  return torch::from_blob(const_cast<float*>(contiguous.ptr<float>()),
+                          {contiguous.rows, contiguous.cols, contiguous.channels()}, torch::kFloat)
+      .permute({2, 0, 1})
+      .clone();
+}
+
+torch::Tensor stack_defined(const std::vector<TrainingExample>& examples,
+                            torch::Tensor TrainingExample::*member) {
+  std::vector<torch::Tensor> parts;
+  for (const TrainingExample& example : examples)
+    if ((example.*member).defined()) parts.push_back(example.*member);
+  if (parts.empty()) return {};
+  TORCH_CHECK(parts.size() == examples.size(), "a batch mixes examples with and without a map");
+  return torch::stack(parts);
+}
+
+}  // namespace
+
+TrainingBatch collate(const std::vector<TrainingExample>& examples) {
+  TrainingBatch batch;
+  batch.clear_left = stack_defined(examples, &TrainingExample::clear_left);
+  batch.clear_right = stack_defined(examples, &TrainingExample::clear_right);
+  batch.adverse_left = stack_defined(examples, &TrainingExample::adverse_left);
+  batch.adverse_right = stack_defined(examples, &TrainingExample::adverse_right);
+  batch.disparity = stack_defined(examples, &TrainingExample::disparity);
+  batch.disparity_valid = stack_defined(examples, &TrainingExample::disparity_valid);
+  for (const TrainingExample& example : examples) batch.weathers.push_back(example.weather);
+  return batch;
+}
+
+TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& selection)
+    : catalog_path_(catalog.path()),
+      needs_ground_truth_(selection.needs_ground_truth),
+      has_weathers_(!selection.weathers.empty()) {
+  std::vector<data::CatalogSample> rows =
+      catalog.samples({selection.dataset, selection.split, std::string("clear")});
+  const std::set<std::string> wanted(selection.weathers.begin(), selection.weathers.end());
+  std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
+  if (has_weathers_)
+    for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
+      if (record.status == "done" && wanted.count(record.weather))
+        renditions[record.sample_id].push_back(std::move(record));
+
+  for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;
+  std::size_t without_truth = 0;
+  for (data::CatalogSample& row : rows) {
+    if (selection.needs_ground_truth && !row.sample.files.disparity) {
+      ++without_truth;
+      continue;
+    }
+    Entry entry{std::move(row), {}};
+    if (has_weathers_) {
+      for (data::RenditionRecord& record : renditions[entry.row.sample.id])
+        if (data::made_from_current_files(record.sample_fingerprint, entry.row))
+          entry.renditions.push_back(std::move(record));
+      if (entry.renditions.empty()) continue;  // no adverse copy of this sample yet
+      std::set<std::string> seen;
+      for (const data::RenditionRecord& record : entry.renditions)
+        if (seen.insert(record.weather).second) ++per_weather_[record.weather];
+    }
+    if (!adapters_.count(entry.row.sample.dataset))
+      adapters_[entry.row.sample.dataset] = data::make_dataset_adapter(entry.row.sample.dataset);
+    entries_.push_back(std::move(entry));
+  }
+
+  const std::string where = (selection.dataset ? " dataset " + *selection.dataset : std::string()) +
+                            (selection.split ? " split " + *selection.split : std::string());
+  if (rows.empty())
+    throw data::FileError(catalog_path_, "no clear samples to train on in" +
+                                             (where.empty() ? std::string(" the catalog") : where));
+  std::vector<std::string> missing;
+  for (const auto& [weather, count] : per_weather_)
+    if (count == 0) missing.push_back(weather);
+  if (!missing.empty())
+    throw data::FileError(catalog_path_,
+                          "no finished renditions of " + join(missing) + " for the selected samples" +
+                              where + "; run rose-synth run --weather " + join(missing) + " first");
+  if (entries_.empty())
+    throw data::FileError(catalog_path_,
+                          without_truth > 0 ? "none of the selected samples has ground truth, which "
+                                              "this training step needs"
+                                            : "no sample has renditions of the requested weathers");
+}
+
+TrainingSet::~TrainingSet() = default;
+
+const data::DatasetAdapter& TrainingSet::adapter_for(const std::string& name) const {
+  auto found = adapters_.find(name);
+  if (found == adapters_.end())
+    throw data::FileError(catalog_path_, "no adapter loaded for dataset " + name);
+  return *found->second;
+}
+
+TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uint64_t seed,
+                                  const ExampleOptions& options) const {
+  const Entry& entry = entries_.at(index);
+  const data::StereoSample& sample = entry.row.sample;
+  std::mt19937_64 generator(mix_seed(mix_seed(seed, epoch), data::sample_identity(sample)));
+
+  const data::DatasetAdapter& adapter = adapter_for(sample.dataset);
+  const data::StereoFrame frame = data::load_indexed_sample(adapter, entry.row);
+  const fs::path left_file = entry.row.root / sample.files.left;
+  const int width = options.crop_width, height = options.crop_height;
+  if (frame.left.cols < width || frame.left.rows < height)
+    throw data::FileError(left_file, "the image is " + std::to_string(frame.left.cols) + "x" +
+                                         std::to_string(frame.left.rows) +
+                                         ", smaller than the training crop " +
+                                         std::to_string(width) + "x" + std::to_string(height));
+  if (needs_ground_truth_ && frame.disparity.empty())
+    throw data::FileError(left_file, "the sample has no ground truth disparity");
+
+  // Draws in a fixed order: crop, weather, flip, then the augmentations.
+  const cv::Rect crop(std::uniform_int_distribution<int>(0, frame.left.cols - width)(generator),
+                      std::uniform_int_distribution<int>(0, frame.left.rows - height)(generator),
+                      width, height);
+  cv::Mat clear_left = to_unit_float(frame.left(crop)), clear_right = to_unit_float(frame.right(crop));
+  cv::Mat adverse_left, adverse_right;
+  std::string weather = "clear";
+  if (has_weathers_) {
+    const bool use_clear = std::bernoulli_distribution(
+        std::clamp(options.clear_as_adverse_probability, 0.0, 1.0))(generator);
+    const data::RenditionRecord& rendition = entry.renditions[std::uniform_int_distribution<std::size_t>(
+        0, entry.renditions.size() - 1)(generator)];
+    if (use_clear) {
+      adverse_left = clear_left.clone();
+      adverse_right = clear_right.clone();
+    } else {
+      const fs::path root(rendition.output_root);
+      const cv::Mat left = data::read_image(root / rendition.left_path);
+      const cv::Mat right = data::read_image(root / rendition.right_path);
+      for (const auto& [image, path] : {std::pair{&left, rendition.left_path},
+                                        std::pair{&right, rendition.right_path}})
+        if (image->size() != frame.left.size())
+          throw data::FileError(root / path, "the rendition is not the size of its sample (" +
+                                                 std::to_string(frame.left.cols) + "x" +
+                                                 std::to_string(frame.left.rows) + ")");
+      adverse_left = to_unit_float(left(crop));
+      adverse_right = to_unit_float(right(crop));
+      weather = rendition.weather;
+    }
+  }
+  cv::Mat1f disparity;
+  if (!frame.disparity.empty()) disparity = frame.disparity(crop).clone();
+
+  const AugmentationOptions& augment = options.augmentation;
+  if (std::bernoulli_distribution(augment.vertical_flip_probability)(generator)) {
+    for (cv::Mat* image : {&clear_left, &clear_right, &adverse_left, &adverse_right})
+      if (!image->empty()) cv::flip(*image, *image, 0);
+    if (!disparity.empty()) cv::flip(disparity, disparity, 0);
+  }
+  // The copies the network being trained sees get the augmentations; with no adverse copy (the
+  // supervised step) that is the clear pair.
+  const bool augment_clear = !has_weathers_ || augment.color_target != JitterTarget::kAdverse;
+  const bool augment_adverse = has_weathers_ && augment.color_target != JitterTarget::kClear;
+  std::vector<cv::Mat*> jittered;
+  if (augment_adverse) jittered.insert(jittered.end(), {&adverse_left, &adverse_right});
+  if (augment_clear) jittered.insert(jittered.end(), {&clear_left, &clear_right});
+  if (augment.color.enabled)
+    for (cv::Mat* image : jittered) jitter_colors(*image, augment.color, generator);
+  cv::Mat& masked_left = has_weathers_ ? adverse_left : clear_left;
+  cv::Mat& occluded_right = has_weathers_ ? adverse_right : clear_right;
+  if (std::bernoulli_distribution(augment.grid_mask_probability)(generator))
+    mask_grid_cells(masked_left, augment.grid_cell_size, augment.grid_cell_fraction, generator);
+  if (std::bernoulli_distribution(augment.occlusion_probability)(generator))
+    occlude_box(occluded_right, augment.occlusion_min_side, augment.occlusion_max_side, generator);
+
+  TrainingExample example;
+  example.clear_left = image_tensor(clear_left);
+  example.clear_right = image_tensor(clear_right);
+  if (has_weathers_) {
+    example.adverse_left = image_tensor(adverse_left);
+    example.adverse_right = image_tensor(adverse_right);
+  }
+  if (!disparity.empty()) {
+    cv::Mat1f known = disparity.clone();
+    cv::Mat1f valid(known.size(), 0.0f);
+    for (int y = 0; y < known.rows; ++y)
+      for (int x = 0; x < known.cols; ++x) {
+        const bool is_known = std::isfinite(known(y, x));
+        valid(y, x) = is_known ? 1.0f : 0.0f;
+        if (!is_known) known(y, x) = 0.0f;
+      }
+    example.disparity = torch::from_blob(known.ptr<float>(), {1, known.rows, known.cols}).clone();
+    example.disparity_valid = torch::from_blob(valid.ptr<float>(), {1, valid.rows, valid.cols}).clone();
+  }
+  example.weather = weather;
+  return example;
+}
+
+}  // namespace rose::train

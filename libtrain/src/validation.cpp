@@ -1,0 +1,80 @@
+#include "rose/train/validation.h"
+
+#include <map>
+
+#include "rose/data/dataset_registry.h"
+#include "rose/data/error.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/eval/benchmark_inputs.h"
+#include "rose/eval/metrics.h"
+#include "rose/eval/rose_network_predictor.h"
+
+namespace rose::train {
+
+struct Validation::State {
+  ValidationOptions options;
+  std::unique_ptr<data::Catalog> catalog;
+  eval::BenchmarkInputs inputs;
+  std::vector<const eval::BenchmarkInput*> chosen;
+  std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
+};
+
+Validation::Validation(const ValidationOptions& options) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.options = options;
+  s.catalog = std::make_unique<data::Catalog>(options.catalog);
+  eval::BenchmarkSelection selection;
+  selection.dataset = options.dataset;
+  selection.split = options.split;
+  s.inputs = eval::collect_benchmark_inputs(*s.catalog, selection,
+                                            data::default_manifest_folder() / "weather");
+  std::map<std::string, std::size_t> per_label;
+  for (const eval::BenchmarkInput& input : s.inputs.inputs) {
+    std::size_t& count = per_label[input.label];
+    if (options.max_pairs_per_label > 0 && count >= options.max_pairs_per_label) continue;
+    ++count;
+    s.chosen.push_back(&input);
+    const std::string& dataset = input.sample->sample.dataset;
+    if (!s.adapters.count(dataset)) s.adapters[dataset] = data::make_dataset_adapter(dataset);
+  }
+  if (s.chosen.empty())
+    throw data::FileError(options.catalog, "no pair with ground truth in the validation split " +
+                                               options.split);
+}
+
+Validation::~Validation() = default;
+
+std::size_t Validation::pairs() const { return state_->chosen.size(); }
+
+std::vector<data::ValidationScore> Validation::score(
+    std::shared_ptr<model::RoseNetworkImpl> network) const {
+  const State& s = *state_;
+  const auto predictor = eval::make_rose_network_predictor(std::move(network), s.options.iterations);
+  eval::ScoringOptions scoring;
+  scoring.max_disparity = s.options.max_disparity;
+  std::map<std::string, std::vector<eval::ErrorCounts>> per_label;
+  for (const eval::BenchmarkInput* input : s.chosen) {
+    const eval::LoadedPair pair =
+        eval::load_benchmark_pair(*input, *s.adapters.at(input->sample->sample.dataset), true);
+    const eval::Prediction prediction = predictor->predict(pair.prediction_input);
+    const eval::SampleScore score = eval::score_disparity(pair.truth, prediction.disparity, scoring);
+    const auto& counts = score.at(eval::Scope::kFilled, eval::Region::kAll);
+    per_label[input->label].push_back(counts ? *counts : eval::ErrorCounts{});
+  }
+  std::vector<data::ValidationScore> scores;
+  for (const auto& [label, images] : per_label) {
+    const eval::Metrics metrics = eval::aggregate(images, eval::Aggregation::kImageMean);
+    data::ValidationScore score;
+    score.label = label;
+    score.pairs = images.size();
+    if (metrics.valid > 0) {
+      score.epe = metrics.epe;
+      static_assert(eval::kErrorThresholds[3] == 3.0);
+      score.bad_3 = metrics.bad[3];
+    }
+    scores.push_back(score);
+  }
+  return scores;
+}
+
+}  // namespace rose::train

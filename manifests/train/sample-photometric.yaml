@@ -1,0 +1,29 @@
+# The naive baseline of the ablation, (a): photometric and smoothness losses straight on the
+# adverse renditions of the built-in sample, from the sample pre-training:
+# --set catalog=PATH --set init=runs/sample-pretrain/last.ckpt
+name: sample-photometric
+step: photometric
+catalog: null
+dataset: kitti2015
+split: training
+weathers: [night, fog, rain]
+crop: [320, 96]
+network: small
+steps: 60
+batch_size: 2
+lr: 1.0e-4
+weight_decay: 1.0e-5
+warmup_fraction: 0.05
+clip: 1.0
+train_iterations: 6
+validation_iterations: 12
+checkpoint_every: 20
+validate_every: 30
+validation_pairs: 2
+threads: 2
+seed: 1
+augment:
+  color_target: adverse
+loss:
+  photometric_weight: 1
+  smoothness_weight: 10

@@ -1,0 +1,259 @@
+// rose-train end to end on the built-in street scene and its renditions: each step runs and writes
+// checkpoints rose-bench reads, a resumed or killed run ends with the same weights as an
+// uninterrupted one, two processes equal one with the doubled batch, and bad input fails by name
+// before any compute.
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "rose/data/dataset_manifest.h"
+#include "rose/model/checkpoint.h"
+#include "test_support.h"
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_command;
+using testing::TemporaryFolder;
+
+std::string train(const std::string& arguments) {
+  return std::string(ROSE_TRAIN_EXECUTABLE) + " " + arguments;
+}
+
+std::string recipe(const std::string& name) {
+  return (data::default_manifest_folder() / "train" / (name + ".yaml")).string();
+}
+
+// A small scene (4 pairs of 160x64) with night, fog and rain renditions, shared by the tests.
+class RoseTrainTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new TemporaryFolder();
+    testing::index_street_scene(folder_->path(), 4, 160, 64);
+    const auto result = run_command(std::string(ROSE_SYNTH_EXECUTABLE) + " run --quiet --db " +
+                                    catalog() + " --weather night,fog,rain --out " +
+                                    (folder_->path() / "renders").string());
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+  }
+  static void TearDownTestSuite() { delete folder_; }
+
+  static std::string catalog() { return (folder_->path() / "c.db").string(); }
+  static fs::path path(const std::string& name) { return folder_->path() / name; }
+
+  // The options every test run shares: the small network on 128x64 crops, 3 iterations.
+  static std::string common(const std::string& out, int steps) {
+    return " --quiet --out " + path(out).string() + " --set catalog=" + catalog() +
+           " --set crop=128,64 --set train_iterations=3 --set validation_iterations=3 --set steps=" +
+           std::to_string(steps) + " --set checkpoint_every=1 --set validate_every=0 --set threads=1";
+  }
+
+  static std::string weights_hash(const std::string& out) {
+    return model::weights_hash(model::load_checkpoint(path(out) / "last.ckpt").weights);
+  }
+
+  static const std::string& pretrained() {
+    static const std::string checkpoint = [] {
+      const auto result = run_command(train("run --manifest " + recipe("sample-pretrain") +
+                                            common("pretrain", 3)));
+      EXPECT_EQ(result.exit_code, 0) << result.err;
+      return (path("pretrain") / "last.ckpt").string();
+    }();
+    return checkpoint;
+  }
+
+  static TemporaryFolder* folder_;
+};
+TemporaryFolder* RoseTrainTest::folder_ = nullptr;
+
+TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
+  const std::string checkpoint = pretrained();
+  EXPECT_TRUE(fs::exists(path("pretrain") / "checkpoints" / "step-000003.ckpt"));
+  EXPECT_TRUE(fs::exists(checkpoint));
+  const auto status = run_command(train("status --json --out " + path("pretrain").string()));
+  ASSERT_EQ(status.exit_code, 0) << status.err;
+  const nlohmann::json json = nlohmann::json::parse(status.out);
+  for (const char* key : {"step", "steps", "loss", "lr", "samples_per_s", "eta_s", "validation"})
+    EXPECT_TRUE(json.contains(key)) << key;
+  EXPECT_EQ(json["step"], 3);
+  EXPECT_EQ(json["state"], "finished");
+  EXPECT_TRUE(std::isfinite(json["loss"].get<double>()));
+  const auto text = run_command(train("status --out " + path("pretrain").string()));
+  EXPECT_NE(text.out.find("step 3 of 3"), std::string::npos) << text.out;
+
+  // rose-bench reads it as it is.
+  const fs::path left = folder_->path() / "sample" / "training" / "image_2" / "000000_10.png";
+  const fs::path right = folder_->path() / "sample" / "training" / "image_3" / "000000_10.png";
+  const auto predicted = run_command(std::string(ROSE_BENCH_EXECUTABLE) +
+                                     " predict --predictor rose:" + checkpoint +
+                                     " --param iters=2 --left " + left.string() + " --right " +
+                                     right.string() + " --out " + path("d.pfm").string());
+  EXPECT_EQ(predicted.exit_code, 0) << predicted.err;
+
+  // The catalog has the run and its steps (schema 6).
+  const auto rows = run_command("sqlite3 " + catalog() +
+                                " 'SELECT count(*) FROM training_steps s JOIN training_runs r ON "
+                                "r.id = s.training_run_id WHERE r.step_kind = \"pretrain\"'");
+  if (rows.exit_code == 0) {
+    EXPECT_EQ(rows.out, "3\n");
+  }
+}
+
+TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
+  const std::string straight = train("run --manifest " + recipe("sample-pretrain") + common("straight", 4));
+  ASSERT_EQ(run_command(straight).exit_code, 0);
+  const std::string resumed = train("run --manifest " + recipe("sample-pretrain") + common("resumed", 4));
+  const auto first = run_command(resumed + " --stop-after 2");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(nlohmann::json::parse(run_command(train("status --json --out " + path("resumed").string())).out)["step"], 2);
+  const auto second = run_command(resumed);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
+  // Running it again when finished changes nothing.
+  ASSERT_EQ(run_command(resumed).exit_code, 0);
+  EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
+  // Another recipe in the same folder is refused.
+  const auto other = run_command(resumed + " --set lr=1e-3");
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+  EXPECT_NE(other.err.find("another recipe (lr differs)"), std::string::npos) << other.err;
+}
+
+TEST_F(RoseTrainTest, AKilledRunResumesToTheSameWeights) {
+  const std::string straight = train("run --manifest " + recipe("sample-pretrain") + common("uncut", 5));
+  ASSERT_EQ(run_command(straight).exit_code, 0);
+  const std::string command = train("run --manifest " + recipe("sample-pretrain") + common("killed", 5));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path second = path("killed") / "checkpoints" / "step-000002.ckpt";
+  for (int i = 0; i < 600 && !fs::exists(second); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(fs::exists(second));
+  const auto resumed = run_command(command);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(weights_hash("uncut"), weights_hash("killed"));
+}
+
+TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
+  const std::string start = pretrained();
+  auto self = run_command(train("run --manifest " + recipe("sample-self") + common("self", 2) +
+                                " --set init=" + start));
+  ASSERT_EQ(self.exit_code, 0) << self.err;
+  const auto distill = run_command(train("run --manifest " + recipe("sample-distill") +
+                                         common("distill", 2) + " --set teacher=" +
+                                         (path("self") / "last.ckpt").string()));
+  ASSERT_EQ(distill.exit_code, 0) << distill.err;
+  const auto photometric = run_command(train("run --manifest " + recipe("sample-photometric") +
+                                             common("photometric", 1) + " --set init=" + start));
+  ASSERT_EQ(photometric.exit_code, 0) << photometric.err;
+  for (const char* out : {"self", "distill", "photometric"}) {
+    const nlohmann::json status =
+        nlohmann::json::parse(run_command(train("status --json --out " + path(out).string())).out);
+    EXPECT_TRUE(std::isfinite(status["loss"].get<double>())) << out;
+  }
+}
+
+TEST_F(RoseTrainTest, ValidationScoresEveryWeatherSplit) {
+  const auto result = run_command(train("run --manifest " + recipe("sample-self") +
+                                        common("validated", 1) + " --set init=" + pretrained() +
+                                        " --set validate_every=1 --set validation_pairs=1"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json status = nlohmann::json::parse(
+      run_command(train("status --json --out " + path("validated").string())).out);
+  const nlohmann::json splits = status["validation"]["splits"];
+  for (const char* label : {"clear", "syn-fog", "syn-night", "syn-rain"}) {
+    ASSERT_TRUE(splits.contains(label)) << status.dump();
+    EXPECT_EQ(splits[label]["pairs"], 1);
+    EXPECT_TRUE(splits[label]["epe"].is_number());
+  }
+}
+
+TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
+  auto result = run_command(train("run --manifest " + recipe("sample-self") + common("bad", 1) +
+                                  " --set loss.tua=2"));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("loss.tua: unknown key"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("sample-self.yaml"), std::string::npos) << result.err;
+
+  result = run_command(train("run --manifest " + recipe("sample-self") + common("bad", 1) +
+                             " --set weathers=night,snow"));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("no finished renditions of snow"), std::string::npos) << result.err;
+
+  // A teacher of another network configuration.
+  result = run_command(train("run --manifest " + recipe("sample-distill") + common("bad", 1) +
+                             " --set teacher=" + pretrained() + " --set network=paper"));
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("differs"), std::string::npos) << result.err;
+
+  result = run_command(train("run --manifest " + recipe("sample-self") + common("bad", 1) +
+                             " --set init=" + path("nothing.ckpt").string()));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("nothing.ckpt"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(path("bad") / "last.ckpt"));
+}
+
+// Two processes with batch 1 each take the steps one process with batch 2 takes.
+TEST_F(RoseTrainTest, TwoProcessesEqualOneWithTheDoubledBatch) {
+  const std::string base = "run --manifest " + recipe("sample-pretrain") + " --set init=" +
+                           pretrained();
+  ASSERT_EQ(run_command(train(base + common("one", 2) + " --set batch_size=2")).exit_code, 0);
+  const int port = 29500 + static_cast<int>(getpid() % 1000);
+  const std::string environment = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" +
+                                  std::to_string(port) + " ";
+  const std::string command = train(base + common("two", 2) + " --set batch_size=1");
+  const auto result = run_command("(" + environment + "RANK=1 " + command + " & " + environment +
+                                  "RANK=0 " + command + "; wait)");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const model::Checkpoint one = model::load_checkpoint(path("one") / "last.ckpt");
+  const model::Checkpoint two = model::load_checkpoint(path("two") / "last.ckpt");
+  // The averaged gradients equal the batch-2 gradients up to the order of float sums. AdamW's
+  // first steps move each weight by about lr * sign(gradient), so a weight whose true gradient is
+  // 0 (a bias before an instance norm) can go either way by up to lr per step on float noise:
+  // almost every weight must agree to 1e-6 and none may differ by more than 2 steps of lr.
+  double largest = 0, total = 0;
+  std::int64_t count = 0, beyond = 0;
+  for (const auto& [name, tensor] : one.weights) {
+    const torch::Tensor difference = (tensor - two.weights.at(name)).abs();
+    largest = std::max(largest, difference.max().item<double>());
+    total += difference.sum().item<double>();
+    count += difference.numel();
+    beyond += (difference > 1e-6).sum().item<int64_t>();
+  }
+  const double peak_lr = one.training["recipe"]["lr"].get<double>();
+  EXPECT_LT(static_cast<double>(beyond) / static_cast<double>(count), 1e-3);
+  EXPECT_LT(total / static_cast<double>(count), 1e-7);
+  EXPECT_LE(largest, 2 * peak_lr * 1.01);
+  EXPECT_GT(model::weights_hash(one.weights).size(), 0u);
+}
+
+TEST_F(RoseTrainTest, AProcessThatDiesStopsTheOthersWithAClearError) {
+  const int port = 30500 + static_cast<int>(getpid() % 1000);
+  const std::string environment = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" +
+                                  std::to_string(port) + " ";
+  const std::string command =
+      train("run --manifest " + recipe("sample-pretrain") + common("lost", 50) + " --set batch_size=1");
+  // Rank 1 is killed after its first steps; rank 0 must stop with an error, not hang.
+  const auto result = run_command("(" + environment + "RANK=1 timeout -s KILL 20 " + command +
+                                  " & " + environment + "RANK=0 timeout 240 " + command +
+                                  "; echo rank0=$?; wait)");
+  EXPECT_NE(result.out.find("rank0=1"), std::string::npos) << result.out << result.err;
+  EXPECT_NE(result.err.find("another process stopped"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace rose

@@ -1,0 +1,79 @@
+#include "rose/train/training_recipe.h"
+
+#include <gtest/gtest.h>
+
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/error.h"
+#include "test_support.h"
+
+namespace rose::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path sample_recipe(const std::string& name) {
+  return data::default_manifest_folder() / "train" / (name + ".yaml");
+}
+
+std::string error_of(const fs::path& manifest, const std::vector<std::string>& overrides) {
+  try {
+    load_training_recipe(manifest, overrides);
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(TrainingRecipe, TheSampleRecipesLoadWithACatalogAndOverrides) {
+  const TrainingRecipe recipe = load_training_recipe(
+      sample_recipe("sample-self"),
+      {"catalog=/tmp/c.db", "steps=7", "batch_size=3", "loss.tau=1.5", "augment.occlusion=0.25",
+       "weathers=fog,night", "seed=9", "init=/tmp/start.ckpt"});
+  EXPECT_EQ(recipe.step, TrainingStep::kSelf);
+  EXPECT_EQ(recipe.data.catalogs, std::vector<fs::path>{"/tmp/c.db"});
+  EXPECT_EQ(recipe.schedule.steps, 7);
+  EXPECT_EQ(recipe.schedule.batch_size, 3);
+  EXPECT_DOUBLE_EQ(recipe.loss.tau, 1.5);
+  EXPECT_DOUBLE_EQ(recipe.data.augmentation.occlusion_probability, 0.25);
+  EXPECT_EQ(recipe.data.weathers, (std::vector<std::string>{"fog", "night"}));
+  EXPECT_EQ(recipe.seed, 9u);
+  EXPECT_EQ(*recipe.init, fs::path("/tmp/start.ckpt"));
+  EXPECT_EQ(recipe.network.value("encoder", ""), "custom");  // from networks/small.yaml
+  EXPECT_EQ(recipe.to_json()["loss"]["tau"], 1.5);
+  for (const char* name : {"sample-pretrain", "sample-photometric"})
+    EXPECT_NO_THROW(load_training_recipe(sample_recipe(name), {"catalog=c.db"}).to_json()) << name;
+  EXPECT_NO_THROW(
+      load_training_recipe(sample_recipe("sample-distill"), {"catalog=c.db", "teacher=t.ckpt"}));
+}
+
+TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
+  const fs::path self = sample_recipe("sample-self");
+  EXPECT_NE(error_of(self, {}).find("catalog"), std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "loss.taw=1"}).find("loss.taw: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "stepz=3"}).find("stepz: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "steps=many"}).find("steps: 'many' is not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "crop=100,96"}).find("multiples of 32"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "loss.feature_distance=dot"}).find("dot"),
+            std::string::npos);
+  EXPECT_NE(error_of(sample_recipe("sample-distill"), {"catalog=c.db"}).find("teacher"),
+            std::string::npos);
+  EXPECT_NE(error_of(sample_recipe("sample-pretrain"), {"catalog=c.db", "weathers=fog"})
+                .find("clear pairs only"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "network=huge"}).find("no network file 'huge'"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"nothing"}).find("key=value"), std::string::npos);
+
+  testing::TemporaryFolder folder;
+  testing::write_text(folder / "broken.yaml", "step: self\ncatalog: c.db\n? [a]: 1\n");
+  EXPECT_FALSE(error_of(folder / "broken.yaml", {}).empty());
+  testing::write_text(folder / "step.yaml", "step: finetune\ncatalog: c.db\n");
+  EXPECT_NE(error_of(folder / "step.yaml", {}).find("unknown step 'finetune'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rose::train

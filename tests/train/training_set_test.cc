@@ -1,0 +1,101 @@
+#include "rose/train/training_set.h"
+
+#include <gtest/gtest.h>
+
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/error.h"
+#include "rose/translate/synthesis_pipeline.h"
+#include "test_support.h"
+
+namespace rose::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TrainingSetTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    catalog_ = testing::index_street_scene(folder_.path(), 3, 160, 64);
+    translate::SynthesisOptions synthesis;
+    synthesis.output_root = folder_ / "adverse";
+    synthesis.weathers = {"fog", "night"};
+    synthesis.preset_folder = data::default_manifest_folder() / "weather";
+    synthesis.jobs = 1;
+    translate::run_synthesis(*catalog_, synthesis);
+  }
+
+  ExampleOptions options() const {
+    ExampleOptions example;
+    example.crop_width = 128;
+    example.crop_height = 64;
+    example.augmentation.occlusion_probability = 1.0;
+    example.augmentation.occlusion_min_side = 10;
+    example.augmentation.occlusion_max_side = 20;
+    return example;
+  }
+
+  testing::TemporaryFolder folder_;
+  std::unique_ptr<data::Catalog> catalog_;
+};
+
+TEST_F(TrainingSetTest, ExamplesPairTheClearViewsWithARenditionAndAreSeededPerSample) {
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false});
+  ASSERT_EQ(set.size(), 3u);
+  EXPECT_EQ(set.renditions_per_weather().at("fog"), 3u);
+  const TrainingExample example = set.load(1, 0, 42, options());
+  EXPECT_EQ(example.clear_left.sizes(), (std::vector<int64_t>{3, 64, 128}));
+  EXPECT_EQ(example.adverse_right.sizes(), example.clear_left.sizes());
+  EXPECT_EQ(example.disparity.sizes(), (std::vector<int64_t>{1, 64, 128}));
+  EXPECT_TRUE(example.weather == "fog" || example.weather == "night");
+  EXPECT_GE(example.clear_left.min().item<float>(), 0.0f);
+  EXPECT_LE(example.adverse_left.max().item<float>(), 1.0f);
+  // The adverse copy differs from the clear one; the disparity is known where valid.
+  EXPECT_GT((example.adverse_left - example.clear_left).abs().mean().item<float>(), 0.01f);
+  EXPECT_GT(example.disparity_valid.mean().item<float>(), 0.5f);
+
+  // Same (seed, epoch, sample): the same bytes; another epoch: another draw.
+  const TrainingExample again = set.load(1, 0, 42, options());
+  EXPECT_TRUE(torch::equal(example.adverse_right, again.adverse_right));
+  EXPECT_TRUE(torch::equal(example.clear_left, again.clear_left));
+  const TrainingExample later = set.load(1, 1, 42, options());
+  EXPECT_FALSE(torch::equal(example.adverse_right, later.adverse_right));
+
+  const TrainingBatch batch = collate({example, later});
+  EXPECT_EQ(batch.size(), 2u);
+  EXPECT_EQ(batch.adverse_left.sizes(), (std::vector<int64_t>{2, 3, 64, 128}));
+}
+
+TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false});
+  ExampleOptions clear_only = options();
+  clear_only.clear_as_adverse_probability = 1.0;
+  clear_only.augmentation.occlusion_probability = 0.0;
+  clear_only.augmentation.color.enabled = false;
+  const TrainingExample example = set.load(0, 0, 1, clear_only);
+  EXPECT_EQ(example.weather, "clear");
+  EXPECT_TRUE(torch::equal(example.adverse_left, example.clear_left));
+}
+
+TEST_F(TrainingSetTest, MissingRenditionsAndSmallImagesAreClearErrors) {
+  try {
+    TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false});
+    FAIL() << "no rain renditions";
+  } catch (const data::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("rain"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("rose-synth run"), std::string::npos);
+  }
+  EXPECT_THROW(TrainingSet(*catalog_, {std::string("kitti2012"), std::nullopt, {}, false}),
+               data::FileError);
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {}, true});
+  ExampleOptions too_large = options();
+  too_large.crop_width = 192;
+  try {
+    set.load(0, 0, 1, too_large);
+    FAIL() << "the crop is wider than the images";
+  } catch (const data::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("smaller than the training crop"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace rose::train

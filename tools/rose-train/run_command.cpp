@@ -1,0 +1,104 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/data/error.h"
+#include "rose/train/distributed.h"
+#include "rose/train/trainer.h"
+#include "rose/train/training_recipe.h"
+#include "rose/train/validation.h"
+
+namespace rose::tools::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Paths of the recipe as absolute paths, so that the run record and a resume do not depend on
+// the directory the command was started from.
+void make_paths_absolute(rose::train::TrainingRecipe& recipe) {
+  for (fs::path& catalog : recipe.data.catalogs) catalog = fs::absolute(catalog);
+  if (recipe.init) recipe.init = fs::absolute(*recipe.init);
+  if (recipe.teacher) recipe.teacher = fs::absolute(*recipe.teacher);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string manifest, out;
+    std::vector<std::string> sets;
+    bool quiet = false;
+    int stop_after = 0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "Train with a recipe of manifests/train: the step it names (pretrain, photometric, self, "
+      "distill) over its catalogs, checkpoints in OUT/checkpoints and OUT/last.ckpt, progress in "
+      "OUT/status.json and the catalog. Rerunning the same command resumes from OUT/last.ckpt. "
+      "Under python3 -m torch.distributed.run --no_python, each process trains on its share of "
+      "every batch and rank 0 writes.");
+  command->add_option("--manifest", options->manifest, "Training recipe (YAML)")->required();
+  command->add_option("--set", options->sets,
+                      "Override a recipe key: key=value (catalog, steps, batch_size, lr, "
+                      "checkpoint_every, validate_every, threads, seed, init, teacher, ... or a "
+                      "dotted key such as loss.tau); repeatable");
+  command->add_option("--out", options->out,
+                      "Output folder (default: runs/<recipe name>)");
+  command->add_flag("--quiet", options->quiet, "No progress output");
+  command->add_option("--stop-after", options->stop_after,
+                      "Stop after this many updates (the run resumes later)")
+      ->check(non_negative_number())
+      ->group("");  // for tests of resuming
+  command->callback([options, &context] {
+    rose::train::TrainingRecipe recipe =
+        rose::train::load_training_recipe(options->manifest, options->sets);
+    make_paths_absolute(recipe);
+    const fs::path out = options->out.empty() ? fs::path("runs") / recipe.name : fs::path(options->out);
+
+    rose::train::TrainerOptions trainer_options;
+    trainer_options.log = &std::cerr;
+    trainer_options.quiet = options->quiet;
+    trainer_options.stop_after = options->stop_after;
+    trainer_options.averager = rose::train::averager_from_environment(std::cerr);
+    const bool writes = rose::train::rank_from_environment() == 0;
+    std::shared_ptr<rose::train::Validation> validation;
+    if (recipe.validate_every > 0 && writes) {
+      rose::train::ValidationOptions validation_options;
+      validation_options.catalog = recipe.data.catalogs.front();
+      validation_options.dataset = recipe.data.dataset;
+      validation_options.split = recipe.data.validation_split.value_or(recipe.data.split.value_or(""));
+      validation_options.max_pairs_per_label = static_cast<std::size_t>(recipe.data.validation_pairs);
+      validation_options.iterations = recipe.schedule.validation_iterations;
+      validation_options.max_disparity = recipe.loss.max_disparity;
+      validation = std::make_shared<rose::train::Validation>(validation_options);
+      trainer_options.validate = [validation](std::shared_ptr<model::RoseNetworkImpl> network) {
+        return validation->score(std::move(network));
+      };
+    }
+
+    const auto work = [&](std::int64_t run_id) {
+      trainer_options.run_id = run_id;
+      rose::train::Trainer trainer(recipe, out, trainer_options);
+      if (writes && !options->quiet && trainer.start_step() > 0)
+        std::cerr << "resuming " << out.string() << " at step " << trainer.start_step() << '\n';
+      const nlohmann::json status = trainer.run();
+      if (writes && !options->quiet)
+        std::cerr << "step " << status.value("step", 0) << " of " << status.value("steps", 0)
+                  << ", loss " << status.value("loss", 0.0) << "; checkpoint "
+                  << status.value("last_checkpoint", std::string()) << '\n';
+      return RunOutcome{false, status};
+    };
+    if (writes) {
+      const auto catalog = open_existing_catalog(recipe.data.catalogs.front().string());
+      run_recorded(*catalog, "train", context, recipe.to_json(), work);
+    } else {
+      work(0);
+    }
+    context.exit_code = kExitOk;
+  });
+}
+
+}  // namespace rose::tools::train
