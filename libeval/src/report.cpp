@@ -10,6 +10,32 @@ namespace rose::eval {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// rose:CKPT runs whose checkpoint lies in a training run's output folder.
+std::vector<TrainingCurves> training_curves(data::Catalog& catalog,
+                                            const std::vector<RunResults>& runs) {
+  const data::TrainingLog log(catalog);
+  const std::vector<data::TrainingRunRecord> trainings = log.runs();
+  std::vector<TrainingCurves> curves;
+  for (const RunResults& run : runs) {
+    const std::string& spec = run.benchmark.predictor;
+    if (spec.rfind("rose:", 0) != 0) continue;
+    std::error_code ec;
+    const std::string checkpoint = fs::weakly_canonical(spec.substr(5), ec).string();
+    for (const data::TrainingRunRecord& training : trainings) {
+      const std::string folder = training.out_dir + "/";
+      if (checkpoint.compare(0, folder.size(), folder) != 0) continue;
+      curves.push_back({run.benchmark.name, training, log.steps(training.id),
+                        log.validations(training.id)});
+      break;
+    }
+  }
+  return curves;
+}
+
+}  // namespace
+
 ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options) {
   if (options.runs.empty()) throw data::UsageError("a report needs at least one run (--runs)");
   ReportModel model;
@@ -20,6 +46,7 @@ ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& opti
   model.published = options.published;
   model.aggregation = options.aggregation;
   model.region = options.region;
+  model.training = training_curves(catalog, model.runs);
   return model;
 }
 

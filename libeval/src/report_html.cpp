@@ -1,5 +1,6 @@
 // report.html: one self-contained page (inline CSS, SVG and PNG data URIs; no network).
 
+#include <map>
 #include <sstream>
 
 #include "base64.h"
@@ -101,6 +102,41 @@ void charts_html(std::ostringstream& out, const ReportModel& model) {
   out << "</div>";
 }
 
+void training_html(std::ostringstream& out, const ReportModel& model) {
+  if (model.training.empty()) return;
+  out << "<h2>Training</h2><p>The rose-train runs that made the reported checkpoints: the loss "
+         "of every logged step and the validation EPE per weather split.</p><div class=\"charts\">";
+  for (const TrainingCurves& curves : model.training) {
+    const std::string title = curves.run + " (" + curves.training.name + ", " +
+                              curves.training.step_kind + ")";
+    std::vector<double> steps;
+    ChartSeries loss{"loss", {}};
+    for (const data::LoggedStep& step : curves.steps) {
+      steps.push_back(step.step);
+      loss.values.push_back(step.loss);
+    }
+    if (!steps.empty()) out << line_chart(title + ": loss", "step", "loss", steps, {loss});
+    std::vector<double> validated;
+    std::map<std::string, ChartSeries> per_label;
+    for (const auto& [step, scores] : curves.validations)
+      for (const data::ValidationScore& score : scores) per_label[score.label].name = score.label;
+    for (const auto& [step, scores] : curves.validations) {
+      validated.push_back(step);
+      for (auto& [label, one] : per_label) {
+        std::optional<double> epe;
+        for (const data::ValidationScore& score : scores)
+          if (score.label == label) epe = score.epe;
+        one.values.push_back(epe);
+      }
+    }
+    std::vector<ChartSeries> series;
+    for (auto& [label, one] : per_label) series.push_back(std::move(one));
+    if (!validated.empty())
+      out << line_chart(title + ": validation EPE", "step", "EPE (px)", validated, series);
+  }
+  out << "</div>";
+}
+
 void panels_html(std::ostringstream& out, const ReportModel& model, const PanelSet& panels) {
   out << "<h2>Best and worst pairs</h2><p>Left image, ground truth, prediction and error map "
          "(KITTI colours: blue well below the D1 outlier threshold, white at it, red beyond).</p>";
@@ -133,6 +169,7 @@ std::string html_report(const ReportModel& model, const PanelSet& panels) {
       << " (git " << rose::git_revision() << ").</p>";
   summary_html(out, summary_table(model));
   charts_html(out, model);
+  training_html(out, model);
   panels_html(out, model, panels);
   out << "<script>" << kRenderCheck << "</script></body></html>\n";
   return out.str();

@@ -11,6 +11,7 @@
 #include "rose/data/dataset_registry.h"
 #include "rose/data/error.h"
 #include "rose/data/street_scene.h"
+#include "rose/data/training_log.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/summary_table.h"
 #include "test_support.h"
@@ -50,6 +51,37 @@ rows:
   TemporaryFolder folder_;
   std::unique_ptr<data::Catalog> catalog_;
 };
+
+TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
+  // A benchmark of rose:OUT/last.ckpt, and the catalog's record of the training in OUT.
+  const fs::path out = fs::weakly_canonical(folder_ / "runs" / "self");
+  auto predictor = make_predictor("sgbm");
+  BenchmarkOptions options;
+  options.name = "trained";
+  options.predictor_spec = "rose:" + (out / "last.ckpt").string();
+  options.preset_folder = data::default_manifest_folder() / "weather";
+  run_benchmark(*catalog_, *predictor, options);
+  data::TrainingLog log(*catalog_);
+  const std::int64_t run = log.open_run(out, "sample-self", "self", nlohmann::json::object(), 0);
+  log.record_steps(run, {{1, 0.9, 1e-4, 2.0, false, {}}, {2, 0.7, 1e-4, 2.0, false, {}}});
+  log.record_validation(run, 2, {{"clear", 2, 1.5, 20.0}, {"syn-fog", 2, 2.5, 30.0}});
+
+  ReportOptions report;
+  report.runs = {"sgbm5", "trained"};
+  report.output_folder = folder_ / "report";
+  report.formats = {"html"};
+  report.panels = false;
+  write_report(*catalog_, report);
+  const std::string html = read_bytes(folder_ / "report/report.html");
+  EXPECT_NE(html.find("<h2>Training</h2>"), std::string::npos);
+  EXPECT_NE(html.find("trained (sample-self, self): loss"), std::string::npos);
+  EXPECT_NE(html.find("trained (sample-self, self): validation EPE"), std::string::npos);
+  EXPECT_NE(html.find("syn-fog"), std::string::npos);
+  // A report without such runs has no training section.
+  report.runs = {"sgbm5"};
+  write_report(*catalog_, report);
+  EXPECT_EQ(read_bytes(folder_ / "report/report.html").find("<h2>Training</h2>"), std::string::npos);
+}
 
 TEST_F(ReportTest, WritesEveryFormat) {
   ReportOptions options;

@@ -7,17 +7,20 @@
 //                 Bad 3.0, then memory and time) and per-split details
 //   table.tex     the summary table for a paper (booktabs)
 //   report.html   self-contained: the table, inline SVG charts (grouped bars per split, error
-//                 curves bad-t over t) and embedded PNG panels of best and worst pairs
+//                 curves bad-t over t, training curves of rose-train checkpoints) and embedded
+//                 PNG panels of best and worst pairs
 //   results.csv   one row per run x split x metric x aggregation
 //   results.json  the same rows as objects {run, weather, metric, value, aggregation}
 //
 // Every table says which aggregation it shows; results.* hold both.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "rose/data/catalog.h"
+#include "rose/data/training_log.h"
 #include "rose/eval/metrics.h"
 #include "rose/eval/published_results.h"
 #include "rose/eval/run_results.h"
@@ -34,6 +37,15 @@ struct ReportOptions {
   bool panels = true;                             // pictures in report.html
 };
 
+// The training behind a reported rose:CKPT run, when the checkpoint lies in a rose-train output
+// folder the catalog knows: its loss per step and its validation scores.
+struct TrainingCurves {
+  std::string run;  // the benchmark run it belongs to
+  data::TrainingRunRecord training;
+  std::vector<data::LoggedStep> steps;
+  std::map<int, std::vector<data::ValidationScore>> validations;
+};
+
 struct ReportModel {
   std::string catalog;                            // the catalog's path
   std::vector<RunResults> runs;
@@ -41,6 +53,7 @@ struct ReportModel {
   std::vector<PublishedTable> published;
   Aggregation aggregation = Aggregation::kImageMean;
   Region region = Region::kAll;
+  std::vector<TrainingCurves> training;           // report.html draws them
 };
 
 ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options);
