@@ -30,6 +30,7 @@
 #include <torch/torch.h>
 
 #include "bench_support.h"
+#include "network_timing.h"
 #include "deterministic_weights.h"
 #include "rose/data/image_io.h"
 #include "rose/model/raft_stereo.h"
@@ -39,31 +40,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Timing {
-  double seconds = NAN;
-  double peak_mb = NAN;
-};
-
-double peak_resident_mb() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return NAN;
-}
+using rose::bench::format_number;
+using rose::bench::measure;
+using rose::bench::Timing;
 
 template <typename Forward>
 Timing time_forward(Forward forward, int rounds) {
   torch::NoGradGuard no_grad;
-  forward();  // warm-up
-  Timing timing;
-  timing.seconds = INFINITY;
-  for (int i = 0; i < rounds; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    forward();
-    timing.seconds = std::min(timing.seconds, rose::bench::seconds_since(start));
-  }
-  timing.peak_mb = peak_resident_mb();
-  return timing;
+  return rose::bench::best_of(forward, rounds);
 }
 
 // An 8-bit RGB image as [1, 3, H, W] float values 0..255.
@@ -102,43 +86,8 @@ int run_child(const std::string& network, const fs::path& folder, int iterations
       timing = time_forward(
           [&] { rose->forward(left_input, right_input, iterations, true); }, rounds);
   }
-  std::printf("timing: seconds=%.4f peak_mb=%.1f\n", timing.seconds, timing.peak_mb);
+  rose::bench::print_timing(timing);
   return 0;
-}
-
-// Runs `command` and reads the "timing:" line it prints.
-std::optional<Timing> measure(const std::string& command) {
-  std::FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
-  if (!pipe) return std::nullopt;
-  std::optional<Timing> timing;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe)) {
-    Timing parsed;
-    if (std::sscanf(line, "timing: seconds=%lf peak_mb=%lf", &parsed.seconds, &parsed.peak_mb) == 2)
-      timing = parsed;
-  }
-  const int status = pclose(pipe);
-  if (status != 0) return std::nullopt;
-  return timing;
-}
-
-// A smooth random RGB pair as binary PPMs (the one format the reference scripts read).
-void write_pair(const fs::path& folder, int height, int width) {
-  cv::Mat image(height, width, CV_8UC3);
-  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
-  cv::GaussianBlur(image, image, cv::Size(0, 0), 3.0);
-  cv::imwrite((folder / "left.ppm").string(), image);
-  cv::Mat shifted;
-  cv::warpAffine(image, shifted, cv::Mat1d({2, 3}, {1, 0, -6, 0, 1, 0}), image.size(),
-                 cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  cv::imwrite((folder / "right.ppm").string(), shifted);
-}
-
-std::string format(double value, const char* pattern) {
-  if (!std::isfinite(value)) return "-";
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
 }
 
 }  // namespace
@@ -172,7 +121,7 @@ int main(int argc, char** argv) {
   const Size sizes[] = {{256, 512, flags.integer("--iters", 8)},
                         {384, 1248, flags.integer("--kitti-iters", 4)}};  // KITTI, padded to 32
   for (const Size& size : sizes) {
-    write_pair(work, size.height, size.width);
+    rose::bench::write_random_pair(work, size.height, size.width);
     const std::string pair = " --left " + (work / "left.ppm").string() + " --right " +
                              (work / "right.ppm").string() + " --iters " +
                              std::to_string(size.iterations) + " --threads " +
@@ -192,14 +141,14 @@ int main(int argc, char** argv) {
       const Timing a = mine.value_or(Timing{}), b = official.value_or(Timing{});
       std::printf("%-12s %4dx%-5d %5d %10s %10s %7s %9s %9s\n",
                   network == "raft" ? "RAFT-Stereo" : "RoSe", size.height, size.width,
-                  size.iterations, format(a.seconds, "%.3f").c_str(),
-                  format(b.seconds, "%.3f").c_str(), format(a.seconds / b.seconds, "%.2f").c_str(),
-                  format(a.peak_mb, "%.0f").c_str(), format(b.peak_mb, "%.0f").c_str());
+                  size.iterations, format_number(a.seconds, "%.3f").c_str(),
+                  format_number(b.seconds, "%.3f").c_str(), format_number(a.seconds / b.seconds, "%.2f").c_str(),
+                  format_number(a.peak_mb, "%.0f").c_str(), format_number(b.peak_mb, "%.0f").c_str());
     }
   }
 
   std::printf("\nThe ViT-B foundation model (both views, 256x512) with each BLAS\n");
-  write_pair(work, 256, 512);
+  rose::bench::write_random_pair(work, 256, 512);
   const fs::path libraries = "/usr/lib/x86_64-linux-gnu";
   const auto with_blas = [&](const std::string& folders) -> std::optional<Timing> {
     return measure("LD_LIBRARY_PATH=" + folders + " " + self + " --child vfm --pair " +
@@ -216,8 +165,8 @@ int main(int argc, char** argv) {
   const auto installed = measure(self + " --child vfm --pair " + work.string() + common);
   const auto row = [](const char* name, const std::optional<Timing>& timing, const char* note) {
     std::printf("%-26s %10s s %9s MB  %s\n", name,
-                timing ? format(timing->seconds, "%.3f").c_str() : "-",
-                timing ? format(timing->peak_mb, "%.0f").c_str() : "-", note);
+                timing ? format_number(timing->seconds, "%.3f").c_str() : "-",
+                timing ? format_number(timing->peak_mb, "%.0f").c_str() : "-", note);
   };
   row("reference BLAS (libblas3)", reference, reference_present ? "" : "(not installed)");
   row("OpenBLAS (pthread)", openblas, openblas_present ? "" : "(libopenblas0-pthread not installed)");

@@ -148,6 +148,33 @@ def read_image(path):
     return (image - mean) / std
 
 
+def time_training_step(network, left, right, options):
+    """One supervised step as RAFT-Stereo's train_stereo.py takes it (BatchNorm frozen, gamma 0.9
+    weights, mean |error| over valid pixels, AdamW), on the pair repeated --batch times."""
+    if not torch.cuda.is_available():
+        # The released training forward moves its upsampling temperature to the GPU (.cuda()).
+        torch.Tensor.cuda = lambda self, *args, **kwargs: self
+    left, right = left.repeat(options.batch, 1, 1, 1), right.repeat(options.batch, 1, 1, 1)
+    target = torch.full((options.batch, 1) + tuple(left.shape[2:]), 10.0)
+    trained = [p for p in network.parameters() if p.requires_grad]
+    optimizer = torch.optim.AdamW(trained, lr=2e-4, weight_decay=1e-5, eps=1e-8)
+    network.train()
+    for module in network.modules():
+        if isinstance(module, torch.nn.BatchNorm2d):
+            module.eval()
+
+    def step():
+        optimizer.zero_grad()
+        predictions = network(left, right, iters=options.iters)["disp_preds"]
+        loss = sum(0.9 ** (len(predictions) - 1 - i) * (p - target).abs().mean()
+                   for i, p in enumerate(predictions))
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(trained, 1.0)
+        optimizer.step()
+
+    report_timing(step, options.train_step)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--official", required=True, help="folder holding the released models/ and utils/")
@@ -168,6 +195,11 @@ def main():
     parser.add_argument("--iters", type=int, default=32)
     parser.add_argument("--time", type=int, default=0,
                         help="only time the forward: best of N after a warm-up (bench/model_forward)")
+    parser.add_argument("--train-step", type=int, default=0,
+                        help="only time a supervised training step (train-mode forward, sequence L1 "
+                             "to a constant disparity, backward, AdamW): best of N after a warm-up "
+                             "(bench/train_step)")
+    parser.add_argument("--batch", type=int, default=1, help="--train-step: the pair repeated this often")
     parser.add_argument("--context-norm", default="instance")
     parser.add_argument("--enhancement", type=int, default=1, choices=[0, 1])
     parser.add_argument("--variant", default="released", choices=["released", "paper"])
@@ -213,6 +245,10 @@ def main():
         with open(options.keys, "w") as keys:
             for name, tensor in sorted(network.state_dict().items()):
                 keys.write(f"{name}\t{','.join(str(size) for size in tensor.shape)}\n")
+
+    if options.train_step:
+        time_training_step(network, read_image(options.left), read_image(options.right), options)
+        return
 
     if options.time:
         left, right = read_image(options.left), read_image(options.right)

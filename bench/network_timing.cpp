@@ -1,0 +1,72 @@
+#include "network_timing.h"
+
+#include "bench_support.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+namespace rose::bench {
+
+Timing best_of(const std::function<void()>& run, int rounds) {
+  run();  // warm-up
+  Timing timing;
+  timing.seconds = INFINITY;
+  for (int i = 0; i < rounds; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    run();
+    timing.seconds = std::min(timing.seconds, seconds_since(start));
+  }
+  timing.peak_mb = peak_resident_mb();
+  return timing;
+}
+
+double peak_resident_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return NAN;
+}
+
+void print_timing(const Timing& timing) {
+  std::printf("timing: seconds=%.4f peak_mb=%.1f\n", timing.seconds, timing.peak_mb);
+}
+
+std::optional<Timing> measure(const std::string& command) {
+  std::FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return std::nullopt;
+  std::optional<Timing> timing;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe)) {
+    Timing parsed;
+    if (std::sscanf(line, "timing: seconds=%lf peak_mb=%lf", &parsed.seconds, &parsed.peak_mb) == 2)
+      timing = parsed;
+  }
+  const int status = pclose(pipe);
+  if (status != 0) return std::nullopt;
+  return timing;
+}
+
+void write_random_pair(const std::filesystem::path& folder, int height, int width) {
+  cv::Mat image(height, width, CV_8UC3);
+  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 3.0);
+  cv::imwrite((folder / "left.ppm").string(), image);
+  cv::Mat shifted;
+  cv::warpAffine(image, shifted, cv::Mat1d({2, 3}, {1, 0, -6, 0, 1, 0}), image.size(),
+                 cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::imwrite((folder / "right.ppm").string(), shifted);
+}
+
+std::string format_number(double value, const char* pattern) {
+  if (!std::isfinite(value)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+}  // namespace rose::bench
