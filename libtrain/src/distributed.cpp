@@ -1,5 +1,6 @@
 #include "rose/train/distributed.h"
 
+#include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
@@ -37,16 +38,24 @@ constexpr std::int64_t kBucketBytes = 32 << 20;
 
 class GlooAverager final : public GradientAverager {
  public:
-  GlooAverager(int rank, int world_size, const std::string& address, int port, int timeout_s)
+  // `agent_store`: torch.distributed.run's agent already serves the store on the port (it sets
+  // TORCHELASTIC_USE_AGENT_STORE); every process is then a client, its keys under the restart's
+  // prefix as PyTorch's own env:// rendezvous does.
+  GlooAverager(int rank, int world_size, const std::string& address, int port, int timeout_s,
+               bool agent_store, int restart)
       : rank_(rank), world_size_(world_size), timeout_(std::chrono::seconds(timeout_s)) {
     c10d::TCPStoreOptions store_options;
     store_options.port = static_cast<std::uint16_t>(port);
-    store_options.isServer = rank == 0;
+    store_options.isServer = rank == 0 && !agent_store;
     store_options.numWorkers = static_cast<std::size_t>(world_size);
-    store_options.waitWorkers = true;
+    store_options.waitWorkers = !agent_store;
     store_options.timeout = timeout_;
     try {
-      store_ = c10::make_intrusive<c10d::TCPStore>(address, store_options);
+      c10::intrusive_ptr<c10d::Store> tcp = c10::make_intrusive<c10d::TCPStore>(address, store_options);
+      store_ = tcp;
+      if (agent_store)
+        store_ = c10::make_intrusive<c10d::PrefixStore>(
+            "/worker/attempt_" + std::to_string(restart), tcp);
       auto options = c10d::ProcessGroupGloo::Options::create();
       options->timeout = timeout_;
       const bool loopback = address == "127.0.0.1" || address == "localhost";
@@ -134,7 +143,9 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log, i
   if (rank == 0)
     log << "distributed: " << world_size << " processes, rendezvous at " << address << ":" << port
         << '\n';
-  return std::make_shared<GlooAverager>(rank, world_size, address, port, timeout_s);
+  const bool agent_store = environment("TORCHELASTIC_USE_AGENT_STORE") == "True";
+  return std::make_shared<GlooAverager>(rank, world_size, address, port, timeout_s, agent_store,
+                                        environment_integer("TORCHELASTIC_RESTART_COUNT", 0));
 }
 
 }  // namespace rose::train

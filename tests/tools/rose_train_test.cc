@@ -241,6 +241,22 @@ TEST_F(RoseTrainTest, TwoProcessesEqualOneWithTheDoubledBatch) {
   EXPECT_GT(model::weights_hash(one.weights).size(), 0u);
 }
 
+// PyTorch's own launcher: its agent serves the store, the processes join it as clients.
+TEST_F(RoseTrainTest, PyTorchsLauncherStartsTheProcesses) {
+  if (run_command("/usr/bin/python3 -c 'import torch.distributed.run'").exit_code != 0)
+    GTEST_SKIP() << "python3-torch is not installed (scripts/setup installs it)";
+  const int port = 31500 + static_cast<int>(getpid() % 1000);
+  // --redirects/--tee 1: with Python 3.11, torch 1.13's launcher cannot parse its default 0.
+  const auto result = run_command(
+      "/usr/bin/python3 -m torch.distributed.run --redirects 1 --tee 1 --no_python "
+      "--nproc_per_node 2 --master_port " + std::to_string(port) + " " +
+      train("run --manifest " + recipe("sample-pretrain") + common("launched", 1) +
+            " --set batch_size=1"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("distributed: 2 processes"), std::string::npos) << result.err;
+  EXPECT_TRUE(fs::exists(path("launched") / "last.ckpt"));
+}
+
 TEST_F(RoseTrainTest, AProcessThatDiesStopsTheOthersWithAClearError) {
   const int port = 30500 + static_cast<int>(getpid() % 1000);
   const std::string environment = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" +
