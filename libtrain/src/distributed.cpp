@@ -128,7 +128,7 @@ int rank_from_environment() {
   return environment_integer("WORLD_SIZE", 1) > 1 ? environment_integer("RANK", 0) : 0;
 }
 
-std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log, int timeout_s) {
+std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log) {
   const int world_size = environment_integer("WORLD_SIZE", 1);
   if (world_size <= 1) return std::make_shared<LocalAverager>();
   const int rank = environment_integer("RANK", -1);
@@ -144,6 +144,8 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log, i
     log << "distributed: " << world_size << " processes, rendezvous at " << address << ":" << port
         << '\n';
   const bool agent_store = environment("TORCHELASTIC_USE_AGENT_STORE") == "True";
+  const int timeout_s = environment_integer("ROSE_DISTRIBUTED_TIMEOUT_S", 1800);
+  if (timeout_s <= 0) throw data::UsageError("ROSE_DISTRIBUTED_TIMEOUT_S must be positive");
   return std::make_shared<GlooAverager>(rank, world_size, address, port, timeout_s, agent_store,
                                         environment_integer("TORCHELASTIC_RESTART_COUNT", 0));
 }

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <fstream>
 #include <future>
+#include <mutex>
+#include <thread>
 #include <set>
 
 #include "rose/data/atomic_file.h"
@@ -33,7 +35,8 @@ namespace {
 const std::set<std::string> kResumableKeys{"steps",    "checkpoint_every", "validate_every",
                                            "log_every", "threads",         "loader_threads",
                                            "catalog",  "init",            "teacher",
-                                           "manifest", "validation_pairs"};
+                                           "manifest", "validation_pairs", "validation_split",
+                                           "validation_iterations"};
 
 json training_identity(const json& recipe) {
   json identity = recipe;
@@ -128,8 +131,15 @@ struct Trainer::State {
   int step = 0;  // updates done
   json validation = json::object();
   double last_loss = 0, samples_per_s = 0;
+  mutable std::mutex problems_mutex;
+  mutable std::vector<data::RunProblem> failed_examples;  // guarded by problems_mutex
+  std::size_t reported_problems = 0;
 
   bool writes() const { return options.averager->rank() == 0; }
+  std::size_t skipped_examples() const {
+    std::lock_guard lock(problems_mutex);
+    return failed_examples.size();
+  }
   std::size_t size() const { return offsets.empty() ? 0 : offsets.back() + sets.back()->size(); }
 
   TrainingExample load_example(std::size_t index, std::size_t epoch) const {
@@ -148,13 +158,48 @@ struct Trainer::State {
         sampler->batch(static_cast<std::size_t>(batch_step),
                        static_cast<std::size_t>(options.averager->rank()));
     const std::size_t epoch = sampler->epoch_of(static_cast<std::size_t>(batch_step));
-    std::vector<TrainingExample> examples(indices.size());
+    std::vector<std::optional<TrainingExample>> loaded(indices.size());
+    std::vector<std::optional<data::RunProblem>> problems(indices.size());
     tbb::task_arena arena(recipe.loader_threads);
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, indices.size(),
-                        [&](std::size_t i) { examples[i] = load_example(indices[i], epoch); });
+      tbb::parallel_for(std::size_t{0}, indices.size(), [&](std::size_t i) {
+        try {
+          loaded[i] = load_example(indices[i], epoch);
+        } catch (const data::FileError& error) {
+          problems[i] = data::RunProblem{error.path().string(), error.problem()};
+        }
+      });
     });
+    // A sample that cannot be read is left out of its batch and recorded; the run goes on.
+    std::vector<TrainingExample> examples;
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      if (loaded[i]) examples.push_back(std::move(*loaded[i]));
+      if (problems[i]) {
+        std::lock_guard lock(problems_mutex);
+        failed_examples.push_back(*problems[i]);
+      }
+    }
+    if (examples.empty())
+      throw data::FileError(problems.front()->path,
+                            problems.front()->problem + " (every sample of a batch failed)");
     return collate(examples);
+  }
+
+  // Records and reports the samples that failed since the last call.
+  void flush_problems() {
+    std::vector<data::RunProblem> fresh;
+    {
+      std::lock_guard lock(problems_mutex);
+      fresh.assign(failed_examples.begin() + static_cast<std::ptrdiff_t>(reported_problems),
+                   failed_examples.end());
+      reported_problems = failed_examples.size();
+    }
+    for (const data::RunProblem& problem : fresh) {
+      if (options.log && !options.quiet)
+        *options.log << "\nskipped " << problem.path << ": " << problem.problem << '\n';
+      if (catalog && options.run_id > 0)
+        catalog->record_problem(options.run_id, problem.path, problem.problem);
+    }
   }
 
   json status(const std::string& state, double eta_s) const {
@@ -169,6 +214,7 @@ struct Trainer::State {
             {"samples_per_s", samples_per_s},
             {"eta_s", eta_s},
             {"validation", validation},
+            {"skipped_examples", skipped_examples()},
             {"last_checkpoint", fs::exists(out_dir / "last.ckpt") ? (out_dir / "last.ckpt").string() : ""}};
   }
 
@@ -209,7 +255,8 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   s.options = std::move(options);
   if (!s.options.averager) s.options.averager = std::make_shared<LocalAverager>();
   const TrainingRecipe& r = s.recipe;
-  torch::set_num_threads(r.threads);
+  torch::set_num_threads(r.threads > 0 ? r.threads
+                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 
   // Data first: a catalog without what the step needs fails before any network is built.
   TrainingSelection selection;
@@ -330,6 +377,7 @@ json Trainer::run() {
   while (s.step < total && (s.options.stop_after == 0 || done_here < s.options.stop_after)) {
     const auto step_start = std::chrono::steady_clock::now();
     TrainingBatch batch = next.get();
+    s.flush_problems();
     if (s.step + 1 < total)
       next = std::async(std::launch::async, [&s, step = s.step + 1] { return s.load_batch(step); });
 

@@ -241,7 +241,7 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   }
   data.clear_as_adverse_probability =
       top.probability("clear_as_adverse_probability", data.clear_as_adverse_probability);
-  if (top.has("validation_split")) data.validation_split = top.text("validation_split", "");
+  data.validation_splits = top.list("validation_split");
   data.validation_pairs = top.non_negative("validation_pairs", data.validation_pairs);
 
   ScheduleRecipe& schedule = recipe.schedule;
@@ -259,7 +259,7 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   recipe.checkpoint_every = top.positive("checkpoint_every", recipe.checkpoint_every);
   recipe.validate_every = top.non_negative("validate_every", recipe.validate_every);
   recipe.log_every = top.positive("log_every", recipe.log_every);
-  recipe.threads = top.positive("threads", recipe.threads);
+  recipe.threads = top.non_negative("threads", recipe.threads);
   recipe.loader_threads = top.positive("loader_threads", recipe.loader_threads);
   recipe.seed = top.number<std::uint64_t>("seed", recipe.seed);
   if (top.has("init")) recipe.init = fs::path(top.text("init", ""));
@@ -347,7 +347,7 @@ json TrainingRecipe::to_json() const {
       {"weathers", data.weathers},
       {"crop", {data.crop_width, data.crop_height}},
       {"clear_as_adverse_probability", data.clear_as_adverse_probability},
-      {"validation_split", data.validation_split ? json(*data.validation_split) : json(nullptr)},
+      {"validation_split", data.validation_splits},
       {"validation_pairs", data.validation_pairs},
       {"steps", schedule.steps},
       {"batch_size", schedule.batch_size},

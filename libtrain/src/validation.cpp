@@ -1,5 +1,6 @@
 #include "rose/train/validation.h"
 
+#include <deque>
 #include <map>
 
 #include "rose/data/dataset_registry.h"
@@ -14,7 +15,7 @@ namespace rose::train {
 struct Validation::State {
   ValidationOptions options;
   std::unique_ptr<data::Catalog> catalog;
-  eval::BenchmarkInputs inputs;
+  std::deque<eval::BenchmarkInputs> inputs;  // one per split; chosen points into them
   std::vector<const eval::BenchmarkInput*> chosen;
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
 };
@@ -23,23 +24,29 @@ Validation::Validation(const ValidationOptions& options) : state_(std::make_uniq
   State& s = *state_;
   s.options = options;
   s.catalog = std::make_unique<data::Catalog>(options.catalog);
-  eval::BenchmarkSelection selection;
-  selection.dataset = options.dataset;
-  selection.split = options.split;
-  s.inputs = eval::collect_benchmark_inputs(*s.catalog, selection,
-                                            data::default_manifest_folder() / "weather");
+  std::vector<std::optional<std::string>> splits(options.splits.begin(), options.splits.end());
+  if (splits.empty()) splits.push_back(std::nullopt);
   std::map<std::string, std::size_t> per_label;
-  for (const eval::BenchmarkInput& input : s.inputs.inputs) {
-    std::size_t& count = per_label[input.label];
-    if (options.max_pairs_per_label > 0 && count >= options.max_pairs_per_label) continue;
-    ++count;
-    s.chosen.push_back(&input);
-    const std::string& dataset = input.sample->sample.dataset;
-    if (!s.adapters.count(dataset)) s.adapters[dataset] = data::make_dataset_adapter(dataset);
+  std::string names;
+  for (const std::optional<std::string>& split : splits) {
+    eval::BenchmarkSelection selection;
+    selection.dataset = options.dataset;
+    selection.split = split;
+    names += (names.empty() ? "" : ", ") + split.value_or("(all)");
+    s.inputs.push_back(eval::collect_benchmark_inputs(*s.catalog, selection,
+                                                      data::default_manifest_folder() / "weather"));
+    for (const eval::BenchmarkInput& input : s.inputs.back().inputs) {
+      std::size_t& count = per_label[input.label];
+      if (options.max_pairs_per_label > 0 && count >= options.max_pairs_per_label) continue;
+      ++count;
+      s.chosen.push_back(&input);
+      const std::string& dataset = input.sample->sample.dataset;
+      if (!s.adapters.count(dataset)) s.adapters[dataset] = data::make_dataset_adapter(dataset);
+    }
   }
   if (s.chosen.empty())
-    throw data::FileError(options.catalog, "no pair with ground truth in the validation split " +
-                                               options.split);
+    throw data::FileError(options.catalog,
+                          "no pair with ground truth in the validation splits " + names);
 }
 
 Validation::~Validation() = default;

@@ -207,6 +207,26 @@ TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
   EXPECT_FALSE(fs::exists(path("bad") / "last.ckpt"));
 }
 
+TEST_F(RoseTrainTest, AnUnreadableSampleIsLeftOutRecordedAndExitsThree) {
+  TemporaryFolder own;
+  testing::index_street_scene(own.path(), 3, 160, 64);
+  // One right image replaced after indexing: its sample fails by name, the others train.
+  const fs::path broken = own / "sample" / "training" / "image_3" / "000001_10.png";
+  testing::write_text(broken, "not a png");
+  const auto result = run_command(
+      train("run --manifest " + recipe("sample-pretrain") + " --out " + (own / "run").string() +
+            " --set catalog=" + (own / "c.db").string() +
+            " --set crop=128,64 --set train_iterations=2 --set steps=2 --set batch_size=3 "
+            "--set checkpoint_every=1 --set validate_every=0 --set threads=1"));
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("000001_10.png"), std::string::npos) << result.err;
+  EXPECT_TRUE(fs::exists(own / "run" / "last.ckpt"));
+  const nlohmann::json status =
+      nlohmann::json::parse(run_command(train("status --json --out " + (own / "run").string())).out);
+  EXPECT_EQ(status["step"], 2);
+  EXPECT_EQ(status["skipped_examples"], 2);  // once per step
+}
+
 // Two processes with batch 1 each take the steps one process with batch 2 takes.
 TEST_F(RoseTrainTest, TwoProcessesEqualOneWithTheDoubledBatch) {
   const std::string base = "run --manifest " + recipe("sample-pretrain") + " --set init=" +

@@ -46,6 +46,26 @@ TEST(TrainingRecipe, TheSampleRecipesLoadWithACatalogAndOverrides) {
       load_training_recipe(sample_recipe("sample-distill"), {"catalog=c.db", "teacher=t.ckpt"}));
 }
 
+TEST(TrainingRecipe, EveryShippedRecipeLoads) {
+  std::size_t count = 0;
+  for (const auto& entry : fs::directory_iterator(data::default_manifest_folder() / "train")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::vector<std::string> overrides{"catalog=c.db"};
+    if (entry.path().stem().string().find("distill") != std::string::npos)
+      overrides.push_back("teacher=t.ckpt");
+    EXPECT_NO_THROW(load_training_recipe(entry.path(), overrides)) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 11u);
+  const TrainingRecipe paper =
+      load_training_recipe(sample_recipe("drivingstereo-self"), {"catalog=c.db"});
+  EXPECT_EQ(paper.schedule.batch_size, 16);
+  EXPECT_DOUBLE_EQ(paper.schedule.lr, 2e-5);
+  EXPECT_EQ(paper.data.crop_width, 832);
+  EXPECT_EQ(paper.data.validation_splits, (std::vector<std::string>{"sunny", "foggy", "rainy"}));
+  EXPECT_EQ(paper.network.value("encoder", ""), "vitb");
+}
+
 TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
   const fs::path self = sample_recipe("sample-self");
   EXPECT_NE(error_of(self, {}).find("catalog"), std::string::npos);

@@ -69,7 +69,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       rose::train::ValidationOptions validation_options;
       validation_options.catalog = recipe.data.catalogs.front();
       validation_options.dataset = recipe.data.dataset;
-      validation_options.split = recipe.data.validation_split.value_or(recipe.data.split.value_or(""));
+      validation_options.splits = recipe.data.validation_splits;
+      if (validation_options.splits.empty() && recipe.data.split)
+        validation_options.splits.push_back(*recipe.data.split);
       validation_options.max_pairs_per_label = static_cast<std::size_t>(recipe.data.validation_pairs);
       validation_options.iterations = recipe.schedule.validation_iterations;
       validation_options.max_disparity = recipe.loss.max_disparity;
@@ -89,15 +91,17 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         std::cerr << "step " << status.value("step", 0) << " of " << status.value("steps", 0)
                   << ", loss " << status.value("loss", 0.0) << "; checkpoint "
                   << status.value("last_checkpoint", std::string()) << '\n';
-      return RunOutcome{false, status};
+      // Samples that could not be read were left out and recorded: exit 3, as a batch job does.
+      return RunOutcome{status.value("skipped_examples", 0) > 0, status};
     };
+    RunOutcome outcome;
     if (writes) {
       const auto catalog = open_existing_catalog(recipe.data.catalogs.front().string());
-      run_recorded(*catalog, "train", context, recipe.to_json(), work);
+      outcome = run_recorded(*catalog, "train", context, recipe.to_json(), work);
     } else {
-      work(0);
+      outcome = work(0);
     }
-    context.exit_code = kExitOk;
+    context.exit_code = outcome.had_failures ? kExitPartialFailure : kExitOk;
   });
 }
 

@@ -15,9 +15,11 @@ class GradientAverager;
 // This process's rank: RANK when WORLD_SIZE is above 1, otherwise 0.
 int rank_from_environment();
 
-// One process when WORLD_SIZE is unset or 1; otherwise joins the group (waiting at most
-// `timeout_s` for the others) and throws data::UsageError naming what is missing or wrong.
-std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
-                                                            int timeout_s = 300);
+// One process when WORLD_SIZE is unset or 1; otherwise joins the group and throws
+// data::UsageError naming what is missing or wrong. A collective waits at most
+// ROSE_DISTRIBUTED_TIMEOUT_S seconds (default 1800: rank 0 validates and writes checkpoints while
+// the others wait) for a process that hangs; one that dies is noticed at once (its connections
+// close).
+std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log);
 
 }  // namespace rose::train

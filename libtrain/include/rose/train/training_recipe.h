@@ -35,8 +35,9 @@ struct DataRecipe {
   int crop_width = 832, crop_height = 384;
   double clear_as_adverse_probability = 0.0;
   AugmentationOptions augmentation;
-  // Validation: rose-bench scoring of this split (all its weather labels) every validate_every.
-  std::optional<std::string> validation_split;
+  // Validation: rose-bench scoring of these splits (all their weather labels) every
+  // validate_every; none given: the training split.
+  std::vector<std::string> validation_splits;
   int validation_pairs = 0;  // at most this many samples per label; 0: all
 };
 
@@ -79,7 +80,7 @@ struct TrainingRecipe {
   int checkpoint_every = 1000;
   int validate_every = 0;  // 0: no validation
   int log_every = 1;
-  int threads = 1;         // LibTorch intra-op threads
+  int threads = 1;         // LibTorch intra-op threads; 0: every core
   int loader_threads = 2;  // threads that load and augment the next batch
   std::uint64_t seed = 1;
   std::optional<std::filesystem::path> init;     // starting weights (.ckpt)

@@ -1,7 +1,7 @@
 #pragma once
 
 // Validation while training: the network scored as rose-bench scores a predictor (the same pairs
-// and split labels, the same metrics), per weather split of one catalog split. The pairs are
+// and split labels, the same metrics), per weather split label of the given catalog splits. The pairs are
 // collected once; each call predicts them all with the current weights.
 
 #include <cstddef>
@@ -22,7 +22,7 @@ namespace rose::train {
 struct ValidationOptions {
   std::filesystem::path catalog;
   std::optional<std::string> dataset;
-  std::string split;
+  std::vector<std::string> splits;       // empty: every split
   std::size_t max_pairs_per_label = 0;  // 0: every pair
   int iterations = 32;
   double max_disparity = 192;           // ground truth at or above is not scored
@@ -30,7 +30,7 @@ struct ValidationOptions {
 
 class Validation {
  public:
-  // Throws FileError naming the catalog when the split has no pair with ground truth.
+  // Throws FileError naming the catalog when the splits have no pair with ground truth.
   explicit Validation(const ValidationOptions& options);
   ~Validation();
 

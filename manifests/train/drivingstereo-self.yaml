@@ -1,0 +1,34 @@
+# Step 1, scene correspondence learning (paper §IV-C, 2): lr 2e-5, batch 16, 20k iterations,
+# 384x832 crops, random colour and illumination on the adverse copy. DrivingStereo's clear training pairs (the paper keeps only good-visibility days) and their night,
+# fog and rain renditions; validation on the real sunny, foggy and rainy subsets.
+# --set catalog=PATH --set init=runs/sceneflow-pretrain/last.ckpt
+name: drivingstereo-self
+step: self
+catalog: null
+dataset: drivingstereo
+split: train
+weathers: [night, fog, rain]
+crop: [832, 384]
+network: paper
+steps: 20000
+batch_size: 16
+lr: 2.0e-5
+weight_decay: 1.0e-5
+warmup_fraction: 0.05
+clip: 1.0
+train_iterations: 16
+validation_iterations: 32
+validation_split: [sunny, foggy, rainy]
+validation_pairs: 200
+checkpoint_every: 1000
+validate_every: 2000
+threads: 0
+seed: 1
+augment:
+  color_target: adverse
+loss:
+  photometric_weight: 1
+  smoothness_weight: 10
+  feature_weight: 1
+  disparity_weight: 1
+  tau: 1

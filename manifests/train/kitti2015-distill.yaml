@@ -1,0 +1,36 @@
+# Step 2, adverse-weather distillation (paper §IV-C, 3): lr 2e-4, batch 16, 20k iterations,
+# 384x832 crops, colour and illumination changes and asymmetric occlusions on the student's
+# mixed clear / adverse pairs. KITTI 2015's training pairs (Adverse-KITTI) and their night, fog and rain renditions;
+# validation on the same split.
+# --set catalog=PATH --set teacher=runs/kitti2015-self/last.ckpt
+name: kitti2015-distill
+step: distill
+catalog: null
+dataset: kitti2015
+split: training
+weathers: [night, fog, rain]
+clear_as_adverse_probability: 0.5
+crop: [832, 384]
+network: paper
+steps: 20000
+batch_size: 16
+lr: 2.0e-4
+weight_decay: 1.0e-5
+warmup_fraction: 0.05
+clip: 1.0
+train_iterations: 16
+validation_iterations: 32
+validation_split: [training]
+validation_pairs: 200
+checkpoint_every: 1000
+validate_every: 2000
+threads: 0
+seed: 1
+augment:
+  color_target: adverse
+  grid_mask: 1.0
+  grid_cell_size: 4
+  grid_cell_fraction: 0.1
+  occlusion: 0.5
+loss:
+  tau: 1

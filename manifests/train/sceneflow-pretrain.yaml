@@ -1,0 +1,28 @@
+# Supervised pre-training on SceneFlow (paper §IV-C, 1): batch 32, lr 2e-4, 20k iterations,
+# 384x832 crops, AdamW with a cosine warm-up, asymmetric augmentation; the paper's network.
+# --set catalog=PATH (rose-synth index --dataset sceneflow).
+name: sceneflow-pretrain
+step: pretrain
+catalog: null
+dataset: sceneflow
+split: train
+crop: [832, 384]
+network: paper
+steps: 20000
+batch_size: 32
+lr: 2.0e-4
+weight_decay: 1.0e-5
+warmup_fraction: 0.05
+clip: 1.0
+train_iterations: 16
+validation_iterations: 32
+checkpoint_every: 1000
+validate_every: 0
+threads: 0
+seed: 1
+augment:
+  color_target: clear
+  occlusion: 0.5
+loss:
+  gamma: 0.9
+  max_disparity: 192
