@@ -89,8 +89,7 @@ int run_child(const Configuration& configuration, const fs::path& folder, int it
       tensors, torch::optim::AdamWOptions(2e-4).weight_decay(1e-5).eps(1e-8));
   rose::train::TrainingObjective objective(recipe, rose);
   rose->train();
-  for (const auto& module : rose->modules(false))
-    if (dynamic_cast<torch::nn::BatchNorm2dImpl*>(module.get())) module->eval();
+  rose::train::freeze_batch_norm(*rose);
   const auto step = [&] {
     optimizer.zero_grad();
     objective(batch).total.backward();

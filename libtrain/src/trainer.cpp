@@ -87,11 +87,6 @@ model::RoseConfig resolve_config(const json& network, const model::Checkpoint* s
   return config;
 }
 
-void freeze_batch_norm(torch::nn::Module& module) {
-  for (const auto& child : module.modules(/*include_self=*/false))
-    if (dynamic_cast<torch::nn::BatchNorm2dImpl*>(child.get())) child->eval();
-}
-
 std::string format_terms(const BatchLoss& loss) {
   char text[48];
   std::snprintf(text, sizeof text, "loss %.4f", loss.total.item<double>());

@@ -19,6 +19,11 @@ double smallest_share(const torch::Tensor& mask) {
 
 }  // namespace
 
+void freeze_batch_norm(torch::nn::Module& module) {
+  for (const auto& child : module.modules(/*include_self=*/false))
+    if (dynamic_cast<torch::nn::BatchNorm2dImpl*>(child.get())) child->eval();
+}
+
 std::vector<torch::Tensor> disparities_of(const model::RaftStereoOutput& output) {
   std::vector<torch::Tensor> disparities;
   for (const torch::Tensor& flow : output.flows) disparities.push_back(-flow);

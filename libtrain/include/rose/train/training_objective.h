@@ -53,6 +53,10 @@ class TrainingObjective {
   model::RoseNetwork teacher_;
 };
 
+// Puts every BatchNorm layer of `module` in eval mode (running statistics frozen), as
+// RAFT-Stereo's training does after module.train().
+void freeze_batch_norm(torch::nn::Module& module);
+
 // Positive disparities of every iteration of a forward.
 std::vector<torch::Tensor> disparities_of(const model::RaftStereoOutput& output);
 
