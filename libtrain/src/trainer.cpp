@@ -1,5 +1,9 @@
 #include "rose/train/trainer.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -131,6 +135,20 @@ struct Trainer::State {
   std::size_t reported_problems = 0;
 
   bool writes() const { return options.averager->rank() == 0; }
+
+  int lock_fd = -1;  // OUT/.lock, held (flock) while this process trains into OUT
+  ~State() {
+    if (lock_fd >= 0) ::close(lock_fd);
+  }
+  void hold_folder_lock() {
+    fs::create_directories(out_dir);
+    const fs::path path = out_dir / ".lock";
+    lock_fd = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (lock_fd < 0) throw data::FileError(path, "cannot create the run's lock file");
+    if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
+      throw data::UsageError("another rose-train run is training into " + out_dir.string() +
+                             "; wait for it or give another --out");
+  }
   std::size_t skipped_examples() const {
     std::lock_guard lock(problems_mutex);
     return failed_examples.size();
@@ -265,6 +283,13 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     data::Catalog catalog(path);
     s.offsets.push_back(s.size());
     s.sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
+    const cv::Size smallest = s.sets.back()->smallest_size();
+    if (smallest.width < r.data.crop_width || smallest.height < r.data.crop_height)
+      throw data::FileError(path, "its smallest training images are " +
+                                      std::to_string(smallest.width) + " wide and " +
+                                      std::to_string(smallest.height) + " high, smaller than the crop " +
+                                      std::to_string(r.data.crop_width) + "x" +
+                                      std::to_string(r.data.crop_height) + " (set crop=W,H)");
   }
   try {
     s.sampler = std::make_unique<EpochSampler>(
@@ -274,6 +299,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   } catch (const std::invalid_argument& error) {
     throw data::FileError(r.data.catalogs.front(), error.what());
   }
+
+  // One writer per folder: a second run into it would interleave checkpoints.
+  if (s.writes()) s.hold_folder_lock();
 
   // The run to resume, if the folder has one of this recipe.
   const fs::path last = s.out_dir / "last.ckpt";

@@ -119,6 +119,15 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
 
 TrainingSet::~TrainingSet() = default;
 
+cv::Size TrainingSet::smallest_size() const {
+  cv::Size smallest(INT32_MAX, INT32_MAX);
+  for (const Entry& entry : entries_) {
+    smallest.width = std::min(smallest.width, entry.row.sample.width);
+    smallest.height = std::min(smallest.height, entry.row.sample.height);
+  }
+  return smallest;
+}
+
 const data::DatasetAdapter& TrainingSet::adapter_for(const std::string& name) const {
   auto found = adapters_.find(name);
   if (found == adapters_.end())

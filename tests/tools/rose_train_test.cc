@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -200,6 +202,11 @@ TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("differs"), std::string::npos) << result.err;
 
+  result = run_command(train("run --manifest " + recipe("sample-pretrain") + common("bad", 1) +
+                             " --set crop=192,64"));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("smaller than the crop 192x64"), std::string::npos) << result.err;
+
   result = run_command(train("run --manifest " + recipe("sample-self") + common("bad", 1) +
                              " --set init=" + path("nothing.ckpt").string()));
   EXPECT_EQ(result.exit_code, 1);
@@ -225,6 +232,20 @@ TEST_F(RoseTrainTest, AnUnreadableSampleIsLeftOutRecordedAndExitsThree) {
       nlohmann::json::parse(run_command(train("status --json --out " + (own / "run").string())).out);
   EXPECT_EQ(status["step"], 2);
   EXPECT_EQ(status["skipped_examples"], 2);  // once per step
+}
+
+TEST_F(RoseTrainTest, TwoRunsIntoOneFolderAreRefused) {
+  fs::create_directories(path("busy"));
+  const int lock = open((path("busy") / ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+  ASSERT_GE(lock, 0);
+  ASSERT_EQ(flock(lock, LOCK_EX | LOCK_NB), 0);  // as a running rose-train holds it
+  const auto result =
+      run_command(train("run --manifest " + recipe("sample-pretrain") + common("busy", 1)));
+  close(lock);
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("another rose-train run is training into"), std::string::npos)
+      << result.err;
+  EXPECT_FALSE(fs::exists(path("busy") / "last.ckpt"));
 }
 
 // Two processes with batch 1 each take the steps one process with batch 2 takes.

@@ -62,6 +62,8 @@ class TrainingSet {
   ~TrainingSet();
 
   std::size_t size() const { return entries_.size(); }
+  // The sample with the smallest width and the one with the smallest height, as indexed.
+  cv::Size smallest_size() const;
   // How many samples have a rendition of each requested weather.
   const std::map<std::string, std::size_t>& renditions_per_weather() const { return per_weather_; }
 
