@@ -39,7 +39,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       "distill) over its catalogs, checkpoints in OUT/checkpoints and OUT/last.ckpt, progress in "
       "OUT/status.json and the catalog. Rerunning the same command resumes from OUT/last.ckpt. "
       "Under python3 -m torch.distributed.run --no_python, each process trains on its share of "
-      "every batch and rank 0 writes.");
+      "every batch and rank 0 writes (see docs/training.md for the launcher flags). Recipes, "
+      "keys and losses: docs/training.md.");
   command->add_option("--manifest", options->manifest, "Training recipe (YAML)")->required();
   command->add_option("--set", options->sets,
                       "Override a recipe key: key=value (catalog, steps, batch_size, lr, "
