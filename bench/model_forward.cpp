@@ -9,8 +9,11 @@
 // models/), run through scripts/reference/*.py --time with Debian's python3-torch at the same
 // thread count, on the same pair and with the same weights (the deterministic pattern of
 // tests/model/deterministic_weights.cpp): the same arithmetic on the same numbers, so that
-// neither side is timed on values the other never sees (denormals cost). Without a DIR that comparison is skipped. Every measurement runs in its own
-// process so that each peak memory is its own; the BLAS comparison runs the same process under
+// neither side is timed on values the other never sees (denormals cost). Without a DIR that
+// comparison is skipped. Each side runs under glibc's default allocator and under the toolkit's
+// (freed blocks kept in the heap, rose/data/freed_memory.h), so the table shows both what a user
+// gets from each and the ratio of like to like. Every measurement runs in its own process so that
+// each peak memory is its own; the BLAS comparison runs the same process under
 // LD_LIBRARY_PATH pointing at each BLAS (the ViT-B foundation model, whose attention and MLPs are
 // matrix products; convolutions go through oneDNN either way).
 
@@ -98,8 +101,10 @@ int main(int argc, char** argv) {
   const int threads = flags.integer("--threads", 2);
   torch::set_num_threads(threads);
   const fs::path child = flags.path("--child", "");
-  if (!child.empty())
+  if (!child.empty()) {
+    rose::bench::use_allocator(flags.path("--allocator", "retained").string());
     return run_child(child.string(), flags.path("--pair", ""), flags.integer("--iters", 8), rounds);
+  }
 
   const std::string self = fs::canonical("/proc/self/exe").string();
   const std::string common =
@@ -113,13 +118,13 @@ int main(int argc, char** argv) {
   std::printf("LibTorch (C++) against the official PyTorch code in eager mode, %d thread(s), "
               "best of %d after a warm-up\n",
               threads, rounds);
-  std::printf("%-12s %-10s %5s %10s %10s %7s %9s %9s\n", "network", "size", "iters", "C++ s",
-              "PyTorch s", "ratio", "C++ MB", "Py MB");
+  rose::bench::print_side_by_side_header("network       size     iters", 29);
   struct Size {
     int height, width, iterations;
   };
   const Size sizes[] = {{256, 512, flags.integer("--iters", 8)},
                         {384, 1248, flags.integer("--kitti-iters", 4)}};  // KITTI, padded to 32
+  using rose::bench::Allocator;
   for (const Size& size : sizes) {
     rose::bench::write_random_pair(work, size.height, size.width);
     const std::string pair = " --left " + (work / "left.ppm").string() + " --right " +
@@ -127,23 +132,29 @@ int main(int argc, char** argv) {
                              std::to_string(size.iterations) + " --threads " +
                              std::to_string(threads) + " --time " + std::to_string(rounds);
     for (const std::string network : {"raft", "rose"}) {
-      const auto mine = measure(self + " --child " + network + " --pair " + work.string() +
-                                " --iters " + std::to_string(size.iterations) + common);
-      std::optional<Timing> official;
+      const auto mine = [&](Allocator allocator) {
+        return measure(self + " --child " + network + " --pair " + work.string() + " --iters " +
+                       std::to_string(size.iterations) + common + " --allocator " +
+                       rose::bench::allocator_flag(allocator));
+      };
+      rose::bench::SideBySide row;
+      row.cpp = mine(Allocator::kRetained);
+      row.cpp_default = mine(Allocator::kGlibcDefault);
       const fs::path& folder = network == "raft" ? raft_official : rose_official;
       if (!folder.empty()) {
         const std::string script =
+            "/usr/bin/python3 " +
             (scripts / (network == "raft" ? "raft_stereo_reference.py" : "rose_reference.py"))
-                .string();
-        official = measure("/usr/bin/python3 " + script + " --official " + folder.string() + pair +
-                           " --out " + (work / "unused").string());
+                .string() +
+            " --official " + folder.string() + pair + " --out " + (work / "unused").string();
+        row.python = measure(script);
+        row.python_retained = measure(rose::bench::with_allocator(Allocator::kRetained, script));
       }
-      const Timing a = mine.value_or(Timing{}), b = official.value_or(Timing{});
-      std::printf("%-12s %4dx%-5d %5d %10s %10s %7s %9s %9s\n",
-                  network == "raft" ? "RAFT-Stereo" : "RoSe", size.height, size.width,
-                  size.iterations, format_number(a.seconds, "%.3f").c_str(),
-                  format_number(b.seconds, "%.3f").c_str(), format_number(a.seconds / b.seconds, "%.2f").c_str(),
-                  format_number(a.peak_mb, "%.0f").c_str(), format_number(b.peak_mb, "%.0f").c_str());
+      char label[64];
+      std::snprintf(label, sizeof label, "%-13s %4dx%-5d %3d",
+                    network == "raft" ? "RAFT-Stereo" : "RoSe", size.height, size.width,
+                    size.iterations);
+      rose::bench::print_side_by_side_row(label, 29, row);
     }
   }
 

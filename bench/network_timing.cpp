@@ -1,12 +1,14 @@
 #include "network_timing.h"
 
 #include "bench_support.h"
+#include "rose/data/freed_memory.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -60,6 +62,42 @@ void write_random_pair(const std::filesystem::path& folder, int height, int widt
   cv::warpAffine(image, shifted, cv::Mat1d({2, 3}, {1, 0, -6, 0, 1, 0}), image.size(),
                  cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   cv::imwrite((folder / "right.ppm").string(), shifted);
+}
+
+const char* allocator_flag(Allocator allocator) {
+  return allocator == Allocator::kGlibcDefault ? "default" : "retained";
+}
+
+void use_allocator(const std::string& flag) {
+  if (flag != "default") rose::data::retain_freed_memory();
+}
+
+std::string with_allocator(Allocator allocator, const std::string& command) {
+  // What retain_freed_memory() sets, in glibc's own variables.
+  return allocator == Allocator::kRetained
+             ? "MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=2147483647 " + command
+             : command;
+}
+
+void print_side_by_side_header(const char* first_column, int width) {
+  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, first_column, "C++ s",
+              "C++ dflt", "Py s", "Py ret", "ratio", "same", "C++ MB", "Py MB");
+  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, "", "(tool)", "(glibc)",
+              "(glibc)", "(tool)", "as run", "alloc", "", "");
+}
+
+void print_side_by_side_row(const std::string& first_column, int width, const SideBySide& row) {
+  const auto seconds = [](const std::optional<Timing>& t) { return t ? t->seconds : NAN; };
+  const auto megabytes = [](const std::optional<Timing>& t) { return t ? t->peak_mb : NAN; };
+  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, first_column.c_str(),
+              format_number(seconds(row.cpp), "%.3f").c_str(),
+              format_number(seconds(row.cpp_default), "%.3f").c_str(),
+              format_number(seconds(row.python), "%.3f").c_str(),
+              format_number(seconds(row.python_retained), "%.3f").c_str(),
+              format_number(seconds(row.cpp) / seconds(row.python), "%.2f").c_str(),
+              format_number(seconds(row.cpp) / seconds(row.python_retained), "%.2f").c_str(),
+              format_number(megabytes(row.cpp), "%.0f").c_str(),
+              format_number(megabytes(row.python), "%.0f").c_str());
 }
 
 std::string format_number(double value, const char* pattern) {

@@ -33,6 +33,27 @@ std::optional<Timing> measure(const std::string& command);
 // one format the reference scripts read.
 void write_random_pair(const std::filesystem::path& folder, int height, int width);
 
+// Each side runs under two allocator settings: glibc's defaults, and the toolkit's
+// (rose::data::retain_freed_memory(), which every rose-* tool applies at start). A C++ child is
+// told with `--allocator default|retained`; a Python child gets the same setting through glibc's
+// environment variables.
+enum class Allocator { kGlibcDefault, kRetained };
+const char* allocator_flag(Allocator allocator);
+// Applies the allocator named by a child's --allocator value (retained unless "default").
+void use_allocator(const std::string& flag);
+// `command` prefixed with the environment that gives a process `allocator`.
+std::string with_allocator(Allocator allocator, const std::string& command);
+
+// The four measurements of one row: the C++ and the Python side under both allocators.
+struct SideBySide {
+  std::optional<Timing> cpp, cpp_default, python, python_retained;
+};
+// Header and row of the table both network benchmarks print: seconds for each of the four, the
+// ratio C++ / Python as each is run by default (the toolkit retains, PyTorch does not) and the
+// ratio under the same allocator, and the peak memory of each side as it is run.
+void print_side_by_side_header(const char* first_column, int width);
+void print_side_by_side_row(const std::string& first_column, int width, const SideBySide& row);
+
 // printf of a value, "-" when it is not finite.
 std::string format_number(double value, const char* pattern);
 

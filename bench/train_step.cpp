@@ -10,8 +10,9 @@
 // 256x512 crop. DIR is the released RoSe code (holding models/), run through
 // scripts/reference/rose_reference.py --train-step with Debian's python3-torch at the same thread
 // count, with the same deterministic weights (tests/model/deterministic_weights.cpp), the same
-// pair and the same target. Without DIR only the C++ side runs. Every measurement runs in its own
-// process, so that each peak memory is its own.
+// pair and the same target. Without DIR only the C++ side runs. Each side runs under glibc's
+// default allocator and under the toolkit's (rose/data/freed_memory.h). Every measurement runs in
+// its own process, so that each peak memory is its own.
 
 #include <chrono>
 #include <cstdio>
@@ -30,7 +31,6 @@
 #include "rose/train/training_objective.h"
 
 namespace fs = std::filesystem;
-using rose::bench::format_number;
 using rose::bench::Timing;
 
 namespace {
@@ -112,9 +112,11 @@ int main(int argc, char** argv) {
   torch::set_num_threads(threads);
   const std::vector<Configuration> all = configurations();
   const int child = flags.integer("--child", -1);
-  if (child >= 0)
+  if (child >= 0) {
+    rose::bench::use_allocator(flags.path("--allocator", "retained").string());
     return run_child(all.at(static_cast<std::size_t>(child)), flags.path("--pair", ""), iterations,
                      batch, rounds);
+  }
 
   const std::string self = fs::canonical("/proc/self/exe").string();
   const fs::path official = flags.path("--rose-official", "");
@@ -125,31 +127,38 @@ int main(int argc, char** argv) {
               "code in eager mode, %d thread(s), batch %d, %d iterations, best of %d after a "
               "warm-up\n",
               threads, batch, iterations, rounds);
-  std::printf("%-14s %-9s %10s %10s %7s %9s %9s\n", "network", "size", "C++ s", "PyTorch s",
-              "ratio", "C++ MB", "Py MB");
+  rose::bench::print_side_by_side_header("network        size", 24);
+  using rose::bench::Allocator;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Configuration& configuration = all[i];
     rose::bench::write_random_pair(work, configuration.height, configuration.width);
     const std::string common = " --rounds " + std::to_string(rounds) + " --threads " +
                                std::to_string(threads) + " --iters " + std::to_string(iterations) +
                                " --batch " + std::to_string(batch);
-    const auto mine = rose::bench::measure(self + " --child " + std::to_string(i) + " --pair " +
-                                           work.string() + common);
-    std::optional<Timing> theirs;
-    if (!official.empty())
-      theirs = rose::bench::measure(
+    const auto mine = [&](Allocator allocator) {
+      return rose::bench::measure(self + " --child " + std::to_string(i) + " --pair " +
+                                  work.string() + common + " --allocator " +
+                                  rose::bench::allocator_flag(allocator));
+    };
+    rose::bench::SideBySide row;
+    row.cpp = mine(Allocator::kRetained);
+    row.cpp_default = mine(Allocator::kGlibcDefault);
+    if (!official.empty()) {
+      const std::string reference =
           "/usr/bin/python3 " + script.string() + " --official " + official.string() + " --left " +
-          (work / "left.ppm").string() + " --right " + (work / "right.ppm").string() +
-          " --out " + (work / "unused").string() + " --variant released --iters " +
+          (work / "left.ppm").string() + " --right " + (work / "right.ppm").string() + " --out " +
+          (work / "unused").string() + " --variant released --iters " +
           std::to_string(iterations) + " --threads " + std::to_string(threads) + " --batch " +
           std::to_string(batch) + " --train-step " + std::to_string(rounds) +
-          configuration.reference_flags);
-    const Timing a = mine.value_or(Timing{}), b = theirs.value_or(Timing{});
-    std::printf("%-14s %4dx%-4d %10s %10s %7s %9s %9s\n", configuration.name.c_str(),
-                configuration.height, configuration.width, format_number(a.seconds, "%.3f").c_str(),
-                format_number(b.seconds, "%.3f").c_str(),
-                format_number(a.seconds / b.seconds, "%.2f").c_str(),
-                format_number(a.peak_mb, "%.0f").c_str(), format_number(b.peak_mb, "%.0f").c_str());
+          configuration.reference_flags;
+      row.python = rose::bench::measure(reference);
+      row.python_retained =
+          rose::bench::measure(rose::bench::with_allocator(Allocator::kRetained, reference));
+    }
+    char label[64];
+    std::snprintf(label, sizeof label, "%-14s %4dx%-4d", configuration.name.c_str(),
+                  configuration.height, configuration.width);
+    rose::bench::print_side_by_side_row(label, 24, row);
   }
   return 0;
 }

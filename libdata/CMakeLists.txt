@@ -21,6 +21,7 @@ rose_add_library(data
     src/disparity_io.cpp
     src/disparity_png.cpp
     src/error.cpp
+    src/freed_memory.cpp
     src/hashing.cpp
     src/image_io.cpp
     src/indexed_sample.cpp

@@ -19,7 +19,7 @@ EncoderTrunk::EncoderTrunk(nn::Module& owner, NormKind norm, int downsample) {
 }
 
 torch::Tensor EncoderTrunk::forward(const torch::Tensor& x) {
-  torch::Tensor y = torch::relu(norm1.forward(conv1->forward(x)));
+  torch::Tensor y = norm1.forward(conv1->forward(x)).relu_();
   return layer3->forward(layer2->forward(layer1->forward(y)));
 }
 

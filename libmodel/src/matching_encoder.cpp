@@ -16,12 +16,12 @@ MatchingEncoderImpl::MatchingEncoderImpl(int vfm_channels, int output_dim) {
       "final_output",
       nn::Sequential(
           nn::Conv2d(nn::Conv2dOptions(128 + vfm_channels, 256, 3).padding(1).bias(false)),
-          nn::InstanceNorm2d(256), nn::ReLU(), nn::Conv2d(nn::Conv2dOptions(256, output_dim, 1))));
+          nn::InstanceNorm2d(256), nn::ReLU(nn::ReLUOptions(true)), nn::Conv2d(nn::Conv2dOptions(256, output_dim, 1))));
 }
 
 torch::Tensor MatchingEncoderImpl::forward(const torch::Tensor& images,
                                            const torch::Tensor& vfm_quarter) {
-  torch::Tensor x = torch::relu(norm1_->forward(conv1_->forward(images)));
+  torch::Tensor x = norm1_->forward(conv1_->forward(images)).relu_();
   x = layer_3_->forward(layer_2_->forward(layer_1_->forward(x)));
   return final_output_->forward(torch::cat({vfm_quarter, x}, 1));
 }

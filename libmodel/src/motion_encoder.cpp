@@ -14,11 +14,11 @@ MotionEncoderImpl::MotionEncoderImpl(int correlation_planes) {
 
 torch::Tensor MotionEncoderImpl::forward(const torch::Tensor& flow,
                                          const torch::Tensor& correlation) {
-  torch::Tensor cor = torch::relu(convc1_->forward(correlation));
-  cor = torch::relu(convc2_->forward(cor));
-  torch::Tensor flo = torch::relu(convf1_->forward(flow));
-  flo = torch::relu(convf2_->forward(flo));
-  const torch::Tensor out = torch::relu(conv_->forward(torch::cat({cor, flo}, 1)));
+  torch::Tensor cor = convc1_->forward(correlation).relu_();
+  cor = convc2_->forward(cor).relu_();
+  torch::Tensor flo = convf1_->forward(flow).relu_();
+  flo = convf2_->forward(flo).relu_();
+  const torch::Tensor out = conv_->forward(torch::cat({cor, flo}, 1)).relu_();
   return torch::cat({out, flow}, 1);
 }
 

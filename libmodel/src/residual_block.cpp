@@ -26,9 +26,11 @@ ResidualBlockImpl::ResidualBlockImpl(int in_planes, int planes, NormKind norm, i
 }
 
 torch::Tensor ResidualBlockImpl::forward(const torch::Tensor& x) {
-  torch::Tensor y = torch::relu(norm1_.forward(conv1_->forward(x)));
-  y = torch::relu(norm2_.forward(conv2_->forward(y)));
-  return torch::relu((downsample_ ? downsample_->forward(x) : x) + y);
+  // In place, as the official blocks do: each ReLU writes over a fresh tensor, which saves an
+  // allocation and a pass over memory at full and half resolution.
+  torch::Tensor y = norm1_.forward(conv1_->forward(x)).relu_();
+  y = norm2_.forward(conv2_->forward(y)).relu_();
+  return ((downsample_ ? downsample_->forward(x) : x) + y).relu_();
 }
 
 nn::Sequential make_residual_layer(int in_planes, int planes, NormKind norm, int stride) {

@@ -20,7 +20,7 @@ torch::Tensor resized_like(const torch::Tensor& x, const torch::Tensor& destinat
 
 // A parameter-free ReLU in a Sequential keeps the official child indices (mask.0, mask.2).
 nn::Sequential conv_relu_conv(int in, int hidden, int out, int kernel2, int padding2) {
-  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, hidden, 3).padding(1)), nn::ReLU(),
+  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, hidden, 3).padding(1)), nn::ReLU(nn::ReLUOptions(true)),
                         nn::Conv2d(nn::Conv2dOptions(hidden, out, kernel2).padding(padding2)));
 }
 
@@ -38,7 +38,7 @@ UpdateBlockImpl::UpdateBlockImpl(const RaftStereoConfig& config) : levels_(confi
   // flow_head holds conv1 and conv2 in the official code; a Sequential would name them 0 and 2.
   flow_head_ = nn::Sequential();
   flow_head_->push_back("conv1", nn::Conv2d(nn::Conv2dOptions(hidden[2], 256, 3).padding(1)));
-  flow_head_->push_back("relu", nn::ReLU());
+  flow_head_->push_back("relu", nn::ReLU(nn::ReLUOptions(true)));
   flow_head_->push_back("conv2", nn::Conv2d(nn::Conv2dOptions(256, 2, 3).padding(1)));
   register_module("flow_head", flow_head_);
   const int factor = 1 << config.n_downsample;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "rose/data/error.h"
+#include "rose/data/freed_memory.h"
 #include "rose/data/version.h"
 
 namespace rose::tools {
@@ -40,6 +41,7 @@ void reject_unknown_command(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 ToolContext make_context(const std::string& tool, int argc, char** argv) {
+  rose::data::retain_freed_memory();  // before the first large buffer; see freed_memory.h
   ToolContext context;
   context.tool = tool;
   for (int i = 0; i < argc; ++i) context.command_line += (i ? " " : "") + std::string(argv[i]);

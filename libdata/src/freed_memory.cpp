@@ -1,0 +1,35 @@
+#include "rose/data/freed_memory.h"
+
+#include <climits>
+#include <cstring>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+extern char** environ;
+
+namespace rose::data {
+
+namespace {
+
+bool allocator_tuned_by_environment() {
+  for (char** entry = environ; entry && *entry; ++entry)
+    if (std::strncmp(*entry, "GLIBC_TUNABLES=", 15) == 0 ||
+        (std::strncmp(*entry, "MALLOC_", 7) == 0 && std::strstr(*entry, "_=") != nullptr))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+bool retain_freed_memory() {
+#if defined(__GLIBC__)
+  if (allocator_tuned_by_environment()) return false;
+  return mallopt(M_MMAP_MAX, 0) == 1 && mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
+#else
+  return false;
+#endif
+}
+
+}  // namespace rose::data
