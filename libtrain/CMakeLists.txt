@@ -14,7 +14,7 @@ rose_add_torch_library(train
     src/training_set.cpp
     src/validation.cpp
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
-  DEPS rose::model rose::eval rose::data nlohmann_json::nlohmann_json
+  DEPS rose::model rose::eval rose::torchscript rose::data nlohmann_json::nlohmann_json
   REUSE_PRECOMPILED rose_model)
 target_include_directories(rose_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rose_train PRIVATE SQLiteCpp TBB::tbb yaml-cpp opencv_imgproc)

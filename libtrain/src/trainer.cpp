@@ -27,6 +27,7 @@
 #include "rose/train/optimizer_state.h"
 #include "rose/train/training_objective.h"
 #include "rose/train/training_set.h"
+#include "rose/torchscript/torchscript_file.h"
 
 namespace rose::train {
 
@@ -268,8 +269,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   s.options = std::move(options);
   if (!s.options.averager) s.options.averager = std::make_shared<LocalAverager>();
   const TrainingRecipe& r = s.recipe;
-  torch::set_num_threads(r.threads > 0 ? r.threads
-                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  torchscript::set_torch_threads(r.threads);
 
   // Data first: a catalog without what the step needs fails before any network is built.
   TrainingSelection selection;

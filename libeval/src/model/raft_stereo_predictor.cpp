@@ -5,6 +5,7 @@
 #include "rose/data/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
+#include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
 
@@ -31,7 +32,7 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   read.reject_unused();
   if (options.device == "cuda")
     throw data::UsageError("raft-stereo: this build runs on the CPU only");
-  if (threads > 0) torch::set_num_threads(threads);
+  torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
 
   const model::WeightsFile weights = read_weights_for(path, "raft-stereo");
   if (weights.config && !overrides.empty())

@@ -6,6 +6,7 @@
 #include "rose/model/checkpoint.h"
 #include "rose/eval/rose_network_predictor.h"
 #include "rose/model/rose_network.h"
+#include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
 
@@ -51,7 +52,7 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
     if (key != "iters" && key != "threads" && key != "variant") overrides[key] = read.text(key, "");
   read.reject_unused();
   if (options.device == "cuda") throw data::UsageError("rose: this build runs on the CPU only");
-  if (threads > 0) torch::set_num_threads(threads);
+  torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
 
   const model::WeightsFile file = read_weights_for(path, "rose");
   if (file.config && !overrides.empty())
