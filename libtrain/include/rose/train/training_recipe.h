@@ -58,7 +58,10 @@ struct LossRecipe {
   bool adjust_gamma = false;       // RAFT-Stereo: gamma^(15 / (N - 1))
   double max_disparity = 192;      // supervised: ground truth at or above is ignored
   PhotometricOptions photometric;
-  double smoothness_scale = 1.0;   // released: 1/20
+  // L_s sees D * smoothness_scale. The paper gives lambda_2 = 10 but not the scale of D; the
+  // released code divides D by 20. On raw pixels lambda_2 = 10 outweighs L_photo about 20 times
+  // and flattens the disparity (bench/ablation collapsed to a constant map), so 1/20 it is.
+  double smoothness_scale = 0.05;
   double photometric_weight = 1.0, smoothness_weight = 10.0;  // lambda_1, lambda_2
   double feature_weight = 1.0, disparity_weight = 1.0;        // lambda_3, lambda_4
   FeatureDistance feature_distance = FeatureDistance::kCosine;
