@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
+#include <set>
+#include <string>
 
 #include "rose/data/error.h"
 #include "rose/data/yaml_file.h"
@@ -42,10 +44,19 @@ std::filesystem::path find_manifest(const std::string& kind, const std::string& 
   namespace fs = std::filesystem;
   const fs::path as_path(name_or_path);
   if (fs::is_regular_file(as_path)) return as_path;
-  const fs::path in_manifests = default_manifest_folder() / kind / (name_or_path + ".yaml");
+  const fs::path folder = default_manifest_folder() / kind;
+  const fs::path in_manifests = folder / (name_or_path + ".yaml");
   if (fs::is_regular_file(in_manifests)) return in_manifests;
-  throw FileError(in_manifests, "no such " + what + " (give a name from " +
-                                    in_manifests.parent_path().string() + " or a file)");
+  if (as_path.has_parent_path() || as_path.extension() == ".yaml")
+    throw FileError(as_path, "no such " + what + " file");
+  std::set<std::string> names;
+  std::error_code ignored;
+  for (const auto& entry : fs::directory_iterator(folder, ignored))
+    if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
+  std::string listed;
+  for (const std::string& name : names) listed += (listed.empty() ? "" : ", ") + name;
+  throw UsageError("no " + what + " named '" + name_or_path + "' (in " + folder.string() + ": " +
+                   (listed.empty() ? "none" : listed) + "; or give a file)");
 }
 
 }  // namespace rose::data

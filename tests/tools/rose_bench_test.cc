@@ -139,6 +139,18 @@ TEST_F(RoseBenchRunTest, UsageErrors) {
   EXPECT_EQ(run_command(bench("report --db " + db_.string() + " --runs nope --out " +
                               (folder_ / "r").string())).exit_code,
             2);
+  // An unknown suite name lists the suites there are; a suite file that does not exist is named.
+  testing::CommandResult result =
+      run_command(bench("run --db " + db_.string() + " --predictor sgbm --name x --suite kitti"));
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("'kitti'"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("kitti2015"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("sample"), std::string::npos) << result.err;
+  const fs::path missing = folder_ / "suites" / "mine.yaml";
+  result = run_command(bench("run --db " + db_.string() + " --predictor sgbm --name x --suite " +
+                             missing.string()));
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find(missing.string()), std::string::npos) << result.err;
   EXPECT_EQ(run_command(bench("--version")).exit_code, 0);
 }
 

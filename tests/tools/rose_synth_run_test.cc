@@ -94,6 +94,30 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
   ASSERT_EQ(run_command(synth("run --quiet --db " + db_.string() + " --out " + out_.string() +
                               " --weather fog --split training"))
                 .exit_code, 0);
+  // Renditions are listed with --renditions; a weather filter that only renditions match says so.
+  const auto samples_only = run_command(synth("list --db " + db_.string() + " --weather fog"));
+  EXPECT_EQ(samples_only.exit_code, 0);
+  EXPECT_NE(samples_only.err.find("30 renditions do: add --renditions"), std::string::npos)
+      << samples_only.err;
+  const auto listed =
+      run_command(synth("list --db " + db_.string() + " --weather fog --renditions --json"));
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  const auto renditions = nlohmann::json::parse(listed.out);
+  ASSERT_EQ(renditions.size(), 30u);
+  EXPECT_EQ(renditions[0]["weather"], "fog");
+  EXPECT_EQ(renditions[0]["status"], "done");
+  EXPECT_EQ(renditions[0]["translator"], "fog");  // the physics translator of that weather
+  EXPECT_TRUE(renditions[0]["consistency"].is_number());
+  EXPECT_EQ(renditions[0]["dataset"], "kitti2015");
+  EXPECT_EQ(nlohmann::json::parse(run_command(synth("list --db " + db_.string() +
+                                                    " --weather night --renditions --json"))
+                                      .out)
+                .size(),
+            0u);
+  const auto table = run_command(synth("list --db " + db_.string() + " --renditions"));
+  EXPECT_NE(table.out.find("consistency"), std::string::npos) << table.out;
+  EXPECT_NE(table.err.find("30 renditions"), std::string::npos) << table.err;
+
   const auto exported = run_command(synth("export --db " + db_.string() + " --format jsonl --out " +
                                           (folder_ / "r.jsonl").string()));
   ASSERT_EQ(exported.exit_code, 0) << exported.err;

@@ -44,6 +44,7 @@ ToolContext make_context(const std::string& tool, int argc, char** argv) {
   rose::data::retain_freed_memory();  // before the first large buffer; see freed_memory.h
   ToolContext context;
   context.tool = tool;
+  context.program = argc > 0 ? argv[0] : tool;
   for (int i = 0; i < argc; ++i) context.command_line += (i ? " " : "") + std::string(argv[i]);
   return context;
 }

@@ -24,6 +24,7 @@ enum ExitCode : int {
 
 struct ToolContext {
   std::string tool;          // "rose-synth"
+  std::string program;       // as invoked ("build/tools/rose-synth"), for commands in hints
   std::string command_line;  // as typed, for the catalog's run records
   int exit_code = kExitOk;   // set by the subcommand that ran
 };

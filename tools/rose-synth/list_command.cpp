@@ -1,14 +1,74 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "rose/data/catalog.h"
 #include "rose/data/error.h"
+#include "rose/data/rendition_store.h"
 #include "rose/data/sample_json.h"
 
 namespace rose::tools::synth {
+
+namespace {
+
+std::string consistency_text(const std::optional<double>& score) {
+  if (!score) return "-";
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(3) << *score;
+  return text.str();
+}
+
+// The renditions of the samples `filter` keeps (its weather is the rendition's), as a table or
+// as JSON.
+void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool json) {
+  const std::optional<std::string> weather = filter.weather;
+  filter.weather.reset();
+  std::map<std::int64_t, data::CatalogSample> samples;
+  for (auto& row : catalog.samples(filter)) samples.emplace(row.sample.id, std::move(row));
+  std::vector<std::pair<data::RenditionRecord, const data::CatalogSample*>> rows;
+  for (auto& rendition : data::RenditionStore(catalog).all(weather)) {
+    const auto sample = samples.find(rendition.sample_id);
+    if (sample != samples.end()) rows.emplace_back(std::move(rendition), &sample->second);
+  }
+  if (json) {
+    nlohmann::json array = nlohmann::json::array();
+    for (const auto& [r, sample] : rows)
+      array.push_back({{"id", r.id},
+                       {"sample_id", r.sample_id},
+                       {"dataset", sample->sample.dataset},
+                       {"split", sample->sample.split},
+                       {"frame", sample->sample.frame},
+                       {"weather", r.weather},
+                       {"severity", r.severity},
+                       {"status", r.status},
+                       {"translator", r.translator},
+                       {"translator_version", r.translator_version},
+                       {"consistency", r.consistency ? nlohmann::json(*r.consistency) : nullptr},
+                       {"output_root", r.output_root},
+                       {"left", r.left_path},
+                       {"right", r.right_path},
+                       {"problem", r.problem}});
+    std::cout << array.dump(2) << '\n';
+    return;
+  }
+  std::cout << std::left << std::setw(7) << "id" << std::setw(8) << "sample" << std::setw(15)
+            << "dataset" << std::setw(12) << "frame" << std::setw(9) << "weather"
+            << std::setw(9) << "severity" << std::setw(10) << "status" << std::setw(14)
+            << "translator" << std::setw(12) << "consistency" << "left\n";
+  for (const auto& [r, sample] : rows)
+    std::cout << std::setw(7) << r.id << std::setw(8) << r.sample_id << std::setw(15)
+              << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
+              << r.weather << std::setw(9) << r.severity << std::setw(10) << r.status
+              << std::setw(14) << r.translator << std::setw(12) << consistency_text(r.consistency)
+              << (r.left_path.empty() ? r.problem : r.left_path) << '\n';
+  std::cerr << rows.size() << " renditions\n";
+}
+
+}  // namespace
 
 void add_list_command(CLI::App& app, ToolContext& context) {
   struct Options {
@@ -17,6 +77,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
     std::string split;
     std::string weather;
     bool json = false;
+    bool renditions = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -24,16 +85,28 @@ void add_list_command(CLI::App& app, ToolContext& context) {
   command->add_option("--db", options->db, "Catalog file (SQLite)")->required();
   command->add_option("--dataset", options->dataset, "Only this dataset (adapter name)");
   command->add_option("--split", options->split, "Only this split");
-  command->add_option("--weather", options->weather, "Only this weather label");
+  command->add_option("--weather", options->weather,
+                      "Only this weather label (with --renditions: the rendition's weather)");
+  command->add_flag("--renditions", options->renditions,
+                    "List the renditions of the samples instead: weather, severity, status, "
+                    "translator, consistency, left image");
   command->add_flag("--json", options->json,
                     "One JSON array of objects with the keys id, dataset, split, sequence, frame, "
-                    "weather, left, right, disparity, width, height, calib, root");
+                    "weather, left, right, disparity, width, height, calib, root (with "
+                    "--renditions: id, sample_id, dataset, split, frame, weather, severity, "
+                    "status, translator, translator_version, consistency, output_root, left, "
+                    "right, problem)");
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);
     data::SampleFilter filter;
     if (!options->dataset.empty()) filter.dataset = options->dataset;
     if (!options->split.empty()) filter.split = options->split;
     if (!options->weather.empty()) filter.weather = options->weather;
+    if (options->renditions) {
+      list_renditions(*catalog, filter, options->json);
+      context.exit_code = kExitOk;
+      return;
+    }
     const auto rows = catalog->samples(filter);
     if (options->json) {
       nlohmann::json array = nlohmann::json::array();
@@ -52,6 +125,12 @@ void add_list_command(CLI::App& app, ToolContext& context) {
                   << '\n';
       }
       std::cerr << rows.size() << " samples\n";
+    }
+    if (rows.empty() && filter.weather) {
+      const auto renditions = data::RenditionStore(*catalog).all(filter.weather);
+      if (!renditions.empty())
+        std::cerr << "no sample has weather '" << *filter.weather << "', but "
+                  << renditions.size() << " renditions do: add --renditions to list them\n";
     }
     context.exit_code = kExitOk;
   });

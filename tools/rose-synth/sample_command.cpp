@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -47,10 +48,13 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
       return;
     }
     data::write_street_scene_dataset(options->out, scene);
+    // The next command as the README writes it: the catalog beside the sample folder.
+    const std::filesystem::path catalog =
+        std::filesystem::path(options->out).parent_path() / "catalog.db";
     std::cout << "wrote " << scene.frames << " stereo pairs (" << scene.width << "x"
               << scene.height << ") to " << options->out
-              << " in the KITTI 2015 layout; index them with:\n  rose-synth index --db CAT.db "
-                 "--dataset kitti2015 --root "
+              << " in the KITTI 2015 layout; index them with:\n  " << context.program
+              << " index --db " << catalog.string() << " --dataset kitti2015 --root "
               << options->out << '\n';
     context.exit_code = kExitOk;
   });

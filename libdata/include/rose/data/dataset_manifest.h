@@ -25,8 +25,9 @@ DatasetManifest load_dataset_manifest(const std::filesystem::path& path);
 // The manifests/ folder: $ROSE_MANIFESTS when set, else the source tree's manifests/.
 std::filesystem::path default_manifest_folder();
 
-// A manifest given by name (manifests/<kind>/<name>.yaml) or by path; throws FileError naming
-// where it looked, calling it `what` ("benchmark suite", ...).
+// A manifest given by name (manifests/<kind>/<name>.yaml) or by path, called `what` in errors
+// ("benchmark suite", ...): an unknown name is a UsageError that lists the names there are; a
+// path (one with a folder or a .yaml extension) that is no file is a FileError naming it.
 std::filesystem::path find_manifest(const std::string& kind, const std::string& name_or_path,
                                     const std::string& what);
 
