@@ -53,3 +53,18 @@ function(rose_add_torch_library name)
     target_precompile_headers(rose_${name} REUSE_FROM rose_torchscript)
   endif()
 endfunction()
+
+# rose_add_torch_test(model SOURCES ... DEPS ... [REUSE_PRECOMPILED target])
+# The LibTorch tests of one folder in one GoogleTest binary, <name>_test, compiled as one unity
+# batch: each file that includes LibTorch costs about 20 s of compile time before its own first
+# line, and a CI runner has 2 cores. The sources stay one file per subject. The binary reuses
+# libmodel's precompiled <torch/torch.h> unless told otherwise.
+function(rose_add_torch_test name)
+  cmake_parse_arguments(ARG "" "REUSE_PRECOMPILED" "SOURCES;DEPS" ${ARGN})
+  rose_add_test(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} ${TORCH_LIBRARIES})
+  if(NOT ARG_REUSE_PRECOMPILED)
+    set(ARG_REUSE_PRECOMPILED rose_model)
+  endif()
+  target_precompile_headers(${name}_test REUSE_FROM ${ARG_REUSE_PRECOMPILED})
+  set_target_properties(${name}_test PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+endfunction()

@@ -9,13 +9,13 @@ namespace rose::model {
 
 namespace {
 
-const std::string kWhat = "foundation model config";
+const std::string kFoundationConfigWhat = "foundation model config";
 
 }  // namespace
 
 void FoundationModelConfig::validate() const {
   const auto fail = [](const std::string& message) {
-    throw std::invalid_argument(kWhat + ": " + message);
+    throw std::invalid_argument(kFoundationConfigWhat + ": " + message);
   };
   if (embed_dim < 1 || num_heads < 1 || embed_dim % num_heads != 0)
     fail("embed_dim must be a positive multiple of num_heads");
@@ -51,7 +51,7 @@ FoundationModelConfig foundation_model_preset(const std::string& encoder) {
     config.dpt_channels = {256, 512, 1024, 1024};
     config.features = 256;
   } else {
-    throw std::invalid_argument(kWhat + ": unknown encoder '" + encoder + "' (vits, vitb, vitl)");
+    throw std::invalid_argument(kFoundationConfigWhat + ": unknown encoder '" + encoder + "' (vits, vitb, vitl)");
   }
   return config;
 }
@@ -67,14 +67,14 @@ nlohmann::json to_json(const FoundationModelConfig& config) {
 FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& json,
                                                         FoundationModelConfig config) {
   using namespace config_values;
-  if (!json.is_object()) throw std::invalid_argument(kWhat + ": not an object");
+  if (!json.is_object()) throw std::invalid_argument(kFoundationConfigWhat + ": not an object");
   if (json.contains("encoder")) {
-    const std::string encoder = name_of(kWhat, "encoder", json["encoder"]);
+    const std::string encoder = name_of(kFoundationConfigWhat, "encoder", json["encoder"]);
     if (encoder != "custom") config = foundation_model_preset(encoder);
   }
   const auto four = [&](const std::string& key, const nlohmann::json& value) {
     std::array<int, 4> numbers{};
-    const std::vector<int> values = integers_of(kWhat, key, value, 4);
+    const std::vector<int> values = integers_of(kFoundationConfigWhat, key, value, 4);
     std::copy(values.begin(), values.end(), numbers.begin());
     return numbers;
   };
@@ -83,23 +83,23 @@ FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& js
     if (key == "encoder") continue;
     customised = true;
     if (key == "embed_dim")
-      config.embed_dim = integer_of(kWhat, key, value);
+      config.embed_dim = integer_of(kFoundationConfigWhat, key, value);
     else if (key == "depth")
-      config.depth = integer_of(kWhat, key, value);
+      config.depth = integer_of(kFoundationConfigWhat, key, value);
     else if (key == "num_heads")
-      config.num_heads = integer_of(kWhat, key, value);
+      config.num_heads = integer_of(kFoundationConfigWhat, key, value);
     else if (key == "mlp_ratio")
-      config.mlp_ratio = integer_of(kWhat, key, value);
+      config.mlp_ratio = integer_of(kFoundationConfigWhat, key, value);
     else if (key == "position_grid")
-      config.position_grid = integer_of(kWhat, key, value);
+      config.position_grid = integer_of(kFoundationConfigWhat, key, value);
     else if (key == "taps")
       config.taps = four(key, value);
     else if (key == "dpt_channels")
       config.dpt_channels = four(key, value);
     else if (key == "features")
-      config.features = integer_of(kWhat, key, value);
+      config.features = integer_of(kFoundationConfigWhat, key, value);
     else
-      throw std::invalid_argument(kWhat + ": unknown key '" + key +
+      throw std::invalid_argument(kFoundationConfigWhat + ": unknown key '" + key +
                                   "' (encoder, embed_dim, depth, num_heads, mlp_ratio, "
                                   "position_grid, taps, dpt_channels, features)");
   }

@@ -50,14 +50,14 @@ std::string norm_name(NormKind kind) {
   return "";
 }
 
-const std::string kWhat = "RAFT-Stereo config";
+const std::string kRaftStereoConfigWhat = "RAFT-Stereo config";
 
 int integer_of(const std::string& key, const nlohmann::json& value) {
-  return config_values::integer_of(kWhat, key, value);
+  return config_values::integer_of(kRaftStereoConfigWhat, key, value);
 }
 
 bool boolean_of(const std::string& key, const nlohmann::json& value) {
-  return config_values::boolean_of(kWhat, key, value);
+  return config_values::boolean_of(kRaftStereoConfigWhat, key, value);
 }
 
 }  // namespace
@@ -78,7 +78,7 @@ RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftSt
   if (!json.is_object()) throw std::invalid_argument("RAFT-Stereo config: not an object");
   for (const auto& [key, value] : json.items()) {
     if (key == "hidden_dims") {
-      const std::vector<int> dims = config_values::integers_of(kWhat, key, value, 3);
+      const std::vector<int> dims = config_values::integers_of(kRaftStereoConfigWhat, key, value, 3);
       std::copy(dims.begin(), dims.end(), config.hidden_dims.begin());
     } else if (key == "n_gru_layers") {
       config.n_gru_layers = integer_of(key, value);
@@ -89,9 +89,9 @@ RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftSt
     } else if (key == "n_downsample") {
       config.n_downsample = integer_of(key, value);
     } else if (key == "context_norm") {
-      config.context_norm = norm_kind_from_name(config_values::name_of(kWhat, key, value));
+      config.context_norm = norm_kind_from_name(config_values::name_of(kRaftStereoConfigWhat, key, value));
     } else if (key == "corr_implementation") {
-      config.correlation = correlation_kind_from_name(config_values::name_of(kWhat, key, value));
+      config.correlation = correlation_kind_from_name(config_values::name_of(kRaftStereoConfigWhat, key, value));
     } else if (key == "shared_backbone") {
       config.shared_backbone = boolean_of(key, value);
     } else if (key == "slow_fast_gru") {

@@ -8,7 +8,7 @@ namespace rose::model {
 
 namespace {
 
-const std::string kWhat = "RoSe config";
+const std::string kRoseConfigWhat = "RoSe config";
 
 bool is_raft_key(const std::string& key) {
   static const nlohmann::json keys = to_json(RaftStereoConfig{});
@@ -32,9 +32,9 @@ void RoseConfig::validate() const {
   raft.validate();
   vfm.validate();
   // The foundation features are fused at 1/4, 1/8 and 1/16: the GRU levels at n_downsample 2.
-  if (raft.n_downsample != 2) throw std::invalid_argument(kWhat + ": n_downsample must be 2");
+  if (raft.n_downsample != 2) throw std::invalid_argument(kRoseConfigWhat + ": n_downsample must be 2");
   if (raft.shared_backbone)
-    throw std::invalid_argument(kWhat +
+    throw std::invalid_argument(kRoseConfigWhat +
                                 ": shared_backbone is not part of RoSe (the matching "
                                 "features come from their own encoder)");
 }
@@ -42,7 +42,7 @@ void RoseConfig::validate() const {
 RoseVariant rose_variant_from_name(const std::string& name) {
   if (name == "paper") return RoseVariant::kPaper;
   if (name == "released") return RoseVariant::kReleased;
-  throw std::invalid_argument(kWhat + ": unknown variant '" + name + "' (paper, released)");
+  throw std::invalid_argument(kRoseConfigWhat + ": unknown variant '" + name + "' (paper, released)");
 }
 
 std::string rose_variant_name(RoseVariant variant) {
@@ -57,7 +57,7 @@ nlohmann::json to_json(const RoseConfig& config) {
 }
 
 RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) {
-  if (!json.is_object()) throw std::invalid_argument(kWhat + ": not an object");
+  if (!json.is_object()) throw std::invalid_argument(kRoseConfigWhat + ": not an object");
   nlohmann::json raft = nlohmann::json::object(), vfm = nlohmann::json::object();
   for (const auto& [key, value] : json.items()) {
     if (key == "raft" && value.is_object())
@@ -65,15 +65,15 @@ RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) 
     else if (key == "vfm" && value.is_object())
       vfm.update(value);
     else if (key == "enhancement")
-      config.enhancement = config_values::boolean_of(kWhat, key, value);
+      config.enhancement = config_values::boolean_of(kRoseConfigWhat, key, value);
     else if (key == "variant")
-      config.variant = rose_variant_from_name(config_values::name_of(kWhat, key, value));
+      config.variant = rose_variant_from_name(config_values::name_of(kRoseConfigWhat, key, value));
     else if (is_raft_key(key))
       raft[key] = value;
     else if (is_vfm_key(key))
       vfm[key] = value;
     else
-      throw std::invalid_argument(kWhat + ": unknown key '" + key +
+      throw std::invalid_argument(kRoseConfigWhat + ": unknown key '" + key +
                                   "' (RAFT-Stereo's options, the foundation model's (encoder, "
                                   "embed_dim, depth, ...), enhancement, variant)");
   }

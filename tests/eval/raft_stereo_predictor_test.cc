@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_command;
 
-model::RaftStereoConfig small_config() {
+model::RaftStereoConfig small_raft_config() {
   model::RaftStereoConfig config;
   config.hidden_dims = {32, 32, 32};
   config.corr_levels = 2;
@@ -26,16 +26,16 @@ model::RaftStereoConfig small_config() {
   return config;
 }
 
-fs::path write_small_checkpoint(const fs::path& path) {
+fs::path write_small_raft_checkpoint(const fs::path& path) {
   torch::manual_seed(3);
-  model::RaftStereo network(small_config());
-  return testing::write_network_checkpoint(path, "raft-stereo", model::to_json(small_config()),
+  model::RaftStereo network(small_raft_config());
+  return testing::write_network_checkpoint(path, "raft-stereo", model::to_json(small_raft_config()),
                                            *network);
 }
 
 TEST(RaftStereoPredictor, PredictsEveryPixelOfAnOddSizedPair) {
   testing::TemporaryFolder folder;
-  const fs::path file = write_small_checkpoint(folder / "small.ckpt");
+  const fs::path file = write_small_raft_checkpoint(folder / "small.ckpt");
   const auto predictor =
       eval::make_predictor("raft-stereo:" + file.string(), {{{"iters", "2"}}, std::nullopt, "cpu"});
   EXPECT_EQ(predictor->id(), "raft-stereo");
@@ -53,7 +53,7 @@ TEST(RaftStereoPredictor, RoseBenchScoresTheSampleWithACheckpointAndATorchFile) 
   testing::TemporaryFolder folder;
   const std::string bench = ROSE_BENCH_EXECUTABLE;
   const std::string db = testing::index_sample_catalog(folder.path());
-  const fs::path checkpoint = write_small_checkpoint(folder / "small.ckpt");
+  const fs::path checkpoint = write_small_raft_checkpoint(folder / "small.ckpt");
   auto result = run_command(bench + " run --quiet --db " + db + " --name ckpt --predictor " +
                             "raft-stereo:" + checkpoint.string() + " --param iters=2");
   ASSERT_EQ(result.exit_code, 0) << result.err;

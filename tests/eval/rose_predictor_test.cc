@@ -27,7 +27,7 @@ const std::map<std::string, std::string> kSmallOptions{
     {"position_grid", "3"}, {"taps", "0,1,2,3"},  {"dpt_channels", "8"}, {"features", "8"},
     {"n_gru_layers", "2"},  {"corr_levels", "2"}, {"corr_radius", "2"},  {"variant", "released"}};
 
-model::RoseConfig small_config() {
+model::RoseConfig small_rose_config() {
   nlohmann::json json(kSmallOptions);
   return model::rose_config_from_json(json);
 }
@@ -38,15 +38,15 @@ std::string small_parameters() {
   return text;
 }
 
-fs::path write_small_checkpoint(const fs::path& path) {
+fs::path write_small_rose_checkpoint(const fs::path& path) {
   torch::manual_seed(5);
-  model::RoseNetwork network(small_config());
-  return testing::write_network_checkpoint(path, "rose", model::to_json(small_config()), *network);
+  model::RoseNetwork network(small_rose_config());
+  return testing::write_network_checkpoint(path, "rose", model::to_json(small_rose_config()), *network);
 }
 
 TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
   testing::TemporaryFolder folder;
-  const fs::path file = write_small_checkpoint(folder / "small.ckpt");
+  const fs::path file = write_small_rose_checkpoint(folder / "small.ckpt");
   const auto predictor =
       eval::make_predictor("rose:" + file.string(), {{{"iters", "2"}}, std::nullopt, "cpu"});
   EXPECT_EQ(predictor->id(), "rose");
@@ -65,7 +65,7 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
 TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {
   testing::TemporaryFolder folder;
   const std::string bench = ROSE_BENCH_EXECUTABLE;
-  const fs::path file = write_small_checkpoint(folder / "small.ckpt");
+  const fs::path file = write_small_rose_checkpoint(folder / "small.ckpt");
   data::write_image(folder / "l.png", testing::make_rgb_image(83, 50, 1));
   data::write_image(folder / "r.png", testing::make_rgb_image(83, 50, 2));
   const std::string pair =
@@ -109,7 +109,7 @@ TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitThre
   testing::TemporaryFolder folder;
   const std::string bench = ROSE_BENCH_EXECUTABLE;
   const std::string db = testing::index_sample_catalog(folder.path());
-  const fs::path checkpoint = write_small_checkpoint(folder / "small.ckpt");
+  const fs::path checkpoint = write_small_rose_checkpoint(folder / "small.ckpt");
   auto result = run_command(bench + " run --quiet --db " + db + " --name ckpt --predictor rose:" +
                             checkpoint.string() + " --param iters=2");
   ASSERT_EQ(result.exit_code, 0) << result.err;
