@@ -95,7 +95,6 @@ int main(int argc, char** argv) {
   rose::eval::BenchmarkOptions options;
   options.name = "throughput";
   options.predictor_spec = spec;
-  options.preset_folder = rose::data::default_manifest_folder() / "weather";
   options.jobs = jobs;
   options.force = true;
   options.scoring.max_disparity = 192;

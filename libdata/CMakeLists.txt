@@ -35,6 +35,7 @@ rose_add_library(data
     src/procedural_noise.cpp
     src/progress.cpp
     src/recording_pipeline.cpp
+    src/rendition_name.cpp
     src/rendition_store.cpp
     src/sample_inspection.cpp
     src/sample_json.cpp

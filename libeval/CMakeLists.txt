@@ -1,6 +1,5 @@
 rose_add_library(eval
   SOURCES
-    src/base64.cpp
     src/benchmark_inputs.cpp
     src/benchmark_run.cpp
     src/benchmark_store.cpp
@@ -24,9 +23,9 @@ rose_add_library(eval
     src/summary_table.cpp
     src/svg_charts.cpp
   PUBLIC_DEPS
-    rose::data rose::translate
+    rose::data
   PRIVATE_DEPS
-    opencv_calib3d opencv_imgcodecs SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
+    opencv_calib3d OpenImageIO::OpenImageIO SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
 )
 
 # The neural predictors: the only files of the library that include LibTorch, kept in their own

@@ -305,10 +305,25 @@ std::int64_t Catalog::begin_run(const std::string& tool, const std::string& comm
   return database_->getLastInsertRowid();
 }
 
-void Catalog::finish_run(std::int64_t run_id, const std::string& status,
-                         const std::string& summary_json) {
+const char* run_status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::kRunning:
+      return "running";
+    case RunStatus::kDone:
+      return "done";
+    case RunStatus::kDoneWithFailures:
+      return "done_with_failures";
+    case RunStatus::kFailed:
+      return "failed";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "running";
+}
+
+void Catalog::finish_run(std::int64_t run_id, RunStatus status, const std::string& summary_json) {
   StatementUse update(statements_->finish_run);
-  update->bind(1, status);
+  update->bind(1, run_status_name(status));
   update->bind(2, summary_json);
   update->bind(3, run_id);
   update->exec();
@@ -345,8 +360,9 @@ std::size_t Catalog::mark_interrupted_runs() {
     if (pid != ::getpid() && !process_exists(pid)) gone.push_back(running.getColumn(0).getInt64());
   }
   for (const std::int64_t id : gone)
-    finish_run(id, "interrupted",
-               R"json({"error": "the process ended without finishing the run (killed or crashed)"})json");
+    finish_run(
+        id, RunStatus::kInterrupted,
+        R"json({"error": "the process ended without finishing the run (killed or crashed)"})json");
   return gone.size();
 }
 

@@ -181,6 +181,34 @@ const std::vector<const char*> kMigrations = {
         bad_3 REAL,
         PRIMARY KEY (training_run_id, step, split_label)) WITHOUT ROWID;
     )sql",
+    // 7: the split label each rendition is scored under, recorded when it is made (rows from
+    // before are named from their folder, which data/rendition_name.h makes from the same parts);
+    // a benchmark's scoring options in typed columns; and the predictions a report shows, kept
+    // when they are scored.
+    R"sql(
+      ALTER TABLE renditions ADD COLUMN split_label TEXT NOT NULL DEFAULT '';
+      UPDATE renditions SET split_label = CASE
+          WHEN instr(folder, '_') > 0
+          THEN 'syn-' || substr(folder, 1, instr(folder, '_') - 1) || '-' ||
+               substr(folder, instr(folder, '_') + 1)
+          ELSE 'syn-' || folder END
+        WHERE folder != '';
+      ALTER TABLE benchmarks ADD COLUMN max_disparity REAL;
+      ALTER TABLE benchmarks ADD COLUMN interpolate INTEGER NOT NULL DEFAULT 1;
+      UPDATE benchmarks SET
+        max_disparity = json_extract(options_json, '$.max_disp'),
+        interpolate = coalesce(json_extract(options_json, '$.interpolate'), 1)
+        WHERE json_valid(options_json);
+      CREATE TABLE benchmark_panels (
+        benchmark_id INTEGER NOT NULL REFERENCES benchmarks(id) ON DELETE CASCADE,
+        split_label TEXT NOT NULL,
+        rank TEXT NOT NULL CHECK (rank IN ('best', 'worst')),
+        item_id INTEGER NOT NULL REFERENCES benchmark_items(id) ON DELETE CASCADE,
+        epe REAL NOT NULL,
+        disparity_scale REAL NOT NULL,            -- the PNG holds round(scale x disparity)
+        prediction_png BLOB NOT NULL,             -- 16-bit grey, 0 = no prediction
+        PRIMARY KEY (benchmark_id, split_label, rank)) WITHOUT ROWID;
+    )sql",
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "rose/data/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -12,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "rose/data/atomic_file.h"
 #include "png_decoder.h"
+#include "rose/data/atomic_file.h"
 #include "rose/data/error.h"
 
 namespace rose::data {
@@ -245,25 +246,75 @@ cv::Mat read_image(const fs::path& path) {
   return all;
 }
 
-void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
-  if (image.empty()) throw FileError(path, "refusing to write an empty image");
+namespace {
+
+void require_writable_image(const std::string& what, const cv::Mat& image) {
+  if (image.empty()) throw FileError(what, "refusing to write an empty image");
   const int depth = image.depth();
   if ((depth != CV_8U && depth != CV_16U) || (image.channels() != 1 && image.channels() != 3))
-    throw FileError(path, "write_image takes 8/16-bit images with 1 or 3 channels");
+    throw FileError(what, "images are written as 8/16-bit with 1 or 3 channels");
+}
+
+// Opens `output` on `name` (or its proxy), writes the image and closes it.
+void write_with(OIIO::ImageOutput& output, const std::string& name, const cv::Mat& image,
+                OIIO::ImageSpec spec) {
   const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+  if (!output.open(name, spec) || !output.write_image(spec.format, contiguous.data) ||
+      !output.close())
+    throw FileError(name, "cannot write image: " + output.geterror());
+}
+
+OIIO::ImageSpec spec_of(const cv::Mat& image) {
+  return OIIO::ImageSpec(image.cols, image.rows, image.channels(),
+                         image.depth() == CV_8U ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
+}
+
+}  // namespace
+
+void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
+  require_writable_image(path.string(), image);
   write_atomically(path, [&](const fs::path& temporary) {
     auto output = OIIO::ImageOutput::create(temporary.string());
     if (!output) throw FileError(path, "no image writer for this extension: " + OIIO::geterror());
-    OIIO::ImageSpec spec(image.cols, image.rows, image.channels(),
-                         depth == CV_8U ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
+    OIIO::ImageSpec spec = spec_of(image);
     std::string extension = path.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
     if (extension == ".jpg" || extension == ".jpeg")
       spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
-    if (!output->open(temporary.string(), spec) ||
-        !output->write_image(spec.format, contiguous.data) || !output->close())
-      throw FileError(path, "cannot write image: " + output->geterror());
+    write_with(*output, temporary.string(), image, spec);
   });
+}
+
+std::string encode_png(const cv::Mat& image) {
+  require_writable_image("a PNG in memory", image);
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  auto output = OIIO::ImageOutput::create("png");
+  if (!output || !output->set_ioproxy(&proxy))
+    throw std::runtime_error("OpenImageIO cannot write PNGs to memory: " + OIIO::geterror());
+  write_with(*output, "memory.png", image, spec_of(image));
+  return std::string(bytes.begin(), bytes.end());
+}
+
+cv::Mat decode_png(const std::string& bytes, const std::string& what) {
+  OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+  auto input = OIIO::ImageInput::create("png");
+  if (!input || !input->set_ioproxy(&proxy))
+    throw std::runtime_error("OpenImageIO cannot read PNGs from memory: " + OIIO::geterror());
+  OIIO::ImageSpec spec;
+  if (!input->open("memory.png", spec)) throw FileError(what, "not a PNG: " + input->geterror());
+  if (const std::string problem = image_size_problem(spec.width, spec.height, spec.nchannels,
+                                                     static_cast<int>(spec.format.size()));
+      !problem.empty() || (spec.nchannels != 1 && spec.nchannels != 3))
+    throw FileError(what, problem.empty() ? "a PNG of " + std::to_string(spec.nchannels) +
+                                                " channels (1 or 3 are kept)"
+                                          : problem);
+  const bool sixteen_bit = spec.format.size() > 1;
+  cv::Mat image(spec.height, spec.width, CV_MAKETYPE(sixteen_bit ? CV_16U : CV_8U, spec.nchannels));
+  if (!input->read_image(0, 0, 0, spec.nchannels,
+                         sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8, image.data))
+    throw FileError(what, "cannot decode the PNG: " + input->geterror());
+  return image;
 }
 
 }  // namespace rose::data

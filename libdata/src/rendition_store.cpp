@@ -2,19 +2,65 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
-#include "rendition_sql.h"
+#include <stdexcept>
+
 #include "rose/data/error.h"
 #include "rose/data/stored_integer.h"
 
-
 namespace rose::data {
 
+namespace {
+
+// The columns a rendition is written with, in the order of record()'s bindings, and what an
+// upsert of the same (sample, weather, severity) replaces: shared by record() and merge_shard().
+const std::string kWrittenColumns =
+    "sample_id, weather, severity, status, sample_revision, translator, translator_version, "
+    "parameters_json, seed, output_root, left_path, right_path, left_hash, right_hash, "
+    "consistency, left_change, problem, run_id, folder, sample_fingerprint, recipe_hash, "
+    "split_label, created_at";
+const std::string kUpsert =
+    " ON CONFLICT (sample_id, weather, severity) DO UPDATE SET status = excluded.status, "
+    "sample_revision = excluded.sample_revision, translator = excluded.translator, "
+    "translator_version = excluded.translator_version, "
+    "parameters_json = excluded.parameters_json, seed = excluded.seed, "
+    "output_root = excluded.output_root, left_path = excluded.left_path, "
+    "right_path = excluded.right_path, left_hash = excluded.left_hash, "
+    "right_hash = excluded.right_hash, consistency = excluded.consistency, "
+    "left_change = excluded.left_change, problem = excluded.problem, run_id = excluded.run_id, "
+    "folder = excluded.folder, sample_fingerprint = excluded.sample_fingerprint, "
+    "recipe_hash = excluded.recipe_hash, split_label = excluded.split_label, "
+    "created_at = excluded.created_at";
+
+}  // namespace
+
+const char* rendition_status_name(RenditionStatus status) {
+  switch (status) {
+    case RenditionStatus::kDone:
+      return "done";
+    case RenditionStatus::kFailed:
+      return "failed";
+    case RenditionStatus::kRejected:
+      return "rejected";
+  }
+  return "done";
+}
+
+RenditionStatus rendition_status_from_name(const std::string& name) {
+  for (const RenditionStatus status :
+       {RenditionStatus::kDone, RenditionStatus::kFailed, RenditionStatus::kRejected})
+    if (name == rendition_status_name(status)) return status;
+  throw std::invalid_argument("unknown rendition status '" + name + "'");
+}
 
 RenditionStore::RenditionStore(Catalog& catalog)
     : catalog_(catalog),
-      upsert_(std::make_unique<SQLite::Statement>(catalog.database(), "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) VALUES (?1, ?2, ?3, ?4, "
-          "?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, "
-          "strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" ROSE_RENDITION_UPSERT)) {}
+      upsert_(std::make_unique<SQLite::Statement>(
+          catalog.database(),
+          "INSERT INTO renditions (" + kWrittenColumns +
+              ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, "
+              "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, "
+              "strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" +
+              kUpsert)) {}
 
 RenditionStore::~RenditionStore() = default;
 
@@ -25,7 +71,7 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(1, r.sample_id);
   s.bind(2, r.weather);
   s.bind(3, r.severity);
-  s.bind(4, r.status);
+  s.bind(4, rendition_status_name(r.status));
   s.bind(5, r.sample_revision);
   s.bind(6, r.translator);
   s.bind(7, r.translator_version);
@@ -43,6 +89,7 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(19, r.folder);
   s.bind(20, to_stored_integer(r.sample_fingerprint));
   s.bind(21, r.recipe_hash);
+  s.bind(22, r.split_label);
   s.exec();
 }
 
@@ -52,7 +99,8 @@ bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogS
 
 bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
                 const std::string& recipe_hash) {
-  return recorded.status != "failed" && made_from_current_files(recorded.sample_fingerprint, row) &&
+  return recorded.status != RenditionStatus::kFailed &&
+         made_from_current_files(recorded.sample_fingerprint, row) &&
          !recorded.recipe_hash.empty() && recorded.recipe_hash == recipe_hash;
 }
 
@@ -64,7 +112,7 @@ std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
   while (query.executeStep())
     rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString(),
           query.getColumn(2).getInt()}] = {
-        query.getColumn(3).getString(),
+        rendition_status_from_name(query.getColumn(3).getString()),
         from_stored_integer(query.getColumn(4).getInt64()), query.getColumn(5).getString()};
   return rows;
 }
@@ -75,8 +123,9 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
       "SELECT id, sample_id, weather, severity, status, sample_revision, translator, "
       "translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash, "
       "right_hash, consistency, left_change, problem, run_id, folder, sample_fingerprint, "
-      "recipe_hash FROM renditions " +
-          std::string(weather ? "WHERE weather = ?1 " : "") + "ORDER BY weather, sample_id, severity");
+      "recipe_hash, split_label FROM renditions " +
+          std::string(weather ? "WHERE weather = ?1 " : "") +
+          "ORDER BY weather, sample_id, severity");
   if (weather) query.bind(1, *weather);
   std::vector<RenditionRecord> rows;
   while (query.executeStep()) {
@@ -86,7 +135,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.sample_id = query.getColumn(c++).getInt64();
     r.weather = query.getColumn(c++).getString();
     r.severity = query.getColumn(c++).getInt();
-    r.status = query.getColumn(c++).getString();
+    r.status = rendition_status_from_name(query.getColumn(c++).getString());
     r.sample_revision = query.getColumn(c++).getInt64();
     r.translator = query.getColumn(c++).getString();
     r.translator_version = query.getColumn(c++).getString();
@@ -106,6 +155,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.folder = query.getColumn(c++).getString();
     r.sample_fingerprint = from_stored_integer(query.getColumn(c++).getInt64());
     r.recipe_hash = query.getColumn(c++).getString();
+    r.split_label = query.getColumn(c++).getString();
     rows.push_back(std::move(r));
   }
   return rows;
@@ -124,17 +174,19 @@ std::size_t RenditionStore::merge_shard(const std::string& shard_path) {
   try {
     catalog.write_transaction([&] {
       merged = static_cast<std::size_t>(db.exec(
-          "INSERT INTO renditions (" ROSE_RENDITION_COLUMNS ", created_at) "
+          "INSERT INTO renditions (" + kWrittenColumns +
+          ") "
           "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
           "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
           "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
-          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.created_at "
+          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.split_label, r.created_at "
           "FROM shard.renditions r "
           "JOIN shard.samples ss ON ss.id = r.sample_id "
           "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
           "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
           "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
-          "WHERE true" ROSE_RENDITION_UPSERT
+          "WHERE true" +
+          kUpsert +
           // A shard's failure never replaces a rendition this catalog already has.
           " WHERE NOT (excluded.status = 'failed' AND renditions.status != 'failed')"));
     });

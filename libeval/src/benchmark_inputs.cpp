@@ -5,8 +5,6 @@
 #include "rose/data/error.h"
 #include "rose/data/image_io.h"
 #include "rose/data/indexed_sample.h"
-#include "rose/eval/benchmark_suite.h"
-#include "rose/translate/weather_spec.h"
 
 namespace rose::eval {
 
@@ -18,29 +16,6 @@ bool has_ground_truth(const data::StereoSample& sample) {
   return sample.files.disparity || sample.files.depth;
 }
 
-// The default severity of each weather's preset; a weather without a preset (a TorchScript
-// translator's own label) counts every severity as its default.
-class DefaultSeverities {
- public:
-  explicit DefaultSeverities(fs::path folder) : folder_(std::move(folder)) {}
-
-  int of(const std::string& weather, int severity) {
-    auto found = cache_.find(weather);
-    if (found == cache_.end()) {
-      std::optional<int> value;
-      const fs::path preset = folder_ / (weather + ".yaml");
-      if (fs::is_regular_file(preset))
-        value = translate::load_weather_preset(preset).default_severity;
-      found = cache_.emplace(weather, value).first;
-    }
-    return found->second.value_or(severity);
-  }
-
- private:
-  fs::path folder_;
-  std::map<std::string, std::optional<int>> cache_;
-};
-
 }  // namespace
 
 fs::path BenchmarkInput::left_image() const {
@@ -48,8 +23,8 @@ fs::path BenchmarkInput::left_image() const {
   return sample->root / sample->sample.files.left;
 }
 
-BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const BenchmarkSelection& selection,
-                                         const fs::path& preset_folder) {
+BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
+                                         const BenchmarkSelection& selection) {
   BenchmarkInputs result;
   result.samples = catalog.samples(data::SampleFilter{selection.dataset, selection.split, {}});
   const auto wanted = [&](const std::string& label) {
@@ -60,9 +35,9 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
 
   std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
   for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
-    if (record.status == "done") renditions[record.sample_id].push_back(std::move(record));
+    if (record.status == data::RenditionStatus::kDone)
+      renditions[record.sample_id].push_back(std::move(record));
 
-  DefaultSeverities defaults(preset_folder);
   for (const data::CatalogSample& row : result.samples) {
     if (!has_ground_truth(row.sample)) {
       ++result.without_ground_truth;
@@ -74,12 +49,7 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const Benchmark
     if (found == renditions.end()) continue;
     for (const data::RenditionRecord& record : found->second) {
       if (!data::made_from_current_files(record.sample_fingerprint, row)) continue;
-      // Severity 0: a translator without presets (a network), named in the label.
-      const std::string label =
-          record.severity == 0
-              ? "syn-" + record.weather + "-" + record.translator
-              : synthetic_split_label(record.weather, record.severity,
-                                      defaults.of(record.weather, record.severity));
+      const std::string label = record.split_label;
       result.available_labels.insert(label);
       if (wanted(label)) result.inputs.push_back({&row, record, label});
     }

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <iostream>
 #include <mutex>
-
 #include <nlohmann/json.hpp>
 
 #include "process_memory.h"
@@ -12,6 +11,7 @@
 #include "rose/data/progress.h"
 #include "rose/data/recording_pipeline.h"
 #include "rose/eval/benchmark_store.h"
+#include "rose/eval/metrics.h"
 
 namespace rose::eval {
 
@@ -33,27 +33,74 @@ BenchmarkItem new_item(const BenchmarkInput& input, std::int64_t benchmark_id,
 bool is_finished(const std::map<BenchmarkItemKey, BenchmarkItem>& recorded,
                  const BenchmarkItem& item) {
   const auto found = recorded.find({item.sample_id, item.rendition_id});
-  return found != recorded.end() && found->second.status == "done" &&
+  return found != recorded.end() && found->second.status == ItemStatus::kDone &&
          found->second.sample_revision == item.sample_revision &&
          found->second.input_hash == item.input_hash;
 }
 
 // What must match for a rerun under the same name to add to the same benchmark.
 void check_compatible(const BenchmarkRecord& existing, const BenchmarkRecord& wanted) {
-  const auto scoring = [](const std::string& options_json) {
-    const nlohmann::json options = nlohmann::json::parse(options_json);
-    return nlohmann::json{{"max_disp", options.value("max_disp", nlohmann::json())},
-                          {"interpolate", options.value("interpolate", true)}};
-  };
   std::string difference;
   if (existing.predictor != wanted.predictor || existing.predictor_version != wanted.predictor_version)
     difference = "predictor " + existing.predictor + " (" + existing.predictor_version + ")";
-  else if (scoring(existing.options_json) != scoring(wanted.options_json))
-    difference = "scoring options " + scoring(existing.options_json).dump();
+  else if (existing.scoring.max_disparity != wanted.scoring.max_disparity ||
+           existing.scoring.interpolate != wanted.scoring.interpolate)
+    difference = std::string("scoring options max_disp ") +
+                 (existing.scoring.max_disparity ? std::to_string(*existing.scoring.max_disparity)
+                                                 : "none") +
+                 ", interpolate " + (existing.scoring.interpolate ? "true" : "false");
   if (!difference.empty())
     throw data::UsageError("benchmark '" + existing.name + "' was made with " + difference +
                            "; use another --name, or --force to rescore it");
 }
+
+// The best and worst prediction of each split by EPE, across runs of the same benchmark: what is
+// kept in the catalog at the start, updated as items are recorded.
+class PanelKeeper {
+ public:
+  PanelKeeper(BenchmarkStore& store, std::int64_t benchmark_id, Scope primary)
+      : store_(store), benchmark_id_(benchmark_id), primary_(primary) {
+    for (const KeptPrediction& kept : store.kept_predictions(benchmark_id, false))
+      kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
+  }
+
+  void consider(std::int64_t item_id, const BenchmarkItem& item, const cv::Mat1f& prediction) {
+    const std::optional<ErrorCounts>& counts = item.score.at(primary_, Region::kAll);
+    if (item.status != ItemStatus::kDone || !counts || counts->valid == 0) {
+      forget(item_id);
+      return;
+    }
+    const double epe = metrics_of(*counts).epe;
+    for (const PanelRank rank : {PanelRank::kBest, PanelRank::kWorst}) {
+      const auto found = kept_.find({item.split_label, rank});
+      const bool better =
+          found == kept_.end() || found->second.first == item_id ||
+          (rank == PanelRank::kBest ? epe < found->second.second : epe > found->second.second);
+      if (!better) continue;
+      store_.keep_prediction(benchmark_id_, {item.split_label, rank, item_id, item.sample_id,
+                                             item.rendition_id, epe, prediction});
+      kept_[{item.split_label, rank}] = {item_id, epe};
+    }
+  }
+
+ private:
+  void forget(std::int64_t item_id) {
+    bool kept = false;
+    for (auto it = kept_.begin(); it != kept_.end();)
+      if (it->second.first == item_id) {
+        it = kept_.erase(it);
+        kept = true;
+      } else {
+        ++it;
+      }
+    if (kept) store_.forget_prediction(item_id);
+  }
+
+  BenchmarkStore& store_;
+  std::int64_t benchmark_id_;
+  Scope primary_;
+  std::map<std::pair<std::string, PanelRank>, std::pair<std::int64_t, double>> kept_;
+};
 
 }  // namespace
 
@@ -89,13 +136,13 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
   wanted.predictor = options.predictor_spec;
   wanted.predictor_id = predictor.id();
   wanted.predictor_version = predictor.version();
+  wanted.scoring = options.scoring;
   wanted.options_json = benchmark_options_json(options);
   wanted.run_id = options.run_id;
   if (const auto existing = store.find(options.name); existing && !options.force)
     check_compatible(*existing, wanted);
 
-  const BenchmarkInputs selected =
-      collect_benchmark_inputs(catalog, options.selection, options.preset_folder);
+  const BenchmarkInputs selected = collect_benchmark_inputs(catalog, options.selection);
   std::string unknown;
   for (const std::string& label : options.selection.labels)
     if (!selected.available_labels.count(label)) unknown += (unknown.empty() ? "" : ", ") + label;
@@ -141,6 +188,9 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
                           options.progress == nullptr);
   std::mutex predictor_mutex;
   std::vector<BenchmarkItem> outcomes(work.size());
+  std::vector<cv::Mat1f> predictions(work.size());  // from scoring to recording, then released
+  PanelKeeper panels(store, report.benchmark_id,
+                     options.scoring.interpolate ? Scope::kFilled : Scope::kEst);
   const auto score_one = [&](std::size_t index) {
     const BenchmarkInput& input = *work[index];
     BenchmarkItem& item = outcomes[index] = new_item(input, report.benchmark_id, options.run_id);
@@ -160,19 +210,21 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
       }
       if (!prediction.source.empty()) source = prediction.source;
       item.score = score_disparity(pair.truth, prediction.disparity, options.scoring);
-      item.status = "done";
+      item.status = ItemStatus::kDone;
+      predictions[index] = prediction.disparity;
     } catch (const data::FileError& error) {
-      item.status = "failed";
+      item.status = ItemStatus::kFailed;
       item.problem = error.what();
     } catch (const std::exception& error) {
-      item.status = "failed";
+      item.status = ItemStatus::kFailed;
       item.problem = source + ": " + error.what();
     }
   };
   const auto record_one = [&](std::size_t index) {
     BenchmarkItem& item = outcomes[index];
-    store.record(item);
-    if (item.status == "done") {
+    panels.consider(store.record(item), item, predictions[index]);
+    predictions[index].release();
+    if (item.status == ItemStatus::kDone) {
       ++report.done;
     } else {
       ++report.failed;

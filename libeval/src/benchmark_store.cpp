@@ -2,13 +2,20 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "rose/data/disparity_png.h"
+#include "rose/data/error.h"
+#include "rose/data/image_io.h"
+
 namespace rose::eval {
 
 namespace {
 
 constexpr const char* kBenchmarkColumns =
-    "id, name, predictor, predictor_id, predictor_version, options_json, peak_memory_bytes, "
-    "run_id, created_at";
+    "id, name, predictor, predictor_id, predictor_version, max_disparity, interpolate, "
+    "options_json, peak_memory_bytes, run_id, created_at";
 
 BenchmarkRecord read_benchmark(SQLite::Statement& query) {
   BenchmarkRecord record;
@@ -18,6 +25,9 @@ BenchmarkRecord read_benchmark(SQLite::Statement& query) {
   record.predictor = query.getColumn(c++).getString();
   record.predictor_id = query.getColumn(c++).getString();
   record.predictor_version = query.getColumn(c++).getString();
+  if (!query.getColumn(c).isNull()) record.scoring.max_disparity = query.getColumn(c).getDouble();
+  ++c;
+  record.scoring.interpolate = query.getColumn(c++).getInt() != 0;
   record.options_json = query.getColumn(c++).getString();
   if (!query.getColumn(c).isNull()) record.peak_memory_bytes = query.getColumn(c).getInt64();
   ++c;
@@ -27,6 +37,10 @@ BenchmarkRecord read_benchmark(SQLite::Statement& query) {
 }
 
 }  // namespace
+
+const char* item_status_name(ItemStatus status) {
+  return status == ItemStatus::kDone ? "done" : "failed";
+}
 
 BenchmarkStore::BenchmarkStore(data::Catalog& catalog)
     : catalog_(catalog),
@@ -72,16 +86,20 @@ std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) {
   SQLite::Statement upsert(
       catalog_.database(),
       "INSERT INTO benchmarks (name, predictor, predictor_id, predictor_version, options_json, "
-      "run_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6) ON CONFLICT (name) DO UPDATE SET "
+      "run_id, max_disparity, interpolate) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) "
+      "ON CONFLICT (name) DO UPDATE SET "
       "predictor = excluded.predictor, predictor_id = excluded.predictor_id, "
       "predictor_version = excluded.predictor_version, options_json = excluded.options_json, "
-      "run_id = excluded.run_id RETURNING id");
+      "run_id = excluded.run_id, max_disparity = excluded.max_disparity, "
+      "interpolate = excluded.interpolate RETURNING id");
   upsert.bind(1, record.name);
   upsert.bind(2, record.predictor);
   upsert.bind(3, record.predictor_id);
   upsert.bind(4, record.predictor_version);
   upsert.bind(5, record.options_json);
   if (record.run_id) upsert.bind(6, record.run_id);
+  if (record.scoring.max_disparity) upsert.bind(7, *record.scoring.max_disparity);
+  upsert.bind(8, record.scoring.interpolate ? 1 : 0);
   upsert.executeStep();
   return upsert.getColumn(0).getInt64();
 }
@@ -101,7 +119,7 @@ void BenchmarkStore::clear_items(std::int64_t benchmark_id) {
   remove.exec();
 }
 
-void BenchmarkStore::record(const BenchmarkItem& item) {
+std::int64_t BenchmarkStore::record(const BenchmarkItem& item) {
   SQLite::Statement& s = *upsert_item_;
   s.tryReset();
   s.clearBindings();
@@ -109,10 +127,10 @@ void BenchmarkStore::record(const BenchmarkItem& item) {
   s.bind(2, item.sample_id);
   s.bind(3, item.rendition_id);
   s.bind(4, item.split_label);
-  s.bind(5, item.status);
+  s.bind(5, item_status_name(item.status));
   s.bind(6, item.sample_revision);
   s.bind(7, item.input_hash);
-  if (item.status == "done") {
+  if (item.status == ItemStatus::kDone) {
     s.bind(8, item.score.ground_truth_pixels);
     s.bind(9, item.score.predicted_pixels);
   }
@@ -126,7 +144,7 @@ void BenchmarkStore::record(const BenchmarkItem& item) {
   clear_counts_->tryReset();
   clear_counts_->bind(1, item_id);
   clear_counts_->exec();
-  if (item.status != "done") return;
+  if (item.status != ItemStatus::kDone) return item_id;
   for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
     for (int r = 0; r < kRegionCount; ++r) {
       const Region region = static_cast<Region>(r);
@@ -145,6 +163,7 @@ void BenchmarkStore::record(const BenchmarkItem& item) {
       insert.exec();
     }
   }
+  return item_id;
 }
 
 std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t benchmark_id,
@@ -165,7 +184,9 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
     item.sample_id = query.getColumn(c++).getInt64();
     item.rendition_id = query.getColumn(c++).getInt64();
     item.split_label = query.getColumn(c++).getString();
-    item.status = query.getColumn(c++).getString();
+    item.status = query.getColumn(c++).getString() == item_status_name(ItemStatus::kDone)
+                      ? ItemStatus::kDone
+                      : ItemStatus::kFailed;
     item.sample_revision = query.getColumn(c++).getInt64();
     item.input_hash = query.getColumn(c++).getString();
     item.score.ground_truth_pixels = query.getColumn(c++).getInt64();
@@ -198,6 +219,85 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
     found->second->score.at(scope, *region) = counts;
   }
   return items;
+}
+
+const char* panel_rank_name(PanelRank rank) { return rank == PanelRank::kBest ? "best" : "worst"; }
+
+namespace {
+
+// Disparities beyond 255 px (Middlebury at full size) would clip at KITTI's fixed 1/256 px, so the
+// 16-bit scale is the finest that holds the map's largest value.
+double png_scale_for(const cv::Mat1f& disparity) {
+  double largest = 0.0;
+  for (const float value : disparity)
+    if (std::isfinite(value) && value > largest) largest = value;
+  return std::min(256.0, 65535.0 / std::max(largest, 1.0));
+}
+
+}  // namespace
+
+void BenchmarkStore::keep_prediction(std::int64_t benchmark_id, const KeptPrediction& kept) {
+  const double scale = png_scale_for(kept.disparity);
+  SQLite::Statement upsert(
+      catalog_.database(),
+      "INSERT INTO benchmark_panels (benchmark_id, split_label, rank, item_id, epe, "
+      "disparity_scale, prediction_png) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7) "
+      "ON CONFLICT (benchmark_id, split_label, rank) DO UPDATE SET item_id = excluded.item_id, "
+      "epe = excluded.epe, disparity_scale = excluded.disparity_scale, "
+      "prediction_png = excluded.prediction_png");
+  upsert.bind(1, benchmark_id);
+  upsert.bind(2, kept.split_label);
+  upsert.bind(3, panel_rank_name(kept.rank));
+  upsert.bind(4, kept.item_id);
+  upsert.bind(5, kept.epe);
+  upsert.bind(6, scale);
+  const std::string png =
+      data::encode_png(data::encode_disparity_png_values(kept.disparity, scale));
+  upsert.bind(7, png.data(), static_cast<int>(png.size()));
+  upsert.exec();
+}
+
+void BenchmarkStore::forget_prediction(std::int64_t item_id) {
+  SQLite::Statement remove(catalog_.database(), "DELETE FROM benchmark_panels WHERE item_id = ?1");
+  remove.bind(1, item_id);
+  remove.exec();
+}
+
+std::vector<KeptPrediction> BenchmarkStore::kept_predictions(std::int64_t benchmark_id,
+                                                             bool with_disparity) const {
+  SQLite::Statement query(
+      catalog_.database(),
+      std::string("SELECT p.split_label, p.rank, p.item_id, i.sample_id, i.rendition_id, p.epe, "
+                  "p.disparity_scale") +
+          (with_disparity ? ", p.prediction_png" : "") +
+          " FROM benchmark_panels p JOIN benchmark_items i ON i.id = p.item_id "
+          "WHERE p.benchmark_id = ?1 ORDER BY p.split_label, p.rank");
+  query.bind(1, benchmark_id);
+  std::vector<KeptPrediction> kept;
+  while (query.executeStep()) {
+    KeptPrediction prediction;
+    prediction.split_label = query.getColumn(0).getString();
+    prediction.rank =
+        query.getColumn(1).getString() == "best" ? PanelRank::kBest : PanelRank::kWorst;
+    prediction.item_id = query.getColumn(2).getInt64();
+    prediction.sample_id = query.getColumn(3).getInt64();
+    prediction.rendition_id = query.getColumn(4).getInt64();
+    prediction.epe = query.getColumn(5).getDouble();
+    if (with_disparity) {
+      const SQLite::Column blob = query.getColumn(7);
+      const std::string png(static_cast<const char*>(blob.getBlob()),
+                            static_cast<std::size_t>(blob.getBytes()));
+      const std::string what = catalog_.path().string() + " (kept prediction of item " +
+                               std::to_string(prediction.item_id) + ")";
+      const cv::Mat values = data::decode_png(png, what);
+      if (values.type() != CV_16UC1)
+        throw data::FileError(what, "is not a 16-bit single-channel disparity PNG");
+      prediction.disparity =
+          data::decode_disparity_png_values(values, query.getColumn(6).getDouble());
+    }
+    kept.push_back(std::move(prediction));
+  }
+  return kept;
 }
 
 }  // namespace rose::eval

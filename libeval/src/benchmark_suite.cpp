@@ -40,10 +40,4 @@ fs::path find_benchmark_suite(const std::string& name_or_path) {
   return data::find_manifest("bench", name_or_path, "benchmark suite");
 }
 
-std::string synthetic_split_label(const std::string& weather, int severity, int default_severity) {
-  std::string label = "syn-" + weather;
-  if (severity != default_severity) label += "-s" + std::to_string(severity);
-  return label;
-}
-
 }  // namespace rose::eval

@@ -68,4 +68,24 @@ cv::Mat colorize_error(const cv::Mat1f& truth, const cv::Mat1f& prediction) {
   return rgb;
 }
 
+cv::Mat disparity_colour_bar(int width, int height) {
+  cv::Mat1f ramp(height, width);
+  for (int x = 0; x < width; ++x)
+    ramp.col(x).setTo(static_cast<float>(x) / static_cast<float>(std::max(1, width - 1)));
+  return colorize_disparity(ramp, 1.0f);
+}
+
+cv::Mat error_colour_bar(int width, int height) {
+  // Ground truth of 20 px puts the relative threshold (1 px) below the absolute one (3 px), so
+  // the normalised error is error / 3 px.
+  const float truth_value = 20.0f;
+  cv::Mat1f truth(height, width, truth_value), prediction(height, width);
+  for (int x = 0; x < width; ++x) {
+    const double exponent = -5.0 + 10.0 * x / std::max(1, width - 1);
+    prediction.col(x).setTo(truth_value +
+                            static_cast<float>(kD1AbsoluteThreshold * std::pow(2.0, exponent)));
+  }
+  return colorize_error(truth, prediction);
+}
+
 }  // namespace rose::eval

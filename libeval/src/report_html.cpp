@@ -1,10 +1,14 @@
 // report.html: one self-contained page (inline CSS, SVG and PNG data URIs; no network).
 
+#include <OpenImageIO/strutil.h>
+
+#include <algorithm>
 #include <map>
 #include <sstream>
 
-#include "base64.h"
+#include "rose/data/image_io.h"
 #include "rose/data/version.h"
+#include "rose/eval/disparity_colors.h"
 #include "rose/eval/report_writers.h"
 #include "rose/eval/summary_table.h"
 #include "svg_charts.h"
@@ -25,6 +29,9 @@ tr.published td { color: #666; font-style: italic; }
 .panel figure { display: inline-block; margin: 0 6px 6px 0; }
 .panel img { display: block; image-rendering: pixelated; }
 figcaption { font-size: 12px; color: #555; }
+.legends figure { margin-right: 24px; }
+.legends img { width: 240px; height: 10px; }
+figcaption.scale { display: flex; justify-content: space-between; width: 240px; }
 .note { color: #a33; }
 )css";
 
@@ -40,6 +47,10 @@ window.addEventListener('load', function () {
   document.body.setAttribute('data-rendered', decoded && charts > 0 ? 'ok' : 'broken');
 });
 )js";
+
+std::string png_data_uri(const std::string& png) {
+  return "data:image/png;base64," + OIIO::Strutil::base64_encode(png);
+}
 
 void summary_html(std::ostringstream& out, const SummaryTable& table) {
   out << "<table id=\"summary\"><caption>" << xml_escape(table.caption)
@@ -57,6 +68,39 @@ void summary_html(std::ostringstream& out, const SummaryTable& table) {
           << "</td>";
     out << "<td>" << format_number(row.memory_gb, 2) << "</td><td>"
         << format_number(row.time_s, 3) << "</td></tr>";
+  }
+  out << "</tbody></table>";
+}
+
+void runs_html(std::ostringstream& out, const ReportModel& model) {
+  out << "<h2>Runs</h2><table id=\"runs\"><thead><tr><th>Run</th><th>Predictor</th>"
+         "<th>Version</th><th>Parameters</th><th>Scoring</th><th>Pairs</th><th>Failed</th>"
+         "<th>Recorded</th></tr></thead><tbody>";
+  for (const RunDescription& run : run_descriptions(model))
+    out << "<tr><td>" << xml_escape(run.name) << "</td><td><code>" << xml_escape(run.predictor)
+        << "</code></td><td>" << xml_escape(run.predictor_id + " " + run.predictor_version)
+        << "</td><td>" << xml_escape(run.parameters) << "</td><td>" << xml_escape(run.scoring)
+        << "</td><td>" << run.scored << "</td><td>" << run.failed << "</td><td>"
+        << xml_escape(run.recorded_at) << "</td></tr>";
+  out << "</tbody></table>";
+}
+
+void metrics_html(std::ostringstream& out, const ReportModel& model) {
+  out << "<h2>Every metric per split</h2><p>" << aggregation_name(model.aggregation) << ", region "
+      << region_name(model.region) << ". " << kMetricLegend
+      << "</p><table id=\"metrics\"><thead><tr><th>Run</th><th>Split</th><th>Pairs</th>"
+         "<th>Failed</th><th>EPE</th>";
+  for (const double threshold : kErrorThresholds)
+    out << "<th>Bad " << format_number(threshold, threshold < 1 ? 1 : 0) << "</th>";
+  out << "<th>D1</th><th>Density</th><th>est. EPE</th><th>est. Bad 3</th></tr></thead><tbody>";
+  for (const SplitMetricsRow& row : split_metrics_rows(model)) {
+    out << "<tr><td>" << xml_escape(row.run) << "</td><td>" << xml_escape(row.split) << "</td><td>"
+        << row.pairs << "</td><td>" << row.failed << "</td><td>"
+        << format_number(row.metrics.epe, 3) << "</td>";
+    for (const double bad : row.metrics.bad) out << "<td>" << format_number(bad, 2) << "</td>";
+    out << "<td>" << format_number(row.metrics.d1, 2) << "</td><td>"
+        << format_number(row.density, 1) << "</td><td>" << format_number(row.est_metrics.epe, 3)
+        << "</td><td>" << format_number(row.est_metrics.bad[3], 2) << "</td></tr>";
   }
   out << "</tbody></table>";
 }
@@ -84,8 +128,10 @@ void charts_html(std::ostringstream& out, const ReportModel& model) {
       << grouped_bar_chart("Bad 3.0 per split", "pixels with error > 3 px (%)", groups,
                            per_split("bad3"))
       << "</div><h2>Error curves</h2><p>Percent of pixels whose error exceeds t, for each "
-         "threshold t of the benchmark.</p><div class=\"charts\">";
+         "threshold t of the benchmark, on one y axis for every split.</p><div class=\"charts\">";
   const std::vector<double> thresholds(kErrorThresholds.begin(), kErrorThresholds.end());
+  std::vector<std::pair<std::string, std::vector<ChartSeries>>> curves;
+  double largest = 0.0;
   for (const SuiteColumn& column : model.columns) {
     std::vector<ChartSeries> series;
     for (const RunResults& run : model.runs) {
@@ -96,9 +142,12 @@ void charts_html(std::ostringstream& out, const ReportModel& model) {
       for (const double bad : metrics.bad) one.values.push_back(bad);
       series.push_back(std::move(one));
     }
-    if (!series.empty())
-      out << line_chart(column.title, "threshold t (px)", "error > t (%)", thresholds, series);
+    if (series.empty()) continue;
+    largest = std::max(largest, largest_value(series));
+    curves.emplace_back(column.title, std::move(series));
   }
+  for (const auto& [title, series] : curves)
+    out << line_chart(title, "threshold t (px)", "error > t (%)", thresholds, series, largest);
   out << "</div>";
 }
 
@@ -143,6 +192,8 @@ void panels_html(std::ostringstream& out, const ReportModel& model, const PanelS
   for (const std::string& note : panels.notes)
     out << "<p class=\"note\">" << xml_escape(note) << "</p>";
   static const char* const kRoles[] = {"left image", "ground truth", "prediction", "error"};
+  const std::string disparity_bar = png_data_uri(data::encode_png(disparity_colour_bar(240, 10)));
+  const std::string error_bar = png_data_uri(data::encode_png(error_colour_bar(240, 10)));
   for (const SuiteColumn& column : model.columns) {
     for (const QualitativePanel& panel : panels.panels) {
       if (panel.label != column.label) continue;
@@ -150,10 +201,14 @@ void panels_html(std::ostringstream& out, const ReportModel& model, const PanelS
           << xml_escape(panel.run) << ": " << panel.rank << "</h3><p>" << xml_escape(panel.caption)
           << "</p>";
       for (std::size_t i = 0; i < panel.pngs.size(); ++i)
-        out << "<figure><img alt=\"" << kRoles[i % 4] << "\" src=\"data:image/png;base64,"
-            << base64_encode(panel.pngs[i]) << "\"><figcaption>" << kRoles[i % 4]
-            << "</figcaption></figure>";
-      out << "</div>";
+        out << "<figure><img alt=\"" << kRoles[i % 4] << "\" src=\"" << png_data_uri(panel.pngs[i])
+            << "\"><figcaption>" << kRoles[i % 4] << "</figcaption></figure>";
+      out << "<div class=\"legends\"><figure><img alt=\"disparity colours\" src=\"" << disparity_bar
+          << "\"><figcaption class=\"scale\"><span>0</span><span>disparity (px)"
+          << "</span><span>" << format_number(panel.max_disparity, 0)
+          << "</span></figcaption></figure><figure><img alt=\"error colours\" src=\"" << error_bar
+          << "\"><figcaption class=\"scale\"><span>1/32</span><span>error / D1 threshold (3 px or "
+             "5 %)</span><span>32</span></figcaption></figure></div></div>";
     }
   }
 }
@@ -168,6 +223,8 @@ std::string html_report(const ReportModel& model, const PanelSet& panels) {
       << xml_escape(model.catalog) << "</code>, written by rose-bench " << rose::version()
       << " (git " << rose::git_revision() << ").</p>";
   summary_html(out, summary_table(model));
+  runs_html(out, model);
+  metrics_html(out, model);
   charts_html(out, model);
   training_html(out, model);
   panels_html(out, model, panels);

@@ -61,45 +61,26 @@ std::string markdown_report(const ReportModel& model) {
   }
 
   out << "\n## Runs\n\n";
-  for (const RunResults& run : model.runs) {
-    std::size_t scored = 0, failed = 0;
-    for (const auto& [label, split] : run.splits) {
-      scored += split.images.size();
-      failed += split.failed;
-    }
-    out << "- **" << markdown_escape(run.benchmark.name) << "**: predictor `"
-        << run.benchmark.predictor << "` (" << run.benchmark.predictor_id << " "
-        << markdown_escape(run.benchmark.predictor_version) << "), "
-        << (run.interpolated ? "holes filled by the KITTI background interpolation"
-                             : "only predicted pixels scored")
-        << ", max disparity " << format_number(run.max_disparity, 0) << "; " << scored
-        << " pairs scored, " << failed << " failed; recorded " << run.benchmark.created_at << ".\n";
-  }
+  for (const RunDescription& run : run_descriptions(model))
+    out << "- **" << markdown_escape(run.name) << "**: predictor `" << run.predictor << "` ("
+        << run.predictor_id << " " << markdown_escape(run.predictor_version) << "), parameters "
+        << markdown_escape(run.parameters) << "; " << run.scoring << "; " << run.scored
+        << " pairs scored, " << run.failed << " failed; recorded " << run.recorded_at << ".\n";
 
   out << "\n## Every metric per split (" << aggregation_name(model.aggregation) << ", region "
       << region_name(model.region) << ")\n\n"
       << "| Run | Split | Pairs | Failed | EPE | Bad 0.5 | Bad 1 | Bad 2 | Bad 3 | Bad 4 | Bad 5 "
          "| D1 | Density | est. EPE | est. Bad 3 |\n"
       << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const RunResults& run : model.runs) {
-    for (const SuiteColumn& column : model.columns) {
-      const auto found = run.splits.find(column.label);
-      if (found == run.splits.end()) continue;
-      const SplitResults& split = found->second;
-      const Metrics metrics = split.metrics(model.aggregation);
-      const Metrics est = split.est_metrics(model.aggregation);
-      out << "| " << markdown_escape(run.benchmark.name) << " | " << markdown_escape(column.title)
-          << " | " << split.images.size() << " | " << split.failed << " | "
-          << format_number(metrics.epe, 3);
-      for (const double bad : metrics.bad) out << " | " << format_number(bad, 2);
-      out << " | " << format_number(metrics.d1, 2) << " | "
-          << format_number(split.density(model.aggregation), 1) << " | "
-          << format_number(est.epe, 3) << " | " << format_number(est.bad[3], 2) << " |\n";
-    }
+  for (const SplitMetricsRow& row : split_metrics_rows(model)) {
+    out << "| " << markdown_escape(row.run) << " | " << markdown_escape(row.split) << " | "
+        << row.pairs << " | " << row.failed << " | " << format_number(row.metrics.epe, 3);
+    for (const double bad : row.metrics.bad) out << " | " << format_number(bad, 2);
+    out << " | " << format_number(row.metrics.d1, 2) << " | " << format_number(row.density, 1)
+        << " | " << format_number(row.est_metrics.epe, 3) << " | "
+        << format_number(row.est_metrics.bad[3], 2) << " |\n";
   }
-  out << "\nBad t: percent of pixels with error > t px; D1: error > 3 px and > 5% of the true "
-         "disparity; density: percent of ground-truth pixels the prediction covered; est.: only "
-         "those pixels.\n";
+  out << "\n" << kMetricLegend << "\n";
   return out.str();
 }
 

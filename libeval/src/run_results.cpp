@@ -63,10 +63,9 @@ RunResults load_run_results(data::Catalog& catalog, const std::string& name, Reg
   }
   RunResults results;
   results.benchmark = *benchmark;
+  results.interpolated = benchmark->scoring.interpolate;
+  results.max_disparity = benchmark->scoring.max_disparity;
   const nlohmann::json options = nlohmann::json::parse(benchmark->options_json);
-  results.interpolated = options.value("interpolate", true);
-  if (options.contains("max_disp") && options["max_disp"].is_number())
-    results.max_disparity = options["max_disp"].get<double>();
   if (options.contains("suite"))
     for (const auto& column : options["suite"]["columns"])
       results.suite_columns.push_back(
@@ -76,7 +75,7 @@ RunResults load_run_results(data::Catalog& catalog, const std::string& name, Reg
   for (const auto& [key, item] : store.items(benchmark->id, /*with_counts=*/true)) {
     SplitResults& split = results.splits[item.split_label];
     split.label = item.split_label;
-    if (item.status != "done") {
+    if (item.status != ItemStatus::kDone) {
       ++split.failed;
       continue;
     }

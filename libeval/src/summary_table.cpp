@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace rose::eval {
 
@@ -72,6 +73,50 @@ SummaryTable summary_table(const ReportModel& model) {
                      published.aggregation + "), not measured here.";
   }
   return table;
+}
+
+std::vector<RunDescription> run_descriptions(const ReportModel& model) {
+  std::vector<RunDescription> descriptions;
+  for (const RunResults& run : model.runs) {
+    RunDescription description;
+    description.name = run.benchmark.name;
+    description.predictor = run.benchmark.predictor;
+    description.predictor_id = run.benchmark.predictor_id;
+    description.predictor_version = run.benchmark.predictor_version;
+    const nlohmann::json options =
+        nlohmann::json::parse(run.benchmark.options_json, nullptr, false);
+    if (options.is_object() && options.contains("predictor_parameters"))
+      for (const auto& [key, value] : options["predictor_parameters"].items())
+        description.parameters += (description.parameters.empty() ? "" : ", ") + key + "=" +
+                                  (value.is_string() ? value.get<std::string>() : value.dump());
+    if (description.parameters.empty()) description.parameters = "none";
+    description.scoring =
+        std::string(run.interpolated ? "holes filled by the KITTI background interpolation"
+                                     : "only predicted pixels scored") +
+        ", max disparity " + format_number(run.max_disparity, 0);
+    for (const auto& [label, split] : run.splits) {
+      description.scored += split.images.size();
+      description.failed += split.failed;
+    }
+    description.recorded_at = run.benchmark.created_at;
+    descriptions.push_back(std::move(description));
+  }
+  return descriptions;
+}
+
+std::vector<SplitMetricsRow> split_metrics_rows(const ReportModel& model) {
+  std::vector<SplitMetricsRow> rows;
+  for (const RunResults& run : model.runs) {
+    for (const SuiteColumn& column : model.columns) {
+      const auto found = run.splits.find(column.label);
+      if (found == run.splits.end()) continue;
+      const SplitResults& split = found->second;
+      rows.push_back({run.benchmark.name, column.title, split.images.size(), split.failed,
+                      split.metrics(model.aggregation), split.est_metrics(model.aggregation),
+                      split.density(model.aggregation)});
+    }
+  }
+  return rows;
 }
 
 }  // namespace rose::eval

@@ -34,14 +34,6 @@ double axis_maximum(double largest) {
   return 10.0 * magnitude;
 }
 
-double largest_value(const std::vector<ChartSeries>& series) {
-  double largest = 0.0;
-  for (const ChartSeries& one : series)
-    for (const auto& value : one.values)
-      if (value && std::isfinite(*value)) largest = std::max(largest, *value);
-  return largest;
-}
-
 void frame(std::ostringstream& svg, const std::string& title, const std::string& y_label,
            double y_max) {
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\" width=\"" << kWidth
@@ -71,6 +63,14 @@ void legend(std::ostringstream& svg, const std::vector<ChartSeries>& series) {
 }
 
 }  // namespace
+
+double largest_value(const std::vector<ChartSeries>& series) {
+  double largest = 0.0;
+  for (const ChartSeries& one : series)
+    for (const auto& value : one.values)
+      if (value && std::isfinite(*value)) largest = std::max(largest, *value);
+  return largest;
+}
 
 std::string xml_escape(const std::string& text) {
   std::string escaped;
@@ -119,9 +119,9 @@ std::string grouped_bar_chart(const std::string& title, const std::string& y_lab
 
 std::string line_chart(const std::string& title, const std::string& x_label,
                        const std::string& y_label, const std::vector<double>& xs,
-                       const std::vector<ChartSeries>& series) {
+                       const std::vector<ChartSeries>& series, std::optional<double> y_limit) {
   std::ostringstream svg;
-  const double y_max = axis_maximum(largest_value(series));
+  const double y_max = axis_maximum(y_limit.value_or(largest_value(series)));
   frame(svg, title, y_label, y_max);
   const double x_max = xs.empty() ? 1.0 : *std::max_element(xs.begin(), xs.end());
   const auto x_of = [&](double x) { return kLeft + kPlotWidth * x / x_max; };

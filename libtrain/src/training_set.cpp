@@ -73,7 +73,7 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
   std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
   if (has_weathers_)
     for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
-      if (record.status == "done" && wanted.count(record.weather))
+      if (record.status == data::RenditionStatus::kDone && wanted.count(record.weather))
         renditions[record.sample_id].push_back(std::move(record));
 
   for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;

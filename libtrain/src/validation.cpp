@@ -33,8 +33,7 @@ Validation::Validation(const ValidationOptions& options) : state_(std::make_uniq
     selection.dataset = options.dataset;
     selection.split = split;
     names += (names.empty() ? "" : ", ") + split.value_or("(all)");
-    s.inputs.push_back(eval::collect_benchmark_inputs(*s.catalog, selection,
-                                                      data::default_manifest_folder() / "weather"));
+    s.inputs.push_back(eval::collect_benchmark_inputs(*s.catalog, selection));
     for (const eval::BenchmarkInput& input : s.inputs.back().inputs) {
       std::size_t& count = per_label[input.label];
       if (options.max_pairs_per_label > 0 && count >= options.max_pairs_per_label) continue;

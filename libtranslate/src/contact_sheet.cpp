@@ -81,7 +81,7 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
       const cv::Rect target(++column * cell.width, top + kLabelHeight, cell.width, cell.height);
       const auto& renditions = by_sample[row.sample.id];
       const auto found = renditions.find(weather);
-      if (found == renditions.end() || found->second.status == "failed") {
+      if (found == renditions.end() || found->second.status == data::RenditionStatus::kFailed) {
         sheet(target).setTo(cv::Scalar(80, 80, 80));
         continue;
       }

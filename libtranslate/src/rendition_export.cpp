@@ -58,7 +58,7 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
   std::ostringstream text;
   std::size_t exported = 0;
   for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
-    if (r.status != "done") continue;
+    if (r.status != data::RenditionStatus::kDone) continue;
     const auto found = samples.find(r.sample_id);
     if (found == samples.end()) continue;
     const data::CatalogSample& row = found->second;

@@ -31,15 +31,15 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
     Counts& counts = folders[r.folder.empty() ? r.weather : r.folder];
     counts.weather = r.weather;
     counts.severity = r.severity;
-    if (r.status != "failed") counts.translator = r.translator;
-    if (r.status == "failed") {
+    if (r.status != data::RenditionStatus::kFailed) counts.translator = r.translator;
+    if (r.status == data::RenditionStatus::kFailed) {
       ++counts.failed;
     } else if (!data::made_from_current_files(r.sample_fingerprint, sample->second)) {
       ++counts.stale;  // what rose-bench would not use: the sample's files changed since
-    } else if (r.status == "done") {
+    } else if (r.status == data::RenditionStatus::kDone) {
       ++counts.done;
       if (r.consistency) counts.scores.push_back(*r.consistency);
-    } else if (r.status == "rejected") {
+    } else if (r.status == data::RenditionStatus::kRejected) {
       ++counts.rejected;
     }
   }
@@ -70,7 +70,7 @@ std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t
   std::vector<VerifyProblem> problems;
   std::size_t files = 0;
   for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
-    if (r.status == "failed") continue;
+    if (r.status == data::RenditionStatus::kFailed) continue;
     for (const auto& [relative, recorded] :
          {std::pair{r.left_path, r.left_hash}, std::pair{r.right_path, r.right_hash}}) {
       const fs::path path = fs::path(r.output_root) / relative;

@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <iostream>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "rose/data/atomic_file.h"
 #include "rose/data/dataset_registry.h"
@@ -16,6 +15,7 @@
 #include "rose/data/procedural_noise.h"
 #include "rose/data/progress.h"
 #include "rose/data/recording_pipeline.h"
+#include "rose/data/rendition_name.h"
 #include "rose/data/rendition_store.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
@@ -46,15 +46,11 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
   return data::hash_to_hex(data::hash_bytes(recipe.dump()));
 }
 
-std::string rendition_folder(const std::string& weather, int severity, int default_severity) {
-  return severity == default_severity ? weather : weather + "_s" + std::to_string(severity);
-}
-
 namespace {
 
 struct WeatherJob {
   WeatherSpec spec;
-  std::string folder;
+  data::RenditionName name;
   std::unique_ptr<Translator> translator;
 };
 
@@ -69,7 +65,7 @@ struct WorkItem {
 // folder, then one folder per dataset root, so that two roots of the same layout never share a
 // file.
 std::string item_folder(const WorkItem& item) {
-  return item.job->folder + "/" +
+  return item.job->name.folder + "/" +
          data::dataset_folder(item.sample->sample.dataset, item.sample->root);
 }
 
@@ -92,7 +88,8 @@ data::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& o
   record.parameters_json = job.spec.parameters_json();
   record.seed = item.seed;
   record.output_root = fs::absolute(options.output_root).lexically_normal().generic_string();
-  record.folder = job.folder;
+  record.folder = job.name.folder;
+  record.split_label = job.name.split_label;
   record.sample_fingerprint = item.sample->fingerprint;
   record.recipe_hash = item.recipe;
   record.run_id = options.run_id;
@@ -100,7 +97,7 @@ data::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& o
 }
 
 void mark_failed(data::RenditionRecord& record, const std::string& problem) {
-  record.status = "failed";
+  record.status = data::RenditionStatus::kFailed;
   record.left_path.clear();
   record.right_path.clear();
   record.problem = problem;
@@ -140,8 +137,8 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
   record.left_change = score.left_change;
   record.status = options.max_inconsistency && record.consistency &&
                           *record.consistency > *options.max_inconsistency
-                      ? "rejected"
-                      : "done";
+                      ? data::RenditionStatus::kRejected
+                      : data::RenditionStatus::kDone;
 }
 
 struct LoadedSample {
@@ -266,10 +263,11 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
     if (options.translator_name) {
       job.spec.weather = weather;
       job.spec.severity = 0;
-      job.folder = weather + "_" + *options.translator_name;
+      job.name = data::network_rendition_name(weather, *options.translator_name);
     } else {
       job.spec = resolve_weather(presets[w], options.severity, options.overrides);
-      job.folder = rendition_folder(weather, job.spec.severity, presets[w].default_severity);
+      job.name =
+          data::preset_rendition_name(weather, job.spec.severity, presets[w].default_severity);
     }
     job.translator = options.make_translator ? options.make_translator(weather)
                                              : make_physics_translator(weather);
@@ -280,7 +278,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   const data::ProtectedRoots inputs = data::ProtectedRoots::of_catalog(catalog);
   inputs.check_outside(options.output_root, "--out");
   for (const WeatherJob& job : jobs)
-    inputs.check_disjoint(options.output_root / job.folder, "the output folder");
+    inputs.check_disjoint(options.output_root / job.name.folder, "the output folder");
 
   const std::vector<data::CatalogSample> samples = catalog.samples(options.filter);
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
@@ -324,7 +322,8 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   report.items = pending;
   // Leftovers of a killed run: temporary files never renamed into place, in this run's folders
   // only (--out may hold other things, even a dataset).
-  for (const WeatherJob& job : jobs) data::remove_stale_temporaries(options.output_root / job.folder);
+  for (const WeatherJob& job : jobs)
+    data::remove_stale_temporaries(options.output_root / job.name.folder);
   if (work.empty()) return report;
 
   data::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,
@@ -340,9 +339,9 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
           const data::RenditionRecord& record = outcomes[index][k];
           const data::CatalogSample& row = *work[index][k].sample;  // records follow the items
           store.record(record);
-          if (record.status == "done") ++report.done;
-          if (record.status == "rejected") ++report.rejected;
-          if (record.status == "failed") {
+          if (record.status == data::RenditionStatus::kDone) ++report.done;
+          if (record.status == data::RenditionStatus::kRejected) ++report.rejected;
+          if (record.status == data::RenditionStatus::kFailed) {
             ++report.failed;
             const std::string path = (row.root / row.sample.files.left).string();
             report.failures.push_back({record.sample_id, record.weather, path, record.problem});

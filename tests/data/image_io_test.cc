@@ -49,6 +49,36 @@ TEST(ImageIo, SixteenBitGreyPngRoundTripIsExact) {
   EXPECT_EQ(info.channels, 1);
 }
 
+TEST(ImageIo, PngsInMemoryRoundTripAndAreThePngsOfAFile) {
+  TemporaryFolder folder;
+  const cv::Mat rgb = testing::make_rgb_image(37, 21, 9);
+  const std::string bytes = encode_png(rgb);
+  EXPECT_EQ(parse_image_info("memory", bytes).channels, 3);
+  const cv::Mat decoded = decode_png(bytes, "memory");
+  ASSERT_EQ(decoded.type(), CV_8UC3);
+  EXPECT_EQ(cv::norm(decoded, rgb, cv::NORM_INF), 0.0);
+  testing::write_bytes(folder / "m.png", bytes);  // the same bytes a file reader accepts, in RGB
+  EXPECT_EQ(cv::norm(read_image(folder / "m.png"), rgb, cv::NORM_INF), 0.0);
+
+  cv::Mat1w grey(5, 6);
+  for (int i = 0; i < grey.rows * grey.cols; ++i) grey(i) = static_cast<std::uint16_t>(i * 2000);
+  const cv::Mat grey_read = decode_png(encode_png(grey), "memory");
+  ASSERT_EQ(grey_read.type(), CV_16UC1);
+  EXPECT_EQ(cv::norm(grey_read, grey, cv::NORM_INF), 0.0);
+}
+
+TEST(ImageIo, BadPngBytesAndUnwritableImagesAreNamed) {
+  try {
+    decode_png("not a png at all", "catalog.db (kept prediction)");
+    FAIL() << "garbage decoded";
+  } catch (const FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("catalog.db (kept prediction)"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(encode_png(cv::Mat()), FileError);
+  EXPECT_THROW(encode_png(cv::Mat(4, 4, CV_32FC1, cv::Scalar(1))), FileError);
+}
+
 TEST(ImageIo, JpegHeaderAndPixels) {
   TemporaryFolder folder;
   cv::Mat image(24, 40, CV_8UC3, cv::Scalar(200, 100, 50));

@@ -41,7 +41,6 @@ class BenchmarkRunTest : public ::testing::Test {
     BenchmarkOptions o;
     o.name = name;
     o.predictor_spec = spec;
-    o.preset_folder = data::default_manifest_folder() / "weather";
     o.jobs = 2;
     return o;
   }

@@ -35,7 +35,6 @@ class ReportTest : public ::testing::Test {
       options.name = name;
       options.predictor_spec = "sgbm";
       options.predictor_parameters_json = nlohmann::json(predictor_options.parameters).dump();
-      options.preset_folder = data::default_manifest_folder() / "weather";
       run_benchmark(*catalog_, *predictor, options);
     }
     testing::write_text(folder_ / "paper.yaml", R"(
@@ -59,7 +58,6 @@ TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
   BenchmarkOptions options;
   options.name = "trained";
   options.predictor_spec = "rose:" + (out / "last.ckpt").string();
-  options.preset_folder = data::default_manifest_folder() / "weather";
   run_benchmark(*catalog_, *predictor, options);
   data::TrainingLog log(*catalog_);
   const std::int64_t run = log.open_run(out, "sample-self", "self", nlohmann::json::object(), 0);

@@ -51,7 +51,8 @@ class SynthesisPipelineTest : public ::testing::Test {
   static std::map<std::pair<std::int64_t, std::string>, std::string> hashes(data::Catalog& c) {
     std::map<std::pair<std::int64_t, std::string>, std::string> result;
     for (const auto& r : data::RenditionStore(c).all())
-      result[{r.sample_id, r.weather}] = r.status + ":" + r.left_hash + ":" + r.right_hash;
+      result[{r.sample_id, r.weather}] = std::string(data::rendition_status_name(r.status)) + ":" +
+                                         r.left_hash + ":" + r.right_hash;
     return result;
   }
 

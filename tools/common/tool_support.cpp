@@ -130,18 +130,20 @@ std::pair<int, int> parse_size(const std::string& text) {
   return {width, height};
 }
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  std::string item;
+CLI::Option* add_list_option(CLI::App& command, const std::string& name,
+                             std::vector<std::string>& items, const std::string& description) {
+  return command.add_option(name, items, description)
+      ->delimiter(',')
+      ->check(CLI::Validator(
+          [](std::string& item) { return item.empty() ? std::string("an empty item") : ""; }, "",
+          "NOT-EMPTY"));
+}
+
+void require_distinct(const std::vector<std::string>& items, const std::string& option) {
   std::set<std::string> seen;
-  while (std::getline(in, item, ',')) {
-    if (item.empty()) continue;
+  for (const std::string& item : items)
     if (!seen.insert(item).second)
-      throw rose::data::UsageError("'" + item + "' is listed twice in '" + text + "'");
-    items.push_back(item);
-  }
-  return items;
+      throw rose::data::UsageError(option + ": '" + item + "' is listed twice");
 }
 
 RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command,
@@ -153,11 +155,13 @@ RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command
   try {
     outcome = work(run);
   } catch (const std::exception& error) {
-    catalog.finish_run(run, "failed", nlohmann::json{{"error", error.what()}}.dump());
+    catalog.finish_run(run, data::RunStatus::kFailed,
+                       nlohmann::json{{"error", error.what()}}.dump());
     throw;
   }
-  catalog.finish_run(run, outcome.had_failures ? "done_with_failures" : "done",
-                     outcome.summary.dump());
+  catalog.finish_run(
+      run, outcome.had_failures ? data::RunStatus::kDoneWithFailures : data::RunStatus::kDone,
+      outcome.summary.dump());
   return outcome;
 }
 

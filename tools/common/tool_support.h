@@ -53,8 +53,12 @@ CLI::Validator non_negative_number();
 // "1242x375" -> {1242, 375}; throws rose::data::UsageError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
 
-// "night,fog,,rain" -> {"night", "fog", "rain"}; an item listed twice is a UsageError.
-std::vector<std::string> split_list(const std::string& text);
+// A comma-separated option ("--weather night,fog,rain", or the option repeated), split by CLI11's
+// delimiter; an empty item is a usage error naming the option.
+CLI::Option* add_list_option(CLI::App& command, const std::string& name,
+                             std::vector<std::string>& items, const std::string& description);
+// Throws UsageError when an item of `option` is listed twice.
+void require_distinct(const std::vector<std::string>& items, const std::string& option);
 
 // What a recorded job reports when it ends.
 struct RunOutcome {

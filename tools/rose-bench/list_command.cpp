@@ -26,7 +26,7 @@ void add_list_command(CLI::App& app, ToolContext&) {
       std::map<std::string, std::pair<int, int>> per_label;  // done, failed
       for (const auto& [key, item] : store.items(record.id)) {
         auto& counts = per_label[item.split_label];
-        (item.status == "done" ? counts.first : counts.second)++;
+        (item.status == eval::ItemStatus::kDone ? counts.first : counts.second)++;
       }
       nlohmann::json splits = nlohmann::json::object();
       for (const auto& [label, counts] : per_label)

@@ -10,8 +10,8 @@ namespace rose::tools::bench {
 
 void add_report_command(CLI::App& app, ToolContext&) {
   struct Options {
-    std::string db, runs, out, format = "md,html,csv,tex,json", aggregation = "image-mean",
-                               region = "all";
+    std::vector<std::string> runs, format = {"md", "html", "csv", "tex", "json"};
+    std::string db, out, aggregation = "image-mean", region = "all";
     std::vector<std::string> published;
     bool no_panels = false;
   };
@@ -23,10 +23,13 @@ void add_report_command(CLI::App& app, ToolContext&) {
       "(self-contained: charts and best/worst pictures), results.csv and results.json (every "
       "metric, both aggregations).");
   command->add_option("--db", options->db, "Catalog file")->required();
-  command->add_option("--runs", options->runs, "Comma-separated benchmark names, in row order")
+  add_list_option(*command, "--runs", options->runs,
+                  "Comma-separated benchmark names, in row order")
       ->required();
   command->add_option("--out", options->out, "Output folder")->required();
-  command->add_option("--format", options->format, "Comma-separated: md, html, csv, tex, json")
+  add_list_option(*command, "--format", options->format,
+                  "Comma-separated: md, html, csv, tex, json")
+      ->check(CLI::IsMember({"md", "html", "csv", "tex", "json"}))
       ->capture_default_str();
   command->add_option("--aggregation", options->aggregation,
                       "Tables show image-mean (mean of per-image values, the RoSe convention) or "
@@ -40,9 +43,11 @@ void add_report_command(CLI::App& app, ToolContext&) {
   command->add_flag("--no-panels", options->no_panels, "No pictures in report.html");
   command->callback([options] {
     eval::ReportOptions report;
-    report.runs = split_list(options->runs);
+    require_distinct(options->runs, "--runs");
+    report.runs = options->runs;
     report.output_folder = options->out;
-    report.formats = split_list(options->format);
+    require_distinct(options->format, "--format");
+    report.formats = options->format;
     report.aggregation = *eval::aggregation_from_name(options->aggregation);
     const auto region = eval::region_from_name(options->region);
     if (!region) throw data::UsageError("--region '" + options->region + "' is not a region");

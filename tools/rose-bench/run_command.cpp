@@ -25,7 +25,8 @@ std::map<std::string, std::string> parse_parameters(const std::vector<std::strin
 
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
-    std::string db, predictor, name, suite, split, dataset, weather, device = "auto";
+    std::string db, predictor, name, suite, split, dataset, device = "auto";
+    std::vector<std::string> weather;
     std::vector<std::string> params;
     double max_disp = 0.0;
     int jobs = 0;
@@ -45,8 +46,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "A suite from manifests/bench (name or file): dataset, split, columns");
   command->add_option("--split", options->split, "Only samples of this split");
   command->add_option("--dataset", options->dataset, "Only samples of this dataset");
-  command->add_option("--weather", options->weather,
-                      "Comma-separated split labels, e.g. clear,syn-fog (default: all)");
+  add_list_option(*command, "--weather", options->weather,
+                  "Comma-separated split labels, e.g. clear,syn-fog (default: all)");
   command->add_option("--max-disp", options->max_disp,
                       "Do not score GT >= this (default: the suite's, else none)")
       ->check(positive_number());
@@ -76,12 +77,12 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     if (!options->dataset.empty()) benchmark.selection.dataset = options->dataset;
     if (!options->split.empty()) benchmark.selection.split = options->split;
     if (!options->weather.empty()) {
-      benchmark.selection.labels = split_list(options->weather);
+      require_distinct(options->weather, "--weather");
+      benchmark.selection.labels = options->weather;
       benchmark.require_labels = true;
     }
     if (options->max_disp > 0) benchmark.scoring.max_disparity = options->max_disp;
     benchmark.scoring.interpolate = !options->no_interpolate;
-    benchmark.preset_folder = data::default_manifest_folder() / "weather";
     benchmark.jobs = options->jobs;
     benchmark.force = options->force;
     benchmark.progress = options->quiet ? nullptr : &std::cerr;

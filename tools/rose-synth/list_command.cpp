@@ -44,7 +44,7 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
                        {"frame", sample->sample.frame},
                        {"weather", r.weather},
                        {"severity", r.severity},
-                       {"status", r.status},
+                       {"status", data::rendition_status_name(r.status)},
                        {"translator", r.translator},
                        {"translator_version", r.translator_version},
                        {"consistency", r.consistency ? nlohmann::json(*r.consistency) : nullptr},
@@ -62,8 +62,9 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
   for (const auto& [r, sample] : rows)
     std::cout << std::setw(7) << r.id << std::setw(8) << r.sample_id << std::setw(15)
               << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
-              << r.weather << std::setw(9) << r.severity << std::setw(10) << r.status
-              << std::setw(14) << r.translator << std::setw(12) << consistency_text(r.consistency)
+              << r.weather << std::setw(9) << r.severity << std::setw(10)
+              << data::rendition_status_name(r.status) << std::setw(14) << r.translator
+              << std::setw(12) << consistency_text(r.consistency)
               << (r.left_path.empty() ? r.problem : r.left_path) << '\n';
   std::cerr << rows.size() << " renditions\n";
 }

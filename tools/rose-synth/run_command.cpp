@@ -28,7 +28,8 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
-    std::string db, out, weather = "night,fog,rain", translator = "physics", params, shard, format;
+    std::string db, out, translator = "physics", params, shard, format;
+    std::vector<std::string> weather = {"night", "fog", "rain"};
     std::string split, dataset, source_weather = "clear", device = "auto";
     bool stereo_fuse = false;
     std::size_t batch = 1;
@@ -48,9 +49,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_option("--out", options->out, "Output folder")->required();
   CLI::Option* weather_option =
-      command->add_option("--weather", options->weather,
-                          "Comma-separated weathers: night, fog, rain, snow, identity (physics); the "
-                          "label of a torchscript translator's output (default: its rose.json)")
+      add_list_option(*command, "--weather", options->weather,
+                      "Comma-separated weathers: night, fog, rain, snow, identity (physics); the "
+                      "label of a torchscript translator's output (default: its rose.json)")
           ->capture_default_str();
   command->add_option("--translator", options->translator,
                       "physics, or torchscript:FILE.pt (an exported image-to-image network)")
@@ -97,8 +98,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       network.stereo_fuse = options->stereo_fuse;
       auto loaded = std::make_shared<translate::LoadedTranslator>(translate::load_torchscript_translator(
           options->translator.substr(torchscript_prefix.size()), network, &std::cerr));
-      synthesis.weathers = {weather_option->count() ? options->weather : loaded->weather};
-      if (synthesis.weathers.front().find(',') != std::string::npos)
+      synthesis.weathers =
+          weather_option->count() ? options->weather : std::vector<std::string>{loaded->weather};
+      if (synthesis.weathers.size() != 1)
         throw data::UsageError("a torchscript translator makes one weather; give one --weather");
       synthesis.translator_name = loaded->name;
       synthesis.make_translator = [loaded](const std::string&) {
@@ -108,7 +110,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       if (options->stereo_fuse)
         throw data::UsageError("--stereo-fuse is for torchscript translators (physics ones are "
                                "stereo-consistent by construction)");
-      synthesis.weathers = split_list(options->weather);
+      require_distinct(options->weather, "--weather");
+      synthesis.weathers = options->weather;
       for (const std::string& weather : synthesis.weathers)
         translate::make_physics_translator(weather);  // unknown weather: a usage error, up front
     } else {

@@ -56,10 +56,15 @@ struct RunProblem {
   std::string problem;
 };
 
+// How a run ended ("running" until then), as runs.status stores it.
+enum class RunStatus { kRunning, kDone, kDoneWithFailures, kFailed, kInterrupted };
+// "running", "done", "done_with_failures", "failed", "interrupted"
+const char* run_status_name(RunStatus status);
+
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
-  static constexpr int kSchemaVersion = 6;
+  static constexpr int kSchemaVersion = 7;
 
   // Opens or creates the file and migrates it to kSchemaVersion. Throws FileError when the file
   // is not a SQLite database or was written by a newer toolkit.
@@ -93,7 +98,7 @@ class Catalog {
   // when the next run begins.
   std::int64_t begin_run(const std::string& tool, const std::string& command_line,
                          const std::string& options_json);
-  void finish_run(std::int64_t run_id, const std::string& status, const std::string& summary_json);
+  void finish_run(std::int64_t run_id, RunStatus status, const std::string& summary_json);
   void record_problem(std::int64_t run_id, const std::string& path, const std::string& problem);
   std::vector<RunProblem> run_problems(std::int64_t run_id) const;
 

@@ -35,4 +35,9 @@ cv::Mat read_image(const std::filesystem::path& path);
 // extension (.png, .jpg/.jpeg, .tif, ...). `jpeg_quality` is used for JPEG only.
 void write_image(const std::filesystem::path& path, const cv::Mat& image, int jpeg_quality = 95);
 
+// The same as PNG bytes in memory (reports embed them; the catalog keeps a few), and back. `what`
+// names the bytes' source in errors.
+std::string encode_png(const cv::Mat& image);
+cv::Mat decode_png(const std::string& bytes, const std::string& what);
+
 }  // namespace rose::data

@@ -20,12 +20,19 @@ class Statement;
 
 namespace rose::data {
 
+enum class RenditionStatus { kDone, kFailed, kRejected };
+
+// "done", "failed", "rejected": the names the catalog stores and the tools print.
+const char* rendition_status_name(RenditionStatus status);
+// Throws std::invalid_argument for any other name.
+RenditionStatus rendition_status_from_name(const std::string& name);
+
 struct RenditionRecord {
   std::int64_t id = 0;            // row id; 0 before it is recorded
   std::int64_t sample_id = 0;
   std::string weather;
   int severity = 0;
-  std::string status;             // "done", "failed", "rejected"
+  RenditionStatus status = RenditionStatus::kDone;
   std::int64_t sample_revision = 1;
   std::string translator;
   std::string translator_version;
@@ -33,6 +40,7 @@ struct RenditionRecord {
   std::uint64_t seed = 0;
   std::string output_root;        // absolute
   std::string folder;             // of its weather below output_root ("fog", "fog_s5", ...)
+  std::string split_label;        // what it is scored under ("syn-fog", ...): rendition_name.h
   std::uint64_t sample_fingerprint = 0;  // of the sample's files it was made from
   std::string recipe_hash;        // of everything else that determines its bytes
   std::string left_path;          // relative to output_root; empty when failed
@@ -49,7 +57,7 @@ using RenditionKey = std::tuple<std::int64_t, std::string, int>;  // sample, wea
 
 // What decides whether a recorded rendition is still current.
 struct RecordedRendition {
-  std::string status;
+  RenditionStatus status = RenditionStatus::kDone;
   std::uint64_t sample_fingerprint = 0;
   std::string recipe_hash;
 };

@@ -42,9 +42,9 @@ struct BenchmarkInputs {
   std::set<std::string> available_labels;    // every label the selection has, before `labels`
 };
 
-// `preset_folder` (manifests/weather) gives each weather's default severity for the labels.
-BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog, const BenchmarkSelection& selection,
-                                         const std::filesystem::path& preset_folder);
+// A rendition is scored under the split label recorded with it (data/rendition_name.h).
+BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
+                                         const BenchmarkSelection& selection);
 
 struct LoadedPair {
   PredictionInput prediction_input;

@@ -33,8 +33,7 @@ struct BenchmarkOptions {
   std::string predictor_parameters_json = "{}";
   ScoringOptions scoring;
   BenchmarkSelection selection;
-  std::optional<BenchmarkSuite> suite;         // recorded, for the report's columns
-  std::filesystem::path preset_folder;         // manifests/weather
+  std::optional<BenchmarkSuite> suite;  // recorded, for the report's columns
   int jobs = 0;
   bool force = false;                          // rescore all: the old items are deleted first
   bool require_labels = false;                 // every selection label must have pairs

@@ -4,11 +4,14 @@
 //   benchmarks        one row per named run of a predictor: what predicted and with which options;
 //   benchmark_items   one row per scored pair (a sample's own images or one of its renditions),
 //                     with its split label, status, latency and coverage;
-//   benchmark_counts  the raw error counts of an item per (region, scope).
+//   benchmark_counts  the raw error counts of an item per (region, scope);
+//   benchmark_panels  the predictions a report shows: per split, those of its best and worst pair
+//                     by EPE, kept as they are scored.
 
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -29,11 +32,15 @@ struct BenchmarkRecord {
   std::string predictor;          // the spec as given: "sgbm", "dir:/path", ...
   std::string predictor_id;
   std::string predictor_version;
-  std::string options_json = "{}";
+  ScoringOptions scoring;
+  std::string options_json = "{}";  // the rest of what it was run with: selection, suite, ...
   std::optional<std::int64_t> peak_memory_bytes;
   std::int64_t run_id = 0;
   std::string created_at;
 };
+
+enum class ItemStatus { kDone, kFailed };
+const char* item_status_name(ItemStatus status);  // "done", "failed": as the catalog stores them
 
 struct BenchmarkItem {
   std::int64_t id = 0;
@@ -41,7 +48,7 @@ struct BenchmarkItem {
   std::int64_t sample_id = 0;
   std::int64_t rendition_id = 0;  // 0: the sample's own images
   std::string split_label;        // "clear", "rainy", "syn-fog", ...
-  std::string status;             // "done" or "failed"
+  ItemStatus status = ItemStatus::kDone;
   std::int64_t sample_revision = 1;
   std::string input_hash;
   std::optional<double> latency_ms;
@@ -51,6 +58,21 @@ struct BenchmarkItem {
 };
 
 using BenchmarkItemKey = std::pair<std::int64_t, std::int64_t>;  // sample, rendition
+
+enum class PanelRank { kBest, kWorst };
+const char* panel_rank_name(PanelRank rank);  // "best", "worst"
+
+// One prediction a report shows: the best or worst item of a split by EPE (all pixels, the
+// benchmark's primary scope).
+struct KeptPrediction {
+  std::string split_label;
+  PanelRank rank = PanelRank::kBest;
+  std::int64_t item_id = 0;
+  std::int64_t sample_id = 0;
+  std::int64_t rendition_id = 0;
+  double epe = 0.0;
+  cv::Mat1f disparity;  // NaN where the predictor gave none
+};
 
 class BenchmarkStore {
  public:
@@ -66,11 +88,19 @@ class BenchmarkStore {
   // Deletes every item of a benchmark (and their counts): a forced rerun starts from nothing.
   void clear_items(std::int64_t benchmark_id);
 
-  // Inserts or replaces an item and its counts.
-  void record(const BenchmarkItem& item);
+  // Inserts or replaces an item and its counts; returns the item's id.
+  std::int64_t record(const BenchmarkItem& item);
   // What is recorded for a benchmark, by (sample, rendition).
   std::map<BenchmarkItemKey, BenchmarkItem> items(std::int64_t benchmark_id,
                                                   bool with_counts = false) const;
+
+  // Keeps a prediction as the best or worst of its split, replacing the one kept before; forget
+  // drops what is kept for an item (it was rescored and failed).
+  void keep_prediction(std::int64_t benchmark_id, const KeptPrediction& kept);
+  void forget_prediction(std::int64_t item_id);
+  // What is kept for a benchmark; `with_disparity` false leaves the maps empty.
+  std::vector<KeptPrediction> kept_predictions(std::int64_t benchmark_id,
+                                               bool with_disparity = true) const;
 
  private:
   data::Catalog& catalog_;

@@ -44,7 +44,4 @@ BenchmarkSuite load_benchmark_suite(const std::filesystem::path& path);
 // `name_or_path` names a file.
 std::filesystem::path find_benchmark_suite(const std::string& name_or_path);
 
-// "syn-fog", or "syn-fog-s5" away from the preset's default severity.
-std::string synthetic_split_label(const std::string& weather, int severity, int default_severity);
-
 }  // namespace rose::eval

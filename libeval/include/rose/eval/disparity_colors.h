@@ -14,4 +14,9 @@ cv::Mat colorize_disparity(const cv::Mat1f& disparity, float max_disparity);
 // the outlier threshold) through white (at it) to dark red (16x beyond); no ground truth: black.
 cv::Mat colorize_error(const cv::Mat1f& truth, const cv::Mat1f& prediction);
 
+// Legends for those pictures, left to right: the disparity colours from 0 to the maximum, and the
+// error bands from 1/32 to 32 times the outlier threshold on a log scale (the threshold mid-way).
+cv::Mat disparity_colour_bar(int width, int height);
+cv::Mat error_colour_bar(int width, int height);
+
 }  // namespace rose::eval

@@ -1,9 +1,9 @@
 #pragma once
 
 // Qualitative panels for reports: for each run and split, its best and worst pair by EPE, shown as
-// left image, ground truth, prediction and KITTI-style error map. The catalog keeps counts, not
-// predictions, so the pictures are made by predicting those few pairs again with the predictor the
-// benchmark recorded (for dir: predictors, by reading their files again).
+// left image, ground truth, prediction and KITTI-style error map. The predictions are the ones
+// that were scored, kept in the catalog by rose-bench run (benchmark_store.h); nothing is
+// predicted again.
 
 #include <string>
 #include <vector>
@@ -18,6 +18,7 @@ struct QualitativePanel {
   std::string label;
   std::string rank;              // "best" or "worst"
   std::string caption;           // which pair, and its EPE and bad3
+  float max_disparity = 1.0f;    // the disparity pictures' colour scale: 0 .. this, in pixels
   std::vector<std::string> pngs; // left, ground truth, prediction, error: PNG bytes
 };
 

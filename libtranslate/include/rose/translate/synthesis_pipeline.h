@@ -13,7 +13,7 @@
 // are unchanged; anything else is redone.
 //
 // Layout: DIR/<weather folder>/<dataset folder>/<relative path of the clear file>, where the
-// weather folder is rendition_folder() (or <weather>_<network name>) and the dataset folder is
+// weather folder is data::RenditionName's (data/rendition_name.h) and the dataset folder is
 // data::dataset_folder(): two dataset roots never share an output file. Outputs never go into an
 // indexed dataset (data::ProtectedRoots).
 
@@ -87,10 +87,6 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
                                   const std::string& folder,
                                   const std::optional<std::string>& format,
                                   const std::optional<double>& max_inconsistency);
-
-// The folder below the output root for a weather: the weather's name at its preset's default
-// severity, "<weather>_s<k>" at another severity.
-std::string rendition_folder(const std::string& weather, int severity, int default_severity);
 
 SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& options);
 

@@ -1,0 +1,23 @@
+#pragma once
+
+// The two names of a weather's renditions: the folder they are written to below the output root
+// and the split label rose-bench and rose-train score them under. Both come from here, are
+// recorded with each rendition when it is made, and never disagree.
+
+#include <string>
+
+namespace rose::data {
+
+struct RenditionName {
+  std::string folder;       // "fog", "fog_s5", "night_turbo"
+  std::string split_label;  // "syn-fog", "syn-fog-s5", "syn-night-turbo"
+};
+
+// A physics weather: its name at the preset's default severity, qualified by "s<k>" at another.
+RenditionName preset_rendition_name(const std::string& weather, int severity, int default_severity);
+
+// A network translator (no presets, no severities): qualified by the translator's name.
+RenditionName network_rendition_name(const std::string& weather,
+                                     const std::string& translator_name);
+
+}  // namespace rose::data

@@ -1,0 +1,211 @@
+// The renditions table: what is recorded reads back field for field, what counts as current, how
+// shard catalogs merge, and how rows of an older schema get their split labels.
+
+#include "rose/data/rendition_store.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "rose/data/error.h"
+#include "rose/data/rendition_name.h"
+#include "test_support.h"
+
+namespace rose::data {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TemporaryFolder;
+
+StereoSample sample_of(const std::string& frame) {
+  StereoSample sample;
+  sample.dataset = "kitti2015";
+  sample.split = "training";
+  sample.frame = frame;
+  sample.files.left = "training/image_2/" + frame + ".png";
+  sample.files.right = "training/image_3/" + frame + ".png";
+  sample.files.disparity = "training/disp_occ_0/" + frame + ".png";
+  sample.width = 64;
+  sample.height = 32;
+  return sample;
+}
+
+// A catalog with the given frames indexed under `root`; returns the sample ids in order.
+std::vector<std::int64_t> index_frames(Catalog& catalog, const fs::path& root,
+                                       const std::vector<std::string>& frames) {
+  const std::int64_t dataset = catalog.ensure_dataset("kitti2015", root);
+  std::vector<std::int64_t> ids;
+  for (const std::string& frame : frames)
+    ids.push_back(catalog.upsert_sample(dataset, sample_of(frame), 1000 + ids.size()));
+  return ids;
+}
+
+RenditionRecord done_record(std::int64_t sample_id, const std::string& weather, int severity,
+                            int default_severity = 3) {
+  const RenditionName name = preset_rendition_name(weather, severity, default_severity);
+  RenditionRecord r;
+  r.sample_id = sample_id;
+  r.weather = weather;
+  r.severity = severity;
+  r.status = RenditionStatus::kDone;
+  r.translator = "physics:" + weather;
+  r.translator_version = "2";
+  r.parameters_json = R"({"visibility_m":60})";
+  r.seed = 0xFFFFFFFFFFFFFFFFULL;  // above INT64_MAX: stored as its two's complement
+  r.output_root = "/out";
+  r.folder = name.folder;
+  r.split_label = name.split_label;
+  r.sample_fingerprint = 0x8000000000000001ULL;
+  r.recipe_hash = "abc123";
+  r.left_path = name.folder + "/kitti2015/l.png";
+  r.right_path = name.folder + "/kitti2015/r.png";
+  r.left_hash = "11";
+  r.right_hash = "22";
+  r.consistency = 0.25;
+  r.left_change = 12.5;
+  return r;
+}
+
+TEST(RenditionStore, ARecordReadsBackFieldForField) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto ids = index_frames(catalog, folder / "kitti", {"000000_10"});
+  RenditionStore store(catalog);
+  const RenditionRecord written = done_record(ids[0], "fog", 5);
+  store.record(written);
+  const std::vector<RenditionRecord> rows = store.all();
+  ASSERT_EQ(rows.size(), 1u);
+  const RenditionRecord& read = rows[0];
+  EXPECT_GT(read.id, 0);
+  EXPECT_EQ(read.sample_id, written.sample_id);
+  EXPECT_EQ(read.weather, "fog");
+  EXPECT_EQ(read.severity, 5);
+  EXPECT_EQ(read.status, RenditionStatus::kDone);
+  EXPECT_EQ(read.translator, written.translator);
+  EXPECT_EQ(read.translator_version, "2");
+  EXPECT_EQ(read.parameters_json, written.parameters_json);
+  EXPECT_EQ(read.seed, written.seed);
+  EXPECT_EQ(read.output_root, "/out");
+  EXPECT_EQ(read.folder, "fog_s5");
+  EXPECT_EQ(read.split_label, "syn-fog-s5");
+  EXPECT_EQ(read.sample_fingerprint, written.sample_fingerprint);
+  EXPECT_EQ(read.recipe_hash, "abc123");
+  EXPECT_EQ(read.left_path, written.left_path);
+  EXPECT_EQ(read.right_path, written.right_path);
+  EXPECT_EQ(read.left_hash, "11");
+  EXPECT_EQ(read.right_hash, "22");
+  EXPECT_EQ(read.consistency, 0.25);
+  EXPECT_EQ(read.left_change, 12.5);
+  EXPECT_EQ(read.problem, "");
+
+  // The same (sample, weather, severity) replaces the row and keeps its id.
+  RenditionRecord failed = written;
+  failed.status = RenditionStatus::kFailed;
+  failed.consistency.reset();
+  failed.problem = "the translator threw";
+  store.record(failed);
+  const std::vector<RenditionRecord> again = store.all("fog");
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].id, read.id);
+  EXPECT_EQ(again[0].status, RenditionStatus::kFailed);
+  EXPECT_FALSE(again[0].consistency);
+  EXPECT_EQ(again[0].problem, "the translator threw");
+  EXPECT_TRUE(store.all("rain").empty());
+}
+
+TEST(RenditionStore, CurrentMeansNotFailedSameFilesSameRecipe) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto ids = index_frames(catalog, folder / "kitti", {"000000_10"});
+  const CatalogSample row = catalog.samples().at(0);
+  RenditionStore store(catalog);
+  RenditionRecord record = done_record(ids[0], "rain", 3);
+  record.sample_fingerprint = row.fingerprint;
+  store.record(record);
+  const RecordedRendition recorded = store.recorded().at({ids[0], "rain", 3});
+  EXPECT_TRUE(is_current(recorded, row, "abc123"));
+  EXPECT_FALSE(is_current(recorded, row, "another recipe"));
+  CatalogSample changed = row;
+  changed.fingerprint += 1;
+  EXPECT_FALSE(is_current(recorded, changed, "abc123"));
+  EXPECT_FALSE(made_from_current_files(0, row));  // unknown fingerprint: never current
+  RecordedRendition failed = recorded;
+  failed.status = RenditionStatus::kFailed;
+  EXPECT_FALSE(is_current(failed, row, "abc123"));
+  RecordedRendition rejected = recorded;
+  rejected.status = RenditionStatus::kRejected;  // rejected renditions are made, only filtered
+  EXPECT_TRUE(is_current(rejected, row, "abc123"));
+}
+
+TEST(RenditionStore, StatusNamesAreTheCatalogs) {
+  for (const RenditionStatus status :
+       {RenditionStatus::kDone, RenditionStatus::kFailed, RenditionStatus::kRejected})
+    EXPECT_EQ(rendition_status_from_name(rendition_status_name(status)), status);
+  EXPECT_STREQ(rendition_status_name(RenditionStatus::kRejected), "rejected");
+  EXPECT_THROW(rendition_status_from_name("finished"), std::invalid_argument);
+}
+
+TEST(RenditionStore, MergingAShardMatchesSamplesByPathAndNeverLetsAFailureReplaceWork) {
+  TemporaryFolder folder;
+  const fs::path root = folder / "kitti";
+  Catalog main(folder / "main.db");
+  // The main catalog indexed the frames in another order: ids differ from the shard's.
+  const auto main_ids = index_frames(main, root, {"000002_10", "000001_10", "000000_10"});
+  RenditionStore main_store(main);
+  main_store.record(done_record(main_ids[1], "fog", 3));  // 000001_10 done here
+  {
+    Catalog shard(folder / "shard.db");
+    const auto ids = index_frames(shard, root, {"000000_10", "000001_10"});
+    RenditionStore store(shard);
+    RenditionRecord first = done_record(ids[0], "fog", 3);
+    first.left_hash = "from-shard";
+    store.record(first);
+    RenditionRecord failure = done_record(ids[1], "fog", 3);
+    failure.status = RenditionStatus::kFailed;
+    failure.problem = "out of memory";
+    store.record(failure);
+  }
+  main_store.merge_shard((folder / "shard.db").string());
+  std::map<std::int64_t, RenditionRecord> by_sample;
+  for (RenditionRecord& r : main_store.all()) by_sample[r.sample_id] = std::move(r);
+  ASSERT_EQ(by_sample.size(), 2u);
+  EXPECT_EQ(by_sample.at(main_ids[2]).left_hash, "from-shard");  // 000000_10, by its path
+  EXPECT_EQ(by_sample.at(main_ids[2]).split_label, "syn-fog");
+  EXPECT_EQ(by_sample.at(main_ids[1]).status, RenditionStatus::kDone);  // the failure lost
+  EXPECT_EQ(by_sample.at(main_ids[2]).run_id, 0);  // the shard's runs are not this catalog's
+  EXPECT_THROW(main_store.merge_shard((folder / "missing.db").string()), FileError);
+}
+
+TEST(RenditionStore, RowsOfSchemaSixGetTheirSplitLabelsFromTheirFolders) {
+  TemporaryFolder folder;
+  const fs::path path = folder / "old.db";
+  {
+    Catalog catalog(path);
+    const auto ids = index_frames(catalog, folder / "kitti", {"a", "b", "c"});
+    RenditionStore store(catalog);
+    store.record(done_record(ids[0], "fog", 3));
+    store.record(done_record(ids[1], "rain", 5));
+    RenditionRecord network = done_record(ids[2], "night", 0);
+    network.folder = "night_turbo";
+    store.record(network);
+  }
+  {
+    // Back to version 6, as a catalog written before split labels were recorded.
+    SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
+    db.exec(
+        "ALTER TABLE renditions DROP COLUMN split_label; DROP TABLE benchmark_panels; "
+        "ALTER TABLE benchmarks DROP COLUMN max_disparity; "
+        "ALTER TABLE benchmarks DROP COLUMN interpolate; PRAGMA user_version = 6");
+  }
+  Catalog catalog(path);
+  EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
+  std::map<std::string, std::string> labels;
+  for (const RenditionRecord& r : RenditionStore(catalog).all()) labels[r.folder] = r.split_label;
+  EXPECT_EQ(labels.at("fog"), "syn-fog");
+  EXPECT_EQ(labels.at("rain_s5"), "syn-rain-s5");
+  EXPECT_EQ(labels.at("night_turbo"), "syn-night-turbo");
+}
+
+}  // namespace
+}  // namespace rose::data
