@@ -29,6 +29,7 @@ tr.published td { color: #666; font-style: italic; }
 .panel figure { display: inline-block; margin: 0 6px 6px 0; }
 .panel img { display: block; image-rendering: pixelated; }
 figcaption { font-size: 12px; color: #555; }
+#runs td { text-align: left; max-width: 360px; overflow-wrap: anywhere; }
 .legends figure { margin-right: 24px; }
 .legends img { width: 240px; height: 10px; }
 figcaption.scale { display: flex; justify-content: space-between; width: 240px; }
