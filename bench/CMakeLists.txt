@@ -13,13 +13,13 @@ if(ROSE_WITH_TORCH)
             ${PROJECT_SOURCE_DIR}/tests/model/deterministic_weights.cpp
     DEPS rose::model opencv_imgcodecs)
   target_include_directories(model_forward PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
-  target_precompile_headers(model_forward REUSE_FROM rose_model)
+  target_precompile_headers(model_forward REUSE_FROM rose_torchscript)
   target_compile_definitions(model_forward PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rose_add_executable(train_step
     SOURCES train_step.cpp network_timing.cpp
             ${PROJECT_SOURCE_DIR}/tests/model/deterministic_weights.cpp
     DEPS rose::train rose::model opencv_imgcodecs)
   target_include_directories(train_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
-  target_precompile_headers(train_step REUSE_FROM rose_model)
+  target_precompile_headers(train_step REUSE_FROM rose_torchscript)
   target_compile_definitions(train_step PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

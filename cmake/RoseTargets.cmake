@@ -33,23 +33,19 @@ function(rose_add_test name)
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ... [PRECOMPILE header]
-#                        [REUSE_PRECOMPILED target])
-# A static library of files that include LibTorch. They reuse rose_torchscript's precompiled
-# <torch/script.h> (LibTorch's headers are the slowest part of the build), except rose_torchscript
-# itself, which makes it, and libraries that precompile a header of their own (the networks use
-# <torch/torch.h>, which <torch/script.h> does not cover) and those that reuse such a library's.
+# rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ...)
+# A static library of files that include LibTorch. LibTorch's headers are the slowest part of the
+# build, so they are precompiled once, by rose_torchscript (<torch/script.h> and <torch/torch.h>),
+# and every other LibTorch target reuses that header. Their files are compiled in batches of 16:
+# each batch pays for LibTorch's inline code once, and 2 cores still get two batches of libmodel.
 function(rose_add_torch_library name)
-  cmake_parse_arguments(ARG "" "PRECOMPILE;REUSE_PRECOMPILED" "SOURCES;INCLUDES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;DEPS" ${ARGN})
   add_library(rose_${name} STATIC ${ARG_SOURCES})
   target_include_directories(rose_${name} PRIVATE ${ARG_INCLUDES})
   target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
   target_link_libraries(rose_${name} PUBLIC ${TORCH_LIBRARIES} ${ARG_DEPS})
-  if(ARG_PRECOMPILE)
-    target_precompile_headers(rose_${name} PRIVATE ${ARG_PRECOMPILE})
-  elseif(ARG_REUSE_PRECOMPILED)
-    target_precompile_headers(rose_${name} REUSE_FROM ${ARG_REUSE_PRECOMPILED})
-  elseif(NOT name STREQUAL "torchscript")
+  set_target_properties(rose_${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 16)
+  if(NOT name STREQUAL "torchscript")
     target_precompile_headers(rose_${name} REUSE_FROM rose_torchscript)
   endif()
 endfunction()
@@ -58,13 +54,10 @@ endfunction()
 # The LibTorch tests of one folder in one GoogleTest binary, <name>_test, compiled as one unity
 # batch: each file that includes LibTorch costs about 20 s of compile time before its own first
 # line, and a CI runner has 2 cores. The sources stay one file per subject. The binary reuses
-# libmodel's precompiled <torch/torch.h> unless told otherwise.
+# rose_torchscript's precompiled LibTorch headers.
 function(rose_add_torch_test name)
-  cmake_parse_arguments(ARG "" "REUSE_PRECOMPILED" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   rose_add_test(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} ${TORCH_LIBRARIES})
-  if(NOT ARG_REUSE_PRECOMPILED)
-    set(ARG_REUSE_PRECOMPILED rose_model)
-  endif()
-  target_precompile_headers(${name}_test REUSE_FROM ${ARG_REUSE_PRECOMPILED})
+  target_precompile_headers(${name}_test REUSE_FROM rose_torchscript)
   set_target_properties(${name}_test PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 endfunction()

@@ -49,8 +49,7 @@ if(ROSE_WITH_TORCH)
     INCLUDES
       ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
     DEPS
-      rose::data rose::model rose::torchscript
-    REUSE_PRECOMPILED rose_model)
+      rose::data rose::model rose::torchscript)
   target_link_libraries(rose_eval PRIVATE rose_eval_model)
   target_link_libraries(rose_eval_model PUBLIC rose_eval)
   target_compile_definitions(rose_eval PRIVATE ROSE_WITH_TORCH)

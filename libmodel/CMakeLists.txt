@@ -1,5 +1,5 @@
-# rose::model: the networks in LibTorch (RAFT-Stereo, and RoSe built on it). Every
-# file here includes <torch/torch.h>, precompiled once for the library.
+# rose::model: the networks in LibTorch (RAFT-Stereo, and RoSe built on it). Every file here
+# includes <torch/torch.h>, precompiled by rose_torchscript.
 rose_add_torch_library(model
   SOURCES
     src/anti_adverse_enhancement.cpp
@@ -31,7 +31,6 @@ rose_add_torch_library(model
     src/vit_block.cpp
     src/weights_file.cpp
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
-  DEPS rose::data nlohmann_json::nlohmann_json
-  PRECOMPILE <torch/torch.h>)
+  DEPS rose::data nlohmann_json::nlohmann_json)
 target_include_directories(rose_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_library(rose::model ALIAS rose_model)

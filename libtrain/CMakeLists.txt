@@ -1,5 +1,5 @@
 # rose::train: RoSe's training steps in LibTorch (losses, data, schedule, checkpoints, the loop).
-# Every file includes LibTorch; they reuse libmodel's precompiled <torch/torch.h>.
+# Every file includes LibTorch; they reuse rose_torchscript's precompiled headers.
 rose_add_torch_library(train
   SOURCES
     src/augmentation.cpp
@@ -14,8 +14,7 @@ rose_add_torch_library(train
     src/training_set.cpp
     src/validation.cpp
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
-  DEPS rose::model rose::eval rose::torchscript rose::data nlohmann_json::nlohmann_json
-  REUSE_PRECOMPILED rose_model)
+  DEPS rose::model rose::eval rose::torchscript rose::data nlohmann_json::nlohmann_json)
 target_include_directories(rose_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rose_train PRIVATE SQLiteCpp TBB::tbb yaml-cpp opencv_imgproc)
 add_library(rose::train ALIAS rose_train)

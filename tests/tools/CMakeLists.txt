@@ -28,7 +28,7 @@ add_dependencies(tools_rose_bench_integrity_test rose-bench rose-synth)
 if(ROSE_WITH_TORCH)
   rose_add_test(tools_rose_train SOURCES rose_train_test.cc
     DEPS rose::data rose::model nlohmann_json::nlohmann_json)
-  target_precompile_headers(tools_rose_train_test REUSE_FROM rose_model)
+  target_precompile_headers(tools_rose_train_test REUSE_FROM rose_torchscript)
   target_compile_definitions(tools_rose_train_test PRIVATE
     ROSE_TRAIN_EXECUTABLE="$<TARGET_FILE:rose-train>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>"
     ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
