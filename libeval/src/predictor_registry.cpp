@@ -2,6 +2,7 @@
 
 #include "directory_predictor.h"
 #include "rose/data/error.h"
+#include "rose/data/named_registry.h"
 #include "rose/eval/predictor.h"
 #include "sgbm_predictor.h"
 #ifdef ROSE_WITH_TORCH
@@ -14,26 +15,47 @@ namespace rose::eval {
 
 namespace {
 
-bool starts_with(const std::string& text, const std::string& prefix) {
-  return text.compare(0, prefix.size(), prefix) == 0;
+// By the spec's scheme, the part before ':' ("sgbm" has none); each factory gets the rest.
+using Registry = data::NamedRegistry<Predictor, const std::string&, const PredictorOptions&>;
+
+const Registry& registry() {
+  static const Registry predictors(
+      "predictor",
+      {{"sgbm", [](const std::string&, const PredictorOptions& options) {
+          return make_sgbm_predictor(options);
+        }},
+       {"dir", [](const std::string& folder, const PredictorOptions& options) {
+          return make_directory_predictor(folder, options);
+        }},
+#ifdef ROSE_WITH_TORCH
+       {"torchscript", [](const std::string& file, const PredictorOptions& options) {
+          return make_torchscript_predictor(file, options, &std::cerr);
+        }},
+       {"raft-stereo", [](const std::string& file, const PredictorOptions& options) {
+          return make_raft_stereo_predictor(file, options);
+        }},
+       {"rose", [](const std::string& file, const PredictorOptions& options) {
+          return make_rose_predictor(file, options, &std::cerr);
+        }},
+#endif
+      });
+  return predictors;
 }
 
 }  // namespace
 
 std::unique_ptr<Predictor> make_predictor(const std::string& spec, const PredictorOptions& options) {
-  if (spec == "sgbm") return make_sgbm_predictor(options);
-  if (starts_with(spec, "dir:") && spec.size() > 4)
-    return make_directory_predictor(spec.substr(4), options);
-#ifdef ROSE_WITH_TORCH
-  if (starts_with(spec, "torchscript:") && spec.size() > 12)
-    return make_torchscript_predictor(spec.substr(12), options, &std::cerr);
-  if (starts_with(spec, "raft-stereo:") && spec.size() > 12)
-    return make_raft_stereo_predictor(spec.substr(12), options);
-  if (starts_with(spec, "rose:") && spec.size() > 5)
-    return make_rose_predictor(spec.substr(5), options, &std::cerr);
-#else
-  for (const std::string network : {"torchscript:", "raft-stereo:", "rose:"})
-    if (starts_with(spec, network))
+  const std::size_t colon = spec.find(':');
+  const std::string scheme = spec.substr(0, colon);
+  const std::string argument = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  // "sgbm" takes no argument; every other predictor needs one.
+  const bool well_formed = (scheme == "sgbm") == (colon == std::string::npos) &&
+                           (scheme == "sgbm" || !argument.empty());
+  if (const Registry::Factory* factory = registry().find(scheme); factory && well_formed)
+    return (*factory)(argument, options);
+#ifndef ROSE_WITH_TORCH
+  for (const std::string network : {"torchscript", "raft-stereo", "rose"})
+    if (scheme == network)
       throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
                              "libtorch-dev and reconfigure)");
 #endif
