@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "test_support.h"
@@ -121,6 +123,25 @@ TEST(RoseSynth, HelpAndVersion) {
   result = run_command(synth("--version"));
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_NE(result.out.find("rose-synth 0.1.0 (git "), std::string::npos) << result.out;
+}
+
+TEST(RoseSynth, HelpIsWrappedToAHundredColumns) {
+  for (const std::string command : {"", "run ", "index ", "export "}) {
+    const auto result = run_command(synth(command + "--help"));
+    ASSERT_EQ(result.exit_code, 0) << command;
+    std::istringstream lines(result.out);
+    std::string line;
+    std::size_t count = 0;
+    while (std::getline(lines, line)) {
+      ++count;
+      EXPECT_LE(line.size(), 100u) << command << "--help: " << line;
+    }
+    EXPECT_GT(count, 5u) << command;
+  }
+  // The descriptions are all still there, only wrapped.
+  const auto run = run_command(synth("run --help"));
+  for (const char* word : {"snow,", "identity", "rose.json)", "Worker threads (0: all cores)"})
+    EXPECT_NE(run.out.find(word), std::string::npos) << word << " in " << run.out;
 }
 
 }  // namespace

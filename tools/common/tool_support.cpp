@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
-#include <regex>
 #include <sstream>
 
+#include "help_formatter.h"
 #include "rose/data/error.h"
 #include "rose/data/freed_memory.h"
 #include "rose/data/version.h"
@@ -56,6 +56,7 @@ std::string version_banner(const std::string& tool) {
 int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
   app.set_version_flag("--version", version_banner(context.tool));
   app.require_subcommand(1);
+  use_wrapping_help(app);
   try {
     reject_unknown_command(app, argc, argv);
     app.parse(argc, argv);
@@ -117,17 +118,6 @@ CLI::Validator positive_number() {
 
 CLI::Validator non_negative_number() {
   return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
-}
-
-std::pair<int, int> parse_size(const std::string& text) {
-  std::smatch match;
-  if (!std::regex_match(text, match, std::regex(R"((\d{1,6})x(\d{1,6}))")))
-    throw rose::data::UsageError("size '" + text + "' is not WIDTHxHEIGHT (e.g. 1242x375)");
-  const int width = std::stoi(match[1]);
-  const int height = std::stoi(match[2]);
-  if (width < 16 || height < 16 || width > 16384 || height > 16384)
-    throw rose::data::UsageError("size '" + text + "' is out of range (16..16384 per side)");
-  return {width, height};
 }
 
 CLI::Option* add_list_option(CLI::App& command, const std::string& name,

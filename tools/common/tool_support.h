@@ -50,11 +50,9 @@ std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& pa
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();
 
-// "1242x375" -> {1242, 375}; throws rose::data::UsageError otherwise.
-std::pair<int, int> parse_size(const std::string& text);
-
 // A comma-separated option ("--weather night,fog,rain", or the option repeated), split by CLI11's
-// delimiter; an empty item is a usage error naming the option.
+// delimiter, which drops empty items ("fog,,rain" is fog and rain); an empty value is a usage
+// error naming the option.
 CLI::Option* add_list_option(CLI::App& command, const std::string& name,
                              std::vector<std::string>& items, const std::string& description);
 // Throws UsageError when an item of `option` is listed twice.

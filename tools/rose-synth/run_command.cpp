@@ -1,7 +1,5 @@
 #include <iostream>
 #include <memory>
-#include <regex>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -15,20 +13,10 @@
 
 namespace rose::tools::synth {
 
-namespace {
-
-std::pair<int, int> parse_shard(const std::string& text) {
-  std::smatch match;
-  if (!std::regex_match(text, match, std::regex(R"((\d{1,6})/(\d{1,6}))")))
-    throw data::UsageError("--shard '" + text + "' is not i/N with N up to 999999 (e.g. 0/8)");
-  return {std::stoi(match[1]), std::stoi(match[2])};
-}
-
-}  // namespace
-
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
-    std::string db, out, translator = "physics", params, shard, format;
+    std::string db, out, translator = "physics", params, format;
+    std::vector<int> shard = {0, 1};  // i, N
     std::vector<std::string> weather = {"night", "fog", "rain"};
     std::string split, dataset, source_weather = "clear", device = "auto";
     bool stereo_fuse = false;
@@ -77,7 +65,12 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   command->add_flag("--force", options->force, "Redo finished items");
-  command->add_option("--shard", options->shard, "Do the deterministic share i/N of the work");
+  CLI::Option* shard_option =
+      command->add_option("--shard", options->shard, "Do the deterministic share i/N of the work "
+                                                     "(0 <= i < N)")
+          ->delimiter('/')
+          ->expected(2)
+          ->check(CLI::Range(0, 999999));
   command->add_option("--format", options->format, "png or jpg (default: the input's format)");
   command->add_option("--max-inconsistency", options->max_inconsistency,
                       "Mark renditions whose consistency score exceeds this as rejected");
@@ -87,7 +80,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Translate the samples with this weather label (e.g. DrivingStereo's sunny)")
       ->capture_default_str();
   command->add_flag("--quiet", options->quiet, "No progress output");
-  command->callback([options, weather_option, &context] {
+  command->callback([options, weather_option, shard_option, &context] {
     translate::SynthesisOptions synthesis;
     synthesis.output_root = options->out;
     synthesis.batch = options->batch;
@@ -128,8 +121,10 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     synthesis.seed = options->seed;
     synthesis.jobs = options->jobs;
     synthesis.force = options->force;
-    if (!options->shard.empty())
-      std::tie(synthesis.shard_index, synthesis.shard_count) = parse_shard(options->shard);
+    if (shard_option->count()) {
+      synthesis.shard_index = options->shard.at(0);
+      synthesis.shard_count = options->shard.at(1);
+    }
     if (!options->format.empty()) synthesis.format = options->format;
     if (options->max_inconsistency > 0.0) synthesis.max_inconsistency = options->max_inconsistency;
     if (!options->split.empty()) synthesis.filter.split = options->split;
@@ -141,7 +136,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     data::Catalog& catalog = *opened;
     const nlohmann::json resolved = {
         {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
-        {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", options->shard},
+        {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", shard_option->count() ? std::to_string(options->shard.at(0)) + "/" +
+                                                 std::to_string(options->shard.at(1))
+                                           : std::string()},
         {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
         {"batch", options->batch},   {"device", options->device}, {"stereo_fuse", options->stereo_fuse},
         {"split", options->split},   {"dataset", options->dataset},

@@ -12,7 +12,7 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
   struct Options {
     std::string out;
     int frames = 4;
-    std::string size = "1242x375";
+    std::vector<int> size = {1242, 375};  // width, height
     std::uint64_t seed = 1;
   };
   auto options = std::make_shared<Options>();
@@ -26,13 +26,18 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
   command->add_option("--frames", options->frames, "Number of stereo pairs")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  command->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  command->add_option("--size", options->size, "Image size WIDTHxHEIGHT, 16 to 16384 per side")
+      ->delimiter('x')
+      ->expected(2)
+      ->check(CLI::Range(16, 16384))
+      ->default_str("1242x375");
   command->add_option("--seed", options->seed, "Scene seed")
       ->check(non_negative_number())
       ->capture_default_str();
   command->callback([options, &context] {
     data::StreetSceneOptions scene;
-    std::tie(scene.width, scene.height) = parse_size(options->size);
+    scene.width = options->size.at(0);
+    scene.height = options->size.at(1);
     scene.frames = options->frames;
     scene.seed = options->seed;
     const data::SampleFolderState state = data::street_scene_folder_state(options->out, scene);
