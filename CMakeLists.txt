@@ -14,12 +14,12 @@ option(ROSE_BUILD_BENCHMARKS "Build the benchmarks under bench/" ON)
 option(ROSE_WITH_TORCH "Build the LibTorch parts (TorchScript predictors and translators)" ON)
 option(ROSE_FUZZ "Build the libFuzzer targets under fuzz/ (clang only; see scripts/fuzz)" OFF)
 # Each file that includes LibTorch, CLI11 or OpenCV spends most of its compile time in those
-# headers' templates, so compiling a target's files in batches of 8 (a unity build) more than
+# headers' templates, so compiling a target's files in batches of 16 (a unity build) more than
 # halves the build on 2 cores. -DROSE_UNITY_BUILD=OFF compiles file by file.
 option(ROSE_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
 if(ROSE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
 endif()
 
 find_program(CCACHE_PROGRAM ccache)

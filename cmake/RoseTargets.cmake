@@ -36,15 +36,13 @@ endfunction()
 # rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ...)
 # A static library of files that include LibTorch. LibTorch's headers are the slowest part of the
 # build, so they are precompiled once, by rose_torchscript (<torch/script.h> and <torch/torch.h>),
-# and every other LibTorch target reuses that header. Their files are compiled in batches of 16:
-# each batch pays for LibTorch's inline code once, and 2 cores still get two batches of libmodel.
+# and every other LibTorch target reuses that header.
 function(rose_add_torch_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;DEPS" ${ARGN})
   add_library(rose_${name} STATIC ${ARG_SOURCES})
   target_include_directories(rose_${name} PRIVATE ${ARG_INCLUDES})
   target_compile_options(rose_${name} PRIVATE ${ROSE_WARNINGS})
   target_link_libraries(rose_${name} PUBLIC ${TORCH_LIBRARIES} ${ARG_DEPS})
-  set_target_properties(rose_${name} PROPERTIES UNITY_BUILD_BATCH_SIZE 16)
   if(NOT name STREQUAL "torchscript")
     target_precompile_headers(rose_${name} REUSE_FROM rose_torchscript)
   endif()

@@ -28,29 +28,20 @@ rose_add_library(eval
     opencv_calib3d OpenImageIO::OpenImageIO SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
 )
 
-# The neural predictors: the only files of the library that include LibTorch, kept in their own
-# target so that nothing else pays for LibTorch's headers.
+# The neural predictors (TorchScript files, and libmodel's networks): the only files of the library
+# that include LibTorch, kept in their own target so that nothing else pays for LibTorch's headers.
 if(ROSE_WITH_TORCH)
   rose_add_torch_library(eval_torch
     SOURCES
       src/torch/torchscript_predictor.cpp
-    INCLUDES
-      ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-    DEPS
-      rose::data rose::torchscript nlohmann_json::nlohmann_json)
-  target_link_libraries(rose_eval PRIVATE rose_eval_torch)
-  target_link_libraries(rose_eval_torch PUBLIC rose_eval)  # a cycle, as in libtranslate
-  # The networks of libmodel, with libmodel's precompiled <torch/torch.h>.
-  rose_add_torch_library(eval_model
-    SOURCES
       src/model/network_predictor_support.cpp
       src/model/raft_stereo_predictor.cpp
       src/model/rose_predictor.cpp
     INCLUDES
       ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
     DEPS
-      rose::data rose::model rose::torchscript)
-  target_link_libraries(rose_eval PRIVATE rose_eval_model)
-  target_link_libraries(rose_eval_model PUBLIC rose_eval)
+      rose::data rose::model rose::torchscript nlohmann_json::nlohmann_json)
+  target_link_libraries(rose_eval PRIVATE rose_eval_torch)
+  target_link_libraries(rose_eval_torch PUBLIC rose_eval)  # a cycle, as in libtranslate
   target_compile_definitions(rose_eval PRIVATE ROSE_WITH_TORCH)
 endif()

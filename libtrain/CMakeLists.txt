@@ -18,6 +18,3 @@ rose_add_torch_library(train
 target_include_directories(rose_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rose_train PRIVATE SQLiteCpp TBB::tbb yaml-cpp opencv_imgproc)
 add_library(rose::train ALIAS rose_train)
-# LibTorch's c10d declares ProcessGroupGloo only with this definition; Debian's libtorch is built
-# with it, and libgloo-dev has the headers.
-set_source_files_properties(src/distributed.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)

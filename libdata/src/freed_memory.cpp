@@ -1,13 +1,13 @@
 #include "rose/data/freed_memory.h"
 
+#include <unistd.h>  // environ (a GNU extension; g++ defines _GNU_SOURCE)
+
 #include <climits>
 #include <cstring>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
-
-extern char** environ;
 
 namespace rose::data {
 

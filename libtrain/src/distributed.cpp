@@ -1,5 +1,8 @@
 #include "rose/train/distributed.h"
 
+// c10d declares ProcessGroupGloo only under USE_C10D_GLOO, which LibTorch's CMake config defines
+// for every target that links it (Debian's libtorch is built with Gloo; libgloo-dev has the
+// headers).
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
