@@ -33,8 +33,10 @@ case "${1:-}" in
       else cp "$catalog" "$copy.partial"; fi
       mv "$copy.partial" "$copy"
     fi
-    exec "$tool" run --db "$copy" --out "$out" --shard "$index/$tasks" --quiet \
-      --jobs "${SLURM_CPUS_PER_TASK:-0}" "$@"
+    # As many workers as the task was given cores, unless the options say otherwise.
+    jobs=()
+    [[ " $* " == *" --jobs "* ]] || jobs=(--jobs "${SLURM_CPUS_PER_TASK:-0}")
+    exec "$tool" run --db "$copy" --out "$out" --shard "$index/$tasks" --quiet "${jobs[@]}" "$@"
     ;;
   --merge)
     catalog=$2 tasks=$3
