@@ -51,8 +51,10 @@ case "${1:-}" in
     ;;
 esac
 
+[ $# -ge 3 ] || { echo "slurm_synthesis: usage: $0 CATALOG OUT TASKS [run options...]" >&2; exit 2; }
 catalog=$1 out=$2 tasks=$3
 shift 3
+[[ "$tasks" =~ ^[1-9][0-9]{0,5}$ ]] || { echo "slurm_synthesis: TASKS '$tasks' is not a number from 1 to 999999" >&2; exit 2; }
 [ -f "$catalog" ] || { echo "slurm_synthesis: no catalog $catalog (run rose-synth index first)" >&2; exit 2; }
 [ -x "$tool" ] || { echo "slurm_synthesis: $tool is not built (scripts/build rose-synth)" >&2; exit 2; }
 array=$(sbatch --parsable --job-name=rose-synth --array="0-$((tasks - 1))" \

@@ -5,7 +5,6 @@
 
 #include "rose/data/dataset_registry.h"
 #include "rose/data/error.h"
-#include "rose/data/dataset_manifest.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/metrics.h"
 #include "rose/eval/rose_network_predictor.h"

@@ -11,20 +11,6 @@ namespace {
 
 using testing::TemporaryFolder;
 
-StereoSample make_sample(const std::string& frame) {
-  StereoSample sample;
-  sample.dataset = "kitti2015";
-  sample.split = "training";
-  sample.frame = frame;
-  sample.files.left = "training/image_2/" + frame + ".png";
-  sample.files.right = "training/image_3/" + frame + ".png";
-  sample.files.disparity = "training/disp_occ_0/" + frame + ".png";
-  sample.width = 1242;
-  sample.height = 375;
-  sample.calibration = {721.5, 721.5, 609.5, 172.8, 0.54, 0.0};
-  return sample;
-}
-
 TEST(Catalog, CreatesTheNewestSchemaInWalMode) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
@@ -39,8 +25,8 @@ TEST(Catalog, UpsertIsIdempotentAndKeepsIds) {
   Catalog catalog(folder / "c.db");
   const auto dataset = catalog.ensure_dataset("kitti2015", folder / "root");
   EXPECT_EQ(catalog.ensure_dataset("kitti2015", folder / "root/../root"), dataset);
-  const auto id = catalog.upsert_sample(dataset, make_sample("000000_10"), 42);
-  StereoSample changed = make_sample("000000_10");
+  const auto id = catalog.upsert_sample(dataset, testing::kitti2015_sample("000000_10"), 42);
+  StereoSample changed = testing::kitti2015_sample("000000_10");
   changed.width = 1241;
   EXPECT_EQ(catalog.upsert_sample(dataset, changed, 43), id);
   EXPECT_EQ(catalog.sample_count(), 1);
@@ -56,7 +42,7 @@ TEST(Catalog, FingerprintsKeepAllSixtyFourBits) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
   const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
-  catalog.upsert_sample(dataset, make_sample("a"), 0xFEDCBA9876543210ULL);
+  catalog.upsert_sample(dataset, testing::kitti2015_sample("a"), 0xFEDCBA9876543210ULL);
   EXPECT_EQ(catalog.sample_fingerprints(dataset).begin()->second.fingerprint,
             0xFEDCBA9876543210ULL);
 }
@@ -65,12 +51,12 @@ TEST(Catalog, FiltersAndRoundTripsEveryField) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
   const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
-  StereoSample sample = make_sample("000001_10");
+  StereoSample sample = testing::kitti2015_sample("000001_10");
   sample.weather = "night";
   sample.files.object_map = "training/obj_map/000001_10.png";
   sample.files.calibration = "training/calib_cam_to_cam/000001.txt";
   sample.disparity_scale = 128.0;
-  catalog.upsert_sample(dataset, make_sample("000000_10"), 1);
+  catalog.upsert_sample(dataset, testing::kitti2015_sample("000000_10"), 1);
   catalog.upsert_sample(dataset, sample, 2);
   const auto night = catalog.samples({std::nullopt, std::nullopt, std::string("night")});
   ASSERT_EQ(night.size(), 1u);
@@ -90,7 +76,7 @@ TEST(Catalog, ReopeningMigratesNothing) {
   {
     Catalog catalog(folder / "c.db");
     catalog.upsert_sample(catalog.ensure_dataset("kitti2015", folder.path()),
-                          make_sample("000000_10"), 1);
+                          testing::kitti2015_sample("000000_10"), 1);
   }
   Catalog again(folder / "c.db");
   EXPECT_EQ(again.schema_version(), Catalog::kSchemaVersion);
@@ -163,7 +149,7 @@ TEST(Catalog, TransactionsRollBackOnError) {
   Catalog catalog(folder / "c.db");
   const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
   EXPECT_THROW(catalog.write_transaction([&] {
-    catalog.upsert_sample(dataset, make_sample("a"), 1);
+    catalog.upsert_sample(dataset, testing::kitti2015_sample("a"), 1);
     throw std::runtime_error("interrupted");
   }),
                std::runtime_error);

@@ -18,26 +18,14 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TemporaryFolder;
 
-StereoSample sample_of(const std::string& frame) {
-  StereoSample sample;
-  sample.dataset = "kitti2015";
-  sample.split = "training";
-  sample.frame = frame;
-  sample.files.left = "training/image_2/" + frame + ".png";
-  sample.files.right = "training/image_3/" + frame + ".png";
-  sample.files.disparity = "training/disp_occ_0/" + frame + ".png";
-  sample.width = 64;
-  sample.height = 32;
-  return sample;
-}
-
 // A catalog with the given frames indexed under `root`; returns the sample ids in order.
 std::vector<std::int64_t> index_frames(Catalog& catalog, const fs::path& root,
                                        const std::vector<std::string>& frames) {
   const std::int64_t dataset = catalog.ensure_dataset("kitti2015", root);
   std::vector<std::int64_t> ids;
   for (const std::string& frame : frames)
-    ids.push_back(catalog.upsert_sample(dataset, sample_of(frame), 1000 + ids.size()));
+    ids.push_back(
+        catalog.upsert_sample(dataset, testing::kitti2015_sample(frame), 1000 + ids.size()));
   return ids;
 }
 

@@ -138,6 +138,20 @@ CommandResult run_command(const std::string& command_line) {
   return result;
 }
 
+data::StereoSample kitti2015_sample(const std::string& frame) {
+  data::StereoSample sample;
+  sample.dataset = "kitti2015";
+  sample.split = "training";
+  sample.frame = frame;
+  sample.files.left = "training/image_2/" + frame + ".png";
+  sample.files.right = "training/image_3/" + frame + ".png";
+  sample.files.disparity = "training/disp_occ_0/" + frame + ".png";
+  sample.width = 1242;
+  sample.height = 375;
+  sample.calibration = {721.5, 721.5, 609.5, 172.8, 0.54, 0.0};
+  return sample;
+}
+
 std::string kitti2015_calibration_text() {
   return "calib_time: 09-Jan-2012 13:57:47\n"
          "corner_dist: 9.950000e-02\n"

@@ -71,4 +71,8 @@ std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& f
 // KITTI 2015 calib_cam_to_cam text with the real rig of KITTI's first training frames.
 std::string kitti2015_calibration_text();
 
+// The catalog record of KITTI 2015 training frame `frame` (paths, 1242x375, calibration), for
+// tests that fill a catalog without files on disk.
+data::StereoSample kitti2015_sample(const std::string& frame);
+
 }  // namespace rose::testing
