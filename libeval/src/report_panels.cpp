@@ -54,7 +54,13 @@ PanelSet make_qualitative_panels(data::Catalog& catalog, const std::vector<RunRe
   const BenchmarkStore store(catalog);
 
   for (const RunResults& run : runs) {
-    const std::vector<KeptPrediction> kept = store.kept_predictions(run.benchmark.id);
+    std::vector<KeptPrediction> kept;
+    try {
+      kept = store.kept_predictions(run.benchmark.id);
+    } catch (const data::FileError& error) {  // a damaged picture: the report goes on without
+      set.notes.push_back(run.benchmark.name + ": no pictures, " + error.what());
+      continue;
+    }
     if (kept.empty() && !run.splits.empty())
       set.notes.push_back(run.benchmark.name +
                           ": no pictures, the run kept no predictions (it "
