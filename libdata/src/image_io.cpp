@@ -285,36 +285,48 @@ void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
   });
 }
 
-std::string encode_png(const cv::Mat& image) {
-  require_writable_image("a PNG in memory", image);
+std::string encode_image(const cv::Mat& image, const std::string& format, int jpeg_quality) {
+  require_writable_image("a " + format + " image in memory", image);
   std::vector<unsigned char> bytes;
   OIIO::Filesystem::IOVecOutput proxy(bytes);
-  auto output = OIIO::ImageOutput::create("png");
+  auto output = OIIO::ImageOutput::create(format);
   if (!output || !output->set_ioproxy(&proxy))
-    throw std::runtime_error("OpenImageIO cannot write PNGs to memory: " + OIIO::geterror());
-  write_with(*output, "memory.png", image, spec_of(image));
+    throw std::runtime_error("OpenImageIO cannot write " + format + " to memory: " +
+                             OIIO::geterror());
+  OIIO::ImageSpec spec = spec_of(image);
+  if (format == "jpg" || format == "jpeg")
+    spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
+  write_with(*output, "memory." + format, image, spec);
   return std::string(bytes.begin(), bytes.end());
 }
 
-cv::Mat decode_png(const std::string& bytes, const std::string& what) {
+std::string encode_png(const cv::Mat& image) { return encode_image(image, "png"); }
+
+cv::Mat decode_image(const std::string& bytes, const std::string& format, const std::string& what) {
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
-  auto input = OIIO::ImageInput::create("png");
+  auto input = OIIO::ImageInput::create(format);
   if (!input || !input->set_ioproxy(&proxy))
-    throw std::runtime_error("OpenImageIO cannot read PNGs from memory: " + OIIO::geterror());
+    throw std::runtime_error("OpenImageIO cannot read " + format + " from memory: " +
+                             OIIO::geterror());
   OIIO::ImageSpec spec;
-  if (!input->open("memory.png", spec)) throw FileError(what, "not a PNG: " + input->geterror());
+  if (!input->open("memory." + format, spec))
+    throw FileError(what, "not a " + format + " image: " + input->geterror());
   if (const std::string problem = image_size_problem(spec.width, spec.height, spec.nchannels,
                                                      static_cast<int>(spec.format.size()));
       !problem.empty() || (spec.nchannels != 1 && spec.nchannels != 3))
-    throw FileError(what, problem.empty() ? "a PNG of " + std::to_string(spec.nchannels) +
+    throw FileError(what, problem.empty() ? "an image of " + std::to_string(spec.nchannels) +
                                                 " channels (1 or 3 are kept)"
                                           : problem);
   const bool sixteen_bit = spec.format.size() > 1;
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(sixteen_bit ? CV_16U : CV_8U, spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels,
                          sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8, image.data))
-    throw FileError(what, "cannot decode the PNG: " + input->geterror());
+    throw FileError(what, "cannot decode the image: " + input->geterror());
   return image;
+}
+
+cv::Mat decode_png(const std::string& bytes, const std::string& what) {
+  return decode_image(bytes, "png", what);
 }
 
 }  // namespace rose::data

@@ -15,7 +15,6 @@ namespace rose::data {
 namespace {
 
 constexpr double kCameraHeight = 1.65;  // metres above the road (the y axis points down)
-constexpr double kBaseline = 0.54;
 constexpr double kFarLimit = 160.0;     // the road ends here; beyond is sky
 constexpr double kRoadHalfWidth = 7.0;
 constexpr double kSidewalkOuter = 10.0;
@@ -51,11 +50,13 @@ struct Scene {
   double dash_offset = 0.0;
   std::uint64_t seed = 0;
   Vec3 sun{-0.35, -0.8, 0.45};
+  double grain = 1.0;  // texture_scale
 };
 
-Scene make_scene(std::uint64_t seed, int frame_index) {
+Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale) {
   Random random(mix_seed(seed, static_cast<std::uint64_t>(frame_index) + 1));
   Scene scene;
+  scene.grain = texture_scale;
   scene.seed = random.next();
   scene.dash_offset = random.uniform(0.0, 9.0);
   const double sun_norm = std::sqrt(dot(scene.sun, scene.sun));
@@ -178,7 +179,7 @@ Hit trace(const Scene& scene, Vec3 origin, Vec3 direction) {
 }
 
 Vec3 ground_albedo(const Scene& scene, Vec3 p) {
-  const double grain = fractal_noise(p, 0.6, scene.seed);
+  const double grain = fractal_noise(p, 0.6 * scene.grain, scene.seed);
   const double ax = std::abs(p.x);
   if (ax > kRoadHalfWidth) {  // sidewalk pavers: a 0.5 m grid with dark joints
     const double u = p.x / 0.5 - std::floor(p.x / 0.5);
@@ -197,9 +198,9 @@ Vec3 ground_albedo(const Scene& scene, Vec3 p) {
   return albedo;
 }
 
-Vec3 box_albedo(const Box& box, const Hit& hit) {
+Vec3 box_albedo(const Scene& scene, const Box& box, const Hit& hit) {
   const Vec3 p = hit.point;
-  const double grain = fractal_noise(p, 0.8, box.seed);
+  const double grain = fractal_noise(p, 0.8 * scene.grain, box.seed);
   switch (box.material) {
     case Material::kBuilding: {
       // Windows on the facade that faces the street: a grid of darker, bluish rectangles.
@@ -210,7 +211,7 @@ Vec3 box_albedo(const Box& box, const Hit& hit) {
       const bool window = facade && u > 0.2 && u < 0.8 && v > 0.25 && v < 0.75 &&
                           p.y < kCameraHeight - 2.5;
       if (window) {
-        const double glass = 0.1 + 0.25 * fractal_noise(p, 1.5, box.seed + 7);
+        const double glass = 0.1 + 0.25 * fractal_noise(p, 1.5 * scene.grain, box.seed + 7);
         return {glass * 0.8, glass * 0.9, glass * 1.1};
       }
       return box.colour * (0.55 + 0.9 * grain);
@@ -236,7 +237,7 @@ Vec3 shade(const Scene& scene, const Hit& hit, Vec3 direction) {
     return Vec3{0.72, 0.8, 0.9} * (1.0 - elevation) + Vec3{0.35, 0.52, 0.85} * elevation;
   }
   const Vec3 albedo =
-      hit.box < 0 ? ground_albedo(scene, hit.point) : box_albedo(scene.boxes[hit.box], hit);
+      hit.box < 0 ? ground_albedo(scene, hit.point) : box_albedo(scene, scene.boxes[hit.box], hit);
   const double diffuse = std::max(0.0, -dot(hit.normal, scene.sun));
   const double light = 0.45 + 0.75 * diffuse;
   return albedo * light;
@@ -288,15 +289,22 @@ Calibration street_scene_rig(int width, int height) {
   rig.fx = rig.fy = 721.5377 * width / 1242.0;
   rig.cx = (width - 1) / 2.0;
   rig.cy = (height - 1) / 2.0;
-  rig.baseline_m = kBaseline;
+  rig.baseline_m = 0.54;
+  return rig;
+}
+
+Calibration street_scene_rig(const StreetSceneOptions& options) {
+  Calibration rig = street_scene_rig(options.width, options.height);
+  if (options.focal_px > 0.0) rig.fx = rig.fy = options.focal_px;
+  rig.baseline_m = options.baseline_m;
   return rig;
 }
 
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index) {
-  const Scene scene = make_scene(options.seed, frame_index);
-  const Calibration rig = street_scene_rig(options.width, options.height);
+  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale);
+  const Calibration rig = street_scene_rig(options);
   ViewBuffers left = render_view(scene, rig, options.width, options.height, 0.0);
-  ViewBuffers right = render_view(scene, rig, options.width, options.height, kBaseline);
+  ViewBuffers right = render_view(scene, rig, options.width, options.height, rig.baseline_m);
 
   StreetSceneFrame frame;
   frame.calibration = rig;
@@ -309,7 +317,7 @@ StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int fram
   // A left pixel is non-occluded when the right camera's ray towards its 3-D point reaches that
   // point first.
   frame.disparity_noc = left.disparity.clone();
-  const Vec3 right_origin{kBaseline, 0.0, 0.0};
+  const Vec3 right_origin{rig.baseline_m, 0.0, 0.0};
   tbb::parallel_for(0, options.height, [&](int v) {
     for (int u = 0; u < options.width; ++u) {
       float& d = frame.disparity_noc(v, u);
@@ -326,6 +334,18 @@ StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int fram
     }
   });
   return frame;
+}
+
+StereoFrame to_stereo_frame(const StreetSceneFrame& frame) {
+  StereoFrame stereo;
+  stereo.left = frame.left;
+  stereo.right = frame.right;
+  stereo.disparity = frame.disparity;
+  stereo.disparity_noc = frame.disparity_noc;
+  stereo.disparity_right = frame.disparity_right;
+  stereo.object_map = frame.object_map;
+  stereo.calibration = frame.calibration;
+  return stereo;
 }
 
 }  // namespace rose::data

@@ -26,7 +26,10 @@ nlohmann::json marker_of(const StreetSceneOptions& options) {
   return {{"frames", options.frames},
           {"width", options.width},
           {"height", options.height},
-          {"seed", options.seed}};
+          {"seed", options.seed},
+          {"focal_px", options.focal_px},
+          {"baseline_m", options.baseline_m},
+          {"texture_scale", options.texture_scale}};
 }
 
 }  // namespace

@@ -39,5 +39,9 @@ void write_image(const std::filesystem::path& path, const cv::Mat& image, int jp
 // names the bytes' source in errors.
 std::string encode_png(const cv::Mat& image);
 cv::Mat decode_png(const std::string& bytes, const std::string& what);
+// Any format OpenImageIO writes and reads from memory ("png", "jpg", ...); `jpeg_quality` is used
+// for JPEG only.
+std::string encode_image(const cv::Mat& image, const std::string& format, int jpeg_quality = 95);
+cv::Mat decode_image(const std::string& bytes, const std::string& format, const std::string& what);
 
 }  // namespace rose::data

@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
+#include "rose/data/stereo_sample.h"
 
 namespace rose::data {
 
@@ -20,11 +21,18 @@ struct StreetSceneOptions {
   int width = 1242;
   int height = 375;
   std::uint64_t seed = 1;
+  // Another rig and finer textures make a second scene for checks that must not be tuned to the
+  // sample (bench/weather_calibration): 0 keeps KITTI's field of view.
+  double focal_px = 0.0;
+  double baseline_m = 0.54;
+  double texture_scale = 1.0;  // the size of every texture's grain, relative to the sample's
 };
 
 // The rig: KITTI's field of view (fx = 721.5377 px at 1242 px width, scaled with the width), the
 // principal point at the image centre, a 0.54 m baseline, cameras 1.65 m above the road.
 Calibration street_scene_rig(int width, int height);
+// The same with the options' focal length and baseline.
+Calibration street_scene_rig(const StreetSceneOptions& options);
 
 struct StreetSceneFrame {
   cv::Mat left;                // CV_8UC3, RGB
@@ -37,6 +45,9 @@ struct StreetSceneFrame {
 };
 
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index);
+
+// The frame as a dataset adapter would load it (both views, left/noc/right GT, objects, rig).
+StereoFrame to_stereo_frame(const StreetSceneFrame& frame);
 
 // Renders options.frames frames into `folder` in the KITTI 2015 training layout: training/
 // image_2, image_3, disp_occ_0, disp_noc_0, obj_map (%06d_10.png) and calib_cam_to_cam (%06d.txt),
