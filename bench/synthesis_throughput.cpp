@@ -5,7 +5,9 @@
 //
 // Renders the built-in street scene at 1242x375 with dense GT (once; reused on later runs),
 // indexes it, then synthesises every weather over all pairs, `rounds` times in interleaved order,
-// and prints the best time of each and its ratio to identity.
+// and prints the best time of each and its ratio to identity. Then the camera model alone (both
+// views of a pair through camera_model.h, as every physics weather ends; without and with the
+// night preset's motion blur), in the same rounds, as a ratio to the identity floor.
 
 #include <algorithm>
 #include <chrono>
@@ -21,7 +23,11 @@
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/street_scene.h"
+#include "rose/translate/camera_model.h"
+#include "rose/translate/photometry.h"
+#include "rose/translate/scene_geometry.h"
 #include "rose/translate/synthesis_pipeline.h"
+#include "rose/translate/weather_spec.h"
 
 namespace fs = std::filesystem;
 
@@ -64,10 +70,34 @@ int main(int argc, char** argv) {
       best[weather] = best.count(weather) ? std::min(best[weather], per_pair) : per_pair;
     }
   }
+  // The camera model on its own, per pair, on the first frame's clear light.
+  const rose::translate::StereoScene scene = rose::translate::make_stereo_scene(
+      rose::data::to_stereo_frame(rose::data::render_street_scene({}, 0)));
+  const rose::translate::StereoLight light{rose::translate::srgb_to_linear(scene.left),
+                                           rose::translate::srgb_to_linear(scene.right), {}};
+  const auto presets = rose::data::default_manifest_folder() / "weather";
+  const auto fog = rose::translate::resolve_weather(
+      rose::translate::load_weather_preset(presets / "fog.yaml"), 0);
+  const auto night = rose::translate::resolve_weather(
+      rose::translate::load_weather_preset(presets / "night.yaml"), 0);
+  const std::vector<std::pair<std::string, rose::translate::WeatherSpec>> cameras = {
+      {"camera", fog}, {"camera+blur", night}};
+  for (int round = 0; round < rounds; ++round)
+    for (const auto& [name, spec] : cameras) {
+      const int repeats = 5;
+      const auto start = std::chrono::steady_clock::now();
+      for (int i = 0; i < repeats; ++i) rose::translate::photograph_pair(scene, light, spec, i);
+      const double per_pair = rose::bench::seconds_since(start) / repeats;
+      best[name] = best.count(name) ? std::min(best[name], per_pair) : per_pair;
+    }
+
   std::printf("pairs: %d at 1242x375, jobs: %d, best of %d rounds\n", pairs, jobs, rounds);
   std::printf("%-10s %12s %12s\n", "weather", "s/pair", "x identity");
   for (const std::string& weather : weathers)
     std::printf("%-10s %12.4f %12.2f\n", weather.c_str(), best[weather],
                 best[weather] / best["identity"]);
+  std::printf("the camera model alone, both views of one pair (one thread):\n");
+  for (const auto& [name, spec] : cameras)
+    std::printf("%-12s %10.4f %12.2f\n", name.c_str(), best[name], best[name] / best["identity"]);
   return 0;
 }

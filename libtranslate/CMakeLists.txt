@@ -1,7 +1,9 @@
 rose_add_library(translate
   SOURCES
+    src/camera_model.cpp
     src/contact_sheet.cpp
     src/fog_translator.cpp
+    src/lens_drops.cpp
     src/night_translator.cpp
     src/particle_weather.cpp
     src/photometry.cpp
@@ -17,6 +19,7 @@ rose_add_library(translate
     src/synthesis_pipeline.cpp
     src/translator.cpp
     src/weather_spec.cpp
+    src/wet_road.cpp
   PUBLIC_DEPS
     rose::data
   PRIVATE_DEPS

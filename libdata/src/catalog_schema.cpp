@@ -209,6 +209,11 @@ const std::vector<const char*> kMigrations = {
         prediction_png BLOB NOT NULL,             -- 16-bit grey, 0 = no prediction
         PRIMARY KEY (benchmark_id, split_label, rank)) WITHOUT ROWID;
     )sql",
+    // 8: the consistency of the pair as written beside that of its scene-attached part (the
+    // `consistency` column, which --max-inconsistency filters on).
+    R"sql(
+      ALTER TABLE renditions ADD COLUMN pair_consistency REAL;
+    )sql",
 };
 
 }  // namespace

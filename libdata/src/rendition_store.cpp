@@ -17,7 +17,7 @@ const std::string kWrittenColumns =
     "sample_id, weather, severity, status, sample_revision, translator, translator_version, "
     "parameters_json, seed, output_root, left_path, right_path, left_hash, right_hash, "
     "consistency, left_change, problem, run_id, folder, sample_fingerprint, recipe_hash, "
-    "split_label, created_at";
+    "split_label, pair_consistency, created_at";
 const std::string kUpsert =
     " ON CONFLICT (sample_id, weather, severity) DO UPDATE SET status = excluded.status, "
     "sample_revision = excluded.sample_revision, translator = excluded.translator, "
@@ -29,6 +29,7 @@ const std::string kUpsert =
     "left_change = excluded.left_change, problem = excluded.problem, run_id = excluded.run_id, "
     "folder = excluded.folder, sample_fingerprint = excluded.sample_fingerprint, "
     "recipe_hash = excluded.recipe_hash, split_label = excluded.split_label, "
+    "pair_consistency = excluded.pair_consistency, "
     "created_at = excluded.created_at";
 
 }  // namespace
@@ -58,7 +59,7 @@ RenditionStore::RenditionStore(Catalog& catalog)
           catalog.database(),
           "INSERT INTO renditions (" + kWrittenColumns +
               ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, "
-              "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, "
+              "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, "
               "strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" +
               kUpsert)) {}
 
@@ -90,6 +91,7 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(20, to_stored_integer(r.sample_fingerprint));
   s.bind(21, r.recipe_hash);
   s.bind(22, r.split_label);
+  if (r.pair_consistency) s.bind(23, *r.pair_consistency);
   s.exec();
 }
 
@@ -123,7 +125,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
       "SELECT id, sample_id, weather, severity, status, sample_revision, translator, "
       "translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash, "
       "right_hash, consistency, left_change, problem, run_id, folder, sample_fingerprint, "
-      "recipe_hash, split_label FROM renditions " +
+      "recipe_hash, split_label, pair_consistency FROM renditions " +
           std::string(weather ? "WHERE weather = ?1 " : "") +
           "ORDER BY weather, sample_id, severity");
   if (weather) query.bind(1, *weather);
@@ -156,6 +158,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.sample_fingerprint = from_stored_integer(query.getColumn(c++).getInt64());
     r.recipe_hash = query.getColumn(c++).getString();
     r.split_label = query.getColumn(c++).getString();
+    if (!query.getColumn(c).isNull()) r.pair_consistency = query.getColumn(c).getDouble();
     rows.push_back(std::move(r));
   }
   return rows;
@@ -179,7 +182,8 @@ std::size_t RenditionStore::merge_shard(const std::string& shard_path) {
           "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
           "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
           "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
-          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.split_label, r.created_at "
+          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.split_label, r.pair_consistency, "
+          "r.created_at "
           "FROM shard.renditions r "
           "JOIN shard.samples ss ON ss.id = r.sample_id "
           "JOIN shard.datasets sd ON sd.id = ss.dataset_id "

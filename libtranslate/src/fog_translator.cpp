@@ -6,6 +6,7 @@
 
 #include "rose/data/error.h"
 #include "rose/data/procedural_noise.h"
+#include "rose/translate/camera_model.h"
 #include "rose/translate/photometry.h"
 
 namespace rose::translate {
@@ -65,16 +66,16 @@ TranslatedPair FogTranslator::translate(const StereoScene& scene, const WeatherS
       for (int u = 0; u < distance.cols; ++u)
         t[u] = std::isfinite(l[u]) ? std::exp(-b[u] * l[u]) : 0.0f;
     }
-    const cv::Mat1f refined = guided_filter(grey_guide(image), transmission, radius, eps);
-    apply_scattering(linear, refined, light);
-    return linear_to_srgb(linear);
+    if (radius > 0) transmission = guided_filter(grey_guide(image), transmission, radius, eps);
+    apply_scattering(linear, transmission, light);
+    return linear;
   };
 
-  TranslatedPair pair;
-  pair.left = render(scene.left, left_linear, scene.left_disparity, CameraView::left(rig));
-  pair.right = render(scene.right, srgb_to_linear(scene.right), scene.right_disparity,
-                      CameraView::right(rig));
-  return pair;
+  StereoLight fogged;
+  fogged.left = render(scene.left, left_linear, scene.left_disparity, CameraView::left(rig));
+  fogged.right = render(scene.right, srgb_to_linear(scene.right), scene.right_disparity,
+                        CameraView::right(rig));
+  return photograph_pair(scene, fogged, weather, seed);
 }
 
 }  // namespace rose::translate

@@ -12,7 +12,10 @@ class IdentityTranslator : public Translator {
   bool needs_depth() const override { return false; }
   TranslatedPair translate(const StereoScene& scene, const WeatherSpec&,
                            std::uint64_t) const override {
-    return {scene.left, scene.right};
+    TranslatedPair pair;
+    pair.left = scene.left;
+    pair.right = scene.right;
+    return pair;
   }
 };
 

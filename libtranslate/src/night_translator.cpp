@@ -5,6 +5,9 @@
 #include <vector>
 
 #include "rose/data/procedural_noise.h"
+#include <opencv2/imgproc.hpp>
+
+#include "rose/translate/camera_model.h"
 #include "rose/translate/photometry.h"
 
 namespace rose::translate {
@@ -42,8 +45,8 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
   const double headlight = weather.get("headlight_intensity", 6.0);
   const double glow_intensity = weather.get("glow_intensity", 0.8);
   const double glow_radius = weather.get("glow_radius_m", 0.6);
-  const double shot = weather.get("shot_noise", 0.003);
-  const double read = std::exp(2.18 * std::log(std::max(shot, 1e-8)) + 1.2);
+  const double bloom = weather.get("bloom_intensity", 0.0);
+  const double bloom_radius = weather.get("bloom_radius_px", 12.0);
   const double camera_height = weather.get("camera_height_m", 1.65);
 
   const cv::Vec3d sodium_colour(1.0, 0.62, 0.28), led_colour(1.0, 0.97, 0.92);
@@ -56,8 +59,7 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
   const std::vector<Light> headlights = {{{-0.75, camera_height - 0.7, 0.0}, headlight},
                                          {{0.75 + rig.baseline_m, camera_height - 0.7, 0.0}, headlight}};
 
-  auto render = [&](const cv::Mat& image, const cv::Mat1f& disparity, const CameraView& view,
-                    std::uint64_t noise_seed) {
+  auto render = [&](const cv::Mat& image, const cv::Mat1f& disparity, const CameraView& view) {
     cv::Mat3f linear = srgb_to_linear(image);
     for (int v = 0; v < linear.rows; ++v) {
       for (int u = 0; u < linear.cols; ++u) {
@@ -72,7 +74,10 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
         cv::Vec3d light = ambient_colour * darkness;
         for (const Light& lamp : lamps) {
           const cv::Vec3d offset = point - lamp.position;
-          light += lamp_colour * (lamp.intensity / (offset.dot(offset) + 4.0));
+          // Street lamps shine down: a cos^3 lobe about the vertical (y points down).
+          const double distance2 = offset.dot(offset) + 4.0;
+          const double down = std::max(0.0, offset[1]) / std::sqrt(distance2);
+          light += lamp_colour * (lamp.intensity * down * down * down / distance2);
         }
         for (const Light& lamp : headlights) {
           const cv::Vec3d offset = point - lamp.position;
@@ -101,26 +106,21 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
           for (int c = 0; c < 3; ++c) linear(y, x)[c] += static_cast<float>(g * lamp_colour[c]);
         }
     }
-    // Sensor noise, independent per camera.
-    data::SplitMix64 random(noise_seed);
-    float* values = reinterpret_cast<float*>(linear.data);
-    const std::size_t count = linear.total() * 3;
-    for (std::size_t i = 0; i < count; i += 2) {
-      const double u1 = random.uniform(1e-12, 1.0), u2 = random.uniform();
-      const double radius = std::sqrt(-2.0 * std::log(u1));
-      const double normals[2] = {radius * std::cos(2.0 * M_PI * u2), radius * std::sin(2.0 * M_PI * u2)};
-      for (std::size_t k = 0; k < 2 && i + k < count; ++k) {
-        const double x = std::max(0.0f, values[i + k]);
-        values[i + k] = static_cast<float>(x + std::sqrt(shot * x + read) * normals[k]);
-      }
+    // Bloom and glare: light above the sensor's full scale spreads into a wide halo (the lens's
+    // scatter), so lamps and lit surfaces veil their surroundings.
+    if (bloom > 0.0) {
+      cv::Mat3f excess;
+      cv::max(linear - cv::Scalar::all(1.0), 0.0, excess);
+      cv::GaussianBlur(excess, excess, cv::Size(), bloom_radius);
+      linear += excess * bloom;
     }
-    return linear_to_srgb(linear);
+    return linear;
   };
 
-  TranslatedPair pair;
-  pair.left = render(scene.left, scene.left_disparity, CameraView::left(rig), data::mix_seed(seed, 1));
-  pair.right = render(scene.right, scene.right_disparity, CameraView::right(rig), data::mix_seed(seed, 2));
-  return pair;
+  StereoLight night;
+  night.left = render(scene.left, scene.left_disparity, CameraView::left(rig));
+  night.right = render(scene.right, scene.right_disparity, CameraView::right(rig));
+  return photograph_pair(scene, night, weather, seed);
 }
 
 }  // namespace rose::translate

@@ -8,10 +8,11 @@ namespace rose::translate {
 
 namespace {
 
-cv::Mat render_view(const cv::Mat& rgb, const cv::Mat1f& disparity,
-                                const CameraView& view, const data::Calibration& rig,
-                                const std::vector<RainDrop>& particles,
-                                const ParticleWeatherLook& look) {
+constexpr float kVisibleReflection = 0.02f;
+
+cv::Mat3f render_view(const cv::Mat& rgb, const cv::Mat1f& disparity, const CameraView& view,
+                      const data::Calibration& rig, const std::vector<RainDrop>& particles,
+                      const ParticleWeatherLook& look, cv::Mat1b* off_surface) {
   cv::Mat3f linear = srgb_to_linear(rgb);
   const cv::Mat1f distance = ray_distance(disparity, view, rig);
   cv::Mat1f transmission(distance.size());
@@ -27,6 +28,12 @@ cv::Mat render_view(const cv::Mat& rgb, const cv::Mat1f& disparity,
       linear(v, u) = linear(v, u) * (1.0f - amount) + look.surface_colour * amount;
     }
   }
+  if (look.wet_road) {
+    cv::Mat1f reflected;
+    reflect_wet_road(linear, disparity, view, rig, *look.wet_road, look.seed, &reflected);
+    // A pixel a reflection visibly tints (a few levels) is no longer judged at the road's depth.
+    if (off_surface) *off_surface = reflected > kVisibleReflection;
+  }
   apply_scattering(linear, transmission, look.airlight);
   const cv::Mat1f coverage =
       render_rain_streaks(particles, disparity, view, rig, look.particle_opacity, look.discs);
@@ -35,20 +42,20 @@ cv::Mat render_view(const cv::Mat& rgb, const cv::Mat1f& disparity,
       const float a = coverage(v, u);
       if (a > 0.0f) linear(v, u) = linear(v, u) * (1.0f - a) + look.particle_colour * a;
     }
-  return linear_to_srgb(linear);
+  return linear;
 }
 
 }  // namespace
 
-TranslatedPair render_particle_weather(const StereoScene& scene,
-                                       const std::vector<RainDrop>& particles,
-                                       const ParticleWeatherLook& look) {
+StereoLight render_particle_weather(const StereoScene& scene,
+                                    const std::vector<RainDrop>& particles,
+                                    const ParticleWeatherLook& look) {
   const data::Calibration& rig = scene.calibration;
-  TranslatedPair pair;
+  StereoLight pair;
   pair.left = render_view(scene.left, scene.left_disparity, CameraView::left(rig), rig, particles,
-                          look);
+                          look, &pair.left_off_surface);
   pair.right = render_view(scene.right, scene.right_disparity, CameraView::right(rig), rig,
-                           particles, look);
+                           particles, look, nullptr);
   return pair;
 }
 

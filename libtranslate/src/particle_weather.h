@@ -4,11 +4,15 @@
 // view's rays, a change of the road and other surfaces (wet darkening, snow cover), then the
 // particles over everything, each drawn where the scene is farther than it.
 
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "rose/translate/camera_model.h"
 #include "rose/translate/rain_streaks.h"
+#include "rose/translate/wet_road.h"
 
 namespace rose::translate {
 
@@ -23,11 +27,12 @@ struct ParticleWeatherLook {
   cv::Vec3f particle_colour;
   double particle_opacity = 1.0;
   bool discs = false;              // flakes; false: streaks
+  std::optional<WetRoad> wet_road; // reflections on the road, after the darkening
+  std::uint64_t seed = 0;          // of the ripples
 };
 
-// Both views of the scene under the same particles, each with its own camera and dense disparity.
-TranslatedPair render_particle_weather(const StereoScene& scene,
-                                       const std::vector<RainDrop>& particles,
-                                       const ParticleWeatherLook& look);
+// The light of both views under the same particles, each with its own camera and dense disparity.
+StereoLight render_particle_weather(const StereoScene& scene, const std::vector<RainDrop>& particles,
+                                    const ParticleWeatherLook& look);
 
 }  // namespace rose::translate

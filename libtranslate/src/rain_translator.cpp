@@ -4,7 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "rose/translate/lens_drops.h"
 #include "particle_weather.h"
+#include "rose/data/procedural_noise.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 
@@ -31,7 +33,22 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   look.particle_colour = light * 1.15f;
   look.particle_opacity = opacity;
 
-  return render_particle_weather(scene, drops, look);
+  WetRoad road;
+  road.reflectance = weather.get("road_reflectance", 0.0);
+  road.ripple_m = weather.get("ripple_m", 0.05);
+  road.ripple_scale_m = weather.get("ripple_scale_m", 0.8);
+  road.camera_height_m = camera_height;
+  look.wet_road = road;
+  look.seed = data::mix_seed(seed, 3);
+
+  LensDrops lens;
+  lens.count = weather.get("lens_drops", 0.0);
+  lens.radius_fraction = weather.get("lens_drop_radius", 0.03);
+  lens.blur_px = weather.get("lens_drop_blur_px", 3.0);
+  const LensEffect on_lens = [&lens](cv::Mat3f& view_light, int, std::uint64_t view_seed) {
+    add_lens_drops(view_light, lens, view_seed);
+  };
+  return photograph_pair(scene, render_particle_weather(scene, drops, look), weather, seed, on_lens);
 }
 
 }  // namespace rose::translate

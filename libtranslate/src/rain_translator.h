@@ -13,15 +13,20 @@ namespace rose::translate {
 //     width of its projected diameter and hidden wherever the scene is nearer than the drop;
 //   - the rain's extinction beta = 0.312 R^0.67 per km attenuates the scene (Koschmieder);
 //   - wet surfaces darken: points near the road plane (camera_height_m below the camera) by
-//     `wetness`, others by a third of it.
-// Everything but the images is shared by the pair, so the streaks have their true disparity.
+//     `wetness`, others by a third of it, and the road mirrors the scene (wet_road.h:
+//     road_reflectance, ripple_m, ripple_scale_m);
+//   - each camera carries its own drops on the lens (lens_drops.h: lens_drops, lens_drop_radius,
+//     lens_drop_blur_px), then the camera model (camera_model.h).
+// Everything but the lens and the camera is shared by the pair, so streaks and reflections have
+// their true disparity.
 //
 // Parameters: rain_rate_mm_h, density_coefficient, exposure_s, wind_m_s, near_m, far_m,
-// streak_opacity, wetness, camera_height_m.
+// streak_opacity, wetness, camera_height_m, road_reflectance, ripple_m, ripple_scale_m,
+// lens_drops, lens_drop_radius, lens_drop_blur_px, and the camera's camera_*.
 class RainTranslator : public Translator {
  public:
   std::string id() const override { return "rain"; }
-  std::string version() const override { return "1"; }
+  std::string version() const override { return "2"; }
   bool needs_depth() const override { return true; }
   TranslatedPair translate(const StereoScene& scene, const WeatherSpec& weather,
                            std::uint64_t seed) const override;

@@ -54,7 +54,7 @@ TranslatedPair SnowTranslator::translate(const StereoScene& scene, const Weather
   look.particle_opacity = opacity;
   look.discs = true;
 
-  return render_particle_weather(scene, flakes, look);
+  return photograph_pair(scene, render_particle_weather(scene, flakes, look), weather, seed);
 }
 
 }  // namespace rose::translate

@@ -17,11 +17,11 @@ namespace rose::translate {
 //   - snow cover: points on the road plane (camera_height_m below the camera) blend towards the
 //     snow's white by ground_cover, others by a third of it.
 // Parameters: snowfall_mm_h, flakes_per_m3, visibility_m, ground_cover, exposure_s, wind_m_s,
-// near_m, far_m, flake_opacity, camera_height_m.
+// near_m, far_m, flake_opacity, camera_height_m, and the camera model's camera_* (camera_model.h).
 class SnowTranslator : public Translator {
  public:
   std::string id() const override { return "snow"; }
-  std::string version() const override { return "1"; }
+  std::string version() const override { return "2"; }
   bool needs_depth() const override { return true; }
   TranslatedPair translate(const StereoScene& scene, const WeatherSpec& weather,
                            std::uint64_t seed) const override;

@@ -82,14 +82,29 @@ ConsistencyScore score_consistency(const ConsistencyReference& reference, const 
   const cv::Scalar mean = cv::mean(difference);
   score.left_change = (mean[0] + mean[1] + mean[2]) / 3.0;
   if (reference.mask.empty()) {
-    score.score = std::numeric_limits<double>::quiet_NaN();
+    score.score = score.pair_score = std::numeric_limits<double>::quiet_NaN();
     return score;
   }
   score.pixels = reference.pixels;
   score.clear_error = reference.clear_error;
-  score.adverse_error = warp_error(smoothed(adverse.left), smoothed(adverse.right),
-                                   reference.ground_truth, reference.mask);
-  score.score = score.adverse_error / std::max(score.clear_error, 1.0);
+  cv::Mat1b mask = reference.mask;
+  if (!adverse.off_surface.empty()) {
+    if (adverse.off_surface.size() != mask.size())
+      throw std::invalid_argument("score_consistency: the off-surface mask differs in size");
+    mask = reference.mask & (adverse.off_surface == 0);
+    score.pixels = static_cast<std::size_t>(cv::countNonZero(mask));
+    score.clear_error =
+        warp_error(smoothed(clear.left), smoothed(clear.right), reference.ground_truth, mask);
+  }
+  const double floor = std::max(score.clear_error, 1.0);
+  const double pair_error = warp_error(smoothed(adverse.left), smoothed(adverse.right),
+                                       reference.ground_truth, mask);
+  score.pair_score = pair_error / floor;
+  score.adverse_error = adverse.scene_left.empty()
+                            ? pair_error
+                            : warp_error(smoothed(adverse.scene_left), smoothed(adverse.scene_right),
+                                         reference.ground_truth, mask);
+  score.score = score.adverse_error / floor;
   return score;
 }
 

@@ -9,6 +9,7 @@
 
 #include "rose/data/error.h"
 #include "rose/data/yaml_file.h"
+#include "rose/translate/camera_model.h"
 
 namespace rose::translate {
 
@@ -125,6 +126,16 @@ WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& r
   // as<int>(fallback) would take "high" for the fallback: a present value must be an integer.
   if (root["default_severity"]) preset.default_severity = root["default_severity"].as<int>();
   preset.shared = read_numbers(path, root["parameters"], "parameters");
+  if (root["camera"]) {
+    if (!root["camera"].IsScalar()) throw FileError(path, "'camera' must be true or false");
+    preset.camera = root["camera"].as<bool>();
+  }
+  // The camera's keys come with their defaults and ranges; the preset may still set or narrow them.
+  if (preset.camera)
+    for (const auto& [key, parameter] : camera_parameter_defaults()) {
+      preset.shared.emplace(key, parameter.value);
+      preset.ranges[key] = {parameter.min, parameter.max};
+    }
   if (root["severities"]) {
     for (const auto& entry : root["severities"]) {
       const int level = entry.first.as<int>();

@@ -1,17 +1,18 @@
 # Koschmieder fog: visibility (meteorological optical range) per severity; beta = 2.996 / V.
 weather: fog
 default_severity: 3
+camera: true                # photographed by the shared camera model (docs/weather.md)
 parameters:
   heterogeneity: 0.3          # relative variation of beta, smooth noise defined in 3-D
   heterogeneity_scale_m: 40   # size of the fog's patches
   guided_radius: 20           # transmission refinement: a 41-px guided filter window ...
   guided_eps: 0.001           # ... with this regulariser
 severities:
-  1: {visibility_m: 1000}
-  2: {visibility_m: 600}
-  3: {visibility_m: 300}
-  4: {visibility_m: 150}
-  5: {visibility_m: 75}
+  1: {visibility_m: 300}
+  2: {visibility_m: 150}
+  3: {visibility_m: 80}
+  4: {visibility_m: 50}
+  5: {visibility_m: 30}
 ranges:                       # the parameters --set may change, and their valid values
   visibility_m: [1, 1000000]
   heterogeneity: [0, 1]

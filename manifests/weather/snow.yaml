@@ -3,6 +3,7 @@
 # equivalent), with the flake density, visibility and cover chosen to go with it.
 weather: snow
 default_severity: 3
+camera: true                # photographed by the shared camera model (docs/weather.md)
 parameters:
   exposure_s: 0.008           # motion blur = fall speed x exposure
   wind_m_s: 1.5

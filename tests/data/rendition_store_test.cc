@@ -183,6 +183,7 @@ TEST(RenditionStore, RowsOfSchemaSixGetTheirSplitLabelsFromTheirFolders) {
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
     db.exec(
         "ALTER TABLE renditions DROP COLUMN split_label; DROP TABLE benchmark_panels; "
+        "ALTER TABLE renditions DROP COLUMN pair_consistency; "
         "ALTER TABLE benchmarks DROP COLUMN max_disparity; "
         "ALTER TABLE benchmarks DROP COLUMN interpolate; PRAGMA user_version = 6");
   }

@@ -117,7 +117,7 @@ TEST_F(RoseSynthIntegrityTest, OverridesAreCheckedBeforeAnyWork) {
     EXPECT_EQ(result.exit_code, 2) << bad << "\n" << result.err;
     EXPECT_EQ(result.err.find("terminate"), std::string::npos) << result.err;
   }
-  EXPECT_NE(run("--weather fog --set visiblity_m=300", out_).err.find("fog: guided_eps"),
+  EXPECT_NE(run("--weather fog --set visiblity_m=300", out_).err.find("fog: camera_adc_bits"),
             std::string::npos);
   EXPECT_EQ(query_number(db_, "SELECT count(*) FROM renditions"), 0);
   // A parameter of one of the weathers asked for applies to that weather only.

@@ -1,6 +1,6 @@
 foreach(subject
-    fog_translator night_translator rain_streaks scene_geometry snow_translator stereo_consistency
-    synthesis_pipeline weather_spec)
+    camera_model fog_translator lens_drops night_translator rain_streaks scene_geometry snow_translator stereo_consistency
+    synthesis_pipeline weather_spec wet_road)
   rose_add_test(translate_${subject} SOURCES ${subject}_test.cc DEPS rose::translate SQLiteCpp)
 endforeach()
 

@@ -40,13 +40,13 @@ TEST(FogTranslator, AttenuationGrowsWithDepth) {
   // Farther bands (higher up) are brighter: closer to the airlight.
   double previous = 1e9;
   for (int v = 24; v < 96; v += 8) {
-    const double brightness = cv::mean(pair.left.row(v))[0];
+    const double brightness = cv::mean(pair.scene_left.row(v))[0];
     EXPECT_LT(brightness, previous) << "row " << v;
     previous = brightness;
   }
   // The sky (infinitely far) is all airlight; the nearest band keeps most of the scene.
-  EXPECT_GT(cv::mean(pair.left.row(2))[0], 200.0);
-  EXPECT_LT(cv::mean(pair.left.row(90))[0], cv::mean(pair.left.row(2))[0] - 60.0);
+  EXPECT_GT(cv::mean(pair.scene_left.row(2))[0], 200.0);
+  EXPECT_LT(cv::mean(pair.scene_left.row(90))[0], cv::mean(pair.scene_left.row(2))[0] - 60.0);
 }
 
 TEST(FogTranslator, FollowsKoschmiederExactly) {
@@ -61,15 +61,18 @@ TEST(FogTranslator, FollowsKoschmiederExactly) {
   const double t = std::exp(-2.996 / visibility * distance(70, 64));
   const cv::Mat expected = linear_to_srgb(cv::Mat3f(1, 1, clear * static_cast<float>(t) +
                                                             light * static_cast<float>(1 - t)));
-  EXPECT_NEAR(pair.left.at<cv::Vec3b>(70, 64)[0], expected.at<cv::Vec3b>(0, 0)[0], 2);
+  EXPECT_NEAR(pair.scene_left.at<cv::Vec3b>(70, 64)[0], expected.at<cv::Vec3b>(0, 0)[0], 2);
 }
 
 TEST(FogTranslator, ThickerFogIsBrighterEverywhere) {
   const StereoScene scene = banded_scene();
   const auto translator = make_physics_translator("fog");
-  const double thin = cv::mean(translator->translate(scene, fog(1000), 1).left)[0];
-  const double thick = cv::mean(translator->translate(scene, fog(75), 1).left)[0];
-  EXPECT_GT(thick, thin + 20.0);
+  const TranslatedPair thin = translator->translate(scene, fog(1000), 1);
+  const TranslatedPair thick = translator->translate(scene, fog(75), 1);
+  EXPECT_GT(cv::mean(thick.scene_left)[0], cv::mean(thin.scene_left)[0] + 20.0);
+  // The camera exposes the brighter fog shorter: fewer photons, so more noise per level of
+  // contrast, and the written pair is no brighter than the target asks.
+  EXPECT_LT(cv::mean(thick.left)[0], cv::mean(thick.scene_left)[0]);
 }
 
 }  // namespace

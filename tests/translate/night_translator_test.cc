@@ -21,23 +21,26 @@ StereoScene flat_scene() {
   return scene;
 }
 
-WeatherSpec night(double shot) {
+WeatherSpec night() {
   WeatherSpec spec;
   spec.weather = "night";
-  spec.parameters = {{"darkness", 0.2},        {"shot_noise", shot},  {"lamp_intensity", 0.0},
-                     {"headlight_intensity", 0.0}, {"glow_intensity", 0.0}, {"sodium_fraction", 0.0}};
+  spec.parameters = {{"darkness", 0.2},        {"lamp_intensity", 0.0},
+                     {"headlight_intensity", 0.0}, {"glow_intensity", 0.0}, {"sodium_fraction", 0.0},
+                     {"camera_vignetting", 0.0}};  // a flat field: any structure left is noise
   return spec;
 }
 
-TEST(NightTranslator, IsDarkerThanDay) {
+TEST(NightTranslator, IsDarkerThanDayUntilTheCameraGainsIt) {
   const StereoScene scene = flat_scene();
-  const TranslatedPair pair = make_physics_translator("night")->translate(scene, night(1e-4), 5);
-  EXPECT_LT(cv::mean(pair.left)[0], 0.6 * cv::mean(scene.left)[0]);
+  const TranslatedPair pair = make_physics_translator("night")->translate(scene, night(), 5);
+  EXPECT_LT(cv::mean(pair.scene_left)[0], 0.6 * cv::mean(scene.left)[0]);
+  // Auto-exposure brings the view back towards its target, with the noise of the gain.
+  EXPECT_GT(cv::mean(pair.left)[0], cv::mean(pair.scene_left)[0]);
 }
 
-TEST(NightTranslator, SensorNoiseIsIndependentBetweenTheViews) {
+TEST(NightTranslator, CameraNoiseIsIndependentBetweenTheViews) {
   const StereoScene scene = flat_scene();  // identical views: any difference is noise
-  const TranslatedPair pair = make_physics_translator("night")->translate(scene, night(0.01), 5);
+  const TranslatedPair pair = make_physics_translator("night")->translate(scene, night(), 5);
   cv::Mat left, right;
   pair.left.convertTo(left, CV_64F);
   pair.right.convertTo(right, CV_64F);
@@ -56,13 +59,13 @@ TEST(NightTranslator, SensorNoiseIsIndependentBetweenTheViews) {
   EXPECT_LT(std::abs(correlation), 0.05);
   EXPECT_GT(std::sqrt(left_variance / static_cast<double>(left.total())), 1.0);  // there is noise to speak of
   // The same seed gives the same noise.
-  const TranslatedPair again = make_physics_translator("night")->translate(scene, night(0.01), 5);
+  const TranslatedPair again = make_physics_translator("night")->translate(scene, night(), 5);
   EXPECT_EQ(cv::norm(again.left, pair.left, cv::NORM_INF), 0.0);
 }
 
 TEST(NightTranslator, LampsLightBothViewsAlike) {
   StereoScene scene = flat_scene();
-  WeatherSpec spec = night(1e-8);
+  WeatherSpec spec = night();
   spec.parameters["lamp_intensity"] = 20.0;
   spec.parameters["lamp_spacing_m"] = 8.0;
   const TranslatedPair pair = make_physics_translator("night")->translate(scene, spec, 9);
@@ -71,11 +74,13 @@ TEST(NightTranslator, LampsLightBothViewsAlike) {
   int count = 0;
   for (int v = 0; v < 150; v += 5)
     for (int u = 40; u < 200; u += 5) {
-      difference += std::abs(pair.left.at<cv::Vec3b>(v, u)[0] - pair.right.at<cv::Vec3b>(v, u - 20)[0]);
+      difference += std::abs(pair.scene_left.at<cv::Vec3b>(v, u)[0] -
+                             pair.scene_right.at<cv::Vec3b>(v, u - 20)[0]);
       ++count;
     }
   EXPECT_LT(difference / count, 1.5);
-  EXPECT_GT(cv::mean(pair.left)[0], cv::mean(make_physics_translator("night")->translate(scene, night(1e-8), 9).left)[0]);
+  EXPECT_GT(cv::mean(pair.scene_left)[0],
+            cv::mean(make_physics_translator("night")->translate(scene, night(), 9).scene_left)[0]);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ TEST(SnowTranslator, HeavierSnowHidesMoreOfTheScene) {
   const TranslatedPair heavy = translator->translate(scene, snow(5), 4);
   EXPECT_LT(contrast(heavy.left), contrast(light.left));
   EXPECT_LT(contrast(light.left), contrast(scene.left));
-  EXPECT_GT(cv::mean(heavy.left)[0], cv::mean(scene.left)[0]);  // whiter
+  EXPECT_GT(cv::mean(heavy.scene_left)[0], cv::mean(scene.left)[0]);  // whiter, before exposure
   const TranslatedPair again = translator->translate(scene, snow(5), 4);
   EXPECT_EQ(cv::norm(again.right, heavy.right, cv::NORM_INF), 0.0);
   EXPECT_GT(cv::norm(translator->translate(scene, snow(5), 5).left, heavy.left, cv::NORM_INF), 0.0);

@@ -31,7 +31,34 @@ class InconsistentTranslator : public Translator {
       cv::warpAffine(image, out, shift, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
       return out;
     };
-    return {shifted(scene.left, 1.0), shifted(scene.right, -1.0)};
+    TranslatedPair pair;
+    pair.left = shifted(scene.left, 1.0);
+    pair.right = shifted(scene.right, -1.0);
+    return pair;
+  }
+};
+
+// A 2-D rain overlay: the same streaks at the same pixels of both views, as if at infinite depth.
+class OverlayTranslator : public Translator {
+ public:
+  std::string id() const override { return "overlay"; }
+  std::string version() const override { return "test"; }
+  bool needs_depth() const override { return false; }
+  TranslatedPair translate(const StereoScene& scene, const WeatherSpec&,
+                           std::uint64_t seed) const override {
+    data::SplitMix64 random(seed);
+    cv::Mat streaks(scene.left.size(), CV_8UC1, cv::Scalar(0));
+    for (int i = 0; i < 600; ++i) {
+      const cv::Point top(static_cast<int>(random.uniform(0, scene.left.cols)),
+                          static_cast<int>(random.uniform(0, scene.left.rows)));
+      cv::line(streaks, top, top + cv::Point(2, 14), cv::Scalar(255), 2);
+    }
+    TranslatedPair pair;
+    for (const auto& [in, out] : {std::pair{&scene.left, &pair.left}, {&scene.right, &pair.right}}) {
+      *out = in->clone();
+      out->setTo(cv::Scalar(230, 230, 230), streaks);
+    }
+    return pair;
   }
 };
 
@@ -69,12 +96,33 @@ TEST_F(StereoConsistencyTest, PhysicsTranslatorsStayConsistentAShiftingOneDoesNo
   }
   const double inconsistent = score(InconsistentTranslator(), "identity");
   EXPECT_GT(inconsistent, 3.0 * worst_physics);
+  // Rain drawn as a 2-D overlay puts every streak at infinite depth: it fails the bound that the
+  // physics rain, whose streaks have their depth, keeps.
+  EXPECT_GT(score(OverlayTranslator(), "identity"), 2.0);
   // The identity keeps the clear pair's error: its score is the clear error over the 1-level floor.
   const ConsistencyScore identity = score_consistency(
       scene_, frame_.disparity, make_physics_translator("identity")->translate(scene_, {}, 0));
   EXPECT_NEAR(identity.score, identity.clear_error / std::max(identity.clear_error, 1.0), 1e-12);
+  EXPECT_EQ(identity.pair_score, identity.score);  // no per-view part
   EXPECT_EQ(identity.left_change, 0.0);
   EXPECT_GT(identity.pixels, frame_.left.total() / 3);
+}
+
+TEST_F(StereoConsistencyTest, PerViewEffectsRaiseThePairScoreOnly) {
+  // Heavy rain puts different drops on each lens and each camera draws its own noise: the pair as
+  // written matches worse than its scene-attached part, and the two scores say so separately.
+  const auto folder = data::default_manifest_folder() / "weather";
+  // Far more drops than the preset has (300 per KITTI-size frame, 44 on this one a seventh of its
+  // area), so that the per-view part is plain to see.
+  const WeatherSpec spec = resolve_weather(load_weather_preset(folder / "rain.yaml"), 5,
+                                           {{"lens_drops", 300.0}, {"lens_drop_radius", 0.08}});
+  const TranslatedPair pair = make_physics_translator("rain")->translate(scene_, spec, 17);
+  const ConsistencyScore s = score_consistency(scene_, frame_.disparity, pair);
+  EXPECT_LE(s.score, 2.0);
+  EXPECT_GT(s.pair_score, 1.5 * s.score);
+  ASSERT_FALSE(pair.off_surface.empty());  // the wet road's reflections are left out
+  EXPECT_GT(cv::countNonZero(pair.off_surface), 0);
+  EXPECT_LT(s.pixels, make_consistency_reference(scene_, frame_.disparity).pixels);
 }
 
 TEST_F(StereoConsistencyTest, NoGroundTruthMeansNoScore) {

@@ -72,7 +72,9 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   for (const auto& r : rows) {
     const data::CatalogSample& sample = samples.at(r.sample_id);
     EXPECT_EQ(r.translator, r.weather);
-    EXPECT_EQ(r.translator_version, "1");
+    EXPECT_EQ(r.translator_version, "2");
+    ASSERT_TRUE(r.pair_consistency) << r.weather;  // the pair as written, per-view effects in
+    EXPECT_GT(*r.pair_consistency, 0.0);
     EXPECT_EQ(r.severity, 3);
     EXPECT_NE(r.parameters_json.find("\""), std::string::npos);
     EXPECT_EQ(r.seed, rendition_seed(5, sample.sample, r.weather, 3));

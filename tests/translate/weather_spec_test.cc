@@ -6,6 +6,7 @@
 
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include "rose/translate/camera_model.h"
 #include "rose/translate/translator.h"
 #include "test_support.h"
 
@@ -22,8 +23,15 @@ TEST(WeatherSpec, EveryPhysicsWeatherHasAPresetWithFiveSeverities) {
     EXPECT_EQ(preset.default_severity, 3) << weather;
   }
   const WeatherPreset fog = load_weather_preset(folder / "fog.yaml");
-  EXPECT_EQ(resolve_weather(fog, 1).get("visibility_m"), 1000.0);
-  EXPECT_EQ(resolve_weather(fog, 5).get("visibility_m"), 75.0);
+  EXPECT_EQ(resolve_weather(fog, 1).get("visibility_m"), 300.0);
+  EXPECT_EQ(resolve_weather(fog, 5).get("visibility_m"), 30.0);
+  // `camera: true` brings the camera's parameters, with their ranges, into the resolved spec.
+  EXPECT_TRUE(fog.camera);
+  EXPECT_EQ(resolve_weather(fog, 3).get("camera_full_well_e"),
+            camera_parameter_defaults().at("camera_full_well_e").value);
+  EXPECT_EQ(resolve_weather(fog, 3, {{"camera_max_gain", 2.0}}).get("camera_max_gain"), 2.0);
+  EXPECT_THROW(resolve_weather(fog, 3, {{"camera_max_gain", 0.5}}), data::UsageError);
+  EXPECT_FALSE(load_weather_preset(folder / "identity.yaml").camera);
 }
 
 TEST(WeatherSpec, OverridesWinAndUnknownSeveritiesAreRefused) {

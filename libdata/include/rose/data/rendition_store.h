@@ -47,7 +47,8 @@ struct RenditionRecord {
   std::string right_path;
   std::string left_hash;          // XXH3-64 hex of the file
   std::string right_hash;
-  std::optional<double> consistency;
+  std::optional<double> consistency;       // of the scene-attached part (stereo_consistency.h)
+  std::optional<double> pair_consistency;  // of the pair as written, per-view effects included
   std::optional<double> left_change;
   std::string problem;            // why it failed
   std::int64_t run_id = 0;

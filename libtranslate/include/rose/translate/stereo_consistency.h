@@ -11,6 +11,14 @@
 // floored at 1 level: rendered data can warp almost perfectly). 1 means the translation kept the
 // correspondence as it was; a per-view translation that moves content differently in the two
 // views scores far higher.
+//
+// Two scores per rendition: `score`, of the scene-attached part (TranslatedPair::scene_left/right:
+// what a physics weather puts into the scene, before the drops on each lens and each camera's
+// exposure and noise), which --max-inconsistency filters on; and `pair_score`, of the pair as
+// written, where per-view effects are real and wanted and raise it. A weather that lowers contrast
+// (fog, night) lowers the warp error with it, so its scores read low (docs/weather.md). Pixels the
+// translator marks off the surface (TranslatedPair::off_surface: a wet road's reflections) are left
+// out of every error, the clear one included.
 
 #include <cstddef>
 
@@ -27,8 +35,9 @@ double warp_error(const cv::Mat& left, const cv::Mat& right, const cv::Mat1f& gr
                   const cv::Mat1b& mask);
 
 struct ConsistencyScore {
-  double score = 0.0;         // adverse / clear warp error
-  double adverse_error = 0.0;
+  double score = 0.0;         // scene-attached part's / clear warp error
+  double pair_score = 0.0;    // the written pair's / clear warp error
+  double adverse_error = 0.0; // of the scene-attached part
   double clear_error = 0.0;
   double left_change = 0.0;   // mean |adverse left - clear left|, 8-bit levels
   std::size_t pixels = 0;     // pixels scored; 0 when the sample has no GT (score is then NaN)

@@ -2,8 +2,9 @@
 
 // A Translator turns a clear stereo pair into an adverse-weather pair of the same scene. Physics
 // translators are stereo-consistent by construction: global parameters are shared by the pair,
-// geometry (fog density, rain drops, lamps) is placed in 3-D and projected into both cameras, and
-// only sensor noise is drawn independently per camera.
+// geometry (fog density, rain drops, lamps, the wet road's reflections) is placed in 3-D and
+// projected into both cameras, and only what one camera does on its own (drops on its lens, its
+// exposure and noise: camera_model.h) is drawn independently per camera.
 
 #include <cstdint>
 #include <memory>
@@ -32,6 +33,15 @@ struct StereoScene {
 struct TranslatedPair {
   cv::Mat left;   // CV_8UC3, RGB, the size of the input
   cv::Mat right;
+  // The scene-attached part, before the effects each camera has on its own (drops on the lens,
+  // sensor noise, exposure): what stereo consistency is judged on. Empty when the translator does
+  // not separate the two (then the whole pair is judged).
+  cv::Mat scene_left;
+  cv::Mat scene_right;
+  // Left-view pixels (255) whose scene-attached content is not at the surface's depth, such as a
+  // wet road's reflections (they have the mirrored point's disparity): the consistency score,
+  // judged under the surface's GT, leaves them out. Empty: none.
+  cv::Mat1b off_surface;
 };
 
 class Translator {

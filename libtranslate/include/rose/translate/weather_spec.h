@@ -48,6 +48,7 @@ struct WeatherPreset {
   std::map<int, std::map<std::string, double>> severities;
   std::map<std::string, ParameterRange> ranges;   // the parameters this weather has
   std::vector<std::vector<std::string>> increasing;
+  bool camera = false;  // `camera: true`: photographed with camera_model.h's camera_* parameters
 
   bool has_parameter(const std::string& key) const { return ranges.count(key) != 0; }
 };

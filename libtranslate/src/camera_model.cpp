@@ -1,0 +1,231 @@
+#include "rose/translate/camera_model.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "rose/data/image_io.h"
+#include "rose/data/procedural_noise.h"
+#include "rose/translate/photometry.h"
+
+namespace rose::translate {
+
+namespace {
+
+constexpr int kNormalBits = 12;
+
+// Standard normal quantiles at (i + 0.5) / 4096: a sensor-noise draw is a 12-bit index into it,
+// five per 64-bit random number, which keeps the noise of a KITTI frame (1.4 M draws) to a few
+// milliseconds; the tails are cut at 3.5 sigma, well beyond what an 8-bit image resolves.
+const std::array<float, 1 << kNormalBits>& normal_quantiles() {
+  static const std::array<float, 1 << kNormalBits> table = [] {
+    std::array<float, 1 << kNormalBits> t{};
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double p = (static_cast<double>(i) + 0.5) / static_cast<double>(t.size());
+      double low = -8.0, high = 8.0;  // Phi(x) = erfc(-x / sqrt 2) / 2, inverted by bisection
+      for (int step = 0; step < 60; ++step) {
+        const double mid = 0.5 * (low + high);
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? low : high) = mid;
+      }
+      t[i] = static_cast<float>(0.5 * (low + high));
+    }
+    return t;
+  }();
+  return table;
+}
+
+class NormalStream {
+ public:
+  explicit NormalStream(std::uint64_t seed) : random_(seed) {}
+  float next() {
+    if (left_ == 0) {
+      bits_ = random_.next();
+      left_ = 64 / kNormalBits;
+    }
+    const auto index = static_cast<std::size_t>(bits_ & ((1u << kNormalBits) - 1));
+    bits_ >>= kNormalBits;
+    --left_;
+    return table_[index];
+  }
+
+ private:
+  data::SplitMix64 random_;
+  const std::array<float, 1 << kNormalBits>& table_ = normal_quantiles();
+  std::uint64_t bits_ = 0;
+  int left_ = 0;
+};
+
+double parameter(const WeatherSpec& weather, const std::string& key) {
+  return weather.get(key, camera_parameter_defaults().at(key).value);
+}
+
+void vignette(cv::Mat3f& image, const CameraView& view, double strength) {
+  if (strength <= 0.0) return;
+  const double corner2 = std::max({view.cx * view.cx, (image.cols - 1 - view.cx) * (image.cols - 1 - view.cx)}) +
+                         std::max({view.cy * view.cy, (image.rows - 1 - view.cy) * (image.rows - 1 - view.cy)});
+  for (int v = 0; v < image.rows; ++v) {
+    const double dv2 = (v - view.cy) * (v - view.cy);
+    cv::Vec3f* row = image[v];
+    for (int u = 0; u < image.cols; ++u) {
+      const double rho2 = ((u - view.cx) * (u - view.cx) + dv2) / corner2;
+      row[u] *= static_cast<float>(std::max(0.0, 1.0 - strength * rho2));
+    }
+  }
+}
+
+double mean_luminance(const cv::Mat3f& image) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (int v = 0; v < image.rows; v += 4) {
+    const cv::Vec3f* row = image[v];
+    for (int u = 0; u < image.cols; u += 4, ++count)
+      sum += 0.2126 * row[u][0] + 0.7152 * row[u][1] + 0.0722 * row[u][2];
+  }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+// The source of a blurred pixel lies between it and the principal point, inside the image.
+cv::Vec3f bilinear(const cv::Mat3f& image, float x, float y) {
+  const int x0 = std::min(static_cast<int>(x), image.cols - 2);
+  const int y0 = std::min(static_cast<int>(y), image.rows - 2);
+  const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+  const cv::Vec3f* top = image[y0] + x0;
+  const cv::Vec3f* bottom = image[y0 + 1] + x0;
+  return (top[0] * (1.0f - fx) + top[1] * fx) * (1.0f - fy) +
+         (bottom[0] * (1.0f - fx) + bottom[1] * fx) * fy;
+}
+
+// Forward motion by `travel_m` during the exposure: the point seen at p at time t was seen at
+// c + (p - c)(1 - travel t / Z) at the start; the pixel averages over t in [0, 1].
+cv::Mat3f motion_blur(const cv::Mat3f& image, const cv::Mat1f& disparity, const CameraView& view,
+                      const data::Calibration& rig, double travel_m) {
+  cv::Mat3f blurred = image.clone();
+  if (image.cols < 2 || image.rows < 2) return blurred;
+  // travel / Z = travel (d + doffs) / (f B), without a division per pixel.
+  const double per_disparity = travel_m / rig.focal_baseline();
+  const auto cx = static_cast<float>(std::clamp(view.cx, 0.0, image.cols - 1.0));
+  const auto cy = static_cast<float>(std::clamp(view.cy, 0.0, image.rows - 1.0));
+  for (int v = 0; v < image.rows; ++v) {
+    const float* d = disparity[v];
+    cv::Vec3f* out = blurred[v];
+    const float dv = static_cast<float>(v) - cy;
+    for (int u = 0; u < image.cols; ++u) {
+      const double shifted = d[u] + rig.doffs;
+      if (shifted <= 1e-6) continue;  // the sky does not move
+      const auto shrink = static_cast<float>(std::min(0.5, per_disparity * shifted));
+      const float du = static_cast<float>(u) - cx;
+      const float length = std::sqrt(du * du + dv * dv) * shrink;
+      if (length < 0.5f) continue;
+      // A sample every 1.5 px of the streak: bilinear samples that close leave no visible steps.
+      const int samples = std::min(12, static_cast<int>(std::ceil(length / 1.5f)) + 1);
+      cv::Vec3f sum(0, 0, 0);
+      for (int k = 0; k < samples; ++k) {
+        const float scale =
+            1.0f - shrink * (static_cast<float>(k) + 0.5f) / static_cast<float>(samples);
+        sum += bilinear(image, cx + du * scale, cy + dv * scale);
+      }
+      out[u] = sum / static_cast<float>(samples);
+    }
+  }
+  return blurred;
+}
+
+}  // namespace
+
+const std::map<std::string, CameraParameter>& camera_parameter_defaults() {
+  static const std::map<std::string, CameraParameter> defaults = [] {
+    const CameraModel camera;
+    return std::map<std::string, CameraParameter>{
+        {"camera_exposure_target", {camera.exposure_target, 0.001, 1.0}},
+        {"camera_base_exposure_s", {camera.base_exposure_s, 1e-5, 1.0}},
+        {"camera_max_exposure_s", {camera.max_exposure_s, 1e-5, 1.0}},
+        {"camera_max_gain", {camera.max_gain, 1.0, 1024.0}},
+        {"camera_gain_mismatch", {camera.gain_mismatch, 0.0, 0.5}},
+        {"camera_full_well_e", {camera.full_well_e, 10.0, 1e7}},
+        {"camera_read_noise_e", {camera.read_noise_e, 0.0, 1000.0}},
+        {"camera_vignetting", {camera.vignetting, 0.0, 1.0}},
+        {"camera_speed_m_s", {camera.speed_m_s, 0.0, 100.0}},
+        {"camera_adc_bits", {static_cast<double>(camera.adc_bits), 6.0, 16.0}},
+        {"camera_jpeg_quality", {static_cast<double>(camera.jpeg_quality), 0.0, 100.0}}};
+  }();
+  return defaults;
+}
+
+CameraModel CameraModel::from(const WeatherSpec& weather) {
+  CameraModel camera;
+  camera.exposure_target = parameter(weather, "camera_exposure_target");
+  camera.base_exposure_s = parameter(weather, "camera_base_exposure_s");
+  camera.max_exposure_s = std::max(camera.base_exposure_s, parameter(weather, "camera_max_exposure_s"));
+  camera.max_gain = parameter(weather, "camera_max_gain");
+  camera.gain_mismatch = parameter(weather, "camera_gain_mismatch");
+  camera.full_well_e = parameter(weather, "camera_full_well_e");
+  camera.read_noise_e = parameter(weather, "camera_read_noise_e");
+  camera.vignetting = parameter(weather, "camera_vignetting");
+  camera.speed_m_s = parameter(weather, "camera_speed_m_s");
+  camera.adc_bits = static_cast<int>(std::lround(parameter(weather, "camera_adc_bits")));
+  camera.jpeg_quality = static_cast<int>(std::lround(parameter(weather, "camera_jpeg_quality")));
+  return camera;
+}
+
+Exposure choose_exposure(const CameraModel& camera, double mean_luminance, double mismatch) {
+  const double wanted = camera.exposure_target * mismatch / std::max(mean_luminance, 1e-6);
+  Exposure exposure;
+  exposure.time_ratio = std::clamp(wanted, 1e-3, camera.max_exposure_s / camera.base_exposure_s);
+  exposure.gain = std::clamp(wanted / exposure.time_ratio, 1.0, camera.max_gain);
+  return exposure;
+}
+
+cv::Mat photograph(cv::Mat3f image, const cv::Mat1f& disparity, const CameraView& view,
+                   const data::Calibration& rig, const CameraModel& camera, std::uint64_t seed) {
+  data::SplitMix64 random(seed);
+  const double mismatch = std::max(0.1, 1.0 + camera.gain_mismatch * random.normal());
+  vignette(image, view, camera.vignetting);
+  const Exposure exposure = choose_exposure(camera, mean_luminance(image), mismatch);
+  const double travel = camera.speed_m_s * camera.base_exposure_s * exposure.time_ratio;
+  if (travel > 0.0 && !disparity.empty()) image = motion_blur(image, disparity, view, rig, travel);
+
+  NormalStream normals(random.next());
+  const auto full_well = static_cast<float>(camera.full_well_e);
+  const auto electrons_per_unit = static_cast<float>(camera.full_well_e * exposure.time_ratio);
+  const auto read2 = static_cast<float>(camera.read_noise_e * camera.read_noise_e);
+  const auto output_per_electron = static_cast<float>(exposure.gain / camera.full_well_e);
+  const auto levels = static_cast<float>((1 << camera.adc_bits) - 1);
+  float* values = reinterpret_cast<float*>(image.data);
+  const std::size_t count = image.total() * 3;
+  for (std::size_t i = 0; i < count; ++i) {
+    const float electrons = std::min(full_well, std::max(0.0f, values[i]) * electrons_per_unit);
+    const float noisy = electrons + std::sqrt(electrons + read2) * normals.next();
+    const float output = std::clamp(noisy * output_per_electron, 0.0f, 1.0f);
+    values[i] = std::round(output * levels) / levels;
+  }
+  cv::Mat srgb = linear_to_srgb(image);
+  if (camera.jpeg_quality > 0)
+    srgb = data::decode_image(data::encode_image(srgb, "jpg", camera.jpeg_quality), "jpg",
+                              "the camera model's JPEG");
+  return srgb;
+}
+
+TranslatedPair photograph_pair(const StereoScene& scene, const StereoLight& light,
+                               const WeatherSpec& weather, std::uint64_t seed,
+                               const LensEffect& lens) {
+  const CameraModel camera = CameraModel::from(weather);
+  const data::Calibration& rig = scene.calibration;
+  TranslatedPair pair;
+  pair.scene_left = linear_to_srgb(light.left);
+  pair.scene_right = linear_to_srgb(light.right);
+  pair.off_surface = light.left_off_surface;
+  const cv::Mat1f* disparities[2] = {&scene.left_disparity, &scene.right_disparity};
+  const CameraView views[2] = {CameraView::left(rig), CameraView::right(rig)};
+  cv::Mat* outputs[2] = {&pair.left, &pair.right};
+  const cv::Mat3f* lights[2] = {&light.left, &light.right};
+  for (int view = 0; view < 2; ++view) {
+    // The clone is the sensor's copy: `light` stays the scene's.
+    cv::Mat3f optics = lights[view]->clone();
+    if (lens) lens(optics, view, data::mix_seed(seed, 100 + view));
+    *outputs[view] = photograph(std::move(optics), *disparities[view], views[view], rig, camera,
+                                data::mix_seed(seed, 200 + view));
+  }
+  return pair;
+}
+
+}  // namespace rose::translate
