@@ -8,8 +8,9 @@
 //
 // `sample` is the built-in street scene on KITTI's rig at 1242x375; `second` differs from it in
 // layout (seed 7), rig (881x400, fx 1000 px, baseline 0.545 m, DrivingStereo's size) and texture
-// (grain half the size). The median stereo-consistency scores (scene-attached part) are printed
-// with each row. Every severity of a frame uses the same seed (the same lamps, the first drops
+// (grain half the size). The median stereo-consistency scores are printed with each row: of the
+// scene-attached part (`consist`, what --max-inconsistency filters on) and of the pair as written
+// (`pair`, lens drops and each camera's noise included). Every severity of a frame uses the same seed (the same lamps, the first drops
 // again), so that rows differ by the severity alone. The last line says whether every default severity reaches the paper's ratio in
 // both scopes and every weather is monotone in severity.
 
@@ -45,16 +46,15 @@ struct Frame {
 
 struct Scores {
   std::vector<ErrorCounts> filled, est;
-  std::vector<double> consistency;
+  std::vector<double> consistency, pair_consistency;
 
   double bad3(const std::vector<ErrorCounts>& images) const {
     return rose::eval::aggregate(images, rose::eval::Aggregation::kPixelWeighted).bad[3];
   }
-  double median_consistency() const {
-    if (consistency.empty()) return 0.0;
-    std::vector<double> sorted = consistency;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    return sorted[sorted.size() / 2];
+  static double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
   }
 };
 
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
                                                {"night", 11.0 / 7.75}};
   const auto preset_folder = rose::data::default_manifest_folder() / "weather";
   bool all_reach = true, all_monotone = true;
-  std::printf("%-6s %3s %10s %7s %10s %7s %8s %7s\n", "weather", "sev", "filled %", "ratio",
-              "est %", "ratio", "paper", "consist");
+  std::printf("%-6s %3s %10s %7s %10s %7s %8s %7s %7s\n", "weather", "sev", "filled %", "ratio",
+              "est %", "ratio", "paper", "consist", "pair");
   for (const auto& [weather, paper_ratio] : paper) {
     const auto preset = rose::translate::load_weather_preset(preset_folder / (weather + ".yaml"));
     const auto translator = rose::translate::make_physics_translator(weather);
@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
         add_score(scores, *sgbm, frame, pair.left, pair.right);
         const auto consistency = rose::translate::score_consistency(frame.reference, frame.scene, pair);
         scores.consistency.push_back(consistency.score);
+        scores.pair_consistency.push_back(consistency.pair_score);
       }
       const double filled = scores.bad3(scores.filled) / clear_filled;
       const double est = scores.bad3(scores.est) / clear_est;
@@ -141,9 +142,10 @@ int main(int argc, char** argv) {
       if (filled < previous_filled || est < previous_est) all_monotone = false;
       previous_filled = filled;
       previous_est = est;
-      std::printf("%-6s %2d%s %10.2f %7.2f %10.2f %7.2f %8.2f %7.2f\n", weather.c_str(), severity,
-                  is_default ? "*" : " ", scores.bad3(scores.filled), filled,
-                  scores.bad3(scores.est), est, paper_ratio, scores.median_consistency());
+      std::printf("%-6s %2d%s %10.2f %7.2f %10.2f %7.2f %8.2f %7.2f %7.2f\n", weather.c_str(),
+                  severity, is_default ? "*" : " ", scores.bad3(scores.filled), filled,
+                  scores.bad3(scores.est), est, paper_ratio, Scores::median(scores.consistency),
+                  Scores::median(scores.pair_consistency));
     }
   }
   std::printf("\n* default severity. Every default reaches the paper's ratio in both scopes: %s; "

@@ -116,14 +116,16 @@ cv::Mat3f motion_blur(const cv::Mat3f& image, const cv::Mat1f& disparity, const 
       const float du = static_cast<float>(u) - cx;
       const float length = std::sqrt(du * du + dv * dv) * shrink;
       if (length < 0.5f) continue;
-      // A sample every 1.5 px of the streak: bilinear samples that close leave no visible steps.
-      const int samples = std::min(12, static_cast<int>(std::ceil(length / 1.5f)) + 1);
+      // A sample every 2 px of the streak: bilinear samples that close leave no visible steps
+      // under the sensor noise that follows.
+      const int samples = std::min(10, static_cast<int>(std::ceil(length / 2.0f)) + 1);
+      // The samples sit at scale 1 - shrink (k + 1/2) / samples along p - c.
+      const float step = shrink / static_cast<float>(samples);
+      const float first = 1.0f - 0.5f * step;
+      float x = cx + du * first, y = cy + dv * first;
+      const float dx = -du * step, dy = -dv * step;
       cv::Vec3f sum(0, 0, 0);
-      for (int k = 0; k < samples; ++k) {
-        const float scale =
-            1.0f - shrink * (static_cast<float>(k) + 0.5f) / static_cast<float>(samples);
-        sum += bilinear(image, cx + du * scale, cy + dv * scale);
-      }
+      for (int k = 0; k < samples; ++k, x += dx, y += dy) sum += bilinear(image, x, y);
       out[u] = sum / static_cast<float>(samples);
     }
   }
@@ -211,9 +213,10 @@ TranslatedPair photograph_pair(const StereoScene& scene, const StereoLight& ligh
   const CameraModel camera = CameraModel::from(weather);
   const data::Calibration& rig = scene.calibration;
   TranslatedPair pair;
-  pair.scene_left = linear_to_srgb(light.left);
-  pair.scene_right = linear_to_srgb(light.right);
-  pair.off_surface = light.left_off_surface;
+  pair.scene_left = light.left;
+  pair.scene_right = light.right;
+  pair.left_off_surface = light.left_off_surface;
+  pair.right_off_surface = light.right_off_surface;
   const cv::Mat1f* disparities[2] = {&scene.left_disparity, &scene.right_disparity};
   const CameraView views[2] = {CameraView::left(rig), CameraView::right(rig)};
   cv::Mat* outputs[2] = {&pair.left, &pair.right};

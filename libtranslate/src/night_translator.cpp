@@ -14,6 +14,10 @@ namespace rose::translate {
 
 namespace {
 
+// A halo making up more than this share of a pixel's light moves what the pixel shows to the
+// lamp's depth.
+constexpr float kVisibleHalo = 0.02f;
+
 struct Light {
   cv::Vec3d position;  // rig frame, metres
   double intensity;
@@ -59,7 +63,9 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
   const std::vector<Light> headlights = {{{-0.75, camera_height - 0.7, 0.0}, headlight},
                                          {{0.75 + rig.baseline_m, camera_height - 0.7, 0.0}, headlight}};
 
-  auto render = [&](const cv::Mat& image, const cv::Mat1f& disparity, const CameraView& view) {
+  // `halo_share` receives the share of each pixel's light that is a lamp's halo.
+  auto render = [&](const cv::Mat& image, const cv::Mat1f& disparity, const CameraView& view,
+                    cv::Mat1f* halo_share) {
     cv::Mat3f linear = srgb_to_linear(image);
     for (int v = 0; v < linear.rows; ++v) {
       for (int u = 0; u < linear.cols; ++u) {
@@ -89,7 +95,8 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
         for (int c = 0; c < 3; ++c) pixel[c] = static_cast<float>(pixel[c] * light[c]);
       }
     }
-    // Halos around the lamps this view can see.
+    // Halos around the lamps this view can see: light scattered near the lamp, at its depth.
+    cv::Mat1f halo(linear.size(), 0.0f);
     for (const Light& lamp : lamps) {
       const double z = lamp.position[2];
       const double u = view.fx * (lamp.position[0] - view.camera_x) / z + view.cx;
@@ -102,25 +109,40 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
       for (int y = std::max(0, vi - reach); y <= std::min(linear.rows - 1, vi + reach); ++y)
         for (int x = std::max(0, ui - reach); x <= std::min(linear.cols - 1, ui + reach); ++x) {
           const double r2 = (x - u) * (x - u) + (y - v) * (y - v);
-          const double g = glow_intensity * std::exp(-r2 / (2.0 * sigma * sigma));
-          for (int c = 0; c < 3; ++c) linear(y, x)[c] += static_cast<float>(g * lamp_colour[c]);
+          halo(y, x) += static_cast<float>(glow_intensity * std::exp(-r2 / (2.0 * sigma * sigma)));
         }
     }
-    // Bloom and glare: light above the sensor's full scale spreads into a wide halo (the lens's
-    // scatter), so lamps and lit surfaces veil their surroundings.
-    if (bloom > 0.0) {
-      cv::Mat3f excess;
-      cv::max(linear - cv::Scalar::all(1.0), 0.0, excess);
-      cv::GaussianBlur(excess, excess, cv::Size(), bloom_radius);
-      linear += excess * bloom;
-    }
+    for (int y = 0; y < linear.rows; ++y)
+      for (int x = 0; x < linear.cols; ++x) {
+        const float g = halo(y, x);
+        if (g <= 0.0f) continue;
+        cv::Vec3f& pixel = linear(y, x);
+        const float before = pixel[0] + pixel[1] + pixel[2];
+        for (int c = 0; c < 3; ++c) pixel[c] += g * static_cast<float>(lamp_colour[c]);
+        halo(y, x) = 1.0f - before / std::max(pixel[0] + pixel[1] + pixel[2], 1e-12f);
+      }
+    *halo_share = halo;
     return linear;
   };
 
   StereoLight night;
-  night.left = render(scene.left, scene.left_disparity, CameraView::left(rig));
-  night.right = render(scene.right, scene.right_disparity, CameraView::right(rig));
-  return photograph_pair(scene, night, weather, seed);
+  cv::Mat1f left_halo, right_halo;
+  night.left = render(scene.left, scene.left_disparity, CameraView::left(rig), &left_halo);
+  night.right = render(scene.right, scene.right_disparity, CameraView::right(rig), &right_halo);
+  // Where a halo is a visible part of the light, a view shows the lamp's depth, not the surface's.
+  night.left_off_surface = left_halo > kVisibleHalo;
+  night.right_off_surface = right_halo > kVisibleHalo;
+  // Bloom and glare: light above the sensor's full scale spreads into a wide halo by the lens's
+  // own scatter, so lamps and lit surfaces veil their surroundings in each view.
+  LensEffect glare;
+  if (bloom > 0.0)
+    glare = [&](cv::Mat3f& light, int, std::uint64_t) {
+      cv::Mat3f excess;
+      cv::max(light - cv::Scalar::all(1.0), 0.0, excess);
+      cv::GaussianBlur(excess, excess, cv::Size(), bloom_radius);
+      light += excess * bloom;
+    };
+  return photograph_pair(scene, night, weather, seed, glare);
 }
 
 }  // namespace rose::translate

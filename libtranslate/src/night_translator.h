@@ -12,8 +12,10 @@ namespace rose::translate {
 //     the road, every lamp_spacing_m, shared by the pair) and shine down (a cos^3 lobe); the ego
 //     car's headlights sit at the camera; each lights the 3-D surface points with inverse-square
 //     falloff (headlights in a forward cone), so both views see the same pools of light;
-//   - lamps visible in a view (not behind a nearer surface) glow: a halo whose size follows 1/Z;
-//   - light above full scale spreads into glare (bloom_intensity, bloom_radius_px);
+//   - lamps visible in a view (not behind a nearer surface) glow: a halo whose size follows 1/Z,
+//     at the lamp's depth (pixels where it is a tenth or more of the light are off the surface);
+//   - light above full scale spreads into glare (bloom_intensity, bloom_radius_px): the lens's
+//     scatter, so a per-view effect, not part of the scene;
 //   - then the camera model (camera_model.h): auto-exposure, the gain's noise, drawn
 //     independently per camera, and the longer exposure's motion blur.
 //
@@ -23,7 +25,7 @@ namespace rose::translate {
 class NightTranslator : public Translator {
  public:
   std::string id() const override { return "night"; }
-  std::string version() const override { return "2"; }
+  std::string version() const override { return "3"; }
   bool needs_depth() const override { return true; }
   TranslatedPair translate(const StereoScene& scene, const WeatherSpec& weather,
                            std::uint64_t seed) const override;

@@ -8,7 +8,10 @@ namespace rose::translate {
 
 namespace {
 
+// A reflection this bright, or a drop or flake covering this much of a pixel, visibly changes what
+// the pixel shows: it is no longer the surface alone.
 constexpr float kVisibleReflection = 0.02f;
+constexpr float kVisibleCoverage = 0.001f;
 
 cv::Mat3f render_view(const cv::Mat& rgb, const cv::Mat1f& disparity, const CameraView& view,
                       const data::Calibration& rig, const std::vector<RainDrop>& particles,
@@ -28,15 +31,16 @@ cv::Mat3f render_view(const cv::Mat& rgb, const cv::Mat1f& disparity, const Came
       linear(v, u) = linear(v, u) * (1.0f - amount) + look.surface_colour * amount;
     }
   }
+  *off_surface = cv::Mat1b(linear.size(), std::uint8_t{0});
   if (look.wet_road) {
     cv::Mat1f reflected;
     reflect_wet_road(linear, disparity, view, rig, *look.wet_road, look.seed, &reflected);
-    // A pixel a reflection visibly tints (a few levels) is no longer judged at the road's depth.
-    if (off_surface) *off_surface = reflected > kVisibleReflection;
+    *off_surface |= reflected > kVisibleReflection;
   }
   apply_scattering(linear, transmission, look.airlight);
   const cv::Mat1f coverage =
       render_rain_streaks(particles, disparity, view, rig, look.particle_opacity, look.discs);
+  *off_surface |= coverage > kVisibleCoverage;
   for (int v = 0; v < linear.rows; ++v)
     for (int u = 0; u < linear.cols; ++u) {
       const float a = coverage(v, u);
@@ -55,7 +59,7 @@ StereoLight render_particle_weather(const StereoScene& scene,
   pair.left = render_view(scene.left, scene.left_disparity, CameraView::left(rig), rig, particles,
                           look, &pair.left_off_surface);
   pair.right = render_view(scene.right, scene.right_disparity, CameraView::right(rig), rig,
-                           particles, look, nullptr);
+                           particles, look, &pair.right_off_surface);
   return pair;
 }
 

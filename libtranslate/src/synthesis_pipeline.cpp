@@ -133,10 +133,8 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
   data::write_image(right, pair.right);
   record.left_hash = data::hash_to_hex(data::hash_file(left));
   record.right_hash = data::hash_to_hex(data::hash_file(right));
-  if (score.pixels > 0) {
-    record.consistency = score.score;
-    record.pair_consistency = score.pair_score;
-  }
+  if (std::isfinite(score.score)) record.consistency = score.score;
+  if (std::isfinite(score.pair_score)) record.pair_consistency = score.pair_score;
   record.left_change = score.left_change;
   record.status = options.max_inconsistency && record.consistency &&
                           *record.consistency > *options.max_inconsistency

@@ -37,16 +37,17 @@ WeatherSpec fog(double visibility) {
 TEST(FogTranslator, AttenuationGrowsWithDepth) {
   const StereoScene scene = banded_scene();
   const TranslatedPair pair = make_physics_translator("fog")->translate(scene, fog(150), 1);
+  const cv::Mat fogged = linear_to_srgb(pair.scene_left);
   // Farther bands (higher up) are brighter: closer to the airlight.
   double previous = 1e9;
   for (int v = 24; v < 96; v += 8) {
-    const double brightness = cv::mean(pair.scene_left.row(v))[0];
+    const double brightness = cv::mean(fogged.row(v))[0];
     EXPECT_LT(brightness, previous) << "row " << v;
     previous = brightness;
   }
   // The sky (infinitely far) is all airlight; the nearest band keeps most of the scene.
-  EXPECT_GT(cv::mean(pair.scene_left.row(2))[0], 200.0);
-  EXPECT_LT(cv::mean(pair.scene_left.row(90))[0], cv::mean(pair.scene_left.row(2))[0] - 60.0);
+  EXPECT_GT(cv::mean(fogged.row(2))[0], 200.0);
+  EXPECT_LT(cv::mean(fogged.row(90))[0], cv::mean(fogged.row(2))[0] - 60.0);
 }
 
 TEST(FogTranslator, FollowsKoschmiederExactly) {
@@ -59,9 +60,8 @@ TEST(FogTranslator, FollowsKoschmiederExactly) {
   const cv::Vec3f clear = srgb_to_linear(scene.left)(70, 64);
   // In the middle of a band the guided filter leaves the transmission as it is.
   const double t = std::exp(-2.996 / visibility * distance(70, 64));
-  const cv::Mat expected = linear_to_srgb(cv::Mat3f(1, 1, clear * static_cast<float>(t) +
-                                                            light * static_cast<float>(1 - t)));
-  EXPECT_NEAR(pair.scene_left.at<cv::Vec3b>(70, 64)[0], expected.at<cv::Vec3b>(0, 0)[0], 2);
+  const cv::Vec3f expected = clear * static_cast<float>(t) + light * static_cast<float>(1 - t);
+  EXPECT_NEAR(pair.scene_left.at<cv::Vec3f>(70, 64)[0], expected[0], 0.01 * expected[0]);
 }
 
 TEST(FogTranslator, ThickerFogIsBrighterEverywhere) {
@@ -69,10 +69,11 @@ TEST(FogTranslator, ThickerFogIsBrighterEverywhere) {
   const auto translator = make_physics_translator("fog");
   const TranslatedPair thin = translator->translate(scene, fog(1000), 1);
   const TranslatedPair thick = translator->translate(scene, fog(75), 1);
-  EXPECT_GT(cv::mean(thick.scene_left)[0], cv::mean(thin.scene_left)[0] + 20.0);
+  const double thick_mean = cv::mean(linear_to_srgb(thick.scene_left))[0];
+  EXPECT_GT(thick_mean, cv::mean(linear_to_srgb(thin.scene_left))[0] + 20.0);
   // The camera exposes the brighter fog shorter: fewer photons, so more noise per level of
   // contrast, and the written pair is no brighter than the target asks.
-  EXPECT_LT(cv::mean(thick.left)[0], cv::mean(thick.scene_left)[0]);
+  EXPECT_LT(cv::mean(thick.left)[0], thick_mean);
 }
 
 }  // namespace

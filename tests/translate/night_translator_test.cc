@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rose/translate/photometry.h"
 #include "rose/translate/translator.h"
 
 namespace rose::translate {
@@ -33,9 +34,10 @@ WeatherSpec night() {
 TEST(NightTranslator, IsDarkerThanDayUntilTheCameraGainsIt) {
   const StereoScene scene = flat_scene();
   const TranslatedPair pair = make_physics_translator("night")->translate(scene, night(), 5);
-  EXPECT_LT(cv::mean(pair.scene_left)[0], 0.6 * cv::mean(scene.left)[0]);
+  const double before_camera = cv::mean(linear_to_srgb(pair.scene_left))[0];
+  EXPECT_LT(before_camera, 0.6 * cv::mean(scene.left)[0]);
   // Auto-exposure brings the view back towards its target, with the noise of the gain.
-  EXPECT_GT(cv::mean(pair.left)[0], cv::mean(pair.scene_left)[0]);
+  EXPECT_GT(cv::mean(pair.left)[0], before_camera);
 }
 
 TEST(NightTranslator, CameraNoiseIsIndependentBetweenTheViews) {
@@ -70,12 +72,12 @@ TEST(NightTranslator, LampsLightBothViewsAlike) {
   spec.parameters["lamp_spacing_m"] = 8.0;
   const TranslatedPair pair = make_physics_translator("night")->translate(scene, spec, 9);
   // The wall is at d = 20 px: the right view at x - 20 sees the same lit point as the left at x.
+  const cv::Mat left = linear_to_srgb(pair.scene_left), right = linear_to_srgb(pair.scene_right);
   double difference = 0;
   int count = 0;
   for (int v = 0; v < 150; v += 5)
     for (int u = 40; u < 200; u += 5) {
-      difference += std::abs(pair.scene_left.at<cv::Vec3b>(v, u)[0] -
-                             pair.scene_right.at<cv::Vec3b>(v, u - 20)[0]);
+      difference += std::abs(left.at<cv::Vec3b>(v, u)[0] - right.at<cv::Vec3b>(v, u - 20)[0]);
       ++count;
     }
   EXPECT_LT(difference / count, 1.5);

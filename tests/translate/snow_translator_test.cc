@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/dataset_manifest.h"
+#include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/weather_spec.h"
@@ -67,7 +68,8 @@ TEST(SnowTranslator, HeavierSnowHidesMoreOfTheScene) {
   const TranslatedPair heavy = translator->translate(scene, snow(5), 4);
   EXPECT_LT(contrast(heavy.left), contrast(light.left));
   EXPECT_LT(contrast(light.left), contrast(scene.left));
-  EXPECT_GT(cv::mean(heavy.scene_left)[0], cv::mean(scene.left)[0]);  // whiter, before exposure
+  // Whiter, before exposure.
+  EXPECT_GT(cv::mean(linear_to_srgb(heavy.scene_left))[0], cv::mean(scene.left)[0]);
   const TranslatedPair again = translator->translate(scene, snow(5), 4);
   EXPECT_EQ(cv::norm(again.right, heavy.right, cv::NORM_INF), 0.0);
   EXPECT_GT(cv::norm(translator->translate(scene, snow(5), 5).left, heavy.left, cv::NORM_INF), 0.0);

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/procedural_noise.h"
 #include "rose/data/street_scene.h"
+#include "rose/translate/photometry.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/weather_spec.h"
 
@@ -62,6 +65,24 @@ class OverlayTranslator : public Translator {
   }
 };
 
+// Each view's light dimmed by its own factor, as a dark night with mismatched exposures would: the
+// structure the views share is untouched.
+class DimmingTranslator : public Translator {
+ public:
+  std::string id() const override { return "dimming"; }
+  std::string version() const override { return "test"; }
+  bool needs_depth() const override { return false; }
+  TranslatedPair translate(const StereoScene& scene, const WeatherSpec&,
+                           std::uint64_t) const override {
+    TranslatedPair pair;
+    pair.scene_left = cv::Mat3f(srgb_to_linear(scene.left) * 0.02);
+    pair.scene_right = cv::Mat3f(srgb_to_linear(scene.right) * 0.03);
+    pair.left = linear_to_srgb(pair.scene_left);
+    pair.right = linear_to_srgb(pair.scene_right);
+    return pair;
+  }
+};
+
 class StereoConsistencyTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -77,9 +98,10 @@ class StereoConsistencyTest : public ::testing::Test {
     scene_ = make_stereo_scene(stereo);
   }
 
-  double score(const Translator& translator, const std::string& weather) {
+  double score(const Translator& translator, const std::string& weather, int severity = 0) {
     const auto folder = data::default_manifest_folder() / "weather";
-    const WeatherSpec spec = resolve_weather(load_weather_preset(folder / (weather + ".yaml")), 0);
+    const WeatherSpec spec =
+        resolve_weather(load_weather_preset(folder / (weather + ".yaml")), severity);
     return score_consistency(scene_, frame_.disparity, translator.translate(scene_, spec, 17)).score;
   }
 
@@ -99,10 +121,11 @@ TEST_F(StereoConsistencyTest, PhysicsTranslatorsStayConsistentAShiftingOneDoesNo
   // Rain drawn as a 2-D overlay puts every streak at infinite depth: it fails the bound that the
   // physics rain, whose streaks have their depth, keeps.
   EXPECT_GT(score(OverlayTranslator(), "identity"), 2.0);
-  // The identity keeps the clear pair's error: its score is the clear error over the 1-level floor.
+  // The identity keeps the clear pair's mismatch: its score is 1 unless that is below the floor.
   const ConsistencyScore identity = score_consistency(
       scene_, frame_.disparity, make_physics_translator("identity")->translate(scene_, {}, 0));
-  EXPECT_NEAR(identity.score, identity.clear_error / std::max(identity.clear_error, 1.0), 1e-12);
+  EXPECT_GT(identity.clear_mismatch, kMismatchFloor);
+  EXPECT_EQ(identity.score, 1.0);
   EXPECT_EQ(identity.pair_score, identity.score);  // no per-view part
   EXPECT_EQ(identity.left_change, 0.0);
   EXPECT_GT(identity.pixels, frame_.left.total() / 3);
@@ -120,9 +143,32 @@ TEST_F(StereoConsistencyTest, PerViewEffectsRaiseThePairScoreOnly) {
   const ConsistencyScore s = score_consistency(scene_, frame_.disparity, pair);
   EXPECT_LE(s.score, 2.0);
   EXPECT_GT(s.pair_score, 1.5 * s.score);
-  ASSERT_FALSE(pair.off_surface.empty());  // the wet road's reflections are left out
-  EXPECT_GT(cv::countNonZero(pair.off_surface), 0);
+  // The wet road's reflections and the streaks are left out.
+  ASSERT_FALSE(pair.left_off_surface.empty());
+  EXPECT_GT(cv::countNonZero(pair.left_off_surface), 0);
+  EXPECT_GT(cv::countNonZero(pair.right_off_surface), 0);
   EXPECT_LT(s.pixels, make_consistency_reference(scene_, frame_.disparity).pixels);
+}
+
+TEST_F(StereoConsistencyTest, LightAndGainDoNotChangeTheScore) {
+  // Fifty times less light, a different gain per view: the scene-attached part scores as the clear
+  // pair does. The pair as written has lost most of its levels to 8 bits, and scores worse.
+  const ConsistencyScore s = score_consistency(scene_, frame_.disparity,
+                                               DimmingTranslator().translate(scene_, {}, 0));
+  EXPECT_NEAR(s.score, 1.0, 1e-6);
+  EXPECT_GT(s.pair_score, 1.2);
+}
+
+TEST_F(StereoConsistencyTest, OneThresholdMeansTheSameInEveryWeatherAndSeverity) {
+  // Fog and night lower the contrast by orders of magnitude from severity 1 to 5; the score of
+  // their scene-attached part stays near the clear pair's all the same, as the other weathers'.
+  for (const char* weather : {"fog", "rain", "night", "snow"})
+    for (int severity = 1; severity <= 5; ++severity) {
+      const double s = score(*make_physics_translator(weather), weather, severity);
+      std::cout << weather << " " << severity << ": " << s << "\n";
+      EXPECT_GT(s, 0.8) << weather << " " << severity;
+      EXPECT_LT(s, 1.5) << weather << " " << severity;
+    }
 }
 
 TEST_F(StereoConsistencyTest, NoGroundTruthMeansNoScore) {

@@ -12,6 +12,7 @@
 #include "rose/data/path_safety.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/rendition_report.h"
+#include "rose/translate/translator.h"
 #include "rose/data/rendition_store.h"
 #include "test_support.h"
 
@@ -25,8 +26,9 @@ class SynthesisPipelineTest : public ::testing::Test {
  protected:
   void SetUp() override {
     data::StreetSceneOptions options;
-    options.width = 160;
-    options.height = 64;
+    // Large enough that rain's streaks and reflections leave some surface to score.
+    options.width = 320;
+    options.height = 96;
     options.frames = 3;
     data::write_street_scene_dataset(folder_ / "sample", options);
   }
@@ -72,7 +74,7 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   for (const auto& r : rows) {
     const data::CatalogSample& sample = samples.at(r.sample_id);
     EXPECT_EQ(r.translator, r.weather);
-    EXPECT_EQ(r.translator_version, "2");
+    EXPECT_EQ(r.translator_version, make_physics_translator(r.weather)->version());
     ASSERT_TRUE(r.pair_consistency) << r.weather;  // the pair as written, per-view effects in
     EXPECT_GT(*r.pair_consistency, 0.0);
     EXPECT_EQ(r.severity, 3);

@@ -71,7 +71,7 @@ cv::Mat photograph(cv::Mat3f light, const cv::Mat1f& disparity, const CameraView
 // A weather's light in both views (linear RGB, in the units above), before the camera.
 struct StereoLight {
   cv::Mat3f left, right;
-  cv::Mat1b left_off_surface;  // see TranslatedPair::off_surface
+  cv::Mat1b left_off_surface, right_off_surface;  // see TranslatedPair
 };
 
 // Per-view optics between the scene and the sensor (drops on the lens), applied to one view's light

@@ -34,14 +34,17 @@ struct TranslatedPair {
   cv::Mat left;   // CV_8UC3, RGB, the size of the input
   cv::Mat right;
   // The scene-attached part, before the effects each camera has on its own (drops on the lens,
-  // sensor noise, exposure): what stereo consistency is judged on. Empty when the translator does
-  // not separate the two (then the whole pair is judged).
+  // glare, sensor noise, exposure): what stereo consistency is judged on, as CV_32FC3 linear light
+  // (camera_model.h's units) so that dim light keeps its structure. Empty when the translator
+  // does not separate the two (then the whole pair is judged).
   cv::Mat scene_left;
   cv::Mat scene_right;
-  // Left-view pixels (255) whose scene-attached content is not at the surface's depth, such as a
-  // wet road's reflections (they have the mirrored point's disparity): the consistency score,
-  // judged under the surface's GT, leaves them out. Empty: none.
-  cv::Mat1b off_surface;
+  // Pixels (255) of each view whose scene-attached content is not at the surface's depth: a wet
+  // road's reflections (they have the mirrored point's disparity), a lamp's halo (the lamp's),
+  // the streaks of falling drops and flakes (their own): the consistency score,
+  // judged under the surface's GT, leaves them out (their own tests check their disparity).
+  // Empty: none.
+  cv::Mat1b left_off_surface, right_off_surface;
 };
 
 class Translator {
