@@ -8,10 +8,6 @@
 
 namespace rose::testing {
 
-bool python_torch_available() {
-  return run_command("/usr/bin/python3 -c 'import torch'").exit_code == 0;
-}
-
 void torch_save_with_python(const model::StateDict& weights, const std::filesystem::path& path,
                             const std::string& prefix, bool as_training_checkpoint) {
   const std::filesystem::path work = path.string() + ".work";

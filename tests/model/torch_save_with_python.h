@@ -10,9 +10,6 @@
 
 namespace rose::testing {
 
-// Whether /usr/bin/python3 can import torch (scripts/setup installs python3-torch).
-bool python_torch_available();
-
 // Saves `weights` (names with `prefix` prepended) to `path`; with `as_training_checkpoint` inside
 // {"model": state_dict, "optimizer": {}, "step": 5, "epoch": 1}, the released RoSe scripts'
 // layout. Work files go next to `path`. Fails the test when python does.

@@ -138,6 +138,10 @@ CommandResult run_command(const std::string& command_line) {
   return result;
 }
 
+bool python_torch_available() {
+  return run_command("/usr/bin/python3 -c 'import torch'").exit_code == 0;
+}
+
 data::StereoSample kitti2015_sample(const std::string& frame) {
   data::StereoSample sample;
   sample.dataset = "kitti2015";

@@ -62,6 +62,9 @@ struct CommandResult {
 // Runs a shell command line and captures both streams.
 CommandResult run_command(const std::string& command_line);
 
+// Whether /usr/bin/python3 can import torch (scripts/setup installs python3-torch).
+bool python_torch_available();
+
 // Renders `frames` street-scene frames (width x height) into folder/sample and indexes them into a
 // new catalog folder/<catalog_name>.
 std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,

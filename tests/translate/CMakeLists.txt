@@ -5,10 +5,12 @@ foreach(subject
 endforeach()
 
 if(ROSE_WITH_TORCH)
-  rose_add_test(translate_torchscript_translator SOURCES torchscript_translator_test.cc
+  # export_translator_test runs scripts/export_cyclegan_turbo.py and loads what it writes.
+  rose_add_test(translate_torchscript_translator
+                SOURCES torchscript_translator_test.cc export_translator_test.cc
                 DEPS rose::translate ${TORCH_LIBRARIES})
   target_precompile_headers(translate_torchscript_translator_test REUSE_FROM rose_torchscript)
   target_compile_definitions(translate_torchscript_translator_test PRIVATE
-    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>" ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(translate_torchscript_translator_test rose-synth)
 endif()

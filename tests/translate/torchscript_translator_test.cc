@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "rose/data/error.h"
@@ -26,12 +27,23 @@ using testing::TemporaryFolder;
 
 using testing::save_scripted_module;
 
-// -x, after checking that the batch holds whole pairs and is padded to a multiple of 8.
+// -x, after checking that the batch is padded to a multiple of 8.
 const char* const kNegation = R"(
 def forward(self, x):
-    assert x.size(0) % 2 == 0
     assert x.size(2) % 8 == 0 and x.size(3) % 8 == 0
     return -x
+)";
+
+// -x, after checking that the forward holds `images` images.
+std::string negation_of(int images) {
+  return "\ndef forward(self, x):\n    assert x.size(0) == " + std::to_string(images) +
+         "\n    return -x\n";
+}
+
+// Its own random brightness per image: a network with randomness.
+const char* const kRandomBrightness = R"(
+def forward(self, x):
+    return torch.clamp(x * 0.8 + 0.25 * torch.randn([x.size(0), 1, 1, 1]), -1.0, 1.0)
 )";
 
 StereoScene scene_of(const cv::Mat& left, const cv::Mat& right) {
@@ -77,12 +89,12 @@ def forward(self, x):
 
 TEST(TorchScriptTranslator, TranslatesABatchOfPairsInOneForward) {
   TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "batch.pt", R"(
-def forward(self, x):
-    assert x.size(0) == 6
-    return -x
-)", R"({"multiple_of": 8})");
-  const auto loaded = load_torchscript_translator(file, {}, nullptr);
+  // A deterministic network may share a forward between pairs: here all three (--batch 3).
+  const fs::path file = save_scripted_module(folder / "batch.pt", negation_of(6),
+                                             R"({"multiple_of": 8, "deterministic": true})");
+  TorchScriptTranslatorOptions options;
+  options.images_per_forward = 6;
+  const auto loaded = load_torchscript_translator(file, options, nullptr);
   std::vector<StereoScene> scenes;
   for (unsigned i = 0; i < 3; ++i)
     scenes.push_back(scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
@@ -92,6 +104,41 @@ def forward(self, x):
   cv::Mat expected;
   cv::subtract(cv::Scalar::all(255), scenes[2].right, expected);
   EXPECT_EQ(cv::norm(pairs[2].right, expected, cv::NORM_INF), 0.0);
+}
+
+TEST(TorchScriptTranslator, OnTheCpuEachViewHasItsOwnForward) {
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "one.pt", negation_of(1), R"({"multiple_of": 8})");
+  const auto loaded = load_torchscript_translator(file, {}, nullptr);
+  EXPECT_EQ(loaded.preferred_batch, 1u);
+  const cv::Mat image = testing::make_rgb_image(24, 16, 1);
+  EXPECT_NO_THROW(loaded.translator->translate(scene_of(image, image), {}, 1));
+}
+
+TEST(TorchScriptTranslator, APairsBytesDoNotDependOnTheBatchItWasIn) {
+  // A network with randomness, batched however the run formed its batches (a resumed run forms
+  // others): each pair gets the bytes it gets alone.
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "random.pt", kRandomBrightness,
+                                             R"({"multiple_of": 8})");
+  std::vector<StereoScene> scenes;
+  for (unsigned i = 0; i < 3; ++i)
+    scenes.push_back(scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
+  for (const int per_forward : {0, 2, 6}) {
+    TorchScriptTranslatorOptions options;
+    options.images_per_forward = per_forward;
+    const auto loaded = load_torchscript_translator(file, options, nullptr);
+    const auto batched = loaded.translator->translate_batch({&scenes[0], &scenes[1], &scenes[2]},
+                                                            {}, {11, 12, 13});
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      const TranslatedPair alone = loaded.translator->translate(scenes[i], {}, 11 + i);
+      EXPECT_EQ(cv::norm(batched[i].left, alone.left, cv::NORM_INF), 0.0) << per_forward;
+      EXPECT_EQ(cv::norm(batched[i].right, alone.right, cv::NORM_INF), 0.0) << per_forward;
+    }
+    // The draws are the pair's own: another seed, other bytes; the views differ.
+    const TranslatedPair other = loaded.translator->translate(scenes[0], {}, 99);
+    EXPECT_GT(cv::norm(other.left, batched[0].left, cv::NORM_INF), 0.0);
+  }
 }
 
 TEST(TorchScriptTranslator, StereoFuseRestoresConsistencyOfAPerViewNetwork) {
@@ -121,12 +168,20 @@ def forward(self, x):
   const auto fused = load_torchscript_translator(file, fuse, nullptr);
   EXPECT_TRUE(fused.translator->needs_depth());
   EXPECT_NE(plain.translator->version(), fused.translator->version());
-  const double plain_score =
-      score_consistency(scene, frame.disparity, plain.translator->translate(scene, {}, 3)).score;
-  const double fused_score =
-      score_consistency(scene, frame.disparity, fused.translator->translate(scene, {}, 3)).score;
-  std::cout << "consistency score: per-view " << plain_score << ", stereo-fused " << fused_score
-            << '\n';
+  // The median over five draws: one unlucky draw of the two views' brightness can put a large step
+  // at the edge of the fused region.
+  const auto median_score = [&](const LoadedTranslator& loaded) {
+    std::vector<double> scores;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed)
+      scores.push_back(
+          score_consistency(scene, frame.disparity, loaded.translator->translate(scene, {}, seed))
+              .score);
+    std::nth_element(scores.begin(), scores.begin() + 2, scores.end());
+    return scores[2];
+  };
+  const double plain_score = median_score(plain), fused_score = median_score(fused);
+  std::cout << "median consistency score: per-view " << plain_score << ", stereo-fused "
+            << fused_score << '\n';
   EXPECT_GT(plain_score, 3.0);
   EXPECT_LT(fused_score, 0.5 * plain_score);
   // The seed makes the randomness reproducible.
@@ -171,8 +226,10 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
   ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + (folder / "c.db").string() +
                                  " --dataset kitti2015 --root " + (folder / "sample").string())
                 .exit_code, 0);
-  const fs::path good = save_scripted_module(folder / "negate.pt", kNegation,
-                                    R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  // Declared deterministic, as the exporter declares its networks: --batch changes no bytes.
+  const fs::path good = save_scripted_module(
+      folder / "negate.pt", kNegation,
+      R"({"name": "negate", "weather": "inverted", "multiple_of": 8, "deterministic": true})");
   auto result = testing::run_command(synth + " run --quiet --db " + (folder / "c.db").string() +
                                      " --out " + (folder / "out").string() +
                                      " --translator torchscript:" + good.string() + " --batch 2");
@@ -202,9 +259,8 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
   // Another network in the same file: its hash changes the translator's version, so it is redone.
   save_scripted_module(good, R"(
 def forward(self, x):
-    assert x.size(0) % 2 == 0
     return -0.5 * x
-)", R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+)", R"({"name": "negate", "weather": "inverted", "multiple_of": 8, "deterministic": true})");
   result = testing::run_command(run_good);
   EXPECT_NE(result.out.find("synthesised 2 renditions"), std::string::npos) << result.out;
 

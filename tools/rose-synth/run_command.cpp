@@ -44,9 +44,11 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--translator", options->translator,
                       "physics, or torchscript:FILE.pt (an exported image-to-image network)")
       ->capture_default_str();
-  command->add_option("--batch", options->batch, "Pairs per network forward (torchscript)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{4096}))
-      ->capture_default_str();
+  CLI::Option* batch_option =
+      command->add_option("--batch", options->batch,
+                          "Pairs per network forward (torchscript; default: by device, one view "
+                          "per forward on the CPU, 4 pairs per forward on CUDA)")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
   command->add_option("--device", options->device, "cpu, cuda or auto (torchscript)")
       ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->capture_default_str();
@@ -80,7 +82,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Translate the samples with this weather label (e.g. DrivingStereo's sunny)")
       ->capture_default_str();
   command->add_flag("--quiet", options->quiet, "No progress output");
-  command->callback([options, weather_option, shard_option, &context] {
+  command->callback([options, weather_option, shard_option, batch_option, &context] {
     translate::SynthesisOptions synthesis;
     synthesis.output_root = options->out;
     synthesis.batch = options->batch;
@@ -89,6 +91,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       translate::TorchScriptTranslatorOptions network;
       network.device = options->device;
       network.stereo_fuse = options->stereo_fuse;
+      if (batch_option->count()) network.images_per_forward = static_cast<int>(2 * options->batch);
       auto loaded = std::make_shared<translate::LoadedTranslator>(translate::load_torchscript_translator(
           options->translator.substr(torchscript_prefix.size()), network, &std::cerr));
       synthesis.weathers =
@@ -96,6 +99,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       if (synthesis.weathers.size() != 1)
         throw data::UsageError("a torchscript translator makes one weather; give one --weather");
       synthesis.translator_name = loaded->name;
+      if (!batch_option->count()) synthesis.batch = loaded->preferred_batch;
       synthesis.make_translator = [loaded](const std::string&) {
         return std::move(loaded->translator);  // one weather: asked for once
       };
@@ -140,7 +144,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                                                  std::to_string(options->shard.at(1))
                                            : std::string()},
         {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
-        {"batch", options->batch},   {"device", options->device}, {"stereo_fuse", options->stereo_fuse},
+        {"batch", synthesis.batch},  {"device", options->device}, {"stereo_fuse", options->stereo_fuse},
         {"split", options->split},   {"dataset", options->dataset},
         {"source_weather", options->source_weather}, {"translator", options->translator}};
     translate::SynthesisReport report;

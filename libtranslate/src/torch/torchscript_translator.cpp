@@ -1,11 +1,15 @@
 #include "rose/translate/torchscript_translator.h"
 
 #include <algorithm>
+#include <limits>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/error.h"
+#include "rose/data/procedural_noise.h"
 #include "rose/torchscript/torchscript_file.h"
 #include "rose/translate/stereo_fuse.h"
 
@@ -19,7 +23,32 @@ struct NetworkFeeding {
   double low = -1.0, high = 1.0;  // input_range
   int multiple_of = 8;
   std::optional<int> max_side;
+  bool deterministic = false;
 };
+
+// The pairs' views that go through the network together, and the seed of that forward.
+struct Forward {
+  std::vector<std::pair<std::size_t, int>> views;  // (pair within the group, 0 left / 1 right)
+  std::uint64_t seed = 0;
+};
+
+// Chunks of `per_forward` images. A network with randomness never shares a forward between pairs,
+// and each forward of a pair takes a seed of its own from the pair's seed, so its bytes do not
+// depend on which pairs were batched together.
+std::vector<Forward> plan_forwards(std::size_t pairs, int per_forward, bool deterministic,
+                                   const std::vector<std::uint64_t>& pair_seeds) {
+  std::vector<Forward> forwards;
+  const auto size = static_cast<std::size_t>(std::max(1, per_forward));
+  for (std::size_t pair = 0; pair < pairs; ++pair)
+    for (int view = 0; view < 2; ++view) {
+      const bool starts_pair = view == 0 && !deterministic;
+      if (forwards.empty() || forwards.back().views.size() >= size || starts_pair)
+        forwards.push_back(
+            {{}, view == 0 ? pair_seeds[pair] : data::mix_seed(pair_seeds[pair], 1)});
+      forwards.back().views.emplace_back(pair, view);
+    }
+  return forwards;
+}
 
 NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata) {
   NetworkFeeding feeding;
@@ -32,6 +61,7 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
       feeding.high = range[1].get<double>();
     }
     feeding.multiple_of = metadata.value("multiple_of", feeding.multiple_of);
+    feeding.deterministic = metadata.value("deterministic", false);
     if (metadata.contains("max_side") && !metadata["max_side"].is_null())
       feeding.max_side = metadata["max_side"].get<int>();
   } catch (const nlohmann::json::exception& error) {
@@ -48,12 +78,17 @@ class TorchScriptTranslator final : public Translator {
   TorchScriptTranslator(fs::path path, torchscript::TorchScriptFile file, NetworkFeeding feeding,
                         std::string name, TorchScriptTranslatorOptions options)
       : path_(std::move(path)), file_(std::move(file)), feeding_(feeding), name_(std::move(name)),
-        options_(options) {}
+        options_(options),
+        images_per_forward_(options.images_per_forward > 0 ? options.images_per_forward
+                            : file_.device.is_cuda()       ? std::numeric_limits<int>::max()
+                                                           : 1) {}
 
   std::string id() const override { return "torchscript"; }
   std::string version() const override {
     std::string version = name_ + " xxh3:" + file_.content_hash;
     if (options_.stereo_fuse) version += " stereo-fuse:" + std::to_string(options_.fuse_blend_px);
+    // Whether a pair's views share a forward changes a random network's draws.
+    if (!feeding_.deterministic && images_per_forward_ == 1) version += " forward:view";
     return version;
   }
   bool needs_depth() const override { return options_.stereo_fuse; }
@@ -77,18 +112,25 @@ class TorchScriptTranslator final : public Translator {
           group.push_back(i);
           done[i] = true;
         }
-      std::vector<cv::Mat> images;
-      for (const std::size_t i : group) {
-        images.push_back(to_network_size(scenes[i]->left));
-        images.push_back(to_network_size(scenes[i]->right));
+      std::vector<std::uint64_t> group_seeds;
+      for (const std::size_t i : group) group_seeds.push_back(seeds.at(i));
+      for (const Forward& forward : plan_forwards(group.size(), images_per_forward_,
+                                                  feeding_.deterministic, group_seeds)) {
+        std::vector<cv::Mat> images;
+        for (const auto& [k, view] : forward.views) {
+          const StereoScene& scene = *scenes[group[k]];
+          images.push_back(to_network_size(view == 0 ? scene.left : scene.right));
+        }
+        const std::vector<cv::Mat> translated =
+            run_network(images, scenes[first]->left.size(), forward.seed);
+        for (std::size_t n = 0; n < forward.views.size(); ++n) {
+          const auto& [k, view] = forward.views[n];
+          (view == 0 ? pairs[group[k]].left : pairs[group[k]].right) = translated[n];
+        }
       }
-      const std::vector<cv::Mat> translated =
-          run_network(images, scenes[first]->left.size(), seeds.at(first));
       for (std::size_t k = 0; k < group.size(); ++k) {
         const StereoScene& scene = *scenes[group[k]];
         TranslatedPair& pair = pairs[group[k]];
-        pair.left = translated[2 * k];
-        pair.right = translated[2 * k + 1];
         if (options_.stereo_fuse)
           pair.right = fuse_right_view(pair.left, pair.right, scene.right_disparity,
                                        scene.left_ground_truth, options_.fuse_blend_px);
@@ -169,6 +211,7 @@ class TorchScriptTranslator final : public Translator {
   NetworkFeeding feeding_;
   std::string name_;
   TorchScriptTranslatorOptions options_;
+  int images_per_forward_;
   mutable std::mutex forward_mutex_;
 };
 
@@ -187,6 +230,7 @@ LoadedTranslator load_torchscript_translator(const fs::path& path,
   LoadedTranslator loaded;
   loaded.name = file.metadata.value("name", path.stem().string());
   loaded.weather = file.metadata.value("weather", std::string("translated"));
+  loaded.preferred_batch = file.device.is_cuda() ? 4 : 1;
   loaded.translator = std::make_unique<TorchScriptTranslator>(path, std::move(file), feeding,
                                                               loaded.name, options);
   return loaded;
