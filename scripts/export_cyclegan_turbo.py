@@ -8,8 +8,9 @@
 Building the network needs what the toolkit never installs or downloads: PyTorch with diffusers,
 peft and transformers (written for torch 2.1-2.3, diffusers 0.25, peft 0.9, transformers 4.36),
 the img2img-turbo code (github.com/GaParmar/img2img-turbo, its src/ on PYTHONPATH), the SD-Turbo
-weights in the Hugging Face cache and the CycleGAN-Turbo checkpoint (a released --model or your
-own --checkpoint with its --prompt and --direction). What the export does with it:
+weights in the Hugging Face cache and the CycleGAN-Turbo checkpoint (a released --model, which
+img2img-turbo fetches into checkpoints/ unless it is there, or your own --checkpoint with its
+--prompt and --direction). What the export does with it:
 
   * merges every LoRA adapter into its base weights (UNet and the direction's VAE);
   * sets diffusers' classic attention processor, so that a trace made with torch >= 2.0 has no
@@ -187,8 +188,9 @@ def export_translator(module, out, name, weather, height, width, multiple_of=8, 
 
 @contextlib.contextmanager
 def cuda_calls_stay_on_the_cpu():
-    """img2img-turbo builds its model with .cuda() and device="cuda" throughout; on a machine
-    without CUDA those calls are made to keep tensors on the CPU while it is built."""
+    """img2img-turbo builds its model with .cuda() and device="cuda" throughout, and its
+    checkpoints hold CUDA tensors; on a machine without CUDA those calls keep tensors on the CPU
+    while it is built."""
     if torch.cuda.is_available():
         yield
         return
@@ -196,8 +198,8 @@ def cuda_calls_stay_on_the_cpu():
     def on_cpu(device):
         return "cpu" if device is not None and str(device).startswith("cuda") else device
 
-    saved = (torch.Tensor.cuda, torch.nn.Module.cuda, torch.tensor, torch.Tensor.to)
-    original_tensor, original_to = torch.tensor, torch.Tensor.to
+    saved = (torch.Tensor.cuda, torch.nn.Module.cuda, torch.tensor, torch.Tensor.to, torch.load)
+    original_tensor, original_to, original_load = torch.tensor, torch.Tensor.to, torch.load
 
     def tensor(*args, **kwargs):
         kwargs["device"] = on_cpu(kwargs.get("device"))
@@ -209,13 +211,17 @@ def cuda_calls_stay_on_the_cpu():
             kwargs["device"] = on_cpu(kwargs["device"])
         return original_to(self, *args, **kwargs)
 
+    def load(*args, **kwargs):
+        kwargs.setdefault("map_location", "cpu")
+        return original_load(*args, **kwargs)
+
     torch.Tensor.cuda = lambda self, *args, **kwargs: self
     torch.nn.Module.cuda = lambda self, *args, **kwargs: self
-    torch.tensor, torch.Tensor.to = tensor, to
+    torch.tensor, torch.Tensor.to, torch.load = tensor, to, load
     try:
         yield
     finally:
-        torch.Tensor.cuda, torch.nn.Module.cuda, torch.tensor, torch.Tensor.to = saved
+        torch.Tensor.cuda, torch.nn.Module.cuda, torch.tensor, torch.Tensor.to, torch.load = saved
 
 
 def merge_lora(module):

@@ -108,10 +108,15 @@ class BuiltForCuda(torch.nn.Module):
 
 
 if not torch.cuda.is_available():
+    saved = os.path.join(folder, "state.pt")
+    torch.save({"step": torch.tensor([999])}, saved)
     with exporter.cuda_calls_stay_on_the_cpu():
         built = BuiltForCuda()
+        loaded = torch.load(saved)
     assert built.step.device.type == "cpu" and built.scale.device.type == "cpu"
-    assert torch.Tensor.cuda is not None and torch.tensor(1).device.type == "cpu"
+    assert loaded["step"].device.type == "cpu"
+    os.remove(saved)
+    assert torch.tensor(1).device.type == "cpu"
     try:
         torch.zeros(1).cuda()
     except (AssertionError, RuntimeError):

@@ -15,7 +15,9 @@
 // correlate and does. The pair's mismatch is the mean of 1 - rho over the blocks, weighted by the
 // clear pair's own contrast in each block (the geometric mean of its two views' standard
 // deviations: the same weights for every weather of a sample, and textureless blocks, where rho
-// says nothing, count little). The consistency score is the adverse mismatch over the clear
+// says nothing, count little). A block where neither view varies by more than 0.1 % of its mean
+// light (deep in a thick fog) has nothing a matcher could use and is not judged. The consistency
+// score is the adverse mismatch over the clear
 // pair's (floored at kMismatchFloor): 1 means the translation kept the correspondence as it was,
 // in any weather; a translator that moves content per view scores several times higher.
 //
