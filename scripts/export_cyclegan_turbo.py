@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Export a CycleGAN-Turbo (img2img-turbo) translator to a TorchScript file rose-synth loads.
+r"""Export a CycleGAN-Turbo (img2img-turbo) translator to a TorchScript file rose-synth loads.
 
     python3 scripts/export_cyclegan_turbo.py --model day_to_night --weather night \
         --height 384 --width 1280 --out day_to_night.pt
@@ -311,7 +311,8 @@ def build_cyclegan_turbo(args):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--model", choices=RELEASED_MODELS, help="a released CycleGAN-Turbo")
     source.add_argument("--checkpoint", help="your own CycleGAN-Turbo .pkl")
@@ -336,6 +337,11 @@ def main(argv=None):
                                      args.width, multiple_of, args.max_side, args.device,
                                      args.half)
     except ExportError as error:
+        sys.exit(f"export_cyclegan_turbo: {error}")
+    except ImportError as error:
+        sys.exit(f"export_cyclegan_turbo: {error}; building CycleGAN-Turbo needs diffusers, peft, "
+                 "transformers and img2img-turbo's src/ on PYTHONPATH (see --help)")
+    except OSError as error:
         sys.exit(f"export_cyclegan_turbo: {error}")
     print(f"wrote {args.out}: {json.dumps(metadata)}")
 
