@@ -73,8 +73,9 @@ int main(int argc, char** argv) {
   // The camera model on its own, per pair, on the first frame's clear light.
   const rose::translate::StereoScene scene = rose::translate::make_stereo_scene(
       rose::data::to_stereo_frame(rose::data::render_street_scene({}, 0)));
-  const rose::translate::StereoLight light{rose::translate::srgb_to_linear(scene.left),
-                                           rose::translate::srgb_to_linear(scene.right), {}};
+  rose::translate::StereoLight light;
+  light.left = rose::translate::srgb_to_linear(scene.left);
+  light.right = rose::translate::srgb_to_linear(scene.right);
   const auto presets = rose::data::default_manifest_folder() / "weather";
   const auto fog = rose::translate::resolve_weather(
       rose::translate::load_weather_preset(presets / "fog.yaml"), 0);

@@ -214,6 +214,56 @@ const std::vector<const char*> kMigrations = {
     R"sql(
       ALTER TABLE renditions ADD COLUMN pair_consistency REAL;
     )sql",
+    // 9: a rendition's identity is its folder, which names the weather, the severity and, for a
+    // network, the translator: two networks for the same weather (both at severity 0) no longer
+    // replace each other's rows. SQLite cannot change a constraint in place, so the table is
+    // rebuilt with its row ids (benchmark items refer to them). Failed rows from before schema 5
+    // have no folder; they get the one their weather and severity would have at another default,
+    // which no other row of the old (sample, weather, severity) key can hold.
+    R"sql(
+      CREATE TABLE renditions_by_folder (
+        id INTEGER PRIMARY KEY,
+        sample_id INTEGER NOT NULL REFERENCES samples(id) ON DELETE CASCADE,
+        weather TEXT NOT NULL,
+        severity INTEGER NOT NULL,
+        status TEXT NOT NULL CHECK (status IN ('done', 'failed', 'rejected')),
+        sample_revision INTEGER NOT NULL,
+        translator TEXT NOT NULL,
+        translator_version TEXT NOT NULL,
+        parameters_json TEXT NOT NULL,
+        seed INTEGER NOT NULL,
+        output_root TEXT,
+        left_path TEXT,
+        right_path TEXT,
+        left_hash TEXT,
+        right_hash TEXT,
+        consistency REAL,
+        left_change REAL,
+        problem TEXT,
+        run_id INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+        sample_fingerprint INTEGER NOT NULL DEFAULT 0,
+        recipe_hash TEXT NOT NULL DEFAULT '',
+        folder TEXT NOT NULL,
+        split_label TEXT NOT NULL DEFAULT '',
+        pair_consistency REAL,
+        UNIQUE (sample_id, folder));
+      INSERT INTO renditions_by_folder (
+          id, sample_id, weather, severity, status, sample_revision, translator,
+          translator_version, parameters_json, seed, output_root, left_path, right_path,
+          left_hash, right_hash, consistency, left_change, problem, run_id, created_at,
+          sample_fingerprint, recipe_hash, folder, split_label, pair_consistency)
+        SELECT id, sample_id, weather, severity, status, sample_revision, translator,
+          translator_version, parameters_json, seed, output_root, left_path, right_path,
+          left_hash, right_hash, consistency, left_change, problem, run_id, created_at,
+          sample_fingerprint, recipe_hash,
+          CASE WHEN folder != '' THEN folder ELSE weather || '_s' || severity END,
+          split_label, pair_consistency
+        FROM renditions;
+      DROP TABLE renditions;
+      ALTER TABLE renditions_by_folder RENAME TO renditions;
+      CREATE INDEX renditions_by_weather ON renditions (weather, status);
+    )sql",
 };
 
 }  // namespace

@@ -1,5 +1,10 @@
 #include "rose/data/rendition_name.h"
 
+#include <algorithm>
+#include <cctype>
+
+#include "rose/data/error.h"
+
 namespace rose::data {
 
 namespace {
@@ -7,6 +12,13 @@ namespace {
 RenditionName qualified(const std::string& weather, const std::string& qualifier) {
   if (qualifier.empty()) return {weather, "syn-" + weather};
   return {weather + "_" + qualifier, "syn-" + weather + "-" + qualifier};
+}
+
+// "s" and digits: how preset_rendition_name qualifies a severity.
+bool reads_as_severity(const std::string& qualifier) {
+  return qualifier.size() > 1 && qualifier[0] == 's' &&
+         std::all_of(qualifier.begin() + 1, qualifier.end(),
+                     [](unsigned char c) { return std::isdigit(c) != 0; });
 }
 
 }  // namespace
@@ -18,6 +30,11 @@ RenditionName preset_rendition_name(const std::string& weather, int severity,
 
 RenditionName network_rendition_name(const std::string& weather,
                                      const std::string& translator_name) {
+  if (translator_name.empty()) throw UsageError("a network translator needs a name");
+  if (reads_as_severity(translator_name))
+    throw UsageError("the translator's name '" + translator_name + "' reads as a severity (" +
+                     weather + "_" + translator_name + " is the folder of " + weather +
+                     " at severity " + translator_name.substr(1) + "); give it another name");
   return qualified(weather, translator_name);
 }
 

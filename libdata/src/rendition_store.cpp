@@ -12,14 +12,14 @@ namespace rose::data {
 namespace {
 
 // The columns a rendition is written with, in the order of record()'s bindings, and what an
-// upsert of the same (sample, weather, severity) replaces: shared by record() and merge_shard().
+// upsert of the same (sample, folder) replaces: shared by record() and merge_shard().
 const std::string kWrittenColumns =
     "sample_id, weather, severity, status, sample_revision, translator, translator_version, "
     "parameters_json, seed, output_root, left_path, right_path, left_hash, right_hash, "
     "consistency, left_change, problem, run_id, folder, sample_fingerprint, recipe_hash, "
     "split_label, pair_consistency, created_at";
 const std::string kUpsert =
-    " ON CONFLICT (sample_id, weather, severity) DO UPDATE SET status = excluded.status, "
+    " ON CONFLICT (sample_id, folder) DO UPDATE SET status = excluded.status, "
     "sample_revision = excluded.sample_revision, translator = excluded.translator, "
     "translator_version = excluded.translator_version, "
     "parameters_json = excluded.parameters_json, seed = excluded.seed, "
@@ -66,6 +66,9 @@ RenditionStore::RenditionStore(Catalog& catalog)
 RenditionStore::~RenditionStore() = default;
 
 void RenditionStore::record(const RenditionRecord& r) {
+  if (r.folder.empty())
+    throw std::invalid_argument("a rendition of sample " + std::to_string(r.sample_id) +
+                                " has no folder, which is its identity");
   SQLite::Statement& s = *upsert_;
   s.tryReset();
   s.clearBindings();
@@ -108,14 +111,13 @@ bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
 
 std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
   SQLite::Statement query(catalog_.database(),
-                          "SELECT sample_id, weather, severity, status, sample_fingerprint, "
-                          "recipe_hash FROM renditions");
+                          "SELECT sample_id, folder, status, sample_fingerprint, recipe_hash "
+                          "FROM renditions");
   std::map<RenditionKey, RecordedRendition> rows;
   while (query.executeStep())
-    rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString(),
-          query.getColumn(2).getInt()}] = {
-        rendition_status_from_name(query.getColumn(3).getString()),
-        from_stored_integer(query.getColumn(4).getInt64()), query.getColumn(5).getString()};
+    rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString()}] = {
+        rendition_status_from_name(query.getColumn(2).getString()),
+        from_stored_integer(query.getColumn(3).getInt64()), query.getColumn(4).getString()};
   return rows;
 }
 
@@ -127,7 +129,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
       "right_hash, consistency, left_change, problem, run_id, folder, sample_fingerprint, "
       "recipe_hash, split_label, pair_consistency FROM renditions " +
           std::string(weather ? "WHERE weather = ?1 " : "") +
-          "ORDER BY weather, sample_id, severity");
+          "ORDER BY weather, sample_id, severity, folder");
   if (weather) query.bind(1, *weather);
   std::vector<RenditionRecord> rows;
   while (query.executeStep()) {

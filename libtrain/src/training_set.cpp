@@ -70,10 +70,17 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
   std::vector<data::CatalogSample> rows =
       catalog.samples({selection.dataset, selection.split, std::string("clear")});
   const std::set<std::string> wanted(selection.weathers.begin(), selection.weathers.end());
+  // What a rendition was asked for as: its split label ("syn-night-turbo": one network's
+  // renditions) or its weather ("night": all of them); empty when it was not asked for.
+  const auto asked_as = [&](const data::RenditionRecord& record) {
+    if (wanted.count(record.split_label)) return record.split_label;
+    if (wanted.count(record.weather)) return record.weather;
+    return std::string();
+  };
   std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
   if (has_weathers_)
     for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
-      if (record.status == data::RenditionStatus::kDone && wanted.count(record.weather))
+      if (record.status == data::RenditionStatus::kDone && !asked_as(record).empty())
         renditions[record.sample_id].push_back(std::move(record));
 
   for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;
@@ -91,7 +98,7 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
       if (entry.renditions.empty()) continue;  // no adverse copy of this sample yet
       std::set<std::string> seen;
       for (const data::RenditionRecord& record : entry.renditions)
-        if (seen.insert(record.weather).second) ++per_weather_[record.weather];
+        if (seen.insert(asked_as(record)).second) ++per_weather_[asked_as(record)];
     }
     if (!adapters_.count(entry.row.sample.dataset))
       adapters_[entry.row.sample.dataset] = data::make_dataset_adapter(entry.row.sample.dataset);
@@ -109,7 +116,7 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
   if (!missing.empty())
     throw data::FileError(catalog_path_,
                           "no finished renditions of " + join(missing) + " for the selected samples" +
-                              where + "; run rose-synth run --weather " + join(missing) + " first");
+                              where + "; run rose-synth run for them first (rose-synth status lists what there is)");
   if (entries_.empty())
     throw data::FileError(catalog_path_,
                           without_truth > 0 ? "none of the selected samples has ground truth, which "

@@ -73,6 +73,7 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
         text << nlohmann::json{{"sample_id", r.sample_id},
                                {"weather", r.weather},
                                {"severity", r.severity},
+                               {"split_label", r.split_label},
                                {"left", left.string()},
                                {"right", right.string()},
                                {"disparity", disparity ? nlohmann::json((row.root / *disparity).string())

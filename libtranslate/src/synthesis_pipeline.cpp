@@ -303,7 +303,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       item.recipe = rendition_recipe_hash(*job.translator, job.spec, item.seed, resolved_output,
                                           item_folder(item), options.format,
                                           options.max_inconsistency);
-      const auto known = recorded.find({row.sample.id, job.spec.weather, job.spec.severity});
+      const auto known = recorded.find({row.sample.id, job.name.folder});
       const bool finished = known != recorded.end() &&
                             data::is_current(known->second, row, item.recipe);
       if (finished && !options.force) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "rose/data/error.h"
+
 namespace rose::data {
 namespace {
 
@@ -14,6 +16,15 @@ TEST(RenditionName, FolderAndLabelComeFromTheSameParts) {
   EXPECT_EQ(preset_rendition_name("rain", 1, 3).split_label, "syn-rain-s1");
   EXPECT_EQ(network_rendition_name("night", "turbo").folder, "night_turbo");
   EXPECT_EQ(network_rendition_name("night", "turbo").split_label, "syn-night-turbo");
+}
+
+TEST(RenditionName, ANetworkNameThatReadsAsASeverityIsRefused) {
+  // night_s5 is the physics night at severity 5: a network of that name would share its folder.
+  EXPECT_THROW(network_rendition_name("night", "s5"), UsageError);
+  EXPECT_THROW(network_rendition_name("night", ""), UsageError);
+  EXPECT_EQ(network_rendition_name("night", "s").folder, "night_s");
+  EXPECT_EQ(network_rendition_name("night", "s5x").folder, "night_s5x");
+  EXPECT_EQ(network_rendition_name("night", "sd-turbo").split_label, "syn-night-sd-turbo");
 }
 
 }  // namespace

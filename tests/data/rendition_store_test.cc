@@ -1,11 +1,13 @@
-// The renditions table: what is recorded reads back field for field, what counts as current, how
-// shard catalogs merge, and how rows of an older schema get their split labels.
+// The renditions table: what is recorded reads back field for field, a rendition's identity (its
+// folder), what counts as current, how shard catalogs merge, and how rows of older schemas get
+// their split labels and their identity.
 
 #include "rose/data/rendition_store.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
+#include <set>
 #include <stdexcept>
 
 #include "rose/data/error.h"
@@ -29,9 +31,9 @@ std::vector<std::int64_t> index_frames(Catalog& catalog, const fs::path& root,
   return ids;
 }
 
-RenditionRecord done_record(std::int64_t sample_id, const std::string& weather, int severity,
-                            int default_severity = 3) {
-  const RenditionName name = preset_rendition_name(weather, severity, default_severity);
+// A finished rendition written under `name` (its folder and split label).
+RenditionRecord named_record(std::int64_t sample_id, const std::string& weather, int severity,
+                             const RenditionName& name) {
   RenditionRecord r;
   r.sample_id = sample_id;
   r.weather = weather;
@@ -53,6 +55,12 @@ RenditionRecord done_record(std::int64_t sample_id, const std::string& weather, 
   r.consistency = 0.25;
   r.left_change = 12.5;
   return r;
+}
+
+RenditionRecord done_record(std::int64_t sample_id, const std::string& weather, int severity,
+                            int default_severity = 3) {
+  return named_record(sample_id, weather, severity,
+                      preset_rendition_name(weather, severity, default_severity));
 }
 
 TEST(RenditionStore, ARecordReadsBackFieldForField) {
@@ -87,7 +95,7 @@ TEST(RenditionStore, ARecordReadsBackFieldForField) {
   EXPECT_EQ(read.left_change, 12.5);
   EXPECT_EQ(read.problem, "");
 
-  // The same (sample, weather, severity) replaces the row and keeps its id.
+  // The same (sample, folder) replaces the row and keeps its id.
   RenditionRecord failed = written;
   failed.status = RenditionStatus::kFailed;
   failed.consistency.reset();
@@ -102,6 +110,38 @@ TEST(RenditionStore, ARecordReadsBackFieldForField) {
   EXPECT_TRUE(store.all("rain").empty());
 }
 
+// A network's renditions are all at severity 0; its name, in the folder, tells them apart.
+RenditionRecord network_record(std::int64_t sample_id, const std::string& weather,
+                               const std::string& network) {
+  RenditionRecord r =
+      named_record(sample_id, weather, 0, network_rendition_name(weather, network));
+  r.translator = "torchscript";
+  return r;
+}
+
+TEST(RenditionStore, TwoNetworksForOneWeatherKeepTheirOwnRows) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto ids = index_frames(catalog, folder / "kitti", {"000000_10"});
+  RenditionStore store(catalog);
+  store.record(network_record(ids[0], "night", "turbo"));
+  RenditionRecord other = network_record(ids[0], "night", "unit");
+  other.recipe_hash = "def456";
+  store.record(other);
+  store.record(done_record(ids[0], "night", 3));  // the physics night beside them
+  const std::vector<RenditionRecord> rows = store.all("night");
+  ASSERT_EQ(rows.size(), 3u);
+  std::set<std::string> labels;
+  for (const RenditionRecord& r : rows) labels.insert(r.split_label);
+  EXPECT_EQ(labels, (std::set<std::string>{"syn-night", "syn-night-turbo", "syn-night-unit"}));
+  const auto recorded = store.recorded();
+  EXPECT_EQ(recorded.at({ids[0], "night_turbo"}).recipe_hash, "abc123");
+  EXPECT_EQ(recorded.at({ids[0], "night_unit"}).recipe_hash, "def456");
+  RenditionRecord nameless = other;
+  nameless.folder.clear();
+  EXPECT_THROW(store.record(nameless), std::invalid_argument);
+}
+
 TEST(RenditionStore, CurrentMeansNotFailedSameFilesSameRecipe) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
@@ -111,7 +151,7 @@ TEST(RenditionStore, CurrentMeansNotFailedSameFilesSameRecipe) {
   RenditionRecord record = done_record(ids[0], "rain", 3);
   record.sample_fingerprint = row.fingerprint;
   store.record(record);
-  const RecordedRendition recorded = store.recorded().at({ids[0], "rain", 3});
+  const RecordedRendition recorded = store.recorded().at({ids[0], "rain"});
   EXPECT_TRUE(is_current(recorded, row, "abc123"));
   EXPECT_FALSE(is_current(recorded, row, "another recipe"));
   CatalogSample changed = row;
@@ -194,6 +234,77 @@ TEST(RenditionStore, RowsOfSchemaSixGetTheirSplitLabelsFromTheirFolders) {
   EXPECT_EQ(labels.at("fog"), "syn-fog");
   EXPECT_EQ(labels.at("rain_s5"), "syn-rain-s5");
   EXPECT_EQ(labels.at("night_turbo"), "syn-night-turbo");
+}
+
+TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
+  TemporaryFolder folder;
+  const fs::path path = folder / "old.db";
+  std::vector<std::int64_t> ids;
+  {
+    Catalog catalog(path);
+    ids = index_frames(catalog, folder / "kitti", {"a", "b"});
+  }
+  {
+    // The renditions table as schema 8 had it: unique per (sample, weather, severity), and a
+    // failure from before schema 5 without a folder.
+    SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
+    db.exec(R"sql(
+      DROP TABLE renditions;
+      CREATE TABLE renditions (id INTEGER PRIMARY KEY,
+        sample_id INTEGER NOT NULL REFERENCES samples(id) ON DELETE CASCADE,
+        weather TEXT NOT NULL, severity INTEGER NOT NULL,
+        status TEXT NOT NULL CHECK (status IN ('done', 'failed', 'rejected')),
+        sample_revision INTEGER NOT NULL, translator TEXT NOT NULL,
+        translator_version TEXT NOT NULL, parameters_json TEXT NOT NULL, seed INTEGER NOT NULL,
+        output_root TEXT, left_path TEXT, right_path TEXT, left_hash TEXT, right_hash TEXT,
+        consistency REAL, left_change REAL, problem TEXT,
+        run_id INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+        created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+        UNIQUE (sample_id, weather, severity));
+      CREATE INDEX renditions_by_weather ON renditions (weather, status);
+      ALTER TABLE renditions ADD COLUMN sample_fingerprint INTEGER NOT NULL DEFAULT 0;
+      ALTER TABLE renditions ADD COLUMN recipe_hash TEXT NOT NULL DEFAULT '';
+      ALTER TABLE renditions ADD COLUMN folder TEXT NOT NULL DEFAULT '';
+      ALTER TABLE renditions ADD COLUMN split_label TEXT NOT NULL DEFAULT '';
+      ALTER TABLE renditions ADD COLUMN pair_consistency REAL;
+      PRAGMA user_version = 8;
+    )sql");
+    SQLite::Statement insert(
+        db, "INSERT INTO renditions (id, sample_id, weather, severity, status, sample_revision, "
+            "translator, translator_version, parameters_json, seed, folder, split_label, "
+            "pair_consistency) VALUES (?1, ?2, ?3, ?4, ?5, 1, 't', '1', '{}', 7, ?6, ?7, ?8)");
+    const auto add = [&](int id, std::int64_t sample, const char* weather, int severity,
+                         const char* status, const char* folder_name, const char* label) {
+      insert.reset();
+      insert.bind(1, id);
+      insert.bind(2, sample);
+      insert.bind(3, weather);
+      insert.bind(4, severity);
+      insert.bind(5, status);
+      insert.bind(6, folder_name);
+      insert.bind(7, label);
+      insert.bind(8, 1.5);
+      insert.exec();
+    };
+    add(40, ids[0], "night", 0, "done", "night_turbo", "syn-night-turbo");
+    add(41, ids[0], "fog", 3, "done", "fog", "syn-fog");
+    add(42, ids[1], "rain", 2, "failed", "", "");
+  }
+  Catalog catalog(path);
+  EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
+  RenditionStore store(catalog);
+  std::map<std::string, RenditionRecord> by_folder;
+  for (RenditionRecord& r : store.all()) by_folder[r.folder] = std::move(r);
+  ASSERT_EQ(by_folder.size(), 3u);
+  EXPECT_EQ(by_folder.at("night_turbo").id, 40);  // benchmark items refer to these ids
+  EXPECT_EQ(by_folder.at("fog").id, 41);
+  EXPECT_EQ(by_folder.at("fog").pair_consistency, 1.5);
+  EXPECT_EQ(by_folder.at("rain_s2").id, 42);
+  EXPECT_EQ(by_folder.at("rain_s2").status, RenditionStatus::kFailed);
+  // A second network for night now has a row of its own.
+  store.record(network_record(ids[0], "night", "unit"));
+  EXPECT_EQ(store.all("night").size(), 2u);
+  EXPECT_EQ(store.recorded().count({ids[0], "night_turbo"}), 1u);
 }
 
 }  // namespace

@@ -123,8 +123,8 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
   ASSERT_EQ(exported.exit_code, 0) << exported.err;
   const std::string lines = testing::read_bytes(folder_ / "r.jsonl");
   const auto first = nlohmann::json::parse(lines.substr(0, lines.find('\n')));
-  for (const char* key : {"sample_id", "weather", "severity", "left", "right", "disparity",
-                          "clear_left", "clear_right"})
+  for (const char* key : {"sample_id", "weather", "severity", "split_label", "left", "right",
+                          "disparity", "clear_left", "clear_right"})
     EXPECT_TRUE(first.contains(key)) << key;
   EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 30);
   EXPECT_TRUE(fs::path(first["left"].get<std::string>()).is_absolute());

@@ -76,6 +76,36 @@ TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
   EXPECT_TRUE(torch::equal(example.adverse_left, example.clear_left));
 }
 
+TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
+  translate::SynthesisOptions synthesis;
+  synthesis.output_root = folder_ / "adverse";
+  synthesis.weathers = {"fog"};
+  synthesis.severity = 5;  // fog_s5 beside fog (the preset's default severity)
+  synthesis.preset_folder = data::default_manifest_folder() / "weather";
+  synthesis.jobs = 1;
+  translate::run_synthesis(*catalog_, synthesis);
+  fs::remove_all(folder_ / "adverse/fog");  // any draw of the default fog would now throw
+
+  const TrainingSet severe(*catalog_, {std::nullopt, std::nullopt, {"syn-fog-s5"}, false});
+  EXPECT_EQ(severe.size(), 3u);
+  EXPECT_EQ(severe.renditions_per_weather().at("syn-fog-s5"), 3u);
+  for (std::size_t epoch = 0; epoch < 8; ++epoch)
+    for (std::size_t index = 0; index < severe.size(); ++index)
+      EXPECT_EQ(severe.load(index, epoch, 7, options()).weather, "fog");
+
+  // The weather's name takes both folders: some draw reads the removed default fog.
+  const TrainingSet both(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false});
+  EXPECT_EQ(both.renditions_per_weather().at("fog"), 3u);
+  bool read_the_default = false;
+  for (std::size_t epoch = 0; epoch < 8 && !read_the_default; ++epoch)
+    for (std::size_t index = 0; index < both.size(); ++index) try {
+        both.load(index, epoch, 7, options());
+      } catch (const data::FileError&) {
+        read_the_default = true;
+      }
+  EXPECT_TRUE(read_the_default);
+}
+
 TEST_F(TrainingSetTest, MissingRenditionsAndSmallImagesAreClearErrors) {
   try {
     TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false});

@@ -8,9 +8,10 @@ if(ROSE_WITH_TORCH)
   # export_translator_test runs scripts/export_cyclegan_turbo.py and loads what it writes.
   rose_add_test(translate_torchscript_translator
                 SOURCES torchscript_translator_test.cc export_translator_test.cc
-                DEPS rose::translate ${TORCH_LIBRARIES})
+                DEPS rose::translate nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
   target_precompile_headers(translate_torchscript_translator_test REUSE_FROM rose_torchscript)
   target_compile_definitions(translate_torchscript_translator_test PRIVATE
-    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>" ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(translate_torchscript_translator_test rose-synth)
+    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>"
+    ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(translate_torchscript_translator_test rose-synth rose-bench)
 endif()

@@ -1,12 +1,15 @@
 // The TorchScript translator on modules the test defines, scripts and saves itself: exact
 // normalisation, padding on odd sizes and cropping back (y = -x), downscaling to max_side, batches,
-// stereo fusion against a network with per-call randomness, and broken modules (also through
-// rose-synth run, which records them as failed and exits 3).
+// stereo fusion against a network with per-call randomness, broken modules (also through
+// rose-synth run, which records them as failed and exits 3), and two networks for one weather
+// side by side in the catalog and in rose-bench.
 
 #include "rose/translate/torchscript_translator.h"
 
 #include <gtest/gtest.h>
 #include <torch/script.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <iostream>
@@ -274,6 +277,60 @@ def forward(self, x):
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find(broken.string()), std::string::npos) << result.err;
   EXPECT_NE(result.out.find("2 failed"), std::string::npos) << result.out;
+}
+
+TEST(TorchScriptTranslator, TwoNetworksForOneWeatherKeepTheirOwnRenditionsAndLabels) {
+  TemporaryFolder folder;
+  const std::string synth = ROSE_SYNTH_EXECUTABLE;
+  const std::string db = (folder / "c.db").string();
+  ASSERT_EQ(testing::run_command(synth + " sample --out " + (folder / "sample").string() +
+                                 " --frames 2 --size 160x64").exit_code, 0);
+  ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + db + " --dataset kitti2015 " +
+                                 "--root " + (folder / "sample").string()).exit_code, 0);
+  const fs::path negate = save_scripted_module(
+      folder / "negate.pt", kNegation,
+      R"({"name": "negate", "weather": "night", "multiple_of": 8, "deterministic": true})");
+  const fs::path halve = save_scripted_module(folder / "halve.pt", R"(
+def forward(self, x):
+    return 0.5 * x - 0.5
+)", R"({"name": "halve", "weather": "night", "multiple_of": 8, "deterministic": true})");
+  const auto run_network = [&](const fs::path& network) {
+    return testing::run_command(synth + " run --quiet --db " + db + " --out " +
+                                (folder / "out").string() + " --translator torchscript:" +
+                                network.string());
+  };
+  auto result = run_network(negate);
+  EXPECT_NE(result.out.find("synthesised 2 renditions"), std::string::npos) << result.out;
+  result = run_network(halve);
+  EXPECT_NE(result.out.find("synthesised 2 renditions"), std::string::npos) << result.out;
+  // The second network did not take the first one's rows: nothing of the first is redone.
+  result = run_network(negate);
+  EXPECT_NE(result.out.find("synthesised 0 renditions, 0 rejected, 0 failed, 2 already done"),
+            std::string::npos) << result.out;
+
+  result = testing::run_command(synth + " status --json --db " + db);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json status = nlohmann::json::parse(result.out)["renditions"];
+  for (const char* name : {"night_negate", "night_halve"}) {
+    ASSERT_TRUE(status.contains(name)) << status.dump();
+    EXPECT_EQ(status[name]["done"], 2) << name;
+    EXPECT_EQ(status[name]["translator"], "torchscript") << name;
+  }
+
+  // rose-bench scores each under its own label (requiring both fails if one is missing).
+  result = testing::run_command(std::string(ROSE_BENCH_EXECUTABLE) + " run --quiet --db " + db +
+                                " --predictor sgbm --name both --weather "
+                                "syn-night-negate,syn-night-halve");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("scored 4 pairs, 0 failed"), std::string::npos) << result.out;
+
+  // A network whose name reads as a severity would share the physics weather's folder.
+  const fs::path severity_like = save_scripted_module(
+      folder / "s5.pt", kNegation, R"({"name": "s5", "weather": "night", "multiple_of": 8})");
+  result = run_network(severity_like);
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("reads as a severity"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(folder / "out/night_s5"));
 }
 
 }  // namespace

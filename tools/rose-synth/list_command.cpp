@@ -44,6 +44,7 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
                        {"frame", sample->sample.frame},
                        {"weather", r.weather},
                        {"severity", r.severity},
+                       {"split_label", r.split_label},
                        {"status", data::rendition_status_name(r.status)},
                        {"translator", r.translator},
                        {"translator_version", r.translator_version},
@@ -95,7 +96,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
                     "One JSON array of objects with the keys id, dataset, split, sequence, frame, "
                     "weather, left, right, disparity, width, height, calib, root (with "
                     "--renditions: id, sample_id, dataset, split, frame, weather, severity, "
-                    "status, translator, translator_version, consistency, output_root, left, "
+                    "split_label, status, translator, translator_version, consistency, output_root, left, "
                     "right, problem)");
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);

@@ -16,7 +16,9 @@ struct RenditionName {
 // A physics weather: its name at the preset's default severity, qualified by "s<k>" at another.
 RenditionName preset_rendition_name(const std::string& weather, int severity, int default_severity);
 
-// A network translator (no presets, no severities): qualified by the translator's name.
+// A network translator (no presets, no severities): qualified by the translator's name, which is
+// what tells two networks for one weather apart. Throws UsageError for an empty name or one that
+// reads as a severity qualifier ("s5"), whose folder a physics weather would share.
 RenditionName network_rendition_name(const std::string& weather,
                                      const std::string& translator_name);
 

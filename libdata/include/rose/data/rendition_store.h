@@ -1,6 +1,6 @@
 #pragma once
 
-// The catalog's renditions table: one row per (sample, weather, severity), with what made it
+// The catalog's renditions table: one row per (sample, folder), with what made it
 // (translator, version, parameters, seed), where it is (output root and relative paths), its
 // checksums and its stereo-consistency score, or the reason it failed.
 
@@ -9,7 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "rose/data/catalog.h"
@@ -39,7 +39,7 @@ struct RenditionRecord {
   std::string parameters_json = "{}";
   std::uint64_t seed = 0;
   std::string output_root;        // absolute
-  std::string folder;             // of its weather below output_root ("fog", "fog_s5", ...)
+  std::string folder;             // below output_root, its identity: rendition_name.h
   std::string split_label;        // what it is scored under ("syn-fog", ...): rendition_name.h
   std::uint64_t sample_fingerprint = 0;  // of the sample's files it was made from
   std::string recipe_hash;        // of everything else that determines its bytes
@@ -54,7 +54,9 @@ struct RenditionRecord {
   std::int64_t run_id = 0;
 };
 
-using RenditionKey = std::tuple<std::int64_t, std::string, int>;  // sample, weather, severity
+// A rendition's identity: its sample and its folder, which names the weather, the severity and,
+// for a network, the translator (rendition_name.h), so that two networks for one weather coexist.
+using RenditionKey = std::pair<std::int64_t, std::string>;
 
 // What decides whether a recorded rendition is still current.
 struct RecordedRendition {
@@ -78,9 +80,9 @@ class RenditionStore {
   explicit RenditionStore(Catalog& catalog);
   ~RenditionStore();
 
-  // Inserts or replaces the row of (sample, weather, severity).
+  // Inserts or replaces the row of (sample, folder).
   void record(const RenditionRecord& record);
-  // Status, sample revision and translator of every recorded rendition.
+  // What decides whether each recorded rendition is current, by identity.
   std::map<RenditionKey, RecordedRendition> recorded() const;
   std::vector<RenditionRecord> all(const std::optional<std::string>& weather = std::nullopt) const;
 

@@ -25,7 +25,9 @@ namespace rose::train {
 struct TrainingSelection {
   std::optional<std::string> dataset;  // adapter name; any when unset
   std::optional<std::string> split;    // any when unset
-  std::vector<std::string> weathers;   // adverse weathers to draw from; none: clear pairs only
+  // Adverse renditions to draw from, each a weather ("night": all its renditions) or a split label
+  // ("syn-night-turbo": one network's, "syn-fog-s5": one severity's); none: clear pairs only.
+  std::vector<std::string> weathers;
   bool needs_ground_truth = false;     // keep only samples with a disparity map
 };
 
