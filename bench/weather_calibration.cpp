@@ -22,6 +22,7 @@
 
 #include "bench_support.h"
 #include "rose/data/dataset_manifest.h"
+#include "rose/data/median.h"
 #include "rose/data/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/disparity_scoring.h"
@@ -52,9 +53,7 @@ struct Scores {
     return rose::eval::aggregate(images, rose::eval::Aggregation::kPixelWeighted).bad[3];
   }
   static double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
+    return rose::data::median(std::move(values)).value_or(0.0);
   }
 };
 

@@ -25,6 +25,7 @@ rose_add_library(data
     src/hashing.cpp
     src/image_io.cpp
     src/indexed_sample.cpp
+    src/median.cpp
     src/npy.cpp
     src/pfm.cpp
     src/pickled_arrays.cpp

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rose/data/error.h"
+#include "rose/data/median.h"
 
 namespace rose::eval {
 
@@ -17,13 +18,6 @@ std::vector<Value> collect(const std::vector<ScoredImage>& images, Field field) 
   values.reserve(images.size());
   for (const ScoredImage& image : images) values.push_back(image.*field);
   return values;
-}
-
-std::optional<double> median(std::vector<double> values) {
-  if (values.empty()) return std::nullopt;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
 }
 
 }  // namespace
@@ -41,14 +35,14 @@ double SplitResults::density(Aggregation aggregation) const {
 }
 
 std::optional<double> SplitResults::median_latency_ms() const {
-  return median(collect<double>(images, &ScoredImage::latency_ms));
+  return data::median(collect<double>(images, &ScoredImage::latency_ms));
 }
 
 std::optional<double> RunResults::median_latency_ms() const {
   std::vector<double> latencies;
   for (const auto& [label, split] : splits)
     for (const ScoredImage& image : split.images) latencies.push_back(image.latency_ms);
-  return median(std::move(latencies));
+  return data::median(std::move(latencies));
 }
 
 RunResults load_run_results(data::Catalog& catalog, const std::string& name, Region region) {

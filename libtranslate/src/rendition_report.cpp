@@ -8,6 +8,7 @@
 
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
+#include "rose/data/median.h"
 #include "rose/data/rendition_store.h"
 
 namespace rose::translate {
@@ -46,12 +47,7 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
   const auto total = static_cast<std::int64_t>(samples.size());
   nlohmann::json renditions = nlohmann::json::object();
   for (auto& [folder, counts] : folders) {
-    nlohmann::json median;
-    if (!counts.scores.empty()) {
-      auto& s = counts.scores;
-      std::sort(s.begin(), s.end());
-      median = s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
-    }
+    const std::optional<double> median = data::median(std::move(counts.scores));
     renditions[folder] = {
         {"weather", counts.weather},
         {"severity", counts.severity},
@@ -61,7 +57,7 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
         {"rejected", counts.rejected},
         {"stale", counts.stale},
         {"pending", std::max<std::int64_t>(0, total - counts.done - counts.rejected)},
-        {"consistency_median", median}};
+        {"consistency_median", median ? nlohmann::json(*median) : nlohmann::json()}};
   }
   return {{"samples", total}, {"renditions", renditions}};
 }
