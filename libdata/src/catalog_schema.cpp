@@ -214,12 +214,14 @@ const std::vector<const char*> kMigrations = {
     R"sql(
       ALTER TABLE renditions ADD COLUMN pair_consistency REAL;
     )sql",
-    // 9: a rendition's identity is its folder, which names the weather, the severity and, for a
-    // network, the translator: two networks for the same weather (both at severity 0) no longer
-    // replace each other's rows. SQLite cannot change a constraint in place, so the table is
-    // rebuilt with its row ids (benchmark items refer to them). Failed rows from before schema 5
-    // have no folder; they get the one their weather and severity would have at another default,
-    // which no other row of the old (sample, weather, severity) key can hold.
+    // 9: a rendition's identity is its folder, which names the weather, a severity other than the
+    // preset's default and, for a network, the translator: two networks for the same weather (both
+    // at severity 0) no longer replace each other's rows. SQLite cannot change a constraint in
+    // place, so the table is rebuilt with its row ids (benchmark items refer to them). What cannot
+    // be carried over: failures from before schema 5, which have no folder and no files (the next
+    // run redoes them); rows whose sample is gone (a file edited with foreign keys off); and, where
+    // the old key let two rows share a folder (a preset's default severity changed between runs),
+    // all but the one that wrote the folder's files last: the newest that did not fail.
     R"sql(
       CREATE TABLE renditions_by_folder (
         id INTEGER PRIMARY KEY,
@@ -255,11 +257,15 @@ const std::vector<const char*> kMigrations = {
           sample_fingerprint, recipe_hash, folder, split_label, pair_consistency)
         SELECT id, sample_id, weather, severity, status, sample_revision, translator,
           translator_version, parameters_json, seed, output_root, left_path, right_path,
-          left_hash, right_hash, consistency, left_change, problem, run_id, created_at,
-          sample_fingerprint, recipe_hash,
-          CASE WHEN folder != '' THEN folder ELSE weather || '_s' || severity END,
-          split_label, pair_consistency
-        FROM renditions;
+          left_hash, right_hash, consistency, left_change, problem,
+          CASE WHEN run_id IN (SELECT id FROM runs) THEN run_id END, created_at,
+          sample_fingerprint, recipe_hash, folder, split_label, pair_consistency
+        FROM (SELECT *, row_number() OVER (
+                          PARTITION BY sample_id, folder
+                          ORDER BY status = 'failed', created_at DESC, id DESC) AS newest
+              FROM renditions
+              WHERE folder != '' AND sample_id IN (SELECT id FROM samples))
+        WHERE newest = 1;
       DROP TABLE renditions;
       ALTER TABLE renditions_by_folder RENAME TO renditions;
       CREATE INDEX renditions_by_weather ON renditions (weather, status);

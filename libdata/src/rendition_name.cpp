@@ -10,13 +10,20 @@ namespace rose::data {
 namespace {
 
 RenditionName qualified(const std::string& weather, const std::string& qualifier) {
+  // '_' ends the weather in a folder's name: night_turbo is night's network turbo, never a
+  // weather "night_turbo" at its default severity.
+  if (weather.find('_') != std::string::npos)
+    throw UsageError("the weather name '" + weather +
+                     "' holds '_', which separates a weather from its severity or network in "
+                     "folder names; use '-' instead");
   if (qualifier.empty()) return {weather, "syn-" + weather};
   return {weather + "_" + qualifier, "syn-" + weather + "-" + qualifier};
 }
 
-// "s" and digits: how preset_rendition_name qualifies a severity.
+// "s" and digits: how preset_rendition_name qualifies a severity ("S5" too, which is the same
+// folder on a case-insensitive file system).
 bool reads_as_severity(const std::string& qualifier) {
-  return qualifier.size() > 1 && qualifier[0] == 's' &&
+  return qualifier.size() > 1 && (qualifier[0] == 's' || qualifier[0] == 'S') &&
          std::all_of(qualifier.begin() + 1, qualifier.end(),
                      [](unsigned char c) { return std::isdigit(c) != 0; });
 }

@@ -19,7 +19,8 @@ const std::string kWrittenColumns =
     "consistency, left_change, problem, run_id, folder, sample_fingerprint, recipe_hash, "
     "split_label, pair_consistency, created_at";
 const std::string kUpsert =
-    " ON CONFLICT (sample_id, folder) DO UPDATE SET status = excluded.status, "
+    " ON CONFLICT (sample_id, folder) DO UPDATE SET weather = excluded.weather, "
+    "severity = excluded.severity, status = excluded.status, "
     "sample_revision = excluded.sample_revision, translator = excluded.translator, "
     "translator_version = excluded.translator_version, "
     "parameters_json = excluded.parameters_json, seed = excluded.seed, "

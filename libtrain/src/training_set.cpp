@@ -70,12 +70,13 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
   std::vector<data::CatalogSample> rows =
       catalog.samples({selection.dataset, selection.split, std::string("clear")});
   const std::set<std::string> wanted(selection.weathers.begin(), selection.weathers.end());
-  // What a rendition was asked for as: its split label ("syn-night-turbo": one network's
-  // renditions) or its weather ("night": all of them); empty when it was not asked for.
+  // The entries of `weathers` a rendition answers: its weather ("night": all of that weather's
+  // renditions) and its split label ("syn-night-turbo": one network's); both may be asked for.
   const auto asked_as = [&](const data::RenditionRecord& record) {
-    if (wanted.count(record.split_label)) return record.split_label;
-    if (wanted.count(record.weather)) return record.weather;
-    return std::string();
+    std::vector<std::string> entries;
+    for (const std::string& name : {record.weather, record.split_label})
+      if (wanted.count(name)) entries.push_back(name);
+    return entries;
   };
   std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
   if (has_weathers_)
@@ -96,9 +97,10 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
         if (data::made_from_current_files(record.sample_fingerprint, entry.row))
           entry.renditions.push_back(std::move(record));
       if (entry.renditions.empty()) continue;  // no adverse copy of this sample yet
-      std::set<std::string> seen;
+      std::set<std::string> answered;
       for (const data::RenditionRecord& record : entry.renditions)
-        if (seen.insert(asked_as(record)).second) ++per_weather_[asked_as(record)];
+        for (const std::string& name : asked_as(record)) answered.insert(name);
+      for (const std::string& name : answered) ++per_weather_[name];
     }
     if (!adapters_.count(entry.row.sample.dataset))
       adapters_[entry.row.sample.dataset] = data::make_dataset_adapter(entry.row.sample.dataset);

@@ -240,13 +240,14 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
   TemporaryFolder folder;
   const fs::path path = folder / "old.db";
   std::vector<std::int64_t> ids;
+  std::int64_t run = 0;
   {
     Catalog catalog(path);
     ids = index_frames(catalog, folder / "kitti", {"a", "b"});
+    run = catalog.begin_run("rose-synth run", "1", "{}");
   }
   {
-    // The renditions table as schema 8 had it: unique per (sample, weather, severity), and a
-    // failure from before schema 5 without a folder.
+    // The renditions table as schema 8 had it: unique per (sample, weather, severity).
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
     db.exec(R"sql(
       DROP TABLE renditions;
@@ -269,12 +270,16 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
       ALTER TABLE renditions ADD COLUMN pair_consistency REAL;
       PRAGMA user_version = 8;
     )sql");
+    // Rows as a sqlite3 shell (foreign keys off) can leave them, too.
+    db.exec("PRAGMA foreign_keys = OFF");
     SQLite::Statement insert(
         db, "INSERT INTO renditions (id, sample_id, weather, severity, status, sample_revision, "
             "translator, translator_version, parameters_json, seed, folder, split_label, "
-            "pair_consistency) VALUES (?1, ?2, ?3, ?4, ?5, 1, 't', '1', '{}', 7, ?6, ?7, ?8)");
+            "pair_consistency, run_id, created_at) "
+            "VALUES (?1, ?2, ?3, ?4, ?5, 1, 't', '1', '{}', 7, ?6, ?7, 1.5, ?8, ?9)");
     const auto add = [&](int id, std::int64_t sample, const char* weather, int severity,
-                         const char* status, const char* folder_name, const char* label) {
+                         const char* status, const char* folder_name, std::int64_t run_id,
+                         const char* created_at) {
       insert.reset();
       insert.bind(1, id);
       insert.bind(2, sample);
@@ -282,29 +287,59 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
       insert.bind(4, severity);
       insert.bind(5, status);
       insert.bind(6, folder_name);
-      insert.bind(7, label);
-      insert.bind(8, 1.5);
+      insert.bind(7, "");  // split labels are migration 7's, tested above
+      insert.bind(8, run_id);
+      insert.bind(9, created_at);
       insert.exec();
     };
-    add(40, ids[0], "night", 0, "done", "night_turbo", "syn-night-turbo");
-    add(41, ids[0], "fog", 3, "done", "fog", "syn-fog");
-    add(42, ids[1], "rain", 2, "failed", "", "");
+    add(40, ids[0], "night", 0, "done", "night_turbo", run, "2026-01-01T00:00:00Z");
+    add(41, ids[0], "fog", 3, "done", "fog", run, "2026-01-01T00:00:00Z");
+    // Fog's default severity became 4: the same folder, written again later, then a failure.
+    add(43, ids[0], "fog", 4, "done", "fog", run + 7, "2026-02-01T00:00:00Z");
+    add(44, ids[0], "fog", 5, "failed", "fog", run, "2026-03-01T00:00:00Z");
+    add(42, ids[1], "rain", 2, "failed", "", run, "2026-01-01T00:00:00Z");  // before schema 5
+    add(45, ids[1] + 100, "rain", 3, "done", "rain", run, "2026-01-01T00:00:00Z");  // no sample
   }
   Catalog catalog(path);
   EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
   RenditionStore store(catalog);
   std::map<std::string, RenditionRecord> by_folder;
   for (RenditionRecord& r : store.all()) by_folder[r.folder] = std::move(r);
-  ASSERT_EQ(by_folder.size(), 3u);
+  ASSERT_EQ(by_folder.size(), 2u);
   EXPECT_EQ(by_folder.at("night_turbo").id, 40);  // benchmark items refer to these ids
-  EXPECT_EQ(by_folder.at("fog").id, 41);
-  EXPECT_EQ(by_folder.at("fog").pair_consistency, 1.5);
-  EXPECT_EQ(by_folder.at("rain_s2").id, 42);
-  EXPECT_EQ(by_folder.at("rain_s2").status, RenditionStatus::kFailed);
+  EXPECT_EQ(by_folder.at("night_turbo").run_id, run);
+  EXPECT_EQ(by_folder.at("night_turbo").pair_consistency, 1.5);
+  // The fog folder's files are those the newest finished row wrote; its run is gone (NULL).
+  EXPECT_EQ(by_folder.at("fog").id, 43);
+  EXPECT_EQ(by_folder.at("fog").severity, 4);
+  EXPECT_EQ(by_folder.at("fog").run_id, 0);
+  SQLite::Statement violations(catalog.database(), "PRAGMA foreign_key_check");
+  EXPECT_FALSE(violations.executeStep());
+  EXPECT_EQ(catalog.database()
+                .execAndGet("SELECT count(*) FROM sqlite_master WHERE name = 'renditions_by_weather'")
+                .getInt(), 1);
+
   // A second network for night now has a row of its own.
   store.record(network_record(ids[0], "night", "unit"));
   EXPECT_EQ(store.all("night").size(), 2u);
   EXPECT_EQ(store.recorded().count({ids[0], "night_turbo"}), 1u);
+  // Deleting a sample still takes its renditions along.
+  catalog.database().exec("DELETE FROM samples WHERE id = " + std::to_string(ids[0]));
+  EXPECT_TRUE(store.all().empty());
+}
+
+TEST(RenditionStore, ReplacingARowTakesTheNewSeverity) {
+  // The default severity of a preset changed: its folder ("fog") now holds another severity.
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto ids = index_frames(catalog, folder / "kitti", {"000000_10"});
+  RenditionStore store(catalog);
+  store.record(done_record(ids[0], "fog", 3, 3));
+  store.record(done_record(ids[0], "fog", 4, 4));
+  const std::vector<RenditionRecord> rows = store.all();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].folder, "fog");
+  EXPECT_EQ(rows[0].severity, 4);
 }
 
 }  // namespace

@@ -89,13 +89,16 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
   const TrainingSet severe(*catalog_, {std::nullopt, std::nullopt, {"syn-fog-s5"}, false});
   EXPECT_EQ(severe.size(), 3u);
   EXPECT_EQ(severe.renditions_per_weather().at("syn-fog-s5"), 3u);
+  // Every draw reads fog_s5: one of the default fog would throw, its files being gone.
   for (std::size_t epoch = 0; epoch < 8; ++epoch)
     for (std::size_t index = 0; index < severe.size(); ++index)
       EXPECT_EQ(severe.load(index, epoch, 7, options()).weather, "fog");
 
-  // The weather's name takes both folders: some draw reads the removed default fog.
-  const TrainingSet both(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false});
+  // The weather's name takes both folders: some draw reads the removed default fog. Asked for
+  // beside it, the label still counts its own renditions.
+  const TrainingSet both(*catalog_, {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false});
   EXPECT_EQ(both.renditions_per_weather().at("fog"), 3u);
+  EXPECT_EQ(both.renditions_per_weather().at("syn-fog-s5"), 3u);
   bool read_the_default = false;
   for (std::size_t epoch = 0; epoch < 8 && !read_the_default; ++epoch)
     for (std::size_t index = 0; index < both.size(); ++index) try {

@@ -15,7 +15,7 @@ void add_export_command(CLI::App& app, ToolContext& context) {
   CLI::App* command = app.add_subcommand(
       "export",
       "Write the done renditions for training code: jsonl (one object per line: sample_id, "
-      "weather, severity, left, right, disparity, clear_left, clear_right), filelist ('left right "
+      "weather, severity, split_label, left, right, disparity, clear_left, clear_right), filelist ('left right "
       "disparity' lines), or rose (the released RoSe code's folders: PATH/clear/... and "
       "PATH/<weather>/..., as links or copies).");
   command->add_option("--db", options->db, "Catalog file")->required();

@@ -58,12 +58,14 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
   }
   std::cout << std::left << std::setw(7) << "id" << std::setw(8) << "sample" << std::setw(15)
             << "dataset" << std::setw(12) << "frame" << std::setw(9) << "weather"
-            << std::setw(9) << "severity" << std::setw(10) << "status" << std::setw(14)
+            << std::setw(9) << "severity" << std::setw(22) << "split label" << std::setw(10)
+            << "status" << std::setw(14)
             << "translator" << std::setw(12) << "consistency" << "left\n";
   for (const auto& [r, sample] : rows)
     std::cout << std::setw(7) << r.id << std::setw(8) << r.sample_id << std::setw(15)
               << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
-              << r.weather << std::setw(9) << r.severity << std::setw(10)
+              << r.weather << std::setw(9) << r.severity << std::setw(22) << r.split_label
+              << std::setw(10)
               << data::rendition_status_name(r.status) << std::setw(14) << r.translator
               << std::setw(12) << consistency_text(r.consistency)
               << (r.left_path.empty() ? r.problem : r.left_path) << '\n';
@@ -90,8 +92,8 @@ void add_list_command(CLI::App& app, ToolContext& context) {
   command->add_option("--weather", options->weather,
                       "Only this weather label (with --renditions: the rendition's weather)");
   command->add_flag("--renditions", options->renditions,
-                    "List the renditions of the samples instead: weather, severity, status, "
-                    "translator, consistency, left image");
+                    "List the renditions of the samples instead: weather, severity, split label, "
+                    "status, translator, consistency, left image");
   command->add_flag("--json", options->json,
                     "One JSON array of objects with the keys id, dataset, split, sequence, frame, "
                     "weather, left, right, disparity, width, height, calib, root (with "

@@ -13,6 +13,9 @@ struct RenditionName {
   std::string split_label;  // "syn-fog", "syn-fog-s5", "syn-night-turbo"
 };
 
+// Both throw UsageError for a weather name holding '_', the separator of weather and qualifier, so
+// that every folder names one (weather, severity or network).
+
 // A physics weather: its name at the preset's default severity, qualified by "s<k>" at another.
 RenditionName preset_rendition_name(const std::string& weather, int severity, int default_severity);
 

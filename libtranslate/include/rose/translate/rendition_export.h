@@ -1,8 +1,9 @@
 #pragma once
 
 // Hands the renditions of a catalog to training code, in three forms:
-//   jsonl    : one JSON object per done rendition with sample_id, weather, severity, left, right,
-//              disparity, clear_left, clear_right (absolute paths; disparity null without GT);
+//   jsonl    : one JSON object per done rendition with sample_id, weather, severity, split_label,
+//              left, right, disparity, clear_left, clear_right (absolute paths; disparity null
+//              without GT);
 //   filelist : "left right disparity" per line (absolute paths; "-" for no GT); a path with a
 //              space, quote or backslash is written in double quotes, '"' and '\' escaped;
 //   rose     : the folder convention of the released RoSe code, where an adverse file's path is
