@@ -130,6 +130,15 @@ class StatementUse {
 
 }  // namespace
 
+void Catalog::require_existing(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw FileError(path, "no catalog here (create one with 'rose-synth index')");
+  if (!fs::is_regular_file(status)) throw FileError(path, "not a catalog file (a folder, or a special file)");
+  if (fs::file_size(path, ec) == 0 && !ec)
+    throw FileError(path, "an empty file, not a catalog (create one with 'rose-synth index')");
+}
+
 Catalog::Catalog(const fs::path& path) : path_(path) {
   try {
     if (path.has_parent_path()) fs::create_directories(path.parent_path());

@@ -33,6 +33,15 @@ const std::string kUpsert =
     "pair_consistency = excluded.pair_consistency, "
     "created_at = excluded.created_at";
 
+// A row's status; a value the schema's CHECK would refuse (a file edited by hand) names the row.
+RenditionStatus stored_status(const Catalog& catalog, std::int64_t id, const std::string& name) {
+  try {
+    return rendition_status_from_name(name);
+  } catch (const std::invalid_argument& error) {
+    throw FileError(catalog.path(), "rendition " + std::to_string(id) + ": " + error.what());
+  }
+}
+
 }  // namespace
 
 const char* rendition_status_name(RenditionStatus status) {
@@ -112,12 +121,12 @@ bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
 
 std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
   SQLite::Statement query(catalog_.database(),
-                          "SELECT sample_id, folder, status, sample_fingerprint, recipe_hash "
+                          "SELECT sample_id, folder, status, sample_fingerprint, recipe_hash, id "
                           "FROM renditions");
   std::map<RenditionKey, RecordedRendition> rows;
   while (query.executeStep())
     rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString()}] = {
-        rendition_status_from_name(query.getColumn(2).getString()),
+        stored_status(catalog_, query.getColumn(5).getInt64(), query.getColumn(2).getString()),
         from_stored_integer(query.getColumn(3).getInt64()), query.getColumn(4).getString()};
   return rows;
 }
@@ -140,7 +149,7 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.sample_id = query.getColumn(c++).getInt64();
     r.weather = query.getColumn(c++).getString();
     r.severity = query.getColumn(c++).getInt();
-    r.status = rendition_status_from_name(query.getColumn(c++).getString());
+    r.status = stored_status(catalog_, r.id, query.getColumn(c++).getString());
     r.sample_revision = query.getColumn(c++).getInt64();
     r.translator = query.getColumn(c++).getString();
     r.translator_version = query.getColumn(c++).getString();
@@ -169,8 +178,10 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
 
 std::size_t RenditionStore::merge_shard(const std::string& shard_path) {
   Catalog& catalog = catalog_;
+  Catalog::require_existing(shard_path);
   std::error_code ec;
-  if (!std::filesystem::exists(shard_path, ec)) throw FileError(shard_path, "file does not exist");
+  if (std::filesystem::equivalent(shard_path, catalog.path(), ec))
+    throw UsageError("the shard " + shard_path + " is the catalog it would be merged into");
   { Catalog shard(shard_path); }  // migrates it to the current schema
   SQLite::Database& db = catalog.database();
   SQLite::Statement attach(db, "ATTACH DATABASE ? AS shard");

@@ -160,6 +160,47 @@ TEST_F(RoseSynthIntegrityTest, ACorruptedCatalogIsExitOneNotAnAbort) {
   }
 }
 
+TEST_F(RoseSynthIntegrityTest, EmptyFilesAndBadShardsChangeNothing) {
+  ASSERT_EQ(run("--weather fog", out_).exit_code, 0);
+  // An empty file is not a catalog, and reading it does not make it one.
+  const fs::path empty = folder_ / "empty.db";
+  testing::write_bytes(empty, "");
+  for (const std::string& command : {"status --db " + empty.string(),
+                                     "list --db " + empty.string(),
+                                     "merge --db " + db_.string() + " " + empty.string()}) {
+    const auto result = run_command(synth(command));
+    EXPECT_EQ(result.exit_code, 1) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find(empty.string() + ": an empty file"), std::string::npos) << result.err;
+  }
+  EXPECT_EQ(fs::file_size(empty), 0u);
+  // A bad shard after a good one: nothing is merged.
+  const fs::path shard = folder_ / "shard.db";
+  ASSERT_EQ(index(shard, sample_).exit_code, 0);
+  ASSERT_EQ(run_command(synth("run --quiet --db " + shard.string() + " --out " + out_.string() +
+                              " --weather rain")).exit_code, 0);
+  testing::write_bytes(folder_ / "text.db", "not a catalog");
+  auto result = run_command(synth("merge --db " + db_.string() + " " + shard.string() + " " +
+                                  (folder_ / "text.db").string()));
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("text.db"), std::string::npos) << result.err;
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM renditions"), 3);
+  // The catalog itself is no shard of its own.
+  result = run_command(synth("merge --db " + db_.string() + " " + db_.string()));
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("is the catalog it would be merged into"), std::string::npos)
+      << result.err;
+  // A status the schema refuses, written with its checks off, names the catalog and the row.
+  {
+    SQLite::Database database(db_.string(), SQLite::OPEN_READWRITE);
+    database.exec("PRAGMA ignore_check_constraints = ON; "
+                  "UPDATE renditions SET status = 'weird' WHERE id = (SELECT min(id) FROM renditions)");
+  }
+  result = run_command(synth("status --db " + db_.string()));
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find(db_.string() + ": rendition "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("'weird'"), std::string::npos) << result.err;
+}
+
 TEST_F(RoseSynthIntegrityTest, ABusyCatalogIsExitOneWithThePath) {
   SQLite::Database holder(db_.string(), SQLite::OPEN_READWRITE);
   holder.exec("BEGIN EXCLUSIVE");

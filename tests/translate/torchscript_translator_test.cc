@@ -243,12 +243,19 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
                                              (folder / "out").string() + " --weather ../../x" +
                                              " --translator torchscript:" + good.string());
   EXPECT_EQ(escaping.exit_code, 2) << escaping.err;
-  const fs::path bad_name = save_scripted_module(folder / "bad.pt", kNegation,
-                                                 R"({"name": "../up", "weather": "inverted"})");
-  EXPECT_EQ(testing::run_command(synth + " run --quiet --db " + (folder / "c.db").string() +
-                                 " --out " + (folder / "out").string() +
-                                 " --translator torchscript:" + bad_name.string())
-                .exit_code, 2);
+  // A bad name in the file is the file's problem: exit 1, naming it.
+  for (const char* metadata : {R"({"name": "../up", "weather": "inverted"})",
+                               R"({"name": 5, "weather": "inverted"})",
+                               R"({"name": "up", "weather": "night_up"})"}) {
+    const fs::path bad_name = save_scripted_module(folder / "bad.pt", kNegation, metadata);
+    const auto refused = testing::run_command(synth + " run --quiet --db " +
+                                              (folder / "c.db").string() + " --out " +
+                                              (folder / "out").string() +
+                                              " --translator torchscript:" + bad_name.string());
+    EXPECT_EQ(refused.exit_code, 1) << metadata << "\n" << refused.err;
+    EXPECT_NE(refused.err.find(bad_name.string() + ": rose.json"), std::string::npos)
+        << refused.err;
+  }
   EXPECT_FALSE(fs::exists(folder / "x"));
   EXPECT_TRUE(fs::exists(folder / "out/inverted_negate" /
                          data::dataset_folder("kitti2015", folder / "sample") /
@@ -328,7 +335,8 @@ def forward(self, x):
   const fs::path severity_like = save_scripted_module(
       folder / "s5.pt", kNegation, R"({"name": "s5", "weather": "night", "multiple_of": 8})");
   result = run_network(severity_like);
-  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find(severity_like.string()), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("reads as a severity"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(folder / "out/night_s5"));
 }

@@ -89,9 +89,7 @@ std::unique_ptr<rose::data::Catalog> open_catalog(const std::string& path) {
 }
 
 std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw rose::data::FileError(path, "no catalog here (create one with 'rose-synth index')");
+  rose::data::Catalog::require_existing(path);
   return open_catalog(path);
 }
 

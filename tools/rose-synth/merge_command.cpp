@@ -19,6 +19,11 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
   command->add_option("shards", options->shards, "Shard catalogs")->required();
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);
+    // Every shard opens (and is migrated) before any is merged, so a bad one changes nothing.
+    for (const std::string& shard : options->shards) {
+      data::Catalog::require_existing(shard);
+      data::Catalog{shard};
+    }
     std::size_t merged = 0;
     for (const std::string& shard : options->shards)
       merged += data::RenditionStore(*catalog).merge_shard(shard);

@@ -9,7 +9,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/error.h"
+#include "rose/data/path_safety.h"
 #include "rose/data/procedural_noise.h"
+#include "rose/data/rendition_name.h"
 #include "rose/torchscript/torchscript_file.h"
 #include "rose/translate/stereo_fuse.h"
 
@@ -71,6 +73,21 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
   if (feeding.max_side && *feeding.max_side < feeding.multiple_of)
     throw data::FileError(file, "rose.json: max_side must be at least multiple_of");
   return feeding;
+}
+
+// A name from rose.json (or its fallback, the file's stem for the network's name) that becomes
+// part of a folder name: a plain name.
+std::string metadata_name(const fs::path& file, const nlohmann::json& metadata, const char* key,
+                          const std::string& fallback) {
+  if (metadata.contains(key) && !metadata[key].is_string())
+    throw data::FileError(file, std::string("rose.json: ") + key + " must be a string");
+  const std::string name = metadata.contains(key) ? metadata[key].get<std::string>() : fallback;
+  try {
+    data::require_path_component(name, std::string("rose.json's ") + key);
+  } catch (const data::UsageError& error) {
+    throw data::FileError(file, error.what());
+  }
+  return name;
 }
 
 class TorchScriptTranslator final : public Translator {
@@ -228,8 +245,13 @@ LoadedTranslator load_torchscript_translator(const fs::path& path,
                  "weather 'translated'\n";
   const NetworkFeeding feeding = read_feeding(path, file.metadata);
   LoadedTranslator loaded;
-  loaded.name = file.metadata.value("name", path.stem().string());
-  loaded.weather = file.metadata.value("weather", std::string("translated"));
+  loaded.name = metadata_name(path, file.metadata, "name", path.stem().string());
+  loaded.weather = metadata_name(path, file.metadata, "weather", "translated");
+  try {
+    data::network_rendition_name(loaded.weather, loaded.name);  // names that make one folder
+  } catch (const data::UsageError& error) {
+    throw data::FileError(path, std::string("rose.json: ") + error.what());
+  }
   loaded.preferred_batch = file.device.is_cuda() ? 4 : 1;
   loaded.translator = std::make_unique<TorchScriptTranslator>(path, std::move(file), feeding,
                                                               loaded.name, options);

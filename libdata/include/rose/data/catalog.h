@@ -70,6 +70,11 @@ class Catalog {
   // is not a SQLite database or was written by a newer toolkit.
   explicit Catalog(const std::filesystem::path& path);
   ~Catalog();
+
+  // Throws FileError unless `path` is a non-empty file: what a command that reads a catalog (or
+  // merges a shard) needs before opening it, since opening would make any other path a new,
+  // empty catalog.
+  static void require_existing(const std::filesystem::path& path);
   Catalog(const Catalog&) = delete;
   Catalog& operator=(const Catalog&) = delete;
 
