@@ -250,6 +250,9 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
     if (!options.overrides.empty())
       throw data::UsageError("--set and --params are for physics translators; a network "
                              "translator has no parameters to override");
+    if (options.severity != 0)
+      throw data::UsageError("--severity is for physics translators; a network translator has "
+                             "no severities");
   }
 
   std::vector<WeatherJob> jobs;

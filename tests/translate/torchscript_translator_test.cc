@@ -216,6 +216,19 @@ def forward(self, x):
 def forward(self, x):
     return x * 5.0 + 3.0
 )", "{}"), "outside its input range");
+  // Sizes are whole numbers of pixels: 8.5 and 1e12 are refused, not cut to another size.
+  for (const char* metadata : {R"({"multiple_of": 8.5})", R"({"multiple_of": 1000000000000})",
+                               R"({"multiple_of": 0})", R"({"max_side": "big"})"}) {
+    const fs::path file = save_scripted_module(folder / "sizes.pt", kNegation, metadata);
+    try {
+      load_torchscript_translator(file, {}, nullptr);
+      ADD_FAILURE() << metadata << " was accepted";
+    } catch (const data::FileError& error) {
+      EXPECT_NE(std::string(error.what()).find("must be a whole number"), std::string::npos)
+          << error.what();
+      EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+    }
+  }
   testing::write_text(folder / "junk.pt", "not a TorchScript file");
   EXPECT_THROW(load_torchscript_translator(folder / "junk.pt", {}, nullptr), data::FileError);
   EXPECT_THROW(load_torchscript_translator(folder / "missing.pt", {}, nullptr), data::FileError);
@@ -339,6 +352,13 @@ def forward(self, x):
   EXPECT_NE(result.err.find(severity_like.string()), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("reads as a severity"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(folder / "out/night_s5"));
+  // A network has no severities.
+  result = testing::run_command(synth + " run --quiet --db " + db + " --out " +
+                                (folder / "out").string() + " --translator torchscript:" +
+                                negate.string() + " --severity 5");
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("--severity is for physics translators"), std::string::npos)
+      << result.err;
 }
 
 }  // namespace

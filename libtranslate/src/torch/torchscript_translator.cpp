@@ -52,6 +52,20 @@ std::vector<Forward> plan_forwards(std::size_t pairs, int per_forward, bool dete
   return forwards;
 }
 
+// A size from rose.json: a whole number of pixels (8.5 or 1e12 would be cut to something else).
+int whole_number(const fs::path& file, const nlohmann::json& metadata, const char* key,
+                 int fallback) {
+  if (!metadata.contains(key)) return fallback;
+  const nlohmann::json& value = metadata[key];
+  constexpr std::int64_t kLargest = 1 << 16;
+  if (!value.is_number_integer() || value.get<std::int64_t>() < 1 ||
+      value.get<std::int64_t>() > kLargest)
+    throw data::FileError(file, std::string("rose.json: ") + key +
+                                    " must be a whole number from 1 to " +
+                                    std::to_string(kLargest));
+  return value.get<int>();
+}
+
 NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata) {
   NetworkFeeding feeding;
   try {
@@ -62,10 +76,10 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
       feeding.low = range[0].get<double>();
       feeding.high = range[1].get<double>();
     }
-    feeding.multiple_of = metadata.value("multiple_of", feeding.multiple_of);
+    feeding.multiple_of = whole_number(file, metadata, "multiple_of", feeding.multiple_of);
     feeding.deterministic = metadata.value("deterministic", false);
     if (metadata.contains("max_side") && !metadata["max_side"].is_null())
-      feeding.max_side = metadata["max_side"].get<int>();
+      feeding.max_side = whole_number(file, metadata, "max_side", 0);
   } catch (const nlohmann::json::exception& error) {
     throw data::FileError(file, std::string("rose.json: ") + error.what());
   }
