@@ -57,6 +57,10 @@ TrainingBatch collate(const std::vector<TrainingExample>& examples) {
   batch.clear_right = stack_defined(examples, &TrainingExample::clear_right);
   batch.adverse_left = stack_defined(examples, &TrainingExample::adverse_left);
   batch.adverse_right = stack_defined(examples, &TrainingExample::adverse_right);
+  batch.plain_clear_left = stack_defined(examples, &TrainingExample::plain_clear_left);
+  batch.plain_clear_right = stack_defined(examples, &TrainingExample::plain_clear_right);
+  batch.plain_adverse_left = stack_defined(examples, &TrainingExample::plain_adverse_left);
+  batch.plain_adverse_right = stack_defined(examples, &TrainingExample::plain_adverse_right);
   batch.disparity = stack_defined(examples, &TrainingExample::disparity);
   batch.disparity_valid = stack_defined(examples, &TrainingExample::disparity_valid);
   for (const TrainingExample& example : examples) batch.weathers.push_back(example.weather);
@@ -201,6 +205,8 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
       if (!image->empty()) cv::flip(*image, *image, 0);
     if (!disparity.empty()) cv::flip(disparity, disparity, 0);
   }
+  const cv::Mat plain_clear_left = clear_left.clone(), plain_clear_right = clear_right.clone();
+  const cv::Mat plain_adverse_left = adverse_left.clone(), plain_adverse_right = adverse_right.clone();
   // The copies the network being trained sees get the augmentations; with no adverse copy (the
   // supervised step) that is the clear pair.
   const bool augment_clear = !has_weathers_ || augment.color_target != JitterTarget::kAdverse;
@@ -220,9 +226,13 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
   TrainingExample example;
   example.clear_left = image_tensor(clear_left);
   example.clear_right = image_tensor(clear_right);
+  example.plain_clear_left = image_tensor(plain_clear_left);
+  example.plain_clear_right = image_tensor(plain_clear_right);
   if (has_weathers_) {
     example.adverse_left = image_tensor(adverse_left);
     example.adverse_right = image_tensor(adverse_right);
+    example.plain_adverse_left = image_tensor(plain_adverse_left);
+    example.plain_adverse_right = image_tensor(plain_adverse_right);
   }
   if (!disparity.empty()) {
     cv::Mat1f known = disparity.clone();

@@ -76,6 +76,28 @@ TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
   EXPECT_TRUE(torch::equal(example.adverse_left, example.clear_left));
 }
 
+// The photometric losses compare the views as rendered: the plain copies carry no jitter, grid
+// mask or occlusion, and the network's copies do.
+TEST_F(TrainingSetTest, PlainCopiesAreTheViewsBeforeAugmentation) {
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false});
+  ExampleOptions augmented = options();
+  augmented.augmentation.color_target = JitterTarget::kBoth;
+  augmented.augmentation.grid_mask_probability = 1.0;
+  const TrainingExample example = set.load(0, 0, 7, augmented);
+  ExampleOptions plain = options();
+  plain.augmentation.color.enabled = false;
+  plain.augmentation.occlusion_probability = 0.0;
+  const TrainingExample reference = set.load(0, 0, 7, plain);
+  EXPECT_TRUE(torch::equal(example.plain_clear_left, reference.clear_left));
+  EXPECT_TRUE(torch::equal(example.plain_clear_right, reference.clear_right));
+  EXPECT_TRUE(torch::equal(example.plain_adverse_left, reference.adverse_left));
+  EXPECT_TRUE(torch::equal(example.plain_adverse_right, reference.adverse_right));
+  EXPECT_FALSE(torch::equal(example.clear_left, example.plain_clear_left));
+  EXPECT_FALSE(torch::equal(example.adverse_right, example.plain_adverse_right));
+  const TrainingBatch batch = collate({example, reference});
+  EXPECT_TRUE(torch::equal(batch.plain_adverse_left[1], reference.adverse_left));
+}
+
 TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
   translate::SynthesisOptions synthesis;
   synthesis.output_root = folder_ / "adverse";

@@ -41,8 +41,13 @@ struct ExampleOptions {
 
 // One example; images [3, H, W] RGB in [0, 1], maps [1, H, W].
 struct TrainingExample {
+  // What the network is fed: augmented (colour jitter, grid mask, occlusion) where the recipe says.
   torch::Tensor clear_left, clear_right;
   torch::Tensor adverse_left, adverse_right;  // undefined when no weather was asked for
+  // The same copies before any augmentation but the crop and flip: what the photometric losses
+  // compare. Jitter is drawn per view, so the augmented views disagree at the true disparity.
+  torch::Tensor plain_clear_left, plain_clear_right;
+  torch::Tensor plain_adverse_left, plain_adverse_right;
   torch::Tensor disparity;                    // 0 where unknown; undefined without ground truth
   torch::Tensor disparity_valid;              // 1 where the disparity is known
   std::string weather;                        // of the adverse copy ("clear" when it is the clear pair)
@@ -50,6 +55,7 @@ struct TrainingExample {
 
 struct TrainingBatch {
   torch::Tensor clear_left, clear_right, adverse_left, adverse_right, disparity, disparity_valid;
+  torch::Tensor plain_clear_left, plain_clear_right, plain_adverse_left, plain_adverse_right;
   std::vector<std::string> weathers;
   std::size_t size() const { return weathers.size(); }
 };
