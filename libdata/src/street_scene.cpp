@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "rose/data/procedural_noise.h"
@@ -35,7 +36,9 @@ double fractal_noise(Vec3 p, double scale, std::uint64_t seed) {
   return std::clamp(0.5 + 3.0 * (n - 0.5), 0.0, 1.0);
 }
 
-enum class Material { kBuilding, kCar, kPole };
+enum class Material { kBuilding, kCar, kPole, kFoliage };
+// How a building's facade is drawn: the city's blotchy render, or the suburb's bricks and boards.
+enum class Facade { kRender, kBrick, kSiding };
 
 struct Box {
   Vec3 low, high;
@@ -43,6 +46,7 @@ struct Box {
   Vec3 colour;        // base albedo, linear RGB
   int object_id = 0;  // cars: 1, 2, ...
   std::uint64_t seed = 0;
+  Facade facade = Facade::kRender;
 };
 
 struct Scene {
@@ -51,16 +55,125 @@ struct Scene {
   std::uint64_t seed = 0;
   Vec3 sun{-0.35, -0.8, 0.45};
   double grain = 1.0;  // texture_scale
+  StreetLook look = StreetLook::kCity;
+  double road_half_width = kRoadHalfWidth;
 };
 
-Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale) {
+// Cars along lanes, never overlapping within a lane: per lane, slots from `first` on, each taken
+// with the lane's probability, separated by `gap`.
+struct CarLayout {
+  std::vector<std::pair<double, double>> lanes;  // x of the lane's centre, probability per slot
+  std::pair<double, double> first{5.0, 14.0}, width{1.7, 1.95}, length{3.9, 4.8},
+      height{1.4, 1.75}, gap{3.0, 12.0};
+  double end_z = 70.0, x_jitter = 0.3;
+  int max_cars = 12;
+};
+
+void add_cars(Scene& scene, Random& random, const CarLayout& layout) {
+  int car_id = 0;
+  for (const auto& [lane, probability] : layout.lanes) {
+    double z = random.uniform(layout.first.first, layout.first.second);
+    while (z < layout.end_z && car_id < layout.max_cars) {
+      if (random.uniform(0.0, 1.0) < probability) {
+        Box car;
+        car.material = Material::kCar;
+        const double width = random.uniform(layout.width.first, layout.width.second);
+        const double length = random.uniform(layout.length.first, layout.length.second);
+        const double height = random.uniform(layout.height.first, layout.height.second);
+        const double x = lane + random.uniform(-layout.x_jitter, layout.x_jitter);
+        car.low = {x - width / 2, kCameraHeight - height, z};
+        car.high = {x + width / 2, kCameraHeight, z + length};
+        car.colour = {random.uniform(0.05, 0.8), random.uniform(0.05, 0.8), random.uniform(0.05, 0.8)};
+        car.object_id = ++car_id;
+        car.seed = random.next();
+        scene.boxes.push_back(car);
+        z += length;
+      }
+      z += random.uniform(layout.gap.first, layout.gap.second);
+    }
+  }
+}
+
+// The suburb: houses far back behind verges, hedges and trees, cars parked along both kerbs.
+void add_suburb(Scene& scene, Random& random) {
+  scene.road_half_width = 3.6;
+  scene.sun = Vec3{0.75, -0.3, 0.6};  // low, from the right, ahead
+  for (const double side : {-1.0, 1.0}) {
+    double z = random.uniform(-2.0, 4.0);
+    while (z < 120.0) {
+      const double length = random.uniform(7.0, 13.0);
+      const double inner = random.uniform(11.0, 17.0);
+      const double height = random.uniform(4.5, 8.5);
+      Box house;
+      house.material = Material::kBuilding;
+      house.facade = random.uniform(0.0, 1.0) < 0.5 ? Facade::kBrick : Facade::kSiding;
+      house.low = {side < 0 ? -inner - 10.0 : inner, kCameraHeight - height, z};
+      house.high = {side < 0 ? -inner : inner + 10.0, kCameraHeight, z + length};
+      house.colour = house.facade == Facade::kBrick
+                         ? Vec3{random.uniform(0.45, 0.6), random.uniform(0.18, 0.26), random.uniform(0.12, 0.18)}
+                         : Vec3{random.uniform(0.7, 0.85), random.uniform(0.7, 0.82), random.uniform(0.62, 0.78)};
+      house.seed = random.next();
+      scene.boxes.push_back(house);
+      z += length + random.uniform(4.0, 12.0);
+    }
+    // A hedge along the verge, with gaps for drives.
+    for (double hz = random.uniform(0.0, 3.0); hz < 100.0;) {
+      const double length = random.uniform(6.0, 18.0);
+      Box hedge;
+      hedge.material = Material::kFoliage;
+      const double x = side * random.uniform(7.5, 8.5);
+      hedge.low = {x - 0.45, kCameraHeight - random.uniform(0.8, 1.4), hz};
+      hedge.high = {x + 0.45, kCameraHeight, hz + length};
+      hedge.colour = {0.12, random.uniform(0.28, 0.38), 0.1};
+      hedge.seed = random.next();
+      scene.boxes.push_back(hedge);
+      hz += length + random.uniform(2.5, 7.0);
+    }
+    // Trees on the verge: a trunk and a crown.
+    for (double tz = random.uniform(4.0, 14.0); tz < 90.0; tz += random.uniform(10.0, 22.0)) {
+      const double x = side * random.uniform(5.2, 6.2);
+      const double crown = random.uniform(1.0, 1.8);
+      Box trunk;
+      trunk.material = Material::kPole;
+      trunk.low = {x - 0.15, kCameraHeight - 3.0, tz - 0.15};
+      trunk.high = {x + 0.15, kCameraHeight, tz + 0.15};
+      trunk.colour = {0.22, 0.16, 0.11};
+      trunk.seed = random.next();
+      scene.boxes.push_back(trunk);
+      Box leaves;
+      leaves.material = Material::kFoliage;
+      leaves.low = {x - crown, kCameraHeight - 3.0 - 2 * crown, tz - crown};
+      leaves.high = {x + crown, kCameraHeight - 2.6, tz + crown};
+      leaves.colour = {0.1, random.uniform(0.25, 0.4), 0.08};
+      leaves.seed = random.next();
+      scene.boxes.push_back(leaves);
+    }
+  }
+  // Cars parked along both kerbs and a few driving, never overlapping within a lane.
+  CarLayout cars;
+  cars.lanes = {{-3.0, 0.55}, {-1.4, 0.2}, {1.4, 0.2}, {3.0, 0.55}};
+  cars.first = {4.0, 12.0};
+  cars.end_z = 60.0;
+  cars.max_cars = 10;
+  cars.width = {1.7, 1.9};
+  cars.length = {3.9, 4.9};
+  cars.height = {1.4, 1.7};
+  cars.x_jitter = 0.15;
+  cars.gap = {2.0, 10.0};
+  add_cars(scene, random, cars);
+}
+
+Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale, StreetLook look) {
   Random random(mix_seed(seed, static_cast<std::uint64_t>(frame_index) + 1));
   Scene scene;
   scene.grain = texture_scale;
+  scene.look = look;
   scene.seed = random.next();
   scene.dash_offset = random.uniform(0.0, 9.0);
+  if (look == StreetLook::kSuburb) add_suburb(scene, random);
   const double sun_norm = std::sqrt(dot(scene.sun, scene.sun));
   scene.sun = scene.sun * (1.0 / sun_norm);
+  if (look == StreetLook::kSuburb) return scene;
 
   // Buildings on both sides, in blocks with gaps, different setbacks and heights.
   for (const double side : {-1.0, 1.0}) {
@@ -94,29 +207,9 @@ Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale) {
     }
   }
   // Cars in four lanes (two of them parking lanes), never overlapping within a lane.
-  const std::array<double, 4> lanes = {-5.4, -1.75, 1.75, 5.4};
-  int car_id = 0;
-  for (const double lane : lanes) {
-    double z = random.uniform(5.0, 14.0);
-    while (z < 70.0 && car_id < 12) {
-      if (random.uniform(0.0, 1.0) < 0.6) {
-        Box car;
-        car.material = Material::kCar;
-        const double width = random.uniform(1.7, 1.95);
-        const double length = random.uniform(3.9, 4.8);
-        const double height = random.uniform(1.4, 1.75);
-        const double x = lane + random.uniform(-0.3, 0.3);
-        car.low = {x - width / 2, kCameraHeight - height, z};
-        car.high = {x + width / 2, kCameraHeight, z + length};
-        car.colour = {random.uniform(0.05, 0.8), random.uniform(0.05, 0.8), random.uniform(0.05, 0.8)};
-        car.object_id = ++car_id;
-        car.seed = random.next();
-        scene.boxes.push_back(car);
-        z += length;
-      }
-      z += random.uniform(3.0, 12.0);
-    }
-  }
+  CarLayout cars;
+  cars.lanes = {{-5.4, 0.6}, {-1.75, 0.6}, {1.75, 0.6}, {5.4, 0.6}};
+  add_cars(scene, random, cars);
   return scene;
 }
 
@@ -178,7 +271,30 @@ Hit trace(const Scene& scene, Vec3 origin, Vec3 direction) {
   return hit;
 }
 
+// Grass: fine blades (high-frequency noise stretched across the road) over patches.
+Vec3 grass_albedo(const Scene& scene, Vec3 p) {
+  const double patches = fractal_noise(p, 1.5 * scene.grain, scene.seed + 11);
+  const double blades = fractal_noise(Vec3{p.x * 3.0, p.y, p.z * 0.7}, 0.08 * scene.grain, scene.seed + 12);
+  const double tone = 0.5 + 0.35 * patches + 0.45 * (blades - 0.5);
+  return Vec3{0.1, 0.24, 0.07} * tone;
+}
+
+Vec3 suburb_ground_albedo(const Scene& scene, Vec3 p) {
+  const double ax = std::abs(p.x);
+  if (ax > scene.road_half_width + 0.3) return grass_albedo(scene, p);
+  if (ax > scene.road_half_width) return Vec3{0.5, 0.49, 0.46};  // kerb stones
+  // Worn asphalt with patches of a darker repair.
+  const double grain = fractal_noise(p, 0.15 * scene.grain, scene.seed);
+  const double repair = fractal_noise(p, 3.0 * scene.grain, scene.seed + 5) > 0.72 ? 0.7 : 1.0;
+  const double asphalt = (0.2 + 0.14 * grain) * repair;
+  Vec3 albedo{asphalt, asphalt * 0.98, asphalt * 0.95};
+  const double dash_phase = std::fmod(p.z + scene.dash_offset + 900.0, 6.0);
+  if (std::abs(p.x) < 0.06 && dash_phase < 2.0) albedo = Vec3{0.7, 0.68, 0.55} * (0.85 + 0.3 * grain);
+  return albedo;
+}
+
 Vec3 ground_albedo(const Scene& scene, Vec3 p) {
+  if (scene.look == StreetLook::kSuburb) return suburb_ground_albedo(scene, p);
   const double grain = fractal_noise(p, 0.6 * scene.grain, scene.seed);
   const double ax = std::abs(p.x);
   if (ax > kRoadHalfWidth) {  // sidewalk pavers: a 0.5 m grid with dark joints
@@ -214,7 +330,29 @@ Vec3 box_albedo(const Scene& scene, const Box& box, const Hit& hit) {
         const double glass = 0.1 + 0.25 * fractal_noise(p, 1.5 * scene.grain, box.seed + 7);
         return {glass * 0.8, glass * 0.9, glass * 1.1};
       }
+      if (box.facade == Facade::kBrick) {
+        // Running bond: 0.25 x 0.075 m bricks, every other course offset by half, light mortar.
+        const double course = (p.y - box.low.y) / 0.075;
+        const double row = std::floor(course);
+        const double shifted = along / 0.25 + (static_cast<long>(row) % 2 == 0 ? 0.0 : 0.5);
+        const bool mortar = course - row < 0.15 || shifted - std::floor(shifted) < 0.06;
+        if (mortar) return Vec3{0.62, 0.6, 0.55};
+        const double brick = fractal_noise(Vec3{std::floor(shifted), row, 0.0}, 0.5, box.seed + 3);
+        return box.colour * (0.7 + 0.5 * brick + 0.3 * (grain - 0.5));
+      }
+      if (box.facade == Facade::kSiding) {
+        // Horizontal boards 0.2 m high, a shadow line under each.
+        const double board = (p.y - box.low.y) / 0.2;
+        const double shade_line = board - std::floor(board) > 0.85 ? 0.65 : 1.0;
+        return box.colour * shade_line * (0.85 + 0.3 * grain);
+      }
       return box.colour * (0.55 + 0.9 * grain);
+    }
+    case Material::kFoliage: {
+      // Leaves: fine noise at two scales, dark gaps between clusters.
+      const double leaves = fractal_noise(p, 0.1 * scene.grain, box.seed + 9);
+      const double clusters = fractal_noise(p, 0.6 * scene.grain, box.seed + 10);
+      return box.colour * (0.35 + 0.9 * leaves * (0.5 + clusters));
     }
     case Material::kCar: {
       const double height = box.high.y - box.low.y;
@@ -231,14 +369,22 @@ Vec3 box_albedo(const Scene& scene, const Box& box, const Hit& hit) {
 }
 
 Vec3 shade(const Scene& scene, const Hit& hit, Vec3 direction) {
+  const bool evening = scene.look == StreetLook::kSuburb;
   if (hit.sky) {
     // A vertical gradient: horizon haze to blue; nothing to match, as with a real sky.
     const double elevation = std::clamp(-direction.y / std::sqrt(dot(direction, direction)), 0.0, 1.0);
+    if (evening) return Vec3{0.95, 0.7, 0.45} * (1.0 - elevation) + Vec3{0.4, 0.45, 0.7} * elevation;
     return Vec3{0.72, 0.8, 0.9} * (1.0 - elevation) + Vec3{0.35, 0.52, 0.85} * elevation;
   }
   const Vec3 albedo =
       hit.box < 0 ? ground_albedo(scene, hit.point) : box_albedo(scene, scene.boxes[hit.box], hit);
   const double diffuse = std::max(0.0, -dot(hit.normal, scene.sun));
+  if (evening) {
+    // Warm direct light, a bluish sky fill: faces away from the sun turn cool and dim.
+    const Vec3 sun{1.15, 0.85, 0.55}, fill{0.25, 0.3, 0.42};
+    return Vec3{albedo.x * (fill.x + sun.x * diffuse), albedo.y * (fill.y + sun.y * diffuse),
+                albedo.z * (fill.z + sun.z * diffuse)};
+  }
   const double light = 0.45 + 0.75 * diffuse;
   return albedo * light;
 }
@@ -284,6 +430,16 @@ ViewBuffers render_view(const Scene& scene, const Calibration& rig, int width, i
 
 }  // namespace
 
+StreetLook street_look_from_name(const std::string& name) {
+  if (name == "city") return StreetLook::kCity;
+  if (name == "suburb") return StreetLook::kSuburb;
+  throw std::invalid_argument("unknown street look '" + name + "' (city, suburb)");
+}
+
+std::string street_look_name(StreetLook look) {
+  return look == StreetLook::kSuburb ? "suburb" : "city";
+}
+
 Calibration street_scene_rig(int width, int height) {
   Calibration rig;
   rig.fx = rig.fy = 721.5377 * width / 1242.0;
@@ -301,7 +457,7 @@ Calibration street_scene_rig(const StreetSceneOptions& options) {
 }
 
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index) {
-  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale);
+  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale, options.look);
   const Calibration rig = street_scene_rig(options);
   ViewBuffers left = render_view(scene, rig, options.width, options.height, 0.0);
   ViewBuffers right = render_view(scene, rig, options.width, options.height, rig.baseline_m);

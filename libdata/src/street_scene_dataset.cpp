@@ -23,13 +23,16 @@ std::string frame_name(int index) {
 }
 
 nlohmann::json marker_of(const StreetSceneOptions& options) {
-  return {{"frames", options.frames},
-          {"width", options.width},
-          {"height", options.height},
-          {"seed", options.seed},
-          {"focal_px", options.focal_px},
-          {"baseline_m", options.baseline_m},
-          {"texture_scale", options.texture_scale}};
+  nlohmann::json marker = {{"frames", options.frames},
+                           {"width", options.width},
+                           {"height", options.height},
+                           {"seed", options.seed},
+                           {"focal_px", options.focal_px},
+                           {"baseline_m", options.baseline_m},
+                           {"texture_scale", options.texture_scale}};
+  // Only another look is named, so that samples written before looks existed stay current.
+  if (options.look != StreetLook::kCity) marker["look"] = street_look_name(options.look);
+  return marker;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
     int frames = 4;
     std::vector<int> size = {1242, 375};  // width, height
     std::uint64_t seed = 1;
+    std::string look = "city";
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -34,8 +35,14 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
   command->add_option("--seed", options->seed, "Scene seed")
       ->check(non_negative_number())
       ->capture_default_str();
+  command->add_option("--look", options->look,
+                      "city (the sample) or suburb: a second domain with other textures, "
+                      "lighting and layout, for adapting to scenes a network did not train on")
+      ->check(CLI::IsMember({"city", "suburb"}))
+      ->capture_default_str();
   command->callback([options, &context] {
     data::StreetSceneOptions scene;
+    scene.look = data::street_look_from_name(options->look);
     scene.width = options->size.at(0);
     scene.height = options->size.at(1);
     scene.frames = options->frames;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -15,6 +16,15 @@
 #include "rose/data/stereo_sample.h"
 
 namespace rose::data {
+
+// The scene's look. `city`, the sample: a wide street between tall facades under a high sun.
+// `suburb`, a second domain for checks that must not be tuned to the sample (bench/adaptation):
+// a narrow road with grass verges, hedges and trees before low brick and sided houses set far
+// back, parked cars, and a low, warm evening sun; its textures are fine and structured (bricks,
+// boards, leaves) where the city's are blotchy.
+enum class StreetLook { kCity, kSuburb };
+StreetLook street_look_from_name(const std::string& name);  // "city", "suburb"
+std::string street_look_name(StreetLook look);
 
 struct StreetSceneOptions {
   int frames = 4;
@@ -26,6 +36,7 @@ struct StreetSceneOptions {
   double focal_px = 0.0;
   double baseline_m = 0.54;
   double texture_scale = 1.0;  // the size of every texture's grain, relative to the sample's
+  StreetLook look = StreetLook::kCity;
 };
 
 // The rig: KITTI's field of view (fx = 721.5377 px at 1242 px width, scaled with the width), the
