@@ -16,6 +16,7 @@ rose_add_torch_library(model
     src/fourier_amplitude_filter.cpp
     src/fused_context_encoder.cpp
     src/matching_encoder.cpp
+    src/module_provenance.cpp
     src/motion_encoder.cpp
     src/norm_layer.cpp
     src/raft_stereo.cpp

@@ -1,5 +1,7 @@
 #include "rose/model/recurrent_refinement.h"
 
+#include <cmath>
+
 #include "rose/model/correlation.h"
 
 namespace rose::model {
@@ -7,9 +9,12 @@ namespace rose::model {
 namespace nn = torch::nn;
 namespace F = torch::nn::functional;
 
-torch::Tensor convex_upsample(const torch::Tensor& flow, const torch::Tensor& mask, int factor) {
+torch::Tensor convex_upsample(const torch::Tensor& flow, const torch::Tensor& mask, int factor,
+                              double temperature) {
   const int64_t n = flow.size(0), d = flow.size(1), h = flow.size(2), w = flow.size(3);
-  const torch::Tensor weights = torch::softmax(mask.view({n, 1, 9, factor, factor, h, w}), 2);
+  torch::Tensor logits = mask.view({n, 1, 9, factor, factor, h, w});
+  if (temperature != 1.0) logits = logits / temperature;
+  const torch::Tensor weights = torch::softmax(logits, 2);
   torch::Tensor neighbours =
       F::unfold(factor * flow, F::UnfoldFuncOptions({3, 3}).padding(1)).view({n, d, 9, 1, 1, h, w});
   torch::Tensor up = torch::sum(weights * neighbours, 2);
@@ -69,8 +74,12 @@ RaftStereoOutput RecurrentRefinement::forward(const ContextFeatures& context,
     delta = torch::cat({delta.slice(1, 0, 1), torch::zeros_like(delta.slice(1, 1, 2))}, 1);
     coords1 = coords1 + delta;
     if (test_mode && iteration < iterations - 1) continue;
+    const double temperature = tempered_upsampling_ && !test_mode
+                                   ? 1.0 + 1.0 / std::exp(static_cast<double>(iteration) - 1.0)
+                                   : 1.0;
     output.flows.push_back(
-        convex_upsample(coords1 - coords0, mask, 1 << config_.n_downsample).slice(1, 0, 1));
+        convex_upsample(coords1 - coords0, mask, 1 << config_.n_downsample, temperature)
+            .slice(1, 0, 1));
   }
   output.low_resolution_flow = coords1 - coords0;
   return output;

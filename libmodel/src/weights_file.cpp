@@ -7,6 +7,7 @@
 #include "rose/data/error.h"
 #include "rose/data/pickled_tensors.h"
 #include "rose/model/checkpoint.h"
+#include "rose/model/module_provenance.h"
 
 namespace rose::model {
 
@@ -118,6 +119,7 @@ WeightsFile read_weights_file(const fs::path& path) {
     file.weights = std::move(checkpoint.weights);
     file.network = checkpoint.network;
     file.config = checkpoint.config;
+    file.modules = recorded_provenance(checkpoint.training, checkpoint.config);
     return file;
   }
   file.weights = read_torch_state_dict(path);

@@ -58,19 +58,34 @@ void jitter_colors(cv::Mat& image, const ColorJitter& jitter, std::mt19937_64& g
   const double saturation = jitter.saturation.draw(generator);
   const double hue = jitter.hue.draw(generator);
   const double gamma = jitter.gamma.draw(generator);
+  // Which operations apply (torchvision's ColorJitter wrapped per operation, as released); with
+  // probability 1 nothing is drawn, so such recipes keep their draws.
+  bool applies[5] = {true, true, true, true, true};
+  if (jitter.operation_probability < 1.0) {
+    std::bernoulli_distribution apply(std::clamp(jitter.operation_probability, 0.0, 1.0));
+    for (bool& flag : applies) flag = apply(generator);
+  }
 
-  image *= brightness;
-  cv::min(cv::max(image, 0.0), 1.0, image);
-  const double mean_grey = cv::mean(grey_of(image))[0];
-  image = (image - cv::Scalar::all(mean_grey)) * contrast + cv::Scalar::all(mean_grey);
-  cv::min(cv::max(image, 0.0), 1.0, image);
-  cv::Mat grey3;
-  cv::cvtColor(grey_of(image), grey3, cv::COLOR_GRAY2RGB);
-  image = grey3 + (image - grey3) * saturation;
-  cv::min(cv::max(image, 0.0), 1.0, image);
-  rotate_hue(image, hue);
-  cv::pow(image, gamma, image);
-  cv::min(cv::max(image, 0.0), 1.0, image);
+  if (applies[0]) {
+    image *= brightness;
+    cv::min(cv::max(image, 0.0), 1.0, image);
+  }
+  if (applies[1]) {
+    const double mean_grey = cv::mean(grey_of(image))[0];
+    image = (image - cv::Scalar::all(mean_grey)) * contrast + cv::Scalar::all(mean_grey);
+    cv::min(cv::max(image, 0.0), 1.0, image);
+  }
+  if (applies[2]) {
+    cv::Mat grey3;
+    cv::cvtColor(grey_of(image), grey3, cv::COLOR_GRAY2RGB);
+    image = grey3 + (image - grey3) * saturation;
+    cv::min(cv::max(image, 0.0), 1.0, image);
+  }
+  if (applies[3]) rotate_hue(image, hue);
+  if (applies[4]) {
+    cv::pow(image, gamma, image);
+    cv::min(cv::max(image, 0.0), 1.0, image);
+  }
 }
 
 void mask_grid_cells(cv::Mat& image, int cell_size, double fraction, std::mt19937_64& generator) {

@@ -137,7 +137,7 @@ torch::Tensor photometric_loss(const torch::Tensor& left, const torch::Tensor& r
 }
 
 torch::Tensor smoothness_loss(const torch::Tensor& disparity, const torch::Tensor& image,
-                              double disparity_scale) {
+                              double disparity_scale, bool by_weight_sum) {
   using torch::indexing::Slice;
   const torch::Tensor d = disparity * disparity_scale;
   const auto dx = [](const torch::Tensor& t) {
@@ -150,6 +150,9 @@ torch::Tensor smoothness_loss(const torch::Tensor& disparity, const torch::Tenso
   };
   const torch::Tensor weight_x = torch::exp(-dx(image).abs().mean(1, true));
   const torch::Tensor weight_y = torch::exp(-dy(image).abs().mean(1, true));
+  if (by_weight_sum)
+    return ((dx(d).abs() * weight_x).sum() + (dy(d).abs() * weight_y).sum()) /
+           (weight_x.sum() + weight_y.sum() + 1e-3);
   return (dx(d).abs() * weight_x).mean() + (dy(d).abs() * weight_y).mean();
 }
 

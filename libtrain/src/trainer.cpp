@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <future>
+#include <map>
 #include <mutex>
 #include <thread>
 #include <set>
@@ -20,6 +21,7 @@
 #include "rose/data/error.h"
 #include "rose/data/progress.h"
 #include "rose/model/checkpoint.h"
+#include "rose/model/module_provenance.h"
 #include "rose/model/rose_network.h"
 #include "rose/train/epoch_sampler.h"
 #include "rose/train/gradient_averager.h"
@@ -129,6 +131,8 @@ struct Trainer::State {
   std::unique_ptr<data::TrainingLog> log;
   std::int64_t training_run = 0;
   int step = 0;  // updates done
+  nlohmann::json modules;  // where each module's weights came from (module_provenance.h)
+  std::map<std::string, std::string> module_of;  // parameter name -> top-level module
   json validation = json::object();
   double last_loss = 0, samples_per_s = 0;
   mutable std::mutex problems_mutex;
@@ -216,6 +220,33 @@ struct Trainer::State {
     }
   }
 
+  // Back-propagates `loss`, averages the gradients over the processes, clips and steps, unless
+  // the loss says to skip the batch.
+  BatchLoss update(BatchLoss loss) {
+    if (loss.skipped) return loss;
+    // Gradients start undefined, so that a defined one after backward says the loss reached it.
+    for (auto& [name, parameter] : parameters) parameter.mutable_grad().reset();
+    loss.total.backward();
+    std::vector<torch::Tensor> gradients;
+    for (auto& [name, parameter] : parameters) {
+      // A parameter the loss reaches trains its module (the same graph on every process); one it
+      // does not reach still takes part in the all-reduce.
+      if (parameter.grad().defined())
+        model::mark_trained(modules, module_of.at(name), training_step_name(recipe.step), recipe.name);
+      else
+        parameter.mutable_grad() = torch::zeros_like(parameter);
+      gradients.push_back(parameter.grad());
+    }
+    options.averager->average(gradients);
+    if (recipe.schedule.clip > 0) {
+      std::vector<torch::Tensor> tensors;
+      for (const auto& [name, parameter] : parameters) tensors.push_back(parameter);
+      torch::nn::utils::clip_grad_norm_(tensors, recipe.schedule.clip);
+    }
+    optimizer->step();
+    return loss;
+  }
+
   json status(const std::string& state, double eta_s) const {
     return {{"name", recipe.name},
             {"step_kind", training_step_name(recipe.step)},
@@ -244,6 +275,7 @@ struct Trainer::State {
     checkpoint.weights = model::state_dict_of(*network);
     checkpoint.optimizer = adamw_state(*optimizer, parameters);
     checkpoint.training = {{"step", step},
+                           {"modules", modules},
                            {"recipe", recipe.to_json()},
                            {"validation", validation},
                            {"status", current_status}};
@@ -276,7 +308,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   selection.dataset = r.data.dataset;
   selection.split = r.data.split;
   selection.weathers = r.data.weathers;
-  selection.needs_ground_truth = r.step == TrainingStep::kPretrain;
+  selection.needs_ground_truth =
+      r.step == TrainingStep::kPretrain ||
+      (r.step == TrainingStep::kSelf && r.loss.consistency_ground_truth_mask);
   for (const fs::path& path : r.data.catalogs) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw data::FileError(path, "no such catalog");
@@ -335,8 +369,22 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
 
   torch::manual_seed(r.seed);
   s.network = model::RoseNetwork(config);
+  try {
+    check_module_names(*s.network, r.schedule.batch_statistics, "batch_statistics");
+  } catch (const std::invalid_argument& error) {
+    throw data::FileError(r.manifest, error.what());
+  }
   if (resumed) model::load_state_dict(*s.network, resumed->weights, last.string());
   else if (start) model::load_state_dict(*s.network, start->weights, start_path.string());
+  const auto provenance_of = [](const model::Checkpoint& checkpoint) {
+    return model::recorded_provenance(checkpoint.training, checkpoint.config).value_or(json());
+  };
+  if (resumed)
+    s.modules = model::loaded_provenance(*s.network, provenance_of(*resumed), last.string());
+  else if (start)
+    s.modules = model::loaded_provenance(*s.network, provenance_of(*start), start_path.string());
+  else
+    s.modules = model::initial_provenance(*s.network);
   if (teacher) {
     s.teacher = model::RoseNetwork(config);
     model::load_state_dict(*s.teacher, teacher->weights, r.teacher->string());
@@ -345,6 +393,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
 
   s.parameters = trainable_parameters(*s.network);
+  for (const auto& [name, parameter] : s.parameters) s.module_of[name] = name.substr(0, name.find('.'));
   std::vector<torch::Tensor> tensors;
   for (const auto& [name, parameter] : s.parameters) tensors.push_back(parameter);
   s.optimizer = std::make_unique<torch::optim::AdamW>(
@@ -357,7 +406,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     s.step = resumed->training.value("step", 0);
     s.validation = resumed->training.value("validation", json::object());
   }
-  s.objective = std::make_unique<TrainingObjective>(r, s.network, s.teacher);
+  // The naive baseline adds no module: AFEM runs in it only when something trained it before.
+  s.objective = std::make_unique<TrainingObjective>(
+      r, s.network, s.teacher, !model::has_initial_weights(s.modules, "enhance_block"));
 
   if (s.writes()) {
     fs::create_directories(s.out_dir);
@@ -408,24 +459,14 @@ json Trainer::run() {
     for (auto& group : s.optimizer->param_groups())
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
     s.network->train();
-    if (r.schedule.freeze_batch_norm) freeze_batch_norm(*s.network);
-    s.optimizer->zero_grad();
-    BatchLoss loss = (*s.objective)(batch);
-    if (!loss.skipped) {
-      loss.total.backward();
-      std::vector<torch::Tensor> gradients;
-      for (auto& [name, parameter] : s.parameters) {
-        // A parameter the loss does not reach still takes part in the all-reduce.
-        if (!parameter.grad().defined()) parameter.mutable_grad() = torch::zeros_like(parameter);
-        gradients.push_back(parameter.grad());
-      }
-      s.options.averager->average(gradients);
-      if (r.schedule.clip > 0) {
-        std::vector<torch::Tensor> tensors;
-        for (const auto& [name, parameter] : s.parameters) tensors.push_back(parameter);
-        torch::nn::utils::clip_grad_norm_(tensors, r.schedule.clip);
-      }
-      s.optimizer->step();
+    freeze_batch_norm_except(*s.network, r.schedule.batch_statistics);
+    BatchLoss loss = s.update((*s.objective)(batch));
+    // A second update of the same batch (the released step 1), logged as one step.
+    for (std::function<BatchLoss()> follow_up = loss.next; follow_up;) {
+      BatchLoss more = s.update(follow_up());
+      loss.total = loss.total + more.total;
+      loss.terms.insert(more.terms.begin(), more.terms.end());
+      follow_up = more.next;
     }
     ++s.step;
     ++done_here;
@@ -445,7 +486,8 @@ json Trainer::run() {
     if (r.validate_every > 0 && (s.step % r.validate_every == 0 || last_step) &&
         s.options.validate && s.writes()) {
       s.network->eval();
-      const std::vector<data::ValidationScore> scores = s.options.validate(s.network.ptr());
+      const std::vector<data::ValidationScore> scores = s.options.validate(
+          s.network.ptr(), !model::has_initial_weights(s.modules, "enhance_block"));
       json entry = json::object();
       for (const data::ValidationScore& score : scores)
         entry[score.label] = {{"pairs", score.pairs},

@@ -1,6 +1,8 @@
 #include "rose/train/training_objective.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "rose/train/losses.h"
 
@@ -24,6 +26,27 @@ void freeze_batch_norm(torch::nn::Module& module) {
     if (dynamic_cast<torch::nn::BatchNorm2dImpl*>(child.get())) child->eval();
 }
 
+void freeze_batch_norm_except(torch::nn::Module& network, const std::vector<std::string>& trained) {
+  if (std::find(trained.begin(), trained.end(), "all") != trained.end()) return;
+  for (const auto& child : network.named_children())
+    if (std::find(trained.begin(), trained.end(), child.key()) == trained.end())
+      freeze_batch_norm(*child.value());
+}
+
+void check_module_names(torch::nn::Module& network, const std::vector<std::string>& names,
+                        const std::string& key) {
+  std::vector<std::string> modules;
+  std::string known;
+  for (const auto& child : network.named_children()) {
+    modules.push_back(child.key());
+    known += child.key() + ", ";
+  }
+  for (const std::string& name : names)
+    if (name != "all" && std::find(modules.begin(), modules.end(), name) == modules.end())
+      throw std::invalid_argument(key + ": the network has no module '" + name + "' (" + known +
+                                  "or all)");
+}
+
 std::vector<torch::Tensor> disparities_of(const model::RaftStereoOutput& output) {
   std::vector<torch::Tensor> disparities;
   for (const torch::Tensor& flow : output.flows) disparities.push_back(-flow);
@@ -31,9 +54,11 @@ std::vector<torch::Tensor> disparities_of(const model::RaftStereoOutput& output)
 }
 
 TrainingObjective::TrainingObjective(const TrainingRecipe& recipe, model::RoseNetwork student,
-                                     model::RoseNetwork teacher)
-    : recipe_(recipe), student_(std::move(student)), teacher_(std::move(teacher)) {
+                                     model::RoseNetwork teacher, bool afem_trained)
+    : recipe_(recipe), student_(std::move(student)), teacher_(std::move(teacher)),
+      afem_trained_(afem_trained) {
   TORCH_CHECK(recipe.step != TrainingStep::kDistill || teacher_, "the distill step needs a teacher");
+  student_->set_tempered_upsampling(recipe.loss.upsampling_temperature);
 }
 
 double TrainingObjective::sequence_gamma() const {
@@ -53,31 +78,70 @@ BatchLoss TrainingObjective::operator()(const TrainingBatch& batch) {
 }
 
 std::pair<torch::Tensor, torch::Tensor> TrainingObjective::self_supervision(
-    const std::vector<torch::Tensor>& disparities, const torch::Tensor& left,
-    const torch::Tensor& right) const {
+    const ViewDisparities& disparities, const torch::Tensor& left_image,
+    const torch::Tensor& right_image) const {
+  const LossRecipe& options = recipe_.loss;
+  const torch::Tensor left = options.imagenet_loss_images ? normalized(left_image) : left_image;
+  const torch::Tensor right = options.imagenet_loss_images ? normalized(right_image) : right_image;
   const double gamma = sequence_gamma();
-  const std::size_t count = disparities.size();
   torch::Tensor photo = torch::zeros({}, left.options());
   torch::Tensor smooth = torch::zeros({}, left.options());
-  for (std::size_t i = 0; i < count; ++i) {
-    const double weight = std::pow(gamma, static_cast<double>(count - 1 - i));
-    photo = photo + weight * photometric_loss(left, right, disparities[i], recipe_.loss.photometric);
-    smooth = smooth + weight * smoothness_loss(disparities[i], left, recipe_.loss.smoothness_scale);
+  // The right view's terms are the left view's of the mirrored, swapped pair.
+  const auto add_view = [&](const std::vector<torch::Tensor>& maps, const torch::Tensor& target,
+                            const torch::Tensor& source) {
+    const std::size_t count = maps.size();
+    const std::size_t first = options.self_supervise_every_iteration ? 0 : count - 1;
+    for (std::size_t i = first; i < count; ++i) {
+      const double weight = std::pow(gamma, static_cast<double>(count - 1 - i));
+      photo = photo + weight * photometric_loss(target, source, maps[i], options.photometric);
+      const double scale = options.smoothness_scale > 0
+                               ? options.smoothness_scale
+                               : 1.0 / static_cast<double>(maps[i].size(3));
+      smooth = smooth + weight * smoothness_loss(maps[i], target, scale,
+                                                 options.smoothness_by_weight_sum);
+    }
+  };
+  add_view(disparities.left, left, right);
+  if (!disparities.mirrored_right.empty())
+    add_view(disparities.mirrored_right, flip_horizontally(right), flip_horizontally(left));
+  return {options.photometric_weight * photo, options.smoothness_weight * smooth};
+}
+
+TrainingObjective::ViewDisparities TrainingObjective::predict_views(const torch::Tensor& left,
+                                                                    const torch::Tensor& right,
+                                                                    bool enhance,
+                                                                    model::RoseOutput* output) {
+  const int iterations = recipe_.schedule.train_iterations;
+  *output = student_->forward(normalized(left), normalized(right), iterations, false, enhance);
+  ViewDisparities views;
+  views.left = disparities_of(*output);
+  if (recipe_.loss.bidirectional) {
+    // The right view's disparity, mirrored: the mirrored right image is a left image.
+    const model::RoseOutput mirrored =
+        student_->forward(normalized(flip_horizontally(right)), normalized(flip_horizontally(left)),
+                          iterations, false, enhance);
+    views.mirrored_right = disparities_of(mirrored);
   }
-  return {recipe_.loss.photometric_weight * photo, recipe_.loss.smoothness_weight * smooth};
+  return views;
 }
 
 torch::Tensor TrainingObjective::consistency_mask(model::RoseNetwork& network,
                                                   const torch::Tensor& left_disparity,
                                                   const torch::Tensor& left,
-                                                  const torch::Tensor& right, bool enhance) const {
+                                                  const torch::Tensor& right, bool enhance,
+                                                  const torch::Tensor& mirrored_right) const {
   torch::NoGradGuard no_grad;
-  // The right view's disparity from the mirrored, swapped pair: mirrored, the right image is a
-  // left image whose match lies to its left.
-  const model::RoseOutput mirrored =
-      network->forward(normalized(flip_horizontally(right)), normalized(flip_horizontally(left)),
-                       recipe_.schedule.train_iterations, /*test_mode=*/true, enhance);
-  const torch::Tensor right_disparity = flip_horizontally(mirrored.disparity());
+  torch::Tensor mirrored_disparity = mirrored_right;
+  if (!mirrored_disparity.defined()) {
+    // The right view's disparity from the mirrored, swapped pair: mirrored, the right image is a
+    // left image whose match lies to its left.
+    mirrored_disparity =
+        network
+            ->forward(normalized(flip_horizontally(right)), normalized(flip_horizontally(left)),
+                      recipe_.schedule.train_iterations, /*test_mode=*/true, enhance)
+            .disparity();
+  }
+  const torch::Tensor right_disparity = flip_horizontally(mirrored_disparity.detach());
   return left_right_consistency(left_disparity.detach(), right_disparity, recipe_.loss.tau);
 }
 
@@ -98,11 +162,13 @@ BatchLoss TrainingObjective::supervised(const TrainingBatch& batch) {
 }
 
 BatchLoss TrainingObjective::photometric_only(const TrainingBatch& batch) {
-  const model::RoseOutput output =
-      student_->forward(normalized(batch.adverse_left), normalized(batch.adverse_right),
-                        recipe_.schedule.train_iterations, false, /*enhance=*/true);
+  model::RoseOutput output;
+  const ViewDisparities views =
+      predict_views(batch.adverse_left, batch.adverse_right, afem_trained_, &output);
+  // The network sees the augmented views; the loss compares the views as rendered, which agree
+  // at the true disparity (per-view jitter does not).
   const auto [photo, smooth] =
-      self_supervision(disparities_of(output), batch.adverse_left, batch.adverse_right);
+      self_supervision(views, batch.plain_adverse_left, batch.plain_adverse_right);
   BatchLoss loss;
   loss.total = photo + smooth;
   loss.terms = {{"photometric", photo.item<double>()}, {"smoothness", smooth.item<double>()}};
@@ -111,42 +177,64 @@ BatchLoss TrainingObjective::photometric_only(const TrainingBatch& batch) {
 
 BatchLoss TrainingObjective::scene_correspondence(const TrainingBatch& batch) {
   const LossRecipe& weights = recipe_.loss;
-  const int iterations = recipe_.schedule.train_iterations;
   const bool enhance_clear = student_->config().enhances_clear_views();
   // Clear branch: the original feature extractor (AFEM too in the released variant).
-  const model::RoseOutput clear =
-      student_->forward(normalized(batch.clear_left), normalized(batch.clear_right), iterations,
-                        false, enhance_clear);
-  // Adverse branch: AFEM on.
-  const model::RoseOutput adverse =
-      student_->forward(normalized(batch.adverse_left), normalized(batch.adverse_right),
-                        iterations, false, /*enhance=*/true);
-  const std::vector<torch::Tensor> clear_disparities = disparities_of(clear);
-  const torch::Tensor clear_disparity = clear_disparities.back().detach();
-  const torch::Tensor mask = consistency_mask(student_, clear_disparity, batch.clear_left,
-                                              batch.clear_right, enhance_clear);
-
+  model::RoseOutput clear;
+  const ViewDisparities clear_views =
+      predict_views(batch.clear_left, batch.clear_right, enhance_clear, &clear);
+  const torch::Tensor clear_disparity = clear_views.left.back().detach();
+  torch::Tensor mask = consistency_mask(
+      student_, clear_disparity, batch.clear_left, batch.clear_right, enhance_clear,
+      clear_views.mirrored_right.empty() ? torch::Tensor() : clear_views.mirrored_right.back());
+  if (weights.consistency_ground_truth_mask) {
+    TORCH_CHECK(batch.disparity.defined(), "consistency_ground_truth_mask needs ground truth");
+    mask = mask * batch.disparity_valid *
+           (batch.disparity < weights.max_disparity).to(torch::kFloat);
+  }
+  // The paper warps the clear pair as rendered; the released code warps the augmented adverse one.
   const bool on_adverse = weights.photometric_on_adverse;
   const auto [photo, smooth] =
-      self_supervision(clear_disparities, on_adverse ? batch.adverse_left : batch.clear_left,
-                       on_adverse ? batch.adverse_right : batch.clear_right);
-  const torch::Tensor features =
-      weights.feature_weight * 0.5 *
-      (feature_consistency_loss(adverse.left_features, clear.left_features.detach(),
-                                weights.feature_distance) +
-       feature_consistency_loss(adverse.right_features, clear.right_features.detach(),
-                                weights.feature_distance));
-  const torch::Tensor consistency =
-      weights.disparity_weight * sequence_loss(disparities_of(adverse), clear_disparity, mask,
-                                               sequence_gamma(), weights.consistency_penalty);
+      self_supervision(clear_views, on_adverse ? batch.adverse_left : batch.plain_clear_left,
+                       on_adverse ? batch.adverse_right : batch.plain_clear_right);
+
+  // Adverse branch (AFEM on): its features and disparities against the clear branch's.
+  const torch::Tensor clear_left_features = clear.left_features.detach();
+  const torch::Tensor clear_right_features = clear.right_features.detach();
+  const auto consistency_terms = [this, batch, clear_left_features, clear_right_features,
+                                  clear_disparity, mask](BatchLoss& loss) {
+    const LossRecipe& w = recipe_.loss;
+    const model::RoseOutput adverse =
+        student_->forward(normalized(batch.adverse_left), normalized(batch.adverse_right),
+                          recipe_.schedule.train_iterations, false, /*enhance=*/true);
+    const torch::Tensor features =
+        w.feature_weight * 0.5 *
+        (feature_consistency_loss(adverse.left_features, clear_left_features, w.feature_distance) +
+         feature_consistency_loss(adverse.right_features, clear_right_features, w.feature_distance));
+    const torch::Tensor consistency =
+        w.disparity_weight * sequence_loss(disparities_of(adverse), clear_disparity, mask,
+                                           sequence_gamma(), w.consistency_penalty);
+    loss.total = loss.total.defined() ? loss.total + features + consistency : features + consistency;
+    loss.terms["feature_consistency"] = features.item<double>();
+    loss.terms["disparity_consistency"] = consistency.item<double>();
+  };
+
   BatchLoss loss;
-  loss.total = photo + smooth + features + consistency;
-  loss.terms = {{"photometric", photo.item<double>()},
-                {"smoothness", smooth.item<double>()},
-                {"feature_consistency", features.item<double>()},
-                {"disparity_consistency", consistency.item<double>()}};
+  loss.total = photo + smooth;
+  loss.terms = {{"photometric", photo.item<double>()}, {"smoothness", smooth.item<double>()}};
   loss.valid_fraction = smallest_share(mask);
   loss.skipped = loss.valid_fraction < weights.min_valid_fraction;
+  if (weights.separate_consistency_update) {
+    // The released step 1: this update on L_photo + L_s, then a forward of the updated network
+    // on the adverse pair against the clear branch's targets from before it.
+    loss.next = [consistency_terms, skipped = loss.skipped] {
+      BatchLoss second;
+      consistency_terms(second);
+      second.skipped = skipped;
+      return second;
+    };
+  } else {
+    consistency_terms(loss);
+  }
   return loss;
 }
 
@@ -156,11 +244,13 @@ BatchLoss TrainingObjective::distillation(const TrainingBatch& batch) {
   torch::Tensor target, mask;
   {
     torch::NoGradGuard no_grad;
+    // The teacher labels the clear pair as rendered, whatever the student's augmentation.
     target = teacher_
-                 ->forward(normalized(batch.clear_left), normalized(batch.clear_right), iterations,
-                           /*test_mode=*/true, enhance_clear)
+                 ->forward(normalized(batch.plain_clear_left), normalized(batch.plain_clear_right),
+                           iterations, /*test_mode=*/true, enhance_clear)
                  .disparity();
-    mask = consistency_mask(teacher_, target, batch.clear_left, batch.clear_right, enhance_clear);
+    mask = consistency_mask(teacher_, target, batch.plain_clear_left, batch.plain_clear_right,
+                            enhance_clear);
   }
   torch::Tensor left = batch.adverse_left, right = batch.adverse_right;
   if (recipe_.loss.student_sees_both) {

@@ -254,7 +254,7 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   schedule.train_iterations = top.positive("train_iterations", schedule.train_iterations);
   schedule.validation_iterations =
       top.positive("validation_iterations", schedule.validation_iterations);
-  schedule.freeze_batch_norm = top.flag("freeze_batch_norm", schedule.freeze_batch_norm);
+  if (top.has("batch_statistics")) schedule.batch_statistics = top.list("batch_statistics");
 
   recipe.checkpoint_every = top.positive("checkpoint_every", recipe.checkpoint_every);
   recipe.validate_every = top.non_negative("validate_every", recipe.validate_every);
@@ -281,6 +281,7 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   a.color.saturation = augment.range("saturation", a.color.saturation);
   a.color.hue = augment.range("hue", a.color.hue);
   a.color.gamma = augment.range("gamma", a.color.gamma);
+  a.color.operation_probability = augment.probability("color_probability", a.color.operation_probability);
   a.vertical_flip_probability = augment.probability("vertical_flip", a.vertical_flip_probability);
   a.grid_mask_probability = augment.probability("grid_mask", a.grid_mask_probability);
   a.grid_cell_size = augment.positive("grid_cell_size", a.grid_cell_size);
@@ -302,7 +303,8 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   l.photometric.alpha = losses.probability("alpha", l.photometric.alpha);
   l.photometric.window = losses.named("ssim_window", "box3", ssim_window_from_name);
   l.photometric.penalty = losses.named("photometric_penalty", "l1", penalty_from_name);
-  l.smoothness_scale = losses.positive("smoothness_scale", l.smoothness_scale);
+  if (losses.text("smoothness_scale", "width") == "width") l.smoothness_scale = 0.0;
+  else l.smoothness_scale = losses.positive("smoothness_scale", 1.0);
   l.photometric_weight = losses.non_negative("photometric_weight", l.photometric_weight);
   l.smoothness_weight = losses.non_negative("smoothness_weight", l.smoothness_weight);
   l.feature_weight = losses.non_negative("feature_weight", l.feature_weight);
@@ -313,6 +315,16 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   l.photometric_on_adverse = losses.flag("photometric_on_adverse", l.photometric_on_adverse);
   l.min_valid_fraction = losses.probability("min_valid_fraction", l.min_valid_fraction);
   l.student_sees_both = losses.flag("student_sees_both", l.student_sees_both);
+  l.self_supervise_every_iteration =
+      losses.flag("every_iteration", l.self_supervise_every_iteration);
+  l.imagenet_loss_images = losses.flag("imagenet_loss_images", l.imagenet_loss_images);
+  l.smoothness_by_weight_sum = losses.flag("smoothness_by_weight_sum", l.smoothness_by_weight_sum);
+  l.bidirectional = losses.flag("bidirectional", l.bidirectional);
+  l.upsampling_temperature = losses.flag("upsampling_temperature", l.upsampling_temperature);
+  l.separate_consistency_update =
+      losses.flag("separate_consistency_update", l.separate_consistency_update);
+  l.consistency_ground_truth_mask =
+      losses.flag("consistency_ground_truth_mask", l.consistency_ground_truth_mask);
   losses.require_all_known();
   top.require_all_known();
 
@@ -357,7 +369,7 @@ json TrainingRecipe::to_json() const {
       {"clip", schedule.clip},
       {"train_iterations", schedule.train_iterations},
       {"validation_iterations", schedule.validation_iterations},
-      {"freeze_batch_norm", schedule.freeze_batch_norm},
+      {"batch_statistics", schedule.batch_statistics},
       {"checkpoint_every", checkpoint_every},
       {"validate_every", validate_every},
       {"log_every", log_every},
@@ -375,6 +387,7 @@ json TrainingRecipe::to_json() const {
         {"saturation", range(a.color.saturation)},
         {"hue", range(a.color.hue)},
         {"gamma", range(a.color.gamma)},
+        {"color_probability", a.color.operation_probability},
         {"vertical_flip", a.vertical_flip_probability},
         {"grid_mask", a.grid_mask_probability},
         {"grid_cell_size", a.grid_cell_size},
@@ -388,7 +401,7 @@ json TrainingRecipe::to_json() const {
         {"alpha", loss.photometric.alpha},
         {"ssim_window", ssim_window_name(loss.photometric.window)},
         {"photometric_penalty", penalty_name(loss.photometric.penalty)},
-        {"smoothness_scale", loss.smoothness_scale},
+        {"smoothness_scale", loss.smoothness_scale > 0 ? json(loss.smoothness_scale) : json("width")},
         {"photometric_weight", loss.photometric_weight},
         {"smoothness_weight", loss.smoothness_weight},
         {"feature_weight", loss.feature_weight},
@@ -398,7 +411,14 @@ json TrainingRecipe::to_json() const {
         {"tau", loss.tau},
         {"photometric_on_adverse", loss.photometric_on_adverse},
         {"min_valid_fraction", loss.min_valid_fraction},
-        {"student_sees_both", loss.student_sees_both}}}};
+        {"student_sees_both", loss.student_sees_both},
+        {"every_iteration", loss.self_supervise_every_iteration},
+        {"imagenet_loss_images", loss.imagenet_loss_images},
+        {"smoothness_by_weight_sum", loss.smoothness_by_weight_sum},
+        {"bidirectional", loss.bidirectional},
+        {"upsampling_temperature", loss.upsampling_temperature},
+        {"separate_consistency_update", loss.separate_consistency_update},
+        {"consistency_ground_truth_mask", loss.consistency_ground_truth_mask}}}};
 }
 
 }  // namespace rose::train

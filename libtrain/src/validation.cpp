@@ -52,9 +52,10 @@ Validation::~Validation() = default;
 std::size_t Validation::pairs() const { return state_->chosen.size(); }
 
 std::vector<data::ValidationScore> Validation::score(
-    std::shared_ptr<model::RoseNetworkImpl> network) const {
+    std::shared_ptr<model::RoseNetworkImpl> network, bool enhance) const {
   const State& s = *state_;
-  const auto predictor = eval::make_rose_network_predictor(std::move(network), s.options.iterations);
+  const auto predictor =
+      eval::make_rose_network_predictor(std::move(network), s.options.iterations, enhance);
   eval::ScoringOptions scoring;
   scoring.max_disparity = s.options.max_disparity;
   std::map<std::string, std::vector<eval::ErrorCounts>> per_label;

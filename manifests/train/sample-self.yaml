@@ -27,7 +27,6 @@ augment:
 loss:
   photometric_weight: 1
   smoothness_weight: 10
-  smoothness_scale: 0.05
   feature_weight: 1
   disparity_weight: 1
   tau: 1

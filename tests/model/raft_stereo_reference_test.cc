@@ -54,7 +54,10 @@ TEST(RaftStereoReference, SharedBackboneSlowFastTwoLevelsMatchesTheOfficialCode)
   config.context_norm = NormKind::kBatch;
   config.corr_levels = 3;
   config.corr_radius = 3;
-  EXPECT_LE(max_difference_to_official(config, 6, "raft_variant_6.npy"), 1e-3);
+  // Slow-fast updates of two levels accumulate the CPU's float rounding: 6.1e-3 px on an AMD
+  // EPYC with OpenBLAS against the fixture's machine (data/README.md: the official code itself
+  // moves by up to 0.094 px between BLAS builds). A wrong update order is off by pixels.
+  EXPECT_LE(max_difference_to_official(config, 6, "raft_variant_6.npy"), 2e-2);
 }
 
 }  // namespace

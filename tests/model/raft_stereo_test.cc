@@ -86,6 +86,24 @@ TEST(RaftStereo, VariantsBuildAndRun) {
   EXPECT_THROW(RaftStereo{bad}, std::invalid_argument);
 }
 
+// The released RoSe training forward softens the upsampling mask: at temperature 1 the mask's
+// softmax as before, at a very high one every fine pixel the plain mean of its coarse 3x3
+// neighbourhood (zeros outside).
+TEST(ConvexUpsampling, TemperatureSoftensTheMaskTowardsTheNeighbourhoodMean) {
+  torch::manual_seed(2);
+  const torch::Tensor flow = torch::rand({1, 1, 3, 4});
+  const torch::Tensor mask = torch::randn({1, 9 * 16, 3, 4}) * 3;
+  EXPECT_TRUE(torch::equal(model::convex_upsample(flow, mask, 4, 1.0),
+                           model::convex_upsample(flow, mask, 4)));
+  const torch::Tensor soft = model::convex_upsample(flow, mask, 4, 1e9);
+  namespace F = torch::nn::functional;
+  const torch::Tensor mean = F::avg_pool2d(F::pad(4 * flow, F::PadFuncOptions({1, 1, 1, 1})),
+                                           F::AvgPool2dFuncOptions(3).stride(1));
+  const torch::Tensor expected =
+      mean.repeat_interleave(4, 2).repeat_interleave(4, 3);
+  EXPECT_TRUE(torch::allclose(soft, expected, 1e-5, 1e-5));
+}
+
 TEST(Correlation, LookupIsTheInterpolatedDotProductOverSqrtChannels) {
   torch::manual_seed(1);
   const torch::Tensor left = torch::randn({1, 8, 3, 10});

@@ -169,6 +169,72 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
   }
 }
 
+// Step 1 trains AFEM's batch norm with batch statistics (the paper's BN || IN selector works on
+// the statistics of degraded images); every other buffer and the foundation model stay as loaded.
+TEST_F(RoseTrainTest, StepOneMovesAfemBatchStatisticsAndNothingElseFrozen) {
+  const std::string start = pretrained();
+  const auto paper = run_command(train("run --manifest " + recipe("sample-self") +
+                                       common("bn-paper", 2) + " --set init=" + start));
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  const auto frozen = run_command(train("run --manifest " + recipe("sample-self") +
+                                        common("bn-frozen", 2) + " --set init=" + start +
+                                        " --set batch_statistics="));
+  ASSERT_EQ(frozen.exit_code, 0) << frozen.err;
+  const model::StateDict before = model::load_checkpoint(start).weights;
+  const model::StateDict trained = model::load_checkpoint(path("bn-paper") / "last.ckpt").weights;
+  const model::StateDict kept = model::load_checkpoint(path("bn-frozen") / "last.ckpt").weights;
+  int afem_statistics = 0;
+  for (const auto& [name, tensor] : before) {
+    const bool statistic = name.find("running_") != std::string::npos;
+    const bool afem = name.rfind("enhance_block.", 0) == 0;
+    if (statistic && afem) {
+      ++afem_statistics;
+      EXPECT_FALSE(torch::equal(trained.at(name), tensor)) << name << " did not move";
+      EXPECT_TRUE(torch::equal(kept.at(name), tensor)) << name << " moved while frozen";
+    } else if (statistic || name.rfind("backbone.", 0) == 0) {
+      EXPECT_TRUE(torch::equal(trained.at(name), tensor)) << name << " moved";
+    }
+  }
+  EXPECT_GT(afem_statistics, 0);
+  const auto unknown = run_command(train("run --manifest " + recipe("sample-self") +
+                                         common("bn-unknown", 1) + " --set init=" + start +
+                                         " --set batch_statistics=afem"));
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("batch_statistics: the network has no module 'afem'"),
+            std::string::npos) << unknown.err;
+}
+
+// The validation EPE of the clear pairs that a finished run recorded in OUT/status.json.
+double clear_epe(const fs::path& out) {
+  const nlohmann::json status = nlohmann::json::parse(testing::read_bytes(out / "status.json"));
+  return status.at("validation").at("splits").at("clear").at("epe").get<double>();
+}
+
+// A network that already predicts well must stay near its predictions under a photometric
+// fine-tune on the very frames it learnt (the drift that made the self-supervised steps collapse
+// to flat maps). The photometric step with every adverse copy replaced by its clear pair is the
+// plain self-supervised fine-tune.
+TEST_F(RoseTrainTest, APhotometricFineTuneOnItsOwnFramesKeepsTheSupervisedAccuracy) {
+  const std::string scored =
+      " --set validate_every=1000 --set validation_pairs=4 --set checkpoint_every=1000";
+  const auto pretrain = run_command(train("run --manifest " + recipe("sample-pretrain") +
+                                          common("drift-pretrain", 150) + scored));
+  ASSERT_EQ(pretrain.exit_code, 0) << pretrain.err;
+  const double supervised = clear_epe(path("drift-pretrain"));
+  const auto tuned = run_command(train(
+      "run --manifest " + recipe("sample-photometric") + common("drift-photometric", 40) + scored +
+      " --set clear_as_adverse_probability=1 --set init=" +
+      (path("drift-pretrain") / "last.ckpt").string()));
+  ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
+  const double photometric = clear_epe(path("drift-photometric"));
+  EXPECT_LT(supervised, 6.0) << "the pre-training did not learn: nothing to keep";
+  // Within 10 % and 0.1 px: on these 160-pixel-wide frames the pre-trained EPE is about 0.3 px
+  // and the fine-tune ends 0.1 px above it (0.31 -> 0.41 measured); on the ablation's 640x192
+  // frames 1.14 -> 1.16, where the old smoothness scale ended at 6.23 (docs/training.md).
+  EXPECT_LE(photometric, 1.1 * supervised + 0.1)
+      << "EPE " << supervised << " after pre-training, " << photometric << " after the fine-tune";
+}
+
 TEST_F(RoseTrainTest, ValidationScoresEveryWeatherSplit) {
   const auto result = run_command(train("run --manifest " + recipe("sample-self") +
                                         common("validated", 1) + " --set init=" + pretrained() +

@@ -1,7 +1,9 @@
 # One binary for the training library's tests (see rose_add_torch_test).
 rose_add_torch_test(train
   SOURCES
+    augmentation_test.cc
     epoch_sampler_test.cc
+    loss_known_answers_test.cc
     losses_test.cc
     training_recipe_test.cc
     training_set_test.cc

@@ -24,6 +24,39 @@ std::string error_of(const fs::path& manifest, const std::vector<std::string>& o
   return "";
 }
 
+// The paper recipes take the defaults; the released ones name every choice of the released code.
+TEST(TrainingRecipe, PaperAndReleasedRecipesDifferInTheReleasedChoices) {
+  const TrainingRecipe paper = load_training_recipe(sample_recipe("sample-self"), {"catalog=c.db"});
+  EXPECT_EQ(paper.schedule.batch_statistics, std::vector<std::string>{"enhance_block"});
+  EXPECT_DOUBLE_EQ(paper.loss.smoothness_scale, 0.0);  // 1 / the width
+  EXPECT_EQ(paper.to_json()["loss"]["smoothness_scale"], "width");
+  EXPECT_FALSE(paper.loss.bidirectional || paper.loss.imagenet_loss_images ||
+               paper.loss.smoothness_by_weight_sum || paper.loss.upsampling_temperature ||
+               paper.loss.separate_consistency_update || paper.loss.consistency_ground_truth_mask);
+  EXPECT_DOUBLE_EQ(paper.data.augmentation.color.operation_probability, 1.0);
+
+  const TrainingRecipe released =
+      load_training_recipe(sample_recipe("sample-self-released"), {"catalog=c.db"});
+  EXPECT_EQ(released.schedule.batch_statistics, std::vector<std::string>{"all"});
+  EXPECT_DOUBLE_EQ(released.loss.smoothness_scale, 0.05);
+  EXPECT_TRUE(released.loss.bidirectional && released.loss.imagenet_loss_images &&
+              released.loss.smoothness_by_weight_sum && released.loss.upsampling_temperature &&
+              released.loss.separate_consistency_update &&
+              released.loss.consistency_ground_truth_mask && released.loss.photometric_on_adverse);
+  EXPECT_DOUBLE_EQ(released.data.augmentation.color.operation_probability, 0.5);
+  EXPECT_EQ(released.loss.photometric.penalty, Penalty::kSquareRoot);
+
+  // Written and read back, a recipe is the same recipe (the resume check compares them).
+  const TrainingRecipe overridden = load_training_recipe(
+      sample_recipe("sample-self"),
+      {"catalog=c.db", "batch_statistics=", "loss.smoothness_scale=0.05", "loss.every_iteration=false"});
+  EXPECT_TRUE(overridden.schedule.batch_statistics.empty());
+  EXPECT_DOUBLE_EQ(overridden.loss.smoothness_scale, 0.05);
+  EXPECT_FALSE(overridden.loss.self_supervise_every_iteration);
+  EXPECT_NE(error_of(sample_recipe("sample-self"), {"catalog=c.db", "loss.smoothness_scale=-1"}),
+            "");
+}
+
 TEST(TrainingRecipe, TheSampleRecipesLoadWithACatalogAndOverrides) {
   const TrainingRecipe recipe = load_training_recipe(
       sample_recipe("sample-self"),

@@ -77,8 +77,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       validation_options.iterations = recipe.schedule.validation_iterations;
       validation_options.max_disparity = recipe.loss.max_disparity;
       validation = std::make_shared<rose::train::Validation>(validation_options);
-      trainer_options.validate = [validation](std::shared_ptr<model::RoseNetworkImpl> network) {
-        return validation->score(std::move(network));
+      trainer_options.validate = [validation](std::shared_ptr<model::RoseNetworkImpl> network,
+                                              bool enhance) {
+        return validation->score(std::move(network), enhance);
       };
     }
 

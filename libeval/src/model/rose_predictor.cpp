@@ -4,6 +4,7 @@
 #include "predictor_parameters.h"
 #include "rose/data/error.h"
 #include "rose/model/checkpoint.h"
+#include "rose/model/module_provenance.h"
 #include "rose/eval/rose_network_predictor.h"
 #include "rose/model/rose_network.h"
 #include "rose/torchscript/torchscript_file.h"
@@ -24,11 +25,11 @@ std::string describe(const model::RoseConfig& config) {
 
 // The released code's test-mode forward: ImageNet-normalised inputs, the last disparity.
 NetworkPredictor::Forward test_forward(std::shared_ptr<model::RoseNetworkImpl> network,
-                                       int iterations) {
-  return [network, iterations](const torch::Tensor& left, const torch::Tensor& right) {
+                                       int iterations, bool enhance) {
+  return [network, iterations, enhance](const torch::Tensor& left, const torch::Tensor& right) {
     return network
         ->forward(model::imagenet_normalized(left), model::imagenet_normalized(right), iterations,
-                  true)
+                  true, enhance)
         .disparity()[0][0];
   };
 }
@@ -36,9 +37,11 @@ NetworkPredictor::Forward test_forward(std::shared_ptr<model::RoseNetworkImpl> n
 }  // namespace
 
 std::unique_ptr<Predictor> make_rose_network_predictor(
-    std::shared_ptr<model::RoseNetworkImpl> network, int iterations) {
-  const std::string version = "in-training " + model::to_json(network->config()).dump();
-  return std::make_unique<NetworkPredictor>("rose", version, test_forward(std::move(network), iterations));
+    std::shared_ptr<model::RoseNetworkImpl> network, int iterations, bool enhance) {
+  const std::string version = "in-training " + model::to_json(network->config()).dump() +
+                              (enhance ? "" : " without AFEM");
+  return std::make_unique<NetworkPredictor>("rose", version,
+                                            test_forward(std::move(network), iterations, enhance));
 }
 
 std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
@@ -77,18 +80,24 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   model::RoseNetwork network(config);
   model::load_state_dict(*network, weights, path.string());
   network->eval();
+  // A checkpoint whose AFEM nothing trained (a pre-training of the paper's network) predicts as
+  // the network it was trained as: without AFEM.
+  const bool enhance =
+      config.enhancement && !(file.modules && model::has_initial_weights(*file.modules, "enhance_block"));
   if (log) {
     *log << "rose: " << path.string() << ": "
          << (file.config ? "toolkit checkpoint" : "released checkpoint") << ", "
          << describe(config);
+    if (config.enhancement && !enhance) *log << "; AFEM not run (its weights are initial)";
     if (left_out > 0)
       *log << "; " << left_out << " Depth Anything decoder weights RoSe does not use left out";
     *log << "\n";
   }
   const std::string version =
-      network_version(path, model::weights_hash(weights), iterations, model::to_json(config));
+      network_version(path, model::weights_hash(weights), iterations, model::to_json(config)) +
+      (config.enhancement && !enhance ? " without AFEM" : "");
   return std::make_unique<NetworkPredictor>("rose", version,
-                                            test_forward(network.ptr(), iterations));
+                                            test_forward(network.ptr(), iterations, enhance));
 }
 
 }  // namespace rose::eval

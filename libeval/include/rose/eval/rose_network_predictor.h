@@ -2,7 +2,8 @@
 
 // A predictor around a RoSe network in memory (rose-train's validation scores the network it is
 // training): the padding, input convention and crop of the rose: predictor, `iterations` test
-// iterations, no gradients. The network should be in eval mode.
+// iterations, no gradients. The network should be in eval mode. `enhance` runs AFEM (not when its
+// weights are initial: module_provenance.h).
 
 #include <memory>
 
@@ -15,6 +16,6 @@ class RoseNetworkImpl;
 namespace rose::eval {
 
 std::unique_ptr<Predictor> make_rose_network_predictor(
-    std::shared_ptr<model::RoseNetworkImpl> network, int iterations);
+    std::shared_ptr<model::RoseNetworkImpl> network, int iterations, bool enhance = true);
 
 }  // namespace rose::eval

@@ -24,7 +24,9 @@ struct RaftStereoOutput {
 
 // Each fine pixel a convex combination of its coarse pixel's 3x3 neighbourhood: flow [B, D, h, w]
 // and mask [B, 9 f f, h, w] -> [B, D, f h, f w].
-torch::Tensor convex_upsample(const torch::Tensor& flow, const torch::Tensor& mask, int factor);
+// `temperature` divides the mask's logits before the softmax.
+torch::Tensor convex_upsample(const torch::Tensor& flow, const torch::Tensor& mask, int factor,
+                              double temperature = 1.0);
 
 class RecurrentRefinement {
  public:
@@ -36,8 +38,13 @@ class RecurrentRefinement {
                            const torch::Tensor& right_features, int iterations, bool test_mode,
                            const torch::Tensor& initial_flow);
 
+  // The released RoSe training forward softens iteration i's upsampling mask by the temperature
+  // 1 + 1/exp(i - 1) (i from 0); test-mode forwards never do.
+  void set_tempered_upsampling(bool on) { tempered_upsampling_ = on; }
+
  private:
   RaftStereoConfig config_;
+  bool tempered_upsampling_ = false;
   UpdateBlock update_block_{nullptr};
   torch::nn::ModuleList context_zqr_convs_{nullptr};
 };

@@ -33,6 +33,8 @@ class RoseNetworkImpl : public torch::nn::Module {
                      const torch::Tensor& initial_flow = torch::Tensor());
 
   const RoseConfig& config() const { return config_; }
+  // See RecurrentRefinement::set_tempered_upsampling (a training choice of the released code).
+  void set_tempered_upsampling(bool on) { refinement_.set_tempered_upsampling(on); }
   FoundationBackbone& backbone() { return backbone_; }
 
  private:

@@ -20,6 +20,8 @@ struct WeightsFile {
   StateDict weights;
   std::optional<std::string> network;     // a .ckpt says which network it holds
   std::optional<nlohmann::json> config;   // ... and its configuration
+  std::optional<nlohmann::json> modules;  // ... and where each module's weights came from
+                                          // (module_provenance.h), when rose-train recorded it
 };
 
 // The state dict of a torch.save archive: the top-level dict's tensors, or those under "model",

@@ -25,6 +25,7 @@ struct ColorJitter {
   Range saturation{0.8, 1.2};  // factor about each pixel's grey
   Range hue{-0.1, 0.1};        // fraction of a full turn
   Range gamma{0.7, 1.5};       // exponent
+  double operation_probability = 1.0;  // each operation applies with this probability (released 0.5)
 };
 
 // Which copy of a training example the colour jitter changes.

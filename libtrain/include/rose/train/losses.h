@@ -37,9 +37,10 @@ torch::Tensor photometric_loss(const torch::Tensor& left, const torch::Tensor& r
 
 // Edge-aware first-order smoothness: mean(|dD/dx| exp(-|dI/dx|)) + mean(|dD/dy| exp(-|dI/dy|)),
 // image gradients averaged over channels, D multiplied by `disparity_scale` first (the released
-// code uses 1/20).
+// code uses 1/20). With `by_weight_sum` (the released code), the sum of both weighted gradient
+// terms divided by the sum of all weights (+ 1e-3) instead.
 torch::Tensor smoothness_loss(const torch::Tensor& disparity, const torch::Tensor& image,
-                              double disparity_scale = 1.0);
+                              double disparity_scale = 1.0, bool by_weight_sum = false);
 
 // Feature consistency between matching features [B, C, h, w] of the adverse and the clear views:
 // 1 - cosine similarity along channels, averaged over positions (or the smooth L1 distance).

@@ -28,9 +28,11 @@ class GradientAverager;
 struct TrainerOptions {
   std::ostream* log = nullptr;  // progress and messages; none when null
   bool quiet = false;
-  // Scores the network on the validation split (in eval mode) every recipe.validate_every steps;
-  // rose-train wires rose-bench's scoring in here.
-  std::function<std::vector<data::ValidationScore>(std::shared_ptr<model::RoseNetworkImpl> network)>
+  // Scores the network on the validation split (in eval mode; AFEM when `enhance`, which is false
+  // while its weights are initial) every recipe.validate_every steps; rose-train wires rose-bench's
+  // scoring in here.
+  std::function<std::vector<data::ValidationScore>(std::shared_ptr<model::RoseNetworkImpl> network,
+                                                   bool enhance)>
       validate;
   // The catalog's run that this training belongs to (0: none).
   std::int64_t run_id = 0;

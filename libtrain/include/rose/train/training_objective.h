@@ -6,8 +6,10 @@
 
 #include <torch/torch.h>
 
+#include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "rose/model/rose_network.h"
 #include "rose/train/training_recipe.h"
@@ -20,13 +22,17 @@ struct BatchLoss {
   std::map<std::string, double> terms;   // each weighted term's value, for the log
   double valid_fraction = 1.0;           // smallest per-example share of pixels the mask keeps
   bool skipped = false;                  // below recipe.loss.min_valid_fraction: no update
+  // A second update of the same batch, computed after this one is applied (the released step 1's
+  // consistency update); empty for one update per batch.
+  std::function<BatchLoss()> next;
 };
 
 class TrainingObjective {
  public:
-  // `teacher` only for the distill step: frozen, in eval mode.
+  // `teacher` only for the distill step: frozen, in eval mode. `afem_trained`: whether the
+  // student's AFEM holds trained or loaded weights; the photometric baseline runs it only then.
   TrainingObjective(const TrainingRecipe& recipe, model::RoseNetwork student,
-                    model::RoseNetwork teacher = nullptr);
+                    model::RoseNetwork teacher = nullptr, bool afem_trained = true);
 
   BatchLoss operator()(const TrainingBatch& batch);
 
@@ -39,23 +45,42 @@ class TrainingObjective {
   BatchLoss scene_correspondence(const TrainingBatch& batch);
   BatchLoss distillation(const TrainingBatch& batch);
 
-  // Photometric and smoothness terms of every prediction, weighted as a sequence.
-  std::pair<torch::Tensor, torch::Tensor> self_supervision(const std::vector<torch::Tensor>& disparities,
+  // Every iteration's disparity of the left view and, with loss.bidirectional, of the right view
+  // mirrored (the left view's of the mirrored, swapped pair).
+  struct ViewDisparities {
+    std::vector<torch::Tensor> left, mirrored_right;
+  };
+  // The student's training forward on a pair (and its mirror image with loss.bidirectional).
+  ViewDisparities predict_views(const torch::Tensor& left, const torch::Tensor& right, bool enhance,
+                                model::RoseOutput* output);
+  // Photometric and smoothness terms of every prediction, weighted as a sequence, on the images
+  // `left` and `right` ([0, 1]; ImageNet-normalised first with loss.imagenet_loss_images).
+  std::pair<torch::Tensor, torch::Tensor> self_supervision(const ViewDisparities& disparities,
                                                            const torch::Tensor& left,
                                                            const torch::Tensor& right) const;
-  // The left-right consistency mask of `network`'s prediction `left_disparity` for the pair.
+  // The left-right consistency mask of `network`'s prediction `left_disparity` for the pair; the
+  // mirrored right disparity is predicted unless given.
   torch::Tensor consistency_mask(model::RoseNetwork& network, const torch::Tensor& left_disparity,
                                  const torch::Tensor& left, const torch::Tensor& right,
-                                 bool enhance) const;
+                                 bool enhance,
+                                 const torch::Tensor& mirrored_right = torch::Tensor()) const;
 
   TrainingRecipe recipe_;
   model::RoseNetwork student_;
   model::RoseNetwork teacher_;
+  bool afem_trained_ = true;
 };
 
 // Puts every BatchNorm layer of `module` in eval mode (running statistics frozen), as
 // RAFT-Stereo's training does after module.train().
 void freeze_batch_norm(torch::nn::Module& module);
+// Freezes the BatchNorm layers of every top-level module of `network` not named in `trained`
+// ("all": none); the named ones normalise with batch statistics and update their running ones.
+void freeze_batch_norm_except(torch::nn::Module& network, const std::vector<std::string>& trained);
+// Throws std::invalid_argument (naming `key`) for a name that is not a top-level module of
+// `network` nor "all".
+void check_module_names(torch::nn::Module& network, const std::vector<std::string>& names,
+                        const std::string& key);
 
 // Positive disparities of every iteration of a forward.
 std::vector<torch::Tensor> disparities_of(const model::RaftStereoOutput& output);

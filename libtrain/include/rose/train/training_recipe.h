@@ -50,7 +50,11 @@ struct ScheduleRecipe {
   double clip = 1.0;              // gradient norm; 0: no clipping
   int train_iterations = 16;      // GRU iterations in training
   int validation_iterations = 32;
-  bool freeze_batch_norm = true;  // as RAFT-Stereo's training does
+  // Top-level modules whose BatchNorm layers train with batch statistics ("all": every one, as
+  // the released code's model.train()); the others keep their running statistics, as
+  // RAFT-Stereo's training does. The paper's AFEM selects between BN and IN over a batch of
+  // degraded images (§III-B), so its BN trains.
+  std::vector<std::string> batch_statistics{"enhance_block"};
 };
 
 struct LossRecipe {
@@ -58,10 +62,14 @@ struct LossRecipe {
   bool adjust_gamma = false;       // RAFT-Stereo: gamma^(15 / (N - 1))
   double max_disparity = 192;      // supervised: ground truth at or above is ignored
   PhotometricOptions photometric;
-  // L_s sees D * smoothness_scale. The paper gives lambda_2 = 10 but not the scale of D; the
-  // released code divides D by 20. On raw pixels lambda_2 = 10 outweighs L_photo about 20 times
-  // and flattens the disparity (bench/ablation collapsed to a constant map), so 1/20 it is.
-  double smoothness_scale = 0.05;
+  // L_s sees D * smoothness_scale; 0 (the recipe's `width`): D divided by the image width. The
+  // paper gives lambda_2 = 10 but not the scale of D. A road's disparity rises by B/H (0.33 px
+  // per row for KITTI's rig) at any resolution, and first-order smoothness charges that slope: on
+  // raw pixels lambda_2 = 10 outweighs L_photo about 20 times, and with the released code's D/20
+  // still about 4 times at a network's own good predictions, so a photometric fine-tune flattens
+  // them (docs/training.md, "The drift"). In units of the width, as Monodepth's disparities,
+  // lambda_2 = 10 regularises where the photometric term is silent and nowhere else.
+  double smoothness_scale = 0.0;
   double photometric_weight = 1.0, smoothness_weight = 10.0;  // lambda_1, lambda_2
   double feature_weight = 1.0, disparity_weight = 1.0;        // lambda_3, lambda_4
   FeatureDistance feature_distance = FeatureDistance::kCosine;
@@ -70,6 +78,18 @@ struct LossRecipe {
   bool photometric_on_adverse = false;  // released: warp the adverse images
   double min_valid_fraction = 0.0; // skip a batch whose mask keeps less (released 0.15 / 0.10)
   bool student_sees_both = false;  // distill: the student gets the clear and the adverse pair
+  // L_photo and L_s on every iteration's disparity with the sequence weights (the released code),
+  // or on the last one alone (the paper writes both of the final D_L).
+  bool self_supervise_every_iteration = true;
+  // The released code's balance, each off by default (the paper's reading):
+  bool imagenet_loss_images = false;      // L_photo and L_s see ImageNet-normalised images
+  bool smoothness_by_weight_sum = false;  // L_s divided by the sum of its edge weights
+  bool bidirectional = false;             // the right view's L_photo and L_s too
+  bool upsampling_temperature = false;    // training forwards soften the upsampling mask
+  bool separate_consistency_update = false;  // step 1: an update on L_photo + L_s, then a second
+                                             // forward and update on L_dc + L_fc
+  bool consistency_ground_truth_mask = false;  // L_dc only where the ground truth is valid
+                                               // (released; it reads the labels)
 };
 
 struct TrainingRecipe {

@@ -36,7 +36,8 @@ class Validation {
 
   std::size_t pairs() const;
   // EPE and Bad 3.0 (image mean, every ground-truth pixel) per split label.
-  std::vector<data::ValidationScore> score(std::shared_ptr<model::RoseNetworkImpl> network) const;
+  std::vector<data::ValidationScore> score(std::shared_ptr<model::RoseNetworkImpl> network,
+                                           bool enhance = true) const;
 
  private:
   struct State;

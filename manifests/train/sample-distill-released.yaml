@@ -1,0 +1,38 @@
+# Step 2 as the released main_stereo_pseudo.py means it, at the sample's scale (as
+# sample-distill otherwise): the student on the clear and the adverse pair in one batch, smooth
+# L1 to the teacher's disparity under its left-right check at 5 px, batches whose mask keeps
+# under 10 % skipped, every BatchNorm on batch statistics.
+# --set catalog=PATH --set teacher=runs/sample-self-released/last.ckpt
+name: sample-distill-released
+step: distill
+catalog: null
+dataset: kitti2015
+split: training
+weathers: [night, fog, rain]
+crop: [320, 96]
+steps: 60
+batch_size: 2
+lr: 1.0e-4
+weight_decay: 1.0e-5
+warmup_fraction: 0.05
+clip: 0.99
+train_iterations: 6
+validation_iterations: 12
+checkpoint_every: 20
+validate_every: 30
+validation_pairs: 2
+threads: 2
+seed: 1
+batch_statistics: [all]
+augment:
+  color_target: adverse
+  color_probability: 0.5
+  grid_mask: 1.0
+  grid_cell_size: 4
+  grid_cell_fraction: 0.1
+  occlusion: 0.5
+loss:
+  tau: 5
+  min_valid_fraction: 0.10
+  student_sees_both: true
+  consistency_penalty: smooth_l1

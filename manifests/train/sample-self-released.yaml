@@ -1,0 +1,51 @@
+# Step 1 as the released main_stereo_unp.py means it, at the sample's scale (crop, batch, steps
+# and learning rate as sample-self, so that only the method differs): every BatchNorm on batch
+# statistics, the photometric term on the augmented images with weight 2 and a square-root
+# penalty, 11x11 Gaussian SSIM, ImageNet-normalised loss images, smoothness divided by its edge
+# weights, both views' terms, the softened upsampling of its training forward, the left-right
+# check at 1.5 px, batches whose mask keeps under 15 % skipped, and a second update per batch on
+# the consistency terms (smooth L1, features at 0.1) masked by the valid ground truth as the
+# script does. Start from sample-pretrain-released: --set catalog=PATH --set init=CKPT
+name: sample-self-released
+step: self
+catalog: null
+dataset: kitti2015
+split: training
+weathers: [night, fog, rain]
+crop: [320, 96]
+steps: 60
+batch_size: 2
+lr: 1.0e-4
+weight_decay: 1.0e-5
+warmup_fraction: 0.05
+clip: 0.99
+train_iterations: 6
+validation_iterations: 12
+checkpoint_every: 20
+validate_every: 30
+validation_pairs: 2
+threads: 2
+seed: 1
+batch_statistics: [all]
+augment:
+  color_target: adverse
+  color_probability: 0.5
+loss:
+  photometric_weight: 2
+  photometric_penalty: sqrt
+  ssim_window: gaussian11
+  photometric_on_adverse: true
+  imagenet_loss_images: true
+  smoothness_weight: 10
+  smoothness_scale: 0.05
+  smoothness_by_weight_sum: true
+  bidirectional: true
+  upsampling_temperature: true
+  tau: 1.5
+  min_valid_fraction: 0.15
+  separate_consistency_update: true
+  consistency_ground_truth_mask: true
+  feature_distance: smooth_l1
+  feature_weight: 0.1
+  consistency_penalty: smooth_l1
+  disparity_weight: 1
