@@ -228,15 +228,16 @@ struct Trainer::State {
     for (auto& [name, parameter] : parameters) parameter.mutable_grad().reset();
     loss.total.backward();
     std::vector<torch::Tensor> gradients;
+    std::set<std::string> reached;
     for (auto& [name, parameter] : parameters) {
       // A parameter the loss reaches trains its module (the same graph on every process); one it
       // does not reach still takes part in the all-reduce.
-      if (parameter.grad().defined())
-        model::mark_trained(modules, module_of.at(name), training_step_name(recipe.step), recipe.name);
-      else
-        parameter.mutable_grad() = torch::zeros_like(parameter);
+      if (parameter.grad().defined()) reached.insert(module_of.at(name));
+      else parameter.mutable_grad() = torch::zeros_like(parameter);
       gradients.push_back(parameter.grad());
     }
+    for (const std::string& module : reached)
+      model::mark_trained(modules, module, training_step_name(recipe.step), recipe.name);
     options.averager->average(gradients);
     if (recipe.schedule.clip > 0) {
       std::vector<torch::Tensor> tensors;
