@@ -49,7 +49,7 @@ rose_add_library(data
   PUBLIC_DEPS
     opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp Threads::Threads
   PRIVATE_DEPS
-    OpenImageIO::OpenImageIO PNG::PNG SQLiteCpp TBB::tbb PkgConfig::XXHASH
+    OpenImageIO::OpenImageIO PNG::PNG SQLiteCpp TBB::tbb PkgConfig::XXHASH OpenSSL::Crypto
 )
 add_dependencies(rose_data rose_version_stamp)
 target_compile_definitions(rose_data PRIVATE

@@ -8,6 +8,7 @@ rose_add_torch_library(train
     src/learning_rate.cpp
     src/losses.cpp
     src/optimizer_state.cpp
+    src/starting_weights.cpp
     src/trainer.cpp
     src/training_objective.cpp
     src/training_recipe.cpp

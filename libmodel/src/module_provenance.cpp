@@ -1,5 +1,7 @@
 #include "rose/model/module_provenance.h"
 
+#include <filesystem>
+
 namespace rose::model {
 
 using nlohmann::json;
@@ -44,6 +46,13 @@ bool has_initial_weights(const json& provenance, const std::string& module) {
   return entry.is_object() && entry.value("source", "") == "initial";
 }
 
+std::vector<std::string> modules_run(torch::nn::Module& network, bool enhance) {
+  std::vector<std::string> names;
+  for (const auto& child : network.named_children())
+    if (enhance || child.key() != "enhance_block") names.push_back(child.key());
+  return names;
+}
+
 std::string describe_provenance(const json& provenance) {
   std::string text;
   if (!provenance.is_object()) return text;
@@ -53,6 +62,11 @@ std::string describe_provenance(const json& provenance) {
     text += (text.empty() ? "" : ", ") + name + " " + source;
     if (source == "trained")
       text += " (" + entry.value("step", std::string("?")) + ", " + entry.value("run", std::string("?")) + ")";
+    if (source == "loaded" && entry.contains("file")) {
+      text += " (" + std::filesystem::path(entry.value("file", std::string())).filename().string();
+      if (entry.contains("sha256")) text += ", sha256 " + entry.value("sha256", std::string());
+      text += ")";
+    }
   }
   return text;
 }

@@ -19,14 +19,17 @@
 #include "rose/data/atomic_file.h"
 #include "rose/data/catalog.h"
 #include "rose/data/error.h"
+#include "rose/data/hashing.h"
 #include "rose/data/progress.h"
 #include "rose/model/checkpoint.h"
+#include "rose/model/foundation_model.h"
 #include "rose/model/module_provenance.h"
 #include "rose/model/rose_network.h"
 #include "rose/train/epoch_sampler.h"
 #include "rose/train/gradient_averager.h"
 #include "rose/train/learning_rate.h"
 #include "rose/train/optimizer_state.h"
+#include "rose/train/starting_weights.h"
 #include "rose/train/training_objective.h"
 #include "rose/train/training_set.h"
 #include "rose/torchscript/torchscript_file.h"
@@ -39,11 +42,11 @@ using nlohmann::json;
 namespace {
 
 // Keys that may change between a run and its resumption: how long and how often, not what.
-const std::set<std::string> kResumableKeys{"steps",    "checkpoint_every", "validate_every",
-                                           "log_every", "threads",         "loader_threads",
-                                           "catalog",  "init",            "teacher",
-                                           "manifest", "validation_pairs", "validation_split",
-                                           "validation_iterations"};
+// Where the starting weights come from is recorded per module in the checkpoint instead.
+const std::set<std::string> kResumableKeys{
+    "steps",   "checkpoint_every", "validate_every",   "log_every",       "threads",
+    "loader_threads", "catalog",   "init",             "teacher",         "foundation",
+    "manifest", "validation_pairs", "validation_split", "validation_iterations"};
 
 json training_identity(const json& recipe) {
   json identity = recipe;
@@ -73,25 +76,52 @@ model::Checkpoint read_rose_checkpoint(const fs::path& path, const std::string& 
   return checkpoint;
 }
 
-// The network's configuration: the recipe's, or the starting checkpoint's when the recipe names
-// none; both given must agree.
-model::RoseConfig resolve_config(const json& network, const model::Checkpoint* start,
-                                 const fs::path& start_path, const fs::path& manifest) {
+// The network's configuration: the recipe's, else the starting file's (what a .ckpt records, what
+// a released file's shapes tell). A recipe's and a .ckpt's must agree; a released file's shapes
+// are checked when it loads.
+model::RoseConfig resolve_config(const json& network, const StartingWeights* start,
+                                 const fs::path& manifest) {
   model::RoseConfig config;
+  const bool from_start = network.empty() && start && !start->config.is_null();
   try {
     if (!network.empty()) config = model::rose_config_from_json(network);
-    else if (start) config = model::rose_config_from_json(start->config);
+    else if (from_start) config = model::rose_config_from_json(start->config);
   } catch (const std::invalid_argument& error) {
-    throw data::FileError(network.empty() ? start_path : manifest,
+    throw data::FileError(from_start ? start->path : manifest,
                           std::string("network: ") + error.what());
   }
-  if (start && !network.empty() && model::to_json(config) != start->config) {
+  if (start && start->kind == StartKind::kToolkitCheckpoint && !network.empty() &&
+      model::to_json(config) != start->config) {
     const std::string key = differing_key(model::to_json(config), start->config);
-    throw data::MismatchError(start_path, "the checkpoint's network differs from the recipe's (" +
-                                              key + "); leave network out of the manifest to "
-                                              "take the checkpoint's");
+    throw data::MismatchError(start->path, "the checkpoint's network differs from the recipe's (" +
+                                               key + "); leave network out of the manifest to "
+                                               "take the checkpoint's");
   }
   return config;
+}
+
+bool is_foundation_preset(const std::string& encoder) {
+  return encoder == "vits" || encoder == "vitb" || encoder == "vitl";
+}
+
+// A ViT-S/B/L with nothing to give it weights would train on random features for good.
+void require_foundation_weights(const TrainingRecipe& recipe, const model::RoseConfig& config) {
+  const std::string& encoder = config.vfm.encoder;
+  if (recipe.foundation || !is_foundation_preset(encoder)) return;
+  throw data::FileError(recipe.manifest,
+                        "foundation: the " + encoder + " foundation model needs Depth Anything "
+                        "V2's weights and nothing gives them; download depth_anything_v2_" +
+                        encoder + ".pth (docs/training.md, \"Foundation weights\") and give "
+                        "--set foundation=PATH, start from a checkpoint with --set init=CKPT, or "
+                        "set foundation: random to train on a random foundation model on purpose");
+}
+
+// Loads the foundation weights file into `network`'s backbone and records it by name and SHA-256.
+void load_foundation(model::RoseNetworkImpl& network, const fs::path& file, json& provenance) {
+  model::load_depth_anything_weights(network.backbone()->model(), file);
+  provenance["backbone"] = {{"source", "loaded"},
+                            {"file", file.string()},
+                            {"sha256", data::sha256_of_file(file)}};
 }
 
 std::string format_terms(const BatchLoss& loss) {
@@ -261,6 +291,7 @@ struct Trainer::State {
             {"eta_s", eta_s},
             {"validation", validation},
             {"skipped_examples", skipped_examples()},
+            {"modules", modules},
             {"last_checkpoint", fs::exists(out_dir / "last.ckpt") ? (out_dir / "last.ckpt").string() : ""}};
   }
 
@@ -351,22 +382,24 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
                              differing_key(before, now) +
                              " differs); give another --out or remove the folder");
   }
-  std::optional<model::Checkpoint> start, teacher;
-  fs::path start_path;
-  if (r.teacher) teacher = read_rose_checkpoint(*r.teacher, "teacher");
-  if (r.init) {
-    start = read_rose_checkpoint(*r.init, "init");
-    start_path = *r.init;
-  } else if (teacher) {
-    start = teacher;  // the student starts from the teacher
-    start_path = *r.teacher;
+  std::optional<StartingWeights> start, teacher;
+  if (r.teacher) {
+    teacher = read_starting_weights(*r.teacher, "teacher");
+    if (!teacher->whole_network())
+      throw data::MismatchError(*r.teacher, "the teacher must be a whole RoSe network (a .ckpt "
+                                            "or a released RoSe checkpoint), not " +
+                                                start_kind_name(teacher->kind));
   }
-  const model::RoseConfig config =
-      resolve_config(r.network, start ? &*start : nullptr, start_path, r.manifest);
-  if (teacher && teacher->config != model::to_json(config))
+  if (r.init) start = read_starting_weights(*r.init, "init");
+  else if (teacher) start = teacher;  // the student starts from the teacher
+  const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr, r.manifest);
+  if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
+      teacher->config != model::to_json(config))
     throw data::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
                                               differing_key(teacher->config, model::to_json(config)) +
                                               ")");
+  const bool foundation_from_file = !resumed && !(start && start->has_foundation());
+  if (foundation_from_file) require_foundation_weights(r, config);
 
   torch::manual_seed(r.seed);
   s.network = model::RoseNetwork(config);
@@ -375,23 +408,31 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   } catch (const std::invalid_argument& error) {
     throw data::FileError(r.manifest, error.what());
   }
-  if (resumed) model::load_state_dict(*s.network, resumed->weights, last.string());
-  else if (start) model::load_state_dict(*s.network, start->weights, start_path.string());
-  const auto provenance_of = [](const model::Checkpoint& checkpoint) {
-    return model::recorded_provenance(checkpoint.training, checkpoint.config).value_or(json());
-  };
-  if (resumed)
-    s.modules = model::loaded_provenance(*s.network, provenance_of(*resumed), last.string());
-  else if (start)
-    s.modules = model::loaded_provenance(*s.network, provenance_of(*start), start_path.string());
-  else
+  if (resumed) {
+    model::load_state_dict(*s.network, resumed->weights, last.string());
+    s.modules = model::loaded_provenance(
+        *s.network,
+        model::recorded_provenance(resumed->training, resumed->config).value_or(json()),
+        last.string());
+  } else if (start) {
+    s.modules = load_starting_weights(*s.network, *start);
+  } else {
     s.modules = model::initial_provenance(*s.network);
+  }
+  if (foundation_from_file && r.foundation && *r.foundation != "random")
+    load_foundation(*s.network, *r.foundation, s.modules);
+  else if (!foundation_from_file && r.foundation && s.options.log && s.writes())
+    *s.options.log << "foundation: " << *r.foundation << " not loaded: "
+                   << (resumed ? last : start->path).string()
+                   << " gives the foundation model its weights\n";
   if (teacher) {
     s.teacher = model::RoseNetwork(config);
-    model::load_state_dict(*s.teacher, teacher->weights, r.teacher->string());
+    load_starting_weights(*s.teacher, *teacher);
     s.teacher->eval();
     for (auto& parameter : s.teacher->parameters()) parameter.set_requires_grad(false);
   }
+  if (s.options.log && s.writes())
+    *s.options.log << "weights: " << model::describe_provenance(s.modules) << "\n";
 
   s.parameters = trainable_parameters(*s.network);
   for (const auto& [name, parameter] : s.parameters) s.module_of[name] = name.substr(0, name.find('.'));
@@ -487,14 +528,16 @@ json Trainer::run() {
     if (r.validate_every > 0 && (s.step % r.validate_every == 0 || last_step) &&
         s.options.validate && s.writes()) {
       s.network->eval();
-      const std::vector<data::ValidationScore> scores = s.options.validate(
-          s.network.ptr(), !model::has_initial_weights(s.modules, "enhance_block"));
+      const bool enhance = !model::has_initial_weights(s.modules, "enhance_block");
+      const std::vector<data::ValidationScore> scores = s.options.validate(s.network.ptr(), enhance);
       json entry = json::object();
       for (const data::ValidationScore& score : scores)
         entry[score.label] = {{"pairs", score.pairs},
                               {"epe", score.epe ? json(*score.epe) : json(nullptr)},
                               {"bad_3", score.bad_3 ? json(*score.bad_3) : json(nullptr)}};
-      s.validation = {{"step", s.step}, {"splits", entry}};
+      s.validation = {{"step", s.step},
+                      {"splits", entry},
+                      {"modules_run", model::modules_run(*s.network, enhance)}};
       if (s.log) s.log->record_validation(s.training_run, s.step, scores);
     }
     if (s.step % r.log_every == 0 || last_step) {

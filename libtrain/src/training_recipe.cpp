@@ -264,6 +264,7 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   recipe.seed = top.number<std::uint64_t>("seed", recipe.seed);
   if (top.has("init")) recipe.init = fs::path(top.text("init", ""));
   if (top.has("teacher")) recipe.teacher = fs::path(top.text("teacher", ""));
+  if (top.has("foundation")) recipe.foundation = top.text("foundation", "");
   recipe.network = top.raw("network");
   if (recipe.network.is_string()) recipe.network = read_network_file(manifest, recipe.network);
   if (recipe.network.is_null()) recipe.network = json::object();
@@ -378,6 +379,7 @@ json TrainingRecipe::to_json() const {
       {"seed", seed},
       {"init", init ? text_of(*init) : json(nullptr)},
       {"teacher", teacher ? text_of(*teacher) : json(nullptr)},
+      {"foundation", foundation ? json(*foundation) : json(nullptr)},
       {"network", network},
       {"augment",
        {{"color", a.color.enabled},

@@ -8,6 +8,7 @@ dataset: kitti2015
 split: training
 crop: [320, 96]
 network: small-released
+foundation: random   # the small network's ViT has no published weights
 steps: 150
 batch_size: 2
 lr: 4.0e-4

@@ -8,6 +8,9 @@ dataset: sceneflow
 split: train
 crop: [832, 384]
 network: paper
+# Depth Anything V2 ViT-B as downloaded (docs/training.md, "Foundation weights"); the run is
+# refused without it: --set foundation=PATH/depth_anything_v2_vitb.pth
+foundation: null
 steps: 20000
 batch_size: 32
 lr: 2.0e-4

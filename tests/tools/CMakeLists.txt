@@ -26,8 +26,11 @@ target_compile_definitions(tools_rose_bench_integrity_test PRIVATE
 add_dependencies(tools_rose_bench_integrity_test rose-bench rose-synth)
 
 if(ROSE_WITH_TORCH)
-  rose_add_test(tools_rose_train SOURCES rose_train_test.cc
-    DEPS rose::data rose::model nlohmann_json::nlohmann_json)
+  rose_add_test(tools_rose_train
+    SOURCES rose_train_test.cc rose_train_weights_test.cc ../model/deterministic_weights.cpp
+            ../model/torch_save_with_python.cpp
+    DEPS rose::data rose::model nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+  target_include_directories(tools_rose_train_test PRIVATE ../model)
   target_precompile_headers(tools_rose_train_test REUSE_FROM rose_torchscript)
   target_compile_definitions(tools_rose_train_test PRIVATE
     ROSE_TRAIN_EXECUTABLE="$<TARGET_FILE:rose-train>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>"

@@ -18,22 +18,17 @@
 
 #include "rose/data/dataset_manifest.h"
 #include "rose/model/checkpoint.h"
+#include "rose_train_commands.h"
 #include "test_support.h"
 
 namespace rose {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::recipe;
 using testing::run_command;
+using testing::train;
 using testing::TemporaryFolder;
-
-std::string train(const std::string& arguments) {
-  return std::string(ROSE_TRAIN_EXECUTABLE) + " " + arguments;
-}
-
-std::string recipe(const std::string& name) {
-  return (data::default_manifest_folder() / "train" / (name + ".yaml")).string();
-}
 
 // A small scene (4 pairs of 160x64) with night, fog and rain renditions, shared by the tests.
 class RoseTrainTest : public ::testing::Test {

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "rose/model/module_provenance.h"
 #include "rose/train/trainer.h"
 
 namespace rose::tools::train {
@@ -29,7 +30,7 @@ void add_status_command(CLI::App& app, ToolContext& context) {
                 "the last validation per weather split.");
   command->add_option("--out", options->out, "The run's output folder")->required();
   command->add_flag("--json", options->json,
-                    "One JSON object: step, steps, loss, lr, samples_per_s, eta_s, validation");
+                    "One JSON object: step, steps, loss, lr, samples_per_s, eta_s, validation, modules");
   command->callback([options, &context] {
     const nlohmann::json status = rose::train::read_training_status(options->out);
     if (options->json) {
@@ -43,7 +44,11 @@ void add_status_command(CLI::App& app, ToolContext& context) {
                   duration_text(status.value("eta_s", 0.0)).c_str());
       const nlohmann::json validation = status.value("validation", nlohmann::json::object());
       if (validation.contains("splits")) {
-        std::printf("  validation at step %d:\n", validation.value("step", 0));
+        std::string ran;
+        for (const auto& name : validation.value("modules_run", nlohmann::json::array()))
+          ran += (ran.empty() ? "" : ", ") + name.get<std::string>();
+        std::printf("  validation at step %d%s:\n", validation.value("step", 0),
+                    ran.empty() ? "" : (" (modules run: " + ran + ")").c_str());
         for (const auto& [label, score] : validation["splits"].items()) {
           const auto number = [&](const char* key) {
             return score[key].is_number() ? score[key].get<double>() : NAN;
@@ -52,6 +57,8 @@ void add_status_command(CLI::App& app, ToolContext& context) {
                       number("epe"), number("bad_3"), score.value("pairs", 0));
         }
       }
+      if (status.contains("modules"))
+        std::printf("  weights: %s\n", model::describe_provenance(status["modules"]).c_str());
       if (!status.value("last_checkpoint", std::string()).empty())
         std::printf("  checkpoint %s\n", status["last_checkpoint"].get<std::string>().c_str());
     }

@@ -89,13 +89,22 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
          << (file.config ? "toolkit checkpoint" : "released checkpoint") << ", "
          << describe(config);
     if (config.enhancement && !enhance) *log << "; AFEM not run (its weights are initial)";
+    std::string ran;
+    for (const std::string& name : model::modules_run(*network, enhance))
+      ran += (ran.empty() ? "" : ", ") + name;
+    *log << "; modules run: " << ran;
+    if (file.modules) *log << "; weights: " << model::describe_provenance(*file.modules);
     if (left_out > 0)
       *log << "; " << left_out << " Depth Anything decoder weights RoSe does not use left out";
     *log << "\n";
   }
-  const std::string version =
+  // The report shows the version: what ran, and where the foundation model's weights came from.
+  std::string version =
       network_version(path, model::weights_hash(weights), iterations, model::to_json(config)) +
       (config.enhancement && !enhance ? " without AFEM" : "");
+  if (file.modules && file.modules->contains("backbone"))
+    version += " foundation: " + model::describe_provenance(
+                                     nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
   return std::make_unique<NetworkPredictor>("rose", version,
                                             test_forward(network.ptr(), iterations, enhance));
 }

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
@@ -33,6 +34,10 @@ std::optional<nlohmann::json> recorded_provenance(const nlohmann::json& training
 
 // Whether the record says `module`'s weights are initial (false when it does not list it).
 bool has_initial_weights(const nlohmann::json& provenance, const std::string& module);
+
+// The top-level modules of RoSe's forward, in registration order: every one but AFEM
+// (enhance_block) when `enhance` is false.
+std::vector<std::string> modules_run(torch::nn::Module& network, bool enhance);
 
 // One line for logs: "cnet trained (pretrain, sample-pretrain), enhance_block initial, ...".
 std::string describe_provenance(const nlohmann::json& provenance);

@@ -106,8 +106,14 @@ struct TrainingRecipe {
   int threads = 1;         // LibTorch intra-op threads; 0: every core
   int loader_threads = 2;  // threads that load and augment the next batch
   std::uint64_t seed = 1;
-  std::optional<std::filesystem::path> init;     // starting weights (.ckpt)
-  std::optional<std::filesystem::path> teacher;  // distill
+  // Starting weights: a toolkit checkpoint, a released RoSe training checkpoint, or official
+  // RAFT-Stereo weights (the modules the two networks share) (starting_weights.h).
+  std::optional<std::filesystem::path> init;
+  std::optional<std::filesystem::path> teacher;  // distill: a whole RoSe network, as init
+  // Depth Anything V2's weights as downloaded (depth_anything_v2_vit{s,b,l}.pth), loaded into
+  // the frozen foundation model when nothing else gives it weights; "random" keeps the initial
+  // ones on purpose. A ViT-S/B/L run with neither is refused.
+  std::optional<std::string> foundation;
 
   // The resolved recipe, for the run record and the checkpoint.
   nlohmann::json to_json() const;

@@ -1,0 +1,52 @@
+#pragma once
+
+// The weights a training run starts from (`init`, `teacher`), in the forms users have them: the
+// toolkit's own checkpoint (.ckpt), a released RoSe training checkpoint as its scripts save it
+// (torch.save of {"model": state_dict, ...}, possibly with DataParallel's "module."), or official
+// RAFT-Stereo weights (raftstereo-*.pth), of which RoSe shares the update block and the context
+// gates. The kind is told by content, not by name.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/model/rose_network.h"
+#include "rose/model/state_dict.h"
+
+namespace rose::train {
+
+enum class StartKind {
+  kToolkitCheckpoint,  // a RoSe .ckpt of rose-train
+  kReleasedRose,       // a whole RoSe network as the authors' scripts save it
+  kRaftStereo,         // RAFT-Stereo weights (official .pth or a raft-stereo .ckpt): a part
+};
+std::string start_kind_name(StartKind kind);  // "toolkit checkpoint", ...
+
+struct StartingWeights {
+  std::filesystem::path path;
+  StartKind kind = StartKind::kToolkitCheckpoint;
+  model::StateDict weights;  // by the RoSe network's names (RAFT-Stereo: its own)
+  // The network the file holds: recorded (.ckpt), or told by its shapes (released RoSe: the
+  // foundation model's size, the context norm, the GRU levels, AFEM); null for RAFT-Stereo.
+  nlohmann::json config;
+  // Where each module's weights came from, as a .ckpt records it (module_provenance.h); null
+  // for the authors' files.
+  nlohmann::json modules;
+
+  bool whole_network() const { return kind != StartKind::kRaftStereo; }
+  // Whether the file gives the foundation model its weights.
+  bool has_foundation() const;
+};
+
+// Reads `path` for the run's `role` ("init", "teacher"). Throws data::FileError naming the file
+// when it is neither of the three kinds.
+StartingWeights read_starting_weights(const std::filesystem::path& path, const std::string& role);
+
+// Loads `start` into `network` and returns where each module's weights now come from
+// (module_provenance.h): a whole network strictly (every mismatch named, nothing copied), a part
+// module by module, every module whose names and shapes all match (the others stay initial).
+// Throws data::MismatchError naming the file when nothing fits.
+nlohmann::json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeights& start);
+
+}  // namespace rose::train

@@ -1,0 +1,103 @@
+#include "rose/train/starting_weights.h"
+
+#include "rose/data/error.h"
+#include "rose/model/foundation_model.h"
+#include "rose/model/module_provenance.h"
+#include "rose/model/weights_file.h"
+
+namespace rose::train {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+bool has_prefix(const model::StateDict& weights, const std::string& prefix) {
+  const auto first = weights.lower_bound(prefix);
+  return first != weights.end() && first->first.rfind(prefix, 0) == 0;
+}
+
+// The tensors of `weights` under `prefix`, named without it.
+model::StateDict under(const model::StateDict& weights, const std::string& prefix) {
+  model::StateDict part;
+  for (auto it = weights.lower_bound(prefix); it != weights.end() && it->first.rfind(prefix, 0) == 0;
+       ++it)
+    part[it->first.substr(prefix.size())] = it->second;
+  return part;
+}
+
+}  // namespace
+
+std::string start_kind_name(StartKind kind) {
+  switch (kind) {
+    case StartKind::kToolkitCheckpoint: return "toolkit checkpoint";
+    case StartKind::kReleasedRose: return "released RoSe checkpoint";
+    case StartKind::kRaftStereo: return "RAFT-Stereo weights";
+  }
+  return "weights";
+}
+
+bool StartingWeights::has_foundation() const {
+  return whole_network() && has_prefix(weights, "backbone.") &&
+         !(modules.is_object() && model::has_initial_weights(modules, "backbone"));
+}
+
+StartingWeights read_starting_weights(const fs::path& path, const std::string& role) {
+  model::WeightsFile file = model::read_weights_file(path);
+  StartingWeights start;
+  start.path = path;
+  start.weights = model::strip_common_prefix(file.weights, "module.");
+  if (file.network) {
+    if (*file.network == "raft-stereo") {
+      start.kind = StartKind::kRaftStereo;
+    } else if (*file.network == "rose") {
+      start.kind = StartKind::kToolkitCheckpoint;
+      start.config = file.config.value_or(json());
+      start.modules = file.modules.value_or(json());
+    } else {
+      throw data::FileError(path, "the " + role + " checkpoint holds a " + *file.network +
+                                      " network, neither rose nor raft-stereo");
+    }
+  } else if (has_prefix(start.weights, "backbone.")) {
+    start.kind = StartKind::kReleasedRose;
+    start.weights =
+        model::without_unused_dpt_weights(start.weights, "backbone.model.depth_head.");
+    model::RoseConfig released;
+    released.variant = model::RoseVariant::kReleased;
+    start.config = model::to_json(model::rose_config_of_weights(start.weights, released));
+  } else if (has_prefix(start.weights, "update_block.")) {
+    start.kind = StartKind::kRaftStereo;
+  } else {
+    throw data::FileError(path, "the " + role + " weights are neither a RoSe network (no "
+                                "backbone.*) nor RAFT-Stereo's (no update_block.*)");
+  }
+  return start;
+}
+
+json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeights& start) {
+  const std::string file = start.path.string();
+  if (start.whole_network()) {
+    model::load_state_dict(network, start.weights, file);
+    return model::loaded_provenance(network, start.modules, file);
+  }
+  json provenance = model::initial_provenance(network);
+  std::string fitted, unfitted;
+  for (const auto& child : network.named_children()) {
+    const model::StateDict part = under(start.weights, child.key() + ".");
+    if (!part.empty() && model::compare_state_dict(*child.value(), part).empty()) {
+      model::load_state_dict(*child.value(), part, file);
+      provenance[child.key()] = {{"source", "loaded"}, {"file", file}};
+      fitted += (fitted.empty() ? "" : ", ") + child.key();
+    } else if (!part.empty()) {
+      unfitted += (unfitted.empty() ? "" : ", ") + child.key();
+    }
+  }
+  if (fitted.empty())
+    throw data::MismatchError(start.path, "no module of these " + start_kind_name(start.kind) +
+                                              " fits the network" +
+                                              (unfitted.empty() ? std::string()
+                                                                : " (" + unfitted + " differ in shape)"));
+  return provenance;
+}
+
+}  // namespace rose::train

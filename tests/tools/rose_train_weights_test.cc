@@ -1,0 +1,215 @@
+// The weights rose-train starts from and the modules a network runs: Depth Anything V2's file in
+// the foundation model (frozen, recorded by SHA-256), the authors' RoSe and RAFT-Stereo files as
+// `init`, the paper recipes refused without foundation weights, and a pre-training checkpoint
+// that predicts as the network without the AFEM it never trained.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "deterministic_weights.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/pfm.h"
+#include "rose/model/checkpoint.h"
+#include "rose/model/foundation_model.h"
+#include "rose/model/raft_stereo.h"
+#include "rose/model/rose_network.h"
+#include "rose_train_commands.h"
+#include "test_support.h"
+#include "torch_save_with_python.h"
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::recipe;
+using testing::run_command;
+using testing::train;
+using testing::TemporaryFolder;
+
+// Two pairs of 160x64 with fog renditions and one short pre-training on them, shared by the tests.
+class RoseTrainWeightsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new TemporaryFolder();
+    testing::index_street_scene(folder_->path(), 2, 160, 64);
+    const auto renditions = run_command(std::string(ROSE_SYNTH_EXECUTABLE) + " run --quiet --db " +
+                                        (folder_->path() / "c.db").string() + " --weather fog --out " +
+                                        (folder_->path() / "renders").string());
+    ASSERT_EQ(renditions.exit_code, 0) << renditions.err;
+  }
+  static void TearDownTestSuite() { delete folder_; }
+
+  static fs::path path(const std::string& name) { return folder_->path() / name; }
+
+  static std::string run(const std::string& manifest, const std::string& out, int steps,
+                         const std::string& more = "") {
+    return train("run --manifest " + recipe(manifest) + " --quiet --out " + path(out).string() +
+                 " --set catalog=" + (folder_->path() / "c.db").string() +
+                 " --set crop=128,64 --set train_iterations=2 --set validation_iterations=2" +
+                 " --set steps=" + std::to_string(steps) +
+                 " --set checkpoint_every=1 --set validate_every=0 --set threads=1" + more);
+  }
+
+  // The small network's configuration, from a pre-training of one step.
+  static const model::Checkpoint& pretrained() {
+    static const model::Checkpoint checkpoint = [] {
+      const auto result = run_command(run("sample-pretrain", "pretrain", 1));
+      EXPECT_EQ(result.exit_code, 0) << result.err;
+      return model::load_checkpoint(path("pretrain") / "last.ckpt");
+    }();
+    return checkpoint;
+  }
+  static model::RoseConfig small_config() {
+    return model::rose_config_from_json(pretrained().config);
+  }
+
+  static TemporaryFolder* folder_;
+};
+TemporaryFolder* RoseTrainWeightsTest::folder_ = nullptr;
+
+TEST_F(RoseTrainWeightsTest, PaperRecipesRefuseToStartWithoutFoundationWeights) {
+  for (const std::string manifest : {"sceneflow-pretrain", "sceneflow-pretrain-released"}) {
+    const auto result = run_command(run(manifest, "refused-" + manifest, 1,
+                                        " --set dataset=kitti2015 --set split=training --set batch_size=1"));
+    EXPECT_EQ(result.exit_code, 1) << manifest;
+    EXPECT_NE(result.err.find(manifest + ".yaml"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("foundation: the vitb foundation model needs Depth Anything V2's "
+                              "weights"),
+              std::string::npos)
+        << result.err;
+    EXPECT_NE(result.err.find("depth_anything_v2_vitb.pth"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(path("refused-" + manifest) / "last.ckpt"));
+  }
+}
+
+// A Depth Anything V2 file as published (torch.save of the whole model, decoder included) loads
+// into the frozen foundation model, stays there through training and is named by its SHA-256.
+TEST_F(RoseTrainWeightsTest, AFoundationFileLoadsFrozenAndIsRecordedBySha256) {
+  model::DepthAnythingEncoder encoder(small_config().vfm);
+  testing::fill_deterministic_weights(*encoder);
+  model::StateDict published = model::state_dict_of(*encoder);
+  published["depth_head.scratch.output_conv1.weight"] = torch::ones({4, 16, 3, 3});
+  published["depth_head.scratch.refinenet1.out_conv.bias"] = torch::ones({16});
+  const fs::path file = path("depth_anything_v2_small.pth");
+  testing::torch_save_with_python(published, file);
+
+  const auto result = run_command(run("sample-pretrain", "foundation", 2,
+                                      " --set foundation=" + file.string()));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const model::Checkpoint trained = model::load_checkpoint(path("foundation") / "last.ckpt");
+  int compared = 0;
+  for (const auto& [name, tensor] : model::state_dict_of(*encoder)) {
+    EXPECT_TRUE(torch::equal(trained.weights.at("backbone.model." + name), tensor)) << name;
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);
+  const auto sha256sum = run_command("sha256sum " + file.string());
+  ASSERT_EQ(sha256sum.exit_code, 0);
+  const nlohmann::json backbone = trained.training["modules"]["backbone"];
+  EXPECT_EQ(backbone["source"], "loaded");
+  EXPECT_EQ(backbone["file"], file.string());
+  EXPECT_EQ(backbone["sha256"], sha256sum.out.substr(0, 64));
+
+  // rose-train status and the benchmark's predictor version name it.
+  const auto status = run_command(train("status --out " + path("foundation").string()));
+  EXPECT_NE(status.out.find("backbone loaded (depth_anything_v2_small.pth, sha256 " +
+                            sha256sum.out.substr(0, 64) + ")"),
+            std::string::npos)
+      << status.out;
+}
+
+// The authors' files as downloaded: a released RoSe training checkpoint (DataParallel names inside
+// {"model": ...}, the Depth Anything decoder included) and official RAFT-Stereo weights, whose
+// update block and context gates RoSe shares.
+TEST_F(RoseTrainWeightsTest, StartsFromAReleasedRoseCheckpointAndFromRaftStereoWeights) {
+  model::RoseConfig released = small_config();
+  released.variant = model::RoseVariant::kReleased;
+  model::RoseNetwork authors(released);
+  testing::fill_deterministic_weights(*authors);
+  model::StateDict saved = model::state_dict_of(*authors);
+  saved["backbone.model.depth_head.scratch.output_conv2.0.weight"] = torch::ones({8, 4, 3, 3});
+  const fs::path rose_file = path("rose_step1.pth");
+  testing::torch_save_with_python(saved, rose_file, "module.", /*as_training_checkpoint=*/true);
+  // A learning rate that moves nothing measurable: the checkpoint holds the loaded weights.
+  const std::string still = " --set lr=1e-12 --set warmup_fraction=0";
+  const auto from_rose = run_command(run("sample-pretrain-released", "from-rose", 1,
+                                         " --set init=" + rose_file.string() + still));
+  ASSERT_EQ(from_rose.exit_code, 0) << from_rose.err;
+  const model::Checkpoint rose_start = model::load_checkpoint(path("from-rose") / "last.ckpt");
+  for (const char* name : {"fnet.conv1.weight", "enhance_block.conv_layer.0.weight",
+                           "backbone.model.pretrained.patch_embed.proj.weight"})
+    EXPECT_TRUE(torch::allclose(rose_start.weights.at(name), saved.at(name), 0, 1e-6)) << name;
+  EXPECT_EQ(rose_start.training["modules"]["backbone"]["source"], "loaded");
+  EXPECT_EQ(rose_start.training["modules"]["backbone"]["file"], rose_file.string());
+
+  model::RaftStereoConfig raft;
+  raft.hidden_dims = released.raft.hidden_dims;
+  raft.n_gru_layers = released.raft.n_gru_layers;
+  raft.corr_levels = released.raft.corr_levels;
+  raft.corr_radius = released.raft.corr_radius;
+  model::RaftStereo official(raft);
+  testing::fill_deterministic_weights(*official);
+  const model::StateDict official_weights = model::state_dict_of(*official);
+  const fs::path raft_file = path("raftstereo-small.pth");
+  testing::torch_save_with_python(official_weights, raft_file, "module.");
+  const auto from_raft = run_command(run("sample-pretrain", "from-raft", 1,
+                                         " --set init=" + raft_file.string() + still));
+  ASSERT_EQ(from_raft.exit_code, 0) << from_raft.err;
+  const model::Checkpoint raft_start = model::load_checkpoint(path("from-raft") / "last.ckpt");
+  int shared = 0;
+  for (const auto& [name, tensor] : official_weights) {
+    if (name.rfind("update_block.", 0) != 0 && name.rfind("context_zqr_convs.", 0) != 0) continue;
+    EXPECT_TRUE(torch::allclose(raft_start.weights.at(name), tensor, 0, 1e-6)) << name;
+    ++shared;
+  }
+  EXPECT_GT(shared, 10);
+  // The run says what it loaded: the shared modules, the others initial.
+  const std::string said = from_raft.out + from_raft.err;
+  EXPECT_NE(said.find("update_block loaded (raftstereo-small.pth)"), std::string::npos) << said;
+  EXPECT_NE(said.find("fnet initial"), std::string::npos) << said;
+
+  // A part of a network cannot teach.
+  const auto teacher = run_command(run("sample-distill", "raft-teacher", 1,
+                                       " --set teacher=" + raft_file.string() + " --set weathers=fog"));
+  EXPECT_EQ(teacher.exit_code, 3);  // inputs that do not fit
+  EXPECT_NE(teacher.err.find("the teacher must be a whole RoSe network"), std::string::npos)
+      << teacher.err;
+}
+
+// The paper's pre-training never runs AFEM: its checkpoint predicts exactly what the same weights
+// predict as a network without AFEM, and the predictor says which modules ran.
+TEST_F(RoseTrainWeightsTest, APretrainingCheckpointPredictsAsTheNetworkWithoutAfem) {
+  model::Checkpoint without = pretrained();
+  ASSERT_TRUE(without.config["enhancement"].get<bool>());
+  without.config["enhancement"] = false;
+  without.training = nlohmann::json::object();
+  for (auto it = without.weights.begin(); it != without.weights.end();)
+    it = it->first.rfind("enhance_block.", 0) == 0 ? without.weights.erase(it) : std::next(it);
+  model::save_checkpoint(path("without-afem.ckpt"), without);
+
+  const fs::path image = folder_->path() / "sample" / "training";
+  const auto predict = [&](const fs::path& checkpoint, const std::string& out) {
+    return run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" +
+                       checkpoint.string() + " --param iters=3 --param threads=1 --left " +
+                       (image / "image_2" / "000000_10.png").string() + " --right " +
+                       (image / "image_3" / "000000_10.png").string() + " --out " +
+                       path(out).string());
+  };
+  const auto with_record = predict(path("pretrain") / "last.ckpt", "pretrained.pfm");
+  ASSERT_EQ(with_record.exit_code, 0) << with_record.err;
+  EXPECT_NE(with_record.err.find("AFEM not run (its weights are initial)"), std::string::npos)
+      << with_record.err;
+  EXPECT_NE(with_record.err.find("modules run: backbone, cnet"), std::string::npos)
+      << with_record.err;
+  EXPECT_EQ(with_record.err.find("enhance_block,"), std::string::npos) << with_record.err;
+  const auto no_afem = predict(path("without-afem.ckpt"), "without-afem.pfm");
+  ASSERT_EQ(no_afem.exit_code, 0) << no_afem.err;
+  const cv::Mat a = data::read_pfm(path("pretrained.pfm"));
+  const cv::Mat b = data::read_pfm(path("without-afem.pfm"));
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+}  // namespace
+}  // namespace rose
