@@ -92,7 +92,7 @@ int run_child(const Configuration& configuration, const fs::path& folder, int it
   rose::train::freeze_batch_norm(*rose);
   const auto step = [&] {
     optimizer.zero_grad();
-    objective(batch).total.backward();
+    objective(batch, 0).total.backward();
     torch::nn::utils::clip_grad_norm_(tensors, 1.0);
     optimizer.step();
   };

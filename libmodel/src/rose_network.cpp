@@ -55,6 +55,18 @@ RoseOutput RoseNetworkImpl::forward(const torch::Tensor& left, const torch::Tens
   return output;
 }
 
+std::pair<torch::Tensor, torch::Tensor> RoseNetworkImpl::matching_features(
+    const torch::Tensor& left, const torch::Tensor& right) {
+  const torch::Tensor both = torch::cat({left, right}, 0);
+  const auto views = fnet_->forward(both, backbone_->forward(both)[0]).split(left.size(0), 0);
+  return {views[0], views[1]};
+}
+
+torch::Tensor RoseNetworkImpl::enhance(const torch::Tensor& features) {
+  TORCH_CHECK(enhance_block_, "this RoSe network has no AFEM (enhancement: false)");
+  return enhance_block_->forward(features);
+}
+
 torch::Tensor imagenet_normalized(const torch::Tensor& rgb_0_255) {
   const auto options = rgb_0_255.options().dtype(torch::kFloat);
   const torch::Tensor mean = torch::tensor({0.485, 0.456, 0.406}, options).view({1, 3, 1, 1});

@@ -408,6 +408,8 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   } catch (const std::invalid_argument& error) {
     throw data::FileError(r.manifest, error.what());
   }
+  if (r.schedule.afem_warmup_steps > 0 && !config.enhancement)
+    throw data::FileError(r.manifest, "afem_warmup_steps: the network has no AFEM (enhancement: false)");
   if (resumed) {
     model::load_state_dict(*s.network, resumed->weights, last.string());
     s.modules = model::loaded_provenance(
@@ -502,7 +504,7 @@ json Trainer::run() {
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
     s.network->train();
     freeze_batch_norm_except(*s.network, r.schedule.batch_statistics);
-    BatchLoss loss = s.update((*s.objective)(batch));
+    BatchLoss loss = s.update((*s.objective)(batch, s.step));
     // A second update of the same batch (the released step 1), logged as one step.
     for (std::function<BatchLoss()> follow_up = loss.next; follow_up;) {
       BatchLoss more = s.update(follow_up());

@@ -67,11 +67,13 @@ double TrainingObjective::sequence_gamma() const {
   return std::pow(recipe_.loss.gamma, 15.0 / (n - 1));
 }
 
-BatchLoss TrainingObjective::operator()(const TrainingBatch& batch) {
+BatchLoss TrainingObjective::operator()(const TrainingBatch& batch, int step) {
   switch (recipe_.step) {
     case TrainingStep::kPretrain: return supervised(batch);
     case TrainingStep::kPhotometric: return photometric_only(batch);
-    case TrainingStep::kSelf: return scene_correspondence(batch);
+    case TrainingStep::kSelf:
+      return step < recipe_.schedule.afem_warmup_steps ? afem_warmup(batch)
+                                                       : scene_correspondence(batch);
     case TrainingStep::kDistill: return distillation(batch);
   }
   TORCH_CHECK(false, "unknown training step");
@@ -235,6 +237,27 @@ BatchLoss TrainingObjective::scene_correspondence(const TrainingBatch& batch) {
   } else {
     consistency_terms(loss);
   }
+  return loss;
+}
+
+BatchLoss TrainingObjective::afem_warmup(const TrainingBatch& batch) {
+  std::pair<torch::Tensor, torch::Tensor> clear, adverse;
+  {
+    // Both targets and AFEM's inputs as the branches of step 1 compute them; only AFEM trains.
+    torch::NoGradGuard no_grad;
+    clear = student_->matching_features(normalized(batch.clear_left), normalized(batch.clear_right));
+    if (student_->config().enhances_clear_views())
+      clear = {student_->enhance(clear.first), student_->enhance(clear.second)};
+    adverse =
+        student_->matching_features(normalized(batch.adverse_left), normalized(batch.adverse_right));
+  }
+  const FeatureDistance distance = recipe_.loss.feature_distance;
+  const torch::Tensor features =
+      0.5 * (feature_consistency_loss(student_->enhance(adverse.first), clear.first, distance) +
+             feature_consistency_loss(student_->enhance(adverse.second), clear.second, distance));
+  BatchLoss loss;
+  loss.total = features;
+  loss.terms["afem_warmup_feature_consistency"] = features.item<double>();
   return loss;
 }
 

@@ -255,6 +255,7 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   schedule.validation_iterations =
       top.positive("validation_iterations", schedule.validation_iterations);
   if (top.has("batch_statistics")) schedule.batch_statistics = top.list("batch_statistics");
+  schedule.afem_warmup_steps = top.non_negative("afem_warmup_steps", schedule.afem_warmup_steps);
 
   recipe.checkpoint_every = top.positive("checkpoint_every", recipe.checkpoint_every);
   recipe.validate_every = top.non_negative("validate_every", recipe.validate_every);
@@ -340,6 +341,8 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   if (recipe.step == TrainingStep::kDistill && !recipe.teacher)
     throw data::FileError(manifest, "teacher: the distill step needs the step-1 checkpoint "
                                     "(give --set teacher=CKPT)");
+  if (recipe.step != TrainingStep::kSelf && schedule.afem_warmup_steps > 0)
+    throw data::FileError(manifest, "afem_warmup_steps: only step 1 (step: self) warms AFEM up");
   if (recipe.step != TrainingStep::kDistill && recipe.teacher)
     throw data::FileError(manifest, "teacher: only the distill step has a teacher");
   return recipe;
@@ -371,6 +374,7 @@ json TrainingRecipe::to_json() const {
       {"train_iterations", schedule.train_iterations},
       {"validation_iterations", schedule.validation_iterations},
       {"batch_statistics", schedule.batch_statistics},
+      {"afem_warmup_steps", schedule.afem_warmup_steps},
       {"checkpoint_every", checkpoint_every},
       {"validate_every", validate_every},
       {"log_every", log_every},

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -199,6 +200,32 @@ TEST_F(RoseTrainTest, StepOneMovesAfemBatchStatisticsAndNothingElseFrozen) {
             std::string::npos) << unknown.err;
 }
 
+// The AFEM warm-up of step 1 trains AFEM alone, on L_fc: every other weight stays as loaded.
+TEST_F(RoseTrainTest, TheAfemWarmUpTrainsAfemAlone) {
+  const std::string start = pretrained();
+  const auto result = run_command(train("run --manifest " + recipe("sample-self") +
+                                        common("afem-warmup", 2) + " --set init=" + start +
+                                        " --set afem_warmup_steps=2"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const model::StateDict before = model::load_checkpoint(start).weights;
+  const model::Checkpoint after = model::load_checkpoint(path("afem-warmup") / "last.ckpt");
+  int afem_moved = 0;
+  for (const auto& [name, tensor] : before) {
+    if (name.rfind("enhance_block.", 0) == 0)
+      afem_moved += torch::equal(after.weights.at(name), tensor) ? 0 : 1;
+    else
+      EXPECT_TRUE(torch::equal(after.weights.at(name), tensor)) << name << " moved";
+  }
+  EXPECT_GT(afem_moved, 5);
+  EXPECT_EQ(after.training["modules"]["enhance_block"]["step"], "self");
+  EXPECT_EQ(after.training["modules"]["update_block"]["step"], "pretrain");
+  const auto pretrain = run_command(train("run --manifest " + recipe("sample-pretrain") +
+                                          common("afem-warmup-pretrain", 1) +
+                                          " --set afem_warmup_steps=1"));
+  EXPECT_EQ(pretrain.exit_code, 1);
+  EXPECT_NE(pretrain.err.find("afem_warmup_steps: only step 1"), std::string::npos) << pretrain.err;
+}
+
 // The validation EPE of the clear pairs that a finished run recorded in OUT/status.json.
 double clear_epe(const fs::path& out) {
   const nlohmann::json status = nlohmann::json::parse(testing::read_bytes(out / "status.json"));
@@ -238,6 +265,9 @@ TEST_F(RoseTrainTest, ValidationScoresEveryWeatherSplit) {
   const nlohmann::json status = nlohmann::json::parse(
       run_command(train("status --json --out " + path("validated").string())).out);
   const nlohmann::json splits = status["validation"]["splits"];
+  // Step 1 trained AFEM, so validation ran it.
+  const nlohmann::json ran = status["validation"]["modules_run"];
+  EXPECT_NE(std::find(ran.begin(), ran.end(), "enhance_block"), ran.end()) << status.dump();
   for (const char* label : {"clear", "syn-fog", "syn-night", "syn-rain"}) {
     ASSERT_TRUE(splits.contains(label)) << status.dump();
     EXPECT_EQ(splits[label]["pairs"], 1);

@@ -32,6 +32,13 @@ class RoseNetworkImpl : public torch::nn::Module {
                      bool test_mode = false, bool enhance = true,
                      const torch::Tensor& initial_flow = torch::Tensor());
 
+  // The matching features of both views as AFEM receives them, without the recurrent
+  // refinement: [B, C, H/4, W/4] each.
+  std::pair<torch::Tensor, torch::Tensor> matching_features(const torch::Tensor& left,
+                                                            const torch::Tensor& right);
+  // AFEM on matching features; the network must have it (config().enhancement).
+  torch::Tensor enhance(const torch::Tensor& features);
+
   const RoseConfig& config() const { return config_; }
   // See RecurrentRefinement::set_tempered_upsampling (a training choice of the released code).
   void set_tempered_upsampling(bool on) { refinement_.set_tempered_upsampling(on); }

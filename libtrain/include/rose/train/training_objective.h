@@ -34,7 +34,8 @@ class TrainingObjective {
   TrainingObjective(const TrainingRecipe& recipe, model::RoseNetwork student,
                     model::RoseNetwork teacher = nullptr, bool afem_trained = true);
 
-  BatchLoss operator()(const TrainingBatch& batch);
+  // The loss of update `step` (0-based) on `batch`.
+  BatchLoss operator()(const TrainingBatch& batch, int step);
 
   // The sequence weight base for N iterations (gamma, or RAFT-Stereo's adjusted gamma).
   double sequence_gamma() const;
@@ -44,6 +45,7 @@ class TrainingObjective {
   BatchLoss photometric_only(const TrainingBatch& batch);
   BatchLoss scene_correspondence(const TrainingBatch& batch);
   BatchLoss distillation(const TrainingBatch& batch);
+  BatchLoss afem_warmup(const TrainingBatch& batch);
 
   // Every iteration's disparity of the left view and, with loss.bidirectional, of the right view
   // mirrored (the left view's of the mirrored, swapped pair).

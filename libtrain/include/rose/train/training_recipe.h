@@ -55,6 +55,12 @@ struct ScheduleRecipe {
   // RAFT-Stereo's training does. The paper's AFEM selects between BN and IN over a batch of
   // degraded images (§III-B), so its BN trains.
   std::vector<std::string> batch_statistics{"enhance_block"};
+  // Step 1: the first steps train AFEM alone, on L_fc (the adverse views' matching features onto
+  // the clear views'), before every term and module trains. 0 (the paper's): none. A paper-variant
+  // pre-training never ran AFEM, so without it L_dc starts from an adverse branch whose initial
+  // AFEM disagrees with the clear branch by pixels, and its gradient reaches the update block
+  // both branches share (docs/training.md, "Adaptation").
+  int afem_warmup_steps = 0;
 };
 
 struct LossRecipe {
