@@ -84,8 +84,11 @@ double mean_luminance(const cv::Mat3f& image) {
   return count ? sum / static_cast<double>(count) : 0.0;
 }
 
-// The source of a blurred pixel lies between it and the principal point, inside the image.
+// Half of a blurred pixel's sources lie beyond it, seen from the principal point, and may fall
+// outside the image: they take its border.
 cv::Vec3f bilinear(const cv::Mat3f& image, float x, float y) {
+  x = std::clamp(x, 0.0f, static_cast<float>(image.cols - 1));
+  y = std::clamp(y, 0.0f, static_cast<float>(image.rows - 1));
   const int x0 = std::min(static_cast<int>(x), image.cols - 2);
   const int y0 = std::min(static_cast<int>(y), image.rows - 2);
   const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
@@ -95,8 +98,10 @@ cv::Vec3f bilinear(const cv::Mat3f& image, float x, float y) {
          (bottom[0] * (1.0f - fx) + bottom[1] * fx) * fy;
 }
 
-// Forward motion by `travel_m` during the exposure: the point seen at p at time t was seen at
-// c + (p - c)(1 - travel t / Z) at the start; the pixel averages over t in [0, 1].
+// Forward motion by `travel_m` during the exposure, centred on the labelled instant: the point
+// seen at p then is seen at c + (p - c)(1 + travel t / Z) at time t, and the pixel averages over
+// t in [-1/2, 1/2]. Centred, a blurred point's centroid stays where its disparity says to first
+// order; an exposure that ended at the labelled instant would put it half a streak away.
 cv::Mat3f motion_blur(const cv::Mat3f& image, const cv::Mat1f& disparity, const CameraView& view,
                       const data::Calibration& rig, double travel_m) {
   cv::Mat3f blurred = image.clone();
@@ -112,16 +117,16 @@ cv::Mat3f motion_blur(const cv::Mat3f& image, const cv::Mat1f& disparity, const 
     for (int u = 0; u < image.cols; ++u) {
       const double shifted = d[u] + rig.doffs;
       if (shifted <= 1e-6) continue;  // the sky does not move
-      const auto shrink = static_cast<float>(std::min(0.5, per_disparity * shifted));
+      const auto shrink = static_cast<float>(std::min(0.5, per_disparity * shifted));  // over t
       const float du = static_cast<float>(u) - cx;
       const float length = std::sqrt(du * du + dv * dv) * shrink;
       if (length < 0.5f) continue;
       // A sample every 2 px of the streak: bilinear samples that close leave no visible steps
       // under the sensor noise that follows.
       const int samples = std::min(10, static_cast<int>(std::ceil(length / 2.0f)) + 1);
-      // The samples sit at scale 1 - shrink (k + 1/2) / samples along p - c.
+      // The samples sit at scale 1 + shrink (1/2 - (k + 1/2) / samples) along p - c.
       const float step = shrink / static_cast<float>(samples);
-      const float first = 1.0f - 0.5f * step;
+      const float first = 1.0f + 0.5f * shrink - 0.5f * step;
       float x = cx + du * first, y = cy + dv * first;
       const float dx = -du * step, dy = -dv * step;
       cv::Vec3f sum(0, 0, 0);

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace rose::translate {
 namespace {
 
@@ -102,6 +104,42 @@ TEST(CameraModel, ForwardMotionBlursNearThingsAtTheEdgesNotTheCentre) {
   const cv::Rect centre(90, 65, 20, 20), edge(0, 0, 20, 20);
   EXPECT_LT(standard_deviation(moving(edge)), 0.5 * standard_deviation(still(edge)));
   EXPECT_GT(standard_deviation(moving(centre)), 0.6 * standard_deviation(still(centre)));
+}
+
+// The exposure is centred on the labelled instant: a blurred point stays where its disparity
+// says (its streak straddles it), instead of half a streak away.
+TEST(CameraModel, MotionBlurKeepsAPointsCentroidOnItsLabel) {
+  const data::Calibration rig = small_rig();
+  CameraModel camera = quiet_camera();
+  camera.full_well_e = 1e7;
+  camera.read_noise_e = 0.0;
+  camera.jpeg_quality = 0;
+  camera.speed_m_s = 20.0;
+  camera.base_exposure_s = camera.max_exposure_s = 0.02;  // 0.4 m of travel: 10 % of Z = 4 m
+  cv::Mat3f dot(150, 200, cv::Vec3f::all(0.0f));
+  const cv::Point2d at(170.0, 20.0);  // about 89 px from the centre: a 9 px streak
+  dot(cv::Rect(169, 19, 3, 3)) = cv::Vec3f::all(1.0f);
+  const cv::Mat1f wall(150, 200, 25.0f);
+  cv::Mat gray;
+  cv::cvtColor(photograph(dot, wall, CameraView::left(rig), rig, camera, 1), gray,
+               cv::COLOR_RGB2GRAY);
+  gray.convertTo(gray, CV_64F, 1.0 / 255.0);
+  // Back to linear light, where the blur averages.
+  cv::Mat linear = gray.clone();
+  linear.forEach<double>([](double& v, const int*) {
+    v = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  });
+  const cv::Moments moments = cv::moments(linear);
+  ASSERT_GT(moments.m00, 0.0);
+  const cv::Point2d centroid(moments.m10 / moments.m00, moments.m01 / moments.m00);
+  // Within 0.5 px of a 9 px streak: what is left is second order (a streak gathered from a
+  // range of scales is longer outwards; 0.4 px measured). Ending the exposure at the labelled
+  // instant puts the centroid 4.9 px inwards.
+  EXPECT_LT(cv::norm(centroid - at), 0.5) << "centroid " << centroid;
+  // And it did blur: the streak is several pixels long.
+  cv::Mat lit;
+  cv::threshold(gray, lit, 0.01, 1.0, cv::THRESH_BINARY);
+  EXPECT_GT(cv::countNonZero(lit), 3 * 3 * 2);
 }
 
 TEST(CameraModel, PresetsWithTheCameraCarryItsParameters) {
