@@ -48,8 +48,18 @@ const std::set<std::string> kResumableKeys{
     "loader_threads", "catalog",   "init",             "teacher",         "foundation",
     "manifest", "validation_pairs", "validation_split", "validation_iterations"};
 
+// `recorded` with every key it lacks taken from `defaults`, at every level: a key added since a
+// run was written meant its default then.
+json with_defaults(const json& recorded, const json& defaults) {
+  if (!recorded.is_object() || !defaults.is_object()) return recorded;
+  json filled = recorded;
+  for (const auto& [key, value] : defaults.items())
+    filled[key] = recorded.contains(key) ? with_defaults(recorded[key], value) : value;
+  return filled;
+}
+
 json training_identity(const json& recipe) {
-  json identity = recipe;
+  json identity = with_defaults(recipe, TrainingRecipe{}.to_json());
   for (const std::string& key : kResumableKeys) identity.erase(key);
   return identity;
 }
@@ -423,9 +433,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
   if (foundation_from_file && r.foundation && *r.foundation != "random")
     load_foundation(*s.network, *r.foundation, s.modules);
-  else if (!foundation_from_file && r.foundation && s.options.log && s.writes())
-    *s.options.log << "foundation: " << *r.foundation << " not loaded: "
-                   << (resumed ? last : start->path).string()
+  else if (start && !resumed && r.foundation && *r.foundation != "random" && s.options.log &&
+           s.writes())
+    *s.options.log << "foundation: " << *r.foundation << " not loaded: " << start->path.string()
                    << " gives the foundation model its weights\n";
   if (teacher) {
     s.teacher = model::RoseNetwork(config);

@@ -118,6 +118,13 @@ TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
   // Running it again when finished changes nothing.
   ASSERT_EQ(run_command(resumed).exit_code, 0);
   EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
+  // A run written before a recipe key existed resumes: the key meant its default then.
+  model::Checkpoint older = model::load_checkpoint(path("resumed") / "last.ckpt");
+  older.training["recipe"].erase("afem_warmup_steps");
+  older.training["recipe"]["loss"].erase("consistency_ground_truth_mask");
+  model::save_checkpoint(path("resumed") / "last.ckpt", older);
+  const auto again = run_command(resumed);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
   // Another recipe in the same folder is refused.
   const auto other = run_command(resumed + " --set lr=1e-3");
   EXPECT_EQ(other.exit_code, 2) << other.err;
