@@ -3,6 +3,7 @@
 #include "rose/data/error.h"
 #include "rose/model/foundation_model.h"
 #include "rose/model/module_provenance.h"
+#include "rose/model/raft_stereo.h"
 #include "rose/model/weights_file.h"
 
 namespace rose::train {
@@ -50,6 +51,7 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
   if (file.network) {
     if (*file.network == "raft-stereo") {
       start.kind = StartKind::kRaftStereo;
+      start.config = file.config.value_or(json());
     } else if (*file.network == "rose") {
       start.kind = StartKind::kToolkitCheckpoint;
       start.config = file.config.value_or(json());
@@ -72,6 +74,29 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
                                 "backbone.*) nor RAFT-Stereo's (no update_block.*)");
   }
   return start;
+}
+
+DisparityLabeller load_teacher(const StartingWeights& teacher, const model::RoseConfig& config,
+                               int iterations) {
+  const std::string file = teacher.path.string();
+  if (teacher.kind == StartKind::kRaftStereo) {
+    model::RaftStereoConfig raft;
+    try {
+      if (!teacher.config.is_null()) raft = model::raft_stereo_config_from_json(teacher.config);
+    } catch (const std::invalid_argument& error) {
+      throw data::FileError(teacher.path, std::string("its network: ") + error.what());
+    }
+    model::RaftStereo network(raft);
+    model::load_state_dict(*network, teacher.weights, file);
+    network->eval();
+    for (auto& parameter : network->parameters()) parameter.set_requires_grad(false);
+    return raft_stereo_labeller(network, iterations);
+  }
+  model::RoseNetwork network(config);
+  load_starting_weights(*network, teacher);
+  network->eval();
+  for (auto& parameter : network->parameters()) parameter.set_requires_grad(false);
+  return rose_labeller(network, iterations, config.enhances_clear_views());
 }
 
 json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeights& start) {

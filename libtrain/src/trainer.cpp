@@ -92,7 +92,8 @@ model::Checkpoint read_rose_checkpoint(const fs::path& path, const std::string& 
 model::RoseConfig resolve_config(const json& network, const StartingWeights* start,
                                  const fs::path& manifest) {
   model::RoseConfig config;
-  const bool from_start = network.empty() && start && !start->config.is_null();
+  const bool from_start =
+      network.empty() && start && start->whole_network() && !start->config.is_null();
   try {
     if (!network.empty()) config = model::rose_config_from_json(network);
     else if (from_start) config = model::rose_config_from_json(start->config);
@@ -160,7 +161,6 @@ struct Trainer::State {
   fs::path out_dir;
   TrainerOptions options;
   model::RoseNetwork network{nullptr};
-  model::RoseNetwork teacher{nullptr};
   std::vector<std::unique_ptr<TrainingSet>> sets;
   std::vector<std::size_t> offsets;  // first global index of each set
   std::unique_ptr<EpochSampler> sampler;
@@ -393,15 +393,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
                              " differs); give another --out or remove the folder");
   }
   std::optional<StartingWeights> start, teacher;
-  if (r.teacher) {
-    teacher = read_starting_weights(*r.teacher, "teacher");
-    if (!teacher->whole_network())
-      throw data::MismatchError(*r.teacher, "the teacher must be a whole RoSe network (a .ckpt "
-                                            "or a released RoSe checkpoint), not " +
-                                                start_kind_name(teacher->kind));
-  }
+  if (r.teacher) teacher = read_starting_weights(*r.teacher, "teacher");
   if (r.init) start = read_starting_weights(*r.init, "init");
-  else if (teacher) start = teacher;  // the student starts from the teacher
+  else if (teacher && teacher->whole_network()) start = teacher;  // the student starts from it
   const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr, r.manifest);
   if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
       teacher->config != model::to_json(config))
@@ -437,14 +431,14 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
            s.writes())
     *s.options.log << "foundation: " << *r.foundation << " not loaded: " << start->path.string()
                    << " gives the foundation model its weights\n";
-  if (teacher) {
-    s.teacher = model::RoseNetwork(config);
-    load_starting_weights(*s.teacher, *teacher);
-    s.teacher->eval();
-    for (auto& parameter : s.teacher->parameters()) parameter.set_requires_grad(false);
-  }
-  if (s.options.log && s.writes())
+  DisparityLabeller labeller;
+  if (teacher) labeller = load_teacher(*teacher, config, r.schedule.train_iterations);
+  if (s.options.log && s.writes()) {
     *s.options.log << "weights: " << model::describe_provenance(s.modules) << "\n";
+    if (teacher)
+      *s.options.log << "teacher: " << start_kind_name(teacher->kind) << " "
+                     << teacher->path.string() << "\n";
+  }
 
   s.parameters = trainable_parameters(*s.network);
   for (const auto& [name, parameter] : s.parameters) s.module_of[name] = name.substr(0, name.find('.'));
@@ -462,7 +456,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
   // The naive baseline adds no module: AFEM runs in it only when something trained it before.
   s.objective = std::make_unique<TrainingObjective>(
-      r, s.network, s.teacher, !model::has_initial_weights(s.modules, "enhance_block"));
+      r, s.network, labeller, !model::has_initial_weights(s.modules, "enhance_block"));
 
   if (s.writes()) {
     fs::create_directories(s.out_dir);

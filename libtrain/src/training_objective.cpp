@@ -53,8 +53,26 @@ std::vector<torch::Tensor> disparities_of(const model::RaftStereoOutput& output)
   return disparities;
 }
 
+DisparityLabeller rose_labeller(model::RoseNetwork network, int iterations, bool enhance) {
+  return [network, iterations, enhance](const torch::Tensor& left,
+                                        const torch::Tensor& right) mutable {
+    torch::NoGradGuard no_grad;
+    return network
+        ->forward(normalized(left), normalized(right), iterations, /*test_mode=*/true, enhance)
+        .disparity();
+  };
+}
+
+DisparityLabeller raft_stereo_labeller(model::RaftStereo network, int iterations) {
+  return [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
+    torch::NoGradGuard no_grad;
+    return network->forward(left * 255.0, right * 255.0, iterations, /*test_mode=*/true)
+        .disparity();
+  };
+}
+
 TrainingObjective::TrainingObjective(const TrainingRecipe& recipe, model::RoseNetwork student,
-                                     model::RoseNetwork teacher, bool afem_trained)
+                                     DisparityLabeller teacher, bool afem_trained)
     : recipe_(recipe), student_(std::move(student)), teacher_(std::move(teacher)),
       afem_trained_(afem_trained) {
   TORCH_CHECK(recipe.step != TrainingStep::kDistill || teacher_, "the distill step needs a teacher");
@@ -127,22 +145,17 @@ TrainingObjective::ViewDisparities TrainingObjective::predict_views(const torch:
   return views;
 }
 
-torch::Tensor TrainingObjective::consistency_mask(model::RoseNetwork& network,
+torch::Tensor TrainingObjective::consistency_mask(const DisparityLabeller& labeller,
                                                   const torch::Tensor& left_disparity,
                                                   const torch::Tensor& left,
-                                                  const torch::Tensor& right, bool enhance,
+                                                  const torch::Tensor& right,
                                                   const torch::Tensor& mirrored_right) const {
   torch::NoGradGuard no_grad;
-  torch::Tensor mirrored_disparity = mirrored_right;
-  if (!mirrored_disparity.defined()) {
-    // The right view's disparity from the mirrored, swapped pair: mirrored, the right image is a
-    // left image whose match lies to its left.
-    mirrored_disparity =
-        network
-            ->forward(normalized(flip_horizontally(right)), normalized(flip_horizontally(left)),
-                      recipe_.schedule.train_iterations, /*test_mode=*/true, enhance)
-            .disparity();
-  }
+  // The right view's disparity from the mirrored, swapped pair: mirrored, the right image is a
+  // left image whose match lies to its left.
+  const torch::Tensor mirrored_disparity =
+      mirrored_right.defined() ? mirrored_right
+                               : labeller(flip_horizontally(right), flip_horizontally(left));
   const torch::Tensor right_disparity = flip_horizontally(mirrored_disparity.detach());
   return left_right_consistency(left_disparity.detach(), right_disparity, recipe_.loss.tau);
 }
@@ -186,7 +199,8 @@ BatchLoss TrainingObjective::scene_correspondence(const TrainingBatch& batch) {
       predict_views(batch.clear_left, batch.clear_right, enhance_clear, &clear);
   const torch::Tensor clear_disparity = clear_views.left.back().detach();
   torch::Tensor mask = consistency_mask(
-      student_, clear_disparity, batch.clear_left, batch.clear_right, enhance_clear,
+      rose_labeller(student_, recipe_.schedule.train_iterations, enhance_clear), clear_disparity,
+      batch.clear_left, batch.clear_right,
       clear_views.mirrored_right.empty() ? torch::Tensor() : clear_views.mirrored_right.back());
   if (weights.consistency_ground_truth_mask) {
     TORCH_CHECK(batch.disparity.defined(), "consistency_ground_truth_mask needs ground truth");
@@ -263,18 +277,10 @@ BatchLoss TrainingObjective::afem_warmup(const TrainingBatch& batch) {
 
 BatchLoss TrainingObjective::distillation(const TrainingBatch& batch) {
   const int iterations = recipe_.schedule.train_iterations;
-  const bool enhance_clear = teacher_->config().enhances_clear_views();
-  torch::Tensor target, mask;
-  {
-    torch::NoGradGuard no_grad;
-    // The teacher labels the clear pair as rendered, whatever the student's augmentation.
-    target = teacher_
-                 ->forward(normalized(batch.plain_clear_left), normalized(batch.plain_clear_right),
-                           iterations, /*test_mode=*/true, enhance_clear)
-                 .disparity();
-    mask = consistency_mask(teacher_, target, batch.plain_clear_left, batch.plain_clear_right,
-                            enhance_clear);
-  }
+  // The teacher labels the clear pair as rendered, whatever the student's augmentation.
+  torch::Tensor target = teacher_(batch.plain_clear_left, batch.plain_clear_right);
+  torch::Tensor mask =
+      consistency_mask(teacher_, target, batch.plain_clear_left, batch.plain_clear_right);
   torch::Tensor left = batch.adverse_left, right = batch.adverse_right;
   if (recipe_.loss.student_sees_both) {
     left = torch::cat({batch.clear_left, left});

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "deterministic_weights.h"
@@ -111,12 +112,22 @@ TEST_F(RoseTrainWeightsTest, AFoundationFileLoadsFrozenAndIsRecordedBySha256) {
   EXPECT_EQ(backbone["file"], file.string());
   EXPECT_EQ(backbone["sha256"], sha256sum.out.substr(0, 64));
 
-  // rose-train status and the benchmark's predictor version name it.
+  // rose-train status and the benchmark report (the predictor's version) name it.
+  const std::string named =
+      "backbone loaded (depth_anything_v2_small.pth, sha256 " + sha256sum.out.substr(0, 64) + ")";
   const auto status = run_command(train("status --out " + path("foundation").string()));
-  EXPECT_NE(status.out.find("backbone loaded (depth_anything_v2_small.pth, sha256 " +
-                            sha256sum.out.substr(0, 64) + ")"),
-            std::string::npos)
-      << status.out;
+  EXPECT_NE(status.out.find(named), std::string::npos) << status.out;
+  const std::string bench = ROSE_BENCH_EXECUTABLE;
+  const std::string db = (folder_->path() / "c.db").string();
+  const auto scored = run_command(bench + " run --quiet --db " + db + " --weather clear --name f" +
+                                  " --param iters=2 --param threads=1 --predictor rose:" +
+                                  (path("foundation") / "last.ckpt").string());
+  ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  const auto report = run_command(bench + " report --db " + db + " --runs f --no-panels --out " +
+                                  path("foundation-report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_NE(testing::read_bytes(path("foundation-report") / "report.md").find(named),
+            std::string::npos);
 }
 
 // The authors' files as downloaded: a released RoSe training checkpoint (DataParallel names inside
@@ -169,12 +180,22 @@ TEST_F(RoseTrainWeightsTest, StartsFromAReleasedRoseCheckpointAndFromRaftStereoW
   EXPECT_NE(said.find("update_block loaded (raftstereo-small.pth)"), std::string::npos) << said;
   EXPECT_NE(said.find("fnet initial"), std::string::npos) << said;
 
-  // A part of a network cannot teach.
-  const auto teacher = run_command(run("sample-distill", "raft-teacher", 1,
-                                       " --set teacher=" + raft_file.string() + " --set weathers=fog"));
-  EXPECT_EQ(teacher.exit_code, 3);  // inputs that do not fit
-  EXPECT_NE(teacher.err.find("the teacher must be a whole RoSe network"), std::string::npos)
-      << teacher.err;
+  // Official RAFT-Stereo weights (the released SceneFlow model's configuration) teach step 2 as
+  // a whole RAFT-Stereo network; the student starts from its own initial weights.
+  model::RaftStereo sceneflow;
+  testing::fill_deterministic_weights(*sceneflow);
+  const fs::path teacher_file = path("raftstereo-sceneflow.pth");
+  testing::torch_save_with_python(model::state_dict_of(*sceneflow), teacher_file, "module.");
+  const auto taught = run_command(run("sample-distill", "raft-teacher", 1,
+                                      " --set teacher=" + teacher_file.string() +
+                                          " --set weathers=fog"));
+  ASSERT_EQ(taught.exit_code, 0) << taught.err;
+  EXPECT_NE((taught.out + taught.err).find("teacher: RAFT-Stereo weights " + teacher_file.string()),
+            std::string::npos)
+      << taught.err;
+  const nlohmann::json status = nlohmann::json::parse(
+      run_command(train("status --json --out " + path("raft-teacher").string())).out);
+  EXPECT_TRUE(std::isfinite(status["loss"].get<double>())) << status.dump();
 }
 
 // The paper's pre-training never runs AFEM: its checkpoint predicts exactly what the same weights

@@ -13,13 +13,15 @@
 
 #include "rose/model/rose_network.h"
 #include "rose/model/state_dict.h"
+#include "rose/train/training_objective.h"
 
 namespace rose::train {
 
 enum class StartKind {
   kToolkitCheckpoint,  // a RoSe .ckpt of rose-train
   kReleasedRose,       // a whole RoSe network as the authors' scripts save it
-  kRaftStereo,         // RAFT-Stereo weights (official .pth or a raft-stereo .ckpt): a part
+  kRaftStereo,         // RAFT-Stereo weights (official .pth or a raft-stereo .ckpt): a part of
+                       // RoSe as init, a whole RAFT-Stereo as teacher
 };
 std::string start_kind_name(StartKind kind);  // "toolkit checkpoint", ...
 
@@ -28,7 +30,8 @@ struct StartingWeights {
   StartKind kind = StartKind::kToolkitCheckpoint;
   model::StateDict weights;  // by the RoSe network's names (RAFT-Stereo: its own)
   // The network the file holds: recorded (.ckpt), or told by its shapes (released RoSe: the
-  // foundation model's size, the context norm, the GRU levels, AFEM); null for RAFT-Stereo.
+  // foundation model's size, the context norm, the GRU levels, AFEM); RAFT-Stereo: what a .ckpt
+  // records, else null.
   nlohmann::json config;
   // Where each module's weights came from, as a .ckpt records it (module_provenance.h); null
   // for the authors' files.
@@ -42,6 +45,14 @@ struct StartingWeights {
 // Reads `path` for the run's `role` ("init", "teacher"). Throws data::FileError naming the file
 // when it is neither of the three kinds.
 StartingWeights read_starting_weights(const std::filesystem::path& path, const std::string& role);
+
+// The teacher of the distill step from `teacher`, frozen: a whole RoSe network of the student's
+// configuration `config` (AFEM on the clear pair as its variant does), or a RAFT-Stereo network of
+// the configuration a .ckpt records (official .pth: the default, the released SceneFlow model's),
+// each with `iterations` GRU iterations. Throws data::MismatchError naming the file when its
+// weights do not fit.
+DisparityLabeller load_teacher(const StartingWeights& teacher, const model::RoseConfig& config,
+                               int iterations);
 
 // Loads `start` into `network` and returns where each module's weights now come from
 // (module_provenance.h): a whole network strictly (every mismatch named, nothing copied), a part

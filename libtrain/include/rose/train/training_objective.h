@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rose/model/raft_stereo.h"
 #include "rose/model/rose_network.h"
 #include "rose/train/training_recipe.h"
 #include "rose/train/training_set.h"
@@ -27,12 +28,22 @@ struct BatchLoss {
   std::function<BatchLoss()> next;
 };
 
+// A frozen network's test-mode disparity [B, 1, H, W] (positive, in pixels) of a pair of RGB
+// images in [0, 1] ([B, 3, H, W]): the teacher of the distill step.
+using DisparityLabeller =
+    std::function<torch::Tensor(const torch::Tensor& left, const torch::Tensor& right)>;
+
+// A RoSe teacher: `iterations` GRU iterations, AFEM on the pair when `enhance`.
+DisparityLabeller rose_labeller(model::RoseNetwork network, int iterations, bool enhance);
+// A RAFT-Stereo teacher (official weights): its own input convention (0..255).
+DisparityLabeller raft_stereo_labeller(model::RaftStereo network, int iterations);
+
 class TrainingObjective {
  public:
-  // `teacher` only for the distill step: frozen, in eval mode. `afem_trained`: whether the
-  // student's AFEM holds trained or loaded weights; the photometric baseline runs it only then.
+  // `teacher` only for the distill step. `afem_trained`: whether the student's AFEM holds trained
+  // or loaded weights; the photometric baseline runs it only then.
   TrainingObjective(const TrainingRecipe& recipe, model::RoseNetwork student,
-                    model::RoseNetwork teacher = nullptr, bool afem_trained = true);
+                    DisparityLabeller teacher = {}, bool afem_trained = true);
 
   // The loss of update `step` (0-based) on `batch`.
   BatchLoss operator()(const TrainingBatch& batch, int step);
@@ -60,16 +71,16 @@ class TrainingObjective {
   std::pair<torch::Tensor, torch::Tensor> self_supervision(const ViewDisparities& disparities,
                                                            const torch::Tensor& left,
                                                            const torch::Tensor& right) const;
-  // The left-right consistency mask of `network`'s prediction `left_disparity` for the pair; the
-  // mirrored right disparity is predicted unless given.
-  torch::Tensor consistency_mask(model::RoseNetwork& network, const torch::Tensor& left_disparity,
-                                 const torch::Tensor& left, const torch::Tensor& right,
-                                 bool enhance,
+  // The left-right consistency mask of the prediction `left_disparity` for the pair; the
+  // mirrored right disparity is `labeller`'s unless given.
+  torch::Tensor consistency_mask(const DisparityLabeller& labeller,
+                                 const torch::Tensor& left_disparity, const torch::Tensor& left,
+                                 const torch::Tensor& right,
                                  const torch::Tensor& mirrored_right = torch::Tensor()) const;
 
   TrainingRecipe recipe_;
   model::RoseNetwork student_;
-  model::RoseNetwork teacher_;
+  DisparityLabeller teacher_;
   bool afem_trained_ = true;
 };
 
