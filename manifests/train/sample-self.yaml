@@ -11,7 +11,8 @@ crop: [320, 96]
 network: small
 steps: 60
 batch_size: 2
-lr: 1.0e-4
+lr: 2.0e-5   # the paper's step 1 (and the released script's); at 1e-4 step 1 destroys a network
+             # that is of use on frames it never saw (docs/training.md, "Adaptation")
 weight_decay: 1.0e-5
 warmup_fraction: 0.05
 clip: 1.0
