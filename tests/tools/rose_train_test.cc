@@ -36,11 +36,7 @@ class RoseTrainTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TemporaryFolder();
-    testing::index_street_scene(folder_->path(), 4, 160, 64);
-    const auto result = run_command(std::string(ROSE_SYNTH_EXECUTABLE) + " run --quiet --db " +
-                                    catalog() + " --weather night,fog,rain --out " +
-                                    (folder_->path() / "renders").string());
-    ASSERT_EQ(result.exit_code, 0) << result.err;
+    testing::index_scene_with_renditions(folder_->path(), 4, "night,fog,rain");
   }
   static void TearDownTestSuite() { delete folder_; }
 

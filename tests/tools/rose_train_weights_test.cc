@@ -33,11 +33,7 @@ class RoseTrainWeightsTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TemporaryFolder();
-    testing::index_street_scene(folder_->path(), 2, 160, 64);
-    const auto renditions = run_command(std::string(ROSE_SYNTH_EXECUTABLE) + " run --quiet --db " +
-                                        (folder_->path() / "c.db").string() + " --weather fog --out " +
-                                        (folder_->path() / "renders").string());
-    ASSERT_EQ(renditions.exit_code, 0) << renditions.err;
+    testing::index_scene_with_renditions(folder_->path(), 2, "fog");
   }
   static void TearDownTestSuite() { delete folder_; }
 

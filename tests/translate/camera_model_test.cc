@@ -25,6 +25,16 @@ CameraModel quiet_camera() {
   return camera;
 }
 
+// A noiseless camera moving at 20 m/s through a 0.02 s exposure: 0.4 m of travel.
+CameraModel moving_camera() {
+  CameraModel camera = quiet_camera();
+  camera.full_well_e = 1e7;
+  camera.read_noise_e = 0.0;
+  camera.speed_m_s = 20.0;
+  camera.base_exposure_s = camera.max_exposure_s = 0.02;
+  return camera;
+}
+
 double standard_deviation(const cv::Mat& image) {
   cv::Scalar mean, deviation;
   cv::meanStdDev(image, mean, deviation);
@@ -88,11 +98,7 @@ TEST(CameraModel, VignettingDarkensTheCorners) {
 
 TEST(CameraModel, ForwardMotionBlursNearThingsAtTheEdgesNotTheCentre) {
   const data::Calibration rig = small_rig();
-  CameraModel camera = quiet_camera();
-  camera.full_well_e = 1e7;
-  camera.read_noise_e = 0.0;
-  camera.speed_m_s = 20.0;
-  camera.base_exposure_s = camera.max_exposure_s = 0.02;  // 0.4 m of travel
+  CameraModel camera = moving_camera();
   cv::Mat3f stripes(150, 200);
   for (int v = 0; v < 150; ++v)
     for (int u = 0; u < 200; ++u) stripes(v, u) = cv::Vec3f::all((u / 3 + v / 3) % 2 ? 0.3f : 0.05f);
@@ -110,12 +116,8 @@ TEST(CameraModel, ForwardMotionBlursNearThingsAtTheEdgesNotTheCentre) {
 // says (its streak straddles it), instead of half a streak away.
 TEST(CameraModel, MotionBlurKeepsAPointsCentroidOnItsLabel) {
   const data::Calibration rig = small_rig();
-  CameraModel camera = quiet_camera();
-  camera.full_well_e = 1e7;
-  camera.read_noise_e = 0.0;
+  CameraModel camera = moving_camera();  // 10 % of Z = 4 m during the exposure
   camera.jpeg_quality = 0;
-  camera.speed_m_s = 20.0;
-  camera.base_exposure_s = camera.max_exposure_s = 0.02;  // 0.4 m of travel: 10 % of Z = 4 m
   cv::Mat3f dot(150, 200, cv::Vec3f::all(0.0f));
   const cv::Point2d at(170.0, 20.0);  // about 89 px from the centre: a 9 px streak
   dot(cv::Rect(169, 19, 3, 3)) = cv::Vec3f::all(1.0f);
