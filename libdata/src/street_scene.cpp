@@ -54,6 +54,9 @@ struct Scene {
   double dash_offset = 0.0;
   std::uint64_t seed = 0;
   Vec3 sun{-0.35, -0.8, 0.45};
+  // The city's light: ambient + direct * cos(sun angle), tinted.
+  double ambient = 0.45, direct = 0.75;
+  Vec3 tint{1.0, 1.0, 1.0};
   double grain = 1.0;  // texture_scale
   StreetLook look = StreetLook::kCity;
   double road_half_width = kRoadHalfWidth;
@@ -163,13 +166,27 @@ void add_suburb(Scene& scene, Random& random) {
   add_cars(scene, random, cars);
 }
 
-Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale, StreetLook look) {
+// The appearance of a varied frame, from a generator of its own so that the layout stays the one
+// the same seed gives without variation.
+void vary_appearance(Scene& scene) {
+  Random random(mix_seed(scene.seed, 0x7661726965640000ULL));
+  scene.grain *= std::exp(random.uniform(std::log(0.5), std::log(2.0)));
+  scene.sun = {random.uniform(-0.8, 0.8), -random.uniform(0.3, 1.0), random.uniform(-0.3, 0.8)};
+  scene.ambient = random.uniform(0.25, 0.6);
+  scene.direct = random.uniform(0.5, 1.1);
+  const double warmth = random.uniform(-1.0, 1.0);  // cool daylight to a low warm sun
+  scene.tint = {1.0 + 0.15 * warmth, 1.0, 1.0 - 0.25 * warmth};
+}
+
+Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale, StreetLook look,
+                 bool varied) {
   Random random(mix_seed(seed, static_cast<std::uint64_t>(frame_index) + 1));
   Scene scene;
   scene.grain = texture_scale;
   scene.look = look;
   scene.seed = random.next();
   scene.dash_offset = random.uniform(0.0, 9.0);
+  if (varied) vary_appearance(scene);
   if (look == StreetLook::kSuburb) add_suburb(scene, random);
   const double sun_norm = std::sqrt(dot(scene.sun, scene.sun));
   scene.sun = scene.sun * (1.0 / sun_norm);
@@ -385,8 +402,9 @@ Vec3 shade(const Scene& scene, const Hit& hit, Vec3 direction) {
     return Vec3{albedo.x * (fill.x + sun.x * diffuse), albedo.y * (fill.y + sun.y * diffuse),
                 albedo.z * (fill.z + sun.z * diffuse)};
   }
-  const double light = 0.45 + 0.75 * diffuse;
-  return albedo * light;
+  const double light = scene.ambient + scene.direct * diffuse;
+  const Vec3 lit = albedo * light;
+  return Vec3{lit.x * scene.tint.x, lit.y * scene.tint.y, lit.z * scene.tint.z};
 }
 
 std::uint8_t to_srgb8(double linear) {
@@ -457,7 +475,8 @@ Calibration street_scene_rig(const StreetSceneOptions& options) {
 }
 
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index) {
-  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale, options.look);
+  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale, options.look,
+                                 options.varied);
   const Calibration rig = street_scene_rig(options);
   ViewBuffers left = render_view(scene, rig, options.width, options.height, 0.0);
   ViewBuffers right = render_view(scene, rig, options.width, options.height, rig.baseline_m);

@@ -30,8 +30,9 @@ nlohmann::json marker_of(const StreetSceneOptions& options) {
                            {"focal_px", options.focal_px},
                            {"baseline_m", options.baseline_m},
                            {"texture_scale", options.texture_scale}};
-  // Only another look is named, so that samples written before looks existed stay current.
+  // Only another look and variation are named, so that samples written before looks existed stay current.
   if (options.look != StreetLook::kCity) marker["look"] = street_look_name(options.look);
+  if (options.varied) marker["varied"] = true;
   return marker;
 }
 

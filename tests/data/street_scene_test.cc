@@ -32,6 +32,43 @@ TEST(StreetScene, SameSeedSamePixelsOtherSeedOtherScene) {
   EXPECT_GT(cv::norm(a.left, render_street_scene(small_scene(), 1).left, cv::NORM_L1), 0.0);
 }
 
+bool same_disparity(const cv::Mat1f& a, const cv::Mat1f& b) {
+  for (int v = 0; v < a.rows; ++v)
+    for (int u = 0; u < a.cols; ++u)
+      if (std::isnan(a(v, u)) != std::isnan(b(v, u)) || (!std::isnan(a(v, u)) && a(v, u) != b(v, u)))
+        return false;
+  return true;
+}
+
+TEST(StreetScene, VariedFramesKeepTheLayoutAndChangeTheLook) {
+  for (const StreetLook look : {StreetLook::kCity, StreetLook::kSuburb}) {
+    StreetSceneOptions plain = small_scene();
+    plain.look = look;
+    StreetSceneOptions varied = plain;
+    varied.varied = true;
+    for (int index = 0; index < 2; ++index) {
+      const StreetSceneFrame a = render_street_scene(plain, index);
+      const StreetSceneFrame b = render_street_scene(varied, index);
+      EXPECT_TRUE(same_disparity(a.disparity, b.disparity)) << street_look_name(look) << index;
+      EXPECT_TRUE(same_disparity(a.disparity_noc, b.disparity_noc));
+      // Mean absolute difference per channel value: another grain (and, in the city, light).
+      EXPECT_GT(cv::norm(a.left, b.left, cv::NORM_L1) / static_cast<double>(a.left.total() * 3), 5.0)
+          << street_look_name(look) << index;
+      EXPECT_EQ(cv::norm(b.left, render_street_scene(varied, index).left, cv::NORM_INF), 0.0);
+    }
+  }
+  // Each frame its own appearance: against the plain frames, the city's two are not lit alike.
+  StreetSceneOptions plain = small_scene();
+  StreetSceneOptions varied = plain;
+  varied.varied = true;
+  auto brightness = [](const cv::Mat& image) { return cv::sum(cv::mean(image))[0]; };
+  const double first = brightness(render_street_scene(varied, 0).left) /
+                       brightness(render_street_scene(plain, 0).left);
+  const double second = brightness(render_street_scene(varied, 1).left) /
+                        brightness(render_street_scene(plain, 1).left);
+  EXPECT_GT(std::abs(first - second), 0.02) << first << " " << second;
+}
+
 TEST(StreetScene, RigIsKittiLike) {
   const Calibration rig = street_scene_rig(1242, 375);
   EXPECT_DOUBLE_EQ(rig.fx, 721.5377);

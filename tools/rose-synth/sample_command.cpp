@@ -15,6 +15,8 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
     std::vector<int> size = {1242, 375};  // width, height
     std::uint64_t seed = 1;
     std::string look = "city";
+    double texture_scale = 1.0;
+    bool varied = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -40,6 +42,14 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
                       "lighting and layout, for adapting to scenes a network did not train on")
       ->check(CLI::IsMember({"city", "suburb"}))
       ->capture_default_str();
+  command->add_option("--texture-scale", options->texture_scale,
+                      "Size of every texture's grain, relative to the sample's")
+      ->check(CLI::Range(0.05, 20.0))
+      ->capture_default_str();
+  command->add_flag("--varied", options->varied,
+                    "Each frame draws its own texture grain (0.5 to 2 times --texture-scale), and "
+                    "the city its own sun, light level and colour: a source set that covers more "
+                    "than one appearance, for pre-training that must carry over to other scenes");
   command->callback([options, &context] {
     data::StreetSceneOptions scene;
     scene.look = data::street_look_from_name(options->look);
@@ -47,6 +57,8 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
     scene.height = options->size.at(1);
     scene.frames = options->frames;
     scene.seed = options->seed;
+    scene.texture_scale = options->texture_scale;
+    scene.varied = options->varied;
     const data::SampleFolderState state = data::street_scene_folder_state(options->out, scene);
     if (state == data::SampleFolderState::kForeign)
       throw data::UsageError("--out " + options->out +

@@ -37,6 +37,11 @@ struct StreetSceneOptions {
   double baseline_m = 0.54;
   double texture_scale = 1.0;  // the size of every texture's grain, relative to the sample's
   StreetLook look = StreetLook::kCity;
+  // Each frame draws its own texture grain (0.5 to 2 times texture_scale) and, in the city, its
+  // own sun direction, light level and colour from the seed (the suburb keeps its evening light):
+  // a source set that covers more than one appearance of its scene, so that what a network
+  // learns from it is less tied to one.
+  bool varied = false;
 };
 
 // The rig: KITTI's field of view (fx = 721.5377 px at 1242 px width, scaled with the width), the
