@@ -16,6 +16,16 @@ bool has_ground_truth(const data::StereoSample& sample) {
   return sample.files.disparity || sample.files.depth;
 }
 
+bool contains(const std::vector<std::string>& list, const std::string& value) {
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+std::string joined(const std::vector<std::string>& list) {
+  std::string text;
+  for (const std::string& item : list) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
 }  // namespace
 
 fs::path BenchmarkInput::left_image() const {
@@ -23,14 +33,42 @@ fs::path BenchmarkInput::left_image() const {
   return sample->root / sample->sample.files.left;
 }
 
+BenchmarkSelection suite_selection(const BenchmarkSuite& suite,
+                                   const std::optional<std::string>& split) {
+  BenchmarkSelection selection;
+  selection.dataset = suite.dataset;
+  selection.splits = suite.splits;
+  if (split) {
+    if (!suite.splits.empty() && !contains(suite.splits, *split))
+      throw data::UsageError("--split " + *split + ": the " + suite.name +
+                             " suite scores only the splits " + joined(suite.splits));
+    selection.splits = {*split};
+  }
+  for (const SuiteColumn& column : suite.columns) {
+    selection.labels.push_back(column.label);
+    if (!column.splits.empty()) selection.label_splits[column.label] = column.splits;
+  }
+  return selection;
+}
+
 BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
                                          const BenchmarkSelection& selection) {
   BenchmarkInputs result;
-  result.samples = catalog.samples(data::SampleFilter{selection.dataset, selection.split, {}});
+  const std::optional<std::string> one_split =
+      selection.splits.size() == 1 ? std::optional(selection.splits[0]) : std::nullopt;
+  result.samples = catalog.samples(data::SampleFilter{selection.dataset, one_split, {}});
+  if (selection.splits.size() > 1)
+    result.samples.erase(std::remove_if(result.samples.begin(), result.samples.end(),
+                                        [&](const data::CatalogSample& row) {
+                                          return !contains(selection.splits, row.sample.split);
+                                        }),
+                         result.samples.end());
+  const auto drawn_from = [&](const std::string& label, const std::string& split) {
+    const auto own = selection.label_splits.find(label);
+    return own == selection.label_splits.end() || contains(own->second, split);
+  };
   const auto wanted = [&](const std::string& label) {
-    return selection.labels.empty() ||
-           std::find(selection.labels.begin(), selection.labels.end(), label) !=
-               selection.labels.end();
+    return selection.labels.empty() || contains(selection.labels, label);
   };
 
   std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
@@ -43,13 +81,17 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
       ++result.without_ground_truth;
       continue;
     }
-    result.available_labels.insert(row.sample.weather);
-    if (wanted(row.sample.weather)) result.inputs.push_back({&row, std::nullopt, row.sample.weather});
+    const std::string& split = row.sample.split;
+    if (drawn_from(row.sample.weather, split)) {
+      result.available_labels.insert(row.sample.weather);
+      if (wanted(row.sample.weather)) result.inputs.push_back({&row, std::nullopt, row.sample.weather});
+    }
     const auto found = renditions.find(row.sample.id);
     if (found == renditions.end()) continue;
     for (const data::RenditionRecord& record : found->second) {
       if (!data::made_from_current_files(record.sample_fingerprint, row)) continue;
       const std::string label = record.split_label;
+      if (!drawn_from(label, split)) continue;
       result.available_labels.insert(label);
       if (wanted(label)) result.inputs.push_back({&row, record, label});
     }

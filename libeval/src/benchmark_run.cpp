@@ -112,15 +112,17 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
   json["predictor_parameters"] = nlohmann::json::parse(options.predictor_parameters_json);
   json["dataset"] = options.selection.dataset ? nlohmann::json(*options.selection.dataset)
                                               : nlohmann::json();
-  json["split"] = options.selection.split ? nlohmann::json(*options.selection.split)
-                                          : nlohmann::json();
+  json["splits"] = options.selection.splits;
   json["labels"] = options.selection.labels;
+  if (!options.selection.label_splits.empty()) json["label_splits"] = options.selection.label_splits;
   json["jobs"] = options.jobs;
   if (options.suite) {
     nlohmann::json columns = nlohmann::json::array();
     for (const SuiteColumn& column : options.suite->columns)
-      columns.push_back({{"label", column.label}, {"title", column.title}});
-    json["suite"] = {{"name", options.suite->name}, {"columns", columns}};
+      columns.push_back(
+          {{"label", column.label}, {"title", column.title}, {"splits", column.splits}});
+    json["suite"] = {{"name", options.suite->name}, {"splits", options.suite->splits},
+                     {"columns", columns}};
   }
   return json.dump();
 }

@@ -1,5 +1,7 @@
 #include "rose/eval/benchmark_suite.h"
 
+#include <algorithm>
+
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
 #include "rose/data/yaml_file.h"
@@ -8,6 +10,20 @@ namespace rose::eval {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::vector<std::string> split_list(const fs::path& path, const YAML::Node& node,
+                                    const std::string& where) {
+  std::vector<std::string> splits;
+  if (node.IsScalar()) splits.push_back(node.as<std::string>());
+  else if (node.IsSequence() && node.size() > 0)
+    for (const YAML::Node& split : node) splits.push_back(split.as<std::string>());
+  else throw data::FileError(path, where + ": a split name or a non-empty list of them");
+  return splits;
+}
+
+}  // namespace
+
 BenchmarkSuite load_benchmark_suite(const fs::path& path) {
   const YAML::Node root = data::load_yaml_file(path);
   BenchmarkSuite suite;
@@ -15,7 +31,10 @@ BenchmarkSuite load_benchmark_suite(const fs::path& path) {
     suite.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
     if (root["description"]) suite.description = root["description"].as<std::string>();
     if (root["dataset"]) suite.dataset = root["dataset"].as<std::string>();
-    if (root["split"]) suite.split = root["split"].as<std::string>();
+    if (root["split"] && root["splits"])
+      throw data::FileError(path, "give 'splits' or 'split', not both");
+    if (root["split"]) suite.splits = split_list(path, root["split"], "split");
+    if (root["splits"]) suite.splits = split_list(path, root["splits"], "splits");
     if (root["max_disp"]) suite.max_disparity = root["max_disp"].as<double>();
     if (!root["columns"] || !root["columns"].IsSequence() || root["columns"].size() == 0)
       throw data::FileError(path, "needs a non-empty list 'columns' of {label, title}");
@@ -27,7 +46,14 @@ BenchmarkSuite load_benchmark_suite(const fs::path& path) {
         if (!column["label"]) throw data::FileError(path, "a column has no 'label'");
         entry.label = column["label"].as<std::string>();
         entry.title = column["title"] ? column["title"].as<std::string>() : entry.label;
+        if (column["splits"])
+          entry.splits = split_list(path, column["splits"], "column " + entry.label + " splits");
       }
+      for (const std::string& split : entry.splits)
+        if (!suite.splits.empty() &&
+            std::find(suite.splits.begin(), suite.splits.end(), split) == suite.splits.end())
+          throw data::FileError(path, "column " + entry.label + " draws from split '" + split +
+                                          "', which the suite does not list in 'splits'");
       suite.columns.push_back(std::move(entry));
     }
   } catch (const YAML::Exception& error) {

@@ -62,8 +62,9 @@ RunResults load_run_results(data::Catalog& catalog, const std::string& name, Reg
   const nlohmann::json options = nlohmann::json::parse(benchmark->options_json);
   if (options.contains("suite"))
     for (const auto& column : options["suite"]["columns"])
-      results.suite_columns.push_back(
-          {column["label"].get<std::string>(), column["title"].get<std::string>()});
+      results.suite_columns.push_back({column["label"].get<std::string>(),
+                                       column["title"].get<std::string>(),
+                                       column.value("splits", std::vector<std::string>{})});
 
   const Scope primary = results.interpolated ? Scope::kFilled : Scope::kEst;
   for (const auto& [key, item] : store.items(benchmark->id, /*with_counts=*/true)) {
@@ -97,9 +98,9 @@ std::vector<SuiteColumn> report_columns(const std::vector<RunResults>& runs) {
     for (const SuiteColumn& column : runs.front().suite_columns)
       if (present.count(column.label) && placed.insert(column.label).second)
         columns.push_back(column);
-  if (present.count("clear") && placed.insert("clear").second) columns.push_back({"clear", "clear"});
+  if (present.count("clear") && placed.insert("clear").second) columns.push_back({"clear", "clear", {}});
   for (const std::string& label : present)
-    if (placed.insert(label).second) columns.push_back({label, label});
+    if (placed.insert(label).second) columns.push_back({label, label, {}});
   return columns;
 }
 

@@ -30,7 +30,7 @@ Validation::Validation(const ValidationOptions& options) : state_(std::make_uniq
   for (const std::optional<std::string>& split : splits) {
     eval::BenchmarkSelection selection;
     selection.dataset = options.dataset;
-    selection.split = split;
+    if (split) selection.splits = {*split};
     names += (names.empty() ? "" : ", ") + split.value_or("(all)");
     s.inputs.push_back(eval::collect_benchmark_inputs(*s.catalog, selection));
     for (const eval::BenchmarkInput& input : s.inputs.back().inputs) {

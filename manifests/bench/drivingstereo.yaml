@@ -1,13 +1,14 @@
 name: drivingstereo
 description: >-
   DrivingStereo weather validation set: the real sunny (clear), foggy and rainy subsets, and night
-  synthesised from the sunny subset (rose-synth run --weather night --source-weather sunny), as in
-  the RoSe paper's DrivingStereo table. The cloudy subset is indexed too; add {label: cloudy} to
-  score it.
+  synthesised from the test split (rose-synth run --split test --weather night), as in the RoSe
+  paper's DrivingStereo table. No column takes a training frame. The cloudy subset is indexed
+  too; add cloudy to splits and {label: cloudy, splits: [cloudy]} to score it.
 dataset: drivingstereo
+splits: [sunny, foggy, rainy, test]
 max_disp: 192
 columns:
-  - {label: sunny, title: Clear}
-  - {label: foggy, title: Foggy}
-  - {label: rainy, title: Rainy}
-  - {label: syn-night, title: Night (synthetic)}
+  - {label: sunny, title: Clear, splits: [sunny]}
+  - {label: foggy, title: Foggy, splits: [foggy]}
+  - {label: rainy, title: Rainy, splits: [rainy]}
+  - {label: syn-night, title: Night (synthetic), splits: [test]}

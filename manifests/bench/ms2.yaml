@@ -1,11 +1,13 @@
 name: ms2
 description: >-
-  MS2 (Multi-Spectral Stereo) RGB test sets: the real clear, rainy and night splits, and fog
-  synthesised from the clear split, as in the RoSe paper's MS2 table.
+  MS2 (Multi-Spectral Stereo) RGB test sets: the real clear (test_day), rainy and night splits,
+  and fog synthesised from the clear test split (rose-synth run --split test_day --weather fog),
+  as in the RoSe paper's MS2 table. No column takes a train or val frame.
 dataset: ms2
+splits: [test_day, test_rainy, test_night]
 max_disp: 192
 columns:
-  - {label: clear, title: Clear}
-  - {label: syn-fog, title: Foggy (synthetic)}
-  - {label: rainy, title: Rainy}
-  - {label: night, title: Night}
+  - {label: clear, title: Clear, splits: [test_day]}
+  - {label: syn-fog, title: Foggy (synthetic), splits: [test_day]}
+  - {label: rainy, title: Rainy, splits: [test_rainy]}
+  - {label: night, title: Night, splits: [test_night]}

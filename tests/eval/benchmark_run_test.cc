@@ -12,6 +12,7 @@
 #include "rose/data/error.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/benchmark_store.h"
+#include "rose/eval/benchmark_suite.h"
 #include "rose/eval/run_results.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "test_support.h"
@@ -123,6 +124,63 @@ TEST_F(BenchmarkRunTest, RenditionsAreScoredUnderSyntheticLabels) {
   BenchmarkOptions only_night = options("night-only", "sgbm");
   only_night.selection.labels = {"syn-night"};
   EXPECT_EQ(run_benchmark(*catalog_, *predictor, only_night).done, 3u);
+}
+
+TEST_F(BenchmarkRunTest, ASuiteColumnTakesOnlyTheSplitsItNames) {
+  // Frame 0 becomes a test frame; every frame gets a night rendition.
+  std::vector<data::CatalogSample> rows = catalog_->samples();
+  data::StereoSample test_frame = rows.at(0).sample;
+  test_frame.split = "testing";
+  catalog_->upsert_sample(catalog_->datasets().at(0).id, test_frame, rows.at(0).fingerprint);
+  translate::SynthesisOptions synthesis;
+  synthesis.output_root = folder_ / "adverse";
+  synthesis.weathers = {"night"};
+  synthesis.preset_folder = data::default_manifest_folder() / "weather";
+  translate::run_synthesis(*catalog_, synthesis);
+
+  const fs::path suite_file = folder_ / "suite.yaml";
+  testing::write_text(suite_file,
+                      "name: split-test\nsplits: [training, testing]\ncolumns:\n"
+                      "  - {label: clear, splits: [training]}\n"
+                      "  - {label: syn-night, splits: [testing]}\n");
+  const BenchmarkSuite suite = load_benchmark_suite(suite_file);
+  BenchmarkOptions scored = options("by-split", "sgbm");
+  scored.selection = suite_selection(suite, std::nullopt);
+  auto predictor = make_predictor("sgbm");
+  EXPECT_EQ(run_benchmark(*catalog_, *predictor, scored).done, 3u);
+  const RunResults results = load_run_results(*catalog_, "by-split");
+  EXPECT_EQ(results.splits.at("clear").images.size(), 2u);
+  ASSERT_EQ(results.splits.at("syn-night").images.size(), 1u);
+  EXPECT_EQ(results.splits.at("syn-night").images[0].sample_id, rows.at(0).sample.id);
+  for (const ScoredImage& image : results.splits.at("clear").images)
+    EXPECT_NE(image.sample_id, rows.at(0).sample.id);
+
+  // --split narrows to one of the suite's splits, never to another.
+  EXPECT_EQ(suite_selection(suite, std::string("testing")).splits,
+            std::vector<std::string>{"testing"});
+  EXPECT_THROW(suite_selection(suite, std::string("validation")), data::UsageError);
+  // A column that would draw from a split the suite does not list is refused, naming the file.
+  testing::write_text(suite_file,
+                      "name: leaky\nsplits: [testing]\ncolumns:\n"
+                      "  - {label: clear, splits: [training]}\n");
+  try {
+    load_benchmark_suite(suite_file);
+    ADD_FAILURE() << "a column outside the suite's splits was accepted";
+  } catch (const data::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("suite.yaml"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("training"), std::string::npos) << error.what();
+  }
+}
+
+TEST(BenchmarkSuites, ThePaperSuitesScoreTestSplitsOnly) {
+  const BenchmarkSuite drivingstereo = load_benchmark_suite(find_benchmark_suite("drivingstereo"));
+  for (const SuiteColumn& column : drivingstereo.columns) {
+    ASSERT_EQ(column.splits.size(), 1u) << column.label;
+    EXPECT_EQ(column.splits[0], column.label == "syn-night" ? "test" : column.label);
+  }
+  const BenchmarkSuite ms2 = load_benchmark_suite(find_benchmark_suite("ms2"));
+  for (const std::string& split : ms2.splits) EXPECT_EQ(split.rfind("test_", 0), 0u) << split;
+  for (const SuiteColumn& column : ms2.columns) EXPECT_FALSE(column.splits.empty()) << column.label;
 }
 
 TEST_F(BenchmarkRunTest, ANameIsReusedOnlyWithTheSamePredictorAndScoring) {

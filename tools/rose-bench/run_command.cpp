@@ -43,8 +43,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
   command->add_option("--name", options->name, "Name of this benchmark run")->required();
   command->add_option("--suite", options->suite,
-                      "A suite from manifests/bench (name or file): dataset, split, columns");
-  command->add_option("--split", options->split, "Only samples of this split");
+                      "A suite from manifests/bench (name or file): dataset, splits, columns");
+  command->add_option("--split", options->split, "Only samples of this split (with --suite: one of the suite's)");
   command->add_option("--dataset", options->dataset, "Only samples of this dataset");
   add_list_option(*command, "--weather", options->weather,
                   "Comma-separated split labels, e.g. clear,syn-fog (default: all)");
@@ -68,14 +68,14 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     benchmark.predictor_spec = options->predictor;
     if (!options->suite.empty()) {
       benchmark.suite = eval::load_benchmark_suite(eval::find_benchmark_suite(options->suite));
-      benchmark.selection.dataset = benchmark.suite->dataset;
-      benchmark.selection.split = benchmark.suite->split;
-      for (const eval::SuiteColumn& column : benchmark.suite->columns)
-        benchmark.selection.labels.push_back(column.label);
+      benchmark.selection = eval::suite_selection(
+          *benchmark.suite,
+          options->split.empty() ? std::nullopt : std::optional<std::string>(options->split));
       benchmark.scoring.max_disparity = benchmark.suite->max_disparity;
+    } else if (!options->split.empty()) {
+      benchmark.selection.splits = {options->split};
     }
     if (!options->dataset.empty()) benchmark.selection.dataset = options->dataset;
-    if (!options->split.empty()) benchmark.selection.split = options->split;
     if (!options->weather.empty()) {
       require_distinct(options->weather, "--weather");
       benchmark.selection.labels = options->weather;

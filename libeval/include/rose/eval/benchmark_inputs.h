@@ -1,7 +1,8 @@
 #pragma once
 
 // The stereo pairs a benchmark scores: every selected sample with ground truth, as its own images
-// and as each of its finished renditions, each under its split label (benchmark_suite.h).
+// and as each of its finished renditions, each under its split label (benchmark_suite.h), where
+// the sample's split is one the label may draw from.
 
 #include <filesystem>
 #include <map>
@@ -13,6 +14,7 @@
 
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_adapter.h"
+#include "rose/eval/benchmark_suite.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/predictor.h"
 #include "rose/data/rendition_store.h"
@@ -21,9 +23,18 @@ namespace rose::eval {
 
 struct BenchmarkSelection {
   std::optional<std::string> dataset;
-  std::optional<std::string> split;
+  std::vector<std::string> splits;  // empty: every split
   std::vector<std::string> labels;  // empty: every label
+  // The splits a label draws from, where it has its own (a suite's column): a label not here
+  // draws from every selected split.
+  std::map<std::string, std::vector<std::string>> label_splits;
 };
+
+// The selection a suite makes: its dataset, its splits, its columns' labels and their splits.
+// `split`, when given, narrows it to one of the suite's splits; another is a UsageError naming
+// the suite and its splits.
+BenchmarkSelection suite_selection(const BenchmarkSuite& suite,
+                                   const std::optional<std::string>& split);
 
 struct BenchmarkInput {
   const data::CatalogSample* sample = nullptr;
@@ -40,6 +51,7 @@ struct BenchmarkInputs {
   std::vector<BenchmarkInput> inputs;
   std::size_t without_ground_truth = 0;      // selected samples that cannot be scored
   std::set<std::string> available_labels;    // every label the selection has, before `labels`
+                                             // (in the splits the label draws from)
 };
 
 // A rendition is scored under the split label recorded with it (data/rendition_name.h).

@@ -1,6 +1,7 @@
 #pragma once
 
-// What a benchmark scores: a dataset and split and, per column of its table, a split label.
+// What a benchmark scores: a dataset and the splits it draws from and, per column of its table, a
+// split label and the splits that column takes its samples from.
 //
 // Split labels: a sample's own weather label for real data ("clear", "foggy", "rainy", "night",
 // DrivingStereo's "sunny" and "cloudy"), and "syn-<weather>" for a rendition at its preset's
@@ -10,11 +11,13 @@
 //   name: kitti2015
 //   description: KITTI 2015 training set, clear and synthetic adverse weather
 //   dataset: kitti2015          # optional
-//   split: training             # optional
+//   splits: [training]          # optional (or split: training): the only splits scored
 //   max_disp: 192               # optional
 //   columns:                    # table order; title is what the report prints
 //     - {label: clear, title: Clear}
-//     - {label: syn-night, title: Night (synthetic)}
+//     - {label: syn-night, title: Night (synthetic), splits: [training]}
+// A column's splits (default: the suite's) must be among the suite's: a test table never takes
+// a training frame because a catalog also holds training frames under the same label.
 
 #include <filesystem>
 #include <optional>
@@ -26,18 +29,20 @@ namespace rose::eval {
 struct SuiteColumn {
   std::string label;
   std::string title;
+  std::vector<std::string> splits;  // empty: the suite's
 };
 
 struct BenchmarkSuite {
   std::string name;
   std::string description;
   std::optional<std::string> dataset;
-  std::optional<std::string> split;
+  std::vector<std::string> splits;  // empty: every split of the dataset
   std::optional<double> max_disparity;
   std::vector<SuiteColumn> columns;
 };
 
-// Throws FileError naming the file for anything malformed.
+// Throws FileError naming the file for anything malformed, and for a column that names a split the
+// suite does not list.
 BenchmarkSuite load_benchmark_suite(const std::filesystem::path& path);
 
 // A suite by name from manifests/bench/ (the folder beside the dataset manifests), or by path when
