@@ -270,6 +270,15 @@ const std::vector<const char*> kMigrations = {
       ALTER TABLE renditions_by_folder RENAME TO renditions;
       CREATE INDEX renditions_by_weather ON renditions (weather, status);
     )sql",
+    // 10: the frames a training run drew from, by identity (data/sample_inspection.h: a hash of
+    // the dataset and the left image's size and first bytes, the same in every catalog), so that
+    // a benchmark can tell them.
+    R"sql(
+      CREATE TABLE training_samples (
+        training_run_id INTEGER NOT NULL REFERENCES training_runs(id) ON DELETE CASCADE,
+        identity TEXT NOT NULL,                   -- 16 hex digits
+        PRIMARY KEY (training_run_id, identity)) WITHOUT ROWID;
+    )sql",
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <fstream>
 #include <string>
 
 #define XXH_STATIC_LINKING_ONLY  // for a stack-allocated XXH3_state_t
@@ -34,6 +35,24 @@ bool is_disparity_role(const std::string& role) {
 }
 
 }  // namespace
+
+std::uint64_t frame_identity(const fs::path& root, const StereoSample& sample) {
+  const fs::path path = root / sample.files.left;
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!in || ec) throw FileError(path, "cannot be read (the left image of a training frame)");
+  std::string head(16 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  XXH3_state_t state;
+  XXH3_64bits_reset(&state);
+  XXH3_64bits_update(&state, sample.dataset.data(), sample.dataset.size() + 1);
+  const unsigned long long bytes = size;
+  XXH3_64bits_update(&state, &bytes, sizeof bytes);
+  XXH3_64bits_update(&state, head.data(), head.size());
+  return XXH3_64bits_digest(&state);
+}
 
 std::uint64_t sample_files_fingerprint(const fs::path& root, const SampleFiles& files) {
   XXH3_state_t state;

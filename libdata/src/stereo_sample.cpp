@@ -1,11 +1,26 @@
 #include "rose/data/stereo_sample.h"
 
+#include <cstdio>
+#include <stdexcept>
+
 #include "rose/data/hashing.h"
 
 namespace rose::data {
 
 std::uint64_t sample_identity(const StereoSample& sample) {
   return hash_bytes(sample.dataset + '\0' + sample.files.left);
+}
+
+std::string identity_hex(std::uint64_t identity) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(identity));
+  return hex;
+}
+
+std::uint64_t parse_identity_hex(const std::string& text) {
+  if (text.size() != 16 || text.find_first_not_of("0123456789abcdef") != std::string::npos)
+    throw std::invalid_argument("'" + text + "' is not a sample identity (16 hex digits)");
+  return std::stoull(text, nullptr, 16);
 }
 
 std::vector<SampleFileRef> list_files(const SampleFiles& files) {

@@ -2,6 +2,8 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
+#include "rose/data/stereo_sample.h"
+
 namespace rose::data {
 
 namespace fs = std::filesystem;
@@ -72,6 +74,34 @@ void TrainingLog::record_validation(std::int64_t training_run, int step,
       insert.exec();
     }
   });
+}
+
+void TrainingLog::record_samples(std::int64_t training_run,
+                                 const std::set<std::uint64_t>& identities) {
+  catalog_.write_transaction([&] {
+    SQLite::Statement clear(catalog_.database(),
+                            "DELETE FROM training_samples WHERE training_run_id = ?1");
+    clear.bind(1, training_run);
+    clear.exec();
+    SQLite::Statement insert(catalog_.database(),
+                             "INSERT INTO training_samples (training_run_id, identity) VALUES (?1, ?2)");
+    for (const std::uint64_t identity : identities) {
+      insert.reset();
+      insert.bind(1, training_run);
+      insert.bind(2, identity_hex(identity));
+      insert.exec();
+    }
+  });
+}
+
+std::set<std::uint64_t> TrainingLog::samples(std::int64_t training_run) const {
+  std::set<std::uint64_t> identities;
+  SQLite::Statement query(catalog_.database(),
+                          "SELECT identity FROM training_samples WHERE training_run_id = ?1");
+  query.bind(1, training_run);
+  while (query.executeStep())
+    identities.insert(parse_identity_hex(query.getColumn(0).getString()));
+  return identities;
 }
 
 std::vector<TrainingRunRecord> TrainingLog::runs() const {

@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "process_memory.h"
@@ -10,6 +12,7 @@
 #include "rose/data/error.h"
 #include "rose/data/progress.h"
 #include "rose/data/recording_pipeline.h"
+#include "rose/data/sample_inspection.h"
 #include "rose/eval/benchmark_store.h"
 #include "rose/eval/metrics.h"
 
@@ -102,6 +105,53 @@ class PanelKeeper {
   std::map<std::pair<std::string, PanelRank>, std::pair<std::int64_t, double>> kept_;
 };
 
+// The pairs whose frame the predictor's weights were trained on: per label, and their samples.
+struct SeenPairs {
+  std::map<std::string, std::size_t> per_label;
+  std::set<std::int64_t> samples;
+};
+
+SeenPairs seen_pairs(const BenchmarkInputs& selected, const data::TrainingExposure& exposure) {
+  SeenPairs seen;
+  if (exposure.empty()) return seen;
+  std::map<std::int64_t, bool> of_sample;  // a frame's identity reads its image once
+  for (const BenchmarkInput& input : selected.inputs) {
+    const data::CatalogSample& row = *input.sample;
+    auto found = of_sample.find(row.sample.id);
+    if (found == of_sample.end()) {
+      bool saw = false;
+      try {
+        saw = exposure.saw(data::frame_identity(row.root, row.sample));
+      } catch (const data::FileError&) {
+        // Unreadable: scoring it fails and records why.
+      }
+      found = of_sample.emplace(row.sample.id, saw).first;
+    }
+    if (!found->second) continue;
+    ++seen.per_label[input.label];
+    seen.samples.insert(row.sample.id);
+  }
+  return seen;
+}
+
+void refuse_seen(const BenchmarkOptions& options, const BenchmarkInputs& selected,
+                 const data::TrainingExposure& exposure, const SeenPairs& seen) {
+  std::size_t pairs = 0;
+  std::string per_label, runs;
+  for (const auto& [label, count] : seen.per_label) {
+    pairs += count;
+    per_label += (per_label.empty() ? "" : ", ") + label + " " + std::to_string(count);
+  }
+  for (const std::string& run : exposure.runs) runs += (runs.empty() ? "" : "; ") + run;
+  throw data::UsageError(
+      options.predictor_spec + " was trained on " + std::to_string(pairs) + " of the " +
+      std::to_string(selected.inputs.size()) + " pairs to score (" +
+      std::to_string(seen.samples.size()) + " samples, as clear pairs or renditions: " + per_label +
+      "), by " + (runs.empty() ? std::string("its training") : runs) +
+      "; score frames it did not train on, or give --allow-seen to score them anyway (the "
+      "report marks those columns)");
+}
+
 }  // namespace
 
 std::string benchmark_options_json(const BenchmarkOptions& options) {
@@ -116,6 +166,7 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
   json["labels"] = options.selection.labels;
   if (!options.selection.label_splits.empty()) json["label_splits"] = options.selection.label_splits;
   json["jobs"] = options.jobs;
+  if (options.allow_seen) json["allow_seen"] = true;
   if (options.suite) {
     nlohmann::json columns = nlohmann::json::array();
     for (const SuiteColumn& column : options.suite->columns)
@@ -139,12 +190,17 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
   wanted.predictor_id = predictor.id();
   wanted.predictor_version = predictor.version();
   wanted.scoring = options.scoring;
-  wanted.options_json = benchmark_options_json(options);
   wanted.run_id = options.run_id;
   if (const auto existing = store.find(options.name); existing && !options.force)
     check_compatible(*existing, wanted);
 
   const BenchmarkInputs selected = collect_benchmark_inputs(catalog, options.selection);
+  const SeenPairs seen = seen_pairs(selected, predictor.training_exposure());
+  if (!seen.samples.empty() && !options.allow_seen)
+    refuse_seen(options, selected, predictor.training_exposure(), seen);
+  nlohmann::json recorded_options = nlohmann::json::parse(benchmark_options_json(options));
+  if (!seen.samples.empty()) recorded_options["seen_pairs"] = seen.per_label;
+  wanted.options_json = recorded_options.dump();
   std::string unknown;
   for (const std::string& label : options.selection.labels)
     if (!selected.available_labels.count(label)) unknown += (unknown.empty() ? "" : ", ") + label;

@@ -44,6 +44,11 @@ const Registry& registry() {
 
 }  // namespace
 
+const data::TrainingExposure& Predictor::training_exposure() const {
+  static const data::TrainingExposure nothing_known;
+  return nothing_known;
+}
+
 std::unique_ptr<Predictor> make_predictor(const std::string& spec, const PredictorOptions& options) {
   const std::size_t colon = spec.find(':');
   const std::string scheme = spec.substr(0, colon);

@@ -65,8 +65,8 @@ void summary_html(std::ostringstream& out, const SummaryTable& table) {
     out << "<tr" << (row.published ? " class=\"published\"" : "") << "><td>"
         << xml_escape(row.name) << "</td>";
     for (const SummaryCell& cell : row.cells)
-      out << "<td>" << format_number(cell.epe, 2) << "</td><td>" << format_number(cell.bad3, 2)
-          << "</td>";
+      out << "<td>" << format_number(cell.epe, 2) << (cell.seen ? "†" : "") << "</td><td>"
+          << format_number(cell.bad3, 2) << "</td>";
     out << "<td>" << format_number(row.memory_gb, 2) << "</td><td>"
         << format_number(row.time_s, 3) << "</td></tr>";
   }

@@ -55,7 +55,8 @@ std::string markdown_report(const ReportModel& model) {
   for (const SummaryRow& row : table.rows) {
     out << "| " << markdown_escape(row.name) << " |";
     for (const SummaryCell& cell : row.cells)
-      out << " " << format_number(cell.epe, 2) << " | " << format_number(cell.bad3, 2) << " |";
+      out << " " << format_number(cell.epe, 2) << (cell.seen ? "†" : "") << " | "
+          << format_number(cell.bad3, 2) << " |";
     out << " " << format_number(row.memory_gb, 2) << " | " << format_number(row.time_s, 3)
         << " |\n";
   }
@@ -109,7 +110,8 @@ std::string latex_table(const ReportModel& model) {
     }
     out << "    " << latex_escape(row.name);
     for (const SummaryCell& cell : row.cells)
-      out << " & " << format_number(cell.epe, 2) << " & " << format_number(cell.bad3, 2);
+      out << " & " << format_number(cell.epe, 2) << (cell.seen ? "$^\\dagger$" : "") << " & "
+          << format_number(cell.bad3, 2);
     out << " & " << format_number(row.memory_gb, 2) << " & " << format_number(row.time_s, 3)
         << " \\\\\n";
   }

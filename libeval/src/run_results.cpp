@@ -66,6 +66,9 @@ RunResults load_run_results(data::Catalog& catalog, const std::string& name, Reg
                                        column["title"].get<std::string>(),
                                        column.value("splits", std::vector<std::string>{})});
 
+  if (options.contains("seen_pairs"))
+    results.seen_pairs = options["seen_pairs"].get<std::map<std::string, std::size_t>>();
+
   const Scope primary = results.interpolated ? Scope::kFilled : Scope::kEst;
   for (const auto& [key, item] : store.items(benchmark->id, /*with_counts=*/true)) {
     SplitResults& split = results.splits[item.split_label];

@@ -24,6 +24,7 @@ std::string format_number(std::optional<double> value, int decimals) {
 SummaryTable summary_table(const ReportModel& model) {
   SummaryTable table;
   table.columns = model.columns;
+  bool any_seen = false;
   for (const RunResults& run : model.runs) {
     SummaryRow row;
     row.name = run.benchmark.name;
@@ -34,6 +35,8 @@ SummaryTable summary_table(const ReportModel& model) {
         const Metrics metrics = split->second.metrics(model.aggregation);
         cell.epe = finite(metrics.epe);
         cell.bad3 = finite(metrics.bad[3]);
+        cell.seen = run.seen_pairs.count(column.label) > 0;
+        any_seen = any_seen || cell.seen;
       }
       row.cells.push_back(cell);
     }
@@ -67,6 +70,9 @@ SummaryTable summary_table(const ReportModel& model) {
                        : "pixel-weighted (counts summed over images)") +
                   ", region '" + region_name(model.region) +
                   "'. Mem.: peak memory of the run (GB); Time: median seconds per pair.";
+  if (any_seen)
+    table.caption += " † Scored on frames the network was trained on (rose-bench run "
+                     "--allow-seen): not a measure of how it does on frames it never saw.";
   for (const PublishedTable& published : model.published) {
     table.caption += " Rows marked (published) are figures from " +
                      (published.source.empty() ? published.name : published.source) + " (" +

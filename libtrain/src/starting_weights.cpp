@@ -56,6 +56,7 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
       start.kind = StartKind::kToolkitCheckpoint;
       start.config = file.config.value_or(json());
       start.modules = file.modules.value_or(json());
+      start.exposure = file.exposure;
     } else {
       throw data::FileError(path, "the " + role + " checkpoint holds a " + *file.network +
                                       " network, neither rose nor raft-stereo");

@@ -13,14 +13,15 @@
 #include <future>
 #include <map>
 #include <mutex>
-#include <thread>
 #include <set>
+#include <thread>
 
 #include "rose/data/atomic_file.h"
 #include "rose/data/catalog.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
 #include "rose/data/progress.h"
+#include "rose/data/training_exposure.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/foundation_model.h"
 #include "rose/model/module_provenance.h"
@@ -172,6 +173,8 @@ struct Trainer::State {
   std::int64_t training_run = 0;
   int step = 0;  // updates done
   nlohmann::json modules;  // where each module's weights came from (module_provenance.h)
+  std::set<std::uint64_t> drawn;      // the samples this run draws from
+  data::TrainingExposure exposure;    // those, with what its init and teacher had seen
   std::map<std::string, std::string> module_of;  // parameter name -> top-level module
   json validation = json::object();
   double last_loss = 0, samples_per_s = 0;
@@ -318,6 +321,7 @@ struct Trainer::State {
     checkpoint.optimizer = adamw_state(*optimizer, parameters);
     checkpoint.training = {{"step", step},
                            {"modules", modules},
+                           {"seen", data::to_json(exposure)},
                            {"recipe", recipe.to_json()},
                            {"validation", validation},
                            {"status", current_status}};
@@ -396,6 +400,17 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (r.teacher) teacher = read_starting_weights(*r.teacher, "teacher");
   if (r.init) start = read_starting_weights(*r.init, "init");
   else if (teacher && teacher->whole_network()) start = teacher;  // the student starts from it
+  // What the network will have seen: its own samples, and through its start and its teacher
+  // theirs (a distilled network has learnt from the teacher's training frames too).
+  for (const auto& set : s.sets) {
+    const std::set<std::uint64_t> identities = set->frame_identities();
+    s.drawn.insert(identities.begin(), identities.end());
+  }
+  s.exposure.samples = s.drawn;
+  s.exposure.runs.push_back(r.name + " (" + training_step_name(r.step) + ", " +
+                            std::to_string(s.drawn.size()) + " samples)");
+  if (start) s.exposure.add(start->exposure);
+  if (teacher) s.exposure.add(teacher->exposure);
   const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr, r.manifest);
   if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
       teacher->config != model::to_json(config))
@@ -434,6 +449,12 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   DisparityLabeller labeller;
   if (teacher) labeller = load_teacher(*teacher, config, r.schedule.train_iterations);
   if (s.options.log && s.writes()) {
+    *s.options.log << "samples: " << s.drawn.size() << " drawn from";
+    for (const fs::path& catalog : r.data.catalogs) *s.options.log << " " << catalog.string();
+    if (s.exposure.samples.size() > s.drawn.size())
+      *s.options.log << "; " << s.exposure.samples.size()
+                     << " with those its start and teacher were trained on";
+    *s.options.log << "\n";
     *s.options.log << "weights: " << model::describe_provenance(s.modules) << "\n";
     if (teacher)
       *s.options.log << "teacher: " << start_kind_name(teacher->kind) << " "
@@ -465,6 +486,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     s.log = std::make_unique<data::TrainingLog>(*s.catalog);
     s.training_run = s.log->open_run(s.out_dir, r.name, training_step_name(r.step), r.to_json(),
                                      s.options.run_id);
+    s.log->record_samples(s.training_run, s.drawn);
   }
 }
 

@@ -11,6 +11,7 @@
 #include "rose/data/error.h"
 #include "rose/data/image_io.h"
 #include "rose/data/indexed_sample.h"
+#include "rose/data/sample_inspection.h"
 #include "rose/train/epoch_sampler.h"
 
 namespace rose::train {
@@ -131,6 +132,18 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
 }
 
 TrainingSet::~TrainingSet() = default;
+
+std::set<std::uint64_t> TrainingSet::frame_identities() const {
+  std::set<std::uint64_t> identities;
+  for (const Entry& entry : entries_) {
+    try {
+      identities.insert(data::frame_identity(entry.row.root, entry.row.sample));
+    } catch (const data::FileError&) {
+      // Recorded as a problem when it is loaded.
+    }
+  }
+  return identities;
+}
 
 cv::Size TrainingSet::smallest_size() const {
   cv::Size smallest(INT32_MAX, INT32_MAX);

@@ -17,7 +17,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "rose/data/catalog.h"
 #include "rose/data/dataset_manifest.h"
+#include "rose/data/training_log.h"
 #include "rose/model/checkpoint.h"
 #include "rose_train_commands.h"
 #include "test_support.h"
@@ -166,6 +168,65 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
         nlohmann::json::parse(run_command(train("status --json --out " + path(out).string())).out);
     EXPECT_TRUE(std::isfinite(status["loss"].get<double>())) << out;
   }
+  // The student has seen what its teacher and the teacher's start saw.
+  const nlohmann::json seen = model::load_checkpoint(path("distill") / "last.ckpt").training["seen"];
+  EXPECT_EQ(seen["runs"], nlohmann::json({"sample-distill (distill, 4 samples)",
+                                          "sample-self (self, 4 samples)",
+                                          "sample-pretrain (pretrain, 4 samples)"}));
+  EXPECT_EQ(seen["samples"].size(), 4u);
+}
+
+// A checkpoint is never scored on the frames it was trained on, in its own catalog or in another
+// that indexes the same files; --allow-seen scores them and the report marks them. Other frames at
+// the same relative paths (another rendering of the scene) are scored.
+TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
+  const std::string checkpoint = pretrained();
+  data::Catalog own(catalog());
+  data::TrainingLog log(own);
+  ASSERT_FALSE(log.runs().empty());
+  for (const data::TrainingRunRecord& run : log.runs()) {
+    if (run.out_dir == fs::weakly_canonical(path("pretrain")).string()) {
+      EXPECT_EQ(log.samples(run.id).size(), 4u);
+    }
+  }
+
+  const std::string bench = ROSE_BENCH_EXECUTABLE;
+  const auto score = [&](const std::string& db, const std::string& name, const std::string& more) {
+    return run_command(bench + " run --quiet --db " + db + " --name " + name +
+                       " --weather clear --param iters=2 --param threads=1 --predictor rose:" +
+                       checkpoint + more);
+  };
+  const auto refused = score(catalog(), "seen", "");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("was trained on 4 of the 4 pairs to score (4 samples"),
+            std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("sample-pretrain (pretrain, 4 samples)"), std::string::npos);
+  EXPECT_NE(refused.err.find("--allow-seen"), std::string::npos);
+
+  const std::string synth = ROSE_SYNTH_EXECUTABLE;
+  const std::string again = path("again.db").string();
+  ASSERT_EQ(run_command(synth + " index --quiet --db " + again + " --dataset kitti2015 --root " +
+                        (folder_->path() / "sample").string()).exit_code, 0);
+  EXPECT_EQ(score(again, "seen", "").exit_code, 2);
+
+  const auto allowed = score(catalog(), "seen", " --allow-seen");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.err;
+  const auto report = run_command(bench + " report --db " + catalog() + " --runs seen --no-panels " +
+                                  "--format md --out " + path("seen-report").string());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::string markdown = testing::read_bytes(path("seen-report") / "report.md");
+  EXPECT_NE(markdown.find("†"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("--allow-seen"), std::string::npos);
+
+  const fs::path others = path("other-frames");
+  ASSERT_EQ(run_command(synth + " sample --out " + others.string() +
+                        " --frames 2 --size 160x64 --seed 9").exit_code, 0);
+  const std::string other_db = path("other.db").string();
+  ASSERT_EQ(run_command(synth + " index --quiet --db " + other_db + " --dataset kitti2015 --root " +
+                        others.string()).exit_code, 0);
+  const auto unseen = score(other_db, "unseen", "");
+  EXPECT_EQ(unseen.exit_code, 0) << unseen.err;
+  EXPECT_NE(unseen.out.find("scored 2 pairs"), std::string::npos) << unseen.out;
 }
 
 // Step 1 trains AFEM's batch norm with batch statistics (the paper's BN || IN selector works on

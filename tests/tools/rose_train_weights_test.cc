@@ -116,7 +116,7 @@ TEST_F(RoseTrainWeightsTest, AFoundationFileLoadsFrozenAndIsRecordedBySha256) {
   const std::string bench = ROSE_BENCH_EXECUTABLE;
   const std::string db = (folder_->path() / "c.db").string();
   const auto scored = run_command(bench + " run --quiet --db " + db + " --weather clear --name f" +
-                                  " --param iters=2 --param threads=1 --predictor rose:" +
+                                  " --param iters=2 --param threads=1 --allow-seen --predictor rose:" +
                                   (path("foundation") / "last.ckpt").string());
   ASSERT_EQ(scored.exit_code, 0) << scored.err;
   const auto report = run_command(bench + " report --db " + db + " --runs f --no-panels --out " +

@@ -30,7 +30,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     std::vector<std::string> params;
     double max_disp = 0.0;
     int jobs = 0;
-    bool no_interpolate = false, force = false, quiet = false;
+    bool no_interpolate = false, force = false, quiet = false, allow_seen = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -61,6 +61,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--jobs", options->jobs, "Worker threads (0: all cores)")
       ->check(non_negative_number());
   command->add_flag("--force", options->force, "Rescore everything, even under a used name");
+  command->add_flag("--allow-seen", options->allow_seen,
+                    "Score samples the checkpoint was trained on (as clear pairs or renditions), "
+                    "which are refused otherwise; the report marks those columns");
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] {
     eval::BenchmarkOptions benchmark;
@@ -85,6 +88,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     benchmark.scoring.interpolate = !options->no_interpolate;
     benchmark.jobs = options->jobs;
     benchmark.force = options->force;
+    benchmark.allow_seen = options->allow_seen;
     benchmark.progress = options->quiet ? nullptr : &std::cerr;
 
     eval::PredictorOptions predictor_options;

@@ -39,17 +39,23 @@ class NetworkPredictor final : public Predictor {
       std::function<torch::Tensor(const torch::Tensor& left, const torch::Tensor& right)>;
 
   // `version` from network_version().
-  NetworkPredictor(std::string id, std::string version, Forward forward)
-      : id_(std::move(id)), version_(std::move(version)), forward_(std::move(forward)) {}
+  NetworkPredictor(std::string id, std::string version, Forward forward,
+                   data::TrainingExposure exposure = {})
+      : id_(std::move(id)),
+        version_(std::move(version)),
+        forward_(std::move(forward)),
+        exposure_(std::move(exposure)) {}
 
   std::string id() const override { return id_; }
   std::string version() const override { return version_; }
   bool thread_safe() const override { return false; }
   Prediction predict(const PredictionInput& input) override;
+  const data::TrainingExposure& training_exposure() const override { return exposure_; }
 
  private:
   std::string id_, version_;
   Forward forward_;
+  data::TrainingExposure exposure_;
 };
 
 // What changes a network's output: the file's name and weights, the iterations, the config.

@@ -105,8 +105,8 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   if (file.modules && file.modules->contains("backbone"))
     version += " foundation: " + model::describe_provenance(
                                      nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
-  return std::make_unique<NetworkPredictor>("rose", version,
-                                            test_forward(network.ptr(), iterations, enhance));
+  return std::make_unique<NetworkPredictor>(
+      "rose", version, test_forward(network.ptr(), iterations, enhance), file.exposure);
 }
 
 }  // namespace rose::eval

@@ -14,6 +14,13 @@ namespace rose::data {
 // "missing right image (file does not exist)".
 std::uint64_t sample_files_fingerprint(const std::filesystem::path& root, const SampleFiles& files);
 
+// What makes a frame the same frame in every catalog and on every machine: a hash of its dataset
+// (adapter name), its left image's size in bytes and the image's first 16 KiB, so copies of a
+// dataset agree while another frame at the same relative path (another rendering of the built-in
+// sample) differs. A training run records the frames it drew from by it (training_exposure.h).
+// Throws FileError naming the left image when it cannot be read.
+std::uint64_t frame_identity(const std::filesystem::path& root, const StereoSample& sample);
+
 // Reads the header of every image and ground-truth file and sets the sample's width and height.
 // Throws FileError when a header is unreadable or truncated, or when a file's size differs from
 // the left image's.

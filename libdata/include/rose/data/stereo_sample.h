@@ -64,5 +64,9 @@ std::vector<SampleFileRef> list_files(const SampleFiles& files);
 // path of its left image. Seeds and shards derive from it, never from a catalog's row ids, so the
 // same image gets the same bytes and the same shard whichever catalog indexed it.
 std::uint64_t sample_identity(const StereoSample& sample);
+// An identity (this one or frame_identity) as 16 lower-case hex digits, and back
+// (std::invalid_argument for anything else).
+std::string identity_hex(std::uint64_t identity);
+std::uint64_t parse_identity_hex(const std::string& text);
 
 }  // namespace rose::data

@@ -1,13 +1,15 @@
 #pragma once
 
 // The catalog's record of training runs (schema 6): a run per output folder, the loss of each
-// logged step, the validation scores per weather split. A resumed run keeps its row; steps
+// logged step, the validation scores per weather split, and (schema 10) the identities of the
+// samples it drew from. A resumed run keeps its row; steps
 // logged again after a resume replace the rows they had.
 
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -48,7 +50,11 @@ class TrainingLog {
   void record_validation(std::int64_t training_run, int step,
                          const std::vector<ValidationScore>& scores);
 
+  // Replaces the run's samples with these (a resumed run draws from the same selection).
+  void record_samples(std::int64_t training_run, const std::set<std::uint64_t>& identities);
+
   std::vector<TrainingRunRecord> runs() const;
+  std::set<std::uint64_t> samples(std::int64_t training_run) const;
   std::vector<LoggedStep> steps(std::int64_t training_run) const;
   // step -> scores of that validation.
   std::map<int, std::vector<ValidationScore>> validations(std::int64_t training_run) const;

@@ -7,7 +7,8 @@
 // and rendition hash is skipped, so a killed run restarted with the same command finishes the
 // rest. Reusing a name with another predictor or other scoring options is refused unless `force`
 // (which rescoring everything). A pair that fails (missing or malformed prediction, wrong size,
-// unreadable image) is recorded with its reason and the run goes on.
+// unreadable image) is recorded with its reason and the run goes on. A predictor never scores the
+// frames it was trained on, as clear pairs or as renditions, unless `allow_seen`.
 //
 // Predictions run on `jobs` workers when the predictor is thread-safe and one at a time
 // otherwise; latency is the wall time of each predict() call.
@@ -37,6 +38,10 @@ struct BenchmarkOptions {
   int jobs = 0;
   bool force = false;                          // rescore all: the old items are deleted first
   bool require_labels = false;                 // every selection label must have pairs
+  // Score samples the predictor's weights were trained on (Predictor::training_exposure); without
+  // it such a selection is a UsageError naming the count and the runs. The count per label is
+  // recorded (options_json "seen_pairs") and the report marks those columns.
+  bool allow_seen = false;
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;            // nullptr: quiet
   std::int64_t run_id = 0;

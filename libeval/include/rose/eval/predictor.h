@@ -18,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
+#include "rose/data/training_exposure.h"
 
 namespace rose::eval {
 
@@ -55,6 +56,10 @@ class Predictor {
   // Peak device memory in bytes when the predictor can measure it (a GPU allocator); otherwise
   // the run records the process's peak resident memory.
   virtual std::optional<std::int64_t> peak_device_memory() const { return std::nullopt; }
+  // What the predictor's weights were trained on, where their file records it (a rose-train
+  // checkpoint); empty when nothing is known. A benchmark refuses to score those samples unless
+  // asked to (benchmark_run.h).
+  virtual const data::TrainingExposure& training_exposure() const;
 };
 
 struct PredictorOptions {

@@ -43,6 +43,8 @@ struct RunResults {
   std::optional<double> max_disparity;
   std::vector<SuiteColumn> suite_columns;         // empty when run without a suite
   std::map<std::string, SplitResults> splits;     // by label
+  // Per label, the pairs of samples the predictor was trained on (scored with --allow-seen).
+  std::map<std::string, std::size_t> seen_pairs;
 
   std::optional<double> median_latency_ms() const;  // over every split
 };

@@ -14,6 +14,7 @@ namespace rose::eval {
 struct SummaryCell {
   std::optional<double> epe;
   std::optional<double> bad3;
+  bool seen = false;  // some of its pairs are of frames the network was trained on (marked †)
 };
 
 struct SummaryRow {

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rose/data/training_exposure.h"
 #include "rose/model/state_dict.h"
 
 namespace rose::model {
@@ -22,6 +23,8 @@ struct WeightsFile {
   std::optional<nlohmann::json> config;   // ... and its configuration
   std::optional<nlohmann::json> modules;  // ... and where each module's weights came from
                                           // (module_provenance.h), when rose-train recorded it
+  data::TrainingExposure exposure;        // ... and what its training drew from (empty: not
+                                          // recorded, or not known for files of other code)
 };
 
 // The state dict of a torch.save archive: the top-level dict's tensors, or those under "model",

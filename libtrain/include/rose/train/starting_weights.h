@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rose/data/training_exposure.h"
 #include "rose/model/rose_network.h"
 #include "rose/model/state_dict.h"
 #include "rose/train/training_objective.h"
@@ -36,6 +37,8 @@ struct StartingWeights {
   // Where each module's weights came from, as a .ckpt records it (module_provenance.h); null
   // for the authors' files.
   nlohmann::json modules;
+  // What its training drew from, as a .ckpt records it (training_exposure.h); empty otherwise.
+  data::TrainingExposure exposure;
 
   bool whole_network() const { return kind != StartKind::kRaftStereo; }
   // Whether the file gives the foundation model its weights.

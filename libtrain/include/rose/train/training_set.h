@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,9 @@ class TrainingSet {
   std::size_t size() const { return entries_.size(); }
   // The sample with the smallest width and the one with the smallest height, as indexed.
   cv::Size smallest_size() const;
+  // The identity of every frame it draws from (data/sample_inspection.h); a frame whose left image
+  // cannot be read is left out (it cannot be trained on either).
+  std::set<std::uint64_t> frame_identities() const;
   // How many samples have a rendition of each requested weather.
   const std::map<std::string, std::size_t>& renditions_per_weather() const { return per_weather_; }
 
