@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <nlohmann/json.hpp>
+
 #include "catalog_schema.h"
 #include "rose/data/error.h"
 #include "rose/data/process_liveness.h"
@@ -253,11 +255,14 @@ std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const {
   if (filter.dataset) sql += " AND d.adapter = :dataset";
   if (filter.split) sql += " AND s.split = :split";
   if (filter.weather) sql += " AND s.weather = :weather";
+  if (!filter.sequences.empty())
+    sql += " AND s.sequence IN (SELECT value FROM json_each(:sequences))";
   sql += " ORDER BY s.id";
   SQLite::Statement query(*database_, sql);
   if (filter.dataset) query.bind(":dataset", *filter.dataset);
   if (filter.split) query.bind(":split", *filter.split);
   if (filter.weather) query.bind(":weather", *filter.weather);
+  if (!filter.sequences.empty()) query.bind(":sequences", nlohmann::json(filter.sequences).dump());
 
   std::vector<CatalogSample> rows;
   while (query.executeStep()) {

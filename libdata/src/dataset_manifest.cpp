@@ -24,10 +24,36 @@ DatasetManifest load_dataset_manifest(const std::filesystem::path& path) {
     manifest.disparity_scale = root["disparity_scale"].as<double>(manifest.disparity_scale);
     manifest.splits = root["splits"].as<std::vector<std::string>>(std::vector<std::string>{});
     manifest.weather = root["weather"].as<std::vector<std::string>>(std::vector<std::string>{});
+    manifest.sequence_lists =
+        root["sequence_lists"].as<std::map<std::string, std::vector<std::string>>>(
+            std::map<std::string, std::vector<std::string>>{});
     return manifest;
   } catch (const YAML::Exception& error) {
     throw FileError(path, std::string("malformed manifest: ") + error.what());
   }
+}
+
+std::vector<std::string> resolve_sequence_names(const std::optional<std::string>& dataset,
+                                                const std::vector<std::string>& entries) {
+  if (entries.empty() || !dataset) return entries;
+  const std::filesystem::path manifest =
+      default_manifest_folder() / "datasets" / (*dataset + ".yaml");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(manifest, ec)) return entries;
+  const std::map<std::string, std::vector<std::string>> lists =
+      load_dataset_manifest(manifest).sequence_lists;
+  std::vector<std::string> sequences;
+  for (const std::string& entry : entries) {
+    const auto list = lists.find(entry);
+    if (list == lists.end()) {
+      sequences.push_back(entry);
+      continue;
+    }
+    if (list->second.empty())
+      throw FileError(manifest, "sequence_lists: " + entry + " is empty");
+    sequences.insert(sequences.end(), list->second.begin(), list->second.end());
+  }
+  return sequences;
 }
 
 std::filesystem::path default_manifest_folder() {

@@ -56,7 +56,7 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
   BenchmarkInputs result;
   const std::optional<std::string> one_split =
       selection.splits.size() == 1 ? std::optional(selection.splits[0]) : std::nullopt;
-  result.samples = catalog.samples(data::SampleFilter{selection.dataset, one_split, {}});
+  result.samples = catalog.samples(data::SampleFilter{selection.dataset, one_split, {}, {}});
   if (selection.splits.size() > 1)
     result.samples.erase(std::remove_if(result.samples.begin(), result.samples.end(),
                                         [&](const data::CatalogSample& row) {

@@ -353,6 +353,8 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   TrainingSelection selection;
   selection.dataset = r.data.dataset;
   selection.split = r.data.split;
+  selection.sequences = r.data.sequences;
+  selection.exclude_sequences = r.data.exclude_sequences;
   selection.weathers = r.data.weathers;
   selection.needs_ground_truth =
       r.step == TrainingStep::kPretrain ||
@@ -451,6 +453,10 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (s.options.log && s.writes()) {
     *s.options.log << "samples: " << s.drawn.size() << " drawn from";
     for (const fs::path& catalog : r.data.catalogs) *s.options.log << " " << catalog.string();
+    if (!r.data.sequences.empty())
+      *s.options.log << " (" << r.data.sequences.size() << " sequences selected)";
+    if (!r.data.exclude_sequences.empty())
+      *s.options.log << " (" << r.data.exclude_sequences.size() << " sequences excluded)";
     if (s.exposure.samples.size() > s.drawn.size())
       *s.options.log << "; " << s.exposure.samples.size()
                      << " with those its start and teacher were trained on";

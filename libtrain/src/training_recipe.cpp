@@ -226,6 +226,8 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   if (top.has("dataset")) data.dataset = top.text("dataset", "");
   if (top.has("split")) data.split = top.text("split", "");
   data.weathers = top.list("weathers");
+  data.sequences = data::resolve_sequence_names(data.dataset, top.list("sequences"));
+  data.exclude_sequences = data::resolve_sequence_names(data.dataset, top.list("exclude_sequences"));
   const std::vector<std::string> crop = top.list("crop");
   if (!crop.empty()) {
     if (crop.size() != 2) top.fail("crop", "must be [width, height]");
@@ -361,6 +363,8 @@ json TrainingRecipe::to_json() const {
       {"dataset", data.dataset ? json(*data.dataset) : json(nullptr)},
       {"split", data.split ? json(*data.split) : json(nullptr)},
       {"weathers", data.weathers},
+      {"sequences", data.sequences},
+      {"exclude_sequences", data.exclude_sequences},
       {"crop", {data.crop_width, data.crop_height}},
       {"clear_as_adverse_probability", data.clear_as_adverse_probability},
       {"validation_split", data.validation_splits},

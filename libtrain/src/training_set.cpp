@@ -91,6 +91,17 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
 
   for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;
   std::size_t without_truth = 0;
+  const auto listed = [](const std::vector<std::string>& list, const std::string& sequence) {
+    return std::find(list.begin(), list.end(), sequence) != list.end();
+  };
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [&](const data::CatalogSample& row) {
+                              const std::string& sequence = row.sample.sequence;
+                              return (!selection.sequences.empty() &&
+                                      !listed(selection.sequences, sequence)) ||
+                                     listed(selection.exclude_sequences, sequence);
+                            }),
+             rows.end());
   for (data::CatalogSample& row : rows) {
     if (selection.needs_ground_truth && !row.sample.files.disparity) {
       ++without_truth;
@@ -112,8 +123,16 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
     entries_.push_back(std::move(entry));
   }
 
-  const std::string where = (selection.dataset ? " dataset " + *selection.dataset : std::string()) +
-                            (selection.split ? " split " + *selection.split : std::string());
+  const std::string where =
+      (selection.dataset ? " dataset " + *selection.dataset : std::string()) +
+      (selection.split ? " split " + *selection.split : std::string()) +
+      (selection.sequences.empty()
+           ? std::string()
+           : " in the " + std::to_string(selection.sequences.size()) + " sequences selected") +
+      (selection.exclude_sequences.empty()
+           ? std::string()
+           : " outside the " + std::to_string(selection.exclude_sequences.size()) +
+                 " sequences excluded");
   if (rows.empty())
     throw data::FileError(catalog_path_, "no clear samples to train on in" +
                                              (where.empty() ? std::string(" the catalog") : where));

@@ -13,3 +13,27 @@ disparity_scale: 256
 max_disparity: 192
 splits: [train, test, sunny, cloudy, foggy, rainy]
 weather: [clear, sunny, cloudy, foggy, rainy]
+# The training sequences recorded in good visibility, as the RoSe authors list them
+# (filelists/drivingstereo/train_list.txt of the released code): the paper trains on these alone,
+# 84,665 pairs (rain and fog break the photometric assumption). Recipes: sequences: good_visibility.
+sequence_lists:
+  good_visibility:
+    - 2018-07-09-16-11-56
+    - 2018-07-16-15-37-46
+    - 2018-07-18-11-25-02
+    - 2018-07-24-14-31-18
+    - 2018-07-27-11-39-31
+    - 2018-08-13-17-45-03
+    - 2018-08-17-09-45-58
+    - 2018-10-10-07-51-49
+    - 2018-10-11-17-08-31
+    - 2018-10-12-07-57-23
+    - 2018-10-15-11-43-36
+    - 2018-10-16-11-13-47
+    - 2018-10-17-15-38-01
+    - 2018-10-18-15-04-21
+    - 2018-10-19-09-30-39
+    - 2018-10-22-10-44-02
+    - 2018-10-23-15-06-54
+    - 2018-10-24-11-01-00
+    - 2018-10-31-06-55-01

@@ -7,6 +7,7 @@ step: self
 catalog: null
 dataset: drivingstereo
 split: train
+sequences: good_visibility   # the paper's 84,665 good-visibility pairs (manifests/datasets/drivingstereo.yaml)
 weathers: [night, fog, rain]
 crop: [832, 384]
 network: paper

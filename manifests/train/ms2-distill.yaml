@@ -8,6 +8,7 @@ step: distill
 catalog: null
 dataset: ms2
 split: train
+sequences: clear_day_train   # the paper drops the night and rainy training scenes (manifests/datasets/ms2.yaml)
 weathers: [night, fog, rain]
 clear_as_adverse_probability: 0.5
 crop: [832, 384]

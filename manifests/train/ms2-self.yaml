@@ -7,6 +7,7 @@ step: self
 catalog: null
 dataset: ms2
 split: train
+sequences: clear_day_train   # the paper drops the night and rainy training scenes (manifests/datasets/ms2.yaml)
 weathers: [night, fog, rain]
 crop: [832, 384]
 network: paper

@@ -58,7 +58,7 @@ TEST(Catalog, FiltersAndRoundTripsEveryField) {
   sample.disparity_scale = 128.0;
   catalog.upsert_sample(dataset, testing::kitti2015_sample("000000_10"), 1);
   catalog.upsert_sample(dataset, sample, 2);
-  const auto night = catalog.samples({std::nullopt, std::nullopt, std::string("night")});
+  const auto night = catalog.samples({std::nullopt, std::nullopt, std::string("night"), {}});
   ASSERT_EQ(night.size(), 1u);
   const StereoSample& read = night[0].sample;
   EXPECT_EQ(read.files.object_map, sample.files.object_map);
@@ -67,8 +67,27 @@ TEST(Catalog, FiltersAndRoundTripsEveryField) {
   EXPECT_EQ(read.calibration, sample.calibration);
   EXPECT_EQ(read.disparity_scale, 128.0);
   EXPECT_EQ(night[0].root, std::filesystem::absolute(folder.path()).lexically_normal());
-  EXPECT_EQ(catalog.samples({std::string("ms2"), std::nullopt, std::nullopt}).size(), 0u);
-  EXPECT_EQ(catalog.samples({std::nullopt, std::string("training"), std::nullopt}).size(), 2u);
+  EXPECT_EQ(catalog.samples({std::string("ms2"), std::nullopt, std::nullopt, {}}).size(), 0u);
+  EXPECT_EQ(catalog.samples({std::nullopt, std::string("training"), std::nullopt, {}}).size(), 2u);
+}
+
+TEST(Catalog, ASequenceFilterSelectsExactlyTheListedSequences) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  const char* sequences[] = {"2018-07-09-16-11-56", "2018-07-11-14-48-52", "", "x'); DROP--"};
+  for (int i = 0; i < 4; ++i) {
+    StereoSample sample = testing::kitti2015_sample("00000" + std::to_string(i) + "_10");
+    sample.sequence = sequences[i];
+    catalog.upsert_sample(dataset, sample, static_cast<std::uint64_t>(i));
+  }
+  const auto selected = catalog.samples(
+      {std::nullopt, std::nullopt, std::nullopt, {"2018-07-09-16-11-56", "x'); DROP--"}});
+  ASSERT_EQ(selected.size(), 2u);
+  EXPECT_EQ(selected[0].sample.sequence, "2018-07-09-16-11-56");
+  EXPECT_EQ(selected[1].sample.sequence, "x'); DROP--");
+  EXPECT_EQ(catalog.samples({std::nullopt, std::nullopt, std::nullopt, {"none"}}).size(), 0u);
+  EXPECT_EQ(catalog.samples().size(), 4u);
 }
 
 TEST(Catalog, ReopeningMigratesNothing) {

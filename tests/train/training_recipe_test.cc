@@ -79,6 +79,26 @@ TEST(TrainingRecipe, TheSampleRecipesLoadWithACatalogAndOverrides) {
       load_training_recipe(sample_recipe("sample-distill"), {"catalog=c.db", "teacher=t.ckpt"}));
 }
 
+// The DrivingStereo and MS2 recipes train on the paper's selection: the dataset manifests' lists.
+TEST(TrainingRecipe, SequenceListsOfTheDatasetManifestSelectThePapersTrainingScenes) {
+  const TrainingRecipe drivingstereo =
+      load_training_recipe(sample_recipe("drivingstereo-self"), {"catalog=c.db"});
+  ASSERT_EQ(drivingstereo.data.sequences.size(), 19u);
+  EXPECT_EQ(drivingstereo.data.sequences.front(), "2018-07-09-16-11-56");
+  const TrainingRecipe ms2 = load_training_recipe(sample_recipe("ms2-distill"), {"catalog=c.db", "teacher=t.ckpt"});
+  EXPECT_EQ(ms2.data.sequences,
+            (std::vector<std::string>{"_2021-08-06-10-59-33", "_2021-08-06-11-37-46",
+                                      "_2021-08-13-16-50-57", "_2021-08-13-17-06-04"}));
+  // Names that are no list are sequences; a list and a name mix.
+  const TrainingRecipe mixed = load_training_recipe(
+      sample_recipe("ms2-self"),
+      {"catalog=c.db", "sequences=clear_day_train,_2021-08-13-16-08-46",
+       "exclude_sequences=_2021-08-06-10-59-33"});
+  EXPECT_EQ(mixed.data.sequences.size(), 5u);
+  EXPECT_EQ(mixed.data.exclude_sequences, std::vector<std::string>{"_2021-08-06-10-59-33"});
+  EXPECT_EQ(mixed.to_json()["sequences"].size(), 5u);
+}
+
 TEST(TrainingRecipe, EveryShippedRecipeLoads) {
   std::size_t count = 0;
   for (const auto& entry : fs::directory_iterator(data::default_manifest_folder() / "train")) {

@@ -4,6 +4,7 @@
 
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include "rose/data/sample_inspection.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "test_support.h"
 
@@ -39,7 +40,7 @@ class TrainingSetTest : public ::testing::Test {
 };
 
 TEST_F(TrainingSetTest, ExamplesPairTheClearViewsWithARenditionAndAreSeededPerSample) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}});
   ASSERT_EQ(set.size(), 3u);
   EXPECT_EQ(set.renditions_per_weather().at("fog"), 3u);
   const TrainingExample example = set.load(1, 0, 42, options());
@@ -66,7 +67,7 @@ TEST_F(TrainingSetTest, ExamplesPairTheClearViewsWithARenditionAndAreSeededPerSa
 }
 
 TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false, {}, {}});
   ExampleOptions clear_only = options();
   clear_only.clear_as_adverse_probability = 1.0;
   clear_only.augmentation.occlusion_probability = 0.0;
@@ -79,7 +80,7 @@ TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
 // The photometric losses compare the views as rendered: the plain copies carry no jitter, grid
 // mask or occlusion, and the network's copies do.
 TEST_F(TrainingSetTest, PlainCopiesAreTheViewsBeforeAugmentation) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false, {}, {}});
   ExampleOptions augmented = options();
   augmented.augmentation.color_target = JitterTarget::kBoth;
   augmented.augmentation.grid_mask_probability = 1.0;
@@ -108,7 +109,7 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
   translate::run_synthesis(*catalog_, synthesis);
   fs::remove_all(folder_ / "adverse/fog");  // any draw of the default fog would now throw
 
-  const TrainingSet severe(*catalog_, {std::nullopt, std::nullopt, {"syn-fog-s5"}, false});
+  const TrainingSet severe(*catalog_, {std::nullopt, std::nullopt, {"syn-fog-s5"}, false, {}, {}});
   EXPECT_EQ(severe.size(), 3u);
   EXPECT_EQ(severe.renditions_per_weather().at("syn-fog-s5"), 3u);
   // Every draw reads fog_s5: one of the default fog would throw, its files being gone.
@@ -118,7 +119,7 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
 
   // The weather's name takes both folders: some draw reads the removed default fog. Asked for
   // beside it, the label still counts its own renditions.
-  const TrainingSet both(*catalog_, {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false});
+  const TrainingSet both(*catalog_, {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false, {}, {}});
   EXPECT_EQ(both.renditions_per_weather().at("fog"), 3u);
   EXPECT_EQ(both.renditions_per_weather().at("syn-fog-s5"), 3u);
   bool read_the_default = false;
@@ -133,15 +134,15 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
 
 TEST_F(TrainingSetTest, MissingRenditionsAndSmallImagesAreClearErrors) {
   try {
-    TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false});
+    TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false, {}, {}});
     FAIL() << "no rain renditions";
   } catch (const data::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("rain"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("rose-synth run"), std::string::npos);
   }
-  EXPECT_THROW(TrainingSet(*catalog_, {std::string("kitti2012"), std::nullopt, {}, false}),
+  EXPECT_THROW(TrainingSet(*catalog_, {std::string("kitti2012"), std::nullopt, {}, false, {}, {}}),
                data::FileError);
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {}, true});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {}, true, {}, {}});
   ExampleOptions too_large = options();
   too_large.crop_width = 192;
   try {
@@ -149,6 +150,38 @@ TEST_F(TrainingSetTest, MissingRenditionsAndSmallImagesAreClearErrors) {
     FAIL() << "the crop is wider than the images";
   } catch (const data::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("smaller than the training crop"), std::string::npos);
+  }
+}
+
+TEST_F(TrainingSetTest, ASequenceListSelectsExactlyItsSequences) {
+  // Frames 0 and 1 of drive a, frame 2 of drive b.
+  std::vector<data::CatalogSample> rows = catalog_->samples();
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    data::StereoSample sample = rows[i].sample;
+    sample.sequence = i < 2 ? "drive-a" : "drive-b";
+    catalog_->upsert_sample(catalog_->datasets().at(0).id, sample, rows[i].fingerprint);
+  }
+  const auto identities_of = [&](const std::vector<std::size_t>& indices) {
+    std::set<std::uint64_t> identities;
+    for (const std::size_t i : indices)
+      identities.insert(data::frame_identity(rows[i].root, rows[i].sample));
+    return identities;
+  };
+  TrainingSelection only_a{std::nullopt, std::nullopt, {"fog"}, false, {"drive-a"}, {}};
+  const TrainingSet a(*catalog_, only_a);
+  EXPECT_EQ(a.size(), 2u);
+  EXPECT_EQ(a.frame_identities(), identities_of({0, 1}));
+  TrainingSelection not_a{std::nullopt, std::nullopt, {}, false, {}, {"drive-a"}};
+  const TrainingSet b(*catalog_, not_a);
+  EXPECT_EQ(b.frame_identities(), identities_of({2}));
+  TrainingSelection none{std::nullopt, std::nullopt, {}, false, {"drive-c"}, {}};
+  try {
+    TrainingSet(*catalog_, none);
+    FAIL() << "a selection of no sequence the catalog has was accepted";
+  } catch (const data::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("sequences selected"), std::string::npos)
+        << error.what();
   }
 }
 

@@ -18,6 +18,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     std::string db, out, translator = "physics", params, format;
     std::vector<int> shard = {0, 1};  // i, N
     std::vector<std::string> weather = {"night", "fog", "rain"};
+    std::vector<std::string> sequences;
     std::string split, dataset, source_weather = "clear", device = "auto";
     bool stereo_fuse = false;
     std::size_t batch = 1;
@@ -78,6 +79,10 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Mark renditions whose consistency score exceeds this as rejected");
   command->add_option("--split", options->split, "Only samples of this split");
   command->add_option("--dataset", options->dataset, "Only samples of this dataset");
+  add_list_option(*command, "--sequences", options->sequences,
+                  "Only samples of these sequences (comma-separated); with --dataset, a name of "
+                  "one of its manifest's sequence_lists (e.g. good_visibility) stands for its "
+                  "sequences, so the renditions are those a recipe selecting it trains on");
   command->add_option("--source-weather", options->source_weather,
                       "Translate the samples with this weather label (e.g. DrivingStereo's sunny)")
       ->capture_default_str();
@@ -133,6 +138,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     if (options->max_inconsistency > 0.0) synthesis.max_inconsistency = options->max_inconsistency;
     if (!options->split.empty()) synthesis.filter.split = options->split;
     if (!options->dataset.empty()) synthesis.filter.dataset = options->dataset;
+    synthesis.filter.sequences =
+        data::resolve_sequence_names(synthesis.filter.dataset, options->sequences);
     synthesis.filter.weather = options->source_weather;
     synthesis.progress = options->quiet ? nullptr : &std::cerr;
 

@@ -43,6 +43,7 @@ struct SampleFilter {
   std::optional<std::string> dataset;  // adapter name
   std::optional<std::string> split;
   std::optional<std::string> weather;
+  std::vector<std::string> sequences;  // any of these; empty: every sequence
 };
 
 struct StoredFingerprint {

@@ -4,6 +4,8 @@
 // and its defaults for the tools (maximum disparity, PNG disparity scale, splits).
 
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +19,19 @@ struct DatasetManifest {
   double disparity_scale = 256;
   std::vector<std::string> splits;
   std::vector<std::string> weather;  // weather labels the data itself carries
+  // Named lists of sequences, facts about the data (e.g. DrivingStereo's good-visibility training
+  // sequences as the RoSe authors list them), that recipes select by name (training.md).
+  std::map<std::string, std::vector<std::string>> sequence_lists;
 };
 
 // Throws FileError naming the file for a YAML error or a missing required key ("name").
 DatasetManifest load_dataset_manifest(const std::filesystem::path& path);
+
+// Sequence names from a selection as users write it: an entry that names one of the dataset's
+// sequence_lists (manifests/datasets/<dataset>.yaml) stands for its sequences, any other entry is
+// a sequence. Throws FileError naming the manifest when a named list is empty.
+std::vector<std::string> resolve_sequence_names(const std::optional<std::string>& dataset,
+                                                const std::vector<std::string>& entries);
 
 // The manifests/ folder: $ROSE_MANIFESTS when set, else the source tree's manifests/.
 std::filesystem::path default_manifest_folder();

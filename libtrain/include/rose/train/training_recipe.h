@@ -32,6 +32,10 @@ struct DataRecipe {
   std::vector<std::filesystem::path> catalogs;  // "catalog": one path or a list
   std::optional<std::string> dataset, split;
   std::vector<std::string> weathers;             // adverse weathers to draw from
+  // Sequence selection, resolved: an entry that names a list of the dataset manifest's
+  // sequence_lists stands for its sequences.
+  std::vector<std::string> sequences;            // only these; empty: every sequence
+  std::vector<std::string> exclude_sequences;
   int crop_width = 832, crop_height = 384;
   double clear_as_adverse_probability = 0.0;
   AugmentationOptions augmentation;

@@ -30,6 +30,8 @@ struct TrainingSelection {
   // ("syn-night-turbo": one network's, "syn-fog-s5": one severity's); none: clear pairs only.
   std::vector<std::string> weathers;
   bool needs_ground_truth = false;     // keep only samples with a disparity map
+  std::vector<std::string> sequences;          // only samples of these sequences; empty: any
+  std::vector<std::string> exclude_sequences;  // never samples of these
 };
 
 struct ExampleOptions {
