@@ -15,7 +15,7 @@ rose_add_executable(rose-synth
     rose-synth/status_command.cpp
     rose-synth/verify_command.cpp
     rose-synth/sample_command.cpp
-  DEPS rose_tool_support rose::translate)
+  DEPS rose_tool_support rose::translate rose::eval)
 
 rose_add_executable(rose-bench
   SOURCES

@@ -279,6 +279,11 @@ const std::vector<const char*> kMigrations = {
         identity TEXT NOT NULL,                   -- 16 hex digits
         PRIMARY KEY (training_run_id, identity)) WITHOUT ROWID;
     )sql",
+    // 11: where a rendition's depth came from: the sample's ground truth (every rendition before)
+    // or a predictor's estimate from the clear pair.
+    R"sql(
+      ALTER TABLE renditions ADD COLUMN depth_source TEXT NOT NULL DEFAULT 'gt';
+    )sql",
 };
 
 }  // namespace

@@ -174,6 +174,7 @@ struct Trainer::State {
   int step = 0;  // updates done
   nlohmann::json modules;  // where each module's weights came from (module_provenance.h)
   std::set<std::uint64_t> drawn;      // the samples this run draws from
+  std::size_t ground_truth_depth = 0; // of its renditions, those made with the labels as depth
   data::TrainingExposure exposure;    // those, with what its init and teacher had seen
   std::map<std::string, std::string> module_of;  // parameter name -> top-level module
   json validation = json::object();
@@ -305,6 +306,7 @@ struct Trainer::State {
             {"validation", validation},
             {"skipped_examples", skipped_examples()},
             {"modules", modules},
+            {"ground_truth_depth_renditions", ground_truth_depth},
             {"last_checkpoint", fs::exists(out_dir / "last.ckpt") ? (out_dir / "last.ckpt").string() : ""}};
   }
 
@@ -404,9 +406,12 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   else if (teacher && teacher->whole_network()) start = teacher;  // the student starts from it
   // What the network will have seen: its own samples, and through its start and its teacher
   // theirs (a distilled network has learnt from the teacher's training frames too).
+  std::size_t renditions = 0;
   for (const auto& set : s.sets) {
     const std::set<std::uint64_t> identities = set->frame_identities();
     s.drawn.insert(identities.begin(), identities.end());
+    s.ground_truth_depth += set->ground_truth_depth_renditions();
+    renditions += set->renditions();
   }
   s.exposure.samples = s.drawn;
   s.exposure.runs.push_back(r.name + " (" + training_step_name(r.step) + ", " +
@@ -461,6 +466,12 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
       *s.options.log << "; " << s.exposure.samples.size()
                      << " with those its start and teacher were trained on";
     *s.options.log << "\n";
+    if (s.ground_truth_depth > 0)
+      *s.options.log << "warning: " << s.ground_truth_depth << " of the " << renditions
+                     << " renditions drawn from were made with the ground truth as depth "
+                        "(rose-synth run --depth gt): their fog, rain and lights carry the "
+                        "labels' depth into these inputs; synthesise them with --depth sgbm (or "
+                        "another predictor) for inputs without labels\n";
     *s.options.log << "weights: " << model::describe_provenance(s.modules) << "\n";
     if (teacher)
       *s.options.log << "teacher: " << start_kind_name(teacher->kind) << " "

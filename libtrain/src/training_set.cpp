@@ -73,7 +73,7 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
       needs_ground_truth_(selection.needs_ground_truth),
       has_weathers_(!selection.weathers.empty()) {
   std::vector<data::CatalogSample> rows =
-      catalog.samples({selection.dataset, selection.split, std::string("clear")});
+      catalog.samples({selection.dataset, selection.split, std::string("clear"), selection.sequences});
   const std::set<std::string> wanted(selection.weathers.begin(), selection.weathers.end());
   // The entries of `weathers` a rendition answers: its weather ("night": all of that weather's
   // renditions) and its split label ("syn-night-turbo": one network's); both may be asked for.
@@ -91,15 +91,11 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
 
   for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;
   std::size_t without_truth = 0;
-  const auto listed = [](const std::vector<std::string>& list, const std::string& sequence) {
-    return std::find(list.begin(), list.end(), sequence) != list.end();
-  };
+  const std::vector<std::string>& excluded = selection.exclude_sequences;
   rows.erase(std::remove_if(rows.begin(), rows.end(),
                             [&](const data::CatalogSample& row) {
-                              const std::string& sequence = row.sample.sequence;
-                              return (!selection.sequences.empty() &&
-                                      !listed(selection.sequences, sequence)) ||
-                                     listed(selection.exclude_sequences, sequence);
+                              return std::find(excluded.begin(), excluded.end(),
+                                               row.sample.sequence) != excluded.end();
                             }),
              rows.end());
   for (data::CatalogSample& row : rows) {
@@ -151,6 +147,20 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
 }
 
 TrainingSet::~TrainingSet() = default;
+
+std::size_t TrainingSet::ground_truth_depth_renditions() const {
+  std::size_t count = 0;
+  for (const Entry& entry : entries_)
+    for (const data::RenditionRecord& record : entry.renditions)
+      if (record.depth_source == "gt" && record.translator != "torchscript") ++count;
+  return count;
+}
+
+std::size_t TrainingSet::renditions() const {
+  std::size_t count = 0;
+  for (const Entry& entry : entries_) count += entry.renditions.size();
+  return count;
+}
 
 std::set<std::uint64_t> TrainingSet::frame_identities() const {
   std::set<std::uint64_t> identities;

@@ -74,6 +74,7 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
                                {"weather", r.weather},
                                {"severity", r.severity},
                                {"split_label", r.split_label},
+                               {"depth_source", r.depth_source},
                                {"left", left.string()},
                                {"right", right.string()},
                                {"disparity", disparity ? nlohmann::json((row.root / *disparity).string())

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 nlohmann::json synthesis_status(data::Catalog& catalog) {
   std::map<std::int64_t, data::CatalogSample> samples;
-  for (data::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear")}))
+  for (data::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear"), {}}))
     samples.emplace(row.sample.id, std::move(row));
   struct Counts {
     std::string weather, translator;

@@ -1,5 +1,6 @@
 #include "rose/translate/synthesis_pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 
 #include "rose/data/atomic_file.h"
 #include "rose/data/dataset_registry.h"
+#include "rose/data/disparity_io.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
 #include "rose/data/image_io.h"
@@ -34,8 +36,9 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
                                   std::uint64_t seed, const fs::path& output_root,
                                   const std::string& folder,
                                   const std::optional<std::string>& format,
-                                  const std::optional<double>& max_inconsistency) {
-  const nlohmann::json recipe = {
+                                  const std::optional<double>& max_inconsistency,
+                                  const DepthSource& depth) {
+  nlohmann::json recipe = {
       {"translator", translator.id()},
       {"version", translator.version()},
       {"parameters", spec.parameters_json()},
@@ -43,6 +46,10 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
       {"output", output_root.generic_string() + "/" + folder},
       {"format", format.value_or("")},
       {"max_inconsistency", max_inconsistency ? nlohmann::json(*max_inconsistency) : nlohmann::json()}};
+  // Only an estimate is named, so that renditions made from the ground truth before depth
+  // sources existed stay current.
+  if (translator.needs_depth() && !depth.ground_truth())
+    recipe["depth"] = {{"source", depth.name}, {"version", depth.version}};
   return data::hash_to_hex(data::hash_bytes(recipe.dump()));
 }
 
@@ -93,6 +100,7 @@ data::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& o
   record.sample_fingerprint = item.sample->fingerprint;
   record.recipe_hash = item.recipe;
   record.run_id = options.run_id;
+  record.depth_source = job.translator->needs_depth() ? options.depth.name : "";
   return record;
 }
 
@@ -108,7 +116,9 @@ void require_depth(const WorkItem& item, const StereoScene& scene) {
   if (item.job->translator->needs_depth() && !scene.has_depth())
     throw data::FileError(row.root / row.sample.files.left,
                           "the sample has no ground-truth disparity, which " +
-                              item.job->translator->id() + " needs as depth");
+                              item.job->translator->id() +
+                              " needs as depth (--depth sgbm, or another predictor, estimates it "
+                              "from the clear pair)");
 }
 
 // Scores a translated pair, writes it atomically and fills in its record.
@@ -142,6 +152,31 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
                       : data::RenditionStatus::kDone;
 }
 
+// The depth estimate of a sample's clear pair, read from its cache file when an earlier run made
+// it from the same files with the same predictor, else estimated and cached.
+cv::Mat1f estimated_disparity(const data::CatalogSample& row, const data::StereoFrame& clear,
+                              const SynthesisOptions& options, const data::ProtectedRoots& inputs) {
+  const std::string source =
+      data::hash_to_hex(data::hash_bytes(options.depth.name + '\0' + options.depth.version));
+  const fs::path cache = options.output_root / ".depth" / source /
+                         data::dataset_folder(row.sample.dataset, row.root) /
+                         (row.sample.files.left + "." + data::hash_to_hex(row.fingerprint) + ".pfm");
+  std::error_code ec;
+  if (fs::is_regular_file(cache, ec)) {
+    cv::Mat1f cached = data::read_disparity(cache);
+    if (cached.size() == clear.left.size()) return cached;
+  }
+  cv::Mat1f estimate = options.depth.estimate(clear, row.sample.files.left);
+  if (estimate.size() != clear.left.size())
+    throw std::runtime_error("the depth predictor " + options.depth.name + " returned a " +
+                             std::to_string(estimate.cols) + "x" + std::to_string(estimate.rows) +
+                             " map for a " + std::to_string(clear.left.cols) + "x" +
+                             std::to_string(clear.left.rows) + " pair");
+  inputs.check_writable(cache);
+  data::write_disparity(cache, estimate);
+  return estimate;
+}
+
 struct LoadedSample {
   StereoScene scene;
   ConsistencyReference reference;
@@ -163,8 +198,18 @@ std::vector<data::RenditionRecord> process(
     LoadedSample& sample = loaded[item.sample];
     const data::CatalogSample& row = *item.sample;
     try {
-      const data::StereoFrame frame =
-          data::load_indexed_sample(*adapters.at(row.sample.dataset), row);
+      data::StereoFrame frame = data::load_indexed_sample(*adapters.at(row.sample.dataset), row);
+      const bool estimated = !options.depth.ground_truth() &&
+                             std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
+                               return other.sample == item.sample &&
+                                      other.job->translator->needs_depth();
+                             });
+      if (estimated) {
+        // The scene's geometry is the estimate's alone: no ground truth reaches the images.
+        frame.disparity = estimated_disparity(row, frame, options, inputs);
+        frame.disparity_noc.release();
+        frame.disparity_right.release();
+      }
       sample.scene = make_stereo_scene(frame);
       sample.reference = make_consistency_reference(sample.scene, frame.disparity);
     } catch (const std::exception& error) {
@@ -305,7 +350,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
       if (!in_shard(item, options)) continue;
       item.recipe = rendition_recipe_hash(*job.translator, job.spec, item.seed, resolved_output,
                                           item_folder(item), options.format,
-                                          options.max_inconsistency);
+                                          options.max_inconsistency, options.depth);
       const auto known = recorded.find({row.sample.id, job.name.folder});
       const bool finished = known != recorded.end() &&
                             data::is_current(known->second, row, item.recipe);

@@ -158,5 +158,61 @@ TEST_F(RoseSynthRunTest, UsageErrors) {
             1);
 }
 
+// --depth PREDICTOR: the physics weathers take their depth from an estimate of the clear pair, so a
+// dataset without ground truth gets weather and the images carry no label: with and without the
+// ground-truth files the renditions are the same bytes. The depth source is listed, exported and
+// part of the recipe (another estimate redoes the renditions).
+TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
+  TemporaryFolder folder;
+  const fs::path with = folder / "with", without = folder / "without";
+  ASSERT_EQ(run_command(synth("sample --out " + with.string() + " --frames 2 --size 320x96"))
+                .exit_code, 0);
+  fs::copy(with, without, fs::copy_options::recursive);
+  for (const char* part : {"disp_occ_0", "disp_noc_0", "obj_map"})
+    fs::remove_all(without / "training" / part);
+  for (const fs::path& root : {with, without})
+    ASSERT_EQ(run_command(synth("index --quiet --db " + (root.string() + ".db") +
+                                " --dataset kitti2015 --root " + root.string()))
+                  .exit_code, 0);
+  const auto fog = [&](const fs::path& root, const std::string& more) {
+    return run_command(synth("run --quiet --jobs 2 --weather fog --db " + root.string() + ".db" +
+                             " --out " + root.string() + "-out" + more));
+  };
+  const auto refused = fog(without, "");
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.err.find("no ground-truth disparity"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--depth sgbm"), std::string::npos) << refused.err;
+  for (const fs::path& root : {with, without}) {
+    const auto made = fog(root, " --depth sgbm");
+    ASSERT_EQ(made.exit_code, 0) << made.err;
+    EXPECT_NE(made.out.find("synthesised 2 renditions"), std::string::npos) << made.out;
+  }
+  const std::string image = "training/image_2/000001_10.png";
+  const auto rendition = [&](const fs::path& root) {
+    for (const auto& entry : fs::recursive_directory_iterator(root.string() + "-out/fog"))
+      if (entry.path().generic_string().find(image) != std::string::npos)
+        return testing::read_bytes(entry.path());
+    ADD_FAILURE() << "no fog rendition of " << image << " below " << root;
+    return std::string();
+  };
+  EXPECT_EQ(rendition(with), rendition(without));
+  EXPECT_EQ(fog(with, "").exit_code, 0);  // --depth gt: made again, from the labels
+  EXPECT_NE(rendition(with), rendition(without));
+
+  const auto listed = run_command(synth("list --renditions --json --db " + without.string() + ".db"));
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  for (const auto& row : nlohmann::json::parse(listed.out)) EXPECT_EQ(row["depth_source"], "sgbm");
+  const auto exported = run_command(synth("export --format jsonl --db " + without.string() +
+                                          ".db --out " + (folder / "x.jsonl").string()));
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_NE(testing::read_bytes(folder / "x.jsonl").find("\"depth_source\":\"sgbm\""),
+            std::string::npos);
+  // The same estimate again: nothing to do; another one: every rendition redone.
+  EXPECT_NE(fog(without, " --depth sgbm").out.find("2 already done"), std::string::npos);
+  const auto other = fog(without, " --depth sgbm --depth-param num_disparities=32");
+  EXPECT_NE(other.out.find("synthesised 2 renditions"), std::string::npos) << other.out;
+  EXPECT_EQ(fog(without, " --depth-param num_disparities=32").exit_code, 2);  // gt takes none
+}
+
 }  // namespace
 }  // namespace rose

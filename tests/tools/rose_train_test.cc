@@ -156,6 +156,14 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
   auto self = run_command(train("run --manifest " + recipe("sample-self") + common("self", 2) +
                                 " --set init=" + start));
   ASSERT_EQ(self.exit_code, 0) << self.err;
+  // The fixture's renditions took the ground truth as depth: the run says so, and its status.
+  EXPECT_NE(self.err.find("warning: 12 of the 12 renditions drawn from were made with the ground "
+                          "truth as depth"),
+            std::string::npos)
+      << self.err;
+  EXPECT_EQ(nlohmann::json::parse(run_command(train("status --json --out " + path("self").string())).out)
+                ["ground_truth_depth_renditions"],
+            12);
   const auto distill = run_command(train("run --manifest " + recipe("sample-distill") +
                                          common("distill", 2) + " --set teacher=" +
                                          (path("self") / "last.ckpt").string()));

@@ -127,6 +127,18 @@ CLI::Option* add_list_option(CLI::App& command, const std::string& name,
           "NOT-EMPTY"));
 }
 
+std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,
+                                                    const std::string& option) {
+  std::map<std::string, std::string> parameters;
+  for (const std::string& text : texts) {
+    const auto equals = text.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw data::UsageError(option + " '" + text + "' is not key=value");
+    parameters[text.substr(0, equals)] = text.substr(equals + 1);
+  }
+  return parameters;
+}
+
 void require_distinct(const std::vector<std::string>& items, const std::string& option) {
   std::set<std::string> seen;
   for (const std::string& item : items)

@@ -4,6 +4,7 @@
 // exceptions into one clear message and the documented exit code.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -55,6 +56,10 @@ CLI::Validator non_negative_number();
 // error naming the option.
 CLI::Option* add_list_option(CLI::App& command, const std::string& name,
                              std::vector<std::string>& items, const std::string& description);
+// key=value texts of a repeatable option ("--param") as a map; anything else is a UsageError
+// naming the option.
+std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,
+                                                    const std::string& option = "--param");
 // Throws UsageError when an item of `option` is listed twice.
 void require_distinct(const std::vector<std::string>& items, const std::string& option);
 

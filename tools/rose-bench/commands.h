@@ -19,6 +19,5 @@ void add_report_command(CLI::App& app, ToolContext& context);
 void add_predict_command(CLI::App& app, ToolContext& context);
 
 // --param key=value texts as a map; a text without '=' is a UsageError.
-std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts);
 
 }  // namespace rose::tools::bench

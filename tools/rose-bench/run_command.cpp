@@ -12,16 +12,6 @@
 
 namespace rose::tools::bench {
 
-std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts) {
-  std::map<std::string, std::string> parameters;
-  for (const std::string& text : texts) {
-    const auto equals = text.find('=');
-    if (equals == std::string::npos || equals == 0)
-      throw data::UsageError("--param '" + text + "' is not key=value");
-    parameters[text.substr(0, equals)] = text.substr(equals + 1);
-  }
-  return parameters;
-}
 
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {

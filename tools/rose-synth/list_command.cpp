@@ -48,6 +48,7 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
                        {"status", data::rendition_status_name(r.status)},
                        {"translator", r.translator},
                        {"translator_version", r.translator_version},
+                       {"depth_source", r.depth_source},
                        {"consistency", r.consistency ? nlohmann::json(*r.consistency) : nullptr},
                        {"output_root", r.output_root},
                        {"left", r.left_path},
@@ -60,13 +61,15 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
             << "dataset" << std::setw(12) << "frame" << std::setw(9) << "weather"
             << std::setw(9) << "severity" << std::setw(22) << "split label" << std::setw(10)
             << "status" << std::setw(14)
-            << "translator" << std::setw(12) << "consistency" << "left\n";
+            << "translator" << std::setw(8) << "depth" << std::setw(12) << "consistency"
+            << "left\n";
   for (const auto& [r, sample] : rows)
     std::cout << std::setw(7) << r.id << std::setw(8) << r.sample_id << std::setw(15)
               << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
               << r.weather << std::setw(9) << r.severity << std::setw(22) << r.split_label
               << std::setw(10)
               << data::rendition_status_name(r.status) << std::setw(14) << r.translator
+              << std::setw(8) << (r.depth_source.empty() ? "-" : r.depth_source)
               << std::setw(12) << consistency_text(r.consistency)
               << (r.left_path.empty() ? r.problem : r.left_path) << '\n';
   std::cerr << rows.size() << " renditions\n";
@@ -98,8 +101,8 @@ void add_list_command(CLI::App& app, ToolContext& context) {
                     "One JSON array of objects with the keys id, dataset, split, sequence, frame, "
                     "weather, left, right, disparity, width, height, calib, root (with "
                     "--renditions: id, sample_id, dataset, split, frame, weather, severity, "
-                    "split_label, status, translator, translator_version, consistency, output_root, left, "
-                    "right, problem)");
+                    "split_label, status, translator, translator_version, depth_source, "
+                    "consistency, output_root, left, right, problem)");
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);
     data::SampleFilter filter;

@@ -1,5 +1,6 @@
 #include <iostream>
 #include <memory>
+#include <mutex>
 
 #include <nlohmann/json.hpp>
 
@@ -7,11 +8,37 @@
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include "rose/eval/predictor.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "rose/translate/torchscript_translator.h"
 #include "rose/translate/translator.h"
 
 namespace rose::tools::synth {
+
+namespace {
+
+// The depth of a clear pair as `predictor` estimates it (one call at a time: network predictors
+// are not thread-safe).
+translate::DepthSource estimated_depth(const std::string& spec,
+                                       const std::shared_ptr<eval::Predictor>& predictor) {
+  translate::DepthSource depth;
+  depth.name = spec;
+  depth.version = predictor->id() + " " + predictor->version();
+  auto lock = std::make_shared<std::mutex>();
+  depth.estimate = [predictor, lock](const data::StereoFrame& clear, const std::string& left_path) {
+    eval::PredictionInput input;
+    input.image_path = left_path;
+    input.left = clear.left;
+    input.right = clear.right;
+    input.size = clear.left.size();
+    input.calibration = clear.calibration;
+    std::lock_guard<std::mutex> hold(*lock);
+    return predictor->predict(input).disparity;
+  };
+  return depth;
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
@@ -19,6 +46,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     std::vector<int> shard = {0, 1};  // i, N
     std::vector<std::string> weather = {"night", "fog", "rain"};
     std::vector<std::string> sequences;
+    std::string depth = "gt";
+    std::vector<std::string> depth_params;
     std::string split, dataset, source_weather = "clear", device = "auto";
     bool stereo_fuse = false;
     std::size_t batch = 1;
@@ -77,6 +106,15 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--format", options->format, "png or jpg (default: the input's format)");
   command->add_option("--max-inconsistency", options->max_inconsistency,
                       "Mark renditions whose consistency score exceeds this as rejected");
+  command->add_option("--depth", options->depth,
+                      "Depth for the physics weathers: gt (the sample's ground truth) or a "
+                      "rose-bench predictor (sgbm, raft-stereo:FILE, rose:FILE, dir:DIR, ...) "
+                      "that estimates it from the clear pair, once per sample, cached in "
+                      "OUT/.depth: no label reaches the images, and samples without ground "
+                      "truth get weather too")
+      ->capture_default_str();
+  command->add_option("--depth-param", options->depth_params,
+                      "A parameter of the --depth predictor: key=value (repeatable)");
   command->add_option("--split", options->split, "Only samples of this split");
   command->add_option("--dataset", options->dataset, "Only samples of this dataset");
   add_list_option(*command, "--sequences", options->sequences,
@@ -142,6 +180,16 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         data::resolve_sequence_names(synthesis.filter.dataset, options->sequences);
     synthesis.filter.weather = options->source_weather;
     synthesis.progress = options->quiet ? nullptr : &std::cerr;
+    std::shared_ptr<eval::Predictor> depth_predictor;
+    if (options->depth != "gt") {
+      eval::PredictorOptions predictor_options;
+      predictor_options.parameters = parse_parameters(options->depth_params, "--depth-param");
+      predictor_options.device = options->device;
+      depth_predictor = eval::make_predictor(options->depth, predictor_options);
+      synthesis.depth = estimated_depth(options->depth, depth_predictor);
+    } else if (!options->depth_params.empty()) {
+      throw data::UsageError("--depth-param: --depth gt takes no parameters");
+    }
 
     const auto opened = open_existing_catalog(options->db);
     data::Catalog& catalog = *opened;
@@ -153,7 +201,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
         {"batch", synthesis.batch},  {"device", options->device}, {"stereo_fuse", options->stereo_fuse},
         {"split", options->split},   {"dataset", options->dataset},
-        {"source_weather", options->source_weather}, {"translator", options->translator}};
+        {"source_weather", options->source_weather}, {"translator", options->translator},
+        {"depth", options->depth},   {"depth_params", options->depth_params},
+        {"sequences", synthesis.filter.sequences}};
     translate::SynthesisReport report;
     run_recorded(catalog, "rose-synth run", context, resolved, [&](std::int64_t run) {
       synthesis.run_id = run;

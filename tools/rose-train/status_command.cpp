@@ -59,6 +59,10 @@ void add_status_command(CLI::App& app, ToolContext& context) {
       }
       if (status.contains("modules"))
         std::printf("  weights: %s\n", model::describe_provenance(status["modules"]).c_str());
+      if (status.value("ground_truth_depth_renditions", 0) > 0)
+        std::printf("  inputs: %d renditions made with the ground truth as depth (rose-synth run "
+                    "--depth gt)\n",
+                    status["ground_truth_depth_renditions"].get<int>());
       if (!status.value("last_checkpoint", std::string()).empty())
         std::printf("  checkpoint %s\n", status["last_checkpoint"].get<std::string>().c_str());
     }

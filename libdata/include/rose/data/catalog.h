@@ -65,7 +65,7 @@ const char* run_status_name(RunStatus status);
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
-  static constexpr int kSchemaVersion = 10;
+  static constexpr int kSchemaVersion = 11;
 
   // Opens or creates the file and migrates it to kSchemaVersion. Throws FileError when the file
   // is not a SQLite database or was written by a newer toolkit.

@@ -49,6 +49,9 @@ struct RenditionRecord {
   std::string right_hash;
   std::optional<double> consistency;       // of the scene-attached part (stereo_consistency.h)
   std::optional<double> pair_consistency;  // of the pair as written, per-view effects included
+  // Where a physics translator took its depth from: "gt" (the sample's ground truth) or the
+  // predictor that estimated it from the clear pair ("sgbm", ...); "" for a network translator.
+  std::string depth_source = "gt";
   std::optional<double> left_change;
   std::string problem;            // why it failed
   std::int64_t run_id = 0;

@@ -78,6 +78,10 @@ class TrainingSet {
   // The identity of every frame it draws from (data/sample_inspection.h); a frame whose left image
   // cannot be read is left out (it cannot be trained on either).
   std::set<std::uint64_t> frame_identities() const;
+  // Of the renditions it draws from, those a physics translator made with the ground truth as
+  // depth (rose-synth run --depth gt): adverse inputs that carry the labels.
+  std::size_t ground_truth_depth_renditions() const;
+  std::size_t renditions() const;
   // How many samples have a rendition of each requested weather.
   const std::map<std::string, std::size_t>& renditions_per_weather() const { return per_weather_; }
 

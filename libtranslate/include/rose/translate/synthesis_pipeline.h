@@ -10,7 +10,8 @@
 // scheduling or row ids, so any --jobs, shard layout or catalog gives identical bytes, and a
 // killed run restarted with the same command redoes only what was not recorded. A recorded
 // rendition counts as done only while its recipe (rendition_recipe_hash) and the sample's files
-// are unchanged; anything else is redone.
+// are unchanged; anything else is redone. The recipe holds the depth source when it is not the
+// ground truth: another --depth redoes the renditions that need depth.
 //
 // Layout: DIR/<weather folder>/<dataset folder>/<relative path of the clear file>, where the
 // weather folder is data::RenditionName's (data/rendition_name.h) and the dataset folder is
@@ -29,6 +30,7 @@
 
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_adapter.h"
+#include "rose/translate/depth_source.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/weather_spec.h"
 
@@ -47,7 +49,7 @@ struct SynthesisOptions {
   int shard_count = 1;
   std::optional<std::string> format;                 // "png" or "jpg"; default: the input's
   std::optional<double> max_inconsistency;           // reject renditions scoring above
-  data::SampleFilter filter{std::nullopt, std::nullopt, std::string("clear")};
+  data::SampleFilter filter{std::nullopt, std::nullopt, std::string("clear"), {}};
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;
   std::int64_t run_id = 0;
@@ -57,6 +59,9 @@ struct SynthesisOptions {
   // severity 0, no preset parameters, and go to DIR/<weather>_<translator_name>/.
   std::optional<std::string> translator_name;
   std::size_t batch = 1;                             // pairs per translate_batch() call
+  // Depth for the translators that need it (depth_source.h): the ground truth, or an estimate
+  // cached at DIR/.depth/<source>/<dataset folder>/<left image path>.<fingerprint>.pfm.
+  DepthSource depth;
 };
 
 struct SynthesisFailure {
@@ -81,12 +86,14 @@ std::uint64_t rendition_seed(std::uint64_t seed, const data::StereoSample& sampl
 
 // A hash of everything besides the source files that determines a rendition's bytes and status:
 // the translator's id and version, the resolved parameters, the item seed, the output root (as
-// data::resolved_path gives it) and the item's folder below it, the output format and the rejection threshold.
+// data::resolved_path gives it) and the item's folder below it, the output format, the rejection
+// threshold and, for a translator that needs depth from an estimate, the depth source.
 std::string rendition_recipe_hash(const Translator& translator, const WeatherSpec& spec,
                                   std::uint64_t seed, const std::filesystem::path& output_root,
                                   const std::string& folder,
                                   const std::optional<std::string>& format,
-                                  const std::optional<double>& max_inconsistency);
+                                  const std::optional<double>& max_inconsistency,
+                                  const DepthSource& depth = {});
 
 SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& options);
 
