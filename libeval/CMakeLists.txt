@@ -4,6 +4,7 @@ rose_add_library(eval
     src/benchmark_run.cpp
     src/benchmark_store.cpp
     src/benchmark_suite.cpp
+    src/evaluation_protocol.cpp
     src/directory_predictor.cpp
     src/disparity_colors.cpp
     src/disparity_scoring.cpp

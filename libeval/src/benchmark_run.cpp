@@ -173,7 +173,7 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
       columns.push_back(
           {{"label", column.label}, {"title", column.title}, {"splits", column.splits}});
     json["suite"] = {{"name", options.suite->name}, {"splits", options.suite->splits},
-                     {"columns", columns}};
+                     {"columns", columns}, {"resolution", options.suite->resolution}};
   }
   return json.dump();
 }

@@ -36,6 +36,19 @@ BenchmarkSuite load_benchmark_suite(const fs::path& path) {
     if (root["split"]) suite.splits = split_list(path, root["split"], "split");
     if (root["splits"]) suite.splits = split_list(path, root["splits"], "splits");
     if (root["max_disp"]) suite.max_disparity = root["max_disp"].as<double>();
+    if (const YAML::Node protocol = root["protocol"]) {
+      if (!protocol.IsMap()) throw data::FileError(path, "protocol: a map of iterations, padding, resolution");
+      for (const auto& entry : protocol) {
+        const std::string key = entry.first.as<std::string>();
+        if (key == "iterations") suite.iterations = entry.second.as<int>();
+        else if (key == "padding") suite.padding = entry.second.as<int>();
+        else if (key == "resolution") suite.resolution = entry.second.as<std::string>();
+        else throw data::FileError(path, "protocol: unknown key '" + key + "' (iterations, padding, resolution)");
+      }
+      if ((suite.iterations && (*suite.iterations < 1 || *suite.iterations > 1000)) ||
+          (suite.padding && (*suite.padding < 32 || *suite.padding % 32 != 0)))
+        throw data::FileError(path, "protocol: iterations 1 to 1000, padding a multiple of 32");
+    }
     if (!root["columns"] || !root["columns"].IsSequence() || root["columns"].size() == 0)
       throw data::FileError(path, "needs a non-empty list 'columns' of {label, title}");
     for (const YAML::Node& column : root["columns"]) {

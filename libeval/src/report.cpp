@@ -47,6 +47,16 @@ ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& opti
   model.aggregation = options.aggregation;
   model.region = options.region;
   model.training = training_curves(catalog, model.runs);
+  for (const RunResults& run : model.runs) model.protocols.push_back(run_protocol(run));
+  for (std::size_t i = 1; i < model.runs.size() && !options.mixed_protocols; ++i)
+    if (!scored_alike(model.protocols[0], model.protocols[i]))
+      throw data::UsageError("runs scored under different protocols: " +
+                             model.runs[0].benchmark.name + " (" +
+                             model.protocols[0].describe() + ") and " +
+                             model.runs[i].benchmark.name + " (" +
+                             model.protocols[i].describe() +
+                             "); score them alike, or give --mixed-protocols to put them in one "
+                             "table with each run's protocol printed");
   return model;
 }
 

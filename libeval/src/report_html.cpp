@@ -54,6 +54,7 @@ std::string png_data_uri(const std::string& png) {
 }
 
 void summary_html(std::ostringstream& out, const SummaryTable& table) {
+  out << "<p id=\"protocol\">" << xml_escape(table.protocol) << "</p>";
   out << "<table id=\"summary\"><caption>" << xml_escape(table.caption)
       << "</caption><thead><tr><th rowspan=\"2\">Run</th>";
   for (const SuiteColumn& column : table.columns)

@@ -45,7 +45,8 @@ std::string markdown_report(const ReportModel& model) {
   std::ostringstream out;
   out << "# Benchmark report\n\n"
       << "Catalog `" << model.catalog << "`, written by rose-bench " << rose::version() << " (git "
-      << rose::git_revision() << ").\n\n## Summary\n\n" << table.caption << "\n\n| Run |";
+      << rose::git_revision() << ").\n\n## Summary\n\n" << table.protocol << "\n\n"
+      << table.caption << "\n\n| Run |";
   for (const SuiteColumn& column : table.columns)
     out << " " << markdown_escape(column.title) << " EPE | " << markdown_escape(column.title)
         << " Bad 3.0 |";
@@ -90,7 +91,8 @@ std::string latex_table(const ReportModel& model) {
   std::ostringstream out;
   out << "% Written by rose-bench " << rose::version() << " (git " << rose::git_revision()
       << "). Needs \\usepackage{booktabs}.\n"
-      << "\\begin{table*}[t]\n  \\centering\n  \\caption{" << latex_escape(table.caption)
+      << "\\begin{table*}[t]\n  \\centering\n  \\caption{"
+      << latex_escape(table.protocol + " " + table.caption)
       << "}\n  \\begin{tabular}{l";
   for (std::size_t i = 0; i < table.columns.size(); ++i) out << "cc";
   out << "cc}\n    \\toprule\n   ";

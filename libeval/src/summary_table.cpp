@@ -70,6 +70,23 @@ SummaryTable summary_table(const ReportModel& model) {
                        : "pixel-weighted (counts summed over images)") +
                   ", region '" + region_name(model.region) +
                   "'. Mem.: peak memory of the run (GB); Time: median seconds per pair.";
+  bool alike = true;
+  for (const EvaluationProtocol& protocol : model.protocols)
+    alike = alike && scored_alike(model.protocols.front(), protocol);
+  if (alike && !model.protocols.empty()) {
+    // The networks' settings, where any run has them.
+    EvaluationProtocol shown = model.protocols.front();
+    for (const EvaluationProtocol& protocol : model.protocols) {
+      if (!shown.iterations) shown.iterations = protocol.iterations;
+      if (!shown.padding) shown.padding = protocol.padding;
+    }
+    table.protocol = "Protocol: " + shown.describe() + ".";
+  } else {
+    table.protocol = "Protocols differ between the runs (--mixed-protocols):";
+    for (std::size_t i = 0; i < model.protocols.size(); ++i)
+      table.protocol += " " + model.runs[i].benchmark.name + ": " + model.protocols[i].describe() +
+                        (i + 1 < model.protocols.size() ? ";" : ".");
+  }
   if (any_seen)
     table.caption += " † Scored on frames the network was trained on (rose-bench run "
                      "--allow-seen): not a measure of how it does on frames it never saw.";

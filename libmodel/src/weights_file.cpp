@@ -102,19 +102,21 @@ StateDict read_torch_state_dict(const fs::path& path) {
   return weights_of(all);
 }
 
+bool is_toolkit_checkpoint(const fs::path& path) {
+  try {
+    caffe2::serialize::PyTorchStreamReader reader(path.string());
+    // A LibTorch archive (the .ckpt) holds constants and a model, torch.save a bare data.pkl.
+    return !reader.hasRecord("data.pkl") || reader.hasRecord("constants.pkl");
+  } catch (const c10::Error&) {
+    return false;  // not a zip: read_torch_state_dict says what it is
+  }
+}
+
 WeightsFile read_weights_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw data::FileError(path, "no such weights file");
   WeightsFile file;
-  bool is_checkpoint = false;
-  try {
-    caffe2::serialize::PyTorchStreamReader reader(path.string());
-    // A LibTorch archive (the .ckpt) holds constants and a model, torch.save a bare data.pkl.
-    is_checkpoint = !reader.hasRecord("data.pkl") || reader.hasRecord("constants.pkl");
-  } catch (const c10::Error&) {
-    is_checkpoint = false;  // not a zip: read_torch_state_dict says what it is
-  }
-  if (is_checkpoint) {
+  if (is_toolkit_checkpoint(path)) {
     Checkpoint checkpoint = load_checkpoint(path);
     file.weights = std::move(checkpoint.weights);
     file.network = checkpoint.network;

@@ -26,6 +26,7 @@
 #include "rose/model/foundation_model.h"
 #include "rose/model/module_provenance.h"
 #include "rose/model/rose_network.h"
+#include "rose/model/weights_file.h"
 #include "rose/train/epoch_sampler.h"
 #include "rose/train/gradient_averager.h"
 #include "rose/train/learning_rate.h"
@@ -130,6 +131,10 @@ void require_foundation_weights(const TrainingRecipe& recipe, const model::RoseC
 
 // Loads the foundation weights file into `network`'s backbone and records it by name and SHA-256.
 void load_foundation(model::RoseNetworkImpl& network, const fs::path& file, json& provenance) {
+  std::error_code ec;
+  if (fs::is_regular_file(file, ec) && model::is_toolkit_checkpoint(file))
+    throw data::FileError(file, "foundation: a toolkit checkpoint, not Depth Anything V2 weights; "
+                                "give it as init (it carries its foundation model's weights)");
   model::load_depth_anything_weights(network.backbone()->model(), file);
   provenance["backbone"] = {{"source", "loaded"},
                             {"file", file.string()},

@@ -6,7 +6,13 @@ description: >-
   too; add cloudy to splits and {label: cloudy, splits: [cloudy]} to score it.
 dataset: drivingstereo
 splits: [sunny, foggy, rainy, test]
-max_disp: 192
+# The paper's cap (128 for DrivingStereo and MS2) and the released evaluator's iterations and
+# padding; the dataset's half-size images.
+max_disp: 128
+protocol:
+  iterations: 24
+  padding: 64
+  resolution: half-size images (about 881x400)
 columns:
   - {label: sunny, title: Clear, splits: [sunny]}
   - {label: foggy, title: Foggy, splits: [foggy]}

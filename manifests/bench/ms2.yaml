@@ -5,7 +5,12 @@ description: >-
   as in the RoSe paper's MS2 table. No column takes a train or val frame.
 dataset: ms2
 splits: [test_day, test_rainy, test_night]
-max_disp: 192
+# The paper's cap and the released evaluator's iterations and padding, at the RGB pair's size.
+max_disp: 128
+protocol:
+  iterations: 24
+  padding: 64
+  resolution: RGB images as recorded (about 1224x384)
 columns:
   - {label: clear, title: Clear, splits: [test_day]}
   - {label: syn-fog, title: Foggy (synthetic), splits: [test_day]}

@@ -13,6 +13,8 @@
 #include "rose/data/street_scene.h"
 #include "rose/data/training_log.h"
 #include "rose/eval/benchmark_run.h"
+#include "rose/eval/benchmark_suite.h"
+#include "rose/eval/evaluation_protocol.h"
 #include "rose/eval/summary_table.h"
 #include "test_support.h"
 
@@ -136,6 +138,71 @@ TEST_F(ReportTest, TablesSayWhichAggregationTheyShow) {
   EXPECT_TRUE(table.rows[0].cells[0].epe.has_value());
   EXPECT_TRUE(table.rows[0].time_s.has_value());
   EXPECT_TRUE(table.rows[0].memory_gb.has_value());
+}
+
+// A table holds runs scored alike and says how above it; runs scored otherwise (another cap,
+// other iterations) share one only with --mixed-protocols, each with its protocol.
+TEST_F(ReportTest, RunsScoredUnderDifferentProtocolsShareATableOnlyWhenAsked) {
+  auto predictor = make_predictor("sgbm");
+  BenchmarkOptions capped;
+  capped.name = "capped";
+  capped.predictor_spec = "sgbm";
+  capped.scoring.max_disparity = 64;
+  run_benchmark(*catalog_, *predictor, capped);
+  // Two network runs, recorded with 12 and 24 iterations.
+  for (const std::string iterations : {"12", "24"}) {
+    BenchmarkOptions network;
+    network.name = "net" + iterations;
+    network.predictor_spec = "rose:" + (folder_ / "x.ckpt").string();
+    network.predictor_parameters_json = nlohmann::json({{"iters", iterations}}).dump();
+    run_benchmark(*catalog_, *predictor, network);
+  }
+  ReportOptions report;
+  report.output_folder = folder_ / "protocol";
+  report.formats = {"md"};
+  report.panels = false;
+  const auto markdown = [&] { return read_bytes(folder_ / "protocol" / "report.md"); };
+
+  report.runs = {"sgbm5", "net12"};  // SGBM has no iterations: alike
+  write_report(*catalog_, report);
+  EXPECT_NE(markdown().find("Protocol: no disparity cap, 12 iterations, padded to a multiple of 32, "
+                            "images as indexed."),
+            std::string::npos)
+      << markdown();
+  for (const std::vector<std::string>& runs :
+       {std::vector<std::string>{"sgbm5", "capped"}, std::vector<std::string>{"net12", "net24"}}) {
+    report.runs = runs;
+    report.mixed_protocols = false;
+    try {
+      write_report(*catalog_, report);
+      ADD_FAILURE() << runs[0] << " and " << runs[1] << " were put in one table";
+    } catch (const data::UsageError& error) {
+      EXPECT_NE(std::string(error.what()).find("different protocols"), std::string::npos);
+      EXPECT_NE(std::string(error.what()).find("--mixed-protocols"), std::string::npos);
+    }
+    report.mixed_protocols = true;
+    write_report(*catalog_, report);
+    EXPECT_NE(markdown().find("Protocols differ between the runs (--mixed-protocols): " + runs[0]),
+              std::string::npos)
+        << markdown();
+  }
+  EXPECT_NE(markdown().find("net24: no disparity cap, 24 iterations"), std::string::npos);
+}
+
+TEST(BenchmarkSuiteProtocol, ThePaperSuitesCarryTheirProtocolToNetworkPredictors) {
+  const BenchmarkSuite suite = load_benchmark_suite(find_benchmark_suite("drivingstereo"));
+  EXPECT_EQ(suite.max_disparity, 128.0);
+  EXPECT_EQ(suite.iterations, 24);
+  EXPECT_EQ(suite.padding, 64);
+  EvaluationProtocol protocol;
+  protocol.iterations = suite.iterations;
+  protocol.padding = suite.padding;
+  std::map<std::string, std::string> parameters = {{"iters", "12"}};
+  apply_protocol(protocol, "rose:x.ckpt", parameters);
+  EXPECT_EQ(parameters, (std::map<std::string, std::string>{{"iters", "12"}, {"pad", "64"}}));
+  std::map<std::string, std::string> sgbm;
+  apply_protocol(protocol, "sgbm", sgbm);
+  EXPECT_TRUE(sgbm.empty());
 }
 
 TEST_F(ReportTest, UnknownRunsAndFormatsAreUsageErrors) {

@@ -60,6 +60,14 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
       data::UsageError);
   EXPECT_NO_THROW(
       eval::make_predictor("rose:" + file.string(), {{{"variant", "paper"}}, std::nullopt, "cpu"}));
+  // An evaluation's padding (the released one pads to 64) is a multiple of the stride, 32.
+  const auto padded = eval::make_predictor("rose:" + file.string(),
+                                           {{{"iters", "2"}, {"pad", "64"}}, std::nullopt, "cpu"});
+  testing::expect_every_pixel_predicted(*padded, cv::Size(70, 45));
+  EXPECT_NE(padded->version().find("pad:64"), std::string::npos) << padded->version();
+  EXPECT_EQ(predictor->version().find("pad:"), std::string::npos);
+  EXPECT_THROW(eval::make_predictor("rose:" + file.string(), {{{"pad", "48"}}, std::nullopt, "cpu"}),
+               data::UsageError);
 }
 
 TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {

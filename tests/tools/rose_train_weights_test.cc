@@ -78,6 +78,16 @@ TEST_F(RoseTrainWeightsTest, PaperRecipesRefuseToStartWithoutFoundationWeights) 
     EXPECT_NE(result.err.find("depth_anything_v2_vitb.pth"), std::string::npos) << result.err;
     EXPECT_FALSE(fs::exists(path("refused-" + manifest) / "last.ckpt"));
   }
+  // A toolkit checkpoint is no foundation file: the run says where it belongs.
+  pretrained();
+  const fs::path checkpoint = path("pretrain") / "last.ckpt";
+  const auto misplaced = run_command(run("sample-pretrain", "misplaced", 1,
+                                         " --set foundation=" + checkpoint.string()));
+  EXPECT_EQ(misplaced.exit_code, 1) << misplaced.err;
+  EXPECT_NE(misplaced.err.find(checkpoint.string() + ": foundation: a toolkit checkpoint"),
+            std::string::npos)
+      << misplaced.err;
+  EXPECT_NE(misplaced.err.find("give it as init"), std::string::npos) << misplaced.err;
 }
 
 // A Depth Anything V2 file as published (torch.save of the whole model, decoder included) loads

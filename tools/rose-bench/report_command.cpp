@@ -13,7 +13,7 @@ void add_report_command(CLI::App& app, ToolContext&) {
     std::vector<std::string> runs, format = {"md", "html", "csv", "tex", "json"};
     std::string db, out, aggregation = "image-mean", region = "all";
     std::vector<std::string> published;
-    bool no_panels = false;
+    bool no_panels = false, mixed_protocols = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -41,6 +41,9 @@ void add_report_command(CLI::App& app, ToolContext&) {
   command->add_option("--published", options->published,
                       "Comparison rows from manifests/published (name or file; repeatable)");
   command->add_flag("--no-panels", options->no_panels, "No pictures in report.html");
+  command->add_flag("--mixed-protocols", options->mixed_protocols,
+                    "Put runs scored under different protocols (disparity cap, iterations, "
+                    "padding, resolution) in one table, each run's printed; refused otherwise");
   command->callback([options] {
     eval::ReportOptions report;
     require_distinct(options->runs, "--runs");
@@ -55,6 +58,7 @@ void add_report_command(CLI::App& app, ToolContext&) {
     for (const std::string& name : options->published)
       report.published.push_back(eval::load_published_table(eval::find_published_table(name)));
     report.panels = !options->no_panels;
+    report.mixed_protocols = options->mixed_protocols;
     const auto catalog = open_existing_catalog(options->db);
     data::ProtectedRoots::of_catalog(*catalog).check_disjoint(options->out, "--out");
     for (const auto& path : eval::write_report(*catalog, report)) std::cout << path.string() << '\n';

@@ -8,6 +8,7 @@
 #include "rose/data/error.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_suite.h"
+#include "rose/eval/evaluation_protocol.h"
 #include "rose/eval/predictor.h"
 
 namespace rose::tools::bench {
@@ -83,6 +84,12 @@ void add_run_command(CLI::App& app, ToolContext& context) {
 
     eval::PredictorOptions predictor_options;
     predictor_options.parameters = parse_parameters(options->params);
+    if (benchmark.suite) {
+      eval::EvaluationProtocol protocol;
+      protocol.iterations = benchmark.suite->iterations;
+      protocol.padding = benchmark.suite->padding;
+      eval::apply_protocol(protocol, options->predictor, predictor_options.parameters);
+    }
     predictor_options.max_disparity = benchmark.scoring.max_disparity;
     predictor_options.device = options->device;
     benchmark.predictor_parameters_json = nlohmann::json(predictor_options.parameters).dump();

@@ -37,17 +37,26 @@ cv::Mat1f OfficialPadding::crop(const torch::Tensor& padded_disparity) const {
 }
 
 Prediction NetworkPredictor::predict(const PredictionInput& input) {
-  const OfficialPadding padding(input.left.rows, input.left.cols);
+  const OfficialPadding padding(input.left.rows, input.left.cols, padding_);
   torch::NoGradGuard no_grad;
   Prediction prediction;
   prediction.disparity = padding.crop(forward_(padding.pad(input.left), padding.pad(input.right)));
   return prediction;
 }
 
+int padding_parameter(ParameterReader& read) {
+  const int padding = read.integer("pad", 32, 32, 1024);
+  if (padding % 32 != 0)
+    throw data::UsageError("pad " + std::to_string(padding) +
+                           ": a multiple of 32 (the networks' stride)");
+  return padding;
+}
+
 std::string network_version(const std::filesystem::path& path, const std::string& weights_hash,
-                            int iterations, const nlohmann::json& config) {
+                            int iterations, const nlohmann::json& config, int padding) {
   return path.filename().string() + " weights:" + weights_hash +
-         " iters:" + std::to_string(iterations) + " " + config.dump();
+         " iters:" + std::to_string(iterations) +
+         (padding == 32 ? std::string() : " pad:" + std::to_string(padding)) + " " + config.dump();
 }
 
 model::WeightsFile read_weights_for(const std::filesystem::path& path, const std::string& network) {

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "predictor_parameters.h"
 #include "rose/eval/predictor.h"
 #include "rose/model/weights_file.h"
 
@@ -39,12 +40,14 @@ class NetworkPredictor final : public Predictor {
       std::function<torch::Tensor(const torch::Tensor& left, const torch::Tensor& right)>;
 
   // `version` from network_version().
+  // `padding`: the multiple the pair is padded to (the official 32, or an evaluation's 64).
   NetworkPredictor(std::string id, std::string version, Forward forward,
-                   data::TrainingExposure exposure = {})
+                   data::TrainingExposure exposure = {}, int padding = 32)
       : id_(std::move(id)),
         version_(std::move(version)),
         forward_(std::move(forward)),
-        exposure_(std::move(exposure)) {}
+        exposure_(std::move(exposure)),
+        padding_(padding) {}
 
   std::string id() const override { return id_; }
   std::string version() const override { return version_; }
@@ -56,11 +59,16 @@ class NetworkPredictor final : public Predictor {
   std::string id_, version_;
   Forward forward_;
   data::TrainingExposure exposure_;
+  int padding_;
 };
 
-// What changes a network's output: the file's name and weights, the iterations, the config.
+// What changes a network's output: the file's name and weights, the iterations, the config, the
+// padding (named when it is not the official 32).
 std::string network_version(const std::filesystem::path& path, const std::string& weights_hash,
-                            int iterations, const nlohmann::json& config);
+                            int iterations, const nlohmann::json& config, int padding = 32);
+
+// The pad parameter of a network predictor: a multiple of 32 (the networks' stride), default 32.
+int padding_parameter(ParameterReader& read);
 
 // The weights of `path` for the network `network` ("raft-stereo", "rose"): a toolkit checkpoint
 // of another network is a UsageError naming the predictor to use.

@@ -24,6 +24,7 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   ParameterReader read("raft-stereo", options.parameters);
   const int iterations = read.integer("iters", 32, 1, 1000);
   const int threads = read.integer("threads", 0, 0, 1024);
+  const int padding = padding_parameter(read);
   nlohmann::json overrides = nlohmann::json::object();
   for (const char* key : kConfigKeys) {
     const std::string value = read.text(key, "");
@@ -48,12 +49,13 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   model::load_state_dict(*network, weights.weights, path.string());
   network->eval();
   const std::string version = network_version(path, model::weights_hash(weights.weights),
-                                              iterations, model::to_json(config));
+                                              iterations, model::to_json(config), padding);
   return std::make_unique<NetworkPredictor>(
       "raft-stereo", version,
       [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
         return network->forward(left, right, iterations, true).disparity()[0][0];
-      });
+      },
+      weights.exposure, padding);
 }
 
 }  // namespace rose::eval

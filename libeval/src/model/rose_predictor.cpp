@@ -49,10 +49,12 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   ParameterReader read("rose", options.parameters);
   const int iterations = read.integer("iters", 32, 1, 1000);
   const int threads = read.integer("threads", 0, 0, 1024);
+  const int padding = padding_parameter(read);
   const std::string variant = read.choice("variant", "", {"", "paper", "released"});
   nlohmann::json overrides = nlohmann::json::object();
   for (const auto& [key, value] : options.parameters)
-    if (key != "iters" && key != "threads" && key != "variant") overrides[key] = read.text(key, "");
+    if (key != "iters" && key != "threads" && key != "variant" && key != "pad")
+      overrides[key] = read.text(key, "");
   read.reject_unused();
   if (options.device == "cuda") throw data::UsageError("rose: this build runs on the CPU only");
   torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
@@ -100,13 +102,14 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   }
   // The report shows the version: what ran, and where the foundation model's weights came from.
   std::string version =
-      network_version(path, model::weights_hash(weights), iterations, model::to_json(config)) +
+      network_version(path, model::weights_hash(weights), iterations, model::to_json(config),
+                      padding) +
       (config.enhancement && !enhance ? " without AFEM" : "");
   if (file.modules && file.modules->contains("backbone"))
     version += " foundation: " + model::describe_provenance(
                                      nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
   return std::make_unique<NetworkPredictor>(
-      "rose", version, test_forward(network.ptr(), iterations, enhance), file.exposure);
+      "rose", version, test_forward(network.ptr(), iterations, enhance), file.exposure, padding);
 }
 
 }  // namespace rose::eval

@@ -13,6 +13,10 @@
 //   dataset: kitti2015          # optional
 //   splits: [training]          # optional (or split: training): the only splits scored
 //   max_disp: 192               # optional
+//   protocol:                   # optional: how network predictors run, what the images are
+//     iterations: 24
+//     padding: 64
+//     resolution: half-size images
 //   columns:                    # table order; title is what the report prints
 //     - {label: clear, title: Clear}
 //     - {label: syn-night, title: Night (synthetic), splits: [training]}
@@ -38,6 +42,10 @@ struct BenchmarkSuite {
   std::optional<std::string> dataset;
   std::vector<std::string> splits;  // empty: every split of the dataset
   std::optional<double> max_disparity;
+  // The rest of its protocol (evaluation_protocol.h): network predictors' iterations and padding,
+  // given to them unless the command line says otherwise, and the resolution, printed.
+  std::optional<int> iterations, padding;
+  std::string resolution;
   std::vector<SuiteColumn> columns;
 };
 

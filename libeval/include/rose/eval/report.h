@@ -21,6 +21,7 @@
 
 #include "rose/data/catalog.h"
 #include "rose/data/training_log.h"
+#include "rose/eval/evaluation_protocol.h"
 #include "rose/eval/metrics.h"
 #include "rose/eval/published_results.h"
 #include "rose/eval/run_results.h"
@@ -35,6 +36,9 @@ struct ReportOptions {
   Region region = Region::kAll;
   std::vector<PublishedTable> published;          // comparison rows
   bool panels = true;                             // pictures in report.html
+  // Put runs scored under different protocols (evaluation_protocol.h) in one table; without it
+  // such a report is a UsageError naming the runs and their protocols.
+  bool mixed_protocols = false;
 };
 
 // The training behind a reported rose:CKPT run, when the checkpoint lies in a rose-train output
@@ -54,6 +58,7 @@ struct ReportModel {
   Aggregation aggregation = Aggregation::kImageMean;
   Region region = Region::kAll;
   std::vector<TrainingCurves> training;           // report.html draws them
+  std::vector<EvaluationProtocol> protocols;      // per run, in the order of `runs`
 };
 
 ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options);

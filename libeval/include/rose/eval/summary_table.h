@@ -29,6 +29,8 @@ struct SummaryTable {
   std::vector<SuiteColumn> columns;
   std::vector<SummaryRow> rows;
   std::string caption;             // says the aggregation, region and what the extra columns are
+  // "Protocol: max disparity 128, 24 iterations, ..." or, for mixed runs, each run's.
+  std::string protocol;
 };
 
 SummaryTable summary_table(const ReportModel& model);

@@ -35,4 +35,7 @@ StateDict read_torch_state_dict(const std::filesystem::path& path);
 // A .ckpt or a torch.save archive. Throws FileError naming the file.
 WeightsFile read_weights_file(const std::filesystem::path& path);
 
+// Whether `path` is a toolkit checkpoint (a LibTorch archive) rather than a torch.save file.
+bool is_toolkit_checkpoint(const std::filesystem::path& path);
+
 }  // namespace rose::model

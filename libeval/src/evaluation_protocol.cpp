@@ -1,0 +1,72 @@
+#include "rose/eval/evaluation_protocol.h"
+
+#include <nlohmann/json.hpp>
+
+#include "rose/eval/run_results.h"
+#include "rose/eval/summary_table.h"
+
+namespace rose::eval {
+
+namespace {
+
+constexpr int kDefaultIterations = 32;  // rose: and raft-stereo:, as the official evaluations
+constexpr int kDefaultPadding = 32;
+
+std::optional<int> recorded_integer(const nlohmann::json& parameters, const char* key,
+                                    int fallback) {
+  if (!parameters.is_object() || !parameters.contains(key)) return fallback;
+  const nlohmann::json& value = parameters[key];
+  try {
+    return value.is_string() ? std::stoi(value.get<std::string>()) : value.get<int>();
+  } catch (const std::exception&) {
+    return fallback;
+  }
+}
+
+}  // namespace
+
+std::string EvaluationProtocol::describe() const {
+  std::string text =
+      max_disparity ? "max disparity " + format_number(*max_disparity, 0) : "no disparity cap";
+  if (iterations) text += ", " + std::to_string(*iterations) + " iterations";
+  if (padding) text += ", padded to a multiple of " + std::to_string(*padding);
+  text += ", " + (resolution.empty() ? std::string("images as indexed") : resolution);
+  return text;
+}
+
+bool scored_alike(const EvaluationProtocol& a, const EvaluationProtocol& b) {
+  const auto agree = [](const std::optional<int>& x, const std::optional<int>& y) {
+    return !x || !y || *x == *y;
+  };
+  return a.max_disparity == b.max_disparity && a.resolution == b.resolution &&
+         agree(a.iterations, b.iterations) && agree(a.padding, b.padding);
+}
+
+bool is_network_predictor(const std::string& predictor_spec) {
+  return predictor_spec.rfind("rose:", 0) == 0 || predictor_spec.rfind("raft-stereo:", 0) == 0;
+}
+
+void apply_protocol(const EvaluationProtocol& suite, const std::string& predictor_spec,
+                    std::map<std::string, std::string>& parameters) {
+  if (!is_network_predictor(predictor_spec)) return;
+  if (suite.iterations) parameters.emplace("iters", std::to_string(*suite.iterations));
+  if (suite.padding) parameters.emplace("pad", std::to_string(*suite.padding));
+}
+
+EvaluationProtocol run_protocol(const RunResults& run) {
+  EvaluationProtocol protocol;
+  protocol.max_disparity = run.max_disparity;
+  const nlohmann::json options = nlohmann::json::parse(run.benchmark.options_json, nullptr, false);
+  if (is_network_predictor(run.benchmark.predictor)) {
+    const nlohmann::json parameters =
+        options.is_object() ? options.value("predictor_parameters", nlohmann::json::object())
+                            : nlohmann::json::object();
+    protocol.iterations = recorded_integer(parameters, "iters", kDefaultIterations);
+    protocol.padding = recorded_integer(parameters, "pad", kDefaultPadding);
+  }
+  if (options.is_object() && options.contains("suite"))
+    protocol.resolution = options["suite"].value("resolution", std::string());
+  return protocol;
+}
+
+}  // namespace rose::eval
