@@ -23,14 +23,18 @@ function(rose_add_executable name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
 endfunction()
 
-# rose_add_test(data_disparity_io SOURCES ... DEPS ...)
-# One GoogleTest binary per subject; each test case is registered with ctest separately.
+# rose_add_test(data_disparity_io SOURCES ... DEPS ... [TIMEOUT seconds])
+# One GoogleTest binary per subject; each test case is registered with ctest separately, with a
+# limit of TIMEOUT seconds (300 unless the subject trains networks end to end).
 function(rose_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   add_executable(${name}_test ${ARG_SOURCES})
   target_compile_options(${name}_test PRIVATE ${ROSE_WARNINGS})
   target_link_libraries(${name}_test PRIVATE ${ARG_DEPS} rose_test_support GTest::gtest_main)
-  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 # rose_add_torch_library(eval_torch SOURCES ... INCLUDES ... DEPS ...)
