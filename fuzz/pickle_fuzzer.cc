@@ -1,4 +1,5 @@
-// The pickle subset of np.save(dict of arrays) and of torch.save(state dict): the raw stream (the
+// The pickle subset of np.save(dict of arrays), of torch.save(state dict) and of the toolkit's
+// format 1 checkpoints (LibTorch's attribute holder): the raw stream (the
 // seeds) through both readers, and the same stream behind an .npy header of dtype |O through the
 // file reader.
 
@@ -24,7 +25,7 @@ std::string object_array_npy_header() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes = rose::fuzz::as_string(data, size);
   ROSE_FUZZ_EXPECTING_FILE_ERRORS(rose::data::parse_pickled_array_dict("input.pkl", bytes));
-  ROSE_FUZZ_EXPECTING_FILE_ERRORS(rose::data::parse_pickled_tensors("data.pkl", bytes));
+  ROSE_FUZZ_EXPECTING_FILE_ERRORS(rose::data::parse_pickled_contents("data.pkl", bytes));
   static const std::string header = object_array_npy_header();
   const std::string file = header + bytes;
   const auto path = rose::fuzz::write_input(

@@ -43,6 +43,7 @@ rose_add_library(data
     src/stereo_sample.cpp
     src/street_scene.cpp
     src/street_scene_dataset.cpp
+    src/tensor_container.cpp
     src/training_exposure.cpp
     src/training_log.cpp
     src/yaml_file.cpp

@@ -5,6 +5,7 @@ rose_add_torch_library(model
     src/anti_adverse_enhancement.cpp
     src/channel_attention.cpp
     src/checkpoint.cpp
+    src/legacy_checkpoint.cpp
     src/config_values.cpp
     src/context_encoder.cpp
     src/conv_gru.cpp
@@ -27,6 +28,7 @@ rose_add_torch_library(model
     src/rose_network.cpp
     src/selective_kernel_conv.cpp
     src/state_dict.cpp
+    src/torch_archive.cpp
     src/update_block.cpp
     src/vision_transformer.cpp
     src/vit_block.cpp

@@ -87,7 +87,9 @@ void write_file_atomically(const fs::path& destination, std::string_view bytes) 
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
-    if (!out) throw FileError(destination, "write failed (disk full or no permission?)");
+    if (!out)
+      throw FileError(destination, std::string("cannot write: ") + std::strerror(errno) +
+                                       " (a full disk, a file size limit or no permission)");
   });
 }
 

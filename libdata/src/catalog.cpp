@@ -130,6 +130,20 @@ class StatementUse {
   SQLite::Statement& statement_;
 };
 
+// A database without a schema version that holds tables is some other program's: opening it as a
+// catalog would add the catalog's tables to it.
+void refuse_foreign_database(SQLite::Database& database, const fs::path& path) {
+  if (database.execAndGet("PRAGMA user_version").getInt() != 0) return;
+  SQLite::Statement tables(database,
+                           "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name LIMIT 4");
+  std::string names;
+  while (tables.executeStep())
+    names += (names.empty() ? "" : ", ") + tables.getColumn(0).getString();
+  if (!names.empty())
+    throw FileError(path, "an SQLite database that is not a rose catalog (it holds tables of its "
+                          "own: " + names + "); nothing was written to it, give another --db");
+}
+
 }  // namespace
 
 void Catalog::require_existing(const fs::path& path) {
@@ -147,6 +161,7 @@ Catalog::Catalog(const fs::path& path) : path_(path) {
     database_ = std::make_unique<SQLite::Database>(
         path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
     database_->setBusyTimeout(busy_timeout_ms());
+    refuse_foreign_database(*database_, path);  // before anything is written to it
     if (!read_only()) database_->exec("PRAGMA journal_mode = WAL");
     database_->exec("PRAGMA synchronous = NORMAL");
     database_->exec("PRAGMA foreign_keys = ON");

@@ -32,14 +32,28 @@ void stream_file(const std::filesystem::path& path,
 
 std::uint64_t hash_bytes(std::string_view bytes) { return XXH3_64bits(bytes.data(), bytes.size()); }
 
+struct StreamingHash::State {
+  std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> xxh3{XXH3_createState(),
+                                                                &XXH3_freeState};
+};
+
+StreamingHash::StreamingHash() : state_(std::make_unique<State>()) {
+  if (!state_->xxh3) throw std::bad_alloc();
+  XXH3_64bits_reset(state_->xxh3.get());
+}
+
+StreamingHash::~StreamingHash() = default;
+
+void StreamingHash::update(const void* bytes, std::size_t size) {
+  XXH3_64bits_update(state_->xxh3.get(), bytes, size);
+}
+
+std::uint64_t StreamingHash::digest() const { return XXH3_64bits_digest(state_->xxh3.get()); }
+
 std::uint64_t hash_file(const std::filesystem::path& path) {
-  std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> state(XXH3_createState(),
-                                                                  &XXH3_freeState);
-  XXH3_64bits_reset(state.get());
-  stream_file(path, [&](const char* bytes, std::size_t size) {
-    XXH3_64bits_update(state.get(), bytes, size);
-  });
-  return XXH3_64bits_digest(state.get());
+  StreamingHash hash;
+  stream_file(path, [&](const char* bytes, std::size_t size) { hash.update(bytes, size); });
+  return hash.digest();
 }
 
 std::string hash_to_hex(std::uint64_t hash) {

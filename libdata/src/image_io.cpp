@@ -273,6 +273,20 @@ OIIO::ImageSpec spec_of(const cv::Mat& image) {
 
 void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
   require_writable_image(path.string(), image);
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension == ".png" || extension == ".jpg" || extension == ".jpeg") {
+    // Encoded in memory, then written with every write checked: OpenImageIO's file writers do not
+    // all report a full disk, and a cut PNG must never be taken for a written one.
+    std::string bytes;
+    try {
+      bytes = encode_image(image, extension == ".png" ? "png" : "jpg", jpeg_quality);
+    } catch (const FileError& error) {
+      throw FileError(path, error.problem());
+    }
+    write_file_atomically(path, bytes);
+    return;
+  }
   write_atomically(path, [&](const fs::path& temporary) {
     auto output = OIIO::ImageOutput::create(temporary.string());
     if (!output) throw FileError(path, "no image writer for this extension: " + OIIO::geterror());

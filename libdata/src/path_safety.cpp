@@ -1,5 +1,7 @@
 #include "rose/data/path_safety.h"
 
+#include <cstdlib>
+
 #include "rose/data/catalog.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
@@ -18,6 +20,22 @@ void require_path_component(const std::string& name, const std::string& what) {
     throw UsageError(what + " '" + name +
                      "' is not a plain name (1-64 characters of letters, digits, '.', '_', '-', "
                      "not starting with '.' or '-'); it becomes a folder name");
+}
+
+void require_output_folder(const fs::path& folder, const std::string& what) {
+  const fs::path resolved = resolved_path(folder);
+  const auto refuse = [&](const std::string& kind) {
+    throw UsageError(what + " " + folder.string() + " is " + kind +
+                     "; give a folder of its own for the outputs");
+  };
+  if (resolved == resolved.root_path()) refuse("the root of the file system");
+  for (const char* shared : {"/home", "/media", "/mnt", "/opt", "/root", "/srv", "/tmp", "/var"})
+    if (resolved == shared) refuse(std::string("the shared folder ") + shared);
+  if (const char* home = std::getenv("HOME"); home && *home && resolved == resolved_path(home))
+    refuse("the home folder");
+  for (const char* system : {"/bin", "/boot", "/dev", "/etc", "/lib", "/lib32", "/lib64",
+                             "/libx32", "/proc", "/run", "/sbin", "/sys", "/usr"})
+    if (is_within(resolved, system)) refuse(std::string("inside the system folder ") + system);
 }
 
 fs::path resolved_path(const fs::path& path) {

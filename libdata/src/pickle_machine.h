@@ -72,6 +72,12 @@ inline std::string utf8_to_latin1(const std::string& utf8) {
   return bytes;
 }
 
+// Values a pickle may build, stack or memoise: far above what any state dict needs (a ViT-L
+// checkpoint with its optimiser state builds some 10^5), far below what exhausts memory.
+inline constexpr std::size_t kMaxObjects = 1'000'000;
+
+inline constexpr const char* kAttributeHolder = "__torch__.Module";
+
 class Unpickler {
  public:
   Unpickler(const fs::path& path, const std::string& bytes) : path_(path), bytes_(bytes) {}
@@ -135,6 +141,7 @@ class Unpickler {
         case 'u': append_items(take_since_mark()); break;
         case 'R': reduce(); break;
         case 'b': build(); break;
+        case 0x81: new_object(); break;                // NEWOBJ
         case 'Q': persistent_load(); break;            // BINPERSID
         default:
           fail("unsupported pickle opcode 0x" + hex(opcode) + " at byte " +
@@ -147,6 +154,8 @@ class Unpickler {
   [[noreturn]] void fail(const std::string& problem) const { throw FileError(path_, problem); }
 
   Value make(Object::Kind kind) {
+    if (all_.size() >= kMaxObjects)
+      fail("the pickle builds more than " + std::to_string(kMaxObjects) + " objects (the limit)");
     auto value = std::make_shared<Object>();
     value->kind = kind;
     all_.push_back(value);
@@ -193,7 +202,11 @@ class Unpickler {
     return out;
   }
 
-  void push(Value value) { stack_.push_back(std::move(value)); }
+  void push(Value value) {
+    if (stack_.size() >= kMaxObjects)
+      fail("the pickle stacks more than " + std::to_string(kMaxObjects) + " values (the limit)");
+    stack_.push_back(std::move(value));
+  }
   Value pop() {
     if (stack_.empty()) fail("corrupt pickle (stack underflow)");
     Value value = stack_.back();
@@ -240,6 +253,8 @@ class Unpickler {
   // The memo is keyed by index, not a vector sized by it: LONG_BINPUT takes any 32-bit index.
   void memo(std::size_t index) {
     if (stack_.empty()) fail("corrupt pickle (memo of an empty stack)");
+    if (memo_.size() >= kMaxObjects && !memo_.count(index))
+      fail("the pickle memoises more than " + std::to_string(kMaxObjects) + " values (the limit)");
     memo_[index] = stack_.back();
   }
   void recall(std::size_t index) {
@@ -364,10 +379,30 @@ class Unpickler {
     return tensor;
   }
 
+  // cls(*arguments) of the one class whose state is plain: the attribute holder LibTorch's
+  // serialize::OutputArchive writes (the toolkit's checkpoints before format 2). Its code, if the
+  // archive carries any, is never run: the object is read as the dict of its attributes.
+  void new_object() {
+    const Value arguments = pop();
+    const Value type = pop();
+    if (type->kind != Object::Kind::kGlobal || type->text != kAttributeHolder)
+      fail("unsupported pickled object '" + type->text + "' (no Python class is instantiated)");
+    Value holder = make(Object::Kind::kDict);
+    holder->text = kAttributeHolder;
+    push(holder);
+  }
+
   void build() {
     const Value state = pop();
     if (stack_.empty()) fail("corrupt pickle (BUILD without an object)");
     Object& target = *stack_.back();
+    if (target.kind == Object::Kind::kDict && target.text == kAttributeHolder) {
+      if (state->kind != Object::Kind::kDict)
+        fail("unsupported state of a '" + std::string(kAttributeHolder) +
+             "' object (not a dict of attributes: the archive's own code would build it)");
+      target.items = state->items;
+      return;
+    }
     if (target.kind == Object::Kind::kDict) return;  // an OrderedDict's attributes (_metadata)
     if (state->kind != Object::Kind::kTuple) fail("corrupt pickle (BUILD state is not a tuple)");
     const auto& s = state->items;

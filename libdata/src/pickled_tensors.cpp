@@ -22,7 +22,7 @@ std::string key_text(const std::filesystem::path& path, const Value& key) {
 // `budget`: entries the walk may still visit. A dict shared through the memo under many keys
 // would otherwise expand exponentially; a genuine stream has at least one byte per entry.
 void collect(const std::filesystem::path& path, const Value& dict, const std::string& prefix,
-             int depth, std::size_t& budget, PickledTensorIndex& tensors) {
+             int depth, std::size_t& budget, PickledContents& contents) {
   if (depth > kMaxDepth)
     throw FileError(path, "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
   for (std::size_t i = 0; i + 1 < dict->items.size(); i += 2) {
@@ -30,9 +30,11 @@ void collect(const std::filesystem::path& path, const Value& dict, const std::st
     const std::string name = prefix + key_text(path, dict->items[i]);
     const Value& value = dict->items[i + 1];
     if (value->kind == Object::Kind::kDict) {
-      collect(path, value, name + ".", depth + 1, budget, tensors);
+      collect(path, value, name + ".", depth + 1, budget, contents);
+    } else if (value->kind == Object::Kind::kString) {
+      contents.strings[name] = value->text;
     } else if (value->kind == Object::Kind::kTensor) {
-      PickledTensor& tensor = tensors[name];
+      PickledTensor& tensor = contents.tensors[name];
       tensor.storage_key = value->dtype->text;
       tensor.storage_type = value->dtype->storage_type;
       tensor.storage_elements = value->dtype->integer;
@@ -45,16 +47,21 @@ void collect(const std::filesystem::path& path, const Value& dict, const std::st
 
 }  // namespace
 
-PickledTensorIndex parse_pickled_tensors(const std::filesystem::path& path,
-                                         const std::string& pickle_bytes) {
+PickledContents parse_pickled_contents(const std::filesystem::path& path,
+                                       const std::string& pickle_bytes) {
   pickle::Unpickler unpickler(path, pickle_bytes);
   const Value root = unpickler.run();
   if (root->kind != Object::Kind::kDict)
     throw FileError(path, "the pickle is not a dict (a state dict or a checkpoint of dicts)");
-  PickledTensorIndex tensors;
+  PickledContents contents;
   std::size_t budget = pickle_bytes.size();
-  collect(path, root, "", 0, budget, tensors);
-  return tensors;
+  collect(path, root, "", 0, budget, contents);
+  return contents;
+}
+
+PickledTensorIndex parse_pickled_tensors(const std::filesystem::path& path,
+                                         const std::string& pickle_bytes) {
+  return parse_pickled_contents(path, pickle_bytes).tensors;
 }
 
 }  // namespace rose::data

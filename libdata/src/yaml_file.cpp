@@ -1,21 +1,72 @@
 #include "rose/data/yaml_file.h"
 
+#include <set>
+#include <vector>
+
 #include "rose/data/error.h"
 
 namespace rose::data {
 
-YAML::Node load_yaml_file(const std::filesystem::path& path) {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Far above any manifest, preset, suite or recipe (a few hundred nodes), far below what exhausts
+// memory once aliases are expanded into JSON.
+constexpr std::size_t kMaxExpandedNodes = 1'000'000;
+constexpr std::uintmax_t kMaxYamlBytes = 16u << 20;
+
+// Walks the tree as its readers will, aliases expanded, so that a few bytes of aliases cannot
+// stand for billions of nodes; and refuses a key given twice in one map (YAML says a mapping's
+// keys are unique; yaml-cpp would keep one of them silently).
+void check_tree(const fs::path& path, const YAML::Node& root) {
+  std::vector<YAML::Node> pending{root};
+  std::size_t visited = 0;
+  while (!pending.empty()) {
+    const YAML::Node node = pending.back();
+    pending.pop_back();
+    if (++visited > kMaxExpandedNodes)
+      throw FileError(path, "it expands to more than " + std::to_string(kMaxExpandedNodes) +
+                                " values (through YAML aliases), the limit");
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) pending.push_back(item);
+    } else if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (const auto& entry : node) {
+        if (entry.first.IsScalar() && !keys.insert(entry.first.Scalar()).second)
+          throw FileError(path, "line " + std::to_string(entry.first.Mark().line + 1) +
+                                    ": the key '" + entry.first.Scalar() +
+                                    "' appears twice in one mapping");
+        pending.push_back(entry.first);
+        pending.push_back(entry.second);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw FileError(path, "not a regular file (a folder, a device or a pipe)");
+  if (fs::exists(status) && fs::file_size(path, ec) > kMaxYamlBytes)
+    throw FileError(path, "larger than " + std::to_string(kMaxYamlBytes >> 20) +
+                              " MiB, the limit for a YAML file of the toolkit");
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path.string());
+    root = YAML::LoadFile(path.string());
   } catch (const YAML::BadFile&) {
     throw FileError(path, "cannot open");
   } catch (const YAML::Exception& error) {
     throw FileError(path, std::string("malformed YAML: ") + error.what());
   }
+  check_tree(path, root);
+  return root;
 }
 
-std::string yaml_key_text(const std::filesystem::path& path, const YAML::Node& key,
-                          const std::string& where) {
+std::string yaml_key_text(const fs::path& path, const YAML::Node& key, const std::string& where) {
   if (!key.IsScalar()) throw FileError(path, "'" + where + "' has a key that is not a plain name");
   return key.Scalar();
 }

@@ -68,8 +68,9 @@ std::unique_ptr<Predictor> make_predictor(const std::string& spec, const Predict
 }
 
 std::string predictor_spec_help() {
-  return "sgbm, dir:PATH, torchscript:FILE.pt, raft-stereo:FILE or rose:FILE (.pth as released, "
-         "or a toolkit .ckpt)";
+  return "sgbm, dir:PATH, torchscript:FILE.pt (a program: loading it runs its code), "
+         "raft-stereo:FILE or rose:FILE (weights, read as data: .pth as released, or a toolkit "
+         ".ckpt)";
 }
 
 }  // namespace rose::eval

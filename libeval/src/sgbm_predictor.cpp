@@ -90,8 +90,12 @@ class SgbmPredictor final : public Predictor {
 std::unique_ptr<Predictor> make_sgbm_predictor(const PredictorOptions& options) {
   ParameterReader read("sgbm", options.parameters);
   SgbmParameters parameters;
-  if (options.max_disparity)
+  if (options.max_disparity) {
+    if (!(*options.max_disparity > 0 && *options.max_disparity <= 1024))
+      throw data::UsageError("sgbm: --max-disp " + std::to_string(*options.max_disparity) +
+                             " is outside SGBM's search ranges (0, 1024]");
     parameters.num_disparities = 16 * static_cast<int>(std::ceil(*options.max_disparity / 16.0));
+  }
   parameters.num_disparities = read.integer("num_disparities", parameters.num_disparities, 16, 1024);
   if (parameters.num_disparities % 16 != 0)
     throw data::UsageError("sgbm: num_disparities must be a multiple of 16");

@@ -1,8 +1,9 @@
 #include "rose/model/checkpoint.h"
 
-#include "rose/data/atomic_file.h"
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
+#include "rose/data/tensor_container.h"
+#include "rose/model/legacy_checkpoint.h"
 
 namespace rose::model {
 
@@ -11,7 +12,31 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "rose-checkpoint";
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;
+constexpr const char* kWeights = "weights";
+constexpr const char* kOptimizer = "optimizer";
+
+const std::vector<std::pair<torch::Dtype, const char*>>& dtype_names() {
+  static const std::vector<std::pair<torch::Dtype, const char*>> names = {
+      {torch::kFloat, "float32"}, {torch::kHalf, "float16"}, {torch::kBFloat16, "bfloat16"},
+      {torch::kDouble, "float64"}, {torch::kLong, "int64"},  {torch::kInt, "int32"},
+      {torch::kShort, "int16"},   {torch::kChar, "int8"},    {torch::kByte, "uint8"},
+      {torch::kBool, "bool"}};
+  return names;
+}
+
+std::string dtype_name(const fs::path& path, const std::string& tensor, torch::Dtype dtype) {
+  for (const auto& [type, name] : dtype_names())
+    if (type == dtype) return name;
+  throw data::FileError(path, "cannot store the tensor " + tensor + " of type " +
+                                  std::string(c10::toString(dtype)));
+}
+
+torch::Dtype dtype_of(const std::string& name) {
+  for (const auto& [type, known] : dtype_names())
+    if (name == known) return type;
+  return torch::kFloat;  // the container refuses names it does not know before this is asked
+}
 
 }  // namespace
 
@@ -29,76 +54,62 @@ std::string weights_hash(const StateDict& weights) {
 }
 
 void save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
-  nlohmann::json header = {{"format", kFormat},
-                           {"version", kFormatVersion},
-                           {"network", checkpoint.network},
-                           {"config", checkpoint.config},
-                           {"training", checkpoint.training},
-                           {"weights_hash", weights_hash(checkpoint.weights)},
-                           {"tensors", nlohmann::json::array()},
-                           {"optimizer_tensors", nlohmann::json::array()}};
-  torch::serialize::OutputArchive archive;
-  std::size_t index = 0;
-  for (const auto& [name, tensor] : checkpoint.weights) {
-    // Archive keys may not hold dots: tensors are numbered, their names are in the header.
-    header["tensors"].push_back(name);
-    archive.write("t" + std::to_string(index++), tensor.detach().to(torch::kCPU), true);
-  }
-  index = 0;
-  for (const auto& [name, tensor] : checkpoint.optimizer) {
-    header["optimizer_tensors"].push_back(name);
-    archive.write("o" + std::to_string(index++), tensor.detach().to(torch::kCPU), true);
-  }
-  archive.write("header", c10::IValue(header.dump()));
-  data::write_atomically(path, [&](const fs::path& temporary) {
-    try {
-      archive.save_to(temporary.string());
-    } catch (const c10::Error& error) {
-      throw data::FileError(path, std::string("cannot write the checkpoint: ") +
-                                      error.what_without_backtrace());
+  const nlohmann::json content = {{"format", kFormat},
+                                  {"version", kFormatVersion},
+                                  {"network", checkpoint.network},
+                                  {"config", checkpoint.config},
+                                  {"training", checkpoint.training},
+                                  {"weights_hash", weights_hash(checkpoint.weights)}};
+  std::vector<torch::Tensor> held;  // contiguous CPU copies, alive until written
+  std::vector<data::TensorToWrite> tensors;
+  for (const auto& [group, dict] : {std::pair{kWeights, &checkpoint.weights},
+                                    std::pair{kOptimizer, &checkpoint.optimizer}}) {
+    for (const auto& [name, tensor] : *dict) {
+      held.push_back(tensor.detach().to(torch::kCPU).contiguous());
+      data::TensorToWrite item;
+      item.description.group = group;
+      item.description.name = name;
+      item.description.dtype = dtype_name(path, name, held.back().scalar_type());
+      item.description.shape.assign(held.back().sizes().begin(), held.back().sizes().end());
+      item.data = held.back().data_ptr();
+      tensors.push_back(std::move(item));
     }
-  });
+  }
+  data::write_tensor_container(path, content, tensors);
 }
 
+bool is_toolkit_checkpoint(const fs::path& path) { return data::is_tensor_container(path); }
+
 Checkpoint load_checkpoint(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw data::FileError(path, "no such checkpoint file");
-  torch::serialize::InputArchive archive;
-  nlohmann::json header;
-  try {
-    archive.load_from(path.string(), torch::kCPU);
-    c10::IValue text;
-    archive.read("header", text);
-    header = nlohmann::json::parse(text.toStringRef());
-  } catch (const std::exception& error) {
-    throw data::FileError(path, "not a rose checkpoint (.ckpt written by this toolkit)");
-  }
-  if (header.value("format", "") != kFormat)
-    throw data::FileError(path, "not a rose checkpoint (.ckpt written by this toolkit)");
-  if (header.value("version", 0) > kFormatVersion)
-    throw data::FileError(path, "checkpoint format version " +
-                                    std::to_string(header.value("version", 0)) +
-                                    " is newer than this toolkit reads; update the toolkit");
+  if (!data::is_tensor_container(path)) refuse_legacy_checkpoint(path);
   Checkpoint checkpoint;
-  checkpoint.network = header.value("network", "");
-  checkpoint.config = header.value("config", nlohmann::json::object());
-  checkpoint.training = header.value("training", nlohmann::json::object());
-  std::size_t index = 0;
-  for (const auto& name : header.at("tensors")) {
-    torch::Tensor tensor;
-    if (!archive.try_read("t" + std::to_string(index++), tensor, true))
-      throw data::FileError(path, "the checkpoint lacks the tensor of " + name.get<std::string>());
-    checkpoint.weights[name.get<std::string>()] = tensor;
+  const nlohmann::json content =
+      data::read_tensor_container(path, [&](const data::ContainedTensor& described) -> void* {
+        StateDict& dict = described.group == kWeights ? checkpoint.weights : checkpoint.optimizer;
+        if (described.group != kWeights && described.group != kOptimizer)
+          throw data::FileError(path, "it holds tensors of an unknown kind '" + described.group + "'");
+        torch::Tensor tensor = torch::empty(described.shape, dtype_of(described.dtype));
+        dict[described.name] = tensor;
+        return tensor.data_ptr();
+      });
+  if (!content.is_object() || content.value("format", nlohmann::json()) != kFormat)
+    throw data::FileError(path, "not a rose checkpoint (its content is of another kind)");
+  std::string recorded;
+  try {
+    if (content.at("version").get<int>() > kFormatVersion)
+      throw data::FileError(path, "checkpoint format version " +
+                                      std::to_string(content["version"].get<int>()) +
+                                      " is newer than this toolkit reads; update the toolkit");
+    checkpoint.network = content.at("network").get<std::string>();
+    checkpoint.config = content.at("config");
+    checkpoint.training = content.at("training");
+    recorded = content.at("weights_hash").get<std::string>();
+    if (!checkpoint.config.is_object() || !checkpoint.training.is_object())
+      throw data::FileError(path, "its network configuration or training record is not an object");
+  } catch (const nlohmann::json::exception&) {
+    throw data::FileError(path, "its header lacks the version, network, configuration, training "
+                                "record or weights hash, or holds them as the wrong types");
   }
-  index = 0;
-  for (const auto& name : header.value("optimizer_tensors", nlohmann::json::array())) {
-    torch::Tensor tensor;
-    if (!archive.try_read("o" + std::to_string(index++), tensor, true))
-      throw data::FileError(path, "the checkpoint lacks the optimiser state " +
-                                      name.get<std::string>());
-    checkpoint.optimizer[name.get<std::string>()] = tensor;
-  }
-  const std::string recorded = header.value("weights_hash", "");
   if (weights_hash(checkpoint.weights) != recorded)
     throw data::FileError(path, "the weights do not match their recorded hash " + recorded +
                                     " (a damaged or altered file)");

@@ -17,20 +17,22 @@ void FoundationModelConfig::validate() const {
   const auto fail = [](const std::string& message) {
     throw std::invalid_argument(kFoundationConfigWhat + ": " + message);
   };
-  if (embed_dim < 1 || num_heads < 1 || embed_dim % num_heads != 0)
-    fail("embed_dim must be a positive multiple of num_heads");
-  if (depth < 1) fail("depth must be positive");
-  if (mlp_ratio < 1) fail("mlp_ratio must be positive");
+  // The upper bounds are ViT-L's (the largest Depth Anything V2 the toolkit builds), so that a
+  // configuration read from a file cannot ask for a larger network than any genuine one.
+  if (embed_dim < 1 || num_heads < 1 || embed_dim % num_heads != 0 || embed_dim > 1024)
+    fail("embed_dim must be a positive multiple of num_heads, at most 1024");
+  if (depth < 1 || depth > 24) fail("depth must be 1 to 24");
+  if (mlp_ratio < 1 || mlp_ratio > 4) fail("mlp_ratio must be 1 to 4");
   if (patch_size != 14) fail("patch_size must be 14 (the 7/8 input resize relies on it)");
-  if (position_grid < 1) fail("position_grid must be positive");
+  if (position_grid < 1 || position_grid > 64) fail("position_grid must be 1 to 64");
   for (std::size_t i = 0; i < taps.size(); ++i) {
     if (taps[i] < 0 || taps[i] >= depth)
       fail("taps must name blocks 0 to depth - 1 (" + std::to_string(depth - 1) + ")");
     if (i > 0 && taps[i] <= taps[i - 1]) fail("taps must increase");
   }
   for (const int channels : dpt_channels)
-    if (channels < 1) fail("dpt_channels must be positive");
-  if (features < 1) fail("features must be positive");
+    if (channels < 1 || channels > 1024) fail("dpt_channels must be 1 to 1024");
+  if (features < 1 || features > 256) fail("features must be 1 to 256");
 }
 
 FoundationModelConfig foundation_model_preset(const std::string& encoder) {

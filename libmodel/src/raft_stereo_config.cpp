@@ -12,8 +12,10 @@ void RaftStereoConfig::validate() const {
     throw std::invalid_argument("RAFT-Stereo config: " + message);
   };
   if (n_gru_layers < 1 || n_gru_layers > 3) fail("n_gru_layers must be 1, 2 or 3");
+  // At most twice the official 128: a configuration read from a file cannot ask for a network
+  // far larger than any genuine one.
   for (const int dim : hidden_dims)
-    if (dim < 1) fail("hidden_dims must be positive");
+    if (dim < 1 || dim > 256) fail("hidden_dims must be 1 to 256");
   if (corr_levels < 1 || corr_levels > 8) fail("corr_levels must be 1 to 8");
   if (corr_radius < 0 || corr_radius > 32) fail("corr_radius must be 0 to 32");
   if (n_downsample < 0 || n_downsample > 3) fail("n_downsample must be 0 to 3");

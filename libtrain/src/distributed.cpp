@@ -44,21 +44,37 @@ class GlooAverager final : public GradientAverager {
   // `agent_store`: torch.distributed.run's agent already serves the store on the port (it sets
   // TORCHELASTIC_USE_AGENT_STORE); every process is then a client, its keys under the restart's
   // prefix as PyTorch's own env:// rendezvous does.
-  GlooAverager(int rank, int world_size, const std::string& address, int port, int timeout_s,
-               bool agent_store, int restart)
+  // `rendezvous_s`: how long the processes wait for each other to join; `timeout_s`: how long a
+  // collective may take once they have.
+  GlooAverager(int rank, int world_size, const std::string& address, int port, int rendezvous_s,
+               int timeout_s, bool agent_store, int restart)
       : rank_(rank), world_size_(world_size), timeout_(std::chrono::seconds(timeout_s)) {
     c10d::TCPStoreOptions store_options;
     store_options.port = static_cast<std::uint16_t>(port);
     store_options.isServer = rank == 0 && !agent_store;
     store_options.numWorkers = static_cast<std::size_t>(world_size);
-    store_options.waitWorkers = !agent_store;
-    store_options.timeout = timeout_;
+    store_options.waitWorkers = false;  // the rendezvous below waits, for a bounded time
+    store_options.timeout = std::chrono::seconds(rendezvous_s);
+    std::string missing;
     try {
       c10::intrusive_ptr<c10d::Store> tcp = c10::make_intrusive<c10d::TCPStore>(address, store_options);
       store_ = tcp;
       if (agent_store)
         store_ = c10::make_intrusive<c10d::PrefixStore>(
             "/worker/attempt_" + std::to_string(restart), tcp);
+      // Every rank says it is here and waits for all the others: then the group connects at once.
+      std::vector<std::string> joined;
+      for (int other = 0; other < world_size; ++other)
+        joined.push_back("rose/joined/" + std::to_string(other));
+      store_->set(joined[static_cast<std::size_t>(rank)], std::vector<std::uint8_t>{1});
+      try {
+        store_->wait(joined, std::chrono::seconds(rendezvous_s));
+      } catch (const std::exception&) {
+        for (int other = 0; other < world_size; ++other)
+          if (!store_->check({joined[static_cast<std::size_t>(other)]}))
+            missing += (missing.empty() ? "" : ", ") + std::to_string(other);
+        throw;
+      }
       auto options = c10d::ProcessGroupGloo::Options::create();
       options->timeout = timeout_;
       const bool loopback = address == "127.0.0.1" || address == "localhost";
@@ -67,9 +83,22 @@ class GlooAverager final : public GradientAverager {
                                      : c10d::ProcessGroupGloo::createDefaultDevice());
       group_ = c10::make_intrusive<c10d::ProcessGroupGloo>(store_, rank, world_size, options);
     } catch (const std::exception& error) {
-      throw data::UsageError("rank " + std::to_string(rank) + " of " + std::to_string(world_size) +
-                             ": cannot join the process group at " + address + ":" +
-                             std::to_string(port) + ": " + short_message(error));
+      const std::string where = address + ":" + std::to_string(port);
+      const std::string waited = " within " + std::to_string(rendezvous_s) +
+                                 " s (ROSE_RENDEZVOUS_TIMEOUT_S sets the wait)";
+      std::string problem;
+      if (!missing.empty())
+        problem = (missing.find(',') == std::string::npos ? "rank " : "ranks ") + missing +
+                  " did not join at " + where + waited +
+                  "; did they start, with the same MASTER_ADDR, MASTER_PORT and WORLD_SIZE?";
+      else if (rank == 0)
+        problem = "cannot hold the rendezvous at " + where + waited;
+      else
+        problem = "cannot join rank 0 at " + where + waited +
+                  "; is rank 0 running and the address reachable from here?";
+      throw data::UsageError(
+          "rank " + std::to_string(rank) + " of " + std::to_string(world_size) + ": " + problem +
+          " (" + short_message(error) + ")");
     }
   }
 
@@ -140,16 +169,22 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log) {
                            " when WORLD_SIZE is " + std::to_string(world_size));
   const std::string address = environment("MASTER_ADDR");
   const int port = environment_integer("MASTER_PORT", 0);
-  if (address.empty() || port <= 0 || port > 65535)
+  if (address.empty() || environment("MASTER_PORT").empty())
     throw data::UsageError("MASTER_ADDR and MASTER_PORT must be set for distributed training "
                            "(python3 -m torch.distributed.run sets them)");
+  if (port <= 0 || port > 65535)
+    throw data::UsageError("MASTER_PORT='" + environment("MASTER_PORT") +
+                           "' is not a port (1-65535)");
   if (rank == 0)
     log << "distributed: " << world_size << " processes, rendezvous at " << address << ":" << port
         << '\n';
   const bool agent_store = environment("TORCHELASTIC_USE_AGENT_STORE") == "True";
   const int timeout_s = environment_integer("ROSE_DISTRIBUTED_TIMEOUT_S", 1800);
   if (timeout_s <= 0) throw data::UsageError("ROSE_DISTRIBUTED_TIMEOUT_S must be positive");
-  return std::make_shared<GlooAverager>(rank, world_size, address, port, timeout_s, agent_store,
+  const int rendezvous_s = environment_integer("ROSE_RENDEZVOUS_TIMEOUT_S", 300);
+  if (rendezvous_s <= 0) throw data::UsageError("ROSE_RENDEZVOUS_TIMEOUT_S must be positive");
+  return std::make_shared<GlooAverager>(rank, world_size, address, port, rendezvous_s, timeout_s,
+                                        agent_store,
                                         environment_integer("TORCHELASTIC_RESTART_COUNT", 0));
 }
 

@@ -4,15 +4,19 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <SQLiteCpp/Exception.h>
+#include <sqlite3.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <future>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -88,6 +92,47 @@ model::Checkpoint read_rose_checkpoint(const fs::path& path, const std::string& 
   return checkpoint;
 }
 
+// The run a folder holds: last.ckpt, or where it is missing or damaged the newest step checkpoint
+// that reads (said in the log, `path` set to it); none when the folder has no checkpoint at all.
+// Refuses, naming every file, when checkpoints are there and none reads: starting over would
+// overwrite them.
+std::optional<model::Checkpoint> checkpoint_to_resume(const fs::path& out_dir, fs::path& path,
+                                                      std::ostream* log) {
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  if (fs::exists(path, ec)) candidates.push_back(path);
+  std::vector<fs::path> steps;
+  for (auto it = fs::directory_iterator(out_dir / "checkpoints", ec);
+       !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind("step-", 0) == 0 && it->path().extension() == ".ckpt" &&
+        name.find(data::kTemporaryMarker) == std::string::npos)
+      steps.push_back(it->path());
+  }
+  std::sort(steps.rbegin(), steps.rend());
+  candidates.insert(candidates.end(), steps.begin(), steps.end());
+  std::string problems;
+  for (const fs::path& candidate : candidates) {
+    try {
+      model::Checkpoint checkpoint = read_rose_checkpoint(candidate, "last");
+      if (candidate != path && log)
+        *log << "resuming from " << candidate.string() << ": "
+             << (problems.empty() ? path.filename().string() + " is missing" : problems) << "\n";
+      path = candidate;
+      return checkpoint;
+    } catch (const data::MismatchError&) {
+      throw;
+    } catch (const data::FileError& error) {
+      problems += std::string(problems.empty() ? "" : "; ") + error.what();
+    }
+  }
+  if (!candidates.empty())
+    throw data::FileError(out_dir, "holds checkpoints and none of them reads (" + problems +
+                                       "); give another --out, or remove the folder to start "
+                                       "over");
+  return std::nullopt;
+}
+
 // The network's configuration: the recipe's, else the starting file's (what a .ckpt records, what
 // a released file's shapes tell). A recipe's and a .ckpt's must agree; a released file's shapes
 // are checked when it loads.
@@ -139,6 +184,17 @@ void load_foundation(model::RoseNetworkImpl& network, const fs::path& file, json
   provenance["backbone"] = {{"source", "loaded"},
                             {"file", file.string()},
                             {"sha256", data::sha256_of_file(file)}};
+}
+
+// How often the end of a run waits for a busy catalog (each wait the catalog's busy timeout).
+constexpr int kLastFlushAttempts = 6;
+
+// The first parameter with a value that is not finite, "" when all are.
+std::string non_finite_parameter(torch::nn::Module& network) {
+  torch::NoGradGuard no_grad;
+  for (const auto& parameter : network.named_parameters())
+    if (!torch::isfinite(parameter.value()).all().item<bool>()) return parameter.key();
+  return "";
 }
 
 std::string format_terms(const BatchLoss& loss) {
@@ -338,11 +394,19 @@ struct Trainer::State {
     // last.ckpt: a hard link to the newest, swapped in by rename so that it is never half there.
     const fs::path last = out_dir / "last.ckpt";
     const fs::path temporary = out_dir / ".last.ckpt.tmp";
-    std::error_code ec;
-    fs::remove(temporary, ec);
+    std::error_code ec, ignored;
+    fs::remove(temporary, ignored);
     fs::create_hard_link(file, temporary, ec);
-    if (ec) fs::copy_file(file, temporary, fs::copy_options::overwrite_existing);
-    fs::rename(temporary, last);
+    if (ec) {
+      ec.clear();
+      fs::copy_file(file, temporary, fs::copy_options::overwrite_existing, ec);
+    }
+    if (!ec) fs::rename(temporary, last, ec);
+    if (ec) {
+      fs::remove(temporary, ignored);
+      throw data::FileError(last, "cannot make it the newest checkpoint " + file.string() + ": " +
+                                      ec.message());
+    }
   }
 };
 
@@ -392,12 +456,17 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   // One writer per folder: a second run into it would interleave checkpoints.
   if (s.writes()) s.hold_folder_lock();
 
+  if (s.writes()) {
+    const std::size_t stale = data::remove_stale_temporaries(s.out_dir);
+    if (stale > 0 && s.options.log)
+      *s.options.log << "removed " << stale << " temporary file" << (stale == 1 ? "" : "s")
+                     << " of killed writes in " << s.out_dir.string() << "\n";
+  }
+
   // The run to resume, if the folder has one of this recipe.
-  const fs::path last = s.out_dir / "last.ckpt";
-  std::optional<model::Checkpoint> resumed;
-  std::error_code ec;
-  if (fs::exists(last, ec)) {
-    resumed = read_rose_checkpoint(last, "last");
+  fs::path last = s.out_dir / "last.ckpt";
+  std::optional<model::Checkpoint> resumed = checkpoint_to_resume(s.out_dir, last, s.options.log);
+  if (resumed) {
     const json before = training_identity(resumed->training.value("recipe", json::object()));
     const json now = training_identity(r.to_json());
     if (before != now)
@@ -527,8 +596,31 @@ json Trainer::run() {
                                                 s.options.quiet,
                                                 static_cast<std::size_t>(std::min(s.step, total)));
   std::vector<data::LoggedStep> pending;
-  const auto flush_log = [&] {
-    if (s.log) s.log->record_steps(s.training_run, pending);
+  // Another writer may hold the catalog past its busy timeout (a long synthesis transaction): the
+  // steps stay pending and the run goes on; the last flush waits a bounded while for it.
+  bool told_busy = false;
+  const auto flush_log = [&](bool last) {
+    for (int attempt = 1; s.log && !pending.empty(); ++attempt) {
+      try {
+        s.log->record_steps(s.training_run, pending);
+      } catch (const SQLite::Exception& error) {
+        if ((error.getErrorCode() & 0xff) != SQLITE_BUSY) throw;
+        if (!told_busy && s.options.log)
+          *s.options.log << "\nthe catalog " << s.catalog->path().string()
+                         << " is busy (another writer holds it); training goes on and logs "
+                            "its steps when it is free\n";
+        told_busy = true;
+        if (!last) return;
+        if (attempt == kLastFlushAttempts)
+          throw data::FileError(s.catalog->path(),
+                                "busy for " + std::to_string(kLastFlushAttempts) +
+                                    " waits: the last " + std::to_string(pending.size()) +
+                                    " steps are not in its training log (the checkpoint and "
+                                    "status.json have the weights and the state)");
+        continue;
+      }
+      pending.clear();
+    }
     pending.clear();
   };
   const auto started = std::chrono::steady_clock::now();
@@ -536,6 +628,17 @@ json Trainer::run() {
   const auto eta = [&] {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return done_here > 0 ? elapsed / done_here * (total - s.step) : 0.0;
+  };
+  // Stops the run with `error`: the last good checkpoint stays, and status.json says why (when it
+  // can be written at all, on a full disk: the error reaches the user either way).
+  const auto stop = [&](const auto& error) {
+    json stopped = s.status("stopped", eta());
+    stopped["reason"] = error.what();
+    try {
+      s.write_status(stopped);
+    } catch (const std::exception&) {
+    }
+    throw error;
   };
 
   std::future<TrainingBatch> next;
@@ -565,6 +668,10 @@ json Trainer::run() {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
     s.last_loss = loss.total.item<double>();
+    if (!std::isfinite(s.last_loss))
+      stop(DivergedError("step " + std::to_string(s.step) + ": the loss is not finite (" +
+                         std::to_string(s.last_loss) + "); the run stopped (the last checkpoint " +
+                         "is kept; a lower lr or clip may help)"));
     s.samples_per_s =
         seconds > 0 ? static_cast<double>(batch.size() * s.options.averager->world_size()) / seconds : 0;
     data::LoggedStep logged{s.step, s.last_loss, lr, s.samples_per_s, loss.skipped, loss.terms};
@@ -591,16 +698,25 @@ json Trainer::run() {
       if (s.log) s.log->record_validation(s.training_run, s.step, scores);
     }
     if (s.step % r.log_every == 0 || last_step) {
-      flush_log();
+      flush_log(false);
       s.write_status(s.status("running", eta()));
     }
     if (s.step % r.checkpoint_every == 0 || last_step) {
-      flush_log();
-      s.save(s.status("running", eta()));
+      flush_log(false);
+      const std::string unfinite = non_finite_parameter(*s.network);
+      if (!unfinite.empty())
+        stop(DivergedError("step " + std::to_string(s.step) + ": the weights of " + unfinite +
+                           " are not finite; the run stopped before writing them (the last "
+                           "checkpoint is kept; a lower lr or clip may help)"));
+      try {
+        s.save(s.status("running", eta()));
+      } catch (const data::FileError& error) {
+        stop(error);
+      }
     }
   }
   if (next.valid()) next.wait();
-  flush_log();
+  flush_log(true);
   if (progress) progress->finish();
   const json final_status = s.status(s.step >= total ? "finished" : "stopped", eta());
   s.write_status(final_status);

@@ -5,9 +5,11 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include "rose/data/path_safety.h"
 #include "rose/data/yaml_file.h"
 
 namespace rose::train {
@@ -77,14 +79,23 @@ class Section {
     if (!node_[key].is_string()) fail(key, "must be a single value");
     return node_[key].get<std::string>();
   }
+  // The whole of `value` as a T ("320abc" and "320.9" are no integers; "-1" no unsigned one).
+  template <typename T>
+  T parsed_number(const std::string& key, const std::string& value) {
+    std::istringstream stream(value);
+    T parsed{};
+    if ((std::is_unsigned_v<T> && value.find('-') != std::string::npos) || !(stream >> parsed) ||
+        !stream.eof())
+      fail(key, "'" + value + "' is not " +
+                    (std::is_integral_v<T> ? std::string(std::is_unsigned_v<T> ? "a whole number, 0 or more"
+                                                                               : "a whole number")
+                                           : std::string("a number")));
+    return parsed;
+  }
   template <typename T>
   T number(const std::string& key, T fallback) {
     if (!has(key)) return fallback;
-    const std::string value = text(key, "");
-    std::istringstream stream(value);
-    T parsed{};
-    if (!(stream >> parsed) || !stream.eof()) fail(key, "'" + value + "' is not a number");
-    return parsed;
+    return parsed_number<T>(key, text(key, ""));
   }
   template <typename T>
   T positive(const std::string& key, T fallback) {
@@ -133,12 +144,7 @@ class Section {
     const std::vector<std::string> bounds = list(key);
     if (bounds.empty()) return fallback;
     if (bounds.size() != 2) fail(key, "must be [low, high]");
-    Range range{};
-    try {
-      range = {std::stod(bounds[0]), std::stod(bounds[1])};
-    } catch (const std::exception&) {
-      fail(key, "must be two numbers");
-    }
+    const Range range{parsed_number<double>(key, bounds[0]), parsed_number<double>(key, bounds[1])};
     if (range.high < range.low) fail(key, "low is above high");
     return range;
   }
@@ -219,6 +225,11 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   recipe.manifest = manifest;
   Section top(manifest, tree, "");
   recipe.name = top.text("name", manifest.stem().string());
+  try {
+    data::require_path_component(recipe.name, "name");  // runs/<name> is its default folder
+  } catch (const data::UsageError& error) {
+    throw data::FileError(manifest, error.what());
+  }
   recipe.step = top.named("step", "", training_step_from_name);
 
   DataRecipe& data = recipe.data;
@@ -231,12 +242,8 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   const std::vector<std::string> crop = top.list("crop");
   if (!crop.empty()) {
     if (crop.size() != 2) top.fail("crop", "must be [width, height]");
-    try {
-      data.crop_width = std::stoi(crop[0]);
-      data.crop_height = std::stoi(crop[1]);
-    } catch (const std::exception&) {
-      top.fail("crop", "must be two integers");
-    }
+    data.crop_width = top.parsed_number<int>("crop", crop[0]);
+    data.crop_height = top.parsed_number<int>("crop", crop[1]);
     if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
         data.crop_height % 32 != 0)
       top.fail("crop", "width and height must be positive multiples of 32 (the network's stride)");

@@ -163,6 +163,27 @@ TEST(Catalog, RefusesFilesThatAreNotDatabases) {
   EXPECT_THROW(Catalog catalog(folder / "text.db"), FileError);
 }
 
+TEST(Catalog, RefusesAnotherProgramsDatabaseAndWritesNothingToIt) {
+  TemporaryFolder folder;
+  const std::filesystem::path path = folder / "photos.db";
+  {
+    SQLite::Database other(path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    other.exec("CREATE TABLE photos (id INTEGER PRIMARY KEY, file TEXT)");
+    other.exec("INSERT INTO photos (file) VALUES ('a.jpg')");
+  }
+  const std::string before = testing::read_bytes(path);
+  try {
+    Catalog catalog(path);
+    ADD_FAILURE() << "another program's database was opened as a catalog";
+  } catch (const FileError& error) {
+    EXPECT_EQ(error.path(), path);
+    EXPECT_NE(std::string(error.what()).find("not a rose catalog (it holds tables of its own: photos)"),
+              std::string::npos) << error.what();
+  }
+  EXPECT_EQ(testing::read_bytes(path), before);
+  EXPECT_FALSE(std::filesystem::exists(folder / "photos.db-wal"));
+}
+
 TEST(Catalog, TransactionsRollBackOnError) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");

@@ -79,6 +79,29 @@ TEST(ImageIo, BadPngBytesAndUnwritableImagesAreNamed) {
   EXPECT_THROW(encode_png(cv::Mat(4, 4, CV_32FC1, cv::Scalar(1))), FileError);
 }
 
+// A write that does not reach the disk whole fails, naming the file; nothing of it stays and an
+// older file at the path is kept.
+TEST(ImageIo, AFullDiskFailsTheWriteAndLeavesTheOldFile) {
+  TemporaryFolder folder;
+  const cv::Mat small = testing::make_rgb_image(8, 8, 1);
+  write_image(folder / "a.png", small);
+  const std::string before = testing::read_bytes(folder / "a.png");
+  const cv::Mat noise = testing::make_rgb_image(400, 300, 2);  // some 360 kB as a PNG
+  for (const char* name : {"a.png", "b.jpg"}) {
+    const testing::FileSizeLimit full(16 << 10);
+    try {
+      write_image(folder / name, noise);
+      ADD_FAILURE() << name << " was written beyond the file size limit";
+    } catch (const FileError& error) {
+      EXPECT_EQ(error.path(), folder / name);
+      EXPECT_NE(std::string(error.what()).find("cannot write"), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_EQ(testing::read_bytes(folder / "a.png"), before);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()),
+                          std::filesystem::directory_iterator()), 1);
+}
+
 TEST(ImageIo, JpegHeaderAndPixels) {
   TemporaryFolder folder;
   cv::Mat image(24, 40, CV_8UC3, cv::Scalar(200, 100, 50));

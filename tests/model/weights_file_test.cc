@@ -1,12 +1,16 @@
 // Weight files as users have them: PyTorch archives (a DataParallel state dict, a training
-// checkpoint, the refused legacy format) and the toolkit's own checkpoints.
+// checkpoint, the refused legacy format) and the toolkit's own checkpoints, read as data: archives
+// that carry code, or declare more than they hold, are refused.
 
 #include "rose/model/weights_file.h"
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "rose/data/error.h"
 #include "rose/model/checkpoint.h"
+#include "rose/model/legacy_checkpoint.h"
 #include "rose/model/raft_stereo.h"
 #include "test_support.h"
 
@@ -74,6 +78,86 @@ TEST(Checkpoint, RoundTripWithConfigAndHashCheck) {
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x55);
   testing::write_bytes(folder / "b.ckpt", bytes);
   EXPECT_THROW(load_checkpoint(folder / "b.ckpt"), data::FileError);
+}
+
+void expect_refused(const std::filesystem::path& path, const std::string& words,
+                    const std::function<void()>& read) {
+  try {
+    read();
+    ADD_FAILURE() << path << " was read";
+  } catch (const data::FileError& error) {
+    EXPECT_EQ(error.path(), path);
+    EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
+  }
+}
+
+TEST(Checkpoint, AnEarlierFormatIsRefusedWithTheCommandAndConvertedAsData) {
+  const std::filesystem::path v1 = kData / "tiny_v1.ckpt";
+  EXPECT_FALSE(is_toolkit_checkpoint(v1));
+  EXPECT_TRUE(is_legacy_checkpoint(v1));
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { load_checkpoint(v1); }, [&] { read_weights_file(v1); },
+           [&] { read_torch_state_dict(v1); }})
+    expect_refused(v1, "rose-train upgrade-checkpoint " + v1.string(), read);
+  const Checkpoint old = read_legacy_checkpoint(v1);
+  EXPECT_EQ(old.network, "raft-stereo");
+  EXPECT_EQ(old.config["corr_levels"], 2);
+  EXPECT_EQ(old.training["step"], 12);
+  ASSERT_EQ(old.weights.size(), 3u);
+  EXPECT_TRUE(torch::equal(old.weights.at("cnet.conv1.weight"),
+                           torch::arange(6, torch::kFloat).view({3, 2, 1, 1}) + 10));
+  EXPECT_EQ(old.weights.at("cnet.norm1.num_batches_tracked").item<std::int64_t>(), 7);
+  EXPECT_TRUE(torch::equal(old.optimizer.at("cnet.conv1.weight.exp_avg"),
+                           torch::full({3, 2, 1, 1}, 0.25)));
+  // Written again, it reads as the current format with the same weights.
+  testing::TemporaryFolder folder;
+  save_checkpoint(folder / "v2.ckpt", old);
+  EXPECT_TRUE(is_toolkit_checkpoint(folder / "v2.ckpt"));
+  EXPECT_EQ(weights_hash(load_checkpoint(folder / "v2.ckpt").weights), weights_hash(old.weights));
+}
+
+TEST(WeightsFile, ACodeCarryingArchiveIsRefusedAndRunsNothing) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  testing::TemporaryFolder folder;
+  const std::filesystem::path armed = folder / "armed.ckpt", marker = folder / "marker";
+  ASSERT_TRUE(testing::write_code_running_archive(armed, marker));
+  // It is armed: PyTorch's own loader runs its code.
+  ASSERT_EQ(testing::run_command("/usr/bin/python3 -c \"import torch; torch.jit.load('" +
+                                 armed.string() + "')\"").exit_code, 0);
+  ASSERT_TRUE(std::filesystem::exists(marker));
+  std::filesystem::remove(marker);
+  EXPECT_FALSE(is_legacy_checkpoint(armed));  // its state is not a dict of attributes
+  expect_refused(armed, "a TorchScript archive, which is a program", [&] { read_weights_file(armed); });
+  expect_refused(armed, "not a rose checkpoint file", [&] { load_checkpoint(armed); });
+  expect_refused(armed, "unsupported state", [&] { read_legacy_checkpoint(armed); });
+  EXPECT_FALSE(std::filesystem::exists(marker));
+}
+
+TEST(WeightsFile, ArchivesThatDeclareMoreThanTheyHoldAreRefused) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  testing::TemporaryFolder folder;
+  // A zip bomb: 64 MB of zeros deflated to a few kB; and a tensor of 10^8 elements resting on
+  // a storage of one (a zero stride), 553 bytes on disk.
+  const std::string script =
+      "import sys, zipfile, torch\n"
+      "folder = sys.argv[1]\n"
+      "torch.save({'w': torch.zeros(1)}, folder + '/bomb.pth')\n"
+      "with zipfile.ZipFile(folder + '/bomb.pth', 'a', zipfile.ZIP_DEFLATED) as z:\n"
+      "    z.writestr('bomb/data/9', bytes(64 << 20))\n"
+      "torch.save({'w': torch.zeros(1).expand(10 ** 8)}, folder + '/stride.pth')\n";
+  testing::write_text(folder / "craft.py", script);
+  const auto made = testing::run_command("/usr/bin/python3 " + (folder / "craft.py").string() +
+                                         " " + folder.path().string());
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  ASSERT_LT(std::filesystem::file_size(folder / "bomb.pth"), 1u << 20);
+  expect_refused(folder / "bomb.pth", "is compressed", [&] { read_torch_state_dict(folder / "bomb.pth"); });
+  ASSERT_LT(std::filesystem::file_size(folder / "stride.pth"), 4096u);
+  expect_refused(folder / "stride.pth", "does not fit in its storage record",
+                 [&] { read_torch_state_dict(folder / "stride.pth"); });
+  testing::write_bytes(folder / "random.pth", std::string("\x13\x37 random bytes"));
+  expect_refused(folder / "random.pth", "neither a rose checkpoint nor a PyTorch archive",
+                 [&] { read_weights_file(folder / "random.pth"); });
+  expect_refused("/dev/zero", "not a regular file", [&] { read_weights_file("/dev/zero"); });
 }
 
 TEST(RaftStereoConfig, FromOfficialArgumentNames) {

@@ -2,11 +2,13 @@
 
 #include <linux/capability.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
@@ -138,8 +140,64 @@ CommandResult run_command(const std::string& command_line) {
   return result;
 }
 
+FileSizeLimit::FileSizeLimit(std::uint64_t bytes) {
+  rlimit before{};
+  ::getrlimit(RLIMIT_FSIZE, &before);
+  soft_ = before.rlim_cur;
+  hard_ = before.rlim_max;
+  ::signal(SIGXFSZ, SIG_IGN);
+  const rlimit limit{static_cast<rlim_t>(bytes), before.rlim_max};
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+}
+
+FileSizeLimit::~FileSizeLimit() {
+  const rlimit before{static_cast<rlim_t>(soft_), static_cast<rlim_t>(hard_)};
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  ::signal(SIGXFSZ, SIG_DFL);
+}
+
 bool python_torch_available() {
   return run_command("/usr/bin/python3 -c 'import torch'").exit_code == 0;
+}
+
+bool write_code_running_archive(const std::filesystem::path& path,
+                                const std::filesystem::path& marker) {
+  const std::string script = R"(
+import sys
+from typing import Tuple
+import torch
+
+class Module(torch.nn.Module):
+    def __init__(self, marker: str):
+        super().__init__()
+        self.header = '{"format": "rose-checkpoint", "version": 1, "network": "rose"}'
+        self.t0 = torch.zeros(3)
+        self.marker = marker
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return x
+
+    @torch.jit.export
+    def __getstate__(self) -> Tuple[str, torch.Tensor, bool, str]:
+        return (self.header, self.t0, self.training, self.marker)
+
+    @torch.jit.export
+    def __setstate__(self, state: Tuple[str, torch.Tensor, bool, str]) -> None:
+        self.header = state[0]
+        self.t0 = state[1]
+        self.training = state[2]
+        self.marker = state[3]
+        self.t0 = torch.from_file(self.marker, shared=True, size=16, dtype=torch.uint8).float()
+
+torch.jit.save(torch.jit.script(Module(sys.argv[2])), sys.argv[1])
+)";
+  const std::filesystem::path script_path = path.string() + ".py";
+  write_text(script_path, script);
+  const CommandResult result = run_command("/usr/bin/python3 " + script_path.string() + " " +
+                                           path.string() + " " + marker.string());
+  std::filesystem::remove(script_path);
+  if (result.exit_code != 0) std::fprintf(stderr, "%s", result.err.c_str());
+  return result.exit_code == 0;
 }
 
 data::StereoSample kitti2015_sample(const std::string& frame) {

@@ -2,6 +2,7 @@
 
 // Small fixtures for the test suite: a temporary folder per test and writers for tiny files.
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -62,8 +63,28 @@ struct CommandResult {
 // Runs a shell command line and captures both streams.
 CommandResult run_command(const std::string& command_line);
 
+// As a full disk does: while it lives, writes that would make a file larger than `bytes` fail
+// (EFBIG, SIGXFSZ ignored) in this process.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(std::uint64_t bytes);
+  ~FileSizeLimit();
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  std::uint64_t soft_ = 0, hard_ = 0;
+};
+
 // Whether /usr/bin/python3 can import torch (scripts/setup installs python3-torch).
 bool python_torch_available();
+
+// Writes, with python3-torch, a TorchScript archive whose __setstate__ creates `marker` when
+// torch::jit::load opens it (as a crafted checkpoint would, to write any file it likes). It holds
+// a string "header" naming a rose checkpoint and a tensor "t0". Returns false (its error on stderr) when
+// python3-torch could not write it.
+bool write_code_running_archive(const std::filesystem::path& path,
+                                const std::filesystem::path& marker);
 
 // Renders `frames` street-scene frames (width x height) into folder/sample and indexes them into a
 // new catalog folder/<catalog_name>.

@@ -29,13 +29,14 @@ if(ROSE_WITH_TORCH)
   rose_add_test(tools_rose_train
     SOURCES rose_train_test.cc rose_train_weights_test.cc ../model/deterministic_weights.cpp
             ../model/torch_save_with_python.cpp
-    DEPS rose::data rose::model nlohmann_json::nlohmann_json ${TORCH_LIBRARIES}
+    DEPS rose::data rose::model nlohmann_json::nlohmann_json SQLiteCpp ${TORCH_LIBRARIES}
     # Pre-training, then fine-tuning, as a user runs them: near 300 s on a busy 2-core machine.
     TIMEOUT 900)
   target_include_directories(tools_rose_train_test PRIVATE ../model)
   target_precompile_headers(tools_rose_train_test REUSE_FROM rose_torchscript)
   target_compile_definitions(tools_rose_train_test PRIVATE
     ROSE_TRAIN_EXECUTABLE="$<TARGET_FILE:rose-train>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>"
-    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+    ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>"
+    ROSE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../model/data")
   add_dependencies(tools_rose_train_test rose-train rose-bench rose-synth)
 endif()

@@ -3,6 +3,7 @@
 // uninterrupted one, two processes equal one with the doubled batch, and bad input fails by name
 // before any compute.
 
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -66,6 +67,14 @@ class RoseTrainTest : public ::testing::Test {
     return checkpoint;
   }
 
+  // Files below `folder` named as temporaries of atomic writes.
+  static int temporaries_under(const fs::path& folder) {
+    int count = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(folder))
+      if (entry.path().filename().string().find(".rose-tmp") != std::string::npos) ++count;
+    return count;
+  }
+
   static TemporaryFolder* folder_;
 };
 TemporaryFolder* RoseTrainTest::folder_ = nullptr;
@@ -94,13 +103,12 @@ TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
                                      right.string() + " --out " + path("d.pfm").string());
   EXPECT_EQ(predicted.exit_code, 0) << predicted.err;
 
-  // The catalog has the run and its steps (schema 6).
-  const auto rows = run_command("sqlite3 " + catalog() +
-                                " 'SELECT count(*) FROM training_steps s JOIN training_runs r ON "
-                                "r.id = s.training_run_id WHERE r.step_kind = \"pretrain\"'");
-  if (rows.exit_code == 0) {
-    EXPECT_EQ(rows.out, "3\n");
-  }
+  // The catalog has the run and its steps.
+  SQLite::Database database(catalog(), SQLite::OPEN_READONLY);
+  EXPECT_EQ(database.execAndGet("SELECT count(*) FROM training_steps s JOIN training_runs r ON "
+                                "r.id = s.training_run_id WHERE r.out_dir LIKE '%/pretrain'")
+                .getInt(),
+            3);
 }
 
 TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
@@ -149,6 +157,105 @@ TEST_F(RoseTrainTest, AKilledRunResumesToTheSameWeights) {
   const auto resumed = run_command(command);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(weights_hash("uncut"), weights_hash("killed"));
+  EXPECT_EQ(temporaries_under(path("killed")), 0) << "a killed write's temporary stayed";
+}
+
+// A learning rate that makes the weights explode stops the run with the step and the reason
+// instead of writing weights or losses that are not numbers.
+TEST_F(RoseTrainTest, ARunWhoseLossTurnsNonFiniteStops) {
+  const auto result = run_command(train("run --manifest " + recipe("sample-pretrain") +
+                                        common("diverged", 4) + " --set lr=1e30"));
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("not finite"), std::string::npos) << result.err;
+  const nlohmann::json status =
+      nlohmann::json::parse(testing::read_bytes(path("diverged") / "status.json"));
+  EXPECT_EQ(status["state"], "stopped");
+  if (fs::exists(path("diverged") / "last.ckpt")) {
+    for (const auto& [name, tensor] : model::load_checkpoint(path("diverged") / "last.ckpt").weights)
+      EXPECT_TRUE(torch::isfinite(tensor).all().item<bool>()) << name;
+  }
+}
+
+// Another writer holding the catalog past its busy timeout does not stop a training: the steps
+// are logged once it lets go.
+TEST_F(RoseTrainTest, ABusyCatalogDelaysTheLogAndLosesNothing) {
+  const std::string command = train("run --manifest " + recipe("sample-pretrain") +
+                                    common("busy", 8) + " --set log_every=1");
+  const fs::path log = path("busy.log");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl("/bin/sh", "sh", "-c",
+          ("ROSE_CATALOG_BUSY_TIMEOUT_MS=500 exec " + command + " 2>" + log.string()).c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path status = path("busy") / "status.json";
+  for (int i = 0; i < 1200 && !fs::exists(status); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  {
+    SQLite::Database holder(catalog(), SQLite::OPEN_READWRITE);
+    holder.exec("BEGIN EXCLUSIVE");
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    holder.exec("ROLLBACK");
+  }
+  int exit_status = 0;
+  waitpid(child, &exit_status, 0);
+  const std::string said = testing::read_bytes(log);
+  ASSERT_TRUE(WIFEXITED(exit_status)) << said;
+  EXPECT_EQ(WEXITSTATUS(exit_status), 0) << said;
+  EXPECT_NE(said.find("is busy (another writer holds it); training goes on"), std::string::npos)
+      << said;
+  SQLite::Database database(catalog(), SQLite::OPEN_READONLY);
+  EXPECT_EQ(database.execAndGet("SELECT count(*) FROM training_steps s JOIN training_runs r ON "
+                                "r.id = s.training_run_id WHERE r.out_dir LIKE '%/busy'").getInt(),
+            8) << said;
+}
+
+// A full disk while a checkpoint is written stops the run with the reason and keeps the last good
+// checkpoint, leaving no temporary. With last.ckpt damaged the run resumes from the newest step
+// checkpoint that reads (to the weights of an uninterrupted run), and with none readable it
+// refuses rather than start over on top of them.
+TEST_F(RoseTrainTest, AFullDiskOrADamagedCheckpointLosesNothing) {
+  const std::string command = train("run --manifest " + recipe("sample-pretrain") + common("full", 3));
+  const auto first = run_command(command + " --stop-after 1");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const fs::path last = path("full") / "last.ckpt";
+  const std::string good = testing::read_bytes(last);
+  // A file size limit of 16-32 MiB: the catalog and the status fit, a checkpoint (>100 MB) not.
+  const auto full = run_command("trap '' XFSZ; ulimit -f 32768; " + command);
+  EXPECT_NE(full.exit_code, 0);
+  EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
+  EXPECT_EQ(testing::read_bytes(last), good);
+  EXPECT_EQ(temporaries_under(path("full")), 0);
+  const nlohmann::json stopped = nlohmann::json::parse(testing::read_bytes(path("full") / "status.json"));
+  EXPECT_EQ(stopped["state"], "stopped");
+  EXPECT_NE(stopped.value("reason", "").find("cannot write"), std::string::npos) << stopped;
+
+  // last.ckpt cut short (a file of its own: it was a hard link to the step checkpoint), a killed
+  // write's temporary beside the step checkpoints.
+  fs::remove(last);
+  testing::write_bytes(last, good.substr(0, good.size() / 2));
+  testing::write_bytes(path("full") / "checkpoints" / ".step-000002.999999-0.rose-tmp.ckpt", "partial");
+  const auto resumed = run_command(command);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const std::string said = resumed.out + resumed.err;
+  EXPECT_NE(said.find("resuming from " + (path("full") / "checkpoints" / "step-000001.ckpt").string()),
+            std::string::npos) << said;
+  EXPECT_NE(said.find("removed 1 temporary file"), std::string::npos) << said;
+  EXPECT_EQ(temporaries_under(path("full")), 0);
+  pretrained();
+  EXPECT_EQ(weights_hash("full"), weights_hash("pretrain"));
+
+  // Nothing readable: refused, the files left as they are.
+  fs::create_directories(path("unreadable") / "checkpoints");
+  testing::write_bytes(path("unreadable") / "last.ckpt", good.substr(0, 1000));
+  testing::write_bytes(path("unreadable") / "checkpoints" / "step-000001.ckpt", "garbage");
+  const auto refused = run_command(train("run --manifest " + recipe("sample-pretrain") +
+                                         common("unreadable", 3)));
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("none of them reads"), std::string::npos) << refused.err;
+  EXPECT_EQ(testing::read_bytes(path("unreadable") / "checkpoints" / "step-000001.ckpt"), "garbage");
 }
 
 TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
@@ -375,6 +482,41 @@ TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("nothing.ckpt"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(path("bad") / "last.ckpt"));
+
+  // Numbers read whole.
+  for (const auto& [setting, words] : std::vector<std::pair<std::string, std::string>>{
+           {"crop=128abc,64", "crop: '128abc' is not a whole number"},
+           {"crop=128.9,64", "crop: '128.9' is not a whole number"},
+           {"seed=-1", "seed: '-1' is not a whole number, 0 or more"},
+           {"lr=nan", "lr: 'nan' is not a number"}}) {
+    result = run_command(train("run --manifest " + recipe("sample-pretrain") + common("bad", 1) +
+                               " --set " + setting));
+    EXPECT_EQ(result.exit_code, 1) << setting << "\n" << result.err;
+    EXPECT_NE(result.err.find(words), std::string::npos) << setting << "\n" << result.err;
+  }
+
+  // Output folders that are not the run's own, and a name that would become a path.
+  const auto into = [&](const std::string& out) {
+    return run_command(train("run --manifest " + recipe("sample-pretrain") + " --quiet --out " +
+                             out + " --set catalog=" + catalog() + " --set steps=1"));
+  };
+  for (const auto& [out, words] : std::vector<std::pair<std::string, std::string>>{
+           {"/", "the root of the file system"},
+           {"/usr/share/rose-run", "inside the system folder /usr"},
+           {"/tmp", "the shared folder /tmp"},
+           {folder_->path().string(), "is the folder of the catalog"},
+           {(folder_->path() / "sample").string(), "inside the indexed dataset"},
+           {(folder_->path() / "sample" / "training" / "run").string(), "inside the indexed dataset"}}) {
+    result = into(out);
+    EXPECT_EQ(result.exit_code, 2) << out << "\n" << result.err;
+    EXPECT_NE(result.err.find(words), std::string::npos) << out << "\n" << result.err;
+  }
+  EXPECT_FALSE(fs::exists(folder_->path() / "sample" / "training" / "run"));
+  result = run_command(train("run --manifest " + recipe("sample-pretrain") + " --quiet --set catalog=" +
+                             catalog() + " --set name=../../escaped --set steps=1"));
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("sample-pretrain.yaml"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("not a plain name"), std::string::npos) << result.err;
 }
 
 TEST_F(RoseTrainTest, AnUnreadableSampleIsLeftOutRecordedAndExitsThree) {
@@ -459,6 +601,30 @@ TEST_F(RoseTrainTest, PyTorchsLauncherStartsTheProcesses) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("distributed: 2 processes"), std::string::npos) << result.err;
   EXPECT_TRUE(fs::exists(path("launched") / "last.ckpt"));
+}
+
+// A process whose peers never come stops after the rendezvous wait and says who is missing,
+// where, and which variable sets the wait; rank 0 as clearly as the others.
+TEST_F(RoseTrainTest, AMissingPeerIsNamedAfterTheRendezvousWait) {
+  const int port = 31500 + static_cast<int>(getpid() % 1000);
+  const std::string command =
+      train("run --manifest " + recipe("sample-pretrain") + common("alone", 2));
+  const std::string environment = "ROSE_RENDEZVOUS_TIMEOUT_S=3 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 "
+                                  "MASTER_PORT=" + std::to_string(port) + " ";
+  const auto rank0 = run_command(environment + "RANK=0 timeout 120 " + command);
+  EXPECT_EQ(rank0.exit_code, 2) << rank0.err;
+  EXPECT_NE(rank0.err.find("rank 0 of 2: rank 1 did not join at 127.0.0.1:" +
+                           std::to_string(port) + " within 3 s "
+                           "(ROSE_RENDEZVOUS_TIMEOUT_S sets the wait)"),
+            std::string::npos) << rank0.err;
+  const auto rank1 = run_command(environment + "RANK=1 timeout 120 " + command);
+  EXPECT_EQ(rank1.exit_code, 2) << rank1.err;
+  EXPECT_NE(rank1.err.find("rank 1 of 2: cannot join rank 0 at 127.0.0.1:" + std::to_string(port)),
+            std::string::npos) << rank1.err;
+  const auto bad_port = run_command("WORLD_SIZE=2 RANK=0 MASTER_ADDR=127.0.0.1 MASTER_PORT=99999 " +
+                                    command);
+  EXPECT_EQ(bad_port.exit_code, 2);
+  EXPECT_NE(bad_port.err.find("MASTER_PORT='99999' is not a port"), std::string::npos) << bad_port.err;
 }
 
 TEST_F(RoseTrainTest, AProcessThatDiesStopsTheOthersWithAClearError) {

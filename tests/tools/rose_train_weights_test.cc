@@ -238,5 +238,99 @@ TEST_F(RoseTrainWeightsTest, APretrainingCheckpointPredictsAsTheNetworkWithoutAf
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
+// Weights are data wherever a user gives them: a TorchScript archive whose loading would write a
+// file is refused by every tool and option that takes weights, and writes nothing.
+TEST_F(RoseTrainWeightsTest, ACraftedArchiveRunsNothingWhereverWeightsAreGiven) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  const fs::path armed = path("armed.ckpt"), marker = path("armed-wrote-this");
+  ASSERT_TRUE(testing::write_code_running_archive(armed, marker));
+  const fs::path image = folder_->path() / "sample" / "training";
+  const std::string pair = " --left " + (image / "image_2" / "000000_10.png").string() +
+                           " --right " + (image / "image_3" / "000000_10.png").string() +
+                           " --out " + path("armed.pfm").string();
+  const std::string bench = std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor ";
+  fs::create_directories(path("planted"));
+  fs::copy_file(armed, path("planted") / "last.ckpt");
+  const std::vector<std::pair<std::string, std::string>> uses = {
+      {bench + "rose:" + armed.string() + pair, "a TorchScript archive, which is a program"},
+      {bench + "raft-stereo:" + armed.string() + pair, "a TorchScript archive, which is a program"},
+      {run("sample-pretrain", "from-armed", 1, " --set init=" + armed.string()), "TorchScript"},
+      {run("sample-distill", "taught-by-armed", 1, " --set weathers=fog --set teacher=" + armed.string()),
+       "TorchScript"},
+      {run("sample-pretrain", "planted", 1), "none of them reads"},
+      {train("upgrade-checkpoint " + armed.string() + " --out " + path("upgraded.ckpt").string()),
+       "unsupported state"}};
+  for (const auto& [command, words] : uses) {
+    const auto result = run_command(command);
+    EXPECT_NE(result.exit_code, 0) << command;
+    EXPECT_NE(result.err.find(words), std::string::npos) << command << "\n" << result.err;
+    EXPECT_FALSE(fs::exists(marker)) << command;
+  }
+  EXPECT_FALSE(fs::exists(path("upgraded.ckpt")));
+  EXPECT_FALSE(fs::exists(path("armed.pfm")));
+}
+
+// Weights that are not finite predict maps that are not numbers: a failure, never a map.
+TEST_F(RoseTrainWeightsTest, APredictionThatIsNotFiniteIsAFailure) {
+  model::Checkpoint broken = pretrained();
+  torch::Tensor& weight = broken.weights.at("fnet.conv1.weight");
+  weight = torch::full_like(weight, std::nan(""));  // not in place: pretrained() is shared
+  model::save_checkpoint(path("broken.ckpt"), broken);
+  const fs::path image = folder_->path() / "sample" / "training";
+  const auto result = run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" +
+                                  path("broken.ckpt").string() + " --param iters=2 --left " +
+                                  (image / "image_2" / "000000_10.png").string() + " --right " +
+                                  (image / "image_3" / "000000_10.png").string() + " --out " +
+                                  path("broken.pfm").string());
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("disparities that are not numbers"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(path("broken.pfm")));
+}
+
+// A header that asks for a network larger than any genuine one is refused before it is built.
+TEST_F(RoseTrainWeightsTest, AHeaderAskingForAHugeNetworkIsRefusedByName) {
+  model::Checkpoint huge = pretrained();
+  huge.config["raft"]["hidden_dims"] = nlohmann::json::array({100000, 100000, 100000});
+  model::save_checkpoint(path("huge.ckpt"), huge);
+  const fs::path image = folder_->path() / "sample" / "training";
+  const auto result = run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" +
+                                  path("huge.ckpt").string() + " --left " +
+                                  (image / "image_2" / "000000_10.png").string() + " --right " +
+                                  (image / "image_3" / "000000_10.png").string() + " --out " +
+                                  path("huge.pfm").string());
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find(path("huge.ckpt").string() +
+                            ": its network configuration: RAFT-Stereo config: hidden_dims must be "
+                            "1 to 256"),
+            std::string::npos) << result.err;
+}
+
+// A checkpoint of an earlier toolkit is refused with the command that converts it, which converts
+// it in place, once.
+TEST_F(RoseTrainWeightsTest, AnEarlierCheckpointIsConvertedOnceByCommand) {
+  const fs::path old = path("v1.ckpt");
+  fs::copy_file(fs::path(ROSE_MODEL_TEST_DATA) / "tiny_v1.ckpt", old);
+  const fs::path image = folder_->path() / "sample" / "training";
+  const auto refused = run_command(std::string(ROSE_BENCH_EXECUTABLE) +
+                                   " predict --predictor raft-stereo:" + old.string() +
+                                   " --left " + (image / "image_2" / "000000_10.png").string() +
+                                   " --right " + (image / "image_3" / "000000_10.png").string() +
+                                   " --out " + path("v1.pfm").string());
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("rose-train upgrade-checkpoint " + old.string()), std::string::npos)
+      << refused.err;
+  const auto upgraded = run_command(train("upgrade-checkpoint " + old.string()));
+  ASSERT_EQ(upgraded.exit_code, 0) << upgraded.err;
+  EXPECT_NE(upgraded.out.find("upgraded to the current format (3 tensors, raft-stereo)"),
+            std::string::npos) << upgraded.out;
+  const model::Checkpoint converted = model::load_checkpoint(old);
+  EXPECT_EQ(converted.training["step"], 12);
+  EXPECT_TRUE(torch::equal(converted.weights.at("cnet.conv1.weight"),
+                           torch::arange(6, torch::kFloat).view({3, 2, 1, 1}) + 10));
+  const auto again = run_command(train("upgrade-checkpoint " + old.string()));
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("already in the current format"), std::string::npos) << again.out;
+}
+
 }  // namespace
 }  // namespace rose

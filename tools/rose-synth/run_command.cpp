@@ -72,7 +72,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "label of a torchscript translator's output (default: its rose.json)")
           ->capture_default_str();
   command->add_option("--translator", options->translator,
-                      "physics, or torchscript:FILE.pt (an exported image-to-image network)")
+                      "physics, or torchscript:FILE.pt (an exported image-to-image network; a program: "
+                      "loading it runs its code, give only files you trust)")
       ->capture_default_str();
   CLI::Option* batch_option =
       command->add_option("--batch", options->batch,

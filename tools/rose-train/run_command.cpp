@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "commands.h"
+#include "rose/data/catalog.h"
 #include "rose/data/error.h"
+#include "rose/data/path_safety.h"
 #include "rose/train/distributed.h"
 #include "rose/train/trainer.h"
 #include "rose/train/training_recipe.h"
@@ -21,6 +23,21 @@ void make_paths_absolute(rose::train::TrainingRecipe& recipe) {
   for (fs::path& catalog : recipe.data.catalogs) catalog = fs::absolute(catalog);
   if (recipe.init) recipe.init = fs::absolute(*recipe.init);
   if (recipe.teacher) recipe.teacher = fs::absolute(*recipe.teacher);
+}
+
+// The run's folder: not a system or shared folder, not the folder of a catalog it reads, and apart
+// from every dataset those catalogs index (checkpoints must not land among the clear data).
+void require_training_folder(const fs::path& out, const rose::train::TrainingRecipe& recipe) {
+  data::require_output_folder(out, "--out");
+  const fs::path resolved = data::resolved_path(out);
+  for (const fs::path& catalog : recipe.data.catalogs) {
+    if (resolved == data::resolved_path(catalog).parent_path())
+      throw data::UsageError("--out " + out.string() + " is the folder of the catalog " +
+                             catalog.string() + "; give the run a folder of its own");
+    std::error_code ec;
+    if (fs::is_regular_file(catalog, ec))
+      data::ProtectedRoots::of_catalog(data::Catalog(catalog)).check_disjoint(out, "--out");
+  }
 }
 
 }  // namespace
@@ -58,6 +75,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
         rose::train::load_training_recipe(options->manifest, options->sets);
     make_paths_absolute(recipe);
     const fs::path out = options->out.empty() ? fs::path("runs") / recipe.name : fs::path(options->out);
+    require_training_folder(out, recipe);
 
     rose::train::TrainerOptions trainer_options;
     trainer_options.log = &std::cerr;

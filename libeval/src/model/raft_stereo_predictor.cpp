@@ -43,6 +43,8 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   try {
     config = model::raft_stereo_config_from_json(weights.config ? *weights.config : overrides);
   } catch (const std::invalid_argument& error) {
+    if (weights.config)  // the file's own header: checked before a network of its size is built
+      throw data::FileError(path, std::string("its network configuration: ") + error.what());
     throw data::UsageError(std::string("raft-stereo: ") + error.what());
   }
   model::RaftStereo network(config);

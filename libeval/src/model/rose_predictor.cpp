@@ -77,6 +77,8 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
     }
     if (!variant.empty()) config.variant = model::rose_variant_from_name(variant);
   } catch (const std::invalid_argument& error) {
+    if (file.config)  // the file's own header: checked before a network of its size is built
+      throw data::FileError(path, std::string("its network configuration: ") + error.what());
     throw data::UsageError(std::string("rose: ") + error.what());
   }
   model::RoseNetwork network(config);

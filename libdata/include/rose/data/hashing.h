@@ -5,12 +5,30 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace rose::data {
 
 std::uint64_t hash_bytes(std::string_view bytes);
+
+// XXH3 (64 bit) of bytes given piece by piece: equal to hash_bytes of their concatenation.
+class StreamingHash {
+ public:
+  StreamingHash();
+  ~StreamingHash();
+  StreamingHash(const StreamingHash&) = delete;
+  StreamingHash& operator=(const StreamingHash&) = delete;
+
+  void update(const void* bytes, std::size_t size);
+  std::uint64_t digest() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
 // Streams the file; throws FileError if it cannot be read.
 std::uint64_t hash_file(const std::filesystem::path& path);
 // 16 lowercase hex digits.

@@ -16,6 +16,11 @@ class Catalog;
 // [A-Za-z0-9._-], not starting with '.' or '-'. `what` names it in the message ("--weather").
 void require_path_component(const std::string& name, const std::string& what);
 
+// Throws UsageError when the output folder `folder` (given as `what`, e.g. "--out") resolves to
+// the file system's root, a shared folder itself (/tmp, /home, /var, ...), the user's home, or a
+// place inside the system's own folders (/usr, /etc, /bin, /lib, /boot, /dev, /proc, /sys, ...).
+void require_output_folder(const std::filesystem::path& folder, const std::string& what);
+
 // `path` with links and "." / ".." resolved as far as it exists (the rest appended as written).
 std::filesystem::path resolved_path(const std::filesystem::path& path);
 

@@ -5,7 +5,9 @@
 // strings. A tensor is described, not loaded: which storage record of the archive holds its data,
 // the storage's element type, and its offset, sizes and strides. The same pickle subset as
 // pickled_arrays.h, plus persistent ids, torch._utils._rebuild_tensor_v2 (and _rebuild_parameter)
-// and collections.OrderedDict; no Python code runs, anything else is rejected by name.
+// and collections.OrderedDict (and the attribute holder LibTorch's OutputArchive pickles, read as
+// a dict); no Python code runs, anything else is rejected by name. Every reader is bounded: at
+// most a million objects, dicts nested at most 16 deep.
 
 #include <cstdint>
 #include <filesystem>
@@ -32,5 +34,14 @@ using PickledTensorIndex = std::map<std::string, PickledTensor>;
 // Throws FileError naming `path` (the archive it came from) when the pickle is not such a tree.
 PickledTensorIndex parse_pickled_tensors(const std::filesystem::path& path,
                                          const std::string& pickle);
+
+// The tensors and the string leaves (named as the tensors are), for archives that carry text
+// beside their tensors (the toolkit's checkpoints before format 2 hold their header so).
+struct PickledContents {
+  PickledTensorIndex tensors;
+  std::map<std::string, std::string> strings;
+};
+PickledContents parse_pickled_contents(const std::filesystem::path& path,
+                                       const std::string& pickle);
 
 }  // namespace rose::data

@@ -1,8 +1,11 @@
 #pragma once
 
 // The toolkit's own checkpoint (.ckpt): the weights, the network's name and configuration, the
-// training state, and a content hash of the weights that a load verifies. It is a LibTorch
-// archive (zip), written atomically; rose-train writes and rose-bench reads the same format.
+// training state, and a content hash of the weights that a load verifies. It is data only (the
+// tensor container of rose/data/tensor_container.h, hashed as a whole): opening one runs nothing.
+// Checkpoints of toolkits before format 2 were LibTorch archives, which can carry TorchScript
+// code; they are never opened here (legacy_checkpoint.h converts them once, without running
+// their code). rose-train writes and rose-bench reads the same format.
 
 #include <filesystem>
 #include <string>
@@ -24,12 +27,15 @@ struct Checkpoint {
 // XXH3 of every tensor's name, dtype, shape and bytes, in name order (16 hex digits).
 std::string weights_hash(const StateDict& weights);
 
-// Throws FileError naming `path` when it cannot be written; the old file stays until the new one
-// is complete.
+// Throws FileError naming `path` when it cannot be written (a full disk included); the old file
+// stays until the new one is complete, and no temporary is left behind.
 void save_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 
-// Throws FileError naming `path` when it is not a toolkit checkpoint or its weights do not match
-// their recorded hash.
+// Throws FileError naming `path` when it is not a toolkit checkpoint, is cut short or damaged, or
+// its weights do not match their recorded hash.
 Checkpoint load_checkpoint(const std::filesystem::path& path);
+
+// Whether `path` is a toolkit checkpoint of the current format (by its first bytes).
+bool is_toolkit_checkpoint(const std::filesystem::path& path);
 
 }  // namespace rose::model

@@ -3,8 +3,10 @@
 // Weights from the files users have: a toolkit checkpoint (.ckpt, checkpoint.h) or a PyTorch file
 // as its authors released it (torch.save's zip archive: a state dict, possibly saved from
 // DataParallel with a "module." prefix, or a training checkpoint {"model": state_dict, ...}).
-// The kind is told by content, not by name. PyTorch's pre-1.6 (non-zip) format is refused with
-// the one-line command that re-saves it.
+// The kind is told by content, not by name. Both are read as data: no code in a file ever runs.
+// A TorchScript archive (a program) is refused, a checkpoint of an earlier toolkit is refused with
+// the command that converts it, and PyTorch's pre-1.6 (non-zip) format with the one-line command
+// that re-saves it.
 
 #include <filesystem>
 #include <optional>
@@ -34,8 +36,5 @@ StateDict read_torch_state_dict(const std::filesystem::path& path);
 
 // A .ckpt or a torch.save archive. Throws FileError naming the file.
 WeightsFile read_weights_file(const std::filesystem::path& path);
-
-// Whether `path` is a toolkit checkpoint (a LibTorch archive) rather than a torch.save file.
-bool is_toolkit_checkpoint(const std::filesystem::path& path);
 
 }  // namespace rose::model

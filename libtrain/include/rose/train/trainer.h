@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,12 @@ class RoseNetworkImpl;
 namespace rose::train {
 
 class GradientAverager;
+
+// A run whose loss or weights turned non-finite: it stops, keeping its last good checkpoint.
+class DivergedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct TrainerOptions {
   std::ostream* log = nullptr;  // progress and messages; none when null
