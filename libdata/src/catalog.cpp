@@ -155,21 +155,28 @@ void Catalog::require_existing(const fs::path& path) {
     throw FileError(path, "an empty file, not a catalog (create one with 'rose-synth index')");
 }
 
-Catalog::Catalog(const fs::path& path) : path_(path) {
+Catalog::Catalog(const fs::path& path, CatalogAccess access) : path_(path) {
   try {
-    if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    const bool writes = access == CatalogAccess::kReadWrite;
+    if (writes && path.has_parent_path()) fs::create_directories(path.parent_path());
     database_ = std::make_unique<SQLite::Database>(
-        path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+        path.string(), writes ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE : SQLite::OPEN_READONLY);
     database_->setBusyTimeout(busy_timeout_ms());
     refuse_foreign_database(*database_, path);  // before anything is written to it
     if (!read_only()) database_->exec("PRAGMA journal_mode = WAL");
     database_->exec("PRAGMA synchronous = NORMAL");
     database_->exec("PRAGMA foreign_keys = ON");
-    if (!read_only()) migrate_catalog(*database_, kSchemaVersion);
-    else if (schema_version() != kSchemaVersion)
-      throw FileError(path, "the catalog is read-only and needs a schema upgrade (version " +
-                                std::to_string(schema_version()) + " to " +
-                                std::to_string(kSchemaVersion) + "); make it writable once");
+    if (!read_only()) {
+      migrate_catalog(*database_, kSchemaVersion);
+    } else if (schema_version() > kSchemaVersion) {
+      migrate_catalog(*database_, kSchemaVersion);  // refuses a newer catalog, writing nothing
+    } else if (schema_version() != kSchemaVersion) {
+      throw FileError(path, "the catalog has schema version " + std::to_string(schema_version()) +
+                                " and this toolkit's is " + std::to_string(kSchemaVersion) +
+                                (writes ? "; the file is read-only: make it writable once"
+                                        : "; this command only reads it: run one that writes "
+                                          "it (rose-synth index or run, rose-bench run) once"));
+    }
     statements_ = std::make_unique<Statements>(*database_);
   } catch (const SQLite::Exception& error) {
     throw FileError(path, std::string("cannot open as a catalog: ") + error.what());

@@ -155,6 +155,18 @@ bool parse_known_header(const fs::path& path, std::istream& in, ImageInfo& info)
   return false;
 }
 
+// A device, a FIFO or a folder is never an image: /dev/zero would be read for ever.
+void require_regular_image_file(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status))
+    throw FileError(path, ec && ec != std::errc::no_such_file_or_directory
+                              ? "cannot reach the file (" + ec.message() + ")"
+                              : "file does not exist");
+  if (!fs::is_regular_file(status))
+    throw FileError(path, "not a regular file (a folder, a device or a pipe), not an image");
+}
+
 ImageInfo read_info_with_oiio(const fs::path& path) {
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) throw FileError(path, "unreadable image header: " + OIIO::geterror());
@@ -170,6 +182,7 @@ ImageInfo read_info_with_oiio(const fs::path& path) {
 }  // namespace
 
 ImageInfo read_image_info(const fs::path& path) {
+  require_regular_image_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code ec;
@@ -210,9 +223,7 @@ bool has_png_extension(const fs::path& path) {
 }  // namespace
 
 cv::Mat read_image(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw FileError(path, ec ? "cannot reach the file (" + ec.message() + ")" : "file does not exist");
+  require_regular_image_file(path);
   // PNGs through libpng with quiet handlers (png_decoder.h); other formats through OpenImageIO.
   if (has_png_extension(path)) return decode_png_file(path, image_size_problem);
   auto input = OIIO::ImageInput::open(path.string());
@@ -291,8 +302,6 @@ void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
     auto output = OIIO::ImageOutput::create(temporary.string());
     if (!output) throw FileError(path, "no image writer for this extension: " + OIIO::geterror());
     OIIO::ImageSpec spec = spec_of(image);
-    std::string extension = path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
     if (extension == ".jpg" || extension == ".jpeg")
       spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
     write_with(*output, temporary.string(), image, spec);

@@ -14,7 +14,6 @@
 namespace rose::data {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -98,13 +97,13 @@ class HashingReader {
   StreamingHash hash_;
 };
 
-json describe(const ContainedTensor& tensor) {
+nlohmann::json describe(const ContainedTensor& tensor) {
   return {{"group", tensor.group}, {"name", tensor.name}, {"dtype", tensor.dtype},
           {"shape", tensor.shape}};
 }
 
 // A table entry, checked whole: its fields, its dtype, its dimensions and its size in bytes.
-ContainedTensor described_tensor(const fs::path& path, const json& entry, std::size_t index) {
+ContainedTensor described_tensor(const fs::path& path, const nlohmann::json& entry, std::size_t index) {
   const std::string where = "tensor " + std::to_string(index) + " of the header";
   if (!entry.is_object() || !entry.contains("group") || !entry["group"].is_string() ||
       !entry.contains("name") || !entry["name"].is_string() || !entry.contains("dtype") ||
@@ -120,7 +119,7 @@ ContainedTensor described_tensor(const fs::path& path, const json& entry, std::s
     throw FileError(path, where + " has more than " + std::to_string(kMaxContainedDimensions) +
                               " dimensions");
   std::uint64_t bytes = element;
-  for (const json& extent : entry["shape"]) {
+  for (const nlohmann::json& extent : entry["shape"]) {
     if (!extent.is_number_integer() || extent.get<std::int64_t>() < 0)
       throw FileError(path, where + " has an extent that is not a non-negative integer");
     const auto value = extent.get<std::int64_t>();
@@ -142,9 +141,9 @@ std::size_t contained_element_size(const std::string& dtype) {
   return it == sizes.end() ? 0 : it->second;
 }
 
-void write_tensor_container(const fs::path& path, const json& content,
+void write_tensor_container(const fs::path& path, const nlohmann::json& content,
                             const std::vector<TensorToWrite>& tensors) {
-  json table = json::array();
+  nlohmann::json table = nlohmann::json::array();
   std::vector<std::uint64_t> sizes;
   for (const TensorToWrite& tensor : tensors) {
     ContainedTensor described = tensor.description;
@@ -154,7 +153,7 @@ void write_tensor_container(const fs::path& path, const json& content,
     sizes.push_back(bytes);
     table.push_back(describe(described));
   }
-  const std::string header = json{{"content", content}, {"tensors", table}}.dump();
+  const std::string header = nlohmann::json{{"content", content}, {"tensors", table}}.dump();
   write_atomically(path, [&](const fs::path& temporary) {
     HashingWriter writer(path, temporary);
     const std::uint32_t version = kVersion, reserved = 0;
@@ -181,7 +180,7 @@ bool is_tensor_container(const fs::path& path) {
   return file && std::fread(magic, 1, 8, file.get()) == 8 && std::memcmp(magic, kMagic, 8) == 0;
 }
 
-json read_tensor_container(const fs::path& path,
+nlohmann::json read_tensor_container(const fs::path& path,
                            const std::function<void*(const ContainedTensor&)>& destination) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -210,9 +209,9 @@ json read_tensor_container(const fs::path& path,
   if (header_size > size - kPrefixBytes) throw FileError(path, "cut short: the header runs past the end of the file");
   std::string text(header_size, '\0');
   reader.read(text.data(), header_size, "the header");
-  json header;
+  nlohmann::json header;
   try {
-    header = json::parse(text, [](int depth, json::parse_event_t, json&) {
+    header = nlohmann::json::parse(text, [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
       if (depth > kMaxContainerHeaderDepth) throw std::length_error("nested too deeply");
       return true;
     });
@@ -222,7 +221,7 @@ json read_tensor_container(const fs::path& path,
   if (!header.is_object() || !header.contains("tensors") || !header["tensors"].is_array() ||
       !header.contains("content"))
     throw FileError(path, "its header lacks the content or the tensor table");
-  const json& table = header["tensors"];
+  const nlohmann::json& table = header["tensors"];
   if (table.size() > kMaxContainedTensors)
     throw FileError(path, "its header lists more than " + std::to_string(kMaxContainedTensors) +
                               " tensors");

@@ -1,7 +1,10 @@
 #include "rose/torchscript/torchscript_file.h"
 
+#include <chrono>
 #include <cstring>
+#include <future>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include <ATen/Parallel.h>
@@ -46,6 +49,56 @@ TorchScriptFile load_torchscript_file(const fs::path& path, const std::string& d
   }
   file.content_hash = data::hash_to_hex(data::hash_file(path));
   return file;
+}
+
+namespace {
+
+// The program's own words in an interpreter error: TorchScript prints "The following operation
+// failed in the TorchScript interpreter", a traceback, and last the exception the code raised.
+std::string program_message(const std::string& what) {
+  std::vector<std::string> lines;
+  std::istringstream stream(what);
+  for (std::string line; std::getline(stream, line);)
+    if (!line.empty()) lines.push_back(line);
+  for (auto it = lines.rbegin(); it != lines.rend(); ++it)
+    if (it->find("Error: ") != std::string::npos || it->find("Exception: ") != std::string::npos)
+      return *it;
+  return lines.empty() ? what : lines.front();
+}
+
+}  // namespace
+
+c10::IValue run_forward(TorchScriptFile& file, const fs::path& path,
+                        std::vector<c10::IValue> inputs) {
+  if (file.abandoned->load())
+    throw data::FileError(path, "an earlier forward did not return within " +
+                                    std::to_string(static_cast<long>(file.forward_limit_s)) +
+                                    " s; the program is not run again");
+  auto result = std::make_shared<std::promise<c10::IValue>>();
+  std::future<c10::IValue> done = result->get_future();
+  // A thread of its own, so that a program that never returns can be left behind.
+  std::thread([module = file.module, inputs = std::move(inputs), result]() mutable {
+    try {
+      torch::NoGradGuard no_grad;
+      result->set_value(module.forward(std::move(inputs)));
+    } catch (...) {
+      result->set_exception(std::current_exception());
+    }
+  }).detach();
+  if (file.forward_limit_s > 0 &&
+      done.wait_for(std::chrono::duration<double>(file.forward_limit_s)) != std::future_status::ready) {
+    file.abandoned->store(true);
+    throw data::FileError(path, "forward did not return within " +
+                                    std::to_string(static_cast<long>(file.forward_limit_s)) +
+                                    " s (--timeout sets the limit)");
+  }
+  try {
+    return done.get();
+  } catch (const data::FileError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw data::FileError(path, "forward failed: " + program_message(error.what()));
+  }
 }
 
 void set_torch_threads(int threads) {

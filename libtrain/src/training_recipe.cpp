@@ -79,6 +79,12 @@ class Section {
     if (!node_[key].is_string()) fail(key, "must be a single value");
     return node_[key].get<std::string>();
   }
+  // A file name: not empty (`--set init=` names no file).
+  std::string file(const std::string& key) {
+    const std::string value = text(key, "");
+    if (value.empty()) fail(key, "is empty; name a file, or leave the key out");
+    return value;
+  }
   // The whole of `value` as a T ("320abc" and "320.9" are no integers; "-1" no unsigned one).
   template <typename T>
   T parsed_number(const std::string& key, const std::string& value) {
@@ -140,12 +146,18 @@ class Section {
     else fail(key, "must be a list of values");
     return items;
   }
-  Range range(const std::string& key, Range fallback) {
+  // [low, high] within [least, most].
+  Range range(const std::string& key, Range fallback, double least, double most) {
     const std::vector<std::string> bounds = list(key);
     if (bounds.empty()) return fallback;
     if (bounds.size() != 2) fail(key, "must be [low, high]");
     const Range range{parsed_number<double>(key, bounds[0]), parsed_number<double>(key, bounds[1])};
     if (range.high < range.low) fail(key, "low is above high");
+    if (range.low < least || range.high > most) {
+      std::ostringstream limits;
+      limits << "must lie within [" << least << ", " << most << "]";
+      fail(key, limits.str());
+    }
     return range;
   }
   template <typename Parse>
@@ -272,9 +284,9 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   recipe.threads = top.non_negative("threads", recipe.threads);
   recipe.loader_threads = top.positive("loader_threads", recipe.loader_threads);
   recipe.seed = top.number<std::uint64_t>("seed", recipe.seed);
-  if (top.has("init")) recipe.init = fs::path(top.text("init", ""));
-  if (top.has("teacher")) recipe.teacher = fs::path(top.text("teacher", ""));
-  if (top.has("foundation")) recipe.foundation = top.text("foundation", "");
+  if (top.has("init")) recipe.init = fs::path(top.file("init"));
+  if (top.has("teacher")) recipe.teacher = fs::path(top.file("teacher"));
+  if (top.has("foundation")) recipe.foundation = top.file("foundation");
   recipe.network = top.raw("network");
   if (recipe.network.is_string()) recipe.network = read_network_file(manifest, recipe.network);
   if (recipe.network.is_null()) recipe.network = json::object();
@@ -287,11 +299,12 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   AugmentationOptions& a = data.augmentation;
   a.color.enabled = augment.flag("color", a.color.enabled);
   a.color_target = augment.named("color_target", "adverse", jitter_target_from_name);
-  a.color.brightness = augment.range("brightness", a.color.brightness);
-  a.color.contrast = augment.range("contrast", a.color.contrast);
-  a.color.saturation = augment.range("saturation", a.color.saturation);
-  a.color.hue = augment.range("hue", a.color.hue);
-  a.color.gamma = augment.range("gamma", a.color.gamma);
+  // Factors of 0 to 10 (0: black, grey, ...), hue a fraction of the colour wheel either way.
+  a.color.brightness = augment.range("brightness", a.color.brightness, 0, 10);
+  a.color.contrast = augment.range("contrast", a.color.contrast, 0, 10);
+  a.color.saturation = augment.range("saturation", a.color.saturation, 0, 10);
+  a.color.hue = augment.range("hue", a.color.hue, -0.5, 0.5);
+  a.color.gamma = augment.range("gamma", a.color.gamma, 0.01, 10);
   a.color.operation_probability = augment.probability("color_probability", a.color.operation_probability);
   a.vertical_flip_probability = augment.probability("vertical_flip", a.vertical_flip_probability);
   a.grid_mask_probability = augment.probability("grid_mask", a.grid_mask_probability);
@@ -299,10 +312,10 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   a.grid_cell_fraction = augment.probability("grid_cell_fraction", a.grid_cell_fraction);
   a.occlusion_probability = augment.probability("occlusion", a.occlusion_probability);
   const Range sides = augment.range("occlusion_sides", Range{double(a.occlusion_min_side),
-                                                            double(a.occlusion_max_side)});
+                                                            double(a.occlusion_max_side)},
+                                     1, 4096);
   a.occlusion_min_side = static_cast<int>(sides.low);
   a.occlusion_max_side = static_cast<int>(sides.high);
-  if (a.occlusion_min_side < 1) augment.fail("occlusion_sides", "sides must be at least 1 px");
   augment.require_all_known();
 
   json loss_node = top.raw("loss");

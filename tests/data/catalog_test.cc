@@ -143,6 +143,23 @@ TEST(Catalog, MigratesAVersion1File) {
   EXPECT_EQ(catalog.run_problems(run).size(), 1u);
 }
 
+TEST(Catalog, AReadOnlyOpeningNeverMigrates) {
+  TemporaryFolder folder;
+  write_version1_catalog(folder / "old.db");
+  const std::string before = testing::read_bytes(folder / "old.db");
+  try {
+    Catalog catalog(folder / "old.db", CatalogAccess::kReadOnly);
+    ADD_FAILURE() << "an old catalog was opened to read without its migration";
+  } catch (const FileError& error) {
+    EXPECT_NE(error.problem().find("this command only reads it: run one that writes it"),
+              std::string::npos) << error.what();
+  }
+  EXPECT_EQ(testing::read_bytes(folder / "old.db"), before);
+  { Catalog migrated(folder / "old.db"); }
+  Catalog reader(folder / "old.db", CatalogAccess::kReadOnly);
+  EXPECT_EQ(reader.samples().size(), 1u);
+}
+
 TEST(Catalog, RefusesFilesFromANewerToolkit) {
   TemporaryFolder folder;
   {

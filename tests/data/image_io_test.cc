@@ -102,6 +102,19 @@ TEST(ImageIo, AFullDiskFailsTheWriteAndLeavesTheOldFile) {
                           std::filesystem::directory_iterator()), 1);
 }
 
+TEST(ImageIo, OnlyRegularFilesAreImages) {
+  TemporaryFolder folder;
+  for (const std::filesystem::path& path : {std::filesystem::path("/dev/zero"), folder.path()}) {
+    try {
+      read_image(path);
+      ADD_FAILURE() << path << " was read";
+    } catch (const FileError& error) {
+      EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos) << error.what();
+    }
+    EXPECT_THROW(read_image_info(path), FileError);
+  }
+}
+
 TEST(ImageIo, JpegHeaderAndPixels) {
   TemporaryFolder folder;
   cv::Mat image(24, 40, CV_8UC3, cv::Scalar(200, 100, 50));

@@ -80,14 +80,14 @@ TEST(TorchScriptTranslator, DownscalesToMaxSideAndScalesBack) {
   TemporaryFolder folder;
   const fs::path file = save_scripted_module(folder / "small.pt", R"(
 def forward(self, x):
-    assert x.size(3) <= 16
+    assert x.size(3) <= 64
     return -x
-)", R"({"multiple_of": 4, "max_side": 16})");
-  const cv::Mat grey(30, 50, CV_8UC3, cv::Scalar(40, 80, 120));
+)", R"({"multiple_of": 4, "max_side": 64})");
+  const cv::Mat grey(120, 200, CV_8UC3, cv::Scalar(40, 80, 120));
   const TranslatedPair pair =
       load_torchscript_translator(file, {}, nullptr).translator->translate(scene_of(grey, grey), {}, 1);
   ASSERT_EQ(pair.left.size(), grey.size());
-  EXPECT_LE(cv::norm(pair.left, cv::Mat(30, 50, CV_8UC3, cv::Scalar(215, 175, 135)), cv::NORM_INF), 1.0);
+  EXPECT_LE(cv::norm(pair.left, cv::Mat(120, 200, CV_8UC3, cv::Scalar(215, 175, 135)), cv::NORM_INF), 1.0);
 }
 
 TEST(TorchScriptTranslator, TranslatesABatchOfPairsInOneForward) {
@@ -192,6 +192,31 @@ def forward(self, x):
   EXPECT_EQ(cv::norm(again.left, plain.translator->translate(scene, {}, 3).left, cv::NORM_INF), 0.0);
 }
 
+// A program that never returns fails its pair after the time limit, and is not run again.
+TEST(TorchScriptTranslator, AForwardThatNeverReturnsFailsAfterTheLimit) {
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "forever.pt", R"(
+def forward(self, x):
+    while bool(x.abs().sum() >= 0.0):
+        x = x * 1.0
+    return x
+)", "{}");
+  TorchScriptTranslatorOptions options;
+  options.forward_limit_s = 1.0;
+  const LoadedTranslator loaded = load_torchscript_translator(file, options, nullptr);
+  const cv::Mat image = testing::make_rgb_image(16, 8, 1);
+  for (const char* words : {"forward did not return within 1 s (--timeout sets the limit)",
+                            "an earlier forward did not return within 1 s"}) {
+    try {
+      loaded.translator->translate(scene_of(image, image), {}, 1);
+      ADD_FAILURE() << "a forward that never returns returned";
+    } catch (const data::FileError& error) {
+      EXPECT_EQ(error.path(), file);
+      EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
+    }
+  }
+}
+
 TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {
   TemporaryFolder folder;
   const cv::Mat image = testing::make_rgb_image(16, 8, 1);
@@ -227,6 +252,18 @@ def forward(self, x):
       EXPECT_NE(std::string(error.what()).find("must be a whole number"), std::string::npos)
           << error.what();
       EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+    }
+  }
+  // Sizes no network uses: a 1-pixel rendition, padding to 4096.
+  for (const auto& [metadata, words] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"max_side": 1, "multiple_of": 1})", "max_side must be at least 64"},
+           {R"({"multiple_of": 4096})", "multiple_of must be 1 to 512"}}) {
+    const fs::path file = save_scripted_module(folder / "bounds.pt", kNegation, metadata);
+    try {
+      load_torchscript_translator(file, {}, nullptr);
+      ADD_FAILURE() << metadata << " was accepted";
+    } catch (const data::FileError& error) {
+      EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
     }
   }
   testing::write_text(folder / "junk.pt", "not a TorchScript file");

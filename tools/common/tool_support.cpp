@@ -93,6 +93,11 @@ std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& pa
   return open_catalog(path);
 }
 
+std::unique_ptr<rose::data::Catalog> open_catalog_to_read(const std::string& path) {
+  rose::data::Catalog::require_existing(path);
+  return std::make_unique<rose::data::Catalog>(path, rose::data::CatalogAccess::kReadOnly);
+}
+
 namespace {
 
 CLI::Validator number_check(const std::string& name, const std::string& requirement,
@@ -116,6 +121,15 @@ CLI::Validator positive_number() {
 
 CLI::Validator non_negative_number() {
   return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
+}
+
+CLI::Option* add_forward_timeout_option(CLI::App& command, double& seconds) {
+  return command
+      .add_option("--timeout", seconds,
+                  "Seconds a TorchScript forward may take before its item fails and the file "
+                  "is not run again (a TorchScript file is a program; 0: no limit)")
+      ->check(non_negative_number())
+      ->capture_default_str();
 }
 
 CLI::Option* add_list_option(CLI::App& command, const std::string& name,

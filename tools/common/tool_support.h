@@ -45,11 +45,18 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv);
 std::unique_ptr<rose::data::Catalog> open_catalog(const std::string& path);
 // Opens a catalog that must already exist (commands other than `index` never create one).
 std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path);
+// Opens an existing catalog for a command that only reads it: nothing is written to the file,
+// not even a migration.
+std::unique_ptr<rose::data::Catalog> open_catalog_to_read(const std::string& path);
 
 // Option checks with short messages ("must be a number greater than 0"), unlike CLI11's ranges
 // that print the limits of double.
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();
+
+// --timeout: the seconds a TorchScript forward may take (a TorchScript file is a program) before
+// its item fails and the file is not run again; 0: no limit.
+CLI::Option* add_forward_timeout_option(CLI::App& command, double& seconds);
 
 // A comma-separated option ("--weather night,fog,rain", or the option repeated), split by CLI11's
 // delimiter, which drops empty items ("fog,,rain" is fog and rain); an empty value is a usage

@@ -19,7 +19,7 @@ void add_list_command(CLI::App& app, ToolContext&) {
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_flag("--json", options->json, "One JSON array on stdout");
   command->callback([options] {
-    const auto catalog = open_existing_catalog(options->db);
+    const auto catalog = open_catalog_to_read(options->db);
     eval::BenchmarkStore store(*catalog);
     nlohmann::json rows = nlohmann::json::array();
     for (const eval::BenchmarkRecord& record : store.all()) {

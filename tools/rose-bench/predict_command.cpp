@@ -30,6 +30,7 @@ float largest_disparity(const cv::Mat1f& disparity) {
 void add_predict_command(CLI::App& app, ToolContext&) {
   struct Options {
     std::string predictor, left, right, out, color, device = "auto";
+    double timeout = 600.0;
     std::vector<std::string> params;
     double max_disp = 0.0;
     bool json = false;
@@ -53,6 +54,7 @@ void add_predict_command(CLI::App& app, ToolContext&) {
       ->check(positive_number());
   command->add_option("--param", options->params,
                       "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
+  add_forward_timeout_option(*command, options->timeout);
   command->add_option("--device", options->device, "cpu, cuda or auto (neural predictors)")
       ->capture_default_str();
   command->add_flag("--json", options->json, "One JSON object on stdout");
@@ -70,6 +72,7 @@ void add_predict_command(CLI::App& app, ToolContext&) {
     predictor_options.parameters = parse_parameters(options->params);
     if (options->max_disp > 0) predictor_options.max_disparity = options->max_disp;
     predictor_options.device = options->device;
+    predictor_options.forward_limit_s = options->timeout;
     const auto predictor = eval::make_predictor(options->predictor, predictor_options);
 
     eval::PredictionInput input;

@@ -59,7 +59,7 @@ void add_report_command(CLI::App& app, ToolContext&) {
       report.published.push_back(eval::load_published_table(eval::find_published_table(name)));
     report.panels = !options->no_panels;
     report.mixed_protocols = options->mixed_protocols;
-    const auto catalog = open_existing_catalog(options->db);
+    const auto catalog = open_catalog_to_read(options->db);
     data::ProtectedRoots::of_catalog(*catalog).check_disjoint(options->out, "--out");
     for (const auto& path : eval::write_report(*catalog, report)) std::cout << path.string() << '\n';
   });

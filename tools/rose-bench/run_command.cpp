@@ -17,6 +17,7 @@ namespace rose::tools::bench {
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
     std::string db, predictor, name, suite, split, dataset, device = "auto";
+    double timeout = 600.0;
     std::vector<std::string> weather;
     std::vector<std::string> params;
     double max_disp = 0.0;
@@ -46,6 +47,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                     "Score only predicted pixels (no devkit hole filling)");
   command->add_option("--param", options->params,
                       "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
+  add_forward_timeout_option(*command, options->timeout);
   command->add_option("--device", options->device, "cpu, cuda or auto (neural predictors)")
       ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->capture_default_str();
@@ -92,6 +94,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     }
     predictor_options.max_disparity = benchmark.scoring.max_disparity;
     predictor_options.device = options->device;
+    predictor_options.forward_limit_s = options->timeout;
     benchmark.predictor_parameters_json = nlohmann::json(predictor_options.parameters).dump();
     const auto predictor = eval::make_predictor(options->predictor, predictor_options);
 

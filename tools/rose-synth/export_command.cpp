@@ -25,7 +25,7 @@ void add_export_command(CLI::App& app, ToolContext& context) {
   command->add_flag("--copy", options->copy, "rose format: copy files instead of linking them");
   command->callback([options, &context] {
     const auto format = translate::export_format_from(options->format);
-    const auto catalog = open_existing_catalog(options->db);
+    const auto catalog = open_catalog_to_read(options->db);
     const std::size_t count =
         translate::export_renditions(*catalog, format, options->out, options->copy);
     std::cout << "exported " << count << " renditions to " << options->out << '\n';

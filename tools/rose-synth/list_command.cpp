@@ -104,7 +104,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
                     "split_label, status, translator, translator_version, depth_source, "
                     "consistency, output_root, left, right, problem)");
   command->callback([options, &context] {
-    const auto catalog = open_existing_catalog(options->db);
+    const auto catalog = open_catalog_to_read(options->db);
     data::SampleFilter filter;
     if (!options->dataset.empty()) filter.dataset = options->dataset;
     if (!options->split.empty()) filter.split = options->split;

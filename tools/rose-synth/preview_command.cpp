@@ -25,7 +25,7 @@ void add_preview_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::Range(32, 4096))
       ->capture_default_str();
   command->callback([options, &context] {
-    const auto catalog = open_existing_catalog(options->db);
+    const auto catalog = open_catalog_to_read(options->db);
     std::vector<std::string> problems;
     const cv::Mat sheet =
         translate::make_contact_sheet(*catalog, options->samples, options->width, &problems);

@@ -49,6 +49,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     std::string depth = "gt";
     std::vector<std::string> depth_params;
     std::string split, dataset, source_weather = "clear", device = "auto";
+    double timeout = 600.0;
     bool stereo_fuse = false;
     std::size_t batch = 1;
     std::vector<std::string> set;
@@ -80,6 +81,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                           "Pairs per network forward (torchscript; default: by device, one view "
                           "per forward on the CPU, 4 pairs per forward on CUDA)")
           ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
+  add_forward_timeout_option(*command, options->timeout);
   command->add_option("--device", options->device, "cpu, cuda or auto (torchscript)")
       ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
       ->capture_default_str();
@@ -106,7 +108,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
           ->check(CLI::Range(0, 999999));
   command->add_option("--format", options->format, "png or jpg (default: the input's format)");
   command->add_option("--max-inconsistency", options->max_inconsistency,
-                      "Mark renditions whose consistency score exceeds this as rejected");
+                      "Mark renditions whose consistency score exceeds this as rejected")
+      ->check(positive_number());
   command->add_option("--depth", options->depth,
                       "Depth for the physics weathers: gt (the sample's ground truth) or a "
                       "rose-bench predictor (sgbm, raft-stereo:FILE, rose:FILE, dir:DIR, ...) "
@@ -134,6 +137,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     if (options->translator.rfind(torchscript_prefix, 0) == 0) {
       translate::TorchScriptTranslatorOptions network;
       network.device = options->device;
+      network.forward_limit_s = options->timeout;
       network.stereo_fuse = options->stereo_fuse;
       if (batch_option->count()) network.images_per_forward = static_cast<int>(2 * options->batch);
       auto loaded = std::make_shared<translate::LoadedTranslator>(translate::load_torchscript_translator(
@@ -186,6 +190,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       eval::PredictorOptions predictor_options;
       predictor_options.parameters = parse_parameters(options->depth_params, "--depth-param");
       predictor_options.device = options->device;
+      predictor_options.forward_limit_s = options->timeout;
       depth_predictor = eval::make_predictor(options->depth, predictor_options);
       synthesis.depth = estimated_depth(options->depth, depth_predictor);
     } else if (!options->depth_params.empty()) {

@@ -24,7 +24,7 @@ void add_status_command(CLI::App& app, ToolContext& context) {
                     "\"translator\", \"done\", \"failed\", \"rejected\", \"stale\", \"pending\", "
                     "\"consistency_median\"}}}");
   command->callback([options, &context] {
-    const auto catalog = open_existing_catalog(options->db);
+    const auto catalog = open_catalog_to_read(options->db);
     const nlohmann::json status = translate::synthesis_status(*catalog);
     if (options->json) {
       std::cout << status.dump(2) << '\n';

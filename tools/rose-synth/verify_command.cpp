@@ -12,7 +12,7 @@ void add_verify_command(CLI::App& app, ToolContext& context) {
       "verify", "Re-hash every recorded rendition file; report missing or changed files (exit 3).");
   command->add_option("--db", *db, "Catalog file")->required();
   command->callback([db, &context] {
-    const auto catalog = open_existing_catalog(*db);
+    const auto catalog = open_catalog_to_read(*db);
     std::size_t checked = 0;
     const auto problems = translate::verify_renditions(*catalog, &checked);
     for (const auto& problem : problems) std::cerr << problem.path << ": " << problem.problem << '\n';

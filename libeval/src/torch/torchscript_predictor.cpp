@@ -72,13 +72,7 @@ class TorchScriptPredictor final : public Predictor {
     const torch::Tensor right = to_network(input.right);
     std::vector<torch::jit::IValue> arguments{left, right};
     if (input_.iterations > 0) arguments.emplace_back(static_cast<std::int64_t>(input_.iterations));
-    torch::jit::IValue output;
-    try {
-      output = file_.module.forward(arguments);
-    } catch (const std::exception& error) {
-      std::string message = error.what();
-      throw data::FileError(path_, "forward failed: " + message.substr(0, message.find('\n')));
-    }
+    const torch::jit::IValue output = torchscript::run_forward(file_, path_, std::move(arguments));
     torch::Tensor disparity = last_tensor(output);
     if (disparity.dim() == 4 && disparity.size(1) == 1) disparity = disparity.squeeze(1);
     if (disparity.dim() != 3 || disparity.size(0) != 1 || disparity.size(1) < height ||
@@ -150,6 +144,7 @@ std::unique_ptr<Predictor> make_torchscript_predictor(const fs::path& path,
   read.reject_unused();
   torchscript::set_torch_threads(threads);
   TorchScriptFile file = torchscript::load_torchscript_file(path, options.device);
+  file.forward_limit_s = options.forward_limit_s;
   if (!file.has_metadata && warnings)
     *warnings << "warning: " << path.string()
               << " has no rose.json; assuming input_range [0, 1] and multiple_of 32\n";

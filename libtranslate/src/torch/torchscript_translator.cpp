@@ -83,9 +83,11 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
   } catch (const nlohmann::json::exception& error) {
     throw data::FileError(file, std::string("rose.json: ") + error.what());
   }
-  if (feeding.multiple_of < 1) throw data::FileError(file, "rose.json: multiple_of must be >= 1");
-  if (feeding.max_side && *feeding.max_side < feeding.multiple_of)
-    throw data::FileError(file, "rose.json: max_side must be at least multiple_of");
+  // Networks pad to multiples of 8 to 64; an image is downscaled to no fewer than 64 pixels.
+  if (feeding.multiple_of < 1 || feeding.multiple_of > 512)
+    throw data::FileError(file, "rose.json: multiple_of must be 1 to 512");
+  if (feeding.max_side && *feeding.max_side < std::max(64, feeding.multiple_of))
+    throw data::FileError(file, "rose.json: max_side must be at least 64 and at least multiple_of");
   return feeding;
 }
 
@@ -197,13 +199,7 @@ class TorchScriptTranslator final : public Translator {
       input = torchscript::pad_to_multiple(input, feeding_.multiple_of,
                                            torchscript::PadMode::kReflect)
                   .to(file_.device, file_.dtype);
-      torch::jit::IValue result;
-      try {
-        result = file_.module.forward({input});
-      } catch (const std::exception& error) {
-        const std::string message = error.what();
-        throw data::FileError(path_, "forward failed: " + message.substr(0, message.find('\n')));
-      }
+      const torch::jit::IValue result = torchscript::run_forward(file_, path_, {input});
       if (!result.isTensor())
         throw data::FileError(path_, "forward returned " + result.tagKind() + ", not a tensor");
       output = result.toTensor();
@@ -253,6 +249,7 @@ LoadedTranslator load_torchscript_translator(const fs::path& path,
                                              std::ostream* warnings) {
   torchscript::set_torch_threads(options.threads);
   torchscript::TorchScriptFile file = torchscript::load_torchscript_file(path, options.device);
+  file.forward_limit_s = options.forward_limit_s;
   if (!file.has_metadata && warnings)
     *warnings << "warning: " << path.string()
               << " has no rose.json; assuming input_range [-1, 1], multiple_of 8, no max_side, "

@@ -62,14 +62,21 @@ enum class RunStatus { kRunning, kDone, kDoneWithFailures, kFailed, kInterrupted
 // "running", "done", "done_with_failures", "failed", "interrupted"
 const char* run_status_name(RunStatus status);
 
+// How a command uses a catalog: one that only reads it never changes the file, not even to
+// migrate its schema.
+enum class CatalogAccess { kReadWrite, kReadOnly };
+
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
   static constexpr int kSchemaVersion = 11;
 
-  // Opens or creates the file and migrates it to kSchemaVersion. Throws FileError when the file
-  // is not a SQLite database or was written by a newer toolkit.
-  explicit Catalog(const std::filesystem::path& path);
+  // kReadWrite: opens or creates the file and migrates it to kSchemaVersion. kReadOnly: opens an
+  // existing file without writing to it, and refuses one of an older schema (saying to run a
+  // command that writes it once). Throws FileError when the file is not a SQLite database, is
+  // another program's database, or was written by a newer toolkit.
+  explicit Catalog(const std::filesystem::path& path,
+                   CatalogAccess access = CatalogAccess::kReadWrite);
   ~Catalog();
 
   // Throws FileError unless `path` is a non-empty file: what a command that reads a catalog (or

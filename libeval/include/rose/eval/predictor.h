@@ -66,6 +66,8 @@ struct PredictorOptions {
   std::map<std::string, std::string> parameters;  // --param key=value
   std::optional<double> max_disparity;            // the run's --max-disp, a hint for the search range
   std::string device = "auto";                    // cpu, cuda, auto (neural predictors)
+  double forward_limit_s = 600.0;  // torchscript: a forward that runs longer fails its pair, and
+                                   // the file is not run again (it is a program; 0: no limit)
 };
 
 // Throws rose::data::UsageError for an unknown spec or parameter, FileError for a bad file.

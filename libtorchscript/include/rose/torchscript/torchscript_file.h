@@ -9,8 +9,11 @@
 // (all cores by default), so the TBB workers that load, score and write pairs run between
 // forwards instead of competing with them.
 
+#include <atomic>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -18,8 +21,16 @@
 
 namespace rose::torchscript {
 
+// A TorchScript file is a program: loading it runs its code, and so does each forward. A forward
+// gets this long (seconds) unless the caller gives another limit (--timeout).
+inline constexpr double kDefaultForwardLimitS = 600.0;
+
 struct TorchScriptFile {
   torch::jit::Module module;
+  double forward_limit_s = kDefaultForwardLimitS;  // 0: no limit
+  // Set when a forward ran past the limit: the program may still be running in its thread, so
+  // the file is not run again.
+  std::shared_ptr<std::atomic<bool>> abandoned = std::make_shared<std::atomic<bool>>(false);
   nlohmann::json metadata = nlohmann::json::object();  // {} when the file has no rose.json
   bool has_metadata = false;
   std::string content_hash;                            // XXH3-64 hex of the file
@@ -31,6 +42,13 @@ struct TorchScriptFile {
 // Throws FileError naming the file when it cannot be loaded or its rose.json is not JSON;
 // UsageError when "cuda" is asked for and not available.
 TorchScriptFile load_torchscript_file(const std::filesystem::path& path, const std::string& device);
+
+// module.forward(inputs), without gradients, within file.forward_limit_s. Throws FileError naming
+// `path`: when forward throws (with the program's own message, not only the interpreter's), and
+// when it does not return in time (the forward is abandoned, and so is the file: every later call
+// fails at once).
+c10::IValue run_forward(TorchScriptFile& file, const std::filesystem::path& path,
+                        std::vector<c10::IValue> inputs);
 
 // Sets LibTorch's intra-op threads (0 = all cores); called once per process.
 void set_torch_threads(int threads);
