@@ -370,7 +370,7 @@ void Catalog::record_problem(std::int64_t run_id, const std::string& path,
   StatementUse insert(statements_->record_problem);
   insert->bind(1, run_id);
   insert->bind(2, path);
-  insert->bind(3, problem);
+  insert->bind(3, stored_problem(problem));
   insert->exec();
 }
 

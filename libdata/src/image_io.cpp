@@ -1,5 +1,7 @@
 #include "rose/data/image_io.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -155,6 +157,25 @@ bool parse_known_header(const fs::path& path, std::istream& in, ImageInfo& info)
   return false;
 }
 
+// A PNG ends with its IEND chunk: one cut after its header (a copy that stopped) is refused
+// without decoding it, by looking at its last bytes (a little trailing data is tolerated).
+void require_png_end(const fs::path& path, std::istream& in) {
+  static const std::string kEnd("IEND\xAE\x42\x60\x82", 8);
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  char magic[4] = {};
+  in.read(magic, 4);
+  if (in.gcount() != 4 || magic[1] != 'P' || magic[2] != 'N' || magic[3] != 'G') return;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 4096);
+  std::string bytes(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(bytes.data(), tail);
+  if (bytes.find(kEnd) == std::string::npos)
+    throw FileError(path, "cut short: the PNG has no end chunk (IEND); copy it again");
+}
+
 // A device, a FIFO or a folder is never an image: /dev/zero would be read for ever.
 void require_regular_image_file(const fs::path& path) {
   std::error_code ec;
@@ -189,7 +210,10 @@ ImageInfo read_image_info(const fs::path& path) {
     throw FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
   }
   ImageInfo info;
-  if (parse_known_header(path, in, info)) return info;
+  if (parse_known_header(path, in, info)) {
+    require_png_end(path, in);
+    return info;
+  }
   return read_info_with_oiio(path);
 }
 
@@ -306,6 +330,17 @@ void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
       spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
     write_with(*output, temporary.string(), image, spec);
   });
+}
+
+cv::Mat as_rgb8(const cv::Mat& image) {
+  cv::Mat eight = image;
+  if (image.depth() != CV_8U) image.convertTo(eight, CV_8U, image.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
+  if (eight.channels() == 1) {
+    cv::Mat rgb;
+    cv::cvtColor(eight, rgb, cv::COLOR_GRAY2RGB);
+    return rgb;
+  }
+  return eight;
 }
 
 std::string encode_image(const cv::Mat& image, const std::string& format, int jpeg_quality) {

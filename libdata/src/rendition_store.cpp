@@ -98,7 +98,7 @@ void RenditionStore::record(const RenditionRecord& r) {
   s.bind(14, r.right_hash);
   if (r.consistency) s.bind(15, *r.consistency);
   if (r.left_change) s.bind(16, *r.left_change);
-  s.bind(17, r.problem);
+  s.bind(17, stored_problem(r.problem));
   if (r.run_id) s.bind(18, r.run_id);
   s.bind(19, r.folder);
   s.bind(20, to_stored_integer(r.sample_fingerprint));

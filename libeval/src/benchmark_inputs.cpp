@@ -120,8 +120,8 @@ LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetA
   } else if (with_images) {
     const fs::path left = input.left_image();
     const fs::path right = fs::path(input.rendition->output_root) / input.rendition->right_path;
-    prediction_input.left = data::read_image(left);
-    prediction_input.right = data::read_image(right);
+    prediction_input.left = data::as_rgb8(data::read_image(left));
+    prediction_input.right = data::as_rgb8(data::read_image(right));
     for (const auto& [path, image] : {std::pair{left, &prediction_input.left},
                                       std::pair{right, &prediction_input.right}})
       if (image->size() != prediction_input.size)

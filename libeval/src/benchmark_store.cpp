@@ -135,7 +135,7 @@ std::int64_t BenchmarkStore::record(const BenchmarkItem& item) {
     s.bind(9, item.score.predicted_pixels);
   }
   if (item.latency_ms) s.bind(10, *item.latency_ms);
-  s.bind(11, item.problem);
+  s.bind(11, data::stored_problem(item.problem));
   if (item.run_id) s.bind(12, item.run_id);
   s.executeStep();
   const std::int64_t item_id = s.getColumn(0).getInt64();

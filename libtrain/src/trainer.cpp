@@ -211,11 +211,27 @@ json read_training_status(const fs::path& out_dir) {
   if (!fs::is_regular_file(path, ec))
     throw data::FileError(out_dir, "no training run here (no status.json)");
   std::ifstream stream(path);
+  json status;
   try {
-    return json::parse(stream);
+    status = json::parse(stream);
   } catch (const json::exception& error) {
     throw data::FileError(path, std::string("unreadable status: ") + error.what());
   }
+  // What readers take from it, of the types they take: a damaged file is named, not printed.
+  if (!status.is_object()) throw data::FileError(path, "not a training status (not an object)");
+  for (const char* key : {"name", "step_kind", "state"})
+    if (status.contains(key) && !status[key].is_string())
+      throw data::FileError(path, std::string("its ") + key + " is not a string");
+  for (const char* key : {"step", "steps"})
+    if (status.contains(key) && !status[key].is_number_integer())
+      throw data::FileError(path, std::string("its ") + key + " is not a whole number");
+  for (const char* key : {"loss", "lr", "samples_per_s", "eta_s"})
+    if (status.contains(key) && !status[key].is_number() && !status[key].is_null())
+      throw data::FileError(path, std::string("its ") + key + " is not a number");
+  for (const char* key : {"validation", "modules"})
+    if (status.contains(key) && !status[key].is_object() && !status[key].is_null())
+      throw data::FileError(path, std::string("its ") + key + " is not an object");
+  return status;
 }
 
 struct Trainer::State {

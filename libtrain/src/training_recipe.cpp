@@ -179,7 +179,7 @@ class Section {
   }
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
     const std::string name = where_.empty() ? key : (key.empty() ? where_ : where_ + "." + key);
-    throw data::FileError(manifest_, name + ": " + problem);
+    throw data::FileError(manifest_, name.empty() ? "the recipe " + problem : name + ": " + problem);
   }
 
  private:

@@ -160,6 +160,19 @@ TEST(Catalog, AReadOnlyOpeningNeverMigrates) {
   EXPECT_EQ(reader.samples().size(), 1u);
 }
 
+TEST(Catalog, AProblemIsStoredAsItsFirstLine) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto run = catalog.begin_run("test", "test", "{}");
+  catalog.record_problem(run, "a.pt", "forward failed: bad shape\nException raised from ... (80 "
+                                      "lines of backtrace)\nframe #0: ...");
+  catalog.record_problem(run, "b.pt", std::string(5000, 'x'));
+  const auto problems = catalog.run_problems(run);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].problem, "forward failed: bad shape");
+  EXPECT_EQ(problems[1].problem.size(), 1000u);
+}
+
 TEST(Catalog, RefusesFilesFromANewerToolkit) {
   TemporaryFolder folder;
   {

@@ -102,6 +102,20 @@ TEST(ImageIo, AFullDiskFailsTheWriteAndLeavesTheOldFile) {
                           std::filesystem::directory_iterator()), 1);
 }
 
+TEST(ImageIo, APngCutAfterItsHeaderIsRefusedByItsHeaderReader) {
+  TemporaryFolder folder;
+  write_image(folder / "whole.png", testing::make_rgb_image(64, 32, 3));
+  const std::string bytes = testing::read_bytes(folder / "whole.png");
+  EXPECT_EQ(read_image_info(folder / "whole.png").width, 64);
+  testing::write_bytes(folder / "cut.png", bytes.substr(0, bytes.size() / 2));
+  try {
+    read_image_info(folder / "cut.png");
+    ADD_FAILURE() << "a cut PNG passed its header check";
+  } catch (const FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("no end chunk"), std::string::npos) << error.what();
+  }
+}
+
 TEST(ImageIo, OnlyRegularFilesAreImages) {
   TemporaryFolder folder;
   for (const std::filesystem::path& path : {std::filesystem::path("/dev/zero"), folder.path()}) {

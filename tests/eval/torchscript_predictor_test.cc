@@ -95,6 +95,19 @@ def forward(self, left, right):
                                                "{}");
   EXPECT_THROW(make_predictor("torchscript:" + throws.string())->predict(pair(8, 8, 0)),
                data::FileError);
+  // Disparities that are not numbers: a failure, not a map of holes.
+  const fs::path not_numbers = save_scripted_module(folder / "nan.pt", R"(
+def forward(self, left, right):
+    return left[:, 0:1] * float('nan')
+)",
+                                                    "{}");
+  try {
+    make_predictor("torchscript:" + not_numbers.string())->predict(pair(8, 8, 0));
+    FAIL() << "a map that is not numbers was returned";
+  } catch (const data::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("64 of 64 disparities that are not numbers"),
+              std::string::npos) << error.what();
+  }
   testing::write_text(folder / "junk.pt", "not a zip");
   EXPECT_THROW(make_predictor("torchscript:" + (folder / "junk.pt").string()), data::FileError);
   EXPECT_THROW(make_predictor("torchscript:" + (folder / "none.pt").string()), data::FileError);

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "rose/data/disparity_io.h"
+#include "rose/data/image_io.h"
 #include "test_support.h"
 
 namespace rose {
@@ -49,6 +51,38 @@ TEST(RoseBench, MetricsOfOnePairAsJson) {
   EXPECT_DOUBLE_EQ(json["density"].get<double>(), 75.0);
   EXPECT_EQ(json["est"]["valid"], 3);
   EXPECT_NEAR(json["est"]["epe"].get<double>(), 8.0 / 3, 1e-12);
+}
+
+// Pairs as users have them: grey or 16-bit images are matched as 8-bit RGB, a pair of two sizes
+// and an output format the colour map cannot have are refused before predicting.
+TEST(RoseBench, PredictTakesGreyAndSixteenBitPairsAndRefusesMismatches) {
+  testing::TemporaryFolder folder;
+  const cv::Mat rgb = testing::make_rgb_image(96, 48, 1);
+  cv::Mat grey, wide;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  grey.convertTo(wide, CV_16U, 257.0);
+  data::write_image(folder / "rgb.png", rgb);
+  data::write_image(folder / "grey.png", grey);
+  data::write_image(folder / "wide.png", wide);
+  data::write_image(folder / "small.png", testing::make_rgb_image(64, 48, 2));
+  const auto predict = [&](const std::string& left, const std::string& right,
+                           const std::string& more = "") {
+    return run_command(bench("predict --predictor sgbm --left " + (folder / left).string() +
+                             " --right " + (folder / right).string() + " --out " +
+                             (folder / "d.pfm").string() + more));
+  };
+  for (const auto& [left, right] : std::vector<std::pair<std::string, std::string>>{
+           {"rgb.png", "grey.png"}, {"wide.png", "wide.png"}, {"grey.png", "wide.png"}}) {
+    const auto result = predict(left, right);
+    EXPECT_EQ(result.exit_code, 0) << left << " " << right << "\n" << result.err;
+  }
+  const auto sizes = predict("rgb.png", "small.png");
+  EXPECT_EQ(sizes.exit_code, 1);
+  EXPECT_NE(sizes.err.find((folder / "small.png").string() + ": is 64x48, the left image 96x48"),
+            std::string::npos) << sizes.err;
+  const auto color = predict("rgb.png", "grey.png", " --color " + (folder / "c.pfm").string());
+  EXPECT_EQ(color.exit_code, 2);
+  EXPECT_NE(color.err.find("give a .png name"), std::string::npos) << color.err;
 }
 
 TEST(RoseBench, MetricsBadInputsNameTheFile) {

@@ -160,6 +160,23 @@ TEST_F(RoseTrainTest, AKilledRunResumesToTheSameWeights) {
   EXPECT_EQ(temporaries_under(path("killed")), 0) << "a killed write's temporary stayed";
 }
 
+// A status.json of the wrong types is named, not printed as if it were a status.
+TEST_F(RoseTrainTest, ADamagedStatusIsNamedNotPrinted) {
+  fs::create_directories(path("damaged"));
+  for (const auto& [text, words] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"step": "three", "steps": 5})", "its step is not a whole number"},
+           {R"([1, 2])", "not a training status"},
+           {R"({"state": 7})", "its state is not a string"}}) {
+    testing::write_text(path("damaged") / "status.json", text);
+    for (const char* flag : {" --json", ""}) {
+      const auto result = run_command(train("status --out " + path("damaged").string() + flag));
+      EXPECT_EQ(result.exit_code, 1) << text;
+      EXPECT_NE(result.err.find(words), std::string::npos) << text << "\n" << result.err;
+      EXPECT_EQ(result.out, "") << text;
+    }
+  }
+}
+
 // A learning rate that makes the weights explode stops the run with the step and the reason
 // instead of writing weights or losses that are not numbers.
 TEST_F(RoseTrainTest, ARunWhoseLossTurnsNonFiniteStops) {
@@ -194,9 +211,11 @@ TEST_F(RoseTrainTest, ABusyCatalogDelaysTheLogAndLosesNothing) {
   for (int i = 0; i < 1200 && !fs::exists(status); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   {
+    // Held until the run has met it (it says so), however slow its steps are on this machine.
     SQLite::Database holder(catalog(), SQLite::OPEN_READWRITE);
     holder.exec("BEGIN EXCLUSIVE");
-    std::this_thread::sleep_for(std::chrono::seconds(2));
+    for (int i = 0; i < 1200 && testing::read_bytes(log).find("is busy") == std::string::npos; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     holder.exec("ROLLBACK");
   }
   int exit_status = 0;

@@ -126,7 +126,7 @@ TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
             std::string::npos);
   EXPECT_NE(error_of(self, {"catalog=c.db", "stepz=3"}).find("stepz: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "steps=many"}).find("steps: 'many' is not a number"),
+  EXPECT_NE(error_of(self, {"catalog=c.db", "steps=many"}).find("steps: 'many' is not a whole number"),
             std::string::npos);
   EXPECT_NE(error_of(self, {"catalog=c.db", "crop=100,96"}).find("multiples of 32"),
             std::string::npos);

@@ -61,6 +61,9 @@ void add_predict_command(CLI::App& app, ToolContext&) {
   command->callback([options] {
     // Refuse an unwritable output format before the (possibly long) prediction.
     data::disparity_format_for(options->out);
+    if (!options->color.empty() && std::filesystem::path(options->color).extension() != ".png")
+      throw data::UsageError("--color " + options->color + ": the coloured map is written as a "
+                             "PNG; give a .png name");
     // Never write over the pair itself (the same file under another name included).
     for (const std::string* output : {&options->out, &options->color})
       for (const std::string* input : {&options->left, &options->right})
@@ -76,8 +79,8 @@ void add_predict_command(CLI::App& app, ToolContext&) {
     const auto predictor = eval::make_predictor(options->predictor, predictor_options);
 
     eval::PredictionInput input;
-    input.left = data::read_image(options->left);
-    input.right = data::read_image(options->right);
+    input.left = data::as_rgb8(data::read_image(options->left));
+    input.right = data::as_rgb8(data::read_image(options->right));
     if (input.left.size() != input.right.size())
       throw data::FileError(options->right, "is " + std::to_string(input.right.cols) + "x" +
                                                 std::to_string(input.right.rows) +

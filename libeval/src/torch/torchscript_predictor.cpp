@@ -86,14 +86,15 @@ class TorchScriptPredictor final : public Predictor {
                     .to(torch::kCPU, torch::kFloat)
                     .mul(input_.disparity_sign)
                     .contiguous();
+    // A network predicts every pixel: a value that is not a number is a fault, not a hole.
+    const std::int64_t unfinite =
+        disparity.numel() - torch::isfinite(disparity).sum().item<std::int64_t>();
+    if (unfinite > 0)
+      throw data::FileError(path_, "forward gave " + std::to_string(unfinite) + " of " +
+                                       std::to_string(disparity.numel()) +
+                                       " disparities that are not numbers");
     Prediction prediction;
-    prediction.disparity.create(height, width);
-    const float* values = disparity.data_ptr<float>();
-    for (int y = 0; y < height; ++y) {
-      float* row = prediction.disparity[y];
-      for (int x = 0; x < width; ++x, ++values)
-        row[x] = std::isfinite(*values) ? *values : std::numeric_limits<float>::quiet_NaN();
-    }
+    prediction.disparity = cv::Mat1f(height, width, disparity.data_ptr<float>()).clone();
     return prediction;
   }
 

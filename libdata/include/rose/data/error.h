@@ -36,6 +36,10 @@ class MismatchError : public FileError {
   using FileError::FileError;
 };
 
+// What the catalog stores of a problem: its first line, at most 1000 characters (a library's
+// message may carry a backtrace after it).
+std::string stored_problem(const std::string& problem);
+
 // A problem that is not about a single file: an unknown dataset name, an invalid option value.
 class UsageError : public std::runtime_error {
  public:

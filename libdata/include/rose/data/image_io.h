@@ -31,6 +31,10 @@ ImageInfo parse_image_info(const std::filesystem::path& path, const std::string&
 // Reads the whole image in its own bit depth (8 or 16 bit), RGB order, alpha dropped.
 cv::Mat read_image(const std::filesystem::path& path);
 
+// `image` as 8-bit RGB, what stereo predictors take: grey becomes three equal channels, 16-bit
+// values are scaled by 1/257.
+cv::Mat as_rgb8(const cv::Mat& image);
+
 // Writes an 8- or 16-bit image with 1 or 3 channels (RGB order) atomically. The format follows the
 // extension (.png, .jpg/.jpeg, .tif, ...). `jpeg_quality` is used for JPEG only.
 void write_image(const std::filesystem::path& path, const cv::Mat& image, int jpeg_quality = 95);
