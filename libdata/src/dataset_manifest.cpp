@@ -12,8 +12,7 @@
 namespace rose::data {
 
 DatasetManifest load_dataset_manifest(const std::filesystem::path& path) {
-  const YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw FileError(path, "a dataset manifest must be a map of key: value");
+  const YAML::Node root = load_yaml_map(path, "a dataset manifest");
   if (!root["name"]) throw FileError(path, "manifest has no 'name'");
   try {
     DatasetManifest manifest;

@@ -169,22 +169,20 @@ cv::Mat decode_pfm(const fs::path& path, const std::string& bytes) {
 void write_pfm(const fs::path& path, const cv::Mat& image, ByteOrder order) {
   if (image.depth() != CV_32F || (image.channels() != 1 && image.channels() != 3))
     throw FileError(path, "PFM takes float32 images with 1 or 3 channels");
-  write_atomically(path, [&](const fs::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << (image.channels() == 1 ? "Pf" : "PF") << '\n'
-        << image.cols << ' ' << image.rows << '\n'
-        << (order == ByteOrder::kLittleEndian ? "-1.0" : "1.0") << '\n';
-    const std::size_t row_values = static_cast<std::size_t>(image.cols) * image.channels();
-    std::vector<float> row(row_values);
-    for (int y = image.rows - 1; y >= 0; --y) {
-      std::memcpy(row.data(), image.ptr<float>(y), row_values * sizeof(float));
-      if (order != native_order()) swap_float_bytes(row.data(), row_values);
-      out.write(reinterpret_cast<const char*>(row.data()),
-                static_cast<std::streamsize>(row_values * sizeof(float)));
-    }
-    out.close();
-    if (!out) throw FileError(path, "write failed");
-  });
+  std::ostringstream out(std::ios::binary);
+  out << (image.channels() == 1 ? "Pf" : "PF") << '\n'
+      << image.cols << ' ' << image.rows << '\n'
+      << (order == ByteOrder::kLittleEndian ? "-1.0" : "1.0") << '\n';
+  const std::size_t row_values = static_cast<std::size_t>(image.cols) * image.channels();
+  std::vector<float> row(row_values);
+  for (int y = image.rows - 1; y >= 0; --y) {
+    std::memcpy(row.data(), image.ptr<float>(y), row_values * sizeof(float));
+    if (order != native_order()) swap_float_bytes(row.data(), row_values);
+    out.write(reinterpret_cast<const char*>(row.data()),
+              static_cast<std::streamsize>(row_values * sizeof(float)));
+  }
+  // One writer for every format, so that a full disk reads the same everywhere.
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace rose::data

@@ -47,6 +47,7 @@ void check_tree(const fs::path& path, const YAML::Node& root) {
 }  // namespace
 
 YAML::Node load_yaml_file(const fs::path& path) {
+  if (path.empty()) throw UsageError("a YAML file was asked for and an empty path given");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (fs::exists(status) && !fs::is_regular_file(status))
@@ -63,6 +64,12 @@ YAML::Node load_yaml_file(const fs::path& path) {
     throw FileError(path, std::string("malformed YAML: ") + error.what());
   }
   check_tree(path, root);
+  return root;
+}
+
+YAML::Node load_yaml_map(const fs::path& path, const std::string& what) {
+  YAML::Node root = load_yaml_file(path);
+  if (!root.IsMap()) throw FileError(path, what + " must be a map of key: value");
   return root;
 }
 

@@ -25,7 +25,7 @@ std::vector<std::string> split_list(const fs::path& path, const YAML::Node& node
 }  // namespace
 
 BenchmarkSuite load_benchmark_suite(const fs::path& path) {
-  const YAML::Node root = data::load_yaml_file(path);
+  const YAML::Node root = data::load_yaml_map(path, "a benchmark suite");
   BenchmarkSuite suite;
   try {
     suite.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();

@@ -18,7 +18,7 @@ std::optional<double> optional_number(const YAML::Node& node) {
 }  // namespace
 
 PublishedTable load_published_table(const fs::path& path) {
-  const YAML::Node root = data::load_yaml_file(path);
+  const YAML::Node root = data::load_yaml_map(path, "a table of published results");
   PublishedTable table;
   table.name = path.stem().string();
   try {

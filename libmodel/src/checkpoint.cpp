@@ -3,7 +3,10 @@
 #include "rose/data/error.h"
 #include "rose/data/hashing.h"
 #include "rose/data/tensor_container.h"
+#include "rose/data/training_exposure.h"
 #include "rose/model/legacy_checkpoint.h"
+#include "rose/model/raft_stereo_config.h"
+#include "rose/model/rose_config.h"
 
 namespace rose::model {
 
@@ -36,6 +39,40 @@ torch::Dtype dtype_of(const std::string& name) {
   for (const auto& [type, known] : dtype_names())
     if (name == known) return type;
   return torch::kFloat;  // the container refuses names it does not know before this is asked
+}
+
+// A header is data anyone may have edited (its hash is no signature): what the readers use must
+// have the type they use it as, so that every reader refuses a wrong value naming the file.
+void check_header(const fs::path& path, const Checkpoint& checkpoint) {
+  try {
+    if (checkpoint.network == "rose") rose_config_from_json(checkpoint.config);
+    else if (checkpoint.network == "raft-stereo") raft_stereo_config_from_json(checkpoint.config);
+    else throw data::FileError(path, "a checkpoint of an unknown network '" + checkpoint.network +
+                                         "' (rose or raft-stereo)");
+  } catch (const std::invalid_argument& error) {
+    throw data::FileError(path, std::string("its network configuration: ") + error.what());
+  }
+  const nlohmann::json& training = checkpoint.training;
+  if (training.contains("step") && !(training["step"].is_number_integer() &&
+                                     training["step"].get<std::int64_t>() >= 0))
+    throw data::FileError(path, "its training record: 'step' must be a whole number, 0 or more");
+  for (const char* key : {"recipe", "validation", "modules"})
+    if (training.contains(key) && !training[key].is_object())
+      throw data::FileError(path, std::string("its training record: '") + key +
+                                      "' must be a map of keys");
+  if (training.contains("seen")) {
+    try {
+      data::training_exposure_from_json(training["seen"]);
+    } catch (const std::exception& error) {
+      throw data::FileError(path, std::string("its record of the samples it trained on: ") +
+                                      error.what());
+    }
+  }
+  if (training.contains("modules"))
+    for (const auto& [module, entry] : training["modules"].items())
+      if (!entry.is_object() || !entry.value("source", nlohmann::json()).is_string())
+        throw data::FileError(path, "its training record: modules: '" + module +
+                                        "' must be a map with a 'source'");
 }
 
 }  // namespace
@@ -110,6 +147,7 @@ Checkpoint load_checkpoint(const fs::path& path) {
     throw data::FileError(path, "its header lacks the version, network, configuration, training "
                                 "record or weights hash, or holds them as the wrong types");
   }
+  check_header(path, checkpoint);
   if (weights_hash(checkpoint.weights) != recorded)
     throw data::FileError(path, "the weights do not match their recorded hash " + recorded +
                                     " (a damaged or altered file)");

@@ -77,12 +77,8 @@ WeightsFile read_weights_file(const fs::path& path) {
     file.network = checkpoint.network;
     file.config = checkpoint.config;
     file.modules = recorded_provenance(checkpoint.training, checkpoint.config);
-    try {
-      file.exposure = data::training_exposure_from_json(checkpoint.training.value("seen", nlohmann::json()));
-    } catch (const std::exception& error) {
-      throw data::FileError(path, std::string("its record of the samples it trained on: ") +
-                                      error.what());
-    }
+    // load_checkpoint has checked the record.
+    file.exposure = data::training_exposure_from_json(checkpoint.training.value("seen", nlohmann::json()));
     return file;
   }
   file.weights = read_torch_state_dict(path);

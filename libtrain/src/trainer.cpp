@@ -514,6 +514,17 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     throw data::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
                                               differing_key(teacher->config, model::to_json(config)) +
                                               ")");
+  if (resumed) {
+    // The run goes on with the network it trained; a last.ckpt that records another one is not
+    // the run of this recipe (check_header made sure its configuration reads).
+    const json recorded = resumed->network == "rose"
+                              ? model::to_json(model::rose_config_from_json(resumed->config))
+                              : json{{"network", resumed->network}};
+    if (recorded != model::to_json(config))
+      throw data::MismatchError(last, "its network differs from the recipe's (" +
+                                          differing_key(recorded, model::to_json(config)) +
+                                          "); give another --out or remove the folder");
+  }
   const bool foundation_from_file = !resumed && !(start && start->has_foundation());
   if (foundation_from_file) require_foundation_weights(r, config);
 

@@ -150,8 +150,7 @@ WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& r
 }  // namespace
 
 WeatherPreset load_weather_preset(const std::filesystem::path& path) {
-  const YAML::Node root = data::load_yaml_file(path);
-  if (!root.IsMap()) throw FileError(path, "a weather preset must be a map of key: value");
+  const YAML::Node root = data::load_yaml_map(path, "a weather preset");
   try {
     return read_preset(path, root);
   } catch (const YAML::Exception& error) {

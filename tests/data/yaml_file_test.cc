@@ -55,6 +55,25 @@ TEST(YamlFile, ReadsOnlyRegularFiles) {
   expect_refused("/dev/zero", "not a regular file");
   expect_refused(folder.path(), "not a regular file");
   expect_refused(folder / "absent.yaml", "cannot open");
+  EXPECT_THROW(load_yaml_file(""), UsageError);
+}
+
+TEST(YamlFile, AFileThatMustBeAMapSaysWhatItMustBe) {
+  testing::TemporaryFolder folder;
+  for (const std::string text : {"- a\n- b\n", "42\n", ""}) {
+    testing::write_text(folder / "x.yaml", text);
+    try {
+      load_yaml_map(folder / "x.yaml", "a benchmark suite");
+      ADD_FAILURE() << "'" << text << "' was read";
+    } catch (const FileError& error) {
+      EXPECT_EQ(error.path(), folder / "x.yaml");
+      EXPECT_NE(std::string(error.what()).find("a benchmark suite must be a map of key: value"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  testing::write_text(folder / "x.yaml", "name: a\n");
+  EXPECT_EQ(load_yaml_map(folder / "x.yaml", "a suite")["name"].as<std::string>(), "a");
 }
 
 }  // namespace

@@ -93,8 +93,16 @@ def forward(self, left, right):
     return torch.matmul(left, right[:, :, 0:1, 0:1])
 )",
                                                "{}");
-  EXPECT_THROW(make_predictor("torchscript:" + throws.string())->predict(pair(8, 8, 0)),
-               data::FileError);
+  try {
+    make_predictor("torchscript:" + throws.string())->predict(pair(8, 8, 0));
+    FAIL() << "expected an error";
+  } catch (const data::FileError& error) {
+    // The toolkit's sentence and the interpreter's last line, not its traceback.
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind(throws.string() + ": forward failed: ", 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(message.find("Traceback"), std::string::npos) << message;
+  }
   // Disparities that are not numbers: a failure, not a map of holes.
   const fs::path not_numbers = save_scripted_module(folder / "nan.pt", R"(
 def forward(self, left, right):
@@ -111,6 +119,25 @@ def forward(self, left, right):
   testing::write_text(folder / "junk.pt", "not a zip");
   EXPECT_THROW(make_predictor("torchscript:" + (folder / "junk.pt").string()), data::FileError);
   EXPECT_THROW(make_predictor("torchscript:" + (folder / "none.pt").string()), data::FileError);
+}
+
+TEST(TorchScriptPredictor, AProgramsOwnErrorIsItsMessage) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  TemporaryFolder folder;
+  const fs::path raises = folder / "raises.pt";
+  ASSERT_TRUE(testing::script_with_python(raises, R"(def forward(self, left: torch.Tensor, right: torch.Tensor) -> torch.Tensor:
+    if left.shape[3] < 64:
+        raise ValueError("this network needs images at least 64 pixels wide")
+    return left[:, 0:1])"));
+  try {
+    make_predictor("torchscript:" + raises.string())->predict(pair(8, 8, 0));
+    FAIL() << "expected an error";
+  } catch (const data::FileError& error) {
+    EXPECT_EQ(error.path(), raises);
+    EXPECT_EQ(std::string(error.what()),
+              raises.string() + ": forward failed: builtins.ValueError: this network needs images "
+                                "at least 64 pixels wide");
+  }
 }
 
 }  // namespace

@@ -160,6 +160,22 @@ bool python_torch_available() {
   return run_command("/usr/bin/python3 -c 'import torch'").exit_code == 0;
 }
 
+namespace {
+
+// Runs `script` (saved beside `output` for the run) with `arguments`; its error goes to stderr.
+bool run_python_script(const std::filesystem::path& output, const std::string& script,
+                       const std::string& arguments) {
+  const std::filesystem::path script_path = output.string() + ".py";
+  write_text(script_path, script);
+  const CommandResult result = run_command("/usr/bin/python3 " + script_path.string() + " " +
+                                           arguments);
+  std::filesystem::remove(script_path);
+  if (result.exit_code != 0) std::fprintf(stderr, "%s", result.err.c_str());
+  return result.exit_code == 0;
+}
+
+}  // namespace
+
 bool write_code_running_archive(const std::filesystem::path& path,
                                 const std::filesystem::path& marker) {
   const std::string script = R"(
@@ -191,13 +207,7 @@ class Module(torch.nn.Module):
 
 torch.jit.save(torch.jit.script(Module(sys.argv[2])), sys.argv[1])
 )";
-  const std::filesystem::path script_path = path.string() + ".py";
-  write_text(script_path, script);
-  const CommandResult result = run_command("/usr/bin/python3 " + script_path.string() + " " +
-                                           path.string() + " " + marker.string());
-  std::filesystem::remove(script_path);
-  if (result.exit_code != 0) std::fprintf(stderr, "%s", result.err.c_str());
-  return result.exit_code == 0;
+  return run_python_script(path, script, path.string() + " " + marker.string());
 }
 
 data::StereoSample kitti2015_sample(const std::string& frame) {
@@ -224,6 +234,14 @@ std::string kitti2015_calibration_text() {
          "P_rect_03: 7.215377e+02 0.000000e+00 6.095593e+02 -3.395242e+02 0.000000e+00 "
          "7.215377e+02 1.728540e+02 2.199936e+00 0.000000e+00 0.000000e+00 1.000000e+00 "
          "2.729905e-03\n";
+}
+
+bool script_with_python(const std::filesystem::path& path, const std::string& forward) {
+  std::string script = "import sys\nimport torch\n\nclass Module(torch.nn.Module):\n";
+  std::istringstream lines(forward);
+  for (std::string line; std::getline(lines, line);) script += "    " + line + "\n";
+  script += "\ntorch.jit.save(torch.jit.script(Module()), sys.argv[1])\n";
+  return run_python_script(path, script, path.string());
 }
 
 std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,

@@ -86,6 +86,11 @@ bool python_torch_available();
 bool write_code_running_archive(const std::filesystem::path& path,
                                 const std::filesystem::path& marker);
 
+// Scripts and saves, with python3-torch, a module whose forward is `forward` (Python source of a
+// `def forward(self, ...)` method, unindented), for what the C++ front end cannot script, such as
+// `raise`. Returns false (its error on stderr) when python3-torch could not write it.
+bool script_with_python(const std::filesystem::path& path, const std::string& forward);
+
 // Renders `frames` street-scene frames (width x height) into folder/sample and indexes them into a
 // new catalog folder/<catalog_name>.
 std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,

@@ -133,5 +133,46 @@ TEST_F(RoseBenchIntegrityTest, AReadOnlyCatalogIsExitOneWithThePath) {
   EXPECT_NE(result.err.find(db_.string()), std::string::npos) << result.err;
 }
 
+TEST_F(RoseBenchIntegrityTest, APredictionOnAFullDiskIsAnErrorAndLeavesNoFile) {
+  // A 640x320 map takes 40-800 kB in every format; a 20 kB file size limit acts as a full disk.
+  const fs::path wide = folder_ / "wide";
+  ASSERT_EQ(run_command(synth("sample --out " + wide.string() + " --frames 1 --size 640x320"))
+                .exit_code, 0);
+  const std::string pair = " --left " + (wide / "training/image_2/000000_10.png").string() +
+                           " --right " + (wide / "training/image_3/000000_10.png").string();
+  const fs::path maps = folder_ / "maps";
+  fs::create_directories(maps);
+  for (const std::string name : {"d.png", "d.pfm", "d.npy"}) {
+    testing::CommandResult result;
+    {
+      testing::FileSizeLimit disk(20'000);
+      result = run_command(bench("predict --predictor sgbm" + pair + " --out " +
+                                 (maps / name).string()));
+    }
+    EXPECT_EQ(result.exit_code, 1) << name << "\n" << result.err;
+    EXPECT_NE(result.err.find((maps / name).string() + ": cannot write"), std::string::npos)
+        << result.err;
+    EXPECT_TRUE(fs::is_empty(maps)) << name << " left a file behind";
+  }
+}
+
+TEST_F(RoseBenchIntegrityTest, SuitesAndPublishedTablesThatAreNotMapsAreNamed) {
+  const fs::path list = folder_ / "list.yaml";
+  testing::write_text(list, "- a\n- b\n");
+  const auto suite = run_command(bench("run --quiet --db " + db_.string() +
+                                       " --name s --predictor sgbm --suite " + list.string()));
+  EXPECT_EQ(suite.exit_code, 1) << suite.err;
+  EXPECT_NE(suite.err.find(list.string() + ": a benchmark suite must be a map"), std::string::npos)
+      << suite.err;
+  ASSERT_EQ(run("--name a").exit_code, 0);
+  const auto report = run_command(bench("report --db " + db_.string() + " --runs a --out " +
+                                        (folder_ / "report").string() + " --published " +
+                                        list.string()));
+  EXPECT_EQ(report.exit_code, 1) << report.err;
+  EXPECT_NE(report.err.find(list.string() + ": a table of published results must be a map"),
+            std::string::npos)
+      << report.err;
+}
+
 }  // namespace
 }  // namespace rose

@@ -427,6 +427,43 @@ TEST_F(RoseSynthIntegrityTest, BadValuesGetShortClearMessages) {
   EXPECT_NE(mistyped.err.find("'runn'"), std::string::npos) << mistyped.err;
 }
 
+TEST_F(RoseSynthIntegrityTest, AFullDiskFailsItsItemsByNameAndLeavesNoDamagedFile) {
+  // Renditions of 960x480 frames are PNGs of about 700 kB; the catalog stays near 110 kB. Under a
+  // 400 kB file size limit (as a full disk does) every rendition write fails and the catalog still
+  // records it.
+  const fs::path big = folder_ / "big";
+  const fs::path db = folder_ / "big.db";
+  const fs::path out = folder_ / "big-out";
+  ASSERT_EQ(run_command(synth("sample --out " + big.string() + " --frames 2 --size 960x480"))
+                .exit_code, 0);
+  ASSERT_EQ(index(db, big).exit_code, 0);
+  const std::string run_big = synth("run --quiet --jobs 2 --db " + db.string() + " --out " +
+                                    out.string() + " --weather fog,night");
+  testing::CommandResult full;
+  {
+    testing::FileSizeLimit disk(400'000);
+    full = run_command(run_big);
+  }
+  EXPECT_EQ(full.exit_code, 3) << full.err;
+  EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find(".png"), std::string::npos) << full.err;
+  EXPECT_EQ(query_number(db, "SELECT count(*) FROM renditions WHERE status = 'done'"), 0);
+  EXPECT_EQ(query_number(db, "SELECT count(*) FROM renditions WHERE status = 'failed' AND "
+                             "problem LIKE '%.png: cannot write%'"), 4);
+  if (fs::exists(out)) {
+    for (const auto& entry : fs::recursive_directory_iterator(out))
+      EXPECT_FALSE(entry.is_regular_file()) << entry.path() << " was left behind";
+  }
+  const auto verified = run_command(synth("verify --db " + db.string()));
+  EXPECT_EQ(verified.exit_code, 0) << verified.err;
+  // With room again, the same command finishes them.
+  const auto again = run_command(run_big);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(query_number(db, "SELECT count(*) FROM renditions WHERE status = 'done'"), 4);
+  EXPECT_NE(run_command(synth("verify --db " + db.string())).out.find("8 files checked, 0 missing"),
+            std::string::npos);
+}
+
 TEST_F(RoseSynthIntegrityTest, SampleNeverOverwritesOtherData) {
   const fs::path foreign = folder_ / "foreign";
   testing::write_text(foreign / "mine.txt", "keep me");

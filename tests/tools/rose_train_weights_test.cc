@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "deterministic_weights.h"
@@ -59,6 +60,15 @@ class RoseTrainWeightsTest : public ::testing::Test {
   }
   static model::RoseConfig small_config() {
     return model::rose_config_from_json(pretrained().config);
+  }
+
+  // rose-bench predict with `predictor` on the first sample pair, writing `out` in the folder.
+  static std::string predict(const std::string& predictor, const std::string& out,
+                             const std::string& more = "") {
+    const fs::path image = folder_->path() / "sample" / "training";
+    return std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor " + predictor + more +
+           " --left " + (image / "image_2" / "000000_10.png").string() + " --right " +
+           (image / "image_3" / "000000_10.png").string() + " --out " + path(out).string();
   }
 
   static TemporaryFolder* folder_;
@@ -215,22 +225,18 @@ TEST_F(RoseTrainWeightsTest, APretrainingCheckpointPredictsAsTheNetworkWithoutAf
     it = it->first.rfind("enhance_block.", 0) == 0 ? without.weights.erase(it) : std::next(it);
   model::save_checkpoint(path("without-afem.ckpt"), without);
 
-  const fs::path image = folder_->path() / "sample" / "training";
-  const auto predict = [&](const fs::path& checkpoint, const std::string& out) {
-    return run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" +
-                       checkpoint.string() + " --param iters=3 --param threads=1 --left " +
-                       (image / "image_2" / "000000_10.png").string() + " --right " +
-                       (image / "image_3" / "000000_10.png").string() + " --out " +
-                       path(out).string());
+  const auto predict_with = [&](const fs::path& checkpoint, const std::string& out) {
+    return run_command(predict("rose:" + checkpoint.string(), out,
+                               " --param iters=3 --param threads=1"));
   };
-  const auto with_record = predict(path("pretrain") / "last.ckpt", "pretrained.pfm");
+  const auto with_record = predict_with(path("pretrain") / "last.ckpt", "pretrained.pfm");
   ASSERT_EQ(with_record.exit_code, 0) << with_record.err;
   EXPECT_NE(with_record.err.find("AFEM not run (its weights are initial)"), std::string::npos)
       << with_record.err;
   EXPECT_NE(with_record.err.find("modules run: backbone, cnet"), std::string::npos)
       << with_record.err;
   EXPECT_EQ(with_record.err.find("enhance_block,"), std::string::npos) << with_record.err;
-  const auto no_afem = predict(path("without-afem.ckpt"), "without-afem.pfm");
+  const auto no_afem = predict_with(path("without-afem.ckpt"), "without-afem.pfm");
   ASSERT_EQ(no_afem.exit_code, 0) << no_afem.err;
   const cv::Mat a = data::read_pfm(path("pretrained.pfm"));
   const cv::Mat b = data::read_pfm(path("without-afem.pfm"));
@@ -244,16 +250,12 @@ TEST_F(RoseTrainWeightsTest, ACraftedArchiveRunsNothingWhereverWeightsAreGiven) 
   if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
   const fs::path armed = path("armed.ckpt"), marker = path("armed-wrote-this");
   ASSERT_TRUE(testing::write_code_running_archive(armed, marker));
-  const fs::path image = folder_->path() / "sample" / "training";
-  const std::string pair = " --left " + (image / "image_2" / "000000_10.png").string() +
-                           " --right " + (image / "image_3" / "000000_10.png").string() +
-                           " --out " + path("armed.pfm").string();
-  const std::string bench = std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor ";
   fs::create_directories(path("planted"));
   fs::copy_file(armed, path("planted") / "last.ckpt");
   const std::vector<std::pair<std::string, std::string>> uses = {
-      {bench + "rose:" + armed.string() + pair, "a TorchScript archive, which is a program"},
-      {bench + "raft-stereo:" + armed.string() + pair, "a TorchScript archive, which is a program"},
+      {predict("rose:" + armed.string(), "armed.pfm"), "a TorchScript archive, which is a program"},
+      {predict("raft-stereo:" + armed.string(), "armed.pfm"),
+       "a TorchScript archive, which is a program"},
       {run("sample-pretrain", "from-armed", 1, " --set init=" + armed.string()), "TorchScript"},
       {run("sample-distill", "taught-by-armed", 1, " --set weathers=fog --set teacher=" + armed.string()),
        "TorchScript"},
@@ -276,12 +278,8 @@ TEST_F(RoseTrainWeightsTest, APredictionThatIsNotFiniteIsAFailure) {
   torch::Tensor& weight = broken.weights.at("fnet.conv1.weight");
   weight = torch::full_like(weight, std::nan(""));  // not in place: pretrained() is shared
   model::save_checkpoint(path("broken.ckpt"), broken);
-  const fs::path image = folder_->path() / "sample" / "training";
-  const auto result = run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" +
-                                  path("broken.ckpt").string() + " --param iters=2 --left " +
-                                  (image / "image_2" / "000000_10.png").string() + " --right " +
-                                  (image / "image_3" / "000000_10.png").string() + " --out " +
-                                  path("broken.pfm").string());
+  const auto result = run_command(predict("rose:" + path("broken.ckpt").string(), "broken.pfm",
+                                          " --param iters=2"));
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("disparities that are not numbers"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(path("broken.pfm")));
@@ -292,12 +290,7 @@ TEST_F(RoseTrainWeightsTest, AHeaderAskingForAHugeNetworkIsRefusedByName) {
   model::Checkpoint huge = pretrained();
   huge.config["raft"]["hidden_dims"] = nlohmann::json::array({100000, 100000, 100000});
   model::save_checkpoint(path("huge.ckpt"), huge);
-  const fs::path image = folder_->path() / "sample" / "training";
-  const auto result = run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" +
-                                  path("huge.ckpt").string() + " --left " +
-                                  (image / "image_2" / "000000_10.png").string() + " --right " +
-                                  (image / "image_3" / "000000_10.png").string() + " --out " +
-                                  path("huge.pfm").string());
+  const auto result = run_command(predict("rose:" + path("huge.ckpt").string(), "huge.pfm"));
   EXPECT_EQ(result.exit_code, 1) << result.err;
   EXPECT_NE(result.err.find(path("huge.ckpt").string() +
                             ": its network configuration: RAFT-Stereo config: hidden_dims must be "
@@ -305,17 +298,62 @@ TEST_F(RoseTrainWeightsTest, AHeaderAskingForAHugeNetworkIsRefusedByName) {
             std::string::npos) << result.err;
 }
 
+// A header is data someone may have written by hand: values of the wrong type or kind, wherever
+// they sit, are refused naming the file, by every reader, before anything runs.
+TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
+  const model::Checkpoint& genuine = pretrained();
+  using Change = std::function<void(model::Checkpoint&)>;
+  const std::vector<std::pair<std::string, Change>> crafted = {
+      {"raft-string", [](model::Checkpoint& c) { c.config["raft"] = "x"; }},
+      {"dims-string", [](model::Checkpoint& c) { c.config["raft"]["hidden_dims"] = "big"; }},
+      {"enhancement-number", [](model::Checkpoint& c) { c.config["enhancement"] = 7; }},
+      {"encoder-unknown", [](model::Checkpoint& c) { c.config["foundation"] = {{"encoder", 5}}; }},
+      {"seen-number", [](model::Checkpoint& c) { c.training["seen"] = 5; }},
+      {"seen-strings", [](model::Checkpoint& c) { c.training["seen"] = {{"samples", {"a"}}}; }},
+      {"modules-list", [](model::Checkpoint& c) { c.training["modules"] = {1, 2}; }},
+      {"step-text", [](model::Checkpoint& c) { c.training["step"] = "ten"; }},
+      {"step-negative", [](model::Checkpoint& c) { c.training["step"] = -3; }},
+      {"recipe-number", [](model::Checkpoint& c) { c.training["recipe"] = 5; }},
+      {"validation-list", [](model::Checkpoint& c) { c.training["validation"] = {1}; }},
+      {"network-unknown", [](model::Checkpoint& c) { c.network = "pwc-net"; }},
+  };
+  for (const auto& [name, change] : crafted) {
+    model::Checkpoint checkpoint = genuine;
+    change(checkpoint);
+    const fs::path file = path("crafted-" + name + ".ckpt");
+    model::save_checkpoint(file, checkpoint);
+    const fs::path planted = path("resume-" + name) / "last.ckpt";
+    fs::create_directories(planted.parent_path());
+    model::save_checkpoint(planted, checkpoint);
+    for (const auto& [command, named] : std::vector<std::pair<std::string, fs::path>>{
+             {predict("rose:" + file.string(), "crafted.pfm"), file},
+             {run("sample-pretrain", "init-" + name, 1, " --set init=" + file.string()), file},
+             {run("sample-pretrain", "resume-" + name, 2), planted}}) {
+      const auto result = run_command(command);
+      EXPECT_NE(result.exit_code, 0) << name << ": " << command << "\n" << result.err;
+      EXPECT_NE(result.err.find(named.string() + ": "), std::string::npos)
+          << name << ": " << command << "\n" << result.err;
+      for (const char* raw : {"json.exception", "type_error", "basic_string", "terminate"})
+        EXPECT_EQ(result.err.find(raw), std::string::npos) << name << ": " << result.err;
+    }
+  }
+  // A well-formed header of another network is not the run to resume.
+  model::Checkpoint other = genuine;
+  other.config["enhancement"] = false;
+  fs::create_directories(path("resume-other"));
+  model::save_checkpoint(path("resume-other") / "last.ckpt", other);
+  const auto resumed = run_command(run("sample-pretrain", "resume-other", 2));
+  EXPECT_EQ(resumed.exit_code, 3) << resumed.err;
+  EXPECT_NE(resumed.err.find("last.ckpt: its network differs from the recipe's (enhancement)"),
+            std::string::npos) << resumed.err;
+}
+
 // A checkpoint of an earlier toolkit is refused with the command that converts it, which converts
 // it in place, once.
 TEST_F(RoseTrainWeightsTest, AnEarlierCheckpointIsConvertedOnceByCommand) {
   const fs::path old = path("v1.ckpt");
   fs::copy_file(fs::path(ROSE_MODEL_TEST_DATA) / "tiny_v1.ckpt", old);
-  const fs::path image = folder_->path() / "sample" / "training";
-  const auto refused = run_command(std::string(ROSE_BENCH_EXECUTABLE) +
-                                   " predict --predictor raft-stereo:" + old.string() +
-                                   " --left " + (image / "image_2" / "000000_10.png").string() +
-                                   " --right " + (image / "image_3" / "000000_10.png").string() +
-                                   " --out " + path("v1.pfm").string());
+  const auto refused = run_command(predict("raft-stereo:" + old.string(), "v1.pfm"));
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_NE(refused.err.find("rose-train upgrade-checkpoint " + old.string()), std::string::npos)
       << refused.err;

@@ -233,6 +233,15 @@ TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {
 def forward(self, x):
     return torch.matmul(x, x)
 )", "{}"), "forward failed");
+  if (testing::python_torch_available()) {
+    // What the program raises is the message, after the toolkit's words, without the traceback.
+    const fs::path raises = folder / "raises.pt";
+    ASSERT_TRUE(testing::script_with_python(raises, R"(def forward(self, x: torch.Tensor) -> torch.Tensor:
+    if x.shape[1] == 3:
+        raise RuntimeError("trained on four-channel input")
+    return x)"));
+    expect_error(raises, "forward failed: builtins.RuntimeError: trained on four-channel input");
+  }
   expect_error(save_scripted_module(folder / "shape.pt", R"(
 def forward(self, x):
     return x[:, 0:1]

@@ -12,6 +12,10 @@ namespace rose::data {
 
 YAML::Node load_yaml_file(const std::filesystem::path& path);
 
+// load_yaml_file for files whose top level is a map of keys; anything else (a list, a scalar, an
+// empty file) is a FileError that says `what` ("a benchmark suite") must be one.
+YAML::Node load_yaml_map(const std::filesystem::path& path, const std::string& what);
+
 // The text of a map key; a key that is itself a map or a list (YAML's `? [a, b]: ...`) is a
 // FileError naming `where`.
 std::string yaml_key_text(const std::filesystem::path& path, const YAML::Node& key,
