@@ -55,10 +55,6 @@ class NormalStream {
   int left_ = 0;
 };
 
-double parameter(const WeatherSpec& weather, const std::string& key) {
-  return weather.get(key, camera_parameter_defaults().at(key).value);
-}
-
 void vignette(cv::Mat3f& image, const CameraView& view, double strength) {
   if (strength <= 0.0) return;
   const double corner2 = std::max({view.cx * view.cx, (image.cols - 1 - view.cx) * (image.cols - 1 - view.cx)}) +
@@ -160,17 +156,17 @@ const std::map<std::string, CameraParameter>& camera_parameter_defaults() {
 
 CameraModel CameraModel::from(const WeatherSpec& weather) {
   CameraModel camera;
-  camera.exposure_target = parameter(weather, "camera_exposure_target");
-  camera.base_exposure_s = parameter(weather, "camera_base_exposure_s");
-  camera.max_exposure_s = std::max(camera.base_exposure_s, parameter(weather, "camera_max_exposure_s"));
-  camera.max_gain = parameter(weather, "camera_max_gain");
-  camera.gain_mismatch = parameter(weather, "camera_gain_mismatch");
-  camera.full_well_e = parameter(weather, "camera_full_well_e");
-  camera.read_noise_e = parameter(weather, "camera_read_noise_e");
-  camera.vignetting = parameter(weather, "camera_vignetting");
-  camera.speed_m_s = parameter(weather, "camera_speed_m_s");
-  camera.adc_bits = static_cast<int>(std::lround(parameter(weather, "camera_adc_bits")));
-  camera.jpeg_quality = static_cast<int>(std::lround(parameter(weather, "camera_jpeg_quality")));
+  camera.exposure_target = weather.get("camera_exposure_target");
+  camera.base_exposure_s = weather.get("camera_base_exposure_s");
+  camera.max_exposure_s = std::max(camera.base_exposure_s, weather.get("camera_max_exposure_s"));
+  camera.max_gain = weather.get("camera_max_gain");
+  camera.gain_mismatch = weather.get("camera_gain_mismatch");
+  camera.full_well_e = weather.get("camera_full_well_e");
+  camera.read_noise_e = weather.get("camera_read_noise_e");
+  camera.vignetting = weather.get("camera_vignetting");
+  camera.speed_m_s = weather.get("camera_speed_m_s");
+  camera.adc_bits = static_cast<int>(std::lround(weather.get("camera_adc_bits")));
+  camera.jpeg_quality = static_cast<int>(std::lround(weather.get("camera_jpeg_quality")));
   return camera;
 }
 

@@ -28,10 +28,10 @@ TranslatedPair FogTranslator::translate(const StereoScene& scene, const WeatherS
   const double visibility = weather.get("visibility_m");
   if (visibility <= 0.0) throw data::UsageError("fog: visibility_m must be positive");
   const double beta = 2.996 / visibility;
-  const double heterogeneity = weather.get("heterogeneity", 0.0);
-  const double scale = weather.get("heterogeneity_scale_m", 40.0);
-  const int radius = static_cast<int>(weather.get("guided_radius", 20.0));
-  const double eps = weather.get("guided_eps", 1e-3);
+  const double heterogeneity = weather.get("heterogeneity");
+  const double scale = weather.get("heterogeneity_scale_m");
+  const int radius = static_cast<int>(weather.get("guided_radius"));
+  const double eps = weather.get("guided_eps");
   const data::Calibration& rig = scene.calibration;
 
   const cv::Mat3f left_linear = srgb_to_linear(scene.left);

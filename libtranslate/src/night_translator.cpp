@@ -24,10 +24,10 @@ struct Light {
 };
 
 std::vector<Light> place_lamps(const WeatherSpec& w, std::uint64_t seed) {
-  const double spacing = w.get("lamp_spacing_m", 25.0);
-  const double offset = w.get("lamp_offset_m", 7.5);
-  const double height = w.get("lamp_height_m", 6.0) - w.get("camera_height_m", 1.65);
-  const double intensity = w.get("lamp_intensity", 40.0);
+  const double spacing = w.get("lamp_spacing_m");
+  const double offset = w.get("lamp_offset_m");
+  const double height = w.get("lamp_height_m") - w.get("camera_height_m");
+  const double intensity = w.get("lamp_intensity");
   data::SplitMix64 random(seed);
   std::vector<Light> lamps;
   if (spacing <= 0.0 || intensity <= 0.0) return lamps;
@@ -44,14 +44,14 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
                                           std::uint64_t seed) const {
   const data::Calibration& rig = scene.calibration;
   const double darkness = weather.get("darkness");
-  const double sky_darkness = weather.get("sky_darkness", 0.3);
-  const double sodium = std::clamp(weather.get("sodium_fraction", 0.6), 0.0, 1.0);
-  const double headlight = weather.get("headlight_intensity", 6.0);
-  const double glow_intensity = weather.get("glow_intensity", 0.8);
-  const double glow_radius = weather.get("glow_radius_m", 0.6);
-  const double bloom = weather.get("bloom_intensity", 0.0);
-  const double bloom_radius = weather.get("bloom_radius_px", 12.0);
-  const double camera_height = weather.get("camera_height_m", 1.65);
+  const double sky_darkness = weather.get("sky_darkness");
+  const double sodium = std::clamp(weather.get("sodium_fraction"), 0.0, 1.0);
+  const double headlight = weather.get("headlight_intensity");
+  const double glow_intensity = weather.get("glow_intensity");
+  const double glow_radius = weather.get("glow_radius_m");
+  const double bloom = weather.get("bloom_intensity");
+  const double bloom_radius = weather.get("bloom_radius_px");
+  const double camera_height = weather.get("camera_height_m");
 
   const cv::Vec3d sodium_colour(1.0, 0.62, 0.28), led_colour(1.0, 0.97, 0.92);
   const cv::Vec3d lamp_colour = sodium_colour * sodium + led_colour * (1.0 - sodium);

@@ -13,11 +13,11 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
   const double rate = w.get("rain_rate_mm_h");
   if (rate <= 0.0) throw data::UsageError("rain: rain_rate_mm_h must be positive");
   ParticleField field;
-  field.per_m3 = w.get("density_coefficient", 0.5) * std::pow(rate, 0.67);
-  field.exposure_s = w.get("exposure_s", 0.008);
-  field.wind_m_s = w.get("wind_m_s", 1.0);
-  field.near_m = w.get("near_m", 1.0);
-  field.far_m = w.get("far_m", 20.0);
+  field.per_m3 = w.get("density_coefficient") * std::pow(rate, 0.67);
+  field.exposure_s = w.get("exposure_s");
+  field.wind_m_s = w.get("wind_m_s");
+  field.near_m = w.get("near_m");
+  field.far_m = w.get("far_m");
   const double lambda = 4.1 * std::pow(rate, -0.21);  // Marshall-Palmer, per mm
   field.diameter_mm = [lambda](data::SplitMix64& random) {
     return std::min(4.0, 0.5 - std::log(1.0 - random.uniform()) / lambda);

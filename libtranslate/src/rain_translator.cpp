@@ -18,9 +18,9 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   const data::Calibration& rig = scene.calibration;
   const double rate = weather.get("rain_rate_mm_h");
   const double beta = 0.312 * std::pow(rate, 0.67) / 1000.0;  // per metre
-  const double wetness = weather.get("wetness", 0.25);
-  const double camera_height = weather.get("camera_height_m", 1.65);
-  const double opacity = weather.get("streak_opacity", 2.0);
+  const double wetness = weather.get("wetness");
+  const double camera_height = weather.get("camera_height_m");
+  const double opacity = weather.get("streak_opacity");
   const std::vector<RainDrop> drops = place_rain_drops(rig, scene.left.size(), weather, seed);
 
   const cv::Vec3f light = estimate_atmospheric_light(scene.left);
@@ -34,17 +34,17 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   look.particle_opacity = opacity;
 
   WetRoad road;
-  road.reflectance = weather.get("road_reflectance", 0.0);
-  road.ripple_m = weather.get("ripple_m", 0.05);
-  road.ripple_scale_m = weather.get("ripple_scale_m", 0.8);
+  road.reflectance = weather.get("road_reflectance");
+  road.ripple_m = weather.get("ripple_m");
+  road.ripple_scale_m = weather.get("ripple_scale_m");
   road.camera_height_m = camera_height;
   look.wet_road = road;
   look.seed = data::mix_seed(seed, 3);
 
   LensDrops lens;
-  lens.count = weather.get("lens_drops", 0.0);
-  lens.radius_fraction = weather.get("lens_drop_radius", 0.03);
-  lens.blur_px = weather.get("lens_drop_blur_px", 3.0);
+  lens.count = weather.get("lens_drops");
+  lens.radius_fraction = weather.get("lens_drop_radius");
+  lens.blur_px = weather.get("lens_drop_blur_px");
   const LensEffect on_lens = [&lens](cv::Mat3f& view_light, int, std::uint64_t view_seed) {
     add_lens_drops(view_light, lens, view_seed);
   };

@@ -16,10 +16,10 @@ ParticleField snow_field(const WeatherSpec& w) {
   if (rate <= 0.0) throw data::UsageError("snow: snowfall_mm_h must be positive");
   ParticleField field;
   field.per_m3 = w.get("flakes_per_m3");
-  field.exposure_s = w.get("exposure_s", 0.008);
-  field.wind_m_s = w.get("wind_m_s", 1.5);
-  field.near_m = w.get("near_m", 0.8);
-  field.far_m = w.get("far_m", 15.0);
+  field.exposure_s = w.get("exposure_s");
+  field.wind_m_s = w.get("wind_m_s");
+  field.near_m = w.get("near_m");
+  field.far_m = w.get("far_m");
   const double lambda = 2.55 * std::pow(rate, -0.48);  // Gunn-Marshall, per mm
   field.diameter_mm = [lambda](data::SplitMix64& random) {
     return std::clamp(1.0 - std::log(1.0 - random.uniform()) / lambda, 1.0, 12.0);
@@ -34,9 +34,9 @@ TranslatedPair SnowTranslator::translate(const StereoScene& scene, const Weather
                                          std::uint64_t seed) const {
   const data::Calibration& rig = scene.calibration;
   const double beta = 2.996 / weather.get("visibility_m");
-  const double ground_cover = weather.get("ground_cover", 0.3);
-  const double camera_height = weather.get("camera_height_m", 1.65);
-  const double opacity = weather.get("flake_opacity", 0.8);
+  const double ground_cover = weather.get("ground_cover");
+  const double camera_height = weather.get("camera_height_m");
+  const double opacity = weather.get("flake_opacity");
   const std::vector<RainDrop> flakes = place_particles(rig, scene.left.size(), snow_field(weather), seed);
 
   const cv::Vec3f light = estimate_atmospheric_light(scene.left);

@@ -23,11 +23,6 @@ double WeatherSpec::get(const std::string& key) const {
   return it->second;
 }
 
-double WeatherSpec::get(const std::string& key, double fallback) const {
-  const auto it = parameters.find(key);
-  return it == parameters.end() ? fallback : it->second;
-}
-
 std::string WeatherSpec::parameters_json() const {
   nlohmann::json json = nlohmann::json::object();
   for (const auto& [key, value] : parameters) json[key] = value;
@@ -110,6 +105,17 @@ void read_schema(const std::filesystem::path& path, const YAML::Node& root, Weat
         throw FileError(path, where + ": " + problem);
   };
   check(preset.shared, "parameters");
+  // The presets are the one place a weather's values live: a translator has no fallbacks.
+  for (const auto& [key, range] : preset.ranges) {
+    if (preset.shared.count(key)) continue;
+    if (preset.severities.empty())
+      throw FileError(path, "'" + key + "' has a range and no value (give it in 'parameters')");
+    for (const auto& [level, values] : preset.severities)
+      if (!values.count(key))
+        throw FileError(path, "'" + key + "' has a range and no value at severity " +
+                                  std::to_string(level) +
+                                  " (give it in 'parameters' or in every severity)");
+  }
   for (const auto& [level, values] : preset.severities) {
     std::map<std::string, double> resolved = preset.shared;
     for (const auto& [key, value] : values) resolved[key] = value;

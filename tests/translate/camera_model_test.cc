@@ -1,4 +1,5 @@
 #include "rose/translate/camera_model.h"
+#include "preset_weather.h"
 
 #include <gtest/gtest.h>
 
@@ -145,9 +146,8 @@ TEST(CameraModel, MotionBlurKeepsAPointsCentroidOnItsLabel) {
 }
 
 TEST(CameraModel, PresetsWithTheCameraCarryItsParameters) {
-  WeatherSpec spec;
-  spec.parameters = {{"camera_max_gain", 2.0}, {"camera_jpeg_quality", 80.0}};
-  const CameraModel camera = CameraModel::from(spec);
+  const CameraModel camera = CameraModel::from(
+      testing::preset_weather("fog", 0, {{"camera_max_gain", 2.0}, {"camera_jpeg_quality", 80.0}}));
   EXPECT_EQ(camera.max_gain, 2.0);
   EXPECT_EQ(camera.jpeg_quality, 80);
   EXPECT_EQ(camera.full_well_e, CameraModel().full_well_e);

@@ -5,6 +5,7 @@
 #include "rose/translate/photometry.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/translator.h"
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -26,12 +27,10 @@ StereoScene banded_scene() {
   return scene;
 }
 
+// Uniform fog (no heterogeneity) with a small guided filter, for a banded 128x96 scene.
 WeatherSpec fog(double visibility) {
-  WeatherSpec spec;
-  spec.weather = "fog";
-  spec.parameters = {{"visibility_m", visibility}, {"heterogeneity", 0.0},
-                     {"guided_radius", 4}, {"guided_eps", 1e-3}};
-  return spec;
+  return testing::preset_weather(
+      "fog", 0, {{"visibility_m", visibility}, {"heterogeneity", 0.0}, {"guided_radius", 4}});
 }
 
 TEST(FogTranslator, AttenuationGrowsWithDepth) {

@@ -4,6 +4,7 @@
 
 #include "rose/translate/photometry.h"
 #include "rose/translate/translator.h"
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -23,12 +24,11 @@ StereoScene flat_scene() {
 }
 
 WeatherSpec night() {
-  WeatherSpec spec;
-  spec.weather = "night";
-  spec.parameters = {{"darkness", 0.2},        {"lamp_intensity", 0.0},
-                     {"headlight_intensity", 0.0}, {"glow_intensity", 0.0}, {"sodium_fraction", 0.0},
-                     {"camera_vignetting", 0.0}};  // a flat field: any structure left is noise
-  return spec;
+  // No lights and no vignetting on a flat field: any structure left is noise.
+  return testing::preset_weather(
+      "night", 0,
+      {{"darkness", 0.2}, {"lamp_intensity", 0.0}, {"headlight_intensity", 0.0},
+       {"glow_intensity", 0.0}, {"sodium_fraction", 0.0}, {"camera_vignetting", 0.0}});
 }
 
 TEST(NightTranslator, IsDarkerThanDayUntilTheCameraGainsIt) {

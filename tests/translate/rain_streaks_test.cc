@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rose/translate/translator.h"
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -52,10 +53,8 @@ TEST(RainStreaks, HiddenBehindNearerSurfaces) {
 
 TEST(RainStreaks, HeavierRainHasMoreDropsAndStreaksFallDownwards) {
   const data::Calibration rig = kitti_rig();
-  WeatherSpec light, heavy;
-  light.weather = heavy.weather = "rain";
-  light.parameters = {{"rain_rate_mm_h", 5}};
-  heavy.parameters = {{"rain_rate_mm_h", 100}};
+  const WeatherSpec light = testing::preset_weather("rain", 0, {{"rain_rate_mm_h", 5}});
+  const WeatherSpec heavy = testing::preset_weather("rain", 0, {{"rain_rate_mm_h", 100}});
   const auto few = place_rain_drops(rig, {1242, 375}, light, 3);
   const auto many = place_rain_drops(rig, {1242, 375}, heavy, 3);
   EXPECT_GT(many.size(), 5 * few.size());

@@ -8,11 +8,11 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "rose/data/dataset_manifest.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/weather_spec.h"
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -31,10 +31,7 @@ StereoScene textured_wall() {
   return scene;
 }
 
-WeatherSpec snow(int severity) {
-  return resolve_weather(load_weather_preset(data::default_manifest_folder() / "weather/snow.yaml"),
-                         severity);
-}
+WeatherSpec snow(int severity) { return testing::preset_weather("snow", severity); }
 
 TEST(SnowTranslator, FlakesAreDiscsWithTheirTrueDisparity) {
   data::Calibration rig;

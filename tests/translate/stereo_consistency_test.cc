@@ -6,12 +6,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "rose/data/dataset_manifest.h"
 #include "rose/data/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/weather_spec.h"
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -99,9 +99,7 @@ class StereoConsistencyTest : public ::testing::Test {
   }
 
   double score(const Translator& translator, const std::string& weather, int severity = 0) {
-    const auto folder = data::default_manifest_folder() / "weather";
-    const WeatherSpec spec =
-        resolve_weather(load_weather_preset(folder / (weather + ".yaml")), severity);
+    const WeatherSpec spec = testing::preset_weather(weather, severity);
     return score_consistency(scene_, frame_.disparity, translator.translate(scene_, spec, 17)).score;
   }
 
@@ -134,11 +132,10 @@ TEST_F(StereoConsistencyTest, PhysicsTranslatorsStayConsistentAShiftingOneDoesNo
 TEST_F(StereoConsistencyTest, PerViewEffectsRaiseThePairScoreOnly) {
   // Heavy rain puts different drops on each lens and each camera draws its own noise: the pair as
   // written matches worse than its scene-attached part, and the two scores say so separately.
-  const auto folder = data::default_manifest_folder() / "weather";
   // Far more drops than the preset has (300 per KITTI-size frame, 44 on this one a seventh of its
   // area), so that the per-view part is plain to see.
-  const WeatherSpec spec = resolve_weather(load_weather_preset(folder / "rain.yaml"), 5,
-                                           {{"lens_drops", 300.0}, {"lens_drop_radius", 0.08}});
+  const WeatherSpec spec =
+      testing::preset_weather("rain", 5, {{"lens_drops", 300.0}, {"lens_drop_radius", 0.08}});
   const TranslatedPair pair = make_physics_translator("rain")->translate(scene_, spec, 17);
   const ConsistencyScore s = score_consistency(scene_, frame_.disparity, pair);
   EXPECT_LE(s.score, 2.0);

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/dataset_manifest.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/weather_spec.h"
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -74,8 +74,7 @@ TEST(WeatherLabels, EveryPhysicsWeatherKeepsBothViewsOnTheirLabels) {
   // The measurement itself: no shift between a view and itself.
   EXPECT_EQ(shift_between(scenes[0].left, scenes[0].left), cv::Point2d(0, 0));
   for (const std::string weather : {"night", "fog", "rain", "snow"}) {
-    const WeatherSpec spec = resolve_weather(
-        load_weather_preset(data::default_manifest_folder() / "weather" / (weather + ".yaml")), 0);
+    const WeatherSpec spec = testing::preset_weather(weather);
     cv::Point2d left, right, disparity;
     int renderings = 0;
     for (const StereoScene& scene : scenes)

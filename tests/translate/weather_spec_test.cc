@@ -92,6 +92,18 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
                       "weather: fog\nseverities:\n  3: {visibility_m: 300}\n"
                       "ranges: {visibility_m: [1, 1000]}\n");
   EXPECT_EQ(load_weather_preset(folder / "fog.yaml").ranges.size(), 1u);
+  // Every parameter with a range has a value at every severity: translators have no defaults.
+  testing::write_text(folder / "fog.yaml",
+                      "weather: fog\nseverities:\n  2: {visibility_m: 300, guided_radius: 4}\n"
+                      "  3: {visibility_m: 200}\nranges: {visibility_m: [1, 1000], "
+                      "guided_radius: [0, 200]}\n");
+  try {
+    load_weather_preset(folder / "fog.yaml");
+    ADD_FAILURE() << "a parameter without a value at severity 3 was accepted";
+  } catch (const data::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("'guided_radius' has a range and no value at severity 3"),
+              std::string::npos) << error.what();
+  }
   // Found by fuzz_weather_preset: a severity that is not a number, a document that is a scalar.
   for (const char* text : {"weather: fog\nseverities:\n  x: {a: b}\n", "just text\n",
                            "weather: [fog]\n", "weather: fog\ndefault_severity: high\n"}) {

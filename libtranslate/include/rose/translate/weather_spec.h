@@ -29,9 +29,9 @@ struct WeatherSpec {
   int severity = 3;
   std::map<std::string, double> parameters;
 
-  // Throws rose::data::UsageError naming the weather and the key when it is missing.
+  // Throws rose::data::UsageError naming the weather and the key when it is missing: every value
+  // comes from the preset (manifests/weather), never from a translator's own default.
   double get(const std::string& key) const;
-  double get(const std::string& key, double fallback) const;
   // Parameters as a JSON object string, keys sorted (what the catalog records).
   std::string parameters_json() const;
 };

@@ -1,0 +1,24 @@
+#pragma once
+
+// Weather for the translator tests from the presets that rose-synth reads (manifests/weather), so
+// that every test runs weather someone synthesises; a test that wants a simpler scene says what it
+// changes as overrides, which are checked against the preset's ranges.
+
+#include <map>
+#include <string>
+
+#include "rose/data/dataset_manifest.h"
+#include "rose/translate/weather_spec.h"
+
+namespace rose::testing {
+
+// `weather` at `severity` (0: the preset's default) with `overrides`.
+inline translate::WeatherSpec preset_weather(const std::string& weather, int severity = 0,
+                                             const std::map<std::string, double>& overrides = {}) {
+  return translate::resolve_weather(
+      translate::load_weather_preset(data::default_manifest_folder() / "weather" /
+                                     (weather + ".yaml")),
+      severity, overrides);
+}
+
+}  // namespace rose::testing
