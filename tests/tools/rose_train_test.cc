@@ -488,7 +488,7 @@ TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
   // A teacher of another network configuration.
   result = run_command(train("run --manifest " + recipe("sample-distill") + common("bad", 1) +
                              " --set teacher=" + pretrained() + " --set network=paper"));
-  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_EQ(result.exit_code, 4) << result.err;
   EXPECT_NE(result.err.find("differs"), std::string::npos) << result.err;
 
   result = run_command(train("run --manifest " + recipe("sample-pretrain") + common("bad", 1) +

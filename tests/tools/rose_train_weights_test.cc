@@ -343,7 +343,7 @@ TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
   fs::create_directories(path("resume-other"));
   model::save_checkpoint(path("resume-other") / "last.ckpt", other);
   const auto resumed = run_command(run("sample-pretrain", "resume-other", 2));
-  EXPECT_EQ(resumed.exit_code, 3) << resumed.err;
+  EXPECT_EQ(resumed.exit_code, 4) << resumed.err;
   EXPECT_NE(resumed.err.find("last.ckpt: its network differs from the recipe's (enhancement)"),
             std::string::npos) << resumed.err;
 }

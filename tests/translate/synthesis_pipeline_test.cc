@@ -10,6 +10,7 @@
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/path_safety.h"
+#include "rose/data/stereo_sample.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/rendition_report.h"
 #include "rose/translate/translator.h"
@@ -71,6 +72,7 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   ASSERT_EQ(rows.size(), 9u);
   std::map<std::int64_t, data::CatalogSample> samples;
   for (auto& row : catalog->samples()) samples.emplace(row.sample.id, row);
+  std::set<std::uint64_t> seeds;
   for (const auto& r : rows) {
     const data::CatalogSample& sample = samples.at(r.sample_id);
     EXPECT_EQ(r.translator, r.weather);
@@ -79,13 +81,14 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
     EXPECT_GT(*r.pair_consistency, 0.0);
     EXPECT_EQ(r.severity, 3);
     EXPECT_NE(r.parameters_json.find("\""), std::string::npos);
-    EXPECT_EQ(r.seed, rendition_seed(5, sample.sample, r.weather, 3));
+    seeds.insert(r.seed);
     EXPECT_TRUE(fs::exists(fs::path(r.output_root) / r.left_path));
     EXPECT_EQ(r.left_path, r.weather + "/" + data::dataset_folder("kitti2015", sample.root) + "/" +
                                sample.sample.files.left);
     ASSERT_TRUE(r.consistency);
     EXPECT_LE(*r.consistency, 2.0) << r.weather;
   }
+  EXPECT_EQ(seeds.size(), rows.size());  // each sample and weather draws its own randomness
   std::size_t checked = 0;
   EXPECT_TRUE(verify_renditions(*catalog, &checked).empty());
   EXPECT_EQ(checked, 18u);
@@ -93,6 +96,28 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   EXPECT_EQ(status["samples"], 3);
   EXPECT_EQ(status["renditions"]["fog"]["done"], 3);
   EXPECT_EQ(status["renditions"]["fog"]["pending"], 0);
+}
+
+// The item seed is part of the reproducibility contract (the same seed gives the same bytes on
+// every platform and in every catalog): its value for a fixed sample is pinned, so that a change
+// to it is a decision, not an accident, and it changes with each of its inputs.
+TEST(RenditionSeed, IsPinnedAndChangesWithEachOfItsInputs) {
+  data::StereoSample sample;
+  sample.dataset = "kitti2015";
+  sample.split = "training";
+  sample.frame = "000000_10";
+  sample.files.left = "training/image_2/000000_10.png";
+  sample.files.right = "training/image_3/000000_10.png";
+  const std::uint64_t seed = rendition_seed(5, sample, "fog", 3);
+  EXPECT_EQ(data::identity_hex(seed), "0f6cd3ec36700467");
+  sample.id = 42;  // a catalog row id is no part of it
+  EXPECT_EQ(rendition_seed(5, sample, "fog", 3), seed);
+  EXPECT_NE(rendition_seed(6, sample, "fog", 3), seed);
+  EXPECT_NE(rendition_seed(5, sample, "rain", 3), seed);
+  EXPECT_NE(rendition_seed(5, sample, "fog", 4), seed);
+  sample.frame = "000001_10";
+  sample.files.left = "training/image_2/000001_10.png";
+  EXPECT_NE(rendition_seed(5, sample, "fog", 3), seed);
 }
 
 TEST_F(SynthesisPipelineTest, IdenticalBytesWhateverTheNumberOfJobs) {

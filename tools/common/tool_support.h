@@ -20,7 +20,7 @@ enum ExitCode : int {
   kExitFatal = 1,           // nothing useful could be done (bad root, unreadable catalog, ...)
   kExitUsage = 2,           // the command line is wrong
   kExitPartialFailure = 3,  // the job finished, but some items failed and were recorded
-  kExitMismatch = 3,        // inputs read fine but do not fit (weights for another network)
+  kExitMismatch = 4,        // inputs read fine but do not fit (weights for another network)
 };
 
 struct ToolContext {

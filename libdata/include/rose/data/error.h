@@ -30,7 +30,7 @@ class UnreadableError : public FileError {
 };
 
 // A file that was read without problems but does not fit what it is used for (weights for another
-// network configuration). Tools exit with 3 after reporting it in full.
+// network configuration). Tools exit with 4 after reporting it in full.
 class MismatchError : public FileError {
  public:
   using FileError::FileError;
