@@ -3,8 +3,10 @@ rose_add_torch_test(train
   SOURCES
     augmentation_test.cc
     epoch_sampler_test.cc
+    gradient_averager_test.cc
     loss_known_answers_test.cc
     losses_test.cc
+    optimizer_state_test.cc
     training_recipe_test.cc
     training_set_test.cc
   DEPS rose::train rose::translate)
