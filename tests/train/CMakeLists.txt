@@ -7,6 +7,7 @@ rose_add_torch_test(train
     loss_known_answers_test.cc
     losses_test.cc
     optimizer_state_test.cc
+    training_objective_test.cc
     training_recipe_test.cc
     training_set_test.cc
   DEPS rose::train rose::translate)
