@@ -111,7 +111,7 @@ TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {
   EXPECT_EQ(result.exit_code, 2) << result.err;
 }
 
-TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitThree) {
+TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitFour) {
   if (!testing::python_torch_available())
     GTEST_SKIP() << "python3-torch is not installed: this test did not run";
   testing::TemporaryFolder folder;
@@ -140,12 +140,12 @@ TEST(RosePredictor, ReleasedLayoutScoresAsTheCheckpointDoesAndMismatchesExitThre
               testing::total_absolute_error(db, "ckpt"),
               1e-6 * testing::total_absolute_error(db, "ckpt"));
 
-  // Read as the full-size network: every mismatch named, exit 3, nothing written.
+  // Read as the full-size network: every mismatch named, exit 4, nothing written.
   result = run_command(bench + " predict --predictor rose:" + (folder / "released.pth").string() +
                        " --left " + (folder / "s/training/image_2/000000_10.png").string() +
                        " --right " + (folder / "s/training/image_3/000000_10.png").string() +
                        " --out " + (folder / "d.pfm").string());
-  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_EQ(result.exit_code, 4) << result.err;
   EXPECT_NE(result.err.find("released.pth"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("backbone.model.pretrained.blocks.11.attn.qkv.weight"),
             std::string::npos);  // missing: the small file has 4 blocks
