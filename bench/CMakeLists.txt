@@ -1,7 +1,7 @@
 rose_add_executable(index_throughput SOURCES index_throughput.cpp DEPS rose::data)
 rose_add_executable(synthesis_throughput SOURCES synthesis_throughput.cpp DEPS rose::translate)
-rose_add_executable(evaluation_throughput SOURCES evaluation_throughput.cpp DEPS rose::eval)
-rose_add_executable(weather_calibration SOURCES weather_calibration.cpp DEPS rose::eval rose::translate)
+rose_add_executable(evaluation_throughput SOURCES evaluation_throughput.cpp DEPS rose::predictors)
+rose_add_executable(weather_calibration SOURCES weather_calibration.cpp DEPS rose::predictors rose::translate)
 if(ROSE_WITH_TORCH)
   rose_add_executable(translator_throughput SOURCES translator_throughput.cpp
                       DEPS rose::torchscript ${TORCH_LIBRARIES})
@@ -11,16 +11,12 @@ if(ROSE_WITH_TORCH)
   # The same weights as the official code is given: the tests' deterministic pattern.
   rose_add_executable(model_forward
     SOURCES model_forward.cpp network_timing.cpp
-            ${PROJECT_SOURCE_DIR}/tests/model/deterministic_weights.cpp
-    DEPS rose::model opencv_imgcodecs)
-  target_include_directories(model_forward PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
+    DEPS rose::model rose_deterministic_weights opencv_imgcodecs)
   target_precompile_headers(model_forward REUSE_FROM rose_torchscript)
   target_compile_definitions(model_forward PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rose_add_executable(train_step
     SOURCES train_step.cpp network_timing.cpp
-            ${PROJECT_SOURCE_DIR}/tests/model/deterministic_weights.cpp
-    DEPS rose::train rose::model opencv_imgcodecs)
-  target_include_directories(train_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
+    DEPS rose::train rose::model rose_deterministic_weights opencv_imgcodecs)
   target_precompile_headers(train_step REUSE_FROM rose_torchscript)
   target_compile_definitions(train_step PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

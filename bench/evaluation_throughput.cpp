@@ -24,6 +24,7 @@
 #include "rose/data/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/benchmark_run.h"
+#include "rose/eval/predictor_registry.h"
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 // DIR: the official code (princeton-vl/RAFT-Stereo holding core/; the released RoSe code holding
 // models/), run through scripts/reference/*.py --time with Debian's python3-torch at the same
 // thread count, on the same pair and with the same weights (the deterministic pattern of
-// tests/model/deterministic_weights.cpp): the same arithmetic on the same numbers, so that
+// tests/support/deterministic_weights.cpp): the same arithmetic on the same numbers, so that
 // neither side is timed on values the other never sees (denormals cost). Without a DIR that
 // comparison is skipped. Each side runs under glibc's default allocator and under the toolkit's
 // (freed blocks kept in the heap, rose/data/freed_memory.h), so the table shows both what a user

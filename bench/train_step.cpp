@@ -9,7 +9,7 @@
 // reference script's hidden size of 128) on 320x96 crops, and the paper's ViT-B network on a
 // 256x512 crop. DIR is the released RoSe code (holding models/), run through
 // scripts/reference/rose_reference.py --train-step with Debian's python3-torch at the same thread
-// count, with the same deterministic weights (tests/model/deterministic_weights.cpp), the same
+// count, with the same deterministic weights (tests/support/deterministic_weights.cpp), the same
 // pair and the same target. Without DIR only the C++ side runs. Each side runs under glibc's
 // default allocator and under the toolkit's (rose/data/freed_memory.h). Every measurement runs in
 // its own process, so that each peak memory is its own.

@@ -27,7 +27,7 @@
 #include "rose/data/street_scene.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 #include "rose/translate/translator.h"

@@ -9,9 +9,9 @@ rose_add_library(eval
     src/disparity_colors.cpp
     src/disparity_scoring.cpp
     src/metrics.cpp
+    src/predictor.cpp
     src/predictor_parameters.cpp
     src/measured_prediction.cpp
-    src/predictor_registry.cpp
     src/process_memory.cpp
     src/published_results.cpp
     src/report.cpp
@@ -42,7 +42,15 @@ if(ROSE_WITH_TORCH)
       ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
     DEPS
       rose::data rose::model rose::torchscript nlohmann_json::nlohmann_json)
-  target_link_libraries(rose_eval PRIVATE rose_eval_torch)
-  target_link_libraries(rose_eval_torch PUBLIC rose_eval)  # a cycle, as in libtranslate
-  target_compile_definitions(rose_eval PRIVATE ROSE_WITH_TORCH)
+  target_link_libraries(rose_eval_torch PUBLIC rose_eval)
+endif()
+
+# rose::predictors: every predictor by its spec (predictor_registry.h), above rose::eval and the
+# LibTorch predictors, so that neither library needs the other's symbols.
+rose_add_library(predictors
+  SOURCES src/predictor_registry.cpp
+  PUBLIC_DEPS rose::eval)
+if(ROSE_WITH_TORCH)
+  target_link_libraries(rose_predictors PRIVATE rose_eval_torch)
+  target_compile_definitions(rose_predictors PRIVATE ROSE_WITH_TORCH)
 endif()

@@ -31,11 +31,16 @@ if(ROSE_WITH_TORCH)
   rose_add_torch_library(translate_torch
     SOURCES src/torch/torchscript_translator.cpp
     INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
-    DEPS rose::data rose::torchscript opencv_imgproc)
-  # The two call each other (the translator implements the library's interface): a static-library
-  # cycle, which CMake links by repeating them.
-  target_link_libraries(rose_translate PRIVATE rose_translate_torch)
-  target_link_libraries(rose_translate_torch PUBLIC rose_translate)
+    DEPS rose::translate rose::torchscript opencv_imgproc)
+endif()
+
+# rose::translators: every translator by its spec (translator_registry.h), above rose::translate
+# and the TorchScript translator, so that neither library needs the other's symbols.
+rose_add_library(translators
+  SOURCES src/translator_registry.cpp
+  PUBLIC_DEPS rose::translate)
+if(ROSE_WITH_TORCH)
+  target_link_libraries(rose_translators PRIVATE rose_translate_torch)
 else()
-  target_sources(rose_translate PRIVATE src/torchscript_translator_unavailable.cpp)
+  target_sources(rose_translators PRIVATE src/torchscript_translator_unavailable.cpp)
 endif()

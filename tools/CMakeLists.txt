@@ -15,7 +15,7 @@ rose_add_executable(rose-synth
     rose-synth/status_command.cpp
     rose-synth/verify_command.cpp
     rose-synth/sample_command.cpp
-  DEPS rose_tool_support rose::translate rose::eval)
+  DEPS rose_tool_support rose::translators rose::predictors)
 
 rose_add_executable(rose-bench
   SOURCES
@@ -25,7 +25,7 @@ rose_add_executable(rose-bench
     rose-bench/predict_command.cpp
     rose-bench/report_command.cpp
     rose-bench/run_command.cpp
-  DEPS rose_tool_support rose::eval)
+  DEPS rose_tool_support rose::predictors)
 
 if(ROSE_WITH_TORCH)
   rose_add_executable(rose-train

@@ -3,7 +3,7 @@
 #include "directory_predictor.h"
 #include "rose/data/error.h"
 #include "rose/data/named_registry.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 #include "sgbm_predictor.h"
 #ifdef ROSE_WITH_TORCH
 #include "model/raft_stereo_predictor.h"
@@ -43,11 +43,6 @@ const Registry& registry() {
 }
 
 }  // namespace
-
-const data::TrainingExposure& Predictor::training_exposure() const {
-  static const data::TrainingExposure nothing_known;
-  return nothing_known;
-}
 
 std::unique_ptr<Predictor> make_predictor(const std::string& spec, const PredictorOptions& options) {
   const std::size_t colon = spec.find(':');

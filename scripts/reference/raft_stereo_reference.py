@@ -3,7 +3,7 @@
 
 Builds the official network (princeton-vl/RAFT-Stereo, its core/ folder given with --official; the
 code is not part of this repository) with a given configuration, fills every weight with the
-deterministic pattern that tests/model/deterministic_weights.cpp also uses, runs its test-mode
+deterministic pattern that tests/support/deterministic_weights.cpp also uses, runs its test-mode
 forward on a stereo pair and writes the upsampled flow as float32 .npy. Run it with Debian's
 python3-torch:
 

@@ -1,6 +1,6 @@
 """Pieces shared by the reference scripts of this folder (raft_stereo_reference.py, rose_reference.py).
 
-deterministic_fill gives every state-dict tensor the pattern that tests/model/deterministic_weights.cpp
+deterministic_fill gives every state-dict tensor the pattern that tests/support/deterministic_weights.cpp
 fills by name, so that a LibTorch network and the official Python one hold the same weights without a
 checkpoint; read_ppm reads the 8-bit binary PPM test images without an imaging library.
 """

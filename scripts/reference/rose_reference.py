@@ -6,7 +6,7 @@ Conditions, the folder holding its models/ and utils/ given with --official; the
 repository): RAFT-Stereo with a frozen Depth-Anything-V2 (DINOv2 + DPT) feature backbone and the AFEM
 enhancement block. The backbone is built from flags instead of the checkpoint path hard-coded in the
 released Feature class, and nothing is loaded: every weight gets the deterministic pattern that
-tests/model/deterministic_weights.cpp also uses. The script runs the test-mode forward on a stereo pair
+tests/support/deterministic_weights.cpp also uses. The script runs the test-mode forward on a stereo pair
 (RGB / 255, then ImageNet mean and std, in float32; sides multiples of 32, no padding is done) and
 writes float32 .npy files:
 

@@ -1,6 +1,6 @@
 foreach(subject benchmark_run benchmark_store disparity_scoring metrics predictor report)
   rose_add_test(eval_${subject} SOURCES ${subject}_test.cc
-                DEPS rose::eval rose::translate nlohmann_json::nlohmann_json)
+                DEPS rose::predictors rose::translate nlohmann_json::nlohmann_json)
 endforeach()
 
 if(ROSE_WITH_TORCH)
@@ -11,9 +11,7 @@ if(ROSE_WITH_TORCH)
       rose_predictor_test.cc
       torchscript_predictor_test.cc
       predictor_test_support.cpp
-      ${PROJECT_SOURCE_DIR}/tests/model/torch_save_with_python.cpp
-    DEPS rose::eval rose::model SQLiteCpp)
-  target_include_directories(eval_networks_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/model)
+    DEPS rose::predictors rose::model rose_torch_test_support SQLiteCpp)
   target_compile_definitions(eval_networks_test PRIVATE
     ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
   add_dependencies(eval_networks_test rose-bench rose-synth)

@@ -13,6 +13,7 @@
 #include "rose/data/street_scene.h"
 #include "rose/eval/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/eval/run_results.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "test_support.h"

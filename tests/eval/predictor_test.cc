@@ -1,4 +1,4 @@
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 
 #include "predictor_test_support.h"
 #include "rose/data/error.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/model/weights_file.h"

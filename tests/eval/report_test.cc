@@ -14,6 +14,7 @@
 #include "rose/data/training_log.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_suite.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/eval/evaluation_protocol.h"
 #include "rose/eval/summary_table.h"
 #include "test_support.h"

@@ -8,7 +8,7 @@
 #include "rose/data/disparity_io.h"
 #include "rose/data/error.h"
 #include "rose/data/image_io.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/rose_network.h"
 #include "rose/model/weights_file.h"

@@ -5,7 +5,7 @@
 #include <torch/script.h>
 
 #include "rose/data/error.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 #include "scripted_module.h"
 #include "test_support.h"
 
@@ -74,6 +74,17 @@ def forward(self, left, right):
       1.0f);
 }
 
+// The FileError that predicting through `file` raises (the test fails when there is none).
+data::FileError forward_error(const fs::path& file) {
+  try {
+    make_predictor("torchscript:" + file.string())->predict(pair(8, 8, 0));
+  } catch (const data::FileError& error) {
+    return error;
+  }
+  ADD_FAILURE() << file << ": predicted without an error";
+  return data::FileError(file, "no error");
+}
+
 TEST(TorchScriptPredictor, BrokenModulesGiveErrorsNamingTheFile) {
   TemporaryFolder folder;
   const fs::path wrong_shape = save_scripted_module(folder / "shape.pt", R"(
@@ -81,41 +92,30 @@ def forward(self, left, right):
     return left[:, :, 0:2, 0:2]
 )",
                                                     "{}");
-  try {
-    make_predictor("torchscript:" + wrong_shape.string())->predict(pair(8, 8, 0));
-    FAIL() << "expected an error";
-  } catch (const data::FileError& error) {
-    EXPECT_EQ(error.path(), wrong_shape);
-    EXPECT_NE(std::string(error.what()).find("shape"), std::string::npos) << error.what();
-  }
+  const data::FileError shape_error = forward_error(wrong_shape);
+  EXPECT_EQ(shape_error.path(), wrong_shape);
+  EXPECT_NE(std::string(shape_error.what()).find("shape"), std::string::npos) << shape_error.what();
+
   const fs::path throws = save_scripted_module(folder / "throws.pt", R"(
 def forward(self, left, right):
     return torch.matmul(left, right[:, :, 0:1, 0:1])
 )",
                                                "{}");
-  try {
-    make_predictor("torchscript:" + throws.string())->predict(pair(8, 8, 0));
-    FAIL() << "expected an error";
-  } catch (const data::FileError& error) {
-    // The toolkit's sentence and the interpreter's last line, not its traceback.
-    const std::string message = error.what();
-    EXPECT_EQ(message.rfind(throws.string() + ": forward failed: ", 0), 0u) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_EQ(message.find("Traceback"), std::string::npos) << message;
-  }
+  // The toolkit's sentence and the interpreter's last line, not its traceback.
+  const std::string message = forward_error(throws).what();
+  EXPECT_EQ(message.rfind(throws.string() + ": forward failed: ", 0), 0u) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_EQ(message.find("Traceback"), std::string::npos) << message;
+
   // Disparities that are not numbers: a failure, not a map of holes.
   const fs::path not_numbers = save_scripted_module(folder / "nan.pt", R"(
 def forward(self, left, right):
     return left[:, 0:1] * float('nan')
 )",
                                                     "{}");
-  try {
-    make_predictor("torchscript:" + not_numbers.string())->predict(pair(8, 8, 0));
-    FAIL() << "a map that is not numbers was returned";
-  } catch (const data::FileError& error) {
-    EXPECT_NE(std::string(error.what()).find("64 of 64 disparities that are not numbers"),
-              std::string::npos) << error.what();
-  }
+  const std::string nan_message = forward_error(not_numbers).what();
+  EXPECT_NE(nan_message.find("64 of 64 disparities that are not numbers"), std::string::npos)
+      << nan_message;
   testing::write_text(folder / "junk.pt", "not a zip");
   EXPECT_THROW(make_predictor("torchscript:" + (folder / "junk.pt").string()), data::FileError);
   EXPECT_THROW(make_predictor("torchscript:" + (folder / "none.pt").string()), data::FileError);

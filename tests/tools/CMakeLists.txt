@@ -27,12 +27,11 @@ add_dependencies(tools_rose_bench_integrity_test rose-bench rose-synth)
 
 if(ROSE_WITH_TORCH)
   rose_add_test(tools_rose_train
-    SOURCES rose_train_test.cc rose_train_weights_test.cc ../model/deterministic_weights.cpp
-            ../model/torch_save_with_python.cpp
-    DEPS rose::data rose::model nlohmann_json::nlohmann_json SQLiteCpp ${TORCH_LIBRARIES}
+    SOURCES rose_train_test.cc rose_train_weights_test.cc
+    DEPS rose::data rose::model rose_deterministic_weights rose_torch_test_support
+         nlohmann_json::nlohmann_json SQLiteCpp ${TORCH_LIBRARIES}
     # Pre-training, then fine-tuning, as a user runs them: near 300 s on a busy 2-core machine.
     TIMEOUT 900)
-  target_include_directories(tools_rose_train_test PRIVATE ../model)
   target_precompile_headers(tools_rose_train_test REUSE_FROM rose_torchscript)
   target_compile_definitions(tools_rose_train_test PRIVATE
     ROSE_TRAIN_EXECUTABLE="$<TARGET_FILE:rose-train>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>"

@@ -4,12 +4,14 @@ foreach(subject
     synthesis_pipeline weather_spec wet_road)
   rose_add_test(translate_${subject} SOURCES ${subject}_test.cc DEPS rose::translate SQLiteCpp)
 endforeach()
+rose_add_test(translate_translator_registry SOURCES translator_registry_test.cc
+              DEPS rose::translators)
 
 if(ROSE_WITH_TORCH)
   # export_translator_test runs scripts/export_cyclegan_turbo.py and loads what it writes.
   rose_add_test(translate_torchscript_translator
                 SOURCES torchscript_translator_test.cc export_translator_test.cc
-                DEPS rose::translate nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+                DEPS rose_translate_torch rose::translators nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
   target_precompile_headers(translate_torchscript_translator_test REUSE_FROM rose_torchscript)
   target_compile_definitions(translate_torchscript_translator_test PRIVATE
     ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>"

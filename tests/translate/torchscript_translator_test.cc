@@ -18,6 +18,7 @@
 #include "rose/data/street_scene.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
+#include "rose/translate/translator_registry.h"
 #include "scripted_module.h"
 #include "rose/data/path_safety.h"
 #include "test_support.h"
@@ -54,6 +55,27 @@ StereoScene scene_of(const cv::Mat& left, const cv::Mat& right) {
   scene.left = left;
   scene.right = right;
   return scene;
+}
+
+TEST(TorchScriptTranslator, ItsFactoryLoadsOnceAndMakesTranslatorsAsOftenAsAsked) {
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "negate.pt", kNegation,
+                                    R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  const TranslatorFactory factory = make_translator_factory("torchscript:" + file.string(), {});
+  EXPECT_EQ(factory.weathers, std::vector<std::string>{"inverted"});
+  EXPECT_EQ(factory.network_name, "negate");
+  const cv::Mat image = testing::make_rgb_image(16, 8, 3);
+  const auto first = factory.make("inverted"), second = factory.make("inverted");
+  EXPECT_EQ(first->version(), second->version());
+  const TranslatedPair a = first->translate(scene_of(image, image), {}, 1);
+  const TranslatedPair b = second->translate(scene_of(image, image), {}, 1);
+  EXPECT_EQ(cv::norm(a.left, b.left, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a.left, image, cv::NORM_INF), 0.0);  // it ran the network
+
+  TranslatorRequest relabelled;
+  relabelled.weathers = {"night"};
+  EXPECT_EQ(make_translator_factory("torchscript:" + file.string(), relabelled).weathers,
+            relabelled.weathers);
 }
 
 TEST(TorchScriptTranslator, NormalisesPadsAndCropsBackExactly) {

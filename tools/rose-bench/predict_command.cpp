@@ -11,7 +11,7 @@
 #include "rose/data/error.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/disparity_colors.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 
 namespace rose::tools::bench {
 

@@ -9,7 +9,7 @@
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/evaluation_protocol.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 
 namespace rose::tools::bench {
 

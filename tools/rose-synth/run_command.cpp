@@ -8,10 +8,9 @@
 #include "rose/data/catalog.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
-#include "rose/eval/predictor.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/translate/synthesis_pipeline.h"
-#include "rose/translate/torchscript_translator.h"
-#include "rose/translate/translator.h"
+#include "rose/translate/translator_registry.h"
 
 namespace rose::tools::synth {
 
@@ -72,9 +71,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Comma-separated weathers: night, fog, rain, snow, identity (physics); the "
                       "label of a torchscript translator's output (default: its rose.json)")
           ->capture_default_str();
-  command->add_option("--translator", options->translator,
-                      "physics, or torchscript:FILE.pt (an exported image-to-image network; a program: "
-                      "loading it runs its code, give only files you trust)")
+  command->add_option("--translator", options->translator, translate::translator_spec_help())
       ->capture_default_str();
   CLI::Option* batch_option =
       command->add_option("--batch", options->batch,
@@ -133,36 +130,20 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     translate::SynthesisOptions synthesis;
     synthesis.output_root = options->out;
     synthesis.batch = options->batch;
-    const std::string torchscript_prefix = "torchscript:";
-    if (options->translator.rfind(torchscript_prefix, 0) == 0) {
-      translate::TorchScriptTranslatorOptions network;
-      network.device = options->device;
-      network.forward_limit_s = options->timeout;
-      network.stereo_fuse = options->stereo_fuse;
-      if (batch_option->count()) network.images_per_forward = static_cast<int>(2 * options->batch);
-      auto loaded = std::make_shared<translate::LoadedTranslator>(translate::load_torchscript_translator(
-          options->translator.substr(torchscript_prefix.size()), network, &std::cerr));
-      synthesis.weathers =
-          weather_option->count() ? options->weather : std::vector<std::string>{loaded->weather};
-      if (synthesis.weathers.size() != 1)
-        throw data::UsageError("a torchscript translator makes one weather; give one --weather");
-      synthesis.translator_name = loaded->name;
-      if (!batch_option->count()) synthesis.batch = loaded->preferred_batch;
-      synthesis.make_translator = [loaded](const std::string&) {
-        return std::move(loaded->translator);  // one weather: asked for once
-      };
-    } else if (options->translator == "physics") {
-      if (options->stereo_fuse)
-        throw data::UsageError("--stereo-fuse is for torchscript translators (physics ones are "
-                               "stereo-consistent by construction)");
-      require_distinct(options->weather, "--weather");
-      synthesis.weathers = options->weather;
-      for (const std::string& weather : synthesis.weathers)
-        translate::make_physics_translator(weather);  // unknown weather: a usage error, up front
-    } else {
-      throw data::UsageError("--translator '" + options->translator +
-                             "' is not one of physics, torchscript:FILE.pt");
-    }
+    translate::TranslatorRequest request;
+    if (weather_option->count() || options->translator == "physics")
+      request.weathers = options->weather;
+    request.network.device = options->device;
+    request.network.forward_limit_s = options->timeout;
+    request.network.stereo_fuse = options->stereo_fuse;
+    if (batch_option->count()) request.network.images_per_forward = static_cast<int>(2 * options->batch);
+    request.warnings = &std::cerr;
+    const translate::TranslatorFactory translator =
+        translate::make_translator_factory(options->translator, request);
+    synthesis.weathers = translator.weathers;
+    synthesis.translator_name = translator.network_name;
+    synthesis.make_translator = translator.make;
+    if (!batch_option->count()) synthesis.batch = translator.preferred_batch;
     synthesis.severity = options->severity;
     if (!options->params.empty()) synthesis.overrides = translate::load_overrides(options->params);
     for (const std::string& text : options->set) {

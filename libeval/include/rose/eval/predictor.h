@@ -1,12 +1,7 @@
 #pragma once
 
-// A Predictor gives a disparity map for a stereo pair. Predictors are made from a spec string:
-//
-//   sgbm                      OpenCV StereoSGBM (sgbm_predictor.h lists its parameters)
-//   dir:PATH                  precomputed maps at PATH/<left image path> (.png, .pfm or .npy)
-//   torchscript:FILE.pt       an exported network, forward(left, right) -> [B,1,H,W]
-//   raft-stereo:FILE          RAFT-Stereo (libmodel) with released weights or a .ckpt
-//   rose:FILE                 the RoSe network (libmodel) with released weights or a .ckpt
+// A Predictor gives a disparity map for a stereo pair; predictor_registry.h makes one from a spec
+// string (sgbm, dir:PATH, torchscript:FILE.pt, raft-stereo:FILE, rose:FILE).
 
 #include <cstdint>
 #include <filesystem>
@@ -70,10 +65,6 @@ struct PredictorOptions {
                                    // the file is not run again (it is a program; 0: no limit)
 };
 
-// Throws rose::data::UsageError for an unknown spec or parameter, FileError for a bad file.
-std::unique_ptr<Predictor> make_predictor(const std::string& spec,
-                                          const PredictorOptions& options = {});
-
 // One predict() call with its wall time and the peak memory measured as a run measures it (the
 // predictor's device memory when it reports one, else the process's peak resident size).
 struct MeasuredPrediction {
@@ -82,8 +73,5 @@ struct MeasuredPrediction {
   std::int64_t peak_memory_bytes = 0;
 };
 MeasuredPrediction predict_measured(Predictor& predictor, const PredictionInput& input);
-
-// The specs make_predictor knows, for --help.
-std::string predictor_spec_help();
 
 }  // namespace rose::eval
