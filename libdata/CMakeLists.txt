@@ -38,6 +38,7 @@ rose_add_library(data
     src/recording_pipeline.cpp
     src/rendition_name.cpp
     src/rendition_store.cpp
+    src/setting_text.cpp
     src/sample_inspection.cpp
     src/sample_json.cpp
     src/stereo_sample.cpp

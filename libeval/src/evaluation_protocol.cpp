@@ -1,5 +1,7 @@
 #include "rose/eval/evaluation_protocol.h"
 
+#include "rose/data/setting_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include "rose/eval/run_results.h"
@@ -16,11 +18,9 @@ std::optional<int> recorded_integer(const nlohmann::json& parameters, const char
                                     int fallback) {
   if (!parameters.is_object() || !parameters.contains(key)) return fallback;
   const nlohmann::json& value = parameters[key];
-  try {
-    return value.is_string() ? std::stoi(value.get<std::string>()) : value.get<int>();
-  } catch (const std::exception&) {
-    return fallback;
-  }
+  if (value.is_number_integer()) return value.get<int>();
+  return value.is_string() ? data::whole_number<int>(value.get<std::string>()).value_or(fallback)
+                           : fallback;
 }
 
 }  // namespace

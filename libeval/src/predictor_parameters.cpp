@@ -1,6 +1,9 @@
 #include "predictor_parameters.h"
 
-#include <cstdlib>
+#include <cstdint>
+#include <optional>
+
+#include "rose/data/setting_text.h"
 
 namespace rose::eval {
 
@@ -17,21 +20,19 @@ void ParameterReader::fail(const std::string& key, const std::string& problem) c
 int ParameterReader::integer(const std::string& key, int fallback, int minimum, int maximum) {
   const std::string* text = find(key);
   if (!text) return fallback;
-  char* end = nullptr;
-  const long value = std::strtol(text->c_str(), &end, 10);
-  if (text->empty() || *end != '\0') fail(key, "must be an integer, not '" + *text + "'");
-  if (value < minimum || value > maximum)
+  const std::optional<std::int64_t> value = data::whole_number<std::int64_t>(*text);
+  if (!value) fail(key, "must be an integer, not '" + *text + "'");
+  if (*value < minimum || *value > maximum)
     fail(key, "must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
-  return static_cast<int>(value);
+  return static_cast<int>(*value);
 }
 
 double ParameterReader::number(const std::string& key, double fallback) {
   const std::string* text = find(key);
   if (!text) return fallback;
-  char* end = nullptr;
-  const double value = std::strtod(text->c_str(), &end);
-  if (text->empty() || *end != '\0') fail(key, "must be a number, not '" + *text + "'");
-  return value;
+  const std::optional<double> value = data::whole_number<double>(*text);
+  if (!value) fail(key, "must be a finite number, not '" + *text + "'");
+  return *value;
 }
 
 std::string ParameterReader::text(const std::string& key, const std::string& fallback) {

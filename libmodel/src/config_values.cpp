@@ -1,28 +1,27 @@
 #include "config_values.h"
 
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "rose/data/setting_text.h"
 
 namespace rose::model::config_values {
 
 int integer_of(const std::string& what, const std::string& key, const nlohmann::json& value) {
   if (value.is_number_integer()) return value.get<int>();
-  if (value.is_string()) {
-    const std::string text = value.get<std::string>();
-    std::size_t used = 0;
-    try {
-      const int number = std::stoi(text, &used);
-      if (used == text.size()) return number;
-    } catch (const std::exception&) {
-    }
-  }
+  if (value.is_string())
+    if (const std::optional<int> number = data::whole_number<int>(value.get<std::string>()))
+      return *number;
   throw std::invalid_argument(what + ": " + key + " must be an integer, not " + value.dump());
 }
 
 bool boolean_of(const std::string& what, const std::string& key, const nlohmann::json& value) {
   if (value.is_boolean()) return value.get<bool>();
-  if (value == "true" || value == "1" || value == 1) return true;
-  if (value == "false" || value == "0" || value == 0) return false;
+  if (value == 1) return true;
+  if (value == 0) return false;
+  if (value.is_string())
+    if (const std::optional<bool> word = data::boolean_word(value.get<std::string>())) return *word;
   throw std::invalid_argument(what + ": " + key + " must be true or false, not " + value.dump());
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "rose/data/error.h"
+#include "rose/data/setting_text.h"
 #include "rose/train/gradient_averager.h"
 
 namespace rose::train {
@@ -26,12 +27,7 @@ std::string environment(const char* name, const std::string& fallback = "") {
 int environment_integer(const char* name, int fallback) {
   const std::string text = environment(name);
   if (text.empty()) return fallback;
-  try {
-    std::size_t used = 0;
-    const int value = std::stoi(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
+  if (const std::optional<int> value = data::whole_number<int>(text)) return *value;
   throw data::UsageError(std::string(name) + "='" + text + "' is not an integer");
 }
 

@@ -47,29 +47,6 @@ using nlohmann::json;
 
 namespace {
 
-// Keys that may change between a run and its resumption: how long and how often, not what.
-// Where the starting weights come from is recorded per module in the checkpoint instead.
-const std::set<std::string> kResumableKeys{
-    "steps",   "checkpoint_every", "validate_every",   "log_every",       "threads",
-    "loader_threads", "catalog",   "init",             "teacher",         "foundation",
-    "manifest", "validation_pairs", "validation_split", "validation_iterations"};
-
-// `recorded` with every key it lacks taken from `defaults`, at every level: a key added since a
-// run was written meant its default then.
-json with_defaults(const json& recorded, const json& defaults) {
-  if (!recorded.is_object() || !defaults.is_object()) return recorded;
-  json filled = recorded;
-  for (const auto& [key, value] : defaults.items())
-    filled[key] = recorded.contains(key) ? with_defaults(recorded[key], value) : value;
-  return filled;
-}
-
-json training_identity(const json& recipe) {
-  json identity = with_defaults(recipe, TrainingRecipe{}.to_json());
-  for (const std::string& key : kResumableKeys) identity.erase(key);
-  return identity;
-}
-
 std::string differing_key(const json& a, const json& b) {
   for (const auto& [key, value] : a.items())
     if (!b.contains(key) || b[key] != value) return key;
@@ -136,26 +113,24 @@ std::optional<model::Checkpoint> checkpoint_to_resume(const fs::path& out_dir, f
 // The network's configuration: the recipe's, else the starting file's (what a .ckpt records, what
 // a released file's shapes tell). A recipe's and a .ckpt's must agree; a released file's shapes
 // are checked when it loads.
-model::RoseConfig resolve_config(const json& network, const StartingWeights* start,
-                                 const fs::path& manifest) {
-  model::RoseConfig config;
-  const bool from_start =
-      network.empty() && start && start->whole_network() && !start->config.is_null();
+model::RoseConfig resolve_config(const std::optional<model::RoseConfig>& network,
+                                 const StartingWeights* start) {
+  if (network) {
+    if (start && start->kind == StartKind::kToolkitCheckpoint &&
+        model::to_json(*network) != start->config) {
+      const std::string key = differing_key(model::to_json(*network), start->config);
+      throw data::MismatchError(start->path, "the checkpoint's network differs from the recipe's (" +
+                                                 key + "); leave network out of the manifest to "
+                                                 "take the checkpoint's");
+    }
+    return *network;
+  }
+  if (!start || !start->whole_network() || start->config.is_null()) return {};
   try {
-    if (!network.empty()) config = model::rose_config_from_json(network);
-    else if (from_start) config = model::rose_config_from_json(start->config);
+    return model::rose_config_from_json(start->config);
   } catch (const std::invalid_argument& error) {
-    throw data::FileError(from_start ? start->path : manifest,
-                          std::string("network: ") + error.what());
+    throw data::FileError(start->path, std::string("network: ") + error.what());
   }
-  if (start && start->kind == StartKind::kToolkitCheckpoint && !network.empty() &&
-      model::to_json(config) != start->config) {
-    const std::string key = differing_key(model::to_json(config), start->config);
-    throw data::MismatchError(start->path, "the checkpoint's network differs from the recipe's (" +
-                                               key + "); leave network out of the manifest to "
-                                               "take the checkpoint's");
-  }
-  return config;
 }
 
 bool is_foundation_preset(const std::string& encoder) {
@@ -508,7 +483,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
                             std::to_string(s.drawn.size()) + " samples)");
   if (start) s.exposure.add(start->exposure);
   if (teacher) s.exposure.add(teacher->exposure);
-  const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr, r.manifest);
+  const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr);
   if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
       teacher->config != model::to_json(config))
     throw data::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -10,7 +12,9 @@
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
 #include "rose/data/path_safety.h"
+#include "rose/data/setting_text.h"
 #include "rose/data/yaml_file.h"
+#include "rose/model/rose_config.h"
 
 namespace rose::train {
 
@@ -85,18 +89,15 @@ class Section {
     if (value.empty()) fail(key, "is empty; name a file, or leave the key out");
     return value;
   }
-  // The whole of `value` as a T ("320abc" and "320.9" are no integers; "-1" no unsigned one).
+  // The whole of `value` as a T ("320abc" and "320.9" are no integers; "-1" no unsigned one;
+  // "nan" no number).
   template <typename T>
   T parsed_number(const std::string& key, const std::string& value) {
-    std::istringstream stream(value);
-    T parsed{};
-    if ((std::is_unsigned_v<T> && value.find('-') != std::string::npos) || !(stream >> parsed) ||
-        !stream.eof())
-      fail(key, "'" + value + "' is not " +
-                    (std::is_integral_v<T> ? std::string(std::is_unsigned_v<T> ? "a whole number, 0 or more"
-                                                                               : "a whole number")
-                                           : std::string("a number")));
-    return parsed;
+    if (const std::optional<T> parsed = data::whole_number<T>(value)) return *parsed;
+    fail(key, "'" + value + "' is not " +
+                  (std::is_integral_v<T> ? std::string(std::is_unsigned_v<T> ? "a whole number, 0 or more"
+                                                                             : "a whole number")
+                                         : std::string("a finite number")));
   }
   template <typename T>
   T number(const std::string& key, T fallback) {
@@ -123,8 +124,7 @@ class Section {
   bool flag(const std::string& key, bool fallback) {
     if (!has(key)) return fallback;
     const std::string value = text(key, "");
-    if (value == "true" || value == "yes" || value == "on" || value == "1") return true;
-    if (value == "false" || value == "no" || value == "off" || value == "0") return false;
+    if (const std::optional<bool> word = data::boolean_word(value)) return *word;
     fail(key, "'" + value + "' is not true or false");
   }
   // A list, or one comma-separated value ("night,fog" from --set).
@@ -190,11 +190,9 @@ class Section {
 };
 
 void apply_override(const fs::path& manifest, json& tree, const std::string& assignment) {
-  const std::size_t equals = assignment.find('=');
-  if (equals == std::string::npos || equals == 0)
-    throw data::UsageError("--set expects key=value, not '" + assignment + "'");
-  const std::string path = assignment.substr(0, equals);
-  const std::string value = assignment.substr(equals + 1);
+  const auto split = data::split_assignment(assignment);
+  if (!split) throw data::UsageError("--set expects key=value, not '" + assignment + "'");
+  const auto& [path, value] = *split;
   json* node = &tree;
   std::stringstream parts(path);
   std::vector<std::string> keys;
@@ -210,21 +208,391 @@ void apply_override(const fs::path& manifest, json& tree, const std::string& ass
 }
 
 // `network: small` names manifests/train/networks/small.yaml (or a file by path).
-json read_network_file(const fs::path& manifest, const json& name) {
-  const std::string text = name.get<std::string>();
-  fs::path file = text;
+fs::path network_file(const fs::path& manifest, const std::string& name) {
+  fs::path file = name;
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
-    file = data::default_manifest_folder() / "train" / "networks" / (text + ".yaml");
+    file = data::default_manifest_folder() / "train" / "networks" / (name + ".yaml");
   if (!fs::is_regular_file(file, ec))
-    throw data::FileError(manifest, "network: no network file '" + text + "' (looked for " +
+    throw data::FileError(manifest, "network: no network file '" + name + "' (looked for " +
                                         file.string() + ")");
-  json network = as_text_tree(file, data::load_yaml_file(file), "");
-  if (!network.is_object()) throw data::FileError(file, "must be a map of RoSe options");
-  return network;
+  return file;
 }
 
-json text_of(const fs::path& path) { return path.empty() ? json(nullptr) : json(path.string()); }
+// One recipe key, described once: where it lives, how it is read and checked, how the resolved
+// recipe writes it (recorded with every run and checkpoint), and whether a resumed run may change
+// it (how long and how often, not what is trained; where the starting weights come from is
+// recorded per module in the checkpoint instead).
+struct RecipeField {
+  const char* section;  // "" (the top level), "augment" or "loss"
+  const char* key;
+  bool may_change_on_resume;
+  std::function<void(Section&, TrainingRecipe&)> read;  // empty: written, never read
+  std::function<json(const TrainingRecipe&)> write;
+};
+
+enum class Resume { kKeeps, kMayChange };
+
+// The recipe's member at `path`, const or not (a field's reader and writer share it).
+#define ROSE_RECIPE_MEMBER(path) [](auto& recipe) -> auto& { return recipe.path; }
+
+template <typename Member>
+using MemberType = std::decay_t<decltype(std::declval<Member>()(std::declval<TrainingRecipe&>()))>;
+
+// A field whose reader is `read(section, key, current value)`, the current value being the
+// default, and whose written form is the value itself.
+template <typename Member, typename Read>
+RecipeField checked(const char* section, const char* key, Member member, Read read,
+                    Resume resume = Resume::kKeeps) {
+  return {section, key, resume == Resume::kMayChange,
+          [key, member, read](Section& from, TrainingRecipe& recipe) {
+            auto& value = member(recipe);
+            value = read(from, key, value);
+          },
+          [member](const TrainingRecipe& recipe) { return json(member(recipe)); }};
+}
+
+template <typename Member>
+RecipeField positive(const char* section, const char* key, Member member,
+                     Resume resume = Resume::kKeeps) {
+  using T = MemberType<Member>;
+  return checked(section, key, member,
+                 [](Section& from, const char* name, T value) { return from.positive<T>(name, value); },
+                 resume);
+}
+
+template <typename Member>
+RecipeField non_negative(const char* section, const char* key, Member member,
+                         Resume resume = Resume::kKeeps) {
+  using T = MemberType<Member>;
+  return checked(
+      section, key, member,
+      [](Section& from, const char* name, T value) { return from.non_negative<T>(name, value); },
+      resume);
+}
+
+template <typename Member>
+RecipeField probability(const char* section, const char* key, Member member) {
+  return checked(section, key, member, [](Section& from, const char* name, double value) {
+    return from.probability(name, value);
+  });
+}
+
+template <typename Member>
+RecipeField flag(const char* section, const char* key, Member member) {
+  return checked(section, key, member,
+                 [](Section& from, const char* name, bool value) { return from.flag(name, value); });
+}
+
+// A list, or one comma-separated value; absent keeps the default.
+template <typename Member>
+RecipeField names(const char* section, const char* key, Member member,
+                  Resume resume = Resume::kKeeps) {
+  return checked(
+      section, key, member,
+      [](Section& from, const char* name, const std::vector<std::string>& value) {
+        return from.has(name) ? from.list(name) : value;
+      },
+      resume);
+}
+
+// [low, high] within [least, most].
+template <typename Member>
+RecipeField range(const char* section, const char* key, Member member, double least, double most) {
+  return {section, key, false,
+          [key, member, least, most](Section& from, TrainingRecipe& recipe) {
+            member(recipe) = from.range(key, member(recipe), least, most);
+          },
+          [member](const TrainingRecipe& recipe) {
+            return json::array({member(recipe).low, member(recipe).high});
+          }};
+}
+
+// One of a set of names (`parse` throws std::invalid_argument for any other), written by `name`.
+template <typename Member, typename Parse, typename Name>
+RecipeField choice(const char* section, const char* key, Member member, Parse parse, Name name) {
+  return {section, key, false,
+          [key, member, parse, name](Section& from, TrainingRecipe& recipe) {
+            member(recipe) = from.named(key, name(member(recipe)), parse);
+          },
+          [member, name](const TrainingRecipe& recipe) { return json(name(member(recipe))); }};
+}
+
+// Absent: none (null).
+template <typename Member>
+RecipeField optional_text(const char* section, const char* key, Member member) {
+  return {section, key, false,
+          [key, member](Section& from, TrainingRecipe& recipe) {
+            if (from.has(key)) member(recipe) = from.text(key, "");
+          },
+          [member](const TrainingRecipe& recipe) {
+            return member(recipe) ? json(*member(recipe)) : json(nullptr);
+          }};
+}
+
+// A file that may come from elsewhere on resume (init, teacher, foundation); absent: none.
+template <typename Member>
+RecipeField optional_file(const char* key, Member member) {
+  return {"", key, true,
+          [key, member](Section& from, TrainingRecipe& recipe) {
+            using File = typename MemberType<Member>::value_type;
+            if (from.has(key)) member(recipe) = File(from.file(key));
+          },
+          [member](const TrainingRecipe& recipe) -> json {
+            if (!member(recipe)) return nullptr;
+            return fs::path(*member(recipe)).string();
+          }};
+}
+
+RecipeField recipe_name() {
+  return {"", "name", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            recipe.name = from.text("name", recipe.manifest.stem().string());
+            try {
+              data::require_path_component(recipe.name, "name");  // runs/<name> by default
+            } catch (const data::UsageError& error) {
+              throw data::FileError(recipe.manifest, error.what());
+            }
+          },
+          [](const TrainingRecipe& recipe) { return json(recipe.name); }};
+}
+
+RecipeField recipe_step() {
+  return {"", "step", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            recipe.step = from.named("step", "", training_step_from_name);  // no default
+          },
+          [](const TrainingRecipe& recipe) { return json(training_step_name(recipe.step)); }};
+}
+
+RecipeField catalogs() {
+  return {"", "catalog", true,
+          [](Section& from, TrainingRecipe& recipe) {
+            for (const std::string& catalog : from.list("catalog"))
+              recipe.data.catalogs.emplace_back(catalog);
+          },
+          [](const TrainingRecipe& recipe) {
+            json catalogs = json::array();
+            for (const fs::path& catalog : recipe.data.catalogs) catalogs.push_back(catalog.string());
+            return catalogs;
+          }};
+}
+
+// Names of the dataset manifest's sequence_lists stand for their sequences: read after `dataset`.
+template <typename Member>
+RecipeField sequences(const char* key, Member member) {
+  return {"", key, false,
+          [key, member](Section& from, TrainingRecipe& recipe) {
+            member(recipe) = data::resolve_sequence_names(recipe.data.dataset, from.list(key));
+          },
+          [member](const TrainingRecipe& recipe) { return json(member(recipe)); }};
+}
+
+RecipeField crop() {
+  return {"", "crop", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            const std::vector<std::string> crop = from.list("crop");
+            if (crop.empty()) return;
+            if (crop.size() != 2) from.fail("crop", "must be [width, height]");
+            DataRecipe& data = recipe.data;
+            data.crop_width = from.parsed_number<int>("crop", crop[0]);
+            data.crop_height = from.parsed_number<int>("crop", crop[1]);
+            if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
+                data.crop_height % 32 != 0)
+              from.fail("crop", "width and height must be positive multiples of 32 (the "
+                                "network's stride)");
+          },
+          [](const TrainingRecipe& recipe) {
+            return json::array({recipe.data.crop_width, recipe.data.crop_height});
+          }};
+}
+
+// A map of RoSe options, or the name of a file of them; parsed here, once.
+RecipeField network() {
+  return {"", "network", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            json network = from.raw("network");
+            fs::path source = recipe.manifest;
+            if (network.is_string()) {
+              source = network_file(recipe.manifest, network.get<std::string>());
+              network = as_text_tree(source, data::load_yaml_file(source), "");
+              if (!network.is_object()) throw data::FileError(source, "must be a map of RoSe options");
+            }
+            if (network.is_null() || (network.is_object() && network.empty())) return;
+            if (!network.is_object())
+              from.fail("network", "must be a map of RoSe options or the name of a file in "
+                                   "manifests/train/networks");
+            try {
+              recipe.network = model::rose_config_from_json(network);
+            } catch (const std::invalid_argument& error) {
+              throw data::FileError(source, std::string("network: ") + error.what());
+            }
+          },
+          [](const TrainingRecipe& recipe) {
+            return recipe.network ? model::to_json(*recipe.network) : json::object();
+          }};
+}
+
+RecipeField occlusion_sides() {
+  return {"augment", "occlusion_sides", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            AugmentationOptions& a = recipe.data.augmentation;
+            const Range sides = from.range(
+                "occlusion_sides", Range{double(a.occlusion_min_side), double(a.occlusion_max_side)},
+                1, 4096);
+            a.occlusion_min_side = static_cast<int>(sides.low);
+            a.occlusion_max_side = static_cast<int>(sides.high);
+          },
+          [](const TrainingRecipe& recipe) {
+            const AugmentationOptions& a = recipe.data.augmentation;
+            return json::array({a.occlusion_min_side, a.occlusion_max_side});
+          }};
+}
+
+// `width` (D divided by the image width), or a positive factor.
+RecipeField smoothness_scale() {
+  return {"loss", "smoothness_scale", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            if (from.text("smoothness_scale", "width") == "width") recipe.loss.smoothness_scale = 0.0;
+            else recipe.loss.smoothness_scale = from.positive("smoothness_scale", 1.0);
+          },
+          [](const TrainingRecipe& recipe) {
+            return recipe.loss.smoothness_scale > 0 ? json(recipe.loss.smoothness_scale)
+                                                    : json("width");
+          }};
+}
+
+// Every key a recipe may hold, in the order they are read (a field may use one read before it).
+const std::vector<RecipeField>& recipe_fields() {
+  constexpr Resume kMayChange = Resume::kMayChange;
+  static const std::vector<RecipeField> fields = {
+      recipe_name(),
+      recipe_step(),
+      {"", "manifest", true, nullptr,
+       [](const TrainingRecipe& recipe) { return json(recipe.manifest.string()); }},
+      catalogs(),
+      optional_text("", "dataset", ROSE_RECIPE_MEMBER(data.dataset)),
+      optional_text("", "split", ROSE_RECIPE_MEMBER(data.split)),
+      names("", "weathers", ROSE_RECIPE_MEMBER(data.weathers)),
+      sequences("sequences", ROSE_RECIPE_MEMBER(data.sequences)),
+      sequences("exclude_sequences", ROSE_RECIPE_MEMBER(data.exclude_sequences)),
+      crop(),
+      probability("", "clear_as_adverse_probability",
+                  ROSE_RECIPE_MEMBER(data.clear_as_adverse_probability)),
+      names("", "validation_split", ROSE_RECIPE_MEMBER(data.validation_splits), kMayChange),
+      non_negative("", "validation_pairs", ROSE_RECIPE_MEMBER(data.validation_pairs), kMayChange),
+
+      positive("", "steps", ROSE_RECIPE_MEMBER(schedule.steps), kMayChange),
+      positive("", "batch_size", ROSE_RECIPE_MEMBER(schedule.batch_size)),
+      positive("", "lr", ROSE_RECIPE_MEMBER(schedule.lr)),
+      non_negative("", "weight_decay", ROSE_RECIPE_MEMBER(schedule.weight_decay)),
+      probability("", "warmup_fraction", ROSE_RECIPE_MEMBER(schedule.warmup_fraction)),
+      non_negative("", "clip", ROSE_RECIPE_MEMBER(schedule.clip)),
+      positive("", "train_iterations", ROSE_RECIPE_MEMBER(schedule.train_iterations)),
+      positive("", "validation_iterations", ROSE_RECIPE_MEMBER(schedule.validation_iterations),
+               kMayChange),
+      names("", "batch_statistics", ROSE_RECIPE_MEMBER(schedule.batch_statistics)),
+      non_negative("", "afem_warmup_steps", ROSE_RECIPE_MEMBER(schedule.afem_warmup_steps)),
+
+      positive("", "checkpoint_every", ROSE_RECIPE_MEMBER(checkpoint_every), kMayChange),
+      non_negative("", "validate_every", ROSE_RECIPE_MEMBER(validate_every), kMayChange),
+      positive("", "log_every", ROSE_RECIPE_MEMBER(log_every), kMayChange),
+      non_negative("", "threads", ROSE_RECIPE_MEMBER(threads), kMayChange),
+      positive("", "loader_threads", ROSE_RECIPE_MEMBER(loader_threads), kMayChange),
+      checked("", "seed", ROSE_RECIPE_MEMBER(seed),
+              [](Section& from, const char* name, std::uint64_t value) {
+                return from.number<std::uint64_t>(name, value);
+              }),
+      optional_file("init", ROSE_RECIPE_MEMBER(init)),
+      optional_file("teacher", ROSE_RECIPE_MEMBER(teacher)),
+      optional_file("foundation", ROSE_RECIPE_MEMBER(foundation)),
+      network(),
+
+      flag("augment", "color", ROSE_RECIPE_MEMBER(data.augmentation.color.enabled)),
+      choice("augment", "color_target", ROSE_RECIPE_MEMBER(data.augmentation.color_target),
+             jitter_target_from_name, jitter_target_name),
+      // Factors of 0 to 10 (0: black, grey, ...), hue a fraction of the colour wheel either way.
+      range("augment", "brightness", ROSE_RECIPE_MEMBER(data.augmentation.color.brightness), 0, 10),
+      range("augment", "contrast", ROSE_RECIPE_MEMBER(data.augmentation.color.contrast), 0, 10),
+      range("augment", "saturation", ROSE_RECIPE_MEMBER(data.augmentation.color.saturation), 0, 10),
+      range("augment", "hue", ROSE_RECIPE_MEMBER(data.augmentation.color.hue), -0.5, 0.5),
+      range("augment", "gamma", ROSE_RECIPE_MEMBER(data.augmentation.color.gamma), 0.01, 10),
+      probability("augment", "color_probability",
+                  ROSE_RECIPE_MEMBER(data.augmentation.color.operation_probability)),
+      probability("augment", "vertical_flip",
+                  ROSE_RECIPE_MEMBER(data.augmentation.vertical_flip_probability)),
+      probability("augment", "grid_mask", ROSE_RECIPE_MEMBER(data.augmentation.grid_mask_probability)),
+      positive("augment", "grid_cell_size", ROSE_RECIPE_MEMBER(data.augmentation.grid_cell_size)),
+      probability("augment", "grid_cell_fraction",
+                  ROSE_RECIPE_MEMBER(data.augmentation.grid_cell_fraction)),
+      probability("augment", "occlusion", ROSE_RECIPE_MEMBER(data.augmentation.occlusion_probability)),
+      occlusion_sides(),
+
+      positive("loss", "gamma", ROSE_RECIPE_MEMBER(loss.gamma)),
+      flag("loss", "adjust_gamma", ROSE_RECIPE_MEMBER(loss.adjust_gamma)),
+      positive("loss", "max_disparity", ROSE_RECIPE_MEMBER(loss.max_disparity)),
+      probability("loss", "alpha", ROSE_RECIPE_MEMBER(loss.photometric.alpha)),
+      choice("loss", "ssim_window", ROSE_RECIPE_MEMBER(loss.photometric.window),
+             ssim_window_from_name, ssim_window_name),
+      choice("loss", "photometric_penalty", ROSE_RECIPE_MEMBER(loss.photometric.penalty),
+             penalty_from_name, penalty_name),
+      smoothness_scale(),
+      non_negative("loss", "photometric_weight", ROSE_RECIPE_MEMBER(loss.photometric_weight)),
+      non_negative("loss", "smoothness_weight", ROSE_RECIPE_MEMBER(loss.smoothness_weight)),
+      non_negative("loss", "feature_weight", ROSE_RECIPE_MEMBER(loss.feature_weight)),
+      non_negative("loss", "disparity_weight", ROSE_RECIPE_MEMBER(loss.disparity_weight)),
+      choice("loss", "feature_distance", ROSE_RECIPE_MEMBER(loss.feature_distance),
+             feature_distance_from_name, feature_distance_name),
+      choice("loss", "consistency_penalty", ROSE_RECIPE_MEMBER(loss.consistency_penalty),
+             penalty_from_name, penalty_name),
+      positive("loss", "tau", ROSE_RECIPE_MEMBER(loss.tau)),
+      flag("loss", "photometric_on_adverse", ROSE_RECIPE_MEMBER(loss.photometric_on_adverse)),
+      probability("loss", "min_valid_fraction", ROSE_RECIPE_MEMBER(loss.min_valid_fraction)),
+      flag("loss", "student_sees_both", ROSE_RECIPE_MEMBER(loss.student_sees_both)),
+      flag("loss", "every_iteration", ROSE_RECIPE_MEMBER(loss.self_supervise_every_iteration)),
+      flag("loss", "imagenet_loss_images", ROSE_RECIPE_MEMBER(loss.imagenet_loss_images)),
+      flag("loss", "smoothness_by_weight_sum", ROSE_RECIPE_MEMBER(loss.smoothness_by_weight_sum)),
+      flag("loss", "bidirectional", ROSE_RECIPE_MEMBER(loss.bidirectional)),
+      flag("loss", "upsampling_temperature", ROSE_RECIPE_MEMBER(loss.upsampling_temperature)),
+      flag("loss", "separate_consistency_update",
+           ROSE_RECIPE_MEMBER(loss.separate_consistency_update)),
+      flag("loss", "consistency_ground_truth_mask",
+           ROSE_RECIPE_MEMBER(loss.consistency_ground_truth_mask)),
+  };
+  return fields;
+}
+
+#undef ROSE_RECIPE_MEMBER
+
+// What a step needs besides well-formed keys.
+void require_what_the_step_needs(const TrainingRecipe& recipe) {
+  const fs::path& manifest = recipe.manifest;
+  if (recipe.data.catalogs.empty())
+    throw data::FileError(manifest, "catalog: no catalog to train on (give --set catalog=PATH)");
+  const bool adverse = recipe.step != TrainingStep::kPretrain;
+  if (adverse && recipe.data.weathers.empty())
+    throw data::FileError(manifest, "weathers: the " + training_step_name(recipe.step) +
+                                        " step needs adverse weathers to draw from");
+  if (!adverse && !recipe.data.weathers.empty())
+    throw data::FileError(manifest, "weathers: the pretrain step trains on clear pairs only");
+  if (recipe.step == TrainingStep::kDistill && !recipe.teacher)
+    throw data::FileError(manifest, "teacher: the distill step needs the step-1 checkpoint "
+                                    "(give --set teacher=CKPT)");
+  if (recipe.step != TrainingStep::kSelf && recipe.schedule.afem_warmup_steps > 0)
+    throw data::FileError(manifest, "afem_warmup_steps: only step 1 (step: self) warms AFEM up");
+  if (recipe.step != TrainingStep::kDistill && recipe.teacher)
+    throw data::FileError(manifest, "teacher: only the distill step has a teacher");
+}
+
+// `recorded` with every key it lacks taken from `defaults`, at every level: a key added since a
+// run was written meant its default then.
+json with_defaults(const json& recorded, const json& defaults) {
+  if (!recorded.is_object() || !defaults.is_object()) return recorded;
+  json filled = recorded;
+  for (const auto& [key, value] : defaults.items())
+    filled[key] = recorded.contains(key) ? with_defaults(recorded[key], value) : value;
+  return filled;
+}
 
 }  // namespace
 
@@ -236,219 +604,44 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   TrainingRecipe recipe;
   recipe.manifest = manifest;
   Section top(manifest, tree, "");
-  recipe.name = top.text("name", manifest.stem().string());
-  try {
-    data::require_path_component(recipe.name, "name");  // runs/<name> is its default folder
-  } catch (const data::UsageError& error) {
-    throw data::FileError(manifest, error.what());
+  for (const RecipeField& field : recipe_fields())
+    if (!*field.section && field.read) field.read(top, recipe);
+  for (const char* name : {"augment", "loss"}) {
+    json node = top.raw(name);
+    Section section(manifest, node, name);
+    for (const RecipeField& field : recipe_fields())
+      if (std::string(field.section) == name && field.read) field.read(section, recipe);
+    section.require_all_known();
   }
-  recipe.step = top.named("step", "", training_step_from_name);
-
-  DataRecipe& data = recipe.data;
-  for (const std::string& catalog : top.list("catalog")) data.catalogs.emplace_back(catalog);
-  if (top.has("dataset")) data.dataset = top.text("dataset", "");
-  if (top.has("split")) data.split = top.text("split", "");
-  data.weathers = top.list("weathers");
-  data.sequences = data::resolve_sequence_names(data.dataset, top.list("sequences"));
-  data.exclude_sequences = data::resolve_sequence_names(data.dataset, top.list("exclude_sequences"));
-  const std::vector<std::string> crop = top.list("crop");
-  if (!crop.empty()) {
-    if (crop.size() != 2) top.fail("crop", "must be [width, height]");
-    data.crop_width = top.parsed_number<int>("crop", crop[0]);
-    data.crop_height = top.parsed_number<int>("crop", crop[1]);
-    if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
-        data.crop_height % 32 != 0)
-      top.fail("crop", "width and height must be positive multiples of 32 (the network's stride)");
-  }
-  data.clear_as_adverse_probability =
-      top.probability("clear_as_adverse_probability", data.clear_as_adverse_probability);
-  data.validation_splits = top.list("validation_split");
-  data.validation_pairs = top.non_negative("validation_pairs", data.validation_pairs);
-
-  ScheduleRecipe& schedule = recipe.schedule;
-  schedule.steps = top.positive("steps", schedule.steps);
-  schedule.batch_size = top.positive("batch_size", schedule.batch_size);
-  schedule.lr = top.positive("lr", schedule.lr);
-  schedule.weight_decay = top.non_negative("weight_decay", schedule.weight_decay);
-  schedule.warmup_fraction = top.probability("warmup_fraction", schedule.warmup_fraction);
-  schedule.clip = top.non_negative("clip", schedule.clip);
-  schedule.train_iterations = top.positive("train_iterations", schedule.train_iterations);
-  schedule.validation_iterations =
-      top.positive("validation_iterations", schedule.validation_iterations);
-  if (top.has("batch_statistics")) schedule.batch_statistics = top.list("batch_statistics");
-  schedule.afem_warmup_steps = top.non_negative("afem_warmup_steps", schedule.afem_warmup_steps);
-
-  recipe.checkpoint_every = top.positive("checkpoint_every", recipe.checkpoint_every);
-  recipe.validate_every = top.non_negative("validate_every", recipe.validate_every);
-  recipe.log_every = top.positive("log_every", recipe.log_every);
-  recipe.threads = top.non_negative("threads", recipe.threads);
-  recipe.loader_threads = top.positive("loader_threads", recipe.loader_threads);
-  recipe.seed = top.number<std::uint64_t>("seed", recipe.seed);
-  if (top.has("init")) recipe.init = fs::path(top.file("init"));
-  if (top.has("teacher")) recipe.teacher = fs::path(top.file("teacher"));
-  if (top.has("foundation")) recipe.foundation = top.file("foundation");
-  recipe.network = top.raw("network");
-  if (recipe.network.is_string()) recipe.network = read_network_file(manifest, recipe.network);
-  if (recipe.network.is_null()) recipe.network = json::object();
-  if (!recipe.network.is_object())
-    top.fail("network", "must be a map of RoSe options or the name of a file in "
-                        "manifests/train/networks");
-
-  json augment_node = top.raw("augment");
-  Section augment(manifest, augment_node, "augment");
-  AugmentationOptions& a = data.augmentation;
-  a.color.enabled = augment.flag("color", a.color.enabled);
-  a.color_target = augment.named("color_target", "adverse", jitter_target_from_name);
-  // Factors of 0 to 10 (0: black, grey, ...), hue a fraction of the colour wheel either way.
-  a.color.brightness = augment.range("brightness", a.color.brightness, 0, 10);
-  a.color.contrast = augment.range("contrast", a.color.contrast, 0, 10);
-  a.color.saturation = augment.range("saturation", a.color.saturation, 0, 10);
-  a.color.hue = augment.range("hue", a.color.hue, -0.5, 0.5);
-  a.color.gamma = augment.range("gamma", a.color.gamma, 0.01, 10);
-  a.color.operation_probability = augment.probability("color_probability", a.color.operation_probability);
-  a.vertical_flip_probability = augment.probability("vertical_flip", a.vertical_flip_probability);
-  a.grid_mask_probability = augment.probability("grid_mask", a.grid_mask_probability);
-  a.grid_cell_size = augment.positive("grid_cell_size", a.grid_cell_size);
-  a.grid_cell_fraction = augment.probability("grid_cell_fraction", a.grid_cell_fraction);
-  a.occlusion_probability = augment.probability("occlusion", a.occlusion_probability);
-  const Range sides = augment.range("occlusion_sides", Range{double(a.occlusion_min_side),
-                                                            double(a.occlusion_max_side)},
-                                     1, 4096);
-  a.occlusion_min_side = static_cast<int>(sides.low);
-  a.occlusion_max_side = static_cast<int>(sides.high);
-  augment.require_all_known();
-
-  json loss_node = top.raw("loss");
-  Section losses(manifest, loss_node, "loss");
-  LossRecipe& l = recipe.loss;
-  l.gamma = losses.positive("gamma", l.gamma);
-  l.adjust_gamma = losses.flag("adjust_gamma", l.adjust_gamma);
-  l.max_disparity = losses.positive("max_disparity", l.max_disparity);
-  l.photometric.alpha = losses.probability("alpha", l.photometric.alpha);
-  l.photometric.window = losses.named("ssim_window", "box3", ssim_window_from_name);
-  l.photometric.penalty = losses.named("photometric_penalty", "l1", penalty_from_name);
-  if (losses.text("smoothness_scale", "width") == "width") l.smoothness_scale = 0.0;
-  else l.smoothness_scale = losses.positive("smoothness_scale", 1.0);
-  l.photometric_weight = losses.non_negative("photometric_weight", l.photometric_weight);
-  l.smoothness_weight = losses.non_negative("smoothness_weight", l.smoothness_weight);
-  l.feature_weight = losses.non_negative("feature_weight", l.feature_weight);
-  l.disparity_weight = losses.non_negative("disparity_weight", l.disparity_weight);
-  l.feature_distance = losses.named("feature_distance", "cosine", feature_distance_from_name);
-  l.consistency_penalty = losses.named("consistency_penalty", "l1", penalty_from_name);
-  l.tau = losses.positive("tau", l.tau);
-  l.photometric_on_adverse = losses.flag("photometric_on_adverse", l.photometric_on_adverse);
-  l.min_valid_fraction = losses.probability("min_valid_fraction", l.min_valid_fraction);
-  l.student_sees_both = losses.flag("student_sees_both", l.student_sees_both);
-  l.self_supervise_every_iteration =
-      losses.flag("every_iteration", l.self_supervise_every_iteration);
-  l.imagenet_loss_images = losses.flag("imagenet_loss_images", l.imagenet_loss_images);
-  l.smoothness_by_weight_sum = losses.flag("smoothness_by_weight_sum", l.smoothness_by_weight_sum);
-  l.bidirectional = losses.flag("bidirectional", l.bidirectional);
-  l.upsampling_temperature = losses.flag("upsampling_temperature", l.upsampling_temperature);
-  l.separate_consistency_update =
-      losses.flag("separate_consistency_update", l.separate_consistency_update);
-  l.consistency_ground_truth_mask =
-      losses.flag("consistency_ground_truth_mask", l.consistency_ground_truth_mask);
-  losses.require_all_known();
   top.require_all_known();
-
-  if (data.catalogs.empty())
-    throw data::FileError(manifest, "catalog: no catalog to train on (give --set catalog=PATH)");
-  const bool adverse = recipe.step != TrainingStep::kPretrain;
-  if (adverse && data.weathers.empty())
-    throw data::FileError(manifest, "weathers: the " + training_step_name(recipe.step) +
-                                        " step needs adverse weathers to draw from");
-  if (!adverse && !data.weathers.empty())
-    throw data::FileError(manifest, "weathers: the pretrain step trains on clear pairs only");
-  if (recipe.step == TrainingStep::kDistill && !recipe.teacher)
-    throw data::FileError(manifest, "teacher: the distill step needs the step-1 checkpoint "
-                                    "(give --set teacher=CKPT)");
-  if (recipe.step != TrainingStep::kSelf && schedule.afem_warmup_steps > 0)
-    throw data::FileError(manifest, "afem_warmup_steps: only step 1 (step: self) warms AFEM up");
-  if (recipe.step != TrainingStep::kDistill && recipe.teacher)
-    throw data::FileError(manifest, "teacher: only the distill step has a teacher");
+  require_what_the_step_needs(recipe);
   return recipe;
 }
 
 json TrainingRecipe::to_json() const {
-  json catalogs = json::array();
-  for (const fs::path& catalog : data.catalogs) catalogs.push_back(catalog.string());
-  const AugmentationOptions& a = data.augmentation;
-  const auto range = [](const Range& r) { return json::array({r.low, r.high}); };
-  return {
-      {"name", name},
-      {"manifest", manifest.string()},
-      {"step", training_step_name(step)},
-      {"catalog", catalogs},
-      {"dataset", data.dataset ? json(*data.dataset) : json(nullptr)},
-      {"split", data.split ? json(*data.split) : json(nullptr)},
-      {"weathers", data.weathers},
-      {"sequences", data.sequences},
-      {"exclude_sequences", data.exclude_sequences},
-      {"crop", {data.crop_width, data.crop_height}},
-      {"clear_as_adverse_probability", data.clear_as_adverse_probability},
-      {"validation_split", data.validation_splits},
-      {"validation_pairs", data.validation_pairs},
-      {"steps", schedule.steps},
-      {"batch_size", schedule.batch_size},
-      {"lr", schedule.lr},
-      {"weight_decay", schedule.weight_decay},
-      {"warmup_fraction", schedule.warmup_fraction},
-      {"clip", schedule.clip},
-      {"train_iterations", schedule.train_iterations},
-      {"validation_iterations", schedule.validation_iterations},
-      {"batch_statistics", schedule.batch_statistics},
-      {"afem_warmup_steps", schedule.afem_warmup_steps},
-      {"checkpoint_every", checkpoint_every},
-      {"validate_every", validate_every},
-      {"log_every", log_every},
-      {"threads", threads},
-      {"loader_threads", loader_threads},
-      {"seed", seed},
-      {"init", init ? text_of(*init) : json(nullptr)},
-      {"teacher", teacher ? text_of(*teacher) : json(nullptr)},
-      {"foundation", foundation ? json(*foundation) : json(nullptr)},
-      {"network", network},
-      {"augment",
-       {{"color", a.color.enabled},
-        {"color_target", jitter_target_name(a.color_target)},
-        {"brightness", range(a.color.brightness)},
-        {"contrast", range(a.color.contrast)},
-        {"saturation", range(a.color.saturation)},
-        {"hue", range(a.color.hue)},
-        {"gamma", range(a.color.gamma)},
-        {"color_probability", a.color.operation_probability},
-        {"vertical_flip", a.vertical_flip_probability},
-        {"grid_mask", a.grid_mask_probability},
-        {"grid_cell_size", a.grid_cell_size},
-        {"grid_cell_fraction", a.grid_cell_fraction},
-        {"occlusion", a.occlusion_probability},
-        {"occlusion_sides", {a.occlusion_min_side, a.occlusion_max_side}}}},
-      {"loss",
-       {{"gamma", loss.gamma},
-        {"adjust_gamma", loss.adjust_gamma},
-        {"max_disparity", loss.max_disparity},
-        {"alpha", loss.photometric.alpha},
-        {"ssim_window", ssim_window_name(loss.photometric.window)},
-        {"photometric_penalty", penalty_name(loss.photometric.penalty)},
-        {"smoothness_scale", loss.smoothness_scale > 0 ? json(loss.smoothness_scale) : json("width")},
-        {"photometric_weight", loss.photometric_weight},
-        {"smoothness_weight", loss.smoothness_weight},
-        {"feature_weight", loss.feature_weight},
-        {"disparity_weight", loss.disparity_weight},
-        {"feature_distance", feature_distance_name(loss.feature_distance)},
-        {"consistency_penalty", penalty_name(loss.consistency_penalty)},
-        {"tau", loss.tau},
-        {"photometric_on_adverse", loss.photometric_on_adverse},
-        {"min_valid_fraction", loss.min_valid_fraction},
-        {"student_sees_both", loss.student_sees_both},
-        {"every_iteration", loss.self_supervise_every_iteration},
-        {"imagenet_loss_images", loss.imagenet_loss_images},
-        {"smoothness_by_weight_sum", loss.smoothness_by_weight_sum},
-        {"bidirectional", loss.bidirectional},
-        {"upsampling_temperature", loss.upsampling_temperature},
-        {"separate_consistency_update", loss.separate_consistency_update},
-        {"consistency_ground_truth_mask", loss.consistency_ground_truth_mask}}}};
+  json resolved = json::object();
+  for (const RecipeField& field : recipe_fields())
+    (*field.section ? resolved[field.section] : resolved)[field.key] = field.write(*this);
+  return resolved;
+}
+
+json training_identity(const json& resolved) {
+  json identity = with_defaults(resolved, TrainingRecipe{}.to_json());
+  for (const RecipeField& field : recipe_fields()) {
+    if (!field.may_change_on_resume) continue;
+    if (!*field.section) identity.erase(field.key);
+    else if (identity.contains(field.section)) identity[field.section].erase(field.key);
+  }
+  // Runs recorded before the network was resolved at load hold the keys as the manifest gave them.
+  json& network = identity["network"];
+  if (network.is_object() && !network.empty()) {
+    try {
+      network = model::to_json(model::rose_config_from_json(network));
+    } catch (const std::invalid_argument&) {
+      // Kept as recorded: it then differs from any recipe's, and the resume is refused.
+    }
+  }
+  return identity;
 }
 
 }  // namespace rose::train

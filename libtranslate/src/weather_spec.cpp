@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "rose/data/error.h"
+#include "rose/data/setting_text.h"
 #include "rose/data/yaml_file.h"
 #include "rose/translate/camera_model.h"
 
@@ -207,14 +208,11 @@ void require_known_overrides(const std::vector<WeatherPreset>& presets,
 }
 
 std::pair<std::string, double> parse_override(const std::string& text) {
-  const auto equals = text.find('=');
-  if (equals == std::string::npos || equals == 0)
-    throw UsageError("'" + text + "' is not key=value");
-  const std::string value = text.substr(equals + 1);
-  char* end = nullptr;
-  const double number = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') throw UsageError("'" + text + "': the value is not a number");
-  return {text.substr(0, equals), number};
+  const auto assignment = data::split_assignment(text);
+  if (!assignment) throw UsageError("'" + text + "' is not key=value");
+  const std::optional<double> number = data::whole_number<double>(assignment->second);
+  if (!number) throw UsageError("'" + text + "': the value is not a finite number");
+  return {assignment->first, *number};
 }
 
 std::map<std::string, double> load_overrides(const std::filesystem::path& path) {

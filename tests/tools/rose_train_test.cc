@@ -507,7 +507,7 @@ TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
            {"crop=128abc,64", "crop: '128abc' is not a whole number"},
            {"crop=128.9,64", "crop: '128.9' is not a whole number"},
            {"seed=-1", "seed: '-1' is not a whole number, 0 or more"},
-           {"lr=nan", "lr: 'nan' is not a number"},
+           {"lr=nan", "lr: 'nan' is not a finite number"},
            {"init=", "init: is empty; name a file"},
            {"augment.brightness=-1,2", "augment.brightness: must lie within [0, 10]"}}) {
     result = run_command(train("run --manifest " + recipe("sample-pretrain") + common("bad", 1) +

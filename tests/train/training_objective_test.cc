@@ -33,7 +33,7 @@ TrainingRecipe recipe(const std::string& name, std::vector<std::string> settings
 // The recipe's network with its flow head zeroed: every iteration predicts 0.
 model::RoseNetwork still_network(const TrainingRecipe& r) {
   torch::manual_seed(3);
-  model::RoseNetwork network(model::rose_config_from_json(r.network));
+  model::RoseNetwork network(r.network.value_or(model::RoseConfig{}));
   torch::NoGradGuard no_grad;
   for (auto& item : network->named_parameters())
     if (item.key().find("flow_head") != std::string::npos) item.value().zero_();

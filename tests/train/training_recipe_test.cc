@@ -4,6 +4,7 @@
 
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/error.h"
+#include <nlohmann/json.hpp>
 #include "test_support.h"
 
 namespace rose::train {
@@ -71,7 +72,8 @@ TEST(TrainingRecipe, TheSampleRecipesLoadWithACatalogAndOverrides) {
   EXPECT_EQ(recipe.data.weathers, (std::vector<std::string>{"fog", "night"}));
   EXPECT_EQ(recipe.seed, 9u);
   EXPECT_EQ(*recipe.init, fs::path("/tmp/start.ckpt"));
-  EXPECT_EQ(recipe.network.value("encoder", ""), "custom");  // from networks/small.yaml
+  ASSERT_TRUE(recipe.network);  // from networks/small.yaml
+  EXPECT_EQ(recipe.network->vfm.encoder, "custom");
   EXPECT_EQ(recipe.to_json()["loss"]["tau"], 1.5);
   for (const char* name : {"sample-pretrain", "sample-photometric"})
     EXPECT_NO_THROW(load_training_recipe(sample_recipe(name), {"catalog=c.db"}).to_json()) << name;
@@ -116,7 +118,55 @@ TEST(TrainingRecipe, EveryShippedRecipeLoads) {
   EXPECT_DOUBLE_EQ(paper.schedule.lr, 2e-5);
   EXPECT_EQ(paper.data.crop_width, 832);
   EXPECT_EQ(paper.data.validation_splits, (std::vector<std::string>{"sunny", "foggy", "rainy"}));
-  EXPECT_EQ(paper.network.value("encoder", ""), "vitb");
+  ASSERT_TRUE(paper.network);
+  EXPECT_EQ(paper.network->vfm.encoder, "vitb");
+}
+
+// Every key the writer writes, the reader reads back to the same recipe: the resolved recipe of
+// every shipped manifest, saved as a manifest, loads to the same resolved recipe.
+TEST(TrainingRecipe, WhatIsWrittenReadsBackToTheSameRecipe) {
+  testing::TemporaryFolder folder;
+  std::size_t count = 0;
+  for (const auto& entry : fs::directory_iterator(data::default_manifest_folder() / "train")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::vector<std::string> overrides{"catalog=c.db", "init=i.ckpt", "foundation=random"};
+    if (error_of(entry.path(), overrides).find("teacher") != std::string::npos)
+      overrides.push_back("teacher=t.ckpt");  // a distill recipe
+    nlohmann::json resolved = load_training_recipe(entry.path(), overrides).to_json();
+    resolved.erase("manifest");  // where it was read from: written, never read
+    const fs::path saved = folder / entry.path().filename();
+    testing::write_text(saved, resolved.dump(2));  // JSON is YAML
+    nlohmann::json again = load_training_recipe(saved).to_json();
+    again.erase("manifest");
+    EXPECT_EQ(again, resolved) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 11u);
+}
+
+TEST(TrainingRecipe, AResumedRunMayChangeHowLongAndHowOftenNotWhat) {
+  const fs::path self = sample_recipe("sample-self");
+  const nlohmann::json identity =
+      training_identity(load_training_recipe(self, {"catalog=c.db"}).to_json());
+  for (const char* how : {"steps=9", "checkpoint_every=3", "threads=2", "catalog=d.db",
+                          "init=other.ckpt", "validation_pairs=2", "validation_iterations=4"})
+    EXPECT_EQ(training_identity(load_training_recipe(self, {"catalog=c.db", how}).to_json()),
+              identity)
+        << how;
+  for (const char* what : {"lr=1e-3", "loss.tau=2", "augment.occlusion=0.1", "seed=4",
+                           "crop=64,64", "weathers=fog"})
+    EXPECT_NE(training_identity(load_training_recipe(self, {"catalog=c.db", what}).to_json()),
+              identity)
+        << what;
+  // A run recorded with its network keys as the manifest gave them, and without a key added
+  // since (its default then), is the same run.
+  nlohmann::json recorded = load_training_recipe(self, {"catalog=c.db"}).to_json();
+  recorded["network"] = nlohmann::json::parse(R"({"encoder": "custom", "embed_dim": 32,
+      "depth": 4, "num_heads": 2, "position_grid": 8, "taps": [0, 1, 2, 3],
+      "dpt_channels": [16, 16, 16, 16], "features": 32, "hidden_dims": 32, "n_gru_layers": 2,
+      "corr_levels": 3, "corr_radius": 3, "variant": "paper"})");  // networks/small.yaml
+  recorded["loss"].erase("consistency_ground_truth_mask");
+  EXPECT_EQ(training_identity(recorded), identity);
 }
 
 TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {

@@ -12,6 +12,7 @@
 #include "help_formatter.h"
 #include "rose/data/error.h"
 #include "rose/data/freed_memory.h"
+#include "rose/data/setting_text.h"
 #include "rose/data/version.h"
 
 namespace rose::tools {
@@ -104,10 +105,8 @@ CLI::Validator number_check(const std::string& name, const std::string& requirem
                             bool (*accept)(double)) {
   return CLI::Validator(
       [requirement, accept](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !std::isfinite(value) || !accept(value))
-          return "'" + text + "' must be " + requirement;
+        const std::optional<double> value = rose::data::whole_number<double>(text);
+        if (!value || !accept(*value)) return "'" + text + "' must be " + requirement;
         return "";
       },
       name);
@@ -145,10 +144,9 @@ std::map<std::string, std::string> parse_parameters(const std::vector<std::strin
                                                     const std::string& option) {
   std::map<std::string, std::string> parameters;
   for (const std::string& text : texts) {
-    const auto equals = text.find('=');
-    if (equals == std::string::npos || equals == 0)
-      throw data::UsageError(option + " '" + text + "' is not key=value");
-    parameters[text.substr(0, equals)] = text.substr(equals + 1);
+    const auto assignment = data::split_assignment(text);
+    if (!assignment) throw data::UsageError(option + " '" + text + "' is not key=value");
+    parameters[assignment->first] = assignment->second;
   }
   return parameters;
 }

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rose/model/rose_config.h"
 #include "rose/train/augmentation.h"
 #include "rose/train/loss_options.h"
 
@@ -107,7 +108,9 @@ struct TrainingRecipe {
   std::string name;
   TrainingStep step = TrainingStep::kPretrain;
   DataRecipe data;
-  nlohmann::json network = nlohmann::json::object();  // RoSe config keys (rose_config.h)
+  // The manifest's RoSe configuration (rose_config.h), parsed when the recipe is read; none
+  // given: the starting checkpoint's, else the defaults.
+  std::optional<model::RoseConfig> network;
   ScheduleRecipe schedule;
   LossRecipe loss;
   int checkpoint_every = 1000;
@@ -135,5 +138,12 @@ struct TrainingRecipe {
 // for distill).
 TrainingRecipe load_training_recipe(const std::filesystem::path& manifest,
                                     const std::vector<std::string>& overrides = {});
+
+// What a resumed run must keep of a resolved recipe (to_json, or one recorded by an earlier
+// version: keys it lacks meant their defaults): every key but those that may change on resume
+// (steps, how often to checkpoint, validate and log, threads, the catalogs, the manifest's path,
+// the starting files, validation's splits, pairs and iterations). A run and its resumption must
+// have equal identities.
+nlohmann::json training_identity(const nlohmann::json& resolved);
 
 }  // namespace rose::train
