@@ -13,6 +13,7 @@ rose_add_torch_library(train
     src/training_objective.cpp
     src/training_recipe.cpp
     src/training_set.cpp
+    src/training_status.cpp
     src/validation.cpp
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
   DEPS rose::model rose_eval_torch rose::torchscript rose::data nlohmann_json::nlohmann_json)

@@ -180,35 +180,6 @@ std::string format_terms(const BatchLoss& loss) {
 
 }  // namespace
 
-json read_training_status(const fs::path& out_dir) {
-  const fs::path path = out_dir / "status.json";
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw data::FileError(out_dir, "no training run here (no status.json)");
-  std::ifstream stream(path);
-  json status;
-  try {
-    status = json::parse(stream);
-  } catch (const json::exception& error) {
-    throw data::FileError(path, std::string("unreadable status: ") + error.what());
-  }
-  // What readers take from it, of the types they take: a damaged file is named, not printed.
-  if (!status.is_object()) throw data::FileError(path, "not a training status (not an object)");
-  for (const char* key : {"name", "step_kind", "state"})
-    if (status.contains(key) && !status[key].is_string())
-      throw data::FileError(path, std::string("its ") + key + " is not a string");
-  for (const char* key : {"step", "steps"})
-    if (status.contains(key) && !status[key].is_number_integer())
-      throw data::FileError(path, std::string("its ") + key + " is not a whole number");
-  for (const char* key : {"loss", "lr", "samples_per_s", "eta_s"})
-    if (status.contains(key) && !status[key].is_number() && !status[key].is_null())
-      throw data::FileError(path, std::string("its ") + key + " is not a number");
-  for (const char* key : {"validation", "modules"})
-    if (status.contains(key) && !status[key].is_object() && !status[key].is_null())
-      throw data::FileError(path, std::string("its ") + key + " is not an object");
-  return status;
-}
-
 struct Trainer::State {
   TrainingRecipe recipe;
   fs::path out_dir;
@@ -229,7 +200,7 @@ struct Trainer::State {
   std::size_t ground_truth_depth = 0; // of its renditions, those made with the labels as depth
   data::TrainingExposure exposure;    // those, with what its init and teacher had seen
   std::map<std::string, std::string> module_of;  // parameter name -> top-level module
-  json validation = json::object();
+  std::optional<ValidationRecord> validation;  // the last one
   double last_loss = 0, samples_per_s = 0;
   mutable std::mutex problems_mutex;
   mutable std::vector<data::RunProblem> failed_examples;  // guarded by problems_mutex
@@ -344,29 +315,32 @@ struct Trainer::State {
     return loss;
   }
 
-  json status(const std::string& state, double eta_s) const {
-    return {{"name", recipe.name},
-            {"step_kind", training_step_name(recipe.step)},
-            {"state", state},
-            {"step", step},
-            {"steps", recipe.schedule.steps},
-            {"loss", last_loss},
-            {"lr", one_cycle_learning_rate(recipe.schedule.lr, recipe.schedule.warmup_fraction,
-                                           std::max(0, step - 1), recipe.schedule.steps)},
-            {"samples_per_s", samples_per_s},
-            {"eta_s", eta_s},
-            {"validation", validation},
-            {"skipped_examples", skipped_examples()},
-            {"modules", modules},
-            {"ground_truth_depth_renditions", ground_truth_depth},
-            {"last_checkpoint", fs::exists(out_dir / "last.ckpt") ? (out_dir / "last.ckpt").string() : ""}};
+  TrainingStatus status(const std::string& state, double eta_s) const {
+    TrainingStatus current;
+    current.name = recipe.name;
+    current.step_kind = training_step_name(recipe.step);
+    current.state = state;
+    current.step = step;
+    current.steps = recipe.schedule.steps;
+    current.loss = last_loss;
+    current.lr = one_cycle_learning_rate(recipe.schedule.lr, recipe.schedule.warmup_fraction,
+                                         std::max(0, step - 1), recipe.schedule.steps);
+    current.samples_per_s = samples_per_s;
+    current.eta_s = eta_s;
+    current.validation = validation;
+    current.skipped_examples = skipped_examples();
+    current.modules = modules;
+    current.ground_truth_depth_renditions = ground_truth_depth;
+    if (fs::exists(out_dir / "last.ckpt")) current.last_checkpoint = (out_dir / "last.ckpt").string();
+    return current;
   }
 
-  void write_status(const json& value) const {
-    if (writes()) data::write_file_atomically(out_dir / "status.json", value.dump(2) + "\n");
+  void write_status(const TrainingStatus& value) const {
+    if (writes())
+      data::write_file_atomically(out_dir / "status.json", to_json(value).dump(2) + "\n");
   }
 
-  void save(const json& current_status) {
+  void save(const TrainingStatus& current_status) {
     if (!writes()) return;
     model::Checkpoint checkpoint;
     checkpoint.network = "rose";
@@ -377,8 +351,8 @@ struct Trainer::State {
                            {"modules", modules},
                            {"seen", data::to_json(exposure)},
                            {"recipe", recipe.to_json()},
-                           {"validation", validation},
-                           {"status", current_status}};
+                           {"validation", validation ? to_json(*validation) : json::object()},
+                           {"status", to_json(current_status)}};
     const fs::path file = step_checkpoint(out_dir, step);
     fs::create_directories(file.parent_path());
     model::save_checkpoint(file, checkpoint);
@@ -566,7 +540,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (resumed) {
     restore_adamw_state(*s.optimizer, s.parameters, resumed->optimizer, last);
     s.step = resumed->training.value("step", 0);
-    s.validation = resumed->training.value("validation", json::object());
+    const json recorded = resumed->training.value("validation", json::object());
+    if (recorded.is_object() && !recorded.empty())
+      s.validation = validation_record_from_json(recorded, last);
   }
   // The naive baseline adds no module: AFEM runs in it only when something trained it before.
   s.objective = std::make_unique<TrainingObjective>(
@@ -587,7 +563,7 @@ Trainer::~Trainer() = default;
 
 int Trainer::start_step() const { return state_->step; }
 
-json Trainer::run() {
+TrainingStatus Trainer::run() {
   State& s = *state_;
   const TrainingRecipe& r = s.recipe;
   const int total = r.schedule.steps;
@@ -634,8 +610,8 @@ json Trainer::run() {
   // Stops the run with `error`: the last good checkpoint stays, and status.json says why (when it
   // can be written at all, on a full disk: the error reaches the user either way).
   const auto stop = [&](const auto& error) {
-    json stopped = s.status("stopped", eta());
-    stopped["reason"] = error.what();
+    TrainingStatus stopped = s.status("stopped", eta());
+    stopped.reason = error.what();
     try {
       s.write_status(stopped);
     } catch (const std::exception&) {
@@ -689,14 +665,12 @@ json Trainer::run() {
       s.network->eval();
       const bool enhance = !model::has_initial_weights(s.modules, "enhance_block");
       const std::vector<data::ValidationScore> scores = s.options.validate(s.network.ptr(), enhance);
-      json entry = json::object();
+      ValidationRecord record;
+      record.step = s.step;
       for (const data::ValidationScore& score : scores)
-        entry[score.label] = {{"pairs", score.pairs},
-                              {"epe", score.epe ? json(*score.epe) : json(nullptr)},
-                              {"bad_3", score.bad_3 ? json(*score.bad_3) : json(nullptr)}};
-      s.validation = {{"step", s.step},
-                      {"splits", entry},
-                      {"modules_run", model::modules_run(*s.network, enhance)}};
+        record.splits[score.label] = SplitScore{static_cast<int>(score.pairs), score.epe, score.bad_3};
+      record.modules_run = model::modules_run(*s.network, enhance);
+      s.validation = std::move(record);
       if (s.log) s.log->record_validation(s.training_run, s.step, scores);
     }
     if (s.step % r.log_every == 0 || last_step) {
@@ -720,7 +694,7 @@ json Trainer::run() {
   if (next.valid()) next.wait();
   flush_log(true);
   if (progress) progress->finish();
-  const json final_status = s.status(s.step >= total ? "finished" : "stopped", eta());
+  const TrainingStatus final_status = s.status(s.step >= total ? "finished" : "stopped", eta());
   s.write_status(final_status);
   return final_status;
 }

@@ -10,4 +10,5 @@ rose_add_torch_test(train
     training_objective_test.cc
     training_recipe_test.cc
     training_set_test.cc
+    training_status_test.cc
   DEPS rose::train rose::translate)

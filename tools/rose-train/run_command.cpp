@@ -106,13 +106,12 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       rose::train::Trainer trainer(recipe, out, trainer_options);
       if (writes && !options->quiet && trainer.start_step() > 0)
         std::cerr << "resuming " << out.string() << " at step " << trainer.start_step() << '\n';
-      const nlohmann::json status = trainer.run();
+      const rose::train::TrainingStatus status = trainer.run();
       if (writes && !options->quiet)
-        std::cerr << "step " << status.value("step", 0) << " of " << status.value("steps", 0)
-                  << ", loss " << status.value("loss", 0.0) << "; checkpoint "
-                  << status.value("last_checkpoint", std::string()) << '\n';
+        std::cerr << "step " << status.step << " of " << status.steps << ", loss " << status.loss
+                  << "; checkpoint " << status.last_checkpoint << '\n';
       // Samples that could not be read were left out and recorded: exit 3, as a batch job does.
-      return RunOutcome{status.value("skipped_examples", 0) > 0, status};
+      return RunOutcome{status.skipped_examples > 0, rose::train::to_json(status)};
     };
     RunOutcome outcome;
     if (writes) {

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -32,39 +33,33 @@ void add_status_command(CLI::App& app, ToolContext& context) {
   command->add_flag("--json", options->json,
                     "One JSON object: step, steps, loss, lr, samples_per_s, eta_s, validation, modules");
   command->callback([options, &context] {
-    const nlohmann::json status = rose::train::read_training_status(options->out);
+    const rose::train::TrainingStatus status = rose::train::read_training_status(options->out);
     if (options->json) {
-      std::cout << status.dump(2) << '\n';
+      std::cout << rose::train::to_json(status).dump(2) << '\n';
     } else {
-      std::printf("%s (%s): %s, step %d of %d\n", status.value("name", "").c_str(),
-                  status.value("step_kind", "").c_str(), status.value("state", "").c_str(),
-                  status.value("step", 0), status.value("steps", 0));
-      std::printf("  loss %.5f  lr %.3g  %.2f samples/s  ETA %s\n", status.value("loss", 0.0),
-                  status.value("lr", 0.0), status.value("samples_per_s", 0.0),
-                  duration_text(status.value("eta_s", 0.0)).c_str());
-      const nlohmann::json validation = status.value("validation", nlohmann::json::object());
-      if (validation.contains("splits")) {
+      std::printf("%s (%s): %s, step %d of %d\n", status.name.c_str(), status.step_kind.c_str(),
+                  status.state.c_str(), status.step, status.steps);
+      std::printf("  loss %.5f  lr %.3g  %.2f samples/s  ETA %s\n", status.loss, status.lr,
+                  status.samples_per_s, duration_text(status.eta_s).c_str());
+      if (!status.reason.empty()) std::printf("  stopped: %s\n", status.reason.c_str());
+      if (status.validation) {
         std::string ran;
-        for (const auto& name : validation.value("modules_run", nlohmann::json::array()))
-          ran += (ran.empty() ? "" : ", ") + name.get<std::string>();
-        std::printf("  validation at step %d%s:\n", validation.value("step", 0),
+        for (const std::string& name : status.validation->modules_run)
+          ran += (ran.empty() ? "" : ", ") + name;
+        std::printf("  validation at step %d%s:\n", status.validation->step,
                     ran.empty() ? "" : (" (modules run: " + ran + ")").c_str());
-        for (const auto& [label, score] : validation["splits"].items()) {
-          const auto number = [&](const char* key) {
-            return score[key].is_number() ? score[key].get<double>() : NAN;
-          };
+        for (const auto& [label, score] : status.validation->splits)
           std::printf("    %-16s EPE %7.3f  Bad 3.0 %6.2f %%  (%d pairs)\n", label.c_str(),
-                      number("epe"), number("bad_3"), score.value("pairs", 0));
-        }
+                      score.epe.value_or(NAN), score.bad_3.value_or(NAN), score.pairs);
       }
-      if (status.contains("modules"))
-        std::printf("  weights: %s\n", model::describe_provenance(status["modules"]).c_str());
-      if (status.value("ground_truth_depth_renditions", 0) > 0)
+      if (!status.modules.empty())
+        std::printf("  weights: %s\n", model::describe_provenance(status.modules).c_str());
+      if (status.ground_truth_depth_renditions > 0)
         std::printf("  inputs: %d renditions made with the ground truth as depth (rose-synth run "
                     "--depth gt)\n",
-                    status["ground_truth_depth_renditions"].get<int>());
-      if (!status.value("last_checkpoint", std::string()).empty())
-        std::printf("  checkpoint %s\n", status["last_checkpoint"].get<std::string>().c_str());
+                    static_cast<int>(status.ground_truth_depth_renditions));
+      if (!status.last_checkpoint.empty())
+        std::printf("  checkpoint %s\n", status.last_checkpoint.c_str());
     }
     context.exit_code = kExitOk;
   });

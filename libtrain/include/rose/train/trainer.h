@@ -17,6 +17,7 @@
 
 #include "rose/data/training_log.h"
 #include "rose/train/training_recipe.h"
+#include "rose/train/training_status.h"
 
 namespace rose::model {
 class RoseNetworkImpl;
@@ -49,9 +50,6 @@ struct TrainerOptions {
   int stop_after = 0;
 };
 
-// OUT/status.json: what `rose-train status` shows.
-nlohmann::json read_training_status(const std::filesystem::path& out_dir);
-
 class Trainer {
  public:
   // Checks everything that can be checked before compute: the catalogs and their renditions, the
@@ -61,7 +59,7 @@ class Trainer {
   ~Trainer();
 
   // Trains to the end (or options.stop_after); returns the final status (as status.json).
-  nlohmann::json run();
+  TrainingStatus run();
 
   int start_step() const;
 
