@@ -14,22 +14,18 @@
 namespace rose::translate {
 namespace fs = std::filesystem;
 
-nlohmann::json synthesis_status(data::Catalog& catalog) {
+SynthesisStatus synthesis_status(data::Catalog& catalog) {
   std::map<std::int64_t, data::CatalogSample> samples;
   for (data::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear"), {}}))
     samples.emplace(row.sample.id, std::move(row));
-  struct Counts {
-    std::string weather, translator;
-    int severity = 0;
-    std::int64_t done = 0, failed = 0, rejected = 0, stale = 0;
-    std::vector<double> scores;
-  };
-  // One entry per output folder: a weather at one severity, or one network's weather.
-  std::map<std::string, Counts> folders;
+  SynthesisStatus status;
+  status.samples = static_cast<std::int64_t>(samples.size());
+  std::map<std::string, std::vector<double>> scores;  // per folder, of its done renditions
   for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
     const auto sample = samples.find(r.sample_id);
     if (sample == samples.end()) continue;  // a rendition of a sample of another source weather
-    Counts& counts = folders[r.folder.empty() ? r.weather : r.folder];
+    const std::string folder = r.folder.empty() ? r.weather : r.folder;
+    FolderStatus& counts = status.folders[folder];
     counts.weather = r.weather;
     counts.severity = r.severity;
     if (r.status != data::RenditionStatus::kFailed) counts.translator = r.translator;
@@ -39,27 +35,33 @@ nlohmann::json synthesis_status(data::Catalog& catalog) {
       ++counts.stale;  // what rose-bench would not use: the sample's files changed since
     } else if (r.status == data::RenditionStatus::kDone) {
       ++counts.done;
-      if (r.consistency) counts.scores.push_back(*r.consistency);
+      if (r.consistency) scores[folder].push_back(*r.consistency);
     } else if (r.status == data::RenditionStatus::kRejected) {
       ++counts.rejected;
     }
   }
-  const auto total = static_cast<std::int64_t>(samples.size());
-  nlohmann::json renditions = nlohmann::json::object();
-  for (auto& [folder, counts] : folders) {
-    const std::optional<double> median = data::median(std::move(counts.scores));
-    renditions[folder] = {
-        {"weather", counts.weather},
-        {"severity", counts.severity},
-        {"translator", counts.translator},
-        {"done", counts.done},
-        {"failed", counts.failed},
-        {"rejected", counts.rejected},
-        {"stale", counts.stale},
-        {"pending", std::max<std::int64_t>(0, total - counts.done - counts.rejected)},
-        {"consistency_median", median ? nlohmann::json(*median) : nlohmann::json()}};
+  for (auto& [folder, counts] : status.folders) {
+    counts.pending = std::max<std::int64_t>(0, status.samples - counts.done - counts.rejected);
+    counts.consistency_median = data::median(std::move(scores[folder]));
   }
-  return {{"samples", total}, {"renditions", renditions}};
+  return status;
+}
+
+nlohmann::json to_json(const SynthesisStatus& status) {
+  nlohmann::json renditions = nlohmann::json::object();
+  for (const auto& [folder, counts] : status.folders)
+    renditions[folder] = {{"weather", counts.weather},
+                          {"severity", counts.severity},
+                          {"translator", counts.translator},
+                          {"done", counts.done},
+                          {"failed", counts.failed},
+                          {"rejected", counts.rejected},
+                          {"stale", counts.stale},
+                          {"pending", counts.pending},
+                          {"consistency_median", counts.consistency_median
+                                                     ? nlohmann::json(*counts.consistency_median)
+                                                     : nlohmann::json()}};
+  return {{"samples", status.samples}, {"renditions", renditions}};
 }
 
 std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t* checked) {

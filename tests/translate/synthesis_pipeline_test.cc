@@ -92,10 +92,20 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   std::size_t checked = 0;
   EXPECT_TRUE(verify_renditions(*catalog, &checked).empty());
   EXPECT_EQ(checked, 18u);
-  const auto status = synthesis_status(*catalog);
-  EXPECT_EQ(status["samples"], 3);
-  EXPECT_EQ(status["renditions"]["fog"]["done"], 3);
-  EXPECT_EQ(status["renditions"]["fog"]["pending"], 0);
+  const SynthesisStatus status = synthesis_status(*catalog);
+  EXPECT_EQ(status.samples, 3);
+  ASSERT_EQ(status.folders.count("fog"), 1u);
+  const FolderStatus& fog = status.folders.at("fog");
+  EXPECT_EQ(fog.weather, "fog");
+  EXPECT_EQ(fog.done, 3);
+  EXPECT_EQ(fog.pending, 0);
+  ASSERT_TRUE(fog.consistency_median);
+  const nlohmann::json written = to_json(status);  // what `rose-synth status --json` prints
+  EXPECT_EQ(written["samples"], 3);
+  EXPECT_EQ(written["renditions"]["fog"]["done"], 3);
+  EXPECT_EQ(written["renditions"]["fog"]["pending"], 0);
+  EXPECT_DOUBLE_EQ(written["renditions"]["fog"]["consistency_median"].get<double>(),
+                   *fog.consistency_median);
 }
 
 // The item seed is part of the reproducibility contract (the same seed gives the same bytes on
@@ -150,7 +160,7 @@ TEST_F(SynthesisPipelineTest, AFailingItemIsRecordedAndTheRunGoesOn) {
   ASSERT_EQ(report.failures.size(), 3u);
   EXPECT_NE(report.failures[0].problem.find("000001_10.png"), std::string::npos)
       << report.failures[0].problem;
-  EXPECT_EQ(synthesis_status(*catalog)["renditions"]["rain"]["failed"], 1);
+  EXPECT_EQ(synthesis_status(*catalog).folders.at("rain").failed, 1);
 }
 
 TEST_F(SynthesisPipelineTest, RejectsAboveTheInconsistencyLimit) {
@@ -159,7 +169,7 @@ TEST_F(SynthesisPipelineTest, RejectsAboveTheInconsistencyLimit) {
   strict.max_inconsistency = 1e-6;
   const SynthesisReport report = run_synthesis(*catalog, strict);
   EXPECT_EQ(report.rejected, 9u);
-  EXPECT_EQ(synthesis_status(*catalog)["renditions"]["night"]["rejected"], 3);
+  EXPECT_EQ(synthesis_status(*catalog).folders.at("night").rejected, 3);
 }
 
 TEST_F(SynthesisPipelineTest, ShardsMergeIntoTheSameResultAsOneRun) {

@@ -25,23 +25,21 @@ void add_status_command(CLI::App& app, ToolContext& context) {
                     "\"consistency_median\"}}}");
   command->callback([options, &context] {
     const auto catalog = open_catalog_to_read(options->db);
-    const nlohmann::json status = translate::synthesis_status(*catalog);
+    const translate::SynthesisStatus status = translate::synthesis_status(*catalog);
     if (options->json) {
-      std::cout << status.dump(2) << '\n';
+      std::cout << translate::to_json(status).dump(2) << '\n';
     } else {
-      std::cout << status["samples"] << " clear samples\n"
+      std::cout << status.samples << " clear samples\n"
                 << std::left << std::setw(20) << "folder" << std::setw(9) << "severity"
                 << std::setw(8) << "done" << std::setw(8) << "failed" << std::setw(10)
                 << "rejected" << std::setw(7) << "stale" << std::setw(9) << "pending"
                 << "consistency (median)\n";
-      for (const auto& [folder, counts] : status["renditions"].items()) {
-        const auto& median = counts["consistency_median"];
-        std::cout << std::setw(20) << folder << std::setw(9) << counts["severity"].get<int>()
-                  << std::setw(8) << counts["done"].get<long>()
-                  << std::setw(8) << counts["failed"].get<long>() << std::setw(10)
-                  << counts["rejected"].get<long>() << std::setw(7) << counts["stale"].get<long>()
-                  << std::setw(9) << counts["pending"].get<long>()
-                  << (median.is_null() ? std::string("-") : std::to_string(median.get<double>()))
+      for (const auto& [folder, counts] : status.folders) {
+        const auto& median = counts.consistency_median;
+        std::cout << std::setw(20) << folder << std::setw(9) << counts.severity << std::setw(8)
+                  << counts.done << std::setw(8) << counts.failed << std::setw(10)
+                  << counts.rejected << std::setw(7) << counts.stale << std::setw(9)
+                  << counts.pending << (median ? std::to_string(*median) : std::string("-"))
                   << '\n';
       }
     }

@@ -2,6 +2,9 @@
 
 // Summaries and checks of a catalog's renditions: `rose-synth status` and `rose-synth verify`.
 
+#include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,14 +14,28 @@
 
 namespace rose::translate {
 
-// {"samples": N, "renditions": {"<folder>": {"weather", "severity", "translator", "done",
-//  "failed", "rejected", "stale", "pending", "consistency_median"}}} with one entry per output
-// folder ("fog" at the default severity, "fog_s5", "night_<network>"). N counts the clear samples.
+// Where one output folder stands ("fog" at the default severity, "fog_s5", "night_<network>").
 // done and rejected count only renditions made from the samples' current files, the ones
-// rose-bench uses; stale counts those made from files that changed since; pending = N - done -
-// rejected (failed and stale items are redone by the next run). consistency_median is over done
-// renditions, null when none has a score.
-nlohmann::json synthesis_status(data::Catalog& catalog);
+// rose-bench uses; stale counts those made from files that changed since; pending = samples -
+// done - rejected (failed and stale items are redone by the next run).
+struct FolderStatus {
+  std::string weather, translator;
+  int severity = 0;
+  std::int64_t done = 0, failed = 0, rejected = 0, stale = 0, pending = 0;
+  std::optional<double> consistency_median;  // over done renditions; none when none has a score
+};
+
+// What `rose-synth status` shows: the clear samples and, per output folder, its renditions.
+struct SynthesisStatus {
+  std::int64_t samples = 0;
+  std::map<std::string, FolderStatus> folders;
+};
+
+SynthesisStatus synthesis_status(data::Catalog& catalog);
+
+// {"samples": N, "renditions": {"<folder>": {"weather", "severity", "translator", "done",
+//  "failed", "rejected", "stale", "pending", "consistency_median"}}}: `rose-synth status --json`.
+nlohmann::json to_json(const SynthesisStatus& status);
 
 struct VerifyProblem {
   std::string path;
