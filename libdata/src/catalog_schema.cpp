@@ -284,6 +284,17 @@ const std::vector<const char*> kMigrations = {
     R"sql(
       ALTER TABLE renditions ADD COLUMN depth_source TEXT NOT NULL DEFAULT 'gt';
     )sql",
+    // 12: what ties a benchmark to the training that made its weights: the hash of the weights
+    // each benchmark scored and of each checkpoint a training run wrote (model::weights_hash).
+    R"sql(
+      ALTER TABLE benchmarks ADD COLUMN weights_hash TEXT;  -- NULL: no weights, or scored before
+      CREATE TABLE training_checkpoints (
+        training_run_id INTEGER NOT NULL REFERENCES training_runs(id) ON DELETE CASCADE,
+        step INTEGER NOT NULL,
+        weights_hash TEXT NOT NULL,
+        PRIMARY KEY (training_run_id, step)) WITHOUT ROWID;
+      CREATE INDEX training_checkpoints_by_weights ON training_checkpoints (weights_hash);
+    )sql",
 };
 
 }  // namespace

@@ -35,8 +35,9 @@ std::int64_t TrainingLog::open_run(const fs::path& out_dir, const std::string& n
   return id;
 }
 
-void TrainingLog::record_steps(std::int64_t training_run, const std::vector<LoggedStep>& steps) {
-  if (steps.empty()) return;
+void TrainingLog::record_steps(std::int64_t training_run, const std::vector<LoggedStep>& steps,
+                               const std::vector<LoggedCheckpoint>& checkpoints) {
+  if (steps.empty() && checkpoints.empty()) return;
   catalog_.write_transaction([&] {
     SQLite::Statement insert(
         catalog_.database(),
@@ -52,6 +53,16 @@ void TrainingLog::record_steps(std::int64_t training_run, const std::vector<Logg
       insert.bind(6, step.samples_per_s);
       insert.bind(7, step.skipped ? 1 : 0);
       insert.exec();
+    }
+    SQLite::Statement insert_checkpoint(catalog_.database(),
+                                        "INSERT OR REPLACE INTO training_checkpoints "
+                                        "(training_run_id, step, weights_hash) VALUES (?1, ?2, ?3)");
+    for (const LoggedCheckpoint& checkpoint : checkpoints) {
+      insert_checkpoint.reset();
+      insert_checkpoint.bind(1, training_run);
+      insert_checkpoint.bind(2, checkpoint.step);
+      insert_checkpoint.bind(3, checkpoint.weights_hash);
+      insert_checkpoint.exec();
     }
   });
 }
@@ -151,6 +162,17 @@ std::map<int, std::vector<ValidationScore>> TrainingLog::validations(
     scores[query.getColumn(0).getInt()].push_back(std::move(score));
   }
   return scores;
+}
+
+std::optional<TrainingCheckpoint> TrainingLog::checkpoint_with(
+    const std::string& weights_hash) const {
+  SQLite::Statement query(catalog_.database(),
+                          "SELECT training_run_id, step FROM training_checkpoints "
+                          "WHERE weights_hash = ?1 ORDER BY step DESC, training_run_id DESC "
+                          "LIMIT 1");
+  query.bind(1, weights_hash);
+  if (!query.executeStep()) return std::nullopt;
+  return TrainingCheckpoint{query.getColumn(0).getInt64(), query.getColumn(1).getInt()};
 }
 
 }  // namespace rose::data

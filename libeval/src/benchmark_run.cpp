@@ -189,6 +189,7 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
   wanted.predictor = options.predictor_spec;
   wanted.predictor_id = predictor.id();
   wanted.predictor_version = predictor.version();
+  wanted.weights_hash = predictor.weights_hash();
   wanted.scoring = options.scoring;
   wanted.run_id = options.run_id;
   if (const auto existing = store.find(options.name); existing && !options.force)

@@ -15,7 +15,7 @@ namespace {
 
 constexpr const char* kBenchmarkColumns =
     "id, name, predictor, predictor_id, predictor_version, max_disparity, interpolate, "
-    "options_json, peak_memory_bytes, run_id, created_at";
+    "options_json, peak_memory_bytes, run_id, created_at, weights_hash";
 
 BenchmarkRecord read_benchmark(SQLite::Statement& query) {
   BenchmarkRecord record;
@@ -33,6 +33,7 @@ BenchmarkRecord read_benchmark(SQLite::Statement& query) {
   ++c;
   record.run_id = query.getColumn(c++).getInt64();
   record.created_at = query.getColumn(c++).getString();
+  if (!query.getColumn(c).isNull()) record.weights_hash = query.getColumn(c).getString();
   return record;
 }
 
@@ -86,12 +87,12 @@ std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) {
   SQLite::Statement upsert(
       catalog_.database(),
       "INSERT INTO benchmarks (name, predictor, predictor_id, predictor_version, options_json, "
-      "run_id, max_disparity, interpolate) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) "
-      "ON CONFLICT (name) DO UPDATE SET "
+      "run_id, max_disparity, interpolate, weights_hash) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
+      "?9) ON CONFLICT (name) DO UPDATE SET "
       "predictor = excluded.predictor, predictor_id = excluded.predictor_id, "
       "predictor_version = excluded.predictor_version, options_json = excluded.options_json, "
       "run_id = excluded.run_id, max_disparity = excluded.max_disparity, "
-      "interpolate = excluded.interpolate RETURNING id");
+      "interpolate = excluded.interpolate, weights_hash = excluded.weights_hash RETURNING id");
   upsert.bind(1, record.name);
   upsert.bind(2, record.predictor);
   upsert.bind(3, record.predictor_id);
@@ -100,6 +101,7 @@ std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) {
   if (record.run_id) upsert.bind(6, record.run_id);
   if (record.scoring.max_disparity) upsert.bind(7, *record.scoring.max_disparity);
   upsert.bind(8, record.scoring.interpolate ? 1 : 0);
+  if (!record.weights_hash.empty()) upsert.bind(9, record.weights_hash);
   upsert.executeStep();
   return upsert.getColumn(0).getInt64();
 }

@@ -12,21 +12,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// rose:CKPT runs whose checkpoint lies in a training run's output folder.
+// Runs that scored weights a training run of this catalog wrote as a checkpoint (the benchmark
+// and the checkpoint record the same weights hash, wherever the file was moved since).
 std::vector<TrainingCurves> training_curves(data::Catalog& catalog,
                                             const std::vector<RunResults>& runs) {
   const data::TrainingLog log(catalog);
   const std::vector<data::TrainingRunRecord> trainings = log.runs();
   std::vector<TrainingCurves> curves;
   for (const RunResults& run : runs) {
-    const std::string& spec = run.benchmark.predictor;
-    if (spec.rfind("rose:", 0) != 0) continue;
-    std::error_code ec;
-    const std::string checkpoint = fs::weakly_canonical(spec.substr(5), ec).string();
+    if (run.benchmark.weights_hash.empty()) continue;
+    const auto checkpoint = log.checkpoint_with(run.benchmark.weights_hash);
+    if (!checkpoint) continue;
     for (const data::TrainingRunRecord& training : trainings) {
-      const std::string folder = training.out_dir + "/";
-      if (checkpoint.compare(0, folder.size(), folder) != 0) continue;
-      curves.push_back({run.benchmark.name, training, log.steps(training.id),
+      if (training.id != checkpoint->training_run) continue;
+      curves.push_back({run.benchmark.name, training, checkpoint->step, log.steps(training.id),
                         log.validations(training.id)});
       break;
     }

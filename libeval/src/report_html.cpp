@@ -159,7 +159,8 @@ void training_html(std::ostringstream& out, const ReportModel& model) {
          "of every logged step and the validation EPE per weather split.</p><div class=\"charts\">";
   for (const TrainingCurves& curves : model.training) {
     const std::string title = curves.run + " (" + curves.training.name + ", " +
-                              curves.training.step_kind + ")";
+                              curves.training.step_kind + ", checkpoint of step " +
+                              std::to_string(curves.checkpoint_step) + ")";
     std::vector<double> steps;
     ChartSeries loss{"loss", {}};
     for (const data::LoggedStep& step : curves.steps) {

@@ -340,8 +340,9 @@ struct Trainer::State {
       data::write_file_atomically(out_dir / "status.json", to_json(value).dump(2) + "\n");
   }
 
-  void save(const TrainingStatus& current_status) {
-    if (!writes()) return;
+  // Returns the weights hash of the checkpoint written (empty when this process writes none).
+  std::string save(const TrainingStatus& current_status) {
+    if (!writes()) return {};
     model::Checkpoint checkpoint;
     checkpoint.network = "rose";
     checkpoint.config = model::to_json(network->config());
@@ -372,6 +373,7 @@ struct Trainer::State {
       throw data::FileError(last, "cannot make it the newest checkpoint " + file.string() + ": " +
                                       ec.message());
     }
+    return model::weights_hash(checkpoint.weights);
   }
 };
 
@@ -574,13 +576,14 @@ TrainingStatus Trainer::run() {
                                                 s.options.quiet,
                                                 static_cast<std::size_t>(std::min(s.step, total)));
   std::vector<data::LoggedStep> pending;
+  std::vector<data::LoggedCheckpoint> pending_checkpoints;
   // Another writer may hold the catalog past its busy timeout (a long synthesis transaction): the
   // steps stay pending and the run goes on; the last flush waits a bounded while for it.
   bool told_busy = false;
   const auto flush_log = [&](bool last) {
-    for (int attempt = 1; s.log && !pending.empty(); ++attempt) {
+    for (int attempt = 1; s.log && !(pending.empty() && pending_checkpoints.empty()); ++attempt) {
       try {
-        s.log->record_steps(s.training_run, pending);
+        s.log->record_steps(s.training_run, pending, pending_checkpoints);
       } catch (const SQLite::Exception& error) {
         if ((error.getErrorCode() & 0xff) != SQLITE_BUSY) throw;
         if (!told_busy && s.options.log)
@@ -598,8 +601,10 @@ TrainingStatus Trainer::run() {
         continue;
       }
       pending.clear();
+      pending_checkpoints.clear();
     }
     pending.clear();
+    pending_checkpoints.clear();
   };
   const auto started = std::chrono::steady_clock::now();
   int done_here = 0;
@@ -685,7 +690,8 @@ TrainingStatus Trainer::run() {
                            " are not finite; the run stopped before writing them (the last "
                            "checkpoint is kept; a lower lr or clip may help)"));
       try {
-        s.save(s.status("running", eta()));
+        const std::string weights = s.save(s.status("running", eta()));
+        if (!weights.empty()) pending_checkpoints.push_back({s.step, weights});
       } catch (const data::FileError& error) {
         stop(error);
       }

@@ -222,6 +222,7 @@ TEST(RenditionStore, RowsOfSchemaSixGetTheirSplitLabelsFromTheirFolders) {
     // Back to version 6, as a catalog written before split labels were recorded.
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
     db.exec(
+        "DROP TABLE training_checkpoints; ALTER TABLE benchmarks DROP COLUMN weights_hash; "
         "DROP TABLE training_samples; "
         "ALTER TABLE renditions DROP COLUMN split_label; DROP TABLE benchmark_panels; "
         "ALTER TABLE renditions DROP COLUMN pair_consistency; "
@@ -251,6 +252,8 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
     // The renditions table as schema 8 had it: unique per (sample, weather, severity).
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
     db.exec(R"sql(
+      DROP TABLE training_checkpoints;
+      ALTER TABLE benchmarks DROP COLUMN weights_hash;
       DROP TABLE training_samples;
       DROP TABLE renditions;
       CREATE TABLE renditions (id INTEGER PRIMARY KEY,

@@ -13,6 +13,7 @@
 #include "rose/data/street_scene.h"
 #include "rose/data/training_log.h"
 #include "rose/eval/benchmark_run.h"
+#include "rose/eval/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/eval/evaluation_protocol.h"
@@ -54,30 +55,53 @@ rows:
   std::unique_ptr<data::Catalog> catalog_;
 };
 
+// SGBM under another name, with the weights hash a network predictor reports.
+class PredictorWithWeights final : public Predictor {
+ public:
+  explicit PredictorWithWeights(std::string weights_hash)
+      : sgbm_(make_predictor("sgbm")), weights_hash_(std::move(weights_hash)) {}
+  std::string id() const override { return "weighted"; }
+  std::string version() const override { return "weights:" + weights_hash_; }
+  std::string weights_hash() const override { return weights_hash_; }
+  Prediction predict(const PredictionInput& input) override { return sgbm_->predict(input); }
+
+ private:
+  std::unique_ptr<Predictor> sgbm_;
+  std::string weights_hash_;
+};
+
 TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
-  // A benchmark of rose:OUT/last.ckpt, and the catalog's record of the training in OUT.
-  const fs::path out = fs::weakly_canonical(folder_ / "runs" / "self");
-  auto predictor = make_predictor("sgbm");
-  BenchmarkOptions options;
-  options.name = "trained";
-  options.predictor_spec = "rose:" + (out / "last.ckpt").string();
-  run_benchmark(*catalog_, *predictor, options);
+  // The catalog's record of a training whose step-2 checkpoint has the weights "a1b2", and a
+  // benchmark of those weights from a file that lies elsewhere (copied, renamed).
   data::TrainingLog log(*catalog_);
+  const fs::path out = fs::weakly_canonical(folder_ / "runs" / "self");
   const std::int64_t run = log.open_run(out, "sample-self", "self", nlohmann::json::object(), 0);
-  log.record_steps(run, {{1, 0.9, 1e-4, 2.0, false, {}}, {2, 0.7, 1e-4, 2.0, false, {}}});
+  log.record_steps(run, {{1, 0.9, 1e-4, 2.0, false, {}}, {2, 0.7, 1e-4, 2.0, false, {}}},
+                   {{1, "0f0f"}, {2, "a1b2"}});
   log.record_validation(run, 2, {{"clear", 2, 1.5, 20.0}, {"syn-fog", 2, 2.5, 30.0}});
+  for (const auto& [name, weights] : {std::pair<std::string, std::string>{"trained", "a1b2"},
+                                      {"other", "ffff"}}) {
+    PredictorWithWeights predictor(weights);
+    BenchmarkOptions options;
+    options.name = name;
+    options.predictor_spec = "rose:" + (folder_ / "elsewhere" / (name + ".ckpt")).string();
+    run_benchmark(*catalog_, predictor, options);
+    ASSERT_EQ(BenchmarkStore(*catalog_).find(name)->weights_hash, weights);
+  }
 
   ReportOptions report;
-  report.runs = {"sgbm5", "trained"};
+  report.runs = {"sgbm5", "trained", "other"};
   report.output_folder = folder_ / "report";
   report.formats = {"html"};
   report.panels = false;
   write_report(*catalog_, report);
   const std::string html = read_bytes(folder_ / "report/report.html");
   EXPECT_NE(html.find("<h2>Training</h2>"), std::string::npos);
-  EXPECT_NE(html.find("trained (sample-self, self): loss"), std::string::npos);
-  EXPECT_NE(html.find("trained (sample-self, self): validation EPE"), std::string::npos);
+  EXPECT_NE(html.find("trained (sample-self, self, checkpoint of step 2): loss"), std::string::npos);
+  EXPECT_NE(html.find("trained (sample-self, self, checkpoint of step 2): validation EPE"),
+            std::string::npos);
   EXPECT_NE(html.find("syn-fog"), std::string::npos);
+  EXPECT_EQ(html.find("other (sample-self"), std::string::npos);  // weights no run wrote
   // A report without such runs has no training section.
   report.runs = {"sgbm5"};
   write_report(*catalog_, report);

@@ -109,6 +109,11 @@ TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
                                 "r.id = s.training_run_id WHERE r.out_dir LIKE '%/pretrain'")
                 .getInt(),
             3);
+  // And each checkpoint's weights, by which a benchmark of one finds the run (report.h).
+  data::Catalog read_back(catalog(), data::CatalogAccess::kReadOnly);
+  const auto written = data::TrainingLog(read_back).checkpoint_with(weights_hash("pretrain"));
+  ASSERT_TRUE(written);
+  EXPECT_EQ(written->step, 3);
 }
 
 TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {

@@ -39,24 +39,26 @@ class NetworkPredictor final : public Predictor {
   using Forward =
       std::function<torch::Tensor(const torch::Tensor& left, const torch::Tensor& right)>;
 
-  // `version` from network_version().
+  // `version` from network_version(); `weights_hash` empty for a network still training.
   // `padding`: the multiple the pair is padded to (the official 32, or an evaluation's 64).
-  NetworkPredictor(std::string id, std::string version, Forward forward,
+  NetworkPredictor(std::string id, std::string version, std::string weights_hash, Forward forward,
                    data::TrainingExposure exposure = {}, int padding = 32)
       : id_(std::move(id)),
         version_(std::move(version)),
+        weights_hash_(std::move(weights_hash)),
         forward_(std::move(forward)),
         exposure_(std::move(exposure)),
         padding_(padding) {}
 
   std::string id() const override { return id_; }
   std::string version() const override { return version_; }
+  std::string weights_hash() const override { return weights_hash_; }
   bool thread_safe() const override { return false; }
   Prediction predict(const PredictionInput& input) override;
   const data::TrainingExposure& training_exposure() const override { return exposure_; }
 
  private:
-  std::string id_, version_;
+  std::string id_, version_, weights_hash_;
   Forward forward_;
   data::TrainingExposure exposure_;
   int padding_;

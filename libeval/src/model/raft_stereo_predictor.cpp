@@ -50,10 +50,11 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   model::RaftStereo network(config);
   model::load_state_dict(*network, weights.weights, path.string());
   network->eval();
-  const std::string version = network_version(path, model::weights_hash(weights.weights),
-                                              iterations, model::to_json(config), padding);
+  const std::string hash = model::weights_hash(weights.weights);
+  const std::string version =
+      network_version(path, hash, iterations, model::to_json(config), padding);
   return std::make_unique<NetworkPredictor>(
-      "raft-stereo", version,
+      "raft-stereo", version, hash,
       [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
         return network->forward(left, right, iterations, true).disparity()[0][0];
       },

@@ -40,7 +40,7 @@ std::unique_ptr<Predictor> make_rose_network_predictor(
     std::shared_ptr<model::RoseNetworkImpl> network, int iterations, bool enhance) {
   const std::string version = "in-training " + model::to_json(network->config()).dump() +
                               (enhance ? "" : " without AFEM");
-  return std::make_unique<NetworkPredictor>("rose", version,
+  return std::make_unique<NetworkPredictor>("rose", version, std::string(),
                                             test_forward(std::move(network), iterations, enhance));
 }
 
@@ -103,15 +103,16 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
     *log << "\n";
   }
   // The report shows the version: what ran, and where the foundation model's weights came from.
+  const std::string hash = model::weights_hash(weights);
   std::string version =
-      network_version(path, model::weights_hash(weights), iterations, model::to_json(config),
-                      padding) +
+      network_version(path, hash, iterations, model::to_json(config), padding) +
       (config.enhancement && !enhance ? " without AFEM" : "");
   if (file.modules && file.modules->contains("backbone"))
     version += " foundation: " + model::describe_provenance(
                                      nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
   return std::make_unique<NetworkPredictor>(
-      "rose", version, test_forward(network.ptr(), iterations, enhance), file.exposure, padding);
+      "rose", version, hash, test_forward(network.ptr(), iterations, enhance), file.exposure,
+      padding);
 }
 
 }  // namespace rose::eval

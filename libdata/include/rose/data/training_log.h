@@ -2,8 +2,8 @@
 
 // The catalog's record of training runs (schema 6): a run per output folder, the loss of each
 // logged step, the validation scores per weather split, and (schema 10) the identities of the
-// samples it drew from. A resumed run keeps its row; steps
-// logged again after a resume replace the rows they had.
+// samples it drew from, (schema 12) the weights hash of each checkpoint it wrote. A resumed run
+// keeps its row; steps logged again after a resume replace the rows they had.
 
 #include <cstdint>
 #include <filesystem>
@@ -32,6 +32,18 @@ struct ValidationScore {
   std::optional<double> epe, bad_3;
 };
 
+// A checkpoint written at `step`, with the hash of its weights (model::weights_hash).
+struct LoggedCheckpoint {
+  int step = 0;
+  std::string weights_hash;
+};
+
+// A checkpoint a training run wrote, found by the hash of its weights.
+struct TrainingCheckpoint {
+  std::int64_t training_run = 0;
+  int step = 0;
+};
+
 struct TrainingRunRecord {
   std::int64_t id = 0;
   std::string out_dir, name, step_kind;
@@ -46,7 +58,9 @@ class TrainingLog {
   std::int64_t open_run(const std::filesystem::path& out_dir, const std::string& name,
                         const std::string& step_kind, const nlohmann::json& recipe,
                         std::int64_t run_id);
-  void record_steps(std::int64_t training_run, const std::vector<LoggedStep>& steps);
+  // Steps and the checkpoints written since the last call, in one transaction.
+  void record_steps(std::int64_t training_run, const std::vector<LoggedStep>& steps,
+                    const std::vector<LoggedCheckpoint>& checkpoints = {});
   void record_validation(std::int64_t training_run, int step,
                          const std::vector<ValidationScore>& scores);
 
@@ -58,6 +72,8 @@ class TrainingLog {
   std::vector<LoggedStep> steps(std::int64_t training_run) const;
   // step -> scores of that validation.
   std::map<int, std::vector<ValidationScore>> validations(std::int64_t training_run) const;
+  // The checkpoint with these weights (the newest step when several runs wrote the same).
+  std::optional<TrainingCheckpoint> checkpoint_with(const std::string& weights_hash) const;
 
  private:
   Catalog& catalog_;

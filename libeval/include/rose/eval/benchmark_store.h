@@ -32,6 +32,7 @@ struct BenchmarkRecord {
   std::string predictor;          // the spec as given: "sgbm", "dir:/path", ...
   std::string predictor_id;
   std::string predictor_version;
+  std::string weights_hash;       // the scored weights' (Predictor::weights_hash), empty: none
   ScoringOptions scoring;
   std::string options_json = "{}";  // the rest of what it was run with: selection, suite, ...
   std::optional<std::int64_t> peak_memory_bytes;

@@ -38,6 +38,9 @@ class Predictor {
   // changes the output (parameters, library version, the model file's hash).
   virtual std::string id() const = 0;
   virtual std::string version() const = 0;
+  // The hash of the weights it runs (model::weights_hash), what ties a benchmark to the training
+  // checkpoint it scored; empty for a predictor without weights of its own.
+  virtual std::string weights_hash() const { return {}; }
 
   // Whether predict() reads input.left / input.right (a dir: predictor does not, so a run skips
   // decoding the images).

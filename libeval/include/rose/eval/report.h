@@ -41,11 +41,12 @@ struct ReportOptions {
   bool mixed_protocols = false;
 };
 
-// The training behind a reported rose:CKPT run, when the checkpoint lies in a rose-train output
-// folder the catalog knows: its loss per step and its validation scores.
+// The training behind a reported run, when it scored a checkpoint that a training run of the
+// catalog wrote (found by its weights hash): its loss per step and its validation scores.
 struct TrainingCurves {
   std::string run;  // the benchmark run it belongs to
   data::TrainingRunRecord training;
+  int checkpoint_step = 0;  // the step of the checkpoint the run scored
   std::vector<data::LoggedStep> steps;
   std::map<int, std::vector<data::ValidationScore>> validations;
 };
