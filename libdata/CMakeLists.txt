@@ -39,6 +39,7 @@ rose_add_library(data
     src/rendition_name.cpp
     src/rendition_store.cpp
     src/setting_text.cpp
+    src/settings_reader.cpp
     src/sample_inspection.cpp
     src/sample_json.cpp
     src/stereo_sample.cpp

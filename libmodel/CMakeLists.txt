@@ -6,7 +6,7 @@ rose_add_torch_library(model
     src/channel_attention.cpp
     src/checkpoint.cpp
     src/legacy_checkpoint.cpp
-    src/config_values.cpp
+    src/config_reader.cpp
     src/context_encoder.cpp
     src/conv_gru.cpp
     src/correlation.cpp

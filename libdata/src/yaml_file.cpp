@@ -78,4 +78,27 @@ std::string yaml_key_text(const fs::path& path, const YAML::Node& key, const std
   return key.Scalar();
 }
 
+nlohmann::json yaml_as_text_tree(const fs::path& path, const YAML::Node& node,
+                                 const std::string& where) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined: return nullptr;
+    case YAML::NodeType::Scalar: return node.Scalar();
+    case YAML::NodeType::Sequence: {
+      nlohmann::json list = nlohmann::json::array();
+      for (const YAML::Node& item : node) list.push_back(yaml_as_text_tree(path, item, where));
+      return list;
+    }
+    case YAML::NodeType::Map: {
+      nlohmann::json map = nlohmann::json::object();
+      for (const auto& entry : node) {
+        const std::string key = yaml_key_text(path, entry.first, where);
+        map[key] = yaml_as_text_tree(path, entry.second, where.empty() ? key : where + "." + key);
+      }
+      return map;
+    }
+  }
+  return nullptr;
+}
+
 }  // namespace rose::data

@@ -52,7 +52,7 @@ std::unique_ptr<Predictor> make_directory_predictor(const fs::path& folder,
   if (!fs::is_directory(folder))
     throw data::FileError(folder, "is not a folder of predictions");
   ParameterReader read("dir", options.parameters);
-  const double scale = read.number("scale", 256.0);
+  const double scale = read.number<double>("scale", 256.0);
   if (!(scale > 0)) throw data::UsageError("dir: parameter scale must be positive");
   read.reject_unused();
   return std::make_unique<DirectoryPredictor>(fs::absolute(folder).lexically_normal(), scale);

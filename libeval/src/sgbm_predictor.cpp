@@ -96,19 +96,25 @@ std::unique_ptr<Predictor> make_sgbm_predictor(const PredictorOptions& options) 
                              " is outside SGBM's search ranges (0, 1024]");
     parameters.num_disparities = 16 * static_cast<int>(std::ceil(*options.max_disparity / 16.0));
   }
-  parameters.num_disparities = read.integer("num_disparities", parameters.num_disparities, 16, 1024);
+  parameters.num_disparities =
+      read.number_in<int>("num_disparities", parameters.num_disparities, 16, 1024);
   if (parameters.num_disparities % 16 != 0)
     throw data::UsageError("sgbm: num_disparities must be a multiple of 16");
-  parameters.block_size = read.integer("block_size", parameters.block_size, 1, 31);
+  parameters.block_size = read.number_in<int>("block_size", parameters.block_size, 1, 31);
   if (parameters.block_size % 2 == 0) throw data::UsageError("sgbm: block_size must be odd");
   const int area = parameters.block_size * parameters.block_size;
-  parameters.p1 = read.integer("p1", 8 * 3 * area, 0, 1 << 20);
-  parameters.p2 = read.integer("p2", 32 * 3 * area, parameters.p1 + 1, 1 << 22);
-  parameters.disp12_max_diff = read.integer("disp12_max_diff", parameters.disp12_max_diff, -1, 1024);
-  parameters.pre_filter_cap = read.integer("pre_filter_cap", parameters.pre_filter_cap, 1, 1024);
-  parameters.uniqueness_ratio = read.integer("uniqueness_ratio", parameters.uniqueness_ratio, 0, 100);
-  parameters.speckle_window = read.integer("speckle_window", parameters.speckle_window, 0, 100000);
-  parameters.speckle_range = read.integer("speckle_range", parameters.speckle_range, 0, 1024);
+  parameters.p1 = read.number_in<int>("p1", 8 * 3 * area, 0, 1 << 20);
+  parameters.p2 = read.number_in<int>("p2", 32 * 3 * area, parameters.p1 + 1, 1 << 22);
+  parameters.disp12_max_diff =
+      read.number_in<int>("disp12_max_diff", parameters.disp12_max_diff, -1, 1024);
+  parameters.pre_filter_cap =
+      read.number_in<int>("pre_filter_cap", parameters.pre_filter_cap, 1, 1024);
+  parameters.uniqueness_ratio =
+      read.number_in<int>("uniqueness_ratio", parameters.uniqueness_ratio, 0, 100);
+  parameters.speckle_window =
+      read.number_in<int>("speckle_window", parameters.speckle_window, 0, 100000);
+  parameters.speckle_range =
+      read.number_in<int>("speckle_range", parameters.speckle_range, 0, 1024);
   parameters.mode = read.choice("mode", parameters.mode, {"sgbm", "hh", "hh4", "3way"});
   read.reject_unused();
   return std::make_unique<SgbmPredictor>(std::move(parameters));

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "config_values.h"
+#include "config_reader.h"
 
 namespace rose::model {
 
@@ -68,43 +68,26 @@ nlohmann::json to_json(const FoundationModelConfig& config) {
 
 FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& json,
                                                         FoundationModelConfig config) {
-  using namespace config_values;
-  if (!json.is_object()) throw std::invalid_argument(kFoundationConfigWhat + ": not an object");
-  if (json.contains("encoder")) {
-    const std::string encoder = name_of(kFoundationConfigWhat, "encoder", json["encoder"]);
+  data::SettingsReader read = config_reader(kFoundationConfigWhat, json);
+  if (read.has("encoder")) {
+    const std::string encoder = read.text("encoder", "");
     if (encoder != "custom") config = foundation_model_preset(encoder);
   }
-  const auto four = [&](const std::string& key, const nlohmann::json& value) {
-    std::array<int, 4> numbers{};
-    const std::vector<int> values = integers_of(kFoundationConfigWhat, key, value, 4);
-    std::copy(values.begin(), values.end(), numbers.begin());
-    return numbers;
-  };
-  bool customised = false;
-  for (const auto& [key, value] : json.items()) {
-    if (key == "encoder") continue;
-    customised = true;
-    if (key == "embed_dim")
-      config.embed_dim = integer_of(kFoundationConfigWhat, key, value);
-    else if (key == "depth")
-      config.depth = integer_of(kFoundationConfigWhat, key, value);
-    else if (key == "num_heads")
-      config.num_heads = integer_of(kFoundationConfigWhat, key, value);
-    else if (key == "mlp_ratio")
-      config.mlp_ratio = integer_of(kFoundationConfigWhat, key, value);
-    else if (key == "position_grid")
-      config.position_grid = integer_of(kFoundationConfigWhat, key, value);
-    else if (key == "taps")
-      config.taps = four(key, value);
-    else if (key == "dpt_channels")
-      config.dpt_channels = four(key, value);
-    else if (key == "features")
-      config.features = integer_of(kFoundationConfigWhat, key, value);
-    else
-      throw std::invalid_argument(kFoundationConfigWhat + ": unknown key '" + key +
-                                  "' (encoder, embed_dim, depth, num_heads, mlp_ratio, "
-                                  "position_grid, taps, dpt_channels, features)");
-  }
+  const bool customised = json.size() > (json.contains("encoder") ? 1u : 0u);
+  config.embed_dim = read.number<int>("embed_dim", config.embed_dim);
+  config.depth = read.number<int>("depth", config.depth);
+  config.num_heads = read.number<int>("num_heads", config.num_heads);
+  config.mlp_ratio = read.number<int>("mlp_ratio", config.mlp_ratio);
+  config.position_grid = read.number<int>("position_grid", config.position_grid);
+  for (auto [key, four] : {std::pair{"taps", &config.taps}, std::pair{"dpt_channels", &config.dpt_channels}})
+    if (read.has(key)) {
+      const std::vector<int> values = read.numbers<int>(key, four->size());
+      std::copy(values.begin(), values.end(), four->begin());
+    }
+  config.features = read.number<int>("features", config.features);
+  refuse_unknown_config_keys(read, kFoundationConfigWhat,
+                             "encoder, embed_dim, depth, num_heads, mlp_ratio, position_grid, "
+                             "taps, dpt_channels, features");
   if (customised && config.encoder != "custom") {
     const FoundationModelConfig preset = foundation_model_preset(config.encoder);
     if (to_json(preset) != to_json(config)) config.encoder = "custom";

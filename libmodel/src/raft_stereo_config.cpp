@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "config_values.h"
+#include "config_reader.h"
 
 namespace rose::model {
 
@@ -54,14 +54,6 @@ std::string norm_name(NormKind kind) {
 
 const std::string kRaftStereoConfigWhat = "RAFT-Stereo config";
 
-int integer_of(const std::string& key, const nlohmann::json& value) {
-  return config_values::integer_of(kRaftStereoConfigWhat, key, value);
-}
-
-bool boolean_of(const std::string& key, const nlohmann::json& value) {
-  return config_values::boolean_of(kRaftStereoConfigWhat, key, value);
-}
-
 }  // namespace
 
 nlohmann::json to_json(const RaftStereoConfig& config) {
@@ -77,34 +69,24 @@ nlohmann::json to_json(const RaftStereoConfig& config) {
 }
 
 RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftStereoConfig config) {
-  if (!json.is_object()) throw std::invalid_argument("RAFT-Stereo config: not an object");
-  for (const auto& [key, value] : json.items()) {
-    if (key == "hidden_dims") {
-      const std::vector<int> dims = config_values::integers_of(kRaftStereoConfigWhat, key, value, 3);
-      std::copy(dims.begin(), dims.end(), config.hidden_dims.begin());
-    } else if (key == "n_gru_layers") {
-      config.n_gru_layers = integer_of(key, value);
-    } else if (key == "corr_levels") {
-      config.corr_levels = integer_of(key, value);
-    } else if (key == "corr_radius") {
-      config.corr_radius = integer_of(key, value);
-    } else if (key == "n_downsample") {
-      config.n_downsample = integer_of(key, value);
-    } else if (key == "context_norm") {
-      config.context_norm = norm_kind_from_name(config_values::name_of(kRaftStereoConfigWhat, key, value));
-    } else if (key == "corr_implementation") {
-      config.correlation = correlation_kind_from_name(config_values::name_of(kRaftStereoConfigWhat, key, value));
-    } else if (key == "shared_backbone") {
-      config.shared_backbone = boolean_of(key, value);
-    } else if (key == "slow_fast_gru") {
-      config.slow_fast_gru = boolean_of(key, value);
-    } else {
-      throw std::invalid_argument(
-          "RAFT-Stereo config: unknown key '" + key +
-          "' (hidden_dims, n_gru_layers, corr_levels, corr_radius, n_downsample, context_norm, "
-          "corr_implementation, shared_backbone, slow_fast_gru)");
-    }
+  data::SettingsReader read = config_reader(kRaftStereoConfigWhat, json);
+  if (read.has("hidden_dims")) {
+    const std::vector<int> dims = read.numbers<int>("hidden_dims", config.hidden_dims.size());
+    std::copy(dims.begin(), dims.end(), config.hidden_dims.begin());
   }
+  config.n_gru_layers = read.number<int>("n_gru_layers", config.n_gru_layers);
+  config.corr_levels = read.number<int>("corr_levels", config.corr_levels);
+  config.corr_radius = read.number<int>("corr_radius", config.corr_radius);
+  config.n_downsample = read.number<int>("n_downsample", config.n_downsample);
+  if (read.has("context_norm"))
+    config.context_norm = read.named("context_norm", "", norm_kind_from_name);
+  if (read.has("corr_implementation"))
+    config.correlation = read.named("corr_implementation", "", correlation_kind_from_name);
+  config.shared_backbone = read.flag("shared_backbone", config.shared_backbone);
+  config.slow_fast_gru = read.flag("slow_fast_gru", config.slow_fast_gru);
+  refuse_unknown_config_keys(read, kRaftStereoConfigWhat,
+                             "hidden_dims, n_gru_layers, corr_levels, corr_radius, n_downsample, "
+                             "context_norm, corr_implementation, shared_backbone, slow_fast_gru");
   config.validate();
   return config;
 }

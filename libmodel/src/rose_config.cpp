@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "config_values.h"
+#include "config_reader.h"
 
 namespace rose::model {
 
@@ -57,26 +57,24 @@ nlohmann::json to_json(const RoseConfig& config) {
 }
 
 RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) {
-  if (!json.is_object()) throw std::invalid_argument(kRoseConfigWhat + ": not an object");
+  data::SettingsReader read = config_reader(kRoseConfigWhat, json);
+  // Each part's keys as a map of their own ("raft": {...}) or beside the others.
   nlohmann::json raft = nlohmann::json::object(), vfm = nlohmann::json::object();
-  for (const auto& [key, value] : json.items()) {
-    if (key == "raft" && value.is_object())
-      raft.update(value);
-    else if (key == "vfm" && value.is_object())
-      vfm.update(value);
-    else if (key == "enhancement")
-      config.enhancement = config_values::boolean_of(kRoseConfigWhat, key, value);
-    else if (key == "variant")
-      config.variant = rose_variant_from_name(config_values::name_of(kRoseConfigWhat, key, value));
-    else if (is_raft_key(key))
-      raft[key] = value;
-    else if (is_vfm_key(key))
-      vfm[key] = value;
-    else
-      throw std::invalid_argument(kRoseConfigWhat + ": unknown key '" + key +
-                                  "' (RAFT-Stereo's options, the foundation model's (encoder, "
-                                  "embed_dim, depth, ...), enhancement, variant)");
+  for (auto [key, part] : {std::pair{"raft", &raft}, std::pair{"vfm", &vfm}}) {
+    if (!read.has(key)) continue;
+    const nlohmann::json nested = read.raw(key);
+    if (!nested.is_object()) read.fail(key, "must be a map of options");
+    part->update(nested);
   }
+  config.enhancement = read.flag("enhancement", config.enhancement);
+  if (read.has("variant")) config.variant = read.named("variant", "", rose_variant_from_name);
+  for (const std::string& key : read.unread_keys()) {
+    if (is_raft_key(key)) raft[key] = read.raw(key);
+    else if (is_vfm_key(key)) vfm[key] = read.raw(key);
+  }
+  refuse_unknown_config_keys(read, kRoseConfigWhat,
+                             "RAFT-Stereo's options, the foundation model's (encoder, embed_dim, "
+                             "depth, ...), enhancement, variant");
   config.raft = raft_stereo_config_from_json(raft, config.raft);
   config.vfm = foundation_model_config_from_json(vfm, config.vfm);
   config.validate();

@@ -4,7 +4,6 @@
 
 #include <functional>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -13,6 +12,7 @@
 #include "rose/data/error.h"
 #include "rose/data/path_safety.h"
 #include "rose/data/setting_text.h"
+#include "rose/data/settings_reader.h"
 #include "rose/data/yaml_file.h"
 #include "rose/model/rose_config.h"
 
@@ -41,153 +41,26 @@ std::string training_step_name(TrainingStep step) {
 
 namespace {
 
-// The manifest as JSON whose scalars are the YAML text, so that a value from the file and one
-// from --set are read by the same typed getters below.
-json as_text_tree(const fs::path& path, const YAML::Node& node, const std::string& where) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined: return nullptr;
-    case YAML::NodeType::Scalar: return node.Scalar();
-    case YAML::NodeType::Sequence: {
-      json list = json::array();
-      for (const YAML::Node& item : node) list.push_back(as_text_tree(path, item, where));
-      return list;
-    }
-    case YAML::NodeType::Map: {
-      json map = json::object();
-      for (const auto& entry : node) {
-        const std::string key = data::yaml_key_text(path, entry.first, where);
-        map[key] = as_text_tree(path, entry.second, where.empty() ? key : where + "." + key);
-      }
-      return map;
-    }
+// One map of the recipe (the top level, augment, loss), read by the toolkit's settings reader;
+// every problem names the manifest and the key (data::file_settings_reader).
+using Section = data::SettingsReader;
+
+// [low, high] within [least, most].
+Range read_range(Section& from, const std::string& key, Range fallback, double least,
+                 double most) {
+  const std::vector<std::string> bounds = from.list(key);
+  if (bounds.empty()) return fallback;
+  if (bounds.size() != 2) from.fail(key, "must be [low, high]");
+  const Range range{from.parse_number<double>(key, bounds[0]),
+                    from.parse_number<double>(key, bounds[1])};
+  if (range.high < range.low) from.fail(key, "low is above high");
+  if (range.low < least || range.high > most) {
+    std::ostringstream limits;
+    limits << "must lie within [" << least << ", " << most << "]";
+    from.fail(key, limits.str());
   }
-  return nullptr;
+  return range;
 }
-
-// Reads keys off one map and remembers which it read, so that anything left is reported.
-class Section {
- public:
-  Section(const fs::path& manifest, json& node, std::string where)
-      : manifest_(manifest), node_(node), where_(std::move(where)) {
-    if (node_.is_null()) node_ = json::object();
-    if (!node_.is_object()) fail("", "must be a map of keys");
-  }
-
-  bool has(const std::string& key) {
-    known_.insert(key);
-    return node_.contains(key) && !node_[key].is_null();
-  }
-  std::string text(const std::string& key, const std::string& fallback) {
-    if (!has(key)) return fallback;
-    if (!node_[key].is_string()) fail(key, "must be a single value");
-    return node_[key].get<std::string>();
-  }
-  // A file name: not empty (`--set init=` names no file).
-  std::string file(const std::string& key) {
-    const std::string value = text(key, "");
-    if (value.empty()) fail(key, "is empty; name a file, or leave the key out");
-    return value;
-  }
-  // The whole of `value` as a T ("320abc" and "320.9" are no integers; "-1" no unsigned one;
-  // "nan" no number).
-  template <typename T>
-  T parsed_number(const std::string& key, const std::string& value) {
-    if (const std::optional<T> parsed = data::whole_number<T>(value)) return *parsed;
-    fail(key, "'" + value + "' is not " +
-                  (std::is_integral_v<T> ? std::string(std::is_unsigned_v<T> ? "a whole number, 0 or more"
-                                                                             : "a whole number")
-                                         : std::string("a finite number")));
-  }
-  template <typename T>
-  T number(const std::string& key, T fallback) {
-    if (!has(key)) return fallback;
-    return parsed_number<T>(key, text(key, ""));
-  }
-  template <typename T>
-  T positive(const std::string& key, T fallback) {
-    const T value = number<T>(key, fallback);
-    if (!(value > 0)) fail(key, "must be positive");
-    return value;
-  }
-  template <typename T>
-  T non_negative(const std::string& key, T fallback) {
-    const T value = number<T>(key, fallback);
-    if (value < 0) fail(key, "must not be negative");
-    return value;
-  }
-  double probability(const std::string& key, double fallback) {
-    const double value = number<double>(key, fallback);
-    if (value < 0 || value > 1) fail(key, "must be a probability in [0, 1]");
-    return value;
-  }
-  bool flag(const std::string& key, bool fallback) {
-    if (!has(key)) return fallback;
-    const std::string value = text(key, "");
-    if (const std::optional<bool> word = data::boolean_word(value)) return *word;
-    fail(key, "'" + value + "' is not true or false");
-  }
-  // A list, or one comma-separated value ("night,fog" from --set).
-  std::vector<std::string> list(const std::string& key) {
-    std::vector<std::string> items;
-    if (!has(key)) return items;
-    const json& value = node_[key];
-    const auto split = [&](const std::string& text) {
-      std::stringstream stream(text);
-      for (std::string item; std::getline(stream, item, ',');)
-        if (!item.empty()) items.push_back(item);
-    };
-    if (value.is_string()) split(value.get<std::string>());
-    else if (value.is_array())
-      for (const json& item : value) {
-        if (!item.is_string()) fail(key, "must be a list of values");
-        split(item.get<std::string>());
-      }
-    else fail(key, "must be a list of values");
-    return items;
-  }
-  // [low, high] within [least, most].
-  Range range(const std::string& key, Range fallback, double least, double most) {
-    const std::vector<std::string> bounds = list(key);
-    if (bounds.empty()) return fallback;
-    if (bounds.size() != 2) fail(key, "must be [low, high]");
-    const Range range{parsed_number<double>(key, bounds[0]), parsed_number<double>(key, bounds[1])};
-    if (range.high < range.low) fail(key, "low is above high");
-    if (range.low < least || range.high > most) {
-      std::ostringstream limits;
-      limits << "must lie within [" << least << ", " << most << "]";
-      fail(key, limits.str());
-    }
-    return range;
-  }
-  template <typename Parse>
-  auto named(const std::string& key, const std::string& fallback, Parse parse) {
-    const std::string value = text(key, fallback);
-    try {
-      return parse(value);
-    } catch (const std::invalid_argument& error) {
-      fail(key, error.what());
-    }
-  }
-  json raw(const std::string& key) {
-    known_.insert(key);
-    return node_.contains(key) ? node_[key] : json(nullptr);
-  }
-  void require_all_known() {
-    for (const auto& [key, value] : node_.items())
-      if (!known_.count(key)) fail(key, "unknown key");
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    const std::string name = where_.empty() ? key : (key.empty() ? where_ : where_ + "." + key);
-    throw data::FileError(manifest_, name.empty() ? "the recipe " + problem : name + ": " + problem);
-  }
-
- private:
-  const fs::path& manifest_;
-  json& node_;
-  std::string where_;
-  std::set<std::string> known_;
-};
 
 void apply_override(const fs::path& manifest, json& tree, const std::string& assignment) {
   const auto split = data::split_assignment(assignment);
@@ -301,7 +174,7 @@ template <typename Member>
 RecipeField range(const char* section, const char* key, Member member, double least, double most) {
   return {section, key, false,
           [key, member, least, most](Section& from, TrainingRecipe& recipe) {
-            member(recipe) = from.range(key, member(recipe), least, most);
+            member(recipe) = read_range(from, key, member(recipe), least, most);
           },
           [member](const TrainingRecipe& recipe) {
             return json::array({member(recipe).low, member(recipe).high});
@@ -395,8 +268,8 @@ RecipeField crop() {
             if (crop.empty()) return;
             if (crop.size() != 2) from.fail("crop", "must be [width, height]");
             DataRecipe& data = recipe.data;
-            data.crop_width = from.parsed_number<int>("crop", crop[0]);
-            data.crop_height = from.parsed_number<int>("crop", crop[1]);
+            data.crop_width = from.parse_number<int>("crop", crop[0]);
+            data.crop_height = from.parse_number<int>("crop", crop[1]);
             if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
                 data.crop_height % 32 != 0)
               from.fail("crop", "width and height must be positive multiples of 32 (the "
@@ -415,7 +288,7 @@ RecipeField network() {
             fs::path source = recipe.manifest;
             if (network.is_string()) {
               source = network_file(recipe.manifest, network.get<std::string>());
-              network = as_text_tree(source, data::load_yaml_file(source), "");
+              network = data::yaml_as_text_tree(source, data::load_yaml_file(source), "");
               if (!network.is_object()) throw data::FileError(source, "must be a map of RoSe options");
             }
             if (network.is_null() || (network.is_object() && network.empty())) return;
@@ -437,9 +310,9 @@ RecipeField occlusion_sides() {
   return {"augment", "occlusion_sides", false,
           [](Section& from, TrainingRecipe& recipe) {
             AugmentationOptions& a = recipe.data.augmentation;
-            const Range sides = from.range(
-                "occlusion_sides", Range{double(a.occlusion_min_side), double(a.occlusion_max_side)},
-                1, 4096);
+            const Range sides = read_range(
+                from, "occlusion_sides",
+                Range{double(a.occlusion_min_side), double(a.occlusion_max_side)}, 1, 4096);
             a.occlusion_min_side = static_cast<int>(sides.low);
             a.occlusion_max_side = static_cast<int>(sides.high);
           },
@@ -598,22 +471,21 @@ json with_defaults(const json& recorded, const json& defaults) {
 
 TrainingRecipe load_training_recipe(const fs::path& manifest,
                                     const std::vector<std::string>& overrides) {
-  json tree = as_text_tree(manifest, data::load_yaml_file(manifest), "");
+  json tree = data::yaml_as_text_tree(manifest, data::load_yaml_file(manifest), "");
   for (const std::string& assignment : overrides) apply_override(manifest, tree, assignment);
 
   TrainingRecipe recipe;
   recipe.manifest = manifest;
-  Section top(manifest, tree, "");
+  Section top = data::file_settings_reader(manifest, tree, "");
   for (const RecipeField& field : recipe_fields())
     if (!*field.section && field.read) field.read(top, recipe);
   for (const char* name : {"augment", "loss"}) {
-    json node = top.raw(name);
-    Section section(manifest, node, name);
+    Section section = data::file_settings_reader(manifest, top.raw(name), name);
     for (const RecipeField& field : recipe_fields())
       if (std::string(field.section) == name && field.read) field.read(section, recipe);
-    section.require_all_known();
+    section.refuse_unread_keys();
   }
-  top.require_all_known();
+  top.refuse_unread_keys();
   require_what_the_step_needs(recipe);
   return recipe;
 }

@@ -9,6 +9,7 @@
 
 #include "rose/data/error.h"
 #include "rose/data/setting_text.h"
+#include "rose/data/settings_reader.h"
 #include "rose/data/yaml_file.h"
 #include "rose/translate/camera_model.h"
 
@@ -32,18 +33,14 @@ std::string WeatherSpec::parameters_json() const {
 
 namespace {
 
-std::map<std::string, double> read_numbers(const std::filesystem::path& path, const YAML::Node& node,
-                                           const std::string& where) {
+// A map of key: number (a preset's parameters, a severity's, an overrides file).
+std::map<std::string, double> read_numbers(const std::filesystem::path& path,
+                                           const nlohmann::json& node, const std::string& where) {
+  data::SettingsReader read = data::file_settings_reader(path, node, where);
   std::map<std::string, double> numbers;
-  if (!node) return numbers;
-  if (!node.IsMap()) throw FileError(path, "'" + where + "' must be a map of key: number");
-  for (const auto& entry : node) {
-    const std::string key = data::yaml_key_text(path, entry.first, where);
-    try {
-      numbers[key] = entry.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw FileError(path, "'" + where + "." + key + "' is not a number");
-    }
+  for (const std::string& key : read.unread_keys()) {
+    if (!read.has(key)) read.fail(key, "has no value");
+    numbers[key] = read.number<double>(key, 0.0);
   }
   return numbers;
 }
@@ -78,26 +75,28 @@ std::string order_problem(const WeatherPreset& preset, const std::map<std::strin
   return "";
 }
 
-void read_schema(const std::filesystem::path& path, const YAML::Node& root, WeatherPreset& preset) {
-  const YAML::Node ranges = root["ranges"];
-  if (ranges && !ranges.IsMap()) throw FileError(path, "'ranges' must be a map of key: [min, max]");
-  for (const auto& entry : ranges) {
-    const std::string key = data::yaml_key_text(path, entry.first, "ranges");
-    try {
-      if (!entry.second.IsSequence() || entry.second.size() != 2) throw YAML::Exception({}, "");
-      ParameterRange range{entry.second[0].as<double>(), entry.second[1].as<double>()};
-      if (!(range.min <= range.max)) throw YAML::Exception({}, "");
-      preset.ranges[key] = range;
-    } catch (const YAML::Exception&) {
-      throw FileError(path, "'ranges." + key + "' must be [min, max] with min <= max");
-    }
+void read_schema(const std::filesystem::path& path, data::SettingsReader& root,
+                 WeatherPreset& preset) {
+  data::SettingsReader ranges = data::file_settings_reader(path, root.raw("ranges"), "ranges");
+  for (const std::string& key : ranges.unread_keys()) {
+    const std::vector<std::string> bounds = ranges.list(key);
+    if (bounds.size() != 2) ranges.fail(key, "must be [min, max] with min <= max");
+    const ParameterRange range{ranges.parse_number<double>(key, bounds[0]),
+                               ranges.parse_number<double>(key, bounds[1])};
+    if (!(range.min <= range.max)) ranges.fail(key, "must be [min, max] with min <= max");
+    preset.ranges[key] = range;
   }
-  for (const auto& group : root["increasing"]) {
+  const nlohmann::json increasing = root.raw("increasing");
+  if (!increasing.is_null() && !increasing.is_array())
+    root.fail("increasing", "must be a list of lists of parameters");
+  for (const nlohmann::json& group : increasing.is_array() ? increasing : nlohmann::json::array()) {
+    if (!group.is_array()) root.fail("increasing", "must be a list of lists of parameters");
     std::vector<std::string> keys;
-    for (const auto& key : group) keys.push_back(key.as<std::string>());
-    for (const std::string& key : keys)
-      if (!preset.has_parameter(key))
-        throw FileError(path, "'increasing' names '" + key + "', which has no range");
+    for (const nlohmann::json& key : group) {
+      if (!key.is_string() || !preset.has_parameter(key.get<std::string>()))
+        root.fail("increasing", "names " + key.dump() + ", which has no range");
+      keys.push_back(key.get<std::string>());
+    }
     preset.increasing.push_back(keys);
   }
   const auto check = [&](const std::map<std::string, double>& values, const std::string& where) {
@@ -126,43 +125,35 @@ void read_schema(const std::filesystem::path& path, const YAML::Node& root, Weat
   }
 }
 
-WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& root) {
+WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& document) {
+  data::SettingsReader root =
+      data::file_settings_reader(path, data::yaml_as_text_tree(path, document, ""));
   WeatherPreset preset;
-  if (!root["weather"]) throw FileError(path, "preset has no 'weather'");
-  preset.weather = root["weather"].as<std::string>();
-  // as<int>(fallback) would take "high" for the fallback: a present value must be an integer.
-  if (root["default_severity"]) preset.default_severity = root["default_severity"].as<int>();
-  preset.shared = read_numbers(path, root["parameters"], "parameters");
-  if (root["camera"]) {
-    if (!root["camera"].IsScalar()) throw FileError(path, "'camera' must be true or false");
-    preset.camera = root["camera"].as<bool>();
-  }
+  if (!root.has("weather")) root.fail("", "preset has no 'weather'");
+  preset.weather = root.text("weather", "");
+  preset.default_severity = root.number<int>("default_severity", preset.default_severity);
+  preset.shared = read_numbers(path, root.raw("parameters"), "parameters");
+  preset.camera = root.flag("camera", preset.camera);
   // The camera's keys come with their defaults and ranges; the preset may still set or narrow them.
   if (preset.camera)
     for (const auto& [key, parameter] : camera_parameter_defaults()) {
       preset.shared.emplace(key, parameter.value);
       preset.ranges[key] = {parameter.min, parameter.max};
     }
-  if (root["severities"]) {
-    for (const auto& entry : root["severities"]) {
-      const int level = entry.first.as<int>();
-      preset.severities[level] =
-          read_numbers(path, entry.second, "severities." + std::to_string(level));
-    }
-  }
+  data::SettingsReader severities =
+      data::file_settings_reader(path, root.raw("severities"), "severities");
+  for (const std::string& level : severities.unread_keys())
+    preset.severities[severities.parse_number<int>(level, level)] =
+        read_numbers(path, severities.raw(level), "severities." + level);
   read_schema(path, root, preset);
+  root.refuse_unread_keys();
   return preset;
 }
 
 }  // namespace
 
 WeatherPreset load_weather_preset(const std::filesystem::path& path) {
-  const YAML::Node root = data::load_yaml_map(path, "a weather preset");
-  try {
-    return read_preset(path, root);
-  } catch (const YAML::Exception& error) {
-    throw FileError(path, std::string("malformed weather preset: ") + error.what());
-  }
+  return read_preset(path, data::load_yaml_map(path, "a weather preset"));
 }
 
 WeatherSpec resolve_weather(const WeatherPreset& preset, int severity,
@@ -216,12 +207,7 @@ std::pair<std::string, double> parse_override(const std::string& text) {
 }
 
 std::map<std::string, double> load_overrides(const std::filesystem::path& path) {
-  const YAML::Node root = data::load_yaml_file(path);
-  try {
-    return read_numbers(path, root, "overrides");
-  } catch (const YAML::Exception& error) {
-    throw FileError(path, std::string("malformed overrides: ") + error.what());
-  }
+  return read_numbers(path, data::yaml_as_text_tree(path, data::load_yaml_file(path), ""), "");
 }
 
 }  // namespace rose::translate

@@ -169,8 +169,13 @@ TEST(RaftStereoConfig, FromOfficialArgumentNames) {
   EXPECT_EQ(config.correlation, CorrelationKind::kOnTheFly);
   EXPECT_EQ(config.hidden_dims[2], 64);
   EXPECT_THROW(raft_stereo_config_from_json({{"n_gru_layer", 2}}), std::invalid_argument);
-  EXPECT_THROW(raft_stereo_config_from_json({{"n_gru_layers", "x"}}), std::invalid_argument);
   EXPECT_THROW(raft_stereo_config_from_json({{"n_gru_layers", 5}}), std::invalid_argument);
+  try {  // the key and the value named, as every settings reader names them
+    raft_stereo_config_from_json({{"n_gru_layers", "x"}});
+    ADD_FAILURE() << "n_gru_layers x was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "RAFT-Stereo config: n_gru_layers: 'x' is not a whole number");
+  }
 }
 
 }  // namespace

@@ -104,6 +104,16 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
     EXPECT_NE(std::string(error.what()).find("'guided_radius' has a range and no value at severity 3"),
               std::string::npos) << error.what();
   }
+  // A key no preset has (a typo) is refused by name, as a recipe's is.
+  testing::write_text(folder / "fog.yaml",
+                      "weather: fog\nseverities:\n  3: {visibility_m: 300}\n"
+                      "ranges: {visibility_m: [1, 1000]}\ndefault_severty: 2\n");
+  try {
+    load_weather_preset(folder / "fog.yaml");
+    ADD_FAILURE() << "a misspelt key was accepted";
+  } catch (const data::FileError& error) {
+    EXPECT_EQ(error.problem(), "default_severty: unknown key");
+  }
   // Found by fuzz_weather_preset: a severity that is not a number, a document that is a scalar.
   for (const char* text : {"weather: fog\nseverities:\n  x: {a: b}\n", "just text\n",
                            "weather: [fog]\n", "weather: fog\ndefault_severity: high\n"}) {

@@ -54,7 +54,7 @@ Prediction NetworkPredictor::predict(const PredictionInput& input) {
 }
 
 int padding_parameter(ParameterReader& read) {
-  const int padding = read.integer("pad", 32, 32, 1024);
+  const int padding = read.number_in<int>("pad", 32, 32, 1024);
   if (padding % 32 != 0)
     throw data::UsageError("pad " + std::to_string(padding) +
                            ": a multiple of 32 (the networks' stride)");

@@ -22,8 +22,8 @@ const char* const kConfigKeys[] = {"hidden_dims",         "n_gru_layers",    "co
 std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
                                                       const PredictorOptions& options) {
   ParameterReader read("raft-stereo", options.parameters);
-  const int iterations = read.integer("iters", 32, 1, 1000);
-  const int threads = read.integer("threads", 0, 0, 1024);
+  const int iterations = read.number_in<int>("iters", 32, 1, 1000);
+  const int threads = read.number_in<int>("threads", 0, 0, 1024);
   const int padding = padding_parameter(read);
   nlohmann::json overrides = nlohmann::json::object();
   for (const char* key : kConfigKeys) {

@@ -47,8 +47,8 @@ std::unique_ptr<Predictor> make_rose_network_predictor(
 std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
                                                const PredictorOptions& options, std::ostream* log) {
   ParameterReader read("rose", options.parameters);
-  const int iterations = read.integer("iters", 32, 1, 1000);
-  const int threads = read.integer("threads", 0, 0, 1024);
+  const int iterations = read.number_in<int>("iters", 32, 1, 1000);
+  const int threads = read.number_in<int>("threads", 0, 0, 1024);
   const int padding = padding_parameter(read);
   const std::string variant = read.choice("variant", "", {"", "paper", "released"});
   nlohmann::json overrides = nlohmann::json::object();

@@ -141,7 +141,7 @@ std::unique_ptr<Predictor> make_torchscript_predictor(const fs::path& path,
                                                       const PredictorOptions& options,
                                                       std::ostream* warnings) {
   ParameterReader read("torchscript", options.parameters);
-  const int threads = read.integer("threads", 0, 0, 1024);
+  const int threads = read.number_in<int>("threads", 0, 0, 1024);
   read.reject_unused();
   torchscript::set_torch_threads(threads);
   TorchScriptFile file = torchscript::load_torchscript_file(path, options.device);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 namespace rose::data {
@@ -20,5 +21,11 @@ YAML::Node load_yaml_map(const std::filesystem::path& path, const std::string& w
 // FileError naming `where`.
 std::string yaml_key_text(const std::filesystem::path& path, const YAML::Node& key,
                           const std::string& where);
+
+// The node as JSON whose scalars are the YAML text (null for an empty value), so that a value
+// from a file and one from the command line read alike (settings_reader.h). `where` names the
+// node in errors about its keys.
+nlohmann::json yaml_as_text_tree(const std::filesystem::path& path, const YAML::Node& node,
+                                 const std::string& where);
 
 }  // namespace rose::data

@@ -1,0 +1,21 @@
+#pragma once
+
+// Network configurations (given as JSON in a checkpoint or a recipe, or as the text --param
+// gives) read by the toolkit's settings reader: every problem is an std::invalid_argument naming
+// `what` (the configuration) and the key, which the caller reports with the file it came from.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/data/settings_reader.h"
+
+namespace rose::model {
+
+data::SettingsReader config_reader(const std::string& what, const nlohmann::json& config);
+
+// Throws for the first key no read asked for, listing the keys the configuration has.
+void refuse_unknown_config_keys(const data::SettingsReader& read, const std::string& what,
+                                const std::string& known);
+
+}  // namespace rose::model
