@@ -15,13 +15,13 @@
 #include <string>
 
 #include "bench_support.h"
-#include "rose/data/catalog.h"
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/catalog.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/predictor_registry.h"
@@ -58,7 +58,7 @@ void prepare(const fs::path& dataset, const fs::path& predictions, int pairs) {
     // A plausible network output: dense, off by a smooth error of up to ~2 px, with 5% holes.
     cv::Mat1f prediction =
         rose::data::read_disparity(dataset / "training/disp_occ_0" / (to + "_10.png"));
-    rose::data::SplitMix64 random(static_cast<std::uint64_t>(i) + 1);
+    rose::core::SplitMix64 random(static_cast<std::uint64_t>(i) + 1);
     for (int y = 0; y < prediction.rows; ++y)
       for (int x = 0; x < prediction.cols; ++x) {
         float& d = prediction(y, x);
@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
   });
   const fs::path db = base / "bench.db";
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
-  rose::data::Catalog catalog(db);
-  rose::data::index_dataset(catalog, *rose::data::make_dataset_adapter("kitti2015"), dataset);
+  rose::catalog::Catalog catalog(db);
+  rose::catalog::index_dataset(catalog, *rose::data::make_dataset_adapter("kitti2015"), dataset);
   const auto samples = catalog.samples();
 
   const std::string spec = "dir:" + predictions.string();

@@ -19,8 +19,8 @@
 #include <string>
 
 #include "bench_support.h"
-#include "rose/data/catalog.h"
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/catalog.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
@@ -91,14 +91,14 @@ int main(int argc, char** argv) {
   const double floor = rose::bench::seconds_since(start);
 
   const auto adapter = rose::data::make_dataset_adapter("kitti2015");
-  rose::data::Catalog catalog(catalog_path);
-  rose::data::IndexOptions options;
+  rose::catalog::Catalog catalog(catalog_path);
+  rose::catalog::IndexOptions options;
   options.jobs = jobs;
   start = std::chrono::steady_clock::now();
-  const auto first = rose::data::index_dataset(catalog, *adapter, tree, options);
+  const auto first = rose::catalog::index_dataset(catalog, *adapter, tree, options);
   const double index = rose::bench::seconds_since(start);
   start = std::chrono::steady_clock::now();
-  const auto second = rose::data::index_dataset(catalog, *adapter, tree, options);
+  const auto second = rose::catalog::index_dataset(catalog, *adapter, tree, options);
   const double reindex = rose::bench::seconds_since(start);
 
   if (first.added != static_cast<std::size_t>(samples) ||

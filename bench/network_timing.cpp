@@ -1,7 +1,7 @@
 #include "network_timing.h"
 
 #include "bench_support.h"
-#include "rose/data/freed_memory.h"
+#include "rose/core/freed_memory.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -69,7 +69,7 @@ const char* allocator_flag(Allocator allocator) {
 }
 
 void use_allocator(const std::string& flag) {
-  if (flag != "default") rose::data::retain_freed_memory();
+  if (flag != "default") rose::core::retain_freed_memory();
 }
 
 std::string with_allocator(Allocator allocator, const std::string& command) {

@@ -34,7 +34,7 @@ std::optional<Timing> measure(const std::string& command);
 void write_random_pair(const std::filesystem::path& folder, int height, int width);
 
 // Each side runs under two allocator settings: glibc's defaults, and the toolkit's
-// (rose::data::retain_freed_memory(), which every rose-* tool applies at start). A C++ child is
+// (rose::core::retain_freed_memory(), which every rose-* tool applies at start). A C++ child is
 // told with `--allocator default|retained`; a Python child gets the same setting through glibc's
 // environment variables.
 enum class Allocator { kGlibcDefault, kRetained };

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "bench_support.h"
-#include "rose/data/catalog.h"
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/catalog.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/street_scene.h"
@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
       const fs::path db = work / "bench.db";
       for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
       fs::remove_all(work / "out");
-      rose::data::Catalog catalog(db);
-      rose::data::index_dataset(catalog, *rose::data::make_dataset_adapter("kitti2015"), sample);
+      rose::catalog::Catalog catalog(db);
+      rose::catalog::index_dataset(catalog, *rose::data::make_dataset_adapter("kitti2015"), sample);
       rose::translate::SynthesisOptions options;
       options.output_root = work / "out";
       options.weathers = {weather};

@@ -22,8 +22,8 @@
 
 #include "bench_support.h"
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/median.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/median.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
@@ -53,7 +53,7 @@ struct Scores {
     return rose::eval::aggregate(images, rose::eval::Aggregation::kPixelWeighted).bad[3];
   }
   static double median(std::vector<double> values) {
-    return rose::data::median(std::move(values)).value_or(0.0);
+    return rose::core::median(std::move(values)).value_or(0.0);
   }
 };
 

@@ -2,7 +2,7 @@
 
 #include "fuzz_input.h"
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = rose::fuzz::write_input("manifest.yaml", data, size);

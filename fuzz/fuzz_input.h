@@ -54,11 +54,11 @@ inline std::string as_string(const std::uint8_t* data, std::size_t size) {
 
 }  // namespace rose::fuzz
 
-// Runs `body`; a rose::data::FileError is the expected answer to bad input, and anything else (an
+// Runs `body`; a rose::core::FileError is the expected answer to bad input, and anything else (an
 // std::invalid_argument from a stray std::stoi, std::bad_alloc, a YAML exception) escapes and
 // aborts, which libFuzzer reports as a crash.
 #define ROSE_FUZZ_EXPECTING_FILE_ERRORS(body) \
   try {                                       \
     body;                                     \
-  } catch (const rose::data::FileError&) {    \
+  } catch (const rose::core::FileError&) {    \
   }

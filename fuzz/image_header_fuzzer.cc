@@ -1,7 +1,7 @@
 // The PNG / JPEG header reader behind read_image_info (no pixel decoding).
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,7 @@
 // NumPy .npy files: the header dictionary and 2-D numeric arrays.
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/npy.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,7 @@
 // Portable Float Maps, from memory and through the file reader (which sizes data from the file).
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pfm.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,7 +4,7 @@
 // file reader.
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pickled_arrays.h"
 #include "rose/data/pickled_tensors.h"
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/tensor_container.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

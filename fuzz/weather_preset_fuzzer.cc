@@ -1,7 +1,7 @@
 // Weather presets (manifests/weather/*.yaml) and override files through libtranslate's loaders.
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/translate/weather_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -2,7 +2,7 @@
 // aliases that expand without bound and keys given twice are refused by name.
 
 #include "fuzz_input.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/yaml_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,3 +1,5 @@
+# rose::data: image, disparity and tensor formats, calibration, dataset adapters and manifests,
+# sample checks and identities, the built-in street scene. Above rose::core.
 rose_add_library(data
   SOURCES
     src/adapters/adapter_support.cpp
@@ -8,52 +10,33 @@ rose_add_library(data
     src/adapters/middlebury2014_adapter.cpp
     src/adapters/ms2_adapter.cpp
     src/adapters/sceneflow_adapter.cpp
-    src/atomic_file.cpp
     src/calibration.cpp
     src/calibration_io.cpp
-    src/catalog.cpp
-    src/catalog_schema.cpp
     src/dataset_adapter.cpp
-    src/dataset_indexer.cpp
     src/dataset_manifest.cpp
     src/dataset_registry.cpp
     src/disparity_interpolation.cpp
     src/disparity_io.cpp
     src/disparity_png.cpp
-    src/error.cpp
-    src/freed_memory.cpp
-    src/hashing.cpp
     src/image_io.cpp
-    src/indexed_sample.cpp
-    src/median.cpp
     src/npy.cpp
     src/pfm.cpp
     src/pickled_arrays.cpp
     src/pickled_tensors.cpp
     src/png_decoder.cpp
-    src/path_safety.cpp
-    src/process_liveness.cpp
-    src/procedural_noise.cpp
-    src/progress.cpp
-    src/recording_pipeline.cpp
     src/rendition_name.cpp
-    src/rendition_store.cpp
-    src/setting_text.cpp
-    src/settings_reader.cpp
     src/sample_inspection.cpp
-    src/sample_json.cpp
     src/stereo_sample.cpp
     src/street_scene.cpp
     src/street_scene_dataset.cpp
     src/tensor_container.cpp
     src/training_exposure.cpp
-    src/training_log.cpp
     src/yaml_file.cpp
     ${ROSE_VERSION_CPP}
   PUBLIC_DEPS
-    opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp Threads::Threads
+    rose::core opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE_DEPS
-    OpenImageIO::OpenImageIO PNG::PNG SQLiteCpp TBB::tbb PkgConfig::XXHASH OpenSSL::Crypto
+    OpenImageIO::OpenImageIO PNG::PNG TBB::tbb
 )
 add_dependencies(rose_data rose_version_stamp)
 target_compile_definitions(rose_data PRIVATE

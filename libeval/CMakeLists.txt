@@ -24,7 +24,7 @@ rose_add_library(eval
     src/summary_table.cpp
     src/svg_charts.cpp
   PUBLIC_DEPS
-    rose::data
+    rose::catalog
   PRIVATE_DEPS
     opencv_calib3d OpenImageIO::OpenImageIO SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
 )

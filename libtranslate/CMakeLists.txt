@@ -21,7 +21,7 @@ rose_add_library(translate
     src/weather_spec.cpp
     src/wet_road.cpp
   PUBLIC_DEPS
-    rose::data
+    rose::catalog
   PRIVATE_DEPS
     SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
 )

@@ -1,6 +1,8 @@
 include(GoogleTest)
 
+add_subdirectory(core)
 add_subdirectory(data)
+add_subdirectory(catalog)
 add_subdirectory(translate)
 add_subdirectory(eval)
 if(ROSE_WITH_TORCH)

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <utility>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pickled_arrays.h"
 
 namespace rose::data {
@@ -17,7 +17,7 @@ std::ifstream open_text(const fs::path& path) {
   std::ifstream in(path);
   if (!in) {
     std::error_code ec;
-    throw FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
+    throw core::FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
   }
   return in;
 }
@@ -53,7 +53,7 @@ void require_finite(const fs::path& path, const std::string& key,
                     const std::vector<double>& numbers) {
   for (std::size_t i = 0; i < numbers.size(); ++i)
     if (!std::isfinite(numbers[i]))
-      throw FileError(path, "malformed calibration: '" + key + "' has a non-finite value (" +
+      throw core::FileError(path, "malformed calibration: '" + key + "' has a non-finite value (" +
                                 format_number(numbers[i]) + " at position " +
                                 std::to_string(i + 1) + ")");
 }
@@ -61,9 +61,9 @@ void require_finite(const fs::path& path, const std::string& key,
 const std::vector<double>& require(const fs::path& path, const KeyValueCalibration& values,
                                    const std::string& key, std::size_t count) {
   const auto it = values.find(key);
-  if (it == values.end()) throw FileError(path, "malformed calibration: no '" + key + "' entry");
+  if (it == values.end()) throw core::FileError(path, "malformed calibration: no '" + key + "' entry");
   if (it->second.size() != count)
-    throw FileError(path, "malformed calibration: '" + key + "' has " +
+    throw core::FileError(path, "malformed calibration: '" + key + "' has " +
                               std::to_string(it->second.size()) + " numbers, expected " +
                               std::to_string(count));
   require_finite(path, key, it->second);
@@ -75,7 +75,7 @@ const std::vector<double>& require(const fs::path& path, const KeyValueCalibrati
 void require_positive(const fs::path& path, const std::string& quantity, double value,
                       const std::string& source) {
   if (!(std::isfinite(value) && value > 0.0))
-    throw FileError(path, "malformed calibration: " + quantity + " from " + source +
+    throw core::FileError(path, "malformed calibration: " + quantity + " from " + source +
                               " must be finite and positive (got " + format_number(value) + ")");
 }
 
@@ -90,7 +90,7 @@ void require_valid(const fs::path& path, const Calibration& c, const std::string
                                         {"principal point cy", c.cy},
                                         {"doffs (cx_right - cx_left)", c.doffs}})
     if (!std::isfinite(value))
-      throw FileError(path, std::string("malformed calibration: ") + quantity + " is not finite");
+      throw core::FileError(path, std::string("malformed calibration: ") + quantity + " is not finite");
 }
 
 std::string both(const std::string& left_key, const std::string& right_key) {
@@ -109,13 +109,13 @@ KeyValueCalibration read_key_value_calibration(const fs::path& path) {
     if (trim(line).empty()) continue;
     const auto colon = line.find(':');
     if (colon == std::string::npos)
-      throw FileError(path, "malformed calibration: line " + std::to_string(line_number) +
+      throw core::FileError(path, "malformed calibration: line " + std::to_string(line_number) +
                                 " has no 'key:'");
     std::vector<double> numbers;
     if (!parse_numbers(line.substr(colon + 1), numbers)) numbers.clear();  // dates, names
     values[trim(line.substr(0, colon))] = std::move(numbers);
   }
-  if (values.empty()) throw FileError(path, "malformed calibration: the file is empty");
+  if (values.empty()) throw core::FileError(path, "malformed calibration: the file is empty");
   return values;
 }
 
@@ -177,13 +177,13 @@ Calibration read_middlebury_calibration(const fs::path& path) {
   }
   auto matrix = [&](const std::string& key) {
     const auto it = entries.find(key);
-    if (it == entries.end()) throw FileError(path, "malformed calibration: no '" + key + "' entry");
+    if (it == entries.end()) throw core::FileError(path, "malformed calibration: no '" + key + "' entry");
     std::string text = it->second;
     for (char& c : text)
       if (c == '[' || c == ']' || c == ';') c = ' ';
     std::vector<double> numbers;
     if (!parse_numbers(text, numbers) || numbers.size() != 9)
-      throw FileError(path, "malformed calibration: '" + key + "' is not a 3x3 matrix");
+      throw core::FileError(path, "malformed calibration: '" + key + "' is not a 3x3 matrix");
     require_finite(path, key, numbers);
     return numbers;
   };
@@ -191,7 +191,7 @@ Calibration read_middlebury_calibration(const fs::path& path) {
     const auto it = entries.find(key);
     std::vector<double> numbers;
     if (it == entries.end() || !parse_numbers(it->second, numbers) || numbers.size() != 1)
-      throw FileError(path, "malformed calibration: '" + key + "' is missing or not a number");
+      throw core::FileError(path, "malformed calibration: '" + key + "' is missing or not a number");
     require_finite(path, key, numbers);
     return numbers[0];
   };
@@ -213,9 +213,9 @@ Calibration read_ms2_calibration(const fs::path& path) {
   const auto intrinsics = arrays.find("K_rgbL");
   const auto translation = arrays.find("T_rgbR");
   if (intrinsics == arrays.end() || intrinsics->second.values.size() != 9)
-    throw FileError(path, "malformed calibration: no 3x3 'K_rgbL' entry");
+    throw core::FileError(path, "malformed calibration: no 3x3 'K_rgbL' entry");
   if (translation == arrays.end() || translation->second.values.size() < 3)
-    throw FileError(path, "malformed calibration: no 'T_rgbR' translation");
+    throw core::FileError(path, "malformed calibration: no 'T_rgbR' translation");
   const auto& k = intrinsics->second.values;
   require_finite(path, "K_rgbL", k);
   require_finite(path, "T_rgbR", translation->second.values);

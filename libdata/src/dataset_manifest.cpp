@@ -6,14 +6,14 @@
 #include <set>
 #include <string>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/yaml_file.h"
 
 namespace rose::data {
 
 DatasetManifest load_dataset_manifest(const std::filesystem::path& path) {
   const YAML::Node root = load_yaml_map(path, "a dataset manifest");
-  if (!root["name"]) throw FileError(path, "manifest has no 'name'");
+  if (!root["name"]) throw core::FileError(path, "manifest has no 'name'");
   try {
     DatasetManifest manifest;
     manifest.name = root["name"].as<std::string>();
@@ -28,7 +28,7 @@ DatasetManifest load_dataset_manifest(const std::filesystem::path& path) {
             std::map<std::string, std::vector<std::string>>{});
     return manifest;
   } catch (const YAML::Exception& error) {
-    throw FileError(path, std::string("malformed manifest: ") + error.what());
+    throw core::FileError(path, std::string("malformed manifest: ") + error.what());
   }
 }
 
@@ -49,7 +49,7 @@ std::vector<std::string> resolve_sequence_names(const std::optional<std::string>
       continue;
     }
     if (list->second.empty())
-      throw FileError(manifest, "sequence_lists: " + entry + " is empty");
+      throw core::FileError(manifest, "sequence_lists: " + entry + " is empty");
     sequences.insert(sequences.end(), list->second.begin(), list->second.end());
   }
   return sequences;
@@ -73,14 +73,14 @@ std::filesystem::path find_manifest(const std::string& kind, const std::string& 
   const fs::path in_manifests = folder / (name_or_path + ".yaml");
   if (fs::is_regular_file(in_manifests)) return in_manifests;
   if (as_path.has_parent_path() || as_path.extension() == ".yaml")
-    throw FileError(as_path, "no such " + what + " file");
+    throw core::FileError(as_path, "no such " + what + " file");
   std::set<std::string> names;
   std::error_code ignored;
   for (const auto& entry : fs::directory_iterator(folder, ignored))
     if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
   std::string listed;
   for (const std::string& name : names) listed += (listed.empty() ? "" : ", ") + name;
-  throw UsageError("no " + what + " named '" + name_or_path + "' (in " + folder.string() + ": " +
+  throw core::UsageError("no " + what + " named '" + name_or_path + "' (in " + folder.string() + ": " +
                    (listed.empty() ? "none" : listed) + "; or give a file)");
 }
 

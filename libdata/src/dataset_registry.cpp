@@ -6,7 +6,7 @@
 #include "adapters/middlebury2014_adapter.h"
 #include "adapters/ms2_adapter.h"
 #include "adapters/sceneflow_adapter.h"
-#include "rose/data/named_registry.h"
+#include "rose/core/named_registry.h"
 
 namespace rose::data {
 
@@ -17,8 +17,8 @@ std::unique_ptr<DatasetAdapter> make() {
   return std::make_unique<Adapter>();
 }
 
-const NamedRegistry<DatasetAdapter>& registry() {
-  static const NamedRegistry<DatasetAdapter> adapters(
+const core::NamedRegistry<DatasetAdapter>& registry() {
+  static const core::NamedRegistry<DatasetAdapter> adapters(
       "dataset", {{"drivingstereo", make<adapters::DrivingStereoAdapter>},
                   {"kitti2012", make<adapters::Kitti2012Adapter>},
                   {"kitti2015", make<adapters::Kitti2015Adapter>},

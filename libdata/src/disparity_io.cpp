@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "rose/data/disparity_png.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/data/npy.h"
 #include "rose/data/pfm.h"
@@ -40,19 +40,19 @@ DisparityFormat disparity_format_for(const fs::path& path) {
   if (extension == ".png") return DisparityFormat::kPng16;
   if (extension == ".pfm") return DisparityFormat::kPfm;
   if (extension == ".npy") return DisparityFormat::kNpy;
-  throw UsageError(path.string() + ": not a disparity format (expected .png, .pfm or .npy)");
+  throw core::UsageError(path.string() + ": not a disparity format (expected .png, .pfm or .npy)");
 }
 
 cv::Mat1f read_disparity(const fs::path& path, const DisparityOptions& options) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw FileError(path, "file does not exist");
+  if (!fs::exists(path, ec)) throw core::FileError(path, "file does not exist");
   switch (disparity_format_for(path)) {
     case DisparityFormat::kPng16:
       return read_disparity_png(path, options.png_scale);
     case DisparityFormat::kPfm: {
       const cv::Mat image = read_pfm(path);
       if (image.channels() != 1)
-        throw FileError(path, "a disparity PFM must have one channel (Pf), this one is PF");
+        throw core::FileError(path, "a disparity PFM must have one channel (Pf), this one is PF");
       cv::Mat1f disparity = image;
       non_finite_to_nan(disparity);
       return disparity;
@@ -63,7 +63,7 @@ cv::Mat1f read_disparity(const fs::path& path, const DisparityOptions& options) 
       return disparity;
     }
   }
-  throw FileError(path, "unreachable disparity format");
+  throw core::FileError(path, "unreachable disparity format");
 }
 
 cv::Size read_disparity_size(const fs::path& path) {
@@ -76,14 +76,14 @@ cv::Size read_disparity_size(const fs::path& path) {
       return read_pfm_size(path);
     case DisparityFormat::kNpy: {
       const NpyHeader header = read_npy_header(path);
-      if (header.shape.size() < 2) throw FileError(path, "expected a 2-D array");
+      if (header.shape.size() < 2) throw core::FileError(path, "expected a 2-D array");
       for (const std::int64_t extent : {header.shape[0], header.shape[1]})
         if (extent < 1 || extent > std::numeric_limits<int>::max())
-          throw FileError(path, "array extent " + std::to_string(extent) + " is out of range");
+          throw core::FileError(path, "array extent " + std::to_string(extent) + " is out of range");
       return {static_cast<int>(header.shape[1]), static_cast<int>(header.shape[0])};
     }
   }
-  throw FileError(path, "unreachable disparity format");
+  throw core::FileError(path, "unreachable disparity format");
 }
 
 void write_disparity(const fs::path& path, const cv::Mat1f& disparity,

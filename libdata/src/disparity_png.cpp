@@ -5,7 +5,7 @@
 #include <string>
 #include <system_error>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 
 namespace rose::data {
@@ -52,18 +52,18 @@ constexpr std::uint64_t kSlackBytes = 1 << 16;
 void check_header(const std::filesystem::path& path) {
   const ImageInfo info = read_image_info(path);
   if (info.bits_per_channel != 16 || (info.channels != 1 && info.channels != 2))
-    throw FileError(path, "a PNG disparity map must be 16-bit single channel (this one has " +
+    throw core::FileError(path, "a PNG disparity map must be 16-bit single channel (this one has " +
                               std::to_string(info.channels) + " channels of " +
                               std::to_string(info.bits_per_channel) + " bits)");
   std::error_code ec;
   const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
-  if (ec) throw FileError(path, "cannot read the file size: " + ec.message());
+  if (ec) throw core::FileError(path, "cannot read the file size: " + ec.message());
   // Filter byte + 2 bytes per channel per pixel, each row (the row fits: width < 2^31).
   const std::uint64_t row = 1 + static_cast<std::uint64_t>(info.width) * info.channels * 2;
   std::uint64_t raw = 0;
   const bool overflow = __builtin_mul_overflow(row, static_cast<std::uint64_t>(info.height), &raw);
   if (overflow || raw / kMaxDeflateRatio > static_cast<std::uint64_t>(file_size) + kSlackBytes)
-    throw FileError(path, "corrupt PNG (the header declares " + std::to_string(info.width) + " x " +
+    throw core::FileError(path, "corrupt PNG (the header declares " + std::to_string(info.width) + " x " +
                               std::to_string(info.height) + " pixels, more than " +
                               std::to_string(file_size) + " bytes can hold)");
 }
@@ -74,7 +74,7 @@ cv::Mat1f read_disparity_png(const std::filesystem::path& path, double scale) {
   check_header(path);
   const cv::Mat image = read_image(path);
   if (image.type() != CV_16UC1)
-    throw FileError(path, "a PNG disparity map must be 16-bit single channel");
+    throw core::FileError(path, "a PNG disparity map must be 16-bit single channel");
   return decode_disparity_png_values(image, scale);
 }
 

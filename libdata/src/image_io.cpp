@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "png_decoder.h"
-#include "rose/data/atomic_file.h"
-#include "rose/data/error.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 namespace fs = std::filesystem;
@@ -38,18 +38,18 @@ ImageInfo parse_png_header(const fs::path& path, std::istream& in) {
   std::array<unsigned char, 18> header{};  // after the signature
   in.read(reinterpret_cast<char*>(header.data()), header.size());
   if (in.gcount() < static_cast<std::streamsize>(header.size()))
-    throw FileError(path, "truncated PNG header");
+    throw core::FileError(path, "truncated PNG header");
   if (std::string_view(reinterpret_cast<const char*>(&header[4]), 4) != "IHDR")
-    throw FileError(path, "corrupt PNG header (no IHDR chunk)");
+    throw core::FileError(path, "corrupt PNG header (no IHDR chunk)");
   if (big_endian_u32(&header[0]) != 13)
-    throw FileError(path, "corrupt PNG header (IHDR chunk length is not 13)");
+    throw core::FileError(path, "corrupt PNG header (IHDR chunk length is not 13)");
   const std::uint32_t width = big_endian_u32(&header[8]);
   const std::uint32_t height = big_endian_u32(&header[12]);
   // The PNG specification limits both to 2^31 - 1.
   constexpr std::uint32_t kMaxExtent = 0x7FFFFFFFu;
-  if (width == 0 || height == 0) throw FileError(path, "corrupt PNG header (size 0)");
+  if (width == 0 || height == 0) throw core::FileError(path, "corrupt PNG header (size 0)");
   if (width > kMaxExtent || height > kMaxExtent)
-    throw FileError(path, "corrupt PNG header (width or height above 2^31 - 1)");
+    throw core::FileError(path, "corrupt PNG header (width or height above 2^31 - 1)");
   ImageInfo info;
   info.width = static_cast<int>(width);
   info.height = static_cast<int>(height);
@@ -78,10 +78,10 @@ ImageInfo parse_png_header(const fs::path& path, std::istream& in) {
       info.channels = 4;
       depth_allowed = depth == 8 || depth == 16;
       break;
-    default: throw FileError(path, "corrupt PNG header (unknown colour type)");
+    default: throw core::FileError(path, "corrupt PNG header (unknown colour type)");
   }
   if (!depth_allowed)
-    throw FileError(path, "corrupt PNG header (bit depth " + std::to_string(depth) +
+    throw core::FileError(path, "corrupt PNG header (bit depth " + std::to_string(depth) +
                               " is not allowed for colour type " + std::to_string(header[17]) +
                               ")");
   return info;
@@ -94,41 +94,41 @@ ImageInfo parse_jpeg_header(const fs::path& path, std::istream& in) {
   while (true) {
     unsigned char marker[2];
     in.read(reinterpret_cast<char*>(marker), 2);
-    if (in.gcount() < 2) throw FileError(path, "truncated JPEG header (no frame header found)");
-    if (marker[0] != 0xFF) throw FileError(path, "corrupt JPEG header (bad marker)");
+    if (in.gcount() < 2) throw core::FileError(path, "truncated JPEG header (no frame header found)");
+    if (marker[0] != 0xFF) throw core::FileError(path, "corrupt JPEG header (bad marker)");
     int code = marker[1];
     while (code == 0xFF) {  // fill bytes before a marker
       const int next = in.get();
-      if (next == EOF) throw FileError(path, "truncated JPEG header (no frame header found)");
+      if (next == EOF) throw core::FileError(path, "truncated JPEG header (no frame header found)");
       code = next;
     }
     if (code == 0x01 || (code >= 0xD0 && code <= 0xD7)) continue;  // TEM, RSTn: no length
     if (code == 0xD8 || code == 0xD9 || code == 0xDA)
-      throw FileError(path, "corrupt JPEG header (no frame header before the image data)");
+      throw core::FileError(path, "corrupt JPEG header (no frame header before the image data)");
     unsigned char length_bytes[2];
     in.read(reinterpret_cast<char*>(length_bytes), 2);
-    if (in.gcount() < 2) throw FileError(path, "truncated JPEG header (no frame header found)");
+    if (in.gcount() < 2) throw core::FileError(path, "truncated JPEG header (no frame header found)");
     const int length = big_endian_u16(length_bytes);
-    if (length < 2) throw FileError(path, "corrupt JPEG header (bad segment length)");
+    if (length < 2) throw core::FileError(path, "corrupt JPEG header (bad segment length)");
     const bool is_frame = code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 &&
                           code != 0xCC;
     if (is_frame) {
       unsigned char frame[6];
       in.read(reinterpret_cast<char*>(frame), 6);
-      if (in.gcount() < 6) throw FileError(path, "truncated JPEG frame header");
+      if (in.gcount() < 6) throw core::FileError(path, "truncated JPEG frame header");
       ImageInfo info;
       info.bits_per_channel = frame[0];
       info.height = big_endian_u16(&frame[1]);
       info.width = big_endian_u16(&frame[3]);
       info.channels = frame[5];
       if (info.width <= 0 || info.height <= 0)
-        throw FileError(path, "corrupt JPEG header (size 0)");
+        throw core::FileError(path, "corrupt JPEG header (size 0)");
       if (info.channels < 1 || info.channels > 4 || length != 8 + 3 * info.channels)
-        throw FileError(path, "corrupt JPEG header (frame header with " +
+        throw core::FileError(path, "corrupt JPEG header (frame header with " +
                                   std::to_string(info.channels) + " components and length " +
                                   std::to_string(length) + ")");
       if (info.bits_per_channel != 8 && info.bits_per_channel != 12 && info.bits_per_channel != 16)
-        throw FileError(path, "corrupt JPEG header (precision " +
+        throw core::FileError(path, "corrupt JPEG header (precision " +
                                   std::to_string(info.bits_per_channel) + " bits)");
       return info;
     }
@@ -153,7 +153,7 @@ bool parse_known_header(const fs::path& path, std::istream& in, ImageInfo& info)
     info = parse_jpeg_header(path, in);
     return true;
   }
-  if (got < 8) throw FileError(path, "truncated image header (file too short)");
+  if (got < 8) throw core::FileError(path, "truncated image header (file too short)");
   return false;
 }
 
@@ -173,7 +173,7 @@ void require_png_end(const fs::path& path, std::istream& in) {
   in.seekg(size - tail);
   in.read(bytes.data(), tail);
   if (bytes.find(kEnd) == std::string::npos)
-    throw FileError(path, "cut short: the PNG has no end chunk (IEND); copy it again");
+    throw core::FileError(path, "cut short: the PNG has no end chunk (IEND); copy it again");
 }
 
 // A device, a FIFO or a folder is never an image: /dev/zero would be read for ever.
@@ -181,16 +181,16 @@ void require_regular_image_file(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status))
-    throw FileError(path, ec && ec != std::errc::no_such_file_or_directory
+    throw core::FileError(path, ec && ec != std::errc::no_such_file_or_directory
                               ? "cannot reach the file (" + ec.message() + ")"
                               : "file does not exist");
   if (!fs::is_regular_file(status))
-    throw FileError(path, "not a regular file (a folder, a device or a pipe), not an image");
+    throw core::FileError(path, "not a regular file (a folder, a device or a pipe), not an image");
 }
 
 ImageInfo read_info_with_oiio(const fs::path& path) {
   auto input = OIIO::ImageInput::open(path.string());
-  if (!input) throw FileError(path, "unreadable image header: " + OIIO::geterror());
+  if (!input) throw core::FileError(path, "unreadable image header: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   ImageInfo info;
   info.width = spec.width;
@@ -207,7 +207,7 @@ ImageInfo read_image_info(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code ec;
-    throw FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
+    throw core::FileError(path, fs::exists(path, ec) ? "cannot open" : "file does not exist");
   }
   ImageInfo info;
   if (parse_known_header(path, in, info)) {
@@ -220,7 +220,7 @@ ImageInfo read_image_info(const fs::path& path) {
 ImageInfo parse_image_info(const fs::path& path, const std::string& bytes) {
   std::istringstream in(bytes);
   ImageInfo info;
-  if (!parse_known_header(path, in, info)) throw FileError(path, "not a PNG or JPEG header");
+  if (!parse_known_header(path, in, info)) throw core::FileError(path, "not a PNG or JPEG header");
   return info;
 }
 
@@ -251,7 +251,7 @@ cv::Mat read_image(const fs::path& path) {
   // PNGs through libpng with quiet handlers (png_decoder.h); other formats through OpenImageIO.
   if (has_png_extension(path)) return decode_png_file(path, image_size_problem);
   auto input = OIIO::ImageInput::open(path.string());
-  if (!input) throw FileError(path, "unreadable image: " + OIIO::geterror());
+  if (!input) throw core::FileError(path, "unreadable image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = input->spec();
   const bool sixteen_bit = spec.format.size() > 1;
   const OIIO::TypeDesc type = sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
@@ -259,10 +259,10 @@ cv::Mat read_image(const fs::path& path) {
   if (const std::string problem =
           image_size_problem(spec.width, spec.height, spec.nchannels, sixteen_bit ? 2 : 1);
       !problem.empty())
-    throw FileError(path, problem);
+    throw core::FileError(path, problem);
   cv::Mat all(spec.height, spec.width, CV_MAKETYPE(depth, spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, type, all.data))
-    throw FileError(path, "cannot decode image: " + input->geterror());
+    throw core::FileError(path, "cannot decode image: " + input->geterror());
   // Drop alpha (RGBA -> RGB, grey+alpha -> grey).
   if (spec.nchannels == 4 || spec.nchannels == 2) {
     cv::Mat colour;
@@ -277,17 +277,17 @@ cv::Mat read_image(const fs::path& path) {
     return colour;
   }
   if (spec.nchannels != 1 && spec.nchannels != 3)
-    throw FileError(path, "unsupported channel count " + std::to_string(spec.nchannels));
+    throw core::FileError(path, "unsupported channel count " + std::to_string(spec.nchannels));
   return all;
 }
 
 namespace {
 
 void require_writable_image(const std::string& what, const cv::Mat& image) {
-  if (image.empty()) throw FileError(what, "refusing to write an empty image");
+  if (image.empty()) throw core::FileError(what, "refusing to write an empty image");
   const int depth = image.depth();
   if ((depth != CV_8U && depth != CV_16U) || (image.channels() != 1 && image.channels() != 3))
-    throw FileError(what, "images are written as 8/16-bit with 1 or 3 channels");
+    throw core::FileError(what, "images are written as 8/16-bit with 1 or 3 channels");
 }
 
 // Opens `output` on `name` (or its proxy), writes the image and closes it.
@@ -296,7 +296,7 @@ void write_with(OIIO::ImageOutput& output, const std::string& name, const cv::Ma
   const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
   if (!output.open(name, spec) || !output.write_image(spec.format, contiguous.data) ||
       !output.close())
-    throw FileError(name, "cannot write image: " + output.geterror());
+    throw core::FileError(name, "cannot write image: " + output.geterror());
 }
 
 OIIO::ImageSpec spec_of(const cv::Mat& image) {
@@ -316,15 +316,15 @@ void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
     std::string bytes;
     try {
       bytes = encode_image(image, extension == ".png" ? "png" : "jpg", jpeg_quality);
-    } catch (const FileError& error) {
-      throw FileError(path, error.problem());
+    } catch (const core::FileError& error) {
+      throw core::FileError(path, error.problem());
     }
-    write_file_atomically(path, bytes);
+    core::write_file_atomically(path, bytes);
     return;
   }
-  write_atomically(path, [&](const fs::path& temporary) {
+  core::write_atomically(path, [&](const fs::path& temporary) {
     auto output = OIIO::ImageOutput::create(temporary.string());
-    if (!output) throw FileError(path, "no image writer for this extension: " + OIIO::geterror());
+    if (!output) throw core::FileError(path, "no image writer for this extension: " + OIIO::geterror());
     OIIO::ImageSpec spec = spec_of(image);
     if (extension == ".jpg" || extension == ".jpeg")
       spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
@@ -368,18 +368,18 @@ cv::Mat decode_image(const std::string& bytes, const std::string& format, const 
                              OIIO::geterror());
   OIIO::ImageSpec spec;
   if (!input->open("memory." + format, spec))
-    throw FileError(what, "not a " + format + " image: " + input->geterror());
+    throw core::FileError(what, "not a " + format + " image: " + input->geterror());
   if (const std::string problem = image_size_problem(spec.width, spec.height, spec.nchannels,
                                                      static_cast<int>(spec.format.size()));
       !problem.empty() || (spec.nchannels != 1 && spec.nchannels != 3))
-    throw FileError(what, problem.empty() ? "an image of " + std::to_string(spec.nchannels) +
+    throw core::FileError(what, problem.empty() ? "an image of " + std::to_string(spec.nchannels) +
                                                 " channels (1 or 3 are kept)"
                                           : problem);
   const bool sixteen_bit = spec.format.size() > 1;
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(sixteen_bit ? CV_16U : CV_8U, spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels,
                          sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8, image.data))
-    throw FileError(what, "cannot decode the image: " + input->geterror());
+    throw core::FileError(what, "cannot decode the image: " + input->geterror());
   return image;
 }
 

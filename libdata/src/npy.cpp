@@ -6,19 +6,19 @@
 #include <limits>
 #include <sstream>
 
-#include "rose/data/atomic_file.h"
-#include "rose/data/error.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kMagic[] = "\x93NUMPY";
+constexpr char kNpyMagic[] = "\x93NUMPY";
 
 std::string read_prefix(const fs::path& path, std::size_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open");
+  if (!in) throw core::FileError(path, "cannot open");
   std::string bytes(max_bytes, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(max_bytes));
   bytes.resize(static_cast<std::size_t>(in.gcount()));
@@ -27,7 +27,7 @@ std::string read_prefix(const fs::path& path, std::size_t max_bytes) {
 
 std::string read_all(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open");
+  if (!in) throw core::FileError(path, "cannot open");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
@@ -95,7 +95,7 @@ struct Dtype {
 // "<f4", ">i2", "|u1", "=f8", ...; throws "unsupported dtype" for anything else.
 Dtype parse_dtype(const fs::path& path, const std::string& descr) {
   const auto unsupported = [&]() {
-    return FileError(path, "unsupported dtype '" + descr +
+    return core::FileError(path, "unsupported dtype '" + descr +
                                "' (expected float32/64 or an 8/16/32/64-bit integer)");
   };
   if (descr.size() != 3) throw unsupported();
@@ -164,8 +164,8 @@ float element_value(const Dtype& dtype, const char* p) {
 }  // namespace
 
 NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
-  if (bytes.size() < 10 || bytes.compare(0, 6, kMagic, 6) != 0)
-    throw FileError(path, "not a .npy file (bad magic)");
+  if (bytes.size() < 10 || bytes.compare(0, 6, kNpyMagic, 6) != 0)
+    throw core::FileError(path, "not a .npy file (bad magic)");
   const int major = static_cast<unsigned char>(bytes[6]);
   std::size_t header_length = 0;
   std::size_t header_start = 0;
@@ -174,14 +174,14 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
                     (static_cast<std::size_t>(static_cast<unsigned char>(bytes[9])) << 8);
     header_start = 10;
   } else if (major == 2 || major == 3) {
-    if (bytes.size() < 12) throw FileError(path, "truncated .npy header");
+    if (bytes.size() < 12) throw core::FileError(path, "truncated .npy header");
     for (int i = 3; i >= 0; --i)
       header_length = (header_length << 8) | static_cast<unsigned char>(bytes[8 + i]);
     header_start = 12;
   } else {
-    throw FileError(path, "unsupported .npy format version " + std::to_string(major));
+    throw core::FileError(path, "unsupported .npy format version " + std::to_string(major));
   }
-  if (bytes.size() - header_start < header_length) throw FileError(path, "truncated .npy header");
+  if (bytes.size() - header_start < header_length) throw core::FileError(path, "truncated .npy header");
   const std::string dict = bytes.substr(header_start, header_length);
 
   NpyHeader header;
@@ -193,7 +193,7 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
           ? dict.find('\'', descr + 1)
           : std::string::npos;
   if (descr_end == std::string::npos)
-    throw FileError(path, "malformed .npy header (no 'descr' string)");
+    throw core::FileError(path, "malformed .npy header (no 'descr' string)");
   header.descr = dict.substr(descr + 1, descr_end - descr - 1);
 
   const std::size_t fortran = find_value(dict, "fortran_order");
@@ -203,7 +203,7 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
     else if (dict.compare(fortran, 5, "False") == 0)
       header.fortran_order = false;
     else
-      throw FileError(path, "malformed .npy header ('fortran_order' is not True or False)");
+      throw core::FileError(path, "malformed .npy header ('fortran_order' is not True or False)");
   }
 
   const std::size_t shape = find_value(dict, "shape");
@@ -211,7 +211,7 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
       shape != std::string::npos && shape < dict.size() && dict[shape] == '('
           ? dict.find(')', shape + 1)
           : std::string::npos;
-  if (shape_end == std::string::npos) throw FileError(path, "malformed .npy header (no 'shape')");
+  if (shape_end == std::string::npos) throw core::FileError(path, "malformed .npy header (no 'shape')");
   const std::string extents = dict.substr(shape + 1, shape_end - shape - 1);
   std::uint64_t elements = 1;
   std::size_t begin = 0;
@@ -223,10 +223,10 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
     if (text.empty() && begin > extents.size()) break;  // "(2, 3)" or the trailing comma of "(2,)"
     std::int64_t extent = 0;
     if (!parse_extent(text, extent))
-      throw FileError(path, "malformed .npy header (shape extent '" + text +
+      throw core::FileError(path, "malformed .npy header (shape extent '" + text +
                                 "' is not a non-negative integer)");
     if (__builtin_mul_overflow(elements, static_cast<std::uint64_t>(extent), &elements))
-      throw FileError(path, "malformed .npy header (the shape has more elements than fit 64 bits)");
+      throw core::FileError(path, "malformed .npy header (the shape has more elements than fit 64 bits)");
     header.shape.push_back(extent);
   }
   return header;
@@ -242,12 +242,12 @@ cv::Mat1f decode_npy_matrix(const fs::path& path, const std::string& bytes) {
   std::vector<std::int64_t> shape = header.shape;
   if (shape.size() == 3 && shape[2] == 1) shape.pop_back();
   if (shape.size() != 2)
-    throw FileError(path, "expected a 2-D array (H x W), got " + std::to_string(shape.size()) +
+    throw core::FileError(path, "expected a 2-D array (H x W), got " + std::to_string(shape.size()) +
                               " dimensions");
   const Dtype dtype = parse_dtype(path, header.descr);
-  if (shape[0] == 0 || shape[1] == 0) throw FileError(path, "the array is empty (size 0)");
+  if (shape[0] == 0 || shape[1] == 0) throw core::FileError(path, "the array is empty (size 0)");
   if (shape[0] > std::numeric_limits<int>::max() || shape[1] > std::numeric_limits<int>::max())
-    throw FileError(path, "array too large (" + std::to_string(shape[0]) + " x " +
+    throw core::FileError(path, "array too large (" + std::to_string(shape[0]) + " x " +
                               std::to_string(shape[1]) + ")");
   const auto rows = static_cast<int>(shape[0]);
   const auto cols = static_cast<int>(shape[1]);
@@ -259,7 +259,7 @@ cv::Mat1f decode_npy_matrix(const fs::path& path, const std::string& bytes) {
       __builtin_mul_overflow(needed, static_cast<std::uint64_t>(dtype.size), &needed);
   const std::uint64_t available = bytes.size() - header.data_offset;
   if (overflow || needed > available)
-    throw FileError(path, "truncated .npy data (the shape " + std::to_string(rows) + " x " +
+    throw core::FileError(path, "truncated .npy data (the shape " + std::to_string(rows) + " x " +
                               std::to_string(cols) + " of '" + header.descr + "' needs " +
                               (overflow ? std::string("more than 2^64") : std::to_string(needed)) +
                               " bytes, the file has " + std::to_string(available) + ")");
@@ -284,7 +284,7 @@ void write_npy_matrix(const fs::path& path, const cv::Mat1f& matrix) {
   const std::size_t total = ((preamble + dict.size() + 1 + 63) / 64) * 64;
   dict.append(total - preamble - dict.size() - 1, ' ');
   dict.push_back('\n');
-  std::string bytes(kMagic, 6);
+  std::string bytes(kNpyMagic, 6);
   bytes.push_back('\x01');
   bytes.push_back('\x00');
   bytes.push_back(static_cast<char>(dict.size() & 0xFF));
@@ -296,7 +296,7 @@ void write_npy_matrix(const fs::path& path, const cv::Mat1f& matrix) {
 #endif
   bytes.append(reinterpret_cast<const char*>(contiguous.data),
                contiguous.total() * sizeof(float));
-  write_file_atomically(path, bytes);
+  core::write_file_atomically(path, bytes);
 }
 
 }  // namespace rose::data

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <vector>
 
-#include "rose/data/atomic_file.h"
-#include "rose/data/error.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 namespace fs = std::filesystem;
@@ -68,12 +68,12 @@ bool parse_scale(const std::string& token, double& value) {
 PfmHeader read_header(const fs::path& path, std::istream& in) {
   PfmHeader header;
   std::string token;
-  if (!next_token(in, token)) throw FileError(path, "not a PFM file (magic is not Pf or PF)");
+  if (!next_token(in, token)) throw core::FileError(path, "not a PFM file (magic is not Pf or PF)");
   if (token == "Pf")
     header.channels = 1;
   else if (token == "PF")
     header.channels = 3;
-  else throw FileError(path, "not a PFM file (magic is not Pf or PF)");
+  else throw core::FileError(path, "not a PFM file (magic is not Pf or PF)");
   std::string width;
   std::string height;
   std::string scale_text;
@@ -81,11 +81,11 @@ PfmHeader read_header(const fs::path& path, std::istream& in) {
   if (!next_token(in, width) || !next_token(in, height) || !next_token(in, scale_text) ||
       !parse_extent(width, header.width) || !parse_extent(height, header.height) ||
       !parse_scale(scale_text, scale))
-    throw FileError(path,
+    throw core::FileError(path,
                     "malformed PFM header (expected width, height and a finite non-zero "
                     "scale)");
   header.order = scale < 0 ? ByteOrder::kLittleEndian : ByteOrder::kBigEndian;
-  if (header.width <= 0 || header.height <= 0) throw FileError(path, "PFM header has size 0");
+  if (header.width <= 0 || header.height <= 0) throw core::FileError(path, "PFM header has size 0");
   return header;
 }
 
@@ -128,7 +128,7 @@ cv::Mat read_pfm_data(const fs::path& path, std::istream& in) {
                              &needed);
   const std::uint64_t available = bytes_left(in);
   if (overflow || needed > available)
-    throw FileError(path, "truncated PFM data (the header declares " +
+    throw core::FileError(path, "truncated PFM data (the header declares " +
                               std::to_string(header.width) + " x " + std::to_string(header.height) +
                               " x " + std::to_string(header.channels) + " floats, the file has " +
                               std::to_string(available) + " bytes of data)");
@@ -139,7 +139,7 @@ cv::Mat read_pfm_data(const fs::path& path, std::istream& in) {
     float* row = image.ptr<float>(header.height - 1 - stored_row);  // bottom row first on disk
     in.read(reinterpret_cast<char*>(row), row_bytes);
     if (in.gcount() != row_bytes)
-      throw FileError(path, "truncated PFM data (expected " + std::to_string(header.height) +
+      throw core::FileError(path, "truncated PFM data (expected " + std::to_string(header.height) +
                                 " rows of " + std::to_string(header.width) + " pixels)");
     if (header.order != native_order()) swap_float_bytes(row, row_values);
   }
@@ -150,14 +150,14 @@ cv::Mat read_pfm_data(const fs::path& path, std::istream& in) {
 
 cv::Size read_pfm_size(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open");
+  if (!in) throw core::FileError(path, "cannot open");
   const PfmHeader header = read_header(path, in);
   return {header.width, header.height};
 }
 
 cv::Mat read_pfm(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open");
+  if (!in) throw core::FileError(path, "cannot open");
   return read_pfm_data(path, in);
 }
 
@@ -168,7 +168,7 @@ cv::Mat decode_pfm(const fs::path& path, const std::string& bytes) {
 
 void write_pfm(const fs::path& path, const cv::Mat& image, ByteOrder order) {
   if (image.depth() != CV_32F || (image.channels() != 1 && image.channels() != 3))
-    throw FileError(path, "PFM takes float32 images with 1 or 3 channels");
+    throw core::FileError(path, "PFM takes float32 images with 1 or 3 channels");
   std::ostringstream out(std::ios::binary);
   out << (image.channels() == 1 ? "Pf" : "PF") << '\n'
       << image.cols << ' ' << image.rows << '\n'
@@ -182,7 +182,7 @@ void write_pfm(const fs::path& path, const cv::Mat& image, ByteOrder order) {
               static_cast<std::streamsize>(row_values * sizeof(float)));
   }
   // One writer for every format, so that a full disk reads the same everywhere.
-  write_file_atomically(path, out.str());
+  core::write_file_atomically(path, out.str());
 }
 
 }  // namespace rose::data

@@ -17,7 +17,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data::pickle {
 
@@ -151,7 +151,7 @@ class Unpickler {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& problem) const { throw FileError(path_, problem); }
+  [[noreturn]] void fail(const std::string& problem) const { throw core::FileError(path_, problem); }
 
   Value make(Object::Kind kind) {
     if (all_.size() >= kMaxObjects)

@@ -1,7 +1,7 @@
 #include "rose/data/pickled_tensors.h"
 
 #include "pickle_machine.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 
@@ -16,7 +16,7 @@ constexpr int kMaxDepth = 16;
 std::string key_text(const std::filesystem::path& path, const Value& key) {
   if (key->kind == Object::Kind::kString) return key->text;
   if (key->kind == Object::Kind::kInt) return std::to_string(key->integer);
-  throw FileError(path, "a dict key is neither a string nor an integer");
+  throw core::FileError(path, "a dict key is neither a string nor an integer");
 }
 
 // `budget`: entries the walk may still visit. A dict shared through the memo under many keys
@@ -24,9 +24,9 @@ std::string key_text(const std::filesystem::path& path, const Value& key) {
 void collect(const std::filesystem::path& path, const Value& dict, const std::string& prefix,
              int depth, std::size_t& budget, PickledContents& contents) {
   if (depth > kMaxDepth)
-    throw FileError(path, "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    throw core::FileError(path, "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
   for (std::size_t i = 0; i + 1 < dict->items.size(); i += 2) {
-    if (budget-- == 0) throw FileError(path, "the dicts hold more entries than the pickle has bytes");
+    if (budget-- == 0) throw core::FileError(path, "the dicts hold more entries than the pickle has bytes");
     const std::string name = prefix + key_text(path, dict->items[i]);
     const Value& value = dict->items[i + 1];
     if (value->kind == Object::Kind::kDict) {
@@ -52,7 +52,7 @@ PickledContents parse_pickled_contents(const std::filesystem::path& path,
   pickle::Unpickler unpickler(path, pickle_bytes);
   const Value root = unpickler.run();
   if (root->kind != Object::Kind::kDict)
-    throw FileError(path, "the pickle is not a dict (a state dict or a checkpoint of dicts)");
+    throw core::FileError(path, "the pickle is not a dict (a state dict or a checkpoint of dicts)");
   PickledContents contents;
   std::size_t budget = pickle_bytes.size();
   collect(path, root, "", 0, budget, contents);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 
@@ -35,16 +35,16 @@ void on_warning(png_structp, png_const_charp) {}
 
 cv::Mat decode_png_file(const std::filesystem::path& path, ImageSizeCheck size_problem) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw FileError(path, "cannot open");
+  if (!file) throw core::FileError(path, "cannot open");
   const auto state = std::make_unique<PngDecode>();
   png_structp png =
       png_create_read_struct(PNG_LIBPNG_VER_STRING, state.get(), on_error, on_warning);
-  if (!png) throw FileError(path, "cannot decode PNG: out of memory");
+  if (!png) throw core::FileError(path, "cannot decode PNG: out of memory");
   png_infop info = png_create_info_struct(png);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    if (!state->refused.empty()) throw FileError(path, state->refused);
-    throw FileError(path, "cannot decode image: " + state->error);
+    if (!state->refused.empty()) throw core::FileError(path, state->refused);
+    throw core::FileError(path, "cannot decode image: " + state->error);
   }
   png_init_io(png, file.get());
   png_read_info(png, info);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 
@@ -13,7 +13,7 @@ RenditionName qualified(const std::string& weather, const std::string& qualifier
   // '_' ends the weather in a folder's name: night_turbo is night's network turbo, never a
   // weather "night_turbo" at its default severity.
   if (weather.find('_') != std::string::npos)
-    throw UsageError("the weather name '" + weather +
+    throw core::UsageError("the weather name '" + weather +
                      "' holds '_', which separates a weather from its severity or network in "
                      "folder names; use '-' instead");
   if (qualifier.empty()) return {weather, "syn-" + weather};
@@ -37,9 +37,9 @@ RenditionName preset_rendition_name(const std::string& weather, int severity,
 
 RenditionName network_rendition_name(const std::string& weather,
                                      const std::string& translator_name) {
-  if (translator_name.empty()) throw UsageError("a network translator needs a name");
+  if (translator_name.empty()) throw core::UsageError("a network translator needs a name");
   if (reads_as_severity(translator_name))
-    throw UsageError("the translator's name '" + translator_name + "' reads as a severity (" +
+    throw core::UsageError("the translator's name '" + translator_name + "' reads as a severity (" +
                      weather + "_" + translator_name + " is the folder of " + weather +
                      " at severity " + translator_name.substr(1) + "); give it another name");
   return qualified(weather, translator_name);

@@ -9,7 +9,7 @@
 #include <xxhash.h>
 
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 
 namespace rose::data {
@@ -41,7 +41,7 @@ std::uint64_t frame_identity(const fs::path& root, const StereoSample& sample) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (!in || ec) throw FileError(path, "cannot be read (the left image of a training frame)");
+  if (!in || ec) throw core::FileError(path, "cannot be read (the left image of a training frame)");
   std::string head(16 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
@@ -61,7 +61,7 @@ std::uint64_t sample_files_fingerprint(const fs::path& root, const SampleFiles& 
     const fs::path path = root / ref.path;
     struct stat info {};
     if (::stat(path.c_str(), &info) != 0)
-      throw FileError(path, "missing " + describe_role(ref.role) + " (file does not exist)");
+      throw core::FileError(path, "missing " + describe_role(ref.role) + " (file does not exist)");
     const long long size = info.st_size;
     const long long mtime_ns =
         static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec;
@@ -88,7 +88,7 @@ void inspect_sample(const fs::path& root, StereoSample& sample) {
       size = {info.width, info.height};
     }
     if (size.width != left.width || size.height != left.height)
-      throw FileError(path, describe_role(ref.role) + " is " + std::to_string(size.width) + "x" +
+      throw core::FileError(path, describe_role(ref.role) + " is " + std::to_string(size.width) + "x" +
                                 std::to_string(size.height) + " but the left image " +
                                 sample.files.left + " is " + std::to_string(left.width) + "x" +
                                 std::to_string(left.height));

@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "rose/data/hashing.h"
+#include "rose/core/hashing.h"
 
 namespace rose::data {
 
 std::uint64_t sample_identity(const StereoSample& sample) {
-  return hash_bytes(sample.dataset + '\0' + sample.files.left);
+  return core::hash_bytes(sample.dataset + '\0' + sample.files.left);
 }
 
 std::string identity_hex(std::uint64_t identity) {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 
 namespace rose::data {
 
@@ -27,12 +27,12 @@ Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Vec3 operator*(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-using Random = SplitMix64;
+using Random = core::SplitMix64;
 
 // Octave noise stretched to use most of [0, 1]: averaging octaves alone leaves too little
 // contrast at fine scales for stereo matching.
 double fractal_noise(Vec3 p, double scale, std::uint64_t seed) {
-  const double n = data::fractal_noise(p.x, p.y, p.z, scale, seed);
+  const double n = core::fractal_noise(p.x, p.y, p.z, scale, seed);
   return std::clamp(0.5 + 3.0 * (n - 0.5), 0.0, 1.0);
 }
 
@@ -169,7 +169,7 @@ void add_suburb(Scene& scene, Random& random) {
 // The appearance of a varied frame, from a generator of its own so that the layout stays the one
 // the same seed gives without variation.
 void vary_appearance(Scene& scene) {
-  Random random(mix_seed(scene.seed, 0x7661726965640000ULL));
+  Random random(core::mix_seed(scene.seed, 0x7661726965640000ULL));
   scene.grain *= std::exp(random.uniform(std::log(0.5), std::log(2.0)));
   scene.sun = {random.uniform(-0.8, 0.8), -random.uniform(0.3, 1.0), random.uniform(-0.3, 0.8)};
   scene.ambient = random.uniform(0.25, 0.6);
@@ -180,7 +180,7 @@ void vary_appearance(Scene& scene) {
 
 Scene make_scene(std::uint64_t seed, int frame_index, double texture_scale, StreetLook look,
                  bool varied) {
-  Random random(mix_seed(seed, static_cast<std::uint64_t>(frame_index) + 1));
+  Random random(core::mix_seed(seed, static_cast<std::uint64_t>(frame_index) + 1));
   Scene scene;
   scene.grain = texture_scale;
   scene.look = look;

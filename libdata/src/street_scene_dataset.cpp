@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/atomic_file.h"
+#include "rose/core/atomic_file.h"
 #include "rose/data/calibration_io.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
@@ -72,10 +72,10 @@ void write_street_scene_dataset(const std::filesystem::path& folder,
     write_disparity(training / "disp_occ_0" / image, frame.disparity);
     write_disparity(training / "disp_noc_0" / image, frame.disparity_noc);
     write_image(training / "obj_map" / image, frame.object_map);
-    write_file_atomically(training / "calib_cam_to_cam" / (std::string(name) + ".txt"),
+    core::write_file_atomically(training / "calib_cam_to_cam" / (std::string(name) + ".txt"),
                           format_kitti2015_calibration(frame.calibration));
   }
-  write_file_atomically(folder / kMarker, marker_of(options).dump(2) + "\n");
+  core::write_file_atomically(folder / kMarker, marker_of(options).dump(2) + "\n");
 }
 
 }  // namespace rose::data

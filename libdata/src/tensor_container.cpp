@@ -7,9 +7,9 @@
 #include <memory>
 #include <set>
 
-#include "rose/data/atomic_file.h"
-#include "rose/data/error.h"
-#include "rose/data/hashing.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
 
 namespace rose::data {
 
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr char kMagic[8] = {'R', 'O', 'S', 'E', 'C', 'K', 'P', 'T'};
+constexpr char kContainerMagic[8] = {'R', 'O', 'S', 'E', 'C', 'K', 'P', 'T'};
 constexpr char kEndMagic[8] = {'R', 'O', 'S', 'E', '-', 'E', 'N', 'D'};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::uint64_t kPrefixBytes = 24;   // magic, version, reserved, header size
@@ -58,12 +58,12 @@ class HashingWriter {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw FileError(destination_, what + ": " + std::strerror(errno));
+    throw core::FileError(destination_, what + ": " + std::strerror(errno));
   }
 
   const fs::path& destination_;
   File file_;
-  StreamingHash hash_;
+  core::StreamingHash hash_;
 };
 
 // Reads from the start to the end, hashing everything it reads.
@@ -71,20 +71,20 @@ class HashingReader {
  public:
   HashingReader(const fs::path& path, std::uint64_t size)
       : path_(path), size_(size), file_(std::fopen(path.c_str(), "rb"), &std::fclose) {
-    if (!file_) throw UnreadableError(path, std::string("cannot open: ") + std::strerror(errno));
+    if (!file_) throw core::UnreadableError(path, std::string("cannot open: ") + std::strerror(errno));
   }
 
   void read(void* into, std::uint64_t count, const std::string& what) {
     if (count > size_ - position_)
-      throw FileError(path_, "cut short: " + what + " runs past the end of the file");
+      throw core::FileError(path_, "cut short: " + what + " runs past the end of the file");
     if (count > 0 && std::fread(into, 1, count, file_.get()) != count)
-      throw UnreadableError(path_, "read error in " + what);
+      throw core::UnreadableError(path_, "read error in " + what);
     hash_.update(into, count);
     position_ += count;
   }
   void skip(std::uint64_t count, const std::string& what) {
     char buffer[kAlignment];
-    if (count > sizeof buffer) throw FileError(path_, "corrupt padding after " + what);
+    if (count > sizeof buffer) throw core::FileError(path_, "corrupt padding after " + what);
     read(buffer, count, what);
   }
   std::uint64_t digest() const { return hash_.digest(); }
@@ -94,7 +94,7 @@ class HashingReader {
   std::uint64_t size_;
   std::uint64_t position_ = 0;
   File file_;
-  StreamingHash hash_;
+  core::StreamingHash hash_;
 };
 
 nlohmann::json describe(const ContainedTensor& tensor) {
@@ -108,24 +108,24 @@ ContainedTensor described_tensor(const fs::path& path, const nlohmann::json& ent
   if (!entry.is_object() || !entry.contains("group") || !entry["group"].is_string() ||
       !entry.contains("name") || !entry["name"].is_string() || !entry.contains("dtype") ||
       !entry["dtype"].is_string() || !entry.contains("shape") || !entry["shape"].is_array())
-    throw FileError(path, where + " lacks a group, name, dtype or shape");
+    throw core::FileError(path, where + " lacks a group, name, dtype or shape");
   ContainedTensor tensor;
   tensor.group = entry["group"].get<std::string>();
   tensor.name = entry["name"].get<std::string>();
   tensor.dtype = entry["dtype"].get<std::string>();
   const std::size_t element = contained_element_size(tensor.dtype);
-  if (element == 0) throw FileError(path, where + " has the unknown dtype '" + tensor.dtype + "'");
+  if (element == 0) throw core::FileError(path, where + " has the unknown dtype '" + tensor.dtype + "'");
   if (entry["shape"].size() > kMaxContainedDimensions)
-    throw FileError(path, where + " has more than " + std::to_string(kMaxContainedDimensions) +
+    throw core::FileError(path, where + " has more than " + std::to_string(kMaxContainedDimensions) +
                               " dimensions");
   std::uint64_t bytes = element;
   for (const nlohmann::json& extent : entry["shape"]) {
     if (!extent.is_number_integer() || extent.get<std::int64_t>() < 0)
-      throw FileError(path, where + " has an extent that is not a non-negative integer");
+      throw core::FileError(path, where + " has an extent that is not a non-negative integer");
     const auto value = extent.get<std::int64_t>();
     tensor.shape.push_back(value);
     if (__builtin_mul_overflow(bytes, static_cast<std::uint64_t>(value), &bytes))
-      throw FileError(path, where + " declares more bytes than a file can hold");
+      throw core::FileError(path, where + " declares more bytes than a file can hold");
   }
   tensor.bytes = bytes;
   return tensor;
@@ -148,17 +148,17 @@ void write_tensor_container(const fs::path& path, const nlohmann::json& content,
   for (const TensorToWrite& tensor : tensors) {
     ContainedTensor described = tensor.description;
     std::uint64_t bytes = contained_element_size(described.dtype);
-    if (bytes == 0) throw FileError(path, "cannot store the dtype '" + described.dtype + "'");
+    if (bytes == 0) throw core::FileError(path, "cannot store the dtype '" + described.dtype + "'");
     for (const std::int64_t extent : described.shape) bytes *= static_cast<std::uint64_t>(extent);
     sizes.push_back(bytes);
     table.push_back(describe(described));
   }
   const std::string header = nlohmann::json{{"content", content}, {"tensors", table}}.dump();
-  write_atomically(path, [&](const fs::path& temporary) {
+  core::write_atomically(path, [&](const fs::path& temporary) {
     HashingWriter writer(path, temporary);
     const std::uint32_t version = kVersion, reserved = 0;
     const std::uint64_t header_size = header.size();
-    writer.write(kMagic, 8);
+    writer.write(kContainerMagic, 8);
     writer.write(&version, 4);
     writer.write(&reserved, 4);
     writer.write(&header_size, 8);
@@ -177,36 +177,36 @@ bool is_tensor_container(const fs::path& path) {
   if (!fs::is_regular_file(path, ec)) return false;
   File file(std::fopen(path.c_str(), "rb"), &std::fclose);
   char magic[8] = {};
-  return file && std::fread(magic, 1, 8, file.get()) == 8 && std::memcmp(magic, kMagic, 8) == 0;
+  return file && std::fread(magic, 1, 8, file.get()) == 8 && std::memcmp(magic, kContainerMagic, 8) == 0;
 }
 
 nlohmann::json read_tensor_container(const fs::path& path,
                            const std::function<void*(const ContainedTensor&)>& destination) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw FileError(path, "no such file");
+  if (ec || !fs::exists(status)) throw core::FileError(path, "no such file");
   if (!fs::is_regular_file(status))
-    throw FileError(path, "not a regular file (a folder, a device or a pipe)");
+    throw core::FileError(path, "not a regular file (a folder, a device or a pipe)");
   const std::uint64_t size = fs::file_size(path, ec);
-  if (ec) throw UnreadableError(path, "cannot tell its size: " + ec.message());
+  if (ec) throw core::UnreadableError(path, "cannot tell its size: " + ec.message());
 
   HashingReader reader(path, size);
   char magic[8];
   std::uint32_t version = 0, reserved = 0;
   std::uint64_t header_size = 0;
   reader.read(magic, 8, "the file's signature");
-  if (std::memcmp(magic, kMagic, 8) != 0) throw FileError(path, "not a rose checkpoint file");
+  if (std::memcmp(magic, kContainerMagic, 8) != 0) throw core::FileError(path, "not a rose checkpoint file");
   reader.read(&version, 4, "the format version");
   reader.read(&reserved, 4, "the format version");
   if (version > kVersion)
-    throw FileError(path, "format version " + std::to_string(version) +
+    throw core::FileError(path, "format version " + std::to_string(version) +
                               " is newer than this toolkit reads; update the toolkit");
   reader.read(&header_size, 8, "the header size");
   if (header_size > kMaxContainerHeaderBytes)
-    throw FileError(path, "its header declares " + std::to_string(header_size) +
+    throw core::FileError(path, "its header declares " + std::to_string(header_size) +
                               " bytes, more than the limit of " +
                               std::to_string(kMaxContainerHeaderBytes));
-  if (header_size > size - kPrefixBytes) throw FileError(path, "cut short: the header runs past the end of the file");
+  if (header_size > size - kPrefixBytes) throw core::FileError(path, "cut short: the header runs past the end of the file");
   std::string text(header_size, '\0');
   reader.read(text.data(), header_size, "the header");
   nlohmann::json header;
@@ -216,14 +216,14 @@ nlohmann::json read_tensor_container(const fs::path& path,
       return true;
     });
   } catch (const std::exception& error) {
-    throw FileError(path, std::string("its header is not readable JSON (") + error.what() + ")");
+    throw core::FileError(path, std::string("its header is not readable JSON (") + error.what() + ")");
   }
   if (!header.is_object() || !header.contains("tensors") || !header["tensors"].is_array() ||
       !header.contains("content"))
-    throw FileError(path, "its header lacks the content or the tensor table");
+    throw core::FileError(path, "its header lacks the content or the tensor table");
   const nlohmann::json& table = header["tensors"];
   if (table.size() > kMaxContainedTensors)
-    throw FileError(path, "its header lists more than " + std::to_string(kMaxContainedTensors) +
+    throw core::FileError(path, "its header lists more than " + std::to_string(kMaxContainedTensors) +
                               " tensors");
 
   // Every size is checked against the file's before anything is allocated.
@@ -234,15 +234,15 @@ nlohmann::json read_tensor_container(const fs::path& path,
     tensors.push_back(described_tensor(path, table[i], i));
     const ContainedTensor& tensor = tensors.back();
     if (!names.insert({tensor.group, tensor.name}).second)
-      throw FileError(path, "its header lists the tensor " + tensor.group + "/" + tensor.name +
+      throw core::FileError(path, "its header lists the tensor " + tensor.group + "/" + tensor.name +
                                 " twice");
     if (__builtin_add_overflow(expected, tensor.bytes + padding_for(tensor.bytes), &expected) ||
         expected > size)
-      throw FileError(path, "cut short: the tensor " + tensor.name + " runs past the end of the file");
+      throw core::FileError(path, "cut short: the tensor " + tensor.name + " runs past the end of the file");
   }
   expected += kTrailerBytes;
   if (expected != size)
-    throw FileError(path, size < expected
+    throw core::FileError(path, size < expected
                               ? "cut short: the file ends before its last bytes"
                               : "the file is longer than its header declares (" +
                                     std::to_string(size - expected) + " bytes more)");
@@ -258,9 +258,9 @@ nlohmann::json read_tensor_container(const fs::path& path,
   char end[8];
   reader.read(&recorded, 8, "the hash");
   reader.read(end, 8, "the hash");
-  if (std::memcmp(end, kEndMagic, 8) != 0) throw FileError(path, "cut short or damaged: no end mark");
+  if (std::memcmp(end, kEndMagic, 8) != 0) throw core::FileError(path, "cut short or damaged: no end mark");
   if (computed != recorded)
-    throw FileError(path, "its content does not match its hash " + hash_to_hex(recorded) +
+    throw core::FileError(path, "its content does not match its hash " + core::hash_to_hex(recorded) +
                               " (a damaged or altered file)");
   return header["content"];
 }

@@ -3,7 +3,7 @@
 #include <set>
 #include <vector>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 
@@ -26,7 +26,7 @@ void check_tree(const fs::path& path, const YAML::Node& root) {
     const YAML::Node node = pending.back();
     pending.pop_back();
     if (++visited > kMaxExpandedNodes)
-      throw FileError(path, "it expands to more than " + std::to_string(kMaxExpandedNodes) +
+      throw core::FileError(path, "it expands to more than " + std::to_string(kMaxExpandedNodes) +
                                 " values (through YAML aliases), the limit");
     if (node.IsSequence()) {
       for (const YAML::Node& item : node) pending.push_back(item);
@@ -34,7 +34,7 @@ void check_tree(const fs::path& path, const YAML::Node& root) {
       std::set<std::string> keys;
       for (const auto& entry : node) {
         if (entry.first.IsScalar() && !keys.insert(entry.first.Scalar()).second)
-          throw FileError(path, "line " + std::to_string(entry.first.Mark().line + 1) +
+          throw core::FileError(path, "line " + std::to_string(entry.first.Mark().line + 1) +
                                     ": the key '" + entry.first.Scalar() +
                                     "' appears twice in one mapping");
         pending.push_back(entry.first);
@@ -47,21 +47,21 @@ void check_tree(const fs::path& path, const YAML::Node& root) {
 }  // namespace
 
 YAML::Node load_yaml_file(const fs::path& path) {
-  if (path.empty()) throw UsageError("a YAML file was asked for and an empty path given");
+  if (path.empty()) throw core::UsageError("a YAML file was asked for and an empty path given");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (fs::exists(status) && !fs::is_regular_file(status))
-    throw FileError(path, "not a regular file (a folder, a device or a pipe)");
+    throw core::FileError(path, "not a regular file (a folder, a device or a pipe)");
   if (fs::exists(status) && fs::file_size(path, ec) > kMaxYamlBytes)
-    throw FileError(path, "larger than " + std::to_string(kMaxYamlBytes >> 20) +
+    throw core::FileError(path, "larger than " + std::to_string(kMaxYamlBytes >> 20) +
                               " MiB, the limit for a YAML file of the toolkit");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path.string());
   } catch (const YAML::BadFile&) {
-    throw FileError(path, "cannot open");
+    throw core::FileError(path, "cannot open");
   } catch (const YAML::Exception& error) {
-    throw FileError(path, std::string("malformed YAML: ") + error.what());
+    throw core::FileError(path, std::string("malformed YAML: ") + error.what());
   }
   check_tree(path, root);
   return root;
@@ -69,12 +69,12 @@ YAML::Node load_yaml_file(const fs::path& path) {
 
 YAML::Node load_yaml_map(const fs::path& path, const std::string& what) {
   YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw FileError(path, what + " must be a map of key: value");
+  if (!root.IsMap()) throw core::FileError(path, what + " must be a map of key: value");
   return root;
 }
 
 std::string yaml_key_text(const fs::path& path, const YAML::Node& key, const std::string& where) {
-  if (!key.IsScalar()) throw FileError(path, "'" + where + "' has a key that is not a plain name");
+  if (!key.IsScalar()) throw core::FileError(path, "'" + where + "' has a key that is not a plain name");
   return key.Scalar();
 }
 

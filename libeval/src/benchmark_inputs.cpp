@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
-#include "rose/data/indexed_sample.h"
+#include "rose/catalog/indexed_sample.h"
 
 namespace rose::eval {
 
@@ -40,7 +40,7 @@ BenchmarkSelection suite_selection(const BenchmarkSuite& suite,
   selection.splits = suite.splits;
   if (split) {
     if (!suite.splits.empty() && !contains(suite.splits, *split))
-      throw data::UsageError("--split " + *split + ": the " + suite.name +
+      throw core::UsageError("--split " + *split + ": the " + suite.name +
                              " suite scores only the splits " + joined(suite.splits));
     selection.splits = {*split};
   }
@@ -51,15 +51,15 @@ BenchmarkSelection suite_selection(const BenchmarkSuite& suite,
   return selection;
 }
 
-BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
+BenchmarkInputs collect_benchmark_inputs(catalog::Catalog& catalog,
                                          const BenchmarkSelection& selection) {
   BenchmarkInputs result;
   const std::optional<std::string> one_split =
       selection.splits.size() == 1 ? std::optional(selection.splits[0]) : std::nullopt;
-  result.samples = catalog.samples(data::SampleFilter{selection.dataset, one_split, {}, {}});
+  result.samples = catalog.samples(catalog::SampleFilter{selection.dataset, one_split, {}, {}});
   if (selection.splits.size() > 1)
     result.samples.erase(std::remove_if(result.samples.begin(), result.samples.end(),
-                                        [&](const data::CatalogSample& row) {
+                                        [&](const catalog::CatalogSample& row) {
                                           return !contains(selection.splits, row.sample.split);
                                         }),
                          result.samples.end());
@@ -71,12 +71,12 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
     return selection.labels.empty() || contains(selection.labels, label);
   };
 
-  std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
-  for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
-    if (record.status == data::RenditionStatus::kDone)
+  std::map<std::int64_t, std::vector<catalog::RenditionRecord>> renditions;
+  for (catalog::RenditionRecord& record : catalog::RenditionStore(catalog).all())
+    if (record.status == catalog::RenditionStatus::kDone)
       renditions[record.sample_id].push_back(std::move(record));
 
-  for (const data::CatalogSample& row : result.samples) {
+  for (const catalog::CatalogSample& row : result.samples) {
     if (!has_ground_truth(row.sample)) {
       ++result.without_ground_truth;
       continue;
@@ -88,8 +88,8 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
     }
     const auto found = renditions.find(row.sample.id);
     if (found == renditions.end()) continue;
-    for (const data::RenditionRecord& record : found->second) {
-      if (!data::made_from_current_files(record.sample_fingerprint, row)) continue;
+    for (const catalog::RenditionRecord& record : found->second) {
+      if (!catalog::made_from_current_files(record.sample_fingerprint, row)) continue;
       const std::string label = record.split_label;
       if (!drawn_from(label, split)) continue;
       result.available_labels.insert(label);
@@ -101,10 +101,10 @@ BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
 
 LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
                                bool with_images) {
-  const data::CatalogSample& row = *input.sample;
+  const catalog::CatalogSample& row = *input.sample;
   const bool own_images = with_images && !input.rendition;
-  data::StereoFrame frame = own_images ? data::load_indexed_sample(adapter, row)
-                                       : data::load_indexed_ground_truth(adapter, row);
+  data::StereoFrame frame = own_images ? catalog::load_indexed_sample(adapter, row)
+                                       : catalog::load_indexed_ground_truth(adapter, row);
   LoadedPair pair;
   pair.truth.disparity = std::move(frame.disparity);
   pair.truth.disparity_noc = std::move(frame.disparity_noc);
@@ -125,7 +125,7 @@ LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetA
     for (const auto& [path, image] : {std::pair{left, &prediction_input.left},
                                       std::pair{right, &prediction_input.right}})
       if (image->size() != prediction_input.size)
-        throw data::FileError(path, "is " + std::to_string(image->cols) + "x" +
+        throw core::FileError(path, "is " + std::to_string(image->cols) + "x" +
                                         std::to_string(image->rows) + " but its sample was indexed at " +
                                         std::to_string(row.sample.width) + "x" +
                                         std::to_string(row.sample.height));

@@ -9,9 +9,9 @@
 
 #include "process_memory.h"
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
-#include "rose/data/progress.h"
-#include "rose/data/recording_pipeline.h"
+#include "rose/core/error.h"
+#include "rose/core/progress.h"
+#include "rose/catalog/recording_pipeline.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/eval/benchmark_store.h"
 #include "rose/eval/metrics.h"
@@ -53,7 +53,7 @@ void check_compatible(const BenchmarkRecord& existing, const BenchmarkRecord& wa
                                                  : "none") +
                  ", interpolate " + (existing.scoring.interpolate ? "true" : "false");
   if (!difference.empty())
-    throw data::UsageError("benchmark '" + existing.name + "' was made with " + difference +
+    throw core::UsageError("benchmark '" + existing.name + "' was made with " + difference +
                            "; use another --name, or --force to rescore it");
 }
 
@@ -116,13 +116,13 @@ SeenPairs seen_pairs(const BenchmarkInputs& selected, const data::TrainingExposu
   if (exposure.empty()) return seen;
   std::map<std::int64_t, bool> of_sample;  // a frame's identity reads its image once
   for (const BenchmarkInput& input : selected.inputs) {
-    const data::CatalogSample& row = *input.sample;
+    const catalog::CatalogSample& row = *input.sample;
     auto found = of_sample.find(row.sample.id);
     if (found == of_sample.end()) {
       bool saw = false;
       try {
         saw = exposure.saw(data::frame_identity(row.root, row.sample));
-      } catch (const data::FileError&) {
+      } catch (const core::FileError&) {
         // Unreadable: scoring it fails and records why.
       }
       found = of_sample.emplace(row.sample.id, saw).first;
@@ -143,7 +143,7 @@ void refuse_seen(const BenchmarkOptions& options, const BenchmarkInputs& selecte
     per_label += (per_label.empty() ? "" : ", ") + label + " " + std::to_string(count);
   }
   for (const std::string& run : exposure.runs) runs += (runs.empty() ? "" : "; ") + run;
-  throw data::UsageError(
+  throw core::UsageError(
       options.predictor_spec + " was trained on " + std::to_string(pairs) + " of the " +
       std::to_string(selected.inputs.size()) + " pairs to score (" +
       std::to_string(seen.samples.size()) + " samples, as clear pairs or renditions: " + per_label +
@@ -178,9 +178,9 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
   return json.dump();
 }
 
-BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
+BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
                               const BenchmarkOptions& options) {
-  if (options.name.empty()) throw data::UsageError("a benchmark needs a --name");
+  if (options.name.empty()) throw core::UsageError("a benchmark needs a --name");
   reset_peak_resident_memory();
 
   BenchmarkStore store(catalog);
@@ -209,11 +209,11 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
     std::string available;
     for (const std::string& label : selected.available_labels)
       available += (available.empty() ? "" : ", ") + label;
-    throw data::UsageError("no pairs with split label " + unknown + " in this selection; the " +
+    throw core::UsageError("no pairs with split label " + unknown + " in this selection; the " +
                            "labels there are: " + (available.empty() ? "(none)" : available));
   }
   if (selected.inputs.empty())
-    throw data::UsageError("nothing to score: the selection has no pair with ground truth (see "
+    throw core::UsageError("nothing to score: the selection has no pair with ground truth (see "
                            "rose-synth list / status)");
 
   BenchmarkReport report;
@@ -242,7 +242,7 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
       adapters[input->sample->sample.dataset] =
           data::make_dataset_adapter(input->sample->sample.dataset);
 
-  data::Progress progress("benchmark " + options.name, work.size(),
+  core::Progress progress("benchmark " + options.name, work.size(),
                           options.progress ? *options.progress : std::cerr,
                           options.progress == nullptr);
   std::mutex predictor_mutex;
@@ -271,7 +271,7 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
       item.score = score_disparity(pair.truth, prediction.disparity, options.scoring);
       item.status = ItemStatus::kDone;
       predictions[index] = prediction.disparity;
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       item.status = ItemStatus::kFailed;
       item.problem = error.what();
     } catch (const std::exception& error) {
@@ -294,8 +294,8 @@ BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
     item = BenchmarkItem{};
     progress.advance();
   };
-  data::run_recording_pipeline(catalog, work.size(),
-                               data::PipelineOptions{options.jobs, options.commit_every}, score_one,
+  catalog::run_recording_pipeline(catalog, work.size(),
+                               catalog::PipelineOptions{options.jobs, options.commit_every}, score_one,
                                record_one);
   progress.finish();
 

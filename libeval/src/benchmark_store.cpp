@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "rose/data/disparity_png.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 
 namespace rose::eval {
@@ -43,7 +43,7 @@ const char* item_status_name(ItemStatus status) {
   return status == ItemStatus::kDone ? "done" : "failed";
 }
 
-BenchmarkStore::BenchmarkStore(data::Catalog& catalog)
+BenchmarkStore::BenchmarkStore(catalog::Catalog& catalog)
     : catalog_(catalog),
       upsert_item_(std::make_unique<SQLite::Statement>(
           catalog.database(),
@@ -137,7 +137,7 @@ std::int64_t BenchmarkStore::record(const BenchmarkItem& item) {
     s.bind(9, item.score.predicted_pixels);
   }
   if (item.latency_ms) s.bind(10, *item.latency_ms);
-  s.bind(11, data::stored_problem(item.problem));
+  s.bind(11, core::stored_problem(item.problem));
   if (item.run_id) s.bind(12, item.run_id);
   s.executeStep();
   const std::int64_t item_id = s.getColumn(0).getInt64();
@@ -293,7 +293,7 @@ std::vector<KeptPrediction> BenchmarkStore::kept_predictions(std::int64_t benchm
                                std::to_string(prediction.item_id) + ")";
       const cv::Mat values = data::decode_png(png, what);
       if (values.type() != CV_16UC1)
-        throw data::FileError(what, "is not a 16-bit single-channel disparity PNG");
+        throw core::FileError(what, "is not a 16-bit single-channel disparity PNG");
       prediction.disparity =
           data::decode_disparity_png_values(values, query.getColumn(6).getDouble());
     }

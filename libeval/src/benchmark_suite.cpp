@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/yaml_file.h"
 
 namespace rose::eval {
@@ -18,7 +18,7 @@ std::vector<std::string> split_list(const fs::path& path, const YAML::Node& node
   if (node.IsScalar()) splits.push_back(node.as<std::string>());
   else if (node.IsSequence() && node.size() > 0)
     for (const YAML::Node& split : node) splits.push_back(split.as<std::string>());
-  else throw data::FileError(path, where + ": a split name or a non-empty list of them");
+  else throw core::FileError(path, where + ": a split name or a non-empty list of them");
   return splits;
 }
 
@@ -32,31 +32,31 @@ BenchmarkSuite load_benchmark_suite(const fs::path& path) {
     if (root["description"]) suite.description = root["description"].as<std::string>();
     if (root["dataset"]) suite.dataset = root["dataset"].as<std::string>();
     if (root["split"] && root["splits"])
-      throw data::FileError(path, "give 'splits' or 'split', not both");
+      throw core::FileError(path, "give 'splits' or 'split', not both");
     if (root["split"]) suite.splits = split_list(path, root["split"], "split");
     if (root["splits"]) suite.splits = split_list(path, root["splits"], "splits");
     if (root["max_disp"]) suite.max_disparity = root["max_disp"].as<double>();
     if (const YAML::Node protocol = root["protocol"]) {
-      if (!protocol.IsMap()) throw data::FileError(path, "protocol: a map of iterations, padding, resolution");
+      if (!protocol.IsMap()) throw core::FileError(path, "protocol: a map of iterations, padding, resolution");
       for (const auto& entry : protocol) {
         const std::string key = entry.first.as<std::string>();
         if (key == "iterations") suite.iterations = entry.second.as<int>();
         else if (key == "padding") suite.padding = entry.second.as<int>();
         else if (key == "resolution") suite.resolution = entry.second.as<std::string>();
-        else throw data::FileError(path, "protocol: unknown key '" + key + "' (iterations, padding, resolution)");
+        else throw core::FileError(path, "protocol: unknown key '" + key + "' (iterations, padding, resolution)");
       }
       if ((suite.iterations && (*suite.iterations < 1 || *suite.iterations > 1000)) ||
           (suite.padding && (*suite.padding < 32 || *suite.padding % 32 != 0)))
-        throw data::FileError(path, "protocol: iterations 1 to 1000, padding a multiple of 32");
+        throw core::FileError(path, "protocol: iterations 1 to 1000, padding a multiple of 32");
     }
     if (!root["columns"] || !root["columns"].IsSequence() || root["columns"].size() == 0)
-      throw data::FileError(path, "needs a non-empty list 'columns' of {label, title}");
+      throw core::FileError(path, "needs a non-empty list 'columns' of {label, title}");
     for (const YAML::Node& column : root["columns"]) {
       SuiteColumn entry;
       if (column.IsScalar()) {
         entry.label = entry.title = column.as<std::string>();
       } else {
-        if (!column["label"]) throw data::FileError(path, "a column has no 'label'");
+        if (!column["label"]) throw core::FileError(path, "a column has no 'label'");
         entry.label = column["label"].as<std::string>();
         entry.title = column["title"] ? column["title"].as<std::string>() : entry.label;
         if (column["splits"])
@@ -65,12 +65,12 @@ BenchmarkSuite load_benchmark_suite(const fs::path& path) {
       for (const std::string& split : entry.splits)
         if (!suite.splits.empty() &&
             std::find(suite.splits.begin(), suite.splits.end(), split) == suite.splits.end())
-          throw data::FileError(path, "column " + entry.label + " draws from split '" + split +
+          throw core::FileError(path, "column " + entry.label + " draws from split '" + split +
                                           "', which the suite does not list in 'splits'");
       suite.columns.push_back(std::move(entry));
     }
   } catch (const YAML::Exception& error) {
-    throw data::FileError(path, std::string("malformed benchmark suite: ") + error.what());
+    throw core::FileError(path, std::string("malformed benchmark suite: ") + error.what());
   }
   return suite;
 }

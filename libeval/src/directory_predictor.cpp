@@ -2,7 +2,7 @@
 
 #include "predictor_parameters.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::eval {
 
@@ -37,7 +37,7 @@ class DirectoryPredictor final : public Predictor {
       candidate.replace_extension(extension);
       if (fs::is_regular_file(candidate)) return candidate;
     }
-    throw data::FileError(same_name, "no prediction file (looked for this name and the same stem "
+    throw core::FileError(same_name, "no prediction file (looked for this name and the same stem "
                                      "with .png, .pfm and .npy)");
   }
 
@@ -50,10 +50,10 @@ class DirectoryPredictor final : public Predictor {
 std::unique_ptr<Predictor> make_directory_predictor(const fs::path& folder,
                                                     const PredictorOptions& options) {
   if (!fs::is_directory(folder))
-    throw data::FileError(folder, "is not a folder of predictions");
+    throw core::FileError(folder, "is not a folder of predictions");
   ParameterReader read("dir", options.parameters);
   const double scale = read.number<double>("scale", 256.0);
-  if (!(scale > 0)) throw data::UsageError("dir: parameter scale must be positive");
+  if (!(scale > 0)) throw core::UsageError("dir: parameter scale must be positive");
   read.reject_unused();
   return std::make_unique<DirectoryPredictor>(fs::absolute(folder).lexically_normal(), scale);
 }

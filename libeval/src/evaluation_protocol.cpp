@@ -1,6 +1,6 @@
 #include "rose/eval/evaluation_protocol.h"
 
-#include "rose/data/setting_text.h"
+#include "rose/core/setting_text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -19,7 +19,7 @@ std::optional<int> recorded_integer(const nlohmann::json& parameters, const char
   if (!parameters.is_object() || !parameters.contains(key)) return fallback;
   const nlohmann::json& value = parameters[key];
   if (value.is_number_integer()) return value.get<int>();
-  return value.is_string() ? data::whole_number<int>(value.get<std::string>()).value_or(fallback)
+  return value.is_string() ? core::whole_number<int>(value.get<std::string>()).value_or(fallback)
                            : fallback;
 }
 

@@ -2,15 +2,15 @@
 
 #include <vector>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::eval {
 
 ParameterReader::ParameterReader(std::string predictor,
                                  const std::map<std::string, std::string>& parameters)
-    : data::SettingsReader(nlohmann::json(parameters),
+    : core::SettingsReader(nlohmann::json(parameters),
                            [predictor](const std::string& key, const std::string& problem) {
-                             throw data::UsageError(predictor + ": parameter " + key + " " +
+                             throw core::UsageError(predictor + ": parameter " + key + " " +
                                                     problem);
                            }),
       predictor_(std::move(predictor)) {}
@@ -18,7 +18,7 @@ ParameterReader::ParameterReader(std::string predictor,
 void ParameterReader::reject_unused() const {
   std::string unknown;
   for (const std::string& key : unread_keys()) unknown += (unknown.empty() ? "" : ", ") + key;
-  if (!unknown.empty()) throw data::UsageError(predictor_ + " has no parameter " + unknown);
+  if (!unknown.empty()) throw core::UsageError(predictor_ + " has no parameter " + unknown);
 }
 
 }  // namespace rose::eval

@@ -7,11 +7,11 @@
 #include <map>
 #include <string>
 
-#include "rose/data/settings_reader.h"
+#include "rose/core/settings_reader.h"
 
 namespace rose::eval {
 
-class ParameterReader : public data::SettingsReader {
+class ParameterReader : public core::SettingsReader {
  public:
   ParameterReader(std::string predictor, const std::map<std::string, std::string>& parameters);
 

@@ -1,8 +1,8 @@
 #include <iostream>
 
 #include "directory_predictor.h"
-#include "rose/data/error.h"
-#include "rose/data/named_registry.h"
+#include "rose/core/error.h"
+#include "rose/core/named_registry.h"
 #include "rose/eval/predictor_registry.h"
 #include "sgbm_predictor.h"
 #ifdef ROSE_WITH_TORCH
@@ -16,7 +16,7 @@ namespace rose::eval {
 namespace {
 
 // By the spec's scheme, the part before ':' ("sgbm" has none); each factory gets the rest.
-using Registry = data::NamedRegistry<Predictor, const std::string&, const PredictorOptions&>;
+using Registry = core::NamedRegistry<Predictor, const std::string&, const PredictorOptions&>;
 
 const Registry& registry() {
   static const Registry predictors(
@@ -56,10 +56,10 @@ std::unique_ptr<Predictor> make_predictor(const std::string& spec, const Predict
 #ifndef ROSE_WITH_TORCH
   for (const std::string network : {"torchscript", "raft-stereo", "rose"})
     if (scheme == network)
-      throw data::UsageError("predictor " + spec + ": this build has no LibTorch (install "
+      throw core::UsageError("predictor " + spec + ": this build has no LibTorch (install "
                              "libtorch-dev and reconfigure)");
 #endif
-  throw data::UsageError("unknown predictor '" + spec + "' (" + predictor_spec_help() + ")");
+  throw core::UsageError("unknown predictor '" + spec + "' (" + predictor_spec_help() + ")");
 }
 
 std::string predictor_spec_help() {

@@ -1,7 +1,7 @@
 #include "rose/eval/published_results.h"
 
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/yaml_file.h"
 
 namespace rose::eval {
@@ -26,10 +26,10 @@ PublishedTable load_published_table(const fs::path& path) {
     table.suite = root["suite"] ? root["suite"].as<std::string>() : "";
     if (root["aggregation"]) table.aggregation = root["aggregation"].as<std::string>();
     if (!root["rows"] || !root["rows"].IsSequence())
-      throw data::FileError(path, "needs a list 'rows'");
+      throw core::FileError(path, "needs a list 'rows'");
     for (const YAML::Node& node : root["rows"]) {
       PublishedRow row;
-      if (!node["method"]) throw data::FileError(path, "a row has no 'method'");
+      if (!node["method"]) throw core::FileError(path, "a row has no 'method'");
       row.method = node["method"].as<std::string>();
       row.memory_gb = optional_number(node["memory_gb"]);
       row.time_s = optional_number(node["time_s"]);
@@ -43,7 +43,7 @@ PublishedTable load_published_table(const fs::path& path) {
       table.rows.push_back(std::move(row));
     }
   } catch (const YAML::Exception& error) {
-    throw data::FileError(path, std::string("malformed published results: ") + error.what());
+    throw core::FileError(path, std::string("malformed published results: ") + error.what());
   }
   return table;
 }

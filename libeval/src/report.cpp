@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "rose/data/atomic_file.h"
-#include "rose/data/error.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
 #include "rose/eval/report_writers.h"
 
 namespace rose::eval {
@@ -14,16 +14,16 @@ namespace {
 
 // Runs that scored weights a training run of this catalog wrote as a checkpoint (the benchmark
 // and the checkpoint record the same weights hash, wherever the file was moved since).
-std::vector<TrainingCurves> training_curves(data::Catalog& catalog,
+std::vector<TrainingCurves> training_curves(catalog::Catalog& catalog,
                                             const std::vector<RunResults>& runs) {
-  const data::TrainingLog log(catalog);
-  const std::vector<data::TrainingRunRecord> trainings = log.runs();
+  const catalog::TrainingLog log(catalog);
+  const std::vector<catalog::TrainingRunRecord> trainings = log.runs();
   std::vector<TrainingCurves> curves;
   for (const RunResults& run : runs) {
     if (run.benchmark.weights_hash.empty()) continue;
     const auto checkpoint = log.checkpoint_with(run.benchmark.weights_hash);
     if (!checkpoint) continue;
-    for (const data::TrainingRunRecord& training : trainings) {
+    for (const catalog::TrainingRunRecord& training : trainings) {
       if (training.id != checkpoint->training_run) continue;
       curves.push_back({run.benchmark.name, training, checkpoint->step, log.steps(training.id),
                         log.validations(training.id)});
@@ -35,8 +35,8 @@ std::vector<TrainingCurves> training_curves(data::Catalog& catalog,
 
 }  // namespace
 
-ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options) {
-  if (options.runs.empty()) throw data::UsageError("a report needs at least one run (--runs)");
+ReportModel build_report_model(catalog::Catalog& catalog, const ReportOptions& options) {
+  if (options.runs.empty()) throw core::UsageError("a report needs at least one run (--runs)");
   ReportModel model;
   model.catalog = catalog.path().string();
   for (const std::string& name : options.runs)
@@ -49,7 +49,7 @@ ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& opti
   for (const RunResults& run : model.runs) model.protocols.push_back(run_protocol(run));
   for (std::size_t i = 1; i < model.runs.size() && !options.mixed_protocols; ++i)
     if (!scored_alike(model.protocols[0], model.protocols[i]))
-      throw data::UsageError("runs scored under different protocols: " +
+      throw core::UsageError("runs scored under different protocols: " +
                              model.runs[0].benchmark.name + " (" +
                              model.protocols[0].describe() + ") and " +
                              model.runs[i].benchmark.name + " (" +
@@ -59,11 +59,11 @@ ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& opti
   return model;
 }
 
-std::vector<fs::path> write_report(data::Catalog& catalog, const ReportOptions& options) {
+std::vector<fs::path> write_report(catalog::Catalog& catalog, const ReportOptions& options) {
   static const std::vector<std::string> kFormats = {"md", "html", "csv", "tex", "json"};
   for (const std::string& format : options.formats)
     if (std::find(kFormats.begin(), kFormats.end(), format) == kFormats.end())
-      throw data::UsageError("unknown report format '" + format + "' (md, html, csv, tex, json)");
+      throw core::UsageError("unknown report format '" + format + "' (md, html, csv, tex, json)");
   const auto wants = [&](const char* format) {
     return std::find(options.formats.begin(), options.formats.end(), format) !=
            options.formats.end();
@@ -74,7 +74,7 @@ std::vector<fs::path> write_report(data::Catalog& catalog, const ReportOptions& 
   std::vector<fs::path> written;
   const auto write = [&](const char* name, const std::string& text) {
     const fs::path path = options.output_folder / name;
-    data::write_file_atomically(path, text);
+    core::write_file_atomically(path, text);
     written.push_back(path);
   };
   if (wants("md")) write("report.md", markdown_report(model));

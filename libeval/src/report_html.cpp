@@ -163,7 +163,7 @@ void training_html(std::ostringstream& out, const ReportModel& model) {
                               std::to_string(curves.checkpoint_step) + ")";
     std::vector<double> steps;
     ChartSeries loss{"loss", {}};
-    for (const data::LoggedStep& step : curves.steps) {
+    for (const catalog::LoggedStep& step : curves.steps) {
       steps.push_back(step.step);
       loss.values.push_back(step.loss);
     }
@@ -171,12 +171,12 @@ void training_html(std::ostringstream& out, const ReportModel& model) {
     std::vector<double> validated;
     std::map<std::string, ChartSeries> per_label;
     for (const auto& [step, scores] : curves.validations)
-      for (const data::ValidationScore& score : scores) per_label[score.label].name = score.label;
+      for (const catalog::ValidationScore& score : scores) per_label[score.label].name = score.label;
     for (const auto& [step, scores] : curves.validations) {
       validated.push_back(step);
       for (auto& [label, one] : per_label) {
         std::optional<double> epe;
-        for (const data::ValidationScore& score : scores)
+        for (const catalog::ValidationScore& score : scores)
           if (score.label == label) epe = score.epe;
         one.values.push_back(epe);
       }

@@ -8,7 +8,7 @@
 
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_interpolation.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/benchmark_store.h"
@@ -43,7 +43,7 @@ const ScoredImage* scored_image(const SplitResults& split, const KeptPrediction&
 
 }  // namespace
 
-PanelSet make_qualitative_panels(data::Catalog& catalog, const std::vector<RunResults>& runs,
+PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<RunResults>& runs,
                                  int max_width) {
   PanelSet set;
   const BenchmarkInputs everything = collect_benchmark_inputs(catalog, BenchmarkSelection{});
@@ -57,7 +57,7 @@ PanelSet make_qualitative_panels(data::Catalog& catalog, const std::vector<RunRe
     std::vector<KeptPrediction> kept;
     try {
       kept = store.kept_predictions(run.benchmark.id);
-    } catch (const data::FileError& error) {  // a damaged picture: the report goes on without
+    } catch (const core::FileError& error) {  // a damaged picture: the report goes on without
       set.notes.push_back(run.benchmark.name + ": no pictures, " + error.what());
       continue;
     }
@@ -88,7 +88,7 @@ PanelSet make_qualitative_panels(data::Catalog& catalog, const std::vector<RunRe
       try {
         const LoadedPair pair = load_benchmark_pair(input, *adapters[dataset], true);
         if (prediction.disparity.size() != pair.truth.disparity.size())
-          throw data::FileError(catalog.path(), "kept a prediction of another size than " +
+          throw core::FileError(catalog.path(), "kept a prediction of another size than " +
                                                     input.left_image().string());
         cv::Mat1f scored = prediction.disparity.clone();
         if (run.interpolated) data::interpolate_background(scored);

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/error.h"
-#include "rose/data/median.h"
+#include "rose/core/error.h"
+#include "rose/core/median.h"
 
 namespace rose::eval {
 
@@ -35,24 +35,24 @@ double SplitResults::density(Aggregation aggregation) const {
 }
 
 std::optional<double> SplitResults::median_latency_ms() const {
-  return data::median(collect<double>(images, &ScoredImage::latency_ms));
+  return core::median(collect<double>(images, &ScoredImage::latency_ms));
 }
 
 std::optional<double> RunResults::median_latency_ms() const {
   std::vector<double> latencies;
   for (const auto& [label, split] : splits)
     for (const ScoredImage& image : split.images) latencies.push_back(image.latency_ms);
-  return data::median(std::move(latencies));
+  return core::median(std::move(latencies));
 }
 
-RunResults load_run_results(data::Catalog& catalog, const std::string& name, Region region) {
+RunResults load_run_results(catalog::Catalog& catalog, const std::string& name, Region region) {
   BenchmarkStore store(catalog);
   const std::optional<BenchmarkRecord> benchmark = store.find(name);
   if (!benchmark) {
     std::string known;
     for (const BenchmarkRecord& record : store.all())
       known += (known.empty() ? "" : ", ") + record.name;
-    throw data::UsageError("no benchmark named '" + name + "' in " + catalog.path().string() +
+    throw core::UsageError("no benchmark named '" + name + "' in " + catalog.path().string() +
                            (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
   }
   RunResults results;

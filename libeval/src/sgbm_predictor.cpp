@@ -92,16 +92,16 @@ std::unique_ptr<Predictor> make_sgbm_predictor(const PredictorOptions& options) 
   SgbmParameters parameters;
   if (options.max_disparity) {
     if (!(*options.max_disparity > 0 && *options.max_disparity <= 1024))
-      throw data::UsageError("sgbm: --max-disp " + std::to_string(*options.max_disparity) +
+      throw core::UsageError("sgbm: --max-disp " + std::to_string(*options.max_disparity) +
                              " is outside SGBM's search ranges (0, 1024]");
     parameters.num_disparities = 16 * static_cast<int>(std::ceil(*options.max_disparity / 16.0));
   }
   parameters.num_disparities =
       read.number_in<int>("num_disparities", parameters.num_disparities, 16, 1024);
   if (parameters.num_disparities % 16 != 0)
-    throw data::UsageError("sgbm: num_disparities must be a multiple of 16");
+    throw core::UsageError("sgbm: num_disparities must be a multiple of 16");
   parameters.block_size = read.number_in<int>("block_size", parameters.block_size, 1, 31);
-  if (parameters.block_size % 2 == 0) throw data::UsageError("sgbm: block_size must be odd");
+  if (parameters.block_size % 2 == 0) throw core::UsageError("sgbm: block_size must be odd");
   const int area = parameters.block_size * parameters.block_size;
   parameters.p1 = read.number_in<int>("p1", 8 * 3 * area, 0, 1 << 20);
   parameters.p2 = read.number_in<int>("p2", 32 * 3 * area, parameters.p1 + 1, 1 << 22);

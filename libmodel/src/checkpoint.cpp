@@ -1,7 +1,7 @@
 #include "rose/model/checkpoint.h"
 
-#include "rose/data/error.h"
-#include "rose/data/hashing.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
 #include "rose/data/tensor_container.h"
 #include "rose/data/training_exposure.h"
 #include "rose/model/legacy_checkpoint.h"
@@ -31,7 +31,7 @@ const std::vector<std::pair<torch::Dtype, const char*>>& dtype_names() {
 std::string dtype_name(const fs::path& path, const std::string& tensor, torch::Dtype dtype) {
   for (const auto& [type, name] : dtype_names())
     if (type == dtype) return name;
-  throw data::FileError(path, "cannot store the tensor " + tensor + " of type " +
+  throw core::FileError(path, "cannot store the tensor " + tensor + " of type " +
                                   std::string(c10::toString(dtype)));
 }
 
@@ -47,31 +47,31 @@ void check_header(const fs::path& path, const Checkpoint& checkpoint) {
   try {
     if (checkpoint.network == "rose") rose_config_from_json(checkpoint.config);
     else if (checkpoint.network == "raft-stereo") raft_stereo_config_from_json(checkpoint.config);
-    else throw data::FileError(path, "a checkpoint of an unknown network '" + checkpoint.network +
+    else throw core::FileError(path, "a checkpoint of an unknown network '" + checkpoint.network +
                                          "' (rose or raft-stereo)");
   } catch (const std::invalid_argument& error) {
-    throw data::FileError(path, std::string("its network configuration: ") + error.what());
+    throw core::FileError(path, std::string("its network configuration: ") + error.what());
   }
   const nlohmann::json& training = checkpoint.training;
   if (training.contains("step") && !(training["step"].is_number_integer() &&
                                      training["step"].get<std::int64_t>() >= 0))
-    throw data::FileError(path, "its training record: 'step' must be a whole number, 0 or more");
+    throw core::FileError(path, "its training record: 'step' must be a whole number, 0 or more");
   for (const char* key : {"recipe", "validation", "modules"})
     if (training.contains(key) && !training[key].is_object())
-      throw data::FileError(path, std::string("its training record: '") + key +
+      throw core::FileError(path, std::string("its training record: '") + key +
                                       "' must be a map of keys");
   if (training.contains("seen")) {
     try {
       data::training_exposure_from_json(training["seen"]);
     } catch (const std::exception& error) {
-      throw data::FileError(path, std::string("its record of the samples it trained on: ") +
+      throw core::FileError(path, std::string("its record of the samples it trained on: ") +
                                       error.what());
     }
   }
   if (training.contains("modules"))
     for (const auto& [module, entry] : training["modules"].items())
       if (!entry.is_object() || !entry.value("source", nlohmann::json()).is_string())
-        throw data::FileError(path, "its training record: modules: '" + module +
+        throw core::FileError(path, "its training record: modules: '" + module +
                                         "' must be a map with a 'source'");
 }
 
@@ -84,10 +84,10 @@ std::string weights_hash(const StateDict& weights) {
     std::ostringstream header;
     header << name << '|' << bytes.scalar_type() << '|' << bytes.sizes() << '|';
     digest += header.str();
-    digest += data::hash_to_hex(data::hash_bytes(std::string_view(
+    digest += core::hash_to_hex(core::hash_bytes(std::string_view(
         static_cast<const char*>(bytes.data_ptr()), bytes.numel() * bytes.element_size())));
   }
-  return data::hash_to_hex(data::hash_bytes(digest));
+  return core::hash_to_hex(core::hash_bytes(digest));
 }
 
 void save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
@@ -124,17 +124,17 @@ Checkpoint load_checkpoint(const fs::path& path) {
       data::read_tensor_container(path, [&](const data::ContainedTensor& described) -> void* {
         StateDict& dict = described.group == kWeights ? checkpoint.weights : checkpoint.optimizer;
         if (described.group != kWeights && described.group != kOptimizer)
-          throw data::FileError(path, "it holds tensors of an unknown kind '" + described.group + "'");
+          throw core::FileError(path, "it holds tensors of an unknown kind '" + described.group + "'");
         torch::Tensor tensor = torch::empty(described.shape, dtype_of(described.dtype));
         dict[described.name] = tensor;
         return tensor.data_ptr();
       });
   if (!content.is_object() || content.value("format", nlohmann::json()) != kFormat)
-    throw data::FileError(path, "not a rose checkpoint (its content is of another kind)");
+    throw core::FileError(path, "not a rose checkpoint (its content is of another kind)");
   std::string recorded;
   try {
     if (content.at("version").get<int>() > kFormatVersion)
-      throw data::FileError(path, "checkpoint format version " +
+      throw core::FileError(path, "checkpoint format version " +
                                       std::to_string(content["version"].get<int>()) +
                                       " is newer than this toolkit reads; update the toolkit");
     checkpoint.network = content.at("network").get<std::string>();
@@ -142,14 +142,14 @@ Checkpoint load_checkpoint(const fs::path& path) {
     checkpoint.training = content.at("training");
     recorded = content.at("weights_hash").get<std::string>();
     if (!checkpoint.config.is_object() || !checkpoint.training.is_object())
-      throw data::FileError(path, "its network configuration or training record is not an object");
+      throw core::FileError(path, "its network configuration or training record is not an object");
   } catch (const nlohmann::json::exception&) {
-    throw data::FileError(path, "its header lacks the version, network, configuration, training "
+    throw core::FileError(path, "its header lacks the version, network, configuration, training "
                                 "record or weights hash, or holds them as the wrong types");
   }
   check_header(path, checkpoint);
   if (weights_hash(checkpoint.weights) != recorded)
-    throw data::FileError(path, "the weights do not match their recorded hash " + recorded +
+    throw core::FileError(path, "the weights do not match their recorded hash " + recorded +
                                     " (a damaged or altered file)");
   return checkpoint;
 }

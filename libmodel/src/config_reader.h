@@ -8,14 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/settings_reader.h"
+#include "rose/core/settings_reader.h"
 
 namespace rose::model {
 
-data::SettingsReader config_reader(const std::string& what, const nlohmann::json& config);
+core::SettingsReader config_reader(const std::string& what, const nlohmann::json& config);
 
 // Throws for the first key no read asked for, listing the keys the configuration has.
-void refuse_unknown_config_keys(const data::SettingsReader& read, const std::string& what,
+void refuse_unknown_config_keys(const core::SettingsReader& read, const std::string& what,
                                 const std::string& known);
 
 }  // namespace rose::model

@@ -68,7 +68,7 @@ nlohmann::json to_json(const FoundationModelConfig& config) {
 
 FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& json,
                                                         FoundationModelConfig config) {
-  data::SettingsReader read = config_reader(kFoundationConfigWhat, json);
+  core::SettingsReader read = config_reader(kFoundationConfigWhat, json);
   if (read.has("encoder")) {
     const std::string encoder = read.text("encoder", "");
     if (encoder != "custom") config = foundation_model_preset(encoder);

@@ -1,6 +1,6 @@
 #include "rose/model/legacy_checkpoint.h"
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pickled_tensors.h"
 #include "torch_archive.h"
 
@@ -30,11 +30,11 @@ nlohmann::json legacy_header(const data::PickledContents& contents) {
 StateDict named_tensors(const fs::path& path, const StateDict& numbered, const nlohmann::json& names,
                         const std::string& prefix) {
   StateDict named;
-  if (!names.is_array()) throw data::FileError(path, "its header's tensor list is not a list");
+  if (!names.is_array()) throw core::FileError(path, "its header's tensor list is not a list");
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto it = numbered.find(prefix + std::to_string(i));
     if (!names[i].is_string() || it == numbered.end())
-      throw data::FileError(path, "the checkpoint lacks its tensor number " + std::to_string(i));
+      throw core::FileError(path, "the checkpoint lacks its tensor number " + std::to_string(i));
     named[names[i].get<std::string>()] = it->second;
   }
   return named;
@@ -49,14 +49,14 @@ bool is_legacy_checkpoint(const fs::path& path) {
     return archive.carries_code() && archive.has_record("data.pkl") &&
            !legacy_header(data::parse_pickled_contents(path, archive.record("data.pkl")))
                 .is_null();
-  } catch (const data::FileError&) {
+  } catch (const core::FileError&) {
     return false;
   }
 }
 
 void refuse_legacy_checkpoint(const fs::path& path) {
   if (is_legacy_checkpoint(path))
-    throw data::FileError(path, "a checkpoint of an earlier rose toolkit (format 1, a LibTorch "
+    throw core::FileError(path, "a checkpoint of an earlier rose toolkit (format 1, a LibTorch "
                                 "archive, which can carry code); convert it once, without "
                                 "running anything in it: rose-train upgrade-checkpoint " +
                                     path.string());
@@ -68,7 +68,7 @@ Checkpoint read_legacy_checkpoint(const fs::path& path) {
       data::parse_pickled_contents(path, archive.record("data.pkl"));
   const nlohmann::json header = legacy_header(contents);
   if (header.is_null())
-    throw data::FileError(path, "not a checkpoint of an earlier rose toolkit (no format 1 header)");
+    throw core::FileError(path, "not a checkpoint of an earlier rose toolkit (no format 1 header)");
   const StateDict numbered = archive.tensors(contents.tensors);
   Checkpoint checkpoint;
   try {
@@ -80,10 +80,10 @@ Checkpoint read_legacy_checkpoint(const fs::path& path) {
         named_tensors(path, numbered,
                       header.value("optimizer_tensors", nlohmann::json::array()), "o");
     if (weights_hash(checkpoint.weights) != header.at("weights_hash").get<std::string>())
-      throw data::FileError(path, "the weights do not match their recorded hash (a damaged or "
+      throw core::FileError(path, "the weights do not match their recorded hash (a damaged or "
                                   "altered file)");
   } catch (const nlohmann::json::exception&) {
-    throw data::FileError(path, "its format 1 header lacks the network, the tensor list or the "
+    throw core::FileError(path, "its format 1 header lacks the network, the tensor list or the "
                                 "weights hash, or holds them as the wrong types");
   }
   return checkpoint;

@@ -69,7 +69,7 @@ nlohmann::json to_json(const RaftStereoConfig& config) {
 }
 
 RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftStereoConfig config) {
-  data::SettingsReader read = config_reader(kRaftStereoConfigWhat, json);
+  core::SettingsReader read = config_reader(kRaftStereoConfigWhat, json);
   if (read.has("hidden_dims")) {
     const std::vector<int> dims = read.numbers<int>("hidden_dims", config.hidden_dims.size());
     std::copy(dims.begin(), dims.end(), config.hidden_dims.begin());

@@ -57,7 +57,7 @@ nlohmann::json to_json(const RoseConfig& config) {
 }
 
 RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) {
-  data::SettingsReader read = config_reader(kRoseConfigWhat, json);
+  core::SettingsReader read = config_reader(kRoseConfigWhat, json);
   // Each part's keys as a map of their own ("raft": {...}) or beside the others.
   nlohmann::json raft = nlohmann::json::object(), vfm = nlohmann::json::object();
   for (auto [key, part] : {std::pair{"raft", &raft}, std::pair{"vfm", &vfm}}) {

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::model {
 
@@ -64,7 +64,7 @@ void load_state_dict(torch::nn::Module& module, const StateDict& weights,
                      const std::string& source) {
   const StateDictMismatch mismatch = compare_state_dict(module, weights);
   if (!mismatch.empty())
-    throw data::MismatchError(source,
+    throw core::MismatchError(source,
                               "the weights do not fit the network:\n" + mismatch.describe());
   torch::NoGradGuard no_grad;
   for (auto& [name, target] : state_dict_of(module)) target.copy_(weights.at(name));

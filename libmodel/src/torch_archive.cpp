@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::model {
 
@@ -29,7 +29,7 @@ std::string read_at(const fs::path& path, std::uint64_t offset, std::uint64_t co
   in.seekg(static_cast<std::streamoff>(offset));
   in.read(bytes.data(), static_cast<std::streamsize>(count));
   if (static_cast<std::uint64_t>(in.gcount()) != count)
-    throw data::FileError(path, "cut short: its zip directory runs past the end of the file");
+    throw core::FileError(path, "cut short: its zip directory runs past the end of the file");
   return bytes;
 }
 
@@ -52,34 +52,34 @@ void check_zip_directory(const fs::path& path, std::uint64_t size) {
       end = at;
       break;
     }
-  if (end == std::string::npos) throw data::FileError(path, "not a zip archive (no zip directory)");
+  if (end == std::string::npos) throw core::FileError(path, "not a zip archive (no zip directory)");
   std::uint64_t entries = little_endian(tail, end + 10, 2);
   std::uint64_t directory_size = little_endian(tail, end + 12, 4);
   std::uint64_t directory_offset = little_endian(tail, end + 16, 4);
   if (entries == 0xFFFF || directory_size == kZip32Unknown || directory_offset == kZip32Unknown) {
     if (end < 20 || tail.compare(end - 20, 4, "PK\x06\x07") != 0)
-      throw data::FileError(path, "corrupt zip archive (no zip64 directory locator)");
+      throw core::FileError(path, "corrupt zip archive (no zip64 directory locator)");
     const std::uint64_t record_offset = little_endian(tail, end - 20 + 8, 8);
     if (record_offset > size || size - record_offset < 56)
-      throw data::FileError(path, "corrupt zip archive (its zip64 directory lies outside the file)");
+      throw core::FileError(path, "corrupt zip archive (its zip64 directory lies outside the file)");
     const std::string record = read_at(path, record_offset, 56);
     if (record.compare(0, 4, "PK\x06\x06") != 0)
-      throw data::FileError(path, "corrupt zip archive (no zip64 directory record)");
+      throw core::FileError(path, "corrupt zip archive (no zip64 directory record)");
     entries = little_endian(record, 32, 8);
     directory_size = little_endian(record, 40, 8);
     directory_offset = little_endian(record, 48, 8);
   }
   if (directory_offset > size || directory_size > size - directory_offset)
-    throw data::FileError(path, "corrupt zip archive (its directory lies outside the file)");
+    throw core::FileError(path, "corrupt zip archive (its directory lies outside the file)");
   if (entries > kMaxEntries)
-    throw data::FileError(path, "its zip directory lists more than " + std::to_string(kMaxEntries) +
+    throw core::FileError(path, "its zip directory lists more than " + std::to_string(kMaxEntries) +
                                     " entries (the limit)");
   const std::string directory = read_at(path, directory_offset, directory_size);
   std::uint64_t total = 0;
   std::size_t at = 0;
   for (std::uint64_t entry = 0; entry < entries; ++entry) {
     if (directory.size() - at < 46 || directory.compare(at, 4, "PK\x01\x02") != 0)
-      throw data::FileError(path, "corrupt zip archive (a directory entry is cut short)");
+      throw core::FileError(path, "corrupt zip archive (a directory entry is cut short)");
     const std::uint64_t method = little_endian(directory, at + 10, 2);
     std::uint64_t compressed = little_endian(directory, at + 20, 4);
     std::uint64_t stored = little_endian(directory, at + 24, 4);
@@ -88,7 +88,7 @@ void check_zip_directory(const fs::path& path, std::uint64_t size) {
     const std::size_t comment_size = little_endian(directory, at + 32, 2);
     std::uint64_t local = little_endian(directory, at + 42, 4);
     if (directory.size() - at - 46 < name_size + extra_size + comment_size)
-      throw data::FileError(path, "corrupt zip archive (a directory entry is cut short)");
+      throw core::FileError(path, "corrupt zip archive (a directory entry is cut short)");
     const std::string name = directory.substr(at + 46, name_size);
     // zip64 sizes: in the extra field, in this order, for the fields marked unknown.
     for (std::size_t field = at + 46 + name_size; field + 4 <= at + 46 + name_size + extra_size;) {
@@ -111,13 +111,13 @@ void check_zip_directory(const fs::path& path, std::uint64_t size) {
       continue;
     }
     if (method != 0)
-      throw data::FileError(path, "its zip entry " + name + " is compressed; torch.save stores "
+      throw core::FileError(path, "its zip entry " + name + " is compressed; torch.save stores "
                                   "its data uncompressed (a compressed record may be a zip bomb)");
     if (compressed != stored || local > size || stored > size - local)
-      throw data::FileError(path, "its zip entry " + name + " declares " + std::to_string(stored) +
+      throw core::FileError(path, "its zip entry " + name + " declares " + std::to_string(stored) +
                                       " bytes, more than the file holds");
     if (__builtin_add_overflow(total, stored, &total) || total > size)
-      throw data::FileError(path, "its zip entries declare more bytes than the file holds");
+      throw core::FileError(path, "its zip entries declare more bytes than the file holds");
     at += 46 + name_size + extra_size + comment_size;
   }
 }
@@ -131,7 +131,7 @@ torch::Dtype storage_dtype(const fs::path& path, const std::string& storage_type
       {"ByteStorage", torch::kByte},     {"BoolStorage", torch::kBool}};
   for (const auto& [name, dtype] : types)
     if (name == storage_type) return dtype;
-  throw data::FileError(path, "unsupported tensor storage type " + storage_type);
+  throw core::FileError(path, "unsupported tensor storage type " + storage_type);
 }
 
 }  // namespace
@@ -146,16 +146,16 @@ bool starts_with_zip(const fs::path& path) {
 TorchArchive::TorchArchive(const fs::path& path) : path_(path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw data::FileError(path, "no such weights file");
+  if (ec || !fs::exists(status)) throw core::FileError(path, "no such weights file");
   if (!fs::is_regular_file(status))
-    throw data::FileError(path, "not a regular file (a folder, a device or a pipe)");
+    throw core::FileError(path, "not a regular file (a folder, a device or a pipe)");
   const std::uint64_t size = fs::file_size(path, ec);
-  if (ec) throw data::UnreadableError(path, "cannot tell its size: " + ec.message());
+  if (ec) throw core::UnreadableError(path, "cannot tell its size: " + ec.message());
   check_zip_directory(path, size);
   try {
     reader_ = std::make_unique<caffe2::serialize::PyTorchStreamReader>(path.string());
   } catch (const c10::Error& error) {
-    throw data::FileError(path, std::string("not a readable PyTorch archive: ") +
+    throw core::FileError(path, std::string("not a readable PyTorch archive: ") +
                                     error.what_without_backtrace());
   }
 }
@@ -165,12 +165,12 @@ TorchArchive::~TorchArchive() = default;
 bool TorchArchive::has_record(const std::string& name) const { return reader_->hasRecord(name); }
 
 std::string TorchArchive::record(const std::string& name) const {
-  if (!reader_->hasRecord(name)) throw data::FileError(path_, "the archive has no record " + name);
+  if (!reader_->hasRecord(name)) throw core::FileError(path_, "the archive has no record " + name);
   try {
     const auto [bytes, size] = reader_->getRecord(name);
     return std::string(static_cast<const char*>(bytes.get()), size);
   } catch (const c10::Error& error) {
-    throw data::FileError(path_, "cannot read its record " + name + ": " +
+    throw core::FileError(path_, "cannot read its record " + name + ": " +
                                      error.what_without_backtrace());
   }
 }
@@ -186,7 +186,7 @@ StateDict TorchArchive::tensors(const data::PickledTensorIndex& index) const {
   for (const auto& [name, described] : index) {
     const std::string record_name = "data/" + described.storage_key;
     if (!reader_->hasRecord(record_name))
-      throw data::FileError(path_, "tensor " + name + " refers to a missing record " + record_name);
+      throw core::FileError(path_, "tensor " + name + " refers to a missing record " + record_name);
     const torch::Dtype dtype = storage_dtype(path_, described.storage_type);
     const int64_t element = static_cast<int64_t>(c10::elementSize(dtype));
     // The view must lie inside its storage (the largest reachable index) and hold no more
@@ -196,7 +196,7 @@ StateDict TorchArchive::tensors(const data::PickledTensorIndex& index) const {
     try {
       std::tie(bytes, size) = reader_->getRecord(record_name);
     } catch (const c10::Error& error) {
-      throw data::FileError(path_, "cannot read its record " + record_name + ": " +
+      throw core::FileError(path_, "cannot read its record " + record_name + ": " +
                                        error.what_without_backtrace());
     }
     const int64_t elements = static_cast<int64_t>(size) / element;
@@ -213,7 +213,7 @@ StateDict TorchArchive::tensors(const data::PickledTensorIndex& index) const {
         fits = false;
     }
     if (!fits || (count > 0 && (last >= elements || count > elements)))
-      throw data::FileError(path_, "tensor " + name + " does not fit in its storage record " +
+      throw core::FileError(path_, "tensor " + name + " does not fit in its storage record " +
                                        record_name);
     torch::Tensor storage =
         torch::from_blob(bytes.get(), {elements}, dtype).clone();

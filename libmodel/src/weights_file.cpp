@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pickled_tensors.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/legacy_checkpoint.h"
@@ -40,12 +40,12 @@ bool starts_with_pickle(const fs::path& path) {
 
 StateDict read_torch_state_dict(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw data::FileError(path, "no such weights file");
+  if (!fs::exists(path, ec)) throw core::FileError(path, "no such weights file");
   if (fs::is_regular_file(path, ec) && !starts_with_zip(path)) {
     if (!starts_with_pickle(path))
-      throw data::FileError(path, "neither a rose checkpoint nor a PyTorch archive (it starts "
+      throw core::FileError(path, "neither a rose checkpoint nor a PyTorch archive (it starts "
                                   "with neither's signature)");
-    throw data::FileError(
+    throw core::FileError(
         path, "PyTorch's legacy format (torch < 1.6) is not read; re-save it once with: python3 "
               "-c \"import torch; torch.save(torch.load('" +
                   path.string() + "', map_location='cpu'), '" + path.string() + ".zip')\"");
@@ -53,23 +53,23 @@ StateDict read_torch_state_dict(const fs::path& path) {
   const TorchArchive archive(path);
   if (archive.carries_code()) {
     refuse_legacy_checkpoint(path);
-    throw data::FileError(path, "a TorchScript archive, which is a program, not weights: its "
+    throw core::FileError(path, "a TorchScript archive, which is a program, not weights: its "
                                 "code is not run here (a TorchScript predictor is given as "
                                 "torchscript:FILE)");
   }
   if (!archive.has_record("data.pkl"))
-    throw data::FileError(path, "not a torch.save archive (no data.pkl)");
+    throw core::FileError(path, "not a torch.save archive (no data.pkl)");
   try {
     return weights_of(
         archive.tensors(data::parse_pickled_tensors(path, archive.record("data.pkl"))));
   } catch (const std::bad_alloc&) {
-    throw data::FileError(path, "an archive record declares more data than can be held");
+    throw core::FileError(path, "an archive record declares more data than can be held");
   }
 }
 
 WeightsFile read_weights_file(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw data::FileError(path, "no such weights file");
+  if (!fs::exists(path, ec)) throw core::FileError(path, "no such weights file");
   WeightsFile file;
   if (is_toolkit_checkpoint(path)) {
     Checkpoint checkpoint = load_checkpoint(path);

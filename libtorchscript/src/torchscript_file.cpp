@@ -10,18 +10,18 @@
 #include <ATen/Parallel.h>
 #include <torch/cuda.h>
 
-#include "rose/data/error.h"
-#include "rose/data/hashing.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
 
 namespace rose::torchscript {
 
 namespace fs = std::filesystem;
 
 TorchScriptFile load_torchscript_file(const fs::path& path, const std::string& device) {
-  if (!fs::is_regular_file(path)) throw data::FileError(path, "no such TorchScript file");
+  if (!fs::is_regular_file(path)) throw core::FileError(path, "no such TorchScript file");
   TorchScriptFile file;
   if (device == "cuda" && !torch::cuda::is_available())
-    throw data::UsageError("--device cuda: this LibTorch build or machine has no CUDA device");
+    throw core::UsageError("--device cuda: this LibTorch build or machine has no CUDA device");
   if (device == "cuda" || (device == "auto" && torch::cuda::is_available()))
     file.device = torch::Device(torch::kCUDA);
   torch::jit::ExtraFilesMap extra_files{{"rose.json", ""}};
@@ -30,7 +30,7 @@ TorchScriptFile load_torchscript_file(const fs::path& path, const std::string& d
   } catch (const std::exception& error) {
     std::string message = error.what();
     message = message.substr(0, message.find('\n'));
-    throw data::FileError(path, "is not a loadable TorchScript module: " + message);
+    throw core::FileError(path, "is not a loadable TorchScript module: " + message);
   }
   file.module.eval();
   const std::string& metadata = extra_files["rose.json"];
@@ -38,16 +38,16 @@ TorchScriptFile load_torchscript_file(const fs::path& path, const std::string& d
     try {
       file.metadata = nlohmann::json::parse(metadata);
     } catch (const nlohmann::json::exception& error) {
-      throw data::FileError(path, std::string("its rose.json is not valid JSON: ") + error.what());
+      throw core::FileError(path, std::string("its rose.json is not valid JSON: ") + error.what());
     }
-    if (!file.metadata.is_object()) throw data::FileError(path, "its rose.json is not an object");
+    if (!file.metadata.is_object()) throw core::FileError(path, "its rose.json is not an object");
     file.has_metadata = true;
   }
   for (const torch::Tensor& parameter : file.module.parameters()) {
     file.dtype = parameter.scalar_type();
     break;
   }
-  file.content_hash = data::hash_to_hex(data::hash_file(path));
+  file.content_hash = core::hash_to_hex(core::hash_file(path));
   return file;
 }
 
@@ -71,7 +71,7 @@ std::string program_message(const std::string& what) {
 c10::IValue run_forward(TorchScriptFile& file, const fs::path& path,
                         std::vector<c10::IValue> inputs) {
   if (file.abandoned->load())
-    throw data::FileError(path, "an earlier forward did not return within " +
+    throw core::FileError(path, "an earlier forward did not return within " +
                                     std::to_string(static_cast<long>(file.forward_limit_s)) +
                                     " s; the program is not run again");
   auto result = std::make_shared<std::promise<c10::IValue>>();
@@ -88,16 +88,16 @@ c10::IValue run_forward(TorchScriptFile& file, const fs::path& path,
   if (file.forward_limit_s > 0 &&
       done.wait_for(std::chrono::duration<double>(file.forward_limit_s)) != std::future_status::ready) {
     file.abandoned->store(true);
-    throw data::FileError(path, "forward did not return within " +
+    throw core::FileError(path, "forward did not return within " +
                                     std::to_string(static_cast<long>(file.forward_limit_s)) +
                                     " s (--timeout sets the limit)");
   }
   try {
     return done.get();
-  } catch (const data::FileError&) {
+  } catch (const core::FileError&) {
     throw;
   } catch (const std::exception& error) {
-    throw data::FileError(path, "forward failed: " + program_message(error.what()));
+    throw core::FileError(path, "forward failed: " + program_message(error.what()));
   }
 }
 

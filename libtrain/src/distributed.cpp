@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "rose/data/error.h"
-#include "rose/data/setting_text.h"
+#include "rose/core/error.h"
+#include "rose/core/setting_text.h"
 #include "rose/train/gradient_averager.h"
 
 namespace rose::train {
@@ -27,8 +27,8 @@ std::string environment(const char* name, const std::string& fallback = "") {
 int environment_integer(const char* name, int fallback) {
   const std::string text = environment(name);
   if (text.empty()) return fallback;
-  if (const std::optional<int> value = data::whole_number<int>(text)) return *value;
-  throw data::UsageError(std::string(name) + "='" + text + "' is not an integer");
+  if (const std::optional<int> value = core::whole_number<int>(text)) return *value;
+  throw core::UsageError(std::string(name) + "='" + text + "' is not an integer");
 }
 
 // Gradients are all-reduced in buckets of about this many bytes: one call per bucket instead of
@@ -92,7 +92,7 @@ class GlooAverager final : public GradientAverager {
       else
         problem = "cannot join rank 0 at " + where + waited +
                   "; is rank 0 running and the address reachable from here?";
-      throw data::UsageError(
+      throw core::UsageError(
           "rank " + std::to_string(rank) + " of " + std::to_string(world_size) + ": " + problem +
           " (" + short_message(error) + ")");
     }
@@ -161,24 +161,24 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log) {
   if (world_size <= 1) return std::make_shared<LocalAverager>();
   const int rank = environment_integer("RANK", -1);
   if (rank < 0 || rank >= world_size)
-    throw data::UsageError("RANK must be set to 0.." + std::to_string(world_size - 1) +
+    throw core::UsageError("RANK must be set to 0.." + std::to_string(world_size - 1) +
                            " when WORLD_SIZE is " + std::to_string(world_size));
   const std::string address = environment("MASTER_ADDR");
   const int port = environment_integer("MASTER_PORT", 0);
   if (address.empty() || environment("MASTER_PORT").empty())
-    throw data::UsageError("MASTER_ADDR and MASTER_PORT must be set for distributed training "
+    throw core::UsageError("MASTER_ADDR and MASTER_PORT must be set for distributed training "
                            "(python3 -m torch.distributed.run sets them)");
   if (port <= 0 || port > 65535)
-    throw data::UsageError("MASTER_PORT='" + environment("MASTER_PORT") +
+    throw core::UsageError("MASTER_PORT='" + environment("MASTER_PORT") +
                            "' is not a port (1-65535)");
   if (rank == 0)
     log << "distributed: " << world_size << " processes, rendezvous at " << address << ":" << port
         << '\n';
   const bool agent_store = environment("TORCHELASTIC_USE_AGENT_STORE") == "True";
   const int timeout_s = environment_integer("ROSE_DISTRIBUTED_TIMEOUT_S", 1800);
-  if (timeout_s <= 0) throw data::UsageError("ROSE_DISTRIBUTED_TIMEOUT_S must be positive");
+  if (timeout_s <= 0) throw core::UsageError("ROSE_DISTRIBUTED_TIMEOUT_S must be positive");
   const int rendezvous_s = environment_integer("ROSE_RENDEZVOUS_TIMEOUT_S", 300);
-  if (rendezvous_s <= 0) throw data::UsageError("ROSE_RENDEZVOUS_TIMEOUT_S must be positive");
+  if (rendezvous_s <= 0) throw core::UsageError("ROSE_RENDEZVOUS_TIMEOUT_S must be positive");
   return std::make_shared<GlooAverager>(rank, world_size, address, port, rendezvous_s, timeout_s,
                                         agent_store,
                                         environment_integer("TORCHELASTIC_RESTART_COUNT", 0));

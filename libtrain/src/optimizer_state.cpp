@@ -1,6 +1,6 @@
 #include "rose/train/optimizer_state.h"
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::train {
 
@@ -59,7 +59,7 @@ void restore_adamw_state(torch::optim::AdamW& optimizer, const NamedParameters& 
     states[state_key(parameter)] = std::move(restored);
   }
   if (!problems.empty())
-    throw data::MismatchError(source, "the optimiser state does not fit the network:" + problems);
+    throw core::MismatchError(source, "the optimiser state does not fit the network:" + problems);
 }
 
 }  // namespace rose::train

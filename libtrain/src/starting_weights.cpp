@@ -1,6 +1,6 @@
 #include "rose/train/starting_weights.h"
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/model/foundation_model.h"
 #include "rose/model/module_provenance.h"
 #include "rose/model/raft_stereo.h"
@@ -58,7 +58,7 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
       start.modules = file.modules.value_or(json());
       start.exposure = file.exposure;
     } else {
-      throw data::FileError(path, "the " + role + " checkpoint holds a " + *file.network +
+      throw core::FileError(path, "the " + role + " checkpoint holds a " + *file.network +
                                       " network, neither rose nor raft-stereo");
     }
   } else if (has_prefix(start.weights, "backbone.")) {
@@ -71,7 +71,7 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
   } else if (has_prefix(start.weights, "update_block.")) {
     start.kind = StartKind::kRaftStereo;
   } else {
-    throw data::FileError(path, "the " + role + " weights are neither a RoSe network (no "
+    throw core::FileError(path, "the " + role + " weights are neither a RoSe network (no "
                                 "backbone.*) nor RAFT-Stereo's (no update_block.*)");
   }
   return start;
@@ -85,7 +85,7 @@ DisparityLabeller load_teacher(const StartingWeights& teacher, const model::Rose
     try {
       if (!teacher.config.is_null()) raft = model::raft_stereo_config_from_json(teacher.config);
     } catch (const std::invalid_argument& error) {
-      throw data::FileError(teacher.path, std::string("its network: ") + error.what());
+      throw core::FileError(teacher.path, std::string("its network: ") + error.what());
     }
     model::RaftStereo network(raft);
     model::load_state_dict(*network, teacher.weights, file);
@@ -119,7 +119,7 @@ json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeight
     }
   }
   if (fitted.empty())
-    throw data::MismatchError(start.path, "no module of these " + start_kind_name(start.kind) +
+    throw core::MismatchError(start.path, "no module of these " + start_kind_name(start.kind) +
                                               " fits the network" +
                                               (unfitted.empty() ? std::string()
                                                                 : " (" + unfitted + " differ in shape)"));

@@ -20,11 +20,11 @@
 #include <set>
 #include <thread>
 
-#include "rose/data/atomic_file.h"
-#include "rose/data/catalog.h"
-#include "rose/data/error.h"
-#include "rose/data/hashing.h"
-#include "rose/data/progress.h"
+#include "rose/core/atomic_file.h"
+#include "rose/catalog/catalog.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
+#include "rose/core/progress.h"
 #include "rose/data/training_exposure.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/foundation_model.h"
@@ -64,7 +64,7 @@ fs::path step_checkpoint(const fs::path& out_dir, int step) {
 model::Checkpoint read_rose_checkpoint(const fs::path& path, const std::string& role) {
   model::Checkpoint checkpoint = model::load_checkpoint(path);
   if (checkpoint.network != "rose")
-    throw data::MismatchError(path, "the " + role + " checkpoint holds a " + checkpoint.network +
+    throw core::MismatchError(path, "the " + role + " checkpoint holds a " + checkpoint.network +
                                         " network, not rose");
   return checkpoint;
 }
@@ -83,7 +83,7 @@ std::optional<model::Checkpoint> checkpoint_to_resume(const fs::path& out_dir, f
        !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.rfind("step-", 0) == 0 && it->path().extension() == ".ckpt" &&
-        name.find(data::kTemporaryMarker) == std::string::npos)
+        name.find(core::kTemporaryMarker) == std::string::npos)
       steps.push_back(it->path());
   }
   std::sort(steps.rbegin(), steps.rend());
@@ -97,14 +97,14 @@ std::optional<model::Checkpoint> checkpoint_to_resume(const fs::path& out_dir, f
              << (problems.empty() ? path.filename().string() + " is missing" : problems) << "\n";
       path = candidate;
       return checkpoint;
-    } catch (const data::MismatchError&) {
+    } catch (const core::MismatchError&) {
       throw;
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       problems += std::string(problems.empty() ? "" : "; ") + error.what();
     }
   }
   if (!candidates.empty())
-    throw data::FileError(out_dir, "holds checkpoints and none of them reads (" + problems +
+    throw core::FileError(out_dir, "holds checkpoints and none of them reads (" + problems +
                                        "); give another --out, or remove the folder to start "
                                        "over");
   return std::nullopt;
@@ -119,7 +119,7 @@ model::RoseConfig resolve_config(const std::optional<model::RoseConfig>& network
     if (start && start->kind == StartKind::kToolkitCheckpoint &&
         model::to_json(*network) != start->config) {
       const std::string key = differing_key(model::to_json(*network), start->config);
-      throw data::MismatchError(start->path, "the checkpoint's network differs from the recipe's (" +
+      throw core::MismatchError(start->path, "the checkpoint's network differs from the recipe's (" +
                                                  key + "); leave network out of the manifest to "
                                                  "take the checkpoint's");
     }
@@ -129,7 +129,7 @@ model::RoseConfig resolve_config(const std::optional<model::RoseConfig>& network
   try {
     return model::rose_config_from_json(start->config);
   } catch (const std::invalid_argument& error) {
-    throw data::FileError(start->path, std::string("network: ") + error.what());
+    throw core::FileError(start->path, std::string("network: ") + error.what());
   }
 }
 
@@ -141,7 +141,7 @@ bool is_foundation_preset(const std::string& encoder) {
 void require_foundation_weights(const TrainingRecipe& recipe, const model::RoseConfig& config) {
   const std::string& encoder = config.vfm.encoder;
   if (recipe.foundation || !is_foundation_preset(encoder)) return;
-  throw data::FileError(recipe.manifest,
+  throw core::FileError(recipe.manifest,
                         "foundation: the " + encoder + " foundation model needs Depth Anything "
                         "V2's weights and nothing gives them; download depth_anything_v2_" +
                         encoder + ".pth (docs/training.md, \"Foundation weights\") and give "
@@ -153,12 +153,12 @@ void require_foundation_weights(const TrainingRecipe& recipe, const model::RoseC
 void load_foundation(model::RoseNetworkImpl& network, const fs::path& file, json& provenance) {
   std::error_code ec;
   if (fs::is_regular_file(file, ec) && model::is_toolkit_checkpoint(file))
-    throw data::FileError(file, "foundation: a toolkit checkpoint, not Depth Anything V2 weights; "
+    throw core::FileError(file, "foundation: a toolkit checkpoint, not Depth Anything V2 weights; "
                                 "give it as init (it carries its foundation model's weights)");
   model::load_depth_anything_weights(network.backbone()->model(), file);
   provenance["backbone"] = {{"source", "loaded"},
                             {"file", file.string()},
-                            {"sha256", data::sha256_of_file(file)}};
+                            {"sha256", core::sha256_of_file(file)}};
 }
 
 // How often the end of a run waits for a busy catalog (each wait the catalog's busy timeout).
@@ -191,8 +191,8 @@ struct Trainer::State {
   NamedParameters parameters;
   std::unique_ptr<torch::optim::AdamW> optimizer;
   std::unique_ptr<TrainingObjective> objective;
-  std::unique_ptr<data::Catalog> catalog;  // rank 0: the training log's catalog
-  std::unique_ptr<data::TrainingLog> log;
+  std::unique_ptr<catalog::Catalog> catalog;  // rank 0: the training log's catalog
+  std::unique_ptr<catalog::TrainingLog> log;
   std::int64_t training_run = 0;
   int step = 0;  // updates done
   nlohmann::json modules;  // where each module's weights came from (module_provenance.h)
@@ -203,7 +203,7 @@ struct Trainer::State {
   std::optional<ValidationRecord> validation;  // the last one
   double last_loss = 0, samples_per_s = 0;
   mutable std::mutex problems_mutex;
-  mutable std::vector<data::RunProblem> failed_examples;  // guarded by problems_mutex
+  mutable std::vector<catalog::RunProblem> failed_examples;  // guarded by problems_mutex
   std::size_t reported_problems = 0;
 
   bool writes() const { return options.averager->rank() == 0; }
@@ -216,9 +216,9 @@ struct Trainer::State {
     fs::create_directories(out_dir);
     const fs::path path = out_dir / ".lock";
     lock_fd = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-    if (lock_fd < 0) throw data::FileError(path, "cannot create the run's lock file");
+    if (lock_fd < 0) throw core::FileError(path, "cannot create the run's lock file");
     if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
-      throw data::UsageError("another rose-train run is training into " + out_dir.string() +
+      throw core::UsageError("another rose-train run is training into " + out_dir.string() +
                              "; wait for it or give another --out");
   }
   std::size_t skipped_examples() const {
@@ -244,14 +244,14 @@ struct Trainer::State {
                        static_cast<std::size_t>(options.averager->rank()));
     const std::size_t epoch = sampler->epoch_of(static_cast<std::size_t>(batch_step));
     std::vector<std::optional<TrainingExample>> loaded(indices.size());
-    std::vector<std::optional<data::RunProblem>> problems(indices.size());
+    std::vector<std::optional<catalog::RunProblem>> problems(indices.size());
     tbb::task_arena arena(recipe.loader_threads);
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, indices.size(), [&](std::size_t i) {
         try {
           loaded[i] = load_example(indices[i], epoch);
-        } catch (const data::FileError& error) {
-          problems[i] = data::RunProblem{error.path().string(), error.problem()};
+        } catch (const core::FileError& error) {
+          problems[i] = catalog::RunProblem{error.path().string(), error.problem()};
         }
       });
     });
@@ -265,21 +265,21 @@ struct Trainer::State {
       }
     }
     if (examples.empty())
-      throw data::FileError(problems.front()->path,
+      throw core::FileError(problems.front()->path,
                             problems.front()->problem + " (every sample of a batch failed)");
     return collate(examples);
   }
 
   // Records and reports the samples that failed since the last call.
   void flush_problems() {
-    std::vector<data::RunProblem> fresh;
+    std::vector<catalog::RunProblem> fresh;
     {
       std::lock_guard lock(problems_mutex);
       fresh.assign(failed_examples.begin() + static_cast<std::ptrdiff_t>(reported_problems),
                    failed_examples.end());
       reported_problems = failed_examples.size();
     }
-    for (const data::RunProblem& problem : fresh) {
+    for (const catalog::RunProblem& problem : fresh) {
       if (options.log && !options.quiet)
         *options.log << "\nskipped " << problem.path << ": " << problem.problem << '\n';
       if (catalog && options.run_id > 0)
@@ -337,7 +337,7 @@ struct Trainer::State {
 
   void write_status(const TrainingStatus& value) const {
     if (writes())
-      data::write_file_atomically(out_dir / "status.json", to_json(value).dump(2) + "\n");
+      core::write_file_atomically(out_dir / "status.json", to_json(value).dump(2) + "\n");
   }
 
   // Returns the weights hash of the checkpoint written (empty when this process writes none).
@@ -370,7 +370,7 @@ struct Trainer::State {
     if (!ec) fs::rename(temporary, last, ec);
     if (ec) {
       fs::remove(temporary, ignored);
-      throw data::FileError(last, "cannot make it the newest checkpoint " + file.string() + ": " +
+      throw core::FileError(last, "cannot make it the newest checkpoint " + file.string() + ": " +
                                       ec.message());
     }
     return model::weights_hash(checkpoint.weights);
@@ -399,13 +399,13 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
       (r.step == TrainingStep::kSelf && r.loss.consistency_ground_truth_mask);
   for (const fs::path& path : r.data.catalogs) {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw data::FileError(path, "no such catalog");
-    data::Catalog catalog(path);
+    if (!fs::is_regular_file(path, ec)) throw core::FileError(path, "no such catalog");
+    catalog::Catalog catalog(path);
     s.offsets.push_back(s.size());
     s.sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
     const cv::Size smallest = s.sets.back()->smallest_size();
     if (smallest.width < r.data.crop_width || smallest.height < r.data.crop_height)
-      throw data::FileError(path, "its smallest training images are " +
+      throw core::FileError(path, "its smallest training images are " +
                                       std::to_string(smallest.width) + " wide and " +
                                       std::to_string(smallest.height) + " high, smaller than the crop " +
                                       std::to_string(r.data.crop_width) + "x" +
@@ -417,14 +417,14 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
         static_cast<std::size_t>(r.schedule.batch_size),
         static_cast<std::size_t>(s.options.averager->world_size()));
   } catch (const std::invalid_argument& error) {
-    throw data::FileError(r.data.catalogs.front(), error.what());
+    throw core::FileError(r.data.catalogs.front(), error.what());
   }
 
   // One writer per folder: a second run into it would interleave checkpoints.
   if (s.writes()) s.hold_folder_lock();
 
   if (s.writes()) {
-    const std::size_t stale = data::remove_stale_temporaries(s.out_dir);
+    const std::size_t stale = core::remove_stale_temporaries(s.out_dir);
     if (stale > 0 && s.options.log)
       *s.options.log << "removed " << stale << " temporary file" << (stale == 1 ? "" : "s")
                      << " of killed writes in " << s.out_dir.string() << "\n";
@@ -437,7 +437,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     const json before = training_identity(resumed->training.value("recipe", json::object()));
     const json now = training_identity(r.to_json());
     if (before != now)
-      throw data::UsageError(s.out_dir.string() + " holds a run of another recipe (" +
+      throw core::UsageError(s.out_dir.string() + " holds a run of another recipe (" +
                              differing_key(before, now) +
                              " differs); give another --out or remove the folder");
   }
@@ -462,7 +462,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr);
   if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
       teacher->config != model::to_json(config))
-    throw data::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
+    throw core::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
                                               differing_key(teacher->config, model::to_json(config)) +
                                               ")");
   if (resumed) {
@@ -472,7 +472,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
                               ? model::to_json(model::rose_config_from_json(resumed->config))
                               : json{{"network", resumed->network}};
     if (recorded != model::to_json(config))
-      throw data::MismatchError(last, "its network differs from the recipe's (" +
+      throw core::MismatchError(last, "its network differs from the recipe's (" +
                                           differing_key(recorded, model::to_json(config)) +
                                           "); give another --out or remove the folder");
   }
@@ -484,10 +484,10 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   try {
     check_module_names(*s.network, r.schedule.batch_statistics, "batch_statistics");
   } catch (const std::invalid_argument& error) {
-    throw data::FileError(r.manifest, error.what());
+    throw core::FileError(r.manifest, error.what());
   }
   if (r.schedule.afem_warmup_steps > 0 && !config.enhancement)
-    throw data::FileError(r.manifest, "afem_warmup_steps: the network has no AFEM (enhancement: false)");
+    throw core::FileError(r.manifest, "afem_warmup_steps: the network has no AFEM (enhancement: false)");
   if (resumed) {
     model::load_state_dict(*s.network, resumed->weights, last.string());
     s.modules = model::loaded_provenance(
@@ -552,9 +552,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
 
   if (s.writes()) {
     fs::create_directories(s.out_dir);
-    s.catalog = std::make_unique<data::Catalog>(r.data.catalogs.front());
+    s.catalog = std::make_unique<catalog::Catalog>(r.data.catalogs.front());
     s.catalog->require_writable();
-    s.log = std::make_unique<data::TrainingLog>(*s.catalog);
+    s.log = std::make_unique<catalog::TrainingLog>(*s.catalog);
     s.training_run = s.log->open_run(s.out_dir, r.name, training_step_name(r.step), r.to_json(),
                                      s.options.run_id);
     s.log->record_samples(s.training_run, s.drawn);
@@ -569,14 +569,14 @@ TrainingStatus Trainer::run() {
   State& s = *state_;
   const TrainingRecipe& r = s.recipe;
   const int total = r.schedule.steps;
-  std::unique_ptr<data::Progress> progress;
+  std::unique_ptr<core::Progress> progress;
   if (s.options.log && s.writes())
-    progress = std::make_unique<data::Progress>(r.name + " (" + training_step_name(r.step) + ")",
+    progress = std::make_unique<core::Progress>(r.name + " (" + training_step_name(r.step) + ")",
                                                 static_cast<std::size_t>(total), *s.options.log,
                                                 s.options.quiet,
                                                 static_cast<std::size_t>(std::min(s.step, total)));
-  std::vector<data::LoggedStep> pending;
-  std::vector<data::LoggedCheckpoint> pending_checkpoints;
+  std::vector<catalog::LoggedStep> pending;
+  std::vector<catalog::LoggedCheckpoint> pending_checkpoints;
   // Another writer may hold the catalog past its busy timeout (a long synthesis transaction): the
   // steps stay pending and the run goes on; the last flush waits a bounded while for it.
   bool told_busy = false;
@@ -593,7 +593,7 @@ TrainingStatus Trainer::run() {
         told_busy = true;
         if (!last) return;
         if (attempt == kLastFlushAttempts)
-          throw data::FileError(s.catalog->path(),
+          throw core::FileError(s.catalog->path(),
                                 "busy for " + std::to_string(kLastFlushAttempts) +
                                     " waits: the last " + std::to_string(pending.size()) +
                                     " steps are not in its training log (the checkpoint and "
@@ -657,7 +657,7 @@ TrainingStatus Trainer::run() {
                          "is kept; a lower lr or clip may help)"));
     s.samples_per_s =
         seconds > 0 ? static_cast<double>(batch.size() * s.options.averager->world_size()) / seconds : 0;
-    data::LoggedStep logged{s.step, s.last_loss, lr, s.samples_per_s, loss.skipped, loss.terms};
+    catalog::LoggedStep logged{s.step, s.last_loss, lr, s.samples_per_s, loss.skipped, loss.terms};
     pending.push_back(logged);
     if (progress) {
       progress->set_note(format_terms(loss) + (loss.skipped ? " (skipped)" : ""));
@@ -669,10 +669,10 @@ TrainingStatus Trainer::run() {
         s.options.validate && s.writes()) {
       s.network->eval();
       const bool enhance = !model::has_initial_weights(s.modules, "enhance_block");
-      const std::vector<data::ValidationScore> scores = s.options.validate(s.network.ptr(), enhance);
+      const std::vector<catalog::ValidationScore> scores = s.options.validate(s.network.ptr(), enhance);
       ValidationRecord record;
       record.step = s.step;
-      for (const data::ValidationScore& score : scores)
+      for (const catalog::ValidationScore& score : scores)
         record.splits[score.label] = SplitScore{static_cast<int>(score.pairs), score.epe, score.bad_3};
       record.modules_run = model::modules_run(*s.network, enhance);
       s.validation = std::move(record);
@@ -692,7 +692,7 @@ TrainingStatus Trainer::run() {
       try {
         const std::string weights = s.save(s.status("running", eta()));
         if (!weights.empty()) pending_checkpoints.push_back({s.step, weights});
-      } catch (const data::FileError& error) {
+      } catch (const core::FileError& error) {
         stop(error);
       }
     }

@@ -9,10 +9,10 @@
 #include <type_traits>
 
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
-#include "rose/data/path_safety.h"
-#include "rose/data/setting_text.h"
-#include "rose/data/settings_reader.h"
+#include "rose/core/error.h"
+#include "rose/catalog/path_safety.h"
+#include "rose/core/setting_text.h"
+#include "rose/core/settings_reader.h"
 #include "rose/data/yaml_file.h"
 #include "rose/model/rose_config.h"
 
@@ -42,8 +42,8 @@ std::string training_step_name(TrainingStep step) {
 namespace {
 
 // One map of the recipe (the top level, augment, loss), read by the toolkit's settings reader;
-// every problem names the manifest and the key (data::file_settings_reader).
-using Section = data::SettingsReader;
+// every problem names the manifest and the key (core::file_settings_reader).
+using Section = core::SettingsReader;
 
 // [low, high] within [least, most].
 Range read_range(Section& from, const std::string& key, Range fallback, double least,
@@ -63,8 +63,8 @@ Range read_range(Section& from, const std::string& key, Range fallback, double l
 }
 
 void apply_override(const fs::path& manifest, json& tree, const std::string& assignment) {
-  const auto split = data::split_assignment(assignment);
-  if (!split) throw data::UsageError("--set expects key=value, not '" + assignment + "'");
+  const auto split = core::split_assignment(assignment);
+  if (!split) throw core::UsageError("--set expects key=value, not '" + assignment + "'");
   const auto& [path, value] = *split;
   json* node = &tree;
   std::stringstream parts(path);
@@ -74,7 +74,7 @@ void apply_override(const fs::path& manifest, json& tree, const std::string& ass
     json& child = (*node)[keys[i]];
     if (child.is_null()) child = json::object();
     if (!child.is_object())
-      throw data::FileError(manifest, "--set " + path + ": " + keys[i] + " is not a section");
+      throw core::FileError(manifest, "--set " + path + ": " + keys[i] + " is not a section");
     node = &child;
   }
   (*node)[keys.back()] = value;
@@ -87,7 +87,7 @@ fs::path network_file(const fs::path& manifest, const std::string& name) {
   if (!fs::is_regular_file(file, ec))
     file = data::default_manifest_folder() / "train" / "networks" / (name + ".yaml");
   if (!fs::is_regular_file(file, ec))
-    throw data::FileError(manifest, "network: no network file '" + name + "' (looked for " +
+    throw core::FileError(manifest, "network: no network file '" + name + "' (looked for " +
                                         file.string() + ")");
   return file;
 }
@@ -222,9 +222,9 @@ RecipeField recipe_name() {
           [](Section& from, TrainingRecipe& recipe) {
             recipe.name = from.text("name", recipe.manifest.stem().string());
             try {
-              data::require_path_component(recipe.name, "name");  // runs/<name> by default
-            } catch (const data::UsageError& error) {
-              throw data::FileError(recipe.manifest, error.what());
+              catalog::require_path_component(recipe.name, "name");  // runs/<name> by default
+            } catch (const core::UsageError& error) {
+              throw core::FileError(recipe.manifest, error.what());
             }
           },
           [](const TrainingRecipe& recipe) { return json(recipe.name); }};
@@ -289,7 +289,7 @@ RecipeField network() {
             if (network.is_string()) {
               source = network_file(recipe.manifest, network.get<std::string>());
               network = data::yaml_as_text_tree(source, data::load_yaml_file(source), "");
-              if (!network.is_object()) throw data::FileError(source, "must be a map of RoSe options");
+              if (!network.is_object()) throw core::FileError(source, "must be a map of RoSe options");
             }
             if (network.is_null() || (network.is_object() && network.empty())) return;
             if (!network.is_object())
@@ -298,7 +298,7 @@ RecipeField network() {
             try {
               recipe.network = model::rose_config_from_json(network);
             } catch (const std::invalid_argument& error) {
-              throw data::FileError(source, std::string("network: ") + error.what());
+              throw core::FileError(source, std::string("network: ") + error.what());
             }
           },
           [](const TrainingRecipe& recipe) {
@@ -441,20 +441,20 @@ const std::vector<RecipeField>& recipe_fields() {
 void require_what_the_step_needs(const TrainingRecipe& recipe) {
   const fs::path& manifest = recipe.manifest;
   if (recipe.data.catalogs.empty())
-    throw data::FileError(manifest, "catalog: no catalog to train on (give --set catalog=PATH)");
+    throw core::FileError(manifest, "catalog: no catalog to train on (give --set catalog=PATH)");
   const bool adverse = recipe.step != TrainingStep::kPretrain;
   if (adverse && recipe.data.weathers.empty())
-    throw data::FileError(manifest, "weathers: the " + training_step_name(recipe.step) +
+    throw core::FileError(manifest, "weathers: the " + training_step_name(recipe.step) +
                                         " step needs adverse weathers to draw from");
   if (!adverse && !recipe.data.weathers.empty())
-    throw data::FileError(manifest, "weathers: the pretrain step trains on clear pairs only");
+    throw core::FileError(manifest, "weathers: the pretrain step trains on clear pairs only");
   if (recipe.step == TrainingStep::kDistill && !recipe.teacher)
-    throw data::FileError(manifest, "teacher: the distill step needs the step-1 checkpoint "
+    throw core::FileError(manifest, "teacher: the distill step needs the step-1 checkpoint "
                                     "(give --set teacher=CKPT)");
   if (recipe.step != TrainingStep::kSelf && recipe.schedule.afem_warmup_steps > 0)
-    throw data::FileError(manifest, "afem_warmup_steps: only step 1 (step: self) warms AFEM up");
+    throw core::FileError(manifest, "afem_warmup_steps: only step 1 (step: self) warms AFEM up");
   if (recipe.step != TrainingStep::kDistill && recipe.teacher)
-    throw data::FileError(manifest, "teacher: only the distill step has a teacher");
+    throw core::FileError(manifest, "teacher: only the distill step has a teacher");
 }
 
 // `recorded` with every key it lacks taken from `defaults`, at every level: a key added since a
@@ -476,11 +476,11 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
 
   TrainingRecipe recipe;
   recipe.manifest = manifest;
-  Section top = data::file_settings_reader(manifest, tree, "");
+  Section top = core::file_settings_reader(manifest, tree, "");
   for (const RecipeField& field : recipe_fields())
     if (!*field.section && field.read) field.read(top, recipe);
   for (const char* name : {"augment", "loss"}) {
-    Section section = data::file_settings_reader(manifest, top.raw(name), name);
+    Section section = core::file_settings_reader(manifest, top.raw(name), name);
     for (const RecipeField& field : recipe_fields())
       if (std::string(field.section) == name && field.read) field.read(section, recipe);
     section.refuse_unread_keys();

@@ -8,9 +8,9 @@
 #include <set>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
-#include "rose/data/indexed_sample.h"
+#include "rose/catalog/indexed_sample.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/train/epoch_sampler.h"
 
@@ -68,49 +68,49 @@ TrainingBatch collate(const std::vector<TrainingExample>& examples) {
   return batch;
 }
 
-TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& selection)
+TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& selection)
     : catalog_path_(catalog.path()),
       needs_ground_truth_(selection.needs_ground_truth),
       has_weathers_(!selection.weathers.empty()) {
-  std::vector<data::CatalogSample> rows =
+  std::vector<catalog::CatalogSample> rows =
       catalog.samples({selection.dataset, selection.split, std::string("clear"), selection.sequences});
   const std::set<std::string> wanted(selection.weathers.begin(), selection.weathers.end());
   // The entries of `weathers` a rendition answers: its weather ("night": all of that weather's
   // renditions) and its split label ("syn-night-turbo": one network's); both may be asked for.
-  const auto asked_as = [&](const data::RenditionRecord& record) {
+  const auto asked_as = [&](const catalog::RenditionRecord& record) {
     std::vector<std::string> entries;
     for (const std::string& name : {record.weather, record.split_label})
       if (wanted.count(name)) entries.push_back(name);
     return entries;
   };
-  std::map<std::int64_t, std::vector<data::RenditionRecord>> renditions;
+  std::map<std::int64_t, std::vector<catalog::RenditionRecord>> renditions;
   if (has_weathers_)
-    for (data::RenditionRecord& record : data::RenditionStore(catalog).all())
-      if (record.status == data::RenditionStatus::kDone && !asked_as(record).empty())
+    for (catalog::RenditionRecord& record : catalog::RenditionStore(catalog).all())
+      if (record.status == catalog::RenditionStatus::kDone && !asked_as(record).empty())
         renditions[record.sample_id].push_back(std::move(record));
 
   for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;
   std::size_t without_truth = 0;
   const std::vector<std::string>& excluded = selection.exclude_sequences;
   rows.erase(std::remove_if(rows.begin(), rows.end(),
-                            [&](const data::CatalogSample& row) {
+                            [&](const catalog::CatalogSample& row) {
                               return std::find(excluded.begin(), excluded.end(),
                                                row.sample.sequence) != excluded.end();
                             }),
              rows.end());
-  for (data::CatalogSample& row : rows) {
+  for (catalog::CatalogSample& row : rows) {
     if (selection.needs_ground_truth && !row.sample.files.disparity) {
       ++without_truth;
       continue;
     }
     Entry entry{std::move(row), {}};
     if (has_weathers_) {
-      for (data::RenditionRecord& record : renditions[entry.row.sample.id])
-        if (data::made_from_current_files(record.sample_fingerprint, entry.row))
+      for (catalog::RenditionRecord& record : renditions[entry.row.sample.id])
+        if (catalog::made_from_current_files(record.sample_fingerprint, entry.row))
           entry.renditions.push_back(std::move(record));
       if (entry.renditions.empty()) continue;  // no adverse copy of this sample yet
       std::set<std::string> answered;
-      for (const data::RenditionRecord& record : entry.renditions)
+      for (const catalog::RenditionRecord& record : entry.renditions)
         for (const std::string& name : asked_as(record)) answered.insert(name);
       for (const std::string& name : answered) ++per_weather_[name];
     }
@@ -130,17 +130,17 @@ TrainingSet::TrainingSet(data::Catalog& catalog, const TrainingSelection& select
            : " outside the " + std::to_string(selection.exclude_sequences.size()) +
                  " sequences excluded");
   if (rows.empty())
-    throw data::FileError(catalog_path_, "no clear samples to train on in" +
+    throw core::FileError(catalog_path_, "no clear samples to train on in" +
                                              (where.empty() ? std::string(" the catalog") : where));
   std::vector<std::string> missing;
   for (const auto& [weather, count] : per_weather_)
     if (count == 0) missing.push_back(weather);
   if (!missing.empty())
-    throw data::FileError(catalog_path_,
+    throw core::FileError(catalog_path_,
                           "no finished renditions of " + join(missing) + " for the selected samples" +
                               where + "; run rose-synth run for them first (rose-synth status lists what there is)");
   if (entries_.empty())
-    throw data::FileError(catalog_path_,
+    throw core::FileError(catalog_path_,
                           without_truth > 0 ? "none of the selected samples has ground truth, which "
                                               "this training step needs"
                                             : "no sample has renditions of the requested weathers");
@@ -151,7 +151,7 @@ TrainingSet::~TrainingSet() = default;
 std::size_t TrainingSet::ground_truth_depth_renditions() const {
   std::size_t count = 0;
   for (const Entry& entry : entries_)
-    for (const data::RenditionRecord& record : entry.renditions)
+    for (const catalog::RenditionRecord& record : entry.renditions)
       if (record.depth_source == "gt" && record.translator != "torchscript") ++count;
   return count;
 }
@@ -167,7 +167,7 @@ std::set<std::uint64_t> TrainingSet::frame_identities() const {
   for (const Entry& entry : entries_) {
     try {
       identities.insert(data::frame_identity(entry.row.root, entry.row.sample));
-    } catch (const data::FileError&) {
+    } catch (const core::FileError&) {
       // Recorded as a problem when it is loaded.
     }
   }
@@ -186,7 +186,7 @@ cv::Size TrainingSet::smallest_size() const {
 const data::DatasetAdapter& TrainingSet::adapter_for(const std::string& name) const {
   auto found = adapters_.find(name);
   if (found == adapters_.end())
-    throw data::FileError(catalog_path_, "no adapter loaded for dataset " + name);
+    throw core::FileError(catalog_path_, "no adapter loaded for dataset " + name);
   return *found->second;
 }
 
@@ -197,16 +197,16 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
   std::mt19937_64 generator(mix_seed(mix_seed(seed, epoch), data::sample_identity(sample)));
 
   const data::DatasetAdapter& adapter = adapter_for(sample.dataset);
-  const data::StereoFrame frame = data::load_indexed_sample(adapter, entry.row);
+  const data::StereoFrame frame = catalog::load_indexed_sample(adapter, entry.row);
   const fs::path left_file = entry.row.root / sample.files.left;
   const int width = options.crop_width, height = options.crop_height;
   if (frame.left.cols < width || frame.left.rows < height)
-    throw data::FileError(left_file, "the image is " + std::to_string(frame.left.cols) + "x" +
+    throw core::FileError(left_file, "the image is " + std::to_string(frame.left.cols) + "x" +
                                          std::to_string(frame.left.rows) +
                                          ", smaller than the training crop " +
                                          std::to_string(width) + "x" + std::to_string(height));
   if (needs_ground_truth_ && frame.disparity.empty())
-    throw data::FileError(left_file, "the sample has no ground truth disparity");
+    throw core::FileError(left_file, "the sample has no ground truth disparity");
 
   // Draws in a fixed order: crop, weather, flip, then the augmentations.
   const cv::Rect crop(std::uniform_int_distribution<int>(0, frame.left.cols - width)(generator),
@@ -218,7 +218,7 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
   if (has_weathers_) {
     const bool use_clear = std::bernoulli_distribution(
         std::clamp(options.clear_as_adverse_probability, 0.0, 1.0))(generator);
-    const data::RenditionRecord& rendition = entry.renditions[std::uniform_int_distribution<std::size_t>(
+    const catalog::RenditionRecord& rendition = entry.renditions[std::uniform_int_distribution<std::size_t>(
         0, entry.renditions.size() - 1)(generator)];
     if (use_clear) {
       adverse_left = clear_left.clone();
@@ -230,7 +230,7 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
       for (const auto& [image, path] : {std::pair{&left, rendition.left_path},
                                         std::pair{&right, rendition.right_path}})
         if (image->size() != frame.left.size())
-          throw data::FileError(root / path, "the rendition is not the size of its sample (" +
+          throw core::FileError(root / path, "the rendition is not the size of its sample (" +
                                                  std::to_string(frame.left.cols) + "x" +
                                                  std::to_string(frame.left.rows) + ")");
       adverse_left = to_unit_float(left(crop));

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <type_traits>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::train {
 
@@ -60,7 +60,7 @@ class StatusFields {
     }
   }
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw data::FileError(source_, key.empty() ? problem : "its " + key + " " + problem);
+    throw core::FileError(source_, key.empty() ? problem : "its " + key + " " + problem);
   }
 
  private:
@@ -144,13 +144,13 @@ TrainingStatus read_training_status(const fs::path& out_dir) {
   const fs::path path = out_dir / "status.json";
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
-    throw data::FileError(out_dir, "no training run here (no status.json)");
+    throw core::FileError(out_dir, "no training run here (no status.json)");
   std::ifstream stream(path);
   json document;
   try {
     document = json::parse(stream);
   } catch (const json::exception& error) {
-    throw data::FileError(path, std::string("unreadable status: ") + error.what());
+    throw core::FileError(path, std::string("unreadable status: ") + error.what());
   }
   return training_status_from_json(document, path);
 }

@@ -4,7 +4,7 @@
 #include <map>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/metrics.h"
 #include "rose/eval/rose_network_predictor.h"
@@ -13,7 +13,7 @@ namespace rose::train {
 
 struct Validation::State {
   ValidationOptions options;
-  std::unique_ptr<data::Catalog> catalog;
+  std::unique_ptr<catalog::Catalog> catalog;
   std::deque<eval::BenchmarkInputs> inputs;  // one per split; chosen points into them
   std::vector<const eval::BenchmarkInput*> chosen;
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
@@ -22,7 +22,7 @@ struct Validation::State {
 Validation::Validation(const ValidationOptions& options) : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.options = options;
-  s.catalog = std::make_unique<data::Catalog>(options.catalog);
+  s.catalog = std::make_unique<catalog::Catalog>(options.catalog);
   std::vector<std::optional<std::string>> splits(options.splits.begin(), options.splits.end());
   if (splits.empty()) splits.push_back(std::nullopt);
   std::map<std::string, std::size_t> per_label;
@@ -43,7 +43,7 @@ Validation::Validation(const ValidationOptions& options) : state_(std::make_uniq
     }
   }
   if (s.chosen.empty())
-    throw data::FileError(options.catalog,
+    throw core::FileError(options.catalog,
                           "no pair with ground truth in the validation splits " + names);
 }
 
@@ -51,7 +51,7 @@ Validation::~Validation() = default;
 
 std::size_t Validation::pairs() const { return state_->chosen.size(); }
 
-std::vector<data::ValidationScore> Validation::score(
+std::vector<catalog::ValidationScore> Validation::score(
     std::shared_ptr<model::RoseNetworkImpl> network, bool enhance) const {
   const State& s = *state_;
   const auto predictor =
@@ -67,10 +67,10 @@ std::vector<data::ValidationScore> Validation::score(
     const auto& counts = score.at(eval::Scope::kFilled, eval::Region::kAll);
     per_label[input->label].push_back(counts ? *counts : eval::ErrorCounts{});
   }
-  std::vector<data::ValidationScore> scores;
+  std::vector<catalog::ValidationScore> scores;
   for (const auto& [label, images] : per_label) {
     const eval::Metrics metrics = eval::aggregate(images, eval::Aggregation::kImageMean);
-    data::ValidationScore score;
+    catalog::ValidationScore score;
     score.label = label;
     score.pairs = images.size();
     if (metrics.valid > 0) {

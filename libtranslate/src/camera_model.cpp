@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "rose/data/image_io.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/translate/photometry.h"
 
 namespace rose::translate {
@@ -49,7 +49,7 @@ class NormalStream {
   }
 
  private:
-  data::SplitMix64 random_;
+  core::SplitMix64 random_;
   const std::array<float, 1 << kNormalBits>& table_ = normal_quantiles();
   std::uint64_t bits_ = 0;
   int left_ = 0;
@@ -180,7 +180,7 @@ Exposure choose_exposure(const CameraModel& camera, double mean_luminance, doubl
 
 cv::Mat photograph(cv::Mat3f image, const cv::Mat1f& disparity, const CameraView& view,
                    const data::Calibration& rig, const CameraModel& camera, std::uint64_t seed) {
-  data::SplitMix64 random(seed);
+  core::SplitMix64 random(seed);
   const double mismatch = std::max(0.1, 1.0 + camera.gain_mismatch * random.normal());
   vignette(image, view, camera.vignetting);
   const Exposure exposure = choose_exposure(camera, mean_luminance(image), mismatch);
@@ -225,9 +225,9 @@ TranslatedPair photograph_pair(const StereoScene& scene, const StereoLight& ligh
   for (int view = 0; view < 2; ++view) {
     // The clone is the sensor's copy: `light` stays the scene's.
     cv::Mat3f optics = lights[view]->clone();
-    if (lens) lens(optics, view, data::mix_seed(seed, 100 + view));
+    if (lens) lens(optics, view, core::mix_seed(seed, 100 + view));
     *outputs[view] = photograph(std::move(optics), *disparities[view], views[view], rig, camera,
-                                data::mix_seed(seed, 200 + view));
+                                core::mix_seed(seed, 200 + view));
   }
   return pair;
 }

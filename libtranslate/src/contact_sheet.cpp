@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/image_io.h"
-#include "rose/data/rendition_store.h"
+#include "rose/catalog/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
@@ -43,19 +43,19 @@ void draw(cv::Mat& sheet, const cv::Rect& target, const fs::path& path,
 
 }  // namespace
 
-cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
+cv::Mat make_contact_sheet(catalog::Catalog& catalog, int samples, int cell_width,
                            std::vector<std::string>* problems) {
   std::vector<std::string> ignored;
   std::vector<std::string>& unreadable = problems ? *problems : ignored;
   // One column per output folder: a weather at one severity, or one network's weather.
-  std::map<std::int64_t, std::map<std::string, data::RenditionRecord>> by_sample;
+  std::map<std::int64_t, std::map<std::string, catalog::RenditionRecord>> by_sample;
   std::set<std::string> weathers;
-  for (data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
+  for (catalog::RenditionRecord& r : catalog::RenditionStore(catalog).all()) {
     const std::string column = r.folder.empty() ? r.weather : r.folder;
     weathers.insert(column);
     by_sample[r.sample_id][column] = std::move(r);
   }
-  std::vector<data::CatalogSample> rows;
+  std::vector<catalog::CatalogSample> rows;
   for (auto& row : catalog.samples())
     if (by_sample.count(row.sample.id) && static_cast<int>(rows.size()) < samples)
       rows.push_back(std::move(row));
@@ -71,7 +71,7 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
   for (const std::string& weather : weathers) label(sheet, weather, {++column * cell.width, 0});
 
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const data::CatalogSample& row = rows[i];
+    const catalog::CatalogSample& row = rows[i];
     const int top = kLabelHeight + static_cast<int>(i) * (cell.height + kLabelHeight);
     label(sheet, row.sample.dataset + " " + row.sample.split + " " + row.sample.frame, {0, top});
     draw(sheet, cv::Rect(0, top + kLabelHeight, cell.width, cell.height),
@@ -81,11 +81,11 @@ cv::Mat make_contact_sheet(data::Catalog& catalog, int samples, int cell_width,
       const cv::Rect target(++column * cell.width, top + kLabelHeight, cell.width, cell.height);
       const auto& renditions = by_sample[row.sample.id];
       const auto found = renditions.find(weather);
-      if (found == renditions.end() || found->second.status == data::RenditionStatus::kFailed) {
+      if (found == renditions.end() || found->second.status == catalog::RenditionStatus::kFailed) {
         sheet(target).setTo(cv::Scalar(80, 80, 80));
         continue;
       }
-      const data::RenditionRecord& r = found->second;
+      const catalog::RenditionRecord& r = found->second;
       draw(sheet, target, fs::path(r.output_root) / r.left_path, unreadable);
       if (r.consistency) {
         char score[32];

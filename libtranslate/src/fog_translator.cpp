@@ -4,8 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "rose/data/error.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/error.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/translate/camera_model.h"
 #include "rose/translate/photometry.h"
 
@@ -26,7 +26,7 @@ cv::Mat1f grey_guide(const cv::Mat& rgb8) {
 TranslatedPair FogTranslator::translate(const StereoScene& scene, const WeatherSpec& weather,
                                         std::uint64_t seed) const {
   const double visibility = weather.get("visibility_m");
-  if (visibility <= 0.0) throw data::UsageError("fog: visibility_m must be positive");
+  if (visibility <= 0.0) throw core::UsageError("fog: visibility_m must be positive");
   const double beta = 2.996 / visibility;
   const double heterogeneity = weather.get("heterogeneity");
   const double scale = weather.get("heterogeneity_scale_m");
@@ -50,8 +50,8 @@ TranslatedPair FogTranslator::translate(const StereoScene& scene, const WeatherS
           if (!std::isfinite(z)) continue;
           const double x = (u - view.cx) * z / view.fx + view.camera_x;
           const double y = (v - view.cy) * z / view.fy;
-          const double n = 0.65 * data::value_noise(x / scale, y / scale, z / scale, seed) +
-                           0.35 * data::value_noise(2.7 * x / scale, 2.7 * y / scale,
+          const double n = 0.65 * core::value_noise(x / scale, y / scale, z / scale, seed) +
+                           0.35 * core::value_noise(2.7 * x / scale, 2.7 * y / scale,
                                                     2.7 * z / scale, seed + 1);
           const auto b = static_cast<float>(beta * std::max(0.0, 1.0 + heterogeneity * (2.0 * n - 1.0)));
           for (int dv = 0; dv < 2 && v + dv < distance.rows; ++dv)

@@ -5,13 +5,13 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 
 namespace rose::translate {
 
 void add_lens_drops(cv::Mat3f& light, const LensDrops& drops, std::uint64_t seed) {
   const double area = static_cast<double>(light.cols) * light.rows / (1242.0 * 375.0);
-  data::SplitMix64 random(seed);
+  core::SplitMix64 random(seed);
   // A fractional count keeps its expectation: the remainder is the chance of one more drop.
   const double expected = drops.count * area;
   const int count = static_cast<int>(expected) + (random.uniform() < expected - std::floor(expected));

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 #include <opencv2/imgproc.hpp>
 
 #include "rose/translate/camera_model.h"
@@ -28,7 +28,7 @@ std::vector<Light> place_lamps(const WeatherSpec& w, std::uint64_t seed) {
   const double offset = w.get("lamp_offset_m");
   const double height = w.get("lamp_height_m") - w.get("camera_height_m");
   const double intensity = w.get("lamp_intensity");
-  data::SplitMix64 random(seed);
+  core::SplitMix64 random(seed);
   std::vector<Light> lamps;
   if (spacing <= 0.0 || intensity <= 0.0) return lamps;
   for (const double side : {-1.0, 1.0}) {

@@ -3,7 +3,7 @@
 #include "night_translator.h"
 #include "rain_translator.h"
 #include "snow_translator.h"
-#include "rose/data/named_registry.h"
+#include "rose/core/named_registry.h"
 #include "rose/translate/translator.h"
 
 namespace rose::translate {
@@ -15,8 +15,8 @@ std::unique_ptr<Translator> make() {
   return std::make_unique<Physics>();
 }
 
-const data::NamedRegistry<Translator>& physics_registry() {
-  static const data::NamedRegistry<Translator> translators(
+const core::NamedRegistry<Translator>& physics_registry() {
+  static const core::NamedRegistry<Translator> translators(
       "weather", {{"fog", make<FogTranslator>},
                   {"identity", make<IdentityTranslator>},
                   {"night", make<NightTranslator>},

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rose/data/error.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/error.h"
+#include "rose/core/procedural_noise.h"
 
 namespace rose::translate {
 
 std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size size,
                                        const WeatherSpec& w, std::uint64_t seed) {
   const double rate = w.get("rain_rate_mm_h");
-  if (rate <= 0.0) throw data::UsageError("rain: rain_rate_mm_h must be positive");
+  if (rate <= 0.0) throw core::UsageError("rain: rain_rate_mm_h must be positive");
   ParticleField field;
   field.per_m3 = w.get("density_coefficient") * std::pow(rate, 0.67);
   field.exposure_s = w.get("exposure_s");
@@ -19,7 +19,7 @@ std::vector<RainDrop> place_rain_drops(const data::Calibration& rig, cv::Size si
   field.near_m = w.get("near_m");
   field.far_m = w.get("far_m");
   const double lambda = 4.1 * std::pow(rate, -0.21);  // Marshall-Palmer, per mm
-  field.diameter_mm = [lambda](data::SplitMix64& random) {
+  field.diameter_mm = [lambda](core::SplitMix64& random) {
     return std::min(4.0, 0.5 - std::log(1.0 - random.uniform()) / lambda);
   };
   field.fall_speed_m_s = [](double diameter_mm) {  // Atlas et al.
@@ -40,7 +40,7 @@ std::vector<RainDrop> place_particles(const data::Calibration& rig, cv::Size siz
   const double volume = 2.0 * half_width * (top + bottom) * cube / 3.0;
   const auto count = static_cast<std::size_t>(std::min(field.per_m3 * volume, 200000.0));
 
-  data::SplitMix64 random(seed);
+  core::SplitMix64 random(seed);
   std::vector<RainDrop> drops(count);
   for (RainDrop& drop : drops) {
     // Uniform in volume: Z has a density proportional to Z^2.

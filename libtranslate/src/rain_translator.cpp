@@ -6,7 +6,7 @@
 
 #include "rose/translate/lens_drops.h"
 #include "particle_weather.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 
@@ -39,7 +39,7 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   road.ripple_scale_m = weather.get("ripple_scale_m");
   road.camera_height_m = camera_height;
   look.wet_road = road;
-  look.seed = data::mix_seed(seed, 3);
+  look.seed = core::mix_seed(seed, 3);
 
   LensDrops lens;
   lens.count = weather.get("lens_drops");

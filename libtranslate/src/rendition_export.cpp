@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/atomic_file.h"
-#include "rose/data/error.h"
-#include "rose/data/path_safety.h"
-#include "rose/data/rendition_store.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
+#include "rose/catalog/path_safety.h"
+#include "rose/catalog/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
@@ -17,7 +17,7 @@ ExportFormat export_format_from(const std::string& name) {
   if (name == "jsonl") return ExportFormat::kJsonl;
   if (name == "filelist") return ExportFormat::kFilelist;
   if (name == "rose") return ExportFormat::kRose;
-  throw data::UsageError("unknown export format '" + name + "' (jsonl, filelist, rose)");
+  throw core::UsageError("unknown export format '" + name + "' (jsonl, filelist, rose)");
 }
 
 namespace {
@@ -25,7 +25,7 @@ namespace {
 // Replaces `link` by a symbolic link to (or a copy of) `target`, unless `link` would resolve into
 // an indexed dataset.
 void place(const fs::path& target, const fs::path& link, bool copy,
-           const data::ProtectedRoots& inputs) {
+           const catalog::ProtectedRoots& inputs) {
   inputs.check_writable(link);
   fs::create_directories(link.parent_path());
   std::error_code ec;
@@ -48,21 +48,21 @@ std::string filelist_field(const std::string& path) {
 
 }  // namespace
 
-std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
+std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
                               const fs::path& destination, bool copy_files) {
-  std::map<std::int64_t, data::CatalogSample> samples;
+  std::map<std::int64_t, catalog::CatalogSample> samples;
   for (auto& row : catalog.samples()) samples.emplace(row.sample.id, std::move(row));
-  const data::ProtectedRoots inputs = data::ProtectedRoots::of_catalog(catalog);
+  const catalog::ProtectedRoots inputs = catalog::ProtectedRoots::of_catalog(catalog);
   if (format == ExportFormat::kRose) inputs.check_disjoint(destination, "--out");
   else inputs.check_writable(destination);
   std::ostringstream text;
   std::size_t exported = 0;
-  for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
-    if (r.status != data::RenditionStatus::kDone) continue;
+  for (const catalog::RenditionRecord& r : catalog::RenditionStore(catalog).all()) {
+    if (r.status != catalog::RenditionStatus::kDone) continue;
     const auto found = samples.find(r.sample_id);
     if (found == samples.end()) continue;
-    const data::CatalogSample& row = found->second;
-    if (!data::made_from_current_files(r.sample_fingerprint, row)) continue;  // the files changed since
+    const catalog::CatalogSample& row = found->second;
+    if (!catalog::made_from_current_files(r.sample_fingerprint, row)) continue;  // the files changed since
     const fs::path left = fs::path(r.output_root) / r.left_path;
     const fs::path right = fs::path(r.output_root) / r.right_path;
     const auto& disparity = row.sample.files.disparity;
@@ -91,7 +91,7 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
       case ExportFormat::kRose: {
         // The clear tree mirrors the renditions' layout: <folder>/<dataset folder>/<path>.
         const fs::path clear =
-            destination / "clear" / data::dataset_folder(row.sample.dataset, row.root);
+            destination / "clear" / catalog::dataset_folder(row.sample.dataset, row.root);
         place(clear_left, clear / row.sample.files.left, copy_files, inputs);
         place(clear_right, clear / row.sample.files.right, copy_files, inputs);
         if (disparity) place(row.root / *disparity, clear / *disparity, copy_files, inputs);
@@ -102,7 +102,7 @@ std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
     }
     ++exported;
   }
-  if (format != ExportFormat::kRose) data::write_file_atomically(destination, text.str());
+  if (format != ExportFormat::kRose) core::write_file_atomically(destination, text.str());
   return exported;
 }
 

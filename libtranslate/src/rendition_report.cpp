@@ -6,43 +6,43 @@
 #include <filesystem>
 #include <map>
 
-#include "rose/data/error.h"
-#include "rose/data/hashing.h"
-#include "rose/data/median.h"
-#include "rose/data/rendition_store.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
+#include "rose/core/median.h"
+#include "rose/catalog/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
 
-SynthesisStatus synthesis_status(data::Catalog& catalog) {
-  std::map<std::int64_t, data::CatalogSample> samples;
-  for (data::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear"), {}}))
+SynthesisStatus synthesis_status(catalog::Catalog& catalog) {
+  std::map<std::int64_t, catalog::CatalogSample> samples;
+  for (catalog::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear"), {}}))
     samples.emplace(row.sample.id, std::move(row));
   SynthesisStatus status;
   status.samples = static_cast<std::int64_t>(samples.size());
   std::map<std::string, std::vector<double>> scores;  // per folder, of its done renditions
-  for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
+  for (const catalog::RenditionRecord& r : catalog::RenditionStore(catalog).all()) {
     const auto sample = samples.find(r.sample_id);
     if (sample == samples.end()) continue;  // a rendition of a sample of another source weather
     const std::string folder = r.folder.empty() ? r.weather : r.folder;
     FolderStatus& counts = status.folders[folder];
     counts.weather = r.weather;
     counts.severity = r.severity;
-    if (r.status != data::RenditionStatus::kFailed) counts.translator = r.translator;
-    if (r.status == data::RenditionStatus::kFailed) {
+    if (r.status != catalog::RenditionStatus::kFailed) counts.translator = r.translator;
+    if (r.status == catalog::RenditionStatus::kFailed) {
       ++counts.failed;
-    } else if (!data::made_from_current_files(r.sample_fingerprint, sample->second)) {
+    } else if (!catalog::made_from_current_files(r.sample_fingerprint, sample->second)) {
       ++counts.stale;  // what rose-bench would not use: the sample's files changed since
-    } else if (r.status == data::RenditionStatus::kDone) {
+    } else if (r.status == catalog::RenditionStatus::kDone) {
       ++counts.done;
       if (r.consistency) scores[folder].push_back(*r.consistency);
-    } else if (r.status == data::RenditionStatus::kRejected) {
+    } else if (r.status == catalog::RenditionStatus::kRejected) {
       ++counts.rejected;
     }
   }
   for (auto& [folder, counts] : status.folders) {
     counts.pending = std::max<std::int64_t>(0, status.samples - counts.done - counts.rejected);
-    counts.consistency_median = data::median(std::move(scores[folder]));
+    counts.consistency_median = core::median(std::move(scores[folder]));
   }
   return status;
 }
@@ -64,11 +64,11 @@ nlohmann::json to_json(const SynthesisStatus& status) {
   return {{"samples", status.samples}, {"renditions", renditions}};
 }
 
-std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t* checked) {
+std::vector<VerifyProblem> verify_renditions(catalog::Catalog& catalog, std::size_t* checked) {
   std::vector<VerifyProblem> problems;
   std::size_t files = 0;
-  for (const data::RenditionRecord& r : data::RenditionStore(catalog).all()) {
-    if (r.status == data::RenditionStatus::kFailed) continue;
+  for (const catalog::RenditionRecord& r : catalog::RenditionStore(catalog).all()) {
+    if (r.status == catalog::RenditionStatus::kFailed) continue;
     for (const auto& [relative, recorded] :
          {std::pair{r.left_path, r.left_hash}, std::pair{r.right_path, r.right_hash}}) {
       const fs::path path = fs::path(r.output_root) / relative;
@@ -78,7 +78,7 @@ std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t
         problems.push_back({path.string(), "missing"});
         continue;
       }
-      const std::string now = data::hash_to_hex(data::hash_file(path));
+      const std::string now = core::hash_to_hex(core::hash_file(path));
       if (now != recorded)
         problems.push_back({path.string(), "checksum differs (recorded " + recorded + ", now " + now + ")"});
     }

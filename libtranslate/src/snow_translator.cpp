@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "particle_weather.h"
 #include "rose/translate/photometry.h"
 
@@ -13,7 +13,7 @@ namespace {
 
 ParticleField snow_field(const WeatherSpec& w) {
   const double rate = w.get("snowfall_mm_h");
-  if (rate <= 0.0) throw data::UsageError("snow: snowfall_mm_h must be positive");
+  if (rate <= 0.0) throw core::UsageError("snow: snowfall_mm_h must be positive");
   ParticleField field;
   field.per_m3 = w.get("flakes_per_m3");
   field.exposure_s = w.get("exposure_s");
@@ -21,7 +21,7 @@ ParticleField snow_field(const WeatherSpec& w) {
   field.near_m = w.get("near_m");
   field.far_m = w.get("far_m");
   const double lambda = 2.55 * std::pow(rate, -0.48);  // Gunn-Marshall, per mm
-  field.diameter_mm = [lambda](data::SplitMix64& random) {
+  field.diameter_mm = [lambda](core::SplitMix64& random) {
     return std::clamp(1.0 - std::log(1.0 - random.uniform()) / lambda, 1.0, 12.0);
   };
   field.fall_speed_m_s = [](double diameter_mm) { return 0.8 * std::pow(diameter_mm, 0.16); };

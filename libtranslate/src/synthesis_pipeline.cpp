@@ -6,19 +6,19 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "rose/data/atomic_file.h"
+#include "rose/core/atomic_file.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
-#include "rose/data/hashing.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
 #include "rose/data/image_io.h"
-#include "rose/data/indexed_sample.h"
-#include "rose/data/path_safety.h"
-#include "rose/data/procedural_noise.h"
-#include "rose/data/progress.h"
-#include "rose/data/recording_pipeline.h"
+#include "rose/catalog/indexed_sample.h"
+#include "rose/catalog/path_safety.h"
+#include "rose/core/procedural_noise.h"
+#include "rose/core/progress.h"
+#include "rose/catalog/recording_pipeline.h"
 #include "rose/data/rendition_name.h"
-#include "rose/data/rendition_store.h"
+#include "rose/catalog/rendition_store.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 
@@ -27,9 +27,9 @@ namespace fs = std::filesystem;
 
 std::uint64_t rendition_seed(std::uint64_t seed, const data::StereoSample& sample,
                              const std::string& weather, int severity) {
-  std::uint64_t h = data::mix_seed(seed, data::sample_identity(sample));
-  h = data::mix_seed(h, data::hash_bytes(weather));
-  return data::mix_seed(h, static_cast<std::uint64_t>(severity));
+  std::uint64_t h = core::mix_seed(seed, data::sample_identity(sample));
+  h = core::mix_seed(h, core::hash_bytes(weather));
+  return core::mix_seed(h, static_cast<std::uint64_t>(severity));
 }
 
 std::string rendition_recipe_hash(const Translator& translator, const WeatherSpec& spec,
@@ -50,7 +50,7 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
   // sources existed stay current.
   if (translator.needs_depth() && !depth.ground_truth())
     recipe["depth"] = {{"source", depth.name}, {"version", depth.version}};
-  return data::hash_to_hex(data::hash_bytes(recipe.dump()));
+  return core::hash_to_hex(core::hash_bytes(recipe.dump()));
 }
 
 namespace {
@@ -62,7 +62,7 @@ struct WeatherJob {
 };
 
 struct WorkItem {
-  const data::CatalogSample* sample = nullptr;
+  const catalog::CatalogSample* sample = nullptr;
   const WeatherJob* job = nullptr;
   std::uint64_t seed = 0;
   std::string recipe;  // rendition_recipe_hash of this item
@@ -73,7 +73,7 @@ struct WorkItem {
 // file.
 std::string item_folder(const WorkItem& item) {
   return item.job->name.folder + "/" +
-         data::dataset_folder(item.sample->sample.dataset, item.sample->root);
+         catalog::dataset_folder(item.sample->sample.dataset, item.sample->root);
 }
 
 std::string output_name(const std::string& clear_path, const std::optional<std::string>& format) {
@@ -83,9 +83,9 @@ std::string output_name(const std::string& clear_path, const std::optional<std::
       .generic_string();
 }
 
-data::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options) {
+catalog::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& options) {
   const WeatherJob& job = *item.job;
-  data::RenditionRecord record;
+  catalog::RenditionRecord record;
   record.sample_id = item.sample->sample.id;
   record.weather = job.spec.weather;
   record.severity = job.spec.severity;
@@ -104,17 +104,17 @@ data::RenditionRecord new_record(const WorkItem& item, const SynthesisOptions& o
   return record;
 }
 
-void mark_failed(data::RenditionRecord& record, const std::string& problem) {
-  record.status = data::RenditionStatus::kFailed;
+void mark_failed(catalog::RenditionRecord& record, const std::string& problem) {
+  record.status = catalog::RenditionStatus::kFailed;
   record.left_path.clear();
   record.right_path.clear();
   record.problem = problem;
 }
 
 void require_depth(const WorkItem& item, const StereoScene& scene) {
-  const data::CatalogSample& row = *item.sample;
+  const catalog::CatalogSample& row = *item.sample;
   if (item.job->translator->needs_depth() && !scene.has_depth())
-    throw data::FileError(row.root / row.sample.files.left,
+    throw core::FileError(row.root / row.sample.files.left,
                           "the sample has no ground-truth disparity, which " +
                               item.job->translator->id() +
                               " needs as depth (--depth sgbm, or another predictor, estimates it "
@@ -124,8 +124,8 @@ void require_depth(const WorkItem& item, const StereoScene& scene) {
 // Scores a translated pair, writes it atomically and fills in its record.
 void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyReference& reference,
             const TranslatedPair& pair, const SynthesisOptions& options,
-            const data::ProtectedRoots& inputs, data::RenditionRecord& record) {
-  const data::CatalogSample& row = *item.sample;
+            const catalog::ProtectedRoots& inputs, catalog::RenditionRecord& record) {
+  const catalog::CatalogSample& row = *item.sample;
   const WeatherJob& job = *item.job;
   if (pair.left.size() != scene.left.size() || pair.right.size() != scene.right.size() ||
       pair.left.type() != CV_8UC3 || pair.right.type() != CV_8UC3)
@@ -141,26 +141,26 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
   inputs.check_writable(right);
   data::write_image(left, pair.left);
   data::write_image(right, pair.right);
-  record.left_hash = data::hash_to_hex(data::hash_file(left));
-  record.right_hash = data::hash_to_hex(data::hash_file(right));
+  record.left_hash = core::hash_to_hex(core::hash_file(left));
+  record.right_hash = core::hash_to_hex(core::hash_file(right));
   if (std::isfinite(score.score)) record.consistency = score.score;
   if (std::isfinite(score.pair_score)) record.pair_consistency = score.pair_score;
   record.left_change = score.left_change;
   record.status = options.max_inconsistency && record.consistency &&
                           *record.consistency > *options.max_inconsistency
-                      ? data::RenditionStatus::kRejected
-                      : data::RenditionStatus::kDone;
+                      ? catalog::RenditionStatus::kRejected
+                      : catalog::RenditionStatus::kDone;
 }
 
 // The depth estimate of a sample's clear pair, read from its cache file when an earlier run made
 // it from the same files with the same predictor, else estimated and cached.
-cv::Mat1f estimated_disparity(const data::CatalogSample& row, const data::StereoFrame& clear,
-                              const SynthesisOptions& options, const data::ProtectedRoots& inputs) {
+cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::StereoFrame& clear,
+                              const SynthesisOptions& options, const catalog::ProtectedRoots& inputs) {
   const std::string source =
-      data::hash_to_hex(data::hash_bytes(options.depth.name + '\0' + options.depth.version));
+      core::hash_to_hex(core::hash_bytes(options.depth.name + '\0' + options.depth.version));
   const fs::path cache = options.output_root / ".depth" / source /
-                         data::dataset_folder(row.sample.dataset, row.root) /
-                         (row.sample.files.left + "." + data::hash_to_hex(row.fingerprint) + ".pfm");
+                         catalog::dataset_folder(row.sample.dataset, row.root) /
+                         (row.sample.files.left + "." + core::hash_to_hex(row.fingerprint) + ".pfm");
   std::error_code ec;
   if (fs::is_regular_file(cache, ec)) {
     cv::Mat1f cached = data::read_disparity(cache);
@@ -186,19 +186,19 @@ struct LoadedSample {
 // All pending renditions of a few samples (one, or --batch of them): each pair is loaded,
 // densified and given its consistency reference once, whatever the number of weathers; then each
 // weather translates its pairs in one translate_batch() call.
-std::vector<data::RenditionRecord> process(
+std::vector<catalog::RenditionRecord> process(
     const std::vector<WorkItem>& items, const SynthesisOptions& options,
     const std::map<std::string, std::unique_ptr<data::DatasetAdapter>>& adapters,
-    const data::ProtectedRoots& inputs) {
-  std::vector<data::RenditionRecord> records;
+    const catalog::ProtectedRoots& inputs) {
+  std::vector<catalog::RenditionRecord> records;
   for (const WorkItem& item : items) records.push_back(new_record(item, options));
-  std::map<const data::CatalogSample*, LoadedSample> loaded;
+  std::map<const catalog::CatalogSample*, LoadedSample> loaded;
   for (const WorkItem& item : items) {
     if (loaded.count(item.sample)) continue;
     LoadedSample& sample = loaded[item.sample];
-    const data::CatalogSample& row = *item.sample;
+    const catalog::CatalogSample& row = *item.sample;
     try {
-      data::StereoFrame frame = data::load_indexed_sample(*adapters.at(row.sample.dataset), row);
+      data::StereoFrame frame = catalog::load_indexed_sample(*adapters.at(row.sample.dataset), row);
       const bool estimated = !options.depth.ground_truth() &&
                              std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
                                return other.sample == item.sample &&
@@ -258,7 +258,7 @@ std::vector<data::RenditionRecord> process(
 }
 
 std::size_t batch_samples(const std::vector<WorkItem>& unit) {
-  std::set<const data::CatalogSample*> samples;
+  std::set<const catalog::CatalogSample*> samples;
   for (const WorkItem& item : unit) samples.insert(item.sample);
   return samples.size();
 }
@@ -275,28 +275,28 @@ bool in_shard(const WorkItem& item, const SynthesisOptions& options) {
 
 }  // namespace
 
-SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& options) {
-  if (options.weathers.empty()) throw data::UsageError("no weather to synthesise");
+SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions& options) {
+  if (options.weathers.empty()) throw core::UsageError("no weather to synthesise");
   if (options.shard_count < 1 || options.shard_index < 0 ||
       options.shard_index >= options.shard_count)
-    throw data::UsageError("--shard must be i/N with 0 <= i < N");
+    throw core::UsageError("--shard must be i/N with 0 <= i < N");
   if (options.format && *options.format != "png" && *options.format != "jpg")
-    throw data::UsageError("--format must be png or jpg");
+    throw core::UsageError("--format must be png or jpg");
 
-  if (options.batch < 1) throw data::UsageError("--batch must be at least 1");
-  if (options.jobs < 0) throw data::UsageError("--jobs must be 0 (all cores) or more");
+  if (options.batch < 1) throw core::UsageError("--batch must be at least 1");
+  if (options.jobs < 0) throw core::UsageError("--jobs must be 0 (all cores) or more");
   const std::set<std::string> distinct(options.weathers.begin(), options.weathers.end());
   if (distinct.size() != options.weathers.size())
-    throw data::UsageError("a weather is listed twice in --weather");
+    throw core::UsageError("a weather is listed twice in --weather");
   for (const std::string& weather : options.weathers)
-    data::require_path_component(weather, "--weather");
+    catalog::require_path_component(weather, "--weather");
   if (options.translator_name) {
-    data::require_path_component(*options.translator_name, "the translator's name");
+    catalog::require_path_component(*options.translator_name, "the translator's name");
     if (!options.overrides.empty())
-      throw data::UsageError("--set and --params are for physics translators; a network "
+      throw core::UsageError("--set and --params are for physics translators; a network "
                              "translator has no parameters to override");
     if (options.severity != 0)
-      throw data::UsageError("--severity is for physics translators; a network translator has "
+      throw core::UsageError("--severity is for physics translators; a network translator has "
                              "no severities");
   }
 
@@ -324,20 +324,20 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   }
 
   // Outputs go beside the indexed datasets, never into one (nor through a link into one).
-  const data::ProtectedRoots inputs = data::ProtectedRoots::of_catalog(catalog);
+  const catalog::ProtectedRoots inputs = catalog::ProtectedRoots::of_catalog(catalog);
   inputs.check_outside(options.output_root, "--out");
   for (const WeatherJob& job : jobs)
     inputs.check_disjoint(options.output_root / job.name.folder, "the output folder");
 
-  const std::vector<data::CatalogSample> samples = catalog.samples(options.filter);
+  const std::vector<catalog::CatalogSample> samples = catalog.samples(options.filter);
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
   for (const auto& row : samples)
     if (!adapters.count(row.sample.dataset))
       adapters[row.sample.dataset] = data::make_dataset_adapter(row.sample.dataset);
 
-  data::RenditionStore store(catalog);
+  catalog::RenditionStore store(catalog);
   const auto recorded = store.recorded();
-  const fs::path resolved_output = data::resolved_path(options.output_root);
+  const fs::path resolved_output = catalog::resolved_path(options.output_root);
   SynthesisReport report;
   std::vector<std::vector<WorkItem>> work;  // pending renditions, grouped by sample
   std::size_t pending = 0;
@@ -353,7 +353,7 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
                                           options.max_inconsistency, options.depth);
       const auto known = recorded.find({row.sample.id, job.name.folder});
       const bool finished = known != recorded.end() &&
-                            data::is_current(known->second, row, item.recipe);
+                            catalog::is_current(known->second, row, item.recipe);
       if (finished && !options.force) {
         ++report.already_done;
         continue;
@@ -372,25 +372,25 @@ SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& op
   // Leftovers of a killed run: temporary files never renamed into place, in this run's folders
   // only (--out may hold other things, even a dataset).
   for (const WeatherJob& job : jobs)
-    data::remove_stale_temporaries(options.output_root / job.name.folder);
+    core::remove_stale_temporaries(options.output_root / job.name.folder);
   if (work.empty()) return report;
 
-  data::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,
+  core::Progress progress("synthesise", pending, options.progress ? *options.progress : std::cerr,
                           options.progress == nullptr);
-  std::vector<std::vector<data::RenditionRecord>> outcomes(work.size());
-  data::run_recording_pipeline(
-      catalog, work.size(), data::PipelineOptions{options.jobs, options.commit_every},
+  std::vector<std::vector<catalog::RenditionRecord>> outcomes(work.size());
+  catalog::run_recording_pipeline(
+      catalog, work.size(), catalog::PipelineOptions{options.jobs, options.commit_every},
       [&](std::size_t index) {
         outcomes[index] = process(work[index], options, adapters, inputs);
       },
       [&](std::size_t index) {
         for (std::size_t k = 0; k < outcomes[index].size(); ++k) {
-          const data::RenditionRecord& record = outcomes[index][k];
-          const data::CatalogSample& row = *work[index][k].sample;  // records follow the items
+          const catalog::RenditionRecord& record = outcomes[index][k];
+          const catalog::CatalogSample& row = *work[index][k].sample;  // records follow the items
           store.record(record);
-          if (record.status == data::RenditionStatus::kDone) ++report.done;
-          if (record.status == data::RenditionStatus::kRejected) ++report.rejected;
-          if (record.status == data::RenditionStatus::kFailed) {
+          if (record.status == catalog::RenditionStatus::kDone) ++report.done;
+          if (record.status == catalog::RenditionStatus::kRejected) ++report.rejected;
+          if (record.status == catalog::RenditionStatus::kFailed) {
             ++report.failed;
             const std::string path = (row.root / row.sample.files.left).string();
             report.failures.push_back({record.sample_id, record.weather, path, record.problem});

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::translate {
 
@@ -32,9 +32,9 @@ class SharedTranslator : public Translator {
 
 TranslatorFactory physics_factory(const std::string&, const TranslatorRequest& request) {
   if (request.network.stereo_fuse)
-    throw data::UsageError("--stereo-fuse is for torchscript translators (physics ones are "
+    throw core::UsageError("--stereo-fuse is for torchscript translators (physics ones are "
                            "stereo-consistent by construction)");
-  if (request.weathers.empty()) throw data::UsageError("physics: no weather to synthesise");
+  if (request.weathers.empty()) throw core::UsageError("physics: no weather to synthesise");
   for (const std::string& weather : request.weathers)
     make_physics_translator(weather);  // an unknown weather: its error, listing the known ones
   TranslatorFactory factory;
@@ -45,7 +45,7 @@ TranslatorFactory physics_factory(const std::string&, const TranslatorRequest& r
 
 TranslatorFactory torchscript_factory(const std::string& file, const TranslatorRequest& request) {
   if (request.weathers.size() > 1)
-    throw data::UsageError("a torchscript translator makes one weather; give one --weather");
+    throw core::UsageError("a torchscript translator makes one weather; give one --weather");
   LoadedTranslator loaded = load_torchscript_translator(file, request.network, request.warnings);
   TranslatorFactory factory;
   factory.weathers = request.weathers.empty() ? std::vector<std::string>{loaded.weather}
@@ -71,7 +71,7 @@ TranslatorFactory make_translator_factory(const std::string& spec,
                                                : colon != std::string::npos && !argument.empty();
   if (scheme == "physics" && well_formed) return physics_factory(argument, request);
   if (scheme == "torchscript" && well_formed) return torchscript_factory(argument, request);
-  throw data::UsageError("unknown translator '" + spec + "' (" + translator_spec_help() + ")");
+  throw core::UsageError("unknown translator '" + spec + "' (" + translator_spec_help() + ")");
 }
 
 std::string translator_spec_help() {

@@ -7,16 +7,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "rose/data/error.h"
-#include "rose/data/setting_text.h"
-#include "rose/data/settings_reader.h"
+#include "rose/core/error.h"
+#include "rose/core/setting_text.h"
+#include "rose/core/settings_reader.h"
 #include "rose/data/yaml_file.h"
 #include "rose/translate/camera_model.h"
 
 namespace rose::translate {
 
-using data::FileError;
-using data::UsageError;
+using core::FileError;
+using core::UsageError;
 
 double WeatherSpec::get(const std::string& key) const {
   const auto it = parameters.find(key);
@@ -36,7 +36,7 @@ namespace {
 // A map of key: number (a preset's parameters, a severity's, an overrides file).
 std::map<std::string, double> read_numbers(const std::filesystem::path& path,
                                            const nlohmann::json& node, const std::string& where) {
-  data::SettingsReader read = data::file_settings_reader(path, node, where);
+  core::SettingsReader read = core::file_settings_reader(path, node, where);
   std::map<std::string, double> numbers;
   for (const std::string& key : read.unread_keys()) {
     if (!read.has(key)) read.fail(key, "has no value");
@@ -75,9 +75,9 @@ std::string order_problem(const WeatherPreset& preset, const std::map<std::strin
   return "";
 }
 
-void read_schema(const std::filesystem::path& path, data::SettingsReader& root,
+void read_schema(const std::filesystem::path& path, core::SettingsReader& root,
                  WeatherPreset& preset) {
-  data::SettingsReader ranges = data::file_settings_reader(path, root.raw("ranges"), "ranges");
+  core::SettingsReader ranges = core::file_settings_reader(path, root.raw("ranges"), "ranges");
   for (const std::string& key : ranges.unread_keys()) {
     const std::vector<std::string> bounds = ranges.list(key);
     if (bounds.size() != 2) ranges.fail(key, "must be [min, max] with min <= max");
@@ -126,8 +126,8 @@ void read_schema(const std::filesystem::path& path, data::SettingsReader& root,
 }
 
 WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& document) {
-  data::SettingsReader root =
-      data::file_settings_reader(path, data::yaml_as_text_tree(path, document, ""));
+  core::SettingsReader root =
+      core::file_settings_reader(path, data::yaml_as_text_tree(path, document, ""));
   WeatherPreset preset;
   if (!root.has("weather")) root.fail("", "preset has no 'weather'");
   preset.weather = root.text("weather", "");
@@ -140,8 +140,8 @@ WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& d
       preset.shared.emplace(key, parameter.value);
       preset.ranges[key] = {parameter.min, parameter.max};
     }
-  data::SettingsReader severities =
-      data::file_settings_reader(path, root.raw("severities"), "severities");
+  core::SettingsReader severities =
+      core::file_settings_reader(path, root.raw("severities"), "severities");
   for (const std::string& level : severities.unread_keys())
     preset.severities[severities.parse_number<int>(level, level)] =
         read_numbers(path, severities.raw(level), "severities." + level);
@@ -199,9 +199,9 @@ void require_known_overrides(const std::vector<WeatherPreset>& presets,
 }
 
 std::pair<std::string, double> parse_override(const std::string& text) {
-  const auto assignment = data::split_assignment(text);
+  const auto assignment = core::split_assignment(text);
   if (!assignment) throw UsageError("'" + text + "' is not key=value");
-  const std::optional<double> number = data::whole_number<double>(assignment->second);
+  const std::optional<double> number = core::whole_number<double>(assignment->second);
   if (!number) throw UsageError("'" + text + "': the value is not a finite number");
   return {assignment->first, *number};
 }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 
 namespace rose::translate {
 
@@ -71,7 +71,7 @@ void reflect_wet_road(cv::Mat3f& light, const cv::Mat1f& disparity, const Camera
       // Ripples tilt the water: the mirrored point moves up or down by a few centimetres.
       const double ripple =
           road.ripple_m *
-          (2.0 * data::value_noise(x / road.ripple_scale_m, 0.0, z / road.ripple_scale_m, seed) - 1.0);
+          (2.0 * core::value_noise(x / road.ripple_scale_m, 0.0, z / road.ripple_scale_m, seed) - 1.0);
       const double row = std::clamp(v + view.fy * ripple / z, 0.0, light.rows - 1.0);
       const int r0 = static_cast<int>(row), r1 = std::min(r0 + 1, light.rows - 1);
       const auto t = static_cast<float>(row - r0);

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "numpy_pickle_writer.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -18,7 +18,7 @@ void expect_problem(const std::filesystem::path& path, Calibration (*reader)(con
   try {
     reader(path);
     ADD_FAILURE() << "no error for " << path;
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(error.problem().find(fragment), std::string::npos) << error.what();
   }

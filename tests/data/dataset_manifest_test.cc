@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -35,7 +35,7 @@ TEST(DatasetManifest, ErrorsNameTheFile) {
     try {
       load_dataset_manifest(folder / file);
       ADD_FAILURE() << file;
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), folder / file);
     }
   }

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "rose/data/disparity_png.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/data/npy.h"
 #include "rose/data/pfm.h"
@@ -37,7 +37,7 @@ void expect_file_error(const std::filesystem::path& path, Read read, const std::
   try {
     read(path);
     ADD_FAILURE() << "no error for " << path;
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(error.problem().find(fragment), std::string::npos) << error.what();
   }
@@ -73,7 +73,7 @@ TEST(DisparityPng, ZeroIsInvalidAndValidPixelsNeverBecomeZero) {
 TEST(DisparityPng, RejectsEightBitImages) {
   TemporaryFolder folder;
   testing::write_rgb_png(folder / "rgb.png", 4, 4);
-  EXPECT_THROW(read_disparity(folder / "rgb.png"), FileError);
+  EXPECT_THROW(read_disparity(folder / "rgb.png"), core::FileError);
 }
 
 TEST(DisparityPng, ForgedHeaderSizeFailsBeforeDecoding) {
@@ -174,11 +174,11 @@ TEST(Pfm, MalformedFilesAreReported) {
   testing::write_text(folder / "header.pfm", "Pf\nthree 2\n-1.0\n");
   testing::write_bytes(folder / "short.pfm", "Pf\n3 2\n-1.0\n" + std::string(8, '\0'));
   for (const char* name : {"magic.pfm", "header.pfm", "short.pfm"}) {
-    EXPECT_THROW(read_disparity(folder / name), FileError) << name;
+    EXPECT_THROW(read_disparity(folder / name), core::FileError) << name;
   }
   testing::write_bytes(folder / "colour.pfm",
                        hand_made_pfm("PF", 1, 1, 3, true, {1.0f, 2.0f, 3.0f}));
-  EXPECT_THROW(read_disparity(folder / "colour.pfm"), FileError);
+  EXPECT_THROW(read_disparity(folder / "colour.pfm"), core::FileError);
 }
 
 TEST(Pfm, HugeDeclaredSizeFailsBeforeAllocating) {
@@ -218,7 +218,7 @@ TEST(Pfm, DecodesBytesInMemory) {
   const cv::Mat image = decode_pfm("memory.pfm", hand_made_pfm("Pf", 3, 2, 1, false, values));
   ASSERT_EQ(image.size(), cv::Size(3, 2));
   EXPECT_EQ(image.at<float>(1, 2), 6.0f);
-  EXPECT_THROW(decode_pfm("memory.pfm", "Pf\n3 2\n-1.0\n"), FileError);
+  EXPECT_THROW(decode_pfm("memory.pfm", "Pf\n3 2\n-1.0\n"), core::FileError);
 }
 
 TEST(Npy, DisparityRoundTripIsExact) {
@@ -304,7 +304,7 @@ TEST(Npy, HugeShapeFailsBeforeAllocating) {
           "{'descr': '<f4', 'fortran_order': False, 'shape': (4294967296, 4294967296, 2), }",
           data));
   expect_file_error(folder / "overflow.npy", read, "64 bits");
-  EXPECT_THROW(read_npy_header(folder / "overflow.npy"), FileError);
+  EXPECT_THROW(read_npy_header(folder / "overflow.npy"), core::FileError);
   // Extents beyond int64 (std::stoll threw out_of_range), negative or not numbers.
   int index = 0;
   for (const char* shape : {"(99999999999999999999999, 2)", "(-1, 2)", "(2, x)", "(2,, 2)"}) {
@@ -351,7 +351,7 @@ TEST(Npy, IntegerDtypesAreConverted) {
 }
 
 TEST(DisparityIo, UnknownExtensionIsAUsageError) {
-  EXPECT_THROW(disparity_format_for("d.tiff"), UsageError);
+  EXPECT_THROW(disparity_format_for("d.tiff"), core::UsageError);
 }
 
 TEST(DisparityIo, SizesFromHeaders) {

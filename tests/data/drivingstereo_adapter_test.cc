@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -91,7 +91,7 @@ TEST(DrivingStereoAdapter, MissingCalibrationIsReportedPerSample) {
   try {
     adapter->read_calibration(root.path(), scan.samples[0]);
     FAIL();
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(error.problem().find("no calibration file for sequence 'seq'"), std::string::npos);
   }
 }
@@ -99,7 +99,7 @@ TEST(DrivingStereoAdapter, MissingCalibrationIsReportedPerSample) {
 TEST(DrivingStereoAdapter, RejectsFoldersWithoutLeftImages) {
   TemporaryFolder root;
   testing::write_text(root / "readme.txt", "nothing here");
-  EXPECT_THROW(make_dataset_adapter("drivingstereo")->scan(root.path()), FileError);
+  EXPECT_THROW(make_dataset_adapter("drivingstereo")->scan(root.path()), core::FileError);
 }
 
 }  // namespace

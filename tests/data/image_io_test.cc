@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -71,12 +71,12 @@ TEST(ImageIo, BadPngBytesAndUnwritableImagesAreNamed) {
   try {
     decode_png("not a png at all", "catalog.db (kept prediction)");
     FAIL() << "garbage decoded";
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("catalog.db (kept prediction)"), std::string::npos)
         << error.what();
   }
-  EXPECT_THROW(encode_png(cv::Mat()), FileError);
-  EXPECT_THROW(encode_png(cv::Mat(4, 4, CV_32FC1, cv::Scalar(1))), FileError);
+  EXPECT_THROW(encode_png(cv::Mat()), core::FileError);
+  EXPECT_THROW(encode_png(cv::Mat(4, 4, CV_32FC1, cv::Scalar(1))), core::FileError);
 }
 
 // A write that does not reach the disk whole fails, naming the file; nothing of it stays and an
@@ -92,7 +92,7 @@ TEST(ImageIo, AFullDiskFailsTheWriteAndLeavesTheOldFile) {
     try {
       write_image(folder / name, noise);
       ADD_FAILURE() << name << " was written beyond the file size limit";
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), folder / name);
       EXPECT_NE(std::string(error.what()).find("cannot write"), std::string::npos) << error.what();
     }
@@ -111,7 +111,7 @@ TEST(ImageIo, APngCutAfterItsHeaderIsRefusedByItsHeaderReader) {
   try {
     read_image_info(folder / "cut.png");
     ADD_FAILURE() << "a cut PNG passed its header check";
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("no end chunk"), std::string::npos) << error.what();
   }
 }
@@ -122,10 +122,10 @@ TEST(ImageIo, OnlyRegularFilesAreImages) {
     try {
       read_image(path);
       ADD_FAILURE() << path << " was read";
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos) << error.what();
     }
-    EXPECT_THROW(read_image_info(path), FileError);
+    EXPECT_THROW(read_image_info(path), core::FileError);
   }
 }
 
@@ -147,7 +147,7 @@ TEST(ImageIo, MissingFileIsNamed) {
   try {
     read_image_info(folder / "nope.png");
     FAIL();
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), folder / "nope.png");
     EXPECT_NE(error.problem().find("does not exist"), std::string::npos);
   }
@@ -164,7 +164,7 @@ TEST(ImageIo, TruncatedHeadersAreReported) {
     try {
       read_image_info(folder / name);
       ADD_FAILURE() << name;
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_NE(error.problem().find("truncated"), std::string::npos) << error.what();
     }
   }
@@ -191,7 +191,7 @@ void expect_header_problem(const std::string& bytes, const std::string& fragment
   try {
     parse_image_info("bytes.png", bytes);
     ADD_FAILURE() << "no error for " << fragment;
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), "bytes.png");
     EXPECT_NE(error.problem().find(fragment), std::string::npos) << error.what();
   }
@@ -239,8 +239,8 @@ TEST(ImageIo, InMemoryHeaderAgreesWithTheFile) {
 TEST(ImageIo, GarbageIsNotAnImage) {
   TemporaryFolder folder;
   testing::write_text(folder / "x.png", "this is not an image at all");
-  EXPECT_THROW(read_image_info(folder / "x.png"), FileError);
-  EXPECT_THROW(read_image(folder / "x.png"), FileError);
+  EXPECT_THROW(read_image_info(folder / "x.png"), core::FileError);
+  EXPECT_THROW(read_image(folder / "x.png"), core::FileError);
 }
 
 TEST(ImageIo, WriteLeavesNoTemporaryFiles) {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -38,7 +38,7 @@ TEST(Kitti2012Adapter, RejectsAKitti2015Tree) {
   TemporaryFolder root;
   testing::write_pair(root.path(), "training/image_2/000000_10.png",
                       "training/image_3/000000_10.png");
-  EXPECT_THROW(make_dataset_adapter("kitti2012")->scan(root.path()), FileError);
+  EXPECT_THROW(make_dataset_adapter("kitti2012")->scan(root.path()), core::FileError);
 }
 
 }  // namespace

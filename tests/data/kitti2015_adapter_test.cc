@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -46,7 +46,7 @@ TEST(Kitti2015Adapter, RejectsOtherLayouts) {
   try {
     make_dataset_adapter("kitti2015")->scan(root.path());
     FAIL();
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), root.path());
     EXPECT_NE(error.problem().find("not a kitti2015 layout"), std::string::npos);
   }

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pfm.h"
 #include "test_support.h"
 
@@ -63,7 +63,7 @@ TEST(Middlebury2014Adapter, ScenesAnywhereWithSplitFromParent) {
 TEST(Middlebury2014Adapter, RejectsFoldersWithoutScenes) {
   TemporaryFolder root;
   testing::write_pair(root.path(), "a/left.png", "a/right.png");
-  EXPECT_THROW(make_dataset_adapter("middlebury2014")->scan(root.path()), FileError);
+  EXPECT_THROW(make_dataset_adapter("middlebury2014")->scan(root.path()), core::FileError);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include "numpy_pickle_writer.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -61,7 +61,7 @@ TEST(Ms2Adapter, SplitsFromListsAndDisparityFromDepth) {
 
 TEST(Ms2Adapter, RejectsRootsWithoutSyncData) {
   TemporaryFolder root;
-  EXPECT_THROW(make_dataset_adapter("ms2")->scan(root.path()), FileError);
+  EXPECT_THROW(make_dataset_adapter("ms2")->scan(root.path()), core::FileError);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "numpy_pickle_writer.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -46,7 +46,7 @@ TEST(PickledArrays, RejectsArbitraryObjects) {
   try {
     parse_pickled_array_dict("evil.npy", evil);
     FAIL();
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(error.problem().find("os.system"), std::string::npos) << error.what();
   }
 }
@@ -56,14 +56,14 @@ TEST(PickledArrays, RejectsTruncatedStreams) {
   const std::string npy = testing::numpy_saved_dict({{"m", matrix}});
   TemporaryFolder folder;
   testing::write_bytes(folder / "cut.npy", npy.substr(0, npy.size() - 20));
-  EXPECT_THROW(read_pickled_array_dict(folder / "cut.npy"), FileError);
+  EXPECT_THROW(read_pickled_array_dict(folder / "cut.npy"), core::FileError);
 }
 
 void expect_pickle_problem(const std::string& pickle, const std::string& fragment) {
   try {
     parse_pickled_array_dict("p.npy", pickle);
     ADD_FAILURE() << "no error, expected " << fragment;
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), "p.npy");
     EXPECT_NE(error.problem().find(fragment), std::string::npos) << error.what();
   }
@@ -100,7 +100,7 @@ TEST(PickledArrays, ShapeMustMatchTheData) {
   try {
     read_pickled_array_dict(folder / "a.npy");
     FAIL();
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), folder / "a.npy");
     EXPECT_NE(error.problem().find("does not match"), std::string::npos) << error.what();
   }

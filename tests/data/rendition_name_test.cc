@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data {
 namespace {
@@ -20,12 +20,12 @@ TEST(RenditionName, FolderAndLabelComeFromTheSameParts) {
 
 TEST(RenditionName, EveryFolderNamesOneWeatherAndOneSeverityOrNetwork) {
   // night_s5 is the physics night at severity 5: a network of that name would share its folder.
-  EXPECT_THROW(network_rendition_name("night", "s5"), UsageError);
-  EXPECT_THROW(network_rendition_name("night", "S5"), UsageError);
-  EXPECT_THROW(network_rendition_name("night", ""), UsageError);
+  EXPECT_THROW(network_rendition_name("night", "s5"), core::UsageError);
+  EXPECT_THROW(network_rendition_name("night", "S5"), core::UsageError);
+  EXPECT_THROW(network_rendition_name("night", ""), core::UsageError);
   // night_turbo is night's network turbo, never a weather "night_turbo".
-  EXPECT_THROW(preset_rendition_name("night_turbo", 3, 3), UsageError);
-  EXPECT_THROW(network_rendition_name("heavy_rain", "turbo"), UsageError);
+  EXPECT_THROW(preset_rendition_name("night_turbo", 3, 3), core::UsageError);
+  EXPECT_THROW(network_rendition_name("heavy_rain", "turbo"), core::UsageError);
   EXPECT_EQ(network_rendition_name("rain", "turbo_v2").folder, "rain_turbo_v2");
   EXPECT_EQ(network_rendition_name("night", "s").folder, "night_s");
   EXPECT_EQ(network_rendition_name("night", "s5x").folder, "night_s5x");

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/pfm.h"
 #include "test_support.h"
 
@@ -57,7 +57,7 @@ TEST(SceneFlowAdapter, ScansAllSubsets) {
 TEST(SceneFlowAdapter, RejectsRootsWithoutRenderPasses) {
   TemporaryFolder root;
   testing::write_pair(root.path(), "left/0000.png", "right/0000.png");
-  EXPECT_THROW(make_dataset_adapter("sceneflow")->scan(root.path()), FileError);
+  EXPECT_THROW(make_dataset_adapter("sceneflow")->scan(root.path()), core::FileError);
 }
 
 }  // namespace

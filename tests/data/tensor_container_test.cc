@@ -9,7 +9,7 @@
 
 #include <cstring>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -40,7 +40,7 @@ void expect_refused(const std::filesystem::path& path, const std::string& words)
   try {
     read_into(path, buffers);
     ADD_FAILURE() << path << " was read";
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
   }
@@ -87,7 +87,7 @@ TEST(TensorContainer, DamagedCutOrLongerFilesAreRefusedByName) {
   header_flipped[40] ^= 0x01;  // in the header's text: the hash covers it too
   testing::write_bytes(folder / "header.ckpt", header_flipped);
   std::map<std::string, std::string> unused;
-  EXPECT_THROW(read_into(folder / "header.ckpt", unused), FileError);
+  EXPECT_THROW(read_into(folder / "header.ckpt", unused), core::FileError);
   for (std::size_t cut : {std::size_t{4}, std::size_t{30}, good.size() / 2, good.size() - 1}) {
     testing::write_bytes(folder / "cut.ckpt", good.substr(0, cut));
     expect_refused(folder / "cut.ckpt", "cut short");
@@ -132,7 +132,7 @@ TEST(TensorContainer, DeclaredSizesAreCheckedBeforeAnythingIsAllocated) {
     try {
       read_into(folder / "crafted.ckpt", buffers, &allocated);
       ADD_FAILURE() << text << " was read";
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos)
           << text << "\n" << error.what();
     }
@@ -168,7 +168,7 @@ TEST(TensorContainer, AFailedWriteLeavesTheOldFileAndNoTemporary) {
     try {
       write_tensor_container(folder / "a.ckpt", {{"n", 2}}, big);
       ADD_FAILURE() << "a write beyond the file size limit succeeded";
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), folder / "a.ckpt");
       EXPECT_NE(std::string(error.what()).find("cannot write"), std::string::npos) << error.what();
     }
@@ -178,7 +178,7 @@ TEST(TensorContainer, AFailedWriteLeavesTheOldFileAndNoTemporary) {
                           std::filesystem::directory_iterator()), 1);
   std::vector<TensorToWrite> unknown = two_tensors(small, b);
   unknown[0].description.dtype = "complex64";
-  EXPECT_THROW(write_tensor_container(folder / "a.ckpt", {{"n", 3}}, unknown), FileError);
+  EXPECT_THROW(write_tensor_container(folder / "a.ckpt", {{"n", 3}}, unknown), core::FileError);
   EXPECT_EQ(testing::read_bytes(folder / "a.ckpt"), before);
 }
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/data/street_scene.h"
 #include "test_support.h"
@@ -43,7 +43,7 @@ TEST(FrameIdentity, CopiesAgreeAndAnotherRenderingDiffers) {
   try {
     frame_identity(folder / "missing", sample);
     ADD_FAILURE() << "a missing image has no identity";
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("000000_10.png"), std::string::npos);
   }
 }

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -15,7 +15,7 @@ void expect_refused(const std::filesystem::path& path, const std::string& words)
   try {
     load_yaml_file(path);
     ADD_FAILURE() << path << " was read";
-  } catch (const FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
   }
@@ -55,7 +55,7 @@ TEST(YamlFile, ReadsOnlyRegularFiles) {
   expect_refused("/dev/zero", "not a regular file");
   expect_refused(folder.path(), "not a regular file");
   expect_refused(folder / "absent.yaml", "cannot open");
-  EXPECT_THROW(load_yaml_file(""), UsageError);
+  EXPECT_THROW(load_yaml_file(""), core::UsageError);
 }
 
 TEST(YamlFile, AFileThatMustBeAMapSaysWhatItMustBe) {
@@ -65,7 +65,7 @@ TEST(YamlFile, AFileThatMustBeAMapSaysWhatItMustBe) {
     try {
       load_yaml_map(folder / "x.yaml", "a benchmark suite");
       ADD_FAILURE() << "'" << text << "' was read";
-    } catch (const FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), folder / "x.yaml");
       EXPECT_NE(std::string(error.what()).find("a benchmark suite must be a map of key: value"),
                 std::string::npos)

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
@@ -53,7 +53,7 @@ class BenchmarkRunTest : public ::testing::Test {
   }
 
   TemporaryFolder folder_;
-  std::unique_ptr<data::Catalog> catalog_;
+  std::unique_ptr<catalog::Catalog> catalog_;
 };
 
 TEST_F(BenchmarkRunTest, PerfectPredictionsScoreZeroAndEverythingIsRecorded) {
@@ -129,7 +129,7 @@ TEST_F(BenchmarkRunTest, RenditionsAreScoredUnderSyntheticLabels) {
 
 TEST_F(BenchmarkRunTest, ASuiteColumnTakesOnlyTheSplitsItNames) {
   // Frame 0 becomes a test frame; every frame gets a night rendition.
-  std::vector<data::CatalogSample> rows = catalog_->samples();
+  std::vector<catalog::CatalogSample> rows = catalog_->samples();
   data::StereoSample test_frame = rows.at(0).sample;
   test_frame.split = "testing";
   catalog_->upsert_sample(catalog_->datasets().at(0).id, test_frame, rows.at(0).fingerprint);
@@ -159,7 +159,7 @@ TEST_F(BenchmarkRunTest, ASuiteColumnTakesOnlyTheSplitsItNames) {
   // --split narrows to one of the suite's splits, never to another.
   EXPECT_EQ(suite_selection(suite, std::string("testing")).splits,
             std::vector<std::string>{"testing"});
-  EXPECT_THROW(suite_selection(suite, std::string("validation")), data::UsageError);
+  EXPECT_THROW(suite_selection(suite, std::string("validation")), core::UsageError);
   // A column that would draw from a split the suite does not list is refused, naming the file.
   testing::write_text(suite_file,
                       "name: leaky\nsplits: [testing]\ncolumns:\n"
@@ -167,7 +167,7 @@ TEST_F(BenchmarkRunTest, ASuiteColumnTakesOnlyTheSplitsItNames) {
   try {
     load_benchmark_suite(suite_file);
     ADD_FAILURE() << "a column outside the suite's splits was accepted";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("suite.yaml"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("training"), std::string::npos) << error.what();
   }
@@ -187,11 +187,11 @@ TEST(BenchmarkSuites, ThePaperSuitesScoreTestSplitsOnly) {
 TEST_F(BenchmarkRunTest, ANameIsReusedOnlyWithTheSamePredictorAndScoring) {
   run("bench", "sgbm");
   EXPECT_EQ(run("bench", "sgbm").already_done, 3u);
-  EXPECT_THROW(run("bench", "dir:" + perfect_predictions().string()), data::UsageError);
+  EXPECT_THROW(run("bench", "dir:" + perfect_predictions().string()), core::UsageError);
   auto predictor = make_predictor("sgbm");
   BenchmarkOptions other = options("bench", "sgbm");
   other.scoring.max_disparity = 32.0;
-  EXPECT_THROW(run_benchmark(*catalog_, *predictor, other), data::UsageError);
+  EXPECT_THROW(run_benchmark(*catalog_, *predictor, other), core::UsageError);
   other.force = true;
   EXPECT_EQ(run_benchmark(*catalog_, *predictor, other).done, 3u);
 }

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::eval {
@@ -20,7 +20,7 @@ class BenchmarkStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
     catalog_ = testing::index_street_scene(folder_.path(), 2);
-    for (const data::CatalogSample& row : catalog_->samples()) samples_.push_back(row.sample.id);
+    for (const catalog::CatalogSample& row : catalog_->samples()) samples_.push_back(row.sample.id);
   }
 
   static BenchmarkRecord sgbm_record(const std::string& name) {
@@ -52,7 +52,7 @@ class BenchmarkStoreTest : public ::testing::Test {
   }
 
   TemporaryFolder folder_;
-  std::unique_ptr<data::Catalog> catalog_;
+  std::unique_ptr<catalog::Catalog> catalog_;
   std::vector<std::int64_t> samples_;
 };
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
@@ -63,9 +63,9 @@ TEST(SgbmPredictor, BeatsAConstantDisparityOnTheStreetScene) {
 }
 
 TEST(SgbmPredictor, RejectsUnknownAndInvalidParameters) {
-  EXPECT_THROW(make_predictor("sgbm", with_parameter("blocksize", "5")), data::UsageError);
-  EXPECT_THROW(make_predictor("sgbm", with_parameter("block_size", "4")), data::UsageError);
-  EXPECT_THROW(make_predictor("sgbm", with_parameter("num_disparities", "100")), data::UsageError);
+  EXPECT_THROW(make_predictor("sgbm", with_parameter("blocksize", "5")), core::UsageError);
+  EXPECT_THROW(make_predictor("sgbm", with_parameter("block_size", "4")), core::UsageError);
+  EXPECT_THROW(make_predictor("sgbm", with_parameter("num_disparities", "100")), core::UsageError);
   EXPECT_NE(make_predictor("sgbm", with_parameter("block_size", "7"))->version(),
             make_predictor("sgbm")->version());
 }
@@ -94,16 +94,16 @@ TEST(DirectoryPredictor, AMissingPredictionNamesTheFileItLookedFor) {
   try {
     predictor->predict(input);
     FAIL() << "expected an error";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), folder / "image_2/000007_10.png");
     EXPECT_NE(std::string(error.what()).find("no prediction file"), std::string::npos);
   }
-  EXPECT_THROW(make_predictor("dir:" + (folder / "missing").string()), data::FileError);
+  EXPECT_THROW(make_predictor("dir:" + (folder / "missing").string()), core::FileError);
 }
 
 TEST(PredictorRegistry, UnknownSpecsAreUsageErrors) {
-  EXPECT_THROW(make_predictor("raft"), data::UsageError);
-  EXPECT_THROW(make_predictor("dir:"), data::UsageError);
+  EXPECT_THROW(make_predictor("raft"), core::UsageError);
+  EXPECT_THROW(make_predictor("dir:"), core::UsageError);
 }
 
 }  // namespace

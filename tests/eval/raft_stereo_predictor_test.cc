@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "predictor_test_support.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
@@ -43,10 +43,10 @@ TEST(RaftStereoPredictor, PredictsEveryPixelOfAnOddSizedPair) {
   // Network options are for .pth files; a checkpoint carries its own.
   EXPECT_THROW(eval::make_predictor("raft-stereo:" + file.string(),
                                     {{{"n_gru_layers", "2"}}, std::nullopt, "cpu"}),
-               data::UsageError);
+               core::UsageError);
   EXPECT_THROW(eval::make_predictor("raft-stereo:" + file.string(),
                                     {{{"iterations", "2"}}, std::nullopt, "cpu"}),
-               data::UsageError);
+               core::UsageError);
 }
 
 TEST(RaftStereoPredictor, RoseBenchScoresTheSampleWithACheckpointAndATorchFile) {

@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
-#include "rose/data/training_log.h"
+#include "rose/catalog/training_log.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
@@ -52,7 +52,7 @@ rows:
   }
 
   TemporaryFolder folder_;
-  std::unique_ptr<data::Catalog> catalog_;
+  std::unique_ptr<catalog::Catalog> catalog_;
 };
 
 // SGBM under another name, with the weights hash a network predictor reports.
@@ -73,7 +73,7 @@ class PredictorWithWeights final : public Predictor {
 TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
   // The catalog's record of a training whose step-2 checkpoint has the weights "a1b2", and a
   // benchmark of those weights from a file that lies elsewhere (copied, renamed).
-  data::TrainingLog log(*catalog_);
+  catalog::TrainingLog log(*catalog_);
   const fs::path out = fs::weakly_canonical(folder_ / "runs" / "self");
   const std::int64_t run = log.open_run(out, "sample-self", "self", nlohmann::json::object(), 0);
   log.record_steps(run, {{1, 0.9, 1e-4, 2.0, false, {}}, {2, 0.7, 1e-4, 2.0, false, {}}},
@@ -201,7 +201,7 @@ TEST_F(ReportTest, RunsScoredUnderDifferentProtocolsShareATableOnlyWhenAsked) {
     try {
       write_report(*catalog_, report);
       ADD_FAILURE() << runs[0] << " and " << runs[1] << " were put in one table";
-    } catch (const data::UsageError& error) {
+    } catch (const core::UsageError& error) {
       EXPECT_NE(std::string(error.what()).find("different protocols"), std::string::npos);
       EXPECT_NE(std::string(error.what()).find("--mixed-protocols"), std::string::npos);
     }
@@ -234,10 +234,10 @@ TEST_F(ReportTest, UnknownRunsAndFormatsAreUsageErrors) {
   ReportOptions options;
   options.output_folder = folder_ / "r";
   options.runs = {"nope"};
-  EXPECT_THROW(write_report(*catalog_, options), data::UsageError);
+  EXPECT_THROW(write_report(*catalog_, options), core::UsageError);
   options.runs = {"sgbm5"};
   options.formats = {"pdf"};
-  EXPECT_THROW(write_report(*catalog_, options), data::UsageError);
+  EXPECT_THROW(write_report(*catalog_, options), core::UsageError);
 }
 
 }  // namespace

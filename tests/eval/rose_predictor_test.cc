@@ -6,7 +6,7 @@
 
 #include "predictor_test_support.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/model/checkpoint.h"
@@ -54,10 +54,10 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
   // A checkpoint carries its configuration; only the variant may be chosen.
   EXPECT_THROW(
       eval::make_predictor("rose:" + file.string(), {{{"n_gru_layers", "3"}}, std::nullopt, "cpu"}),
-      data::UsageError);
+      core::UsageError);
   EXPECT_THROW(
       eval::make_predictor("rose:" + file.string(), {{{"variant", "best"}}, std::nullopt, "cpu"}),
-      data::UsageError);
+      core::UsageError);
   EXPECT_NO_THROW(
       eval::make_predictor("rose:" + file.string(), {{{"variant", "paper"}}, std::nullopt, "cpu"}));
   // An evaluation's padding (the released one pads to 64) is a multiple of the stride, 32.
@@ -67,7 +67,7 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
   EXPECT_NE(padded->version().find("pad:64"), std::string::npos) << padded->version();
   EXPECT_EQ(predictor->version().find("pad:"), std::string::npos);
   EXPECT_THROW(eval::make_predictor("rose:" + file.string(), {{{"pad", "48"}}, std::nullopt, "cpu"}),
-               data::UsageError);
+               core::UsageError);
 }
 
 TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/eval/predictor_registry.h"
 #include "scripted_module.h"
 #include "test_support.h"
@@ -75,14 +75,14 @@ def forward(self, left, right):
 }
 
 // The FileError that predicting through `file` raises (the test fails when there is none).
-data::FileError forward_error(const fs::path& file) {
+core::FileError forward_error(const fs::path& file) {
   try {
     make_predictor("torchscript:" + file.string())->predict(pair(8, 8, 0));
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     return error;
   }
   ADD_FAILURE() << file << ": predicted without an error";
-  return data::FileError(file, "no error");
+  return core::FileError(file, "no error");
 }
 
 TEST(TorchScriptPredictor, BrokenModulesGiveErrorsNamingTheFile) {
@@ -92,7 +92,7 @@ def forward(self, left, right):
     return left[:, :, 0:2, 0:2]
 )",
                                                     "{}");
-  const data::FileError shape_error = forward_error(wrong_shape);
+  const core::FileError shape_error = forward_error(wrong_shape);
   EXPECT_EQ(shape_error.path(), wrong_shape);
   EXPECT_NE(std::string(shape_error.what()).find("shape"), std::string::npos) << shape_error.what();
 
@@ -117,8 +117,8 @@ def forward(self, left, right):
   EXPECT_NE(nan_message.find("64 of 64 disparities that are not numbers"), std::string::npos)
       << nan_message;
   testing::write_text(folder / "junk.pt", "not a zip");
-  EXPECT_THROW(make_predictor("torchscript:" + (folder / "junk.pt").string()), data::FileError);
-  EXPECT_THROW(make_predictor("torchscript:" + (folder / "none.pt").string()), data::FileError);
+  EXPECT_THROW(make_predictor("torchscript:" + (folder / "junk.pt").string()), core::FileError);
+  EXPECT_THROW(make_predictor("torchscript:" + (folder / "none.pt").string()), core::FileError);
 }
 
 TEST(TorchScriptPredictor, AProgramsOwnErrorIsItsMessage) {
@@ -132,7 +132,7 @@ TEST(TorchScriptPredictor, AProgramsOwnErrorIsItsMessage) {
   try {
     make_predictor("torchscript:" + raises.string())->predict(pair(8, 8, 0));
     FAIL() << "expected an error";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), raises);
     EXPECT_EQ(std::string(error.what()),
               raises.string() + ": forward failed: builtins.ValueError: this network needs images "

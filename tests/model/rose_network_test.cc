@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/model/fourier_amplitude_filter.h"
 #include "rose/model/selective_kernel_conv.h"
 #include "rose/model/state_dict.h"
@@ -198,7 +198,7 @@ TEST(FoundationModel, LoadsADepthAnythingFileWithItsUnusedDecoder) {
   larger.embed_dim = 32;
   DepthAnythingEncoder other(larger);
   EXPECT_THROW(load_depth_anything_weights(other, folder / "depth_anything_v2_tiny.pth"),
-               data::MismatchError);
+               core::MismatchError);
 }
 
 TEST(RoseConfig, ValidatesAndReadsFlatKeys) {

@@ -8,7 +8,7 @@
 
 #include <functional>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/legacy_checkpoint.h"
 #include "rose/model/raft_stereo.h"
@@ -45,14 +45,14 @@ TEST(WeightsFile, RefusesTheLegacyFormatAndJunkByName) {
   try {
     read_torch_state_dict(kData / "tiny_legacy.pth");
     ADD_FAILURE() << "the legacy format was read";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("torch.save(torch.load("), std::string::npos)
         << error.what();
   }
   testing::TemporaryFolder folder;
   testing::write_text(folder / "junk.pth", "PK\x03\x04 not really a zip");
-  EXPECT_THROW(read_weights_file(folder / "junk.pth"), data::FileError);
-  EXPECT_THROW(read_weights_file(folder / "absent.pth"), data::FileError);
+  EXPECT_THROW(read_weights_file(folder / "junk.pth"), core::FileError);
+  EXPECT_THROW(read_weights_file(folder / "absent.pth"), core::FileError);
 }
 
 TEST(Checkpoint, RoundTripWithConfigAndHashCheck) {
@@ -77,7 +77,7 @@ TEST(Checkpoint, RoundTripWithConfigAndHashCheck) {
   std::string bytes = testing::read_bytes(folder / "a.ckpt");
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x55);
   testing::write_bytes(folder / "b.ckpt", bytes);
-  EXPECT_THROW(load_checkpoint(folder / "b.ckpt"), data::FileError);
+  EXPECT_THROW(load_checkpoint(folder / "b.ckpt"), core::FileError);
 }
 
 void expect_refused(const std::filesystem::path& path, const std::string& words,
@@ -85,7 +85,7 @@ void expect_refused(const std::filesystem::path& path, const std::string& words,
   try {
     read();
     ADD_FAILURE() << path << " was read";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
   }

@@ -13,7 +13,7 @@ if(ROSE_BUILD_TESTS)
   add_library(rose_test_support STATIC test_support.cpp numpy_pickle_writer.cpp)
   target_include_directories(rose_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(rose_test_support PRIVATE ${ROSE_WARNINGS})
-  target_link_libraries(rose_test_support PUBLIC rose::data GTest::gtest)
+  target_link_libraries(rose_test_support PUBLIC rose::catalog GTest::gtest)
   if(ROSE_WITH_TORCH)
     # State dicts written by python3-torch itself, as users download them.
     rose_add_torch_library(torch_test_support

@@ -19,7 +19,7 @@
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/street_scene.h"
 
@@ -244,7 +244,7 @@ bool script_with_python(const std::filesystem::path& path, const std::string& fo
   return run_python_script(path, script, path.string());
 }
 
-std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
+std::unique_ptr<catalog::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
                                                   int width, int height,
                                                   const std::string& catalog_name) {
   data::StreetSceneOptions scene;
@@ -252,8 +252,8 @@ std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& f
   scene.height = height;
   scene.frames = frames;
   data::write_street_scene_dataset(folder / "sample", scene);
-  auto catalog = std::make_unique<data::Catalog>(folder / catalog_name);
-  data::index_dataset(*catalog, *data::make_dataset_adapter("kitti2015"), folder / "sample");
+  auto catalog = std::make_unique<catalog::Catalog>(folder / catalog_name);
+  catalog::index_dataset(*catalog, *data::make_dataset_adapter("kitti2015"), folder / "sample");
   return catalog;
 }
 

@@ -9,7 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 
 namespace rose::testing {
 
@@ -93,7 +93,7 @@ bool script_with_python(const std::filesystem::path& path, const std::string& fo
 
 // Renders `frames` street-scene frames (width x height) into folder/sample and indexes them into a
 // new catalog folder/<catalog_name>.
-std::unique_ptr<data::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
+std::unique_ptr<catalog::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
                                                   int width = 160, int height = 64,
                                                   const std::string& catalog_name = "c.db");
 

@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "rose/data/disparity_io.h"
-#include "rose/data/hashing.h"
-#include "rose/data/path_safety.h"
+#include "rose/core/hashing.h"
+#include "rose/catalog/path_safety.h"
 #include "test_support.h"
 
 namespace rose {
@@ -37,7 +37,7 @@ std::map<std::string, std::uint64_t> tree_hashes(const fs::path& folder) {
   std::map<std::string, std::uint64_t> hashes;
   for (const auto& entry : fs::recursive_directory_iterator(folder))
     if (entry.is_regular_file())
-      hashes[entry.path().lexically_relative(folder).string()] = data::hash_file(entry.path());
+      hashes[entry.path().lexically_relative(folder).string()] = core::hash_file(entry.path());
   return hashes;
 }
 
@@ -79,7 +79,7 @@ class RoseSynthIntegrityTest : public ::testing::Test {
     return run_command(synth("run --quiet --jobs 2 --db " + db_.string() + " --out " + out + " " +
                              extra));
   }
-  std::string dataset_folder() const { return data::dataset_folder("kitti2015", sample_); }
+  std::string dataset_folder() const { return catalog::dataset_folder("kitti2015", sample_); }
 
   TemporaryFolder folder_;
   fs::path sample_ = folder_ / "sample";

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "rose/data/path_safety.h"
+#include "rose/catalog/path_safety.h"
 #include "test_support.h"
 
 namespace rose {
@@ -132,7 +132,7 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
   ASSERT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
                               (folder_ / "rose").string()))
                 .exit_code, 0);
-  const std::string dataset = data::dataset_folder("kitti2015", sample_);
+  const std::string dataset = catalog::dataset_folder("kitti2015", sample_);
   EXPECT_TRUE(fs::exists(folder_ / "rose/fog" / dataset / "training/image_2/000000_10.png"));
   EXPECT_TRUE(fs::exists(folder_ / "rose/clear" / dataset / "training/image_2/000000_10.png"));
 

@@ -18,9 +18,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/training_log.h"
+#include "rose/catalog/training_log.h"
 #include "rose/model/checkpoint.h"
 #include "rose_train_commands.h"
 #include "test_support.h"
@@ -110,8 +110,8 @@ TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
                 .getInt(),
             3);
   // And each checkpoint's weights, by which a benchmark of one finds the run (report.h).
-  data::Catalog read_back(catalog(), data::CatalogAccess::kReadOnly);
-  const auto written = data::TrainingLog(read_back).checkpoint_with(weights_hash("pretrain"));
+  catalog::Catalog read_back(catalog(), catalog::CatalogAccess::kReadOnly);
+  const auto written = catalog::TrainingLog(read_back).checkpoint_with(weights_hash("pretrain"));
   ASSERT_TRUE(written);
   EXPECT_EQ(written->step, 3);
 }
@@ -320,10 +320,10 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
 // the same relative paths (another rendering of the scene) are scored.
 TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
   const std::string checkpoint = pretrained();
-  data::Catalog own(catalog());
-  data::TrainingLog log(own);
+  catalog::Catalog own(catalog());
+  catalog::TrainingLog log(own);
   ASSERT_FALSE(log.runs().empty());
-  for (const data::TrainingRunRecord& run : log.runs()) {
+  for (const catalog::TrainingRunRecord& run : log.runs()) {
     if (run.out_dir == fs::weakly_canonical(path("pretrain")).string()) {
       EXPECT_EQ(log.samples(run.id).size(), 4u);
     }

@@ -18,7 +18,7 @@
 #include <optional>
 #include <sstream>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/train/distributed.h"
 
 namespace rose::train {
@@ -124,7 +124,7 @@ TEST(GradientAverager, AWrongEnvironmentNamesTheVariable) {
     try {
       averager_from_environment(log);
       ADD_FAILURE() << words << ": accepted";
-    } catch (const data::UsageError& error) {
+    } catch (const core::UsageError& error) {
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
     }
   };

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::train {
 namespace {
@@ -88,7 +88,7 @@ TEST(OptimizerState, StateOfAnotherNetworkIsRefusedNamingTheFileAndTheParameters
   try {
     restore_adamw_state(other, trainable_parameters(wider), saved, "run/last.ckpt");
     FAIL() << "state of a narrower network was put into a wider one";
-  } catch (const data::MismatchError& error) {
+  } catch (const core::MismatchError& error) {
     const std::string message = error.what();
     EXPECT_EQ(error.path(), "run/last.ckpt");
     EXPECT_NE(message.find("optimiser state of first.weight has another shape"), std::string::npos)
@@ -98,7 +98,7 @@ TEST(OptimizerState, StateOfAnotherNetworkIsRefusedNamingTheFileAndTheParameters
   model::StateDict partial = saved;
   partial.erase("second.bias|exp_avg_sq");
   EXPECT_THROW(restore_adamw_state(optimizer, trainable_parameters(small), partial, "x.ckpt"),
-               data::MismatchError);
+               core::MismatchError);
 }
 
 }  // namespace

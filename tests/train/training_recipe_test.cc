@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include <nlohmann/json.hpp>
 #include "test_support.h"
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "test_support.h"
@@ -36,7 +36,7 @@ class TrainingSetTest : public ::testing::Test {
   }
 
   testing::TemporaryFolder folder_;
-  std::unique_ptr<data::Catalog> catalog_;
+  std::unique_ptr<catalog::Catalog> catalog_;
 };
 
 TEST_F(TrainingSetTest, ExamplesPairTheClearViewsWithARenditionAndAreSeededPerSample) {
@@ -126,7 +126,7 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
   for (std::size_t epoch = 0; epoch < 8 && !read_the_default; ++epoch)
     for (std::size_t index = 0; index < both.size(); ++index) try {
         both.load(index, epoch, 7, options());
-      } catch (const data::FileError&) {
+      } catch (const core::FileError&) {
         read_the_default = true;
       }
   EXPECT_TRUE(read_the_default);
@@ -136,26 +136,26 @@ TEST_F(TrainingSetTest, MissingRenditionsAndSmallImagesAreClearErrors) {
   try {
     TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false, {}, {}});
     FAIL() << "no rain renditions";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("rain"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("rose-synth run"), std::string::npos);
   }
   EXPECT_THROW(TrainingSet(*catalog_, {std::string("kitti2012"), std::nullopt, {}, false, {}, {}}),
-               data::FileError);
+               core::FileError);
   const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {}, true, {}, {}});
   ExampleOptions too_large = options();
   too_large.crop_width = 192;
   try {
     set.load(0, 0, 1, too_large);
     FAIL() << "the crop is wider than the images";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("smaller than the training crop"), std::string::npos);
   }
 }
 
 TEST_F(TrainingSetTest, ASequenceListSelectsExactlyItsSequences) {
   // Frames 0 and 1 of drive a, frame 2 of drive b.
-  std::vector<data::CatalogSample> rows = catalog_->samples();
+  std::vector<catalog::CatalogSample> rows = catalog_->samples();
   ASSERT_EQ(rows.size(), 3u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     data::StereoSample sample = rows[i].sample;
@@ -179,7 +179,7 @@ TEST_F(TrainingSetTest, ASequenceListSelectsExactlyItsSequences) {
   try {
     TrainingSet(*catalog_, none);
     FAIL() << "a selection of no sequence the catalog has was accepted";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("sequences selected"), std::string::npos)
         << error.what();
   }

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::train {
@@ -47,7 +47,7 @@ TEST(TrainingStatus, WrittenAndReadBackIsTheSameStatus) {
 
 TEST(TrainingStatus, ADamagedFileIsNamedWithItsKey) {
   testing::TemporaryFolder folder;
-  EXPECT_THROW(read_training_status(folder.path()), data::FileError);
+  EXPECT_THROW(read_training_status(folder.path()), core::FileError);
   for (const auto& [text, words] : std::vector<std::pair<std::string, std::string>>{
            {R"({"skipped_examples": -1})", "its skipped_examples is not a whole number"},
            {R"({"validation": {"splits": {"fog": {"epe": "low"}}}})", "its epe is not a number"},
@@ -58,7 +58,7 @@ TEST(TrainingStatus, ADamagedFileIsNamedWithItsKey) {
     try {
       read_training_status(folder.path());
       ADD_FAILURE() << text;
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), folder / "status.json");
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
     }

@@ -11,7 +11,8 @@ cv::Mat3f gradient_scene() {
   cv::Mat3f light(375, 1242);
   for (int v = 0; v < light.rows; ++v)
     for (int u = 0; u < light.cols; ++u)
-      light(v, u) = cv::Vec3f(u / 1242.0f, v / 375.0f, 0.2f);
+      light(v, u) =
+          cv::Vec3f(static_cast<float>(u) / 1242.0f, static_cast<float>(v) / 375.0f, 0.2f);
   return light;
 }
 

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/scene_geometry.h"
@@ -25,7 +25,7 @@ class InconsistentTranslator : public Translator {
   bool needs_depth() const override { return false; }
   TranslatedPair translate(const StereoScene& scene, const WeatherSpec&,
                            std::uint64_t seed) const override {
-    data::SplitMix64 random(seed);
+    core::SplitMix64 random(seed);
     // Opposite directions, so the views disagree by 4 to 10 px.
     auto shifted = [&](const cv::Mat& image, double direction) {
       const double dx = direction * random.uniform(2.0, 5.0);
@@ -49,7 +49,7 @@ class OverlayTranslator : public Translator {
   bool needs_depth() const override { return false; }
   TranslatedPair translate(const StereoScene& scene, const WeatherSpec&,
                            std::uint64_t seed) const override {
-    data::SplitMix64 random(seed);
+    core::SplitMix64 random(seed);
     cv::Mat streaks(scene.left.size(), CV_8UC1, cv::Scalar(0));
     for (int i = 0; i < 600; ++i) {
       const cv::Point top(static_cast<int>(random.uniform(0, scene.left.cols)),

@@ -6,15 +6,15 @@
 
 #include <set>
 
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
-#include "rose/data/path_safety.h"
+#include "rose/catalog/path_safety.h"
 #include "rose/data/stereo_sample.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/rendition_report.h"
 #include "rose/translate/translator.h"
-#include "rose/data/rendition_store.h"
+#include "rose/catalog/rendition_store.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -34,9 +34,9 @@ class SynthesisPipelineTest : public ::testing::Test {
     data::write_street_scene_dataset(folder_ / "sample", options);
   }
 
-  std::unique_ptr<data::Catalog> indexed(const std::string& name) {
-    auto catalog = std::make_unique<data::Catalog>(folder_ / name);
-    data::index_dataset(*catalog, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+  std::unique_ptr<catalog::Catalog> indexed(const std::string& name) {
+    auto catalog = std::make_unique<catalog::Catalog>(folder_ / name);
+    catalog::index_dataset(*catalog, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
     return catalog;
   }
 
@@ -51,10 +51,10 @@ class SynthesisPipelineTest : public ::testing::Test {
   }
 
   // (sample, weather) -> left and right hashes.
-  static std::map<std::pair<std::int64_t, std::string>, std::string> hashes(data::Catalog& c) {
+  static std::map<std::pair<std::int64_t, std::string>, std::string> hashes(catalog::Catalog& c) {
     std::map<std::pair<std::int64_t, std::string>, std::string> result;
-    for (const auto& r : data::RenditionStore(c).all())
-      result[{r.sample_id, r.weather}] = std::string(data::rendition_status_name(r.status)) + ":" +
+    for (const auto& r : catalog::RenditionStore(c).all())
+      result[{r.sample_id, r.weather}] = std::string(catalog::rendition_status_name(r.status)) + ":" +
                                          r.left_hash + ":" + r.right_hash;
     return result;
   }
@@ -68,13 +68,13 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
   EXPECT_EQ(report.items, 9u);
   EXPECT_EQ(report.done, 9u);
   EXPECT_EQ(report.failed, 0u);
-  const auto rows = data::RenditionStore(*catalog).all();
+  const auto rows = catalog::RenditionStore(*catalog).all();
   ASSERT_EQ(rows.size(), 9u);
-  std::map<std::int64_t, data::CatalogSample> samples;
+  std::map<std::int64_t, catalog::CatalogSample> samples;
   for (auto& row : catalog->samples()) samples.emplace(row.sample.id, row);
   std::set<std::uint64_t> seeds;
   for (const auto& r : rows) {
-    const data::CatalogSample& sample = samples.at(r.sample_id);
+    const catalog::CatalogSample& sample = samples.at(r.sample_id);
     EXPECT_EQ(r.translator, r.weather);
     EXPECT_EQ(r.translator_version, make_physics_translator(r.weather)->version());
     ASSERT_TRUE(r.pair_consistency) << r.weather;  // the pair as written, per-view effects in
@@ -83,7 +83,7 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
     EXPECT_NE(r.parameters_json.find("\""), std::string::npos);
     seeds.insert(r.seed);
     EXPECT_TRUE(fs::exists(fs::path(r.output_root) / r.left_path));
-    EXPECT_EQ(r.left_path, r.weather + "/" + data::dataset_folder("kitti2015", sample.root) + "/" +
+    EXPECT_EQ(r.left_path, r.weather + "/" + catalog::dataset_folder("kitti2015", sample.root) + "/" +
                                sample.sample.files.left);
     ASSERT_TRUE(r.consistency);
     EXPECT_LE(*r.consistency, 2.0) << r.weather;
@@ -148,7 +148,7 @@ TEST_F(SynthesisPipelineTest, ResumesForcesAndRetriesFailures) {
   force.force = true;
   force.weathers = {"fog"};
   EXPECT_EQ(run_synthesis(*catalog, force).done, 3u);
-  EXPECT_EQ(data::RenditionStore(*catalog).all().size(), 9u);  // replaced, not duplicated
+  EXPECT_EQ(catalog::RenditionStore(*catalog).all().size(), 9u);  // replaced, not duplicated
 }
 
 TEST_F(SynthesisPipelineTest, AFailingItemIsRecordedAndTheRunGoesOn) {
@@ -185,7 +185,7 @@ TEST_F(SynthesisPipelineTest, ShardsMergeIntoTheSameResultAsOneRun) {
     o.shard_count = 2;
     items += run_synthesis(*part, o).items;
     part.reset();
-    data::RenditionStore(*main).merge_shard((folder_ / name).string());
+    catalog::RenditionStore(*main).merge_shard((folder_ / name).string());
   }
   EXPECT_EQ(items, 9u);
   EXPECT_EQ(hashes(*main), hashes(*whole));

@@ -14,13 +14,13 @@
 #include <algorithm>
 #include <iostream>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 #include "rose/translate/translator_registry.h"
 #include "scripted_module.h"
-#include "rose/data/path_safety.h"
+#include "rose/catalog/path_safety.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -232,7 +232,7 @@ def forward(self, x):
     try {
       loaded.translator->translate(scene_of(image, image), {}, 1);
       ADD_FAILURE() << "a forward that never returns returned";
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), file);
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
     }
@@ -246,7 +246,7 @@ TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {
     try {
       load_torchscript_translator(file, {}, nullptr).translator->translate(scene_of(image, image), {}, 1);
       FAIL() << "expected an error for " << file;
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), file);
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
     }
@@ -279,7 +279,7 @@ def forward(self, x):
     try {
       load_torchscript_translator(file, {}, nullptr);
       ADD_FAILURE() << metadata << " was accepted";
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_NE(std::string(error.what()).find("must be a whole number"), std::string::npos)
           << error.what();
       EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
@@ -293,13 +293,13 @@ def forward(self, x):
     try {
       load_torchscript_translator(file, {}, nullptr);
       ADD_FAILURE() << metadata << " was accepted";
-    } catch (const data::FileError& error) {
+    } catch (const core::FileError& error) {
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
     }
   }
   testing::write_text(folder / "junk.pt", "not a TorchScript file");
-  EXPECT_THROW(load_torchscript_translator(folder / "junk.pt", {}, nullptr), data::FileError);
-  EXPECT_THROW(load_torchscript_translator(folder / "missing.pt", {}, nullptr), data::FileError);
+  EXPECT_THROW(load_torchscript_translator(folder / "junk.pt", {}, nullptr), core::FileError);
+  EXPECT_THROW(load_torchscript_translator(folder / "missing.pt", {}, nullptr), core::FileError);
 }
 
 TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
@@ -339,7 +339,7 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
   }
   EXPECT_FALSE(fs::exists(folder / "x"));
   EXPECT_TRUE(fs::exists(folder / "out/inverted_negate" /
-                         data::dataset_folder("kitti2015", folder / "sample") /
+                         catalog::dataset_folder("kitti2015", folder / "sample") /
                          "training/image_2/000000_10.png"));
   const std::string run_good = synth + " run --quiet --db " + (folder / "c.db").string() +
                                " --out " + (folder / "out").string() +

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -14,7 +14,7 @@ namespace {
 std::string usage_error(const std::string& spec, const TranslatorRequest& request) {
   try {
     make_translator_factory(spec, request);
-  } catch (const data::UsageError& error) {
+  } catch (const core::UsageError& error) {
     return error.what();
   }
   ADD_FAILURE() << spec << ": no usage error";

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/translate/camera_model.h"
 #include "rose/translate/translator.h"
 #include "test_support.h"
@@ -30,7 +30,7 @@ TEST(WeatherSpec, EveryPhysicsWeatherHasAPresetWithFiveSeverities) {
   EXPECT_EQ(resolve_weather(fog, 3).get("camera_full_well_e"),
             camera_parameter_defaults().at("camera_full_well_e").value);
   EXPECT_EQ(resolve_weather(fog, 3, {{"camera_max_gain", 2.0}}).get("camera_max_gain"), 2.0);
-  EXPECT_THROW(resolve_weather(fog, 3, {{"camera_max_gain", 0.5}}), data::UsageError);
+  EXPECT_THROW(resolve_weather(fog, 3, {{"camera_max_gain", 0.5}}), core::UsageError);
   EXPECT_FALSE(load_weather_preset(folder / "identity.yaml").camera);
 }
 
@@ -46,8 +46,8 @@ TEST(WeatherSpec, OverridesWinAndUnknownSeveritiesAreRefused) {
   EXPECT_EQ(spec.get("visibility_m"), 600.0);
   EXPECT_EQ(spec.get("heterogeneity"), 0.0);
   EXPECT_EQ(spec.parameters_json(), R"({"heterogeneity":0.0,"visibility_m":600.0})");
-  EXPECT_THROW(resolve_weather(preset, 4), data::UsageError);
-  EXPECT_THROW(spec.get("rain_rate_mm_h"), data::UsageError);
+  EXPECT_THROW(resolve_weather(preset, 4), core::UsageError);
+  EXPECT_THROW(spec.get("rain_rate_mm_h"), core::UsageError);
 }
 
 TEST(WeatherSpec, OverridesMustBeFiniteAndInTheSchema) {
@@ -61,11 +61,11 @@ TEST(WeatherSpec, OverridesMustBeFiniteAndInTheSchema) {
     try {
       resolve_weather(preset, 3, {{"rain_rate_mm_h", bad}});
       ADD_FAILURE() << bad << " was accepted";
-    } catch (const data::UsageError& error) {
+    } catch (const core::UsageError& error) {
       EXPECT_NE(std::string(error.what()).find("rain_rate_mm_h"), std::string::npos) << error.what();
     }
   }
-  EXPECT_THROW(resolve_weather(preset, 3, {{"near_m", 30.0}}), data::UsageError);  // near >= far
+  EXPECT_THROW(resolve_weather(preset, 3, {{"near_m", 30.0}}), core::UsageError);  // near >= far
   // Another weather's parameter is left to that weather; one of no weather is a typo.
   EXPECT_EQ(resolve_weather(preset, 3, {{"visibility_m", 50.0}}).parameters.count("visibility_m"),
             0u);
@@ -73,7 +73,7 @@ TEST(WeatherSpec, OverridesMustBeFiniteAndInTheSchema) {
   try {
     require_known_overrides({preset}, {{"rain_rate", 30.0}});
     ADD_FAILURE() << "a typo was accepted";
-  } catch (const data::UsageError& error) {
+  } catch (const core::UsageError& error) {
     EXPECT_NE(std::string(error.what()).find("rain: far_m, near_m, rain_rate_mm_h"),
               std::string::npos) << error.what();
   }
@@ -83,11 +83,11 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
   testing::TemporaryFolder folder;
   testing::write_text(folder / "fog.yaml",
                       "weather: fog\nseverities:\n  3: {visibility_m: 300}\n");
-  EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), data::FileError);  // no range
+  EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), core::FileError);  // no range
   testing::write_text(folder / "fog.yaml",
                       "weather: fog\nseverities:\n  3: {visibility_m: .nan}\n"
                       "ranges: {visibility_m: [1, 1000]}\n");
-  EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), data::FileError);
+  EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), core::FileError);
   testing::write_text(folder / "fog.yaml",
                       "weather: fog\nseverities:\n  3: {visibility_m: 300}\n"
                       "ranges: {visibility_m: [1, 1000]}\n");
@@ -100,7 +100,7 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
   try {
     load_weather_preset(folder / "fog.yaml");
     ADD_FAILURE() << "a parameter without a value at severity 3 was accepted";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("'guided_radius' has a range and no value at severity 3"),
               std::string::npos) << error.what();
   }
@@ -111,34 +111,34 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
   try {
     load_weather_preset(folder / "fog.yaml");
     ADD_FAILURE() << "a misspelt key was accepted";
-  } catch (const data::FileError& error) {
+  } catch (const core::FileError& error) {
     EXPECT_EQ(error.problem(), "default_severty: unknown key");
   }
   // Found by fuzz_weather_preset: a severity that is not a number, a document that is a scalar.
   for (const char* text : {"weather: fog\nseverities:\n  x: {a: b}\n", "just text\n",
                            "weather: [fog]\n", "weather: fog\ndefault_severity: high\n"}) {
     testing::write_text(folder / "bad.yaml", text);
-    EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), data::FileError) << text;
+    EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), core::FileError) << text;
   }
 }
 
 TEST(WeatherSpec, ParsesOverrides) {
   EXPECT_EQ(parse_override("visibility_m=150"), (std::pair<std::string, double>{"visibility_m", 150}));
-  EXPECT_THROW(parse_override("visibility_m"), data::UsageError);
-  EXPECT_THROW(parse_override("visibility_m=far"), data::UsageError);
+  EXPECT_THROW(parse_override("visibility_m"), core::UsageError);
+  EXPECT_THROW(parse_override("visibility_m=far"), core::UsageError);
   testing::TemporaryFolder folder;
   testing::write_text(folder / "o.yaml", "visibility_m: 50\nheterogeneity: 0\n");
   EXPECT_EQ(load_overrides(folder / "o.yaml").at("visibility_m"), 50.0);
   testing::write_text(folder / "bad.yaml", "visibility_m: very\n");
-  EXPECT_THROW(load_overrides(folder / "bad.yaml"), data::FileError);
+  EXPECT_THROW(load_overrides(folder / "bad.yaml"), core::FileError);
   // Found by fuzz_weather_preset: a key that is itself a map or a list.
   for (const char* text : {"? {a: b}\n: 1\n", "? [a, b]\n: 1\n", "? gmg$s: x\n"}) {
     testing::write_text(folder / "bad.yaml", text);
-    EXPECT_THROW(load_overrides(folder / "bad.yaml"), data::FileError) << text;
-    EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), data::FileError) << text;
+    EXPECT_THROW(load_overrides(folder / "bad.yaml"), core::FileError) << text;
+    EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), core::FileError) << text;
   }
   testing::write_text(folder / "bad.yaml", "weather: fog\nparameters:\n  ? [a]\n  : 1\n");
-  EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), data::FileError);
+  EXPECT_THROW(load_weather_preset(folder / "bad.yaml"), core::FileError);
 }
 
 }  // namespace

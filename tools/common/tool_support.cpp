@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "help_formatter.h"
-#include "rose/data/error.h"
-#include "rose/data/freed_memory.h"
-#include "rose/data/setting_text.h"
+#include "rose/core/error.h"
+#include "rose/core/freed_memory.h"
+#include "rose/core/setting_text.h"
 #include "rose/data/version.h"
 
 namespace rose::tools {
@@ -36,13 +36,13 @@ void reject_unknown_command(const CLI::App& app, int argc, char** argv) {
     if (command->get_name() == first) return;
     names += (names.empty() ? "" : ", ") + command->get_name();
   }
-  throw rose::data::UsageError("unknown command '" + first + "' (commands: " + names + ")");
+  throw rose::core::UsageError("unknown command '" + first + "' (commands: " + names + ")");
 }
 
 }  // namespace
 
 ToolContext make_context(const std::string& tool, int argc, char** argv) {
-  rose::data::retain_freed_memory();  // before the first large buffer; see freed_memory.h
+  rose::core::retain_freed_memory();  // before the first large buffer; see freed_memory.h
   ToolContext context;
   context.tool = tool;
   context.program = argc > 0 ? argv[0] : tool;
@@ -67,10 +67,10 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     app.exit(error);
     return kExitUsage;
-  } catch (const rose::data::UsageError& error) {
+  } catch (const rose::core::UsageError& error) {
     std::cerr << context.tool << ": " << error.what() << "\nRun with --help for more information.\n";
     return kExitUsage;
-  } catch (const rose::data::MismatchError& error) {
+  } catch (const rose::core::MismatchError& error) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
     return kExitMismatch;
   } catch (const SQLite::Exception& error) {
@@ -84,19 +84,19 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
   }
 }
 
-std::unique_ptr<rose::data::Catalog> open_catalog(const std::string& path) {
+std::unique_ptr<rose::catalog::Catalog> open_catalog(const std::string& path) {
   catalog_in_use() = path;
-  return std::make_unique<rose::data::Catalog>(path);
+  return std::make_unique<rose::catalog::Catalog>(path);
 }
 
-std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path) {
-  rose::data::Catalog::require_existing(path);
+std::unique_ptr<rose::catalog::Catalog> open_existing_catalog(const std::string& path) {
+  rose::catalog::Catalog::require_existing(path);
   return open_catalog(path);
 }
 
-std::unique_ptr<rose::data::Catalog> open_catalog_to_read(const std::string& path) {
-  rose::data::Catalog::require_existing(path);
-  return std::make_unique<rose::data::Catalog>(path, rose::data::CatalogAccess::kReadOnly);
+std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& path) {
+  rose::catalog::Catalog::require_existing(path);
+  return std::make_unique<rose::catalog::Catalog>(path, rose::catalog::CatalogAccess::kReadOnly);
 }
 
 namespace {
@@ -105,7 +105,7 @@ CLI::Validator number_check(const std::string& name, const std::string& requirem
                             bool (*accept)(double)) {
   return CLI::Validator(
       [requirement, accept](std::string& text) -> std::string {
-        const std::optional<double> value = rose::data::whole_number<double>(text);
+        const std::optional<double> value = rose::core::whole_number<double>(text);
         if (!value || !accept(*value)) return "'" + text + "' must be " + requirement;
         return "";
       },
@@ -144,8 +144,8 @@ std::map<std::string, std::string> parse_parameters(const std::vector<std::strin
                                                     const std::string& option) {
   std::map<std::string, std::string> parameters;
   for (const std::string& text : texts) {
-    const auto assignment = data::split_assignment(text);
-    if (!assignment) throw data::UsageError(option + " '" + text + "' is not key=value");
+    const auto assignment = core::split_assignment(text);
+    if (!assignment) throw core::UsageError(option + " '" + text + "' is not key=value");
     parameters[assignment->first] = assignment->second;
   }
   return parameters;
@@ -155,10 +155,10 @@ void require_distinct(const std::vector<std::string>& items, const std::string& 
   std::set<std::string> seen;
   for (const std::string& item : items)
     if (!seen.insert(item).second)
-      throw rose::data::UsageError(option + ": '" + item + "' is listed twice");
+      throw rose::core::UsageError(option + ": '" + item + "' is listed twice");
 }
 
-RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command,
+RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,
                         const ToolContext& context, const nlohmann::json& options,
                         const std::function<RunOutcome(std::int64_t run_id)>& work) {
   catalog.require_writable();
@@ -167,12 +167,12 @@ RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command
   try {
     outcome = work(run);
   } catch (const std::exception& error) {
-    catalog.finish_run(run, data::RunStatus::kFailed,
+    catalog.finish_run(run, catalog::RunStatus::kFailed,
                        nlohmann::json{{"error", error.what()}}.dump());
     throw;
   }
   catalog.finish_run(
-      run, outcome.had_failures ? data::RunStatus::kDoneWithFailures : data::RunStatus::kDone,
+      run, outcome.had_failures ? catalog::RunStatus::kDoneWithFailures : catalog::RunStatus::kDone,
       outcome.summary.dump());
   return outcome;
 }

@@ -11,7 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 
 namespace rose::tools {
 
@@ -42,12 +42,12 @@ std::string version_banner(const std::string& tool);
 int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv);
 
 // Opens (or creates) a catalog; SQLite errors later in the process name this file.
-std::unique_ptr<rose::data::Catalog> open_catalog(const std::string& path);
+std::unique_ptr<rose::catalog::Catalog> open_catalog(const std::string& path);
 // Opens a catalog that must already exist (commands other than `index` never create one).
-std::unique_ptr<rose::data::Catalog> open_existing_catalog(const std::string& path);
+std::unique_ptr<rose::catalog::Catalog> open_existing_catalog(const std::string& path);
 // Opens an existing catalog for a command that only reads it: nothing is written to the file,
 // not even a migration.
-std::unique_ptr<rose::data::Catalog> open_catalog_to_read(const std::string& path);
+std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& path);
 
 // Option checks with short messages ("must be a number greater than 0"), unlike CLI11's ranges
 // that print the limits of double.
@@ -78,7 +78,7 @@ struct RunOutcome {
 
 // Runs `work` as a run of `command` recorded in the catalog (tool version, command line, resolved
 // options): finished with work's outcome, or recorded as failed with the error and rethrown.
-RunOutcome run_recorded(rose::data::Catalog& catalog, const std::string& command,
+RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,
                         const ToolContext& context, const nlohmann::json& options,
                         const std::function<RunOutcome(std::int64_t run_id)>& work);
 

@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
 
@@ -68,7 +68,7 @@ void add_metrics_command(CLI::App& app, ToolContext&) {
     try {
       score = eval::score_disparity(truth, prediction, scoring);
     } catch (const std::invalid_argument& error) {
-      throw data::FileError(options->pred, error.what());
+      throw core::FileError(options->pred, error.what());
     }
     const eval::Scope primary = scoring.interpolate ? eval::Scope::kFilled : eval::Scope::kEst;
     nlohmann::json json = metrics_json(*score.at(primary, eval::Region::kAll),

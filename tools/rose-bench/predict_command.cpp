@@ -8,7 +8,7 @@
 
 #include "commands.h"
 #include "rose/data/disparity_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/disparity_colors.h"
 #include "rose/eval/predictor_registry.h"
@@ -62,14 +62,14 @@ void add_predict_command(CLI::App& app, ToolContext&) {
     // Refuse an unwritable output format before the (possibly long) prediction.
     data::disparity_format_for(options->out);
     if (!options->color.empty() && std::filesystem::path(options->color).extension() != ".png")
-      throw data::UsageError("--color " + options->color + ": the coloured map is written as a "
+      throw core::UsageError("--color " + options->color + ": the coloured map is written as a "
                              "PNG; give a .png name");
     // Never write over the pair itself (the same file under another name included).
     for (const std::string* output : {&options->out, &options->color})
       for (const std::string* input : {&options->left, &options->right})
         if (!output->empty() && std::filesystem::weakly_canonical(*output) ==
                                     std::filesystem::weakly_canonical(*input))
-          throw data::UsageError("'" + *output + "' is the input image " + *input +
+          throw core::UsageError("'" + *output + "' is the input image " + *input +
                                  "; choose another output");
     eval::PredictorOptions predictor_options;
     predictor_options.parameters = parse_parameters(options->params);
@@ -82,7 +82,7 @@ void add_predict_command(CLI::App& app, ToolContext&) {
     input.left = data::as_rgb8(data::read_image(options->left));
     input.right = data::as_rgb8(data::read_image(options->right));
     if (input.left.size() != input.right.size())
-      throw data::FileError(options->right, "is " + std::to_string(input.right.cols) + "x" +
+      throw core::FileError(options->right, "is " + std::to_string(input.right.cols) + "x" +
                                                 std::to_string(input.right.rows) +
                                                 ", the left image " +
                                                 std::to_string(input.left.cols) + "x" +

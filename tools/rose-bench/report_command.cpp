@@ -2,8 +2,8 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/data/path_safety.h"
-#include "rose/data/error.h"
+#include "rose/catalog/path_safety.h"
+#include "rose/core/error.h"
 #include "rose/eval/report.h"
 
 namespace rose::tools::bench {
@@ -53,14 +53,14 @@ void add_report_command(CLI::App& app, ToolContext&) {
     report.formats = options->format;
     report.aggregation = *eval::aggregation_from_name(options->aggregation);
     const auto region = eval::region_from_name(options->region);
-    if (!region) throw data::UsageError("--region '" + options->region + "' is not a region");
+    if (!region) throw core::UsageError("--region '" + options->region + "' is not a region");
     report.region = *region;
     for (const std::string& name : options->published)
       report.published.push_back(eval::load_published_table(eval::find_published_table(name)));
     report.panels = !options->no_panels;
     report.mixed_protocols = options->mixed_protocols;
     const auto catalog = open_catalog_to_read(options->db);
-    data::ProtectedRoots::of_catalog(*catalog).check_disjoint(options->out, "--out");
+    catalog::ProtectedRoots::of_catalog(*catalog).check_disjoint(options->out, "--out");
     for (const auto& path : eval::write_report(*catalog, report)) std::cout << path.string() << '\n';
   });
 }

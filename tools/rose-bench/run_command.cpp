@@ -5,7 +5,7 @@
 
 #include "commands.h"
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/evaluation_protocol.h"

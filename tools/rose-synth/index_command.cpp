@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "rose/data/catalog.h"
-#include "rose/data/dataset_indexer.h"
+#include "rose/catalog/catalog.h"
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_registry.h"
 
 namespace rose::tools::synth {
@@ -50,19 +50,19 @@ void add_index_command(CLI::App& app, ToolContext& context) {
   command->callback([options, &context] {
     const auto adapter = data::make_dataset_adapter(options->dataset);  // unknown name: usage error
     const auto opened = open_catalog(options->db);
-    data::Catalog& catalog = *opened;
+    catalog::Catalog& catalog = *opened;
     const nlohmann::json resolved = {{"dataset", options->dataset},
                                      {"root", options->root},
                                      {"split", options->split},
                                      {"jobs", options->jobs}};
-    data::IndexReport report;
+    catalog::IndexReport report;
     run_recorded(catalog, "rose-synth index", context, resolved, [&](std::int64_t run) {
-      data::IndexOptions index_options;
+      catalog::IndexOptions index_options;
       if (!options->split.empty()) index_options.split = options->split;
       index_options.jobs = options->jobs;
       index_options.progress = options->quiet ? nullptr : &std::cerr;
       index_options.run_id = run;
-      report = data::index_dataset(catalog, *adapter, options->root, index_options);
+      report = catalog::index_dataset(catalog, *adapter, options->root, index_options);
       for (const data::ScanProblem& problem : report.skipped)
         std::cerr << "skipped " << problem.path << ": " << problem.problem << '\n';
       return RunOutcome{!report.skipped.empty(),

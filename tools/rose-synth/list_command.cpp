@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "commands.h"
-#include "rose/data/catalog.h"
-#include "rose/data/error.h"
-#include "rose/data/rendition_store.h"
-#include "rose/data/sample_json.h"
+#include "rose/catalog/catalog.h"
+#include "rose/core/error.h"
+#include "rose/catalog/rendition_store.h"
+#include "rose/catalog/sample_json.h"
 
 namespace rose::tools::synth {
 
@@ -24,13 +24,13 @@ std::string consistency_text(const std::optional<double>& score) {
 
 // The renditions of the samples `filter` keeps (its weather is the rendition's), as a table or
 // as JSON.
-void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool json) {
+void list_renditions(catalog::Catalog& catalog, catalog::SampleFilter filter, bool json) {
   const std::optional<std::string> weather = filter.weather;
   filter.weather.reset();
-  std::map<std::int64_t, data::CatalogSample> samples;
+  std::map<std::int64_t, catalog::CatalogSample> samples;
   for (auto& row : catalog.samples(filter)) samples.emplace(row.sample.id, std::move(row));
-  std::vector<std::pair<data::RenditionRecord, const data::CatalogSample*>> rows;
-  for (auto& rendition : data::RenditionStore(catalog).all(weather)) {
+  std::vector<std::pair<catalog::RenditionRecord, const catalog::CatalogSample*>> rows;
+  for (auto& rendition : catalog::RenditionStore(catalog).all(weather)) {
     const auto sample = samples.find(rendition.sample_id);
     if (sample != samples.end()) rows.emplace_back(std::move(rendition), &sample->second);
   }
@@ -45,7 +45,7 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
                        {"weather", r.weather},
                        {"severity", r.severity},
                        {"split_label", r.split_label},
-                       {"status", data::rendition_status_name(r.status)},
+                       {"status", catalog::rendition_status_name(r.status)},
                        {"translator", r.translator},
                        {"translator_version", r.translator_version},
                        {"depth_source", r.depth_source},
@@ -68,7 +68,7 @@ void list_renditions(data::Catalog& catalog, data::SampleFilter filter, bool jso
               << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
               << r.weather << std::setw(9) << r.severity << std::setw(22) << r.split_label
               << std::setw(10)
-              << data::rendition_status_name(r.status) << std::setw(14) << r.translator
+              << catalog::rendition_status_name(r.status) << std::setw(14) << r.translator
               << std::setw(8) << (r.depth_source.empty() ? "-" : r.depth_source)
               << std::setw(12) << consistency_text(r.consistency)
               << (r.left_path.empty() ? r.problem : r.left_path) << '\n';
@@ -105,7 +105,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
                     "consistency, output_root, left, right, problem)");
   command->callback([options, &context] {
     const auto catalog = open_catalog_to_read(options->db);
-    data::SampleFilter filter;
+    catalog::SampleFilter filter;
     if (!options->dataset.empty()) filter.dataset = options->dataset;
     if (!options->split.empty()) filter.split = options->split;
     if (!options->weather.empty()) filter.weather = options->weather;
@@ -117,7 +117,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
     const auto rows = catalog->samples(filter);
     if (options->json) {
       nlohmann::json array = nlohmann::json::array();
-      for (const auto& row : rows) array.push_back(data::to_json(row));
+      for (const auto& row : rows) array.push_back(catalog::to_json(row));
       std::cout << array.dump(2) << '\n';
     } else {
       std::cout << std::left << std::setw(7) << "id" << std::setw(15) << "dataset"
@@ -134,7 +134,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
       std::cerr << rows.size() << " samples\n";
     }
     if (rows.empty() && filter.weather) {
-      const auto renditions = data::RenditionStore(*catalog).all(filter.weather);
+      const auto renditions = catalog::RenditionStore(*catalog).all(filter.weather);
       if (!renditions.empty())
         std::cerr << "no sample has weather '" << *filter.weather << "', but "
                   << renditions.size() << " renditions do: add --renditions to list them\n";

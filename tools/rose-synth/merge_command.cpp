@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/data/rendition_store.h"
+#include "rose/catalog/rendition_store.h"
 
 namespace rose::tools::synth {
 
@@ -21,12 +21,12 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
     const auto catalog = open_existing_catalog(options->db);
     // Every shard opens (and is migrated) before any is merged, so a bad one changes nothing.
     for (const std::string& shard : options->shards) {
-      data::Catalog::require_existing(shard);
-      data::Catalog{shard};
+      catalog::Catalog::require_existing(shard);
+      catalog::Catalog{shard};
     }
     std::size_t merged = 0;
     for (const std::string& shard : options->shards)
-      merged += data::RenditionStore(*catalog).merge_shard(shard);
+      merged += catalog::RenditionStore(*catalog).merge_shard(shard);
     std::cout << "merged " << merged << " renditions from " << options->shards.size()
               << " shard catalogs\n";
     context.exit_code = kExitOk;

@@ -2,9 +2,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/image_io.h"
-#include "rose/data/path_safety.h"
+#include "rose/catalog/path_safety.h"
 #include "rose/translate/contact_sheet.h"
 
 namespace rose::tools::synth {
@@ -30,8 +30,8 @@ void add_preview_command(CLI::App& app, ToolContext& context) {
     const cv::Mat sheet =
         translate::make_contact_sheet(*catalog, options->samples, options->width, &problems);
     if (sheet.empty())
-      throw data::FileError(options->db, "no renditions to preview (run 'rose-synth run' first)");
-    data::ProtectedRoots::of_catalog(*catalog).check_writable(options->out);
+      throw core::FileError(options->db, "no renditions to preview (run 'rose-synth run' first)");
+    catalog::ProtectedRoots::of_catalog(*catalog).check_writable(options->out);
     data::write_image(options->out, sheet);
     for (const std::string& problem : problems) std::cerr << "unreadable " << problem << '\n';
     std::cout << "wrote " << options->out << " (" << sheet.cols << "x" << sheet.rows << ")";

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/data/dataset_manifest.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "rose/translate/translator_registry.h"
@@ -175,11 +175,11 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       depth_predictor = eval::make_predictor(options->depth, predictor_options);
       synthesis.depth = estimated_depth(options->depth, depth_predictor);
     } else if (!options->depth_params.empty()) {
-      throw data::UsageError("--depth-param: --depth gt takes no parameters");
+      throw core::UsageError("--depth-param: --depth gt takes no parameters");
     }
 
     const auto opened = open_existing_catalog(options->db);
-    data::Catalog& catalog = *opened;
+    catalog::Catalog& catalog = *opened;
     const nlohmann::json resolved = {
         {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
         {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", shard_option->count() ? std::to_string(options->shard.at(0)) + "/" +

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
 
 namespace rose::tools::synth {
@@ -61,7 +61,7 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
     scene.varied = options->varied;
     const data::SampleFolderState state = data::street_scene_folder_state(options->out, scene);
     if (state == data::SampleFolderState::kForeign)
-      throw data::UsageError("--out " + options->out +
+      throw core::UsageError("--out " + options->out +
                              " is not empty and is not a rose-synth sample; it is never "
                              "overwritten (choose an empty or new folder)");
     if (state == data::SampleFolderState::kSameSample) {

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/data/catalog.h"
-#include "rose/data/error.h"
-#include "rose/data/path_safety.h"
+#include "rose/catalog/catalog.h"
+#include "rose/core/error.h"
+#include "rose/catalog/path_safety.h"
 #include "rose/train/distributed.h"
 #include "rose/train/trainer.h"
 #include "rose/train/training_recipe.h"
@@ -28,15 +28,15 @@ void make_paths_absolute(rose::train::TrainingRecipe& recipe) {
 // The run's folder: not a system or shared folder, not the folder of a catalog it reads, and apart
 // from every dataset those catalogs index (checkpoints must not land among the clear data).
 void require_training_folder(const fs::path& out, const rose::train::TrainingRecipe& recipe) {
-  data::require_output_folder(out, "--out");
-  const fs::path resolved = data::resolved_path(out);
+  catalog::require_output_folder(out, "--out");
+  const fs::path resolved = catalog::resolved_path(out);
   for (const fs::path& catalog : recipe.data.catalogs) {
-    if (resolved == data::resolved_path(catalog).parent_path())
-      throw data::UsageError("--out " + out.string() + " is the folder of the catalog " +
+    if (resolved == catalog::resolved_path(catalog).parent_path())
+      throw core::UsageError("--out " + out.string() + " is the folder of the catalog " +
                              catalog.string() + "; give the run a folder of its own");
     std::error_code ec;
     if (fs::is_regular_file(catalog, ec))
-      data::ProtectedRoots::of_catalog(data::Catalog(catalog)).check_disjoint(out, "--out");
+      catalog::ProtectedRoots::of_catalog(catalog::Catalog(catalog)).check_disjoint(out, "--out");
   }
 }
 

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/legacy_checkpoint.h"
 
@@ -26,7 +26,7 @@ void add_upgrade_checkpoint_command(CLI::App& app, ToolContext& context) {
                       "the old file");
   command->callback([options, &context] {
     if (!options->out.empty() && options->checkpoints.size() != 1)
-      throw data::UsageError("--out takes one checkpoint, not " +
+      throw core::UsageError("--out takes one checkpoint, not " +
                              std::to_string(options->checkpoints.size()));
     for (const std::string& file : options->checkpoints) {
       const std::filesystem::path target = options->out.empty() ? file : options->out;
@@ -41,7 +41,7 @@ void add_upgrade_checkpoint_command(CLI::App& app, ToolContext& context) {
       // The written file must read back as what was read.
       if (model::weights_hash(model::load_checkpoint(target).weights) !=
           model::weights_hash(checkpoint.weights))
-        throw data::FileError(target, "the converted checkpoint does not read back as written");
+        throw core::FileError(target, "the converted checkpoint does not read back as written");
       std::cout << file << ": upgraded to the current format"
                 << (target != file ? " in " + target.string() : std::string()) << " ("
                 << checkpoint.weights.size() << " tensors, " << checkpoint.network << ")\n";

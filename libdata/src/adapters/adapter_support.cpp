@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data::adapters {
 namespace fs = std::filesystem;
 
 void throw_unreadable(const fs::path& folder, const std::error_code& ec) {
-  throw UnreadableError(folder, "cannot read this folder (" + ec.message() + ")");
+  throw core::UnreadableError(folder, "cannot read this folder (" + ec.message() + ")");
 }
 
 FolderListing::FolderListing(const fs::path& folder) {
@@ -49,7 +49,7 @@ std::optional<std::string> if_listed(const FolderListing& listing, const std::st
 
 void throw_not_layout(const fs::path& root, const std::string& dataset,
                       const std::string& expected) {
-  throw FileError(root, "not a " + dataset + " layout: " + expected);
+  throw core::FileError(root, "not a " + dataset + " layout: " + expected);
 }
 
 bool folder_exists(const fs::path& path) {

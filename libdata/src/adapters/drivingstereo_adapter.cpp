@@ -5,7 +5,7 @@
 
 #include "adapters/adapter_support.h"
 #include "rose/data/calibration_io.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 
 namespace rose::data::adapters {
 namespace fs = std::filesystem;
@@ -132,7 +132,7 @@ ScanResult DrivingStereoAdapter::scan(const fs::path& root) const {
 Calibration DrivingStereoAdapter::read_calibration(const fs::path& root,
                                                    const StereoSample& sample) const {
   if (!sample.files.calibration)
-    throw FileError(root / sample.files.left,
+    throw core::FileError(root / sample.files.left,
                     "no calibration file for sequence '" + sample.sequence + "' (looked for " +
                         sample.sequence + ".txt in every folder named *calib*)");
   return read_drivingstereo_calibration(root / *sample.files.calibration);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
@@ -56,7 +56,7 @@ Prediction NetworkPredictor::predict(const PredictionInput& input) {
 int padding_parameter(ParameterReader& read) {
   const int padding = read.number_in<int>("pad", 32, 32, 1024);
   if (padding % 32 != 0)
-    throw data::UsageError("pad " + std::to_string(padding) +
+    throw core::UsageError("pad " + std::to_string(padding) +
                            ": a multiple of 32 (the networks' stride)");
   return padding;
 }
@@ -71,7 +71,7 @@ std::string network_version(const std::filesystem::path& path, const std::string
 model::WeightsFile read_weights_for(const std::filesystem::path& path, const std::string& network) {
   model::WeightsFile weights = model::read_weights_file(path);
   if (weights.network && *weights.network != network)
-    throw data::UsageError(path.string() + " holds a " + *weights.network +
+    throw core::UsageError(path.string() + " holds a " + *weights.network +
                            " network; use the predictor " + *weights.network + ":" + path.string());
   weights.weights = model::strip_common_prefix(weights.weights, "module.");
   return weights;

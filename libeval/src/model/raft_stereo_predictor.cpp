@@ -2,7 +2,7 @@
 
 #include "model/network_predictor_support.h"
 #include "predictor_parameters.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/torchscript/torchscript_file.h"
@@ -32,20 +32,20 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   }
   read.reject_unused();
   if (options.device == "cuda")
-    throw data::UsageError("raft-stereo: this build runs on the CPU only");
+    throw core::UsageError("raft-stereo: this build runs on the CPU only");
   torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
 
   const model::WeightsFile weights = read_weights_for(path, "raft-stereo");
   if (weights.config && !overrides.empty())
-    throw data::UsageError("raft-stereo: " + path.string() +
+    throw core::UsageError("raft-stereo: " + path.string() +
                            " carries its configuration; network options are for .pth files");
   model::RaftStereoConfig config;
   try {
     config = model::raft_stereo_config_from_json(weights.config ? *weights.config : overrides);
   } catch (const std::invalid_argument& error) {
     if (weights.config)  // the file's own header: checked before a network of its size is built
-      throw data::FileError(path, std::string("its network configuration: ") + error.what());
-    throw data::UsageError(std::string("raft-stereo: ") + error.what());
+      throw core::FileError(path, std::string("its network configuration: ") + error.what());
+    throw core::UsageError(std::string("raft-stereo: ") + error.what());
   }
   model::RaftStereo network(config);
   model::load_state_dict(*network, weights.weights, path.string());

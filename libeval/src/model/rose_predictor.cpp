@@ -2,7 +2,7 @@
 
 #include "model/network_predictor_support.h"
 #include "predictor_parameters.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/module_provenance.h"
 #include "rose/eval/rose_network_predictor.h"
@@ -56,12 +56,12 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
     if (key != "iters" && key != "threads" && key != "variant" && key != "pad")
       overrides[key] = read.text(key, "");
   read.reject_unused();
-  if (options.device == "cuda") throw data::UsageError("rose: this build runs on the CPU only");
+  if (options.device == "cuda") throw core::UsageError("rose: this build runs on the CPU only");
   torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
 
   const model::WeightsFile file = read_weights_for(path, "rose");
   if (file.config && !overrides.empty())
-    throw data::UsageError("rose: " + path.string() +
+    throw core::UsageError("rose: " + path.string() +
                            " carries its configuration; network options are for released files");
   std::size_t left_out = 0;
   const model::StateDict weights =
@@ -78,8 +78,8 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
     if (!variant.empty()) config.variant = model::rose_variant_from_name(variant);
   } catch (const std::invalid_argument& error) {
     if (file.config)  // the file's own header: checked before a network of its size is built
-      throw data::FileError(path, std::string("its network configuration: ") + error.what());
-    throw data::UsageError(std::string("rose: ") + error.what());
+      throw core::FileError(path, std::string("its network configuration: ") + error.what());
+    throw core::UsageError(std::string("rose: ") + error.what());
   }
   model::RoseNetwork network(config);
   model::load_state_dict(*network, weights, path.string());

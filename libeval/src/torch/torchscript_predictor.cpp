@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "predictor_parameters.h"
-#include "rose/data/error.h"
+#include "rose/core/error.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
@@ -30,12 +30,12 @@ std::array<double, N> read_numbers(const fs::path& file, const nlohmann::json& m
   if (!metadata.contains(key)) return fallback;
   const nlohmann::json& value = metadata[key];
   if (!value.is_array() || value.size() != N)
-    throw data::FileError(file, std::string("rose.json: ") + key + " must be a list of " +
+    throw core::FileError(file, std::string("rose.json: ") + key + " must be a list of " +
                                     std::to_string(N) + " numbers");
   std::array<double, N> numbers{};
   for (std::size_t i = 0; i < N; ++i) {
     if (!value[i].is_number())
-      throw data::FileError(file, std::string("rose.json: ") + key + " must hold numbers");
+      throw core::FileError(file, std::string("rose.json: ") + key + " must hold numbers");
     numbers[i] = value[i].get<double>();
   }
   return numbers;
@@ -49,7 +49,7 @@ StereoNetworkInput read_network_input(const fs::path& file, const nlohmann::json
   input.multiple_of = metadata.value("multiple_of", input.multiple_of);
   input.iterations = metadata.value("iterations", input.iterations);
   input.disparity_sign = metadata.value("disparity_sign", input.disparity_sign);
-  if (input.multiple_of < 1) throw data::FileError(file, "rose.json: multiple_of must be >= 1");
+  if (input.multiple_of < 1) throw core::FileError(file, "rose.json: multiple_of must be >= 1");
   return input;
 }
 
@@ -77,7 +77,7 @@ class TorchScriptPredictor final : public Predictor {
     if (disparity.dim() == 4 && disparity.size(1) == 1) disparity = disparity.squeeze(1);
     if (disparity.dim() != 3 || disparity.size(0) != 1 || disparity.size(1) < height ||
         disparity.size(2) < width)
-      throw data::FileError(path_, "forward returned shape " + torchscript::shape_of(disparity) +
+      throw core::FileError(path_, "forward returned shape " + torchscript::shape_of(disparity) +
                                        ", expected [1,1," + std::to_string(left.size(2)) + "," +
                                        std::to_string(left.size(3)) + "]");
     disparity = disparity[0]
@@ -90,7 +90,7 @@ class TorchScriptPredictor final : public Predictor {
     const std::int64_t unfinite =
         disparity.numel() - torch::isfinite(disparity).sum().item<std::int64_t>();
     if (unfinite > 0)
-      throw data::FileError(path_, "forward gave " + std::to_string(unfinite) + " of " +
+      throw core::FileError(path_, "forward gave " + std::to_string(unfinite) + " of " +
                                        std::to_string(disparity.numel()) +
                                        " disparities that are not numbers");
     Prediction prediction;
@@ -126,7 +126,7 @@ class TorchScriptPredictor final : public Predictor {
       const auto& elements = output.toTupleRef().elements();
       if (!elements.empty() && elements.back().isTensor()) return elements.back().toTensor();
     }
-    throw data::FileError(path_, "forward returned " + output.tagKind() + ", not a tensor");
+    throw core::FileError(path_, "forward returned " + output.tagKind() + ", not a tensor");
   }
 
 
@@ -153,7 +153,7 @@ std::unique_ptr<Predictor> make_torchscript_predictor(const fs::path& path,
   try {
     input = read_network_input(path, file.metadata);
   } catch (const nlohmann::json::exception& error) {
-    throw data::FileError(path, std::string("rose.json: ") + error.what());
+    throw core::FileError(path, std::string("rose.json: ") + error.what());
   }
   return std::make_unique<TorchScriptPredictor>(path, std::move(file), input);
 }

@@ -8,9 +8,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "rose/data/error.h"
-#include "rose/data/path_safety.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/error.h"
+#include "rose/catalog/path_safety.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/data/rendition_name.h"
 #include "rose/torchscript/torchscript_file.h"
 #include "rose/translate/stereo_fuse.h"
@@ -46,7 +46,7 @@ std::vector<Forward> plan_forwards(std::size_t pairs, int per_forward, bool dete
       const bool starts_pair = view == 0 && !deterministic;
       if (forwards.empty() || forwards.back().views.size() >= size || starts_pair)
         forwards.push_back(
-            {{}, view == 0 ? pair_seeds[pair] : data::mix_seed(pair_seeds[pair], 1)});
+            {{}, view == 0 ? pair_seeds[pair] : core::mix_seed(pair_seeds[pair], 1)});
       forwards.back().views.emplace_back(pair, view);
     }
   return forwards;
@@ -60,7 +60,7 @@ int whole_number(const fs::path& file, const nlohmann::json& metadata, const cha
   constexpr std::int64_t kLargest = 1 << 16;
   if (!value.is_number_integer() || value.get<std::int64_t>() < 1 ||
       value.get<std::int64_t>() > kLargest)
-    throw data::FileError(file, std::string("rose.json: ") + key +
+    throw core::FileError(file, std::string("rose.json: ") + key +
                                     " must be a whole number from 1 to " +
                                     std::to_string(kLargest));
   return value.get<int>();
@@ -72,7 +72,7 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
     if (metadata.contains("input_range")) {
       const auto& range = metadata["input_range"];
       if (!range.is_array() || range.size() != 2 || !(range[0].get<double>() < range[1].get<double>()))
-        throw data::FileError(file, "rose.json: input_range must be [low, high] with low < high");
+        throw core::FileError(file, "rose.json: input_range must be [low, high] with low < high");
       feeding.low = range[0].get<double>();
       feeding.high = range[1].get<double>();
     }
@@ -81,13 +81,13 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
     if (metadata.contains("max_side") && !metadata["max_side"].is_null())
       feeding.max_side = whole_number(file, metadata, "max_side", 0);
   } catch (const nlohmann::json::exception& error) {
-    throw data::FileError(file, std::string("rose.json: ") + error.what());
+    throw core::FileError(file, std::string("rose.json: ") + error.what());
   }
   // Networks pad to multiples of 8 to 64; an image is downscaled to no fewer than 64 pixels.
   if (feeding.multiple_of < 1 || feeding.multiple_of > 512)
-    throw data::FileError(file, "rose.json: multiple_of must be 1 to 512");
+    throw core::FileError(file, "rose.json: multiple_of must be 1 to 512");
   if (feeding.max_side && *feeding.max_side < std::max(64, feeding.multiple_of))
-    throw data::FileError(file, "rose.json: max_side must be at least 64 and at least multiple_of");
+    throw core::FileError(file, "rose.json: max_side must be at least 64 and at least multiple_of");
   return feeding;
 }
 
@@ -96,12 +96,12 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
 std::string metadata_name(const fs::path& file, const nlohmann::json& metadata, const char* key,
                           const std::string& fallback) {
   if (metadata.contains(key) && !metadata[key].is_string())
-    throw data::FileError(file, std::string("rose.json: ") + key + " must be a string");
+    throw core::FileError(file, std::string("rose.json: ") + key + " must be a string");
   const std::string name = metadata.contains(key) ? metadata[key].get<std::string>() : fallback;
   try {
-    data::require_path_component(name, std::string("rose.json's ") + key);
-  } catch (const data::UsageError& error) {
-    throw data::FileError(file, error.what());
+    catalog::require_path_component(name, std::string("rose.json's ") + key);
+  } catch (const core::UsageError& error) {
+    throw core::FileError(file, error.what());
   }
   return name;
 }
@@ -201,10 +201,10 @@ class TorchScriptTranslator final : public Translator {
                   .to(file_.device, file_.dtype);
       const torch::jit::IValue result = torchscript::run_forward(file_, path_, {input});
       if (!result.isTensor())
-        throw data::FileError(path_, "forward returned " + result.tagKind() + ", not a tensor");
+        throw core::FileError(path_, "forward returned " + result.tagKind() + ", not a tensor");
       output = result.toTensor();
       if (output.sizes() != input.sizes())
-        throw data::FileError(path_, "forward returned shape " + torchscript::shape_of(output) +
+        throw core::FileError(path_, "forward returned shape " + torchscript::shape_of(output) +
                                          " for an input of shape " +
                                          torchscript::shape_of(input));
       output = output.to(torch::kCPU, torch::kFloat);
@@ -223,11 +223,11 @@ class TorchScriptTranslator final : public Translator {
   // Outputs must be finite and stay in the input range (a little overshoot is clamped later).
   void check_range(const torch::Tensor& output) const {
     if (!torch::isfinite(output).all().item<bool>())
-      throw data::FileError(path_, "forward returned non-finite values");
+      throw core::FileError(path_, "forward returned non-finite values");
     const double margin = 0.1 * (feeding_.high - feeding_.low);
     const double low = output.min().item<double>(), high = output.max().item<double>();
     if (low < feeding_.low - margin || high > feeding_.high + margin)
-      throw data::FileError(path_, "forward returned values in [" + std::to_string(low) + ", " +
+      throw core::FileError(path_, "forward returned values in [" + std::to_string(low) + ", " +
                                        std::to_string(high) + "], outside its input range [" +
                                        std::to_string(feeding_.low) + ", " +
                                        std::to_string(feeding_.high) + "]");
@@ -260,8 +260,8 @@ LoadedTranslator load_torchscript_translator(const fs::path& path,
   loaded.weather = metadata_name(path, file.metadata, "weather", "translated");
   try {
     data::network_rendition_name(loaded.weather, loaded.name);  // names that make one folder
-  } catch (const data::UsageError& error) {
-    throw data::FileError(path, std::string("rose.json: ") + error.what());
+  } catch (const core::UsageError& error) {
+    throw core::FileError(path, std::string("rose.json: ") + error.what());
   }
   loaded.preferred_batch = file.device.is_cuda() ? 4 : 1;
   loaded.translator = std::make_unique<TorchScriptTranslator>(path, std::move(file), feeding,

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/data/dataset_adapter.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/predictor.h"
-#include "rose/data/rendition_store.h"
+#include "rose/catalog/rendition_store.h"
 
 namespace rose::eval {
 
@@ -37,8 +37,8 @@ BenchmarkSelection suite_selection(const BenchmarkSuite& suite,
                                    const std::optional<std::string>& split);
 
 struct BenchmarkInput {
-  const data::CatalogSample* sample = nullptr;
-  std::optional<data::RenditionRecord> rendition;  // none: the sample's own images
+  const catalog::CatalogSample* sample = nullptr;
+  std::optional<catalog::RenditionRecord> rendition;  // none: the sample's own images
   std::string label;
 
   std::int64_t rendition_id() const { return rendition ? rendition->id : 0; }
@@ -47,7 +47,7 @@ struct BenchmarkInput {
 };
 
 struct BenchmarkInputs {
-  std::vector<data::CatalogSample> samples;  // owned here; inputs point into it
+  std::vector<catalog::CatalogSample> samples;  // owned here; inputs point into it
   std::vector<BenchmarkInput> inputs;
   std::size_t without_ground_truth = 0;      // selected samples that cannot be scored
   std::set<std::string> available_labels;    // every label the selection has, before `labels`
@@ -55,7 +55,7 @@ struct BenchmarkInputs {
 };
 
 // A rendition is scored under the split label recorded with it (data/rendition_name.h).
-BenchmarkInputs collect_benchmark_inputs(data::Catalog& catalog,
+BenchmarkInputs collect_benchmark_inputs(catalog::Catalog& catalog,
                                          const BenchmarkSelection& selection);
 
 struct LoadedPair {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/disparity_scoring.h"
@@ -67,7 +67,7 @@ struct BenchmarkReport {
 
 // Throws UsageError, before anything is recorded, when the selection has nothing to score or (with
 // require_labels, or when nothing else matched) a label without pairs, listing the labels there are.
-BenchmarkReport run_benchmark(data::Catalog& catalog, Predictor& predictor,
+BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
                               const BenchmarkOptions& options);
 
 // The options a benchmark records, as JSON (what a rerun under the same name must match).

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/eval/disparity_scoring.h"
 
 namespace SQLite {
@@ -77,7 +77,7 @@ struct KeptPrediction {
 
 class BenchmarkStore {
  public:
-  explicit BenchmarkStore(data::Catalog& catalog);
+  explicit BenchmarkStore(catalog::Catalog& catalog);
   ~BenchmarkStore();
 
   std::optional<BenchmarkRecord> find(const std::string& name) const;
@@ -104,7 +104,7 @@ class BenchmarkStore {
                                                bool with_disparity = true) const;
 
  private:
-  data::Catalog& catalog_;
+  catalog::Catalog& catalog_;
   std::unique_ptr<SQLite::Statement> upsert_item_;
   std::unique_ptr<SQLite::Statement> clear_counts_;
   std::unique_ptr<SQLite::Statement> insert_counts_;

@@ -16,7 +16,7 @@
 
 namespace rose::eval {
 
-// Throws rose::data::UsageError for an unknown spec or parameter (or a LibTorch predictor in a
+// Throws rose::core::UsageError for an unknown spec or parameter (or a LibTorch predictor in a
 // build without LibTorch), FileError for a bad file.
 std::unique_ptr<Predictor> make_predictor(const std::string& spec,
                                           const PredictorOptions& options = {});

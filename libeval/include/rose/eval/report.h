@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
-#include "rose/data/training_log.h"
+#include "rose/catalog/catalog.h"
+#include "rose/catalog/training_log.h"
 #include "rose/eval/evaluation_protocol.h"
 #include "rose/eval/metrics.h"
 #include "rose/eval/published_results.h"
@@ -45,10 +45,10 @@ struct ReportOptions {
 // catalog wrote (found by its weights hash): its loss per step and its validation scores.
 struct TrainingCurves {
   std::string run;  // the benchmark run it belongs to
-  data::TrainingRunRecord training;
+  catalog::TrainingRunRecord training;
   int checkpoint_step = 0;  // the step of the checkpoint the run scored
-  std::vector<data::LoggedStep> steps;
-  std::map<int, std::vector<data::ValidationScore>> validations;
+  std::vector<catalog::LoggedStep> steps;
+  std::map<int, std::vector<catalog::ValidationScore>> validations;
 };
 
 struct ReportModel {
@@ -62,10 +62,10 @@ struct ReportModel {
   std::vector<EvaluationProtocol> protocols;      // per run, in the order of `runs`
 };
 
-ReportModel build_report_model(data::Catalog& catalog, const ReportOptions& options);
+ReportModel build_report_model(catalog::Catalog& catalog, const ReportOptions& options);
 
 // Writes the requested formats atomically; returns the files written. Throws UsageError for an
 // unknown format.
-std::vector<std::filesystem::path> write_report(data::Catalog& catalog, const ReportOptions& options);
+std::vector<std::filesystem::path> write_report(catalog::Catalog& catalog, const ReportOptions& options);
 
 }  // namespace rose::eval

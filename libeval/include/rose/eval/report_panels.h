@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/eval/run_results.h"
 
 namespace rose::eval {
@@ -28,7 +28,7 @@ struct PanelSet {
 };
 
 // max_width: pictures wider than this are scaled down.
-PanelSet make_qualitative_panels(data::Catalog& catalog, const std::vector<RunResults>& runs,
+PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<RunResults>& runs,
                                  int max_width = 480);
 
 }  // namespace rose::eval

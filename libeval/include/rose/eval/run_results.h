@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/eval/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/metrics.h"
@@ -50,7 +50,7 @@ struct RunResults {
 };
 
 // Throws UsageError when no benchmark has that name.
-RunResults load_run_results(data::Catalog& catalog, const std::string& name,
+RunResults load_run_results(catalog::Catalog& catalog, const std::string& name,
                             Region region = Region::kAll);
 
 // The columns of a report over several runs: the first run's suite columns that any run has,

@@ -35,7 +35,7 @@ StateDict strip_common_prefix(const StateDict& weights, const std::string& prefi
 StateDictMismatch compare_state_dict(torch::nn::Module& module, const StateDict& weights);
 
 // Copies every tensor of `weights` into `module` (converted to each target's dtype and device).
-// Throws data::MismatchError naming `source`, with StateDictMismatch::describe(), when anything
+// Throws core::MismatchError naming `source`, with StateDictMismatch::describe(), when anything
 // does not match, before anything is copied.
 void load_state_dict(torch::nn::Module& module, const StateDict& weights,
                      const std::string& source);

@@ -16,7 +16,7 @@ class GradientAverager;
 int rank_from_environment();
 
 // One process when WORLD_SIZE is unset or 1; otherwise joins the group and throws
-// data::UsageError naming what is missing or wrong. A collective waits at most
+// core::UsageError naming what is missing or wrong. A collective waits at most
 // ROSE_DISTRIBUTED_TIMEOUT_S seconds (default 1800: rank 0 validates and writes checkpoints while
 // the others wait) for a process that hangs; one that dies is noticed at once (its connections
 // close).

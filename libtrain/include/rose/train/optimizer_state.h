@@ -22,7 +22,7 @@ NamedParameters trainable_parameters(torch::nn::Module& module);
 // for.
 model::StateDict adamw_state(torch::optim::AdamW& optimizer, const NamedParameters& parameters);
 
-// Puts the saved state back. Throws data::MismatchError naming `source` when a parameter's state
+// Puts the saved state back. Throws core::MismatchError naming `source` when a parameter's state
 // is missing or mis-shaped (a checkpoint of another network).
 void restore_adamw_state(torch::optim::AdamW& optimizer, const NamedParameters& parameters,
                          const model::StateDict& state, const std::filesystem::path& source);

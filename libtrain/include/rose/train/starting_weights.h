@@ -45,14 +45,14 @@ struct StartingWeights {
   bool has_foundation() const;
 };
 
-// Reads `path` for the run's `role` ("init", "teacher"). Throws data::FileError naming the file
+// Reads `path` for the run's `role` ("init", "teacher"). Throws core::FileError naming the file
 // when it is neither of the three kinds.
 StartingWeights read_starting_weights(const std::filesystem::path& path, const std::string& role);
 
 // The teacher of the distill step from `teacher`, frozen: a whole RoSe network of the student's
 // configuration `config` (AFEM on the clear pair as its variant does), or a RAFT-Stereo network of
 // the configuration a .ckpt records (official .pth: the default, the released SceneFlow model's),
-// each with `iterations` GRU iterations. Throws data::MismatchError naming the file when its
+// each with `iterations` GRU iterations. Throws core::MismatchError naming the file when its
 // weights do not fit.
 DisparityLabeller load_teacher(const StartingWeights& teacher, const model::RoseConfig& config,
                                int iterations);
@@ -60,7 +60,7 @@ DisparityLabeller load_teacher(const StartingWeights& teacher, const model::Rose
 // Loads `start` into `network` and returns where each module's weights now come from
 // (module_provenance.h): a whole network strictly (every mismatch named, nothing copied), a part
 // module by module, every module whose names and shapes all match (the others stay initial).
-// Throws data::MismatchError naming the file when nothing fits.
+// Throws core::MismatchError naming the file when nothing fits.
 nlohmann::json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeights& start);
 
 }  // namespace rose::train

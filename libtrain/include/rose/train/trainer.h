@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/training_log.h"
+#include "rose/catalog/training_log.h"
 #include "rose/train/training_recipe.h"
 #include "rose/train/training_status.h"
 
@@ -39,7 +39,7 @@ struct TrainerOptions {
   // Scores the network on the validation split (in eval mode; AFEM when `enhance`, which is false
   // while its weights are initial) every recipe.validate_every steps; rose-train wires rose-bench's
   // scoring in here.
-  std::function<std::vector<data::ValidationScore>(std::shared_ptr<model::RoseNetworkImpl> network,
+  std::function<std::vector<catalog::ValidationScore>(std::shared_ptr<model::RoseNetworkImpl> network,
                                                    bool enhance)>
       validate;
   // The catalog's run that this training belongs to (0: none).

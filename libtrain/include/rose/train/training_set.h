@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/data/dataset_adapter.h"
-#include "rose/data/rendition_store.h"
+#include "rose/catalog/rendition_store.h"
 #include "rose/train/augmentation.h"
 
 namespace rose::train {
@@ -69,7 +69,7 @@ class TrainingSet {
   // Reads the samples and their current, finished renditions. Throws FileError naming the catalog
   // when the selection is empty, when a requested weather has no renditions, or (with
   // needs_ground_truth) when no selected sample has ground truth.
-  TrainingSet(data::Catalog& catalog, const TrainingSelection& selection);
+  TrainingSet(catalog::Catalog& catalog, const TrainingSelection& selection);
   ~TrainingSet();
 
   std::size_t size() const { return entries_.size(); }
@@ -92,8 +92,8 @@ class TrainingSet {
 
  private:
   struct Entry {
-    data::CatalogSample row;
-    std::vector<data::RenditionRecord> renditions;
+    catalog::CatalogSample row;
+    std::vector<catalog::RenditionRecord> renditions;
   };
   const data::DatasetAdapter& adapter_for(const std::string& name) const;
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/training_log.h"
+#include "rose/catalog/training_log.h"
 
 namespace rose::model {
 class RoseNetworkImpl;
@@ -36,7 +36,7 @@ class Validation {
 
   std::size_t pairs() const;
   // EPE and Bad 3.0 (image mean, every ground-truth pixel) per split label.
-  std::vector<data::ValidationScore> score(std::shared_ptr<model::RoseNetworkImpl> network,
+  std::vector<catalog::ValidationScore> score(std::shared_ptr<model::RoseNetworkImpl> network,
                                            bool enhance = true) const;
 
  private:

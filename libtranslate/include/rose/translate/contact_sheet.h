@@ -9,13 +9,13 @@
 
 #include <opencv2/core.hpp>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 
 namespace rose::translate {
 
 // RGB, CV_8UC3. `samples` rows at most (the first ones with renditions), cells `cell_width` wide.
 // The messages of images that could not be read go to `problems`.
-cv::Mat make_contact_sheet(data::Catalog& catalog, int samples = 4, int cell_width = 320,
+cv::Mat make_contact_sheet(catalog::Catalog& catalog, int samples = 4, int cell_width = 320,
                            std::vector<std::string>* problems = nullptr);
 
 }  // namespace rose::translate

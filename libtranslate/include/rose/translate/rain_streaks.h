@@ -11,7 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "rose/translate/scene_geometry.h"
-#include "rose/data/procedural_noise.h"
+#include "rose/core/procedural_noise.h"
 #include "rose/translate/weather_spec.h"
 
 namespace rose::translate {
@@ -28,7 +28,7 @@ struct ParticleField {
   double per_m3 = 0.0;
   double near_m = 1.0, far_m = 20.0;
   double exposure_s = 0.008, wind_m_s = 1.0;
-  std::function<double(data::SplitMix64&)> diameter_mm;
+  std::function<double(core::SplitMix64&)> diameter_mm;
   std::function<double(double diameter_mm)> fall_speed_m_s;
 };
 

@@ -16,17 +16,17 @@
 #include <filesystem>
 #include <string>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 
 namespace rose::translate {
 
 enum class ExportFormat { kJsonl, kFilelist, kRose };
 
-// Throws rose::data::UsageError for an unknown name.
+// Throws rose::core::UsageError for an unknown name.
 ExportFormat export_format_from(const std::string& name);
 
 // Returns the number of renditions exported.
-std::size_t export_renditions(data::Catalog& catalog, ExportFormat format,
+std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
                               const std::filesystem::path& destination, bool copy_files = false);
 
 }  // namespace rose::translate

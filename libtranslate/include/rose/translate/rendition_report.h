@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 
 namespace rose::translate {
 
@@ -31,7 +31,7 @@ struct SynthesisStatus {
   std::map<std::string, FolderStatus> folders;
 };
 
-SynthesisStatus synthesis_status(data::Catalog& catalog);
+SynthesisStatus synthesis_status(catalog::Catalog& catalog);
 
 // {"samples": N, "renditions": {"<folder>": {"weather", "severity", "translator", "done",
 //  "failed", "rejected", "stale", "pending", "consistency_median"}}}: `rose-synth status --json`.
@@ -43,6 +43,6 @@ struct VerifyProblem {
 };
 
 // Re-hashes every recorded output of done and rejected renditions.
-std::vector<VerifyProblem> verify_renditions(data::Catalog& catalog, std::size_t* checked = nullptr);
+std::vector<VerifyProblem> verify_renditions(catalog::Catalog& catalog, std::size_t* checked = nullptr);
 
 }  // namespace rose::translate

@@ -15,8 +15,8 @@
 //
 // Layout: DIR/<weather folder>/<dataset folder>/<relative path of the clear file>, where the
 // weather folder is data::RenditionName's (data/rendition_name.h) and the dataset folder is
-// data::dataset_folder(): two dataset roots never share an output file. Outputs never go into an
-// indexed dataset (data::ProtectedRoots).
+// catalog::dataset_folder(): two dataset roots never share an output file. Outputs never go into an
+// indexed dataset (catalog::ProtectedRoots).
 
 #include <cstdint>
 #include <filesystem>
@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "rose/data/catalog.h"
+#include "rose/catalog/catalog.h"
 #include "rose/data/dataset_adapter.h"
 #include "rose/translate/depth_source.h"
 #include "rose/translate/translator.h"
@@ -49,7 +49,7 @@ struct SynthesisOptions {
   int shard_count = 1;
   std::optional<std::string> format;                 // "png" or "jpg"; default: the input's
   std::optional<double> max_inconsistency;           // reject renditions scoring above
-  data::SampleFilter filter{std::nullopt, std::nullopt, std::string("clear"), {}};
+  catalog::SampleFilter filter{std::nullopt, std::nullopt, std::string("clear"), {}};
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;
   std::int64_t run_id = 0;
@@ -86,7 +86,7 @@ std::uint64_t rendition_seed(std::uint64_t seed, const data::StereoSample& sampl
 
 // A hash of everything besides the source files that determines a rendition's bytes and status:
 // the translator's id and version, the resolved parameters, the item seed, the output root (as
-// data::resolved_path gives it) and the item's folder below it, the output format, the rejection
+// catalog::resolved_path gives it) and the item's folder below it, the output format, the rejection
 // threshold and, for a translator that needs depth from an estimate, the depth source.
 std::string rendition_recipe_hash(const Translator& translator, const WeatherSpec& spec,
                                   std::uint64_t seed, const std::filesystem::path& output_root,
@@ -95,6 +95,6 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
                                   const std::optional<double>& max_inconsistency,
                                   const DepthSource& depth = {});
 
-SynthesisReport run_synthesis(data::Catalog& catalog, const SynthesisOptions& options);
+SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions& options);
 
 }  // namespace rose::translate

@@ -70,7 +70,7 @@ class Translator {
 };
 
 // The physics translator for a weather: "fog", "rain", "night", "snow", "identity".
-// Throws rose::data::UsageError for an unknown weather.
+// Throws rose::core::UsageError for an unknown weather.
 std::unique_ptr<Translator> make_physics_translator(const std::string& weather);
 std::vector<std::string> physics_weathers();
 

@@ -41,7 +41,7 @@ struct TranslatorFactory {
   std::function<std::unique_ptr<Translator>(const std::string& weather)> make;
 };
 
-// Throws rose::data::UsageError for an unknown spec or weather, options that do not fit the
+// Throws rose::core::UsageError for an unknown spec or weather, options that do not fit the
 // translator, or torchscript in a build without LibTorch; FileError for a network file that
 // cannot be loaded.
 TranslatorFactory make_translator_factory(const std::string& spec,

@@ -29,7 +29,7 @@ struct WeatherSpec {
   int severity = 3;
   std::map<std::string, double> parameters;
 
-  // Throws rose::data::UsageError naming the weather and the key when it is missing: every value
+  // Throws rose::core::UsageError naming the weather and the key when it is missing: every value
   // comes from the preset (manifests/weather), never from a translator's own default.
   double get(const std::string& key) const;
   // Parameters as a JSON object string, keys sorted (what the catalog records).
@@ -54,7 +54,7 @@ struct WeatherPreset {
 };
 
 // Reads one preset file and checks its values against its own schema; throws
-// rose::data::FileError naming the file.
+// rose::core::FileError naming the file.
 WeatherPreset load_weather_preset(const std::filesystem::path& path);
 
 // Preset + severity (0 = the preset's default) + the overrides of the parameters it has -> a

@@ -1,0 +1,19 @@
+# rose::catalog: the SQLite catalog (schema and migrations), its stores of renditions and
+# training runs, dataset indexing, the recording pipeline every batch job shares, and loading a
+# sample as the catalog indexed it. Above rose::data (formats, samples, adapters).
+rose_add_library(catalog
+  SOURCES
+    src/catalog.cpp
+    src/catalog_schema.cpp
+    src/dataset_indexer.cpp
+    src/indexed_sample.cpp
+    src/path_safety.cpp
+    src/recording_pipeline.cpp
+    src/rendition_store.cpp
+    src/sample_json.cpp
+    src/training_log.cpp
+  PUBLIC_DEPS
+    rose::data nlohmann_json::nlohmann_json
+  PRIVATE_DEPS
+    SQLiteCpp TBB::tbb
+)

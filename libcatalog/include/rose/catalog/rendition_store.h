@@ -1,0 +1,102 @@
+#pragma once
+
+// The catalog's renditions table: one row per (sample, folder), with what made it
+// (translator, version, parameters, seed), where it is (output root and relative paths), its
+// checksums and its stereo-consistency score, or the reason it failed.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rose/catalog/catalog.h"
+
+namespace SQLite {
+class Statement;
+}
+
+namespace rose::catalog {
+
+enum class RenditionStatus { kDone, kFailed, kRejected };
+
+// "done", "failed", "rejected": the names the catalog stores and the tools print.
+const char* rendition_status_name(RenditionStatus status);
+// Throws std::invalid_argument for any other name.
+RenditionStatus rendition_status_from_name(const std::string& name);
+
+struct RenditionRecord {
+  std::int64_t id = 0;            // row id; 0 before it is recorded
+  std::int64_t sample_id = 0;
+  std::string weather;
+  int severity = 0;
+  RenditionStatus status = RenditionStatus::kDone;
+  std::int64_t sample_revision = 1;
+  std::string translator;
+  std::string translator_version;
+  std::string parameters_json = "{}";
+  std::uint64_t seed = 0;
+  std::string output_root;        // absolute
+  std::string folder;             // below output_root, its identity: rendition_name.h
+  std::string split_label;        // what it is scored under ("syn-fog", ...): rendition_name.h
+  std::uint64_t sample_fingerprint = 0;  // of the sample's files it was made from
+  std::string recipe_hash;        // of everything else that determines its bytes
+  std::string left_path;          // relative to output_root; empty when failed
+  std::string right_path;
+  std::string left_hash;          // XXH3-64 hex of the file
+  std::string right_hash;
+  std::optional<double> consistency;       // of the scene-attached part (stereo_consistency.h)
+  std::optional<double> pair_consistency;  // of the pair as written, per-view effects included
+  // Where a physics translator took its depth from: "gt" (the sample's ground truth) or the
+  // predictor that estimated it from the clear pair ("sgbm", ...); "" for a network translator.
+  std::string depth_source = "gt";
+  std::optional<double> left_change;
+  std::string problem;            // why it failed
+  std::int64_t run_id = 0;
+};
+
+// A rendition's identity: its sample and its folder, which names the weather, the severity and,
+// for a network, the translator (rendition_name.h), so that two networks for one weather coexist.
+using RenditionKey = std::pair<std::int64_t, std::string>;
+
+// What decides whether a recorded rendition is still current.
+struct RecordedRendition {
+  RenditionStatus status = RenditionStatus::kDone;
+  std::uint64_t sample_fingerprint = 0;
+  std::string recipe_hash;
+};
+
+// Whether a rendition was made from the sample's files as the catalog now indexes them (the
+// fingerprint is the same in every catalog that indexed the same files, unlike revisions).
+bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogSample& row);
+
+// Whether a recorded rendition is what a run would make now: not failed, made from the current
+// files, and with the same recipe (translator and version, parameters, seed, output root and
+// folder, format, rejection threshold).
+bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
+                const std::string& recipe_hash);
+
+class RenditionStore {
+ public:
+  explicit RenditionStore(Catalog& catalog);
+  ~RenditionStore();
+
+  // Inserts or replaces the row of (sample, folder).
+  void record(const RenditionRecord& record);
+  // What decides whether each recorded rendition is current, by identity.
+  std::map<RenditionKey, RecordedRendition> recorded() const;
+  std::vector<RenditionRecord> all(const std::optional<std::string>& weather = std::nullopt) const;
+
+  // Copies the renditions of the shard catalog at `shard_path` into this catalog, matching
+  // samples by (dataset, root, left path); returns how many rows were merged. A shard's failure
+  // never replaces a rendition this catalog has. The shard is migrated to the current schema first.
+  std::size_t merge_shard(const std::string& shard_path);
+
+ private:
+  Catalog& catalog_;
+  std::unique_ptr<SQLite::Statement> upsert_;  // prepared once, reused
+};
+
+}  // namespace rose::catalog

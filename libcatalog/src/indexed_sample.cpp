@@ -1,0 +1,59 @@
+#include "rose/catalog/indexed_sample.h"
+
+#include "rose/core/error.h"
+#include "rose/data/sample_inspection.h"
+
+namespace rose::catalog {
+
+namespace {
+
+std::string size_text(const cv::Size& size) {
+  return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+}  // namespace
+
+void require_unchanged_since_indexing(const CatalogSample& row) {
+  if (row.fingerprint == 0) return;
+  if (data::sample_files_fingerprint(row.root, row.sample.files) == row.fingerprint) return;
+  // The catalog keeps one fingerprint for all files of a sample: name the sample by its left image.
+  throw core::FileError(row.root / row.sample.files.left,
+                  "a file of this sample changed (size or modification time) since it was "
+                  "indexed; run 'rose-synth index' on " + row.root.string() + " again");
+}
+
+void require_indexed_size(const CatalogSample& row, const data::StereoFrame& frame) {
+  const data::StereoSample& sample = row.sample;
+  const cv::Size indexed(sample.width, sample.height);
+  const data::SampleFiles& files = sample.files;
+  const std::pair<const cv::Mat*, std::optional<std::string>> maps[] = {
+      {&frame.left, files.left},
+      {&frame.right, files.right},
+      {&frame.disparity, files.disparity ? files.disparity : files.depth},
+      {&frame.disparity_noc, files.disparity_noc},
+      {&frame.disparity_right, files.disparity_right},
+      {&frame.noc_mask, files.noc_mask},
+      {&frame.object_map, files.object_map}};
+  for (const auto& [map, file] : maps) {
+    if (map->empty() || map->size() == indexed) continue;
+    throw core::FileError(row.root / file.value_or(files.left),
+                    "is " + size_text(map->size()) + " but the sample was indexed at " +
+                        size_text(indexed) + "; run 'rose-synth index' again");
+  }
+}
+
+data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter, const CatalogSample& row) {
+  require_unchanged_since_indexing(row);
+  data::StereoFrame frame = adapter.load(row.root, row.sample);
+  require_indexed_size(row, frame);
+  return frame;
+}
+
+data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter, const CatalogSample& row) {
+  require_unchanged_since_indexing(row);
+  data::StereoFrame frame = adapter.load_ground_truth(row.root, row.sample);
+  require_indexed_size(row, frame);
+  return frame;
+}
+
+}  // namespace rose::catalog

@@ -1,0 +1,230 @@
+#include "rose/catalog/catalog.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+
+#include "rose/core/error.h"
+#include "test_support.h"
+
+namespace rose::catalog {
+namespace {
+
+using testing::TemporaryFolder;
+
+TEST(Catalog, CreatesTheNewestSchemaInWalMode) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
+  EXPECT_EQ(catalog.database().execAndGet("PRAGMA journal_mode").getString(), "wal");
+  EXPECT_EQ(catalog.database().execAndGet("PRAGMA foreign_keys").getInt(), 1);
+  EXPECT_EQ(catalog.database().execAndGet("PRAGMA synchronous").getInt(), 1);  // NORMAL
+}
+
+TEST(Catalog, UpsertIsIdempotentAndKeepsIds) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder / "root");
+  EXPECT_EQ(catalog.ensure_dataset("kitti2015", folder / "root/../root"), dataset);
+  const auto id = catalog.upsert_sample(dataset, testing::kitti2015_sample("000000_10"), 42);
+  data::StereoSample changed = testing::kitti2015_sample("000000_10");
+  changed.width = 1241;
+  EXPECT_EQ(catalog.upsert_sample(dataset, changed, 43), id);
+  EXPECT_EQ(catalog.sample_count(), 1);
+  const auto rows = catalog.samples();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].sample.width, 1241);
+  EXPECT_EQ(rows[0].revision, 2);
+  EXPECT_EQ(catalog.sample_fingerprints(dataset).at("training/image_2/000000_10.png").fingerprint,
+            43u);
+}
+
+TEST(Catalog, FingerprintsKeepAllSixtyFourBits) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  catalog.upsert_sample(dataset, testing::kitti2015_sample("a"), 0xFEDCBA9876543210ULL);
+  EXPECT_EQ(catalog.sample_fingerprints(dataset).begin()->second.fingerprint,
+            0xFEDCBA9876543210ULL);
+}
+
+TEST(Catalog, FiltersAndRoundTripsEveryField) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  data::StereoSample sample = testing::kitti2015_sample("000001_10");
+  sample.weather = "night";
+  sample.files.object_map = "training/obj_map/000001_10.png";
+  sample.files.calibration = "training/calib_cam_to_cam/000001.txt";
+  sample.disparity_scale = 128.0;
+  catalog.upsert_sample(dataset, testing::kitti2015_sample("000000_10"), 1);
+  catalog.upsert_sample(dataset, sample, 2);
+  const auto night = catalog.samples({std::nullopt, std::nullopt, std::string("night"), {}});
+  ASSERT_EQ(night.size(), 1u);
+  const data::StereoSample& read = night[0].sample;
+  EXPECT_EQ(read.files.object_map, sample.files.object_map);
+  EXPECT_EQ(read.files.calibration, sample.files.calibration);
+  EXPECT_FALSE(read.files.disparity_right);
+  EXPECT_EQ(read.calibration, sample.calibration);
+  EXPECT_EQ(read.disparity_scale, 128.0);
+  EXPECT_EQ(night[0].root, std::filesystem::absolute(folder.path()).lexically_normal());
+  EXPECT_EQ(catalog.samples({std::string("ms2"), std::nullopt, std::nullopt, {}}).size(), 0u);
+  EXPECT_EQ(catalog.samples({std::nullopt, std::string("training"), std::nullopt, {}}).size(), 2u);
+}
+
+TEST(Catalog, ASequenceFilterSelectsExactlyTheListedSequences) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  const char* sequences[] = {"2018-07-09-16-11-56", "2018-07-11-14-48-52", "", "x'); DROP--"};
+  for (int i = 0; i < 4; ++i) {
+    data::StereoSample sample = testing::kitti2015_sample("00000" + std::to_string(i) + "_10");
+    sample.sequence = sequences[i];
+    catalog.upsert_sample(dataset, sample, static_cast<std::uint64_t>(i));
+  }
+  const auto selected = catalog.samples(
+      {std::nullopt, std::nullopt, std::nullopt, {"2018-07-09-16-11-56", "x'); DROP--"}});
+  ASSERT_EQ(selected.size(), 2u);
+  EXPECT_EQ(selected[0].sample.sequence, "2018-07-09-16-11-56");
+  EXPECT_EQ(selected[1].sample.sequence, "x'); DROP--");
+  EXPECT_EQ(catalog.samples({std::nullopt, std::nullopt, std::nullopt, {"none"}}).size(), 0u);
+  EXPECT_EQ(catalog.samples().size(), 4u);
+}
+
+TEST(Catalog, ReopeningMigratesNothing) {
+  TemporaryFolder folder;
+  {
+    Catalog catalog(folder / "c.db");
+    catalog.upsert_sample(catalog.ensure_dataset("kitti2015", folder.path()),
+                          testing::kitti2015_sample("000000_10"), 1);
+  }
+  Catalog again(folder / "c.db");
+  EXPECT_EQ(again.schema_version(), Catalog::kSchemaVersion);
+  EXPECT_EQ(again.sample_count(), 1);
+}
+
+// The schema as version 1 of the toolkit wrote it, with one sample in it.
+void write_version1_catalog(const std::filesystem::path& path) {
+  SQLite::Database db(path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+  db.exec(R"sql(
+    CREATE TABLE datasets (id INTEGER PRIMARY KEY, adapter TEXT NOT NULL, root TEXT NOT NULL,
+      created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+      UNIQUE (adapter, root));
+    CREATE TABLE samples (id INTEGER PRIMARY KEY,
+      dataset_id INTEGER NOT NULL REFERENCES datasets(id) ON DELETE CASCADE,
+      split TEXT NOT NULL, sequence TEXT NOT NULL, frame TEXT NOT NULL, weather TEXT NOT NULL,
+      left_path TEXT NOT NULL, right_path TEXT NOT NULL, disparity_path TEXT,
+      width INTEGER NOT NULL, height INTEGER NOT NULL,
+      fx REAL, fy REAL, cx REAL, cy REAL, baseline_m REAL, doffs REAL,
+      UNIQUE (dataset_id, left_path));
+    INSERT INTO datasets (adapter, root) VALUES ('kitti2015', '/data/kitti');
+    INSERT INTO samples VALUES (7, 1, 'training', '', '000000_10', 'clear',
+      'training/image_2/000000_10.png', 'training/image_3/000000_10.png',
+      'training/disp_occ_0/000000_10.png', 1242, 375, 721.5, 721.5, 609.5, 172.8, 0.54, 0);
+    PRAGMA user_version = 1;
+  )sql");
+}
+
+TEST(Catalog, MigratesAVersion1File) {
+  TemporaryFolder folder;
+  write_version1_catalog(folder / "old.db");
+  Catalog catalog(folder / "old.db");
+  EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
+  const auto rows = catalog.samples();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].sample.id, 7);
+  EXPECT_EQ(rows[0].sample.files.disparity, "training/disp_occ_0/000000_10.png");
+  EXPECT_EQ(rows[0].sample.disparity_scale, 256.0);
+  EXPECT_EQ(rows[0].revision, 1);
+  // Fingerprint 0 (unknown) makes the next index re-inspect the sample instead of trusting it.
+  EXPECT_EQ(catalog.sample_fingerprints(1).at("training/image_2/000000_10.png").fingerprint, 0u);
+  // The new tables work.
+  const auto run = catalog.begin_run("test", "test", "{}");
+  catalog.record_problem(run, "a.png", "bad");
+  EXPECT_EQ(catalog.run_problems(run).size(), 1u);
+}
+
+TEST(Catalog, AReadOnlyOpeningNeverMigrates) {
+  TemporaryFolder folder;
+  write_version1_catalog(folder / "old.db");
+  const std::string before = testing::read_bytes(folder / "old.db");
+  try {
+    Catalog catalog(folder / "old.db", CatalogAccess::kReadOnly);
+    ADD_FAILURE() << "an old catalog was opened to read without its migration";
+  } catch (const core::FileError& error) {
+    EXPECT_NE(error.problem().find("this command only reads it: run one that writes it"),
+              std::string::npos) << error.what();
+  }
+  EXPECT_EQ(testing::read_bytes(folder / "old.db"), before);
+  { Catalog migrated(folder / "old.db"); }
+  Catalog reader(folder / "old.db", CatalogAccess::kReadOnly);
+  EXPECT_EQ(reader.samples().size(), 1u);
+}
+
+TEST(Catalog, AProblemIsStoredAsItsFirstLine) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto run = catalog.begin_run("test", "test", "{}");
+  catalog.record_problem(run, "a.pt", "forward failed: bad shape\nException raised from ... (80 "
+                                      "lines of backtrace)\nframe #0: ...");
+  catalog.record_problem(run, "b.pt", std::string(5000, 'x'));
+  const auto problems = catalog.run_problems(run);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].problem, "forward failed: bad shape");
+  EXPECT_EQ(problems[1].problem.size(), 1000u);
+}
+
+TEST(Catalog, RefusesFilesFromANewerToolkit) {
+  TemporaryFolder folder;
+  {
+    SQLite::Database db((folder / "new.db").string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    db.exec("PRAGMA user_version = 99");
+  }
+  try {
+    Catalog catalog(folder / "new.db");
+    FAIL();
+  } catch (const core::FileError& error) {
+    EXPECT_NE(error.problem().find("newer"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Catalog, RefusesFilesThatAreNotDatabases) {
+  TemporaryFolder folder;
+  testing::write_text(folder / "text.db", std::string(4096, 'x'));
+  EXPECT_THROW(Catalog catalog(folder / "text.db"), core::FileError);
+}
+
+TEST(Catalog, RefusesAnotherProgramsDatabaseAndWritesNothingToIt) {
+  TemporaryFolder folder;
+  const std::filesystem::path path = folder / "photos.db";
+  {
+    SQLite::Database other(path.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    other.exec("CREATE TABLE photos (id INTEGER PRIMARY KEY, file TEXT)");
+    other.exec("INSERT INTO photos (file) VALUES ('a.jpg')");
+  }
+  const std::string before = testing::read_bytes(path);
+  try {
+    Catalog catalog(path);
+    ADD_FAILURE() << "another program's database was opened as a catalog";
+  } catch (const core::FileError& error) {
+    EXPECT_EQ(error.path(), path);
+    EXPECT_NE(std::string(error.what()).find("not a rose catalog (it holds tables of its own: photos)"),
+              std::string::npos) << error.what();
+  }
+  EXPECT_EQ(testing::read_bytes(path), before);
+  EXPECT_FALSE(std::filesystem::exists(folder / "photos.db-wal"));
+}
+
+TEST(Catalog, TransactionsRollBackOnError) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  const auto dataset = catalog.ensure_dataset("kitti2015", folder.path());
+  EXPECT_THROW(catalog.write_transaction([&] {
+    catalog.upsert_sample(dataset, testing::kitti2015_sample("a"), 1);
+    throw std::runtime_error("interrupted");
+  }),
+               std::runtime_error);
+  EXPECT_EQ(catalog.sample_count(), 0);
+}
+
+}  // namespace
+}  // namespace rose::catalog

@@ -1,0 +1,4 @@
+foreach(subject
+    atomic_file freed_memory median procedural_noise setting_text settings_reader)
+  rose_add_test(core_${subject} SOURCES ${subject}_test.cc DEPS rose::core)
+endforeach()
