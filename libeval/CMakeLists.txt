@@ -2,7 +2,6 @@ rose_add_library(eval
   SOURCES
     src/benchmark_inputs.cpp
     src/benchmark_run.cpp
-    src/benchmark_store.cpp
     src/benchmark_suite.cpp
     src/evaluation_protocol.cpp
     src/directory_predictor.cpp

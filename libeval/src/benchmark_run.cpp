@@ -13,16 +13,16 @@
 #include "rose/core/progress.h"
 #include "rose/catalog/recording_pipeline.h"
 #include "rose/data/sample_inspection.h"
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/metrics.h"
 
 namespace rose::eval {
 
 namespace {
 
-BenchmarkItem new_item(const BenchmarkInput& input, std::int64_t benchmark_id,
+catalog::BenchmarkItem new_item(const BenchmarkInput& input, std::int64_t benchmark_id,
                        std::int64_t run_id) {
-  BenchmarkItem item;
+  catalog::BenchmarkItem item;
   item.benchmark_id = benchmark_id;
   item.sample_id = input.sample->sample.id;
   item.rendition_id = input.rendition_id();
@@ -33,16 +33,16 @@ BenchmarkItem new_item(const BenchmarkInput& input, std::int64_t benchmark_id,
   return item;
 }
 
-bool is_finished(const std::map<BenchmarkItemKey, BenchmarkItem>& recorded,
-                 const BenchmarkItem& item) {
+bool is_finished(const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem>& recorded,
+                 const catalog::BenchmarkItem& item) {
   const auto found = recorded.find({item.sample_id, item.rendition_id});
-  return found != recorded.end() && found->second.status == ItemStatus::kDone &&
+  return found != recorded.end() && found->second.status == catalog::ItemStatus::kDone &&
          found->second.sample_revision == item.sample_revision &&
          found->second.input_hash == item.input_hash;
 }
 
 // What must match for a rerun under the same name to add to the same benchmark.
-void check_compatible(const BenchmarkRecord& existing, const BenchmarkRecord& wanted) {
+void check_compatible(const catalog::BenchmarkRecord& existing, const catalog::BenchmarkRecord& wanted) {
   std::string difference;
   if (existing.predictor != wanted.predictor || existing.predictor_version != wanted.predictor_version)
     difference = "predictor " + existing.predictor + " (" + existing.predictor_version + ")";
@@ -61,24 +61,24 @@ void check_compatible(const BenchmarkRecord& existing, const BenchmarkRecord& wa
 // kept in the catalog at the start, updated as items are recorded.
 class PanelKeeper {
  public:
-  PanelKeeper(BenchmarkStore& store, std::int64_t benchmark_id, Scope primary)
+  PanelKeeper(catalog::BenchmarkStore& store, std::int64_t benchmark_id, Scope primary)
       : store_(store), benchmark_id_(benchmark_id), primary_(primary) {
-    for (const KeptPrediction& kept : store.kept_predictions(benchmark_id, false))
+    for (const catalog::KeptPrediction& kept : store.kept_predictions(benchmark_id, false))
       kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
   }
 
-  void consider(std::int64_t item_id, const BenchmarkItem& item, const cv::Mat1f& prediction) {
+  void consider(std::int64_t item_id, const catalog::BenchmarkItem& item, const cv::Mat1f& prediction) {
     const std::optional<ErrorCounts>& counts = item.score.at(primary_, Region::kAll);
-    if (item.status != ItemStatus::kDone || !counts || counts->valid == 0) {
+    if (item.status != catalog::ItemStatus::kDone || !counts || counts->valid == 0) {
       forget(item_id);
       return;
     }
     const double epe = metrics_of(*counts).epe;
-    for (const PanelRank rank : {PanelRank::kBest, PanelRank::kWorst}) {
+    for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
       const auto found = kept_.find({item.split_label, rank});
       const bool better =
           found == kept_.end() || found->second.first == item_id ||
-          (rank == PanelRank::kBest ? epe < found->second.second : epe > found->second.second);
+          (rank == catalog::PanelRank::kBest ? epe < found->second.second : epe > found->second.second);
       if (!better) continue;
       store_.keep_prediction(benchmark_id_, {item.split_label, rank, item_id, item.sample_id,
                                              item.rendition_id, epe, prediction});
@@ -99,10 +99,10 @@ class PanelKeeper {
     if (kept) store_.forget_prediction(item_id);
   }
 
-  BenchmarkStore& store_;
+  catalog::BenchmarkStore& store_;
   std::int64_t benchmark_id_;
   Scope primary_;
-  std::map<std::pair<std::string, PanelRank>, std::pair<std::int64_t, double>> kept_;
+  std::map<std::pair<std::string, catalog::PanelRank>, std::pair<std::int64_t, double>> kept_;
 };
 
 // The pairs whose frame the predictor's weights were trained on: per label, and their samples.
@@ -183,8 +183,8 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   if (options.name.empty()) throw core::UsageError("a benchmark needs a --name");
   reset_peak_resident_memory();
 
-  BenchmarkStore store(catalog);
-  BenchmarkRecord wanted;
+  catalog::BenchmarkStore store(catalog);
+  catalog::BenchmarkRecord wanted;
   wanted.name = options.name;
   wanted.predictor = options.predictor_spec;
   wanted.predictor_id = predictor.id();
@@ -218,7 +218,7 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
 
   BenchmarkReport report;
   report.missing_labels = unknown;
-  std::map<BenchmarkItemKey, BenchmarkItem> recorded;
+  std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem> recorded;
   catalog.write_transaction([&] {
     report.benchmark_id = store.save(wanted);
     if (options.force) store.clear_items(report.benchmark_id);  // no old predictor's items remain
@@ -246,13 +246,13 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
                           options.progress ? *options.progress : std::cerr,
                           options.progress == nullptr);
   std::mutex predictor_mutex;
-  std::vector<BenchmarkItem> outcomes(work.size());
+  std::vector<catalog::BenchmarkItem> outcomes(work.size());
   std::vector<cv::Mat1f> predictions(work.size());  // from scoring to recording, then released
   PanelKeeper panels(store, report.benchmark_id,
                      options.scoring.interpolate ? Scope::kFilled : Scope::kEst);
   const auto score_one = [&](std::size_t index) {
     const BenchmarkInput& input = *work[index];
-    BenchmarkItem& item = outcomes[index] = new_item(input, report.benchmark_id, options.run_id);
+    catalog::BenchmarkItem& item = outcomes[index] = new_item(input, report.benchmark_id, options.run_id);
     std::string source = input.left_image().string();
     try {
       const LoadedPair pair = load_benchmark_pair(
@@ -269,21 +269,21 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
       }
       if (!prediction.source.empty()) source = prediction.source;
       item.score = score_disparity(pair.truth, prediction.disparity, options.scoring);
-      item.status = ItemStatus::kDone;
+      item.status = catalog::ItemStatus::kDone;
       predictions[index] = prediction.disparity;
     } catch (const core::FileError& error) {
-      item.status = ItemStatus::kFailed;
+      item.status = catalog::ItemStatus::kFailed;
       item.problem = error.what();
     } catch (const std::exception& error) {
-      item.status = ItemStatus::kFailed;
+      item.status = catalog::ItemStatus::kFailed;
       item.problem = source + ": " + error.what();
     }
   };
   const auto record_one = [&](std::size_t index) {
-    BenchmarkItem& item = outcomes[index];
+    catalog::BenchmarkItem& item = outcomes[index];
     panels.consider(store.record(item), item, predictions[index]);
     predictions[index].release();
-    if (item.status == ItemStatus::kDone) {
+    if (item.status == catalog::ItemStatus::kDone) {
       ++report.done;
     } else {
       ++report.failed;
@@ -291,7 +291,7 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
       report.failures.push_back({item.split_label, path, item.problem});
       if (options.run_id) catalog.record_problem(options.run_id, path, item.problem);
     }
-    item = BenchmarkItem{};
+    item = catalog::BenchmarkItem{};
     progress.advance();
   };
   catalog::run_recording_pipeline(catalog, work.size(),

@@ -9,8 +9,6 @@ namespace rose::eval {
 
 namespace {
 
-constexpr const char* kRegionNames[kRegionCount] = {"all", "noc", "occ", "fg", "bg", "noc-fg",
-                                                    "noc-bg"};
 
 // One pixel's error, classified once: how many thresholds it exceeds (they are ascending, so
 // that number says which ones) and whether it is a D1 outlier.
@@ -63,24 +61,6 @@ void require_same_size(const cv::Mat& map, const cv::Mat& truth, const char* wha
 }
 
 }  // namespace
-
-ErrorCounts& ErrorCounts::operator+=(const ErrorCounts& other) {
-  valid += other.valid;
-  abs_error_sum += other.abs_error_sum;
-  for (std::size_t i = 0; i < over.size(); ++i) over[i] += other.over[i];
-  d1 += other.d1;
-  return *this;
-}
-
-const char* region_name(Region region) { return kRegionNames[static_cast<int>(region)]; }
-
-std::optional<Region> region_from_name(const std::string& name) {
-  for (int i = 0; i < kRegionCount; ++i)
-    if (name == kRegionNames[i]) return static_cast<Region>(i);
-  return std::nullopt;
-}
-
-const char* scope_name(Scope scope) { return scope == Scope::kFilled ? "filled" : "est"; }
 
 SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& prediction,
                             const ScoringOptions& options) {

@@ -11,7 +11,7 @@
 #include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/benchmark_inputs.h"
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/disparity_colors.h"
 
 namespace rose::eval {
@@ -35,7 +35,7 @@ cv::Mat eight_bit(const cv::Mat& image) {
 }
 
 // The scored image of a run for an item, for the caption's figures in the report's region.
-const ScoredImage* scored_image(const SplitResults& split, const KeptPrediction& kept) {
+const ScoredImage* scored_image(const SplitResults& split, const catalog::KeptPrediction& kept) {
   for (const ScoredImage& image : split.images)
     if (image.sample_id == kept.sample_id && image.rendition_id == kept.rendition_id) return &image;
   return nullptr;
@@ -51,10 +51,10 @@ PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<Ru
   for (const BenchmarkInput& input : everything.inputs)
     inputs[{input.sample->sample.id, input.rendition_id()}] = &input;
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
-  const BenchmarkStore store(catalog);
+  const catalog::BenchmarkStore store(catalog);
 
   for (const RunResults& run : runs) {
-    std::vector<KeptPrediction> kept;
+    std::vector<catalog::KeptPrediction> kept;
     try {
       kept = store.kept_predictions(run.benchmark.id);
     } catch (const core::FileError& error) {  // a damaged picture: the report goes on without
@@ -65,17 +65,17 @@ PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<Ru
       set.notes.push_back(run.benchmark.name +
                           ": no pictures, the run kept no predictions (it "
                           "was scored by an older toolkit; rerun it with --force)");
-    for (const KeptPrediction& prediction : kept) {
+    for (const catalog::KeptPrediction& prediction : kept) {
       const auto split = run.splits.find(prediction.split_label);
       if (split == run.splits.end()) continue;
       // One pair only: its best is also its worst.
-      if (prediction.rank == PanelRank::kWorst &&
-          std::any_of(kept.begin(), kept.end(), [&](const KeptPrediction& other) {
-            return other.rank == PanelRank::kBest && other.split_label == prediction.split_label &&
+      if (prediction.rank == catalog::PanelRank::kWorst &&
+          std::any_of(kept.begin(), kept.end(), [&](const catalog::KeptPrediction& other) {
+            return other.rank == catalog::PanelRank::kBest && other.split_label == prediction.split_label &&
                    other.item_id == prediction.item_id;
           }))
         continue;
-      const char* rank = panel_rank_name(prediction.rank);
+      const char* rank = catalog::panel_rank_name(prediction.rank);
       const auto found = inputs.find({prediction.sample_id, prediction.rendition_id});
       if (found == inputs.end()) {
         set.notes.push_back(run.benchmark.name + " " + prediction.split_label + " " + rank +

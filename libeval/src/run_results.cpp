@@ -46,11 +46,11 @@ std::optional<double> RunResults::median_latency_ms() const {
 }
 
 RunResults load_run_results(catalog::Catalog& catalog, const std::string& name, Region region) {
-  BenchmarkStore store(catalog);
-  const std::optional<BenchmarkRecord> benchmark = store.find(name);
+  catalog::BenchmarkStore store(catalog);
+  const std::optional<catalog::BenchmarkRecord> benchmark = store.find(name);
   if (!benchmark) {
     std::string known;
-    for (const BenchmarkRecord& record : store.all())
+    for (const catalog::BenchmarkRecord& record : store.all())
       known += (known.empty() ? "" : ", ") + record.name;
     throw core::UsageError("no benchmark named '" + name + "' in " + catalog.path().string() +
                            (known.empty() ? " (it has none)" : " (it has: " + known + ")"));
@@ -73,7 +73,7 @@ RunResults load_run_results(catalog::Catalog& catalog, const std::string& name, 
   for (const auto& [key, item] : store.items(benchmark->id, /*with_counts=*/true)) {
     SplitResults& split = results.splits[item.split_label];
     split.label = item.split_label;
-    if (item.status != ItemStatus::kDone) {
+    if (item.status != catalog::ItemStatus::kDone) {
       ++split.failed;
       continue;
     }

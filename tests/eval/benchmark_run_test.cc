@@ -11,7 +11,7 @@
 #include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
 #include "rose/data/street_scene.h"
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/eval/run_results.h"
@@ -70,7 +70,7 @@ TEST_F(BenchmarkRunTest, PerfectPredictionsScoreZeroAndEverythingIsRecorded) {
   EXPECT_DOUBLE_EQ(clear.metrics(Aggregation::kImageMean).epe, 0.0);
   EXPECT_DOUBLE_EQ(clear.density(Aggregation::kPixelWeighted), 100.0);
   // The street scene has noc maps and object maps: every region is recorded.
-  BenchmarkStore store(*catalog_);
+  catalog::BenchmarkStore store(*catalog_);
   for (const auto& [key, item] : store.items(report.benchmark_id, true))
     for (int r = 0; r < kRegionCount; ++r)
       EXPECT_TRUE(item.score.at(Scope::kFilled, static_cast<Region>(r)).has_value())

@@ -13,7 +13,7 @@
 #include "rose/data/street_scene.h"
 #include "rose/catalog/training_log.h"
 #include "rose/eval/benchmark_run.h"
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/eval/evaluation_protocol.h"
@@ -86,7 +86,7 @@ TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
     options.name = name;
     options.predictor_spec = "rose:" + (folder_ / "elsewhere" / (name + ".ckpt")).string();
     run_benchmark(*catalog_, predictor, options);
-    ASSERT_EQ(BenchmarkStore(*catalog_).find(name)->weights_hash, weights);
+    ASSERT_EQ(catalog::BenchmarkStore(*catalog_).find(name)->weights_hash, weights);
   }
 
   ReportOptions report;

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 
 namespace rose::tools::bench {
 
@@ -20,13 +20,13 @@ void add_list_command(CLI::App& app, ToolContext&) {
   command->add_flag("--json", options->json, "One JSON array on stdout");
   command->callback([options] {
     const auto catalog = open_catalog_to_read(options->db);
-    eval::BenchmarkStore store(*catalog);
+    catalog::BenchmarkStore store(*catalog);
     nlohmann::json rows = nlohmann::json::array();
-    for (const eval::BenchmarkRecord& record : store.all()) {
+    for (const catalog::BenchmarkRecord& record : store.all()) {
       std::map<std::string, std::pair<int, int>> per_label;  // done, failed
       for (const auto& [key, item] : store.items(record.id)) {
         auto& counts = per_label[item.split_label];
-        (item.status == eval::ItemStatus::kDone ? counts.first : counts.second)++;
+        (item.status == catalog::ItemStatus::kDone ? counts.first : counts.second)++;
       }
       nlohmann::json splits = nlohmann::json::object();
       for (const auto& [label, counts] : per_label)

@@ -22,60 +22,33 @@
 
 #include <opencv2/core.hpp>
 
+#include "rose/catalog/error_counts.h"
+
 namespace rose::eval {
 
-inline constexpr std::array<double, 6> kErrorThresholds = {0.5, 1.0, 2.0, 3.0, 4.0, 5.0};
 inline constexpr double kD1AbsoluteThreshold = 3.0;
 inline constexpr double kD1RelativeThreshold = 0.05;
 // What the devkit's interpolation leaves in a pixel it cannot fill.
 inline constexpr float kUnfilledDisparity = -1.0f;
 
-struct ErrorCounts {
-  std::int64_t valid = 0;          // GT pixels scored
-  double abs_error_sum = 0.0;      // sum of |error| in pixels
-  std::array<std::int64_t, kErrorThresholds.size()> over{};  // e > kErrorThresholds[i]
-  std::int64_t d1 = 0;
-
-  ErrorCounts& operator+=(const ErrorCounts& other);
-};
-
-// Regions a sample can be scored on. "all" is every pixel with GT (KITTI's "occ" ground truth);
-// "noc" the non-occluded ones (a separate noc map as in KITTI, or a noc mask as in Middlebury);
-// "occ" the occluded ones (all minus noc); "fg"/"bg" split by KITTI 2015's object map (> 0 is a
-// foreground object), over all pixels and over noc pixels.
-enum class Region { kAll, kNoc, kOcc, kForeground, kBackground, kNocForeground, kNocBackground };
-inline constexpr int kRegionCount = 7;
-const char* region_name(Region region);  // "all", "noc", "occ", "fg", "bg", "noc-fg", "noc-bg"
-std::optional<Region> region_from_name(const std::string& name);
-
-enum class Scope { kFilled, kEst };      // after hole filling / only predicted pixels
-const char* scope_name(Scope scope);      // "filled", "est"
+// The counts scoring fills are the catalog's records (catalog/error_counts.h), named here as the
+// scoring's own.
+using catalog::ErrorCounts;
+using catalog::kErrorThresholds;
+using catalog::kRegionCount;
+using catalog::Region;
+using catalog::region_from_name;
+using catalog::region_name;
+using catalog::SampleScore;
+using catalog::Scope;
+using catalog::scope_name;
+using catalog::ScoringOptions;
 
 struct GroundTruth {
   cv::Mat1f disparity;      // every pixel with GT, NaN = none (required)
   cv::Mat1f disparity_noc;  // optional: non-occluded GT
   cv::Mat1b noc_mask;       // optional: 255 = not occluded (used when disparity_noc is empty)
   cv::Mat1b object_map;     // optional: > 0 = foreground
-};
-
-struct ScoringOptions {
-  std::optional<double> max_disparity;  // GT >= this is not scored
-  bool interpolate = true;              // false: only predicted pixels count (scope est only)
-};
-
-struct SampleScore {
-  // Indexed [scope][region]; a region the ground truth cannot define stays absent, and so does
-  // the whole "filled" scope when scoring without interpolation.
-  std::array<std::array<std::optional<ErrorCounts>, kRegionCount>, 2> counts;
-  std::int64_t ground_truth_pixels = 0;  // region "all"
-  std::int64_t predicted_pixels = 0;     // of those, the ones the prediction covered
-
-  const std::optional<ErrorCounts>& at(Scope scope, Region region) const {
-    return counts[static_cast<int>(scope)][static_cast<int>(region)];
-  }
-  std::optional<ErrorCounts>& at(Scope scope, Region region) {
-    return counts[static_cast<int>(scope)][static_cast<int>(region)];
-  }
 };
 
 // Throws std::invalid_argument when a map's size differs from the GT's (the caller names files).

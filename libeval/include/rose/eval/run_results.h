@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/metrics.h"
 
@@ -38,7 +38,7 @@ struct SplitResults {
 };
 
 struct RunResults {
-  BenchmarkRecord benchmark;
+  catalog::BenchmarkRecord benchmark;
   bool interpolated = true;
   std::optional<double> max_disparity;
   std::vector<SuiteColumn> suite_columns;         // empty when run without a suite

@@ -1,6 +1,6 @@
 #pragma once
 
-// The catalog's benchmark tables (schema in libdata's migrations, docs/catalog.md):
+// The catalog's benchmark tables (schema in catalog_schema.cpp, docs/catalog.md):
 //   benchmarks        one row per named run of a predictor: what predicted and with which options;
 //   benchmark_items   one row per scored pair (a sample's own images or one of its renditions),
 //                     with its split label, status, latency and coverage;
@@ -18,13 +18,13 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
-#include "rose/eval/disparity_scoring.h"
+#include "rose/catalog/error_counts.h"
 
 namespace SQLite {
 class Statement;
 }
 
-namespace rose::eval {
+namespace rose::catalog {
 
 struct BenchmarkRecord {
   std::int64_t id = 0;
@@ -77,7 +77,7 @@ struct KeptPrediction {
 
 class BenchmarkStore {
  public:
-  explicit BenchmarkStore(catalog::Catalog& catalog);
+  explicit BenchmarkStore(Catalog& catalog);
   ~BenchmarkStore();
 
   std::optional<BenchmarkRecord> find(const std::string& name) const;
@@ -104,10 +104,10 @@ class BenchmarkStore {
                                                bool with_disparity = true) const;
 
  private:
-  catalog::Catalog& catalog_;
+  Catalog& catalog_;
   std::unique_ptr<SQLite::Statement> upsert_item_;
   std::unique_ptr<SQLite::Statement> clear_counts_;
   std::unique_ptr<SQLite::Statement> insert_counts_;
 };
 
-}  // namespace rose::eval
+}  // namespace rose::catalog

@@ -1,7 +1,7 @@
 // The benchmark tables: runs with typed scoring options, items with their counts, and the
 // predictions kept for a report's pictures.
 
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "rose/core/error.h"
 #include "test_support.h"
 
-namespace rose::eval {
+namespace rose::catalog {
 namespace {
 
 using testing::TemporaryFolder;
@@ -144,4 +144,4 @@ TEST_F(BenchmarkStoreTest, KeptPredictionsReadBackAtAnyDisparityRange) {
 }
 
 }  // namespace
-}  // namespace rose::eval
+}  // namespace rose::catalog

@@ -1,4 +1,4 @@
-#include "rose/eval/benchmark_store.h"
+#include "rose/catalog/benchmark_store.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
@@ -9,7 +9,7 @@
 #include "rose/core/error.h"
 #include "rose/data/image_io.h"
 
-namespace rose::eval {
+namespace rose::catalog {
 
 namespace {
 
@@ -43,7 +43,7 @@ const char* item_status_name(ItemStatus status) {
   return status == ItemStatus::kDone ? "done" : "failed";
 }
 
-BenchmarkStore::BenchmarkStore(catalog::Catalog& catalog)
+BenchmarkStore::BenchmarkStore(Catalog& catalog)
     : catalog_(catalog),
       upsert_item_(std::make_unique<SQLite::Statement>(
           catalog.database(),
@@ -302,4 +302,4 @@ std::vector<KeptPrediction> BenchmarkStore::kept_predictions(std::int64_t benchm
   return kept;
 }
 
-}  // namespace rose::eval
+}  // namespace rose::catalog
