@@ -5,6 +5,7 @@ rose_add_torch_library(model
     src/anti_adverse_enhancement.cpp
     src/channel_attention.cpp
     src/checkpoint.cpp
+    src/checkpoint_export.cpp
     src/legacy_checkpoint.cpp
     src/config_reader.cpp
     src/context_encoder.cpp

@@ -33,6 +33,7 @@ if(ROSE_WITH_TORCH)
       rose-train/main.cpp
       rose-train/run_command.cpp
       rose-train/status_command.cpp
+      rose-train/export_command.cpp
       rose-train/upgrade_checkpoint_command.cpp
     DEPS rose_tool_support rose::train)
 endif()

@@ -51,4 +51,26 @@ const std::vector<std::string>& unused_dpt_head_prefixes() {
   return prefixes;
 }
 
+std::map<std::string, torch::Tensor> unused_dpt_head_placeholders(int features) {
+  std::map<std::string, torch::Tensor> entries;
+  const auto convolution = [&](const std::string& name, int64_t out, int64_t in, int64_t kernel) {
+    entries[name + ".weight"] = torch::zeros({out, in, kernel, kernel});
+    entries[name + ".bias"] = torch::zeros({out});
+  };
+  for (int block = 1; block <= 4; ++block) {
+    const std::string fusion = "scratch.refinenet" + std::to_string(block) + ".";
+    convolution(fusion + "out_conv", features, features, 1);
+    for (const char* unit : {"resConfUnit1.", "resConfUnit2."}) {
+      convolution(fusion + unit + "conv1", features, features, 3);
+      convolution(fusion + unit + "conv2", features, features, 3);
+    }
+  }
+  // Depth Anything V2's depth output: features -> features/2 -> 32 -> 1.
+  constexpr int64_t kDepthHiddenChannels = 32;
+  convolution("scratch.output_conv1", features / 2, features, 3);
+  convolution("scratch.output_conv2.0", kDepthHiddenChannels, features / 2, 3);
+  convolution("scratch.output_conv2.2", 1, kDepthHiddenChannels, 1);
+  return entries;
+}
+
 }  // namespace rose::model

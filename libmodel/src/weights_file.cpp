@@ -5,6 +5,7 @@
 #include "rose/core/error.h"
 #include "rose/data/pickled_tensors.h"
 #include "rose/model/checkpoint.h"
+#include "rose/model/checkpoint_export.h"
 #include "rose/model/legacy_checkpoint.h"
 #include "rose/model/module_provenance.h"
 #include "torch_archive.h"
@@ -43,19 +44,22 @@ StateDict read_torch_state_dict(const fs::path& path) {
   if (!fs::exists(path, ec)) throw core::FileError(path, "no such weights file");
   if (fs::is_regular_file(path, ec) && !starts_with_zip(path)) {
     if (!starts_with_pickle(path))
-      throw core::FileError(path, "neither a rose checkpoint nor a PyTorch archive (it starts "
-                                  "with neither's signature)");
+      throw core::FileError(path,
+                            "neither a rose checkpoint nor a PyTorch archive (it starts "
+                            "with neither's signature)");
     throw core::FileError(
-        path, "PyTorch's legacy format (torch < 1.6) is not read; re-save it once with: python3 "
-              "-c \"import torch; torch.save(torch.load('" +
-                  path.string() + "', map_location='cpu'), '" + path.string() + ".zip')\"");
+        path,
+        "PyTorch's legacy format (torch < 1.6) is not read; re-save it once with: python3 "
+        "-c \"import torch; torch.save(torch.load('" +
+            path.string() + "', map_location='cpu'), '" + path.string() + ".zip')\"");
   }
   const TorchArchive archive(path);
   if (archive.carries_code()) {
     refuse_legacy_checkpoint(path);
-    throw core::FileError(path, "a TorchScript archive, which is a program, not weights: its "
-                                "code is not run here (a TorchScript predictor is given as "
-                                "torchscript:FILE)");
+    throw core::FileError(path,
+                          "a TorchScript archive, which is a program, not weights: its "
+                          "code is not run here (a TorchScript predictor is given as "
+                          "torchscript:FILE)");
   }
   if (!archive.has_record("data.pkl"))
     throw core::FileError(path, "not a torch.save archive (no data.pkl)");
@@ -78,10 +82,24 @@ WeightsFile read_weights_file(const fs::path& path) {
     file.config = checkpoint.config;
     file.modules = recorded_provenance(checkpoint.training, checkpoint.config);
     // load_checkpoint has checked the record.
-    file.exposure = data::training_exposure_from_json(checkpoint.training.value("seen", nlohmann::json()));
+    file.exposure =
+        data::training_exposure_from_json(checkpoint.training.value("seen", nlohmann::json()));
     return file;
   }
   file.weights = read_torch_state_dict(path);
+  // An export of rose-train (checkpoint_export.h) says beside it what the checkpoint said.
+  const nlohmann::json description = read_export_description(path, weights_hash(file.weights));
+  if (!description.is_null()) {
+    file.network = description["network"].get<std::string>();
+    file.config = description["config"];
+    if (description.contains("modules")) file.modules = description["modules"];
+    try {
+      file.exposure =
+          data::training_exposure_from_json(description.value("seen", nlohmann::json()));
+    } catch (const std::exception& error) {
+      throw core::FileError(export_description_path(path), error.what());
+    }
+  }
   return file;
 }
 

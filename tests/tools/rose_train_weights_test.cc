@@ -26,8 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::recipe;
 using testing::run_command;
-using testing::train;
 using testing::TemporaryFolder;
+using testing::train;
 
 // Two pairs of 160x64 with fog renditions and one short pre-training on them, shared by the tests.
 class RoseTrainWeightsTest : public ::testing::Test {
@@ -77,8 +77,9 @@ TemporaryFolder* RoseTrainWeightsTest::folder_ = nullptr;
 
 TEST_F(RoseTrainWeightsTest, PaperRecipesRefuseToStartWithoutFoundationWeights) {
   for (const std::string manifest : {"sceneflow-pretrain", "sceneflow-pretrain-released"}) {
-    const auto result = run_command(run(manifest, "refused-" + manifest, 1,
-                                        " --set dataset=kitti2015 --set split=training --set batch_size=1"));
+    const auto result =
+        run_command(run(manifest, "refused-" + manifest, 1,
+                        " --set dataset=kitti2015 --set split=training --set batch_size=1"));
     EXPECT_EQ(result.exit_code, 1) << manifest;
     EXPECT_NE(result.err.find(manifest + ".yaml"), std::string::npos) << result.err;
     EXPECT_NE(result.err.find("foundation: the vitb foundation model needs Depth Anything V2's "
@@ -91,8 +92,8 @@ TEST_F(RoseTrainWeightsTest, PaperRecipesRefuseToStartWithoutFoundationWeights) 
   // A toolkit checkpoint is no foundation file: the run says where it belongs.
   pretrained();
   const fs::path checkpoint = path("pretrain") / "last.ckpt";
-  const auto misplaced = run_command(run("sample-pretrain", "misplaced", 1,
-                                         " --set foundation=" + checkpoint.string()));
+  const auto misplaced = run_command(
+      run("sample-pretrain", "misplaced", 1, " --set foundation=" + checkpoint.string()));
   EXPECT_EQ(misplaced.exit_code, 1) << misplaced.err;
   EXPECT_NE(misplaced.err.find(checkpoint.string() + ": foundation: a toolkit checkpoint"),
             std::string::npos)
@@ -111,8 +112,8 @@ TEST_F(RoseTrainWeightsTest, AFoundationFileLoadsFrozenAndIsRecordedBySha256) {
   const fs::path file = path("depth_anything_v2_small.pth");
   testing::torch_save_with_python(published, file);
 
-  const auto result = run_command(run("sample-pretrain", "foundation", 2,
-                                      " --set foundation=" + file.string()));
+  const auto result =
+      run_command(run("sample-pretrain", "foundation", 2, " --set foundation=" + file.string()));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const model::Checkpoint trained = model::load_checkpoint(path("foundation") / "last.ckpt");
   int compared = 0;
@@ -135,9 +136,10 @@ TEST_F(RoseTrainWeightsTest, AFoundationFileLoadsFrozenAndIsRecordedBySha256) {
   EXPECT_NE(status.out.find(named), std::string::npos) << status.out;
   const std::string bench = ROSE_BENCH_EXECUTABLE;
   const std::string db = (folder_->path() / "c.db").string();
-  const auto scored = run_command(bench + " run --quiet --db " + db + " --weather clear --name f" +
-                                  " --param iters=2 --param threads=1 --allow-seen --predictor rose:" +
-                                  (path("foundation") / "last.ckpt").string());
+  const auto scored =
+      run_command(bench + " run --quiet --db " + db + " --weather clear --name f" +
+                  " --param iters=2 --param threads=1 --allow-seen --predictor rose:" +
+                  (path("foundation") / "last.ckpt").string());
   ASSERT_EQ(scored.exit_code, 0) << scored.err;
   const auto report = run_command(bench + " report --db " + db + " --runs f --no-panels --out " +
                                   path("foundation-report").string());
@@ -160,8 +162,8 @@ TEST_F(RoseTrainWeightsTest, StartsFromAReleasedRoseCheckpointAndFromRaftStereoW
   testing::torch_save_with_python(saved, rose_file, "module.", /*as_training_checkpoint=*/true);
   // A learning rate that moves nothing measurable: the checkpoint holds the loaded weights.
   const std::string still = " --set lr=1e-12 --set warmup_fraction=0";
-  const auto from_rose = run_command(run("sample-pretrain-released", "from-rose", 1,
-                                         " --set init=" + rose_file.string() + still));
+  const auto from_rose = run_command(
+      run("sample-pretrain-released", "from-rose", 1, " --set init=" + rose_file.string() + still));
   ASSERT_EQ(from_rose.exit_code, 0) << from_rose.err;
   const model::Checkpoint rose_start = model::load_checkpoint(path("from-rose") / "last.ckpt");
   for (const char* name : {"fnet.conv1.weight", "enhance_block.conv_layer.0.weight",
@@ -180,8 +182,8 @@ TEST_F(RoseTrainWeightsTest, StartsFromAReleasedRoseCheckpointAndFromRaftStereoW
   const model::StateDict official_weights = model::state_dict_of(*official);
   const fs::path raft_file = path("raftstereo-small.pth");
   testing::torch_save_with_python(official_weights, raft_file, "module.");
-  const auto from_raft = run_command(run("sample-pretrain", "from-raft", 1,
-                                         " --set init=" + raft_file.string() + still));
+  const auto from_raft = run_command(
+      run("sample-pretrain", "from-raft", 1, " --set init=" + raft_file.string() + still));
   ASSERT_EQ(from_raft.exit_code, 0) << from_raft.err;
   const model::Checkpoint raft_start = model::load_checkpoint(path("from-raft") / "last.ckpt");
   int shared = 0;
@@ -202,9 +204,9 @@ TEST_F(RoseTrainWeightsTest, StartsFromAReleasedRoseCheckpointAndFromRaftStereoW
   testing::fill_deterministic_weights(*sceneflow);
   const fs::path teacher_file = path("raftstereo-sceneflow.pth");
   testing::torch_save_with_python(model::state_dict_of(*sceneflow), teacher_file, "module.");
-  const auto taught = run_command(run("sample-distill", "raft-teacher", 1,
-                                      " --set teacher=" + teacher_file.string() +
-                                          " --set weathers=fog"));
+  const auto taught =
+      run_command(run("sample-distill", "raft-teacher", 1,
+                      " --set teacher=" + teacher_file.string() + " --set weathers=fog"));
   ASSERT_EQ(taught.exit_code, 0) << taught.err;
   EXPECT_NE((taught.out + taught.err).find("teacher: RAFT-Stereo weights " + teacher_file.string()),
             std::string::npos)
@@ -226,8 +228,8 @@ TEST_F(RoseTrainWeightsTest, APretrainingCheckpointPredictsAsTheNetworkWithoutAf
   model::save_checkpoint(path("without-afem.ckpt"), without);
 
   const auto predict_with = [&](const fs::path& checkpoint, const std::string& out) {
-    return run_command(predict("rose:" + checkpoint.string(), out,
-                               " --param iters=3 --param threads=1"));
+    return run_command(
+        predict("rose:" + checkpoint.string(), out, " --param iters=3 --param threads=1"));
   };
   const auto with_record = predict_with(path("pretrain") / "last.ckpt", "pretrained.pfm");
   ASSERT_EQ(with_record.exit_code, 0) << with_record.err;
@@ -244,6 +246,61 @@ TEST_F(RoseTrainWeightsTest, APretrainingCheckpointPredictsAsTheNetworkWithoutAf
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
+// `rose-train export` hands the network to the released code's layout: python3-torch loads it as
+// {'model': state_dict}, and rose:FILE.pth predicts bit for bit what the checkpoint predicts
+// (its description says the network, the configuration and that AFEM never trained).
+TEST_F(RoseTrainWeightsTest, AnExportLoadsInPythonAndPredictsWhatItsCheckpointPredicts) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  const fs::path checkpoint = path("pretrain") / "last.ckpt";
+  pretrained();
+  const std::string exported = path("exported.pth").string();
+  auto result = run_command(
+      train("export --checkpoint " + checkpoint.string() + " --format released --out " + exported));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::size_t entries = pretrained().weights.size() + 46;
+  EXPECT_NE(result.out.find(std::to_string(entries) + " state-dict entries"), std::string::npos)
+      << result.out;
+  EXPECT_NE(result.err.find("AFEM's weights (enhance_block) are initial"), std::string::npos)
+      << result.err;
+  EXPECT_TRUE(fs::exists(path("exported.json")));
+  testing::write_text(
+      path("load.py"),
+      "import sys, torch\n"
+      "d = torch.load(sys.argv[1], map_location='cpu')\n"
+      "print(sorted(d.keys()), len(d['model']), d['model']['cnet.conv1.weight'].dtype)\n");
+  result = run_command("/usr/bin/python3 " + path("load.py").string() + " " + exported);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, "['model'] " + std::to_string(entries) + " torch.float32\n");
+
+  const auto predict_with = [&](const std::string& weights, const std::string& out) {
+    return run_command(predict("rose:" + weights, out, " --param iters=3 --param threads=1"));
+  };
+  ASSERT_EQ(predict_with(checkpoint.string(), "from-ckpt.pfm").exit_code, 0);
+  result = predict_with(exported, "from-export.pfm");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("AFEM not run (its weights are initial)"), std::string::npos)
+      << result.err;
+  const cv::Mat a = data::read_pfm(path("from-ckpt.pfm"));
+  const cv::Mat b = data::read_pfm(path("from-export.pfm"));
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+
+  // What the target code cannot hold: another network's layout, the paper variant's trained
+  // amplitude filter.
+  result = run_command(train("export --checkpoint " + checkpoint.string() +
+                             " --format raft-stereo --out " + path("raft.pth").string()));
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("holds a raft-stereo network"), std::string::npos) << result.err;
+  model::Checkpoint trained = pretrained();
+  trained.training["modules"]["enhance_block"] = {{"source", "trained"}, {"step", "self"}};
+  model::save_checkpoint(path("afem-trained.ckpt"), trained);
+  result = run_command(train("export --checkpoint " + path("afem-trained.ckpt").string() +
+                             " --format released --out " + path("refused.pth").string()));
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("enhance_block.fgm_block"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(path("refused.pth")));
+}
+
 // Weights are data wherever a user gives them: a TorchScript archive whose loading would write a
 // file is refused by every tool and option that takes weights, and writes nothing.
 TEST_F(RoseTrainWeightsTest, ACraftedArchiveRunsNothingWhereverWeightsAreGiven) {
@@ -257,7 +314,8 @@ TEST_F(RoseTrainWeightsTest, ACraftedArchiveRunsNothingWhereverWeightsAreGiven) 
       {predict("raft-stereo:" + armed.string(), "armed.pfm"),
        "a TorchScript archive, which is a program"},
       {run("sample-pretrain", "from-armed", 1, " --set init=" + armed.string()), "TorchScript"},
-      {run("sample-distill", "taught-by-armed", 1, " --set weathers=fog --set teacher=" + armed.string()),
+      {run("sample-distill", "taught-by-armed", 1,
+           " --set weathers=fog --set teacher=" + armed.string()),
        "TorchScript"},
       {run("sample-pretrain", "planted", 1), "none of them reads"},
       {train("upgrade-checkpoint " + armed.string() + " --out " + path("upgraded.ckpt").string()),
@@ -278,8 +336,8 @@ TEST_F(RoseTrainWeightsTest, APredictionThatIsNotFiniteIsAFailure) {
   torch::Tensor& weight = broken.weights.at("fnet.conv1.weight");
   weight = torch::full_like(weight, std::nan(""));  // not in place: pretrained() is shared
   model::save_checkpoint(path("broken.ckpt"), broken);
-  const auto result = run_command(predict("rose:" + path("broken.ckpt").string(), "broken.pfm",
-                                          " --param iters=2"));
+  const auto result = run_command(
+      predict("rose:" + path("broken.ckpt").string(), "broken.pfm", " --param iters=2"));
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("disparities that are not numbers"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(path("broken.pfm")));
@@ -295,7 +353,8 @@ TEST_F(RoseTrainWeightsTest, AHeaderAskingForAHugeNetworkIsRefusedByName) {
   EXPECT_NE(result.err.find(path("huge.ckpt").string() +
                             ": its network configuration: RAFT-Stereo config: hidden_dims must be "
                             "1 to 256"),
-            std::string::npos) << result.err;
+            std::string::npos)
+      << result.err;
 }
 
 // A header is data someone may have written by hand: values of the wrong type or kind, wherever
@@ -307,10 +366,19 @@ TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
       {"raft-string", [](model::Checkpoint& c) { c.config["raft"] = "x"; }},
       {"dims-string", [](model::Checkpoint& c) { c.config["raft"]["hidden_dims"] = "big"; }},
       {"enhancement-number", [](model::Checkpoint& c) { c.config["enhancement"] = 7; }},
-      {"encoder-unknown", [](model::Checkpoint& c) { c.config["foundation"] = {{"encoder", 5}}; }},
+      {"encoder-unknown",
+       [](model::Checkpoint& c) {
+         c.config["foundation"] = {{"encoder", 5}};
+       }},
       {"seen-number", [](model::Checkpoint& c) { c.training["seen"] = 5; }},
-      {"seen-strings", [](model::Checkpoint& c) { c.training["seen"] = {{"samples", {"a"}}}; }},
-      {"modules-list", [](model::Checkpoint& c) { c.training["modules"] = {1, 2}; }},
+      {"seen-strings",
+       [](model::Checkpoint& c) {
+         c.training["seen"] = {{"samples", {"a"}}};
+       }},
+      {"modules-list",
+       [](model::Checkpoint& c) {
+         c.training["modules"] = {1, 2};
+       }},
       {"step-text", [](model::Checkpoint& c) { c.training["step"] = "ten"; }},
       {"step-negative", [](model::Checkpoint& c) { c.training["step"] = -3; }},
       {"recipe-number", [](model::Checkpoint& c) { c.training["recipe"] = 5; }},
@@ -332,7 +400,8 @@ TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
       const auto result = run_command(command);
       EXPECT_NE(result.exit_code, 0) << name << ": " << command << "\n" << result.err;
       EXPECT_NE(result.err.find(named.string() + ": "), std::string::npos)
-          << name << ": " << command << "\n" << result.err;
+          << name << ": " << command << "\n"
+          << result.err;
       for (const char* raw : {"json.exception", "type_error", "basic_string", "terminate"})
         EXPECT_EQ(result.err.find(raw), std::string::npos) << name << ": " << result.err;
     }
@@ -345,7 +414,8 @@ TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
   const auto resumed = run_command(run("sample-pretrain", "resume-other", 2));
   EXPECT_EQ(resumed.exit_code, 4) << resumed.err;
   EXPECT_NE(resumed.err.find("last.ckpt: its network differs from the recipe's (enhancement)"),
-            std::string::npos) << resumed.err;
+            std::string::npos)
+      << resumed.err;
 }
 
 // A checkpoint of an earlier toolkit is refused with the command that converts it, which converts
@@ -360,7 +430,8 @@ TEST_F(RoseTrainWeightsTest, AnEarlierCheckpointIsConvertedOnceByCommand) {
   const auto upgraded = run_command(train("upgrade-checkpoint " + old.string()));
   ASSERT_EQ(upgraded.exit_code, 0) << upgraded.err;
   EXPECT_NE(upgraded.out.find("upgraded to the current format (3 tensors, raft-stereo)"),
-            std::string::npos) << upgraded.out;
+            std::string::npos)
+      << upgraded.out;
   const model::Checkpoint converted = model::load_checkpoint(old);
   EXPECT_EQ(converted.training["step"], 12);
   EXPECT_TRUE(torch::equal(converted.weights.at("cnet.conv1.weight"),

@@ -10,6 +10,7 @@ namespace rose::tools::train {
 
 void add_run_command(CLI::App& app, ToolContext& context);
 void add_status_command(CLI::App& app, ToolContext& context);
+void add_export_command(CLI::App& app, ToolContext& context);
 void add_upgrade_checkpoint_command(CLI::App& app, ToolContext& context);
 
 }  // namespace rose::tools::train

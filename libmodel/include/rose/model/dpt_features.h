@@ -9,6 +9,7 @@
 #include <torch/torch.h>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,10 @@ TORCH_MODULE(DptFeatures);
 
 // The state-dict prefixes, under the head, of the DPT parts RoSe does not use.
 const std::vector<std::string>& unused_dpt_head_prefixes();
+
+// Those parts' entries (names under the head, shapes of Depth Anything V2's fusion blocks and
+// depth output for `features` channels), filled with zeros: what code that builds the whole head
+// needs to load a state dict strictly. RoSe never runs them, so their values change nothing.
+std::map<std::string, torch::Tensor> unused_dpt_head_placeholders(int features);
 
 }  // namespace rose::model

@@ -1,0 +1,56 @@
+#pragma once
+
+// A trained network leaves the toolkit as the official Python code holds it: the released RoSe
+// code's training checkpoint ({'model': state_dict}, its key names: 602 entries for ViT-B with a
+// batch-norm context encoder) or the official RAFT-Stereo state dict (DataParallel's "module."
+// names, as its released checkpoints have them). The file is PyTorch's zip format, so torch.load
+// reads it; the network configuration and where the weights came from go beside it as JSON
+// (export_description_path), which rose-bench reads back, so that `rose:FILE.pth` predicts what
+// the checkpoint predicts.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "rose/model/checkpoint.h"
+
+namespace rose::model {
+
+enum class ExportLayout {
+  kReleasedRose,  // cocowy1/RoSe: {'model': state_dict}
+  kRaftStereo,    // princeton-vl/RAFT-Stereo: the state dict of DataParallel(RAFTStereo)
+};
+
+// "released", "raft-stereo"; throws std::invalid_argument naming the choices.
+ExportLayout export_layout_from_name(const std::string& name);
+std::string export_layout_name(ExportLayout layout);
+
+// The checkpoint's weights under the layout's names, with the entries the target code builds and
+// the toolkit does not (the Depth Anything decoder parts RoSe never runs: zeros). Throws
+// core::UsageError when the target code cannot hold the network, naming the module: another
+// network, a RoSe network without AFEM, or the paper variant's Fourier amplitude filter (the
+// released code builds it but never runs it, so its predictions would differ).
+StateDict exported_state_dict(const Checkpoint& checkpoint, ExportLayout layout);
+
+// Where the description of an export `weights_path` goes: beside it, with the extension .json.
+std::filesystem::path export_description_path(const std::filesystem::path& weights_path);
+
+struct ExportSummary {
+  std::size_t entries = 0;       // state-dict entries written
+  std::size_t placeholders = 0;  // of which zeros for parts the target builds and never runs
+  std::string weights_hash;      // of the written state dict (weights_hash())
+};
+
+// Writes the export of `checkpoint` to `out` (torch.save's zip format) and its description
+// beside it, each atomically. `source` names the checkpoint in the description. Throws
+// core::UsageError as exported_state_dict does, core::FileError naming a file it cannot write.
+ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout,
+                           const std::filesystem::path& out, const std::filesystem::path& source);
+
+// The description beside a torch.save file when it is one this toolkit wrote for these weights
+// (`weights_hash` of the state dict as read); null when there is none. Throws core::FileError
+// naming the description when it is an export description of other weights or unreadable.
+nlohmann::json read_export_description(const std::filesystem::path& weights_path,
+                                       const std::string& weights_hash);
+
+}  // namespace rose::model

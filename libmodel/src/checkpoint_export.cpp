@@ -1,0 +1,183 @@
+#include "rose/model/checkpoint_export.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <caffe2/serialize/inline_container.h>
+#include <torch/csrc/jit/serialization/export.h>
+#include <torch/csrc/jit/serialization/pickler.h>
+
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
+#include "rose/model/dpt_features.h"
+#include "rose/model/module_provenance.h"
+#include "rose/model/rose_config.h"
+
+namespace rose::model {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kExportFormat = "rose-export";
+constexpr int kExportVersion = 1;
+// Where RoSe keeps Depth Anything's head, and the paper variant's amplitude filter.
+constexpr const char* kDepthHeadPrefix = "backbone.model.depth_head.";
+constexpr const char* kAmplitudeFilter = "enhance_block.fgm_block";
+constexpr const char* kDataParallelPrefix = "module.";
+
+const char* network_of(ExportLayout layout) {
+  return layout == ExportLayout::kReleasedRose ? "rose" : "raft-stereo";
+}
+
+std::optional<nlohmann::json> provenance_of(const Checkpoint& checkpoint) {
+  return recorded_provenance(checkpoint.training, checkpoint.config);
+}
+
+bool afem_is_initial(const Checkpoint& checkpoint) {
+  const auto provenance = provenance_of(checkpoint);
+  return provenance && has_initial_weights(*provenance, "enhance_block");
+}
+
+StateDict released_rose_state_dict(const Checkpoint& checkpoint) {
+  RoseConfig config;
+  try {
+    config = rose_config_from_json(checkpoint.config);
+  } catch (const std::invalid_argument& error) {
+    throw core::UsageError(std::string("the checkpoint's network configuration: ") + error.what());
+  }
+  if (!config.enhancement)
+    throw core::UsageError(
+        "the released RoSe code always builds AFEM (enhance_block), which "
+        "this network has not: it cannot hold it");
+  if (config.filters_amplitude() && !afem_is_initial(checkpoint))
+    throw core::UsageError(std::string("the network is the paper variant, whose trained Fourier "
+                                       "amplitude filter (") +
+                           kAmplitudeFilter +
+                           ") the released RoSe code builds but never runs: its predictions "
+                           "would differ; export a network of variant 'released'");
+  StateDict exported = checkpoint.weights;
+  for (auto& [name, zeros] : unused_dpt_head_placeholders(config.vfm.features))
+    exported.emplace(kDepthHeadPrefix + name, std::move(zeros));  // kept where present
+  return exported;
+}
+
+StateDict raft_stereo_state_dict(const Checkpoint& checkpoint) {
+  StateDict exported;
+  for (const auto& [name, tensor] : checkpoint.weights)
+    exported[kDataParallelPrefix + name] = tensor;
+  return exported;
+}
+
+// torch.save's zip format of {name: tensor}, or {'model': {name: tensor}}, with each tensor on
+// its own storage (a view would carry the whole storage it views). The dicts are plain pickle
+// dicts, as Python writes them: TorchScript's type tags would need torch.jit to read.
+void write_torch_archive(const fs::path& path, const StateDict& weights, ExportLayout layout) {
+  c10::Dict<std::string, torch::Tensor> state_dict;
+  for (const auto& [name, tensor] : weights)
+    state_dict.insert(name, tensor.detach().to(torch::kCPU).contiguous().clone());
+  c10::IValue top = state_dict;
+  if (layout == ExportLayout::kReleasedRose) {
+    c10::impl::GenericDict checkpoint(c10::StringType::get(), c10::AnyType::get());
+    checkpoint.insert("model", state_dict);
+    top = checkpoint;
+  }
+  std::string pickle;
+  torch::jit::Pickler pickler([&](const char* bytes, size_t size) { pickle.append(bytes, size); },
+                              nullptr, nullptr, nullptr, nullptr, /*tag_aggregates=*/false);
+  pickler.protocol();
+  pickler.pushIValue(top);
+  pickler.stop();
+  core::write_atomically(path, [&](const fs::path& temporary) {
+    std::ofstream file(temporary, std::ios::binary);
+    caffe2::serialize::PyTorchStreamWriter writer([&](const void* bytes, size_t size) {
+      file.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+      return file ? size : 0;
+    });
+    torch::jit::writeArchiveAndTensors("data", pickle.data(), pickle.size(),
+                                       pickler.tensorData(), writer);
+    writer.writeEndOfFile();
+    file.close();
+    if (!file) throw core::FileError(path, "cannot be written (is the disk full?)");
+  });
+}
+
+}  // namespace
+
+ExportLayout export_layout_from_name(const std::string& name) {
+  for (const ExportLayout layout : {ExportLayout::kReleasedRose, ExportLayout::kRaftStereo})
+    if (name == export_layout_name(layout)) return layout;
+  throw std::invalid_argument("unknown export format '" + name + "' (released, raft-stereo)");
+}
+
+std::string export_layout_name(ExportLayout layout) {
+  return layout == ExportLayout::kReleasedRose ? "released" : "raft-stereo";
+}
+
+StateDict exported_state_dict(const Checkpoint& checkpoint, ExportLayout layout) {
+  if (checkpoint.network != network_of(layout))
+    throw core::UsageError("the format " + export_layout_name(layout) + " holds a " +
+                           network_of(layout) + " network, and the checkpoint holds a " +
+                           checkpoint.network + " network");
+  return layout == ExportLayout::kReleasedRose ? released_rose_state_dict(checkpoint)
+                                               : raft_stereo_state_dict(checkpoint);
+}
+
+fs::path export_description_path(const fs::path& weights_path) {
+  fs::path description = weights_path;
+  return description.replace_extension(".json");
+}
+
+ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, const fs::path& out,
+                           const fs::path& source) {
+  if (out.extension() == ".json")
+    throw core::UsageError(out.string() +
+                           ": the export's description goes beside it as .json; "
+                           "name the weights file .pth");
+  const StateDict exported = exported_state_dict(checkpoint, layout);
+  ExportSummary summary;
+  summary.entries = exported.size();
+  summary.placeholders = exported.size() - checkpoint.weights.size();
+  summary.weights_hash = weights_hash(exported);
+  nlohmann::json description = {{"format", kExportFormat},
+                                {"version", kExportVersion},
+                                {"layout", export_layout_name(layout)},
+                                {"network", checkpoint.network},
+                                {"config", checkpoint.config},
+                                {"weights_hash", summary.weights_hash},
+                                {"entries", summary.entries},
+                                {"zero_placeholders", summary.placeholders},
+                                {"checkpoint",
+                                 {{"file", source.string()},
+                                  {"weights_hash", weights_hash(checkpoint.weights)},
+                                  {"step", checkpoint.training.value("step", nlohmann::json())}}}};
+  if (const auto provenance = provenance_of(checkpoint)) description["modules"] = *provenance;
+  if (checkpoint.training.contains("seen")) description["seen"] = checkpoint.training["seen"];
+  // The weights first: a description never names weights that are not there.
+  write_torch_archive(out, exported, layout);
+  core::write_file_atomically(export_description_path(out), description.dump(2) + "\n");
+  return summary;
+}
+
+nlohmann::json read_export_description(const fs::path& weights_path,
+                                       const std::string& weights_hash) {
+  const fs::path path = export_description_path(weights_path);
+  std::error_code ec;
+  if (path == weights_path || !fs::is_regular_file(path, ec)) return nullptr;
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json description = nlohmann::json::parse(text.str(), nullptr, false);
+  // Another program's JSON of the same name is not this toolkit's to read.
+  if (!description.is_object() || description["format"] != kExportFormat) return nullptr;
+  if (description["weights_hash"] != weights_hash)
+    throw core::FileError(path, "describes other weights than " + weights_path.string() +
+                                    " (an export whose .pth was replaced); remove it to read the "
+                                    "file as a plain state dict");
+  if (!description.contains("network") || !description["network"].is_string() ||
+      !description.contains("config") || !description["config"].is_object())
+    throw core::FileError(path, "an export description without its network and configuration");
+  return description;
+}
+
+}  // namespace rose::model

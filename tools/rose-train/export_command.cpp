@@ -1,0 +1,51 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/core/error.h"
+#include "rose/model/checkpoint.h"
+#include "rose/model/checkpoint_export.h"
+#include "rose/model/module_provenance.h"
+
+namespace rose::tools::train {
+
+void add_export_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string checkpoint, format, out;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "export",
+      "Write a checkpoint's network as the official Python code holds it, in PyTorch's zip "
+      "format (torch.load reads it): 'released' is the released RoSe code's training checkpoint "
+      "({'model': state_dict}, its key names), 'raft-stereo' the official RAFT-Stereo state dict "
+      "('module.' names). The network configuration goes beside it as FILE.json, which "
+      "rose-bench reads back: rose:FILE.pth predicts what the checkpoint predicts.");
+  command->add_option("--checkpoint", options->checkpoint, "A rose-train checkpoint (.ckpt)")
+      ->required();
+  command->add_option("--format", options->format, "released or raft-stereo")
+      ->required()
+      ->check(CLI::IsMember({"released", "raft-stereo"}));
+  command->add_option("--out", options->out, "The .pth file to write")->required();
+  command->callback([options, &context] {
+    const model::Checkpoint checkpoint = model::load_checkpoint(options->checkpoint);
+    const model::ExportLayout layout = model::export_layout_from_name(options->format);
+    const model::ExportSummary summary =
+        model::write_export(checkpoint, layout, options->out, options->checkpoint);
+    std::cout << options->out << ": " << summary.entries << " state-dict entries ("
+              << model::export_layout_name(layout) << " layout";
+    if (summary.placeholders > 0)
+      std::cout << "; " << summary.placeholders
+                << " of them zeros for Depth Anything decoder parts RoSe never runs";
+    std::cout << "), configuration in " << model::export_description_path(options->out).string()
+              << '\n';
+    const auto provenance = model::recorded_provenance(checkpoint.training, checkpoint.config);
+    if (layout == model::ExportLayout::kReleasedRose && provenance &&
+        model::has_initial_weights(*provenance, "enhance_block"))
+      std::cerr << "warning: AFEM's weights (enhance_block) are initial, nothing trained them; "
+                   "rose-bench predicts without it, the released code's forward runs it\n";
+    context.exit_code = kExitOk;
+  });
+}
+
+}  // namespace rose::tools::train
