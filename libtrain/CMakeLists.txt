@@ -6,6 +6,7 @@ rose_add_torch_library(train
     src/distributed.cpp
     src/epoch_sampler.cpp
     src/learning_rate.cpp
+    src/loss_scale.cpp
     src/losses.cpp
     src/optimizer_state.cpp
     src/starting_weights.cpp

@@ -11,6 +11,7 @@
 #include <torch/cuda.h>
 
 #include "rose/core/error.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/core/hashing.h"
 
 namespace rose::torchscript {
@@ -20,10 +21,7 @@ namespace fs = std::filesystem;
 TorchScriptFile load_torchscript_file(const fs::path& path, const std::string& device) {
   if (!fs::is_regular_file(path)) throw core::FileError(path, "no such TorchScript file");
   TorchScriptFile file;
-  if (device == "cuda" && !torch::cuda::is_available())
-    throw core::UsageError("--device cuda: this LibTorch build or machine has no CUDA device");
-  if (device == "cuda" || (device == "auto" && torch::cuda::is_available()))
-    file.device = torch::Device(torch::kCUDA);
+  file.device = compute_device(device, "--device");
   torch::jit::ExtraFilesMap extra_files{{"rose.json", ""}};
   try {
     file.module = torch::jit::load(path.string(), file.device, extra_files);

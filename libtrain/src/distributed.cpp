@@ -112,7 +112,8 @@ class GlooAverager final : public GradientAverager {
         bytes += gradients[last].numel() * gradients[last].element_size();
         ++last;
       }
-      std::vector<torch::Tensor> bucket{torch::cat(flat)};
+      // Gloo reduces host memory: a GPU's gradients go through it.
+      std::vector<torch::Tensor> bucket{torch::cat(flat).to(torch::kCPU)};
       wait(group_->allreduce(bucket), "all-reduce the gradients");
       bucket[0].div_(world_size_);
       std::int64_t offset = 0;

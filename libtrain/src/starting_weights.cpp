@@ -78,7 +78,7 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
 }
 
 DisparityLabeller load_teacher(const StartingWeights& teacher, const model::RoseConfig& config,
-                               int iterations) {
+                               int iterations, const torch::Device& device) {
   const std::string file = teacher.path.string();
   if (teacher.kind == StartKind::kRaftStereo) {
     model::RaftStereoConfig raft;
@@ -89,12 +89,14 @@ DisparityLabeller load_teacher(const StartingWeights& teacher, const model::Rose
     }
     model::RaftStereo network(raft);
     model::load_state_dict(*network, teacher.weights, file);
+    network->to(device);
     network->eval();
     for (auto& parameter : network->parameters()) parameter.set_requires_grad(false);
     return raft_stereo_labeller(network, iterations);
   }
   model::RoseNetwork network(config);
   load_starting_weights(*network, teacher);
+  network->to(device);
   network->eval();
   for (auto& parameter : network->parameters()) parameter.set_requires_grad(false);
   return rose_labeller(network, iterations, config.enhances_clear_views());

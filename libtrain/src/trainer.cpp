@@ -34,10 +34,12 @@
 #include "rose/train/epoch_sampler.h"
 #include "rose/train/gradient_averager.h"
 #include "rose/train/learning_rate.h"
+#include "rose/train/loss_scale.h"
 #include "rose/train/optimizer_state.h"
 #include "rose/train/starting_weights.h"
 #include "rose/train/training_objective.h"
 #include "rose/train/training_set.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::train {
@@ -185,6 +187,8 @@ struct Trainer::State {
   fs::path out_dir;
   TrainerOptions options;
   model::RoseNetwork network{nullptr};
+  torch::Device device = torch::kCPU;  // where the network trains (recipe device)
+  std::optional<LossScale> loss_scale;  // fp16 only
   std::vector<std::unique_ptr<TrainingSet>> sets;
   std::vector<std::size_t> offsets;  // first global index of each set
   std::unique_ptr<EpochSampler> sampler;
@@ -267,7 +271,7 @@ struct Trainer::State {
     if (examples.empty())
       throw core::FileError(problems.front()->path,
                             problems.front()->problem + " (every sample of a batch failed)");
-    return collate(examples);
+    return to_device(collate(examples), device);
   }
 
   // Records and reports the samples that failed since the last call.
@@ -293,7 +297,7 @@ struct Trainer::State {
     if (loss.skipped) return loss;
     // Gradients start undefined, so that a defined one after backward says the loss reached it.
     for (auto& [name, parameter] : parameters) parameter.mutable_grad().reset();
-    loss.total.backward();
+    (loss_scale ? loss.total * loss_scale->scale() : loss.total).backward();
     std::vector<torch::Tensor> gradients;
     std::set<std::string> reached;
     for (auto& [name, parameter] : parameters) {
@@ -306,6 +310,10 @@ struct Trainer::State {
     for (const std::string& module : reached)
       model::mark_trained(modules, module, training_step_name(recipe.step), recipe.name);
     options.averager->average(gradients);
+    // fp16: a step whose scaled gradients overflowed is skipped, with a smaller scale.
+    const bool finite = !loss_scale || loss_scale->unscale(gradients);
+    if (loss_scale) loss_scale->update(finite);
+    if (!finite) return loss;
     if (recipe.schedule.clip > 0) {
       std::vector<torch::Tensor> tensors;
       for (const auto& [name, parameter] : parameters) tensors.push_back(parameter);
@@ -354,6 +362,7 @@ struct Trainer::State {
                            {"recipe", recipe.to_json()},
                            {"validation", validation ? to_json(*validation) : json::object()},
                            {"status", to_json(current_status)}};
+    if (loss_scale) checkpoint.training["loss_scale"] = loss_scale->to_json();
     const fs::path file = step_checkpoint(out_dir, step);
     fs::create_directories(file.parent_path());
     model::save_checkpoint(file, checkpoint);
@@ -386,6 +395,10 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (!s.options.averager) s.options.averager = std::make_shared<LocalAverager>();
   const TrainingRecipe& r = s.recipe;
   torchscript::set_torch_threads(r.threads);
+  // Before any data is read: a device or precision this build cannot give fails at once.
+  s.device = torchscript::compute_device(r.device, "device");
+  torchscript::require_precision_runs_on(r.precision, s.device, "precision");
+  if (r.precision == torchscript::Precision::kFp16) s.loss_scale = LossScale();
 
   // Data first: a catalog without what the step needs fails before any network is built.
   TrainingSelection selection;
@@ -506,7 +519,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     *s.options.log << "foundation: " << *r.foundation << " not loaded: " << start->path.string()
                    << " gives the foundation model its weights\n";
   DisparityLabeller labeller;
-  if (teacher) labeller = load_teacher(*teacher, config, r.schedule.train_iterations);
+  if (teacher) labeller = load_teacher(*teacher, config, r.schedule.train_iterations, s.device);
+  // Loaded on the CPU, trained where the recipe says; checkpoints come back to the CPU.
+  s.network->to(s.device);
   if (s.options.log && s.writes()) {
     *s.options.log << "samples: " << s.drawn.size() << " drawn from";
     for (const fs::path& catalog : r.data.catalogs) *s.options.log << " " << catalog.string();
@@ -542,6 +557,13 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (resumed) {
     restore_adamw_state(*s.optimizer, s.parameters, resumed->optimizer, last);
     s.step = resumed->training.value("step", 0);
+    if (s.loss_scale && resumed->training.contains("loss_scale")) {
+      try {
+        s.loss_scale = LossScale::from_json(resumed->training["loss_scale"]);
+      } catch (const std::invalid_argument& error) {
+        throw core::FileError(last, error.what());
+      }
+    }
     const json recorded = resumed->training.value("validation", json::object());
     if (recorded.is_object() && !recorded.empty())
       s.validation = validation_record_from_json(recorded, last);
@@ -638,10 +660,15 @@ TrainingStatus Trainer::run() {
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
     s.network->train();
     freeze_batch_norm_except(*s.network, r.schedule.batch_statistics);
-    BatchLoss loss = s.update((*s.objective)(batch, s.step));
+    // The forwards under the recipe's autocast; every backward outside it (Trainer::State::update).
+    const auto forward = [&](const std::function<BatchLoss()>& compute) {
+      const torchscript::AutocastScope autocast(s.device, r.precision);
+      return compute();
+    };
+    BatchLoss loss = s.update(forward([&] { return (*s.objective)(batch, s.step); }));
     // A second update of the same batch (the released step 1), logged as one step.
     for (std::function<BatchLoss()> follow_up = loss.next; follow_up;) {
-      BatchLoss more = s.update(follow_up());
+      BatchLoss more = s.update(forward(follow_up));
       loss.total = loss.total + more.total;
       loss.terms.insert(more.terms.begin(), more.terms.end());
       follow_up = more.next;

@@ -183,8 +183,9 @@ RecipeField range(const char* section, const char* key, Member member, double le
 
 // One of a set of names (`parse` throws std::invalid_argument for any other), written by `name`.
 template <typename Member, typename Parse, typename Name>
-RecipeField choice(const char* section, const char* key, Member member, Parse parse, Name name) {
-  return {section, key, false,
+RecipeField choice(const char* section, const char* key, Member member, Parse parse, Name name,
+                   Resume resume = Resume::kKeeps) {
+  return {section, key, resume == Resume::kMayChange,
           [key, member, parse, name](Section& from, TrainingRecipe& recipe) {
             member(recipe) = from.named(key, name(member(recipe)), parse);
           },
@@ -335,6 +336,13 @@ RecipeField smoothness_scale() {
           }};
 }
 
+// The device a recipe asks for, as compute_device() takes it (resolved when the run starts).
+std::string device_request_from_name(const std::string& name) {
+  if (name != "cpu" && name != "cuda" && name != "auto")
+    throw std::invalid_argument("unknown device '" + name + "' (cpu, cuda, auto)");
+  return name;
+}
+
 // Every key a recipe may hold, in the order they are read (a field may use one read before it).
 const std::vector<RecipeField>& recipe_fields() {
   constexpr Resume kMayChange = Resume::kMayChange;
@@ -372,6 +380,10 @@ const std::vector<RecipeField>& recipe_fields() {
       positive("", "log_every", ROSE_RECIPE_MEMBER(log_every), kMayChange),
       non_negative("", "threads", ROSE_RECIPE_MEMBER(threads), kMayChange),
       positive("", "loader_threads", ROSE_RECIPE_MEMBER(loader_threads), kMayChange),
+      choice("", "device", ROSE_RECIPE_MEMBER(device), device_request_from_name,
+             [](const std::string& request) { return request; }, kMayChange),
+      choice("", "precision", ROSE_RECIPE_MEMBER(precision), torchscript::precision_from_name,
+             torchscript::precision_name, kMayChange),
       checked("", "seed", ROSE_RECIPE_MEMBER(seed),
               [](Section& from, const char* name, std::uint64_t value) {
                 return from.number<std::uint64_t>(name, value);

@@ -68,6 +68,16 @@ TrainingBatch collate(const std::vector<TrainingExample>& examples) {
   return batch;
 }
 
+TrainingBatch to_device(TrainingBatch batch, const torch::Device& device) {
+  if (device.is_cpu()) return batch;
+  for (torch::Tensor* tensor :
+       {&batch.clear_left, &batch.clear_right, &batch.adverse_left, &batch.adverse_right,
+        &batch.plain_clear_left, &batch.plain_clear_right, &batch.plain_adverse_left,
+        &batch.plain_adverse_right, &batch.disparity, &batch.disparity_valid})
+    if (tensor->defined()) *tensor = tensor->to(device);
+  return batch;
+}
+
 TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& selection)
     : catalog_path_(catalog.path()),
       needs_ground_truth_(selection.needs_ground_truth),

@@ -5,6 +5,7 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
+#include <torch/cuda.h>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -140,6 +141,48 @@ TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
   const auto other = run_command(resumed + " --set lr=1e-3");
   EXPECT_EQ(other.exit_code, 2) << other.err;
   EXPECT_NE(other.err.find("another recipe (lr differs)"), std::string::npos) << other.err;
+}
+
+// Where and in which precision a run trains comes from the recipe: an explicit cpu is the default
+// bit for bit in a CPU build, CUDA where the build has none is a usage error naming the build,
+// fp16 autocast is refused off CUDA, and bf16 autocast trains on the CPU close to fp32.
+TEST_F(RoseTrainTest, TheDeviceAndPrecisionComeFromTheRecipe) {
+  const std::string pretrain = "run --manifest " + recipe("sample-pretrain");
+  ASSERT_EQ(run_command(train(pretrain + common("device-default", 3))).exit_code, 0);
+  const auto on_cpu = run_command(train(pretrain + common("device-cpu", 3) + " --set device=cpu"));
+  ASSERT_EQ(on_cpu.exit_code, 0) << on_cpu.err;
+  EXPECT_EQ(weights_hash("device-default"), weights_hash("device-cpu"));
+
+  if (!torch::cuda::is_available()) {
+    const auto cuda = run_command(train(pretrain + common("device-cuda", 1) + " --set device=cuda"));
+    EXPECT_EQ(cuda.exit_code, 2) << cuda.err;
+    EXPECT_NE(cuda.err.find("device cuda: this"), std::string::npos) << cuda.err;
+    EXPECT_FALSE(fs::exists(path("device-cuda") / "last.ckpt"));
+    const auto half = run_command(train(pretrain + common("fp16", 1) + " --set precision=fp16"));
+    EXPECT_EQ(half.exit_code, 2) << half.err;
+    EXPECT_NE(half.err.find("fp16 runs on CUDA only"), std::string::npos) << half.err;
+  }
+  const auto unknown = run_command(train(pretrain + common("device-gpu", 1) + " --set device=gpu"));
+  EXPECT_EQ(unknown.exit_code, 1) << unknown.err;  // a recipe value, named with its manifest
+  EXPECT_NE(unknown.err.find("device: unknown device 'gpu' (cpu, cuda, auto)"), std::string::npos)
+      << unknown.err;
+
+  const auto bf16 = run_command(train(pretrain + common("bf16", 3) + " --set precision=bf16"));
+  ASSERT_EQ(bf16.exit_code, 0) << bf16.err;
+  EXPECT_NE(weights_hash("bf16"), weights_hash("device-default"));  // autocast did run
+  const auto loss_of = [&](const std::string& out) {
+    return nlohmann::json::parse(
+               run_command(train("status --json --out " + path(out).string())).out)["loss"]
+        .get<double>();
+  };
+  const double fp32_loss = loss_of("device-default"), bf16_loss = loss_of("bf16");
+  EXPECT_TRUE(std::isfinite(bf16_loss));
+  // The stated tolerance (docs/training.md): the last loss within 5 % of fp32's.
+  EXPECT_NEAR(bf16_loss, fp32_loss, 0.05 * fp32_loss);
+  const model::Checkpoint checkpoint = model::load_checkpoint(path("bf16") / "last.ckpt");
+  EXPECT_EQ(checkpoint.training["recipe"]["precision"], "bf16");
+  for (const auto& [name, tensor] : checkpoint.weights)
+    if (tensor.is_floating_point()) EXPECT_EQ(tensor.scalar_type(), torch::kFloat) << name;
 }
 
 TEST_F(RoseTrainTest, AKilledRunResumesToTheSameWeights) {

@@ -2,9 +2,11 @@
 rose_add_torch_test(train
   SOURCES
     augmentation_test.cc
+    compute_device_test.cc
     epoch_sampler_test.cc
     gradient_averager_test.cc
     loss_known_answers_test.cc
+    loss_scale_test.cc
     losses_test.cc
     optimizer_state_test.cc
     training_objective_test.cc

@@ -40,7 +40,9 @@ Prediction NetworkPredictor::predict(const PredictionInput& input) {
   const OfficialPadding padding(input.left.rows, input.left.cols, padding_);
   torch::NoGradGuard no_grad;
   Prediction prediction;
-  prediction.disparity = padding.crop(forward_(padding.pad(input.left), padding.pad(input.right)));
+  prediction.disparity = padding.crop(
+      forward_(padding.pad(input.left).to(device_), padding.pad(input.right).to(device_))
+          .to(torch::kCPU));
   // A network predicts every pixel: a value that is not a number is a fault (weights that are not
   // finite), never a hole to score around.
   const int total = static_cast<int>(prediction.disparity.total());

@@ -41,14 +41,17 @@ class NetworkPredictor final : public Predictor {
 
   // `version` from network_version(); `weights_hash` empty for a network still training.
   // `padding`: the multiple the pair is padded to (the official 32, or an evaluation's 64).
+  // `device`: where the network's weights are; the pair goes there and the disparity comes back.
   NetworkPredictor(std::string id, std::string version, std::string weights_hash, Forward forward,
-                   data::TrainingExposure exposure = {}, int padding = 32)
+                   data::TrainingExposure exposure = {}, int padding = 32,
+                   torch::Device device = torch::kCPU)
       : id_(std::move(id)),
         version_(std::move(version)),
         weights_hash_(std::move(weights_hash)),
         forward_(std::move(forward)),
         exposure_(std::move(exposure)),
-        padding_(padding) {}
+        padding_(padding),
+        device_(device) {}
 
   std::string id() const override { return id_; }
   std::string version() const override { return version_; }
@@ -62,6 +65,7 @@ class NetworkPredictor final : public Predictor {
   Forward forward_;
   data::TrainingExposure exposure_;
   int padding_;
+  torch::Device device_;
 };
 
 // What changes a network's output: the file's name and weights, the iterations, the config, the

@@ -5,6 +5,7 @@
 #include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
@@ -31,8 +32,7 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
     if (!value.empty()) overrides[key] = value;
   }
   read.reject_unused();
-  if (options.device == "cuda")
-    throw core::UsageError("raft-stereo: this build runs on the CPU only");
+  const torch::Device device = torchscript::compute_device(options.device, "raft-stereo");
   torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
 
   const model::WeightsFile weights = read_weights_for(path, "raft-stereo");
@@ -49,6 +49,7 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
   }
   model::RaftStereo network(config);
   model::load_state_dict(*network, weights.weights, path.string());
+  network->to(device);
   network->eval();
   const std::string hash = model::weights_hash(weights.weights);
   const std::string version =
@@ -58,7 +59,7 @@ std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
       [network, iterations](const torch::Tensor& left, const torch::Tensor& right) mutable {
         return network->forward(left, right, iterations, true).disparity()[0][0];
       },
-      weights.exposure, padding);
+      weights.exposure, padding, device);
 }
 
 }  // namespace rose::eval

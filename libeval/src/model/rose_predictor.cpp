@@ -7,6 +7,7 @@
 #include "rose/model/module_provenance.h"
 #include "rose/eval/rose_network_predictor.h"
 #include "rose/model/rose_network.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
@@ -40,8 +41,10 @@ std::unique_ptr<Predictor> make_rose_network_predictor(
     std::shared_ptr<model::RoseNetworkImpl> network, int iterations, bool enhance) {
   const std::string version = "in-training " + model::to_json(network->config()).dump() +
                               (enhance ? "" : " without AFEM");
+  const torch::Device device = network->parameters().front().device();  // where it trains
   return std::make_unique<NetworkPredictor>("rose", version, std::string(),
-                                            test_forward(std::move(network), iterations, enhance));
+                                            test_forward(std::move(network), iterations, enhance),
+                                            data::TrainingExposure{}, 32, device);
 }
 
 std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
@@ -56,7 +59,7 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
     if (key != "iters" && key != "threads" && key != "variant" && key != "pad")
       overrides[key] = read.text(key, "");
   read.reject_unused();
-  if (options.device == "cuda") throw core::UsageError("rose: this build runs on the CPU only");
+  const torch::Device device = torchscript::compute_device(options.device, "rose");
   torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess
 
   const model::WeightsFile file = read_weights_for(path, "rose");
@@ -83,6 +86,7 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   }
   model::RoseNetwork network(config);
   model::load_state_dict(*network, weights, path.string());
+  network->to(device);
   network->eval();
   // A checkpoint whose AFEM nothing trained (a pre-training of the paper's network) predicts as
   // the network it was trained as: without AFEM.
@@ -112,7 +116,7 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
                                      nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
   return std::make_unique<NetworkPredictor>(
       "rose", version, hash, test_forward(network.ptr(), iterations, enhance), file.exposure,
-      padding);
+      padding, device);
 }
 
 }  // namespace rose::eval

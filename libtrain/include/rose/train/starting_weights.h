@@ -52,10 +52,10 @@ StartingWeights read_starting_weights(const std::filesystem::path& path, const s
 // The teacher of the distill step from `teacher`, frozen: a whole RoSe network of the student's
 // configuration `config` (AFEM on the clear pair as its variant does), or a RAFT-Stereo network of
 // the configuration a .ckpt records (official .pth: the default, the released SceneFlow model's),
-// each with `iterations` GRU iterations. Throws core::MismatchError naming the file when its
-// weights do not fit.
+// each with `iterations` GRU iterations, on `device`. Throws core::MismatchError naming the file
+// when its weights do not fit.
 DisparityLabeller load_teacher(const StartingWeights& teacher, const model::RoseConfig& config,
-                               int iterations);
+                               int iterations, const torch::Device& device);
 
 // Loads `start` into `network` and returns where each module's weights now come from
 // (module_provenance.h): a whole network strictly (every mismatch named, nothing copied), a part

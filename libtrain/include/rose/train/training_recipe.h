@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rose/model/rose_config.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/train/augmentation.h"
 #include "rose/train/loss_options.h"
 
@@ -118,6 +119,10 @@ struct TrainingRecipe {
   int log_every = 1;
   int threads = 1;         // LibTorch intra-op threads; 0: every core
   int loader_threads = 2;  // threads that load and augment the next batch
+  // Where the network trains: cpu, cuda (this process's GPU) or auto (a GPU when the build and
+  // the machine have one); and autocast's precision for the forwards (fp16 on CUDA only).
+  std::string device = "auto";
+  torchscript::Precision precision = torchscript::Precision::kFp32;
   std::uint64_t seed = 1;
   // Starting weights: a toolkit checkpoint, a released RoSe training checkpoint, or official
   // RAFT-Stereo weights (the modules the two networks share) (starting_weights.h).

@@ -63,6 +63,8 @@ struct TrainingBatch {
   std::size_t size() const { return weathers.size(); }
 };
 TrainingBatch collate(const std::vector<TrainingExample>& examples);
+// The batch's tensors on `device` (the CPU's stay as they are).
+TrainingBatch to_device(TrainingBatch batch, const torch::Device& device);
 
 class TrainingSet {
  public:
