@@ -5,6 +5,8 @@
 // headers).
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+// And ProcessGroupNCCL only under USE_C10D_NCCL: a CUDA LibTorch built with NCCL defines it.
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
 #include <chrono>
@@ -35,15 +37,17 @@ int environment_integer(const char* name, int fallback) {
 // one per parameter, without a second copy of the whole model.
 constexpr std::int64_t kBucketBytes = 32 << 20;
 
-class GlooAverager final : public GradientAverager {
+class GroupAverager final : public GradientAverager {
  public:
   // `agent_store`: torch.distributed.run's agent already serves the store on the port (it sets
   // TORCHELASTIC_USE_AGENT_STORE); every process is then a client, its keys under the restart's
   // prefix as PyTorch's own env:// rendezvous does.
   // `rendezvous_s`: how long the processes wait for each other to join; `timeout_s`: how long a
   // collective may take once they have.
-  GlooAverager(int rank, int world_size, const std::string& address, int port, int rendezvous_s,
-               int timeout_s, bool agent_store, int restart)
+  // `device`: where the gradients are. A GPU's go through NCCL where the build has it, otherwise
+  // through Gloo via host memory.
+  GroupAverager(int rank, int world_size, const std::string& address, int port, int rendezvous_s,
+                int timeout_s, bool agent_store, int restart, const torch::Device& device)
       : rank_(rank), world_size_(world_size), timeout_(std::chrono::seconds(timeout_s)) {
     c10d::TCPStoreOptions store_options;
     store_options.port = static_cast<std::uint16_t>(port);
@@ -71,6 +75,15 @@ class GlooAverager final : public GradientAverager {
             missing += (missing.empty() ? "" : ", ") + std::to_string(other);
         throw;
       }
+#ifdef USE_C10D_NCCL
+      if (device.is_cuda()) {
+        auto nccl = c10d::ProcessGroupNCCL::Options::create();
+        nccl->timeout = timeout_;
+        group_ = c10::make_intrusive<c10d::ProcessGroupNCCL>(store_, rank, world_size, nccl);
+        return;
+      }
+#endif
+      stage_on_host_ = device.is_cuda();
       auto options = c10d::ProcessGroupGloo::Options::create();
       options->timeout = timeout_;
       const bool loopback = address == "127.0.0.1" || address == "localhost";
@@ -112,8 +125,8 @@ class GlooAverager final : public GradientAverager {
         bytes += gradients[last].numel() * gradients[last].element_size();
         ++last;
       }
-      // Gloo reduces host memory: a GPU's gradients go through it.
-      std::vector<torch::Tensor> bucket{torch::cat(flat).to(torch::kCPU)};
+      std::vector<torch::Tensor> bucket{torch::cat(flat)};
+      if (stage_on_host_) bucket[0] = bucket[0].to(torch::kCPU);  // Gloo reduces host memory
       wait(group_->allreduce(bucket), "all-reduce the gradients");
       bucket[0].div_(world_size_);
       std::int64_t offset = 0;
@@ -148,7 +161,8 @@ class GlooAverager final : public GradientAverager {
   int rank_, world_size_;
   std::chrono::milliseconds timeout_;
   c10::intrusive_ptr<c10d::Store> store_;
-  c10::intrusive_ptr<c10d::ProcessGroupGloo> group_;
+  c10::intrusive_ptr<c10d::ProcessGroup> group_;
+  bool stage_on_host_ = false;
 };
 
 }  // namespace
@@ -157,7 +171,8 @@ int rank_from_environment() {
   return environment_integer("WORLD_SIZE", 1) > 1 ? environment_integer("RANK", 0) : 0;
 }
 
-std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log) {
+std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
+                                                            const torch::Device& device) {
   const int world_size = environment_integer("WORLD_SIZE", 1);
   if (world_size <= 1) return std::make_shared<LocalAverager>();
   const int rank = environment_integer("RANK", -1);
@@ -180,9 +195,10 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log) {
   if (timeout_s <= 0) throw core::UsageError("ROSE_DISTRIBUTED_TIMEOUT_S must be positive");
   const int rendezvous_s = environment_integer("ROSE_RENDEZVOUS_TIMEOUT_S", 300);
   if (rendezvous_s <= 0) throw core::UsageError("ROSE_RENDEZVOUS_TIMEOUT_S must be positive");
-  return std::make_shared<GlooAverager>(rank, world_size, address, port, rendezvous_s, timeout_s,
-                                        agent_store,
-                                        environment_integer("TORCHELASTIC_RESTART_COUNT", 0));
+  return std::make_shared<GroupAverager>(rank, world_size, address, port, rendezvous_s, timeout_s,
+                                         agent_store,
+                                         environment_integer("TORCHELASTIC_RESTART_COUNT", 0),
+                                         device);
 }
 
 }  // namespace rose::train

@@ -76,7 +76,7 @@ int run_rank(int rank, int port) {
                              {"MASTER_PORT", std::to_string(port)},
                              {"ROSE_RENDEZVOUS_TIMEOUT_S", "60"}});
     std::ostringstream log;
-    const std::shared_ptr<GradientAverager> averager = averager_from_environment(log);
+    const std::shared_ptr<GradientAverager> averager = averager_from_environment(log, torch::kCPU);
     if (averager->world_size() != 2 || averager->rank() != rank) return 2;
     std::vector<torch::Tensor> gradients = gradients_of(rank);
     averager->average(gradients);
@@ -109,7 +109,7 @@ TEST(GradientAverager, TwoProcessesEndWithTheMeanOfTheirGradients) {
 TEST(GradientAverager, OneProcessAveragesNothing) {
   Environment environment(std::map<std::string, std::string>{{"WORLD_SIZE", "1"}});
   std::ostringstream log;
-  const auto averager = averager_from_environment(log);
+  const auto averager = averager_from_environment(log, torch::kCPU);
   EXPECT_EQ(averager->world_size(), 1);
   std::vector<torch::Tensor> gradients = gradients_of(3);
   averager->average(gradients);
@@ -122,7 +122,7 @@ TEST(GradientAverager, AWrongEnvironmentNamesTheVariable) {
     Environment environment(values);
     std::ostringstream log;
     try {
-      averager_from_environment(log);
+      averager_from_environment(log, torch::kCPU);
       ADD_FAILURE() << words << ": accepted";
     } catch (const core::UsageError& error) {
       EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();

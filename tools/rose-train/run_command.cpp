@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/catalog/catalog.h"
 #include "rose/core/error.h"
 #include "rose/catalog/path_safety.h"
@@ -81,7 +82,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     trainer_options.log = &std::cerr;
     trainer_options.quiet = options->quiet;
     trainer_options.stop_after = options->stop_after;
-    trainer_options.averager = rose::train::averager_from_environment(std::cerr);
+    trainer_options.averager = rose::train::averager_from_environment(
+        std::cerr, torchscript::compute_device(recipe.device, "device"));
     const bool writes = rose::train::rank_from_environment() == 0;
     std::shared_ptr<rose::train::Validation> validation;
     if (recipe.validate_every > 0 && writes) {

@@ -2,11 +2,14 @@
 
 // Data-parallel training across processes started by PyTorch's launcher
 // (python3 -m torch.distributed.run --no_python ...): RANK, WORLD_SIZE, MASTER_ADDR and
-// MASTER_PORT from the environment, a c10d TCPStore to meet, and ProcessGroupGloo to all-reduce
-// the gradients (flattened into buckets) on the CPU.
+// MASTER_PORT from the environment, a c10d TCPStore to meet, and a process group to all-reduce
+// the gradients (flattened into buckets): ProcessGroupGloo for the CPU, and for a GPU's
+// gradients ProcessGroupNCCL where the LibTorch build has NCCL (Gloo via host memory otherwise).
 
 #include <memory>
 #include <ostream>
+
+#include <torch/torch.h>
 
 namespace rose::train {
 
@@ -20,6 +23,8 @@ int rank_from_environment();
 // ROSE_DISTRIBUTED_TIMEOUT_S seconds (default 1800: rank 0 validates and writes checkpoints while
 // the others wait) for a process that hangs; one that dies is noticed at once (its connections
 // close).
-std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log);
+// `device`: where the gradients will be (the recipe's device).
+std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
+                                                            const torch::Device& device);
 
 }  // namespace rose::train
