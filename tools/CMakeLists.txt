@@ -21,6 +21,7 @@ rose_add_executable(rose-bench
   SOURCES
     rose-bench/main.cpp
     rose-bench/list_command.cpp
+    rose-bench/merge_command.cpp
     rose-bench/metrics_command.cpp
     rose-bench/predict_command.cpp
     rose-bench/report_command.cpp

@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <tuple>
 
-#include "rose/data/disparity_png.h"
+#include "rose/catalog/rendition_store.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_png.h"
 #include "rose/data/image_io.h"
 
 namespace rose::catalog {
@@ -39,6 +43,20 @@ BenchmarkRecord read_benchmark(SQLite::Statement& query) {
 
 }  // namespace
 
+std::string benchmark_difference(const BenchmarkRecord& record, const BenchmarkRecord& other) {
+  if (record.predictor != other.predictor || record.predictor_version != other.predictor_version)
+    return "predictor " + record.predictor + " (" + record.predictor_version + ")";
+  if (!record.weights_hash.empty() && !other.weights_hash.empty() &&
+      record.weights_hash != other.weights_hash)
+    return "weights " + record.weights_hash;
+  if (record.scoring.max_disparity != other.scoring.max_disparity ||
+      record.scoring.interpolate != other.scoring.interpolate)
+    return std::string("scoring options max_disp ") +
+           (record.scoring.max_disparity ? std::to_string(*record.scoring.max_disparity) : "none") +
+           ", interpolate " + (record.scoring.interpolate ? "true" : "false");
+  return "";
+}
+
 const char* item_status_name(ItemStatus status) {
   return status == ItemStatus::kDone ? "done" : "failed";
 }
@@ -49,14 +67,15 @@ BenchmarkStore::BenchmarkStore(Catalog& catalog)
           catalog.database(),
           "INSERT INTO benchmark_items (benchmark_id, sample_id, rendition_id, split_label, "
           "status, sample_revision, input_hash, ground_truth_pixels, predicted_pixels, "
-          "latency_ms, problem, run_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
-          "?12) ON CONFLICT (benchmark_id, sample_id, rendition_id) DO UPDATE SET "
+          "latency_ms, problem, run_id, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
+          "?10, ?11, ?12, COALESCE(?13, strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))) ON CONFLICT "
+          "(benchmark_id, sample_id, rendition_id) DO UPDATE SET "
           "split_label = excluded.split_label, status = excluded.status, "
           "sample_revision = excluded.sample_revision, input_hash = excluded.input_hash, "
           "ground_truth_pixels = excluded.ground_truth_pixels, "
           "predicted_pixels = excluded.predicted_pixels, latency_ms = excluded.latency_ms, "
           "problem = excluded.problem, run_id = excluded.run_id, "
-          "created_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') RETURNING id")),
+          "created_at = excluded.created_at RETURNING id")),
       clear_counts_(std::make_unique<SQLite::Statement>(
           catalog.database(), "DELETE FROM benchmark_counts WHERE item_id = ?1")),
       insert_counts_(std::make_unique<SQLite::Statement>(
@@ -139,6 +158,7 @@ std::int64_t BenchmarkStore::record(const BenchmarkItem& item) {
   if (item.latency_ms) s.bind(10, *item.latency_ms);
   s.bind(11, core::stored_problem(item.problem));
   if (item.run_id) s.bind(12, item.run_id);
+  if (!item.created_at.empty()) s.bind(13, item.created_at);
   s.executeStep();
   const std::int64_t item_id = s.getColumn(0).getInt64();
   s.tryReset();
@@ -173,7 +193,7 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
   SQLite::Statement query(
       catalog_.database(),
       "SELECT id, sample_id, rendition_id, split_label, status, sample_revision, input_hash, "
-      "ground_truth_pixels, predicted_pixels, latency_ms, problem, run_id "
+      "ground_truth_pixels, predicted_pixels, latency_ms, problem, run_id, created_at "
       "FROM benchmark_items WHERE benchmark_id = ?1");
   query.bind(1, benchmark_id);
   std::map<BenchmarkItemKey, BenchmarkItem> items;
@@ -197,6 +217,7 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
     ++c;
     item.problem = query.getColumn(c++).getString();
     item.run_id = query.getColumn(c++).getInt64();
+    item.created_at = query.getColumn(c++).getString();
     BenchmarkItem& stored = items[{item.sample_id, item.rendition_id}] = std::move(item);
     by_id[stored.id] = &stored;
   }
@@ -236,27 +257,78 @@ double png_scale_for(const cv::Mat1f& disparity) {
   return std::min(256.0, 65535.0 / std::max(largest, 1.0));
 }
 
-}  // namespace
+// A kept prediction as benchmark_panels holds it: the map as a 16-bit PNG at a scale, so that a
+// merge copies it as it is.
+struct StoredPanel {
+  std::string split_label;
+  PanelRank rank = PanelRank::kBest;
+  std::int64_t item_id = 0;
+  std::int64_t sample_id = 0;
+  std::int64_t rendition_id = 0;
+  double epe = 0.0;
+  double disparity_scale = 256.0;
+  std::string png;  // empty when read without it
+};
 
-void BenchmarkStore::keep_prediction(std::int64_t benchmark_id, const KeptPrediction& kept) {
-  const double scale = png_scale_for(kept.disparity);
+void write_panel(SQLite::Database& db, std::int64_t benchmark_id, const StoredPanel& panel) {
   SQLite::Statement upsert(
-      catalog_.database(),
+      db,
       "INSERT INTO benchmark_panels (benchmark_id, split_label, rank, item_id, epe, "
       "disparity_scale, prediction_png) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7) "
       "ON CONFLICT (benchmark_id, split_label, rank) DO UPDATE SET item_id = excluded.item_id, "
       "epe = excluded.epe, disparity_scale = excluded.disparity_scale, "
       "prediction_png = excluded.prediction_png");
   upsert.bind(1, benchmark_id);
-  upsert.bind(2, kept.split_label);
-  upsert.bind(3, panel_rank_name(kept.rank));
-  upsert.bind(4, kept.item_id);
-  upsert.bind(5, kept.epe);
-  upsert.bind(6, scale);
-  const std::string png =
-      data::encode_png(data::encode_disparity_png_values(kept.disparity, scale));
-  upsert.bind(7, png.data(), static_cast<int>(png.size()));
+  upsert.bind(2, panel.split_label);
+  upsert.bind(3, panel_rank_name(panel.rank));
+  upsert.bind(4, panel.item_id);
+  upsert.bind(5, panel.epe);
+  upsert.bind(6, panel.disparity_scale);
+  upsert.bind(7, panel.png.data(), static_cast<int>(panel.png.size()));
   upsert.exec();
+}
+
+std::vector<StoredPanel> read_panels(SQLite::Database& db, std::int64_t benchmark_id,
+                                     bool with_png) {
+  SQLite::Statement query(
+      db, std::string("SELECT p.split_label, p.rank, p.item_id, i.sample_id, i.rendition_id, "
+                      "p.epe, p.disparity_scale") +
+              (with_png ? ", p.prediction_png" : "") +
+              " FROM benchmark_panels p JOIN benchmark_items i ON i.id = p.item_id "
+              "WHERE p.benchmark_id = ?1 ORDER BY p.split_label, p.rank");
+  query.bind(1, benchmark_id);
+  std::vector<StoredPanel> panels;
+  while (query.executeStep()) {
+    StoredPanel panel;
+    panel.split_label = query.getColumn(0).getString();
+    panel.rank = query.getColumn(1).getString() == "best" ? PanelRank::kBest : PanelRank::kWorst;
+    panel.item_id = query.getColumn(2).getInt64();
+    panel.sample_id = query.getColumn(3).getInt64();
+    panel.rendition_id = query.getColumn(4).getInt64();
+    panel.epe = query.getColumn(5).getDouble();
+    panel.disparity_scale = query.getColumn(6).getDouble();
+    if (with_png) {
+      const SQLite::Column blob = query.getColumn(7);
+      panel.png.assign(static_cast<const char*>(blob.getBlob()),
+                       static_cast<std::size_t>(blob.getBytes()));
+    }
+    panels.push_back(std::move(panel));
+  }
+  return panels;
+}
+
+}  // namespace
+
+void BenchmarkStore::keep_prediction(std::int64_t benchmark_id, const KeptPrediction& kept) {
+  StoredPanel panel;
+  panel.split_label = kept.split_label;
+  panel.rank = kept.rank;
+  panel.item_id = kept.item_id;
+  panel.epe = kept.epe;
+  panel.disparity_scale = png_scale_for(kept.disparity);
+  panel.png =
+      data::encode_png(data::encode_disparity_png_values(kept.disparity, panel.disparity_scale));
+  write_panel(catalog_.database(), benchmark_id, panel);
 }
 
 void BenchmarkStore::forget_prediction(std::int64_t item_id) {
@@ -267,39 +339,300 @@ void BenchmarkStore::forget_prediction(std::int64_t item_id) {
 
 std::vector<KeptPrediction> BenchmarkStore::kept_predictions(std::int64_t benchmark_id,
                                                              bool with_disparity) const {
-  SQLite::Statement query(
-      catalog_.database(),
-      std::string("SELECT p.split_label, p.rank, p.item_id, i.sample_id, i.rendition_id, p.epe, "
-                  "p.disparity_scale") +
-          (with_disparity ? ", p.prediction_png" : "") +
-          " FROM benchmark_panels p JOIN benchmark_items i ON i.id = p.item_id "
-          "WHERE p.benchmark_id = ?1 ORDER BY p.split_label, p.rank");
-  query.bind(1, benchmark_id);
   std::vector<KeptPrediction> kept;
-  while (query.executeStep()) {
+  for (const StoredPanel& panel : read_panels(catalog_.database(), benchmark_id, with_disparity)) {
     KeptPrediction prediction;
-    prediction.split_label = query.getColumn(0).getString();
-    prediction.rank =
-        query.getColumn(1).getString() == "best" ? PanelRank::kBest : PanelRank::kWorst;
-    prediction.item_id = query.getColumn(2).getInt64();
-    prediction.sample_id = query.getColumn(3).getInt64();
-    prediction.rendition_id = query.getColumn(4).getInt64();
-    prediction.epe = query.getColumn(5).getDouble();
+    prediction.split_label = panel.split_label;
+    prediction.rank = panel.rank;
+    prediction.item_id = panel.item_id;
+    prediction.sample_id = panel.sample_id;
+    prediction.rendition_id = panel.rendition_id;
+    prediction.epe = panel.epe;
     if (with_disparity) {
-      const SQLite::Column blob = query.getColumn(7);
-      const std::string png(static_cast<const char*>(blob.getBlob()),
-                            static_cast<std::size_t>(blob.getBytes()));
       const std::string what = catalog_.path().string() + " (kept prediction of item " +
                                std::to_string(prediction.item_id) + ")";
-      const cv::Mat values = data::decode_png(png, what);
+      const cv::Mat values = data::decode_png(panel.png, what);
       if (values.type() != CV_16UC1)
         throw core::FileError(what, "is not a 16-bit single-channel disparity PNG");
-      prediction.disparity =
-          data::decode_disparity_png_values(values, query.getColumn(6).getDouble());
+      prediction.disparity = data::decode_disparity_png_values(values, panel.disparity_scale);
     }
     kept.push_back(std::move(prediction));
   }
   return kept;
+}
+
+namespace {
+
+// A sample as every catalog names it: dataset adapter, root, left image path.
+using SampleName = std::tuple<std::string, std::string, std::string>;
+
+SampleName sample_name(const CatalogSample& row) {
+  return {row.sample.dataset, row.root.string(), row.sample.files.left};
+}
+
+// What a merge needs of the catalog it merges into: its samples and renditions by the names every
+// catalog gives them, and where each rendition comes in the order a run scores pairs in.
+struct MergeTarget {
+  std::vector<CatalogSample> rows;
+  std::map<SampleName, const CatalogSample*> samples;
+  std::map<RenditionKey, std::int64_t> renditions;
+  std::map<std::int64_t, std::size_t> rendition_position;  // in RenditionStore::all()
+};
+
+MergeTarget read_merge_target(Catalog& catalog) {
+  MergeTarget target;
+  target.rows = catalog.samples();
+  for (const CatalogSample& row : target.rows) target.samples[sample_name(row)] = &row;
+  const std::vector<RenditionRecord> renditions = RenditionStore(catalog).all();
+  for (std::size_t i = 0; i < renditions.size(); ++i) {
+    target.renditions[{renditions[i].sample_id, renditions[i].folder}] = renditions[i].id;
+    target.rendition_position[renditions[i].id] = i;
+  }
+  return target;
+}
+
+// Where a pair comes in the order a single run scores pairs in, and with one worker records them
+// in (eval::collect_benchmark_inputs): samples by id, each sample's own pair first, then its
+// renditions as RenditionStore::all lists them. Of two kept predictions with the same EPE a run
+// keeps the one it recorded first.
+std::pair<std::int64_t, std::size_t> scoring_position(const MergeTarget& target,
+                                                      const BenchmarkItemKey& key) {
+  if (key.second == 0) return {key.first, 0};
+  const auto found = target.rendition_position.find(key.second);
+  return {key.first, found == target.rendition_position.end() ? SIZE_MAX : 1 + found->second};
+}
+
+// A shard's benchmark in the target's ids: its items (without ids), and its kept predictions
+// whose sample and rendition ids say which item they show.
+struct ShardBenchmark {
+  BenchmarkRecord record;
+  std::vector<BenchmarkItem> items;
+  std::vector<StoredPanel> panels;
+};
+
+struct ShardContents {
+  std::filesystem::path path;
+  std::vector<ShardBenchmark> benchmarks;
+  std::size_t unmatched = 0;
+};
+
+// Opens (and so migrates) a shard and reads every benchmark it holds, mapped onto the target.
+ShardContents read_shard(const std::filesystem::path& path, const Catalog& into,
+                         const MergeTarget& target) {
+  Catalog::require_existing(path);
+  std::error_code ec;
+  if (std::filesystem::equivalent(path, into.path(), ec))
+    throw core::UsageError("the shard " + path.string() +
+                           " is the catalog it would be merged into");
+  Catalog shard(path);
+  ShardContents contents;
+  contents.path = path;
+
+  // An item is the target's only when scored on the files the target indexes: same name, same
+  // fingerprint, and the shard's current revision of them.
+  struct MappedSample {
+    const CatalogSample* target = nullptr;
+    std::int64_t shard_revision = 0;
+  };
+  std::map<std::int64_t, MappedSample> samples;
+  for (const CatalogSample& row : shard.samples()) {
+    const auto found = target.samples.find(sample_name(row));
+    if (found != target.samples.end() && found->second->fingerprint == row.fingerprint)
+      samples[row.sample.id] = {found->second, row.revision};
+  }
+  std::map<std::int64_t, std::int64_t> renditions;
+  for (const RenditionRecord& record : RenditionStore(shard).all()) {
+    const auto sample = samples.find(record.sample_id);
+    if (sample == samples.end()) continue;
+    const auto found = target.renditions.find({sample->second.target->sample.id, record.folder});
+    if (found != target.renditions.end()) renditions[record.id] = found->second;
+  }
+
+  BenchmarkStore store(shard);
+  for (const BenchmarkRecord& record : store.all()) {
+    ShardBenchmark benchmark;
+    benchmark.record = record;
+    std::map<std::int64_t, BenchmarkItemKey> target_keys;  // by the shard's item id
+    for (auto& entry : store.items(record.id, /*with_counts=*/true)) {
+      BenchmarkItem& item = entry.second;
+      const auto sample = samples.find(item.sample_id);
+      const auto rendition = renditions.find(item.rendition_id);
+      if (sample == samples.end() || item.sample_revision != sample->second.shard_revision ||
+          (item.rendition_id != 0 && rendition == renditions.end())) {
+        ++contents.unmatched;
+        continue;
+      }
+      const BenchmarkItemKey target_key{sample->second.target->sample.id,
+                                        item.rendition_id ? rendition->second : 0};
+      target_keys[item.id] = target_key;
+      item.id = 0;
+      item.sample_id = target_key.first;
+      item.rendition_id = target_key.second;
+      item.sample_revision = sample->second.target->revision;
+      item.run_id = 0;  // the shard's runs are not the target's
+      benchmark.items.push_back(std::move(item));
+    }
+    for (StoredPanel& panel : read_panels(shard.database(), record.id, /*with_png=*/true)) {
+      const auto found = target_keys.find(panel.item_id);
+      if (found == target_keys.end()) continue;
+      panel.item_id = 0;
+      panel.sample_id = found->second.first;
+      panel.rendition_id = found->second.second;
+      benchmark.panels.push_back(std::move(panel));
+    }
+    contents.benchmarks.push_back(std::move(benchmark));
+  }
+  return contents;
+}
+
+// The options a merged benchmark records: a shard's, without the shard that ran them.
+std::string options_without_shard(const std::string& options_json) {
+  nlohmann::json options = nlohmann::json::parse(options_json, nullptr, false);
+  if (!options.is_object()) return options_json;
+  options.erase("shard");
+  return options.dump();
+}
+
+// Shards of one benchmark must have scored with what the catalog's (or the first shard's that
+// has it) was made with, or their items would not be one benchmark's.
+void check_mergeable(const Catalog& into, const std::vector<BenchmarkRecord>& existing,
+                     const std::vector<ShardContents>& shards) {
+  std::map<std::string, std::pair<const BenchmarkRecord*, std::string>> first;  // by name
+  for (const BenchmarkRecord& record : existing)
+    first[record.name] = {&record, "the catalog " + into.path().string()};
+  for (const ShardContents& shard : shards)
+    for (const ShardBenchmark& benchmark : shard.benchmarks) {
+      const auto [found, added] = first.emplace(
+          benchmark.record.name, std::pair{&benchmark.record, "the shard " + shard.path.string()});
+      if (added) continue;
+      const BenchmarkRecord& earlier = *found->second.first;
+      const std::string difference = benchmark_difference(benchmark.record, earlier);
+      if (difference.empty()) continue;
+      throw core::MismatchError(
+          shard.path, "benchmark '" + benchmark.record.name + "' was run here with " + difference +
+                          ", but in " + found->second.second + " with " +
+                          benchmark_difference(earlier, benchmark.record) +
+                          "; merge only shards of one run (same predictor, weights and scoring "
+                          "options), or rerun this one under another --name");
+    }
+}
+
+// A kept prediction that may stay or come in: this catalog's (`shard` SIZE_MAX) or a shard's.
+struct PanelCandidate {
+  const StoredPanel* panel = nullptr;
+  std::size_t shard = SIZE_MAX;
+};
+
+}  // namespace
+
+BenchmarkMergeSummary BenchmarkStore::merge_shards(
+    const std::vector<std::filesystem::path>& shard_paths) {
+  const MergeTarget target = read_merge_target(catalog_);
+  std::vector<ShardContents> shards;
+  for (const std::filesystem::path& path : shard_paths)
+    shards.push_back(read_shard(path, catalog_, target));
+  check_mergeable(catalog_, all(), shards);
+
+  BenchmarkMergeSummary summary;
+  for (const ShardContents& shard : shards) summary.unmatched += shard.unmatched;
+  // Each name's benchmarks, in the order the shards were given: the first one's record makes a
+  // benchmark this catalog does not have yet.
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<std::pair<std::size_t, const ShardBenchmark*>>> by_name;
+  for (std::size_t s = 0; s < shards.size(); ++s)
+    for (const ShardBenchmark& benchmark : shards[s].benchmarks) {
+      auto& runs = by_name[benchmark.record.name];
+      if (runs.empty()) names.push_back(benchmark.record.name);
+      runs.emplace_back(s, &benchmark);
+    }
+  summary.benchmarks = names.size();
+
+  catalog_.write_transaction([&] {
+    for (const std::string& name : names) {
+      const std::vector<std::pair<std::size_t, const ShardBenchmark*>>& runs = by_name.at(name);
+      std::optional<BenchmarkRecord> existing = find(name);
+      if (!existing) {
+        BenchmarkRecord created = runs.front().second->record;
+        created.run_id = 0;
+        created.peak_memory_bytes.reset();
+        created.options_json = options_without_shard(created.options_json);
+        created.id = save(created);
+        existing = created;
+      }
+      const std::int64_t benchmark_id = existing->id;
+
+      std::map<BenchmarkItemKey, BenchmarkItem> merged = items(benchmark_id);
+      std::map<BenchmarkItemKey, std::size_t> written_from;  // the shard each written item is from
+      std::optional<std::int64_t> peak = existing->peak_memory_bytes;
+      for (const auto& [s, benchmark] : runs) {
+        if (benchmark->record.peak_memory_bytes)
+          peak = std::max(peak.value_or(0), *benchmark->record.peak_memory_bytes);
+        for (BenchmarkItem item : benchmark->items) {
+          const BenchmarkItemKey key{item.sample_id, item.rendition_id};
+          const auto found = merged.find(key);
+          // A done item is never replaced by a failure and always replaces one; of two alike, the
+          // later stays (what a shard's copy started with is no later than the catalog's).
+          const bool replaces =
+              found == merged.end() ||
+              (item.status == found->second.status ? item.created_at > found->second.created_at
+                                                   : item.status == ItemStatus::kDone);
+          if (!replaces) {
+            ++summary.kept;
+            continue;
+          }
+          item.benchmark_id = benchmark_id;
+          item.id = record(item);
+          written_from[key] = s;
+          merged[key] = std::move(item);
+          ++summary.items;
+        }
+      }
+      if (peak) set_peak_memory(benchmark_id, *peak);
+
+      // The kept predictions: of the candidates still showing the item as merged (this
+      // catalog's where no shard replaced its item, a shard's where its item was written), the
+      // best and worst by EPE per split.
+      const std::vector<StoredPanel> kept = read_panels(catalog_.database(), benchmark_id, false);
+      std::map<std::pair<std::string, PanelRank>, std::vector<PanelCandidate>> candidates;
+      for (const StoredPanel& panel : kept) {
+        std::vector<PanelCandidate>& of_place = candidates[{panel.split_label, panel.rank}];
+        if (!written_from.count({panel.sample_id, panel.rendition_id}))
+          of_place.push_back({&panel, SIZE_MAX});
+      }
+      for (const auto& [s, benchmark] : runs)
+        for (const StoredPanel& panel : benchmark->panels) {
+          const auto from = written_from.find({panel.sample_id, panel.rendition_id});
+          if (from != written_from.end() && from->second == s)
+            candidates[{panel.split_label, panel.rank}].push_back({&panel, s});
+        }
+      for (const auto& [place, of_place] : candidates) {
+        const PanelRank rank = place.second;
+        const auto beats = [&](const PanelCandidate& a, const PanelCandidate& b) {
+          if (a.panel->epe != b.panel->epe)
+            return rank == PanelRank::kBest ? a.panel->epe < b.panel->epe
+                                            : a.panel->epe > b.panel->epe;
+          return scoring_position(target, {a.panel->sample_id, a.panel->rendition_id}) <
+                 scoring_position(target, {b.panel->sample_id, b.panel->rendition_id});
+        };
+        if (of_place.empty()) {  // its item was rescored by a shard that kept another
+          SQLite::Statement remove(catalog_.database(),
+                                   "DELETE FROM benchmark_panels WHERE benchmark_id = ?1 AND "
+                                   "split_label = ?2 AND rank = ?3");
+          remove.bind(1, benchmark_id);
+          remove.bind(2, place.first);
+          remove.bind(3, panel_rank_name(rank));
+          remove.exec();
+          continue;
+        }
+        const PanelCandidate winner = *std::min_element(of_place.begin(), of_place.end(), beats);
+        if (winner.shard == SIZE_MAX) continue;  // what this catalog keeps already
+        StoredPanel panel = *winner.panel;
+        panel.item_id = merged.at({panel.sample_id, panel.rendition_id}).id;
+        write_panel(catalog_.database(), benchmark_id, panel);
+      }
+    }
+  });
+  return summary;
 }
 
 }  // namespace rose::catalog

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
-#include "rose/core/error.h"
-#include "rose/data/image_io.h"
 #include "rose/catalog/indexed_sample.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
+#include "rose/core/procedural_noise.h"
+#include "rose/data/image_io.h"
+#include "rose/data/stereo_sample.h"
 
 namespace rose::eval {
 
@@ -27,6 +30,11 @@ std::string joined(const std::vector<std::string>& list) {
 }
 
 }  // namespace
+
+std::uint64_t BenchmarkInput::identity() const {
+  return core::mix_seed(data::sample_identity(sample->sample),
+                        core::hash_bytes(rendition ? rendition->folder : std::string()));
+}
 
 fs::path BenchmarkInput::left_image() const {
   if (rendition) return fs::path(rendition->output_root) / rendition->left_path;

@@ -43,15 +43,7 @@ bool is_finished(const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkIte
 
 // What must match for a rerun under the same name to add to the same benchmark.
 void check_compatible(const catalog::BenchmarkRecord& existing, const catalog::BenchmarkRecord& wanted) {
-  std::string difference;
-  if (existing.predictor != wanted.predictor || existing.predictor_version != wanted.predictor_version)
-    difference = "predictor " + existing.predictor + " (" + existing.predictor_version + ")";
-  else if (existing.scoring.max_disparity != wanted.scoring.max_disparity ||
-           existing.scoring.interpolate != wanted.scoring.interpolate)
-    difference = std::string("scoring options max_disp ") +
-                 (existing.scoring.max_disparity ? std::to_string(*existing.scoring.max_disparity)
-                                                 : "none") +
-                 ", interpolate " + (existing.scoring.interpolate ? "true" : "false");
+  const std::string difference = catalog::benchmark_difference(existing, wanted);
   if (!difference.empty())
     throw core::UsageError("benchmark '" + existing.name + "' was made with " + difference +
                            "; use another --name, or --force to rescore it");
@@ -167,6 +159,7 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
   if (!options.selection.label_splits.empty()) json["label_splits"] = options.selection.label_splits;
   json["jobs"] = options.jobs;
   if (options.allow_seen) json["allow_seen"] = true;
+  if (options.shard.count > 1) json["shard"] = options.shard.text();
   if (options.suite) {
     nlohmann::json columns = nlohmann::json::array();
     for (const SuiteColumn& column : options.suite->columns)
@@ -181,6 +174,7 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
 BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
                               const BenchmarkOptions& options) {
   if (options.name.empty()) throw core::UsageError("a benchmark needs a --name");
+  options.shard.require_valid();
   reset_peak_resident_memory();
 
   catalog::BenchmarkStore store(catalog);
@@ -228,6 +222,7 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   report.without_ground_truth = selected.without_ground_truth;
   std::vector<const BenchmarkInput*> work;
   for (const BenchmarkInput& input : selected.inputs) {
+    if (!options.shard.takes(input.identity())) continue;
     if (is_finished(recorded, new_item(input, report.benchmark_id, options.run_id))) {
       ++report.already_done;
       continue;

@@ -3,10 +3,13 @@
 
 #include "rose/catalog/benchmark_store.h"
 
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "rose/core/error.h"
 #include "test_support.h"
@@ -49,6 +52,24 @@ class BenchmarkStoreTest : public ::testing::Test {
     item.score.ground_truth_pixels = 100;
     item.score.predicted_pixels = 90;
     return item;
+  }
+
+  // A shard as rose-bench run --shard works on: a copy of the catalog as it is now.
+  std::unique_ptr<Catalog> shard_copy(const std::string& name) {
+    const std::filesystem::path path = folder_ / name;
+    catalog_->database().exec("VACUUM INTO '" + path.string() + "'");
+    return std::make_unique<Catalog>(path);
+  }
+
+  // Records a done item with this EPE (100 valid pixels) and keeps it as the best and the worst
+  // of its split, as a run scoring only it would.
+  static std::int64_t score_alone(BenchmarkStore& store, std::int64_t benchmark,
+                                  const BenchmarkItem& item, double epe) {
+    const std::int64_t id = store.record(item);
+    for (const PanelRank rank : {PanelRank::kBest, PanelRank::kWorst})
+      store.keep_prediction(benchmark, {item.split_label, rank, id, 0, 0, epe,
+                                        cv::Mat1f(2, 3, static_cast<float>(epe))});
+    return id;
   }
 
   TemporaryFolder folder_;
@@ -141,6 +162,206 @@ TEST_F(BenchmarkStoreTest, KeptPredictionsReadBackAtAnyDisparityRange) {
   store.keep_prediction(benchmark, {"clear", PanelRank::kBest, item, 0, 0, 1.5, disparity});
   store.clear_items(benchmark);
   EXPECT_TRUE(store.kept_predictions(benchmark, false).empty());
+}
+
+TEST_F(BenchmarkStoreTest, MergeFoldsItemsCountsPanelsAndPeakMemoryOfShards) {
+  const std::unique_ptr<Catalog> first = shard_copy("shard-0.db");
+  const std::unique_ptr<Catalog> second = shard_copy("shard-1.db");
+  const auto run_share = [&](Catalog& shard, std::int64_t sample, double abs_error_sum,
+                             std::int64_t peak, const std::string& share) {
+    BenchmarkStore store(shard);
+    BenchmarkRecord record = sgbm_record("b");
+    record.options_json = R"({"jobs": 1, "shard": ")" + share + R"("})";
+    const std::int64_t benchmark = store.save(record);
+    score_alone(store, benchmark, done_item(benchmark, sample, abs_error_sum),
+                abs_error_sum / 100.0);
+    store.set_peak_memory(benchmark, peak);
+  };
+  run_share(*first, samples_[0], 150.0, 300, "0/2");
+  run_share(*second, samples_[1], 250.0, 700, "1/2");
+
+  BenchmarkStore store(*catalog_);
+  const BenchmarkMergeSummary summary = store.merge_shards({first->path(), second->path()});
+  EXPECT_EQ(summary.benchmarks, 1u);
+  EXPECT_EQ(summary.items, 2u);
+  EXPECT_EQ(summary.kept, 0u);
+  EXPECT_EQ(summary.unmatched, 0u);
+
+  const BenchmarkRecord merged = *store.find("b");
+  EXPECT_EQ(merged.predictor_version, "1");
+  EXPECT_EQ(merged.peak_memory_bytes, 700);  // the largest of the shards'
+  EXPECT_EQ(nlohmann::json::parse(merged.options_json), nlohmann::json({{"jobs", 1}}));
+  const auto items = store.items(merged.id, /*with_counts=*/true);
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items.at({samples_[0], 0}).score.at(Scope::kFilled, Region::kAll)->abs_error_sum,
+            150.0);
+  EXPECT_EQ(items.at({samples_[1], 0}).score.at(Scope::kEst, Region::kAll)->abs_error_sum, 250.0);
+  EXPECT_EQ(items.at({samples_[1], 0}).latency_ms, 12.5);
+  EXPECT_EQ(items.at({samples_[1], 0}).score.predicted_pixels, 90);
+
+  // Best of the split from the first shard, worst from the second, each naming this catalog's
+  // item and carrying its picture.
+  const std::vector<KeptPrediction> kept = store.kept_predictions(merged.id);
+  ASSERT_EQ(kept.size(), 2u);
+  for (const KeptPrediction& prediction : kept) {
+    const bool best = prediction.rank == PanelRank::kBest;
+    const std::int64_t sample = best ? samples_[0] : samples_[1];
+    EXPECT_EQ(prediction.sample_id, sample);
+    EXPECT_EQ(prediction.item_id, items.at({sample, 0}).id);
+    EXPECT_DOUBLE_EQ(prediction.epe, best ? 1.5 : 2.5);
+    EXPECT_NEAR(prediction.disparity(1, 2), best ? 1.5 : 2.5, 1e-2);
+  }
+
+  // Merging the same shards again changes nothing: their items are no later than the catalog's.
+  const BenchmarkMergeSummary again = store.merge_shards({first->path(), second->path()});
+  EXPECT_EQ(again.items, 0u);
+  EXPECT_EQ(again.kept, 2u);
+  EXPECT_EQ(store.items(merged.id).size(), 2u);
+  EXPECT_EQ(store.kept_predictions(merged.id, false).size(), 2u);
+}
+
+TEST_F(BenchmarkStoreTest, MergeKeepsTheCatalogsPanelUnlessAShardBeatsItAndTiesGoToTheFirstPair) {
+  BenchmarkStore store(*catalog_);
+  const std::int64_t benchmark = store.save(sgbm_record("b"));
+  score_alone(store, benchmark, done_item(benchmark, samples_[1], 200.0), 2.0);
+  const std::unique_ptr<Catalog> shard = shard_copy("shard.db");
+  {
+    // The shard rescored the first sample with the catalog's EPE: a tie, which a single run gives
+    // to the pair it scores first (the first sample), as best and as worst.
+    BenchmarkStore shard_store(*shard);
+    const std::int64_t id = shard_store.find("b")->id;
+    score_alone(shard_store, id, done_item(id, samples_[0], 200.0), 2.0);
+  }
+  store.merge_shards({shard->path()});
+  for (const KeptPrediction& kept : store.kept_predictions(benchmark, false))
+    EXPECT_EQ(kept.sample_id, samples_[0]) << panel_rank_name(kept.rank);
+
+  // A worse pair in a later shard takes the worst place only.
+  const std::unique_ptr<Catalog> later = shard_copy("later.db");
+  {
+    BenchmarkStore shard_store(*later);
+    const std::int64_t id = shard_store.find("b")->id;
+    BenchmarkItem worse = done_item(id, samples_[1], 900.0);
+    const std::int64_t item = shard_store.record(worse);
+    shard_store.keep_prediction(
+        id, {"clear", PanelRank::kWorst, item, 0, 0, 9.0, cv::Mat1f(2, 3, 9.0f)});
+  }
+  store.merge_shards({later->path()});
+  const std::vector<KeptPrediction> kept = store.kept_predictions(benchmark, false);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].rank, PanelRank::kBest);
+  EXPECT_EQ(kept[0].sample_id, samples_[0]);
+  EXPECT_EQ(kept[1].sample_id, samples_[1]);
+  EXPECT_DOUBLE_EQ(kept[1].epe, 9.0);
+}
+
+TEST_F(BenchmarkStoreTest, AShardsFailureNeverReplacesADoneItem) {
+  BenchmarkStore store(*catalog_);
+  const std::int64_t benchmark = store.save(sgbm_record("b"));
+  store.record(done_item(benchmark, samples_[0], 150.0));
+  BenchmarkItem failed = done_item(benchmark, samples_[1], 0.0);
+  failed.status = ItemStatus::kFailed;
+  failed.problem = "unreadable";
+  store.record(failed);
+  const std::unique_ptr<Catalog> shard = shard_copy("shard.db");
+  {
+    // Scored later in the shard: the first sample fails, the second is done.
+    BenchmarkStore shard_store(*shard);
+    const std::int64_t id = shard_store.find("b")->id;
+    BenchmarkItem now_failed = done_item(id, samples_[0], 0.0);
+    now_failed.status = ItemStatus::kFailed;
+    now_failed.problem = "prediction missing";
+    now_failed.created_at = "2999-01-01T00:00:00.000Z";
+    shard_store.record(now_failed);
+    BenchmarkItem now_done = done_item(id, samples_[1], 400.0);
+    now_done.created_at = "2999-01-01T00:00:00.000Z";
+    shard_store.record(now_done);
+  }
+  const BenchmarkMergeSummary summary = store.merge_shards({shard->path()});
+  EXPECT_EQ(summary.items, 1u);
+  EXPECT_EQ(summary.kept, 1u);
+  const auto items = store.items(benchmark, /*with_counts=*/true);
+  EXPECT_EQ(items.at({samples_[0], 0}).status, ItemStatus::kDone);
+  EXPECT_EQ(items.at({samples_[0], 0}).score.at(Scope::kFilled, Region::kAll)->abs_error_sum,
+            150.0);
+  EXPECT_EQ(items.at({samples_[1], 0}).status, ItemStatus::kDone);
+  EXPECT_EQ(items.at({samples_[1], 0}).score.at(Scope::kFilled, Region::kAll)->abs_error_sum,
+            400.0);
+  EXPECT_TRUE(items.at({samples_[1], 0}).problem.empty());
+}
+
+TEST_F(BenchmarkStoreTest, AConflictingOrBadShardChangesNothing) {
+  BenchmarkStore store(*catalog_);
+  const std::unique_ptr<Catalog> good = shard_copy("good.db");
+  const std::unique_ptr<Catalog> other = shard_copy("other.db");
+  {
+    BenchmarkStore shard_store(*good);
+    const std::int64_t id = shard_store.save(sgbm_record("b"));
+    score_alone(shard_store, id, done_item(id, samples_[0], 150.0), 1.5);
+  }
+  {
+    BenchmarkStore shard_store(*other);
+    BenchmarkRecord record = sgbm_record("b");
+    record.scoring.interpolate = false;
+    const std::int64_t id = shard_store.save(record);
+    shard_store.record(done_item(id, samples_[1], 150.0));
+  }
+  // Two shards of one name scored differently: the second is named, nothing is merged.
+  try {
+    store.merge_shards({good->path(), other->path()});
+    ADD_FAILURE() << "merged shards of different scoring options";
+  } catch (const core::MismatchError& error) {
+    EXPECT_EQ(error.path(), other->path());
+    EXPECT_NE(std::string(error.what()).find("interpolate false"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find(good->path().string()), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(store.find("b"));
+
+  // Another predictor version or other weights than the catalog's benchmark of the name.
+  BenchmarkRecord here = sgbm_record("b");
+  here.weights_hash = "aaaa";
+  store.save(here);
+  {
+    BenchmarkStore shard_store(*good);
+    BenchmarkRecord record = sgbm_record("b");
+    record.weights_hash = "bbbb";
+    shard_store.save(record);
+  }
+  try {
+    store.merge_shards({good->path()});
+    ADD_FAILURE() << "merged a shard scored with other weights";
+  } catch (const core::MismatchError& error) {
+    EXPECT_EQ(error.path(), good->path());
+    EXPECT_NE(std::string(error.what()).find("weights bbbb"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("weights aaaa"), std::string::npos) << error.what();
+  }
+  EXPECT_TRUE(store.items(store.find("b")->id).empty());
+
+  // A file that is no catalog after a good shard: named, and nothing of the good one is merged.
+  {
+    BenchmarkStore shard_store(*good);
+    shard_store.save(here);
+  }
+  const std::filesystem::path text = folder_ / "text.db";
+  testing::write_bytes(text, "not a catalog");
+  EXPECT_THROW(
+      {
+        try {
+          store.merge_shards({good->path(), text});
+        } catch (const core::FileError& error) {
+          EXPECT_EQ(error.path(), text) << error.what();
+          throw;
+        }
+      },
+      core::FileError);
+  EXPECT_TRUE(store.items(store.find("b")->id).empty());
+  EXPECT_TRUE(store.kept_predictions(store.find("b")->id, false).empty());
+  // The catalog is no shard of its own.
+  EXPECT_THROW(store.merge_shards({catalog_->path()}), core::UsageError);
+  // With the weights agreeing, the good shard merges.
+  EXPECT_EQ(store.merge_shards({good->path()}).items, 1u);
 }
 
 }  // namespace

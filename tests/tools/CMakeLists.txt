@@ -8,7 +8,8 @@ target_compile_definitions(tools_rose_synth_run_test PRIVATE
   ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
 add_dependencies(tools_rose_synth_run_test rose-synth)
 
-rose_add_test(tools_rose_bench SOURCES rose_bench_test.cc DEPS rose::data nlohmann_json::nlohmann_json)
+rose_add_test(tools_rose_bench SOURCES rose_bench_test.cc
+  DEPS rose::data SQLiteCpp nlohmann_json::nlohmann_json)
 target_compile_definitions(tools_rose_bench_test PRIVATE
   ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
 add_dependencies(tools_rose_bench_test rose-bench rose-synth)

@@ -1,10 +1,16 @@
 // rose-bench end to end: metrics on one pair, a run over the built-in sample and its renditions,
-// the report rendered in headless Chromium, and the exit codes and messages of bad inputs.
+// the report rendered in headless Chromium, a run sharded over processes and merged, and the exit
+// codes and messages of bad inputs.
 
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <thread>
 
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
@@ -148,6 +154,124 @@ TEST_F(RoseBenchRunTest, SampleToReportRendersInChromium) {
       << result.out.substr(0, 400);
   EXPECT_NE(result.out.find("data-charts=\"6\""), std::string::npos);
   EXPECT_EQ(result.out.find("data-images=\"0\""), std::string::npos);
+}
+
+// Rows of a query as text, one line each, for comparing what two catalogs hold.
+std::string query_rows(const fs::path& db, const std::string& sql) {
+  SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
+  SQLite::Statement query(database, sql);
+  std::ostringstream rows;
+  while (query.executeStep()) {
+    for (int c = 0; c < query.getColumnCount(); ++c) rows << query.getColumn(c).getString() << '|';
+    rows << '\n';
+  }
+  return rows.str();
+}
+
+// table.tex without its last two columns, the peak memory and the time per pair, which measure
+// the machine rather than the predictor.
+std::string table_without_machine_columns(const fs::path& report) {
+  std::istringstream table(testing::read_bytes(report / "table.tex"));
+  std::string kept, line;
+  while (std::getline(table, line)) {
+    if (line.rfind("    sgbm &", 0) == 0)
+      for (int column = 0; column < 2; ++column) line.erase(line.rfind(" & "));
+    kept += line + '\n';
+  }
+  return kept;
+}
+
+TEST_F(RoseBenchRunTest, ThreeShardsMergedEqualOneRun) {
+  ASSERT_EQ(run_command(synth("run --quiet --db " + db_.string() + " --out " +
+                              (folder_ / "adverse").string() + " --weather night,fog,rain"))
+                .exit_code,
+            0);
+  const fs::path single = folder_ / "single.db";
+  fs::copy_file(db_, single);
+  std::vector<fs::path> shards;
+  for (int i = 0; i < 3; ++i) {
+    shards.push_back(folder_ / ("shard-" + std::to_string(i) + ".db"));
+    fs::copy_file(db_, shards.back());
+  }
+  const std::string run = " --predictor sgbm --name sgbm --suite sample";
+  auto result = run_command(bench("run --quiet --db " + single.string() + run));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+
+  // The shards as a Slurm array runs them: at the same time, each on its own copy.
+  std::vector<testing::CommandResult> shard_results(shards.size());
+  std::vector<std::thread> processes;
+  for (std::size_t i = 0; i < shards.size(); ++i)
+    processes.emplace_back([&, i] {
+      shard_results[i] = run_command(bench("run --quiet --db " + shards[i].string() + run +
+                                           " --shard " + std::to_string(i) + "/3"));
+    });
+  for (std::thread& process : processes) process.join();
+  std::size_t scored = 0;
+  for (const testing::CommandResult& shard : shard_results) {
+    ASSERT_EQ(shard.exit_code, 0) << shard.err;
+    std::size_t pairs = 0;
+    ASSERT_EQ(std::sscanf(shard.out.c_str(), "benchmark sgbm: scored %zu pairs", &pairs), 1)
+        << shard.out;
+    EXPECT_LT(pairs, 12u) << "one shard scored everything";
+    scored += pairs;
+  }
+  EXPECT_EQ(scored, 12u);  // every pair once
+  EXPECT_NE(query_rows(shards[0], "SELECT options_json FROM benchmarks").find("\"shard\":\"0/3\""),
+            std::string::npos);
+
+  std::string merge = "merge --db " + db_.string();
+  for (const fs::path& shard : shards) merge += " " + shard.string();
+  result = run_command(bench(merge));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("merged 12 items of 1 benchmarks from 3 shard catalogs"),
+            std::string::npos)
+      << result.out;
+
+  // The same items with the same counts, the same pictures kept, named as every catalog names
+  // them (dataset, left image, rendition folder).
+  const std::string pair =
+      "s.left_path, coalesce((SELECT folder FROM renditions r WHERE r.id = i.rendition_id), '')";
+  const std::string items =
+      "SELECT " + pair +
+      ", i.split_label, i.status, i.sample_revision, i.input_hash, "
+      "i.ground_truth_pixels, i.predicted_pixels, coalesce(i.problem, ''), c.region, c.scope, "
+      "c.valid, c.abs_error_sum, c.over_0_5, c.over_1, c.over_2, c.over_3, c.over_4, c.over_5, "
+      "c.d1 FROM benchmark_items i JOIN samples s ON s.id = i.sample_id "
+      "LEFT JOIN benchmark_counts c ON c.item_id = i.id ORDER BY 1, 2, c.region, c.scope";
+  const std::string one_run = query_rows(single, items);
+  EXPECT_GT(std::count(one_run.begin(), one_run.end(), '\n'), 12);  // 12 items, counts each
+  EXPECT_EQ(query_rows(db_, items), one_run);
+  const std::string panels =
+      "SELECT p.split_label, p.rank, " + pair +
+      ", p.epe, p.disparity_scale, "
+      "hex(p.prediction_png) FROM benchmark_panels p JOIN benchmark_items i ON i.id = p.item_id "
+      "JOIN samples s ON s.id = i.sample_id ORDER BY 1, 2";
+  EXPECT_FALSE(query_rows(single, panels).empty());
+  EXPECT_EQ(query_rows(db_, panels), query_rows(single, panels));
+  EXPECT_NE(query_rows(db_, "SELECT peak_memory_bytes FROM benchmarks"), "|\n");
+
+  // The same report, but for what measures the machine.
+  for (const auto& [db, out] :
+       {std::pair{db_, folder_ / "merged-report"}, std::pair{single, folder_ / "single-report"}}) {
+    result =
+        run_command(bench("report --db " + db.string() + " --runs sgbm --out " + out.string()));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+  }
+  for (const char* file : {"results.json", "results.csv"})
+    EXPECT_EQ(testing::read_bytes(folder_ / "merged-report" / file),
+              testing::read_bytes(folder_ / "single-report" / file))
+        << file;
+  EXPECT_EQ(table_without_machine_columns(folder_ / "merged-report"),
+            table_without_machine_columns(folder_ / "single-report"));
+  EXPECT_NE(table_without_machine_columns(folder_ / "merged-report").find("sgbm & "),
+            std::string::npos);
+
+  // A share that is not one is a usage error.
+  for (const char* shard : {"3/3", "0/0", "1"}) {
+    result =
+        run_command(bench("run --quiet --db " + shards[0].string() + run + " --shard " + shard));
+    EXPECT_EQ(result.exit_code, 2) << shard << "\n" << result.err;
+  }
 }
 
 TEST_F(RoseBenchRunTest, MissingPredictionsAreRecordedAndExitThree) {

@@ -140,6 +140,20 @@ CLI::Option* add_list_option(CLI::App& command, const std::string& name,
           "NOT-EMPTY"));
 }
 
+CLI::Option* add_shard_option(CLI::App& command, core::Shard& shard) {
+  return command
+      .add_option_function<std::vector<int>>(
+          "--shard",
+          [&shard](const std::vector<int>& given) {
+            shard = {given.at(0), given.at(1)};
+          },
+          "Do the deterministic share i/N of the work (0 <= i < N), on a copy of the catalog of "
+          "its own; merge the copies afterwards")
+      ->delimiter('/')
+      ->expected(2)
+      ->check(CLI::Range(0, 999999));
+}
+
 std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,
                                                     const std::string& option) {
   std::map<std::string, std::string> parameters;

@@ -17,6 +17,7 @@ void add_run_command(CLI::App& app, ToolContext& context);
 void add_list_command(CLI::App& app, ToolContext& context);
 void add_report_command(CLI::App& app, ToolContext& context);
 void add_predict_command(CLI::App& app, ToolContext& context);
+void add_merge_command(CLI::App& app, ToolContext& context);
 
 // --param key=value texts as a map; a text without '=' is a UsageError.
 

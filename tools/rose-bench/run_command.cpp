@@ -23,6 +23,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     double max_disp = 0.0;
     int jobs = 0;
     bool no_interpolate = false, force = false, quiet = false, allow_seen = false;
+    core::Shard shard;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -30,7 +31,9 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       "Score a predictor on the catalog's pairs with ground truth, per split label: each "
       "sample's own weather ('clear', 'foggy', 'rainy', 'night', ...) and its renditions "
       "('syn-night', 'syn-fog', ...). Counts per pair are recorded under --name; rerunning the "
-      "same command resumes. Pairs that fail are recorded and listed; the exit code is then 3.");
+      "same command resumes. Pairs that fail are recorded and listed; the exit code is then 3. "
+      "With --shard i/N, each process scores its share on a copy of the catalog; 'rose-bench "
+      "merge' folds the copies together.");
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
   command->add_option("--name", options->name, "Name of this benchmark run")->required();
@@ -57,6 +60,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_flag("--allow-seen", options->allow_seen,
                     "Score samples the checkpoint was trained on (as clear pairs or renditions), "
                     "which are refused otherwise; the report marks those columns");
+  add_shard_option(*command, options->shard);
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] {
     eval::BenchmarkOptions benchmark;
@@ -82,6 +86,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     benchmark.jobs = options->jobs;
     benchmark.force = options->force;
     benchmark.allow_seen = options->allow_seen;
+    benchmark.shard = options->shard;
     benchmark.progress = options->quiet ? nullptr : &std::cerr;
 
     eval::PredictorOptions predictor_options;

@@ -9,6 +9,7 @@
 //                     by EPE, kept as they are scored.
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -40,6 +41,12 @@ struct BenchmarkRecord {
   std::string created_at;
 };
 
+// What differs between two records that must agree for their items to be one benchmark's: the
+// predictor (spec and version), the weights it scored (where both name them) and the scoring
+// options. Empty when they agree; otherwise what `record` has of the first that differs, for a
+// message: "predictor sgbm (1)", "weights 1a2b...", "scoring options max_disp none, ...".
+std::string benchmark_difference(const BenchmarkRecord& record, const BenchmarkRecord& other);
+
 enum class ItemStatus { kDone, kFailed };
 const char* item_status_name(ItemStatus status);  // "done", "failed": as the catalog stores them
 
@@ -55,6 +62,7 @@ struct BenchmarkItem {
   std::optional<double> latency_ms;
   std::string problem;
   std::int64_t run_id = 0;
+  std::string created_at;         // when it was scored; record() with it empty: now
   SampleScore score;              // done items only
 };
 
@@ -73,6 +81,19 @@ struct KeptPrediction {
   std::int64_t rendition_id = 0;
   double epe = 0.0;
   cv::Mat1f disparity;  // NaN where the predictor gave none
+};
+
+// What merge_shards did.
+struct BenchmarkMergeSummary {
+  std::size_t benchmarks = 0;  // named benchmarks the shards held
+  std::size_t items = 0;       // items written
+  // A shard's item not written: a failure of a pair this catalog has done, or scored no later
+  // than what this catalog has of the pair (such as what the shard's copy started with).
+  std::size_t kept = 0;
+  // A shard's item not written: this catalog has no such sample (same dataset, root and left
+  // path, with the same files) or rendition (same folder), or it was scored on files its own
+  // catalog no longer indexes.
+  std::size_t unmatched = 0;
 };
 
 class BenchmarkStore {
@@ -102,6 +123,21 @@ class BenchmarkStore {
   // What is kept for a benchmark; `with_disparity` false leaves the maps empty.
   std::vector<KeptPrediction> kept_predictions(std::int64_t benchmark_id,
                                                bool with_disparity = true) const;
+
+  // Folds the benchmarks of shard catalogs (rose-bench run --shard i/N, each run on a copy of
+  // this catalog) into this one, by benchmark name. Items map to this catalog's samples by
+  // (dataset adapter, root, left path) and to its renditions by (sample, folder). A failure never
+  // replaces a done item and a done item always replaces a failure; of two alike, the one scored
+  // later stays.
+  // The kept predictions of each split are the best and worst by EPE of all the candidates (this
+  // catalog's and every shard's), ties going to the pair a single run scores first, so a split
+  // keeps what one run over every pair would; the peak memory is the largest. Every shard is
+  // opened (migrated) and checked before anything is written, and everything is written in one
+  // transaction, so a bad shard changes nothing. Throws UsageError for this catalog given as a
+  // shard, FileError naming a shard that cannot be read, and MismatchError naming a shard whose
+  // benchmark of a name was run with another predictor, weights or scoring options than this
+  // catalog's or an earlier shard's.
+  BenchmarkMergeSummary merge_shards(const std::vector<std::filesystem::path>& shard_paths);
 
  private:
   Catalog& catalog_;

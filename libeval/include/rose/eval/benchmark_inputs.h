@@ -42,6 +42,10 @@ struct BenchmarkInput {
   std::string label;
 
   std::int64_t rendition_id() const { return rendition ? rendition->id : 0; }
+  // What identifies the pair in every catalog: its sample's identity (data::sample_identity) and
+  // its rendition's folder, never row ids, so that shards of a benchmark split the same pairs
+  // whichever catalog indexed them.
+  std::uint64_t identity() const;
   // The left image, absolute.
   std::filesystem::path left_image() const;
 };

@@ -10,6 +10,10 @@
 // unreadable image) is recorded with its reason and the run goes on. A predictor never scores the
 // frames it was trained on, as clear pairs or as renditions, unless `allow_seen`.
 //
+// With a shard, the selection's checks (nothing to score, labels, pairs the predictor saw) are
+// made on the whole selection, so every shard refuses or runs alike, and then only the shard's
+// pairs are scored.
+//
 // Predictions run on `jobs` workers when the predictor is thread-safe and one at a time
 // otherwise; latency is the wall time of each predict() call.
 
@@ -21,6 +25,7 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
+#include "rose/core/shard.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/disparity_scoring.h"
@@ -42,6 +47,9 @@ struct BenchmarkOptions {
   // it such a selection is a UsageError naming the count and the runs. The count per label is
   // recorded (options_json "seen_pairs") and the report marks those columns.
   bool allow_seen = false;
+  // Score only this share of the pairs (BenchmarkInput::identity), on a copy of the catalog of its
+  // own; catalog::BenchmarkStore::merge_shards folds the copies together. Recorded as "shard".
+  core::Shard shard;
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;            // nullptr: quiet
   std::int64_t run_id = 0;

@@ -1,0 +1,42 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "rose/catalog/benchmark_store.h"
+
+namespace rose::tools::bench {
+
+void add_merge_command(CLI::App& app, ToolContext& context) {
+  struct Options {
+    std::string db;
+    std::vector<std::string> shards;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "merge",
+      "Fold the benchmarks of shard catalogs (runs with --shard i/N, each on its own copy of the "
+      "catalog) into one catalog: items and their counts, the predictions the report shows, the "
+      "peak memory. Every shard is checked first; one run with another predictor, weights or "
+      "scoring options under the same name changes nothing and exits 4.");
+  command->add_option("--db", options->db, "The catalog to merge into")->required();
+  command->add_option("shards", options->shards, "Shard catalogs")->required();
+  command->callback([options, &context] {
+    const auto catalog = open_existing_catalog(options->db);
+    catalog->require_writable();
+    const std::vector<std::filesystem::path> shards(options->shards.begin(), options->shards.end());
+    const catalog::BenchmarkMergeSummary summary =
+        catalog::BenchmarkStore(*catalog).merge_shards(shards);
+    std::cout << "merged " << summary.items << " items of " << summary.benchmarks
+              << " benchmarks from " << shards.size() << " shard catalogs";
+    if (summary.kept)
+      std::cout << ", kept " << summary.kept << " this catalog has as well or better";
+    std::cout << '\n';
+    if (summary.unmatched)
+      std::cerr << "warning: " << summary.unmatched
+                << " items are of samples or renditions this catalog does not have as the shards "
+                   "scored them (merge the synthesis shards first: rose-synth merge); not merged\n";
+    context.exit_code = kExitOk;
+  });
+}
+
+}  // namespace rose::tools::bench
