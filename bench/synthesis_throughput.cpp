@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
       rose::translate::SynthesisOptions options;
       options.output_root = work / "out";
       options.weathers = {weather};
-      options.preset_folder = rose::data::default_manifest_folder() / "weather";
+      options.preset_folders =
+          rose::translate::preset_folders(rose::data::default_manifest_folder());
       options.jobs = jobs;
       const auto start = std::chrono::steady_clock::now();
       const auto report = rose::translate::run_synthesis(catalog, options);

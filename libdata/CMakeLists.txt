@@ -31,6 +31,7 @@ rose_add_library(data
     src/street_scene_dataset.cpp
     src/tensor_container.cpp
     src/training_exposure.cpp
+    src/weather_presets.cpp
     src/yaml_file.cpp
     ${ROSE_VERSION_CPP}
   PUBLIC_DEPS

@@ -18,6 +18,7 @@ rose_add_library(eval
     src/report_panels.cpp
     src/report_results.cpp
     src/report_text.cpp
+    src/robustness_curves.cpp
     src/run_results.cpp
     src/sgbm_predictor.cpp
     src/summary_table.cpp

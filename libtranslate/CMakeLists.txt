@@ -12,6 +12,10 @@ rose_add_library(translate
     src/rain_translator.cpp
     src/rendition_export.cpp
     src/rendition_report.cpp
+    src/rig_alignment_translators.cpp
+    src/rig_camera_translators.cpp
+    src/rig_corruption.cpp
+    src/rig_delay_translator.cpp
     src/scene_geometry.cpp
     src/snow_translator.cpp
     src/stereo_consistency.cpp

@@ -16,8 +16,10 @@ RenditionName qualified(const std::string& weather, const std::string& qualifier
     throw core::UsageError("the weather name '" + weather +
                      "' holds '_', which separates a weather from its severity or network in "
                      "folder names; use '-' instead");
-  if (qualifier.empty()) return {weather, "syn-" + weather};
-  return {weather + "_" + qualifier, "syn-" + weather + "-" + qualifier};
+  // A stereo-rig corruption is no synthetic weather: its name ("rig-vshift") is its label.
+  const std::string label = weather.rfind("rig-", 0) == 0 ? weather : "syn-" + weather;
+  if (qualifier.empty()) return {weather, label};
+  return {weather + "_" + qualifier, label + "-" + qualifier};
 }
 
 // "s" and digits: how preset_rendition_name qualifies a severity ("S5" too, which is the same

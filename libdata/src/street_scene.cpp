@@ -419,11 +419,12 @@ struct ViewBuffers {
   cv::Mat1b objects;
 };
 
+// `camera_x` places the camera on the rig's baseline, `forward_m` moves the rig down the road.
 ViewBuffers render_view(const Scene& scene, const Calibration& rig, int width, int height,
-                        double camera_x) {
+                        double camera_x, double forward_m = 0.0) {
   ViewBuffers view{cv::Mat(height, width, CV_8UC3), cv::Mat1f(height, width),
                    cv::Mat1b(height, width)};
-  const Vec3 origin{camera_x, 0.0, 0.0};
+  const Vec3 origin{camera_x, 0.0, forward_m};
   const float nan = std::numeric_limits<float>::quiet_NaN();
   tbb::parallel_for(0, height, [&](int v) {
     auto* row = view.image.ptr<cv::Vec3b>(v);
@@ -509,6 +510,16 @@ StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int fram
     }
   });
   return frame;
+}
+
+cv::Mat render_street_scene_right_view(const StreetSceneOptions& options, int frame_index,
+                                       double time_s) {
+  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale, options.look,
+                                 options.varied);
+  const Calibration rig = street_scene_rig(options);
+  return render_view(scene, rig, options.width, options.height, rig.baseline_m,
+                     options.speed_m_s * time_s)
+      .image;
 }
 
 StereoFrame to_stereo_frame(const StreetSceneFrame& frame) {

@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "rose/core/atomic_file.h"
 #include "rose/data/calibration_io.h"
@@ -30,13 +30,57 @@ nlohmann::json marker_of(const StreetSceneOptions& options) {
                            {"focal_px", options.focal_px},
                            {"baseline_m", options.baseline_m},
                            {"texture_scale", options.texture_scale}};
-  // Only another look and variation are named, so that samples written before looks existed stay current.
+  // Only another look, variation and speed are named, so that samples written before they
+  // existed stay current.
   if (options.look != StreetLook::kCity) marker["look"] = street_look_name(options.look);
   if (options.varied) marker["varied"] = true;
+  if (options.speed_m_s != StreetSceneOptions().speed_m_s) marker["speed_m_s"] = options.speed_m_s;
   return marker;
 }
 
+// The options a marker records (marker_of's inverse); empty for a marker that is not one.
+std::optional<StreetSceneOptions> options_of(const nlohmann::json& marker) {
+  try {
+    StreetSceneOptions options;
+    options.frames = marker.at("frames").get<int>();
+    options.width = marker.at("width").get<int>();
+    options.height = marker.at("height").get<int>();
+    options.seed = marker.at("seed").get<std::uint64_t>();
+    options.focal_px = marker.at("focal_px").get<double>();
+    options.baseline_m = marker.at("baseline_m").get<double>();
+    options.texture_scale = marker.at("texture_scale").get<double>();
+    if (marker.contains("look"))
+      options.look = street_look_from_name(marker["look"].get<std::string>());
+    options.varied = marker.value("varied", false);
+    options.speed_m_s = marker.value("speed_m_s", options.speed_m_s);
+    // Exactly what marker_of writes, nothing more: anything else is another program's file.
+    if (marker_of(options) != marker) return std::nullopt;
+    return options;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace
+
+std::optional<StreetSceneSource> street_scene_source(const fs::path& root,
+                                                     const StereoSample& sample) {
+  std::ifstream in(root / kMarker);
+  if (!in) return std::nullopt;
+  const nlohmann::json marker = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  const std::optional<StreetSceneOptions> options = options_of(marker);
+  if (!options) return std::nullopt;
+  // The frame is known by its files' names, as write_street_scene_dataset names them.
+  const std::string name = fs::path(sample.files.left).filename().string();
+  int index = -1;
+  if (std::sscanf(name.c_str(), "%d_10.png", &index) != 1 || index < 0 || index >= options->frames)
+    return std::nullopt;
+  const std::string image = frame_name(index) + "_10.png";
+  if (sample.files.left != "training/image_2/" + image ||
+      sample.files.right != "training/image_3/" + image)
+    return std::nullopt;
+  return StreetSceneSource{*options, index};
+}
 
 SampleFolderState street_scene_folder_state(const fs::path& folder,
                                             const StreetSceneOptions& options) {

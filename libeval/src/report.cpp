@@ -4,6 +4,7 @@
 
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
+#include "robustness_curves.h"
 #include "rose/eval/report_writers.h"
 
 namespace rose::eval {
@@ -46,6 +47,7 @@ ReportModel build_report_model(catalog::Catalog& catalog, const ReportOptions& o
   model.aggregation = options.aggregation;
   model.region = options.region;
   model.training = training_curves(catalog, model.runs);
+  model.robustness = robustness_families(catalog, model.runs);
   for (const RunResults& run : model.runs) model.protocols.push_back(run_protocol(run));
   for (std::size_t i = 1; i < model.runs.size() && !options.mixed_protocols; ++i)
     if (!scored_alike(model.protocols[0], model.protocols[i]))

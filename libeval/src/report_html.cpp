@@ -153,6 +153,46 @@ void charts_html(std::ostringstream& out, const ReportModel& model) {
   out << "</div>";
 }
 
+// Per weather and rig corruption scored at two severities or more: EPE, Bad 3.0 and D1 of every
+// run against the physical value each severity stands for, one y axis per metric.
+void robustness_html(std::ostringstream& out, const ReportModel& model) {
+  if (model.robustness.empty()) return;
+  out << "<h2>Robustness curves</h2><p>Each metric against the severity of each weather and rig "
+         "corruption scored, in the physical unit of its preset (a severity's label under its "
+         "point).</p><div class=\"charts\">";
+  static const std::pair<const char*, const char*> kCurveMetrics[] = {
+      {"epe", "EPE (px)"}, {"bad3", "Bad 3.0 (%)"}, {"d1", "D1 (%)"}};
+  for (const auto& [metric, y_label] : kCurveMetrics) {
+    std::vector<std::pair<const RobustnessFamily*, std::vector<ChartSeries>>> charts;
+    double largest = 0.0;
+    for (const RobustnessFamily& family : model.robustness) {
+      std::vector<ChartSeries> series;
+      for (const RunResults& run : model.runs) {
+        ChartSeries one{run.benchmark.name, {}};
+        for (const RobustnessPoint& point : family.points) {
+          const auto split = run.splits.find(point.label);
+          if (split == run.splits.end() || split->second.images.empty())
+            one.values.push_back(std::nullopt);
+          else
+            one.values.push_back(split->second.metrics(model.aggregation).value(metric));
+        }
+        series.push_back(std::move(one));
+      }
+      largest = std::max(largest, largest_value(series));
+      charts.emplace_back(&family, std::move(series));
+    }
+    for (const auto& [family, series] : charts) {
+      std::vector<double> xs;
+      for (const RobustnessPoint& point : family->points) xs.push_back(point.value);
+      const std::string name = family->weather == family->translator
+                                   ? family->weather
+                                   : family->weather + " (" + family->translator + ")";
+      out << line_chart(name + ": " + y_label, family->axis_label, y_label, xs, series, largest);
+    }
+  }
+  out << "</div>";
+}
+
 void training_html(std::ostringstream& out, const ReportModel& model) {
   if (model.training.empty()) return;
   out << "<h2>Training</h2><p>The rose-train runs that made the reported checkpoints: the loss "
@@ -229,6 +269,7 @@ std::string html_report(const ReportModel& model, const PanelSet& panels) {
   runs_html(out, model);
   metrics_html(out, model);
   charts_html(out, model);
+  robustness_html(out, model);
   training_html(out, model);
   panels_html(out, model, panels);
   out << "<script>" << kRenderCheck << "</script></body></html>\n";

@@ -123,8 +123,11 @@ std::string line_chart(const std::string& title, const std::string& x_label,
   std::ostringstream svg;
   const double y_max = axis_maximum(y_limit.value_or(largest_value(series)));
   frame(svg, title, y_label, y_max);
+  // From 0 (or the smallest x, when below it) to the largest.
+  const double x_min = xs.empty() ? 0.0 : std::min(0.0, *std::min_element(xs.begin(), xs.end()));
   const double x_max = xs.empty() ? 1.0 : *std::max_element(xs.begin(), xs.end());
-  const auto x_of = [&](double x) { return kLeft + kPlotWidth * x / x_max; };
+  const double x_span = x_max > x_min ? x_max - x_min : 1.0;
+  const auto x_of = [&](double x) { return kLeft + kPlotWidth * (x - x_min) / x_span; };
   for (const double x : xs)
     svg << "<text x=\"" << x_of(x) << "\" y=\"" << kHeight - kBottom + 16
         << "\" font-size=\"11\" text-anchor=\"middle\">" << x << "</text>";

@@ -2,6 +2,9 @@
 #include "identity_translator.h"
 #include "night_translator.h"
 #include "rain_translator.h"
+#include "rig_alignment_translators.h"
+#include "rig_camera_translators.h"
+#include "rig_delay_translator.h"
 #include "snow_translator.h"
 #include "rose/core/named_registry.h"
 #include "rose/translate/translator.h"
@@ -21,7 +24,14 @@ const core::NamedRegistry<Translator>& physics_registry() {
                   {"identity", make<IdentityTranslator>},
                   {"night", make<NightTranslator>},
                   {"rain", make<RainTranslator>},
-                  {"snow", make<SnowTranslator>}});
+                  {"snow", make<SnowTranslator>},
+                  // The stereo-rig corruptions (docs/rig.md): presets in manifests/rig.
+                  {"rig-defocus", make<DefocusTranslator>},
+                  {"rig-delay", make<DelayTranslator>},
+                  {"rig-exposure", make<ExposureMismatchTranslator>},
+                  {"rig-rotation", make<RotationTranslator>},
+                  {"rig-vshift", make<VerticalShiftTranslator>},
+                  {"rig-white-balance", make<WhiteBalanceMismatchTranslator>}});
   return translators;
 }
 

@@ -6,19 +6,21 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "rose/core/atomic_file.h"
-#include "rose/data/dataset_registry.h"
-#include "rose/data/disparity_io.h"
-#include "rose/core/error.h"
-#include "rose/core/hashing.h"
-#include "rose/data/image_io.h"
 #include "rose/catalog/indexed_sample.h"
 #include "rose/catalog/path_safety.h"
+#include "rose/catalog/recording_pipeline.h"
+#include "rose/catalog/rendition_store.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
+#include "rose/core/hashing.h"
 #include "rose/core/procedural_noise.h"
 #include "rose/core/progress.h"
-#include "rose/catalog/recording_pipeline.h"
+#include "rose/core/shard.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/disparity_io.h"
+#include "rose/data/image_io.h"
 #include "rose/data/rendition_name.h"
-#include "rose/catalog/rendition_store.h"
+#include "rose/data/street_scene.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 
@@ -143,7 +145,10 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
   data::write_image(right, pair.right);
   record.left_hash = core::hash_to_hex(core::hash_file(left));
   record.right_hash = core::hash_to_hex(core::hash_file(right));
-  if (std::isfinite(score.score)) record.consistency = score.score;
+  // A pair moved off its labels on purpose keeps no consistency to score (translator.h); how far
+  // off it is, the pair's mismatch, is still worth recording.
+  if (std::isfinite(score.score) && job.translator->keeps_stereo_geometry())
+    record.consistency = score.score;
   if (std::isfinite(score.pair_score)) record.pair_consistency = score.pair_score;
   record.left_change = score.left_change;
   record.status = options.max_inconsistency && record.consistency &&
@@ -175,6 +180,31 @@ cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::Ste
   inputs.check_writable(cache);
   data::write_disparity(cache, estimate);
   return estimate;
+}
+
+// Refuses a run before it starts when `job` needs a later instant of a sample that cannot be
+// rendered again: a copy of the clear right view would be a fake of a late trigger.
+void require_later_instants(const WeatherJob& job,
+                            const std::vector<catalog::CatalogSample>& samples) {
+  for (const catalog::CatalogSample& row : samples)
+    if (!data::street_scene_source(row.root, row.sample))
+      throw core::UsageError(
+          "--weather " + job.spec.weather +
+          " renders the right view again at a later instant, "
+          "which only the built-in sample (rose-synth sample) can; dataset " +
+          row.sample.dataset + " at " + row.root.string() + " cannot (" + row.sample.files.left +
+          "): select only the sample's pairs (--dataset, --split, --sequences) or index it in a "
+          "catalog of its own");
+}
+
+// The right view of a built-in sample's pair at a later instant, rendered on demand.
+std::function<cv::Mat(double)> later_right_view(const catalog::CatalogSample& row) {
+  const std::optional<data::StreetSceneSource> source =
+      data::street_scene_source(row.root, row.sample);
+  if (!source) return {};
+  return [source = *source](double seconds) {
+    return data::render_street_scene_right_view(source.options, source.frame_index, seconds);
+  };
 }
 
 struct LoadedSample {
@@ -211,6 +241,10 @@ std::vector<catalog::RenditionRecord> process(
         frame.disparity_right.release();
       }
       sample.scene = make_stereo_scene(frame);
+      if (std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
+            return other.sample == item.sample && other.job->translator->needs_later_instant();
+          }))
+        sample.scene.right_view_later = later_right_view(row);
       sample.reference = make_consistency_reference(sample.scene, frame.disparity);
     } catch (const std::exception& error) {
       sample.problem = error.what();
@@ -266,20 +300,16 @@ std::size_t batch_samples(const std::vector<WorkItem>& unit) {
 // Shard membership from the sample's identity, so that catalogs indexed separately split the
 // same work the same way.
 bool in_shard(const WorkItem& item, const SynthesisOptions& options) {
-  if (options.shard_count <= 1) return true;
-  const std::uint64_t h = rendition_seed(0x5AD5, item.sample->sample, item.job->spec.weather,
-                                         item.job->spec.severity);
-  return static_cast<int>(h % static_cast<std::uint64_t>(options.shard_count)) ==
-         options.shard_index;
+  const core::Shard shard{options.shard_index, options.shard_count};
+  return shard.takes(
+      rendition_seed(0x5AD5, item.sample->sample, item.job->spec.weather, item.job->spec.severity));
 }
 
 }  // namespace
 
 SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions& options) {
   if (options.weathers.empty()) throw core::UsageError("no weather to synthesise");
-  if (options.shard_count < 1 || options.shard_index < 0 ||
-      options.shard_index >= options.shard_count)
-    throw core::UsageError("--shard must be i/N with 0 <= i < N");
+  core::Shard{options.shard_index, options.shard_count}.require_valid();
   if (options.format && *options.format != "png" && *options.format != "jpg")
     throw core::UsageError("--format must be png or jpg");
 
@@ -304,7 +334,7 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
   std::vector<WeatherPreset> presets;
   if (!options.translator_name)
     for (const std::string& weather : options.weathers)
-      presets.push_back(load_weather_preset(options.preset_folder / (weather + ".yaml")));
+      presets.push_back(load_weather_preset(find_weather_preset(options.preset_folders, weather)));
   if (!presets.empty()) require_known_overrides(presets, options.overrides);
   for (std::size_t w = 0; w < options.weathers.size(); ++w) {
     const std::string& weather = options.weathers[w];
@@ -330,6 +360,8 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
     inputs.check_disjoint(options.output_root / job.name.folder, "the output folder");
 
   const std::vector<catalog::CatalogSample> samples = catalog.samples(options.filter);
+  for (const WeatherJob& job : jobs)
+    if (job.translator->needs_later_instant()) require_later_instants(job, samples);
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
   for (const auto& row : samples)
     if (!adapters.count(row.sample.dataset))

@@ -146,6 +146,9 @@ WeatherPreset read_preset(const std::filesystem::path& path, const YAML::Node& d
     preset.severities[severities.parse_number<int>(level, level)] =
         read_numbers(path, severities.raw(level), "severities." + level);
   read_schema(path, root, preset);
+  preset.axis = data::severity_axis_of(path, root.raw("axis"));
+  if (preset.axis && !preset.has_parameter(preset.axis->parameter))
+    throw FileError(path, "axis: parameter '" + preset.axis->parameter + "' has no range");
   root.refuse_unread_keys();
   return preset;
 }

@@ -1,6 +1,8 @@
 # Koschmieder fog: visibility (meteorological optical range) per severity; beta = 2.996 / V.
 weather: fog
 default_severity: 3
+# What a severity measures (the x axis of the robustness curves of rose-bench report):
+axis: {parameter: visibility_m, label: "visibility (m)"}
 camera: true                # photographed by the shared camera model (docs/weather.md)
 parameters:
   heterogeneity: 0.3          # relative variation of beta, smooth noise defined in 3-D

@@ -3,6 +3,8 @@
 # auto-exposure runs out of exposure and gain (noise, motion blur). Severity: less light.
 weather: night
 default_severity: 3
+# What a severity measures (the x axis of the robustness curves of rose-bench report):
+axis: {parameter: darkness, label: "ambient light (fraction of daylight)"}
 camera: true                # photographed by the shared camera model (docs/weather.md)
 parameters:
   sky_darkness: 0.3

@@ -2,6 +2,8 @@
 # beta = 0.312 R^0.67 per km and wet-surface darkening; severity is the rain rate R.
 weather: rain
 default_severity: 3
+# What a severity measures (the x axis of the robustness curves of rose-bench report):
+axis: {parameter: rain_rate_mm_h, label: "rain rate (mm/h)"}
 camera: true                # photographed by the shared camera model (docs/weather.md)
 parameters:
   density_coefficient: 0.5    # visible drops per m^3 = coefficient * R^0.67

@@ -3,6 +3,8 @@
 # equivalent), with the flake density, visibility and cover chosen to go with it.
 weather: snow
 default_severity: 3
+# What a severity measures (the x axis of the robustness curves of rose-bench report):
+axis: {parameter: snowfall_mm_h, label: "snowfall (mm/h of water)"}
 camera: true                # photographed by the shared camera model (docs/weather.md)
 parameters:
   exposure_s: 0.008           # motion blur = fall speed x exposure

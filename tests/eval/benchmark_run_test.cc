@@ -107,7 +107,7 @@ TEST_F(BenchmarkRunTest, RenditionsAreScoredUnderSyntheticLabels) {
   translate::SynthesisOptions synthesis;
   synthesis.output_root = folder_ / "adverse";
   synthesis.weathers = {"fog", "night"};
-  synthesis.preset_folder = data::default_manifest_folder() / "weather";
+  synthesis.preset_folders = translate::preset_folders(data::default_manifest_folder());
   translate::run_synthesis(*catalog_, synthesis);
   synthesis.weathers = {"fog"};
   synthesis.severity = 5;
@@ -136,7 +136,7 @@ TEST_F(BenchmarkRunTest, ASuiteColumnTakesOnlyTheSplitsItNames) {
   translate::SynthesisOptions synthesis;
   synthesis.output_root = folder_ / "adverse";
   synthesis.weathers = {"night"};
-  synthesis.preset_folder = data::default_manifest_folder() / "weather";
+  synthesis.preset_folders = translate::preset_folders(data::default_manifest_folder());
   translate::run_synthesis(*catalog_, synthesis);
 
   const fs::path suite_file = folder_ / "suite.yaml";

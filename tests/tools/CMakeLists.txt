@@ -40,3 +40,8 @@ if(ROSE_WITH_TORCH)
     ROSE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../model/data")
   add_dependencies(tools_rose_train_test rose-train rose-bench rose-synth)
 endif()
+
+rose_add_test(tools_rose_synth_rig SOURCES rose_synth_rig_test.cc DEPS rose::data SQLiteCpp)
+target_compile_definitions(tools_rose_synth_rig_test PRIVATE
+  ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>" ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>")
+add_dependencies(tools_rose_synth_rig_test rose-synth rose-bench)

@@ -156,6 +156,47 @@ TEST_F(RoseBenchRunTest, SampleToReportRendersInChromium) {
   EXPECT_EQ(result.out.find("data-images=\"0\""), std::string::npos);
 }
 
+// A weather and a rig corruption scored at several severities: report.html draws each metric of
+// each run against the physical value of the severities (the presets' axes), and renders.
+TEST_F(RoseBenchRunTest, SeveritiesScoredDrawRobustnessCurvesInTheirPhysicalUnits) {
+  const std::string out = (folder_ / "adverse").string();
+  for (const std::string weather : {"fog", "rig-vshift"})
+    for (const char* severity : {"1", "3", "5"}) {
+      const auto made = run_command(synth("run --quiet --db " + db_.string() + " --out " + out +
+                                          " --weather " + weather + " --severity " + severity));
+      ASSERT_EQ(made.exit_code, 0) << made.err;
+    }
+  for (const char* name : {"sgbm", "sgbm-small"}) {
+    const auto scored = run_command(bench("run --quiet --db " + db_.string() + " --name " + name +
+                                          " --predictor sgbm" +
+                                          (std::string(name) == "sgbm" ? "" : " --param block_size=3")));
+    ASSERT_EQ(scored.exit_code, 0) << scored.err;
+  }
+  const fs::path report = folder_ / "report";
+  const auto written = run_command(bench("report --db " + db_.string() +
+                                         " --runs sgbm,sgbm-small --out " + report.string()));
+  ASSERT_EQ(written.exit_code, 0) << written.err;
+  const std::string html = testing::read_bytes(report / "report.html");
+  ASSERT_NE(html.find("Robustness curves"), std::string::npos);
+  for (const char* text : {"fog: EPE (px)", "rig-vshift: D1 (%)", ">visibility (m)<",
+                           ">vertical misalignment (px)<", ">30<", ">300<", ">0.5<"})
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+  // The tables keep their columns: one per label, none per family.
+  const std::string markdown = testing::read_bytes(report / "report.md");
+  EXPECT_EQ(markdown.find("Robustness"), std::string::npos);
+
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
+  const auto dom = run_command(chromium +
+                               " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 "
+                               "--dump-dom file://" + (report / "report.html").string() +
+                               " 2>/dev/null");
+  ASSERT_EQ(dom.exit_code, 0);
+  EXPECT_NE(dom.out.find("data-rendered=\"ok\""), std::string::npos) << dom.out.substr(0, 400);
+  // 2 bar charts, 7 error curves (clear and 6 renditions), 3 metrics x 2 families.
+  EXPECT_NE(dom.out.find("data-charts=\"15\""), std::string::npos);
+}
+
 // Rows of a query as text, one line each, for comparing what two catalogs hold.
 std::string query_rows(const fs::path& db, const std::string& sql) {
   SQLite::Database database(db.string(), SQLite::OPEN_READONLY);

@@ -20,7 +20,7 @@ class TrainingSetTest : public ::testing::Test {
     translate::SynthesisOptions synthesis;
     synthesis.output_root = folder_ / "adverse";
     synthesis.weathers = {"fog", "night"};
-    synthesis.preset_folder = data::default_manifest_folder() / "weather";
+    synthesis.preset_folders = translate::preset_folders(data::default_manifest_folder());
     synthesis.jobs = 1;
     translate::run_synthesis(*catalog_, synthesis);
   }
@@ -104,7 +104,7 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
   synthesis.output_root = folder_ / "adverse";
   synthesis.weathers = {"fog"};
   synthesis.severity = 5;  // fog_s5 beside fog (the preset's default severity)
-  synthesis.preset_folder = data::default_manifest_folder() / "weather";
+  synthesis.preset_folders = translate::preset_folders(data::default_manifest_folder());
   synthesis.jobs = 1;
   translate::run_synthesis(*catalog_, synthesis);
   fs::remove_all(folder_ / "adverse/fog");  // any draw of the default fog would now throw

@@ -1,6 +1,7 @@
 #pragma once
 
-// Weather for the translator tests from the presets that rose-synth reads (manifests/weather), so
+// Weather for the translator tests from the presets that rose-synth reads (manifests/weather and
+// manifests/rig, found as rose-synth finds them), so
 // that every test runs weather someone synthesises; a test that wants a simpler scene says what it
 // changes as overrides, which are checked against the preset's ranges.
 
@@ -16,8 +17,8 @@ namespace rose::testing {
 inline translate::WeatherSpec preset_weather(const std::string& weather, int severity = 0,
                                              const std::map<std::string, double>& overrides = {}) {
   return translate::resolve_weather(
-      translate::load_weather_preset(data::default_manifest_folder() / "weather" /
-                                     (weather + ".yaml")),
+      translate::load_weather_preset(translate::find_weather_preset(
+          translate::preset_folders(data::default_manifest_folder()), weather)),
       severity, overrides);
 }
 

@@ -44,7 +44,7 @@ class SynthesisPipelineTest : public ::testing::Test {
     SynthesisOptions o;
     o.output_root = folder_ / out;
     o.weathers = {"fog", "rain", "night"};
-    o.preset_folder = data::default_manifest_folder() / "weather";
+    o.preset_folders = preset_folders(data::default_manifest_folder());
     o.jobs = jobs;
     o.seed = 5;
     return o;

@@ -48,7 +48,9 @@ TEST(TranslatorRegistry, RefusesWhatDoesNotFitByName) {
   TranslatorRequest unknown_weather;
   unknown_weather.weathers = {"fog", "hail"};
   EXPECT_NE(usage_error("physics", unknown_weather).find("'hail'"), std::string::npos);
-  EXPECT_NE(usage_error("physics", unknown_weather).find("fog, identity, night, rain, snow"),
+  EXPECT_NE(usage_error("physics", unknown_weather)
+                .find("fog, identity, night, rain, rig-defocus, rig-delay, rig-exposure, "
+                      "rig-rotation, rig-vshift, rig-white-balance, snow"),
             std::string::npos);
   EXPECT_NE(usage_error("physics", TranslatorRequest{}).find("no weather"), std::string::npos);
 

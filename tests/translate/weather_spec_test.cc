@@ -15,8 +15,9 @@ namespace {
 
 TEST(WeatherSpec, EveryPhysicsWeatherHasAPresetWithFiveSeverities) {
   const auto folder = data::default_manifest_folder() / "weather";
+  const auto folders = preset_folders(data::default_manifest_folder());
   for (const std::string& weather : physics_weathers()) {
-    const WeatherPreset preset = load_weather_preset(folder / (weather + ".yaml"));
+    const WeatherPreset preset = load_weather_preset(find_weather_preset(folders, weather));
     EXPECT_EQ(preset.weather, weather);
     if (weather == "identity") continue;
     EXPECT_EQ(preset.severities.size(), 5u) << weather;
@@ -32,6 +33,48 @@ TEST(WeatherSpec, EveryPhysicsWeatherHasAPresetWithFiveSeverities) {
   EXPECT_EQ(resolve_weather(fog, 3, {{"camera_max_gain", 2.0}}).get("camera_max_gain"), 2.0);
   EXPECT_THROW(resolve_weather(fog, 3, {{"camera_max_gain", 0.5}}), core::UsageError);
   EXPECT_FALSE(load_weather_preset(folder / "identity.yaml").camera);
+}
+
+TEST(WeatherSpec, RigPresetsAreFoundBesideTheWeathersAndCheckedAlike) {
+  const auto manifests = data::default_manifest_folder();
+  const auto folders = preset_folders(manifests);
+  EXPECT_EQ(find_weather_preset(folders, "fog"), manifests / "weather" / "fog.yaml");
+  EXPECT_EQ(find_weather_preset(folders, "rig-vshift"), manifests / "rig" / "rig-vshift.yaml");
+  try {
+    find_weather_preset(folders, "rig-shift");
+    ADD_FAILURE() << "a weather without a preset was found";
+  } catch (const core::UsageError& error) {
+    EXPECT_NE(std::string(error.what()).find("rig-shift"), std::string::npos) << error.what();
+  }
+  // A rig preset goes through the same schema: a misspelt key, at the top or in a severity, is
+  // refused by name.
+  testing::TemporaryFolder folder;
+  const std::string body =
+      "weather: rig-vshift\nseverities:\n  3: {vertical_shift_px: 2}\n"
+      "ranges: {vertical_shift_px: [-50, 50]}\n";
+  testing::write_text(folder / "rig-vshift.yaml", body);
+  EXPECT_EQ(load_weather_preset(find_weather_preset({folder.path()}, "rig-vshift"))
+                .severities.at(3)
+                .at("vertical_shift_px"),
+            2.0);
+  testing::write_text(folder / "rig-vshift.yaml", body + "defualt_severity: 3\n");
+  try {
+    load_weather_preset(folder / "rig-vshift.yaml");
+    ADD_FAILURE() << "a misspelt key was accepted";
+  } catch (const core::FileError& error) {
+    EXPECT_EQ(error.problem(), "defualt_severity: unknown key");
+  }
+  testing::write_text(
+      folder / "rig-vshift.yaml",
+      "weather: rig-vshift\nseverities:\n  3: {vertical_shift_px: 2, vertical_shfit_px: 2}\n"
+      "ranges: {vertical_shift_px: [-50, 50]}\n");
+  try {
+    load_weather_preset(folder / "rig-vshift.yaml");
+    ADD_FAILURE() << "a misspelt parameter was accepted";
+  } catch (const core::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("vertical_shfit_px"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(WeatherSpec, OverridesWinAndUnknownSeveritiesAreRefused) {

@@ -42,7 +42,7 @@ translate::DepthSource estimated_depth(const std::string& spec,
 void add_run_command(CLI::App& app, ToolContext& context) {
   struct Options {
     std::string db, out, translator = "physics", params, format;
-    std::vector<int> shard = {0, 1};  // i, N
+    core::Shard shard;
     std::vector<std::string> weather = {"night", "fog", "rain"};
     std::vector<std::string> sequences;
     std::string depth = "gt";
@@ -68,8 +68,11 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   command->add_option("--out", options->out, "Output folder")->required();
   CLI::Option* weather_option =
       add_list_option(*command, "--weather", options->weather,
-                      "Comma-separated weathers: night, fog, rain, snow, identity (physics); the "
-                      "label of a torchscript translator's output (default: its rose.json)")
+                      "Comma-separated weathers: night, fog, rain, snow, identity (physics), or "
+                      "stereo-rig corruptions: rig-vshift, rig-rotation, rig-exposure, "
+                      "rig-white-balance, rig-defocus, rig-delay (the built-in sample only; "
+                      "docs/rig.md); the label of a torchscript translator's output (default: its "
+                      "rose.json)")
           ->capture_default_str();
   command->add_option("--translator", options->translator, translate::translator_spec_help())
       ->capture_default_str();
@@ -86,7 +89,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                     "torchscript: make the right view agree with the left one where the ground "
                     "truth says both see the same surface");
   command->add_option("--severity", options->severity,
-                      "1-5 (0: each weather's default, 3); selects manifests/weather presets")
+                      "1-5 (0: each weather's default, 3); selects manifests/weather and "
+                      "manifests/rig presets")
       ->check(CLI::Range(0, 5));
   command->add_option("--set", options->set, "Override a parameter: key=value (repeatable)");
   command->add_option("--params", options->params, "YAML file of key: value overrides");
@@ -97,12 +101,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   command->add_flag("--force", options->force, "Redo finished items");
-  CLI::Option* shard_option =
-      command->add_option("--shard", options->shard, "Do the deterministic share i/N of the work "
-                                                     "(0 <= i < N)")
-          ->delimiter('/')
-          ->expected(2)
-          ->check(CLI::Range(0, 999999));
+  CLI::Option* shard_option = add_shard_option(*command, options->shard);
   command->add_option("--format", options->format, "png or jpg (default: the input's format)");
   command->add_option("--max-inconsistency", options->max_inconsistency,
                       "Mark renditions whose consistency score exceeds this as rejected")
@@ -150,14 +149,12 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       const auto [key, value] = translate::parse_override(text);
       synthesis.overrides[key] = value;
     }
-    synthesis.preset_folder = data::default_manifest_folder() / "weather";
+    synthesis.preset_folders = translate::preset_folders(data::default_manifest_folder());
     synthesis.seed = options->seed;
     synthesis.jobs = options->jobs;
     synthesis.force = options->force;
-    if (shard_option->count()) {
-      synthesis.shard_index = options->shard.at(0);
-      synthesis.shard_count = options->shard.at(1);
-    }
+    synthesis.shard_index = options->shard.index;
+    synthesis.shard_count = options->shard.count;
     if (!options->format.empty()) synthesis.format = options->format;
     if (options->max_inconsistency > 0.0) synthesis.max_inconsistency = options->max_inconsistency;
     if (!options->split.empty()) synthesis.filter.split = options->split;
@@ -181,15 +178,23 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     const auto opened = open_existing_catalog(options->db);
     catalog::Catalog& catalog = *opened;
     const nlohmann::json resolved = {
-        {"out", options->out},       {"weather", synthesis.weathers}, {"severity", options->severity},
-        {"overrides", synthesis.overrides}, {"seed", options->seed}, {"shard", shard_option->count() ? std::to_string(options->shard.at(0)) + "/" +
-                                                 std::to_string(options->shard.at(1))
-                                           : std::string()},
-        {"format", options->format}, {"max_inconsistency", options->max_inconsistency},
-        {"batch", synthesis.batch},  {"device", options->device}, {"stereo_fuse", options->stereo_fuse},
-        {"split", options->split},   {"dataset", options->dataset},
-        {"source_weather", options->source_weather}, {"translator", options->translator},
-        {"depth", options->depth},   {"depth_params", options->depth_params},
+        {"out", options->out},
+        {"weather", synthesis.weathers},
+        {"severity", options->severity},
+        {"overrides", synthesis.overrides},
+        {"seed", options->seed},
+        {"shard", shard_option->count() ? options->shard.text() : std::string()},
+        {"format", options->format},
+        {"max_inconsistency", options->max_inconsistency},
+        {"batch", synthesis.batch},
+        {"device", options->device},
+        {"stereo_fuse", options->stereo_fuse},
+        {"split", options->split},
+        {"dataset", options->dataset},
+        {"source_weather", options->source_weather},
+        {"translator", options->translator},
+        {"depth", options->depth},
+        {"depth_params", options->depth_params},
         {"sequences", synthesis.filter.sequences}};
     translate::SynthesisReport report;
     run_recorded(catalog, "rose-synth run", context, resolved, [&](std::int64_t run) {

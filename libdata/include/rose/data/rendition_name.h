@@ -13,6 +13,9 @@ struct RenditionName {
   std::string split_label;  // "syn-fog", "syn-fog-s5", "syn-night-turbo"
 };
 
+// A weather's label is "syn-<weather>"; a stereo-rig corruption, whose name starts with "rig-"
+// (docs/rig.md), is labelled by its name alone: "rig-vshift", "rig-vshift-s5".
+
 // Both throw UsageError for a weather name holding '_', the separator of weather and qualifier, so
 // that every folder names one (weather, severity or network).
 

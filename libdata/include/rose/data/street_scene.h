@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -42,6 +43,10 @@ struct StreetSceneOptions {
   // a source set that covers more than one appearance of its scene, so that what a network
   // learns from it is less tied to one.
   bool varied = false;
+  // The rig drives straight ahead (+Z) at this speed through a world that stands still; each
+  // frame is the instant t = 0 of its own drive, so the frames on disk do not depend on it, only
+  // a view rendered at another instant (render_street_scene_right_view) does. 50 km/h.
+  double speed_m_s = 50.0 / 3.6;
 };
 
 // The rig: KITTI's field of view (fx = 721.5377 px at 1242 px width, scaled with the width), the
@@ -62,6 +67,11 @@ struct StreetSceneFrame {
 
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index);
 
+// The right view of a frame `time_s` after its instant, the rig options.speed_m_s x time_s further
+// down the road: what a right camera triggered late sees. time_s = 0 gives the frame's right view.
+cv::Mat render_street_scene_right_view(const StreetSceneOptions& options, int frame_index,
+                                       double time_s);
+
 // The frame as a dataset adapter would load it (both views, left/noc/right GT, objects, rig).
 StereoFrame to_stereo_frame(const StreetSceneFrame& frame);
 
@@ -75,6 +85,16 @@ void write_street_scene_dataset(const std::filesystem::path& folder,
 // make (marker and every frame present: nothing to write, so files and their times stay as they
 // are and catalogs that index them stay current), another rendering of the sample (its marker with
 // other options: it may be replaced), or anything else (never overwritten).
+// Where a sample's pair came from when `root` holds a sample written by
+// write_street_scene_dataset (its marker file) and `sample` is one of its frames: the options the
+// marker records and the frame's index. Empty for anything else, which cannot be rendered again.
+struct StreetSceneSource {
+  StreetSceneOptions options;
+  int frame_index = 0;
+};
+std::optional<StreetSceneSource> street_scene_source(const std::filesystem::path& root,
+                                                     const StereoSample& sample);
+
 enum class SampleFolderState { kEmpty, kSameSample, kOtherSample, kForeign };
 SampleFolderState street_scene_folder_state(const std::filesystem::path& folder,
                                             const StreetSceneOptions& options);

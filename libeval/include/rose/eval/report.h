@@ -7,8 +7,9 @@
 //                 Bad 3.0, then memory and time) and per-split details
 //   table.tex     the summary table for a paper (booktabs)
 //   report.html   self-contained: the table, inline SVG charts (grouped bars per split, error
-//                 curves bad-t over t, training curves of rose-train checkpoints) and embedded
-//                 PNG panels of best and worst pairs
+//                 curves bad-t over t, robustness curves of each metric against each weather's
+//                 and rig corruption's physical severity, training curves of rose-train
+//                 checkpoints) and embedded PNG panels of best and worst pairs
 //   results.csv   one row per run x split x metric x aggregation
 //   results.json  the same rows as objects {run, weather, metric, value, aggregation}
 //
@@ -51,6 +52,22 @@ struct TrainingCurves {
   std::map<int, std::vector<catalog::ValidationScore>> validations;
 };
 
+// One weather or rig corruption scored at several severities: its split labels with the physical
+// value each stands for (the preset's `axis` parameter as the renditions were made, --set
+// overrides included), in increasing order of that value. report.html draws each metric of
+// every run against it.
+struct RobustnessPoint {
+  std::string label;  // "syn-fog-s1", "rig-vshift", ...
+  int severity = 0;
+  double value = 0.0;  // on the axis: 300 (m of visibility), 2 (px of vertical shift), ...
+};
+struct RobustnessFamily {
+  std::string weather;     // "fog", "rig-vshift", ...
+  std::string translator;  // of its renditions: "fog", "turbo-night", ...
+  std::string axis_label;  // "visibility (m)"; "severity" where the preset has no axis
+  std::vector<RobustnessPoint> points;
+};
+
 struct ReportModel {
   std::string catalog;                            // the catalog's path
   std::vector<RunResults> runs;
@@ -59,6 +76,7 @@ struct ReportModel {
   Aggregation aggregation = Aggregation::kImageMean;
   Region region = Region::kAll;
   std::vector<TrainingCurves> training;           // report.html draws them
+  std::vector<RobustnessFamily> robustness;       // ... and these, where 2 or more severities
   std::vector<EvaluationProtocol> protocols;      // per run, in the order of `runs`
 };
 

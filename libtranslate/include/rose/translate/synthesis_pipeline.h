@@ -13,6 +13,10 @@
 // are unchanged; anything else is redone. The recipe holds the depth source when it is not the
 // ground truth: another --depth redoes the renditions that need depth.
 //
+// A translator that needs a later instant (a right camera triggered late) needs samples that can
+// be rendered again at any instant (the built-in sample, data::street_scene_source): a run that
+// selects any other sample for it is refused before it starts (UsageError).
+//
 // Layout: DIR/<weather folder>/<dataset folder>/<relative path of the clear file>, where the
 // weather folder is data::RenditionName's (data/rendition_name.h) and the dataset folder is
 // catalog::dataset_folder(): two dataset roots never share an output file. Outputs never go into an
@@ -41,7 +45,8 @@ struct SynthesisOptions {
   std::vector<std::string> weathers;                 // e.g. {"night", "fog", "rain"}
   int severity = 0;                                  // 0 = each preset's default
   std::map<std::string, double> overrides;           // applied to every weather
-  std::filesystem::path preset_folder;               // manifests/weather
+  // Where the presets are looked up (find_weather_preset): preset_folders(manifests).
+  std::vector<std::filesystem::path> preset_folders;
   std::uint64_t seed = 0;
   int jobs = 0;                                      // 0 = all cores
   bool force = false;                                // redo finished items

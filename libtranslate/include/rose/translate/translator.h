@@ -7,6 +7,7 @@
 // exposure and noise: camera_model.h) is drawn independently per camera.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct StereoScene {
   cv::Mat1f right_disparity;   // sample has no ground truth
   cv::Mat1f left_ground_truth; // the sample's own left GT before densifying (NaN = unknown)
   data::Calibration calibration;
+  // The right view `seconds` after the pair's instant, for a dataset that can render any instant
+  // (the built-in sample: data::render_street_scene_right_view); empty for every other one.
+  std::function<cv::Mat(double seconds)> right_view_later;
 
   bool has_depth() const { return !left_disparity.empty(); }
 };
@@ -56,6 +60,12 @@ class Translator {
   virtual std::string version() const = 0;
   // Whether translate() needs scene.left_disparity / right_disparity.
   virtual bool needs_depth() const = 0;
+  // Whether translate() needs scene.right_view_later (a right camera triggered late).
+  virtual bool needs_later_instant() const { return false; }
+  // False for a rig corruption that moves the right view off the labels on purpose (a drifted
+  // rectification, a late trigger): its pair is inconsistent by design, so it gets no consistency
+  // score, which would measure the corruption itself rather than the synthesis.
+  virtual bool keeps_stereo_geometry() const { return true; }
 
   // Deterministic for (scene, weather, seed). Throws on failure; the pipeline records the item as
   // failed and goes on.
@@ -69,8 +79,10 @@ class Translator {
                                                       const std::vector<std::uint64_t>& seeds) const;
 };
 
-// The physics translator for a weather: "fog", "rain", "night", "snow", "identity".
-// Throws rose::core::UsageError for an unknown weather.
+// The physics translator for a weather: "fog", "rain", "night", "snow", "identity", or a
+// stereo-rig corruption (docs/rig.md): "rig-vshift", "rig-rotation", "rig-exposure",
+// "rig-white-balance", "rig-defocus", "rig-delay". Throws rose::core::UsageError for an unknown
+// weather.
 std::unique_ptr<Translator> make_physics_translator(const std::string& weather);
 std::vector<std::string> physics_weathers();
 

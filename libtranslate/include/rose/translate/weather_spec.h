@@ -1,7 +1,9 @@
 #pragma once
 
 // What to synthesise: a weather, its severity (1-5, ImageNet-C style) and the resolved physical
-// parameters. Presets per weather and severity live in manifests/weather/<weather>.yaml:
+// parameters. Presets per weather and severity live in manifests/weather/<weather>.yaml, those of
+// the stereo-rig corruptions (docs/rig.md), which are not weather, in manifests/rig/<name>.yaml,
+// with the same schema:
 //
 //   weather: fog
 //   default_severity: 3
@@ -19,8 +21,11 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "rose/data/weather_presets.h"
 
 namespace rose::translate {
 
@@ -49,6 +54,7 @@ struct WeatherPreset {
   std::map<std::string, ParameterRange> ranges;   // the parameters this weather has
   std::vector<std::vector<std::string>> increasing;
   bool camera = false;  // `camera: true`: photographed with camera_model.h's camera_* parameters
+  std::optional<data::SeverityAxis> axis;  // the physical measure of its severities
 
   bool has_parameter(const std::string& key) const { return ranges.count(key) != 0; }
 };
@@ -56,6 +62,10 @@ struct WeatherPreset {
 // Reads one preset file and checks its values against its own schema; throws
 // rose::core::FileError naming the file.
 WeatherPreset load_weather_preset(const std::filesystem::path& path);
+
+// The preset folders and their lookup are libdata's: every reader of presets shares them.
+using data::find_weather_preset;
+using data::preset_folders;
 
 // Preset + severity (0 = the preset's default) + the overrides of the parameters it has -> a
 // resolved spec. Throws UsageError for a severity the preset does not define, and for an override
