@@ -10,11 +10,12 @@
 # submits the array and the merge (which waits for the array: afterok), logging beside CATALOG
 # (or in ROSE_SLURM_LOGS). Run it from the repository on a login node; every node must see
 # CATALOG's folder, the dataset and the renditions at the same paths. Then: rose-bench report.
-# The copies (CATALOG.bench-shard-i-of-TASKS) stay for requeued tasks to resume from; remove them
-# once merged, before the next job, which would otherwise resume from them too.
+# Task i's copy is CATALOG.job-JOB.bench-shard-i-of-TASKS, JOB the array's job id: a requeued
+# task resumes from it, another job never does; the merge removes the copies once merged. A task
+# whose run exits 3 (some pairs failed) succeeds: the failures are in its copy and get merged.
 #
-#   scripts/slurm_benchmark.sh --task CATALOG TASKS [options...]    (what each array task runs)
-#   scripts/slurm_benchmark.sh --merge CATALOG TASKS                (what the merge job runs)
+#   scripts/slurm_benchmark.sh --task CATALOG TASKS [options...]   (each array task runs this)
+#   scripts/slurm_benchmark.sh --merge CATALOG TASKS JOB           (the merge job runs this)
 #
 # Slurm options (partition, time, memory, GPUs) come from the usual SBATCH_* environment
 # variables, e.g. SBATCH_PARTITION=gpu SBATCH_GPUS_PER_TASK=1. Shared steps: slurm_common.sh.
@@ -29,17 +30,16 @@ case "${1:-}" in
     shift 3
     copy=$(rose_slurm_task_copy "$catalog" bench-shard "$tasks")
     # shellcheck disable=SC2046  # the --jobs option and its value are two words
-    exec "$tool" run --db "$copy" --shard "$SLURM_ARRAY_TASK_ID/$tasks" --quiet \
+    rose_slurm_run "$tool" run --db "$copy" --shard "$SLURM_ARRAY_TASK_ID/$tasks" --quiet \
       $(rose_slurm_jobs "$@") "$@"
+    exit 0
     ;;
   --merge)
-    catalog=$2 tasks=$3
-    mapfile -t copies < <(rose_slurm_copies "$catalog" bench-shard "$tasks")
-    "$tool" merge --db "$catalog" "${copies[@]}"
-    exec "$tool" list --db "$catalog"
+    rose_slurm_merge "$tool" "$2" bench-shard "${4:-}" "$3"
+    exec "$tool" list --db "$2"
     ;;
   -h|--help|"")
-    sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'
+    rose_slurm_help "$0"
     exit 0
     ;;
 esac

@@ -8,9 +8,12 @@
 #
 # submits the array and the merge (which waits for the array: afterok). Run it from the
 # repository on a login node; every node must see CATALOG's folder and OUT at the same paths.
+# Task i's copy is CATALOG.job-JOB.shard-i-of-TASKS, JOB the array's job id: a requeued task
+# resumes from it, another job never does; the merge removes the copies once merged. A task whose
+# run exits 3 (some items failed) succeeds: the failures are in its copy and get merged.
 #
-#   scripts/slurm_synthesis.sh --task CATALOG OUT TASKS [options...]    (what each array task runs)
-#   scripts/slurm_synthesis.sh --merge CATALOG TASKS                    (what the merge job runs)
+#   scripts/slurm_synthesis.sh --task CATALOG OUT TASKS [options...]   (each array task runs this)
+#   scripts/slurm_synthesis.sh --merge CATALOG TASKS JOB               (the merge job runs this)
 #
 # Slurm options (partition, time, memory) come from the usual SBATCH_* environment variables,
 # e.g. SBATCH_PARTITION=cpu SBATCH_TIMELIMIT=4:00:00. The shared steps: scripts/slurm_common.sh.
@@ -25,17 +28,16 @@ case "${1:-}" in
     shift 4
     copy=$(rose_slurm_task_copy "$catalog" shard "$tasks")
     # shellcheck disable=SC2046  # the --jobs option and its value are two words
-    exec "$tool" run --db "$copy" --out "$out" --shard "$SLURM_ARRAY_TASK_ID/$tasks" --quiet \
-      $(rose_slurm_jobs "$@") "$@"
+    rose_slurm_run "$tool" run --db "$copy" --out "$out" --shard "$SLURM_ARRAY_TASK_ID/$tasks" \
+      --quiet $(rose_slurm_jobs "$@") "$@"
+    exit 0
     ;;
   --merge)
-    catalog=$2 tasks=$3
-    mapfile -t copies < <(rose_slurm_copies "$catalog" shard "$tasks")
-    "$tool" merge --db "$catalog" "${copies[@]}"
-    exec "$tool" status --db "$catalog"
+    rose_slurm_merge "$tool" "$2" shard "${4:-}" "$3"
+    exec "$tool" status --db "$2"
     ;;
   -h|--help|"")
-    sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+    rose_slurm_help "$0"
     exit 0
     ;;
 esac
