@@ -47,7 +47,8 @@ std::string rendition_recipe_hash(const Translator& translator, const WeatherSpe
       {"seed", seed},
       {"output", output_root.generic_string() + "/" + folder},
       {"format", format.value_or("")},
-      {"max_inconsistency", max_inconsistency ? nlohmann::json(*max_inconsistency) : nlohmann::json()}};
+      {"max_inconsistency",
+       max_inconsistency ? nlohmann::json(*max_inconsistency) : nlohmann::json()}};
   // Only an estimate is named, so that renditions made from the ground truth before depth
   // sources existed stay current.
   if (translator.needs_depth() && !depth.ground_truth())
@@ -160,12 +161,14 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
 // The depth estimate of a sample's clear pair, read from its cache file when an earlier run made
 // it from the same files with the same predictor, else estimated and cached.
 cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::StereoFrame& clear,
-                              const SynthesisOptions& options, const catalog::ProtectedRoots& inputs) {
+                              const SynthesisOptions& options,
+                              const catalog::ProtectedRoots& inputs) {
   const std::string source =
       core::hash_to_hex(core::hash_bytes(options.depth.name + '\0' + options.depth.version));
-  const fs::path cache = options.output_root / ".depth" / source /
-                         catalog::dataset_folder(row.sample.dataset, row.root) /
-                         (row.sample.files.left + "." + core::hash_to_hex(row.fingerprint) + ".pfm");
+  const fs::path cache =
+      options.output_root / ".depth" / source /
+      catalog::dataset_folder(row.sample.dataset, row.root) /
+      (row.sample.files.left + "." + core::hash_to_hex(row.fingerprint) + ".pfm");
   std::error_code ec;
   if (fs::is_regular_file(cache, ec)) {
     cv::Mat1f cached = data::read_disparity(cache);
@@ -182,19 +185,22 @@ cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::Ste
   return estimate;
 }
 
-// Refuses a run before it starts when `job` needs a later instant of a sample that cannot be
-// rendered again: a copy of the clear right view would be a fake of a late trigger.
+// Refuses a run before it starts when `job` needs a later instant and no selected sample can be
+// rendered again (a copy of the clear right view would be a fake of a late trigger). Samples
+// that cannot are left out of that job alone, and counted.
 void require_later_instants(const WeatherJob& job,
                             const std::vector<catalog::CatalogSample>& samples) {
   for (const catalog::CatalogSample& row : samples)
-    if (!data::street_scene_source(row.root, row.sample))
-      throw core::UsageError(
-          "--weather " + job.spec.weather +
-          " renders the right view again at a later instant, "
-          "which only the built-in sample (rose-synth sample) can; dataset " +
-          row.sample.dataset + " at " + row.root.string() + " cannot (" + row.sample.files.left +
-          "): select only the sample's pairs (--dataset, --split, --sequences) or index it in a "
-          "catalog of its own");
+    if (data::street_scene_source(row.root, row.sample)) return;
+  const catalog::CatalogSample* first = samples.empty() ? nullptr : &samples.front();
+  throw core::UsageError(
+      "--weather " + job.spec.weather +
+      " renders the right view again at a later instant, which only the built-in sample "
+      "(rose-synth sample) can" +
+      (first ? "; dataset " + first->sample.dataset + " at " + first->root.string() + " cannot (" +
+                   first->sample.files.left + "), nor can any other selected pair"
+             : std::string("; no pair is selected")) +
+      ": index the sample's pairs (rose-synth sample, rose-synth index) and select them");
 }
 
 // The right view of a built-in sample's pair at a later instant, rendered on demand.
@@ -229,11 +235,11 @@ std::vector<catalog::RenditionRecord> process(
     const catalog::CatalogSample& row = *item.sample;
     try {
       data::StereoFrame frame = catalog::load_indexed_sample(*adapters.at(row.sample.dataset), row);
-      const bool estimated = !options.depth.ground_truth() &&
-                             std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
-                               return other.sample == item.sample &&
-                                      other.job->translator->needs_depth();
-                             });
+      const bool estimated =
+          !options.depth.ground_truth() &&
+          std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
+            return other.sample == item.sample && other.job->translator->needs_depth();
+          });
       if (estimated) {
         // The scene's geometry is the estimate's alone: no ground truth reaches the images.
         frame.disparity = estimated_disparity(row, frame, options, inputs);
@@ -323,11 +329,13 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
   if (options.translator_name) {
     catalog::require_path_component(*options.translator_name, "the translator's name");
     if (!options.overrides.empty())
-      throw core::UsageError("--set and --params are for physics translators; a network "
-                             "translator has no parameters to override");
+      throw core::UsageError(
+          "--set and --params are for physics translators; a network "
+          "translator has no parameters to override");
     if (options.severity != 0)
-      throw core::UsageError("--severity is for physics translators; a network translator has "
-                             "no severities");
+      throw core::UsageError(
+          "--severity is for physics translators; a network translator has "
+          "no severities");
   }
 
   std::vector<WeatherJob> jobs;
@@ -373,19 +381,29 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
   SynthesisReport report;
   std::vector<std::vector<WorkItem>> work;  // pending renditions, grouped by sample
   std::size_t pending = 0;
+  const bool any_later_instant = std::any_of(jobs.begin(), jobs.end(), [](const WeatherJob& job) {
+    return job.translator->needs_later_instant();
+  });
   for (const auto& row : samples) {
     std::vector<WorkItem> items;
+    const bool renders_later =
+        any_later_instant && data::street_scene_source(row.root, row.sample).has_value();
     for (const WeatherJob& job : jobs) {
-      WorkItem item{&row, &job,
+      WorkItem item{&row,
+                    &job,
                     rendition_seed(options.seed, row.sample, job.spec.weather, job.spec.severity),
                     {}};
       if (!in_shard(item, options)) continue;
+      if (job.translator->needs_later_instant() && !renders_later) {
+        ++report.without_later_instant;
+        continue;
+      }
       item.recipe = rendition_recipe_hash(*job.translator, job.spec, item.seed, resolved_output,
                                           item_folder(item), options.format,
                                           options.max_inconsistency, options.depth);
       const auto known = recorded.find({row.sample.id, job.name.folder});
-      const bool finished = known != recorded.end() &&
-                            catalog::is_current(known->second, row, item.recipe);
+      const bool finished =
+          known != recorded.end() && catalog::is_current(known->second, row, item.recipe);
       if (finished && !options.force) {
         ++report.already_done;
         continue;
@@ -412,9 +430,7 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
   std::vector<std::vector<catalog::RenditionRecord>> outcomes(work.size());
   catalog::run_recording_pipeline(
       catalog, work.size(), catalog::PipelineOptions{options.jobs, options.commit_every},
-      [&](std::size_t index) {
-        outcomes[index] = process(work[index], options, adapters, inputs);
-      },
+      [&](std::size_t index) { outcomes[index] = process(work[index], options, adapters, inputs); },
       [&](std::size_t index) {
         for (std::size_t k = 0; k < outcomes[index].size(); ++k) {
           const catalog::RenditionRecord& record = outcomes[index][k];

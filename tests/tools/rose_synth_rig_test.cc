@@ -150,6 +150,21 @@ TEST_F(RoseSynthRigTest, ADatasetThatCannotRenderALaterInstantIsAUsageError) {
                               (folder_ / "out").string() + " --weather rig-vshift,rig-defocus"))
                 .exit_code,
             0);
+  // With the sample beside it, the run goes on: the delay for the sample's pairs, the KITTI copy
+  // left out of it (and counted), and every other corruption for both.
+  ASSERT_EQ(run_command(synth("index --quiet --db " + db.string() + " --dataset kitti2015 --root " +
+                              sample_.string()))
+                .exit_code,
+            0);
+  const auto mixed =
+      run_command(synth("run --quiet --db " + db.string() + " --out " +
+                        (folder_ / "mixed").string() + " --weather rig-delay,rig-exposure"));
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.err;
+  EXPECT_NE(mixed.err.find("warning: 2 pairs left out of the corruptions that render a later "
+                           "instant"),
+            std::string::npos)
+      << mixed.err;
+  EXPECT_NE(mixed.out.find("synthesised 6 renditions"), std::string::npos) << mixed.out;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The drifted-rig corruptions move the right view by exactly what their units say, grow with
-// severity, and leave the left view and the labels as they were.
+// severity, and leave the left view as it was (the labels are the sample's: no translator has
+// them to change).
 
 #include <gtest/gtest.h>
 
@@ -44,13 +45,11 @@ cv::Point2d light_centroid(const cv::Mat& view) {
   return {m.m10 / m.m00, m.m01 / m.m00};
 }
 
-void expect_left_and_labels_kept(const std::string& weather) {
+void expect_left_view_kept(const std::string& weather) {
   const StereoScene scene = street_pair();
-  const cv::Mat1f disparity = scene.left_disparity.clone();
   const TranslatedPair pair =
       make_physics_translator(weather)->translate(scene, testing::preset_weather(weather), 3);
   EXPECT_EQ(cv::norm(pair.left, scene.left, cv::NORM_INF), 0.0) << weather;
-  EXPECT_EQ(cv::norm(scene.left_disparity, disparity, cv::NORM_INF), 0.0) << weather;
   EXPECT_GT(cv::norm(pair.right, scene.right, cv::NORM_L1), 0.0) << weather;
   EXPECT_FALSE(make_physics_translator(weather)->keeps_stereo_geometry()) << weather;
   // No draw: every seed gives the same bytes.
@@ -113,7 +112,7 @@ TEST(RigAlignmentTranslators, ARotationTurnsAPointAboutTheRightPrincipalPoint) {
   EXPECT_NEAR(still.y, 90.0, 0.02);
 }
 
-TEST(RigAlignmentTranslators, SeveritiesGrowAndTheLeftViewAndLabelsStay) {
+TEST(RigAlignmentTranslators, SeveritiesGrowAndTheLeftViewStays) {
   for (const auto& [weather, key] :
        {std::pair<std::string, std::string>{"rig-vshift", "vertical_shift_px"},
         {"rig-rotation", "rotation_deg"}}) {
@@ -123,7 +122,7 @@ TEST(RigAlignmentTranslators, SeveritiesGrowAndTheLeftViewAndLabelsStay) {
       EXPECT_GT(value, previous) << weather << " " << severity;
       previous = value;
     }
-    expect_left_and_labels_kept(weather);
+    expect_left_view_kept(weather);
   }
 }
 

@@ -116,7 +116,6 @@ TEST(RigCameraTranslators, DefocusSpreadsAPointOverItsCircleOfConfusion) {
 TEST(RigCameraTranslators, SeveritiesGrowAndTheSceneStaysOnItsLabels) {
   const data::StreetSceneFrame frame = street_frame();
   const StereoScene scene = make_stereo_scene(data::to_stereo_frame(frame));
-  const cv::Mat1f disparity = scene.left_disparity.clone();
   for (const auto& [weather, key] :
        {std::pair<std::string, std::string>{"rig-exposure", "exposure_ev"},
         {"rig-white-balance", "white_balance_stops"},
@@ -131,11 +130,10 @@ TEST(RigCameraTranslators, SeveritiesGrowAndTheSceneStaysOnItsLabels) {
       const double change = cv::norm(pair.right, scene.right, cv::NORM_L1);
       EXPECT_GT(change, previous_change) << weather << " " << severity;
       previous_change = change;
-      // ... while the left view and the labels stay, and the scene-attached part is the clear
+      // ... while the left view stays, and the scene-attached part is the clear
       // pair: the score says the scene is where the labels put it, the pair score shows the
       // mismatch.
       EXPECT_EQ(cv::norm(pair.left, scene.left, cv::NORM_INF), 0.0) << weather;
-      EXPECT_EQ(cv::norm(scene.left_disparity, disparity, cv::NORM_INF), 0.0) << weather;
       const ConsistencyScore score = score_consistency(scene, frame.disparity, pair);
       EXPECT_NEAR(score.score, 1.0, 1e-6) << weather << " " << severity;
       if (weather == "rig-defocus" && severity == 5) {

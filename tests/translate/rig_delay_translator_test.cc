@@ -105,10 +105,9 @@ TEST(RigDelayTranslator, TheRightViewMovesAsTheCarDrivesInTheDelay) {
         << wrong << " x the distance driven";
 }
 
-TEST(RigDelayTranslator, ALongerDelayMovesTheViewFurtherAndTheLabelsStay) {
+TEST(RigDelayTranslator, ALongerDelayMovesTheViewFurtherAndTheLeftViewStays) {
   const data::StreetSceneOptions options = small_scene();
   const StereoScene scene = scene_with_later_instants(options, 0);
-  const cv::Mat1f disparity = scene.left_disparity.clone();
   const auto translator = make_physics_translator("rig-delay");
   EXPECT_TRUE(translator->needs_later_instant());
   EXPECT_FALSE(translator->keeps_stereo_geometry());
@@ -122,7 +121,6 @@ TEST(RigDelayTranslator, ALongerDelayMovesTheViewFurtherAndTheLabelsStay) {
     EXPECT_GT(change, previous_change) << severity;
     previous_change = change;
     EXPECT_EQ(cv::norm(pair.left, scene.left, cv::NORM_INF), 0.0);
-    EXPECT_EQ(cv::norm(scene.left_disparity, disparity, cv::NORM_INF), 0.0);
   }
 }
 

@@ -208,11 +208,16 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                          {"done", report.done},
                          {"rejected", report.rejected},
                          {"failed", report.failed},
-                         {"already_done", report.already_done}}};
+                         {"already_done", report.already_done},
+                         {"without_later_instant", report.without_later_instant}}};
     });
     std::cout << "synthesised " << report.done << " renditions, " << report.rejected
               << " rejected, " << report.failed << " failed, " << report.already_done
               << " already done, in " << options->out << '\n';
+    if (report.without_later_instant > 0)
+      std::cerr << "warning: " << report.without_later_instant
+                << " pairs left out of the corruptions that render a later instant (rig-delay): "
+                   "only the built-in sample can render one\n";
     context.exit_code = report.failed ? kExitPartialFailure : kExitOk;
   });
 }

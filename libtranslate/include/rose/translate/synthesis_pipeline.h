@@ -82,6 +82,8 @@ struct SynthesisReport {
   std::size_t done = 0;
   std::size_t rejected = 0;
   std::size_t failed = 0;
+  // Pairs left out of a job that renders a later instant (rig-delay): not the built-in sample.
+  std::size_t without_later_instant = 0;
   std::vector<SynthesisFailure> failures;
 };
 
