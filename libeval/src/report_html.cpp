@@ -157,9 +157,9 @@ void charts_html(std::ostringstream& out, const ReportModel& model) {
 // run against the physical value each severity stands for, one y axis per metric.
 void robustness_html(std::ostringstream& out, const ReportModel& model) {
   if (model.robustness.empty()) return;
-  out << "<h2>Robustness curves</h2><p>Each metric against the severity of each weather and rig "
-         "corruption scored, in the physical unit of its preset (a severity's label under its "
-         "point).</p><div class=\"charts\">";
+  out << "<h2>Robustness curves</h2><p>Each metric of each weather and rig corruption scored at "
+         "several severities, against the physical value of each severity in the unit of its "
+         "preset (the value its renditions were made with).</p><div class=\"charts\">";
   static const std::pair<const char*, const char*> kCurveMetrics[] = {
       {"epe", "EPE (px)"}, {"bad3", "Bad 3.0 (%)"}, {"d1", "D1 (%)"}};
   for (const auto& [metric, y_label] : kCurveMetrics) {
