@@ -90,13 +90,14 @@ std::string weights_hash(const StateDict& weights) {
   return core::hash_to_hex(core::hash_bytes(digest));
 }
 
-void save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
+std::string save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
+  const std::string hash = weights_hash(checkpoint.weights);
   const nlohmann::json content = {{"format", kFormat},
                                   {"version", kFormatVersion},
                                   {"network", checkpoint.network},
                                   {"config", checkpoint.config},
                                   {"training", checkpoint.training},
-                                  {"weights_hash", weights_hash(checkpoint.weights)}};
+                                  {"weights_hash", hash}};
   std::vector<torch::Tensor> held;  // contiguous CPU copies, alive until written
   std::vector<data::TensorToWrite> tensors;
   for (const auto& [group, dict] : {std::pair{kWeights, &checkpoint.weights},
@@ -113,6 +114,7 @@ void save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
     }
   }
   data::write_tensor_container(path, content, tensors);
+  return hash;
 }
 
 bool is_toolkit_checkpoint(const fs::path& path) { return data::is_tensor_container(path); }

@@ -365,7 +365,7 @@ struct Trainer::State {
     if (loss_scale) checkpoint.training["loss_scale"] = loss_scale->to_json();
     const fs::path file = step_checkpoint(out_dir, step);
     fs::create_directories(file.parent_path());
-    model::save_checkpoint(file, checkpoint);
+    const std::string weights = model::save_checkpoint(file, checkpoint);
     // last.ckpt: a hard link to the newest, swapped in by rename so that it is never half there.
     const fs::path last = out_dir / "last.ckpt";
     const fs::path temporary = out_dir / ".last.ckpt.tmp";
@@ -382,7 +382,7 @@ struct Trainer::State {
       throw core::FileError(last, "cannot make it the newest checkpoint " + file.string() + ": " +
                                       ec.message());
     }
-    return model::weights_hash(checkpoint.weights);
+    return weights;
   }
 };
 

@@ -3,6 +3,7 @@
 // scored by rose-bench on the built-in sample.
 
 #include <gtest/gtest.h>
+#include <torch/cuda.h>
 
 #include "predictor_test_support.h"
 #include "rose/data/disparity_io.h"
@@ -68,6 +69,16 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
   EXPECT_EQ(predictor->version().find("pad:"), std::string::npos);
   EXPECT_THROW(eval::make_predictor("rose:" + file.string(), {{{"pad", "48"}}, std::nullopt, "cpu"}),
                core::UsageError);
+  // A CUDA request where the build or the machine has none names which.
+  if (!torch::cuda::is_available()) {
+    try {
+      eval::make_predictor("rose:" + file.string(), {{}, std::nullopt, "cuda"});
+      ADD_FAILURE() << "a CUDA request ran on the CPU";
+    } catch (const core::UsageError& error) {
+      EXPECT_NE(std::string(error.what()).find("rose: device cuda: this"), std::string::npos)
+          << error.what();
+    }
+  }
 }
 
 TEST(RosePredictor, PredictCommandWritesTheMapAndItsPicture) {

@@ -28,8 +28,9 @@ struct Checkpoint {
 std::string weights_hash(const StateDict& weights);
 
 // Throws FileError naming `path` when it cannot be written (a full disk included); the old file
-// stays until the new one is complete, and no temporary is left behind.
-void save_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+// stays until the new one is complete, and no temporary is left behind. Returns the weights'
+// hash it recorded (weights_hash()).
+std::string save_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 
 // Throws FileError naming `path` when it is not a toolkit checkpoint, is cut short or damaged, or
 // its weights do not match their recorded hash.
