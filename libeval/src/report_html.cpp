@@ -107,23 +107,32 @@ void metrics_html(std::ostringstream& out, const ReportModel& model) {
   out << "</tbody></table>";
 }
 
+// One series per run: `metric` of each of `labels` (none where the run scored no pair of it).
+std::vector<ChartSeries> metric_series(const ReportModel& model,
+                                       const std::vector<std::string>& labels,
+                                       const std::string& metric) {
+  std::vector<ChartSeries> series;
+  for (const RunResults& run : model.runs) {
+    ChartSeries one{run.benchmark.name, {}};
+    for (const std::string& label : labels) {
+      const auto split = run.splits.find(label);
+      if (split == run.splits.end() || split->second.images.empty())
+        one.values.push_back(std::nullopt);
+      else
+        one.values.push_back(split->second.metrics(model.aggregation).value(metric));
+    }
+    series.push_back(std::move(one));
+  }
+  return series;
+}
+
 void charts_html(std::ostringstream& out, const ReportModel& model) {
   std::vector<std::string> groups;
   for (const SuiteColumn& column : model.columns) groups.push_back(column.title);
   const auto per_split = [&](const std::string& metric) {
-    std::vector<ChartSeries> series;
-    for (const RunResults& run : model.runs) {
-      ChartSeries one{run.benchmark.name, {}};
-      for (const SuiteColumn& column : model.columns) {
-        const auto split = run.splits.find(column.label);
-        if (split == run.splits.end() || split->second.images.empty())
-          one.values.push_back(std::nullopt);
-        else
-          one.values.push_back(split->second.metrics(model.aggregation).value(metric));
-      }
-      series.push_back(std::move(one));
-    }
-    return series;
+    std::vector<std::string> labels;
+    for (const SuiteColumn& column : model.columns) labels.push_back(column.label);
+    return metric_series(model, labels, metric);
   };
   out << "<h2>Per split</h2><div class=\"charts\">"
       << grouped_bar_chart("EPE per split", "EPE (px)", groups, per_split("epe"))
@@ -166,18 +175,9 @@ void robustness_html(std::ostringstream& out, const ReportModel& model) {
     std::vector<std::pair<const RobustnessFamily*, std::vector<ChartSeries>>> charts;
     double largest = 0.0;
     for (const RobustnessFamily& family : model.robustness) {
-      std::vector<ChartSeries> series;
-      for (const RunResults& run : model.runs) {
-        ChartSeries one{run.benchmark.name, {}};
-        for (const RobustnessPoint& point : family.points) {
-          const auto split = run.splits.find(point.label);
-          if (split == run.splits.end() || split->second.images.empty())
-            one.values.push_back(std::nullopt);
-          else
-            one.values.push_back(split->second.metrics(model.aggregation).value(metric));
-        }
-        series.push_back(std::move(one));
-      }
+      std::vector<std::string> labels;
+      for (const RobustnessPoint& point : family.points) labels.push_back(point.label);
+      std::vector<ChartSeries> series = metric_series(model, labels, metric);
       largest = std::max(largest, largest_value(series));
       charts.emplace_back(&family, std::move(series));
     }

@@ -29,11 +29,11 @@ void add_run_command(CLI::App& app, ToolContext& context) {
   CLI::App* command = app.add_subcommand(
       "run",
       "Score a predictor on the catalog's pairs with ground truth, per split label: each "
-      "sample's own weather ('clear', 'foggy', 'rainy', 'night', ...) and its renditions "
-      "('syn-night', 'syn-fog', ...). Counts per pair are recorded under --name; rerunning the "
-      "same command resumes. Pairs that fail are recorded and listed; the exit code is then 3. "
-      "With --shard i/N, each process scores its share on a copy of the catalog; 'rose-bench "
-      "merge' folds the copies together.");
+      "sample's own weather ('clear', 'foggy', 'rainy', 'night', ...) and its renditions of "
+      "weathers and rig corruptions ('syn-night', 'syn-fog', 'rig-vshift', ...). Counts per pair "
+      "are recorded under --name; rerunning the same command resumes. Pairs that fail are "
+      "recorded and listed; the exit code is then 3. With --shard i/N, each process scores its "
+      "share on a copy of the catalog; 'rose-bench merge' folds the copies together.");
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
   command->add_option("--name", options->name, "Name of this benchmark run")->required();
