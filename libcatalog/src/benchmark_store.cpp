@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <tuple>
 
 #include "rose/catalog/rendition_store.h"
@@ -95,8 +96,8 @@ std::optional<BenchmarkRecord> BenchmarkStore::find(const std::string& name) con
 }
 
 std::vector<BenchmarkRecord> BenchmarkStore::all() const {
-  SQLite::Statement query(catalog_.database(),
-                          std::string("SELECT ") + kBenchmarkColumns + " FROM benchmarks ORDER BY id");
+  SQLite::Statement query(catalog_.database(), std::string("SELECT ") + kBenchmarkColumns +
+                                                   " FROM benchmarks ORDER BY id");
   std::vector<BenchmarkRecord> records;
   while (query.executeStep()) records.push_back(read_benchmark(query));
   return records;
@@ -232,7 +233,8 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
     const auto found = by_id.find(counts_query.getColumn(0).getInt64());
     const std::optional<Region> region = region_from_name(counts_query.getColumn(1).getString());
     if (found == by_id.end() || !region) continue;
-    const Scope scope = counts_query.getColumn(2).getString() == "est" ? Scope::kEst : Scope::kFilled;
+    const Scope scope =
+        counts_query.getColumn(2).getString() == "est" ? Scope::kEst : Scope::kFilled;
     ErrorCounts counts;
     counts.valid = counts_query.getColumn(3).getInt64();
     counts.abs_error_sum = counts_query.getColumn(4).getDouble();
@@ -370,12 +372,20 @@ SampleName sample_name(const CatalogSample& row) {
   return {row.sample.dataset, row.root.string(), row.sample.files.left};
 }
 
+// A rendition of the catalog merged into, as a shard's item must match it: the item's input hash
+// is the left image's hash it was scored on (eval's new_item), so a rendition regenerated into
+// the same folder since the shard ran no longer takes the shard's scores.
+struct TargetRendition {
+  std::int64_t id = 0;
+  std::string left_hash;
+};
+
 // What a merge needs of the catalog it merges into: its samples and renditions by the names every
 // catalog gives them, and where each rendition comes in the order a run scores pairs in.
 struct MergeTarget {
   std::vector<CatalogSample> rows;
   std::map<SampleName, const CatalogSample*> samples;
-  std::map<RenditionKey, std::int64_t> renditions;
+  std::map<RenditionKey, TargetRendition> renditions;
   std::map<std::int64_t, std::size_t> rendition_position;  // in RenditionStore::all()
 };
 
@@ -385,7 +395,8 @@ MergeTarget read_merge_target(Catalog& catalog) {
   for (const CatalogSample& row : target.rows) target.samples[sample_name(row)] = &row;
   const std::vector<RenditionRecord> renditions = RenditionStore(catalog).all();
   for (std::size_t i = 0; i < renditions.size(); ++i) {
-    target.renditions[{renditions[i].sample_id, renditions[i].folder}] = renditions[i].id;
+    target.renditions[{renditions[i].sample_id, renditions[i].folder}] = {renditions[i].id,
+                                                                          renditions[i].left_hash};
     target.rendition_position[renditions[i].id] = i;
   }
   return target;
@@ -412,11 +423,23 @@ struct ShardBenchmark {
 
 struct ShardContents {
   std::filesystem::path path;
-  std::vector<ShardBenchmark> benchmarks;
+  std::vector<ShardBenchmark> benchmarks;  // those it ran as a shard
+  // The others: a shard's copy holds every benchmark of the catalog it was copied from, as it was
+  // then, and folding those back would undo what the catalog did with them since (a --force
+  // rerun's cleared items).
+  std::vector<std::string> not_sharded;
   std::size_t unmatched = 0;
 };
 
-// Opens (and so migrates) a shard and reads every benchmark it holds, mapped onto the target.
+// Whether a shard catalog's benchmark is one it ran as a shard: eval::benchmark_options_json
+// records the share as "shard".
+bool ran_as_shard(const BenchmarkRecord& record) {
+  const nlohmann::json options = nlohmann::json::parse(record.options_json, nullptr, false);
+  return options.is_object() && options.contains("shard");
+}
+
+// Opens (and so migrates) a shard and reads the benchmarks it ran as a shard, mapped onto the
+// target.
 ShardContents read_shard(const std::filesystem::path& path, const Catalog& into,
                          const MergeTarget& target) {
   Catalog::require_existing(path);
@@ -440,16 +463,20 @@ ShardContents read_shard(const std::filesystem::path& path, const Catalog& into,
     if (found != target.samples.end() && found->second->fingerprint == row.fingerprint)
       samples[row.sample.id] = {found->second, row.revision};
   }
-  std::map<std::int64_t, std::int64_t> renditions;
+  std::map<std::int64_t, const TargetRendition*> renditions;  // by the shard's rendition id
   for (const RenditionRecord& record : RenditionStore(shard).all()) {
     const auto sample = samples.find(record.sample_id);
     if (sample == samples.end()) continue;
     const auto found = target.renditions.find({sample->second.target->sample.id, record.folder});
-    if (found != target.renditions.end()) renditions[record.id] = found->second;
+    if (found != target.renditions.end()) renditions[record.id] = &found->second;
   }
 
   BenchmarkStore store(shard);
   for (const BenchmarkRecord& record : store.all()) {
+    if (!ran_as_shard(record)) {
+      contents.not_sharded.push_back(record.name);
+      continue;
+    }
     ShardBenchmark benchmark;
     benchmark.record = record;
     std::map<std::int64_t, BenchmarkItemKey> target_keys;  // by the shard's item id
@@ -457,13 +484,15 @@ ShardContents read_shard(const std::filesystem::path& path, const Catalog& into,
       BenchmarkItem& item = entry.second;
       const auto sample = samples.find(item.sample_id);
       const auto rendition = renditions.find(item.rendition_id);
+      const bool of_rendition = item.rendition_id != 0;
       if (sample == samples.end() || item.sample_revision != sample->second.shard_revision ||
-          (item.rendition_id != 0 && rendition == renditions.end())) {
+          (of_rendition &&
+           (rendition == renditions.end() || item.input_hash != rendition->second->left_hash))) {
         ++contents.unmatched;
         continue;
       }
       const BenchmarkItemKey target_key{sample->second.target->sample.id,
-                                        item.rendition_id ? rendition->second : 0};
+                                        of_rendition ? rendition->second->id : 0};
       target_keys[item.id] = target_key;
       item.id = 0;
       item.sample_id = target_key.first;
@@ -493,27 +522,75 @@ std::string options_without_shard(const std::string& options_json) {
   return options.dump();
 }
 
+// The recorded options (eval::benchmark_options_json) that shards of one run may differ in: which
+// share each scored, and with how many workers (each task of an array may be given other cores).
+// Any other (selection, suite, --allow-seen, ...) makes their items different benchmarks'.
+constexpr const char* kOptionsShardsMayDifferIn[] = {"shard", "jobs"};
+
+nlohmann::json options_shards_share(const std::string& options_json) {
+  nlohmann::json options = nlohmann::json::parse(options_json, nullptr, false);
+  if (!options.is_object()) return nlohmann::json::object({{"(unparsable options)", options_json}});
+  for (const char* key : kOptionsShardsMayDifferIn) options.erase(key);
+  return options;
+}
+
+// The first option two shards' records of one benchmark differ in, "" when none.
+std::string shard_options_difference(const BenchmarkRecord& record, const BenchmarkRecord& other) {
+  const nlohmann::json mine = options_shards_share(record.options_json);
+  const nlohmann::json theirs = options_shards_share(other.options_json);
+  nlohmann::json keys = mine;
+  keys.update(theirs);  // every key either has
+  for (const auto& entry : keys.items()) {
+    const std::string& key = entry.key();
+    const nlohmann::json& value = mine.contains(key) ? mine.at(key) : nlohmann::json();
+    const nlohmann::json& other_value = theirs.contains(key) ? theirs.at(key) : nlohmann::json();
+    if (value != other_value) return key;
+  }
+  return "";
+}
+
+std::string option_text(const BenchmarkRecord& record, const std::string& key) {
+  const nlohmann::json options = options_shards_share(record.options_json);
+  return options.contains(key) ? options.at(key).dump() : "(none)";
+}
+
 // Shards of one benchmark must have scored with what the catalog's (or the first shard's that
-// has it) was made with, or their items would not be one benchmark's.
+// has it) was made with, or their items would not be one benchmark's; and with what the first
+// shard of it selected and recorded, or they would not be shares of one run. (The catalog's own
+// options may be another run's, as a resumed run's may: they are not compared.)
 void check_mergeable(const Catalog& into, const std::vector<BenchmarkRecord>& existing,
                      const std::vector<ShardContents>& shards) {
+  const auto refuse = [](const ShardContents& shard, const std::string& name,
+                         const std::string& here, const std::string& where,
+                         const std::string& there) {
+    throw core::MismatchError(shard.path, "benchmark '" + name + "' was run here with " + here +
+                                              ", but in " + where + " with " + there +
+                                              "; merge only shards of one run (same predictor, "
+                                              "weights, scoring options and selection), or rerun "
+                                              "this one under another --name");
+  };
   std::map<std::string, std::pair<const BenchmarkRecord*, std::string>> first;  // by name
+  std::map<std::string, std::pair<const BenchmarkRecord*, std::string>> first_shard;
   for (const BenchmarkRecord& record : existing)
     first[record.name] = {&record, "the catalog " + into.path().string()};
   for (const ShardContents& shard : shards)
     for (const ShardBenchmark& benchmark : shard.benchmarks) {
-      const auto [found, added] = first.emplace(
-          benchmark.record.name, std::pair{&benchmark.record, "the shard " + shard.path.string()});
-      if (added) continue;
-      const BenchmarkRecord& earlier = *found->second.first;
-      const std::string difference = benchmark_difference(benchmark.record, earlier);
-      if (difference.empty()) continue;
-      throw core::MismatchError(
-          shard.path, "benchmark '" + benchmark.record.name + "' was run here with " + difference +
-                          ", but in " + found->second.second + " with " +
-                          benchmark_difference(earlier, benchmark.record) +
-                          "; merge only shards of one run (same predictor, weights and scoring "
-                          "options), or rerun this one under another --name");
+      const BenchmarkRecord& record = benchmark.record;
+      const std::pair here{&record, "the shard " + shard.path.string()};
+      if (const auto [found, added] = first.emplace(record.name, here); !added) {
+        const BenchmarkRecord& earlier = *found->second.first;
+        const std::string difference = benchmark_difference(record, earlier);
+        if (!difference.empty())
+          refuse(shard, record.name, difference, found->second.second,
+                 benchmark_difference(earlier, record));
+      }
+      if (const auto [found, added] = first_shard.emplace(record.name, here); !added) {
+        const BenchmarkRecord& earlier = *found->second.first;
+        const std::string key = shard_options_difference(record, earlier);
+        if (!key.empty())
+          refuse(shard, record.name, "option " + key + " " + option_text(record, key),
+                 found->second.second, option_text(earlier, key));
+      }
     }
 }
 
@@ -546,6 +623,11 @@ BenchmarkMergeSummary BenchmarkStore::merge_shards(
       runs.emplace_back(s, &benchmark);
     }
   summary.benchmarks = names.size();
+  std::set<std::string> not_sharded;
+  for (const ShardContents& shard : shards)
+    for (const std::string& name : shard.not_sharded)
+      if (!by_name.count(name)) not_sharded.insert(name);
+  summary.skipped_benchmarks = not_sharded.size();
 
   catalog_.write_transaction([&] {
     for (const std::string& name : names) {
@@ -577,7 +659,10 @@ BenchmarkMergeSummary BenchmarkStore::merge_shards(
               (item.status == found->second.status ? item.created_at > found->second.created_at
                                                    : item.status == ItemStatus::kDone);
           if (!replaces) {
-            ++summary.kept;
+            // Only a failure scored after the done item is news: an earlier one is what a copy
+            // started with, left there because another shard had the pair.
+            if (item.status == ItemStatus::kFailed && item.created_at > found->second.created_at)
+              ++summary.failures_not_merged;
             continue;
           }
           item.benchmark_id = benchmark_id;

@@ -4,16 +4,16 @@
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "process_memory.h"
-#include "rose/data/dataset_registry.h"
+#include "rose/catalog/benchmark_store.h"
+#include "rose/catalog/recording_pipeline.h"
 #include "rose/core/error.h"
 #include "rose/core/progress.h"
-#include "rose/catalog/recording_pipeline.h"
+#include "rose/data/dataset_registry.h"
 #include "rose/data/sample_inspection.h"
-#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/metrics.h"
 
 namespace rose::eval {
@@ -21,7 +21,7 @@ namespace rose::eval {
 namespace {
 
 catalog::BenchmarkItem new_item(const BenchmarkInput& input, std::int64_t benchmark_id,
-                       std::int64_t run_id) {
+                                std::int64_t run_id) {
   catalog::BenchmarkItem item;
   item.benchmark_id = benchmark_id;
   item.sample_id = input.sample->sample.id;
@@ -42,7 +42,8 @@ bool is_finished(const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkIte
 }
 
 // What must match for a rerun under the same name to add to the same benchmark.
-void check_compatible(const catalog::BenchmarkRecord& existing, const catalog::BenchmarkRecord& wanted) {
+void check_compatible(const catalog::BenchmarkRecord& existing,
+                      const catalog::BenchmarkRecord& wanted) {
   const std::string difference = catalog::benchmark_difference(existing, wanted);
   if (!difference.empty())
     throw core::UsageError("benchmark '" + existing.name + "' was made with " + difference +
@@ -51,15 +52,23 @@ void check_compatible(const catalog::BenchmarkRecord& existing, const catalog::B
 
 // The best and worst prediction of each split by EPE, across runs of the same benchmark: what is
 // kept in the catalog at the start, updated as items are recorded.
+//
+// A shard starts only from what is kept of its own share (`share`, when given): each shard then
+// keeps the best and worst of its share and merge_shards picks across shards. Starting from a
+// pair of another share would hide the shard's own best behind it, and lose it for good if that
+// pair's own shard rescored it worse.
 class PanelKeeper {
  public:
-  PanelKeeper(catalog::BenchmarkStore& store, std::int64_t benchmark_id, Scope primary)
+  PanelKeeper(catalog::BenchmarkStore& store, std::int64_t benchmark_id, Scope primary,
+              const std::set<catalog::BenchmarkItemKey>* share)
       : store_(store), benchmark_id_(benchmark_id), primary_(primary) {
     for (const catalog::KeptPrediction& kept : store.kept_predictions(benchmark_id, false))
-      kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
+      if (!share || share->count({kept.sample_id, kept.rendition_id}))
+        kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
   }
 
-  void consider(std::int64_t item_id, const catalog::BenchmarkItem& item, const cv::Mat1f& prediction) {
+  void consider(std::int64_t item_id, const catalog::BenchmarkItem& item,
+                const cv::Mat1f& prediction) {
     const std::optional<ErrorCounts>& counts = item.score.at(primary_, Region::kAll);
     if (item.status != catalog::ItemStatus::kDone || !counts || counts->valid == 0) {
       forget(item_id);
@@ -68,9 +77,9 @@ class PanelKeeper {
     const double epe = metrics_of(*counts).epe;
     for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
       const auto found = kept_.find({item.split_label, rank});
-      const bool better =
-          found == kept_.end() || found->second.first == item_id ||
-          (rank == catalog::PanelRank::kBest ? epe < found->second.second : epe > found->second.second);
+      const bool better = found == kept_.end() || found->second.first == item_id ||
+                          (rank == catalog::PanelRank::kBest ? epe < found->second.second
+                                                             : epe > found->second.second);
       if (!better) continue;
       store_.keep_prediction(benchmark_id_, {item.split_label, rank, item_id, item.sample_id,
                                              item.rendition_id, epe, prediction});
@@ -152,11 +161,12 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
                                                    : nlohmann::json();
   json["interpolate"] = options.scoring.interpolate;
   json["predictor_parameters"] = nlohmann::json::parse(options.predictor_parameters_json);
-  json["dataset"] = options.selection.dataset ? nlohmann::json(*options.selection.dataset)
-                                              : nlohmann::json();
+  json["dataset"] =
+      options.selection.dataset ? nlohmann::json(*options.selection.dataset) : nlohmann::json();
   json["splits"] = options.selection.splits;
   json["labels"] = options.selection.labels;
-  if (!options.selection.label_splits.empty()) json["label_splits"] = options.selection.label_splits;
+  if (!options.selection.label_splits.empty())
+    json["label_splits"] = options.selection.label_splits;
   json["jobs"] = options.jobs;
   if (options.allow_seen) json["allow_seen"] = true;
   if (options.shard.count > 1) json["shard"] = options.shard.text();
@@ -165,8 +175,10 @@ std::string benchmark_options_json(const BenchmarkOptions& options) {
     for (const SuiteColumn& column : options.suite->columns)
       columns.push_back(
           {{"label", column.label}, {"title", column.title}, {"splits", column.splits}});
-    json["suite"] = {{"name", options.suite->name}, {"splits", options.suite->splits},
-                     {"columns", columns}, {"resolution", options.suite->resolution}};
+    json["suite"] = {{"name", options.suite->name},
+                     {"splits", options.suite->splits},
+                     {"columns", columns},
+                     {"resolution", options.suite->resolution}};
   }
   return json.dump();
 }
@@ -207,22 +219,27 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
                            "labels there are: " + (available.empty() ? "(none)" : available));
   }
   if (selected.inputs.empty())
-    throw core::UsageError("nothing to score: the selection has no pair with ground truth (see "
-                           "rose-synth list / status)");
+    throw core::UsageError(
+        "nothing to score: the selection has no pair with ground truth (see "
+        "rose-synth list / status)");
 
   BenchmarkReport report;
   report.missing_labels = unknown;
   std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem> recorded;
   catalog.write_transaction([&] {
     report.benchmark_id = store.save(wanted);
-    if (options.force) store.clear_items(report.benchmark_id);  // no old predictor's items remain
-    else recorded = store.items(report.benchmark_id);
+    if (options.force)
+      store.clear_items(report.benchmark_id);  // no old predictor's items remain
+    else
+      recorded = store.items(report.benchmark_id);
   });
 
   report.without_ground_truth = selected.without_ground_truth;
   std::vector<const BenchmarkInput*> work;
+  std::set<catalog::BenchmarkItemKey> share;  // the shard's pairs, done or not
   for (const BenchmarkInput& input : selected.inputs) {
     if (!options.shard.takes(input.identity())) continue;
+    share.insert({input.sample->sample.id, input.rendition_id()});
     if (is_finished(recorded, new_item(input, report.benchmark_id, options.run_id))) {
       ++report.already_done;
       continue;
@@ -244,14 +261,16 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   std::vector<catalog::BenchmarkItem> outcomes(work.size());
   std::vector<cv::Mat1f> predictions(work.size());  // from scoring to recording, then released
   PanelKeeper panels(store, report.benchmark_id,
-                     options.scoring.interpolate ? Scope::kFilled : Scope::kEst);
+                     options.scoring.interpolate ? Scope::kFilled : Scope::kEst,
+                     options.shard.count > 1 ? &share : nullptr);
   const auto score_one = [&](std::size_t index) {
     const BenchmarkInput& input = *work[index];
-    catalog::BenchmarkItem& item = outcomes[index] = new_item(input, report.benchmark_id, options.run_id);
+    catalog::BenchmarkItem& item = outcomes[index] =
+        new_item(input, report.benchmark_id, options.run_id);
     std::string source = input.left_image().string();
     try {
-      const LoadedPair pair = load_benchmark_pair(
-          input, *adapters.at(input.sample->sample.dataset), predictor.needs_images());
+      const LoadedPair pair = load_benchmark_pair(input, *adapters.at(input.sample->sample.dataset),
+                                                  predictor.needs_images());
       Prediction prediction;
       {
         std::unique_lock<std::mutex> lock(predictor_mutex, std::defer_lock);
@@ -290,12 +309,11 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
     progress.advance();
   };
   catalog::run_recording_pipeline(catalog, work.size(),
-                               catalog::PipelineOptions{options.jobs, options.commit_every}, score_one,
-                               record_one);
+                                  catalog::PipelineOptions{options.jobs, options.commit_every},
+                                  score_one, record_one);
   progress.finish();
 
-  report.peak_memory_bytes =
-      predictor.peak_device_memory().value_or(peak_resident_memory_bytes());
+  report.peak_memory_bytes = predictor.peak_device_memory().value_or(peak_resident_memory_bytes());
   if (!work.empty()) store.set_peak_memory(report.benchmark_id, report.peak_memory_bytes);
   return report;
 }

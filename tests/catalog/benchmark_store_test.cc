@@ -11,6 +11,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "rose/catalog/rendition_store.h"
 #include "rose/core/error.h"
 #include "test_support.h"
 
@@ -32,6 +33,13 @@ class BenchmarkStoreTest : public ::testing::Test {
     record.predictor = "sgbm";
     record.predictor_id = "sgbm";
     record.predictor_version = "1";
+    return record;
+  }
+
+  // The record rose-bench run --shard makes: the share is in its options.
+  static BenchmarkRecord shard_record(const std::string& name, const std::string& share) {
+    BenchmarkRecord record = sgbm_record(name);
+    record.options_json = nlohmann::json({{"jobs", 1}, {"shard", share}}).dump();
     return record;
   }
 
@@ -170,9 +178,7 @@ TEST_F(BenchmarkStoreTest, MergeFoldsItemsCountsPanelsAndPeakMemoryOfShards) {
   const auto run_share = [&](Catalog& shard, std::int64_t sample, double abs_error_sum,
                              std::int64_t peak, const std::string& share) {
     BenchmarkStore store(shard);
-    BenchmarkRecord record = sgbm_record("b");
-    record.options_json = R"({"jobs": 1, "shard": ")" + share + R"("})";
-    const std::int64_t benchmark = store.save(record);
+    const std::int64_t benchmark = store.save(shard_record("b", share));
     score_alone(store, benchmark, done_item(benchmark, sample, abs_error_sum),
                 abs_error_sum / 100.0);
     store.set_peak_memory(benchmark, peak);
@@ -184,8 +190,9 @@ TEST_F(BenchmarkStoreTest, MergeFoldsItemsCountsPanelsAndPeakMemoryOfShards) {
   const BenchmarkMergeSummary summary = store.merge_shards({first->path(), second->path()});
   EXPECT_EQ(summary.benchmarks, 1u);
   EXPECT_EQ(summary.items, 2u);
-  EXPECT_EQ(summary.kept, 0u);
+  EXPECT_EQ(summary.failures_not_merged, 0u);
   EXPECT_EQ(summary.unmatched, 0u);
+  EXPECT_EQ(summary.skipped_benchmarks, 0u);
 
   const BenchmarkRecord merged = *store.find("b");
   EXPECT_EQ(merged.predictor_version, "1");
@@ -215,7 +222,7 @@ TEST_F(BenchmarkStoreTest, MergeFoldsItemsCountsPanelsAndPeakMemoryOfShards) {
   // Merging the same shards again changes nothing: their items are no later than the catalog's.
   const BenchmarkMergeSummary again = store.merge_shards({first->path(), second->path()});
   EXPECT_EQ(again.items, 0u);
-  EXPECT_EQ(again.kept, 2u);
+  EXPECT_EQ(again.failures_not_merged, 0u);
   EXPECT_EQ(store.items(merged.id).size(), 2u);
   EXPECT_EQ(store.kept_predictions(merged.id, false).size(), 2u);
 }
@@ -229,7 +236,7 @@ TEST_F(BenchmarkStoreTest, MergeKeepsTheCatalogsPanelUnlessAShardBeatsItAndTiesG
     // The shard rescored the first sample with the catalog's EPE: a tie, which a single run gives
     // to the pair it scores first (the first sample), as best and as worst.
     BenchmarkStore shard_store(*shard);
-    const std::int64_t id = shard_store.find("b")->id;
+    const std::int64_t id = shard_store.save(shard_record("b", "0/1"));
     score_alone(shard_store, id, done_item(id, samples_[0], 200.0), 2.0);
   }
   store.merge_shards({shard->path()});
@@ -240,7 +247,7 @@ TEST_F(BenchmarkStoreTest, MergeKeepsTheCatalogsPanelUnlessAShardBeatsItAndTiesG
   const std::unique_ptr<Catalog> later = shard_copy("later.db");
   {
     BenchmarkStore shard_store(*later);
-    const std::int64_t id = shard_store.find("b")->id;
+    const std::int64_t id = shard_store.save(shard_record("b", "0/1"));
     BenchmarkItem worse = done_item(id, samples_[1], 900.0);
     const std::int64_t item = shard_store.record(worse);
     shard_store.keep_prediction(
@@ -267,7 +274,7 @@ TEST_F(BenchmarkStoreTest, AShardsFailureNeverReplacesADoneItem) {
   {
     // Scored later in the shard: the first sample fails, the second is done.
     BenchmarkStore shard_store(*shard);
-    const std::int64_t id = shard_store.find("b")->id;
+    const std::int64_t id = shard_store.save(shard_record("b", "0/1"));
     BenchmarkItem now_failed = done_item(id, samples_[0], 0.0);
     now_failed.status = ItemStatus::kFailed;
     now_failed.problem = "prediction missing";
@@ -279,7 +286,7 @@ TEST_F(BenchmarkStoreTest, AShardsFailureNeverReplacesADoneItem) {
   }
   const BenchmarkMergeSummary summary = store.merge_shards({shard->path()});
   EXPECT_EQ(summary.items, 1u);
-  EXPECT_EQ(summary.kept, 1u);
+  EXPECT_EQ(summary.failures_not_merged, 1u);
   const auto items = store.items(benchmark, /*with_counts=*/true);
   EXPECT_EQ(items.at({samples_[0], 0}).status, ItemStatus::kDone);
   EXPECT_EQ(items.at({samples_[0], 0}).score.at(Scope::kFilled, Region::kAll)->abs_error_sum,
@@ -296,12 +303,12 @@ TEST_F(BenchmarkStoreTest, AConflictingOrBadShardChangesNothing) {
   const std::unique_ptr<Catalog> other = shard_copy("other.db");
   {
     BenchmarkStore shard_store(*good);
-    const std::int64_t id = shard_store.save(sgbm_record("b"));
+    const std::int64_t id = shard_store.save(shard_record("b", "0/2"));
     score_alone(shard_store, id, done_item(id, samples_[0], 150.0), 1.5);
   }
   {
     BenchmarkStore shard_store(*other);
-    BenchmarkRecord record = sgbm_record("b");
+    BenchmarkRecord record = shard_record("b", "1/2");
     record.scoring.interpolate = false;
     const std::int64_t id = shard_store.save(record);
     shard_store.record(done_item(id, samples_[1], 150.0));
@@ -325,7 +332,7 @@ TEST_F(BenchmarkStoreTest, AConflictingOrBadShardChangesNothing) {
   store.save(here);
   {
     BenchmarkStore shard_store(*good);
-    BenchmarkRecord record = sgbm_record("b");
+    BenchmarkRecord record = shard_record("b", "0/2");
     record.weights_hash = "bbbb";
     shard_store.save(record);
   }
@@ -342,7 +349,9 @@ TEST_F(BenchmarkStoreTest, AConflictingOrBadShardChangesNothing) {
   // A file that is no catalog after a good shard: named, and nothing of the good one is merged.
   {
     BenchmarkStore shard_store(*good);
-    shard_store.save(here);
+    BenchmarkRecord record = shard_record("b", "0/2");
+    record.weights_hash = here.weights_hash;
+    shard_store.save(record);
   }
   const std::filesystem::path text = folder_ / "text.db";
   testing::write_bytes(text, "not a catalog");
@@ -362,6 +371,157 @@ TEST_F(BenchmarkStoreTest, AConflictingOrBadShardChangesNothing) {
   EXPECT_THROW(store.merge_shards({catalog_->path()}), core::UsageError);
   // With the weights agreeing, the good shard merges.
   EXPECT_EQ(store.merge_shards({good->path()}).items, 1u);
+}
+
+TEST_F(BenchmarkStoreTest, MergeLeavesTheBenchmarksTheShardsDidNotRunAsShards) {
+  // The catalog has another benchmark when the copies are made; while the array runs, it is
+  // rerun with --force under another predictor version and keeps one item only.
+  BenchmarkStore store(*catalog_);
+  const std::int64_t other = store.save(sgbm_record("other"));
+  store.record(done_item(other, samples_[0], 100.0));
+  store.record(done_item(other, samples_[1], 100.0));
+  const std::unique_ptr<Catalog> shard = shard_copy("shard.db");
+  BenchmarkRecord rerun = sgbm_record("other");
+  rerun.predictor_version = "2";
+  store.save(rerun);
+  store.clear_items(other);
+  BenchmarkItem rescored = done_item(other, samples_[0], 300.0);
+  rescored.created_at = "2999-01-01T00:00:00.000Z";  // a forced rerun's item is the newest
+  store.record(rescored);
+  {
+    BenchmarkStore shard_store(*shard);
+    const std::int64_t id = shard_store.save(shard_record("b", "0/1"));
+    shard_store.record(done_item(id, samples_[1], 150.0));
+  }
+
+  // No mismatch for the other benchmark, and its cleared item does not come back from the copy.
+  const BenchmarkMergeSummary summary = store.merge_shards({shard->path()});
+  EXPECT_EQ(summary.benchmarks, 1u);
+  EXPECT_EQ(summary.items, 1u);
+  EXPECT_EQ(summary.skipped_benchmarks, 1u);
+  const auto items = store.items(other, /*with_counts=*/true);
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items.at({samples_[0], 0}).score.at(Scope::kFilled, Region::kAll)->abs_error_sum,
+            300.0);
+  EXPECT_EQ(store.find("other")->predictor_version, "2");
+  EXPECT_EQ(store.items(store.find("b")->id).size(), 1u);
+}
+
+TEST_F(BenchmarkStoreTest, MergeLeavesTheScoresOfARenditionMadeAgainSinceTheShardRan) {
+  // A rendition of the first sample, in a folder it keeps when it is made again.
+  RenditionRecord rendition;
+  rendition.sample_id = samples_[0];
+  rendition.weather = "fog";
+  rendition.severity = 1;
+  rendition.translator = "physics:fog";
+  rendition.translator_version = "1";
+  rendition.output_root = (folder_ / "adverse").string();
+  rendition.folder = "fog-1";
+  rendition.split_label = "syn-fog";
+  rendition.left_path = "fog-1/left.png";
+  rendition.right_path = "fog-1/right.png";
+  rendition.left_hash = "aaaa";
+  rendition.right_hash = "bbbb";
+  RenditionStore(*catalog_).record(rendition);
+  const std::int64_t rendition_id = RenditionStore(*catalog_).all().at(0).id;
+  const std::unique_ptr<Catalog> shard = shard_copy("shard.db");
+  {
+    BenchmarkStore shard_store(*shard);
+    const std::int64_t id = shard_store.save(shard_record("b", "0/1"));
+    for (const std::int64_t sample : samples_) shard_store.record(done_item(id, sample, 150.0));
+    BenchmarkItem of_rendition = done_item(id, samples_[0], 250.0);
+    of_rendition.rendition_id = RenditionStore(*shard).all().at(0).id;
+    of_rendition.split_label = rendition.split_label;
+    of_rendition.input_hash = rendition.left_hash;  // what a run records: the image it scored
+    shard_store.record(of_rendition);
+  }
+
+  // Made again into the same folder while the shard ran: another image, not the one scored.
+  rendition.left_hash = "cccc";
+  RenditionStore(*catalog_).record(rendition);
+  BenchmarkStore store(*catalog_);
+  const BenchmarkMergeSummary summary = store.merge_shards({shard->path()});
+  EXPECT_EQ(summary.items, 2u);  // the samples' own pairs
+  EXPECT_EQ(summary.unmatched, 1u);
+  EXPECT_FALSE(store.items(store.find("b")->id).count({samples_[0], rendition_id}));
+
+  // The rendition as the shard scored it merges.
+  rendition.left_hash = "aaaa";
+  RenditionStore(*catalog_).record(rendition);
+  const BenchmarkMergeSummary again = store.merge_shards({shard->path()});
+  EXPECT_EQ(again.unmatched, 0u);
+  EXPECT_EQ(again.items, 1u);
+  const auto items = store.items(store.find("b")->id);
+  ASSERT_TRUE(items.count({samples_[0], rendition_id}));
+  EXPECT_EQ(items.at({samples_[0], rendition_id}).input_hash, "aaaa");
+}
+
+TEST_F(BenchmarkStoreTest, MergeKeepsEachSharesBestWhenTheCatalogsBestIsRescoredWorse) {
+  // The catalog keeps the first sample as best and worst of its split. Its shard rescores it
+  // worse; the other shard keeps the best of its own share (the second sample), as a shard's
+  // run does when it does not start from the panels of other shares.
+  BenchmarkStore store(*catalog_);
+  const std::int64_t benchmark = store.save(sgbm_record("b"));
+  score_alone(store, benchmark, done_item(benchmark, samples_[0], 100.0), 1.0);
+  const std::unique_ptr<Catalog> first = shard_copy("shard-0.db");
+  const std::unique_ptr<Catalog> second = shard_copy("shard-1.db");
+  const auto rescore = [&](Catalog& shard, const std::string& share, std::int64_t sample,
+                           double epe) {
+    BenchmarkStore shard_store(shard);
+    const std::int64_t id = shard_store.save(shard_record("b", share));
+    BenchmarkItem item = done_item(id, sample, 100.0 * epe);
+    item.created_at = "2999-01-01T00:00:00.000Z";
+    score_alone(shard_store, id, item, epe);
+  };
+  rescore(*first, "0/2", samples_[0], 5.0);
+  rescore(*second, "1/2", samples_[1], 2.0);
+
+  store.merge_shards({first->path(), second->path()});
+  const std::vector<KeptPrediction> kept = store.kept_predictions(benchmark, false);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].rank, PanelRank::kBest);
+  EXPECT_EQ(kept[0].sample_id, samples_[1]);
+  EXPECT_DOUBLE_EQ(kept[0].epe, 2.0);
+  EXPECT_EQ(kept[1].rank, PanelRank::kWorst);
+  EXPECT_EQ(kept[1].sample_id, samples_[0]);
+  EXPECT_DOUBLE_EQ(kept[1].epe, 5.0);
+}
+
+TEST_F(BenchmarkStoreTest, MergeRefusesShardsOfOtherSelectionsOrOptions) {
+  const auto run_share = [&](const std::string& path, const std::string& share,
+                             const nlohmann::json& options) {
+    const std::unique_ptr<Catalog> shard = shard_copy(path);
+    BenchmarkStore shard_store(*shard);
+    BenchmarkRecord record = shard_record("b", share);
+    nlohmann::json recorded = nlohmann::json::parse(record.options_json);
+    recorded.update(options);
+    record.options_json = recorded.dump();
+    const std::int64_t id = shard_store.save(record);
+    shard_store.record(done_item(id, samples_[share == "0/2" ? 0 : 1], 150.0));
+    return shard->path();
+  };
+  const std::filesystem::path fog = run_share("fog.db", "0/2", {{"labels", {"syn-fog"}}});
+  const std::filesystem::path rain = run_share("rain.db", "1/2", {{"labels", {"syn-rain"}}});
+  // Another number of workers is no other run.
+  const std::filesystem::path more_jobs =
+      run_share("jobs.db", "1/2", {{"labels", {"syn-fog"}}, {"jobs", 8}});
+  const std::filesystem::path seen =
+      run_share("seen.db", "1/2", {{"labels", {"syn-fog"}}, {"allow_seen", true}});
+
+  BenchmarkStore store(*catalog_);
+  for (const auto& [shard, option] : {std::pair{rain, "labels"}, std::pair{seen, "allow_seen"}}) {
+    try {
+      store.merge_shards({fog, shard});
+      ADD_FAILURE() << "merged shards of other options: " << option;
+    } catch (const core::MismatchError& error) {
+      EXPECT_EQ(error.path(), shard);
+      const std::string message = error.what();
+      EXPECT_NE(message.find(std::string("option ") + option), std::string::npos) << message;
+      EXPECT_NE(message.find(fog.string()), std::string::npos) << message;
+    }
+    EXPECT_FALSE(store.find("b"));
+  }
+  EXPECT_EQ(store.merge_shards({fog, more_jobs}).items, 2u);
 }
 
 }  // namespace

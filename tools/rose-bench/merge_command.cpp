@@ -16,8 +16,9 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
       "merge",
       "Fold the benchmarks of shard catalogs (runs with --shard i/N, each on its own copy of the "
       "catalog) into one catalog: items and their counts, the predictions the report shows, the "
-      "peak memory. Every shard is checked first; one run with another predictor, weights or "
-      "scoring options under the same name changes nothing and exits 4.");
+      "peak memory; only the benchmarks the shards ran as shards. Every shard is checked first; "
+      "one run with another predictor, weights, scoring options or selection under the same "
+      "name changes nothing and exits 4.");
   command->add_option("--db", options->db, "The catalog to merge into")->required();
   command->add_option("shards", options->shards, "Shard catalogs")->required();
   command->callback([options, &context] {
@@ -28,13 +29,19 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
         catalog::BenchmarkStore(*catalog).merge_shards(shards);
     std::cout << "merged " << summary.items << " items of " << summary.benchmarks
               << " benchmarks from " << shards.size() << " shard catalogs";
-    if (summary.kept)
-      std::cout << ", kept " << summary.kept << " this catalog has as well or better";
+    if (summary.failures_not_merged)
+      std::cout << "; " << summary.failures_not_merged
+                << " failures not merged (this catalog has those pairs done)";
+    if (summary.skipped_benchmarks)
+      std::cout << "; " << summary.skipped_benchmarks
+                << " other benchmarks the copies hold were not run as shards and are left as "
+                   "this catalog has them";
     std::cout << '\n';
     if (summary.unmatched)
       std::cerr << "warning: " << summary.unmatched
                 << " items are of samples or renditions this catalog does not have as the shards "
-                   "scored them (merge the synthesis shards first: rose-synth merge); not merged\n";
+                   "scored them (merge the synthesis shards first: rose-synth merge; a rendition "
+                   "made again since is scored again by a run); not merged\n";
     context.exit_code = kExitOk;
   });
 }

@@ -30,10 +30,10 @@ namespace rose::catalog {
 struct BenchmarkRecord {
   std::int64_t id = 0;
   std::string name;
-  std::string predictor;          // the spec as given: "sgbm", "dir:/path", ...
+  std::string predictor;  // the spec as given: "sgbm", "dir:/path", ...
   std::string predictor_id;
   std::string predictor_version;
-  std::string weights_hash;       // the scored weights' (Predictor::weights_hash), empty: none
+  std::string weights_hash;  // the scored weights' (Predictor::weights_hash), empty: none
   ScoringOptions scoring;
   std::string options_json = "{}";  // the rest of what it was run with: selection, suite, ...
   std::optional<std::int64_t> peak_memory_bytes;
@@ -62,8 +62,8 @@ struct BenchmarkItem {
   std::optional<double> latency_ms;
   std::string problem;
   std::int64_t run_id = 0;
-  std::string created_at;         // when it was scored; record() with it empty: now
-  SampleScore score;              // done items only
+  std::string created_at;  // when it was scored; record() with it empty: now
+  SampleScore score;       // done items only
 };
 
 using BenchmarkItemKey = std::pair<std::int64_t, std::int64_t>;  // sample, rendition
@@ -83,17 +83,20 @@ struct KeptPrediction {
   cv::Mat1f disparity;  // NaN where the predictor gave none
 };
 
-// What merge_shards did.
+// What merge_shards did. A shard's items that are what its copy started with, or no later than
+// what this catalog has, are not written and not counted: every clean merge has them.
 struct BenchmarkMergeSummary {
-  std::size_t benchmarks = 0;  // named benchmarks the shards held
+  std::size_t benchmarks = 0;  // named benchmarks the shards ran as shards
   std::size_t items = 0;       // items written
-  // A shard's item not written: a failure of a pair this catalog has done, or scored no later
-  // than what this catalog has of the pair (such as what the shard's copy started with).
-  std::size_t kept = 0;
+  // A shard's failure not written: scored after the done item this catalog has of the pair.
+  std::size_t failures_not_merged = 0;
   // A shard's item not written: this catalog has no such sample (same dataset, root and left
-  // path, with the same files) or rendition (same folder), or it was scored on files its own
-  // catalog no longer indexes.
+  // path, with the same files) or rendition (same folder, with the left image the item was
+  // scored on), or it was scored on files its own catalog no longer indexes.
   std::size_t unmatched = 0;
+  // Benchmarks the shard catalogs hold that none of them ran as a shard (the copies' of the
+  // catalog's other benchmarks): left out.
+  std::size_t skipped_benchmarks = 0;
 };
 
 class BenchmarkStore {
@@ -125,10 +128,12 @@ class BenchmarkStore {
                                                bool with_disparity = true) const;
 
   // Folds the benchmarks of shard catalogs (rose-bench run --shard i/N, each run on a copy of
-  // this catalog) into this one, by benchmark name. Items map to this catalog's samples by
-  // (dataset adapter, root, left path) and to its renditions by (sample, folder). A failure never
-  // replaces a done item and a done item always replaces a failure; of two alike, the one scored
-  // later stays.
+  // this catalog) into this one, by benchmark name: only those a shard ran as a shard (its
+  // options record "shard"), not the copies of this catalog's other benchmarks it holds too.
+  // Items map to this catalog's samples by (dataset adapter, root, left path, same files) and to
+  // its renditions by (sample, folder, the left image's hash the item was scored on). A failure
+  // never replaces a done item and a done item always replaces a failure; of two alike, the one
+  // scored later stays.
   // The kept predictions of each split are the best and worst by EPE of all the candidates (this
   // catalog's and every shard's), ties going to the pair a single run scores first, so a split
   // keeps what one run over every pair would; the peak memory is the largest. Every shard is
@@ -136,7 +141,8 @@ class BenchmarkStore {
   // transaction, so a bad shard changes nothing. Throws UsageError for this catalog given as a
   // shard, FileError naming a shard that cannot be read, and MismatchError naming a shard whose
   // benchmark of a name was run with another predictor, weights or scoring options than this
-  // catalog's or an earlier shard's.
+  // catalog's or an earlier shard's, or with other recorded options (selection, suite,
+  // allow_seen, ...; all but "shard" and "jobs") than an earlier shard's, naming the option.
   BenchmarkMergeSummary merge_shards(const std::vector<std::filesystem::path>& shard_paths);
 
  private:
