@@ -5,13 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
+#include "rose/catalog/benchmark_store.h"
 #include "rose/catalog/dataset_indexer.h"
+#include "rose/core/error.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
-#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
-#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/eval/run_results.h"
@@ -171,6 +174,43 @@ TEST_F(BenchmarkRunTest, ASuiteColumnTakesOnlyTheSplitsItNames) {
     EXPECT_NE(std::string(error.what()).find("suite.yaml"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("training"), std::string::npos) << error.what();
   }
+}
+
+// A pair's shard follows from what the pair is, not from its row: a catalog that indexed another
+// dataset first (so every id differs) splits the same pairs into the same shares.
+TEST_F(BenchmarkRunTest, ShardsTakeTheSamePairsInCatalogsIndexedApart) {
+  // An odd number of decoy frames: every id moves by 3, so no parity of ids survives.
+  const auto decoy = testing::index_street_scene(folder_ / "decoy", 3);  // folder_/decoy/sample
+  catalog::Catalog shifted(folder_ / "shifted.db");
+  catalog::index_dataset(shifted, *data::make_dataset_adapter("kitti2015"),
+                         folder_ / "decoy" / "sample");
+  catalog::index_dataset(shifted, *data::make_dataset_adapter("kitti2015"), folder_ / "sample");
+  ASSERT_NE(shifted.samples().back().sample.id, catalog_->samples().back().sample.id);
+
+  const std::string spec = "dir:" + perfect_predictions().string();
+  const auto shared_pairs = [&](catalog::Catalog& catalog, int index) {
+    auto predictor = make_predictor(spec);
+    BenchmarkOptions o = options("shard", spec);
+    o.shard = core::Shard{index, 2};
+    o.force = true;
+    const BenchmarkReport report = run_benchmark(catalog, *predictor, o);
+    std::set<std::string> pairs;
+    std::map<std::int64_t, std::string> left_of;
+    for (const auto& row : catalog.samples())
+      if (row.root.string().find("decoy") == std::string::npos)
+        left_of[row.sample.id] = row.sample.files.left;
+    for (const auto& [key, item] : catalog::BenchmarkStore(catalog).items(report.benchmark_id))
+      if (left_of.count(item.sample_id))
+        pairs.insert(left_of[item.sample_id] + " " + item.split_label);
+    return pairs;
+  };
+  std::set<std::string> all;
+  for (int index = 0; index < 2; ++index) {
+    const std::set<std::string> here = shared_pairs(*catalog_, index);
+    EXPECT_EQ(here, shared_pairs(shifted, index)) << "shard " << index;
+    all.insert(here.begin(), here.end());
+  }
+  EXPECT_EQ(all.size(), 3u);  // the two shares are the three pairs
 }
 
 TEST(BenchmarkSuites, ThePaperSuitesScoreTestSplitsOnly) {
