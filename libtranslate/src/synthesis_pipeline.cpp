@@ -69,6 +69,8 @@ struct WorkItem {
   const WeatherJob* job = nullptr;
   std::uint64_t seed = 0;
   std::string recipe;  // rendition_recipe_hash of this item
+  // For a job that renders a later instant: how to render the sample again (its marker, read once).
+  const data::StreetSceneSource* later = nullptr;
 };
 
 // The folder below the output root of one sample's renditions of one weather: the weather's
@@ -189,9 +191,10 @@ cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::Ste
 // rendered again (a copy of the clear right view would be a fake of a late trigger). Samples
 // that cannot are left out of that job alone, and counted.
 void require_later_instants(const WeatherJob& job,
-                            const std::vector<catalog::CatalogSample>& samples) {
-  for (const catalog::CatalogSample& row : samples)
-    if (data::street_scene_source(row.root, row.sample)) return;
+                            const std::vector<catalog::CatalogSample>& samples,
+                            const std::map<const catalog::CatalogSample*,
+                                           data::StreetSceneSource>& renderable) {
+  if (!renderable.empty()) return;
   const catalog::CatalogSample* first = samples.empty() ? nullptr : &samples.front();
   throw core::UsageError(
       "--weather " + job.spec.weather +
@@ -204,11 +207,8 @@ void require_later_instants(const WeatherJob& job,
 }
 
 // The right view of a built-in sample's pair at a later instant, rendered on demand.
-std::function<cv::Mat(double)> later_right_view(const catalog::CatalogSample& row) {
-  const std::optional<data::StreetSceneSource> source =
-      data::street_scene_source(row.root, row.sample);
-  if (!source) return {};
-  return [source = *source](double seconds) {
+std::function<cv::Mat(double)> later_right_view(const data::StreetSceneSource& source) {
+  return [source](double seconds) {
     return data::render_street_scene_right_view(source.options, source.frame_index, seconds);
   };
 }
@@ -247,10 +247,9 @@ std::vector<catalog::RenditionRecord> process(
         frame.disparity_right.release();
       }
       sample.scene = make_stereo_scene(frame);
-      if (std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
-            return other.sample == item.sample && other.job->translator->needs_later_instant();
-          }))
-        sample.scene.right_view_later = later_right_view(row);
+      for (const WorkItem& other : items)
+        if (other.sample == item.sample && other.later)
+          sample.scene.right_view_later = later_right_view(*other.later);
       sample.reference = make_consistency_reference(sample.scene, frame.disparity);
     } catch (const std::exception& error) {
       sample.problem = error.what();
@@ -368,8 +367,17 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
     inputs.check_disjoint(options.output_root / job.name.folder, "the output folder");
 
   const std::vector<catalog::CatalogSample> samples = catalog.samples(options.filter);
+  const bool any_later_instant = std::any_of(jobs.begin(), jobs.end(), [](const WeatherJob& job) {
+    return job.translator->needs_later_instant();
+  });
+  // The samples that can render a later instant (the built-in one's marker), each read once.
+  std::map<const catalog::CatalogSample*, data::StreetSceneSource> renderable;
+  if (any_later_instant)
+    for (const catalog::CatalogSample& row : samples)
+      if (auto source = data::street_scene_source(row.root, row.sample))
+        renderable.emplace(&row, std::move(*source));
   for (const WeatherJob& job : jobs)
-    if (job.translator->needs_later_instant()) require_later_instants(job, samples);
+    if (job.translator->needs_later_instant()) require_later_instants(job, samples, renderable);
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters;
   for (const auto& row : samples)
     if (!adapters.count(row.sample.dataset))
@@ -381,22 +389,21 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
   SynthesisReport report;
   std::vector<std::vector<WorkItem>> work;  // pending renditions, grouped by sample
   std::size_t pending = 0;
-  const bool any_later_instant = std::any_of(jobs.begin(), jobs.end(), [](const WeatherJob& job) {
-    return job.translator->needs_later_instant();
-  });
   for (const auto& row : samples) {
     std::vector<WorkItem> items;
-    const bool renders_later =
-        any_later_instant && data::street_scene_source(row.root, row.sample).has_value();
+    const auto later = renderable.find(&row);
     for (const WeatherJob& job : jobs) {
       WorkItem item{&row,
                     &job,
                     rendition_seed(options.seed, row.sample, job.spec.weather, job.spec.severity),
                     {}};
       if (!in_shard(item, options)) continue;
-      if (job.translator->needs_later_instant() && !renders_later) {
-        ++report.without_later_instant;
-        continue;
+      if (job.translator->needs_later_instant()) {
+        if (later == renderable.end()) {
+          ++report.without_later_instant;
+          continue;
+        }
+        item.later = &later->second;
       }
       item.recipe = rendition_recipe_hash(*job.translator, job.spec, item.seed, resolved_output,
                                           item_folder(item), options.format,
