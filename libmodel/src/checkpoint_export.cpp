@@ -1,11 +1,11 @@
 #include "rose/model/checkpoint_export.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <caffe2/serialize/inline_container.h>
 #include <torch/csrc/jit/serialization/export.h>
 #include <torch/csrc/jit/serialization/pickler.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
@@ -94,8 +94,8 @@ void write_torch_archive(const fs::path& path, const StateDict& weights, ExportL
       file.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
       return file ? size : 0;
     });
-    torch::jit::writeArchiveAndTensors("data", pickle.data(), pickle.size(),
-                                       pickler.tensorData(), writer);
+    torch::jit::writeArchiveAndTensors("data", pickle.data(), pickle.size(), pickler.tensorData(),
+                                       writer);
     writer.writeEndOfFile();
     file.close();
     if (!file) throw core::FileError(path, "cannot be written (is the disk full?)");
@@ -159,18 +159,22 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
   return summary;
 }
 
-nlohmann::json read_export_description(const fs::path& weights_path,
-                                       const std::string& weights_hash) {
+nlohmann::json read_export_description(const fs::path& weights_path, const StateDict& weights) {
   const fs::path path = export_description_path(weights_path);
   std::error_code ec;
   if (path == weights_path || !fs::is_regular_file(path, ec)) return nullptr;
+  // A description is a few kB; a file beside the weights that is far larger is not one to read.
+  constexpr std::uintmax_t kLargestDescription = 16u << 20;
+  if (fs::file_size(path, ec) > kLargestDescription)
+    throw core::FileError(path, "is over 16 MB: not an export description (move it away to read " +
+                                    weights_path.string() + " as a plain state dict)");
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
   nlohmann::json description = nlohmann::json::parse(text.str(), nullptr, false);
   // Another program's JSON of the same name is not this toolkit's to read.
   if (!description.is_object() || description["format"] != kExportFormat) return nullptr;
-  if (description["weights_hash"] != weights_hash)
+  if (description["weights_hash"] != weights_hash(weights))
     throw core::FileError(path, "describes other weights than " + weights_path.string() +
                                     " (an export whose .pth was replaced); remove it to read the "
                                     "file as a plain state dict");

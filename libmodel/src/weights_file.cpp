@@ -88,7 +88,7 @@ WeightsFile read_weights_file(const fs::path& path) {
   }
   file.weights = read_torch_state_dict(path);
   // An export of rose-train (checkpoint_export.h) says beside it what the checkpoint said.
-  const nlohmann::json description = read_export_description(path, weights_hash(file.weights));
+  const nlohmann::json description = read_export_description(path, file.weights);
   if (!description.is_null()) {
     file.network = description["network"].get<std::string>();
     file.config = description["config"];

@@ -34,10 +34,24 @@ bool build_has_cuda() {
   }
 }
 
+namespace {
+
+bool is_device_request(const std::string& name) {
+  return name == "cpu" || name == "cuda" || name == "auto";
+}
+
+}  // namespace
+
+std::string device_request_from_name(const std::string& name) {
+  if (!is_device_request(name))
+    throw std::invalid_argument("unknown device '" + name + "' (cpu, cuda, auto)");
+  return name;
+}
+
 torch::Device compute_device(const std::string& request, const std::string& who) {
-  if (request == "cpu") return torch::kCPU;
-  if (request != "cuda" && request != "auto")
+  if (!is_device_request(request))
     throw core::UsageError(who + ": device '" + request + "' is none of cpu, cuda, auto");
+  if (request == "cpu") return torch::kCPU;
   if (torch::cuda::is_available())
     return torch::Device(torch::kCUDA, static_cast<c10::DeviceIndex>(local_gpu_index()));
   if (request == "auto") return torch::kCPU;

@@ -336,13 +336,6 @@ RecipeField smoothness_scale() {
           }};
 }
 
-// The device a recipe asks for, as compute_device() takes it (resolved when the run starts).
-std::string device_request_from_name(const std::string& name) {
-  if (name != "cpu" && name != "cuda" && name != "auto")
-    throw std::invalid_argument("unknown device '" + name + "' (cpu, cuda, auto)");
-  return name;
-}
-
 // Every key a recipe may hold, in the order they are read (a field may use one read before it).
 const std::vector<RecipeField>& recipe_fields() {
   constexpr Resume kMayChange = Resume::kMayChange;
@@ -380,7 +373,7 @@ const std::vector<RecipeField>& recipe_fields() {
       positive("", "log_every", ROSE_RECIPE_MEMBER(log_every), kMayChange),
       non_negative("", "threads", ROSE_RECIPE_MEMBER(threads), kMayChange),
       positive("", "loader_threads", ROSE_RECIPE_MEMBER(loader_threads), kMayChange),
-      choice("", "device", ROSE_RECIPE_MEMBER(device), device_request_from_name,
+      choice("", "device", ROSE_RECIPE_MEMBER(device), torchscript::device_request_from_name,
              [](const std::string& request) { return request; }, kMayChange),
       choice("", "precision", ROSE_RECIPE_MEMBER(precision), torchscript::precision_from_name,
              torchscript::precision_name, kMayChange),

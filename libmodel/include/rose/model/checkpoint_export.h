@@ -47,10 +47,10 @@ struct ExportSummary {
 ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout,
                            const std::filesystem::path& out, const std::filesystem::path& source);
 
-// The description beside a torch.save file when it is one this toolkit wrote for these weights
-// (`weights_hash` of the state dict as read); null when there is none. Throws core::FileError
-// naming the description when it is an export description of other weights or unreadable.
+// The description beside a torch.save file when it is one this toolkit wrote for `weights` (the
+// state dict as read from it; hashed only when there is such a description); null when there is
+// none. Throws core::FileError naming the description when it describes other weights.
 nlohmann::json read_export_description(const std::filesystem::path& weights_path,
-                                       const std::string& weights_hash);
+                                       const StateDict& weights);
 
 }  // namespace rose::model

@@ -18,6 +18,10 @@ namespace rose::torchscript {
 // for another word and for "cuda" where this LibTorch build or this machine has no CUDA device.
 torch::Device compute_device(const std::string& request, const std::string& who);
 
+// `name` when it is a request compute_device() takes (cpu, cuda, auto); throws
+// std::invalid_argument naming the choices otherwise (what recipes check when they are read).
+std::string device_request_from_name(const std::string& name);
+
 // Whether this LibTorch build was compiled with CUDA (Debian's is not).
 bool build_has_cuda();
 
