@@ -134,6 +134,23 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
     throw core::UsageError(out.string() +
                            ": the export's description goes beside it as .json; "
                            "name the weights file .pth");
+  // Neither file may land on the checkpoint, nor the description on a JSON file of another
+  // program that happens to share the name.
+  const fs::path description_path = export_description_path(out);
+  std::error_code ec;
+  for (const fs::path& written : {out, description_path})
+    if (fs::equivalent(written, source, ec))
+      throw core::UsageError(written.string() +
+                             " is the checkpoint being exported; give --out "
+                             "another name");
+  if (fs::exists(description_path, ec)) {
+    std::ifstream existing(description_path);
+    const nlohmann::json json = nlohmann::json::parse(existing, nullptr, false);
+    if (!json.is_object() || !json.contains("format") || json["format"] != kExportFormat)
+      throw core::UsageError(description_path.string() +
+                             " exists and is no export description; the export would replace it "
+                             "(give --out another name, or move it)");
+  }
   const StateDict exported = exported_state_dict(checkpoint, layout);
   ExportSummary summary;
   summary.entries = exported.size();
@@ -155,7 +172,7 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
   if (checkpoint.training.contains("seen")) description["seen"] = checkpoint.training["seen"];
   // The weights first: a description never names weights that are not there.
   write_torch_archive(out, exported, layout);
-  core::write_file_atomically(export_description_path(out), description.dump(2) + "\n");
+  core::write_file_atomically(description_path, description.dump(2) + "\n");
   return summary;
 }
 

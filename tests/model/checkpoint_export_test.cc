@@ -158,6 +158,19 @@ TEST(CheckpointExport, ADescriptionOfOtherWeightsIsRefusedAndOtherJsonIgnored) {
   write_export(checkpoint, ExportLayout::kReleasedRose, folder / "a.pth", folder / "a.ckpt");
   EXPECT_THROW(write_export(checkpoint, ExportLayout::kReleasedRose, folder / "a.json", "a.ckpt"),
                core::UsageError);
+  // Nothing lands on the checkpoint, nor on another program's JSON of the description's name.
+  save_checkpoint(folder / "c.ckpt", checkpoint);
+  const std::string before = testing::read_bytes(folder / "c.ckpt");
+  EXPECT_THROW(
+      write_export(checkpoint, ExportLayout::kReleasedRose, folder / "c.ckpt", folder / "c.ckpt"),
+      core::UsageError);
+  EXPECT_EQ(testing::read_bytes(folder / "c.ckpt"), before);
+  testing::write_text(folder / "d.json", "{\"name\": \"a user's settings\"}");
+  EXPECT_THROW(
+      write_export(checkpoint, ExportLayout::kReleasedRose, folder / "d.pth", folder / "c.ckpt"),
+      core::UsageError);
+  EXPECT_EQ(testing::read_bytes(folder / "d.json"), "{\"name\": \"a user's settings\"}");
+  EXPECT_FALSE(fs::exists(folder / "d.pth"));
   // Another export's weights under this description's name.
   torch::manual_seed(5);
   RoseNetwork other(config);
