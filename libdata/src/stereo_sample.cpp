@@ -38,4 +38,6 @@ std::vector<SampleFileRef> list_files(const SampleFiles& files) {
   return refs;
 }
 
+bool has_ground_truth(const SampleFiles& files) { return files.disparity || files.depth; }
+
 }  // namespace rose::data

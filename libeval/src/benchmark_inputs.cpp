@@ -16,10 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool has_ground_truth(const data::StereoSample& sample) {
-  return sample.files.disparity || sample.files.depth;
-}
-
 bool contains(const std::vector<std::string>& list, const std::string& value) {
   return std::find(list.begin(), list.end(), value) != list.end();
 }
@@ -101,7 +97,7 @@ BenchmarkInputs collect_benchmark_inputs(catalog::Catalog& catalog,
       renditions[record.sample_id].push_back(std::move(record));
 
   for (const catalog::CatalogSample& row : result.samples) {
-    if (!has_ground_truth(row.sample)) {
+    if (!data::has_ground_truth(row.sample.files)) {
       ++result.without_ground_truth;
       continue;
     }

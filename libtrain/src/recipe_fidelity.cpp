@@ -34,6 +34,12 @@ std::string as_text(const json& value) {
     for (const json& element : value) text += (text.size() > 1 ? ", " : "") + as_text(element);
     return text + "]";
   }
+  if (value.is_object()) {  // {vkitti2: 2}
+    std::string text = "{";
+    for (const auto& [key, element] : value.items())
+      text += (text.size() > 1 ? ", " : "") + key + ": " + as_text(element);
+    return text + "}";
+  }
   if (value.is_number_float()) {
     std::ostringstream out;
     out << value.get<double>();

@@ -481,6 +481,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   selection.exclude_sequences = r.data.exclude_sequences;
   selection.weathers = r.data.weathers;
   selection.validation_holdout = r.data.validation_holdout;
+  selection.mixed_datasets = r.data.mixed_datasets;
   selection.needs_ground_truth =
       r.step == TrainingStep::kPretrain ||
       (r.step == TrainingStep::kSelf && r.loss.consistency_ground_truth_mask);
@@ -604,6 +605,14 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
       *s.options.log << "; " << s.exposure.samples.size()
                      << " with those its start and teacher were trained on";
     *s.options.log << "\n";
+    for (const auto& [dataset, repeat] : r.data.mixed_datasets) {
+      std::size_t examples = 0;
+      for (const auto& set : s.sets)
+        if (auto found = set->mixed_examples().find(dataset); found != set->mixed_examples().end())
+          examples += found->second;
+      *s.options.log << "mix: " << dataset << " x " << repeat << ", " << examples
+                     << " examples an epoch, each its own pair as the adverse input\n";
+    }
     if (s.smallest.width < r.data.crop_width || s.smallest.height < r.data.crop_height)
       *s.options.log << "crop " << r.data.crop_width << "x" << r.data.crop_height
                      << ": larger than the smallest images (" << s.smallest.width << " wide, "

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
 #include "rose/core/error.h"
 #include "rose/core/limits.h"
 #include "rose/catalog/path_safety.h"
@@ -340,6 +341,32 @@ RecipeField crop() {
           }};
 }
 
+// `mix: {DATASET: REPEAT, ...}`: whole repeats, at most 1000 (a dataset taken more often is a
+// weighting the epoch cannot hold); 0 leaves the dataset out, so `--set mix.vkitti2=0` drops it.
+RecipeField mixed_datasets() {
+  return {"", "mix", false,
+          [](Section& from, TrainingRecipe& recipe) {
+            const json mix = from.raw("mix");
+            if (mix.is_null()) return;
+            if (!mix.is_object())
+              from.fail("mix", "must be a map of dataset names to repeats ({vkitti2: 2})");
+            Section repeats = core::file_settings_reader(recipe.manifest, mix, "mix");
+            for (const auto& [dataset, value] : mix.items()) {
+              const int repeat = repeats.number_in<int>(dataset, 0, 0, 1000);
+              try {
+                data::make_dataset_adapter(dataset);
+              } catch (const std::exception&) {
+                from.fail("mix", "no dataset adapter '" + dataset + "'");
+              }
+              if (recipe.data.dataset == dataset && repeat > 0)
+                from.fail("mix", dataset + " is the recipe's dataset; a mixed dataset is another");
+              if (repeat > 0) recipe.data.mixed_datasets[dataset] = repeat;
+              else recipe.data.mixed_datasets.erase(dataset);
+            }
+          },
+          [](const TrainingRecipe& recipe) { return json(recipe.data.mixed_datasets); }};
+}
+
 // A map of RoSe options, or the name of a file of them; parsed here, once.
 RecipeField network() {
   return {"", "network", false,
@@ -433,6 +460,7 @@ const std::vector<RecipeField>& recipe_fields() {
       names("", "validation_split", ROSE_RECIPE_MEMBER(data.validation_splits), kMayChange),
       non_negative("", "validation_pairs", ROSE_RECIPE_MEMBER(data.validation_pairs), kMayChange),
       probability("", "validation_holdout", ROSE_RECIPE_MEMBER(data.validation_holdout)),
+      mixed_datasets(),
 
       positive("", "steps", ROSE_RECIPE_MEMBER(schedule.steps), kMayChange),
       positive("", "batch_size", ROSE_RECIPE_MEMBER(schedule.batch_size)),

@@ -119,10 +119,12 @@ TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& sel
   for (const std::string& weather : selection.weathers) per_weather_[weather] = 0;
   std::size_t without_truth = 0;
   const std::vector<std::string>& excluded = selection.exclude_sequences;
+  // A mixed dataset's samples are the mix's, never the selection's too.
   rows.erase(std::remove_if(rows.begin(), rows.end(),
                             [&](const catalog::CatalogSample& row) {
                               return std::find(excluded.begin(), excluded.end(),
-                                               row.sample.sequence) != excluded.end();
+                                               row.sample.sequence) != excluded.end() ||
+                                     selection.mixed_datasets.count(row.sample.dataset) > 0;
                             }),
              rows.end());
   std::size_t held_out = 0;
@@ -131,7 +133,7 @@ TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& sel
       ++held_out;
       continue;
     }
-    if (selection.needs_ground_truth && !row.sample.files.disparity) {
+    if (selection.needs_ground_truth && !data::has_ground_truth(row.sample.files)) {
       ++without_truth;
       continue;
     }
@@ -179,6 +181,33 @@ TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& sel
                           without_truth > 0 ? "none of the selected samples has ground truth, which "
                                               "this training step needs"
                                             : "no sample has renditions of the requested weathers");
+  add_mixed_datasets(catalog, selection);
+}
+
+void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSelection& selection) {
+  for (const auto& [dataset, repeat] : selection.mixed_datasets) {
+    if (repeat <= 0) continue;
+    std::vector<catalog::CatalogSample> rows = catalog.samples({dataset, {}, {}, {}});
+    const std::size_t indexed = rows.size();
+    if (selection.needs_ground_truth)
+      rows.erase(std::remove_if(rows.begin(), rows.end(),
+                                [](const catalog::CatalogSample& row) {
+                                  return !data::has_ground_truth(row.sample.files);
+                                }),
+                 rows.end());
+    if (rows.empty())
+      throw core::FileError(
+          catalog_path_,
+          "mix: the recipe adds " + dataset + " " + std::to_string(repeat) + " times, and the catalog " +
+              (indexed == 0 ? "has no " + dataset + " samples: index them into it (rose-synth index --db " +
+                                  catalog_path_.string() + " --dataset " + dataset + " --root DIR)"
+                            : "has no " + dataset + " sample with ground truth, which this step needs") +
+              ", or train without it (--set mix." + dataset + "=0)");
+    if (!adapters_.count(dataset)) adapters_[dataset] = data::make_dataset_adapter(dataset);
+    for (int copy = 0; copy < repeat; ++copy)
+      for (const catalog::CatalogSample& row : rows) entries_.push_back(Entry{row, {}, true, copy});
+    mixed_[dataset] = rows.size() * static_cast<std::size_t>(repeat);
+  }
 }
 
 TrainingSet::~TrainingSet() = default;
@@ -244,7 +273,10 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
                                   const ExampleOptions& options) const {
   const Entry& entry = entries_.at(index);
   const data::StereoSample& sample = entry.row.sample;
-  std::mt19937_64 generator(mix_seed(mix_seed(seed, epoch), data::sample_identity(sample)));
+  // A mixed sample's repeats each draw their own crop and augmentation; the first draws as any.
+  std::uint64_t example_seed = mix_seed(mix_seed(seed, epoch), data::sample_identity(sample));
+  if (entry.copy > 0) example_seed = mix_seed(example_seed, static_cast<std::uint64_t>(entry.copy));
+  std::mt19937_64 generator(example_seed);
 
   const data::DatasetAdapter& adapter = adapter_for(sample.dataset);
   const data::StereoFrame frame = catalog::load_indexed_sample(adapter, entry.row);
@@ -263,7 +295,11 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
   cv::Mat clear_left = to_unit_float(left(crop)), clear_right = to_unit_float(right(crop));
   cv::Mat adverse_left, adverse_right;
   std::string weather = "clear";
-  if (has_weathers_) {
+  if (has_weathers_ && entry.mixed) {
+    adverse_left = clear_left.clone();
+    adverse_right = clear_right.clone();
+    weather = sample.weather;
+  } else if (has_weathers_) {
     const bool use_clear = std::bernoulli_distribution(
         std::clamp(options.clear_as_adverse_probability, 0.0, 1.0))(generator);
     const catalog::RenditionRecord& rendition = entry.renditions[std::uniform_int_distribution<std::size_t>(

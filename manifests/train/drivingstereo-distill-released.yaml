@@ -6,7 +6,8 @@
 # BatchNorm on batch statistics; step 1's data pipeline (clear as adverse a quarter of the time,
 # colour at p 0.5, vertical flips, the grid mask on every left image, the right view's box).
 # Not reproduced: its loss mask is the teacher's disparity range (0, 192), not the left-right
-# check the toolkit applies; Virtual KITTI 2 in the mix; fp16 autocast (CUDA only).
+# check the toolkit applies; fp16 autocast (CUDA only). Virtual KITTI 2 twice in every epoch, as
+# step 1 (index it into the same catalog, or --set mix.vkitti2=0).
 # --set catalog=PATH --set teacher=runs/drivingstereo-self-released/last.ckpt
 name: drivingstereo-distill-released
 step: distill
@@ -18,6 +19,8 @@ network: paper-released   # AFEM on every pass (the released forwards never pass
 sequences: good_visibility   # the paper's 84,665 good-visibility pairs (manifests/datasets/drivingstereo.yaml)
 weathers: [night, fog, rain]
 clear_as_adverse_probability: 0.25
+mix:
+  vkitti2: 2   # + 2 x Virtual KITTI 2, its pairs as they are (datasets.py: robust_drivingstereo)
 crop: [832, 320]
 steps: 10000
 batch_size: 8

@@ -6,9 +6,12 @@
 # foggy, rainy); colour operations at p 0.5 on the adverse copy, vertical flips at p 0.5, the
 # grid mask on every left image (4 px cells, 10 %), one occluding box on the right view at p 0.5;
 # the released loss balance of sample-self-released, L_fc 0.1 (L + R) (feature_weight 0.2 of the
-# two views' mean). It reads the ground truth for its consistency mask, as the script does. Not
-# reproduced: the script's 2 x Virtual KITTI 2 in the mix (no adapter yet), its fp16 autocast
-# (CUDA only) and its scheduler stepped twice per step (a defect: it stops the script halfway).
+# two views' mean). It reads the ground truth for its consistency mask, as the script does.
+# Virtual KITTI 2 twice in every epoch, as the script's loader adds it (datasets.py, `2 *
+# VKITTI2`): every variation, each pair its own adverse input; index it into the same catalog
+# (rose-synth index --db CATALOG --dataset vkitti2 --root DIR) or --set mix.vkitti2=0. Not
+# reproduced: its fp16 autocast (CUDA only) and its scheduler stepped twice per step (a defect:
+# it stops the script halfway).
 # --set catalog=PATH --set init=runs/sceneflow-pretrain-released/last.ckpt
 name: drivingstereo-self-released
 step: self
@@ -20,6 +23,8 @@ network: paper-released   # AFEM on every pass (the released forwards never pass
 sequences: good_visibility   # the paper's 84,665 good-visibility pairs (manifests/datasets/drivingstereo.yaml)
 weathers: [night, fog, rain]
 clear_as_adverse_probability: 0.25
+mix:
+  vkitti2: 2   # + 2 x Virtual KITTI 2, its pairs as they are (datasets.py: robust_drivingstereo)
 crop: [832, 320]
 steps: 10000
 batch_size: 12

@@ -243,6 +243,27 @@ TEST(TrainingRecipe, AResumedRunMayChangeHowLongAndHowOftenNotWhat) {
   EXPECT_EQ(training_identity(recorded), identity);
 }
 
+// The released steps' mix: Virtual KITTI 2 twice; a repeat of 0 drops a dataset, and a mix of
+// what has no adapter, of the recipe's own dataset or of no map is named.
+TEST(TrainingRecipe, AMixNamesOtherDatasetsAndHowOftenEachJoinsAnEpoch) {
+  const fs::path released = sample_recipe("drivingstereo-self-released");
+  const std::vector<std::string> run{"catalog=c.db", "init=i.ckpt", "foundation=random"};
+  EXPECT_EQ(load_training_recipe(released, run).data.mixed_datasets,
+            (std::map<std::string, int>{{"vkitti2", 2}}));
+  std::vector<std::string> without = run;
+  without.push_back("mix.vkitti2=0");
+  EXPECT_TRUE(load_training_recipe(released, without).data.mixed_datasets.empty());
+  EXPECT_TRUE(load_training_recipe(sample_recipe("drivingstereo-self"), run).data.mixed_datasets.empty());
+  const fs::path self = sample_recipe("sample-self");
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.nosuch=1"}).find("no dataset adapter 'nosuch'"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix=3"}).find("mix: must be a map"), std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.vkitti2=-1"}).find("mix.vkitti2"), std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.vkitti2=1e9"}).find("mix.vkitti2"), std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "dataset=vkitti2", "mix.vkitti2=1"}).find("the recipe's dataset"),
+            std::string::npos);
+}
+
 TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
   const fs::path self = sample_recipe("sample-self");
   EXPECT_NE(error_of(self, {}).find("catalog"), std::string::npos);

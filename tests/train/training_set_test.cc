@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "rose/catalog/dataset_indexer.h"
 #include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/image_io.h"
 #include "rose/core/error.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/train/validation_holdout.h"
@@ -219,6 +222,60 @@ TEST_F(TrainingSetTest, ASequenceListSelectsExactlyItsSequences) {
     EXPECT_NE(std::string(error.what()).find("sequences selected"), std::string::npos)
         << error.what();
   }
+}
+
+// The released steps add Virtual KITTI 2 twice to every epoch, its pairs read as they are: each
+// mixed sample appears `repeat` times with a crop of its own and its pair as the adverse input.
+TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheAdverseInput) {
+  const fs::path vkitti2 = folder_ / "vkitti2";
+  for (const std::string variation : {"Scene01/clone", "Scene01/fog"})
+    for (int frame = 0; frame < 2; ++frame) {
+      const std::string name = "0000" + std::to_string(frame);
+      const std::string rgb = variation + "/frames/rgb/";
+      testing::write_pair(vkitti2, rgb + "Camera_0/rgb_" + name + ".jpg",
+                          rgb + "Camera_1/rgb_" + name + ".jpg", 160, 64);
+      const fs::path depth = vkitti2 / variation / "frames/depth/Camera_0" / ("depth_" + name + ".png");
+      data::write_image(depth, cv::Mat1w(64, 160, std::uint16_t(2000)));
+    }
+  TrainingSelection selection{std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}};
+  selection.mixed_datasets = {{"vkitti2", 2}};
+  try {
+    TrainingSet(*catalog_, selection);
+    FAIL() << "a mix of a dataset the catalog does not hold was accepted";
+  } catch (const core::FileError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("no vkitti2 samples"), std::string::npos) << message;
+    EXPECT_NE(message.find("rose-synth index"), std::string::npos) << message;
+    EXPECT_NE(message.find("mix.vkitti2=0"), std::string::npos) << message;
+  }
+
+  catalog::index_dataset(*catalog_, *data::make_dataset_adapter("vkitti2"), vkitti2);
+  // Without a mix the Virtual KITTI 2 samples, which have no renditions, are not drawn.
+  EXPECT_EQ(TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}}).size(), 3u);
+  selection.needs_ground_truth = true;
+  const TrainingSet set(*catalog_, selection);
+  // Every variation, clone and fog, twice; the selection of every dataset does not take the
+  // mixed one a third time.
+  ASSERT_EQ(set.size(), 3u + 2u * 4u);
+  EXPECT_EQ(set.mixed_examples().at("vkitti2"), 8u);
+  ExampleOptions plain = options();
+  plain.augmentation.occlusion_probability = 0.0;
+  plain.augmentation.color.enabled = false;
+  std::set<std::string> weathers;
+  for (std::size_t index = 3; index < set.size(); ++index) {
+    const TrainingExample example = set.load(index, 0, 7, plain);
+    EXPECT_TRUE(torch::equal(example.adverse_left, example.clear_left)) << index;
+    EXPECT_TRUE(torch::equal(example.plain_adverse_right, example.plain_clear_right)) << index;
+    EXPECT_TRUE(example.disparity.defined());
+    weathers.insert(example.weather);
+  }
+  EXPECT_EQ(weathers, (std::set<std::string>{"clear", "foggy"}));
+  // A sample's second repeat draws its own crop: over the four samples, some crop differs.
+  bool some_crop_differs = false;
+  for (std::size_t index = 3; index < 7; ++index)
+    some_crop_differs |= !torch::equal(set.load(index, 0, 7, plain).clear_left,
+                                       set.load(index + 4, 0, 7, plain).clear_left);
+  EXPECT_TRUE(some_crop_differs);
 }
 
 }  // namespace

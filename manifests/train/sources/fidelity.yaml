@@ -45,6 +45,7 @@ self:
   validation_iterations: {released: 16, released_source: "main_stereo_unp.py:55, 799-819 (24 defined, never passed)"}
   seed: {released: 326, released_source: "main_stereo_unp.py:66", toolkit: "a seed chooses draws, not the method: the recipes keep 1"}
   clear_as_adverse_probability: {released: 0.25, released_source: "datasets.py:64-72"}
+  mix: {paper: "{}", paper_source: "rose.tex:397, 406 (the Adverse-DrivingStereo / Adverse-MS2 training pairs alone)", released: "{vkitti2: 2}", released_source: "datasets.py:1060, 1093 (2 * VKITTI2 in the robust_drivingstereo and robust_MS2 stages)"}
   network.variant: {paper: paper, paper_source: "rose.tex:257", released: released, released_source: "robust_raft.py:204-206"}
   network.enhancement: {paper: true, paper_source: "rose.tex:257 (AFEM on the adverse branch)", released: true, released_source: "main_stereo_unp.py:92"}
   loss.consistency_mean: {paper: all, paper_source: "rose.tex:314 (the L1 norm of the masked difference)", released: all, released_source: "main_stereo_unp.py:671-672 (smooth_l1 of the masked maps, mean over every pixel)"}
@@ -85,6 +86,7 @@ distill:
   augment.occlusion: {released: 0.5, released_source: "transforms.py:460-489"}
   loss.tau: {paper: 1, paper_source: "rose.tex:331, 346", released: 5, released_source: "main_stereo_pseudo.py:497"}
   loss.min_valid_fraction: {released: 0.1, released_source: "main_stereo_pseudo.py:500-517"}
+  mix: {paper: "{}", paper_source: "rose.tex:397, 406 (the Adverse-DrivingStereo / Adverse-MS2 training pairs alone)", released: "{vkitti2: 2}", released_source: "datasets.py:1060, 1093 (2 * VKITTI2 in the robust_drivingstereo and robust_MS2 stages)"}
   loss.student_sees_both: {released: true, released_source: "main_stereo_pseudo.py:524-525", toolkit: "the paper's mixed pairs are drawn per example (clear_as_adverse_probability)"}
   loss.consistency_penalty: {paper: l1, paper_source: "rose.tex:350-352", released: smooth_l1, released_source: "main_stereo_pseudo.py:539-549"}
   loss.max_disparity: {released: 192, released_source: "main_stereo_pseudo.py:94", toolkit: "the paper's range of each dataset (128 for DrivingStereo and MS2, rose.tex:401, 409; 192 elsewhere): in-training validation caps at it, as the suites do"}

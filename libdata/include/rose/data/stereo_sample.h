@@ -60,6 +60,10 @@ struct SampleFileRef {
 };
 std::vector<SampleFileRef> list_files(const SampleFiles& files);
 
+// Whether the sample has ground truth: a disparity map, or depth its adapter turns into one
+// (Virtual KITTI 2, MS2).
+bool has_ground_truth(const SampleFiles& files);
+
 // What identifies a sample in every catalog: a hash of its dataset (adapter name) and the relative
 // path of its left image. Seeds and shards derive from it, never from a catalog's row ids, so the
 // same image gets the same bytes and the same shard whichever catalog indexed it.

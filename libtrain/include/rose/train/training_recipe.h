@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -52,6 +53,11 @@ struct DataRecipe {
   // The share of the selected samples kept out of training and validated on instead
   // (validation_holdout.h): for a dataset whose labelled split is the one trained on. 0: none.
   double validation_holdout = 0.0;
+  // Datasets of the same catalog added to every epoch, each of its samples `repeat` times (any
+  // split, weather or variation), its own pair as the adverse input: the released steps 1 and 2
+  // add Virtual KITTI 2 twice (datasets.py, `2 * VKITTI2`, its pairs read as they are). The
+  // recipe's `mix: {vkitti2: 2}`; a repeat of 0 leaves a dataset out.
+  std::map<std::string, int> mixed_datasets;
 };
 
 struct ScheduleRecipe {

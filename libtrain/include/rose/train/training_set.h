@@ -33,6 +33,9 @@ struct TrainingSelection {
   std::vector<std::string> sequences;          // only samples of these sequences; empty: any
   std::vector<std::string> exclude_sequences;  // never samples of these
   double validation_holdout = 0.0;  // the share of samples validation takes (validation_holdout.h)
+  // Datasets added to every epoch, each sample `repeat` times, its own pair as the adverse input
+  // (DataRecipe::mixed_datasets): any split, weather or sequence; never held out.
+  std::map<std::string, int> mixed_datasets;
 };
 
 struct ExampleOptions {
@@ -78,6 +81,8 @@ class TrainingSet {
   std::size_t size() const { return entries_.size(); }
   // The sample with the smallest width and the one with the smallest height, as indexed.
   cv::Size smallest_size() const;
+  // How many examples of each mixed dataset an epoch holds (samples x repeat).
+  const std::map<std::string, std::size_t>& mixed_examples() const { return mixed_; }
   // The identity of every frame it draws from (data/sample_inspection.h); a frame whose left image
   // cannot be read is left out (it cannot be trained on either).
   std::set<std::uint64_t> frame_identities() const;
@@ -101,12 +106,16 @@ class TrainingSet {
   struct Entry {
     catalog::CatalogSample row;
     std::vector<catalog::RenditionRecord> renditions;
+    bool mixed = false;  // of a mixed dataset: its own pair is the adverse input
+    int copy = 0;        // which of its repeats (each draws its own crop and augmentation)
   };
+  void add_mixed_datasets(catalog::Catalog& catalog, const TrainingSelection& selection);
   const data::DatasetAdapter& adapter_for(const std::string& name) const;
 
   std::filesystem::path catalog_path_;
   std::vector<Entry> entries_;
   std::map<std::string, std::size_t> per_weather_;
+  std::map<std::string, std::size_t> mixed_;
   bool needs_ground_truth_ = false;
   bool has_weathers_ = false;
   std::map<std::string, std::unique_ptr<data::DatasetAdapter>> adapters_;
