@@ -380,8 +380,7 @@ struct Trainer::State {
     current.step = step;
     current.steps = recipe.schedule.steps;
     current.loss = last_loss;
-    current.lr = one_cycle_learning_rate(recipe.schedule.lr, recipe.schedule.warmup_fraction,
-                                         std::max(0, step - 1), recipe.schedule.steps);
+    current.lr = one_cycle_learning_rate(recipe.schedule.one_cycle(), std::max(0, step - 1));
     current.samples_per_s = samples_per_s;
     current.eta_s = eta_s;
     current.validation = validation;
@@ -740,7 +739,7 @@ TrainingStatus Trainer::run() {
     if (s.step + 1 < total)
       next = std::async(std::launch::async, [&s, step = s.step + 1] { return s.load_batch(step); });
 
-    const double lr = one_cycle_learning_rate(r.schedule.lr, r.schedule.warmup_fraction, s.step, total);
+    const double lr = one_cycle_learning_rate(r.schedule.one_cycle(), s.step);
     for (auto& group : s.optimizer->param_groups())
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
     s.network->train();

@@ -467,6 +467,8 @@ const std::vector<RecipeField>& recipe_fields() {
       positive("", "lr", ROSE_RECIPE_MEMBER(schedule.lr)),
       non_negative("", "weight_decay", ROSE_RECIPE_MEMBER(schedule.weight_decay)),
       probability("", "warmup_fraction", ROSE_RECIPE_MEMBER(schedule.warmup_fraction)),
+      choice("", "anneal", ROSE_RECIPE_MEMBER(schedule.anneal), anneal_from_name, anneal_name),
+      non_negative("", "schedule_extra_steps", ROSE_RECIPE_MEMBER(schedule.schedule_extra_steps)),
       non_negative("", "clip", ROSE_RECIPE_MEMBER(schedule.clip)),
       bounded("", "train_iterations", ROSE_RECIPE_MEMBER(schedule.train_iterations), 1,
               core::kMaxIterations),

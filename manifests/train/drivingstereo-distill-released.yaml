@@ -27,6 +27,7 @@ batch_size: 8
 lr: 4.0e-4
 weight_decay: 1.0e-4
 warmup_fraction: 0.05
+schedule_extra_steps: 10   # OneCycleLR(..., num_steps + 10)
 clip: 0.99
 train_iterations: 16
 validation_iterations: 16

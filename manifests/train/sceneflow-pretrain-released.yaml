@@ -2,8 +2,9 @@
 # in docs/training.md "The released scripts, key by key"): the network without AFEM, 832x320
 # crops, 10k steps, batch 1, lr 2e-4 with a 2 % warm-up, gradient norm 0.99, seed 326, colour
 # operations at p 0.5 on the trained pair, vertical flips at p 0.5 and one occluding box on the
-# right view at p 0.5. What the toolkit does not reproduce: the released schedule anneals
-# linearly (here cosine) and runs under fp16 autocast (precision: fp16 needs CUDA).
+# right view at p 0.5, the schedule annealed linearly over 10k + 100 steps (OneCycleLR's
+# anneal_strategy='linear', num_steps + 100). What the toolkit does not reproduce: fp16 autocast
+# (precision: fp16 needs CUDA).
 # --set catalog=PATH (rose-synth index --dataset sceneflow).
 name: sceneflow-pretrain-released
 step: pretrain
@@ -20,6 +21,8 @@ batch_size: 1
 lr: 2.0e-4
 weight_decay: 1.0e-5
 warmup_fraction: 0.02
+anneal: linear
+schedule_extra_steps: 100   # OneCycleLR(..., num_steps + 100): it stops short of the floor
 clip: 0.99
 train_iterations: 16
 validation_iterations: 24

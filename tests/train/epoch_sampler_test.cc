@@ -45,5 +45,19 @@ TEST(LearningRate, FollowsPyTorchsOneCycleWithCosineAnnealing) {
     EXPECT_NEAR(one_cycle_learning_rate(2e-4, 0.05, step, 100), lr, lr * 1e-9) << step;
 }
 
+TEST(LearningRate, FollowsPyTorchsOneCycleWithLinearAnnealingOverExtraSteps) {
+  // The released pre-training: OneCycleLR(max_lr=2e-4, total_steps=100 + 100, pct_start=0.02,
+  // anneal_strategy='linear', cycle_momentum=False), python3-torch 1.13, of which 100 steps run.
+  const OneCycle cycle{2e-4, 0.02, 100 + 100, Anneal::kLinear};
+  const std::vector<std::pair<int, double>> expected{
+      {0, 8e-06}, {1, 7.2e-05}, {2, 0.000136}, {3, 0.0002}, {10, 0.00019285717142857143},
+      {50, 0.00015204100816326531}, {99, 0.00010204120816326532}};
+  for (const auto& [step, lr] : expected)
+    EXPECT_NEAR(one_cycle_learning_rate(cycle, step), lr, lr * 1e-9) << step;
+  EXPECT_EQ(anneal_from_name("linear"), Anneal::kLinear);
+  EXPECT_EQ(anneal_name(Anneal::kCosine), "cosine");
+  EXPECT_THROW(anneal_from_name("step"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rose::train

@@ -264,6 +264,23 @@ TEST(TrainingRecipe, AMixNamesOtherDatasetsAndHowOftenEachJoinsAnEpoch) {
             std::string::npos);
 }
 
+// The released schedules: the pre-training anneals linearly, and each script's OneCycleLR runs
+// past its last step (num_steps + 100, + 10).
+TEST(TrainingRecipe, TheReleasedSchedulesAnnealAsTheScriptsDo) {
+  const std::vector<std::string> run{"catalog=c.db", "init=i.ckpt", "foundation=random"};
+  const TrainingRecipe pretrain = load_training_recipe(sample_recipe("sceneflow-pretrain-released"), run);
+  EXPECT_EQ(pretrain.schedule.anneal, Anneal::kLinear);
+  EXPECT_EQ(pretrain.schedule.one_cycle().total_steps, 10000 + 100);
+  EXPECT_EQ(load_training_recipe(sample_recipe("drivingstereo-self-released"), run)
+                .schedule.one_cycle().total_steps,
+            10000 + 10);
+  const TrainingRecipe paper = load_training_recipe(sample_recipe("sceneflow-pretrain"), run);
+  EXPECT_EQ(paper.schedule.anneal, Anneal::kCosine);
+  EXPECT_EQ(paper.schedule.one_cycle().total_steps, paper.schedule.steps);
+  EXPECT_NE(error_of(sample_recipe("sample-self"), {"catalog=c.db", "anneal=step"}).find("anneal"),
+            std::string::npos);
+}
+
 TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
   const fs::path self = sample_recipe("sample-self");
   EXPECT_NE(error_of(self, {}).find("catalog"), std::string::npos);

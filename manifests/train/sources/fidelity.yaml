@@ -20,7 +20,9 @@ pretrain:
   batch_size: {paper: 32, paper_source: "rose.tex:546", released: 1, released_source: "main_stereo.py:65"}
   lr: {paper: 2.0e-4, paper_source: "rose.tex:546", released: 2.0e-4, released_source: "main_stereo.py:68"}
   weight_decay: {released: 1.0e-5, released_source: "main_stereo.py:69"}
-  warmup_fraction: {released: 0.02, released_source: "main_stereo.py:271-272 (pct_start; linear anneal)"}
+  warmup_fraction: {released: 0.02, released_source: "main_stereo.py:271-272 (pct_start)"}
+  anneal: {paper: cosine, paper_source: "rose.tex:558", released: linear, released_source: "main_stereo.py:271-272 (anneal_strategy='linear')"}
+  schedule_extra_steps: {released: 100, released_source: "main_stereo.py:271 (OneCycleLR over num_steps + 100)", toolkit: "the schedule ends at the last step: the released scripts' extra steps leave their runs short of the rate's floor, a detail of their loop"}
   clip: {released: 0.99, released_source: "main_stereo.py:341-354"}
   train_iterations: {paper: 16, paper_source: "rose.tex:316", released: 16, released_source: "main_stereo.py:61"}
   validation_iterations: {released: 24, released_source: "main_stereo.py:60, 463"}
@@ -40,6 +42,8 @@ self:
   lr: {paper: 2.0e-5, paper_source: "rose.tex:550", released: 2.0e-5, released_source: "main_stereo_unp.py:64"}
   weight_decay: {released: 1.0e-5, released_source: "main_stereo_unp.py:65"}
   warmup_fraction: {released: 0.05, released_source: "main_stereo_unp.py:478-485"}
+  anneal: {paper: cosine, paper_source: "rose.tex:558", released: cosine, released_source: "main_stereo_unp.py:478-485"}
+  schedule_extra_steps: {released: 10, released_source: "main_stereo_unp.py:478-485 (OneCycleLR over num_steps + 10)", toolkit: "the schedule ends at the last step: the released scripts' extra steps leave their runs short of the rate's floor, a detail of their loop"}
   clip: {released: 0.99, released_source: "main_stereo_unp.py:617, 712"}
   train_iterations: {paper: 16, paper_source: "rose.tex:316", released: 16, released_source: "main_stereo_unp.py:56"}
   validation_iterations: {released: 16, released_source: "main_stereo_unp.py:55, 799-819 (24 defined, never passed)"}
@@ -73,6 +77,8 @@ distill:
   lr: {paper: 2.0e-4, paper_source: "rose.tex:553", released: 4.0e-4, released_source: "main_stereo_pseudo.py:58"}
   weight_decay: {released: 1.0e-4, released_source: "main_stereo_pseudo.py:59"}
   warmup_fraction: {released: 0.05, released_source: "main_stereo_pseudo.py:419-426"}
+  anneal: {paper: cosine, paper_source: "rose.tex:558", released: cosine, released_source: "main_stereo_pseudo.py:419-426"}
+  schedule_extra_steps: {released: 10, released_source: "main_stereo_pseudo.py:419-426 (OneCycleLR over num_steps + 10)", toolkit: "the schedule ends at the last step: the released scripts' extra steps leave their runs short of the rate's floor, a detail of their loop"}
   clip: {released: 0.99, released_source: "main_stereo_pseudo.py:588"}
   network.enhancement: {paper: true, paper_source: "rose.tex:552 (the student mirrors the teacher)", released: true, released_source: "main_stereo_pseudo.py:90, 205-206"}
   loss.consistency_mean: {paper: all, paper_source: "rose.tex:350 (1/N over the N pixels)", released: all, released_source: "main_stereo_pseudo.py:546-547 (smooth_l1 of the masked maps, mean over every pixel)"}

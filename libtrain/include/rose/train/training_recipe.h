@@ -17,6 +17,7 @@
 #include "rose/model/rose_config.h"
 #include "rose/torchscript/compute_device.h"
 #include "rose/train/augmentation.h"
+#include "rose/train/learning_rate.h"
 #include "rose/train/loss_options.h"
 
 namespace rose::train {
@@ -66,6 +67,12 @@ struct ScheduleRecipe {
   double lr = 2e-4;
   double weight_decay = 1e-5;
   double warmup_fraction = 0.05;  // cosine warm-up, then cosine decay (PyTorch's OneCycleLR)
+  Anneal anneal = Anneal::kCosine;  // the recipe's `anneal: cosine | linear`
+  // The schedule runs this many steps past the last one (the released scripts' num_steps + 100
+  // in pre-training, + 10 in steps 1 and 2): the run stops before the rate reaches its floor.
+  int schedule_extra_steps = 0;
+  // The learning rate's schedule over `steps`.
+  OneCycle one_cycle() const { return {lr, warmup_fraction, steps + schedule_extra_steps, anneal}; }
   double clip = 1.0;              // gradient norm; 0: no clipping
   int train_iterations = 16;      // GRU iterations in training
   int validation_iterations = 32;
