@@ -287,8 +287,13 @@ BatchLoss TrainingObjective::distillation(const TrainingBatch& batch) {
   const int iterations = recipe_.schedule.train_iterations;
   // The teacher labels the clear pair as rendered, whatever the student's augmentation.
   torch::Tensor target = teacher_(batch.plain_clear_left, batch.plain_clear_right);
-  torch::Tensor mask =
+  const torch::Tensor checked =
       consistency_mask(teacher_, target, batch.plain_clear_left, batch.plain_clear_right);
+  // M_v (the paper), or the teacher's range with the check deciding only whether the batch is
+  // skipped (the released step 2).
+  torch::Tensor mask = recipe_.loss.distillation_range_mask
+                           ? ((target > 0) & (target < recipe_.loss.max_disparity)).to(torch::kFloat)
+                           : checked;
   torch::Tensor left = batch.adverse_left, right = batch.adverse_right;
   if (recipe_.loss.student_sees_both) {
     left = torch::cat({batch.clear_left, left});
@@ -303,7 +308,7 @@ BatchLoss TrainingObjective::distillation(const TrainingBatch& batch) {
                sequence_loss(disparities_of(student), target, mask, sequence_gamma(),
                              recipe_.loss.consistency_penalty, recipe_.loss.consistency_mean);
   loss.terms["distillation"] = loss.total.item<double>();
-  loss.valid_fraction = smallest_share(mask);
+  loss.valid_fraction = smallest_share(checked);
   loss.skipped = loss.valid_fraction < recipe_.loss.min_valid_fraction;
   return loss;
 }

@@ -538,6 +538,7 @@ const std::vector<RecipeField>& recipe_fields() {
       flag("loss", "photometric_on_adverse", ROSE_RECIPE_MEMBER(loss.photometric_on_adverse)),
       probability("loss", "min_valid_fraction", ROSE_RECIPE_MEMBER(loss.min_valid_fraction)),
       flag("loss", "student_sees_both", ROSE_RECIPE_MEMBER(loss.student_sees_both)),
+      flag("loss", "distillation_range_mask", ROSE_RECIPE_MEMBER(loss.distillation_range_mask)),
       flag("loss", "every_iteration", ROSE_RECIPE_MEMBER(loss.self_supervise_every_iteration)),
       flag("loss", "imagenet_loss_images", ROSE_RECIPE_MEMBER(loss.imagenet_loss_images)),
       flag("loss", "smoothness_by_weight_sum", ROSE_RECIPE_MEMBER(loss.smoothness_by_weight_sum)),

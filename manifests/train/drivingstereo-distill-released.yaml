@@ -5,9 +5,9 @@
 # teacher's disparity, batches whose left-right check at 5 px keeps under 10 % skipped, every
 # BatchNorm on batch statistics; step 1's data pipeline (clear as adverse a quarter of the time,
 # colour at p 0.5, vertical flips, the grid mask on every left image, the right view's box).
-# Not reproduced: its loss mask is the teacher's disparity range (0, 192), not the left-right
-# check the toolkit applies; fp16 autocast (CUDA only). Virtual KITTI 2 twice in every epoch, as
-# step 1 (index it into the same catalog, or --set mix.vkitti2=0).
+# L_kd over the teacher's disparity range (0, 192), the check deciding only the skip. Virtual KITTI
+# 2 twice in every epoch, as step 1 (index it into the same catalog, or --set mix.vkitti2=0). Not
+# reproduced: fp16 autocast (CUDA only).
 # --set catalog=PATH --set teacher=runs/drivingstereo-self-released/last.ckpt
 name: drivingstereo-distill-released
 step: distill
@@ -54,4 +54,5 @@ loss:
   tau: 5
   min_valid_fraction: 0.10
   student_sees_both: true
+  distillation_range_mask: true   # the loss mask is the teacher's (0, max_disp) range
   consistency_penalty: smooth_l1

@@ -1,7 +1,7 @@
 # Step 2 as the released main_stereo_pseudo.py means it, at the sample's scale (as
 # sample-distill otherwise): the student on the clear and the adverse pair in one batch, smooth
-# L1 to the teacher's disparity under its left-right check at 5 px, batches whose mask keeps
-# under 10 % skipped, every BatchNorm on batch statistics, weight decay 1e-4, and step 1's data
+# L1 to the teacher's disparity over its range (0, max disparity), batches whose left-right check
+# at 5 px keeps under 10 % skipped, every BatchNorm on batch statistics, weight decay 1e-4, and step 1's data
 # pipeline (the clear pair as the adverse input a quarter of the time, vertical flips at p 0.5,
 # the grid mask on every left image, the right view's box at p 0.5).
 # --set catalog=PATH --set teacher=runs/sample-self-released/last.ckpt
@@ -43,4 +43,5 @@ loss:
   tau: 5
   min_valid_fraction: 0.10
   student_sees_both: true
+  distillation_range_mask: true   # the loss mask is the teacher's (0, max_disp) range
   consistency_penalty: smooth_l1

@@ -128,5 +128,33 @@ TEST(TrainingObjective, DistillationIsTheTeachersLabelsWhereTheyAreConsistentAnd
               over_mask.loss.disparity_weight * 3.0 * sequence_weight_sum(), 1e-5);
 }
 
+// The released step 2: L_kd over the teacher's range, the left-right check deciding the skip alone.
+TEST(TrainingObjective, TheReleasedDistillationTakesTheTeachersRangeAndSkipsByTheCheck) {
+  const TrainingRecipe r = recipe("sample-distill",
+                                  {"teacher=unused.ckpt", "loss.distillation_range_mask=true",
+                                   "loss.student_sees_both=false", "loss.min_valid_fraction=0.99"});
+  // 3 px everywhere but 0 (out of range) in the first 8 rows.
+  const DisparityLabeller teacher = [](const torch::Tensor& left, const torch::Tensor&) {
+    torch::Tensor disparity = torch::full({left.size(0), 1, left.size(2), left.size(3)}, 3.0);
+    disparity.narrow(2, 0, 8).zero_();
+    return disparity;
+  };
+  TrainingObjective objective(r, still_network(r), teacher);
+  TrainingBatch batch;
+  batch.clear_left = batch.plain_clear_left = noise_image(5);
+  batch.clear_right = batch.plain_clear_right = noise_image(6);
+  batch.adverse_left = noise_image(7);
+  batch.adverse_right = noise_image(8);
+  batch.weathers = {"rain"};
+  const BatchLoss loss = objective(batch, 0);
+  // Every pixel in range counts, the three columns the check leaves out of view included.
+  const double in_range = (kHeight - 8.0) / kHeight;
+  EXPECT_NEAR(loss.total.item<double>(), r.loss.disparity_weight * 3.0 * sequence_weight_sum() * in_range,
+              1e-5);
+  // The check still decides the skip: its share is below 0.99.
+  EXPECT_LT(loss.valid_fraction, 0.99);
+  EXPECT_TRUE(loss.skipped);
+}
+
 }  // namespace
 }  // namespace rose::train

@@ -93,6 +93,7 @@ distill:
   loss.tau: {paper: 1, paper_source: "rose.tex:331, 346", released: 5, released_source: "main_stereo_pseudo.py:497"}
   loss.min_valid_fraction: {released: 0.1, released_source: "main_stereo_pseudo.py:500-517"}
   mix: {paper: "{}", paper_source: "rose.tex:397, 406 (the Adverse-DrivingStereo / Adverse-MS2 training pairs alone)", released: "{vkitti2: 2}", released_source: "datasets.py:1060, 1093 (2 * VKITTI2 in the robust_drivingstereo and robust_MS2 stages)"}
+  loss.distillation_range_mask: {paper: false, paper_source: "rose.tex:346-350 (M_v, the geometric confidence mask)", released: true, released_source: "main_stereo_pseudo.py:487-489, 496-517, 533-547 (the teacher's range; the check at 5 px only skips batches)"}
   loss.student_sees_both: {released: true, released_source: "main_stereo_pseudo.py:524-525", toolkit: "the paper's mixed pairs are drawn per example (clear_as_adverse_probability)"}
   loss.consistency_penalty: {paper: l1, paper_source: "rose.tex:350-352", released: smooth_l1, released_source: "main_stereo_pseudo.py:539-549"}
   loss.max_disparity: {released: 192, released_source: "main_stereo_pseudo.py:94", toolkit: "the paper's range of each dataset (128 for DrivingStereo and MS2, rose.tex:401, 409; 192 elsewhere): in-training validation caps at it, as the suites do"}

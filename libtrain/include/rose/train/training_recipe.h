@@ -115,6 +115,9 @@ struct LossRecipe {
   bool photometric_on_adverse = false;  // released: warp the adverse images
   double min_valid_fraction = 0.0; // skip a batch whose mask keeps less (released 0.15 / 0.10)
   bool student_sees_both = false;  // distill: the student gets the clear and the adverse pair
+  // Distill: L_kd over the teacher's range (0 < D_t < max_disparity) instead of M_v, the
+  // left-right check deciding only whether the batch is skipped (the released step 2).
+  bool distillation_range_mask = false;
   // L_photo and L_s on every iteration's disparity with the sequence weights (the released code),
   // or on the last one alone (the paper writes both of the final D_L).
   bool self_supervise_every_iteration = true;
