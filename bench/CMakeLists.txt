@@ -19,4 +19,7 @@ if(ROSE_WITH_TORCH)
     DEPS rose::train rose::model rose_deterministic_weights opencv_imgcodecs)
   target_precompile_headers(train_step REUSE_FROM rose_torchscript)
   target_compile_definitions(train_step PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # What each step-1 term pulls the network towards (docs/training.md, "Why step 1 trails").
+  rose_add_executable(step_one_anatomy SOURCES step_one_anatomy.cpp DEPS rose::train rose::model)
+  target_precompile_headers(step_one_anatomy REUSE_FROM rose_torchscript)
 endif()

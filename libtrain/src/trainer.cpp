@@ -283,12 +283,7 @@ struct Trainer::State {
   TrainingExample load_example(std::size_t index, std::size_t epoch) const {
     std::size_t set = offsets.size() - 1;
     while (offsets[set] > index) --set;
-    ExampleOptions example;
-    example.crop_width = recipe.data.crop_width;
-    example.crop_height = recipe.data.crop_height;
-    example.augmentation = recipe.data.augmentation;
-    example.clear_as_adverse_probability = recipe.data.clear_as_adverse_probability;
-    return sets[set]->load(index - offsets[set], epoch, recipe.seed, example);
+    return sets[set]->load(index - offsets[set], epoch, recipe.seed, example_options(recipe));
   }
 
   TrainingBatch load_batch(int batch_step) const {
@@ -473,17 +468,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (r.precision == torchscript::Precision::kFp16) s.loss_scale = LossScale();
 
   // Data first: a catalog without what the step needs fails before any network is built.
-  TrainingSelection selection;
-  selection.dataset = r.data.dataset;
-  selection.split = r.data.split;
-  selection.sequences = r.data.sequences;
-  selection.exclude_sequences = r.data.exclude_sequences;
-  selection.weathers = r.data.weathers;
-  selection.validation_holdout = r.data.validation_holdout;
-  selection.mixed_datasets = r.data.mixed_datasets;
-  selection.needs_ground_truth =
-      r.step == TrainingStep::kPretrain ||
-      (r.step == TrainingStep::kSelf && r.loss.consistency_ground_truth_mask);
+  const TrainingSelection selection = training_selection(r);
   for (const fs::path& path : r.data.catalogs) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw core::FileError(path, "no such catalog");

@@ -95,6 +95,30 @@ TrainingBatch to_device(TrainingBatch batch, const torch::Device& device) {
   return batch;
 }
 
+TrainingSelection training_selection(const TrainingRecipe& recipe) {
+  TrainingSelection selection;
+  selection.dataset = recipe.data.dataset;
+  selection.split = recipe.data.split;
+  selection.sequences = recipe.data.sequences;
+  selection.exclude_sequences = recipe.data.exclude_sequences;
+  selection.weathers = recipe.data.weathers;
+  selection.validation_holdout = recipe.data.validation_holdout;
+  selection.mixed_datasets = recipe.data.mixed_datasets;
+  selection.needs_ground_truth =
+      recipe.step == TrainingStep::kPretrain ||
+      (recipe.step == TrainingStep::kSelf && recipe.loss.consistency_ground_truth_mask);
+  return selection;
+}
+
+ExampleOptions example_options(const TrainingRecipe& recipe) {
+  ExampleOptions options;
+  options.crop_width = recipe.data.crop_width;
+  options.crop_height = recipe.data.crop_height;
+  options.augmentation = recipe.data.augmentation;
+  options.clear_as_adverse_probability = recipe.data.clear_as_adverse_probability;
+  return options;
+}
+
 TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& selection)
     : catalog_path_(catalog.path()),
       needs_ground_truth_(selection.needs_ground_truth),

@@ -20,6 +20,7 @@
 #include "rose/data/dataset_adapter.h"
 #include "rose/catalog/rendition_store.h"
 #include "rose/train/augmentation.h"
+#include "rose/train/training_recipe.h"
 
 namespace rose::train {
 
@@ -69,6 +70,11 @@ struct TrainingBatch {
 TrainingBatch collate(const std::vector<TrainingExample>& examples);
 // The batch's tensors on `device` (the CPU's stay as they are).
 TrainingBatch to_device(TrainingBatch batch, const torch::Device& device);
+
+// What a recipe selects and how its examples are cut and augmented. The selection needs ground
+// truth where the step does (pre-training; step 1 with loss.consistency_ground_truth_mask).
+TrainingSelection training_selection(const TrainingRecipe& recipe);
+ExampleOptions example_options(const TrainingRecipe& recipe);
 
 class TrainingSet {
  public:
