@@ -69,6 +69,8 @@ Arguments parse(int argc, char** argv) {
   if (arguments.checkpoint.empty() || arguments.catalog.empty())
     throw std::invalid_argument("--checkpoint and --catalog are needed");
   if (arguments.batches < 1) throw std::invalid_argument("--batches must be positive");
+  if (!fs::is_regular_file(arguments.catalog))
+    throw std::invalid_argument(arguments.catalog.string() + ": no such catalog");
   return arguments;
 }
 
@@ -156,14 +158,7 @@ struct Means {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  Arguments arguments;
-  try {
-    arguments = parse(argc, argv);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "step_one_anatomy: %s\n", error.what());
-    return 2;
-  }
+int anatomy(const Arguments& arguments) {
   torch::set_num_threads(arguments.threads);
   const train::TrainingRecipe self = recipe_named(arguments.self_recipe, arguments);
   const train::TrainingRecipe photometric = recipe_named(arguments.photometric_recipe, arguments);
@@ -273,4 +268,20 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.4g | %+.3f | %+.3f |\n", name.c_str(), norms[name], towards_adverse[name],
                 towards_clear[name]);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  Arguments arguments;
+  try {
+    arguments = parse(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "step_one_anatomy: %s\n", error.what());
+    return 2;
+  }
+  try {
+    return anatomy(arguments);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "step_one_anatomy: %s\n", error.what());
+    return 1;
+  }
 }
