@@ -177,7 +177,12 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
   if (world_size < 1)
     throw core::UsageError("WORLD_SIZE='" + environment("WORLD_SIZE") +
                            "' is not a number of processes (1 or more)");
-  if (world_size == 1) return std::make_shared<LocalAverager>();
+  if (world_size == 1) {
+    if (!environment("RANK").empty() && environment_integer("RANK", 0) != 0)
+      throw core::UsageError("RANK=" + environment("RANK") +
+                             " with WORLD_SIZE 1: a single process is rank 0");
+    return std::make_shared<LocalAverager>();
+  }
   const int rank = environment_integer("RANK", -1);
   if (rank < 0 || rank >= world_size)
     throw core::UsageError("RANK must be set to 0.." + std::to_string(world_size - 1) +

@@ -190,9 +190,8 @@ TEST_F(BenchmarkRunTest, ShardsTakeTheSamePairsInCatalogsIndexedApart) {
   const std::string spec = "dir:" + perfect_predictions().string();
   const auto shared_pairs = [&](catalog::Catalog& catalog, int index) {
     auto predictor = make_predictor(spec);
-    BenchmarkOptions o = options("shard", spec);
+    BenchmarkOptions o = options("shard-" + std::to_string(index), spec);
     o.shard = core::Shard{index, 2};
-    o.force = true;
     const BenchmarkReport report = run_benchmark(catalog, *predictor, o);
     std::set<std::string> pairs;
     std::map<std::int64_t, std::string> left_of;
@@ -234,6 +233,31 @@ TEST_F(BenchmarkRunTest, ANameIsReusedOnlyWithTheSamePredictorAndScoring) {
   EXPECT_THROW(run_benchmark(*catalog_, *predictor, other), core::UsageError);
   other.force = true;
   EXPECT_EQ(run_benchmark(*catalog_, *predictor, other).done, 3u);
+}
+
+// A sharded run cannot be forced (a merge cannot start a benchmark over), and a name report
+// --runs could never select is refused.
+TEST_F(BenchmarkRunTest, AForcedShardAndANameWithACommaAreRefusedByName) {
+  const auto predictor = make_predictor("sgbm");
+  BenchmarkOptions forced = options("sharded", "sgbm");
+  forced.shard = core::Shard{0, 2};
+  forced.force = true;
+  try {
+    run_benchmark(*catalog_, *predictor, forced);
+    FAIL() << "a forced shard was accepted";
+  } catch (const core::UsageError& error) {
+    EXPECT_NE(std::string(error.what()).find("--force with --shard 0/2"), std::string::npos)
+        << error.what();
+  }
+  try {
+    run_benchmark(*catalog_, *predictor, options("sgbm,tuned", "sgbm"));
+    FAIL() << "a name with a comma was accepted";
+  } catch (const core::UsageError& error) {
+    EXPECT_NE(std::string(error.what()).find("report --runs could never select it"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_TRUE(catalog::BenchmarkStore(*catalog_).all().empty());
 }
 
 }  // namespace

@@ -132,6 +132,7 @@ TEST(GradientAverager, AWrongEnvironmentNamesTheVariable) {
   expect_usage_error({{"WORLD_SIZE", "two"}}, "WORLD_SIZE='two' is not an integer");
   expect_usage_error({{"WORLD_SIZE", "-3"}}, "WORLD_SIZE='-3' is not a number of processes");
   expect_usage_error({{"WORLD_SIZE", "0"}}, "WORLD_SIZE='0' is not a number of processes");
+  expect_usage_error({{"WORLD_SIZE", "1"}, {"RANK", "3"}}, "RANK=3 with WORLD_SIZE 1");
   expect_usage_error({{"WORLD_SIZE", "2"}, {"RANK", "0"}, {"MASTER_ADDR", "127.0.0.1"},
                       {"MASTER_PORT", "99999"}},
                      "MASTER_PORT='99999' is not a port");
