@@ -130,10 +130,13 @@ class StatementUse {
   SQLite::Statement& statement_;
 };
 
-// A database without a schema version that holds tables is some other program's: opening it as a
-// catalog would add the catalog's tables to it.
+// A database that holds tables but no samples table is some other program's, whatever its
+// user_version (every catalog schema has had one): opening it as a catalog would add the
+// catalog's tables to it.
 void refuse_foreign_database(SQLite::Database& database, const fs::path& path) {
-  if (database.execAndGet("PRAGMA user_version").getInt() != 0) return;
+  if (database.execAndGet("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND "
+                          "name = 'samples'").getInt() > 0)
+    return;
   SQLite::Statement tables(database,
                            "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name LIMIT 4");
   std::string names;

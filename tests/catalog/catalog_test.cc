@@ -212,6 +212,22 @@ TEST(Catalog, RefusesAnotherProgramsDatabaseAndWritesNothingToIt) {
   }
   EXPECT_EQ(testing::read_bytes(path), before);
   EXPECT_FALSE(std::filesystem::exists(folder / "photos.db-wal"));
+  // With a user_version of its own it is as foreign, for a command that only reads too.
+  {
+    SQLite::Database other(path.string(), SQLite::OPEN_READWRITE);
+    other.exec("PRAGMA user_version = 7");
+  }
+  const std::string versioned = testing::read_bytes(path);
+  for (const CatalogAccess access : {CatalogAccess::kReadWrite, CatalogAccess::kReadOnly}) {
+    try {
+      Catalog catalog(path, access);
+      ADD_FAILURE() << "another program's versioned database was opened as a catalog";
+    } catch (const core::FileError& error) {
+      EXPECT_NE(std::string(error.what()).find("not a rose catalog"), std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_EQ(testing::read_bytes(path), versioned);
 }
 
 TEST(Catalog, TransactionsRollBackOnError) {
