@@ -62,7 +62,9 @@ std::optional<std::uint64_t> whole_number<std::uint64_t>(const std::string& text
 
 template <>
 std::optional<double> whole_number<double>(const std::string& text) {
-  if (!starts_like_a_number(text)) return std::nullopt;
+  // strtod reads hexadecimal ("0x20", "0x1p-12"); a setting is decimal.
+  if (!starts_like_a_number(text) || text.find_first_of("xX") != std::string::npos)
+    return std::nullopt;
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (*end != '\0' || !std::isfinite(value)) return std::nullopt;

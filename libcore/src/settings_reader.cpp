@@ -1,6 +1,7 @@
 #include "rose/core/settings_reader.h"
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <type_traits>
@@ -66,9 +67,24 @@ std::string SettingsReader::file(const std::string& key) {
   return value;
 }
 
+namespace {
+
+// Digits alone, with an optional sign: a whole number, whatever its size.
+bool is_integer_text(const std::string& text) {
+  const std::size_t first = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  return text.size() > first &&
+         text.find_first_not_of("0123456789", first) == std::string::npos;
+}
+
+}  // namespace
+
 template <typename T>
 T SettingsReader::parse_number(const std::string& key, const std::string& value) const {
   if (const std::optional<T> parsed = whole_number<T>(value)) return *parsed;
+  if constexpr (std::is_integral_v<T>)
+    if (is_integer_text(value) && !(std::is_unsigned_v<T> && value[0] == '-'))
+      fail(key, "'" + value + "' is out of range (" + bound_text(std::numeric_limits<T>::min()) +
+                    " to " + bound_text(std::numeric_limits<T>::max()) + ")");
   fail(key, "'" + value + "' is not " + number_kind<T>());
 }
 
@@ -132,11 +148,18 @@ std::vector<std::string> SettingsReader::list(const std::string& key) {
   const nlohmann::json& value = settings_[key];
   const auto split = [&](const std::string& text) {
     std::stringstream stream(text);
-    for (std::string item; std::getline(stream, item, ',');)
-      if (!item.empty()) items.push_back(item);
+    for (std::string item; std::getline(stream, item, ',');) {
+      const std::size_t first = item.find_first_not_of(' ');
+      if (first == std::string::npos) continue;
+      items.push_back(item.substr(first, item.find_last_not_of(' ') - first + 1));
+    }
   };
   if (is_single_value(value)) {
-    split(as_text(value));
+    // "[320,96]" from --set is the list it looks like.
+    std::string text = as_text(value);
+    if (text.size() >= 2 && text.front() == '[' && text.back() == ']')
+      text = text.substr(1, text.size() - 2);
+    split(text);
   } else if (value.is_array()) {
     for (const nlohmann::json& item : value) {
       if (!is_single_value(item)) fail(key, "must be a list of values");

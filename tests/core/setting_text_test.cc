@@ -25,7 +25,7 @@ TEST(SettingText, KnowsOneSetOfBooleanWords) {
 TEST(SettingText, ReadsNumbersWhole) {
   EXPECT_EQ(whole_number<int>("320"), 320);
   EXPECT_EQ(whole_number<int>("-4"), -4);
-  for (const char* text : {"", "320abc", "320.9", " 320", "320 ", "3e2", "2147483648"})
+  for (const char* text : {"", "320abc", "320.9", " 320", "320 ", "3e2", "2147483648", "0x10"})
     EXPECT_FALSE(whole_number<int>(text)) << text;
   EXPECT_EQ(whole_number<std::int64_t>("2147483648"), std::int64_t{2147483648});
   EXPECT_EQ(whole_number<std::uint64_t>("18446744073709551615"), UINT64_MAX);
@@ -33,7 +33,7 @@ TEST(SettingText, ReadsNumbersWhole) {
     EXPECT_FALSE(whole_number<std::uint64_t>(text)) << text;
   EXPECT_EQ(whole_number<double>("2e-5"), 2e-5);
   EXPECT_EQ(whole_number<double>("-0.5"), -0.5);
-  for (const char* text : {"", "nan", "inf", "-inf", "1e999", "1.5x", " 1"})
+  for (const char* text : {"", "nan", "inf", "-inf", "1e999", "1.5x", " 1", "0x20", "0x1p-12", "0X10"})
     EXPECT_FALSE(whole_number<double>(text)) << text;
 }
 

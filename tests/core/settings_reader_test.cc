@@ -77,6 +77,19 @@ TEST(SettingsReader, EveryProblemNamesTheKey) {
   EXPECT_EQ(problem_of([] { reader(nlohmann::json::array()); }), ": must be a map of keys");
 }
 
+// A whole number too large for its key says so, rather than that it is no whole number.
+TEST(SettingsReader, AnOutOfRangeWholeNumberIsNamedAsSuch) {
+  SettingsReader read = reader({{"iters", "3000000000"}, {"seed", "18446744073709551616"},
+                                {"hex", "0x10"}, {"negative", "-3"}});
+  EXPECT_EQ(problem_of([&] { read.number<int>("iters", 0); }),
+            "iters: '3000000000' is out of range (-2147483648 to 2147483647)");
+  EXPECT_EQ(problem_of([&] { read.number<std::uint64_t>("seed", 0); }),
+            "seed: '18446744073709551616' is out of range (0 to 18446744073709551615)");
+  EXPECT_EQ(problem_of([&] { read.number<double>("hex", 0); }), "hex: '0x10' is not a finite number");
+  EXPECT_EQ(problem_of([&] { read.number<std::uint64_t>("negative", 0); }),
+            "negative: '-3' is not a whole number, 0 or more");
+}
+
 TEST(SettingsReader, ListsAreAListOrOneCommaSeparatedValue) {
   SettingsReader read = reader({{"weathers", "night,fog"}, {"taps", {"2", "5", "8", "11"}},
                                 {"dims", 96}, {"mixed", "2,5,8,11"}});
@@ -84,6 +97,10 @@ TEST(SettingsReader, ListsAreAListOrOneCommaSeparatedValue) {
   EXPECT_EQ(read.numbers<int>("taps", 4), (std::vector<int>{2, 5, 8, 11}));
   EXPECT_EQ(read.numbers<int>("dims", 3), (std::vector<int>{96, 96, 96}));  // one for all
   EXPECT_EQ(read.numbers<int>("mixed", 4), (std::vector<int>{2, 5, 8, 11}));
+  // One value written as a list, as --set crop=[320,96] gives it, and spaces after the commas.
+  SettingsReader bracketed = reader({{"crop", "[320,96]"}, {"weathers", "night, fog"}});
+  EXPECT_EQ(bracketed.numbers<int>("crop", 2), (std::vector<int>{320, 96}));
+  EXPECT_EQ(bracketed.list("weathers"), (std::vector<std::string>{"night", "fog"}));
 }
 
 TEST(SettingsReader, KeysNobodyAskedForAreRefused) {

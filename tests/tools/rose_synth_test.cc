@@ -110,6 +110,15 @@ TEST(RoseSynth, ErrorsAndExitCodes) {
   EXPECT_EQ(result.exit_code, 2);
   result = run_command(synth("frobnicate"));
   EXPECT_EQ(result.exit_code, 2);
+  // Seeds are whole decimal numbers in range, never clamped or read as hexadecimal.
+  for (const char* seed : {"18446744073709551616", "1e23", "0x10", "-1"}) {
+    result = run_command(synth("sample --out " + (folder / "s").string() + " --seed " + seed));
+    EXPECT_EQ(result.exit_code, 2) << seed;
+    EXPECT_NE(result.err.find("must be a whole number from 0 to 18446744073709551615"),
+              std::string::npos)
+        << seed << ": " << result.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(folder / "s"));
 }
 
 TEST(RoseSynth, HelpAndVersion) {

@@ -292,6 +292,13 @@ TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
             std::string::npos);
   EXPECT_NE(error_of(self, {"catalog=c.db", "crop=100,96"}).find("multiples of 32"),
             std::string::npos);
+  // Numbers: decimal, in range and said so; a list may be written in brackets.
+  EXPECT_NE(error_of(self, {"catalog=c.db", "seed=18446744073709551616"})
+                .find("seed: '18446744073709551616' is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "lr=0x1p-12"}).find("lr: '0x1p-12' is not a finite number"),
+            std::string::npos);
+  EXPECT_EQ(load_training_recipe(self, {"catalog=c.db", "crop=[64,32]"}).data.crop_width, 64);
   EXPECT_NE(error_of(self, {"catalog=c.db", "loss.feature_distance=dot"}).find("dot"),
             std::string::npos);
   EXPECT_NE(error_of(sample_recipe("sample-distill"), {"catalog=c.db"}).find("teacher"),

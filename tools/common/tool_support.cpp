@@ -123,6 +123,17 @@ CLI::Validator non_negative_number() {
   return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
 }
 
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& description) {
+  return command.add_option("--seed", seed, description)
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (rose::core::whole_number<std::uint64_t>(text)) return "";
+            return "'" + text + "' must be a whole number from 0 to 18446744073709551615";
+          },
+          "UINT64"))
+      ->capture_default_str();
+}
+
 CLI::Option* add_jobs_option(CLI::App& command, int& jobs) {
   return command.add_option("--jobs", jobs, "Worker threads (0: all cores)")
       ->check(number_check("INT in [0, " + std::to_string(rose::core::kMaxThreads) + "]",

@@ -3,6 +3,7 @@
 // What every rose-* tool shares: exit codes, the version banner, and the error boundary that turns
 // exceptions into one clear message and the documented exit code.
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -54,6 +55,9 @@ std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& 
 // that print the limits of double.
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();
+
+// --seed: a whole decimal number from 0 to 2^64 - 1 (not hexadecimal, not 1e23, never clamped).
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& description);
 
 // --jobs: worker threads, 0 (every core) to core::kMaxThreads.
 CLI::Option* add_jobs_option(CLI::App& command, int& jobs);

@@ -109,9 +109,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::Range(0, 5));
   command->add_option("--set", options->set, "Override a parameter: key=value (repeatable)");
   command->add_option("--params", options->params, "YAML file of key: value overrides");
-  command->add_option("--seed", options->seed, "Global seed (0 to 2^64-1)")
-      ->check(non_negative_number())
-      ->capture_default_str();
+  add_seed_option(*command, options->seed, "Global seed (0 to 2^64-1)");
   add_jobs_option(*command, options->jobs);
   command->add_flag("--force", options->force, "Redo finished items");
   CLI::Option* shard_option = add_shard_option(*command, options->shard);

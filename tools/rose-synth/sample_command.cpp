@@ -34,9 +34,7 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
       ->expected(2)
       ->check(CLI::Range(16, 16384))
       ->default_str("1242x375");
-  command->add_option("--seed", options->seed, "Scene seed")
-      ->check(non_negative_number())
-      ->capture_default_str();
+  add_seed_option(*command, options->seed, "Scene seed");
   command->add_option("--look", options->look,
                       "city (the sample) or suburb: a second domain with other textures, "
                       "lighting and layout, for adapting to scenes a network did not train on")

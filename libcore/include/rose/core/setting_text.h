@@ -18,9 +18,9 @@ std::optional<std::pair<std::string, std::string>> split_assignment(const std::s
 // true, yes, on, 1 / false, no, off, 0; nullopt for any other text.
 std::optional<bool> boolean_word(const std::string& text);
 
-// The whole text as a T (int, std::int64_t, std::uint64_t or double); nullopt for "", "320abc",
-// "320.9" as an integer, a value out of T's range, "-1" as an unsigned number, and for a double
-// that is not finite ("nan", "inf", "1e999").
+// The whole text as a T (int, std::int64_t, std::uint64_t or double), decimal; nullopt for "",
+// "320abc", "320.9" as an integer, a value out of T's range, "-1" as an unsigned number,
+// hexadecimal ("0x20"), and for a double that is not finite ("nan", "inf", "1e999").
 template <typename T>
 std::optional<T> whole_number(const std::string& text);
 
