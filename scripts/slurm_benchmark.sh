@@ -49,6 +49,8 @@ catalog=$1 tasks=$2
 shift 2
 [[ " $* " == *" --name"[\ =]* && " $* " == *" --predictor"[\ =]* ]] ||
   { echo "slurm_benchmark: give the run's --predictor and --name" >&2; exit 2; }
+[[ " $* " == *" --force "* ]] && [ "$tasks" != 1 ] &&
+  { echo "slurm_benchmark: --force is not supported sharded (a merge cannot start a benchmark over); give the run a new --name" >&2; exit 2; }
 rose_slurm_check slurm_benchmark "$catalog" "$tasks" "$tool"
 rose_slurm_submit "$0" rose-bench "${ROSE_SLURM_LOGS:-$(dirname "$catalog")}" "$catalog" "$tasks" \
   "$catalog" "$tasks" "$@"

@@ -130,11 +130,12 @@ class StatementUse {
   SQLite::Statement& statement_;
 };
 
-// A database that holds tables but no samples table is some other program's, whatever its
-// user_version (every catalog schema has had one): opening it as a catalog would add the
-// catalog's tables to it.
+// A database that holds tables is some other program's unless it has a schema version and the
+// samples table every catalog schema has had: opening it as a catalog would add the catalog's
+// tables to it (or journal it).
 void refuse_foreign_database(SQLite::Database& database, const fs::path& path) {
-  if (database.execAndGet("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND "
+  if (database.execAndGet("PRAGMA user_version").getInt() >= 1 &&
+      database.execAndGet("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND "
                           "name = 'samples'").getInt() > 0)
     return;
   SQLite::Statement tables(database,

@@ -1,5 +1,6 @@
 #include "rose/data/dataset_adapter.h"
 
+#include "rose/core/error.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 
@@ -26,6 +27,11 @@ StereoFrame DatasetAdapter::load_ground_truth(const fs::path& root,
   if (files.noc_mask) frame.noc_mask = read_image(root / *files.noc_mask);
   if (files.object_map) frame.object_map = read_image(root / *files.object_map);
   if (!files.disparity && files.depth) {
+    // Without the rig's f·B every depth would become disparity 0, marked known.
+    if (!(sample.calibration.focal_baseline() > 0))
+      throw core::FileError(root / *files.depth,
+                            "depth without the rig's focal length and baseline (no calibration "
+                            "read for the sample): it cannot become disparity");
     // Depth PNGs hold metres x 256 with 0 for no return, the same coding as disparity PNGs.
     const cv::Mat1f depth = read_disparity(root / *files.depth, DisparityOptions{256.0});
     frame.disparity = disparity_from_depth(depth, sample.calibration);

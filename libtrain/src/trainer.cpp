@@ -468,13 +468,14 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (r.precision == torchscript::Precision::kFp16) s.loss_scale = LossScale();
 
   // Data first: a catalog without what the step needs fails before any network is built.
-  const TrainingSelection selection = training_selection(r);
+  TrainingSelection selection = training_selection(r);
   for (const fs::path& path : r.data.catalogs) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw core::FileError(path, "no such catalog");
     catalog::Catalog catalog(path);
     s.offsets.push_back(s.size());
     s.sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
+    selection.adds_mixed_datasets = false;  // the first catalog gives the mix
     refuse_labelled_inputs(r, *s.sets.back(), path);
     const cv::Size smallest = s.sets.back()->smallest_size();
     s.smallest.width = std::min(s.smallest.width, smallest.width);

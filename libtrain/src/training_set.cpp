@@ -205,7 +205,7 @@ TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& sel
                           without_truth > 0 ? "none of the selected samples has ground truth, which "
                                               "this training step needs"
                                             : "no sample has renditions of the requested weathers");
-  add_mixed_datasets(catalog, selection);
+  if (selection.adds_mixed_datasets) add_mixed_datasets(catalog, selection);
 }
 
 void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSelection& selection) {
@@ -213,6 +213,14 @@ void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSe
     if (repeat <= 0) continue;
     std::vector<catalog::CatalogSample> rows = catalog.samples({dataset, {}, {}, {}});
     const std::size_t indexed = rows.size();
+    // The validation holdout is by sample identity, mixed samples' too: a validation over every
+    // dataset never scores a frame the mix trains on.
+    rows.erase(std::remove_if(rows.begin(), rows.end(),
+                              [&](const catalog::CatalogSample& row) {
+                                return held_out_for_validation(row.sample,
+                                                               selection.validation_holdout);
+                              }),
+               rows.end());
     if (selection.needs_ground_truth)
       rows.erase(std::remove_if(rows.begin(), rows.end(),
                                 [](const catalog::CatalogSample& row) {
@@ -225,7 +233,9 @@ void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSe
           "mix: the recipe adds " + dataset + " " + std::to_string(repeat) + " times, and the catalog " +
               (indexed == 0 ? "has no " + dataset + " samples: index them into it (rose-synth index --db " +
                                   catalog_path_.string() + " --dataset " + dataset + " --root DIR)"
-                            : "has no " + dataset + " sample with ground truth, which this step needs") +
+                            : "leaves none of its " + std::to_string(indexed) + " " + dataset +
+                                  " samples to train on (held out for validation, or without the "
+                                  "ground truth this step needs)") +
               ", or train without it (--set mix." + dataset + "=0)");
     if (!adapters_.count(dataset)) adapters_[dataset] = data::make_dataset_adapter(dataset);
     for (int copy = 0; copy < repeat; ++copy)

@@ -228,6 +228,16 @@ TEST(Catalog, RefusesAnotherProgramsDatabaseAndWritesNothingToIt) {
     }
   }
   EXPECT_EQ(testing::read_bytes(path), versioned);
+  // A table called samples without a schema version is no catalog either.
+  const std::filesystem::path other_samples = folder / "other-samples.db";
+  {
+    SQLite::Database other(other_samples.string(), SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    other.exec("CREATE TABLE samples (id INTEGER PRIMARY KEY, name TEXT)");
+  }
+  const std::string unversioned = testing::read_bytes(other_samples);
+  EXPECT_THROW(Catalog catalog(other_samples), core::FileError);
+  EXPECT_EQ(testing::read_bytes(other_samples), unversioned);
+  EXPECT_FALSE(std::filesystem::exists(folder / "other-samples.db-wal"));
 }
 
 TEST(Catalog, TransactionsRollBackOnError) {

@@ -57,6 +57,15 @@ TEST(Ms2Adapter, SplitsFromListsAndDisparityFromDepth) {
   const StereoFrame frame = adapter->load(root.path(), with_calibration);
   EXPECT_TRUE(std::isnan(frame.disparity(0, 0)));
   EXPECT_NEAR(frame.disparity(2, 3), 764.5 * 0.299 / 20.0, 1e-3);  // d = fB / Z
+  // Without a calibration the depth cannot become disparity: named, never a map of known zeros.
+  try {
+    adapter->load(root.path(), day);
+    ADD_FAILURE() << "depth without a calibration became a disparity map";
+  } catch (const core::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("depth_filtered/000001.png"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("cannot become disparity"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(Ms2Adapter, RejectsRootsWithoutSyncData) {

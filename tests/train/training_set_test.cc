@@ -270,6 +270,19 @@ TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheA
     weathers.insert(example.weather);
   }
   EXPECT_EQ(weathers, (std::set<std::string>{"clear", "foggy"}));
+  // A later catalog of the recipe adds no mix (the first gives it) and still leaves it out.
+  TrainingSelection later = selection;
+  later.adds_mixed_datasets = false;
+  EXPECT_EQ(TrainingSet(*catalog_, later).size(), 3u);
+  // The validation holdout applies to the mixed samples too.
+  TrainingSelection holdout = selection;
+  holdout.validation_holdout = 0.5;
+  std::size_t mixed_kept = 0, main_kept = 0;
+  for (const catalog::CatalogSample& row : catalog_->samples({}))
+    (row.sample.dataset == "vkitti2" ? mixed_kept : main_kept) +=
+        !held_out_for_validation(row.sample, 0.5);
+  if (main_kept > 0 && mixed_kept > 0)
+    EXPECT_EQ(TrainingSet(*catalog_, holdout).mixed_examples().at("vkitti2"), 2 * mixed_kept);
   // A sample's second repeat draws its own crop: over the four samples, some crop differs.
   bool some_crop_differs = false;
   for (std::size_t index = 3; index < 7; ++index)

@@ -35,8 +35,11 @@ struct TrainingSelection {
   std::vector<std::string> exclude_sequences;  // never samples of these
   double validation_holdout = 0.0;  // the share of samples validation takes (validation_holdout.h)
   // Datasets added to every epoch, each sample `repeat` times, its own pair as the adverse input
-  // (DataRecipe::mixed_datasets): any split, weather or sequence; never held out.
+  // (DataRecipe::mixed_datasets): any split, weather or sequence; the validation holdout applies.
   std::map<std::string, int> mixed_datasets;
+  // Whether this catalog gives the mix (a recipe's first catalog does; later ones leave the mixed
+  // datasets out and add nothing, so a mix counts once however many catalogs hold it).
+  bool adds_mixed_datasets = true;
 };
 
 struct ExampleOptions {
