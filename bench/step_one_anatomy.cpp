@@ -13,8 +13,9 @@
 // AFEM: not at all). The terms: per weighted term, the norm of its gradient over every trained
 // parameter and its cosine with the gradient of the supervised loss of the branch it trains (the
 // direction that lowers EPE on those inputs): 1 pulls straight towards the truth, 0 sideways.
-// Batches are the recipe's first steps (its seed, crops and augmentation); figures are means over
-// them. AdamW rescales each coordinate, so a norm says which term dominates the summed gradient
+// Batches are the recipe's first steps (its seed, crops and augmentation) over the samples with
+// ground truth (on a partly labelled catalog the others are left out, so the batches differ from
+// the run's); figures are means over them. AdamW rescales each coordinate, so a norm says which term dominates the summed gradient
 // before that rescaling, not the size of an update.
 
 #include <cmath>
