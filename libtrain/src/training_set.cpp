@@ -218,15 +218,11 @@ void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSe
     rows.erase(std::remove_if(rows.begin(), rows.end(),
                               [&](const catalog::CatalogSample& row) {
                                 return held_out_for_validation(row.sample,
-                                                               selection.validation_holdout);
+                                                               selection.validation_holdout) ||
+                                       (selection.needs_ground_truth &&
+                                        !data::has_ground_truth(row.sample.files));
                               }),
                rows.end());
-    if (selection.needs_ground_truth)
-      rows.erase(std::remove_if(rows.begin(), rows.end(),
-                                [](const catalog::CatalogSample& row) {
-                                  return !data::has_ground_truth(row.sample.files);
-                                }),
-                 rows.end());
     if (rows.empty())
       throw core::FileError(
           catalog_path_,

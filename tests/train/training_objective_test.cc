@@ -46,6 +46,17 @@ torch::Tensor noise_image(int seed) {
   return torch::rand({1, 3, kHeight, kWidth});
 }
 
+// A batch of noise: clear views as rendered, and an adverse pair of their own.
+TrainingBatch noise_batch() {
+  TrainingBatch batch;
+  batch.clear_left = batch.plain_clear_left = noise_image(5);
+  batch.clear_right = batch.plain_clear_right = noise_image(6);
+  batch.adverse_left = noise_image(7);
+  batch.adverse_right = noise_image(8);
+  batch.weathers = {"rain"};
+  return batch;
+}
+
 // Σ γ^k over the iterations: the weight of a term that is the same at every iteration.
 double sequence_weight_sum() {
   double sum = 0;
@@ -107,12 +118,7 @@ TEST(TrainingObjective, DistillationIsTheTeachersLabelsWhereTheyAreConsistentAnd
     return torch::full({left.size(0), 1, left.size(2), left.size(3)}, 3.0);
   };
   TrainingObjective objective(r, still_network(r), teacher);
-  TrainingBatch batch;
-  batch.clear_left = batch.plain_clear_left = noise_image(5);
-  batch.clear_right = batch.plain_clear_right = noise_image(6);
-  batch.adverse_left = noise_image(7);
-  batch.adverse_right = noise_image(8);
-  batch.weathers = {"rain"};
+  const TrainingBatch batch = noise_batch();
   const BatchLoss loss = objective(batch, 0);
   // The recipe's L_kd divides by every pixel (the paper's 1/N): the in-view share of the 3 px.
   ASSERT_EQ(r.loss.consistency_mean, MaskedMean::kOverAllPixels);
@@ -140,12 +146,7 @@ TEST(TrainingObjective, TheReleasedDistillationTakesTheTeachersRangeAndSkipsByTh
     return disparity;
   };
   TrainingObjective objective(r, still_network(r), teacher);
-  TrainingBatch batch;
-  batch.clear_left = batch.plain_clear_left = noise_image(5);
-  batch.clear_right = batch.plain_clear_right = noise_image(6);
-  batch.adverse_left = noise_image(7);
-  batch.adverse_right = noise_image(8);
-  batch.weathers = {"rain"};
+  const TrainingBatch batch = noise_batch();
   const BatchLoss loss = objective(batch, 0);
   // Every pixel in range counts, the three columns the check leaves out of view included.
   const double in_range = (kHeight - 8.0) / kHeight;
