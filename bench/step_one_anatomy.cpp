@@ -29,6 +29,7 @@
 #include <torch/torch.h>
 
 #include "rose/catalog/catalog.h"
+#include "rose/core/setting_text.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/model/module_provenance.h"
 #include "rose/model/rose_network.h"
@@ -52,6 +53,13 @@ struct Arguments {
   std::vector<std::string> settings;
 };
 
+int count_of(const std::string& flag, const std::string& value) {
+  const std::optional<int> number = core::whole_number<int>(value);
+  if (!number || *number < 1 || *number > 1024)
+    throw std::invalid_argument(flag + " '" + value + "' must be a whole number from 1 to 1024");
+  return *number;
+}
+
 Arguments parse(int argc, char** argv) {
   Arguments arguments;
   for (int i = 1; i < argc; ++i) {
@@ -62,14 +70,13 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--catalog") arguments.catalog = value;
     else if (flag == "--self") arguments.self_recipe = value;
     else if (flag == "--photometric") arguments.photometric_recipe = value;
-    else if (flag == "--batches") arguments.batches = std::stoi(value);
-    else if (flag == "--threads") arguments.threads = std::stoi(value);
+    else if (flag == "--batches") arguments.batches = count_of(flag, value);
+    else if (flag == "--threads") arguments.threads = count_of(flag, value);
     else if (flag == "--set") arguments.settings.push_back(value);
     else throw std::invalid_argument("unknown flag " + flag);
   }
   if (arguments.checkpoint.empty() || arguments.catalog.empty())
     throw std::invalid_argument("--checkpoint and --catalog are needed");
-  if (arguments.batches < 1) throw std::invalid_argument("--batches must be positive");
   if (!fs::is_regular_file(arguments.catalog))
     throw std::invalid_argument(arguments.catalog.string() + ": no such catalog");
   return arguments;
@@ -271,12 +278,26 @@ int anatomy(const Arguments& arguments) {
   return 0;
 }
 
+constexpr const char* kUsage =
+    "usage: step_one_anatomy --checkpoint CKPT --catalog DB [--batches 8] [--threads 2]\n"
+    "                        [--self RECIPE] [--photometric RECIPE] [--set key=value ...]\n"
+    "What each loss term of step 1 (RECIPE, default sample-self) and of the photometric baseline\n"
+    "(default sample-photometric) pulls the network at CKPT towards, on the first batches the\n"
+    "recipe draws from DB's labelled samples: per term the gradient's norm and its cosine with\n"
+    "the supervised direction, and the clear branch's EPE inside and outside L_dc's mask.\n"
+    "--set applies to both recipes (e.g. loss.tau=1.5). Nothing is trained or written.\n";
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
   Arguments arguments;
   try {
     arguments = parse(argc, argv);
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "step_one_anatomy: %s\n", error.what());
+    std::fprintf(stderr, "step_one_anatomy: %s\n%s", error.what(), kUsage);
     return 2;
   }
   try {
