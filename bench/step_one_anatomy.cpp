@@ -93,7 +93,8 @@ train::TrainingRecipe recipe_named(const std::string& name, const Arguments& arg
 
 // The recipe's first `count` batches, as its run draws them (rank 0 of one).
 std::vector<train::TrainingBatch> first_batches(const train::TrainingRecipe& recipe, int count) {
-  catalog::Catalog catalog(recipe.data.catalogs.front());
+  // Read only: the tool writes nothing, the catalog included.
+  catalog::Catalog catalog(recipe.data.catalogs.front(), catalog::CatalogAccess::kReadOnly);
   train::TrainingSelection selection = train::training_selection(recipe);
   selection.needs_ground_truth = true;  // to judge the terms
   const train::TrainingSet set(catalog, selection);
