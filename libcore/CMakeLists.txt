@@ -13,6 +13,7 @@ rose_add_library(core
     src/median.cpp
     src/output_file.cpp
     src/procedural_noise.cpp
+    src/process_exit.cpp
     src/process_liveness.cpp
     src/progress.cpp
     src/regular_file.cpp

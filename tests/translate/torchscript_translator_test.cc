@@ -12,9 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 
 #include "rose/core/error.h"
+#include "rose/core/process_exit.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
@@ -214,29 +216,70 @@ def forward(self, x):
   EXPECT_EQ(cv::norm(again.left, plain.translator->translate(scene, {}, 3).left, cv::NORM_INF), 0.0);
 }
 
-// A program that never returns fails its pair after the time limit, and is not run again.
-TEST(TorchScriptTranslator, AForwardThatNeverReturnsFailsAfterTheLimit) {
-  TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "forever.pt", R"(
+// A program that never returns: its forward runs in a thread that is still running once the
+// work is done.
+const char* const kForever = R"(
 def forward(self, x):
     while bool(x.abs().sum() >= 0.0):
         x = x * 1.0
     return x
-)", "{}");
-  TorchScriptTranslatorOptions options;
-  options.forward_limit_s = 1.0;
-  const LoadedTranslator loaded = load_torchscript_translator(file, options, nullptr);
-  const cv::Mat image = testing::make_rgb_image(16, 8, 1);
-  for (const char* words : {"forward did not return within 1 s (--timeout sets the limit)",
-                            "an earlier forward did not return within 1 s"}) {
-    try {
-      loaded.translator->translate(scene_of(image, image), {}, 1);
-      ADD_FAILURE() << "a forward that never returns returned";
-    } catch (const core::FileError& error) {
-      EXPECT_EQ(error.path(), file);
-      EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
+)";
+
+// A program that never returns fails its pair after the time limit, and is not run again. The
+// process then ends through finish_process, as every tool's does: a normal exit runs LibTorch's
+// static destructors under the thread still in the program, and can crash after the work is done.
+// In a child process of its own (the thread outlives the test).
+TEST(TorchScriptTranslatorDeathTest, AForwardThatNeverReturnsFailsAfterTheLimit) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  TemporaryFolder folder;
+  const fs::path file = save_scripted_module(folder / "forever.pt", kForever, "{}");
+  const auto translate_twice_and_finish = [&] {
+    TorchScriptTranslatorOptions options;
+    options.forward_limit_s = 1.0;
+    const LoadedTranslator loaded = load_torchscript_translator(file, options, nullptr);
+    const cv::Mat image = testing::make_rgb_image(16, 8, 1);
+    for (const char* words : {"forward did not return within 1 s (--timeout sets the limit)",
+                              "an earlier forward did not return within 1 s"}) {
+      try {
+        loaded.translator->translate(scene_of(image, image), {}, 1);
+        std::cerr << "a forward that never returns returned\n";
+        std::_Exit(1);
+      } catch (const core::FileError& error) {
+        const std::string what = error.what();
+        if (error.path() != file || what.find(words) == std::string::npos) {
+          std::cerr << "unexpected error: " << what << '\n';
+          std::_Exit(1);
+        }
+        std::cerr << "refused as expected: " << what << '\n';
+      }
     }
-  }
+    fs::remove_all(folder.path());  // the child's own folder: nothing after this cleans it
+    core::finish_process(0);
+    std::cerr << "finish_process returned after an abandoned forward\n";
+    std::_Exit(1);
+  };
+  EXPECT_EXIT(translate_twice_and_finish(), ::testing::ExitedWithCode(0),
+              "refused as expected: .*forward did not return within 1 s");
+}
+
+// Through the tool: every pair fails and is recorded (the first after the limit, the rest at once)
+// and rose-synth exits 3, not with a crash on its way out.
+TEST(TorchScriptTranslator, RoseSynthRecordsAForwardPastItsTimeoutAndExitsThree) {
+  TemporaryFolder folder;
+  const std::string synth = ROSE_SYNTH_EXECUTABLE;
+  ASSERT_EQ(testing::run_command(synth + " sample --out " + (folder / "sample").string() +
+                                 " --frames 2 --size 64x32").exit_code, 0);
+  ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + (folder / "c.db").string() +
+                                 " --dataset kitti2015 --root " + (folder / "sample").string())
+                .exit_code, 0);
+  const fs::path forever = save_scripted_module(folder / "forever.pt", kForever,
+                                                R"({"name": "forever", "weather": "night"})");
+  const auto result = testing::run_command(
+      synth + " run --depth gt --timeout 1 --db " + (folder / "c.db").string() + " --out " +
+      (folder / "out").string() + " --translator torchscript:" + forever.string());
+  EXPECT_EQ(result.exit_code, 3) << result.err;
+  EXPECT_NE(result.err.find("forward did not return within 1 s"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("an earlier forward did not return"), std::string::npos) << result.err;
 }
 
 TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {

@@ -13,6 +13,7 @@
 #include "rose/core/error.h"
 #include "rose/core/freed_memory.h"
 #include "rose/core/limits.h"
+#include "rose/core/process_exit.h"
 #include "rose/core/setting_text.h"
 #include "rose/data/version.h"
 
@@ -55,7 +56,9 @@ std::string version_banner(const std::string& tool) {
   return tool + " " + rose::version() + " (git " + rose::git_revision() + ")";
 }
 
-int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
+namespace {
+
+int parse_and_run(CLI::App& app, ToolContext& context, int argc, char** argv) {
   app.set_version_flag("--version", version_banner(context.tool));
   app.require_subcommand(1);
   use_wrapping_help(app);
@@ -83,6 +86,12 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
     return kExitFatal;
   }
+}
+
+}  // namespace
+
+int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
+  return rose::core::finish_process(parse_and_run(app, context, argc, argv));
 }
 
 std::unique_ptr<rose::catalog::Catalog> open_catalog(const std::string& path) {

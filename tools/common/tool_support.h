@@ -40,7 +40,8 @@ std::string version_banner(const std::string& tool);
 
 // Adds --version, parses, runs the chosen subcommand, and maps exceptions to exit codes:
 // usage errors print the message and a hint to --help (2); file and other errors print
-// "<tool>: error: <message>" (1).
+// "<tool>: error: <message>" (1). A process that left a forward running past --timeout ends here
+// (rose/core/process_exit.h).
 int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv);
 
 // Opens (or creates) a catalog; SQLite errors later in the process name this file.
