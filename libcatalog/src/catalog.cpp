@@ -35,7 +35,7 @@ constexpr const char* kSampleColumns =
     "s.id, d.adapter, d.root, s.split, s.sequence, s.frame, s.weather, s.left_path, "
     "s.right_path, s.disparity_path, s.disparity_noc_path, s.disparity_right_path, "
     "s.noc_mask_path, s.object_map_path, s.depth_path, s.calibration_path, s.width, s.height, "
-    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision, s.fingerprint";
+    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision, s.fingerprint, s.frame_identity";
 
 // How long a writer waits for another one: short transactions make waits of milliseconds; the
 // variable exists so that tests can see the end of a wait without sitting through it.
@@ -43,6 +43,11 @@ int busy_timeout_ms() {
   const char* text = std::getenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
   const int value = text ? std::atoi(text) : 0;
   return value > 0 ? value : 10000;
+}
+
+// NULL (not recorded) reads as 0.
+std::uint64_t stored_identity(const SQLite::Column& column) {
+  return column.isNull() ? 0 : from_stored_integer(column.getInt64());
 }
 
 // A calibration value stored as NULL (never written so by this toolkit) reads as NaN, not 0.
@@ -65,16 +70,17 @@ struct Catalog::Statements {
       : insert_dataset(db, "INSERT INTO datasets (adapter, root) VALUES (?, ?) "
                            "ON CONFLICT (adapter, root) DO NOTHING"),
         find_dataset(db, "SELECT id FROM datasets WHERE adapter = ? AND root = ?"),
-        fingerprints(db, "SELECT left_path, id, fingerprint, split FROM samples "
+        fingerprints(db, "SELECT left_path, id, fingerprint, split, frame_identity FROM samples "
                          "WHERE dataset_id = ?"),
         upsert_sample(db, R"sql(
           INSERT INTO samples (dataset_id, split, sequence, frame, weather, left_path, right_path,
             disparity_path, disparity_noc_path, disparity_right_path, noc_mask_path,
             object_map_path, depth_path, calibration_path, width, height, fx, fy, cx, cy,
-            baseline_m, doffs, disparity_scale, fingerprint)
+            baseline_m, doffs, disparity_scale, fingerprint, frame_identity)
           VALUES (:dataset, :split, :sequence, :frame, :weather, :left, :right, :disparity,
             :disparity_noc, :disparity_right, :noc_mask, :object_map, :depth, :calibration,
-            :width, :height, :fx, :fy, :cx, :cy, :baseline, :doffs, :scale, :fingerprint)
+            :width, :height, :fx, :fy, :cx, :cy, :baseline, :doffs, :scale, :fingerprint,
+            :frame_identity)
           ON CONFLICT (dataset_id, left_path) DO UPDATE SET
             split = excluded.split, sequence = excluded.sequence, frame = excluded.frame,
             weather = excluded.weather, right_path = excluded.right_path,
@@ -87,8 +93,10 @@ struct Catalog::Statements {
             fy = excluded.fy, cx = excluded.cx, cy = excluded.cy,
             baseline_m = excluded.baseline_m, doffs = excluded.doffs,
             disparity_scale = excluded.disparity_scale, fingerprint = excluded.fingerprint,
+            frame_identity = excluded.frame_identity,
             revision = revision + 1
           RETURNING id)sql"),
+        set_frame_identity(db, "UPDATE samples SET frame_identity = ? WHERE id = ?"),
         delete_sample(db, "DELETE FROM samples WHERE id = ?"),
         begin_run(db, "INSERT INTO runs (tool, tool_version, command_line, options_json, pid, "
                       "host) VALUES (?, ?, ?, ?, ?, ?)"),
@@ -100,6 +108,7 @@ struct Catalog::Statements {
   SQLite::Statement find_dataset;
   SQLite::Statement fingerprints;
   SQLite::Statement upsert_sample;
+  SQLite::Statement set_frame_identity;
   SQLite::Statement delete_sample;
   SQLite::Statement begin_run;
   SQLite::Statement finish_run;
@@ -226,13 +235,14 @@ std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
     stored.emplace(query->getColumn(0).getString(),
                    StoredFingerprint{query->getColumn(1).getInt64(),
                                      from_stored_integer(query->getColumn(2).getInt64()),
-                                     query->getColumn(3).getString()});
+                                     query->getColumn(3).getString(),
+                                     stored_identity(query->getColumn(4))});
   }
   return stored;
 }
 
 std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const data::StereoSample& sample,
-                                    std::uint64_t fingerprint) {
+                                    std::uint64_t fingerprint, std::uint64_t frame_identity) {
   const data::SampleFiles& files = sample.files;
   const data::Calibration& calibration = sample.calibration;
   for (const double value : {calibration.fx, calibration.fy, calibration.cx, calibration.cy,
@@ -265,8 +275,17 @@ std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const data::StereoS
   upsert->bind(":doffs", calibration.doffs);
   upsert->bind(":scale", sample.disparity_scale);
   upsert->bind(":fingerprint", to_stored_integer(fingerprint));
+  if (frame_identity != 0) upsert->bind(":frame_identity", to_stored_integer(frame_identity));
+  else upsert->bind(":frame_identity");
   upsert->executeStep();
   return upsert->getColumn(0).getInt64();
+}
+
+void Catalog::set_frame_identity(std::int64_t sample_id, std::uint64_t frame_identity) {
+  StatementUse update(statements_->set_frame_identity);
+  update->bind(1, to_stored_integer(frame_identity));
+  update->bind(2, sample_id);
+  update->exec();
 }
 
 void Catalog::delete_sample(std::int64_t sample_id) {
@@ -322,6 +341,7 @@ std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const {
     s.disparity_scale = query.getColumn(c++).getDouble();
     row.revision = query.getColumn(c++).getInt64();
     row.fingerprint = from_stored_integer(query.getColumn(c++).getInt64());
+    row.frame_identity = stored_identity(query.getColumn(c++));
     rows.push_back(std::move(row));
   }
   return rows;

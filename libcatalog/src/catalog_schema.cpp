@@ -301,6 +301,13 @@ const std::vector<const char*> kMigrations = {
     R"sql(
       ALTER TABLE renditions ADD COLUMN view_consistency REAL;
     )sql",
+    // 14: what a sample's left image shows (data::frame_identity: a hash of its decoded pixels),
+    // recorded at indexing, so that the leakage guard knows a frame by its pixels, not its bytes;
+    // NULL until the next index of a catalog made before. training_samples holds these from now on
+    // (the older rows are file-head identities, data::file_head_identity).
+    R"sql(
+      ALTER TABLE samples ADD COLUMN frame_identity INTEGER;
+    )sql",
 };
 
 }  // namespace

@@ -16,11 +16,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Outcome { kUnchanged, kNew, kChanged, kSkipped, kKept };
+// kIdentified: unchanged, but indexed before the catalog kept frame identities (schema 14).
+enum class Outcome { kUnchanged, kIdentified, kNew, kChanged, kSkipped, kKept };
 
 struct SampleResult {
   Outcome outcome = Outcome::kSkipped;
   std::uint64_t fingerprint = 0;
+  std::uint64_t frame_identity = 0;
+  std::int64_t sample_id = 0;  // of the catalog's row, for kIdentified
   data::ScanProblem problem;
 };
 
@@ -32,10 +35,16 @@ SampleResult examine(const data::DatasetAdapter& adapter, const fs::path& root, 
     const auto known = stored.find(sample.files.left);
     if (known != stored.end() && known->second.fingerprint == result.fingerprint) {
       result.outcome = Outcome::kUnchanged;
+      if (known->second.frame_identity == 0) {
+        result.frame_identity = data::frame_identity(root, sample);
+        result.sample_id = known->second.sample_id;
+        result.outcome = Outcome::kIdentified;
+      }
       return result;
     }
     data::inspect_sample(root, sample);
     sample.calibration = adapter.read_calibration(root, sample);
+    result.frame_identity = data::frame_identity(root, sample);
     result.outcome = known == stored.end() ? Outcome::kNew : Outcome::kChanged;
   } catch (const core::FileError& error) {
     // A sample the catalog holds stays as it is: its renditions and scores must not vanish
@@ -108,9 +117,14 @@ IndexReport index_dataset(Catalog& catalog, const data::DatasetAdapter& adapter,
         seen.insert(sample.files.left);
         switch (result.outcome) {
           case Outcome::kUnchanged: ++report.unchanged; break;
+          case Outcome::kIdentified:
+            catalog.set_frame_identity(result.sample_id, result.frame_identity);
+            ++report.unchanged;
+            break;
           case Outcome::kNew:
           case Outcome::kChanged:
-            catalog.upsert_sample(report.dataset_id, sample, result.fingerprint);
+            catalog.upsert_sample(report.dataset_id, sample, result.fingerprint,
+                                  result.frame_identity);
             ++(result.outcome == Outcome::kNew ? report.added : report.updated);
             break;
           case Outcome::kSkipped:

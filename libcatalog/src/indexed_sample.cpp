@@ -22,6 +22,10 @@ void require_unchanged_since_indexing(const CatalogSample& row) {
                   "indexed; run 'rose-synth index' on " + row.root.string() + " again");
 }
 
+std::uint64_t frame_identity(const CatalogSample& row) {
+  return row.frame_identity != 0 ? row.frame_identity : data::frame_identity(row.root, row.sample);
+}
+
 void require_indexed_size(const CatalogSample& row, const data::StereoFrame& frame) {
   const data::StereoSample& sample = row.sample;
   const cv::Size indexed(sample.width, sample.height);

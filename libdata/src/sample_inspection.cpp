@@ -38,10 +38,29 @@ bool is_disparity_role(const std::string& role) {
 
 std::uint64_t frame_identity(const fs::path& root, const StereoSample& sample) {
   const fs::path path = root / sample.files.left;
+  cv::Mat pixels;
+  try {
+    pixels = as_rgb8(read_image(path));
+  } catch (const core::FileError& error) {
+    throw core::FileError(path, error.problem() + " (the left image of a frame)");
+  }
+  if (!pixels.isContinuous()) pixels = pixels.clone();
+  XXH3_state_t state;
+  XXH3_64bits_reset(&state);
+  static constexpr char kScheme[] = "rose frame pixels v1";
+  XXH3_64bits_update(&state, kScheme, sizeof kScheme);
+  const std::int64_t size[2] = {pixels.cols, pixels.rows};
+  XXH3_64bits_update(&state, size, sizeof size);
+  XXH3_64bits_update(&state, pixels.data, pixels.total() * pixels.elemSize());
+  return XXH3_64bits_digest(&state);
+}
+
+std::uint64_t file_head_identity(const fs::path& root, const StereoSample& sample) {
+  const fs::path path = root / sample.files.left;
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (!in || ec) throw core::FileError(path, "cannot be read (the left image of a training frame)");
+  if (!in || ec) throw core::FileError(path, "cannot be read (the left image of a frame)");
   std::string head(16 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));

@@ -10,11 +10,12 @@
 #include "machine_description.h"
 #include "process_memory.h"
 #include "rose/catalog/benchmark_store.h"
+#include "rose/catalog/indexed_sample.h"
 #include "rose/catalog/recording_pipeline.h"
 #include "rose/core/error.h"
 #include "rose/core/progress.h"
 #include "rose/data/dataset_registry.h"
-#include "rose/data/sample_inspection.h"
+#include "rose/data/training_exposure.h"
 #include "rose/eval/metrics.h"
 
 namespace rose::eval {
@@ -123,7 +124,7 @@ SeenPairs seen_pairs(const BenchmarkInputs& selected, const data::TrainingExposu
     if (found == of_sample.end()) {
       bool saw = false;
       try {
-        saw = exposure.saw(data::frame_identity(row.root, row.sample));
+        saw = data::saw_frame(exposure, catalog::frame_identity(row), row.root, row.sample);
       } catch (const core::FileError&) {
         // Unreadable: scoring it fails and records why.
       }

@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "rose-checkpoint";
-constexpr int kFormatVersion = 2;
+// 3: the header carries seen_hash, the hash of the training record's "seen".
+constexpr int kFormatVersion = 3;
+constexpr int kFirstVersionWithSeenHash = 3;
 constexpr const char* kWeights = "weights";
 constexpr const char* kOptimizer = "optimizer";
 
@@ -96,6 +98,12 @@ std::string weights_hash(const StateDict& weights) {
   return core::hash_to_hex(core::hash_bytes(digest));
 }
 
+std::string exposure_hash(const nlohmann::json& training) {
+  const nlohmann::json seen = training.is_object() ? training.value("seen", nlohmann::json())
+                                                   : nlohmann::json();
+  return core::hash_to_hex(core::hash_bytes(seen.dump()));
+}
+
 std::string save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) {
   const std::string hash = weights_hash(checkpoint.weights);
   const nlohmann::json content = {{"format", kFormat},
@@ -103,7 +111,8 @@ std::string save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) 
                                   {"network", checkpoint.network},
                                   {"config", checkpoint.config},
                                   {"training", checkpoint.training},
-                                  {"weights_hash", hash}};
+                                  {"weights_hash", hash},
+                                  {"seen_hash", exposure_hash(checkpoint.training)}};
   std::vector<torch::Tensor> held;  // contiguous CPU copies, alive until written
   std::vector<data::TensorToWrite> tensors;
   for (const auto& [group, dict] : {std::pair{kWeights, &checkpoint.weights},
@@ -150,8 +159,10 @@ Checkpoint load_checkpoint(const fs::path& path) {
   if (!content.is_object() || content.value("format", nlohmann::json()) != kFormat)
     throw core::FileError(path, "not a rose checkpoint (its content is of another kind)");
   std::string recorded;
+  int version = 0;
   try {
-    if (content.at("version").get<int>() > kFormatVersion)
+    version = content.at("version").get<int>();
+    if (version > kFormatVersion)
       throw core::FileError(path, "checkpoint format version " +
                                       std::to_string(content["version"].get<int>()) +
                                       " is newer than this toolkit reads; update the toolkit");
@@ -166,6 +177,10 @@ Checkpoint load_checkpoint(const fs::path& path) {
                                 "record or weights hash, or holds them as the wrong types");
   }
   check_header(path, checkpoint);
+  if (version >= kFirstVersionWithSeenHash &&
+      content.value("seen_hash", nlohmann::json()) != exposure_hash(checkpoint.training))
+    throw core::FileError(path, "its record of the frames it trained on does not match its "
+                                "recorded hash (an altered file)");
   if (weights_hash(checkpoint.weights) != recorded)
     throw core::FileError(path, "the weights do not match their recorded hash " + recorded +
                                     " (a damaged or altered file)");

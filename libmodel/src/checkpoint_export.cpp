@@ -13,7 +13,10 @@
 #include "rose/core/output_file.h"
 #include "rose/model/dpt_features.h"
 #include "rose/model/module_provenance.h"
+#include "rose/model/raft_stereo.h"
 #include "rose/model/rose_config.h"
+#include "rose/model/rose_network.h"
+#include "rose/model/state_dict.h"
 #include "torch_archive.h"
 
 namespace rose::model {
@@ -23,7 +26,12 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kExportFormat = "rose-export";
-constexpr int kExportVersion = 1;
+// 2: the description is also a record inside the archive, and carries seen_hash.
+constexpr int kExportVersion = 2;
+constexpr int kFirstExportVersionWithSeenHash = 2;
+// The record inside the archive (beside data.pkl) that holds the description: torch.load reads
+// only the records data.pkl names, and the weights cannot lose their description by a move.
+constexpr const char* kDescriptionRecord = "rose.json";
 // Where RoSe keeps Depth Anything's head, and the paper variant's amplitude filter.
 constexpr const char* kDepthHeadPrefix = "backbone.model.depth_head.";
 constexpr const char* kAmplitudeFilter = "enhance_block.fgm_block";
@@ -80,7 +88,8 @@ StateDict raft_stereo_state_dict(const Checkpoint& checkpoint) {
 // torch.save's zip format of {name: tensor}, or {'model': {name: tensor}}, with each tensor on
 // its own storage (a view would carry the whole storage it views). The dicts are plain pickle
 // dicts, as Python writes them: TorchScript's type tags would need torch.jit to read.
-void write_torch_archive(const fs::path& path, const StateDict& weights, ExportLayout layout) {
+void write_torch_archive(const fs::path& path, const StateDict& weights, ExportLayout layout,
+                         const std::string& description) {
   c10::Dict<std::string, torch::Tensor> state_dict;
   for (const auto& [name, tensor] : weights)
     state_dict.insert(name, tensor.detach().to(torch::kCPU).contiguous().clone());
@@ -104,6 +113,7 @@ void write_torch_archive(const fs::path& path, const StateDict& weights, ExportL
     });
     torch::jit::writeArchiveAndTensors("data", pickle.data(), pickle.size(), pickler.tensorData(),
                                        writer);
+    writer.writeRecord(kDescriptionRecord, description.data(), description.size());
     writer.writeEndOfFile();
     file.close();
     if (!file) throw core::FileError(path, "cannot be written (is the disk full?)");
@@ -156,6 +166,24 @@ nlohmann::json export_description_at(const fs::path& path) {
   return description;
 }
 
+// The network the checkpoint's configuration describes must hold its weights, as the network that
+// reads the export will (rose-bench's rose: and raft-stereo: predictors): a header edited to
+// another size must not leave as a file that then cannot load.
+void require_weights_fit_configuration(const Checkpoint& checkpoint, const fs::path& source) {
+  StateDictMismatch mismatch;
+  if (checkpoint.network == "raft-stereo") {
+    RaftStereo network(raft_stereo_config_from_json(checkpoint.config));
+    mismatch = compare_state_dict(*network, checkpoint.weights);
+  } else {
+    RoseNetwork network(rose_config_from_json(checkpoint.config));
+    mismatch = compare_state_dict(*network, checkpoint.weights);
+  }
+  if (!mismatch.empty())
+    throw core::MismatchError(source, "the weights do not fit the network its configuration "
+                                      "describes, so no export of it would load:\n" +
+                                          mismatch.describe());
+}
+
 // What an export may replace, by content: the weights and the description of an earlier export.
 core::OutputKind earlier_export() {
   return {"an earlier export (a .pth with its export description beside it)",
@@ -188,6 +216,7 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
   core::require_writable_output(out, "--out", force, earlier_export());
   core::require_writable_output(description_path, "--out's description", force,
                                 earlier_export_description());
+  require_weights_fit_configuration(checkpoint, source);
   const StateDict exported = exported_state_dict(checkpoint, layout);
   ExportSummary summary;
   summary.entries = exported.size();
@@ -207,13 +236,50 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
                                   {"step", checkpoint.training.value("step", nlohmann::json())}}}};
   if (const auto provenance = provenance_of(checkpoint)) description["modules"] = *provenance;
   if (checkpoint.training.contains("seen")) description["seen"] = checkpoint.training["seen"];
+  description["seen_hash"] = exposure_hash(description);
+  const std::string text = description.dump(2) + "\n";
   // The weights first: a description never names weights that are not there.
-  write_torch_archive(out, exported, layout);
-  core::write_file_atomically(description_path, description.dump(2) + "\n");
+  write_torch_archive(out, exported, layout, text);
+  core::write_file_atomically(description_path, text);
   return summary;
 }
 
+namespace {
+
+// An export description as read (from `source`: the archive's record or the file beside it),
+// checked against the weights it came with.
+nlohmann::json checked_description(nlohmann::json description, const fs::path& source,
+                                   const fs::path& weights_path, const StateDict& weights) {
+  if (description["weights_hash"] != weights_hash(weights))
+    throw core::FileError(source, "describes other weights than " + weights_path.string() +
+                                      " (an export whose .pth was replaced); remove it to read the "
+                                      "file as a plain state dict");
+  if (!description.contains("network") || !description["network"].is_string() ||
+      !description.contains("config") || !description["config"].is_object())
+    throw core::FileError(source, "an export description without its network and configuration");
+  const nlohmann::json version = description.value("version", nlohmann::json());
+  if (version.is_number_integer() && version.get<int>() >= kFirstExportVersionWithSeenHash &&
+      description.value("seen_hash", nlohmann::json()) != exposure_hash(description))
+    throw core::FileError(source, "its record of the frames the network trained on does not match "
+                                  "its recorded hash (an altered file)");
+  return description;
+}
+
+}  // namespace
+
 nlohmann::json read_export_description(const fs::path& weights_path, const StateDict& weights) {
+  // The archive's own record first: what travels with the weights.
+  const TorchArchive archive(weights_path);
+  if (archive.has_record(kDescriptionRecord)) {
+    const std::string text = archive.record(kDescriptionRecord);
+    const fs::path source = weights_path.string() + ":" + kDescriptionRecord;
+    if (text.size() > kLargestDescription)
+      throw core::FileError(source, "is over 16 MB: not an export description");
+    nlohmann::json description = core::parse_json(text, source, "its export description");
+    if (!description.is_object() || description.value("format", nlohmann::json()) != kExportFormat)
+      throw core::FileError(source, "is not an export description of this toolkit");
+    return checked_description(std::move(description), source, weights_path, weights);
+  }
   const fs::path path = export_description_path(weights_path);
   std::error_code ec;
   if (path == weights_path || !fs::is_regular_file(path, ec)) return nullptr;
@@ -223,14 +289,7 @@ nlohmann::json read_export_description(const fs::path& weights_path, const State
   // Another program's JSON of the same name is not this toolkit's to read.
   nlohmann::json description = export_description_at(path);
   if (description.is_null()) return nullptr;
-  if (description["weights_hash"] != weights_hash(weights))
-    throw core::FileError(path, "describes other weights than " + weights_path.string() +
-                                    " (an export whose .pth was replaced); remove it to read the "
-                                    "file as a plain state dict");
-  if (!description.contains("network") || !description["network"].is_string() ||
-      !description.contains("config") || !description["config"].is_object())
-    throw core::FileError(path, "an export description without its network and configuration");
-  return description;
+  return checked_description(std::move(description), path, weights_path, weights);
 }
 
 }  // namespace rose::model

@@ -12,6 +12,7 @@
 
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
+#include "rose/core/process_exit.h"
 #include "rose/torchscript/compute_device.h"
 #include "rose/core/hashing.h"
 
@@ -83,6 +84,7 @@ c10::IValue run_forward(TorchScriptFile& file, const fs::path& path,
   if (file.forward_limit_s > 0 &&
       done.wait_for(std::chrono::duration<double>(file.forward_limit_s)) != std::future_status::ready) {
     file.abandoned->store(true);
+    core::note_abandoned_thread();
     throw core::FileError(path, "forward did not return within " +
                                     std::to_string(static_cast<long>(file.forward_limit_s)) +
                                     " s (--timeout sets the limit)");

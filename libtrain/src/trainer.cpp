@@ -524,7 +524,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     s.ground_truth_depth += set->ground_truth_depth_renditions();
     renditions += set->renditions();
   }
-  s.exposure.samples = s.drawn;
+  s.exposure.frames = s.drawn;
   s.exposure.runs.push_back(r.name + " (" + training_step_name(r.step) + ", " +
                             std::to_string(s.drawn.size()) + " samples)");
   if (start) s.exposure.add(start->exposure);
@@ -586,8 +586,8 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
       *s.options.log << " (" << r.data.sequences.size() << " sequences selected)";
     if (!r.data.exclude_sequences.empty())
       *s.options.log << " (" << r.data.exclude_sequences.size() << " sequences excluded)";
-    if (s.exposure.samples.size() > s.drawn.size())
-      *s.options.log << "; " << s.exposure.samples.size()
+    if (s.exposure.frames.size() + s.exposure.file_heads.size() > s.drawn.size())
+      *s.options.log << "; " << s.exposure.frames.size() + s.exposure.file_heads.size()
                      << " with those its start and teacher were trained on";
     *s.options.log << "\n";
     for (const auto& [dataset, repeat] : r.data.mixed_datasets) {

@@ -275,7 +275,7 @@ std::set<std::uint64_t> TrainingSet::frame_identities() const {
   std::set<std::uint64_t> identities;
   for (const Entry& entry : entries_) {
     try {
-      identities.insert(data::frame_identity(entry.row.root, entry.row.sample));
+      identities.insert(catalog::frame_identity(entry.row));
     } catch (const core::FileError&) {
       // Recorded as a problem when it is loaded.
     }

@@ -1,11 +1,14 @@
 #include "rose/catalog/dataset_indexer.h"
 
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 
+#include "rose/catalog/indexed_sample.h"
 #include "rose/data/dataset_registry.h"
+#include "rose/data/sample_inspection.h"
 #include "rose/core/error.h"
 #include "test_support.h"
 
@@ -79,6 +82,29 @@ TEST_F(DatasetIndexerTest, DetectsAChangedFileAndKeepsTheId) {
   const auto rows = catalog.samples();
   EXPECT_EQ(rows[1].sample.id, id);
   EXPECT_EQ(rows[1].revision, 2);
+}
+
+// Each sample's frame identity (what its left image shows) is recorded at indexing; one a catalog
+// does not hold yet (indexed before schema 14) is filled in by the next index, nothing else changed.
+TEST_F(DatasetIndexerTest, RecordsWhatEachLeftImageShows) {
+  Catalog catalog(work_ / "c.db");
+  index(catalog);
+  std::vector<CatalogSample> rows = catalog.samples();
+  for (const CatalogSample& row : rows)
+    EXPECT_EQ(row.frame_identity, data::frame_identity(row.root, row.sample)) << row.sample.files.left;
+  {
+    SQLite::Database database((work_ / "c.db").string(), SQLite::OPEN_READWRITE);
+    database.exec("UPDATE samples SET frame_identity = NULL");
+  }
+  EXPECT_EQ(catalog.samples()[2].frame_identity, 0u);
+  EXPECT_EQ(frame_identity(catalog.samples()[2]), rows[2].frame_identity);  // computed meanwhile
+  const IndexReport again = index(catalog);
+  EXPECT_EQ(again.unchanged, 4u);
+  EXPECT_EQ(again.updated, 0u);
+  for (const CatalogSample& row : catalog.samples()) {
+    EXPECT_EQ(row.frame_identity, data::frame_identity(row.root, row.sample));
+    EXPECT_EQ(row.revision, 1);
+  }
 }
 
 TEST_F(DatasetIndexerTest, RemovesSamplesThatVanished) {

@@ -171,23 +171,104 @@ TEST(CheckpointExport, ADescriptionOfOtherWeightsIsRefusedAndOtherJsonIgnored) {
       core::UsageError);
   EXPECT_EQ(testing::read_bytes(folder / "d.json"), "{\"name\": \"a user's settings\"}");
   EXPECT_FALSE(fs::exists(folder / "d.pth"));
-  // Another export's weights under this description's name.
+  // Another export's weights under this name: they carry their own description inside the
+  // archive, which is what is read (the file beside it describes a.pth's old weights).
   torch::manual_seed(5);
   RoseNetwork other(config);
-  write_export(checkpoint_of("rose", to_json(config), *other), ExportLayout::kReleasedRose,
-               folder / "b.pth", folder / "b.ckpt");
+  Checkpoint other_checkpoint = checkpoint_of("rose", to_json(config), *other);
+  other_checkpoint.training["step"] = 9;
+  write_export(other_checkpoint, ExportLayout::kReleasedRose, folder / "b.pth", folder / "b.ckpt");
   fs::copy_file(folder / "b.pth", folder / "a.pth", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(weights_hash(read_weights_file(folder / "a.pth").weights),
+            weights_hash(read_weights_file(folder / "b.pth").weights));
+  if (!testing::python_torch_available()) return;
+  // A state dict torch.save wrote (no description inside) beside an export's description of other
+  // weights: refused, naming the description; beside another program's JSON: a plain state dict.
+  testing::write_text(folder / "plain.py",
+                      "import sys, torch\n"
+                      "torch.save({'model': {'w': torch.zeros(2)}}, sys.argv[1])\n");
+  ASSERT_EQ(testing::run_command("/usr/bin/python3 " + (folder / "plain.py").string() + " " +
+                                 (folder / "p.pth").string()).exit_code, 0);
+  fs::copy_file(folder / "b.json", folder / "p.json");
   try {
-    read_weights_file(folder / "a.pth");
+    read_weights_file(folder / "p.pth");
     ADD_FAILURE() << "a description of other weights was read";
   } catch (const core::FileError& error) {
-    EXPECT_NE(std::string(error.what()).find("a.json"), std::string::npos) << error.what();
+    EXPECT_EQ(error.path(), folder / "p.json");
     EXPECT_NE(std::string(error.what()).find("describes other weights"), std::string::npos);
   }
-  testing::write_text(folder / "a.json", "{\"name\": \"some other tool's file\"}");
-  const WeightsFile plain = read_weights_file(folder / "a.pth");
+  testing::write_text(folder / "p.json", "{\"name\": \"some other tool's file\"}");
+  const WeightsFile plain = read_weights_file(folder / "p.pth");
   EXPECT_FALSE(plain.network.has_value());
   EXPECT_FALSE(plain.config.has_value());
+}
+
+// What the network trained on travels inside the export: emptying "seen" in the JSON beside it
+// changes nothing, emptying it inside the archive is refused by its hash, and torch.load reads
+// the archive with the record in it.
+TEST(CheckpointExport, TheRecordOfTrainingFramesTravelsInsideTheFile) {
+  testing::TemporaryFolder folder;
+  torch::manual_seed(6);
+  const RoseConfig config = small_rose_config(RoseVariant::kReleased);
+  RoseNetwork network(config);
+  Checkpoint checkpoint = checkpoint_of("rose", to_json(config), *network);
+  checkpoint.training["seen"] = {{"runs", {"r (pretrain, 2 samples)"}},
+                                 {"frames", {"0000000000000001", "00000000000000a2"}}};
+  write_export(checkpoint, ExportLayout::kReleasedRose, folder / "a.pth", folder / "a.ckpt");
+  EXPECT_EQ(read_weights_file(folder / "a.pth").exposure.frames.size(), 2u);
+  nlohmann::json beside = nlohmann::json::parse(testing::read_bytes(folder / "a.json"));
+  beside["seen"]["frames"] = nlohmann::json::array();
+  testing::write_text(folder / "a.json", beside.dump());
+  EXPECT_EQ(read_weights_file(folder / "a.pth").exposure.frames.size(), 2u);
+  fs::remove(folder / "a.json");
+  EXPECT_EQ(read_weights_file(folder / "a.pth").exposure.frames.size(), 2u);
+  if (!testing::python_torch_available()) return;
+  // Rewritten with Python's zipfile, its record emptied: refused, naming the record.
+  testing::write_text(folder / "edit.py",
+                      "import sys, json, zipfile, torch\n"
+                      "src, dst = sys.argv[1], sys.argv[2]\n"
+                      "with zipfile.ZipFile(src) as a, zipfile.ZipFile(dst, 'w') as b:\n"
+                      "    for info in a.infolist():\n"
+                      "        data = a.read(info.filename)\n"
+                      "        if info.filename.endswith('/rose.json'):\n"
+                      "            d = json.loads(data); d['seen']['frames'] = []\n"
+                      "            data = json.dumps(d).encode()\n"
+                      "        b.writestr(info, data)\n"
+                      "print(len(torch.load(src, map_location='cpu')['model']))\n");
+  const auto edited = testing::run_command("/usr/bin/python3 " + (folder / "edit.py").string() +
+                                           " " + (folder / "a.pth").string() + " " +
+                                           (folder / "e.pth").string());
+  ASSERT_EQ(edited.exit_code, 0) << edited.err;
+  EXPECT_EQ(std::stoul(edited.out), exported_state_dict(checkpoint, ExportLayout::kReleasedRose).size());
+  try {
+    read_weights_file(folder / "e.pth");
+    ADD_FAILURE() << "an emptied record was believed";
+  } catch (const core::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("rose.json"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("does not match its recorded hash"), std::string::npos)
+        << error.what();
+  }
+}
+
+// A header edited to describe another network than its weights (a larger foundation model over
+// small weights) is refused before anything is written: its export could never load.
+TEST(CheckpointExport, WeightsThatDoNotFitTheirConfigurationAreNotExported) {
+  testing::TemporaryFolder folder;
+  torch::manual_seed(7);
+  const RoseConfig config = small_rose_config(RoseVariant::kReleased);
+  RoseNetwork network(config);
+  Checkpoint checkpoint = checkpoint_of("rose", to_json(config), *network);
+  checkpoint.config["vfm"]["embed_dim"] = 32;
+  try {
+    write_export(checkpoint, ExportLayout::kReleasedRose, folder / "a.pth", folder / "a.ckpt");
+    ADD_FAILURE() << "exported";
+  } catch (const core::MismatchError& error) {
+    EXPECT_EQ(error.path(), folder / "a.ckpt");
+    EXPECT_NE(std::string(error.what()).find("do not fit the network its configuration describes"),
+              std::string::npos) << error.what();
+  }
+  EXPECT_FALSE(fs::exists(folder / "a.pth"));
+  EXPECT_FALSE(fs::exists(folder / "a.json"));
 }
 
 }  // namespace

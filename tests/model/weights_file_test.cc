@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "rose/core/error.h"
+#include "rose/data/tensor_container.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/legacy_checkpoint.h"
 #include "rose/model/raft_stereo.h"
@@ -16,6 +17,8 @@
 
 namespace rose::model {
 namespace {
+
+namespace fs = std::filesystem;
 
 const std::filesystem::path kData = ROSE_MODEL_TEST_DATA;
 
@@ -89,6 +92,52 @@ void expect_refused(const std::filesystem::path& path, const std::string& words,
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
   }
+}
+
+// The header as someone who knows the format rewrites it: every tensor kept, the content edited.
+void rewrite_checkpoint_header(const std::filesystem::path& path,
+                               const std::function<void(nlohmann::json&)>& edit) {
+  std::vector<std::pair<data::ContainedTensor, std::vector<char>>> held;
+  nlohmann::json content = data::read_tensor_container(path, [&](const data::ContainedTensor& t) {
+    held.emplace_back(t, std::vector<char>(t.bytes));
+    return static_cast<void*>(held.back().second.data());
+  });
+  edit(content);
+  std::vector<data::TensorToWrite> tensors;
+  for (const auto& [description, bytes] : held) tensors.push_back({description, bytes.data()});
+  data::write_tensor_container(path, content, tensors);
+}
+
+// The record of the frames a network trained on (the leakage guard's) is covered by a hash in
+// the header: emptied or removed by hand, the checkpoint is refused, not believed.
+TEST(Checkpoint, ARecordOfTheFramesEmptiedByHandIsRefused) {
+  testing::TemporaryFolder folder;
+  RaftStereoConfig config;
+  config.hidden_dims = {32, 32, 32};
+  config.corr_levels = 2;
+  RaftStereo network(config);
+  Checkpoint saved;
+  saved.network = "raft-stereo";
+  saved.config = to_json(config);
+  saved.weights = state_dict_of(*network);
+  saved.training = {{"step", 3}, {"seen", {{"runs", {"r (pretrain, 2 samples)"}},
+                                          {"frames", {"0000000000000001", "00000000000000a2"}}}}};
+  save_checkpoint(folder / "a.ckpt", saved);
+  EXPECT_EQ(read_weights_file(folder / "a.ckpt").exposure.frames.size(), 2u);
+  const std::function<void(nlohmann::json&)> edits[] = {
+      [](nlohmann::json& content) { content["training"]["seen"]["frames"] = nlohmann::json::array(); },
+      [](nlohmann::json& content) { content["training"].erase("seen"); },
+      [](nlohmann::json& content) { content.erase("seen_hash"); }};
+  for (const auto& edit : edits) {
+    fs::copy_file(folder / "a.ckpt", folder / "b.ckpt", fs::copy_options::overwrite_existing);
+    rewrite_checkpoint_header(folder / "b.ckpt", edit);
+    expect_refused(folder / "b.ckpt", "its record of the frames it trained on does not match",
+                   [&] { load_checkpoint(folder / "b.ckpt"); });
+  }
+  // Another edit of the header (the step) leaves the record as it was: read.
+  fs::copy_file(folder / "a.ckpt", folder / "b.ckpt", fs::copy_options::overwrite_existing);
+  rewrite_checkpoint_header(folder / "b.ckpt", [](nlohmann::json& c) { c["training"]["step"] = 4; });
+  EXPECT_EQ(load_checkpoint(folder / "b.ckpt").training["step"], 4);
 }
 
 TEST(Checkpoint, AnEarlierFormatIsRefusedWithTheCommandAndConvertedAsData) {

@@ -37,7 +37,7 @@ if(ROSE_WITH_TORCH)
     SOURCES rose_train_test.cc rose_train_weights_test.cc rose_train_kitti_test.cc
             rose_file_limits_test.cc
     DEPS rose::catalog rose::model rose_deterministic_weights rose_torch_test_support
-         nlohmann_json::nlohmann_json SQLiteCpp ${TORCH_LIBRARIES}
+         nlohmann_json::nlohmann_json SQLiteCpp opencv_imgcodecs ${TORCH_LIBRARIES}
     # Pre-training, then fine-tuning, as a user runs them: near 300 s on a busy 2-core machine.
     TIMEOUT 900)
   target_precompile_headers(tools_rose_train_test REUSE_FROM rose_torchscript)

@@ -5,6 +5,7 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <torch/cuda.h>
 
 #include <fcntl.h>
@@ -440,11 +441,11 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
   EXPECT_EQ(seen["runs"], nlohmann::json({"sample-distill (distill, 4 samples)",
                                           "sample-self (self, 4 samples)",
                                           "sample-pretrain (pretrain, 4 samples)"}));
-  EXPECT_EQ(seen["samples"].size(), 4u);
+  EXPECT_EQ(seen["frames"].size(), 4u);
 }
 
 // A checkpoint is never scored on the frames it was trained on, in its own catalog or in another
-// that indexes the same files; --allow-seen scores them and the report marks them. Other frames at
+// that indexes the same files or the same pixels in other bytes; --allow-seen scores them and the report marks them. Other frames at
 // the same relative paths (another rendering of the scene) are scored.
 TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
   const std::string checkpoint = pretrained();
@@ -475,6 +476,27 @@ TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
   ASSERT_EQ(run_command(synth + " index --quiet --db " + again + " --dataset kitti2015 --root " +
                         (folder_->path() / "sample").string()).exit_code, 0);
   EXPECT_EQ(score(again, "seen", "").exit_code, 2);
+  // Nor in a copy whose images are re-encoded (the same pixels in other bytes), indexed apart.
+  const fs::path reencoded = path("reencoded");
+  fs::copy(folder_->path() / "sample", reencoded, fs::copy_options::recursive);
+  int images = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(reencoded)) {
+    const std::string name = entry.path().string();
+    if (name.find("image_") == std::string::npos || entry.path().extension() != ".png") continue;
+    const cv::Mat pixels = cv::imread(name, cv::IMREAD_UNCHANGED);
+    const std::string before = testing::read_bytes(entry.path());
+    ASSERT_TRUE(cv::imwrite(name, pixels, {cv::IMWRITE_PNG_COMPRESSION, 0}));
+    ASSERT_NE(testing::read_bytes(entry.path()), before);
+    ++images;
+  }
+  ASSERT_GT(images, 0);
+  const std::string reencoded_db = path("reencoded.db").string();
+  ASSERT_EQ(run_command(synth + " index --quiet --db " + reencoded_db + " --dataset kitti2015 --root " +
+                        reencoded.string()).exit_code, 0);
+  const auto reencoded_run = score(reencoded_db, "seen", "");
+  EXPECT_EQ(reencoded_run.exit_code, 2) << reencoded_run.err;
+  EXPECT_NE(reencoded_run.err.find("was trained on 4 of the 4 pairs"), std::string::npos)
+      << reencoded_run.err;
 
   const auto allowed = score(catalog(), "seen", " --allow-seen");
   ASSERT_EQ(allowed.exit_code, 0) << allowed.err;

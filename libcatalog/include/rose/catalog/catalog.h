@@ -37,6 +37,9 @@ struct CatalogSample {
   std::filesystem::path root;
   std::int64_t revision = 1;        // increases each time a file of the sample changed
   std::uint64_t fingerprint = 0;    // of its files when indexed (sample_inspection.h)
+  // data::frame_identity of its left image when indexed; 0 when the catalog has none yet (indexed
+  // before schema 14, until the next index): frame_identity() in indexed_sample.h computes it.
+  std::uint64_t frame_identity = 0;
 };
 
 struct SampleFilter {
@@ -50,6 +53,7 @@ struct StoredFingerprint {
   std::int64_t sample_id = 0;
   std::uint64_t fingerprint = 0;
   std::string split;
+  std::uint64_t frame_identity = 0;  // 0: not recorded
 };
 
 struct RunProblem {
@@ -69,7 +73,7 @@ enum class CatalogAccess { kReadWrite, kReadOnly };
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
-  static constexpr int kSchemaVersion = 13;
+  static constexpr int kSchemaVersion = 14;
 
   // kReadWrite: opens or creates the file and migrates it to kSchemaVersion. kReadOnly: opens an
   // existing file without writing to it, and refuses one of an older schema (saying to run a
@@ -98,9 +102,11 @@ class Catalog {
       std::int64_t dataset_id) const;
 
   // Inserts a sample or updates the one with the same (dataset, left path), which keeps its id;
-  // an update increases its revision. Returns the sample id.
+  // an update increases its revision. Returns the sample id. frame_identity 0: not recorded.
   std::int64_t upsert_sample(std::int64_t dataset_id, const data::StereoSample& sample,
-                             std::uint64_t fingerprint);
+                             std::uint64_t fingerprint, std::uint64_t frame_identity = 0);
+  // Records the frame identity of a sample indexed before the catalog kept them.
+  void set_frame_identity(std::int64_t sample_id, std::uint64_t frame_identity);
   void delete_sample(std::int64_t sample_id);
 
   std::vector<CatalogSample> samples(const SampleFilter& filter = {}) const;

@@ -19,6 +19,11 @@ void require_unchanged_since_indexing(const CatalogSample& row);
 // sample's indexed width x height.
 void require_indexed_size(const CatalogSample& row, const data::StereoFrame& frame);
 
+// The sample's data::frame_identity: as the catalog recorded it at indexing, or, for a sample
+// indexed before catalogs kept them, computed from its left image (FileError when it cannot be
+// decoded).
+std::uint64_t frame_identity(const CatalogSample& row);
+
 // adapter.load / adapter.load_ground_truth with both checks.
 data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter, const CatalogSample& row);
 data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter, const CatalogSample& row);

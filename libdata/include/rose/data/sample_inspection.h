@@ -14,12 +14,19 @@ namespace rose::data {
 // "missing right image (file does not exist)".
 std::uint64_t sample_files_fingerprint(const std::filesystem::path& root, const SampleFiles& files);
 
-// What makes a frame the same frame in every catalog and on every machine: a hash of its dataset
-// (adapter name), its left image's size in bytes and the image's first 16 KiB, so copies of a
-// dataset agree while another frame at the same relative path (another rendering of the built-in
-// sample) differs. A training run records the frames it drew from by it (training_exposure.h).
-// Throws FileError naming the left image when it cannot be read.
+// What makes a frame the same frame in every catalog and on every machine: a hash of what its
+// left image shows (decoded to 8-bit RGB, as the networks read it, with its size), so copies of a
+// dataset agree, a lossless re-encode (another PNG compression, PNG to PPM) is the same frame, and
+// another frame at the same relative path (another rendering of the built-in sample) differs. The
+// indexer records it in the catalog; a training run records the frames it drew from by it
+// (training_exposure.h). Decodes the image: read it from the catalog where it is recorded
+// (catalog/indexed_sample.h). Throws FileError naming the left image when it cannot be decoded.
 std::uint64_t frame_identity(const std::filesystem::path& root, const StereoSample& sample);
+
+// The identity training records held before frames were known by their pixels: a hash of the
+// dataset's name, the left image's size in bytes and its first 16 KiB. Read only to match the
+// exposures of older checkpoints.
+std::uint64_t file_head_identity(const std::filesystem::path& root, const StereoSample& sample);
 
 // Reads the header of every image and ground-truth file and sets the sample's width and height.
 // Throws FileError when a header is unreadable or truncated, or when a file's size differs from

@@ -1,32 +1,45 @@
 #pragma once
 
-// What a trained network has seen: the identities (frame_identity, sample_inspection.h) of every
-// frame its training drew from, as a clear pair or as a rendition, with that of the weights it started from and of
-// its teacher, and the runs that drew them. A checkpoint carries it, so that a benchmark on any
-// catalog can tell the network's own training frames (eval/benchmark_run.h refuses to score them
-// unless asked to).
+// What a trained network has seen: the identities (frame_identity, sample_inspection.h: by what
+// the left image shows) of every frame its training drew from, as a clear pair or as a rendition,
+// with those of the weights it started from and of its teacher, and the runs that drew them. A
+// checkpoint carries it, so that a benchmark on any catalog can tell the network's own training
+// frames (eval/benchmark_run.h refuses to score them unless asked to).
 
 #include <cstdint>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "rose/data/stereo_sample.h"
+
 namespace rose::data {
 
 struct TrainingExposure {
-  std::set<std::uint64_t> samples;  // frame_identity()
-  std::vector<std::string> runs;    // each run that drew some of them: "NAME (STEP, N samples)"
+  std::set<std::uint64_t> frames;  // frame_identity()
+  // file_head_identity() of the frames recorded by older toolkits (their "samples"): matched as
+  // recorded, never written for new training.
+  std::set<std::uint64_t> file_heads;
+  std::vector<std::string> runs;  // each run that drew some of them: "NAME (STEP, N samples)"
 
-  bool empty() const { return samples.empty(); }
-  bool saw(std::uint64_t identity) const { return samples.count(identity) > 0; }
-  // Adds another's samples and runs (a run it already names is not repeated).
+  bool empty() const { return frames.empty() && file_heads.empty(); }
+  // Adds another's frames and runs (a run it already names is not repeated).
   void add(const TrainingExposure& other);
 };
 
-// {"runs": [...], "samples": ["<16 hex digits>", ...]}; null reads as empty (weights from before
-// exposures were recorded, or files of other code, whose training is not known).
+// Whether `exposure` holds the frame of this sample: by `identity` (its frame_identity, from the
+// catalog or computed), or, for exposures older toolkits recorded, by its file_head_identity
+// (read from the file only then). Throws FileError naming the left image when that is needed and
+// cannot be read.
+bool saw_frame(const TrainingExposure& exposure, std::uint64_t identity,
+               const std::filesystem::path& root, const StereoSample& sample);
+
+// {"runs": [...], "frames": ["<16 hex digits>", ...]} and, where an older record had them, its
+// "samples" (file-head identities); null reads as empty (weights from before exposures were
+// recorded, or files of other code, whose training is not known).
 nlohmann::json to_json(const TrainingExposure& exposure);
 TrainingExposure training_exposure_from_json(const nlohmann::json& json);
 

@@ -1,7 +1,8 @@
 #pragma once
 
 // The toolkit's own checkpoint (.ckpt): the weights, the network's name and configuration, the
-// training state, and a content hash of the weights that a load verifies. It is data only (the
+// training state, and content hashes of the weights and of the record of the frames the training
+// drew from (the leakage guard's, training_exposure.h), which a load verifies. It is data only (the
 // tensor container of rose/data/tensor_container.h, hashed as a whole): opening one runs nothing.
 // Checkpoints of toolkits before format 2 were LibTorch archives, which can carry TorchScript
 // code; they are never opened here (legacy_checkpoint.h converts them once, without running
@@ -28,13 +29,18 @@ struct Checkpoint {
 // XXH3 of every tensor's name, dtype, shape and bytes, in name order (16 hex digits).
 std::string weights_hash(const StateDict& weights);
 
+// XXH3 of a training record's "seen" (null when it has none), as its text (16 hex digits): what
+// checkpoints and exports record beside it, so that a record emptied by hand is refused, not
+// believed. A hash, not a signature: it catches an edit, not someone who recomputes it.
+std::string exposure_hash(const nlohmann::json& training);
+
 // Throws FileError naming `path` when it cannot be written (a full disk included); the old file
 // stays until the new one is complete, and no temporary is left behind. Returns the weights'
 // hash it recorded (weights_hash()).
 std::string save_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
 
 // Throws FileError naming `path` when it is not a toolkit checkpoint, is cut short or damaged, or
-// its weights do not match their recorded hash.
+// its weights or (format 3 on) its record of the frames it trained on do not match their hashes.
 Checkpoint load_checkpoint(const std::filesystem::path& path);
 
 // The step a toolkit checkpoint's training record holds (0 when it records none), from its header

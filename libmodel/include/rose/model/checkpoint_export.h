@@ -4,9 +4,11 @@
 // code's training checkpoint ({'model': state_dict}, its key names: 602 entries for ViT-B with a
 // batch-norm context encoder) or the official RAFT-Stereo state dict (DataParallel's "module."
 // names, as its released checkpoints have them). The file is PyTorch's zip format, so torch.load
-// reads it; the network configuration and where the weights came from go beside it as JSON
-// (export_description_path), which rose-bench reads back, so that `rose:FILE.pth` predicts what
-// the checkpoint predicts.
+// reads it; the network configuration, where the weights came from and the frames their training
+// drew from (the leakage guard's record) go inside it as the record `rose.json`, which torch.load
+// ignores, and beside it as JSON for people (export_description_path). rose-bench reads them back
+// (the archive's record first), so that `rose:FILE.pth` predicts what the checkpoint predicts and
+// is refused on the frames it trained on.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -45,15 +47,18 @@ struct ExportSummary {
 // beside it, each atomically. `source` names the checkpoint in the description. Either file that
 // exists is replaced only with `force` and only when it is an earlier export's (by content,
 // core/output_file.h): never the checkpoint, another checkpoint, a catalog or another program's
-// file. Throws core::UsageError for those and as exported_state_dict does, core::FileError naming
-// a file it cannot write.
+// file. Throws core::UsageError for those and as exported_state_dict does, core::MismatchError
+// naming `source` when its weights do not fit the network its configuration describes (a file
+// that would not load), core::FileError naming a file it cannot write.
 ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout,
                            const std::filesystem::path& out, const std::filesystem::path& source,
                            bool force = false);
 
-// The description beside a torch.save file when it is one this toolkit wrote for `weights` (the
-// state dict as read from it; hashed only when there is such a description); null when there is
-// none. Throws core::FileError naming the description when it describes other weights.
+// The description of a torch.save file when it is one this toolkit wrote for `weights` (the state
+// dict as read from it; hashed only when there is such a description): the archive's `rose.json`
+// record, or for exports before it the JSON beside the file; null when there is neither. Throws
+// core::FileError naming the description when it describes other weights, or when its record of
+// the frames the network trained on does not match its hash (emptied by hand).
 nlohmann::json read_export_description(const std::filesystem::path& weights_path,
                                        const StateDict& weights);
 
