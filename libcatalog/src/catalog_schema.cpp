@@ -308,6 +308,12 @@ const std::vector<const char*> kMigrations = {
     R"sql(
       ALTER TABLE samples ADD COLUMN frame_identity INTEGER;
     )sql",
+    // 15: the sizes of a rendition's files as written, which a rerun checks on disk before it
+    // takes the rendition as done (NULL for the rows before: their files are checked to exist).
+    R"sql(
+      ALTER TABLE renditions ADD COLUMN left_bytes INTEGER;
+      ALTER TABLE renditions ADD COLUMN right_bytes INTEGER;
+    )sql",
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
+#include <sys/stat.h>
+
 #include <stdexcept>
 
 #include "rose/core/error.h"
@@ -17,7 +19,8 @@ const std::string kWrittenColumns =
     "sample_id, weather, severity, status, sample_revision, translator, translator_version, "
     "parameters_json, seed, output_root, left_path, right_path, left_hash, right_hash, "
     "consistency, left_change, problem, run_id, folder, sample_fingerprint, recipe_hash, "
-    "split_label, pair_consistency, depth_source, view_consistency, created_at";
+    "split_label, pair_consistency, depth_source, view_consistency, left_bytes, right_bytes, "
+    "created_at";
 const std::string kUpsert =
     " ON CONFLICT (sample_id, folder) DO UPDATE SET weather = excluded.weather, "
     "severity = excluded.severity, status = excluded.status, "
@@ -31,7 +34,8 @@ const std::string kUpsert =
     "folder = excluded.folder, sample_fingerprint = excluded.sample_fingerprint, "
     "recipe_hash = excluded.recipe_hash, split_label = excluded.split_label, "
     "pair_consistency = excluded.pair_consistency, depth_source = excluded.depth_source, "
-    "view_consistency = excluded.view_consistency, created_at = excluded.created_at";
+    "view_consistency = excluded.view_consistency, left_bytes = excluded.left_bytes, "
+    "right_bytes = excluded.right_bytes, created_at = excluded.created_at";
 
 // A row's status; a value the schema's CHECK would refuse (a file edited by hand) names the row.
 RenditionStatus stored_status(const Catalog& catalog, std::int64_t id, const std::string& name) {
@@ -70,7 +74,7 @@ RenditionStore::RenditionStore(Catalog& catalog)
           "INSERT INTO renditions (" + kWrittenColumns +
               ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, "
               "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, "
-              "?25, strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" +
+              "?25, ?26, ?27, strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" +
               kUpsert)) {}
 
 RenditionStore::~RenditionStore() = default;
@@ -107,6 +111,8 @@ void RenditionStore::record(const RenditionRecord& r) {
   if (r.pair_consistency) s.bind(23, *r.pair_consistency);
   s.bind(24, r.depth_source);
   if (r.view_consistency) s.bind(25, *r.view_consistency);
+  if (r.left_bytes) s.bind(26, *r.left_bytes);
+  if (r.right_bytes) s.bind(27, *r.right_bytes);
   s.exec();
 }
 
@@ -114,22 +120,53 @@ bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogS
   return rendition_fingerprint != 0 && rendition_fingerprint == row.fingerprint;
 }
 
+RecordedRendition recorded_of(const RenditionRecord& r) {
+  return {r.status,     r.sample_fingerprint, r.recipe_hash, r.output_root,
+          r.left_path,  r.right_path,         r.left_bytes,  r.right_bytes};
+}
+
+bool files_on_disk(const RecordedRendition& recorded) {
+  if (recorded.status == RenditionStatus::kFailed) return true;  // it has none
+  const std::pair<const std::string*, const std::optional<std::int64_t>*> files[] = {
+      {&recorded.left_path, &recorded.left_bytes}, {&recorded.right_path, &recorded.right_bytes}};
+  for (const auto& [path, bytes] : files) {
+    if (path->empty()) return false;
+    struct stat info {};
+    const std::filesystem::path file = std::filesystem::path(recorded.output_root) / *path;
+    if (::stat(file.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return false;
+    if (*bytes && info.st_size != **bytes) return false;
+  }
+  return true;
+}
+
 bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
                 const std::string& recipe_hash) {
   return recorded.status != RenditionStatus::kFailed &&
          made_from_current_files(recorded.sample_fingerprint, row) &&
-         !recorded.recipe_hash.empty() && recorded.recipe_hash == recipe_hash;
+         !recorded.recipe_hash.empty() && recorded.recipe_hash == recipe_hash &&
+         files_on_disk(recorded);
 }
 
 std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
   SQLite::Statement query(catalog_.database(),
-                          "SELECT sample_id, folder, status, sample_fingerprint, recipe_hash, id "
+                          "SELECT sample_id, folder, status, sample_fingerprint, recipe_hash, id, "
+                          "output_root, left_path, right_path, left_bytes, right_bytes "
                           "FROM renditions");
   std::map<RenditionKey, RecordedRendition> rows;
+  const auto optional_integer = [](const SQLite::Column& column) -> std::optional<std::int64_t> {
+    if (column.isNull()) return std::nullopt;
+    return column.getInt64();
+  };
   while (query.executeStep())
     rows[{query.getColumn(0).getInt64(), query.getColumn(1).getString()}] = {
         stored_status(catalog_, query.getColumn(5).getInt64(), query.getColumn(2).getString()),
-        from_stored_integer(query.getColumn(3).getInt64()), query.getColumn(4).getString()};
+        from_stored_integer(query.getColumn(3).getInt64()),
+        query.getColumn(4).getString(),
+        query.getColumn(6).getString(),
+        query.getColumn(7).getString(),
+        query.getColumn(8).getString(),
+        optional_integer(query.getColumn(9)),
+        optional_integer(query.getColumn(10))};
   return rows;
 }
 
@@ -139,8 +176,8 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
       "SELECT id, sample_id, weather, severity, status, sample_revision, translator, "
       "translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash, "
       "right_hash, consistency, left_change, problem, run_id, folder, sample_fingerprint, "
-      "recipe_hash, split_label, pair_consistency, depth_source, view_consistency "
-      "FROM renditions " +
+      "recipe_hash, split_label, pair_consistency, depth_source, view_consistency, left_bytes, "
+      "right_bytes FROM renditions " +
           std::string(weather ? "WHERE weather = ?1 " : "") +
           "ORDER BY weather, sample_id, severity, folder");
   if (weather) query.bind(1, *weather);
@@ -178,6 +215,10 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     r.depth_source = query.getColumn(c++).getString();
     if (!query.getColumn(c).isNull()) r.view_consistency = query.getColumn(c).getDouble();
     ++c;
+    if (!query.getColumn(c).isNull()) r.left_bytes = query.getColumn(c).getInt64();
+    ++c;
+    if (!query.getColumn(c).isNull()) r.right_bytes = query.getColumn(c).getInt64();
+    ++c;
     rows.push_back(std::move(r));
   }
   return rows;
@@ -204,7 +245,7 @@ std::size_t RenditionStore::merge_shard(const std::string& shard_path) {
           "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
           "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
           "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.split_label, r.pair_consistency, "
-          "r.depth_source, r.view_consistency, r.created_at "
+          "r.depth_source, r.view_consistency, r.left_bytes, r.right_bytes, r.created_at "
           "FROM shard.renditions r "
           "JOIN shard.samples ss ON ss.id = r.sample_id "
           "JOIN shard.datasets sd ON sd.id = ss.dataset_id "

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "rose/core/error.h"
+#include "rose/core/regular_file.h"
 #include "rose/data/pickled_arrays.h"
 
 namespace rose::data {
@@ -18,6 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::ifstream open_text(const fs::path& path) {
+  core::regular_file_size(path, "a calibration file");
   std::ifstream in(path);
   if (!in) {
     std::error_code ec;

@@ -248,7 +248,8 @@ struct Trainer::State {
   std::int64_t training_run = 0;
   int step = 0;  // updates done
   nlohmann::json modules;  // where each module's weights came from (module_provenance.h)
-  std::set<std::uint64_t> drawn;      // the samples this run draws from
+  std::set<std::uint64_t> drawn;      // the frames this run draws from (their identities)
+  std::size_t drawn_samples = 0;      // the catalog samples that show them
   std::size_t ground_truth_depth = 0; // of its renditions, those made with the labels as depth
   cv::Size smallest{INT32_MAX, INT32_MAX};  // the narrowest and the lowest training images
   data::TrainingExposure exposure;    // those, with what its init and teacher had seen
@@ -521,6 +522,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   for (const auto& set : s.sets) {
     const std::set<std::uint64_t> identities = set->frame_identities();
     s.drawn.insert(identities.begin(), identities.end());
+    s.drawn_samples += set->sample_count();
     s.ground_truth_depth += set->ground_truth_depth_renditions();
     renditions += set->renditions();
   }
@@ -580,12 +582,15 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   // Loaded on the CPU, trained where the recipe says; checkpoints come back to the CPU.
   s.network->to(s.device);
   if (s.options.log && s.writes()) {
-    *s.options.log << "samples: " << s.drawn.size() << " drawn from";
+    *s.options.log << "samples: " << s.drawn_samples << " drawn from";
     for (const fs::path& catalog : r.data.catalogs) *s.options.log << " " << catalog.string();
     if (!r.data.sequences.empty())
       *s.options.log << " (" << r.data.sequences.size() << " sequences selected)";
     if (!r.data.exclude_sequences.empty())
       *s.options.log << " (" << r.data.exclude_sequences.size() << " sequences excluded)";
+    if (s.drawn.size() < s.drawn_samples)
+      *s.options.log << " (" << s.drawn.size()
+                     << " distinct frames: some samples show the same image)";
     if (s.exposure.frames.size() + s.exposure.file_heads.size() > s.drawn.size())
       *s.options.log << "; " << s.exposure.frames.size() + s.exposure.file_heads.size()
                      << " with those its start and teacher were trained on";

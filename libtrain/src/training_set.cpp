@@ -271,6 +271,12 @@ std::size_t TrainingSet::renditions() const {
   return count;
 }
 
+std::size_t TrainingSet::sample_count() const {
+  std::set<std::int64_t> samples;
+  for (const Entry& entry : entries_) samples.insert(entry.row.sample.id);
+  return samples.size();
+}
+
 std::set<std::uint64_t> TrainingSet::frame_identities() const {
   std::set<std::uint64_t> identities;
   for (const Entry& entry : entries_) {

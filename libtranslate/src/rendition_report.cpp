@@ -33,6 +33,8 @@ SynthesisStatus synthesis_status(catalog::Catalog& catalog) {
       ++counts.failed;
     } else if (!catalog::made_from_current_files(r.sample_fingerprint, sample->second)) {
       ++counts.stale;  // what rose-bench would not use: the sample's files changed since
+    } else if (!catalog::files_on_disk(catalog::recorded_of(r))) {
+      ++counts.missing;
     } else if (r.status == catalog::RenditionStatus::kDone) {
       ++counts.done;
       if (r.consistency) scores[folder].push_back(*r.consistency);
@@ -55,6 +57,7 @@ nlohmann::json to_json(const SynthesisStatus& status) {
                           {"translator", counts.translator},
                           {"done", counts.done},
                           {"failed", counts.failed},
+                          {"missing", counts.missing},
                           {"rejected", counts.rejected},
                           {"stale", counts.stale},
                           {"pending", counts.pending},

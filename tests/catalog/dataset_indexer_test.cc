@@ -1,6 +1,7 @@
 #include "rose/catalog/dataset_indexer.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
+#include <sys/stat.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -105,6 +106,28 @@ TEST_F(DatasetIndexerTest, RecordsWhatEachLeftImageShows) {
     EXPECT_EQ(row.frame_identity, data::frame_identity(row.root, row.sample));
     EXPECT_EQ(row.revision, 1);
   }
+}
+
+// A ground-truth file of the layout that is a FIFO or a folder is reported by name, never taken
+// for a sample without ground truth (and the FIFO is never opened: the index does not block).
+TEST_F(DatasetIndexerTest, AGroundTruthThatIsAFifoOrAFolderIsReportedNotIgnored) {
+  const fs::path fifo = root_ / "training/disp_occ_0/000001_10.png";
+  const fs::path folder = root_ / "training/disp_occ_0/000002_10.png";
+  fs::remove(fifo);
+  fs::remove(folder);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directory(folder);
+  Catalog catalog(work_ / "c.db");
+  const IndexReport report = index(catalog);
+  EXPECT_EQ(report.added, 2u);
+  ASSERT_EQ(report.skipped.size(), 2u);
+  for (const fs::path& bad : {fifo, folder}) {
+    const data::ScanProblem* problem = problem_for(report, bad.filename().string());
+    ASSERT_NE(problem, nullptr) << bad;
+    EXPECT_EQ(problem->path, bad.string());
+    EXPECT_NE(problem->problem.find("not a regular file"), std::string::npos) << problem->problem;
+  }
+  for (const CatalogSample& row : catalog.samples()) EXPECT_TRUE(row.sample.files.disparity);
 }
 
 TEST_F(DatasetIndexerTest, RemovesSamplesThatVanished) {

@@ -56,6 +56,8 @@ RenditionRecord named_record(std::int64_t sample_id, const std::string& weather,
   r.pair_consistency = 3.5;
   r.view_consistency = 1.75;
   r.left_change = 12.5;
+  r.left_bytes = 1234;
+  r.right_bytes = 5678;
   return r;
 }
 
@@ -97,6 +99,8 @@ TEST(RenditionStore, ARecordReadsBackFieldForField) {
   EXPECT_EQ(read.pair_consistency, 3.5);
   EXPECT_EQ(read.view_consistency, 1.75);
   EXPECT_EQ(read.left_change, 12.5);
+  EXPECT_EQ(read.left_bytes, 1234);
+  EXPECT_EQ(read.right_bytes, 5678);
   EXPECT_EQ(read.problem, "");
 
   // The same (sample, folder) replaces the row and keeps its id.
@@ -148,7 +152,7 @@ TEST(RenditionStore, TwoNetworksForOneWeatherKeepTheirOwnRows) {
   EXPECT_THROW(store.record(nameless), std::invalid_argument);
 }
 
-TEST(RenditionStore, CurrentMeansNotFailedSameFilesSameRecipe) {
+TEST(RenditionStore, CurrentMeansNotFailedSameFilesSameRecipeFilesOnDisk) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
   const auto ids = index_frames(catalog, folder / "kitti", {"000000_10"});
@@ -156,9 +160,25 @@ TEST(RenditionStore, CurrentMeansNotFailedSameFilesSameRecipe) {
   RenditionStore store(catalog);
   RenditionRecord record = done_record(ids[0], "rain", 3);
   record.sample_fingerprint = row.fingerprint;
+  record.output_root = (folder / "out").string();
+  testing::write_bytes(folder / "out" / record.left_path, "left bytes");
+  testing::write_bytes(folder / "out" / record.right_path, "right");
+  record.left_bytes = 10;
+  record.right_bytes = 5;
   store.record(record);
   const RecordedRendition recorded = store.recorded().at({ids[0], "rain"});
   EXPECT_TRUE(is_current(recorded, row, "abc123"));
+  // Done means on disk: a file gone, or of another size than written, is not current.
+  RecordedRendition shorter = recorded;
+  shorter.right_bytes = 6;
+  EXPECT_FALSE(is_current(shorter, row, "abc123"));
+  RecordedRendition unsized = recorded;  // recorded before sizes were: existence is checked
+  unsized.left_bytes.reset();
+  unsized.right_bytes.reset();
+  EXPECT_TRUE(is_current(unsized, row, "abc123"));
+  RecordedRendition elsewhere = unsized;
+  elsewhere.output_root = (folder / "moved").string();
+  EXPECT_FALSE(is_current(elsewhere, row, "abc123"));
   EXPECT_FALSE(is_current(recorded, row, "another recipe"));
   CatalogSample changed = row;
   changed.fingerprint += 1;
@@ -230,6 +250,8 @@ TEST(RenditionStore, RowsOfSchemaSixGetTheirSplitLabelsFromTheirFolders) {
     // Back to version 6, as a catalog written before split labels were recorded.
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
     db.exec(
+        "ALTER TABLE renditions DROP COLUMN left_bytes; ALTER TABLE renditions DROP COLUMN "
+        "right_bytes; ALTER TABLE samples DROP COLUMN frame_identity; "
         "ALTER TABLE renditions DROP COLUMN view_consistency; "
         "DROP TABLE training_checkpoints; ALTER TABLE benchmarks DROP COLUMN weights_hash; "
         "DROP TABLE training_samples; "
@@ -259,7 +281,9 @@ TEST(RenditionStore, RowsOfSchemaTwelveReadWithoutAViewScoreAndGetOneWhenRecorde
   {
     // Back to version 12, as a catalog written before the view consistency was recorded.
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
-    db.exec("ALTER TABLE renditions DROP COLUMN view_consistency; PRAGMA user_version = 12");
+    db.exec("ALTER TABLE renditions DROP COLUMN left_bytes; ALTER TABLE renditions DROP COLUMN "
+            "right_bytes; ALTER TABLE samples DROP COLUMN frame_identity; "
+            "ALTER TABLE renditions DROP COLUMN view_consistency; PRAGMA user_version = 12");
   }
   {
     // A command that only reads the catalog refuses the old schema and changes nothing...
@@ -300,6 +324,7 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
     // The renditions table as schema 8 had it: unique per (sample, weather, severity).
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
     db.exec(R"sql(
+      ALTER TABLE samples DROP COLUMN frame_identity;
       DROP TABLE training_checkpoints;
       ALTER TABLE benchmarks DROP COLUMN weights_hash;
       DROP TABLE training_samples;

@@ -464,6 +464,42 @@ TEST_F(RoseSynthIntegrityTest, AFullDiskFailsItsItemsByNameAndLeavesNoDamagedFil
             std::string::npos);
 }
 
+// Done means on disk: a rendition whose file was deleted or cut short after it was recorded is
+// counted as missing by status and made again by the next run, without --force; a rendition that
+// fails leaves no file (here its right view cannot be written: a folder holds its name).
+TEST_F(RoseSynthIntegrityTest, ARenditionIsDoneOnlyWhileItsFilesAreOnDisk) {
+  ASSERT_EQ(run("--weather fog", out_).exit_code, 0);
+  const fs::path images = out_ / "fog" / dataset_folder() / "training";
+  fs::remove(images / "image_2/000000_10.png");
+  const fs::path cut = images / "image_3/000001_10.png";
+  const std::string bytes = testing::read_bytes(cut);
+  testing::write_bytes(cut, bytes.substr(0, bytes.size() / 2));
+  const nlohmann::json status =
+      nlohmann::json::parse(run_command(synth("status --json --db " + db_.string())).out);
+  EXPECT_EQ(status["renditions"]["fog"]["done"], 1);
+  EXPECT_EQ(status["renditions"]["fog"]["missing"], 2);
+  EXPECT_EQ(status["renditions"]["fog"]["pending"], 2);
+  const auto again = run_command(synth("run --depth gt --jobs 2 --db " + db_.string() + " --out " +
+                                       out_.string() + " --weather fog"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("synthesised 2 renditions"), std::string::npos) << again.out;
+  EXPECT_NE(again.err.find("2 renditions recorded as done had lost a file"), std::string::npos)
+      << again.err;
+  EXPECT_EQ(testing::read_bytes(cut), bytes);
+  EXPECT_TRUE(fs::exists(images / "image_2/000000_10.png"));
+  EXPECT_EQ(run_command(synth("verify --db " + db_.string())).exit_code, 0);
+
+  const fs::path night = out_ / "night" / dataset_folder() / "training";
+  fs::create_directories(night / "image_3/000002_10.png");
+  const auto failed = run("--weather night", out_);
+  EXPECT_EQ(failed.exit_code, 3) << failed.err;
+  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM renditions WHERE weather = 'night' AND "
+                              "status = 'failed'"), 1);
+  EXPECT_FALSE(fs::exists(night / "image_2/000002_10.png")) << "half a pair was left behind";
+  EXPECT_TRUE(fs::is_directory(night / "image_3/000002_10.png"));
+  EXPECT_TRUE(fs::exists(night / "image_2/000001_10.png"));
+}
+
 TEST_F(RoseSynthIntegrityTest, SampleNeverOverwritesOtherData) {
   const fs::path foreign = folder_ / "foreign";
   testing::write_text(foreign / "mine.txt", "keep me");

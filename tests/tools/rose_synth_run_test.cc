@@ -14,6 +14,8 @@
 #include <tuple>
 
 #include "rose/catalog/path_safety.h"
+#include "rose/core/hashing.h"
+#include "rose/data/disparity_io.h"
 #include "test_support.h"
 
 namespace rose {
@@ -162,7 +164,8 @@ TEST_F(RoseSynthRunTest, UsageErrors) {
 // --depth PREDICTOR: the physics weathers take their depth from an estimate of the clear pair, so a
 // dataset without ground truth gets weather and the images carry no label: with and without the
 // ground-truth files the renditions are the same bytes. The depth source is listed, exported and
-// part of the recipe (another estimate redoes the renditions).
+// part of the recipe (another estimate redoes the renditions); a damaged or poisoned depth cache
+// is not used.
 TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
   TemporaryFolder folder;
   const fs::path with = folder / "with", without = folder / "without";
@@ -216,6 +219,23 @@ TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
             std::string::npos);
   // The same estimate again: nothing to do; another one: every rendition redone.
   EXPECT_NE(fog(without, " --depth sgbm").out.find("2 already done"), std::string::npos);
+  // The depth cache is an input like any other: a map no pair of this width can have (1e30
+  // everywhere, its hash beside it made to match) and a file cut short are estimated again, so a
+  // forced run makes the same bytes as before.
+  const std::string before = rendition(without);
+  std::vector<fs::path> caches;
+  for (const auto& entry : fs::recursive_directory_iterator(without.string() + "-out/.depth"))
+    if (entry.path().extension() == ".pfm") caches.push_back(entry.path());
+  ASSERT_EQ(caches.size(), 2u);
+  data::write_disparity(caches[0], cv::Mat1f(96, 320, 1e30f));
+  testing::write_text(caches[0].string() + ".xxh3",
+                      core::hash_to_hex(core::hash_file(caches[0])) + "\n");
+  const std::string cut = testing::read_bytes(caches[1]);
+  testing::write_bytes(caches[1], cut.substr(0, cut.size() / 3));
+  const auto forced = fog(without, " --depth sgbm --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(rendition(without), before);
+  EXPECT_EQ(testing::read_bytes(caches[1]), cut);
   const auto other = fog(without, " --depth sgbm --depth-param num_disparities=32");
   EXPECT_NE(other.out.find("synthesised 2 renditions"), std::string::npos) << other.out;
   EXPECT_EQ(fog(without, " --depth gt --depth-param num_disparities=32").exit_code, 2);  // gt takes none

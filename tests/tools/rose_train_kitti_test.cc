@@ -71,12 +71,13 @@ TEST(RoseTrainKitti, TheKittiRecipesTrainOnBothDatasetsAtThePapersCrop) {
         << trained.err;
     EXPECT_TRUE(fs::exists(folder / name / "last.ckpt")) << name;
   }
-  // With no frame held out it draws the two frames of each dataset (each copy is its own frame:
-  // the frame identity holds the dataset).
+  // With no frame held out it draws the two samples of each dataset; the copies show the same
+  // pixels, so they are two frames (the frame identity is what the image shows).
   const auto all = run_command(train("run --manifest " + recipe("kitti-self") + small + " --out " +
                                      (folder / "all").string() + " --set validation_holdout=0"));
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_NE(all.err.find("samples: 4 drawn from " + db), std::string::npos) << all.err;
+  EXPECT_NE(all.err.find("(2 distinct frames"), std::string::npos) << all.err;
 }
 
 }  // namespace

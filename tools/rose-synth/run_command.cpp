@@ -224,11 +224,16 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                          {"rejected", report.rejected},
                          {"failed", report.failed},
                          {"already_done", report.already_done},
+                         {"missing_files", report.missing_files},
                          {"without_later_instant", report.without_later_instant}}};
     });
     std::cout << "synthesised " << report.done << " renditions, " << report.rejected
               << " rejected, " << report.failed << " failed, " << report.already_done
               << " already done, in " << options->out << '\n';
+    if (report.missing_files > 0)
+      std::cerr << "note: " << report.missing_files
+                << " renditions recorded as done had lost a file (gone, or another size than "
+                   "written) and were made again\n";
     if (report.without_later_instant > 0)
       std::cerr << "warning: " << report.without_later_instant
                 << " pairs left out of the corruptions that render a later instant (rig-delay): "

@@ -17,11 +17,12 @@ FolderListing::FolderListing(const fs::path& folder) {
     if (ec) throw_unreadable(folder, ec);  // e.g. a parent folder that cannot be searched
     return;                                // an optional folder of the layout
   }
+  // Every entry, whatever it is: a name of the layout that is a folder, a FIFO or a device is
+  // the sample's file all the same, and its reader refuses it by name (core/regular_file.h), so
+  // the sample is reported, never indexed as if the file were absent.
   auto it = fs::directory_iterator(folder, ec);
-  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
-    std::error_code type_error;
-    if (it->is_regular_file(type_error)) names_.insert(it->path().filename().string());
-  }
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec))
+    names_.insert(it->path().filename().string());
   if (ec) throw_unreadable(folder, ec);
 }
 

@@ -13,7 +13,8 @@
 
 namespace rose::data::adapters {
 
-// The names of the regular files directly in a folder; empty when the folder does not exist.
+// The names of everything directly in a folder (a folder, FIFO or device among them too: its
+// reader then refuses it by name); empty when the folder does not exist.
 // A folder that exists but cannot be read throws FileError: an index must never take a folder it
 // could not list for an empty one (that would drop or downgrade what the catalog holds).
 class FolderListing {

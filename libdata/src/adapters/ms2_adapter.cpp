@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "adapters/adapter_support.h"
+#include "rose/core/regular_file.h"
 #include "rose/data/calibration_io.h"
 
 namespace rose::data::adapters {
@@ -33,6 +34,7 @@ std::map<std::string, std::string> read_split_lists(const fs::path& root) {
         name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
       continue;
     const std::string split = name.substr(0, name.size() - suffix.size());
+    core::regular_file_size(root / name, "a split list");
     std::ifstream in(root / name);
     std::string sequence;
     while (in >> sequence) splits.emplace(sequence, split);

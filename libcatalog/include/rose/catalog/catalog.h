@@ -73,7 +73,7 @@ enum class CatalogAccess { kReadWrite, kReadOnly };
 class Catalog {
  public:
   // The schema version this build writes; older files are migrated on open.
-  static constexpr int kSchemaVersion = 14;
+  static constexpr int kSchemaVersion = 15;
 
   // kReadWrite: opens or creates the file and migrates it to kSchemaVersion. kReadOnly: opens an
   // existing file without writing to it, and refuses one of an older schema (saying to run a

@@ -57,6 +57,10 @@ struct RenditionRecord {
   // predictor that estimated it from the clear pair ("sgbm", ...); "" for a network translator.
   std::string depth_source = "gt";
   std::optional<double> left_change;
+  // The files' sizes in bytes as written (none for a failed rendition, or one recorded before
+  // schema 15): what a rerun checks on disk before it takes the rendition as done.
+  std::optional<std::int64_t> left_bytes;
+  std::optional<std::int64_t> right_bytes;
   std::string problem;            // why it failed
   std::int64_t run_id = 0;
 };
@@ -70,15 +74,27 @@ struct RecordedRendition {
   RenditionStatus status = RenditionStatus::kDone;
   std::uint64_t sample_fingerprint = 0;
   std::string recipe_hash;
+  std::string output_root;  // where its files are, as recorded
+  std::string left_path;
+  std::string right_path;
+  std::optional<std::int64_t> left_bytes;  // none: recorded before sizes were (schema 15)
+  std::optional<std::int64_t> right_bytes;
 };
 
 // Whether a rendition was made from the sample's files as the catalog now indexes them (the
 // fingerprint is the same in every catalog that indexed the same files, unlike revisions).
 bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogSample& row);
 
+// What of a full record decides whether it is current.
+RecordedRendition recorded_of(const RenditionRecord& record);
+
+// Whether a rendition's files are on disk as recorded: both there, regular files, and of the sizes
+// written (where recorded). Cheap (two stat calls); `rose-synth verify` checks their hashes.
+bool files_on_disk(const RecordedRendition& recorded);
+
 // Whether a recorded rendition is what a run would make now: not failed, made from the current
-// files, and with the same recipe (translator and version, parameters, seed, output root and
-// folder, format, rejection threshold).
+// files, with the same recipe (translator and version, parameters, seed, output root and folder,
+// format, rejection threshold), and its files on disk as written (files_on_disk).
 bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
                 const std::string& recipe_hash);
 

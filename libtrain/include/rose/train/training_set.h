@@ -92,8 +92,11 @@ class TrainingSet {
   cv::Size smallest_size() const;
   // How many examples of each mixed dataset an epoch holds (samples x repeat).
   const std::map<std::string, std::size_t>& mixed_examples() const { return mixed_; }
-  // The identity of every frame it draws from (data/sample_inspection.h); a frame whose left image
-  // cannot be read is left out (it cannot be trained on either).
+  // How many catalog samples it draws from (a mixed dataset's once, whatever its repeat).
+  std::size_t sample_count() const;
+  // The identity of every frame it draws from (data/sample_inspection.h: by its pixels, so two
+  // samples that show the same image are one frame); a frame whose left image cannot be read is
+  // left out (it cannot be trained on either).
   std::set<std::uint64_t> frame_identities() const;
   // Of the renditions it draws from, those a physics translator made with the ground truth as
   // depth (rose-synth run --depth gt): adverse inputs that carry the labels.

@@ -16,12 +16,13 @@ namespace rose::translate {
 
 // Where one output folder stands ("fog" at the default severity, "fog_s5", "night_<network>").
 // done and rejected count only renditions made from the samples' current files, the ones
-// rose-bench uses; stale counts those made from files that changed since; pending = samples -
-// done - rejected (failed and stale items are redone by the next run).
+// rose-bench uses, whose files are on disk as written; stale counts those made from files that
+// changed since; missing those recorded done or rejected whose files are gone or of another size;
+// pending = samples - done - rejected (failed, stale and missing items are redone by the next run).
 struct FolderStatus {
   std::string weather, translator;
   int severity = 0;
-  std::int64_t done = 0, failed = 0, rejected = 0, stale = 0, pending = 0;
+  std::int64_t done = 0, failed = 0, rejected = 0, stale = 0, missing = 0, pending = 0;
   std::optional<double> consistency_median;  // over done renditions; none when none has a score
 };
 
@@ -34,7 +35,7 @@ struct SynthesisStatus {
 SynthesisStatus synthesis_status(catalog::Catalog& catalog);
 
 // {"samples": N, "renditions": {"<folder>": {"weather", "severity", "translator", "done",
-//  "failed", "rejected", "stale", "pending", "consistency_median"}}}: `rose-synth status --json`.
+//  "failed", "rejected", "stale", "missing", "pending", "consistency_median"}}}: `rose-synth status --json`.
 nlohmann::json to_json(const SynthesisStatus& status);
 
 struct VerifyProblem {

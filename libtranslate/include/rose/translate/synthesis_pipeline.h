@@ -79,6 +79,8 @@ struct SynthesisFailure {
 struct SynthesisReport {
   std::size_t items = 0;        // pending items this run worked on
   std::size_t already_done = 0; // skipped because recorded (and --force not given)
+  // Recorded as done, but a file of theirs is gone or of another size than written: made again.
+  std::size_t missing_files = 0;
   std::size_t done = 0;
   std::size_t rejected = 0;
   std::size_t failed = 0;
