@@ -2,6 +2,7 @@ rose_add_library(translate
   SOURCES
     src/camera_model.cpp
     src/contact_sheet.cpp
+    src/depth_cache.cpp
     src/fog_translator.cpp
     src/independent_views.cpp
     src/lens_drops.cpp

@@ -9,6 +9,7 @@
 
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
+#include "rose/core/json_text.h"
 #include "rose/core/regular_file.h"
 #include "rose/core/hashing.h"
 
@@ -210,15 +211,7 @@ CheckedHeader read_checked_header(const fs::path& path, HashingReader& reader, s
   if (header_size > size - kPrefixBytes) throw core::FileError(path, "cut short: the header runs past the end of the file");
   std::string text(header_size, '\0');
   reader.read(text.data(), header_size, "the header");
-  nlohmann::json header;
-  try {
-    header = nlohmann::json::parse(text, [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-      if (depth > kMaxContainerHeaderDepth) throw std::length_error("nested too deeply");
-      return true;
-    });
-  } catch (const std::exception& error) {
-    throw core::FileError(path, std::string("its header is not readable JSON (") + error.what() + ")");
-  }
+  const nlohmann::json header = core::parse_json(text, path, "its header");
   if (!header.is_object() || !header.contains("tensors") || !header["tensors"].is_array() ||
       !header.contains("content"))
     throw core::FileError(path, "its header lacks the content or the tensor table");

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <set>
 
 #include "rose/catalog/indexed_sample.h"
@@ -17,13 +15,13 @@
 #include "rose/core/hashing.h"
 #include "rose/core/procedural_noise.h"
 #include "rose/core/progress.h"
-#include "rose/core/regular_file.h"
 #include "rose/core/shard.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 #include "rose/data/rendition_name.h"
 #include "rose/data/street_scene.h"
+#include "rose/translate/depth_cache.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/stereo_consistency.h"
 
@@ -177,35 +175,6 @@ void finish(const WorkItem& item, const StereoScene& scene, const ConsistencyRef
                       : catalog::RenditionStatus::kDone;
 }
 
-// Beside each depth cache file: the hash of its bytes as written.
-fs::path cache_hash_path(const fs::path& cache) { return cache.string() + ".xxh3"; }
-
-// A depth cache file is an input like any other: taken only when it is the file this toolkit
-// wrote (its hash beside it), of the pair's size, and holds disparities a pair of that width can
-// have (unknown, or finite in 0..width). Anything else (edited, cut short, another run's, a
-// poisoned map) is estimated again and replaced.
-std::optional<cv::Mat1f> valid_cached_disparity(const fs::path& cache, const cv::Size& size) {
-  std::error_code ec;
-  if (!fs::is_regular_file(cache, ec) || !fs::is_regular_file(cache_hash_path(cache), ec))
-    return std::nullopt;
-  try {
-    if (core::regular_file_size(cache_hash_path(cache)) > 64) return std::nullopt;
-    std::ifstream in(cache_hash_path(cache));
-    std::string recorded;
-    in >> recorded;
-    if (recorded != core::hash_to_hex(core::hash_file(cache))) return std::nullopt;
-    cv::Mat1f cached = data::read_disparity(cache);
-    if (cached.size() != size) return std::nullopt;
-    for (int y = 0; y < cached.rows; ++y)
-      for (const float* value = cached[y]; value != cached[y] + cached.cols; ++value)
-        if (!std::isnan(*value) && !(*value >= 0.0f && *value <= static_cast<float>(size.width)))
-          return std::nullopt;
-    return cached;
-  } catch (const core::FileError&) {
-    return std::nullopt;
-  }
-}
-
 // The depth estimate of a sample's clear pair, read from its cache file when an earlier run made
 // it from the same files with the same predictor, else estimated and cached.
 cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::StereoFrame& clear,
@@ -217,8 +186,7 @@ cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::Ste
       options.output_root / ".depth" / source /
       catalog::dataset_folder(row.sample.dataset, row.root) /
       (row.sample.files.left + "." + core::hash_to_hex(row.fingerprint) + ".pfm");
-  if (std::optional<cv::Mat1f> cached = valid_cached_disparity(cache, clear.left.size()))
-    return *cached;
+  if (std::optional<cv::Mat1f> cached = read_depth_cache(cache, clear.left.size())) return *cached;
   cv::Mat1f estimate = options.depth.estimate(clear, row.sample.files.left);
   if (estimate.size() != clear.left.size())
     throw std::runtime_error("the depth predictor " + options.depth.name + " returned a " +
@@ -226,9 +194,7 @@ cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::Ste
                              " map for a " + std::to_string(clear.left.cols) + "x" +
                              std::to_string(clear.left.rows) + " pair");
   inputs.check_writable(cache);
-  data::write_disparity(cache, estimate);
-  core::write_file_atomically(cache_hash_path(cache),
-                              core::hash_to_hex(core::hash_file(cache)) + "\n");
+  write_depth_cache(cache, estimate);
   return estimate;
 }
 

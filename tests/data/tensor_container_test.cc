@@ -124,7 +124,7 @@ TEST(TensorContainer, DeclaredSizesAreCheckedBeforeAnythingIsAllocated) {
                                          {{"group", "weights"}, {"name", "w"}, {"dtype", "int8"},
                                           {"shape", json::array()}}}}}.dump(),
        "twice"},
-      {std::string(100, '[') + std::string(100, ']'), "not readable JSON"},
+      {std::string(100, '[') + std::string(100, ']'), "its header: JSON nested deeper than"},
       {"[1, 2]", "lacks the content or the tensor table"},
   };
   for (const auto& [text, words] : crafted) {

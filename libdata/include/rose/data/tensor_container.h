@@ -41,9 +41,9 @@ struct TensorToWrite {
 
 // Limits a reader holds a file to; each refusal names the file and the limit. A RoSe ViT-L
 // checkpoint with its optimizer state holds about 3,300 tensors and a header of 300 KB: a
-// million empty tensors would cost minutes and gigabytes before their refusal.
+// million empty tensors would cost minutes and gigabytes before their refusal. The header's JSON
+// nests at most core::kMaxJsonDepth deep (core/json_text.h), as every JSON the toolkit reads.
 inline constexpr std::uint64_t kMaxContainerHeaderBytes = 16ull << 20;
-inline constexpr int kMaxContainerHeaderDepth = 64;
 inline constexpr std::size_t kMaxContainedTensors = 100'000;
 inline constexpr std::size_t kMaxContainedDimensions = 8;
 
