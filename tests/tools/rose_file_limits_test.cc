@@ -98,6 +98,27 @@ TEST_F(RoseFileLimitsTest, ManyTensorsOfOneStorageAreRefusedBeforeTheyAreCopied)
   EXPECT_EQ(slices.err.find("times the bytes the file holds"), std::string::npos) << slices.err;
 }
 
+// A toolkit checkpoint's tensor table of 200,000 empty tensors, and one tensor of shape
+// [2^63 - 1, 2] whose size overflows: each refused from the header, before a tensor is made.
+TEST_F(RoseFileLimitsTest, AHugeTensorTableOrAnOverflowingShapeIsRefusedFromTheHeader) {
+  if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
+  craft(
+      "import json, struct\n"
+      "def container(name, tensors):\n"
+      "    header = json.dumps({'content': {'format': 'rose-checkpoint', 'version': 3},\n"
+      "                         'tensors': tensors}).encode()\n"
+      "    header += b' ' * (-(24 + len(header)) % 64)\n"
+      "    data = b'ROSECKPT' + struct.pack('<IIQ', 1, 0, len(header)) + header\n"
+      "    open(os.path.join(folder, name), 'wb').write(data + b'\\0' * 8 + b'ROSE-END')\n"
+      "empty = {'group': 'weights', 'dtype': 'float32', 'shape': [0]}\n"
+      "container('many.ckpt', [dict(empty, name='t%d' % i) for i in range(200000)])\n"
+      "container('wide.ckpt', [dict(empty, name='w', shape=[2**63 - 1, 2])])\n");
+  expect_refused_within_limits(run_command(predict("rose:" + path("many.ckpt").string())),
+                               path("many.ckpt"), "its header lists more than 100000 tensors");
+  expect_refused_within_limits(run_command(predict("rose:" + path("wide.ckpt").string())),
+                               path("wide.ckpt"), "declares more bytes than a file can hold");
+}
+
 // The stream reader opens `.data/version` by itself where there is one: compressed, 256 MB of
 // digits from a file of a few hundred kilobytes.
 TEST_F(RoseFileLimitsTest, ACompressedVersionRecordIsRefusedBeforeItIsInflated) {

@@ -20,8 +20,9 @@ void add_export_command(CLI::App& app, ToolContext& context) {
       "Write a checkpoint's network as the official Python code holds it, in PyTorch's zip "
       "format (torch.load reads it): 'released' is the released RoSe code's training checkpoint "
       "({'model': state_dict}, its key names), 'raft-stereo' the official RAFT-Stereo state dict "
-      "('module.' names). The network configuration goes beside it as FILE.json, which "
-      "rose-bench reads back: rose:FILE.pth predicts what the checkpoint predicts.");
+      "('module.' names). The network configuration and what its training saw go inside it "
+      "(the record rose.json, which torch.load ignores) and beside it as FILE.json; rose-bench "
+      "reads them back: rose:FILE.pth predicts what the checkpoint predicts.");
   command->add_option("--checkpoint", options->checkpoint, "A rose-train checkpoint (.ckpt)")
       ->required();
   command->add_option("--format", options->format, "released or raft-stereo")
