@@ -139,12 +139,16 @@ bool files_on_disk(const RecordedRendition& recorded) {
   return true;
 }
 
-bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
-                const std::string& recipe_hash) {
+bool made_as_now(const RecordedRendition& recorded, const CatalogSample& row,
+                 const std::string& recipe_hash) {
   return recorded.status != RenditionStatus::kFailed &&
          made_from_current_files(recorded.sample_fingerprint, row) &&
-         !recorded.recipe_hash.empty() && recorded.recipe_hash == recipe_hash &&
-         files_on_disk(recorded);
+         !recorded.recipe_hash.empty() && recorded.recipe_hash == recipe_hash;
+}
+
+bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
+                const std::string& recipe_hash) {
+  return made_as_now(recorded, row, recipe_hash) && files_on_disk(recorded);
 }
 
 std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {

@@ -177,7 +177,8 @@ Checkpoint load_checkpoint(const fs::path& path) {
                                 "record or weights hash, or holds them as the wrong types");
   }
   check_header(path, checkpoint);
-  if (version >= kFirstVersionWithSeenHash &&
+  // Whenever there is one, and from format 3 on always.
+  if ((version >= kFirstVersionWithSeenHash || content.contains("seen_hash")) &&
       content.value("seen_hash", nlohmann::json()) != exposure_hash(checkpoint.training))
     throw core::FileError(path, "its record of the frames it trained on does not match its "
                                 "recorded hash (an altered file)");

@@ -11,6 +11,7 @@
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
 #include "rose/core/output_file.h"
+#include "rose/data/training_exposure.h"
 #include "rose/model/dpt_features.h"
 #include "rose/model/module_provenance.h"
 #include "rose/model/raft_stereo.h"
@@ -186,12 +187,17 @@ void require_weights_fit_configuration(const Checkpoint& checkpoint, const fs::p
 
 // What an export may replace, by content: the weights and the description of an earlier export.
 core::OutputKind earlier_export() {
-  return {"an earlier export (a .pth with its export description beside it)",
+  return {"an earlier export (a .pth with its export description inside or beside it)",
           [](const fs::path& path) -> std::string {
             if (is_toolkit_checkpoint(path)) return "a toolkit checkpoint";
             if (!starts_with_zip(path)) return "no PyTorch zip archive";
+            try {
+              if (TorchArchive(path).has_record(kDescriptionRecord)) return "";
+            } catch (const core::FileError&) {
+              return "a damaged PyTorch archive";
+            }
             if (export_description_at(export_description_path(path)).is_null())
-              return "a PyTorch file without an export description beside it";
+              return "a PyTorch file without an export description";
             return "";
           }};
 }
@@ -247,9 +253,11 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
 namespace {
 
 // An export description as read (from `source`: the archive's record or the file beside it),
-// checked against the weights it came with.
+// checked against the weights it came with. The archive's record always carries seen_hash (it
+// came with it); the file beside it from version 2 on, and whenever it has one.
 nlohmann::json checked_description(nlohmann::json description, const fs::path& source,
-                                   const fs::path& weights_path, const StateDict& weights) {
+                                   const fs::path& weights_path, const StateDict& weights,
+                                   bool in_archive) {
   if (description["weights_hash"] != weights_hash(weights))
     throw core::FileError(source, "describes other weights than " + weights_path.string() +
                                       " (an export whose .pth was replaced); remove it to read the "
@@ -258,10 +266,19 @@ nlohmann::json checked_description(nlohmann::json description, const fs::path& s
       !description.contains("config") || !description["config"].is_object())
     throw core::FileError(source, "an export description without its network and configuration");
   const nlohmann::json version = description.value("version", nlohmann::json());
-  if (version.is_number_integer() && version.get<int>() >= kFirstExportVersionWithSeenHash &&
+  if (!version.is_number_integer())
+    throw core::FileError(source, "an export description without a whole-number version");
+  if ((in_archive || version.get<int>() >= kFirstExportVersionWithSeenHash ||
+       description.contains("seen_hash")) &&
       description.value("seen_hash", nlohmann::json()) != exposure_hash(description))
     throw core::FileError(source, "its record of the frames the network trained on does not match "
                                   "its recorded hash (an altered file)");
+  try {
+    data::training_exposure_from_json(description.value("seen", nlohmann::json()));
+  } catch (const std::exception& error) {
+    throw core::FileError(source, std::string("its record of the frames the network trained on: ") +
+                                      error.what());
+  }
   return description;
 }
 
@@ -278,7 +295,7 @@ nlohmann::json read_export_description(const fs::path& weights_path, const State
     nlohmann::json description = core::parse_json(text, source, "its export description");
     if (!description.is_object() || description.value("format", nlohmann::json()) != kExportFormat)
       throw core::FileError(source, "is not an export description of this toolkit");
-    return checked_description(std::move(description), source, weights_path, weights);
+    return checked_description(std::move(description), source, weights_path, weights, true);
   }
   const fs::path path = export_description_path(weights_path);
   std::error_code ec;
@@ -289,7 +306,7 @@ nlohmann::json read_export_description(const fs::path& weights_path, const State
   // Another program's JSON of the same name is not this toolkit's to read.
   nlohmann::json description = export_description_at(path);
   if (description.is_null()) return nullptr;
-  return checked_description(std::move(description), path, weights_path, weights);
+  return checked_description(std::move(description), path, weights_path, weights, false);
 }
 
 }  // namespace rose::model

@@ -87,18 +87,14 @@ WeightsFile read_weights_file(const fs::path& path) {
     return file;
   }
   file.weights = read_torch_state_dict(path);
-  // An export of rose-train (checkpoint_export.h) says beside it what the checkpoint said.
+  // An export of rose-train (checkpoint_export.h) says inside or beside it what the checkpoint
+  // said; read_export_description has checked its record of the frames, naming where it is.
   const nlohmann::json description = read_export_description(path, file.weights);
   if (!description.is_null()) {
     file.network = description["network"].get<std::string>();
     file.config = description["config"];
     if (description.contains("modules")) file.modules = description["modules"];
-    try {
-      file.exposure =
-          data::training_exposure_from_json(description.value("seen", nlohmann::json()));
-    } catch (const std::exception& error) {
-      throw core::FileError(export_description_path(path), error.what());
-    }
+    file.exposure = data::training_exposure_from_json(description.value("seen", nlohmann::json()));
   }
   return file;
 }

@@ -523,12 +523,14 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     const std::set<std::uint64_t> identities = set->frame_identities();
     s.drawn.insert(identities.begin(), identities.end());
     s.drawn_samples += set->sample_count();
+    const std::set<std::uint64_t> heads = set->file_head_identities();
+    s.exposure.file_heads.insert(heads.begin(), heads.end());
     s.ground_truth_depth += set->ground_truth_depth_renditions();
     renditions += set->renditions();
   }
   s.exposure.frames = s.drawn;
   s.exposure.runs.push_back(r.name + " (" + training_step_name(r.step) + ", " +
-                            std::to_string(s.drawn.size()) + " samples)");
+                            std::to_string(s.drawn_samples) + " samples)");
   if (start) s.exposure.add(start->exposure);
   if (teacher) s.exposure.add(teacher->exposure);
   const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr);
@@ -591,8 +593,8 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     if (s.drawn.size() < s.drawn_samples)
       *s.options.log << " (" << s.drawn.size()
                      << " distinct frames: some samples show the same image)";
-    if (s.exposure.frames.size() + s.exposure.file_heads.size() > s.drawn.size())
-      *s.options.log << "; " << s.exposure.frames.size() + s.exposure.file_heads.size()
+    if (s.exposure.frames.size() > s.drawn.size())
+      *s.options.log << "; " << s.exposure.frames.size()
                      << " with those its start and teacher were trained on";
     *s.options.log << "\n";
     for (const auto& [dataset, repeat] : r.data.mixed_datasets) {

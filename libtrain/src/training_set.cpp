@@ -289,6 +289,18 @@ std::set<std::uint64_t> TrainingSet::frame_identities() const {
   return identities;
 }
 
+std::set<std::uint64_t> TrainingSet::file_head_identities() const {
+  std::set<std::uint64_t> identities;
+  for (const Entry& entry : entries_) {
+    try {
+      identities.insert(data::file_head_identity(entry.row.root, entry.row.sample));
+    } catch (const core::FileError&) {
+      // Recorded as a problem when it is loaded.
+    }
+  }
+  return identities;
+}
+
 cv::Size TrainingSet::smallest_size() const {
   cv::Size smallest(INT32_MAX, INT32_MAX);
   for (const Entry& entry : entries_) {

@@ -21,11 +21,11 @@ fs::path hash_path(const fs::path& cache) { return cache.string() + ".xxh3"; }
 // 16 hex digits and a newline; anything much longer is not a hash this toolkit wrote.
 constexpr std::uint64_t kLargestHashFile = 64;
 
+// Networks estimate slightly negative disparities at times; none is larger than the image.
 bool holds_possible_disparities(const cv::Mat1f& disparity, int width) {
   for (int y = 0; y < disparity.rows; ++y)
     for (const float* value = disparity[y]; value != disparity[y] + disparity.cols; ++value)
-      if (!std::isnan(*value) && !(*value >= 0.0f && *value <= static_cast<float>(width)))
-        return false;
+      if (!std::isnan(*value) && !(std::abs(*value) <= static_cast<float>(width))) return false;
   return true;
 }
 

@@ -426,8 +426,9 @@ SynthesisReport run_synthesis(catalog::Catalog& catalog, const SynthesisOptions&
         ++report.already_done;
         continue;
       }
-      if (!finished && known != recorded.end() && !catalog::files_on_disk(known->second))
-        ++report.missing_files;
+      if (!finished && known != recorded.end() &&
+          catalog::made_as_now(known->second, row, item.recipe))
+        ++report.missing_files;  // made as now, but a file of it is gone
       items.push_back(item);
     }
     pending += items.size();

@@ -127,7 +127,11 @@ TEST(Checkpoint, ARecordOfTheFramesEmptiedByHandIsRefused) {
   const std::function<void(nlohmann::json&)> edits[] = {
       [](nlohmann::json& content) { content["training"]["seen"]["frames"] = nlohmann::json::array(); },
       [](nlohmann::json& content) { content["training"].erase("seen"); },
-      [](nlohmann::json& content) { content.erase("seen_hash"); }};
+      [](nlohmann::json& content) { content.erase("seen_hash"); },
+      [](nlohmann::json& content) {  // the version set back to one before the hash: still checked
+        content["version"] = 2;
+        content["training"]["seen"]["frames"] = nlohmann::json::array();
+      }};
   for (const auto& edit : edits) {
     fs::copy_file(folder / "a.ckpt", folder / "b.ckpt", fs::copy_options::overwrite_existing);
     rewrite_checkpoint_header(folder / "b.ckpt", edit);

@@ -442,6 +442,7 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
                                           "sample-self (self, 4 samples)",
                                           "sample-pretrain (pretrain, 4 samples)"}));
   EXPECT_EQ(seen["frames"].size(), 4u);
+  EXPECT_EQ(seen["samples"].size(), 4u);  // their file heads
 }
 
 // A checkpoint is never scored on the frames it was trained on, in its own catalog or in another

@@ -92,9 +92,13 @@ RecordedRendition recorded_of(const RenditionRecord& record);
 // written (where recorded). Cheap (two stat calls); `rose-synth verify` checks their hashes.
 bool files_on_disk(const RecordedRendition& recorded);
 
-// Whether a recorded rendition is what a run would make now: not failed, made from the current
-// files, with the same recipe (translator and version, parameters, seed, output root and folder,
-// format, rejection threshold), and its files on disk as written (files_on_disk).
+// Whether a recorded rendition was made as a run would make it now: not failed, made from the
+// current files, with the same recipe (translator and version, parameters, seed, output root and
+// folder, format, rejection threshold).
+bool made_as_now(const RecordedRendition& recorded, const CatalogSample& row,
+                 const std::string& recipe_hash);
+
+// made_as_now, and its files on disk as written (files_on_disk): what a run skips.
 bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
                 const std::string& recipe_hash);
 

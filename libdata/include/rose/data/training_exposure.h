@@ -20,8 +20,9 @@ namespace rose::data {
 
 struct TrainingExposure {
   std::set<std::uint64_t> frames;  // frame_identity()
-  // file_head_identity() of the frames recorded by older toolkits (their "samples"): matched as
-  // recorded, never written for new training.
+  // file_head_identity() of the same frames ("samples"): byte-identical copies match by it
+  // whatever their decoder (two JPEG decoders may give other pixels), and it is all that older
+  // toolkits recorded.
   std::set<std::uint64_t> file_heads;
   std::vector<std::string> runs;  // each run that drew some of them: "NAME (STEP, N samples)"
 
@@ -31,14 +32,14 @@ struct TrainingExposure {
 };
 
 // Whether `exposure` holds the frame of this sample: by `identity` (its frame_identity, from the
-// catalog or computed), or, for exposures older toolkits recorded, by its file_head_identity
-// (read from the file only then). Throws FileError naming the left image when that is needed and
+// catalog or computed), or by its file_head_identity (read from the file only when the pixels did
+// not match). Throws FileError naming the left image when that is needed and
 // cannot be read.
 bool saw_frame(const TrainingExposure& exposure, std::uint64_t identity,
                const std::filesystem::path& root, const StereoSample& sample);
 
-// {"runs": [...], "frames": ["<16 hex digits>", ...]} and, where an older record had them, its
-// "samples" (file-head identities); null reads as empty (weights from before exposures were
+// {"runs": [...], "frames": ["<16 hex digits>", ...], "samples": [file-head identities]} (an
+// older record has no "frames"); null reads as empty (weights from before exposures were
 // recorded, or files of other code, whose training is not known).
 nlohmann::json to_json(const TrainingExposure& exposure);
 TrainingExposure training_exposure_from_json(const nlohmann::json& json);

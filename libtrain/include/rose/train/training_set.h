@@ -98,6 +98,9 @@ class TrainingSet {
   // samples that show the same image are one frame); a frame whose left image cannot be read is
   // left out (it cannot be trained on either).
   std::set<std::uint64_t> frame_identities() const;
+  // Their data::file_head_identity too: byte-identical copies always match by it, where two JPEG
+  // decoders may decode the same file to other pixels.
+  std::set<std::uint64_t> file_head_identities() const;
   // Of the renditions it draws from, those a physics translator made with the ground truth as
   // depth (rose-synth run --depth gt): adverse inputs that carry the labels.
   std::size_t ground_truth_depth_renditions() const;
