@@ -277,28 +277,28 @@ std::size_t TrainingSet::sample_count() const {
   return samples.size();
 }
 
-std::set<std::uint64_t> TrainingSet::frame_identities() const {
+std::set<std::uint64_t> TrainingSet::identities_by(
+    const std::function<std::uint64_t(const catalog::CatalogSample&)>& identity_of) const {
+  std::set<std::int64_t> done;
   std::set<std::uint64_t> identities;
   for (const Entry& entry : entries_) {
+    if (!done.insert(entry.row.sample.id).second) continue;
     try {
-      identities.insert(catalog::frame_identity(entry.row));
+      identities.insert(identity_of(entry.row));
     } catch (const core::FileError&) {
-      // Recorded as a problem when it is loaded.
     }
   }
   return identities;
 }
 
+std::set<std::uint64_t> TrainingSet::frame_identities() const {
+  return identities_by([](const catalog::CatalogSample& row) { return catalog::frame_identity(row); });
+}
+
 std::set<std::uint64_t> TrainingSet::file_head_identities() const {
-  std::set<std::uint64_t> identities;
-  for (const Entry& entry : entries_) {
-    try {
-      identities.insert(data::file_head_identity(entry.row.root, entry.row.sample));
-    } catch (const core::FileError&) {
-      // Recorded as a problem when it is loaded.
-    }
-  }
-  return identities;
+  return identities_by([](const catalog::CatalogSample& row) {
+    return data::file_head_identity(row.root, row.sample);
+  });
 }
 
 cv::Size TrainingSet::smallest_size() const {

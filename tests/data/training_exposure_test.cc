@@ -25,16 +25,21 @@ StereoSample first_frame() {
   return sample;
 }
 
+// One frame of the built-in scene at `root` (first_frame() names it).
+void write_one_frame(const fs::path& root, int width, int height, std::uint64_t seed = 1) {
+  StreetSceneOptions scene;
+  scene.width = width;
+  scene.height = height;
+  scene.frames = 1;
+  scene.seed = seed;
+  write_street_scene_dataset(root, scene);
+}
+
 TEST(FrameIdentity, IsWhatTheLeftImageShowsNotItsBytes) {
   TemporaryFolder folder;
-  StreetSceneOptions scene;
-  scene.width = 160;
-  scene.height = 64;
-  scene.frames = 1;
-  write_street_scene_dataset(folder / "a", scene);
+  write_one_frame(folder / "a", 160, 64);
   fs::copy(folder / "a", folder / "copy", fs::copy_options::recursive);
-  scene.seed = 2;
-  write_street_scene_dataset(folder / "b", scene);
+  write_one_frame(folder / "b", 160, 64, 2);
   const StereoSample sample = first_frame();
   const std::uint64_t a = frame_identity(folder / "a", sample);
   EXPECT_EQ(frame_identity(folder / "copy", sample), a);
@@ -97,11 +102,7 @@ TEST(TrainingExposure, AddsUpAndRoundTripsThroughJson) {
 // the frames they name, and survive a round trip beside the pixel identities.
 TEST(TrainingExposure, OlderRecordsMatchByTheirFileHeads) {
   TemporaryFolder folder;
-  StreetSceneOptions scene;
-  scene.width = 96;
-  scene.height = 32;
-  scene.frames = 1;
-  write_street_scene_dataset(folder / "a", scene);
+  write_one_frame(folder / "a", 96, 32);
   const StereoSample sample = first_frame();
   const std::uint64_t head = file_head_identity(folder / "a", sample);
   const TrainingExposure older = training_exposure_from_json(

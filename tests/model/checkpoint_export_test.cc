@@ -47,6 +47,14 @@ RoseConfig small_rose_config(RoseVariant variant) {
        {"variant", rose_variant_name(variant)}});
 }
 
+// The checkpoint of a small network of the released variant, its weights drawn from `seed`.
+Checkpoint small_released_rose_checkpoint(std::uint64_t seed) {
+  torch::manual_seed(seed);
+  const RoseConfig config = small_rose_config(RoseVariant::kReleased);
+  RoseNetwork network(config);
+  return checkpoint_of("rose", to_json(config), *network);
+}
+
 // "name<TAB>d0,d1,..." per entry, sorted by name, as the reference fixture lists them.
 std::string layout_of(const StateDict& weights) {
   std::string text;
@@ -208,10 +216,7 @@ TEST(CheckpointExport, ADescriptionOfOtherWeightsIsRefusedAndOtherJsonIgnored) {
 // the archive with the record in it.
 TEST(CheckpointExport, TheRecordOfTrainingFramesTravelsInsideTheFile) {
   testing::TemporaryFolder folder;
-  torch::manual_seed(6);
-  const RoseConfig config = small_rose_config(RoseVariant::kReleased);
-  RoseNetwork network(config);
-  Checkpoint checkpoint = checkpoint_of("rose", to_json(config), *network);
+  Checkpoint checkpoint = small_released_rose_checkpoint(6);
   checkpoint.training["seen"] = {{"runs", {"r (pretrain, 2 samples)"}},
                                  {"frames", {"0000000000000001", "00000000000000a2"}}};
   write_export(checkpoint, ExportLayout::kReleasedRose, folder / "a.pth", folder / "a.ckpt");
@@ -254,10 +259,7 @@ TEST(CheckpointExport, TheRecordOfTrainingFramesTravelsInsideTheFile) {
 // small weights) is refused before anything is written: its export could never load.
 TEST(CheckpointExport, WeightsThatDoNotFitTheirConfigurationAreNotExported) {
   testing::TemporaryFolder folder;
-  torch::manual_seed(7);
-  const RoseConfig config = small_rose_config(RoseVariant::kReleased);
-  RoseNetwork network(config);
-  Checkpoint checkpoint = checkpoint_of("rose", to_json(config), *network);
+  Checkpoint checkpoint = small_released_rose_checkpoint(7);
   checkpoint.config["vfm"]["embed_dim"] = 32;
   try {
     write_export(checkpoint, ExportLayout::kReleasedRose, folder / "a.pth", folder / "a.ckpt");

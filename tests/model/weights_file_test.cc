@@ -58,17 +58,23 @@ TEST(WeightsFile, RefusesTheLegacyFormatAndJunkByName) {
   EXPECT_THROW(read_weights_file(folder / "absent.pth"), core::FileError);
 }
 
-TEST(Checkpoint, RoundTripWithConfigAndHashCheck) {
-  testing::TemporaryFolder folder;
+// A small RAFT-Stereo network's checkpoint with this training record.
+Checkpoint small_raft_checkpoint(const nlohmann::json& training) {
   RaftStereoConfig config;
   config.hidden_dims = {32, 32, 32};
   config.corr_levels = 2;
   RaftStereo network(config);
-  Checkpoint saved;
-  saved.network = "raft-stereo";
-  saved.config = to_json(config);
-  saved.weights = state_dict_of(*network);
-  saved.training = {{"step", 12}};
+  Checkpoint checkpoint;
+  checkpoint.network = "raft-stereo";
+  checkpoint.config = to_json(config);
+  checkpoint.weights = state_dict_of(*network);
+  checkpoint.training = training;
+  return checkpoint;
+}
+
+TEST(Checkpoint, RoundTripWithConfigAndHashCheck) {
+  testing::TemporaryFolder folder;
+  const Checkpoint saved = small_raft_checkpoint({{"step", 12}});
   save_checkpoint(folder / "a.ckpt", saved);
   const WeightsFile loaded = read_weights_file(folder / "a.ckpt");
   ASSERT_TRUE(loaded.network && loaded.config);
@@ -112,16 +118,10 @@ void rewrite_checkpoint_header(const std::filesystem::path& path,
 // the header: emptied or removed by hand, the checkpoint is refused, not believed.
 TEST(Checkpoint, ARecordOfTheFramesEmptiedByHandIsRefused) {
   testing::TemporaryFolder folder;
-  RaftStereoConfig config;
-  config.hidden_dims = {32, 32, 32};
-  config.corr_levels = 2;
-  RaftStereo network(config);
-  Checkpoint saved;
-  saved.network = "raft-stereo";
-  saved.config = to_json(config);
-  saved.weights = state_dict_of(*network);
-  saved.training = {{"step", 3}, {"seen", {{"runs", {"r (pretrain, 2 samples)"}},
-                                          {"frames", {"0000000000000001", "00000000000000a2"}}}}};
+  const Checkpoint saved = small_raft_checkpoint(
+      {{"step", 3},
+       {"seen", {{"runs", {"r (pretrain, 2 samples)"}},
+                 {"frames", {"0000000000000001", "00000000000000a2"}}}}});
   save_checkpoint(folder / "a.ckpt", saved);
   EXPECT_EQ(read_weights_file(folder / "a.ckpt").exposure.frames.size(), 2u);
   const std::function<void(nlohmann::json&)> edits[] = {

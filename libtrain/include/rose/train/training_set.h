@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -125,6 +126,10 @@ class TrainingSet {
     int copy = 0;        // which of its repeats (each draws its own crop and augmentation)
   };
   void add_mixed_datasets(catalog::Catalog& catalog, const TrainingSelection& selection);
+  // `identity_of` each catalog sample once (a mixed dataset's copies share theirs); a sample whose
+  // left image cannot be read is left out (recorded as a problem when it is loaded).
+  std::set<std::uint64_t> identities_by(
+      const std::function<std::uint64_t(const catalog::CatalogSample&)>& identity_of) const;
   const data::DatasetAdapter& adapter_for(const std::string& name) const;
 
   std::filesystem::path catalog_path_;
