@@ -43,7 +43,7 @@ endif()
 # rose::translators: every translator by its spec (translator_registry.h), above rose::translate
 # and the TorchScript translator, so that neither library needs the other's symbols.
 rose_add_library(translators
-  SOURCES src/translator_registry.cpp
+  SOURCES src/translator_registry.cpp src/synthesis_request.cpp
   PUBLIC_DEPS rose::translate)
 if(ROSE_WITH_TORCH)
   target_link_libraries(rose_translators PRIVATE rose_translate_torch)

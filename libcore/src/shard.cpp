@@ -1,6 +1,7 @@
 #include "rose/core/shard.h"
 
 #include "rose/core/error.h"
+#include "rose/core/setting_text.h"
 
 namespace rose::core {
 
@@ -15,5 +16,16 @@ bool Shard::takes(std::uint64_t identity) const {
 }
 
 std::string Shard::text() const { return std::to_string(index) + "/" + std::to_string(count); }
+
+std::optional<Shard> Shard::from_text(const std::string& text) {
+  constexpr int kMostShards = 999999;
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  const std::optional<int> index = whole_number<int>(text.substr(0, slash));
+  const std::optional<int> count = whole_number<int>(text.substr(slash + 1));
+  if (!index || !count || *index < 0 || *count < 1 || *count > kMostShards || *index >= *count)
+    return std::nullopt;
+  return Shard{*index, *count};
+}
 
 }  // namespace rose::core

@@ -1,6 +1,7 @@
 #include "rose/eval/evaluation_protocol.h"
 
 #include "rose/core/json_text.h"
+#include "rose/core/limits.h"
 #include "rose/core/setting_text.h"
 
 #include <nlohmann/json.hpp>
@@ -12,7 +13,6 @@ namespace rose::eval {
 
 namespace {
 
-constexpr int kDefaultIterations = 32;  // rose: and raft-stereo:, as the official evaluations
 constexpr int kDefaultPadding = 32;
 
 std::optional<int> recorded_integer(const nlohmann::json& parameters, const char* key,
@@ -62,7 +62,7 @@ EvaluationProtocol run_protocol(const RunResults& run) {
     const nlohmann::json parameters =
         options.is_object() ? options.value("predictor_parameters", nlohmann::json::object())
                             : nlohmann::json::object();
-    protocol.iterations = recorded_integer(parameters, "iters", kDefaultIterations);
+    protocol.iterations = recorded_integer(parameters, "iters", core::kDefaultIterations);
     protocol.padding = recorded_integer(parameters, "pad", kDefaultPadding);
   }
   if (options.is_object() && options.contains("suite"))

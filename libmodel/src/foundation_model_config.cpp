@@ -58,36 +58,48 @@ FoundationModelConfig foundation_model_preset(const std::string& encoder) {
   return config;
 }
 
+const core::OptionTable<FoundationModelConfig>& foundation_model_config_options() {
+  using Config = FoundationModelConfig;
+  // The encoder first: a preset name sets every option, the keys after it change some.
+  static const core::OptionTable<Config> table(
+      kFoundationConfigWhat,
+      {
+          core::make_option<Config>(
+              "encoder", "vits, vitb or vitl (Depth Anything V2's presets), or custom",
+              core::OptionForm::kValue,
+              [](core::SettingsReader& from, Config& into) {
+                const std::string encoder = from.text("encoder", "");
+                // custom keeps the options so far; what differs from a preset is named
+                // custom once every key is read.
+                if (encoder != "custom") into = foundation_model_preset(encoder);
+              },
+              [](const Config& config) { return nlohmann::json(config.encoder); }),
+          core::number_option("embed_dim", &Config::embed_dim, "Token width"),
+          core::number_option("depth", &Config::depth, "Transformer blocks"),
+          core::number_option("num_heads", &Config::num_heads, "Attention heads"),
+          core::number_option("mlp_ratio", &Config::mlp_ratio, "MLP width / token width"),
+          core::number_option("position_grid", &Config::position_grid,
+                              "Side of the position embedding's grid (37: 518 px)"),
+          core::numbers_option("taps", &Config::taps,
+                               "The four blocks whose outputs feed the DPT layers"),
+          core::numbers_option("dpt_channels", &Config::dpt_channels,
+                               "Channels of the four DPT projections"),
+          core::number_option("features", &Config::features,
+                              "Channels of each scale given to RoSe"),
+      });
+  return table;
+}
+
 nlohmann::json to_json(const FoundationModelConfig& config) {
-  return {{"encoder", config.encoder},     {"embed_dim", config.embed_dim},
-          {"depth", config.depth},         {"num_heads", config.num_heads},
-          {"mlp_ratio", config.mlp_ratio}, {"position_grid", config.position_grid},
-          {"taps", config.taps},           {"dpt_channels", config.dpt_channels},
-          {"features", config.features}};
+  return foundation_model_config_options().record(config);
 }
 
 FoundationModelConfig foundation_model_config_from_json(const nlohmann::json& json,
                                                         FoundationModelConfig config) {
   core::SettingsReader read = config_reader(kFoundationConfigWhat, json);
-  if (read.has("encoder")) {
-    const std::string encoder = read.text("encoder", "");
-    if (encoder != "custom") config = foundation_model_preset(encoder);
-  }
   const bool customised = json.size() > (json.contains("encoder") ? 1u : 0u);
-  config.embed_dim = read.number<int>("embed_dim", config.embed_dim);
-  config.depth = read.number<int>("depth", config.depth);
-  config.num_heads = read.number<int>("num_heads", config.num_heads);
-  config.mlp_ratio = read.number<int>("mlp_ratio", config.mlp_ratio);
-  config.position_grid = read.number<int>("position_grid", config.position_grid);
-  for (auto [key, four] : {std::pair{"taps", &config.taps}, std::pair{"dpt_channels", &config.dpt_channels}})
-    if (read.has(key)) {
-      const std::vector<int> values = read.numbers<int>(key, four->size());
-      std::copy(values.begin(), values.end(), four->begin());
-    }
-  config.features = read.number<int>("features", config.features);
-  refuse_unknown_config_keys(read, kFoundationConfigWhat,
-                             "encoder, embed_dim, depth, num_heads, mlp_ratio, position_grid, "
-                             "taps, dpt_channels, features");
+  foundation_model_config_options().read(read, config);
+  refuse_unknown_config_keys(read, kFoundationConfigWhat, foundation_model_config_options().keys());
   if (customised && config.encoder != "custom") {
     const FoundationModelConfig preset = foundation_model_preset(config.encoder);
     if (to_json(preset) != to_json(config)) config.encoder = "custom";

@@ -29,16 +29,7 @@ NormKind norm_kind_from_name(const std::string& name) {
   throw std::invalid_argument("unknown norm '" + name + "' (group, batch, instance, none)");
 }
 
-CorrelationKind correlation_kind_from_name(const std::string& name) {
-  if (name == "reg") return CorrelationKind::kAllPairs;
-  if (name == "alt") return CorrelationKind::kOnTheFly;
-  throw std::invalid_argument("unknown correlation '" + name +
-                              "' (reg: all pairs, alt: on the fly; the CUDA kernels are not here)");
-}
-
-namespace {
-
-std::string norm_name(NormKind kind) {
+std::string norm_kind_name(NormKind kind) {
   switch (kind) {
     case NormKind::kGroup:
       return "group";
@@ -52,41 +43,58 @@ std::string norm_name(NormKind kind) {
   return "";
 }
 
+CorrelationKind correlation_kind_from_name(const std::string& name) {
+  if (name == "reg") return CorrelationKind::kAllPairs;
+  if (name == "alt") return CorrelationKind::kOnTheFly;
+  throw std::invalid_argument("unknown correlation '" + name +
+                              "' (reg: all pairs, alt: on the fly; the CUDA kernels are not here)");
+}
+
+namespace {
+
+std::string correlation_name(CorrelationKind kind) {
+  return kind == CorrelationKind::kOnTheFly ? "alt" : "reg";
+}
+
 const std::string kRaftStereoConfigWhat = "RAFT-Stereo config";
 
 }  // namespace
 
+const core::OptionTable<RaftStereoConfig>& raft_stereo_config_options() {
+  using Config = RaftStereoConfig;
+  static const core::OptionTable<Config> table(
+      kRaftStereoConfigWhat,
+      {
+          core::numbers_option("hidden_dims", &Config::hidden_dims,
+                               "GRU channels per level (1/4, 1/8, 1/16): three numbers or one"),
+          core::number_option("n_gru_layers", &Config::n_gru_layers, "GRU levels, 1 to 3"),
+          core::number_option("corr_levels", &Config::corr_levels,
+                              "Levels of the correlation pyramid, 1 to 8"),
+          core::number_option("corr_radius", &Config::corr_radius,
+                              "Lookup radius per level, 0 to 32"),
+          core::number_option("n_downsample", &Config::n_downsample,
+                              "The disparity field is at 1/2^n_downsample, 0 to 3"),
+          core::named_option("context_norm", &Config::context_norm, norm_kind_from_name, norm_kind_name,
+                             "Context encoder norm: group, batch, instance, none"),
+          core::named_option("corr_implementation", &Config::correlation,
+                             correlation_kind_from_name, correlation_name,
+                             "reg (the full cost volume) or alt (correlated on the fly)"),
+          core::switch_option("shared_backbone", &Config::shared_backbone,
+                              "One backbone for context and matching features"),
+          core::switch_option("slow_fast_gru", &Config::slow_fast_gru,
+                              "Iterate the low-resolution GRUs more often"),
+      });
+  return table;
+}
+
 nlohmann::json to_json(const RaftStereoConfig& config) {
-  return {{"hidden_dims", config.hidden_dims},
-          {"n_gru_layers", config.n_gru_layers},
-          {"corr_levels", config.corr_levels},
-          {"corr_radius", config.corr_radius},
-          {"n_downsample", config.n_downsample},
-          {"context_norm", norm_name(config.context_norm)},
-          {"corr_implementation", config.correlation == CorrelationKind::kOnTheFly ? "alt" : "reg"},
-          {"shared_backbone", config.shared_backbone},
-          {"slow_fast_gru", config.slow_fast_gru}};
+  return raft_stereo_config_options().record(config);
 }
 
 RaftStereoConfig raft_stereo_config_from_json(const nlohmann::json& json, RaftStereoConfig config) {
   core::SettingsReader read = config_reader(kRaftStereoConfigWhat, json);
-  if (read.has("hidden_dims")) {
-    const std::vector<int> dims = read.numbers<int>("hidden_dims", config.hidden_dims.size());
-    std::copy(dims.begin(), dims.end(), config.hidden_dims.begin());
-  }
-  config.n_gru_layers = read.number<int>("n_gru_layers", config.n_gru_layers);
-  config.corr_levels = read.number<int>("corr_levels", config.corr_levels);
-  config.corr_radius = read.number<int>("corr_radius", config.corr_radius);
-  config.n_downsample = read.number<int>("n_downsample", config.n_downsample);
-  if (read.has("context_norm"))
-    config.context_norm = read.named("context_norm", "", norm_kind_from_name);
-  if (read.has("corr_implementation"))
-    config.correlation = read.named("corr_implementation", "", correlation_kind_from_name);
-  config.shared_backbone = read.flag("shared_backbone", config.shared_backbone);
-  config.slow_fast_gru = read.flag("slow_fast_gru", config.slow_fast_gru);
-  refuse_unknown_config_keys(read, kRaftStereoConfigWhat,
-                             "hidden_dims, n_gru_layers, corr_levels, corr_radius, n_downsample, "
-                             "context_norm, corr_implementation, shared_backbone, slow_fast_gru");
+  raft_stereo_config_options().read(read, config);
+  refuse_unknown_config_keys(read, kRaftStereoConfigWhat, raft_stereo_config_options().keys());
   config.validate();
   return config;
 }

@@ -11,13 +11,11 @@ namespace {
 const std::string kRoseConfigWhat = "RoSe config";
 
 bool is_raft_key(const std::string& key) {
-  static const nlohmann::json keys = to_json(RaftStereoConfig{});
-  return keys.contains(key);
+  return raft_stereo_config_options().find(key) != nullptr;
 }
 
 bool is_vfm_key(const std::string& key) {
-  static const nlohmann::json keys = to_json(FoundationModelConfig{});
-  return keys.contains(key);
+  return foundation_model_config_options().find(key) != nullptr;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "rose/core/error.h"
+#include "rose/core/limits.h"
 
 namespace rose::torchscript {
 
@@ -37,7 +38,9 @@ bool build_has_cuda() {
 namespace {
 
 bool is_device_request(const std::string& name) {
-  return name == "cpu" || name == "cuda" || name == "auto";
+  for (const char* request : core::kDeviceRequests)
+    if (name == request) return true;
+  return false;
 }
 
 }  // namespace

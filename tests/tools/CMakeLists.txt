@@ -32,6 +32,19 @@ target_compile_definitions(tools_rose_bench_integrity_test PRIVATE
   ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
 add_dependencies(tools_rose_bench_integrity_test rose-bench rose-synth)
 
+rose_add_test(tools_run_record SOURCES run_record_test.cc
+  DEPS rose::data SQLiteCpp nlohmann_json::nlohmann_json)
+target_compile_definitions(tools_run_record_test PRIVATE
+  ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
+add_dependencies(tools_run_record_test rose-bench rose-synth)
+
+rose_add_test(tools_option_docs SOURCES option_docs_test.cc DEPS rose::translators rose::predictors)
+target_compile_definitions(tools_option_docs_test PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(ROSE_WITH_TORCH)
+  target_link_libraries(tools_option_docs_test PRIVATE rose::model)
+  target_compile_definitions(tools_option_docs_test PRIVATE ROSE_WITH_TORCH)
+endif()
+
 if(ROSE_WITH_TORCH)
   rose_add_test(tools_rose_train
     SOURCES rose_train_test.cc rose_train_weights_test.cc rose_train_kitti_test.cc

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rose/data/disparity_io.h"
+#include "rose_tool_commands.h"
 #include "test_support.h"
 
 namespace rose {
@@ -20,14 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_command;
+using testing::bench;
+using testing::synth;
 using testing::TemporaryFolder;
-
-std::string bench(const std::string& arguments) {
-  return std::string(ROSE_BENCH_EXECUTABLE) + " " + arguments;
-}
-std::string synth(const std::string& arguments) {
-  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
-}
 
 long query_number(const fs::path& db, const std::string& sql) {
   SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
@@ -37,11 +33,7 @@ long query_number(const fs::path& db, const std::string& sql) {
 class RoseBenchIntegrityTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 3 --size 128x64"))
-                  .exit_code, 0);
-    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() +
-                                " --dataset kitti2015 --root " + sample_.string()))
-                  .exit_code, 0);
+    ASSERT_NO_FATAL_FAILURE(testing::make_indexed_sample(sample_, db_, 3, "128x64"));
     ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " + out_.string() +
                                 " --weather fog"))
                   .exit_code, 0);

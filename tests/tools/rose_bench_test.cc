@@ -14,6 +14,7 @@
 
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
+#include "rose_tool_commands.h"
 #include "test_support.h"
 
 namespace rose {
@@ -21,14 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_command;
+using testing::bench;
+using testing::synth;
 using testing::TemporaryFolder;
-
-std::string bench(const std::string& arguments) {
-  return std::string(ROSE_BENCH_EXECUTABLE) + " " + arguments;
-}
-std::string synth(const std::string& arguments) {
-  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
-}
 
 std::string find_chromium() {
   for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
@@ -111,11 +107,7 @@ TEST(RoseBench, MetricsBadInputsNameTheFile) {
 class RoseBenchRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 3 --size 320x128"))
-                  .exit_code, 0);
-    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() +
-                                " --dataset kitti2015 --root " + sample_.string()))
-                  .exit_code, 0);
+    ASSERT_NO_FATAL_FAILURE(testing::make_indexed_sample(sample_, db_, 3, "320x128"));
   }
 
   TemporaryFolder folder_;

@@ -183,7 +183,7 @@ TEST_F(RoseFileLimitsTest, ThreadsAndIterationsHaveOneUpperBound) {
   const auto jobs = run_command(bench_within_a_gigabyte("run --db " + path("c.db").string() +
                                                         " --name x --predictor sgbm --jobs 5000"));
   EXPECT_NE(jobs.exit_code, 0);
-  EXPECT_NE(jobs.err.find("a whole number from 0 to 1024"), std::string::npos) << jobs.err;
+  EXPECT_NE(jobs.err.find("--jobs: must be in [0, 1024], not 5000"), std::string::npos) << jobs.err;
 }
 
 }  // namespace

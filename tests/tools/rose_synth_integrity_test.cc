@@ -18,6 +18,7 @@
 #include "rose/data/disparity_io.h"
 #include "rose/core/hashing.h"
 #include "rose/catalog/path_safety.h"
+#include "rose_tool_commands.h"
 #include "test_support.h"
 
 namespace rose {
@@ -26,11 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::run_command;
+using testing::synth;
 using testing::TemporaryFolder;
-
-std::string synth(const std::string& arguments) {
-  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
-}
 
 // Every file below `folder` with its content hash.
 std::map<std::string, std::uint64_t> tree_hashes(const fs::path& folder) {

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "rose/data/image_io.h"
+#include "rose_tool_commands.h"
 #include "test_support.h"
 
 namespace rose {
@@ -17,17 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_command;
+using testing::synth;
+using testing::bench;
 using testing::TemporaryFolder;
 
 const char* const kRigCorruptions =
     "rig-vshift,rig-rotation,rig-exposure,rig-white-balance,rig-defocus,rig-delay";
-
-std::string synth(const std::string& arguments) {
-  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
-}
-std::string bench(const std::string& arguments) {
-  return std::string(ROSE_BENCH_EXECUTABLE) + " " + arguments;
-}
 
 struct RenditionRow {
   std::string label, status, left_path, right_path, hashes;
@@ -57,13 +53,7 @@ std::map<std::string, RenditionRow> renditions(const fs::path& db, const fs::pat
 class RoseSynthRigTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 2 --size 320x96"))
-                  .exit_code,
-              0);
-    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() +
-                                " --dataset kitti2015 --root " + sample_.string()))
-                  .exit_code,
-              0);
+    ASSERT_NO_FATAL_FAILURE(testing::make_indexed_sample(sample_, db_, 2, "320x96"));
   }
 
   testing::CommandResult run(const fs::path& out, const std::string& more = "") {

@@ -16,6 +16,7 @@
 #include "rose/catalog/path_safety.h"
 #include "rose/core/hashing.h"
 #include "rose/data/disparity_io.h"
+#include "rose_tool_commands.h"
 #include "test_support.h"
 
 namespace rose {
@@ -23,11 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_command;
+using testing::synth;
 using testing::TemporaryFolder;
-
-std::string synth(const std::string& arguments) {
-  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
-}
 
 long rendition_rows(const fs::path& db) {
   try {
@@ -41,11 +39,7 @@ long rendition_rows(const fs::path& db) {
 class RoseSynthRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_EQ(run_command(synth("sample --out " + sample_.string() + " --frames 30 --size 320x128"))
-                  .exit_code, 0);
-    ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() + " --dataset kitti2015 --root " +
-                                sample_.string()))
-                  .exit_code, 0);
+    ASSERT_NO_FATAL_FAILURE(testing::make_indexed_sample(sample_, db_, 30, "320x128"));
   }
 
   TemporaryFolder folder_;

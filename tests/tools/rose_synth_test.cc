@@ -6,17 +6,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rose_tool_commands.h"
 #include "test_support.h"
 
 namespace rose {
 namespace {
 
 using testing::run_command;
+using testing::synth;
 using testing::TemporaryFolder;
-
-std::string synth(const std::string& arguments) {
-  return std::string(ROSE_SYNTH_EXECUTABLE) + " " + arguments;
-}
 
 TEST(RoseSynth, SampleIndexListJson) {
   TemporaryFolder folder;
@@ -114,8 +112,7 @@ TEST(RoseSynth, ErrorsAndExitCodes) {
   for (const char* seed : {"18446744073709551616", "1e23", "0x10", "-1"}) {
     result = run_command(synth("sample --out " + (folder / "s").string() + " --seed " + seed));
     EXPECT_EQ(result.exit_code, 2) << seed;
-    EXPECT_NE(result.err.find("must be a whole number from 0 to 18446744073709551615"),
-              std::string::npos)
+    EXPECT_NE(result.err.find("--seed: '" + std::string(seed) + "' is "), std::string::npos)
         << seed << ": " << result.err;
   }
   EXPECT_FALSE(std::filesystem::exists(folder / "s"));

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "help_formatter.h"
+#include "option_flags.h"
+#include "rose/core/common_options.h"
 #include "rose/core/error.h"
 #include "rose/core/freed_memory.h"
 #include "rose/core/limits.h"
@@ -133,33 +135,27 @@ CLI::Validator non_negative_number() {
 }
 
 CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& description) {
-  return command.add_option("--seed", seed, description)
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            if (rose::core::whole_number<std::uint64_t>(text)) return "";
-            return "'" + text + "' must be a whole number from 0 to 18446744073709551615";
-          },
-          "UINT64"))
-      ->capture_default_str();
+  static const auto row = core::seed_option(&Held<std::uint64_t>::value, "");
+  return add_option_row(command, row, seed)->description(description);
 }
 
 CLI::Option* add_jobs_option(CLI::App& command, int& jobs) {
-  return command.add_option("--jobs", jobs, "Worker threads (0: all cores)")
-      ->check(number_check("INT in [0, " + std::to_string(rose::core::kMaxThreads) + "]",
-                           "a whole number from 0 to " + std::to_string(rose::core::kMaxThreads),
-                           [](double v) {
-                             return v >= 0 && v <= rose::core::kMaxThreads && v == std::floor(v);
-                           }))
-      ->capture_default_str();
+  static const auto row = core::jobs_option(&Held<int>::value);
+  return add_option_row(command, row, jobs);
 }
 
 CLI::Option* add_forward_timeout_option(CLI::App& command, double& seconds) {
-  return command
-      .add_option("--timeout", seconds,
-                  "Seconds a TorchScript forward may take before its item fails and the file "
-                  "is not run again (a TorchScript file is a program; 0: no limit)")
-      ->check(non_negative_number())
-      ->capture_default_str();
+  static const auto row = core::forward_timeout_option(&Held<double>::value);
+  return add_option_row(command, row, seconds);
+}
+
+CLI::Option* add_device_option(CLI::App& command, std::string& device, const std::string& what) {
+  // One row per `what` (its help text), kept for the life of the process as the parse needs.
+  static std::map<std::string, core::Option<Held<std::string>>> rows;
+  auto row = rows.find(what);
+  if (row == rows.end())
+    row = rows.emplace(what, core::device_option(&Held<std::string>::value, what)).first;
+  return add_option_row(command, row->second, device);
 }
 
 CLI::Option* add_list_option(CLI::App& command, const std::string& name,
@@ -169,20 +165,6 @@ CLI::Option* add_list_option(CLI::App& command, const std::string& name,
       ->check(CLI::Validator(
           [](std::string& item) { return item.empty() ? std::string("an empty item") : ""; }, "",
           "NOT-EMPTY"));
-}
-
-CLI::Option* add_shard_option(CLI::App& command, core::Shard& shard) {
-  return command
-      .add_option_function<std::vector<int>>(
-          "--shard",
-          [&shard](const std::vector<int>& given) {
-            shard = {given.at(0), given.at(1)};
-          },
-          "Do the deterministic share i/N of the work (0 <= i < N), on a copy of the catalog of "
-          "its own; merge the copies afterwards")
-      ->delimiter('/')
-      ->expected(2)
-      ->check(CLI::Range(0, 999999));
 }
 
 std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -72,9 +73,8 @@ CLI::Option* add_forward_timeout_option(CLI::App& command, double& seconds);
 // error naming the option.
 CLI::Option* add_list_option(CLI::App& command, const std::string& name,
                              std::vector<std::string>& items, const std::string& description);
-// --shard i/N (core::Shard): `shard` is set when the option is given and stays the whole job
-// otherwise; i < N is the job's own check (a UsageError).
-CLI::Option* add_shard_option(CLI::App& command, core::Shard& shard);
+// --device: cpu, cuda or auto; `what` names the work that runs there.
+CLI::Option* add_device_option(CLI::App& command, std::string& device, const std::string& what);
 // key=value texts of a repeatable option ("--param") as a map; anything else is a UsageError
 // naming the option.
 std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,

@@ -56,8 +56,7 @@ void add_predict_command(CLI::App& app, ToolContext&) {
   command->add_option("--param", options->params,
                       "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
   add_forward_timeout_option(*command, options->timeout);
-  command->add_option("--device", options->device, "cpu, cuda or auto (neural predictors)")
-      ->capture_default_str();
+  add_device_option(*command, options->device, "neural predictors");
   command->add_flag("--json", options->json, "One JSON object on stdout");
   command->add_flag("--force", options->force,
                     "Replace an earlier map (and picture) at --out (--color): never a file where "

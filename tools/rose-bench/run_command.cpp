@@ -6,6 +6,8 @@
 #include "commands.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/core/error.h"
+#include "option_flags.h"
+#include "rose/eval/benchmark_request.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/evaluation_protocol.h"
@@ -13,19 +15,8 @@
 
 namespace rose::tools::bench {
 
-
 void add_run_command(CLI::App& app, ToolContext& context) {
-  struct Options {
-    std::string db, predictor, name, suite, split, dataset, device = "auto";
-    double timeout = 600.0;
-    std::vector<std::string> weather;
-    std::vector<std::string> params;
-    double max_disp = 0.0;
-    int jobs = 0;
-    bool no_interpolate = false, force = false, quiet = false, allow_seen = false;
-    core::Shard shard;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<eval::BenchmarkRequest>();
   CLI::App* command = app.add_subcommand(
       "run",
       "Score a predictor on the catalog's pairs with ground truth, per split label: each "
@@ -34,33 +25,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       "are recorded under --name; rerunning the same command resumes. Pairs that fail are "
       "recorded and listed; the exit code is then 3. With --shard i/N, each process scores its "
       "share on a copy of the catalog; 'rose-bench merge' folds the copies together.");
-  command->add_option("--db", options->db, "Catalog file")->required();
-  command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
-  command->add_option("--name", options->name, "Name of this benchmark run")->required();
-  command->add_option("--suite", options->suite,
-                      "A suite from manifests/bench (name or file): dataset, splits, columns");
-  command->add_option("--split", options->split, "Only samples of this split (with --suite: one of the suite's)");
-  command->add_option("--dataset", options->dataset, "Only samples of this dataset");
-  add_list_option(*command, "--weather", options->weather,
-                  "Comma-separated split labels, e.g. clear,syn-fog (default: all)");
-  command->add_option("--max-disp", options->max_disp,
-                      "Do not score GT >= this (default: the suite's, else none)")
-      ->check(positive_number());
-  command->add_flag("--no-interpolate", options->no_interpolate,
-                    "Score only predicted pixels (no devkit hole filling)");
-  command->add_option("--param", options->params,
-                      "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
-  add_forward_timeout_option(*command, options->timeout);
-  command->add_option("--device", options->device, "cpu, cuda or auto (neural predictors)")
-      ->check(CLI::IsMember({"cpu", "cuda", "auto"}))
-      ->capture_default_str();
-  add_jobs_option(*command, options->jobs);
-  command->add_flag("--force", options->force, "Rescore everything, even under a used name");
-  command->add_flag("--allow-seen", options->allow_seen,
-                    "Score samples the checkpoint was trained on (as clear pairs or renditions), "
-                    "which are refused otherwise; the report marks those columns");
-  add_shard_option(*command, options->shard);
-  command->add_flag("--quiet", options->quiet, "No progress output");
+  add_option_flags(*command, eval::benchmark_request_options(), options);
   command->callback([options, &context] {
     eval::BenchmarkOptions benchmark;
     benchmark.name = options->name;
@@ -85,7 +50,7 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     benchmark.jobs = options->jobs;
     benchmark.force = options->force;
     benchmark.allow_seen = options->allow_seen;
-    benchmark.shard = options->shard;
+    if (options->shard) benchmark.shard = *options->shard;
     benchmark.progress = options->quiet ? nullptr : &std::cerr;
 
     eval::PredictorOptions predictor_options;

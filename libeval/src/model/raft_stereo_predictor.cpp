@@ -13,24 +13,17 @@ namespace rose::eval {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-const char* const kConfigKeys[] = {"hidden_dims",         "n_gru_layers",    "corr_levels",
-                                   "corr_radius",         "n_downsample",    "context_norm",
-                                   "corr_implementation", "shared_backbone", "slow_fast_gru"};
-
-}  // namespace
-
 std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
                                                       const PredictorOptions& options) {
   ParameterReader read("raft-stereo", options.parameters);
-  const int iterations = read.number_in<int>("iters", 32, 1, core::kMaxIterations);
+  const int iterations =
+      read.number_in<int>("iters", core::kDefaultIterations, 1, core::kMaxIterations);
   const int threads = read.number_in<int>("threads", 0, 0, core::kMaxThreads);
   const int padding = padding_parameter(read);
   nlohmann::json overrides = nlohmann::json::object();
-  for (const char* key : kConfigKeys) {
-    const std::string value = read.text(key, "");
-    if (!value.empty()) overrides[key] = value;
+  for (const auto& option : model::raft_stereo_config_options().options()) {
+    const std::string value = read.text(option.key, "");
+    if (!value.empty()) overrides[option.key] = value;
   }
   read.reject_unused();
   const torch::Device device = torchscript::compute_device(options.device, "raft-stereo");

@@ -25,7 +25,7 @@ std::string describe(const model::RoseConfig& config) {
     case model::FeatureExtractor::kVfm: features = config.vfm.encoder + " foundation features alone"; break;
   }
   return features + ", " +
-         model::to_json(config.raft)["context_norm"].get<std::string>() + "-norm context, " +
+         model::norm_kind_name(config.raft.context_norm) + "-norm context, " +
          std::to_string(config.raft.n_gru_layers) + " GRU levels, " +
          (config.enhancement ? "AFEM" : "no AFEM") + ", variant " +
          model::rose_variant_name(config.variant);
@@ -57,7 +57,8 @@ std::unique_ptr<Predictor> make_rose_network_predictor(
 std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
                                                const PredictorOptions& options, std::ostream* log) {
   ParameterReader read("rose", options.parameters);
-  const int iterations = read.number_in<int>("iters", 32, 1, core::kMaxIterations);
+  const int iterations =
+      read.number_in<int>("iters", core::kDefaultIterations, 1, core::kMaxIterations);
   const int threads = read.number_in<int>("threads", 0, 0, core::kMaxThreads);
   const int padding = padding_parameter(read);
   const std::string variant = read.choice("variant", "", {"", "paper", "released"});

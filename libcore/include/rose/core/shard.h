@@ -6,6 +6,7 @@
 // work the same way, and the N shards together take every item exactly once.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace rose::core {
@@ -20,6 +21,8 @@ struct Shard {
   bool takes(std::uint64_t identity) const;
   // "i/N", as the option is written and runs record it.
   std::string text() const;
+  // "i/N" as a Shard (0 <= i < N, N at most 999999); nullopt for any other text.
+  static std::optional<Shard> from_text(const std::string& text);
 };
 
 }  // namespace rose::core

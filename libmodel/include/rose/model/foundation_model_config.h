@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rose/core/option_table.h"
+
 namespace rose::model {
 
 struct FoundationModelConfig {
@@ -30,8 +32,10 @@ struct FoundationModelConfig {
 // "vits", "vitb", "vitl"; throws std::invalid_argument for another name.
 FoundationModelConfig foundation_model_preset(const std::string& encoder);
 
-// Keys: encoder, embed_dim, depth, num_heads, mlp_ratio, position_grid, taps, dpt_channels,
-// features.
+// The options by key (encoder, embed_dim, depth, num_heads, mlp_ratio, position_grid, taps,
+// dpt_channels, features), as checkpoints record them and rose:'s --param gives them.
+const core::OptionTable<FoundationModelConfig>& foundation_model_config_options();
+
 nlohmann::json to_json(const FoundationModelConfig& config);
 // `encoder` (a preset name) first, then the other keys over it; anything but a preset name makes
 // the encoder "custom". Validated.

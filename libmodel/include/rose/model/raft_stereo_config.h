@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rose/core/option_table.h"
+
 namespace rose::model {
 
 enum class NormKind { kGroup, kBatch, kInstance, kNone };
@@ -33,10 +35,13 @@ struct RaftStereoConfig {
 };
 
 NormKind norm_kind_from_name(const std::string& name);  // "group", "batch", "instance", "none"
+std::string norm_kind_name(NormKind kind);
 CorrelationKind correlation_kind_from_name(const std::string& name);  // "reg", "alt"
 
-// The official argument names: hidden_dims, n_gru_layers, corr_levels, corr_radius,
-// n_downsample, context_norm, corr_implementation, shared_backbone, slow_fast_gru.
+// The options by their official argument names (hidden_dims, n_gru_layers, corr_levels, ...):
+// what a checkpoint, a recipe's network: and raft-stereo:'s --param give.
+const core::OptionTable<RaftStereoConfig>& raft_stereo_config_options();
+
 nlohmann::json to_json(const RaftStereoConfig& config);
 // Starts from `base` and applies the keys of `json` (numbers, booleans, names, or strings of
 // them as --param gives them; hidden_dims as one number or three). Throws std::invalid_argument

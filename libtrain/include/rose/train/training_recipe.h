@@ -16,6 +16,7 @@
 
 #include "rose/model/rose_config.h"
 #include "rose/torchscript/compute_device.h"
+#include "rose/core/limits.h"
 #include "rose/train/augmentation.h"
 #include "rose/train/learning_rate.h"
 #include "rose/train/loss_options.h"
@@ -75,7 +76,7 @@ struct ScheduleRecipe {
   OneCycle one_cycle() const { return {lr, warmup_fraction, steps + schedule_extra_steps, anneal}; }
   double clip = 1.0;              // gradient norm; 0: no clipping
   int train_iterations = 16;      // GRU iterations in training
-  int validation_iterations = 32;
+  int validation_iterations = core::kDefaultIterations;
   // Top-level modules whose BatchNorm layers train with batch statistics ("all": every one, as
   // the released code's model.train()); the others keep their running statistics, as
   // RAFT-Stereo's training does. The paper's AFEM selects between BN and IN over a batch of

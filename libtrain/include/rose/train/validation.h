@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rose/catalog/training_log.h"
+#include "rose/core/limits.h"
 
 namespace rose::model {
 class RoseNetworkImpl;
@@ -25,7 +26,7 @@ struct ValidationOptions {
   std::vector<std::string> splits;       // empty: every split
   std::size_t max_pairs_per_label = 0;  // 0: every pair
   double holdout = 0.0;  // > 0: only the samples training holds out (validation_holdout.h)
-  int iterations = 32;
+  int iterations = core::kDefaultIterations;
   double max_disparity = 192;           // ground truth at or above is not scored
 };
 

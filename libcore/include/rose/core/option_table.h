@@ -1,0 +1,355 @@
+#pragma once
+
+// The options of a settings struct, each declared once as a row of its table: its key, how it is
+// read and checked, how a run records it, its help text and, from a default-constructed struct,
+// its default. From the one table come every place an option appears, so adding an option is
+// adding a row:
+//   - the command-line flags (tools/common/option_flags.h: --key-with-dashes),
+//   - the keys a file, --set or --param may give (read(): through a SettingsReader, so a value is
+//     checked the same wherever it is given, and an unknown key is refused by name),
+//   - the run record and the identity a result is stored under (record()),
+//   - the option tables of docs/ (markdown(); a test keeps the docs equal to it).
+//
+//   const core::OptionTable<Blur>& blur_options() {
+//     static const core::OptionTable<Blur> table("blur", {
+//         core::number_option("radius", &Blur::radius, 1, 64, "Kernel radius in pixels"),
+//         core::switch_option("separable", &Blur::separable, "Two 1-D passes"),
+//     });
+//     return table;
+//   }
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rose/core/settings_reader.h"
+
+namespace rose::core {
+
+// How an option is given on a command line (a file gives every form as a value or a list).
+enum class OptionForm {
+  kValue,     // --key VALUE
+  kSwitch,    // --key alone turns it on
+  kList,      // --key a,b (or the option repeated): one list
+  kRepeated,  // --key k=v, repeated: each use adds one item, commas kept
+};
+
+template <typename T>
+struct Option {
+  std::string key;  // "max_inconsistency"; on a command line --max-inconsistency, unless `flag`
+  std::string help;
+  OptionForm form = OptionForm::kValue;
+  // Reads `key` from `from` into `into`, whose current value is the default; a problem goes to
+  // from.fail(). Empty: a value the run resolves and records, never given.
+  std::function<void(SettingsReader& from, T& into)> read;
+  // The value as the run record and the help's default show it.
+  std::function<nlohmann::json(const T&)> write;
+  // Part of the run record (what the result depends on, or what a reader of the record needs);
+  // false for where progress goes, how many threads, whether to redo.
+  bool recorded = true;
+  bool required = false;
+  std::string flag;  // the command-line name where it is not the key's (--depth-param)
+  std::string value_name = "TEXT";      // what the help shows a value as: INT, NUMBER, NAME, ...
+  std::optional<std::string> shown_default;  // where write()'s default would mislead (0: none)
+
+  std::string flag_name() const {
+    std::string name = flag.empty() ? key : flag;
+    for (char& c : name)
+      if (c == '_') c = '-';
+    return "--" + name;
+  }
+
+  Option&& named_on_command_line(std::string name) && {
+    flag = std::move(name);
+    return std::move(*this);
+  }
+  Option&& not_recorded() && {
+    recorded = false;
+    return std::move(*this);
+  }
+  Option&& showing_default(std::string text) && {
+    shown_default = std::move(text);
+    return std::move(*this);
+  }
+  Option&& required_option() && {
+    required = true;
+    return std::move(*this);
+  }
+};
+
+template <typename T>
+class OptionTable {
+ public:
+  // `what` names the settings in messages ("rose-synth run", "RAFT-Stereo config").
+  OptionTable(std::string what, std::vector<Option<T>> options)
+      : what_(std::move(what)), options_(std::move(options)) {
+    std::set<std::string> keys;
+    for (const Option<T>& option : options_)
+      if (!keys.insert(option.key).second)
+        throw std::logic_error(what_ + ": the option " + option.key + " is declared twice");
+  }
+
+  const std::string& what() const { return what_; }
+  const std::vector<Option<T>>& options() const { return options_; }
+
+  const Option<T>* find(const std::string& key) const {
+    for (const Option<T>& option : options_)
+      if (option.key == key) return &option;
+    return nullptr;
+  }
+
+  // Applies the keys `from` holds onto `into`, in the table's order (absent keys keep their
+  // values). What no row read is the caller's to refuse (from.unread_keys(), with keys() in the
+  // message) or to pass on to another table.
+  void read(SettingsReader& from, T& into) const {
+    for (const Option<T>& option : options_)
+      if (option.read && from.has(option.key)) option.read(from, into);
+  }
+
+  // The recorded options, by key.
+  nlohmann::json record(const T& value) const {
+    nlohmann::json record = nlohmann::json::object();
+    for (const Option<T>& option : options_)
+      if (option.recorded) record[option.key] = option.write(value);
+    return record;
+  }
+
+  // "a, b, c": the keys a file or --set may give.
+  std::string keys() const {
+    std::string listing;
+    for (const Option<T>& option : options_)
+      if (option.read) listing += (listing.empty() ? "" : ", ") + option.key;
+    return listing;
+  }
+
+  // A Markdown table of the options that can be given: key (or flag), default, meaning.
+  std::string markdown(bool as_flags, const T& defaults = T{}) const {
+    std::string table = "| option | default | meaning |\n|---|---|---|\n";
+    for (const Option<T>& option : options_) {
+      if (!option.read) continue;
+      std::string shown = default_text(option, defaults);
+      if (option.required) shown = "(required)";
+      std::string help = option.help;
+      for (char& c : help)
+        if (c == '|') c = '/';
+      table += "| `" + (as_flags ? option.flag_name() : option.key) + "` | " +
+               (shown.empty() ? "" : "`" + shown + "`") + " | " + help + " |\n";
+    }
+    return table;
+  }
+
+  // The default as a command line would give it ("" where there is none to show).
+  static std::string default_text(const Option<T>& option, const T& defaults) {
+    if (option.shown_default) return *option.shown_default;
+    if (!option.write) return "";
+    const nlohmann::json value = option.write(defaults);
+    if (value.is_null()) return "";
+    if (value.is_string()) return value.get<std::string>();
+    if (value.is_boolean()) return value.get<bool>() ? "on" : "";
+    if (value.is_array()) {
+      std::string items;
+      for (const nlohmann::json& item : value)
+        items += (items.empty() ? "" : ",") + (item.is_string() ? item.get<std::string>() : item.dump());
+      return items;
+    }
+    if (value.is_object()) return value.empty() ? "" : value.dump();
+    return value.dump();
+  }
+
+ private:
+  std::string what_;
+  std::vector<Option<T>> options_;
+};
+
+// A row from its parts (what the builders below and a table's own rows start from).
+template <typename T>
+Option<T> make_option(std::string key, std::string help, OptionForm form,
+                      std::function<void(SettingsReader&, T&)> read,
+                      std::function<nlohmann::json(const T&)> write) {
+  Option<T> option;
+  option.key = std::move(key);
+  option.help = std::move(help);
+  option.form = form;
+  option.read = std::move(read);
+  option.write = std::move(write);
+  return option;
+}
+
+// Rows for the common kinds of member, given as a pointer to a member of T.
+
+template <typename T, typename V>
+Option<T> text_option(std::string key, V T::*member, std::string help) {
+  const std::string name = key;
+  return make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member](SettingsReader& from, T& into) { into.*member = from.text(name, into.*member); },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+}
+
+// One of `allowed`.
+template <typename T>
+Option<T> choice_option(std::string key, std::string T::*member, std::vector<std::string> allowed,
+                        std::string help) {
+  const std::string name = key;
+  std::string choices;
+  for (const std::string& word : allowed) choices += (choices.empty() ? "{" : ",") + word;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member, allowed](SettingsReader& from, T& into) {
+        into.*member = from.choice(name, into.*member, allowed);
+      },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+  option.value_name = choices + "}";
+  return option;
+}
+
+namespace detail {
+
+template <typename V>
+const char* number_name() {
+  return std::is_integral_v<V> ? "INT" : "NUMBER";
+}
+
+// A number row whose reader is `read(from, key, current value)`.
+template <typename T, typename V, typename Read>
+Option<T> number_row(std::string key, V T::*member, std::string help, Read read) {
+  const std::string name = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member, read](SettingsReader& from, T& into) {
+        into.*member = read(from, name, into.*member);
+      },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+  option.value_name = number_name<V>();
+  return option;
+}
+
+}  // namespace detail
+
+// A whole or real number, checked by the struct's own validation.
+template <typename T, typename V>
+Option<T> number_option(std::string key, V T::*member, std::string help) {
+  return detail::number_row(std::move(key), member, std::move(help),
+                            [](SettingsReader& from, const std::string& name, V value) {
+                              return from.number<V>(name, value);
+                            });
+}
+
+// `count` whole or real numbers, given as a list or as one number for all.
+template <typename T, typename V, std::size_t count>
+Option<T> numbers_option(std::string key, std::array<V, count> T::*member, std::string help) {
+  const std::string name = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kList,
+      [name, member](SettingsReader& from, T& into) {
+        const std::vector<V> values = from.numbers<V>(name, count);
+        std::copy(values.begin(), values.end(), (into.*member).begin());
+      },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+  option.value_name = detail::number_name<V>() + std::string(",...");
+  return option;
+}
+
+// A value of an enumeration given by name: `parse` turns a name into it (throwing
+// std::invalid_argument with the problem), `name` back.
+template <typename T, typename V, typename Parse, typename Name>
+Option<T> named_option(std::string key, V T::*member, Parse parse, Name name, std::string help) {
+  const std::string text = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [text, member, parse, name](SettingsReader& from, T& into) {
+        into.*member = from.named(text, name(into.*member), parse);
+      },
+      [member, name](const T& value) { return nlohmann::json(name(value.*member)); });
+  option.value_name = "NAME";
+  return option;
+}
+
+// A whole or real number in [least, most].
+template <typename T, typename V>
+Option<T> number_option(std::string key, V T::*member, V least, V most, std::string help) {
+  return detail::number_row(std::move(key), member, std::move(help),
+                            [least, most](SettingsReader& from, const std::string& name, V value) {
+                              return from.number_in<V>(name, value, least, most);
+                            });
+}
+
+// A number, 0 or more.
+template <typename T, typename V>
+Option<T> non_negative_option(std::string key, V T::*member, std::string help) {
+  return detail::number_row(std::move(key), member, std::move(help),
+                            [](SettingsReader& from, const std::string& name, V value) {
+                              return from.non_negative<V>(name, value);
+                            });
+}
+
+// A number greater than 0.
+template <typename T, typename V>
+Option<T> positive_option(std::string key, V T::*member, std::string help) {
+  return detail::number_row(std::move(key), member, std::move(help),
+                            [](SettingsReader& from, const std::string& name, V value) {
+                              return from.positive<V>(name, value);
+                            });
+}
+
+template <typename T>
+Option<T> switch_option(std::string key, bool T::*member, std::string help) {
+  const std::string name = key;
+  return make_option<T>(
+      std::move(key), std::move(help), OptionForm::kSwitch,
+      [name, member](SettingsReader& from, T& into) { into.*member = from.flag(name, into.*member); },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+}
+
+// A comma-separated list; given, it replaces the default.
+template <typename T>
+Option<T> list_option(std::string key, std::vector<std::string> T::*member, std::string help) {
+  const std::string name = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kList,
+      [name, member](SettingsReader& from, T& into) { into.*member = from.list(name); },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+  option.value_name = "NAME,...";
+  return option;
+}
+
+// Texts given one per use (key=value assignments, whose values may hold commas).
+template <typename T>
+Option<T> repeated_option(std::string key, std::vector<std::string> T::*member, std::string help) {
+  const std::string name = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kRepeated,
+      [name, member](SettingsReader& from, T& into) {
+        nlohmann::json given = from.raw(name);
+        if (!given.is_array()) given = nlohmann::json::array({given});
+        for (const nlohmann::json& item : given) {
+          if (!item.is_string()) from.fail(name, "must be a list of texts");
+          (into.*member).push_back(item.get<std::string>());
+        }
+      },
+      [member](const T& value) { return nlohmann::json(value.*member); });
+  option.value_name = "KEY=VALUE";
+  return option;
+}
+
+// A value the run resolves and records (the weathers a translator makes, the merged overrides):
+// never given by that key.
+template <typename T, typename Write>
+Option<T> resolved_value(std::string key, Write write) {
+  Option<T> option;
+  option.key = std::move(key);
+  option.write = std::move(write);
+  return option;
+}
+
+}  // namespace rose::core

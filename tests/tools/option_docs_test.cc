@@ -1,0 +1,73 @@
+// The option tables of docs/ are the tables the code declares (rose/core/option_table.h): each
+// sits in its document between `<!-- option table: NAME -->` and `<!-- end of option table -->`.
+// ROSE_UPDATE_DOCS=1 writes them there instead of comparing (then review the diff).
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "rose/eval/benchmark_request.h"
+#include "rose/translate/synthesis_request.h"
+#ifdef ROSE_WITH_TORCH
+#include "rose/model/foundation_model_config.h"
+#include "rose/model/raft_stereo_config.h"
+#endif
+
+namespace rose {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// Compares (or, with ROSE_UPDATE_DOCS=1, writes) the table `name` of docs/`document`.
+void expect_documented(const std::string& document, const std::string& name,
+                       const std::string& table) {
+  const fs::path path = fs::path(ROSE_SOURCE_DIR) / "docs" / document;
+  std::string text = read_text(path);
+  const std::string open = "<!-- option table: " + name + " -->\n";
+  const std::string close = "<!-- end of option table -->";
+  const std::size_t start = text.find(open);
+  ASSERT_NE(start, std::string::npos) << path << " has no '" << open << "'";
+  const std::size_t body = start + open.size();
+  const std::size_t end = text.find(close, body);
+  ASSERT_NE(end, std::string::npos) << path << ": '" << open << "' is not closed";
+  if (const char* update = std::getenv("ROSE_UPDATE_DOCS"); update && std::string(update) == "1") {
+    text.replace(body, end - body, table);
+    std::ofstream(path) << text;
+    return;
+  }
+  EXPECT_EQ(text.substr(body, end - body), table)
+      << path << ": the table " << name << " is not the code's; ROSE_UPDATE_DOCS=1 rewrites it";
+}
+
+TEST(OptionDocs, RoseSynthRunIsDocumentedAsDeclared) {
+  expect_documented("weather.md", "rose-synth run",
+                    translate::synthesis_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseBenchRunIsDocumentedAsDeclared) {
+  expect_documented("benchmark.md", "rose-bench run",
+                    eval::benchmark_request_options().markdown(true));
+}
+
+#ifdef ROSE_WITH_TORCH
+TEST(OptionDocs, TheNetworkConfigurationsAreDocumentedAsDeclared) {
+  expect_documented("formats.md", "RAFT-Stereo config",
+                    model::raft_stereo_config_options().markdown(false));
+  expect_documented("formats.md", "foundation model config",
+                    model::foundation_model_config_options().markdown(false));
+}
+#endif
+
+}  // namespace
+}  // namespace rose
