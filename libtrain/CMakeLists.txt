@@ -10,6 +10,7 @@ rose_add_torch_library(train
     src/losses.cpp
     src/optimizer_state.cpp
     src/recipe_fidelity.cpp
+    src/resume_plan.cpp
     src/starting_weights.cpp
     src/trainer.cpp
     src/training_objective.cpp

@@ -4,8 +4,6 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <SQLiteCpp/Exception.h>
-#include <sqlite3.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -37,6 +35,7 @@
 #include "rose/train/learning_rate.h"
 #include "rose/train/loss_scale.h"
 #include "rose/train/optimizer_state.h"
+#include "rose/train/resume_plan.h"
 #include "rose/train/starting_weights.h"
 #include "rose/train/training_objective.h"
 #include "rose/train/training_set.h"
@@ -49,112 +48,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string differing_key(const json& a, const json& b) {
-  for (const auto& [key, value] : a.items())
-    if (!b.contains(key) || b[key] != value) return key;
-  for (const auto& [key, value] : b.items())
-    if (!a.contains(key)) return key;
-  return "";
-}
-
-fs::path step_checkpoint(const fs::path& out_dir, int step) {
-  char name[32];
-  std::snprintf(name, sizeof name, "step-%06d.ckpt", step);
-  return out_dir / "checkpoints" / name;
-}
-
-model::Checkpoint read_rose_checkpoint(const fs::path& path, const std::string& role) {
-  model::Checkpoint checkpoint = model::load_checkpoint(path);
-  if (checkpoint.network != "rose")
-    throw core::MismatchError(path, "the " + role + " checkpoint holds a " + checkpoint.network +
-                                        " network, not rose");
-  return checkpoint;
-}
-
-// The step a step checkpoint's name says it holds (step_checkpoint's names), none for another name.
-std::optional<std::int64_t> step_in_name(const fs::path& file) {
-  const std::string stem = file.stem().string();  // "step-000009"
-  if (stem.rfind("step-", 0) != 0 || stem.size() == 5 || stem.size() > 5 + 18 ||
-      stem.find_first_not_of("0123456789", 5) != std::string::npos)
-    return std::nullopt;
-  return std::stoll(stem.substr(5));
-}
-
-// The run a folder holds: of last.ckpt and the step checkpoints, the one that holds the latest
-// step and reads (`path` set to it; said in the log when it is not last.ckpt), none when the
-// folder has no checkpoint at all. Ordered by the step each file holds, from its header, not by
-// its name: a name proves nothing of the content (a step-000009.ckpt holding step 2 must not win
-// over step-000004), and a step checkpoint written just before a kill is newer than the last.ckpt
-// not yet swapped to it. last.ckpt wins a tie: it is a link to the newest. A name that disagrees
-// with its step is said. Refuses, naming every file, when checkpoints are there and none reads:
-// starting over would overwrite them.
-std::optional<model::Checkpoint> checkpoint_to_resume(const fs::path& out_dir, fs::path& path,
-                                                      std::ostream* log) {
-  std::vector<fs::path> steps;
-  std::error_code ec;
-  for (auto it = fs::directory_iterator(out_dir / "checkpoints", ec);
-       !ec && it != fs::directory_iterator(); it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind("step-", 0) == 0 && it->path().extension() == ".ckpt" &&
-        name.find(core::kTemporaryMarker) == std::string::npos)
-      steps.push_back(it->path());
-  }
-  std::sort(steps.begin(), steps.end());  // a listing's order is the file system's
-  std::vector<fs::path> files;
-  if (fs::exists(path, ec)) files.push_back(path);
-  files.insert(files.end(), steps.begin(), steps.end());
-  struct Candidate {
-    fs::path file;
-    std::int64_t step = 0;
-  };
-  std::vector<Candidate> candidates;
-  std::string problems;
-  const auto add_problem = [&](const core::FileError& error) {
-    problems += std::string(problems.empty() ? "" : "; ") + error.what();
-  };
-  for (const fs::path& file : files) {
-    try {
-      const std::int64_t step = model::checkpoint_step(file);
-      const std::optional<std::int64_t> named = step_in_name(file);
-      if (named && *named != step && log)
-        *log << "warning: " << file.string() << " holds step " << step << ", not the step "
-             << *named << " its name says; checkpoints are taken by the step they hold\n";
-      candidates.push_back({file, step});
-    } catch (const core::FileError& error) {
-      add_problem(error);
-    }
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.step > b.step; });
-  const auto last = std::find_if(candidates.begin(), candidates.end(),
-                                 [&](const Candidate& c) { return c.file == path; });
-  for (const Candidate& candidate : candidates) {
-    try {
-      model::Checkpoint checkpoint = read_rose_checkpoint(candidate.file, "last");
-      if (candidate.file != path && log) {
-        std::string why = problems;
-        if (why.empty())
-          why = last == candidates.end()
-                    ? path.filename().string() + " is missing"
-                    : "it holds step " + std::to_string(candidate.step) + ", later than " +
-                          path.filename().string() + "'s " + std::to_string(last->step);
-        *log << "resuming from " << candidate.file.string() << ": " << why << "\n";
-      }
-      path = candidate.file;
-      return checkpoint;
-    } catch (const core::MismatchError&) {
-      throw;
-    } catch (const core::FileError& error) {
-      add_problem(error);
-    }
-  }
-  if (!files.empty())
-    throw core::FileError(out_dir, "holds checkpoints and none of them reads (" + problems +
-                                       "); give another --out, or remove the folder to start "
-                                       "over");
-  return std::nullopt;
-}
 
 // The network's configuration: the recipe's, else the starting file's (what a .ckpt records, what
 // a released file's shapes tell). A recipe's and a .ckpt's must agree, but for AFEM, which a
@@ -502,16 +395,11 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
 
   // The run to resume, if the folder has one of this recipe.
-  fs::path last = s.out_dir / "last.ckpt";
-  std::optional<model::Checkpoint> resumed = checkpoint_to_resume(s.out_dir, last, s.options.log);
-  if (resumed) {
-    const json before = training_identity(resumed->training.value("recipe", json::object()));
-    const json now = training_identity(r.to_json());
-    if (before != now)
-      throw core::UsageError(s.out_dir.string() + " holds a run of another recipe (" +
-                             differing_key(before, now) +
-                             " differs); give another --out or remove the folder");
-  }
+  const ResumePlan plan = plan_resume(s.out_dir, r);
+  if (s.options.log)
+    for (const std::string& note : plan.notes) *s.options.log << note << "\n";
+  const std::optional<model::Checkpoint>& resumed = plan.checkpoint;
+  const fs::path last = plan.from.value_or(s.out_dir / "last.ckpt");
   std::optional<StartingWeights> start, teacher;
   if (r.teacher) teacher = read_starting_weights(*r.teacher, "teacher");
   if (r.init) start = read_starting_weights(*r.init, "init");
@@ -539,17 +427,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     throw core::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
                                               differing_key(teacher->config, model::to_json(config)) +
                                               ")");
-  if (resumed) {
-    // The run goes on with the network it trained; a last.ckpt that records another one is not
-    // the run of this recipe (check_header made sure its configuration reads).
-    const json recorded = resumed->network == "rose"
-                              ? model::to_json(model::rose_config_from_json(resumed->config))
-                              : json{{"network", resumed->network}};
-    if (recorded != model::to_json(config))
-      throw core::MismatchError(last, "its network differs from the recipe's (" +
-                                          differing_key(recorded, model::to_json(config)) +
-                                          "); give another --out or remove the folder");
-  }
+  // The run goes on with the network it trained: a checkpoint that records another one is not the
+  // run of this recipe.
+  require_resumed_network(plan, config);
   const bool foundation_from_file = !resumed && !(start && start->has_foundation());
   if (foundation_from_file) require_foundation_weights(r, config);
 
@@ -683,8 +563,7 @@ TrainingStatus Trainer::run() {
     for (int attempt = 1; s.log && !(pending.empty() && pending_checkpoints.empty()); ++attempt) {
       try {
         s.log->record_steps(s.training_run, pending, pending_checkpoints);
-      } catch (const SQLite::Exception& error) {
-        if ((error.getErrorCode() & 0xff) != SQLITE_BUSY) throw;
+      } catch (const catalog::CatalogBusyError&) {
         if (!told_busy && s.options.log)
           *s.options.log << "\nthe catalog " << s.catalog->path().string()
                          << " is busy (another writer holds it); training goes on and logs "

@@ -131,17 +131,8 @@ TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
   // Running it again when finished changes nothing.
   ASSERT_EQ(run_command(resumed).exit_code, 0);
   EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
-  // A run written before a recipe key existed resumes: the key meant its default then.
-  model::Checkpoint older = model::load_checkpoint(path("resumed") / "last.ckpt");
-  older.training["recipe"].erase("afem_warmup_steps");
-  older.training["recipe"]["loss"].erase("consistency_ground_truth_mask");
-  model::save_checkpoint(path("resumed") / "last.ckpt", older);
-  const auto again = run_command(resumed);
-  EXPECT_EQ(again.exit_code, 0) << again.err;
-  // Another recipe in the same folder is refused.
-  const auto other = run_command(resumed + " --set lr=1e-3");
-  EXPECT_EQ(other.exit_code, 2) << other.err;
-  EXPECT_NE(other.err.find("another recipe (lr differs)"), std::string::npos) << other.err;
+  // Which checkpoint a run resumes from, and the refusals of another recipe's or another
+  // network's run, are unit-tested where they are decided (tests/train/resume_plan_test.cc).
 }
 
 // Where and in which precision a run trains comes from the recipe: an explicit cpu is the default
@@ -253,29 +244,6 @@ TEST_F(RoseTrainTest, TheStatusOfAKilledRunSaysInterruptedNotRunning) {
   EXPECT_EQ(nlohmann::json::parse(result.out)["state"], "running") << result.out;
 }
 
-// Resume takes the checkpoint that holds the latest step, not the one with the latest name: a copy
-// of step 1 named step-000009.ckpt is passed over (and said) for step-000002.ckpt, and the run
-// ends with the weights of an uninterrupted one.
-TEST_F(RoseTrainTest, AResumeTakesTheLatestStepHeldNotTheLatestName) {
-  const std::string command =
-      train("run --manifest " + recipe("sample-pretrain") + common("renamed", 3));
-  ASSERT_EQ(run_command(command + " --stop-after 2").exit_code, 0);
-  const fs::path checkpoints = path("renamed") / "checkpoints";
-  fs::copy_file(checkpoints / "step-000001.ckpt", checkpoints / "step-000009.ckpt");
-  fs::remove(path("renamed") / "last.ckpt");
-  const auto resumed = run_command(command);
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find((checkpoints / "step-000009.ckpt").string() +
-                             " holds step 1, not the step 9 its name says"),
-            std::string::npos)
-      << resumed.err;
-  EXPECT_NE(resumed.err.find("resuming from " + (checkpoints / "step-000002.ckpt").string()),
-            std::string::npos)
-      << resumed.err;
-  pretrained();
-  EXPECT_EQ(weights_hash("renamed"), weights_hash("pretrain"));
-}
-
 // A learning rate that makes the weights explode stops the run with the step and the reason
 // instead of writing weights or losses that are not numbers.
 TEST_F(RoseTrainTest, ARunWhoseLossTurnsNonFiniteStops) {
@@ -364,16 +332,7 @@ TEST_F(RoseTrainTest, AFullDiskOrADamagedCheckpointLosesNothing) {
   EXPECT_EQ(temporaries_under(path("full")), 0);
   pretrained();
   EXPECT_EQ(weights_hash("full"), weights_hash("pretrain"));
-
-  // Nothing readable: refused, the files left as they are.
-  fs::create_directories(path("unreadable") / "checkpoints");
-  testing::write_bytes(path("unreadable") / "last.ckpt", good.substr(0, 1000));
-  testing::write_bytes(path("unreadable") / "checkpoints" / "step-000001.ckpt", "garbage");
-  const auto refused = run_command(train("run --manifest " + recipe("sample-pretrain") +
-                                         common("unreadable", 3)));
-  EXPECT_NE(refused.exit_code, 0);
-  EXPECT_NE(refused.err.find("none of them reads"), std::string::npos) << refused.err;
-  EXPECT_EQ(testing::read_bytes(path("unreadable") / "checkpoints" / "step-000001.ckpt"), "garbage");
+  // Nothing readable is refused, the files left as they are: ResumePlanTest.
 }
 
 // Renditions whose weather took the ground truth as depth carry the labels into the inputs: the

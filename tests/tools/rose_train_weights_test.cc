@@ -470,16 +470,8 @@ TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
         EXPECT_EQ(result.err.find(raw), std::string::npos) << name << ": " << result.err;
     }
   }
-  // A well-formed header of another network is not the run to resume.
-  model::Checkpoint other = genuine;
-  other.config["enhancement"] = false;
-  fs::create_directories(path("resume-other"));
-  model::save_checkpoint(path("resume-other") / "last.ckpt", other);
-  const auto resumed = run_command(run("sample-pretrain", "resume-other", 2));
-  EXPECT_EQ(resumed.exit_code, 4) << resumed.err;
-  EXPECT_NE(resumed.err.find("last.ckpt: its network differs from the recipe's (enhancement)"),
-            std::string::npos)
-      << resumed.err;
+  // A well-formed header of another network is not the run to resume:
+  // ResumePlanTest.TheResumedRunKeepsTheNetworkItTrained.
 }
 
 // A checkpoint of an earlier toolkit is refused with the command that converts it, which converts

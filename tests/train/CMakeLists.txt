@@ -10,6 +10,7 @@ rose_add_torch_test(train
     losses_test.cc
     optimizer_state_test.cc
     recipe_fidelity_test.cc
+    resume_plan_test.cc
     training_objective_test.cc
     training_recipe_test.cc
     training_set_test.cc
