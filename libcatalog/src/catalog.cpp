@@ -427,9 +427,16 @@ std::size_t Catalog::mark_interrupted_runs() {
 }
 
 void Catalog::write_transaction(const std::function<void()>& work) {
-  SQLite::Transaction transaction(*database_, SQLite::TransactionBehavior::IMMEDIATE);
-  work();
-  transaction.commit();
+  try {
+    SQLite::Transaction transaction(*database_, SQLite::TransactionBehavior::IMMEDIATE);
+    work();
+    transaction.commit();
+  } catch (const SQLite::Exception& error) {
+    const int code = error.getErrorCode() & 0xff;
+    if (code == SQLITE_BUSY || code == SQLITE_LOCKED)
+      throw CatalogBusyError(path_, std::string("busy, another writer holds it: ") + error.what());
+    throw core::FileError(path_, error.what());
+  }
 }
 
 bool Catalog::read_only() const {

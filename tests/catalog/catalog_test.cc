@@ -3,6 +3,8 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "rose/core/error.h"
 #include "test_support.h"
 
@@ -18,6 +20,41 @@ TEST(Catalog, CreatesTheNewestSchemaInWalMode) {
   EXPECT_EQ(catalog.database().execAndGet("PRAGMA journal_mode").getString(), "wal");
   EXPECT_EQ(catalog.database().execAndGet("PRAGMA foreign_keys").getInt(), 1);
   EXPECT_EQ(catalog.database().execAndGet("PRAGMA synchronous").getInt(), 1);  // NORMAL
+}
+
+// A write that waits past the busy timeout for another writer is the toolkit's own error, naming
+// the catalog (a caller may keep the work and try again), and any other SQLite failure of a write
+// a FileError naming it: no SQLite exception leaves a write.
+TEST(Catalog, AWriteThatCannotTakeTheCatalogIsTheToolkitsOwnError) {
+  TemporaryFolder folder;
+  const std::filesystem::path path = folder / "c.db";
+  Catalog catalog(path);
+  ::setenv("ROSE_CATALOG_BUSY_TIMEOUT_MS", "50", 1);
+  Catalog writer(path);
+  ::unsetenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
+  {
+    SQLite::Database holder(path.string(), SQLite::OPEN_READWRITE);
+    holder.exec("BEGIN EXCLUSIVE");
+    try {
+      writer.write_transaction([&] { writer.ensure_dataset("kitti2015", folder / "root"); });
+      FAIL() << "a write went through another writer's exclusive lock";
+    } catch (const CatalogBusyError& error) {
+      EXPECT_EQ(error.path(), path);
+      EXPECT_NE(std::string(error.what()).find("busy"), std::string::npos) << error.what();
+    }
+    holder.exec("ROLLBACK");
+  }
+  writer.write_transaction([&] { writer.ensure_dataset("kitti2015", folder / "root"); });
+  EXPECT_EQ(catalog.datasets().size(), 1u);
+  try {
+    writer.write_transaction([&] { writer.database().exec("INSERT INTO no_such_table VALUES (1)"); });
+    FAIL() << "a failed write was not reported";
+  } catch (const CatalogBusyError&) {
+    FAIL() << "a failed statement was taken for a busy catalog";
+  } catch (const core::FileError& error) {
+    EXPECT_EQ(error.path(), path);
+    EXPECT_NE(std::string(error.what()).find("no_such_table"), std::string::npos) << error.what();
+  }
 }
 
 TEST(Catalog, UpsertIsIdempotentAndKeepsIds) {

@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "rose/core/error.h"
 #include "rose/data/stereo_sample.h"
 
 namespace SQLite {
@@ -65,6 +66,14 @@ struct RunProblem {
 enum class RunStatus { kRunning, kDone, kDoneWithFailures, kFailed, kInterrupted };
 // "running", "done", "done_with_failures", "failed", "interrupted"
 const char* run_status_name(RunStatus status);
+
+// A write the catalog could not take because another writer held it past the busy timeout
+// (ROSE_CATALOG_BUSY_TIMEOUT_MS): nothing of it was written, and the same write may succeed
+// later. Names the catalog.
+class CatalogBusyError : public core::FileError {
+ public:
+  using core::FileError::FileError;
+};
 
 // How a command uses a catalog: one that only reads it never changes the file, not even to
 // migrate its schema.
@@ -126,7 +135,9 @@ class Catalog {
 
   // Runs `work` inside one write transaction (BEGIN IMMEDIATE, so that it waits for another
   // writer up front instead of failing half-way): committed when it returns, rolled back if it
-  // throws. Keep `work` short: compute first, then write.
+  // throws. Keep `work` short: compute first, then write. A catalog another writer holds past the
+  // busy timeout is a CatalogBusyError, any other SQLite failure a core::FileError naming the
+  // catalog: no SQLite exception leaves a write.
   void write_transaction(const std::function<void()>& work);
 
   // Whether the file could only be opened for reading (permissions, a read-only medium).
