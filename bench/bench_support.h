@@ -35,7 +35,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // Runs `prepare` unless `marker` exists (a previous run completed it), then creates `marker`.
-inline void prepare_once(const std::filesystem::path& marker, const std::function<void()>& prepare) {
+inline void prepare_once(const std::filesystem::path& marker,
+                         const std::function<void()>& prepare) {
   if (std::filesystem::exists(marker)) return;
   prepare();
   std::filesystem::create_directories(marker.parent_path());

@@ -54,7 +54,8 @@ void build_tree(const fs::path& tree, int samples) {
   const std::string disparity = file_bytes(tree / "disparity.png");
   const std::string calibration =
       "P_rect_02: 7.215377e+02 0 6.095593e+02 4.485728e+01 0 7.215377e+02 1.728540e+02 0 0 0 1 0\n"
-      "P_rect_03: 7.215377e+02 0 6.095593e+02 -3.395242e+02 0 7.215377e+02 1.728540e+02 0 0 0 1 0\n";
+      "P_rect_03: 7.215377e+02 0 6.095593e+02 -3.395242e+02 0 7.215377e+02 1.728540e+02 0 0 0 1 "
+      "0\n";
   for (int i = 0; i < samples; ++i) {
     char name[16];
     std::snprintf(name, sizeof name, "%06d", i);

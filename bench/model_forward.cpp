@@ -18,6 +18,7 @@
 // matrix products; convolutions go through oneDNN either way).
 
 #include <sys/wait.h>
+#include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,16 +26,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <torch/torch.h>
-
 #include "bench_support.h"
-#include "network_timing.h"
 #include "deterministic_weights.h"
+#include "network_timing.h"
 #include "rose/data/image_io.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/model/rose_network.h"
@@ -84,10 +83,13 @@ int run_child(const std::string& network, const fs::path& folder, int iterations
     const torch::Tensor right_input = rose::model::imagenet_normalized(right);
     if (network == "vfm")
       timing = time_forward(
-          [&] { rose->backbone()->forward(torch::cat({left_input, right_input})); }, rounds);
+          [&] {
+            rose->backbone()->forward(torch::cat({left_input, right_input}));
+          },
+          rounds);
     else
-      timing = time_forward(
-          [&] { rose->forward(left_input, right_input, iterations, true); }, rounds);
+      timing =
+          time_forward([&] { rose->forward(left_input, right_input, iterations, true); }, rounds);
   }
   rose::bench::print_timing(timing);
   return 0;
@@ -115,9 +117,10 @@ int main(int argc, char** argv) {
   const fs::path work = fs::temp_directory_path() / "rose-bench-model-forward";
   fs::create_directories(work);
 
-  std::printf("LibTorch (C++) against the official PyTorch code in eager mode, %d thread(s), "
-              "best of %d after a warm-up\n",
-              threads, rounds);
+  std::printf(
+      "LibTorch (C++) against the official PyTorch code in eager mode, %d thread(s), "
+      "best of %d after a warm-up\n",
+      threads, rounds);
   rose::bench::print_side_by_side_header("network       size     iters", 29);
   struct Size {
     int height, width, iterations;
@@ -167,10 +170,10 @@ int main(int argc, char** argv) {
   };
   const bool reference_present = fs::exists(libraries / "blas" / "libblas.so.3");
   const bool openblas_present = fs::exists(libraries / "openblas-pthread" / "libblas.so.3");
-  const auto reference = reference_present
-                             ? with_blas((libraries / "blas").string() + ":" +
-                                         (libraries / "lapack").string())
-                             : std::nullopt;
+  const auto reference =
+      reference_present
+          ? with_blas((libraries / "blas").string() + ":" + (libraries / "lapack").string())
+          : std::nullopt;
   const auto openblas =
       openblas_present ? with_blas((libraries / "openblas-pthread").string()) : std::nullopt;
   const auto installed = measure(self + " --child vfm --pair " + work.string() + common);
@@ -180,7 +183,8 @@ int main(int argc, char** argv) {
                 timing ? format_number(timing->peak_mb, "%.0f").c_str() : "-", note);
   };
   row("reference BLAS (libblas3)", reference, reference_present ? "" : "(not installed)");
-  row("OpenBLAS (pthread)", openblas, openblas_present ? "" : "(libopenblas0-pthread not installed)");
+  row("OpenBLAS (pthread)", openblas,
+      openblas_present ? "" : "(libopenblas0-pthread not installed)");
   row("as installed", installed, "(the alternatives system's choice)");
   if (reference && openblas)
     std::printf("reference / OpenBLAS = %.2f (how much faster OpenBLAS is)\n",

@@ -1,16 +1,15 @@
 #include "network_timing.h"
 
-#include "bench_support.h"
-#include "rose/core/freed_memory.h"
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "bench_support.h"
+#include "rose/core/freed_memory.h"
 
 namespace rose::bench {
 
@@ -80,10 +79,10 @@ std::string with_allocator(Allocator allocator, const std::string& command) {
 }
 
 void print_side_by_side_header(const char* first_column, int width) {
-  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, first_column, "C++ s",
-              "C++ dflt", "Py s", "Py ret", "ratio", "same", "C++ MB", "Py MB");
-  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, "", "(tool)", "(glibc)",
-              "(glibc)", "(tool)", "as run", "alloc", "", "");
+  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, first_column, "C++ s", "C++ dflt",
+              "Py s", "Py ret", "ratio", "same", "C++ MB", "Py MB");
+  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, "", "(tool)", "(glibc)", "(glibc)",
+              "(tool)", "as run", "alloc", "", "");
 }
 
 void print_side_by_side_row(const std::string& first_column, int width, const SideBySide& row) {

@@ -15,8 +15,10 @@
 // direction that lowers EPE on those inputs): 1 pulls straight towards the truth, 0 sideways.
 // Batches are the recipe's first steps (its seed, crops and augmentation) over the samples with
 // ground truth (on a partly labelled catalog the others are left out, so the batches differ from
-// the run's); figures are means over them. AdamW rescales each coordinate, so a norm says which term dominates the summed gradient
-// before that rescaling, not the size of an update.
+// the run's); figures are means over them. AdamW rescales each coordinate, so a norm says which
+// term dominates the summed gradient before that rescaling, not the size of an update.
+
+#include <torch/torch.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,8 +27,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "rose/catalog/catalog.h"
 #include "rose/core/setting_text.h"
@@ -66,14 +66,22 @@ Arguments parse(int argc, char** argv) {
     const std::string flag = argv[i];
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
     const std::string value = argv[++i];
-    if (flag == "--checkpoint") arguments.checkpoint = value;
-    else if (flag == "--catalog") arguments.catalog = value;
-    else if (flag == "--self") arguments.self_recipe = value;
-    else if (flag == "--photometric") arguments.photometric_recipe = value;
-    else if (flag == "--batches") arguments.batches = count_of(flag, value);
-    else if (flag == "--threads") arguments.threads = count_of(flag, value);
-    else if (flag == "--set") arguments.settings.push_back(value);
-    else throw std::invalid_argument("unknown flag " + flag);
+    if (flag == "--checkpoint")
+      arguments.checkpoint = value;
+    else if (flag == "--catalog")
+      arguments.catalog = value;
+    else if (flag == "--self")
+      arguments.self_recipe = value;
+    else if (flag == "--photometric")
+      arguments.photometric_recipe = value;
+    else if (flag == "--batches")
+      arguments.batches = count_of(flag, value);
+    else if (flag == "--threads")
+      arguments.threads = count_of(flag, value);
+    else if (flag == "--set")
+      arguments.settings.push_back(value);
+    else
+      throw std::invalid_argument("unknown flag " + flag);
   }
   if (arguments.checkpoint.empty() || arguments.catalog.empty())
     throw std::invalid_argument("--checkpoint and --catalog are needed");
@@ -105,8 +113,8 @@ std::vector<train::TrainingBatch> first_batches(const train::TrainingRecipe& rec
   for (int step = 0; step < count; ++step) {
     std::vector<train::TrainingExample> examples;
     for (const std::size_t index : sampler.batch(static_cast<std::size_t>(step), 0))
-      examples.push_back(set.load(index, sampler.epoch_of(static_cast<std::size_t>(step)),
-                                  recipe.seed, options));
+      examples.push_back(
+          set.load(index, sampler.epoch_of(static_cast<std::size_t>(step)), recipe.seed, options));
     batches.push_back(train::collate(examples));
   }
   return batches;
@@ -208,44 +216,48 @@ int anatomy(const Arguments& arguments) {
       const bool enhance_clear = config.enhances_clear_views();
       const auto clear = train::rose_labeller(network, iterations, enhance_clear);
       const torch::Tensor clear_left = clear(batch.clear_left, batch.clear_right);
-      const torch::Tensor clear_right = train::flip_horizontally(
-          clear(train::flip_horizontally(batch.clear_right), train::flip_horizontally(batch.clear_left)));
-      const torch::Tensor kept = train::left_right_consistency(clear_left, clear_right, self.loss.tau);
+      const torch::Tensor clear_right = train::flip_horizontally(clear(
+          train::flip_horizontally(batch.clear_right), train::flip_horizontally(batch.clear_left)));
+      const torch::Tensor kept =
+          train::left_right_consistency(clear_left, clear_right, self.loss.tau);
       const torch::Tensor valid = batch.disparity_valid;
       const torch::Tensor inside = valid * kept, outside = valid * (1 - kept);
       branches.add("share of labelled pixels in the L_dc mask",
                    inside.sum().item<double>() / std::max(1.0, valid.sum().item<double>()));
       branches.add("clear branch EPE, all", mean_error(clear_left, batch.disparity, valid));
-      branches.add("clear branch EPE, in the mask", mean_error(clear_left, batch.disparity, inside));
-      branches.add("clear branch EPE, outside it", mean_error(clear_left, batch.disparity, outside));
+      branches.add("clear branch EPE, in the mask",
+                   mean_error(clear_left, batch.disparity, inside));
+      branches.add("clear branch EPE, outside it",
+                   mean_error(clear_left, batch.disparity, outside));
       if (config.enhancement) {
         const torch::Tensor afem = train::rose_labeller(network, iterations, true)(
             batch.adverse_left, batch.adverse_right);
         branches.add("adverse branch (AFEM) EPE, all", mean_error(afem, batch.disparity, valid));
-        branches.add("adverse branch (AFEM) EPE, in the mask", mean_error(afem, batch.disparity, inside));
+        branches.add("adverse branch (AFEM) EPE, in the mask",
+                     mean_error(afem, batch.disparity, inside));
       }
-      const torch::Tensor plain = train::rose_labeller(network, iterations, false)(
-          batch.adverse_left, batch.adverse_right);
+      const torch::Tensor plain =
+          train::rose_labeller(network, iterations, false)(batch.adverse_left, batch.adverse_right);
       branches.add("adverse branch (no AFEM) EPE, all", mean_error(plain, batch.disparity, valid));
       branches.add("adverse branch (no AFEM) EPE, in the mask",
                    mean_error(plain, batch.disparity, inside));
     }
     // The truth's directions: the adverse branch as step 1 runs it (AFEM on), as the baseline
     // runs it (AFEM only when trained), and the clear branch.
-    const torch::Tensor truth_adverse = gradient_of(
-        supervised_loss(network, self, batch.adverse_left, batch.adverse_right, config.enhancement,
-                        batch, gamma),
-        parameters);
+    const torch::Tensor truth_adverse =
+        gradient_of(supervised_loss(network, self, batch.adverse_left, batch.adverse_right,
+                                    config.enhancement, batch, gamma),
+                    parameters);
     const torch::Tensor truth_baseline =
         afem_trained == config.enhancement
             ? truth_adverse
             : gradient_of(supervised_loss(network, self, batch.adverse_left, batch.adverse_right,
                                           afem_trained, batch, gamma),
                           parameters);
-    const torch::Tensor truth_clear = gradient_of(
-        supervised_loss(network, self, batch.clear_left, batch.clear_right,
-                        config.enhances_clear_views(), batch, gamma),
-        parameters);
+    const torch::Tensor truth_clear =
+        gradient_of(supervised_loss(network, self, batch.clear_left, batch.clear_right,
+                                    config.enhances_clear_views(), batch, gamma),
+                    parameters);
     const auto judge = [&](const std::string& name, const torch::Tensor& gradient,
                            const torch::Tensor& adverse_truth) {
       norms.add(name, gradient.norm().item<double>());
@@ -254,8 +266,8 @@ int anatomy(const Arguments& arguments) {
     };
     judge("(a) photometric: L_photo + L_s on the adverse pair",
           gradient_of(total_of(objective_with(photometric)(batch, 0)), parameters), truth_baseline);
-    judge("(b) step 1, every term", gradient_of(total_of(objective_with(self)(batch, 0)), parameters),
-          truth_adverse);
+    judge("(b) step 1, every term",
+          gradient_of(total_of(objective_with(self)(batch, 0)), parameters), truth_adverse);
     for (const auto& [name, weight] : weights) {
       train::TrainingRecipe alone = self;
       for (const auto& [other, other_weight] : weights)
@@ -270,9 +282,12 @@ int anatomy(const Arguments& arguments) {
               arguments.checkpoint.string().c_str(), batches.size(), self.schedule.batch_size,
               arguments.catalog.string().c_str(), self.data.crop_width, self.data.crop_height);
   std::printf("| the branches at test time | value |\n|---|---:|\n");
-  for (const std::string& name : branches.order) std::printf("| %s | %.3f |\n", name.c_str(), branches[name]);
-  std::printf("\n| term (weighted) | gradient norm | cos with the adverse truth | cos with the clear truth |\n"
-              "|---|---:|---:|---:|\n");
+  for (const std::string& name : branches.order)
+    std::printf("| %s | %.3f |\n", name.c_str(), branches[name]);
+  std::printf(
+      "\n| term (weighted) | gradient norm | cos with the adverse truth | cos with the clear truth "
+      "|\n"
+      "|---|---:|---:|---:|\n");
   for (const std::string& name : norms.order)
     std::printf("| %s | %.4g | %+.3f | %+.3f |\n", name.c_str(), norms[name], towards_adverse[name],
                 towards_clear[name]);

@@ -14,13 +14,13 @@
 // default allocator and under the toolkit's (rose/data/freed_memory.h). Every measurement runs in
 // its own process, so that each peak memory is its own.
 
+#include <torch/torch.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
-
-#include <torch/torch.h>
 
 #include "bench_support.h"
 #include "deterministic_weights.h"
@@ -45,12 +45,22 @@ struct Configuration {
 
 std::vector<Configuration> configurations() {
   return {
-      {"small", 96, 320,
+      {"small",
+       96,
+       320,
        " --vfm custom --vit-dim 32 --vit-depth 4 --vit-heads 2 --vit-grid 8 --taps 0,1,2,3 "
        "--dpt-channels 16,16,16,16 --features 32 --gru-layers 2 --levels 3 --radius 3",
-       {{"encoder", "custom"}, {"embed_dim", 32}, {"depth", 4}, {"num_heads", 2},
-        {"position_grid", 8}, {"taps", {0, 1, 2, 3}}, {"dpt_channels", {16, 16, 16, 16}},
-        {"features", 32}, {"n_gru_layers", 2}, {"corr_levels", 3}, {"corr_radius", 3}}},
+       {{"encoder", "custom"},
+        {"embed_dim", 32},
+        {"depth", 4},
+        {"num_heads", 2},
+        {"position_grid", 8},
+        {"taps", {0, 1, 2, 3}},
+        {"dpt_channels", {16, 16, 16, 16}},
+        {"features", 32},
+        {"n_gru_layers", 2},
+        {"corr_levels", 3},
+        {"corr_radius", 3}}},
       {"paper (ViT-B)", 256, 512, " --vfm vitb", {{"encoder", "vitb"}}},
   };
 }
@@ -85,8 +95,8 @@ int run_child(const Configuration& configuration, const fs::path& folder, int it
   const rose::train::NamedParameters parameters = rose::train::trainable_parameters(*rose);
   std::vector<torch::Tensor> tensors;
   for (const auto& [name, parameter] : parameters) tensors.push_back(parameter);
-  torch::optim::AdamW optimizer(
-      tensors, torch::optim::AdamWOptions(2e-4).weight_decay(1e-5).eps(1e-8));
+  torch::optim::AdamW optimizer(tensors,
+                                torch::optim::AdamWOptions(2e-4).weight_decay(1e-5).eps(1e-8));
   rose::train::TrainingObjective objective(recipe, rose);
   rose->train();
   rose::train::freeze_batch_norm(*rose);
@@ -123,10 +133,11 @@ int main(int argc, char** argv) {
   const fs::path script = fs::path(ROSE_SOURCE_DIR) / "scripts" / "reference" / "rose_reference.py";
   const fs::path work = fs::temp_directory_path() / "rose-bench-train-step";
   fs::create_directories(work);
-  std::printf("A supervised training step of RoSe: libtrain (C++) against the released PyTorch "
-              "code in eager mode, %d thread(s), batch %d, %d iterations, best of %d after a "
-              "warm-up\n",
-              threads, batch, iterations, rounds);
+  std::printf(
+      "A supervised training step of RoSe: libtrain (C++) against the released PyTorch "
+      "code in eager mode, %d thread(s), batch %d, %d iterations, best of %d after a "
+      "warm-up\n",
+      threads, batch, iterations, rounds);
   rose::bench::print_side_by_side_header("network        size", 24);
   using rose::bench::Allocator;
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -147,10 +158,9 @@ int main(int argc, char** argv) {
       const std::string reference =
           "/usr/bin/python3 " + script.string() + " --official " + official.string() + " --left " +
           (work / "left.ppm").string() + " --right " + (work / "right.ppm").string() + " --out " +
-          (work / "unused").string() + " --variant released --iters " +
-          std::to_string(iterations) + " --threads " + std::to_string(threads) + " --batch " +
-          std::to_string(batch) + " --train-step " + std::to_string(rounds) +
-          configuration.reference_flags;
+          (work / "unused").string() + " --variant released --iters " + std::to_string(iterations) +
+          " --threads " + std::to_string(threads) + " --batch " + std::to_string(batch) +
+          " --train-step " + std::to_string(rounds) + configuration.reference_flags;
       row.python = rose::bench::measure(reference);
       row.python_retained =
           rose::bench::measure(rose::bench::with_allocator(Allocator::kRetained, reference));

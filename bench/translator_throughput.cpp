@@ -8,13 +8,13 @@
 // scripted and saved with its rose.json; a real CycleGAN-Turbo is ~1.4 B parameters, so this
 // measures the batching and the toolkit's own overhead, not a GAN's cost.
 
+#include <torch/script.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-
-#include <torch/script.h>
 
 #include "bench_support.h"
 #include "rose/torchscript/torchscript_file.h"
@@ -37,7 +37,8 @@ def forward(self, x):
 )");
   fs::create_directories(folder);
   const fs::path file = folder / "small_translator.pt";
-  module.save(file.string(), {{"rose.json", R"({"name": "small", "weather": "night", "multiple_of": 8})"}});
+  module.save(file.string(),
+              {{"rose.json", R"({"name": "small", "weather": "night", "multiple_of": 8})"}});
   return file;
 }
 
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
   const int rounds = flags.integer("--rounds", 5);
   rose::torchscript::set_torch_threads(flags.integer("--threads", 0));
   const fs::path file = save_small_translator(fs::temp_directory_path() / "rose-bench-translator");
-  rose::torchscript::TorchScriptFile network = rose::torchscript::load_torchscript_file(file, "cpu");
+  rose::torchscript::TorchScriptFile network =
+      rose::torchscript::load_torchscript_file(file, "cpu");
   torch::NoGradGuard no_grad;
   // KITTI's 1242x375, padded to the network's multiple of 8.
   const torch::Tensor pair = torch::rand({2, 3, 376, 1248}) * 2 - 1;

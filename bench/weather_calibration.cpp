@@ -10,9 +10,10 @@
 // layout (seed 7), rig (881x400, fx 1000 px, baseline 0.545 m, DrivingStereo's size) and texture
 // (grain half the size). The median stereo-consistency scores are printed with each row: of the
 // scene-attached part (`consist`, what --max-inconsistency filters on) and of the pair as written
-// (`pair`, lens drops and each camera's noise included). Every severity of a frame uses the same seed (the same lamps, the first drops
-// again), so that rows differ by the severity alone. The last line says whether every default severity reaches the paper's ratio in
-// both scopes and every weather is monotone in severity.
+// (`pair`, lens drops and each camera's noise included). Every severity of a frame uses the same
+// seed (the same lamps, the first drops again), so that rows differ by the severity alone. The last
+// line says whether every default severity reaches the paper's ratio in both scopes and every
+// weather is monotone in severity.
 
 #include <algorithm>
 #include <cstdio>
@@ -21,9 +22,9 @@
 #include <vector>
 
 #include "bench_support.h"
-#include "rose/data/dataset_manifest.h"
 #include "rose/core/median.h"
 #include "rose/core/procedural_noise.h"
+#include "rose/data/dataset_manifest.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
@@ -93,8 +94,8 @@ int main(int argc, char** argv) {
   const int frames = flags.integer("--frames", 4);
 
   std::printf("scene %s: %d frames at %dx%d, fx %.1f px, baseline %.3f m\n", scene_name.c_str(),
-              frames, options.width, options.height,
-              rose::data::street_scene_rig(options).fx, options.baseline_m);
+              frames, options.width, options.height, rose::data::street_scene_rig(options).fx,
+              options.baseline_m);
   std::vector<Frame> scenes;
   for (int index = 0; index < frames; ++index) {
     const rose::data::StreetSceneFrame rendered = rose::data::render_street_scene(options, index);
@@ -108,13 +109,14 @@ int main(int argc, char** argv) {
 
   const auto sgbm = rose::eval::make_predictor("sgbm");
   Scores clear;
-  for (const Frame& frame : scenes) add_score(clear, *sgbm, frame, frame.scene.left, frame.scene.right);
+  for (const Frame& frame : scenes)
+    add_score(clear, *sgbm, frame, frame.scene.left, frame.scene.right);
   const double clear_filled = clear.bad3(clear.filled), clear_est = clear.bad3(clear.est);
   std::printf("clear: Bad 3.0 filled %.2f %%, est %.2f %%\n\n", clear_filled, clear_est);
 
   // Real weather's ratio to clear in the paper's table (SGM, DrivingStereo).
-  const std::map<std::string, double> paper = {{"fog", 12.7 / 7.75}, {"rain", 21.8 / 7.75},
-                                               {"night", 11.0 / 7.75}};
+  const std::map<std::string, double> paper = {
+      {"fog", 12.7 / 7.75}, {"rain", 21.8 / 7.75}, {"night", 11.0 / 7.75}};
   const auto preset_folder = rose::data::default_manifest_folder() / "weather";
   bool all_reach = true, all_monotone = true;
   std::printf("%-6s %3s %10s %7s %10s %7s %8s %7s %7s\n", "weather", "sev", "filled %", "ratio",
@@ -130,7 +132,8 @@ int main(int argc, char** argv) {
         const Frame& frame = scenes[index];
         const auto pair = translator->translate(frame.scene, spec, index);
         add_score(scores, *sgbm, frame, pair.left, pair.right);
-        const auto consistency = rose::translate::score_consistency(frame.reference, frame.scene, pair);
+        const auto consistency =
+            rose::translate::score_consistency(frame.reference, frame.scene, pair);
         scores.consistency.push_back(consistency.score);
         scores.pair_consistency.push_back(consistency.pair_score);
       }
@@ -147,8 +150,9 @@ int main(int argc, char** argv) {
                   Scores::median(scores.pair_consistency));
     }
   }
-  std::printf("\n* default severity. Every default reaches the paper's ratio in both scopes: %s; "
-              "monotone in severity: %s\n",
-              all_reach ? "yes" : "NO", all_monotone ? "yes" : "NO");
+  std::printf(
+      "\n* default severity. Every default reaches the paper's ratio in both scopes: %s; "
+      "monotone in severity: %s\n",
+      all_reach ? "yes" : "NO", all_monotone ? "yes" : "NO");
   return 0;
 }

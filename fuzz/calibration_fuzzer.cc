@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "fuzz_input.h"
-#include "rose/data/calibration_io.h"
 #include "rose/core/error.h"
+#include "rose/data/calibration_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = rose::fuzz::write_input(ROSE_CALIBRATION_FILE, data, size);

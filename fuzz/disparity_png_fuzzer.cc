@@ -1,8 +1,8 @@
 // KITTI-style 16-bit disparity PNGs: the header checks, then decoding through OpenImageIO.
 
 #include "fuzz_input.h"
-#include "rose/data/disparity_png.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_png.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = rose::fuzz::write_input("disparity.png", data, size);

@@ -70,8 +70,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ErrorCounts counts;
     counts.valid = read_number<std::int64_t>(data, 0);
     counts.abs_error_sum = read_number<double>(data, 1);
-    counts.over = {read_number<std::int64_t>(data, 2), read_number<std::int64_t>(data, 3),
-                   read_number<std::int64_t>(data, 4), read_number<std::int64_t>(data, 5), 0, 0};
+    counts.over = {read_number<std::int64_t>(data, 2),
+                   read_number<std::int64_t>(data, 3),
+                   read_number<std::int64_t>(data, 4),
+                   read_number<std::int64_t>(data, 5),
+                   0,
+                   0};
     counts.d1 = read_number<std::int64_t>(data, 6);
     item.score.at(Scope::kFilled, Region::kAll) = counts;
     item.score.ground_truth_pixels = 100;

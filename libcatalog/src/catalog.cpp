@@ -6,14 +6,13 @@
 
 #include <cmath>
 #include <cstdlib>
-
 #include <nlohmann/json.hpp>
 
 #include "catalog_schema.h"
 #include "rose/core/error.h"
 #include "rose/core/process_liveness.h"
-#include "stored_integer.h"
 #include "rose/data/version.h"
+#include "stored_integer.h"
 
 namespace rose::catalog {
 namespace fs = std::filesystem;
@@ -22,8 +21,10 @@ namespace {
 
 void bind_optional(SQLite::Statement& statement, const char* name,
                    const std::optional<std::string>& value) {
-  if (value) statement.bind(name, *value);
-  else statement.bind(name);  // NULL
+  if (value)
+    statement.bind(name, *value);
+  else
+    statement.bind(name);  // NULL
 }
 
 std::optional<std::string> optional_text(const SQLite::Column& column) {
@@ -35,7 +36,8 @@ constexpr const char* kSampleColumns =
     "s.id, d.adapter, d.root, s.split, s.sequence, s.frame, s.weather, s.left_path, "
     "s.right_path, s.disparity_path, s.disparity_noc_path, s.disparity_right_path, "
     "s.noc_mask_path, s.object_map_path, s.depth_path, s.calibration_path, s.width, s.height, "
-    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision, s.fingerprint, s.frame_identity";
+    "s.fx, s.fy, s.cx, s.cy, s.baseline_m, s.doffs, s.disparity_scale, s.revision, s.fingerprint, "
+    "s.frame_identity";
 
 // How long a writer waits for another one: short transactions make waits of milliseconds; the
 // variable exists so that tests can see the end of a wait without sitting through it.
@@ -61,17 +63,18 @@ std::string host_name() {
   return name;
 }
 
-
 }  // namespace
 
 // Statements prepared once per connection and reused (reset after each use).
 struct Catalog::Statements {
   explicit Statements(SQLite::Database& db)
-      : insert_dataset(db, "INSERT INTO datasets (adapter, root) VALUES (?, ?) "
-                           "ON CONFLICT (adapter, root) DO NOTHING"),
+      : insert_dataset(db,
+                       "INSERT INTO datasets (adapter, root) VALUES (?, ?) "
+                       "ON CONFLICT (adapter, root) DO NOTHING"),
         find_dataset(db, "SELECT id FROM datasets WHERE adapter = ? AND root = ?"),
-        fingerprints(db, "SELECT left_path, id, fingerprint, split, frame_identity FROM samples "
-                         "WHERE dataset_id = ?"),
+        fingerprints(db,
+                     "SELECT left_path, id, fingerprint, split, frame_identity FROM samples "
+                     "WHERE dataset_id = ?"),
         upsert_sample(db, R"sql(
           INSERT INTO samples (dataset_id, split, sequence, frame, weather, left_path, right_path,
             disparity_path, disparity_noc_path, disparity_right_path, noc_mask_path,
@@ -98,10 +101,12 @@ struct Catalog::Statements {
           RETURNING id)sql"),
         set_frame_identity(db, "UPDATE samples SET frame_identity = ? WHERE id = ?"),
         delete_sample(db, "DELETE FROM samples WHERE id = ?"),
-        begin_run(db, "INSERT INTO runs (tool, tool_version, command_line, options_json, pid, "
-                      "host) VALUES (?, ?, ?, ?, ?, ?)"),
-        finish_run(db, "UPDATE runs SET status = ?, summary_json = ?, "
-                       "finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?"),
+        begin_run(db,
+                  "INSERT INTO runs (tool, tool_version, command_line, options_json, pid, "
+                  "host) VALUES (?, ?, ?, ?, ?, ?)"),
+        finish_run(db,
+                   "UPDATE runs SET status = ?, summary_json = ?, "
+                   "finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?"),
         record_problem(db, "INSERT INTO run_problems (run_id, path, problem) VALUES (?, ?, ?)") {}
 
   SQLite::Statement insert_dataset;
@@ -145,16 +150,19 @@ class StatementUse {
 void refuse_foreign_database(SQLite::Database& database, const fs::path& path) {
   if (database.execAndGet("PRAGMA user_version").getInt() >= 1 &&
       database.execAndGet("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND "
-                          "name = 'samples'").getInt() > 0)
+                          "name = 'samples'")
+              .getInt() > 0)
     return;
-  SQLite::Statement tables(database,
-                           "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name LIMIT 4");
+  SQLite::Statement tables(
+      database, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name LIMIT 4");
   std::string names;
   while (tables.executeStep())
     names += (names.empty() ? "" : ", ") + tables.getColumn(0).getString();
   if (!names.empty())
-    throw core::FileError(path, "an SQLite database that is not a rose catalog (it holds tables of its "
-                          "own: " + names + "); nothing was written to it, give another --db");
+    throw core::FileError(path,
+                          "an SQLite database that is not a rose catalog (it holds tables of its "
+                          "own: " +
+                              names + "); nothing was written to it, give another --db");
 }
 
 }  // namespace
@@ -162,10 +170,13 @@ void refuse_foreign_database(SQLite::Database& database, const fs::path& path) {
 void Catalog::require_existing(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw core::FileError(path, "no catalog here (create one with 'rose-synth index')");
-  if (!fs::is_regular_file(status)) throw core::FileError(path, "not a catalog file (a folder, or a special file)");
+  if (!fs::exists(status))
+    throw core::FileError(path, "no catalog here (create one with 'rose-synth index')");
+  if (!fs::is_regular_file(status))
+    throw core::FileError(path, "not a catalog file (a folder, or a special file)");
   if (fs::file_size(path, ec) == 0 && !ec)
-    throw core::FileError(path, "an empty file, not a catalog (create one with 'rose-synth index')");
+    throw core::FileError(path,
+                          "an empty file, not a catalog (create one with 'rose-synth index')");
 }
 
 Catalog::Catalog(const fs::path& path, CatalogAccess access) : path_(path) {
@@ -173,7 +184,8 @@ Catalog::Catalog(const fs::path& path, CatalogAccess access) : path_(path) {
     const bool writes = access == CatalogAccess::kReadWrite;
     if (writes && path.has_parent_path()) fs::create_directories(path.parent_path());
     database_ = std::make_unique<SQLite::Database>(
-        path.string(), writes ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE : SQLite::OPEN_READONLY);
+        path.string(),
+        writes ? SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE : SQLite::OPEN_READONLY);
     database_->setBusyTimeout(busy_timeout_ms());
     refuse_foreign_database(*database_, path);  // before anything is written to it
     if (!read_only()) database_->exec("PRAGMA journal_mode = WAL");
@@ -184,7 +196,8 @@ Catalog::Catalog(const fs::path& path, CatalogAccess access) : path_(path) {
     } else if (schema_version() > kSchemaVersion) {
       migrate_catalog(*database_, kSchemaVersion);  // refuses a newer catalog, writing nothing
     } else if (schema_version() != kSchemaVersion) {
-      throw core::FileError(path, "the catalog has schema version " + std::to_string(schema_version()) +
+      throw core::FileError(path,
+                            "the catalog has schema version " + std::to_string(schema_version()) +
                                 " and this toolkit's is " + std::to_string(kSchemaVersion) +
                                 (writes ? "; the file is read-only: make it writable once"
                                         : "; this command only reads it: run one that writes "
@@ -232,11 +245,11 @@ std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
   query->bind(1, dataset_id);
   std::unordered_map<std::string, StoredFingerprint> stored;
   while (query->executeStep()) {
-    stored.emplace(query->getColumn(0).getString(),
-                   StoredFingerprint{query->getColumn(1).getInt64(),
-                                     from_stored_integer(query->getColumn(2).getInt64()),
-                                     query->getColumn(3).getString(),
-                                     stored_identity(query->getColumn(4))});
+    stored.emplace(
+        query->getColumn(0).getString(),
+        StoredFingerprint{query->getColumn(1).getInt64(),
+                          from_stored_integer(query->getColumn(2).getInt64()),
+                          query->getColumn(3).getString(), stored_identity(query->getColumn(4))});
   }
   return stored;
 }
@@ -249,7 +262,7 @@ std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const data::StereoS
                              calibration.baseline_m, calibration.doffs})
     if (!std::isfinite(value))
       throw core::FileError(files.calibration.value_or(files.left),
-                      "the calibration has a value that is not a finite number");
+                            "the calibration has a value that is not a finite number");
   StatementUse upsert(statements_->upsert_sample);
   upsert->bind(":dataset", dataset_id);
   upsert->bind(":split", sample.split);
@@ -275,8 +288,10 @@ std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const data::StereoS
   upsert->bind(":doffs", calibration.doffs);
   upsert->bind(":scale", sample.disparity_scale);
   upsert->bind(":fingerprint", to_stored_integer(fingerprint));
-  if (frame_identity != 0) upsert->bind(":frame_identity", to_stored_integer(frame_identity));
-  else upsert->bind(":frame_identity");
+  if (frame_identity != 0)
+    upsert->bind(":frame_identity", to_stored_integer(frame_identity));
+  else
+    upsert->bind(":frame_identity");
   upsert->executeStep();
   return upsert->getColumn(0).getInt64();
 }
@@ -409,15 +424,15 @@ std::vector<RunProblem> Catalog::run_problems(std::int64_t run_id) const {
 }
 
 std::size_t Catalog::mark_interrupted_runs() {
-  SQLite::Statement running(*database_,
-                            "SELECT id, pid, host FROM runs WHERE status = 'running'");
+  SQLite::Statement running(*database_, "SELECT id, pid, host FROM runs WHERE status = 'running'");
   std::vector<std::int64_t> gone;
   const std::string host = host_name();
   while (running.executeStep()) {
     // Runs of schema 4 have no process; runs of another host cannot be checked from here.
     if (running.getColumn(1).isNull() || running.getColumn(2).getString() != host) continue;
     const std::int64_t pid = running.getColumn(1).getInt64();
-    if (pid != ::getpid() && !core::process_exists(pid)) gone.push_back(running.getColumn(0).getInt64());
+    if (pid != ::getpid() && !core::process_exists(pid))
+      gone.push_back(running.getColumn(0).getInt64());
   }
   for (const std::int64_t id : gone)
     finish_run(
@@ -439,14 +454,13 @@ void Catalog::write_transaction(const std::function<void()>& work) {
   }
 }
 
-bool Catalog::read_only() const {
-  return sqlite3_db_readonly(database_->getHandle(), "main") == 1;
-}
+bool Catalog::read_only() const { return sqlite3_db_readonly(database_->getHandle(), "main") == 1; }
 
 void Catalog::require_writable() const {
   if (read_only())
-    throw core::FileError(path_, "the catalog is read-only (check the file's and its folder's "
-                           "permissions); this command writes to it");
+    throw core::FileError(path_,
+                          "the catalog is read-only (check the file's and its folder's "
+                          "permissions); this command writes to it");
 }
 
 SQLite::Database& Catalog::database() { return *database_; }

@@ -322,9 +322,9 @@ int migrate_catalog(SQLite::Database& database, int newest_version) {
   int version = database.execAndGet("PRAGMA user_version").getInt();
   if (version > static_cast<int>(kMigrations.size()) || version > newest_version)
     throw core::FileError(database.getFilename(),
-                    "catalog schema version " + std::to_string(version) +
-                        " is newer than this toolkit understands (" +
-                        std::to_string(newest_version) + "); update the toolkit");
+                          "catalog schema version " + std::to_string(version) +
+                              " is newer than this toolkit understands (" +
+                              std::to_string(newest_version) + "); update the toolkit");
   while (version < newest_version) {
     SQLite::Transaction transaction(database);
     database.exec(kMigrations.at(static_cast<std::size_t>(version)));

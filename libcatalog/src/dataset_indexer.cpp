@@ -27,7 +27,8 @@ struct SampleResult {
   data::ScanProblem problem;
 };
 
-SampleResult examine(const data::DatasetAdapter& adapter, const fs::path& root, data::StereoSample& sample,
+SampleResult examine(const data::DatasetAdapter& adapter, const fs::path& root,
+                     data::StereoSample& sample,
                      const std::unordered_map<std::string, StoredFingerprint>& stored) {
   SampleResult result;
   try {
@@ -72,20 +73,22 @@ IndexReport index_dataset(Catalog& catalog, const data::DatasetAdapter& adapter,
     // Part of the tree could not be listed: taking it for empty would drop or downgrade samples.
     IndexReport report;
     report.incomplete = true;
-    report.skipped.push_back({error.path().string(),
-                              error.problem() + "; the catalog was left unchanged"});
-    if (options.run_id) catalog.record_problem(options.run_id, error.path().string(), error.problem());
+    report.skipped.push_back(
+        {error.path().string(), error.problem() + "; the catalog was left unchanged"});
+    if (options.run_id)
+      catalog.record_problem(options.run_id, error.path().string(), error.problem());
     return report;
   }
   if (options.split) {
     auto& samples = scan.samples;
-    samples.erase(std::remove_if(samples.begin(), samples.end(),
-                                 [&](const data::StereoSample& s) { return s.split != *options.split; }),
-                  samples.end());
+    samples.erase(
+        std::remove_if(samples.begin(), samples.end(),
+                       [&](const data::StereoSample& s) { return s.split != *options.split; }),
+        samples.end());
   }
   if (scan.samples.empty())
     throw core::FileError(root, "no " + adapter.name() + " samples found" +
-                              (options.split ? " in split '" + *options.split + "'" : ""));
+                                    (options.split ? " in split '" + *options.split + "'" : ""));
 
   IndexReport report;
   report.scanned = scan.samples.size();
@@ -95,7 +98,8 @@ IndexReport index_dataset(Catalog& catalog, const data::DatasetAdapter& adapter,
 
   tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
   core::Progress progress("index " + adapter.name(), scan.samples.size(),
-                    options.progress ? *options.progress : std::cerr, options.progress == nullptr);
+                          options.progress ? *options.progress : std::cerr,
+                          options.progress == nullptr);
   std::unordered_set<std::string> seen;
   const std::size_t batch = std::max<std::size_t>(1, options.batch_size);
   for (std::size_t begin = 0; begin < scan.samples.size(); begin += batch) {
@@ -116,7 +120,9 @@ IndexReport index_dataset(Catalog& catalog, const data::DatasetAdapter& adapter,
         const SampleResult& result = results[i - begin];
         seen.insert(sample.files.left);
         switch (result.outcome) {
-          case Outcome::kUnchanged: ++report.unchanged; break;
+          case Outcome::kUnchanged:
+            ++report.unchanged;
+            break;
           case Outcome::kIdentified:
             catalog.set_frame_identity(result.sample_id, result.frame_identity);
             ++report.unchanged;

@@ -7,8 +7,8 @@ namespace rose::catalog {
 
 namespace {
 
-constexpr const char* kRegionNames[kRegionCount] = {"all", "noc", "occ", "fg", "bg", "noc-fg",
-                                                    "noc-bg"};
+constexpr const char* kRegionNames[kRegionCount] = {"all", "noc",    "occ",   "fg",
+                                                    "bg",  "noc-fg", "noc-bg"};
 
 }  // namespace
 
@@ -45,8 +45,8 @@ std::string impossible_counts(const SampleScore& score) {
     for (int r = 0; r < kRegionCount; ++r) {
       const std::optional<ErrorCounts>& counts = score.at(scope, static_cast<Region>(r));
       if (!counts) continue;
-      const std::string where = std::string(" (") + scope_name(scope) + " " +
-                                region_name(static_cast<Region>(r)) + ")";
+      const std::string where =
+          std::string(" (") + scope_name(scope) + " " + region_name(static_cast<Region>(r)) + ")";
       if (counts->valid < 0 ||
           (static_cast<Region>(r) == Region::kAll && counts->valid > score.ground_truth_pixels))
         return std::to_string(counts->valid) + " valid pixels of " +
@@ -56,10 +56,9 @@ std::string impossible_counts(const SampleScore& score) {
       std::int64_t previous = counts->valid;
       for (std::size_t t = 0; t < counts->over.size(); ++t) {
         if (counts->over[t] < 0 || counts->over[t] > previous)
-          return std::to_string(counts->over[t]) + " pixels over " +
-                 number(kErrorThresholds[t]) + " px of " +
-                 std::to_string(previous) + (t == 0 ? " valid" : " over the lower threshold") +
-                 where;
+          return std::to_string(counts->over[t]) + " pixels over " + number(kErrorThresholds[t]) +
+                 " px of " + std::to_string(previous) +
+                 (t == 0 ? " valid" : " over the lower threshold") + where;
         previous = counts->over[t];
       }
       if (counts->d1 < 0 || counts->d1 > counts->over[kThreePixels])

@@ -18,8 +18,9 @@ void require_unchanged_since_indexing(const CatalogSample& row) {
   if (data::sample_files_fingerprint(row.root, row.sample.files) == row.fingerprint) return;
   // The catalog keeps one fingerprint for all files of a sample: name the sample by its left image.
   throw core::FileError(row.root / row.sample.files.left,
-                  "a file of this sample changed (size or modification time) since it was "
-                  "indexed; run 'rose-synth index' on " + row.root.string() + " again");
+                        "a file of this sample changed (size or modification time) since it was "
+                        "indexed; run 'rose-synth index' on " +
+                            row.root.string() + " again");
 }
 
 std::uint64_t frame_identity(const CatalogSample& row) {
@@ -41,19 +42,21 @@ void require_indexed_size(const CatalogSample& row, const data::StereoFrame& fra
   for (const auto& [map, file] : maps) {
     if (map->empty() || map->size() == indexed) continue;
     throw core::FileError(row.root / file.value_or(files.left),
-                    "is " + size_text(map->size()) + " but the sample was indexed at " +
-                        size_text(indexed) + "; run 'rose-synth index' again");
+                          "is " + size_text(map->size()) + " but the sample was indexed at " +
+                              size_text(indexed) + "; run 'rose-synth index' again");
   }
 }
 
-data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter, const CatalogSample& row) {
+data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter,
+                                      const CatalogSample& row) {
   require_unchanged_since_indexing(row);
   data::StereoFrame frame = adapter.load(row.root, row.sample);
   require_indexed_size(row, frame);
   return frame;
 }
 
-data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter, const CatalogSample& row) {
+data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter,
+                                            const CatalogSample& row) {
   require_unchanged_since_indexing(row);
   data::StereoFrame frame = adapter.load_ground_truth(row.root, row.sample);
   require_indexed_size(row, frame);

@@ -1,7 +1,6 @@
 #include "rose/catalog/rendition_store.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
-
 #include <sys/stat.h>
 
 #include <stdexcept>
@@ -121,8 +120,8 @@ bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogS
 }
 
 RecordedRendition recorded_of(const RenditionRecord& r) {
-  return {r.status,     r.sample_fingerprint, r.recipe_hash, r.output_root,
-          r.left_path,  r.right_path,         r.left_bytes,  r.right_bytes};
+  return {r.status,    r.sample_fingerprint, r.recipe_hash, r.output_root,
+          r.left_path, r.right_path,         r.left_bytes,  r.right_bytes};
 }
 
 bool files_on_disk(const RecordedRendition& recorded) {

@@ -18,7 +18,11 @@ nlohmann::json to_json(const CatalogSample& row) {
       {"width", s.width},
       {"height", s.height},
       {"calib",
-       {{"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy}, {"baseline_m", c.baseline_m},
+       {{"fx", c.fx},
+        {"fy", c.fy},
+        {"cx", c.cx},
+        {"cy", c.cy},
+        {"baseline_m", c.baseline_m},
         {"doffs", c.doffs}}},
       {"root", row.root.generic_string()},
   };

@@ -55,9 +55,10 @@ void TrainingLog::record_steps(std::int64_t training_run, const std::vector<Logg
       insert.bind(7, step.skipped ? 1 : 0);
       insert.exec();
     }
-    SQLite::Statement insert_checkpoint(catalog_.database(),
-                                        "INSERT OR REPLACE INTO training_checkpoints "
-                                        "(training_run_id, step, weights_hash) VALUES (?1, ?2, ?3)");
+    SQLite::Statement insert_checkpoint(
+        catalog_.database(),
+        "INSERT OR REPLACE INTO training_checkpoints "
+        "(training_run_id, step, weights_hash) VALUES (?1, ?2, ?3)");
     for (const LoggedCheckpoint& checkpoint : checkpoints) {
       insert_checkpoint.reset();
       insert_checkpoint.bind(1, training_run);
@@ -95,8 +96,9 @@ void TrainingLog::record_samples(std::int64_t training_run,
                             "DELETE FROM training_samples WHERE training_run_id = ?1");
     clear.bind(1, training_run);
     clear.exec();
-    SQLite::Statement insert(catalog_.database(),
-                             "INSERT INTO training_samples (training_run_id, identity) VALUES (?1, ?2)");
+    SQLite::Statement insert(
+        catalog_.database(),
+        "INSERT INTO training_samples (training_run_id, identity) VALUES (?1, ?2)");
     for (const std::uint64_t identity : identities) {
       insert.reset();
       insert.bind(1, training_run);
@@ -122,11 +124,11 @@ std::vector<TrainingRunRecord> TrainingLog::runs() const {
                           "SELECT id, out_dir, name, step_kind, recipe_json FROM training_runs "
                           "ORDER BY id");
   while (query.executeStep())
-    runs.push_back({query.getColumn(0).getInt64(), query.getColumn(1).getString(),
-                    query.getColumn(2).getString(), query.getColumn(3).getString(),
-                    core::parse_json(query.getColumn(4).getString(), catalog_.path(),
-                                     "training run " + query.getColumn(2).getString() +
-                                         " recipe")});
+    runs.push_back(
+        {query.getColumn(0).getInt64(), query.getColumn(1).getString(),
+         query.getColumn(2).getString(), query.getColumn(3).getString(),
+         core::parse_json(query.getColumn(4).getString(), catalog_.path(),
+                          "training run " + query.getColumn(2).getString() + " recipe")});
   return runs;
 }
 

@@ -3,9 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <cerrno>
-
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -24,9 +23,9 @@ namespace {
 // same destination never share a temporary file.
 fs::path temporary_path_for(const fs::path& destination) {
   static std::atomic<unsigned long> counter{0};
-  const std::string name = "." + destination.stem().string() + "." +
-                           std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-                           std::string(kTemporaryMarker) + destination.extension().string();
+  const std::string name = "." + destination.stem().string() + "." + std::to_string(::getpid()) +
+                           "-" + std::to_string(counter++) + std::string(kTemporaryMarker) +
+                           destination.extension().string();
   return destination.parent_path() / name;
 }
 

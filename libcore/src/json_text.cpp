@@ -11,9 +11,12 @@ int json_nesting_depth(std::string_view text, int limit) {
   bool in_string = false, escaped = false;
   for (const char c : text) {
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') {
@@ -41,8 +44,8 @@ nlohmann::json parse_json(std::string_view text, const std::filesystem::path& so
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
-    throw FileError(source, (what.empty() ? "" : what + ": ") + "not readable JSON (" +
-                                error.what() + ")");
+    throw FileError(source,
+                    (what.empty() ? "" : what + ": ") + "not readable JSON (" + error.what() + ")");
   }
 }
 
@@ -53,7 +56,8 @@ nlohmann::json parse_json(std::istream& in, const std::filesystem::path& source,
 }
 
 nlohmann::json parse_json_or_discarded(std::string_view text) {
-  if (json_nesting_depth(text) > kMaxJsonDepth) return nlohmann::json(nlohmann::json::value_t::discarded);
+  if (json_nesting_depth(text) > kMaxJsonDepth)
+    return nlohmann::json(nlohmann::json::value_t::discarded);
   return nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
 }
 

@@ -60,7 +60,8 @@ void require_writable_output(const fs::path& path, const std::string& option, bo
   if (ec) refuse("cannot be checked (" + ec.message() + "); give another name");
   const std::string non_regular = non_regular_kind(path);
   if (!non_regular.empty())
-    refuse("is " + non_regular + ", which a write would replace with a regular file; give the "
+    refuse("is " + non_regular +
+           ", which a write would replace with a regular file; give the "
            "name of a regular file or a new one");
   if (is_sqlite_database(path))
     refuse("is an SQLite database (a catalog?), which is never replaced; give another name");

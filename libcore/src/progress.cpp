@@ -51,10 +51,9 @@ void Progress::advance(std::size_t count) {
   if (!lock.owns_lock() || finished_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
-  const std::size_t step = terminal_ ? std::max<std::size_t>(1, total_ / 200)
-                                     : std::max<std::size_t>(1, total_ / 20);
-  if (done - std::min(done, last_printed_) < step && since_print < (terminal_ ? 0.2 : 10.0))
-    return;
+  const std::size_t step =
+      terminal_ ? std::max<std::size_t>(1, total_ / 200) : std::max<std::size_t>(1, total_ / 20);
+  if (done - std::min(done, last_printed_) < step && since_print < (terminal_ ? 0.2 : 10.0)) return;
   print(done, false);
 }
 

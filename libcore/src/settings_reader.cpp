@@ -24,9 +24,12 @@ std::string as_text(const nlohmann::json& value) {
 
 template <typename T>
 std::string number_kind() {
-  if constexpr (std::is_floating_point_v<T>) return "a finite number";
-  else if constexpr (std::is_unsigned_v<T>) return "a whole number, 0 or more";
-  else return "a whole number";
+  if constexpr (std::is_floating_point_v<T>)
+    return "a finite number";
+  else if constexpr (std::is_unsigned_v<T>)
+    return "a whole number, 0 or more";
+  else
+    return "a whole number";
 }
 
 template <typename T>
@@ -72,8 +75,7 @@ namespace {
 // Digits alone, with an optional sign: a whole number, whatever its size.
 bool is_integer_text(const std::string& text) {
   const std::size_t first = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
-  return text.size() > first &&
-         text.find_first_not_of("0123456789", first) == std::string::npos;
+  return text.size() > first && text.find_first_not_of("0123456789", first) == std::string::npos;
 }
 
 }  // namespace
@@ -202,20 +204,20 @@ void SettingsReader::refuse_unread_keys() const {
 
 SettingsReader file_settings_reader(const std::filesystem::path& file, nlohmann::json settings,
                                     const std::string& where) {
-  return SettingsReader(std::move(settings), [file, where](const std::string& key,
-                                                           const std::string& problem) {
-    const std::string name = where.empty() ? key : (key.empty() ? where : where + "." + key);
-    throw FileError(file, name.empty() ? problem : name + ": " + problem);
-  });
+  return SettingsReader(
+      std::move(settings), [file, where](const std::string& key, const std::string& problem) {
+        const std::string name = where.empty() ? key : (key.empty() ? where : where + "." + key);
+        throw FileError(file, name.empty() ? problem : name + ": " + problem);
+      });
 }
 
 // The number types the readers use.
-#define ROSE_SETTINGS_READER_NUMBER(T)                                                  \
+#define ROSE_SETTINGS_READER_NUMBER(T)                                                      \
   template T SettingsReader::parse_number<T>(const std::string&, const std::string&) const; \
-  template T SettingsReader::number<T>(const std::string&, T);                          \
-  template T SettingsReader::number_in<T>(const std::string&, T, T, T);                 \
-  template T SettingsReader::positive<T>(const std::string&, T);                        \
-  template T SettingsReader::non_negative<T>(const std::string&, T);                    \
+  template T SettingsReader::number<T>(const std::string&, T);                              \
+  template T SettingsReader::number_in<T>(const std::string&, T, T, T);                     \
+  template T SettingsReader::positive<T>(const std::string&, T);                            \
+  template T SettingsReader::non_negative<T>(const std::string&, T);                        \
   template std::vector<T> SettingsReader::numbers<T>(const std::string&, std::size_t);
 ROSE_SETTINGS_READER_NUMBER(int)
 ROSE_SETTINGS_READER_NUMBER(std::int64_t)

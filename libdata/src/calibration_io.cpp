@@ -60,18 +60,19 @@ void require_finite(const fs::path& path, const std::string& key,
   for (std::size_t i = 0; i < numbers.size(); ++i)
     if (!std::isfinite(numbers[i]))
       throw core::FileError(path, "malformed calibration: '" + key + "' has a non-finite value (" +
-                                format_number(numbers[i]) + " at position " +
-                                std::to_string(i + 1) + ")");
+                                      format_number(numbers[i]) + " at position " +
+                                      std::to_string(i + 1) + ")");
 }
 
 const std::vector<double>& require(const fs::path& path, const KeyValueCalibration& values,
                                    const std::string& key, std::size_t count) {
   const auto it = values.find(key);
-  if (it == values.end()) throw core::FileError(path, "malformed calibration: no '" + key + "' entry");
+  if (it == values.end())
+    throw core::FileError(path, "malformed calibration: no '" + key + "' entry");
   if (it->second.size() != count)
     throw core::FileError(path, "malformed calibration: '" + key + "' has " +
-                              std::to_string(it->second.size()) + " numbers, expected " +
-                              std::to_string(count));
+                                    std::to_string(it->second.size()) + " numbers, expected " +
+                                    std::to_string(count));
   require_finite(path, key, it->second);
   return it->second;
 }
@@ -82,7 +83,8 @@ void require_positive(const fs::path& path, const std::string& quantity, double 
                       const std::string& source) {
   if (!(std::isfinite(value) && value > 0.0))
     throw core::FileError(path, "malformed calibration: " + quantity + " from " + source +
-                              " must be finite and positive (got " + format_number(value) + ")");
+                                    " must be finite and positive (got " + format_number(value) +
+                                    ")");
 }
 
 // The checks every reader ends with: focal lengths and the baseline finite and positive, the
@@ -96,7 +98,8 @@ void require_valid(const fs::path& path, const Calibration& c, const std::string
                                         {"principal point cy", c.cy},
                                         {"doffs (cx_right - cx_left)", c.doffs}})
     if (!std::isfinite(value))
-      throw core::FileError(path, std::string("malformed calibration: ") + quantity + " is not finite");
+      throw core::FileError(path,
+                            std::string("malformed calibration: ") + quantity + " is not finite");
 }
 
 std::string both(const std::string& left_key, const std::string& right_key) {
@@ -118,7 +121,8 @@ std::array<std::vector<double>, 2> read_vkitti2_rows(const fs::path& path, std::
   const std::vector<std::string> header{std::istream_iterator<std::string>(header_words), {}};
   if (header.size() != columns || header[0] != "frame" || header[1] != "cameraID")
     throw core::FileError(path, "malformed calibration: the first line is not the header of " +
-                              std::to_string(columns) + " columns beginning 'frame cameraID'");
+                                    std::to_string(columns) +
+                                    " columns beginning 'frame cameraID'");
   std::array<std::vector<double>, 2> rows;
   int line_number = 1;
   while ((rows[0].empty() || rows[1].empty()) && std::getline(in, line)) {
@@ -133,9 +137,9 @@ std::array<std::vector<double>, 2> read_vkitti2_rows(const fs::path& path, std::
     if (!parse_numbers(line, numbers))
       throw core::FileError(path, "malformed calibration: " + where + " is not all numbers");
     if (numbers.size() != columns)
-      throw core::FileError(path, "malformed calibration: " + where + " has " +
-                                std::to_string(numbers.size()) + " numbers where the header names " +
-                                std::to_string(columns) + " columns");
+      throw core::FileError(
+          path, "malformed calibration: " + where + " has " + std::to_string(numbers.size()) +
+                    " numbers where the header names " + std::to_string(columns) + " columns");
     if (numbers[0] != frame || (numbers[1] != 0 && numbers[1] != 1)) continue;
     require_finite(path, where, numbers);
     rows[numbers[1] == 1 ? 1 : 0].assign(numbers.begin() + 2, numbers.end());
@@ -143,7 +147,7 @@ std::array<std::vector<double>, 2> read_vkitti2_rows(const fs::path& path, std::
   for (int camera : {0, 1})
     if (rows[camera].empty())
       throw core::FileError(path, "malformed calibration: no row for frame " +
-                                std::to_string(frame) + ", camera " + std::to_string(camera));
+                                      std::to_string(frame) + ", camera " + std::to_string(camera));
   return rows;
 }
 
@@ -159,8 +163,8 @@ KeyValueCalibration read_key_value_calibration(const fs::path& path) {
     if (trim(line).empty()) continue;
     const auto colon = line.find(':');
     if (colon == std::string::npos)
-      throw core::FileError(path, "malformed calibration: line " + std::to_string(line_number) +
-                                " has no 'key:'");
+      throw core::FileError(
+          path, "malformed calibration: line " + std::to_string(line_number) + " has no 'key:'");
     std::vector<double> numbers;
     if (!parse_numbers(line.substr(colon + 1), numbers)) numbers.clear();  // dates, names
     values[trim(line.substr(0, colon))] = std::move(numbers);
@@ -195,8 +199,8 @@ Calibration read_kitti2012_calibration(const fs::path& path) {
 }
 
 Calibration read_kitti2015_calibration(const fs::path& path) {
-  Calibration calibration =
-      calibration_from_projections(path, read_key_value_calibration(path), "P_rect_02", "P_rect_03");
+  Calibration calibration = calibration_from_projections(path, read_key_value_calibration(path),
+                                                         "P_rect_02", "P_rect_03");
   require_valid(path, calibration, "'P_rect_02'", both("P_rect_02", "P_rect_03"));
   return calibration;
 }
@@ -223,11 +227,13 @@ Calibration read_middlebury_calibration(const fs::path& path) {
   std::string line;
   while (std::getline(in, line)) {
     const auto equals = line.find('=');
-    if (equals != std::string::npos) entries[trim(line.substr(0, equals))] = trim(line.substr(equals + 1));
+    if (equals != std::string::npos)
+      entries[trim(line.substr(0, equals))] = trim(line.substr(equals + 1));
   }
   auto matrix = [&](const std::string& key) {
     const auto it = entries.find(key);
-    if (it == entries.end()) throw core::FileError(path, "malformed calibration: no '" + key + "' entry");
+    if (it == entries.end())
+      throw core::FileError(path, "malformed calibration: no '" + key + "' entry");
     std::string text = it->second;
     for (char& c : text)
       if (c == '[' || c == ']' || c == ';') c = ' ';
@@ -241,7 +247,8 @@ Calibration read_middlebury_calibration(const fs::path& path) {
     const auto it = entries.find(key);
     std::vector<double> numbers;
     if (it == entries.end() || !parse_numbers(it->second, numbers) || numbers.size() != 1)
-      throw core::FileError(path, "malformed calibration: '" + key + "' is missing or not a number");
+      throw core::FileError(path,
+                            "malformed calibration: '" + key + "' is missing or not a number");
     require_finite(path, key, numbers);
     return numbers[0];
   };

@@ -21,7 +21,8 @@ StereoFrame DatasetAdapter::load_ground_truth(const fs::path& root,
   const DisparityOptions options{sample.disparity_scale};
   const SampleFiles& files = sample.files;
   if (files.disparity) frame.disparity = read_disparity(root / *files.disparity, options);
-  if (files.disparity_noc) frame.disparity_noc = read_disparity(root / *files.disparity_noc, options);
+  if (files.disparity_noc)
+    frame.disparity_noc = read_disparity(root / *files.disparity_noc, options);
   if (files.disparity_right)
     frame.disparity_right = read_disparity(root / *files.disparity_right, options);
   if (files.noc_mask) frame.noc_mask = read_image(root / *files.noc_mask);

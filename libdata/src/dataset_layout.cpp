@@ -24,9 +24,8 @@ bool path_exists(const fs::path& path) {
 
 // How many of `names` are in `folder`.
 int present(const fs::path& folder, std::initializer_list<const char*> names) {
-  return static_cast<int>(std::count_if(names.begin(), names.end(), [&](const char* name) {
-    return path_exists(folder / name);
-  }));
+  return static_cast<int>(std::count_if(
+      names.begin(), names.end(), [&](const char* name) { return path_exists(folder / name); }));
 }
 
 // Whether `folder` holds an entry whose name contains `part`.
@@ -64,8 +63,8 @@ std::string kitti_layout(const std::vector<std::string>& folders, const fs::path
 // them (so that a prediction a user calls disp0.pfm in a folder of their own stays theirs).
 std::string scene_layout(const fs::path& file) {
   static const std::initializer_list<const char*> kSceneFiles = {
-      "im0.png", "im1.png", "disp0.pfm", "disp0GT.pfm", "disp1.pfm", "disp1GT.pfm",
-      "mask0nocc.png", "mask1nocc.png", "calib.txt"};
+      "im0.png",     "im1.png",       "disp0.pfm",     "disp0GT.pfm", "disp1.pfm",
+      "disp1GT.pfm", "mask0nocc.png", "mask1nocc.png", "calib.txt"};
   const std::string name = file.filename().string();
   if (!is_one_of(name, kSceneFiles)) return "";
   for (const char* other : kSceneFiles)

@@ -80,8 +80,8 @@ std::filesystem::path find_manifest(const std::string& kind, const std::string& 
     if (entry.path().extension() == ".yaml") names.insert(entry.path().stem().string());
   std::string listed;
   for (const std::string& name : names) listed += (listed.empty() ? "" : ", ") + name;
-  throw core::UsageError("no " + what + " named '" + name_or_path + "' (in " + folder.string() + ": " +
-                   (listed.empty() ? "none" : listed) + "; or give a file)");
+  throw core::UsageError("no " + what + " named '" + name_or_path + "' (in " + folder.string() +
+                         ": " + (listed.empty() ? "none" : listed) + "; or give a file)");
 }
 
 }  // namespace rose::data

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "rose/data/disparity_png.h"
 #include "rose/core/error.h"
 #include "rose/core/regular_file.h"
+#include "rose/data/disparity_png.h"
 #include "rose/data/image_io.h"
 #include "rose/data/npy.h"
 #include "rose/data/pfm.h"
@@ -79,7 +79,8 @@ cv::Size read_disparity_size(const fs::path& path) {
       if (header.shape.size() < 2) throw core::FileError(path, "expected a 2-D array");
       for (const std::int64_t extent : {header.shape[0], header.shape[1]})
         if (extent < 1 || extent > std::numeric_limits<int>::max())
-          throw core::FileError(path, "array extent " + std::to_string(extent) + " is out of range");
+          throw core::FileError(path,
+                                "array extent " + std::to_string(extent) + " is out of range");
       return {static_cast<int>(header.shape[1]), static_cast<int>(header.shape[0])};
     }
   }

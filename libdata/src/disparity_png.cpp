@@ -53,8 +53,8 @@ void check_header(const std::filesystem::path& path) {
   const ImageInfo info = read_image_info(path);
   if (info.bits_per_channel != 16 || (info.channels != 1 && info.channels != 2))
     throw core::FileError(path, "a PNG disparity map must be 16-bit single channel (this one has " +
-                              std::to_string(info.channels) + " channels of " +
-                              std::to_string(info.bits_per_channel) + " bits)");
+                                    std::to_string(info.channels) + " channels of " +
+                                    std::to_string(info.bits_per_channel) + " bits)");
   std::error_code ec;
   const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
   if (ec) throw core::FileError(path, "cannot read the file size: " + ec.message());
@@ -63,9 +63,9 @@ void check_header(const std::filesystem::path& path) {
   std::uint64_t raw = 0;
   const bool overflow = __builtin_mul_overflow(row, static_cast<std::uint64_t>(info.height), &raw);
   if (overflow || raw / kMaxDeflateRatio > static_cast<std::uint64_t>(file_size) + kSlackBytes)
-    throw core::FileError(path, "corrupt PNG (the header declares " + std::to_string(info.width) + " x " +
-                              std::to_string(info.height) + " pixels, more than " +
-                              std::to_string(file_size) + " bytes can hold)");
+    throw core::FileError(path, "corrupt PNG (the header declares " + std::to_string(info.width) +
+                                    " x " + std::to_string(info.height) + " pixels, more than " +
+                                    std::to_string(file_size) + " bytes can hold)");
 }
 
 }  // namespace

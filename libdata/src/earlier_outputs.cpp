@@ -29,8 +29,9 @@ std::string output_difference(const fs::path& path, const std::string& kind, Rea
 
 core::OutputKind earlier_disparity_map() {
   return {"an earlier disparity map", [](const fs::path& path) {
-            return output_difference(path, "disparity map",
-                              [](const fs::path& file) { return !read_disparity(file).empty(); });
+            return output_difference(path, "disparity map", [](const fs::path& file) {
+              return !read_disparity(file).empty();
+            });
           }};
 }
 

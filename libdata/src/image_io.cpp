@@ -1,7 +1,5 @@
 #include "rose/data/image_io.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -10,6 +8,7 @@
 #include <cstdint>
 #include <fstream>
 #include <istream>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -79,12 +78,13 @@ ImageInfo parse_png_header(const fs::path& path, std::istream& in) {
       info.channels = 4;
       depth_allowed = depth == 8 || depth == 16;
       break;
-    default: throw core::FileError(path, "corrupt PNG header (unknown colour type)");
+    default:
+      throw core::FileError(path, "corrupt PNG header (unknown colour type)");
   }
   if (!depth_allowed)
     throw core::FileError(path, "corrupt PNG header (bit depth " + std::to_string(depth) +
-                              " is not allowed for colour type " + std::to_string(header[17]) +
-                              ")");
+                                    " is not allowed for colour type " +
+                                    std::to_string(header[17]) + ")");
   return info;
 }
 
@@ -95,7 +95,8 @@ ImageInfo parse_jpeg_header(const fs::path& path, std::istream& in) {
   while (true) {
     unsigned char marker[2];
     in.read(reinterpret_cast<char*>(marker), 2);
-    if (in.gcount() < 2) throw core::FileError(path, "truncated JPEG header (no frame header found)");
+    if (in.gcount() < 2)
+      throw core::FileError(path, "truncated JPEG header (no frame header found)");
     if (marker[0] != 0xFF) throw core::FileError(path, "corrupt JPEG header (bad marker)");
     int code = marker[1];
     while (code == 0xFF) {  // fill bytes before a marker
@@ -108,11 +109,12 @@ ImageInfo parse_jpeg_header(const fs::path& path, std::istream& in) {
       throw core::FileError(path, "corrupt JPEG header (no frame header before the image data)");
     unsigned char length_bytes[2];
     in.read(reinterpret_cast<char*>(length_bytes), 2);
-    if (in.gcount() < 2) throw core::FileError(path, "truncated JPEG header (no frame header found)");
+    if (in.gcount() < 2)
+      throw core::FileError(path, "truncated JPEG header (no frame header found)");
     const int length = big_endian_u16(length_bytes);
     if (length < 2) throw core::FileError(path, "corrupt JPEG header (bad segment length)");
-    const bool is_frame = code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 &&
-                          code != 0xCC;
+    const bool is_frame =
+        code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 && code != 0xCC;
     if (is_frame) {
       unsigned char frame[6];
       in.read(reinterpret_cast<char*>(frame), 6);
@@ -126,11 +128,11 @@ ImageInfo parse_jpeg_header(const fs::path& path, std::istream& in) {
         throw core::FileError(path, "corrupt JPEG header (size 0)");
       if (info.channels < 1 || info.channels > 4 || length != 8 + 3 * info.channels)
         throw core::FileError(path, "corrupt JPEG header (frame header with " +
-                                  std::to_string(info.channels) + " components and length " +
-                                  std::to_string(length) + ")");
+                                        std::to_string(info.channels) + " components and length " +
+                                        std::to_string(length) + ")");
       if (info.bits_per_channel != 8 && info.bits_per_channel != 12 && info.bits_per_channel != 16)
         throw core::FileError(path, "corrupt JPEG header (precision " +
-                                  std::to_string(info.bits_per_channel) + " bits)");
+                                        std::to_string(info.bits_per_channel) + " bits)");
       return info;
     }
     in.seekg(length - 2, std::ios::cur);
@@ -316,7 +318,8 @@ void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
   }
   core::write_atomically(path, [&](const fs::path& temporary) {
     auto output = OIIO::ImageOutput::create(temporary.string());
-    if (!output) throw core::FileError(path, "no image writer for this extension: " + OIIO::geterror());
+    if (!output)
+      throw core::FileError(path, "no image writer for this extension: " + OIIO::geterror());
     OIIO::ImageSpec spec = spec_of(image);
     if (extension == ".jpg" || extension == ".jpeg")
       spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
@@ -326,7 +329,8 @@ void write_image(const fs::path& path, const cv::Mat& image, int jpeg_quality) {
 
 cv::Mat as_rgb8(const cv::Mat& image) {
   cv::Mat eight = image;
-  if (image.depth() != CV_8U) image.convertTo(eight, CV_8U, image.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
+  if (image.depth() != CV_8U)
+    image.convertTo(eight, CV_8U, image.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
   if (eight.channels() == 1) {
     cv::Mat rgb;
     cv::cvtColor(eight, rgb, cv::COLOR_GRAY2RGB);
@@ -341,8 +345,8 @@ std::string encode_image(const cv::Mat& image, const std::string& format, int jp
   OIIO::Filesystem::IOVecOutput proxy(bytes);
   auto output = OIIO::ImageOutput::create(format);
   if (!output || !output->set_ioproxy(&proxy))
-    throw std::runtime_error("OpenImageIO cannot write " + format + " to memory: " +
-                             OIIO::geterror());
+    throw std::runtime_error("OpenImageIO cannot write " + format +
+                             " to memory: " + OIIO::geterror());
   OIIO::ImageSpec spec = spec_of(image);
   if (format == "jpg" || format == "jpeg")
     spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
@@ -356,8 +360,8 @@ cv::Mat decode_image(const std::string& bytes, const std::string& format, const 
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
   auto input = OIIO::ImageInput::create(format);
   if (!input || !input->set_ioproxy(&proxy))
-    throw std::runtime_error("OpenImageIO cannot read " + format + " from memory: " +
-                             OIIO::geterror());
+    throw std::runtime_error("OpenImageIO cannot read " + format +
+                             " from memory: " + OIIO::geterror());
   OIIO::ImageSpec spec;
   if (!input->open("memory." + format, spec))
     throw core::FileError(what, "not a " + format + " image: " + input->geterror());
@@ -365,8 +369,8 @@ cv::Mat decode_image(const std::string& bytes, const std::string& format, const 
                                                      static_cast<int>(spec.format.size()));
       !problem.empty() || (spec.nchannels != 1 && spec.nchannels != 3))
     throw core::FileError(what, problem.empty() ? "an image of " + std::to_string(spec.nchannels) +
-                                                " channels (1 or 3 are kept)"
-                                          : problem);
+                                                      " channels (1 or 3 are kept)"
+                                                : problem);
   const bool sixteen_bit = spec.format.size() > 1;
   cv::Mat image(spec.height, spec.width, CV_MAKETYPE(sixteen_bit ? CV_16U : CV_8U, spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels,

@@ -99,7 +99,7 @@ struct Dtype {
 Dtype parse_dtype(const fs::path& path, const std::string& descr) {
   const auto unsupported = [&]() {
     return core::FileError(path, "unsupported dtype '" + descr +
-                               "' (expected float32/64 or an 8/16/32/64-bit integer)");
+                                     "' (expected float32/64 or an 8/16/32/64-bit integer)");
   };
   if (descr.size() != 3) throw unsupported();
   const char order = descr[0];
@@ -184,7 +184,8 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
   } else {
     throw core::FileError(path, "unsupported .npy format version " + std::to_string(major));
   }
-  if (bytes.size() - header_start < header_length) throw core::FileError(path, "truncated .npy header");
+  if (bytes.size() - header_start < header_length)
+    throw core::FileError(path, "truncated .npy header");
   const std::string dict = bytes.substr(header_start, header_length);
 
   NpyHeader header;
@@ -214,7 +215,8 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
       shape != std::string::npos && shape < dict.size() && dict[shape] == '('
           ? dict.find(')', shape + 1)
           : std::string::npos;
-  if (shape_end == std::string::npos) throw core::FileError(path, "malformed .npy header (no 'shape')");
+  if (shape_end == std::string::npos)
+    throw core::FileError(path, "malformed .npy header (no 'shape')");
   const std::string extents = dict.substr(shape + 1, shape_end - shape - 1);
   std::uint64_t elements = 1;
   std::size_t begin = 0;
@@ -227,9 +229,10 @@ NpyHeader parse_npy_header(const fs::path& path, const std::string& bytes) {
     std::int64_t extent = 0;
     if (!parse_extent(text, extent))
       throw core::FileError(path, "malformed .npy header (shape extent '" + text +
-                                "' is not a non-negative integer)");
+                                      "' is not a non-negative integer)");
     if (__builtin_mul_overflow(elements, static_cast<std::uint64_t>(extent), &elements))
-      throw core::FileError(path, "malformed .npy header (the shape has more elements than fit 64 bits)");
+      throw core::FileError(path,
+                            "malformed .npy header (the shape has more elements than fit 64 bits)");
     header.shape.push_back(extent);
   }
   return header;
@@ -245,13 +248,13 @@ cv::Mat1f decode_npy_matrix(const fs::path& path, const std::string& bytes) {
   std::vector<std::int64_t> shape = header.shape;
   if (shape.size() == 3 && shape[2] == 1) shape.pop_back();
   if (shape.size() != 2)
-    throw core::FileError(path, "expected a 2-D array (H x W), got " + std::to_string(shape.size()) +
-                              " dimensions");
+    throw core::FileError(
+        path, "expected a 2-D array (H x W), got " + std::to_string(shape.size()) + " dimensions");
   const Dtype dtype = parse_dtype(path, header.descr);
   if (shape[0] == 0 || shape[1] == 0) throw core::FileError(path, "the array is empty (size 0)");
   if (shape[0] > std::numeric_limits<int>::max() || shape[1] > std::numeric_limits<int>::max())
     throw core::FileError(path, "array too large (" + std::to_string(shape[0]) + " x " +
-                              std::to_string(shape[1]) + ")");
+                                    std::to_string(shape[1]) + ")");
   const auto rows = static_cast<int>(shape[0]);
   const auto cols = static_cast<int>(shape[1]);
   // The data the shape promises must be in the file before anything is allocated for it.
@@ -262,7 +265,8 @@ cv::Mat1f decode_npy_matrix(const fs::path& path, const std::string& bytes) {
       __builtin_mul_overflow(needed, static_cast<std::uint64_t>(dtype.size), &needed);
   const std::uint64_t available = bytes.size() - header.data_offset;
   if (overflow || needed > available)
-    throw core::FileError(path, "truncated .npy data (the shape " + std::to_string(rows) + " x " +
+    throw core::FileError(path,
+                          "truncated .npy data (the shape " + std::to_string(rows) + " x " +
                               std::to_string(cols) + " of '" + header.descr + "' needs " +
                               (overflow ? std::string("more than 2^64") : std::to_string(needed)) +
                               " bytes, the file has " + std::to_string(available) + ")");
@@ -297,8 +301,7 @@ void write_npy_matrix(const fs::path& path, const cv::Mat1f& matrix) {
 #if __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
 #error "write_npy_matrix assumes a little-endian host"
 #endif
-  bytes.append(reinterpret_cast<const char*>(contiguous.data),
-               contiguous.total() * sizeof(float));
+  bytes.append(reinterpret_cast<const char*>(contiguous.data), contiguous.total() * sizeof(float));
   core::write_file_atomically(path, bytes);
 }
 

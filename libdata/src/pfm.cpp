@@ -74,7 +74,8 @@ PfmHeader read_header(const fs::path& path, std::istream& in) {
     header.channels = 1;
   else if (token == "PF")
     header.channels = 3;
-  else throw core::FileError(path, "not a PFM file (magic is not Pf or PF)");
+  else
+    throw core::FileError(path, "not a PFM file (magic is not Pf or PF)");
   std::string width;
   std::string height;
   std::string scale_text;
@@ -83,8 +84,8 @@ PfmHeader read_header(const fs::path& path, std::istream& in) {
       !parse_extent(width, header.width) || !parse_extent(height, header.height) ||
       !parse_scale(scale_text, scale))
     throw core::FileError(path,
-                    "malformed PFM header (expected width, height and a finite non-zero "
-                    "scale)");
+                          "malformed PFM header (expected width, height and a finite non-zero "
+                          "scale)");
   header.order = scale < 0 ? ByteOrder::kLittleEndian : ByteOrder::kBigEndian;
   if (header.width <= 0 || header.height <= 0) throw core::FileError(path, "PFM header has size 0");
   return header;
@@ -129,10 +130,10 @@ cv::Mat read_pfm_data(const fs::path& path, std::istream& in) {
                              &needed);
   const std::uint64_t available = bytes_left(in);
   if (overflow || needed > available)
-    throw core::FileError(path, "truncated PFM data (the header declares " +
-                              std::to_string(header.width) + " x " + std::to_string(header.height) +
-                              " x " + std::to_string(header.channels) + " floats, the file has " +
-                              std::to_string(available) + " bytes of data)");
+    throw core::FileError(
+        path, "truncated PFM data (the header declares " + std::to_string(header.width) + " x " +
+                  std::to_string(header.height) + " x " + std::to_string(header.channels) +
+                  " floats, the file has " + std::to_string(available) + " bytes of data)");
   cv::Mat image(header.height, header.width, CV_32FC(header.channels));
   const std::size_t row_values = static_cast<std::size_t>(header.width) * header.channels;
   const std::streamsize row_bytes = static_cast<std::streamsize>(row_values * sizeof(float));
@@ -141,7 +142,7 @@ cv::Mat read_pfm_data(const fs::path& path, std::istream& in) {
     in.read(reinterpret_cast<char*>(row), row_bytes);
     if (in.gcount() != row_bytes)
       throw core::FileError(path, "truncated PFM data (expected " + std::to_string(header.height) +
-                                " rows of " + std::to_string(header.width) + " pixels)");
+                                      " rows of " + std::to_string(header.width) + " pixels)");
     if (header.order != native_order()) swap_float_bytes(row, row_values);
   }
   return image;

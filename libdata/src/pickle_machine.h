@@ -28,24 +28,37 @@ namespace fs = std::filesystem;
 struct Object;
 using Value = std::shared_ptr<Object>;
 struct Object {
-  enum class Kind { kNone, kBool, kInt, kFloat, kString, kBytes, kTuple, kList, kDict, kGlobal,
-                    kArray, kDtype, kStorage, kTensor };
+  enum class Kind {
+    kNone,
+    kBool,
+    kInt,
+    kFloat,
+    kString,
+    kBytes,
+    kTuple,
+    kList,
+    kDict,
+    kGlobal,
+    kArray,
+    kDtype,
+    kStorage,
+    kTensor
+  };
   Kind kind = Kind::kNone;
   long long integer = 0;
   double real = 0.0;
-  std::string text;             // string, bytes, "module.name" of a global, dtype descr
-  std::vector<Value> items;     // tuple, list; dict as key, value, key, value, ...
-  char byte_order = '|';        // dtype
-  Value dtype;                  // array
-  std::vector<long> shape;      // array
-  std::vector<double> values;   // numeric array
-  std::vector<Value> objects;   // object array
+  std::string text;            // string, bytes, "module.name" of a global, dtype descr
+  std::vector<Value> items;    // tuple, list; dict as key, value, key, value, ...
+  char byte_order = '|';       // dtype
+  Value dtype;                 // array
+  std::vector<long> shape;     // array
+  std::vector<double> values;  // numeric array
+  std::vector<Value> objects;  // object array
   // torch: a storage is `text` (its record key), `storage_type` and `integer` elements; a tensor
   // is `dtype` (its storage), `integer` (offset), `shape` (sizes) and `strides`.
   std::string storage_type;
   std::vector<long> strides;
 };
-
 
 // Numeric dtypes the reader converts: kind ('f', 'i', 'u', 'b') and size in bytes.
 inline bool supported_numeric_dtype(char kind, std::size_t size) {
@@ -98,51 +111,143 @@ class Unpickler {
     while (true) {
       const auto opcode = static_cast<unsigned char>(byte());
       switch (opcode) {
-        case 0x80: byte(); break;                      // PROTO
-        case 0x95: take(8); break;                     // FRAME
-        case '.': return pop();                        // STOP
-        case '(': marks_.push_back(stack_.size()); break;
-        case 'N': push(make(Object::Kind::kNone)); break;
-        case 0x88: push_bool(true); break;
-        case 0x89: push_bool(false); break;
-        case 'K': push_int(static_cast<unsigned char>(byte())); break;
-        case 'M': push_int(little_endian(2)); break;
-        case 'J': push_int(static_cast<std::int32_t>(little_endian(4))); break;
-        case 0x8a: push_int(signed_little_endian(static_cast<unsigned char>(byte()))); break;
-        case 'G': push_float(); break;
-        case 'X': push_text(Object::Kind::kString, little_endian(4)); break;
-        case 0x8c: push_text(Object::Kind::kString, static_cast<unsigned char>(byte())); break;
-        case 0x8d: push_text(Object::Kind::kString, little_endian(8)); break;
-        case 'U': push_text(Object::Kind::kBytes, static_cast<unsigned char>(byte())); break;
-        case 'T': push_text(Object::Kind::kBytes, little_endian(4)); break;
-        case 'C': push_text(Object::Kind::kBytes, static_cast<unsigned char>(byte())); break;
-        case 'B': push_text(Object::Kind::kBytes, little_endian(4)); break;
-        case 0x8e: push_text(Object::Kind::kBytes, little_endian(8)); break;
-        case 0x96: push_text(Object::Kind::kBytes, little_endian(8)); break;  // BYTEARRAY8
-        case 'c': push_global_from_lines(); break;
-        case 0x93: push_stack_global(); break;
-        case 'q': memo(static_cast<unsigned char>(byte())); break;
-        case 'r': memo(little_endian(4)); break;
-        case 0x94: memo(memo_.size()); break;
-        case 'h': recall(static_cast<unsigned char>(byte())); break;
-        case 'j': recall(little_endian(4)); break;
-        case ')': push(make(Object::Kind::kTuple)); break;
-        case 0x85: push_tuple(1); break;
-        case 0x86: push_tuple(2); break;
-        case 0x87: push_tuple(3); break;
-        case 't': push_tuple(items_since_mark().size(), true); break;
-        case ']': push(make(Object::Kind::kList)); break;
-        case 'l': push_collection(Object::Kind::kList); break;
-        case '}': push(make(Object::Kind::kDict)); break;
-        case 'd': push_collection(Object::Kind::kDict); break;
-        case 'a': append_items({pop()}); break;
-        case 'e': append_items(take_since_mark()); break;
-        case 's': { Value v = pop(); Value k = pop(); append_items({k, v}); break; }
-        case 'u': append_items(take_since_mark()); break;
-        case 'R': reduce(); break;
-        case 'b': build(); break;
-        case 0x81: new_object(); break;                // NEWOBJ
-        case 'Q': persistent_load(); break;            // BINPERSID
+        case 0x80:
+          byte();
+          break;  // PROTO
+        case 0x95:
+          take(8);
+          break;  // FRAME
+        case '.':
+          return pop();  // STOP
+        case '(':
+          marks_.push_back(stack_.size());
+          break;
+        case 'N':
+          push(make(Object::Kind::kNone));
+          break;
+        case 0x88:
+          push_bool(true);
+          break;
+        case 0x89:
+          push_bool(false);
+          break;
+        case 'K':
+          push_int(static_cast<unsigned char>(byte()));
+          break;
+        case 'M':
+          push_int(little_endian(2));
+          break;
+        case 'J':
+          push_int(static_cast<std::int32_t>(little_endian(4)));
+          break;
+        case 0x8a:
+          push_int(signed_little_endian(static_cast<unsigned char>(byte())));
+          break;
+        case 'G':
+          push_float();
+          break;
+        case 'X':
+          push_text(Object::Kind::kString, little_endian(4));
+          break;
+        case 0x8c:
+          push_text(Object::Kind::kString, static_cast<unsigned char>(byte()));
+          break;
+        case 0x8d:
+          push_text(Object::Kind::kString, little_endian(8));
+          break;
+        case 'U':
+          push_text(Object::Kind::kBytes, static_cast<unsigned char>(byte()));
+          break;
+        case 'T':
+          push_text(Object::Kind::kBytes, little_endian(4));
+          break;
+        case 'C':
+          push_text(Object::Kind::kBytes, static_cast<unsigned char>(byte()));
+          break;
+        case 'B':
+          push_text(Object::Kind::kBytes, little_endian(4));
+          break;
+        case 0x8e:
+          push_text(Object::Kind::kBytes, little_endian(8));
+          break;
+        case 0x96:
+          push_text(Object::Kind::kBytes, little_endian(8));
+          break;  // BYTEARRAY8
+        case 'c':
+          push_global_from_lines();
+          break;
+        case 0x93:
+          push_stack_global();
+          break;
+        case 'q':
+          memo(static_cast<unsigned char>(byte()));
+          break;
+        case 'r':
+          memo(little_endian(4));
+          break;
+        case 0x94:
+          memo(memo_.size());
+          break;
+        case 'h':
+          recall(static_cast<unsigned char>(byte()));
+          break;
+        case 'j':
+          recall(little_endian(4));
+          break;
+        case ')':
+          push(make(Object::Kind::kTuple));
+          break;
+        case 0x85:
+          push_tuple(1);
+          break;
+        case 0x86:
+          push_tuple(2);
+          break;
+        case 0x87:
+          push_tuple(3);
+          break;
+        case 't':
+          push_tuple(items_since_mark().size(), true);
+          break;
+        case ']':
+          push(make(Object::Kind::kList));
+          break;
+        case 'l':
+          push_collection(Object::Kind::kList);
+          break;
+        case '}':
+          push(make(Object::Kind::kDict));
+          break;
+        case 'd':
+          push_collection(Object::Kind::kDict);
+          break;
+        case 'a':
+          append_items({pop()});
+          break;
+        case 'e':
+          append_items(take_since_mark());
+          break;
+        case 's': {
+          Value v = pop();
+          Value k = pop();
+          append_items({k, v});
+          break;
+        }
+        case 'u':
+          append_items(take_since_mark());
+          break;
+        case 'R':
+          reduce();
+          break;
+        case 'b':
+          build();
+          break;
+        case 0x81:
+          new_object();
+          break;  // NEWOBJ
+        case 'Q':
+          persistent_load();
+          break;  // BINPERSID
         default:
           fail("unsupported pickle opcode 0x" + hex(opcode) + " at byte " +
                std::to_string(position_ - 1));
@@ -151,7 +256,9 @@ class Unpickler {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& problem) const { throw core::FileError(path_, problem); }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw core::FileError(path_, problem);
+  }
 
   Value make(Object::Kind kind) {
     if (all_.size() >= kMaxObjects)
@@ -458,7 +565,8 @@ class Unpickler {
     const std::size_t count = raw.size() / static_cast<std::size_t>(size);
     // One memoised buffer reused by many arrays must not decode to more numbers than the stream
     // has bytes (each number of a genuine stream costs at least one of them).
-    if (count > decode_budget_) fail("corrupt pickle (its arrays decode to more numbers than it has bytes)");
+    if (count > decode_budget_)
+      fail("corrupt pickle (its arrays decode to more numbers than it has bytes)");
     decode_budget_ -= count;
     array.values.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
@@ -466,12 +574,26 @@ class Unpickler {
       std::memcpy(element, raw.data() + i * size, size);
       if (swap) std::reverse(element, element + size);
       double value = 0.0;
-      if (kind == 'f' && size == 8) { double v; std::memcpy(&v, element, 8); value = v; }
-      else if (kind == 'f' && size == 4) { float v; std::memcpy(&v, element, 4); value = v; }
-      else if (kind == 'i' && size == 8) { std::int64_t v; std::memcpy(&v, element, 8); value = static_cast<double>(v); }
-      else if (kind == 'i' && size == 4) { std::int32_t v; std::memcpy(&v, element, 4); value = v; }
-      else if ((kind == 'u' || kind == 'b') && size == 1) value = static_cast<unsigned char>(element[0]);
-      else fail("unsupported array dtype '" + descr + "'");
+      if (kind == 'f' && size == 8) {
+        double v;
+        std::memcpy(&v, element, 8);
+        value = v;
+      } else if (kind == 'f' && size == 4) {
+        float v;
+        std::memcpy(&v, element, 4);
+        value = v;
+      } else if (kind == 'i' && size == 8) {
+        std::int64_t v;
+        std::memcpy(&v, element, 8);
+        value = static_cast<double>(v);
+      } else if (kind == 'i' && size == 4) {
+        std::int32_t v;
+        std::memcpy(&v, element, 4);
+        value = v;
+      } else if ((kind == 'u' || kind == 'b') && size == 1)
+        value = static_cast<unsigned char>(element[0]);
+      else
+        fail("unsupported array dtype '" + descr + "'");
       array.values[i] = value;
     }
   }

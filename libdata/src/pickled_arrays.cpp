@@ -25,13 +25,13 @@ constexpr int kMaxNesting = 32;
 NumericArray to_numeric(const fs::path& path, const std::string& key, const Value& value,
                         std::size_t& budget, int depth = 0) {
   if (depth > kMaxNesting)
-    throw core::FileError(path, "entry '" + key + "' is nested more than " + std::to_string(kMaxNesting) +
-                              " levels deep");
+    throw core::FileError(path, "entry '" + key + "' is nested more than " +
+                                    std::to_string(kMaxNesting) + " levels deep");
   NumericArray array;
   const auto spend = [&](std::size_t count) {
     if (count > budget)
-      throw core::FileError(path,
-                      "entry '" + key + "' expands to more numbers than the pickle has bytes");
+      throw core::FileError(
+          path, "entry '" + key + "' expands to more numbers than the pickle has bytes");
     budget -= count;
   };
   // Every visit costs one, even of an empty list: a list shared through the memo at every level
@@ -39,7 +39,8 @@ NumericArray to_numeric(const fs::path& path, const std::string& key, const Valu
   spend(1);
   switch (value->kind) {
     case Object::Kind::kArray:
-      if (!value->objects.empty()) throw core::FileError(path, "entry '" + key + "' is not numeric");
+      if (!value->objects.empty())
+        throw core::FileError(path, "entry '" + key + "' is not numeric");
       spend(value->values.size());
       array.shape = value->shape;
       array.values = value->values;
@@ -72,7 +73,8 @@ NumericArrayDict parse_pickled_array_dict(const fs::path& path, const std::strin
   Value root = unpickler.run();
   // np.save wraps the dict in a 0-d object array.
   if (root->kind == Object::Kind::kArray && root->objects.size() == 1) root = root->objects[0];
-  if (root->kind != Object::Kind::kDict) throw core::FileError(path, "the pickle does not hold a dict");
+  if (root->kind != Object::Kind::kDict)
+    throw core::FileError(path, "the pickle does not hold a dict");
   NumericArrayDict result;
   std::size_t budget = pickle.size();
   for (std::size_t i = 0; i + 1 < root->items.size(); i += 2) {
@@ -94,7 +96,8 @@ NumericArrayDict read_pickled_array_dict(const fs::path& path) {
   const std::string bytes = buffer.str();
   const NpyHeader header = parse_npy_header(path, bytes);
   if (header.descr != "|O")
-    throw core::FileError(path, "expected a pickled object array (dtype |O), got '" + header.descr + "'");
+    throw core::FileError(path,
+                          "expected a pickled object array (dtype |O), got '" + header.descr + "'");
   return parse_pickled_array_dict(path, bytes.substr(header.data_offset));
 }
 

@@ -31,7 +31,8 @@ struct WalkBudget {
 void collect(const std::filesystem::path& path, const Value& dict, const std::string& prefix,
              int depth, WalkBudget& budget, PickledContents& contents) {
   if (depth > kMaxDepth)
-    throw core::FileError(path, "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    throw core::FileError(path,
+                          "dicts nested more than " + std::to_string(kMaxDepth) + " levels deep");
   for (std::size_t i = 0; i + 1 < dict->items.size(); i += 2) {
     if (budget.entries-- == 0)
       throw core::FileError(path, "the dicts hold more entries than the pickle has bytes");
@@ -40,9 +41,10 @@ void collect(const std::filesystem::path& path, const Value& dict, const std::st
     const std::size_t copied =
         name.size() + (value->kind == Object::Kind::kString ? value->text.size() : 0);
     if (copied > budget.bytes)
-      throw core::FileError(path, "its names and strings, shared through the pickle's memo, expand "
-                                  "to far more than the pickle holds (refused before they are "
-                                  "copied)");
+      throw core::FileError(path,
+                            "its names and strings, shared through the pickle's memo, expand "
+                            "to far more than the pickle holds (refused before they are "
+                            "copied)");
     budget.bytes -= copied;
     if (value->kind == Object::Kind::kDict) {
       collect(path, value, name + ".", depth + 1, budget, contents);

@@ -66,8 +66,8 @@ cv::Mat decode_png_file(const std::filesystem::path& path, ImageSizeCheck size_p
   png_read_update_info(png, info);
   const int channels = png_get_channels(png, info);
   const int bytes_per_sample = png_get_bit_depth(png, info) == 16 ? 2 : 1;
-  state->refused = size_problem(static_cast<long>(width), static_cast<long>(height), channels,
-                                bytes_per_sample);
+  state->refused =
+      size_problem(static_cast<long>(width), static_cast<long>(height), channels, bytes_per_sample);
   if (!state->refused.empty()) png_longjmp(png, 1);
   state->image.create(static_cast<int>(height), static_cast<int>(width),
                       CV_MAKETYPE(bytes_per_sample == 2 ? CV_16U : CV_8U, channels));

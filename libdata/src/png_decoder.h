@@ -5,9 +5,8 @@
 // which a batch job's output must not carry; its errors come back here as FileErrors instead.
 
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 namespace rose::data {
 

@@ -14,8 +14,8 @@ RenditionName qualified(const std::string& weather, const std::string& qualifier
   // weather "night_turbo" at its default severity.
   if (weather.find('_') != std::string::npos)
     throw core::UsageError("the weather name '" + weather +
-                     "' holds '_', which separates a weather from its severity or network in "
-                     "folder names; use '-' instead");
+                           "' holds '_', which separates a weather from its severity or network in "
+                           "folder names; use '-' instead");
   // A stereo-rig corruption is no synthetic weather: its name ("rig-vshift") is its label.
   const std::string label = weather.rfind("rig-", 0) == 0 ? weather : "syn-" + weather;
   if (qualifier.empty()) return {weather, label};
@@ -42,8 +42,8 @@ RenditionName network_rendition_name(const std::string& weather,
   if (translator_name.empty()) throw core::UsageError("a network translator needs a name");
   if (reads_as_severity(translator_name))
     throw core::UsageError("the translator's name '" + translator_name + "' reads as a severity (" +
-                     weather + "_" + translator_name + " is the folder of " + weather +
-                     " at severity " + translator_name.substr(1) + "); give it another name");
+                           weather + "_" + translator_name + " is the folder of " + weather +
+                           " at severity " + translator_name.substr(1) + "); give it another name");
   return qualified(weather, translator_name);
 }
 

@@ -8,8 +8,8 @@
 #define XXH_STATIC_LINKING_ONLY  // for a stack-allocated XXH3_state_t
 #include <xxhash.h>
 
-#include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 
 namespace rose::data {
@@ -107,10 +107,10 @@ void inspect_sample(const fs::path& root, StereoSample& sample) {
       size = {info.width, info.height};
     }
     if (size.width != left.width || size.height != left.height)
-      throw core::FileError(path, describe_role(ref.role) + " is " + std::to_string(size.width) + "x" +
-                                std::to_string(size.height) + " but the left image " +
-                                sample.files.left + " is " + std::to_string(left.width) + "x" +
-                                std::to_string(left.height));
+      throw core::FileError(path, describe_role(ref.role) + " is " + std::to_string(size.width) +
+                                      "x" + std::to_string(size.height) + " but the left image " +
+                                      sample.files.left + " is " + std::to_string(left.width) +
+                                      "x" + std::to_string(left.height));
   }
 }
 

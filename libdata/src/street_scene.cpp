@@ -66,8 +66,8 @@ struct Scene {
 // with the lane's probability, separated by `gap`.
 struct CarLayout {
   std::vector<std::pair<double, double>> lanes;  // x of the lane's centre, probability per slot
-  std::pair<double, double> first{5.0, 14.0}, width{1.7, 1.95}, length{3.9, 4.8},
-      height{1.4, 1.75}, gap{3.0, 12.0};
+  std::pair<double, double> first{5.0, 14.0}, width{1.7, 1.95}, length{3.9, 4.8}, height{1.4, 1.75},
+      gap{3.0, 12.0};
   double end_z = 70.0, x_jitter = 0.3;
   int max_cars = 12;
 };
@@ -86,7 +86,8 @@ void add_cars(Scene& scene, Random& random, const CarLayout& layout) {
         const double x = lane + random.uniform(-layout.x_jitter, layout.x_jitter);
         car.low = {x - width / 2, kCameraHeight - height, z};
         car.high = {x + width / 2, kCameraHeight, z + length};
-        car.colour = {random.uniform(0.05, 0.8), random.uniform(0.05, 0.8), random.uniform(0.05, 0.8)};
+        car.colour = {random.uniform(0.05, 0.8), random.uniform(0.05, 0.8),
+                      random.uniform(0.05, 0.8)};
         car.object_id = ++car_id;
         car.seed = random.next();
         scene.boxes.push_back(car);
@@ -113,8 +114,10 @@ void add_suburb(Scene& scene, Random& random) {
       house.low = {side < 0 ? -inner - 10.0 : inner, kCameraHeight - height, z};
       house.high = {side < 0 ? -inner : inner + 10.0, kCameraHeight, z + length};
       house.colour = house.facade == Facade::kBrick
-                         ? Vec3{random.uniform(0.45, 0.6), random.uniform(0.18, 0.26), random.uniform(0.12, 0.18)}
-                         : Vec3{random.uniform(0.7, 0.85), random.uniform(0.7, 0.82), random.uniform(0.62, 0.78)};
+                         ? Vec3{random.uniform(0.45, 0.6), random.uniform(0.18, 0.26),
+                                random.uniform(0.12, 0.18)}
+                         : Vec3{random.uniform(0.7, 0.85), random.uniform(0.7, 0.82),
+                                random.uniform(0.62, 0.78)};
       house.seed = random.next();
       scene.boxes.push_back(house);
       z += length + random.uniform(4.0, 12.0);
@@ -234,7 +237,7 @@ struct Hit {
   double depth = std::numeric_limits<double>::infinity();  // Z in camera coordinates
   Vec3 point;
   Vec3 normal;
-  int box = -1;          // index into scene.boxes, -1 for the ground
+  int box = -1;  // index into scene.boxes, -1 for the ground
   bool sky = true;
 };
 
@@ -280,9 +283,12 @@ Hit trace(const Scene& scene, Vec3 origin, Vec3 direction) {
     hit.box = static_cast<int>(i);
     hit.normal = {0, 0, 0};
     const double sign = d[axis_near] > 0 ? -1.0 : 1.0;
-    if (axis_near == 0) hit.normal.x = sign;
-    else if (axis_near == 1) hit.normal.y = sign;
-    else hit.normal.z = sign;
+    if (axis_near == 0)
+      hit.normal.x = sign;
+    else if (axis_near == 1)
+      hit.normal.y = sign;
+    else
+      hit.normal.z = sign;
   }
   if (!hit.sky) hit.point = origin + direction * hit.depth;
   return hit;
@@ -291,7 +297,8 @@ Hit trace(const Scene& scene, Vec3 origin, Vec3 direction) {
 // Grass: fine blades (high-frequency noise stretched across the road) over patches.
 Vec3 grass_albedo(const Scene& scene, Vec3 p) {
   const double patches = fractal_noise(p, 1.5 * scene.grain, scene.seed + 11);
-  const double blades = fractal_noise(Vec3{p.x * 3.0, p.y, p.z * 0.7}, 0.08 * scene.grain, scene.seed + 12);
+  const double blades =
+      fractal_noise(Vec3{p.x * 3.0, p.y, p.z * 0.7}, 0.08 * scene.grain, scene.seed + 12);
   const double tone = 0.5 + 0.35 * patches + 0.45 * (blades - 0.5);
   return Vec3{0.1, 0.24, 0.07} * tone;
 }
@@ -306,7 +313,8 @@ Vec3 suburb_ground_albedo(const Scene& scene, Vec3 p) {
   const double asphalt = (0.2 + 0.14 * grain) * repair;
   Vec3 albedo{asphalt, asphalt * 0.98, asphalt * 0.95};
   const double dash_phase = std::fmod(p.z + scene.dash_offset + 900.0, 6.0);
-  if (std::abs(p.x) < 0.06 && dash_phase < 2.0) albedo = Vec3{0.7, 0.68, 0.55} * (0.85 + 0.3 * grain);
+  if (std::abs(p.x) < 0.06 && dash_phase < 2.0)
+    albedo = Vec3{0.7, 0.68, 0.55} * (0.85 + 0.3 * grain);
   return albedo;
 }
 
@@ -341,8 +349,8 @@ Vec3 box_albedo(const Scene& scene, const Box& box, const Hit& hit) {
       const double along = std::abs(hit.normal.x) > 0.5 ? p.z : p.x;
       const double u = along / 2.6 - std::floor(along / 2.6);
       const double v = (p.y - box.low.y) / 3.1 - std::floor((p.y - box.low.y) / 3.1);
-      const bool window = facade && u > 0.2 && u < 0.8 && v > 0.25 && v < 0.75 &&
-                          p.y < kCameraHeight - 2.5;
+      const bool window =
+          facade && u > 0.2 && u < 0.8 && v > 0.25 && v < 0.75 && p.y < kCameraHeight - 2.5;
       if (window) {
         const double glass = 0.1 + 0.25 * fractal_noise(p, 1.5 * scene.grain, box.seed + 7);
         return {glass * 0.8, glass * 0.9, glass * 1.1};
@@ -389,8 +397,10 @@ Vec3 shade(const Scene& scene, const Hit& hit, Vec3 direction) {
   const bool evening = scene.look == StreetLook::kSuburb;
   if (hit.sky) {
     // A vertical gradient: horizon haze to blue; nothing to match, as with a real sky.
-    const double elevation = std::clamp(-direction.y / std::sqrt(dot(direction, direction)), 0.0, 1.0);
-    if (evening) return Vec3{0.95, 0.7, 0.45} * (1.0 - elevation) + Vec3{0.4, 0.45, 0.7} * elevation;
+    const double elevation =
+        std::clamp(-direction.y / std::sqrt(dot(direction, direction)), 0.0, 1.0);
+    if (evening)
+      return Vec3{0.95, 0.7, 0.45} * (1.0 - elevation) + Vec3{0.4, 0.45, 0.7} * elevation;
     return Vec3{0.72, 0.8, 0.9} * (1.0 - elevation) + Vec3{0.35, 0.52, 0.85} * elevation;
   }
   const Vec3 albedo =
@@ -433,8 +443,10 @@ ViewBuffers render_view(const Scene& scene, const Calibration& rig, int width, i
         return Vec3{(su - rig.cx) / rig.fx, (sv - rig.cy) / rig.fy, 1.0};
       };
       const Hit centre = trace(scene, origin, direction(u, v));
-      view.disparity(v, u) = centre.sky ? nan : static_cast<float>(rig.focal_baseline() / centre.depth);
-      view.objects(v, u) = centre.box >= 0 ? static_cast<std::uint8_t>(scene.boxes[centre.box].object_id) : 0;
+      view.disparity(v, u) =
+          centre.sky ? nan : static_cast<float>(rig.focal_baseline() / centre.depth);
+      view.objects(v, u) =
+          centre.box >= 0 ? static_cast<std::uint8_t>(scene.boxes[centre.box].object_id) : 0;
       Vec3 colour;
       for (const double du : {-0.25, 0.25})
         for (const double dv : {-0.25, 0.25}) {
@@ -476,8 +488,8 @@ Calibration street_scene_rig(const StreetSceneOptions& options) {
 }
 
 StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int frame_index) {
-  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale, options.look,
-                                 options.varied);
+  const Scene scene =
+      make_scene(options.seed, frame_index, options.texture_scale, options.look, options.varied);
   const Calibration rig = street_scene_rig(options);
   ViewBuffers left = render_view(scene, rig, options.width, options.height, 0.0);
   ViewBuffers right = render_view(scene, rig, options.width, options.height, rig.baseline_m);
@@ -514,8 +526,8 @@ StreetSceneFrame render_street_scene(const StreetSceneOptions& options, int fram
 
 cv::Mat render_street_scene_right_view(const StreetSceneOptions& options, int frame_index,
                                        double time_s) {
-  const Scene scene = make_scene(options.seed, frame_index, options.texture_scale, options.look,
-                                 options.varied);
+  const Scene scene =
+      make_scene(options.seed, frame_index, options.texture_scale, options.look, options.varied);
   const Calibration rig = street_scene_rig(options);
   return render_view(scene, rig, options.width, options.height, rig.baseline_m,
                      options.speed_m_s * time_s)

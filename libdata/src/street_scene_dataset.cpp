@@ -120,7 +120,7 @@ void write_street_scene_dataset(const std::filesystem::path& folder,
     write_disparity(training / "disp_noc_0" / image, frame.disparity_noc);
     write_image(training / "obj_map" / image, frame.object_map);
     core::write_file_atomically(training / "calib_cam_to_cam" / (std::string(name) + ".txt"),
-                          format_kitti2015_calibration(frame.calibration));
+                                format_kitti2015_calibration(frame.calibration));
   }
   core::write_file_atomically(folder / kMarker, marker_of(options).dump(2) + "\n");
 }

@@ -9,9 +9,9 @@
 
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
+#include "rose/core/hashing.h"
 #include "rose/core/json_text.h"
 #include "rose/core/regular_file.h"
-#include "rose/core/hashing.h"
 
 namespace rose::data {
 
@@ -28,7 +28,9 @@ constexpr std::uint64_t kAlignment = 64;
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the container is little-endian");
 
-std::uint64_t padding_for(std::uint64_t size) { return (kAlignment - size % kAlignment) % kAlignment; }
+std::uint64_t padding_for(std::uint64_t size) {
+  return (kAlignment - size % kAlignment) % kAlignment;
+}
 
 using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
@@ -51,7 +53,8 @@ class HashingWriter {
   }
   void finish() {
     const std::uint64_t digest = hash_.digest();
-    if (std::fwrite(&digest, 1, 8, file_.get()) != 8 || std::fwrite(kEndMagic, 1, 8, file_.get()) != 8)
+    if (std::fwrite(&digest, 1, 8, file_.get()) != 8 ||
+        std::fwrite(kEndMagic, 1, 8, file_.get()) != 8)
       fail("cannot write");
     if (std::fflush(file_.get()) != 0) fail("cannot write");
     std::FILE* file = file_.release();
@@ -73,7 +76,8 @@ class HashingReader {
  public:
   HashingReader(const fs::path& path, std::uint64_t size)
       : path_(path), size_(size), file_(std::fopen(path.c_str(), "rb"), &std::fclose) {
-    if (!file_) throw core::UnreadableError(path, std::string("cannot open: ") + std::strerror(errno));
+    if (!file_)
+      throw core::UnreadableError(path, std::string("cannot open: ") + std::strerror(errno));
   }
 
   void read(void* into, std::uint64_t count, const std::string& what) {
@@ -100,12 +104,15 @@ class HashingReader {
 };
 
 nlohmann::json describe(const ContainedTensor& tensor) {
-  return {{"group", tensor.group}, {"name", tensor.name}, {"dtype", tensor.dtype},
+  return {{"group", tensor.group},
+          {"name", tensor.name},
+          {"dtype", tensor.dtype},
           {"shape", tensor.shape}};
 }
 
 // A table entry, checked whole: its fields, its dtype, its dimensions and its size in bytes.
-ContainedTensor described_tensor(const fs::path& path, const nlohmann::json& entry, std::size_t index) {
+ContainedTensor described_tensor(const fs::path& path, const nlohmann::json& entry,
+                                 std::size_t index) {
   const std::string where = "tensor " + std::to_string(index) + " of the header";
   if (!entry.is_object() || !entry.contains("group") || !entry["group"].is_string() ||
       !entry.contains("name") || !entry["name"].is_string() || !entry.contains("dtype") ||
@@ -116,10 +123,11 @@ ContainedTensor described_tensor(const fs::path& path, const nlohmann::json& ent
   tensor.name = entry["name"].get<std::string>();
   tensor.dtype = entry["dtype"].get<std::string>();
   const std::size_t element = contained_element_size(tensor.dtype);
-  if (element == 0) throw core::FileError(path, where + " has the unknown dtype '" + tensor.dtype + "'");
+  if (element == 0)
+    throw core::FileError(path, where + " has the unknown dtype '" + tensor.dtype + "'");
   if (entry["shape"].size() > kMaxContainedDimensions)
-    throw core::FileError(path, where + " has more than " + std::to_string(kMaxContainedDimensions) +
-                              " dimensions");
+    throw core::FileError(
+        path, where + " has more than " + std::to_string(kMaxContainedDimensions) + " dimensions");
   std::uint64_t bytes = element;
   for (const nlohmann::json& extent : entry["shape"]) {
     if (!extent.is_number_integer() || extent.get<std::int64_t>() < 0)
@@ -179,7 +187,8 @@ bool is_tensor_container(const fs::path& path) {
   if (!fs::is_regular_file(path, ec)) return false;
   File file(std::fopen(path.c_str(), "rb"), &std::fclose);
   char magic[8] = {};
-  return file && std::fread(magic, 1, 8, file.get()) == 8 && std::memcmp(magic, kContainerMagic, 8) == 0;
+  return file && std::fread(magic, 1, 8, file.get()) == 8 &&
+         std::memcmp(magic, kContainerMagic, 8) == 0;
 }
 
 namespace {
@@ -197,18 +206,20 @@ CheckedHeader read_checked_header(const fs::path& path, HashingReader& reader, s
   std::uint32_t version = 0, reserved = 0;
   std::uint64_t header_size = 0;
   reader.read(magic, 8, "the file's signature");
-  if (std::memcmp(magic, kContainerMagic, 8) != 0) throw core::FileError(path, "not a rose checkpoint file");
+  if (std::memcmp(magic, kContainerMagic, 8) != 0)
+    throw core::FileError(path, "not a rose checkpoint file");
   reader.read(&version, 4, "the format version");
   reader.read(&reserved, 4, "the format version");
   if (version > kVersion)
     throw core::FileError(path, "format version " + std::to_string(version) +
-                              " is newer than this toolkit reads; update the toolkit");
+                                    " is newer than this toolkit reads; update the toolkit");
   reader.read(&header_size, 8, "the header size");
   if (header_size > kMaxContainerHeaderBytes)
     throw core::FileError(path, "its header declares " + std::to_string(header_size) +
-                              " bytes, more than the limit of " +
-                              std::to_string(kMaxContainerHeaderBytes));
-  if (header_size > size - kPrefixBytes) throw core::FileError(path, "cut short: the header runs past the end of the file");
+                                    " bytes, more than the limit of " +
+                                    std::to_string(kMaxContainerHeaderBytes));
+  if (header_size > size - kPrefixBytes)
+    throw core::FileError(path, "cut short: the header runs past the end of the file");
   std::string text(header_size, '\0');
   reader.read(text.data(), header_size, "the header");
   const nlohmann::json header = core::parse_json(text, path, "its header");
@@ -217,8 +228,8 @@ CheckedHeader read_checked_header(const fs::path& path, HashingReader& reader, s
     throw core::FileError(path, "its header lacks the content or the tensor table");
   const nlohmann::json& table = header["tensors"];
   if (table.size() > kMaxContainedTensors)
-    throw core::FileError(path, "its header lists more than " + std::to_string(kMaxContainedTensors) +
-                              " tensors");
+    throw core::FileError(
+        path, "its header lists more than " + std::to_string(kMaxContainedTensors) + " tensors");
 
   // Every size is checked against the file's before anything is allocated.
   std::vector<ContainedTensor> tensors;
@@ -228,20 +239,21 @@ CheckedHeader read_checked_header(const fs::path& path, HashingReader& reader, s
     tensors.push_back(described_tensor(path, table[i], i));
     const ContainedTensor& tensor = tensors.back();
     if (!names.insert({tensor.group, tensor.name}).second)
-      throw core::FileError(path, "its header lists the tensor " + tensor.group + "/" + tensor.name +
-                                " twice");
+      throw core::FileError(
+          path, "its header lists the tensor " + tensor.group + "/" + tensor.name + " twice");
     // Each sum checked: a shape of [2^63 - 1, 2] bytes plus its padding wraps to almost nothing.
     std::uint64_t padded = 0;
     if (__builtin_add_overflow(tensor.bytes, padding_for(tensor.bytes), &padded) ||
         __builtin_add_overflow(expected, padded, &expected) || expected > size)
-      throw core::FileError(path, "cut short: the tensor " + tensor.name + " runs past the end of the file");
+      throw core::FileError(
+          path, "cut short: the tensor " + tensor.name + " runs past the end of the file");
   }
   expected += kTrailerBytes;
   if (expected != size)
     throw core::FileError(path, size < expected
-                              ? "cut short: the file ends before its last bytes"
-                              : "the file is longer than its header declares (" +
-                                    std::to_string(size - expected) + " bytes more)");
+                                    ? "cut short: the file ends before its last bytes"
+                                    : "the file is longer than its header declares (" +
+                                          std::to_string(size - expected) + " bytes more)");
   return {std::move(header["content"]), std::move(tensors), header_size};
 }
 
@@ -253,8 +265,8 @@ nlohmann::json read_tensor_container_content(const fs::path& path) {
   return read_checked_header(path, reader, size).content;
 }
 
-nlohmann::json read_tensor_container(const fs::path& path,
-                           const std::function<void*(const ContainedTensor&)>& destination) {
+nlohmann::json read_tensor_container(
+    const fs::path& path, const std::function<void*(const ContainedTensor&)>& destination) {
   const std::uint64_t size = core::regular_file_size(path);
   HashingReader reader(path, size);
   CheckedHeader checked = read_checked_header(path, reader, size);
@@ -269,10 +281,11 @@ nlohmann::json read_tensor_container(const fs::path& path,
   char end[8];
   reader.read(&recorded, 8, "the hash");
   reader.read(end, 8, "the hash");
-  if (std::memcmp(end, kEndMagic, 8) != 0) throw core::FileError(path, "cut short or damaged: no end mark");
+  if (std::memcmp(end, kEndMagic, 8) != 0)
+    throw core::FileError(path, "cut short or damaged: no end mark");
   if (computed != recorded)
-    throw core::FileError(path, "its content does not match its hash " + core::hash_to_hex(recorded) +
-                              " (a damaged or altered file)");
+    throw core::FileError(path, "its content does not match its hash " +
+                                    core::hash_to_hex(recorded) + " (a damaged or altered file)");
   return std::move(checked.content);
 }
 

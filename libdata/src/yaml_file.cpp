@@ -32,11 +32,11 @@ void check_tree(const fs::path& path, const YAML::Node& root) {
     pending.pop_back();
     if (++visited > kMaxExpandedNodes)
       throw core::FileError(path, "it expands to more than " + std::to_string(kMaxExpandedNodes) +
-                                " values (through YAML aliases), the limit");
+                                      " values (through YAML aliases), the limit");
     if (node.IsScalar() && (text += node.Scalar().size()) > kMaxExpandedBytes)
       throw core::FileError(path, "its values expand to more than " +
-                                std::to_string(kMaxExpandedBytes >> 20) +
-                                " MiB of text (through YAML aliases), the limit");
+                                      std::to_string(kMaxExpandedBytes >> 20) +
+                                      " MiB of text (through YAML aliases), the limit");
     if (node.IsSequence()) {
       for (const YAML::Node& item : node) pending.push_back(item);
     } else if (node.IsMap()) {
@@ -44,8 +44,8 @@ void check_tree(const fs::path& path, const YAML::Node& root) {
       for (const auto& entry : node) {
         if (entry.first.IsScalar() && !keys.insert(entry.first.Scalar()).second)
           throw core::FileError(path, "line " + std::to_string(entry.first.Mark().line + 1) +
-                                    ": the key '" + entry.first.Scalar() +
-                                    "' appears twice in one mapping");
+                                          ": the key '" + entry.first.Scalar() +
+                                          "' appears twice in one mapping");
         pending.push_back(entry.first);
         pending.push_back(entry.second);
       }
@@ -59,7 +59,7 @@ YAML::Node load_yaml_file(const fs::path& path) {
   if (path.empty()) throw core::UsageError("a YAML file was asked for and an empty path given");
   if (core::regular_file_size(path) > kMaxYamlBytes)
     throw core::FileError(path, "larger than " + std::to_string(kMaxYamlBytes >> 20) +
-                              " MiB, the limit for a YAML file of the toolkit");
+                                    " MiB, the limit for a YAML file of the toolkit");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path.string());
@@ -79,7 +79,8 @@ YAML::Node load_yaml_map(const fs::path& path, const std::string& what) {
 }
 
 std::string yaml_key_text(const fs::path& path, const YAML::Node& key, const std::string& where) {
-  if (!key.IsScalar()) throw core::FileError(path, "'" + where + "' has a key that is not a plain name");
+  if (!key.IsScalar())
+    throw core::FileError(path, "'" + where + "' has a key that is not a plain name");
   return key.Scalar();
 }
 
@@ -87,8 +88,10 @@ nlohmann::json yaml_as_text_tree(const fs::path& path, const YAML::Node& node,
                                  const std::string& where) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined: return nullptr;
-    case YAML::NodeType::Scalar: return node.Scalar();
+    case YAML::NodeType::Undefined:
+      return nullptr;
+    case YAML::NodeType::Scalar:
+      return node.Scalar();
     case YAML::NodeType::Sequence: {
       nlohmann::json list = nlohmann::json::array();
       for (const YAML::Node& item : node) list.push_back(yaml_as_text_tree(path, item, where));

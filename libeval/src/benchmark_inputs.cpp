@@ -103,7 +103,8 @@ BenchmarkInputs collect_benchmark_inputs(catalog::Catalog& catalog,
     }
     if (drawn_from(row.sample.weather, row)) {
       result.available_labels.insert(row.sample.weather);
-      if (wanted(row.sample.weather)) result.inputs.push_back({&row, std::nullopt, row.sample.weather});
+      if (wanted(row.sample.weather))
+        result.inputs.push_back({&row, std::nullopt, row.sample.weather});
     }
     const auto found = renditions.find(row.sample.id);
     if (found == renditions.end()) continue;
@@ -132,7 +133,8 @@ LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetA
   PredictionInput& prediction_input = pair.prediction_input;
   prediction_input.calibration = row.sample.calibration;
   prediction_input.size = cv::Size(row.sample.width, row.sample.height);
-  prediction_input.image_path = input.rendition ? input.rendition->left_path : row.sample.files.left;
+  prediction_input.image_path =
+      input.rendition ? input.rendition->left_path : row.sample.files.left;
   if (own_images) {
     prediction_input.left = std::move(frame.left);
     prediction_input.right = std::move(frame.right);
@@ -141,13 +143,13 @@ LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetA
     const fs::path right = fs::path(input.rendition->output_root) / input.rendition->right_path;
     prediction_input.left = data::as_rgb8(data::read_image(left));
     prediction_input.right = data::as_rgb8(data::read_image(right));
-    for (const auto& [path, image] : {std::pair{left, &prediction_input.left},
-                                      std::pair{right, &prediction_input.right}})
+    for (const auto& [path, image] :
+         {std::pair{left, &prediction_input.left}, std::pair{right, &prediction_input.right}})
       if (image->size() != prediction_input.size)
-        throw core::FileError(path, "is " + std::to_string(image->cols) + "x" +
-                                        std::to_string(image->rows) + " but its sample was indexed at " +
-                                        std::to_string(row.sample.width) + "x" +
-                                        std::to_string(row.sample.height));
+        throw core::FileError(
+            path, "is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) +
+                      " but its sample was indexed at " + std::to_string(row.sample.width) + "x" +
+                      std::to_string(row.sample.height));
   }
   return pair;
 }

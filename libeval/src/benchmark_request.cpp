@@ -19,8 +19,9 @@ const core::OptionTable<BenchmarkRequest>& benchmark_request_options() {
           core::text_option("predictor", &Request::predictor, predictor_spec_help())
               .required_option(),
           core::text_option("name", &Request::name, "Name of this benchmark run").required_option(),
-          core::text_option("suite", &Request::suite,
-                            "A suite from manifests/bench (name or file): dataset, splits, columns"),
+          core::text_option(
+              "suite", &Request::suite,
+              "A suite from manifests/bench (name or file): dataset, splits, columns"),
           core::text_option("split", &Request::split,
                             "Only samples of this split (with --suite: one of the suite's)"),
           core::text_option("dataset", &Request::dataset, "Only samples of this dataset"),

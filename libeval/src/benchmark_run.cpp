@@ -191,11 +191,13 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
                               const BenchmarkOptions& options) {
   if (options.name.empty()) throw core::UsageError("a benchmark needs a --name");
   if (options.name.find(',') != std::string::npos)
-    throw core::UsageError("--name '" + options.name + "': report --runs could never select it (a "
+    throw core::UsageError("--name '" + options.name +
+                           "': report --runs could never select it (a "
                            "comma separates the names there); give a name without a comma");
   options.shard.require_valid();
   if (options.force && options.shard.count > 1)
-    throw core::UsageError("--force with --shard " + options.shard.text() + ": a forced run starts "
+    throw core::UsageError("--force with --shard " + options.shard.text() +
+                           ": a forced run starts "
                            "its benchmark from nothing, which a merge cannot do for the catalog's "
                            "items; give the shards a new --name instead");
   reset_peak_resident_memory();

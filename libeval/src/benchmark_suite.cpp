@@ -21,10 +21,12 @@ namespace {
 std::vector<std::string> split_list(const fs::path& path, const YAML::Node& node,
                                     const std::string& where) {
   std::vector<std::string> splits;
-  if (node.IsScalar()) splits.push_back(node.as<std::string>());
+  if (node.IsScalar())
+    splits.push_back(node.as<std::string>());
   else if (node.IsSequence() && node.size() > 0)
     for (const YAML::Node& split : node) splits.push_back(split.as<std::string>());
-  else throw core::FileError(path, where + ": a split name or a non-empty list of them");
+  else
+    throw core::FileError(path, where + ": a split name or a non-empty list of them");
   return splits;
 }
 
@@ -146,13 +148,19 @@ BenchmarkSuite load_benchmark_suite(const fs::path& path) {
     if (root["splits"]) suite.splits = split_list(path, root["splits"], "splits");
     if (root["max_disp"]) suite.max_disparity = root["max_disp"].as<double>();
     if (const YAML::Node protocol = root["protocol"]) {
-      if (!protocol.IsMap()) throw core::FileError(path, "protocol: a map of iterations, padding, resolution");
+      if (!protocol.IsMap())
+        throw core::FileError(path, "protocol: a map of iterations, padding, resolution");
       for (const auto& entry : protocol) {
         const std::string key = entry.first.as<std::string>();
-        if (key == "iterations") suite.iterations = entry.second.as<int>();
-        else if (key == "padding") suite.padding = entry.second.as<int>();
-        else if (key == "resolution") suite.resolution = entry.second.as<std::string>();
-        else throw core::FileError(path, "protocol: unknown key '" + key + "' (iterations, padding, resolution)");
+        if (key == "iterations")
+          suite.iterations = entry.second.as<int>();
+        else if (key == "padding")
+          suite.padding = entry.second.as<int>();
+        else if (key == "resolution")
+          suite.resolution = entry.second.as<std::string>();
+        else
+          throw core::FileError(
+              path, "protocol: unknown key '" + key + "' (iterations, padding, resolution)");
       }
       if ((suite.iterations && (*suite.iterations < 1 || *suite.iterations > 1000)) ||
           (suite.padding && (*suite.padding < 32 || *suite.padding % 32 != 0)))

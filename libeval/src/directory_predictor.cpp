@@ -1,8 +1,8 @@
 #include "directory_predictor.h"
 
 #include "predictor_parameters.h"
-#include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_io.h"
 
 namespace rose::eval {
 
@@ -37,8 +37,9 @@ class DirectoryPredictor final : public Predictor {
       candidate.replace_extension(extension);
       if (fs::is_regular_file(candidate)) return candidate;
     }
-    throw core::FileError(same_name, "no prediction file (looked for this name and the same stem "
-                                     "with .png, .pfm and .npy)");
+    throw core::FileError(same_name,
+                          "no prediction file (looked for this name and the same stem "
+                          "with .png, .pfm and .npy)");
   }
 
   fs::path folder_;
@@ -49,8 +50,7 @@ class DirectoryPredictor final : public Predictor {
 
 std::unique_ptr<Predictor> make_directory_predictor(const fs::path& folder,
                                                     const PredictorOptions& options) {
-  if (!fs::is_directory(folder))
-    throw core::FileError(folder, "is not a folder of predictions");
+  if (!fs::is_directory(folder)) throw core::FileError(folder, "is not a folder of predictions");
   ParameterReader read("dir", options.parameters);
   const double scale = read.number<double>("scale", 256.0);
   if (!(scale > 0)) throw core::UsageError("dir: parameter scale must be positive");

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "rose/eval/disparity_scoring.h"
@@ -54,7 +53,8 @@ cv::Mat colorize_error(const cv::Mat1f& truth, const cv::Mat1f& prediction) {
     for (int x = 0; x < truth.cols; ++x) {
       const float gt = truth(y, x);
       if (!std::isfinite(gt)) continue;
-      const float predicted = std::isfinite(prediction(y, x)) ? prediction(y, x) : kUnfilledDisparity;
+      const float predicted =
+          std::isfinite(prediction(y, x)) ? prediction(y, x) : kUnfilledDisparity;
       const float error = std::abs(predicted - gt);
       const float normalised =
           std::min(error / static_cast<float>(kD1AbsoluteThreshold),

@@ -9,7 +9,6 @@ namespace rose::eval {
 
 namespace {
 
-
 // One pixel's error, classified once: how many thresholds it exceeds (they are ascending, so
 // that number says which ones) and whether it is a D1 outlier.
 struct PixelError {
@@ -95,8 +94,7 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
   constexpr int kFilled = static_cast<int>(Scope::kFilled);
   constexpr int kEst = static_cast<int>(Scope::kEst);
   const bool interpolate = options.interpolate;
-  const auto add_to = [&sums, interpolate](Region region, const PixelError& pixel,
-                                           bool predicted) {
+  const auto add_to = [&sums, interpolate](Region region, const PixelError& pixel, bool predicted) {
     const int r = static_cast<int>(region);
     if (interpolate) sums[kFilled][r].add(pixel);
     if (predicted) sums[kEst][r].add(pixel);
@@ -118,9 +116,9 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
         if (in_all) ++score.ground_truth_pixels;
         continue;
       }
-      const float value = predicted ? predicted_row[x]
-                                    : (std::isfinite(filled_row[x]) ? filled_row[x]
-                                                                    : kUnfilledDisparity);
+      const float value = predicted
+                              ? predicted_row[x]
+                              : (std::isfinite(filled_row[x]) ? filled_row[x] : kUnfilledDisparity);
       const bool foreground = object_row && object_row[x] > 0;
       PixelError pixel;
       if (in_all) {
@@ -129,7 +127,8 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
         pixel = classify(std::abs(static_cast<double>(value) - gt_row[x]), gt_row[x]);
         add_to(Region::kAll, pixel, predicted);
         if (has_noc && !in_noc) add_to(Region::kOcc, pixel, predicted);
-        if (object_row) add_to(foreground ? Region::kForeground : Region::kBackground, pixel, predicted);
+        if (object_row)
+          add_to(foreground ? Region::kForeground : Region::kBackground, pixel, predicted);
       }
       if (in_noc) {
         // A separate noc map is scored against its own values, as the devkit scores its file

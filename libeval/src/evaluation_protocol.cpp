@@ -1,11 +1,10 @@
 #include "rose/eval/evaluation_protocol.h"
 
+#include <nlohmann/json.hpp>
+
 #include "rose/core/json_text.h"
 #include "rose/core/limits.h"
 #include "rose/core/setting_text.h"
-
-#include <nlohmann/json.hpp>
-
 #include "rose/eval/run_results.h"
 #include "rose/eval/summary_table.h"
 

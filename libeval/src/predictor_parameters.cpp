@@ -8,11 +8,11 @@ namespace rose::eval {
 
 ParameterReader::ParameterReader(std::string predictor,
                                  const std::map<std::string, std::string>& parameters)
-    : core::SettingsReader(nlohmann::json(parameters),
-                           [predictor](const std::string& key, const std::string& problem) {
-                             throw core::UsageError(predictor + ": parameter " + key + " " +
-                                                    problem);
-                           }),
+    : core::SettingsReader(
+          nlohmann::json(parameters),
+          [predictor](const std::string& key, const std::string& problem) {
+            throw core::UsageError(predictor + ": parameter " + key + " " + problem);
+          }),
       predictor_(std::move(predictor)) {}
 
 void ParameterReader::reject_unused() const {

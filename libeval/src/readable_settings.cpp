@@ -1,8 +1,8 @@
 #include "readable_settings.h"
 
-#include "rose/core/json_text.h"
-
 #include <vector>
+
+#include "rose/core/json_text.h"
 
 namespace rose::eval {
 
@@ -70,8 +70,7 @@ std::string readable_version(const std::string& version) {
        open = version.find('{', from)) {
     const std::size_t end = balanced_end(version, open);
     if (end == std::string::npos) break;
-    const nlohmann::json settings =
-        core::parse_json_or_discarded(version.substr(open, end - open));
+    const nlohmann::json settings = core::parse_json_or_discarded(version.substr(open, end - open));
     text += version.substr(from, open - from);
     text += settings.is_object() ? key_value_text(settings, " ") : version.substr(open, end - open);
     from = end;

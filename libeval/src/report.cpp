@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "robustness_curves.h"
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
-#include "robustness_curves.h"
 #include "rose/eval/report_writers.h"
 
 namespace rose::eval {
@@ -52,13 +52,12 @@ ReportModel build_report_model(catalog::Catalog& catalog, const ReportOptions& o
   for (const RunResults& run : model.runs) model.protocols.push_back(run_protocol(run));
   for (std::size_t i = 1; i < model.runs.size() && !options.mixed_protocols; ++i)
     if (!scored_alike(model.protocols[0], model.protocols[i]))
-      throw core::UsageError("runs scored under different protocols: " +
-                             model.runs[0].benchmark.name + " (" +
-                             model.protocols[0].describe() + ") and " +
-                             model.runs[i].benchmark.name + " (" +
-                             model.protocols[i].describe() +
-                             "); score them alike, or give --mixed-protocols to put them in one "
-                             "table with each run's protocol printed");
+      throw core::UsageError(
+          "runs scored under different protocols: " + model.runs[0].benchmark.name + " (" +
+          model.protocols[0].describe() + ") and " + model.runs[i].benchmark.name + " (" +
+          model.protocols[i].describe() +
+          "); score them alike, or give --mixed-protocols to put them in one "
+          "table with each run's protocol printed");
   return model;
 }
 
@@ -85,7 +84,8 @@ std::vector<fs::path> write_report(catalog::Catalog& catalog, const ReportOption
   if (wants("csv")) write("results.csv", results_csv(model));
   if (wants("json")) write("results.json", results_json(model));
   if (wants("html")) {
-    const PanelSet panels = options.panels ? make_qualitative_panels(catalog, model.runs) : PanelSet{};
+    const PanelSet panels =
+        options.panels ? make_qualitative_panels(catalog, model.runs) : PanelSet{};
     write("report.html", html_report(model, panels));
   }
   return written;

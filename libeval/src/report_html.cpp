@@ -67,13 +67,13 @@ void summary_html(std::ostringstream& out, const SummaryTable& table) {
     out << "<th>EPE</th><th>" << xml_escape(error_heading(column)) << "</th>";
   out << "<th>(GB)</th><th>(s)</th></tr></thead><tbody>";
   for (const SummaryRow& row : table.rows) {
-    out << "<tr" << (row.published ? " class=\"published\"" : "") << "><td>"
-        << xml_escape(row.name) << "</td>";
+    out << "<tr" << (row.published ? " class=\"published\"" : "") << "><td>" << xml_escape(row.name)
+        << "</td>";
     for (const SummaryCell& cell : row.cells)
       out << "<td>" << format_number(cell.epe, 2) << (cell.seen ? "†" : "") << "</td><td>"
           << format_number(cell.error, 2) << "</td>";
-    out << "<td>" << format_number(row.memory_gb, 2) << "</td><td>"
-        << format_number(row.time_s, 3) << "</td></tr>";
+    out << "<td>" << format_number(row.memory_gb, 2) << "</td><td>" << format_number(row.time_s, 3)
+        << "</td></tr>";
   }
   out << "</tbody></table></section>";
 }
@@ -215,7 +215,8 @@ void training_html(std::ostringstream& out, const ReportModel& model) {
     std::vector<double> validated;
     std::map<std::string, ChartSeries> per_label;
     for (const auto& [step, scores] : curves.validations)
-      for (const catalog::ValidationScore& score : scores) per_label[score.label].name = score.label;
+      for (const catalog::ValidationScore& score : scores)
+        per_label[score.label].name = score.label;
     for (const auto& [step, scores] : curves.validations) {
       validated.push_back(step);
       for (auto& [label, one] : per_label) {

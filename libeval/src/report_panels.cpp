@@ -6,12 +6,12 @@
 #include <map>
 #include <opencv2/imgproc.hpp>
 
+#include "rose/catalog/benchmark_store.h"
+#include "rose/core/error.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_interpolation.h"
-#include "rose/core/error.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/benchmark_inputs.h"
-#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/disparity_colors.h"
 
 namespace rose::eval {
@@ -71,7 +71,8 @@ PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<Ru
       // One pair only: its best is also its worst.
       if (prediction.rank == catalog::PanelRank::kWorst &&
           std::any_of(kept.begin(), kept.end(), [&](const catalog::KeptPrediction& other) {
-            return other.rank == catalog::PanelRank::kBest && other.split_label == prediction.split_label &&
+            return other.rank == catalog::PanelRank::kBest &&
+                   other.split_label == prediction.split_label &&
                    other.item_id == prediction.item_id;
           }))
         continue;

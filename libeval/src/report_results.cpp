@@ -1,9 +1,8 @@
 // results.csv and results.json: one row per run x split x metric x aggregation.
 
 #include <cmath>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "rose/eval/report_writers.h"
 
@@ -62,11 +61,12 @@ std::string results_csv(const ReportModel& model) {
 std::string results_json(const ReportModel& model) {
   nlohmann::json rows = nlohmann::json::array();
   for (const ResultRow& row : result_rows(model))
-    rows.push_back({{"run", row.run},
-                    {"weather", row.weather},
-                    {"metric", row.metric},
-                    {"value", std::isfinite(row.value) ? nlohmann::json(row.value) : nlohmann::json()},
-                    {"aggregation", row.aggregation}});
+    rows.push_back(
+        {{"run", row.run},
+         {"weather", row.weather},
+         {"metric", row.metric},
+         {"value", std::isfinite(row.value) ? nlohmann::json(row.value) : nlohmann::json()},
+         {"aggregation", row.aggregation}});
   return rows.dump(1) + "\n";
 }
 

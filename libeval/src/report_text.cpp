@@ -1,8 +1,7 @@
 // report.md and table.tex.
 
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "rose/data/version.h"
 #include "rose/eval/report_writers.h"
@@ -16,14 +15,27 @@ std::string latex_escape(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
     switch (c) {
-      case '_': case '&': case '%': case '#': case '$': case '{': case '}':
+      case '_':
+      case '&':
+      case '%':
+      case '#':
+      case '$':
+      case '{':
+      case '}':
         escaped += '\\';
         escaped += c;
         break;
-      case '~': escaped += "\\textasciitilde{}"; break;
-      case '^': escaped += "\\textasciicircum{}"; break;
-      case '\\': escaped += "\\textbackslash{}"; break;
-      default: escaped += c;
+      case '~':
+        escaped += "\\textasciitilde{}";
+        break;
+      case '^':
+        escaped += "\\textasciicircum{}";
+        break;
+      case '\\':
+        escaped += "\\textbackslash{}";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -45,8 +57,8 @@ void markdown_summary(std::ostringstream& out, const SummaryTable& table) {
       << markdown_escape(table.protocol + " " + table.sources) << "\n\n"
       << table.caption << "\n\n| Run |";
   for (const SuiteColumn& column : table.columns)
-    out << " " << markdown_escape(column.title) << " EPE | " << markdown_escape(column.title)
-        << " " << error_heading(column) << " |";
+    out << " " << markdown_escape(column.title) << " EPE | " << markdown_escape(column.title) << " "
+        << error_heading(column) << " |";
   out << " Mem. (GB) | Time (s) |\n|---|";
   for (std::size_t i = 0; i < table.columns.size(); ++i) out << "---:|---:|";
   out << "---:|---:|\n";

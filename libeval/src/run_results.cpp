@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
@@ -96,8 +95,8 @@ RunResults load_run_results(catalog::Catalog& catalog, const std::string& name, 
   results.benchmark = *benchmark;
   results.interpolated = benchmark->scoring.interpolate;
   results.max_disparity = benchmark->scoring.max_disparity;
-  const nlohmann::json options = core::parse_json(benchmark->options_json, catalog.path(),
-                                                  "benchmark '" + name + "' options");
+  const nlohmann::json options =
+      core::parse_json(benchmark->options_json, catalog.path(), "benchmark '" + name + "' options");
   if (options.contains("suite"))
     for (const auto& column : options["suite"]["columns"])
       results.suite_columns.push_back(column_from_record(column));
@@ -125,8 +124,10 @@ RunResults load_run_results(catalog::Catalog& catalog, const std::string& name, 
       if (sample != samples.end() && source.takes(sample->second, item.split_label))
         add_item(split, item, primary, column.region.value_or(region));
     }
-    if (split.label.empty()) results.splits.erase(column.key());  // no pair of its own
-    else results.splits[column.key()] = std::move(split);
+    if (split.label.empty())
+      results.splits.erase(column.key());  // no pair of its own
+    else
+      results.splits[column.key()] = std::move(split);
   }
   return results;
 }

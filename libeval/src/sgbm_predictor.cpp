@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <limits>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
+#include <stdexcept>
 
 #include "predictor_parameters.h"
 
@@ -41,26 +40,24 @@ class SgbmPredictor final : public Predictor {
   std::string id() const override { return "sgbm"; }
 
   std::string version() const override {
-    const nlohmann::json description = {
-        {"opencv", CV_VERSION},
-        {"num_disparities", parameters_.num_disparities},
-        {"block_size", parameters_.block_size},
-        {"p1", parameters_.p1},
-        {"p2", parameters_.p2},
-        {"disp12_max_diff", parameters_.disp12_max_diff},
-        {"pre_filter_cap", parameters_.pre_filter_cap},
-        {"uniqueness_ratio", parameters_.uniqueness_ratio},
-        {"speckle_window", parameters_.speckle_window},
-        {"speckle_range", parameters_.speckle_range},
-        {"mode", parameters_.mode}};
+    const nlohmann::json description = {{"opencv", CV_VERSION},
+                                        {"num_disparities", parameters_.num_disparities},
+                                        {"block_size", parameters_.block_size},
+                                        {"p1", parameters_.p1},
+                                        {"p2", parameters_.p2},
+                                        {"disp12_max_diff", parameters_.disp12_max_diff},
+                                        {"pre_filter_cap", parameters_.pre_filter_cap},
+                                        {"uniqueness_ratio", parameters_.uniqueness_ratio},
+                                        {"speckle_window", parameters_.speckle_window},
+                                        {"speckle_range", parameters_.speckle_range},
+                                        {"mode", parameters_.mode}};
     return description.dump();
   }
 
   Prediction predict(const PredictionInput& input) override {
     // OpenCV needs the search range inside the image; narrow images get a narrower range.
     const int fitting = 16 * ((input.left.cols - 1) / 16);
-    if (fitting < 16)
-      throw std::invalid_argument("sgbm needs images at least 17 pixels wide");
+    if (fitting < 16) throw std::invalid_argument("sgbm needs images at least 17 pixels wide");
     const int num_disparities = std::min(parameters_.num_disparities, fitting);
     // A matcher per call: creating one is cheap and makes predict() safe on many threads.
     const cv::Ptr<cv::StereoSGBM> matcher = cv::StereoSGBM::create(

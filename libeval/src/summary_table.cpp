@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "rose/core/json_text.h"
 #include "machine_description.h"
 #include "readable_settings.h"
+#include "rose/core/json_text.h"
 
 namespace rose::eval {
 
@@ -124,8 +124,9 @@ SummaryTable summary_table(const ReportModel& model) {
                         (i + 1 < model.protocols.size() ? ";" : ".");
   }
   if (any_seen)
-    table.caption += " † Scored on frames the network was trained on (rose-bench run "
-                     "--allow-seen): not a measure of how it does on frames it never saw.";
+    table.caption +=
+        " † Scored on frames the network was trained on (rose-bench run "
+        "--allow-seen): not a measure of how it does on frames it never saw.";
   return table;
 }
 

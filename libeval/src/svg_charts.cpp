@@ -17,7 +17,9 @@ constexpr int kLeft = 56, kRight = 150, kTop = 30, kBottom = 48;
 constexpr int kPlotWidth = kWidth - kLeft - kRight;
 constexpr int kPlotHeight = kHeight - kTop - kBottom;
 
-const char* color(std::size_t index) { return kPalette[index % (sizeof kPalette / sizeof *kPalette)]; }
+const char* color(std::size_t index) {
+  return kPalette[index % (sizeof kPalette / sizeof *kPalette)];
+}
 
 std::string number(double value) {
   char text[32];
@@ -44,8 +46,8 @@ void frame(std::ostringstream& svg, const std::string& title, const std::string&
   for (int tick = 0; tick <= 4; ++tick) {
     const double value = y_max * tick / 4.0;
     const double y = kTop + kPlotHeight * (1.0 - tick / 4.0);
-    svg << "<line x1=\"" << kLeft << "\" x2=\"" << kWidth - kRight << "\" y1=\"" << y
-        << "\" y2=\"" << y << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << y + 4
+    svg << "<line x1=\"" << kLeft << "\" x2=\"" << kWidth - kRight << "\" y1=\"" << y << "\" y2=\""
+        << y << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << y + 4
         << "\" font-size=\"11\" text-anchor=\"end\">" << number(value) << "</text>";
   }
   svg << "<text transform=\"translate(14," << kTop + kPlotHeight / 2
@@ -56,7 +58,8 @@ void frame(std::ostringstream& svg, const std::string& title, const std::string&
 void legend(std::ostringstream& svg, const std::vector<ChartSeries>& series) {
   for (std::size_t i = 0; i < series.size(); ++i) {
     const int y = kTop + 16 * static_cast<int>(i);
-    svg << "<rect x=\"" << kWidth - kRight + 12 << "\" y=\"" << y << "\" width=\"10\" height=\"10\" "
+    svg << "<rect x=\"" << kWidth - kRight + 12 << "\" y=\"" << y
+        << "\" width=\"10\" height=\"10\" "
         << "fill=\"" << color(i) << "\"/><text x=\"" << kWidth - kRight + 26 << "\" y=\"" << y + 9
         << "\" font-size=\"11\">" << xml_escape(series[i].name) << "</text>";
   }
@@ -76,11 +79,20 @@ std::string xml_escape(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -92,8 +104,8 @@ std::string grouped_bar_chart(const std::string& title, const std::string& y_lab
   std::ostringstream svg;
   const double y_max = axis_maximum(largest_value(series));
   frame(svg, title, y_label, y_max);
-  const double group_width =
-      static_cast<double>(kPlotWidth) / static_cast<double>(std::max<std::size_t>(1, groups.size()));
+  const double group_width = static_cast<double>(kPlotWidth) /
+                             static_cast<double>(std::max<std::size_t>(1, groups.size()));
   const double bar_width =
       0.8 * group_width / static_cast<double>(std::max<std::size_t>(1, series.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -103,10 +115,10 @@ std::string grouped_bar_chart(const std::string& title, const std::string& y_lab
       const auto& value = g < series[s].values.size() ? series[s].values[g] : std::nullopt;
       if (!value || !std::isfinite(*value)) continue;
       const double height = kPlotHeight * std::min(1.0, *value / y_max);
-      svg << "<rect x=\"" << group_left + static_cast<double>(s) * bar_width << "\" y=\"" << kTop + kPlotHeight - height
-          << "\" width=\"" << bar_width * 0.92 << "\" height=\"" << height << "\" fill=\""
-          << color(s) << "\"><title>" << xml_escape(series[s].name + ", " + groups[g] + ": " +
-                                                    number(*value))
+      svg << "<rect x=\"" << group_left + static_cast<double>(s) * bar_width << "\" y=\""
+          << kTop + kPlotHeight - height << "\" width=\"" << bar_width * 0.92 << "\" height=\""
+          << height << "\" fill=\"" << color(s) << "\"><title>"
+          << xml_escape(series[s].name + ", " + groups[g] + ": " + number(*value))
           << "</title></rect>";
     }
     svg << "<text x=\"" << kLeft + (slot + 0.5) * group_width << "\" y=\"" << kHeight - kBottom + 16
@@ -138,7 +150,8 @@ std::string line_chart(const std::string& title, const std::string& x_label,
     for (std::size_t i = 0; i < xs.size() && i < series[s].values.size(); ++i) {
       const auto& value = series[s].values[i];
       if (!value || !std::isfinite(*value)) continue;
-      svg << x_of(xs[i]) << "," << kTop + kPlotHeight * (1.0 - std::min(1.0, *value / y_max)) << " ";
+      svg << x_of(xs[i]) << "," << kTop + kPlotHeight * (1.0 - std::min(1.0, *value / y_max))
+          << " ";
     }
     svg << "\"/>";
   }

@@ -23,9 +23,9 @@ constexpr const char* kOptimizer = "optimizer";
 
 const std::vector<std::pair<torch::Dtype, const char*>>& dtype_names() {
   static const std::vector<std::pair<torch::Dtype, const char*>> names = {
-      {torch::kFloat, "float32"}, {torch::kHalf, "float16"}, {torch::kBFloat16, "bfloat16"},
-      {torch::kDouble, "float64"}, {torch::kLong, "int64"},  {torch::kInt, "int32"},
-      {torch::kShort, "int16"},   {torch::kChar, "int8"},    {torch::kByte, "uint8"},
+      {torch::kFloat, "float32"},  {torch::kHalf, "float16"}, {torch::kBFloat16, "bfloat16"},
+      {torch::kDouble, "float64"}, {torch::kLong, "int64"},   {torch::kInt, "int32"},
+      {torch::kShort, "int16"},    {torch::kChar, "int8"},    {torch::kByte, "uint8"},
       {torch::kBool, "bool"}};
   return names;
 }
@@ -33,8 +33,8 @@ const std::vector<std::pair<torch::Dtype, const char*>>& dtype_names() {
 std::string dtype_name(const fs::path& path, const std::string& tensor, torch::Dtype dtype) {
   for (const auto& [type, name] : dtype_names())
     if (type == dtype) return name;
-  throw core::FileError(path, "cannot store the tensor " + tensor + " of type " +
-                                  std::string(c10::toString(dtype)));
+  throw core::FileError(
+      path, "cannot store the tensor " + tensor + " of type " + std::string(c10::toString(dtype)));
 }
 
 torch::Dtype dtype_of(const std::string& name) {
@@ -55,10 +55,13 @@ std::int64_t recorded_step(const fs::path& path, const nlohmann::json& training)
 // have the type they use it as, so that every reader refuses a wrong value naming the file.
 void check_header(const fs::path& path, const Checkpoint& checkpoint) {
   try {
-    if (checkpoint.network == "rose") rose_config_from_json(checkpoint.config);
-    else if (checkpoint.network == "raft-stereo") raft_stereo_config_from_json(checkpoint.config);
-    else throw core::FileError(path, "a checkpoint of an unknown network '" + checkpoint.network +
-                                         "' (rose or raft-stereo)");
+    if (checkpoint.network == "rose")
+      rose_config_from_json(checkpoint.config);
+    else if (checkpoint.network == "raft-stereo")
+      raft_stereo_config_from_json(checkpoint.config);
+    else
+      throw core::FileError(path, "a checkpoint of an unknown network '" + checkpoint.network +
+                                      "' (rose or raft-stereo)");
   } catch (const std::invalid_argument& error) {
     throw core::FileError(path, std::string("its network configuration: ") + error.what());
   }
@@ -66,21 +69,21 @@ void check_header(const fs::path& path, const Checkpoint& checkpoint) {
   recorded_step(path, training);
   for (const char* key : {"recipe", "validation", "modules"})
     if (training.contains(key) && !training[key].is_object())
-      throw core::FileError(path, std::string("its training record: '") + key +
-                                      "' must be a map of keys");
+      throw core::FileError(
+          path, std::string("its training record: '") + key + "' must be a map of keys");
   if (training.contains("seen")) {
     try {
       data::training_exposure_from_json(training["seen"]);
     } catch (const std::exception& error) {
-      throw core::FileError(path, std::string("its record of the samples it trained on: ") +
-                                      error.what());
+      throw core::FileError(
+          path, std::string("its record of the samples it trained on: ") + error.what());
     }
   }
   if (training.contains("modules"))
     for (const auto& [module, entry] : training["modules"].items())
       if (!entry.is_object() || !entry.value("source", nlohmann::json()).is_string())
-        throw core::FileError(path, "its training record: modules: '" + module +
-                                        "' must be a map with a 'source'");
+        throw core::FileError(
+            path, "its training record: modules: '" + module + "' must be a map with a 'source'");
 }
 
 }  // namespace
@@ -99,8 +102,8 @@ std::string weights_hash(const StateDict& weights) {
 }
 
 std::string exposure_hash(const nlohmann::json& training) {
-  const nlohmann::json seen = training.is_object() ? training.value("seen", nlohmann::json())
-                                                   : nlohmann::json();
+  const nlohmann::json seen =
+      training.is_object() ? training.value("seen", nlohmann::json()) : nlohmann::json();
   return core::hash_to_hex(core::hash_bytes(seen.dump()));
 }
 
@@ -115,8 +118,8 @@ std::string save_checkpoint(const fs::path& path, const Checkpoint& checkpoint) 
                                   {"seen_hash", exposure_hash(checkpoint.training)}};
   std::vector<torch::Tensor> held;  // contiguous CPU copies, alive until written
   std::vector<data::TensorToWrite> tensors;
-  for (const auto& [group, dict] : {std::pair{kWeights, &checkpoint.weights},
-                                    std::pair{kOptimizer, &checkpoint.optimizer}}) {
+  for (const auto& [group, dict] :
+       {std::pair{kWeights, &checkpoint.weights}, std::pair{kOptimizer, &checkpoint.optimizer}}) {
     for (const auto& [name, tensor] : *dict) {
       held.push_back(tensor.detach().to(torch::kCPU).contiguous());
       data::TensorToWrite item;
@@ -151,7 +154,8 @@ Checkpoint load_checkpoint(const fs::path& path) {
       data::read_tensor_container(path, [&](const data::ContainedTensor& described) -> void* {
         StateDict& dict = described.group == kWeights ? checkpoint.weights : checkpoint.optimizer;
         if (described.group != kWeights && described.group != kOptimizer)
-          throw core::FileError(path, "it holds tensors of an unknown kind '" + described.group + "'");
+          throw core::FileError(path,
+                                "it holds tensors of an unknown kind '" + described.group + "'");
         torch::Tensor tensor = torch::empty(described.shape, dtype_of(described.dtype));
         dict[described.name] = tensor;
         return tensor.data_ptr();
@@ -173,15 +177,17 @@ Checkpoint load_checkpoint(const fs::path& path) {
     if (!checkpoint.config.is_object() || !checkpoint.training.is_object())
       throw core::FileError(path, "its network configuration or training record is not an object");
   } catch (const nlohmann::json::exception&) {
-    throw core::FileError(path, "its header lacks the version, network, configuration, training "
-                                "record or weights hash, or holds them as the wrong types");
+    throw core::FileError(path,
+                          "its header lacks the version, network, configuration, training "
+                          "record or weights hash, or holds them as the wrong types");
   }
   check_header(path, checkpoint);
   // Whenever there is one, and from format 3 on always.
   if ((version >= kFirstVersionWithSeenHash || content.contains("seen_hash")) &&
       content.value("seen_hash", nlohmann::json()) != exposure_hash(checkpoint.training))
-    throw core::FileError(path, "its record of the frames it trained on does not match its "
-                                "recorded hash (an altered file)");
+    throw core::FileError(path,
+                          "its record of the frames it trained on does not match its "
+                          "recorded hash (an altered file)");
   if (weights_hash(checkpoint.weights) != recorded)
     throw core::FileError(path, "the weights do not match their recorded hash " + recorded +
                                     " (a damaged or altered file)");

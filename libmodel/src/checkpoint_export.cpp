@@ -59,10 +59,10 @@ StateDict released_rose_state_dict(const Checkpoint& checkpoint) {
     throw core::UsageError(std::string("the checkpoint's network configuration: ") + error.what());
   }
   if (config.feature_extractor != FeatureExtractor::kFpnAndVfm)
-    throw core::UsageError("the released RoSe code always builds the foundation model and both CNN "
-                           "encoders; this network's feature_extractor is " +
-                           feature_extractor_name(config.feature_extractor) +
-                           ": it cannot hold it");
+    throw core::UsageError(
+        "the released RoSe code always builds the foundation model and both CNN "
+        "encoders; this network's feature_extractor is " +
+        feature_extractor_name(config.feature_extractor) + ": it cannot hold it");
   if (!config.enhancement)
     throw core::UsageError(
         "the released RoSe code always builds AFEM (enhance_block), which "
@@ -180,9 +180,10 @@ void require_weights_fit_configuration(const Checkpoint& checkpoint, const fs::p
     mismatch = compare_state_dict(*network, checkpoint.weights);
   }
   if (!mismatch.empty())
-    throw core::MismatchError(source, "the weights do not fit the network its configuration "
-                                      "describes, so no export of it would load:\n" +
-                                          mismatch.describe());
+    throw core::MismatchError(source,
+                              "the weights do not fit the network its configuration "
+                              "describes, so no export of it would load:\n" +
+                                  mismatch.describe());
 }
 
 // What an export may replace, by content: the weights and the description of an earlier export.
@@ -271,13 +272,14 @@ nlohmann::json checked_description(nlohmann::json description, const fs::path& s
   if ((in_archive || version.get<int>() >= kFirstExportVersionWithSeenHash ||
        description.contains("seen_hash")) &&
       description.value("seen_hash", nlohmann::json()) != exposure_hash(description))
-    throw core::FileError(source, "its record of the frames the network trained on does not match "
-                                  "its recorded hash (an altered file)");
+    throw core::FileError(source,
+                          "its record of the frames the network trained on does not match "
+                          "its recorded hash (an altered file)");
   try {
     data::training_exposure_from_json(description.value("seen", nlohmann::json()));
   } catch (const std::exception& error) {
-    throw core::FileError(source, std::string("its record of the frames the network trained on: ") +
-                                      error.what());
+    throw core::FileError(
+        source, std::string("its record of the frames the network trained on: ") + error.what());
   }
   return description;
 }

@@ -4,9 +4,8 @@
 // gives) read by the toolkit's settings reader: every problem is an std::invalid_argument naming
 // `what` (the configuration) and the key, which the caller reports with the file it came from.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rose/core/settings_reader.h"
 

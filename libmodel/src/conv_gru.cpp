@@ -6,8 +6,8 @@ namespace nn = torch::nn;
 
 ConvGruImpl::ConvGruImpl(int hidden_dim, int input_dim, int kernel_size) {
   const auto gate = [&] {
-    return nn::Conv2d(
-        nn::Conv2dOptions(hidden_dim + input_dim, hidden_dim, kernel_size).padding(kernel_size / 2));
+    return nn::Conv2d(nn::Conv2dOptions(hidden_dim + input_dim, hidden_dim, kernel_size)
+                          .padding(kernel_size / 2));
   };
   convz_ = register_module("convz", gate());
   convr_ = register_module("convr", gate());

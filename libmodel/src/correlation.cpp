@@ -35,8 +35,8 @@ AllPairsCorrelation::AllPairsCorrelation(const torch::Tensor& left, const torch:
     : levels_(levels), radius_(radius) {
   const int64_t batch = left.size(0), channels = left.size(1), height = left.size(2),
                 width1 = left.size(3), width2 = right.size(3);
-  torch::Tensor volume = torch::einsum("aijk,aijh->ajkh", {left, right}) /
-                         std::sqrt(static_cast<double>(channels));
+  torch::Tensor volume =
+      torch::einsum("aijk,aijh->ajkh", {left, right}) / std::sqrt(static_cast<double>(channels));
   volume = volume.reshape({batch * height * width1, 1, 1, width2});
   pyramid_.push_back(volume);
   for (int i = 1; i < levels_; ++i) pyramid_.push_back(halve_width(pyramid_.back()));

@@ -11,11 +11,11 @@ EncoderTrunk::EncoderTrunk(nn::Module& owner, NormKind norm, int downsample) {
   norm1 = make_norm(norm, 64, 8);  // the stem's group norm has 8 groups
   owner.register_module("norm1", norm1.ptr());
   conv1 = owner.register_module(
-      "conv1",
-      nn::Conv2d(nn::Conv2dOptions(3, 64, 7).stride(1 + (downsample > 2)).padding(3)));
+      "conv1", nn::Conv2d(nn::Conv2dOptions(3, 64, 7).stride(1 + (downsample > 2)).padding(3)));
   layer1 = owner.register_module("layer1", make_residual_layer(64, 64, norm, 1));
   layer2 = owner.register_module("layer2", make_residual_layer(64, 96, norm, 1 + (downsample > 1)));
-  layer3 = owner.register_module("layer3", make_residual_layer(96, 128, norm, 1 + (downsample > 0)));
+  layer3 =
+      owner.register_module("layer3", make_residual_layer(96, 128, norm, 1 + (downsample > 0)));
 }
 
 torch::Tensor EncoderTrunk::forward(const torch::Tensor& x) {

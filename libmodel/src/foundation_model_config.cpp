@@ -53,7 +53,8 @@ FoundationModelConfig foundation_model_preset(const std::string& encoder) {
     config.dpt_channels = {256, 512, 1024, 1024};
     config.features = 256;
   } else {
-    throw std::invalid_argument(kFoundationConfigWhat + ": unknown encoder '" + encoder + "' (vits, vitb, vitl)");
+    throw std::invalid_argument(kFoundationConfigWhat + ": unknown encoder '" + encoder +
+                                "' (vits, vitb, vitl)");
   }
   return config;
 }

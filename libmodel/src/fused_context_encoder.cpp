@@ -7,8 +7,7 @@ namespace rose::model {
 namespace nn = torch::nn;
 
 FusedContextEncoderImpl::FusedContextEncoderImpl(const std::vector<std::array<int, 3>>& output_dims,
-                                                 NormKind norm, int vfm_channels,
-                                                 bool with_cnn) {
+                                                 NormKind norm, int vfm_channels, bool with_cnn) {
   constexpr int kCnnChannels = 128;
   if (with_cnn) {
     trunk_.emplace(*this, norm, /*downsample=*/2);
@@ -18,10 +17,10 @@ FusedContextEncoderImpl::FusedContextEncoderImpl(const std::vector<std::array<in
   const int channels = vfm_channels + (with_cnn ? kCnnChannels : 0);
   constexpr const char* kScales[] = {"04", "08", "16"};
   for (int level = 0; level < 3; ++level) {
-    fusions_[level] = register_module(
-        std::string("vfm_") + kScales[level],
-        nn::Sequential(nn::Conv2d(nn::Conv2dOptions(channels, 128, 3).padding(1)),
-                       nn::InstanceNorm2d(128), nn::ReLU()));
+    fusions_[level] =
+        register_module(std::string("vfm_") + kScales[level],
+                        nn::Sequential(nn::Conv2d(nn::Conv2dOptions(channels, 128, 3).padding(1)),
+                                       nn::InstanceNorm2d(128), nn::ReLU()));
     heads_[level] = register_module(std::string("outputs") + kScales[level],
                                     make_context_heads(output_dims, norm, level));
   }

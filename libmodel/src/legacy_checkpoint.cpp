@@ -25,8 +25,8 @@ nlohmann::json legacy_header(const data::PickledContents& contents) {
 }
 
 // Tensors "t0", "t1", ... (or "o0", ...) in the order of the header's list of names.
-StateDict named_tensors(const fs::path& path, const StateDict& numbered, const nlohmann::json& names,
-                        const std::string& prefix) {
+StateDict named_tensors(const fs::path& path, const StateDict& numbered,
+                        const nlohmann::json& names, const std::string& prefix) {
   StateDict named;
   if (!names.is_array()) throw core::FileError(path, "its header's tensor list is not a list");
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -45,8 +45,7 @@ bool is_legacy_checkpoint(const fs::path& path) {
     if (!starts_with_zip(path)) return false;
     const TorchArchive archive(path);
     return archive.carries_code() && archive.has_record("data.pkl") &&
-           !legacy_header(data::parse_pickled_contents(path, archive.record("data.pkl")))
-                .is_null();
+           !legacy_header(data::parse_pickled_contents(path, archive.record("data.pkl"))).is_null();
   } catch (const core::FileError&) {
     return false;
   }
@@ -54,10 +53,11 @@ bool is_legacy_checkpoint(const fs::path& path) {
 
 void refuse_legacy_checkpoint(const fs::path& path) {
   if (is_legacy_checkpoint(path))
-    throw core::FileError(path, "a checkpoint of an earlier rose toolkit (format 1, a LibTorch "
-                                "archive, which can carry code); convert it once, without "
-                                "running anything in it: rose-train upgrade-checkpoint " +
-                                    path.string());
+    throw core::FileError(path,
+                          "a checkpoint of an earlier rose toolkit (format 1, a LibTorch "
+                          "archive, which can carry code); convert it once, without "
+                          "running anything in it: rose-train upgrade-checkpoint " +
+                              path.string());
 }
 
 Checkpoint read_legacy_checkpoint(const fs::path& path) {
@@ -74,15 +74,16 @@ Checkpoint read_legacy_checkpoint(const fs::path& path) {
     checkpoint.config = header.value("config", nlohmann::json::object());
     checkpoint.training = header.value("training", nlohmann::json::object());
     checkpoint.weights = named_tensors(path, numbered, header.at("tensors"), "t");
-    checkpoint.optimizer =
-        named_tensors(path, numbered,
-                      header.value("optimizer_tensors", nlohmann::json::array()), "o");
+    checkpoint.optimizer = named_tensors(
+        path, numbered, header.value("optimizer_tensors", nlohmann::json::array()), "o");
     if (weights_hash(checkpoint.weights) != header.at("weights_hash").get<std::string>())
-      throw core::FileError(path, "the weights do not match their recorded hash (a damaged or "
-                                  "altered file)");
+      throw core::FileError(path,
+                            "the weights do not match their recorded hash (a damaged or "
+                            "altered file)");
   } catch (const nlohmann::json::exception&) {
-    throw core::FileError(path, "its format 1 header lacks the network, the tensor list or the "
-                                "weights hash, or holds them as the wrong types");
+    throw core::FileError(path,
+                          "its format 1 header lacks the network, the tensor list or the "
+                          "weights hash, or holds them as the wrong types");
   }
   return checkpoint;
 }

@@ -13,15 +13,15 @@ MatchingEncoderImpl::MatchingEncoderImpl(int vfm_channels, int output_dim, bool 
     norm1_ = register_module("norm1", nn::InstanceNorm2d(64));
     layer_1_ = register_module("layer_1", make_residual_layer(64, 64, NormKind::kInstance, 1));
     layer_2_ = register_module("layer_2", make_residual_layer(64, 96, NormKind::kInstance, 2));
-    layer_3_ = register_module("layer_3",
-                               make_residual_layer(96, kCnnChannels, NormKind::kInstance, 1));
+    layer_3_ =
+        register_module("layer_3", make_residual_layer(96, kCnnChannels, NormKind::kInstance, 1));
   }
   const int channels = vfm_channels + (with_cnn ? kCnnChannels : 0);
   final_output_ = register_module(
       "final_output",
-      nn::Sequential(
-          nn::Conv2d(nn::Conv2dOptions(channels, 256, 3).padding(1).bias(false)),
-          nn::InstanceNorm2d(256), nn::ReLU(nn::ReLUOptions(true)), nn::Conv2d(nn::Conv2dOptions(256, output_dim, 1))));
+      nn::Sequential(nn::Conv2d(nn::Conv2dOptions(channels, 256, 3).padding(1).bias(false)),
+                     nn::InstanceNorm2d(256), nn::ReLU(nn::ReLUOptions(true)),
+                     nn::Conv2d(nn::Conv2dOptions(256, output_dim, 1))));
 }
 
 torch::Tensor MatchingEncoderImpl::forward(const torch::Tensor& images,

@@ -61,7 +61,8 @@ std::string describe_provenance(const json& provenance) {
     const std::string source = entry.value("source", "?");
     text += (text.empty() ? "" : ", ") + name + " " + source;
     if (source == "trained")
-      text += " (" + entry.value("step", std::string("?")) + ", " + entry.value("run", std::string("?")) + ")";
+      text += " (" + entry.value("step", std::string("?")) + ", " +
+              entry.value("run", std::string("?")) + ")";
     if (source == "loaded" && entry.contains("file")) {
       text += " (" + std::filesystem::path(entry.value("file", std::string())).filename().string();
       if (entry.contains("sha256")) text += ", sha256 " + entry.value("sha256", std::string());

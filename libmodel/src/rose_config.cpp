@@ -30,7 +30,8 @@ void RoseConfig::validate() const {
   raft.validate();
   vfm.validate();
   // The foundation features are fused at 1/4, 1/8 and 1/16: the GRU levels at n_downsample 2.
-  if (raft.n_downsample != 2) throw std::invalid_argument(kRoseConfigWhat + ": n_downsample must be 2");
+  if (raft.n_downsample != 2)
+    throw std::invalid_argument(kRoseConfigWhat + ": n_downsample must be 2");
   if (raft.shared_backbone)
     throw std::invalid_argument(kRoseConfigWhat +
                                 ": shared_backbone is not part of RoSe (the matching "
@@ -40,7 +41,8 @@ void RoseConfig::validate() const {
 RoseVariant rose_variant_from_name(const std::string& name) {
   if (name == "paper") return RoseVariant::kPaper;
   if (name == "released") return RoseVariant::kReleased;
-  throw std::invalid_argument(kRoseConfigWhat + ": unknown variant '" + name + "' (paper, released)");
+  throw std::invalid_argument(kRoseConfigWhat + ": unknown variant '" + name +
+                              "' (paper, released)");
 }
 
 std::string rose_variant_name(RoseVariant variant) {
@@ -57,9 +59,12 @@ FeatureExtractor feature_extractor_from_name(const std::string& name) {
 
 std::string feature_extractor_name(FeatureExtractor extractor) {
   switch (extractor) {
-    case FeatureExtractor::kFpn: return "fpn";
-    case FeatureExtractor::kVfm: return "vfm";
-    case FeatureExtractor::kFpnAndVfm: break;
+    case FeatureExtractor::kFpn:
+      return "fpn";
+    case FeatureExtractor::kVfm:
+      return "vfm";
+    case FeatureExtractor::kFpnAndVfm:
+      break;
   }
   return "fpn+vfm";
 }
@@ -87,11 +92,12 @@ RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) 
   config.enhancement = read.flag("enhancement", config.enhancement);
   if (read.has("variant")) config.variant = read.named("variant", "", rose_variant_from_name);
   if (read.has("feature_extractor"))
-    config.feature_extractor =
-        read.named("feature_extractor", "", feature_extractor_from_name);
+    config.feature_extractor = read.named("feature_extractor", "", feature_extractor_from_name);
   for (const std::string& key : read.unread_keys()) {
-    if (is_raft_key(key)) raft[key] = read.raw(key);
-    else if (is_vfm_key(key)) vfm[key] = read.raw(key);
+    if (is_raft_key(key))
+      raft[key] = read.raw(key);
+    else if (is_vfm_key(key))
+      vfm[key] = read.raw(key);
   }
   refuse_unknown_config_keys(read, kRoseConfigWhat,
                              "RAFT-Stereo's options, the foundation model's (encoder, embed_dim, "
@@ -127,9 +133,12 @@ RoseConfig rose_config_of_weights(const StateDict& weights, RoseConfig config) {
     return first != weights.end() && first->first.rfind(prefix, 0) == 0;
   };
   config.enhancement = has_prefix("enhance_block.");
-  if (!has_prefix("backbone.")) config.feature_extractor = FeatureExtractor::kFpn;
-  else if (!has("fnet.conv1.weight")) config.feature_extractor = FeatureExtractor::kVfm;
-  else config.feature_extractor = FeatureExtractor::kFpnAndVfm;
+  if (!has_prefix("backbone."))
+    config.feature_extractor = FeatureExtractor::kFpn;
+  else if (!has("fnet.conv1.weight"))
+    config.feature_extractor = FeatureExtractor::kVfm;
+  else
+    config.feature_extractor = FeatureExtractor::kFpnAndVfm;
   return config;
 }
 

@@ -26,10 +26,9 @@ RoseNetworkImpl::RoseNetworkImpl(const RoseConfig& config)
                                            AntiAdverseEnhancement(256, config.filters_amplitude()))
                          : nullptr),
       cnet_(config.has_foundation_model()
-                ? register_module("cnet", FusedContextEncoder(context_dims(config.raft),
-                                                              config.raft.context_norm,
-                                                              config.vfm.features,
-                                                              config.has_cnn_features()))
+                ? register_module("cnet", FusedContextEncoder(
+                                              context_dims(config.raft), config.raft.context_norm,
+                                              config.vfm.features, config.has_cnn_features()))
                 : nullptr),
       raft_cnet_(config.has_foundation_model()
                      ? nullptr
@@ -38,10 +37,11 @@ RoseNetworkImpl::RoseNetworkImpl(const RoseConfig& config)
                                                               /*downsample=*/2))),
       refinement_(*this, config.raft) {
   if (config_.has_foundation_model())
-    fnet_ = register_module(
-        "fnet", MatchingEncoder(config_.vfm.features, 256, config_.has_cnn_features()));
+    fnet_ = register_module("fnet",
+                            MatchingEncoder(config_.vfm.features, 256, config_.has_cnn_features()));
   else
-    raft_fnet_ = register_module("fnet", FeatureEncoder(256, NormKind::kInstance, /*downsample=*/2));
+    raft_fnet_ =
+        register_module("fnet", FeatureEncoder(256, NormKind::kInstance, /*downsample=*/2));
   // The foundation model stays frozen, in every step.
   if (backbone_)
     for (auto& parameter : backbone_->parameters()) parameter.set_requires_grad(false);

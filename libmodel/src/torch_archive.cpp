@@ -76,7 +76,8 @@ void check_zip_directory(const fs::path& path, std::uint64_t size) {
       throw core::FileError(path, "corrupt zip archive (no zip64 directory locator)");
     const std::uint64_t record_offset = little_endian(tail, end - 20 + 8, 8);
     if (record_offset > size || size - record_offset < 56)
-      throw core::FileError(path, "corrupt zip archive (its zip64 directory lies outside the file)");
+      throw core::FileError(path,
+                            "corrupt zip archive (its zip64 directory lies outside the file)");
     const std::string record = read_at(path, record_offset, 56);
     if (record.compare(0, 4, "PK\x06\x06") != 0)
       throw core::FileError(path, "corrupt zip archive (no zip64 directory record)");
@@ -126,8 +127,10 @@ void check_zip_directory(const fs::path& path, std::uint64_t size) {
       continue;
     }
     if (method != 0)
-      throw core::FileError(path, "its zip entry " + name + " is compressed; torch.save stores "
-                                  "its data uncompressed (a compressed record may be a zip bomb)");
+      throw core::FileError(path,
+                            "its zip entry " + name +
+                                " is compressed; torch.save stores "
+                                "its data uncompressed (a compressed record may be a zip bomb)");
     if (compressed != stored || local > size || stored > size - local)
       throw core::FileError(path, "its zip entry " + name + " declares " + std::to_string(stored) +
                                       " bytes, more than the file holds");
@@ -165,8 +168,8 @@ TorchArchive::TorchArchive(const fs::path& path) : path_(path) {
   try {
     reader_ = std::make_unique<caffe2::serialize::PyTorchStreamReader>(path.string());
   } catch (const c10::Error& error) {
-    throw core::FileError(path, std::string("not a readable PyTorch archive: ") +
-                                    error.what_without_backtrace());
+    throw core::FileError(
+        path, std::string("not a readable PyTorch archive: ") + error.what_without_backtrace());
   }
 }
 
@@ -180,8 +183,8 @@ std::string TorchArchive::record(const std::string& name) const {
     const auto [bytes, size] = reader_->getRecord(name);
     return std::string(static_cast<const char*>(bytes.get()), size);
   } catch (const c10::Error& error) {
-    throw core::FileError(path_, "cannot read its record " + name + ": " +
-                                     error.what_without_backtrace());
+    throw core::FileError(path_,
+                          "cannot read its record " + name + ": " + error.what_without_backtrace());
   }
 }
 
@@ -193,8 +196,9 @@ bool TorchArchive::carries_code() const {
 
 StateDict TorchArchive::tensors(const data::PickledTensorIndex& index) const {
   if (index.size() > kMaxTensors)
-    throw core::FileError(path_, "it holds " + std::to_string(index.size()) + " tensors, more than " +
-                                     std::to_string(kMaxTensors) + " (the limit of a state dict)");
+    throw core::FileError(path_, "it holds " + std::to_string(index.size()) +
+                                     " tensors, more than " + std::to_string(kMaxTensors) +
+                                     " (the limit of a state dict)");
   StateDict all;
   // Each storage record read once, however many tensors view it.
   std::map<std::string, std::tuple<at::DataPtr, std::size_t>> records;
@@ -212,8 +216,8 @@ StateDict TorchArchive::tensors(const data::PickledTensorIndex& index) const {
       try {
         record = records.emplace(record_name, reader_->getRecord(record_name)).first;
       } catch (const c10::Error& error) {
-        throw core::FileError(path_, "cannot read its record " + record_name + ": " +
-                                         error.what_without_backtrace());
+        throw core::FileError(
+            path_, "cannot read its record " + record_name + ": " + error.what_without_backtrace());
       }
     }
     const at::DataPtr& bytes = std::get<0>(record->second);
@@ -225,15 +229,15 @@ StateDict TorchArchive::tensors(const data::PickledTensorIndex& index) const {
     for (std::size_t d = 0; fits && d < described.sizes.size(); ++d) {
       int64_t reach = 0;
       if (described.sizes[d] < 0 || described.strides[d] < 0 ||
-          __builtin_mul_overflow(std::max<int64_t>(described.sizes[d] - 1, 0),
-                                 described.strides[d], &reach) ||
+          __builtin_mul_overflow(std::max<int64_t>(described.sizes[d] - 1, 0), described.strides[d],
+                                 &reach) ||
           __builtin_add_overflow(last, reach, &last) ||
           __builtin_mul_overflow(count, described.sizes[d], &count))
         fits = false;
     }
     if (!fits || (count > 0 && (last >= elements || count > elements)))
-      throw core::FileError(path_, "tensor " + name + " does not fit in its storage record " +
-                                       record_name);
+      throw core::FileError(
+          path_, "tensor " + name + " does not fit in its storage record " + record_name);
     const std::uint64_t output_element = std::max<int64_t>(element, 4);  // floats become float32
     if (__builtin_add_overflow(produced, static_cast<std::uint64_t>(count) * output_element,
                                &produced) ||

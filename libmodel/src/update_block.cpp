@@ -20,7 +20,8 @@ torch::Tensor resized_like(const torch::Tensor& x, const torch::Tensor& destinat
 
 // A parameter-free ReLU in a Sequential keeps the official child indices (mask.0, mask.2).
 nn::Sequential conv_relu_conv(int in, int hidden, int out, int kernel2, int padding2) {
-  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, hidden, 3).padding(1)), nn::ReLU(nn::ReLUOptions(true)),
+  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, hidden, 3).padding(1)),
+                        nn::ReLU(nn::ReLUOptions(true)),
                         nn::Conv2d(nn::Conv2dOptions(hidden, out, kernel2).padding(padding2)));
 }
 
@@ -29,10 +30,10 @@ nn::Sequential conv_relu_conv(int in, int hidden, int out, int kernel2, int padd
 UpdateBlockImpl::UpdateBlockImpl(const RaftStereoConfig& config) : levels_(config.n_gru_layers) {
   const auto& hidden = config.hidden_dims;
   constexpr int kMotionChannels = 128;
-  encoder_ = register_module(
-      "encoder", MotionEncoder(config.corr_levels * (2 * config.corr_radius + 1)));
-  gru08_ = register_module("gru08",
-                           ConvGru(hidden[2], kMotionChannels + hidden[1] * (levels_ > 1)));
+  encoder_ =
+      register_module("encoder", MotionEncoder(config.corr_levels * (2 * config.corr_radius + 1)));
+  gru08_ =
+      register_module("gru08", ConvGru(hidden[2], kMotionChannels + hidden[1] * (levels_ > 1)));
   gru16_ = register_module("gru16", ConvGru(hidden[1], hidden[0] * (levels_ == 3) + hidden[2]));
   gru32_ = register_module("gru32", ConvGru(hidden[0], hidden[1]));
   // flow_head holds conv1 and conv2 in the official code; a Sequential would name them 0 and 2.
@@ -56,8 +57,8 @@ void UpdateBlockImpl::update_states(std::vector<torch::Tensor>& net, const GateC
   if (steps.level16) {
     const auto& c = gates(1);
     if (levels_ > 2)
-      net[1] = gru16_->forward(net[1], c[0], c[1], c[2],
-                               {pool2x(net[0]), resized_like(net[2], net[1])});
+      net[1] =
+          gru16_->forward(net[1], c[0], c[1], c[2], {pool2x(net[0]), resized_like(net[2], net[1])});
     else
       net[1] = gru16_->forward(net[1], c[0], c[1], c[2], {pool2x(net[0])});
   }

@@ -1,5 +1,8 @@
 #include "rose/torchscript/torchscript_file.h"
 
+#include <ATen/Parallel.h>
+#include <torch/cuda.h>
+
 #include <chrono>
 #include <cstring>
 #include <future>
@@ -7,14 +10,11 @@
 #include <sstream>
 #include <thread>
 
-#include <ATen/Parallel.h>
-#include <torch/cuda.h>
-
 #include "rose/core/error.h"
+#include "rose/core/hashing.h"
 #include "rose/core/json_text.h"
 #include "rose/core/process_exit.h"
 #include "rose/torchscript/compute_device.h"
-#include "rose/core/hashing.h"
 
 namespace rose::torchscript {
 
@@ -81,8 +81,8 @@ c10::IValue run_forward(TorchScriptFile& file, const fs::path& path,
       result->set_exception(std::current_exception());
     }
   }).detach();
-  if (file.forward_limit_s > 0 &&
-      done.wait_for(std::chrono::duration<double>(file.forward_limit_s)) != std::future_status::ready) {
+  if (file.forward_limit_s > 0 && done.wait_for(std::chrono::duration<double>(
+                                      file.forward_limit_s)) != std::future_status::ready) {
     file.abandoned->store(true);
     core::note_abandoned_thread();
     throw core::FileError(path, "forward did not return within " +
@@ -130,9 +130,13 @@ torch::Tensor images_to_tensor(const std::vector<cv::Mat>& images) {
 }
 
 cv::Mat tensor_to_image(const torch::Tensor& image) {
-  const torch::Tensor bytes =
-      image.detach().to(torch::kCPU, torch::kFloat).round().clamp(0, 255).to(torch::kUInt8)
-          .permute({1, 2, 0}).contiguous();
+  const torch::Tensor bytes = image.detach()
+                                  .to(torch::kCPU, torch::kFloat)
+                                  .round()
+                                  .clamp(0, 255)
+                                  .to(torch::kUInt8)
+                                  .permute({1, 2, 0})
+                                  .contiguous();
   cv::Mat result(static_cast<int>(bytes.size(0)), static_cast<int>(bytes.size(1)), CV_8UC3);
   std::memcpy(result.data, bytes.data_ptr<std::uint8_t>(), result.total() * 3);
   return result;

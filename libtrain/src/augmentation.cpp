@@ -1,9 +1,8 @@
 #include "rose/train/augmentation.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace rose::train {
@@ -22,9 +21,12 @@ JitterTarget jitter_target_from_name(const std::string& name) {
 
 std::string jitter_target_name(JitterTarget target) {
   switch (target) {
-    case JitterTarget::kAdverse: return "adverse";
-    case JitterTarget::kClear: return "clear";
-    case JitterTarget::kBoth: return "both";
+    case JitterTarget::kAdverse:
+      return "adverse";
+    case JitterTarget::kClear:
+      return "clear";
+    case JitterTarget::kBoth:
+      return "both";
   }
   return "?";
 }
@@ -93,7 +95,8 @@ void mask_grid_cells(cv::Mat& image, int cell_size, double fraction, std::mt1993
   for (int y = 0; y < image.rows; y += cell_size)
     for (int x = 0; x < image.cols; x += cell_size)
       if (blank(generator))
-        image(cv::Rect(x, y, std::min(cell_size, image.cols - x), std::min(cell_size, image.rows - y)))
+        image(cv::Rect(x, y, std::min(cell_size, image.cols - x),
+                       std::min(cell_size, image.rows - y)))
             .setTo(cv::Scalar::all(0));
 }
 

@@ -6,12 +6,11 @@
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 // And ProcessGroupNCCL only under USE_C10D_NCCL: a CUDA LibTorch built with NCCL defines it.
-#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
-#include <torch/csrc/distributed/c10d/TCPStore.hpp>
-
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
 #include "rose/core/error.h"
 #include "rose/core/setting_text.h"
@@ -57,7 +56,8 @@ class GroupAverager final : public GradientAverager {
     store_options.timeout = std::chrono::seconds(rendezvous_s);
     std::string missing;
     try {
-      c10::intrusive_ptr<c10d::Store> tcp = c10::make_intrusive<c10d::TCPStore>(address, store_options);
+      c10::intrusive_ptr<c10d::Store> tcp =
+          c10::make_intrusive<c10d::TCPStore>(address, store_options);
       store_ = tcp;
       if (agent_store)
         store_ = c10::make_intrusive<c10d::PrefixStore>(
@@ -105,9 +105,8 @@ class GroupAverager final : public GradientAverager {
       else
         problem = "cannot join rank 0 at " + where + waited +
                   "; is rank 0 running and the address reachable from here?";
-      throw core::UsageError(
-          "rank " + std::to_string(rank) + " of " + std::to_string(world_size) + ": " + problem +
-          " (" + short_message(error) + ")");
+      throw core::UsageError("rank " + std::to_string(rank) + " of " + std::to_string(world_size) +
+                             ": " + problem + " (" + short_message(error) + ")");
     }
   }
 
@@ -151,10 +150,9 @@ class GroupAverager final : public GradientAverager {
     try {
       work->wait(timeout_);
     } catch (const std::exception& error) {
-      throw std::runtime_error("rank " + std::to_string(rank_) + " of " +
-                               std::to_string(world_size_) + ": could not " + what +
-                               " (another process stopped or is unreachable): " +
-                               short_message(error));
+      throw std::runtime_error(
+          "rank " + std::to_string(rank_) + " of " + std::to_string(world_size_) + ": could not " +
+          what + " (another process stopped or is unreachable): " + short_message(error));
     }
   }
 
@@ -190,8 +188,9 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
   const std::string address = environment("MASTER_ADDR");
   const int port = environment_integer("MASTER_PORT", 0);
   if (address.empty() || environment("MASTER_PORT").empty())
-    throw core::UsageError("MASTER_ADDR and MASTER_PORT must be set for distributed training "
-                           "(python3 -m torch.distributed.run sets them)");
+    throw core::UsageError(
+        "MASTER_ADDR and MASTER_PORT must be set for distributed training "
+        "(python3 -m torch.distributed.run sets them)");
   if (port <= 0 || port > 65535)
     throw core::UsageError("MASTER_PORT='" + environment("MASTER_PORT") +
                            "' is not a port (1-65535)");
@@ -203,10 +202,9 @@ std::shared_ptr<GradientAverager> averager_from_environment(std::ostream& log,
   if (timeout_s <= 0) throw core::UsageError("ROSE_DISTRIBUTED_TIMEOUT_S must be positive");
   const int rendezvous_s = environment_integer("ROSE_RENDEZVOUS_TIMEOUT_S", 300);
   if (rendezvous_s <= 0) throw core::UsageError("ROSE_RENDEZVOUS_TIMEOUT_S must be positive");
-  return std::make_shared<GroupAverager>(rank, world_size, address, port, rendezvous_s, timeout_s,
-                                         agent_store,
-                                         environment_integer("TORCHELASTIC_RESTART_COUNT", 0),
-                                         device);
+  return std::make_shared<GroupAverager>(
+      rank, world_size, address, port, rendezvous_s, timeout_s, agent_store,
+      environment_integer("TORCHELASTIC_RESTART_COUNT", 0), device);
 }
 
 }  // namespace rose::train

@@ -16,9 +16,12 @@ Penalty penalty_from_name(const std::string& name) {
 
 std::string penalty_name(Penalty penalty) {
   switch (penalty) {
-    case Penalty::kAbsolute: return "l1";
-    case Penalty::kSquareRoot: return "sqrt";
-    case Penalty::kSmoothL1: return "smooth_l1";
+    case Penalty::kAbsolute:
+      return "l1";
+    case Penalty::kSquareRoot:
+      return "sqrt";
+    case Penalty::kSmoothL1:
+      return "smooth_l1";
   }
   return "?";
 }
@@ -58,10 +61,10 @@ torch::Tensor masked_mean(const torch::Tensor& values, const torch::Tensor& mask
   const torch::Tensor weights = mask.expand_as(values).flatten(1);
   // Per example, then over the batch: the loss of a batch split across processes is then the
   // mean of theirs. The clamp keeps an empty mask at 0 instead of 0/0.
-  const torch::Tensor divisor = mean == MaskedMean::kOverMask
-                                    ? weights.sum(1).clamp_min(1.0)
-                                    : torch::full({weights.size(0)}, double(weights.size(1)),
-                                                  weights.options());
+  const torch::Tensor divisor =
+      mean == MaskedMean::kOverMask
+          ? weights.sum(1).clamp_min(1.0)
+          : torch::full({weights.size(0)}, double(weights.size(1)), weights.options());
   const torch::Tensor per_example = (values.flatten(1) * weights).sum(1) / divisor;
   return per_example.mean();
 }
@@ -71,9 +74,11 @@ namespace {
 torch::Tensor apply_penalty(const torch::Tensor& error, Penalty penalty) {
   const torch::Tensor magnitude = error.abs();
   switch (penalty) {
-    case Penalty::kAbsolute: return magnitude;
+    case Penalty::kAbsolute:
+      return magnitude;
     // The square root's gradient is infinite at 0; the offset keeps it finite.
-    case Penalty::kSquareRoot: return (magnitude + 1e-6).sqrt();
+    case Penalty::kSquareRoot:
+      return (magnitude + 1e-6).sqrt();
     case Penalty::kSmoothL1:  // beta 1, as torch's smooth_l1_loss
       return torch::where(magnitude < 1.0, 0.5 * magnitude * magnitude, magnitude - 0.5);
   }
@@ -95,7 +100,10 @@ torch::Tensor shifted_grid(const torch::Tensor& disparity) {
 
 torch::Tensor sample_at(const torch::Tensor& source, const torch::Tensor& grid) {
   return F::grid_sample(source, grid,
-                        F::GridSampleFuncOptions().mode(torch::kBilinear).padding_mode(torch::kZeros).align_corners(true));
+                        F::GridSampleFuncOptions()
+                            .mode(torch::kBilinear)
+                            .padding_mode(torch::kZeros)
+                            .align_corners(true));
 }
 
 torch::Tensor in_view_of(const torch::Tensor& disparity) {
@@ -143,7 +151,8 @@ torch::Tensor photometric_loss(const torch::Tensor& left, const torch::Tensor& r
                                const PhotometricOptions& options, const torch::Tensor& mask) {
   const Reconstruction rebuilt = reconstruct_left(right, left_disparity);
   const torch::Tensor structure = ((1 - ssim(left, rebuilt.image, options.window)) / 2).clamp(0, 1);
-  const torch::Tensor intensity = apply_penalty(left - rebuilt.image, options.penalty).mean(1, true);
+  const torch::Tensor intensity =
+      apply_penalty(left - rebuilt.image, options.penalty).mean(1, true);
   const torch::Tensor per_pixel = options.alpha * structure + (1 - options.alpha) * intensity;
   const torch::Tensor keep = mask.defined() ? rebuilt.in_view * mask : rebuilt.in_view;
   return masked_mean(per_pixel, keep);
@@ -183,7 +192,8 @@ torch::Tensor sequence_loss(const std::vector<torch::Tensor>& predictions,
   torch::Tensor total = torch::zeros({}, target.options());
   for (std::size_t i = 0; i < count; ++i) {
     const double weight = std::pow(gamma, static_cast<double>(count - 1 - i));
-    total = total + weight * masked_mean(apply_penalty(predictions[i] - target, penalty), mask, mean);
+    total =
+        total + weight * masked_mean(apply_penalty(predictions[i] - target, penalty), mask, mean);
   }
   return total;
 }

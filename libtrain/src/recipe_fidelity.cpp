@@ -87,7 +87,8 @@ std::string text_of(const json& entry, const char* key) {
   const json& stated = entry[key];
   if (!stated.is_array()) return printed(as_text(stated));
   std::string text = "[";
-  for (const json& element : stated) text += (text.size() > 1 ? ", " : "") + printed(as_text(element));
+  for (const json& element : stated)
+    text += (text.size() > 1 ? ", " : "") + printed(as_text(element));
   return text + "]";
 }
 
@@ -98,7 +99,8 @@ fs::path default_fidelity_table() {
 }
 
 std::vector<FidelityRow> describe_recipe(const TrainingRecipe& recipe, const fs::path& table) {
-  const json tree = data::yaml_as_text_tree(table, data::load_yaml_map(table, "a fidelity table"), "");
+  const json tree =
+      data::yaml_as_text_tree(table, data::load_yaml_map(table, "a fidelity table"), "");
   const std::string step =
       recipe.step == TrainingStep::kPhotometric ? "self" : training_step_name(recipe.step);
   if (!tree.contains(step) || !tree[step].is_object())
@@ -130,10 +132,14 @@ std::vector<FidelityRow> describe_recipe(const TrainingRecipe& recipe, const fs:
       row.recipe = as_text(*value);
       const bool paper = entry.contains("paper") && same_value(*value, entry["paper"]);
       const bool released = entry.contains("released") && same_value(*value, entry["released"]);
-      if (paper && released) row.follows = "paper and released";
-      else if (paper) row.follows = "paper";
-      else if (released) row.follows = "released";
-      else if (entry.contains("paper") || entry.contains("released")) row.follows = "neither";
+      if (paper && released)
+        row.follows = "paper and released";
+      else if (paper)
+        row.follows = "paper";
+      else if (released)
+        row.follows = "released";
+      else if (entry.contains("paper") || entry.contains("released"))
+        row.follows = "neither";
     }
     rows.push_back(std::move(row));
   }
@@ -152,9 +158,8 @@ std::string fidelity_markdown(const std::string& name, const std::vector<Fidelit
     std::string follows = row.follows.empty() ? "-" : row.follows;
     if (row.follows == "neither" && !row.toolkit.empty()) follows += ": " + row.toolkit;
     if (!row.released_gap.empty()) follows += " (released: " + row.released_gap + ")";
-    out << "| `" << row.key << "` | " << row.recipe << " | "
-        << cell(row.paper, row.paper_source) << " | " << cell(row.released, row.released_source)
-        << " | " << follows << " |\n";
+    out << "| `" << row.key << "` | " << row.recipe << " | " << cell(row.paper, row.paper_source)
+        << " | " << cell(row.released, row.released_source) << " | " << follows << " |\n";
   }
   return out.str();
 }

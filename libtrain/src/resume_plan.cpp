@@ -16,8 +16,8 @@ namespace {
 model::Checkpoint read_rose_checkpoint(const fs::path& path) {
   model::Checkpoint checkpoint = model::load_checkpoint(path);
   if (checkpoint.network != "rose")
-    throw core::MismatchError(path, "the last checkpoint holds a " + checkpoint.network +
-                                        " network, not rose");
+    throw core::MismatchError(
+        path, "the last checkpoint holds a " + checkpoint.network + " network, not rose");
   return checkpoint;
 }
 

@@ -21,8 +21,8 @@ bool has_prefix(const model::StateDict& weights, const std::string& prefix) {
 // The tensors of `weights` under `prefix`, named without it.
 model::StateDict under(const model::StateDict& weights, const std::string& prefix) {
   model::StateDict part;
-  for (auto it = weights.lower_bound(prefix); it != weights.end() && it->first.rfind(prefix, 0) == 0;
-       ++it)
+  for (auto it = weights.lower_bound(prefix);
+       it != weights.end() && it->first.rfind(prefix, 0) == 0; ++it)
     part[it->first.substr(prefix.size())] = it->second;
   return part;
 }
@@ -31,9 +31,12 @@ model::StateDict under(const model::StateDict& weights, const std::string& prefi
 
 std::string start_kind_name(StartKind kind) {
   switch (kind) {
-    case StartKind::kToolkitCheckpoint: return "toolkit checkpoint";
-    case StartKind::kReleasedRose: return "released RoSe checkpoint";
-    case StartKind::kRaftStereo: return "RAFT-Stereo weights";
+    case StartKind::kToolkitCheckpoint:
+      return "toolkit checkpoint";
+    case StartKind::kReleasedRose:
+      return "released RoSe checkpoint";
+    case StartKind::kRaftStereo:
+      return "RAFT-Stereo weights";
   }
   return "weights";
 }
@@ -63,16 +66,16 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
     }
   } else if (has_prefix(start.weights, "backbone.")) {
     start.kind = StartKind::kReleasedRose;
-    start.weights =
-        model::without_unused_dpt_weights(start.weights, "backbone.model.depth_head.");
+    start.weights = model::without_unused_dpt_weights(start.weights, "backbone.model.depth_head.");
     model::RoseConfig released;
     released.variant = model::RoseVariant::kReleased;
     start.config = model::to_json(model::rose_config_of_weights(start.weights, released));
   } else if (has_prefix(start.weights, "update_block.")) {
     start.kind = StartKind::kRaftStereo;
   } else {
-    throw core::FileError(path, "the " + role + " weights are neither a RoSe network (no "
-                                "backbone.*) nor RAFT-Stereo's (no update_block.*)");
+    throw core::FileError(path, "the " + role +
+                                    " weights are neither a RoSe network (no "
+                                    "backbone.*) nor RAFT-Stereo's (no update_block.*)");
   }
   return start;
 }
@@ -145,10 +148,9 @@ json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeight
     }
   }
   if (fitted.empty())
-    throw core::MismatchError(start.path, "no module of these " + start_kind_name(start.kind) +
-                                              " fits the network" +
-                                              (unfitted.empty() ? std::string()
-                                                                : " (" + unfitted + " differ in shape)"));
+    throw core::MismatchError(
+        start.path, "no module of these " + start_kind_name(start.kind) + " fits the network" +
+                        (unfitted.empty() ? std::string() : " (" + unfitted + " differ in shape)"));
   return provenance;
 }
 

@@ -2,10 +2,9 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
-#include <unistd.h>
-
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,8 +17,8 @@
 #include <set>
 #include <thread>
 
-#include "rose/core/atomic_file.h"
 #include "rose/catalog/catalog.h"
+#include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
 #include "rose/core/hashing.h"
 #include "rose/core/output_file.h"
@@ -30,6 +29,8 @@
 #include "rose/model/module_provenance.h"
 #include "rose/model/rose_network.h"
 #include "rose/model/weights_file.h"
+#include "rose/torchscript/compute_device.h"
+#include "rose/torchscript/torchscript_file.h"
 #include "rose/train/epoch_sampler.h"
 #include "rose/train/gradient_averager.h"
 #include "rose/train/learning_rate.h"
@@ -39,8 +40,6 @@
 #include "rose/train/starting_weights.h"
 #include "rose/train/training_objective.h"
 #include "rose/train/training_set.h"
-#include "rose/torchscript/compute_device.h"
-#include "rose/torchscript/torchscript_file.h"
 
 namespace rose::train {
 
@@ -59,9 +58,10 @@ model::RoseConfig resolve_config(const std::optional<model::RoseConfig>& network
         model::to_json(*network) != start->config &&
         !adds_enhancement(model::to_json(*network), start->config)) {
       const std::string key = differing_key(model::to_json(*network), start->config);
-      throw core::MismatchError(start->path, "the checkpoint's network differs from the recipe's (" +
-                                                 key + "); leave network out of the manifest to "
-                                                 "take the checkpoint's");
+      throw core::MismatchError(start->path,
+                                "the checkpoint's network differs from the recipe's (" + key +
+                                    "); leave network out of the manifest to "
+                                    "take the checkpoint's");
     }
     return *network;
   }
@@ -81,27 +81,31 @@ bool is_foundation_preset(const std::string& encoder) {
 void require_foundation_weights(const TrainingRecipe& recipe, const model::RoseConfig& config) {
   const std::string& encoder = config.vfm.encoder;
   if (recipe.foundation || !config.has_foundation_model() || !is_foundation_preset(encoder)) return;
-  throw core::FileError(recipe.manifest,
-                        "foundation: the " + encoder + " foundation model needs Depth Anything "
-                        "V2's weights and nothing gives them; download depth_anything_v2_" +
-                        encoder + ".pth (docs/training.md, \"Foundation weights\") and give "
-                        "--set foundation=PATH, start from a checkpoint with --set init=CKPT, or "
-                        "set foundation: random to train on a random foundation model on purpose");
+  throw core::FileError(
+      recipe.manifest,
+      "foundation: the " + encoder +
+          " foundation model needs Depth Anything "
+          "V2's weights and nothing gives them; download depth_anything_v2_" +
+          encoder +
+          ".pth (docs/training.md, \"Foundation weights\") and give "
+          "--set foundation=PATH, start from a checkpoint with --set init=CKPT, or "
+          "set foundation: random to train on a random foundation model on purpose");
 }
 
 // Loads the foundation weights file into `network`'s backbone and records it by name and SHA-256.
 void load_foundation(model::RoseNetworkImpl& network, const fs::path& file, json& provenance) {
   if (!network.backbone())
-    throw core::FileError(file, "foundation: the network has no foundation model "
-                                "(feature_extractor: fpn); leave foundation out");
+    throw core::FileError(file,
+                          "foundation: the network has no foundation model "
+                          "(feature_extractor: fpn); leave foundation out");
   std::error_code ec;
   if (fs::is_regular_file(file, ec) && model::is_toolkit_checkpoint(file))
-    throw core::FileError(file, "foundation: a toolkit checkpoint, not Depth Anything V2 weights; "
-                                "give it as init (it carries its foundation model's weights)");
+    throw core::FileError(file,
+                          "foundation: a toolkit checkpoint, not Depth Anything V2 weights; "
+                          "give it as init (it carries its foundation model's weights)");
   model::load_depth_anything_weights(network.backbone()->model(), file);
-  provenance["backbone"] = {{"source", "loaded"},
-                            {"file", file.string()},
-                            {"sha256", core::sha256_of_file(file)}};
+  provenance["backbone"] = {
+      {"source", "loaded"}, {"file", file.string()}, {"sha256", core::sha256_of_file(file)}};
 }
 
 // How often the end of a run waits for a busy catalog (each wait the catalog's busy timeout).
@@ -128,7 +132,7 @@ struct Trainer::State {
   fs::path out_dir;
   TrainerOptions options;
   model::RoseNetwork network{nullptr};
-  torch::Device device = torch::kCPU;  // where the network trains (recipe device)
+  torch::Device device = torch::kCPU;   // where the network trains (recipe device)
   std::optional<LossScale> loss_scale;  // fp16 only
   std::vector<std::unique_ptr<TrainingSet>> sets;
   std::vector<std::size_t> offsets;  // first global index of each set
@@ -139,15 +143,15 @@ struct Trainer::State {
   std::unique_ptr<catalog::Catalog> catalog;  // rank 0: the training log's catalog
   std::unique_ptr<catalog::TrainingLog> log;
   std::int64_t training_run = 0;
-  int step = 0;  // updates done
-  nlohmann::json modules;  // where each module's weights came from (module_provenance.h)
-  std::set<std::uint64_t> drawn;      // the frames this run draws from (their identities)
-  std::size_t drawn_samples = 0;      // the catalog samples that show them
-  std::size_t ground_truth_depth = 0; // of its renditions, those made with the labels as depth
-  cv::Size smallest{INT32_MAX, INT32_MAX};  // the narrowest and the lowest training images
-  data::TrainingExposure exposure;    // those, with what its init and teacher had seen
+  int step = 0;                   // updates done
+  nlohmann::json modules;         // where each module's weights came from (module_provenance.h)
+  std::set<std::uint64_t> drawn;  // the frames this run draws from (their identities)
+  std::size_t drawn_samples = 0;  // the catalog samples that show them
+  std::size_t ground_truth_depth = 0;  // of its renditions, those made with the labels as depth
+  cv::Size smallest{INT32_MAX, INT32_MAX};       // the narrowest and the lowest training images
+  data::TrainingExposure exposure;               // those, with what its init and teacher had seen
   std::map<std::string, std::string> module_of;  // parameter name -> top-level module
-  std::optional<ValidationRecord> validation;  // the last one
+  std::optional<ValidationRecord> validation;    // the last one
   double last_loss = 0, samples_per_s = 0;
   mutable std::mutex problems_mutex;
   mutable std::vector<catalog::RunProblem> failed_examples;  // guarded by problems_mutex
@@ -181,9 +185,8 @@ struct Trainer::State {
   }
 
   TrainingBatch load_batch(int batch_step) const {
-    const std::vector<std::size_t> indices =
-        sampler->batch(static_cast<std::size_t>(batch_step),
-                       static_cast<std::size_t>(options.averager->rank()));
+    const std::vector<std::size_t> indices = sampler->batch(
+        static_cast<std::size_t>(batch_step), static_cast<std::size_t>(options.averager->rank()));
     const std::size_t epoch = sampler->epoch_of(static_cast<std::size_t>(batch_step));
     std::vector<std::optional<TrainingExample>> loaded(indices.size());
     std::vector<std::optional<catalog::RunProblem>> problems(indices.size());
@@ -241,8 +244,10 @@ struct Trainer::State {
     for (auto& [name, parameter] : parameters) {
       // A parameter the loss reaches trains its module (the same graph on every process); one it
       // does not reach still takes part in the all-reduce.
-      if (parameter.grad().defined()) reached.insert(module_of.at(name));
-      else parameter.mutable_grad() = torch::zeros_like(parameter);
+      if (parameter.grad().defined())
+        reached.insert(module_of.at(name));
+      else
+        parameter.mutable_grad() = torch::zeros_like(parameter);
       gradients.push_back(parameter.grad());
     }
     for (const std::string& module : reached)
@@ -276,7 +281,8 @@ struct Trainer::State {
     current.skipped_examples = skipped_examples();
     current.modules = modules;
     current.ground_truth_depth_renditions = ground_truth_depth;
-    if (fs::exists(out_dir / "last.ckpt")) current.last_checkpoint = (out_dir / "last.ckpt").string();
+    if (fs::exists(out_dir / "last.ckpt"))
+      current.last_checkpoint = (out_dir / "last.ckpt").string();
     return current;
   }
 
@@ -317,8 +323,8 @@ struct Trainer::State {
     if (!ec) fs::rename(temporary, last, ec);
     if (ec) {
       fs::remove(temporary, ignored);
-      throw core::FileError(last, "cannot make it the newest checkpoint " + file.string() + ": " +
-                                      ec.message());
+      throw core::FileError(
+          last, "cannot make it the newest checkpoint " + file.string() + ": " + ec.message());
     }
     return weights;
   }
@@ -338,9 +344,11 @@ void refuse_labelled_inputs(const TrainingRecipe& recipe, const TrainingSet& set
       catalog, std::to_string(labelled) + " of the " + std::to_string(set.renditions()) +
                    " renditions the " + training_step_name(recipe.step) +
                    " step would draw from were made with the ground truth as depth (rose-synth "
-                   "run --depth gt), e.g. " + set.ground_truth_depth_example().string() +
+                   "run --depth gt), e.g. " +
+                   set.ground_truth_depth_example().string() +
                    ": self-supervised inputs shaped by the labels. Make them from an estimate "
-                   "(rose-synth run --db " + catalog.string() +
+                   "(rose-synth run --db " +
+                   catalog.string() +
                    " --out DIR --weather ... --depth sgbm, or raft-stereo:FILE / rose:FILE), or "
                    "set rendition_depth: any in the recipe to train on them on purpose");
 }
@@ -377,8 +385,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
   try {
     s.sampler = std::make_unique<EpochSampler>(
-        s.size(), mix_seed(r.seed, 0x5A3D1E),
-        static_cast<std::size_t>(r.schedule.batch_size),
+        s.size(), mix_seed(r.seed, 0x5A3D1E), static_cast<std::size_t>(r.schedule.batch_size),
         static_cast<std::size_t>(s.options.averager->world_size()));
   } catch (const std::invalid_argument& error) {
     throw core::FileError(r.data.catalogs.front(), error.what());
@@ -402,8 +409,10 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   const fs::path last = plan.from.value_or(s.out_dir / "last.ckpt");
   std::optional<StartingWeights> start, teacher;
   if (r.teacher) teacher = read_starting_weights(*r.teacher, "teacher");
-  if (r.init) start = read_starting_weights(*r.init, "init");
-  else if (teacher && teacher->whole_network()) start = teacher;  // the student starts from it
+  if (r.init)
+    start = read_starting_weights(*r.init, "init");
+  else if (teacher && teacher->whole_network())
+    start = teacher;  // the student starts from it
   // What the network will have seen: its own samples, and through its start and its teacher
   // theirs (a distilled network has learnt from the teacher's training frames too).
   std::size_t renditions = 0;
@@ -424,9 +433,9 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr);
   if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
       teacher->config != model::to_json(config))
-    throw core::MismatchError(*r.teacher, "the teacher's network differs from the student's (" +
-                                              differing_key(teacher->config, model::to_json(config)) +
-                                              ")");
+    throw core::MismatchError(*r.teacher,
+                              "the teacher's network differs from the student's (" +
+                                  differing_key(teacher->config, model::to_json(config)) + ")");
   // The run goes on with the network it trained: a checkpoint that records another one is not the
   // run of this recipe.
   require_resumed_network(plan, config);
@@ -441,12 +450,12 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     throw core::FileError(r.manifest, error.what());
   }
   if (r.schedule.afem_warmup_steps > 0 && !config.enhancement)
-    throw core::FileError(r.manifest, "afem_warmup_steps: the network has no AFEM (enhancement: false)");
+    throw core::FileError(r.manifest,
+                          "afem_warmup_steps: the network has no AFEM (enhancement: false)");
   if (resumed) {
     model::load_state_dict(*s.network, resumed->weights, last.string());
     s.modules = model::loaded_provenance(
-        *s.network,
-        model::recorded_provenance(resumed->training, resumed->config).value_or(json()),
+        *s.network, model::recorded_provenance(resumed->training, resumed->config).value_or(json()),
         last.string());
   } else if (start) {
     s.modules = load_starting_weights(*s.network, *start);
@@ -488,7 +497,8 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
     if (s.smallest.width < r.data.crop_width || s.smallest.height < r.data.crop_height)
       *s.options.log << "crop " << r.data.crop_width << "x" << r.data.crop_height
                      << ": larger than the smallest images (" << s.smallest.width << " wide, "
-                     << s.smallest.height << " high), which are padded to it at the top and "
+                     << s.smallest.height
+                     << " high), which are padded to it at the top and "
                         "right (edge pixels, unknown disparity), as the released transforms pad\n";
     if (s.ground_truth_depth > 0)
       *s.options.log << "warning: " << s.ground_truth_depth << " of the " << renditions
@@ -503,14 +513,15 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
 
   s.parameters = trainable_parameters(*s.network);
-  for (const auto& [name, parameter] : s.parameters) s.module_of[name] = name.substr(0, name.find('.'));
+  for (const auto& [name, parameter] : s.parameters)
+    s.module_of[name] = name.substr(0, name.find('.'));
   std::vector<torch::Tensor> tensors;
   for (const auto& [name, parameter] : s.parameters) tensors.push_back(parameter);
-  s.optimizer = std::make_unique<torch::optim::AdamW>(
-      tensors, torch::optim::AdamWOptions(r.schedule.lr)
-                   .betas({0.9, 0.999})
-                   .eps(1e-8)
-                   .weight_decay(r.schedule.weight_decay));
+  s.optimizer =
+      std::make_unique<torch::optim::AdamW>(tensors, torch::optim::AdamWOptions(r.schedule.lr)
+                                                         .betas({0.9, 0.999})
+                                                         .eps(1e-8)
+                                                         .weight_decay(r.schedule.weight_decay));
   if (resumed) {
     restore_adamw_state(*s.optimizer, s.parameters, resumed->optimizer, last);
     s.step = resumed->training.value("step", 0);
@@ -550,10 +561,9 @@ TrainingStatus Trainer::run() {
   const int total = r.schedule.steps;
   std::unique_ptr<core::Progress> progress;
   if (s.options.log && s.writes())
-    progress = std::make_unique<core::Progress>(r.name + " (" + training_step_name(r.step) + ")",
-                                                static_cast<std::size_t>(total), *s.options.log,
-                                                s.options.quiet,
-                                                static_cast<std::size_t>(std::min(s.step, total)));
+    progress = std::make_unique<core::Progress>(
+        r.name + " (" + training_step_name(r.step) + ")", static_cast<std::size_t>(total),
+        *s.options.log, s.options.quiet, static_cast<std::size_t>(std::min(s.step, total)));
   std::vector<catalog::LoggedStep> pending;
   std::vector<catalog::LoggedCheckpoint> pending_checkpoints;
   // Another writer may hold the catalog past its busy timeout (a long synthesis transaction): the
@@ -587,7 +597,8 @@ TrainingStatus Trainer::run() {
   const auto started = std::chrono::steady_clock::now();
   int done_here = 0;
   const auto eta = [&] {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return done_here > 0 ? elapsed / done_here * (total - s.step) : 0.0;
   };
   // Stops the run with `error`: the last good checkpoint stays, and status.json says why (when it
@@ -603,7 +614,8 @@ TrainingStatus Trainer::run() {
   };
 
   std::future<TrainingBatch> next;
-  if (s.step < total) next = std::async(std::launch::async, [&s, step = s.step] { return s.load_batch(step); });
+  if (s.step < total)
+    next = std::async(std::launch::async, [&s, step = s.step] { return s.load_batch(step); });
   while (s.step < total && (s.options.stop_after == 0 || done_here < s.options.stop_after)) {
     const auto step_start = std::chrono::steady_clock::now();
     TrainingBatch batch = next.get();
@@ -639,7 +651,8 @@ TrainingStatus Trainer::run() {
                          std::to_string(s.last_loss) + "); the run stopped (the last checkpoint " +
                          "is kept; a lower lr or clip may help)"));
     s.samples_per_s =
-        seconds > 0 ? static_cast<double>(batch.size() * s.options.averager->world_size()) / seconds : 0;
+        seconds > 0 ? static_cast<double>(batch.size() * s.options.averager->world_size()) / seconds
+                    : 0;
     catalog::LoggedStep logged{s.step, s.last_loss, lr, s.samples_per_s, loss.skipped, loss.terms};
     pending.push_back(logged);
     if (progress) {
@@ -652,11 +665,13 @@ TrainingStatus Trainer::run() {
         s.options.validate && s.writes()) {
       s.network->eval();
       const bool enhance = !model::has_initial_weights(s.modules, "enhance_block");
-      const std::vector<catalog::ValidationScore> scores = s.options.validate(s.network.ptr(), enhance);
+      const std::vector<catalog::ValidationScore> scores =
+          s.options.validate(s.network.ptr(), enhance);
       ValidationRecord record;
       record.step = s.step;
       for (const catalog::ValidationScore& score : scores)
-        record.splits[score.label] = SplitScore{static_cast<int>(score.pairs), score.epe, score.bad_3};
+        record.splits[score.label] =
+            SplitScore{static_cast<int>(score.pairs), score.epe, score.bad_3};
       record.modules_run = model::modules_run(*s.network, enhance);
       s.validation = std::move(record);
       if (s.log) s.log->record_validation(s.training_run, s.step, scores);

@@ -80,9 +80,12 @@ DisparityLabeller raft_stereo_labeller(model::RaftStereo network, int iterations
 
 TrainingObjective::TrainingObjective(const TrainingRecipe& recipe, model::RoseNetwork student,
                                      DisparityLabeller teacher, bool afem_trained)
-    : recipe_(recipe), student_(std::move(student)), teacher_(std::move(teacher)),
+    : recipe_(recipe),
+      student_(std::move(student)),
+      teacher_(std::move(teacher)),
       afem_trained_(afem_trained) {
-  TORCH_CHECK(recipe.step != TrainingStep::kDistill || teacher_, "the distill step needs a teacher");
+  TORCH_CHECK(recipe.step != TrainingStep::kDistill || teacher_,
+              "the distill step needs a teacher");
   student_->set_tempered_upsampling(recipe.loss.upsampling_temperature);
 }
 
@@ -94,12 +97,15 @@ double TrainingObjective::sequence_gamma() const {
 
 BatchLoss TrainingObjective::operator()(const TrainingBatch& batch, int step) {
   switch (recipe_.step) {
-    case TrainingStep::kPretrain: return supervised(batch);
-    case TrainingStep::kPhotometric: return photometric_only(batch);
+    case TrainingStep::kPretrain:
+      return supervised(batch);
+    case TrainingStep::kPhotometric:
+      return photometric_only(batch);
     case TrainingStep::kSelf:
       return step < recipe_.schedule.afem_warmup_steps ? afem_warmup(batch)
                                                        : scene_correspondence(batch);
-    case TrainingStep::kDistill: return distillation(batch);
+    case TrainingStep::kDistill:
+      return distillation(batch);
   }
   TORCH_CHECK(false, "unknown training step");
 }
@@ -124,8 +130,8 @@ std::pair<torch::Tensor, torch::Tensor> TrainingObjective::self_supervision(
       const double scale = options.smoothness_scale > 0
                                ? options.smoothness_scale
                                : 1.0 / static_cast<double>(maps[i].size(3));
-      smooth = smooth + weight * smoothness_loss(maps[i], target, scale,
-                                                 options.smoothness_by_weight_sum);
+      smooth = smooth +
+               weight * smoothness_loss(maps[i], target, scale, options.smoothness_by_weight_sum);
     }
   };
   add_view(disparities.left, left, right);
@@ -211,8 +217,8 @@ BatchLoss TrainingObjective::scene_correspondence(const TrainingBatch& batch) {
       clear_views.mirrored_right.empty() ? torch::Tensor() : clear_views.mirrored_right.back());
   if (weights.consistency_ground_truth_mask) {
     TORCH_CHECK(batch.disparity.defined(), "consistency_ground_truth_mask needs ground truth");
-    mask = mask * batch.disparity_valid *
-           (batch.disparity < weights.max_disparity).to(torch::kFloat);
+    mask =
+        mask * batch.disparity_valid * (batch.disparity < weights.max_disparity).to(torch::kFloat);
   }
   // The paper warps the clear pair as rendered; the released code warps the augmented adverse one.
   const bool on_adverse = weights.photometric_on_adverse;
@@ -232,12 +238,14 @@ BatchLoss TrainingObjective::scene_correspondence(const TrainingBatch& batch) {
     const torch::Tensor features =
         w.feature_weight * 0.5 *
         (feature_consistency_loss(adverse.left_features, clear_left_features, w.feature_distance) +
-         feature_consistency_loss(adverse.right_features, clear_right_features, w.feature_distance));
+         feature_consistency_loss(adverse.right_features, clear_right_features,
+                                  w.feature_distance));
     const torch::Tensor consistency =
         w.disparity_weight * sequence_loss(disparities_of(adverse), clear_disparity, mask,
                                            sequence_gamma(), w.consistency_penalty,
                                            w.consistency_mean);
-    loss.total = loss.total.defined() ? loss.total + features + consistency : features + consistency;
+    loss.total =
+        loss.total.defined() ? loss.total + features + consistency : features + consistency;
     loss.terms["feature_consistency"] = features.item<double>();
     loss.terms["disparity_consistency"] = consistency.item<double>();
   };
@@ -267,11 +275,12 @@ BatchLoss TrainingObjective::afem_warmup(const TrainingBatch& batch) {
   {
     // Both targets and AFEM's inputs as the branches of step 1 compute them; only AFEM trains.
     torch::NoGradGuard no_grad;
-    clear = student_->matching_features(normalized(batch.clear_left), normalized(batch.clear_right));
+    clear =
+        student_->matching_features(normalized(batch.clear_left), normalized(batch.clear_right));
     if (student_->config().enhances_clear_views())
       clear = {student_->enhance(clear.first), student_->enhance(clear.second)};
-    adverse =
-        student_->matching_features(normalized(batch.adverse_left), normalized(batch.adverse_right));
+    adverse = student_->matching_features(normalized(batch.adverse_left),
+                                          normalized(batch.adverse_right));
   }
   const FeatureDistance distance = recipe_.loss.feature_distance;
   const torch::Tensor features =
@@ -291,9 +300,10 @@ BatchLoss TrainingObjective::distillation(const TrainingBatch& batch) {
       consistency_mask(teacher_, target, batch.plain_clear_left, batch.plain_clear_right);
   // M_v (the paper), or the teacher's range with the check deciding only whether the batch is
   // skipped (the released step 2).
-  torch::Tensor mask = recipe_.loss.distillation_range_mask
-                           ? ((target > 0) & (target < recipe_.loss.max_disparity)).to(torch::kFloat)
-                           : checked;
+  torch::Tensor mask =
+      recipe_.loss.distillation_range_mask
+          ? ((target > 0) & (target < recipe_.loss.max_disparity)).to(torch::kFloat)
+          : checked;
   torch::Tensor left = batch.adverse_left, right = batch.adverse_right;
   if (recipe_.loss.student_sees_both) {
     left = torch::cat({batch.clear_left, left});
@@ -301,8 +311,8 @@ BatchLoss TrainingObjective::distillation(const TrainingBatch& batch) {
     target = torch::cat({target, target});
     mask = torch::cat({mask, mask});
   }
-  const model::RoseOutput student = student_->forward(normalized(left), normalized(right),
-                                                      iterations, false, /*enhance=*/true);
+  const model::RoseOutput student =
+      student_->forward(normalized(left), normalized(right), iterations, false, /*enhance=*/true);
   BatchLoss loss;
   loss.total = recipe_.loss.disparity_weight *
                sequence_loss(disparities_of(student), target, mask, sequence_gamma(),

@@ -8,13 +8,13 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "rose/data/dataset_manifest.h"
-#include "rose/data/dataset_registry.h"
+#include "rose/catalog/path_safety.h"
 #include "rose/core/error.h"
 #include "rose/core/limits.h"
-#include "rose/catalog/path_safety.h"
 #include "rose/core/setting_text.h"
 #include "rose/core/settings_reader.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/data/dataset_registry.h"
 #include "rose/data/yaml_file.h"
 #include "rose/model/rose_config.h"
 
@@ -33,10 +33,14 @@ TrainingStep training_step_from_name(const std::string& name) {
 
 std::string training_step_name(TrainingStep step) {
   switch (step) {
-    case TrainingStep::kPretrain: return "pretrain";
-    case TrainingStep::kPhotometric: return "photometric";
-    case TrainingStep::kSelf: return "self";
-    case TrainingStep::kDistill: return "distill";
+    case TrainingStep::kPretrain:
+      return "pretrain";
+    case TrainingStep::kPhotometric:
+      return "photometric";
+    case TrainingStep::kSelf:
+      return "self";
+    case TrainingStep::kDistill:
+      return "distill";
   }
   return "?";
 }
@@ -48,8 +52,7 @@ namespace {
 using Section = core::SettingsReader;
 
 // [low, high] within [least, most].
-Range read_range(Section& from, const std::string& key, Range fallback, double least,
-                 double most) {
+Range read_range(Section& from, const std::string& key, Range fallback, double least, double most) {
   const std::vector<std::string> bounds = from.list(key);
   if (bounds.empty()) return fallback;
   if (bounds.size() != 2) from.fail(key, "must be [low, high]");
@@ -90,17 +93,16 @@ fs::path network_file(const fs::path& manifest, const std::string& name) {
   if (!fs::is_regular_file(file, ec))
     file = data::default_manifest_folder() / "train" / "networks" / (name + ".yaml");
   if (!fs::is_regular_file(file, ec))
-    throw core::FileError(manifest, "network: no network file '" + name + "' (looked for " +
-                                        file.string() + ")");
+    throw core::FileError(
+        manifest, "network: no network file '" + name + "' (looked for " + file.string() + ")");
   return file;
 }
 
 // `extends: NAME` names manifests/train/NAME.yaml (or a file beside the manifest, or a path).
 fs::path base_recipe_file(const fs::path& manifest, const std::string& name) {
   std::error_code ec;
-  for (const fs::path& candidate :
-       {fs::path(name), manifest.parent_path() / (name + ".yaml"),
-        data::default_manifest_folder() / "train" / (name + ".yaml")})
+  for (const fs::path& candidate : {fs::path(name), manifest.parent_path() / (name + ".yaml"),
+                                    data::default_manifest_folder() / "train" / (name + ".yaml")})
     if (fs::is_regular_file(candidate, ec)) return candidate;
   throw core::FileError(manifest, "extends: no recipe '" + name + "'");
 }
@@ -132,8 +134,8 @@ json extended_tree(const fs::path& manifest,
   if (!tree.is_object() || !tree.contains("extends")) return tree;
   if (!tree["extends"].is_string())
     throw core::FileError(manifest, "extends: the name of one recipe");
-  json base = extended_tree(find_base(manifest, tree["extends"].get<std::string>()), find_base,
-                            chain);
+  json base =
+      extended_tree(find_base(manifest, tree["extends"].get<std::string>()), find_base, chain);
   base.erase("name");
   tree.erase("extends");
   overlay_onto(base, tree);
@@ -155,7 +157,8 @@ struct RecipeField {
 enum class Resume { kKeeps, kMayChange };
 
 // The recipe's member at `path`, const or not (a field's reader and writer share it).
-#define ROSE_RECIPE_MEMBER(path) [](auto& recipe) -> auto& { return recipe.path; }
+#define ROSE_RECIPE_MEMBER(path) \
+  [](auto& recipe) -> auto& { return recipe.path; }
 
 template <typename Member>
 using MemberType = std::decay_t<decltype(std::declval<Member>()(std::declval<TrainingRecipe&>()))>;
@@ -177,9 +180,10 @@ template <typename Member>
 RecipeField positive(const char* section, const char* key, Member member,
                      Resume resume = Resume::kKeeps) {
   using T = MemberType<Member>;
-  return checked(section, key, member,
-                 [](Section& from, const char* name, T value) { return from.positive<T>(name, value); },
-                 resume);
+  return checked(
+      section, key, member,
+      [](Section& from, const char* name, T value) { return from.positive<T>(name, value); },
+      resume);
 }
 
 template <typename Member>
@@ -213,8 +217,9 @@ RecipeField probability(const char* section, const char* key, Member member) {
 
 template <typename Member>
 RecipeField flag(const char* section, const char* key, Member member) {
-  return checked(section, key, member,
-                 [](Section& from, const char* name, bool value) { return from.flag(name, value); });
+  return checked(section, key, member, [](Section& from, const char* name, bool value) {
+    return from.flag(name, value);
+  });
 }
 
 // A list, or one comma-separated value; absent keeps the default.
@@ -307,7 +312,8 @@ RecipeField catalogs() {
           },
           [](const TrainingRecipe& recipe) {
             json catalogs = json::array();
-            for (const fs::path& catalog : recipe.data.catalogs) catalogs.push_back(catalog.string());
+            for (const fs::path& catalog : recipe.data.catalogs)
+              catalogs.push_back(catalog.string());
             return catalogs;
           }};
 }
@@ -333,8 +339,9 @@ RecipeField crop() {
             data.crop_height = from.parse_number<int>("crop", crop[1]);
             if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
                 data.crop_height % 32 != 0)
-              from.fail("crop", "width and height must be positive multiples of 32 (the "
-                                "network's stride)");
+              from.fail("crop",
+                        "width and height must be positive multiples of 32 (the "
+                        "network's stride)");
           },
           [](const TrainingRecipe& recipe) {
             return json::array({recipe.data.crop_width, recipe.data.crop_height});
@@ -360,8 +367,10 @@ RecipeField mixed_datasets() {
               }
               if (recipe.data.dataset == dataset && repeat > 0)
                 from.fail("mix", dataset + " is the recipe's dataset; a mixed dataset is another");
-              if (repeat > 0) recipe.data.mixed_datasets[dataset] = repeat;
-              else recipe.data.mixed_datasets.erase(dataset);
+              if (repeat > 0)
+                recipe.data.mixed_datasets[dataset] = repeat;
+              else
+                recipe.data.mixed_datasets.erase(dataset);
             }
           },
           [](const TrainingRecipe& recipe) { return json(recipe.data.mixed_datasets); }};
@@ -376,12 +385,14 @@ RecipeField network() {
             if (network.is_string()) {
               source = network_file(recipe.manifest, network.get<std::string>());
               network = extended_tree(source, network_file);
-              if (!network.is_object()) throw core::FileError(source, "must be a map of RoSe options");
+              if (!network.is_object())
+                throw core::FileError(source, "must be a map of RoSe options");
             }
             if (network.is_null() || (network.is_object() && network.empty())) return;
             if (!network.is_object())
-              from.fail("network", "must be a map of RoSe options or the name of a file in "
-                                   "manifests/train/networks");
+              from.fail("network",
+                        "must be a map of RoSe options or the name of a file in "
+                        "manifests/train/networks");
             try {
               recipe.network = model::rose_config_from_json(network);
             } catch (const std::invalid_argument& error) {
@@ -427,10 +438,14 @@ RecipeField smoothness_scale() {
   return {"loss", "smoothness_scale", false,
           [](Section& from, TrainingRecipe& recipe) {
             const std::string scale = from.text("smoothness_scale", "width");
-            if (scale == "width") recipe.loss.smoothness_scale = 0.0;
-            else if (scale == "raw") recipe.loss.smoothness_scale = 1.0;
-            else if (scale == "released") recipe.loss.smoothness_scale = 0.05;
-            else recipe.loss.smoothness_scale = from.positive("smoothness_scale", 1.0);
+            if (scale == "width")
+              recipe.loss.smoothness_scale = 0.0;
+            else if (scale == "raw")
+              recipe.loss.smoothness_scale = 1.0;
+            else if (scale == "released")
+              recipe.loss.smoothness_scale = 0.05;
+            else
+              recipe.loss.smoothness_scale = from.positive("smoothness_scale", 1.0);
           },
           [](const TrainingRecipe& recipe) {
             return recipe.loss.smoothness_scale > 0 ? json(recipe.loss.smoothness_scale)
@@ -482,8 +497,9 @@ const std::vector<RecipeField>& recipe_fields() {
       positive("", "log_every", ROSE_RECIPE_MEMBER(log_every), kMayChange),
       bounded("", "threads", ROSE_RECIPE_MEMBER(threads), 0, core::kMaxThreads, kMayChange),
       positive("", "loader_threads", ROSE_RECIPE_MEMBER(loader_threads), kMayChange),
-      choice("", "device", ROSE_RECIPE_MEMBER(device), torchscript::device_request_from_name,
-             [](const std::string& request) { return request; }, kMayChange),
+      choice(
+          "", "device", ROSE_RECIPE_MEMBER(device), torchscript::device_request_from_name,
+          [](const std::string& request) { return request; }, kMayChange),
       choice("", "precision", ROSE_RECIPE_MEMBER(precision), torchscript::precision_from_name,
              torchscript::precision_name, kMayChange),
       checked("", "seed", ROSE_RECIPE_MEMBER(seed),
@@ -508,11 +524,13 @@ const std::vector<RecipeField>& recipe_fields() {
                   ROSE_RECIPE_MEMBER(data.augmentation.color.operation_probability)),
       probability("augment", "vertical_flip",
                   ROSE_RECIPE_MEMBER(data.augmentation.vertical_flip_probability)),
-      probability("augment", "grid_mask", ROSE_RECIPE_MEMBER(data.augmentation.grid_mask_probability)),
+      probability("augment", "grid_mask",
+                  ROSE_RECIPE_MEMBER(data.augmentation.grid_mask_probability)),
       positive("augment", "grid_cell_size", ROSE_RECIPE_MEMBER(data.augmentation.grid_cell_size)),
       probability("augment", "grid_cell_fraction",
                   ROSE_RECIPE_MEMBER(data.augmentation.grid_cell_fraction)),
-      probability("augment", "occlusion", ROSE_RECIPE_MEMBER(data.augmentation.occlusion_probability)),
+      probability("augment", "occlusion",
+                  ROSE_RECIPE_MEMBER(data.augmentation.occlusion_probability)),
       occlusion_sides(),
 
       positive("loss", "gamma", ROSE_RECIPE_MEMBER(loss.gamma)),
@@ -566,8 +584,9 @@ void require_what_the_step_needs(const TrainingRecipe& recipe) {
   if (!adverse && !recipe.data.weathers.empty())
     throw core::FileError(manifest, "weathers: the pretrain step trains on clear pairs only");
   if (recipe.step == TrainingStep::kDistill && !recipe.teacher)
-    throw core::FileError(manifest, "teacher: the distill step needs the step-1 checkpoint "
-                                    "(give --set teacher=CKPT)");
+    throw core::FileError(manifest,
+                          "teacher: the distill step needs the step-1 checkpoint "
+                          "(give --set teacher=CKPT)");
   if (recipe.step != TrainingStep::kSelf && recipe.schedule.afem_warmup_steps > 0)
     throw core::FileError(manifest, "afem_warmup_steps: only step 1 (step: self) warms AFEM up");
   if (recipe.step != TrainingStep::kDistill && recipe.teacher)
@@ -618,8 +637,10 @@ json training_identity(const json& resolved) {
   json identity = with_defaults(resolved, TrainingRecipe{}.to_json());
   for (const RecipeField& field : recipe_fields()) {
     if (!field.may_change_on_resume) continue;
-    if (!*field.section) identity.erase(field.key);
-    else if (identity.contains(field.section)) identity[field.section].erase(field.key);
+    if (!*field.section)
+      identity.erase(field.key);
+    else if (identity.contains(field.section))
+      identity[field.section].erase(field.key);
   }
   // Runs recorded before the network was resolved at load hold the keys as the manifest gave them.
   json& network = identity["network"];

@@ -1,17 +1,16 @@
 #include "rose/train/training_set.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <set>
 
-#include "rose/data/dataset_registry.h"
-#include "rose/core/error.h"
-#include "rose/data/image_io.h"
 #include "rose/catalog/indexed_sample.h"
+#include "rose/core/error.h"
+#include "rose/data/dataset_registry.h"
+#include "rose/data/image_io.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/train/epoch_sampler.h"
 #include "rose/train/validation_holdout.h"
@@ -123,8 +122,8 @@ TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& sel
     : catalog_path_(catalog.path()),
       needs_ground_truth_(selection.needs_ground_truth),
       has_weathers_(!selection.weathers.empty()) {
-  std::vector<catalog::CatalogSample> rows =
-      catalog.samples({selection.dataset, selection.split, std::string("clear"), selection.sequences});
+  std::vector<catalog::CatalogSample> rows = catalog.samples(
+      {selection.dataset, selection.split, std::string("clear"), selection.sequences});
   const std::set<std::string> wanted(selection.weathers.begin(), selection.weathers.end());
   // The entries of `weathers` a rendition answers: its weather ("night": all of that weather's
   // renditions) and its split label ("syn-night-turbo": one network's); both may be asked for.
@@ -194,21 +193,24 @@ TrainingSet::TrainingSet(catalog::Catalog& catalog, const TrainingSelection& sel
   for (const auto& [weather, count] : per_weather_)
     if (count == 0) missing.push_back(weather);
   if (!missing.empty())
-    throw core::FileError(catalog_path_,
-                          "no finished renditions of " + join(missing) + " for the selected samples" +
-                              where + "; run rose-synth run for them first (rose-synth status lists what there is)");
+    throw core::FileError(
+        catalog_path_,
+        "no finished renditions of " + join(missing) + " for the selected samples" + where +
+            "; run rose-synth run for them first (rose-synth status lists what there is)");
   if (entries_.empty() && held_out == rows.size())
-    throw core::FileError(catalog_path_, "every selected sample is held out for validation "
-                                         "(validation_holdout)");
-  if (entries_.empty())
     throw core::FileError(catalog_path_,
-                          without_truth > 0 ? "none of the selected samples has ground truth, which "
-                                              "this training step needs"
-                                            : "no sample has renditions of the requested weathers");
+                          "every selected sample is held out for validation "
+                          "(validation_holdout)");
+  if (entries_.empty())
+    throw core::FileError(
+        catalog_path_, without_truth > 0 ? "none of the selected samples has ground truth, which "
+                                           "this training step needs"
+                                         : "no sample has renditions of the requested weathers");
   if (selection.adds_mixed_datasets) add_mixed_datasets(catalog, selection);
 }
 
-void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSelection& selection) {
+void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog,
+                                     const TrainingSelection& selection) {
   for (const auto& [dataset, repeat] : selection.mixed_datasets) {
     if (repeat <= 0) continue;
     std::vector<catalog::CatalogSample> rows = catalog.samples({dataset, {}, {}, {}});
@@ -226,12 +228,14 @@ void TrainingSet::add_mixed_datasets(catalog::Catalog& catalog, const TrainingSe
     if (rows.empty())
       throw core::FileError(
           catalog_path_,
-          "mix: the recipe adds " + dataset + " " + std::to_string(repeat) + " times, and the catalog " +
-              (indexed == 0 ? "has no " + dataset + " samples: index them into it (rose-synth index --db " +
-                                  catalog_path_.string() + " --dataset " + dataset + " --root DIR)"
-                            : "leaves none of its " + std::to_string(indexed) + " " + dataset +
-                                  " samples to train on (held out for validation, or without the "
-                                  "ground truth this step needs)") +
+          "mix: the recipe adds " + dataset + " " + std::to_string(repeat) +
+              " times, and the catalog " +
+              (indexed == 0
+                   ? "has no " + dataset + " samples: index them into it (rose-synth index --db " +
+                         catalog_path_.string() + " --dataset " + dataset + " --root DIR)"
+                   : "leaves none of its " + std::to_string(indexed) + " " + dataset +
+                         " samples to train on (held out for validation, or without the "
+                         "ground truth this step needs)") +
               ", or train without it (--set mix." + dataset + "=0)");
     if (!adapters_.count(dataset)) adapters_[dataset] = data::make_dataset_adapter(dataset);
     for (int copy = 0; copy < repeat; ++copy)
@@ -261,7 +265,8 @@ std::size_t TrainingSet::ground_truth_depth_renditions() const {
 fs::path TrainingSet::ground_truth_depth_example() const {
   for (const Entry& entry : entries_)
     for (const catalog::RenditionRecord& record : entry.renditions)
-      if (made_with_ground_truth_depth(record)) return fs::path(record.output_root) / record.left_path;
+      if (made_with_ground_truth_depth(record))
+        return fs::path(record.output_root) / record.left_path;
   return {};
 }
 
@@ -292,7 +297,8 @@ std::set<std::uint64_t> TrainingSet::identities_by(
 }
 
 std::set<std::uint64_t> TrainingSet::frame_identities() const {
-  return identities_by([](const catalog::CatalogSample& row) { return catalog::frame_identity(row); });
+  return identities_by(
+      [](const catalog::CatalogSample& row) { return catalog::frame_identity(row); });
 }
 
 std::set<std::uint64_t> TrainingSet::file_head_identities() const {
@@ -338,8 +344,8 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
 
   // Draws in a fixed order: crop, weather, flip, then the augmentations.
   const cv::Rect crop(std::uniform_int_distribution<int>(0, left.cols - width)(generator),
-                      std::uniform_int_distribution<int>(0, left.rows - height)(generator),
-                      width, height);
+                      std::uniform_int_distribution<int>(0, left.rows - height)(generator), width,
+                      height);
   cv::Mat clear_left = to_unit_float(left(crop)), clear_right = to_unit_float(right(crop));
   cv::Mat adverse_left, adverse_right;
   std::string weather = "clear";
@@ -350,8 +356,9 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
   } else if (has_weathers_) {
     const bool use_clear = std::bernoulli_distribution(
         std::clamp(options.clear_as_adverse_probability, 0.0, 1.0))(generator);
-    const catalog::RenditionRecord& rendition = entry.renditions[std::uniform_int_distribution<std::size_t>(
-        0, entry.renditions.size() - 1)(generator)];
+    const catalog::RenditionRecord& rendition =
+        entry.renditions[std::uniform_int_distribution<std::size_t>(
+            0, entry.renditions.size() - 1)(generator)];
     if (use_clear) {
       adverse_left = clear_left.clone();
       adverse_right = clear_right.clone();
@@ -380,7 +387,8 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
     if (!disparity.empty()) cv::flip(disparity, disparity, 0);
   }
   const cv::Mat plain_clear_left = clear_left.clone(), plain_clear_right = clear_right.clone();
-  const cv::Mat plain_adverse_left = adverse_left.clone(), plain_adverse_right = adverse_right.clone();
+  const cv::Mat plain_adverse_left = adverse_left.clone(),
+                plain_adverse_right = adverse_right.clone();
   // The copies the network being trained sees get the augmentations; with no adverse copy (the
   // supervised step) that is the clear pair.
   const bool augment_clear = !has_weathers_ || augment.color_target != JitterTarget::kAdverse;
@@ -418,7 +426,8 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
         if (!is_known) known(y, x) = 0.0f;
       }
     example.disparity = torch::from_blob(known.ptr<float>(), {1, known.rows, known.cols}).clone();
-    example.disparity_valid = torch::from_blob(valid.ptr<float>(), {1, valid.rows, valid.cols}).clone();
+    example.disparity_valid =
+        torch::from_blob(valid.ptr<float>(), {1, valid.rows, valid.cols}).clone();
   }
   example.weather = weather;
   return example;

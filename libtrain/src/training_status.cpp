@@ -18,7 +18,9 @@ using nlohmann::json;
 
 namespace {
 
-json number_or_null(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
+json number_or_null(const std::optional<double>& value) {
+  return value ? json(*value) : json(nullptr);
+}
 
 // Reads keys of one document, each of the type its reader takes; a key of another type is a
 // FileError naming the source and the key.
@@ -70,7 +72,9 @@ class StatusFields {
   }
 
  private:
-  bool present(const char* key) const { return document_.contains(key) && !document_[key].is_null(); }
+  bool present(const char* key) const {
+    return document_.contains(key) && !document_[key].is_null();
+  }
 
   const json& document_;
   const fs::path& source_;
@@ -163,8 +167,9 @@ TrainingStatus read_training_status(const fs::path& out_dir) {
   TrainingStatus status = training_status_from_json(core::parse_json(stream, path), path);
   if (status.state == "running" && !run_lock_held(out_dir)) {
     status.state = "interrupted";
-    status.reason = "the process ended without finishing the run (killed or crashed); rerun "
-                    "the command to resume from the last checkpoint";
+    status.reason =
+        "the process ended without finishing the run (killed or crashed); rerun "
+        "the command to resume from the last checkpoint";
   }
   return status;
 }

@@ -3,8 +3,8 @@
 #include <deque>
 #include <map>
 
-#include "rose/data/dataset_registry.h"
 #include "rose/core/error.h"
+#include "rose/data/dataset_registry.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/metrics.h"
 #include "rose/eval/rose_network_predictor.h"
@@ -66,7 +66,8 @@ std::vector<catalog::ValidationScore> Validation::score(
     const eval::LoadedPair pair =
         eval::load_benchmark_pair(*input, *s.adapters.at(input->sample->sample.dataset), true);
     const eval::Prediction prediction = predictor->predict(pair.prediction_input);
-    const eval::SampleScore score = eval::score_disparity(pair.truth, prediction.disparity, scoring);
+    const eval::SampleScore score =
+        eval::score_disparity(pair.truth, prediction.disparity, scoring);
     const auto& counts = score.at(eval::Scope::kFilled, eval::Region::kAll);
     per_label[input->label].push_back(counts ? *counts : eval::ErrorCounts{});
   }

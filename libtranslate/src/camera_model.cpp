@@ -4,8 +4,8 @@
 #include <array>
 #include <cmath>
 
-#include "rose/data/image_io.h"
 #include "rose/core/procedural_noise.h"
+#include "rose/data/image_io.h"
 #include "rose/translate/photometry.h"
 
 namespace rose::translate {
@@ -57,8 +57,9 @@ class NormalStream {
 
 void vignette(cv::Mat3f& image, const CameraView& view, double strength) {
   if (strength <= 0.0) return;
-  const double corner2 = std::max({view.cx * view.cx, (image.cols - 1 - view.cx) * (image.cols - 1 - view.cx)}) +
-                         std::max({view.cy * view.cy, (image.rows - 1 - view.cy) * (image.rows - 1 - view.cy)});
+  const double corner2 =
+      std::max({view.cx * view.cx, (image.cols - 1 - view.cx) * (image.cols - 1 - view.cx)}) +
+      std::max({view.cy * view.cy, (image.rows - 1 - view.cy) * (image.rows - 1 - view.cy)});
   for (int v = 0; v < image.rows; ++v) {
     const double dv2 = (v - view.cy) * (v - view.cy);
     cv::Vec3f* row = image[v];

@@ -1,12 +1,11 @@
 #include "rose/translate/contact_sheet.h"
 
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <set>
 
-#include <opencv2/imgproc.hpp>
-
-#include "rose/data/image_io.h"
 #include "rose/catalog/rendition_store.h"
+#include "rose/data/image_io.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;

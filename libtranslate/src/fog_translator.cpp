@@ -1,7 +1,6 @@
 #include "fog_translator.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "rose/core/error.h"
@@ -50,10 +49,11 @@ TranslatedPair FogTranslator::translate(const StereoScene& scene, const WeatherS
           if (!std::isfinite(z)) continue;
           const double x = (u - view.cx) * z / view.fx + view.camera_x;
           const double y = (v - view.cy) * z / view.fy;
-          const double n = 0.65 * core::value_noise(x / scale, y / scale, z / scale, seed) +
-                           0.35 * core::value_noise(2.7 * x / scale, 2.7 * y / scale,
-                                                    2.7 * z / scale, seed + 1);
-          const auto b = static_cast<float>(beta * std::max(0.0, 1.0 + heterogeneity * (2.0 * n - 1.0)));
+          const double n =
+              0.65 * core::value_noise(x / scale, y / scale, z / scale, seed) +
+              0.35 * core::value_noise(2.7 * x / scale, 2.7 * y / scale, 2.7 * z / scale, seed + 1);
+          const auto b =
+              static_cast<float>(beta * std::max(0.0, 1.0 + heterogeneity * (2.0 * n - 1.0)));
           for (int dv = 0; dv < 2 && v + dv < distance.rows; ++dv)
             for (int du = 0; du < 2 && u + du < distance.cols; ++du) density(v + dv, u + du) = b;
         }

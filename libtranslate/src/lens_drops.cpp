@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "rose/core/procedural_noise.h"
@@ -14,7 +13,8 @@ void add_lens_drops(cv::Mat3f& light, const LensDrops& drops, std::uint64_t seed
   core::SplitMix64 random(seed);
   // A fractional count keeps its expectation: the remainder is the chance of one more drop.
   const double expected = drops.count * area;
-  const int count = static_cast<int>(expected) + (random.uniform() < expected - std::floor(expected));
+  const int count =
+      static_cast<int>(expected) + (random.uniform() < expected - std::floor(expected));
   if (count <= 0) return;
   cv::Mat3f scene;
   cv::GaussianBlur(light, scene, cv::Size(), std::max(0.5, drops.blur_px));

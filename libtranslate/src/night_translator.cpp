@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "rose/core/procedural_noise.h"
-#include <opencv2/imgproc.hpp>
-
 #include "rose/translate/camera_model.h"
 #include "rose/translate/photometry.h"
 
@@ -33,7 +32,8 @@ std::vector<Light> place_lamps(const WeatherSpec& w, std::uint64_t seed) {
   std::vector<Light> lamps;
   if (spacing <= 0.0 || intensity <= 0.0) return lamps;
   for (const double side : {-1.0, 1.0}) {
-    for (double z = random.uniform(2.0, spacing); z < 120.0; z += spacing * random.uniform(0.8, 1.2))
+    for (double z = random.uniform(2.0, spacing); z < 120.0;
+         z += spacing * random.uniform(0.8, 1.2))
       lamps.push_back({{side * offset, -height, z}, intensity * random.uniform(0.7, 1.0)});
   }
   return lamps;
@@ -56,13 +56,14 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
 
   const cv::Vec3d sodium_colour(1.0, 0.62, 0.28), led_colour(1.0, 0.97, 0.92);
   const cv::Vec3d lamp_colour = sodium_colour * sodium + led_colour * (1.0 - sodium);
-  const cv::Vec3d ambient_colour = cv::Vec3d(0.75, 0.8, 1.0) * (1.0 - 0.5 * sodium) +
-                                   lamp_colour * (0.5 * sodium);
+  const cv::Vec3d ambient_colour =
+      cv::Vec3d(0.75, 0.8, 1.0) * (1.0 - 0.5 * sodium) + lamp_colour * (0.5 * sodium);
   const cv::Vec3d headlight_colour(1.0, 0.95, 0.85);
   const std::vector<Light> lamps = place_lamps(weather, seed);
   // Headlights: two sources 0.7 m above the road, 0.75 m either side of the camera.
-  const std::vector<Light> headlights = {{{-0.75, camera_height - 0.7, 0.0}, headlight},
-                                         {{0.75 + rig.baseline_m, camera_height - 0.7, 0.0}, headlight}};
+  const std::vector<Light> headlights = {
+      {{-0.75, camera_height - 0.7, 0.0}, headlight},
+      {{0.75 + rig.baseline_m, camera_height - 0.7, 0.0}, headlight}};
 
   // `halo_share` receives the share of each pixel's light that is a lamp's halo, `content` the
   // lamp whose halo gives the pixel most light: its disparity and that light.

@@ -6,9 +6,9 @@
 #include "rig_alignment_translators.h"
 #include "rig_camera_translators.h"
 #include "rig_delay_translator.h"
-#include "snow_translator.h"
 #include "rose/core/named_registry.h"
 #include "rose/translate/translator.h"
+#include "snow_translator.h"
 
 namespace rose::translate {
 

@@ -86,7 +86,8 @@ cv::Mat1f render_rain_streaks(const std::vector<RainDrop>& drops, const cv::Mat1
     // A drop narrower than a pixel covers only part of it.
     const double drop_width = view.fx * drop.diameter_m / drop.z;
     const double thickness = std::max(1.0, drop_width);
-    const double alpha = std::min(0.9, streak_opacity * std::min(1.0, drop_width) / (0.15 * length + 1.0));
+    const double alpha =
+        std::min(0.9, streak_opacity * std::min(1.0, drop_width) / (0.15 * length + 1.0));
     // Two samples per pixel of length; each sample carries half of the pixel's opacity.
     const int samples = std::max(2, static_cast<int>(2.0 * length));
     const auto per_sample = static_cast<float>(1.0 - std::sqrt(1.0 - alpha));

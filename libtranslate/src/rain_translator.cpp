@@ -4,14 +4,13 @@
 #include <cmath>
 #include <vector>
 
-#include "rose/translate/lens_drops.h"
 #include "particle_weather.h"
 #include "rose/core/procedural_noise.h"
+#include "rose/translate/lens_drops.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 
 namespace rose::translate {
-
 
 TranslatedPair RainTranslator::translate(const StereoScene& scene, const WeatherSpec& weather,
                                          std::uint64_t seed) const {
@@ -48,7 +47,8 @@ TranslatedPair RainTranslator::translate(const StereoScene& scene, const Weather
   const LensEffect on_lens = [&lens](cv::Mat3f& view_light, int, std::uint64_t view_seed) {
     add_lens_drops(view_light, lens, view_seed);
   };
-  return photograph_pair(scene, render_particle_weather(scene, drops, look), weather, seed, on_lens);
+  return photograph_pair(scene, render_particle_weather(scene, drops, look), weather, seed,
+                         on_lens);
 }
 
 }  // namespace rose::translate

@@ -1,14 +1,13 @@
 #include "rose/translate/rendition_export.h"
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
-#include "rose/core/atomic_file.h"
-#include "rose/core/error.h"
 #include "rose/catalog/path_safety.h"
 #include "rose/catalog/rendition_store.h"
+#include "rose/core/atomic_file.h"
+#include "rose/core/error.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
@@ -30,8 +29,10 @@ void place(const fs::path& target, const fs::path& link, bool copy,
   fs::create_directories(link.parent_path());
   std::error_code ec;
   fs::remove(link, ec);
-  if (copy) fs::copy_file(target, link, fs::copy_options::overwrite_existing);
-  else fs::create_symlink(fs::absolute(target), link);
+  if (copy)
+    fs::copy_file(target, link, fs::copy_options::overwrite_existing);
+  else
+    fs::create_symlink(fs::absolute(target), link);
 }
 
 // A path as one filelist field: as it is when it has no space, quote or backslash, else in double
@@ -53,8 +54,10 @@ std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
   std::map<std::int64_t, catalog::CatalogSample> samples;
   for (auto& row : catalog.samples()) samples.emplace(row.sample.id, std::move(row));
   const catalog::ProtectedRoots inputs = catalog::ProtectedRoots::of_catalog(catalog);
-  if (format == ExportFormat::kRose) inputs.check_disjoint(destination, "--out");
-  else inputs.check_writable(destination);
+  if (format == ExportFormat::kRose)
+    inputs.check_disjoint(destination, "--out");
+  else
+    inputs.check_writable(destination);
   std::ostringstream text;
   std::size_t exported = 0;
   for (const catalog::RenditionRecord& r : catalog::RenditionStore(catalog).all()) {
@@ -62,7 +65,8 @@ std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
     const auto found = samples.find(r.sample_id);
     if (found == samples.end()) continue;
     const catalog::CatalogSample& row = found->second;
-    if (!catalog::made_from_current_files(r.sample_fingerprint, row)) continue;  // the files changed since
+    if (!catalog::made_from_current_files(r.sample_fingerprint, row))
+      continue;  // the files changed since
     const fs::path left = fs::path(r.output_root) / r.left_path;
     const fs::path right = fs::path(r.output_root) / r.right_path;
     const auto& disparity = row.sample.files.disparity;
@@ -77,8 +81,9 @@ std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
                                {"depth_source", r.depth_source},
                                {"left", left.string()},
                                {"right", right.string()},
-                               {"disparity", disparity ? nlohmann::json((row.root / *disparity).string())
-                                                       : nlohmann::json()},
+                               {"disparity", disparity
+                                                 ? nlohmann::json((row.root / *disparity).string())
+                                                 : nlohmann::json()},
                                {"clear_left", clear_left.string()},
                                {"clear_right", clear_right.string()}}
                     .dump()

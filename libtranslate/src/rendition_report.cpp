@@ -6,17 +6,18 @@
 #include <filesystem>
 #include <map>
 
+#include "rose/catalog/rendition_store.h"
 #include "rose/core/error.h"
 #include "rose/core/hashing.h"
 #include "rose/core/median.h"
-#include "rose/catalog/rendition_store.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
 
 SynthesisStatus synthesis_status(catalog::Catalog& catalog) {
   std::map<std::int64_t, catalog::CatalogSample> samples;
-  for (catalog::CatalogSample& row : catalog.samples({std::nullopt, std::nullopt, std::string("clear"), {}}))
+  for (catalog::CatalogSample& row :
+       catalog.samples({std::nullopt, std::nullopt, std::string("clear"), {}}))
     samples.emplace(row.sample.id, std::move(row));
   SynthesisStatus status;
   status.samples = static_cast<std::int64_t>(samples.size());
@@ -83,7 +84,8 @@ std::vector<VerifyProblem> verify_renditions(catalog::Catalog& catalog, std::siz
       }
       const std::string now = core::hash_to_hex(core::hash_file(path));
       if (now != recorded)
-        problems.push_back({path.string(), "checksum differs (recorded " + recorded + ", now " + now + ")"});
+        problems.push_back(
+            {path.string(), "checksum differs (recorded " + recorded + ", now " + now + ")"});
     }
   }
   if (checked) *checked = files;

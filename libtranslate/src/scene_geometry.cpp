@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-
 #include <opencv2/imgproc.hpp>
 
 #include "rose/data/disparity_interpolation.h"
@@ -34,7 +33,8 @@ cv::Mat1f forward_warp_to_right(const cv::Mat1f& left_dense) {
       const float d = in[u];
       const double target = u - static_cast<double>(d);
       // Splat to the two nearest integer columns; the larger disparity (nearer surface) wins.
-      for (const int x : {static_cast<int>(std::floor(target)), static_cast<int>(std::ceil(target))}) {
+      for (const int x :
+           {static_cast<int>(std::floor(target)), static_cast<int>(std::ceil(target))}) {
         if (x < 0 || x >= left_dense.cols) continue;
         if (std::isnan(out[x]) || d > out[x]) out[x] = d;
       }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rose/core/error.h"
 #include "particle_weather.h"
+#include "rose/core/error.h"
 #include "rose/translate/photometry.h"
 
 namespace rose::translate {
@@ -37,7 +37,8 @@ TranslatedPair SnowTranslator::translate(const StereoScene& scene, const Weather
   const double ground_cover = weather.get("ground_cover");
   const double camera_height = weather.get("camera_height_m");
   const double opacity = weather.get("flake_opacity");
-  const std::vector<RainDrop> flakes = place_particles(rig, scene.left.size(), snow_field(weather), seed);
+  const std::vector<RainDrop> flakes =
+      place_particles(rig, scene.left.size(), snow_field(weather), seed);
 
   const cv::Vec3f light = estimate_atmospheric_light(scene.left);
   // Snow is white under the sky's light: the airlight's brightness, without its tint.

@@ -65,8 +65,9 @@ cv::Mat1b on_surface(const cv::Mat1b& mask, const cv::Mat1f& ground_truth,
                      const cv::Mat1b& left_off, const cv::Mat1b& right_off) {
   for (const cv::Mat1b* off : {&left_off, &right_off})
     if (!off->empty() && off->size() != mask.size())
-      throw std::invalid_argument("score_consistency: an off-surface mask differs in size from "
-                                  "the views");
+      throw std::invalid_argument(
+          "score_consistency: an off-surface mask differs in size from "
+          "the views");
   cv::Mat1b kept = mask.clone();
   for (int v = 0; v < mask.rows; ++v)
     for (int u = 0; u < mask.cols; ++u) {
@@ -101,8 +102,9 @@ struct ContentSums {
 void require_content_size(const OffSurfaceContent& content, cv::Size size) {
   if (!content.empty() &&
       (content.disparity.size() != size || content.amount.size() != content.disparity.size()))
-    throw std::invalid_argument("score_consistency: the off-surface content of a view differs in "
-                                "size from the views");
+    throw std::invalid_argument(
+        "score_consistency: the off-surface content of a view differs in "
+        "size from the views");
 }
 
 // The off-surface content of one view (`from`, whose off-surface mask is `off`) looked for in the
@@ -171,8 +173,9 @@ BlockCorrelation correlate_blocks(const cv::Mat1f& left, const cv::Mat1f& right,
   // The warp reads the right view at x - d for every masked left pixel: all four must agree.
   if (left.size() != right.size() || left.size() != ground_truth.size() ||
       left.size() != mask.size())
-    throw std::invalid_argument("correlate_blocks: the views, the ground truth and the mask differ "
-                                "in size");
+    throw std::invalid_argument(
+        "correlate_blocks: the views, the ground truth and the mask differ "
+        "in size");
   const cv::Size grid = block_grid(left.size());
   std::vector<BlockSums> sums(grid.area());
   for_each_match(ground_truth, mask,
@@ -233,8 +236,9 @@ cv::Mat1d light_change(const cv::Mat1f& clear_left, const cv::Mat1f& clear_right
     if (view->size() != clear_left.size())
       throw std::invalid_argument("light_change: the views differ in size");
   if (ground_truth.size() != clear_left.size() || mask.size() != clear_left.size())
-    throw std::invalid_argument("light_change: the ground truth or the mask differs in size from "
-                                "the views");
+    throw std::invalid_argument(
+        "light_change: the ground truth or the mask differs in size from "
+        "the views");
   // Per view: n, sum c, sum a, sum c^2, sum c a over the block's matches (c clear, a adverse).
   struct ViewSums {
     double c = 0.0, a = 0.0, c2 = 0.0, ca = 0.0;
@@ -304,8 +308,9 @@ ContentAgreement compare_content(const StereoScene& clear, const TranslatedPair&
   require_content_size(adverse.left_content, size);
   require_content_size(adverse.right_content, size);
   if (adverse.left_off_surface.size() != size || adverse.right_off_surface.size() != size)
-    throw std::invalid_argument("score_consistency: a view with off-surface content has no "
-                                "off-surface mask of its size");
+    throw std::invalid_argument(
+        "score_consistency: a view with off-surface content has no "
+        "off-surface mask of its size");
   ContentSums sums;
   look_for_content(adverse.left_off_surface, adverse.left_content, adverse.right_content,
                    clear.left_disparity, clear.right_disparity, -1.0, sums);
@@ -337,8 +342,8 @@ ConsistencyScore score_consistency(const ConsistencyReference& reference, const 
     mask = on_surface(reference.mask, reference.ground_truth, adverse.left_off_surface,
                       adverse.right_off_surface);
     score.pixels = static_cast<std::size_t>(cv::countNonZero(mask));
-    clear_blocks = correlate_blocks(reference.clear_left, reference.clear_right,
-                                    reference.ground_truth, mask);
+    clear_blocks =
+        correlate_blocks(reference.clear_left, reference.clear_right, reference.ground_truth, mask);
   }
   const cv::Mat1d& weights = clear_blocks.contrast;
   score.clear_mismatch = weighted_mismatch(clear_blocks, weights);
@@ -368,8 +373,8 @@ ConsistencyScore score_consistency(const ConsistencyReference& reference, const 
   return score;
 }
 
-double view_score(double surface_score, std::size_t surface_pixels,
-                  const ContentAgreement& content, double clear_mismatch) {
+double view_score(double surface_score, std::size_t surface_pixels, const ContentAgreement& content,
+                  double clear_mismatch) {
   double sum = 0.0, pixels = 0.0;
   if (std::isfinite(surface_score) && surface_pixels > 0) {
     sum += static_cast<double>(surface_pixels) * surface_score;

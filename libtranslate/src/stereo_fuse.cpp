@@ -1,7 +1,6 @@
 #include "rose/translate/stereo_fuse.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace rose::translate {
@@ -51,7 +50,8 @@ cv::Mat fuse_right_view(const cv::Mat& left_translated, const cv::Mat& right_tra
     for (int x = 0; x < width; ++x) {
       const float w = weight(y, x);
       for (int c = 0; c < 3; ++c)
-        out[x][c] = cv::saturate_cast<std::uint8_t>(w * from_left[x][c] + (1.0f - w) * from_right[x][c]);
+        out[x][c] =
+            cv::saturate_cast<std::uint8_t>(w * from_left[x][c] + (1.0f - w) * from_right[x][c]);
     }
   }
   return fused;

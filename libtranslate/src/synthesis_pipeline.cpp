@@ -201,10 +201,9 @@ cv::Mat1f estimated_disparity(const catalog::CatalogSample& row, const data::Ste
 // Refuses a run before it starts when `job` needs a later instant and no selected sample can be
 // rendered again (a copy of the clear right view would be a fake of a late trigger). Samples
 // that cannot are left out of that job alone, and counted.
-void require_later_instants(const WeatherJob& job,
-                            const std::vector<catalog::CatalogSample>& samples,
-                            const std::map<const catalog::CatalogSample*,
-                                           data::StreetSceneSource>& renderable) {
+void require_later_instants(
+    const WeatherJob& job, const std::vector<catalog::CatalogSample>& samples,
+    const std::map<const catalog::CatalogSample*, data::StreetSceneSource>& renderable) {
   if (!renderable.empty()) return;
   const catalog::CatalogSample* first = samples.empty() ? nullptr : &samples.front();
   throw core::UsageError(

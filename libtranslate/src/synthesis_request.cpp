@@ -22,7 +22,8 @@ std::string weather_help() {
     (name.rfind("rig-", 0) == 0 ? corruptions : weathers).push_back(name);
   return "Comma-separated weathers (default: " + listing(default_physics_weathers()) +
          "): physics " + listing(weathers) + ", or the stereo-rig corruptions " +
-         listing(corruptions) + " (the built-in sample only; docs/rig.md); the label of a "
+         listing(corruptions) +
+         " (the built-in sample only; docs/rig.md); the label of a "
          "torchscript translator's output (default: its rose.json)";
 }
 
@@ -57,7 +58,8 @@ const core::OptionTable<SynthesisRequest>& synthesis_request_options() {
                                 "Override a parameter: key=value (repeatable)")
               .not_recorded(),
           core::resolved_value<Request>(
-              "overrides", [](const Request& request) { return nlohmann::json(request.overrides); }),
+              "overrides",
+              [](const Request& request) { return nlohmann::json(request.overrides); }),
           core::seed_option(&Request::seed, "Global seed (0 to 2^64-1)"),
           core::jobs_option(&Request::jobs),
           core::switch_option("force", &Request::force, "Redo finished items").not_recorded(),

@@ -12,7 +12,8 @@ namespace {
 // read once, and its forwards are serialised by the translator itself.
 class SharedTranslator : public Translator {
  public:
-  explicit SharedTranslator(std::shared_ptr<const Translator> loaded) : loaded_(std::move(loaded)) {}
+  explicit SharedTranslator(std::shared_ptr<const Translator> loaded)
+      : loaded_(std::move(loaded)) {}
   std::string id() const override { return loaded_->id(); }
   std::string version() const override { return loaded_->version(); }
   bool needs_depth() const override { return loaded_->needs_depth(); }
@@ -20,9 +21,9 @@ class SharedTranslator : public Translator {
                            std::uint64_t seed) const override {
     return loaded_->translate(scene, weather, seed);
   }
-  std::vector<TranslatedPair> translate_batch(const std::vector<const StereoScene*>& scenes,
-                                              const WeatherSpec& weather,
-                                              const std::vector<std::uint64_t>& seeds) const override {
+  std::vector<TranslatedPair> translate_batch(
+      const std::vector<const StereoScene*>& scenes, const WeatherSpec& weather,
+      const std::vector<std::uint64_t>& seeds) const override {
     return loaded_->translate_batch(scenes, weather, seeds);
   }
 
@@ -32,8 +33,9 @@ class SharedTranslator : public Translator {
 
 TranslatorFactory physics_factory(const std::string&, const TranslatorRequest& request) {
   if (request.network.stereo_fuse)
-    throw core::UsageError("--stereo-fuse is for torchscript translators (physics ones are "
-                           "stereo-consistent by construction)");
+    throw core::UsageError(
+        "--stereo-fuse is for torchscript translators (physics ones are "
+        "stereo-consistent by construction)");
   if (request.weathers.empty()) throw core::UsageError("physics: no weather to synthesise");
   for (const std::string& weather : request.weathers)
     make_physics_translator(weather);  // an unknown weather: its error, listing the known ones
@@ -48,8 +50,8 @@ TranslatorFactory torchscript_factory(const std::string& file, const TranslatorR
     throw core::UsageError("a torchscript translator makes one weather; give one --weather");
   LoadedTranslator loaded = load_torchscript_translator(file, request.network, request.warnings);
   TranslatorFactory factory;
-  factory.weathers = request.weathers.empty() ? std::vector<std::string>{loaded.weather}
-                                              : request.weathers;
+  factory.weathers =
+      request.weathers.empty() ? std::vector<std::string>{loaded.weather} : request.weathers;
   factory.network_name = loaded.name;
   factory.preferred_batch = loaded.preferred_batch;
   std::shared_ptr<const Translator> network = std::move(loaded.translator);

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -63,7 +62,8 @@ std::string range_problem(const WeatherPreset& preset, const std::string& key, d
   return "";
 }
 
-std::string order_problem(const WeatherPreset& preset, const std::map<std::string, double>& values) {
+std::string order_problem(const WeatherPreset& preset,
+                          const std::map<std::string, double>& values) {
   for (const auto& group : preset.increasing)
     for (std::size_t i = 1; i < group.size(); ++i) {
       const auto low = values.find(group[i - 1]);

@@ -83,7 +83,8 @@ void reflect_wet_road(cv::Mat3f& light, const cv::Mat1f& disparity, const Camera
       // Ripples tilt the water: the mirrored point moves up or down by a few centimetres.
       const double ripple =
           road.ripple_m *
-          (2.0 * core::value_noise(x / road.ripple_scale_m, 0.0, z / road.ripple_scale_m, seed) - 1.0);
+          (2.0 * core::value_noise(x / road.ripple_scale_m, 0.0, z / road.ripple_scale_m, seed) -
+           1.0);
       const double row = std::clamp(v + view.fy * ripple / z, 0.0, light.rows - 1.0);
       const int r0 = static_cast<int>(row), r1 = std::min(r0 + 1, light.rows - 1);
       const auto t = static_cast<float>(row - r0);
@@ -92,7 +93,8 @@ void reflect_wet_road(cv::Mat3f& light, const cv::Mat1f& disparity, const Camera
       const double dy = (v - view.cy) * z / view.fy, dx = x - view.camera_x;
       const double cosine = std::abs(dy) / std::sqrt(dx * dx + dy * dy + z * z);
       const double fresnel = 0.02 + 0.98 * std::pow(1.0 - cosine, 5.0);
-      const auto amount = static_cast<float>(std::clamp(on_road * road.reflectance * fresnel, 0.0, 1.0));
+      const auto amount =
+          static_cast<float>(std::clamp(on_road * road.reflectance * fresnel, 0.0, 1.0));
       light(v, u) = light(v, u) * (1.0f - amount) + reflected * amount;
       if (amount_map) (*amount_map)(v, u) = amount;
       if (reflected_disparity) {

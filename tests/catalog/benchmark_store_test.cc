@@ -508,8 +508,8 @@ TEST_F(BenchmarkStoreTest, MergeRefusesShardsOfOtherSelectionsOrOptions) {
       run_share("fog.db", "0/2", {{"labels", {"syn-fog"}}, {"hardware", laptop}});
   const std::filesystem::path rain = run_share("rain.db", "1/2", {{"labels", {"syn-rain"}}});
   // Another number of workers, or another machine, is no other run.
-  const std::filesystem::path more_jobs = run_share(
-      "jobs.db", "1/2", {{"labels", {"syn-fog"}}, {"jobs", 8}, {"hardware", node}});
+  const std::filesystem::path more_jobs =
+      run_share("jobs.db", "1/2", {{"labels", {"syn-fog"}}, {"jobs", 8}, {"hardware", node}});
   const std::filesystem::path seen =
       run_share("seen.db", "1/2", {{"labels", {"syn-fog"}}, {"allow_seen", true}});
 
@@ -575,9 +575,9 @@ TEST_F(BenchmarkStoreTest, MergeRefusesAShardWithDeeplyNestedOptionsOrImpossible
           "a sum of errors of -1e+300 (filled all)");
   refused(with_counts("valid.db", [&](BenchmarkItem& item) { all(item).valid = 1000; }),
           "1000 valid pixels of 100 with ground truth (filled all)");
-  refused(with_counts("predicted.db",
-                      [](BenchmarkItem& item) { item.score.predicted_pixels = 101; }),
-          "101 predicted of 100 ground-truth pixels");
+  refused(
+      with_counts("predicted.db", [](BenchmarkItem& item) { item.score.predicted_pixels = 101; }),
+      "101 predicted of 100 ground-truth pixels");
   refused(with_counts("d1.db", [&](BenchmarkItem& item) { all(item).d1 = 21; }),
           "21 D1 outliers of 20 pixels over 3 px");
   // The same shard with its counts as scored merges.

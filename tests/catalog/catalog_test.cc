@@ -47,7 +47,8 @@ TEST(Catalog, AWriteThatCannotTakeTheCatalogIsTheToolkitsOwnError) {
   writer.write_transaction([&] { writer.ensure_dataset("kitti2015", folder / "root"); });
   EXPECT_EQ(catalog.datasets().size(), 1u);
   try {
-    writer.write_transaction([&] { writer.database().exec("INSERT INTO no_such_table VALUES (1)"); });
+    writer.write_transaction(
+        [&] { writer.database().exec("INSERT INTO no_such_table VALUES (1)"); });
     FAIL() << "a failed write was not reported";
   } catch (const CatalogBusyError&) {
     FAIL() << "a failed statement was taken for a busy catalog";
@@ -189,7 +190,8 @@ TEST(Catalog, AReadOnlyOpeningNeverMigrates) {
     ADD_FAILURE() << "an old catalog was opened to read without its migration";
   } catch (const core::FileError& error) {
     EXPECT_NE(error.problem().find("this command only reads it: run one that writes it"),
-              std::string::npos) << error.what();
+              std::string::npos)
+        << error.what();
   }
   EXPECT_EQ(testing::read_bytes(folder / "old.db"), before);
   { Catalog migrated(folder / "old.db"); }
@@ -201,8 +203,9 @@ TEST(Catalog, AProblemIsStoredAsItsFirstLine) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
   const auto run = catalog.begin_run("test", "test", "{}");
-  catalog.record_problem(run, "a.pt", "forward failed: bad shape\nException raised from ... (80 "
-                                      "lines of backtrace)\nframe #0: ...");
+  catalog.record_problem(run, "a.pt",
+                         "forward failed: bad shape\nException raised from ... (80 "
+                         "lines of backtrace)\nframe #0: ...");
   catalog.record_problem(run, "b.pt", std::string(5000, 'x'));
   const auto problems = catalog.run_problems(run);
   ASSERT_EQ(problems.size(), 2u);
@@ -244,8 +247,10 @@ TEST(Catalog, RefusesAnotherProgramsDatabaseAndWritesNothingToIt) {
     ADD_FAILURE() << "another program's database was opened as a catalog";
   } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
-    EXPECT_NE(std::string(error.what()).find("not a rose catalog (it holds tables of its own: photos)"),
-              std::string::npos) << error.what();
+    EXPECT_NE(
+        std::string(error.what()).find("not a rose catalog (it holds tables of its own: photos)"),
+        std::string::npos)
+        << error.what();
   }
   EXPECT_EQ(testing::read_bytes(path), before);
   EXPECT_FALSE(std::filesystem::exists(folder / "photos.db-wal"));

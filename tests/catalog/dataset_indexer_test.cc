@@ -1,16 +1,16 @@
 #include "rose/catalog/dataset_indexer.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
-#include <sys/stat.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <chrono>
 
 #include "rose/catalog/indexed_sample.h"
+#include "rose/core/error.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/sample_inspection.h"
-#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::catalog {
@@ -38,10 +38,9 @@ class DatasetIndexerTest : public ::testing::Test {
   }
 
   const data::ScanProblem* problem_for(const IndexReport& report, const std::string& fragment) {
-    const auto it = std::find_if(report.skipped.begin(), report.skipped.end(),
-                                 [&](const data::ScanProblem& p) {
-                                   return p.path.find(fragment) != std::string::npos;
-                                 });
+    const auto it = std::find_if(
+        report.skipped.begin(), report.skipped.end(),
+        [&](const data::ScanProblem& p) { return p.path.find(fragment) != std::string::npos; });
     return it == report.skipped.end() ? nullptr : &*it;
   }
 
@@ -86,13 +85,15 @@ TEST_F(DatasetIndexerTest, DetectsAChangedFileAndKeepsTheId) {
 }
 
 // Each sample's frame identity (what its left image shows) is recorded at indexing; one a catalog
-// does not hold yet (indexed before schema 14) is filled in by the next index, nothing else changed.
+// does not hold yet (indexed before schema 14) is filled in by the next index, nothing else
+// changed.
 TEST_F(DatasetIndexerTest, RecordsWhatEachLeftImageShows) {
   Catalog catalog(work_ / "c.db");
   index(catalog);
   std::vector<CatalogSample> rows = catalog.samples();
   for (const CatalogSample& row : rows)
-    EXPECT_EQ(row.frame_identity, data::frame_identity(row.root, row.sample)) << row.sample.files.left;
+    EXPECT_EQ(row.frame_identity, data::frame_identity(row.root, row.sample))
+        << row.sample.files.left;
   {
     SQLite::Database database((work_ / "c.db").string(), SQLite::OPEN_READWRITE);
     database.exec("UPDATE samples SET frame_identity = NULL");
@@ -141,7 +142,8 @@ TEST_F(DatasetIndexerTest, RemovesSamplesThatVanished) {
 
 TEST_F(DatasetIndexerTest, SkipsBadSamplesWithReasonsAndKeepsTheGoodOnes) {
   fs::remove(root_ / "training/image_3/000000_10.png");
-  testing::write_bytes(root_ / "training/image_2/000001_10.png", std::string("\x89PNG\r\n\x1a\n", 8));
+  testing::write_bytes(root_ / "training/image_2/000001_10.png",
+                       std::string("\x89PNG\r\n\x1a\n", 8));
   testing::write_disparity_file(root_ / "training/disp_occ_0/000002_10.png", 9, 6);
   testing::write_text(root_ / "training/calib_cam_to_cam/000003.txt", "P_rect_02: 1 2 3\n");
   testing::write_kitti2015_frame(root_.path(), "training", 4);
@@ -218,7 +220,8 @@ TEST_F(DatasetIndexerTest, SplitFilterTouchesOnlyThatSplit) {
 TEST_F(DatasetIndexerTest, BadRootsAreFatal) {
   Catalog catalog(work_ / "c.db");
   EXPECT_THROW(index_dataset(catalog, *adapter_, work_ / "absent"), core::FileError);
-  EXPECT_THROW(index_dataset(catalog, *data::make_dataset_adapter("kitti2012"), root_.path()), core::FileError);
+  EXPECT_THROW(index_dataset(catalog, *data::make_dataset_adapter("kitti2012"), root_.path()),
+               core::FileError);
   IndexOptions options;
   options.split = "nonexistent";
   try {

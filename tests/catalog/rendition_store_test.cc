@@ -227,7 +227,7 @@ TEST(RenditionStore, MergingAShardMatchesSamplesByPathAndNeverLetsAFailureReplac
   ASSERT_EQ(by_sample.size(), 2u);
   EXPECT_EQ(by_sample.at(main_ids[2]).left_hash, "from-shard");  // 000000_10, by its path
   EXPECT_EQ(by_sample.at(main_ids[2]).split_label, "syn-fog");
-  EXPECT_EQ(by_sample.at(main_ids[2]).view_consistency, 6.5);  // every score comes along
+  EXPECT_EQ(by_sample.at(main_ids[2]).view_consistency, 6.5);           // every score comes along
   EXPECT_EQ(by_sample.at(main_ids[1]).status, RenditionStatus::kDone);  // the failure lost
   EXPECT_EQ(by_sample.at(main_ids[2]).run_id, 0);  // the shard's runs are not this catalog's
   EXPECT_THROW(main_store.merge_shard((folder / "missing.db").string()), core::FileError);
@@ -281,9 +281,10 @@ TEST(RenditionStore, RowsOfSchemaTwelveReadWithoutAViewScoreAndGetOneWhenRecorde
   {
     // Back to version 12, as a catalog written before the view consistency was recorded.
     SQLite::Database db(path.string(), SQLite::OPEN_READWRITE);
-    db.exec("ALTER TABLE renditions DROP COLUMN left_bytes; ALTER TABLE renditions DROP COLUMN "
-            "right_bytes; ALTER TABLE samples DROP COLUMN frame_identity; "
-            "ALTER TABLE renditions DROP COLUMN view_consistency; PRAGMA user_version = 12");
+    db.exec(
+        "ALTER TABLE renditions DROP COLUMN left_bytes; ALTER TABLE renditions DROP COLUMN "
+        "right_bytes; ALTER TABLE samples DROP COLUMN frame_identity; "
+        "ALTER TABLE renditions DROP COLUMN view_consistency; PRAGMA user_version = 12");
   }
   {
     // A command that only reads the catalog refuses the old schema and changes nothing...
@@ -351,10 +352,11 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
     // Rows as a sqlite3 shell (foreign keys off) can leave them, too.
     db.exec("PRAGMA foreign_keys = OFF");
     SQLite::Statement insert(
-        db, "INSERT INTO renditions (id, sample_id, weather, severity, status, sample_revision, "
-            "translator, translator_version, parameters_json, seed, folder, split_label, "
-            "pair_consistency, run_id, created_at) "
-            "VALUES (?1, ?2, ?3, ?4, ?5, 1, 't', '1', '{}', 7, ?6, ?7, 1.5, ?8, ?9)");
+        db,
+        "INSERT INTO renditions (id, sample_id, weather, severity, status, sample_revision, "
+        "translator, translator_version, parameters_json, seed, folder, split_label, "
+        "pair_consistency, run_id, created_at) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, 1, 't', '1', '{}', 7, ?6, ?7, 1.5, ?8, ?9)");
     const auto add = [&](int id, std::int64_t sample, const char* weather, int severity,
                          const char* status, const char* folder_name, std::int64_t run_id,
                          const char* created_at) {
@@ -393,9 +395,11 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
   EXPECT_EQ(by_folder.at("fog").run_id, 0);
   SQLite::Statement violations(catalog.database(), "PRAGMA foreign_key_check");
   EXPECT_FALSE(violations.executeStep());
-  EXPECT_EQ(catalog.database()
-                .execAndGet("SELECT count(*) FROM sqlite_master WHERE name = 'renditions_by_weather'")
-                .getInt(), 1);
+  EXPECT_EQ(
+      catalog.database()
+          .execAndGet("SELECT count(*) FROM sqlite_master WHERE name = 'renditions_by_weather'")
+          .getInt(),
+      1);
 
   // A second network for night now has a row of its own.
   store.record(network_record(ids[0], "night", "unit"));

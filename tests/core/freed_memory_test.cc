@@ -1,9 +1,9 @@
 #include "rose/core/freed_memory.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace rose::core {
 namespace {

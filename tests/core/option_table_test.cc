@@ -39,29 +39,29 @@ struct Brush {
 
 const OptionTable<Brush>& brush_options() {
   static const OptionTable<Brush> table(
-      "brush", {
-                   number_option("radius", &Brush::radius, 1, 64, "Radius in pixels"),
-                   positive_option("opacity", &Brush::opacity, "Opacity | alpha"),
-                   switch_option("soft", &Brush::soft, "Soft edges"),
-                   choice_option("colour", &Brush::colour, {"red", "blue"}, "Colour"),
-                   named_option("shape", &Brush::shape, shape_from_name, shape_name, "Tip"),
-                   numbers_option("offset", &Brush::offset, "Offset x, y"),
-                   list_option("layers", &Brush::layers, "Layers to paint"),
-                   repeated_option("params", &Brush::params, "key=value").named_on_command_line(
-                       "param"),
-                   jobs_option(&Brush::jobs),
-                   shard_option(&Brush::shard),
-                   resolved_value<Brush>("area", [](const Brush& brush) {
-                     return json(3.0 * brush.radius * brush.radius);
-                   }),
-               });
+      "brush",
+      {
+          number_option("radius", &Brush::radius, 1, 64, "Radius in pixels"),
+          positive_option("opacity", &Brush::opacity, "Opacity | alpha"),
+          switch_option("soft", &Brush::soft, "Soft edges"),
+          choice_option("colour", &Brush::colour, {"red", "blue"}, "Colour"),
+          named_option("shape", &Brush::shape, shape_from_name, shape_name, "Tip"),
+          numbers_option("offset", &Brush::offset, "Offset x, y"),
+          list_option("layers", &Brush::layers, "Layers to paint"),
+          repeated_option("params", &Brush::params, "key=value").named_on_command_line("param"),
+          jobs_option(&Brush::jobs),
+          shard_option(&Brush::shard),
+          resolved_value<Brush>(
+              "area", [](const Brush& brush) { return json(3.0 * brush.radius * brush.radius); }),
+      });
   return table;
 }
 
 SettingsReader reader(json settings) {
-  return SettingsReader(std::move(settings), [](const std::string& key, const std::string& problem) {
-    throw std::invalid_argument(key + ": " + problem);
-  });
+  return SettingsReader(std::move(settings),
+                        [](const std::string& key, const std::string& problem) {
+                          throw std::invalid_argument(key + ": " + problem);
+                        });
 }
 
 TEST(OptionTable, ReadsEveryRowItKnowsAndLeavesTheRestToTheCaller) {

@@ -46,8 +46,7 @@ TEST(OutputFile, AtomicWritesNeverRenameOverALinkAFolderAFifoOrADevice) {
       ADD_FAILURE() << "wrote over " << kind << " " << path;
     } catch (const FileError& error) {
       EXPECT_EQ(error.path(), path);
-      EXPECT_NE(std::string(error.what()).find("it is " + kind), std::string::npos)
-          << error.what();
+      EXPECT_NE(std::string(error.what()).find("it is " + kind), std::string::npos) << error.what();
     }
     EXPECT_EQ(non_regular_kind(path), kind) << path;
   }
@@ -69,16 +68,17 @@ TEST(OutputFile, AnExistingOutputNeedsForceAndMustBeOfItsKind) {
     require_writable_output(out, "--out", false, kEarlierReport);
     ADD_FAILURE() << "replaced an output without --force";
   } catch (const UsageError& error) {
-    EXPECT_NE(std::string(error.what()).find("--out " + out.string() + " exists (an earlier "
-                                             "report); give --force"),
+    EXPECT_NE(std::string(error.what())
+                  .find("--out " + out.string() +
+                        " exists (an earlier "
+                        "report); give --force"),
               std::string::npos)
         << error.what();
   }
   EXPECT_NO_THROW(require_writable_output(out, "--out", true, kEarlierReport));
   // Another program's file is never replaced, --force or not.
   testing::write_text(out, "a user's notes");
-  for (const bool force : {false, true})
-    try {
+  for (const bool force : {false, true}) try {
       require_writable_output(out, "--out", force, kEarlierReport);
       ADD_FAILURE() << "replaced another program's file";
     } catch (const UsageError& error) {

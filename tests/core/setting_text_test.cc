@@ -8,7 +8,8 @@ namespace rose::core {
 namespace {
 
 TEST(SettingText, SplitsAtTheFirstEqualsSign) {
-  EXPECT_EQ(split_assignment("loss.tau=1.5"), std::make_pair(std::string("loss.tau"), std::string("1.5")));
+  EXPECT_EQ(split_assignment("loss.tau=1.5"),
+            std::make_pair(std::string("loss.tau"), std::string("1.5")));
   EXPECT_EQ(split_assignment("init="), std::make_pair(std::string("init"), std::string()));
   EXPECT_EQ(split_assignment("a=b=c"), std::make_pair(std::string("a"), std::string("b=c")));
   EXPECT_FALSE(split_assignment("lr"));
@@ -33,7 +34,8 @@ TEST(SettingText, ReadsNumbersWhole) {
     EXPECT_FALSE(whole_number<std::uint64_t>(text)) << text;
   EXPECT_EQ(whole_number<double>("2e-5"), 2e-5);
   EXPECT_EQ(whole_number<double>("-0.5"), -0.5);
-  for (const char* text : {"", "nan", "inf", "-inf", "1e999", "1.5x", " 1", "0x20", "0x1p-12", "0X10"})
+  for (const char* text :
+       {"", "nan", "inf", "-inf", "1e999", "1.5x", " 1", "0x20", "0x1p-12", "0X10"})
     EXPECT_FALSE(whole_number<double>(text)) << text;
 }
 

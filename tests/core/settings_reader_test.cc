@@ -50,14 +50,15 @@ TEST(SettingsReader, AbsentKeysGiveTheFallback) {
 }
 
 TEST(SettingsReader, EveryProblemNamesTheKey) {
-  const nlohmann::json settings = {{"steps", "many"},     {"crop", "128.9"},  {"seed", "-1"},
-                                   {"lr", "nan"},         {"iters", 2000},    {"tau", -1},
-                                   {"p", 1.5},            {"on", "maybe"},    {"mode", "fast"},
-                                   {"dims", {1, 2}},      {"init", ""},       {"list", {{"a", 1}}},
-                                   {"name", {1, 2}}};
+  const nlohmann::json settings = {
+      {"steps", "many"}, {"crop", "128.9"},    {"seed", "-1"},  {"lr", "nan"},    {"iters", 2000},
+      {"tau", -1},       {"p", 1.5},           {"on", "maybe"}, {"mode", "fast"}, {"dims", {1, 2}},
+      {"init", ""},      {"list", {{"a", 1}}}, {"name", {1, 2}}};
   SettingsReader read = reader(settings);
-  EXPECT_EQ(problem_of([&] { read.number<int>("steps", 0); }), "steps: 'many' is not a whole number");
-  EXPECT_EQ(problem_of([&] { read.number<int>("crop", 0); }), "crop: '128.9' is not a whole number");
+  EXPECT_EQ(problem_of([&] { read.number<int>("steps", 0); }),
+            "steps: 'many' is not a whole number");
+  EXPECT_EQ(problem_of([&] { read.number<int>("crop", 0); }),
+            "crop: '128.9' is not a whole number");
   EXPECT_EQ(problem_of([&] { read.number<std::uint64_t>("seed", 0); }),
             "seed: '-1' is not a whole number, 0 or more");
   EXPECT_EQ(problem_of([&] { read.number<double>("lr", 0); }), "lr: 'nan' is not a finite number");
@@ -66,7 +67,9 @@ TEST(SettingsReader, EveryProblemNamesTheKey) {
   EXPECT_EQ(problem_of([&] { read.positive<int>("tau", 1); }), "tau: must be positive");
   EXPECT_EQ(problem_of([&] { read.probability("p", 0.5); }), "p: must be a probability in [0, 1]");
   EXPECT_EQ(problem_of([&] { read.flag("on", false); }), "on: 'maybe' is not true or false");
-  EXPECT_EQ(problem_of([&] { read.choice("mode", "sgbm", {"sgbm", "hh"}); }),
+  EXPECT_EQ(problem_of([&] {
+              read.choice("mode", "sgbm", {"sgbm", "hh"});
+            }),
             "mode: must be one of sgbm, hh, not 'fast'");
   EXPECT_EQ(problem_of([&] { read.numbers<int>("dims", 3); }),
             "dims: needs 3 values (or one for all), not 2");
@@ -79,20 +82,25 @@ TEST(SettingsReader, EveryProblemNamesTheKey) {
 
 // A whole number too large for its key says so, rather than that it is no whole number.
 TEST(SettingsReader, AnOutOfRangeWholeNumberIsNamedAsSuch) {
-  SettingsReader read = reader({{"iters", "3000000000"}, {"seed", "18446744073709551616"},
-                                {"hex", "0x10"}, {"negative", "-3"}});
+  SettingsReader read = reader({{"iters", "3000000000"},
+                                {"seed", "18446744073709551616"},
+                                {"hex", "0x10"},
+                                {"negative", "-3"}});
   EXPECT_EQ(problem_of([&] { read.number<int>("iters", 0); }),
             "iters: '3000000000' is out of range (-2147483648 to 2147483647)");
   EXPECT_EQ(problem_of([&] { read.number<std::uint64_t>("seed", 0); }),
             "seed: '18446744073709551616' is out of range (0 to 18446744073709551615)");
-  EXPECT_EQ(problem_of([&] { read.number<double>("hex", 0); }), "hex: '0x10' is not a finite number");
+  EXPECT_EQ(problem_of([&] { read.number<double>("hex", 0); }),
+            "hex: '0x10' is not a finite number");
   EXPECT_EQ(problem_of([&] { read.number<std::uint64_t>("negative", 0); }),
             "negative: '-3' is not a whole number, 0 or more");
 }
 
 TEST(SettingsReader, ListsAreAListOrOneCommaSeparatedValue) {
-  SettingsReader read = reader({{"weathers", "night,fog"}, {"taps", {"2", "5", "8", "11"}},
-                                {"dims", 96}, {"mixed", "2,5,8,11"}});
+  SettingsReader read = reader({{"weathers", "night,fog"},
+                                {"taps", {"2", "5", "8", "11"}},
+                                {"dims", 96},
+                                {"mixed", "2,5,8,11"}});
   EXPECT_EQ(read.list("weathers"), (std::vector<std::string>{"night", "fog"}));
   EXPECT_EQ(read.numbers<int>("taps", 4), (std::vector<int>{2, 5, 8, 11}));
   EXPECT_EQ(read.numbers<int>("dims", 3), (std::vector<int>{96, 96, 96}));  // one for all

@@ -13,7 +13,8 @@ namespace {
 
 using testing::TemporaryFolder;
 
-void expect_problem(const std::filesystem::path& path, Calibration (*reader)(const std::filesystem::path&),
+void expect_problem(const std::filesystem::path& path,
+                    Calibration (*reader)(const std::filesystem::path&),
                     const std::string& fragment) {
   try {
     reader(path);
@@ -61,15 +62,20 @@ TEST(CalibrationIo, DrivingStereoWithAndWithoutProjectionTranslation) {
   const std::string intrinsics = "1.003556e+03 0.000000e+00 4.382080e+02 ";
   testing::write_text(folder / "with.txt",
                       "calib_time: 2018-07-09\n"
-                      "P_rect_101: " + intrinsics + "0 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n"
-                      "P_rect_103: " + intrinsics + "-5.470720e+02 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n");
+                      "P_rect_101: " +
+                          intrinsics +
+                          "0 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n"
+                          "P_rect_103: " +
+                          intrinsics + "-5.470720e+02 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n");
   Calibration c = read_drivingstereo_calibration(folder / "with.txt");
   EXPECT_DOUBLE_EQ(c.fx, 1003.556);
   EXPECT_NEAR(c.baseline_m, 547.072 / 1003.556, 1e-12);
-  testing::write_text(folder / "without.txt",
-                      "P_rect_101: " + intrinsics + "0 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n"
-                      "P_rect_103: " + intrinsics + "0 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n"
-                      "T_103: -5.4513e-01 1.2e-03 -3.0e-03\n");
+  testing::write_text(folder / "without.txt", "P_rect_101: " + intrinsics +
+                                                  "0 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n"
+                                                  "P_rect_103: " +
+                                                  intrinsics +
+                                                  "0 0 1.003556e+03 1.913390e+02 0 0 0 1 0\n"
+                                                  "T_103: -5.4513e-01 1.2e-03 -3.0e-03\n");
   c = read_drivingstereo_calibration(folder / "without.txt");
   EXPECT_NEAR(c.baseline_m, std::hypot(0.54513, 0.0012, 0.003), 1e-12);
 }
@@ -98,10 +104,10 @@ TEST(CalibrationIo, Ms2FromPickledNumpyDict) {
   const testing::TestArray t{{3, 1}, {-299.2, 0.4, 1.1}};
   const testing::TestArray r{{3, 3}, {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   for (const int protocol : {2, 3, 4}) {
-    testing::write_bytes(folder / "calib.npy",
-                         testing::numpy_saved_dict({{"K_rgbL", k}, {"K_rgbR", k},
-                                                    {"R_rgbR", r}, {"T_rgbR", t}},
-                                                   protocol));
+    testing::write_bytes(
+        folder / "calib.npy",
+        testing::numpy_saved_dict({{"K_rgbL", k}, {"K_rgbR", k}, {"R_rgbR", r}, {"T_rgbR", t}},
+                                  protocol));
     const Calibration c = read_ms2_calibration(folder / "calib.npy");
     EXPECT_DOUBLE_EQ(c.fx, 764.5) << "protocol " << protocol;
     EXPECT_DOUBLE_EQ(c.cx, 612.3);

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/earlier_outputs.h"
 #include "rose/data/disparity_io.h"
+#include "rose/data/earlier_outputs.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -52,7 +52,8 @@ TEST(DatasetLayout, AnEarlierMapOutsideADatasetIsReplaceableAndAGroundTruthIsNot
   testing::TemporaryFolder folder;
   const core::OutputKind kind = earlier_disparity_map();
   write_disparity(folder / "pred.png", testing::make_disparity(8, 6));
-  write_disparity(folder / "kitti/training/disp_occ_0/000000_10.png", testing::make_disparity(8, 6));
+  write_disparity(folder / "kitti/training/disp_occ_0/000000_10.png",
+                  testing::make_disparity(8, 6));
   testing::write_text(folder / "notes.pfm", "a user's notes");
   EXPECT_EQ(kind.difference(folder / "pred.png"), "");
   EXPECT_NE(kind.difference(folder / "kitti/training/disp_occ_0/000000_10.png").find("kitti2015"),

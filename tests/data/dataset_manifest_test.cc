@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "rose/data/dataset_registry.h"
 #include "rose/core/error.h"
+#include "rose/data/dataset_registry.h"
 #include "test_support.h"
 
 namespace rose::data {

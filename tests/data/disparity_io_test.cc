@@ -7,8 +7,8 @@
 #include <cstring>
 #include <string>
 
-#include "rose/data/disparity_png.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_png.h"
 #include "rose/data/image_io.h"
 #include "rose/data/npy.h"
 #include "rose/data/pfm.h"
@@ -60,7 +60,7 @@ TEST(DisparityPng, ZeroIsInvalidAndValidPixelsNeverBecomeZero) {
   cv::Mat1f disparity(1, 5);
   disparity << 0.0f, 0.001f, std::nanf(""), 300.0f, -2.0f;
   const cv::Mat1w values = encode_disparity_png_values(disparity, 256.0);
-  EXPECT_EQ(values(0, 0), 1);      // d = 0 is valid: stored as the smallest non-zero value
+  EXPECT_EQ(values(0, 0), 1);  // d = 0 is valid: stored as the smallest non-zero value
   EXPECT_EQ(values(0, 1), 1);
   EXPECT_EQ(values(0, 2), 0);      // NaN -> invalid
   EXPECT_EQ(values(0, 3), 65535);  // clamped

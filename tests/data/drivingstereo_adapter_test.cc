@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "rose/data/dataset_registry.h"
 #include "rose/core/error.h"
+#include "rose/data/dataset_registry.h"
 #include "test_support.h"
 
 namespace rose::data {
@@ -44,8 +44,8 @@ TEST(DrivingStereoAdapter, FindsTrainTestAndWeatherFolders) {
   const std::string weather = "weather/foggy/";
   testing::write_pair(root.path(), weather + "left-image-full-size/" + frame + ".jpg",
                       weather + "right-image-full-size/" + frame + ".jpg");
-  testing::write_disparity_file(root / (weather + "disparity-map-full-size/" + frame + ".png"),
-                                8, 6, 128.0);
+  testing::write_disparity_file(root / (weather + "disparity-map-full-size/" + frame + ".png"), 8,
+                                6, 128.0);
   testing::write_text(root / ("calib/half-image-calib/" + kSequence + ".txt"), calibration_text());
   testing::write_text(root / ("calib/full-image-calib/" + kSequence + ".txt"), calibration_text());
 
@@ -84,7 +84,8 @@ TEST(DrivingStereoAdapter, FindsTrainTestAndWeatherFolders) {
 
 TEST(DrivingStereoAdapter, MissingCalibrationIsReportedPerSample) {
   TemporaryFolder root;
-  testing::write_pair(root.path(), "train-left-image/seq/seq_1.jpg", "train-right-image/seq/seq_1.jpg");
+  testing::write_pair(root.path(), "train-left-image/seq/seq_1.jpg",
+                      "train-right-image/seq/seq_1.jpg");
   const auto adapter = make_dataset_adapter("drivingstereo");
   const ScanResult scan = adapter->scan(root.path());
   ASSERT_EQ(scan.samples.size(), 1u);

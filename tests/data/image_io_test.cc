@@ -99,7 +99,8 @@ TEST(ImageIo, AFullDiskFailsTheWriteAndLeavesTheOldFile) {
   }
   EXPECT_EQ(testing::read_bytes(folder / "a.png"), before);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()),
-                          std::filesystem::directory_iterator()), 1);
+                          std::filesystem::directory_iterator()),
+            1);
 }
 
 TEST(ImageIo, APngCutAfterItsHeaderIsRefusedByItsHeaderReader) {
@@ -123,7 +124,8 @@ TEST(ImageIo, OnlyRegularFilesAreImages) {
       read_image(path);
       ADD_FAILURE() << path << " was read";
     } catch (const core::FileError& error) {
-      EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos)
+          << error.what();
     }
     EXPECT_THROW(read_image_info(path), core::FileError);
   }

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "rose/data/dataset_registry.h"
 #include "rose/core/error.h"
+#include "rose/data/dataset_registry.h"
 #include "test_support.h"
 
 namespace rose::data {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "rose/data/dataset_registry.h"
 #include "rose/core/error.h"
+#include "rose/data/dataset_registry.h"
 #include "rose/data/pfm.h"
 #include "test_support.h"
 

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "numpy_pickle_writer.h"
+#include "rose/core/error.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
-#include "rose/core/error.h"
 #include "test_support.h"
 
 namespace rose::data {

@@ -42,7 +42,9 @@ TEST(PickledArrays, HandlesBigEndianAndFortranOrder) {
 TEST(PickledArrays, RejectsArbitraryObjects) {
   // A pickle that would call os.system: the reader must refuse it by name, never run anything.
   using namespace std::string_literals;
-  const std::string evil = "\x80\x03" "cos\nsystem\nq\x00X\x04\x00\x00\x00trueq\x01\x85q\x02Rq\x03."s;
+  const std::string evil =
+      "\x80\x03"
+      "cos\nsystem\nq\x00X\x04\x00\x00\x00trueq\x01\x85q\x02Rq\x03."s;
   try {
     parse_pickled_array_dict("evil.npy", evil);
     FAIL();
@@ -118,9 +120,14 @@ TEST(PickledArrays, CyclesAndBlowUpsAreBounded) {
   using namespace std::string_literals;
   // {'k': L} with L = [L]: a list appended to itself through the memo. Refused by the first bound
   // it reaches (nesting, or one visit per byte of the stream).
-  expect_pickle_problem("\x80\x02}X\x01\x00\x00\x00k]q\x00h\x00" "as."s, "entry 'k'");
+  expect_pickle_problem(
+      "\x80\x02}X\x01\x00\x00\x00k]q\x00h\x00"
+      "as."s,
+      "entry 'k'");
   // T0 = [1], T(i+1) = (Ti, Ti, Ti) through the memo: 3^20 numbers from 170 bytes.
-  std::string pickle = "\x80\x02}X\x01\x00\x00\x00k]K\x01" "aq\x00"s;
+  std::string pickle =
+      "\x80\x02}X\x01\x00\x00\x00k]K\x01"
+      "aq\x00"s;
   for (int i = 0; i < 20; ++i) {
     pickle += "h"s + static_cast<char>(i) + "h"s + static_cast<char>(i);
     pickle += "\x87q"s + static_cast<char>(i + 1);

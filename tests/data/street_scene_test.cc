@@ -35,7 +35,8 @@ TEST(StreetScene, SameSeedSamePixelsOtherSeedOtherScene) {
 bool same_disparity(const cv::Mat1f& a, const cv::Mat1f& b) {
   for (int v = 0; v < a.rows; ++v)
     for (int u = 0; u < a.cols; ++u)
-      if (std::isnan(a(v, u)) != std::isnan(b(v, u)) || (!std::isnan(a(v, u)) && a(v, u) != b(v, u)))
+      if (std::isnan(a(v, u)) != std::isnan(b(v, u)) ||
+          (!std::isnan(a(v, u)) && a(v, u) != b(v, u)))
         return false;
   return true;
 }
@@ -52,7 +53,8 @@ TEST(StreetScene, VariedFramesKeepTheLayoutAndChangeTheLook) {
       EXPECT_TRUE(same_disparity(a.disparity, b.disparity)) << street_look_name(look) << index;
       EXPECT_TRUE(same_disparity(a.disparity_noc, b.disparity_noc));
       // Mean absolute difference per channel value: another grain (and, in the city, light).
-      EXPECT_GT(cv::norm(a.left, b.left, cv::NORM_L1) / static_cast<double>(a.left.total() * 3), 5.0)
+      EXPECT_GT(cv::norm(a.left, b.left, cv::NORM_L1) / static_cast<double>(a.left.total() * 3),
+                5.0)
           << street_look_name(look) << index;
       EXPECT_EQ(cv::norm(b.left, render_street_scene(varied, index).left, cv::NORM_INF), 0.0);
     }
@@ -104,24 +106,27 @@ TEST(StreetScene, GroundTruthMatchesTheRightView) {
         error_shifted += std::abs(l[c] - r_off[c]);
       }
       const float d_right = frame.disparity_right(v, ur);
-      if (std::isnan(d_right)) ++right_missing;
-      else disparity_disagreement += std::abs(d_right - d);
+      if (std::isnan(d_right))
+        ++right_missing;
+      else
+        disparity_disagreement += std::abs(d_right - d);
     }
   ASSERT_GT(noc, valid / 2);
-  EXPECT_GT(sky, 0);           // the sky has no ground truth
-  EXPECT_LT(noc, valid);       // occlusions exist and are masked in the noc map
+  EXPECT_GT(sky, 0);      // the sky has no ground truth
+  EXPECT_LT(noc, valid);  // occlusions exist and are masked in the noc map
   const double mean_error = error_at_truth / (3.0 * noc);
-  EXPECT_LT(mean_error, 6.0);                                   // intensity levels
-  EXPECT_GT(error_shifted / (3.0 * noc), 2.0 * mean_error);     // texture makes matching possible
+  EXPECT_LT(mean_error, 6.0);                                // intensity levels
+  EXPECT_GT(error_shifted / (3.0 * noc), 2.0 * mean_error);  // texture makes matching possible
   EXPECT_LT(right_missing, noc / 100);
-  EXPECT_LT(disparity_disagreement / noc, 0.3);                 // left and right GT agree
+  EXPECT_LT(disparity_disagreement / noc, 0.3);  // left and right GT agree
 }
 
 TEST(StreetScene, RoadDisparityFollowsTheGroundPlane) {
   const StreetSceneOptions options = small_scene();
   const StreetSceneFrame frame = render_street_scene(options, 0);
   const Calibration& rig = frame.calibration;
-  // A road pixel at row v sees the ground at depth Z = h fy / (v - cy), so d = fx B (v - cy) / (h fy).
+  // A road pixel at row v sees the ground at depth Z = h fy / (v - cy), so d = fx B (v - cy) / (h
+  // fy).
   int matched = 0, road = 0;
   const int v = options.height - 1;
   for (int u = 0; u < options.width; ++u) {
@@ -143,7 +148,8 @@ TEST(StreetScene, WritesAKitti2015TreeThatIndexesAndIsByteIdentical) {
   ASSERT_EQ(scan.samples.size(), 2u);
   for (const StereoSample& sample : scan.samples) {
     for (const SampleFileRef& file : list_files(sample.files))
-      EXPECT_EQ(testing::read_bytes(a / file.path), testing::read_bytes(b / file.path)) << file.path;
+      EXPECT_EQ(testing::read_bytes(a / file.path), testing::read_bytes(b / file.path))
+          << file.path;
     const StereoFrame frame = adapter->load(a.path(), sample);
     EXPECT_EQ(frame.left.size(), cv::Size(320, 96));
     EXPECT_FALSE(frame.object_map.empty());

@@ -4,7 +4,6 @@
 #include "rose/data/tensor_container.h"
 
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <cstring>
@@ -17,7 +16,8 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<TensorToWrite> two_tensors(const std::vector<float>& a, const std::vector<std::int64_t>& b) {
+std::vector<TensorToWrite> two_tensors(const std::vector<float>& a,
+                                       const std::vector<std::int64_t>& b) {
   TensorToWrite first{{"weights", "conv.weight", "float32", {2, 3}}, a.data()};
   TensorToWrite second{{"optimizer", "conv.weight", "int64", {static_cast<std::int64_t>(b.size())}},
                        b.data()};
@@ -69,7 +69,8 @@ TEST(TensorContainer, WhatIsWrittenReadsBack) {
   // Every tensor starts on a 64-byte boundary; nothing stays behind in the folder.
   EXPECT_EQ(std::filesystem::file_size(folder / "a.ckpt") % 64, 16u);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()),
-                          std::filesystem::directory_iterator()), 1);
+                          std::filesystem::directory_iterator()),
+            1);
 }
 
 TEST(TensorContainer, DamagedCutOrLongerFilesAreRefusedByName) {
@@ -106,23 +107,25 @@ TEST(TensorContainer, DeclaredSizesAreCheckedBeforeAnythingIsAllocated) {
   write_tensor_container(folder / "a.ckpt", json::object(), two_tensors(a, b));
   const std::string good = testing::read_bytes(folder / "a.ckpt");
   const auto header = [](const std::string& dtype, const json& shape) {
-    return json{{"content", json::object()},
-                {"tensors", {{{"group", "weights"}, {"name", "w"}, {"dtype", dtype},
-                              {"shape", shape}}}}}
+    return json{
+        {"content", json::object()},
+        {"tensors", {{{"group", "weights"}, {"name", "w"}, {"dtype", dtype}, {"shape", shape}}}}}
         .dump();
   };
   const std::vector<std::pair<std::string, std::string>> crafted = {
       {header("float32", {1000000, 1000000}), "runs past the end of the file"},
       {header("float32", {4611686018427387904LL, 4}), "more bytes than a file can hold"},
-      // 2^64 - 2 bytes: with its padding the sum wraps to almost nothing unless each add is checked.
+      // 2^64 - 2 bytes: with its padding the sum wraps to almost nothing unless each add is
+      // checked.
       {header("uint8", {9223372036854775807LL, 2}), "runs past the end of the file"},
       {header("float32", {-1}), "not a non-negative integer"},
       {header("float32", {1, 1, 1, 1, 1, 1, 1, 1, 1}), "more than 8 dimensions"},
       {header("complex128", {1}), "unknown dtype"},
-      {json{{"content", 1}, {"tensors", {{{"group", "weights"}, {"name", "w"}, {"dtype", "int8"},
-                                          {"shape", json::array()}},
-                                         {{"group", "weights"}, {"name", "w"}, {"dtype", "int8"},
-                                          {"shape", json::array()}}}}}.dump(),
+      {json{{"content", 1},
+            {"tensors",
+             {{{"group", "weights"}, {"name", "w"}, {"dtype", "int8"}, {"shape", json::array()}},
+              {{"group", "weights"}, {"name", "w"}, {"dtype", "int8"}, {"shape", json::array()}}}}}
+           .dump(),
        "twice"},
       {std::string(100, '[') + std::string(100, ']'), "its header: JSON nested deeper than"},
       {"[1, 2]", "lacks the content or the tensor table"},
@@ -135,8 +138,8 @@ TEST(TensorContainer, DeclaredSizesAreCheckedBeforeAnythingIsAllocated) {
       read_into(folder / "crafted.ckpt", buffers, &allocated);
       ADD_FAILURE() << text << " was read";
     } catch (const core::FileError& error) {
-      EXPECT_NE(std::string(error.what()).find(words), std::string::npos)
-          << text << "\n" << error.what();
+      EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << text << "\n"
+                                                                          << error.what();
     }
     EXPECT_EQ(allocated, 0u) << text;
   }
@@ -177,7 +180,8 @@ TEST(TensorContainer, AFailedWriteLeavesTheOldFileAndNoTemporary) {
   }
   EXPECT_EQ(testing::read_bytes(folder / "a.ckpt"), before);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.path()),
-                          std::filesystem::directory_iterator()), 1);
+                          std::filesystem::directory_iterator()),
+            1);
   std::vector<TensorToWrite> unknown = two_tensors(small, b);
   unknown[0].description.dtype = "complex64";
   EXPECT_THROW(write_tensor_container(folder / "a.ckpt", {{"n", 3}}, unknown), core::FileError);

@@ -52,7 +52,8 @@ TEST(FrameIdentity, IsWhatTheLeftImageShowsNotItsBytes) {
   fs::create_directories(folder / "reencoded");
   write_image(folder / "reencoded" / reencoded.files.left, pixels);
   EXPECT_EQ(frame_identity(folder / "reencoded", reencoded), a);
-  EXPECT_NE(file_head_identity(folder / "reencoded", reencoded), file_head_identity(folder / "a", sample));
+  EXPECT_NE(file_head_identity(folder / "reencoded", reencoded),
+            file_head_identity(folder / "a", sample));
   StereoSample other_dataset = sample;
   other_dataset.dataset = "kitti2012";
   EXPECT_EQ(frame_identity(folder / "a", other_dataset), a);
@@ -95,7 +96,8 @@ TEST(TrainingExposure, AddsUpAndRoundTripsThroughJson) {
   EXPECT_TRUE(training_exposure_from_json(nlohmann::json()).empty());
   EXPECT_THROW(training_exposure_from_json({{"runs", {}}, {"frames", {"xyz"}}}),
                std::invalid_argument);
-  EXPECT_THROW(training_exposure_from_json({{"frames", "0000000000000001"}}), std::invalid_argument);
+  EXPECT_THROW(training_exposure_from_json({{"frames", "0000000000000001"}}),
+               std::invalid_argument);
 }
 
 // A checkpoint of an older toolkit recorded file-head identities as "samples": they still match

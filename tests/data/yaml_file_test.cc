@@ -23,8 +23,9 @@ void expect_refused(const std::filesystem::path& path, const std::string& words)
 
 TEST(YamlFile, ReadsAliasesThatStaySmall) {
   testing::TemporaryFolder folder;
-  testing::write_text(folder / "a.yaml", "base: &base {lr: 2.0e-4, steps: 10}\n"
-                                         "first: *base\nsecond: *base\n");
+  testing::write_text(folder / "a.yaml",
+                      "base: &base {lr: 2.0e-4, steps: 10}\n"
+                      "first: *base\nsecond: *base\n");
   const YAML::Node root = load_yaml_file(folder / "a.yaml");
   EXPECT_EQ(root["second"]["steps"].as<int>(), 10);
 }

@@ -1,14 +1,13 @@
-#include "rose/eval/predictor_registry.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_io.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
+#include "rose/eval/predictor_registry.h"
 #include "test_support.h"
 
 namespace rose::eval {

@@ -6,18 +6,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rose/catalog/benchmark_store.h"
 #include "rose/catalog/dataset_indexer.h"
 #include "rose/catalog/rendition_store.h"
+#include "rose/catalog/training_log.h"
+#include "rose/core/error.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
-#include "rose/core/error.h"
 #include "rose/data/street_scene.h"
-#include "rose/catalog/training_log.h"
 #include "rose/eval/benchmark_run.h"
-#include "rose/catalog/benchmark_store.h"
 #include "rose/eval/benchmark_suite.h"
-#include "rose/eval/predictor_registry.h"
 #include "rose/eval/evaluation_protocol.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/eval/summary_table.h"
 #include "test_support.h"
 
@@ -97,8 +97,8 @@ TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
   log.record_steps(run, {{1, 0.9, 1e-4, 2.0, false, {}}, {2, 0.7, 1e-4, 2.0, false, {}}},
                    {{1, "0f0f"}, {2, "a1b2"}});
   log.record_validation(run, 2, {{"clear", 2, 1.5, 20.0}, {"syn-fog", 2, 2.5, 30.0}});
-  for (const auto& [name, weights] : {std::pair<std::string, std::string>{"trained", "a1b2"},
-                                      {"other", "ffff"}}) {
+  for (const auto& [name, weights] :
+       {std::pair<std::string, std::string>{"trained", "a1b2"}, {"other", "ffff"}}) {
     PredictorWithWeights predictor(weights);
     BenchmarkOptions options;
     options.name = name;
@@ -115,7 +115,8 @@ TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
   write_report(*catalog_, report);
   const std::string html = read_bytes(folder_ / "report/report.html");
   EXPECT_NE(html.find("<h2>Training</h2>"), std::string::npos);
-  EXPECT_NE(html.find("trained (sample-self, self, checkpoint of step 2): loss"), std::string::npos);
+  EXPECT_NE(html.find("trained (sample-self, self, checkpoint of step 2): loss"),
+            std::string::npos);
   EXPECT_NE(html.find("trained (sample-self, self, checkpoint of step 2): validation EPE"),
             std::string::npos);
   EXPECT_NE(html.find("syn-fog"), std::string::npos);
@@ -123,7 +124,8 @@ TEST_F(ReportTest, ARunOfATrainedCheckpointShowsItsTrainingCurves) {
   // A report without such runs has no training section.
   report.runs = {"sgbm5"};
   write_report(*catalog_, report);
-  EXPECT_EQ(read_bytes(folder_ / "report/report.html").find("<h2>Training</h2>"), std::string::npos);
+  EXPECT_EQ(read_bytes(folder_ / "report/report.html").find("<h2>Training</h2>"),
+            std::string::npos);
 }
 
 TEST_F(ReportTest, WritesEveryFormat) {
@@ -193,8 +195,8 @@ TEST_F(ReportTest, PublishedFiguresHaveABlockOfTheirOwn) {
   options.panels = false;
   options.published = {load_published_table(folder_ / "paper.yaml")};
   write_report(*catalog_, options);
-  const nlohmann::json machine =
-      nlohmann::json::parse(catalog::BenchmarkStore(*catalog_).find("sgbm5")->options_json)["hardware"];
+  const nlohmann::json machine = nlohmann::json::parse(
+      catalog::BenchmarkStore(*catalog_).find("sgbm5")->options_json)["hardware"];
   const std::string cpu = machine["cpu"].get<std::string>();
   const std::string threads = std::to_string(machine["threads"].get<int>());
 
@@ -206,12 +208,15 @@ TEST_F(ReportTest, PublishedFiguresHaveABlockOfTheirOwn) {
   ASSERT_FALSE(published.empty()) << markdown;
   EXPECT_LT(markdown.find(measured), markdown.find(published));
   EXPECT_NE(measured.find("Hardware: CPU " + cpu + " (" + threads + " threads).\n"),
-            std::string::npos) << measured;
+            std::string::npos)
+      << measured;
   EXPECT_NE(measured.find("Protocol: no disparity cap, images as indexed. Columns: clear: real "
                           "weather.\n"),
-            std::string::npos) << measured;
+            std::string::npos)
+      << measured;
   EXPECT_NE(measured.find("| Run | clear EPE | clear Bad 3.0 | Mem. (GB) | Time (s) |\n"),
-            std::string::npos) << measured;
+            std::string::npos)
+      << measured;
   EXPECT_NE(measured.find("| sgbm5 |"), std::string::npos);
   EXPECT_EQ(measured.find("SGM"), std::string::npos) << measured;
   EXPECT_EQ(measured.find("A100"), std::string::npos) << measured;
@@ -221,13 +226,16 @@ TEST_F(ReportTest, PublishedFiguresHaveABlockOfTheirOwn) {
   EXPECT_NE(published.find("Protocol: max disparity 128, 24 iterations, padded to a multiple of "
                            "64, half-size images. Columns: clear: real weather; syn-night: "
                            "learned (CycleGAN-Turbo), depth none.\n"),
-            std::string::npos) << published;
+            std::string::npos)
+      << published;
   EXPECT_NE(published.find("(aggregation image-mean)"), std::string::npos) << published;
   EXPECT_NE(published.find("| Run | clear EPE | clear Bad 3.0 | syn-night EPE | syn-night Bad "
                            "3.0 | Mem. (GB) | Time (s) |\n"),
-            std::string::npos) << published;
+            std::string::npos)
+      << published;
   EXPECT_NE(published.find("| SGM (published) | 1.08 | 7.75 | 1.46 | 11.00 | - | 79.000 |\n"),
-            std::string::npos) << published;
+            std::string::npos)
+      << published;
   EXPECT_EQ(published.find("sgbm"), std::string::npos) << published;
   EXPECT_EQ(published.find(cpu), std::string::npos) << published;
 
@@ -243,9 +251,11 @@ TEST_F(ReportTest, PublishedFiguresHaveABlockOfTheirOwn) {
   EXPECT_NE(published_tex.find("\\caption{Published figures (not measured here): A paper, Table "
                                "1. Hardware: NVIDIA A100, as published. Protocol: max disparity "
                                "128, 24 iterations"),
-            std::string::npos) << published_tex;
+            std::string::npos)
+      << published_tex;
   EXPECT_NE(published_tex.find("    SGM (published) & 1.08 & 7.75 & 1.46 & 11.00 & - & 79.000"),
-            std::string::npos) << published_tex;
+            std::string::npos)
+      << published_tex;
   EXPECT_EQ(published_tex.find("sgbm"), std::string::npos) << published_tex;
 
   // report.html: a section each, likewise.
@@ -267,7 +277,8 @@ TEST_F(ReportTest, PublishedFiguresHaveABlockOfTheirOwn) {
 // before the machine was, are each named.
 TEST_F(ReportTest, TheMeasuredBlockNamesTheMachineEachRunRecorded) {
   catalog::BenchmarkStore store(*catalog_);
-  const nlohmann::json machine = nlohmann::json::parse(store.find("sgbm5")->options_json)["hardware"];
+  const nlohmann::json machine =
+      nlohmann::json::parse(store.find("sgbm5")->options_json)["hardware"];
   EXPECT_FALSE(machine.value("cpu", std::string()).empty()) << machine;
   EXPECT_GT(machine.value("threads", 0), 0) << machine;
   EXPECT_EQ(machine["device"], "cpu");  // SGBM computes on the CPU
@@ -351,22 +362,25 @@ TEST_F(ReportTest, ColumnsGoByWeatherThenSeverityWithTheirTranslatorAndDepth) {
   const std::string markdown = read_bytes(folder_ / "severities/report.md");
   EXPECT_NE(markdown.find("| Run | clear EPE | clear Bad 3.0 | syn-haze-s1 EPE | syn-haze-s1 Bad "
                           "3.0 | syn-haze EPE | syn-haze Bad 3.0 | syn-haze-s3 EPE |"),
-            std::string::npos) << markdown;
+            std::string::npos)
+      << markdown;
   EXPECT_NE(markdown.find("Columns: clear: real weather; syn-haze-s1: physics, depth gt (ground "
                           "truth); syn-haze: physics, depth gt (ground truth); syn-haze-s3: "
                           "physics, depth gt (ground truth); syn-night: physics, depth sgbm "
                           "(estimated from the clear pair); syn-night-turbo: learned "
                           "(TorchScript), depth none; rig-vshift-s1: physics, "
                           "depth gt (ground truth);"),
-            std::string::npos) << markdown;
+            std::string::npos)
+      << markdown;
 }
 
 // A predictor's settings read as key=value text in the Runs table, never as a JSON blob: SGBM's
 // parameters, and a network's configuration with its nested maps as dotted keys.
 TEST_F(ReportTest, TheRunsTableShowsSettingsAsKeyValueText) {
   PredictorWithWeights network(
-      "ab12", "net.pth weights:ab12 iters:32 {\"raft\":{\"hidden_dims\":[128,128],"
-              "\"corr_implementation\":\"reg\"},\"variant\":\"paper\"} foundation: initial");
+      "ab12",
+      "net.pth weights:ab12 iters:32 {\"raft\":{\"hidden_dims\":[128,128],"
+      "\"corr_implementation\":\"reg\"},\"variant\":\"paper\"} foundation: initial");
   BenchmarkOptions options;
   options.name = "network";
   options.predictor_spec = "rose:" + (folder_ / "net.pth").string();
@@ -384,12 +398,14 @@ TEST_F(ReportTest, TheRunsTableShowsSettingsAsKeyValueText) {
   const std::string runs = markdown_section(markdown, "## Runs");
   EXPECT_NE(runs.find("(sgbm block_size=5 disp12_max_diff=1 mode=3way num_disparities=192 "
                       "opencv="),
-            std::string::npos) << runs;
+            std::string::npos)
+      << runs;
   EXPECT_NE(runs.find("parameters block_size=5;"), std::string::npos) << runs;
   EXPECT_NE(runs.find("(weighted net.pth weights:ab12 iters:32 raft.corr_implementation=reg "
                       "raft.hidden_dims=[128,128] variant=paper foundation: initial), "
                       "parameters iters=32, pad=64;"),
-            std::string::npos) << runs;
+            std::string::npos)
+      << runs;
   EXPECT_EQ(runs.find('{'), std::string::npos) << runs;
   const std::string html = read_bytes(folder_ / "settings/report.html");
   EXPECT_NE(html.find("<td>weighted net.pth weights:ab12 iters:32 raft.corr_implementation=reg "
@@ -423,9 +439,10 @@ TEST_F(ReportTest, RunsScoredUnderDifferentProtocolsShareATableOnlyWhenAsked) {
 
   report.runs = {"sgbm5", "net12"};  // SGBM has no iterations: alike
   write_report(*catalog_, report);
-  EXPECT_NE(markdown().find("Protocol: no disparity cap, 12 iterations, padded to a multiple of 32, "
-                            "images as indexed."),
-            std::string::npos)
+  EXPECT_NE(
+      markdown().find("Protocol: no disparity cap, 12 iterations, padded to a multiple of 32, "
+                      "images as indexed."),
+      std::string::npos)
       << markdown();
   for (const std::vector<std::string>& runs :
        {std::vector<std::string>{"sgbm5", "capped"}, std::vector<std::string>{"net12", "net24"}}) {

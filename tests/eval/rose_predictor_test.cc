@@ -6,8 +6,8 @@
 #include <torch/cuda.h>
 
 #include "predictor_test_support.h"
-#include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/model/checkpoint.h"
@@ -42,7 +42,8 @@ std::string small_parameters() {
 fs::path write_small_rose_checkpoint(const fs::path& path) {
   torch::manual_seed(5);
   model::RoseNetwork network(small_rose_config());
-  return testing::write_network_checkpoint(path, "rose", model::to_json(small_rose_config()), *network);
+  return testing::write_network_checkpoint(path, "rose", model::to_json(small_rose_config()),
+                                           *network);
 }
 
 TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
@@ -67,8 +68,9 @@ TEST(RosePredictor, PredictsEveryPixelOfAnOddSizedPair) {
   testing::expect_every_pixel_predicted(*padded, cv::Size(70, 45));
   EXPECT_NE(padded->version().find("pad:64"), std::string::npos) << padded->version();
   EXPECT_EQ(predictor->version().find("pad:"), std::string::npos);
-  EXPECT_THROW(eval::make_predictor("rose:" + file.string(), {{{"pad", "48"}}, std::nullopt, "cpu"}),
-               core::UsageError);
+  EXPECT_THROW(
+      eval::make_predictor("rose:" + file.string(), {{{"pad", "48"}}, std::nullopt, "cpu"}),
+      core::UsageError);
   // A CUDA request where the build or the machine has none names which.
   if (!torch::cuda::is_available()) {
     try {

@@ -125,7 +125,8 @@ TEST(TorchScriptPredictor, AProgramsOwnErrorIsItsMessage) {
   if (!testing::python_torch_available()) GTEST_SKIP() << "python3-torch is not installed";
   TemporaryFolder folder;
   const fs::path raises = folder / "raises.pt";
-  ASSERT_TRUE(testing::script_with_python(raises, R"(def forward(self, left: torch.Tensor, right: torch.Tensor) -> torch.Tensor:
+  ASSERT_TRUE(testing::script_with_python(
+      raises, R"(def forward(self, left: torch.Tensor, right: torch.Tensor) -> torch.Tensor:
     if left.shape[3] < 64:
         raise ValueError("this network needs images at least 64 pixels wide")
     return left[:, 0:1])"));
@@ -135,8 +136,9 @@ TEST(TorchScriptPredictor, AProgramsOwnErrorIsItsMessage) {
   } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), raises);
     EXPECT_EQ(std::string(error.what()),
-              raises.string() + ": forward failed: builtins.ValueError: this network needs images "
-                                "at least 64 pixels wide");
+              raises.string() +
+                  ": forward failed: builtins.ValueError: this network needs images "
+                  "at least 64 pixels wide");
   }
 }
 

@@ -196,7 +196,9 @@ TEST(CheckpointExport, ADescriptionOfOtherWeightsIsRefusedAndOtherJsonIgnored) {
                       "import sys, torch\n"
                       "torch.save({'model': {'w': torch.zeros(2)}}, sys.argv[1])\n");
   ASSERT_EQ(testing::run_command("/usr/bin/python3 " + (folder / "plain.py").string() + " " +
-                                 (folder / "p.pth").string()).exit_code, 0);
+                                 (folder / "p.pth").string())
+                .exit_code,
+            0);
   fs::copy_file(folder / "b.json", folder / "p.json");
   try {
     read_weights_file(folder / "p.pth");
@@ -240,11 +242,12 @@ TEST(CheckpointExport, TheRecordOfTrainingFramesTravelsInsideTheFile) {
                       "            data = json.dumps(d).encode()\n"
                       "        b.writestr(info, data)\n"
                       "print(len(torch.load(src, map_location='cpu')['model']))\n");
-  const auto edited = testing::run_command("/usr/bin/python3 " + (folder / "edit.py").string() +
-                                           " " + (folder / "a.pth").string() + " " +
-                                           (folder / "e.pth").string());
+  const auto edited =
+      testing::run_command("/usr/bin/python3 " + (folder / "edit.py").string() + " " +
+                           (folder / "a.pth").string() + " " + (folder / "e.pth").string());
   ASSERT_EQ(edited.exit_code, 0) << edited.err;
-  EXPECT_EQ(std::stoul(edited.out), exported_state_dict(checkpoint, ExportLayout::kReleasedRose).size());
+  EXPECT_EQ(std::stoul(edited.out),
+            exported_state_dict(checkpoint, ExportLayout::kReleasedRose).size());
   try {
     read_weights_file(folder / "e.pth");
     ADD_FAILURE() << "an emptied record was believed";
@@ -267,7 +270,8 @@ TEST(CheckpointExport, WeightsThatDoNotFitTheirConfigurationAreNotExported) {
   } catch (const core::MismatchError& error) {
     EXPECT_EQ(error.path(), folder / "a.ckpt");
     EXPECT_NE(std::string(error.what()).find("do not fit the network its configuration describes"),
-              std::string::npos) << error.what();
+              std::string::npos)
+        << error.what();
   }
   EXPECT_FALSE(fs::exists(folder / "a.pth"));
   EXPECT_FALSE(fs::exists(folder / "a.json"));

@@ -77,8 +77,8 @@ TEST(RaftStereo, VariantsBuildAndRun) {
   realtime.slow_fast_gru = true;
   RaftStereo fast(realtime);
   fast->eval();
-  const auto output = fast->forward(torch::rand({1, 3, 64, 96}) * 255,
-                                    torch::rand({1, 3, 64, 96}) * 255, 2, true);
+  const auto output =
+      fast->forward(torch::rand({1, 3, 64, 96}) * 255, torch::rand({1, 3, 64, 96}) * 255, 2, true);
   EXPECT_EQ(output.disparity().sizes(), torch::IntArrayRef({1, 1, 64, 96}));
   EXPECT_EQ(output.low_resolution_flow.sizes(), torch::IntArrayRef({1, 2, 8, 12}));
   RaftStereoConfig bad = small_config();
@@ -99,8 +99,7 @@ TEST(ConvexUpsampling, TemperatureSoftensTheMaskTowardsTheNeighbourhoodMean) {
   namespace F = torch::nn::functional;
   const torch::Tensor mean = F::avg_pool2d(F::pad(4 * flow, F::PadFuncOptions({1, 1, 1, 1})),
                                            F::AvgPool2dFuncOptions(3).stride(1));
-  const torch::Tensor expected =
-      mean.repeat_interleave(4, 2).repeat_interleave(4, 3);
+  const torch::Tensor expected = mean.repeat_interleave(4, 2).repeat_interleave(4, 3);
   EXPECT_TRUE(torch::allclose(soft, expected, 1e-5, 1e-5));
 }
 
@@ -119,7 +118,9 @@ TEST(Correlation, LookupIsTheInterpolatedDotProductOverSqrtChannels) {
   EXPECT_TRUE(torch::allclose(a, b, 1e-5, 1e-5));
   // Level 0, offset 0 at x = 4.25 of pixel (row 1, column 7): 0.75 <f, g(4)> + 0.25 <f, g(5)>.
   const auto dot = [&](int x) {
-    return (left[0].select(1, 1).select(1, 7) * right[0].select(1, 1).select(1, x)).sum().item<double>();
+    return (left[0].select(1, 1).select(1, 7) * right[0].select(1, 1).select(1, x))
+        .sum()
+        .item<double>();
   };
   EXPECT_NEAR(a[0][1][1][7].item<double>(), (0.75 * dot(4) + 0.25 * dot(5)) / std::sqrt(8.0), 1e-5);
   // Level 1 averages pairs of columns: position 4.25 / 2 = 2.125 between pooled columns 2 and 3.

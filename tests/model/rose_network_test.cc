@@ -161,22 +161,21 @@ TEST(RoseNetwork, TheAblationsFeatureExtractorsBuildTrainAndAreToldByTheirWeight
   const torch::Tensor left = torch::randn({1, 3, 64, 96}), right = torch::randn({1, 3, 64, 96});
   for (const std::string name : {"fpn", "vfm", "fpn+vfm"}) {
     SCOPED_TRACE(name);
-    const RoseConfig config =
-        rose_config_from_json({{"feature_extractor", name}}, tiny_config());
+    const RoseConfig config = rose_config_from_json({{"feature_extractor", name}}, tiny_config());
     EXPECT_EQ(feature_extractor_name(config.feature_extractor), name);
     RoseNetwork network(config);
     const StateDict weights = state_dict_of(*network);
     const bool has_backbone = weights.count("backbone.model.pretrained.cls_token") > 0;
     EXPECT_EQ(has_backbone, name != "fpn");
     EXPECT_EQ(network->backbone().is_empty(), name == "fpn");
-    EXPECT_EQ(weights.count("fnet.conv2.weight") > 0, name == "fpn");          // RAFT-Stereo's
+    EXPECT_EQ(weights.count("fnet.conv2.weight") > 0, name == "fpn");  // RAFT-Stereo's
     const auto any_under = [&](const std::string& prefix) {
       const auto first = weights.lower_bound(prefix);
       return first != weights.end() && first->first.rfind(prefix, 0) == 0;
     };
     EXPECT_EQ(any_under("cnet.outputs32."), name == "fpn");  // RAFT-Stereo's heads: 1/4 is "08"
     EXPECT_EQ(any_under("cnet.outputs04."), name != "fpn");
-    EXPECT_EQ(weights.count("fnet.conv1.weight") > 0, name != "vfm");          // the CNN stem
+    EXPECT_EQ(weights.count("fnet.conv1.weight") > 0, name != "vfm");  // the CNN stem
     EXPECT_EQ(weights.count("cnet.layer4.0.conv1.weight") > 0, name != "vfm");
     EXPECT_EQ(weights.count("cnet.vfm_04.0.weight") > 0, name != "fpn");
 
@@ -184,7 +183,8 @@ TEST(RoseNetwork, TheAblationsFeatureExtractorsBuildTrainAndAreToldByTheirWeight
     EXPECT_EQ(output.flows.back().sizes(), torch::IntArrayRef({1, 1, 64, 96}));
     EXPECT_EQ(output.left_features.sizes(), torch::IntArrayRef({1, 256, 16, 24}));
     output.flows.back().abs().mean().backward();
-    const std::string first_trained = name == "vfm" ? "fnet.final_output.0.weight" : "fnet.conv1.weight";
+    const std::string first_trained =
+        name == "vfm" ? "fnet.final_output.0.weight" : "fnet.conv1.weight";
     EXPECT_TRUE(network->named_parameters()[first_trained].grad().defined());
     const auto features = network->matching_features(left, right);
     EXPECT_EQ(features.first.sizes(), torch::IntArrayRef({1, 256, 16, 24}));
@@ -236,7 +236,8 @@ TEST(FoundationModel, LoadsADepthAnythingFileWithItsUnusedDecoder) {
   torch::NoGradGuard no_grad;
   const torch::Tensor images = torch::randn({1, 3, 56, 84});
   const auto expected = source->forward(images), actual = loaded->forward(images);
-  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_TRUE(torch::equal(expected[i], actual[i]));
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_TRUE(torch::equal(expected[i], actual[i]));
   // A file for another size of model names what does not fit.
   FoundationModelConfig larger = tiny_config().vfm;
   larger.embed_dim = 32;

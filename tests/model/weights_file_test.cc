@@ -26,11 +26,14 @@ void expect_tiny_tensors(const StateDict& weights, const std::string& prefix) {
   ASSERT_TRUE(weights.count(prefix + "0.weight"));
   EXPECT_TRUE(torch::equal(weights.at(prefix + "0.weight"),
                            torch::arange(6, torch::kFloat).view({3, 2, 1, 1}) + 10));
-  EXPECT_TRUE(torch::equal(weights.at(prefix + "1.running_var"), torch::arange(3, torch::kFloat) + 50));
+  EXPECT_TRUE(
+      torch::equal(weights.at(prefix + "1.running_var"), torch::arange(3, torch::kFloat) + 50));
   EXPECT_EQ(weights.at(prefix + "1.num_batches_tracked").scalar_type(), torch::kLong);
   EXPECT_EQ(weights.at(prefix + "half").scalar_type(), torch::kFloat);  // float16 -> float32
-  EXPECT_TRUE(torch::equal(weights.at(prefix + "half"), torch::arange(6, torch::kFloat).view({2, 3}) / 4));
-  EXPECT_TRUE(torch::equal(weights.at(prefix + "view"), torch::arange(12, torch::kFloat).view({3, 4}).t()));
+  EXPECT_TRUE(
+      torch::equal(weights.at(prefix + "half"), torch::arange(6, torch::kFloat).view({2, 3}) / 4));
+  EXPECT_TRUE(
+      torch::equal(weights.at(prefix + "view"), torch::arange(12, torch::kFloat).view({3, 4}).t()));
 }
 
 TEST(WeightsFile, ReadsPyTorchArchivesAsReleased) {
@@ -118,14 +121,17 @@ void rewrite_checkpoint_header(const std::filesystem::path& path,
 // the header: emptied or removed by hand, the checkpoint is refused, not believed.
 TEST(Checkpoint, ARecordOfTheFramesEmptiedByHandIsRefused) {
   testing::TemporaryFolder folder;
-  const Checkpoint saved = small_raft_checkpoint(
-      {{"step", 3},
-       {"seen", {{"runs", {"r (pretrain, 2 samples)"}},
-                 {"frames", {"0000000000000001", "00000000000000a2"}}}}});
+  const Checkpoint saved =
+      small_raft_checkpoint({{"step", 3},
+                             {"seen",
+                              {{"runs", {"r (pretrain, 2 samples)"}},
+                               {"frames", {"0000000000000001", "00000000000000a2"}}}}});
   save_checkpoint(folder / "a.ckpt", saved);
   EXPECT_EQ(read_weights_file(folder / "a.ckpt").exposure.frames.size(), 2u);
   const std::function<void(nlohmann::json&)> edits[] = {
-      [](nlohmann::json& content) { content["training"]["seen"]["frames"] = nlohmann::json::array(); },
+      [](nlohmann::json& content) {
+        content["training"]["seen"]["frames"] = nlohmann::json::array();
+      },
       [](nlohmann::json& content) { content["training"].erase("seen"); },
       [](nlohmann::json& content) { content.erase("seen_hash"); },
       [](nlohmann::json& content) {  // the version set back to one before the hash: still checked
@@ -140,7 +146,8 @@ TEST(Checkpoint, ARecordOfTheFramesEmptiedByHandIsRefused) {
   }
   // Another edit of the header (the step) leaves the record as it was: read.
   fs::copy_file(folder / "a.ckpt", folder / "b.ckpt", fs::copy_options::overwrite_existing);
-  rewrite_checkpoint_header(folder / "b.ckpt", [](nlohmann::json& c) { c["training"]["step"] = 4; });
+  rewrite_checkpoint_header(folder / "b.ckpt",
+                            [](nlohmann::json& c) { c["training"]["step"] = 4; });
   EXPECT_EQ(load_checkpoint(folder / "b.ckpt").training["step"], 4);
 }
 
@@ -148,9 +155,9 @@ TEST(Checkpoint, AnEarlierFormatIsRefusedWithTheCommandAndConvertedAsData) {
   const std::filesystem::path v1 = kData / "tiny_v1.ckpt";
   EXPECT_FALSE(is_toolkit_checkpoint(v1));
   EXPECT_TRUE(is_legacy_checkpoint(v1));
-  for (const auto& read : std::vector<std::function<void()>>{
-           [&] { load_checkpoint(v1); }, [&] { read_weights_file(v1); },
-           [&] { read_torch_state_dict(v1); }})
+  for (const auto& read : std::vector<std::function<void()>>{[&] { load_checkpoint(v1); },
+                                                             [&] { read_weights_file(v1); },
+                                                             [&] { read_torch_state_dict(v1); }})
     expect_refused(v1, "rose-train upgrade-checkpoint " + v1.string(), read);
   const Checkpoint old = read_legacy_checkpoint(v1);
   EXPECT_EQ(old.network, "raft-stereo");
@@ -160,8 +167,8 @@ TEST(Checkpoint, AnEarlierFormatIsRefusedWithTheCommandAndConvertedAsData) {
   EXPECT_TRUE(torch::equal(old.weights.at("cnet.conv1.weight"),
                            torch::arange(6, torch::kFloat).view({3, 2, 1, 1}) + 10));
   EXPECT_EQ(old.weights.at("cnet.norm1.num_batches_tracked").item<std::int64_t>(), 7);
-  EXPECT_TRUE(torch::equal(old.optimizer.at("cnet.conv1.weight.exp_avg"),
-                           torch::full({3, 2, 1, 1}, 0.25)));
+  EXPECT_TRUE(
+      torch::equal(old.optimizer.at("cnet.conv1.weight.exp_avg"), torch::full({3, 2, 1, 1}, 0.25)));
   // Written again, it reads as the current format with the same weights.
   testing::TemporaryFolder folder;
   save_checkpoint(folder / "v2.ckpt", old);
@@ -176,11 +183,14 @@ TEST(WeightsFile, ACodeCarryingArchiveIsRefusedAndRunsNothing) {
   ASSERT_TRUE(testing::write_code_running_archive(armed, marker));
   // It is armed: PyTorch's own loader runs its code.
   ASSERT_EQ(testing::run_command("/usr/bin/python3 -c \"import torch; torch.jit.load('" +
-                                 armed.string() + "')\"").exit_code, 0);
+                                 armed.string() + "')\"")
+                .exit_code,
+            0);
   ASSERT_TRUE(std::filesystem::exists(marker));
   std::filesystem::remove(marker);
   EXPECT_FALSE(is_legacy_checkpoint(armed));  // its state is not a dict of attributes
-  expect_refused(armed, "a TorchScript archive, which is a program", [&] { read_weights_file(armed); });
+  expect_refused(armed, "a TorchScript archive, which is a program",
+                 [&] { read_weights_file(armed); });
   expect_refused(armed, "not a rose checkpoint file", [&] { load_checkpoint(armed); });
   expect_refused(armed, "unsupported state", [&] { read_legacy_checkpoint(armed); });
   EXPECT_FALSE(std::filesystem::exists(marker));
@@ -203,7 +213,8 @@ TEST(WeightsFile, ArchivesThatDeclareMoreThanTheyHoldAreRefused) {
                                          " " + folder.path().string());
   ASSERT_EQ(made.exit_code, 0) << made.err;
   ASSERT_LT(std::filesystem::file_size(folder / "bomb.pth"), 1u << 20);
-  expect_refused(folder / "bomb.pth", "is compressed", [&] { read_torch_state_dict(folder / "bomb.pth"); });
+  expect_refused(folder / "bomb.pth", "is compressed",
+                 [&] { read_torch_state_dict(folder / "bomb.pth"); });
   ASSERT_LT(std::filesystem::file_size(folder / "stride.pth"), 4096u);
   expect_refused(folder / "stride.pth", "does not fit in its storage record",
                  [&] { read_torch_state_dict(folder / "stride.pth"); });
@@ -214,9 +225,10 @@ TEST(WeightsFile, ArchivesThatDeclareMoreThanTheyHoldAreRefused) {
 }
 
 TEST(RaftStereoConfig, FromOfficialArgumentNames) {
-  const RaftStereoConfig config = raft_stereo_config_from_json(
-      {{"n_gru_layers", "2"}, {"shared_backbone", "true"}, {"corr_implementation", "alt"},
-       {"hidden_dims", 64}});
+  const RaftStereoConfig config = raft_stereo_config_from_json({{"n_gru_layers", "2"},
+                                                                {"shared_backbone", "true"},
+                                                                {"corr_implementation", "alt"},
+                                                                {"hidden_dims", 64}});
   EXPECT_EQ(config.n_gru_layers, 2);
   EXPECT_TRUE(config.shared_backbone);
   EXPECT_EQ(config.correlation, CorrelationKind::kOnTheFly);

@@ -29,11 +29,16 @@ void fill_deterministic_weights(torch::nn::Module& module) {
     for (int64_t i = 0; i < count; ++i) {
       const double base = std::sin(0.7071 * static_cast<double>(i) + phase);
       double value;
-      if (ends_with(name, "running_var")) value = 1.0 + 0.25 * (base + 1.0);
-      else if (ends_with(name, "running_mean")) value = 0.1 * base;
-      else if (ends_with(name, "bias")) value = 0.05 * base;
-      else if (tensor.dim() == 1) value = 1.0 + 0.1 * base;
-      else value = base * std::sqrt(6.0 / fan_in);
+      if (ends_with(name, "running_var"))
+        value = 1.0 + 0.25 * (base + 1.0);
+      else if (ends_with(name, "running_mean"))
+        value = 0.1 * base;
+      else if (ends_with(name, "bias"))
+        value = 0.05 * base;
+      else if (tensor.dim() == 1)
+        value = 1.0 + 0.1 * base;
+      else
+        value = base * std::sqrt(6.0 / fan_in);
       values[static_cast<std::size_t>(i)] = static_cast<float>(value);
     }
     tensor.copy_(torch::from_blob(values.data(), tensor.sizes(), torch::kFloat));

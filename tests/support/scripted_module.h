@@ -4,10 +4,10 @@
 // save it with an optional rose.json, as an exporter would. Header-only, so the support library
 // itself needs no LibTorch.
 
+#include <torch/script.h>
+
 #include <filesystem>
 #include <string>
-
-#include <torch/script.h>
 
 namespace rose::testing {
 

@@ -9,19 +9,18 @@
 
 #include <cmath>
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include "rose/catalog/dataset_indexer.h"
+#include "rose/data/dataset_registry.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/image_io.h"
 #include "rose/data/pfm.h"
-
-#include "rose/catalog/dataset_indexer.h"
-#include "rose/data/dataset_registry.h"
 #include "rose/data/street_scene.h"
 
 namespace rose::testing {
@@ -102,8 +101,8 @@ cv::Mat1f make_disparity(int width, int height, unsigned seed) {
   return disparity;
 }
 
-void write_pair(const fs::path& root, const std::string& left, const std::string& right,
-                int width, int height) {
+void write_pair(const fs::path& root, const std::string& left, const std::string& right, int width,
+                int height) {
   write_rgb_png(root / left, width, height, 1);
   write_rgb_png(root / right, width, height, 2);
 }
@@ -132,9 +131,9 @@ void write_eth3d_scene(const fs::path& root, const std::string& scene, int width
   write_pair(root, scene + "/im0.png", scene + "/im1.png", width, height);
   const std::string camera = "[541.764 0 553.869; 0 541.764 232.396; 0 0 1]";
   write_text(root / scene / "calib.txt",
-             "cam0=" + camera + "\ncam1=" + camera + "\ndoffs=0\nbaseline=59.8896\nwidth=" +
-                 std::to_string(width) + "\nheight=" + std::to_string(height) +
-                 "\nndisp=" + std::to_string(width) + "\n");
+             "cam0=" + camera + "\ncam1=" + camera +
+                 "\ndoffs=0\nbaseline=59.8896\nwidth=" + std::to_string(width) +
+                 "\nheight=" + std::to_string(height) + "\nndisp=" + std::to_string(width) + "\n");
 }
 
 void write_eth3d_ground_truth(const fs::path& folder, const cv::Mat1f& disparity,
@@ -183,8 +182,8 @@ bool run_python_script(const std::filesystem::path& output, const std::string& s
                        const std::string& arguments) {
   const std::filesystem::path script_path = output.string() + ".py";
   write_text(script_path, script);
-  const CommandResult result = run_command("/usr/bin/python3 " + script_path.string() + " " +
-                                           arguments);
+  const CommandResult result =
+      run_command("/usr/bin/python3 " + script_path.string() + " " + arguments);
   std::filesystem::remove(script_path);
   if (result.exit_code != 0) std::fprintf(stderr, "%s", result.err.c_str());
   return result.exit_code == 0;
@@ -260,9 +259,9 @@ bool script_with_python(const std::filesystem::path& path, const std::string& fo
   return run_python_script(path, script, path.string());
 }
 
-std::unique_ptr<catalog::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
-                                                  int width, int height,
-                                                  const std::string& catalog_name) {
+std::unique_ptr<catalog::Catalog> index_street_scene(const std::filesystem::path& folder,
+                                                     int frames, int width, int height,
+                                                     const std::string& catalog_name) {
   data::StreetSceneOptions scene;
   scene.width = width;
   scene.height = height;

@@ -5,9 +5,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "rose/catalog/catalog.h"
 
@@ -91,8 +90,8 @@ bool python_torch_available();
 
 // Writes, with python3-torch, a TorchScript archive whose __setstate__ creates `marker` when
 // torch::jit::load opens it (as a crafted checkpoint would, to write any file it likes). It holds
-// a string "header" naming a rose checkpoint and a tensor "t0". Returns false (its error on stderr) when
-// python3-torch could not write it.
+// a string "header" naming a rose checkpoint and a tensor "t0". Returns false (its error on stderr)
+// when python3-torch could not write it.
 bool write_code_running_archive(const std::filesystem::path& path,
                                 const std::filesystem::path& marker);
 
@@ -103,9 +102,9 @@ bool script_with_python(const std::filesystem::path& path, const std::string& fo
 
 // Renders `frames` street-scene frames (width x height) into folder/sample and indexes them into a
 // new catalog folder/<catalog_name>.
-std::unique_ptr<catalog::Catalog> index_street_scene(const std::filesystem::path& folder, int frames,
-                                                  int width = 160, int height = 64,
-                                                  const std::string& catalog_name = "c.db");
+std::unique_ptr<catalog::Catalog> index_street_scene(const std::filesystem::path& folder,
+                                                     int frames, int width = 160, int height = 64,
+                                                     const std::string& catalog_name = "c.db");
 
 // KITTI 2015 calib_cam_to_cam text with the real rig of KITTI's first training frames.
 std::string kitti2015_calibration_text();

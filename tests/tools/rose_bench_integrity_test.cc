@@ -3,12 +3,11 @@
 // the devkit's validity rule, changed files fail by name, and a benchmark can run while a
 // synthesis writes to the same catalog.
 
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <SQLiteCpp/SQLiteCpp.h>
-#include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
@@ -20,8 +19,8 @@ namespace rose {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_command;
 using testing::bench;
+using testing::run_command;
 using testing::synth;
 using testing::TemporaryFolder;
 
@@ -34,9 +33,10 @@ class RoseBenchIntegrityTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_NO_FATAL_FAILURE(testing::make_indexed_sample(sample_, db_, 3, "128x64"));
-    ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " + out_.string() +
-                                " --weather fog"))
-                  .exit_code, 0);
+    ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " +
+                                out_.string() + " --weather fog"))
+                  .exit_code,
+              0);
   }
   testing::CommandResult run(const std::string& extra) const {
     return run_command(bench("run --quiet --db " + db_.string() + " --predictor sgbm " + extra));
@@ -95,14 +95,19 @@ TEST_F(RoseBenchIntegrityTest, GroundTruthAtOrBelowZeroIsNotScored) {
 
 TEST_F(RoseBenchIntegrityTest, ABenchmarkRunsWhileASynthesisWrites) {
   ASSERT_EQ(run_command(synth("sample --out " + (folder_ / "more").string() +
-                              " --frames 16 --size 128x64 --seed 4")).exit_code, 0);
-  ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() + " --dataset kitti2015 --root " +
-                              (folder_ / "more").string())).exit_code, 0);
+                              " --frames 16 --size 128x64 --seed 4"))
+                .exit_code,
+            0);
+  ASSERT_EQ(run_command(synth("index --quiet --db " + db_.string() +
+                              " --dataset kitti2015 --root " + (folder_ / "more").string()))
+                .exit_code,
+            0);
   const pid_t child = fork();
   if (child == 0) {
-    const std::string command =
-        "exec " + synth("run --quiet --depth gt --jobs 1 --db " + db_.string() + " --out " + out_.string() +
-                        " --weather night,rain") + " >/dev/null 2>&1";
+    const std::string command = "exec " +
+                                synth("run --quiet --depth gt --jobs 1 --db " + db_.string() +
+                                      " --out " + out_.string() + " --weather night,rain") +
+                                " >/dev/null 2>&1";
     execl("/bin/sh", "sh", "-c", command.c_str(), nullptr);
     _exit(127);
   }
@@ -128,8 +133,9 @@ TEST_F(RoseBenchIntegrityTest, AReadOnlyCatalogIsExitOneWithThePath) {
 TEST_F(RoseBenchIntegrityTest, APredictionOnAFullDiskIsAnErrorAndLeavesNoFile) {
   // A 640x320 map takes 40-800 kB in every format; a 20 kB file size limit acts as a full disk.
   const fs::path wide = folder_ / "wide";
-  ASSERT_EQ(run_command(synth("sample --out " + wide.string() + " --frames 1 --size 640x320"))
-                .exit_code, 0);
+  ASSERT_EQ(
+      run_command(synth("sample --out " + wide.string() + " --frames 1 --size 640x320")).exit_code,
+      0);
   const std::string pair = " --left " + (wide / "training/image_2/000000_10.png").string() +
                            " --right " + (wide / "training/image_3/000000_10.png").string();
   const fs::path maps = folder_ / "maps";
@@ -138,8 +144,8 @@ TEST_F(RoseBenchIntegrityTest, APredictionOnAFullDiskIsAnErrorAndLeavesNoFile) {
     testing::CommandResult result;
     {
       testing::FileSizeLimit disk(20'000);
-      result = run_command(bench("predict --predictor sgbm" + pair + " --out " +
-                                 (maps / name).string()));
+      result = run_command(
+          bench("predict --predictor sgbm" + pair + " --out " + (maps / name).string()));
     }
     EXPECT_EQ(result.exit_code, 1) << name << "\n" << result.err;
     EXPECT_NE(result.err.find((maps / name).string() + ": cannot write"), std::string::npos)
@@ -157,9 +163,9 @@ TEST_F(RoseBenchIntegrityTest, SuitesAndPublishedTablesThatAreNotMapsAreNamed) {
   EXPECT_NE(suite.err.find(list.string() + ": a benchmark suite must be a map"), std::string::npos)
       << suite.err;
   ASSERT_EQ(run("--name a").exit_code, 0);
-  const auto report = run_command(bench("report --db " + db_.string() + " --runs a --out " +
-                                        (folder_ / "report").string() + " --published " +
-                                        list.string()));
+  const auto report =
+      run_command(bench("report --db " + db_.string() + " --runs a --out " +
+                        (folder_ / "report").string() + " --published " + list.string()));
   EXPECT_EQ(report.exit_code, 1) << report.err;
   EXPECT_NE(report.err.find(list.string() + ": a table of published results must be a map"),
             std::string::npos)
@@ -172,14 +178,17 @@ TEST_F(RoseBenchIntegrityTest, AShardWithDeeplyNestedOptionsOrImpossibleCountsIs
   const fs::path shard = folder_ / "shard.db";
   fs::copy_file(db_, shard);
   ASSERT_EQ(run_command(bench("run --quiet --db " + shard.string() +
-                              " --predictor sgbm --name s --shard 0/2")).exit_code, 0);
+                              " --predictor sgbm --name s --shard 0/2"))
+                .exit_code,
+            0);
   const auto merge = [&](const std::string& sql, const std::string& problem) {
     const fs::path edited = folder_ / "edited.db";
     fs::copy_file(shard, edited, fs::copy_options::overwrite_existing);
     SQLite::Database(edited.string(), SQLite::OPEN_READWRITE).exec(sql);
     const auto result = run_command(bench("merge --db " + db_.string() + " " + edited.string()));
     EXPECT_EQ(result.exit_code, 1) << result.err;
-    EXPECT_NE(result.err.find(edited.string() + ": benchmark 's'"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(edited.string() + ": benchmark 's'"), std::string::npos)
+        << result.err;
     EXPECT_NE(result.err.find(problem), std::string::npos) << result.err;
     EXPECT_EQ(query_number(db_, "SELECT count(*) FROM benchmarks"), 0);
   };
@@ -188,8 +197,7 @@ TEST_F(RoseBenchIntegrityTest, AShardWithDeeplyNestedOptionsOrImpossibleCountsIs
         "options: JSON nested deeper than 64 levels");
   merge("UPDATE benchmark_counts SET abs_error_sum = -1e300", "a sum of errors of -1e+300");
   merge("UPDATE benchmark_counts SET over_3 = 10 * valid + 1", "pixels over 3 px");
-  merge("UPDATE benchmark_items SET predicted_pixels = ground_truth_pixels + 1",
-        "predicted of");
+  merge("UPDATE benchmark_items SET predicted_pixels = ground_truth_pixels + 1", "predicted of");
   // As scored, it merges.
   const auto merged = run_command(bench("merge --db " + db_.string() + " " + shard.string()));
   EXPECT_EQ(merged.exit_code, 0) << merged.err;
@@ -208,7 +216,8 @@ TEST_F(RoseBenchIntegrityTest, APredictionNeverReplacesAFileItDidNotMake) {
   ASSERT_EQ(predict(map).exit_code, 0);
   const auto again = predict(map);
   EXPECT_EQ(again.exit_code, 2) << again.err;
-  EXPECT_NE(again.err.find("--out " + map.string() + " exists (an earlier disparity map); give "
+  EXPECT_NE(again.err.find("--out " + map.string() +
+                           " exists (an earlier disparity map); give "
                            "--force"),
             std::string::npos)
       << again.err;

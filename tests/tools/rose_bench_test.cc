@@ -21,8 +21,8 @@ namespace rose {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::run_command;
 using testing::bench;
+using testing::run_command;
 using testing::synth;
 using testing::TemporaryFolder;
 
@@ -82,7 +82,8 @@ TEST(RoseBench, PredictTakesGreyAndSixteenBitPairsAndRefusesMismatches) {
   const auto sizes = predict("rgb.png", "small.png");
   EXPECT_EQ(sizes.exit_code, 1);
   EXPECT_NE(sizes.err.find((folder / "small.png").string() + ": is 64x48, the left image 96x48"),
-            std::string::npos) << sizes.err;
+            std::string::npos)
+      << sizes.err;
   const auto color = predict("rgb.png", "grey.png", " --color " + (folder / "c.pfm").string());
   EXPECT_EQ(color.exit_code, 2);
   EXPECT_NE(color.err.find("give a .png name"), std::string::npos) << color.err;
@@ -118,14 +119,15 @@ class RoseBenchRunTest : public ::testing::Test {
 TEST_F(RoseBenchRunTest, SampleToReportRendersInChromium) {
   ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " +
                               (folder_ / "adverse").string() + " --weather night,fog,rain"))
-                .exit_code, 0);
-  auto result = run_command(bench("run --quiet --db " + db_.string() +
-                                  " --predictor sgbm --name sgbm --suite sample"));
+                .exit_code,
+            0);
+  auto result = run_command(
+      bench("run --quiet --db " + db_.string() + " --predictor sgbm --name sgbm --suite sample"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("scored 12 pairs"), std::string::npos) << result.out;
   // Rerunning the same command finds everything done.
-  result = run_command(bench("run --quiet --db " + db_.string() +
-                             " --predictor sgbm --name sgbm --suite sample"));
+  result = run_command(
+      bench("run --quiet --db " + db_.string() + " --predictor sgbm --name sgbm --suite sample"));
   EXPECT_NE(result.out.find("0 pairs, 0 failed, 12 already done"), std::string::npos) << result.out;
 
   const fs::path report = folder_ / "report";
@@ -141,7 +143,8 @@ TEST_F(RoseBenchRunTest, SampleToReportRendersInChromium) {
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
   result = run_command(chromium +
                        " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 "
-                       "--dump-dom file://" + (report / "report.html").string() + " 2>/dev/null");
+                       "--dump-dom file://" +
+                       (report / "report.html").string() + " 2>/dev/null");
   ASSERT_EQ(result.exit_code, 0);
   EXPECT_NE(result.out.find("data-rendered=\"ok\""), std::string::npos)
       << result.out.substr(0, 400);
@@ -155,19 +158,20 @@ TEST_F(RoseBenchRunTest, SeveritiesScoredDrawRobustnessCurvesInTheirPhysicalUnit
   const std::string out = (folder_ / "adverse").string();
   for (const std::string weather : {"fog", "rig-vshift"})
     for (const char* severity : {"1", "3", "5"}) {
-      const auto made = run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " + out +
-                                          " --weather " + weather + " --severity " + severity));
+      const auto made =
+          run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " + out +
+                            " --weather " + weather + " --severity " + severity));
       ASSERT_EQ(made.exit_code, 0) << made.err;
     }
   for (const char* name : {"sgbm", "sgbm-small"}) {
-    const auto scored = run_command(bench("run --quiet --db " + db_.string() + " --name " + name +
-                                          " --predictor sgbm" +
-                                          (std::string(name) == "sgbm" ? "" : " --param block_size=3")));
+    const auto scored = run_command(
+        bench("run --quiet --db " + db_.string() + " --name " + name + " --predictor sgbm" +
+              (std::string(name) == "sgbm" ? "" : " --param block_size=3")));
     ASSERT_EQ(scored.exit_code, 0) << scored.err;
   }
   const fs::path report = folder_ / "report";
-  const auto written = run_command(bench("report --db " + db_.string() +
-                                         " --runs sgbm,sgbm-small --out " + report.string()));
+  const auto written = run_command(
+      bench("report --db " + db_.string() + " --runs sgbm,sgbm-small --out " + report.string()));
   ASSERT_EQ(written.exit_code, 0) << written.err;
   const std::string html = testing::read_bytes(report / "report.html");
   ASSERT_NE(html.find("Robustness curves"), std::string::npos);
@@ -182,8 +186,8 @@ TEST_F(RoseBenchRunTest, SeveritiesScoredDrawRobustnessCurvesInTheirPhysicalUnit
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup installs it)";
   const auto dom = run_command(chromium +
                                " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 "
-                               "--dump-dom file://" + (report / "report.html").string() +
-                               " 2>/dev/null");
+                               "--dump-dom file://" +
+                               (report / "report.html").string() + " 2>/dev/null");
   ASSERT_EQ(dom.exit_code, 0);
   EXPECT_NE(dom.out.find("data-rendered=\"ok\""), std::string::npos) << dom.out.substr(0, 400);
   // 2 bar charts, 7 error curves (clear and 6 renditions), 3 metrics x 2 families.
@@ -325,11 +329,14 @@ TEST_F(RoseBenchRunTest, MissingPredictionsAreRecordedAndExitThree) {
 TEST_F(RoseBenchRunTest, UsageErrors) {
   EXPECT_EQ(run_command(bench("run --db " + db_.string() + " --predictor raft --name x")).exit_code,
             2);
-  EXPECT_EQ(run_command(bench("run --db " + db_.string() + " --predictor sgbm --name x --param "
-                                                           "speed=fast")).exit_code,
+  EXPECT_EQ(run_command(bench("run --db " + db_.string() +
+                              " --predictor sgbm --name x --param "
+                              "speed=fast"))
+                .exit_code,
             2);
   EXPECT_EQ(run_command(bench("report --db " + db_.string() + " --runs nope --out " +
-                              (folder_ / "r").string())).exit_code,
+                              (folder_ / "r").string()))
+                .exit_code,
             2);
   // An unknown suite name lists the suites there are; a suite file that does not exist is named.
   testing::CommandResult result =
@@ -339,8 +346,8 @@ TEST_F(RoseBenchRunTest, UsageErrors) {
   EXPECT_NE(result.err.find("kitti2015"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("sample"), std::string::npos) << result.err;
   const fs::path missing = folder_ / "suites" / "mine.yaml";
-  result = run_command(bench("run --db " + db_.string() + " --predictor sgbm --name x --suite " +
-                             missing.string()));
+  result = run_command(
+      bench("run --db " + db_.string() + " --predictor sgbm --name x --suite " + missing.string()));
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find(missing.string()), std::string::npos) << result.err;
   EXPECT_EQ(run_command(bench("--version")).exit_code, 0);

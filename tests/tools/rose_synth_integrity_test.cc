@@ -2,12 +2,11 @@
 // never writes into a dataset, never reports stale renditions as done, and every bad input gets a
 // clear message and the documented exit code.
 
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <SQLiteCpp/SQLiteCpp.h>
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <map>
@@ -15,9 +14,9 @@
 #include <set>
 #include <thread>
 
-#include "rose/data/disparity_io.h"
-#include "rose/core/hashing.h"
 #include "rose/catalog/path_safety.h"
+#include "rose/core/hashing.h"
+#include "rose/data/disparity_io.h"
 #include "rose_tool_commands.h"
 #include "test_support.h"
 
@@ -46,8 +45,9 @@ long query_number(const fs::path& db, const std::string& sql) {
 
 std::set<std::string> rendition_hashes(const fs::path& db) {
   SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
-  SQLite::Statement query(database, "SELECT left_hash || right_hash FROM renditions "
-                                    "WHERE status = 'done'");
+  SQLite::Statement query(database,
+                          "SELECT left_hash || right_hash FROM renditions "
+                          "WHERE status = 'done'");
   std::set<std::string> hashes;
   while (query.executeStep()) hashes.insert(query.getColumn(0).getString());
   return hashes;
@@ -61,9 +61,9 @@ class RoseSynthIntegrityTest : public ::testing::Test {
   }
 
   static void make_sample(const fs::path& folder, int seed, int frames = 3) {
-    const auto made = run_command(synth("sample --out " + folder.string() + " --frames " +
-                                        std::to_string(frames) + " --size 96x48 --seed " +
-                                        std::to_string(seed)));
+    const auto made =
+        run_command(synth("sample --out " + folder.string() + " --frames " +
+                          std::to_string(frames) + " --size 96x48 --seed " + std::to_string(seed)));
     ASSERT_EQ(made.exit_code, 0) << made.err;
   }
   static CommandResult index(const fs::path& db, const fs::path& root) {
@@ -74,8 +74,8 @@ class RoseSynthIntegrityTest : public ::testing::Test {
     return run(extra, out.string());
   }
   CommandResult run(const std::string& extra, const std::string& out) const {
-    return run_command(synth("run --quiet --depth gt --jobs 2 --db " + db_.string() + " --out " + out + " " +
-                             extra));
+    return run_command(synth("run --quiet --depth gt --jobs 2 --db " + db_.string() + " --out " +
+                             out + " " + extra));
   }
   std::string dataset_folder() const { return catalog::dataset_folder("kitti2015", sample_); }
 
@@ -108,9 +108,10 @@ TEST_F(RoseSynthIntegrityTest, FilesChangedAfterIndexingFailTheirItemsByName) {
 }
 
 TEST_F(RoseSynthIntegrityTest, OverridesAreCheckedBeforeAnyWork) {
-  for (const char* bad : {"--weather fog --set visibility_m=nan", "--weather fog --set guided_eps=nan",
-                          "--weather night --set darkness=inf", "--weather fog --set visibility_m=-5",
-                          "--weather fog --set visiblity_m=300", "--weather rain --set near_m=50"}) {
+  for (const char* bad :
+       {"--weather fog --set visibility_m=nan", "--weather fog --set guided_eps=nan",
+        "--weather night --set darkness=inf", "--weather fog --set visibility_m=-5",
+        "--weather fog --set visiblity_m=300", "--weather rain --set near_m=50"}) {
     const auto result = run(bad, out_);
     EXPECT_EQ(result.exit_code, 2) << bad << "\n" << result.err;
     EXPECT_EQ(result.err.find("terminate"), std::string::npos) << result.err;
@@ -126,10 +127,10 @@ TEST_F(RoseSynthIntegrityTest, CatalogErrorsAreExitOneWithThePath) {
   // Root ignores file modes unless it gives up the capability to; CI runs as root.
   if (!testing::enforce_file_permissions()) GTEST_SKIP() << "file permissions are not enforced";
   fs::permissions(db_, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
-  for (const std::string& command :
-       {synth("run --quiet --depth gt --db " + db_.string() + " --out " + out_.string() + " --weather fog"),
-        synth("index --quiet --db " + db_.string() + " --dataset kitti2015 --root " +
-              sample_.string())}) {
+  for (const std::string& command : {synth("run --quiet --depth gt --db " + db_.string() +
+                                           " --out " + out_.string() + " --weather fog"),
+                                     synth("index --quiet --db " + db_.string() +
+                                           " --dataset kitti2015 --root " + sample_.string())}) {
     const auto result = run_command(command);
     EXPECT_EQ(result.exit_code, 1) << command << "\n" << result.err;
     EXPECT_NE(result.err.find(db_.string()), std::string::npos) << result.err;
@@ -163,8 +164,7 @@ TEST_F(RoseSynthIntegrityTest, EmptyFilesAndBadShardsChangeNothing) {
   // An empty file is not a catalog, and reading it does not make it one.
   const fs::path empty = folder_ / "empty.db";
   testing::write_bytes(empty, "");
-  for (const std::string& command : {"status --db " + empty.string(),
-                                     "list --db " + empty.string(),
+  for (const std::string& command : {"status --db " + empty.string(), "list --db " + empty.string(),
                                      "merge --db " + db_.string() + " " + empty.string()}) {
     const auto result = run_command(synth(command));
     EXPECT_EQ(result.exit_code, 1) << command << "\n" << result.err;
@@ -174,8 +174,10 @@ TEST_F(RoseSynthIntegrityTest, EmptyFilesAndBadShardsChangeNothing) {
   // A bad shard after a good one: nothing is merged.
   const fs::path shard = folder_ / "shard.db";
   ASSERT_EQ(index(shard, sample_).exit_code, 0);
-  ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + shard.string() + " --out " + out_.string() +
-                              " --weather rain")).exit_code, 0);
+  ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + shard.string() + " --out " +
+                              out_.string() + " --weather rain"))
+                .exit_code,
+            0);
   testing::write_bytes(folder_ / "text.db", "not a catalog");
   auto result = run_command(synth("merge --db " + db_.string() + " " + shard.string() + " " +
                                   (folder_ / "text.db").string()));
@@ -190,8 +192,9 @@ TEST_F(RoseSynthIntegrityTest, EmptyFilesAndBadShardsChangeNothing) {
   // A status the schema refuses, written with its checks off, names the catalog and the row.
   {
     SQLite::Database database(db_.string(), SQLite::OPEN_READWRITE);
-    database.exec("PRAGMA ignore_check_constraints = ON; "
-                  "UPDATE renditions SET status = 'weird' WHERE id = (SELECT min(id) FROM renditions)");
+    database.exec(
+        "PRAGMA ignore_check_constraints = ON; "
+        "UPDATE renditions SET status = 'weird' WHERE id = (SELECT min(id) FROM renditions)");
   }
   result = run_command(synth("status --db " + db_.string()));
   EXPECT_EQ(result.exit_code, 1) << result.err;
@@ -238,16 +241,20 @@ TEST_F(RoseSynthIntegrityTest, NoOutputEverLandsInADataset) {
   fs::remove(out_ / "rain" / dataset_folder());
   // Exports never replace a dataset's files.
   ASSERT_EQ(run("--weather fog", out_).exit_code, 0);
+  EXPECT_EQ(
+      run_command(synth("export --db " + db_.string() + " --format rose --out " + sample_.string()))
+          .exit_code,
+      2);
   EXPECT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
-                              sample_.string())).exit_code, 2);
-  EXPECT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
-                              folder_.path().string())).exit_code, 2);
+                              folder_.path().string()))
+                .exit_code,
+            2);
   // Two weathers of each sample, exported twice into the same folder: the clear links placed for
   // the first are replaced, never followed into the dataset.
   ASSERT_EQ(run("--weather rain", out_).exit_code, 0);
   for (int round = 0; round < 2; ++round) {
-    const auto exported = run_command(synth("export --db " + db_.string() + " --format rose --out " +
-                                            (folder_ / "export").string()));
+    const auto exported = run_command(synth(
+        "export --db " + db_.string() + " --format rose --out " + (folder_ / "export").string()));
     EXPECT_EQ(exported.exit_code, 0) << exported.err;
   }
   EXPECT_TRUE(fs::is_symlink(folder_ / "export/clear" / dataset_folder() /
@@ -337,8 +344,8 @@ TEST_F(RoseSynthIntegrityTest, BytesAndShardsDependOnTheSampleNotTheCatalog) {
   EXPECT_EQ(first + second, 6);
   EXPECT_EQ(run_command(synth("merge --db " + db_.string() + " " + db_c.string())).exit_code, 0);
   EXPECT_EQ(query_number(db_, "SELECT count(*) FROM renditions"), 6);
-  const auto status = nlohmann::json::parse(
-      run_command(synth("status --json --db " + db_.string())).out);
+  const auto status =
+      nlohmann::json::parse(run_command(synth("status --json --db " + db_.string())).out);
   EXPECT_EQ(status["renditions"]["fog"]["done"], 3);
   EXPECT_EQ(status["renditions"]["rain"]["done"], 3);
   // Catalog B renders the same images to the same bytes.
@@ -350,8 +357,7 @@ TEST_F(RoseSynthIntegrityTest, BytesAndShardsDependOnTheSampleNotTheCatalog) {
 TEST_F(RoseSynthIntegrityTest, StatusCountsWhatTheBenchmarkWouldUsePerSeverity) {
   ASSERT_EQ(run("--weather fog", out_).exit_code, 0);
   ASSERT_EQ(run("--weather fog --severity 5", out_).exit_code, 0);
-  auto status =
-      nlohmann::json::parse(run_command(synth("status --json --db " + db_.string())).out);
+  auto status = nlohmann::json::parse(run_command(synth("status --json --db " + db_.string())).out);
   EXPECT_EQ(status["renditions"]["fog"]["done"], 3);
   EXPECT_EQ(status["renditions"]["fog_s5"]["done"], 3);
   EXPECT_EQ(status["renditions"]["fog_s5"]["severity"], 5);
@@ -387,9 +393,10 @@ TEST_F(RoseSynthIntegrityTest, AKilledRunIsMarkedInterrupted) {
   ASSERT_EQ(index(db_, folder_ / "big").exit_code, 0);
   const pid_t child = fork();
   if (child == 0) {
-    const std::string command = "exec " + synth("run --quiet --depth gt --jobs 1 --db " + db_.string() +
-                                                 " --out " + out_.string() +
-                                                 " --weather night,fog,rain") + " >/dev/null 2>&1";
+    const std::string command = "exec " +
+                                synth("run --quiet --depth gt --jobs 1 --db " + db_.string() +
+                                      " --out " + out_.string() + " --weather night,fog,rain") +
+                                " >/dev/null 2>&1";
     execl("/bin/sh", "sh", "-c", command.c_str(), nullptr);
     _exit(127);
   }
@@ -408,16 +415,16 @@ TEST_F(RoseSynthIntegrityTest, AKilledRunIsMarkedInterrupted) {
 TEST_F(RoseSynthIntegrityTest, BadValuesGetShortClearMessages) {
   const std::string run_base =
       "run --depth gt --db " + db_.string() + " --out " + out_.string() + " --weather fog ";
-  for (const std::string& extra : {std::string("--shard 99999999999/2"), std::string("--batch 0"),
-                                   std::string("--jobs -1"), std::string("--seed -1"),
-                                   std::string("--weather fog,fog")}) {
+  for (const std::string& extra :
+       {std::string("--shard 99999999999/2"), std::string("--batch 0"), std::string("--jobs -1"),
+        std::string("--seed -1"), std::string("--weather fog,fog")}) {
     const auto result = run_command(synth(run_base + extra));
     EXPECT_EQ(result.exit_code, 2) << extra << "\n" << result.err;
     EXPECT_EQ(result.err.find("stoi"), std::string::npos) << result.err;
     EXPECT_LT(result.err.size(), 400u) << result.err;
   }
-  const auto size = run_command(synth("sample --out " + (folder_ / "s").string() +
-                                      " --size 99999999999x32"));
+  const auto size =
+      run_command(synth("sample --out " + (folder_ / "s").string() + " --size 99999999999x32"));
   EXPECT_EQ(size.exit_code, 2);
   EXPECT_EQ(size.err.find("stoi"), std::string::npos) << size.err;
   const auto mistyped = run_command(synth("runn --db x"));
@@ -432,11 +439,12 @@ TEST_F(RoseSynthIntegrityTest, AFullDiskFailsItsItemsByNameAndLeavesNoDamagedFil
   const fs::path big = folder_ / "big";
   const fs::path db = folder_ / "big.db";
   const fs::path out = folder_ / "big-out";
-  ASSERT_EQ(run_command(synth("sample --out " + big.string() + " --frames 2 --size 960x480"))
-                .exit_code, 0);
+  ASSERT_EQ(
+      run_command(synth("sample --out " + big.string() + " --frames 2 --size 960x480")).exit_code,
+      0);
   ASSERT_EQ(index(db, big).exit_code, 0);
-  const std::string run_big = synth("run --quiet --depth gt --jobs 2 --db " + db.string() + " --out " +
-                                    out.string() + " --weather fog,night");
+  const std::string run_big = synth("run --quiet --depth gt --jobs 2 --db " + db.string() +
+                                    " --out " + out.string() + " --weather fog,night");
   testing::CommandResult full;
   {
     testing::FileSizeLimit disk(400'000);
@@ -446,8 +454,10 @@ TEST_F(RoseSynthIntegrityTest, AFullDiskFailsItsItemsByNameAndLeavesNoDamagedFil
   EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
   EXPECT_NE(full.err.find(".png"), std::string::npos) << full.err;
   EXPECT_EQ(query_number(db, "SELECT count(*) FROM renditions WHERE status = 'done'"), 0);
-  EXPECT_EQ(query_number(db, "SELECT count(*) FROM renditions WHERE status = 'failed' AND "
-                             "problem LIKE '%.png: cannot write%'"), 4);
+  EXPECT_EQ(query_number(db,
+                         "SELECT count(*) FROM renditions WHERE status = 'failed' AND "
+                         "problem LIKE '%.png: cannot write%'"),
+            4);
   if (fs::exists(out)) {
     for (const auto& entry : fs::recursive_directory_iterator(out))
       EXPECT_FALSE(entry.is_regular_file()) << entry.path() << " was left behind";
@@ -491,8 +501,10 @@ TEST_F(RoseSynthIntegrityTest, ARenditionIsDoneOnlyWhileItsFilesAreOnDisk) {
   fs::create_directories(night / "image_3/000002_10.png");
   const auto failed = run("--weather night", out_);
   EXPECT_EQ(failed.exit_code, 3) << failed.err;
-  EXPECT_EQ(query_number(db_, "SELECT count(*) FROM renditions WHERE weather = 'night' AND "
-                              "status = 'failed'"), 1);
+  EXPECT_EQ(query_number(db_,
+                         "SELECT count(*) FROM renditions WHERE weather = 'night' AND "
+                         "status = 'failed'"),
+            1);
   EXPECT_FALSE(fs::exists(night / "image_2/000002_10.png")) << "half a pair was left behind";
   EXPECT_TRUE(fs::is_directory(night / "image_3/000002_10.png"));
   EXPECT_TRUE(fs::exists(night / "image_2/000001_10.png"));
@@ -501,13 +513,14 @@ TEST_F(RoseSynthIntegrityTest, ARenditionIsDoneOnlyWhileItsFilesAreOnDisk) {
 TEST_F(RoseSynthIntegrityTest, SampleNeverOverwritesOtherData) {
   const fs::path foreign = folder_ / "foreign";
   testing::write_text(foreign / "mine.txt", "keep me");
-  EXPECT_EQ(run_command(synth("sample --out " + foreign.string() + " --frames 1 --size 64x32"))
-                .exit_code, 2);
+  EXPECT_EQ(
+      run_command(synth("sample --out " + foreign.string() + " --frames 1 --size 64x32")).exit_code,
+      2);
   EXPECT_EQ(testing::read_bytes(foreign / "mine.txt"), "keep me");
   // The same sample again writes nothing, so a catalog indexing it stays current.
   ASSERT_EQ(run("--weather fog", out_).exit_code, 0);
-  const auto again = run_command(synth("sample --out " + sample_.string() +
-                                       " --frames 3 --size 96x48 --seed 1"));
+  const auto again =
+      run_command(synth("sample --out " + sample_.string() + " --frames 3 --size 96x48 --seed 1"));
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.out.find("nothing written"), std::string::npos) << again.out;
   EXPECT_NE(index(db_, sample_).out.find("3 unchanged"), std::string::npos);
@@ -517,17 +530,19 @@ TEST_F(RoseSynthIntegrityTest, ExportsQuoteAndPreviewsSurviveBadImages) {
   const fs::path spaced = folder_ / "with space";
   ASSERT_EQ(run("--weather fog", "'" + spaced.string() + "'").exit_code, 0);
   const fs::path list = folder_ / "list.txt";
-  ASSERT_EQ(run_command(synth("export --db " + db_.string() + " --format filelist --out " +
-                              list.string())).exit_code, 0);
+  ASSERT_EQ(run_command(
+                synth("export --db " + db_.string() + " --format filelist --out " + list.string()))
+                .exit_code,
+            0);
   const std::string text = testing::read_bytes(list);
   EXPECT_EQ(text.rfind("\"" + spaced.string(), 0), 0u) << text;
   // One undecodable rendition: the sheet is still drawn, the problem named, exit 3.
   SQLite::Database database(db_.string(), SQLite::OPEN_READONLY);
-  const std::string broken = database.execAndGet("SELECT left_path FROM renditions LIMIT 1")
-                                 .getString();
+  const std::string broken =
+      database.execAndGet("SELECT left_path FROM renditions LIMIT 1").getString();
   testing::write_text(spaced / broken, "not a png");
-  const auto preview = run_command(synth("preview --db " + db_.string() + " --out " +
-                                         (folder_ / "sheet.png").string()));
+  const auto preview = run_command(
+      synth("preview --db " + db_.string() + " --out " + (folder_ / "sheet.png").string()));
   EXPECT_EQ(preview.exit_code, 3) << preview.err;
   EXPECT_TRUE(fs::exists(folder_ / "sheet.png"));
   EXPECT_NE(preview.err.find(fs::path(broken).filename().string()), std::string::npos)

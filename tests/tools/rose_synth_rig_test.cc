@@ -17,9 +17,9 @@ namespace rose {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::bench;
 using testing::run_command;
 using testing::synth;
-using testing::bench;
 using testing::TemporaryFolder;
 
 const char* const kRigCorruptions =

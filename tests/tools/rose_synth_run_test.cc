@@ -1,12 +1,11 @@
 // End-to-end synthesis with the rose-synth executable: a run killed with SIGKILL and restarted
 // finishes the rest with no duplicate rows, no leftover temporary files and valid checksums.
 
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <SQLiteCpp/SQLiteCpp.h>
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -49,8 +48,8 @@ class RoseSynthRunTest : public ::testing::Test {
 };
 
 TEST_F(RoseSynthRunTest, KilledRunResumesToACompleteConsistentResult) {
-  const std::string run = "run --quiet --jobs 2 --depth gt --db " + db_.string() + " --out " + out_.string() +
-                          " --weather night,fog,rain";
+  const std::string run = "run --quiet --jobs 2 --depth gt --db " + db_.string() + " --out " +
+                          out_.string() + " --weather night,fog,rain";
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -88,9 +87,10 @@ TEST_F(RoseSynthRunTest, KilledRunResumesToACompleteConsistentResult) {
 }
 
 TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
-  ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " + out_.string() +
-                              " --weather fog --split training"))
-                .exit_code, 0);
+  ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " +
+                              out_.string() + " --weather fog --split training"))
+                .exit_code,
+            0);
   // Renditions are listed with --renditions; a weather filter that only renditions match says so.
   const auto samples_only = run_command(synth("list --db " + db_.string() + " --weather fog"));
   EXPECT_EQ(samples_only.exit_code, 0);
@@ -128,7 +128,8 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
 
   ASSERT_EQ(run_command(synth("export --db " + db_.string() + " --format rose --out " +
                               (folder_ / "rose").string()))
-                .exit_code, 0);
+                .exit_code,
+            0);
   const std::string dataset = catalog::dataset_folder("kitti2015", sample_);
   EXPECT_TRUE(fs::exists(folder_ / "rose/fog" / dataset / "training/image_2/000000_10.png"));
   EXPECT_TRUE(fs::exists(folder_ / "rose/clear" / dataset / "training/image_2/000000_10.png"));
@@ -146,12 +147,21 @@ TEST_F(RoseSynthRunTest, VerifyExportAndPreview) {
 }
 
 TEST_F(RoseSynthRunTest, UsageErrors) {
-  EXPECT_EQ(run_command(synth("run --depth gt --db " + db_.string() + " --out x --weather hail")).exit_code, 2);
-  EXPECT_EQ(run_command(synth("run --depth gt --db " + db_.string() + " --out x --severity 9")).exit_code, 2);
-  EXPECT_EQ(run_command(synth("run --depth gt --db " + db_.string() + " --out x --shard 3/2")).exit_code, 2);
-  EXPECT_EQ(run_command(synth("run --depth gt --db " + db_.string() + " --out x --set visibility_m")).exit_code,
+  EXPECT_EQ(run_command(synth("run --depth gt --db " + db_.string() + " --out x --weather hail"))
+                .exit_code,
             2);
-  EXPECT_EQ(run_command(synth("run --depth gt --db " + (folder_ / "none.db").string() + " --out x")).exit_code,
+  EXPECT_EQ(
+      run_command(synth("run --depth gt --db " + db_.string() + " --out x --severity 9")).exit_code,
+      2);
+  EXPECT_EQ(
+      run_command(synth("run --depth gt --db " + db_.string() + " --out x --shard 3/2")).exit_code,
+      2);
+  EXPECT_EQ(
+      run_command(synth("run --depth gt --db " + db_.string() + " --out x --set visibility_m"))
+          .exit_code,
+      2);
+  EXPECT_EQ(run_command(synth("run --depth gt --db " + (folder_ / "none.db").string() + " --out x"))
+                .exit_code,
             1);
 }
 
@@ -163,15 +173,17 @@ TEST_F(RoseSynthRunTest, UsageErrors) {
 TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
   TemporaryFolder folder;
   const fs::path with = folder / "with", without = folder / "without";
-  ASSERT_EQ(run_command(synth("sample --out " + with.string() + " --frames 2 --size 320x96"))
-                .exit_code, 0);
+  ASSERT_EQ(
+      run_command(synth("sample --out " + with.string() + " --frames 2 --size 320x96")).exit_code,
+      0);
   fs::copy(with, without, fs::copy_options::recursive);
   for (const char* part : {"disp_occ_0", "disp_noc_0", "obj_map"})
     fs::remove_all(without / "training" / part);
   for (const fs::path& root : {with, without})
     ASSERT_EQ(run_command(synth("index --quiet --db " + (root.string() + ".db") +
                                 " --dataset kitti2015 --root " + root.string()))
-                  .exit_code, 0);
+                  .exit_code,
+              0);
   const auto fog = [&](const fs::path& root, const std::string& more) {
     return run_command(synth("run --quiet --jobs 2 --weather fog --db " + root.string() + ".db" +
                              " --out " + root.string() + "-out" + more));
@@ -203,7 +215,8 @@ TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
   EXPECT_EQ(fog(with, " --depth gt").exit_code, 0);  // made again, from the labels
   EXPECT_NE(rendition(with), rendition(without));
 
-  const auto listed = run_command(synth("list --renditions --json --db " + without.string() + ".db"));
+  const auto listed =
+      run_command(synth("list --renditions --json --db " + without.string() + ".db"));
   ASSERT_EQ(listed.exit_code, 0) << listed.err;
   for (const auto& row : nlohmann::json::parse(listed.out)) EXPECT_EQ(row["depth_source"], "sgbm");
   const auto exported = run_command(synth("export --format jsonl --db " + without.string() +
@@ -232,7 +245,8 @@ TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
   EXPECT_EQ(testing::read_bytes(caches[1]), cut);
   const auto other = fog(without, " --depth sgbm --depth-param num_disparities=32");
   EXPECT_NE(other.out.find("synthesised 2 renditions"), std::string::npos) << other.out;
-  EXPECT_EQ(fog(without, " --depth gt --depth-param num_disparities=32").exit_code, 2);  // gt takes none
+  EXPECT_EQ(fog(without, " --depth gt --depth-param num_disparities=32").exit_code,
+            2);  // gt takes none
 }
 
 // preview --out and export --out (jsonl, filelist) replace only an earlier file of their own,
@@ -240,13 +254,14 @@ TEST(RoseSynthDepth, EstimatedDepthNeedsNoGroundTruthAndCarriesNone) {
 TEST_F(RoseSynthRunTest, PreviewAndExportNeverReplaceAFileTheyDidNotMake) {
   ASSERT_EQ(run_command(synth("run --quiet --depth gt --db " + db_.string() + " --out " +
                               out_.string() + " --weather fog"))
-                .exit_code, 0);
+                .exit_code,
+            0);
   const std::string preview = "preview --samples 2 --db " + db_.string() + " --out ";
   const std::string jsonl = "export --format jsonl --db " + db_.string() + " --out ";
   const std::string filelist = "export --format filelist --db " + db_.string() + " --out ";
-  for (const auto& [command, out] : {std::pair{preview, folder_ / "sheet.png"},
-                                     std::pair{jsonl, folder_ / "r.jsonl"},
-                                     std::pair{filelist, folder_ / "r.txt"}}) {
+  for (const auto& [command, out] :
+       {std::pair{preview, folder_ / "sheet.png"}, std::pair{jsonl, folder_ / "r.jsonl"},
+        std::pair{filelist, folder_ / "r.txt"}}) {
     ASSERT_EQ(run_command(synth(command + out.string())).exit_code, 0) << command;
     const auto again = run_command(synth(command + out.string()));
     EXPECT_EQ(again.exit_code, 2) << again.err;
@@ -257,7 +272,8 @@ TEST_F(RoseSynthRunTest, PreviewAndExportNeverReplaceAFileTheyDidNotMake) {
   }
   const fs::path image = sample_ / "training/image_2/000000_10.png";
   testing::write_text(folder_ / "notes.txt", "a user's notes\n");
-  for (const auto& [command, out, words] : std::vector<std::tuple<std::string, fs::path, std::string>>{
+  for (const auto& [command, out, words] :
+       std::vector<std::tuple<std::string, fs::path, std::string>>{
            {preview, image, "the kitti2015 layout"},
            {preview, db_, "is an SQLite database"},
            {preview, folder_ / "r.jsonl", "no 8-bit colour picture this toolkit reads"},

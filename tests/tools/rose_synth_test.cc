@@ -2,9 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "rose_tool_commands.h"
 #include "test_support.h"
@@ -37,8 +36,8 @@ TEST(RoseSynth, SampleIndexListJson) {
   const auto samples = nlohmann::json::parse(result.out);
   ASSERT_TRUE(samples.is_array());
   ASSERT_EQ(samples.size(), 3u);
-  for (const char* key : {"id", "dataset", "split", "sequence", "frame", "weather", "left",
-                          "right", "disparity", "width", "height", "calib"})
+  for (const char* key : {"id", "dataset", "split", "sequence", "frame", "weather", "left", "right",
+                          "disparity", "width", "height", "calib"})
     EXPECT_TRUE(samples[0].contains(key)) << key;
   for (const char* key : {"fx", "fy", "cx", "cy", "baseline_m", "doffs"})
     EXPECT_TRUE(samples[0]["calib"].contains(key)) << key;
@@ -75,9 +74,9 @@ TEST(RoseSynth, SkippedSamplesExitWithThree) {
   testing::write_kitti2015_frame(folder / "kitti", "training", 0);
   testing::write_kitti2015_frame(folder / "kitti", "training", 1);
   std::filesystem::remove(folder / "kitti/training/image_3/000001_10.png");
-  const auto result = run_command(synth("index --quiet --db " + (folder / "c.db").string() +
-                                        " --dataset kitti2015 --root " +
-                                        (folder / "kitti").string()));
+  const auto result =
+      run_command(synth("index --quiet --db " + (folder / "c.db").string() +
+                        " --dataset kitti2015 --root " + (folder / "kitti").string()));
   EXPECT_EQ(result.exit_code, 3);
   EXPECT_NE(result.out.find("1 added"), std::string::npos) << result.out;
   EXPECT_NE(result.err.find("image_3/000001_10.png: missing right image (file does not exist)"),
@@ -93,8 +92,8 @@ TEST(RoseSynth, ErrorsAndExitCodes) {
   EXPECT_NE(result.err.find("unknown dataset 'kitti2016'"), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists(db));  // nothing created for a usage error
 
-  result = run_command(synth("index --db " + db + " --dataset kitti2015 --root " +
-                             folder.path().string()));
+  result = run_command(
+      synth("index --db " + db + " --dataset kitti2015 --root " + folder.path().string()));
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("not a kitti2015 layout"), std::string::npos) << result.err;
 

@@ -26,8 +26,8 @@ inline void make_indexed_sample(const std::filesystem::path& sample,
   const CommandResult made = run_command(synth("sample --out " + sample.string() + " --frames " +
                                                std::to_string(frames) + " --size " + size));
   ASSERT_EQ(made.exit_code, 0) << made.err;
-  const CommandResult indexed = run_command(synth("index --quiet --db " + db.string() +
-                                                  " --dataset kitti2015 --root " + sample.string()));
+  const CommandResult indexed = run_command(synth(
+      "index --quiet --db " + db.string() + " --dataset kitti2015 --root " + sample.string()));
   ASSERT_EQ(indexed.exit_code, 0) << indexed.err;
 }
 #endif

@@ -24,8 +24,10 @@ using testing::train;
 // disp_occ/noc and calib/ with P2 and P3 for the colour cameras.
 void copy_as_kitti2012(const fs::path& kitti2015, const fs::path& kitti2012) {
   const fs::path from = kitti2015 / "training", to = kitti2012 / "training";
-  for (const auto& [source, target] : {std::pair{"image_2", "colored_0"}, {"image_3", "colored_1"},
-                                       {"disp_occ_0", "disp_occ"}, {"disp_noc_0", "disp_noc"}}) {
+  for (const auto& [source, target] : {std::pair{"image_2", "colored_0"},
+                                       {"image_3", "colored_1"},
+                                       {"disp_occ_0", "disp_occ"},
+                                       {"disp_noc_0", "disp_noc"}}) {
     fs::create_directories(to / target);
     for (const auto& entry : fs::directory_iterator(from / source))
       fs::copy_file(entry.path(), to / target / entry.path().filename());
@@ -42,17 +44,18 @@ TEST(RoseTrainKitti, TheKittiRecipesTrainOnBothDatasetsAtThePapersCrop) {
   testing::TemporaryFolder folder;
   const fs::path k15 = folder / "kitti2015", k12 = folder / "kitti2012";
   const std::string db = (folder / "kitti.db").string();
-  ASSERT_EQ(run_command(synth("sample --out " + k15.string() + " --frames 2 --size 1242x375"))
-                .exit_code, 0);
+  ASSERT_EQ(
+      run_command(synth("sample --out " + k15.string() + " --frames 2 --size 1242x375")).exit_code,
+      0);
   copy_as_kitti2012(k15, k12);
   for (const auto& [dataset, root] : {std::pair{"kitti2015", k15}, {"kitti2012", k12}}) {
-    const auto indexed = run_command(synth("index --quiet --db " + db + " --dataset " + dataset +
-                                           " --root " + root.string()));
+    const auto indexed = run_command(
+        synth("index --quiet --db " + db + " --dataset " + dataset + " --root " + root.string()));
     ASSERT_EQ(indexed.exit_code, 0) << indexed.err;
   }
-  const auto rendered = run_command(synth("run --quiet --db " + db + " --out " +
-                                          (folder / "adverse").string() +
-                                          " --weather fog --depth sgbm"));
+  const auto rendered =
+      run_command(synth("run --quiet --db " + db + " --out " + (folder / "adverse").string() +
+                        " --weather fog --depth sgbm"));
   ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
 
   // Step 1, then the photometric baseline, of the paper's recipes with the small network: one
@@ -62,8 +65,8 @@ TEST(RoseTrainKitti, TheKittiRecipesTrainOnBothDatasetsAtThePapersCrop) {
                             " --set steps=1 --set checkpoint_every=1 --set validate_every=0" +
                             " --set threads=2 --quiet";
   for (const char* name : {"kitti-self", "kitti-photometric"}) {
-    const auto trained = run_command(train("run --manifest " + recipe(name) + small + " --out " +
-                                           (folder / name).string()));
+    const auto trained = run_command(
+        train("run --manifest " + recipe(name) + small + " --out " + (folder / name).string()));
     ASSERT_EQ(trained.exit_code, 0) << name << "\n" << trained.err;
     EXPECT_NE(trained.err.find("crop 832x384: larger than the smallest images (1242 wide, 375 "
                                "high)"),

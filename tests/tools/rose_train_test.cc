@@ -4,25 +4,24 @@
 // before any compute.
 
 #include <SQLiteCpp/SQLiteCpp.h>
-#include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
-#include <torch/cuda.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/wait.h>
+#include <torch/cuda.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include "rose/catalog/catalog.h"
-#include "rose/data/dataset_manifest.h"
 #include "rose/catalog/training_log.h"
+#include "rose/data/dataset_manifest.h"
 #include "rose/model/checkpoint.h"
 #include "rose_train_commands.h"
 #include "test_support.h"
@@ -33,8 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::recipe;
 using testing::run_command;
-using testing::train;
 using testing::TemporaryFolder;
+using testing::train;
 
 // A small scene (4 pairs of 160x64) with night, fog and rain renditions, shared by the tests.
 class RoseTrainTest : public ::testing::Test {
@@ -51,8 +50,10 @@ class RoseTrainTest : public ::testing::Test {
   // The options every test run shares: the small network on 128x64 crops, 3 iterations.
   static std::string common(const std::string& out, int steps) {
     return " --quiet --out " + path(out).string() + " --set catalog=" + catalog() +
-           " --set crop=128,64 --set train_iterations=3 --set validation_iterations=3 --set steps=" +
-           std::to_string(steps) + " --set checkpoint_every=1 --set validate_every=0 --set threads=1";
+           " --set crop=128,64 --set train_iterations=3 --set validation_iterations=3 --set "
+           "steps=" +
+           std::to_string(steps) +
+           " --set checkpoint_every=1 --set validate_every=0 --set threads=1";
   }
 
   static std::string weights_hash(const std::string& out) {
@@ -61,8 +62,8 @@ class RoseTrainTest : public ::testing::Test {
 
   static const std::string& pretrained() {
     static const std::string checkpoint = [] {
-      const auto result = run_command(train("run --manifest " + recipe("sample-pretrain") +
-                                            common("pretrain", 3)));
+      const auto result =
+          run_command(train("run --manifest " + recipe("sample-pretrain") + common("pretrain", 3)));
       EXPECT_EQ(result.exit_code, 0) << result.err;
       return (path("pretrain") / "last.ckpt").string();
     }();
@@ -99,16 +100,17 @@ TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
   // rose-bench reads it as it is.
   const fs::path left = folder_->path() / "sample" / "training" / "image_2" / "000000_10.png";
   const fs::path right = folder_->path() / "sample" / "training" / "image_3" / "000000_10.png";
-  const auto predicted = run_command(std::string(ROSE_BENCH_EXECUTABLE) +
-                                     " predict --predictor rose:" + checkpoint +
-                                     " --param iters=2 --left " + left.string() + " --right " +
-                                     right.string() + " --out " + path("d.pfm").string());
+  const auto predicted =
+      run_command(std::string(ROSE_BENCH_EXECUTABLE) + " predict --predictor rose:" + checkpoint +
+                  " --param iters=2 --left " + left.string() + " --right " + right.string() +
+                  " --out " + path("d.pfm").string());
   EXPECT_EQ(predicted.exit_code, 0) << predicted.err;
 
   // The catalog has the run and its steps.
   SQLite::Database database(catalog(), SQLite::OPEN_READONLY);
-  EXPECT_EQ(database.execAndGet("SELECT count(*) FROM training_steps s JOIN training_runs r ON "
-                                "r.id = s.training_run_id WHERE r.out_dir LIKE '%/pretrain'")
+  EXPECT_EQ(database
+                .execAndGet("SELECT count(*) FROM training_steps s JOIN training_runs r ON "
+                            "r.id = s.training_run_id WHERE r.out_dir LIKE '%/pretrain'")
                 .getInt(),
             3);
   // And each checkpoint's weights, by which a benchmark of one finds the run (report.h).
@@ -119,12 +121,16 @@ TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
 }
 
 TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
-  const std::string straight = train("run --manifest " + recipe("sample-pretrain") + common("straight", 4));
+  const std::string straight =
+      train("run --manifest " + recipe("sample-pretrain") + common("straight", 4));
   ASSERT_EQ(run_command(straight).exit_code, 0);
-  const std::string resumed = train("run --manifest " + recipe("sample-pretrain") + common("resumed", 4));
+  const std::string resumed =
+      train("run --manifest " + recipe("sample-pretrain") + common("resumed", 4));
   const auto first = run_command(resumed + " --stop-after 2");
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  EXPECT_EQ(nlohmann::json::parse(run_command(train("status --json --out " + path("resumed").string())).out)["step"], 2);
+  EXPECT_EQ(nlohmann::json::parse(
+                run_command(train("status --json --out " + path("resumed").string())).out)["step"],
+            2);
   const auto second = run_command(resumed);
   ASSERT_EQ(second.exit_code, 0) << second.err;
   EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
@@ -146,7 +152,8 @@ TEST_F(RoseTrainTest, TheDeviceAndPrecisionComeFromTheRecipe) {
   EXPECT_EQ(weights_hash("device-default"), weights_hash("device-cpu"));
 
   if (!torch::cuda::is_available()) {
-    const auto cuda = run_command(train(pretrain + common("device-cuda", 1) + " --set device=cuda"));
+    const auto cuda =
+        run_command(train(pretrain + common("device-cuda", 1) + " --set device=cuda"));
     EXPECT_EQ(cuda.exit_code, 2) << cuda.err;
     EXPECT_NE(cuda.err.find("device cuda: this"), std::string::npos) << cuda.err;
     EXPECT_FALSE(fs::exists(path("device-cuda") / "last.ckpt"));
@@ -178,9 +185,11 @@ TEST_F(RoseTrainTest, TheDeviceAndPrecisionComeFromTheRecipe) {
 }
 
 TEST_F(RoseTrainTest, AKilledRunResumesToTheSameWeights) {
-  const std::string straight = train("run --manifest " + recipe("sample-pretrain") + common("uncut", 5));
+  const std::string straight =
+      train("run --manifest " + recipe("sample-pretrain") + common("uncut", 5));
   ASSERT_EQ(run_command(straight).exit_code, 0);
-  const std::string command = train("run --manifest " + recipe("sample-pretrain") + common("killed", 5));
+  const std::string command =
+      train("run --manifest " + recipe("sample-pretrain") + common("killed", 5));
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -225,7 +234,8 @@ TEST_F(RoseTrainTest, ADamagedStatusIsNamedNotPrinted) {
 TEST_F(RoseTrainTest, TheStatusOfAKilledRunSaysInterruptedNotRunning) {
   pretrained();
   fs::create_directories(path("dead"));
-  nlohmann::json status = nlohmann::json::parse(testing::read_bytes(path("pretrain") / "status.json"));
+  nlohmann::json status =
+      nlohmann::json::parse(testing::read_bytes(path("pretrain") / "status.json"));
   status["state"] = "running";
   testing::write_text(path("dead") / "status.json", status.dump());
   auto result = run_command(train("status --out " + path("dead").string()));
@@ -255,7 +265,8 @@ TEST_F(RoseTrainTest, ARunWhoseLossTurnsNonFiniteStops) {
       nlohmann::json::parse(testing::read_bytes(path("diverged") / "status.json"));
   EXPECT_EQ(status["state"], "stopped");
   if (fs::exists(path("diverged") / "last.ckpt")) {
-    for (const auto& [name, tensor] : model::load_checkpoint(path("diverged") / "last.ckpt").weights)
+    for (const auto& [name, tensor] :
+         model::load_checkpoint(path("diverged") / "last.ckpt").weights)
       EXPECT_TRUE(torch::isfinite(tensor).all().item<bool>()) << name;
   }
 }
@@ -293,9 +304,12 @@ TEST_F(RoseTrainTest, ABusyCatalogDelaysTheLogAndLosesNothing) {
   EXPECT_NE(said.find("is busy (another writer holds it); training goes on"), std::string::npos)
       << said;
   SQLite::Database database(catalog(), SQLite::OPEN_READONLY);
-  EXPECT_EQ(database.execAndGet("SELECT count(*) FROM training_steps s JOIN training_runs r ON "
-                                "r.id = s.training_run_id WHERE r.out_dir LIKE '%/busy'").getInt(),
-            8) << said;
+  EXPECT_EQ(database
+                .execAndGet("SELECT count(*) FROM training_steps s JOIN training_runs r ON "
+                            "r.id = s.training_run_id WHERE r.out_dir LIKE '%/busy'")
+                .getInt(),
+            8)
+      << said;
 }
 
 // A full disk while a checkpoint is written stops the run with the reason and keeps the last good
@@ -303,7 +317,8 @@ TEST_F(RoseTrainTest, ABusyCatalogDelaysTheLogAndLosesNothing) {
 // checkpoint that reads (to the weights of an uninterrupted run), and with none readable it
 // refuses rather than start over on top of them.
 TEST_F(RoseTrainTest, AFullDiskOrADamagedCheckpointLosesNothing) {
-  const std::string command = train("run --manifest " + recipe("sample-pretrain") + common("full", 3));
+  const std::string command =
+      train("run --manifest " + recipe("sample-pretrain") + common("full", 3));
   const auto first = run_command(command + " --stop-after 1");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const fs::path last = path("full") / "last.ckpt";
@@ -314,7 +329,8 @@ TEST_F(RoseTrainTest, AFullDiskOrADamagedCheckpointLosesNothing) {
   EXPECT_NE(full.err.find("cannot write"), std::string::npos) << full.err;
   EXPECT_EQ(testing::read_bytes(last), good);
   EXPECT_EQ(temporaries_under(path("full")), 0);
-  const nlohmann::json stopped = nlohmann::json::parse(testing::read_bytes(path("full") / "status.json"));
+  const nlohmann::json stopped =
+      nlohmann::json::parse(testing::read_bytes(path("full") / "status.json"));
   EXPECT_EQ(stopped["state"], "stopped");
   EXPECT_NE(stopped.value("reason", "").find("cannot write"), std::string::npos) << stopped;
 
@@ -322,12 +338,15 @@ TEST_F(RoseTrainTest, AFullDiskOrADamagedCheckpointLosesNothing) {
   // write's temporary beside the step checkpoints.
   fs::remove(last);
   testing::write_bytes(last, good.substr(0, good.size() / 2));
-  testing::write_bytes(path("full") / "checkpoints" / ".step-000002.999999-0.rose-tmp.ckpt", "partial");
+  testing::write_bytes(path("full") / "checkpoints" / ".step-000002.999999-0.rose-tmp.ckpt",
+                       "partial");
   const auto resumed = run_command(command);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   const std::string said = resumed.out + resumed.err;
-  EXPECT_NE(said.find("resuming from " + (path("full") / "checkpoints" / "step-000001.ckpt").string()),
-            std::string::npos) << said;
+  EXPECT_NE(
+      said.find("resuming from " + (path("full") / "checkpoints" / "step-000001.ckpt").string()),
+      std::string::npos)
+      << said;
   EXPECT_NE(said.find("removed 1 temporary file"), std::string::npos) << said;
   EXPECT_EQ(temporaries_under(path("full")), 0);
   pretrained();
@@ -345,8 +364,8 @@ TEST(RoseTrainInputs, GroundTruthDepthRenditionsAreRefusedUnlessTheRecipeAsks) {
                              "--set checkpoint_every=1 --set validate_every=0 --set threads=1 "
                              "--set weathers=fog";
   for (const char* step : {"sample-photometric", "sample-self"}) {
-    const auto refused = run_command(train("run --manifest " + recipe(step) + common +
-                                           " --out " + (folder / step).string()));
+    const auto refused = run_command(
+        train("run --manifest " + recipe(step) + common + " --out " + (folder / step).string()));
     EXPECT_EQ(refused.exit_code, 1) << step << "\n" << refused.err;
     for (const std::string expected :
          {std::string("2 of the 2 renditions the "), std::string("with the ground truth as depth"),
@@ -355,18 +374,18 @@ TEST(RoseTrainInputs, GroundTruthDepthRenditionsAreRefusedUnlessTheRecipeAsks) {
       EXPECT_NE(refused.err.find(expected), std::string::npos) << step << ": " << refused.err;
     EXPECT_FALSE(fs::exists(folder / step / "last.ckpt")) << step;
   }
-  const auto asked = run_command(train("run --manifest " + recipe("sample-photometric") + common +
-                                       " --out " + (folder / "asked").string() +
-                                       " --set rendition_depth=any"));
+  const auto asked =
+      run_command(train("run --manifest " + recipe("sample-photometric") + common + " --out " +
+                        (folder / "asked").string() + " --set rendition_depth=any"));
   ASSERT_EQ(asked.exit_code, 0) << asked.err;
   EXPECT_NE(asked.err.find("warning: 2 of the 2 renditions drawn from were made with the ground "
                            "truth as depth"),
             std::string::npos)
       << asked.err;
-  EXPECT_EQ(nlohmann::json::parse(
-                run_command(train("status --json --out " + (folder / "asked").string())).out)
-                ["ground_truth_depth_renditions"],
-            2);
+  EXPECT_EQ(
+      nlohmann::json::parse(run_command(train("status --json --out " + (folder / "asked").string()))
+                                .out)["ground_truth_depth_renditions"],
+      2);
   EXPECT_EQ(run_command(train("run --manifest " + recipe("sample-self") + common + " --out " +
                               (folder / "typo").string() + " --set rendition_depth=labels"))
                 .exit_code,
@@ -380,12 +399,12 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
   ASSERT_EQ(self.exit_code, 0) << self.err;
   // The fixture's renditions took SGBM's depth: no label reached them.
   EXPECT_EQ(self.err.find("made with the ground truth as depth"), std::string::npos) << self.err;
-  EXPECT_EQ(nlohmann::json::parse(run_command(train("status --json --out " + path("self").string())).out)
-                ["ground_truth_depth_renditions"],
+  EXPECT_EQ(nlohmann::json::parse(run_command(train("status --json --out " + path("self").string()))
+                                      .out)["ground_truth_depth_renditions"],
             0);
-  const auto distill = run_command(train("run --manifest " + recipe("sample-distill") +
-                                         common("distill", 2) + " --set teacher=" +
-                                         (path("self") / "last.ckpt").string()));
+  const auto distill =
+      run_command(train("run --manifest " + recipe("sample-distill") + common("distill", 2) +
+                        " --set teacher=" + (path("self") / "last.ckpt").string()));
   ASSERT_EQ(distill.exit_code, 0) << distill.err;
   const auto photometric = run_command(train("run --manifest " + recipe("sample-photometric") +
                                              common("photometric", 1) + " --set init=" + start));
@@ -396,17 +415,19 @@ TEST_F(RoseTrainTest, SelfSupervisedDistillationAndPhotometricStepsRun) {
     EXPECT_TRUE(std::isfinite(status["loss"].get<double>())) << out;
   }
   // The student has seen what its teacher and the teacher's start saw.
-  const nlohmann::json seen = model::load_checkpoint(path("distill") / "last.ckpt").training["seen"];
-  EXPECT_EQ(seen["runs"], nlohmann::json({"sample-distill (distill, 4 samples)",
-                                          "sample-self (self, 4 samples)",
-                                          "sample-pretrain (pretrain, 4 samples)"}));
+  const nlohmann::json seen =
+      model::load_checkpoint(path("distill") / "last.ckpt").training["seen"];
+  EXPECT_EQ(seen["runs"],
+            nlohmann::json({"sample-distill (distill, 4 samples)", "sample-self (self, 4 samples)",
+                            "sample-pretrain (pretrain, 4 samples)"}));
   EXPECT_EQ(seen["frames"].size(), 4u);
   EXPECT_EQ(seen["samples"].size(), 4u);  // their file heads
 }
 
 // A checkpoint is never scored on the frames it was trained on, in its own catalog or in another
-// that indexes the same files or the same pixels in other bytes; --allow-seen scores them and the report marks them. Other frames at
-// the same relative paths (another rendering of the scene) are scored.
+// that indexes the same files or the same pixels in other bytes; --allow-seen scores them and the
+// report marks them. Other frames at the same relative paths (another rendering of the scene) are
+// scored.
 TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
   const std::string checkpoint = pretrained();
   catalog::Catalog own(catalog());
@@ -420,21 +441,24 @@ TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
 
   const std::string bench = ROSE_BENCH_EXECUTABLE;
   const auto score = [&](const std::string& db, const std::string& name, const std::string& more) {
-    return run_command(bench + " run --quiet --db " + db + " --name " + name +
-                       " --weather clear --param iters=2 --param threads=1 --predictor rose:" +
-                       checkpoint + more);
+    return run_command(
+        bench + " run --quiet --db " + db + " --name " + name +
+        " --weather clear --param iters=2 --param threads=1 --predictor rose:" + checkpoint + more);
   };
   const auto refused = score(catalog(), "seen", "");
   EXPECT_EQ(refused.exit_code, 2) << refused.err;
   EXPECT_NE(refused.err.find("was trained on 4 of the 4 pairs to score (4 samples"),
-            std::string::npos) << refused.err;
+            std::string::npos)
+      << refused.err;
   EXPECT_NE(refused.err.find("sample-pretrain (pretrain, 4 samples)"), std::string::npos);
   EXPECT_NE(refused.err.find("--allow-seen"), std::string::npos);
 
   const std::string synth = ROSE_SYNTH_EXECUTABLE;
   const std::string again = path("again.db").string();
   ASSERT_EQ(run_command(synth + " index --quiet --db " + again + " --dataset kitti2015 --root " +
-                        (folder_->path() / "sample").string()).exit_code, 0);
+                        (folder_->path() / "sample").string())
+                .exit_code,
+            0);
   EXPECT_EQ(score(again, "seen", "").exit_code, 2);
   // Nor in a copy whose images are re-encoded (the same pixels in other bytes), indexed apart.
   const fs::path reencoded = path("reencoded");
@@ -451,8 +475,10 @@ TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
   }
   ASSERT_GT(images, 0);
   const std::string reencoded_db = path("reencoded.db").string();
-  ASSERT_EQ(run_command(synth + " index --quiet --db " + reencoded_db + " --dataset kitti2015 --root " +
-                        reencoded.string()).exit_code, 0);
+  ASSERT_EQ(run_command(synth + " index --quiet --db " + reencoded_db +
+                        " --dataset kitti2015 --root " + reencoded.string())
+                .exit_code,
+            0);
   const auto reencoded_run = score(reencoded_db, "seen", "");
   EXPECT_EQ(reencoded_run.exit_code, 2) << reencoded_run.err;
   EXPECT_NE(reencoded_run.err.find("was trained on 4 of the 4 pairs"), std::string::npos)
@@ -460,19 +486,24 @@ TEST_F(RoseTrainTest, ACheckpointIsNotScoredOnTheFramesItTrainedOn) {
 
   const auto allowed = score(catalog(), "seen", " --allow-seen");
   ASSERT_EQ(allowed.exit_code, 0) << allowed.err;
-  const auto report = run_command(bench + " report --db " + catalog() + " --runs seen --no-panels " +
-                                  "--format md --out " + path("seen-report").string());
+  const auto report =
+      run_command(bench + " report --db " + catalog() + " --runs seen --no-panels " +
+                  "--format md --out " + path("seen-report").string());
   ASSERT_EQ(report.exit_code, 0) << report.err;
   const std::string markdown = testing::read_bytes(path("seen-report") / "report.md");
   EXPECT_NE(markdown.find("†"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("--allow-seen"), std::string::npos);
 
   const fs::path others = path("other-frames");
-  ASSERT_EQ(run_command(synth + " sample --out " + others.string() +
-                        " --frames 2 --size 160x64 --seed 9").exit_code, 0);
+  ASSERT_EQ(
+      run_command(synth + " sample --out " + others.string() + " --frames 2 --size 160x64 --seed 9")
+          .exit_code,
+      0);
   const std::string other_db = path("other.db").string();
   ASSERT_EQ(run_command(synth + " index --quiet --db " + other_db + " --dataset kitti2015 --root " +
-                        others.string()).exit_code, 0);
+                        others.string())
+                .exit_code,
+            0);
   const auto unseen = score(other_db, "unseen", "");
   EXPECT_EQ(unseen.exit_code, 0) << unseen.err;
   EXPECT_NE(unseen.out.find("scored 2 pairs"), std::string::npos) << unseen.out;
@@ -485,9 +516,9 @@ TEST_F(RoseTrainTest, StepOneMovesAfemBatchStatisticsAndNothingElseFrozen) {
   const auto paper = run_command(train("run --manifest " + recipe("sample-self") +
                                        common("bn-paper", 2) + " --set init=" + start));
   ASSERT_EQ(paper.exit_code, 0) << paper.err;
-  const auto frozen = run_command(train("run --manifest " + recipe("sample-self") +
-                                        common("bn-frozen", 2) + " --set init=" + start +
-                                        " --set batch_statistics="));
+  const auto frozen =
+      run_command(train("run --manifest " + recipe("sample-self") + common("bn-frozen", 2) +
+                        " --set init=" + start + " --set batch_statistics="));
   ASSERT_EQ(frozen.exit_code, 0) << frozen.err;
   const model::StateDict before = model::load_checkpoint(start).weights;
   const model::StateDict trained = model::load_checkpoint(path("bn-paper") / "last.ckpt").weights;
@@ -505,20 +536,21 @@ TEST_F(RoseTrainTest, StepOneMovesAfemBatchStatisticsAndNothingElseFrozen) {
     }
   }
   EXPECT_GT(afem_statistics, 0);
-  const auto unknown = run_command(train("run --manifest " + recipe("sample-self") +
-                                         common("bn-unknown", 1) + " --set init=" + start +
-                                         " --set batch_statistics=afem"));
+  const auto unknown =
+      run_command(train("run --manifest " + recipe("sample-self") + common("bn-unknown", 1) +
+                        " --set init=" + start + " --set batch_statistics=afem"));
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.err.find("batch_statistics: the network has no module 'afem'"),
-            std::string::npos) << unknown.err;
+            std::string::npos)
+      << unknown.err;
 }
 
 // The AFEM warm-up of step 1 trains AFEM alone, on L_fc: every other weight stays as loaded.
 TEST_F(RoseTrainTest, TheAfemWarmUpTrainsAfemAlone) {
   const std::string start = pretrained();
-  const auto result = run_command(train("run --manifest " + recipe("sample-self") +
-                                        common("afem-warmup", 2) + " --set init=" + start +
-                                        " --set afem_warmup_steps=2"));
+  const auto result =
+      run_command(train("run --manifest " + recipe("sample-self") + common("afem-warmup", 2) +
+                        " --set init=" + start + " --set afem_warmup_steps=2"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const model::StateDict before = model::load_checkpoint(start).weights;
   const model::Checkpoint after = model::load_checkpoint(path("afem-warmup") / "last.ckpt");
@@ -532,9 +564,9 @@ TEST_F(RoseTrainTest, TheAfemWarmUpTrainsAfemAlone) {
   EXPECT_GT(afem_moved, 5);
   EXPECT_EQ(after.training["modules"]["enhance_block"]["step"], "self");
   EXPECT_EQ(after.training["modules"]["update_block"]["step"], "pretrain");
-  const auto pretrain = run_command(train("run --manifest " + recipe("sample-pretrain") +
-                                          common("afem-warmup-pretrain", 1) +
-                                          " --set afem_warmup_steps=1"));
+  const auto pretrain =
+      run_command(train("run --manifest " + recipe("sample-pretrain") +
+                        common("afem-warmup-pretrain", 1) + " --set afem_warmup_steps=1"));
   EXPECT_EQ(pretrain.exit_code, 1);
   EXPECT_NE(pretrain.err.find("afem_warmup_steps: only step 1"), std::string::npos) << pretrain.err;
 }
@@ -556,10 +588,10 @@ TEST_F(RoseTrainTest, APhotometricFineTuneOnItsOwnFramesKeepsTheSupervisedAccura
                                           common("drift-pretrain", 150) + scored));
   ASSERT_EQ(pretrain.exit_code, 0) << pretrain.err;
   const double supervised = clear_epe(path("drift-pretrain"));
-  const auto tuned = run_command(train(
-      "run --manifest " + recipe("sample-photometric") + common("drift-photometric", 40) + scored +
-      " --set clear_as_adverse_probability=1 --set init=" +
-      (path("drift-pretrain") / "last.ckpt").string()));
+  const auto tuned = run_command(train("run --manifest " + recipe("sample-photometric") +
+                                       common("drift-photometric", 40) + scored +
+                                       " --set clear_as_adverse_probability=1 --set init=" +
+                                       (path("drift-pretrain") / "last.ckpt").string()));
   ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
   const double photometric = clear_epe(path("drift-photometric"));
   EXPECT_LT(supervised, 6.0) << "the pre-training did not learn: nothing to keep";
@@ -589,8 +621,8 @@ TEST_F(RoseTrainTest, ValidationScoresEveryWeatherSplit) {
 }
 
 TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
-  auto result = run_command(train("run --manifest " + recipe("sample-self") + common("bad", 1) +
-                                  " --set loss.tua=2"));
+  auto result = run_command(
+      train("run --manifest " + recipe("sample-self") + common("bad", 1) + " --set loss.tua=2"));
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("loss.tua: unknown key"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("sample-self.yaml"), std::string::npos) << result.err;
@@ -645,14 +677,16 @@ TEST_F(RoseTrainTest, BadInputFailsByNameBeforeAnyCompute) {
            {"/tmp", "the shared folder /tmp"},
            {folder_->path().string(), "is the folder of the catalog"},
            {(folder_->path() / "sample").string(), "inside the indexed dataset"},
-           {(folder_->path() / "sample" / "training" / "run").string(), "inside the indexed dataset"}}) {
+           {(folder_->path() / "sample" / "training" / "run").string(),
+            "inside the indexed dataset"}}) {
     result = into(out);
     EXPECT_EQ(result.exit_code, 2) << out << "\n" << result.err;
     EXPECT_NE(result.err.find(words), std::string::npos) << out << "\n" << result.err;
   }
   EXPECT_FALSE(fs::exists(folder_->path() / "sample" / "training" / "run"));
-  result = run_command(train("run --manifest " + recipe("sample-pretrain") + " --quiet --set catalog=" +
-                             catalog() + " --set name=../../escaped --set steps=1"));
+  result = run_command(train("run --manifest " + recipe("sample-pretrain") +
+                             " --quiet --set catalog=" + catalog() +
+                             " --set name=../../escaped --set steps=1"));
   EXPECT_EQ(result.exit_code, 1) << result.err;
   EXPECT_NE(result.err.find("sample-pretrain.yaml"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("not a plain name"), std::string::npos) << result.err;
@@ -672,8 +706,8 @@ TEST_F(RoseTrainTest, AnUnreadableSampleIsLeftOutRecordedAndExitsThree) {
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find("000001_10.png"), std::string::npos) << result.err;
   EXPECT_TRUE(fs::exists(own / "run" / "last.ckpt"));
-  const nlohmann::json status =
-      nlohmann::json::parse(run_command(train("status --json --out " + (own / "run").string())).out);
+  const nlohmann::json status = nlohmann::json::parse(
+      run_command(train("status --json --out " + (own / "run").string())).out);
   EXPECT_EQ(status["step"], 2);
   EXPECT_EQ(status["skipped_examples"], 2);  // once per step
 }
@@ -694,12 +728,12 @@ TEST_F(RoseTrainTest, TwoRunsIntoOneFolderAreRefused) {
 
 // Two processes with batch 1 each take the steps one process with batch 2 takes.
 TEST_F(RoseTrainTest, TwoProcessesEqualOneWithTheDoubledBatch) {
-  const std::string base = "run --manifest " + recipe("sample-pretrain") + " --set init=" +
-                           pretrained();
+  const std::string base =
+      "run --manifest " + recipe("sample-pretrain") + " --set init=" + pretrained();
   ASSERT_EQ(run_command(train(base + common("one", 2) + " --set batch_size=2")).exit_code, 0);
   const int port = 29500 + static_cast<int>(getpid() % 1000);
-  const std::string environment = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" +
-                                  std::to_string(port) + " ";
+  const std::string environment =
+      "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(port) + " ";
   const std::string command = train(base + common("two", 2) + " --set batch_size=1");
   const auto result = run_command("(" + environment + "RANK=1 " + command + " & " + environment +
                                   "RANK=0 " + command + "; wait)");
@@ -734,7 +768,8 @@ TEST_F(RoseTrainTest, PyTorchsLauncherStartsTheProcesses) {
   // --redirects/--tee 1: with Python 3.11, torch 1.13's launcher cannot parse its default 0.
   const auto result = run_command(
       "/usr/bin/python3 -m torch.distributed.run --redirects 1 --tee 1 --no_python "
-      "--nproc_per_node 2 --master_port " + std::to_string(port) + " " +
+      "--nproc_per_node 2 --master_port " +
+      std::to_string(port) + " " +
       train("run --manifest " + recipe("sample-pretrain") + common("launched", 1) +
             " --set batch_size=1"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -748,34 +783,39 @@ TEST_F(RoseTrainTest, AMissingPeerIsNamedAfterTheRendezvousWait) {
   const int port = 31500 + static_cast<int>(getpid() % 1000);
   const std::string command =
       train("run --manifest " + recipe("sample-pretrain") + common("alone", 2));
-  const std::string environment = "ROSE_RENDEZVOUS_TIMEOUT_S=3 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 "
-                                  "MASTER_PORT=" + std::to_string(port) + " ";
+  const std::string environment =
+      "ROSE_RENDEZVOUS_TIMEOUT_S=3 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 "
+      "MASTER_PORT=" +
+      std::to_string(port) + " ";
   const auto rank0 = run_command(environment + "RANK=0 timeout 120 " + command);
   EXPECT_EQ(rank0.exit_code, 2) << rank0.err;
-  EXPECT_NE(rank0.err.find("rank 0 of 2: rank 1 did not join at 127.0.0.1:" +
-                           std::to_string(port) + " within 3 s "
+  EXPECT_NE(rank0.err.find("rank 0 of 2: rank 1 did not join at 127.0.0.1:" + std::to_string(port) +
+                           " within 3 s "
                            "(ROSE_RENDEZVOUS_TIMEOUT_S sets the wait)"),
-            std::string::npos) << rank0.err;
+            std::string::npos)
+      << rank0.err;
   const auto rank1 = run_command(environment + "RANK=1 timeout 120 " + command);
   EXPECT_EQ(rank1.exit_code, 2) << rank1.err;
   EXPECT_NE(rank1.err.find("rank 1 of 2: cannot join rank 0 at 127.0.0.1:" + std::to_string(port)),
-            std::string::npos) << rank1.err;
-  const auto bad_port = run_command("WORLD_SIZE=2 RANK=0 MASTER_ADDR=127.0.0.1 MASTER_PORT=99999 " +
-                                    command);
+            std::string::npos)
+      << rank1.err;
+  const auto bad_port =
+      run_command("WORLD_SIZE=2 RANK=0 MASTER_ADDR=127.0.0.1 MASTER_PORT=99999 " + command);
   EXPECT_EQ(bad_port.exit_code, 2);
-  EXPECT_NE(bad_port.err.find("MASTER_PORT='99999' is not a port"), std::string::npos) << bad_port.err;
+  EXPECT_NE(bad_port.err.find("MASTER_PORT='99999' is not a port"), std::string::npos)
+      << bad_port.err;
 }
 
 TEST_F(RoseTrainTest, AProcessThatDiesStopsTheOthersWithAClearError) {
   const int port = 30500 + static_cast<int>(getpid() % 1000);
-  const std::string environment = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" +
-                                  std::to_string(port) + " ";
-  const std::string command =
-      train("run --manifest " + recipe("sample-pretrain") + common("lost", 50) + " --set batch_size=1");
+  const std::string environment =
+      "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(port) + " ";
+  const std::string command = train("run --manifest " + recipe("sample-pretrain") +
+                                    common("lost", 50) + " --set batch_size=1");
   // Rank 1 is killed after its first steps; rank 0 must stop with an error, not hang.
-  const auto result = run_command("(" + environment + "RANK=1 timeout -s KILL 20 " + command +
-                                  " & " + environment + "RANK=0 timeout 240 " + command +
-                                  "; echo rank0=$?; wait)");
+  const auto result =
+      run_command("(" + environment + "RANK=1 timeout -s KILL 20 " + command + " & " + environment +
+                  "RANK=0 timeout 240 " + command + "; echo rank0=$?; wait)");
   EXPECT_NE(result.out.find("rank0=1"), std::string::npos) << result.out << result.err;
   EXPECT_NE(result.err.find("another process stopped"), std::string::npos) << result.err;
 }

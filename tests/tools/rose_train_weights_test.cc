@@ -9,8 +9,8 @@
 
 #include <cmath>
 #include <functional>
-#include <tuple>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "deterministic_weights.h"
 #include "rose/data/dataset_manifest.h"
@@ -166,9 +166,9 @@ TEST_F(RoseTrainWeightsTest, StartsFromAReleasedRoseCheckpointAndFromRaftStereoW
   // A learning rate that moves nothing measurable: the checkpoint holds the loaded weights.
   const std::string still = " --set lr=1e-12 --set warmup_fraction=0";
   // The released pre-training has no AFEM; the checkpoint of a later step has one.
-  const auto from_rose = run_command(run("sample-pretrain-released", "from-rose", 1,
-                                         " --set init=" + rose_file.string() +
-                                             " --set network=small-released" + still));
+  const auto from_rose = run_command(
+      run("sample-pretrain-released", "from-rose", 1,
+          " --set init=" + rose_file.string() + " --set network=small-released" + still));
   ASSERT_EQ(from_rose.exit_code, 0) << from_rose.err;
   const model::Checkpoint rose_start = model::load_checkpoint(path("from-rose") / "last.ckpt");
   for (const char* name : {"fnet.conv1.weight", "enhance_block.conv_layer.0.weight",
@@ -274,9 +274,9 @@ TEST_F(RoseTrainWeightsTest, TheReleasedStepOneAddsAfemToAPreTrainingWithoutIt) 
     if (name.rfind("backbone.", 0) == 0)  // frozen: the start's weights, as loaded
       EXPECT_TRUE(torch::equal(tensor, pretraining.weights.at(name))) << name;
 
-  result = run_command(run("sample-self-released", "self-released-other", 1,
-                           " --set init=" + start.string() + " --set weathers=fog" +
-                           " --set network=small"));
+  result = run_command(
+      run("sample-self-released", "self-released-other", 1,
+          " --set init=" + start.string() + " --set weathers=fog" + " --set network=small"));
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("the checkpoint's network differs from the recipe's"),
             std::string::npos)
@@ -297,8 +297,8 @@ TEST_F(RoseTrainWeightsTest, TheAblationsFpnRowTrainsAndPredictsWithoutAFoundati
     EXPECT_NE(name.rfind("backbone.", 0), 0u) << name;
   EXPECT_TRUE(trained.weights.count("fnet.conv2.weight"));  // RAFT-Stereo's feature encoder
 
-  result = run_command(predict("rose:" + checkpoint.string(), "fpn.pfm",
-                               " --param iters=2 --param threads=1"));
+  result = run_command(
+      predict("rose:" + checkpoint.string(), "fpn.pfm", " --param iters=2 --param threads=1"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("RAFT-Stereo's encoders, no foundation model"), std::string::npos)
       << result.err;
@@ -548,7 +548,8 @@ TEST_F(RoseTrainWeightsTest, AnExportOrAnUpgradeNeverReplacesAFileItDidNotMake) 
     const auto result = run_command(train(command + out.string() + " --force"));
     EXPECT_EQ(result.exit_code, 2) << command << out;
     EXPECT_NE(result.err.find(out.string() + " " + words), std::string::npos)
-        << command << out << "\n" << result.err;
+        << command << out << "\n"
+        << result.err;
     if (regular) {
       EXPECT_EQ(testing::read_bytes(out), before) << out;
     } else {

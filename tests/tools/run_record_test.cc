@@ -16,9 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing::bench;
 using testing::run_command;
 using testing::synth;
-using testing::bench;
 using testing::TemporaryFolder;
 
 // The options of the catalog's runs of `tool`, oldest first.
@@ -44,8 +44,9 @@ class RunRecordTest : public ::testing::Test {
 
 TEST_F(RunRecordTest, RoseSynthRunRecordsWhatItRecordedBeforeTheOptionTable) {
   const fs::path fog = folder_ / "fog", night = folder_ / "night";
-  auto result = run_command(synth("run --quiet --db " + db_.string() + " --out " + fog.string() +
-                                  " --weather fog,rain --depth gt --seed 7 --set camera_vignetting=0.2"));
+  auto result =
+      run_command(synth("run --quiet --db " + db_.string() + " --out " + fog.string() +
+                        " --weather fog,rain --depth gt --seed 7 --set camera_vignetting=0.2"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   result = run_command(synth("run --quiet --db " + db_.string() + " --out " + night.string() +
                              " --weather night --depth sgbm --depth-param num_disparities=64 "
@@ -56,7 +57,8 @@ TEST_F(RunRecordTest, RoseSynthRunRecordsWhatItRecordedBeforeTheOptionTable) {
   const std::vector<json> records = recorded_options(db_, "rose-synth run");
   ASSERT_EQ(records.size(), 2u);
   json expected = json::parse(R"({"batch":1,"dataset":"","depth":"gt","depth_params":[],
-      "device":"auto","format":"","max_inconsistency":0.0,"overrides":{"camera_vignetting":0.2},"seed":7,
+      "device":"auto","format":"","max_inconsistency":0.0,
+      "overrides":{"camera_vignetting":0.2},"seed":7,
       "sequences":[],"severity":0,"shard":"","source_weather":"clear","split":"",
       "stereo_fuse":false,"translator":"physics","weather":["fog","rain"]})");
   expected["out"] = fog.string();
@@ -74,8 +76,9 @@ TEST_F(RunRecordTest, RoseBenchRunRecordsWhatItRecordedBeforeTheOptionTable) {
   auto result = run_command(synth("run --quiet --db " + db_.string() + " --out " +
                                   (folder_ / "adverse").string() + " --weather night --depth gt"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  result = run_command(bench("run --quiet --db " + db_.string() +
-                             " --predictor sgbm --name s --param num_disparities=64 --max-disp 192"));
+  result =
+      run_command(bench("run --quiet --db " + db_.string() +
+                        " --predictor sgbm --name s --param num_disparities=64 --max-disp 192"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   result = run_command(bench("run --quiet --db " + db_.string() +
                              " --predictor sgbm --name s2 --suite sample --weather clear,syn-night"

@@ -39,7 +39,7 @@ TEST(LearningRate, FollowsPyTorchsOneCycleWithCosineAnnealing) {
   // torch.optim.lr_scheduler.OneCycleLR(max_lr=2e-4, total_steps=100, pct_start=0.05,
   // anneal_strategy='cos', cycle_momentum=False), python3-torch 1.13.
   const std::vector<std::pair<int, double>> expected{
-      {0, 8.000000000000005e-06}, {2, 0.00010400000000000001}, {4, 0.0002},
+      {0, 8.000000000000005e-06},  {2, 0.00010400000000000001},  {4, 0.0002},
       {5, 0.00019994532595278967}, {50, 0.00010495875563382036}, {99, 7.999999999999999e-10}};
   for (const auto& [step, lr] : expected)
     EXPECT_NEAR(one_cycle_learning_rate(2e-4, 0.05, step, 100), lr, lr * 1e-9) << step;
@@ -49,9 +49,13 @@ TEST(LearningRate, FollowsPyTorchsOneCycleWithLinearAnnealingOverExtraSteps) {
   // The released pre-training: OneCycleLR(max_lr=2e-4, total_steps=100 + 100, pct_start=0.02,
   // anneal_strategy='linear', cycle_momentum=False), python3-torch 1.13, of which 100 steps run.
   const OneCycle cycle{2e-4, 0.02, 100 + 100, Anneal::kLinear};
-  const std::vector<std::pair<int, double>> expected{
-      {0, 8e-06}, {1, 7.2e-05}, {2, 0.000136}, {3, 0.0002}, {10, 0.00019285717142857143},
-      {50, 0.00015204100816326531}, {99, 0.00010204120816326532}};
+  const std::vector<std::pair<int, double>> expected{{0, 8e-06},
+                                                     {1, 7.2e-05},
+                                                     {2, 0.000136},
+                                                     {3, 0.0002},
+                                                     {10, 0.00019285717142857143},
+                                                     {50, 0.00015204100816326531},
+                                                     {99, 0.00010204120816326532}};
   for (const auto& [step, lr] : expected)
     EXPECT_NEAR(one_cycle_learning_rate(cycle, step), lr, lr * 1e-9) << step;
   EXPECT_EQ(anneal_from_name("linear"), Anneal::kLinear);

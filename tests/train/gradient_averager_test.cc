@@ -5,13 +5,12 @@
 #include "rose/train/gradient_averager.h"
 
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <map>
@@ -133,11 +132,14 @@ TEST(GradientAverager, AWrongEnvironmentNamesTheVariable) {
   expect_usage_error({{"WORLD_SIZE", "-3"}}, "WORLD_SIZE='-3' is not a number of processes");
   expect_usage_error({{"WORLD_SIZE", "0"}}, "WORLD_SIZE='0' is not a number of processes");
   expect_usage_error({{"WORLD_SIZE", "1"}, {"RANK", "3"}}, "RANK=3 with WORLD_SIZE 1");
-  expect_usage_error({{"WORLD_SIZE", "2"}, {"RANK", "0"}, {"MASTER_ADDR", "127.0.0.1"},
-                      {"MASTER_PORT", "99999"}},
-                     "MASTER_PORT='99999' is not a port");
-  expect_usage_error({{"WORLD_SIZE", "2"}, {"RANK", "1"}, {"MASTER_ADDR", "127.0.0.1"},
-                      {"MASTER_PORT", "29500"}, {"ROSE_RENDEZVOUS_TIMEOUT_S", "0"}},
+  expect_usage_error(
+      {{"WORLD_SIZE", "2"}, {"RANK", "0"}, {"MASTER_ADDR", "127.0.0.1"}, {"MASTER_PORT", "99999"}},
+      "MASTER_PORT='99999' is not a port");
+  expect_usage_error({{"WORLD_SIZE", "2"},
+                      {"RANK", "1"},
+                      {"MASTER_ADDR", "127.0.0.1"},
+                      {"MASTER_PORT", "29500"},
+                      {"ROSE_RENDEZVOUS_TIMEOUT_S", "0"}},
                      "ROSE_RENDEZVOUS_TIMEOUT_S must be positive");
 }
 

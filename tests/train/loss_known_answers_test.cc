@@ -31,7 +31,9 @@ struct Grid {
 float sample_right(const Grid& right, int64_t b, int64_t c, int64_t y, double x) {
   const int64_t x0 = static_cast<int64_t>(std::floor(x));
   const double w1 = x - std::floor(x);
-  const auto at = [&](int64_t xi) { return xi < 0 || xi >= right.width() ? 0.0f : right(b, c, y, xi); };
+  const auto at = [&](int64_t xi) {
+    return xi < 0 || xi >= right.width() ? 0.0f : right(b, c, y, xi);
+  };
   return static_cast<float>((1 - w1) * at(x0) + w1 * at(x0 + 1));
 }
 
@@ -79,7 +81,8 @@ double reference_photometric(const torch::Tensor& left_t, const torch::Tensor& r
           const double ssim = ((2 * ma * mb + c1) * (2 * (sab - ma * mb) + c2)) /
                               ((ma * ma + mb * mb + c1) * (saa - ma * ma + sbb - mb * mb + c2));
           structure += ssim / static_cast<double>(channels);
-          intensity += std::abs(left(b, c, y, x) - rebuilt_at(c, y, x)) / static_cast<double>(channels);
+          intensity +=
+              std::abs(left(b, c, y, x) - rebuilt_at(c, y, x)) / static_cast<double>(channels);
         }
         sum += alpha * std::clamp((1 - structure) / 2, 0.0, 1.0) + (1 - alpha) * intensity;
         ++kept;
@@ -102,15 +105,18 @@ double reference_smoothness(const torch::Tensor& disparity_t, const torch::Tenso
         const auto edge = [&](int64_t y2, int64_t x2) {
           double step = 0;
           for (int64_t c = 0; c < channels; ++c)
-            step += std::abs(image(b, c, y2, x2) - image(b, c, y, x)) / static_cast<double>(channels);
+            step +=
+                std::abs(image(b, c, y2, x2) - image(b, c, y, x)) / static_cast<double>(channels);
           return std::exp(-step);
         };
         if (x + 1 < width) {
-          along_x += scale * std::abs(disparity(b, 0, y, x + 1) - disparity(b, 0, y, x)) * edge(y, x + 1);
+          along_x +=
+              scale * std::abs(disparity(b, 0, y, x + 1) - disparity(b, 0, y, x)) * edge(y, x + 1);
           weights += edge(y, x + 1);
         }
         if (y + 1 < height) {
-          along_y += scale * std::abs(disparity(b, 0, y + 1, x) - disparity(b, 0, y, x)) * edge(y + 1, x);
+          along_y +=
+              scale * std::abs(disparity(b, 0, y + 1, x) - disparity(b, 0, y, x)) * edge(y + 1, x);
           weights += edge(y + 1, x);
         }
       }
@@ -195,7 +201,9 @@ double self_supervised_loss(const torch::Tensor& left, const torch::Tensor& righ
 torch::Tensor unit_image(const cv::Mat& rgb8) {
   cv::Mat unit;
   rgb8.convertTo(unit, CV_32FC3, 1.0 / 255.0);
-  return torch::from_blob(unit.ptr<float>(), {1, unit.rows, unit.cols, 3}).permute({0, 3, 1, 2}).clone();
+  return torch::from_blob(unit.ptr<float>(), {1, unit.rows, unit.cols, 3})
+      .permute({0, 3, 1, 2})
+      .clone();
 }
 
 TEST(LossKnownAnswers, TheGroundTruthScoresFarBelowEveryConstantMapOnAStreetScene) {
@@ -212,16 +220,17 @@ TEST(LossKnownAnswers, TheGroundTruthScoresFarBelowEveryConstantMapOnAStreetScen
     const double at_truth = self_supervised_loss(left, right, disparity);
     double best_constant = 1e9;
     for (const double value : {0.0, 1.0, 2.0, 4.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0})
-      best_constant =
-          std::min(best_constant, self_supervised_loss(left, right, torch::full_like(disparity, value)));
+      best_constant = std::min(
+          best_constant, self_supervised_loss(left, right, torch::full_like(disparity, value)));
     EXPECT_LT(at_truth, 0.6 * best_constant) << "frame " << frame_index << ": ground truth "
                                              << at_truth << ", best constant " << best_constant;
     // With D / 20 (the released code's scale) the slope of the road alone costs as much as the
     // photometric term gains: the margin all but goes, and fine-tunes flatten their maps.
     double best_constant_d20 = 1e9;
     for (const double value : {0.0, 2.0, 8.0, 16.0})
-      best_constant_d20 = std::min(best_constant_d20,
-                                   self_supervised_loss(left, right, torch::full_like(disparity, value), 0.05));
+      best_constant_d20 =
+          std::min(best_constant_d20,
+                   self_supervised_loss(left, right, torch::full_like(disparity, value), 0.05));
     EXPECT_GT(self_supervised_loss(left, right, disparity, 0.05), 0.6 * best_constant_d20);
   }
 }

@@ -23,9 +23,8 @@ TEST(Losses, MaskedMeanAveragesOnlyKeptPixels) {
   EXPECT_FLOAT_EQ(masked_mean(values, torch::Tensor()).item<float>(), 2.5f);
   // The paper's 1/N (and the released smooth_l1 of masked maps): the kept values over every pixel.
   EXPECT_FLOAT_EQ(masked_mean(values, mask, MaskedMean::kOverAllPixels).item<float>(), 1.25f);
-  EXPECT_FLOAT_EQ(masked_mean(values, torch::zeros_like(mask), MaskedMean::kOverAllPixels)
-                      .item<float>(),
-                  0.0f);
+  EXPECT_FLOAT_EQ(
+      masked_mean(values, torch::zeros_like(mask), MaskedMean::kOverAllPixels).item<float>(), 0.0f);
 }
 
 TEST(Losses, ReconstructionSamplesTheRightViewAtXMinusD) {
@@ -71,7 +70,8 @@ TEST(Losses, SmoothnessWeighsDisparityGradientsByImageEdges) {
   EXPECT_NEAR(smoothness_loss(disparity, flat).item<float>(), 1.0f, 1e-6f);
   EXPECT_NEAR(smoothness_loss(disparity, flat, 1.0 / 20).item<float>(), 0.05f, 1e-6f);
   // An image edge of 1 where the disparity steps: weight exp(-1).
-  const torch::Tensor edge = torch::tensor({0.0f, 1.0f, 0.0f, 1.0f}).view({1, 1, 2, 2}).expand({1, 3, 2, 2});
+  const torch::Tensor edge =
+      torch::tensor({0.0f, 1.0f, 0.0f, 1.0f}).view({1, 1, 2, 2}).expand({1, 3, 2, 2});
   EXPECT_NEAR(smoothness_loss(disparity, edge).item<float>(), std::exp(-1.0f), 1e-6f);
 }
 
@@ -80,7 +80,8 @@ TEST(Losses, FeatureConsistencyIsOneMinusCosine) {
   EXPECT_NEAR(feature_consistency_loss(a, a).item<float>(), 0.0f, 1e-5f);
   EXPECT_NEAR(feature_consistency_loss(a, -a).item<float>(), 2.0f, 1e-5f);
   EXPECT_NEAR(feature_consistency_loss(a, 3 * a).item<float>(), 0.0f, 1e-5f);
-  EXPECT_NEAR(feature_consistency_loss(a, a + 1, FeatureDistance::kSmoothL1).item<float>(), 0.5f, 1e-6f);
+  EXPECT_NEAR(feature_consistency_loss(a, a + 1, FeatureDistance::kSmoothL1).item<float>(), 0.5f,
+              1e-6f);
 }
 
 TEST(Losses, SequenceLossWeighsLaterPredictionsMore) {
@@ -102,10 +103,10 @@ TEST(Losses, SequenceLossWeighsLaterPredictionsMore) {
   torch::Tensor off = torch::full({1, 1, 2, 2}, 100.0f);
   off.index_put_({0, 0, 0, 0}, 1.0f);
   EXPECT_NEAR(sequence_loss({off}, target, mask, 0.9).item<float>(), 1.0f, 1e-6f);
-  EXPECT_NEAR(sequence_loss({off}, target, mask, 0.9, Penalty::kAbsolute,
-                            MaskedMean::kOverAllPixels)
-                  .item<float>(),
-              0.25f, 1e-6f);
+  EXPECT_NEAR(
+      sequence_loss({off}, target, mask, 0.9, Penalty::kAbsolute, MaskedMean::kOverAllPixels)
+          .item<float>(),
+      0.25f, 1e-6f);
 }
 
 TEST(Losses, LeftRightConsistencyKeepsPixelsWhoseMatchAgrees) {
@@ -114,7 +115,8 @@ TEST(Losses, LeftRightConsistencyKeepsPixelsWhoseMatchAgrees) {
   const torch::Tensor agree = left_right_consistency(left, torch::full({1, 1, 4, 16}, 2.5f), 1.0);
   EXPECT_EQ(agree.index({0, 0, 0, 1}).item<float>(), 0.0f);  // x - d out of view
   EXPECT_EQ(agree.index({0, 0, 0, 5}).item<float>(), 1.0f);
-  const torch::Tensor disagree = left_right_consistency(left, torch::full({1, 1, 4, 16}, 4.0f), 1.0);
+  const torch::Tensor disagree =
+      left_right_consistency(left, torch::full({1, 1, 4, 16}, 4.0f), 1.0);
   EXPECT_EQ(disagree.sum().item<float>(), 0.0f);
   EXPECT_TRUE(torch::equal(flip_horizontally(flip_horizontally(left)), left));
 }

@@ -14,8 +14,7 @@ namespace fs = std::filesystem;
 std::vector<fs::path> shipped_recipes() {
   std::vector<fs::path> recipes;
   for (const auto& entry : fs::directory_iterator(data::default_manifest_folder() / "train"))
-    if (entry.path().extension() == ".yaml")
-      recipes.push_back(entry.path());
+    if (entry.path().extension() == ".yaml") recipes.push_back(entry.path());
   std::sort(recipes.begin(), recipes.end());
   return recipes;
 }
@@ -35,8 +34,8 @@ TEST(RecipeFidelity, TheDocumentedTablesAreWhatDescribePrints) {
     const TrainingRecipe recipe = load_training_recipe(manifest, {}, false);
     const std::string table = fidelity_markdown(recipe.name, rows_of(manifest));
     EXPECT_NE(documented.find(table), std::string::npos)
-        << manifest << ": docs/recipes.md does not hold\n" << table
-        << "(regenerate it: scripts/describe_recipes > docs/recipes.md)";
+        << manifest << ": docs/recipes.md does not hold\n"
+        << table << "(regenerate it: scripts/describe_recipes > docs/recipes.md)";
     ++count;
   }
   EXPECT_GE(count, 20u);
@@ -71,7 +70,8 @@ TEST(RecipeFidelity, PaperScaleRecipesFollowTheirSource) {
   }
   EXPECT_GE(checked, 100u);
   // The toolkit's own smoothness scale is named as such beside the paper's and the released one.
-  for (const FidelityRow& row : rows_of(data::default_manifest_folder() / "train" / "drivingstereo-self.yaml"))
+  for (const FidelityRow& row :
+       rows_of(data::default_manifest_folder() / "train" / "drivingstereo-self.yaml"))
     if (row.key == "loss.smoothness_scale") {
       EXPECT_EQ(row.recipe, "width");
       EXPECT_EQ(row.follows, "neither");

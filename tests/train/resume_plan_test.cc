@@ -25,8 +25,8 @@ TrainingRecipe sample_pretraining(const std::vector<std::string>& overrides = {}
 class ResumePlanTest : public ::testing::Test {
  protected:
   // A checkpoint of `network` at `step` of a run of `recipe` (weights are not what a plan reads).
-  void write_checkpoint(const fs::path& file, std::int64_t step,
-                        const TrainingRecipe& recipe, const std::string& network = "rose") {
+  void write_checkpoint(const fs::path& file, std::int64_t step, const TrainingRecipe& recipe,
+                        const std::string& network = "rose") {
     model::Checkpoint checkpoint;
     checkpoint.network = network;
     checkpoint.config = network == "rose" ? model::to_json(model::RoseConfig{})

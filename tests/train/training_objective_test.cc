@@ -100,8 +100,8 @@ TEST(TrainingObjective, PhotometricComparesThePlainViewsNotTheJitteredInputs) {
   batch.plain_adverse_right = constant_image(0.4);
   batch.weathers = {"fog"};
   const BatchLoss loss = objective(batch, 0);
-  const double photo = r.loss.photometric_weight * sequence_weight_sum() *
-                       photometric_of_constants(0.6, 0.4);
+  const double photo =
+      r.loss.photometric_weight * sequence_weight_sum() * photometric_of_constants(0.6, 0.4);
   // float32 SSIM computes a variance as E[x²] - μ², which leaves about 1e-8 beside C2 = 9e-4.
   EXPECT_NEAR(loss.terms.at("photometric"), photo, 1e-3 * photo);
   EXPECT_NEAR(loss.terms.at("smoothness"), 0.0, 1e-9);  // a constant map is smooth
@@ -136,9 +136,9 @@ TEST(TrainingObjective, DistillationIsTheTeachersLabelsWhereTheyAreConsistentAnd
 
 // The released step 2: L_kd over the teacher's range, the left-right check deciding the skip alone.
 TEST(TrainingObjective, TheReleasedDistillationTakesTheTeachersRangeAndSkipsByTheCheck) {
-  const TrainingRecipe r = recipe("sample-distill",
-                                  {"teacher=unused.ckpt", "loss.distillation_range_mask=true",
-                                   "loss.student_sees_both=false", "loss.min_valid_fraction=0.99"});
+  const TrainingRecipe r =
+      recipe("sample-distill", {"teacher=unused.ckpt", "loss.distillation_range_mask=true",
+                                "loss.student_sees_both=false", "loss.min_valid_fraction=0.99"});
   // 3 px everywhere but 0 (out of range) in the first 8 rows.
   const DisparityLabeller teacher = [](const torch::Tensor& left, const torch::Tensor&) {
     torch::Tensor disparity = torch::full({left.size(0), 1, left.size(2), left.size(3)}, 3.0);
@@ -150,8 +150,8 @@ TEST(TrainingObjective, TheReleasedDistillationTakesTheTeachersRangeAndSkipsByTh
   const BatchLoss loss = objective(batch, 0);
   // Every pixel in range counts, the three columns the check leaves out of view included.
   const double in_range = (kHeight - 8.0) / kHeight;
-  EXPECT_NEAR(loss.total.item<double>(), r.loss.disparity_weight * 3.0 * sequence_weight_sum() * in_range,
-              1e-5);
+  EXPECT_NEAR(loss.total.item<double>(),
+              r.loss.disparity_weight * 3.0 * sequence_weight_sum() * in_range, 1e-5);
   // The check still decides the skip: its share is below 0.99.
   EXPECT_LT(loss.valid_fraction, 0.99);
   EXPECT_TRUE(loss.skipped);

@@ -2,9 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "rose/data/dataset_manifest.h"
-#include "rose/core/error.h"
 #include <nlohmann/json.hpp>
+
+#include "rose/core/error.h"
+#include "rose/data/dataset_manifest.h"
 #include "test_support.h"
 
 namespace rose::train {
@@ -48,9 +49,10 @@ TEST(TrainingRecipe, PaperAndReleasedRecipesDifferInTheReleasedChoices) {
   EXPECT_EQ(released.loss.photometric.penalty, Penalty::kSquareRoot);
 
   // Written and read back, a recipe is the same recipe (the resume check compares them).
-  const TrainingRecipe overridden = load_training_recipe(
-      sample_recipe("sample-self"),
-      {"catalog=c.db", "batch_statistics=", "loss.smoothness_scale=0.05", "loss.every_iteration=false"});
+  const TrainingRecipe overridden =
+      load_training_recipe(sample_recipe("sample-self"),
+                           {"catalog=c.db", "batch_statistics=", "loss.smoothness_scale=0.05",
+                            "loss.every_iteration=false"});
   EXPECT_TRUE(overridden.schedule.batch_statistics.empty());
   EXPECT_DOUBLE_EQ(overridden.loss.smoothness_scale, 0.05);
   EXPECT_FALSE(overridden.loss.self_supervise_every_iteration);
@@ -87,15 +89,15 @@ TEST(TrainingRecipe, SequenceListsOfTheDatasetManifestSelectThePapersTrainingSce
       load_training_recipe(sample_recipe("drivingstereo-self"), {"catalog=c.db"});
   ASSERT_EQ(drivingstereo.data.sequences.size(), 19u);
   EXPECT_EQ(drivingstereo.data.sequences.front(), "2018-07-09-16-11-56");
-  const TrainingRecipe ms2 = load_training_recipe(sample_recipe("ms2-distill"), {"catalog=c.db", "teacher=t.ckpt"});
+  const TrainingRecipe ms2 =
+      load_training_recipe(sample_recipe("ms2-distill"), {"catalog=c.db", "teacher=t.ckpt"});
   EXPECT_EQ(ms2.data.sequences,
             (std::vector<std::string>{"_2021-08-06-10-59-33", "_2021-08-06-11-37-46",
                                       "_2021-08-13-16-50-57", "_2021-08-13-17-06-04"}));
   // Names that are no list are sequences; a list and a name mix.
   const TrainingRecipe mixed = load_training_recipe(
-      sample_recipe("ms2-self"),
-      {"catalog=c.db", "sequences=clear_day_train,_2021-08-13-16-08-46",
-       "exclude_sequences=_2021-08-06-10-59-33"});
+      sample_recipe("ms2-self"), {"catalog=c.db", "sequences=clear_day_train,_2021-08-13-16-08-46",
+                                  "exclude_sequences=_2021-08-06-10-59-33"});
   EXPECT_EQ(mixed.data.sequences.size(), 5u);
   EXPECT_EQ(mixed.data.exclude_sequences, std::vector<std::string>{"_2021-08-06-10-59-33"});
   EXPECT_EQ(mixed.to_json()["sequences"].size(), 5u);
@@ -126,10 +128,15 @@ TEST(TrainingRecipe, EveryShippedRecipeLoads) {
 // two differ in their step alone, not in the schedule, crop, batch, augmentation, data or network
 // (the keys only step 1 reads may differ too: the photometric step has no such terms).
 TEST(TrainingRecipe, EachPhotometricBaselineDiffersFromItsStepOneInTheLossesAlone) {
-  const std::vector<std::string> step_one_terms = {
-      "feature_weight", "disparity_weight", "feature_distance", "consistency_penalty", "tau",
-      "min_valid_fraction", "photometric_on_adverse", "separate_consistency_update",
-      "consistency_ground_truth_mask"};
+  const std::vector<std::string> step_one_terms = {"feature_weight",
+                                                   "disparity_weight",
+                                                   "feature_distance",
+                                                   "consistency_penalty",
+                                                   "tau",
+                                                   "min_valid_fraction",
+                                                   "photometric_on_adverse",
+                                                   "separate_consistency_update",
+                                                   "consistency_ground_truth_mask"};
   const auto comparable = [&](const fs::path& manifest) {
     nlohmann::json resolved = load_training_recipe(manifest, {"catalog=c.db"}).to_json();
     for (const char* key : {"name", "manifest", "step"}) resolved.erase(key);
@@ -140,7 +147,8 @@ TEST(TrainingRecipe, EachPhotometricBaselineDiffersFromItsStepOneInTheLossesAlon
   for (const auto& entry : fs::directory_iterator(data::default_manifest_folder() / "train")) {
     const std::string stem = entry.path().stem().string();
     if (entry.path().extension() != ".yaml" || stem.find("-self") == std::string::npos) continue;
-    ASSERT_EQ(load_training_recipe(entry.path(), {"catalog=c.db"}).step, TrainingStep::kSelf) << stem;
+    ASSERT_EQ(load_training_recipe(entry.path(), {"catalog=c.db"}).step, TrainingStep::kSelf)
+        << stem;
     std::string twin = stem;
     twin.replace(twin.find("-self"), 5, "-photometric");
     const fs::path baseline = entry.path().parent_path() / (twin + ".yaml");
@@ -150,9 +158,9 @@ TEST(TrainingRecipe, EachPhotometricBaselineDiffersFromItsStepOneInTheLossesAlon
     ++pairs;
   }
   EXPECT_GE(pairs, 6u);  // sample, sample released, DrivingStereo (both), MS2, KITTI
-  EXPECT_DOUBLE_EQ(load_training_recipe(sample_recipe("sample-photometric"), {"catalog=c.db"})
-                       .schedule.lr,
-                   2e-5);
+  EXPECT_DOUBLE_EQ(
+      load_training_recipe(sample_recipe("sample-photometric"), {"catalog=c.db"}).schedule.lr,
+      2e-5);
 }
 
 // A recipe that extends another names only what it changes: maps merge key by key, the base's
@@ -177,7 +185,8 @@ TEST(TrainingRecipe, ARecipeExtendsAnotherKeyByKey) {
   testing::write_text(folder / "b.yaml", "extends: a\n");
   EXPECT_NE(error_of(folder / "a.yaml", {"catalog=c.db"}).find("in a circle"), std::string::npos);
   testing::write_text(folder / "orphan.yaml", "extends: no-such-recipe\n");
-  EXPECT_NE(error_of(folder / "orphan.yaml", {"catalog=c.db"}).find("extends: no recipe 'no-such-recipe'"),
+  EXPECT_NE(error_of(folder / "orphan.yaml", {"catalog=c.db"})
+                .find("extends: no recipe 'no-such-recipe'"),
             std::string::npos);
   EXPECT_NE(error_of(sample_recipe("sample-self"), {"catalog=c.db", "extends=sample-pretrain"}),
             "");
@@ -187,9 +196,9 @@ TEST(TrainingRecipe, ARecipeExtendsAnotherKeyByKey) {
 TEST(TrainingRecipe, SmoothnessScalesHaveNames) {
   const fs::path self = sample_recipe("sample-self");
   EXPECT_DOUBLE_EQ(load_training_recipe(self, {"catalog=c.db"}).loss.smoothness_scale, 0.0);
-  EXPECT_DOUBLE_EQ(
-      load_training_recipe(self, {"catalog=c.db", "loss.smoothness_scale=raw"}).loss.smoothness_scale,
-      1.0);
+  EXPECT_DOUBLE_EQ(load_training_recipe(self, {"catalog=c.db", "loss.smoothness_scale=raw"})
+                       .loss.smoothness_scale,
+                   1.0);
   EXPECT_DOUBLE_EQ(load_training_recipe(self, {"catalog=c.db", "loss.smoothness_scale=released"})
                        .loss.smoothness_scale,
                    0.05);
@@ -227,8 +236,8 @@ TEST(TrainingRecipe, AResumedRunMayChangeHowLongAndHowOftenNotWhat) {
     EXPECT_EQ(training_identity(load_training_recipe(self, {"catalog=c.db", how}).to_json()),
               identity)
         << how;
-  for (const char* what : {"lr=1e-3", "loss.tau=2", "augment.occlusion=0.1", "seed=4",
-                           "crop=64,64", "weathers=fog"})
+  for (const char* what :
+       {"lr=1e-3", "loss.tau=2", "augment.occlusion=0.1", "seed=4", "crop=64,64", "weathers=fog"})
     EXPECT_NE(training_identity(load_training_recipe(self, {"catalog=c.db", what}).to_json()),
               identity)
         << what;
@@ -253,14 +262,19 @@ TEST(TrainingRecipe, AMixNamesOtherDatasetsAndHowOftenEachJoinsAnEpoch) {
   std::vector<std::string> without = run;
   without.push_back("mix.vkitti2=0");
   EXPECT_TRUE(load_training_recipe(released, without).data.mixed_datasets.empty());
-  EXPECT_TRUE(load_training_recipe(sample_recipe("drivingstereo-self"), run).data.mixed_datasets.empty());
+  EXPECT_TRUE(
+      load_training_recipe(sample_recipe("drivingstereo-self"), run).data.mixed_datasets.empty());
   const fs::path self = sample_recipe("sample-self");
   EXPECT_NE(error_of(self, {"catalog=c.db", "mix.nosuch=1"}).find("no dataset adapter 'nosuch'"),
             std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "mix=3"}).find("mix: must be a map"), std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.vkitti2=-1"}).find("mix.vkitti2"), std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.vkitti2=1e9"}).find("mix.vkitti2"), std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "dataset=vkitti2", "mix.vkitti2=1"}).find("the recipe's dataset"),
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix=3"}).find("mix: must be a map"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.vkitti2=-1"}).find("mix.vkitti2"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "mix.vkitti2=1e9"}).find("mix.vkitti2"),
+            std::string::npos);
+  EXPECT_NE(error_of(self, {"catalog=c.db", "dataset=vkitti2", "mix.vkitti2=1"})
+                .find("the recipe's dataset"),
             std::string::npos);
 }
 
@@ -268,11 +282,13 @@ TEST(TrainingRecipe, AMixNamesOtherDatasetsAndHowOftenEachJoinsAnEpoch) {
 // past its last step (num_steps + 100, + 10).
 TEST(TrainingRecipe, TheReleasedSchedulesAnnealAsTheScriptsDo) {
   const std::vector<std::string> run{"catalog=c.db", "init=i.ckpt", "foundation=random"};
-  const TrainingRecipe pretrain = load_training_recipe(sample_recipe("sceneflow-pretrain-released"), run);
+  const TrainingRecipe pretrain =
+      load_training_recipe(sample_recipe("sceneflow-pretrain-released"), run);
   EXPECT_EQ(pretrain.schedule.anneal, Anneal::kLinear);
   EXPECT_EQ(pretrain.schedule.one_cycle().total_steps, 10000 + 100);
   EXPECT_EQ(load_training_recipe(sample_recipe("drivingstereo-self-released"), run)
-                .schedule.one_cycle().total_steps,
+                .schedule.one_cycle()
+                .total_steps,
             10000 + 10);
   const TrainingRecipe paper = load_training_recipe(sample_recipe("sceneflow-pretrain"), run);
   EXPECT_EQ(paper.schedule.anneal, Anneal::kCosine);
@@ -288,16 +304,18 @@ TEST(TrainingRecipe, BadInputIsNamedBeforeAnythingRuns) {
             std::string::npos);
   EXPECT_NE(error_of(self, {"catalog=c.db", "stepz=3"}).find("stepz: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "steps=many"}).find("steps: 'many' is not a whole number"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(self, {"catalog=c.db", "steps=many"}).find("steps: 'many' is not a whole number"),
+      std::string::npos);
   EXPECT_NE(error_of(self, {"catalog=c.db", "crop=100,96"}).find("multiples of 32"),
             std::string::npos);
   // Numbers: decimal, in range and said so; a list may be written in brackets.
   EXPECT_NE(error_of(self, {"catalog=c.db", "seed=18446744073709551616"})
                 .find("seed: '18446744073709551616' is out of range"),
             std::string::npos);
-  EXPECT_NE(error_of(self, {"catalog=c.db", "lr=0x1p-12"}).find("lr: '0x1p-12' is not a finite number"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(self, {"catalog=c.db", "lr=0x1p-12"}).find("lr: '0x1p-12' is not a finite number"),
+      std::string::npos);
   EXPECT_EQ(load_training_recipe(self, {"catalog=c.db", "crop=[64,32]"}).data.crop_width, 64);
   EXPECT_NE(error_of(self, {"catalog=c.db", "loss.feature_distance=dot"}).find("dot"),
             std::string::npos);

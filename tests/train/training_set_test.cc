@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "rose/catalog/dataset_indexer.h"
+#include "rose/core/error.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/image_io.h"
-#include "rose/core/error.h"
 #include "rose/data/sample_inspection.h"
 #include "rose/train/validation_holdout.h"
 #include "rose/translate/synthesis_pipeline.h"
@@ -123,7 +123,8 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
 
   // The weather's name takes both folders: some draw reads the removed default fog. Asked for
   // beside it, the label still counts its own renditions.
-  const TrainingSet both(*catalog_, {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false, {}, {}});
+  const TrainingSet both(*catalog_,
+                         {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false, {}, {}});
   EXPECT_EQ(both.renditions_per_weather().at("fog"), 3u);
   EXPECT_EQ(both.renditions_per_weather().at("syn-fog-s5"), 3u);
   bool read_the_default = false;
@@ -154,7 +155,7 @@ TEST_F(TrainingSetTest, MissingRenditionsAreClearErrors) {
 TEST_F(TrainingSetTest, ACropLargerThanTheFrameTakesItPaddedAtTheTopAndRight) {
   const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, true, {}, {}});
   ExampleOptions larger;
-  larger.crop_width = 192;   // the frames are 160 x 64
+  larger.crop_width = 192;  // the frames are 160 x 64
   larger.crop_height = 96;
   larger.augmentation.color.enabled = false;
   const TrainingExample example = set.load(0, 0, 1, larger);
@@ -169,9 +170,11 @@ TEST_F(TrainingSetTest, ACropLargerThanTheFrameTakesItPaddedAtTheTopAndRight) {
   EXPECT_TRUE(torch::equal(example.plain_adverse_left.index({Slice(), Slice(), Slice(160, 192)}),
                            last_column.expand({3, 96, 32})));
   EXPECT_EQ(example.disparity_valid.index({Slice(), Slice(0, 32), Slice()}).sum().item<float>(), 0);
-  EXPECT_EQ(example.disparity_valid.index({Slice(), Slice(), Slice(160, 192)}).sum().item<float>(), 0);
-  EXPECT_GT(example.disparity_valid.index({Slice(), Slice(32, 96), Slice(0, 160)}).mean().item<float>(),
-            0.5f);
+  EXPECT_EQ(example.disparity_valid.index({Slice(), Slice(), Slice(160, 192)}).sum().item<float>(),
+            0);
+  EXPECT_GT(
+      example.disparity_valid.index({Slice(), Slice(32, 96), Slice(0, 160)}).mean().item<float>(),
+      0.5f);
 }
 
 // The holdout follows each sample's identity: training leaves out exactly the samples validation
@@ -234,7 +237,8 @@ TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheA
       const std::string rgb = variation + "/frames/rgb/";
       testing::write_pair(vkitti2, rgb + "Camera_0/rgb_" + name + ".jpg",
                           rgb + "Camera_1/rgb_" + name + ".jpg", 160, 64);
-      const fs::path depth = vkitti2 / variation / "frames/depth/Camera_0" / ("depth_" + name + ".png");
+      const fs::path depth =
+          vkitti2 / variation / "frames/depth/Camera_0" / ("depth_" + name + ".png");
       data::write_image(depth, cv::Mat1w(64, 160, std::uint16_t(2000)));
     }
   TrainingSelection selection{std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}};
@@ -251,7 +255,9 @@ TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheA
 
   catalog::index_dataset(*catalog_, *data::make_dataset_adapter("vkitti2"), vkitti2);
   // Without a mix the Virtual KITTI 2 samples, which have no renditions, are not drawn.
-  EXPECT_EQ(TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}}).size(), 3u);
+  EXPECT_EQ(
+      TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}}).size(),
+      3u);
   selection.needs_ground_truth = true;
   const TrainingSet set(*catalog_, selection);
   // Every variation, clone and fog, twice; the selection of every dataset does not take the

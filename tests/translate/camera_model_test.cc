@@ -1,11 +1,11 @@
 #include "rose/translate/camera_model.h"
-#include "preset_weather.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
+
+#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -102,7 +102,8 @@ TEST(CameraModel, ForwardMotionBlursNearThingsAtTheEdgesNotTheCentre) {
   CameraModel camera = moving_camera();
   cv::Mat3f stripes(150, 200);
   for (int v = 0; v < 150; ++v)
-    for (int u = 0; u < 200; ++u) stripes(v, u) = cv::Vec3f::all((u / 3 + v / 3) % 2 ? 0.3f : 0.05f);
+    for (int u = 0; u < 200; ++u)
+      stripes(v, u) = cv::Vec3f::all((u / 3 + v / 3) % 2 ? 0.3f : 0.05f);
   const cv::Mat1f wall(150, 200, 25.0f);  // Z = 4 m
   camera.speed_m_s = 0.0;
   const cv::Mat still = photograph(stripes.clone(), wall, CameraView::left(rig), rig, camera, 1);

@@ -2,10 +2,9 @@
 // python3-torch (export_translator_stand_in.py): the file it writes loads in this LibTorch and
 // translates, and what LibTorch could not run is refused before anything is written.
 
-#include "rose/translate/torchscript_translator.h"
-
 #include <gtest/gtest.h>
 
+#include "rose/translate/torchscript_translator.h"
 #include "test_support.h"
 
 namespace rose::translate {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "preset_weather.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/translator.h"
-#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -54,8 +54,8 @@ TEST(FogTranslator, FollowsKoschmiederExactly) {
   const double visibility = 300;
   const TranslatedPair pair = make_physics_translator("fog")->translate(scene, fog(visibility), 1);
   const cv::Vec3f light = estimate_atmospheric_light(scene.left);
-  const cv::Mat1f distance = ray_distance(scene.left_disparity, CameraView::left(scene.calibration),
-                                          scene.calibration);
+  const cv::Mat1f distance =
+      ray_distance(scene.left_disparity, CameraView::left(scene.calibration), scene.calibration);
   const cv::Vec3f clear = srgb_to_linear(scene.left)(70, 64);
   // In the middle of a band the guided filter leaves the transmission as it is.
   const double t = std::exp(-2.996 / visibility * distance(70, 64));

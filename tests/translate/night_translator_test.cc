@@ -2,9 +2,9 @@
 
 #include <cmath>
 
+#include "preset_weather.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/translator.h"
-#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -25,10 +25,13 @@ StereoScene flat_scene() {
 
 WeatherSpec night() {
   // No lights and no vignetting on a flat field: any structure left is noise.
-  return testing::preset_weather(
-      "night", 0,
-      {{"darkness", 0.2}, {"lamp_intensity", 0.0}, {"headlight_intensity", 0.0},
-       {"glow_intensity", 0.0}, {"sodium_fraction", 0.0}, {"camera_vignetting", 0.0}});
+  return testing::preset_weather("night", 0,
+                                 {{"darkness", 0.2},
+                                  {"lamp_intensity", 0.0},
+                                  {"headlight_intensity", 0.0},
+                                  {"glow_intensity", 0.0},
+                                  {"sodium_fraction", 0.0},
+                                  {"camera_vignetting", 0.0}});
 }
 
 TEST(NightTranslator, IsDarkerThanDayUntilTheCameraGainsIt) {
@@ -59,7 +62,8 @@ TEST(NightTranslator, CameraNoiseIsIndependentBetweenTheViews) {
   ASSERT_GT(left_variance, 0.0);
   const double correlation = covariance / std::sqrt(left_variance * right_variance);
   EXPECT_LT(std::abs(correlation), 0.05);
-  EXPECT_GT(std::sqrt(left_variance / static_cast<double>(left.total())), 1.0);  // there is noise to speak of
+  EXPECT_GT(std::sqrt(left_variance / static_cast<double>(left.total())),
+            1.0);  // there is noise to speak of
   // The same seed gives the same noise.
   const TranslatedPair again = make_physics_translator("night")->translate(scene, night(), 5);
   EXPECT_EQ(cv::norm(again.left, pair.left, cv::NORM_INF), 0.0);

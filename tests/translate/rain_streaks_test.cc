@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "rose/translate/translator.h"
 #include "preset_weather.h"
+#include "rose/translate/translator.h"
 
 namespace rose::translate {
 namespace {

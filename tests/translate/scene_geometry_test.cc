@@ -18,7 +18,7 @@ TEST(SceneGeometry, DensifyTreatsAboveTheHighestReturnAsFar) {
   EXPECT_EQ(dense(0, 0), 0.0f);  // above the column's highest return: sky
   EXPECT_EQ(dense(1, 0), 0.0f);
   EXPECT_EQ(dense(2, 0), 20.0f);
-  EXPECT_EQ(dense(3, 0), 10.0f);  // row 3 before its first valid pixel copies it
+  EXPECT_EQ(dense(3, 0), 10.0f);                   // row 3 before its first valid pixel copies it
   EXPECT_EQ(cv::countNonZero(dense != dense), 0);  // no NaN left
   for (int v = 0; v < 5; ++v)
     for (int u = 0; u < 3; ++u) EXPECT_GE(dense(v, u), 0.0f);

@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
+#include "preset_weather.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/rain_streaks.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/weather_spec.h"
-#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {

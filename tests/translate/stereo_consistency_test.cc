@@ -5,18 +5,17 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 
-#include <opencv2/imgproc.hpp>
-
+#include "preset_weather.h"
 #include "rose/core/procedural_noise.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/photometry.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/weather_spec.h"
-#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -62,7 +61,8 @@ class OverlayTranslator : public Translator {
       cv::line(streaks, top, top + cv::Point(2, 14), cv::Scalar(255), 2);
     }
     TranslatedPair pair;
-    for (const auto& [in, out] : {std::pair{&scene.left, &pair.left}, {&scene.right, &pair.right}}) {
+    for (const auto& [in, out] :
+         {std::pair{&scene.left, &pair.left}, {&scene.right, &pair.right}}) {
       *out = in->clone();
       out->setTo(cv::Scalar(230, 230, 230), streaks);
     }
@@ -105,7 +105,8 @@ class StereoConsistencyTest : public ::testing::Test {
 
   double score(const Translator& translator, const std::string& weather, int severity = 0) {
     const WeatherSpec spec = testing::preset_weather(weather, severity);
-    return score_consistency(scene_, frame_.disparity, translator.translate(scene_, spec, 17)).score;
+    return score_consistency(scene_, frame_.disparity, translator.translate(scene_, spec, 17))
+        .score;
   }
 
   data::StreetSceneFrame frame_;
@@ -165,7 +166,8 @@ TEST_F(StereoConsistencyTest, IndependentViewsDisagreeAsAPerViewTranslatorMakesT
   for (const char* weather : {"fog", "rain", "night", "snow"}) {
     const auto translator = make_physics_translator(weather);
     const WeatherSpec shared = testing::preset_weather(weather);
-    const WeatherSpec apart = testing::preset_weather(weather, 0, {{"camera_independent_views", 1}});
+    const WeatherSpec apart =
+        testing::preset_weather(weather, 0, {{"camera_independent_views", 1}});
     EXPECT_EQ(shared.get("camera_independent_views"), 0.0) << weather;
     const TranslatedPair together = translator->translate(scene_, shared, 17);
     const TranslatedPair separate = translator->translate(scene_, apart, 17);
@@ -174,10 +176,9 @@ TEST_F(StereoConsistencyTest, IndependentViewsDisagreeAsAPerViewTranslatorMakesT
     const ConsistencyScore consistent = score_consistency(scene_, frame_.disparity, together);
     const ConsistencyScore independent = score_consistency(scene_, frame_.disparity, separate);
     std::cout << weather << ": score " << consistent.score << " -> " << independent.score
-              << ", pair " << consistent.pair_score << " -> " << independent.pair_score
-              << ", view " << consistent.view_score << " -> " << independent.view_score
-              << " (content missing " << consistent.content_missing << " -> "
-              << independent.content_missing << ")\n";
+              << ", pair " << consistent.pair_score << " -> " << independent.pair_score << ", view "
+              << consistent.view_score << " -> " << independent.view_score << " (content missing "
+              << consistent.content_missing << " -> " << independent.content_missing << ")\n";
     EXPECT_LT(consistent.view_score, 1.5) << weather;
     EXPECT_GT(consistent.view_score, 0.8) << weather;
     // Fog's per-view patches change a patch's light by a few per cent (40 m patches of +-30 %
@@ -211,10 +212,9 @@ class ContentAgreementTest : public StereoConsistencyTest {
     TranslatedPair pair;
     pair.left = scene_.left.clone();
     pair.right = scene_.right.clone();
-    for (auto [off, content, first] :
-         {std::tuple{&pair.left_off_surface, &pair.left_content, 300},
-          std::tuple{&pair.right_off_surface, &pair.right_content,
-                     300 - static_cast<int>(disparity) + offset}}) {
+    for (auto [off, content, first] : {std::tuple{&pair.left_off_surface, &pair.left_content, 300},
+                                       std::tuple{&pair.right_off_surface, &pair.right_content,
+                                                  300 - static_cast<int>(disparity) + offset}}) {
       *off = cv::Mat1b(scene_.left.size(), std::uint8_t{0});
       content->disparity = cv::Mat1f(scene_.left.size(), std::numeric_limits<float>::quiet_NaN());
       content->amount = cv::Mat1f(scene_.left.size(), 0.0f);
@@ -241,8 +241,7 @@ TEST_F(ContentAgreementTest, ContentIsFoundAtItsOwnDisparityOrMissing) {
   EXPECT_GT(compare_content(scene_, fainter).missing, 0.4);  // the left's is missing now
   // The view score puts missing content in units of the clear pair's mismatch.
   const ConsistencyScore all_found = score_consistency(scene_, frame_.disparity, with_content(0));
-  const ConsistencyScore all_missing =
-      score_consistency(scene_, frame_.disparity, with_content(3));
+  const ConsistencyScore all_missing = score_consistency(scene_, frame_.disparity, with_content(3));
   EXPECT_GT(all_missing.view_score, all_found.view_score);
   EXPECT_NEAR(all_found.view_score, 1.0, 0.01);
   EXPECT_EQ(all_found.score, all_missing.score);  // the off-surface pixels are out of `score`
@@ -273,8 +272,8 @@ TEST_F(ContentAgreementTest, BadContentIsAnError) {
 TEST_F(StereoConsistencyTest, LightAndGainDoNotChangeTheScore) {
   // Fifty times less light, a different gain per view: the scene-attached part scores as the clear
   // pair does. The pair as written has lost most of its levels to 8 bits, and scores worse.
-  const ConsistencyScore s = score_consistency(scene_, frame_.disparity,
-                                               DimmingTranslator().translate(scene_, {}, 0));
+  const ConsistencyScore s =
+      score_consistency(scene_, frame_.disparity, DimmingTranslator().translate(scene_, {}, 0));
   EXPECT_NEAR(s.score, 1.0, 1e-6);
   EXPECT_GT(s.pair_score, 1.2);
   // But the two views' light at the same patch now differs by 40 %, which a scene-attached
@@ -287,10 +286,10 @@ TEST_F(StereoConsistencyTest, OneThresholdMeansTheSameInEveryWeatherAndSeverity)
   // their scene-attached part stays near the clear pair's all the same, as the other weathers'.
   for (const char* weather : {"fog", "rain", "night", "snow"})
     for (int severity = 1; severity <= 5; ++severity) {
-      const ConsistencyScore s = score_consistency(
-          scene_, frame_.disparity,
-          make_physics_translator(weather)->translate(
-              scene_, testing::preset_weather(weather, severity), 17));
+      const ConsistencyScore s =
+          score_consistency(scene_, frame_.disparity,
+                            make_physics_translator(weather)->translate(
+                                scene_, testing::preset_weather(weather, severity), 17));
       std::cout << weather << " " << severity << ": " << s.score << ", view " << s.view_score
                 << "\n";
       EXPECT_GT(s.score, 0.8) << weather << " " << severity;

@@ -3,18 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <map>
-
 #include <set>
 
 #include "rose/catalog/dataset_indexer.h"
+#include "rose/catalog/path_safety.h"
+#include "rose/catalog/rendition_store.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
-#include "rose/catalog/path_safety.h"
 #include "rose/data/stereo_sample.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/rendition_report.h"
 #include "rose/translate/translator.h"
-#include "rose/catalog/rendition_store.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -54,8 +53,8 @@ class SynthesisPipelineTest : public ::testing::Test {
   static std::map<std::pair<std::int64_t, std::string>, std::string> hashes(catalog::Catalog& c) {
     std::map<std::pair<std::int64_t, std::string>, std::string> result;
     for (const auto& r : catalog::RenditionStore(c).all())
-      result[{r.sample_id, r.weather}] = std::string(catalog::rendition_status_name(r.status)) + ":" +
-                                         r.left_hash + ":" + r.right_hash;
+      result[{r.sample_id, r.weather}] = std::string(catalog::rendition_status_name(r.status)) +
+                                         ":" + r.left_hash + ":" + r.right_hash;
     return result;
   }
 
@@ -83,8 +82,8 @@ TEST_F(SynthesisPipelineTest, RendersEveryWeatherForEverySampleWithProvenance) {
     EXPECT_NE(r.parameters_json.find("\""), std::string::npos);
     seeds.insert(r.seed);
     EXPECT_TRUE(fs::exists(fs::path(r.output_root) / r.left_path));
-    EXPECT_EQ(r.left_path, r.weather + "/" + catalog::dataset_folder("kitti2015", sample.root) + "/" +
-                               sample.sample.files.left);
+    EXPECT_EQ(r.left_path, r.weather + "/" + catalog::dataset_folder("kitti2015", sample.root) +
+                               "/" + sample.sample.files.left);
     ASSERT_TRUE(r.consistency);
     EXPECT_LE(*r.consistency, 2.0) << r.weather;
     // The view score, off-surface content and light judged too, is recorded beside it.

@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
+#include "rose/catalog/path_safety.h"
 #include "rose/core/error.h"
 #include "rose/core/process_exit.h"
 #include "rose/data/street_scene.h"
@@ -22,7 +22,6 @@
 #include "rose/translate/stereo_consistency.h"
 #include "rose/translate/translator_registry.h"
 #include "scripted_module.h"
-#include "rose/catalog/path_safety.h"
 #include "test_support.h"
 
 namespace rose::translate {
@@ -61,8 +60,9 @@ StereoScene scene_of(const cv::Mat& left, const cv::Mat& right) {
 
 TEST(TorchScriptTranslator, ItsFactoryLoadsOnceAndMakesTranslatorsAsOftenAsAsked) {
   TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "negate.pt", kNegation,
-                                    R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  const fs::path file =
+      save_scripted_module(folder / "negate.pt", kNegation,
+                           R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
   const TranslatorFactory factory = make_translator_factory("torchscript:" + file.string(), {});
   EXPECT_EQ(factory.weathers, std::vector<std::string>{"inverted"});
   EXPECT_EQ(factory.network_name, "negate");
@@ -82,13 +82,15 @@ TEST(TorchScriptTranslator, ItsFactoryLoadsOnceAndMakesTranslatorsAsOftenAsAsked
 
 TEST(TorchScriptTranslator, NormalisesPadsAndCropsBackExactly) {
   TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "negate.pt", kNegation,
-                                    R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
+  const fs::path file =
+      save_scripted_module(folder / "negate.pt", kNegation,
+                           R"({"name": "negate", "weather": "inverted", "multiple_of": 8})");
   const LoadedTranslator loaded = load_torchscript_translator(file, {}, nullptr);
   EXPECT_EQ(loaded.name, "negate");
   EXPECT_EQ(loaded.weather, "inverted");
   EXPECT_NE(loaded.translator->version().find("xxh3:"), std::string::npos);
-  const cv::Mat left = testing::make_rgb_image(37, 21, 1), right = testing::make_rgb_image(37, 21, 2);
+  const cv::Mat left = testing::make_rgb_image(37, 21, 1),
+                right = testing::make_rgb_image(37, 21, 2);
   const TranslatedPair pair = loaded.translator->translate(scene_of(left, right), {}, 7);
   ASSERT_EQ(pair.left.size(), left.size());
   ASSERT_EQ(pair.right.size(), right.size());
@@ -106,12 +108,15 @@ TEST(TorchScriptTranslator, DownscalesToMaxSideAndScalesBack) {
 def forward(self, x):
     assert x.size(3) <= 64
     return -x
-)", R"({"multiple_of": 4, "max_side": 64})");
+)",
+                                             R"({"multiple_of": 4, "max_side": 64})");
   const cv::Mat grey(120, 200, CV_8UC3, cv::Scalar(40, 80, 120));
-  const TranslatedPair pair =
-      load_torchscript_translator(file, {}, nullptr).translator->translate(scene_of(grey, grey), {}, 1);
+  const TranslatedPair pair = load_torchscript_translator(file, {}, nullptr)
+                                  .translator->translate(scene_of(grey, grey), {}, 1);
   ASSERT_EQ(pair.left.size(), grey.size());
-  EXPECT_LE(cv::norm(pair.left, cv::Mat(120, 200, CV_8UC3, cv::Scalar(215, 175, 135)), cv::NORM_INF), 1.0);
+  EXPECT_LE(
+      cv::norm(pair.left, cv::Mat(120, 200, CV_8UC3, cv::Scalar(215, 175, 135)), cv::NORM_INF),
+      1.0);
 }
 
 TEST(TorchScriptTranslator, TranslatesABatchOfPairsInOneForward) {
@@ -124,9 +129,10 @@ TEST(TorchScriptTranslator, TranslatesABatchOfPairsInOneForward) {
   const auto loaded = load_torchscript_translator(file, options, nullptr);
   std::vector<StereoScene> scenes;
   for (unsigned i = 0; i < 3; ++i)
-    scenes.push_back(scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
-  const auto pairs = loaded.translator->translate_batch({&scenes[0], &scenes[1], &scenes[2]}, {},
-                                                        {1, 2, 3});
+    scenes.push_back(
+        scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
+  const auto pairs =
+      loaded.translator->translate_batch({&scenes[0], &scenes[1], &scenes[2]}, {}, {1, 2, 3});
   ASSERT_EQ(pairs.size(), 3u);
   cv::Mat expected;
   cv::subtract(cv::Scalar::all(255), scenes[2].right, expected);
@@ -135,7 +141,8 @@ TEST(TorchScriptTranslator, TranslatesABatchOfPairsInOneForward) {
 
 TEST(TorchScriptTranslator, OnTheCpuEachViewHasItsOwnForward) {
   TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "one.pt", negation_of(1), R"({"multiple_of": 8})");
+  const fs::path file =
+      save_scripted_module(folder / "one.pt", negation_of(1), R"({"multiple_of": 8})");
   const auto loaded = load_torchscript_translator(file, {}, nullptr);
   EXPECT_EQ(loaded.preferred_batch, 1u);
   const cv::Mat image = testing::make_rgb_image(24, 16, 1);
@@ -146,17 +153,18 @@ TEST(TorchScriptTranslator, APairsBytesDoNotDependOnTheBatchItWasIn) {
   // A network with randomness, batched however the run formed its batches (a resumed run forms
   // others): each pair gets the bytes it gets alone.
   TemporaryFolder folder;
-  const fs::path file = save_scripted_module(folder / "random.pt", kRandomBrightness,
-                                             R"({"multiple_of": 8})");
+  const fs::path file =
+      save_scripted_module(folder / "random.pt", kRandomBrightness, R"({"multiple_of": 8})");
   std::vector<StereoScene> scenes;
   for (unsigned i = 0; i < 3; ++i)
-    scenes.push_back(scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
+    scenes.push_back(
+        scene_of(testing::make_rgb_image(24, 16, i), testing::make_rgb_image(24, 16, i + 9)));
   for (const int per_forward : {0, 2, 6}) {
     TorchScriptTranslatorOptions options;
     options.images_per_forward = per_forward;
     const auto loaded = load_torchscript_translator(file, options, nullptr);
-    const auto batched = loaded.translator->translate_batch({&scenes[0], &scenes[1], &scenes[2]},
-                                                            {}, {11, 12, 13});
+    const auto batched =
+        loaded.translator->translate_batch({&scenes[0], &scenes[1], &scenes[2]}, {}, {11, 12, 13});
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       const TranslatedPair alone = loaded.translator->translate(scenes[i], {}, 11 + i);
       EXPECT_EQ(cv::norm(batched[i].left, alone.left, cv::NORM_INF), 0.0) << per_forward;
@@ -172,11 +180,13 @@ TEST(TorchScriptTranslator, StereoFuseRestoresConsistencyOfAPerViewNetwork) {
   TemporaryFolder folder;
   // Each view gets its own random brightness shift and noise, as a per-view GAN invents its own
   // details: the pair no longer agrees.
-  const fs::path file = save_scripted_module(folder / "random.pt", R"(
+  const fs::path file =
+      save_scripted_module(folder / "random.pt", R"(
 def forward(self, x):
     shift = 0.25 * torch.randn([x.size(0), 1, 1, 1])
     return torch.clamp(x * 0.8 + shift + 0.05 * torch.randn_like(x), -1.0, 1.0)
-)", R"({"name": "random", "weather": "night", "multiple_of": 8})");
+)",
+                           R"({"name": "random", "weather": "night", "multiple_of": 8})");
   data::StreetSceneOptions options;
   options.width = 320;
   options.height = 128;
@@ -213,7 +223,8 @@ def forward(self, x):
   EXPECT_LT(fused_score, 0.5 * plain_score);
   // The seed makes the randomness reproducible.
   const TranslatedPair again = plain.translator->translate(scene, {}, 3);
-  EXPECT_EQ(cv::norm(again.left, plain.translator->translate(scene, {}, 3).left, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(again.left, plain.translator->translate(scene, {}, 3).left, cv::NORM_INF),
+            0.0);
 }
 
 // A program that never returns: its forward runs in a thread that is still running once the
@@ -268,10 +279,13 @@ TEST(TorchScriptTranslator, RoseSynthRecordsAForwardPastItsTimeoutAndExitsThree)
   TemporaryFolder folder;
   const std::string synth = ROSE_SYNTH_EXECUTABLE;
   ASSERT_EQ(testing::run_command(synth + " sample --out " + (folder / "sample").string() +
-                                 " --frames 2 --size 64x32").exit_code, 0);
+                                 " --frames 2 --size 64x32")
+                .exit_code,
+            0);
   ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + (folder / "c.db").string() +
                                  " --dataset kitti2015 --root " + (folder / "sample").string())
-                .exit_code, 0);
+                .exit_code,
+            0);
   const fs::path forever = save_scripted_module(folder / "forever.pt", kForever,
                                                 R"({"name": "forever", "weather": "night"})");
   const auto result = testing::run_command(
@@ -287,7 +301,8 @@ TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {
   const cv::Mat image = testing::make_rgb_image(16, 8, 1);
   const auto expect_error = [&](const fs::path& file, const std::string& words) {
     try {
-      load_torchscript_translator(file, {}, nullptr).translator->translate(scene_of(image, image), {}, 1);
+      load_torchscript_translator(file, {}, nullptr)
+          .translator->translate(scene_of(image, image), {}, 1);
       FAIL() << "expected an error for " << file;
     } catch (const core::FileError& error) {
       EXPECT_EQ(error.path(), file);
@@ -297,11 +312,14 @@ TEST(TorchScriptTranslator, BrokenModulesGiveErrorsNamingTheFile) {
   expect_error(save_scripted_module(folder / "throws.pt", R"(
 def forward(self, x):
     return torch.matmul(x, x)
-)", "{}"), "forward failed");
+)",
+                                    "{}"),
+               "forward failed");
   if (testing::python_torch_available()) {
     // What the program raises is the message, after the toolkit's words, without the traceback.
     const fs::path raises = folder / "raises.pt";
-    ASSERT_TRUE(testing::script_with_python(raises, R"(def forward(self, x: torch.Tensor) -> torch.Tensor:
+    ASSERT_TRUE(
+        testing::script_with_python(raises, R"(def forward(self, x: torch.Tensor) -> torch.Tensor:
     if x.shape[1] == 3:
         raise RuntimeError("trained on four-channel input")
     return x)"));
@@ -310,11 +328,15 @@ def forward(self, x):
   expect_error(save_scripted_module(folder / "shape.pt", R"(
 def forward(self, x):
     return x[:, 0:1]
-)", "{}"), "shape");
+)",
+                                    "{}"),
+               "shape");
   expect_error(save_scripted_module(folder / "range.pt", R"(
 def forward(self, x):
     return x * 5.0 + 3.0
-)", "{}"), "outside its input range");
+)",
+                                    "{}"),
+               "outside its input range");
   // Sizes are whole numbers of pixels: 8.5 and 1e12 are refused, not cut to another size.
   for (const char* metadata : {R"({"multiple_of": 8.5})", R"({"multiple_of": 1000000000000})",
                                R"({"multiple_of": 0})", R"({"max_side": "big"})"}) {
@@ -349,33 +371,35 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
   TemporaryFolder folder;
   const std::string synth = ROSE_SYNTH_EXECUTABLE;
   ASSERT_EQ(testing::run_command(synth + " sample --out " + (folder / "sample").string() +
-                                 " --frames 2 --size 160x64").exit_code, 0);
+                                 " --frames 2 --size 160x64")
+                .exit_code,
+            0);
   ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + (folder / "c.db").string() +
                                  " --dataset kitti2015 --root " + (folder / "sample").string())
-                .exit_code, 0);
+                .exit_code,
+            0);
   // Declared deterministic, as the exporter declares its networks: --batch changes no bytes.
   const fs::path good = save_scripted_module(
       folder / "negate.pt", kNegation,
       R"({"name": "negate", "weather": "inverted", "multiple_of": 8, "deterministic": true})");
-  auto result = testing::run_command(synth + " run --quiet --depth gt --db " + (folder / "c.db").string() +
-                                     " --out " + (folder / "out").string() +
-                                     " --translator torchscript:" + good.string() + " --batch 2");
+  auto result = testing::run_command(
+      synth + " run --quiet --depth gt --db " + (folder / "c.db").string() + " --out " +
+      (folder / "out").string() + " --translator torchscript:" + good.string() + " --batch 2");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   // A weather name from the command line or from rose.json becomes a folder: no escaping --out.
-  const auto escaping = testing::run_command(synth + " run --quiet --depth gt --db " +
-                                             (folder / "c.db").string() + " --out " +
-                                             (folder / "out").string() + " --weather ../../x" +
-                                             " --translator torchscript:" + good.string());
+  const auto escaping =
+      testing::run_command(synth + " run --quiet --depth gt --db " + (folder / "c.db").string() +
+                           " --out " + (folder / "out").string() + " --weather ../../x" +
+                           " --translator torchscript:" + good.string());
   EXPECT_EQ(escaping.exit_code, 2) << escaping.err;
   // A bad name in the file is the file's problem: exit 1, naming it.
-  for (const char* metadata : {R"({"name": "../up", "weather": "inverted"})",
-                               R"({"name": 5, "weather": "inverted"})",
-                               R"({"name": "up", "weather": "night_up"})"}) {
+  for (const char* metadata :
+       {R"({"name": "../up", "weather": "inverted"})", R"({"name": 5, "weather": "inverted"})",
+        R"({"name": "up", "weather": "night_up"})"}) {
     const fs::path bad_name = save_scripted_module(folder / "bad.pt", kNegation, metadata);
-    const auto refused = testing::run_command(synth + " run --quiet --depth gt --db " +
-                                              (folder / "c.db").string() + " --out " +
-                                              (folder / "out").string() +
-                                              " --translator torchscript:" + bad_name.string());
+    const auto refused = testing::run_command(
+        synth + " run --quiet --depth gt --db " + (folder / "c.db").string() + " --out " +
+        (folder / "out").string() + " --translator torchscript:" + bad_name.string());
     EXPECT_EQ(refused.exit_code, 1) << metadata << "\n" << refused.err;
     EXPECT_NE(refused.err.find(bad_name.string() + ": rose.json"), std::string::npos)
         << refused.err;
@@ -384,26 +408,30 @@ TEST(TorchScriptTranslator, RoseSynthRecordsFailuresAndExitsThree) {
   EXPECT_TRUE(fs::exists(folder / "out/inverted_negate" /
                          catalog::dataset_folder("kitti2015", folder / "sample") /
                          "training/image_2/000000_10.png"));
-  const std::string run_good = synth + " run --quiet --depth gt --db " + (folder / "c.db").string() +
-                               " --out " + (folder / "out").string() +
+  const std::string run_good = synth + " run --quiet --depth gt --db " +
+                               (folder / "c.db").string() + " --out " + (folder / "out").string() +
                                " --translator torchscript:" + good.string();
   result = testing::run_command(run_good);
   EXPECT_NE(result.out.find("synthesised 0 renditions, 0 rejected, 0 failed, 2 already done"),
-            std::string::npos) << result.out;
+            std::string::npos)
+      << result.out;
   // Another network in the same file: its hash changes the translator's version, so it is redone.
-  save_scripted_module(good, R"(
+  save_scripted_module(
+      good, R"(
 def forward(self, x):
     return -0.5 * x
-)", R"({"name": "negate", "weather": "inverted", "multiple_of": 8, "deterministic": true})");
+)",
+      R"({"name": "negate", "weather": "inverted", "multiple_of": 8, "deterministic": true})");
   result = testing::run_command(run_good);
   EXPECT_NE(result.out.find("synthesised 2 renditions"), std::string::npos) << result.out;
 
   const fs::path broken = save_scripted_module(folder / "broken.pt", R"(
 def forward(self, x):
     return x[:, :, 0:1]
-)", R"({"name": "broken", "weather": "night"})");
-  result = testing::run_command(synth + " run --quiet --depth gt --db " + (folder / "c.db").string() +
-                                " --out " + (folder / "out").string() +
+)",
+                                               R"({"name": "broken", "weather": "night"})");
+  result = testing::run_command(synth + " run --quiet --depth gt --db " +
+                                (folder / "c.db").string() + " --out " + (folder / "out").string() +
                                 " --translator torchscript:" + broken.string());
   EXPECT_EQ(result.exit_code, 3) << result.err;
   EXPECT_NE(result.err.find(broken.string()), std::string::npos) << result.err;
@@ -415,20 +443,26 @@ TEST(TorchScriptTranslator, TwoNetworksForOneWeatherKeepTheirOwnRenditionsAndLab
   const std::string synth = ROSE_SYNTH_EXECUTABLE;
   const std::string db = (folder / "c.db").string();
   ASSERT_EQ(testing::run_command(synth + " sample --out " + (folder / "sample").string() +
-                                 " --frames 2 --size 160x64").exit_code, 0);
+                                 " --frames 2 --size 160x64")
+                .exit_code,
+            0);
   ASSERT_EQ(testing::run_command(synth + " index --quiet --db " + db + " --dataset kitti2015 " +
-                                 "--root " + (folder / "sample").string()).exit_code, 0);
+                                 "--root " + (folder / "sample").string())
+                .exit_code,
+            0);
   const fs::path negate = save_scripted_module(
       folder / "negate.pt", kNegation,
       R"({"name": "negate", "weather": "night", "multiple_of": 8, "deterministic": true})");
-  const fs::path halve = save_scripted_module(folder / "halve.pt", R"(
+  const fs::path halve = save_scripted_module(
+      folder / "halve.pt", R"(
 def forward(self, x):
     return 0.5 * x - 0.5
-)", R"({"name": "halve", "weather": "night", "multiple_of": 8, "deterministic": true})");
+)",
+      R"({"name": "halve", "weather": "night", "multiple_of": 8, "deterministic": true})");
   const auto run_network = [&](const fs::path& network) {
     return testing::run_command(synth + " run --quiet --depth gt --db " + db + " --out " +
-                                (folder / "out").string() + " --translator torchscript:" +
-                                network.string());
+                                (folder / "out").string() +
+                                " --translator torchscript:" + network.string());
   };
   auto result = run_network(negate);
   EXPECT_NE(result.out.find("synthesised 2 renditions"), std::string::npos) << result.out;
@@ -437,7 +471,8 @@ def forward(self, x):
   // The second network did not take the first one's rows: nothing of the first is redone.
   result = run_network(negate);
   EXPECT_NE(result.out.find("synthesised 0 renditions, 0 rejected, 0 failed, 2 already done"),
-            std::string::npos) << result.out;
+            std::string::npos)
+      << result.out;
 
   result = testing::run_command(synth + " status --json --db " + db);
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -465,8 +500,8 @@ def forward(self, x):
   EXPECT_FALSE(fs::exists(folder / "out/night_s5"));
   // A network has no severities.
   result = testing::run_command(synth + " run --quiet --depth gt --db " + db + " --out " +
-                                (folder / "out").string() + " --translator torchscript:" +
-                                negate.string() + " --severity 5");
+                                (folder / "out").string() +
+                                " --translator torchscript:" + negate.string() + " --severity 5");
   EXPECT_EQ(result.exit_code, 2) << result.err;
   EXPECT_NE(result.err.find("--severity is for physics translators"), std::string::npos)
       << result.err;

@@ -37,8 +37,9 @@ TEST(TranslatorRegistry, PhysicsMakesEachWeatherAsOftenAsAsked) {
 TEST(TranslatorRegistry, RefusesWhatDoesNotFitByName) {
   TranslatorRequest physics;
   physics.weathers = {"fog"};
-  EXPECT_NE(usage_error("lidar", physics).find("unknown translator 'lidar' (physics, or "
-                                               "torchscript:FILE.pt"),
+  EXPECT_NE(usage_error("lidar", physics)
+                .find("unknown translator 'lidar' (physics, or "
+                      "torchscript:FILE.pt"),
             std::string::npos);
   EXPECT_NE(usage_error("physics:fog", physics).find("unknown translator 'physics:fog'"),
             std::string::npos);

@@ -4,19 +4,18 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
+#include "preset_weather.h"
 #include "rose/data/street_scene.h"
 #include "rose/translate/scene_geometry.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/weather_spec.h"
-#include "preset_weather.h"
 
 namespace rose::translate {
 namespace {
@@ -96,8 +95,8 @@ TEST(WeatherLabels, EveryPhysicsWeatherKeepsBothViewsOnTheirLabels) {
     EXPECT_LT(std::abs(right.y), 0.05) << weather << " right " << right;
     // The disparity the pairs show against the one labelled.
     EXPECT_LT(std::abs(disparity.x), 0.05) << weather << " disparity bias " << disparity.x;
-    std::cout << weather << " mean shift left " << left << " right " << right
-              << ", disparity bias " << disparity.x << " px\n";
+    std::cout << weather << " mean shift left " << left << " right " << right << ", disparity bias "
+              << disparity.x << " px\n";
   }
 }
 

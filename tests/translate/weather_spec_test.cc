@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "rose/data/dataset_manifest.h"
 #include "rose/core/error.h"
+#include "rose/data/dataset_manifest.h"
 #include "rose/translate/camera_model.h"
 #include "rose/translate/translator.h"
 #include "test_support.h"
@@ -105,7 +105,8 @@ TEST(WeatherSpec, OverridesMustBeFiniteAndInTheSchema) {
       resolve_weather(preset, 3, {{"rain_rate_mm_h", bad}});
       ADD_FAILURE() << bad << " was accepted";
     } catch (const core::UsageError& error) {
-      EXPECT_NE(std::string(error.what()).find("rain_rate_mm_h"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("rain_rate_mm_h"), std::string::npos)
+          << error.what();
     }
   }
   EXPECT_THROW(resolve_weather(preset, 3, {{"near_m", 30.0}}), core::UsageError);  // near >= far
@@ -118,14 +119,14 @@ TEST(WeatherSpec, OverridesMustBeFiniteAndInTheSchema) {
     ADD_FAILURE() << "a typo was accepted";
   } catch (const core::UsageError& error) {
     EXPECT_NE(std::string(error.what()).find("rain: far_m, near_m, rain_rate_mm_h"),
-              std::string::npos) << error.what();
+              std::string::npos)
+        << error.what();
   }
 }
 
 TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
   testing::TemporaryFolder folder;
-  testing::write_text(folder / "fog.yaml",
-                      "weather: fog\nseverities:\n  3: {visibility_m: 300}\n");
+  testing::write_text(folder / "fog.yaml", "weather: fog\nseverities:\n  3: {visibility_m: 300}\n");
   EXPECT_THROW(load_weather_preset(folder / "fog.yaml"), core::FileError);  // no range
   testing::write_text(folder / "fog.yaml",
                       "weather: fog\nseverities:\n  3: {visibility_m: .nan}\n"
@@ -144,8 +145,10 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
     load_weather_preset(folder / "fog.yaml");
     ADD_FAILURE() << "a parameter without a value at severity 3 was accepted";
   } catch (const core::FileError& error) {
-    EXPECT_NE(std::string(error.what()).find("'guided_radius' has a range and no value at severity 3"),
-              std::string::npos) << error.what();
+    EXPECT_NE(
+        std::string(error.what()).find("'guided_radius' has a range and no value at severity 3"),
+        std::string::npos)
+        << error.what();
   }
   // A key no preset has (a typo) is refused by name, as a recipe's is.
   testing::write_text(folder / "fog.yaml",
@@ -166,7 +169,8 @@ TEST(WeatherSpec, PresetsAreCheckedAgainstTheirOwnSchema) {
 }
 
 TEST(WeatherSpec, ParsesOverrides) {
-  EXPECT_EQ(parse_override("visibility_m=150"), (std::pair<std::string, double>{"visibility_m", 150}));
+  EXPECT_EQ(parse_override("visibility_m=150"),
+            (std::pair<std::string, double>{"visibility_m", 150}));
   EXPECT_THROW(parse_override("visibility_m"), core::UsageError);
   EXPECT_THROW(parse_override("visibility_m=far"), core::UsageError);
   testing::TemporaryFolder folder;

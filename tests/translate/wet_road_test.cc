@@ -56,7 +56,8 @@ TEST(WetRoad, TheRoadMirrorsTheWallWithTheWallsDisparityInBothViews) {
   cv::Mat1f reflected_disparity[2];
   for (int view = 0; view < 2; ++view) {
     wet[view] = scene.light[view].clone();
-    const CameraView camera = view == 0 ? CameraView::left(scene.rig) : CameraView::right(scene.rig);
+    const CameraView camera =
+        view == 0 ? CameraView::left(scene.rig) : CameraView::right(scene.rig);
     reflect_wet_road(wet[view], scene.disparity[view], camera, scene.rig, road, 7, nullptr,
                      &reflected_disparity[view]);
   }

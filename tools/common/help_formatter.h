@@ -5,7 +5,6 @@
 // column.
 
 #include <CLI/CLI.hpp>
-
 #include <memory>
 #include <string>
 

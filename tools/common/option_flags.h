@@ -5,12 +5,11 @@
 // reader, so a value means on the command line what it means in a file or --set. A problem is a
 // UsageError naming the flag ("--severity: must be 0 to 5, not 7").
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
-#include <string>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rose/core/option_table.h"
 
@@ -29,8 +28,13 @@ CLI::Option* add_option_flag(CLI::App& command, const OptionFlag& flag,
 // How `option` shows on a command line, its default taken from `defaults`.
 template <typename T>
 OptionFlag option_flag(const core::Option<T>& option, const T& defaults) {
-  return {option.flag_name(), option.key,  option.help,    option.value_name,
-          core::OptionTable<T>::default_text(option, defaults), option.form, option.required};
+  return {option.flag_name(),
+          option.key,
+          option.help,
+          option.value_name,
+          core::OptionTable<T>::default_text(option, defaults),
+          option.form,
+          option.required};
 }
 
 // The flags of every row of `table` that can be given, each writing into *target as it is parsed

@@ -74,7 +74,8 @@ int parse_and_run(CLI::App& app, ToolContext& context, int argc, char** argv) {
     app.exit(error);
     return kExitUsage;
   } catch (const rose::core::UsageError& error) {
-    std::cerr << context.tool << ": " << error.what() << "\nRun with --help for more information.\n";
+    std::cerr << context.tool << ": " << error.what()
+              << "\nRun with --help for more information.\n";
     return kExitUsage;
   } catch (const rose::core::MismatchError& error) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
@@ -134,7 +135,8 @@ CLI::Validator non_negative_number() {
   return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
 }
 
-CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& description) {
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
+                             const std::string& description) {
   static const auto row = core::seed_option(&Held<std::uint64_t>::value, "");
   return add_option_row(command, row, seed)->description(description);
 }

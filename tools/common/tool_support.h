@@ -3,15 +3,14 @@
 // What every rose-* tool shares: exit codes, the version banner, and the error boundary that turns
 // exceptions into one clear message and the documented exit code.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "rose/catalog/catalog.h"
 #include "rose/core/shard.h"
@@ -59,7 +58,8 @@ CLI::Validator positive_number();
 CLI::Validator non_negative_number();
 
 // --seed: a whole decimal number from 0 to 2^64 - 1 (not hexadecimal, not 1e23, never clamped).
-CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& description);
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
+                             const std::string& description);
 
 // --jobs: worker threads, 0 (every core) to core::kMaxThreads.
 CLI::Option* add_jobs_option(CLI::App& command, int& jobs);

@@ -2,11 +2,10 @@
 
 // The subcommands of rose-bench, one file each.
 
+#include <CLI/CLI.hpp>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "tool_support.h"
 

@@ -1,12 +1,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_io.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/metrics.h"
 
@@ -21,7 +20,8 @@ nlohmann::json metrics_json(const eval::ErrorCounts& counts, std::int64_t ground
   const auto number = [](double value) {
     return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
   };
-  for (const std::string& name : eval::error_metric_names()) json[name] = number(metrics.value(name));
+  for (const std::string& name : eval::error_metric_names())
+    json[name] = number(metrics.value(name));
   json["valid"] = counts.valid;
   json["density"] = number(eval::aggregate_density({{ground_truth_pixels, predicted_pixels}},
                                                    eval::Aggregation::kPixelWeighted));
@@ -53,8 +53,7 @@ void add_metrics_command(CLI::App& app, ToolContext&) {
   command->add_option("--pred-scale", options->pred_scale, "Value of 1 px in a predicted PNG")
       ->check(positive_number())
       ->capture_default_str();
-  command->add_flag("--no-interpolate", options->no_interpolate,
-                    "Score only the predicted pixels");
+  command->add_flag("--no-interpolate", options->no_interpolate, "Score only the predicted pixels");
   command->add_flag("--json", options->json, "One JSON object on stdout");
   command->callback([options] {
     eval::GroundTruth truth;
@@ -80,8 +79,7 @@ void add_metrics_command(CLI::App& app, ToolContext&) {
       return;
     }
     std::cout << "scored " << json["valid"] << " pixels"
-              << (scoring.interpolate ? " (holes filled by background interpolation)" : "")
-              << "\n";
+              << (scoring.interpolate ? " (holes filled by background interpolation)" : "") << "\n";
     std::printf("%-8s %10s %10s\n", "metric", "all", "est");
     for (const std::string& name : eval::error_metric_names())
       std::printf("%-8s %10s %10s\n", name.c_str(), json[name].dump().c_str(),

@@ -7,8 +7,8 @@
 #include <opencv2/core.hpp>
 
 #include "commands.h"
-#include "rose/data/disparity_io.h"
 #include "rose/core/error.h"
+#include "rose/data/disparity_io.h"
 #include "rose/data/earlier_outputs.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/disparity_colors.h"
@@ -66,8 +66,8 @@ void add_predict_command(CLI::App& app, ToolContext&) {
     // under another name included), nor over what is not an earlier output; then the formats.
     for (const std::string* output : {&options->out, &options->color})
       for (const std::string* input : {&options->left, &options->right})
-        if (!output->empty() && std::filesystem::weakly_canonical(*output) ==
-                                    std::filesystem::weakly_canonical(*input))
+        if (!output->empty() &&
+            std::filesystem::weakly_canonical(*output) == std::filesystem::weakly_canonical(*input))
           throw core::UsageError("'" + *output + "' is the input image " + *input +
                                  "; choose another output");
     core::require_writable_output(options->out, "--out", options->force,
@@ -77,7 +77,8 @@ void add_predict_command(CLI::App& app, ToolContext&) {
                                     data::earlier_picture());
     data::disparity_format_for(options->out);
     if (!options->color.empty() && std::filesystem::path(options->color).extension() != ".png")
-      throw core::UsageError("--color " + options->color + ": the coloured map is written as a "
+      throw core::UsageError("--color " + options->color +
+                             ": the coloured map is written as a "
                              "PNG; give a .png name");
     eval::PredictorOptions predictor_options;
     predictor_options.parameters = parse_parameters(options->params);

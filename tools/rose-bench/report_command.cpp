@@ -31,9 +31,10 @@ void add_report_command(CLI::App& app, ToolContext&) {
                   "Comma-separated: md, html, csv, tex, json")
       ->check(CLI::IsMember({"md", "html", "csv", "tex", "json"}))
       ->capture_default_str();
-  command->add_option("--aggregation", options->aggregation,
-                      "Tables show image-mean (mean of per-image values, the RoSe convention) or "
-                      "pixel-weighted (the KITTI 2015 devkit)")
+  command
+      ->add_option("--aggregation", options->aggregation,
+                   "Tables show image-mean (mean of per-image values, the RoSe convention) or "
+                   "pixel-weighted (the KITTI 2015 devkit)")
       ->check(CLI::IsMember({"image-mean", "pixel-weighted"}))
       ->capture_default_str();
   command->add_option("--region", options->region, "all, noc, occ, fg, bg, noc-fg or noc-bg")
@@ -61,7 +62,8 @@ void add_report_command(CLI::App& app, ToolContext&) {
     report.mixed_protocols = options->mixed_protocols;
     const auto catalog = open_catalog_to_read(options->db);
     catalog::ProtectedRoots::of_catalog(*catalog).check_disjoint(options->out, "--out");
-    for (const auto& path : eval::write_report(*catalog, report)) std::cout << path.string() << '\n';
+    for (const auto& path : eval::write_report(*catalog, report))
+      std::cout << path.string() << '\n';
   });
 }
 

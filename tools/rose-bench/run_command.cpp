@@ -1,12 +1,11 @@
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "rose/data/dataset_manifest.h"
-#include "rose/core/error.h"
 #include "option_flags.h"
+#include "rose/core/error.h"
+#include "rose/data/dataset_manifest.h"
 #include "rose/eval/benchmark_request.h"
 #include "rose/eval/benchmark_run.h"
 #include "rose/eval/benchmark_suite.h"

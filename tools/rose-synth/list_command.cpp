@@ -7,9 +7,9 @@
 
 #include "commands.h"
 #include "rose/catalog/catalog.h"
-#include "rose/core/error.h"
 #include "rose/catalog/rendition_store.h"
 #include "rose/catalog/sample_json.h"
+#include "rose/core/error.h"
 
 namespace rose::tools::synth {
 
@@ -64,18 +64,17 @@ void list_renditions(catalog::Catalog& catalog, catalog::SampleFilter filter, bo
     return;
   }
   std::cout << std::left << std::setw(7) << "id" << std::setw(8) << "sample" << std::setw(15)
-            << "dataset" << std::setw(12) << "frame" << std::setw(9) << "weather"
-            << std::setw(9) << "severity" << std::setw(22) << "split label" << std::setw(10)
-            << "status" << std::setw(14)
-            << "translator" << std::setw(8) << "depth" << std::setw(12) << "consistency"
-            << std::setw(9) << "pair" << std::setw(9) << "view" << "left\n";
+            << "dataset" << std::setw(12) << "frame" << std::setw(9) << "weather" << std::setw(9)
+            << "severity" << std::setw(22) << "split label" << std::setw(10) << "status"
+            << std::setw(14) << "translator" << std::setw(8) << "depth" << std::setw(12)
+            << "consistency" << std::setw(9) << "pair" << std::setw(9) << "view"
+            << "left\n";
   for (const auto& [r, sample] : rows)
     std::cout << std::setw(7) << r.id << std::setw(8) << r.sample_id << std::setw(15)
               << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
               << r.weather << std::setw(9) << r.severity << std::setw(22) << r.split_label
-              << std::setw(10)
-              << catalog::rendition_status_name(r.status) << std::setw(14) << r.translator
-              << std::setw(8) << (r.depth_source.empty() ? "-" : r.depth_source)
+              << std::setw(10) << catalog::rendition_status_name(r.status) << std::setw(14)
+              << r.translator << std::setw(8) << (r.depth_source.empty() ? "-" : r.depth_source)
               << std::setw(12) << consistency_text(r.consistency) << std::setw(9)
               << consistency_text(r.pair_consistency) << std::setw(9)
               << consistency_text(r.view_consistency)
@@ -131,14 +130,15 @@ void add_list_command(CLI::App& app, ToolContext& context) {
       for (const auto& row : rows) array.push_back(catalog::to_json(row));
       std::cout << array.dump(2) << '\n';
     } else {
-      std::cout << std::left << std::setw(7) << "id" << std::setw(15) << "dataset"
-                << std::setw(11) << "split" << std::setw(22) << "sequence" << std::setw(12)
-                << "frame" << std::setw(8) << "weather" << std::setw(11) << "size" << "left\n";
+      std::cout << std::left << std::setw(7) << "id" << std::setw(15) << "dataset" << std::setw(11)
+                << "split" << std::setw(22) << "sequence" << std::setw(12) << "frame"
+                << std::setw(8) << "weather" << std::setw(11) << "size"
+                << "left\n";
       for (const auto& row : rows) {
         const auto& s = row.sample;
-        std::cout << std::setw(7) << s.id << std::setw(15) << s.dataset << std::setw(11)
-                  << s.split << std::setw(22) << (s.sequence.empty() ? "-" : s.sequence)
-                  << std::setw(12) << s.frame << std::setw(8) << s.weather << std::setw(11)
+        std::cout << std::setw(7) << s.id << std::setw(15) << s.dataset << std::setw(11) << s.split
+                  << std::setw(22) << (s.sequence.empty() ? "-" : s.sequence) << std::setw(12)
+                  << s.frame << std::setw(8) << s.weather << std::setw(11)
                   << (std::to_string(s.width) + "x" + std::to_string(s.height)) << s.files.left
                   << '\n';
       }
@@ -147,8 +147,8 @@ void add_list_command(CLI::App& app, ToolContext& context) {
     if (rows.empty() && filter.weather) {
       const auto renditions = catalog::RenditionStore(*catalog).all(filter.weather);
       if (!renditions.empty())
-        std::cerr << "no sample has weather '" << *filter.weather << "', but "
-                  << renditions.size() << " renditions do: add --renditions to list them\n";
+        std::cerr << "no sample has weather '" << *filter.weather << "', but " << renditions.size()
+                  << " renditions do: add --renditions to list them\n";
     }
     context.exit_code = kExitOk;
   });

@@ -13,8 +13,9 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "merge", "Fold the renditions of shard catalogs (runs with --shard i/N, each on its own copy "
-               "of the catalog) into one catalog.");
+      "merge",
+      "Fold the renditions of shard catalogs (runs with --shard i/N, each on its own copy "
+      "of the catalog) into one catalog.");
   command->add_option("--db", options->db, "The catalog to merge into")->required();
   command->add_option("shards", options->shards, "Shard catalogs")->required();
   command->callback([options, &context] {

@@ -2,10 +2,10 @@
 #include <memory>
 
 #include "commands.h"
+#include "rose/catalog/path_safety.h"
 #include "rose/core/error.h"
 #include "rose/data/earlier_outputs.h"
 #include "rose/data/image_io.h"
-#include "rose/catalog/path_safety.h"
 #include "rose/translate/contact_sheet.h"
 
 namespace rose::tools::synth {
@@ -18,11 +18,14 @@ void add_preview_command(CLI::App& app, ToolContext& context) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "preview", "A labelled contact sheet (PNG): one row per sample, columns clear and each "
-                 "weather, with each rendition's consistency score.");
+      "preview",
+      "A labelled contact sheet (PNG): one row per sample, columns clear and each "
+      "weather, with each rendition's consistency score.");
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_option("--out", options->out, "Output image, e.g. sheet.png")->required();
-  command->add_option("--samples", options->samples, "Rows")->check(CLI::Range(1, 1000))->capture_default_str();
+  command->add_option("--samples", options->samples, "Rows")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   command->add_option("--cell-width", options->width, "Width of one cell in pixels")
       ->check(CLI::Range(32, 4096))
       ->capture_default_str();

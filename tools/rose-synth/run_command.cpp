@@ -1,15 +1,14 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "rose/catalog/catalog.h"
-#include "rose/data/dataset_manifest.h"
-#include "rose/core/error.h"
-#include "rose/eval/predictor_registry.h"
 #include "option_flags.h"
+#include "rose/catalog/catalog.h"
+#include "rose/core/error.h"
+#include "rose/data/dataset_manifest.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/translate/synthesis_pipeline.h"
 #include "rose/translate/synthesis_request.h"
 #include "rose/translate/translator_registry.h"
@@ -41,14 +40,16 @@ translate::DepthSource estimated_depth(const std::string& spec,
 
 // The ground truth shapes fog, rain and lights when it is their depth, so it is never taken
 // unasked: a weather that needs depth needs --depth.
-void require_depth_source(const translate::TranslatorFactory& translator, const std::string& depth) {
+void require_depth_source(const translate::TranslatorFactory& translator,
+                          const std::string& depth) {
   if (!depth.empty()) return;
   std::string needing;
   for (const std::string& weather : translator.weathers)
     if (translator.make(weather)->needs_depth()) needing += (needing.empty() ? "" : ", ") + weather;
   if (needing.empty()) return;
   throw core::UsageError(
-      "--depth: " + needing + " need the scene's depth and none is taken unasked: --depth sgbm "
+      "--depth: " + needing +
+      " need the scene's depth and none is taken unasked: --depth sgbm "
       "(or raft-stereo:FILE, rose:FILE, ...) estimates it from the clear pair, for renditions to "
       "train on without labels; --depth gt takes the ground truth, whose depth then shapes the "
       "weather (test renditions)");
@@ -75,7 +76,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     request.network.device = options->device;
     request.network.forward_limit_s = options->timeout;
     request.network.stereo_fuse = options->stereo_fuse;
-    if (options->batch > 0) request.network.images_per_forward = static_cast<int>(2 * options->batch);
+    if (options->batch > 0)
+      request.network.images_per_forward = static_cast<int>(2 * options->batch);
     request.warnings = &std::cerr;
     const translate::TranslatorFactory translator =
         translate::make_translator_factory(options->translator, request);
@@ -133,8 +135,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       synthesis.run_id = run;
       report = translate::run_synthesis(catalog, synthesis);
       for (const auto& failure : report.failures)
-        std::cerr << "failed " << failure.weather << " " << failure.path << ": "
-                  << failure.problem << '\n';
+        std::cerr << "failed " << failure.weather << " " << failure.path << ": " << failure.problem
+                  << '\n';
       return RunOutcome{report.failed > 0,
                         {{"items", report.items},
                          {"done", report.done},

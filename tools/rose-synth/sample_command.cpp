@@ -35,13 +35,15 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
       ->check(CLI::Range(16, 16384))
       ->default_str("1242x375");
   add_seed_option(*command, options->seed, "Scene seed");
-  command->add_option("--look", options->look,
-                      "city (the sample) or suburb: a second domain with other textures, "
-                      "lighting and layout, for adapting to scenes a network did not train on")
+  command
+      ->add_option("--look", options->look,
+                   "city (the sample) or suburb: a second domain with other textures, "
+                   "lighting and layout, for adapting to scenes a network did not train on")
       ->check(CLI::IsMember({"city", "suburb"}))
       ->capture_default_str();
-  command->add_option("--texture-scale", options->texture_scale,
-                      "Size of every texture's grain, relative to the sample's")
+  command
+      ->add_option("--texture-scale", options->texture_scale,
+                   "Size of every texture's grain, relative to the sample's")
       ->check(CLI::Range(0.05, 20.0))
       ->capture_default_str();
   command->add_flag("--varied", options->varied,
@@ -73,11 +75,10 @@ void add_sample_command(CLI::App& app, ToolContext& context) {
     // The next command as the README writes it: the catalog beside the sample folder.
     const std::filesystem::path catalog =
         std::filesystem::path(options->out).parent_path() / "catalog.db";
-    std::cout << "wrote " << scene.frames << " stereo pairs (" << scene.width << "x"
-              << scene.height << ") to " << options->out
-              << " in the KITTI 2015 layout; index them with:\n  " << context.program
-              << " index --db " << catalog.string() << " --dataset kitti2015 --root "
-              << options->out << '\n';
+    std::cout << "wrote " << scene.frames << " stereo pairs (" << scene.width << "x" << scene.height
+              << ") to " << options->out << " in the KITTI 2015 layout; index them with:\n  "
+              << context.program << " index --db " << catalog.string()
+              << " --dataset kitti2015 --root " << options->out << '\n';
     context.exit_code = kExitOk;
   });
 }

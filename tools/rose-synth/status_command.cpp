@@ -14,11 +14,12 @@ void add_status_command(CLI::App& app, ToolContext& context) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "status", "Per output folder (a weather at one severity, or a network's weather): "
-                "renditions done, failed, rejected, stale (made from files that changed since), "
-                "missing (recorded, but a file is gone or of another size) and pending, and the "
-                "median stereo-consistency score. Done counts what "
-                "rose-bench would score.");
+      "status",
+      "Per output folder (a weather at one severity, or a network's weather): "
+      "renditions done, failed, rejected, stale (made from files that changed since), "
+      "missing (recorded, but a file is gone or of another size) and pending, and the "
+      "median stereo-consistency score. Done counts what "
+      "rose-bench would score.");
   command->add_option("--db", options->db, "Catalog file")->required();
   command->add_flag("--json", options->json,
                     "{\"samples\": N, \"renditions\": {\"<folder>\": {\"weather\", \"severity\", "
@@ -33,9 +34,8 @@ void add_status_command(CLI::App& app, ToolContext& context) {
     } else {
       std::cout << status.samples << " clear samples\n"
                 << std::left << std::setw(20) << "folder" << std::setw(9) << "severity"
-                << std::setw(8) << "done" << std::setw(8) << "failed" << std::setw(10)
-                << "rejected" << std::setw(7) << "stale" << std::setw(9) << "missing"
-                << std::setw(9) << "pending"
+                << std::setw(8) << "done" << std::setw(8) << "failed" << std::setw(10) << "rejected"
+                << std::setw(7) << "stale" << std::setw(9) << "missing" << std::setw(9) << "pending"
                 << "consistency (median)\n";
       for (const auto& [folder, counts] : status.folders) {
         const auto& median = counts.consistency_median;
@@ -43,8 +43,7 @@ void add_status_command(CLI::App& app, ToolContext& context) {
                   << counts.done << std::setw(8) << counts.failed << std::setw(10)
                   << counts.rejected << std::setw(7) << counts.stale << std::setw(9)
                   << counts.missing << std::setw(9) << counts.pending
-                  << (median ? std::to_string(*median) : std::string("-"))
-                  << '\n';
+                  << (median ? std::to_string(*median) : std::string("-")) << '\n';
       }
     }
     context.exit_code = kExitOk;

@@ -15,7 +15,8 @@ void add_verify_command(CLI::App& app, ToolContext& context) {
     const auto catalog = open_catalog_to_read(*db);
     std::size_t checked = 0;
     const auto problems = translate::verify_renditions(*catalog, &checked);
-    for (const auto& problem : problems) std::cerr << problem.path << ": " << problem.problem << '\n';
+    for (const auto& problem : problems)
+      std::cerr << problem.path << ": " << problem.problem << '\n';
     std::cout << checked << " files checked, " << problems.size() << " missing or changed\n";
     context.exit_code = problems.empty() ? kExitOk : kExitPartialFailure;
   });

@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/torchscript/compute_device.h"
 #include "rose/catalog/catalog.h"
-#include "rose/core/error.h"
 #include "rose/catalog/path_safety.h"
+#include "rose/core/error.h"
+#include "rose/torchscript/compute_device.h"
 #include "rose/train/distributed.h"
 #include "rose/train/trainer.h"
 #include "rose/train/training_recipe.h"
@@ -64,18 +64,19 @@ void add_run_command(CLI::App& app, ToolContext& context) {
                       "Override a recipe key: key=value (catalog, steps, batch_size, lr, "
                       "checkpoint_every, validate_every, threads, seed, init, teacher, ... or a "
                       "dotted key such as loss.tau); repeatable");
-  command->add_option("--out", options->out,
-                      "Output folder (default: runs/<recipe name>)");
+  command->add_option("--out", options->out, "Output folder (default: runs/<recipe name>)");
   command->add_flag("--quiet", options->quiet, "No progress output");
-  command->add_option("--stop-after", options->stop_after,
-                      "Stop after this many updates (the run resumes later)")
+  command
+      ->add_option("--stop-after", options->stop_after,
+                   "Stop after this many updates (the run resumes later)")
       ->check(non_negative_number())
       ->group("");  // for tests of resuming
   command->callback([options, &context] {
     rose::train::TrainingRecipe recipe =
         rose::train::load_training_recipe(options->manifest, options->sets);
     make_paths_absolute(recipe);
-    const fs::path out = options->out.empty() ? fs::path("runs") / recipe.name : fs::path(options->out);
+    const fs::path out =
+        options->out.empty() ? fs::path("runs") / recipe.name : fs::path(options->out);
     require_training_folder(out, recipe);
 
     rose::train::TrainerOptions trainer_options;
@@ -93,7 +94,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       validation_options.splits = recipe.data.validation_splits;
       if (validation_options.splits.empty() && recipe.data.split)
         validation_options.splits.push_back(*recipe.data.split);
-      validation_options.max_pairs_per_label = static_cast<std::size_t>(recipe.data.validation_pairs);
+      validation_options.max_pairs_per_label =
+          static_cast<std::size_t>(recipe.data.validation_pairs);
       validation_options.holdout = recipe.data.validation_holdout;
       validation_options.iterations = recipe.schedule.validation_iterations;
       validation_options.max_disparity = recipe.loss.max_disparity;

@@ -27,11 +27,13 @@ void add_status_command(CLI::App& app, ToolContext& context) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
-      "status", "Where a training run stands: step, loss, learning rate, throughput, ETA and "
-                "the last validation per weather split.");
+      "status",
+      "Where a training run stands: step, loss, learning rate, throughput, ETA and "
+      "the last validation per weather split.");
   command->add_option("--out", options->out, "The run's output folder")->required();
-  command->add_flag("--json", options->json,
-                    "One JSON object: step, steps, loss, lr, samples_per_s, eta_s, validation, modules");
+  command->add_flag(
+      "--json", options->json,
+      "One JSON object: step, steps, loss, lr, samples_per_s, eta_s, validation, modules");
   command->callback([options, &context] {
     const rose::train::TrainingStatus status = rose::train::read_training_status(options->out);
     if (options->json) {
@@ -56,9 +58,10 @@ void add_status_command(CLI::App& app, ToolContext& context) {
       if (!status.modules.empty())
         std::printf("  weights: %s\n", model::describe_provenance(status.modules).c_str());
       if (status.ground_truth_depth_renditions > 0)
-        std::printf("  inputs: %d renditions made with the ground truth as depth (rose-synth run "
-                    "--depth gt)\n",
-                    static_cast<int>(status.ground_truth_depth_renditions));
+        std::printf(
+            "  inputs: %d renditions made with the ground truth as depth (rose-synth run "
+            "--depth gt)\n",
+            static_cast<int>(status.ground_truth_depth_renditions));
       if (!status.last_checkpoint.empty())
         std::printf("  checkpoint %s\n", status.last_checkpoint.c_str());
     }

@@ -4,8 +4,8 @@
 #include <map>
 
 #include "adapters/adapter_support.h"
-#include "rose/data/calibration_io.h"
 #include "rose/core/error.h"
+#include "rose/data/calibration_io.h"
 
 namespace rose::data::adapters {
 namespace fs = std::filesystem;
@@ -19,7 +19,8 @@ bool contains(const std::string& text, const std::string& part) {
 }
 
 std::string replace_all(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
   return text;
 }
@@ -33,9 +34,10 @@ std::vector<fs::path> left_image_roots(const fs::path& root) {
   std::vector<fs::path> deepest;
   for (const fs::path& candidate : candidates) {
     const std::string prefix = candidate.string() + "/";
-    const bool has_inner = std::any_of(candidates.begin(), candidates.end(), [&](const fs::path& other) {
-      return other.string().compare(0, prefix.size(), prefix) == 0;
-    });
+    const bool has_inner =
+        std::any_of(candidates.begin(), candidates.end(), [&](const fs::path& other) {
+          return other.string().compare(0, prefix.size(), prefix) == 0;
+        });
     if (!has_inner) deepest.push_back(candidate);
   }
   return deepest;
@@ -60,9 +62,8 @@ Labels labels_for(const std::string& relative_folder) {
 // sequence name -> calibration files (root-relative) found for it.
 std::map<std::string, std::vector<std::string>> calibration_files(const fs::path& root) {
   std::map<std::string, std::vector<std::string>> files;
-  for (const fs::path& folder : find_folders(root, [](const fs::path& f) {
-         return contains(f.filename().string(), "calib");
-       })) {
+  for (const fs::path& folder : find_folders(
+           root, [](const fs::path& f) { return contains(f.filename().string(), "calib"); })) {
     for (const std::string& name : FolderListing(folder).sorted({".txt"}))
       files[stem_of(name)].push_back(relative_path(folder / name, root));
   }
@@ -90,13 +91,13 @@ ScanResult DrivingStereoAdapter::scan(const fs::path& root) const {
   for (const fs::path& left_root : left_roots) {
     const std::string left_relative = relative_path(left_root, root);
     const Labels labels = labels_for(left_relative);
-    const bool full_size = contains(left_relative, "full-size") || contains(left_relative, "full-image");
+    const bool full_size =
+        contains(left_relative, "full-size") || contains(left_relative, "full-image");
 
     // Images sit either in <seq>/ subfolders or directly in the left-image folder.
     std::vector<std::pair<std::string, fs::path>> folders{{"", left_root}};
-    for (const fs::path& sub : find_folders(left_root, [&](const fs::path& f) {
-           return f.parent_path() == left_root;
-         }))
+    for (const fs::path& sub :
+         find_folders(left_root, [&](const fs::path& f) { return f.parent_path() == left_root; }))
       folders.emplace_back(sub.filename().string(), sub);
 
     for (const auto& [sequence_folder, folder] : folders) {
@@ -112,7 +113,8 @@ ScanResult DrivingStereoAdapter::scan(const fs::path& root) const {
         sample.split = labels.split;
         sample.weather = labels.weather;
         const std::string stem = stem_of(image);
-        sample.sequence = sequence_folder.empty() ? stem.substr(0, stem.find('_')) : sequence_folder;
+        sample.sequence =
+            sequence_folder.empty() ? stem.substr(0, stem.find('_')) : sequence_folder;
         sample.frame = stem;
         sample.files.left = relative + "/" + image;
         sample.files.right = right_folder + "/" + image;
@@ -132,9 +134,10 @@ ScanResult DrivingStereoAdapter::scan(const fs::path& root) const {
 Calibration DrivingStereoAdapter::read_calibration(const fs::path& root,
                                                    const StereoSample& sample) const {
   if (!sample.files.calibration)
-    throw core::FileError(root / sample.files.left,
-                    "no calibration file for sequence '" + sample.sequence + "' (looked for " +
-                        sample.sequence + ".txt in every folder named *calib*)");
+    throw core::FileError(root / sample.files.left, "no calibration file for sequence '" +
+                                                        sample.sequence + "' (looked for " +
+                                                        sample.sequence +
+                                                        ".txt in every folder named *calib*)");
   return read_drivingstereo_calibration(root / *sample.files.calibration);
 }
 

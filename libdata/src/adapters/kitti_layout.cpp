@@ -50,9 +50,9 @@ ScanResult scan_kitti_layout(const fs::path& root, const KittiLayout& layout) {
     }
   }
   if (!found_split)
-    throw_not_layout(root, layout.dataset,
-                     "expected training/" + layout.left_folder + " or testing/" +
-                         layout.left_folder);
+    throw_not_layout(
+        root, layout.dataset,
+        "expected training/" + layout.left_folder + " or testing/" + layout.left_folder);
   return result;
 }
 

@@ -11,13 +11,13 @@
 namespace rose::data::adapters {
 
 struct KittiLayout {
-  std::string dataset;            // "kitti2015"
-  std::string left_folder;        // "image_2"
-  std::string right_folder;       // "image_3"
-  std::string disparity_folder;   // "disp_occ_0"
-  std::string noc_folder;         // "disp_noc_0"
-  std::string object_map_folder;  // "obj_map", or "" when the dataset has none
-  std::string calibration_folder; // "calib_cam_to_cam"
+  std::string dataset;             // "kitti2015"
+  std::string left_folder;         // "image_2"
+  std::string right_folder;        // "image_3"
+  std::string disparity_folder;    // "disp_occ_0"
+  std::string noc_folder;          // "disp_noc_0"
+  std::string object_map_folder;   // "obj_map", or "" when the dataset has none
+  std::string calibration_folder;  // "calib_cam_to_cam"
 };
 
 // Scans training/ and testing/ (whichever exist). Only the reference frames (*_10.png) are

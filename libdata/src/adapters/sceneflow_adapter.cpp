@@ -8,12 +8,10 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<fs::path> render_pass_folders(const fs::path& root) {
-  auto passes = find_folders(root, [](const fs::path& f) {
-    return f.filename() == "frames_finalpass";
-  });
-  for (const fs::path& clean : find_folders(root, [](const fs::path& f) {
-         return f.filename() == "frames_cleanpass";
-       })) {
+  auto passes =
+      find_folders(root, [](const fs::path& f) { return f.filename() == "frames_finalpass"; });
+  for (const fs::path& clean :
+       find_folders(root, [](const fs::path& f) { return f.filename() == "frames_cleanpass"; })) {
     if (!folder_exists(clean.parent_path() / "frames_finalpass")) passes.push_back(clean);
   }
   return passes;
@@ -36,11 +34,12 @@ ScanResult SceneFlowAdapter::scan(const fs::path& root) const {
   ScanResult result;
   for (const fs::path& pass : passes) {
     const fs::path disparity_root = pass.parent_path() / "disparity";
-    const std::string subset = pass.parent_path() == root ? "" : relative_path(pass.parent_path(), root) + "/";
-    for (const fs::path& left_folder : find_folders(pass, [](const fs::path& f) {
-           return f.filename() == "left";
-         })) {
-      const std::string inner = relative_path(left_folder.parent_path(), pass);  // e.g. TRAIN/A/0000
+    const std::string subset =
+        pass.parent_path() == root ? "" : relative_path(pass.parent_path(), root) + "/";
+    for (const fs::path& left_folder :
+         find_folders(pass, [](const fs::path& f) { return f.filename() == "left"; })) {
+      const std::string inner =
+          relative_path(left_folder.parent_path(), pass);  // e.g. TRAIN/A/0000
       const FolderListing left(left_folder);
       const FolderListing disparities(disparity_root / inner / "left");
       const FolderListing right_disparities(disparity_root / inner / "right");
@@ -56,7 +55,8 @@ ScanResult SceneFlowAdapter::scan(const fs::path& root) const {
         sample.files.right = images + "right/" + image;
         const std::string pfm = sample.frame + ".pfm";
         sample.files.disparity = if_listed(disparities, disparity_folder + "left", pfm);
-        sample.files.disparity_right = if_listed(right_disparities, disparity_folder + "right", pfm);
+        sample.files.disparity_right =
+            if_listed(right_disparities, disparity_folder + "right", pfm);
         result.samples.push_back(std::move(sample));
       }
     }

@@ -92,8 +92,9 @@ int frame_number(const fs::path& root, const StereoSample& sample) {
 cv::Mat1f read_depth_metres(const fs::path& path) {
   const cv::Mat centimetres = read_image(path);
   if (centimetres.type() != CV_16UC1)
-    throw core::FileError(path, "a Virtual KITTI 2 depth map must be a 16-bit single-channel PNG "
-                                "(depth in centimetres)");
+    throw core::FileError(path,
+                          "a Virtual KITTI 2 depth map must be a 16-bit single-channel PNG "
+                          "(depth in centimetres)");
   // The 16-bit PNG codec of disparity maps: value / scale, 0 -> NaN.
   cv::Mat1f metres = decode_disparity_png_values(centimetres, 100.0);
   metres.setTo(std::numeric_limits<float>::quiet_NaN(), centimetres == kBeyondRange);

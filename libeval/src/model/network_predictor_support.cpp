@@ -46,8 +46,7 @@ Prediction NetworkPredictor::predict(const PredictionInput& input) {
   // A network predicts every pixel: a value that is not a number is a fault (weights that are not
   // finite), never a hole to score around.
   const int total = static_cast<int>(prediction.disparity.total());
-  const int unfinite =
-      total - cv::countNonZero(prediction.disparity == prediction.disparity);
+  const int unfinite = total - cv::countNonZero(prediction.disparity == prediction.disparity);
   if (unfinite > 0)
     throw std::runtime_error(id_ + " (" + version_ + ") predicted " + std::to_string(unfinite) +
                              " of " + std::to_string(total) +

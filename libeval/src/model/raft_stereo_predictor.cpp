@@ -2,8 +2,8 @@
 
 #include "model/network_predictor_support.h"
 #include "predictor_parameters.h"
-#include "rose/core/limits.h"
 #include "rose/core/error.h"
+#include "rose/core/limits.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/raft_stereo.h"
 #include "rose/torchscript/compute_device.h"

@@ -2,11 +2,11 @@
 
 #include "model/network_predictor_support.h"
 #include "predictor_parameters.h"
-#include "rose/core/limits.h"
 #include "rose/core/error.h"
+#include "rose/core/limits.h"
+#include "rose/eval/rose_network_predictor.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/module_provenance.h"
-#include "rose/eval/rose_network_predictor.h"
 #include "rose/model/rose_network.h"
 #include "rose/torchscript/compute_device.h"
 #include "rose/torchscript/torchscript_file.h"
@@ -20,12 +20,17 @@ namespace {
 std::string describe(const model::RoseConfig& config) {
   std::string features;
   switch (config.feature_extractor) {
-    case model::FeatureExtractor::kFpnAndVfm: features = config.vfm.encoder + " foundation model"; break;
-    case model::FeatureExtractor::kFpn: features = "RAFT-Stereo's encoders, no foundation model"; break;
-    case model::FeatureExtractor::kVfm: features = config.vfm.encoder + " foundation features alone"; break;
+    case model::FeatureExtractor::kFpnAndVfm:
+      features = config.vfm.encoder + " foundation model";
+      break;
+    case model::FeatureExtractor::kFpn:
+      features = "RAFT-Stereo's encoders, no foundation model";
+      break;
+    case model::FeatureExtractor::kVfm:
+      features = config.vfm.encoder + " foundation features alone";
+      break;
   }
-  return features + ", " +
-         model::norm_kind_name(config.raft.context_norm) + "-norm context, " +
+  return features + ", " + model::norm_kind_name(config.raft.context_norm) + "-norm context, " +
          std::to_string(config.raft.n_gru_layers) + " GRU levels, " +
          (config.enhancement ? "AFEM" : "no AFEM") + ", variant " +
          model::rose_variant_name(config.variant);
@@ -46,8 +51,8 @@ NetworkPredictor::Forward test_forward(std::shared_ptr<model::RoseNetworkImpl> n
 
 std::unique_ptr<Predictor> make_rose_network_predictor(
     std::shared_ptr<model::RoseNetworkImpl> network, int iterations, bool enhance) {
-  const std::string version = "in-training " + model::to_json(network->config()).dump() +
-                              (enhance ? "" : " without AFEM");
+  const std::string version =
+      "in-training " + model::to_json(network->config()).dump() + (enhance ? "" : " without AFEM");
   const torch::Device device = network->parameters().front().device();  // where it trains
   return std::make_unique<NetworkPredictor>("rose", version, std::string(),
                                             test_forward(std::move(network), iterations, enhance),
@@ -98,8 +103,8 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   network->eval();
   // A checkpoint whose AFEM nothing trained (a pre-training of the paper's network) predicts as
   // the network it was trained as: without AFEM.
-  const bool enhance =
-      config.enhancement && !(file.modules && model::has_initial_weights(*file.modules, "enhance_block"));
+  const bool enhance = config.enhancement && !(file.modules && model::has_initial_weights(
+                                                                   *file.modules, "enhance_block"));
   if (log) {
     *log << "rose: " << path.string() << ": "
          << (file.config ? "toolkit checkpoint" : "released checkpoint") << ", "
@@ -116,15 +121,14 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   }
   // The report shows the version: what ran, and where the foundation model's weights came from.
   const std::string hash = model::weights_hash(weights);
-  std::string version =
-      network_version(path, hash, iterations, model::to_json(config), padding) +
-      (config.enhancement && !enhance ? " without AFEM" : "");
+  std::string version = network_version(path, hash, iterations, model::to_json(config), padding) +
+                        (config.enhancement && !enhance ? " without AFEM" : "");
   if (file.modules && file.modules->contains("backbone"))
     version += " foundation: " + model::describe_provenance(
                                      nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
-  return std::make_unique<NetworkPredictor>(
-      "rose", version, hash, test_forward(network.ptr(), iterations, enhance), file.exposure,
-      padding, device);
+  return std::make_unique<NetworkPredictor>("rose", version, hash,
+                                            test_forward(network.ptr(), iterations, enhance),
+                                            file.exposure, padding, device);
 }
 
 }  // namespace rose::eval

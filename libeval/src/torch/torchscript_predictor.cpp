@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "predictor_parameters.h"
-#include "rose/core/limits.h"
 #include "rose/core/error.h"
+#include "rose/core/limits.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
@@ -106,10 +106,12 @@ class TorchScriptPredictor final : public Predictor {
     torch::Tensor tensor = torchscript::images_to_tensor({image});
     const double scale = (input_.input_range[1] - input_.input_range[0]) / 255.0;
     tensor = tensor.mul(scale).add(input_.input_range[0]);
-    const torch::Tensor mean = torch::tensor({input_.mean[0], input_.mean[1], input_.mean[2]},
-                                             torch::kFloat).view({1, 3, 1, 1});
-    const torch::Tensor std = torch::tensor({input_.std[0], input_.std[1], input_.std[2]},
-                                            torch::kFloat).view({1, 3, 1, 1});
+    const torch::Tensor mean =
+        torch::tensor({input_.mean[0], input_.mean[1], input_.mean[2]}, torch::kFloat)
+            .view({1, 3, 1, 1});
+    const torch::Tensor std =
+        torch::tensor({input_.std[0], input_.std[1], input_.std[2]}, torch::kFloat)
+            .view({1, 3, 1, 1});
     tensor = tensor.sub(mean).div(std);
     return torchscript::pad_to_multiple(tensor, input_.multiple_of).to(file_.device, file_.dtype);
   }
@@ -130,7 +132,6 @@ class TorchScriptPredictor final : public Predictor {
     }
     throw core::FileError(path_, "forward returned " + output.tagKind() + ", not a tensor");
   }
-
 
   fs::path path_;
   TorchScriptFile file_;

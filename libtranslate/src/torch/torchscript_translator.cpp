@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <limits>
 #include <mutex>
+#include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
-#include "rose/core/error.h"
 #include "rose/catalog/path_safety.h"
+#include "rose/core/error.h"
 #include "rose/core/procedural_noise.h"
 #include "rose/data/rendition_name.h"
 #include "rose/torchscript/torchscript_file.h"
@@ -71,7 +70,8 @@ NetworkFeeding read_feeding(const fs::path& file, const nlohmann::json& metadata
   try {
     if (metadata.contains("input_range")) {
       const auto& range = metadata["input_range"];
-      if (!range.is_array() || range.size() != 2 || !(range[0].get<double>() < range[1].get<double>()))
+      if (!range.is_array() || range.size() != 2 ||
+          !(range[0].get<double>() < range[1].get<double>()))
         throw core::FileError(file, "rose.json: input_range must be [low, high] with low < high");
       feeding.low = range[0].get<double>();
       feeding.high = range[1].get<double>();
@@ -110,7 +110,10 @@ class TorchScriptTranslator final : public Translator {
  public:
   TorchScriptTranslator(fs::path path, torchscript::TorchScriptFile file, NetworkFeeding feeding,
                         std::string name, TorchScriptTranslatorOptions options)
-      : path_(std::move(path)), file_(std::move(file)), feeding_(feeding), name_(std::move(name)),
+      : path_(std::move(path)),
+        file_(std::move(file)),
+        feeding_(feeding),
+        name_(std::move(name)),
         options_(options),
         images_per_forward_(options.images_per_forward > 0 ? options.images_per_forward
                             : file_.device.is_cuda()       ? std::numeric_limits<int>::max()
@@ -131,9 +134,9 @@ class TorchScriptTranslator final : public Translator {
     return translate_batch({&scene}, weather, {seed}).front();
   }
 
-  std::vector<TranslatedPair> translate_batch(const std::vector<const StereoScene*>& scenes,
-                                              const WeatherSpec&,
-                                              const std::vector<std::uint64_t>& seeds) const override {
+  std::vector<TranslatedPair> translate_batch(
+      const std::vector<const StereoScene*>& scenes, const WeatherSpec&,
+      const std::vector<std::uint64_t>& seeds) const override {
     // Pairs of one size share a forward; others (rare within a dataset) get their own.
     std::vector<TranslatedPair> pairs(scenes.size());
     std::vector<bool> done(scenes.size(), false);
@@ -147,8 +150,8 @@ class TorchScriptTranslator final : public Translator {
         }
       std::vector<std::uint64_t> group_seeds;
       for (const std::size_t i : group) group_seeds.push_back(seeds.at(i));
-      for (const Forward& forward : plan_forwards(group.size(), images_per_forward_,
-                                                  feeding_.deterministic, group_seeds)) {
+      for (const Forward& forward :
+           plan_forwards(group.size(), images_per_forward_, feeding_.deterministic, group_seeds)) {
         std::vector<cv::Mat> images;
         for (const auto& [k, view] : forward.views) {
           const StereoScene& scene = *scenes[group[k]];
@@ -196,17 +199,16 @@ class TorchScriptTranslator final : public Translator {
       torch::NoGradGuard no_grad;
       torch::manual_seed(seed);
       torch::Tensor input = torchscript::images_to_tensor(images).mul(scale).add(feeding_.low);
-      input = torchscript::pad_to_multiple(input, feeding_.multiple_of,
-                                           torchscript::PadMode::kReflect)
-                  .to(file_.device, file_.dtype);
+      input =
+          torchscript::pad_to_multiple(input, feeding_.multiple_of, torchscript::PadMode::kReflect)
+              .to(file_.device, file_.dtype);
       const torch::jit::IValue result = torchscript::run_forward(file_, path_, {input});
       if (!result.isTensor())
         throw core::FileError(path_, "forward returned " + result.tagKind() + ", not a tensor");
       output = result.toTensor();
       if (output.sizes() != input.sizes())
         throw core::FileError(path_, "forward returned shape " + torchscript::shape_of(output) +
-                                         " for an input of shape " +
-                                         torchscript::shape_of(input));
+                                         " for an input of shape " + torchscript::shape_of(input));
       output = output.to(torch::kCPU, torch::kFloat);
     }
     check_range(output);
@@ -264,8 +266,8 @@ LoadedTranslator load_torchscript_translator(const fs::path& path,
     throw core::FileError(path, std::string("rose.json: ") + error.what());
   }
   loaded.preferred_batch = file.device.is_cuda() ? 4 : 1;
-  loaded.translator = std::make_unique<TorchScriptTranslator>(path, std::move(file), feeding,
-                                                              loaded.name, options);
+  loaded.translator =
+      std::make_unique<TorchScriptTranslator>(path, std::move(file), feeding, loaded.name, options);
   return loaded;
 }
 

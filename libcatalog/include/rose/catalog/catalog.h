@@ -29,15 +29,15 @@ namespace rose::catalog {
 
 struct DatasetRecord {
   std::int64_t id = 0;
-  std::string adapter;              // registry name
-  std::filesystem::path root;       // absolute
+  std::string adapter;         // registry name
+  std::filesystem::path root;  // absolute
 };
 
 struct CatalogSample {
-  data::StereoSample sample;              // paths relative to `root`
+  data::StereoSample sample;  // paths relative to `root`
   std::filesystem::path root;
-  std::int64_t revision = 1;        // increases each time a file of the sample changed
-  std::uint64_t fingerprint = 0;    // of its files when indexed (sample_inspection.h)
+  std::int64_t revision = 1;      // increases each time a file of the sample changed
+  std::uint64_t fingerprint = 0;  // of its files when indexed (sample_inspection.h)
   // data::frame_identity of its left image when indexed; 0 when the catalog has none yet (indexed
   // before schema 14, until the next index): frame_identity() in indexed_sample.h computes it.
   std::uint64_t frame_identity = 0;

@@ -36,8 +36,8 @@ struct IndexReport {
   std::size_t updated = 0;
   std::size_t unchanged = 0;
   std::size_t removed = 0;
-  std::size_t kept = 0;            // held samples left as they were because of a problem
-  bool incomplete = false;         // a folder could not be listed; nothing was changed
+  std::size_t kept = 0;                    // held samples left as they were because of a problem
+  bool incomplete = false;                 // a folder could not be listed; nothing was changed
   std::vector<data::ScanProblem> skipped;  // every problem: skipped new samples and kept ones
 };
 

@@ -15,8 +15,8 @@ namespace rose::catalog {
 inline constexpr std::array<double, 6> kErrorThresholds = {0.5, 1.0, 2.0, 3.0, 4.0, 5.0};
 
 struct ErrorCounts {
-  std::int64_t valid = 0;          // GT pixels scored
-  double abs_error_sum = 0.0;      // sum of |error| in pixels
+  std::int64_t valid = 0;                                    // GT pixels scored
+  double abs_error_sum = 0.0;                                // sum of |error| in pixels
   std::array<std::int64_t, kErrorThresholds.size()> over{};  // e > kErrorThresholds[i]
   std::int64_t d1 = 0;
 
@@ -32,8 +32,8 @@ inline constexpr int kRegionCount = 7;
 const char* region_name(Region region);  // "all", "noc", "occ", "fg", "bg", "noc-fg", "noc-bg"
 std::optional<Region> region_from_name(const std::string& name);
 
-enum class Scope { kFilled, kEst };      // after hole filling / only predicted pixels
-const char* scope_name(Scope scope);      // "filled", "est"
+enum class Scope { kFilled, kEst };   // after hole filling / only predicted pixels
+const char* scope_name(Scope scope);  // "filled", "est"
 
 // How a benchmark scores its pairs: recorded with it, so a resumed run scores the rest alike.
 struct ScoringOptions {

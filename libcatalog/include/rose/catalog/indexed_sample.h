@@ -25,7 +25,9 @@ void require_indexed_size(const CatalogSample& row, const data::StereoFrame& fra
 std::uint64_t frame_identity(const CatalogSample& row);
 
 // adapter.load / adapter.load_ground_truth with both checks.
-data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter, const CatalogSample& row);
-data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter, const CatalogSample& row);
+data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter,
+                                      const CatalogSample& row);
+data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter,
+                                            const CatalogSample& row);
 
 }  // namespace rose::catalog

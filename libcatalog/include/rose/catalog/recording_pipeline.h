@@ -14,8 +14,8 @@
 namespace rose::catalog {
 
 struct PipelineOptions {
-  int jobs = 0;                   // worker threads; 0 = all cores
-  std::size_t commit_every = 16;  // items per transaction
+  int jobs = 0;                                     // worker threads; 0 = all cores
+  std::size_t commit_every = 16;                    // items per transaction
   std::chrono::milliseconds commit_interval{1000};  // ... or sooner when this has passed
 };
 

@@ -28,7 +28,7 @@ const char* rendition_status_name(RenditionStatus status);
 RenditionStatus rendition_status_from_name(const std::string& name);
 
 struct RenditionRecord {
-  std::int64_t id = 0;            // row id; 0 before it is recorded
+  std::int64_t id = 0;  // row id; 0 before it is recorded
   std::int64_t sample_id = 0;
   std::string weather;
   int severity = 0;
@@ -38,14 +38,14 @@ struct RenditionRecord {
   std::string translator_version;
   std::string parameters_json = "{}";
   std::uint64_t seed = 0;
-  std::string output_root;        // absolute
-  std::string folder;             // below output_root, its identity: rendition_name.h
-  std::string split_label;        // what it is scored under ("syn-fog", ...): rendition_name.h
+  std::string output_root;  // absolute
+  std::string folder;       // below output_root, its identity: rendition_name.h
+  std::string split_label;  // what it is scored under ("syn-fog", ...): rendition_name.h
   std::uint64_t sample_fingerprint = 0;  // of the sample's files it was made from
-  std::string recipe_hash;        // of everything else that determines its bytes
-  std::string left_path;          // relative to output_root; empty when failed
+  std::string recipe_hash;               // of everything else that determines its bytes
+  std::string left_path;                 // relative to output_root; empty when failed
   std::string right_path;
-  std::string left_hash;          // XXH3-64 hex of the file
+  std::string left_hash;  // XXH3-64 hex of the file
   std::string right_hash;
   std::optional<double> consistency;       // of the scene-attached part (stereo_consistency.h)
   std::optional<double> pair_consistency;  // of the pair as written, per-view effects included
@@ -61,7 +61,7 @@ struct RenditionRecord {
   // schema 15): what a rerun checks on disk before it takes the rendition as done.
   std::optional<std::int64_t> left_bytes;
   std::optional<std::int64_t> right_bytes;
-  std::string problem;            // why it failed
+  std::string problem;  // why it failed
   std::int64_t run_id = 0;
 };
 

@@ -1,8 +1,9 @@
 #pragma once
 
 // Atomic file writes: the content goes to a temporary file in the destination folder, is flushed
-// to disk (fsync), and is renamed over the destination, whose folder is then flushed too. A reader never sees a half-written file and a killed
-// process leaves at most a temporary file whose name marks it as such.
+// to disk (fsync), and is renamed over the destination, whose folder is then flushed too. A reader
+// never sees a half-written file and a killed process leaves at most a temporary file whose name
+// marks it as such.
 
 #include <filesystem>
 #include <functional>

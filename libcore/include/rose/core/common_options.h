@@ -48,8 +48,7 @@ Option<T> shard_option(std::optional<Shard> T::*member) {
 // runs there ("torchscript", "neural predictors").
 template <typename T>
 Option<T> device_option(std::string T::*member, const std::string& what) {
-  return choice_option("device", member,
-                       {std::begin(kDeviceRequests), std::end(kDeviceRequests)},
+  return choice_option("device", member, {std::begin(kDeviceRequests), std::end(kDeviceRequests)},
                        "Where " + what + " run: cpu, cuda or auto");
 }
 

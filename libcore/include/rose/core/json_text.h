@@ -8,10 +8,9 @@
 
 #include <filesystem>
 #include <istream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace rose::core {
 

@@ -22,6 +22,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -29,8 +30,6 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "rose/core/settings_reader.h"
 
@@ -59,7 +58,7 @@ struct Option {
   bool recorded = true;
   bool required = false;
   std::string flag;  // the command-line name where it is not the key's (--depth-param)
-  std::string value_name = "TEXT";      // what the help shows a value as: INT, NUMBER, NAME, ...
+  std::string value_name = "TEXT";  // what the help shows a value as: INT, NUMBER, NAME, ...
   std::optional<std::string> shown_default;  // where write()'s default would mislead (0: none)
 
   std::string flag_name() const {
@@ -159,7 +158,8 @@ class OptionTable {
     if (value.is_array()) {
       std::string items;
       for (const nlohmann::json& item : value)
-        items += (items.empty() ? "" : ",") + (item.is_string() ? item.get<std::string>() : item.dump());
+        items +=
+            (items.empty() ? "" : ",") + (item.is_string() ? item.get<std::string>() : item.dump());
       return items;
     }
     if (value.is_object()) return value.empty() ? "" : value.dump();
@@ -192,7 +192,9 @@ Option<T> text_option(std::string key, V T::*member, std::string help) {
   const std::string name = key;
   return make_option<T>(
       std::move(key), std::move(help), OptionForm::kValue,
-      [name, member](SettingsReader& from, T& into) { into.*member = from.text(name, into.*member); },
+      [name, member](SettingsReader& from, T& into) {
+        into.*member = from.text(name, into.*member);
+      },
       [member](const T& value) { return nlohmann::json(value.*member); });
 }
 
@@ -307,7 +309,9 @@ Option<T> switch_option(std::string key, bool T::*member, std::string help) {
   const std::string name = key;
   return make_option<T>(
       std::move(key), std::move(help), OptionForm::kSwitch,
-      [name, member](SettingsReader& from, T& into) { into.*member = from.flag(name, into.*member); },
+      [name, member](SettingsReader& from, T& into) {
+        into.*member = from.flag(name, into.*member);
+      },
       [member](const T& value) { return nlohmann::json(value.*member); });
 }
 

@@ -12,8 +12,8 @@ void note_abandoned_thread();
 
 bool has_abandoned_threads();
 
-// Returns `exit_code` when no thread was abandoned. Otherwise flushes stdout and stderr and ends the
-// process at once with `exit_code` (std::_Exit: no static destructors, no atexit handlers).
+// Returns `exit_code` when no thread was abandoned. Otherwise flushes stdout and stderr and ends
+// the process at once with `exit_code` (std::_Exit: no static destructors, no atexit handlers).
 int finish_process(int exit_code);
 
 }  // namespace rose::core

@@ -41,8 +41,8 @@ class Progress {
   std::chrono::steady_clock::time_point last_print_;  // guarded by print_mutex_
   std::size_t last_printed_ = 0;                      // guarded by print_mutex_
   std::size_t already_done_ = 0;
-  std::string note_;                                  // guarded by print_mutex_
-  bool finished_ = false;                             // guarded by print_mutex_
+  std::string note_;       // guarded by print_mutex_
+  bool finished_ = false;  // guarded by print_mutex_
 };
 
 }  // namespace rose::core

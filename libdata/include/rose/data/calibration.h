@@ -7,9 +7,9 @@
 namespace rose::data {
 
 struct Calibration {
-  double fx = 0.0;          // focal length in pixels, horizontal
-  double fy = 0.0;          // focal length in pixels, vertical
-  double cx = 0.0;          // principal point of the left camera, pixels
+  double fx = 0.0;  // focal length in pixels, horizontal
+  double fy = 0.0;  // focal length in pixels, vertical
+  double cx = 0.0;  // principal point of the left camera, pixels
   double cy = 0.0;
   double baseline_m = 0.0;  // distance between the camera centres, metres
   double doffs = 0.0;       // cx_right - cx_left in pixels (Middlebury); 0 for most datasets

@@ -21,8 +21,7 @@ KeyValueCalibration read_key_value_calibration(const std::filesystem::path& path
 // baseline = (P_left[3] - P_right[3]) / fx.
 Calibration calibration_from_projections(const std::filesystem::path& path,
                                          const KeyValueCalibration& values,
-                                         const std::string& left_key,
-                                         const std::string& right_key);
+                                         const std::string& left_key, const std::string& right_key);
 
 // KITTI 2012 `calib/%06d.txt`: P2 (left colour) and P3 (right colour); P0/P1 if the colour
 // matrices are missing (grey cameras share the rig's geometry).

@@ -12,7 +12,7 @@
 namespace rose::data {
 
 struct DatasetManifest {
-  std::string name;            // the adapter name
+  std::string name;  // the adapter name
   std::string description;
   std::string layout;          // free text
   double max_disparity = 192;  // pixels; ground truth at or above is not scored by default

@@ -10,7 +10,6 @@
 // The format follows the file's extension: .png, .pfm, .npy.
 
 #include <filesystem>
-
 #include <opencv2/core.hpp>
 
 namespace rose::data {

@@ -7,7 +7,6 @@
 // written as invalid. Reading gives value / scale, NaN where value == 0.
 
 #include <filesystem>
-
 #include <opencv2/core.hpp>
 
 namespace rose::data {

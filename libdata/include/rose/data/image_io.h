@@ -7,9 +7,8 @@
 // writer of the toolkit keeps to this, so a Mat can go to a network or a file unchanged.
 
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 namespace rose::data {
 

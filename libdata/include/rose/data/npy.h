@@ -4,18 +4,17 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace rose::data {
 
 struct NpyHeader {
-  std::string descr;             // e.g. "<f4", "<f8", "|O"
+  std::string descr;  // e.g. "<f4", "<f8", "|O"
   bool fortran_order = false;
   std::vector<std::int64_t> shape;
-  std::size_t data_offset = 0;   // byte offset of the first element in the file
+  std::size_t data_offset = 0;  // byte offset of the first element in the file
 };
 
 // Parses the magic, version and header dictionary. Throws FileError when malformed, including a

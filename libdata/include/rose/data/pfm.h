@@ -4,9 +4,8 @@
 // the byte order (negative: little-endian), then float32 rows stored bottom row first.
 
 #include <filesystem>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 namespace rose::data {
 

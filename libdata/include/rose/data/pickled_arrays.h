@@ -13,8 +13,8 @@
 namespace rose::data {
 
 struct NumericArray {
-  std::vector<long> shape;      // empty for a scalar
-  std::vector<double> values;   // C order
+  std::vector<long> shape;     // empty for a scalar
+  std::vector<double> values;  // C order
 };
 
 using NumericArrayDict = std::map<std::string, NumericArray>;

@@ -18,8 +18,8 @@
 namespace rose::data {
 
 struct PickledTensor {
-  std::string storage_key;      // the archive record "data/<key>"
-  std::string storage_type;     // "FloatStorage", "HalfStorage", "LongStorage", ...
+  std::string storage_key;   // the archive record "data/<key>"
+  std::string storage_type;  // "FloatStorage", "HalfStorage", "LongStorage", ...
   std::int64_t storage_elements = 0;
   std::int64_t storage_offset = 0;
   std::vector<std::int64_t> sizes;

@@ -3,11 +3,10 @@
 // What the catalog knows about one stereo pair (StereoSample) and its loaded pixels (StereoFrame).
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
 
@@ -38,18 +37,18 @@ struct StereoSample {
   int width = 0;
   int height = 0;
   Calibration calibration;
-  double disparity_scale = 256.0; // PNG disparity scale of this sample's GT files
+  double disparity_scale = 256.0;  // PNG disparity scale of this sample's GT files
 };
 
 // Loaded pixels of a sample. Images are RGB (see image_io.h); disparity is NaN where unknown.
 struct StereoFrame {
   cv::Mat left;
   cv::Mat right;
-  cv::Mat1f disparity;                    // empty when the sample has no GT
-  cv::Mat1f disparity_noc;                // empty when the dataset has no separate noc map
-  cv::Mat1f disparity_right;              // empty when the dataset has no right GT
-  cv::Mat1b noc_mask;                     // empty when the dataset has none
-  cv::Mat1b object_map;                   // empty when the dataset has none
+  cv::Mat1f disparity;        // empty when the sample has no GT
+  cv::Mat1f disparity_noc;    // empty when the dataset has no separate noc map
+  cv::Mat1f disparity_right;  // empty when the dataset has no right GT
+  cv::Mat1b noc_mask;         // empty when the dataset has none
+  cv::Mat1b object_map;       // empty when the dataset has none
   Calibration calibration;
 };
 

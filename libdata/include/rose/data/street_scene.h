@@ -8,10 +8,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-
-#include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
 #include "rose/data/stereo_sample.h"
@@ -56,12 +55,12 @@ Calibration street_scene_rig(int width, int height);
 Calibration street_scene_rig(const StreetSceneOptions& options);
 
 struct StreetSceneFrame {
-  cv::Mat left;                // CV_8UC3, RGB
-  cv::Mat right;               // CV_8UC3, RGB
-  cv::Mat1f disparity;         // left view; NaN on the sky
-  cv::Mat1f disparity_noc;     // as disparity, and NaN where the right camera cannot see the point
-  cv::Mat1f disparity_right;   // right view; NaN on the sky
-  cv::Mat1b object_map;        // left view; 0 background, k > 0 the k-th car
+  cv::Mat left;               // CV_8UC3, RGB
+  cv::Mat right;              // CV_8UC3, RGB
+  cv::Mat1f disparity;        // left view; NaN on the sky
+  cv::Mat1f disparity_noc;    // as disparity, and NaN where the right camera cannot see the point
+  cv::Mat1f disparity_right;  // right view; NaN on the sky
+  cv::Mat1b object_map;       // left view; 0 background, k > 0 the k-th car
   Calibration calibration;
 };
 

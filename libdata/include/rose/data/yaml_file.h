@@ -3,11 +3,11 @@
 // Reading the toolkit's YAML files (manifests, presets, suites): a file that cannot be opened or
 // parsed gives a FileError naming it.
 
-#include <filesystem>
-#include <string>
-
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
 
 namespace rose::data {
 

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
+#include "rose/catalog/rendition_store.h"
 #include "rose/data/dataset_adapter.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/disparity_scoring.h"
 #include "rose/eval/predictor.h"
-#include "rose/catalog/rendition_store.h"
 
 namespace rose::eval {
 
@@ -66,9 +66,9 @@ struct BenchmarkInput {
 struct BenchmarkInputs {
   std::vector<catalog::CatalogSample> samples;  // owned here; inputs point into it
   std::vector<BenchmarkInput> inputs;
-  std::size_t without_ground_truth = 0;      // selected samples that cannot be scored
-  std::set<std::string> available_labels;    // every label the selection has, before `labels`
-                                             // (in the splits the label draws from)
+  std::size_t without_ground_truth = 0;       // selected samples that cannot be scored
+  std::set<std::string> available_labels;     // every label the selection has, before `labels`
+                                              // (in the splits the label draws from)
   std::vector<std::size_t> pairs_per_source;  // per selection.label_sources
 };
 

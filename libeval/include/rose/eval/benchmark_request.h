@@ -25,7 +25,7 @@ struct BenchmarkRequest {
   std::vector<std::string> weather;  // split labels; empty: all
   double max_disp = 0.0;             // 0: the suite's, else none
   bool no_interpolate = false;
-  std::vector<std::string> params;   // predictor parameters, key=value
+  std::vector<std::string> params;  // predictor parameters, key=value
   double timeout = 600.0;
   std::string device = "auto";
   int jobs = 0;

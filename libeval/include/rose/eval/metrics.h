@@ -21,7 +21,7 @@ const std::vector<std::string>& error_metric_names();  // epe, bad0.5, ..., bad5
 struct Metrics {
   double epe = 0.0;
   std::array<double, kErrorThresholds.size()> bad{};  // percent
-  double d1 = 0.0;                                   // percent
+  double d1 = 0.0;                                    // percent
   std::int64_t valid = 0;
 
   // By name: one of error_metric_names(); throws std::out_of_range otherwise.

@@ -7,10 +7,9 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-
-#include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
 #include "rose/data/training_exposure.h"
@@ -18,16 +17,16 @@
 namespace rose::eval {
 
 struct PredictionInput {
-  cv::Mat left;             // RGB, 8-bit (image_io.h); empty when the predictor needs no images
+  cv::Mat left;  // RGB, 8-bit (image_io.h); empty when the predictor needs no images
   cv::Mat right;
-  cv::Size size;            // the pair's size, always set
-  std::string image_path;   // the left image, relative to its root ('/' separators)
+  cv::Size size;           // the pair's size, always set
+  std::string image_path;  // the left image, relative to its root ('/' separators)
   data::Calibration calibration;
 };
 
 struct Prediction {
-  cv::Mat1f disparity;      // pixels, NaN = no prediction
-  std::string source;       // the file it came from, when it came from a file
+  cv::Mat1f disparity;  // pixels, NaN = no prediction
+  std::string source;   // the file it came from, when it came from a file
 };
 
 class Predictor {
@@ -65,8 +64,8 @@ class Predictor {
 
 struct PredictorOptions {
   std::map<std::string, std::string> parameters;  // --param key=value
-  std::optional<double> max_disparity;            // the run's --max-disp, a hint for the search range
-  std::string device = "auto";                    // cpu, cuda, auto (neural predictors)
+  std::optional<double> max_disparity;  // the run's --max-disp, a hint for the search range
+  std::string device = "auto";          // cpu, cuda, auto (neural predictors)
   double forward_limit_s = 600.0;  // torchscript: a forward that runs longer fails its pair, and
                                    // the file is not run again (it is a program; 0: no limit)
 };

@@ -44,7 +44,7 @@ struct PublishedTable {
   std::string hardware;  // "" where the file does not say
   std::string suite;
   std::string aggregation = "image-mean";
-  std::optional<EvaluationProtocol> protocol;  // none where the file does not say
+  std::optional<EvaluationProtocol> protocol;   // none where the file does not say
   std::map<std::string, ColumnSource> sources;  // by label, where the file says
   // Its table's columns: the suite's that it has values of, in the suite's order and with its
   // titles, then its other labels in the order the file first gives them.

@@ -34,13 +34,13 @@
 namespace rose::eval {
 
 struct ReportOptions {
-  std::vector<std::string> runs;                  // benchmark names, in row order
+  std::vector<std::string> runs;  // benchmark names, in row order
   std::filesystem::path output_folder;
   std::vector<std::string> formats = {"md", "html", "csv", "tex", "json"};
   Aggregation aggregation = Aggregation::kImageMean;
   Region region = Region::kAll;
-  std::vector<PublishedTable> published;          // comparison rows
-  bool panels = true;                             // pictures in report.html
+  std::vector<PublishedTable> published;  // comparison rows
+  bool panels = true;                     // pictures in report.html
   // Put runs scored under different protocols (evaluation_protocol.h) in one table; without it
   // such a report is a UsageError naming the runs and their protocols.
   bool mixed_protocols = false;
@@ -73,22 +73,23 @@ struct RobustnessFamily {
 };
 
 struct ReportModel {
-  std::string catalog;                            // the catalog's path
+  std::string catalog;  // the catalog's path
   std::vector<RunResults> runs;
-  std::vector<SuiteColumn> columns;               // suite columns, then weather-then-severity
-  std::map<std::string, ColumnSource> sources;    // by split key: what each column's pairs are
+  std::vector<SuiteColumn> columns;             // suite columns, then weather-then-severity
+  std::map<std::string, ColumnSource> sources;  // by split key: what each column's pairs are
   std::vector<PublishedTable> published;
   Aggregation aggregation = Aggregation::kImageMean;
   Region region = Region::kAll;
-  std::vector<TrainingCurves> training;           // report.html draws them
-  std::vector<RobustnessFamily> robustness;       // ... and these, where 2 or more severities
-  std::vector<EvaluationProtocol> protocols;      // per run, in the order of `runs`
+  std::vector<TrainingCurves> training;       // report.html draws them
+  std::vector<RobustnessFamily> robustness;   // ... and these, where 2 or more severities
+  std::vector<EvaluationProtocol> protocols;  // per run, in the order of `runs`
 };
 
 ReportModel build_report_model(catalog::Catalog& catalog, const ReportOptions& options);
 
 // Writes the requested formats atomically; returns the files written. Throws UsageError for an
 // unknown format.
-std::vector<std::filesystem::path> write_report(catalog::Catalog& catalog, const ReportOptions& options);
+std::vector<std::filesystem::path> write_report(catalog::Catalog& catalog,
+                                                const ReportOptions& options);
 
 }  // namespace rose::eval

@@ -16,10 +16,10 @@ namespace rose::eval {
 struct QualitativePanel {
   std::string run;
   std::string label;
-  std::string rank;              // "best" or "worst"
-  std::string caption;           // which pair, and its EPE and bad3
-  float max_disparity = 1.0f;    // the disparity pictures' colour scale: 0 .. this, in pixels
-  std::vector<std::string> pngs; // left, ground truth, prediction, error: PNG bytes
+  std::string rank;               // "best" or "worst"
+  std::string caption;            // which pair, and its EPE and bad3
+  float max_disparity = 1.0f;     // the disparity pictures' colour scale: 0 .. this, in pixels
+  std::vector<std::string> pngs;  // left, ground truth, prediction, error: PNG bytes
 };
 
 struct PanelSet {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "rose/catalog/catalog.h"
 #include "rose/catalog/benchmark_store.h"
+#include "rose/catalog/catalog.h"
 #include "rose/eval/benchmark_suite.h"
 #include "rose/eval/metrics.h"
 
@@ -19,9 +19,9 @@ namespace rose::eval {
 struct ScoredImage {
   std::int64_t sample_id = 0;
   std::int64_t rendition_id = 0;
-  ErrorCounts counts;         // the benchmark's primary scope ("filled", or "est" without
-                              // interpolation) in the chosen region
-  ErrorCounts est_counts;     // predicted pixels only
+  ErrorCounts counts;      // the benchmark's primary scope ("filled", or "est" without
+                           // interpolation) in the chosen region
+  ErrorCounts est_counts;  // predicted pixels only
   Coverage coverage;
   double latency_ms = 0.0;
 };
@@ -41,7 +41,7 @@ struct RunResults {
   catalog::BenchmarkRecord benchmark;
   bool interpolated = true;
   std::optional<double> max_disparity;
-  std::vector<SuiteColumn> suite_columns;         // empty when run without a suite
+  std::vector<SuiteColumn> suite_columns;  // empty when run without a suite
   // By label, and by key() for the suite's columns that gather their own pairs (by dataset,
   // split and region: "eth3d/clear").
   std::map<std::string, SplitResults> splits;

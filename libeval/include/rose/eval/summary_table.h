@@ -26,7 +26,7 @@ struct SummaryRow {
   bool published = false;          // a paper's figure, not measured here (a published block's)
   std::vector<SummaryCell> cells;  // one per column
   std::optional<double> memory_gb;
-  std::optional<double> time_s;    // median seconds per pair
+  std::optional<double> time_s;  // median seconds per pair
 };
 
 struct SummaryTable {
@@ -37,7 +37,7 @@ struct SummaryTable {
   std::string hardware;
   std::vector<SuiteColumn> columns;
   std::vector<SummaryRow> rows;
-  std::string caption;             // says the aggregation, region and what the extra columns are
+  std::string caption;  // says the aggregation, region and what the extra columns are
   // "Protocol: max disparity 128, 24 iterations, ..." or, for mixed runs, each run's.
   std::string protocol;
   // "Columns: ..." what each column's pairs are: translator family and depth source
@@ -58,9 +58,9 @@ struct RunDescription {
   std::string predictor;  // the spec as given
   std::string predictor_id;
   std::string predictor_version;  // as recorded, its JSON maps as key=value text
-  std::string parameters;  // "iters=12, ..." or "none"
-  std::string scoring;     // hole filling and the disparity limit, in words
-  std::size_t scored = 0;  // pairs, over every split
+  std::string parameters;         // "iters=12, ..." or "none"
+  std::string scoring;            // hole filling and the disparity limit, in words
+  std::size_t scored = 0;         // pairs, over every split
   std::size_t failed = 0;
   std::string recorded_at;
 };

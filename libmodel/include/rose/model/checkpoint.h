@@ -10,19 +10,18 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rose/model/state_dict.h"
 
 namespace rose::model {
 
 struct Checkpoint {
-  std::string network;                                  // "raft-stereo", "rose"
-  nlohmann::json config = nlohmann::json::object();     // the network's configuration
+  std::string network;                               // "raft-stereo", "rose"
+  nlohmann::json config = nlohmann::json::object();  // the network's configuration
   StateDict weights;
-  nlohmann::json training = nlohmann::json::object();   // step, schedule state, ... (rose-train)
+  nlohmann::json training = nlohmann::json::object();  // step, schedule state, ... (rose-train)
   StateDict optimizer;  // the optimiser's state by parameter name (rose-train; empty otherwise)
 };
 

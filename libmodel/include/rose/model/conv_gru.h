@@ -3,9 +3,9 @@
 // A convolutional GRU cell whose gates also take precomputed context terms (cz, cr, cq): RAFT-
 // Stereo runs the context through its gate convolutions once, before the iterations.
 
-#include <vector>
-
 #include <torch/torch.h>
+
+#include <vector>
 
 namespace rose::model {
 

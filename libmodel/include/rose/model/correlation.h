@@ -9,10 +9,10 @@
 // features (memory of the features only, the official "alt"). Both give the same values: the
 // correlation is linear in the right features, so pooling either commutes.
 
+#include <torch/torch.h>
+
 #include <memory>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "rose/model/raft_stereo_config.h"
 
@@ -27,7 +27,8 @@ class Correlation {
 
 class AllPairsCorrelation : public Correlation {
  public:
-  AllPairsCorrelation(const torch::Tensor& left, const torch::Tensor& right, int levels, int radius);
+  AllPairsCorrelation(const torch::Tensor& left, const torch::Tensor& right, int levels,
+                      int radius);
   torch::Tensor lookup(const torch::Tensor& coords) const override;
 
  private:
@@ -37,7 +38,8 @@ class AllPairsCorrelation : public Correlation {
 
 class OnTheFlyCorrelation : public Correlation {
  public:
-  OnTheFlyCorrelation(const torch::Tensor& left, const torch::Tensor& right, int levels, int radius);
+  OnTheFlyCorrelation(const torch::Tensor& left, const torch::Tensor& right, int levels,
+                      int radius);
   torch::Tensor lookup(const torch::Tensor& coords) const override;
 
  private:

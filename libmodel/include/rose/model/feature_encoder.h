@@ -4,9 +4,9 @@
 // 1/2^downsample, then a 1x1 projection. RAFT-Stereo runs it on both views with instance norm to
 // get the matching features.
 
-#include <vector>
-
 #include <torch/torch.h>
+
+#include <vector>
 
 #include "rose/model/raft_stereo_config.h"
 

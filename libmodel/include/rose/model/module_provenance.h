@@ -5,12 +5,12 @@
 // "run": ..., "file": ...}}. A module whose weights are initial (nothing trained or loaded them)
 // is not run where it is optional: RoSe's AFEM after a pre-training that never used it.
 
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <torch/torch.h>
 
 namespace rose::model {
 

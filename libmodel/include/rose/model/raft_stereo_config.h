@@ -5,9 +5,8 @@
 // built with into a clear error instead of a shape mismatch deep inside a forward.
 
 #include <array>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rose/core/option_table.h"
 
@@ -24,11 +23,11 @@ struct RaftStereoConfig {
   int n_gru_layers = 3;
   int corr_levels = 4;
   int corr_radius = 4;
-  int n_downsample = 2;            // the disparity field is at 1/2^n_downsample
+  int n_downsample = 2;  // the disparity field is at 1/2^n_downsample
   NormKind context_norm = NormKind::kBatch;
   CorrelationKind correlation = CorrelationKind::kAllPairs;
-  bool shared_backbone = false;    // one backbone for context and matching features
-  bool slow_fast_gru = false;      // iterate the low-resolution GRUs more often
+  bool shared_backbone = false;  // one backbone for context and matching features
+  bool slow_fast_gru = false;    // iterate the low-resolution GRUs more often
 
   // Throws std::invalid_argument naming the option.
   void validate() const;

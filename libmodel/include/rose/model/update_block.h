@@ -5,9 +5,9 @@
 // one; the finest level also takes the motion features and gives the flow update (flow_head) and
 // the convex-upsampling weights (mask).
 
-#include <vector>
-
 #include <torch/torch.h>
+
+#include <vector>
 
 #include "rose/model/conv_gru.h"
 #include "rose/model/motion_encoder.h"

@@ -9,10 +9,9 @@
 // that re-saves it.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "rose/data/training_exposure.h"
 #include "rose/model/state_dict.h"

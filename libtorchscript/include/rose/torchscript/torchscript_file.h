@@ -9,15 +9,15 @@
 // (all cores by default), so the TBB workers that load, score and write pairs run between
 // forwards instead of competing with them.
 
+#include <torch/script.h>
+
 #include <atomic>
 #include <filesystem>
 #include <memory>
-#include <string>
-#include <vector>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <torch/script.h>
+#include <string>
+#include <vector>
 
 namespace rose::torchscript {
 
@@ -33,9 +33,9 @@ struct TorchScriptFile {
   std::shared_ptr<std::atomic<bool>> abandoned = std::make_shared<std::atomic<bool>>(false);
   nlohmann::json metadata = nlohmann::json::object();  // {} when the file has no rose.json
   bool has_metadata = false;
-  std::string content_hash;                            // XXH3-64 hex of the file
+  std::string content_hash;  // XXH3-64 hex of the file
   torch::Device device = torch::kCPU;
-  torch::Dtype dtype = torch::kFloat;                  // the module's parameter type
+  torch::Dtype dtype = torch::kFloat;  // the module's parameter type
 };
 
 // device: "cpu", "cuda" or "auto" (CUDA when this LibTorch build has it and a GPU is present).

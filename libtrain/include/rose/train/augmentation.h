@@ -6,7 +6,6 @@
 // looks like does not depend on threads, ranks or batch layout.
 
 #include <opencv2/core.hpp>
-
 #include <random>
 #include <string>
 
@@ -25,7 +24,8 @@ struct ColorJitter {
   Range saturation{0.8, 1.2};  // factor about each pixel's grey
   Range hue{-0.1, 0.1};        // fraction of a full turn
   Range gamma{0.7, 1.5};       // exponent
-  double operation_probability = 1.0;  // each operation applies with this probability (released 0.5)
+  double operation_probability =
+      1.0;  // each operation applies with this probability (released 0.5)
 };
 
 // Which copy of a training example the colour jitter changes.

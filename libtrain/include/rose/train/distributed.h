@@ -6,10 +6,10 @@
 // the gradients (flattened into buckets): ProcessGroupGloo for the CPU, and for a GPU's
 // gradients ProcessGroupNCCL where the LibTorch build has NCCL (Gloo via host memory otherwise).
 
+#include <torch/torch.h>
+
 #include <memory>
 #include <ostream>
-
-#include <torch/torch.h>
 
 namespace rose::train {
 

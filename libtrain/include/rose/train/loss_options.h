@@ -19,10 +19,10 @@ enum class FeatureDistance { kCosine, kSmoothL1 };
 // the term weighs less as the mask keeps less).
 enum class MaskedMean { kOverMask, kOverAllPixels };
 
-Penalty penalty_from_name(const std::string& name);                  // "l1", "sqrt", "smooth_l1"
-SsimWindow ssim_window_from_name(const std::string& name);           // "box3", "gaussian11"
-FeatureDistance feature_distance_from_name(const std::string& name); // "cosine", "smooth_l1"
-MaskedMean masked_mean_from_name(const std::string& name);           // "mask", "all"
+Penalty penalty_from_name(const std::string& name);                   // "l1", "sqrt", "smooth_l1"
+SsimWindow ssim_window_from_name(const std::string& name);            // "box3", "gaussian11"
+FeatureDistance feature_distance_from_name(const std::string& name);  // "cosine", "smooth_l1"
+MaskedMean masked_mean_from_name(const std::string& name);            // "mask", "all"
 std::string penalty_name(Penalty penalty);
 std::string ssim_window_name(SsimWindow window);
 std::string feature_distance_name(FeatureDistance distance);

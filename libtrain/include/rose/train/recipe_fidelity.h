@@ -14,8 +14,8 @@
 namespace rose::train {
 
 struct FidelityRow {
-  std::string key;          // of the resolved recipe, dotted below a section: "loss.tau"
-  std::string recipe;       // its value as text; "(from init)" where a network comes from a start
+  std::string key;     // of the resolved recipe, dotted below a section: "loss.tau"
+  std::string recipe;  // its value as text; "(from init)" where a network comes from a start
   std::string paper, paper_source;        // empty: the paper is silent
   std::string released, released_source;  // empty: the released scripts do not set it
   // "paper and released", "paper", "released", "neither", or "" when neither says anything.

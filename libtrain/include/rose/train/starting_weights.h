@@ -7,9 +7,8 @@
 // gates. The kind is told by content, not by name.
 
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "rose/data/training_exposure.h"
 #include "rose/model/rose_network.h"

@@ -9,11 +9,10 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "rose/catalog/training_log.h"
 #include "rose/train/training_recipe.h"
@@ -39,8 +38,8 @@ struct TrainerOptions {
   // Scores the network on the validation split (in eval mode; AFEM when `enhance`, which is false
   // while its weights are initial) every recipe.validate_every steps; rose-train wires rose-bench's
   // scoring in here.
-  std::function<std::vector<catalog::ValidationScore>(std::shared_ptr<model::RoseNetworkImpl> network,
-                                                   bool enhance)>
+  std::function<std::vector<catalog::ValidationScore>(
+      std::shared_ptr<model::RoseNetworkImpl> network, bool enhance)>
       validate;
   // The catalog's run that this training belongs to (0: none).
   std::int64_t run_id = 0;

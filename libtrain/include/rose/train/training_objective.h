@@ -19,10 +19,10 @@
 namespace rose::train {
 
 struct BatchLoss {
-  torch::Tensor total;                   // what is back-propagated
-  std::map<std::string, double> terms;   // each weighted term's value, for the log
-  double valid_fraction = 1.0;           // smallest per-example share of pixels the mask keeps
-  bool skipped = false;                  // below recipe.loss.min_valid_fraction: no update
+  torch::Tensor total;                  // what is back-propagated
+  std::map<std::string, double> terms;  // each weighted term's value, for the log
+  double valid_fraction = 1.0;          // smallest per-example share of pixels the mask keeps
+  bool skipped = false;                 // below recipe.loss.min_valid_fraction: no update
   // A second update of the same batch, computed after this one is applied (the released step 1's
   // consistency update); empty for one update per batch.
   std::function<BatchLoss()> next;

@@ -7,16 +7,15 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "rose/core/limits.h"
 #include "rose/model/rose_config.h"
 #include "rose/torchscript/compute_device.h"
-#include "rose/core/limits.h"
 #include "rose/train/augmentation.h"
 #include "rose/train/learning_rate.h"
 #include "rose/train/loss_options.h"
@@ -36,10 +35,10 @@ std::string training_step_name(TrainingStep step);
 struct DataRecipe {
   std::vector<std::filesystem::path> catalogs;  // "catalog": one path or a list
   std::optional<std::string> dataset, split;
-  std::vector<std::string> weathers;             // adverse weathers to draw from
+  std::vector<std::string> weathers;  // adverse weathers to draw from
   // Sequence selection, resolved: an entry that names a list of the dataset manifest's
   // sequence_lists stands for its sequences.
-  std::vector<std::string> sequences;            // only these; empty: every sequence
+  std::vector<std::string> sequences;  // only these; empty: every sequence
   std::vector<std::string> exclude_sequences;
   int crop_width = 832, crop_height = 384;
   double clear_as_adverse_probability = 0.0;
@@ -67,15 +66,15 @@ struct ScheduleRecipe {
   int batch_size = 16;
   double lr = 2e-4;
   double weight_decay = 1e-5;
-  double warmup_fraction = 0.05;  // cosine warm-up, then cosine decay (PyTorch's OneCycleLR)
+  double warmup_fraction = 0.05;    // cosine warm-up, then cosine decay (PyTorch's OneCycleLR)
   Anneal anneal = Anneal::kCosine;  // the recipe's `anneal: cosine | linear`
   // The schedule runs this many steps past the last one (the released scripts' num_steps + 100
   // in pre-training, + 10 in steps 1 and 2): the run stops before the rate reaches its floor.
   int schedule_extra_steps = 0;
   // The learning rate's schedule over `steps`.
   OneCycle one_cycle() const { return {lr, warmup_fraction, steps + schedule_extra_steps, anneal}; }
-  double clip = 1.0;              // gradient norm; 0: no clipping
-  int train_iterations = 16;      // GRU iterations in training
+  double clip = 1.0;          // gradient norm; 0: no clipping
+  int train_iterations = 16;  // GRU iterations in training
   int validation_iterations = core::kDefaultIterations;
   // Top-level modules whose BatchNorm layers train with batch statistics ("all": every one, as
   // the released code's model.train()); the others keep their running statistics, as
@@ -91,18 +90,18 @@ struct ScheduleRecipe {
 };
 
 struct LossRecipe {
-  double gamma = 0.9;              // sequence weights gamma^(N - 1 - i)
-  bool adjust_gamma = false;       // RAFT-Stereo: gamma^(15 / (N - 1))
-  double max_disparity = 192;      // supervised: ground truth at or above is ignored
+  double gamma = 0.9;          // sequence weights gamma^(N - 1 - i)
+  bool adjust_gamma = false;   // RAFT-Stereo: gamma^(15 / (N - 1))
+  double max_disparity = 192;  // supervised: ground truth at or above is ignored
   PhotometricOptions photometric;
   // L_s sees D * smoothness_scale; 0 (the recipe's `width`, the toolkit's choice): D divided by
   // the image width; `raw` 1 (the paper's formula as written); `released` 0.05 (the released
-  // code's D/20). The paper gives lambda_2 = 10 and writes D as it is. A road's disparity rises by B/H (0.33 px
-  // per row for KITTI's rig) at any resolution, and first-order smoothness charges that slope: on
-  // raw pixels lambda_2 = 10 outweighs L_photo about 20 times, and with the released code's D/20
-  // still about 4 times at a network's own good predictions, so a photometric fine-tune flattens
-  // them (docs/training.md, "The drift"). In units of the width, as Monodepth's disparities,
-  // lambda_2 = 10 regularises where the photometric term is silent and nowhere else.
+  // code's D/20). The paper gives lambda_2 = 10 and writes D as it is. A road's disparity rises by
+  // B/H (0.33 px per row for KITTI's rig) at any resolution, and first-order smoothness charges
+  // that slope: on raw pixels lambda_2 = 10 outweighs L_photo about 20 times, and with the released
+  // code's D/20 still about 4 times at a network's own good predictions, so a photometric fine-tune
+  // flattens them (docs/training.md, "The drift"). In units of the width, as Monodepth's
+  // disparities, lambda_2 = 10 regularises where the photometric term is silent and nowhere else.
   double smoothness_scale = 0.0;
   double photometric_weight = 1.0, smoothness_weight = 10.0;  // lambda_1, lambda_2
   double feature_weight = 1.0, disparity_weight = 1.0;        // lambda_3, lambda_4
@@ -112,10 +111,10 @@ struct LossRecipe {
   // the released code's, keeps the terms' weight as the mask's share of the frame changes from
   // batch to batch; `all` is the paper's formula (rose.tex:350).
   MaskedMean consistency_mean = MaskedMean::kOverMask;
-  double tau = 1.0;                // left-right consistency threshold (px)
+  double tau = 1.0;                     // left-right consistency threshold (px)
   bool photometric_on_adverse = false;  // released: warp the adverse images
-  double min_valid_fraction = 0.0; // skip a batch whose mask keeps less (released 0.15 / 0.10)
-  bool student_sees_both = false;  // distill: the student gets the clear and the adverse pair
+  double min_valid_fraction = 0.0;      // skip a batch whose mask keeps less (released 0.15 / 0.10)
+  bool student_sees_both = false;       // distill: the student gets the clear and the adverse pair
   // Distill: L_kd over the teacher's range (0 < D_t < max_disparity) instead of M_v, the
   // left-right check deciding only whether the batch is skipped (the released step 2).
   bool distillation_range_mask = false;
@@ -123,12 +122,12 @@ struct LossRecipe {
   // or on the last one alone (the paper writes both of the final D_L).
   bool self_supervise_every_iteration = true;
   // The released code's balance, each off by default (the paper's reading):
-  bool imagenet_loss_images = false;      // L_photo and L_s see ImageNet-normalised images
-  bool smoothness_by_weight_sum = false;  // L_s divided by the sum of its edge weights
-  bool bidirectional = false;             // the right view's L_photo and L_s too
-  bool upsampling_temperature = false;    // training forwards soften the upsampling mask
-  bool separate_consistency_update = false;  // step 1: an update on L_photo + L_s, then a second
-                                             // forward and update on L_dc + L_fc
+  bool imagenet_loss_images = false;           // L_photo and L_s see ImageNet-normalised images
+  bool smoothness_by_weight_sum = false;       // L_s divided by the sum of its edge weights
+  bool bidirectional = false;                  // the right view's L_photo and L_s too
+  bool upsampling_temperature = false;         // training forwards soften the upsampling mask
+  bool separate_consistency_update = false;    // step 1: an update on L_photo + L_s, then a second
+                                               // forward and update on L_dc + L_fc
   bool consistency_ground_truth_mask = false;  // L_dc only where the ground truth is valid
                                                // (released; it reads the labels)
 };

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
-#include "rose/data/dataset_adapter.h"
 #include "rose/catalog/rendition_store.h"
+#include "rose/data/dataset_adapter.h"
 #include "rose/train/augmentation.h"
 #include "rose/train/training_recipe.h"
 
@@ -31,7 +31,7 @@ struct TrainingSelection {
   // Adverse renditions to draw from, each a weather ("night": all its renditions) or a split label
   // ("syn-night-turbo": one network's, "syn-fog-s5": one severity's); none: clear pairs only.
   std::vector<std::string> weathers;
-  bool needs_ground_truth = false;     // keep only samples with a disparity map
+  bool needs_ground_truth = false;             // keep only samples with a disparity map
   std::vector<std::string> sequences;          // only samples of these sequences; empty: any
   std::vector<std::string> exclude_sequences;  // never samples of these
   double validation_holdout = 0.0;  // the share of samples validation takes (validation_holdout.h)
@@ -60,9 +60,9 @@ struct TrainingExample {
   // compare. Jitter is drawn per view, so the augmented views disagree at the true disparity.
   torch::Tensor plain_clear_left, plain_clear_right;
   torch::Tensor plain_adverse_left, plain_adverse_right;
-  torch::Tensor disparity;                    // 0 where unknown; undefined without ground truth
-  torch::Tensor disparity_valid;              // 1 where the disparity is known
-  std::string weather;                        // of the adverse copy ("clear" when it is the clear pair)
+  torch::Tensor disparity;        // 0 where unknown; undefined without ground truth
+  torch::Tensor disparity_valid;  // 1 where the disparity is known
+  std::string weather;            // of the adverse copy ("clear" when it is the clear pair)
 };
 
 struct TrainingBatch {

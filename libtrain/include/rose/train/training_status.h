@@ -6,11 +6,10 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace rose::train {
 
@@ -38,7 +37,7 @@ struct TrainingStatus {
   // Per module, where its weights came from (module_provenance.h): a document of its own.
   nlohmann::json modules = nlohmann::json::object();
   std::size_t ground_truth_depth_renditions = 0;  // inputs made with the ground truth as depth
-  std::string last_checkpoint;            // OUT/last.ckpt once there is one
+  std::string last_checkpoint;                    // OUT/last.ckpt once there is one
 };
 
 nlohmann::json to_json(const TrainingStatus& status);

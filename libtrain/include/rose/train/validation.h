@@ -1,8 +1,8 @@
 #pragma once
 
 // Validation while training: the network scored as rose-bench scores a predictor (the same pairs
-// and split labels, the same metrics), per weather split label of the given catalog splits. The pairs are
-// collected once; each call predicts them all with the current weights.
+// and split labels, the same metrics), per weather split label of the given catalog splits. The
+// pairs are collected once; each call predicts them all with the current weights.
 
 #include <cstddef>
 #include <filesystem>
@@ -23,11 +23,11 @@ namespace rose::train {
 struct ValidationOptions {
   std::filesystem::path catalog;
   std::optional<std::string> dataset;
-  std::vector<std::string> splits;       // empty: every split
+  std::vector<std::string> splits;      // empty: every split
   std::size_t max_pairs_per_label = 0;  // 0: every pair
   double holdout = 0.0;  // > 0: only the samples training holds out (validation_holdout.h)
   int iterations = core::kDefaultIterations;
-  double max_disparity = 192;           // ground truth at or above is not scored
+  double max_disparity = 192;  // ground truth at or above is not scored
 };
 
 class Validation {
@@ -39,7 +39,7 @@ class Validation {
   std::size_t pairs() const;
   // EPE and Bad 3.0 (image mean, every ground-truth pixel) per split label.
   std::vector<catalog::ValidationScore> score(std::shared_ptr<model::RoseNetworkImpl> network,
-                                           bool enhance = true) const;
+                                              bool enhance = true) const;
 
  private:
   struct State;

@@ -26,9 +26,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "rose/data/calibration.h"
 #include "rose/translate/scene_geometry.h"
@@ -72,7 +71,7 @@ cv::Mat photograph(cv::Mat3f light, const cv::Mat1f& disparity, const CameraView
 struct StereoLight {
   cv::Mat3f left, right;
   cv::Mat1b left_off_surface, right_off_surface;  // see TranslatedPair
-  OffSurfaceContent left_content, right_content;    // see TranslatedPair
+  OffSurfaceContent left_content, right_content;  // see TranslatedPair
 };
 
 // Per-view optics between the scene and the sensor (drops on the lens), applied to one view's light

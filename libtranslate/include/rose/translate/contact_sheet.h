@@ -4,10 +4,9 @@
 // output folder (a weather at a severity; a grey cell where a rendition is missing or failed, a
 // dark red "unreadable" one where an image cannot be read).
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "rose/catalog/catalog.h"
 

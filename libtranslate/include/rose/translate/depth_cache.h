@@ -4,13 +4,13 @@
 // sample and estimate, so that a rerun does not estimate again. A cache file is an input like any
 // other: read back only when it is the file written (the hash of its bytes is kept beside it,
 // FILE.xxh3), of the pair's size, and holds disparities a pair of that width can have (unknown,
-// or finite and at most the width in magnitude: networks estimate small negative ones). Anything else (edited, cut short, left by another program, poisoned
-// with huge values) reads as absent, and the estimate is made again and replaces it.
+// or finite and at most the width in magnitude: networks estimate small negative ones). Anything
+// else (edited, cut short, left by another program, poisoned with huge values) reads as absent, and
+// the estimate is made again and replaces it.
 
 #include <filesystem>
-#include <optional>
-
 #include <opencv2/core.hpp>
+#include <optional>
 
 namespace rose::translate {
 

@@ -8,9 +8,8 @@
 // computed once per sample and cached beside the renditions (synthesis_pipeline.h).
 
 #include <functional>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "rose/data/stereo_sample.h"
 

@@ -8,7 +8,6 @@
 // log-normal around radius_fraction of the image height.
 
 #include <cstdint>
-
 #include <opencv2/core.hpp>
 
 namespace rose::translate {
@@ -16,9 +15,9 @@ namespace rose::translate {
 struct LensDrops {
   double count = 0.0;
   double radius_fraction = 0.03;
-  double radius_spread = 0.5;   // sigma of ln(radius)
-  double magnification = 3.0;   // a drop shows the scene within this many radii of it
-  double blur_px = 3.0;         // the drops are out of focus by this much (Gaussian sigma)
+  double radius_spread = 0.5;  // sigma of ln(radius)
+  double magnification = 3.0;  // a drop shows the scene within this many radii of it
+  double blur_px = 3.0;        // the drops are out of focus by this much (Gaussian sigma)
 };
 
 // Adds the drops to one view's light (linear RGB), in place.

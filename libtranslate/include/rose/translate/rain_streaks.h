@@ -6,19 +6,18 @@
 
 #include <cstdint>
 #include <functional>
+#include <opencv2/core.hpp>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
-#include "rose/translate/scene_geometry.h"
 #include "rose/core/procedural_noise.h"
+#include "rose/translate/scene_geometry.h"
 #include "rose/translate/weather_spec.h"
 
 namespace rose::translate {
 
 struct RainDrop {
-  double x, y, z;     // position at the start of the exposure, rig (left camera) frame, metres
-  double dx, dy;      // motion during the exposure, metres
+  double x, y, z;  // position at the start of the exposure, rig (left camera) frame, metres
+  double dx, dy;   // motion during the exposure, metres
   double diameter_m;
 };
 

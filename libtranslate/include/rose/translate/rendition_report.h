@@ -4,11 +4,10 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "rose/catalog/catalog.h"
 
@@ -35,7 +34,8 @@ struct SynthesisStatus {
 SynthesisStatus synthesis_status(catalog::Catalog& catalog);
 
 // {"samples": N, "renditions": {"<folder>": {"weather", "severity", "translator", "done",
-//  "failed", "rejected", "stale", "missing", "pending", "consistency_median"}}}: `rose-synth status --json`.
+//  "failed", "rejected", "stale", "missing", "pending", "consistency_median"}}}: `rose-synth status
+//  --json`.
 nlohmann::json to_json(const SynthesisStatus& status);
 
 struct VerifyProblem {
@@ -44,6 +44,7 @@ struct VerifyProblem {
 };
 
 // Re-hashes every recorded output of done and rejected renditions.
-std::vector<VerifyProblem> verify_renditions(catalog::Catalog& catalog, std::size_t* checked = nullptr);
+std::vector<VerifyProblem> verify_renditions(catalog::Catalog& catalog,
+                                             std::size_t* checked = nullptr);
 
 }  // namespace rose::translate

@@ -31,7 +31,9 @@ struct CameraView {
   double camera_x;  // 0 for the left camera, the baseline for the right one
   double doffs;
 
-  static CameraView left(const data::Calibration& c) { return {c.fx, c.fy, c.cx, c.cy, 0.0, c.doffs}; }
+  static CameraView left(const data::Calibration& c) {
+    return {c.fx, c.fy, c.cx, c.cy, 0.0, c.doffs};
+  }
   static CameraView right(const data::Calibration& c) {
     return {c.fx, c.fy, c.cx + c.doffs, c.cy, c.baseline_m, c.doffs};
   }

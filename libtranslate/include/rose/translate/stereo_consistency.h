@@ -62,7 +62,6 @@
 
 #include <cstddef>
 #include <limits>
-
 #include <opencv2/core.hpp>
 
 #include "rose/translate/translator.h"
@@ -109,8 +108,8 @@ cv::Mat1d light_change(const cv::Mat1f& clear_left, const cv::Mat1f& clear_right
                        const cv::Mat1f& ground_truth, const cv::Mat1b& mask);
 
 struct ConsistencyScore {
-  double score = 0.0;           // the scene-attached part's mismatch / the clear pair's
-  double pair_score = 0.0;      // the written pair's mismatch / the clear pair's
+  double score = 0.0;       // the scene-attached part's mismatch / the clear pair's
+  double pair_score = 0.0;  // the written pair's mismatch / the clear pair's
   // The scene-attached part with its off-surface content and its light judged too (above); NaN
   // when the sample has no GT or neither part has anything to judge.
   double view_score = std::numeric_limits<double>::quiet_NaN();
@@ -120,7 +119,7 @@ struct ConsistencyScore {
   std::size_t content_pixels = 0;
   double adverse_mismatch = 0.0;  // of the scene-attached part
   double clear_mismatch = 0.0;
-  double left_change = 0.0;     // mean |adverse left - clear left|, 8-bit levels
+  double left_change = 0.0;  // mean |adverse left - clear left|, 8-bit levels
   // Pixels scored; 0 when the sample has no GT. The scores are NaN then, and when too little of
   // the surface is left to judge (fewer than 16 blocks).
   std::size_t pixels = 0;
@@ -129,8 +128,8 @@ struct ConsistencyScore {
 // What every rendition of one clear pair is scored against, computed once per sample however
 // many weathers are made from it.
 struct ConsistencyReference {
-  cv::Mat1f ground_truth;   // the sample's own left GT (NaN = unknown), not the densified one
-  cv::Mat1b mask;           // empty when the sample has no GT
+  cv::Mat1f ground_truth;  // the sample's own left GT (NaN = unknown), not the densified one
+  cv::Mat1b mask;          // empty when the sample has no GT
   cv::Mat1f clear_left, clear_right;  // linear luminance
   BlockCorrelation clear;
   double clear_mismatch = 0.0;  // over all of `mask` (what the view score's content is weighed in)
@@ -153,8 +152,8 @@ ContentAgreement compare_content(const StereoScene& clear, const TranslatedPair&
 // The view score from its surface part (already in units of the clear pair's mismatch) over
 // `surface_pixels` and the content's agreement, weighed in `clear_mismatch` (the clear pair's over
 // all its pixels); NaN when neither is judged.
-double view_score(double surface_score, std::size_t surface_pixels,
-                  const ContentAgreement& content, double clear_mismatch);
+double view_score(double surface_score, std::size_t surface_pixels, const ContentAgreement& content,
+                  double clear_mismatch);
 
 ConsistencyScore score_consistency(const ConsistencyReference& reference, const StereoScene& clear,
                                    const TranslatedPair& adverse);

@@ -42,18 +42,18 @@ namespace rose::translate {
 
 struct SynthesisOptions {
   std::filesystem::path output_root;
-  std::vector<std::string> weathers;                 // e.g. {"night", "fog", "rain"}
-  int severity = 0;                                  // 0 = each preset's default
-  std::map<std::string, double> overrides;           // applied to every weather
+  std::vector<std::string> weathers;        // e.g. {"night", "fog", "rain"}
+  int severity = 0;                         // 0 = each preset's default
+  std::map<std::string, double> overrides;  // applied to every weather
   // Where the presets are looked up (find_weather_preset): preset_folders(manifests).
   std::vector<std::filesystem::path> preset_folders;
   std::uint64_t seed = 0;
-  int jobs = 0;                                      // 0 = all cores
-  bool force = false;                                // redo finished items
-  int shard_index = 0;                               // --shard i/N
+  int jobs = 0;         // 0 = all cores
+  bool force = false;   // redo finished items
+  int shard_index = 0;  // --shard i/N
   int shard_count = 1;
-  std::optional<std::string> format;                 // "png" or "jpg"; default: the input's
-  std::optional<double> max_inconsistency;           // reject renditions scoring above
+  std::optional<std::string> format;        // "png" or "jpg"; default: the input's
+  std::optional<double> max_inconsistency;  // reject renditions scoring above
   catalog::SampleFilter filter{std::nullopt, std::nullopt, std::string("clear"), {}};
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;
@@ -63,7 +63,7 @@ struct SynthesisOptions {
   // Set for a translator without severity presets (a TorchScript network): its renditions have
   // severity 0, no preset parameters, and go to DIR/<weather>_<translator_name>/.
   std::optional<std::string> translator_name;
-  std::size_t batch = 1;                             // pairs per translate_batch() call
+  std::size_t batch = 1;  // pairs per translate_batch() call
   // Depth for the translators that need it (depth_source.h): the ground truth, or an estimate
   // cached at DIR/.depth/<source>/<dataset folder>/<left image path>.<fingerprint>.pfm.
   DepthSource depth;
@@ -72,13 +72,13 @@ struct SynthesisOptions {
 struct SynthesisFailure {
   std::int64_t sample_id = 0;
   std::string weather;
-  std::string path;     // the clear left image, absolute
+  std::string path;  // the clear left image, absolute
   std::string problem;
 };
 
 struct SynthesisReport {
-  std::size_t items = 0;        // pending items this run worked on
-  std::size_t already_done = 0; // skipped because recorded (and --force not given)
+  std::size_t items = 0;         // pending items this run worked on
+  std::size_t already_done = 0;  // skipped because recorded (and --force not given)
   // Recorded as done, but a file of theirs is gone or of another size than written: made again.
   std::size_t missing_files = 0;
   std::size_t done = 0;

@@ -32,13 +32,13 @@
 namespace rose::translate {
 
 struct TorchScriptTranslatorOptions {
-  std::string device = "auto";      // cpu, cuda, auto
+  std::string device = "auto";  // cpu, cuda, auto
   bool stereo_fuse = false;
   int fuse_blend_px = 4;
-  int threads = 0;                  // LibTorch intra-op threads; 0 = all cores
-  int images_per_forward = 0;       // 0: by device (above)
-  double forward_limit_s = 600.0;   // a forward that runs longer fails the pair, and the file
-                                    // is not run again (it is a program; 0: no limit)
+  int threads = 0;                 // LibTorch intra-op threads; 0 = all cores
+  int images_per_forward = 0;      // 0: by device (above)
+  double forward_limit_s = 600.0;  // a forward that runs longer fails the pair, and the file
+                                   // is not run again (it is a program; 0: no limit)
 };
 
 struct LoadedTranslator {

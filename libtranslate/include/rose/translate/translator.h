@@ -9,10 +9,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
 #include "rose/translate/weather_spec.h"
@@ -21,11 +20,11 @@ namespace rose::translate {
 
 // The clear pair with the dense geometry of both views.
 struct StereoScene {
-  cv::Mat left;                // CV_8UC3, RGB
-  cv::Mat right;               // CV_8UC3, RGB
-  cv::Mat1f left_disparity;    // dense: finite everywhere, 0 = infinitely far (sky); empty if the
-  cv::Mat1f right_disparity;   // sample has no ground truth
-  cv::Mat1f left_ground_truth; // the sample's own left GT before densifying (NaN = unknown)
+  cv::Mat left;                 // CV_8UC3, RGB
+  cv::Mat right;                // CV_8UC3, RGB
+  cv::Mat1f left_disparity;     // dense: finite everywhere, 0 = infinitely far (sky); empty if the
+  cv::Mat1f right_disparity;    // sample has no ground truth
+  cv::Mat1f left_ground_truth;  // the sample's own left GT before densifying (NaN = unknown)
   data::Calibration calibration;
   // The right view `seconds` after the pair's instant, for a dataset that can render any instant
   // (the built-in sample: data::render_street_scene_right_view); empty for every other one.
@@ -49,7 +48,7 @@ struct OffSurfaceContent {
 };
 
 struct TranslatedPair {
-  cv::Mat left;   // CV_8UC3, RGB, the size of the input
+  cv::Mat left;  // CV_8UC3, RGB, the size of the input
   cv::Mat right;
   // The scene-attached part, before the effects each camera has on its own (drops on the lens,
   // glare, sensor noise, exposure): what stereo consistency is judged on, as CV_32FC3 linear light
@@ -91,9 +90,9 @@ class Translator {
 
   // Several pairs at once (rose-synth run --batch), for translators that gain from batching (a
   // network's forward); the default translates them one by one. seeds[i] goes with scenes[i].
-  virtual std::vector<TranslatedPair> translate_batch(const std::vector<const StereoScene*>& scenes,
-                                                      const WeatherSpec& weather,
-                                                      const std::vector<std::uint64_t>& seeds) const;
+  virtual std::vector<TranslatedPair> translate_batch(
+      const std::vector<const StereoScene*>& scenes, const WeatherSpec& weather,
+      const std::vector<std::uint64_t>& seeds) const;
 };
 
 // The physics translator for a weather: "fog", "rain", "night", "snow", "identity", or a

@@ -51,7 +51,7 @@ struct WeatherPreset {
   int default_severity = 3;
   std::map<std::string, double> shared;
   std::map<int, std::map<std::string, double>> severities;
-  std::map<std::string, ParameterRange> ranges;   // the parameters this weather has
+  std::map<std::string, ParameterRange> ranges;  // the parameters this weather has
   std::vector<std::vector<std::string>> increasing;
   bool camera = false;  // `camera: true`: photographed with camera_model.h's camera_* parameters
   std::optional<data::SeverityAxis> axis;  // the physical measure of its severities

@@ -10,7 +10,6 @@
 // so they are the same in both views.
 
 #include <cstdint>
-
 #include <opencv2/core.hpp>
 
 #include "rose/data/calibration.h"
@@ -19,8 +18,8 @@
 namespace rose::translate {
 
 struct WetRoad {
-  double reflectance = 0.5;   // the wet fraction of the road: 0 dry, 1 a sheet of water
-  double ripple_m = 0.05;     // vertical displacement of the mirrored point by ripples
+  double reflectance = 0.5;  // the wet fraction of the road: 0 dry, 1 a sheet of water
+  double ripple_m = 0.05;    // vertical displacement of the mirrored point by ripples
   double ripple_scale_m = 0.8;
   double camera_height_m = 1.65;
 };
