@@ -11,8 +11,10 @@ rose_add_torch_test(train
     optimizer_state_test.cc
     recipe_fidelity_test.cc
     resume_plan_test.cc
+    starting_weights_test.cc
     training_objective_test.cc
     training_recipe_test.cc
     training_set_test.cc
     training_status_test.cc
+    validation_test.cc
   DEPS rose::train rose::translate)
