@@ -447,8 +447,8 @@ void Catalog::write_transaction(const std::function<void()>& work) {
     work();
     transaction.commit();
   } catch (const SQLite::Exception& error) {
-    const int code = error.getErrorCode() & 0xff;
-    if (code == SQLITE_BUSY || code == SQLITE_LOCKED)
+    // SQLITE_LOCKED is a conflict within this connection, which waiting does not resolve.
+    if ((error.getErrorCode() & 0xff) == SQLITE_BUSY)
       throw CatalogBusyError(path_, std::string("busy, another writer holds it: ") + error.what());
     throw core::FileError(path_, error.what());
   }

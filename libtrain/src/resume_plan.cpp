@@ -49,8 +49,9 @@ std::vector<fs::path> checkpoint_files(const fs::path& out_dir, const fs::path& 
   return files;
 }
 
-// Picks the checkpoint (see the header); the plan without it when the folder has none at all.
-ResumePlan latest_readable_checkpoint(const fs::path& out_dir) {
+}  // namespace
+
+ResumePlan find_resume_checkpoint(const fs::path& out_dir) {
   ResumePlan plan;
   const fs::path last = out_dir / "last.ckpt";
   const std::vector<fs::path> files = checkpoint_files(out_dir, last);
@@ -82,9 +83,7 @@ ResumePlan latest_readable_checkpoint(const fs::path& out_dir) {
                                         [&](const Candidate& c) { return c.file == last; });
   for (const Candidate& candidate : candidates) {
     try {
-      plan.checkpoint = read_rose_checkpoint(candidate.file);
-    } catch (const core::MismatchError&) {
-      throw;
+      plan.checkpoint = model::load_checkpoint(candidate.file);
     } catch (const core::FileError& error) {
       add_problem(error);
       continue;
@@ -108,8 +107,6 @@ ResumePlan latest_readable_checkpoint(const fs::path& out_dir) {
   return plan;
 }
 
-}  // namespace
-
 std::int64_t ResumePlan::step() const {
   return checkpoint ? checkpoint->training.value("step", std::int64_t{0}) : 0;
 }
@@ -128,16 +125,18 @@ fs::path step_checkpoint(const fs::path& out_dir, int step) {
   return out_dir / "checkpoints" / name;
 }
 
-ResumePlan plan_resume(const fs::path& out_dir, const TrainingRecipe& recipe) {
-  ResumePlan plan = latest_readable_checkpoint(out_dir);
-  if (!plan.checkpoint) return plan;
+void require_same_run(const ResumePlan& plan, const TrainingRecipe& recipe,
+                      const fs::path& out_dir) {
+  if (!plan.checkpoint) return;
+  if (plan.checkpoint->network != "rose")
+    throw core::MismatchError(*plan.from, "the last checkpoint holds a " +
+                                              plan.checkpoint->network + " network, not rose");
   const json before = training_identity(plan.checkpoint->training.value("recipe", json::object()));
   const json now = training_identity(recipe.to_json());
   if (before != now)
     throw core::UsageError(out_dir.string() + " holds a run of another recipe (" +
                            differing_key(before, now) +
                            " differs); give another --out or remove the folder");
-  return plan;
 }
 
 void require_resumed_network(const ResumePlan& plan, const model::RoseConfig& network) {

@@ -402,9 +402,10 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   }
 
   // The run to resume, if the folder has one of this recipe.
-  const ResumePlan plan = plan_resume(s.out_dir, r);
+  const ResumePlan plan = find_resume_checkpoint(s.out_dir);
   if (s.options.log)
     for (const std::string& note : plan.notes) *s.options.log << note << "\n";
+  require_same_run(plan, r, s.out_dir);
   const std::optional<model::Checkpoint>& resumed = plan.checkpoint;
   const fs::path last = plan.from.value_or(s.out_dir / "last.ckpt");
   std::optional<StartingWeights> start, teacher;

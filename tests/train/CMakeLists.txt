@@ -17,4 +17,4 @@ rose_add_torch_test(train
     training_set_test.cc
     training_status_test.cc
     validation_test.cc
-  DEPS rose::train rose::translate)
+  DEPS rose::train rose::translate rose_torch_test_support)

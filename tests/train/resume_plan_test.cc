@@ -22,6 +22,13 @@ TrainingRecipe sample_pretraining(const std::vector<std::string>& overrides = {}
                               all);
 }
 
+// What the trainer decides before building a network: the checkpoint, then that it is this run's.
+ResumePlan planned(const fs::path& out_dir, const TrainingRecipe& recipe) {
+  ResumePlan plan = find_resume_checkpoint(out_dir);
+  require_same_run(plan, recipe, out_dir);
+  return plan;
+}
+
 class ResumePlanTest : public ::testing::Test {
  protected:
   // A checkpoint of `network` at `step` of a run of `recipe` (weights are not what a plan reads).
@@ -49,7 +56,7 @@ class ResumePlanTest : public ::testing::Test {
 };
 
 TEST_F(ResumePlanTest, AFolderWithoutCheckpointsStartsAtStepZero) {
-  const ResumePlan plan = plan_resume(out_ / "new", recipe_);
+  const ResumePlan plan = planned(out_ / "new", recipe_);
   EXPECT_FALSE(plan.from);
   EXPECT_FALSE(plan.checkpoint);
   EXPECT_EQ(plan.step(), 0);
@@ -60,7 +67,7 @@ TEST_F(ResumePlanTest, TheCheckpointHoldingTheLatestStepWinsWhateverItsName) {
   write_checkpoint(last_, 4, recipe_);
   write_checkpoint(step_checkpoint(out_, 9), 2, recipe_);  // a name that proves nothing
   write_checkpoint(step_checkpoint(out_, 6), 6, recipe_);  // written just before a kill
-  const ResumePlan plan = plan_resume(out_, recipe_);
+  const ResumePlan plan = planned(out_, recipe_);
   ASSERT_TRUE(plan.from);
   EXPECT_EQ(*plan.from, step_checkpoint(out_, 6));
   EXPECT_EQ(plan.step(), 6);
@@ -73,7 +80,7 @@ TEST_F(ResumePlanTest, TheCheckpointHoldingTheLatestStepWinsWhateverItsName) {
 TEST_F(ResumePlanTest, LastWinsATieAndNeedsNoWord) {
   write_checkpoint(step_checkpoint(out_, 6), 6, recipe_);
   write_checkpoint(last_, 6, recipe_);
-  const ResumePlan plan = plan_resume(out_, recipe_);
+  const ResumePlan plan = planned(out_, recipe_);
   EXPECT_EQ(plan.from, last_);
   EXPECT_TRUE(plan.notes.empty()) << notes(plan);
 }
@@ -81,28 +88,31 @@ TEST_F(ResumePlanTest, LastWinsATieAndNeedsNoWord) {
 TEST_F(ResumePlanTest, AnUnreadableLastGivesWayToTheNewestThatReads) {
   write_checkpoint(step_checkpoint(out_, 3), 3, recipe_);
   testing::write_text(last_, "cut short");
-  const ResumePlan plan = plan_resume(out_, recipe_);
+  const ResumePlan plan = planned(out_, recipe_);
   EXPECT_EQ(plan.from, step_checkpoint(out_, 3));
   EXPECT_NE(notes(plan).find("resuming from"), std::string::npos);
   EXPECT_NE(notes(plan).find(last_.string()), std::string::npos) << notes(plan);  // its problem
 }
 
-TEST_F(ResumePlanTest, CheckpointsNoneOfWhichReadsAreRefusedNotOverwritten) {
+TEST_F(ResumePlanTest, CheckpointsNoneOfWhichReadsAreRefusedAndLeftAsTheyAre) {
   testing::write_text(last_, "cut short");
   testing::write_text(step_checkpoint(out_, 2), "also cut");
   try {
-    plan_resume(out_, recipe_);
+    planned(out_, recipe_);
     FAIL() << "a folder of unreadable checkpoints was taken for a new run";
   } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), out_);
     EXPECT_NE(std::string(error.what()).find("none of them reads"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find(last_.string()), std::string::npos);  // each named
   }
+  EXPECT_EQ(testing::read_bytes(last_), "cut short");
+  EXPECT_EQ(testing::read_bytes(step_checkpoint(out_, 2)), "also cut");
 }
 
 TEST_F(ResumePlanTest, ARunOfAnotherRecipeIsRefusedByTheKeyThatDiffers) {
   write_checkpoint(last_, 5, recipe_);
   try {
-    plan_resume(out_, sample_pretraining({"lr=1e-3"}));
+    planned(out_, sample_pretraining({"lr=1e-3"}));
     FAIL() << "another recipe's run was resumed";
   } catch (const core::UsageError& error) {
     EXPECT_NE(std::string(error.what()).find("another recipe (lr differs)"), std::string::npos)
@@ -110,10 +120,19 @@ TEST_F(ResumePlanTest, ARunOfAnotherRecipeIsRefusedByTheKeyThatDiffers) {
   }
 }
 
+TEST_F(ResumePlanTest, WhatWasFoundIsSaidBeforeTheRunIsRefused) {
+  write_checkpoint(last_, 4, recipe_);
+  write_checkpoint(step_checkpoint(out_, 6), 6, recipe_);
+  const ResumePlan plan = find_resume_checkpoint(out_);
+  EXPECT_NE(notes(plan).find("resuming from " + step_checkpoint(out_, 6).string()),
+            std::string::npos);
+  EXPECT_THROW(require_same_run(plan, sample_pretraining({"lr=1e-3"}), out_), core::UsageError);
+}
+
 TEST_F(ResumePlanTest, HowLongAndHowOftenMayChangeOnResume) {
   write_checkpoint(last_, 5, recipe_);
   const ResumePlan plan =
-      plan_resume(out_, sample_pretraining({"steps=999", "checkpoint_every=7", "threads=1"}));
+      planned(out_, sample_pretraining({"steps=999", "checkpoint_every=7", "threads=1"}));
   EXPECT_EQ(plan.step(), 5);
 }
 
@@ -126,17 +145,17 @@ TEST_F(ResumePlanTest, ARunRecordedBeforeARecipeKeyExistedResumes) {
   older.training["recipe"].erase("afem_warmup_steps");
   older.training["recipe"]["loss"].erase("consistency_ground_truth_mask");
   model::save_checkpoint(last_, older);
-  EXPECT_EQ(plan_resume(out_, recipe_).step(), 3);
+  EXPECT_EQ(planned(out_, recipe_).step(), 3);
 }
 
 TEST_F(ResumePlanTest, ACheckpointOfAnotherNetworkIsAMismatch) {
   write_checkpoint(last_, 5, recipe_, "raft-stereo");
-  EXPECT_THROW(plan_resume(out_, recipe_), core::MismatchError);
+  EXPECT_THROW(planned(out_, recipe_), core::MismatchError);
 }
 
 TEST_F(ResumePlanTest, TheResumedRunKeepsTheNetworkItTrained) {
   write_checkpoint(last_, 5, recipe_);
-  const ResumePlan plan = plan_resume(out_, recipe_);
+  const ResumePlan plan = planned(out_, recipe_);
   EXPECT_NO_THROW(require_resumed_network(plan, model::RoseConfig{}));
   model::RoseConfig other;
   other.enhancement = false;
@@ -147,7 +166,7 @@ TEST_F(ResumePlanTest, TheResumedRunKeepsTheNetworkItTrained) {
     EXPECT_EQ(error.path(), last_);
     EXPECT_NE(std::string(error.what()).find("(enhancement)"), std::string::npos) << error.what();
   }
-  EXPECT_NO_THROW(require_resumed_network(plan_resume(out_ / "new", recipe_), other));
+  EXPECT_NO_THROW(require_resumed_network(planned(out_ / "new", recipe_), other));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "rose/model/module_provenance.h"
 #include "rose/train/training_recipe.h"
 #include "test_support.h"
+#include "torch_save_with_python.h"
 
 namespace rose::train {
 namespace {
@@ -51,17 +52,45 @@ TEST(StartingWeights, AToolkitCheckpointIsToldByItsHeader) {
   EXPECT_FALSE(start.has_foundation());  // its backbone's weights are initial
 }
 
-TEST(StartingWeights, WeightsOfNeitherNetworkAreRefusedByName) {
+TEST(StartingWeights, TheAuthorsFilesAreToldByTheirNamesAndOthersRefusedByName) {
   testing::TemporaryFolder folder;
+  // As the released scripts and the official RAFT-Stereo code save them, through torch.save.
+  torch::manual_seed(4);
+  model::RoseNetwork released(small_network());
+  testing::torch_save_with_python(model::state_dict_of(*released), folder / "released.pth",
+                                  "module.", true);
+  const StartingWeights rose = read_starting_weights(folder / "released.pth", "init");
+  EXPECT_EQ(rose.kind, StartKind::kReleasedRose);
+  EXPECT_EQ(rose.weights.count("module.fnet.conv1.weight"), 0u);  // DataParallel's prefix gone
+  EXPECT_EQ(rose.weights.count("fnet.conv1.weight"), 1u);
+  EXPECT_EQ(rose.config["variant"], "released");
+
+  model::StateDict raft;
+  raft["update_block.gru08.convz.weight"] = torch::zeros({2, 2, 3, 3});
+  testing::torch_save_with_python(raft, folder / "raftstereo.pth");
+  const StartingWeights part = read_starting_weights(folder / "raftstereo.pth", "init");
+  EXPECT_EQ(part.kind, StartKind::kRaftStereo);
+  EXPECT_FALSE(part.whole_network());
+
+  model::StateDict neither;
+  neither["classifier.weight"] = torch::zeros({2});
+  testing::torch_save_with_python(neither, folder / "other.pth");
+  try {
+    read_starting_weights(folder / "other.pth", "teacher");
+    FAIL() << "weights of neither network were taken";
+  } catch (const core::FileError& error) {
+    EXPECT_EQ(error.path(), folder / "other.pth");
+    EXPECT_NE(std::string(error.what()).find("teacher weights are neither a RoSe network"),
+              std::string::npos)
+        << error.what();
+  }
   testing::write_text(folder / "garbage.ckpt", "not weights");
-  EXPECT_THROW(read_starting_weights(folder / "garbage.ckpt", "init"), core::FileError);
-  model::Checkpoint unknown;
-  unknown.network = "raft-stereo";
-  unknown.config = model::to_json(model::RaftStereoConfig{});
-  unknown.weights["some.weight"] = torch::zeros({2});
-  model::save_checkpoint(folder / "raft.ckpt", unknown);
-  EXPECT_EQ(read_starting_weights(folder / "raft.ckpt", "teacher").kind, StartKind::kRaftStereo);
-  EXPECT_FALSE(read_starting_weights(folder / "raft.ckpt", "teacher").whole_network());
+  try {
+    read_starting_weights(folder / "garbage.ckpt", "init");
+    FAIL() << "a file of no weights was taken";
+  } catch (const core::FileError& error) {
+    EXPECT_EQ(error.path(), folder / "garbage.ckpt");
+  }
 }
 
 TEST(StartingWeights, AddingAfemIsTheOnlyDifferenceARecipeMayMake) {
@@ -99,12 +128,14 @@ TEST(StartingWeights, AStartIsLoadedWholeAndAfemAddedToOneWithoutIt) {
   model::RoseConfig wider = small_network();
   wider.raft.hidden_dims = {64, 64, 64};
   model::RoseNetwork other(wider);
+  const std::string before = model::weights_hash(model::state_dict_of(*other));
   try {
     load_starting_weights(*other, read_starting_weights(same, "init"));
     FAIL() << "weights of another shape were loaded";
   } catch (const core::MismatchError& error) {
     EXPECT_EQ(error.path(), same);
   }
+  EXPECT_EQ(model::weights_hash(model::state_dict_of(*other)), before);
 }
 
 }  // namespace

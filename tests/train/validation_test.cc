@@ -93,6 +93,7 @@ TEST_F(ValidationTest, TakesAtMostTheAskedPairsPerLabelAndTheSameOnesEachTime) {
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
     EXPECT_EQ(first[i].pairs, 1u);
+    ASSERT_TRUE(first[i].epe);
     EXPECT_EQ(first[i].epe, second[i].epe);
   }
 }

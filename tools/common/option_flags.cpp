@@ -42,7 +42,8 @@ CLI::Option* add_option_flag(CLI::App& command, const OptionFlag& described,
           flag,
           [flag, key, apply](const std::vector<std::string>& items) {
             for (const std::string& item : items)
-              if (item.empty()) throw core::UsageError(flag + ": an empty item");
+              if (item.find_first_not_of(' ') == std::string::npos)
+                throw core::UsageError(flag + ": an empty item");
             apply_value(flag, key, items, apply);
           },
           help);

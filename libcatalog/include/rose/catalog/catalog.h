@@ -137,7 +137,7 @@ class Catalog {
   // writer up front instead of failing half-way): committed when it returns, rolled back if it
   // throws. Keep `work` short: compute first, then write. A catalog another writer holds past the
   // busy timeout is a CatalogBusyError, any other SQLite failure a core::FileError naming the
-  // catalog: no SQLite exception leaves a write.
+  // catalog: no SQLite exception leaves a write transaction.
   void write_transaction(const std::function<void()>& work);
 
   // Whether the file could only be opened for reading (permissions, a read-only medium).

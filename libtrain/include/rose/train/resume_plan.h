@@ -2,7 +2,8 @@
 
 // Where a training run into a folder starts: the checkpoint of this recipe's run it goes on from,
 // if the folder holds one. Decided from the files alone, before any network is built, so that
-// every refusal comes before compute; the trainer then restores what the plan read.
+// every refusal comes before compute: find_resume_checkpoint, then require_same_run, then (once
+// the network is known) require_resumed_network; the trainer restores what the plan read.
 //
 // Of OUT/last.ckpt and OUT/checkpoints/step-*.ckpt, the one that holds the latest step and reads
 // is taken. Ordered by the step each file holds (its header), not by its name: a name proves
@@ -32,11 +33,16 @@ struct ResumePlan {
   std::int64_t step() const;
 };
 
-// The plan for a run of `recipe` into `out_dir`. Throws core::FileError when the folder holds
-// checkpoints and none of them reads (starting over would overwrite them), core::MismatchError
-// for a checkpoint of another network than RoSe, and core::UsageError when the checkpoint is a run
-// of another recipe (training_identity differs; the key is named).
-ResumePlan plan_resume(const std::filesystem::path& out_dir, const TrainingRecipe& recipe);
+// The checkpoint of `out_dir` to go on from (none when the folder has no checkpoint), with the
+// notes to say as soon as it is chosen. Throws core::FileError when the folder holds checkpoints
+// and none of them reads (starting over would overwrite them).
+ResumePlan find_resume_checkpoint(const std::filesystem::path& out_dir);
+
+// Throws core::MismatchError when the plan's checkpoint holds another network than RoSe, and
+// core::UsageError when it is a run of another recipe (training_identity differs; the key is
+// named): the folder is another run.
+void require_same_run(const ResumePlan& plan, const TrainingRecipe& recipe,
+                      const std::filesystem::path& out_dir);
 
 // Throws core::MismatchError naming the checkpoint when the network it trained is not `network`
 // (the one the recipe and its starting weights give): the folder is another run.
