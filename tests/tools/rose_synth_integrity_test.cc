@@ -38,8 +38,9 @@ std::map<std::string, std::uint64_t> tree_hashes(const fs::path& folder) {
   return hashes;
 }
 
+// Waits a while for a writer's lock (a run starting or killed beside it), as the tools do.
 long query_number(const fs::path& db, const std::string& sql) {
-  SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
+  SQLite::Database database(db.string(), SQLite::OPEN_READONLY, 5000);
   return database.execAndGet(sql).getInt();
 }
 
