@@ -1,6 +1,7 @@
 #include "rose/translate/synthesis_request.h"
 
 #include "rose/core/common_options.h"
+#include "rose/core/text_list.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/translator_registry.h"
 
@@ -10,19 +11,13 @@ namespace {
 
 using Request = SynthesisRequest;
 
-std::string listing(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
 std::string weather_help() {
   std::vector<std::string> weathers, corruptions;
   for (const std::string& name : physics_weathers())
     (name.rfind("rig-", 0) == 0 ? corruptions : weathers).push_back(name);
-  return "Comma-separated weathers (default: " + listing(default_physics_weathers()) +
-         "): physics " + listing(weathers) + ", or the stereo-rig corruptions " +
-         listing(corruptions) +
+  return "Comma-separated weathers (default: " + core::joined(default_physics_weathers()) +
+         "): physics " + core::joined(weathers) + ", or the stereo-rig corruptions " +
+         core::joined(corruptions) +
          " (the built-in sample only; docs/rig.md); the label of a "
          "torchscript translator's output (default: its rose.json)";
 }

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "rose/core/settings_reader.h"
+#include "rose/core/text_list.h"
 
 namespace rose::core {
 
@@ -203,15 +204,14 @@ template <typename T>
 Option<T> choice_option(std::string key, std::string T::*member, std::vector<std::string> allowed,
                         std::string help) {
   const std::string name = key;
-  std::string choices;
-  for (const std::string& word : allowed) choices += (choices.empty() ? "{" : ",") + word;
+  const std::string choices = "{" + joined(allowed, ",") + "}";
   Option<T> option = make_option<T>(
       std::move(key), std::move(help), OptionForm::kValue,
       [name, member, allowed](SettingsReader& from, T& into) {
         into.*member = from.choice(name, into.*member, allowed);
       },
       [member](const T& value) { return nlohmann::json(value.*member); });
-  option.value_name = choices + "}";
+  option.value_name = choices;
   return option;
 }
 
