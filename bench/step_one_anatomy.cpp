@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
+#include "rose/core/error.h"
 #include "rose/core/setting_text.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/model/module_provenance.h"
@@ -181,10 +182,12 @@ int anatomy(const Arguments& arguments) {
   const train::TrainingRecipe photometric = recipe_named(arguments.photometric_recipe, arguments);
 
   const train::StartingWeights start = train::read_starting_weights(arguments.checkpoint, "init");
-  const model::RoseConfig config = model::rose_config_from_json(start.config);
+  if (!start.network)
+    throw core::UsageError(arguments.checkpoint.string() + " holds no whole RoSe network");
+  const model::RoseConfig config = *start.network;
   torch::manual_seed(self.seed);
   model::RoseNetwork network(config);
-  const nlohmann::json modules = train::load_starting_weights(*network, start);
+  const model::ModuleProvenance modules = train::load_starting_weights(*network, start);
   const bool afem_trained = !model::has_initial_weights(modules, "enhance_block");
   network->train();
   train::freeze_batch_norm_except(*network, self.schedule.batch_statistics);

@@ -30,6 +30,7 @@ rose_add_torch_library(model
     src/selective_kernel_conv.cpp
     src/state_dict.cpp
     src/torch_archive.cpp
+    src/training_record.cpp
     src/update_block.cpp
     src/vision_transformer.cpp
     src/vit_block.cpp

@@ -13,9 +13,11 @@ rose_add_torch_library(train
     src/resume_plan.cpp
     src/starting_weights.cpp
     src/trainer.cpp
+    src/training_network.cpp
     src/training_objective.cpp
     src/training_recipe.cpp
     src/training_set.cpp
+    src/training_state.cpp
     src/training_status.cpp
     src/validation.cpp
     src/validation_holdout.cpp

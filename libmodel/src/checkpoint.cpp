@@ -7,6 +7,7 @@
 #include "rose/model/legacy_checkpoint.h"
 #include "rose/model/raft_stereo_config.h"
 #include "rose/model/rose_config.h"
+#include "rose/model/training_record.h"
 
 namespace rose::model {
 
@@ -43,12 +44,14 @@ torch::Dtype dtype_of(const std::string& name) {
   return torch::kFloat;  // the container refuses names it does not know before this is asked
 }
 
-// The training record's step, 0 when it records none.
-std::int64_t recorded_step(const fs::path& path, const nlohmann::json& training) {
-  if (!training.contains("step")) return 0;
-  if (!training["step"].is_number_integer() || training["step"].get<std::int64_t>() < 0)
-    throw core::FileError(path, "its training record: 'step' must be a whole number, 0 or more");
-  return training["step"].get<std::int64_t>();
+// The toolkit's part of the training record, checked; throws FileError naming `path`.
+TrainingRecord checked_training_record(const fs::path& path, const nlohmann::json& training,
+                                       const nlohmann::json& config) {
+  try {
+    return training_record_from_json(training, config);
+  } catch (const std::invalid_argument& error) {
+    throw core::FileError(path, std::string("its training record: ") + error.what());
+  }
 }
 
 // A header is data anyone may have edited (its hash is no signature): what the readers use must
@@ -65,25 +68,13 @@ void check_header(const fs::path& path, const Checkpoint& checkpoint) {
   } catch (const std::invalid_argument& error) {
     throw core::FileError(path, std::string("its network configuration: ") + error.what());
   }
-  const nlohmann::json& training = checkpoint.training;
-  recorded_step(path, training);
-  for (const char* key : {"recipe", "validation", "modules"})
-    if (training.contains(key) && !training[key].is_object())
+  // rose-train's own sections are read by it (training_state.h); every reader refuses them when
+  // they are not even maps.
+  for (const char* key : {"recipe", "validation", "status"})
+    if (checkpoint.training.contains(key) && !checkpoint.training[key].is_object())
       throw core::FileError(
           path, std::string("its training record: '") + key + "' must be a map of keys");
-  if (training.contains("seen")) {
-    try {
-      data::training_exposure_from_json(training["seen"]);
-    } catch (const std::exception& error) {
-      throw core::FileError(
-          path, std::string("its record of the samples it trained on: ") + error.what());
-    }
-  }
-  if (training.contains("modules"))
-    for (const auto& [module, entry] : training["modules"].items())
-      if (!entry.is_object() || !entry.value("source", nlohmann::json()).is_string())
-        throw core::FileError(
-            path, "its training record: modules: '" + module + "' must be a map with a 'source'");
+  checked_training_record(path, checkpoint.training, checkpoint.config);
 }
 
 }  // namespace
@@ -144,7 +135,7 @@ std::int64_t checkpoint_step(const fs::path& path) {
     throw core::FileError(path, "not a rose checkpoint (its content is of another kind)");
   const nlohmann::json training = content.value("training", nlohmann::json::object());
   if (!training.is_object()) throw core::FileError(path, "its training record is not an object");
-  return recorded_step(path, training);
+  return checked_training_record(path, training, content.value("config", nlohmann::json())).step;
 }
 
 Checkpoint load_checkpoint(const fs::path& path) {

@@ -18,6 +18,7 @@
 #include "rose/model/rose_config.h"
 #include "rose/model/rose_network.h"
 #include "rose/model/state_dict.h"
+#include "rose/model/training_record.h"
 #include "torch_archive.h"
 
 namespace rose::model {
@@ -42,12 +43,8 @@ const char* network_of(ExportLayout layout) {
   return layout == ExportLayout::kReleasedRose ? "rose" : "raft-stereo";
 }
 
-std::optional<nlohmann::json> provenance_of(const Checkpoint& checkpoint) {
-  return recorded_provenance(checkpoint.training, checkpoint.config);
-}
-
 bool afem_is_initial(const Checkpoint& checkpoint) {
-  const auto provenance = provenance_of(checkpoint);
+  const std::optional<ModuleProvenance> provenance = training_record_of(checkpoint).modules;
   return provenance && has_initial_weights(*provenance, "enhance_block");
 }
 
@@ -225,6 +222,7 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
                                 earlier_export_description());
   require_weights_fit_configuration(checkpoint, source);
   const StateDict exported = exported_state_dict(checkpoint, layout);
+  const TrainingRecord record = training_record_of(checkpoint);
   ExportSummary summary;
   summary.entries = exported.size();
   summary.placeholders = exported.size() - checkpoint.weights.size();
@@ -240,9 +238,11 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
                                 {"checkpoint",
                                  {{"file", source.string()},
                                   {"weights_hash", weights_hash(checkpoint.weights)},
-                                  {"step", checkpoint.training.value("step", nlohmann::json())}}}};
-  if (const auto provenance = provenance_of(checkpoint)) description["modules"] = *provenance;
-  if (checkpoint.training.contains("seen")) description["seen"] = checkpoint.training["seen"];
+                                  {"step", record.step}}}};
+  // Under the training record's own keys, so that readers take both through
+  // training_record_from_json.
+  if (record.modules) description["modules"] = to_json(*record.modules);
+  if (record.seen) description["seen"] = data::to_json(*record.seen);
   description["seen_hash"] = exposure_hash(description);
   const std::string text = description.dump(2) + "\n";
   // The weights first: a description never names weights that are not there.
@@ -276,10 +276,10 @@ nlohmann::json checked_description(nlohmann::json description, const fs::path& s
                           "its record of the frames the network trained on does not match "
                           "its recorded hash (an altered file)");
   try {
-    data::training_exposure_from_json(description.value("seen", nlohmann::json()));
-  } catch (const std::exception& error) {
-    throw core::FileError(
-        source, std::string("its record of the frames the network trained on: ") + error.what());
+    // The description holds the checkpoint's modules and frames under the record's own keys.
+    training_record_from_json(description, description["config"]);
+  } catch (const std::invalid_argument& error) {
+    throw core::FileError(source, error.what());
   }
   return description;
 }

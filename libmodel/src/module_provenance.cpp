@@ -1,49 +1,74 @@
 #include "rose/model/module_provenance.h"
 
+#include <torch/torch.h>
+
 #include <filesystem>
+#include <stdexcept>
 
 namespace rose::model {
 
-using nlohmann::json;
+namespace {
 
-json initial_provenance(torch::nn::Module& network) {
-  json provenance = json::object();
-  for (const auto& child : network.named_children())
-    provenance[child.key()] = {{"source", "initial"}};
+constexpr std::pair<ModuleSource::Kind, const char*> kKindNames[] = {
+    {ModuleSource::Kind::kInitial, "initial"},
+    {ModuleSource::Kind::kTrained, "trained"},
+    {ModuleSource::Kind::kLoaded, "loaded"}};
+
+}  // namespace
+
+bool ModuleSource::operator==(const ModuleSource& other) const {
+  return kind == other.kind && step == other.step && run == other.run && file == other.file &&
+         sha256 == other.sha256;
+}
+
+const char* module_source_kind_name(ModuleSource::Kind kind) {
+  for (const auto& [known, name] : kKindNames)
+    if (known == kind) return name;
+  return "?";
+}
+
+ModuleSource::Kind module_source_kind_from_name(const std::string& name) {
+  for (const auto& [kind, known] : kKindNames)
+    if (name == known) return kind;
+  throw std::invalid_argument("'" + name + "' is no source of weights (initial, trained, loaded)");
+}
+
+ModuleSource loaded_source(const std::string& file, const std::string& sha256) {
+  ModuleSource source;
+  source.kind = ModuleSource::Kind::kLoaded;
+  source.file = file;
+  source.sha256 = sha256;
+  return source;
+}
+
+ModuleProvenance initial_provenance(torch::nn::Module& network) {
+  ModuleProvenance provenance;
+  for (const auto& child : network.named_children()) provenance[child.key()] = ModuleSource{};
   return provenance;
 }
 
-json loaded_provenance(torch::nn::Module& network, const json& recorded, const std::string& file) {
-  json provenance = json::object();
+ModuleProvenance loaded_provenance(torch::nn::Module& network, const ModuleProvenance* recorded,
+                                   const std::string& file) {
+  ModuleProvenance provenance;
   for (const auto& child : network.named_children()) {
     const std::string& name = child.key();
-    if (recorded.is_object() && recorded.contains(name) && recorded[name].is_object())
-      provenance[name] = recorded[name];
-    else
-      provenance[name] = {{"source", "loaded"}, {"file", file}};
+    provenance[name] = recorded && recorded->count(name) ? recorded->at(name) : loaded_source(file);
   }
   return provenance;
 }
 
-void mark_trained(json& provenance, const std::string& module, const std::string& step,
+void mark_trained(ModuleProvenance& provenance, const std::string& module, const std::string& step,
                   const std::string& run) {
-  provenance[module] = {{"source", "trained"}, {"step", step}, {"run", run}};
+  ModuleSource trained;
+  trained.kind = ModuleSource::Kind::kTrained;
+  trained.step = step;
+  trained.run = run;
+  provenance[module] = trained;
 }
 
-std::optional<json> recorded_provenance(const json& training, const json& config) {
-  if (!training.is_object()) return std::nullopt;
-  if (training.contains("modules") && training["modules"].is_object()) return training["modules"];
-  const json recipe = training.value("recipe", json::object());
-  const bool pretrain = recipe.is_object() && recipe.value("step", "") == "pretrain";
-  const bool paper = config.is_object() && config.value("variant", "paper") == "paper";
-  if (pretrain && paper) return json{{"enhance_block", {{"source", "initial"}}}};
-  return std::nullopt;
-}
-
-bool has_initial_weights(const json& provenance, const std::string& module) {
-  if (!provenance.is_object() || !provenance.contains(module)) return false;
-  const json& entry = provenance[module];
-  return entry.is_object() && entry.value("source", "") == "initial";
+bool has_initial_weights(const ModuleProvenance& provenance, const std::string& module) {
+  const auto found = provenance.find(module);
+  return found != provenance.end() && found->second.kind == ModuleSource::Kind::kInitial;
 }
 
 std::vector<std::string> modules_run(torch::nn::Module& network, bool enhance) {
@@ -53,19 +78,15 @@ std::vector<std::string> modules_run(torch::nn::Module& network, bool enhance) {
   return names;
 }
 
-std::string describe_provenance(const json& provenance) {
+std::string describe_provenance(const ModuleProvenance& provenance) {
   std::string text;
-  if (!provenance.is_object()) return text;
-  for (const auto& [name, entry] : provenance.items()) {
-    if (!entry.is_object()) continue;
-    const std::string source = entry.value("source", "?");
-    text += (text.empty() ? "" : ", ") + name + " " + source;
-    if (source == "trained")
-      text += " (" + entry.value("step", std::string("?")) + ", " +
-              entry.value("run", std::string("?")) + ")";
-    if (source == "loaded" && entry.contains("file")) {
-      text += " (" + std::filesystem::path(entry.value("file", std::string())).filename().string();
-      if (entry.contains("sha256")) text += ", sha256 " + entry.value("sha256", std::string());
+  for (const auto& [name, source] : provenance) {
+    text += (text.empty() ? "" : ", ") + name + " " + module_source_kind_name(source.kind);
+    if (source.kind == ModuleSource::Kind::kTrained)
+      text += " (" + source.step + ", " + source.run + ")";
+    if (source.kind == ModuleSource::Kind::kLoaded && !source.file.empty()) {
+      text += " (" + std::filesystem::path(source.file).filename().string();
+      if (!source.sha256.empty()) text += ", sha256 " + source.sha256;
       text += ")";
     }
   }

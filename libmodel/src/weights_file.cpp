@@ -7,7 +7,7 @@
 #include "rose/model/checkpoint.h"
 #include "rose/model/checkpoint_export.h"
 #include "rose/model/legacy_checkpoint.h"
-#include "rose/model/module_provenance.h"
+#include "rose/model/training_record.h"
 #include "torch_archive.h"
 
 namespace rose::model {
@@ -80,10 +80,9 @@ WeightsFile read_weights_file(const fs::path& path) {
     file.weights = std::move(checkpoint.weights);
     file.network = checkpoint.network;
     file.config = checkpoint.config;
-    file.modules = recorded_provenance(checkpoint.training, checkpoint.config);
-    // load_checkpoint has checked the record.
-    file.exposure =
-        data::training_exposure_from_json(checkpoint.training.value("seen", nlohmann::json()));
+    TrainingRecord record = training_record_of(checkpoint);
+    file.modules = std::move(record.modules);
+    file.exposure = record.seen.value_or(data::TrainingExposure{});
     return file;
   }
   file.weights = read_torch_state_dict(path);
@@ -93,8 +92,9 @@ WeightsFile read_weights_file(const fs::path& path) {
   if (!description.is_null()) {
     file.network = description["network"].get<std::string>();
     file.config = description["config"];
-    if (description.contains("modules")) file.modules = description["modules"];
-    file.exposure = data::training_exposure_from_json(description.value("seen", nlohmann::json()));
+    TrainingRecord record = training_record_from_json(description, description["config"]);
+    file.modules = std::move(record.modules);
+    file.exposure = record.seen.value_or(data::TrainingExposure{});
   }
   return file;
 }

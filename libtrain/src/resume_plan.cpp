@@ -13,14 +13,6 @@ using nlohmann::json;
 
 namespace {
 
-model::Checkpoint read_rose_checkpoint(const fs::path& path) {
-  model::Checkpoint checkpoint = model::load_checkpoint(path);
-  if (checkpoint.network != "rose")
-    throw core::MismatchError(
-        path, "the last checkpoint holds a " + checkpoint.network + " network, not rose");
-  return checkpoint;
-}
-
 // The step a step checkpoint's name says it holds (step_checkpoint's names), none for another name.
 std::optional<std::int64_t> step_in_name(const fs::path& file) {
   const std::string stem = file.stem().string();  // "step-000009"
@@ -84,7 +76,9 @@ ResumePlan find_resume_checkpoint(const fs::path& out_dir) {
   for (const Candidate& candidate : candidates) {
     try {
       plan.checkpoint = model::load_checkpoint(candidate.file);
+      plan.state = training_state_of(*plan.checkpoint, candidate.file);
     } catch (const core::FileError& error) {
+      plan.checkpoint.reset();
       add_problem(error);
       continue;
     }
@@ -108,7 +102,7 @@ ResumePlan find_resume_checkpoint(const fs::path& out_dir) {
 }
 
 std::int64_t ResumePlan::step() const {
-  return checkpoint ? checkpoint->training.value("step", std::int64_t{0}) : 0;
+  return state ? state->record.step : 0;
 }
 
 std::string differing_key(const json& a, const json& b) {
@@ -131,7 +125,7 @@ void require_same_run(const ResumePlan& plan, const TrainingRecipe& recipe,
   if (plan.checkpoint->network != "rose")
     throw core::MismatchError(*plan.from, "the last checkpoint holds a " +
                                               plan.checkpoint->network + " network, not rose");
-  const json before = training_identity(plan.checkpoint->training.value("recipe", json::object()));
+  const json before = training_identity(plan.state->recipe);
   const json now = training_identity(recipe.to_json());
   if (before != now)
     throw core::UsageError(out_dir.string() + " holds a run of another recipe (" +

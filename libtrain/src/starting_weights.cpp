@@ -9,7 +9,6 @@
 namespace rose::train {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -43,7 +42,7 @@ std::string start_kind_name(StartKind kind) {
 
 bool StartingWeights::has_foundation() const {
   return whole_network() && has_prefix(weights, "backbone.") &&
-         !(modules.is_object() && model::has_initial_weights(modules, "backbone"));
+         !(modules && model::has_initial_weights(*modules, "backbone"));
 }
 
 StartingWeights read_starting_weights(const fs::path& path, const std::string& role) {
@@ -52,24 +51,28 @@ StartingWeights read_starting_weights(const fs::path& path, const std::string& r
   start.path = path;
   start.weights = model::strip_common_prefix(file.weights, "module.");
   if (file.network) {
-    if (*file.network == "raft-stereo") {
-      start.kind = StartKind::kRaftStereo;
-      start.config = file.config.value_or(json());
-    } else if (*file.network == "rose") {
-      start.kind = StartKind::kToolkitCheckpoint;
-      start.config = file.config.value_or(json());
-      start.modules = file.modules.value_or(json());
-      start.exposure = file.exposure;
-    } else {
+    if (*file.network != "raft-stereo" && *file.network != "rose")
       throw core::FileError(path, "the " + role + " checkpoint holds a " + *file.network +
                                       " network, neither rose nor raft-stereo");
+    try {
+      if (*file.network == "raft-stereo") {
+        start.kind = StartKind::kRaftStereo;
+        if (file.config) start.raft_network = model::raft_stereo_config_from_json(*file.config);
+      } else {
+        start.kind = StartKind::kToolkitCheckpoint;
+        if (file.config) start.network = model::rose_config_from_json(*file.config);
+        start.modules = std::move(file.modules);
+        start.exposure = file.exposure;
+      }
+    } catch (const std::invalid_argument& error) {
+      throw core::FileError(path, std::string("its network: ") + error.what());
     }
   } else if (has_prefix(start.weights, "backbone.")) {
     start.kind = StartKind::kReleasedRose;
     start.weights = model::without_unused_dpt_weights(start.weights, "backbone.model.depth_head.");
     model::RoseConfig released;
     released.variant = model::RoseVariant::kReleased;
-    start.config = model::to_json(model::rose_config_of_weights(start.weights, released));
+    start.network = model::rose_config_of_weights(start.weights, released);
   } else if (has_prefix(start.weights, "update_block.")) {
     start.kind = StartKind::kRaftStereo;
   } else {
@@ -84,13 +87,7 @@ DisparityLabeller load_teacher(const StartingWeights& teacher, const model::Rose
                                int iterations, const torch::Device& device) {
   const std::string file = teacher.path.string();
   if (teacher.kind == StartKind::kRaftStereo) {
-    model::RaftStereoConfig raft;
-    try {
-      if (!teacher.config.is_null()) raft = model::raft_stereo_config_from_json(teacher.config);
-    } catch (const std::invalid_argument& error) {
-      throw core::FileError(teacher.path, std::string("its network: ") + error.what());
-    }
-    model::RaftStereo network(raft);
+    model::RaftStereo network(teacher.raft_network.value_or(model::RaftStereoConfig{}));
     model::load_state_dict(*network, teacher.weights, file);
     network->to(device);
     network->eval();
@@ -105,22 +102,22 @@ DisparityLabeller load_teacher(const StartingWeights& teacher, const model::Rose
   return rose_labeller(network, iterations, config.enhances_clear_views());
 }
 
-bool adds_enhancement(const json& recipe_network, const json& start_network) {
-  if (!recipe_network.is_object() || !start_network.is_object() ||
-      recipe_network.value("enhancement", false) != true ||
-      start_network.value("enhancement", true) != false)
-    return false;
-  json with_enhancement = start_network;
-  with_enhancement["enhancement"] = true;
-  return with_enhancement == recipe_network;
+bool adds_enhancement(const model::RoseConfig& recipe_network,
+                      const model::RoseConfig& start_network) {
+  if (!recipe_network.enhancement || start_network.enhancement) return false;
+  model::RoseConfig with_enhancement = start_network;
+  with_enhancement.enhancement = true;
+  return model::to_json(with_enhancement) == model::to_json(recipe_network);
 }
 
-json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeights& start) {
+model::ModuleProvenance load_starting_weights(model::RoseNetworkImpl& network,
+                                              const StartingWeights& start) {
   const std::string file = start.path.string();
   if (start.whole_network()) {
-    if (!adds_enhancement(model::to_json(network.config()), start.config)) {
+    const model::ModuleProvenance* recorded = start.modules ? &*start.modules : nullptr;
+    if (!start.network || !adds_enhancement(network.config(), *start.network)) {
       model::load_state_dict(network, start.weights, file);
-      return model::loaded_provenance(network, start.modules, file);
+      return model::loaded_provenance(network, recorded, file);
     }
     // A start without AFEM (the released pre-training) under a network with it: every other
     // module is the start's, checked as strictly, and AFEM begins from its initial weights, as
@@ -131,17 +128,17 @@ json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeight
     for (const auto& item : network.named_buffers())
       if (item.key().rfind("enhance_block.", 0) == 0) weights[item.key()] = item.value();
     model::load_state_dict(network, weights, file);
-    json provenance = model::loaded_provenance(network, start.modules, file);
-    provenance["enhance_block"] = {{"source", "initial"}};
+    model::ModuleProvenance provenance = model::loaded_provenance(network, recorded, file);
+    provenance["enhance_block"] = model::ModuleSource{};
     return provenance;
   }
-  json provenance = model::initial_provenance(network);
+  model::ModuleProvenance provenance = model::initial_provenance(network);
   std::string fitted, unfitted;
   for (const auto& child : network.named_children()) {
     const model::StateDict part = under(start.weights, child.key() + ".");
     if (!part.empty() && model::compare_state_dict(*child.value(), part).empty()) {
       model::load_state_dict(*child.value(), part, file);
-      provenance[child.key()] = {{"source", "loaded"}, {"file", file}};
+      provenance[child.key()] = model::loaded_source(file);
       fitted += (fitted.empty() ? "" : ", ") + child.key();
     } else if (!part.empty()) {
       unfitted += (unfitted.empty() ? "" : ", ") + child.key();

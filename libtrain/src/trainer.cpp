@@ -20,12 +20,10 @@
 #include "rose/catalog/catalog.h"
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
-#include "rose/core/hashing.h"
 #include "rose/core/output_file.h"
 #include "rose/core/progress.h"
 #include "rose/data/training_exposure.h"
 #include "rose/model/checkpoint.h"
-#include "rose/model/foundation_model.h"
 #include "rose/model/module_provenance.h"
 #include "rose/model/rose_network.h"
 #include "rose/model/weights_file.h"
@@ -38,75 +36,16 @@
 #include "rose/train/optimizer_state.h"
 #include "rose/train/resume_plan.h"
 #include "rose/train/starting_weights.h"
+#include "rose/train/training_network.h"
 #include "rose/train/training_objective.h"
 #include "rose/train/training_set.h"
+#include "rose/train/training_state.h"
 
 namespace rose::train {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
-
-// The network's configuration: the recipe's, else the starting file's (what a .ckpt records, what
-// a released file's shapes tell). A recipe's and a .ckpt's must agree, but for AFEM, which a
-// recipe may add (adds_enhancement); a released file's shapes are checked when it loads.
-model::RoseConfig resolve_config(const std::optional<model::RoseConfig>& network,
-                                 const StartingWeights* start) {
-  if (network) {
-    if (start && start->kind == StartKind::kToolkitCheckpoint &&
-        model::to_json(*network) != start->config &&
-        !adds_enhancement(model::to_json(*network), start->config)) {
-      const std::string key = differing_key(model::to_json(*network), start->config);
-      throw core::MismatchError(start->path,
-                                "the checkpoint's network differs from the recipe's (" + key +
-                                    "); leave network out of the manifest to "
-                                    "take the checkpoint's");
-    }
-    return *network;
-  }
-  if (!start || !start->whole_network() || start->config.is_null()) return {};
-  try {
-    return model::rose_config_from_json(start->config);
-  } catch (const std::invalid_argument& error) {
-    throw core::FileError(start->path, std::string("network: ") + error.what());
-  }
-}
-
-bool is_foundation_preset(const std::string& encoder) {
-  return encoder == "vits" || encoder == "vitb" || encoder == "vitl";
-}
-
-// A ViT-S/B/L with nothing to give it weights would train on random features for good.
-void require_foundation_weights(const TrainingRecipe& recipe, const model::RoseConfig& config) {
-  const std::string& encoder = config.vfm.encoder;
-  if (recipe.foundation || !config.has_foundation_model() || !is_foundation_preset(encoder)) return;
-  throw core::FileError(
-      recipe.manifest,
-      "foundation: the " + encoder +
-          " foundation model needs Depth Anything "
-          "V2's weights and nothing gives them; download depth_anything_v2_" +
-          encoder +
-          ".pth (docs/training.md, \"Foundation weights\") and give "
-          "--set foundation=PATH, start from a checkpoint with --set init=CKPT, or "
-          "set foundation: random to train on a random foundation model on purpose");
-}
-
-// Loads the foundation weights file into `network`'s backbone and records it by name and SHA-256.
-void load_foundation(model::RoseNetworkImpl& network, const fs::path& file, json& provenance) {
-  if (!network.backbone())
-    throw core::FileError(file,
-                          "foundation: the network has no foundation model "
-                          "(feature_extractor: fpn); leave foundation out");
-  std::error_code ec;
-  if (fs::is_regular_file(file, ec) && model::is_toolkit_checkpoint(file))
-    throw core::FileError(file,
-                          "foundation: a toolkit checkpoint, not Depth Anything V2 weights; "
-                          "give it as init (it carries its foundation model's weights)");
-  model::load_depth_anything_weights(network.backbone()->model(), file);
-  provenance["backbone"] = {
-      {"source", "loaded"}, {"file", file.string()}, {"sha256", core::sha256_of_file(file)}};
-}
 
 // How often the end of a run waits for a busy catalog (each wait the catalog's busy timeout).
 constexpr int kLastFlushAttempts = 6;
@@ -123,6 +62,27 @@ std::string format_terms(const BatchLoss& loss) {
   char text[48];
   std::snprintf(text, sizeof text, "loss %.4f", loss.total.item<double>());
   return text;
+}
+
+// A self-supervised step learns without labels; renditions whose fog, rain and lights took the
+// ground truth as depth would hand them to it through the inputs.
+void refuse_labelled_inputs(const TrainingRecipe& recipe, const TrainingSet& set,
+                            const fs::path& catalog) {
+  const std::size_t labelled = set.ground_truth_depth_renditions();
+  if (recipe.step == TrainingStep::kPretrain || labelled == 0 ||
+      recipe.data.ground_truth_depth_renditions_allowed)
+    return;
+  throw core::FileError(
+      catalog, std::to_string(labelled) + " of the " + std::to_string(set.renditions()) +
+                   " renditions the " + training_step_name(recipe.step) +
+                   " step would draw from were made with the ground truth as depth (rose-synth "
+                   "run --depth gt), e.g. " +
+                   set.ground_truth_depth_example().string() +
+                   ": self-supervised inputs shaped by the labels. Make them from an estimate "
+                   "(rose-synth run --db " +
+                   catalog.string() +
+                   " --out DIR --weather ... --depth sgbm, or raft-stereo:FILE / rose:FILE), or "
+                   "set rendition_depth: any in the recipe to train on them on purpose");
 }
 
 }  // namespace
@@ -143,10 +103,10 @@ struct Trainer::State {
   std::unique_ptr<catalog::Catalog> catalog;  // rank 0: the training log's catalog
   std::unique_ptr<catalog::TrainingLog> log;
   std::int64_t training_run = 0;
-  int step = 0;                   // updates done
-  nlohmann::json modules;         // where each module's weights came from (module_provenance.h)
-  std::set<std::uint64_t> drawn;  // the frames this run draws from (their identities)
-  std::size_t drawn_samples = 0;  // the catalog samples that show them
+  int step = 0;                        // updates done
+  model::ModuleProvenance modules;     // where each module's weights came from
+  std::set<std::uint64_t> drawn;       // the frames this run draws from (their identities)
+  std::size_t drawn_samples = 0;       // the catalog samples that show them
   std::size_t ground_truth_depth = 0;  // of its renditions, those made with the labels as depth
   cv::Size smallest{INT32_MAX, INT32_MAX};       // the narrowest and the lowest training images
   data::TrainingExposure exposure;               // those, with what its init and teacher had seen
@@ -291,6 +251,115 @@ struct Trainer::State {
       core::write_file_atomically(out_dir / "status.json", to_json(value).dump(2) + "\n");
   }
 
+  // Data first: a catalog without what the step needs fails before any network is built.
+  void open_training_sets() {
+    TrainingSelection selection = training_selection(recipe);
+    for (const fs::path& path : recipe.data.catalogs) {
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec)) throw core::FileError(path, "no such catalog");
+      catalog::Catalog catalog(path);
+      offsets.push_back(size());
+      sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
+      selection.adds_mixed_datasets = false;  // the first catalog gives the mix
+      refuse_labelled_inputs(recipe, *sets.back(), path);
+      const cv::Size smallest_here = sets.back()->smallest_size();
+      smallest.width = std::min(smallest.width, smallest_here.width);
+      smallest.height = std::min(smallest.height, smallest_here.height);
+    }
+    try {
+      sampler =
+          std::make_unique<EpochSampler>(size(), mix_seed(recipe.seed, 0x5A3D1E),
+                                         static_cast<std::size_t>(recipe.schedule.batch_size),
+                                         static_cast<std::size_t>(options.averager->world_size()));
+    } catch (const std::invalid_argument& error) {
+      throw core::FileError(recipe.data.catalogs.front(), error.what());
+    }
+  }
+
+  // What the network will have seen: its own samples, and through its start and its teacher
+  // theirs (a distilled network has learnt from the teacher's training frames too). Returns the
+  // renditions drawn from.
+  std::size_t record_exposure(const StartingWeights* start, const StartingWeights* teacher) {
+    std::size_t renditions = 0;
+    for (const auto& set : sets) {
+      const std::set<std::uint64_t> identities = set->frame_identities();
+      drawn.insert(identities.begin(), identities.end());
+      drawn_samples += set->sample_count();
+      const std::set<std::uint64_t> heads = set->file_head_identities();
+      exposure.file_heads.insert(heads.begin(), heads.end());
+      ground_truth_depth += set->ground_truth_depth_renditions();
+      renditions += set->renditions();
+    }
+    exposure.frames = drawn;
+    exposure.runs.push_back(recipe.name + " (" + training_step_name(recipe.step) + ", " +
+                            std::to_string(drawn_samples) + " samples)");
+    if (start) exposure.add(start->exposure);
+    if (teacher) exposure.add(teacher->exposure);
+    return renditions;
+  }
+
+  void describe_start(const StartingWeights* teacher, std::size_t renditions) const {
+    if (!options.log || !writes()) return;
+    *options.log << "samples: " << drawn_samples << " drawn from";
+    for (const fs::path& catalog : recipe.data.catalogs) *options.log << " " << catalog.string();
+    if (!recipe.data.sequences.empty())
+      *options.log << " (" << recipe.data.sequences.size() << " sequences selected)";
+    if (!recipe.data.exclude_sequences.empty())
+      *options.log << " (" << recipe.data.exclude_sequences.size() << " sequences excluded)";
+    if (drawn.size() < drawn_samples)
+      *options.log << " (" << drawn.size() << " distinct frames: some samples show the same image)";
+    if (exposure.frames.size() > drawn.size())
+      *options.log << "; " << exposure.frames.size()
+                   << " with those its start and teacher were trained on";
+    *options.log << "\n";
+    for (const auto& [dataset, repeat] : recipe.data.mixed_datasets) {
+      std::size_t examples = 0;
+      for (const auto& set : sets)
+        if (auto found = set->mixed_examples().find(dataset); found != set->mixed_examples().end())
+          examples += found->second;
+      *options.log << "mix: " << dataset << " x " << repeat << ", " << examples
+                   << " examples an epoch, each its own pair as the adverse input\n";
+    }
+    if (smallest.width < recipe.data.crop_width || smallest.height < recipe.data.crop_height)
+      *options.log << "crop " << recipe.data.crop_width << "x" << recipe.data.crop_height
+                   << ": larger than the smallest images (" << smallest.width << " wide, "
+                   << smallest.height
+                   << " high), which are padded to it at the top and "
+                      "right (edge pixels, unknown disparity), as the released transforms pad\n";
+    if (ground_truth_depth > 0)
+      *options.log << "warning: " << ground_truth_depth << " of the " << renditions
+                   << " renditions drawn from were made with the ground truth as depth "
+                      "(rose-synth run --depth gt): their fog, rain and lights carry the "
+                      "labels' depth into these inputs; synthesise them with --depth sgbm (or "
+                      "another predictor) for inputs without labels\n";
+    *options.log << "weights: " << model::describe_provenance(modules) << "\n";
+    if (teacher)
+      *options.log << "teacher: " << start_kind_name(teacher->kind) << " " << teacher->path.string()
+                   << "\n";
+  }
+
+  void build_optimizer() {
+    parameters = trainable_parameters(*network);
+    for (const auto& [name, parameter] : parameters)
+      module_of[name] = name.substr(0, name.find('.'));
+    std::vector<torch::Tensor> tensors;
+    for (const auto& [name, parameter] : parameters) tensors.push_back(parameter);
+    optimizer = std::make_unique<torch::optim::AdamW>(
+        tensors, torch::optim::AdamWOptions(recipe.schedule.lr)
+                     .betas({0.9, 0.999})
+                     .eps(1e-8)
+                     .weight_decay(recipe.schedule.weight_decay));
+  }
+
+  // A resumed run takes back its optimiser's state, its step, fp16's loss scale and its last
+  // validation (the network's weights and provenance: build_training_network).
+  void restore(const ResumePlan& plan) {
+    restore_adamw_state(*optimizer, parameters, plan.checkpoint->optimizer, *plan.from);
+    step = static_cast<int>(plan.state->record.step);
+    if (loss_scale && plan.state->loss_scale) loss_scale = plan.state->loss_scale;
+    validation = plan.state->validation;
+  }
+
   // Returns the weights hash of the checkpoint written (empty when this process writes none).
   std::string save(const TrainingStatus& current_status) {
     if (!writes()) return {};
@@ -299,13 +368,13 @@ struct Trainer::State {
     checkpoint.config = model::to_json(network->config());
     checkpoint.weights = model::state_dict_of(*network);
     checkpoint.optimizer = adamw_state(*optimizer, parameters);
-    checkpoint.training = {{"step", step},
-                           {"modules", modules},
-                           {"seen", data::to_json(exposure)},
-                           {"recipe", recipe.to_json()},
-                           {"validation", validation ? to_json(*validation) : json::object()},
-                           {"status", to_json(current_status)}};
-    if (loss_scale) checkpoint.training["loss_scale"] = loss_scale->to_json();
+    TrainingState state;
+    state.record = {step, modules, exposure};
+    state.recipe = recipe.to_json();
+    state.validation = validation;
+    state.status = current_status;
+    state.loss_scale = loss_scale;
+    checkpoint.training = to_json(state);
     const fs::path file = step_checkpoint(out_dir, step);
     fs::create_directories(file.parent_path());
     const std::string weights = model::save_checkpoint(file, checkpoint);
@@ -330,31 +399,6 @@ struct Trainer::State {
   }
 };
 
-namespace {
-
-// A self-supervised step learns without labels; renditions whose fog, rain and lights took the
-// ground truth as depth would hand them to it through the inputs.
-void refuse_labelled_inputs(const TrainingRecipe& recipe, const TrainingSet& set,
-                            const fs::path& catalog) {
-  const std::size_t labelled = set.ground_truth_depth_renditions();
-  if (recipe.step == TrainingStep::kPretrain || labelled == 0 ||
-      recipe.data.ground_truth_depth_renditions_allowed)
-    return;
-  throw core::FileError(
-      catalog, std::to_string(labelled) + " of the " + std::to_string(set.renditions()) +
-                   " renditions the " + training_step_name(recipe.step) +
-                   " step would draw from were made with the ground truth as depth (rose-synth "
-                   "run --depth gt), e.g. " +
-                   set.ground_truth_depth_example().string() +
-                   ": self-supervised inputs shaped by the labels. Make them from an estimate "
-                   "(rose-synth run --db " +
-                   catalog.string() +
-                   " --out DIR --weather ... --depth sgbm, or raft-stereo:FILE / rose:FILE), or "
-                   "set rendition_depth: any in the recipe to train on them on purpose");
-}
-
-}  // namespace
-
 Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
@@ -368,28 +412,7 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   s.device = torchscript::compute_device(r.device, "device");
   torchscript::require_precision_runs_on(r.precision, s.device, "precision");
   if (r.precision == torchscript::Precision::kFp16) s.loss_scale = LossScale();
-
-  // Data first: a catalog without what the step needs fails before any network is built.
-  TrainingSelection selection = training_selection(r);
-  for (const fs::path& path : r.data.catalogs) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw core::FileError(path, "no such catalog");
-    catalog::Catalog catalog(path);
-    s.offsets.push_back(s.size());
-    s.sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
-    selection.adds_mixed_datasets = false;  // the first catalog gives the mix
-    refuse_labelled_inputs(r, *s.sets.back(), path);
-    const cv::Size smallest = s.sets.back()->smallest_size();
-    s.smallest.width = std::min(s.smallest.width, smallest.width);
-    s.smallest.height = std::min(s.smallest.height, smallest.height);
-  }
-  try {
-    s.sampler = std::make_unique<EpochSampler>(
-        s.size(), mix_seed(r.seed, 0x5A3D1E), static_cast<std::size_t>(r.schedule.batch_size),
-        static_cast<std::size_t>(s.options.averager->world_size()));
-  } catch (const std::invalid_argument& error) {
-    throw core::FileError(r.data.catalogs.front(), error.what());
-  }
+  s.open_training_sets();
 
   // One writer per folder: a second run into it would interleave checkpoints.
   if (s.writes()) s.hold_folder_lock();
@@ -406,137 +429,28 @@ Trainer::Trainer(TrainingRecipe recipe, fs::path out_dir, TrainerOptions options
   if (s.options.log)
     for (const std::string& note : plan.notes) *s.options.log << note << "\n";
   require_same_run(plan, r, s.out_dir);
-  const std::optional<model::Checkpoint>& resumed = plan.checkpoint;
-  const fs::path last = plan.from.value_or(s.out_dir / "last.ckpt");
   std::optional<StartingWeights> start, teacher;
   if (r.teacher) teacher = read_starting_weights(*r.teacher, "teacher");
   if (r.init)
     start = read_starting_weights(*r.init, "init");
   else if (teacher && teacher->whole_network())
     start = teacher;  // the student starts from it
-  // What the network will have seen: its own samples, and through its start and its teacher
-  // theirs (a distilled network has learnt from the teacher's training frames too).
-  std::size_t renditions = 0;
-  for (const auto& set : s.sets) {
-    const std::set<std::uint64_t> identities = set->frame_identities();
-    s.drawn.insert(identities.begin(), identities.end());
-    s.drawn_samples += set->sample_count();
-    const std::set<std::uint64_t> heads = set->file_head_identities();
-    s.exposure.file_heads.insert(heads.begin(), heads.end());
-    s.ground_truth_depth += set->ground_truth_depth_renditions();
-    renditions += set->renditions();
-  }
-  s.exposure.frames = s.drawn;
-  s.exposure.runs.push_back(r.name + " (" + training_step_name(r.step) + ", " +
-                            std::to_string(s.drawn_samples) + " samples)");
-  if (start) s.exposure.add(start->exposure);
-  if (teacher) s.exposure.add(teacher->exposure);
-  const model::RoseConfig config = resolve_config(r.network, start ? &*start : nullptr);
-  if (teacher && teacher->kind == StartKind::kToolkitCheckpoint &&
-      teacher->config != model::to_json(config))
-    throw core::MismatchError(*r.teacher,
-                              "the teacher's network differs from the student's (" +
-                                  differing_key(teacher->config, model::to_json(config)) + ")");
-  // The run goes on with the network it trained: a checkpoint that records another one is not the
-  // run of this recipe.
-  require_resumed_network(plan, config);
-  const bool foundation_from_file = !resumed && !(start && start->has_foundation());
-  if (foundation_from_file) require_foundation_weights(r, config);
-
-  torch::manual_seed(r.seed);
-  s.network = model::RoseNetwork(config);
-  try {
-    check_module_names(*s.network, r.schedule.batch_statistics, "batch_statistics");
-  } catch (const std::invalid_argument& error) {
-    throw core::FileError(r.manifest, error.what());
-  }
-  if (r.schedule.afem_warmup_steps > 0 && !config.enhancement)
-    throw core::FileError(r.manifest,
-                          "afem_warmup_steps: the network has no AFEM (enhancement: false)");
-  if (resumed) {
-    model::load_state_dict(*s.network, resumed->weights, last.string());
-    s.modules = model::loaded_provenance(
-        *s.network, model::recorded_provenance(resumed->training, resumed->config).value_or(json()),
-        last.string());
-  } else if (start) {
-    s.modules = load_starting_weights(*s.network, *start);
-  } else {
-    s.modules = model::initial_provenance(*s.network);
-  }
-  if (foundation_from_file && r.foundation && *r.foundation != "random")
-    load_foundation(*s.network, *r.foundation, s.modules);
-  else if (start && !resumed && r.foundation && *r.foundation != "random" && s.options.log &&
-           s.writes())
-    *s.options.log << "foundation: " << *r.foundation << " not loaded: " << start->path.string()
-                   << " gives the foundation model its weights\n";
+  const std::size_t renditions =
+      s.record_exposure(start ? &*start : nullptr, teacher ? &*teacher : nullptr);
+  const model::RoseConfig config =
+      training_network_config(r, start ? &*start : nullptr, teacher ? &*teacher : nullptr);
+  TrainingNetwork built = build_training_network(r, config, plan, start ? &*start : nullptr);
+  s.network = built.network;
+  s.modules = std::move(built.modules);
+  if (s.options.log && s.writes())
+    for (const std::string& note : built.notes) *s.options.log << note << "\n";
   DisparityLabeller labeller;
   if (teacher) labeller = load_teacher(*teacher, config, r.schedule.train_iterations, s.device);
   // Loaded on the CPU, trained where the recipe says; checkpoints come back to the CPU.
   s.network->to(s.device);
-  if (s.options.log && s.writes()) {
-    *s.options.log << "samples: " << s.drawn_samples << " drawn from";
-    for (const fs::path& catalog : r.data.catalogs) *s.options.log << " " << catalog.string();
-    if (!r.data.sequences.empty())
-      *s.options.log << " (" << r.data.sequences.size() << " sequences selected)";
-    if (!r.data.exclude_sequences.empty())
-      *s.options.log << " (" << r.data.exclude_sequences.size() << " sequences excluded)";
-    if (s.drawn.size() < s.drawn_samples)
-      *s.options.log << " (" << s.drawn.size()
-                     << " distinct frames: some samples show the same image)";
-    if (s.exposure.frames.size() > s.drawn.size())
-      *s.options.log << "; " << s.exposure.frames.size()
-                     << " with those its start and teacher were trained on";
-    *s.options.log << "\n";
-    for (const auto& [dataset, repeat] : r.data.mixed_datasets) {
-      std::size_t examples = 0;
-      for (const auto& set : s.sets)
-        if (auto found = set->mixed_examples().find(dataset); found != set->mixed_examples().end())
-          examples += found->second;
-      *s.options.log << "mix: " << dataset << " x " << repeat << ", " << examples
-                     << " examples an epoch, each its own pair as the adverse input\n";
-    }
-    if (s.smallest.width < r.data.crop_width || s.smallest.height < r.data.crop_height)
-      *s.options.log << "crop " << r.data.crop_width << "x" << r.data.crop_height
-                     << ": larger than the smallest images (" << s.smallest.width << " wide, "
-                     << s.smallest.height
-                     << " high), which are padded to it at the top and "
-                        "right (edge pixels, unknown disparity), as the released transforms pad\n";
-    if (s.ground_truth_depth > 0)
-      *s.options.log << "warning: " << s.ground_truth_depth << " of the " << renditions
-                     << " renditions drawn from were made with the ground truth as depth "
-                        "(rose-synth run --depth gt): their fog, rain and lights carry the "
-                        "labels' depth into these inputs; synthesise them with --depth sgbm (or "
-                        "another predictor) for inputs without labels\n";
-    *s.options.log << "weights: " << model::describe_provenance(s.modules) << "\n";
-    if (teacher)
-      *s.options.log << "teacher: " << start_kind_name(teacher->kind) << " "
-                     << teacher->path.string() << "\n";
-  }
-
-  s.parameters = trainable_parameters(*s.network);
-  for (const auto& [name, parameter] : s.parameters)
-    s.module_of[name] = name.substr(0, name.find('.'));
-  std::vector<torch::Tensor> tensors;
-  for (const auto& [name, parameter] : s.parameters) tensors.push_back(parameter);
-  s.optimizer =
-      std::make_unique<torch::optim::AdamW>(tensors, torch::optim::AdamWOptions(r.schedule.lr)
-                                                         .betas({0.9, 0.999})
-                                                         .eps(1e-8)
-                                                         .weight_decay(r.schedule.weight_decay));
-  if (resumed) {
-    restore_adamw_state(*s.optimizer, s.parameters, resumed->optimizer, last);
-    s.step = resumed->training.value("step", 0);
-    if (s.loss_scale && resumed->training.contains("loss_scale")) {
-      try {
-        s.loss_scale = LossScale::from_json(resumed->training["loss_scale"]);
-      } catch (const std::invalid_argument& error) {
-        throw core::FileError(last, error.what());
-      }
-    }
-    const json recorded = resumed->training.value("validation", json::object());
-    if (recorded.is_object() && !recorded.empty())
-      s.validation = validation_record_from_json(recorded, last);
-  }
+  s.describe_start(teacher ? &*teacher : nullptr, renditions);
+  s.build_optimizer();
+  if (plan.checkpoint) s.restore(plan);
   // The naive baseline adds no module: AFEM runs in it only when something trained it before.
   s.objective = std::make_unique<TrainingObjective>(
       r, s.network, labeller, !model::has_initial_weights(s.modules, "enhance_block"));

@@ -10,6 +10,7 @@
 
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
+#include "rose/model/training_record.h"
 
 namespace rose::train {
 
@@ -104,7 +105,7 @@ json to_json(const TrainingStatus& status) {
                    {"eta_s", status.eta_s},
                    {"validation", status.validation ? to_json(*status.validation) : json::object()},
                    {"skipped_examples", status.skipped_examples},
-                   {"modules", status.modules},
+                   {"modules", model::to_json(status.modules)},
                    {"ground_truth_depth_renditions", status.ground_truth_depth_renditions},
                    {"last_checkpoint", status.last_checkpoint}};
   if (!status.reason.empty()) document["reason"] = status.reason;
@@ -147,7 +148,13 @@ TrainingStatus training_status_from_json(const json& document, const fs::path& s
   if (const json* validation = fields.object("validation"); validation && !validation->empty())
     status.validation = validation_record_from_json(*validation, source);
   fields.whole("skipped_examples", status.skipped_examples);
-  if (const json* modules = fields.object("modules")) status.modules = *modules;
+  if (const json* modules = fields.object("modules")) {
+    try {
+      status.modules = model::module_provenance_from_json(*modules);
+    } catch (const std::invalid_argument& error) {
+      fields.fail("modules", error.what());
+    }
+  }
   fields.whole("ground_truth_depth_renditions", status.ground_truth_depth_renditions);
   fields.text("last_checkpoint", status.last_checkpoint);
   // Every status the trainer writes has these: a document without one is no status (an empty

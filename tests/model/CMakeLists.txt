@@ -5,6 +5,7 @@ rose_add_torch_test(model
     raft_stereo_reference_test.cc
     rose_network_test.cc
     rose_network_reference_test.cc
+    training_record_test.cc
     weights_file_test.cc
     checkpoint_export_test.cc
     reference_fixture.cpp

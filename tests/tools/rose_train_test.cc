@@ -120,25 +120,26 @@ TEST_F(RoseTrainTest, PretrainWritesCheckpointsStatusAndTheCatalogLog) {
   EXPECT_EQ(written->step, 3);
 }
 
-TEST_F(RoseTrainTest, AResumedRunEndsWithTheWeightsOfAnUninterruptedOne) {
-  const std::string straight =
-      train("run --manifest " + recipe("sample-pretrain") + common("straight", 4));
-  ASSERT_EQ(run_command(straight).exit_code, 0);
+// --stop-after ends the process after some updates, as a kill would, and the same command goes
+// on from there. That the resumed run ends with the weights of one never stopped, and that a
+// finished run run again changes nothing, is tested in this process (tests/train/trainer_test.cc);
+// which checkpoint a run resumes from, and the refusals of another recipe's or another network's
+// run, where they are decided (tests/train/resume_plan_test.cc).
+TEST_F(RoseTrainTest, StopAfterEndsTheProcessAndTheSameCommandGoesOn) {
   const std::string resumed =
       train("run --manifest " + recipe("sample-pretrain") + common("resumed", 4));
   const auto first = run_command(resumed + " --stop-after 2");
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  EXPECT_EQ(nlohmann::json::parse(
-                run_command(train("status --json --out " + path("resumed").string())).out)["step"],
-            2);
+  const auto status = [] {
+    return nlohmann::json::parse(
+        run_command(train("status --json --out " + path("resumed").string())).out);
+  };
+  EXPECT_EQ(status()["step"], 2);
+  EXPECT_EQ(status()["state"], "stopped");
   const auto second = run_command(resumed);
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
-  // Running it again when finished changes nothing.
-  ASSERT_EQ(run_command(resumed).exit_code, 0);
-  EXPECT_EQ(weights_hash("straight"), weights_hash("resumed"));
-  // Which checkpoint a run resumes from, and the refusals of another recipe's or another
-  // network's run, are unit-tested where they are decided (tests/train/resume_plan_test.cc).
+  EXPECT_EQ(status()["step"], 4);
+  EXPECT_EQ(status()["state"], "finished");
 }
 
 // Where and in which precision a run trains comes from the recipe: an explicit cpu is the default

@@ -15,6 +15,8 @@ rose_add_torch_test(train
     training_objective_test.cc
     training_recipe_test.cc
     training_set_test.cc
+    trainer_test.cc
+    training_state_test.cc
     training_status_test.cc
     validation_test.cc
   DEPS rose::train rose::translate rose_torch_test_support)

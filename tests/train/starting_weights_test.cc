@@ -10,6 +10,7 @@
 #include "rose/data/dataset_manifest.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/module_provenance.h"
+#include "rose/model/training_record.h"
 #include "rose/train/training_recipe.h"
 #include "test_support.h"
 #include "torch_save_with_python.h"
@@ -36,7 +37,8 @@ fs::path write_checkpoint(const fs::path& file, const model::RoseConfig& config,
   checkpoint.network = "rose";
   checkpoint.config = model::to_json(config);
   checkpoint.weights = model::state_dict_of(*network);
-  checkpoint.training = {{"step", 3}, {"modules", model::initial_provenance(*network)}};
+  checkpoint.training = {{"step", 3},
+                         {"modules", model::to_json(model::initial_provenance(*network))}};
   model::save_checkpoint(file, checkpoint);
   return file;
 }
@@ -47,8 +49,11 @@ TEST(StartingWeights, AToolkitCheckpointIsToldByItsHeader) {
   const StartingWeights start = read_starting_weights(file, "init");
   EXPECT_EQ(start.kind, StartKind::kToolkitCheckpoint);
   EXPECT_TRUE(start.whole_network());
-  EXPECT_EQ(start.config, model::to_json(small_network()));
-  EXPECT_TRUE(start.modules.is_object());
+  ASSERT_TRUE(start.network);
+  EXPECT_EQ(model::to_json(*start.network), model::to_json(small_network()));
+  ASSERT_TRUE(start.modules);
+  EXPECT_EQ(start.modules->size(),
+            model::initial_provenance(*model::RoseNetwork(small_network())).size());
   EXPECT_FALSE(start.has_foundation());  // its backbone's weights are initial
 }
 
@@ -63,7 +68,8 @@ TEST(StartingWeights, TheAuthorsFilesAreToldByTheirNamesAndOthersRefusedByName) 
   EXPECT_EQ(rose.kind, StartKind::kReleasedRose);
   EXPECT_EQ(rose.weights.count("module.fnet.conv1.weight"), 0u);  // DataParallel's prefix gone
   EXPECT_EQ(rose.weights.count("fnet.conv1.weight"), 1u);
-  EXPECT_EQ(rose.config["variant"], "released");
+  ASSERT_TRUE(rose.network);
+  EXPECT_EQ(rose.network->variant, model::RoseVariant::kReleased);
 
   model::StateDict raft;
   raft["update_block.gru08.convz.weight"] = torch::zeros({2, 2, 3, 3});
@@ -94,15 +100,14 @@ TEST(StartingWeights, TheAuthorsFilesAreToldByTheirNamesAndOthersRefusedByName) 
 }
 
 TEST(StartingWeights, AddingAfemIsTheOnlyDifferenceARecipeMayMake) {
-  const json with = model::to_json(small_network(true));
-  const json without = model::to_json(small_network(false));
+  const model::RoseConfig with = small_network(true);
+  const model::RoseConfig without = small_network(false);
   EXPECT_TRUE(adds_enhancement(with, without));
   EXPECT_FALSE(adds_enhancement(without, with));  // taking AFEM away is another network
   EXPECT_FALSE(adds_enhancement(with, with));
-  json other = without;
-  other["variant"] = "released";
+  model::RoseConfig other = without;
+  other.variant = model::RoseVariant::kReleased;
   EXPECT_FALSE(adds_enhancement(with, other));  // AFEM and something else
-  EXPECT_FALSE(adds_enhancement(with, json()));
 }
 
 TEST(StartingWeights, AStartIsLoadedWholeAndAfemAddedToOneWithoutIt) {
@@ -110,16 +115,19 @@ TEST(StartingWeights, AStartIsLoadedWholeAndAfemAddedToOneWithoutIt) {
   const fs::path same = write_checkpoint(folder / "same.ckpt", small_network(), 2);
   torch::manual_seed(9);
   model::RoseNetwork network(small_network());
-  const json provenance = load_starting_weights(*network, read_starting_weights(same, "init"));
+  const model::ModuleProvenance provenance =
+      load_starting_weights(*network, read_starting_weights(same, "init"));
   const model::Checkpoint written = model::load_checkpoint(same);
   EXPECT_EQ(model::weights_hash(model::state_dict_of(*network)),
             model::weights_hash(written.weights));
-  EXPECT_EQ(provenance["fnet"]["source"], "initial");  // as the start recorded it
+  EXPECT_EQ(provenance.at("fnet").kind,
+            model::ModuleSource::Kind::kInitial);  // as the start recorded it
 
   const fs::path pretrained = write_checkpoint(folder / "no-afem.ckpt", small_network(false), 3);
   model::RoseNetwork with_afem(small_network(true));
-  const json added = load_starting_weights(*with_afem, read_starting_weights(pretrained, "init"));
-  EXPECT_EQ(added["enhance_block"]["source"], "initial");
+  const model::ModuleProvenance added =
+      load_starting_weights(*with_afem, read_starting_weights(pretrained, "init"));
+  EXPECT_EQ(added.at("enhance_block").kind, model::ModuleSource::Kind::kInitial);
   const model::StateDict loaded = model::state_dict_of(*with_afem);
   for (const auto& [name, tensor] : model::load_checkpoint(pretrained).weights)
     EXPECT_TRUE(torch::equal(loaded.at(name), tensor)) << name;

@@ -26,7 +26,7 @@ TEST(TrainingStatus, WrittenAndReadBackIsTheSameStatus) {
   status.samples_per_s = 1.5;
   status.eta_s = 30.0;
   status.skipped_examples = 2;
-  status.modules = {{"enhance_block", {{"source", "initial"}}}};
+  status.modules = {{"enhance_block", model::ModuleSource{}}};
   status.ground_truth_depth_renditions = 3;
   status.last_checkpoint = "/runs/x/last.ckpt";
   ValidationRecord validation;
@@ -56,6 +56,8 @@ TEST(TrainingStatus, ADamagedFileIsNamedWithItsKey) {
            {R"({"validation": {"splits": {"fog": {"epe": "low"}}}})", "its epe is not a number"},
            {R"({"validation": {"modules_run": [1]}})", "its modules_run is not a list of names"},
            {R"({"modules": [1]})", "its modules is not an object"},
+           {R"({"modules": {"fnet": {"source": "borrowed"}}})",
+            "'borrowed' is no source of weights"},
            {"{", "not readable JSON"},
            // What the trainer always writes is there, and a state it writes.
            {"{}", "not a training status: it has no 'name'"},

@@ -5,7 +5,7 @@
 #include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/checkpoint_export.h"
-#include "rose/model/module_provenance.h"
+#include "rose/model/training_record.h"
 
 namespace rose::tools::train {
 
@@ -44,7 +44,7 @@ void add_export_command(CLI::App& app, ToolContext& context) {
                 << " of them zeros for Depth Anything decoder parts RoSe never runs";
     std::cout << "), configuration in " << model::export_description_path(options->out).string()
               << '\n';
-    const auto provenance = model::recorded_provenance(checkpoint.training, checkpoint.config);
+    const auto provenance = model::training_record_of(checkpoint).modules;
     if (layout == model::ExportLayout::kReleasedRose && provenance &&
         model::has_initial_weights(*provenance, "enhance_block"))
       std::cerr << "warning: AFEM's weights (enhance_block) are initial, nothing trained them; "

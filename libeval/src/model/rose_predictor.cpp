@@ -123,9 +123,9 @@ std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
   const std::string hash = model::weights_hash(weights);
   std::string version = network_version(path, hash, iterations, model::to_json(config), padding) +
                         (config.enhancement && !enhance ? " without AFEM" : "");
-  if (file.modules && file.modules->contains("backbone"))
-    version += " foundation: " + model::describe_provenance(
-                                     nlohmann::json{{"backbone", (*file.modules)["backbone"]}});
+  if (file.modules && file.modules->count("backbone"))
+    version +=
+        " foundation: " + model::describe_provenance({{"backbone", file.modules->at("backbone")}});
   return std::make_unique<NetworkPredictor>("rose", version, hash,
                                             test_forward(network.ptr(), iterations, enhance),
                                             file.exposure, padding, device);

@@ -21,7 +21,9 @@ struct Checkpoint {
   std::string network;                               // "raft-stereo", "rose"
   nlohmann::json config = nlohmann::json::object();  // the network's configuration
   StateDict weights;
-  nlohmann::json training = nlohmann::json::object();  // step, schedule state, ... (rose-train)
+  // The training record as the file holds it: training_record.h reads and writes the toolkit's
+  // part (step, module provenance, frames seen), train::TrainingState rose-train's whole state.
+  nlohmann::json training = nlohmann::json::object();
   StateDict optimizer;  // the optimiser's state by parameter name (rose-train; empty otherwise)
 };
 

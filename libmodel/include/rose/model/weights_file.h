@@ -14,18 +14,19 @@
 #include <string>
 
 #include "rose/data/training_exposure.h"
+#include "rose/model/module_provenance.h"
 #include "rose/model/state_dict.h"
 
 namespace rose::model {
 
 struct WeightsFile {
   StateDict weights;
-  std::optional<std::string> network;     // a .ckpt says which network it holds
-  std::optional<nlohmann::json> config;   // ... and its configuration
-  std::optional<nlohmann::json> modules;  // ... and where each module's weights came from
-                                          // (module_provenance.h), when rose-train recorded it
-  data::TrainingExposure exposure;        // ... and what its training drew from (empty: not
-                                          // recorded, or not known for files of other code)
+  std::optional<std::string> network;       // a .ckpt says which network it holds
+  std::optional<nlohmann::json> config;     // ... and its configuration
+  std::optional<ModuleProvenance> modules;  // ... and where each module's weights came from,
+                                            // when rose-train recorded it
+  data::TrainingExposure exposure;          // ... and what its training drew from (empty: not
+                                            // recorded, or not known for files of other code)
 };
 
 // The state dict of a torch.save archive: the top-level dict's tensors, or those under "model",

@@ -19,6 +19,7 @@
 #include "rose/model/checkpoint.h"
 #include "rose/model/rose_config.h"
 #include "rose/train/training_recipe.h"
+#include "rose/train/training_state.h"
 
 namespace rose::train {
 
@@ -26,6 +27,7 @@ struct ResumePlan {
   // The checkpoint to go on from and what it holds; none: the run starts at step 0.
   std::optional<std::filesystem::path> from;
   std::optional<model::Checkpoint> checkpoint;
+  std::optional<TrainingState> state;  // the checkpoint's, read
   // What the log should say: a file whose name disagrees with the step it holds, why the run
   // resumes from another file than last.ckpt.
   std::vector<std::string> notes;

@@ -7,10 +7,12 @@
 // gates. The kind is told by content, not by name.
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "rose/data/training_exposure.h"
+#include "rose/model/module_provenance.h"
+#include "rose/model/raft_stereo_config.h"
 #include "rose/model/rose_network.h"
 #include "rose/model/state_dict.h"
 #include "rose/train/training_objective.h"
@@ -29,13 +31,14 @@ struct StartingWeights {
   std::filesystem::path path;
   StartKind kind = StartKind::kToolkitCheckpoint;
   model::StateDict weights;  // by the RoSe network's names (RAFT-Stereo: its own)
-  // The network the file holds: recorded (.ckpt), or told by its shapes (released RoSe: the
-  // foundation model's size, the context norm, the GRU levels, AFEM); RAFT-Stereo: what a .ckpt
-  // records, else null.
-  nlohmann::json config;
-  // Where each module's weights came from, as a .ckpt records it (module_provenance.h); null
-  // for the authors' files.
-  nlohmann::json modules;
+  // The RoSe network the file holds: recorded (.ckpt), or told by its shapes (released RoSe: the
+  // foundation model's size, the context norm, the GRU levels, AFEM).
+  std::optional<model::RoseConfig> network;
+  // The RAFT-Stereo network a raft-stereo .ckpt records; none for official weights (the default
+  // configuration, the released SceneFlow model's).
+  std::optional<model::RaftStereoConfig> raft_network;
+  // Where each module's weights came from, as a .ckpt records it; none for the authors' files.
+  std::optional<model::ModuleProvenance> modules;
   // What its training drew from, as a .ckpt records it (training_exposure.h); empty otherwise.
   data::TrainingExposure exposure;
 
@@ -59,13 +62,15 @@ DisparityLabeller load_teacher(const StartingWeights& teacher, const model::Rose
 // Whether a recipe's network is the start's with AFEM added (enhancement true where the start's is
 // false, nothing else different): the released pre-training builds no AFEM and its step 1 adds
 // it, and the ablation's row with AFEM starts from the pre-training of the row without.
-bool adds_enhancement(const nlohmann::json& recipe_network, const nlohmann::json& start_network);
+bool adds_enhancement(const model::RoseConfig& recipe_network,
+                      const model::RoseConfig& start_network);
 
 // Loads `start` into `network` and returns where each module's weights now come from
 // (module_provenance.h): a whole network strictly (every mismatch named, nothing copied; AFEM
 // initial where the network adds it to the start's, adds_enhancement), a part
 // module by module, every module whose names and shapes all match (the others stay initial).
 // Throws core::MismatchError naming the file when nothing fits.
-nlohmann::json load_starting_weights(model::RoseNetworkImpl& network, const StartingWeights& start);
+model::ModuleProvenance load_starting_weights(model::RoseNetworkImpl& network,
+                                              const StartingWeights& start);
 
 }  // namespace rose::train

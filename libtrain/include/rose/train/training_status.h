@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "rose/model/module_provenance.h"
+
 namespace rose::train {
 
 struct SplitScore {
@@ -34,8 +36,7 @@ struct TrainingStatus {
   double loss = 0.0, lr = 0.0, samples_per_s = 0.0, eta_s = 0.0;
   std::optional<ValidationRecord> validation;
   std::size_t skipped_examples = 0;  // samples that could not be read, recorded in the catalog
-  // Per module, where its weights came from (module_provenance.h): a document of its own.
-  nlohmann::json modules = nlohmann::json::object();
+  model::ModuleProvenance modules;   // where each module's weights came from
   std::size_t ground_truth_depth_renditions = 0;  // inputs made with the ground truth as depth
   std::string last_checkpoint;                    // OUT/last.ckpt once there is one
 };
