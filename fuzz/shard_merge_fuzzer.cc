@@ -14,6 +14,7 @@
 #include "rose/catalog/benchmark_store.h"
 #include "rose/catalog/catalog.h"
 #include "rose/core/error.h"
+#include "rose/eval/benchmark_merge.h"
 
 namespace {
 
@@ -92,7 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Catalog main(main_path);
   BenchmarkStore store(main);
   try {
-    store.merge_shards({shard_path});
+    rose::eval::merge_benchmark_shards(main, {shard_path});
   } catch (const rose::core::FileError&) {
     return 0;
   } catch (const rose::core::UsageError&) {

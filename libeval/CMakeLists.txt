@@ -1,10 +1,12 @@
 rose_add_library(eval
   SOURCES
     src/benchmark_inputs.cpp
+    src/benchmark_merge.cpp
     src/benchmark_run.cpp
     src/benchmark_suite.cpp
     src/column_sources.cpp
     src/evaluation_protocol.cpp
+    src/kept_prediction.cpp
     src/directory_predictor.cpp
     src/disparity_colors.cpp
     src/disparity_scoring.cpp
@@ -17,6 +19,7 @@ rose_add_library(eval
     src/published_results.cpp
     src/published_summary.cpp
     src/readable_settings.cpp
+    src/recorded_options.cpp
     src/report.cpp
     src/report_html.cpp
     src/report_panels.cpp

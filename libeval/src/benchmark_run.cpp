@@ -9,6 +9,7 @@
 
 #include "machine_description.h"
 #include "process_memory.h"
+#include "recorded_options.h"
 #include "rose/catalog/benchmark_store.h"
 #include "rose/catalog/indexed_sample.h"
 #include "rose/catalog/recording_pipeline.h"
@@ -16,6 +17,7 @@
 #include "rose/core/progress.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/training_exposure.h"
+#include "rose/eval/kept_prediction.h"
 #include "rose/eval/metrics.h"
 
 namespace rose::eval {
@@ -56,15 +58,15 @@ void check_compatible(const catalog::BenchmarkRecord& existing,
 // kept in the catalog at the start, updated as items are recorded.
 //
 // A shard starts only from what is kept of its own share (`share`, when given): each shard then
-// keeps the best and worst of its share and merge_shards picks across shards. Starting from a
-// pair of another share would hide the shard's own best behind it, and lose it for good if that
-// pair's own shard rescored it worse.
+// keeps the best and worst of its share and merge_benchmark_shards picks across shards. Starting
+// from a pair of another share would hide the shard's own best behind it, and lose it for good if
+// that pair's own shard rescored it worse.
 class PanelKeeper {
  public:
   PanelKeeper(catalog::BenchmarkStore& store, std::int64_t benchmark_id, Scope primary,
               const std::set<catalog::BenchmarkItemKey>* share)
       : store_(store), benchmark_id_(benchmark_id), primary_(primary) {
-    for (const catalog::KeptPrediction& kept : store.kept_predictions(benchmark_id, false))
+    for (const KeptPrediction& kept : kept_predictions(store, benchmark_id, false))
       if (!share || share->count({kept.sample_id, kept.rendition_id}))
         kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
   }
@@ -83,8 +85,9 @@ class PanelKeeper {
                           (rank == catalog::PanelRank::kBest ? epe < found->second.second
                                                              : epe > found->second.second);
       if (!better) continue;
-      store_.keep_prediction(benchmark_id_, {item.split_label, rank, item_id, item.sample_id,
-                                             item.rendition_id, epe, prediction});
+      keep_prediction(
+          store_, benchmark_id_,
+          {item.split_label, rank, item_id, item.sample_id, item.rendition_id, epe, prediction});
       kept_[{item.split_label, rank}] = {item_id, epe};
     }
   }
@@ -99,7 +102,7 @@ class PanelKeeper {
       } else {
         ++it;
       }
-    if (kept) store_.forget_prediction(item_id);
+    if (kept) store_.remove_panels_of_item(item_id);
   }
 
   catalog::BenchmarkStore& store_;
@@ -158,33 +161,7 @@ void refuse_seen(const BenchmarkOptions& options, const BenchmarkInputs& selecte
 }  // namespace
 
 std::string benchmark_options_json(const BenchmarkOptions& options) {
-  nlohmann::json json;
-  json["max_disp"] = options.scoring.max_disparity ? nlohmann::json(*options.scoring.max_disparity)
-                                                   : nlohmann::json();
-  json["interpolate"] = options.scoring.interpolate;
-  json["predictor_parameters"] = nlohmann::json::parse(options.predictor_parameters_json);
-  json["dataset"] =
-      options.selection.dataset ? nlohmann::json(*options.selection.dataset) : nlohmann::json();
-  json["splits"] = options.selection.splits;
-  json["labels"] = options.selection.labels;
-  for (const LabelSource& source : options.selection.label_sources) {
-    nlohmann::json recorded = {{"label", source.label}, {"splits", source.splits}};
-    if (source.dataset) recorded["dataset"] = *source.dataset;
-    json["label_sources"].push_back(recorded);
-  }
-  json["jobs"] = options.jobs;
-  if (options.allow_seen) json["allow_seen"] = true;
-  if (options.shard.count > 1) json["shard"] = options.shard.text();
-  if (options.suite) {
-    nlohmann::json columns = nlohmann::json::array();
-    for (const SuiteColumn& column : options.suite->columns)
-      columns.push_back(column_record(column));
-    json["suite"] = {{"name", options.suite->name},
-                     {"splits", options.suite->splits},
-                     {"columns", columns},
-                     {"resolution", options.suite->resolution}};
-  }
-  return json.dump();
+  return recorded::options_of(options).dump();
 }
 
 BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
@@ -218,10 +195,10 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   const SeenPairs seen = seen_pairs(selected, predictor.training_exposure());
   if (!seen.samples.empty() && !options.allow_seen)
     refuse_seen(options, selected, predictor.training_exposure(), seen);
-  nlohmann::json recorded_options = nlohmann::json::parse(benchmark_options_json(options));
-  if (!seen.samples.empty()) recorded_options["seen_pairs"] = seen.per_label;
+  nlohmann::json recorded_options = recorded::options_of(options);
+  recorded::add_seen_pairs(recorded_options, seen.per_label);
   // What its latencies and peak memory were measured on, for the report to say.
-  recorded_options["hardware"] = describe_machine(predictor.compute_device());
+  recorded::add_hardware(recorded_options, describe_machine(predictor.compute_device()));
   wanted.options_json = recorded_options.dump();
   std::string unknown;
   for (const std::string& label : options.selection.labels)

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "recorded_options.h"
 #include "rose/core/json_text.h"
 #include "rose/core/limits.h"
 #include "rose/core/setting_text.h"
@@ -56,16 +57,13 @@ void apply_protocol(const EvaluationProtocol& suite, const std::string& predicto
 EvaluationProtocol run_protocol(const RunResults& run) {
   EvaluationProtocol protocol;
   protocol.max_disparity = run.max_disparity;
-  const nlohmann::json options = core::parse_json_or_discarded(run.benchmark.options_json);
+  const nlohmann::json options = recorded::parse(run.benchmark.options_json);
   if (is_network_predictor(run.benchmark.predictor)) {
-    const nlohmann::json parameters =
-        options.is_object() ? options.value("predictor_parameters", nlohmann::json::object())
-                            : nlohmann::json::object();
+    const nlohmann::json parameters = recorded::predictor_parameters(options);
     protocol.iterations = recorded_integer(parameters, "iters", core::kDefaultIterations);
     protocol.padding = recorded_integer(parameters, "pad", kDefaultPadding);
   }
-  if (options.is_object() && options.contains("suite"))
-    protocol.resolution = options["suite"].value("resolution", std::string());
+  protocol.resolution = recorded::suite_resolution(options);
   return protocol;
 }
 

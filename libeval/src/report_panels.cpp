@@ -13,6 +13,7 @@
 #include "rose/data/image_io.h"
 #include "rose/eval/benchmark_inputs.h"
 #include "rose/eval/disparity_colors.h"
+#include "rose/eval/kept_prediction.h"
 
 namespace rose::eval {
 
@@ -35,7 +36,7 @@ cv::Mat eight_bit(const cv::Mat& image) {
 }
 
 // The scored image of a run for an item, for the caption's figures in the report's region.
-const ScoredImage* scored_image(const SplitResults& split, const catalog::KeptPrediction& kept) {
+const ScoredImage* scored_image(const SplitResults& split, const KeptPrediction& kept) {
   for (const ScoredImage& image : split.images)
     if (image.sample_id == kept.sample_id && image.rendition_id == kept.rendition_id) return &image;
   return nullptr;
@@ -54,9 +55,9 @@ PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<Ru
   const catalog::BenchmarkStore store(catalog);
 
   for (const RunResults& run : runs) {
-    std::vector<catalog::KeptPrediction> kept;
+    std::vector<KeptPrediction> kept;
     try {
-      kept = store.kept_predictions(run.benchmark.id);
+      kept = kept_predictions(store, run.benchmark.id);
     } catch (const core::FileError& error) {  // a damaged picture: the report goes on without
       set.notes.push_back(run.benchmark.name + ": no pictures, " + error.what());
       continue;
@@ -65,12 +66,12 @@ PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<Ru
       set.notes.push_back(run.benchmark.name +
                           ": no pictures, the run kept no predictions (it "
                           "was scored by an older toolkit; rerun it with --force)");
-    for (const catalog::KeptPrediction& prediction : kept) {
+    for (const KeptPrediction& prediction : kept) {
       const auto split = run.splits.find(prediction.split_label);
       if (split == run.splits.end()) continue;
       // One pair only: its best is also its worst.
       if (prediction.rank == catalog::PanelRank::kWorst &&
-          std::any_of(kept.begin(), kept.end(), [&](const catalog::KeptPrediction& other) {
+          std::any_of(kept.begin(), kept.end(), [&](const KeptPrediction& other) {
             return other.rank == catalog::PanelRank::kBest &&
                    other.split_label == prediction.split_label &&
                    other.item_id == prediction.item_id;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "recorded_options.h"
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
 #include "rose/core/median.h"
@@ -97,12 +98,8 @@ RunResults load_run_results(catalog::Catalog& catalog, const std::string& name, 
   results.max_disparity = benchmark->scoring.max_disparity;
   const nlohmann::json options =
       core::parse_json(benchmark->options_json, catalog.path(), "benchmark '" + name + "' options");
-  if (options.contains("suite"))
-    for (const auto& column : options["suite"]["columns"])
-      results.suite_columns.push_back(column_from_record(column));
-
-  if (options.contains("seen_pairs"))
-    results.seen_pairs = options["seen_pairs"].get<std::map<std::string, std::size_t>>();
+  results.suite_columns = recorded::suite_columns(options);
+  results.seen_pairs = recorded::seen_pairs(options);
 
   const Scope primary = results.interpolated ? Scope::kFilled : Scope::kEst;
   const auto items = store.items(benchmark->id, /*with_counts=*/true);

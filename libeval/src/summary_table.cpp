@@ -7,6 +7,7 @@
 
 #include "machine_description.h"
 #include "readable_settings.h"
+#include "recorded_options.h"
 #include "rose/core/json_text.h"
 
 namespace rose::eval {
@@ -21,9 +22,8 @@ std::optional<double> finite(double value) {
 std::string measured_hardware(const std::vector<RunResults>& runs) {
   std::vector<std::string> machines;
   for (const RunResults& run : runs) {
-    const nlohmann::json options = core::parse_json_or_discarded(run.benchmark.options_json);
-    machines.push_back(machine_text(
-        options.is_object() ? options.value("hardware", nlohmann::json()) : nlohmann::json()));
+    machines.push_back(
+        machine_text(recorded::hardware(recorded::parse(run.benchmark.options_json))));
   }
   bool alike = true;
   for (const std::string& machine : machines) alike = alike && machine == machines.front();
@@ -145,9 +145,8 @@ std::vector<RunDescription> run_descriptions(const ReportModel& model) {
     description.predictor = run.benchmark.predictor;
     description.predictor_id = run.benchmark.predictor_id;
     description.predictor_version = readable_version(run.benchmark.predictor_version);
-    const nlohmann::json options = core::parse_json_or_discarded(run.benchmark.options_json);
-    if (options.is_object() && options.contains("predictor_parameters"))
-      description.parameters = key_value_text(options["predictor_parameters"], ", ");
+    description.parameters = key_value_text(
+        recorded::predictor_parameters(recorded::parse(run.benchmark.options_json)), ", ");
     if (description.parameters.empty()) description.parameters = "none";
     description.scoring =
         std::string(run.interpolated ? "holes filled by the KITTI background interpolation"

@@ -1,6 +1,7 @@
-foreach(subject benchmark_run benchmark_suite disparity_scoring metrics predictor report)
+foreach(subject benchmark_merge benchmark_run benchmark_suite disparity_scoring kept_prediction metrics
+        predictor report)
   rose_add_test(eval_${subject} SOURCES ${subject}_test.cc
-                DEPS rose::predictors rose::translate nlohmann_json::nlohmann_json)
+                DEPS rose::predictors rose::translate nlohmann_json::nlohmann_json SQLiteCpp)
 endforeach()
 
 if(ROSE_WITH_TORCH)

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "rose/catalog/benchmark_store.h"
+#include "rose/eval/benchmark_merge.h"
 
 namespace rose::tools::bench {
 
@@ -25,8 +25,7 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
     const auto catalog = open_existing_catalog(options->db);
     catalog->require_writable();
     const std::vector<std::filesystem::path> shards(options->shards.begin(), options->shards.end());
-    const catalog::BenchmarkMergeSummary summary =
-        catalog::BenchmarkStore(*catalog).merge_shards(shards);
+    const eval::BenchmarkMergeSummary summary = eval::merge_benchmark_shards(*catalog, shards);
     std::cout << "merged " << summary.items << " items of " << summary.benchmarks
               << " benchmarks from " << shards.size() << " shard catalogs";
     if (summary.failures_not_merged)

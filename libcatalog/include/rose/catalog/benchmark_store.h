@@ -7,12 +7,13 @@
 //   benchmark_counts  the raw error counts of an item per (region, scope);
 //   benchmark_panels  the predictions a report shows: per split, those of its best and worst pair
 //                     by EPE, kept as they are scored.
+// Rows only: which prediction a split keeps, how shards merge (eval/benchmark_merge.h) and how a
+// map is encoded (eval/kept_prediction.h) are libeval's.
 
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -71,32 +72,18 @@ using BenchmarkItemKey = std::pair<std::int64_t, std::int64_t>;  // sample, rend
 enum class PanelRank { kBest, kWorst };
 const char* panel_rank_name(PanelRank rank);  // "best", "worst"
 
-// One prediction a report shows: the best or worst item of a split by EPE (all pixels, the
-// benchmark's primary scope).
-struct KeptPrediction {
+// One prediction a report shows, as benchmark_panels stores it: the best or worst item of a split
+// by EPE (all pixels, the benchmark's primary scope), its map a 16-bit PNG at a scale, so that a
+// merge copies it as it is (eval/kept_prediction.h decodes it and chooses the scale).
+struct StoredPanel {
   std::string split_label;
   PanelRank rank = PanelRank::kBest;
   std::int64_t item_id = 0;
-  std::int64_t sample_id = 0;
+  std::int64_t sample_id = 0;  // the item's (read only: the item says)
   std::int64_t rendition_id = 0;
   double epe = 0.0;
-  cv::Mat1f disparity;  // NaN where the predictor gave none
-};
-
-// What merge_shards did. A shard's items that are what its copy started with, or no later than
-// what this catalog has, are not written and not counted: every clean merge has them.
-struct BenchmarkMergeSummary {
-  std::size_t benchmarks = 0;  // named benchmarks the shards ran as shards
-  std::size_t items = 0;       // items written
-  // A shard's failure not written: scored after the done item this catalog has of the pair.
-  std::size_t failures_not_merged = 0;
-  // A shard's item not written: this catalog has no such sample (same dataset, root and left
-  // path, with the same files) or rendition (same folder, with the left image the item was
-  // scored on), or it was scored on files its own catalog no longer indexes.
-  std::size_t unmatched = 0;
-  // Benchmarks the shard catalogs hold that none of them ran as a shard (the copies' of the
-  // catalog's other benchmarks): left out.
-  std::size_t skipped_benchmarks = 0;
+  double disparity_scale = 256.0;  // PNG value / disparity
+  std::string png;                 // empty when read without it
 };
 
 class BenchmarkStore {
@@ -119,31 +106,16 @@ class BenchmarkStore {
   std::map<BenchmarkItemKey, BenchmarkItem> items(std::int64_t benchmark_id,
                                                   bool with_counts = false) const;
 
-  // Keeps a prediction as the best or worst of its split, replacing the one kept before; forget
-  // drops what is kept for an item (it was rescored and failed).
-  void keep_prediction(std::int64_t benchmark_id, const KeptPrediction& kept);
-  void forget_prediction(std::int64_t item_id);
-  // What is kept for a benchmark; `with_disparity` false leaves the maps empty.
-  std::vector<KeptPrediction> kept_predictions(std::int64_t benchmark_id,
-                                               bool with_disparity = true) const;
+  // Stores a panel as the best or worst of its split, replacing the one stored before.
+  void keep_panel(std::int64_t benchmark_id, const StoredPanel& panel);
+  // What is stored for a benchmark, by split and rank; `with_png` false leaves the maps empty.
+  std::vector<StoredPanel> panels(std::int64_t benchmark_id, bool with_png = true) const;
+  void remove_panel(std::int64_t benchmark_id, const std::string& split_label, PanelRank rank);
+  // Drops what is kept for an item (it was rescored and failed).
+  void remove_panels_of_item(std::int64_t item_id);
 
-  // Folds the benchmarks of shard catalogs (rose-bench run --shard i/N, each run on a copy of
-  // this catalog) into this one, by benchmark name: only those a shard ran as a shard (its
-  // options record "shard"), not the copies of this catalog's other benchmarks it holds too.
-  // Items map to this catalog's samples by (dataset adapter, root, left path, same files) and to
-  // its renditions by (sample, folder, the left image's hash the item was scored on). A failure
-  // never replaces a done item and a done item always replaces a failure; of two alike, the one
-  // scored later stays.
-  // The kept predictions of each split are the best and worst by EPE of all the candidates (this
-  // catalog's and every shard's), ties going to the pair a single run scores first, so a split
-  // keeps what one run over every pair would; the peak memory is the largest. Every shard is
-  // opened (migrated) and checked before anything is written, and everything is written in one
-  // transaction, so a bad shard changes nothing. Throws UsageError for this catalog given as a
-  // shard, FileError naming a shard that cannot be read, and MismatchError naming a shard whose
-  // benchmark of a name was run with another predictor, weights or scoring options than this
-  // catalog's or an earlier shard's, or with other recorded options (selection, suite,
-  // allow_seen, ...; all but "shard" and "jobs") than an earlier shard's, naming the option.
-  BenchmarkMergeSummary merge_shards(const std::vector<std::filesystem::path>& shard_paths);
+  const Catalog& catalog() const { return catalog_; }
+  Catalog& catalog() { return catalog_; }
 
  private:
   Catalog& catalog_;

@@ -13,7 +13,8 @@
 // With a shard, the selection's checks (nothing to score, labels, pairs the predictor saw) are
 // made on the whole selection, so every shard refuses or runs alike, and then only the shard's
 // pairs are scored; the predictions it keeps are the best and worst of its share alone (what the
-// copy kept of other shares does not compete), for merge_shards to pick across shards.
+// copy kept of other shares does not compete), for merge_benchmark_shards (benchmark_merge.h) to
+// pick across shards.
 //
 // Predictions run on `jobs` workers when the predictor is thread-safe and one at a time
 // otherwise; latency is the wall time of each predict() call.
@@ -49,7 +50,7 @@ struct BenchmarkOptions {
   // recorded (options_json "seen_pairs") and the report marks those columns.
   bool allow_seen = false;
   // Score only this share of the pairs (BenchmarkInput::identity), on a copy of the catalog of its
-  // own; catalog::BenchmarkStore::merge_shards folds the copies together. Recorded as "shard".
+  // own; merge_benchmark_shards (benchmark_merge.h) folds the copies together. Recorded as "shard".
   core::Shard shard;
   std::size_t commit_every = 16;
   std::ostream* progress = nullptr;  // nullptr: quiet
