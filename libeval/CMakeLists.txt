@@ -13,6 +13,7 @@ rose_add_library(eval
     src/machine_description.cpp
     src/metrics.cpp
     src/predictor.cpp
+    src/parameter_reader.cpp
     src/predictor_parameters.cpp
     src/measured_prediction.cpp
     src/process_memory.cpp

@@ -1,8 +1,9 @@
 #include "directory_predictor.h"
 
-#include "predictor_parameters.h"
+#include "parameter_reader.h"
 #include "rose/core/error.h"
 #include "rose/data/disparity_io.h"
+#include "rose/eval/predictor_parameters.h"
 
 namespace rose::eval {
 
@@ -52,10 +53,10 @@ std::unique_ptr<Predictor> make_directory_predictor(const fs::path& folder,
                                                     const PredictorOptions& options) {
   if (!fs::is_directory(folder)) throw core::FileError(folder, "is not a folder of predictions");
   ParameterReader read("dir", options.parameters);
-  const double scale = read.number<double>("scale", 256.0);
-  if (!(scale > 0)) throw core::UsageError("dir: parameter scale must be positive");
+  const DirectoryParameters parameters = read.read(directory_parameter_options());
   read.reject_unused();
-  return std::make_unique<DirectoryPredictor>(fs::absolute(folder).lexically_normal(), scale);
+  return std::make_unique<DirectoryPredictor>(fs::absolute(folder).lexically_normal(),
+                                              parameters.scale);
 }
 
 }  // namespace rose::eval

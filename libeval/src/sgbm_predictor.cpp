@@ -7,24 +7,12 @@
 #include <opencv2/calib3d.hpp>
 #include <stdexcept>
 
-#include "predictor_parameters.h"
+#include "parameter_reader.h"
+#include "rose/eval/predictor_parameters.h"
 
 namespace rose::eval {
 
 namespace {
-
-struct SgbmParameters {
-  int num_disparities = 192;
-  int block_size = 5;
-  int p1 = 0;
-  int p2 = 0;
-  int disp12_max_diff = 1;
-  int pre_filter_cap = 63;
-  int uniqueness_ratio = 10;
-  int speckle_window = 100;
-  int speckle_range = 2;
-  std::string mode = "3way";
-};
 
 int opencv_mode(const std::string& mode) {
   if (mode == "sgbm") return cv::StereoSGBM::MODE_SGBM;
@@ -40,17 +28,9 @@ class SgbmPredictor final : public Predictor {
   std::string id() const override { return "sgbm"; }
 
   std::string version() const override {
-    const nlohmann::json description = {{"opencv", CV_VERSION},
-                                        {"num_disparities", parameters_.num_disparities},
-                                        {"block_size", parameters_.block_size},
-                                        {"p1", parameters_.p1},
-                                        {"p2", parameters_.p2},
-                                        {"disp12_max_diff", parameters_.disp12_max_diff},
-                                        {"pre_filter_cap", parameters_.pre_filter_cap},
-                                        {"uniqueness_ratio", parameters_.uniqueness_ratio},
-                                        {"speckle_window", parameters_.speckle_window},
-                                        {"speckle_range", parameters_.speckle_range},
-                                        {"mode", parameters_.mode}};
+    // The resolved parameters as the table records them: what a resumed benchmark must match.
+    nlohmann::json description = sgbm_parameter_options().record(parameters_);
+    description["opencv"] = CV_VERSION;
     return description.dump();
   }
 
@@ -61,9 +41,10 @@ class SgbmPredictor final : public Predictor {
     const int num_disparities = std::min(parameters_.num_disparities, fitting);
     // A matcher per call: creating one is cheap and makes predict() safe on many threads.
     const cv::Ptr<cv::StereoSGBM> matcher = cv::StereoSGBM::create(
-        0, num_disparities, parameters_.block_size, parameters_.p1, parameters_.p2,
-        parameters_.disp12_max_diff, parameters_.pre_filter_cap, parameters_.uniqueness_ratio,
-        parameters_.speckle_window, parameters_.speckle_range, opencv_mode(parameters_.mode));
+        0, num_disparities, parameters_.block_size, parameters_.smoothness_p1(),
+        parameters_.smoothness_p2(), parameters_.disp12_max_diff, parameters_.pre_filter_cap,
+        parameters_.uniqueness_ratio, parameters_.speckle_window, parameters_.speckle_range,
+        opencv_mode(parameters_.mode));
     cv::Mat fixed_point;
     matcher->compute(input.left, input.right, fixed_point);
     Prediction prediction;
@@ -93,27 +74,11 @@ std::unique_ptr<Predictor> make_sgbm_predictor(const PredictorOptions& options) 
                              " is outside SGBM's search ranges (0, 1024]");
     parameters.num_disparities = 16 * static_cast<int>(std::ceil(*options.max_disparity / 16.0));
   }
-  parameters.num_disparities =
-      read.number_in<int>("num_disparities", parameters.num_disparities, 16, 1024);
-  if (parameters.num_disparities % 16 != 0)
-    throw core::UsageError("sgbm: num_disparities must be a multiple of 16");
-  parameters.block_size = read.number_in<int>("block_size", parameters.block_size, 1, 31);
-  if (parameters.block_size % 2 == 0) throw core::UsageError("sgbm: block_size must be odd");
-  const int area = parameters.block_size * parameters.block_size;
-  parameters.p1 = read.number_in<int>("p1", 8 * 3 * area, 0, 1 << 20);
-  parameters.p2 = read.number_in<int>("p2", 32 * 3 * area, parameters.p1 + 1, 1 << 22);
-  parameters.disp12_max_diff =
-      read.number_in<int>("disp12_max_diff", parameters.disp12_max_diff, -1, 1024);
-  parameters.pre_filter_cap =
-      read.number_in<int>("pre_filter_cap", parameters.pre_filter_cap, 1, 1024);
-  parameters.uniqueness_ratio =
-      read.number_in<int>("uniqueness_ratio", parameters.uniqueness_ratio, 0, 100);
-  parameters.speckle_window =
-      read.number_in<int>("speckle_window", parameters.speckle_window, 0, 100000);
-  parameters.speckle_range =
-      read.number_in<int>("speckle_range", parameters.speckle_range, 0, 1024);
-  parameters.mode = read.choice("mode", parameters.mode, {"sgbm", "hh", "hh4", "3way"});
+  parameters = read.read(sgbm_parameter_options(), parameters);
   read.reject_unused();
+  parameters.validate();
+  parameters.p1 = parameters.smoothness_p1();  // resolved, as the version records them
+  parameters.p2 = parameters.smoothness_p2();
   return std::make_unique<SgbmPredictor>(std::move(parameters));
 }
 

@@ -69,13 +69,28 @@ std::string feature_extractor_name(FeatureExtractor extractor) {
   return "fpn+vfm";
 }
 
+const core::OptionTable<RoseConfig>& rose_config_options() {
+  static const core::OptionTable<RoseConfig> table(
+      kRoseConfigWhat,
+      {
+          core::switch_option("enhancement", &RoseConfig::enhancement,
+                              "AFEM (the anti-adverse feature enhancement) on the adverse view"),
+          core::named_option("variant", &RoseConfig::variant, rose_variant_from_name,
+                             rose_variant_name,
+                             "paper (the paper's equations) or released (the released code's)"),
+          core::named_option("feature_extractor", &RoseConfig::feature_extractor,
+                             feature_extractor_from_name, feature_extractor_name,
+                             "The context features: fpn+vfm (the paper's), fpn or vfm alone "
+                             "(the ablation's rows)")
+              .recorded_only_when_changed(),
+      });
+  return table;
+}
+
 nlohmann::json to_json(const RoseConfig& config) {
-  nlohmann::json json = {{"raft", to_json(config.raft)},
-                         {"vfm", to_json(config.vfm)},
-                         {"enhancement", config.enhancement},
-                         {"variant", rose_variant_name(config.variant)}};
-  if (config.feature_extractor != FeatureExtractor::kFpnAndVfm)
-    json["feature_extractor"] = feature_extractor_name(config.feature_extractor);
+  nlohmann::json json = rose_config_options().record(config);
+  json["raft"] = to_json(config.raft);
+  json["vfm"] = to_json(config.vfm);
   return json;
 }
 
@@ -89,10 +104,7 @@ RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) 
     if (!nested.is_object()) read.fail(key, "must be a map of options");
     part->update(nested);
   }
-  config.enhancement = read.flag("enhancement", config.enhancement);
-  if (read.has("variant")) config.variant = read.named("variant", "", rose_variant_from_name);
-  if (read.has("feature_extractor"))
-    config.feature_extractor = read.named("feature_extractor", "", feature_extractor_from_name);
+  rose_config_options().read(read, config);
   for (const std::string& key : read.unread_keys()) {
     if (is_raft_key(key))
       raft[key] = read.raw(key);
@@ -101,7 +113,8 @@ RoseConfig rose_config_from_json(const nlohmann::json& json, RoseConfig config) 
   }
   refuse_unknown_config_keys(read, kRoseConfigWhat,
                              "RAFT-Stereo's options, the foundation model's (encoder, embed_dim, "
-                             "depth, ...), enhancement, variant, feature_extractor");
+                             "depth, ...), " +
+                                 rose_config_options().keys());
   config.raft = raft_stereo_config_from_json(raft, config.raft);
   config.vfm = foundation_model_config_from_json(vfm, config.vfm);
   config.validate();

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "rose/core/error.h"
 #include "rose/data/disparity_io.h"
@@ -66,6 +67,28 @@ TEST(SgbmPredictor, RejectsUnknownAndInvalidParameters) {
   EXPECT_THROW(make_predictor("sgbm", with_parameter("block_size", "4")), core::UsageError);
   EXPECT_THROW(make_predictor("sgbm", with_parameter("num_disparities", "100")), core::UsageError);
   EXPECT_NE(make_predictor("sgbm", with_parameter("block_size", "7"))->version(),
+            make_predictor("sgbm")->version());
+  // p2 must stay above p1, given or resolved from block_size (8·3·25 = 600 at the default).
+  EXPECT_THROW(make_predictor("sgbm", with_parameter("p2", "600")), core::UsageError);
+  EXPECT_NO_THROW(make_predictor("sgbm", with_parameter("p2", "601")));
+  try {
+    make_predictor("sgbm", with_parameter("p1", "-1"));
+    FAIL() << "a negative p1 was taken";
+  } catch (const core::UsageError& error) {
+    EXPECT_NE(std::string(error.what()).find("sgbm: parameter p1"), std::string::npos)
+        << error.what();
+  }
+}
+
+// The version a benchmark records (and a rerun must match) holds the resolved penalties, so that
+// p1 given as its default and left out are one benchmark.
+TEST(SgbmPredictor, TheVersionRecordsTheResolvedParameters) {
+  const nlohmann::json version = nlohmann::json::parse(make_predictor("sgbm")->version());
+  EXPECT_EQ(version["p1"], 600);
+  EXPECT_EQ(version["p2"], 2400);
+  EXPECT_EQ(version["mode"], "3way");
+  EXPECT_TRUE(version.contains("opencv"));
+  EXPECT_EQ(make_predictor("sgbm", with_parameter("p1", "600"))->version(),
             make_predictor("sgbm")->version());
 }
 

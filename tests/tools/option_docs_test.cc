@@ -11,10 +11,12 @@
 #include <string>
 
 #include "rose/eval/benchmark_request.h"
+#include "rose/eval/predictor_parameters.h"
 #include "rose/translate/synthesis_request.h"
 #ifdef ROSE_WITH_TORCH
 #include "rose/model/foundation_model_config.h"
 #include "rose/model/raft_stereo_config.h"
+#include "rose/model/rose_config.h"
 #endif
 
 namespace rose {
@@ -60,12 +62,26 @@ TEST(OptionDocs, RoseBenchRunIsDocumentedAsDeclared) {
                     eval::benchmark_request_options().markdown(true));
 }
 
+TEST(OptionDocs, EachPredictorsParametersAreDocumentedAsDeclared) {
+  expect_documented("benchmark.md", "sgbm parameters",
+                    eval::sgbm_parameter_options().markdown(false));
+  expect_documented("benchmark.md", "dir parameters",
+                    eval::directory_parameter_options().markdown(false));
+  expect_documented("benchmark.md", "raft-stereo parameters",
+                    eval::raft_stereo_parameter_options().markdown(false));
+  expect_documented("benchmark.md", "rose parameters",
+                    eval::rose_parameter_options().markdown(false));
+  expect_documented("benchmark.md", "torchscript parameters",
+                    eval::torchscript_parameter_options().markdown(false));
+}
+
 #ifdef ROSE_WITH_TORCH
 TEST(OptionDocs, TheNetworkConfigurationsAreDocumentedAsDeclared) {
   expect_documented("formats.md", "RAFT-Stereo config",
                     model::raft_stereo_config_options().markdown(false));
   expect_documented("formats.md", "foundation model config",
                     model::foundation_model_config_options().markdown(false));
+  expect_documented("formats.md", "RoSe config", model::rose_config_options().markdown(false));
 }
 #endif
 

@@ -54,14 +54,6 @@ Prediction NetworkPredictor::predict(const PredictionInput& input) {
   return prediction;
 }
 
-int padding_parameter(ParameterReader& read) {
-  const int padding = read.number_in<int>("pad", 32, 32, 1024);
-  if (padding % 32 != 0)
-    throw core::UsageError("pad " + std::to_string(padding) +
-                           ": a multiple of 32 (the networks' stride)");
-  return padding;
-}
-
 std::string network_version(const std::filesystem::path& path, const std::string& weights_hash,
                             int iterations, const nlohmann::json& config, int padding) {
   return path.filename().string() + " weights:" + weights_hash +

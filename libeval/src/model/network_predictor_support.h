@@ -10,8 +10,9 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "predictor_parameters.h"
+#include "parameter_reader.h"
 #include "rose/eval/predictor.h"
+#include "rose/eval/predictor_parameters.h"
 #include "rose/model/weights_file.h"
 
 namespace rose::eval {
@@ -73,9 +74,6 @@ class NetworkPredictor final : public Predictor {
 // padding (named when it is not the official 32).
 std::string network_version(const std::filesystem::path& path, const std::string& weights_hash,
                             int iterations, const nlohmann::json& config, int padding = 32);
-
-// The pad parameter of a network predictor: a multiple of 32 (the networks' stride), default 32.
-int padding_parameter(ParameterReader& read);
 
 // The weights of `path` for the network `network` ("raft-stereo", "rose"): a toolkit checkpoint
 // of another network is a UsageError naming the predictor to use.

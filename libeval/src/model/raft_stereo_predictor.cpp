@@ -1,7 +1,7 @@
 #include "model/raft_stereo_predictor.h"
 
 #include "model/network_predictor_support.h"
-#include "predictor_parameters.h"
+#include "parameter_reader.h"
 #include "rose/core/error.h"
 #include "rose/core/limits.h"
 #include "rose/model/checkpoint.h"
@@ -16,10 +16,10 @@ namespace fs = std::filesystem;
 std::unique_ptr<Predictor> make_raft_stereo_predictor(const fs::path& path,
                                                       const PredictorOptions& options) {
   ParameterReader read("raft-stereo", options.parameters);
-  const int iterations =
-      read.number_in<int>("iters", core::kDefaultIterations, 1, core::kMaxIterations);
-  const int threads = read.number_in<int>("threads", 0, 0, core::kMaxThreads);
-  const int padding = padding_parameter(read);
+  const NetworkParameters parameters = read.read(raft_stereo_parameter_options());
+  parameters.validate();
+  const int iterations = parameters.iterations, threads = parameters.threads;
+  const int padding = parameters.padding;
   nlohmann::json overrides = nlohmann::json::object();
   for (const auto& option : model::raft_stereo_config_options().options()) {
     const std::string value = read.text(option.key, "");

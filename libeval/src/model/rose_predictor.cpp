@@ -1,7 +1,7 @@
 #include "model/rose_predictor.h"
 
 #include "model/network_predictor_support.h"
-#include "predictor_parameters.h"
+#include "parameter_reader.h"
 #include "rose/core/error.h"
 #include "rose/core/limits.h"
 #include "rose/eval/rose_network_predictor.h"
@@ -62,15 +62,16 @@ std::unique_ptr<Predictor> make_rose_network_predictor(
 std::unique_ptr<Predictor> make_rose_predictor(const fs::path& path,
                                                const PredictorOptions& options, std::ostream* log) {
   ParameterReader read("rose", options.parameters);
-  const int iterations =
-      read.number_in<int>("iters", core::kDefaultIterations, 1, core::kMaxIterations);
-  const int threads = read.number_in<int>("threads", 0, 0, core::kMaxThreads);
-  const int padding = padding_parameter(read);
-  const std::string variant = read.choice("variant", "", {"", "paper", "released"});
+  const NetworkParameters parameters = read.read(rose_parameter_options());
+  parameters.validate();
+  const int iterations = parameters.iterations, threads = parameters.threads;
+  const int padding = parameters.padding;
+  const std::string& variant = parameters.variant;
+  // The other keys configure the network of a released file (rose_config_options() and the
+  // tables beside it).
   nlohmann::json overrides = nlohmann::json::object();
   for (const auto& [key, value] : options.parameters)
-    if (key != "iters" && key != "threads" && key != "variant" && key != "pad")
-      overrides[key] = read.text(key, "");
+    if (!rose_parameter_options().find(key)) overrides[key] = read.text(key, "");
   read.reject_unused();
   const torch::Device device = torchscript::compute_device(options.device, "rose");
   torchscript::set_torch_threads(threads);  // 0: every core, not LibTorch's physical-core guess

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "predictor_parameters.h"
+#include "parameter_reader.h"
 #include "rose/core/error.h"
 #include "rose/core/limits.h"
+#include "rose/eval/predictor_parameters.h"
 #include "rose/torchscript/torchscript_file.h"
 
 namespace rose::eval {
@@ -144,9 +145,9 @@ std::unique_ptr<Predictor> make_torchscript_predictor(const fs::path& path,
                                                       const PredictorOptions& options,
                                                       std::ostream* warnings) {
   ParameterReader read("torchscript", options.parameters);
-  const int threads = read.number_in<int>("threads", 0, 0, core::kMaxThreads);
+  const NetworkParameters parameters = read.read(torchscript_parameter_options());
   read.reject_unused();
-  torchscript::set_torch_threads(threads);
+  torchscript::set_torch_threads(parameters.threads);
   TorchScriptFile file = torchscript::load_torchscript_file(path, options.device);
   file.forward_limit_s = options.forward_limit_s;
   if (!file.has_metadata && warnings)

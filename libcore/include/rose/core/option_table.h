@@ -57,6 +57,9 @@ struct Option {
   // Part of the run record (what the result depends on, or what a reader of the record needs);
   // false for where progress goes, how many threads, whether to redo.
   bool recorded = true;
+  // False: left out of the record while it holds its default (a key added after records were
+  // first written, so that a record of the default stays what it was).
+  bool recorded_at_default = true;
   bool required = false;
   std::string flag;  // the command-line name where it is not the key's (--depth-param)
   std::string value_name = "TEXT";  // what the help shows a value as: INT, NUMBER, NAME, ...
@@ -75,6 +78,10 @@ struct Option {
   }
   Option&& not_recorded() && {
     recorded = false;
+    return std::move(*this);
+  }
+  Option&& recorded_only_when_changed() && {
+    recorded_at_default = false;
     return std::move(*this);
   }
   Option&& showing_default(std::string text) && {
@@ -117,10 +124,14 @@ class OptionTable {
   }
 
   // The recorded options, by key.
-  nlohmann::json record(const T& value) const {
+  nlohmann::json record(const T& value, const T& defaults = T{}) const {
     nlohmann::json record = nlohmann::json::object();
-    for (const Option<T>& option : options_)
-      if (option.recorded) record[option.key] = option.write(value);
+    for (const Option<T>& option : options_) {
+      if (!option.recorded) continue;
+      nlohmann::json written = option.write(value);
+      if (option.recorded_at_default || written != option.write(defaults))
+        record[option.key] = std::move(written);
+    }
     return record;
   }
 
@@ -284,6 +295,24 @@ Option<T> number_option(std::string key, V T::*member, V least, V most, std::str
                             [least, most](SettingsReader& from, const std::string& name, V value) {
                               return from.number_in<V>(name, value, least, most);
                             });
+}
+
+// A whole or real number in [least, most], or none (null in the record) where it is not given:
+// the struct resolves it (a default that depends on other options).
+template <typename T, typename V>
+Option<T> optional_number_option(std::string key, std::optional<V> T::*member, V least, V most,
+                                 std::string help) {
+  const std::string name = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member, least, most](SettingsReader& from, T& into) {
+        into.*member = from.number_in<V>(name, (into.*member).value_or(least), least, most);
+      },
+      [member](const T& value) {
+        return value.*member ? nlohmann::json(*(value.*member)) : nlohmann::json();
+      });
+  option.value_name = detail::number_name<V>();
+  return option;
 }
 
 // A number, 0 or more.

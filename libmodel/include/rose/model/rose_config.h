@@ -51,9 +51,14 @@ std::string rose_variant_name(RoseVariant variant);
 FeatureExtractor feature_extractor_from_name(const std::string& name);  // "fpn+vfm", "fpn", "vfm"
 std::string feature_extractor_name(FeatureExtractor extractor);
 
+// RoSe's own keys (enhancement, variant, feature_extractor), beside RAFT-Stereo's and the
+// foundation model's tables: feature_extractor is recorded only where it is not the paper's, so
+// that the configurations checkpoints recorded before it existed still compare equal to the
+// recipes that made them.
+const core::OptionTable<RoseConfig>& rose_config_options();
+
 // {"raft": {...}, "vfm": {...}, "enhancement": bool, "variant": name[, "feature_extractor":
-// name]}: the extractor only where it is not the paper's, so that the configurations checkpoints
-// recorded before it existed still compare equal to the recipes that made them.
+// name]}.
 nlohmann::json to_json(const RoseConfig& config);
 // Flat keys as --param gives them: RAFT-Stereo's (hidden_dims, n_gru_layers, ...), the
 // foundation model's (encoder, embed_dim, ..., features), enhancement, variant,
