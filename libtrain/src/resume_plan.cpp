@@ -101,9 +101,7 @@ ResumePlan find_resume_checkpoint(const fs::path& out_dir) {
   return plan;
 }
 
-std::int64_t ResumePlan::step() const {
-  return state ? state->record.step : 0;
-}
+std::int64_t ResumePlan::step() const { return state ? state->record.step : 0; }
 
 std::string differing_key(const json& a, const json& b) {
   for (const auto& [key, value] : a.items())
