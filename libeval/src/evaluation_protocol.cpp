@@ -6,14 +6,13 @@
 #include "rose/core/json_text.h"
 #include "rose/core/limits.h"
 #include "rose/core/setting_text.h"
+#include "rose/eval/predictor_parameters.h"
 #include "rose/eval/run_results.h"
 #include "rose/eval/summary_table.h"
 
 namespace rose::eval {
 
 namespace {
-
-constexpr int kDefaultPadding = 32;
 
 std::optional<int> recorded_integer(const nlohmann::json& parameters, const char* key,
                                     int fallback) {
@@ -60,8 +59,9 @@ EvaluationProtocol run_protocol(const RunResults& run) {
   const nlohmann::json options = recorded::parse(run.benchmark.options_json);
   if (is_network_predictor(run.benchmark.predictor)) {
     const nlohmann::json parameters = recorded::predictor_parameters(options);
-    protocol.iterations = recorded_integer(parameters, "iters", core::kDefaultIterations);
-    protocol.padding = recorded_integer(parameters, "pad", kDefaultPadding);
+    const NetworkParameters defaults;
+    protocol.iterations = recorded_integer(parameters, "iters", defaults.iterations);
+    protocol.padding = recorded_integer(parameters, "pad", defaults.padding);
   }
   protocol.resolution = recorded::suite_resolution(options);
   return protocol;

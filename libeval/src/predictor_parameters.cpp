@@ -30,8 +30,8 @@ void SgbmParameters::validate() const {
     throw core::UsageError("sgbm: num_disparities must be a multiple of 16");
   if (block_size % 2 == 0) throw core::UsageError("sgbm: block_size must be odd");
   if (smoothness_p2() <= smoothness_p1())
-    throw core::UsageError("sgbm: p2 (" + std::to_string(smoothness_p2()) +
-                           ") must be greater than p1 (" + std::to_string(smoothness_p1()) + ")");
+    throw core::UsageError("sgbm: parameter p2 " + std::to_string(smoothness_p2()) +
+                           " must be greater than p1 (" + std::to_string(smoothness_p1()) + ")");
 }
 
 const OptionTable<SgbmParameters>& sgbm_parameter_options() {

@@ -82,10 +82,13 @@ json parse(const std::string& options_json) {
   return record.is_object() ? record : json::object();
 }
 
-json hardware(const json& record) { return record.value(kHardware, json()); }
+json hardware(const json& record) {
+  return record.is_object() ? record.value(kHardware, json()) : json();
+}
 
 json predictor_parameters(const json& record) {
-  const json parameters = record.value(kPredictorParameters, json::object());
+  const json parameters =
+      record.is_object() ? record.value(kPredictorParameters, json::object()) : json::object();
   return parameters.is_object() ? parameters : json::object();
 }
 
@@ -105,14 +108,14 @@ std::string suite_resolution(const json& record) {
 
 std::map<std::string, std::size_t> seen_pairs(const json& record) {
   std::map<std::string, std::size_t> pairs;
-  const json seen = record.value(kSeenPairs, json());
+  const json seen = record.is_object() ? record.value(kSeenPairs, json()) : json();
   if (seen.is_object())
     for (const auto& [label, count] : seen.items())
       if (count.is_number_unsigned()) pairs[label] = count.get<std::size_t>();
   return pairs;
 }
 
-bool ran_as_shard(const json& record) { return record.contains(kShard); }
+bool ran_as_shard(const json& record) { return record.is_object() && record.contains(kShard); }
 
 json shared_by_shards(const std::string& options_json) {
   json record = core::parse_json_or_discarded(options_json);

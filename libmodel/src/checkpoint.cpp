@@ -49,6 +49,8 @@ TrainingRecord checked_training_record(const fs::path& path, const nlohmann::jso
                                        const nlohmann::json& config) {
   try {
     return training_record_from_json(training, config);
+  } catch (const NewerVersionError& error) {
+    throw core::NewerFormatError(path, std::string("its training record: ") + error.what());
   } catch (const std::invalid_argument& error) {
     throw core::FileError(path, std::string("its training record: ") + error.what());
   }
@@ -158,9 +160,9 @@ Checkpoint load_checkpoint(const fs::path& path) {
   try {
     version = content.at("version").get<int>();
     if (version > kFormatVersion)
-      throw core::FileError(path, "checkpoint format version " +
-                                      std::to_string(content["version"].get<int>()) +
-                                      " is newer than this toolkit reads; update the toolkit");
+      throw core::NewerFormatError(
+          path, "checkpoint format version " + std::to_string(content["version"].get<int>()) +
+                    " is newer than this toolkit reads; update the toolkit");
     checkpoint.network = content.at("network").get<std::string>();
     checkpoint.config = content.at("config");
     checkpoint.training = content.at("training");

@@ -239,10 +239,7 @@ ExportSummary write_export(const Checkpoint& checkpoint, ExportLayout layout, co
                                  {{"file", source.string()},
                                   {"weights_hash", weights_hash(checkpoint.weights)},
                                   {"step", record.step}}}};
-  // Under the training record's own keys, so that readers take both through
-  // training_record_from_json.
-  if (record.modules) description["modules"] = to_json(*record.modules);
-  if (record.seen) description["seen"] = data::to_json(*record.seen);
+  write_modules_and_frames(record, description);
   description["seen_hash"] = exposure_hash(description);
   const std::string text = description.dump(2) + "\n";
   // The weights first: a description never names weights that are not there.
@@ -276,10 +273,10 @@ nlohmann::json checked_description(nlohmann::json description, const fs::path& s
                           "its record of the frames the network trained on does not match "
                           "its recorded hash (an altered file)");
   try {
-    // The description holds the checkpoint's modules and frames under the record's own keys.
-    training_record_from_json(description, description["config"]);
+    modules_and_frames_from_json(description);
   } catch (const std::invalid_argument& error) {
-    throw core::FileError(source, error.what());
+    throw core::FileError(source,
+                          std::string("its record of the network's training: ") + error.what());
   }
   return description;
 }

@@ -10,6 +10,7 @@ using nlohmann::json;
 
 namespace {
 
+constexpr const char* kVersion = "version";
 constexpr const char* kStep = "step";
 constexpr const char* kModules = "modules";
 constexpr const char* kSeen = "seen";
@@ -17,7 +18,7 @@ constexpr const char* kSeen = "seen";
 std::string text_of(const json& entry, const char* key, const std::string& module) {
   if (!entry.contains(key)) return {};
   if (!entry[key].is_string())
-    throw std::invalid_argument("modules: '" + module + "': '" + key + "' must be text");
+    throw std::invalid_argument("'" + module + "': '" + key + "' must be text");
   return entry[key].get<std::string>();
 }
 
@@ -46,16 +47,16 @@ json to_json(const ModuleProvenance& provenance) {
 }
 
 ModuleProvenance module_provenance_from_json(const json& document) {
-  if (!document.is_object()) throw std::invalid_argument("modules: must be a map of modules");
+  if (!document.is_object()) throw std::invalid_argument("must be a map of modules");
   ModuleProvenance provenance;
   for (const auto& [module, entry] : document.items()) {
     if (!entry.is_object() || !entry.value("source", json()).is_string())
-      throw std::invalid_argument("modules: '" + module + "' must be a map with a 'source'");
+      throw std::invalid_argument("'" + module + "' must be a map with a 'source'");
     ModuleSource& source = provenance[module];
     try {
       source.kind = module_source_kind_from_name(entry["source"].get<std::string>());
     } catch (const std::invalid_argument& error) {
-      throw std::invalid_argument("modules: '" + module + "': " + error.what());
+      throw std::invalid_argument("'" + module + "': " + error.what());
     }
     source.step = text_of(entry, "step", module);
     source.run = text_of(entry, "run", module);
@@ -68,14 +69,29 @@ ModuleProvenance module_provenance_from_json(const json& document) {
 TrainingRecord training_record_from_json(const json& training, const json& config) {
   if (!training.is_object()) throw std::invalid_argument("the training record must be a map");
   TrainingRecord record;
+  record.version = 0;
+  if (training.contains(kVersion)) {
+    const json& version = training[kVersion];
+    if (!version.is_number_integer() || version.get<std::int64_t>() < 0)
+      throw std::invalid_argument("'version' must be a whole number, 0 or more");
+    if (version.get<std::int64_t>() > kTrainingRecordVersion)
+      throw NewerVersionError("it is of version " + version.dump() + ", newer than the " +
+                              std::to_string(kTrainingRecordVersion) +
+                              " this toolkit reads; update the toolkit");
+    record.version = version.get<int>();
+  }
   if (training.contains(kStep)) {
     const json& step = training[kStep];
     if (!step.is_number_integer() || step.get<std::int64_t>() < 0)
       throw std::invalid_argument("'step' must be a whole number, 0 or more");
     record.step = step.get<std::int64_t>();
   }
-  record.modules = training.contains(kModules) ? module_provenance_from_json(training[kModules])
-                                               : implied_provenance(training, config);
+  try {
+    record.modules = training.contains(kModules) ? module_provenance_from_json(training[kModules])
+                                                 : implied_provenance(training, config);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(std::string("modules: ") + error.what());
+  }
   if (training.contains(kSeen)) {
     try {
       record.seen = data::training_exposure_from_json(training[kSeen]);
@@ -87,14 +103,29 @@ TrainingRecord training_record_from_json(const json& training, const json& confi
   return record;
 }
 
+TrainingRecord modules_and_frames_from_json(const json& holder) {
+  if (!holder.is_object()) throw std::invalid_argument("the record must be a map");
+  json part = json::object();
+  for (const char* key : {kModules, kSeen})
+    if (holder.contains(key)) part[key] = holder[key];
+  TrainingRecord record = training_record_from_json(part, json::object());
+  record.version = kTrainingRecordVersion;
+  return record;
+}
+
+void write_modules_and_frames(const TrainingRecord& record, json& holder) {
+  if (record.modules) holder[kModules] = to_json(*record.modules);
+  if (record.seen) holder[kSeen] = data::to_json(*record.seen);
+}
+
 TrainingRecord training_record_of(const Checkpoint& checkpoint) {
   return training_record_from_json(checkpoint.training, checkpoint.config);
 }
 
 void write_training_record(const TrainingRecord& record, json& training) {
+  training[kVersion] = kTrainingRecordVersion;
   training[kStep] = record.step;
-  if (record.modules) training[kModules] = to_json(*record.modules);
-  if (record.seen) training[kSeen] = data::to_json(*record.seen);
+  write_modules_and_frames(record, training);
 }
 
 }  // namespace rose::model

@@ -92,7 +92,7 @@ WeightsFile read_weights_file(const fs::path& path) {
   if (!description.is_null()) {
     file.network = description["network"].get<std::string>();
     file.config = description["config"];
-    TrainingRecord record = training_record_from_json(description, description["config"]);
+    TrainingRecord record = modules_and_frames_from_json(description);
     file.modules = std::move(record.modules);
     file.exposure = record.seen.value_or(data::TrainingExposure{});
   }

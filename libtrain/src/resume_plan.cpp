@@ -65,6 +65,8 @@ ResumePlan find_resume_checkpoint(const fs::path& out_dir) {
                              ", not the step " + std::to_string(*named) +
                              " its name says; checkpoints are taken by the step they hold");
       candidates.push_back({file, step});
+    } catch (const core::NewerFormatError&) {
+      throw;  // a newer toolkit's run: never passed over for an older file and overwritten
     } catch (const core::FileError& error) {
       add_problem(error);
     }
@@ -76,12 +78,15 @@ ResumePlan find_resume_checkpoint(const fs::path& out_dir) {
   for (const Candidate& candidate : candidates) {
     try {
       plan.checkpoint = model::load_checkpoint(candidate.file);
-      plan.state = training_state_of(*plan.checkpoint, candidate.file);
+    } catch (const core::NewerFormatError&) {
+      throw;
     } catch (const core::FileError& error) {
-      plan.checkpoint.reset();
       add_problem(error);
       continue;
     }
+    // A checkpoint that loads but whose record of the run does not read is refused, not passed
+    // over: an older file would start the run again from an earlier step.
+    plan.state = training_state_of(*plan.checkpoint, candidate.file);
     if (candidate.file != last) {
       std::string why = problems;
       if (why.empty())

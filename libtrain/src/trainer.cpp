@@ -369,7 +369,9 @@ struct Trainer::State {
     checkpoint.weights = model::state_dict_of(*network);
     checkpoint.optimizer = adamw_state(*optimizer, parameters);
     TrainingState state;
-    state.record = {step, modules, exposure};
+    state.record.step = step;
+    state.record.modules = modules;
+    state.record.seen = exposure;
     state.recipe = recipe.to_json();
     state.validation = validation;
     state.status = current_status;

@@ -10,7 +10,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kVersionKey = "version";
 constexpr const char* kRecipe = "recipe";
 constexpr const char* kValidation = "validation";
 constexpr const char* kStatus = "status";
@@ -29,8 +28,7 @@ const json* section(const json& training, const char* key, const std::filesystem
 }  // namespace
 
 json to_json(const TrainingState& state) {
-  json training = {{kVersionKey, TrainingState::kVersion},
-                   {kRecipe, state.recipe},
+  json training = {{kRecipe, state.recipe},
                    {kValidation, state.validation ? to_json(*state.validation) : json::object()}};
   model::write_training_record(state.record, training);
   if (state.status) training[kStatus] = to_json(*state.status);
@@ -41,17 +39,11 @@ json to_json(const TrainingState& state) {
 TrainingState training_state_from_json(const json& training, const json& config,
                                        const std::filesystem::path& source) {
   if (!training.is_object()) throw core::FileError(source, "its training record is not a map");
-  const json version = training.value(kVersionKey, json(0));
-  if (!version.is_number_integer() || version.get<int>() < 0)
-    throw core::FileError(source, "its training record: 'version' must be a whole number");
-  if (version.get<int>() > TrainingState::kVersion)
-    throw core::FileError(source, "its training record is of version " +
-                                      std::to_string(version.get<int>()) + ", newer than the " +
-                                      std::to_string(TrainingState::kVersion) +
-                                      " this toolkit reads; update the toolkit");
   TrainingState state;
   try {
     state.record = model::training_record_from_json(training, config);
+  } catch (const model::NewerVersionError& error) {
+    throw core::NewerFormatError(source, std::string("its training record: ") + error.what());
   } catch (const std::invalid_argument& error) {
     throw core::FileError(source, std::string("its training record: ") + error.what());
   }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "benchmark_rows_fixture.h"
+#include "rose/core/error.h"
 
 namespace rose::eval {
 namespace {
@@ -58,6 +59,24 @@ TEST_F(KeptPredictionTest, ReadsBackAtAnyDisparityRange) {
                   {"clear", catalog::PanelRank::kBest, item, 0, 0, 1.5, disparity});
   store.clear_items(benchmark);
   EXPECT_TRUE(kept_predictions(store, benchmark, false).empty());
+}
+
+TEST_F(KeptPredictionTest, AStoredMapThatIsNoDisparityPngIsRefusedNamingTheCatalog) {
+  BenchmarkStore store(*catalog_);
+  const std::int64_t benchmark = store.save(sgbm_record("b"));
+  catalog::StoredPanel panel;
+  panel.split_label = "clear";
+  panel.item_id = store.record(done_item(benchmark, samples_[0], 150.0));
+  panel.png = "not a PNG";
+  store.keep_panel(benchmark, panel);
+  EXPECT_EQ(kept_predictions(store, benchmark, false).size(), 1u);  // its bytes are not read
+  try {
+    kept_predictions(store, benchmark);
+    FAIL() << "a map that is no PNG was decoded";
+  } catch (const core::FileError& error) {
+    EXPECT_NE(std::string(error.what()).find(catalog_->path().string()), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <opencv2/core/version.hpp>
 
 #include "rose/core/error.h"
 #include "rose/data/disparity_io.h"
@@ -83,11 +84,19 @@ TEST(SgbmPredictor, RejectsUnknownAndInvalidParameters) {
 // The version a benchmark records (and a rerun must match) holds the resolved penalties, so that
 // p1 given as its default and left out are one benchmark.
 TEST(SgbmPredictor, TheVersionRecordsTheResolvedParameters) {
-  const nlohmann::json version = nlohmann::json::parse(make_predictor("sgbm")->version());
-  EXPECT_EQ(version["p1"], 600);
-  EXPECT_EQ(version["p2"], 2400);
-  EXPECT_EQ(version["mode"], "3way");
-  EXPECT_TRUE(version.contains("opencv"));
+  // As the toolkit wrote it before the parameters were a table, byte for byte.
+  const nlohmann::json before = {{"opencv", CV_VERSION},
+                                 {"num_disparities", 192},
+                                 {"block_size", 5},
+                                 {"p1", 600},
+                                 {"p2", 2400},
+                                 {"disp12_max_diff", 1},
+                                 {"pre_filter_cap", 63},
+                                 {"uniqueness_ratio", 10},
+                                 {"speckle_window", 100},
+                                 {"speckle_range", 2},
+                                 {"mode", "3way"}};
+  EXPECT_EQ(make_predictor("sgbm")->version(), before.dump());
   EXPECT_EQ(make_predictor("sgbm", with_parameter("p1", "600"))->version(),
             make_predictor("sgbm")->version());
 }

@@ -7,6 +7,7 @@
 
 #include "rose/core/error.h"
 #include "rose/data/dataset_manifest.h"
+#include "rose/model/training_record.h"
 #include "test_support.h"
 
 namespace rose::train {
@@ -92,6 +93,28 @@ TEST_F(ResumePlanTest, AnUnreadableLastGivesWayToTheNewestThatReads) {
   EXPECT_EQ(plan.from, step_checkpoint(out_, 3));
   EXPECT_NE(notes(plan).find("resuming from"), std::string::npos);
   EXPECT_NE(notes(plan).find(last_.string()), std::string::npos) << notes(plan);  // its problem
+}
+
+// A newer toolkit's checkpoint is not damaged: passing over it to an older file would train from
+// an earlier step and write over the newer run's checkpoints. The same for a checkpoint that
+// loads but whose record of the run (validation, status, loss scale) does not read.
+TEST_F(ResumePlanTest, ANewerToolkitsOrADamagedRecordIsRefusedNotPassedOver) {
+  write_checkpoint(step_checkpoint(out_, 2), 2, recipe_);
+  model::Checkpoint newer = model::load_checkpoint(step_checkpoint(out_, 2));
+  newer.training["step"] = 5;
+  newer.training["version"] = model::kTrainingRecordVersion + 1;
+  model::save_checkpoint(last_, newer);
+  EXPECT_THROW(find_resume_checkpoint(out_), core::NewerFormatError);
+
+  newer.training["version"] = model::kTrainingRecordVersion;
+  newer.training["validation"] = {{"step", "late"}};
+  model::save_checkpoint(last_, newer);
+  try {
+    find_resume_checkpoint(out_);
+    FAIL() << "a damaged record was passed over";
+  } catch (const core::FileError& error) {
+    EXPECT_EQ(error.path(), last_);
+  }
 }
 
 TEST_F(ResumePlanTest, CheckpointsNoneOfWhichReadsAreRefusedAndLeftAsTheyAre) {

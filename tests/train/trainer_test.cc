@@ -101,10 +101,18 @@ TEST_F(TrainerTest, TheNetworkComesFromTheRunToResumeElseTheStartElseItsSeed) {
             model::weights_hash(model::load_checkpoint(start_file).weights));
   EXPECT_EQ(started.modules.at("fnet").kind, model::ModuleSource::Kind::kTrained);
 
-  // The run to resume wins over the start, and it must be the network the recipe gives.
+  // The run to resume wins over the start (another run's weights here), and it must be the
+  // network the recipe gives.
+  Trainer(recipe(1, {"seed=7"}), folder_ / "other").run();
+  const StartingWeights other_start =
+      read_starting_weights(folder_ / "other" / "last.ckpt", "init");
   const ResumePlan plan = find_resume_checkpoint(folder_ / "start");
   ASSERT_TRUE(plan.checkpoint);
-  const TrainingNetwork resumed = build_training_network(pretrain, config, plan, nullptr);
+  TrainingNetwork resumed = build_training_network(pretrain, config, plan, &other_start);
+  EXPECT_EQ(model::weights_hash(model::state_dict_of(*resumed.network)),
+            model::weights_hash(plan.checkpoint->weights));
+  EXPECT_NE(model::weights_hash(plan.checkpoint->weights),
+            model::weights_hash(other_start.weights));
   EXPECT_EQ(resumed.modules.at("fnet").kind, model::ModuleSource::Kind::kTrained);
   model::RoseConfig wider = config;
   wider.raft.hidden_dims = {64, 64, 64};

@@ -37,10 +37,12 @@ TrainingState full_state() {
   return state;
 }
 
+json newer_than_known() { return {{"version", model::kTrainingRecordVersion + 1}}; }
+
 TEST(TrainingState, ReadsBackAsWritten) {
   const TrainingState state = full_state();
   const json written = to_json(state);
-  EXPECT_EQ(written["version"], TrainingState::kVersion);
+  EXPECT_EQ(written["version"], model::kTrainingRecordVersion);
   const TrainingState again =
       training_state_from_json(written, model::to_json(model::RoseConfig{}), "a.ckpt");
   EXPECT_EQ(to_json(again), written);
@@ -64,14 +66,18 @@ TEST(TrainingState, AnOlderRecordReadsAndANewerOneIsRefused) {
   older.erase("version");
   older.erase("loss_scale");
   const TrainingState read = training_state_from_json(older, json::object(), "old.ckpt");
+  EXPECT_EQ(read.record.version, 0);
   EXPECT_EQ(read.record.step, 30);
   EXPECT_FALSE(read.loss_scale);
+  EXPECT_THROW(training_state_from_json(newer_than_known(), json::object(), "new.ckpt"),
+               core::NewerFormatError);
 
   json newer = to_json(full_state());
-  newer["version"] = TrainingState::kVersion + 1;
+  newer["version"] = model::kTrainingRecordVersion + 1;
   for (const auto& [training, words] : std::vector<std::pair<json, std::string>>{
            {newer, "newer than"},
            {{{"version", "one"}}, "'version' must be a whole number"},
+           {{{"version", 4294967297ULL}}, "newer than"},
            {{{"recipe", 5}}, "'recipe' must be a map"},
            {{{"loss_scale", {{"scale", 2.0}}}}, "loss_scale"},
            {{{"validation", {{"step", "late"}}}}, "step"},

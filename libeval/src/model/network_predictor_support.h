@@ -10,7 +10,6 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "parameter_reader.h"
 #include "rose/eval/predictor.h"
 #include "rose/eval/predictor_parameters.h"
 #include "rose/model/weights_file.h"

@@ -36,6 +36,14 @@ class MismatchError : public FileError {
   using FileError::FileError;
 };
 
+// A file written by a newer toolkit than this one (a format or record version it does not know):
+// never taken for damaged, so that nothing passes over it to an older file and writes over the
+// newer one's work.
+class NewerFormatError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
 // What the catalog stores of a problem: its first line, at most 1000 characters (a library's
 // message may carry a backtrace after it).
 std::string stored_problem(const std::string& problem);

@@ -24,7 +24,8 @@
 namespace rose::train {
 
 struct ResumePlan {
-  // The checkpoint to go on from and what it holds; none: the run starts at step 0.
+  // The checkpoint to go on from and what it holds; none: the run starts at step 0. The three are
+  // set together or not at all.
   std::optional<std::filesystem::path> from;
   std::optional<model::Checkpoint> checkpoint;
   std::optional<TrainingState> state;  // the checkpoint's, read
@@ -37,7 +38,8 @@ struct ResumePlan {
 
 // The checkpoint of `out_dir` to go on from (none when the folder has no checkpoint), with the
 // notes to say as soon as it is chosen. Throws core::FileError when the folder holds checkpoints
-// and none of them reads (starting over would overwrite them).
+// and none of them reads (starting over would overwrite them), or when the one chosen reads but
+// its record of the run does not; core::NewerFormatError when any is a newer toolkit's.
 ResumePlan find_resume_checkpoint(const std::filesystem::path& out_dir);
 
 // Throws core::MismatchError when the plan's checkpoint holds another network than RoSe, and

@@ -4,8 +4,7 @@
 // toolkit's part that every reader needs (model::TrainingRecord: the step, where each module's
 // weights came from, the frames it drew from) and rose-train's own: the resolved recipe, the last
 // validation, the status when it was written, and fp16's loss scale. One to/from-JSON pair; the
-// record is versioned: one without a version (written before 2026-12-24) reads as version 0, one
-// newer than this toolkit knows is refused.
+// record's version is model::kTrainingRecordVersion (training_record.h).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -19,8 +18,6 @@
 namespace rose::train {
 
 struct TrainingState {
-  static constexpr int kVersion = 1;
-
   model::TrainingRecord record;
   // TrainingRecipe::to_json() as the run resolved it: what a resumption must match through
   // training_identity (an older record may lack keys added since; they meant their defaults).
@@ -33,8 +30,8 @@ struct TrainingState {
 nlohmann::json to_json(const TrainingState& state);
 
 // Throws core::FileError naming `source` for a record that is not one to_json wrote (a key of the
-// wrong type) or is of a newer version. `config` is the network's configuration (what
-// model::training_record_from_json infers an older record's provenance from).
+// wrong type), core::NewerFormatError for one of a newer version. `config` is the network's
+// configuration (what model::training_record_from_json infers an older record's provenance from).
 TrainingState training_state_from_json(const nlohmann::json& training, const nlohmann::json& config,
                                        const std::filesystem::path& source);
 
