@@ -45,10 +45,10 @@ torch::Dtype dtype_of(const std::string& name) {
 }
 
 // The toolkit's part of the training record, checked; throws FileError naming `path`.
-TrainingRecord checked_training_record(const fs::path& path, const nlohmann::json& training,
-                                       const nlohmann::json& config) {
+template <typename Read>
+TrainingRecord checked_training_record(const fs::path& path, Read read) {
   try {
-    return training_record_from_json(training, config);
+    return read();
   } catch (const NewerVersionError& error) {
     throw core::NewerFormatError(path, std::string("its training record: ") + error.what());
   } catch (const std::invalid_argument& error) {
@@ -76,7 +76,7 @@ void check_header(const fs::path& path, const Checkpoint& checkpoint) {
     if (checkpoint.training.contains(key) && !checkpoint.training[key].is_object())
       throw core::FileError(
           path, std::string("its training record: '") + key + "' must be a map of keys");
-  checked_training_record(path, checkpoint.training, checkpoint.config);
+  checked_training_record(path, [&] { return training_record_of(checkpoint); });
 }
 
 }  // namespace
@@ -137,7 +137,8 @@ std::int64_t checkpoint_step(const fs::path& path) {
     throw core::FileError(path, "not a rose checkpoint (its content is of another kind)");
   const nlohmann::json training = content.value("training", nlohmann::json::object());
   if (!training.is_object()) throw core::FileError(path, "its training record is not an object");
-  return checked_training_record(path, training, content.value("config", nlohmann::json())).step;
+  return checked_training_record(path, [&] { return training_record_version_and_step(training); })
+      .step;
 }
 
 Checkpoint load_checkpoint(const fs::path& path) {

@@ -66,7 +66,7 @@ ModuleProvenance module_provenance_from_json(const json& document) {
   return provenance;
 }
 
-TrainingRecord training_record_from_json(const json& training, const json& config) {
+TrainingRecord training_record_version_and_step(const json& training) {
   if (!training.is_object()) throw std::invalid_argument("the training record must be a map");
   TrainingRecord record;
   record.version = 0;
@@ -86,6 +86,11 @@ TrainingRecord training_record_from_json(const json& training, const json& confi
       throw std::invalid_argument("'step' must be a whole number, 0 or more");
     record.step = step.get<std::int64_t>();
   }
+  return record;
+}
+
+TrainingRecord training_record_from_json(const json& training, const json& config) {
+  TrainingRecord record = training_record_version_and_step(training);
   try {
     record.modules = training.contains(kModules) ? module_provenance_from_json(training[kModules])
                                                  : implied_provenance(training, config);

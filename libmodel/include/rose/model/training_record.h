@@ -44,6 +44,11 @@ struct NewerVersionError : std::invalid_argument {
 TrainingRecord training_record_from_json(const nlohmann::json& training,
                                          const nlohmann::json& config);
 
+// The version and the step alone, checked as training_record_from_json checks them, the rest
+// unread: what ordering the checkpoints a run may resume from needs of each (a record of the
+// frames seen can hold millions of identities).
+TrainingRecord training_record_version_and_step(const nlohmann::json& training);
+
 // The modules and frames alone, held beside keys of another format (an export description, which
 // has a version and a step of its own): the other keys are neither read nor written. The reader
 // throws std::invalid_argument as training_record_from_json does; it infers no provenance.
