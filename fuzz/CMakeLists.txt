@@ -35,4 +35,4 @@ rose_add_fuzzer(dataset_manifest SOURCES dataset_manifest_fuzzer.cc DEPS rose::d
 rose_add_fuzzer(weather_preset SOURCES weather_preset_fuzzer.cc DEPS rose::translate)
 rose_add_fuzzer(depth_cache SOURCES depth_cache_fuzzer.cc DEPS rose::translate)
 rose_add_fuzzer(json_text SOURCES json_text_fuzzer.cc DEPS rose::core)
-rose_add_fuzzer(shard_merge SOURCES shard_merge_fuzzer.cc DEPS rose::eval SQLiteCpp)
+rose_add_fuzzer(shard_merge SOURCES shard_merge_fuzzer.cc DEPS rose::eval)

@@ -3,8 +3,6 @@
 // numbers) are anyone's. The merge takes the shard or refuses it by name; it never crashes, never
 // throws anything else, and what it takes is consistent.
 
-#include <SQLiteCpp/SQLiteCpp.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -85,9 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       item.benchmark_id = store.save(record);
       store.record(item);
     } catch (const rose::core::FileError&) {
-      return 0;  // not even a shard could hold it
-    } catch (const SQLite::Exception&) {
-      return 0;
+      return 0;  // not even a shard could hold it (catalog errors are FileErrors)
     }
   }
   Catalog main(main_path);

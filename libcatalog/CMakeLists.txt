@@ -13,6 +13,7 @@ rose_add_library(catalog
     src/recording_pipeline.cpp
     src/rendition_store.cpp
     src/sample_json.cpp
+    src/sqlite_error.cpp
     src/training_log.cpp
   PUBLIC_DEPS
     rose::data nlohmann_json::nlohmann_json

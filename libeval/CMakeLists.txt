@@ -34,7 +34,7 @@ rose_add_library(eval
   PUBLIC_DEPS
     rose::catalog
   PRIVATE_DEPS
-    opencv_calib3d OpenImageIO::OpenImageIO SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
+    opencv_calib3d OpenImageIO::OpenImageIO yaml-cpp nlohmann_json::nlohmann_json
 )
 
 # The neural predictors (TorchScript files, and libmodel's networks): the only files of the library

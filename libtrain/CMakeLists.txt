@@ -24,5 +24,5 @@ rose_add_torch_library(train
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include
   DEPS rose::model rose_eval_torch rose::torchscript rose::catalog nlohmann_json::nlohmann_json)
 target_include_directories(rose_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rose_train PRIVATE SQLiteCpp TBB::tbb yaml-cpp opencv_imgproc)
+target_link_libraries(rose_train PRIVATE TBB::tbb yaml-cpp opencv_imgproc)
 add_library(rose::train ALIAS rose_train)

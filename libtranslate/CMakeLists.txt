@@ -29,7 +29,7 @@ rose_add_library(translate
   PUBLIC_DEPS
     rose::catalog
   PRIVATE_DEPS
-    SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json
+    yaml-cpp nlohmann_json::nlohmann_json
 )
 
 # The TorchScript translator: the only file of the library that includes LibTorch.

@@ -2,7 +2,7 @@ add_library(rose_tool_support STATIC common/tool_support.cpp common/help_formatt
   common/option_flags.cpp)
 target_include_directories(rose_tool_support PUBLIC common)
 target_compile_options(rose_tool_support PRIVATE ${ROSE_WARNINGS})
-target_link_libraries(rose_tool_support PUBLIC rose::catalog CLI11::CLI11 PRIVATE SQLiteCpp)
+target_link_libraries(rose_tool_support PUBLIC rose::catalog CLI11::CLI11)
 
 rose_add_executable(rose-synth
   SOURCES

@@ -4,8 +4,10 @@
 
 #include <cstdint>
 
+#include "catalog_connection.h"
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
+#include "sqlite_error.h"
 
 namespace rose::catalog {
 
@@ -59,10 +61,10 @@ const char* item_status_name(ItemStatus status) {
   return status == ItemStatus::kDone ? "done" : "failed";
 }
 
-BenchmarkStore::BenchmarkStore(Catalog& catalog)
+BenchmarkStore::BenchmarkStore(Catalog& catalog) try
     : catalog_(catalog),
       upsert_item_(std::make_unique<SQLite::Statement>(
-          catalog.database(),
+          catalog_connection(catalog),
           "INSERT INTO benchmark_items (benchmark_id, sample_id, rendition_id, split_label, "
           "status, sample_revision, input_hash, ground_truth_pixels, predicted_pixels, "
           "latency_ms, problem, run_id, created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
@@ -75,34 +77,41 @@ BenchmarkStore::BenchmarkStore(Catalog& catalog)
           "problem = excluded.problem, run_id = excluded.run_id, "
           "created_at = excluded.created_at RETURNING id")),
       clear_counts_(std::make_unique<SQLite::Statement>(
-          catalog.database(), "DELETE FROM benchmark_counts WHERE item_id = ?1")),
+          catalog_connection(catalog), "DELETE FROM benchmark_counts WHERE item_id = ?1")),
       insert_counts_(std::make_unique<SQLite::Statement>(
-          catalog.database(),
+          catalog_connection(catalog),
           "INSERT INTO benchmark_counts (item_id, region, scope, valid, abs_error_sum, over_0_5, "
           "over_1, over_2, over_3, over_4, over_5, d1) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
-          "?9, ?10, ?11, ?12)")) {}
+          "?9, ?10, ?11, ?12)")) {
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog.path(), error);
+}
 
 BenchmarkStore::~BenchmarkStore() = default;
 
-std::optional<BenchmarkRecord> BenchmarkStore::find(const std::string& name) const {
-  SQLite::Statement query(catalog_.database(), std::string("SELECT ") + kBenchmarkColumns +
-                                                   " FROM benchmarks WHERE name = ?1");
+std::optional<BenchmarkRecord> BenchmarkStore::find(const std::string& name) const try {
+  SQLite::Statement query(catalog_connection(catalog_), std::string("SELECT ") + kBenchmarkColumns +
+                                                            " FROM benchmarks WHERE name = ?1");
   query.bind(1, name);
   if (!query.executeStep()) return std::nullopt;
   return read_benchmark(query, catalog_);
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::vector<BenchmarkRecord> BenchmarkStore::all() const {
-  SQLite::Statement query(catalog_.database(), std::string("SELECT ") + kBenchmarkColumns +
-                                                   " FROM benchmarks ORDER BY id");
+std::vector<BenchmarkRecord> BenchmarkStore::all() const try {
+  SQLite::Statement query(catalog_connection(catalog_), std::string("SELECT ") + kBenchmarkColumns +
+                                                            " FROM benchmarks ORDER BY id");
   std::vector<BenchmarkRecord> records;
   while (query.executeStep()) records.push_back(read_benchmark(query, catalog_));
   return records;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) {
+std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) try {
   SQLite::Statement upsert(
-      catalog_.database(),
+      catalog_connection(catalog_),
       "INSERT INTO benchmarks (name, predictor, predictor_id, predictor_version, options_json, "
       "run_id, max_disparity, interpolate, weights_hash) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
       "?9) ON CONFLICT (name) DO UPDATE SET "
@@ -121,24 +130,30 @@ std::int64_t BenchmarkStore::save(const BenchmarkRecord& record) {
   if (!record.weights_hash.empty()) upsert.bind(9, record.weights_hash);
   upsert.executeStep();
   return upsert.getColumn(0).getInt64();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-void BenchmarkStore::set_peak_memory(std::int64_t benchmark_id, std::int64_t bytes) {
-  SQLite::Statement update(catalog_.database(),
+void BenchmarkStore::set_peak_memory(std::int64_t benchmark_id, std::int64_t bytes) try {
+  SQLite::Statement update(catalog_connection(catalog_),
                            "UPDATE benchmarks SET peak_memory_bytes = ?2 WHERE id = ?1");
   update.bind(1, benchmark_id);
   update.bind(2, bytes);
   update.exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-void BenchmarkStore::clear_items(std::int64_t benchmark_id) {
-  SQLite::Statement remove(catalog_.database(),
+void BenchmarkStore::clear_items(std::int64_t benchmark_id) try {
+  SQLite::Statement remove(catalog_connection(catalog_),
                            "DELETE FROM benchmark_items WHERE benchmark_id = ?1");
   remove.bind(1, benchmark_id);
   remove.exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::int64_t BenchmarkStore::record(const BenchmarkItem& item) {
+std::int64_t BenchmarkStore::record(const BenchmarkItem& item) try {
   SQLite::Statement& s = *upsert_item_;
   s.tryReset();
   s.clearBindings();
@@ -184,12 +199,14 @@ std::int64_t BenchmarkStore::record(const BenchmarkItem& item) {
     }
   }
   return item_id;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t benchmark_id,
-                                                                bool with_counts) const {
+                                                                bool with_counts) const try {
   SQLite::Statement query(
-      catalog_.database(),
+      catalog_connection(catalog_),
       "SELECT id, sample_id, rendition_id, split_label, status, sample_revision, input_hash, "
       "ground_truth_pixels, predicted_pixels, latency_ms, problem, run_id, created_at "
       "FROM benchmark_items WHERE benchmark_id = ?1");
@@ -221,7 +238,7 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
   }
   if (!with_counts) return items;
   SQLite::Statement counts_query(
-      catalog_.database(),
+      catalog_connection(catalog_),
       "SELECT c.item_id, c.region, c.scope, c.valid, c.abs_error_sum, c.over_0_5, c.over_1, "
       "c.over_2, c.over_3, c.over_4, c.over_5, c.d1 FROM benchmark_counts c "
       "JOIN benchmark_items i ON i.id = c.item_id WHERE i.benchmark_id = ?1");
@@ -241,13 +258,15 @@ std::map<BenchmarkItemKey, BenchmarkItem> BenchmarkStore::items(std::int64_t ben
     found->second->score.at(scope, *region) = counts;
   }
   return items;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 const char* panel_rank_name(PanelRank rank) { return rank == PanelRank::kBest ? "best" : "worst"; }
 
-void BenchmarkStore::keep_panel(std::int64_t benchmark_id, const StoredPanel& panel) {
+void BenchmarkStore::keep_panel(std::int64_t benchmark_id, const StoredPanel& panel) try {
   SQLite::Statement upsert(
-      catalog_.database(),
+      catalog_connection(catalog_),
       "INSERT INTO benchmark_panels (benchmark_id, split_label, rank, item_id, epe, "
       "disparity_scale, prediction_png) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7) "
       "ON CONFLICT (benchmark_id, split_label, rank) DO UPDATE SET item_id = excluded.item_id, "
@@ -261,11 +280,14 @@ void BenchmarkStore::keep_panel(std::int64_t benchmark_id, const StoredPanel& pa
   upsert.bind(6, panel.disparity_scale);
   upsert.bind(7, panel.png.data(), static_cast<int>(panel.png.size()));
   upsert.exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::vector<StoredPanel> BenchmarkStore::panels(std::int64_t benchmark_id, bool with_png) const {
+std::vector<StoredPanel> BenchmarkStore::panels(std::int64_t benchmark_id, bool with_png) const
+    try {
   SQLite::Statement query(
-      catalog_.database(),
+      catalog_connection(catalog_),
       std::string("SELECT p.split_label, p.rank, p.item_id, i.sample_id, i.rendition_id, "
                   "p.epe, p.disparity_scale") +
           (with_png ? ", p.prediction_png" : "") +
@@ -290,23 +312,30 @@ std::vector<StoredPanel> BenchmarkStore::panels(std::int64_t benchmark_id, bool 
     panels.push_back(std::move(panel));
   }
   return panels;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 void BenchmarkStore::remove_panel(std::int64_t benchmark_id, const std::string& split_label,
-                                  PanelRank rank) {
-  SQLite::Statement remove(catalog_.database(),
+                                  PanelRank rank) try {
+  SQLite::Statement remove(catalog_connection(catalog_),
                            "DELETE FROM benchmark_panels WHERE benchmark_id = ?1 AND "
                            "split_label = ?2 AND rank = ?3");
   remove.bind(1, benchmark_id);
   remove.bind(2, split_label);
   remove.bind(3, panel_rank_name(rank));
   remove.exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-void BenchmarkStore::remove_panels_of_item(std::int64_t item_id) {
-  SQLite::Statement remove(catalog_.database(), "DELETE FROM benchmark_panels WHERE item_id = ?1");
+void BenchmarkStore::remove_panels_of_item(std::int64_t item_id) try {
+  SQLite::Statement remove(catalog_connection(catalog_),
+                           "DELETE FROM benchmark_panels WHERE item_id = ?1");
   remove.bind(1, item_id);
   remove.exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 }  // namespace rose::catalog

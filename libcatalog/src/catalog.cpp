@@ -8,10 +8,12 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "catalog_connection.h"
 #include "catalog_schema.h"
 #include "rose/core/error.h"
 #include "rose/core/process_liveness.h"
 #include "rose/data/version.h"
+#include "sqlite_error.h"
 #include "stored_integer.h"
 
 namespace rose::catalog {
@@ -205,17 +207,19 @@ Catalog::Catalog(const fs::path& path, CatalogAccess access) : path_(path) {
     }
     statements_ = std::make_unique<Statements>(*database_);
   } catch (const SQLite::Exception& error) {
-    throw core::FileError(path, std::string("cannot open as a catalog: ") + error.what());
+    throw_catalog_error(path, error, "cannot open as a catalog");
   }
 }
 
 Catalog::~Catalog() = default;
 
-int Catalog::schema_version() const {
+int Catalog::schema_version() const try {
   return database_->execAndGet("PRAGMA user_version").getInt();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-std::int64_t Catalog::ensure_dataset(const std::string& adapter, const fs::path& root) {
+std::int64_t Catalog::ensure_dataset(const std::string& adapter, const fs::path& root) try {
   const std::string absolute_root = fs::absolute(root).lexically_normal().generic_string();
   {
     StatementUse insert(statements_->insert_dataset);
@@ -228,19 +232,23 @@ std::int64_t Catalog::ensure_dataset(const std::string& adapter, const fs::path&
   find->bind(2, absolute_root);
   find->executeStep();
   return find->getColumn(0).getInt64();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-std::vector<DatasetRecord> Catalog::datasets() const {
+std::vector<DatasetRecord> Catalog::datasets() const try {
   SQLite::Statement query(*database_, "SELECT id, adapter, root FROM datasets ORDER BY id");
   std::vector<DatasetRecord> records;
   while (query.executeStep())
     records.push_back({query.getColumn(0).getInt64(), query.getColumn(1).getString(),
                        query.getColumn(2).getString()});
   return records;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
 std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
-    std::int64_t dataset_id) const {
+    std::int64_t dataset_id) const try {
   StatementUse query(statements_->fingerprints);
   query->bind(1, dataset_id);
   std::unordered_map<std::string, StoredFingerprint> stored;
@@ -252,10 +260,12 @@ std::unordered_map<std::string, StoredFingerprint> Catalog::sample_fingerprints(
                           query->getColumn(3).getString(), stored_identity(query->getColumn(4))});
   }
   return stored;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
 std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const data::StereoSample& sample,
-                                    std::uint64_t fingerprint, std::uint64_t frame_identity) {
+                                    std::uint64_t fingerprint, std::uint64_t frame_identity) try {
   const data::SampleFiles& files = sample.files;
   const data::Calibration& calibration = sample.calibration;
   for (const double value : {calibration.fx, calibration.fy, calibration.cx, calibration.cy,
@@ -294,22 +304,28 @@ std::int64_t Catalog::upsert_sample(std::int64_t dataset_id, const data::StereoS
     upsert->bind(":frame_identity");
   upsert->executeStep();
   return upsert->getColumn(0).getInt64();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-void Catalog::set_frame_identity(std::int64_t sample_id, std::uint64_t frame_identity) {
+void Catalog::set_frame_identity(std::int64_t sample_id, std::uint64_t frame_identity) try {
   StatementUse update(statements_->set_frame_identity);
   update->bind(1, to_stored_integer(frame_identity));
   update->bind(2, sample_id);
   update->exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-void Catalog::delete_sample(std::int64_t sample_id) {
+void Catalog::delete_sample(std::int64_t sample_id) try {
   StatementUse remove(statements_->delete_sample);
   remove->bind(1, sample_id);
   remove->exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const {
+std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const try {
   std::string sql = std::string("SELECT ") + kSampleColumns +
                     " FROM samples s JOIN datasets d ON d.id = s.dataset_id WHERE 1";
   if (filter.dataset) sql += " AND d.adapter = :dataset";
@@ -360,14 +376,18 @@ std::vector<CatalogSample> Catalog::samples(const SampleFilter& filter) const {
     rows.push_back(std::move(row));
   }
   return rows;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-std::int64_t Catalog::sample_count() const {
+std::int64_t Catalog::sample_count() const try {
   return database_->execAndGet("SELECT count(*) FROM samples").getInt64();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
 std::int64_t Catalog::begin_run(const std::string& tool, const std::string& command_line,
-                                const std::string& options_json) {
+                                const std::string& options_json) try {
   StatementUse insert(statements_->begin_run);
   insert->bind(1, tool);
   insert->bind(2, std::string(version()) + "+" + git_revision());
@@ -378,6 +398,8 @@ std::int64_t Catalog::begin_run(const std::string& tool, const std::string& comm
   mark_interrupted_runs();
   insert->exec();
   return database_->getLastInsertRowid();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
 const char* run_status_name(RunStatus status) {
@@ -396,24 +418,29 @@ const char* run_status_name(RunStatus status) {
   return "running";
 }
 
-void Catalog::finish_run(std::int64_t run_id, RunStatus status, const std::string& summary_json) {
+void Catalog::finish_run(std::int64_t run_id, RunStatus status,
+                         const std::string& summary_json) try {
   StatementUse update(statements_->finish_run);
   update->bind(1, run_status_name(status));
   update->bind(2, summary_json);
   update->bind(3, run_id);
   update->exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
 void Catalog::record_problem(std::int64_t run_id, const std::string& path,
-                             const std::string& problem) {
+                             const std::string& problem) try {
   StatementUse insert(statements_->record_problem);
   insert->bind(1, run_id);
   insert->bind(2, path);
   insert->bind(3, core::stored_problem(problem));
   insert->exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-std::vector<RunProblem> Catalog::run_problems(std::int64_t run_id) const {
+std::vector<RunProblem> Catalog::run_problems(std::int64_t run_id) const try {
   SQLite::Statement query(*database_,
                           "SELECT path, problem FROM run_problems WHERE run_id = ? ORDER BY id");
   query.bind(1, run_id);
@@ -421,9 +448,11 @@ std::vector<RunProblem> Catalog::run_problems(std::int64_t run_id) const {
   while (query.executeStep())
     problems.push_back({query.getColumn(0).getString(), query.getColumn(1).getString()});
   return problems;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
-std::size_t Catalog::mark_interrupted_runs() {
+std::size_t Catalog::mark_interrupted_runs() try {
   SQLite::Statement running(*database_, "SELECT id, pid, host FROM runs WHERE status = 'running'");
   std::vector<std::int64_t> gone;
   const std::string host = host_name();
@@ -439,6 +468,8 @@ std::size_t Catalog::mark_interrupted_runs() {
         id, RunStatus::kInterrupted,
         R"json({"error": "the process ended without finishing the run (killed or crashed)"})json");
   return gone.size();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(path_, error);
 }
 
 void Catalog::write_transaction(const std::function<void()>& work) {
@@ -447,10 +478,7 @@ void Catalog::write_transaction(const std::function<void()>& work) {
     work();
     transaction.commit();
   } catch (const SQLite::Exception& error) {
-    // SQLITE_LOCKED is a conflict within this connection, which waiting does not resolve.
-    if ((error.getErrorCode() & 0xff) == SQLITE_BUSY)
-      throw CatalogBusyError(path_, std::string("busy, another writer holds it: ") + error.what());
-    throw core::FileError(path_, error.what());
+    throw_catalog_error(path_, error);
   }
 }
 
@@ -463,6 +491,6 @@ void Catalog::require_writable() const {
                           "permissions); this command writes to it");
 }
 
-SQLite::Database& Catalog::database() { return *database_; }
+SQLite::Database& catalog_connection(Catalog& catalog) { return *catalog.database_; }
 
 }  // namespace rose::catalog

@@ -5,7 +5,9 @@
 
 #include <stdexcept>
 
+#include "catalog_connection.h"
 #include "rose/core/error.h"
+#include "sqlite_error.h"
 #include "stored_integer.h"
 
 namespace rose::catalog {
@@ -66,19 +68,22 @@ RenditionStatus rendition_status_from_name(const std::string& name) {
   throw std::invalid_argument("unknown rendition status '" + name + "'");
 }
 
-RenditionStore::RenditionStore(Catalog& catalog)
+RenditionStore::RenditionStore(Catalog& catalog) try
     : catalog_(catalog),
       upsert_(std::make_unique<SQLite::Statement>(
-          catalog.database(),
+          catalog_connection(catalog),
           "INSERT INTO renditions (" + kWrittenColumns +
               ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, "
               "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, "
               "?25, ?26, ?27, strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))" +
-              kUpsert)) {}
+              kUpsert)) {
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog.path(), error);
+}
 
 RenditionStore::~RenditionStore() = default;
 
-void RenditionStore::record(const RenditionRecord& r) {
+void RenditionStore::record(const RenditionRecord& r) try {
   if (r.folder.empty())
     throw std::invalid_argument("a rendition of sample " + std::to_string(r.sample_id) +
                                 " has no folder, which is its identity");
@@ -113,6 +118,8 @@ void RenditionStore::record(const RenditionRecord& r) {
   if (r.left_bytes) s.bind(26, *r.left_bytes);
   if (r.right_bytes) s.bind(27, *r.right_bytes);
   s.exec();
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 bool made_from_current_files(std::uint64_t rendition_fingerprint, const CatalogSample& row) {
@@ -150,8 +157,8 @@ bool is_current(const RecordedRendition& recorded, const CatalogSample& row,
   return made_as_now(recorded, row, recipe_hash) && files_on_disk(recorded);
 }
 
-std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
-  SQLite::Statement query(catalog_.database(),
+std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const try {
+  SQLite::Statement query(catalog_connection(catalog_),
                           "SELECT sample_id, folder, status, sample_fingerprint, recipe_hash, id, "
                           "output_root, left_path, right_path, left_bytes, right_bytes "
                           "FROM renditions");
@@ -171,11 +178,14 @@ std::map<RenditionKey, RecordedRendition> RenditionStore::recorded() const {
         optional_integer(query.getColumn(9)),
         optional_integer(query.getColumn(10))};
   return rows;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string>& weather) const {
+std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string>& weather) const
+    try {
   SQLite::Statement query(
-      catalog_.database(),
+      catalog_connection(catalog_),
       "SELECT id, sample_id, weather, severity, status, sample_revision, translator, "
       "translator_version, parameters_json, seed, output_root, left_path, right_path, left_hash, "
       "right_hash, consistency, left_change, problem, run_id, folder, sample_fingerprint, "
@@ -225,46 +235,55 @@ std::vector<RenditionRecord> RenditionStore::all(const std::optional<std::string
     rows.push_back(std::move(r));
   }
   return rows;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::size_t RenditionStore::merge_shard(const std::string& shard_path) {
+std::size_t RenditionStore::merge_shard(const std::string& shard_path) try {
   Catalog& catalog = catalog_;
   Catalog::require_existing(shard_path);
   std::error_code ec;
   if (std::filesystem::equivalent(shard_path, catalog.path(), ec))
     throw core::UsageError("the shard " + shard_path + " is the catalog it would be merged into");
   { Catalog shard(shard_path); }  // migrates it to the current schema
-  SQLite::Database& db = catalog.database();
+  SQLite::Database& db = catalog_connection(catalog);
   SQLite::Statement attach(db, "ATTACH DATABASE ? AS shard");
   attach.bind(1, shard_path);
   attach.exec();
   std::size_t merged = 0;
   try {
     catalog.write_transaction([&] {
-      merged = static_cast<std::size_t>(db.exec(
-          "INSERT INTO renditions (" + kWrittenColumns +
-          ") "
-          "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
-          "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
-          "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
-          "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.split_label, r.pair_consistency, "
-          "r.depth_source, r.view_consistency, r.left_bytes, r.right_bytes, r.created_at "
-          "FROM shard.renditions r "
-          "JOIN shard.samples ss ON ss.id = r.sample_id "
-          "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
-          "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
-          "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
-          "WHERE true" +
-          kUpsert +
-          // A shard's failure never replaces a rendition this catalog already has.
-          " WHERE NOT (excluded.status = 'failed' AND renditions.status != 'failed')"));
+      try {
+        merged = static_cast<std::size_t>(db.exec(
+            "INSERT INTO renditions (" + kWrittenColumns +
+            ") "
+            "SELECT m.id, r.weather, r.severity, r.status, m.revision, r.translator, "
+            "r.translator_version, r.parameters_json, r.seed, r.output_root, r.left_path, "
+            "r.right_path, r.left_hash, r.right_hash, r.consistency, r.left_change, r.problem, "
+            "NULL, r.folder, r.sample_fingerprint, r.recipe_hash, r.split_label, "
+            "r.pair_consistency, "
+            "r.depth_source, r.view_consistency, r.left_bytes, r.right_bytes, r.created_at "
+            "FROM shard.renditions r "
+            "JOIN shard.samples ss ON ss.id = r.sample_id "
+            "JOIN shard.datasets sd ON sd.id = ss.dataset_id "
+            "JOIN main.datasets md ON md.adapter = sd.adapter AND md.root = sd.root "
+            "JOIN main.samples m ON m.dataset_id = md.id AND m.left_path = ss.left_path "
+            "WHERE true" +
+            kUpsert +
+            // A shard's failure never replaces a rendition this catalog already has.
+            " WHERE NOT (excluded.status = 'failed' AND renditions.status != 'failed')"));
+      } catch (const SQLite::Exception& error) {
+        throw_catalog_error(catalog.path(), error, "merging the shard " + shard_path);
+      }
     });
   } catch (...) {
-    db.exec("DETACH DATABASE shard");
+    db.tryExec("DETACH DATABASE shard");  // the merge's own error is the one to report
     throw;
   }
   db.exec("DETACH DATABASE shard");
   return merged;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 }  // namespace rose::catalog

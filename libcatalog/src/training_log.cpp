@@ -2,8 +2,10 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
+#include "catalog_connection.h"
 #include "rose/core/json_text.h"
 #include "rose/data/stereo_sample.h"
+#include "sqlite_error.h"
 
 namespace rose::catalog {
 
@@ -13,11 +15,11 @@ TrainingLog::TrainingLog(Catalog& catalog) : catalog_(catalog) {}
 
 std::int64_t TrainingLog::open_run(const fs::path& out_dir, const std::string& name,
                                    const std::string& step_kind, const nlohmann::json& recipe,
-                                   std::int64_t run_id) {
+                                   std::int64_t run_id) try {
   std::int64_t id = 0;
   catalog_.write_transaction([&] {
     SQLite::Statement insert(
-        catalog_.database(),
+        catalog_connection(catalog_),
         "INSERT INTO training_runs (out_dir, name, step_kind, recipe_json, run_id) "
         "VALUES (?1, ?2, ?3, ?4, ?5) ON CONFLICT (out_dir) DO UPDATE SET name = excluded.name, "
         "step_kind = excluded.step_kind, recipe_json = excluded.recipe_json, "
@@ -28,20 +30,23 @@ std::int64_t TrainingLog::open_run(const fs::path& out_dir, const std::string& n
     insert.bind(4, recipe.dump());
     if (run_id > 0) insert.bind(5, run_id);
     insert.exec();
-    SQLite::Statement query(catalog_.database(), "SELECT id FROM training_runs WHERE out_dir = ?1");
+    SQLite::Statement query(catalog_connection(catalog_),
+                            "SELECT id FROM training_runs WHERE out_dir = ?1");
     query.bind(1, out_dir.string());
     query.executeStep();
     id = query.getColumn(0).getInt64();
   });
   return id;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 void TrainingLog::record_steps(std::int64_t training_run, const std::vector<LoggedStep>& steps,
-                               const std::vector<LoggedCheckpoint>& checkpoints) {
+                               const std::vector<LoggedCheckpoint>& checkpoints) try {
   if (steps.empty() && checkpoints.empty()) return;
   catalog_.write_transaction([&] {
     SQLite::Statement insert(
-        catalog_.database(),
+        catalog_connection(catalog_),
         "INSERT OR REPLACE INTO training_steps (training_run_id, step, loss, lr, terms_json, "
         "samples_per_s, skipped) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
     for (const LoggedStep& step : steps) {
@@ -56,7 +61,7 @@ void TrainingLog::record_steps(std::int64_t training_run, const std::vector<Logg
       insert.exec();
     }
     SQLite::Statement insert_checkpoint(
-        catalog_.database(),
+        catalog_connection(catalog_),
         "INSERT OR REPLACE INTO training_checkpoints "
         "(training_run_id, step, weights_hash) VALUES (?1, ?2, ?3)");
     for (const LoggedCheckpoint& checkpoint : checkpoints) {
@@ -67,13 +72,15 @@ void TrainingLog::record_steps(std::int64_t training_run, const std::vector<Logg
       insert_checkpoint.exec();
     }
   });
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 void TrainingLog::record_validation(std::int64_t training_run, int step,
-                                    const std::vector<ValidationScore>& scores) {
+                                    const std::vector<ValidationScore>& scores) try {
   catalog_.write_transaction([&] {
     SQLite::Statement insert(
-        catalog_.database(),
+        catalog_connection(catalog_),
         "INSERT OR REPLACE INTO training_validations (training_run_id, step, split_label, pairs, "
         "epe, bad_3) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
     for (const ValidationScore& score : scores) {
@@ -87,17 +94,19 @@ void TrainingLog::record_validation(std::int64_t training_run, int step,
       insert.exec();
     }
   });
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 void TrainingLog::record_samples(std::int64_t training_run,
-                                 const std::set<std::uint64_t>& identities) {
+                                 const std::set<std::uint64_t>& identities) try {
   catalog_.write_transaction([&] {
-    SQLite::Statement clear(catalog_.database(),
+    SQLite::Statement clear(catalog_connection(catalog_),
                             "DELETE FROM training_samples WHERE training_run_id = ?1");
     clear.bind(1, training_run);
     clear.exec();
     SQLite::Statement insert(
-        catalog_.database(),
+        catalog_connection(catalog_),
         "INSERT INTO training_samples (training_run_id, identity) VALUES (?1, ?2)");
     for (const std::uint64_t identity : identities) {
       insert.reset();
@@ -106,21 +115,25 @@ void TrainingLog::record_samples(std::int64_t training_run,
       insert.exec();
     }
   });
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::set<std::uint64_t> TrainingLog::samples(std::int64_t training_run) const {
+std::set<std::uint64_t> TrainingLog::samples(std::int64_t training_run) const try {
   std::set<std::uint64_t> identities;
-  SQLite::Statement query(catalog_.database(),
+  SQLite::Statement query(catalog_connection(catalog_),
                           "SELECT identity FROM training_samples WHERE training_run_id = ?1");
   query.bind(1, training_run);
   while (query.executeStep())
     identities.insert(data::parse_identity_hex(query.getColumn(0).getString()));
   return identities;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::vector<TrainingRunRecord> TrainingLog::runs() const {
+std::vector<TrainingRunRecord> TrainingLog::runs() const try {
   std::vector<TrainingRunRecord> runs;
-  SQLite::Statement query(catalog_.database(),
+  SQLite::Statement query(catalog_connection(catalog_),
                           "SELECT id, out_dir, name, step_kind, recipe_json FROM training_runs "
                           "ORDER BY id");
   while (query.executeStep())
@@ -130,11 +143,13 @@ std::vector<TrainingRunRecord> TrainingLog::runs() const {
          core::parse_json(query.getColumn(4).getString(), catalog_.path(),
                           "training run " + query.getColumn(2).getString() + " recipe")});
   return runs;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
-std::vector<LoggedStep> TrainingLog::steps(std::int64_t training_run) const {
+std::vector<LoggedStep> TrainingLog::steps(std::int64_t training_run) const try {
   std::vector<LoggedStep> steps;
-  SQLite::Statement query(catalog_.database(),
+  SQLite::Statement query(catalog_connection(catalog_),
                           "SELECT step, loss, lr, terms_json, samples_per_s, skipped "
                           "FROM training_steps WHERE training_run_id = ?1 ORDER BY step");
   query.bind(1, training_run);
@@ -151,12 +166,14 @@ std::vector<LoggedStep> TrainingLog::steps(std::int64_t training_run) const {
     steps.push_back(std::move(step));
   }
   return steps;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 std::map<int, std::vector<ValidationScore>> TrainingLog::validations(
-    std::int64_t training_run) const {
+    std::int64_t training_run) const try {
   std::map<int, std::vector<ValidationScore>> scores;
-  SQLite::Statement query(catalog_.database(),
+  SQLite::Statement query(catalog_connection(catalog_),
                           "SELECT step, split_label, pairs, epe, bad_3 FROM training_validations "
                           "WHERE training_run_id = ?1 ORDER BY step, split_label");
   query.bind(1, training_run);
@@ -169,17 +186,21 @@ std::map<int, std::vector<ValidationScore>> TrainingLog::validations(
     scores[query.getColumn(0).getInt()].push_back(std::move(score));
   }
   return scores;
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 std::optional<TrainingCheckpoint> TrainingLog::checkpoint_with(
-    const std::string& weights_hash) const {
-  SQLite::Statement query(catalog_.database(),
+    const std::string& weights_hash) const try {
+  SQLite::Statement query(catalog_connection(catalog_),
                           "SELECT training_run_id, step FROM training_checkpoints "
                           "WHERE weights_hash = ?1 ORDER BY step DESC, training_run_id DESC "
                           "LIMIT 1");
   query.bind(1, weights_hash);
   if (!query.executeStep()) return std::nullopt;
   return TrainingCheckpoint{query.getColumn(0).getInt64(), query.getColumn(1).getInt()};
+} catch (const SQLite::Exception& error) {
+  throw_catalog_error(catalog_.path(), error);
 }
 
 }  // namespace rose::catalog

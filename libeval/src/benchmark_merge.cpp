@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "recorded_options.h"
@@ -21,11 +22,19 @@ using catalog::BenchmarkRecord;
 using catalog::BenchmarkStore;
 using catalog::Catalog;
 using catalog::CatalogSample;
+using catalog::ErrorCounts;
 using catalog::ItemStatus;
+using catalog::kErrorThresholds;
+using catalog::kRegionCount;
 using catalog::PanelRank;
+using catalog::Region;
+using catalog::region_name;
 using catalog::RenditionKey;
 using catalog::RenditionRecord;
 using catalog::RenditionStore;
+using catalog::SampleScore;
+using catalog::Scope;
+using catalog::scope_name;
 using catalog::StoredPanel;
 
 namespace {
@@ -96,11 +105,55 @@ struct ShardContents {
   std::size_t unmatched = 0;
 };
 
+// What no scoring can produce in `score`, empty when nothing: a count below 0 or above the pixels
+// it is counted among (over a threshold or D1 above the valid pixels, more pixels over a threshold
+// than over a lower one, D1 outliers that are not over 3 px, predicted or valid pixels of "all"
+// above the ground truth's), a sum of errors that is negative or not finite. A catalog's counts
+// are data anyone may have edited: a merge refuses a shard holding such counts rather than
+// report an EPE of -3.5e61.
+std::string impossible_counts(const SampleScore& score) {
+  const auto number = [](double value) {
+    std::ostringstream text;
+    text << value;  // "0.5", "3", "-1e+300"
+    return text.str();
+  };
+  if (score.ground_truth_pixels < 0 || score.predicted_pixels < 0 ||
+      score.predicted_pixels > score.ground_truth_pixels)
+    return std::to_string(score.predicted_pixels) + " predicted of " +
+           std::to_string(score.ground_truth_pixels) + " ground-truth pixels";
+  constexpr std::size_t kThreePixels = 3;  // kErrorThresholds[3] = 3.0, D1's absolute threshold
+  for (const Scope scope : {Scope::kFilled, Scope::kEst})
+    for (int r = 0; r < kRegionCount; ++r) {
+      const std::optional<ErrorCounts>& counts = score.at(scope, static_cast<Region>(r));
+      if (!counts) continue;
+      const std::string where =
+          std::string(" (") + scope_name(scope) + " " + region_name(static_cast<Region>(r)) + ")";
+      if (counts->valid < 0 ||
+          (static_cast<Region>(r) == Region::kAll && counts->valid > score.ground_truth_pixels))
+        return std::to_string(counts->valid) + " valid pixels of " +
+               std::to_string(score.ground_truth_pixels) + " with ground truth" + where;
+      if (!std::isfinite(counts->abs_error_sum) || counts->abs_error_sum < 0)
+        return "a sum of errors of " + number(counts->abs_error_sum) + where;
+      std::int64_t previous = counts->valid;
+      for (std::size_t t = 0; t < counts->over.size(); ++t) {
+        if (counts->over[t] < 0 || counts->over[t] > previous)
+          return std::to_string(counts->over[t]) + " pixels over " + number(kErrorThresholds[t]) +
+                 " px of " + std::to_string(previous) +
+                 (t == 0 ? " valid" : " over the lower threshold") + where;
+        previous = counts->over[t];
+      }
+      if (counts->d1 < 0 || counts->d1 > counts->over[kThreePixels])
+        return std::to_string(counts->d1) + " D1 outliers of " +
+               std::to_string(counts->over[kThreePixels]) + " pixels over 3 px" + where;
+    }
+  return "";
+}
+
 // A shard's counts are folded into the catalog's reports as they are: counts no scoring can give
-// (rose/catalog/error_counts.h) or a latency below 0 refuse the whole shard, by name.
+// (impossible_counts) or a latency below 0 refuse the whole shard, by name.
 void refuse_impossible_item(const std::filesystem::path& shard, const BenchmarkRecord& record,
                             const BenchmarkItem& item, const CatalogSample& sample) {
-  std::string problem = catalog::impossible_counts(item.score);
+  std::string problem = impossible_counts(item.score);
   const std::optional<double>& latency = item.latency_ms;
   if (problem.empty() && latency && !(*latency >= 0 && std::isfinite(*latency)))
     problem = "a latency of " + std::to_string(*latency) + " ms";

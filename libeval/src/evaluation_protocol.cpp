@@ -49,8 +49,8 @@ bool is_network_predictor(const std::string& predictor_spec) {
 void apply_protocol(const EvaluationProtocol& suite, const std::string& predictor_spec,
                     std::map<std::string, std::string>& parameters) {
   if (!is_network_predictor(predictor_spec)) return;
-  if (suite.iterations) parameters.emplace("iters", std::to_string(*suite.iterations));
-  if (suite.padding) parameters.emplace("pad", std::to_string(*suite.padding));
+  if (suite.iterations) parameters.emplace(kIterationsParameter, std::to_string(*suite.iterations));
+  if (suite.padding) parameters.emplace(kPaddingParameter, std::to_string(*suite.padding));
 }
 
 EvaluationProtocol run_protocol(const RunResults& run) {
@@ -60,8 +60,8 @@ EvaluationProtocol run_protocol(const RunResults& run) {
   if (is_network_predictor(run.benchmark.predictor)) {
     const nlohmann::json parameters = recorded::predictor_parameters(options);
     const NetworkParameters defaults;
-    protocol.iterations = recorded_integer(parameters, "iters", defaults.iterations);
-    protocol.padding = recorded_integer(parameters, "pad", defaults.padding);
+    protocol.iterations = recorded_integer(parameters, kIterationsParameter, defaults.iterations);
+    protocol.padding = recorded_integer(parameters, kPaddingParameter, defaults.padding);
   }
   protocol.resolution = recorded::suite_resolution(options);
   return protocol;

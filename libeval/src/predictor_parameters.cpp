@@ -15,10 +15,10 @@ core::Option<NetworkParameters> threads_row() {
 
 // What rose: and raft-stereo: share.
 std::vector<core::Option<NetworkParameters>> network_rows() {
-  return {core::number_option("iters", &NetworkParameters::iterations, 1, core::kMaxIterations,
-                              "GRU iterations"),
+  return {core::number_option(kIterationsParameter, &NetworkParameters::iterations, 1,
+                              core::kMaxIterations, "GRU iterations"),
           threads_row(),
-          core::number_option("pad", &NetworkParameters::padding, 32, 1024,
+          core::number_option(kPaddingParameter, &NetworkParameters::padding, 32, 1024,
                               "Pad the pair to a multiple of this, as the official code pads "
                               "(a multiple of 32)")};
 }

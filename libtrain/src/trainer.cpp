@@ -257,9 +257,9 @@ struct Trainer::State {
     for (const fs::path& path : recipe.data.catalogs) {
       std::error_code ec;
       if (!fs::is_regular_file(path, ec)) throw core::FileError(path, "no such catalog");
-      catalog::Catalog catalog(path);
+      catalog::Catalog source(path);
       offsets.push_back(size());
-      sets.push_back(std::make_unique<TrainingSet>(catalog, selection));
+      sets.push_back(std::make_unique<TrainingSet>(source, selection));
       selection.adds_mixed_datasets = false;  // the first catalog gives the mix
       refuse_labelled_inputs(recipe, *sets.back(), path);
       const cv::Size smallest_here = sets.back()->smallest_size();
@@ -301,7 +301,7 @@ struct Trainer::State {
   void describe_start(const StartingWeights* teacher, std::size_t renditions) const {
     if (!options.log || !writes()) return;
     *options.log << "samples: " << drawn_samples << " drawn from";
-    for (const fs::path& catalog : recipe.data.catalogs) *options.log << " " << catalog.string();
+    for (const fs::path& path : recipe.data.catalogs) *options.log << " " << path.string();
     if (!recipe.data.sequences.empty())
       *options.log << " (" << recipe.data.sequences.size() << " sequences selected)";
     if (!recipe.data.exclude_sequences.empty())

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "catalog_connection.h"
 #include "rose/core/error.h"
 #include "test_support.h"
 
@@ -17,9 +18,9 @@ TEST(Catalog, CreatesTheNewestSchemaInWalMode) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
   EXPECT_EQ(catalog.schema_version(), Catalog::kSchemaVersion);
-  EXPECT_EQ(catalog.database().execAndGet("PRAGMA journal_mode").getString(), "wal");
-  EXPECT_EQ(catalog.database().execAndGet("PRAGMA foreign_keys").getInt(), 1);
-  EXPECT_EQ(catalog.database().execAndGet("PRAGMA synchronous").getInt(), 1);  // NORMAL
+  EXPECT_EQ(catalog_connection(catalog).execAndGet("PRAGMA journal_mode").getString(), "wal");
+  EXPECT_EQ(catalog_connection(catalog).execAndGet("PRAGMA foreign_keys").getInt(), 1);
+  EXPECT_EQ(catalog_connection(catalog).execAndGet("PRAGMA synchronous").getInt(), 1);  // NORMAL
 }
 
 // A write that waits past the busy timeout for another writer is the toolkit's own error, naming
@@ -48,13 +49,82 @@ TEST(Catalog, AWriteThatCannotTakeTheCatalogIsTheToolkitsOwnError) {
   EXPECT_EQ(catalog.datasets().size(), 1u);
   try {
     writer.write_transaction(
-        [&] { writer.database().exec("INSERT INTO no_such_table VALUES (1)"); });
+        [&] { catalog_connection(writer).exec("INSERT INTO no_such_table VALUES (1)"); });
     FAIL() << "a failed write was not reported";
   } catch (const CatalogBusyError&) {
     FAIL() << "a failed statement was taken for a busy catalog";
   } catch (const core::FileError& error) {
     EXPECT_EQ(error.path(), path);
     EXPECT_NE(std::string(error.what()).find("no_such_table"), std::string::npos) << error.what();
+  }
+}
+
+// Outside a write transaction too, a store's write or a read that the database refuses is the
+// toolkit's own error naming the catalog, of the kind a caller can act on: a busy catalog may be
+// tried again, a read-only one needs its permissions, a damaged one a copy.
+TEST(Catalog, EveryRefusalOfTheDatabaseIsACatalogErrorNamingTheFile) {
+  TemporaryFolder folder;
+  const std::filesystem::path path = folder / "c.db";
+  {
+    Catalog catalog(path);
+    for (int i = 0; i < 200; ++i)  // enough rows to fill pages beyond the schema's
+      catalog.upsert_sample(catalog.ensure_dataset("kitti2015", folder / "root"),
+                            testing::kitti2015_sample("0" + std::to_string(100000 + i) + "_10"),
+                            static_cast<std::uint64_t>(i));
+  }
+  {
+    ::setenv("ROSE_CATALOG_BUSY_TIMEOUT_MS", "50", 1);
+    Catalog writer(path);
+    ::unsetenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
+    SQLite::Database holder(path.string(), SQLite::OPEN_READWRITE);
+    holder.exec("BEGIN EXCLUSIVE");
+    try {
+      writer.begin_run("test", "test", "{}");
+      FAIL() << "a write went through another writer's exclusive lock";
+    } catch (const CatalogBusyError& error) {
+      EXPECT_EQ(error.path(), path);
+    }
+    holder.exec("ROLLBACK");
+  }
+  {
+    Catalog reader(path, CatalogAccess::kReadOnly);
+    try {
+      reader.ensure_dataset("ms2", folder / "other");
+      FAIL() << "a read-only catalog took a write";
+    } catch (const CatalogBusyError&) {
+      FAIL() << "a read-only catalog was taken for a busy one";
+    } catch (const CatalogError& error) {
+      EXPECT_EQ(error.path(), path);
+      EXPECT_NE(error.problem().find("cannot be written"), std::string::npos) << error.what();
+    }
+  }
+  {  // damage every page after the first (the header and the schema stay readable)
+    std::string bytes = testing::read_bytes(path);
+    ASSERT_GT(bytes.size(), 3 * 4096u);
+    for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>(0xA5 ^ i);
+    testing::write_text(path, bytes);
+    std::filesystem::remove(path.string() + "-wal");
+    std::filesystem::remove(path.string() + "-shm");
+  }
+  try {
+    Catalog damaged(path);
+    damaged.samples();
+    FAIL() << "a damaged catalog was read";
+  } catch (const CatalogCorruptError& error) {
+    EXPECT_EQ(error.path(), path);
+    EXPECT_NE(error.problem().find("damaged"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Catalog, AFileThatIsNoDatabaseIsACorruptCatalog) {
+  TemporaryFolder folder;
+  testing::write_text(folder / "text.db", std::string(4096, 'x'));
+  try {
+    Catalog catalog(folder / "text.db");
+    FAIL() << "a text file was opened as a catalog";
+  } catch (const CatalogCorruptError& error) {
+    EXPECT_EQ(error.path(), folder / "text.db");
+    EXPECT_NE(error.problem().find("not an SQLite database"), std::string::npos) << error.what();
   }
 }
 
@@ -225,12 +295,6 @@ TEST(Catalog, RefusesFilesFromANewerToolkit) {
   } catch (const core::FileError& error) {
     EXPECT_NE(error.problem().find("newer"), std::string::npos) << error.what();
   }
-}
-
-TEST(Catalog, RefusesFilesThatAreNotDatabases) {
-  TemporaryFolder folder;
-  testing::write_text(folder / "text.db", std::string(4096, 'x'));
-  EXPECT_THROW(Catalog catalog(folder / "text.db"), core::FileError);
 }
 
 TEST(Catalog, RefusesAnotherProgramsDatabaseAndWritesNothingToIt) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "catalog_connection.h"
 #include "test_support.h"
 
 namespace rose::catalog {
@@ -33,7 +34,8 @@ TEST(RecordingPipeline, RecordsEveryItemOnceInsideATransactionNeverTwoAtATime) {
       [&](std::size_t i) { produced[i] = static_cast<int>(i) * 2; },
       [&](std::size_t i) {
         if (recording.fetch_add(1) != 0) overlapped = true;
-        if (sqlite3_get_autocommit(catalog.database().getHandle()) != 0) outside_transaction = true;
+        if (sqlite3_get_autocommit(catalog_connection(catalog).getHandle()) != 0)
+          outside_transaction = true;
         EXPECT_EQ(produced[i], static_cast<int>(i) * 2);  // recorded after it was processed
         recorded.insert(i);
         recording.fetch_sub(1);
@@ -47,7 +49,7 @@ TEST(RecordingPipeline, RecordsEveryItemOnceInsideATransactionNeverTwoAtATime) {
 TEST(RecordingPipeline, WhatFinishedBeforeAFailureIsRecordedAndTheErrorPropagates) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
-  catalog.database().exec("CREATE TABLE done_items (i INTEGER PRIMARY KEY)");
+  catalog_connection(catalog).exec("CREATE TABLE done_items (i INTEGER PRIMARY KEY)");
   std::set<std::size_t> processed;
   std::mutex mutex;
   EXPECT_THROW(run_recording_pipeline(
@@ -58,14 +60,14 @@ TEST(RecordingPipeline, WhatFinishedBeforeAFailureIsRecordedAndTheErrorPropagate
                      processed.insert(i);
                    },
                    [&](std::size_t i) {
-                     SQLite::Statement insert(catalog.database(),
+                     SQLite::Statement insert(catalog_connection(catalog),
                                               "INSERT INTO done_items VALUES (?)");
                      insert.bind(1, static_cast<std::int64_t>(i));
                      insert.exec();
                    }),
                std::runtime_error);
   // Every item that was processed before the failure is in the catalog after it.
-  SQLite::Statement count(catalog.database(), "SELECT count(*), max(i) FROM done_items");
+  SQLite::Statement count(catalog_connection(catalog), "SELECT count(*), max(i) FROM done_items");
   ASSERT_TRUE(count.executeStep());
   EXPECT_EQ(static_cast<std::size_t>(count.getColumn(0).getInt()), processed.size());
   EXPECT_GT(processed.size(), 0u);
@@ -75,11 +77,11 @@ TEST(RecordingPipeline, WhatFinishedBeforeAFailureIsRecordedAndTheErrorPropagate
 TEST(RecordingPipeline, ARecordThatThrowsRollsBackItsTransaction) {
   TemporaryFolder folder;
   Catalog catalog(folder / "c.db");
-  catalog.database().exec("CREATE TABLE done_items (i INTEGER PRIMARY KEY)");
+  catalog_connection(catalog).exec("CREATE TABLE done_items (i INTEGER PRIMARY KEY)");
   EXPECT_THROW(run_recording_pipeline(
                    catalog, 10, PipelineOptions{1, 100}, [](std::size_t) {},
                    [&](std::size_t i) {
-                     SQLite::Statement insert(catalog.database(),
+                     SQLite::Statement insert(catalog_connection(catalog),
                                               "INSERT INTO done_items VALUES (?)");
                      insert.bind(1, static_cast<std::int64_t>(i));
                      insert.exec();
@@ -87,7 +89,7 @@ TEST(RecordingPipeline, ARecordThatThrowsRollsBackItsTransaction) {
                    }),
                std::runtime_error);
   // All ten items would share one transaction (commit every 100): none of it remains.
-  EXPECT_EQ(catalog.database().execAndGet("SELECT count(*) FROM done_items").getInt(), 0);
+  EXPECT_EQ(catalog_connection(catalog).execAndGet("SELECT count(*) FROM done_items").getInt(), 0);
 }
 
 }  // namespace

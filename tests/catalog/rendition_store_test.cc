@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "catalog_connection.h"
 #include "rose/core/error.h"
 #include "rose/data/rendition_name.h"
 #include "test_support.h"
@@ -393,10 +394,10 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
   EXPECT_EQ(by_folder.at("fog").id, 43);
   EXPECT_EQ(by_folder.at("fog").severity, 4);
   EXPECT_EQ(by_folder.at("fog").run_id, 0);
-  SQLite::Statement violations(catalog.database(), "PRAGMA foreign_key_check");
+  SQLite::Statement violations(catalog_connection(catalog), "PRAGMA foreign_key_check");
   EXPECT_FALSE(violations.executeStep());
   EXPECT_EQ(
-      catalog.database()
+      catalog_connection(catalog)
           .execAndGet("SELECT count(*) FROM sqlite_master WHERE name = 'renditions_by_weather'")
           .getInt(),
       1);
@@ -406,7 +407,7 @@ TEST(RenditionStore, RowsOfSchemaEightKeepTheirIdsAndAreKeyedByFolder) {
   EXPECT_EQ(store.all("night").size(), 2u);
   EXPECT_EQ(store.recorded().count({ids[0], "night_turbo"}), 1u);
   // Deleting a sample still takes its renditions along.
-  catalog.database().exec("DELETE FROM samples WHERE id = " + std::to_string(ids[0]));
+  catalog_connection(catalog).exec("DELETE FROM samples WHERE id = " + std::to_string(ids[0]));
   EXPECT_TRUE(store.all().empty());
 }
 

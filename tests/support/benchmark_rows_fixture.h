@@ -63,7 +63,8 @@ class BenchmarkRowsTest : public ::testing::Test {
   // A shard as rose-bench run --shard works on: a copy of the catalog as it is now.
   std::unique_ptr<catalog::Catalog> shard_copy(const std::string& name) {
     const std::filesystem::path path = folder_ / name;
-    catalog_->database().exec("VACUUM INTO '" + path.string() + "'");
+    SQLite::Database(catalog_->path().string(), SQLite::OPEN_READONLY)
+        .exec("VACUUM INTO '" + path.string() + "'");
     return std::make_unique<catalog::Catalog>(path);
   }
 

@@ -1,7 +1,5 @@
 #include "tool_support.h"
 
-#include <SQLiteCpp/Exception.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -22,12 +20,6 @@
 namespace rose::tools {
 
 namespace {
-
-// The catalog this process opened, to name it when SQLite reports an error far from the opening.
-std::string& catalog_in_use() {
-  static std::string path;
-  return path;
-}
 
 // A first argument that is neither an option nor a subcommand is a mistyped command: say so,
 // rather than CLI11's "A subcommand is required".
@@ -80,11 +72,6 @@ int parse_and_run(CLI::App& app, ToolContext& context, int argc, char** argv) {
   } catch (const rose::core::MismatchError& error) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
     return kExitMismatch;
-  } catch (const SQLite::Exception& error) {
-    std::cerr << context.tool << ": error: catalog "
-              << (catalog_in_use().empty() ? std::string("(none opened)") : catalog_in_use())
-              << ": " << error.what() << '\n';
-    return kExitFatal;
   } catch (const std::exception& error) {
     std::cerr << context.tool << ": error: " << error.what() << '\n';
     return kExitFatal;
@@ -98,7 +85,6 @@ int run_tool(CLI::App& app, ToolContext& context, int argc, char** argv) {
 }
 
 std::unique_ptr<rose::catalog::Catalog> open_catalog(const std::string& path) {
-  catalog_in_use() = path;
   return std::make_unique<rose::catalog::Catalog>(path);
 }
 

@@ -8,6 +8,10 @@
 // Concurrency: a Catalog object is one connection and is not thread-safe; a job has one writer
 // thread that owns it and batches its writes in transactions (write_transaction). The file is in
 // WAL mode, so readers in other processes are not blocked.
+//
+// Errors: where the database refuses an operation, every method of libcatalog throws one of
+// catalog_error.h's errors naming the file (busy, locked, damaged, or any other); no SQLite
+// exception leaves the library.
 
 #include <cstdint>
 #include <filesystem>
@@ -18,6 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "rose/catalog/catalog_error.h"
 #include "rose/core/error.h"
 #include "rose/data/stereo_sample.h"
 
@@ -66,14 +71,6 @@ struct RunProblem {
 enum class RunStatus { kRunning, kDone, kDoneWithFailures, kFailed, kInterrupted };
 // "running", "done", "done_with_failures", "failed", "interrupted"
 const char* run_status_name(RunStatus status);
-
-// A write the catalog could not take because another writer held it past the busy timeout
-// (ROSE_CATALOG_BUSY_TIMEOUT_MS): nothing of it was written, and the same write may succeed
-// later. Names the catalog.
-class CatalogBusyError : public core::FileError {
- public:
-  using core::FileError::FileError;
-};
 
 // How a command uses a catalog: one that only reads it never changes the file, not even to
 // migrate its schema.
@@ -136,8 +133,7 @@ class Catalog {
   // Runs `work` inside one write transaction (BEGIN IMMEDIATE, so that it waits for another
   // writer up front instead of failing half-way): committed when it returns, rolled back if it
   // throws. Keep `work` short: compute first, then write. A catalog another writer holds past the
-  // busy timeout is a CatalogBusyError, any other SQLite failure a core::FileError naming the
-  // catalog: no SQLite exception leaves a write transaction.
+  // busy timeout is a CatalogBusyError.
   void write_transaction(const std::function<void()>& work);
 
   // Whether the file could only be opened for reading (permissions, a read-only medium).
@@ -145,10 +141,10 @@ class Catalog {
   // Throws FileError naming the catalog when it is read-only; called before a job writes.
   void require_writable() const;
 
-  // The connection, for modules that keep their own tables in the catalog.
-  SQLite::Database& database();
-
  private:
+  // libcatalog's stores keep their tables in the same connection (src/catalog_connection.h).
+  friend SQLite::Database& catalog_connection(Catalog& catalog);
+
   struct Statements;
   std::filesystem::path path_;
   std::unique_ptr<SQLite::Database> database_;

@@ -56,12 +56,4 @@ struct SampleScore {
   }
 };
 
-// What no scoring can produce in `score`, empty when nothing: a count below 0 or above the pixels
-// it is counted among (over a threshold or D1 above the valid pixels, more pixels over a threshold
-// than over a lower one, D1 outliers that are not over 3 px, predicted or valid pixels of "all"
-// above the ground truth's), a sum of errors that is negative or not finite. A catalog's counts
-// are data anyone may have edited: a merge refuses a shard holding such counts rather than
-// report an EPE of -3.5e61.
-std::string impossible_counts(const SampleScore& score);
-
 }  // namespace rose::catalog

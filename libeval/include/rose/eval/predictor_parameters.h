@@ -39,6 +39,11 @@ struct DirectoryParameters {
 };
 const core::OptionTable<DirectoryParameters>& directory_parameter_options();
 
+// The keys of NetworkParameters that a suite's evaluation protocol sets for every network
+// predictor it scores (evaluation_protocol.h), and reads back from a benchmark's record.
+inline constexpr const char* kIterationsParameter = "iters";
+inline constexpr const char* kPaddingParameter = "pad";
+
 // The network predictors: rose:, raft-stereo: (and torchscript:, which takes threads only).
 struct NetworkParameters {
   int iterations = core::kDefaultIterations;
