@@ -5,6 +5,7 @@ rose_add_library(catalog
   SOURCES
     src/benchmark_store.cpp
     src/catalog.cpp
+    src/catalog_selection.cpp
     src/catalog_schema.cpp
     src/dataset_indexer.cpp
     src/error_counts.cpp

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "rose/catalog/catalog_selection.h"
 #include "rose/eval/benchmark_request.h"
 #include "rose/eval/predictor_parameters.h"
 #include "rose/translate/synthesis_request.h"
@@ -55,6 +56,11 @@ void expect_documented(const std::string& document, const std::string& name,
 TEST(OptionDocs, RoseSynthRunIsDocumentedAsDeclared) {
   expect_documented("weather.md", "rose-synth run",
                     translate::synthesis_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseSynthListIsDocumentedAsDeclared) {
+  expect_documented("datasets.md", "rose-synth list",
+                    catalog::catalog_selection_options().markdown(true));
 }
 
 TEST(OptionDocs, RoseBenchRunIsDocumentedAsDeclared) {

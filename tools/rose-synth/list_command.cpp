@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/catalog/catalog.h"
+#include "rose/catalog/catalog_selection.h"
 #include "rose/catalog/rendition_store.h"
 #include "rose/catalog/sample_json.h"
 #include "rose/core/error.h"
@@ -22,44 +24,20 @@ std::string consistency_text(const std::optional<double>& score) {
   return text.str();
 }
 
-nlohmann::json score_json(const std::optional<double>& score) {
-  return score ? nlohmann::json(*score) : nlohmann::json();
+// "a, b, c": the keys of a JSON object, as --json prints them (in order).
+std::string keys_of(const nlohmann::json& object) {
+  std::string keys;
+  for (const auto& [key, value] : object.items()) keys += (keys.empty() ? "" : ", ") + key;
+  return keys;
 }
 
-// The renditions of the samples `filter` keeps (its weather is the rendition's), as a table or
-// as JSON.
-void list_renditions(catalog::Catalog& catalog, catalog::SampleFilter filter, bool json) {
-  const std::optional<std::string> weather = filter.weather;
-  filter.weather.reset();
-  std::map<std::int64_t, catalog::CatalogSample> samples;
-  for (auto& row : catalog.samples(filter)) samples.emplace(row.sample.id, std::move(row));
-  std::vector<std::pair<catalog::RenditionRecord, const catalog::CatalogSample*>> rows;
-  for (auto& rendition : catalog::RenditionStore(catalog).all(weather)) {
-    const auto sample = samples.find(rendition.sample_id);
-    if (sample != samples.end()) rows.emplace_back(std::move(rendition), &sample->second);
-  }
+// The renditions `selection` keeps, as a table or as JSON.
+void list_renditions(catalog::Catalog& catalog, const catalog::CatalogSelection& selection,
+                     bool json) {
+  const std::vector<catalog::ListedRendition> rows = catalog::select_renditions(catalog, selection);
   if (json) {
     nlohmann::json array = nlohmann::json::array();
-    for (const auto& [r, sample] : rows)
-      array.push_back({{"id", r.id},
-                       {"sample_id", r.sample_id},
-                       {"dataset", sample->sample.dataset},
-                       {"split", sample->sample.split},
-                       {"frame", sample->sample.frame},
-                       {"weather", r.weather},
-                       {"severity", r.severity},
-                       {"split_label", r.split_label},
-                       {"status", catalog::rendition_status_name(r.status)},
-                       {"translator", r.translator},
-                       {"translator_version", r.translator_version},
-                       {"depth_source", r.depth_source},
-                       {"consistency", score_json(r.consistency)},
-                       {"pair_consistency", score_json(r.pair_consistency)},
-                       {"view_consistency", score_json(r.view_consistency)},
-                       {"output_root", r.output_root},
-                       {"left", r.left_path},
-                       {"right", r.right_path},
-                       {"problem", r.problem}});
+    for (const catalog::ListedRendition& row : rows) array.push_back(catalog::to_json(row));
     std::cout << array.dump(2) << '\n';
     return;
   }
@@ -71,7 +49,7 @@ void list_renditions(catalog::Catalog& catalog, catalog::SampleFilter filter, bo
             << "left\n";
   for (const auto& [r, sample] : rows)
     std::cout << std::setw(7) << r.id << std::setw(8) << r.sample_id << std::setw(15)
-              << sample->sample.dataset << std::setw(12) << sample->sample.frame << std::setw(9)
+              << sample.sample.dataset << std::setw(12) << sample.sample.frame << std::setw(9)
               << r.weather << std::setw(9) << r.severity << std::setw(22) << r.split_label
               << std::setw(10) << catalog::rendition_status_name(r.status) << std::setw(14)
               << r.translator << std::setw(8) << (r.depth_source.empty() ? "-" : r.depth_source)
@@ -87,44 +65,36 @@ void list_renditions(catalog::Catalog& catalog, catalog::SampleFilter filter, bo
 void add_list_command(CLI::App& app, ToolContext& context) {
   struct Options {
     std::string db;
-    std::string dataset;
-    std::string split;
-    std::string weather;
     bool json = false;
     bool renditions = false;
   };
   auto options = std::make_shared<Options>();
+  auto selection = std::make_shared<catalog::CatalogSelection>();
   CLI::App* command = app.add_subcommand(
       "list", "List the catalog's samples, optionally filtered, as a table or as JSON.");
   command->add_option("--db", options->db, "Catalog file (SQLite)")->required();
-  command->add_option("--dataset", options->dataset, "Only this dataset (adapter name)");
-  command->add_option("--split", options->split, "Only this split");
-  command->add_option("--weather", options->weather,
-                      "Only this weather label (with --renditions: the rendition's weather)");
+  add_option_flags(*command, catalog::catalog_selection_options(), selection);
   command->add_flag("--renditions", options->renditions,
                     "List the renditions of the samples instead: weather, severity, split label, "
                     "status, translator, the consistency scores (of the scene-attached part, of "
                     "the pair as written, and of the views with their off-surface content: "
                     "docs/weather.md), left image");
-  command->add_flag("--json", options->json,
-                    "One JSON array of objects with the keys id, dataset, split, sequence, frame, "
-                    "weather, left, right, disparity, width, height, calib, root (with "
-                    "--renditions: id, sample_id, dataset, split, frame, weather, severity, "
-                    "split_label, status, translator, translator_version, depth_source, "
-                    "consistency, pair_consistency, view_consistency, output_root, left, right, "
-                    "problem; a score is null where there is none)");
-  command->callback([options, &context] {
+  command->add_flag(
+      "--json", options->json,
+      "One JSON array of objects with the keys " +
+          keys_of(catalog::to_json(catalog::CatalogSample{})) +
+          " (with --renditions: " + keys_of(catalog::to_json(catalog::ListedRendition{})) +
+          "; a score is null where there is none)");
+  command->callback([options, selection, &context] {
     const auto catalog = open_catalog_to_read(options->db);
-    catalog::SampleFilter filter;
-    if (!options->dataset.empty()) filter.dataset = options->dataset;
-    if (!options->split.empty()) filter.split = options->split;
-    if (!options->weather.empty()) filter.weather = options->weather;
     if (options->renditions) {
-      list_renditions(*catalog, filter, options->json);
+      list_renditions(*catalog, *selection, options->json);
       context.exit_code = kExitOk;
       return;
     }
-    const auto rows = catalog->samples(filter);
+    if (const std::optional<std::string> key = catalog::rendition_filter_in(*selection))
+      throw core::UsageError("--" + *key + " selects renditions: add --renditions");
+    const auto rows = catalog::select_samples(*catalog, *selection);
     if (options->json) {
       nlohmann::json array = nlohmann::json::array();
       for (const auto& row : rows) array.push_back(catalog::to_json(row));
@@ -144,11 +114,11 @@ void add_list_command(CLI::App& app, ToolContext& context) {
       }
       std::cerr << rows.size() << " samples\n";
     }
-    if (rows.empty() && filter.weather) {
-      const auto renditions = catalog::RenditionStore(*catalog).all(filter.weather);
+    if (rows.empty() && selection->weather) {
+      const auto renditions = catalog::RenditionStore(*catalog).all(selection->weather);
       if (!renditions.empty())
-        std::cerr << "no sample has weather '" << *filter.weather << "', but " << renditions.size()
-                  << " renditions do: add --renditions to list them\n";
+        std::cerr << "no sample has weather '" << *selection->weather << "', but "
+                  << renditions.size() << " renditions do: add --renditions to list them\n";
     }
     context.exit_code = kExitOk;
   });

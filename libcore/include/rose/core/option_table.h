@@ -210,6 +210,21 @@ Option<T> text_option(std::string key, V T::*member, std::string help) {
       [member](const T& value) { return nlohmann::json(value.*member); });
 }
 
+// A text, or none (null in the record) where it is not given.
+template <typename T>
+Option<T> optional_text_option(std::string key, std::optional<std::string> T::*member,
+                               std::string help) {
+  const std::string name = key;
+  return make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member](SettingsReader& from, T& into) {
+        into.*member = from.text(name, (into.*member).value_or(""));
+      },
+      [member](const T& value) {
+        return value.*member ? nlohmann::json(*(value.*member)) : nlohmann::json();
+      });
+}
+
 // One of `allowed`.
 template <typename T>
 Option<T> choice_option(std::string key, std::string T::*member, std::vector<std::string> allowed,
@@ -222,6 +237,24 @@ Option<T> choice_option(std::string key, std::string T::*member, std::vector<std
         into.*member = from.choice(name, into.*member, allowed);
       },
       [member](const T& value) { return nlohmann::json(value.*member); });
+  option.value_name = choices;
+  return option;
+}
+
+// One of `allowed`, or none (null in the record) where it is not given.
+template <typename T>
+Option<T> optional_choice_option(std::string key, std::optional<std::string> T::*member,
+                                 std::vector<std::string> allowed, std::string help) {
+  const std::string name = key;
+  const std::string choices = "{" + joined(allowed, ",") + "}";
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member, allowed](SettingsReader& from, T& into) {
+        into.*member = from.choice(name, (into.*member).value_or(allowed.front()), allowed);
+      },
+      [member](const T& value) {
+        return value.*member ? nlohmann::json(*(value.*member)) : nlohmann::json();
+      });
   option.value_name = choices;
   return option;
 }
