@@ -142,282 +142,209 @@ json extended_tree(const fs::path& manifest,
   return base;
 }
 
-// One recipe key, described once: where it lives, how it is read and checked, how the resolved
-// recipe writes it (recorded with every run and checkpoint), and whether a resumed run may change
-// it (how long and how often, not what is trained; where the starting weights come from is
-// recorded per module in the checkpoint instead).
-struct RecipeField {
-  const char* section;  // "" (the top level), "augment" or "loss"
-  const char* key;
-  bool may_change_on_resume;
-  std::function<void(Section&, TrainingRecipe&)> read;  // empty: written, never read
-  std::function<json(const TrainingRecipe&)> write;
-};
+// The recipe's keys, each a row of its section's option table (rose/core/option_table.h): how it
+// is read and checked, how the resolved recipe writes it (recorded with every run and
+// checkpoint), its help, and whether a resumed run may change it (how long and how often, not
+// what is trained; where the starting weights come from is recorded per module in the checkpoint
+// instead).
+using core::Option;
+using core::within;
+using Recipe = TrainingRecipe;
 
-enum class Resume { kKeeps, kMayChange };
-
-// The recipe's member at `path`, const or not (a field's reader and writer share it).
-#define ROSE_RECIPE_MEMBER(path) \
-  [](auto& recipe) -> auto& { return recipe.path; }
-
-template <typename Member>
-using MemberType = std::decay_t<decltype(std::declval<Member>()(std::declval<TrainingRecipe&>()))>;
-
-// A field whose reader is `read(section, key, current value)`, the current value being the
-// default, and whose written form is the value itself.
-template <typename Member, typename Read>
-RecipeField checked(const char* section, const char* key, Member member, Read read,
-                    Resume resume = Resume::kKeeps) {
-  return {section, key, resume == Resume::kMayChange,
-          [key, member, read](Section& from, TrainingRecipe& recipe) {
-            auto& value = member(recipe);
-            value = read(from, key, value);
-          },
-          [member](const TrainingRecipe& recipe) { return json(member(recipe)); }};
-}
-
-template <typename Member>
-RecipeField positive(const char* section, const char* key, Member member,
-                     Resume resume = Resume::kKeeps) {
-  using T = MemberType<Member>;
-  return checked(
-      section, key, member,
-      [](Section& from, const char* name, T value) { return from.positive<T>(name, value); },
-      resume);
-}
-
-template <typename Member>
-RecipeField non_negative(const char* section, const char* key, Member member,
-                         Resume resume = Resume::kKeeps) {
-  using T = MemberType<Member>;
-  return checked(
-      section, key, member,
-      [](Section& from, const char* name, T value) { return from.non_negative<T>(name, value); },
-      resume);
-}
-
-// A whole number in [least, most].
-template <typename Member>
-RecipeField bounded(const char* section, const char* key, Member member, int least, int most,
-                    Resume resume = Resume::kKeeps) {
-  return checked(
-      section, key, member,
-      [least, most](Section& from, const char* name, int value) {
-        return from.number_in<int>(name, value, least, most);
-      },
-      resume);
-}
-
-template <typename Member>
-RecipeField probability(const char* section, const char* key, Member member) {
-  return checked(section, key, member, [](Section& from, const char* name, double value) {
-    return from.probability(name, value);
-  });
-}
-
-template <typename Member>
-RecipeField flag(const char* section, const char* key, Member member) {
-  return checked(section, key, member, [](Section& from, const char* name, bool value) {
-    return from.flag(name, value);
-  });
-}
-
-// A list, or one comma-separated value; absent keeps the default.
-template <typename Member>
-RecipeField names(const char* section, const char* key, Member member,
-                  Resume resume = Resume::kKeeps) {
-  return checked(
-      section, key, member,
-      [](Section& from, const char* name, const std::vector<std::string>& value) {
-        return from.has(name) ? from.list(name) : value;
-      },
-      resume);
+Option<Recipe> data_row(Option<DataRecipe> row) { return within(&Recipe::data, std::move(row)); }
+Option<Recipe> schedule_row(Option<ScheduleRecipe> row) {
+  return within(&Recipe::schedule, std::move(row));
 }
 
 // [low, high] within [least, most].
-template <typename Member>
-RecipeField range(const char* section, const char* key, Member member, double least, double most) {
-  return {section, key, false,
-          [key, member, least, most](Section& from, TrainingRecipe& recipe) {
-            member(recipe) = read_range(from, key, member(recipe), least, most);
-          },
-          [member](const TrainingRecipe& recipe) {
-            return json::array({member(recipe).low, member(recipe).high});
-          }};
-}
-
-// One of a set of names (`parse` throws std::invalid_argument for any other), written by `name`.
-template <typename Member, typename Parse, typename Name>
-RecipeField choice(const char* section, const char* key, Member member, Parse parse, Name name,
-                   Resume resume = Resume::kKeeps) {
-  return {section, key, resume == Resume::kMayChange,
-          [key, member, parse, name](Section& from, TrainingRecipe& recipe) {
-            member(recipe) = from.named(key, name(member(recipe)), parse);
-          },
-          [member, name](const TrainingRecipe& recipe) { return json(name(member(recipe))); }};
-}
-
-// Absent: none (null).
-template <typename Member>
-RecipeField optional_text(const char* section, const char* key, Member member) {
-  return {section, key, false,
-          [key, member](Section& from, TrainingRecipe& recipe) {
-            if (from.has(key)) member(recipe) = from.text(key, "");
-          },
-          [member](const TrainingRecipe& recipe) {
-            return member(recipe) ? json(*member(recipe)) : json(nullptr);
-          }};
+template <typename T>
+Option<T> range_option(std::string key, Range T::*member, double least, double most,
+                       std::string help) {
+  const std::string name = key;
+  Option<T> option = core::make_option<T>(
+      std::move(key), std::move(help), core::OptionForm::kList,
+      [name, member, least, most](Section& from, T& into) {
+        into.*member = read_range(from, name, into.*member, least, most);
+      },
+      [member](const T& value) {
+        return json::array({(value.*member).low, (value.*member).high});
+      });
+  option.value_name = "[LOW, HIGH]";
+  return option;
 }
 
 // A file that may come from elsewhere on resume (init, teacher, foundation); absent: none.
-template <typename Member>
-RecipeField optional_file(const char* key, Member member) {
-  return {"", key, true,
-          [key, member](Section& from, TrainingRecipe& recipe) {
-            using File = typename MemberType<Member>::value_type;
-            if (from.has(key)) member(recipe) = File(from.file(key));
-          },
-          [member](const TrainingRecipe& recipe) -> json {
-            if (!member(recipe)) return nullptr;
-            return fs::path(*member(recipe)).string();
-          }};
+template <typename File>
+Option<Recipe> optional_file(std::string key, std::optional<File> Recipe::*member,
+                             std::string help) {
+  const std::string name = key;
+  return core::make_option<Recipe>(
+             std::move(key), std::move(help), core::OptionForm::kValue,
+             [name, member](Section& from, Recipe& recipe) {
+               recipe.*member = File(from.file(name));
+             },
+             [member](const Recipe& recipe) -> json {
+               if (!(recipe.*member)) return nullptr;
+               return fs::path(*(recipe.*member)).string();
+             })
+      .may_change_on_resume();
 }
 
-RecipeField recipe_name() {
-  return {"", "name", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            recipe.name = from.text("name", recipe.manifest.stem().string());
-            try {
-              catalog::require_path_component(recipe.name, "name");  // runs/<name> by default
-            } catch (const core::UsageError& error) {
-              throw core::FileError(recipe.manifest, error.what());
-            }
-          },
-          [](const TrainingRecipe& recipe) { return json(recipe.name); }};
+Option<Recipe> recipe_name() {
+  Option<Recipe> option = core::make_option<Recipe>(
+      "name", "The run's name (runs/<name> by default); the manifest's file name when absent",
+      core::OptionForm::kValue,
+      [](Section& from, Recipe& recipe) {
+        recipe.name = from.text("name", recipe.manifest.stem().string());
+        try {
+          catalog::require_path_component(recipe.name, "name");
+        } catch (const core::UsageError& error) {
+          throw core::FileError(recipe.manifest, error.what());
+        }
+      },
+      [](const Recipe& recipe) { return json(recipe.name); });
+  option.derived_default = true;  // the manifest's name, checked as a given one is
+  return option;
 }
 
-RecipeField recipe_step() {
-  return {"", "step", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            recipe.step = from.named("step", "", training_step_from_name);  // no default
-          },
-          [](const TrainingRecipe& recipe) { return json(training_step_name(recipe.step)); }};
+Option<Recipe> recipe_step() {
+  Option<Recipe> option = core::make_option<Recipe>(
+      "step", "What trains on what: pretrain, photometric, self (step 1) or distill (step 2)",
+      core::OptionForm::kValue,
+      [](Section& from, Recipe& recipe) {
+        recipe.step = from.named("step", "", training_step_from_name);  // no default
+      },
+      [](const Recipe& recipe) { return json(training_step_name(recipe.step)); });
+  option.required = true;
+  return option;
 }
 
-RecipeField catalogs() {
-  return {"", "catalog", true,
-          [](Section& from, TrainingRecipe& recipe) {
-            for (const std::string& catalog : from.list("catalog"))
-              recipe.data.catalogs.emplace_back(catalog);
-          },
-          [](const TrainingRecipe& recipe) {
-            json catalogs = json::array();
-            for (const fs::path& catalog : recipe.data.catalogs)
-              catalogs.push_back(catalog.string());
-            return catalogs;
-          }};
+Option<Recipe> catalogs() {
+  return core::make_option<Recipe>(
+             "catalog", "The catalogs to train on: one path or a list", core::OptionForm::kList,
+             [](Section& from, Recipe& recipe) {
+               for (const std::string& catalog : from.list("catalog"))
+                 recipe.data.catalogs.emplace_back(catalog);
+             },
+             [](const Recipe& recipe) {
+               json catalogs = json::array();
+               for (const fs::path& catalog : recipe.data.catalogs)
+                 catalogs.push_back(catalog.string());
+               return catalogs;
+             })
+      .may_change_on_resume();
 }
 
 // Names of the dataset manifest's sequence_lists stand for their sequences: read after `dataset`.
-template <typename Member>
-RecipeField sequences(const char* key, Member member) {
-  return {"", key, false,
-          [key, member](Section& from, TrainingRecipe& recipe) {
-            member(recipe) = data::resolve_sequence_names(recipe.data.dataset, from.list(key));
-          },
-          [member](const TrainingRecipe& recipe) { return json(member(recipe)); }};
+Option<Recipe> sequences(std::string key, std::vector<std::string> DataRecipe::*member,
+                         std::string help) {
+  const std::string name = key;
+  return core::make_option<Recipe>(
+      std::move(key), std::move(help), core::OptionForm::kList,
+      [name, member](Section& from, Recipe& recipe) {
+        recipe.data.*member = data::resolve_sequence_names(recipe.data.dataset, from.list(name));
+      },
+      [member](const Recipe& recipe) { return json(recipe.data.*member); });
 }
 
-RecipeField crop() {
-  return {"", "crop", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            const std::vector<std::string> crop = from.list("crop");
-            if (crop.empty()) return;
-            if (crop.size() != 2) from.fail("crop", "must be [width, height]");
-            DataRecipe& data = recipe.data;
-            data.crop_width = from.parse_number<int>("crop", crop[0]);
-            data.crop_height = from.parse_number<int>("crop", crop[1]);
-            if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
-                data.crop_height % 32 != 0)
-              from.fail("crop",
-                        "width and height must be positive multiples of 32 (the "
-                        "network's stride)");
-          },
-          [](const TrainingRecipe& recipe) {
-            return json::array({recipe.data.crop_width, recipe.data.crop_height});
-          }};
+Option<Recipe> crop() {
+  return core::make_option<Recipe>(
+      "crop", "[width, height] of the training crops, multiples of 32", core::OptionForm::kList,
+      [](Section& from, Recipe& recipe) {
+        const std::vector<std::string> crop = from.list("crop");
+        if (crop.empty()) return;
+        if (crop.size() != 2) from.fail("crop", "must be [width, height]");
+        DataRecipe& data = recipe.data;
+        data.crop_width = from.parse_number<int>("crop", crop[0]);
+        data.crop_height = from.parse_number<int>("crop", crop[1]);
+        if (data.crop_width <= 0 || data.crop_height <= 0 || data.crop_width % 32 != 0 ||
+            data.crop_height % 32 != 0)
+          from.fail("crop",
+                    "width and height must be positive multiples of 32 (the "
+                    "network's stride)");
+      },
+      [](const Recipe& recipe) {
+        return json::array({recipe.data.crop_width, recipe.data.crop_height});
+      });
 }
 
 // `mix: {DATASET: REPEAT, ...}`: whole repeats, at most 1000 (a dataset taken more often is a
 // weighting the epoch cannot hold); 0 leaves the dataset out, so `--set mix.vkitti2=0` drops it.
-RecipeField mixed_datasets() {
-  return {"", "mix", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            const json mix = from.raw("mix");
-            if (mix.is_null()) return;
-            if (!mix.is_object())
-              from.fail("mix", "must be a map of dataset names to repeats ({vkitti2: 2})");
-            Section repeats = core::file_settings_reader(recipe.manifest, mix, "mix");
-            for (const auto& [dataset, value] : mix.items()) {
-              const int repeat = repeats.number_in<int>(dataset, 0, 0, 1000);
-              try {
-                data::make_dataset_adapter(dataset);
-              } catch (const std::exception&) {
-                from.fail("mix", "no dataset adapter '" + dataset + "'");
-              }
-              if (recipe.data.dataset == dataset && repeat > 0)
-                from.fail("mix", dataset + " is the recipe's dataset; a mixed dataset is another");
-              if (repeat > 0)
-                recipe.data.mixed_datasets[dataset] = repeat;
-              else
-                recipe.data.mixed_datasets.erase(dataset);
-            }
-          },
-          [](const TrainingRecipe& recipe) { return json(recipe.data.mixed_datasets); }};
+Option<Recipe> mixed_datasets() {
+  return core::make_option<Recipe>(
+      "mix",
+      "Datasets of the catalog added to every epoch, {DATASET: REPEAT}, each pair its own adverse "
+      "input (the released steps add vkitti2 twice); a repeat of 0 leaves one out",
+      core::OptionForm::kValue,
+      [](Section& from, Recipe& recipe) {
+        const json mix = from.raw("mix");
+        if (mix.is_null()) return;
+        if (!mix.is_object())
+          from.fail("mix", "must be a map of dataset names to repeats ({vkitti2: 2})");
+        Section repeats = core::file_settings_reader(recipe.manifest, mix, "mix");
+        for (const auto& [dataset, value] : mix.items()) {
+          const int repeat = repeats.number_in<int>(dataset, 0, 0, 1000);
+          try {
+            data::make_dataset_adapter(dataset);
+          } catch (const std::exception&) {
+            from.fail("mix", "no dataset adapter '" + dataset + "'");
+          }
+          if (recipe.data.dataset == dataset && repeat > 0)
+            from.fail("mix", dataset + " is the recipe's dataset; a mixed dataset is another");
+          if (repeat > 0)
+            recipe.data.mixed_datasets[dataset] = repeat;
+          else
+            recipe.data.mixed_datasets.erase(dataset);
+        }
+      },
+      [](const Recipe& recipe) { return json(recipe.data.mixed_datasets); });
 }
 
 // A map of RoSe options, or the name of a file of them; parsed here, once.
-RecipeField network() {
-  return {"", "network", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            json network = from.raw("network");
-            fs::path source = recipe.manifest;
-            if (network.is_string()) {
-              source = network_file(recipe.manifest, network.get<std::string>());
-              network = extended_tree(source, network_file);
-              if (!network.is_object())
-                throw core::FileError(source, "must be a map of RoSe options");
-            }
-            if (network.is_null() || (network.is_object() && network.empty())) return;
-            if (!network.is_object())
-              from.fail("network",
-                        "must be a map of RoSe options or the name of a file in "
-                        "manifests/train/networks");
-            try {
-              recipe.network = model::rose_config_from_json(network);
-            } catch (const std::invalid_argument& error) {
-              throw core::FileError(source, std::string("network: ") + error.what());
-            }
-          },
-          [](const TrainingRecipe& recipe) {
-            return recipe.network ? model::to_json(*recipe.network) : json::object();
-          }};
+Option<Recipe> network() {
+  return core::make_option<Recipe>(
+      "network",
+      "The RoSe configuration (docs/formats.md): a map of its keys, or the name of a file in "
+      "manifests/train/networks; none: the starting checkpoint's, else the defaults",
+      core::OptionForm::kValue,
+      [](Section& from, Recipe& recipe) {
+        json network = from.raw("network");
+        fs::path source = recipe.manifest;
+        if (network.is_string()) {
+          source = network_file(recipe.manifest, network.get<std::string>());
+          network = extended_tree(source, network_file);
+          if (!network.is_object()) throw core::FileError(source, "must be a map of RoSe options");
+        }
+        if (network.is_null() || (network.is_object() && network.empty())) return;
+        if (!network.is_object())
+          from.fail("network",
+                    "must be a map of RoSe options or the name of a file in "
+                    "manifests/train/networks");
+        try {
+          recipe.network = model::rose_config_from_json(network);
+        } catch (const std::invalid_argument& error) {
+          throw core::FileError(source, std::string("network: ") + error.what());
+        }
+      },
+      [](const Recipe& recipe) {
+        return recipe.network ? model::to_json(*recipe.network) : json::object();
+      });
 }
 
-RecipeField occlusion_sides() {
-  return {"augment", "occlusion_sides", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            AugmentationOptions& a = recipe.data.augmentation;
-            const Range sides = read_range(
-                from, "occlusion_sides",
-                Range{double(a.occlusion_min_side), double(a.occlusion_max_side)}, 1, 4096);
-            a.occlusion_min_side = static_cast<int>(sides.low);
-            a.occlusion_max_side = static_cast<int>(sides.high);
-          },
-          [](const TrainingRecipe& recipe) {
-            const AugmentationOptions& a = recipe.data.augmentation;
-            return json::array({a.occlusion_min_side, a.occlusion_max_side});
-          }};
+Option<AugmentationOptions> occlusion_sides() {
+  return core::make_option<AugmentationOptions>(
+      "occlusion_sides", "[least, most] side in pixels of the occluding box (most exclusive)",
+      core::OptionForm::kList,
+      [](Section& from, AugmentationOptions& a) {
+        const Range sides =
+            read_range(from, "occlusion_sides",
+                       Range{double(a.occlusion_min_side), double(a.occlusion_max_side)}, 1, 4096);
+        a.occlusion_min_side = static_cast<int>(sides.low);
+        a.occlusion_max_side = static_cast<int>(sides.high);
+      },
+      [](const AugmentationOptions& a) {
+        return json::array({a.occlusion_min_side, a.occlusion_max_side});
+      });
 }
 
 // What depth the renditions of a self-supervised step may have been made with: `estimated` (a
@@ -434,143 +361,259 @@ std::string rendition_depth_name(bool ground_truth_allowed) {
 // `width` (the toolkit's choice: D divided by the image width), `raw` (D in pixels, the paper's
 // formula as written), `released` (the released code's D/20), or a positive factor. Written as
 // the factor (`width` as its name), so runs recorded with 0.05 resume under `released`.
-RecipeField smoothness_scale() {
-  return {"loss", "smoothness_scale", false,
-          [](Section& from, TrainingRecipe& recipe) {
-            const std::string scale = from.text("smoothness_scale", "width");
-            if (scale == "width")
-              recipe.loss.smoothness_scale = 0.0;
-            else if (scale == "raw")
-              recipe.loss.smoothness_scale = 1.0;
-            else if (scale == "released")
-              recipe.loss.smoothness_scale = 0.05;
-            else
-              recipe.loss.smoothness_scale = from.positive("smoothness_scale", 1.0);
-          },
-          [](const TrainingRecipe& recipe) {
-            return recipe.loss.smoothness_scale > 0 ? json(recipe.loss.smoothness_scale)
-                                                    : json("width");
-          }};
+Option<LossRecipe> smoothness_scale() {
+  return core::make_option<LossRecipe>(
+      "smoothness_scale",
+      "What L_s sees of the disparity: width (D divided by the image width), raw (D in pixels, "
+      "the paper's formula), released (D/20), or a positive factor",
+      core::OptionForm::kValue,
+      [](Section& from, LossRecipe& loss) {
+        const std::string scale = from.text("smoothness_scale", "width");
+        if (scale == "width")
+          loss.smoothness_scale = 0.0;
+        else if (scale == "raw")
+          loss.smoothness_scale = 1.0;
+        else if (scale == "released")
+          loss.smoothness_scale = 0.05;
+        else
+          loss.smoothness_scale = from.positive("smoothness_scale", 1.0);
+      },
+      [](const LossRecipe& loss) {
+        return loss.smoothness_scale > 0 ? json(loss.smoothness_scale) : json("width");
+      });
 }
 
-// Every key a recipe may hold, in the order they are read (a field may use one read before it).
-const std::vector<RecipeField>& recipe_fields() {
-  constexpr Resume kMayChange = Resume::kMayChange;
-  static const std::vector<RecipeField> fields = {
-      recipe_name(),
-      recipe_step(),
-      {"", "manifest", true, nullptr,
-       [](const TrainingRecipe& recipe) { return json(recipe.manifest.string()); }},
-      catalogs(),
-      optional_text("", "dataset", ROSE_RECIPE_MEMBER(data.dataset)),
-      optional_text("", "split", ROSE_RECIPE_MEMBER(data.split)),
-      names("", "weathers", ROSE_RECIPE_MEMBER(data.weathers)),
-      sequences("sequences", ROSE_RECIPE_MEMBER(data.sequences)),
-      sequences("exclude_sequences", ROSE_RECIPE_MEMBER(data.exclude_sequences)),
-      crop(),
-      choice("", "rendition_depth", ROSE_RECIPE_MEMBER(data.ground_truth_depth_renditions_allowed),
-             rendition_depth_from_name, rendition_depth_name, kMayChange),
-      probability("", "clear_as_adverse_probability",
-                  ROSE_RECIPE_MEMBER(data.clear_as_adverse_probability)),
-      names("", "validation_split", ROSE_RECIPE_MEMBER(data.validation_splits), kMayChange),
-      non_negative("", "validation_pairs", ROSE_RECIPE_MEMBER(data.validation_pairs), kMayChange),
-      probability("", "validation_holdout", ROSE_RECIPE_MEMBER(data.validation_holdout)),
-      mixed_datasets(),
+}  // namespace
 
-      positive("", "steps", ROSE_RECIPE_MEMBER(schedule.steps), kMayChange),
-      positive("", "batch_size", ROSE_RECIPE_MEMBER(schedule.batch_size)),
-      positive("", "lr", ROSE_RECIPE_MEMBER(schedule.lr)),
-      non_negative("", "weight_decay", ROSE_RECIPE_MEMBER(schedule.weight_decay)),
-      probability("", "warmup_fraction", ROSE_RECIPE_MEMBER(schedule.warmup_fraction)),
-      choice("", "anneal", ROSE_RECIPE_MEMBER(schedule.anneal), anneal_from_name, anneal_name),
-      non_negative("", "schedule_extra_steps", ROSE_RECIPE_MEMBER(schedule.schedule_extra_steps)),
-      non_negative("", "clip", ROSE_RECIPE_MEMBER(schedule.clip)),
-      bounded("", "train_iterations", ROSE_RECIPE_MEMBER(schedule.train_iterations), 1,
-              core::kMaxIterations),
-      bounded("", "validation_iterations", ROSE_RECIPE_MEMBER(schedule.validation_iterations), 1,
-              core::kMaxIterations, kMayChange),
-      names("", "batch_statistics", ROSE_RECIPE_MEMBER(schedule.batch_statistics)),
-      non_negative("", "afem_warmup_steps", ROSE_RECIPE_MEMBER(schedule.afem_warmup_steps)),
+// Every top-level key, in the order they are read (a row may use one read before it).
+const core::OptionTable<TrainingRecipe>& training_recipe_options() {
+  using D = DataRecipe;
+  using S = ScheduleRecipe;
+  static const core::OptionTable<Recipe> table(
+      "training recipe",
+      {
+          recipe_name(),
+          recipe_step(),
+          core::resolved_value<Recipe>(
+              "manifest", [](const Recipe& recipe) { return json(recipe.manifest.string()); })
+              .may_change_on_resume(),
+          catalogs(),
+          data_row(core::optional_text_option("dataset", &D::dataset,
+                                              "Only samples of this dataset (adapter name)")),
+          data_row(core::optional_text_option("split", &D::split, "Only samples of this split")),
+          data_row(core::list_option("weathers", &D::weathers,
+                                     "The adverse renditions to draw from: weathers (night: all "
+                                     "its renditions) or split labels (syn-fog-s5)")),
+          sequences("sequences", &D::sequences,
+                    "Only samples of these sequences; a name of the dataset manifest's "
+                    "sequence_lists stands for its sequences"),
+          sequences("exclude_sequences", &D::exclude_sequences,
+                    "Never samples of these sequences (named lists as for sequences)"),
+          crop(),
+          data_row(core::named_option("rendition_depth", &D::ground_truth_depth_renditions_allowed,
+                                      rendition_depth_from_name, rendition_depth_name,
+                                      "estimated: renditions made from ground-truth depth are "
+                                      "refused (self-supervised steps learn without labels); "
+                                      "any: they are taken")
+                       .may_change_on_resume()),
+          data_row(core::probability_option("clear_as_adverse_probability",
+                                            &D::clear_as_adverse_probability,
+                                            "Probability that an example's adverse input is its "
+                                            "clear pair")),
+          data_row(core::list_option("validation_split", &D::validation_splits,
+                                     "The splits validation scores (every weather label); none: "
+                                     "the training split")
+                       .may_change_on_resume()),
+          data_row(core::non_negative_option("validation_pairs", &D::validation_pairs,
+                                             "At most this many samples per label are validated; "
+                                             "0: all")
+                       .may_change_on_resume()),
+          data_row(core::probability_option("validation_holdout", &D::validation_holdout,
+                                            "The share of the selected samples kept out of "
+                                            "training and validated on instead")),
+          mixed_datasets(),
 
-      positive("", "checkpoint_every", ROSE_RECIPE_MEMBER(checkpoint_every), kMayChange),
-      non_negative("", "validate_every", ROSE_RECIPE_MEMBER(validate_every), kMayChange),
-      positive("", "log_every", ROSE_RECIPE_MEMBER(log_every), kMayChange),
-      bounded("", "threads", ROSE_RECIPE_MEMBER(threads), 0, core::kMaxThreads, kMayChange),
-      positive("", "loader_threads", ROSE_RECIPE_MEMBER(loader_threads), kMayChange),
-      choice(
-          "", "device", ROSE_RECIPE_MEMBER(device), torchscript::device_request_from_name,
-          [](const std::string& request) { return request; }, kMayChange),
-      choice("", "precision", ROSE_RECIPE_MEMBER(precision), torchscript::precision_from_name,
-             torchscript::precision_name, kMayChange),
-      checked("", "seed", ROSE_RECIPE_MEMBER(seed),
-              [](Section& from, const char* name, std::uint64_t value) {
-                return from.number<std::uint64_t>(name, value);
-              }),
-      optional_file("init", ROSE_RECIPE_MEMBER(init)),
-      optional_file("teacher", ROSE_RECIPE_MEMBER(teacher)),
-      optional_file("foundation", ROSE_RECIPE_MEMBER(foundation)),
-      network(),
+          schedule_row(
+              core::positive_option("steps", &S::steps, "Optimizer steps").may_change_on_resume()),
+          schedule_row(core::positive_option("batch_size", &S::batch_size, "Examples per step")),
+          schedule_row(core::positive_option("lr", &S::lr, "The peak learning rate")),
+          schedule_row(core::non_negative_option("weight_decay", &S::weight_decay, "AdamW's")),
+          schedule_row(core::probability_option("warmup_fraction", &S::warmup_fraction,
+                                                "The share of the schedule that warms up")),
+          schedule_row(core::named_option("anneal", &S::anneal, anneal_from_name, anneal_name,
+                                          "How the rate decays after the warm-up: cosine or "
+                                          "linear")),
+          schedule_row(core::non_negative_option("schedule_extra_steps", &S::schedule_extra_steps,
+                                                 "The schedule runs this many steps past the last "
+                                                 "(the released scripts' + 100, + 10)")),
+          schedule_row(
+              core::non_negative_option("clip", &S::clip, "Gradient norm clipping; 0: none")),
+          schedule_row(core::number_option("train_iterations", &S::train_iterations, 1,
+                                           core::kMaxIterations, "GRU iterations in training")),
+          schedule_row(core::number_option("validation_iterations", &S::validation_iterations, 1,
+                                           core::kMaxIterations, "GRU iterations in validation")
+                           .may_change_on_resume()),
+          schedule_row(core::list_option("batch_statistics", &S::batch_statistics,
+                                         "Top-level modules whose BatchNorm trains with batch "
+                                         "statistics (all: every one)")),
+          schedule_row(core::non_negative_option("afem_warmup_steps", &S::afem_warmup_steps,
+                                                 "Step 1: the first steps train AFEM alone, on "
+                                                 "L_fc")),
 
-      flag("augment", "color", ROSE_RECIPE_MEMBER(data.augmentation.color.enabled)),
-      choice("augment", "color_target", ROSE_RECIPE_MEMBER(data.augmentation.color_target),
-             jitter_target_from_name, jitter_target_name),
-      // Factors of 0 to 10 (0: black, grey, ...), hue a fraction of the colour wheel either way.
-      range("augment", "brightness", ROSE_RECIPE_MEMBER(data.augmentation.color.brightness), 0, 10),
-      range("augment", "contrast", ROSE_RECIPE_MEMBER(data.augmentation.color.contrast), 0, 10),
-      range("augment", "saturation", ROSE_RECIPE_MEMBER(data.augmentation.color.saturation), 0, 10),
-      range("augment", "hue", ROSE_RECIPE_MEMBER(data.augmentation.color.hue), -0.5, 0.5),
-      range("augment", "gamma", ROSE_RECIPE_MEMBER(data.augmentation.color.gamma), 0.01, 10),
-      probability("augment", "color_probability",
-                  ROSE_RECIPE_MEMBER(data.augmentation.color.operation_probability)),
-      probability("augment", "vertical_flip",
-                  ROSE_RECIPE_MEMBER(data.augmentation.vertical_flip_probability)),
-      probability("augment", "grid_mask",
-                  ROSE_RECIPE_MEMBER(data.augmentation.grid_mask_probability)),
-      positive("augment", "grid_cell_size", ROSE_RECIPE_MEMBER(data.augmentation.grid_cell_size)),
-      probability("augment", "grid_cell_fraction",
-                  ROSE_RECIPE_MEMBER(data.augmentation.grid_cell_fraction)),
-      probability("augment", "occlusion",
-                  ROSE_RECIPE_MEMBER(data.augmentation.occlusion_probability)),
-      occlusion_sides(),
+          core::positive_option("checkpoint_every", &Recipe::checkpoint_every,
+                                "Steps between checkpoints")
+              .may_change_on_resume(),
+          core::non_negative_option("validate_every", &Recipe::validate_every,
+                                    "Steps between validations; 0: none")
+              .may_change_on_resume(),
+          core::positive_option("log_every", &Recipe::log_every, "Steps between log lines")
+              .may_change_on_resume(),
+          core::number_option("threads", &Recipe::threads, 0, core::kMaxThreads,
+                              "LibTorch's intra-op threads; 0: every core")
+              .may_change_on_resume(),
+          core::positive_option("loader_threads", &Recipe::loader_threads,
+                                "Threads that load and augment the next batch")
+              .may_change_on_resume(),
+          core::named_option(
+              "device", &Recipe::device, torchscript::device_request_from_name,
+              [](const std::string& request) { return request; },
+              "Where the network trains: cpu, cuda or auto")
+              .may_change_on_resume(),
+          core::named_option("precision", &Recipe::precision, torchscript::precision_from_name,
+                             torchscript::precision_name,
+                             "Autocast's precision for the forwards: fp32, or fp16 on CUDA")
+              .may_change_on_resume(),
+          core::number_option("seed", &Recipe::seed,
+                              "Seeds the network's initial weights and every draw"),
+          optional_file("init", &Recipe::init,
+                        "Starting weights: a toolkit checkpoint, a released RoSe checkpoint or "
+                        "official RAFT-Stereo weights"),
+          optional_file("teacher", &Recipe::teacher, "Distill: the step-1 checkpoint"),
+          optional_file("foundation", &Recipe::foundation,
+                        "Depth Anything V2's weights as downloaded, or random"),
+          network(),
+      });
+  return table;
+}
 
-      positive("loss", "gamma", ROSE_RECIPE_MEMBER(loss.gamma)),
-      flag("loss", "adjust_gamma", ROSE_RECIPE_MEMBER(loss.adjust_gamma)),
-      positive("loss", "max_disparity", ROSE_RECIPE_MEMBER(loss.max_disparity)),
-      probability("loss", "alpha", ROSE_RECIPE_MEMBER(loss.photometric.alpha)),
-      choice("loss", "ssim_window", ROSE_RECIPE_MEMBER(loss.photometric.window),
-             ssim_window_from_name, ssim_window_name),
-      choice("loss", "photometric_penalty", ROSE_RECIPE_MEMBER(loss.photometric.penalty),
-             penalty_from_name, penalty_name),
-      smoothness_scale(),
-      non_negative("loss", "photometric_weight", ROSE_RECIPE_MEMBER(loss.photometric_weight)),
-      non_negative("loss", "smoothness_weight", ROSE_RECIPE_MEMBER(loss.smoothness_weight)),
-      non_negative("loss", "feature_weight", ROSE_RECIPE_MEMBER(loss.feature_weight)),
-      non_negative("loss", "disparity_weight", ROSE_RECIPE_MEMBER(loss.disparity_weight)),
-      choice("loss", "feature_distance", ROSE_RECIPE_MEMBER(loss.feature_distance),
-             feature_distance_from_name, feature_distance_name),
-      choice("loss", "consistency_penalty", ROSE_RECIPE_MEMBER(loss.consistency_penalty),
-             penalty_from_name, penalty_name),
-      choice("loss", "consistency_mean", ROSE_RECIPE_MEMBER(loss.consistency_mean),
-             masked_mean_from_name, masked_mean_name),
-      positive("loss", "tau", ROSE_RECIPE_MEMBER(loss.tau)),
-      flag("loss", "photometric_on_adverse", ROSE_RECIPE_MEMBER(loss.photometric_on_adverse)),
-      probability("loss", "min_valid_fraction", ROSE_RECIPE_MEMBER(loss.min_valid_fraction)),
-      flag("loss", "student_sees_both", ROSE_RECIPE_MEMBER(loss.student_sees_both)),
-      flag("loss", "distillation_range_mask", ROSE_RECIPE_MEMBER(loss.distillation_range_mask)),
-      flag("loss", "every_iteration", ROSE_RECIPE_MEMBER(loss.self_supervise_every_iteration)),
-      flag("loss", "imagenet_loss_images", ROSE_RECIPE_MEMBER(loss.imagenet_loss_images)),
-      flag("loss", "smoothness_by_weight_sum", ROSE_RECIPE_MEMBER(loss.smoothness_by_weight_sum)),
-      flag("loss", "bidirectional", ROSE_RECIPE_MEMBER(loss.bidirectional)),
-      flag("loss", "upsampling_temperature", ROSE_RECIPE_MEMBER(loss.upsampling_temperature)),
-      flag("loss", "separate_consistency_update",
-           ROSE_RECIPE_MEMBER(loss.separate_consistency_update)),
-      flag("loss", "consistency_ground_truth_mask",
-           ROSE_RECIPE_MEMBER(loss.consistency_ground_truth_mask)),
+const core::OptionTable<AugmentationOptions>& training_augment_options() {
+  using A = AugmentationOptions;
+  const auto color = [](Option<ColorJitter> row) { return within(&A::color, std::move(row)); };
+  static const core::OptionTable<A> table(
+      "training recipe, augment",
+      {
+          color(core::switch_option("color", &ColorJitter::enabled, "Colour jitter")),
+          core::named_option("color_target", &A::color_target, jitter_target_from_name,
+                             jitter_target_name,
+                             "Which copy the colour jitter changes: adverse, clear or both"),
+          // Factors of 0 to 10 (0: black, grey, ...), hue a fraction of the colour wheel either
+          // way.
+          color(range_option("brightness", &ColorJitter::brightness, 0, 10, "Brightness factors")),
+          color(range_option("contrast", &ColorJitter::contrast, 0, 10,
+                             "Contrast factors about the mean grey")),
+          color(range_option("saturation", &ColorJitter::saturation, 0, 10,
+                             "Saturation factors about each pixel's grey")),
+          color(range_option("hue", &ColorJitter::hue, -0.5, 0.5,
+                             "Hue shifts, a fraction of a full turn")),
+          color(range_option("gamma", &ColorJitter::gamma, 0.01, 10, "Gamma exponents")),
+          color(core::probability_option("color_probability", &ColorJitter::operation_probability,
+                                         "Each colour operation applies with this probability")),
+          core::probability_option("vertical_flip", &A::vertical_flip_probability,
+                                   "Probability of flipping every image of the example upside "
+                                   "down"),
+          core::probability_option("grid_mask", &A::grid_mask_probability,
+                                   "Probability of masking grid cells of the left image"),
+          core::positive_option("grid_cell_size", &A::grid_cell_size, "Grid cells' side in pixels"),
+          core::probability_option("grid_cell_fraction", &A::grid_cell_fraction,
+                                   "The share of the cells masked"),
+          core::probability_option("occlusion", &A::occlusion_probability,
+                                   "Probability of an occluding box on the right view"),
+          occlusion_sides(),
+      });
+  return table;
+}
+
+const core::OptionTable<LossRecipe>& training_loss_options() {
+  using L = LossRecipe;
+  const auto photometric = [](Option<PhotometricOptions> row) {
+    return within(&L::photometric, std::move(row));
   };
-  return fields;
+  static const core::OptionTable<L> table(
+      "training recipe, loss",
+      {
+          core::positive_option("gamma", &L::gamma, "Sequence weights gamma^(N - 1 - i)"),
+          core::switch_option("adjust_gamma", &L::adjust_gamma,
+                              "RAFT-Stereo's gamma^(15 / (N - 1))"),
+          core::positive_option("max_disparity", &L::max_disparity,
+                                "Supervised: ground truth at or above it is ignored"),
+          photometric(core::probability_option("alpha", &PhotometricOptions::alpha,
+                                               "Weight of the SSIM term in L_photo")),
+          photometric(core::named_option("ssim_window", &PhotometricOptions::window,
+                                         ssim_window_from_name, ssim_window_name,
+                                         "SSIM's window: box3 or gaussian11")),
+          photometric(core::named_option("photometric_penalty", &PhotometricOptions::penalty,
+                                         penalty_from_name, penalty_name,
+                                         "L_photo's penalty: l1, sqrt or smooth_l1")),
+          smoothness_scale(),
+          core::non_negative_option("photometric_weight", &L::photometric_weight, "lambda_1"),
+          core::non_negative_option("smoothness_weight", &L::smoothness_weight, "lambda_2"),
+          core::non_negative_option("feature_weight", &L::feature_weight, "lambda_3 (L_fc)"),
+          core::non_negative_option("disparity_weight", &L::disparity_weight, "lambda_4 (L_dc)"),
+          core::named_option("feature_distance", &L::feature_distance, feature_distance_from_name,
+                             feature_distance_name, "L_fc's distance: cosine or smooth_l1"),
+          core::named_option("consistency_penalty", &L::consistency_penalty, penalty_from_name,
+                             penalty_name, "L_dc's and L_kd's penalty: l1, sqrt or smooth_l1"),
+          core::named_option("consistency_mean", &L::consistency_mean, masked_mean_from_name,
+                             masked_mean_name,
+                             "What L_dc and L_kd divide by: mask (its pixels) or all"),
+          core::positive_option("tau", &L::tau, "Left-right consistency threshold in pixels"),
+          core::switch_option("photometric_on_adverse", &L::photometric_on_adverse,
+                              "L_photo warps the augmented adverse pair (released)"),
+          core::probability_option("min_valid_fraction", &L::min_valid_fraction,
+                                   "A batch whose mask keeps less is skipped"),
+          core::switch_option("student_sees_both", &L::student_sees_both,
+                              "Distill: the student gets the clear and the adverse pair"),
+          core::switch_option("distillation_range_mask", &L::distillation_range_mask,
+                              "Distill: L_kd over the teacher's range instead of M_v"),
+          core::switch_option("every_iteration", &L::self_supervise_every_iteration,
+                              "L_photo and L_s on every iteration with the sequence weights "
+                              "(released), else on the last"),
+          core::switch_option("imagenet_loss_images", &L::imagenet_loss_images,
+                              "L_photo and L_s see ImageNet-normalised images (released)"),
+          core::switch_option("smoothness_by_weight_sum", &L::smoothness_by_weight_sum,
+                              "L_s divided by the sum of its edge weights (released)"),
+          core::switch_option("bidirectional", &L::bidirectional,
+                              "The right view's L_photo and L_s too (released)"),
+          core::switch_option("upsampling_temperature", &L::upsampling_temperature,
+                              "Training forwards soften the upsampling mask (released)"),
+          core::switch_option("separate_consistency_update", &L::separate_consistency_update,
+                              "Step 1: an update on L_photo + L_s, then a second forward and "
+                              "update on L_dc + L_fc (released)"),
+          core::switch_option("consistency_ground_truth_mask", &L::consistency_ground_truth_mask,
+                              "L_dc only where the ground truth is valid (released; reads the "
+                              "labels)"),
+      });
+  return table;
 }
 
-#undef ROSE_RECIPE_MEMBER
+namespace {
+
+// The keys of `section` (augment, loss) read into `into` by `table`; any other key is refused.
+template <typename T>
+void read_section(const fs::path& manifest, Section& top, const char* section,
+                  const core::OptionTable<T>& table, T& into) {
+  Section keys = core::file_settings_reader(manifest, top.raw(section), section);
+  table.read(keys, into);
+  keys.refuse_unread_keys();
+}
+
+// `identity` without the keys of `table`'s rows that a resumed run may change.
+template <typename T>
+void forget_what_may_change(const core::OptionTable<T>& table, json& identity) {
+  if (!identity.is_object()) return;
+  for (const Option<T>& option : table.options())
+    if (!option.identity) identity.erase(option.key);
+}
 
 // What a step needs besides well-formed keys.
 void require_what_the_step_needs(const TrainingRecipe& recipe) {
@@ -613,35 +656,27 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   TrainingRecipe recipe;
   recipe.manifest = manifest;
   Section top = core::file_settings_reader(manifest, tree, "");
-  for (const RecipeField& field : recipe_fields())
-    if (!*field.section && field.read) field.read(top, recipe);
-  for (const char* name : {"augment", "loss"}) {
-    Section section = core::file_settings_reader(manifest, top.raw(name), name);
-    for (const RecipeField& field : recipe_fields())
-      if (std::string(field.section) == name && field.read) field.read(section, recipe);
-    section.refuse_unread_keys();
-  }
+  training_recipe_options().read(top, recipe);
+  read_section(manifest, top, "augment", training_augment_options(), recipe.data.augmentation);
+  read_section(manifest, top, "loss", training_loss_options(), recipe.loss);
   top.refuse_unread_keys();
   if (for_running) require_what_the_step_needs(recipe);
   return recipe;
 }
 
 json TrainingRecipe::to_json() const {
-  json resolved = json::object();
-  for (const RecipeField& field : recipe_fields())
-    (*field.section ? resolved[field.section] : resolved)[field.key] = field.write(*this);
+  json resolved = training_recipe_options().record(*this);
+  resolved["augment"] = training_augment_options().record(data.augmentation);
+  resolved["loss"] = training_loss_options().record(loss);
   return resolved;
 }
 
 json training_identity(const json& resolved) {
   json identity = with_defaults(resolved, TrainingRecipe{}.to_json());
-  for (const RecipeField& field : recipe_fields()) {
-    if (!field.may_change_on_resume) continue;
-    if (!*field.section)
-      identity.erase(field.key);
-    else if (identity.contains(field.section))
-      identity[field.section].erase(field.key);
-  }
+  forget_what_may_change(training_recipe_options(), identity);
+  if (identity.contains("augment"))
+    forget_what_may_change(training_augment_options(), identity["augment"]);
+  if (identity.contains("loss")) forget_what_may_change(training_loss_options(), identity["loss"]);
   // Runs recorded before the network was resolved at load hold the keys as the manifest gave them.
   json& network = identity["network"];
   if (network.is_object() && !network.empty()) {

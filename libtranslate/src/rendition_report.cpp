@@ -1,6 +1,5 @@
 #include "rose/translate/rendition_report.h"
 
-
 #include <algorithm>
 #include <filesystem>
 #include <map>

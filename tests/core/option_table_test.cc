@@ -167,5 +167,100 @@ TEST(OptionTable, FlagNamesComeFromTheKeys) {
   EXPECT_EQ(brush_options().find("nothing"), nullptr);
 }
 
+// A painting: a brush held as a member, its rows those of the brush's table; a name whose
+// default is derived from the canvas, a required kind, and a stroke count a resumed painting may
+// change.
+struct Painting {
+  std::string canvas = "linen";
+  std::string name;
+  std::optional<std::string> title;
+  std::optional<std::string> varnish;
+  std::string kind;
+  int strokes = 10;
+  Brush brush;
+};
+
+const OptionTable<Painting>& painting_options() {
+  static const OptionTable<Painting> table("painting", [] {
+    Option<Painting> name = make_option<Painting>(
+        "name", "The painting's name; its canvas's when absent", OptionForm::kValue,
+        [](SettingsReader& from, Painting& into) {
+          into.name = from.text("name", into.canvas + "-painting");
+        },
+        [](const Painting& painting) { return json(painting.name); });
+    name.derived_default = true;
+    Option<Painting> kind = make_option<Painting>(
+        "kind", "oil or water", OptionForm::kValue,
+        [](SettingsReader& from, Painting& into) {
+          into.kind = from.choice("kind", "", {"oil", "water"});
+        },
+        [](const Painting& painting) { return json(painting.kind); });
+    kind.required = true;
+    return std::vector<Option<Painting>>{
+        text_option("canvas", &Painting::canvas, "Canvas"),
+        std::move(name),
+        std::move(kind),
+        optional_text_option("title", &Painting::title, "Title"),
+        optional_choice_option("varnish", &Painting::varnish, {"matt", "gloss"}, "Varnish"),
+        number_option("strokes", &Painting::strokes, 1, 100, "Strokes").may_change_on_resume(),
+        within(&Painting::brush, number_option("radius", &Brush::radius, 1, 64, "Brush radius")),
+        within(&Painting::brush, switch_option("soft", &Brush::soft, "Soft brush")),
+    };
+  }());
+  return table;
+}
+
+TEST(OptionTable, RowsOfAHeldStructReadAndWriteThroughTheirMember) {
+  Painting painting;
+  SettingsReader from = reader({{"kind", "oil"}, {"radius", "9"}, {"soft", true}});
+  painting_options().read(from, painting);
+  EXPECT_EQ(painting.brush.radius, 9);
+  EXPECT_TRUE(painting.brush.soft);
+  const json record = painting_options().record(painting);
+  EXPECT_EQ(record["radius"], 9);
+  EXPECT_EQ(record["soft"], true);
+  EXPECT_EQ(painting_options().find("radius")->help, "Brush radius");
+}
+
+TEST(OptionTable, ARequiredOrDerivedRowReadsItsAbsence) {
+  Painting painting;
+  painting.canvas = "jute";
+  SettingsReader from = reader({{"kind", "water"}});
+  painting_options().read(from, painting);
+  EXPECT_EQ(painting.name, "jute-painting");  // derived from what was read before it
+  Painting unnamed;
+  SettingsReader without_kind = reader(json::object());
+  try {
+    painting_options().read(without_kind, unnamed);
+    FAIL() << "a painting without its required kind was read";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("kind: ", 0), 0u) << error.what();
+  }
+}
+
+TEST(OptionTable, OptionalRowsAreNoneUntilGivenAndChoicesAreChecked) {
+  Painting painting;
+  SettingsReader from = reader({{"kind", "oil"}, {"title", "Dusk"}});
+  painting_options().read(from, painting);
+  EXPECT_EQ(painting.title, "Dusk");
+  EXPECT_FALSE(painting.varnish);
+  const json record = painting_options().record(painting);
+  EXPECT_TRUE(record["varnish"].is_null());
+  EXPECT_EQ(record["title"], "Dusk");
+  SettingsReader glossy = reader({{"kind", "oil"}, {"varnish", "gloss"}});
+  painting_options().read(glossy, painting);
+  EXPECT_EQ(painting.varnish, "gloss");
+  SettingsReader waxed = reader({{"kind", "oil"}, {"varnish", "wax"}});
+  EXPECT_THROW(painting_options().read(waxed, painting), std::invalid_argument);
+}
+
+TEST(OptionTable, WhatAResumedRunMayChangeIsOutsideTheIdentityAndSaidInTheDocs) {
+  EXPECT_FALSE(painting_options().find("strokes")->identity);
+  EXPECT_TRUE(painting_options().find("radius")->identity);
+  const std::string docs = painting_options().markdown(false);
+  EXPECT_NE(docs.find("| Strokes (a resumed run may change it) |"), std::string::npos) << docs;
+  EXPECT_NE(docs.find("| `kind` | `(required)` |"), std::string::npos) << docs;
+}
+
 }  // namespace
 }  // namespace rose::core

@@ -41,7 +41,7 @@ add_dependencies(tools_run_record_test rose-bench rose-synth)
 rose_add_test(tools_option_docs SOURCES option_docs_test.cc DEPS rose::translators rose::predictors)
 target_compile_definitions(tools_option_docs_test PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(ROSE_WITH_TORCH)
-  target_link_libraries(tools_option_docs_test PRIVATE rose::model)
+  target_link_libraries(tools_option_docs_test PRIVATE rose::model rose::train)
   target_compile_definitions(tools_option_docs_test PRIVATE ROSE_WITH_TORCH)
 endif()
 

@@ -18,6 +18,7 @@
 #include "rose/model/foundation_model_config.h"
 #include "rose/model/raft_stereo_config.h"
 #include "rose/model/rose_config.h"
+#include "rose/train/training_recipe.h"
 #endif
 
 namespace rose {
@@ -82,6 +83,15 @@ TEST(OptionDocs, EachPredictorsParametersAreDocumentedAsDeclared) {
 }
 
 #ifdef ROSE_WITH_TORCH
+TEST(OptionDocs, TheRecipeKeysAreDocumentedAsDeclared) {
+  expect_documented("training.md", "training recipe",
+                    train::training_recipe_options().markdown(false));
+  expect_documented("training.md", "training recipe, augment",
+                    train::training_augment_options().markdown(false));
+  expect_documented("training.md", "training recipe, loss",
+                    train::training_loss_options().markdown(false));
+}
+
 TEST(OptionDocs, TheNetworkConfigurationsAreDocumentedAsDeclared) {
   expect_documented("formats.md", "RAFT-Stereo config",
                     model::raft_stereo_config_options().markdown(false));

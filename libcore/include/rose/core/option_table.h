@@ -44,26 +44,36 @@ enum class OptionForm {
   kRepeated,  // --key k=v, repeated: each use adds one item, commas kept
 };
 
-template <typename T>
-struct Option {
+// What a row says of its option beside how it is read and written.
+struct OptionAttributes {
   std::string key;  // "max_inconsistency"; on a command line --max-inconsistency, unless `flag`
   std::string help;
   OptionForm form = OptionForm::kValue;
-  // Reads `key` from `from` into `into`, whose current value is the default; a problem goes to
-  // from.fail(). Empty: a value the run resolves and records, never given.
-  std::function<void(SettingsReader& from, T& into)> read;
-  // The value as the run record and the help's default show it.
-  std::function<nlohmann::json(const T&)> write;
   // Part of the run record (what the result depends on, or what a reader of the record needs);
   // false for where progress goes, how many threads, whether to redo.
   bool recorded = true;
   // False: left out of the record while it holds its default (a key added after records were
   // first written, so that a record of the default stays what it was).
   bool recorded_at_default = true;
-  bool required = false;
+  // Part of the identity of what the run makes, which a resumed run must keep; false for what
+  // may change between a run and its resumption (how long, how often, where the inputs are).
+  bool identity = true;
+  bool required = false;  // read() reads it even when absent, so that its reader says so
+  // read() reads it even when absent: its default depends on what was read before (a run's name
+  // is its manifest's), and its reader checks that default as a given value.
+  bool derived_default = false;
   std::string flag;  // the command-line name where it is not the key's (--depth-param)
   std::string value_name = "TEXT";  // what the help shows a value as: INT, NUMBER, NAME, ...
   std::optional<std::string> shown_default;  // where write()'s default would mislead (0: none)
+};
+
+template <typename T>
+struct Option : OptionAttributes {
+  // Reads `key` from `from` into `into`, whose current value is the default; a problem goes to
+  // from.fail(). Empty: a value the run resolves and records, never given.
+  std::function<void(SettingsReader& from, T& into)> read;
+  // The value as the run record and the help's default show it.
+  std::function<nlohmann::json(const T&)> write;
 
   std::string flag_name() const {
     std::string name = flag.empty() ? key : flag;
@@ -82,6 +92,10 @@ struct Option {
   }
   Option&& recorded_only_when_changed() && {
     recorded_at_default = false;
+    return std::move(*this);
+  }
+  Option&& may_change_on_resume() && {
+    identity = false;
     return std::move(*this);
   }
   Option&& showing_default(std::string text) && {
@@ -116,11 +130,13 @@ class OptionTable {
   }
 
   // Applies the keys `from` holds onto `into`, in the table's order (absent keys keep their
-  // values). What no row read is the caller's to refuse (from.unread_keys(), with keys() in the
-  // message) or to pass on to another table.
+  // values, but for required rows and rows of a derived default, which read their absence). What no
+  // row read is the caller's to refuse (from.unread_keys(), with keys() in the message) or to pass
+  // on to another table.
   void read(SettingsReader& from, T& into) const {
     for (const Option<T>& option : options_)
-      if (option.read && from.has(option.key)) option.read(from, into);
+      if (option.read && (from.has(option.key) || option.required || option.derived_default))
+        option.read(from, into);
   }
 
   // The recorded options, by key.
@@ -151,6 +167,7 @@ class OptionTable {
       std::string shown = default_text(option, defaults);
       if (option.required) shown = "(required)";
       std::string help = option.help;
+      if (!option.identity) help += " (a resumed run may change it)";
       for (char& c : help)
         if (c == '|') c = '/';
       table += "| `" + (as_flags ? option.flag_name() : option.key) + "` | " +
@@ -366,6 +383,15 @@ Option<T> positive_option(std::string key, V T::*member, std::string help) {
                             });
 }
 
+// A number in [0, 1].
+template <typename T>
+Option<T> probability_option(std::string key, double T::*member, std::string help) {
+  return detail::number_row(std::move(key), member, std::move(help),
+                            [](SettingsReader& from, const std::string& name, double value) {
+                              return from.probability(name, value);
+                            });
+}
+
 template <typename T>
 Option<T> switch_option(std::string key, bool T::*member, std::string help) {
   const std::string name = key;
@@ -406,6 +432,23 @@ Option<T> repeated_option(std::string key, std::vector<std::string> T::*member, 
       [member](const T& value) { return nlohmann::json(value.*member); });
   option.value_name = "KEY=VALUE";
   return option;
+}
+
+// The row `inner` of a struct that T holds at `member`, as a row of T: a table of T declares the
+// options of its parts without a row of each part's own written twice.
+template <typename T, typename V>
+Option<T> within(V T::*member, Option<V> inner) {
+  Option<T> outer;
+  static_cast<OptionAttributes&>(outer) = static_cast<const OptionAttributes&>(inner);
+  if (inner.read)
+    outer.read = [read = std::move(inner.read), member](SettingsReader& from, T& into) {
+      read(from, into.*member);
+    };
+  if (inner.write)
+    outer.write = [write = std::move(inner.write), member](const T& value) {
+      return write(value.*member);
+    };
+  return outer;
 }
 
 // A value the run resolves and records (the weathers a translator makes, the merged overrides):

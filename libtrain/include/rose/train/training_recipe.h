@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rose/core/limits.h"
+#include "rose/core/option_table.h"
 #include "rose/model/rose_config.h"
 #include "rose/torchscript/compute_device.h"
 #include "rose/train/augmentation.h"
@@ -164,6 +165,13 @@ struct TrainingRecipe {
   // The resolved recipe, for the run record and the checkpoint.
   nlohmann::json to_json() const;
 };
+
+// The keys a recipe may hold, one option table per map: the top level, `augment:` (the
+// augmentation) and `loss:`. Each row is the key's reader, check, written form, help and whether a
+// resumed run may change it; docs/training.md lists them from these.
+const core::OptionTable<TrainingRecipe>& training_recipe_options();
+const core::OptionTable<AugmentationOptions>& training_augment_options();
+const core::OptionTable<LossRecipe>& training_loss_options();
 
 // Reads a manifest and applies `overrides` ("key=value": a top-level key, or a dotted path such
 // as loss.tau or augment.occlusion_probability). Throws FileError naming the manifest and the key
