@@ -8,6 +8,7 @@ rose_add_library(catalog
     src/catalog_selection.cpp
     src/catalog_schema.cpp
     src/dataset_indexer.cpp
+    src/index_request.cpp
     src/error_counts.cpp
     src/indexed_sample.cpp
     src/path_safety.cpp

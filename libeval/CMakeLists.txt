@@ -22,6 +22,7 @@ rose_add_library(eval
     src/readable_settings.cpp
     src/recorded_options.cpp
     src/report.cpp
+    src/report_request.cpp
     src/report_html.cpp
     src/report_panels.cpp
     src/report_results.cpp

@@ -5,6 +5,7 @@
 #include "robustness_curves.h"
 #include "rose/core/atomic_file.h"
 #include "rose/core/error.h"
+#include "rose/core/text_list.h"
 #include "rose/eval/report_writers.h"
 
 namespace rose::eval {
@@ -61,11 +62,17 @@ ReportModel build_report_model(catalog::Catalog& catalog, const ReportOptions& o
   return model;
 }
 
+const std::vector<std::string>& report_formats() {
+  static const std::vector<std::string> formats = {"md", "html", "csv", "tex", "json"};
+  return formats;
+}
+
 std::vector<fs::path> write_report(catalog::Catalog& catalog, const ReportOptions& options) {
-  static const std::vector<std::string> kFormats = {"md", "html", "csv", "tex", "json"};
+  const std::vector<std::string>& known = report_formats();
   for (const std::string& format : options.formats)
-    if (std::find(kFormats.begin(), kFormats.end(), format) == kFormats.end())
-      throw core::UsageError("unknown report format '" + format + "' (md, html, csv, tex, json)");
+    if (std::find(known.begin(), known.end(), format) == known.end())
+      throw core::UsageError("unknown report format '" + format + "' (" +
+                             core::joined(known, ", ") + ")");
   const auto wants = [&](const char* format) {
     return std::find(options.formats.begin(), options.formats.end(), format) !=
            options.formats.end();

@@ -11,8 +11,10 @@
 #include <string>
 
 #include "rose/catalog/catalog_selection.h"
+#include "rose/catalog/index_request.h"
 #include "rose/eval/benchmark_request.h"
 #include "rose/eval/predictor_parameters.h"
+#include "rose/eval/report_request.h"
 #include "rose/translate/synthesis_request.h"
 #ifdef ROSE_WITH_TORCH
 #include "rose/model/foundation_model_config.h"
@@ -59,6 +61,11 @@ TEST(OptionDocs, RoseSynthRunIsDocumentedAsDeclared) {
                     translate::synthesis_request_options().markdown(true));
 }
 
+TEST(OptionDocs, RoseSynthIndexIsDocumentedAsDeclared) {
+  expect_documented("datasets.md", "rose-synth index",
+                    catalog::index_request_options().markdown(true));
+}
+
 TEST(OptionDocs, RoseSynthListIsDocumentedAsDeclared) {
   expect_documented("datasets.md", "rose-synth list",
                     catalog::catalog_selection_options().markdown(true));
@@ -67,6 +74,11 @@ TEST(OptionDocs, RoseSynthListIsDocumentedAsDeclared) {
 TEST(OptionDocs, RoseBenchRunIsDocumentedAsDeclared) {
   expect_documented("benchmark.md", "rose-bench run",
                     eval::benchmark_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseBenchReportIsDocumentedAsDeclared) {
+  expect_documented("benchmark.md", "rose-bench report",
+                    eval::report_request_options().markdown(true));
 }
 
 TEST(OptionDocs, EachPredictorsParametersAreDocumentedAsDeclared) {

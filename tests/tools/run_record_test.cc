@@ -42,6 +42,39 @@ class RunRecordTest : public ::testing::Test {
   fs::path db_ = folder_ / "catalog.db";
 };
 
+// What the runs of `tool` recorded as their summaries, oldest first.
+std::vector<json> recorded_summaries(const fs::path& db, const std::string& tool) {
+  SQLite::Database database(db.string(), SQLite::OPEN_READONLY);
+  SQLite::Statement query(database, "SELECT summary_json FROM runs WHERE tool = ? ORDER BY id");
+  query.bind(1, tool);
+  std::vector<json> summaries;
+  while (query.executeStep()) summaries.push_back(json::parse(query.getColumn(0).getString()));
+  return summaries;
+}
+
+// The records and summaries are those the tools wrote at 9119084, before index's table.
+TEST_F(RunRecordTest, RoseSynthIndexRecordsWhatItRecordedBeforeTheOptionTable) {
+  const auto result =
+      run_command(synth("index --quiet --db " + db_.string() + " --dataset kitti2015 --root " +
+                        sample_.string() + " --split training --jobs 1"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::vector<json> records = recorded_options(db_, "rose-synth index");
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(
+      records[0],
+      json({{"dataset", "kitti2015"}, {"jobs", 0}, {"root", sample_.string()}, {"split", ""}}));
+  EXPECT_EQ(records[1], json({{"dataset", "kitti2015"},
+                              {"jobs", 1},
+                              {"root", sample_.string()},
+                              {"split", "training"}}));
+  const std::vector<json> summaries = recorded_summaries(db_, "rose-synth index");
+  ASSERT_EQ(summaries.size(), 2u);
+  EXPECT_EQ(summaries[0], json::parse(R"({"added":2,"incomplete":false,"kept":0,"removed":0,
+      "scanned":2,"skipped":0,"unchanged":0,"updated":0})"));
+  EXPECT_EQ(summaries[1], json::parse(R"({"added":0,"incomplete":false,"kept":0,"removed":0,
+      "scanned":2,"skipped":0,"unchanged":2,"updated":0})"));
+}
+
 TEST_F(RunRecordTest, RoseSynthRunRecordsWhatItRecordedBeforeTheOptionTable) {
   const fs::path fog = folder_ / "fog", night = folder_ / "night";
   auto result =

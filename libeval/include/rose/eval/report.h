@@ -33,10 +33,13 @@
 
 namespace rose::eval {
 
+// The formats a report is written in: "md", "html", "csv", "tex", "json" (the files above).
+const std::vector<std::string>& report_formats();
+
 struct ReportOptions {
   std::vector<std::string> runs;  // benchmark names, in row order
   std::filesystem::path output_folder;
-  std::vector<std::string> formats = {"md", "html", "csv", "tex", "json"};
+  std::vector<std::string> formats = report_formats();
   Aggregation aggregation = Aggregation::kImageMean;
   Region region = Region::kAll;
   std::vector<PublishedTable> published;  // comparison rows
