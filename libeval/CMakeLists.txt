@@ -57,7 +57,7 @@ endif()
 # rose::predictors: every predictor by its spec (predictor_registry.h), above rose::eval and the
 # LibTorch predictors, so that neither library needs the other's symbols.
 rose_add_library(predictors
-  SOURCES src/predictor_registry.cpp src/benchmark_request.cpp
+  SOURCES src/predictor_registry.cpp src/benchmark_request.cpp src/predict_request.cpp
   PUBLIC_DEPS rose::eval)
 if(ROSE_WITH_TORCH)
   target_link_libraries(rose_predictors PRIVATE rose_eval_torch)

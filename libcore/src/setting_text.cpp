@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <set>
+
+#include "rose/core/error.h"
 
 namespace rose::core {
 
@@ -13,6 +16,23 @@ std::optional<std::pair<std::string, std::string>> split_assignment(const std::s
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos || equals == 0) return std::nullopt;
   return std::make_pair(text.substr(0, equals), text.substr(equals + 1));
+}
+
+std::map<std::string, std::string> parse_assignments(const std::vector<std::string>& texts,
+                                                     const std::string& what) {
+  std::map<std::string, std::string> assignments;
+  for (const std::string& text : texts) {
+    const auto assignment = split_assignment(text);
+    if (!assignment) throw UsageError(what + " '" + text + "' is not key=value");
+    assignments[assignment->first] = assignment->second;
+  }
+  return assignments;
+}
+
+void require_distinct(const std::vector<std::string>& items, const std::string& what) {
+  std::set<std::string> seen;
+  for (const std::string& item : items)
+    if (!seen.insert(item).second) throw UsageError(what + ": '" + item + "' is listed twice");
 }
 
 std::optional<bool> boolean_word(const std::string& text) {

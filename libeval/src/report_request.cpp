@@ -1,22 +1,15 @@
 #include "rose/eval/report_request.h"
 
 #include <algorithm>
-#include <set>
 #include <stdexcept>
 
 #include "rose/core/error.h"
+#include "rose/core/setting_text.h"
 #include "rose/core/text_list.h"
 
 namespace rose::eval {
 
 namespace {
-
-void require_distinct(const std::vector<std::string>& items, const std::string& what) {
-  std::set<std::string> seen;
-  for (const std::string& item : items)
-    if (!seen.insert(item).second)
-      throw core::UsageError(what + ": '" + item + "' is listed twice");
-}
 
 Aggregation aggregation_named(const std::string& name) {
   if (const std::optional<Aggregation> aggregation = aggregation_from_name(name))
@@ -40,8 +33,8 @@ Region region_named(const std::string& name) {
 }  // namespace
 
 ReportOptions ReportRequest::report_options() const {
-  require_distinct(runs, "runs");
-  require_distinct(formats, "format");
+  core::require_distinct(runs, "runs");
+  core::require_distinct(formats, "format");
   for (const std::string& format : formats)
     if (std::find(report_formats().begin(), report_formats().end(), format) ==
         report_formats().end())

@@ -1,9 +1,12 @@
 #include "rose/translate/synthesis_request.h"
 
 #include "rose/core/common_options.h"
+#include "rose/core/error.h"
 #include "rose/core/text_list.h"
+#include "rose/data/dataset_manifest.h"
 #include "rose/translate/translator.h"
 #include "rose/translate/translator_registry.h"
+#include "rose/translate/weather_spec.h"
 
 namespace rose::translate {
 
@@ -25,6 +28,88 @@ std::string weather_help() {
 }  // namespace
 
 std::vector<std::string> default_physics_weathers() { return {"night", "fog", "rain"}; }
+
+TranslatorRequest SynthesisRequest::translator_request(std::ostream* warnings) const {
+  TranslatorRequest request;
+  request.weathers = weather;
+  if (request.weathers.empty() && translator == "physics")
+    request.weathers = default_physics_weathers();
+  request.network.device = device;
+  request.network.forward_limit_s = timeout;
+  request.network.stereo_fuse = stereo_fuse;
+  if (batch > 0) request.network.images_per_forward = static_cast<int>(2 * batch);
+  request.warnings = warnings;
+  return request;
+}
+
+SynthesisOptions SynthesisRequest::synthesis_options(const TranslatorFactory& factory,
+                                                     std::ostream* progress) const {
+  // The ground truth shapes fog, rain and lights when it is their depth, so it is never taken
+  // unasked: a weather that needs depth needs --depth.
+  if (depth.empty()) {
+    std::string needing;
+    for (const std::string& name : factory.weathers)
+      if (factory.make(name)->needs_depth()) needing += (needing.empty() ? "" : ", ") + name;
+    if (!needing.empty())
+      throw core::UsageError(
+          "--depth: " + needing +
+          " need the scene's depth and none is taken unasked: --depth sgbm "
+          "(or raft-stereo:FILE, rose:FILE, ...) estimates it from the clear pair, for renditions "
+          "to train on without labels; --depth gt takes the ground truth, whose depth then shapes "
+          "the weather (test renditions)");
+  }
+  if (!estimates_depth() && !depth_params.empty())
+    throw core::UsageError("--depth-param: --depth " +
+                           (depth.empty() ? std::string("is not given and ") : "gt ") +
+                           "takes no parameters");
+  SynthesisOptions synthesis;
+  synthesis.output_root = out;
+  synthesis.weathers = factory.weathers;
+  synthesis.translator_name = factory.network_name;
+  synthesis.make_translator = factory.make;
+  synthesis.batch = batch > 0 ? batch : factory.preferred_batch;
+  synthesis.severity = severity;
+  if (!params.empty()) synthesis.overrides = load_overrides(params);
+  for (const std::string& text : set) {
+    const auto [key, value] = parse_override(text);
+    synthesis.overrides[key] = value;
+  }
+  synthesis.preset_folders = preset_folders(data::default_manifest_folder());
+  synthesis.seed = seed;
+  synthesis.jobs = jobs;
+  synthesis.force = force;
+  if (shard) {
+    synthesis.shard_index = shard->index;
+    synthesis.shard_count = shard->count;
+  }
+  if (!format.empty()) synthesis.format = format;
+  if (max_inconsistency > 0.0) synthesis.max_inconsistency = max_inconsistency;
+  if (!split.empty()) synthesis.filter.split = split;
+  if (!dataset.empty()) synthesis.filter.dataset = dataset;
+  synthesis.filter.sequences = data::resolve_sequence_names(synthesis.filter.dataset, sequences);
+  synthesis.filter.weather = source_weather;
+  synthesis.progress = quiet ? nullptr : progress;
+  return synthesis;
+}
+
+SynthesisRequest SynthesisRequest::as_run(const SynthesisOptions& synthesis) const {
+  SynthesisRequest run = *this;
+  run.weather = synthesis.weathers;
+  run.batch = synthesis.batch;
+  run.overrides = synthesis.overrides;
+  run.sequences = synthesis.filter.sequences;
+  return run;
+}
+
+nlohmann::json run_summary(const SynthesisReport& report) {
+  return {{"items", report.items},
+          {"done", report.done},
+          {"rejected", report.rejected},
+          {"failed", report.failed},
+          {"already_done", report.already_done},
+          {"missing_files", report.missing_files},
+          {"without_later_instant", report.without_later_instant}};
+}
 
 const core::OptionTable<SynthesisRequest>& synthesis_request_options() {
   static const core::OptionTable<Request> table(

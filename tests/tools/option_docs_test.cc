@@ -13,6 +13,7 @@
 #include "rose/catalog/catalog_selection.h"
 #include "rose/catalog/index_request.h"
 #include "rose/eval/benchmark_request.h"
+#include "rose/eval/predict_request.h"
 #include "rose/eval/predictor_parameters.h"
 #include "rose/eval/report_request.h"
 #include "rose/translate/synthesis_request.h"
@@ -74,6 +75,11 @@ TEST(OptionDocs, RoseSynthListIsDocumentedAsDeclared) {
 TEST(OptionDocs, RoseBenchRunIsDocumentedAsDeclared) {
   expect_documented("benchmark.md", "rose-bench run",
                     eval::benchmark_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseBenchPredictIsDocumentedAsDeclared) {
+  expect_documented("benchmark.md", "rose-bench predict",
+                    eval::predict_request_options().markdown(true));
 }
 
 TEST(OptionDocs, RoseBenchReportIsDocumentedAsDeclared) {

@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <set>
 #include <sstream>
 
 #include "help_formatter.h"
@@ -153,24 +152,6 @@ CLI::Option* add_list_option(CLI::App& command, const std::string& name,
       ->check(CLI::Validator(
           [](std::string& item) { return item.empty() ? std::string("an empty item") : ""; }, "",
           "NOT-EMPTY"));
-}
-
-std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,
-                                                    const std::string& option) {
-  std::map<std::string, std::string> parameters;
-  for (const std::string& text : texts) {
-    const auto assignment = core::split_assignment(text);
-    if (!assignment) throw core::UsageError(option + " '" + text + "' is not key=value");
-    parameters[assignment->first] = assignment->second;
-  }
-  return parameters;
-}
-
-void require_distinct(const std::vector<std::string>& items, const std::string& option) {
-  std::set<std::string> seen;
-  for (const std::string& item : items)
-    if (!seen.insert(item).second)
-      throw rose::core::UsageError(option + ": '" + item + "' is listed twice");
 }
 
 RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,

@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -75,12 +74,6 @@ CLI::Option* add_list_option(CLI::App& command, const std::string& name,
                              std::vector<std::string>& items, const std::string& description);
 // --device: cpu, cuda or auto; `what` names the work that runs there.
 CLI::Option* add_device_option(CLI::App& command, std::string& device, const std::string& what);
-// key=value texts of a repeatable option ("--param") as a map; anything else is a UsageError
-// naming the option.
-std::map<std::string, std::string> parse_parameters(const std::vector<std::string>& texts,
-                                                    const std::string& option = "--param");
-// Throws UsageError when an item of `option` is listed twice.
-void require_distinct(const std::vector<std::string>& items, const std::string& option);
 
 // What a recorded job reports when it ends.
 struct RunOutcome {

@@ -7,11 +7,13 @@
 #include <opencv2/core.hpp>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/core/error.h"
 #include "rose/data/disparity_io.h"
 #include "rose/data/earlier_outputs.h"
 #include "rose/data/image_io.h"
 #include "rose/eval/disparity_colors.h"
+#include "rose/eval/predict_request.h"
 #include "rose/eval/predictor_registry.h"
 
 namespace rose::tools::bench {
@@ -29,38 +31,13 @@ float largest_disparity(const cv::Mat1f& disparity) {
 }  // namespace
 
 void add_predict_command(CLI::App& app, ToolContext&) {
-  struct Options {
-    std::string predictor, left, right, out, color, device = "auto";
-    double timeout = 600.0;
-    std::vector<std::string> params;
-    double max_disp = 0.0;
-    bool json = false, force = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<eval::PredictRequest>();
   CLI::App* command = app.add_subcommand(
       "predict",
       "Run a predictor on one stereo pair and write its disparity map (.pfm, .npy, or a 16-bit "
       ".png at 256 per pixel, chosen by the extension of --out), optionally as a coloured "
       "picture too. Prints the time and peak memory of the prediction.");
-  command->add_option("--predictor", options->predictor, eval::predictor_spec_help())->required();
-  command->add_option("--left", options->left, "Left image")->required();
-  command->add_option("--right", options->right, "Right image")->required();
-  command->add_option("--out", options->out, "Disparity map to write (.pfm, .npy or .png)")
-      ->required();
-  command->add_option("--color", options->color, "Also write the disparity coloured (.png)");
-  command
-      ->add_option("--max-disp", options->max_disp,
-                   "Top of the colour scale (default: the largest predicted disparity); also "
-                   "the predictor's search range hint")
-      ->check(positive_number());
-  command->add_option("--param", options->params,
-                      "Predictor parameter key=value (repeatable; see docs/benchmark.md)");
-  add_forward_timeout_option(*command, options->timeout);
-  add_device_option(*command, options->device, "neural predictors");
-  command->add_flag("--json", options->json, "One JSON object on stdout");
-  command->add_flag("--force", options->force,
-                    "Replace an earlier map (and picture) at --out (--color): never a file where "
-                    "a dataset keeps its own, a catalog or a file of another kind");
+  add_option_flags(*command, eval::predict_request_options(), options);
   command->callback([options] {
     // Before the (possibly long) prediction: never write over the pair itself (the same file
     // under another name included), nor over what is not an earlier output; then the formats.
@@ -80,12 +57,7 @@ void add_predict_command(CLI::App& app, ToolContext&) {
       throw core::UsageError("--color " + options->color +
                              ": the coloured map is written as a "
                              "PNG; give a .png name");
-    eval::PredictorOptions predictor_options;
-    predictor_options.parameters = parse_parameters(options->params);
-    if (options->max_disp > 0) predictor_options.max_disparity = options->max_disp;
-    predictor_options.device = options->device;
-    predictor_options.forward_limit_s = options->timeout;
-    const auto predictor = eval::make_predictor(options->predictor, predictor_options);
+    const auto predictor = eval::make_predictor(options->predictor, options->predictor_options());
 
     eval::PredictionInput input;
     input.left = data::as_rgb8(data::read_image(options->left));
@@ -106,8 +78,8 @@ void add_predict_command(CLI::App& app, ToolContext&) {
                                std::to_string(input.size.width) + "x" +
                                std::to_string(input.size.height) + " pair");
     data::write_disparity(options->out, disparity);
-    const float top = options->max_disp > 0 ? static_cast<float>(options->max_disp)
-                                            : largest_disparity(disparity);
+    const float top =
+        options->max_disp ? static_cast<float>(*options->max_disp) : largest_disparity(disparity);
     if (!options->color.empty())
       data::write_image(options->color, eval::colorize_disparity(disparity, top));
 

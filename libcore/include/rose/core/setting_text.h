@@ -5,15 +5,25 @@
 // one key=value splitter, one set of boolean words and numbers read whole, so that a value means
 // the same wherever it is given.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace rose::core {
 
 // "key=value" split at its first '='; nullopt when there is no '=' or nothing before it. The
 // value may be empty ("init=").
 std::optional<std::pair<std::string, std::string>> split_assignment(const std::string& text);
+
+// "key=value" texts (a repeatable --param) as a map, a later key replacing an earlier one; any
+// other text is a UsageError naming `what` ("--param 'x' is not key=value").
+std::map<std::string, std::string> parse_assignments(const std::vector<std::string>& texts,
+                                                     const std::string& what);
+
+// Throws UsageError naming `what` when an item is listed twice ("--runs: 'a' is listed twice").
+void require_distinct(const std::vector<std::string>& items, const std::string& what);
 
 // true, yes, on, 1 / false, no, off, 0; nullopt for any other text.
 std::optional<bool> boolean_word(const std::string& text);
