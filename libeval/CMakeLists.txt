@@ -21,6 +21,8 @@ rose_add_library(eval
     src/published_summary.cpp
     src/readable_settings.cpp
     src/recorded_options.cpp
+    src/pair_metrics.cpp
+    src/metrics_request.cpp
     src/report.cpp
     src/report_request.cpp
     src/report_html.cpp

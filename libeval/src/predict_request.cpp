@@ -6,27 +6,6 @@
 
 namespace rose::eval {
 
-namespace {
-
-// --max-disp, a positive number; none where it is not given.
-core::Option<PredictRequest> max_disparity_row() {
-  core::Option<PredictRequest> row = core::make_option<PredictRequest>(
-      "max_disp",
-      "Top of the colour scale (default: the largest predicted disparity); also the predictor's "
-      "search range hint",
-      core::OptionForm::kValue,
-      [](core::SettingsReader& from, PredictRequest& into) {
-        into.max_disp = from.positive<double>("max_disp", 1.0);
-      },
-      [](const PredictRequest& request) {
-        return request.max_disp ? nlohmann::json(*request.max_disp) : nlohmann::json();
-      });
-  row.value_name = "NUMBER";
-  return row;
-}
-
-}  // namespace
-
 PredictorOptions PredictRequest::predictor_options() const {
   PredictorOptions options;
   options.parameters = core::parse_assignments(params, "--param");
@@ -47,7 +26,9 @@ const core::OptionTable<PredictRequest>& predict_request_options() {
           core::text_option("out", &Request::out, "Disparity map to write (.pfm, .npy or .png)")
               .required_option(),
           core::text_option("color", &Request::color, "Also write the disparity coloured (.png)"),
-          max_disparity_row(),
+          core::optional_positive_option("max_disp", &Request::max_disp,
+                                         "Top of the colour scale (default: the largest predicted "
+                                         "disparity); also the predictor's search range hint"),
           predictor_parameter_option(&Request::params),
           core::forward_timeout_option(&Request::timeout),
           core::device_option(&Request::device, "neural predictors"),

@@ -13,6 +13,7 @@
 #include "rose/catalog/catalog_selection.h"
 #include "rose/catalog/index_request.h"
 #include "rose/eval/benchmark_request.h"
+#include "rose/eval/metrics_request.h"
 #include "rose/eval/predict_request.h"
 #include "rose/eval/predictor_parameters.h"
 #include "rose/eval/report_request.h"
@@ -80,6 +81,11 @@ TEST(OptionDocs, RoseBenchRunIsDocumentedAsDeclared) {
 TEST(OptionDocs, RoseBenchPredictIsDocumentedAsDeclared) {
   expect_documented("benchmark.md", "rose-bench predict",
                     eval::predict_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseBenchMetricsIsDocumentedAsDeclared) {
+  expect_documented("benchmark.md", "rose-bench metrics",
+                    eval::metrics_request_options().markdown(true));
 }
 
 TEST(OptionDocs, RoseBenchReportIsDocumentedAsDeclared) {

@@ -365,6 +365,22 @@ Option<T> optional_number_option(std::string key, std::optional<V> T::*member, V
   return option;
 }
 
+// A number greater than 0, or none (null in the record) where it is not given.
+template <typename T, typename V>
+Option<T> optional_positive_option(std::string key, std::optional<V> T::*member, std::string help) {
+  const std::string name = key;
+  Option<T> option = make_option<T>(
+      std::move(key), std::move(help), OptionForm::kValue,
+      [name, member](SettingsReader& from, T& into) {
+        into.*member = from.positive<V>(name, (into.*member).value_or(V{1}));
+      },
+      [member](const T& value) {
+        return value.*member ? nlohmann::json(*(value.*member)) : nlohmann::json();
+      });
+  option.value_name = detail::number_name<V>();
+  return option;
+}
+
 // A number, 0 or more.
 template <typename T, typename V>
 Option<T> non_negative_option(std::string key, V T::*member, std::string help) {

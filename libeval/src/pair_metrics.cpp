@@ -1,0 +1,36 @@
+#include "rose/eval/pair_metrics.h"
+
+#include <cmath>
+
+#include "rose/eval/metrics.h"
+
+namespace rose::eval {
+
+namespace {
+
+nlohmann::json metrics_json(const ErrorCounts& counts, std::int64_t ground_truth_pixels,
+                            std::int64_t predicted_pixels) {
+  const Metrics metrics = metrics_of(counts);
+  nlohmann::json json;
+  const auto number = [](double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+  };
+  for (const std::string& name : error_metric_names()) json[name] = number(metrics.value(name));
+  json["valid"] = counts.valid;
+  json["density"] = number(
+      aggregate_density({{ground_truth_pixels, predicted_pixels}}, Aggregation::kPixelWeighted));
+  return json;
+}
+
+}  // namespace
+
+nlohmann::json pair_metrics_json(const SampleScore& score, const ScoringOptions& scoring) {
+  const Scope primary = scoring.interpolate ? Scope::kFilled : Scope::kEst;
+  nlohmann::json json = metrics_json(*score.at(primary, Region::kAll), score.ground_truth_pixels,
+                                     score.predicted_pixels);
+  json["est"] = metrics_json(*score.at(Scope::kEst, Region::kAll), score.ground_truth_pixels,
+                             score.predicted_pixels);
+  return json;
+}
+
+}  // namespace rose::eval
