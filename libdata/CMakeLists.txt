@@ -32,6 +32,7 @@ rose_add_library(data
     src/rendition_name.cpp
     src/sample_inspection.cpp
     src/stereo_sample.cpp
+    src/sample_request.cpp
     src/street_scene.cpp
     src/street_scene_dataset.cpp
     src/tensor_container.cpp

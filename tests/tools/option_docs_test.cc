@@ -12,6 +12,7 @@
 
 #include "rose/catalog/catalog_selection.h"
 #include "rose/catalog/index_request.h"
+#include "rose/data/sample_request.h"
 #include "rose/eval/benchmark_request.h"
 #include "rose/eval/metrics_request.h"
 #include "rose/eval/predict_request.h"
@@ -61,6 +62,11 @@ void expect_documented(const std::string& document, const std::string& name,
 TEST(OptionDocs, RoseSynthRunIsDocumentedAsDeclared) {
   expect_documented("weather.md", "rose-synth run",
                     translate::synthesis_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseSynthSampleIsDocumentedAsDeclared) {
+  expect_documented("datasets.md", "rose-synth sample",
+                    data::sample_request_options().markdown(true));
 }
 
 TEST(OptionDocs, RoseSynthIndexIsDocumentedAsDeclared) {
