@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <memory>
 
 #include "catalog_connection.h"
 #include "rose/core/error.h"
@@ -13,6 +14,14 @@ namespace rose::catalog {
 namespace {
 
 using testing::TemporaryFolder;
+
+// A connection to `path` that waits only 50 ms for another writer.
+std::unique_ptr<Catalog> impatient_writer(const std::filesystem::path& path) {
+  ::setenv("ROSE_CATALOG_BUSY_TIMEOUT_MS", "50", 1);
+  auto writer = std::make_unique<Catalog>(path);
+  ::unsetenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
+  return writer;
+}
 
 TEST(Catalog, CreatesTheNewestSchemaInWalMode) {
   TemporaryFolder folder;
@@ -30,9 +39,8 @@ TEST(Catalog, AWriteThatCannotTakeTheCatalogIsTheToolkitsOwnError) {
   TemporaryFolder folder;
   const std::filesystem::path path = folder / "c.db";
   Catalog catalog(path);
-  ::setenv("ROSE_CATALOG_BUSY_TIMEOUT_MS", "50", 1);
-  Catalog writer(path);
-  ::unsetenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
+  const std::unique_ptr<Catalog> impatient = impatient_writer(path);
+  Catalog& writer = *impatient;
   {
     SQLite::Database holder(path.string(), SQLite::OPEN_READWRITE);
     holder.exec("BEGIN EXCLUSIVE");
@@ -73,13 +81,11 @@ TEST(Catalog, EveryRefusalOfTheDatabaseIsACatalogErrorNamingTheFile) {
                             static_cast<std::uint64_t>(i));
   }
   {
-    ::setenv("ROSE_CATALOG_BUSY_TIMEOUT_MS", "50", 1);
-    Catalog writer(path);
-    ::unsetenv("ROSE_CATALOG_BUSY_TIMEOUT_MS");
+    const std::unique_ptr<Catalog> writer = impatient_writer(path);
     SQLite::Database holder(path.string(), SQLite::OPEN_READWRITE);
     holder.exec("BEGIN EXCLUSIVE");
     try {
-      writer.begin_run("test", "test", "{}");
+      writer->begin_run("test", "test", "{}");
       FAIL() << "a write went through another writer's exclusive lock";
     } catch (const CatalogBusyError& error) {
       EXPECT_EQ(error.path(), path);
