@@ -90,6 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   BenchmarkStore store(main);
   try {
     rose::eval::merge_benchmark_shards(main, {shard_path});
+  } catch (const rose::catalog::CatalogError&) {
+    throw;  // the database refused what the merge wrote: a finding, not a refused shard
   } catch (const rose::core::FileError&) {
     return 0;
   } catch (const rose::core::UsageError&) {

@@ -10,18 +10,23 @@ namespace {
 
 using Selection = CatalogSelection;
 
+// An empty text selects nothing out, as no text does (`--dataset ""`).
+std::optional<std::string> given(const std::optional<std::string>& text) {
+  return text && !text->empty() ? text : std::nullopt;
+}
+
 SampleFilter sample_filter(const Selection& selection, bool of_renditions) {
   SampleFilter filter;
-  filter.dataset = selection.dataset;
-  filter.split = selection.split;
-  if (!of_renditions) filter.weather = selection.weather;
-  filter.sequences = data::resolve_sequence_names(selection.dataset, selection.sequences);
+  filter.dataset = given(selection.dataset);
+  filter.split = given(selection.split);
+  if (!of_renditions) filter.weather = given(selection.weather);
+  filter.sequences = data::resolve_sequence_names(filter.dataset, selection.sequences);
   return filter;
 }
 
 bool takes(const Selection& selection, const RenditionRecord& rendition) {
   const auto agrees = [](const std::optional<std::string>& wanted, const std::string& value) {
-    return !wanted || *wanted == value;
+    return !given(wanted) || *wanted == value;
   };
   if (selection.severity && *selection.severity != rendition.severity) return false;
   if (selection.max_inconsistency && rendition.consistency &&
@@ -105,7 +110,7 @@ std::vector<ListedRendition> select_renditions(Catalog& catalog,
   for (CatalogSample& row : catalog.samples(sample_filter(selection, true)))
     samples.emplace(row.sample.id, std::move(row));
   std::vector<ListedRendition> listed;
-  for (RenditionRecord& rendition : RenditionStore(catalog).all(selection.weather)) {
+  for (RenditionRecord& rendition : RenditionStore(catalog).all(given(selection.weather))) {
     const auto sample = samples.find(rendition.sample_id);
     if (sample != samples.end() && takes(selection, rendition))
       listed.push_back({std::move(rendition), sample->second});

@@ -21,9 +21,7 @@ const core::OptionTable<IndexRequest>& index_request_options() {
     core::Option<Request> jobs = core::jobs_option(&Request::jobs);
     jobs.recorded = true;  // an index's record has always held it
     return std::vector<core::Option<Request>>{
-        core::text_option("db", &Request::db, "Catalog file (SQLite)")
-            .not_recorded()
-            .required_option(),
+        core::catalog_file_option(&Request::db),
         // An unknown name is refused by the registry, which lists the names it knows.
         core::text_option("dataset", &Request::dataset,
                           "Dataset layout: " + core::joined(data::dataset_adapter_names(), ", "))

@@ -28,7 +28,7 @@ BenchmarkOptions BenchmarkRequest::benchmark_options(std::ostream* progress) con
   }
   if (!dataset.empty()) benchmark.selection.dataset = dataset;
   if (!weather.empty()) {
-    core::require_distinct(weather, "weather");
+    core::require_distinct(weather, "--weather");
     benchmark.selection.labels = weather;
     benchmark.require_labels = true;
   }
@@ -73,7 +73,7 @@ const core::OptionTable<BenchmarkRequest>& benchmark_request_options() {
   static const core::OptionTable<Request> table(
       "rose-bench run",
       {
-          core::text_option("db", &Request::db, "Catalog file").required_option(),
+          core::catalog_file_option(&Request::db),
           predictor_spec_option(&Request::predictor),
           core::text_option("name", &Request::name, "Name of this benchmark run").required_option(),
           core::text_option(

@@ -58,6 +58,8 @@ PanelSet make_qualitative_panels(catalog::Catalog& catalog, const std::vector<Ru
     std::vector<KeptPrediction> kept;
     try {
       kept = kept_predictions(store, run.benchmark.id);
+    } catch (const catalog::CatalogError&) {
+      throw;                                  // the catalog itself failed, not a picture in it
     } catch (const core::FileError& error) {  // a damaged picture: the report goes on without
       set.notes.push_back(run.benchmark.name + ": no pictures, " + error.what());
       continue;

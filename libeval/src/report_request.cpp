@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "rose/core/common_options.h"
 #include "rose/core/error.h"
 #include "rose/core/setting_text.h"
 #include "rose/core/text_list.h"
@@ -33,12 +34,12 @@ Region region_named(const std::string& name) {
 }  // namespace
 
 ReportOptions ReportRequest::report_options() const {
-  core::require_distinct(runs, "runs");
-  core::require_distinct(formats, "format");
+  core::require_distinct(runs, "--runs");
+  core::require_distinct(formats, "--format");
   for (const std::string& format : formats)
     if (std::find(report_formats().begin(), report_formats().end(), format) ==
         report_formats().end())
-      throw core::UsageError("format: '" + format + "' is not a report format (" +
+      throw core::UsageError("--format: '" + format + "' is not a report format (" +
                              core::joined(report_formats(), ", ") + ")");
   ReportOptions options;
   options.runs = runs;
@@ -58,7 +59,7 @@ const core::OptionTable<ReportRequest>& report_request_options() {
   static const core::OptionTable<Request> table(
       "rose-bench report",
       {
-          core::text_option("db", &Request::db, "Catalog file").required_option(),
+          core::catalog_file_option(&Request::db),
           core::list_option("runs", &Request::runs, "Comma-separated benchmark names, in row order")
               .required_option(),
           core::text_option("out", &Request::out, "Output folder").required_option(),
@@ -70,9 +71,9 @@ const core::OptionTable<ReportRequest>& report_request_options() {
                              "convention) or pixel-weighted (the KITTI 2015 devkit)"),
           core::named_option("region", &Request::region, region_named, catalog::region_name,
                              "The region the tables show: " + region_names()),
-          core::list_option("published", &Request::published,
-                            "Comparison rows from manifests/published (name or file; "
-                            "repeatable)"),
+          core::repeated_option("published", &Request::published,
+                                "Comparison rows from manifests/published (name or file; "
+                                "repeatable)"),
           core::switch_option("no_panels", &Request::no_panels, "No pictures in report.html"),
           core::switch_option("mixed_protocols", &Request::mixed_protocols,
                               "Put runs scored under different protocols (disparity cap, "

@@ -12,6 +12,19 @@
 
 namespace rose::train {
 
+ValidationOptions validation_options(const TrainingRecipe& recipe) {
+  ValidationOptions options;
+  options.catalog = recipe.data.catalogs.front();
+  options.dataset = recipe.data.dataset;
+  options.splits = recipe.data.validation_splits;
+  if (options.splits.empty() && recipe.data.split) options.splits.push_back(*recipe.data.split);
+  options.max_pairs_per_label = static_cast<std::size_t>(recipe.data.validation_pairs);
+  options.holdout = recipe.data.validation_holdout;
+  options.iterations = recipe.schedule.validation_iterations;
+  options.max_disparity = recipe.loss.max_disparity;
+  return options;
+}
+
 struct Validation::State {
   ValidationOptions options;
   std::unique_ptr<catalog::Catalog> catalog;

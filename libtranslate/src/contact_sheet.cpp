@@ -5,6 +5,7 @@
 #include <set>
 
 #include "rose/catalog/rendition_store.h"
+#include "rose/core/common_options.h"
 #include "rose/data/image_io.h"
 
 namespace rose::translate {
@@ -94,6 +95,23 @@ cv::Mat make_contact_sheet(catalog::Catalog& catalog, int samples, int cell_widt
     }
   }
   return sheet;
+}
+
+const core::OptionTable<PreviewRequest>& preview_request_options() {
+  using Request = PreviewRequest;
+  static const core::OptionTable<Request> table(
+      "rose-synth preview",
+      {
+          core::catalog_file_option(&Request::db),
+          core::text_option("out", &Request::out, "Output image, e.g. sheet.png").required_option(),
+          core::number_option("samples", &Request::samples, 1, 1000, "Rows"),
+          core::number_option("cell_width", &Request::cell_width, 32, 4096,
+                              "Width of one cell in pixels"),
+          core::switch_option("force", &Request::force,
+                              "Replace an earlier picture at --out (never a dataset's file or a "
+                              "catalog)"),
+      });
+  return table;
 }
 
 }  // namespace rose::translate

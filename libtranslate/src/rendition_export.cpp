@@ -1,5 +1,6 @@
 #include "rose/translate/rendition_export.h"
 
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -7,10 +8,78 @@
 #include "rose/catalog/path_safety.h"
 #include "rose/catalog/rendition_store.h"
 #include "rose/core/atomic_file.h"
+#include "rose/core/common_options.h"
 #include "rose/core/error.h"
+#include "rose/core/json_text.h"
 
 namespace rose::translate {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The fields of a filelist line as the export writes them: separated by a space, a field with a
+// space, a tab, a quote or a backslash quoted with backslash escapes.
+std::vector<std::string> filelist_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false, escaped = false, any = false;
+  for (const char c : line) {
+    if (escaped) {
+      field.push_back(c);
+      escaped = false;
+    } else if (quoted && c == '\\') {
+      escaped = true;
+    } else if (c == '"') {
+      quoted = !quoted;
+      any = true;
+    } else if (c == ' ' && !quoted) {
+      if (any || !field.empty()) fields.push_back(field);
+      field.clear();
+      any = false;
+    } else {
+      field.push_back(c);
+    }
+  }
+  if (any || !field.empty()) fields.push_back(field);
+  return fields;
+}
+
+}  // namespace
+
+// What a jsonl or filelist export may replace: an earlier one, by its first line (an object with
+// the export's keys; three fields whose first two are rendition files that exist), or an empty
+// file (an export of no renditions).
+core::OutputKind earlier_export(ExportFormat format) {
+  return {"an earlier export of renditions", [format](const std::filesystem::path& path) {
+            std::ifstream in(path);
+            std::string line;
+            if (!std::getline(in, line) && in.eof()) return std::string();  // empty
+            bool recognised = false;
+            if (format == ExportFormat::kJsonl) {
+              const nlohmann::json first = core::parse_json_or_discarded(line);
+              recognised = first.is_object() && first.contains("sample_id") &&
+                           first.contains("left") && first.contains("clear_left");
+            } else {
+              const std::vector<std::string> fields = filelist_fields(line);
+              std::error_code ec;
+              recognised = fields.size() == 3 && std::filesystem::is_regular_file(fields[0], ec) &&
+                           std::filesystem::is_regular_file(fields[1], ec);
+            }
+            return recognised ? std::string() : std::string("another program's file");
+          }};
+}
+
+std::string export_format_name(ExportFormat format) {
+  switch (format) {
+    case ExportFormat::kJsonl:
+      return "jsonl";
+    case ExportFormat::kFilelist:
+      return "filelist";
+    case ExportFormat::kRose:
+      return "rose";
+  }
+  return "jsonl";
+}
 
 ExportFormat export_format_from(const std::string& name) {
   if (name == "jsonl") return ExportFormat::kJsonl;
@@ -109,6 +178,25 @@ std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
   }
   if (format != ExportFormat::kRose) core::write_file_atomically(destination, text.str());
   return exported;
+}
+
+const core::OptionTable<ExportRequest>& export_request_options() {
+  using Request = ExportRequest;
+  static const core::OptionTable<Request> table(
+      "rose-synth export",
+      {
+          core::catalog_file_option(&Request::db),
+          core::named_option("format", &Request::format, export_format_from, export_format_name,
+                             "jsonl, filelist or rose"),
+          core::text_option("out", &Request::out, "Output file (jsonl, filelist) or folder (rose)")
+              .required_option(),
+          core::switch_option("copy", &Request::copy,
+                              "rose format: copy files instead of linking them"),
+          core::switch_option("force", &Request::force,
+                              "jsonl, filelist: replace an earlier export at --out (never another "
+                              "file)"),
+      });
+  return table;
 }
 
 }  // namespace rose::translate

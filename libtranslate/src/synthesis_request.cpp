@@ -44,24 +44,6 @@ TranslatorRequest SynthesisRequest::translator_request(std::ostream* warnings) c
 
 SynthesisOptions SynthesisRequest::synthesis_options(const TranslatorFactory& factory,
                                                      std::ostream* progress) const {
-  // The ground truth shapes fog, rain and lights when it is their depth, so it is never taken
-  // unasked: a weather that needs depth needs --depth.
-  if (depth.empty()) {
-    std::string needing;
-    for (const std::string& name : factory.weathers)
-      if (factory.make(name)->needs_depth()) needing += (needing.empty() ? "" : ", ") + name;
-    if (!needing.empty())
-      throw core::UsageError(
-          "--depth: " + needing +
-          " need the scene's depth and none is taken unasked: --depth sgbm "
-          "(or raft-stereo:FILE, rose:FILE, ...) estimates it from the clear pair, for renditions "
-          "to train on without labels; --depth gt takes the ground truth, whose depth then shapes "
-          "the weather (test renditions)");
-  }
-  if (!estimates_depth() && !depth_params.empty())
-    throw core::UsageError("--depth-param: --depth " +
-                           (depth.empty() ? std::string("is not given and ") : "gt ") +
-                           "takes no parameters");
   SynthesisOptions synthesis;
   synthesis.output_root = out;
   synthesis.weathers = factory.weathers;
@@ -89,6 +71,24 @@ SynthesisOptions SynthesisRequest::synthesis_options(const TranslatorFactory& fa
   synthesis.filter.sequences = data::resolve_sequence_names(synthesis.filter.dataset, sequences);
   synthesis.filter.weather = source_weather;
   synthesis.progress = quiet ? nullptr : progress;
+  // The ground truth shapes fog, rain and lights when it is their depth, so it is never taken
+  // unasked: a weather that needs depth needs --depth.
+  if (depth.empty()) {
+    std::string needing;
+    for (const std::string& name : factory.weathers)
+      if (factory.make(name)->needs_depth()) needing += (needing.empty() ? "" : ", ") + name;
+    if (!needing.empty())
+      throw core::UsageError(
+          "--depth: " + needing +
+          " need the scene's depth and none is taken unasked: --depth sgbm "
+          "(or raft-stereo:FILE, rose:FILE, ...) estimates it from the clear pair, for renditions "
+          "to train on without labels; --depth gt takes the ground truth, whose depth then shapes "
+          "the weather (test renditions)");
+  }
+  if (!estimates_depth() && !depth_params.empty())
+    throw core::UsageError("--depth-param: --depth " +
+                           (depth.empty() ? std::string("is not given and ") : "gt ") +
+                           "takes no parameters");
   return synthesis;
 }
 
@@ -115,7 +115,7 @@ const core::OptionTable<SynthesisRequest>& synthesis_request_options() {
   static const core::OptionTable<Request> table(
       "rose-synth run",
       {
-          core::text_option("db", &Request::db, "Catalog file").not_recorded().required_option(),
+          core::catalog_file_option(&Request::db),
           core::text_option("out", &Request::out, "Output folder").required_option(),
           core::list_option("weather", &Request::weather, weather_help()),
           core::text_option("translator", &Request::translator, translator_spec_help()),

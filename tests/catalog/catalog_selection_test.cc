@@ -80,6 +80,10 @@ TEST_F(CatalogSelectionTest, SamplesAreSelectedByWhereTheyComeFrom) {
   EXPECT_EQ(select_samples(catalog_, selection({{"dataset", "ms2"}})).size(), 0u);
   EXPECT_EQ(select_samples(catalog_, selection({{"weather", "fog"}})).size(), 0u);
   EXPECT_EQ(select_samples(catalog_, selection({{"weather", "clear"}})).size(), 3u);
+  // An empty text selects nothing out (`--dataset ""`), as no text does.
+  EXPECT_EQ(select_samples(catalog_, selection({{"dataset", ""}, {"split", ""}})).size(), 3u);
+  EXPECT_EQ(select_renditions(catalog_, selection({{"weather", ""}, {"translator", ""}})).size(),
+            3u);
 }
 
 TEST_F(CatalogSelectionTest, RenditionsAreSelectedByHowTheyWereMadeToo) {

@@ -18,6 +18,8 @@
 #include "rose/eval/predict_request.h"
 #include "rose/eval/predictor_parameters.h"
 #include "rose/eval/report_request.h"
+#include "rose/translate/contact_sheet.h"
+#include "rose/translate/rendition_export.h"
 #include "rose/translate/synthesis_request.h"
 #ifdef ROSE_WITH_TORCH
 #include "rose/model/foundation_model_config.h"
@@ -72,6 +74,13 @@ TEST(OptionDocs, RoseSynthSampleIsDocumentedAsDeclared) {
 TEST(OptionDocs, RoseSynthIndexIsDocumentedAsDeclared) {
   expect_documented("datasets.md", "rose-synth index",
                     catalog::index_request_options().markdown(true));
+}
+
+TEST(OptionDocs, RoseSynthExportAndPreviewAreDocumentedAsDeclared) {
+  expect_documented("weather.md", "rose-synth export",
+                    translate::export_request_options().markdown(true));
+  expect_documented("weather.md", "rose-synth preview",
+                    translate::preview_request_options().markdown(true));
 }
 
 TEST(OptionDocs, RoseSynthListIsDocumentedAsDeclared) {

@@ -53,6 +53,26 @@ class ValidationTest : public ::testing::Test {
   model::RoseNetwork network_{nullptr};
 };
 
+// What a recipe's validation scores: its first catalog, its splits or else the training split,
+// and its pairs, holdout, iterations and disparity cap.
+TEST(ValidationOptions, AreTheRecipesValidationKeys) {
+  const fs::path manifest = data::default_manifest_folder() / "train" / "sample-self.yaml";
+  ValidationOptions options = validation_options(load_training_recipe(
+      manifest,
+      {"catalog=a.db,b.db", "split=training", "validation_pairs=3", "validation_holdout=0.25",
+       "validation_iterations=5", "loss.max_disparity=96"},
+      /*for_running=*/false));
+  EXPECT_EQ(options.catalog, "a.db");
+  EXPECT_EQ(options.splits, std::vector<std::string>{"training"});
+  EXPECT_EQ(options.max_pairs_per_label, 3u);
+  EXPECT_EQ(options.holdout, 0.25);
+  EXPECT_EQ(options.iterations, 5);
+  EXPECT_EQ(options.max_disparity, 96.0);
+  options = validation_options(load_training_recipe(
+      manifest, {"catalog=a.db", "split=training", "validation_split=testing,val"}, false));
+  EXPECT_EQ(options.splits, (std::vector<std::string>{"testing", "val"}));
+}
+
 TEST_F(ValidationTest, ScoresEachSplitLabelAsRoseBenchScoresTheSameNetwork) {
   const Validation validation(options());
   EXPECT_EQ(validation.pairs(), 6u);  // 3 clear pairs, 3 foggy renditions

@@ -52,7 +52,7 @@ void add_option_flags(CLI::App& command, const core::OptionTable<T>& table,
 }
 
 // A value alone, for the shared rows (rose/core/common_options.h) on a command without a table
-// of its own: `core::jobs_option(&Held<int>::value)`.
+// of its own: `core::catalog_file_option(&Held<std::string>::value)`.
 template <typename Value>
 struct Held {
   Value value{};

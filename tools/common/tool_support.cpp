@@ -112,46 +112,13 @@ CLI::Validator number_check(const std::string& name, const std::string& requirem
 
 }  // namespace
 
-CLI::Validator positive_number() {
-  return number_check("POSITIVE", "a number greater than 0", [](double v) { return v > 0; });
-}
-
 CLI::Validator non_negative_number() {
   return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
 }
 
-CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
-                             const std::string& description) {
-  static const auto row = core::seed_option(&Held<std::uint64_t>::value, "");
-  return add_option_row(command, row, seed)->description(description);
-}
-
-CLI::Option* add_jobs_option(CLI::App& command, int& jobs) {
-  static const auto row = core::jobs_option(&Held<int>::value);
-  return add_option_row(command, row, jobs);
-}
-
-CLI::Option* add_forward_timeout_option(CLI::App& command, double& seconds) {
-  static const auto row = core::forward_timeout_option(&Held<double>::value);
-  return add_option_row(command, row, seconds);
-}
-
-CLI::Option* add_device_option(CLI::App& command, std::string& device, const std::string& what) {
-  // One row per `what` (its help text), kept for the life of the process as the parse needs.
-  static std::map<std::string, core::Option<Held<std::string>>> rows;
-  auto row = rows.find(what);
-  if (row == rows.end())
-    row = rows.emplace(what, core::device_option(&Held<std::string>::value, what)).first;
-  return add_option_row(command, row->second, device);
-}
-
-CLI::Option* add_list_option(CLI::App& command, const std::string& name,
-                             std::vector<std::string>& items, const std::string& description) {
-  return command.add_option(name, items, description)
-      ->delimiter(',')
-      ->check(CLI::Validator(
-          [](std::string& item) { return item.empty() ? std::string("an empty item") : ""; }, "",
-          "NOT-EMPTY"));
+CLI::Option* add_catalog_option(CLI::App& command, std::string& db, const std::string& help) {
+  static const auto row = core::catalog_file_option(&Held<std::string>::value);
+  return add_option_row(command, row, db)->description(help);
 }
 
 RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,
@@ -163,8 +130,13 @@ RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& comm
   try {
     outcome = work(run);
   } catch (const std::exception& error) {
-    catalog.finish_run(run, catalog::RunStatus::kFailed,
-                       nlohmann::json{{"error", error.what()}}.dump());
+    try {
+      catalog.finish_run(run, catalog::RunStatus::kFailed,
+                         nlohmann::json{{"error", error.what()}}.dump());
+    } catch (const std::exception&) {
+      // The work's error is the one to report; the run stays "running" until the next run marks
+      // it interrupted.
+    }
     throw;
   }
   catalog.finish_run(

@@ -51,29 +51,13 @@ std::unique_ptr<rose::catalog::Catalog> open_existing_catalog(const std::string&
 // not even a migration.
 std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& path);
 
-// Option checks with short messages ("must be a number greater than 0"), unlike CLI11's ranges
+// An option check with a short message ("must be a number, 0 or more"), unlike CLI11's ranges
 // that print the limits of double.
-CLI::Validator positive_number();
 CLI::Validator non_negative_number();
 
-// --seed: a whole decimal number from 0 to 2^64 - 1 (not hexadecimal, not 1e23, never clamped).
-CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
-                             const std::string& description);
-
-// --jobs: worker threads, 0 (every core) to core::kMaxThreads.
-CLI::Option* add_jobs_option(CLI::App& command, int& jobs);
-
-// --timeout: the seconds a TorchScript forward may take (a TorchScript file is a program) before
-// its item fails and the file is not run again; 0: no limit.
-CLI::Option* add_forward_timeout_option(CLI::App& command, double& seconds);
-
-// A comma-separated option ("--weather night,fog,rain", or the option repeated), split by CLI11's
-// delimiter, which drops empty items ("fog,,rain" is fog and rain); an empty value is a usage
-// error naming the option.
-CLI::Option* add_list_option(CLI::App& command, const std::string& name,
-                             std::vector<std::string>& items, const std::string& description);
-// --device: cpu, cuda or auto; `what` names the work that runs there.
-CLI::Option* add_device_option(CLI::App& command, std::string& device, const std::string& what);
+// --db FILE (required): the catalog a command reads or writes, described by `help`.
+CLI::Option* add_catalog_option(CLI::App& command, std::string& db,
+                                const std::string& help = "Catalog file (SQLite)");
 
 // What a recorded job reports when it ends.
 struct RunOutcome {

@@ -15,7 +15,7 @@ void add_list_command(CLI::App& app, ToolContext&) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       app.add_subcommand("list", "List the benchmarks recorded in a catalog, with their counts.");
-  command->add_option("--db", options->db, "Catalog file")->required();
+  add_catalog_option(*command, options->db);
   command->add_flag("--json", options->json, "One JSON array on stdout");
   command->callback([options] {
     const auto catalog = open_catalog_to_read(options->db);

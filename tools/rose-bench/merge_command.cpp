@@ -19,7 +19,7 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
       "peak memory; only the benchmarks the shards ran as shards. Every shard is checked first; "
       "one run with another predictor, weights, scoring options or selection under the same "
       "name changes nothing and exits 4.");
-  command->add_option("--db", options->db, "The catalog to merge into")->required();
+  add_catalog_option(*command, options->db, "The catalog to merge into");
   command->add_option("shards", options->shards, "Shard catalogs")->required();
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);

@@ -24,7 +24,7 @@ std::string consistency_text(const std::optional<double>& score) {
   return text.str();
 }
 
-// "a, b, c": the keys of a JSON object, as --json prints them (in order).
+// "a, b, c": the keys of a JSON object, sorted as --json prints them.
 std::string keys_of(const nlohmann::json& object) {
   std::string keys;
   for (const auto& [key, value] : object.items()) keys += (keys.empty() ? "" : ", ") + key;
@@ -72,7 +72,7 @@ void add_list_command(CLI::App& app, ToolContext& context) {
   auto selection = std::make_shared<catalog::CatalogSelection>();
   CLI::App* command = app.add_subcommand(
       "list", "List the catalog's samples, optionally filtered, as a table or as JSON.");
-  command->add_option("--db", options->db, "Catalog file (SQLite)")->required();
+  add_catalog_option(*command, options->db);
   add_option_flags(*command, catalog::catalog_selection_options(), selection);
   command->add_flag("--renditions", options->renditions,
                     "List the renditions of the samples instead: weather, severity, split label, "
@@ -86,14 +86,15 @@ void add_list_command(CLI::App& app, ToolContext& context) {
           " (with --renditions: " + keys_of(catalog::to_json(catalog::ListedRendition{})) +
           "; a score is null where there is none)");
   command->callback([options, selection, &context] {
+    if (const std::optional<std::string> key = catalog::rendition_filter_in(*selection);
+        key && !options->renditions)
+      throw core::UsageError("--" + *key + " selects renditions: add --renditions");
     const auto catalog = open_catalog_to_read(options->db);
     if (options->renditions) {
       list_renditions(*catalog, *selection, options->json);
       context.exit_code = kExitOk;
       return;
     }
-    if (const std::optional<std::string> key = catalog::rendition_filter_in(*selection))
-      throw core::UsageError("--" + *key + " selects renditions: add --renditions");
     const auto rows = catalog::select_samples(*catalog, *selection);
     if (options->json) {
       nlohmann::json array = nlohmann::json::array();

@@ -16,7 +16,7 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
       "merge",
       "Fold the renditions of shard catalogs (runs with --shard i/N, each on its own copy "
       "of the catalog) into one catalog.");
-  command->add_option("--db", options->db, "The catalog to merge into")->required();
+  add_catalog_option(*command, options->db, "The catalog to merge into");
   command->add_option("shards", options->shards, "Shard catalogs")->required();
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);

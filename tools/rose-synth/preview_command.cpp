@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/catalog/path_safety.h"
 #include "rose/core/error.h"
 #include "rose/data/earlier_outputs.h"
@@ -11,32 +12,18 @@
 namespace rose::tools::synth {
 
 void add_preview_command(CLI::App& app, ToolContext& context) {
-  struct Options {
-    std::string db, out;
-    int samples = 4, width = 320;
-    bool force = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<translate::PreviewRequest>();
   CLI::App* command = app.add_subcommand(
       "preview",
       "A labelled contact sheet (PNG): one row per sample, columns clear and each "
       "weather, with each rendition's consistency score.");
-  command->add_option("--db", options->db, "Catalog file")->required();
-  command->add_option("--out", options->out, "Output image, e.g. sheet.png")->required();
-  command->add_option("--samples", options->samples, "Rows")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  command->add_option("--cell-width", options->width, "Width of one cell in pixels")
-      ->check(CLI::Range(32, 4096))
-      ->capture_default_str();
-  command->add_flag("--force", options->force,
-                    "Replace an earlier picture at --out (never a dataset's file or a catalog)");
+  add_option_flags(*command, translate::preview_request_options(), options);
   command->callback([options, &context] {
     core::require_writable_output(options->out, "--out", options->force, data::earlier_picture());
     const auto catalog = open_catalog_to_read(options->db);
     std::vector<std::string> problems;
     const cv::Mat sheet =
-        translate::make_contact_sheet(*catalog, options->samples, options->width, &problems);
+        translate::make_contact_sheet(*catalog, options->samples, options->cell_width, &problems);
     if (sheet.empty())
       throw core::FileError(options->db, "no renditions to preview (run 'rose-synth run' first)");
     catalog::ProtectedRoots::of_catalog(*catalog).check_writable(options->out);

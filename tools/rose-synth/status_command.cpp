@@ -20,7 +20,7 @@ void add_status_command(CLI::App& app, ToolContext& context) {
       "missing (recorded, but a file is gone or of another size) and pending, and the "
       "median stereo-consistency score. Done counts what "
       "rose-bench would score.");
-  command->add_option("--db", options->db, "Catalog file")->required();
+  add_catalog_option(*command, options->db);
   command->add_flag("--json", options->json,
                     "{\"samples\": N, \"renditions\": {\"<folder>\": {\"weather\", \"severity\", "
                     "\"translator\", \"done\", \"failed\", \"rejected\", \"stale\", "

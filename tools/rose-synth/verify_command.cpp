@@ -10,7 +10,7 @@ void add_verify_command(CLI::App& app, ToolContext& context) {
   auto db = std::make_shared<std::string>();
   CLI::App* command = app.add_subcommand(
       "verify", "Re-hash every recorded rendition file; report missing or changed files (exit 3).");
-  command->add_option("--db", *db, "Catalog file")->required();
+  add_catalog_option(*command, *db);
   command->callback([db, &context] {
     const auto catalog = open_catalog_to_read(*db);
     std::size_t checked = 0;

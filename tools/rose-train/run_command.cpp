@@ -61,9 +61,10 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       "keys and losses: docs/training.md.");
   command->add_option("--manifest", options->manifest, "Training recipe (YAML)")->required();
   command->add_option("--set", options->sets,
-                      "Override a recipe key: key=value (catalog, steps, batch_size, lr, "
-                      "checkpoint_every, validate_every, threads, seed, init, teacher, ... or a "
-                      "dotted key such as loss.tau); repeatable");
+                      "Override a recipe key: key=value, one of " +
+                          rose::train::training_recipe_options().keys() +
+                          ", or a dotted key of augment or loss such as loss.tau (docs/"
+                          "training.md, \"Recipe keys\"); repeatable");
   command->add_option("--out", options->out, "Output folder (default: runs/<recipe name>)");
   command->add_flag("--quiet", options->quiet, "No progress output");
   command
@@ -88,18 +89,8 @@ void add_run_command(CLI::App& app, ToolContext& context) {
     const bool writes = rose::train::rank_from_environment() == 0;
     std::shared_ptr<rose::train::Validation> validation;
     if (recipe.validate_every > 0 && writes) {
-      rose::train::ValidationOptions validation_options;
-      validation_options.catalog = recipe.data.catalogs.front();
-      validation_options.dataset = recipe.data.dataset;
-      validation_options.splits = recipe.data.validation_splits;
-      if (validation_options.splits.empty() && recipe.data.split)
-        validation_options.splits.push_back(*recipe.data.split);
-      validation_options.max_pairs_per_label =
-          static_cast<std::size_t>(recipe.data.validation_pairs);
-      validation_options.holdout = recipe.data.validation_holdout;
-      validation_options.iterations = recipe.schedule.validation_iterations;
-      validation_options.max_disparity = recipe.loss.max_disparity;
-      validation = std::make_shared<rose::train::Validation>(validation_options);
+      validation =
+          std::make_shared<rose::train::Validation>(rose::train::validation_options(recipe));
       trainer_options.validate = [validation](std::shared_ptr<model::RoseNetworkImpl> network,
                                               bool enhance) {
         return validation->score(std::move(network), enhance);

@@ -1,8 +1,8 @@
 #pragma once
 
 // The rows that several option tables share (rose-synth run, rose-bench run, ...): one
-// declaration of --jobs, --shard, --device, --timeout and --seed, with one help text and one
-// check each.
+// declaration of --db, --jobs, --shard, --device, --timeout and --seed, with one help text and
+// one check each.
 
 #include <cstdint>
 #include <iterator>
@@ -42,6 +42,13 @@ Option<T> shard_option(std::optional<Shard> T::*member) {
       });
   option.value_name = "i/N";
   return option;
+}
+
+// --db FILE: the catalog a command reads or writes (required); where it lies is no part of a
+// result, so it is not recorded.
+template <typename T>
+Option<T> catalog_file_option(std::string T::*member) {
+  return text_option("db", member, "Catalog file (SQLite)").not_recorded().required_option();
 }
 
 // --device: cpu, cuda or auto (what torchscript::compute_device() takes); `what` says which work

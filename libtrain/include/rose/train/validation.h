@@ -13,6 +13,7 @@
 
 #include "rose/catalog/training_log.h"
 #include "rose/core/limits.h"
+#include "rose/train/training_recipe.h"
 
 namespace rose::model {
 class RoseNetworkImpl;
@@ -29,6 +30,10 @@ struct ValidationOptions {
   int iterations = core::kDefaultIterations;
   double max_disparity = 192;  // ground truth at or above is not scored
 };
+
+// The validation a recipe asks for: its first catalog and dataset, its validation splits (none
+// given: the training split), pairs per label, holdout, iterations and the loss's disparity cap.
+ValidationOptions validation_options(const TrainingRecipe& recipe);
 
 class Validation {
  public:

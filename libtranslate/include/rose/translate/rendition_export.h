@@ -17,6 +17,8 @@
 #include <string>
 
 #include "rose/catalog/catalog.h"
+#include "rose/core/option_table.h"
+#include "rose/core/output_file.h"
 
 namespace rose::translate {
 
@@ -24,6 +26,23 @@ enum class ExportFormat { kJsonl, kFilelist, kRose };
 
 // Throws rose::core::UsageError for an unknown name.
 ExportFormat export_format_from(const std::string& name);
+std::string export_format_name(ExportFormat format);  // "jsonl", "filelist", "rose"
+
+// What a jsonl or filelist export may replace at its destination: an earlier one, recognised by
+// its first line (an object with the export's keys; three fields whose first two are rendition
+// files that exist), or an empty file (an export of no renditions).
+core::OutputKind earlier_export(ExportFormat format);
+
+// What `rose-synth export` is asked, declared once as an option table (rose/core/option_table.h):
+// the command's flags and docs' table come from it.
+struct ExportRequest {
+  std::string db;
+  ExportFormat format = ExportFormat::kJsonl;
+  std::string out;
+  bool copy = false;   // rose: copies instead of links
+  bool force = false;  // jsonl, filelist: replace an earlier export
+};
+const core::OptionTable<ExportRequest>& export_request_options();
 
 // Returns the number of renditions exported.
 std::size_t export_renditions(catalog::Catalog& catalog, ExportFormat format,
