@@ -67,12 +67,16 @@ const std::vector<std::string>& report_formats() {
   return formats;
 }
 
-std::vector<fs::path> write_report(catalog::Catalog& catalog, const ReportOptions& options) {
+void require_report_formats(const std::vector<std::string>& formats) {
   const std::vector<std::string>& known = report_formats();
-  for (const std::string& format : options.formats)
+  for (const std::string& format : formats)
     if (std::find(known.begin(), known.end(), format) == known.end())
       throw core::UsageError("unknown report format '" + format + "' (" +
                              core::joined(known, ", ") + ")");
+}
+
+std::vector<fs::path> write_report(catalog::Catalog& catalog, const ReportOptions& options) {
+  require_report_formats(options.formats);
   const auto wants = [&](const char* format) {
     return std::find(options.formats.begin(), options.formats.end(), format) !=
            options.formats.end();

@@ -1,6 +1,5 @@
 #include "rose/eval/report_request.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "rose/core/common_options.h"
@@ -36,11 +35,7 @@ Region region_named(const std::string& name) {
 ReportOptions ReportRequest::report_options() const {
   core::require_distinct(runs, "--runs");
   core::require_distinct(formats, "--format");
-  for (const std::string& format : formats)
-    if (std::find(report_formats().begin(), report_formats().end(), format) ==
-        report_formats().end())
-      throw core::UsageError("--format: '" + format + "' is not a report format (" +
-                             core::joined(report_formats(), ", ") + ")");
+  require_report_formats(formats);
   ReportOptions options;
   options.runs = runs;
   options.output_folder = out;

@@ -6,7 +6,6 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 
 #include "rose/catalog/path_safety.h"
 #include "rose/core/error.h"

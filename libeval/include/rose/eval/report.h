@@ -35,6 +35,8 @@ namespace rose::eval {
 
 // The formats a report is written in: "md", "html", "csv", "tex", "json" (the files above).
 const std::vector<std::string>& report_formats();
+// Throws core::UsageError naming the first of `formats` that is none of report_formats().
+void require_report_formats(const std::vector<std::string>& formats);
 
 struct ReportOptions {
   std::vector<std::string> runs;  // benchmark names, in row order
