@@ -16,6 +16,7 @@ rose_add_torch_library(train
     src/training_network.cpp
     src/training_objective.cpp
     src/training_recipe.cpp
+    src/training_run_request.cpp
     src/training_set.cpp
     src/training_state.cpp
     src/training_status.cpp

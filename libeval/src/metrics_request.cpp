@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "rose/core/common_options.h"
 #include "rose/core/error.h"
 #include "rose/data/disparity_io.h"
 
@@ -43,7 +44,7 @@ const core::OptionTable<MetricsRequest>& metrics_request_options() {
                                 "Value of 1 px in a predicted PNG"),
           core::switch_option("no_interpolate", &Request::no_interpolate,
                               "Score only the predicted pixels"),
-          core::switch_option("json", &Request::json, "One JSON object on stdout"),
+          core::json_output_option(&Request::json, "One JSON object on stdout"),
       });
   return table;
 }

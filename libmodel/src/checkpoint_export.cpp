@@ -27,6 +27,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr ExportLayout kExportLayouts[] = {ExportLayout::kReleasedRose, ExportLayout::kRaftStereo};
+
+// "released, raft-stereo".
+std::string export_layout_names() {
+  std::string names;
+  for (const ExportLayout layout : kExportLayouts)
+    names += (names.empty() ? "" : ", ") + export_layout_name(layout);
+  return names;
+}
+
 constexpr const char* kExportFormat = "rose-export";
 // 2: the description is also a record inside the archive, and carries seen_hash.
 constexpr int kExportVersion = 2;
@@ -120,14 +130,39 @@ void write_torch_archive(const fs::path& path, const StateDict& weights, ExportL
 
 }  // namespace
 
-ExportLayout export_layout_from_name(const std::string& name) {
-  for (const ExportLayout layout : {ExportLayout::kReleasedRose, ExportLayout::kRaftStereo})
-    if (name == export_layout_name(layout)) return layout;
-  throw std::invalid_argument("unknown export format '" + name + "' (released, raft-stereo)");
-}
-
 std::string export_layout_name(ExportLayout layout) {
   return layout == ExportLayout::kReleasedRose ? "released" : "raft-stereo";
+}
+
+ExportLayout export_layout_from_name(const std::string& name) {
+  for (const ExportLayout layout : kExportLayouts)
+    if (name == export_layout_name(layout)) return layout;
+  throw std::invalid_argument("unknown export format '" + name + "' (" + export_layout_names() +
+                              ")");
+}
+
+const core::OptionTable<CheckpointExportRequest>& checkpoint_export_request_options() {
+  using Request = CheckpointExportRequest;
+  static const core::OptionTable<Request> table(
+      "rose-train export",
+      {
+          core::text_option("checkpoint", &Request::checkpoint, "A rose-train checkpoint (.ckpt)")
+              .required_option()
+              .value_shown_as("FILE"),
+          core::named_option(
+              "format", &Request::layout, export_layout_from_name, export_layout_name,
+              "The layout of the official code to write for: " + export_layout_names() +
+                  " (the released RoSe code's training checkpoint, the official "
+                  "RAFT-Stereo state dict)")
+              .required_option(),
+          core::text_option("out", &Request::out, "The .pth file to write")
+              .required_option()
+              .value_shown_as("FILE"),
+          core::switch_option("force", &Request::force,
+                              "Replace an earlier export at --out (never another file: a "
+                              "checkpoint, a catalog, another program's)"),
+      });
+  return table;
 }
 
 StateDict exported_state_dict(const Checkpoint& checkpoint, ExportLayout layout) {

@@ -88,4 +88,24 @@ Checkpoint read_legacy_checkpoint(const fs::path& path) {
   return checkpoint;
 }
 
+const core::OptionTable<CheckpointUpgradeRequest>& checkpoint_upgrade_request_options() {
+  using Request = CheckpointUpgradeRequest;
+  static const core::OptionTable<Request> table(
+      "rose-train upgrade-checkpoint",
+      {
+          core::repeated_option("checkpoints", &Request::checkpoints, "The .ckpt files")
+              .given_by_position()
+              .required_option()
+              .value_shown_as("FILE"),
+          core::text_option("out", &Request::out,
+                            "Where the converted checkpoint goes (one checkpoint only); default: "
+                            "over the old file")
+              .value_shown_as("FILE"),
+          core::switch_option("force", &Request::force,
+                              "Replace a toolkit checkpoint at --out that is no training run's "
+                              "(never a run's checkpoint, a catalog or another file)"),
+      });
+  return table;
+}
+
 }  // namespace rose::model

@@ -164,4 +164,26 @@ std::string fidelity_markdown(const std::string& name, const std::vector<Fidelit
   return out.str();
 }
 
+std::string RecipeDescriptionRequest::markdown() const {
+  const TrainingRecipe recipe = load_training_recipe(manifest, overrides, /*for_running=*/false);
+  return fidelity_markdown(
+      recipe.name,
+      describe_recipe(recipe, table.empty() ? default_fidelity_table() : fs::path(table)));
+}
+
+const core::OptionTable<RecipeDescriptionRequest>& recipe_description_request_options() {
+  using Request = RecipeDescriptionRequest;
+  static const core::OptionTable<Request> table(
+      "rose-train describe",
+      {
+          recipe_manifest_option(&Request::manifest),
+          recipe_overrides_option(&Request::overrides),
+          core::text_option("table", &Request::table,
+                            "Another fidelity table (default: manifests/train/sources/"
+                            "fidelity.yaml)")
+              .value_shown_as("FILE"),
+      });
+  return table;
+}
+
 }  // namespace rose::train

@@ -663,6 +663,12 @@ TrainingRecipe load_training_recipe(const fs::path& manifest,
   return recipe;
 }
 
+std::string recipe_overrides_help() {
+  return "Override a recipe key: key=value, one of " + training_recipe_options().keys() +
+         ", or a dotted key of augment or loss such as loss.tau (docs/training.md, \"Recipe "
+         "keys\"); repeatable";
+}
+
 json TrainingRecipe::to_json() const {
   json resolved = training_recipe_options().record(*this);
   resolved["augment"] = training_augment_options().record(data.augmentation);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <type_traits>
 
+#include "rose/core/common_options.h"
 #include "rose/core/error.h"
 #include "rose/core/json_text.h"
 #include "rose/model/training_record.h"
@@ -201,6 +202,21 @@ bool run_lock_held(const fs::path& out_dir) {
   const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);
   return held;
+}
+
+const core::OptionTable<TrainingStatusRequest>& training_status_request_options() {
+  using Request = TrainingStatusRequest;
+  static const core::OptionTable<Request> table(
+      "rose-train status",
+      {
+          core::text_option("out", &Request::out, "The run's output folder")
+              .required_option()
+              .value_shown_as("DIR"),
+          core::json_output_option(&Request::json,
+                                   "One JSON object: the status as OUT/status.json holds it "
+                                   "(docs/training.md lists its keys)"),
+      });
+  return table;
 }
 
 }  // namespace rose::train

@@ -262,5 +262,23 @@ TEST(OptionTable, WhatAResumedRunMayChangeIsOutsideTheIdentityAndSaidInTheDocs) 
   EXPECT_NE(docs.find("| `kind` | `(required)` |"), std::string::npos) << docs;
 }
 
+TEST(OptionTable, APositionalRowIsNamedWithoutDashesAndAHiddenOneIsNotDocumented) {
+  const OptionTable<Brush> table(
+      "strokes", {
+                     repeated_option("layers", &Brush::layers, "Layers").given_by_position(),
+                     number_option("radius", &Brush::radius, 1, 64, "Radius").hidden_from_help(),
+                     switch_option("soft", &Brush::soft, "Soft"),
+                 });
+  EXPECT_EQ(table.find("layers")->flag_name(), "layers");
+  const std::string docs = table.markdown(true);
+  EXPECT_NE(docs.find("| `layers` |"), std::string::npos) << docs;
+  EXPECT_EQ(docs.find("radius"), std::string::npos) << docs;
+  // Hidden from people only: a file or --set still gives it.
+  Brush brush;
+  SettingsReader from = reader({{"radius", 7}});
+  table.read(from, brush);
+  EXPECT_EQ(brush.radius, 7);
+}
+
 }  // namespace
 }  // namespace rose::core

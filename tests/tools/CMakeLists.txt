@@ -38,6 +38,8 @@ target_compile_definitions(tools_run_record_test PRIVATE
   ROSE_BENCH_EXECUTABLE="$<TARGET_FILE:rose-bench>" ROSE_SYNTH_EXECUTABLE="$<TARGET_FILE:rose-synth>")
 add_dependencies(tools_run_record_test rose-bench rose-synth)
 
+rose_add_test(tools_option_flags SOURCES option_flags_test.cc DEPS rose_tool_support)
+
 rose_add_test(tools_option_docs SOURCES option_docs_test.cc DEPS rose::translators rose::predictors)
 target_compile_definitions(tools_option_docs_test PRIVATE ROSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(ROSE_WITH_TORCH)

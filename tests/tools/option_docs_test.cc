@@ -22,10 +22,15 @@
 #include "rose/translate/rendition_export.h"
 #include "rose/translate/synthesis_request.h"
 #ifdef ROSE_WITH_TORCH
+#include "rose/model/checkpoint_export.h"
 #include "rose/model/foundation_model_config.h"
+#include "rose/model/legacy_checkpoint.h"
 #include "rose/model/raft_stereo_config.h"
 #include "rose/model/rose_config.h"
+#include "rose/train/recipe_fidelity.h"
 #include "rose/train/training_recipe.h"
+#include "rose/train/training_run_request.h"
+#include "rose/train/training_status.h"
 #endif
 
 namespace rose {
@@ -129,6 +134,19 @@ TEST(OptionDocs, TheRecipeKeysAreDocumentedAsDeclared) {
                     train::training_augment_options().markdown(false));
   expect_documented("training.md", "training recipe, loss",
                     train::training_loss_options().markdown(false));
+}
+
+TEST(OptionDocs, RoseTrainsCommandsAreDocumentedAsDeclared) {
+  expect_documented("training.md", "rose-train run",
+                    train::training_run_request_options().markdown(true));
+  expect_documented("training.md", "rose-train status",
+                    train::training_status_request_options().markdown(true));
+  expect_documented("training.md", "rose-train describe",
+                    train::recipe_description_request_options().markdown(true));
+  expect_documented("training.md", "rose-train export",
+                    model::checkpoint_export_request_options().markdown(true));
+  expect_documented("training.md", "rose-train upgrade-checkpoint",
+                    model::checkpoint_upgrade_request_options().markdown(true));
 }
 
 TEST(OptionDocs, TheNetworkConfigurationsAreDocumentedAsDeclared) {

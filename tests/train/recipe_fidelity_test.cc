@@ -53,18 +53,21 @@ TEST(RecipeFidelity, PaperScaleRecipesFollowTheirSource) {
     const bool released = name.find("-released") != std::string::npos;
     for (const FidelityRow& row : rows_of(manifest)) {
       if (row.recipe == "(from init)") continue;
-      if (released && !row.released.empty())
+      if (released && !row.released.empty()) {
         EXPECT_TRUE(row.follows == "released" || row.follows == "paper and released" ||
                     !row.released_gap.empty())
             << name << " " << row.key << " = " << row.recipe << ", released " << row.released;
-      if (!released && !row.paper.empty())
+      }
+      if (!released && !row.paper.empty()) {
         EXPECT_TRUE(row.follows == "paper" || row.follows == "paper and released" ||
                     !row.toolkit.empty())
             << name << " " << row.key << " = " << row.recipe << ", paper " << row.paper;
-      if (!released && row.paper.empty() && !row.released.empty())
+      }
+      if (!released && row.paper.empty() && !row.released.empty()) {
         EXPECT_TRUE(row.follows == "released" || !row.toolkit.empty())
             << name << " " << row.key << " = " << row.recipe << ", paper silent, released "
             << row.released;
+      }
       ++checked;
     }
   }

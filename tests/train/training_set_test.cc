@@ -44,7 +44,8 @@ class TrainingSetTest : public ::testing::Test {
 };
 
 TEST_F(TrainingSetTest, ExamplesPairTheClearViewsWithARenditionAndAreSeededPerSample) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}});
+  const TrainingSet set(*catalog_,
+                        {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}, 0.0, {}});
   ASSERT_EQ(set.size(), 3u);
   EXPECT_EQ(set.renditions_per_weather().at("fog"), 3u);
   const TrainingExample example = set.load(1, 0, 42, options());
@@ -71,7 +72,7 @@ TEST_F(TrainingSetTest, ExamplesPairTheClearViewsWithARenditionAndAreSeededPerSa
 }
 
 TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false, {}, {}});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false, {}, {}, 0.0, {}});
   ExampleOptions clear_only = options();
   clear_only.clear_as_adverse_probability = 1.0;
   clear_only.augmentation.occlusion_probability = 0.0;
@@ -84,7 +85,7 @@ TEST_F(TrainingSetTest, TheClearPairCanStandInForTheAdverseCopy) {
 // The photometric losses compare the views as rendered: the plain copies carry no jitter, grid
 // mask or occlusion, and the network's copies do.
 TEST_F(TrainingSetTest, PlainCopiesAreTheViewsBeforeAugmentation) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false, {}, {}});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, false, {}, {}, 0.0, {}});
   ExampleOptions augmented = options();
   augmented.augmentation.color_target = JitterTarget::kBoth;
   augmented.augmentation.grid_mask_probability = 1.0;
@@ -113,7 +114,8 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
   translate::run_synthesis(*catalog_, synthesis);
   fs::remove_all(folder_ / "adverse/fog");  // any draw of the default fog would now throw
 
-  const TrainingSet severe(*catalog_, {std::nullopt, std::nullopt, {"syn-fog-s5"}, false, {}, {}});
+  const TrainingSet severe(*catalog_,
+                           {std::nullopt, std::nullopt, {"syn-fog-s5"}, false, {}, {}, 0.0, {}});
   EXPECT_EQ(severe.size(), 3u);
   EXPECT_EQ(severe.renditions_per_weather().at("syn-fog-s5"), 3u);
   // Every draw reads fog_s5: one of the default fog would throw, its files being gone.
@@ -123,8 +125,8 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
 
   // The weather's name takes both folders: some draw reads the removed default fog. Asked for
   // beside it, the label still counts its own renditions.
-  const TrainingSet both(*catalog_,
-                         {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false, {}, {}});
+  const TrainingSet both(
+      *catalog_, {std::nullopt, std::nullopt, {"fog", "syn-fog-s5"}, false, {}, {}, 0.0, {}});
   EXPECT_EQ(both.renditions_per_weather().at("fog"), 3u);
   EXPECT_EQ(both.renditions_per_weather().at("syn-fog-s5"), 3u);
   bool read_the_default = false;
@@ -139,21 +141,22 @@ TEST_F(TrainingSetTest, ASplitLabelSelectsOneFolderOfAWeather) {
 
 TEST_F(TrainingSetTest, MissingRenditionsAreClearErrors) {
   try {
-    TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false, {}, {}});
+    TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "rain"}, false, {}, {}, 0.0, {}});
     FAIL() << "no rain renditions";
   } catch (const core::FileError& error) {
     EXPECT_NE(std::string(error.what()).find("rain"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("rose-synth run"), std::string::npos);
   }
-  EXPECT_THROW(TrainingSet(*catalog_, {std::string("kitti2012"), std::nullopt, {}, false, {}, {}}),
-               core::FileError);
+  EXPECT_THROW(
+      TrainingSet(*catalog_, {std::string("kitti2012"), std::nullopt, {}, false, {}, {}, 0.0, {}}),
+      core::FileError);
 }
 
 // A crop larger than the frames (KITTI's 375 rows under the paper's 384) takes them padded as the
 // released transforms pad: rows added at the top repeat the first row, columns at the right the
 // last column, and the disparity is unknown there; the rendition is padded alike.
 TEST_F(TrainingSetTest, ACropLargerThanTheFrameTakesItPaddedAtTheTopAndRight) {
-  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, true, {}, {}});
+  const TrainingSet set(*catalog_, {std::nullopt, std::nullopt, {"fog"}, true, {}, {}, 0.0, {}});
   ExampleOptions larger;
   larger.crop_width = 192;  // the frames are 160 x 64
   larger.crop_height = 96;
@@ -180,7 +183,7 @@ TEST_F(TrainingSetTest, ACropLargerThanTheFrameTakesItPaddedAtTheTopAndRight) {
 // The holdout follows each sample's identity: training leaves out exactly the samples validation
 // keeps, whatever the catalog.
 TEST_F(TrainingSetTest, TheValidationHoldoutIsLeftOutOfTraining) {
-  TrainingSelection selection{std::nullopt, std::nullopt, {}, true, {}, {}};
+  TrainingSelection selection{std::nullopt, std::nullopt, {}, true, {}, {}, 0.0, {}};
   const std::size_t all = TrainingSet(*catalog_, selection).size();
   std::size_t held_out = 0;
   for (const catalog::CatalogSample& row : catalog_->samples({}))
@@ -210,14 +213,14 @@ TEST_F(TrainingSetTest, ASequenceListSelectsExactlyItsSequences) {
       identities.insert(data::frame_identity(rows[i].root, rows[i].sample));
     return identities;
   };
-  TrainingSelection only_a{std::nullopt, std::nullopt, {"fog"}, false, {"drive-a"}, {}};
+  TrainingSelection only_a{std::nullopt, std::nullopt, {"fog"}, false, {"drive-a"}, {}, 0.0, {}};
   const TrainingSet a(*catalog_, only_a);
   EXPECT_EQ(a.size(), 2u);
   EXPECT_EQ(a.frame_identities(), identities_of({0, 1}));
-  TrainingSelection not_a{std::nullopt, std::nullopt, {}, false, {}, {"drive-a"}};
+  TrainingSelection not_a{std::nullopt, std::nullopt, {}, false, {}, {"drive-a"}, 0.0, {}};
   const TrainingSet b(*catalog_, not_a);
   EXPECT_EQ(b.frame_identities(), identities_of({2}));
-  TrainingSelection none{std::nullopt, std::nullopt, {}, false, {"drive-c"}, {}};
+  TrainingSelection none{std::nullopt, std::nullopt, {}, false, {"drive-c"}, {}, 0.0, {}};
   try {
     TrainingSet(*catalog_, none);
     FAIL() << "a selection of no sequence the catalog has was accepted";
@@ -241,7 +244,7 @@ TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheA
           vkitti2 / variation / "frames/depth/Camera_0" / ("depth_" + name + ".png");
       data::write_image(depth, cv::Mat1w(64, 160, std::uint16_t(2000)));
     }
-  TrainingSelection selection{std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}};
+  TrainingSelection selection{std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}, 0.0, {}};
   selection.mixed_datasets = {{"vkitti2", 2}};
   try {
     TrainingSet(*catalog_, selection);
@@ -256,7 +259,8 @@ TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheA
   catalog::index_dataset(*catalog_, *data::make_dataset_adapter("vkitti2"), vkitti2);
   // Without a mix the Virtual KITTI 2 samples, which have no renditions, are not drawn.
   EXPECT_EQ(
-      TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}}).size(),
+      TrainingSet(*catalog_, {std::nullopt, std::nullopt, {"fog", "night"}, false, {}, {}, 0.0, {}})
+          .size(),
       3u);
   selection.needs_ground_truth = true;
   const TrainingSet set(*catalog_, selection);
@@ -287,8 +291,9 @@ TEST_F(TrainingSetTest, AMixedDatasetJoinsEveryEpochRepeatedWithItsOwnPairAsTheA
   for (const catalog::CatalogSample& row : catalog_->samples({}))
     (row.sample.dataset == "vkitti2" ? mixed_kept : main_kept) +=
         !held_out_for_validation(row.sample, 0.5);
-  if (main_kept > 0 && mixed_kept > 0)
+  if (main_kept > 0 && mixed_kept > 0) {
     EXPECT_EQ(TrainingSet(*catalog_, holdout).mixed_examples().at("vkitti2"), 2 * mixed_kept);
+  }
   // A sample's second repeat draws its own crop: over the four samples, some crop differs.
   bool some_crop_differs = false;
   for (std::size_t index = 3; index < 7; ++index)

@@ -55,6 +55,7 @@ CLI::Option* add_option_flag(CLI::App& command, const OptionFlag& described,
     if (!described.default_text.empty()) option->default_str(described.default_text);
   }
   if (described.required) option->required();
+  if (described.hidden) option->group("");
   return option;
 }
 

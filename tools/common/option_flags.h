@@ -1,9 +1,9 @@
 #pragma once
 
 // The command-line flags of an option table (rose/core/option_table.h): one flag per row that can
-// be given, --key-with-dashes, with the row's help and default, and checked by the row's own
-// reader, so a value means on the command line what it means in a file or --set. A problem is a
-// UsageError naming the flag ("--severity: must be 0 to 5, not 7").
+// be given, --key-with-dashes (or a positional argument), with the row's help and default, and
+// checked by the row's own reader, so a value means on the command line what it means in a file or
+// --set. A problem is a UsageError naming the flag ("--severity: must be 0 to 5, not 7").
 
 #include <CLI/CLI.hpp>
 #include <functional>
@@ -21,20 +21,23 @@ struct OptionFlag {
   std::string flag, key, help, value_name, default_text;
   core::OptionForm form = core::OptionForm::kValue;
   bool required = false;
+  bool hidden = false;  // not in --help (an option for tests)
 };
 CLI::Option* add_option_flag(CLI::App& command, const OptionFlag& flag,
                              std::function<void(core::SettingsReader&)> apply);
 
-// How `option` shows on a command line, its default taken from `defaults`.
+// How `option` shows on a command line, its default taken from `defaults` (none for a required
+// option: a value must be given).
 template <typename T>
 OptionFlag option_flag(const core::Option<T>& option, const T& defaults) {
   return {option.flag_name(),
           option.key,
           option.help,
           option.value_name,
-          core::OptionTable<T>::default_text(option, defaults),
+          option.required ? "" : core::OptionTable<T>::default_text(option, defaults),
           option.form,
-          option.required};
+          option.required,
+          option.hidden};
 }
 
 // The flags of every row of `table` that can be given, each writing into *target as it is parsed

@@ -11,9 +11,7 @@
 #include "rose/core/common_options.h"
 #include "rose/core/error.h"
 #include "rose/core/freed_memory.h"
-#include "rose/core/limits.h"
 #include "rose/core/process_exit.h"
-#include "rose/core/setting_text.h"
 #include "rose/data/version.h"
 
 namespace rose::tools {
@@ -97,28 +95,19 @@ std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& 
   return std::make_unique<rose::catalog::Catalog>(path, rose::catalog::CatalogAccess::kReadOnly);
 }
 
-namespace {
-
-CLI::Validator number_check(const std::string& name, const std::string& requirement,
-                            bool (*accept)(double)) {
-  return CLI::Validator(
-      [requirement, accept](std::string& text) -> std::string {
-        const std::optional<double> value = rose::core::whole_number<double>(text);
-        if (!value || !accept(*value)) return "'" + text + "' must be " + requirement;
-        return "";
-      },
-      name);
-}
-
-}  // namespace
-
-CLI::Validator non_negative_number() {
-  return number_check("NON-NEGATIVE", "a number, 0 or more", [](double v) { return v >= 0; });
-}
-
 CLI::Option* add_catalog_option(CLI::App& command, std::string& db, const std::string& help) {
   static const auto row = core::catalog_file_option(&Held<std::string>::value);
   return add_option_row(command, row, db)->description(help);
+}
+
+CLI::Option* add_json_option(CLI::App& command, bool& json, const std::string& help) {
+  static const auto row = core::json_output_option(&Held<bool>::value, "");
+  return add_option_row(command, row, json)->description(help);
+}
+
+CLI::Option* add_shard_catalogs_option(CLI::App& command, std::vector<std::string>& shards) {
+  static const auto row = core::shard_catalogs_option(&Held<std::vector<std::string>>::value);
+  return add_option_row(command, row, shards);
 }
 
 RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rose/catalog/catalog.h"
 #include "rose/core/shard.h"
@@ -51,13 +52,13 @@ std::unique_ptr<rose::catalog::Catalog> open_existing_catalog(const std::string&
 // not even a migration.
 std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& path);
 
-// An option check with a short message ("must be a number, 0 or more"), unlike CLI11's ranges
-// that print the limits of double.
-CLI::Validator non_negative_number();
-
 // --db FILE (required): the catalog a command reads or writes, described by `help`.
 CLI::Option* add_catalog_option(CLI::App& command, std::string& db,
                                 const std::string& help = "Catalog file (SQLite)");
+// --json: the result as JSON on stdout, of the shape `help` says.
+CLI::Option* add_json_option(CLI::App& command, bool& json, const std::string& help);
+// The shard catalogs a merge folds in, by position (one or more).
+CLI::Option* add_shard_catalogs_option(CLI::App& command, std::vector<std::string>& shards);
 
 // What a recorded job reports when it ends.
 struct RunOutcome {

@@ -16,7 +16,7 @@ void add_list_command(CLI::App& app, ToolContext&) {
   CLI::App* command =
       app.add_subcommand("list", "List the benchmarks recorded in a catalog, with their counts.");
   add_catalog_option(*command, options->db);
-  command->add_flag("--json", options->json, "One JSON array on stdout");
+  add_json_option(*command, options->json, "One JSON array on stdout");
   command->callback([options] {
     const auto catalog = open_catalog_to_read(options->db);
     catalog::BenchmarkStore store(*catalog);

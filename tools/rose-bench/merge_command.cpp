@@ -20,7 +20,7 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
       "one run with another predictor, weights, scoring options or selection under the same "
       "name changes nothing and exits 4.");
   add_catalog_option(*command, options->db, "The catalog to merge into");
-  command->add_option("shards", options->shards, "Shard catalogs")->required();
+  add_shard_catalogs_option(*command, options->shards);
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);
     catalog->require_writable();

@@ -72,13 +72,14 @@ void add_list_command(CLI::App& app, ToolContext& context) {
       "list", "List the catalog's samples, optionally filtered, as a table or as JSON.");
   add_catalog_option(*command, options->db);
   add_option_flags(*command, catalog::catalog_selection_options(), selection);
-  command->add_flag("--renditions", options->renditions,
-                    "List the renditions of the samples instead: weather, severity, split label, "
-                    "status, translator, the consistency scores (of the scene-attached part, of "
-                    "the pair as written, and of the views with their off-surface content: "
-                    "docs/weather.md), left image");
-  command->add_flag(
-      "--json", options->json,
+  static const auto renditions_switch = core::switch_option(
+      "renditions", &Held<bool>::value,
+      "List the renditions of the samples instead: weather, severity, split label, status, "
+      "translator, the consistency scores (of the scene-attached part, of the pair as written, "
+      "and of the views with their off-surface content: docs/weather.md), left image");
+  add_option_row(*command, renditions_switch, options->renditions);
+  add_json_option(
+      *command, options->json,
       "One JSON array of objects with the keys " +
           keys_of(catalog::to_json(catalog::CatalogSample{})) +
           " (with --renditions: " + keys_of(catalog::to_json(catalog::ListedRendition{})) +

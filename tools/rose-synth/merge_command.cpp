@@ -17,7 +17,7 @@ void add_merge_command(CLI::App& app, ToolContext& context) {
       "Fold the renditions of shard catalogs (runs with --shard i/N, each on its own copy "
       "of the catalog) into one catalog.");
   add_catalog_option(*command, options->db, "The catalog to merge into");
-  command->add_option("shards", options->shards, "Shard catalogs")->required();
+  add_shard_catalogs_option(*command, options->shards);
   command->callback([options, &context] {
     const auto catalog = open_existing_catalog(options->db);
     // Every shard opens (and is migrated) before any is merged, so a bad one changes nothing.

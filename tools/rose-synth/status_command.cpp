@@ -21,11 +21,11 @@ void add_status_command(CLI::App& app, ToolContext& context) {
       "median stereo-consistency score. Done counts what "
       "rose-bench would score.");
   add_catalog_option(*command, options->db);
-  command->add_flag("--json", options->json,
-                    "{\"samples\": N, \"renditions\": {\"<folder>\": {\"weather\", \"severity\", "
-                    "\"translator\", \"done\", \"failed\", \"rejected\", \"stale\", "
-                    "\"missing\", \"pending\", "
-                    "\"consistency_median\"}}}");
+  add_json_option(*command, options->json,
+                  "{\"samples\": N, \"renditions\": {\"<folder>\": {\"weather\", \"severity\", "
+                  "\"translator\", \"done\", \"failed\", \"rejected\", \"stale\", "
+                  "\"missing\", \"pending\", "
+                  "\"consistency_median\"}}}");
   command->callback([options, &context] {
     const auto catalog = open_catalog_to_read(options->db);
     const translate::SynthesisStatus status = translate::synthesis_status(*catalog);

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/core/error.h"
 #include "rose/model/checkpoint.h"
 #include "rose/model/checkpoint_export.h"
@@ -10,11 +11,7 @@
 namespace rose::tools::train {
 
 void add_export_command(CLI::App& app, ToolContext& context) {
-  struct Options {
-    std::string checkpoint, format, out;
-    bool force = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<model::CheckpointExportRequest>();
   CLI::App* command = app.add_subcommand(
       "export",
       "Write a checkpoint's network as the official Python code holds it, in PyTorch's zip "
@@ -23,18 +20,10 @@ void add_export_command(CLI::App& app, ToolContext& context) {
       "('module.' names). The network configuration and what its training saw go inside it "
       "(the record rose.json, which torch.load ignores) and beside it as FILE.json; rose-bench "
       "reads them back: rose:FILE.pth predicts what the checkpoint predicts.");
-  command->add_option("--checkpoint", options->checkpoint, "A rose-train checkpoint (.ckpt)")
-      ->required();
-  command->add_option("--format", options->format, "released or raft-stereo")
-      ->required()
-      ->check(CLI::IsMember({"released", "raft-stereo"}));
-  command->add_option("--out", options->out, "The .pth file to write")->required();
-  command->add_flag("--force", options->force,
-                    "Replace an earlier export at --out (never another file: a checkpoint, a "
-                    "catalog, another program's)");
+  add_option_flags(*command, model::checkpoint_export_request_options(), options);
   command->callback([options, &context] {
     const model::Checkpoint checkpoint = model::load_checkpoint(options->checkpoint);
-    const model::ExportLayout layout = model::export_layout_from_name(options->format);
+    const model::ExportLayout layout = options->layout;
     const model::ExportSummary summary =
         model::write_export(checkpoint, layout, options->out, options->checkpoint, options->force);
     std::cout << options->out << ": " << summary.entries << " state-dict entries ("

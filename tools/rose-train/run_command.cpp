@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/catalog/catalog.h"
 #include "rose/catalog/path_safety.h"
 #include "rose/core/error.h"
@@ -10,6 +11,7 @@
 #include "rose/train/distributed.h"
 #include "rose/train/trainer.h"
 #include "rose/train/training_recipe.h"
+#include "rose/train/training_run_request.h"
 #include "rose/train/validation.h"
 
 namespace rose::tools::train {
@@ -17,14 +19,6 @@ namespace rose::tools::train {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Paths of the recipe as absolute paths, so that the run record and a resume do not depend on
-// the directory the command was started from.
-void make_paths_absolute(rose::train::TrainingRecipe& recipe) {
-  for (fs::path& catalog : recipe.data.catalogs) catalog = fs::absolute(catalog);
-  if (recipe.init) recipe.init = fs::absolute(*recipe.init);
-  if (recipe.teacher) recipe.teacher = fs::absolute(*recipe.teacher);
-}
 
 // The run's folder: not a system or shared folder, not the folder of a catalog it reads, and apart
 // from every dataset those catalogs index (checkpoints must not land among the clear data).
@@ -44,13 +38,7 @@ void require_training_folder(const fs::path& out, const rose::train::TrainingRec
 }  // namespace
 
 void add_run_command(CLI::App& app, ToolContext& context) {
-  struct Options {
-    std::string manifest, out;
-    std::vector<std::string> sets;
-    bool quiet = false;
-    int stop_after = 0;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<rose::train::TrainingRunRequest>();
   CLI::App* command = app.add_subcommand(
       "run",
       "Train with a recipe of manifests/train: the step it names (pretrain, photometric, self, "
@@ -59,25 +47,10 @@ void add_run_command(CLI::App& app, ToolContext& context) {
       "Under python3 -m torch.distributed.run --no_python, each process trains on its share of "
       "every batch and rank 0 writes (see docs/training.md for the launcher flags). Recipes, "
       "keys and losses: docs/training.md.");
-  command->add_option("--manifest", options->manifest, "Training recipe (YAML)")->required();
-  command->add_option("--set", options->sets,
-                      "Override a recipe key: key=value, one of " +
-                          rose::train::training_recipe_options().keys() +
-                          ", or a dotted key of augment or loss such as loss.tau (docs/"
-                          "training.md, \"Recipe keys\"); repeatable");
-  command->add_option("--out", options->out, "Output folder (default: runs/<recipe name>)");
-  command->add_flag("--quiet", options->quiet, "No progress output");
-  command
-      ->add_option("--stop-after", options->stop_after,
-                   "Stop after this many updates (the run resumes later)")
-      ->check(non_negative_number())
-      ->group("");  // for tests of resuming
+  add_option_flags(*command, rose::train::training_run_request_options(), options);
   command->callback([options, &context] {
-    rose::train::TrainingRecipe recipe =
-        rose::train::load_training_recipe(options->manifest, options->sets);
-    make_paths_absolute(recipe);
-    const fs::path out =
-        options->out.empty() ? fs::path("runs") / recipe.name : fs::path(options->out);
+    const rose::train::TrainingRecipe recipe = options->recipe();
+    const fs::path out = options->out_folder(recipe);
     require_training_folder(out, recipe);
 
     rose::train::TrainerOptions trainer_options;

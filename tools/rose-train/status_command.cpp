@@ -4,8 +4,9 @@
 #include <memory>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/model/module_provenance.h"
-#include "rose/train/trainer.h"
+#include "rose/train/training_status.h"
 
 namespace rose::tools::train {
 
@@ -21,19 +22,12 @@ std::string duration_text(double seconds) {
 }  // namespace
 
 void add_status_command(CLI::App& app, ToolContext& context) {
-  struct Options {
-    std::string out;
-    bool json = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<rose::train::TrainingStatusRequest>();
   CLI::App* command = app.add_subcommand(
       "status",
       "Where a training run stands: step, loss, learning rate, throughput, ETA and "
       "the last validation per weather split.");
-  command->add_option("--out", options->out, "The run's output folder")->required();
-  command->add_flag(
-      "--json", options->json,
-      "One JSON object: step, steps, loss, lr, samples_per_s, eta_s, validation, modules");
+  add_option_flags(*command, rose::train::training_status_request_options(), options);
   command->callback([options, &context] {
     const rose::train::TrainingStatus status = rose::train::read_training_status(options->out);
     if (options->json) {

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "option_flags.h"
 #include "rose/core/error.h"
 #include "rose/core/output_file.h"
 #include "rose/model/checkpoint.h"
@@ -27,25 +28,14 @@ core::OutputKind earlier_converted_checkpoint() {
 }  // namespace
 
 void add_upgrade_checkpoint_command(CLI::App& app, ToolContext& context) {
-  struct Options {
-    std::vector<std::string> checkpoints;
-    std::string out;
-    bool force = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<model::CheckpointUpgradeRequest>();
   CLI::App* command = app.add_subcommand(
       "upgrade-checkpoint",
       "Convert checkpoints of earlier toolkits (format 1, LibTorch archives, which can carry "
       "TorchScript code) to the current data-only format, in place (atomically) or to --out. "
       "The old file is read by the toolkit's own reader: nothing in it runs. Files already in "
       "the current format are left as they are.");
-  command->add_option("checkpoints", options->checkpoints, "The .ckpt files")->required();
-  command->add_option("--out", options->out,
-                      "Where the converted checkpoint goes (one checkpoint only); default: over "
-                      "the old file");
-  command->add_flag("--force", options->force,
-                    "Replace a toolkit checkpoint at --out that is no training run's (never a "
-                    "run's checkpoint, a catalog or another file)");
+  add_option_flags(*command, model::checkpoint_upgrade_request_options(), options);
   command->callback([options, &context] {
     if (!options->out.empty() && options->checkpoints.size() != 1)
       throw core::UsageError("--out takes one checkpoint, not " +

@@ -1,14 +1,16 @@
 #pragma once
 
 // The rows that several option tables share (rose-synth run, rose-bench run, ...): one
-// declaration of --db, --jobs, --shard, --device, --timeout and --seed, with one help text and
-// one check each.
+// declaration of --db, --jobs, --shard, --device, --timeout, --seed, --json and the merges' shard
+// catalogs, with one help text and one check each.
 
 #include <cstdint>
 #include <iterator>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rose/core/limits.h"
 #include "rose/core/option_table.h"
@@ -75,6 +77,23 @@ template <typename T>
 Option<T> seed_option(std::uint64_t T::*member, const std::string& help) {
   return number_option<T, std::uint64_t>("seed", member, 0,
                                          std::numeric_limits<std::uint64_t>::max(), help);
+}
+
+// --json: the result as JSON on stdout instead of a table for people; `help` says its shape. Not
+// recorded.
+template <typename T>
+Option<T> json_output_option(bool T::*member, std::string help) {
+  return switch_option("json", member, std::move(help)).not_recorded();
+}
+
+// The shard catalogs a merge folds in (runs with --shard i/N), given by position: one or more.
+template <typename T>
+Option<T> shard_catalogs_option(std::vector<std::string> T::*member) {
+  return repeated_option("shards", member, "Shard catalogs")
+      .given_by_position()
+      .required_option()
+      .value_shown_as("FILE")
+      .not_recorded();
 }
 
 }  // namespace rose::core

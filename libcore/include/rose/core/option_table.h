@@ -63,6 +63,11 @@ struct OptionAttributes {
   // is its manifest's), and its reader checks that default as a given value.
   bool derived_default = false;
   std::string flag;  // the command-line name where it is not the key's (--depth-param)
+  // Given by its place on a command line, not by a flag (`upgrade-checkpoint A.ckpt B.ckpt`).
+  bool positional = false;
+  // Left out of the help and of the docs: for tests (--stop-after, which ends a run as a kill
+  // would, so that its resumption can be tested).
+  bool hidden = false;
   std::string value_name = "TEXT";  // what the help shows a value as: INT, NUMBER, NAME, ...
   std::optional<std::string> shown_default;  // where write()'s default would mislead (0: none)
 };
@@ -75,11 +80,12 @@ struct Option : OptionAttributes {
   // The value as the run record and the help's default show it.
   std::function<nlohmann::json(const T&)> write;
 
+  // --key-with-dashes; a positional option's name alone (key-with-dashes).
   std::string flag_name() const {
     std::string name = flag.empty() ? key : flag;
     for (char& c : name)
       if (c == '_') c = '-';
-    return "--" + name;
+    return positional ? name : "--" + name;
   }
 
   Option&& named_on_command_line(std::string name) && {
@@ -104,6 +110,18 @@ struct Option : OptionAttributes {
   }
   Option&& required_option() && {
     required = true;
+    return std::move(*this);
+  }
+  Option&& given_by_position() && {
+    positional = true;
+    return std::move(*this);
+  }
+  Option&& hidden_from_help() && {
+    hidden = true;
+    return std::move(*this);
+  }
+  Option&& value_shown_as(std::string name) && {
+    value_name = std::move(name);
     return std::move(*this);
   }
 };
@@ -159,11 +177,12 @@ class OptionTable {
     return listing;
   }
 
-  // A Markdown table of the options that can be given: key (or flag), default, meaning.
+  // A Markdown table of the options that can be given (hidden ones aside): key (or flag), default,
+  // meaning.
   std::string markdown(bool as_flags, const T& defaults = T{}) const {
     std::string table = "| option | default | meaning |\n|---|---|---|\n";
     for (const Option<T>& option : options_) {
-      if (!option.read) continue;
+      if (!option.read || option.hidden) continue;
       std::string shown = default_text(option, defaults);
       if (option.required) shown = "(required)";
       std::string help = option.help;

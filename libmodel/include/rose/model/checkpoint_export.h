@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rose/core/option_table.h"
 #include "rose/model/checkpoint.h"
 
 namespace rose::model {
@@ -26,6 +27,14 @@ enum class ExportLayout {
 // "released", "raft-stereo"; throws std::invalid_argument naming the choices.
 ExportLayout export_layout_from_name(const std::string& name);
 std::string export_layout_name(ExportLayout layout);
+
+// What `rose-train export` is asked, as an option table (rose/core/option_table.h).
+struct CheckpointExportRequest {
+  std::string checkpoint, out;
+  ExportLayout layout = ExportLayout::kReleasedRose;  // --format
+  bool force = false;                                 // replace an earlier export at out
+};
+const core::OptionTable<CheckpointExportRequest>& checkpoint_export_request_options();
 
 // The checkpoint's weights under the layout's names, with the entries the target code builds and
 // the toolkit does not (the Depth Anything decoder parts RoSe never runs: zeros). Throws

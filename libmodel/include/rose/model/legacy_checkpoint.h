@@ -7,7 +7,10 @@
 // format once. Nothing else opens them.
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
+#include "rose/core/option_table.h"
 #include "rose/model/checkpoint.h"
 
 namespace rose::model {
@@ -21,5 +24,13 @@ void refuse_legacy_checkpoint(const std::filesystem::path& path);
 
 // Throws FileError naming `path` when it is not one, or its weights do not match their hash.
 Checkpoint read_legacy_checkpoint(const std::filesystem::path& path);
+
+// What `rose-train upgrade-checkpoint` is asked, as an option table (rose/core/option_table.h).
+struct CheckpointUpgradeRequest {
+  std::vector<std::string> checkpoints;
+  std::string out;     // empty: each in place; otherwise one checkpoint only
+  bool force = false;  // replace a converted checkpoint at out
+};
+const core::OptionTable<CheckpointUpgradeRequest>& checkpoint_upgrade_request_options();
 
 }  // namespace rose::model

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rose/core/option_table.h"
 #include "rose/train/training_recipe.h"
 
 namespace rose::train {
@@ -33,5 +34,17 @@ std::filesystem::path default_fidelity_table();
 
 // The rows as a Markdown table under "## NAME" (what docs/recipes.md holds per recipe).
 std::string fidelity_markdown(const std::string& name, const std::vector<FidelityRow>& rows);
+
+// What `rose-train describe` is asked, as an option table (rose/core/option_table.h).
+struct RecipeDescriptionRequest {
+  std::string manifest;
+  std::vector<std::string> overrides;  // key=value, as load_training_recipe takes them
+  std::string table;                   // empty: default_fidelity_table()
+
+  // The recipe's rows as fidelity_markdown writes them. Throws as load_training_recipe (every key
+  // checked, but not what a run needs besides) and describe_recipe do.
+  std::string markdown() const;
+};
+const core::OptionTable<RecipeDescriptionRequest>& recipe_description_request_options();
 
 }  // namespace rose::train

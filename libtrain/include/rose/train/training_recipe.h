@@ -183,6 +183,23 @@ TrainingRecipe load_training_recipe(const std::filesystem::path& manifest,
                                     const std::vector<std::string>& overrides = {},
                                     bool for_running = true);
 
+// What --set may override: every key of training_recipe_options(), and the dotted keys of its
+// maps.
+std::string recipe_overrides_help();
+
+// The rows of the commands that read a recipe (rose-train run, describe): --manifest FILE and
+// --set key=value, repeated, into the members given.
+template <typename T>
+core::Option<T> recipe_manifest_option(std::string T::*member) {
+  return core::text_option("manifest", member, "The recipe (manifests/train/*.yaml)")
+      .required_option()
+      .value_shown_as("FILE");
+}
+template <typename T>
+core::Option<T> recipe_overrides_option(std::vector<std::string> T::*member) {
+  return core::repeated_option("set", member, recipe_overrides_help());
+}
+
 // What a resumed run must keep of a resolved recipe (to_json, or one recorded by an earlier
 // version: keys it lacks meant their defaults): every key but those that may change on resume
 // (steps, how often to checkpoint, validate and log, threads, the catalogs, the manifest's path,

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rose/core/option_table.h"
 #include "rose/model/module_provenance.h"
 
 namespace rose::train {
@@ -56,6 +57,13 @@ ValidationRecord validation_record_from_json(const nlohmann::json& document,
 // status that says running while no process holds the run's lock is the status of a run that was
 // killed or crashed: it reads as interrupted, with the reason.
 TrainingStatus read_training_status(const std::filesystem::path& out_dir);
+
+// What `rose-train status` is asked, as an option table (rose/core/option_table.h).
+struct TrainingStatusRequest {
+  std::string out;
+  bool json = false;  // the status as status.json holds it, instead of lines for people
+};
+const core::OptionTable<TrainingStatusRequest>& training_status_request_options();
 
 // OUT/.lock, which a run holds (flock) while it trains into OUT. The kernel drops the lock when
 // the process ends, however it ends (kill -9 included), so whether anyone holds it tells a live
