@@ -29,7 +29,7 @@ const core::OptionTable<IndexRequest>& index_request_options() {
         core::text_option("root", &Request::root, "Dataset root folder").required_option(),
         core::text_option("split", &Request::split, "Index only this split (e.g. training)"),
         std::move(jobs),
-        core::switch_option("quiet", &Request::quiet, "No progress output").not_recorded(),
+        core::quiet_option(&Request::quiet).not_recorded(),
     };
   }());
   return table;

@@ -100,7 +100,7 @@ const core::OptionTable<BenchmarkRequest>& benchmark_request_options() {
                               "renditions), which are refused otherwise; the report marks those "
                               "columns"),
           core::shard_option(&Request::shard),
-          core::switch_option("quiet", &Request::quiet, "No progress output"),
+          core::quiet_option(&Request::quiet),
       });
   return table;
 }

@@ -32,7 +32,7 @@ const core::OptionTable<PredictRequest>& predict_request_options() {
           predictor_parameter_option(&Request::params),
           core::forward_timeout_option(&Request::timeout),
           core::device_option(&Request::device, "neural predictors"),
-          core::switch_option("json", &Request::json, "One JSON object on stdout"),
+          core::json_output_option(&Request::json, "One JSON object on stdout"),
           core::switch_option("force", &Request::force,
                               "Replace an earlier map (and picture) at --out (--color): never a "
                               "file where a dataset keeps its own, a catalog or a file of another "

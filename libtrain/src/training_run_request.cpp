@@ -1,5 +1,7 @@
 #include "rose/train/training_run_request.h"
 
+#include "rose/core/common_options.h"
+
 namespace rose::train {
 
 namespace fs = std::filesystem;
@@ -25,7 +27,7 @@ const core::OptionTable<TrainingRunRequest>& training_run_request_options() {
           recipe_overrides_option(&Request::overrides),
           core::text_option("out", &Request::out, "Output folder (default: runs/<recipe name>)")
               .value_shown_as("DIR"),
-          core::switch_option("quiet", &Request::quiet, "No progress output"),
+          core::quiet_option(&Request::quiet),
           core::non_negative_option("stop_after", &Request::stop_after,
                                     "Stop after this many updates (the run resumes later)")
               .hidden_from_help(),

@@ -170,7 +170,7 @@ const core::OptionTable<SynthesisRequest>& synthesis_request_options() {
           core::text_option("source_weather", &Request::source_weather,
                             "Translate the samples with this weather label (e.g. DrivingStereo's "
                             "sunny)"),
-          core::switch_option("quiet", &Request::quiet, "No progress output").not_recorded(),
+          core::quiet_option(&Request::quiet).not_recorded(),
       });
   return table;
 }

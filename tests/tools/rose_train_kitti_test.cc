@@ -75,9 +75,11 @@ TEST(RoseTrainKitti, TheKittiRecipesTrainOnBothDatasetsAtThePapersCrop) {
     EXPECT_TRUE(fs::exists(folder / name / "last.ckpt")) << name;
   }
   // With no frame held out it draws the two samples of each dataset; the copies show the same
-  // pixels, so they are two frames (the frame identity is what the image shows).
+  // pixels, so they are two frames (the frame identity is what the image shows). What is drawn
+  // does not depend on the crop, so this run's step is a small one.
   const auto all = run_command(train("run --manifest " + recipe("kitti-self") + small + " --out " +
-                                     (folder / "all").string() + " --set validation_holdout=0"));
+                                     (folder / "all").string() +
+                                     " --set validation_holdout=0 --set crop=128,64"));
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_NE(all.err.find("samples: 4 drawn from " + db), std::string::npos) << all.err;
   EXPECT_NE(all.err.find("(2 distinct frames"), std::string::npos) << all.err;

@@ -181,8 +181,11 @@ TEST_F(RoseTrainTest, TheDeviceAndPrecisionComeFromTheRecipe) {
   EXPECT_NEAR(bf16_loss, fp32_loss, 0.05 * fp32_loss);
   const model::Checkpoint checkpoint = model::load_checkpoint(path("bf16") / "last.ckpt");
   EXPECT_EQ(checkpoint.training["recipe"]["precision"], "bf16");
-  for (const auto& [name, tensor] : checkpoint.weights)
-    if (tensor.is_floating_point()) EXPECT_EQ(tensor.scalar_type(), torch::kFloat) << name;
+  for (const auto& [name, tensor] : checkpoint.weights) {
+    if (tensor.is_floating_point()) {
+      EXPECT_EQ(tensor.scalar_type(), torch::kFloat) << name;
+    }
+  }
 }
 
 TEST_F(RoseTrainTest, AKilledRunResumesToTheSameWeights) {
@@ -368,7 +371,7 @@ TEST(RoseTrainInputs, GroundTruthDepthRenditionsAreRefusedUnlessTheRecipeAsks) {
     const auto refused = run_command(
         train("run --manifest " + recipe(step) + common + " --out " + (folder / step).string()));
     EXPECT_EQ(refused.exit_code, 1) << step << "\n" << refused.err;
-    for (const std::string expected :
+    for (const std::string& expected :
          {std::string("2 of the 2 renditions the "), std::string("with the ground truth as depth"),
           (folder / "renders").string(), std::string("--depth sgbm"),
           std::string("rendition_depth: any")})
@@ -585,20 +588,21 @@ double clear_epe(const fs::path& out) {
 TEST_F(RoseTrainTest, APhotometricFineTuneOnItsOwnFramesKeepsTheSupervisedAccuracy) {
   const std::string scored =
       " --set validate_every=1000 --set validation_pairs=4 --set checkpoint_every=1000";
-  const auto pretrain = run_command(train("run --manifest " + recipe("sample-pretrain") +
-                                          common("drift-pretrain", 150) + scored));
+  const auto pretrain = run_command(
+      train("run --manifest " + recipe("sample-pretrain") + common("drift-pretrain", 60) + scored));
   ASSERT_EQ(pretrain.exit_code, 0) << pretrain.err;
   const double supervised = clear_epe(path("drift-pretrain"));
   const auto tuned = run_command(train("run --manifest " + recipe("sample-photometric") +
-                                       common("drift-photometric", 40) + scored +
+                                       common("drift-photometric", 20) + scored +
                                        " --set clear_as_adverse_probability=1 --set init=" +
                                        (path("drift-pretrain") / "last.ckpt").string()));
   ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
   const double photometric = clear_epe(path("drift-photometric"));
   EXPECT_LT(supervised, 6.0) << "the pre-training did not learn: nothing to keep";
-  // Within 10 % and 0.1 px: on these 160-pixel-wide frames the pre-trained EPE is about 0.3 px
-  // and the fine-tune ends 0.1 px above it (0.31 -> 0.41 measured); on the ablation's 640x192
-  // frames 1.14 -> 1.16, where the old smoothness scale ended at 6.23 (docs/training.md).
+  // Within 10 % and 0.1 px: on these 160-pixel-wide frames the pre-trained EPE is about 0.5 px
+  // and the fine-tune ends 0.05 px above it (0.53 -> 0.58 measured), where the old smoothness
+  // scale (loss.smoothness_scale=released, D/20) ends at 1.07; on the ablation's 640x192 frames
+  // 1.14 -> 1.16, and 6.23 with D/20 (docs/training.md).
   EXPECT_LE(photometric, 1.1 * supervised + 0.1)
       << "EPE " << supervised << " after pre-training, " << photometric << " after the fine-tune";
 }

@@ -270,9 +270,11 @@ TEST_F(RoseTrainWeightsTest, TheReleasedStepOneAddsAfemToAPreTrainingWithoutIt) 
   const nlohmann::json& modules = stepped.training["modules"];
   EXPECT_EQ(modules["enhance_block"]["source"], "trained") << modules.dump();
   EXPECT_EQ(modules["cnet"]["source"], "trained") << modules.dump();
-  for (const auto& [name, tensor] : stepped.weights)
-    if (name.rfind("backbone.", 0) == 0)  // frozen: the start's weights, as loaded
+  for (const auto& [name, tensor] : stepped.weights) {
+    if (name.rfind("backbone.", 0) == 0) {  // frozen: the start's weights, as loaded
       EXPECT_TRUE(torch::equal(tensor, pretraining.weights.at(name))) << name;
+    }
+  }
 
   result = run_command(
       run("sample-self-released", "self-released-other", 1,
@@ -421,57 +423,29 @@ TEST_F(RoseTrainWeightsTest, AHeaderAskingForAHugeNetworkIsRefusedByName) {
       << result.err;
 }
 
-// A header is data someone may have written by hand: values of the wrong type or kind, wherever
-// they sit, are refused naming the file, by every reader, before anything runs.
-TEST_F(RoseTrainWeightsTest, CraftedHeadersAreRefusedByNameByEveryReader) {
-  const model::Checkpoint& genuine = pretrained();
-  using Change = std::function<void(model::Checkpoint&)>;
-  const std::vector<std::pair<std::string, Change>> crafted = {
-      {"raft-string", [](model::Checkpoint& c) { c.config["raft"] = "x"; }},
-      {"dims-string", [](model::Checkpoint& c) { c.config["raft"]["hidden_dims"] = "big"; }},
-      {"enhancement-number", [](model::Checkpoint& c) { c.config["enhancement"] = 7; }},
-      {"encoder-unknown",
-       [](model::Checkpoint& c) {
-         c.config["foundation"] = {{"encoder", 5}};
-       }},
-      {"seen-number", [](model::Checkpoint& c) { c.training["seen"] = 5; }},
-      {"seen-strings",
-       [](model::Checkpoint& c) {
-         c.training["seen"] = {{"samples", {"a"}}};
-       }},
-      {"modules-list",
-       [](model::Checkpoint& c) {
-         c.training["modules"] = {1, 2};
-       }},
-      {"step-text", [](model::Checkpoint& c) { c.training["step"] = "ten"; }},
-      {"step-negative", [](model::Checkpoint& c) { c.training["step"] = -3; }},
-      {"recipe-number", [](model::Checkpoint& c) { c.training["recipe"] = 5; }},
-      {"validation-list", [](model::Checkpoint& c) { c.training["validation"] = {1}; }},
-      {"network-unknown", [](model::Checkpoint& c) { c.network = "pwc-net"; }},
-  };
-  for (const auto& [name, change] : crafted) {
-    model::Checkpoint checkpoint = genuine;
-    change(checkpoint);
-    const fs::path file = path("crafted-" + name + ".ckpt");
-    model::save_checkpoint(file, checkpoint);
-    const fs::path planted = path("resume-" + name) / "last.ckpt";
-    fs::create_directories(planted.parent_path());
-    model::save_checkpoint(planted, checkpoint);
-    for (const auto& [command, named] : std::vector<std::pair<std::string, fs::path>>{
-             {predict("rose:" + file.string(), "crafted.pfm"), file},
-             {run("sample-pretrain", "init-" + name, 1, " --set init=" + file.string()), file},
-             {run("sample-pretrain", "resume-" + name, 2), planted}}) {
-      const auto result = run_command(command);
-      EXPECT_NE(result.exit_code, 0) << name << ": " << command << "\n" << result.err;
-      EXPECT_NE(result.err.find(named.string() + ": "), std::string::npos)
-          << name << ": " << command << "\n"
-          << result.err;
-      for (const char* raw : {"json.exception", "type_error", "basic_string", "terminate"})
-        EXPECT_EQ(result.err.find(raw), std::string::npos) << name << ": " << result.err;
-    }
+// A header is data someone may have written by hand: a value of the wrong type is refused naming
+// the file by each tool that reads checkpoints, before anything runs, never in the JSON
+// library's words. Every kind of crafted header, through each reader in this process:
+// TrainerTest.CraftedHeadersAreRefusedByNameByEveryReader.
+TEST_F(RoseTrainWeightsTest, ACraftedHeaderIsRefusedByNameByEveryTool) {
+  model::Checkpoint checkpoint = pretrained();
+  checkpoint.config["raft"]["hidden_dims"] = "big";
+  const fs::path file = path("crafted.ckpt");
+  model::save_checkpoint(file, checkpoint);
+  const fs::path planted = path("resume-crafted") / "last.ckpt";
+  fs::create_directories(planted.parent_path());
+  model::save_checkpoint(planted, checkpoint);
+  for (const auto& [command, named] : std::vector<std::pair<std::string, fs::path>>{
+           {predict("rose:" + file.string(), "crafted.pfm"), file},
+           {run("sample-pretrain", "init-crafted", 1, " --set init=" + file.string()), file},
+           {run("sample-pretrain", "resume-crafted", 2), planted}}) {
+    const auto result = run_command(command);
+    EXPECT_NE(result.exit_code, 0) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find(named.string() + ": "), std::string::npos) << command << "\n"
+                                                                         << result.err;
+    for (const char* raw : {"json.exception", "type_error", "basic_string", "terminate"})
+      EXPECT_EQ(result.err.find(raw), std::string::npos) << result.err;
   }
-  // A well-formed header of another network is not the run to resume:
-  // ResumePlanTest.TheResumedRunKeepsTheNetworkItTrained.
 }
 
 // A checkpoint of an earlier toolkit is refused with the command that converts it, which converts

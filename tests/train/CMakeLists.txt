@@ -19,4 +19,4 @@ rose_add_torch_test(train
     training_state_test.cc
     training_status_test.cc
     validation_test.cc
-  DEPS rose::train rose::translate rose_torch_test_support)
+  DEPS rose::train rose::translate rose::predictors rose_torch_test_support)

@@ -1,13 +1,21 @@
 // The trainer's parts where they live, in this process: the network a run trains and where its
-// weights come from (training_network.h), and a run stopped after some updates that a second
-// Trainer resumes to the weights of one never stopped (its state restored from the checkpoint).
+// weights come from (training_network.h), a run stopped after some updates that a second
+// Trainer resumes to the weights of one never stopped (its state restored from the checkpoint),
+// and crafted checkpoints refused by name wherever one is read.
 
 #include "rose/train/trainer.h"
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "rose/core/error.h"
 #include "rose/data/dataset_manifest.h"
+#include "rose/eval/predictor_registry.h"
 #include "rose/model/checkpoint.h"
 #include "rose/train/training_network.h"
 #include "rose/train/training_state.h"
@@ -146,6 +154,70 @@ TEST_F(TrainerTest, ARecipeNamingWhatTheNetworkLacksIsRefusedNamingTheManifest) 
     EXPECT_EQ(error.path(), pretrain.manifest);
     EXPECT_NE(std::string(error.what()).find("no_such_module"), std::string::npos) << error.what();
   }
+}
+
+// `read` throws an error naming `file` ("FILE: ..."), never a JSON library's own.
+void expect_refused_naming(const std::function<void()>& read, const fs::path& file,
+                           const std::string& what) {
+  try {
+    read();
+    ADD_FAILURE() << what << ": taken";
+  } catch (const nlohmann::json::exception& error) {
+    ADD_FAILURE() << what << ": the JSON library's error escaped: " << error.what();
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find(file.string() + ": "), std::string::npos)
+        << what << ": " << error.what();
+  }
+}
+
+// A checkpoint whose header was crafted is refused naming the file by every reader of
+// checkpoints: a run's starting weights, the run it would resume, and rose-bench's rose:
+// predictor. (tools/rose_train_weights_test sees one such file through the tools' processes.)
+TEST_F(TrainerTest, CraftedHeadersAreRefusedByNameByEveryReader) {
+  Trainer(recipe(1), folder_ / "genuine").run();
+  const model::Checkpoint genuine = last_of("genuine");
+  using Change = std::function<void(model::Checkpoint&)>;
+  const std::vector<std::pair<std::string, Change>> crafted = {
+      {"raft-string", [](model::Checkpoint& c) { c.config["raft"] = "x"; }},
+      {"dims-string", [](model::Checkpoint& c) { c.config["raft"]["hidden_dims"] = "big"; }},
+      {"enhancement-number", [](model::Checkpoint& c) { c.config["enhancement"] = 7; }},
+      {"encoder-unknown",
+       [](model::Checkpoint& c) {
+         c.config["foundation"] = {{"encoder", 5}};
+       }},
+      {"seen-number", [](model::Checkpoint& c) { c.training["seen"] = 5; }},
+      {"seen-strings",
+       [](model::Checkpoint& c) {
+         c.training["seen"] = {{"samples", {"a"}}};
+       }},
+      {"modules-list",
+       [](model::Checkpoint& c) {
+         c.training["modules"] = {1, 2};
+       }},
+      {"step-text", [](model::Checkpoint& c) { c.training["step"] = "ten"; }},
+      {"step-negative", [](model::Checkpoint& c) { c.training["step"] = -3; }},
+      {"recipe-number", [](model::Checkpoint& c) { c.training["recipe"] = 5; }},
+      {"validation-list", [](model::Checkpoint& c) { c.training["validation"] = {1}; }},
+      {"network-unknown", [](model::Checkpoint& c) { c.network = "pwc-net"; }},
+  };
+  for (const auto& [name, change] : crafted) {
+    model::Checkpoint checkpoint = genuine;
+    change(checkpoint);
+    const fs::path file = folder_ / ("crafted-" + name + ".ckpt");
+    model::save_checkpoint(file, checkpoint);
+    const fs::path planted = folder_ / ("resume-" + name) / "last.ckpt";
+    fs::create_directories(planted.parent_path());
+    model::save_checkpoint(planted, checkpoint);
+    expect_refused_naming(
+        [&] { Trainer(recipe(1, {"init=" + file.string()}), folder_ / ("init-" + name)); }, file,
+        name + " as init");
+    expect_refused_naming([&] { Trainer(recipe(2), planted.parent_path()); }, planted,
+                          name + " to resume");
+    expect_refused_naming([&] { eval::make_predictor("rose:" + file.string()); }, file,
+                          name + " as a predictor");
+  }
+  // A well-formed header of another network is not the run to resume:
+  // ResumePlanTest.TheResumedRunKeepsTheNetworkItTrained.
 }
 
 }  // namespace

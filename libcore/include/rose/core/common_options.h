@@ -1,8 +1,8 @@
 #pragma once
 
 // The rows that several option tables share (rose-synth run, rose-bench run, ...): one
-// declaration of --db, --jobs, --shard, --device, --timeout, --seed, --json and the merges' shard
-// catalogs, with one help text and one check each.
+// declaration of --db, --jobs, --shard, --device, --timeout, --seed, --quiet, --json and the
+// merges' shard catalogs, with one help text and one check each.
 
 #include <cstdint>
 #include <iterator>
@@ -77,6 +77,13 @@ template <typename T>
 Option<T> seed_option(std::uint64_t T::*member, const std::string& help) {
   return number_option<T, std::uint64_t>("seed", member, 0,
                                          std::numeric_limits<std::uint64_t>::max(), help);
+}
+
+// --quiet: no progress output. Recorded or not as the table says (records written before the
+// tables kept what they kept).
+template <typename T>
+Option<T> quiet_option(bool T::*member) {
+  return switch_option("quiet", member, "No progress output");
 }
 
 // --json: the result as JSON on stdout instead of a table for people; `help` says its shape. Not
