@@ -12,6 +12,7 @@ rose_add_library(catalog
     src/error_counts.cpp
     src/indexed_sample.cpp
     src/path_safety.cpp
+    src/recorded_run.cpp
     src/recording_pipeline.cpp
     src/rendition_store.cpp
     src/sample_json.cpp

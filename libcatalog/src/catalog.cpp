@@ -169,6 +169,11 @@ void refuse_foreign_database(SQLite::Database& database, const fs::path& path) {
 
 }  // namespace
 
+std::unique_ptr<Catalog> Catalog::open_to_read(const fs::path& path) {
+  require_existing(path);
+  return std::make_unique<Catalog>(path, CatalogAccess::kReadOnly);
+}
+
 void Catalog::require_existing(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);

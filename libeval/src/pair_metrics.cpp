@@ -24,12 +24,16 @@ nlohmann::json metrics_json(const ErrorCounts& counts, std::int64_t ground_truth
 
 }  // namespace
 
+nlohmann::json region_metrics_json(const SampleScore& score, Scope scope, Region region) {
+  const std::optional<ErrorCounts>& counts = score.at(scope, region);
+  if (!counts) return nullptr;
+  return metrics_json(*counts, score.ground_truth_pixels, score.predicted_pixels);
+}
+
 nlohmann::json pair_metrics_json(const SampleScore& score, const ScoringOptions& scoring) {
   const Scope primary = scoring.interpolate ? Scope::kFilled : Scope::kEst;
-  nlohmann::json json = metrics_json(*score.at(primary, Region::kAll), score.ground_truth_pixels,
-                                     score.predicted_pixels);
-  json["est"] = metrics_json(*score.at(Scope::kEst, Region::kAll), score.ground_truth_pixels,
-                             score.predicted_pixels);
+  nlohmann::json json = region_metrics_json(score, primary, Region::kAll);
+  json["est"] = region_metrics_json(score, Scope::kEst, Region::kAll);
   return json;
 }
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "rose/catalog/path_safety.h"
 #include "rose/core/common_options.h"
 #include "rose/core/error.h"
 #include "rose/core/setting_text.h"
@@ -47,6 +48,13 @@ ReportOptions ReportRequest::report_options() const {
   options.panels = !no_panels;
   options.mixed_protocols = mixed_protocols;
   return options;
+}
+
+std::vector<std::filesystem::path> ReportRequest::write() const {
+  const ReportOptions report = report_options();
+  const std::unique_ptr<catalog::Catalog> catalog = catalog::Catalog::open_to_read(db);
+  catalog::ProtectedRoots::of_catalog(*catalog).check_disjoint(out, "--out");
+  return write_report(*catalog, report);
 }
 
 const core::OptionTable<ReportRequest>& report_request_options() {

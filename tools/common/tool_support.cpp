@@ -91,8 +91,7 @@ std::unique_ptr<rose::catalog::Catalog> open_existing_catalog(const std::string&
 }
 
 std::unique_ptr<rose::catalog::Catalog> open_catalog_to_read(const std::string& path) {
-  rose::catalog::Catalog::require_existing(path);
-  return std::make_unique<rose::catalog::Catalog>(path, rose::catalog::CatalogAccess::kReadOnly);
+  return rose::catalog::Catalog::open_to_read(path);
 }
 
 CLI::Option* add_catalog_option(CLI::App& command, std::string& db, const std::string& help) {
@@ -113,25 +112,7 @@ CLI::Option* add_shard_catalogs_option(CLI::App& command, std::vector<std::strin
 RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,
                         const ToolContext& context, const nlohmann::json& options,
                         const std::function<RunOutcome(std::int64_t run_id)>& work) {
-  catalog.require_writable();
-  const std::int64_t run = catalog.begin_run(command, context.command_line, options.dump());
-  RunOutcome outcome;
-  try {
-    outcome = work(run);
-  } catch (const std::exception& error) {
-    try {
-      catalog.finish_run(run, catalog::RunStatus::kFailed,
-                         nlohmann::json{{"error", error.what()}}.dump());
-    } catch (const std::exception&) {
-      // The work's error is the one to report; the run stays "running" until the next run marks
-      // it interrupted.
-    }
-    throw;
-  }
-  catalog.finish_run(
-      run, outcome.had_failures ? catalog::RunStatus::kDoneWithFailures : catalog::RunStatus::kDone,
-      outcome.summary.dump());
-  return outcome;
+  return catalog::run_recorded(catalog, command, context.command_line, options, work);
 }
 
 }  // namespace rose::tools

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
+#include "rose/catalog/recorded_run.h"
 #include "rose/core/shard.h"
 
 namespace rose::tools {
@@ -60,14 +61,9 @@ CLI::Option* add_json_option(CLI::App& command, bool& json, const std::string& h
 // The shard catalogs a merge folds in, by position (one or more).
 CLI::Option* add_shard_catalogs_option(CLI::App& command, std::vector<std::string>& shards);
 
-// What a recorded job reports when it ends.
-struct RunOutcome {
-  bool had_failures = false;  // recorded as "done_with_failures"
-  nlohmann::json summary = nlohmann::json::object();
-};
+using catalog::RunOutcome;
 
-// Runs `work` as a run of `command` recorded in the catalog (tool version, command line, resolved
-// options): finished with work's outcome, or recorded as failed with the error and rethrown.
+// catalog::run_recorded with the tool's command line.
 RunOutcome run_recorded(rose::catalog::Catalog& catalog, const std::string& command,
                         const ToolContext& context, const nlohmann::json& options,
                         const std::function<RunOutcome(std::int64_t run_id)>& work);

@@ -3,9 +3,6 @@
 
 #include "commands.h"
 #include "option_flags.h"
-#include "rose/catalog/path_safety.h"
-#include "rose/core/error.h"
-#include "rose/eval/report.h"
 #include "rose/eval/report_request.h"
 
 namespace rose::tools::bench {
@@ -20,11 +17,7 @@ void add_report_command(CLI::App& app, ToolContext&) {
       "metric, both aggregations).");
   add_option_flags(*command, eval::report_request_options(), request);
   command->callback([request] {
-    const eval::ReportOptions report = request->report_options();
-    const auto catalog = open_catalog_to_read(request->db);
-    catalog::ProtectedRoots::of_catalog(*catalog).check_disjoint(request->out, "--out");
-    for (const auto& path : eval::write_report(*catalog, report))
-      std::cout << path.string() << '\n';
+    for (const auto& path : request->write()) std::cout << path.string() << '\n';
   });
 }
 

@@ -93,6 +93,9 @@ class Catalog {
   // merges a shard) needs before opening it, since opening would make any other path a new,
   // empty catalog.
   static void require_existing(const std::filesystem::path& path);
+  // An existing catalog opened for reading (require_existing, then kReadOnly): what a command
+  // that only reads opens.
+  static std::unique_ptr<Catalog> open_to_read(const std::filesystem::path& path);
   Catalog(const Catalog&) = delete;
   Catalog& operator=(const Catalog&) = delete;
 

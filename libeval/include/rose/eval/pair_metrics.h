@@ -13,4 +13,8 @@ namespace rose::eval {
 
 nlohmann::json pair_metrics_json(const SampleScore& score, const ScoringOptions& scoring);
 
+// The metrics of one scope and region of `score` in the same form (null when the score has none
+// there: a region the ground truth cannot define).
+nlohmann::json region_metrics_json(const SampleScore& score, Scope scope, Region region);
+
 }  // namespace rose::eval

@@ -4,6 +4,7 @@
 // the command's flags and docs/benchmark.md's table come from it, and report_options() turns it
 // into what write_report takes.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct ReportRequest {
   // The report asked for, its published tables loaded. Throws core::UsageError for a run or a
   // format listed twice, and what loading a published table throws.
   ReportOptions report_options() const;
+  // Writes the report: the catalog opened for reading, `out` apart from every dataset it indexes.
+  // Returns the files written.
+  std::vector<std::filesystem::path> write() const;
 };
 const core::OptionTable<ReportRequest>& report_request_options();
 
