@@ -13,6 +13,10 @@ option(ROSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROSE_BUILD_BENCHMARKS "Build the benchmarks under bench/" ON)
 option(ROSE_WITH_TORCH "Build the LibTorch parts (TorchScript predictors and translators)" ON)
 option(ROSE_FUZZ "Build the libFuzzer targets under fuzz/ (clang only; see scripts/fuzz)" OFF)
+# The Python package rose_stereo (python/, docs/python.md), where Debian's python3-dev and
+# pybind11-dev are installed. Debian's own python3 is the one with python3-torch and numpy, so it
+# is the one found unless -DPython3_EXECUTABLE names another.
+option(ROSE_WITH_PYTHON "Build the Python package rose_stereo (pybind11)" ON)
 # Each file that includes LibTorch, CLI11 or OpenCV spends most of its compile time in those
 # headers' templates, so compiling a target's files in batches of 16 (a unity build) more than
 # halves the build on 2 cores. -DROSE_UNITY_BUILD=OFF compiles file by file.
@@ -48,6 +52,23 @@ if(ROSE_WITH_TORCH)
   find_package(Torch REQUIRED)
 endif()
 
+if(ROSE_WITH_PYTHON)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG)
+  if(Python3_FOUND AND pybind11_FOUND)
+    # The extension links the toolkit's static libraries into a shared object, so every file is
+    # compiled position-independent: one flag for all, so that the precompiled LibTorch headers
+    # (rose_torchscript's) stay valid for every target that reuses them.
+    string(APPEND CMAKE_CXX_FLAGS " -fPIC")
+  else()
+    message(STATUS "rose_stereo (Python) not built: install python3-dev and pybind11-dev")
+    set(ROSE_WITH_PYTHON OFF)
+  endif()
+endif()
+
 add_subdirectory(libcore)
 add_subdirectory(libdata)
 add_subdirectory(libcatalog)
@@ -59,6 +80,9 @@ endif()
 add_subdirectory(libtranslate)
 add_subdirectory(libeval)
 add_subdirectory(tools)
+if(ROSE_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ROSE_BUILD_TESTS)
   enable_testing()
