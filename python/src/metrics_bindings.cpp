@@ -99,7 +99,7 @@ void bind_metrics(py::module_& module) {
       },
       py::arg("prediction"), py::arg("frame"), py::arg("max_disp") = std::nullopt,
       py::arg("interpolate") = true,
-      "Scores a predicted disparity map (H x W, NaN or inf where there is no prediction) "
+      "Scores a predicted disparity map (H x W, NaN where there is no prediction) "
       "against a frame's ground truth, as rose-bench does: the KITTI devkit's metrics over every "
       "region the frame's maps define");
   module.def(
