@@ -1,6 +1,6 @@
 // Scoring throughput of rose-bench with precomputed predictions (the dir: predictor), side by side
 // with only decoding the same PNG files (ground truth, noc ground truth, object map, prediction):
-// the codec is the floor, and the goal is a ratio of at most 1.3.
+// the codec is the floor, and the goal is a ratio of at most 1.1 (issue #40).
 //
 //   evaluation_throughput [--pairs 200] [--jobs 1] [--rounds 3] [--work DIR]
 //
@@ -17,6 +17,7 @@
 #include "bench_support.h"
 #include "rose/catalog/catalog.h"
 #include "rose/catalog/dataset_indexer.h"
+#include "rose/core/freed_memory.h"
 #include "rose/core/procedural_noise.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
@@ -75,6 +76,9 @@ void prepare(const fs::path& dataset, const fs::path& predictions, int pairs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The allocator as rose-bench and rose-synth set it (tool_support.h): both sides of the ratio
+  // run under it, in this one process.
+  rose::core::retain_freed_memory();
   const rose::bench::Flags flags(argc, argv);
   const int pairs = flags.integer("--pairs", 200), jobs = flags.integer("--jobs", 1);
   const int rounds = flags.integer("--rounds", 3);
@@ -129,6 +133,6 @@ int main(int argc, char** argv) {
               1000 * best_decode / static_cast<double>(samples.size()));
   std::printf("  rose-bench scoring (dir:):     %.3f s  %.1f ms/pair\n", best_score,
               1000 * best_score / static_cast<double>(samples.size()));
-  std::printf("  ratio scoring / decode: %.2f (goal <= 1.3)\n", best_score / best_decode);
+  std::printf("  ratio scoring / decode: %.2f (goal <= 1.1)\n", best_score / best_decode);
   return 0;
 }

@@ -10,7 +10,8 @@ namespace rose::catalog {
 
 void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineOptions& options,
                             const std::function<void(std::size_t)>& process,
-                            const std::function<void(std::size_t)>& record) {
+                            const std::function<void(std::size_t)>& record,
+                            const std::function<void()>& batch_recorded) {
   if (count == 0) return;
   tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
   const std::size_t tokens = 2 * static_cast<std::size_t>(arena.max_concurrency());
@@ -24,6 +25,7 @@ void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineO
     if (ready.empty()) return;
     catalog.write_transaction([&] {
       for (const std::size_t index : ready) record(index);
+      if (batch_recorded) batch_recorded();
     });
     ready.clear();
     last_flush = Clock::now();

@@ -55,7 +55,9 @@ void check_compatible(const catalog::BenchmarkRecord& existing,
 }
 
 // The best and worst prediction of each split by EPE, across runs of the same benchmark: what is
-// kept in the catalog at the start, updated as items are recorded.
+// kept in the catalog at the start, updated as items are recorded. A new best or worst waits in
+// memory until its batch of items is recorded (write_pending(), in the same transaction): a map
+// is encoded once per batch at most, not at every improvement, and once for both ranks.
 //
 // A shard starts only from what is kept of its own share (`share`, when given): each shard then
 // keeps the best and worst of its share and merge_benchmark_shards picks across shards. Starting
@@ -80,16 +82,28 @@ class PanelKeeper {
     }
     const double epe = metrics_of(*counts).epe;
     for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
-      const auto found = kept_.find({item.split_label, rank});
+      const std::pair key{item.split_label, rank};
+      const auto found = kept_.find(key);
       const bool better = found == kept_.end() || found->second.first == item_id ||
                           (rank == catalog::PanelRank::kBest ? epe < found->second.second
                                                              : epe > found->second.second);
       if (!better) continue;
-      keep_prediction(
-          store_, benchmark_id_,
-          {item.split_label, rank, item_id, item.sample_id, item.rendition_id, epe, prediction});
-      kept_[{item.split_label, rank}] = {item_id, epe};
+      pending_[key] = {item.split_label,  rank, item_id,   item.sample_id,
+                       item.rendition_id, epe,  prediction};
+      kept_[key] = {item_id, epe};
     }
+  }
+
+  void write_pending() {
+    std::map<std::int64_t, catalog::StoredPanel> encoded;  // by item: best and worst share one
+    for (const auto& [key, kept] : pending_) {
+      auto found = encoded.find(kept.item_id);
+      if (found == encoded.end())
+        found = encoded.emplace(kept.item_id, stored_panel_of(kept)).first;
+      found->second.rank = kept.rank;
+      store_.keep_panel(benchmark_id_, found->second);
+    }
+    pending_.clear();
   }
 
  private:
@@ -97,6 +111,7 @@ class PanelKeeper {
     bool kept = false;
     for (auto it = kept_.begin(); it != kept_.end();)
       if (it->second.first == item_id) {
+        pending_.erase(it->first);
         it = kept_.erase(it);
         kept = true;
       } else {
@@ -105,10 +120,12 @@ class PanelKeeper {
     if (kept) store_.remove_panels_of_item(item_id);
   }
 
+  using Key = std::pair<std::string, catalog::PanelRank>;
   catalog::BenchmarkStore& store_;
   std::int64_t benchmark_id_;
   Scope primary_;
-  std::map<std::pair<std::string, catalog::PanelRank>, std::pair<std::int64_t, double>> kept_;
+  std::map<Key, std::pair<std::int64_t, double>> kept_;  // item and EPE, stored or pending
+  std::map<Key, KeptPrediction> pending_;
 };
 
 // The pairs whose frame the predictor's weights were trained on: per label, and their samples.
@@ -309,7 +326,7 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   };
   catalog::run_recording_pipeline(catalog, work.size(),
                                   catalog::PipelineOptions{options.jobs, options.commit_every},
-                                  score_one, record_one);
+                                  score_one, record_one, [&] { panels.write_pending(); });
   progress.finish();
 
   report.peak_memory_bytes = predictor.peak_device_memory().value_or(peak_resident_memory_bytes());

@@ -17,37 +17,41 @@ struct PixelError {
   bool d1 = false;
 };
 
-PixelError classify(double error, double truth) {
+PixelError classify(float value, float truth) {
   PixelError pixel;
+  const double error = std::abs(static_cast<double>(value) - truth);
   pixel.error = error;
   for (const double threshold : kErrorThresholds) pixel.thresholds_exceeded += error > threshold;
   pixel.d1 = error > kD1AbsoluteThreshold && error > kD1RelativeThreshold * std::abs(truth);
   return pixel;
 }
 
-// Counts of one (scope, region) while scanning, as a histogram over "thresholds exceeded": the
-// hot loop of every benchmark, so adding a pixel is four additions.
+// Counts of one cell of pixels while scanning, as a histogram over (thresholds exceeded, D1
+// outlier): the hot loop of every benchmark, so adding a pixel is two additions.
 struct Accumulator {
-  std::int64_t valid = 0;
   double abs_error_sum = 0.0;
-  std::array<std::int64_t, kErrorThresholds.size() + 1> histogram{};
-  std::int64_t d1 = 0;
+  std::array<std::int64_t, 2 * (kErrorThresholds.size() + 1)> histogram{};
 
   void add(const PixelError& pixel) {
-    ++valid;
     abs_error_sum += pixel.error;
-    ++histogram[static_cast<std::size_t>(pixel.thresholds_exceeded)];
-    d1 += pixel.d1;
+    ++histogram[2 * static_cast<std::size_t>(pixel.thresholds_exceeded) + pixel.d1];
+  }
+
+  void merge(const Accumulator& other) {
+    abs_error_sum += other.abs_error_sum;
+    for (std::size_t bin = 0; bin < histogram.size(); ++bin) histogram[bin] += other.histogram[bin];
   }
 
   ErrorCounts counts() const {
     ErrorCounts result;
-    result.valid = valid;
     result.abs_error_sum = abs_error_sum;
-    // e > threshold i  <=>  more than i thresholds exceeded.
-    for (std::size_t i = 0; i < result.over.size(); ++i)
-      for (std::size_t bin = i + 1; bin < histogram.size(); ++bin) result.over[i] += histogram[bin];
-    result.d1 = d1;
+    for (std::size_t bin = 0; bin < histogram.size(); ++bin) {
+      const std::size_t exceeded = bin / 2;
+      result.valid += histogram[bin];
+      result.d1 += bin % 2 == 1 ? histogram[bin] : 0;
+      // e > threshold i  <=>  more than i thresholds exceeded.
+      for (std::size_t i = 0; i < exceeded; ++i) result.over[i] += histogram[bin];
+    }
     return result;
   }
 };
@@ -88,79 +92,74 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
     return std::isfinite(value) && value > 0.0f && value < max_disparity;
   };
 
-  // [scope][region]; interpolation never changes a predicted pixel, so a predicted pixel's error
-  // is the same in both scopes and is computed once.
-  std::array<std::array<Accumulator, kRegionCount>, 2> sums{};
-  constexpr int kFilled = static_cast<int>(Scope::kFilled);
-  constexpr int kEst = static_cast<int>(Scope::kEst);
-  const bool interpolate = options.interpolate;
-  const auto add_to = [&sums, interpolate](Region region, const PixelError& pixel, bool predicted) {
-    const int r = static_cast<int>(region);
-    if (interpolate) sums[kFilled][r].add(pixel);
-    if (predicted) sums[kEst][r].add(pixel);
-  };
-
+  // Each scored pixel is counted once, in the cell of what it is: whether it was predicted, and
+  // which regions take it (kAllFamily: all, occ, fg, bg; kNocFamily: noc and its fg, bg). The
+  // regions' counts are sums of cells, formed once per pair: adding a pixel to every region and
+  // scope it belongs to, up to a dozen accumulators, made this loop the benchmark's slowest part.
+  // A pixel is counted twice only where a separate noc map holds another value than the map of
+  // all pixels, once against each.
+  constexpr unsigned kAllFamily = 1, kNocFamily = 2, kOccluded = 4, kForeground = 8;
+  // [column parity][predicted][family and kind bits]: neighbours in a row fill the same cell,
+  // and two columns' cells keep them from waiting on each other's additions.
+  std::array<std::array<std::array<Accumulator, 16>, 2>, 2> cells{};
   for (int y = 0; y < gt.rows; ++y) {
     const float* gt_row = gt[y];
     const float* noc_row = truth.disparity_noc.empty() ? nullptr : truth.disparity_noc[y];
     const std::uint8_t* mask_row = truth.noc_mask.empty() ? nullptr : truth.noc_mask[y];
     const std::uint8_t* object_row = has_objects ? truth.object_map[y] : nullptr;
     const float* predicted_row = prediction[y];
-    const float* filled_row = interpolate ? filled[y] : nullptr;
+    const float* filled_row = options.interpolate ? filled[y] : nullptr;
     for (int x = 0; x < gt.cols; ++x) {
       const bool in_all = scored(gt_row[x]);
       const bool in_noc = noc_row ? scored(noc_row[x]) : (mask_row && in_all && mask_row[x] == 255);
       if (!in_all && !in_noc) continue;
       const bool predicted = std::isfinite(predicted_row[x]);
-      if (!predicted && !interpolate) {
-        if (in_all) ++score.ground_truth_pixels;
-        continue;
-      }
+      score.ground_truth_pixels += in_all;
+      if (!predicted && !options.interpolate) continue;
+      score.predicted_pixels += in_all && predicted;
       const float value = predicted
                               ? predicted_row[x]
                               : (std::isfinite(filled_row[x]) ? filled_row[x] : kUnfilledDisparity);
-      const bool foreground = object_row && object_row[x] > 0;
-      PixelError pixel;
-      if (in_all) {
-        ++score.ground_truth_pixels;
-        score.predicted_pixels += predicted;
-        pixel = classify(std::abs(static_cast<double>(value) - gt_row[x]), gt_row[x]);
-        add_to(Region::kAll, pixel, predicted);
-        if (has_noc && !in_noc) add_to(Region::kOcc, pixel, predicted);
-        if (object_row)
-          add_to(foreground ? Region::kForeground : Region::kBackground, pixel, predicted);
+      const unsigned kind = object_row && object_row[x] > 0 ? kForeground : 0;
+      std::array<Accumulator, 16>& cell = cells[x & 1][predicted];
+      // A separate noc map is scored against its own values, as the devkit scores its file
+      // (they are the same values wherever both maps have one).
+      const float noc_truth = noc_row ? noc_row[x] : gt_row[x];
+      if (in_all && in_noc && noc_truth == gt_row[x]) {
+        cell[kAllFamily | kNocFamily | kind].add(classify(value, gt_row[x]));
+        continue;
       }
-      if (in_noc) {
-        // A separate noc map is scored against its own values, as the devkit scores its file
-        // (they are the same values wherever both maps have one).
-        const float truth_value = noc_row ? noc_row[x] : gt_row[x];
-        if (!in_all || truth_value != gt_row[x])
-          pixel = classify(std::abs(static_cast<double>(value) - truth_value), truth_value);
-        add_to(Region::kNoc, pixel, predicted);
-        if (object_row)
-          add_to(foreground ? Region::kNocForeground : Region::kNocBackground, pixel, predicted);
-      }
+      if (in_all)
+        cell[kAllFamily | (has_noc && !in_noc ? kOccluded : 0) | kind].add(
+            classify(value, gt_row[x]));
+      if (in_noc) cell[kNocFamily | kind].add(classify(value, noc_truth));
     }
   }
 
   for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
-    if (scope == Scope::kFilled && !interpolate) continue;
-    const auto& scope_sums = sums[static_cast<int>(scope)];
-    const auto keep = [&](Region region) {
-      score.at(scope, region) = scope_sums[static_cast<int>(region)].counts();
+    if (scope == Scope::kFilled && !options.interpolate) continue;
+    // The sum of the cells whose bits include `required` and, of `either`, exactly `value`.
+    const auto region = [&](unsigned required, unsigned either = 0, unsigned value = 0) {
+      Accumulator sum;
+      for (const auto& column : cells)
+        for (int predicted = scope == Scope::kEst ? 1 : 0; predicted < 2; ++predicted)
+          for (unsigned bits = 0; bits < 16; ++bits)
+            if ((bits & required) == required && (bits & either) == value)
+              sum.merge(column[predicted][bits]);
+      return sum.counts();
     };
-    keep(Region::kAll);
+    score.at(scope, Region::kAll) = region(kAllFamily);
     if (has_noc) {
-      keep(Region::kNoc);
-      keep(Region::kOcc);
+      score.at(scope, Region::kNoc) = region(kNocFamily);
+      score.at(scope, Region::kOcc) = region(kAllFamily | kOccluded);
     }
     if (has_objects) {
-      keep(Region::kForeground);
-      keep(Region::kBackground);
+      score.at(scope, Region::kForeground) = region(kAllFamily | kForeground);
+      score.at(scope, Region::kBackground) = region(kAllFamily, kForeground, 0);
     }
     if (has_noc && has_objects) {
-      keep(Region::kNocForeground);
-      keep(Region::kNocBackground);
+      score.at(scope, Region::kNocForeground) = region(kNocFamily | kForeground);
+      score.at(scope, Region::kNocBackground) = region(kNocFamily, kForeground, 0);
     }
   }
   return score;

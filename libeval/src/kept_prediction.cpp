@@ -22,8 +22,7 @@ double png_scale_for(const cv::Mat1f& disparity) {
 
 }  // namespace
 
-void keep_prediction(catalog::BenchmarkStore& store, std::int64_t benchmark_id,
-                     const KeptPrediction& kept) {
+catalog::StoredPanel stored_panel_of(const KeptPrediction& kept) {
   catalog::StoredPanel panel;
   panel.split_label = kept.split_label;
   panel.rank = kept.rank;
@@ -31,8 +30,13 @@ void keep_prediction(catalog::BenchmarkStore& store, std::int64_t benchmark_id,
   panel.epe = kept.epe;
   panel.disparity_scale = png_scale_for(kept.disparity);
   panel.png =
-      data::encode_png(data::encode_disparity_png_values(kept.disparity, panel.disparity_scale));
-  store.keep_panel(benchmark_id, panel);
+      data::encode_png(data::encode_disparity_png_values(kept.disparity, panel.disparity_scale), 1);
+  return panel;
+}
+
+void keep_prediction(catalog::BenchmarkStore& store, std::int64_t benchmark_id,
+                     const KeptPrediction& kept) {
+  store.keep_panel(benchmark_id, stored_panel_of(kept));
 }
 
 std::vector<KeptPrediction> kept_predictions(const catalog::BenchmarkStore& store,

@@ -23,8 +23,12 @@ struct KeptPrediction {
   cv::Mat1f disparity;  // NaN where the predictor gave none
 };
 
-// Keeps `kept` as the best or worst of its split, replacing the one kept before. The map is stored
-// at the finest 16-bit scale that holds its largest value (KITTI's 1/256 px up to 255 px).
+// What the catalog stores of `kept`: its map at the finest 16-bit scale that holds its largest
+// value (KITTI's 1/256 px up to 255 px), as a PNG compressed for speed (it is encoded while a
+// benchmark runs).
+catalog::StoredPanel stored_panel_of(const KeptPrediction& kept);
+
+// Keeps `kept` as the best or worst of its split, replacing the one kept before.
 void keep_prediction(catalog::BenchmarkStore& store, std::int64_t benchmark_id,
                      const KeptPrediction& kept);
 
