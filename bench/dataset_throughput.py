@@ -3,9 +3,10 @@
 
 Makes a sample catalog of KITTI-sized pairs (rose-synth sample, 1242x375, in KITTI 2015's layout),
 then reads every pair, round after round, alternately through the toolkit (Sample.load(), and the
-PyTorch Dataset's items) and through OpenCV's Python decoder doing the same work (left and right as
-RGB, the 16-bit disparity / 256 with NaN where unknown, and for the Dataset the same tensors), the
-arrays checked equal once. Prints each side's median pairs per second and the ratio (toolkit /
+PyTorch Dataset's items) and through OpenCV's Python decoder doing the same work, the arrays
+checked equal once: for a Frame, left and right as RGB and the three maps of a KITTI 2015 frame (the
+16-bit disparity and noc disparity / 256 with NaN where unknown, the object map); for an item, the
+images and the disparity as the Dataset's tensors. Prints each side's median pairs per second and the ratio (toolkit /
 OpenCV): above 1 the toolkit is faster. Side by side in one run, since absolute times vary.
 
     PYTHONPATH=build/python bench/dataset_throughput.py [--frames 8] [--rounds 7] [--tools build/tools]
@@ -27,17 +28,30 @@ import rose_stereo
 from rose_stereo.dataset import StereoDataset
 
 
-def opencv_frame(sample):
-    left = cv2.imread(str(sample.files["left"]), cv2.IMREAD_COLOR)[:, :, ::-1]
-    right = cv2.imread(str(sample.files["right"]), cv2.IMREAD_COLOR)[:, :, ::-1]
-    raw = cv2.imread(str(sample.files["disparity"]), cv2.IMREAD_UNCHANGED)
+def opencv_disparity(path):
+    raw = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
     disparity = raw.astype(np.float32) / 256
     disparity[raw == 0] = np.nan
-    return left, right, disparity
+    return disparity
+
+
+def opencv_images(sample):
+    left = cv2.imread(str(sample.files["left"]), cv2.IMREAD_COLOR)[:, :, ::-1]
+    right = cv2.imread(str(sample.files["right"]), cv2.IMREAD_COLOR)[:, :, ::-1]
+    return left, right
+
+
+def opencv_frame(sample):
+    left, right = opencv_images(sample)
+    disparity = opencv_disparity(sample.files["disparity"])
+    disparity_noc = opencv_disparity(sample.files["disparity_noc"])
+    object_map = cv2.imread(str(sample.files["object_map"]), cv2.IMREAD_UNCHANGED)
+    return left, right, disparity, disparity_noc, object_map
 
 
 def opencv_item(sample):
-    left, right, disparity = opencv_frame(sample)
+    left, right = opencv_images(sample)
+    disparity = opencv_disparity(sample.files["disparity"])
     return {
         "left": torch.from_numpy(np.ascontiguousarray(left)).permute(2, 0, 1),
         "right": torch.from_numpy(np.ascontiguousarray(right)).permute(2, 0, 1),
@@ -72,9 +86,14 @@ def main():
         # The same arrays on both sides.
         for sample in samples:
             frame = sample.load()
-            left, right, disparity = opencv_frame(sample)
+            left, right, disparity, disparity_noc, object_map = opencv_frame(sample)
             assert np.array_equal(frame.left, left) and np.array_equal(frame.right, right)
             assert np.array_equal(frame.disparity, disparity, equal_nan=True)
+            assert np.array_equal(frame.disparity_noc, disparity_noc, equal_nan=True)
+            assert np.array_equal(frame.object_map, object_map)
+            item, expected = dataset[samples.index(sample)], opencv_item(sample)
+            for key, tensor in expected.items():
+                assert torch.equal(item[key].nan_to_num(-1), tensor.nan_to_num(-1)), key
 
         rates = {"Sample.load": [], "cv2 frame": [], "StereoDataset": [], "cv2 item": []}
         for _ in range(arguments.rounds):

@@ -11,6 +11,22 @@ std::string size_text(const cv::Size& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
+// The sample as the adapter should see it to read only `maps`.
+data::StereoSample with_maps(const data::StereoSample& sample, TruthMaps maps) {
+  data::StereoSample reduced = sample;
+  if (maps == TruthMaps::kAll) return reduced;
+  data::SampleFiles& files = reduced.files;
+  files.disparity_noc.reset();
+  files.noc_mask.reset();
+  files.object_map.reset();
+  if (maps == TruthMaps::kNone) {
+    files.disparity.reset();
+    files.disparity_right.reset();
+    files.depth.reset();
+  }
+  return reduced;
+}
+
 }  // namespace
 
 void require_unchanged_since_indexing(const CatalogSample& row) {
@@ -47,18 +63,18 @@ void require_indexed_size(const CatalogSample& row, const data::StereoFrame& fra
   }
 }
 
-data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter,
-                                      const CatalogSample& row) {
+data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter, const CatalogSample& row,
+                                      TruthMaps maps) {
   require_unchanged_since_indexing(row);
-  data::StereoFrame frame = adapter.load(row.root, row.sample);
+  data::StereoFrame frame = adapter.load(row.root, with_maps(row.sample, maps));
   require_indexed_size(row, frame);
   return frame;
 }
 
 data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter,
-                                            const CatalogSample& row) {
+                                            const CatalogSample& row, TruthMaps maps) {
   require_unchanged_since_indexing(row);
-  data::StereoFrame frame = adapter.load_ground_truth(row.root, row.sample);
+  data::StereoFrame frame = adapter.load_ground_truth(row.root, with_maps(row.sample, maps));
   require_indexed_size(row, frame);
   return frame;
 }

@@ -120,11 +120,11 @@ BenchmarkInputs collect_benchmark_inputs(catalog::Catalog& catalog,
 }
 
 LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
-                               bool with_images) {
+                               bool with_images, catalog::TruthMaps maps) {
   const catalog::CatalogSample& row = *input.sample;
   const bool own_images = with_images && !input.rendition;
-  data::StereoFrame frame = own_images ? catalog::load_indexed_sample(adapter, row)
-                                       : catalog::load_indexed_ground_truth(adapter, row);
+  data::StereoFrame frame = own_images ? catalog::load_indexed_sample(adapter, row, maps)
+                                       : catalog::load_indexed_ground_truth(adapter, row, maps);
   LoadedPair pair;
   pair.truth.disparity = std::move(frame.disparity);
   pair.truth.disparity_noc = std::move(frame.disparity_noc);

@@ -333,7 +333,9 @@ TrainingExample TrainingSet::load(std::size_t index, std::size_t epoch, std::uin
   std::mt19937_64 generator(example_seed);
 
   const data::DatasetAdapter& adapter = adapter_for(sample.dataset);
-  const data::StereoFrame frame = catalog::load_indexed_sample(adapter, entry.row);
+  // An example holds the disparity alone: a KITTI 2015 frame's noc and object maps stay unread.
+  const data::StereoFrame frame =
+      catalog::load_indexed_sample(adapter, entry.row, catalog::TruthMaps::kDisparity);
   const fs::path left_file = entry.row.root / sample.files.left;
   const int width = options.crop_width, height = options.crop_height;
   if (needs_ground_truth_ && frame.disparity.empty())

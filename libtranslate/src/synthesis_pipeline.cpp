@@ -244,7 +244,9 @@ std::vector<catalog::RenditionRecord> process(
     LoadedSample& sample = loaded[item.sample];
     const catalog::CatalogSample& row = *item.sample;
     try {
-      data::StereoFrame frame = catalog::load_indexed_sample(*adapters.at(row.sample.dataset), row);
+      // The scene needs the views' disparities; the noc and object maps stay unread.
+      data::StereoFrame frame = catalog::load_indexed_sample(*adapters.at(row.sample.dataset), row,
+                                                             catalog::TruthMaps::kDisparity);
       const bool estimated =
           !options.depth.ground_truth() &&
           std::any_of(items.begin(), items.end(), [&](const WorkItem& other) {
@@ -253,7 +255,6 @@ std::vector<catalog::RenditionRecord> process(
       if (estimated) {
         // The scene's geometry is the estimate's alone: no ground truth reaches the images.
         frame.disparity = estimated_disparity(row, frame, options, inputs);
-        frame.disparity_noc.release();
         frame.disparity_right.release();
       }
       sample.scene = make_stereo_scene(frame);

@@ -111,7 +111,9 @@ class StereoDataset(torch.utils.data.Dataset):
         if not 0 <= index < len(self.items):
             raise IndexError(f"index {index} of a dataset of {len(self.items)} pairs")
         item = self.items[index]
-        frame = item.load()
+        # The disparity is the one map an item holds: a KITTI 2015 frame's noc map and object map
+        # are not decoded.
+        frame = item.load(maps="disparity" if self.ground_truth else "none")
         rows, columns = self._window(index, frame.width, frame.height)
 
         def image(array):
@@ -125,7 +127,7 @@ class StereoDataset(torch.utils.data.Dataset):
             "label": frame.label,
         }
         if self.pairs == "paired":
-            clear = item.sample.load()
+            clear = item.sample.load(maps="none")
             result["clear_left"] = image(clear.left)
             result["clear_right"] = image(clear.right)
         if self.ground_truth:

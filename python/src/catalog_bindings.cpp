@@ -80,11 +80,14 @@ void bind_catalog(py::module_& module) {
           "As rose-synth list --json prints it")
       .def(
           "load",
-          [](const CatalogSample& row, bool images) {
-            return load_frame(row, std::nullopt, images);
+          [](const CatalogSample& row, bool images, const std::string& maps) {
+            return load_frame(row, std::nullopt, images, maps);
           },
-          py::arg("images") = true,
-          "Its pixels and ground truth as a Frame; images=False reads the ground truth only")
+          images_argument(), maps_argument(),
+          (std::string("Its pixels and ground truth as a Frame; images=False reads the ground "
+                       "truth only; ") +
+           kMapsHelp)
+              .c_str())
       .def("__repr__", [](const CatalogSample& row) {
         return "<Sample " + std::to_string(row.sample.id) + " " + row.sample.dataset + " " +
                row.sample.split + " " + row.sample.files.left + ">";
@@ -147,10 +150,13 @@ void bind_catalog(py::module_& module) {
           "As rose-synth list --renditions --json prints it")
       .def(
           "load",
-          [](const ListedRendition& listed, bool images) {
-            return load_frame(listed.sample, listed.rendition, images);
+          [](const ListedRendition& listed, bool images, const std::string& maps) {
+            return load_frame(listed.sample, listed.rendition, images, maps);
           },
-          py::arg("images") = true, "Its adverse pixels with its sample's ground truth as a Frame")
+          images_argument(), maps_argument(),
+          (std::string("Its adverse pixels with its sample's ground truth as a Frame; ") +
+           kMapsHelp)
+              .c_str())
       .def("__repr__", [](const ListedRendition& listed) {
         return "<Rendition " + std::to_string(listed.rendition.id) + " " +
                listed.rendition.split_label + " of sample " +

@@ -10,8 +10,31 @@ namespace rose::python {
 
 namespace py = pybind11;
 
+namespace {
+
+catalog::TruthMaps truth_maps_named(const std::string& maps) {
+  if (maps == "all") return catalog::TruthMaps::kAll;
+  if (maps == "disparity") return catalog::TruthMaps::kDisparity;
+  if (maps == "none") return catalog::TruthMaps::kNone;
+  throw core::UsageError("maps=\"" + maps +
+                         "\": the maps a load reads are \"all\", \"disparity\" or "
+                         "\"none\"");
+}
+
+}  // namespace
+
+const char* const kMapsHelp =
+    "maps: which ground-truth maps to read: \"all\" the sample has (default), \"disparity\" (each "
+    "view's that it has; no noc map, noc mask or object map: one decode instead of three for "
+    "KITTI 2015) or \"none\"";
+
+py::arg_v images_argument() { return py::arg("images") = true; }
+py::arg_v maps_argument() { return py::arg("maps") = "all"; }
+
 Frame load_frame(const catalog::CatalogSample& row,
-                 const std::optional<catalog::RenditionRecord>& rendition, bool images) {
+                 const std::optional<catalog::RenditionRecord>& rendition, bool images,
+                 const std::string& maps) {
+  const catalog::TruthMaps truth_maps = truth_maps_named(maps);
   if (rendition && rendition->status != catalog::RenditionStatus::kDone)
     throw core::UsageError("rendition " + std::to_string(rendition->id) + " (" + rendition->folder +
                            ") is " + catalog::rendition_status_name(rendition->status) +
@@ -26,7 +49,7 @@ Frame load_frame(const catalog::CatalogSample& row,
   input.label = frame.label;
   py::gil_scoped_release unlocked;
   const auto adapter = data::make_dataset_adapter(row.sample.dataset);
-  frame.pair = eval::load_benchmark_pair(input, *adapter, images);
+  frame.pair = eval::load_benchmark_pair(input, *adapter, images, truth_maps);
   return frame;
 }
 

@@ -25,9 +25,16 @@ struct Frame {
 };
 
 // Decodes without the GIL: DataLoader workers and threads load in parallel. `images` false reads
-// the ground truth only.
+// the ground truth only; `maps` names which of its maps: "all", "disparity" or "none" (UsageError
+// otherwise).
 Frame load_frame(const catalog::CatalogSample& row,
-                 const std::optional<catalog::RenditionRecord>& rendition, bool images);
+                 const std::optional<catalog::RenditionRecord>& rendition, bool images,
+                 const std::string& maps);
+
+// The keyword arguments of Sample.load and Rendition.load, and their help.
+pybind11::arg_v images_argument();
+pybind11::arg_v maps_argument();
+extern const char* const kMapsHelp;
 
 // fx, fy, cx, cy, baseline_m, doffs.
 pybind11::dict calibration_dict(const data::Calibration& calibration);

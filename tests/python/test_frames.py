@@ -70,6 +70,23 @@ class FramesTest(SampleCatalogTest):
         self.assertIsNone(frame.right)
         self.assertEqual(frame.disparity.shape, (48, 96))
 
+    def test_maps_reads_only_the_maps_asked_for(self):
+        sample = self.catalog.samples()[0]
+        self.assertIn("object_map", sample.files)  # a KITTI 2015 frame: three maps
+        every = sample.load()
+        self.assertIsNotNone(every.disparity_noc)
+        self.assertIsNotNone(every.object_map)
+        disparity = sample.load(maps="disparity")
+        np.testing.assert_array_equal(disparity.disparity, every.disparity)
+        np.testing.assert_array_equal(disparity.left, every.left)
+        self.assertIsNone(disparity.disparity_noc)
+        self.assertIsNone(disparity.object_map)
+        none = self.catalog.renditions()[0].load(maps="none")
+        self.assertIsNone(none.disparity)
+        np.testing.assert_array_equal(none.left, rgb(self.catalog.renditions()[0].left))
+        with self.assertRaisesRegex(rose_stereo.UsageError, 'maps="noc".*"all", "disparity" or'):
+            sample.load(maps="noc")
+
     def test_a_file_changed_since_indexing_is_refused_by_name(self):
         own = SampleCatalog(frames=1)
         try:

@@ -24,10 +24,18 @@ void require_indexed_size(const CatalogSample& row, const data::StereoFrame& fra
 // decoded).
 std::uint64_t frame_identity(const CatalogSample& row);
 
-// adapter.load / adapter.load_ground_truth with both checks.
-data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter,
-                                      const CatalogSample& row);
+// Which ground-truth maps a load reads: every one the sample has; its disparities alone (each
+// view's that it has, or the depth they come from: what a training crop and a weather's scene
+// need, not the noc map, noc mask or object map); or none. Every map is a PNG or PFM decode: a
+// KITTI 2015 frame has three.
+enum class TruthMaps { kAll, kDisparity, kNone };
+
+// adapter.load / adapter.load_ground_truth with both checks (the fingerprint over all the sample's
+// files, whichever maps are read).
+data::StereoFrame load_indexed_sample(const data::DatasetAdapter& adapter, const CatalogSample& row,
+                                      TruthMaps maps = TruthMaps::kAll);
 data::StereoFrame load_indexed_ground_truth(const data::DatasetAdapter& adapter,
-                                            const CatalogSample& row);
+                                            const CatalogSample& row,
+                                            TruthMaps maps = TruthMaps::kAll);
 
 }  // namespace rose::catalog

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rose/catalog/catalog.h"
+#include "rose/catalog/indexed_sample.h"
 #include "rose/catalog/rendition_store.h"
 #include "rose/data/dataset_adapter.h"
 #include "rose/eval/benchmark_suite.h"
@@ -82,10 +83,12 @@ struct LoadedPair {
 };
 
 // Reads what scoring one input needs: the ground truth from the sample, the images (from the
-// rendition when there is one) unless `with_images` is false. Everything is checked against the
-// catalog (data/indexed_sample.h): files changed since indexing, or an image or map of another
-// size, throw FileError naming the file.
+// rendition when there is one) unless `with_images` is false; `maps` which of the sample's maps
+// (every one for scoring). Everything is checked against the catalog (catalog/indexed_sample.h):
+// files changed since indexing, or an image or map of another size, throw FileError naming the
+// file.
 LoadedPair load_benchmark_pair(const BenchmarkInput& input, const data::DatasetAdapter& adapter,
-                               bool with_images);
+                               bool with_images,
+                               catalog::TruthMaps maps = catalog::TruthMaps::kAll);
 
 }  // namespace rose::eval
