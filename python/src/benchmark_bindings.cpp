@@ -47,13 +47,19 @@ class CallablePredictor : public eval::Predictor {
 
   eval::Prediction predict(const eval::PredictionInput& input) override {
     py::gil_scoped_acquire locked;
+    // A pair that waited for the callable while another was interrupted is not given to it: the
+    // user's Ctrl-C stops the calls at once, not after the pairs in flight.
+    if (interrupted_) throw Interrupted{};
     try {
       const py::object result = function_(array_of(input.left), array_of(input.right));
       eval::Prediction prediction;
       prediction.disparity = disparity_view(result, id_ + "'s result").map.clone();
       return prediction;
     } catch (py::error_already_set& error) {
-      if (error.matches(PyExc_KeyboardInterrupt)) throw Interrupted{};
+      if (error.matches(PyExc_KeyboardInterrupt)) {
+        interrupted_ = true;
+        throw Interrupted{};
+      }
       // The Python exception becomes the pair's problem: the benchmark records it and goes on.
       throw std::runtime_error(error.what());
     }
@@ -62,6 +68,7 @@ class CallablePredictor : public eval::Predictor {
  private:
   py::object function_;
   std::string id_, version_;
+  bool interrupted_ = false;  // read and written under the GIL
 };
 
 // A benchmark's item with the scoring its benchmark used, so that its score reads as score()'s.
