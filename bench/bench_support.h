@@ -15,6 +15,9 @@ namespace rose::bench {
 class Flags {
  public:
   Flags(int argc, char** argv) {
+    // Every benchmark reads its flags first: from here its lines appear as they are printed,
+    // also into a pipe or a file (a table of minutes must not stay silent until its end).
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     for (int i = 1; i + 1 < argc; i += 2) values_[argv[i]] = argv[i + 1];
   }
   int integer(const std::string& name, int fallback) const {

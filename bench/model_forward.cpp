@@ -135,10 +135,14 @@ int main(int argc, char** argv) {
                              std::to_string(size.iterations) + " --threads " +
                              std::to_string(threads) + " --time " + std::to_string(rounds);
     for (const std::string network : {"raft", "rose"}) {
+      char size_text[32];
+      std::snprintf(size_text, sizeof size_text, " %dx%d", size.height, size.width);
       const auto mine = [&](Allocator allocator) {
-        return measure(self + " --child " + network + " --pair " + work.string() + " --iters " +
-                       std::to_string(size.iterations) + common + " --allocator " +
-                       rose::bench::allocator_flag(allocator));
+        return measure(network + size_text + ", LibTorch, " +
+                           rose::bench::allocator_flag(allocator) + " allocator",
+                       self + " --child " + network + " --pair " + work.string() + " --iters " +
+                           std::to_string(size.iterations) + common + " --allocator " +
+                           rose::bench::allocator_flag(allocator));
       };
       rose::bench::SideBySide row;
       row.cpp = mine(Allocator::kRetained);
@@ -150,8 +154,10 @@ int main(int argc, char** argv) {
             (scripts / (network == "raft" ? "raft_stereo_reference.py" : "rose_reference.py"))
                 .string() +
             " --official " + folder.string() + pair + " --out " + (work / "unused").string();
-        row.python = measure(script);
-        row.python_retained = measure(rose::bench::with_allocator(Allocator::kRetained, script));
+        const std::string official = network + size_text + ", official PyTorch, ";
+        row.python = measure(official + "default allocator", script);
+        row.python_retained = measure(official + "retained allocator",
+                                      rose::bench::with_allocator(Allocator::kRetained, script));
       }
       char label[64];
       std::snprintf(label, sizeof label, "%-13s %4dx%-5d %3d",
@@ -165,8 +171,9 @@ int main(int argc, char** argv) {
   rose::bench::write_random_pair(work, 256, 512);
   const fs::path libraries = "/usr/lib/x86_64-linux-gnu";
   const auto with_blas = [&](const std::string& folders) -> std::optional<Timing> {
-    return measure("LD_LIBRARY_PATH=" + folders + " " + self + " --child vfm --pair " +
-                   work.string() + common);
+    return measure("the ViT-B with the BLAS in " + folders, "LD_LIBRARY_PATH=" + folders + " " +
+                                                                self + " --child vfm --pair " +
+                                                                work.string() + common);
   };
   const bool reference_present = fs::exists(libraries / "blas" / "libblas.so.3");
   const bool openblas_present = fs::exists(libraries / "openblas-pthread" / "libblas.so.3");
@@ -176,7 +183,8 @@ int main(int argc, char** argv) {
           : std::nullopt;
   const auto openblas =
       openblas_present ? with_blas((libraries / "openblas-pthread").string()) : std::nullopt;
-  const auto installed = measure(self + " --child vfm --pair " + work.string() + common);
+  const auto installed = measure("the ViT-B with the installed BLAS",
+                                 self + " --child vfm --pair " + work.string() + common);
   const auto row = [](const char* name, const std::optional<Timing>& timing, const char* note) {
     std::printf("%-26s %10s s %9s MB  %s\n", name,
                 timing ? format_number(timing->seconds, "%.3f").c_str() : "-",

@@ -37,9 +37,14 @@ void print_timing(const Timing& timing) {
   std::printf("timing: seconds=%.4f peak_mb=%.1f\n", timing.seconds, timing.peak_mb);
 }
 
-std::optional<Timing> measure(const std::string& command) {
+std::optional<Timing> measure(const std::string& what, const std::string& command) {
+  std::fprintf(stderr, "  measuring %s ...", what.c_str());
+  const auto start = std::chrono::steady_clock::now();
   std::FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
-  if (!pipe) return std::nullopt;
+  if (!pipe) {
+    std::fprintf(stderr, " cannot start it\n");
+    return std::nullopt;
+  }
   std::optional<Timing> timing;
   char line[512];
   while (std::fgets(line, sizeof line, pipe)) {
@@ -48,6 +53,8 @@ std::optional<Timing> measure(const std::string& command) {
       timing = parsed;
   }
   const int status = pclose(pipe);
+  std::fprintf(stderr, " %s after %.0f s\n", status == 0 && timing ? "done" : "FAILED",
+               seconds_since(start));
   if (status != 0) return std::nullopt;
   return timing;
 }

@@ -27,7 +27,8 @@ double peak_resident_mb();
 void print_timing(const Timing& timing);
 
 // Runs `command` and reads the "timing: seconds=S peak_mb=M" line it prints; none when it fails.
-std::optional<Timing> measure(const std::string& command);
+// Says on stderr what it runs (`what`) and how long that took: a table of such runs takes minutes.
+std::optional<Timing> measure(const std::string& what, const std::string& command);
 
 // A smooth random RGB pair (the right view shifted by 6 px) as folder/left.ppm and right.ppm, the
 // one format the reference scripts read.

@@ -20,6 +20,7 @@
 #include "bench_support.h"
 #include "rose/catalog/catalog.h"
 #include "rose/catalog/dataset_indexer.h"
+#include "rose/core/freed_memory.h"
 #include "rose/data/dataset_manifest.h"
 #include "rose/data/dataset_registry.h"
 #include "rose/data/street_scene.h"
@@ -32,6 +33,9 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
+  // The allocator as rose-bench and rose-synth set it (tool_support.h): both sides of the ratio
+  // run under it, in this one process.
+  rose::core::retain_freed_memory();
   const rose::bench::Flags flags(argc, argv);
   const int pairs = flags.integer("--pairs", 20), jobs = flags.integer("--jobs", 1);
   const int rounds = flags.integer("--rounds", 2);

@@ -11,7 +11,7 @@
 // scripts/reference/rose_reference.py --train-step with Debian's python3-torch at the same thread
 // count, with the same deterministic weights (tests/support/deterministic_weights.cpp), the same
 // pair and the same target. Without DIR only the C++ side runs. Each side runs under glibc's
-// default allocator and under the toolkit's (rose/data/freed_memory.h). Every measurement runs in
+// default allocator and under the toolkit's (rose/core/freed_memory.h). Every measurement runs in
 // its own process, so that each peak memory is its own.
 
 #include <torch/torch.h>
@@ -147,9 +147,11 @@ int main(int argc, char** argv) {
                                std::to_string(threads) + " --iters " + std::to_string(iterations) +
                                " --batch " + std::to_string(batch);
     const auto mine = [&](Allocator allocator) {
-      return rose::bench::measure(self + " --child " + std::to_string(i) + " --pair " +
-                                  work.string() + common + " --allocator " +
-                                  rose::bench::allocator_flag(allocator));
+      return rose::bench::measure(configuration.name + ", libtrain, " +
+                                      rose::bench::allocator_flag(allocator) + " allocator",
+                                  self + " --child " + std::to_string(i) + " --pair " +
+                                      work.string() + common + " --allocator " +
+                                      rose::bench::allocator_flag(allocator));
     };
     rose::bench::SideBySide row;
     row.cpp = mine(Allocator::kRetained);
@@ -161,9 +163,11 @@ int main(int argc, char** argv) {
           (work / "unused").string() + " --variant released --iters " + std::to_string(iterations) +
           " --threads " + std::to_string(threads) + " --batch " + std::to_string(batch) +
           " --train-step " + std::to_string(rounds) + configuration.reference_flags;
-      row.python = rose::bench::measure(reference);
+      const std::string released = configuration.name + ", released PyTorch, ";
+      row.python = rose::bench::measure(released + "default allocator", reference);
       row.python_retained =
-          rose::bench::measure(rose::bench::with_allocator(Allocator::kRetained, reference));
+          rose::bench::measure(released + "retained allocator",
+                               rose::bench::with_allocator(Allocator::kRetained, reference));
     }
     char label[64];
     std::snprintf(label, sizeof label, "%-14s %4dx%-4d", configuration.name.c_str(),

@@ -33,7 +33,7 @@ struct ToolContext {
   int exit_code = kExitOk;   // set by the subcommand that ran
 };
 
-// Also keeps freed memory in the process (rose/data/freed_memory.h), so call it before any work.
+// Also keeps freed memory in the process (rose/core/freed_memory.h), so call it before any work.
 ToolContext make_context(const std::string& tool, int argc, char** argv);
 
 // "rose-synth 0.1.0 (git 1a2b3c4d5e6f)".
