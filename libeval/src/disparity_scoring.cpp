@@ -56,6 +56,13 @@ struct Accumulator {
   }
 };
 
+// The float f for which v < f holds exactly where v < bound does, for every float v: a bound
+// between two floats takes the upper one.
+float exclusive_float_bound(double bound) {
+  const auto nearest = static_cast<float>(bound);
+  return static_cast<double>(nearest) < bound ? std::nextafter(nearest, INFINITY) : nearest;
+}
+
 void require_same_size(const cv::Mat& map, const cv::Mat& truth, const char* what) {
   if (map.empty() || map.size() == truth.size()) return;
   throw std::invalid_argument(std::string(what) + " is " + std::to_string(map.cols) + "x" +
@@ -85,12 +92,12 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
 
   const bool has_noc = !truth.disparity_noc.empty() || !truth.noc_mask.empty();
   const bool has_objects = !truth.object_map.empty();
-  const double max_disparity = options.max_disparity.value_or(INFINITY);
   // Ground truth counts where it is a positive finite disparity below the cap: the devkit takes
-  // d <= 0 as "no ground truth" (float maps can hold 0 or negative values for unknown).
-  const auto scored = [max_disparity](float value) {
-    return std::isfinite(value) && value > 0.0f && value < max_disparity;
-  };
+  // d <= 0 as "no ground truth" (float maps can hold 0 or negative values for unknown). Two float
+  // comparisons say it: NaN and infinities fail one of them.
+  const float cap = exclusive_float_bound(options.max_disparity.value_or(INFINITY));
+  const auto scored = [cap](float value) { return value > 0.0f && value < cap; };
+  const bool interpolate = options.interpolate;
 
   // Each scored pixel is counted once, in the cell of what it is: whether it was predicted, and
   // which regions take it (kAllFamily: all, occ, fg, bg; kNocFamily: noc and its fg, bg). The
@@ -102,21 +109,22 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
   // [column parity][predicted][family and kind bits]: neighbours in a row fill the same cell,
   // and two columns' cells keep them from waiting on each other's additions.
   std::array<std::array<std::array<Accumulator, 16>, 2>, 2> cells{};
+  std::int64_t ground_truth_pixels = 0, predicted_pixels = 0;
   for (int y = 0; y < gt.rows; ++y) {
     const float* gt_row = gt[y];
     const float* noc_row = truth.disparity_noc.empty() ? nullptr : truth.disparity_noc[y];
     const std::uint8_t* mask_row = truth.noc_mask.empty() ? nullptr : truth.noc_mask[y];
     const std::uint8_t* object_row = has_objects ? truth.object_map[y] : nullptr;
     const float* predicted_row = prediction[y];
-    const float* filled_row = options.interpolate ? filled[y] : nullptr;
+    const float* filled_row = interpolate ? filled[y] : nullptr;
     for (int x = 0; x < gt.cols; ++x) {
       const bool in_all = scored(gt_row[x]);
       const bool in_noc = noc_row ? scored(noc_row[x]) : (mask_row && in_all && mask_row[x] == 255);
       if (!in_all && !in_noc) continue;
       const bool predicted = std::isfinite(predicted_row[x]);
-      score.ground_truth_pixels += in_all;
-      if (!predicted && !options.interpolate) continue;
-      score.predicted_pixels += in_all && predicted;
+      ground_truth_pixels += in_all;
+      if (!predicted && !interpolate) continue;
+      predicted_pixels += in_all && predicted;
       const float value = predicted
                               ? predicted_row[x]
                               : (std::isfinite(filled_row[x]) ? filled_row[x] : kUnfilledDisparity);
@@ -135,9 +143,11 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
       if (in_noc) cell[kNocFamily | kind].add(classify(value, noc_truth));
     }
   }
+  score.ground_truth_pixels = ground_truth_pixels;
+  score.predicted_pixels = predicted_pixels;
 
   for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
-    if (scope == Scope::kFilled && !options.interpolate) continue;
+    if (scope == Scope::kFilled && !interpolate) continue;
     // The sum of the cells whose bits include `required` and, of `either`, exactly `value`.
     const auto region = [&](unsigned required, unsigned either = 0, unsigned value = 0) {
       Accumulator sum;

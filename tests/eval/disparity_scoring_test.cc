@@ -112,6 +112,18 @@ TEST(DisparityScoring, MaxDisparityMasksLargeGroundTruth) {
   EXPECT_EQ(counts.over[5], 1);
 }
 
+TEST(DisparityScoring, ACapBetweenTwoFloatsComparesAsTheDoubleItIs) {
+  // 10.3 is no float: the float nearest to it lies above it and is not below the cap; the one
+  // below it is. Infinity and NaN never count, whatever the cap.
+  const float above = static_cast<float>(10.3), below = std::nextafter(above, 0.0f);
+  ASSERT_GT(static_cast<double>(above), 10.3);
+  const cv::Mat1f truth = (cv::Mat1f(1, 4) << below, above, INFINITY, kNaN);
+  const cv::Mat1f prediction = (cv::Mat1f(1, 4) << 10, 10, 10, 10);
+  EXPECT_EQ(all_of(score_disparity(truth_of(truth), prediction, {10.3, true})).valid, 1);
+  EXPECT_EQ(all_of(score_disparity(truth_of(truth), prediction, {std::nullopt, true})).valid, 2);
+  EXPECT_EQ(all_of(score_disparity(truth_of(truth), prediction, {1e300, true})).valid, 2);
+}
+
 TEST(DisparityScoring, RegionsFollowTheNocMapAndTheObjectMap) {
   GroundTruth truth;
   truth.disparity = (cv::Mat1f(1, 4) << 10, 10, 10, 10);
