@@ -7,7 +7,6 @@
 #include <array>
 #include <cstdint>
 #include <fstream>
-#include <functional>
 #include <istream>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -340,10 +339,7 @@ cv::Mat as_rgb8(const cv::Mat& image) {
   return eight;
 }
 
-namespace {
-
-std::string encode_in_memory(const cv::Mat& image, const std::string& format,
-                             const std::function<void(OIIO::ImageSpec&)>& settings) {
+std::string encode_image(const cv::Mat& image, const std::string& format, int jpeg_quality) {
   require_writable_image("a " + format + " image in memory", image);
   std::vector<unsigned char> bytes;
   OIIO::Filesystem::IOVecOutput proxy(bytes);
@@ -352,27 +348,16 @@ std::string encode_in_memory(const cv::Mat& image, const std::string& format,
     throw std::runtime_error("OpenImageIO cannot write " + format +
                              " to memory: " + OIIO::geterror());
   OIIO::ImageSpec spec = spec_of(image);
-  settings(spec);
+  if (format == "jpg" || format == "jpeg")
+    spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
+  // zlib's level 1, not OpenImageIO's 6: on the noisy images a weather makes, 3x faster to write
+  // for a few percent more bytes (bench/synthesis_throughput: the encode was 60 % of a run).
+  if (format == "png") spec.attribute("png:compressionLevel", 1);
   write_with(*output, "memory." + format, image, spec);
   return std::string(bytes.begin(), bytes.end());
 }
 
-}  // namespace
-
-std::string encode_image(const cv::Mat& image, const std::string& format, int jpeg_quality) {
-  return encode_in_memory(image, format, [&](OIIO::ImageSpec& spec) {
-    if (format == "jpg" || format == "jpeg")
-      spec.attribute("Compression", "jpeg:" + std::to_string(jpeg_quality));
-  });
-}
-
 std::string encode_png(const cv::Mat& image) { return encode_image(image, "png"); }
-
-std::string encode_png(const cv::Mat& image, int compression_level) {
-  return encode_in_memory(image, "png", [&](OIIO::ImageSpec& spec) {
-    spec.attribute("png:compressionLevel", std::clamp(compression_level, 0, 9));
-  });
-}
 
 cv::Mat decode_image(const std::string& bytes, const std::string& format, const std::string& what) {
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());

@@ -30,7 +30,7 @@ catalog::StoredPanel stored_panel_of(const KeptPrediction& kept) {
   panel.epe = kept.epe;
   panel.disparity_scale = png_scale_for(kept.disparity);
   panel.png =
-      data::encode_png(data::encode_disparity_png_values(kept.disparity, panel.disparity_scale), 1);
+      data::encode_png(data::encode_disparity_png_values(kept.disparity, panel.disparity_scale));
   return panel;
 }
 

@@ -40,10 +40,9 @@ void write_image(const std::filesystem::path& path, const cv::Mat& image, int jp
 
 // The same as PNG bytes in memory (reports embed them; the catalog keeps a few), and back. `what`
 // names the bytes' source in errors.
+// PNGs are written at zlib's level 1 (here and by write_image): a few percent larger than level 6,
+// about 3x faster to encode, which every batch job does for every output.
 std::string encode_png(const cv::Mat& image);
-// At zlib's `compression_level` (0-9; the default above is 6): 1 encodes a disparity map about 3x
-// faster for some 10% more bytes, where the encoding is on a batch's path.
-std::string encode_png(const cv::Mat& image, int compression_level);
 cv::Mat decode_png(const std::string& bytes, const std::string& what);
 // Any format OpenImageIO writes and reads from memory ("png", "jpg", ...); `jpeg_quality` is used
 // for JPEG only.

@@ -24,8 +24,7 @@ struct KeptPrediction {
 };
 
 // What the catalog stores of `kept`: its map at the finest 16-bit scale that holds its largest
-// value (KITTI's 1/256 px up to 255 px), as a PNG compressed for speed (it is encoded while a
-// benchmark runs).
+// value (KITTI's 1/256 px up to 255 px), as a PNG.
 catalog::StoredPanel stored_panel_of(const KeptPrediction& kept);
 
 // Keeps `kept` as the best or worst of its split, replacing the one kept before.
