@@ -106,9 +106,7 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
   // A pixel is counted twice only where a separate noc map holds another value than the map of
   // all pixels, once against each.
   constexpr unsigned kAllFamily = 1, kNocFamily = 2, kOccluded = 4, kForeground = 8;
-  // [column parity][predicted][family and kind bits]: neighbours in a row fill the same cell,
-  // and two columns' cells keep them from waiting on each other's additions.
-  std::array<std::array<std::array<Accumulator, 16>, 2>, 2> cells{};
+  std::array<std::array<Accumulator, 16>, 2> cells{};  // [predicted][family and kind bits]
   std::int64_t ground_truth_pixels = 0, predicted_pixels = 0;
   for (int y = 0; y < gt.rows; ++y) {
     const float* gt_row = gt[y];
@@ -129,7 +127,7 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
                               ? predicted_row[x]
                               : (std::isfinite(filled_row[x]) ? filled_row[x] : kUnfilledDisparity);
       const unsigned kind = object_row && object_row[x] > 0 ? kForeground : 0;
-      std::array<Accumulator, 16>& cell = cells[x & 1][predicted];
+      std::array<Accumulator, 16>& cell = cells[predicted];
       // A separate noc map is scored against its own values, as the devkit scores its file
       // (they are the same values wherever both maps have one).
       const float noc_truth = noc_row ? noc_row[x] : gt_row[x];
@@ -151,11 +149,10 @@ SampleScore score_disparity(const GroundTruth& truth, const cv::Mat1f& predictio
     // The sum of the cells whose bits include `required` and, of `either`, exactly `value`.
     const auto region = [&](unsigned required, unsigned either = 0, unsigned value = 0) {
       Accumulator sum;
-      for (const auto& column : cells)
-        for (int predicted = scope == Scope::kEst ? 1 : 0; predicted < 2; ++predicted)
-          for (unsigned bits = 0; bits < 16; ++bits)
-            if ((bits & required) == required && (bits & either) == value)
-              sum.merge(column[predicted][bits]);
+      for (int predicted = scope == Scope::kEst ? 1 : 0; predicted < 2; ++predicted)
+        for (unsigned bits = 0; bits < 16; ++bits)
+          if ((bits & required) == required && (bits & either) == value)
+            sum.merge(cells[predicted][bits]);
       return sum.counts();
     };
     score.at(scope, Region::kAll) = region(kAllFamily);
