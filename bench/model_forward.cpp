@@ -2,8 +2,8 @@
 // LibTorch with Debian's reference BLAS against OpenBLAS: seconds per forward (best of --rounds
 // after a warm-up) and peak resident memory, side by side in one run, with the ratios.
 //
-//   model_forward [--rounds 2] [--threads 2] [--iters 8] [--kitti-iters 4]
-//                 [--raft-official DIR] [--rose-official DIR]
+//   model_forward [--rounds 2] [--threads 2] [--iters 8] [--kitti-iters 4] [--all-allocators 0]
+//                 [--blas-size 128x256] [--raft-official DIR] [--rose-official DIR]
 //
 // DIR: the official code (princeton-vl/RAFT-Stereo holding core/; the released RoSe code holding
 // models/), run through scripts/reference/*.py --time with Debian's python3-torch at the same
@@ -12,10 +12,14 @@
 // neither side is timed on values the other never sees (denormals cost). Without a DIR that
 // comparison is skipped. Each side runs under glibc's default allocator and under the toolkit's
 // (freed blocks kept in the heap, rose/data/freed_memory.h), so the table shows both what a user
-// gets from each and the ratio of like to like. Every measurement runs in its own process so that
-// each peak memory is its own; the BLAS comparison runs the same process under
-// LD_LIBRARY_PATH pointing at each BLAS (the ViT-B foundation model, whose attention and MLPs are
-// matrix products; convolutions go through oneDNN either way).
+// gets from each and the ratio of like to like; at KITTI size only under the toolkit's unless
+// --all-allocators 1 (under glibc's default those four runs take about 7 minutes: with both DIRs
+// the default run takes about 6 minutes on 2 cores, --all-allocators 1 about 13). Every
+// measurement runs in its own process so that each peak memory is its own; the BLAS comparison
+// runs the same process under LD_LIBRARY_PATH pointing at each BLAS (the ViT-B foundation model
+// on --blas-size, smaller than the networks' pairs because the reference BLAS takes a minute per
+// forward at 256x512; its attention and MLPs are matrix products, while convolutions go through
+// oneDNN either way).
 
 #include <sys/wait.h>
 #include <torch/torch.h>
@@ -116,6 +120,14 @@ int main(int argc, char** argv) {
   const fs::path rose_official = flags.path("--rose-official", "");
   const fs::path work = fs::temp_directory_path() / "rose-bench-model-forward";
   fs::create_directories(work);
+  const bool all_allocators = flags.integer("--all-allocators", 0) != 0;
+  int blas_height = 0, blas_width = 0;
+  const std::string blas_size = flags.path("--blas-size", "128x256").string();
+  if (std::sscanf(blas_size.c_str(), "%dx%d", &blas_height, &blas_width) != 2 || blas_height <= 0 ||
+      blas_width <= 0) {
+    std::fprintf(stderr, "--blas-size %s: give HEIGHTxWIDTH, e.g. 128x256\n", blas_size.c_str());
+    return 2;
+  }
 
   std::printf(
       "LibTorch (C++) against the official PyTorch code in eager mode, %d thread(s), "
@@ -124,9 +136,14 @@ int main(int argc, char** argv) {
   rose::bench::print_side_by_side_header("network       size     iters", 29);
   struct Size {
     int height, width, iterations;
+    bool both_allocators;
   };
-  const Size sizes[] = {{256, 512, flags.integer("--iters", 8)},
-                        {384, 1248, flags.integer("--kitti-iters", 4)}};  // KITTI, padded to 32
+  const Size sizes[] = {{256, 512, flags.integer("--iters", 8), true},
+                        {384, 1248, flags.integer("--kitti-iters", 4), all_allocators}};  // KITTI
+  if (!all_allocators)
+    std::printf(
+        "(at 384x1248 under the toolkit's allocator only; --all-allocators 1 adds "
+        "glibc's default there, about 7 minutes more)\n");
   using rose::bench::Allocator;
   for (const Size& size : sizes) {
     rose::bench::write_random_pair(work, size.height, size.width);
@@ -146,7 +163,7 @@ int main(int argc, char** argv) {
       };
       rose::bench::SideBySide row;
       row.cpp = mine(Allocator::kRetained);
-      row.cpp_default = mine(Allocator::kGlibcDefault);
+      if (size.both_allocators) row.cpp_default = mine(Allocator::kGlibcDefault);
       const fs::path& folder = network == "raft" ? raft_official : rose_official;
       if (!folder.empty()) {
         const std::string script =
@@ -155,7 +172,7 @@ int main(int argc, char** argv) {
                 .string() +
             " --official " + folder.string() + pair + " --out " + (work / "unused").string();
         const std::string official = network + size_text + ", official PyTorch, ";
-        row.python = measure(official + "default allocator", script);
+        if (size.both_allocators) row.python = measure(official + "default allocator", script);
         row.python_retained = measure(official + "retained allocator",
                                       rose::bench::with_allocator(Allocator::kRetained, script));
       }
@@ -167,8 +184,9 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("\nThe ViT-B foundation model (both views, 256x512) with each BLAS\n");
-  rose::bench::write_random_pair(work, 256, 512);
+  std::printf("\nThe ViT-B foundation model (both views, %dx%d) with each BLAS\n", blas_height,
+              blas_width);
+  rose::bench::write_random_pair(work, blas_height, blas_width);
   const fs::path libraries = "/usr/lib/x86_64-linux-gnu";
   const auto with_blas = [&](const std::string& folders) -> std::optional<Timing> {
     return measure("the ViT-B with the BLAS in " + folders, "LD_LIBRARY_PATH=" + folders + " " +

@@ -95,15 +95,17 @@ void print_side_by_side_header(const char* first_column, int width) {
 void print_side_by_side_row(const std::string& first_column, int width, const SideBySide& row) {
   const auto seconds = [](const std::optional<Timing>& t) { return t ? t->seconds : NAN; };
   const auto megabytes = [](const std::optional<Timing>& t) { return t ? t->peak_mb : NAN; };
-  std::printf("%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, first_column.c_str(),
-              format_number(seconds(row.cpp), "%.3f").c_str(),
-              format_number(seconds(row.cpp_default), "%.3f").c_str(),
-              format_number(seconds(row.python), "%.3f").c_str(),
-              format_number(seconds(row.python_retained), "%.3f").c_str(),
-              format_number(seconds(row.cpp) / seconds(row.python), "%.2f").c_str(),
-              format_number(seconds(row.cpp) / seconds(row.python_retained), "%.2f").c_str(),
-              format_number(megabytes(row.cpp), "%.0f").c_str(),
-              format_number(megabytes(row.python), "%.0f").c_str());
+  std::printf(
+      "%-*s %8s %8s %8s %8s %7s %7s %7s %7s\n", width, first_column.c_str(),
+      format_number(seconds(row.cpp), "%.3f").c_str(),
+      format_number(seconds(row.cpp_default), "%.3f").c_str(),
+      format_number(seconds(row.python), "%.3f").c_str(),
+      format_number(seconds(row.python_retained), "%.3f").c_str(),
+      format_number(seconds(row.cpp) / seconds(row.python), "%.2f").c_str(),
+      format_number(seconds(row.cpp) / seconds(row.python_retained), "%.2f").c_str(),
+      format_number(megabytes(row.cpp), "%.0f").c_str(),
+      // A row timed under one allocator only shows that run's peak.
+      format_number(megabytes(row.python ? row.python : row.python_retained), "%.0f").c_str());
 }
 
 std::string format_number(double value, const char* pattern) {

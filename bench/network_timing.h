@@ -51,7 +51,8 @@ struct SideBySide {
 };
 // Header and row of the table both network benchmarks print: seconds for each of the four, the
 // ratio C++ / Python as each is run by default (the toolkit retains, PyTorch does not) and the
-// ratio under the same allocator, and the peak memory of each side as it is run.
+// ratio under the same allocator, and the peak memory of each side as it is run (under the
+// toolkit's allocator where a row has no glibc default run).
 void print_side_by_side_header(const char* first_column, int width);
 void print_side_by_side_row(const std::string& first_column, int width, const SideBySide& row);
 
