@@ -26,6 +26,14 @@ if(ROSE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
 endif()
 
+# Line tables only (-g1) in RelWithDebInfo, the default build: backtraces, sanitizer reports and
+# profiles still name every function and line, and the build takes less time (much of it is
+# debug information for LibTorch's templates). -DROSE_FULL_DEBUG_INFO=ON keeps CMake's -g.
+option(ROSE_FULL_DEBUG_INFO "Full debug information (-g) in RelWithDebInfo builds" OFF)
+if(NOT ROSE_FULL_DEBUG_INFO)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")

@@ -39,4 +39,7 @@ if(ROSE_WITH_TORCH)
       rose-train/upgrade_checkpoint_command.cpp
       rose-train/describe_command.cpp
     DEPS rose_tool_support rose::train)
+  # Its commands include LibTorch (devices, recipes): the precompiled headers that the libraries
+  # it links already build, rather than LibTorch's headers parsed once more (~1 min on 2 cores).
+  target_precompile_headers(rose-train REUSE_FROM rose_torchscript)
 endif()

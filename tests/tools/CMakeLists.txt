@@ -45,6 +45,8 @@ target_compile_definitions(tools_option_docs_test PRIVATE ROSE_SOURCE_DIR="${PRO
 if(ROSE_WITH_TORCH)
   target_link_libraries(tools_option_docs_test PRIVATE rose::model rose::train)
   target_compile_definitions(tools_option_docs_test PRIVATE ROSE_WITH_TORCH)
+  # The training options' headers include LibTorch: its precompiled headers save ~40 s.
+  target_precompile_headers(tools_option_docs_test REUSE_FROM rose_torchscript)
 endif()
 
 if(ROSE_WITH_TORCH)
