@@ -1,6 +1,6 @@
 rose_add_executable(index_throughput SOURCES index_throughput.cpp DEPS rose::catalog)
 rose_add_executable(synthesis_throughput SOURCES synthesis_throughput.cpp DEPS rose::translate)
-rose_add_executable(evaluation_throughput SOURCES evaluation_throughput.cpp DEPS rose::predictors)
+rose_add_executable(evaluation_throughput SOURCES evaluation_throughput.cpp DEPS rose::predictors TBB::tbb)
 rose_add_executable(weather_calibration SOURCES weather_calibration.cpp DEPS rose::predictors rose::translate)
 if(ROSE_WITH_TORCH)
   rose_add_executable(translator_throughput SOURCES translator_throughput.cpp

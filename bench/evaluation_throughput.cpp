@@ -1,6 +1,7 @@
 // Scoring throughput of rose-bench with precomputed predictions (the dir: predictor), side by side
 // with only decoding the same PNG files (ground truth, noc ground truth, object map, prediction):
-// the codec is the floor, and the goal is a ratio of at most 1.1 (issue #40).
+// the codec is the floor, and the goal is a ratio of at most 1.1 (issue #40). With --jobs N the
+// floor decodes on N threads too, as the scoring run does.
 //
 //   evaluation_throughput [--pairs 200] [--jobs 1] [--rounds 3] [--work DIR]
 //
@@ -8,11 +9,15 @@
 // frames, writes a dense prediction for each (the ground truth perturbed, with 5% holes), indexes
 // them, then times both paths `rounds` times in alternation and prints the best of each.
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bench_support.h"
 #include "rose/catalog/catalog.h"
@@ -107,15 +112,20 @@ int main(int argc, char** argv) {
   double best_decode = INFINITY, best_score = INFINITY;
   for (int round = 0; round < rounds; ++round) {
     auto start = std::chrono::steady_clock::now();
+    // One slot per sample, so that the threads share no counter.
+    std::vector<double> checksums(samples.size());
+    tbb::task_arena(jobs).execute([&] {
+      tbb::parallel_for(std::size_t{0}, samples.size(), [&](std::size_t index) {
+        const fs::path& root = samples[index].root;
+        const auto& files = samples[index].sample.files;
+        checksums[index] = rose::data::read_disparity(root / *files.disparity)(0, 0) +
+                           rose::data::read_disparity(root / *files.disparity_noc)(0, 0) +
+                           rose::data::read_image(root / *files.object_map).at<std::uint8_t>(0, 0) +
+                           rose::data::read_disparity(predictions / files.left)(0, 0);
+      });
+    });
     double checksum = 0;
-    for (const auto& row : samples) {
-      const fs::path& root = row.root;
-      const auto& files = row.sample.files;
-      checksum += rose::data::read_disparity(root / *files.disparity)(0, 0);
-      checksum += rose::data::read_disparity(root / *files.disparity_noc)(0, 0);
-      checksum += rose::data::read_image(root / *files.object_map).at<std::uint8_t>(0, 0);
-      checksum += rose::data::read_disparity(predictions / files.left)(0, 0);
-    }
+    for (const double value : checksums) checksum += value;
     best_decode = std::min(best_decode, rose::bench::seconds_since(start));
 
     start = std::chrono::steady_clock::now();
@@ -129,8 +139,8 @@ int main(int argc, char** argv) {
   }
   std::printf("%zu pairs at 1242x375, %d job(s), best of %d rounds:\n", samples.size(), jobs,
               rounds);
-  std::printf("  decode only (4 PNGs per pair): %.3f s  %.1f ms/pair\n", best_decode,
-              1000 * best_decode / static_cast<double>(samples.size()));
+  std::printf("  decode only (4 PNGs per pair, %d thread(s)): %.3f s  %.1f ms/pair\n", jobs,
+              best_decode, 1000 * best_decode / static_cast<double>(samples.size()));
   std::printf("  rose-bench scoring (dir:):     %.3f s  %.1f ms/pair\n", best_score,
               1000 * best_score / static_cast<double>(samples.size()));
   std::printf("  ratio scoring / decode: %.2f (goal <= 1.1)\n", best_score / best_decode);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "rose/data/disparity_interpolation.h"
 
@@ -17,11 +18,19 @@ struct PixelError {
   bool d1 = false;
 };
 
+// Unrolled by the index sequence: as a loop over the thresholds' array (which GCC keeps at -O2)
+// this was a third of the scoring loop.
+template <std::size_t... kIndex>
+int thresholds_exceeded(double error, std::index_sequence<kIndex...>) {
+  return (0 + ... + static_cast<int>(error > kErrorThresholds[kIndex]));
+}
+
 PixelError classify(float value, float truth) {
   PixelError pixel;
   const double error = std::abs(static_cast<double>(value) - truth);
   pixel.error = error;
-  for (const double threshold : kErrorThresholds) pixel.thresholds_exceeded += error > threshold;
+  pixel.thresholds_exceeded =
+      thresholds_exceeded(error, std::make_index_sequence<kErrorThresholds.size()>{});
   pixel.d1 = error > kD1AbsoluteThreshold && error > kD1RelativeThreshold * std::abs(truth);
   return pixel;
 }

@@ -1,5 +1,6 @@
 // Scoring against hand-computed cases: strict thresholds, the D1 rule at its boundaries, the
-// devkit's hole filling (row and column rules), all-invalid predictions, regions and max disparity.
+// devkit's hole filling (row and column rules), all-invalid predictions, regions and max disparity;
+// and against the definitions applied region by region, pixel by pixel, on random maps.
 
 #include "rose/eval/disparity_scoring.h"
 
@@ -7,6 +8,9 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+
+#include "rose/data/disparity_interpolation.h"
 
 namespace rose::eval {
 namespace {
@@ -150,6 +154,135 @@ TEST(DisparityScoring, ANocMaskDefinesNocWhenThereIsNoNocMap) {
   EXPECT_EQ(score.at(Scope::kFilled, Region::kNoc)->valid, 2);
   EXPECT_EQ(score.at(Scope::kFilled, Region::kOcc)->valid, 1);
   EXPECT_FALSE(score.at(Scope::kFilled, Region::kForeground).has_value());
+}
+
+// The definitions, region by region and pixel by pixel, without any of the scoring's shortcuts.
+SampleScore score_by_definition(const GroundTruth& truth, const cv::Mat1f& prediction,
+                                const ScoringOptions& options) {
+  const double cap = options.max_disparity.value_or(INFINITY);
+  const auto scored = [cap](float value) { return value > 0.0f && value < cap; };
+  cv::Mat1f filled = prediction.clone();
+  data::interpolate_background(filled);
+  const bool has_noc = !truth.disparity_noc.empty() || !truth.noc_mask.empty();
+  const bool has_objects = !truth.object_map.empty();
+  SampleScore score;
+  for (const Scope scope : {Scope::kFilled, Scope::kEst}) {
+    if (scope == Scope::kFilled && !options.interpolate) continue;
+    for (int r = 0; r < kRegionCount; ++r) {
+      const auto region = static_cast<Region>(r);
+      const bool noc_family = region == Region::kNoc || region == Region::kNocForeground ||
+                              region == Region::kNocBackground;
+      const bool needs_noc = noc_family || region == Region::kOcc;
+      const bool needs_objects = region == Region::kForeground || region == Region::kBackground ||
+                                 region == Region::kNocForeground ||
+                                 region == Region::kNocBackground;
+      if ((needs_noc && !has_noc) || (needs_objects && !has_objects)) continue;
+      ErrorCounts counts;
+      for (int y = 0; y < truth.disparity.rows; ++y)
+        for (int x = 0; x < truth.disparity.cols; ++x) {
+          const float all_truth = truth.disparity(y, x);
+          const bool in_all = scored(all_truth);
+          bool in_noc = false;
+          float noc_truth = all_truth;
+          if (!truth.disparity_noc.empty()) {
+            noc_truth = truth.disparity_noc(y, x);
+            in_noc = scored(noc_truth);
+          } else if (!truth.noc_mask.empty()) {
+            in_noc = in_all && truth.noc_mask(y, x) == 255;
+          }
+          const bool foreground = has_objects && truth.object_map(y, x) > 0;
+          bool member = noc_family ? in_noc : in_all;
+          if (region == Region::kOcc) member = in_all && !in_noc;
+          if (region == Region::kForeground || region == Region::kNocForeground)
+            member = member && foreground;
+          if (region == Region::kBackground || region == Region::kNocBackground)
+            member = member && !foreground;
+          const bool predicted = std::isfinite(prediction(y, x));
+          if (!member || (scope == Scope::kEst && !predicted)) continue;
+          const float value = predicted                     ? prediction(y, x)
+                              : std::isfinite(filled(y, x)) ? filled(y, x)
+                                                            : kUnfilledDisparity;
+          const double reference = noc_family ? noc_truth : all_truth;
+          const double error = std::abs(static_cast<double>(value) - reference);
+          ++counts.valid;
+          counts.abs_error_sum += error;
+          for (std::size_t i = 0; i < kErrorThresholds.size(); ++i)
+            counts.over[i] += error > kErrorThresholds[i];
+          counts.d1 += error > kD1AbsoluteThreshold && error > kD1RelativeThreshold * reference;
+        }
+      score.at(scope, region) = counts;
+    }
+  }
+  return score;
+}
+
+TEST(DisparityScoring, RandomMapsScoreAsTheDefinitionsSayRegionByRegion) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  const int rows = 37, cols = 61;
+  for (int trial = 0; trial < 24; ++trial) {
+    GroundTruth truth;
+    truth.disparity.create(rows, cols);
+    cv::Mat1f noc(rows, cols), prediction(rows, cols);
+    cv::Mat1b mask(rows, cols), objects(rows, cols);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x) {
+        const float u = uniform(random);
+        // Valid GT, and the values the devkit takes for none: NaN, 0, negative, infinite; some
+        // above the cap.
+        float& gt = truth.disparity(y, x);
+        gt = u < 0.6f    ? 0.5f + 250.0f * uniform(random)
+             : u < 0.7f  ? std::numeric_limits<float>::quiet_NaN()
+             : u < 0.8f  ? 0.0f
+             : u < 0.85f ? -3.0f
+             : u < 0.9f  ? std::numeric_limits<float>::infinity()
+                         : 200.0f + 50.0f * uniform(random);
+        const float v = uniform(random);
+        // The noc map: mostly GT or none, sometimes another value or where GT has none.
+        noc(y, x) = v < 0.6f ? gt : v < 0.8f ? kNaN : v < 0.9f ? gt + 0.75f : 40.0f;
+        mask(y, x) = uniform(random) < 0.7f ? 255 : (uniform(random) < 0.5f ? 0 : 128);
+        objects(y, x) = static_cast<std::uint8_t>(uniform(random) < 0.6f ? 0 : 1 + trial % 3);
+        // Errors around every threshold, holes, infinities, and whole rows without a value.
+        const float w = uniform(random);
+        const float base = std::isfinite(gt) ? gt : 30.0f;
+        prediction(y, x) = w < 0.1f    ? kNaN
+                           : w < 0.12f ? std::numeric_limits<float>::infinity()
+                                       : base + 12.0f * (uniform(random) - 0.5f);
+      }
+    for (int y = 0; y < rows; ++y)
+      if ((y + trial) % 11 == 0) prediction.row(y).setTo(kNaN);
+    if (trial % 3 == 1) truth.disparity_noc = noc;
+    if (trial % 3 == 2) truth.noc_mask = mask;
+    if (trial % 2 == 1) truth.object_map = objects;
+    ScoringOptions options;
+    options.interpolate = trial % 4 < 2;
+    if (trial % 8 >= 4) options.max_disparity = 192.0;
+    const SampleScore expected = score_by_definition(truth, prediction, options);
+    const SampleScore actual = score_disparity(truth, prediction, options);
+    for (const Scope scope : {Scope::kFilled, Scope::kEst})
+      for (int r = 0; r < kRegionCount; ++r) {
+        const auto region = static_cast<Region>(r);
+        const std::string what = "trial " + std::to_string(trial) + ", " + scope_name(scope) +
+                                 ", " + region_name(region);
+        ASSERT_EQ(expected.at(scope, region).has_value(), actual.at(scope, region).has_value())
+            << what;
+        if (!expected.at(scope, region)) continue;
+        const ErrorCounts& want = *expected.at(scope, region);
+        const ErrorCounts& got = *actual.at(scope, region);
+        EXPECT_EQ(got.valid, want.valid) << what;
+        EXPECT_NEAR(got.abs_error_sum, want.abs_error_sum, 1e-9 * (1.0 + want.abs_error_sum))
+            << what;
+        for (std::size_t i = 0; i < kErrorThresholds.size(); ++i)
+          EXPECT_EQ(got.over[i], want.over[i]) << what << ", threshold " << i;
+        EXPECT_EQ(got.d1, want.d1) << what;
+      }
+    std::int64_t ground_truth_pixels = 0;
+    for (const float value : truth.disparity)
+      ground_truth_pixels += value > 0.0f && value < options.max_disparity.value_or(INFINITY);
+    EXPECT_EQ(actual.ground_truth_pixels, ground_truth_pixels) << "trial " << trial;
+    EXPECT_EQ(actual.predicted_pixels, expected.at(Scope::kEst, Region::kAll)->valid)
+        << "trial " << trial;
+  }
 }
 
 TEST(DisparityScoring, APredictionOfAnotherSizeIsRejected) {
