@@ -11,7 +11,7 @@ namespace rose::catalog {
 void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineOptions& options,
                             const std::function<void(std::size_t)>& process,
                             const std::function<void(std::size_t)>& record,
-                            const std::function<void()>& batch_recorded) {
+                            const std::function<void(bool last)>& batch_recorded) {
   if (count == 0) return;
   tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
   const std::size_t tokens = 2 * static_cast<std::size_t>(arena.max_concurrency());
@@ -21,11 +21,12 @@ void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineO
   // is locked for the writes only, never while items are computed.
   std::vector<std::size_t> ready;
   auto last_flush = Clock::now();
-  const auto flush = [&] {
-    if (ready.empty()) return;
+  // The last flush runs even with nothing left to record, for `batch_recorded` to finish.
+  const auto flush = [&](bool last) {
+    if (ready.empty() && !(last && batch_recorded)) return;
     catalog.write_transaction([&] {
       for (const std::size_t index : ready) record(index);
-      if (batch_recorded) batch_recorded();
+      if (batch_recorded) batch_recorded(last);
     });
     ready.clear();
     last_flush = Clock::now();
@@ -50,18 +51,18 @@ void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineO
                     ready.push_back(index);
                     if (ready.size() >= options.commit_every ||
                         Clock::now() - last_flush > options.commit_interval)
-                      flush();
+                      flush(false);
                   }));
     });
   } catch (...) {
     // Keep what finished before the failure: its files are written, its rows must be too.
     try {
-      flush();
+      flush(true);
     } catch (...) {
     }
     throw;
   }
-  flush();
+  flush(true);
 }
 
 }  // namespace rose::catalog

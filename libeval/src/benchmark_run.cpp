@@ -56,8 +56,11 @@ void check_compatible(const catalog::BenchmarkRecord& existing,
 
 // The best and worst prediction of each split by EPE, across runs of the same benchmark: what is
 // kept in the catalog at the start, updated as items are recorded. A new best or worst waits in
-// memory until its batch of items is recorded (write_pending(), in the same transaction): a map
-// is encoded once per batch at most, not at every improvement, and once for both ranks.
+// memory until the run's last batch of items is recorded (write_pending(), in that transaction,
+// also when the run stops on an error or an interrupt): each kept map is encoded once per run,
+// not at every improvement (in the first batches of a run the best and worst change often), and
+// once for both ranks. A run killed outright keeps no new panel; the next run scores again the
+// items whose panel is missing (items_missing_their_panel()).
 //
 // A shard starts only from what is kept of its own share (`share`, when given): each shard then
 // keeps the best and worst of its share and merge_benchmark_shards picks across shards. Starting
@@ -127,6 +130,46 @@ class PanelKeeper {
   std::map<Key, std::pair<std::int64_t, double>> kept_;  // item and EPE, stored or pending
   std::map<Key, KeptPrediction> pending_;
 };
+
+// The recorded items that should hold a panel but do not: per split and rank, the best (lowest
+// EPE) or worst done item (of those in `share`, when given, as PanelKeeper counts), where the
+// panel kept for that split and rank is missing or has another EPE (a run was killed after
+// recording the item and before writing its panel). Their predictions are gone, so they are
+// scored again.
+std::set<catalog::BenchmarkItemKey> items_missing_their_panel(
+    const catalog::BenchmarkStore& store, std::int64_t benchmark_id,
+    const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem>& recorded, Scope primary,
+    const std::set<catalog::BenchmarkItemKey>* share) {
+  const auto in_share = [share](const catalog::BenchmarkItemKey& key) {
+    return !share || share->count(key) > 0;
+  };
+  using Key = std::pair<std::string, catalog::PanelRank>;
+  std::map<Key, std::pair<catalog::BenchmarkItemKey, double>> extremes;
+  for (const auto& [key, item] : recorded) {
+    const std::optional<ErrorCounts>& counts = item.score.at(primary, Region::kAll);
+    if (!in_share(key) || item.status != catalog::ItemStatus::kDone || !counts ||
+        counts->valid == 0)
+      continue;
+    const double epe = metrics_of(*counts).epe;
+    for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
+      const auto found = extremes.find({item.split_label, rank});
+      if (found == extremes.end() ||
+          (rank == catalog::PanelRank::kBest ? epe < found->second.second
+                                             : epe > found->second.second))
+        extremes[{item.split_label, rank}] = {key, epe};
+    }
+  }
+  std::map<Key, double> kept;
+  for (const KeptPrediction& panel : kept_predictions(store, benchmark_id, false))
+    if (in_share({panel.sample_id, panel.rendition_id}))
+      kept[{panel.split_label, panel.rank}] = panel.epe;
+  std::set<catalog::BenchmarkItemKey> missing;
+  for (const auto& [key, extreme] : extremes) {
+    const auto found = kept.find(key);
+    if (found == kept.end() || found->second != extreme.second) missing.insert(extreme.first);
+  }
+  return missing;
+}
 
 // The pairs whose frame the predictor's weights were trained on: per label, and their samples.
 struct SeenPairs {
@@ -247,20 +290,28 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
     if (options.force)
       store.clear_items(report.benchmark_id);  // no old predictor's items remain
     else
-      recorded = store.items(report.benchmark_id);
+      recorded = store.items(report.benchmark_id, /*with_counts=*/true);  // for the panels
   });
 
   report.without_ground_truth = selected.without_ground_truth;
-  std::vector<const BenchmarkInput*> work;
+  const Scope primary = options.scoring.interpolate ? Scope::kFilled : Scope::kEst;
+  std::vector<const BenchmarkInput*> work, finished;
   std::set<catalog::BenchmarkItemKey> share;  // the shard's pairs, done or not
   for (const BenchmarkInput& input : selected.inputs) {
     if (!options.shard.takes(input.identity())) continue;
     share.insert({input.sample->sample.id, input.rendition_id()});
-    if (is_finished(recorded, new_item(input, report.benchmark_id, options.run_id))) {
+    const bool done = is_finished(recorded, new_item(input, report.benchmark_id, options.run_id));
+    (done ? finished : work).push_back(&input);
+  }
+  const std::set<catalog::BenchmarkItemKey>* shard_share =
+      options.shard.count > 1 ? &share : nullptr;
+  const std::set<catalog::BenchmarkItemKey> without_panel =
+      items_missing_their_panel(store, report.benchmark_id, recorded, primary, shard_share);
+  for (const BenchmarkInput* input : finished) {
+    if (without_panel.count({input->sample->sample.id, input->rendition_id()}))
+      work.push_back(input);
+    else
       ++report.already_done;
-      continue;
-    }
-    work.push_back(&input);
   }
   report.items = work.size();
 
@@ -276,9 +327,7 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   std::mutex predictor_mutex;
   std::vector<catalog::BenchmarkItem> outcomes(work.size());
   std::vector<cv::Mat1f> predictions(work.size());  // from scoring to recording, then released
-  PanelKeeper panels(store, report.benchmark_id,
-                     options.scoring.interpolate ? Scope::kFilled : Scope::kEst,
-                     options.shard.count > 1 ? &share : nullptr);
+  PanelKeeper panels(store, report.benchmark_id, primary, shard_share);
   const auto score_one = [&](std::size_t index) {
     const BenchmarkInput& input = *work[index];
     catalog::BenchmarkItem& item = outcomes[index] =
@@ -326,7 +375,9 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   };
   catalog::run_recording_pipeline(catalog, work.size(),
                                   catalog::PipelineOptions{options.jobs, options.commit_every},
-                                  score_one, record_one, [&] { panels.write_pending(); });
+                                  score_one, record_one, [&](bool last) {
+                                    if (last) panels.write_pending();
+                                  });
   progress.finish();
 
   report.peak_memory_bytes = predictor.peak_device_memory().value_or(peak_resident_memory_bytes());

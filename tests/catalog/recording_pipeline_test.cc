@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <set>
@@ -72,6 +73,30 @@ TEST(RecordingPipeline, WhatFinishedBeforeAFailureIsRecordedAndTheErrorPropagate
   EXPECT_EQ(static_cast<std::size_t>(count.getColumn(0).getInt()), processed.size());
   EXPECT_GT(processed.size(), 0u);
   EXPECT_LT(count.getColumn(1).getInt(), 20);
+}
+
+TEST(RecordingPipeline, TheLastBatchIsToldItIsTheLastAlsoAfterAFailure) {
+  TemporaryFolder folder;
+  Catalog catalog(folder / "c.db");
+  std::vector<bool> batches;
+  std::size_t recorded = 0;
+  run_recording_pipeline(
+      catalog, 20, PipelineOptions{1, 7}, [](std::size_t) {}, [&](std::size_t) { ++recorded; },
+      [&](bool last) { batches.push_back(last); });
+  EXPECT_EQ(recorded, 20u);
+  EXPECT_EQ(batches, (std::vector<bool>{false, false, true}));
+
+  batches.clear();
+  EXPECT_THROW(run_recording_pipeline(
+                   catalog, 20, PipelineOptions{1, 5},
+                   [](std::size_t i) {
+                     if (i == 5) throw std::runtime_error("item 5 is broken");
+                   },
+                   [](std::size_t) {}, [&](bool last) { batches.push_back(last); }),
+               std::runtime_error);
+  ASSERT_FALSE(batches.empty());
+  EXPECT_TRUE(batches.back()) << "the flush after the failure is the last";
+  EXPECT_EQ(std::count(batches.begin(), batches.end(), true), 1);
 }
 
 TEST(RecordingPipeline, ARecordThatThrowsRollsBackItsTransaction) {

@@ -1,5 +1,6 @@
 // Benchmark runs over a catalog: per-label items for samples and renditions, failures recorded
-// with reasons, resuming, and the rules for reusing a name.
+// with reasons, resuming (panels a killed run never wrote included), and the rules for reusing a
+// name.
 
 #include "rose/eval/benchmark_run.h"
 
@@ -7,6 +8,7 @@
 
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "rose/catalog/benchmark_store.h"
 #include "rose/catalog/dataset_indexer.h"
@@ -16,6 +18,7 @@
 #include "rose/data/disparity_io.h"
 #include "rose/data/street_scene.h"
 #include "rose/eval/benchmark_suite.h"
+#include "rose/eval/kept_prediction.h"
 #include "rose/eval/predictor_registry.h"
 #include "rose/eval/run_results.h"
 #include "rose/translate/synthesis_pipeline.h"
@@ -221,6 +224,32 @@ TEST(BenchmarkSuites, ThePaperSuitesScoreTestSplitsOnly) {
   const BenchmarkSuite ms2 = load_benchmark_suite(find_benchmark_suite("ms2"));
   for (const std::string& split : ms2.splits) EXPECT_EQ(split.rfind("test_", 0), 0u) << split;
   for (const SuiteColumn& column : ms2.columns) EXPECT_FALSE(column.splits.empty()) << column.label;
+}
+
+TEST_F(BenchmarkRunTest, ARunKilledBeforeWritingItsPanelsScoresTheirItemsAgain) {
+  // SGBM's errors differ from pair to pair: the split has a best and a worst pair.
+  const BenchmarkReport first = run("sgbm", "sgbm");
+  ASSERT_EQ(first.done, 3u);
+  catalog::BenchmarkStore store(*catalog_);
+  const auto panels_of = [&] {
+    std::set<std::tuple<std::string, catalog::PanelRank, std::int64_t, double>> panels;
+    for (const KeptPrediction& kept : kept_predictions(store, first.benchmark_id, false))
+      panels.insert({kept.split_label, kept.rank, kept.sample_id, kept.epe});
+    return panels;
+  };
+  const auto written = panels_of();
+  ASSERT_EQ(written.size(), 2u);
+  ASSERT_NE(std::get<2>(*written.begin()), std::get<2>(*written.rbegin()));
+  EXPECT_EQ(run("sgbm", "sgbm").items, 0u) << "every pair has its panel: nothing to score";
+
+  // What a run killed between recording its items and writing their panels leaves.
+  for (const KeptPrediction& kept : kept_predictions(store, first.benchmark_id, false))
+    store.remove_panels_of_item(kept.item_id);
+  const BenchmarkReport resumed = run("sgbm", "sgbm");
+  EXPECT_EQ(resumed.items, 2u) << "the best and the worst pair, scored again";
+  EXPECT_EQ(resumed.already_done, 1u);
+  EXPECT_EQ(panels_of(), written);
+  EXPECT_EQ(run("sgbm", "sgbm").items, 0u);
 }
 
 TEST_F(BenchmarkRunTest, ANameIsReusedOnlyWithTheSamePredictorAndScoring) {

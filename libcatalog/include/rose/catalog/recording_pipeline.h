@@ -25,11 +25,13 @@ struct PipelineOptions {
 // release in record(i), so memory stays bounded by the items in flight and waiting to be
 // recorded. If process(i) throws, the items finished before it are still recorded, then the
 // exception propagates; if record(i) throws, its transaction is rolled back. `batch_recorded`, when
-// given, runs in each transaction after its record() calls: what is written once per batch, not
-// once per item (the benchmark's panels), commits with the items it describes.
+// given, runs in each transaction after its record() calls, with `last` true in the last one (at
+// the end, or after a failure: then also when no item was left to record): what is written once
+// per batch or once per job, not once per item (the benchmark's panels), commits with the items
+// it describes.
 void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineOptions& options,
                             const std::function<void(std::size_t)>& process,
                             const std::function<void(std::size_t)>& record,
-                            const std::function<void()>& batch_recorded = {});
+                            const std::function<void(bool last)>& batch_recorded = {});
 
 }  // namespace rose::catalog
