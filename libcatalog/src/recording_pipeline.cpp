@@ -24,11 +24,14 @@ void run_recording_pipeline(Catalog& catalog, std::size_t count, const PipelineO
   // The last flush runs even with nothing left to record, for `batch_recorded` to finish.
   const auto flush = [&](bool last) {
     if (ready.empty() && !(last && batch_recorded)) return;
+    // Taken out first: a batch whose transaction fails is rolled back, never recorded again (its
+    // items' results are released as they are recorded).
+    std::vector<std::size_t> batch;
+    batch.swap(ready);
     catalog.write_transaction([&] {
-      for (const std::size_t index : ready) record(index);
+      for (const std::size_t index : batch) record(index);
       if (batch_recorded) batch_recorded(last);
     });
-    ready.clear();
     last_flush = Clock::now();
   };
   std::size_t next = 0;

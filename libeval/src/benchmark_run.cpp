@@ -54,13 +54,76 @@ void check_compatible(const catalog::BenchmarkRecord& existing,
                            "; use another --name, or --force to rescore it");
 }
 
+// What a run killed outright (after recording items, before writing their panels) leaves wrong,
+// found from what is recorded. A kept panel whose item now has another EPE, or none, is stale:
+// the item was scored again and its new panel never written; it is ignored, and its item is
+// scored again. Then, per split and rank, the best (lowest EPE) or worst done item (of those in
+// `share`, when given, as PanelKeeper counts) is scored again where no valid panel of the
+// benchmark is kept or that item beats it. Their predictions are gone, so both are scored again.
+// Comparing with the panels of the whole benchmark, not of the share, keeps a shard from
+// rescoring its own best on every run where another share holds the split's panel.
+struct PanelRepair {
+  std::set<catalog::BenchmarkItemKey> rescore;
+  std::set<std::int64_t> stale_panel_items;
+};
+
+PanelRepair panel_repair(
+    const catalog::BenchmarkStore& store, std::int64_t benchmark_id,
+    const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem>& recorded, Scope primary,
+    const std::set<catalog::BenchmarkItemKey>* share) {
+  const auto in_share = [share](const catalog::BenchmarkItemKey& key) {
+    return !share || share->count(key) > 0;
+  };
+  const auto epe_of = [primary](const catalog::BenchmarkItem& item) -> std::optional<double> {
+    const std::optional<ErrorCounts>& counts = item.score.at(primary, Region::kAll);
+    if (item.status != catalog::ItemStatus::kDone || !counts || counts->valid == 0)
+      return std::nullopt;
+    return metrics_of(*counts).epe;
+  };
+  using Key = std::pair<std::string, catalog::PanelRank>;
+  PanelRepair repair;
+  std::map<Key, double> kept;
+  for (const KeptPrediction& panel : kept_predictions(store, benchmark_id, false)) {
+    const catalog::BenchmarkItemKey item{panel.sample_id, panel.rendition_id};
+    const auto found = recorded.find(item);
+    const std::optional<double> epe =
+        found == recorded.end() ? std::nullopt : epe_of(found->second);
+    if (epe && *epe == panel.epe) {
+      kept[{panel.split_label, panel.rank}] = panel.epe;
+      continue;
+    }
+    repair.stale_panel_items.insert(panel.item_id);
+    if (found != recorded.end() && in_share(item)) repair.rescore.insert(item);
+  }
+  std::map<Key, std::pair<catalog::BenchmarkItemKey, double>> extremes;
+  for (const auto& [key, item] : recorded) {
+    const std::optional<double> epe = epe_of(item);
+    if (!in_share(key) || !epe) continue;
+    for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
+      const auto found = extremes.find({item.split_label, rank});
+      if (found == extremes.end() ||
+          (rank == catalog::PanelRank::kBest ? *epe < found->second.second
+                                             : *epe > found->second.second))
+        extremes[{item.split_label, rank}] = {key, *epe};
+    }
+  }
+  for (const auto& [key, extreme] : extremes) {
+    const auto found = kept.find(key);
+    const bool beats = found == kept.end() ||
+                       (key.second == catalog::PanelRank::kBest ? extreme.second < found->second
+                                                                : extreme.second > found->second);
+    if (beats) repair.rescore.insert(extreme.first);
+  }
+  return repair;
+}
+
 // The best and worst prediction of each split by EPE, across runs of the same benchmark: what is
 // kept in the catalog at the start, updated as items are recorded. A new best or worst waits in
 // memory until the run's last batch of items is recorded (write_pending(), in that transaction,
 // also when the run stops on an error or an interrupt): each kept map is encoded once per run,
 // not at every improvement (in the first batches of a run the best and worst change often), and
 // once for both ranks. A run killed outright keeps no new panel; the next run scores again the
-// items whose panel is missing (items_missing_their_panel()).
+// items whose panel is missing, and starts without the panels that went stale (panel_repair()).
 //
 // A shard starts only from what is kept of its own share (`share`, when given): each shard then
 // keeps the best and worst of its share and merge_benchmark_shards picks across shards. Starting
@@ -69,10 +132,12 @@ void check_compatible(const catalog::BenchmarkRecord& existing,
 class PanelKeeper {
  public:
   PanelKeeper(catalog::BenchmarkStore& store, std::int64_t benchmark_id, Scope primary,
-              const std::set<catalog::BenchmarkItemKey>* share)
+              const std::set<catalog::BenchmarkItemKey>* share,
+              const std::set<std::int64_t>& stale_panel_items)
       : store_(store), benchmark_id_(benchmark_id), primary_(primary) {
     for (const KeptPrediction& kept : kept_predictions(store, benchmark_id, false))
-      if (!share || share->count({kept.sample_id, kept.rendition_id}))
+      if ((!share || share->count({kept.sample_id, kept.rendition_id})) &&
+          !stale_panel_items.count(kept.item_id))
         kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
   }
 
@@ -130,46 +195,6 @@ class PanelKeeper {
   std::map<Key, std::pair<std::int64_t, double>> kept_;  // item and EPE, stored or pending
   std::map<Key, KeptPrediction> pending_;
 };
-
-// The recorded items that should hold a panel but do not: per split and rank, the best (lowest
-// EPE) or worst done item (of those in `share`, when given, as PanelKeeper counts), where the
-// panel kept for that split and rank is missing or has another EPE (a run was killed after
-// recording the item and before writing its panel). Their predictions are gone, so they are
-// scored again.
-std::set<catalog::BenchmarkItemKey> items_missing_their_panel(
-    const catalog::BenchmarkStore& store, std::int64_t benchmark_id,
-    const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem>& recorded, Scope primary,
-    const std::set<catalog::BenchmarkItemKey>* share) {
-  const auto in_share = [share](const catalog::BenchmarkItemKey& key) {
-    return !share || share->count(key) > 0;
-  };
-  using Key = std::pair<std::string, catalog::PanelRank>;
-  std::map<Key, std::pair<catalog::BenchmarkItemKey, double>> extremes;
-  for (const auto& [key, item] : recorded) {
-    const std::optional<ErrorCounts>& counts = item.score.at(primary, Region::kAll);
-    if (!in_share(key) || item.status != catalog::ItemStatus::kDone || !counts ||
-        counts->valid == 0)
-      continue;
-    const double epe = metrics_of(*counts).epe;
-    for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
-      const auto found = extremes.find({item.split_label, rank});
-      if (found == extremes.end() ||
-          (rank == catalog::PanelRank::kBest ? epe < found->second.second
-                                             : epe > found->second.second))
-        extremes[{item.split_label, rank}] = {key, epe};
-    }
-  }
-  std::map<Key, double> kept;
-  for (const KeptPrediction& panel : kept_predictions(store, benchmark_id, false))
-    if (in_share({panel.sample_id, panel.rendition_id}))
-      kept[{panel.split_label, panel.rank}] = panel.epe;
-  std::set<catalog::BenchmarkItemKey> missing;
-  for (const auto& [key, extreme] : extremes) {
-    const auto found = kept.find(key);
-    if (found == kept.end() || found->second != extreme.second) missing.insert(extreme.first);
-  }
-  return missing;
-}
 
 // The pairs whose frame the predictor's weights were trained on: per label, and their samples.
 struct SeenPairs {
@@ -305,10 +330,10 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   }
   const std::set<catalog::BenchmarkItemKey>* shard_share =
       options.shard.count > 1 ? &share : nullptr;
-  const std::set<catalog::BenchmarkItemKey> without_panel =
-      items_missing_their_panel(store, report.benchmark_id, recorded, primary, shard_share);
+  const PanelRepair repair =
+      panel_repair(store, report.benchmark_id, recorded, primary, shard_share);
   for (const BenchmarkInput* input : finished) {
-    if (without_panel.count({input->sample->sample.id, input->rendition_id()}))
+    if (repair.rescore.count({input->sample->sample.id, input->rendition_id()}))
       work.push_back(input);
     else
       ++report.already_done;
@@ -327,7 +352,7 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   std::mutex predictor_mutex;
   std::vector<catalog::BenchmarkItem> outcomes(work.size());
   std::vector<cv::Mat1f> predictions(work.size());  // from scoring to recording, then released
-  PanelKeeper panels(store, report.benchmark_id, primary, shard_share);
+  PanelKeeper panels(store, report.benchmark_id, primary, shard_share, repair.stale_panel_items);
   const auto score_one = [&](std::size_t index) {
     const BenchmarkInput& input = *work[index];
     catalog::BenchmarkItem& item = outcomes[index] =

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <tuple>
@@ -250,6 +251,24 @@ TEST_F(BenchmarkRunTest, ARunKilledBeforeWritingItsPanelsScoresTheirItemsAgain) 
   EXPECT_EQ(resumed.already_done, 1u);
   EXPECT_EQ(panels_of(), written);
   EXPECT_EQ(run("sgbm", "sgbm").items, 0u);
+
+  // What a run killed after scoring the best pair again, worse (a remade input), leaves: its
+  // recorded EPE above the worst, its panel still the old one.
+  const auto best = std::find_if(written.begin(), written.end(), [](const auto& panel) {
+    return std::get<1>(panel) == catalog::PanelRank::kBest;
+  });
+  ASSERT_NE(best, written.end());
+  for (auto [key, item] : store.items(first.benchmark_id, true)) {
+    if (key.first != std::get<2>(*best)) continue;
+    for (auto& by_region : item.score.counts)
+      for (auto& counts : by_region)
+        if (counts) counts->abs_error_sum += 1000.0 * static_cast<double>(counts->valid);
+    store.record(item);
+  }
+  const BenchmarkReport repaired = run("sgbm", "sgbm");
+  EXPECT_GE(repaired.items, 1u) << "the pair whose panel went stale, scored again";
+  EXPECT_EQ(panels_of(), written);
+  EXPECT_EQ(run("sgbm", "sgbm").items, 0u) << "nothing left to repair";
 }
 
 TEST_F(BenchmarkRunTest, ANameIsReusedOnlyWithTheSamePredictorAndScoring) {
