@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "rose/core/procedural_noise.h"
 
@@ -40,24 +41,28 @@ cv::Mat3f mirrored_scene(const cv::Mat3f& light, const cv::Mat1f& disparity, con
       filled(r, u) = 255;
     }
   // A mirror image stretched over more rows than its source leaves gaps: each takes the filled
-  // pixel above it in its column (or below, at the top).
-  for (int u = 0; u < light.cols; ++u) {
-    int last = -1;
-    for (int r = 0; r < light.rows; ++r) {
+  // pixel above it in its column (or below, at the top). Row by row, with each column's last and
+  // first filled row at hand, rather than a walk down each column of a colour image.
+  std::vector<int> last(static_cast<std::size_t>(light.cols), -1);
+  std::vector<int> first(static_cast<std::size_t>(light.cols), light.rows);
+  for (int r = 0; r < light.rows; ++r)
+    for (int u = 0; u < light.cols; ++u) {
+      int& last_filled = last[static_cast<std::size_t>(u)];
       if (filled(r, u)) {
-        last = r;
-      } else if (last >= 0) {
-        mirror(r, u) = mirror(last, u);
-        nearest(r, u) = nearest(last, u);
+        if (last_filled < 0) first[static_cast<std::size_t>(u)] = r;
+        last_filled = r;
+      } else if (last_filled >= 0) {
+        mirror(r, u) = mirror(last_filled, u);
+        nearest(r, u) = nearest(last_filled, u);
       }
     }
-    int first = 0;
-    while (first < light.rows && !filled(first, u)) ++first;
-    for (int r = 0; r < first && first < light.rows; ++r) {
-      mirror(r, u) = mirror(first, u);
-      nearest(r, u) = nearest(first, u);
+  for (int r = 0; r < light.rows; ++r)
+    for (int u = 0; u < light.cols; ++u) {
+      const int first_filled = first[static_cast<std::size_t>(u)];
+      if (r >= first_filled || first_filled >= light.rows) continue;
+      mirror(r, u) = mirror(first_filled, u);
+      nearest(r, u) = nearest(first_filled, u);
     }
-  }
   *shown_depth = nearest;
   return mirror;
 }
