@@ -153,12 +153,7 @@ TranslatedPair NightTranslator::translate(const StereoScene& scene, const Weathe
   // own scatter, so lamps and lit surfaces veil their surroundings in each view.
   LensEffect glare;
   if (bloom > 0.0)
-    glare = [&](cv::Mat3f& light, int, std::uint64_t) {
-      cv::Mat3f excess;
-      cv::max(light - cv::Scalar::all(1.0), 0.0, excess);
-      cv::GaussianBlur(excess, excess, cv::Size(), bloom_radius);
-      light += excess * bloom;
-    };
+    glare = [&](cv::Mat3f& light, int, std::uint64_t) { add_bloom(light, bloom_radius, bloom); };
   return photograph_pair(scene, night, weather, seed, glare);
 }
 

@@ -159,4 +159,44 @@ void apply_scattering(cv::Mat3f& linear, const cv::Mat1f& transmission, const cv
   }
 }
 
+namespace {
+
+// The smallest rectangle holding every pixel with a positive channel (empty when none has).
+cv::Rect bounding_box_of_positive(const cv::Mat3f& image) {
+  int top = image.rows, bottom = -1, left = image.cols, right = -1;
+  for (int v = 0; v < image.rows; ++v) {
+    const cv::Vec3f* row = image[v];
+    for (int u = 0; u < image.cols; ++u) {
+      if (!(row[u][0] > 0.0f || row[u][1] > 0.0f || row[u][2] > 0.0f)) continue;
+      top = std::min(top, v);
+      bottom = v;
+      left = std::min(left, u);
+      right = std::max(right, u);
+    }
+  }
+  return bottom < 0 ? cv::Rect() : cv::Rect(left, top, right - left + 1, bottom - top + 1);
+}
+
+}  // namespace
+
+void add_bloom(cv::Mat3f& light, double sigma_px, double strength) {
+  cv::Mat3f excess;
+  cv::max(light - cv::Scalar::all(1.0), 0.0, excess);
+  const cv::Rect over = bounding_box_of_positive(excess);
+  if (over.empty()) return;
+  // The kernel cv::GaussianBlur takes for a float image given sigma alone (cv::Size()).
+  const int size = cvRound(sigma_px * 4 * 2 + 1) | 1;
+  const int reach = size / 2;
+  const cv::Rect part =
+      cv::Rect(over.x - reach, over.y - reach, over.width + 2 * reach, over.height + 2 * reach) &
+      cv::Rect(0, 0, light.cols, light.rows);
+  // Outside `part` every pixel within the kernel's reach is 0, so the whole frame's blur is 0
+  // there; inside, OpenCV reads the neighbours beyond the part from the frame (zeros, or its
+  // border as the whole frame's blur reflects it).
+  cv::Mat3f blurred;
+  cv::GaussianBlur(excess(part), blurred, cv::Size(size, size), sigma_px);
+  cv::Mat3f target = light(part);
+  target += blurred * strength;
+}
+
 }  // namespace rose::translate

@@ -1,5 +1,5 @@
 foreach(subject
-    camera_model depth_cache fog_translator lens_drops night_translator rain_streaks scene_geometry snow_translator stereo_consistency
+    camera_model depth_cache fog_translator lens_drops night_translator photometry rain_streaks scene_geometry snow_translator stereo_consistency
     weather_labels
     rig_alignment_translators rig_camera_translators rig_delay_translator
     synthesis_pipeline weather_spec wet_road)

@@ -35,4 +35,10 @@ cv::Mat1f guided_filter(const cv::Mat1f& guide, const cv::Mat1f& source, int rad
 // I = R t + L (1 - t), in place, with t a CV_32FC1 transmission map.
 void apply_scattering(cv::Mat3f& linear, const cv::Mat1f& transmission, const cv::Vec3f& light);
 
+// Bloom: light above the sensor's full scale (1) spreads by the lens's own scatter, a Gaussian of
+// `sigma_px`: light += strength * GaussianBlur(max(light - 1, 0)). The blur runs only on the part
+// of the frame within its kernel's reach of such light, with the values a blur of the whole frame
+// gives.
+void add_bloom(cv::Mat3f& light, double sigma_px, double strength);
+
 }  // namespace rose::translate
