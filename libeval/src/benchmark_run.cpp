@@ -5,7 +5,9 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
+#include <vector>
 
 #include "machine_description.h"
 #include "process_memory.h"
@@ -67,27 +69,35 @@ struct PanelRepair {
   std::set<std::int64_t> stale_panel_items;
 };
 
+// The EPE a panel ranks an item by (all pixels, the run's primary scope): none for an item that
+// failed or scored no pixel, which holds no panel.
+std::optional<double> panel_epe(const catalog::BenchmarkItem& item, Scope primary) {
+  const std::optional<ErrorCounts>& counts = item.score.at(primary, Region::kAll);
+  if (item.status != catalog::ItemStatus::kDone || !counts || counts->valid == 0)
+    return std::nullopt;
+  return metrics_of(*counts).epe;
+}
+
+// Whether an item of EPE `epe` takes the place of one of `kept` as the split's best or worst.
+bool outranks(catalog::PanelRank rank, double epe, double kept) {
+  return rank == catalog::PanelRank::kBest ? epe < kept : epe > kept;
+}
+
 PanelRepair panel_repair(
-    const catalog::BenchmarkStore& store, std::int64_t benchmark_id,
+    const std::vector<KeptPrediction>& panels,
     const std::map<catalog::BenchmarkItemKey, catalog::BenchmarkItem>& recorded, Scope primary,
     const std::set<catalog::BenchmarkItemKey>* share) {
   const auto in_share = [share](const catalog::BenchmarkItemKey& key) {
     return !share || share->count(key) > 0;
   };
-  const auto epe_of = [primary](const catalog::BenchmarkItem& item) -> std::optional<double> {
-    const std::optional<ErrorCounts>& counts = item.score.at(primary, Region::kAll);
-    if (item.status != catalog::ItemStatus::kDone || !counts || counts->valid == 0)
-      return std::nullopt;
-    return metrics_of(*counts).epe;
-  };
   using Key = std::pair<std::string, catalog::PanelRank>;
   PanelRepair repair;
   std::map<Key, double> kept;
-  for (const KeptPrediction& panel : kept_predictions(store, benchmark_id, false)) {
+  for (const KeptPrediction& panel : panels) {
     const catalog::BenchmarkItemKey item{panel.sample_id, panel.rendition_id};
     const auto found = recorded.find(item);
     const std::optional<double> epe =
-        found == recorded.end() ? std::nullopt : epe_of(found->second);
+        found == recorded.end() ? std::nullopt : panel_epe(found->second, primary);
     if (epe && *epe == panel.epe) {
       kept[{panel.split_label, panel.rank}] = panel.epe;
       continue;
@@ -97,22 +107,18 @@ PanelRepair panel_repair(
   }
   std::map<Key, std::pair<catalog::BenchmarkItemKey, double>> extremes;
   for (const auto& [key, item] : recorded) {
-    const std::optional<double> epe = epe_of(item);
+    const std::optional<double> epe = panel_epe(item, primary);
     if (!in_share(key) || !epe) continue;
     for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
       const auto found = extremes.find({item.split_label, rank});
-      if (found == extremes.end() ||
-          (rank == catalog::PanelRank::kBest ? *epe < found->second.second
-                                             : *epe > found->second.second))
+      if (found == extremes.end() || outranks(rank, *epe, found->second.second))
         extremes[{item.split_label, rank}] = {key, *epe};
     }
   }
   for (const auto& [key, extreme] : extremes) {
     const auto found = kept.find(key);
-    const bool beats = found == kept.end() ||
-                       (key.second == catalog::PanelRank::kBest ? extreme.second < found->second
-                                                                : extreme.second > found->second);
-    if (beats) repair.rescore.insert(extreme.first);
+    if (found == kept.end() || outranks(key.second, extreme.second, found->second))
+      repair.rescore.insert(extreme.first);
   }
   return repair;
 }
@@ -132,10 +138,11 @@ PanelRepair panel_repair(
 class PanelKeeper {
  public:
   PanelKeeper(catalog::BenchmarkStore& store, std::int64_t benchmark_id, Scope primary,
+              const std::vector<KeptPrediction>& panels,
               const std::set<catalog::BenchmarkItemKey>* share,
               const std::set<std::int64_t>& stale_panel_items)
       : store_(store), benchmark_id_(benchmark_id), primary_(primary) {
-    for (const KeptPrediction& kept : kept_predictions(store, benchmark_id, false))
+    for (const KeptPrediction& kept : panels)
       if ((!share || share->count({kept.sample_id, kept.rendition_id})) &&
           !stale_panel_items.count(kept.item_id))
         kept_[{kept.split_label, kept.rank}] = {kept.item_id, kept.epe};
@@ -143,22 +150,20 @@ class PanelKeeper {
 
   void consider(std::int64_t item_id, const catalog::BenchmarkItem& item,
                 const cv::Mat1f& prediction) {
-    const std::optional<ErrorCounts>& counts = item.score.at(primary_, Region::kAll);
-    if (item.status != catalog::ItemStatus::kDone || !counts || counts->valid == 0) {
+    const std::optional<double> epe = panel_epe(item, primary_);
+    if (!epe) {
       forget(item_id);
       return;
     }
-    const double epe = metrics_of(*counts).epe;
     for (const catalog::PanelRank rank : {catalog::PanelRank::kBest, catalog::PanelRank::kWorst}) {
       const std::pair key{item.split_label, rank};
       const auto found = kept_.find(key);
       const bool better = found == kept_.end() || found->second.first == item_id ||
-                          (rank == catalog::PanelRank::kBest ? epe < found->second.second
-                                                             : epe > found->second.second);
+                          outranks(rank, *epe, found->second.second);
       if (!better) continue;
       pending_[key] = {item.split_label,  rank, item_id,   item.sample_id,
-                       item.rendition_id, epe,  prediction};
-      kept_[key] = {item_id, epe};
+                       item.rendition_id, *epe, prediction};
+      kept_[key] = {item_id, *epe};
     }
   }
 
@@ -330,8 +335,9 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   }
   const std::set<catalog::BenchmarkItemKey>* shard_share =
       options.shard.count > 1 ? &share : nullptr;
-  const PanelRepair repair =
-      panel_repair(store, report.benchmark_id, recorded, primary, shard_share);
+  const std::vector<KeptPrediction> kept_panels =
+      kept_predictions(store, report.benchmark_id, false);
+  const PanelRepair repair = panel_repair(kept_panels, recorded, primary, shard_share);
   for (const BenchmarkInput* input : finished) {
     if (repair.rescore.count({input->sample->sample.id, input->rendition_id()}))
       work.push_back(input);
@@ -352,7 +358,8 @@ BenchmarkReport run_benchmark(catalog::Catalog& catalog, Predictor& predictor,
   std::mutex predictor_mutex;
   std::vector<catalog::BenchmarkItem> outcomes(work.size());
   std::vector<cv::Mat1f> predictions(work.size());  // from scoring to recording, then released
-  PanelKeeper panels(store, report.benchmark_id, primary, shard_share, repair.stale_panel_items);
+  PanelKeeper panels(store, report.benchmark_id, primary, kept_panels, shard_share,
+                     repair.stale_panel_items);
   const auto score_one = [&](std::size_t index) {
     const BenchmarkInput& input = *work[index];
     catalog::BenchmarkItem& item = outcomes[index] =

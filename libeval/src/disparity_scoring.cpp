@@ -121,6 +121,16 @@ struct PairCounts {
   }
 };
 
+// A pixel counted a second time, against a separate noc map's value where the map of all pixels
+// has none or another one (as the devkit scores each file; they are the same values wherever
+// both maps have one): rare.
+template <bool kObjects>
+void count_against_noc(const Rows& row, int x, float value, PairCounts& counts) {
+  int kind = std::abs(row.predicted[x]) <= FLT_MAX ? kPredicted : 0;
+  if constexpr (kObjects) kind |= row.objects[x] > 0 ? kForeground : 0;
+  counts.again[kNocFamily | kind].add(value, row.noc[x]);
+}
+
 // One pixel of a row, by the same rules as the vector body below (the row's tail, and rows
 // narrower than a vector).
 template <NocSource kNoc, bool kObjects, bool kInterpolate>
@@ -149,16 +159,13 @@ void classify_pixel(const Rows& row, int x, float cap, ClassifiedRow& out, PairC
   const bool same_noc = in_noc && noc_truth == truth;
   int cell = kAllFamily | (predicted ? kPredicted : 0);
   if constexpr (kObjects) cell |= row.objects[x] > 0 ? kForeground : 0;
-  const int kind = cell & (kPredicted | kForeground);
   if constexpr (kNoc != NocSource::kNone) cell |= same_noc ? kNocFamily : (in_noc ? 0 : kOccluded);
   if (!(in_all && counted)) cell = kDiscarded;
   const double error = std::abs(static_cast<double>(value) - truth);
   out.codes[static_cast<std::size_t>(x)] = (cell << kBinBits) | bin_of(error, truth);
   out.errors[static_cast<std::size_t>(x)] = error;
-  // A separate noc map is scored against its own values, as the devkit scores its file (they are
-  // the same values wherever both maps have one): rare.
   if (kNoc == NocSource::kMap && in_noc && !(in_all && same_noc) && counted)
-    counts.again[kNocFamily | kind].add(value, noc_truth);
+    count_against_noc<kObjects>(row, x, value, counts);
 }
 
 // One row, four pixels at a time with OpenCV's universal intrinsics (SSE2 on any x86-64),
@@ -230,13 +237,8 @@ void classify_row(const Rows& row, int width, float cap, ClassifiedRow& out, Pai
       if (const int lanes = v_signmask(kInterpolate ? again : (again & predicted)); lanes != 0) {
         float values[4];
         v_store(values, value);
-        for (int lane = 0; lane < 4; ++lane) {
-          if (!(lanes & (1 << lane))) continue;
-          const int at = x + lane;
-          int pixel_kind = std::abs(row.predicted[at]) <= FLT_MAX ? kPredicted : 0;
-          if constexpr (kObjects) pixel_kind |= row.objects[at] > 0 ? kForeground : 0;
-          counts.again[kNocFamily | pixel_kind].add(values[lane], row.noc[at]);
-        }
+        for (int lane = 0; lane < 4; ++lane)
+          if (lanes & (1 << lane)) count_against_noc<kObjects>(row, x + lane, values[lane], counts);
       }
     }
   }

@@ -159,30 +159,13 @@ void apply_scattering(cv::Mat3f& linear, const cv::Mat1f& transmission, const cv
   }
 }
 
-namespace {
-
-// The smallest rectangle holding every pixel with a positive channel (empty when none has).
-cv::Rect bounding_box_of_positive(const cv::Mat3f& image) {
-  int top = image.rows, bottom = -1, left = image.cols, right = -1;
-  for (int v = 0; v < image.rows; ++v) {
-    const cv::Vec3f* row = image[v];
-    for (int u = 0; u < image.cols; ++u) {
-      if (!(row[u][0] > 0.0f || row[u][1] > 0.0f || row[u][2] > 0.0f)) continue;
-      top = std::min(top, v);
-      bottom = v;
-      left = std::min(left, u);
-      right = std::max(right, u);
-    }
-  }
-  return bottom < 0 ? cv::Rect() : cv::Rect(left, top, right - left + 1, bottom - top + 1);
-}
-
-}  // namespace
-
 void add_bloom(cv::Mat3f& light, double sigma_px, double strength) {
   cv::Mat3f excess;
   cv::max(light - cv::Scalar::all(1.0), 0.0, excess);
-  const cv::Rect over = bounding_box_of_positive(excess);
+  // Where any channel is positive (the sum of non-negative channels is).
+  cv::Mat1f total;
+  cv::transform(excess, total, cv::Matx13f(1.0f, 1.0f, 1.0f));
+  const cv::Rect over = cv::boundingRect(total > 0.0f);
   if (over.empty()) return;
   // The kernel cv::GaussianBlur takes for a float image given sigma alone (cv::Size()).
   const int size = cvRound(sigma_px * 4 * 2 + 1) | 1;
